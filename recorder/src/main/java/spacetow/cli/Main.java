@@ -1,0 +1,54 @@
+package spacetow.cli;
+
+import java.io.PrintWriter;
+import picocli.CommandLine;
+
+/**
+ * Entry point of the {@code spacetow} CLI. Only this class calls {@link System#exit}; everything
+ * else returns an exit code, so tests can run commands in-process.
+ */
+public final class Main {
+    private Main() {
+    }
+
+    public static void main(String[] args) {
+        System.exit(run(new PrintWriter(System.out, true), new PrintWriter(System.err, true), args));
+    }
+
+    /** Runs one command line with the given streams and returns its exit code. */
+    public static int run(PrintWriter out, PrintWriter err, String... args) {
+        CommandLine commandLine = newCommandLine();
+        commandLine.setOut(out);
+        commandLine.setErr(err);
+        return commandLine.execute(args);
+    }
+
+    /** The configured command tree: error handling and exit codes mapped in one place. */
+    static CommandLine newCommandLine() {
+        SpaceTowCommand root = new SpaceTowCommand();
+        CommandLine commandLine = new CommandLine(root);
+        commandLine.setExitCodeExceptionMapper(Main::exitCodeFor);
+        commandLine.setParameterExceptionHandler((ex, args) -> {
+            ex.getCommandLine().getErr().println("spacetow: " + ex.getMessage());
+            ex.getCommandLine().getErr().println("Try '" + ex.getCommandLine().getCommandSpec().qualifiedName() + " --help'.");
+            return ExitCode.BAD_INPUT;
+        });
+        commandLine.setExecutionExceptionHandler((ex, cmd, parseResult) -> {
+            boolean verbose = root.verbose;
+            if (ex instanceof UserInputException) {
+                cmd.getErr().println("spacetow: " + ex.getMessage());
+            } else {
+                cmd.getErr().println("spacetow: internal error: " + ex);
+            }
+            if (verbose) {
+                ex.printStackTrace(cmd.getErr());
+            }
+            return exitCodeFor(ex);
+        });
+        return commandLine;
+    }
+
+    private static int exitCodeFor(Throwable ex) {
+        return ex instanceof UserInputException ? ExitCode.BAD_INPUT : ExitCode.INTERNAL;
+    }
+}

@@ -1,0 +1,25 @@
+package spacetow.cli;
+
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+/** The root {@code spacetow} command; every tool of the harness is a subcommand of it. */
+@Command(
+        name = "spacetow",
+        mixinStandardHelpOptions = true,
+        versionProvider = VersionProvider.class,
+        description = "Deterministic replay and regression harness for the SpaceTow game and the CRAPPY engine.",
+        subcommands = {})
+public final class SpaceTowCommand implements Runnable {
+
+    @Option(names = "--verbose", description = "Print stack traces for errors.", scope = picocli.CommandLine.ScopeType.INHERIT)
+    boolean verbose;
+
+    @picocli.CommandLine.Spec
+    picocli.CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public void run() {
+        spec.commandLine().usage(spec.commandLine().getOut());
+    }
+}
