@@ -25,7 +25,7 @@ public record Rot(double cos, double sin) {
         return new Vec2(cos * v.x() + sin * v.y(), -sin * v.x() + cos * v.y());
     }
 
-    /** This rotation followed by {@code other}... composed: (other ∘ this) = rotation by both angles. */
+    /** This rotation followed by {@code other}: the rotation by the sum of both angles. */
     public Rot then(Rot other) {
         return new Rot(other.cos * cos - other.sin * sin, other.sin * cos + other.cos * sin);
     }
