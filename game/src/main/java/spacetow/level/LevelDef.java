@@ -1,0 +1,18 @@
+package spacetow.level;
+
+import crappy.math.Vec2;
+import java.util.List;
+
+/**
+ * A SpaceTow level: a plain scene (world configuration and any extra bodies and connectors) plus
+ * the game's parts: cave walls, ship and payload start poses, the invisible finish line, the
+ * background and interlude texts. Game rules (layers, tow rope, crash and win) are code, not data.
+ *
+ * @param id the level's file name without {@code .json}
+ */
+public record LevelDef(String id, String title, SceneDef scene, WallsDef walls, Pose ship, Pose payload,
+        Vec2 finishStart, Vec2 finishEnd, BackgroundDef background, List<InterludeDef> interludes) {
+    public LevelDef {
+        interludes = List.copyOf(interludes);
+    }
+}

@@ -1,0 +1,40 @@
+package spacetow.level;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import spacetow.input.FormatException;
+
+/**
+ * Reads scene and level files ({@code docs/scene-format.md}). Every mistake, from a JSON syntax
+ * error to a concave polygon, is a {@link FormatException} naming file, line, column, the value
+ * and what was expected.
+ */
+public final class SceneFiles {
+    private SceneFiles() {
+    }
+
+    /** A plain scene from text; {@code file} names it in messages. A level file reads as its scene. */
+    public static SceneDef parseScene(String file, String text) {
+        return new SceneReader(file).scene(new NodeParser(file).parse(text));
+    }
+
+    /** A level from text; its id is {@code file} without directories and {@code .json}. */
+    public static LevelDef parseLevel(String file, String text) {
+        return new SceneReader(file).level(idOf(file), new NodeParser(file).parse(text));
+    }
+
+    public static SceneDef readScene(Path path) throws IOException {
+        return parseScene(path.getFileName().toString(), Files.readString(path, StandardCharsets.UTF_8));
+    }
+
+    public static LevelDef readLevel(Path path) throws IOException {
+        return parseLevel(path.getFileName().toString(), Files.readString(path, StandardCharsets.UTF_8));
+    }
+
+    static String idOf(String file) {
+        String name = file.substring(file.lastIndexOf('/') + 1);
+        return name.endsWith(".json") ? name.substring(0, name.length() - 5) : name;
+    }
+}

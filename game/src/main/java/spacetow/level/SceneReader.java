@@ -1,0 +1,347 @@
+package spacetow.level;
+
+import crappy.geometry.Aabb;
+import crappy.math.Rot;
+import crappy.math.Vec2;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import spacetow.input.FormatException;
+
+/**
+ * Turns a located JSON tree into a checked {@link SceneDef} or {@link LevelDef}
+ * ({@code docs/scene-format.md}). Reads: the tree; writes: definitions whose every value has been
+ * range-checked, so that building engine objects from them cannot fail. Any mistake becomes a
+ * {@link FormatException} at the offending value: file, line, column, value and expectation.
+ */
+final class SceneReader {
+    static final String SCENE_FORMAT = "crappy-scene";
+    static final String LEVEL_FORMAT = "spacetow-level";
+    static final int VERSION = 1;
+
+    private static final Set<String> TRUNCATION_RULES = new LinkedHashSet<>(
+            List.of("none", "zero", "standard", "tanh", "partialTanh"));
+    private static final Set<String> COLOUR_DIGITS = Set.of("0123456789abcdefABCDEF".split(""));
+
+    private final String file;
+
+    SceneReader(String file) {
+        this.file = file;
+    }
+
+    /** A plain scene; a level file is accepted too, and its game part ignored. */
+    SceneDef scene(Node root) {
+        Fields top = Fields.of(file, "", root);
+        String format = header(top);
+        SceneDef scene = sceneParts(top);
+        if (format.equals(LEVEL_FORMAT)) {
+            top.optional("game");
+        }
+        top.finish();
+        return scene;
+    }
+
+    /** A level: the scene parts plus the required {@code game} object. */
+    LevelDef level(String id, Node root) {
+        Fields top = Fields.of(file, "", root);
+        String format = header(top);
+        if (!format.equals(LEVEL_FORMAT)) {
+            throw top.fail("format", "format must be '" + LEVEL_FORMAT + "' for a level but was '" + format + "'");
+        }
+        SceneDef scene = sceneParts(top);
+        Fields game = top.object("game");
+        top.finish();
+        WallsDef walls = walls(game.object("walls"));
+        Pose ship = pose(game.object("ship"));
+        Pose payload = pose(game.object("payload"));
+        Fields finish = game.object("finishLine");
+        Vec2[] finishLine = ends(finish);
+        finish.finish();
+        BackgroundDef background = background(game);
+        List<InterludeDef> interludes = interludes(game);
+        game.finish();
+        return new LevelDef(id, scene.name(), scene, walls, ship, payload, finishLine[0], finishLine[1],
+                background, interludes);
+    }
+
+    private String header(Fields top) {
+        String format = top.string("format");
+        if (!format.equals(SCENE_FORMAT) && !format.equals(LEVEL_FORMAT)) {
+            throw top.fail("format", "format must be '" + SCENE_FORMAT + "' or '" + LEVEL_FORMAT + "' but was '"
+                    + format + "'");
+        }
+        int version = top.integer("version", Integer.MIN_VALUE, Integer.MAX_VALUE);
+        if (version != VERSION) {
+            throw top.fail("version", "version must be " + VERSION + " but was " + version);
+        }
+        top.string("description", "");
+        return format;
+    }
+
+    private SceneDef sceneParts(Fields top) {
+        String name = top.string("name");
+        WorldDef world = top.has("world") ? world(top.object("world")) : WorldDef.DEFAULT;
+        Map<String, BodyDef> byName = new LinkedHashMap<>();
+        List<BodyDef> bodies = top.list("bodies", false, e -> body(e.object(), byName));
+        List<ConnectorDef> connectors = top.list("connectors", false, e -> connector(e.object(), byName));
+        return new SceneDef(name, world, bodies, connectors);
+    }
+
+    private WorldDef world(Fields f) {
+        WorldDef world = new WorldDef(
+                f.vec("gravity", WorldDef.DEFAULT_GRAVITY),
+                f.number("deltaT", WorldDef.DEFAULT_DELTA_T, Fields.Bound.between(1e-6, 1.0, "from 0.000001 to 1")),
+                f.integer("iterations", WorldDef.DEFAULT_ITERATIONS, 1, 100_000),
+                f.integer("substeps", WorldDef.DEFAULT_SUBSTEPS, 1, 1000),
+                f.string("integrator", null));
+        f.finish();
+        return world;
+    }
+
+    /** One body; a named body is also entered in {@code byName}, whose names must be unique. */
+    private BodyDef body(Fields f, Map<String, BodyDef> byName) {
+        String name = f.string("name", null);
+        if (name != null && byName.containsKey(name)) {
+            throw f.fail("name", f.pathOf("name") + " '" + name + "' is used by an earlier body, expected unique names");
+        }
+        BodyKind type = bodyKind(f);
+        Vec2 position = f.vec("position", Vec2.ZERO);
+        double angle = f.number("angle", 0.0);
+        Vec2 velocity = f.vec("velocity", Vec2.ZERO);
+        double angularVelocity = f.number("angularVelocity", 0.0);
+        ShapeDef shape = shape(f.object("shape"), false).get(0);
+        double density = f.number("density", 1.0, Fields.Bound.nonNegative());
+        if (type == BodyKind.DYNAMIC && !(shape instanceof ShapeDef.Circle || shape instanceof ShapeDef.Polygon)) {
+            throw f.fail("shape", f.pathOf("shape") + " of a dynamic body must have an area (circle, polygon or box)"
+                    + " but was " + shape.kind());
+        }
+        if (type == BodyKind.DYNAMIC && density <= 0.0) {
+            throw f.fail("density", f.pathOf("density") + " of a dynamic body must be > 0 but was " + density);
+        }
+        BodyDef body = new BodyDef(name, type, position, angle, velocity, angularVelocity, shape, density,
+                f.number("friction", 0.3, Fields.Bound.nonNegative()),
+                f.number("restitution", 0.0, Fields.Bound.between(0.0, 1.0, "from 0 to 1")),
+                f.integer("tags", 0, Integer.MIN_VALUE, Integer.MAX_VALUE),
+                f.integer("canCollideWith", -1, Integer.MIN_VALUE, Integer.MAX_VALUE),
+                f.bool("intangible", false), f.bool("frozenPosition", false), f.bool("frozenRotation", false));
+        f.finish();
+        if (name != null) {
+            byName.put(name, body);
+        }
+        return body;
+    }
+
+    private BodyKind bodyKind(Fields f) {
+        String type = f.string("type");
+        for (BodyKind kind : BodyKind.values()) {
+            if (kind.fileName().equals(type)) {
+                return kind;
+            }
+        }
+        throw f.fail("type", f.pathOf("type") + " must be one of static, dynamic, kinematic but was '" + type + "'");
+    }
+
+    /**
+     * One shape, or for a {@code chain} (allowed in walls only) the edges it stands for. Reads
+     * {@code kind} first so that the fields expected in the message are the ones of that kind.
+     */
+    List<ShapeDef> shape(Fields f, boolean allowChain) {
+        String kind = f.string("kind");
+        List<ShapeDef> shapes = new ArrayList<>();
+        switch (kind) {
+            case "circle" -> shapes.add(new ShapeDef.Circle(f.vec("center", Vec2.ZERO),
+                    f.number("radius", Fields.Bound.positive())));
+            case "edge" -> {
+                Vec2[] ends = ends(f);
+                shapes.add(new ShapeDef.Edge(ends[0], ends[1], f.number("depth", 0.0, Fields.Bound.nonNegative())));
+            }
+            case "line" -> {
+                Vec2[] ends = ends(f);
+                shapes.add(new ShapeDef.Line(ends[0], ends[1]));
+            }
+            case "polygon" -> shapes.add(polygon(f, f.list("vertices", true, Fields.Element::vec)));
+            case "box" -> shapes.add(box(f));
+            case "chain" -> {
+                if (!allowChain) {
+                    throw f.fail("kind", f.pathOf("kind") + " 'chain' is only allowed in game.walls.shapes,"
+                            + " expected circle, edge, line, polygon or box");
+                }
+                shapes.addAll(chain(f));
+            }
+            default -> throw f.fail("kind", f.pathOf("kind") + " must be one of circle, edge, line, polygon, box"
+                    + (allowChain ? ", chain" : "") + " but was '" + kind + "'");
+        }
+        f.finish();
+        return shapes;
+    }
+
+    private Vec2[] ends(Fields f) {
+        Vec2 start = f.vec("start");
+        Vec2 end = f.vec("end");
+        if (start.distance(end) <= 1e-9) {
+            throw f.fail("end", f.pathOf("end") + " must differ from start " + show(start)
+                    + ", expected a segment of non-zero length");
+        }
+        return new Vec2[] {start, end};
+    }
+
+    private ShapeDef.Polygon polygon(Fields f, List<Vec2> vertices) {
+        String problem = PolygonCheck.problem(vertices);
+        if (problem != null) {
+            throw f.fail("vertices", f.pathOf("vertices") + " " + problem);
+        }
+        return new ShapeDef.Polygon(vertices);
+    }
+
+    private ShapeDef.Polygon box(Fields f) {
+        double hw = f.number("halfWidth", Fields.Bound.positive());
+        double hh = f.number("halfHeight", Fields.Bound.positive());
+        Vec2 center = f.vec("center", Vec2.ZERO);
+        Rot rot = Rot.of(f.number("angle", 0.0));
+        List<Vec2> corners = new ArrayList<>();
+        for (Vec2 c : List.of(new Vec2(-hw, -hh), new Vec2(hw, -hh), new Vec2(hw, hh), new Vec2(-hw, hh))) {
+            corners.add(rot.apply(c).plus(center));
+        }
+        return new ShapeDef.Polygon(corners);
+    }
+
+    /** A polyline of one-way edges; each edge faces left of its direction, so go anticlockwise round a cave. */
+    private List<ShapeDef> chain(Fields f) {
+        List<Vec2> points = f.list("points", true, Fields.Element::vec);
+        boolean closed = f.bool("closed", false);
+        double depth = f.number("depth", 0.0, Fields.Bound.nonNegative());
+        if (points.size() < 2) {
+            throw f.fail("points", f.pathOf("points") + " has " + points.size() + " points, needs at least 2");
+        }
+        List<ShapeDef> edges = new ArrayList<>();
+        int count = closed ? points.size() : points.size() - 1;
+        for (int i = 0; i < count; i++) {
+            Vec2 a = points.get(i);
+            Vec2 b = points.get((i + 1) % points.size());
+            if (a.distance(b) <= 1e-9) {
+                throw f.fail("points", f.pathOf("points") + " has coincident points " + i + " and "
+                        + ((i + 1) % points.size()) + ", expected each edge to have non-zero length");
+            }
+            edges.add(new ShapeDef.Edge(a, b, depth));
+        }
+        return edges;
+    }
+
+    private ConnectorDef connector(Fields f, Map<String, BodyDef> byName) {
+        String a = bodyRef(f, "bodyA", byName);
+        String b = bodyRef(f, "bodyB", byName);
+        if (a.equals(b)) {
+            throw f.fail("bodyB", f.pathOf("bodyB") + " must differ from bodyA but both are '" + a + "'");
+        }
+        ConnectorDef connector = new ConnectorDef(a, f.vec("anchorA", Vec2.ZERO), b, f.vec("anchorB", Vec2.ZERO),
+                f.number("naturalLength", Double.NaN, Fields.Bound.positive()),
+                f.number("stiffness", Fields.Bound.nonNegative()),
+                f.number("damping", 0.0, Fields.Bound.nonNegative()),
+                f.has("truncation") ? truncation(f.object("truncation")) : TruncationDef.NONE,
+                f.bool("collide", true));
+        f.finish();
+        return connector;
+    }
+
+    private String bodyRef(Fields f, String field, Map<String, BodyDef> byName) {
+        String name = f.string(field);
+        if (!byName.containsKey(name)) {
+            List<String> names = new ArrayList<>();
+            for (String n : byName.keySet()) {
+                names.add("'" + n + "'");
+            }
+            throw f.fail(field, f.pathOf(field) + " names no body: '" + name + "', expected one of "
+                    + (names.isEmpty() ? "(no named bodies)" : String.join(", ", names)));
+        }
+        return name;
+    }
+
+    private TruncationDef truncation(Fields f) {
+        String rule = f.string("rule");
+        if (!TRUNCATION_RULES.contains(rule)) {
+            throw f.fail("rule", f.pathOf("rule") + " must be one of " + String.join(", ", TRUNCATION_RULES)
+                    + " but was '" + rule + "'");
+        }
+        boolean limited = rule.equals("standard") || rule.equals("tanh") || rule.equals("partialTanh");
+        double limit = limited ? f.number("limit", Fields.Bound.positive()) : Double.NaN;
+        double safe = rule.equals("partialTanh")
+                ? f.number("safe", new Fields.Bound("> 0 and < 1", x -> x > 0.0 && x < 1.0)) : Double.NaN;
+        f.finish();
+        return new TruncationDef(rule, limit, safe);
+    }
+
+    private Pose pose(Fields f) {
+        Pose pose = new Pose(f.vec("position"), f.number("angle", 0.0));
+        f.finish();
+        return pose;
+    }
+
+    private WallsDef walls(Fields f) {
+        double friction = f.number("friction", 0.3, Fields.Bound.nonNegative());
+        double restitution = f.number("restitution", 0.0, Fields.Bound.between(0.0, 1.0, "from 0 to 1"));
+        List<ShapeDef> shapes = new ArrayList<>();
+        f.list("shapes", true, e -> shapes.addAll(shape(e.object(), true)));
+        if (shapes.isEmpty()) {
+            throw f.fail("shapes", f.pathOf("shapes") + " is empty, expected at least one wall shape");
+        }
+        f.finish();
+        return new WallsDef(friction, restitution, shapes);
+    }
+
+    private BackgroundDef background(Fields game) {
+        if (!game.has("background")) {
+            return BackgroundDef.DEFAULT;
+        }
+        Fields f = game.object("background");
+        BackgroundDef background = new BackgroundDef(colour(f, "top", BackgroundDef.DEFAULT.top()),
+                colour(f, "bottom", BackgroundDef.DEFAULT.bottom()),
+                f.integer("stars", BackgroundDef.DEFAULT.stars(), 0, 100_000),
+                f.integer("starSeed", (int) BackgroundDef.DEFAULT.starSeed(), Integer.MIN_VALUE, Integer.MAX_VALUE));
+        f.finish();
+        return background;
+    }
+
+    private String colour(Fields f, String field, String fallback) {
+        String value = f.string(field, fallback);
+        boolean ok = value.length() == 7 && value.charAt(0) == '#';
+        for (int i = 1; ok && i < 7; i++) {
+            ok = COLOUR_DIGITS.contains(value.substring(i, i + 1));
+        }
+        if (!ok) {
+            throw f.fail(field, f.pathOf(field) + " must be a colour '#rrggbb' but was '" + value + "'");
+        }
+        return value;
+    }
+
+    private List<InterludeDef> interludes(Fields game) {
+        Set<String> ids = new LinkedHashSet<>();
+        return game.list("interludes", false, e -> {
+            Fields f = e.object();
+            String id = f.string("id");
+            if (!ids.add(id)) {
+                throw f.fail("id", f.pathOf("id") + " '" + id + "' is used by an earlier interlude, expected unique ids");
+            }
+            Fields region = f.object("region");
+            Vec2 min = region.vec("min");
+            Vec2 max = region.vec("max");
+            if (!(min.x() < max.x() && min.y() < max.y())) {
+                throw region.fail("max", region.pathOf("max") + " must be above and right of min " + show(min)
+                        + " but was " + show(max));
+            }
+            region.finish();
+            List<String> lines = f.list("lines", true, Fields.Element::string);
+            if (lines.isEmpty()) {
+                throw f.fail("lines", f.pathOf("lines") + " is empty, expected at least one line of text");
+            }
+            f.finish();
+            return new InterludeDef(id, new Aabb(min.x(), min.y(), max.x(), max.y()), lines);
+        });
+    }
+
+    private static String show(Vec2 v) {
+        return "[" + v.x() + ", " + v.y() + "]";
+    }
+}

@@ -1,0 +1,20 @@
+package spacetow.level;
+
+import crappy.math.Vec2;
+
+/**
+ * A world's configuration as a scene gives it. Unset fields take the engine's defaults (20 ms per
+ * update, 100 iterations, 2 sub-steps, gravity (0, -9.81)); SpaceTow levels set gravity (0, -0.95).
+ *
+ * @param deltaT     simulated seconds per update
+ * @param integrator integrator name, or null for the engine default
+ */
+public record WorldDef(Vec2 gravity, double deltaT, int iterations, int substeps, String integrator) {
+    public static final Vec2 DEFAULT_GRAVITY = new Vec2(0.0, -9.81);
+    public static final double DEFAULT_DELTA_T = 0.02;
+    public static final int DEFAULT_ITERATIONS = 100;
+    public static final int DEFAULT_SUBSTEPS = 2;
+
+    public static final WorldDef DEFAULT =
+            new WorldDef(DEFAULT_GRAVITY, DEFAULT_DELTA_T, DEFAULT_ITERATIONS, DEFAULT_SUBSTEPS, null);
+}
