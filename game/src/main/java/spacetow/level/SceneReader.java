@@ -26,6 +26,10 @@ final class SceneReader {
             List.of("none", "zero", "standard", "tanh", "partialTanh"));
     private static final Set<String> COLOUR_DIGITS = Set.of("0123456789abcdefABCDEF".split(""));
 
+    /** The engine's defaults, so that a scene file means the same as the equivalent code. */
+    static final double DEFAULT_FRICTION = 0.3;
+    static final double DEFAULT_RESTITUTION = 0.5;
+
     private final String file;
 
     SceneReader(String file) {
@@ -114,16 +118,24 @@ final class SceneReader {
         double angularVelocity = f.number("angularVelocity", 0.0);
         ShapeDef shape = shape(f.object("shape"), false).get(0);
         double density = f.number("density", 1.0, Fields.Bound.nonNegative());
-        if (type == BodyKind.DYNAMIC && !(shape instanceof ShapeDef.Circle || shape instanceof ShapeDef.Polygon)) {
-            throw f.fail("shape", f.pathOf("shape") + " of a dynamic body must have an area (circle, polygon or box)"
-                    + " but was " + shape.kind());
+        // Moving bodies divide by their mass and inertia, so they need an area and a positive density.
+        boolean moving = type != BodyKind.STATIC;
+        String typeName = type.fileName();
+        if (moving && !(shape instanceof ShapeDef.Circle || shape instanceof ShapeDef.Polygon)) {
+            throw f.fail("shape", f.pathOf("shape") + " of a " + typeName + " body must have an area"
+                    + " (circle, polygon or box) but was " + shape.kind());
         }
-        if (type == BodyKind.DYNAMIC && density <= 0.0) {
-            throw f.fail("density", f.pathOf("density") + " of a dynamic body must be > 0 but was " + density);
+        if (moving && density <= 0.0) {
+            throw f.fail("density", f.pathOf("density") + " of a " + typeName + " body must be > 0 but was "
+                    + f.required("density").text);
+        }
+        if (type == BodyKind.STATIC && (velocity.x() != 0.0 || velocity.y() != 0.0 || angularVelocity != 0.0)) {
+            throw f.fail(velocity.x() != 0.0 || velocity.y() != 0.0 ? "velocity" : "angularVelocity",
+                    f.path() + " is static, so it cannot have a velocity or angularVelocity");
         }
         BodyDef body = new BodyDef(name, type, position, angle, velocity, angularVelocity, shape, density,
-                f.number("friction", 0.3, Fields.Bound.nonNegative()),
-                f.number("restitution", 0.0, Fields.Bound.between(0.0, 1.0, "from 0 to 1")),
+                f.number("friction", DEFAULT_FRICTION, Fields.Bound.nonNegative()),
+                f.number("restitution", DEFAULT_RESTITUTION, Fields.Bound.between(0.0, 1.0, "from 0 to 1")),
                 f.integer("tags", 0, Integer.MIN_VALUE, Integer.MAX_VALUE),
                 f.integer("canCollideWith", -1, Integer.MIN_VALUE, Integer.MAX_VALUE),
                 f.bool("intangible", false), f.bool("frozenPosition", false), f.bool("frozenRotation", false));
@@ -237,7 +249,7 @@ final class SceneReader {
             throw f.fail("bodyB", f.pathOf("bodyB") + " must differ from bodyA but both are '" + a + "'");
         }
         ConnectorDef connector = new ConnectorDef(a, f.vec("anchorA", Vec2.ZERO), b, f.vec("anchorB", Vec2.ZERO),
-                f.number("naturalLength", Double.NaN, Fields.Bound.positive()),
+                f.number("naturalLength", Double.NaN, Fields.Bound.nonNegative()),
                 f.number("stiffness", Fields.Bound.nonNegative()),
                 f.number("damping", 0.0, Fields.Bound.nonNegative()),
                 f.has("truncation") ? truncation(f.object("truncation")) : TruncationDef.NONE,

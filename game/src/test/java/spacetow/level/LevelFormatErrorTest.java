@@ -90,7 +90,7 @@ class LevelFormatErrorTest {
                 mistake("restitution out of range", "\"restitution\": 0.5", "\"restitution\": 1.5", "1.5",
                         "bodies[0].restitution must be from 0 to 1 but was 1.5"),
                 mistake("dynamic body without mass", "\"density\": 2", "\"density\": 0", "0, \"rest",
-                        "bodies[0].density of a dynamic body must be > 0 but was 0.0"),
+                        "bodies[0].density of a dynamic body must be > 0 but was 0"),
                 mistake("duplicate body name", "\"name\": \"hook\"", "\"name\": \"crate\"", "\"crate\", \"type\": \"static\"",
                         "bodies[1].name 'crate' is used by an earlier body, expected unique names"),
                 mistake("connector to a missing body", "\"bodyB\": \"hook\"", "\"bodyB\": \"hok\"", "\"hok\"",
