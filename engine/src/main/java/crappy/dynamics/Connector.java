@@ -1,0 +1,171 @@
+package crappy.dynamics;
+
+import crappy.math.Vec2;
+import java.util.function.DoubleUnaryOperator;
+
+/**
+ * An elastic connector (the seed's CrappyConnector): Hooke's law with damping between an anchor on
+ * each body, the tension passed through a truncation rule.
+ *
+ * <p>With d the anchor distance, L the natural length and ḋ the rate d grows at (relative anchor
+ * velocity along the connector), the tension is T = truncate(k·(d - L) + c·ḋ). A positive T pulls
+ * the anchors together: A gets +T·u and B gets -T·u at their anchors, u the unit vector from A's
+ * anchor to B's, so each body also gets the torque r × F its lever arm r predicts. At d = 0 the
+ * direction is undefined and no force is applied. The tension is evaluated afresh at every force
+ * evaluation of every sub-step (the seed's mid-timestep force), and acts only on bodies that take
+ * engine forces (dynamic ones).
+ */
+public final class Connector {
+    private final int id;
+    private final Body bodyA;
+    private final Body bodyB;
+    private final double anchorAx;
+    private final double anchorAy;
+    private final double anchorBx;
+    private final double anchorBy;
+    private final double naturalLength;
+    private final double springConstant;
+    private final double damping;
+    private final DoubleUnaryOperator truncation;
+    private final boolean collisionsEnabled;
+    private final ConnectorDef def;
+    /** Length and tension at the last force evaluation, for drawing and snapshots. */
+    double length;
+    double tension;
+    boolean inWorld;
+
+    Connector(int id, ConnectorDef def) {
+        this.id = id;
+        this.def = def;
+        this.bodyA = def.bodyA();
+        this.bodyB = def.bodyB();
+        this.anchorAx = def.localAnchorA().x();
+        this.anchorAy = def.localAnchorA().y();
+        this.anchorBx = def.localAnchorB().x();
+        this.anchorBy = def.localAnchorB().y();
+        this.springConstant = def.springConstant();
+        this.damping = def.damping();
+        this.truncation = def.truncation();
+        this.collisionsEnabled = def.collisionsEnabled();
+        this.length = currentLength();
+        this.naturalLength = Double.isFinite(def.naturalLength()) ? def.naturalLength() : length;
+        this.tension = 0.0;
+    }
+
+    /**
+     * Adds this connector's force to both bodies' accumulators at their current (trial) state.
+     * Reads positions, angles and velocities of both bodies; writes their force and torque
+     * accumulators and this connector's {@code length} and {@code tension}.
+     */
+    void applyForces() {
+        Body a = bodyA;
+        Body b = bodyB;
+        double rax = a.cos * (anchorAx - a.localCx) - a.sin * (anchorAy - a.localCy);
+        double ray = a.sin * (anchorAx - a.localCx) + a.cos * (anchorAy - a.localCy);
+        double rbx = b.cos * (anchorBx - b.localCx) - b.sin * (anchorBy - b.localCy);
+        double rby = b.sin * (anchorBx - b.localCx) + b.cos * (anchorBy - b.localCy);
+        double dx = (b.cx + rbx) - (a.cx + rax);
+        double dy = (b.cy + rby) - (a.cy + ray);
+        double d = Math.sqrt(dx * dx + dy * dy);
+        length = d;
+        if (!(d > 0.0)) {
+            tension = 0.0;
+            return;
+        }
+        double ux = dx / d;
+        double uy = dy / d;
+        // Anchor velocity = v + ω × r = (vx - ω·ry, vy + ω·rx).
+        double relVx = (b.vx - b.w * rby) - (a.vx - a.w * ray);
+        double relVy = (b.vy + b.w * rbx) - (a.vy + a.w * rax);
+        double lengthRate = relVx * ux + relVy * uy;
+        double t = truncation.applyAsDouble(springConstant * (d - naturalLength) + damping * lengthRate);
+        tension = t;
+        a.addEngineForce(t * ux, t * uy, rax, ray);
+        b.addEngineForce(-t * ux, -t * uy, rbx, rby);
+    }
+
+    private double currentLength() {
+        Vec2 pa = worldAnchorA();
+        Vec2 pb = worldAnchorB();
+        return pa.distance(pb);
+    }
+
+    public int id() {
+        return id;
+    }
+
+    public Body bodyA() {
+        return bodyA;
+    }
+
+    public Body bodyB() {
+        return bodyB;
+    }
+
+    /** The body at the other end from {@code body}. */
+    public Body other(Body body) {
+        return body == bodyA ? bodyB : bodyA;
+    }
+
+    public Vec2 localAnchorA() {
+        return def.localAnchorA();
+    }
+
+    public Vec2 localAnchorB() {
+        return def.localAnchorB();
+    }
+
+    /** A's anchor in world coordinates. */
+    public Vec2 worldAnchorA() {
+        return bodyA.transform().apply(def.localAnchorA());
+    }
+
+    /** B's anchor in world coordinates. */
+    public Vec2 worldAnchorB() {
+        return bodyB.transform().apply(def.localAnchorB());
+    }
+
+    /** The rest length actually used (the anchor distance at creation when the definition's was not finite). */
+    public double naturalLength() {
+        return naturalLength;
+    }
+
+    public double springConstant() {
+        return springConstant;
+    }
+
+    public double damping() {
+        return damping;
+    }
+
+    public DoubleUnaryOperator truncation() {
+        return truncation;
+    }
+
+    public boolean collisionsEnabled() {
+        return collisionsEnabled;
+    }
+
+    /** Anchor distance at the last force evaluation (at creation before any). */
+    public double length() {
+        return length;
+    }
+
+    /** Tension at the last force evaluation: positive pulls the bodies together. */
+    public double tension() {
+        return tension;
+    }
+
+    public boolean isInWorld() {
+        return inWorld;
+    }
+
+    ConnectorDef def() {
+        return def;
+    }
+
+    @Override
+    public String toString() {
+        return "connector " + id + " (body " + bodyA.id() + " to body " + bodyB.id() + ")";
+    }
+}

@@ -1,0 +1,260 @@
+package crappy.dynamics;
+
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.List;
+
+/**
+ * The bodies and connectors of one world and how they move: the registry (id allocation, id-ordered
+ * lists) and the integration stage. The world owns one and drives it; its stage methods are called
+ * only from the world's update, on one thread.
+ *
+ * <p>Deterministic because every list is kept in id order and ids are allocated in creation order,
+ * so every loop visits bodies and connectors in the same order on every run.
+ */
+public final class Dynamics {
+    private final ArrayList<Body> bodies = new ArrayList<>();
+    private final ArrayList<Connector> connectors = new ArrayList<>();
+    private final List<Body> bodiesView = Collections.unmodifiableList(bodies);
+    private final List<Connector> connectorsView = Collections.unmodifiableList(connectors);
+    /** Dynamic and kinematic bodies in the world, in id order: the only ones integration touches. */
+    Body[] moving = new Body[16];
+    int movingCount;
+    private final Object idLock = new Object();
+    private int nextBodyId;
+    private int nextConnectorId;
+
+    /** Creates a body with the next id; it joins the simulation when {@link #insert(Body)} is called. */
+    public Body createBody(BodyDef def) {
+        Checks.notNull("body definition", def);
+        synchronized (idLock) {
+            return new Body(this, nextBodyId++, def);
+        }
+    }
+
+    /**
+     * Creates a connector with the next id; an implicit natural length is measured now. It joins the
+     * simulation when {@link #insert(Connector)} is called.
+     */
+    public Connector createConnector(ConnectorDef def) {
+        Checks.notNull("connector definition", def);
+        requireOwned(def.bodyA());
+        requireOwned(def.bodyB());
+        synchronized (idLock) {
+            return new Connector(nextConnectorId++, def);
+        }
+    }
+
+    private void requireOwned(Body body) {
+        if (body.owner != this) {
+            throw new IllegalArgumentException(body + " belongs to a different world");
+        }
+    }
+
+    /** Bodies in the world, in id order (read-only, live). */
+    public List<Body> bodies() {
+        return bodiesView;
+    }
+
+    /** Connectors in the world, in id order (read-only, live). */
+    public List<Connector> connectors() {
+        return connectorsView;
+    }
+
+    /** Puts a created body into the simulation, keeping id order. No-op when it is already in. */
+    public void insert(Body body) {
+        requireOwned(body);
+        if (body.inWorld) {
+            return;
+        }
+        body.inWorld = true;
+        bodies.add(insertionIndex(bodies, body.id()), body);
+        rebuildMoving();
+    }
+
+    /**
+     * Takes a body out of the simulation together with every connector attached to it. Returns false
+     * when it was not in. Fires no callback: the world does that.
+     */
+    public boolean remove(Body body) {
+        if (!body.inWorld || body.owner != this) {
+            return false;
+        }
+        while (!body.connectors.isEmpty()) {
+            remove(body.connectors.get(body.connectors.size() - 1));
+        }
+        body.inWorld = false;
+        bodies.remove(body);
+        rebuildMoving();
+        return true;
+    }
+
+    /**
+     * Puts a created connector into the simulation and updates both bodies' cannot-collide sets.
+     * Returns false (and does nothing) when either body is no longer in the world.
+     */
+    public boolean insert(Connector connector) {
+        if (connector.inWorld) {
+            return true;
+        }
+        if (!connector.bodyA().inWorld || !connector.bodyB().inWorld) {
+            return false;
+        }
+        connector.inWorld = true;
+        connectors.add(insertionIndex(connectors, connector.id()), connector);
+        attach(connector.bodyA(), connector);
+        attach(connector.bodyB(), connector);
+        return true;
+    }
+
+    /** Takes a connector out and updates both bodies' cannot-collide sets. Returns false when it was not in. */
+    public boolean remove(Connector connector) {
+        if (!connector.inWorld) {
+            return false;
+        }
+        connector.inWorld = false;
+        connectors.remove(connector);
+        connector.bodyA().connectors.remove(connector);
+        connector.bodyA().connectorsChanged();
+        connector.bodyB().connectors.remove(connector);
+        connector.bodyB().connectorsChanged();
+        return true;
+    }
+
+    private static void attach(Body body, Connector connector) {
+        body.connectors.add(insertionIndex(body.connectors, connector.id()), connector);
+        body.connectorsChanged();
+    }
+
+    private static int insertionIndex(List<?> sorted, int id) {
+        int lo = 0;
+        int hi = sorted.size();
+        while (lo < hi) {
+            int mid = (lo + hi) >>> 1;
+            if (idOf(sorted.get(mid)) < id) {
+                lo = mid + 1;
+            } else {
+                hi = mid;
+            }
+        }
+        return lo;
+    }
+
+    private static int idOf(Object o) {
+        return o instanceof Body b ? b.id() : ((Connector) o).id();
+    }
+
+    private void rebuildMoving() {
+        int n = 0;
+        for (Body b : bodies) {
+            if (b.type() != BodyType.STATIC) {
+                n++;
+            }
+        }
+        if (moving.length < n) {
+            moving = new Body[Math.max(n, 2 * moving.length)];
+        }
+        int i = 0;
+        for (Body b : bodies) {
+            if (b.type() != BodyType.STATIC) {
+                moving[i++] = b;
+            }
+        }
+        for (int j = i; j < movingCount; j++) {
+            moving[j] = null;
+        }
+        movingCount = n;
+    }
+
+    // ---- stages ----
+
+    /**
+     * Start of an update. Reads each moving body's pending programmer forces; writes its latched
+     * forces (constant for this update) and clears the pending ones.
+     */
+    public void latchUserForces() {
+        for (int i = 0; i < movingCount; i++) {
+            moving[i].latchUserForces();
+        }
+    }
+
+    /**
+     * Integration of one iteration: {@code substeps} sub-steps of {@code h} with {@code integrator}.
+     * Reads gravity, latched forces, connector definitions and every moving body's state; writes
+     * moving bodies' positions, angles and velocities and connectors' length and tension. Costs
+     * nothing when no body moves.
+     */
+    public void integrate(Integrator integrator, double h, int substeps, double gx, double gy) {
+        if (movingCount == 0) {
+            return;
+        }
+        for (int s = 0; s < substeps; s++) {
+            integrator.advance(this, h, gx, gy);
+        }
+    }
+
+    /** End of an update. Clears every moving body's latched forces. */
+    public void clearUserForces() {
+        for (int i = 0; i < movingCount; i++) {
+            moving[i].clearUserForces();
+        }
+    }
+
+    /** One force evaluation at the current (trial) state: gravity, latched forces, connector tension. */
+    void evaluateForces(double gx, double gy) {
+        for (int i = 0; i < movingCount; i++) {
+            moving[i].resetForces(gx, gy);
+        }
+        for (int i = 0, n = connectors.size(); i < n; i++) {
+            connectors.get(i).applyForces();
+        }
+    }
+
+    // ---- full state ----
+
+    /** Everything needed to put this registry back exactly as it is now. */
+    public DynamicsState capture() {
+        List<BodyState> bodyStates = new ArrayList<>(bodies.size());
+        for (Body b : bodies) {
+            bodyStates.add(BodyState.of(b));
+        }
+        List<ConnectorState> connectorStates = new ArrayList<>(connectors.size());
+        for (Connector c : connectors) {
+            connectorStates.add(new ConnectorState(c, c.length, c.tension));
+        }
+        synchronized (idLock) {
+            return new DynamicsState(bodyStates, connectorStates, nextBodyId, nextConnectorId);
+        }
+    }
+
+    /**
+     * Puts back a captured state: exactly the captured bodies and connectors, with their captured
+     * values, are in the world afterwards (the same objects, so references held by the game stay
+     * valid); anything added since is taken out without callbacks.
+     */
+    public void restore(DynamicsState state) {
+        for (BodyState s : state.bodies()) {
+            requireOwned(s.body());
+        }
+        for (Connector c : new ArrayList<>(connectors)) {
+            remove(c);
+        }
+        for (Body b : new ArrayList<>(bodies)) {
+            remove(b);
+        }
+        for (BodyState s : state.bodies()) {
+            s.applyTo(s.body());
+            insert(s.body());
+        }
+        for (ConnectorState s : state.connectors()) {
+            Connector c = s.connector();
+            insert(c);
+            c.length = s.length();
+            c.tension = s.tension();
+        }
+        synchronized (idLock) {
+            nextBodyId = state.nextBodyId();
+            nextConnectorId = state.nextConnectorId();
+        }
+    }
+}

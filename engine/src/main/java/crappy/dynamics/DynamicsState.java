@@ -1,0 +1,12 @@
+package crappy.dynamics;
+
+import java.util.List;
+
+/** A captured {@link Dynamics}: bodies and connectors in id order plus the id allocators. Immutable. */
+public record DynamicsState(List<BodyState> bodies, List<ConnectorState> connectors, int nextBodyId,
+        int nextConnectorId) {
+    public DynamicsState {
+        bodies = List.copyOf(bodies);
+        connectors = List.copyOf(connectors);
+    }
+}

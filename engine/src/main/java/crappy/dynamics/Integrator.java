@@ -1,0 +1,86 @@
+package crappy.dynamics;
+
+/**
+ * How one sub-step of length h advances every moving body. Every force evaluation recomputes
+ * gravity, the programmer's latched forces and every connector's tension at the state being
+ * evaluated, so distance-dependent forces are never assumed constant across a sub-step.
+ *
+ * <p>State per body is (position of the centre of mass, angle, velocity, angular velocity); the
+ * slope at a state is k = (v, ω, a, α).
+ */
+public enum Integrator {
+    /**
+     * Semi-implicit (symplectic) Euler, first order: v += h·a(x); x += h·v. One force evaluation.
+     * Symplectic, so an undamped oscillator's energy stays bounded instead of drifting; the usual
+     * partner of an impulse contact solver. The default.
+     */
+    SEMI_IMPLICIT_EULER {
+        @Override
+        void advance(Dynamics dynamics, double h, double gx, double gy) {
+            dynamics.evaluateForces(gx, gy);
+            for (int i = 0; i < dynamics.movingCount; i++) {
+                dynamics.moving[i].symplecticEulerStep(h);
+            }
+        }
+    },
+    /**
+     * The seed's improved Euler (Heun's method), second order: predict with the slope at the start,
+     * k1, then re-evaluate the connector forces at the predicted state for k2 and advance by
+     * h·(k1 + k2)/2. The seed evaluated the acceleration once and assumed it constant over the step;
+     * re-evaluating at the predicted state is the mid-timestep force its report asks for. Exact for
+     * constant acceleration (free fall). Two force evaluations.
+     */
+    IMPROVED_EULER {
+        @Override
+        void advance(Dynamics dynamics, double h, double gx, double gy) {
+            Body[] moving = dynamics.moving;
+            int n = dynamics.movingCount;
+            dynamics.evaluateForces(gx, gy);
+            for (int i = 0; i < n; i++) {
+                moving[i].saveStart();
+                moving[i].addSlope(1.0);
+                moving[i].stepFromStart(h);
+            }
+            dynamics.evaluateForces(gx, gy);
+            for (int i = 0; i < n; i++) {
+                moving[i].addSlope(1.0);
+                moving[i].finishFromSlope(0.5 * h);
+            }
+        }
+    },
+    /**
+     * Classical fourth-order Runge-Kutta: k1 at the start, k2 and k3 at the half step, k4 at the
+     * full step, advance by h·(k1 + 2k2 + 2k3 + k4)/6. Four force evaluations; global error O(h⁴).
+     */
+    RK4 {
+        @Override
+        void advance(Dynamics dynamics, double h, double gx, double gy) {
+            Body[] moving = dynamics.moving;
+            int n = dynamics.movingCount;
+            dynamics.evaluateForces(gx, gy);
+            for (int i = 0; i < n; i++) {
+                moving[i].saveStart();
+                moving[i].addSlope(1.0);
+                moving[i].stepFromStart(0.5 * h);
+            }
+            dynamics.evaluateForces(gx, gy);
+            for (int i = 0; i < n; i++) {
+                moving[i].addSlope(2.0);
+                moving[i].stepFromStart(0.5 * h);
+            }
+            dynamics.evaluateForces(gx, gy);
+            for (int i = 0; i < n; i++) {
+                moving[i].addSlope(2.0);
+                moving[i].stepFromStart(h);
+            }
+            dynamics.evaluateForces(gx, gy);
+            for (int i = 0; i < n; i++) {
+                moving[i].addSlope(1.0);
+                moving[i].finishFromSlope(h / 6.0);
+            }
+        }
+    };
+
+    /** Advances every moving body of {@code dynamics} by one sub-step {@code h} under gravity (gx, gy). */
+    abstract void advance(Dynamics dynamics, double h, double gx, double gy);
+}
