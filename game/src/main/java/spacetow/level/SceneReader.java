@@ -101,6 +101,10 @@ final class SceneReader {
                 f.integer("iterations", WorldDef.DEFAULT_ITERATIONS, 1, 100_000),
                 f.integer("substeps", WorldDef.DEFAULT_SUBSTEPS, 1, 1000),
                 f.string("integrator", null));
+        if (world.integrator() != null && EngineDefs.integrator(world.integrator()) == null) {
+            throw f.fail("integrator", f.pathOf("integrator") + " must be one of " + EngineDefs.integratorNames()
+                    + " but was '" + world.integrator() + "'");
+        }
         f.finish();
         return world;
     }

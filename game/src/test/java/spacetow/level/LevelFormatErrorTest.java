@@ -115,6 +115,8 @@ class LevelFormatErrorTest {
                         "format must be 'crappy-scene' or 'spacetow-level' but was 'spacetow-levle'"),
                 mistake("unsupported version", "\"version\": 1,", "\"version\": 2,", "2,",
                         "version must be 1 but was 2"),
+                mistake("unknown integrator", "\"substeps\": 2 }", "\"substeps\": 2, \"integrator\": \"verlet\" }", "\"verlet\"",
+                        "world.integrator must be one of semiImplicitEuler, improvedEuler, rk4 but was 'verlet'"),
                 mistake("trailing content", "\n}\n", "\n}\n[1]\n", "[1]",
                         "unexpected content after the end of the JSON document"));
     }

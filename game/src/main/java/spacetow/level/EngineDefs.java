@@ -1,0 +1,85 @@
+package spacetow.level;
+
+import crappy.dynamics.BodyType;
+import crappy.dynamics.Integrator;
+import crappy.dynamics.Truncation;
+import crappy.geometry.CircleShape;
+import crappy.geometry.EdgeShape;
+import crappy.geometry.LineShape;
+import crappy.geometry.PolygonShape;
+import crappy.geometry.Shape;
+import java.util.Locale;
+import java.util.function.DoubleUnaryOperator;
+
+/**
+ * Translates checked file definitions into the engine's own: shapes, body types, truncation
+ * rules, integrators. Nothing here can fail for a definition {@link SceneReader} accepted.
+ */
+public final class EngineDefs {
+    private EngineDefs() {
+    }
+
+    public static Shape shape(ShapeDef def) {
+        if (def instanceof ShapeDef.Circle c) {
+            return new CircleShape(c.center(), c.radius());
+        }
+        if (def instanceof ShapeDef.Edge e) {
+            return new EdgeShape(e.start(), e.end(), e.depth());
+        }
+        if (def instanceof ShapeDef.Line l) {
+            return new LineShape(l.start(), l.end());
+        }
+        return PolygonShape.of(((ShapeDef.Polygon) def).vertices());
+    }
+
+    public static BodyType bodyType(BodyKind kind) {
+        return switch (kind) {
+            case STATIC -> BodyType.STATIC;
+            case DYNAMIC -> BodyType.DYNAMIC;
+            case KINEMATIC -> BodyType.KINEMATIC;
+        };
+    }
+
+    public static DoubleUnaryOperator truncation(TruncationDef def) {
+        return switch (def.rule()) {
+            case "zero" -> Truncation.zero();
+            case "standard" -> Truncation.standard(def.limit());
+            case "tanh" -> Truncation.tanh(def.limit());
+            case "partialTanh" -> Truncation.partialTanh(def.limit(), def.safe());
+            default -> Truncation.none();
+        };
+    }
+
+    /** The integrator a file names, e.g. {@code "semiImplicitEuler"} for SEMI_IMPLICIT_EULER; null if none. */
+    static Integrator integrator(String fileName) {
+        for (Integrator integrator : Integrator.values()) {
+            if (integratorName(integrator).equals(fileName)) {
+                return integrator;
+            }
+        }
+        return null;
+    }
+
+    /** SEMI_IMPLICIT_EULER is written {@code semiImplicitEuler}. */
+    static String integratorName(Integrator integrator) {
+        StringBuilder sb = new StringBuilder();
+        boolean upper = false;
+        for (char c : integrator.name().toLowerCase(Locale.ROOT).toCharArray()) {
+            if (c == '_') {
+                upper = true;
+            } else {
+                sb.append(upper ? Character.toUpperCase(c) : c);
+                upper = false;
+            }
+        }
+        return sb.toString();
+    }
+
+    static String integratorNames() {
+        StringBuilder sb = new StringBuilder();
+        for (Integrator integrator : Integrator.values()) {
+            sb.append(sb.length() == 0 ? "" : ", ").append(integratorName(integrator));
+        }
+        return sb.toString();
+    }
+}
