@@ -492,6 +492,44 @@ public final class Body {
         return w;
     }
 
+    // Primitive reads for hot loops (snapshots, hashes, traces) that must not allocate.
+
+    /** World x of the body origin. */
+    public double positionX() {
+        return originX();
+    }
+
+    /** World y of the body origin. */
+    public double positionY() {
+        return originY();
+    }
+
+    /** Cosine of the angle (exactly DMath.cos(angle())). */
+    public double angleCos() {
+        return cos;
+    }
+
+    /** Sine of the angle (exactly DMath.sin(angle())). */
+    public double angleSin() {
+        return sin;
+    }
+
+    public double centerOfMassX() {
+        return cx;
+    }
+
+    public double centerOfMassY() {
+        return cy;
+    }
+
+    public double velocityX() {
+        return vx;
+    }
+
+    public double velocityY() {
+        return vy;
+    }
+
     /** Teleports the origin to (x, y) at {@code newAngle}; static bodies never move. */
     public void setTransform(double x, double y, double newAngle) {
         Checks.finite("body x", x);

@@ -85,9 +85,9 @@ public final class Connector {
     }
 
     private double currentLength() {
-        Vec2 pa = worldAnchorA();
-        Vec2 pb = worldAnchorB();
-        return pa.distance(pb);
+        double dx = worldAnchorBX() - worldAnchorAX();
+        double dy = worldAnchorBY() - worldAnchorAY();
+        return Math.sqrt(dx * dx + dy * dy);
     }
 
     public int id() {
@@ -117,12 +117,29 @@ public final class Connector {
 
     /** A's anchor in world coordinates. */
     public Vec2 worldAnchorA() {
-        return bodyA.transform().apply(def.localAnchorA());
+        return new Vec2(worldAnchorAX(), worldAnchorAY());
     }
 
     /** B's anchor in world coordinates. */
     public Vec2 worldAnchorB() {
-        return bodyB.transform().apply(def.localAnchorB());
+        return new Vec2(worldAnchorBX(), worldAnchorBY());
+    }
+
+    /** World x of A's anchor, without allocating: A's centre of mass + R_A·(anchor - centroid). */
+    public double worldAnchorAX() {
+        return bodyA.cx + (bodyA.cos * (anchorAx - bodyA.localCx) - bodyA.sin * (anchorAy - bodyA.localCy));
+    }
+
+    public double worldAnchorAY() {
+        return bodyA.cy + (bodyA.sin * (anchorAx - bodyA.localCx) + bodyA.cos * (anchorAy - bodyA.localCy));
+    }
+
+    public double worldAnchorBX() {
+        return bodyB.cx + (bodyB.cos * (anchorBx - bodyB.localCx) - bodyB.sin * (anchorBy - bodyB.localCy));
+    }
+
+    public double worldAnchorBY() {
+        return bodyB.cy + (bodyB.sin * (anchorBx - bodyB.localCx) + bodyB.cos * (anchorBy - bodyB.localCy));
     }
 
     /** The rest length actually used (the anchor distance at creation when the definition's was not finite). */

@@ -45,6 +45,11 @@ public final class Dynamics {
         }
     }
 
+    /** True when {@code body} was created by this registry. */
+    public boolean owns(Body body) {
+        return body.owner == this;
+    }
+
     private void requireOwned(Body body) {
         if (body.owner != this) {
             throw new IllegalArgumentException(body + " belongs to a different world");

@@ -1,0 +1,142 @@
+package crappy.world;
+
+import crappy.dynamics.Body;
+import crappy.dynamics.BodyType;
+import crappy.dynamics.Connector;
+import crappy.geometry.Shape;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+
+/**
+ * Publishes the end-of-update state for other threads without allocating on the simulation
+ * thread: {@link #publish} copies primitive values into reused staging arrays under a short lock;
+ * {@link #latest} builds the immutable {@link WorldSnapshot} from them on the reader's thread, only
+ * when asked, and caches it until the next publish. Readers therefore always see one complete
+ * update, never a mixture.
+ */
+final class SnapshotPublisher {
+    private static final int BODY_DOUBLES = 10;
+    private static final int BODY_INTS = 4;
+    private static final int CONNECTOR_DOUBLES = 7;
+    private static final int CONNECTOR_INTS = 3;
+    private static final BodyType[] TYPES = BodyType.values();
+
+    private final Object lock = new Object();
+    private long updateCount;
+    private double time;
+    private long stateHash;
+    private int bodyCount;
+    private double[] bodyDoubles = new double[0];
+    private int[] bodyInts = new int[0];
+    private Shape[] shapes = new Shape[0];
+    private int connectorCount;
+    private double[] connectorDoubles = new double[0];
+    private int[] connectorInts = new int[0];
+    private long version;
+    private long cachedVersion = -1;
+    private WorldSnapshot cached;
+
+    /** Copies the state of {@code bodies} and {@code connectors} (both in id order) as the latest. */
+    void publish(long count, double simulatedTime, long hash, List<Body> bodies, List<Connector> connectors) {
+        synchronized (lock) {
+            updateCount = count;
+            time = simulatedTime;
+            stateHash = hash;
+            stageBodies(bodies);
+            stageConnectors(connectors);
+            version++;
+        }
+    }
+
+    private void stageBodies(List<Body> bodies) {
+        int n = bodies.size();
+        if (shapes.length < n) {
+            int capacity = Math.max(n, 2 * shapes.length);
+            shapes = new Shape[capacity];
+            bodyDoubles = new double[capacity * BODY_DOUBLES];
+            bodyInts = new int[capacity * BODY_INTS];
+        }
+        for (int i = 0; i < n; i++) {
+            Body b = bodies.get(i);
+            int d = i * BODY_DOUBLES;
+            bodyDoubles[d] = b.positionX();
+            bodyDoubles[d + 1] = b.positionY();
+            bodyDoubles[d + 2] = b.angle();
+            bodyDoubles[d + 3] = b.angleCos();
+            bodyDoubles[d + 4] = b.angleSin();
+            bodyDoubles[d + 5] = b.velocityX();
+            bodyDoubles[d + 6] = b.velocityY();
+            bodyDoubles[d + 7] = b.angularVelocity();
+            bodyDoubles[d + 8] = b.centerOfMassX();
+            bodyDoubles[d + 9] = b.centerOfMassY();
+            int k = i * BODY_INTS;
+            bodyInts[k] = b.id();
+            bodyInts[k + 1] = b.tags();
+            bodyInts[k + 2] = b.canCollideWith();
+            bodyInts[k + 3] = b.type().ordinal() | (b.isIntangible() ? 4 : 0) | (b.isPositionFrozen() ? 8 : 0)
+                    | (b.isRotationFrozen() ? 16 : 0);
+            shapes[i] = b.shape();
+        }
+        Arrays.fill(shapes, n, bodyCount > n ? bodyCount : n, null);
+        bodyCount = n;
+    }
+
+    private void stageConnectors(List<Connector> connectors) {
+        int n = connectors.size();
+        if (connectorInts.length < n * CONNECTOR_INTS) {
+            int capacity = Math.max(n, 2 * connectorInts.length / CONNECTOR_INTS);
+            connectorDoubles = new double[capacity * CONNECTOR_DOUBLES];
+            connectorInts = new int[capacity * CONNECTOR_INTS];
+        }
+        for (int i = 0; i < n; i++) {
+            Connector c = connectors.get(i);
+            int d = i * CONNECTOR_DOUBLES;
+            connectorDoubles[d] = c.worldAnchorAX();
+            connectorDoubles[d + 1] = c.worldAnchorAY();
+            connectorDoubles[d + 2] = c.worldAnchorBX();
+            connectorDoubles[d + 3] = c.worldAnchorBY();
+            connectorDoubles[d + 4] = c.naturalLength();
+            connectorDoubles[d + 5] = c.length();
+            connectorDoubles[d + 6] = c.tension();
+            int k = i * CONNECTOR_INTS;
+            connectorInts[k] = c.id();
+            connectorInts[k + 1] = c.bodyA().id();
+            connectorInts[k + 2] = c.bodyB().id();
+        }
+        connectorCount = n;
+    }
+
+    /** The latest published state as an immutable snapshot (the same object until the next publish). */
+    WorldSnapshot latest() {
+        synchronized (lock) {
+            if (cachedVersion != version) {
+                cached = build();
+                cachedVersion = version;
+            }
+            return cached;
+        }
+    }
+
+    private WorldSnapshot build() {
+        List<BodySnapshot> bodies = new ArrayList<>(bodyCount);
+        for (int i = 0; i < bodyCount; i++) {
+            int d = i * BODY_DOUBLES;
+            int k = i * BODY_INTS;
+            int flags = bodyInts[k + 3];
+            bodies.add(new BodySnapshot(bodyInts[k], TYPES[flags & 3], shapes[i], bodyDoubles[d], bodyDoubles[d + 1],
+                    bodyDoubles[d + 2], bodyDoubles[d + 3], bodyDoubles[d + 4], bodyDoubles[d + 5],
+                    bodyDoubles[d + 6], bodyDoubles[d + 7], bodyDoubles[d + 8], bodyDoubles[d + 9], bodyInts[k + 1],
+                    bodyInts[k + 2], (flags & 4) != 0, (flags & 8) != 0, (flags & 16) != 0));
+        }
+        List<ConnectorSnapshot> connectors = new ArrayList<>(connectorCount);
+        for (int i = 0; i < connectorCount; i++) {
+            int d = i * CONNECTOR_DOUBLES;
+            int k = i * CONNECTOR_INTS;
+            connectors.add(new ConnectorSnapshot(connectorInts[k], connectorInts[k + 1], connectorInts[k + 2],
+                    connectorDoubles[d], connectorDoubles[d + 1], connectorDoubles[d + 2], connectorDoubles[d + 3],
+                    connectorDoubles[d + 4], connectorDoubles[d + 5], connectorDoubles[d + 6]));
+        }
+        return new WorldSnapshot(updateCount, time, stateHash, bodies, connectors);
+    }
+}

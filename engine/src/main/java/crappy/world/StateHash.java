@@ -1,0 +1,62 @@
+package crappy.world;
+
+import crappy.dynamics.Body;
+import java.util.List;
+
+/**
+ * The per-update state hash: FNV-1a 64 (offset basis 0xcbf29ce484222325, prime 0x100000001b3) over
+ * bytes, each 64-bit value fed as its 8 bytes least significant first. The values, in order:
+ * <ol>
+ *   <li>the update count (number of completed updates),</li>
+ *   <li>the number of bodies in the world,</li>
+ *   <li>for every body in id order: its id, then the raw bits
+ *       ({@link Double#doubleToRawLongBits}) of origin x, origin y, angle, velocity x, velocity y
+ *       and angular velocity.</li>
+ * </ol>
+ * Raw bits, not values, so -0.0 and 0.0 and different NaNs all count as different states.
+ */
+public final class StateHash {
+    public static final long OFFSET_BASIS = 0xcbf29ce484222325L;
+    public static final long PRIME = 0x100000001b3L;
+
+    private StateHash() {
+    }
+
+    /** The state hash of {@code bodies} (in id order) after {@code updateCount} updates. */
+    public static long of(long updateCount, List<Body> bodies) {
+        long h = mix(OFFSET_BASIS, updateCount);
+        int n = bodies.size();
+        h = mix(h, (long) n);
+        for (int i = 0; i < n; i++) {
+            Body b = bodies.get(i);
+            h = mix(h, (long) b.id());
+            h = mix(h, b.positionX());
+            h = mix(h, b.positionY());
+            h = mix(h, b.angle());
+            h = mix(h, b.velocityX());
+            h = mix(h, b.velocityY());
+            h = mix(h, b.angularVelocity());
+        }
+        return h;
+    }
+
+    /** Feeds the 8 bytes of {@code value}, least significant first. */
+    public static long mix(long hash, long value) {
+        long h = hash;
+        for (int shift = 0; shift < 64; shift += 8) {
+            h ^= (value >>> shift) & 0xffL;
+            h *= PRIME;
+        }
+        return h;
+    }
+
+    /** Feeds the raw bits of {@code value}. */
+    public static long mix(long hash, double value) {
+        return mix(hash, Double.doubleToRawLongBits(value));
+    }
+
+    /** The hash as 16 lowercase hex digits, the form traces and reports print. */
+    public static String hex(long hash) {
+        return String.format("%016x", hash);
+    }
+}

@@ -1,0 +1,360 @@
+package crappy.world;
+
+import crappy.dynamics.Body;
+import crappy.dynamics.BodyDef;
+import crappy.dynamics.Connector;
+import crappy.dynamics.ConnectorDef;
+import crappy.dynamics.Dynamics;
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * A CRAPPY world: bodies, connectors and the deterministic update loop (docs/step-pipeline.md).
+ *
+ * <p>Threads. {@link #update()}, {@link #capture()}, {@link #restore}, the live lists and the
+ * mutating methods of {@link Body} belong to one simulation thread. {@link #addBody},
+ * {@link #removeBody}, {@link #addConnector} and {@link #removeConnector} may be called from any
+ * thread: they are queued. Requests made on the simulation thread during an update (from callbacks)
+ * are applied at the end of the current iteration; all others at the start of the next update, so
+ * when a request made on another thread lands never depends on how far the update has got.
+ * {@link #snapshot()} may be called from any thread.
+ */
+public final class World {
+    private final Dynamics dynamics = new Dynamics();
+    private final SnapshotPublisher publisher = new SnapshotPublisher();
+    private final Object queueLock = new Object();
+    private ArrayList<PendingChange> queued = new ArrayList<>();
+    private ArrayList<PendingChange> draining = new ArrayList<>();
+    /** Requests made by callbacks during the current update, applied after each iteration. */
+    private final ArrayList<PendingChange> duringUpdate = new ArrayList<>();
+    private volatile Thread updatingThread;
+    private WorldConfig config;
+    private WorldConfig active;
+    private long updateCount;
+    private double timeBase;
+    private long timeBaseCount;
+    private double timeDeltaT;
+    private long stateHash;
+
+    /** A world with the static defaults ({@link WorldConfig#DEFAULT}). */
+    public World() {
+        this(WorldConfig.DEFAULT);
+    }
+
+    public World(WorldConfig config) {
+        this.config = requireConfig(config);
+        this.timeDeltaT = config.deltaT();
+        this.stateHash = StateHash.of(0, dynamics.bodies());
+        publishSnapshot();
+    }
+
+    private static WorldConfig requireConfig(WorldConfig config) {
+        if (config == null) {
+            throw new IllegalArgumentException("world config must not be null");
+        }
+        return config;
+    }
+
+    // ---- configuration and clock ----
+
+    /** This world's own parameters, used by {@link #update()}. */
+    public WorldConfig config() {
+        return config;
+    }
+
+    public void setConfig(WorldConfig newConfig) {
+        requireNotUpdating("setConfig");
+        config = requireConfig(newConfig);
+    }
+
+    /** Completed updates. */
+    public long updateCount() {
+        return updateCount;
+    }
+
+    /** Simulated seconds: n · deltaT while deltaT stays the same (no accumulated rounding). */
+    public double time() {
+        return timeBase + (updateCount - timeBaseCount) * timeDeltaT;
+    }
+
+    /** The {@link StateHash} of the current state (after the last update). */
+    public long stateHash() {
+        return stateHash;
+    }
+
+    // ---- queued changes ----
+
+    /** Creates a body now (its id is the next in creation order); it joins the world at the next apply point. */
+    public Body addBody(BodyDef def) {
+        Body body = dynamics.createBody(def);
+        enqueue(new PendingChange.AddBody(body));
+        return body;
+    }
+
+    /**
+     * Queues the removal of {@code body} and of every connector attached to it; its
+     * {@link crappy.dynamics.BodyCallbacks#removedFromWorld()} fires when it is applied. Removing a
+     * body twice, or one already removed, is harmless.
+     */
+    public void removeBody(Body body) {
+        requireOwnBody(body);
+        enqueue(new PendingChange.RemoveBody(body));
+    }
+
+    /**
+     * Creates a connector now (an implicit natural length is measured now); it joins the world at
+     * the next apply point, unless one of its bodies has left the world by then, in which case it
+     * is dropped.
+     */
+    public Connector addConnector(ConnectorDef def) {
+        Connector connector = dynamics.createConnector(def);
+        enqueue(new PendingChange.AddConnector(connector));
+        return connector;
+    }
+
+    /** Queues the removal of {@code connector}; removing it twice is harmless. */
+    public void removeConnector(Connector connector) {
+        if (connector == null) {
+            throw new IllegalArgumentException("connector must not be null");
+        }
+        requireOwnBody(connector.bodyA());
+        enqueue(new PendingChange.RemoveConnector(connector));
+    }
+
+    private void requireOwnBody(Body body) {
+        if (body == null) {
+            throw new IllegalArgumentException("body must not be null");
+        }
+        if (!dynamics.owns(body)) {
+            throw new IllegalArgumentException(body + " belongs to a different world");
+        }
+    }
+
+    private void enqueue(PendingChange change) {
+        if (Thread.currentThread() == updatingThread) {
+            duringUpdate.add(change);
+        } else {
+            synchronized (queueLock) {
+                queued.add(change);
+            }
+        }
+    }
+
+    // ---- live state (simulation thread) ----
+
+    /** Bodies in the world, in id order: live and read-only; for the simulation thread. */
+    public List<Body> bodies() {
+        return dynamics.bodies();
+    }
+
+    /** Connectors in the world, in id order: live and read-only; for the simulation thread. */
+    public List<Connector> connectors() {
+        return dynamics.connectors();
+    }
+
+    /** The state published at the end of the last update; safe on any thread. */
+    public WorldSnapshot snapshot() {
+        return publisher.latest();
+    }
+
+    // ---- the update ----
+
+    /** One update with this world's parameters. Returns the new state hash. */
+    public long update() {
+        return update(config);
+    }
+
+    /**
+     * One update with {@code override} instead of this world's parameters (for this call only).
+     * Order is part of the determinism contract; each stage is described in docs/step-pipeline.md.
+     * Returns the new state hash.
+     */
+    public long update(WorldConfig override) {
+        beginUpdate(requireConfig(override));
+        try {
+            applyQueuedChanges();
+            latchUserForces();
+            for (int i = 0; i < active.iterations(); i++) {
+                integrate();
+                findPairs();
+                collide();
+                solveContacts();
+                dispatchCallbacks();
+                applyChangesFromCallbacks();
+            }
+            finishUpdate();
+            publishSnapshot();
+            return stateHash;
+        } finally {
+            endUpdate();
+        }
+    }
+
+    /** Marks the world as updating on this thread, so callback requests go to the per-iteration queue. */
+    private void beginUpdate(WorldConfig cfg) {
+        synchronized (queueLock) {
+            if (updatingThread != null) {
+                throw new IllegalStateException("world is locked: update called during update " + (updateCount + 1));
+            }
+            updatingThread = Thread.currentThread();
+        }
+        active = cfg;
+    }
+
+    private void endUpdate() {
+        duringUpdate.clear();
+        active = null;
+        synchronized (queueLock) {
+            updatingThread = null;
+        }
+    }
+
+    /**
+     * Apply point 1, start of the update. Reads the queue of requests made outside an update (any
+     * thread); writes the body and connector lists, cannot-collide sets, and fires removal
+     * callbacks, in request order.
+     */
+    private void applyQueuedChanges() {
+        ArrayList<PendingChange> batch;
+        synchronized (queueLock) {
+            if (queued.isEmpty()) {
+                return;
+            }
+            batch = queued;
+            queued = draining;
+            draining = batch;
+        }
+        for (int i = 0; i < batch.size(); i++) {
+            apply(batch.get(i));
+        }
+        batch.clear();
+        applyChangesFromCallbacks();
+    }
+
+    /**
+     * Start of the update. Reads each moving body's pending programmer forces; writes them as the
+     * constant forces of this update.
+     */
+    private void latchUserForces() {
+        dynamics.latchUserForces();
+    }
+
+    /**
+     * Integration of one iteration: (connector forces → integrator sub-step) × substeps. Reads the
+     * active configuration, latched forces, connectors and every moving body's state; writes moving
+     * bodies' positions, angles, velocities and connectors' length and tension.
+     */
+    private void integrate() {
+        dynamics.integrate(active.integrator(), active.substepDeltaT(), active.substeps(), active.gravity().x(),
+                active.gravity().y());
+    }
+
+    /** Broad phase. Reads bodies' shapes and transforms; writes candidate pairs in id order. Filled in by collision detection. */
+    private void findPairs() {
+    }
+
+    /** Narrow phase. Reads candidate pairs; writes contact manifolds. Filled in by collision detection. */
+    private void collide() {
+    }
+
+    /** Contact response. Reads manifolds; writes velocities and positions of the bodies in contact. Filled in by the contact solver. */
+    private void solveContacts() {
+    }
+
+    /** Reads this iteration's contacts; calls body callbacks in id order. Filled in by collision detection. */
+    private void dispatchCallbacks() {
+    }
+
+    /**
+     * Apply point 2, end of every iteration. Reads requests made by callbacks during this update;
+     * writes the body and connector lists and fires removal callbacks, in request order. Requests
+     * made by those callbacks are applied in the same pass.
+     */
+    private void applyChangesFromCallbacks() {
+        for (int i = 0; i < duringUpdate.size(); i++) {
+            apply(duringUpdate.get(i));
+        }
+        duringUpdate.clear();
+    }
+
+    private void apply(PendingChange change) {
+        if (change instanceof PendingChange.AddBody c) {
+            dynamics.insert(c.body());
+        } else if (change instanceof PendingChange.RemoveBody c) {
+            if (dynamics.remove(c.body())) {
+                c.body().callbacks().removedFromWorld();
+            }
+        } else if (change instanceof PendingChange.AddConnector c) {
+            dynamics.insert(c.connector());
+        } else if (change instanceof PendingChange.RemoveConnector c) {
+            dynamics.remove(c.connector());
+        }
+    }
+
+    /**
+     * End of the update. Reads the active deltaT and every body's state; writes the update count,
+     * the clock and the state hash, and clears the latched programmer forces.
+     */
+    private void finishUpdate() {
+        dynamics.clearUserForces();
+        if (Double.doubleToRawLongBits(active.deltaT()) != Double.doubleToRawLongBits(timeDeltaT)) {
+            timeBase = time();
+            timeBaseCount = updateCount;
+            timeDeltaT = active.deltaT();
+        }
+        updateCount++;
+        stateHash = StateHash.of(updateCount, dynamics.bodies());
+    }
+
+    /** Reads every body and connector; writes the staging copy readers build {@link #snapshot()} from. */
+    private void publishSnapshot() {
+        publisher.publish(updateCount, time(), stateHash, dynamics.bodies(), dynamics.connectors());
+    }
+
+    // ---- full state ----
+
+    /**
+     * The full state, for restoring later (keyframes, bisecting a divergence). Call between updates
+     * with no queued changes, so the state is exactly that after the last update.
+     */
+    public WorldState capture() {
+        requireNotUpdating("capture");
+        synchronized (queueLock) {
+            if (!queued.isEmpty()) {
+                throw new IllegalStateException("cannot capture: " + queued.size()
+                        + " queued changes are not applied yet (they apply at the start of update "
+                        + (updateCount + 1) + ")");
+            }
+        }
+        return new WorldState(dynamics.capture(), updateCount, timeBase, timeBaseCount, timeDeltaT, stateHash, config);
+    }
+
+    /**
+     * Puts the world back into {@code state}, which must come from this world: the same body and
+     * connector objects, their values, the ids to allocate next, the clock and the configuration.
+     * Queued changes are discarded. No callbacks fire.
+     */
+    public void restore(WorldState state) {
+        if (state == null) {
+            throw new IllegalArgumentException("world state must not be null");
+        }
+        requireNotUpdating("restore");
+        synchronized (queueLock) {
+            queued.clear();
+        }
+        dynamics.restore(state.dynamics());
+        updateCount = state.updateCount();
+        timeBase = state.timeBase();
+        timeBaseCount = state.timeBaseCount();
+        timeDeltaT = state.timeDeltaT();
+        stateHash = state.stateHash();
+        config = state.config();
+        publishSnapshot();
+    }
+
+    private void requireNotUpdating(String what) {
+        if (updatingThread != null) {
+            throw new IllegalStateException("world is locked: " + what + " called during update " + (updateCount + 1));
+        }
+    }
+}

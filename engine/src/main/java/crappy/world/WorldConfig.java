@@ -1,0 +1,79 @@
+package crappy.world;
+
+import crappy.dynamics.Integrator;
+import crappy.math.Vec2;
+
+/**
+ * The parameters of an update, per world with static defaults (the seed's), and overridable per
+ * update call. One update simulates {@code deltaT} seconds in {@code iterations} iterations (each
+ * followed by collision handling) of {@code substeps} integrator sub-steps, so one sub-step is
+ * h = deltaT / (iterations · substeps).
+ *
+ * @param gravity acceleration applied to every dynamic body (m/s²)
+ * @param deltaT simulated seconds per update, > 0
+ * @param iterations iterations per update, >= 1
+ * @param substeps integrator sub-steps per iteration, >= 1
+ * @param integrator how a sub-step advances the bodies
+ */
+public record WorldConfig(Vec2 gravity, double deltaT, int iterations, int substeps, Integrator integrator) {
+    public static final Vec2 DEFAULT_GRAVITY = new Vec2(0.0, -9.81);
+    public static final double DEFAULT_DELTA_T = 0.02;
+    public static final int DEFAULT_ITERATIONS = 100;
+    public static final int DEFAULT_SUBSTEPS = 2;
+    public static final Integrator DEFAULT_INTEGRATOR = Integrator.SEMI_IMPLICIT_EULER;
+    /** 20 ms per update, 100 iterations, 2 sub-steps, gravity (0, -9.81), semi-implicit Euler. */
+    public static final WorldConfig DEFAULT = new WorldConfig(DEFAULT_GRAVITY, DEFAULT_DELTA_T, DEFAULT_ITERATIONS,
+            DEFAULT_SUBSTEPS, DEFAULT_INTEGRATOR);
+
+    public WorldConfig {
+        if (gravity == null || !gravity.isFinite()) {
+            throw new IllegalArgumentException("world gravity must be finite but was " + gravity);
+        }
+        if (!(deltaT > 0.0) || !Double.isFinite(deltaT)) {
+            throw new IllegalArgumentException("world deltaT must be > 0 and finite but was " + deltaT);
+        }
+        if (iterations < 1) {
+            throw new IllegalArgumentException("world iterations must be >= 1 but was " + iterations);
+        }
+        if (substeps < 1) {
+            throw new IllegalArgumentException("world substeps must be >= 1 but was " + substeps);
+        }
+        if ((long) iterations * substeps > Integer.MAX_VALUE) {
+            throw new IllegalArgumentException("world iterations × substeps must fit an int but was "
+                    + iterations + " × " + substeps);
+        }
+        if (integrator == null) {
+            throw new IllegalArgumentException("world integrator must not be null");
+        }
+    }
+
+    /** Simulated seconds per iteration: deltaT / iterations. */
+    public double iterationDeltaT() {
+        return deltaT / iterations;
+    }
+
+    /** Simulated seconds per sub-step: deltaT / (iterations · substeps), one division. */
+    public double substepDeltaT() {
+        return deltaT / ((double) iterations * substeps);
+    }
+
+    public WorldConfig withGravity(double gx, double gy) {
+        return new WorldConfig(new Vec2(gx, gy), deltaT, iterations, substeps, integrator);
+    }
+
+    public WorldConfig withDeltaT(double newDeltaT) {
+        return new WorldConfig(gravity, newDeltaT, iterations, substeps, integrator);
+    }
+
+    public WorldConfig withIterations(int newIterations) {
+        return new WorldConfig(gravity, deltaT, newIterations, substeps, integrator);
+    }
+
+    public WorldConfig withSubsteps(int newSubsteps) {
+        return new WorldConfig(gravity, deltaT, iterations, newSubsteps, integrator);
+    }
+
+    public WorldConfig withIntegrator(Integrator newIntegrator) {
+        return new WorldConfig(gravity, deltaT, iterations, substeps, newIntegrator);
+    }
+}

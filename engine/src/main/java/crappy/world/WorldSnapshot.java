@@ -1,0 +1,40 @@
+package crappy.world;
+
+import java.util.List;
+
+/**
+ * The world as it was at the end of one update: immutable, so a renderer or recorder on another
+ * thread reads a consistent state without locking the simulation (this replaces the seed's
+ * per-collection locks and their flicker).
+ *
+ * @param updateCount completed updates when this was taken
+ * @param time simulated seconds at that point
+ * @param stateHash the {@link StateHash} of that state
+ * @param bodies every body, in id order
+ * @param connectors every connector, in id order
+ */
+public record WorldSnapshot(long updateCount, double time, long stateHash, List<BodySnapshot> bodies,
+        List<ConnectorSnapshot> connectors) {
+    public WorldSnapshot {
+        bodies = List.copyOf(bodies);
+        connectors = List.copyOf(connectors);
+    }
+
+    /** The body with {@code id}, or null when none (binary search: bodies are in id order). */
+    public BodySnapshot body(int id) {
+        int lo = 0;
+        int hi = bodies.size() - 1;
+        while (lo <= hi) {
+            int mid = (lo + hi) >>> 1;
+            int midId = bodies.get(mid).id();
+            if (midId < id) {
+                lo = mid + 1;
+            } else if (midId > id) {
+                hi = mid - 1;
+            } else {
+                return bodies.get(mid);
+            }
+        }
+        return null;
+    }
+}
