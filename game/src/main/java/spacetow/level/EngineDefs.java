@@ -8,12 +8,13 @@ import crappy.geometry.EdgeShape;
 import crappy.geometry.LineShape;
 import crappy.geometry.PolygonShape;
 import crappy.geometry.Shape;
+import crappy.world.WorldConfig;
 import java.util.Locale;
 import java.util.function.DoubleUnaryOperator;
 
 /**
  * Translates checked file definitions into the engine's own: shapes, body types, truncation
- * rules, integrators. Nothing here can fail for a definition {@link SceneReader} accepted.
+ * rules, integrators, world configuration. Nothing here can fail for a definition {@link SceneReader} accepted.
  */
 public final class EngineDefs {
     private EngineDefs() {
@@ -48,6 +49,11 @@ public final class EngineDefs {
             case "partialTanh" -> Truncation.partialTanh(def.limit(), def.safe());
             default -> Truncation.none();
         };
+    }
+
+    public static WorldConfig worldConfig(WorldDef def) {
+        Integrator integrator = def.integrator() == null ? WorldConfig.DEFAULT_INTEGRATOR : integrator(def.integrator());
+        return new WorldConfig(def.gravity(), def.deltaT(), def.iterations(), def.substeps(), integrator);
     }
 
     /** The integrator a file names, e.g. {@code "semiImplicitEuler"} for SEMI_IMPLICIT_EULER; null if none. */

@@ -1,0 +1,426 @@
+package spacetow.game;
+
+import crappy.dynamics.Body;
+import crappy.dynamics.BodyCallbacks;
+import crappy.dynamics.BodyView;
+import crappy.dynamics.Connector;
+import crappy.dynamics.ConnectorDef;
+import crappy.dynamics.Truncation;
+import crappy.math.DMath;
+import crappy.math.Vec2;
+import crappy.world.World;
+import crappy.world.WorldSnapshot;
+import java.util.ArrayList;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Set;
+import spacetow.input.InputFrame;
+import spacetow.level.InterludeDef;
+import spacetow.level.LevelDef;
+
+/**
+ * The whole game minus drawing and sound: one {@link #step(InputFrame)} per update. The frame is
+ * the only input; everything else (levels, seed) is fixed at creation, so the same frames give
+ * bit-identical states and events (docs/game-rules.md describes the rules).
+ *
+ * <p>One update, in order: {@link #applyInput} (the single point where input enters: unfreeze,
+ * torque, thrust, tow, respawn) → {@code World.update()} (during which the ship's and payload's
+ * callbacks decide crashes, hits and the win) → {@link #showInterludes} → {@link #advanceLevel}
+ * → {@link #moveCamera}. Events are stamped with the update's number: the 0-based index of the
+ * frame being applied.
+ */
+public final class GameSession {
+    private final List<LevelDef> levels;
+    private final long seed;
+    private final List<GameEvent> events = new ArrayList<>();
+    private final List<GameEvent> stepEvents = new ArrayList<>();
+
+    private int levelIndex;
+    private LevelDef level;
+    private World world;
+    private Body ship;
+    private Body payload;
+    private Connector rope;
+    private boolean shipFrozen;
+    private boolean payloadFrozen;
+    private Phase phase;
+    private Vec2 crashSite;
+    private int winUpdate;
+    private double levelFuel;
+    private double totalFuel;
+    private final Set<String> shownInterludes = new LinkedHashSet<>();
+    private Camera camera;
+    private InputFrame previous = InputFrame.NONE;
+    private int update;
+
+    /**
+     * A session playing {@code levels} in order from {@code first} (0-based).
+     *
+     * @param seed seeds the debris; recorded with traces
+     */
+    public GameSession(List<LevelDef> levels, int first, long seed) {
+        if (levels.isEmpty()) {
+            throw new IllegalArgumentException("a game session needs at least one level");
+        }
+        if (first < 0 || first >= levels.size()) {
+            throw new IllegalArgumentException("first level must be from 1 to " + levels.size() + " but was " + (first + 1));
+        }
+        this.levels = List.copyOf(levels);
+        this.seed = seed;
+        startLevel(first);
+    }
+
+    /**
+     * One update. Reads {@code frame} and the game state; writes the world, the game state, the
+     * camera and the events. Returns the events of this update, in the order they happened.
+     */
+    public List<GameEvent> step(InputFrame frame) {
+        stepEvents.clear();
+        applyInput(frame);
+        world.update();
+        showInterludes();
+        advanceLevel();
+        moveCamera();
+        previous = frame;
+        update++;
+        return List.copyOf(stepEvents);
+    }
+
+    // ---- stages ----
+
+    /** Input enters here and nowhere else. Reads the frame and the previous one; writes forces, freezing, rope, respawn. */
+    private void applyInput(InputFrame frame) {
+        if (phase == Phase.CRASHED && frame.anyKey() && !previous.anyKey()) {
+            respawn();
+            return;
+        }
+        if (phase != Phase.PLAYING) {
+            return;
+        }
+        if (shipFrozen && frame.directional()) {
+            shipFrozen = false;
+            ship.setPositionFrozen(false);
+            ship.setRotationFrozen(false);
+            emit(new GameEvent.Unfrozen(update, Role.SHIP));
+        }
+        if (!shipFrozen) {
+            steer(frame);
+        }
+        if (frame.tow() && rope == null) {
+            tryAttachRope();
+        }
+    }
+
+    /** Torque for left/right (left anticlockwise), thrust along the heading; thrust impulse counts as fuel. */
+    private void steer(InputFrame frame) {
+        double torque = (frame.left() ? Rules.TURN_TORQUE : 0.0) - (frame.right() ? Rules.TURN_TORQUE : 0.0);
+        if (torque != 0.0) {
+            ship.applyTorque(torque);
+        }
+        if (frame.thrust()) {
+            Vec2 heading = ship.transform().rotation().yAxis();
+            ship.applyForce(heading.x() * Rules.THRUST_FORCE, heading.y() * Rules.THRUST_FORCE);
+            // The force acts for the whole update, so its impulse is F·deltaT exactly.
+            double impulse = Rules.THRUST_FORCE * world.config().deltaT();
+            levelFuel += impulse;
+            totalFuel += impulse;
+            emit(new GameEvent.FuelUsed(update, impulse, levelFuel));
+        }
+    }
+
+    /** Attaches the rope when the ship's tow anchor is within range of the payload's centre. */
+    private void tryAttachRope() {
+        Vec2 anchor = ship.transform().apply(Rules.TOW_ANCHOR);
+        Vec2 center = payload.centerOfMass();
+        double distance = anchor.distance(center);
+        if (distance > Rules.TOW_RANGE) {
+            return;
+        }
+        Vec2 payloadCentroid = payload.shape().massProperties(1.0).centroid();
+        rope = world.addConnector(new ConnectorDef(ship, Rules.TOW_ANCHOR, payload, payloadCentroid,
+                ConnectorDef.IMPLICIT_LENGTH, Rules.ROPE_STIFFNESS, Rules.ROPE_DAMPING,
+                Truncation.partialTanh(Rules.ROPE_LIMIT, Rules.ROPE_SAFE_PROPORTION), false));
+        emit(new GameEvent.TowAttached(update, anchor, center, distance));
+        unfreezePayload();
+    }
+
+    /** Shows each interlude the first time the ship's centre is inside its region. */
+    private void showInterludes() {
+        if (ship == null || phase != Phase.PLAYING) {
+            return;
+        }
+        Vec2 at = ship.centerOfMass();
+        for (InterludeDef interlude : level.interludes()) {
+            if (!shownInterludes.contains(interlude.id()) && interlude.region().contains(at)) {
+                shownInterludes.add(interlude.id());
+                emit(new GameEvent.InterludeShown(update, interlude.id()));
+            }
+        }
+    }
+
+    /** After the win, waits {@link Rules#WIN_HOLD_UPDATES}, then completes the level and starts the next. */
+    private void advanceLevel() {
+        if (phase != Phase.WON || update - winUpdate < Rules.WIN_HOLD_UPDATES) {
+            return;
+        }
+        emit(new GameEvent.LevelComplete(update, level.id(), levelFuel));
+        if (levelIndex + 1 < levels.size()) {
+            startLevel(levelIndex + 1);
+        } else {
+            phase = Phase.COMPLETE;
+            emit(new GameEvent.GameComplete(update));
+        }
+    }
+
+    /** Follows the ship, the crash site, or the payload after the win; never leaves finite values. */
+    private void moveCamera() {
+        Vec2 fallback = level.ship().position();
+        switch (phase) {
+            case PLAYING -> camera.follow(CameraTarget.SHIP, ship == null ? null : ship.centerOfMass(), fallback);
+            case CRASHED -> camera.follow(CameraTarget.CRASH_SITE, crashSite, fallback);
+            default -> camera.follow(CameraTarget.PAYLOAD, payload == null ? crashSite : payload.centerOfMass(), fallback);
+        }
+    }
+
+    // ---- level life cycle ----
+
+    private void startLevel(int index) {
+        levelIndex = index;
+        level = levels.get(index);
+        world = LevelBodies.world(level);
+        rope = null;
+        phase = Phase.PLAYING;
+        crashSite = null;
+        levelFuel = 0.0;
+        shownInterludes.clear();
+        spawnShipAndPayload();
+        camera = new Camera(level.ship().position());
+        emit(new GameEvent.LevelStarted(update, level.id()));
+    }
+
+    private void spawnShipAndPayload() {
+        Body newShip = LevelBodies.ship(world, level);
+        ship = newShip;
+        newShip.setCallbacks(new BodyCallbacks() {
+            @Override
+            public void collidedWith(BodyView other) {
+                shipTouched(newShip, other);
+            }
+        });
+        Body newPayload = LevelBodies.payload(world, level);
+        payload = newPayload;
+        newPayload.setCallbacks(new BodyCallbacks() {
+            @Override
+            public void collidedWith(BodyView other) {
+                payloadTouched(newPayload, other);
+            }
+        });
+        shipFrozen = true;
+        payloadFrozen = true;
+    }
+
+    private void respawn() {
+        if (ship != null) {
+            world.removeBody(ship);
+        }
+        if (payload != null) {
+            world.removeBody(payload);
+        }
+        rope = null;
+        spawnShipAndPayload();
+        phase = Phase.PLAYING;
+        crashSite = null;
+        emit(new GameEvent.Respawn(update));
+    }
+
+    // ---- contact rules (called from the engine's callbacks, in body id order) ----
+
+    private void shipTouched(Body self, BodyView other) {
+        if (self != ship || !(phase == Phase.PLAYING || phase == Phase.CRASHED)) {
+            return;
+        }
+        Layer layer = Layer.ofTags(other.tags());
+        if (layer == Layer.PAYLOAD && payloadFrozen) {
+            unfreezePayload();
+        }
+        if (layer == Layer.WALLS || layer == Layer.PAYLOAD) {
+            crash(Role.SHIP, layer);
+        }
+    }
+
+    private void payloadTouched(Body self, BodyView other) {
+        if (self != payload) {
+            return;
+        }
+        Layer layer = Layer.ofTags(other.tags());
+        if (layer == Layer.SHIP && payloadFrozen) {
+            unfreezePayload();
+        } else if (layer == Layer.FINISH_LINE && phase == Phase.PLAYING) {
+            win();
+        } else if (layer == Layer.WALLS && (phase == Phase.PLAYING || phase == Phase.CRASHED)) {
+            crash(Role.PAYLOAD, layer);
+        }
+    }
+
+    private void unfreezePayload() {
+        if (payloadFrozen) {
+            payloadFrozen = false;
+            payload.setPositionFrozen(false);
+            payload.setRotationFrozen(false);
+            emit(new GameEvent.Unfrozen(update, Role.PAYLOAD));
+        }
+    }
+
+    private void crash(Role role, Layer hit) {
+        Body body = role == Role.SHIP ? ship : payload;
+        Vec2 where = body.centerOfMass();
+        breakRope(role == Role.SHIP ? TowBreak.SHIP_CRASHED : TowBreak.PAYLOAD_CRASHED);
+        emit(new GameEvent.Crash(update, role, where, hit));
+        Vec2 velocity = body.velocity();
+        world.removeBody(body);
+        if (role == Role.SHIP) {
+            ship = null;
+        } else {
+            payload = null;
+        }
+        spawnDebris(role, where, velocity);
+        if (phase == Phase.PLAYING) {
+            phase = Phase.CRASHED;
+            crashSite = where;
+        }
+    }
+
+    private void win() {
+        phase = Phase.WON;
+        winUpdate = update;
+        emit(new GameEvent.Win(update, payload.centerOfMass()));
+        breakRope(TowBreak.LEVEL_WON);
+    }
+
+    private void breakRope(TowBreak reason) {
+        if (rope != null) {
+            world.removeConnector(rope);
+            rope = null;
+            emit(new GameEvent.TowBroken(update, reason));
+        }
+    }
+
+    /** Cosmetic wreckage: positions, velocities and spins drawn from a generator seeded by session seed, update and role. */
+    private void spawnDebris(Role from, Vec2 where, Vec2 velocity) {
+        long debrisSeed = SplitMix64.mix(seed ^ SplitMix64.mix(((long) update << 1) | from.ordinal()));
+        SplitMix64 random = new SplitMix64(debrisSeed);
+        for (int i = 0; i < Rules.DEBRIS_PIECES; i++) {
+            double direction = random.between(0.0, DMath.TWO_PI);
+            double spread = random.between(0.0, Rules.DEBRIS_SCATTER);
+            double speed = random.between(0.2, 1.0) * Rules.DEBRIS_SPEED;
+            Vec2 unit = Vec2.fromAngle(direction);
+            LevelBodies.debris(world, where.plus(unit.times(spread)), random.between(0.0, DMath.TWO_PI),
+                    velocity.times(0.5).plus(unit.times(speed)), random.between(-1.0, 1.0) * Rules.DEBRIS_SPIN);
+        }
+        emit(new GameEvent.DebrisSpawned(update, from, Rules.DEBRIS_PIECES, debrisSeed));
+    }
+
+    private void emit(GameEvent event) {
+        events.add(event);
+        stepEvents.add(event);
+    }
+
+    // ---- read-only state ----
+
+    /** Updates done so far (the number the next update's events will carry). */
+    public int updates() {
+        return update;
+    }
+
+    public long seed() {
+        return seed;
+    }
+
+    public Phase phase() {
+        return phase;
+    }
+
+    public LevelDef level() {
+        return level;
+    }
+
+    /** 0-based index of the current level in the session's level list. */
+    public int levelIndex() {
+        return levelIndex;
+    }
+
+    /** Every event so far, in order. */
+    public List<GameEvent> events() {
+        return List.copyOf(events);
+    }
+
+    /** The world as it was at the end of the last update. */
+    public WorldSnapshot snapshot() {
+        return world.snapshot();
+    }
+
+    /** The engine's state hash after the last update (FNV-1a 64 over every body's state in id order). */
+    public long stateHash() {
+        return world.stateHash();
+    }
+
+    /** The ship, or null while destroyed. */
+    public BodyView ship() {
+        return ship == null ? null : ship.view();
+    }
+
+    /** The payload, or null while destroyed. */
+    public BodyView payload() {
+        return payload == null ? null : payload.view();
+    }
+
+    public boolean isTowing() {
+        return rope != null;
+    }
+
+    public boolean isShipFrozen() {
+        return shipFrozen;
+    }
+
+    public boolean isPayloadFrozen() {
+        return payloadFrozen;
+    }
+
+    /** Thrust impulse used in the current level. */
+    public double levelFuelUsed() {
+        return levelFuel;
+    }
+
+    /** Thrust impulse used over the whole session. */
+    public double fuelUsed() {
+        return totalFuel;
+    }
+
+    public Vec2 cameraCenter() {
+        return camera.center();
+    }
+
+    public CameraTarget cameraTarget() {
+        return camera.target();
+    }
+
+    /** The interlude whose region the ship is in, once shown, for the HUD; null when none. */
+    public InterludeDef currentInterlude() {
+        if (ship == null) {
+            return null;
+        }
+        Vec2 at = ship.centerOfMass();
+        for (InterludeDef interlude : level.interludes()) {
+            if (shownInterludes.contains(interlude.id()) && interlude.region().contains(at)) {
+                return interlude;
+            }
+        }
+        return null;
+    }
+
+    /** What a body is in the game: ship, payload, walls, finish line, debris, or scene for a level's own bodies. */
+    public String roleOf(BodyView body) {
+        Object data = body.userData();
+        return data instanceof Layer layer ? layer.name().toLowerCase(java.util.Locale.ROOT) : "scene";
+    }
+}

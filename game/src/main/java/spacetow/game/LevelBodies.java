@@ -1,0 +1,74 @@
+package spacetow.game;
+
+import crappy.dynamics.Body;
+import crappy.dynamics.BodyDef;
+import crappy.geometry.CircleShape;
+import crappy.geometry.LineShape;
+import crappy.geometry.PolygonShape;
+import crappy.geometry.Shape;
+import crappy.math.Vec2;
+import crappy.world.World;
+import spacetow.level.EngineDefs;
+import spacetow.level.LevelDef;
+import spacetow.level.Pose;
+import spacetow.level.SceneBuilder;
+import spacetow.level.ShapeDef;
+
+/**
+ * Creates the bodies of a level in a fixed order, so body ids are the same on every run: the
+ * level's own scene bodies, then one static body per wall shape, the finish line, and then the
+ * ship and payload (which are created again, with new ids, on every respawn). Each game body
+ * carries its {@link Layer} as tags, mask and user data.
+ */
+final class LevelBodies {
+    private static final PolygonShape SHIP_SHAPE = PolygonShape.of(Rules.SHIP_VERTICES);
+    private static final CircleShape PAYLOAD_SHAPE = new CircleShape(Vec2.ZERO, Rules.PAYLOAD_RADIUS);
+
+    private LevelBodies() {
+    }
+
+    /** A world with the level's configuration, scene bodies, walls and finish line (no ship or payload yet). */
+    static World world(LevelDef level) {
+        World world = new World(EngineDefs.worldConfig(level.scene().world()));
+        SceneBuilder.addTo(world, level.scene());
+        for (ShapeDef shape : level.walls().shapes()) {
+            world.addBody(onLayer(BodyDef.staticBody(EngineDefs.shape(shape)), Layer.WALLS)
+                    .withMaterial(level.walls().restitution(), level.walls().friction()));
+        }
+        Shape finish = new LineShape(level.finishStart(), level.finishEnd());
+        world.addBody(onLayer(BodyDef.staticBody(finish), Layer.FINISH_LINE).withIntangible(true));
+        return world;
+    }
+
+    /** A frozen ship at its start pose; the caller sets its callbacks. */
+    static Body ship(World world, LevelDef level) {
+        return world.addBody(movable(SHIP_SHAPE, Rules.SHIP_DENSITY, level.ship(), Layer.SHIP));
+    }
+
+    /** A frozen payload at its start pose; the caller sets its callbacks. */
+    static Body payload(World world, LevelDef level) {
+        return world.addBody(movable(PAYLOAD_SHAPE, Rules.PAYLOAD_DENSITY, level.payload(), Layer.PAYLOAD));
+    }
+
+    /** One piece of cosmetic debris. */
+    static Body debris(World world, Vec2 at, double angle, Vec2 velocity, double spin) {
+        PolygonShape shape = PolygonShape.box(Rules.DEBRIS_HALF_SIZE, Rules.DEBRIS_HALF_SIZE * 0.6);
+        return world.addBody(onLayer(BodyDef.dynamic(shape), Layer.DEBRIS)
+                .withPosition(at.x(), at.y()).withAngle(angle)
+                .withVelocity(velocity.x(), velocity.y()).withAngularVelocity(spin)
+                .withDensity(Rules.DEBRIS_DENSITY)
+                .withMaterial(Rules.BODY_RESTITUTION, Rules.BODY_FRICTION));
+    }
+
+    private static BodyDef movable(Shape shape, double density, Pose pose, Layer layer) {
+        return onLayer(BodyDef.dynamic(shape), layer)
+                .withPosition(pose.position().x(), pose.position().y()).withAngle(pose.angle())
+                .withDensity(density)
+                .withMaterial(Rules.BODY_RESTITUTION, Rules.BODY_FRICTION)
+                .withFrozen(true, true);
+    }
+
+    private static BodyDef onLayer(BodyDef def, Layer layer) {
+        return def.withTags(layer.tag(), layer.canCollideWith()).withUserData(layer);
+    }
+}
