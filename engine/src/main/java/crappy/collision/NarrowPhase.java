@@ -1,0 +1,146 @@
+package crappy.collision;
+
+import crappy.geometry.CircleShape;
+import crappy.geometry.EdgeShape;
+import crappy.geometry.LineShape;
+import crappy.geometry.PolygonShape;
+import crappy.geometry.Shape;
+import crappy.math.Transform;
+
+/**
+ * Contact manifolds for every pair of shape kinds. Reads two shapes at their body transforms and
+ * a speculative margin; writes a {@link Manifold} whose normal points from the first shape to the
+ * second, with every point whose separation is at most {@code margin} (a positive margin reports
+ * contacts before they touch, which is what lets the solver stop fast bodies in time).
+ *
+ * <p>Edges collide only from their normal side (and within their depth behind it) plus their end
+ * points; lines from both sides. Edge and line against edge or line is an end-point contact: each
+ * end of one segment is tested as a point against the other and the deepest one is kept (walls
+ * meant as static geometry; two walls crossing in their middles do not collide).
+ *
+ * <p>One instance per world: it keeps scratch buffers, so calls allocate nothing in steady state.
+ */
+public final class NarrowPhase {
+    private final WorldPolygon polyA = new WorldPolygon();
+    private final WorldPolygon polyB = new WorldPolygon();
+    private final PolygonContacts polygons = new PolygonContacts();
+    private final Manifold scratch = new Manifold();
+
+    public void collide(Shape a, Transform ta, Shape b, Transform tb, double margin, Manifold out) {
+        if (rank(a) > rank(b)) {
+            collideOrdered(b, tb, a, ta, margin, out);
+            out.flip();
+        } else {
+            collideOrdered(a, ta, b, tb, margin, out);
+        }
+    }
+
+    /** Circle < polygon < edge < line: each routine takes its shapes in this order. */
+    private static int rank(Shape s) {
+        if (s instanceof CircleShape) {
+            return 0;
+        }
+        if (s instanceof PolygonShape) {
+            return 1;
+        }
+        return s instanceof EdgeShape ? 2 : 3;
+    }
+
+    private void collideOrdered(Shape a, Transform ta, Shape b, Transform tb, double margin, Manifold out) {
+        if (a instanceof CircleShape ca) {
+            double cx = worldX(ta, ca.center().x(), ca.center().y());
+            double cy = worldY(ta, ca.center().x(), ca.center().y());
+            circleAgainst(cx, cy, ca.radius(), b, tb, margin, out);
+        } else if (a instanceof PolygonShape pa) {
+            polyA.set(pa, ta);
+            if (b instanceof PolygonShape pb) {
+                polyB.set(pb, tb);
+                polygons.polygonPolygon(polyA, polyB, margin, out);
+            } else if (b instanceof EdgeShape eb) {
+                polyB.setSegment(eb.start(), eb.end(), tb);
+                polygons.edgePolygon(polyB, eb.depth(), polyA, margin, out);
+                out.flip();
+            } else {
+                LineShape lb = (LineShape) b;
+                polyB.setSegment(lb.start(), lb.end(), tb);
+                polygons.polygonPolygon(polyA, polyB, margin, out);
+            }
+        } else {
+            segmentSegment(a, ta, b, tb, margin, out);
+        }
+    }
+
+    /** Circle (world centre, radius) as shape A against B; the normal points from the circle to B. */
+    private void circleAgainst(double cx, double cy, double r, Shape b, Transform tb, double margin, Manifold out) {
+        if (b instanceof CircleShape cb) {
+            double bx = worldX(tb, cb.center().x(), cb.center().y());
+            double by = worldY(tb, cb.center().x(), cb.center().y());
+            CircleContacts.circleCircle(cx, cy, r, bx, by, cb.radius(), margin, out);
+            return;
+        }
+        if (b instanceof PolygonShape pb) {
+            polyB.set(pb, tb);
+            CircleContacts.polygonCircle(polyB, cx, cy, r, margin, out);
+        } else if (b instanceof EdgeShape eb) {
+            polyB.setSegment(eb.start(), eb.end(), tb);
+            CircleContacts.edgeCircle(polyB.x[0], polyB.y[0], polyB.x[1], polyB.y[1], eb.depth(), cx, cy, r,
+                    margin, out);
+        } else {
+            LineShape lb = (LineShape) b;
+            polyB.setSegment(lb.start(), lb.end(), tb);
+            CircleContacts.polygonCircle(polyB, cx, cy, r, margin, out);
+        }
+        out.flip();
+    }
+
+    /** Edge or line A against edge or line B: the deepest end-point contact, one point. */
+    private void segmentSegment(Shape a, Transform ta, Shape b, Transform tb, double margin, Manifold out) {
+        setSegment(polyA, a, ta);
+        setSegment(polyB, b, tb);
+        out.clear();
+        for (int end = 0; end < 2; end++) {
+            pointAgainst(polyA, a, polyB.x[end], polyB.y[end], margin, scratch);
+            keepDeeper(scratch, false, 4 + end, out);
+            pointAgainst(polyB, b, polyA.x[end], polyA.y[end], margin, scratch);
+            keepDeeper(scratch, true, 6 + end, out);
+        }
+    }
+
+    private static void setSegment(WorldPolygon p, Shape s, Transform t) {
+        if (s instanceof EdgeShape e) {
+            p.setSegment(e.start(), e.end(), t);
+        } else if (s instanceof LineShape l) {
+            p.setSegment(l.start(), l.end(), t);
+        }
+    }
+
+    /** A radius-0 point against a segment shape (edge rules or line rules). */
+    private static void pointAgainst(WorldPolygon seg, Shape s, double px, double py, double margin, Manifold out) {
+        if (s instanceof EdgeShape e) {
+            CircleContacts.edgeCircle(seg.x[0], seg.y[0], seg.x[1], seg.y[1], e.depth(), px, py, 0.0, margin, out);
+        } else {
+            CircleContacts.polygonCircle(seg, px, py, 0.0, margin, out);
+        }
+    }
+
+    private static void keepDeeper(Manifold candidate, boolean flip, int id, Manifold out) {
+        if (candidate.pointCount == 0) {
+            return;
+        }
+        if (out.pointCount > 0 && !(candidate.separation[0] < out.separation[0])) {
+            return;
+        }
+        double sign = flip ? -1.0 : 1.0;
+        out.clear();
+        out.setNormal(sign * candidate.normalX, sign * candidate.normalY);
+        out.addPoint(candidate.pointX[0], candidate.pointY[0], candidate.separation[0], id);
+    }
+
+    private static double worldX(Transform t, double lx, double ly) {
+        return t.rotation().cos() * lx - t.rotation().sin() * ly + t.position().x();
+    }
+
+    private static double worldY(Transform t, double lx, double ly) {
+        return t.rotation().sin() * lx + t.rotation().cos() * ly + t.position().y();
+    }
+}
