@@ -20,6 +20,8 @@ public final class Manifold {
     final double[] pointY = new double[MAX_POINTS];
     final double[] separation = new double[MAX_POINTS];
     final int[] featureId = new int[MAX_POINTS];
+    /** True for a point that is a vertex of one shape on the other's face: a material point of both. */
+    final boolean[] vertexPoint = new boolean[MAX_POINTS];
 
     void clear() {
         pointCount = 0;
@@ -35,6 +37,7 @@ public final class Manifold {
         pointY[pointCount] = y;
         separation[pointCount] = sep;
         featureId[pointCount] = id;
+        vertexPoint[pointCount] = false;
         pointCount++;
     }
 
@@ -76,6 +79,14 @@ public final class Manifold {
 
     public int featureId(int i) {
         return featureId[i];
+    }
+
+    /**
+     * Whether point i is a vertex resting on a face (not a circle or a clipped point), so that it
+     * moves with both bodies until they slide; the solver anchors static friction only to these.
+     */
+    public boolean isVertexPoint(int i) {
+        return vertexPoint[i];
     }
 
     /** The most negative separation, or +∞ without points. */

@@ -170,6 +170,7 @@ final class PolygonContacts {
             if (sep <= margin) {
                 int id = idBase | (clipId[i] << 8) | (i << 16);
                 out.addPoint(clipX[i] - nx * 0.5 * sep, clipY[i] - ny * 0.5 * sep, sep, id);
+                out.vertexPoint[out.pointCount - 1] = (clipId[i] & 0x80) == 0;
             }
         }
     }

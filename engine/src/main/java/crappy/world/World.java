@@ -4,6 +4,7 @@ import crappy.dynamics.Body;
 import crappy.dynamics.BodyDef;
 import crappy.dynamics.Connector;
 import crappy.dynamics.ConnectorDef;
+import crappy.dynamics.Contacts;
 import crappy.dynamics.Dynamics;
 import java.util.ArrayList;
 import java.util.List;
@@ -21,6 +22,7 @@ import java.util.List;
  */
 public final class World {
     private final Dynamics dynamics = new Dynamics();
+    private final Contacts contacts = new Contacts();
     private final SnapshotPublisher publisher = new SnapshotPublisher();
     private final Object queueLock = new Object();
     private ArrayList<PendingChange> queued = new ArrayList<>();
@@ -249,20 +251,30 @@ public final class World {
                 active.gravity().y());
     }
 
-    /** Broad phase. Reads bodies' shapes and transforms; writes candidate pairs in id order. Filled in by collision detection. */
+    /**
+     * Broad phase. Reads bodies' shapes, transforms and velocities (for the speculative margin);
+     * writes candidate pairs in id order. See docs/collision.md.
+     */
     private void findPairs() {
+        contacts.findPairs(dynamics, active.iterationDeltaT());
     }
 
-    /** Narrow phase. Reads candidate pairs; writes contact manifolds. Filled in by collision detection. */
+    /** Narrow phase. Reads candidate pairs and collision filters; writes contact manifolds in pair order. */
     private void collide() {
+        contacts.collide();
     }
 
-    /** Contact response. Reads manifolds; writes velocities and positions of the bodies in contact. Filled in by the contact solver. */
+    /**
+     * Contact response. Reads manifolds and the warm-start cache; writes velocities (impulses),
+     * positions (penetration correction) and the warm-start cache.
+     */
     private void solveContacts() {
+        contacts.solve(active.iterationDeltaT());
     }
 
-    /** Reads this iteration's contacts; calls body callbacks in id order. Filled in by collision detection. */
+    /** Reads this iteration's contacts; calls collidedWith per touching pair, then collidedWithTags per body, in id order. */
     private void dispatchCallbacks() {
+        contacts.dispatchCallbacks();
     }
 
     /**
@@ -326,7 +338,7 @@ public final class World {
                         + (updateCount + 1) + ")");
             }
         }
-        return new WorldState(dynamics.capture(), updateCount, timeBase, timeBaseCount, timeDeltaT, stateHash, config);
+        return new WorldState(dynamics.capture(), contacts.capture(), updateCount, timeBase, timeBaseCount, timeDeltaT, stateHash, config);
     }
 
     /**
@@ -343,6 +355,7 @@ public final class World {
             queued.clear();
         }
         dynamics.restore(state.dynamics());
+        contacts.restore(state.contacts());
         updateCount = state.updateCount();
         timeBase = state.timeBase();
         timeBaseCount = state.timeBaseCount();

@@ -1,0 +1,320 @@
+package crappy.dynamics;
+
+import java.util.Arrays;
+
+/**
+ * Sequential-impulse contact solver, run once per iteration on that iteration's contacts.
+ *
+ * <p>Why it cannot push through an acute corner: every response is an impulse through both bodies'
+ * inverse mass and inverse inertia, and static, kinematic and frozen bodies simply have inverse
+ * mass 0 — nothing ever overwrites a velocity, so two walls of a V each remove only their own
+ * approach and cannot undo each other. Impulses are accumulated per point and clamped in total
+ * (normal ≥ 0, |friction| ≤ μ·normal), which makes the repeated passes converge to the resting
+ * answer, and they are warm-started from the last iteration.
+ *
+ * <p>Stages: prepare (masses, approach velocity, warm-start lookup, friction anchors) → warm start
+ * → velocity passes (friction, then normal with speculative allowance) → restitution → store
+ * impulses → position correction. Penetration is removed by moving bodies (non-linear Gauss–Seidel
+ * on positions), never by adding velocity, so correction adds no kinetic energy; the normal
+ * velocity target only ever removes approach. A speculative point (separation s > 0) lets the
+ * bodies approach at up to s/h, so a fast body stops exactly at the surface within one iteration
+ * instead of passing through (see docs/collision.md).
+ */
+final class ContactSolver {
+    /** Velocity passes per iteration; warm starting makes a few enough at 100 iterations per update. */
+    static final int VELOCITY_PASSES = 4;
+    /** Position passes per iteration. */
+    static final int POSITION_PASSES = 2;
+    /** Penetration tolerated without correction (m): keeps resting contacts touching, so they do not chatter. */
+    static final double LINEAR_SLOP = 0.0005;
+    /** Fraction of the remaining penetration removed per position pass. */
+    static final double POSITION_RATE = 0.2;
+    /** Largest position correction per point per pass (m): deep overlaps are resolved gradually, not explosively. */
+    static final double MAX_CORRECTION = 0.01;
+    /** Approach speed (m/s) below which a contact does not bounce: resting contacts stay at rest. */
+    static final double RESTITUTION_THRESHOLD = 0.05;
+    /** Static-friction slip (m) beyond which an anchor is dropped as stale. */
+    static final double ANCHOR_RESET = 0.01;
+
+    private double[] dx = new double[16];
+    private double[] dy = new double[16];
+    private double[] da = new double[16];
+    private boolean[] marked = new boolean[16];
+    private Body[] displaced = new Body[16];
+    private int displacedCount;
+
+    /** Reads the contacts' geometry and bodies' velocities; writes velocities, positions and the cache. */
+    void solve(ContactConstraint[] cs, int n, double h, int maxBodyId, WarmStartCache cache) {
+        for (int k = 0; k < n; k++) {
+            prepare(cs[k], cache);
+        }
+        for (int k = 0; k < n; k++) {
+            if (solvable(cs[k])) {
+                warmStart(cs[k]);
+            }
+        }
+        for (int pass = 0; pass < VELOCITY_PASSES; pass++) {
+            for (int k = 0; k < n; k++) {
+                if (solvable(cs[k])) {
+                    solveVelocity(cs[k], h);
+                }
+            }
+        }
+        for (int k = 0; k < n; k++) {
+            if (solvable(cs[k])) {
+                applyRestitution(cs[k]);
+            }
+            finish(cs[k]);
+        }
+        cache.store(cs, n);
+        correctPositions(cs, n, maxBodyId);
+    }
+
+    private static boolean solvable(ContactConstraint c) {
+        return !c.sensorOnly && (c.invMassA + c.invMassB + c.invInertiaA + c.invInertiaB) > 0.0;
+    }
+
+    private static void prepare(ContactConstraint c, WarmStartCache cache) {
+        Body a = c.a;
+        Body b = c.b;
+        c.invMassA = a.solverInverseMass();
+        c.invMassB = b.solverInverseMass();
+        c.invInertiaA = a.solverInverseInertia();
+        c.invInertiaB = b.solverInverseInertia();
+        double tx = c.tx();
+        double ty = c.ty();
+        for (int i = 0; i < c.pointCount; i++) {
+            double rnA = c.rAx[i] * c.ny - c.rAy[i] * c.nx;
+            double rnB = c.rBx[i] * c.ny - c.rBy[i] * c.nx;
+            double kn = c.invMassA + c.invMassB + c.invInertiaA * rnA * rnA + c.invInertiaB * rnB * rnB;
+            c.normalMass[i] = kn > 0.0 ? 1.0 / kn : 0.0;
+            double rtA = c.rAx[i] * ty - c.rAy[i] * tx;
+            double rtB = c.rBx[i] * ty - c.rBy[i] * tx;
+            double kt = c.invMassA + c.invMassB + c.invInertiaA * rtA * rtA + c.invInertiaB * rtB * rtB;
+            c.tangentMass[i] = kt > 0.0 ? 1.0 / kt : 0.0;
+            c.approachVelocity[i] = relativeVelocityX(c, i) * c.nx + relativeVelocityY(c, i) * c.ny;
+            int entry = c.sensorOnly ? -1 : cache.find(c.pairKey, c.featureId[i]);
+            if (entry >= 0) {
+                c.normalImpulse[i] = cache.normalImpulse(entry);
+                c.tangentImpulse[i] = cache.tangentImpulse(entry);
+            }
+            if (c.vertexPoint[i]) {
+                anchor(c, i, entry, cache);
+            }
+        }
+    }
+
+    /**
+     * Static friction anchor: the material points of both bodies at the contact, kept while the
+     * contact holds without sliding. Their tangential drift is the slip the velocity passes cannot
+     * see (gravity moves a resting body a little inside each integration step); position
+     * correction takes it back out, so a box on a slope it should stick to stays put.
+     */
+    private static void anchor(ContactConstraint c, int i, int entry, WarmStartCache cache) {
+        Body a = c.a;
+        Body b = c.b;
+        if (entry >= 0 && cache.anchored(entry)) {
+            double pax = a.centerX() + a.cos * cache.anchorAx(entry) - a.sin * cache.anchorAy(entry);
+            double pay = a.centerY() + a.sin * cache.anchorAx(entry) + a.cos * cache.anchorAy(entry);
+            double pbx = b.centerX() + b.cos * cache.anchorBx(entry) - b.sin * cache.anchorBy(entry);
+            double pby = b.centerY() + b.sin * cache.anchorBx(entry) + b.cos * cache.anchorBy(entry);
+            double slip = (pbx - pax) * c.tx() + (pby - pay) * c.ty();
+            if (Math.abs(slip) <= ANCHOR_RESET) {
+                c.anchorAx[i] = cache.anchorAx(entry);
+                c.anchorAy[i] = cache.anchorAy(entry);
+                c.anchorBx[i] = cache.anchorBx(entry);
+                c.anchorBy[i] = cache.anchorBy(entry);
+                c.slip[i] = slip;
+                c.anchored[i] = true;
+                return;
+            }
+        }
+        c.anchorAx[i] = a.cos * c.rAx[i] + a.sin * c.rAy[i];
+        c.anchorAy[i] = -a.sin * c.rAx[i] + a.cos * c.rAy[i];
+        c.anchorBx[i] = b.cos * c.rBx[i] + b.sin * c.rBy[i];
+        c.anchorBy[i] = -b.sin * c.rBx[i] + b.cos * c.rBy[i];
+        c.slip[i] = 0.0;
+        c.anchored[i] = true;
+    }
+
+    /** x of the velocity of B's point minus A's point at contact point i: (vB + ωB×rB) − (vA + ωA×rA). */
+    private static double relativeVelocityX(ContactConstraint c, int i) {
+        return (c.b.vx - c.b.w * c.rBy[i]) - (c.a.vx - c.a.w * c.rAy[i]);
+    }
+
+    private static double relativeVelocityY(ContactConstraint c, int i) {
+        return (c.b.vy + c.b.w * c.rBx[i]) - (c.a.vy + c.a.w * c.rAx[i]);
+    }
+
+    /** Applies impulse (px, py) at point i: −P to A, +P to B, with the torques r × P. */
+    private static void applyImpulse(ContactConstraint c, int i, double px, double py) {
+        Body a = c.a;
+        Body b = c.b;
+        a.vx -= c.invMassA * px;
+        a.vy -= c.invMassA * py;
+        a.w -= c.invInertiaA * (c.rAx[i] * py - c.rAy[i] * px);
+        b.vx += c.invMassB * px;
+        b.vy += c.invMassB * py;
+        b.w += c.invInertiaB * (c.rBx[i] * py - c.rBy[i] * px);
+    }
+
+    private static void warmStart(ContactConstraint c) {
+        for (int i = 0; i < c.pointCount; i++) {
+            double pn = c.normalImpulse[i];
+            double pt = c.tangentImpulse[i];
+            applyImpulse(c, i, pn * c.nx + pt * c.tx(), pn * c.ny + pt * c.ty());
+        }
+    }
+
+    private static void solveVelocity(ContactConstraint c, double h) {
+        double tx = c.tx();
+        double ty = c.ty();
+        // friction first, so the normal impulse (the more important) has the last word each pass
+        for (int i = 0; i < c.pointCount; i++) {
+            double vt = relativeVelocityX(c, i) * tx + relativeVelocityY(c, i) * ty;
+            double maxFriction = c.friction * c.normalImpulse[i];
+            double old = c.tangentImpulse[i];
+            double updated = Math.max(-maxFriction, Math.min(maxFriction, old - c.tangentMass[i] * vt));
+            c.tangentImpulse[i] = updated;
+            double d = updated - old;
+            applyImpulse(c, i, d * tx, d * ty);
+        }
+        for (int i = 0; i < c.pointCount; i++) {
+            double vn = relativeVelocityX(c, i) * c.nx + relativeVelocityY(c, i) * c.ny;
+            // a gap s may close at up to s/h this iteration: the speculative allowance
+            double allowance = c.separation[i] > 0.0 ? c.separation[i] / h : 0.0;
+            double old = c.normalImpulse[i];
+            double updated = Math.max(0.0, old - c.normalMass[i] * (vn + allowance));
+            c.normalImpulse[i] = updated;
+            c.maxNormalImpulse[i] = Math.max(c.maxNormalImpulse[i], updated);
+            double d = updated - old;
+            applyImpulse(c, i, d * c.nx, d * c.ny);
+        }
+    }
+
+    /**
+     * Bounce: points that were approaching faster than the threshold and actually pushed get the
+     * normal velocity −e·(approach velocity). Done after the passes so the resting answer is found
+     * first, and only where a push happened, so a speculative point that never closed does not bounce.
+     */
+    private static void applyRestitution(ContactConstraint c) {
+        if (c.restitution == 0.0) {
+            return;
+        }
+        for (int i = 0; i < c.pointCount; i++) {
+            if (c.approachVelocity[i] > -RESTITUTION_THRESHOLD || c.maxNormalImpulse[i] == 0.0) {
+                continue;
+            }
+            double vn = relativeVelocityX(c, i) * c.nx + relativeVelocityY(c, i) * c.ny;
+            double old = c.normalImpulse[i];
+            double updated = Math.max(0.0, old - c.normalMass[i] * (vn + c.restitution * c.approachVelocity[i]));
+            c.normalImpulse[i] = updated;
+            double d = updated - old;
+            applyImpulse(c, i, d * c.nx, d * c.ny);
+        }
+    }
+
+    /** Marks sliding points (friction at its bound) and whether the pair touched this iteration. */
+    private static void finish(ContactConstraint c) {
+        boolean touching = false;
+        for (int i = 0; i < c.pointCount; i++) {
+            double limit = c.friction * c.normalImpulse[i];
+            c.sliding[i] = !(c.normalImpulse[i] > 0.0) || Math.abs(c.tangentImpulse[i]) >= limit * (1.0 - 1e-9);
+            touching |= c.separation[i] <= 0.0 || c.maxNormalImpulse[i] > 0.0;
+        }
+        c.touching = touching;
+    }
+
+    /**
+     * Position correction, non-linear Gauss–Seidel style: each pass estimates every point's current
+     * separation from the displacements made so far (linearised in the rotation) and moves both
+     * bodies apart along the normal by a fraction of the penetration beyond the slop; anchored
+     * static-friction points are moved back along the tangent the same way. Positions only: no
+     * velocity changes. Reads contacts; writes body positions through {@link Body#moveBy}.
+     */
+    private void correctPositions(ContactConstraint[] cs, int n, int maxBodyId) {
+        ensure(maxBodyId + 1);
+        for (int pass = 0; pass < POSITION_PASSES; pass++) {
+            for (int k = 0; k < n; k++) {
+                if (solvable(cs[k])) {
+                    correct(cs[k]);
+                }
+            }
+        }
+        for (int k = 0; k < displacedCount; k++) {
+            Body b = displaced[k];
+            int id = b.id();
+            b.moveBy(dx[id], dy[id], da[id]);
+            dx[id] = 0.0;
+            dy[id] = 0.0;
+            da[id] = 0.0;
+            marked[id] = false;
+            displaced[k] = null;
+        }
+        displacedCount = 0;
+    }
+
+    private void correct(ContactConstraint c) {
+        int ia = c.a.id();
+        int ib = c.b.id();
+        double tx = c.tx();
+        double ty = c.ty();
+        for (int i = 0; i < c.pointCount; i++) {
+            double dax = dx[ia] - da[ia] * c.rAy[i];
+            double day = dy[ia] + da[ia] * c.rAx[i];
+            double dbx = dx[ib] - da[ib] * c.rBy[i];
+            double dby = dy[ib] + da[ib] * c.rBx[i];
+            double s = c.separation[i] + (dbx - dax) * c.nx + (dby - day) * c.ny;
+            double corr = Math.max(-MAX_CORRECTION, Math.min(0.0, POSITION_RATE * (s + LINEAR_SLOP)));
+            if (corr < 0.0) {
+                double lambda = -corr * c.normalMass[i];
+                displace(c, i, lambda * c.nx, lambda * c.ny);
+            }
+            if (c.anchored[i] && !c.sliding[i]) {
+                double st = c.slip[i] + (dbx - dax) * tx + (dby - day) * ty;
+                double corrT = Math.max(-MAX_CORRECTION, Math.min(MAX_CORRECTION, POSITION_RATE * st));
+                double lambda = -corrT * c.tangentMass[i];
+                displace(c, i, lambda * tx, lambda * ty);
+            }
+        }
+    }
+
+    /** Moves A by −P·(1/mA) and B by +P·(1/mB), with the matching turns, in the displacement accumulators. */
+    private void displace(ContactConstraint c, int i, double px, double py) {
+        if (c.invMassA != 0.0 || c.invInertiaA != 0.0) {
+            int id = mark(c.a);
+            dx[id] -= c.invMassA * px;
+            dy[id] -= c.invMassA * py;
+            da[id] -= c.invInertiaA * (c.rAx[i] * py - c.rAy[i] * px);
+        }
+        if (c.invMassB != 0.0 || c.invInertiaB != 0.0) {
+            int id = mark(c.b);
+            dx[id] += c.invMassB * px;
+            dy[id] += c.invMassB * py;
+            da[id] += c.invInertiaB * (c.rBx[i] * py - c.rBy[i] * px);
+        }
+    }
+
+    /** Records {@code b} as displaced the first time (in contact order, so moveBy runs in a fixed order). */
+    private int mark(Body b) {
+        int id = b.id();
+        if (!marked[id]) {
+            marked[id] = true;
+            if (displacedCount == displaced.length) {
+                displaced = Arrays.copyOf(displaced, displacedCount * 2);
+            }
+            displaced[displacedCount++] = b;
+        }
+        return id;
+    }
+
+    private void ensure(int n) {
+        if (dx.length < n) {
+            int cap = Math.max(n, 2 * dx.length);
+            dx = Arrays.copyOf(dx, cap);
+            dy = Arrays.copyOf(dy, cap);
+            da = Arrays.copyOf(da, cap);
+            marked = Arrays.copyOf(marked, cap);
+        }
+    }
+}

@@ -1,0 +1,262 @@
+package crappy.dynamics;
+
+import crappy.collision.AabbSet;
+import crappy.collision.BroadPhase;
+import crappy.collision.Manifold;
+import crappy.collision.NarrowPhase;
+import crappy.collision.PairBuffer;
+import crappy.collision.StaticIndex;
+import crappy.geometry.CircleShape;
+import crappy.geometry.EdgeShape;
+import crappy.geometry.LineShape;
+import crappy.geometry.PolygonShape;
+import crappy.geometry.Shape;
+import crappy.geometry.Aabb;
+import crappy.math.Transform;
+import crappy.math.Vec2;
+import java.util.Arrays;
+import java.util.List;
+
+/**
+ * The collision stages of one world, run once per iteration in this order: {@link #findPairs},
+ * {@link #collide}, {@link #solve}, {@link #dispatchCallbacks}. Owns the broad phase (static index
+ * plus sort-and-sweep), the narrow phase, the contact list, the solver and its warm-start cache.
+ *
+ * <p>Anti-tunnelling: every moving body's bounds are grown by how far it can travel in one
+ * iteration (|v|·h plus |ω|·h times its reach from the centre of mass) plus a small base margin,
+ * and the narrow phase reports points up to that distance apart. The solver lets such a
+ * speculative point close at most its gap per iteration, so a body that would cross a wall within
+ * the next iteration is stopped at its surface. At the default configuration a radius-0.1 circle
+ * at 500 m/s moves 0.1 per iteration and is caught the iteration before it reaches the wall.
+ *
+ * <p>Deterministic because pairs come out of the broad phase in id order, contacts are built and
+ * solved in that order, and callbacks fire in it.
+ */
+public final class Contacts {
+    /** Speculative distance every pair gets (m) on top of how far its bodies can move in an iteration. */
+    static final double BASE_MARGIN = 4 * ContactSolver.LINEAR_SLOP;
+
+    private final BroadPhase broadPhase = new BroadPhase();
+    private final NarrowPhase narrowPhase = new NarrowPhase();
+    private final ContactSolver solver = new ContactSolver();
+    private final WarmStartCache cache = new WarmStartCache();
+    private final AabbSet movingBounds = new AabbSet();
+    private final PairBuffer pairs = new PairBuffer();
+    private final Manifold manifold = new Manifold();
+    private StaticIndex staticIndex = StaticIndex.EMPTY;
+    private Body[] indexedStatics = new Body[0];
+    private Body[] byId = new Body[16];
+    private Transform[] transformById = new Transform[16];
+    private double[] travelById = new double[16];
+    private double[] reachById = new double[16];
+    private boolean[] reachKnown = new boolean[16];
+    private int[] tagsHitById = new int[16];
+    private boolean[] hitById = new boolean[16];
+    private int[] touchedIds = new int[16];
+    private int maxBodyId = -1;
+    private ContactConstraint[] constraints = new ContactConstraint[16];
+    private int constraintCount;
+
+    /**
+     * Broad phase. Reads every body's shape and transform and moving bodies' velocities; writes
+     * candidate pairs in id order. Rebuilds the static index only when the set of static bodies
+     * has changed (static bodies never move).
+     */
+    public void findPairs(Dynamics dynamics, double h) {
+        List<Body> bodies = dynamics.bodies();
+        refreshLookup(bodies);
+        refreshStaticIndex(bodies);
+        movingBounds.clear();
+        for (int i = 0; i < dynamics.movingCount; i++) {
+            Body b = dynamics.moving[i];
+            Transform t = b.transform();
+            int id = b.id();
+            transformById[id] = t;
+            double travel = (Math.sqrt(b.vx * b.vx + b.vy * b.vy) + Math.abs(b.w) * reach(b)) * h;
+            travelById[id] = travel;
+            Aabb box = b.shape().bounds(t);
+            double grow = travel + BASE_MARGIN;
+            movingBounds.add(id, box.minX() - grow, box.minY() - grow, box.maxX() + grow, box.maxY() + grow);
+        }
+        broadPhase.findPairs(movingBounds, staticIndex, pairs);
+    }
+
+    private void refreshLookup(List<Body> bodies) {
+        int max = bodies.isEmpty() ? -1 : bodies.get(bodies.size() - 1).id();
+        if (max >= byId.length) {
+            int cap = Math.max(max + 1, 2 * byId.length);
+            byId = Arrays.copyOf(byId, cap);
+            transformById = Arrays.copyOf(transformById, cap);
+            travelById = Arrays.copyOf(travelById, cap);
+            reachById = Arrays.copyOf(reachById, cap);
+            reachKnown = Arrays.copyOf(reachKnown, cap);
+            tagsHitById = Arrays.copyOf(tagsHitById, cap);
+            hitById = Arrays.copyOf(hitById, cap);
+        }
+        maxBodyId = max;
+        for (int i = 0, n = bodies.size(); i < n; i++) {
+            Body b = bodies.get(i);
+            byId[b.id()] = b;
+        }
+    }
+
+    private void refreshStaticIndex(List<Body> bodies) {
+        int k = 0;
+        boolean same = true;
+        for (int i = 0, n = bodies.size(); i < n; i++) {
+            Body b = bodies.get(i);
+            if (b.type() == BodyType.STATIC) {
+                same &= k < indexedStatics.length && indexedStatics[k] == b;
+                k++;
+            }
+        }
+        if (same && k == indexedStatics.length) {
+            return;
+        }
+        indexedStatics = new Body[k];
+        AabbSet set = new AabbSet();
+        k = 0;
+        for (int i = 0, n = bodies.size(); i < n; i++) {
+            Body b = bodies.get(i);
+            if (b.type() == BodyType.STATIC) {
+                indexedStatics[k++] = b;
+                Transform t = b.transform();
+                transformById[b.id()] = t;
+                travelById[b.id()] = 0.0;
+                set.add(b.id(), b.shape().bounds(t));
+            }
+        }
+        staticIndex = StaticIndex.of(set);
+    }
+
+    /** Largest distance from the centre of mass to the shape's boundary (cached: shapes are immutable). */
+    private double reach(Body b) {
+        int id = b.id();
+        if (!reachKnown[id]) {
+            Vec2 c = b.shape().massProperties(1.0).centroid();
+            reachById[id] = reachOf(b.shape(), c.x(), c.y());
+            reachKnown[id] = true;
+        }
+        return reachById[id];
+    }
+
+    private static double reachOf(Shape s, double cx, double cy) {
+        if (s instanceof CircleShape c) {
+            return Math.sqrt(square(c.center().x() - cx) + square(c.center().y() - cy)) + c.radius();
+        }
+        if (s instanceof PolygonShape p) {
+            double r = 0.0;
+            for (int i = 0; i < p.vertexCount(); i++) {
+                r = Math.max(r, Math.sqrt(square(p.vertexX(i) - cx) + square(p.vertexY(i) - cy)));
+            }
+            return r;
+        }
+        Vec2 a = s instanceof EdgeShape e ? e.start() : ((LineShape) s).start();
+        Vec2 z = s instanceof EdgeShape e ? e.end() : ((LineShape) s).end();
+        return Math.max(Math.sqrt(square(a.x() - cx) + square(a.y() - cy)),
+                Math.sqrt(square(z.x() - cx) + square(z.y() - cy)));
+    }
+
+    private static double square(double v) {
+        return v * v;
+    }
+
+    /**
+     * Narrow phase. Reads candidate pairs, the contact filter (tags, masks, cannot-collide sets) and
+     * transforms; writes one contact per touching or nearly touching pair, in pair order.
+     */
+    public void collide() {
+        constraintCount = 0;
+        for (int k = 0, n = pairs.size(); k < n; k++) {
+            Body a = byId[pairs.lowId(k)];
+            Body b = byId[pairs.highId(k)];
+            if (!ContactFilter.mayTouch(a, b)) {
+                continue;
+            }
+            double margin = travelById[a.id()] + travelById[b.id()] + BASE_MARGIN;
+            narrowPhase.collide(a.shape(), transformById[a.id()], b.shape(), transformById[b.id()], margin, manifold);
+            if (manifold.pointCount() > 0) {
+                nextConstraint().set(a, b, manifold);
+            }
+        }
+    }
+
+    private ContactConstraint nextConstraint() {
+        if (constraintCount == constraints.length) {
+            constraints = Arrays.copyOf(constraints, constraintCount * 2);
+        }
+        ContactConstraint c = constraints[constraintCount];
+        if (c == null) {
+            c = new ContactConstraint();
+            constraints[constraintCount] = c;
+        }
+        constraintCount++;
+        return c;
+    }
+
+    /**
+     * Contact response for an iteration of length {@code h}. Reads contacts and bodies' velocities;
+     * writes velocities, positions (correction) and the warm-start cache.
+     */
+    public void solve(double h) {
+        solver.solve(constraints, constraintCount, h, maxBodyId, cache);
+    }
+
+    /**
+     * Callbacks, after the impulses: {@code collidedWith} on both bodies of every touching pair in
+     * pair (id) order, then {@code collidedWithTags} once per body that touched anything, in id
+     * order, with the OR of the tags of everything it touched. Reads contacts; writes nothing.
+     */
+    public void dispatchCallbacks() {
+        int touched = 0;
+        for (int k = 0; k < constraintCount; k++) {
+            ContactConstraint c = constraints[k];
+            if (!c.touching) {
+                continue;
+            }
+            c.a.callbacks().collidedWith(c.b.view());
+            c.b.callbacks().collidedWith(c.a.view());
+            touched = markHit(c.a, c.b.tags(), touched);
+            touched = markHit(c.b, c.a.tags(), touched);
+        }
+        Arrays.sort(touchedIds, 0, touched);
+        for (int k = 0; k < touched; k++) {
+            int id = touchedIds[k];
+            int bits = tagsHitById[id];
+            tagsHitById[id] = 0;
+            hitById[id] = false;
+            byId[id].callbacks().collidedWithTags(bits);
+        }
+    }
+
+    /** Records that {@code body} touched something tagged {@code tags}; returns the new touched count. */
+    private int markHit(Body body, int tags, int touched) {
+        int id = body.id();
+        tagsHitById[id] |= tags;
+        if (hitById[id]) {
+            return touched;
+        }
+        hitById[id] = true;
+        if (touched == touchedIds.length) {
+            touchedIds = Arrays.copyOf(touchedIds, touched * 2);
+        }
+        touchedIds[touched] = id;
+        return touched + 1;
+    }
+
+    /** Contacts found in the current iteration (touching or speculative). */
+    public int contactCount() {
+        return constraintCount;
+    }
+
+    /** The warm-start cache, for the world's full state. */
+    public WarmStartState capture() {
+        return cache.capture();
+    }
+
+    /** Puts back a captured cache; the next iteration warm-starts from it exactly as the original run did. */
+    public void restore(WarmStartState state) {
+        cache.restore(state);
+        constraintCount = 0;
+    }
+}

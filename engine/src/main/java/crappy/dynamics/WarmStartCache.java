@@ -1,0 +1,162 @@
+package crappy.dynamics;
+
+import java.util.Arrays;
+
+/**
+ * What the contact solver carries from one iteration to the next, per contact point: the
+ * accumulated normal and tangent impulses (warm starting: a resting stack starts each iteration
+ * from last iteration's answer instead of from zero) and the static-friction anchors. Entries are
+ * keyed by (pair key, feature id) and stored sorted by pair key, the order contacts are built in,
+ * so lookups are a binary search and no hash map is iterated.
+ *
+ * <p>This is simulation state: {@link #capture()} and {@link #restore} are part of the world's
+ * snapshot, so a restored world continues bit for bit.
+ */
+final class WarmStartCache {
+    private Entries current = new Entries();
+    private Entries next = new Entries();
+
+    /** Index of the entry for (pairKey, featureId), or -1. */
+    int find(long pairKey, int featureId) {
+        Entries e = current;
+        int lo = 0;
+        int hi = e.size;
+        while (lo < hi) {
+            int mid = (lo + hi) >>> 1;
+            if (e.pairKey[mid] < pairKey) {
+                lo = mid + 1;
+            } else {
+                hi = mid;
+            }
+        }
+        for (int i = lo; i < e.size && e.pairKey[i] == pairKey; i++) {
+            if (e.featureId[i] == featureId) {
+                return i;
+            }
+        }
+        return -1;
+    }
+
+    double normalImpulse(int i) {
+        return current.normal[i];
+    }
+
+    double tangentImpulse(int i) {
+        return current.tangent[i];
+    }
+
+    boolean anchored(int i) {
+        return current.anchored[i];
+    }
+
+    double anchorAx(int i) {
+        return current.anchorAx[i];
+    }
+
+    double anchorAy(int i) {
+        return current.anchorAy[i];
+    }
+
+    double anchorBx(int i) {
+        return current.anchorBx[i];
+    }
+
+    double anchorBy(int i) {
+        return current.anchorBy[i];
+    }
+
+    /** Replaces the cache with the points of {@code constraints[0..count)}, which are in pair-key order. */
+    void store(ContactConstraint[] constraints, int count) {
+        Entries e = next;
+        e.size = 0;
+        for (int k = 0; k < count; k++) {
+            ContactConstraint c = constraints[k];
+            if (c.sensorOnly) {
+                continue;
+            }
+            for (int i = 0; i < c.pointCount; i++) {
+                e.add(c.pairKey, c.featureId[i], c.normalImpulse[i], c.tangentImpulse[i],
+                        c.anchored[i] && !c.sliding[i], c.anchorAx[i], c.anchorAy[i], c.anchorBx[i], c.anchorBy[i]);
+            }
+        }
+        next = current;
+        current = e;
+    }
+
+    void clear() {
+        current.size = 0;
+    }
+
+    /** An immutable copy of the cache. */
+    WarmStartState capture() {
+        return new WarmStartState(current.copy());
+    }
+
+    void restore(WarmStartState state) {
+        current = state.entries().copy();
+        next = new Entries();
+    }
+
+    int size() {
+        return current.size;
+    }
+
+    /** Primitive columns of the cache. */
+    static final class Entries {
+        int size;
+        long[] pairKey = new long[16];
+        int[] featureId = new int[16];
+        double[] normal = new double[16];
+        double[] tangent = new double[16];
+        boolean[] anchored = new boolean[16];
+        double[] anchorAx = new double[16];
+        double[] anchorAy = new double[16];
+        double[] anchorBx = new double[16];
+        double[] anchorBy = new double[16];
+
+        void add(long key, int feature, double n, double t, boolean anchor, double ax, double ay, double bx,
+                double by) {
+            if (size == pairKey.length) {
+                grow(size * 2);
+            }
+            pairKey[size] = key;
+            featureId[size] = feature;
+            normal[size] = n;
+            tangent[size] = t;
+            anchored[size] = anchor;
+            anchorAx[size] = ax;
+            anchorAy[size] = ay;
+            anchorBx[size] = bx;
+            anchorBy[size] = by;
+            size++;
+        }
+
+        private void grow(int n) {
+            pairKey = Arrays.copyOf(pairKey, n);
+            featureId = Arrays.copyOf(featureId, n);
+            normal = Arrays.copyOf(normal, n);
+            tangent = Arrays.copyOf(tangent, n);
+            anchored = Arrays.copyOf(anchored, n);
+            anchorAx = Arrays.copyOf(anchorAx, n);
+            anchorAy = Arrays.copyOf(anchorAy, n);
+            anchorBx = Arrays.copyOf(anchorBx, n);
+            anchorBy = Arrays.copyOf(anchorBy, n);
+        }
+
+        Entries copy() {
+            Entries c = new Entries();
+            c.grow(Math.max(16, size));
+            c.size = size;
+            System.arraycopy(pairKey, 0, c.pairKey, 0, size);
+            System.arraycopy(featureId, 0, c.featureId, 0, size);
+            System.arraycopy(normal, 0, c.normal, 0, size);
+            System.arraycopy(tangent, 0, c.tangent, 0, size);
+            System.arraycopy(anchored, 0, c.anchored, 0, size);
+            System.arraycopy(anchorAx, 0, c.anchorAx, 0, size);
+            System.arraycopy(anchorAy, 0, c.anchorAy, 0, size);
+            System.arraycopy(anchorBx, 0, c.anchorBx, 0, size);
+            System.arraycopy(anchorBy, 0, c.anchorBy, 0, size);
+            return c;
+        }
+    }
+}
