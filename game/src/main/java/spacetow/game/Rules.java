@@ -19,8 +19,8 @@ public final class Rules {
     public static final double SHIP_DENSITY = 8.0;
     /** Thrust force along the heading: lifts the ship alone at 4 - 0.95 = 3.05 units/s², and with the payload (2.51 mass units) at 0.64. */
     public static final double THRUST_FORCE = 4.0;
-    /** Turning torque; the ship's moment of inertia about its centroid is about 0.024, so about 3.3 rad/s². */
-    public static final double TURN_TORQUE = 0.08;
+    /** Turning torque; the ship's moment of inertia about its centroid is about 0.024, so about 6 rad/s². */
+    public static final double TURN_TORQUE = 0.15;
 
     /** The tow rope's ship end, in ship coordinates: the middle of its rear edge, 0.167 behind the centroid. */
     public static final Vec2 TOW_ANCHOR = new Vec2(0.0, -0.18);

@@ -3,6 +3,7 @@ package spacetow.game;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import crappy.math.DMath;
 import crappy.math.Vec2;
 import org.junit.jupiter.api.Test;
 
@@ -25,7 +26,7 @@ class CameraTest {
             camera.follow(CameraTarget.SHIP, target, SPAWN);
         }
         // Remaining distance is 4 (1 - s)^100; the tolerance covers 100 roundings of a value near 4.
-        double expected = 4.0 - 4.0 * StrictMath.pow(1.0 - Camera.SMOOTHING, 100);
+        double expected = 4.0 - 4.0 * DMath.pow(1.0 - Camera.SMOOTHING, 100);
         assertEquals(expected, camera.center().x(), 100 * Math.ulp(4.0));
     }
 
@@ -59,7 +60,7 @@ class CameraTest {
         Camera a = new Camera(Vec2.ZERO);
         Camera b = new Camera(Vec2.ZERO);
         for (int i = 0; i < 500; i++) {
-            Vec2 target = new Vec2(StrictMath.sin(i * 0.1) * 7.0, i * 0.01);
+            Vec2 target = new Vec2(DMath.sin(i * 0.1) * 7.0, i * 0.01);
             a.follow(CameraTarget.SHIP, target, SPAWN);
             b.follow(CameraTarget.SHIP, target, SPAWN);
         }
