@@ -7,6 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import crappy.math.Vec2;
 import org.junit.jupiter.api.Test;
+import spacetow.input.FormatException;
 
 class LevelCatalogTest {
     private final LevelCatalog catalog = LevelCatalog.shipped();
@@ -52,5 +53,29 @@ class LevelCatalogTest {
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> catalog.byId("level9"));
         assertEquals("no level 'level9', expected one of level1, level2, level3", e.getMessage());
         assertThrows(IllegalArgumentException.class, () -> catalog.level(3));
+    }
+
+    @Test
+    void aNewLevelIsJustAFileAndAnIndexLine() {
+        LevelCatalog extra = LevelCatalog.load(getClass().getClassLoader(), "catalogs/good/");
+        assertEquals(1, extra.size());
+        assertEquals("extra", extra.level(0).id());
+        assertEquals("An extra level", extra.level(0).title());
+    }
+
+    @Test
+    void indexNamingAMissingFileIsLocated() {
+        FormatException e = assertThrows(FormatException.class,
+                () -> LevelCatalog.load(getClass().getClassLoader(), "catalogs/missing/"));
+        assertEquals("catalogs/missing/index.json:4:14: levels[0] names a missing file 'catalogs/missing/nowhere.json'",
+                e.getMessage());
+    }
+
+    @Test
+    void indexListingALevelTwiceIsLocated() {
+        FormatException e = assertThrows(FormatException.class,
+                () -> LevelCatalog.load(getClass().getClassLoader(), "catalogs/twice/"));
+        assertEquals("catalogs/twice/index.json:5:14: levels[1] 'one.json' is listed twice, expected each level once",
+                e.getMessage());
     }
 }
