@@ -13,6 +13,7 @@ import crappy.world.WorldSnapshot;
 import java.util.ArrayList;
 import java.util.LinkedHashSet;
 import java.util.List;
+import java.util.Locale;
 import java.util.Set;
 import spacetow.input.InputFrame;
 import spacetow.level.InterludeDef;
@@ -418,9 +419,17 @@ public final class GameSession {
         return null;
     }
 
-    /** What a body is in the game: ship, payload, walls, finish line, debris, or scene for a level's own bodies. */
-    public String roleOf(BodyView body) {
-        Object data = body.userData();
-        return data instanceof Layer layer ? layer.name().toLowerCase(java.util.Locale.ROOT) : "scene";
+    /**
+     * What body {@code id} of the current world is in the game: {@code ship}, {@code payload},
+     * {@code walls}, {@code finish_line}, {@code debris}, or {@code scene} for a level's own
+     * bodies; null when there is no such body. Recorders use this to name bodies by role.
+     */
+    public String roleOf(int id) {
+        for (Body body : world.bodies()) {
+            if (body.id() == id) {
+                return body.userData() instanceof Layer layer ? layer.name().toLowerCase(Locale.ROOT) : "scene";
+            }
+        }
+        return null;
     }
 }

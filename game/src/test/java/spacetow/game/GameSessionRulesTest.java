@@ -188,4 +188,39 @@ class GameSessionRulesTest {
         }
         return hashes;
     }
+
+    @Test
+    void respawnNeedsAFreshKeyPressAfterTheCrash() {
+        // A floor one unit below the start; the ship falls onto it while left is held throughout.
+        LevelDef level = TestLevels.open("[0, -0.95]", "[0, 0]", "[10, 10]", "{ \"start\": [90, -90], \"end\": [90, 90] }",
+                "{ \"kind\": \"edge\", \"start\": [-5, -1], \"end\": [5, -1], \"depth\": 0.5 }", "");
+        GameSession session = TestLevels.session(level);
+        while (session.phase() == Phase.PLAYING && session.updates() < 300) {
+            session.step(LEFT);
+        }
+        assertEquals(Phase.CRASHED, session.phase());
+        for (int i = 0; i < 20; i++) {
+            session.step(LEFT);
+        }
+        assertEquals(Phase.CRASHED, session.phase(), "a key held since before the crash does not respawn");
+        session.step(InputFrame.NONE);
+        int pressAt = session.updates();
+        List<GameEvent> events = session.step(ANY);
+        assertEquals(List.of(new GameEvent.Respawn(pressAt)), events);
+        assertEquals(Phase.PLAYING, session.phase());
+        assertTrue(session.isShipFrozen() && session.isPayloadFrozen());
+        session.step(InputFrame.NONE);
+        assertTrue(session.ship().position().bitEquals(new Vec2(0.0, 0.0)), "back at the start pose, frozen");
+    }
+
+    @Test
+    void bodiesAreNamedByTheirRole() {
+        GameSession session = TestLevels.session(TestLevels.weightless("[10, 10]"));
+        session.step(InputFrame.NONE);
+        assertEquals("ship", session.roleOf(session.ship().id()));
+        assertEquals("payload", session.roleOf(session.payload().id()));
+        assertEquals("walls", session.roleOf(0));
+        assertEquals("finish_line", session.roleOf(session.ship().id() - 1));
+        assertEquals(null, session.roleOf(999));
+    }
 }
