@@ -48,4 +48,26 @@ class PlainSceneTest {
         }
         assertEquals(built.bodies().get(1), built.named().get("bob"));
     }
+
+    @Test
+    void boxSettlesOnTheFloorAndThePendulumKeepsItsEnergy() throws IOException {
+        SceneBuilder.BuiltScene built = SceneBuilder.build(SceneFiles.readScene(fixture("pendulum.json")));
+        Body box = built.named().get("box");
+        Body bob = built.named().get("bob");
+        double highest = Double.NEGATIVE_INFINITY;
+        for (int i = 0; i < 500; i++) {
+            built.world().update();
+            if (i >= 100) {
+                highest = Math.max(highest, bob.position().y());
+            }
+        }
+        // Resting on its long face: centre half its height (0.3) above the floor, give or take the
+        // contact solver's penetration slop (a few thousandths), and level.
+        assertEquals(0.3, box.position().y(), 0.01);
+        assertEquals(0.0, box.angle(), 1e-3);
+        assertEquals(0.0, box.velocity().length(), 1e-9);
+        // Released at rest level with the pivot (y = 5), the bob swings back up to that height:
+        // within 1% of the 2-unit drop, as the stiff connector conserves energy.
+        assertEquals(5.0, highest, 0.02);
+    }
 }
