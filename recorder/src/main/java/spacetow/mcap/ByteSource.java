@@ -1,0 +1,121 @@
+package spacetow.mcap;
+
+import java.nio.ByteBuffer;
+import java.nio.charset.CharacterCodingException;
+import java.nio.charset.CodingErrorAction;
+import java.nio.charset.StandardCharsets;
+import java.util.Arrays;
+
+/**
+ * Reads little-endian fields from one record body, {@code buffer[start, end)}. Every read checks
+ * the bytes left first, so a length field that points past the record raises
+ * {@link McapFormatException} before anything is allocated.
+ */
+final class ByteSource {
+    private final byte[] buffer;
+    private final int end;
+    private final long recordOffset;
+    private final String recordType;
+    private int position;
+
+    /**
+     * @param recordOffset file offset of the record, for error messages
+     * @param recordType record type name, for error messages
+     */
+    ByteSource(byte[] buffer, int start, int end, long recordOffset, String recordType) {
+        this.buffer = buffer;
+        this.position = start;
+        this.end = end;
+        this.recordOffset = recordOffset;
+        this.recordType = recordType;
+    }
+
+    int position() {
+        return position;
+    }
+
+    int remaining() {
+        return end - position;
+    }
+
+    byte[] buffer() {
+        return buffer;
+    }
+
+    private void need(long count, String field) throws McapFormatException {
+        if (count > remaining() || count < 0) {
+            throw new McapFormatException("truncated field " + field, recordOffset, recordType,
+                    Long.toUnsignedString(count) + " bytes", remaining() + " bytes left in the record");
+        }
+    }
+
+    int u8(String field) throws McapFormatException {
+        need(1, field);
+        return buffer[position++] & 0xFF;
+    }
+
+    int u16(String field) throws McapFormatException {
+        need(2, field);
+        int value = (buffer[position] & 0xFF) | (buffer[position + 1] & 0xFF) << 8;
+        position += 2;
+        return value;
+    }
+
+    long u32(String field) throws McapFormatException {
+        need(4, field);
+        long value = 0;
+        for (int i = 3; i >= 0; i--) {
+            value = value << 8 | (buffer[position + i] & 0xFF);
+        }
+        position += 4;
+        return value;
+    }
+
+    long u64(String field) throws McapFormatException {
+        need(8, field);
+        long value = 0;
+        for (int i = 7; i >= 0; i--) {
+            value = value << 8 | (buffer[position + i] & 0xFF);
+        }
+        position += 8;
+        return value;
+    }
+
+    /** {@code length} raw bytes, copied out. */
+    byte[] bytes(long length, String field) throws McapFormatException {
+        need(length, field);
+        byte[] out = Arrays.copyOfRange(buffer, position, position + (int) length);
+        position += (int) length;
+        return out;
+    }
+
+    /** A sub-source over the next {@code length} bytes; this source skips past them. */
+    ByteSource slice(long length, String field) throws McapFormatException {
+        need(length, field);
+        ByteSource slice = new ByteSource(buffer, position, position + (int) length, recordOffset, recordType);
+        position += (int) length;
+        return slice;
+    }
+
+    /** A uint32-prefixed UTF-8 string; malformed UTF-8 is a format error. */
+    String string(String field) throws McapFormatException {
+        long length = u32(field + " length");
+        need(length, field);
+        try {
+            String value = StandardCharsets.UTF_8.newDecoder()
+                    .onMalformedInput(CodingErrorAction.REPORT)
+                    .onUnmappableCharacter(CodingErrorAction.REPORT)
+                    .decode(ByteBuffer.wrap(buffer, position, (int) length))
+                    .toString();
+            position += (int) length;
+            return value;
+        } catch (CharacterCodingException e) {
+            throw new McapFormatException("invalid text in field " + field, recordOffset, recordType,
+                    "UTF-8", "malformed bytes");
+        }
+    }
+
+    McapFormatException error(String problem, String expected, String actual) {
+        return new McapFormatException(problem, recordOffset, recordType, expected, actual);
+    }
+}

@@ -1,0 +1,138 @@
+package spacetow.mcap;
+
+import com.github.luben.zstd.Zstd;
+import com.github.luben.zstd.ZstdInputStream;
+import java.io.ByteArrayInputStream;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.UncheckedIOException;
+import java.util.Arrays;
+import java.util.zip.CRC32;
+import net.jpountz.lz4.LZ4Factory;
+import net.jpountz.lz4.LZ4FrameInputStream;
+import net.jpountz.lz4.LZ4FrameOutputStream;
+import net.jpountz.xxhash.XXHashFactory;
+
+/**
+ * Compresses chunk records for the writer and expands them for the readers. Expansion never
+ * trusts the stated size for allocation beyond {@link #DIRECT_LIMIT}: larger chunks are
+ * decompressed as a stream into a buffer that grows with the bytes actually produced, so a
+ * corrupt size field costs at most what the data really holds.
+ */
+final class ChunkCodec {
+    /** Chunks up to this stated size are decompressed into one buffer of exactly that size. */
+    private static final long DIRECT_LIMIT = 64L << 20;
+    /** The largest chunk a Java array can hold. */
+    static final long MAX_CHUNK = Integer.MAX_VALUE - 8;
+
+    private ChunkCodec() {
+    }
+
+    /** Compresses {@code data[0, length)}; {@code level} is the zstd level, or for lz4 0 = fast, 1..17 = high compression. */
+    static byte[] compress(Compression compression, int level, byte[] data, int length) {
+        switch (compression) {
+            case NONE:
+                return Arrays.copyOf(data, length);
+            case ZSTD: {
+                byte[] out = new byte[(int) Zstd.compressBound(length)];
+                long size = Zstd.compressByteArray(out, 0, out.length, data, 0, length, level);
+                return Arrays.copyOf(out, (int) size);
+            }
+            case LZ4:
+                return compressLz4(level, data, length);
+            default:
+                throw new IllegalStateException("unhandled compression " + compression);
+        }
+    }
+
+    private static byte[] compressLz4(int level, byte[] data, int length) {
+        ByteArrayOutputStream bytes = new ByteArrayOutputStream(length / 2 + 64);
+        LZ4Factory factory = LZ4Factory.fastestInstance();
+        try (LZ4FrameOutputStream out = new LZ4FrameOutputStream(bytes, LZ4FrameOutputStream.BLOCKSIZE.SIZE_64KB,
+                length, level <= 0 ? factory.fastCompressor() : factory.highCompressor(level),
+                XXHashFactory.fastestInstance().hash32(), LZ4FrameOutputStream.FLG.Bits.BLOCK_INDEPENDENCE,
+                LZ4FrameOutputStream.FLG.Bits.CONTENT_SIZE, LZ4FrameOutputStream.FLG.Bits.CONTENT_CHECKSUM)) {
+            out.write(data, 0, length);
+        } catch (IOException e) {
+            throw new UncheckedIOException("lz4 compression into memory failed", e);
+        }
+        return bytes.toByteArray();
+    }
+
+    /**
+     * The uncompressed records of {@code chunk}, checked against its stated size and, when
+     * {@code validateCrc} and the stored CRC is not 0, its CRC.
+     *
+     * @param offset file offset of the Chunk record, for error messages
+     */
+    static byte[] decompress(Chunk chunk, long offset, boolean validateCrc) throws McapFormatException {
+        long size = chunk.uncompressedSize();
+        if (size < 0 || size > MAX_CHUNK) {
+            throw new McapFormatException("chunk too large", offset, "Chunk", "uncompressed_size <= " + MAX_CHUNK,
+                    Long.toUnsignedString(size));
+        }
+        byte[] records;
+        Compression compression = Compression.fromWireName(chunk.compression());
+        if (compression == null) {
+            throw new McapFormatException("unsupported compression", offset, "Chunk", "\"\", \"lz4\" or \"zstd\"",
+                    "\"" + chunk.compression() + "\"");
+        } else if (compression == Compression.NONE) {
+            records = chunk.records();
+        } else {
+            records = expand(compression, chunk.records(), (int) size, offset);
+        }
+        if (records.length != size) {
+            throw new McapFormatException("chunk size mismatch", offset, "Chunk", "uncompressed_size " + size,
+                    records.length + " bytes of records");
+        }
+        if (validateCrc && chunk.uncompressedCrc() != 0) {
+            CRC32 crc = new CRC32();
+            crc.update(records);
+            if (crc.getValue() != chunk.uncompressedCrc()) {
+                throw new McapFormatException("CRC mismatch", offset, "Chunk", "uncompressed_crc " + chunk.uncompressedCrc(),
+                        "crc " + crc.getValue() + " of the uncompressed records");
+            }
+        }
+        return records;
+    }
+
+    private static byte[] expand(Compression compression, byte[] input, int size, long offset) throws McapFormatException {
+        try {
+            if (compression == Compression.ZSTD && size <= DIRECT_LIMIT) {
+                byte[] out = new byte[size];
+                long produced = Zstd.decompressByteArray(out, 0, size, input, 0, input.length);
+                if (Zstd.isError(produced)) {
+                    throw new IOException(Zstd.getErrorName(produced));
+                }
+                return produced == size ? out : Arrays.copyOf(out, (int) produced);
+            }
+            try (InputStream in = compression == Compression.ZSTD
+                    ? new ZstdInputStream(new ByteArrayInputStream(input))
+                    : new LZ4FrameInputStream(new ByteArrayInputStream(input))) {
+                return readAtMost(in, size, input.length);
+            }
+        } catch (IOException | RuntimeException e) {
+            // Decoders report corrupt input through assorted exception types; all of them mean the same here.
+            throw new McapFormatException("corrupt " + compression.wireName() + " data", offset, "Chunk",
+                    "a valid " + compression.wireName() + " stream of " + size + " bytes", String.valueOf(e.getMessage()));
+        }
+    }
+
+    /** Reads up to {@code size + 1} bytes (one more reveals an oversized stream), growing the buffer as data arrives. */
+    private static byte[] readAtMost(InputStream in, int size, int inputLength) throws IOException {
+        byte[] out = new byte[(int) Math.min(size + 1L, Math.max(1 << 16, 8L * inputLength))];
+        int filled = 0;
+        while (filled <= size) {
+            if (filled == out.length) {
+                out = Arrays.copyOf(out, (int) Math.min(size + 1L, 2L * out.length));
+            }
+            int n = in.read(out, filled, out.length - filled);
+            if (n < 0) {
+                break;
+            }
+            filled += n;
+        }
+        return filled == out.length ? out : Arrays.copyOf(out, filled);
+    }
+}

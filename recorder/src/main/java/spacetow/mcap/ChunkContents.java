@@ -1,0 +1,46 @@
+package spacetow.mcap;
+
+import java.util.ArrayList;
+import java.util.List;
+
+/** Splits a chunk's uncompressed records into records, each with its offset inside the chunk. */
+final class ChunkContents {
+    /** One record from a chunk and where it starts in the uncompressed records. */
+    record Entry(long offsetInChunk, McapRecord record) {
+    }
+
+    private ChunkContents() {
+    }
+
+    /**
+     * Parses every record of {@code records}. Only Schema, Channel and Message may appear in a
+     * chunk; records with opcodes the specification does not define are skipped.
+     *
+     * @param chunkOffset file offset of the Chunk record, for error messages
+     */
+    static List<Entry> parse(byte[] records, long chunkOffset, boolean validateCrcs) throws McapFormatException {
+        List<Entry> out = new ArrayList<>();
+        int position = 0;
+        while (position < records.length) {
+            ByteSource prefix = new ByteSource(records, position, records.length, chunkOffset, "Chunk");
+            int opcode = prefix.u8("record opcode at chunk offset " + position);
+            long length = prefix.u64("record length at chunk offset " + position);
+            if (Long.compareUnsigned(length, prefix.remaining()) > 0) {
+                throw new McapFormatException("truncated " + Opcode.name(opcode) + " record at chunk offset " + position,
+                        chunkOffset, "Chunk", Long.toUnsignedString(length) + " bytes", prefix.remaining() + " bytes left in the chunk");
+            }
+            int bodyStart = prefix.position();
+            int bodyEnd = bodyStart + (int) length;
+            if (opcode == Opcode.SCHEMA || opcode == Opcode.CHANNEL || opcode == Opcode.MESSAGE) {
+                ByteSource body = new ByteSource(records, bodyStart, bodyEnd, chunkOffset,
+                        Opcode.name(opcode) + " at chunk offset " + position + " of Chunk");
+                out.add(new Entry(position, RecordCodec.decode(opcode, body, validateCrcs)));
+            } else if (Opcode.isKnown(opcode)) {
+                throw new McapFormatException("record not allowed in a chunk at chunk offset " + position, chunkOffset,
+                        "Chunk", "Schema, Channel or Message", Opcode.name(opcode));
+            }
+            position = bodyEnd;
+        }
+        return out;
+    }
+}
