@@ -1,0 +1,71 @@
+package spacetow.mcap;
+
+import java.io.IOException;
+import java.nio.ByteBuffer;
+import java.nio.channels.SeekableByteChannel;
+
+/**
+ * Random access to a file of known size. Every read is checked against the size first, so no
+ * length or offset field of the file can make it allocate more than the file holds.
+ */
+final class SeekableSource {
+    private final SeekableByteChannel channel;
+    private final long size;
+
+    SeekableSource(SeekableByteChannel channel) throws IOException {
+        this.channel = channel;
+        this.size = channel.size();
+    }
+
+    long size() {
+        return size;
+    }
+
+    SeekableByteChannel channel() {
+        return channel;
+    }
+
+    /** Exactly {@code length} bytes at {@code offset}; {@code what} names them for the error. */
+    byte[] read(long offset, long length, String type, String what) throws IOException {
+        if (offset < 0 || length < 0 || offset > size || length > size - offset || length > McapStreamReader.MAX_RECORD) {
+            throw new McapFormatException("out of bounds: " + what, offset, type,
+                    "a range inside the file of " + size + " bytes",
+                    Long.toUnsignedString(length) + " bytes at offset " + Long.toUnsignedString(offset));
+        }
+        byte[] out = new byte[(int) length];
+        ByteBuffer buffer = ByteBuffer.wrap(out);
+        channel.position(offset);
+        while (buffer.hasRemaining()) {
+            if (channel.read(buffer) < 0) {
+                throw new McapFormatException("file shrank while reading " + what, offset, type, length + " bytes",
+                        buffer.position() + " bytes");
+            }
+        }
+        return out;
+    }
+
+    /**
+     * The record at {@code offset}, which must have opcode {@code expectedOpcode} (or any known
+     * opcode when it is -1). The record's whole length must lie inside the file.
+     */
+    Located readRecord(long offset, int expectedOpcode, String why) throws IOException {
+        String expectedName = expectedOpcode < 0 ? "record" : Opcode.name(expectedOpcode);
+        byte[] prefix = read(offset, RecordCodec.RECORD_PREFIX, expectedName, why);
+        int opcode = prefix[0] & 0xFF;
+        if (expectedOpcode >= 0 && opcode != expectedOpcode) {
+            throw new McapFormatException("wrong record type (" + why + ")", offset, expectedName, expectedName,
+                    Opcode.name(opcode));
+        }
+        long length = McapStreamReader.littleEndian(prefix, 1);
+        String type = Opcode.name(opcode);
+        byte[] body = read(offset + RecordCodec.RECORD_PREFIX, length, type, type + " record body");
+        McapRecord record = Opcode.isKnown(opcode)
+                ? RecordCodec.decode(opcode, new ByteSource(body, 0, body.length, offset, type), true)
+                : null;
+        return new Located(offset, RecordCodec.RECORD_PREFIX + length, opcode, record);
+    }
+
+    /** A record and where it is: offset and total length (prefix included). */
+    record Located(long offset, long length, int opcode, McapRecord record) {
+    }
+}
