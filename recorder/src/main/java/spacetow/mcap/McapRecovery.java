@@ -1,0 +1,248 @@
+package spacetow.mcap;
+
+import java.io.IOException;
+import java.io.OutputStream;
+import java.nio.channels.SeekableByteChannel;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.TreeMap;
+
+/**
+ * Gets every intact data record back from a truncated or damaged file and writes them as a new,
+ * valid file, with a report of what was lost.
+ *
+ * <p>The input is walked record by record. A record whose framing holds but whose content is
+ * bad (CRC mismatch, corrupt compression, undecodable fields) is dropped whole and the walk goes
+ * on after it. Where framing itself is broken (a length running past the end, an opcode that is
+ * not one) the walk moves forward one byte at a time until a record decodes completely again; for
+ * an uncompressed chunk cut short this recovers the messages inside it that are whole. A
+ * resynchronised Message is accepted only on a channel already recovered, which keeps random
+ * bytes from passing for messages. Summary and index records are not copied: the writer rebuilds
+ * them from what was recovered. Records after the DataEnd are only used to learn how many
+ * messages the original file held (from its Statistics), so a shortfall is reported as a loss.
+ */
+public final class McapRecovery {
+    /**
+     * Record types accepted when resynchronising after damage: data records, each of which must
+     * decode completely (chunks must decompress and match their CRC). Summary-type records and
+     * DataEnd are not, because almost any bytes decode as one of those.
+     */
+    private static final Set<Integer> RESYNC_OPCODES = Set.of(Opcode.SCHEMA, Opcode.CHANNEL,
+            Opcode.MESSAGE, Opcode.CHUNK, Opcode.MESSAGE_INDEX, Opcode.ATTACHMENT, Opcode.METADATA);
+
+    private final SeekableSource source;
+    private final McapWriter writer;
+    private final Map<String, Long> recovered = new TreeMap<>();
+    private final List<String> losses = new ArrayList<>();
+    private final List<String> notes = new ArrayList<>();
+    private final Map<Integer, Schema> schemas = new LinkedHashMap<>();
+    private final Map<Integer, Channel> channels = new LinkedHashMap<>();
+    private final Map<Integer, Long> orphans = new TreeMap<>();
+    private long bytesLost;
+    private boolean headerFound;
+    private boolean headerWritten;
+    private Statistics originalStatistics;
+
+    private McapRecovery(SeekableSource source, McapWriter writer) {
+        this.source = source;
+        this.writer = writer;
+    }
+
+    /**
+     * Recovers {@code input} into {@code output} (left open), written with {@code options}.
+     *
+     * @return the report; {@link RecoveryReport#nothingRecovered()} means the output holds only
+     *     an empty file and should be discarded
+     */
+    public static RecoveryReport recover(SeekableByteChannel input, OutputStream output, McapWriterOptions options)
+            throws IOException {
+        McapRecovery recovery = new McapRecovery(new SeekableSource(input), new McapWriter(output, options));
+        recovery.run();
+        recovery.writer.finish();
+        return new RecoveryReport(recovery.recovered, recovery.losses, recovery.notes, recovery.bytesLost,
+                recovery.headerFound);
+    }
+
+    private void run() throws IOException {
+        long size = source.size();
+        long position = 8;
+        if (size < 8 || !Arrays.equals(source.read(0, Math.min(8, size), "file", "opening magic"), McapWriter.MAGIC)) {
+            loss(0, Math.min(8, size), "missing or damaged opening magic");
+        }
+        boolean dataEnded = false;
+        long damagedFrom = -1;
+        while (position < size) {
+            Attempt attempt = attempt(position, damagedFrom >= 0);
+            if (attempt.length() < 0) {
+                if (damagedFrom < 0) {
+                    damagedFrom = position;
+                }
+                position++;
+                continue;
+            }
+            if (damagedFrom >= 0) {
+                loss(damagedFrom, position - damagedFrom, "damaged bytes skipped until the next intact record");
+                damagedFrom = -1;
+            }
+            if (attempt.record() instanceof Footer) {
+                break;
+            }
+            if (attempt.record() instanceof DataEnd) {
+                dataEnded = true;
+            }
+            if (dataEnded) {
+                learnSummary(attempt.record());
+            } else {
+                keep(position, attempt);
+            }
+            position += attempt.length();
+        }
+        if (damagedFrom >= 0) {
+            loss(damagedFrom, size - damagedFrom, "damaged or truncated bytes at the end of the file");
+        }
+        if (!dataEnded) {
+            notes.add("no intact DataEnd: the file was cut short or never finished; summary and indexes rebuilt");
+        }
+        finishHeader();
+        orphans.forEach((channel, count) -> losses.add(count + " messages on channel " + channel
+                + ", whose Channel record was not recovered"));
+        checkAgainstStatistics();
+    }
+
+    /** A record that decoded completely (length > 0), or a failure (length -1). */
+    private record Attempt(long length, McapRecord record, List<ChunkContents.Entry> contents) {
+        static final Attempt FAILED = new Attempt(-1, null, null);
+    }
+
+    /**
+     * Tries to read a whole, intact record at {@code position}. While resynchronising only record
+     * types that can start a data record are accepted, and only Messages on known channels.
+     */
+    private Attempt attempt(long position, boolean resynchronising) throws IOException {
+        long size = source.size();
+        if (size - position < RecordCodec.RECORD_PREFIX) {
+            return Attempt.FAILED;
+        }
+        byte[] prefix = source.read(position, RecordCodec.RECORD_PREFIX, "record", "record prefix");
+        int opcode = prefix[0] & 0xFF;
+        long length = McapStreamReader.littleEndian(prefix, 1);
+        if (!Opcode.isKnown(opcode) || length < 0 || length > size - position - RecordCodec.RECORD_PREFIX) {
+            return Attempt.FAILED;
+        }
+        if (resynchronising && !RESYNC_OPCODES.contains(opcode)) {
+            return Attempt.FAILED;
+        }
+        byte[] body = source.read(position + RecordCodec.RECORD_PREFIX, length, Opcode.name(opcode), "record body");
+        try {
+            McapRecord record = RecordCodec.decode(opcode, new ByteSource(body, 0, body.length, position,
+                    Opcode.name(opcode)), true);
+            if (resynchronising && record instanceof Message m && !channels.containsKey(m.channelId())) {
+                return Attempt.FAILED;
+            }
+            List<ChunkContents.Entry> contents = null;
+            if (record instanceof Chunk chunk) {
+                contents = ChunkContents.parse(ChunkCodec.decompress(chunk, position, true), position, true);
+            }
+            return new Attempt(RecordCodec.RECORD_PREFIX + length, record, contents);
+        } catch (McapFormatException e) {
+            if (resynchronising) {
+                return Attempt.FAILED;
+            }
+            // Framing is intact, content is not: drop this record whole and carry on after it.
+            loss(position, RecordCodec.RECORD_PREFIX + length, Opcode.name(opcode) + " dropped: " + e.getMessage());
+            return new Attempt(RecordCodec.RECORD_PREFIX + length, null, null);
+        }
+    }
+
+    private void keep(long position, Attempt attempt) throws IOException {
+        McapRecord record = attempt.record();
+        if (record == null) {
+            return;
+        }
+        if (record instanceof Header header) {
+            if (!headerWritten) {
+                headerFound = true;
+                headerWritten = true;
+                writer.writeHeader(header);
+            }
+            return;
+        }
+        finishHeader();
+        if (record instanceof Chunk) {
+            for (ChunkContents.Entry entry : attempt.contents()) {
+                keepData(entry.record());
+            }
+        } else {
+            keepData(record);
+        }
+    }
+
+    private void keepData(McapRecord record) throws IOException {
+        if (record instanceof Schema s) {
+            if (s.id() != 0 && schemas.putIfAbsent(s.id(), s) == null) {
+                writer.writeSchema(s);
+                count("Schema");
+            }
+        } else if (record instanceof Channel c) {
+            if (c.schemaId() != 0 && !schemas.containsKey(c.schemaId())) {
+                losses.add("channel " + c.id() + " (" + c.topic() + ") dropped: its schema " + c.schemaId()
+                        + " was not recovered");
+            } else if (channels.putIfAbsent(c.id(), c) == null) {
+                writer.writeChannel(c);
+                count("Channel");
+            }
+        } else if (record instanceof Message m) {
+            if (channels.containsKey(m.channelId())) {
+                writer.writeMessage(m);
+                count("Message");
+            } else {
+                orphans.merge(m.channelId(), 1L, Long::sum);
+            }
+        } else if (record instanceof Attachment a) {
+            writer.writeAttachment(new Attachment(a.logTime(), a.createTime(), a.name(), a.mediaType(), a.data()));
+            count("Attachment");
+        } else if (record instanceof Metadata m) {
+            writer.writeMetadata(m);
+            count("Metadata");
+        }
+    }
+
+    private void learnSummary(McapRecord record) {
+        if (record instanceof Statistics s) {
+            originalStatistics = s;
+        }
+    }
+
+    private void checkAgainstStatistics() {
+        if (originalStatistics == null) {
+            return;
+        }
+        long expected = originalStatistics.messageCount();
+        long got = recovered.getOrDefault("Message", 0L);
+        if (Long.compareUnsigned(got, expected) < 0) {
+            losses.add("the file's Statistics count " + Long.toUnsignedString(expected) + " messages; " + got + " recovered");
+        }
+    }
+
+    /** Makes sure a Header is written before the first data record, inventing an empty one if none was found. */
+    private void finishHeader() throws IOException {
+        if (!headerWritten) {
+            headerWritten = true;
+            writer.writeHeader(new Header("", ""));
+            losses.add("no intact Header: an empty one was written");
+        }
+    }
+
+    private void count(String type) {
+        recovered.merge(type, 1L, Long::sum);
+    }
+
+    private void loss(long offset, long length, String what) {
+        bytesLost += length;
+        losses.add("offset " + offset + ", " + length + " bytes: " + what);
+    }
+}
