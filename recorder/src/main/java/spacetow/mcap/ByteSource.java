@@ -16,6 +16,8 @@ final class ByteSource {
     private final int end;
     private final long recordOffset;
     private final String recordType;
+    /** Offset of the record inside its chunk's records, or -1 for a top-level record. */
+    private final long offsetInChunk;
     private int position;
 
     /**
@@ -23,11 +25,21 @@ final class ByteSource {
      * @param recordType record type name, for error messages
      */
     ByteSource(byte[] buffer, int start, int end, long recordOffset, String recordType) {
+        this(buffer, start, end, recordOffset, recordType, -1);
+    }
+
+    /** A source for a record inside a chunk: errors name the chunk's file offset and the record's offset inside it. */
+    ByteSource(byte[] buffer, int start, int end, long recordOffset, String recordType, long offsetInChunk) {
         this.buffer = buffer;
         this.position = start;
         this.end = end;
         this.recordOffset = recordOffset;
         this.recordType = recordType;
+        this.offsetInChunk = offsetInChunk;
+    }
+
+    private String where(String problem) {
+        return offsetInChunk < 0 ? problem : problem + " (record at chunk offset " + offsetInChunk + ")";
     }
 
     int position() {
@@ -44,7 +56,7 @@ final class ByteSource {
 
     private void need(long count, String field) throws McapFormatException {
         if (count > remaining() || count < 0) {
-            throw new McapFormatException("truncated field " + field, recordOffset, recordType,
+            throw new McapFormatException(where("truncated field " + field), recordOffset, recordType,
                     Long.toUnsignedString(count) + " bytes", remaining() + " bytes left in the record");
         }
     }
@@ -92,14 +104,18 @@ final class ByteSource {
     /** A sub-source over the next {@code length} bytes; this source skips past them. */
     ByteSource slice(long length, String field) throws McapFormatException {
         need(length, field);
-        ByteSource slice = new ByteSource(buffer, position, position + (int) length, recordOffset, recordType);
+        ByteSource slice = new ByteSource(buffer, position, position + (int) length, recordOffset, recordType,
+                offsetInChunk);
         position += (int) length;
         return slice;
     }
 
     /** A uint32-prefixed UTF-8 string; malformed UTF-8 is a format error. */
     String string(String field) throws McapFormatException {
-        long length = u32(field + " length");
+        if (remaining() < 4) {
+            need(4, field + " length");
+        }
+        long length = u32(field);
         need(length, field);
         try {
             String value = StandardCharsets.UTF_8.newDecoder()
@@ -110,12 +126,12 @@ final class ByteSource {
             position += (int) length;
             return value;
         } catch (CharacterCodingException e) {
-            throw new McapFormatException("invalid text in field " + field, recordOffset, recordType,
+            throw new McapFormatException(where("invalid text in field " + field), recordOffset, recordType,
                     "UTF-8", "malformed bytes");
         }
     }
 
     McapFormatException error(String problem, String expected, String actual) {
-        return new McapFormatException(problem, recordOffset, recordType, expected, actual);
+        return new McapFormatException(where(problem), recordOffset, recordType, expected, actual);
     }
 }

@@ -1,6 +1,8 @@
 package spacetow.mcap;
 
 import com.github.luben.zstd.Zstd;
+import com.github.luben.zstd.ZstdCompressCtx;
+import com.github.luben.zstd.ZstdDecompressCtx;
 import com.github.luben.zstd.ZstdInputStream;
 import java.io.ByteArrayInputStream;
 import java.io.ByteArrayOutputStream;
@@ -26,6 +28,13 @@ final class ChunkCodec {
     /** The largest chunk a Java array can hold. */
     static final long MAX_CHUNK = Integer.MAX_VALUE - 8;
 
+    /**
+     * One zstd context per thread: creating a context costs more than compressing a small chunk.
+     * The output does not depend on the context's history, only on data and level.
+     */
+    private static final ThreadLocal<ZstdCompressCtx> COMPRESSOR = ThreadLocal.withInitial(ZstdCompressCtx::new);
+    private static final ThreadLocal<ZstdDecompressCtx> DECOMPRESSOR = ThreadLocal.withInitial(ZstdDecompressCtx::new);
+
     private ChunkCodec() {
     }
 
@@ -36,8 +45,11 @@ final class ChunkCodec {
                 return Arrays.copyOf(data, length);
             case ZSTD: {
                 byte[] out = new byte[(int) Zstd.compressBound(length)];
-                long size = Zstd.compressByteArray(out, 0, out.length, data, 0, length, level);
-                return Arrays.copyOf(out, (int) size);
+                ZstdCompressCtx context = COMPRESSOR.get();
+                context.reset();
+                context.setLevel(level);
+                int size = context.compressByteArray(out, 0, out.length, data, 0, length);
+                return Arrays.copyOf(out, size);
             }
             case LZ4:
                 return compressLz4(level, data, length);
@@ -101,11 +113,10 @@ final class ChunkCodec {
         try {
             if (compression == Compression.ZSTD && size <= DIRECT_LIMIT) {
                 byte[] out = new byte[size];
-                long produced = Zstd.decompressByteArray(out, 0, size, input, 0, input.length);
-                if (Zstd.isError(produced)) {
-                    throw new IOException(Zstd.getErrorName(produced));
-                }
-                return produced == size ? out : Arrays.copyOf(out, (int) produced);
+                ZstdDecompressCtx context = DECOMPRESSOR.get();
+                context.reset();
+                int produced = context.decompressByteArray(out, 0, size, input, 0, input.length);
+                return produced == size ? out : Arrays.copyOf(out, produced);
             }
             try (InputStream in = compression == Compression.ZSTD
                     ? new ZstdInputStream(new ByteArrayInputStream(input))

@@ -22,9 +22,13 @@ final class ChunkContents {
         List<Entry> out = new ArrayList<>();
         int position = 0;
         while (position < records.length) {
+            if (records.length - position < RecordCodec.RECORD_PREFIX) {
+                throw new McapFormatException("truncated record at chunk offset " + position, chunkOffset, "Chunk",
+                        "a 9-byte opcode and length", (records.length - position) + " bytes left in the chunk");
+            }
             ByteSource prefix = new ByteSource(records, position, records.length, chunkOffset, "Chunk");
-            int opcode = prefix.u8("record opcode at chunk offset " + position);
-            long length = prefix.u64("record length at chunk offset " + position);
+            int opcode = prefix.u8("opcode");
+            long length = prefix.u64("length");
             if (Long.compareUnsigned(length, prefix.remaining()) > 0) {
                 throw new McapFormatException("truncated " + Opcode.name(opcode) + " record at chunk offset " + position,
                         chunkOffset, "Chunk", Long.toUnsignedString(length) + " bytes", prefix.remaining() + " bytes left in the chunk");
@@ -32,8 +36,7 @@ final class ChunkContents {
             int bodyStart = prefix.position();
             int bodyEnd = bodyStart + (int) length;
             if (opcode == Opcode.SCHEMA || opcode == Opcode.CHANNEL || opcode == Opcode.MESSAGE) {
-                ByteSource body = new ByteSource(records, bodyStart, bodyEnd, chunkOffset,
-                        Opcode.name(opcode) + " at chunk offset " + position + " of Chunk");
+                ByteSource body = new ByteSource(records, bodyStart, bodyEnd, chunkOffset, "Chunk", position);
                 out.add(new Entry(position, RecordCodec.decode(opcode, body, validateCrcs)));
             } else if (Opcode.isKnown(opcode)) {
                 throw new McapFormatException("record not allowed in a chunk at chunk offset " + position, chunkOffset,

@@ -242,22 +242,22 @@ final class RecordCodec {
     }
 
     private static Map<String, String> readStringMap(ByteSource in, String field) throws McapFormatException {
-        ByteSource entries = in.slice(in.u32(field + " length"), field);
+        ByteSource entries = in.slice(in.u32(field), field);
         Map<String, String> map = new LinkedHashMap<>();
         while (entries.remaining() > 0) {
-            map.put(entries.string(field + " key"), entries.string(field + " value"));
+            map.put(entries.string(field), entries.string(field));
         }
         return map;
     }
 
     private static Map<Integer, Long> readU16U64Map(ByteSource in, String field) throws McapFormatException {
-        ByteSource entries = in.slice(in.u32(field + " length"), field);
+        ByteSource entries = in.slice(in.u32(field), field);
         if (entries.remaining() % 10 != 0) {
             throw in.error("misaligned field " + field, "a multiple of 10 bytes", entries.remaining() + " bytes");
         }
         Map<Integer, Long> map = new LinkedHashMap<>();
         while (entries.remaining() > 0) {
-            map.put(entries.u16(field + " key"), entries.u64(field + " value"));
+            map.put(entries.u16(field), entries.u64(field));
         }
         return map;
     }
