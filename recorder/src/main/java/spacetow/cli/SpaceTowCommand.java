@@ -9,7 +9,9 @@ import picocli.CommandLine.Option;
         mixinStandardHelpOptions = true,
         versionProvider = VersionProvider.class,
         description = "Deterministic replay and regression harness for the SpaceTow game and the CRAPPY engine.",
-        subcommands = {})
+        subcommands = {
+            spacetow.cli.mcap.McapCommand.class,
+        })
 public final class SpaceTowCommand implements Runnable {
 
     @Option(names = "--verbose", description = "Print stack traces for errors.", scope = picocli.CommandLine.ScopeType.INHERIT)

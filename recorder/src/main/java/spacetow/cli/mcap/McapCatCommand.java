@@ -1,0 +1,126 @@
+package spacetow.cli.mcap;
+
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Base64;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Set;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import spacetow.cli.ExitCode;
+import spacetow.cli.UserInputException;
+import spacetow.mcap.McapIndexedReader;
+import spacetow.mcap.Message;
+import spacetow.mcap.MessageCursor;
+import spacetow.mcap.MessageQuery;
+import spacetow.mcap.MessageView;
+
+/** {@code spacetow mcap cat FILE}: messages in log-time order, optionally filtered, as text or JSON lines. */
+@Command(name = "cat", mixinStandardHelpOptions = true, description = "Print messages in log-time order.")
+final class McapCatCommand implements Callable<Integer> {
+    private static final ObjectMapper JSON = new ObjectMapper();
+    private static final int PREVIEW_BYTES = 10;
+
+    @Parameters(index = "0", paramLabel = "FILE", description = "The MCAP file.")
+    Path file;
+
+    @Option(names = "--topics", split = ",", paramLabel = "TOPIC", description = "Only these topics (comma-separated).")
+    List<String> topics = new ArrayList<>();
+
+    @Option(names = "--start", paramLabel = "NS", description = "Only messages with log time >= NS nanoseconds.")
+    String start;
+
+    @Option(names = "--end", paramLabel = "NS", description = "Only messages with log time < NS nanoseconds.")
+    String end;
+
+    @Option(names = "--json", description = "One JSON object per message: topic, sequence, log_time, publish_time, "
+            + "data (parsed for json channels, base64 otherwise).")
+    boolean json;
+
+    @Spec
+    CommandSpec spec;
+
+    @Override
+    public Integer call() {
+        long startTime = start == null ? 0 : nanos("--start", start);
+        long endTime = end == null ? MessageQuery.NO_END : nanos("--end", end);
+        if (endTime != MessageQuery.NO_END && Long.compareUnsigned(startTime, endTime) > 0) {
+            throw new UserInputException("--start " + start + " must not be after --end " + end);
+        }
+        Set<String> wanted = new LinkedHashSet<>(topics);
+        PrintWriter out = spec.commandLine().getOut();
+        try (McapIndexedReader reader = CliFiles.openIndexed(file)) {
+            for (String topic : wanted) {
+                if (reader.summary().channels().values().stream().noneMatch(c -> c.topic().equals(topic))) {
+                    throw new UserInputException(file + ": no channel with topic " + topic);
+                }
+            }
+            MessageCursor cursor = reader.messages(new MessageQuery(wanted, startTime, endTime));
+            for (MessageView view = cursor.next(); view != null; view = cursor.next()) {
+                out.println(json ? jsonLine(view) : textLine(view));
+            }
+        } catch (IOException e) {
+            throw CliFiles.error(file, e);
+        }
+        out.flush();
+        return ExitCode.OK;
+    }
+
+    private static long nanos(String option, String text) {
+        try {
+            return Long.parseUnsignedLong(text);
+        } catch (NumberFormatException e) {
+            throw new UserInputException(option + " must be a log time in nanoseconds (0.." + Long.toUnsignedString(-1L)
+                    + ") but was " + text);
+        }
+    }
+
+    /** Like the official CLI: log time, topic, [schema], [first bytes...]. */
+    private static String textLine(MessageView view) {
+        Message m = view.message();
+        StringBuilder line = new StringBuilder();
+        line.append(Long.toUnsignedString(m.logTime())).append(' ').append(view.channel().topic()).append(" [")
+                .append(view.schema() == null ? "no schema" : view.schema().name()).append("] [");
+        int shown = Math.min(PREVIEW_BYTES, m.data().length);
+        for (int i = 0; i < shown; i++) {
+            line.append(i == 0 ? "" : " ").append(m.data()[i] & 0xFF);
+        }
+        return line.append(m.data().length > shown ? "...]" : "]").toString();
+    }
+
+    private static String jsonLine(MessageView view) throws JsonProcessingException {
+        Message m = view.message();
+        ObjectNode node = JSON.createObjectNode();
+        node.put("topic", view.channel().topic());
+        node.put("sequence", m.sequence());
+        node.put("log_time", Long.toUnsignedString(m.logTime()));
+        node.put("publish_time", Long.toUnsignedString(m.publishTime()));
+        JsonNode parsed = "json".equals(view.channel().messageEncoding()) ? parse(m.data()) : null;
+        if (parsed != null) {
+            node.set("data", parsed);
+        } else {
+            node.put("data_base64", Base64.getEncoder().encodeToString(m.data()));
+        }
+        return JSON.writeValueAsString(node);
+    }
+
+    private static JsonNode parse(byte[] data) {
+        try {
+            return JSON.readTree(new String(data, StandardCharsets.UTF_8));
+        } catch (JsonProcessingException e) {
+            return null;
+        }
+    }
+}
