@@ -11,4 +11,24 @@
   <artifactId>engine</artifactId>
   <name>CRAPPY engine</name>
   <description>Deterministic double-precision 2D rigid-body engine. No runtime dependencies.</description>
+
+  <properties>
+    <!-- Further JDKs the cross-JVM determinism test also runs the scene on (path-separated;
+         missing ones are skipped). Override with -Dcrappy.test.extraJavaHomes=... -->
+    <crappy.test.extraJavaHomes>/usr/lib/jvm/temurin-25-jdk-amd64</crappy.test.extraJavaHomes>
+  </properties>
+
+  <build>
+    <plugins>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-surefire-plugin</artifactId>
+        <configuration>
+          <systemPropertyVariables>
+            <crappy.test.extraJavaHomes>${crappy.test.extraJavaHomes}</crappy.test.extraJavaHomes>
+          </systemPropertyVariables>
+        </configuration>
+      </plugin>
+    </plugins>
+  </build>
 </project>

@@ -1,0 +1,48 @@
+package crappy.determinism;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
+import crappy.dynamics.Integrator;
+import crappy.world.StateHash;
+import crappy.world.WorldConfig;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
+import org.junit.jupiter.params.provider.EnumSource;
+
+/** The same scene twice in one JVM, and pinned hashes that print the actual value before failing. */
+class SameJvmDeterminismTest {
+
+    @ParameterizedTest
+    @EnumSource(Integrator.class)
+    void sameSceneTwiceGivesTheSameHashAtEveryUpdate(Integrator integrator) {
+        WorldConfig config = DeterminismScene.light(integrator);
+        long[] first = DeterminismScene.hashes(config, 500);
+        long[] second = DeterminismScene.hashes(config, 500);
+        assertArrayEquals(first, second);
+    }
+
+    @Test
+    void defaultConfigurationTwiceGivesTheSameHashes() {
+        assertArrayEquals(DeterminismScene.hashes(WorldConfig.DEFAULT, 300),
+                DeterminismScene.hashes(WorldConfig.DEFAULT, 300));
+    }
+
+    /**
+     * Pinned: the hash after 400 updates of the scene at the light configuration. A change here
+     * means simulation results changed; if that was intended, re-pin with the printed value and say
+     * why in the commit.
+     */
+    @ParameterizedTest
+    @CsvSource({
+        "SEMI_IMPLICIT_EULER, 634e714968849004",
+        "IMPROVED_EULER, 73575249d168c7a3",
+        "RK4, 5f98ce961bf35fdf"})
+    void pinnedHashAfter400Updates(Integrator integrator, String pinned) {
+        long[] hashes = DeterminismScene.hashes(DeterminismScene.light(integrator), 400);
+        String actual = StateHash.hex(hashes[399]);
+        System.out.println("pinned hash " + integrator + " after 400 updates: actual " + actual + ", pinned " + pinned);
+        assertEquals(pinned, actual, integrator + " hash after 400 updates");
+    }
+}
