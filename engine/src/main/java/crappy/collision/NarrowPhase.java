@@ -26,7 +26,15 @@ public final class NarrowPhase {
     private final PolygonContacts polygons = new PolygonContacts();
     private final Manifold scratch = new Manifold();
 
+    private final Pose poseA = new Pose();
+    private final Pose poseB = new Pose();
+
+    /** Convenience form taking immutable transforms (tests, tools); allocation-free callers use {@link Pose}. */
     public void collide(Shape a, Transform ta, Shape b, Transform tb, double margin, Manifold out) {
+        collide(a, poseA.set(ta), b, poseB.set(tb), margin, out);
+    }
+
+    public void collide(Shape a, Pose ta, Shape b, Pose tb, double margin, Manifold out) {
         if (rank(a) > rank(b)) {
             collideOrdered(b, tb, a, ta, margin, out);
             out.flip();
@@ -46,10 +54,10 @@ public final class NarrowPhase {
         return s instanceof EdgeShape ? 2 : 3;
     }
 
-    private void collideOrdered(Shape a, Transform ta, Shape b, Transform tb, double margin, Manifold out) {
+    private void collideOrdered(Shape a, Pose ta, Shape b, Pose tb, double margin, Manifold out) {
         if (a instanceof CircleShape ca) {
-            double cx = worldX(ta, ca.center().x(), ca.center().y());
-            double cy = worldY(ta, ca.center().x(), ca.center().y());
+            double cx = ta.worldX(ca.center().x(), ca.center().y());
+            double cy = ta.worldY(ca.center().x(), ca.center().y());
             circleAgainst(cx, cy, ca.radius(), b, tb, margin, out);
         } else if (a instanceof PolygonShape pa) {
             polyA.set(pa, ta);
@@ -71,10 +79,10 @@ public final class NarrowPhase {
     }
 
     /** Circle (world centre, radius) as shape A against B; the normal points from the circle to B. */
-    private void circleAgainst(double cx, double cy, double r, Shape b, Transform tb, double margin, Manifold out) {
+    private void circleAgainst(double cx, double cy, double r, Shape b, Pose tb, double margin, Manifold out) {
         if (b instanceof CircleShape cb) {
-            double bx = worldX(tb, cb.center().x(), cb.center().y());
-            double by = worldY(tb, cb.center().x(), cb.center().y());
+            double bx = tb.worldX(cb.center().x(), cb.center().y());
+            double by = tb.worldY(cb.center().x(), cb.center().y());
             CircleContacts.circleCircle(cx, cy, r, bx, by, cb.radius(), margin, out);
             return;
         }
@@ -94,7 +102,7 @@ public final class NarrowPhase {
     }
 
     /** Edge or line A against edge or line B: the deepest end-point contact, one point. */
-    private void segmentSegment(Shape a, Transform ta, Shape b, Transform tb, double margin, Manifold out) {
+    private void segmentSegment(Shape a, Pose ta, Shape b, Pose tb, double margin, Manifold out) {
         setSegment(polyA, a, ta);
         setSegment(polyB, b, tb);
         out.clear();
@@ -106,7 +114,7 @@ public final class NarrowPhase {
         }
     }
 
-    private static void setSegment(WorldPolygon p, Shape s, Transform t) {
+    private static void setSegment(WorldPolygon p, Shape s, Pose t) {
         if (s instanceof EdgeShape e) {
             p.setSegment(e.start(), e.end(), t);
         } else if (s instanceof LineShape l) {
@@ -134,13 +142,5 @@ public final class NarrowPhase {
         out.clear();
         out.setNormal(sign * candidate.normalX, sign * candidate.normalY);
         out.addPoint(candidate.pointX[0], candidate.pointY[0], candidate.separation[0], id);
-    }
-
-    private static double worldX(Transform t, double lx, double ly) {
-        return t.rotation().cos() * lx - t.rotation().sin() * ly + t.position().x();
-    }
-
-    private static double worldY(Transform t, double lx, double ly) {
-        return t.rotation().sin() * lx + t.rotation().cos() * ly + t.position().y();
     }
 }

@@ -1,7 +1,6 @@
 package crappy.collision;
 
 import crappy.geometry.PolygonShape;
-import crappy.math.Transform;
 import crappy.math.Vec2;
 
 /**
@@ -29,11 +28,11 @@ final class WorldPolygon {
         count = n;
     }
 
-    void set(PolygonShape p, Transform t) {
-        double c = t.rotation().cos();
-        double s = t.rotation().sin();
-        double px = t.position().x();
-        double py = t.position().y();
+    void set(PolygonShape p, Pose t) {
+        double c = t.cos;
+        double s = t.sin;
+        double px = t.x;
+        double py = t.y;
         ensure(p.vertexCount());
         for (int i = 0; i < count; i++) {
             double lx = p.vertexX(i);
@@ -48,12 +47,12 @@ final class WorldPolygon {
         centroidY = s * lc.x() + c * lc.y() + py;
     }
 
-    void setSegment(Vec2 start, Vec2 end, Transform t) {
+    void setSegment(Vec2 start, Vec2 end, Pose t) {
         ensure(2);
-        double c = t.rotation().cos();
-        double s = t.rotation().sin();
-        double px = t.position().x();
-        double py = t.position().y();
+        double c = t.cos;
+        double s = t.sin;
+        double px = t.x;
+        double py = t.y;
         x[0] = c * start.x() - s * start.y() + px;
         y[0] = s * start.x() + c * start.y() + py;
         x[1] = c * end.x() - s * end.y() + px;

@@ -5,14 +5,14 @@ import crappy.collision.BroadPhase;
 import crappy.collision.Manifold;
 import crappy.collision.NarrowPhase;
 import crappy.collision.PairBuffer;
+import crappy.collision.Pose;
+import crappy.collision.ShapeBounds;
 import crappy.collision.StaticIndex;
 import crappy.geometry.CircleShape;
 import crappy.geometry.EdgeShape;
 import crappy.geometry.LineShape;
 import crappy.geometry.PolygonShape;
 import crappy.geometry.Shape;
-import crappy.geometry.Aabb;
-import crappy.math.Transform;
 import crappy.math.Vec2;
 import java.util.Arrays;
 import java.util.List;
@@ -46,7 +46,7 @@ public final class Contacts {
     private StaticIndex staticIndex = StaticIndex.EMPTY;
     private Body[] indexedStatics = new Body[0];
     private Body[] byId = new Body[16];
-    private Transform[] transformById = new Transform[16];
+    private Pose[] poseById = new Pose[16];
     private double[] travelById = new double[16];
     private double[] reachById = new double[16];
     private boolean[] reachKnown = new boolean[16];
@@ -69,14 +69,11 @@ public final class Contacts {
         movingBounds.clear();
         for (int i = 0; i < dynamics.movingCount; i++) {
             Body b = dynamics.moving[i];
-            Transform t = b.transform();
             int id = b.id();
-            transformById[id] = t;
+            Pose pose = poseOf(b);
             double travel = (Math.sqrt(b.vx * b.vx + b.vy * b.vy) + Math.abs(b.w) * reach(b)) * h;
             travelById[id] = travel;
-            Aabb box = b.shape().bounds(t);
-            double grow = travel + BASE_MARGIN;
-            movingBounds.add(id, box.minX() - grow, box.minY() - grow, box.maxX() + grow, box.maxY() + grow);
+            ShapeBounds.add(movingBounds, id, b.shape(), pose, travel + BASE_MARGIN);
         }
         broadPhase.findPairs(movingBounds, staticIndex, pairs);
     }
@@ -86,7 +83,7 @@ public final class Contacts {
         if (max >= byId.length) {
             int cap = Math.max(max + 1, 2 * byId.length);
             byId = Arrays.copyOf(byId, cap);
-            transformById = Arrays.copyOf(transformById, cap);
+            poseById = Arrays.copyOf(poseById, cap);
             travelById = Arrays.copyOf(travelById, cap);
             reachById = Arrays.copyOf(reachById, cap);
             reachKnown = Arrays.copyOf(reachKnown, cap);
@@ -120,13 +117,21 @@ public final class Contacts {
             Body b = bodies.get(i);
             if (b.type() == BodyType.STATIC) {
                 indexedStatics[k++] = b;
-                Transform t = b.transform();
-                transformById[b.id()] = t;
                 travelById[b.id()] = 0.0;
-                set.add(b.id(), b.shape().bounds(t));
+                ShapeBounds.add(set, b.id(), b.shape(), poseOf(b), 0.0);
             }
         }
         staticIndex = StaticIndex.of(set);
+    }
+
+    /** The body's current pose, in its reused {@link Pose}. */
+    private Pose poseOf(Body b) {
+        Pose p = poseById[b.id()];
+        if (p == null) {
+            p = new Pose();
+            poseById[b.id()] = p;
+        }
+        return p.set(b.originX(), b.originY(), b.cos, b.sin);
     }
 
     /** Largest distance from the centre of mass to the shape's boundary (cached: shapes are immutable). */
@@ -174,7 +179,7 @@ public final class Contacts {
                 continue;
             }
             double margin = travelById[a.id()] + travelById[b.id()] + BASE_MARGIN;
-            narrowPhase.collide(a.shape(), transformById[a.id()], b.shape(), transformById[b.id()], margin, manifold);
+            narrowPhase.collide(a.shape(), poseById[a.id()], b.shape(), poseById[b.id()], margin, manifold);
             if (manifold.pointCount() > 0) {
                 nextConstraint().set(a, b, manifold);
             }
