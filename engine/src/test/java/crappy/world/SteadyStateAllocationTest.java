@@ -1,0 +1,66 @@
+package crappy.world;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
+import crappy.dynamics.Body;
+import crappy.dynamics.BodyDef;
+import crappy.dynamics.ConnectorDef;
+import crappy.dynamics.Dynamics;
+import crappy.dynamics.Integrator;
+import crappy.dynamics.Truncation;
+import crappy.geometry.CircleShape;
+import crappy.geometry.PolygonShape;
+import crappy.math.Vec2;
+import java.lang.management.ManagementFactory;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.EnumSource;
+
+/**
+ * The engine-core stages of an update (force latching, integration with connectors, clearing,
+ * state hash, snapshot staging) allocate nothing once warmed up: bytes allocated by this thread
+ * (com.sun.management.ThreadMXBean) over 200 simulated iterations must be exactly 0. This counts
+ * allocations, not time, so it is deterministic: the code paths contain no {@code new} once the
+ * staging arrays have grown to the scene's size.
+ */
+class SteadyStateAllocationTest {
+
+    @ParameterizedTest
+    @EnumSource(Integrator.class)
+    void integrationHashAndPublishingAllocateNothing(Integrator integrator) {
+        Dynamics dynamics = new Dynamics();
+        Body previous = dynamics.createBody(BodyDef.staticBody(CircleShape.of(0.1)));
+        dynamics.insert(previous);
+        for (int i = 0; i < 20; i++) {
+            BodyDef def = i % 2 == 0 ? BodyDef.dynamic(CircleShape.of(0.25)) : BodyDef.dynamic(PolygonShape.box(0.3, 0.1));
+            Body link = dynamics.createBody(def.withPosition(0.8 * (i + 1), -0.1 * i));
+            dynamics.insert(link);
+            dynamics.insert(dynamics.createConnector(new ConnectorDef(previous, new Vec2(0.1, 0.05), link,
+                    new Vec2(-0.1, 0), ConnectorDef.IMPLICIT_LENGTH, 1000, 3, Truncation.partialTanh(200, 0.75),
+                    false)));
+            previous = link;
+        }
+        dynamics.insert(dynamics.createBody(BodyDef.kinematic(PolygonShape.box(1, 0.1)).withVelocity(0.5, 0)));
+        SnapshotPublisher publisher = new SnapshotPublisher();
+        long[] sink = new long[1];
+        Runnable update = () -> {
+            dynamics.latchUserForces();
+            for (int i = 0; i < 10; i++) {
+                dynamics.integrate(integrator, 1e-4, 2, 0.0, -9.81);
+            }
+            dynamics.clearUserForces();
+            sink[0] += StateHash.of(sink[0], dynamics.bodies());
+            publisher.publish(1, 0.02, sink[0], dynamics.bodies(), dynamics.connectors());
+        };
+        for (int i = 0; i < 200; i++) {
+            update.run();
+        }
+        com.sun.management.ThreadMXBean threads = (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
+        long thread = Thread.currentThread().getId();
+        long before = threads.getThreadAllocatedBytes(thread);
+        for (int i = 0; i < 20; i++) {
+            update.run();
+        }
+        long allocated = threads.getThreadAllocatedBytes(thread) - before;
+        assertEquals(0, allocated, "bytes allocated by 20 updates of the engine-core stages");
+    }
+}
