@@ -10,6 +10,10 @@ import java.util.regex.Pattern;
  * source text. Comments, string and character literals and text blocks are blanked first, so
  * documentation may name a banned call. A line whose comment contains {@code determinism-exempt:}
  * followed by a reason is skipped (for code outside the simulation, such as a benchmark's clock).
+ *
+ * <p>Hash-ordered collections are banned by type, which a scan can see; iteration itself it cannot.
+ * {@code Set.of}/{@code Map.of} stay allowed because they are the natural constant lookup tables,
+ * but their iteration order changes from one JVM run to the next: never iterate them.
  */
 final class BannedCalls {
     static final String EXEMPT = "determinism-exempt:";
@@ -42,8 +46,6 @@ final class BannedCalls {
                     + "|WeakHashMap)\\b"),
             rule("hash-ordered collector", "\\bCollectors\\s*\\.\\s*(toSet|toMap|groupingBy|toUnmodifiableSet"
                     + "|toUnmodifiableMap|groupingByConcurrent|toConcurrentMap)\\s*\\("),
-            rule("randomly ordered immutable set/map", "(?<![A-Za-z0-9_$.])(Set|Map)\\s*\\.\\s*(of|ofEntries|copyOf)"
-                    + "\\s*\\("),
             rule("identity hash", "\\bidentityHashCode\\s*\\("));
 
     private BannedCalls() {

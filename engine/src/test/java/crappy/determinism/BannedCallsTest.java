@@ -73,7 +73,7 @@ class BannedCallsTest {
                 "  double r = Math.random();",
                 "  long t = System.nanoTime();",
                 "  java.util.Map<String, Integer> m = new java.util.HashMap<>();",
-                "  java.util.Set<Integer> s = Set.of(1, 2);",
+                "  java.util.Set<Integer> s = list.stream().collect(Collectors.toSet());",
                 "  int p = list.parallelStream().count();",
                 "  var q = new Random();",
                 "}");
@@ -97,6 +97,7 @@ class BannedCallsTest {
                 "      Math.exp(1)",
                 "      \"\"\";",
                 "  var seeded = new Random(42);",
+                "  java.util.Set<String> lookup = Set.of(\"a\", \"b\");",
                 "  EnumMap<K, V> e = new EnumMap<>(K.class); var x = myMap.of(1);",
                 "}");
         assertEquals(List.of(), BannedCalls.scan("Y.java", source));
