@@ -1,5 +1,8 @@
 package crappy.dynamics;
 
+import java.util.ArrayList;
+import java.util.List;
+
 /**
  * A captured contact warm-start cache (impulses and friction anchors per contact point), part of a
  * world's full state. Immutable: restoring copies it again.
@@ -20,5 +23,43 @@ public final class WarmStartState {
     /** Number of cached contact points. */
     public int size() {
         return entries.size;
+    }
+
+    /**
+     * One cached contact point, as plain values, so a state can be written out (trace keyframes)
+     * and read back in another process.
+     */
+    public record Point(long pairKey, int featureId, double normalImpulse, double tangentImpulse, boolean anchored,
+            double anchorAx, double anchorAy, double anchorBx, double anchorBy) {
+    }
+
+    /** The cached points in cache order (sorted by pair key). */
+    public List<Point> points() {
+        List<Point> points = new ArrayList<>(entries.size);
+        for (int i = 0; i < entries.size; i++) {
+            points.add(new Point(entries.pairKey[i], entries.featureId[i], entries.normal[i], entries.tangent[i],
+                    entries.anchored[i], entries.anchorAx[i], entries.anchorAy[i], entries.anchorBx[i],
+                    entries.anchorBy[i]));
+        }
+        return points;
+    }
+
+    /**
+     * The state holding exactly {@code points}, which must be in pair-key order as {@link #points()}
+     * gives them (the cache looks entries up by binary search on that order).
+     */
+    public static WarmStartState of(List<Point> points) {
+        WarmStartCache.Entries e = new WarmStartCache.Entries();
+        long previous = Long.MIN_VALUE;
+        for (Point p : points) {
+            if (p.pairKey() < previous) {
+                throw new IllegalArgumentException("warm-start points must be in pair-key order but " + p.pairKey()
+                        + " follows " + previous);
+            }
+            previous = p.pairKey();
+            e.add(p.pairKey(), p.featureId(), p.normalImpulse(), p.tangentImpulse(), p.anchored(), p.anchorAx(),
+                    p.anchorAy(), p.anchorBx(), p.anchorBy());
+        }
+        return new WarmStartState(e);
     }
 }
