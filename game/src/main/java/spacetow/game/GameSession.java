@@ -10,6 +10,7 @@ import crappy.math.DMath;
 import crappy.math.Vec2;
 import crappy.world.World;
 import crappy.world.WorldSnapshot;
+import crappy.world.WorldState;
 import java.util.ArrayList;
 import java.util.LinkedHashSet;
 import java.util.List;
@@ -357,6 +358,11 @@ public final class GameSession {
     /** The world as it was at the end of the last update. */
     public WorldSnapshot snapshot() {
         return world.snapshot();
+    }
+
+    /** The world's full state after the last update (every body, connector and contact), for trace keyframes. */
+    public WorldState captureWorld() {
+        return world.capture();
     }
 
     /** The engine's state hash after the last update (FNV-1a 64 over every body's state in id order). */
