@@ -64,6 +64,9 @@ public final class UpdateBenchmark {
         }
         com.sun.management.ThreadMXBean threads = (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
         long thread = Thread.currentThread().getId();
+        // The probe itself may allocate (a JDK may wrap the id in an array): measure it empty and subtract.
+        long probeStart = threads.getThreadAllocatedBytes(thread);
+        long probeOverhead = threads.getThreadAllocatedBytes(thread) - probeStart;
         long bytesBefore = threads.getThreadAllocatedBytes(thread);
         long start = System.nanoTime(); // determinism-exempt: benchmark timing, outside the simulation
         long hash = 0;
@@ -71,7 +74,7 @@ public final class UpdateBenchmark {
             hash = world.update();
         }
         long elapsed = System.nanoTime() - start; // determinism-exempt: benchmark timing, outside the simulation
-        long bytes = threads.getThreadAllocatedBytes(thread) - bytesBefore;
+        long bytes = threads.getThreadAllocatedBytes(thread) - bytesBefore - probeOverhead;
         int moving = world.bodies().size() - CHAINS;
         return new Result(integrator, collisions, moving, (double) bytes / measured, (double) elapsed / measured, hash);
     }
