@@ -23,7 +23,8 @@ public final class Connector {
     private final double anchorAy;
     private final double anchorBx;
     private final double anchorBy;
-    private final double naturalLength;
+    /** NaN until the connector joins the world when the definition asked for the current distance. */
+    private double naturalLength;
     private final double springConstant;
     private final double damping;
     private final DoubleUnaryOperator truncation;
@@ -47,9 +48,22 @@ public final class Connector {
         this.damping = def.damping();
         this.truncation = def.truncation();
         this.collisionsEnabled = def.collisionsEnabled();
-        this.length = currentLength();
-        this.naturalLength = Double.isFinite(def.naturalLength()) ? def.naturalLength() : length;
+        this.naturalLength = Double.isFinite(def.naturalLength()) ? def.naturalLength() : Double.NaN;
+        this.length = Double.NaN;
         this.tension = 0.0;
+    }
+
+    /**
+     * Called when the connector joins the world: measures the anchor distance, which becomes the
+     * natural length if the definition gave none. Measuring here, at an apply point on the
+     * simulation thread, rather than when another thread created the connector, keeps the result
+     * independent of thread timing. A connector put back by a restore keeps its measured length.
+     */
+    void joinWorld() {
+        length = currentLength();
+        if (Double.isNaN(naturalLength)) {
+            naturalLength = length;
+        }
     }
 
     /**
@@ -142,7 +156,10 @@ public final class Connector {
         return bodyB.cy + (bodyB.sin * (anchorBx - bodyB.localCx) + bodyB.cos * (anchorBy - bodyB.localCy));
     }
 
-    /** The rest length actually used (the anchor distance at creation when the definition's was not finite). */
+    /**
+     * The rest length actually used: the definition's, or when that was not finite the anchor
+     * distance at the moment the connector joined the world (NaN until then).
+     */
     public double naturalLength() {
         return naturalLength;
     }
@@ -163,7 +180,7 @@ public final class Connector {
         return collisionsEnabled;
     }
 
-    /** Anchor distance at the last force evaluation (at creation before any). */
+    /** Anchor distance at the last force evaluation (on joining the world before any; NaN before that). */
     public double length() {
         return length;
     }

@@ -9,7 +9,7 @@ import java.util.function.DoubleUnaryOperator;
  * @param localAnchorA where it attaches to A, in A's local coordinates (relative to A's origin)
  * @param localAnchorB where it attaches to B, in B's local coordinates
  * @param naturalLength rest length, >= 0; a non-finite value (use {@link #IMPLICIT_LENGTH}) means
- *     the distance between the anchors when the connector is created
+ *     the distance between the anchors when the connector joins the world
  * @param springConstant Hooke's k, >= 0 (N/m)
  * @param damping c, >= 0 (N·s/m): tension gains c times the rate the length grows
  * @param truncation applied to the raw tension k·(d - L) + c·ḋ; see {@link Truncation}

@@ -33,8 +33,8 @@ public final class Dynamics {
     }
 
     /**
-     * Creates a connector with the next id; an implicit natural length is measured now. It joins the
-     * simulation when {@link #insert(Connector)} is called.
+     * Creates a connector with the next id. It joins the simulation, and an implicit natural length
+     * is measured, when {@link #insert(Connector)} is called.
      */
     public Connector createConnector(ConnectorDef def) {
         Checks.notNull("connector definition", def);
@@ -106,6 +106,7 @@ public final class Dynamics {
             return false;
         }
         connector.inWorld = true;
+        connector.joinWorld();
         connectors.add(insertionIndex(connectors, connector.id()), connector);
         attach(connector.bodyA(), connector);
         attach(connector.bodyB(), connector);

@@ -104,9 +104,9 @@ public final class World {
     }
 
     /**
-     * Creates a connector now (an implicit natural length is measured now); it joins the world at
-     * the next apply point, unless one of its bodies has left the world by then, in which case it
-     * is dropped.
+     * Creates a connector now (its id is the next in creation order); it joins the world at the next
+     * apply point, where an implicit natural length is measured, unless one of its bodies has left
+     * the world by then, in which case it is dropped.
      */
     public Connector addConnector(ConnectorDef def) {
         Connector connector = dynamics.createConnector(def);

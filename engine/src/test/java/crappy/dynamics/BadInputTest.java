@@ -1,12 +1,16 @@
 package crappy.dynamics;
 
 import static crappy.dynamics.BodyForceSemanticsTest.assertMessage;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import crappy.geometry.CircleShape;
 import crappy.geometry.EdgeShape;
 import crappy.math.Vec2;
 import crappy.world.World;
 import crappy.world.WorldConfig;
+import java.util.ArrayList;
+import java.util.List;
 import org.junit.jupiter.api.Test;
 
 /** Every definition rejects NaN, infinities and impossible values, naming the field and the value. */
@@ -57,14 +61,19 @@ class BadInputTest {
         World world = new World();
         Body a = world.addBody(BodyDef.dynamic(DISC));
         Body b = world.addBody(BodyDef.dynamic(DISC).withPosition(3, 4));
+        List<Connector> implicit = new ArrayList<>();
         for (double length : new double[] {Double.NaN, Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY}) {
-            Connector c = world.addConnector(ConnectorDef.between(a, b, 10).withNaturalLength(length));
-            org.junit.jupiter.api.Assertions.assertEquals(5.0, c.naturalLength());
+            implicit.add(world.addConnector(ConnectorDef.between(a, b, 10).withNaturalLength(length)));
         }
         Connector offset = world.addConnector(ConnectorDef.between(a, b, 10).withAnchors(new Vec2(0, 1), Vec2.ZERO));
-        org.junit.jupiter.api.Assertions.assertEquals(Math.sqrt(9 + 9), offset.naturalLength(), 1e-15);
         Connector explicit = world.addConnector(ConnectorDef.between(a, b, 10).withNaturalLength(2.0));
-        org.junit.jupiter.api.Assertions.assertEquals(2.0, explicit.naturalLength());
+        assertTrue(Double.isNaN(offset.naturalLength()), "measured when it joins the world, not before");
+        assertEquals(2.0, explicit.naturalLength());
+        world.update();
+        for (Connector c : implicit) {
+            assertEquals(5.0, c.naturalLength());
+        }
+        assertEquals(Math.sqrt(9 + 9), offset.naturalLength(), 1e-15);
     }
 
     @Test
