@@ -24,6 +24,8 @@ import org.junit.jupiter.api.Test;
  */
 class VDropTest {
     private static final double ARM = 4.0;
+    /** 1.5 s: every drop reaches the bottom of the V (the highest falls 3.6 m in under 0.9 s). */
+    private static final int UPDATES = 75;
 
     /** Signed distance of world point p in front of the edge's face line (positive = inside the V). */
     private static double inFront(EdgeShape e, Vec2 p) {
@@ -64,6 +66,7 @@ class VDropTest {
     void thousandRandomDropsStayInsideTheVee() {
         Random rnd = new Random(20_261_213L);
         double worstRatio = 0;
+        double worstInFlight = 0;
         for (int drop = 0; drop < 1000; drop++) {
             double opening = DMath.PI / 180 * (20 + 60 * rnd.nextDouble());
             double half = opening / 2;
@@ -82,7 +85,7 @@ class VDropTest {
                     .withVelocity(rnd.nextDouble() - 0.5, -2 * rnd.nextDouble())
                     .withMaterial(0.6 * rnd.nextDouble(), rnd.nextDouble()));
             double worst = 0;
-            for (int u = 0; u < 100; u++) {
+            for (int u = 0; u < UPDATES; u++) {
                 world.update();
                 worst = Math.max(worst, Math.max(overlap(body, left), overlap(body, right)));
             }
@@ -93,9 +96,10 @@ class VDropTest {
             double endOverlap = Math.max(overlap(body, left), overlap(body, right));
             double ratio = endOverlap / size;
             worstRatio = Math.max(worstRatio, ratio);
+            worstInFlight = Math.max(worstInFlight, worst / size);
             assertTrue(ratio < 0.01, () -> "drop " + d + ": " + body.shape().kind() + " of size " + size + " at "
-                    + c + " overlaps a wall by " + endOverlap + " (worst in flight " + ")");
+                    + c + " overlaps a wall by " + endOverlap);
         }
-        System.out.println("V drops: worst final overlap / size = " + worstRatio);
+        System.out.println("V drops: worst overlap / size at the end " + worstRatio + ", during the fall " + worstInFlight);
     }
 }
