@@ -1,92 +1,158 @@
 package crappy.collision;
 
+import java.util.Arrays;
+
 /**
  * Candidate pairs for one iteration: moving proxies (dynamic and kinematic bodies, rebuilt every
- * iteration) against each other by sort-and-sweep, and against the {@link StaticIndex}, built once.
- * Static–static pairs are never produced. No false negatives: every pair whose closed bounds
- * overlap is reported, exactly once, in id order.
+ * iteration) against each other, and against the {@link StaticIndex}, built once. Static–static
+ * pairs are never produced. No false negatives: every pair whose closed bounds overlap is
+ * reported, exactly once, in id order.
  *
- * <p>Sort-and-sweep sorts the moving proxies by their lower bound along the axis on which their
- * centres are more spread out, then sweeps: each proxy is tested only against those whose interval
- * starts before its own ends. Cost is O(n log n) for the sort (near O(n) on the nearly sorted order
- * a coherent scene keeps from the last iteration) plus O(n + k) for the sweep, k being the number
- * of interval overlaps on the sweep axis. Reads: the moving {@link AabbSet}; writes: the pairs.
+ * <p>Moving proxies: row-partitioned sort-and-sweep. The plane is cut into horizontal rows about
+ * twice the mean proxy height; each proxy is listed in every row it spans, each row is sorted by
+ * lower x bound and swept, and a pair is reported only in the first row both share, so it is
+ * reported once. A plain sweep along one axis costs O(n^1.5) for bodies spread over a plane (each
+ * interval overlaps √n others); with rows of a few proxies' height the overlaps per proxy stay
+ * bounded, so the cost is O(n log n) for the sorts plus O(n + pairs) for the sweeps. Proxies
+ * spanning more than {@link #MAX_ROWS} rows (long walls on kinematic bodies) are tested against
+ * every proxy directly. Reads: the moving {@link AabbSet} and the static index; writes: the pairs.
  */
 public final class BroadPhase {
-    private int[] order = new int[0];
-    private int[] scratch = new int[0];
+    /** A proxy spanning more rows than this is handled directly rather than listed in each row. */
+    static final int MAX_ROWS = 8;
+
+    private int[] firstRow = new int[0];
+    private int[] lastRow = new int[0];
     private double[] keys = new double[0];
-    private int lastSize = -1;
+    private int[] big = new int[0];
+    private int[] rowStart = new int[0];
+    private int[] rowCursor = new int[0];
+    private int[] entries = new int[0];
+    private int[] scratch = new int[0];
 
     /** Clears {@code out} and fills it with every overlapping moving–moving and moving–static pair, sorted. */
     public void findPairs(AabbSet moving, StaticIndex statics, PairBuffer out) {
         out.clear();
         int n = moving.size();
-        ensureCapacity(n);
-        boolean sweepX = centresSpreadMoreInX(moving);
-        keepOrFillOrder(n);
-        for (int i = 0; i < n; i++) {
-            keys[i] = sweepX ? moving.minX(i) : moving.minY(i);
+        if (n > 0) {
+            movingPairs(moving, out);
         }
-        IndexSort.sort(order, 0, n, keys, moving, scratch);
-        for (int a = 0; a < n; a++) {
-            int i = order[a];
-            double end = sweepX ? moving.maxX(i) : moving.maxY(i);
-            for (int b = a + 1; b < n; b++) {
-                int j = order[b];
-                if (keys[j] > end) {
-                    break;
-                }
-                if (moving.overlaps(i, j) && moving.id(i) != moving.id(j)) {
-                    out.add(moving.id(i), moving.id(j));
-                }
-            }
+        for (int i = 0; i < n; i++) {
             statics.query(moving.id(i), moving.minX(i), moving.minY(i), moving.maxX(i), moving.maxY(i), out);
         }
         out.sortUnique();
     }
 
-    private void ensureCapacity(int n) {
-        if (order.length < n) {
-            int cap = Math.max(n, 2 * order.length);
-            order = new int[cap];
-            scratch = new int[cap];
-            keys = new double[cap];
-            lastSize = -1;
-        }
-    }
-
-    /**
-     * Keeps last iteration's sorted order when the proxy count is unchanged (the world adds proxies
-     * in the same id order each iteration), so the sort sees nearly sorted input; otherwise starts
-     * from 0..n-1. Either way the result is the same sorted order, so this only affects speed.
-     */
-    private void keepOrFillOrder(int n) {
-        if (n != lastSize) {
-            for (int i = 0; i < n; i++) {
-                order[i] = i;
-            }
-            lastSize = n;
-        }
-    }
-
-    private static boolean centresSpreadMoreInX(AabbSet s) {
+    private void movingPairs(AabbSet s, PairBuffer out) {
         int n = s.size();
-        if (n < 2) {
-            return true;
-        }
-        double sx = 0;
-        double sy = 0;
-        double sxx = 0;
-        double syy = 0;
+        ensureProxies(n);
+        double low = Double.POSITIVE_INFINITY;
+        double high = Double.NEGATIVE_INFINITY;
+        double sumHeight = 0.0;
         for (int i = 0; i < n; i++) {
-            double cx = 0.5 * (s.minX(i) + s.maxX(i));
-            double cy = 0.5 * (s.minY(i) + s.maxY(i));
-            sx += cx;
-            sy += cy;
-            sxx += cx * cx;
-            syy += cy * cy;
+            low = Math.min(low, s.minY(i));
+            high = Math.max(high, s.maxY(i));
+            sumHeight += s.maxY(i) - s.minY(i);
+            keys[i] = s.minX(i);
         }
-        return sxx - sx * sx / n >= syy - sy * sy / n;
+        double extent = high - low;
+        double rowHeight = 2.0 * sumHeight / n;
+        // at most 4n rows, so the per-row tables stay O(n) however far apart the bodies are
+        if (!(rowHeight > 0.0) || extent / rowHeight > 4.0 * n) {
+            rowHeight = extent > 0.0 ? extent / (4.0 * n) : 1.0;
+        }
+        int rows = (int) Math.min(4L * n, (long) (extent / rowHeight) + 1);
+        int bigCount = assignRows(s, low, rowHeight, rows);
+        fillRows(n, rows);
+        for (int r = 0; r < rows; r++) {
+            IndexSort.sort(entries, rowStart[r], rowStart[r + 1], keys, s, scratch);
+            sweepRow(s, r, out);
+        }
+        for (int k = 0; k < bigCount; k++) {
+            int i = big[k];
+            for (int j = 0; j < n; j++) {
+                boolean jBig = firstRow[j] < 0;
+                if (j != i && (!jBig || j > i) && s.overlaps(i, j) && s.id(i) != s.id(j)) {
+                    out.add(s.id(i), s.id(j));
+                }
+            }
+        }
+    }
+
+    /** Rows spanned by each proxy; a proxy spanning too many is marked big (firstRow = -1). Returns the big count. */
+    private int assignRows(AabbSet s, double low, double rowHeight, int rows) {
+        int bigCount = 0;
+        for (int i = 0; i < s.size(); i++) {
+            int first = Math.min(rows - 1, (int) ((s.minY(i) - low) / rowHeight));
+            int last = Math.min(rows - 1, (int) ((s.maxY(i) - low) / rowHeight));
+            if (last - first + 1 > MAX_ROWS) {
+                firstRow[i] = -1;
+                lastRow[i] = -2;
+                big[bigCount++] = i;
+            } else {
+                firstRow[i] = first;
+                lastRow[i] = last;
+            }
+        }
+        return bigCount;
+    }
+
+    /** Counting sort of (row, proxy) entries by row, proxies in index order within a row. */
+    private void fillRows(int n, int rows) {
+        if (rowStart.length < rows + 1) {
+            rowStart = new int[Math.max(rows + 1, 2 * rowStart.length)];
+            rowCursor = new int[rowStart.length];
+        }
+        Arrays.fill(rowStart, 0, rows + 1, 0);
+        int total = 0;
+        for (int i = 0; i < n; i++) {
+            for (int r = firstRow[i]; r <= lastRow[i]; r++) {
+                rowStart[r + 1]++;
+                total++;
+            }
+        }
+        for (int r = 0; r < rows; r++) {
+            rowStart[r + 1] += rowStart[r];
+        }
+        if (entries.length < total) {
+            entries = new int[Math.max(total, 2 * entries.length)];
+            scratch = new int[entries.length];
+        }
+        System.arraycopy(rowStart, 0, rowCursor, 0, rows);
+        for (int i = 0; i < n; i++) {
+            for (int r = firstRow[i]; r <= lastRow[i]; r++) {
+                entries[rowCursor[r]++] = i;
+            }
+        }
+    }
+
+    private void sweepRow(AabbSet s, int row, PairBuffer out) {
+        int end = rowStart[row + 1];
+        for (int a = rowStart[row]; a < end; a++) {
+            int i = entries[a];
+            double reach = s.maxX(i);
+            for (int b = a + 1; b < end; b++) {
+                int j = entries[b];
+                if (s.minX(j) > reach) {
+                    break;
+                }
+                // report in the first row both span, so a pair sharing several rows appears once
+                if (Math.max(firstRow[i], firstRow[j]) == row && s.overlaps(i, j) && s.id(i) != s.id(j)) {
+                    out.add(s.id(i), s.id(j));
+                }
+            }
+        }
+    }
+
+    private void ensureProxies(int n) {
+        if (firstRow.length < n) {
+            int cap = Math.max(n, 2 * firstRow.length);
+            firstRow = new int[cap];
+            lastRow = new int[cap];
+            keys = new double[cap];
+        }
+        if (big.length < n) {
+            big = new int[Math.max(n, 2 * big.length)];
+        }
     }
 }
