@@ -16,11 +16,15 @@ class BroadPhaseTest {
         return out;
     }
 
-    /** A random scene: spread-out, clustered, or on an integer grid so that many boxes touch exactly. */
+    /**
+     * A random scene: spread out (with some very tall boxes that span many rows), clustered, on an
+     * integer grid so that many boxes touch exactly, all at one point, or scattered over a million
+     * units so that the row count hits its cap.
+     */
     static void randomScene(Random rnd, AabbSet moving, AabbSet statics) {
         moving.clear();
         statics.clear();
-        int kind = rnd.nextInt(3);
+        int kind = rnd.nextInt(5);
         int nMoving = rnd.nextInt(150);
         int nStatic = rnd.nextInt(60);
         double extent = kind == 1 ? 3.0 : 50.0;
@@ -36,11 +40,21 @@ class BroadPhaseTest {
                 y = rnd.nextInt(20);
                 w = rnd.nextInt(3);
                 h = rnd.nextInt(3);
+            } else if (kind == 3) {
+                x = 1.5;
+                y = -2.5;
+                w = 0;
+                h = 0;
+            } else if (kind == 4) {
+                x = rnd.nextDouble() * (rnd.nextBoolean() ? 1e6 : 10);
+                y = rnd.nextDouble() * (rnd.nextBoolean() ? 1e6 : 10);
+                w = rnd.nextDouble() * 3;
+                h = rnd.nextDouble() * (rnd.nextInt(5) == 0 ? 1e5 : 3);
             } else {
                 x = rnd.nextDouble() * extent;
                 y = rnd.nextDouble() * extent;
                 w = rnd.nextDouble() * (rnd.nextInt(10) == 0 ? 20.0 : 2.0);
-                h = rnd.nextDouble() * 2.0;
+                h = rnd.nextDouble() * (rnd.nextInt(20) == 0 ? 40.0 : 2.0);
             }
             boolean isStatic = k >= nMoving ? true : (k < nStatic && rnd.nextBoolean());
             (isStatic && statics.size() < nStatic ? statics : moving).add(id++, x, y, x + w, y + h);
@@ -84,6 +98,22 @@ class BroadPhaseTest {
             assertEquals(expected[i][0], out.lowId(i));
             assertEquals(expected[i][1], out.highId(i));
         }
+    }
+
+    @Test
+    void proxiesSpanningManyRowsAreStillPaired() {
+        AabbSet moving = new AabbSet();
+        for (int i = 0; i < 40; i++) {
+            moving.add(i, 0, i, 0.5, i + 0.5); // small boxes stacked up the y axis
+        }
+        moving.add(40, 0.25, -1, 0.3, 100); // a pole through all of them
+        moving.add(41, 0.2, -1, 0.35, 100); // and a second pole beside it
+        PairBuffer fast = new PairBuffer();
+        PairBuffer slow = new PairBuffer();
+        new BroadPhase().findPairs(moving, StaticIndex.EMPTY, fast);
+        BruteForceBroadPhase.findPairs(moving, new AabbSet(), slow);
+        assertArrayEquals(pairs(slow), pairs(fast));
+        assertEquals(40 + 40 + 1, fast.size());
     }
 
     @Test
