@@ -39,7 +39,9 @@ class WholeGameTest {
         }
         assertEquals(List.of("complete level1", "complete level2", "complete level3", "game complete"), milestones);
         assertEquals(Phase.COMPLETE, session.phase());
-        session.step(InputFrame.NONE.with(spacetow.input.Control.THRUST));
-        assertEquals(Phase.COMPLETE, session.phase(), "input is ignored once the game is complete");
+        double fuel = session.fuelUsed();
+        List<GameEvent> after = session.step(InputFrame.NONE.with(spacetow.input.Control.THRUST));
+        assertEquals(List.of(), after, "input is ignored once the game is complete");
+        assertEquals(fuel, session.fuelUsed(), 0.0);
     }
 }
