@@ -366,6 +366,48 @@ public final class GameSession {
         return world.capture();
     }
 
+    /**
+     * The whole session state after the last update, world and game rules alike, so that a replay
+     * can seek back to it with {@link #restore}. Refused (IllegalStateException from the engine)
+     * while bodies are still queued to join the world: before the first update and in the update
+     * that starts a new level.
+     */
+    public Checkpoint capture() {
+        WorldState worldState = world.capture();
+        return new Checkpoint(this, levelIndex, world, worldState, ship, payload, rope, shipFrozen, payloadFrozen,
+                phase, crashSite, winUpdate, levelFuel, totalFuel, new ArrayList<>(shownInterludes),
+                camera.center(), camera.target(), previous, update, events.size());
+    }
+
+    /** Puts the session back to {@code checkpoint}; later events are forgotten. */
+    public void restore(Checkpoint checkpoint) {
+        if (checkpoint.owner != this) {
+            throw new IllegalArgumentException("checkpoint of update " + checkpoint.update
+                    + " belongs to another game session");
+        }
+        levelIndex = checkpoint.levelIndex;
+        level = levels.get(levelIndex);
+        world = checkpoint.world;
+        world.restore(checkpoint.worldState);
+        ship = checkpoint.ship;
+        payload = checkpoint.payload;
+        rope = checkpoint.rope;
+        shipFrozen = checkpoint.shipFrozen;
+        payloadFrozen = checkpoint.payloadFrozen;
+        phase = checkpoint.phase;
+        crashSite = checkpoint.crashSite;
+        winUpdate = checkpoint.winUpdate;
+        levelFuel = checkpoint.levelFuel;
+        totalFuel = checkpoint.totalFuel;
+        shownInterludes.clear();
+        shownInterludes.addAll(checkpoint.shownInterludes);
+        camera = new Camera(checkpoint.cameraCenter);
+        camera.snapTo(checkpoint.cameraCenter, checkpoint.cameraTarget);
+        previous = checkpoint.previous;
+        update = checkpoint.update;
+        events.subList(checkpoint.eventCount, events.size()).clear();
+    }
+
     /** The engine's state hash after the last update (FNV-1a 64 over every body's state in id order). */
     public long stateHash() {
         return world.stateHash();
