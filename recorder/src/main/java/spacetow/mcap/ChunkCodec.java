@@ -17,10 +17,10 @@ import net.jpountz.lz4.LZ4FrameOutputStream;
 import net.jpountz.xxhash.XXHashFactory;
 
 /**
- * Compresses chunk records for the writer and expands them for the readers. Expansion never
- * trusts the stated size for allocation beyond {@link #DIRECT_LIMIT}: larger chunks are
- * decompressed as a stream into a buffer that grows with the bytes actually produced, so a
- * corrupt size field costs at most what the data really holds.
+ * Compresses chunk records for the writer and expands them for the readers. Expansion trusts the
+ * stated size for allocation only up to {@link #DIRECT_LIMIT} and 64 times the compressed size:
+ * beyond that chunks are decompressed as a stream into a buffer that grows with the bytes actually
+ * produced, so a corrupt size field costs at most what the data really holds.
  */
 final class ChunkCodec {
     /** Chunks up to this stated size are decompressed into one buffer of exactly that size. */
@@ -111,7 +111,8 @@ final class ChunkCodec {
 
     private static byte[] expand(Compression compression, byte[] input, int size, long offset) throws McapFormatException {
         try {
-            if (compression == Compression.ZSTD && size <= DIRECT_LIMIT) {
+            // One exact buffer only when the stated size is plausible for the input; otherwise grow as data arrives.
+            if (compression == Compression.ZSTD && size <= DIRECT_LIMIT && size <= Math.max(1 << 20, 64L * input.length)) {
                 byte[] out = new byte[size];
                 ZstdDecompressCtx context = DECOMPRESSOR.get();
                 context.reset();

@@ -19,10 +19,15 @@ import java.util.TreeSet;
  * range are decoded; each entry is checked to point at a Message of that channel and log time.
  */
 public final class MessageCursor {
-    private static final Comparator<Pending> ORDER = Comparator
-            .comparing((Pending p) -> p.message().logTime(), Long::compareUnsigned)
-            .thenComparingLong(Pending::fileOrder)
-            .thenComparingLong(Pending::offsetInChunk);
+    /** Log time (unsigned), then file order: deterministic because no two pending messages share both. */
+    private static final Comparator<Pending> ORDER = (a, b) -> {
+        int byTime = Long.compareUnsigned(a.message().logTime(), b.message().logTime());
+        if (byTime != 0) {
+            return byTime;
+        }
+        int byChunk = Long.compare(a.fileOrder(), b.fileOrder());
+        return byChunk != 0 ? byChunk : Long.compare(a.offsetInChunk(), b.offsetInChunk());
+    };
 
     private final McapIndexedReader reader;
     private final MessageQuery query;

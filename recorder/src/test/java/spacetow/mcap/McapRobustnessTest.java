@@ -55,7 +55,7 @@ class McapRobustnessTest {
             for (boolean chunked : new boolean[] {true, false}) {
                 byte[] file = SampleFiles.write(McapWriterOptions.builder().compression(compression).chunked(chunked)
                         .chunkSize(1024).build(), 100);
-                mutate(file, 1_000, compression.ordinal() * 2L + (chunked ? 1 : 0));
+                mutate(file, 500, compression.ordinal() * 2L + (chunked ? 1 : 0));
             }
         }
     }

@@ -287,7 +287,7 @@ public final class ConformanceJson {
 
         Map<String, String> stringMap(String name) {
             Map<String, String> out = new TreeMap<>();
-            get(name).fields().forEachRemaining(e -> out.put(e.getKey(), e.getValue().asText()));
+            get(name).properties().forEach(e -> out.put(e.getKey(), e.getValue().asText()));
             return out;
         }
     }
