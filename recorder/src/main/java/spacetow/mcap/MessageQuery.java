@@ -1,6 +1,8 @@
 package spacetow.mcap;
 
+import java.util.Collections;
 import java.util.Set;
+import java.util.TreeSet;
 
 /**
  * Which messages to read: topics (empty: all) and the log-time range {@code [startTime, endTime)}
@@ -11,7 +13,7 @@ public record MessageQuery(Set<String> topics, long startTime, long endTime) {
     public static final long NO_END = -1L;
 
     public MessageQuery {
-        topics = Set.copyOf(topics);
+        topics = Collections.unmodifiableSet(new TreeSet<>(topics));
         if (endTime != NO_END && Long.compareUnsigned(startTime, endTime) > 0) {
             throw new IllegalArgumentException("startTime " + Long.toUnsignedString(startTime)
                     + " must not be after endTime " + Long.toUnsignedString(endTime));

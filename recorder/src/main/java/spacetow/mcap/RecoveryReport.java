@@ -1,7 +1,9 @@
 package spacetow.mcap;
 
+import java.util.Collections;
 import java.util.List;
 import java.util.Map;
+import java.util.TreeMap;
 
 /**
  * What {@link McapRecovery} got back and what it lost.
@@ -15,7 +17,8 @@ import java.util.Map;
 public record RecoveryReport(Map<String, Long> recovered, List<String> losses, List<String> notes, long bytesLost,
         boolean headerFound) {
     public RecoveryReport {
-        recovered = Map.copyOf(recovered);
+        // Sorted by type name, so that iteration order is the same on every run.
+        recovered = Collections.unmodifiableMap(new TreeMap<>(recovered));
         losses = List.copyOf(losses);
         notes = List.copyOf(notes);
     }

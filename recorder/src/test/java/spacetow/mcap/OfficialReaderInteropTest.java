@@ -28,8 +28,9 @@ import org.junit.jupiter.api.io.TempDir;
 /**
  * Files from our writer (zstd, lz4 and no compression; chunked and unchunked) read by the official
  * Python reader, mcap 1.6.0, with CRC validation on, must give back exactly the schemas, channels,
- * messages, attachments and metadata written, and pass our doctor. Without python3 and mcap 1.6.0
- * the test is skipped, except in CI (CI=true), where it fails: CI installs them.
+ * messages, attachments and metadata written, and pass our doctor; and files from the official
+ * Python writer must read back the same way with our readers. Without python3 and mcap 1.6.0 the
+ * tests are skipped, except in CI (CI=true), where they fail: CI installs them.
  */
 class OfficialReaderInteropTest {
     private static final String REQUIRED_VERSION = "1.6.0";
@@ -74,6 +75,86 @@ class OfficialReaderInteropTest {
             }
             assertEquals(MESSAGES, actual.get("statistics").get(0).asLong(), path);
         }
+    }
+
+    @Test
+    void ourReadersReadTheOfficialWritersFiles() throws IOException, InterruptedException {
+        requireOfficialReader();
+        Path description = dir.resolve("description.json");
+        JSON.writeValue(description.toFile(), description());
+        Path script = copyScript("official_writer.py");
+        Path stderr = dir.resolve("writer.err");
+        Process process = new ProcessBuilder("python3", script.toString(), description.toString(), dir.toString())
+                .redirectError(stderr.toFile()).redirectOutput(ProcessBuilder.Redirect.DISCARD).start();
+        assertTrue(process.waitFor(120, TimeUnit.SECONDS), "official writer did not finish within 120 s");
+        assertEquals(0, process.exitValue(), "official writer failed: " + Files.readString(stderr));
+        List<Message> expected = SampleFiles.messages(MESSAGES);
+        for (String name : List.of("py-zstd", "py-lz4", "py-none", "py-unchunked")) {
+            Path file = dir.resolve(name + ".mcap");
+            try (InputStream in = Files.newInputStream(file)) {
+                List<Message> streamed = new ArrayList<>();
+                McapStreamReader reader = new McapStreamReader(in);
+                for (McapRecord r = reader.next(); r != null; r = reader.next()) {
+                    if (r instanceof Message m) {
+                        streamed.add(m);
+                    }
+                }
+                assertEquals(expected, streamed, name + " streamed");
+            }
+            try (McapIndexedReader reader = McapIndexedReader.open(file)) {
+                assertEquals(new Header("spacetow-test", "spacetow-mcap"), reader.header(), name);
+                assertEquals(List.of(SampleFiles.POSE, SampleFiles.EVENT), List.copyOf(reader.summary().schemas().values()));
+                assertEquals(List.of(SampleFiles.STATE, SampleFiles.EVENTS, SampleFiles.RAW),
+                        List.copyOf(reader.summary().channels().values()), name);
+                List<Message> indexed = new ArrayList<>();
+                for (MessageView view : reader.readMessages(MessageQuery.all())) {
+                    indexed.add(view.message());
+                }
+                assertEquals(expected, indexed, name + " indexed");
+                assertEquals("half way", new String(reader.readAttachment(reader.summary().attachmentIndexes().get(0)).data(),
+                        StandardCharsets.UTF_8), name);
+            }
+            try (SeekableByteChannel channel = Files.newByteChannel(file)) {
+                assertEquals(List.of(), McapDoctor.check(channel).problems(), name);
+            }
+        }
+    }
+
+    /** The sample recording as the official writer's input (ids are assigned by it in this order). */
+    private static JsonNode description() {
+        HexFormat hex = HexFormat.of();
+        ObjectNode root = JSON.createObjectNode();
+        root.putArray("header").add("spacetow-test").add("spacetow-mcap");
+        ArrayNode schemas = root.putArray("schemas");
+        for (Schema s : List.of(SampleFiles.POSE, SampleFiles.EVENT)) {
+            schemas.addArray().add(s.name()).add(s.encoding()).add(hex.formatHex(s.data()));
+        }
+        ArrayNode channels = root.putArray("channels");
+        for (Channel c : List.of(SampleFiles.STATE, SampleFiles.EVENTS, SampleFiles.RAW)) {
+            ObjectNode metadata = JSON.createObjectNode();
+            new TreeMap<>(c.metadata()).forEach(metadata::put);
+            channels.addArray().add(c.topic()).add(c.messageEncoding()).add(c.schemaId()).add(metadata);
+        }
+        ArrayNode messages = root.putArray("messages");
+        for (Message m : SampleFiles.messages(MESSAGES)) {
+            messages.addArray().add(m.channelId()).add(m.sequence()).add(m.logTime()).add(m.publishTime())
+                    .add(hex.formatHex(m.data()));
+        }
+        root.putArray("attachment").add(5).add(6).add("notes.txt").add("text/plain")
+                .add(hex.formatHex("half way".getBytes(StandardCharsets.UTF_8)));
+        ObjectNode run = JSON.createObjectNode();
+        run.put("level", "1");
+        run.put("seed", "42");
+        root.putArray("metadata").add("run").add(run);
+        return root;
+    }
+
+    private Path copyScript(String name) throws IOException {
+        Path script = dir.resolve(name);
+        try (InputStream in = OfficialReaderInteropTest.class.getResourceAsStream(name)) {
+            Files.copy(in, script);
+        }
+        return script;
     }
 
     /** Equality with a short message: the first differing element, not both whole documents. */
@@ -152,10 +233,7 @@ class OfficialReaderInteropTest {
     }
 
     private JsonNode runPython(List<String> files) throws IOException, InterruptedException {
-        Path script = dir.resolve("official_reader.py");
-        try (InputStream in = OfficialReaderInteropTest.class.getResourceAsStream("official_reader.py")) {
-            Files.copy(in, script);
-        }
+        Path script = copyScript("official_reader.py");
         List<String> command = new ArrayList<>(List.of("python3", script.toString()));
         command.addAll(files);
         Path stderr = dir.resolve("python.err");
