@@ -117,6 +117,12 @@ final class ByteSource {
         }
         long length = u32(field);
         need(length, field);
+        if (isAscii(position, (int) length)) {
+            // Fast path for the common case; ASCII is valid UTF-8 byte for byte.
+            String value = new String(buffer, position, (int) length, StandardCharsets.US_ASCII);
+            position += (int) length;
+            return value;
+        }
         try {
             String value = StandardCharsets.UTF_8.newDecoder()
                     .onMalformedInput(CodingErrorAction.REPORT)
@@ -129,6 +135,15 @@ final class ByteSource {
             throw new McapFormatException(where("invalid text in field " + field), recordOffset, recordType,
                     "UTF-8", "malformed bytes");
         }
+    }
+
+    private boolean isAscii(int from, int length) {
+        for (int i = from; i < from + length; i++) {
+            if (buffer[i] < 0) {
+                return false;
+            }
+        }
+        return true;
     }
 
     McapFormatException error(String problem, String expected, String actual) {

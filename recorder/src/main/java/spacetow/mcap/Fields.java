@@ -3,7 +3,6 @@ package spacetow.mcap;
 import java.util.Collections;
 import java.util.LinkedHashMap;
 import java.util.Map;
-import java.util.Objects;
 
 /** Range checks and defensive copies shared by the record constructors. */
 final class Fields {
@@ -25,16 +24,23 @@ final class Fields {
     }
 
     static String text(String name, String value) {
-        return Objects.requireNonNull(value, name + " must not be null");
+        return notNull(name, value);
     }
 
     static byte[] bytes(String name, byte[] value) {
-        return Objects.requireNonNull(value, name + " must not be null");
+        return notNull(name, value);
     }
 
     /** An unmodifiable copy that keeps the given iteration order. */
     static <K, V> Map<K, V> map(String name, Map<K, V> value) {
-        Objects.requireNonNull(value, name + " must not be null");
-        return Collections.unmodifiableMap(new LinkedHashMap<>(value));
+        return Collections.unmodifiableMap(new LinkedHashMap<>(notNull(name, value)));
+    }
+
+    /** The message is built only on failure: these checks run for every record decoded. */
+    private static <T> T notNull(String name, T value) {
+        if (value == null) {
+            throw new NullPointerException(name + " must not be null");
+        }
+        return value;
     }
 }

@@ -1,5 +1,6 @@
 package spacetow.mcap;
 
+import java.io.BufferedInputStream;
 import java.io.Closeable;
 import java.io.IOException;
 import java.nio.channels.Channels;
@@ -201,8 +202,9 @@ public final class McapIndexedReader implements Closeable {
     private static void scanDataSection(SeekableSource source, SummaryBuilder builder, List<IndexedMessage> loose)
             throws IOException {
         source.channel().position(0);
-        McapStreamReader reader = new McapStreamReader(Channels.newInputStream(source.channel()),
-                new ReadOptions(true, false));
+        // Buffered: the scan reads many small record prefixes, each of which would otherwise be a read call.
+        McapStreamReader reader = new McapStreamReader(
+                new BufferedInputStream(Channels.newInputStream(source.channel()), 1 << 16), new ReadOptions(true, false));
         List<ChunkIndex> scanned = new ArrayList<>();
         List<AttachmentIndex> attachments = new ArrayList<>();
         List<MetadataIndex> metadata = new ArrayList<>();
