@@ -1,0 +1,83 @@
+package crappy.simulation;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import crappy.world.StateHash;
+import java.io.File;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.TimeUnit;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.Arguments;
+import org.junit.jupiter.params.provider.MethodSource;
+
+/**
+ * The contact scene of {@link ContactHashRunner} gives the same hash at every update in this JVM
+ * and in child JVMs run interpreter-only, C1-only and C2-only (and on every JDK listed in
+ * {@code crappy.test.extraJavaHomes}), and its final hash is pinned.
+ */
+class ContactDeterminismTest {
+    private static final int UPDATES = 100;
+    /** Update 100 of the contact scene; changes only when contact behaviour is changed on purpose. */
+    private static final String PINNED = "7f892ec36ce47177";
+
+    static Stream<Arguments> jvms() {
+        List<String> homes = new ArrayList<>();
+        homes.add(System.getProperty("java.home"));
+        for (String home : System.getProperty("crappy.test.extraJavaHomes", "").split(File.pathSeparator)) {
+            if (!home.isBlank() && Files.isExecutable(Path.of(home, "bin", "java"))) {
+                homes.add(home);
+            }
+        }
+        List<Arguments> out = new ArrayList<>();
+        for (String home : homes) {
+            for (String flag : new String[] {"-Xint", "-XX:TieredStopAtLevel=1", "-XX:-TieredCompilation"}) {
+                out.add(Arguments.of(home, flag));
+            }
+        }
+        return out.stream();
+    }
+
+    @Test
+    void pinnedHash() {
+        long[] h = ContactHashRunner.hashes(UPDATES);
+        String actual = StateHash.hex(h[UPDATES - 1]);
+        System.out.println("contact scene hash at update " + UPDATES + ": " + actual);
+        assertEquals(PINNED, actual, "contact scene hash changed; if the change is intended, pin " + actual);
+    }
+
+    @ParameterizedTest(name = "{1} on {0}")
+    @MethodSource("jvms")
+    void childJvmGivesTheSameHashes(String javaHome, String flag) throws Exception {
+        long[] h = ContactHashRunner.hashes(UPDATES);
+        Path out = Files.createTempFile("crappy-contact-hashes", ".txt");
+        try {
+            ProcessBuilder pb = new ProcessBuilder(Path.of(javaHome, "bin", "java").toString(), flag, "-cp",
+                    System.getProperty("java.class.path"), ContactHashRunner.class.getName(),
+                    Integer.toString(UPDATES));
+            pb.redirectErrorStream(true);
+            pb.redirectOutput(out.toFile());
+            Process p = pb.start();
+            boolean finished = p.waitFor(180, TimeUnit.SECONDS);
+            if (!finished) {
+                p.destroyForcibly();
+            }
+            assertTrue(finished, "child JVM " + flag + " did not finish in 180 s");
+            List<String> lines = Files.readAllLines(out, StandardCharsets.UTF_8);
+            assertEquals(0, p.exitValue(), "child JVM " + flag + " failed: " + String.join("\n", lines));
+            assertEquals(UPDATES, lines.size(), "lines from the child JVM");
+            for (int i = 0; i < UPDATES; i++) {
+                assertEquals((i + 1) + " " + StateHash.hex(h[i]), lines.get(i),
+                        "first divergence under " + flag + " on " + javaHome);
+            }
+        } finally {
+            Files.deleteIfExists(out);
+        }
+    }
+}
