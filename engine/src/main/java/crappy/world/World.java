@@ -149,6 +149,28 @@ public final class World {
         return dynamics.bodies();
     }
 
+    /**
+     * The body with {@code id} that is in the world now (binary search: bodies are in id order).
+     * A stale id (never added, or removed) is rejected with a message naming it.
+     */
+    public Body body(int id) {
+        List<Body> bodies = dynamics.bodies();
+        int lo = 0;
+        int hi = bodies.size() - 1;
+        while (lo <= hi) {
+            int mid = (lo + hi) >>> 1;
+            int midId = bodies.get(mid).id();
+            if (midId < id) {
+                lo = mid + 1;
+            } else if (midId > id) {
+                hi = mid - 1;
+            } else {
+                return bodies.get(mid);
+            }
+        }
+        throw new IllegalArgumentException("no body with id " + id + " is in the world after update " + updateCount);
+    }
+
     /** Connectors in the world, in id order: live and read-only; for the simulation thread. */
     public List<Connector> connectors() {
         return dynamics.connectors();

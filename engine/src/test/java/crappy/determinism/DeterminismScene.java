@@ -97,12 +97,7 @@ final class DeterminismScene {
     }
 
     static Body byId(World world, int id) {
-        for (Body b : world.bodies()) {
-            if (b.id() == id) {
-                return b;
-            }
-        }
-        throw new IllegalStateException("no body " + id + " in the scene at update " + world.updateCount());
+        return world.body(id);
     }
 
     /** Builds the scene, runs {@code updates} updates and returns the state hash after each. */

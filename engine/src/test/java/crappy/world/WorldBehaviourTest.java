@@ -236,6 +236,20 @@ class WorldBehaviourTest {
     }
 
     @Test
+    void bodiesAreFoundByIdAndStaleIdsAreRejected() {
+        World world = new World();
+        Body a = world.addBody(BodyDef.dynamic(DISC));
+        Body b = world.addBody(BodyDef.dynamic(DISC).withPosition(3, 0));
+        world.update();
+        assertSame(b, world.body(1));
+        world.removeBody(a);
+        world.update();
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> world.body(0));
+        assertEquals("no body with id 0 is in the world after update 2", e.getMessage());
+        assertThrows(IllegalArgumentException.class, () -> world.body(99));
+    }
+
+    @Test
     void staticBodiesMayHaveMasslessShapes() {
         World world = new World();
         Body wall = world.addBody(BodyDef.staticBody(new LineShape(new Vec2(-1, 0), new Vec2(1, 0))));
