@@ -103,17 +103,12 @@ public final class Body {
         MassProperties mp = shape.massProperties(def.density());
         this.localCx = mp.centroid().x();
         this.localCy = mp.centroid().y();
-        if (def.type() == BodyType.STATIC) {
-            this.mass = mp.mass();
-            this.inertia = mp.inertiaAboutCentroid();
-            this.inverseMass = 0.0;
-            this.inverseInertia = 0.0;
-        } else {
-            this.mass = mp.mass();
-            this.inertia = mp.inertiaAboutCentroid();
-            this.inverseMass = 1.0 / mass;
-            this.inverseInertia = 1.0 / inertia;
-        }
+        this.mass = mp.mass();
+        this.inertia = mp.inertiaAboutCentroid();
+        // A static body's shape may be massless (edges, lines); it never divides by its mass.
+        boolean moves = def.type() != BodyType.STATIC;
+        this.inverseMass = moves ? 1.0 / mass : 0.0;
+        this.inverseInertia = moves ? 1.0 / inertia : 0.0;
         this.positionFrozen = def.positionFrozen();
         this.rotationFrozen = def.rotationFrozen();
         this.intangible = def.intangible();
