@@ -87,4 +87,30 @@ class FreeFallTest {
         assertEquals(expected, ball.positionY(), 1e-9);
         assertEquals(-G * t, ball.velocityY(), 1e-9);
     }
+
+    /**
+     * The rotational twin of free fall: a constant programmer torque τ (re-applied before every
+     * update, since a force lasts one update) gives θ = ½·(τ/I)·t² and ω = (τ/I)·t. Semi-implicit
+     * Euler lags by (τ/I)·t·h/2 exactly; Heun and RK4 are exact for constant acceleration.
+     */
+    @ParameterizedTest
+    @EnumSource(Integrator.class)
+    void constantTorqueSpinsUpAsTheClosedFormPredicts(Integrator integrator) {
+        double h = 0.01;
+        World world = new World(Scenes.coarse(integrator, h, 0.0, 0.0));
+        Body wheel = world.addBody(BodyDef.dynamic(crappy.geometry.PolygonShape.box(0.5, 0.2)));
+        double torque = 3.0;
+        int updates = 100;
+        for (int i = 0; i < updates; i++) {
+            wheel.applyTorque(torque);
+            world.update();
+        }
+        double alpha = torque / wheel.inertia();
+        double t = updates * h;
+        double lag = integrator == Integrator.SEMI_IMPLICIT_EULER ? alpha * t * h / 2 : 0.0;
+        assertEquals(0.5 * alpha * t * t + lag, wheel.angle(), 1e-9 * alpha);
+        assertEquals(alpha * t, wheel.angularVelocity(), 1e-9 * alpha);
+        assertEquals(0.0, wheel.centerOfMassX(), 0.0, "a pure torque does not move the centre of mass");
+        assertEquals(0.0, wheel.centerOfMassY(), 0.0);
+    }
 }
