@@ -33,6 +33,18 @@
     </dependency>
   </dependencies>
   <build>
+    <resources>
+      <resource>
+        <directory>src/main/resources</directory>
+        <excludes><exclude>spacetow/trace/version.properties</exclude></excludes>
+      </resource>
+      <resource>
+        <!-- Only the version file is filtered: the schemas must stay byte for byte as published. -->
+        <directory>src/main/resources</directory>
+        <filtering>true</filtering>
+        <includes><include>spacetow/trace/version.properties</include></includes>
+      </resource>
+    </resources>
     <plugins>
       <plugin>
         <!-- One runnable jar for the ./spacetow launcher. -->

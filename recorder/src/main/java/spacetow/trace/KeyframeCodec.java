@@ -1,0 +1,164 @@
+package spacetow.trace;
+
+import com.fasterxml.jackson.core.JsonGenerator;
+import com.fasterxml.jackson.databind.JsonNode;
+import crappy.dynamics.Body;
+import crappy.dynamics.BodyState;
+import crappy.dynamics.Connector;
+import crappy.dynamics.ConnectorState;
+import crappy.dynamics.DynamicsState;
+import crappy.dynamics.WarmStartState;
+import crappy.world.WorldState;
+import java.io.IOException;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.function.IntFunction;
+
+/**
+ * A full engine state ({@link WorldState}) as the {@code world} object of a {@code /keyframes}
+ * message, and back. Every double is written as raw bits only ({@code ...Bits} fields), since a
+ * keyframe is for machines. What cannot be written (user data, callbacks, shapes, connector
+ * definitions) is taken from the objects of the world being restored, which the simulation
+ * rebuilt from the same level.
+ */
+final class KeyframeCodec {
+    private KeyframeCodec() {
+    }
+
+    /** Writes {@code state} as one JSON object. */
+    static void write(JsonGenerator g, WorldState state) throws IOException {
+        g.writeStartObject();
+        g.writeNumberField("updateCount", state.updateCount());
+        bits(g, "timeBase", state.timeBase());
+        g.writeNumberField("timeBaseCount", state.timeBaseCount());
+        bits(g, "timeDeltaT", state.timeDeltaT());
+        g.writeStringField("stateHash", DoubleBits.hex64(state.stateHash()));
+        g.writeFieldName("config");
+        ConfigJson.write(g, state.config());
+        DynamicsState dynamics = state.dynamics();
+        g.writeNumberField("nextBodyId", dynamics.nextBodyId());
+        g.writeNumberField("nextConnectorId", dynamics.nextConnectorId());
+        g.writeArrayFieldStart("bodies");
+        for (BodyState b : dynamics.bodies()) {
+            writeBody(g, b);
+        }
+        g.writeEndArray();
+        g.writeArrayFieldStart("connectors");
+        for (ConnectorState c : dynamics.connectors()) {
+            g.writeStartObject();
+            g.writeNumberField("id", c.connector().id());
+            g.writeNumberField("bodyA", c.connector().bodyA().id());
+            g.writeNumberField("bodyB", c.connector().bodyB().id());
+            bits(g, "length", c.length());
+            bits(g, "tension", c.tension());
+            g.writeEndObject();
+        }
+        g.writeEndArray();
+        g.writeArrayFieldStart("contacts");
+        for (WarmStartState.Point p : state.contacts().points()) {
+            writeContact(g, p);
+        }
+        g.writeEndArray();
+        g.writeEndObject();
+    }
+
+    private static void writeBody(JsonGenerator g, BodyState b) throws IOException {
+        g.writeStartObject();
+        g.writeNumberField("id", b.body().id());
+        bits(g, "centerX", b.centerX());
+        bits(g, "centerY", b.centerY());
+        bits(g, "angle", b.angle());
+        bits(g, "vx", b.vx());
+        bits(g, "vy", b.vy());
+        bits(g, "angularVelocity", b.w());
+        bits(g, "pendingForceX", b.pendingForceX());
+        bits(g, "pendingForceY", b.pendingForceY());
+        bits(g, "pendingTorque", b.pendingTorque());
+        g.writeBooleanField("positionFrozen", b.positionFrozen());
+        g.writeBooleanField("rotationFrozen", b.rotationFrozen());
+        g.writeBooleanField("intangible", b.intangible());
+        g.writeNumberField("tags", b.tags());
+        g.writeNumberField("canCollideWith", b.canCollideWith());
+        g.writeEndObject();
+    }
+
+    private static void writeContact(JsonGenerator g, WarmStartState.Point p) throws IOException {
+        g.writeStartObject();
+        g.writeStringField("pairKey", DoubleBits.hex64(p.pairKey()));
+        g.writeNumberField("featureId", p.featureId());
+        bits(g, "normalImpulse", p.normalImpulse());
+        bits(g, "tangentImpulse", p.tangentImpulse());
+        g.writeBooleanField("anchored", p.anchored());
+        bits(g, "anchorAx", p.anchorAx());
+        bits(g, "anchorAy", p.anchorAy());
+        bits(g, "anchorBx", p.anchorBx());
+        bits(g, "anchorBy", p.anchorBy());
+        g.writeEndObject();
+    }
+
+    private static void bits(JsonGenerator g, String name, double value) throws IOException {
+        g.writeStringField(name + "Bits", DoubleBits.hex(value));
+    }
+
+    /**
+     * The {@link WorldState} a {@code world} object describes, built on the restoring world's own
+     * objects: {@code bodies} and {@code connectors} give the object for an id (or null when the
+     * restoring simulation has none, which is a format error).
+     */
+    static WorldState read(JsonNode world, IntFunction<Body> bodies, IntFunction<Connector> connectors, String where) {
+        List<BodyState> bodyStates = new ArrayList<>();
+        for (JsonNode b : array(world, "bodies", where)) {
+            bodyStates.add(readBody(b, bodies, where + ".bodies[" + bodyStates.size() + "]"));
+        }
+        List<ConnectorState> connectorStates = new ArrayList<>();
+        for (JsonNode c : array(world, "connectors", where)) {
+            String at = where + ".connectors[" + connectorStates.size() + "]";
+            int id = (int) TraceJson.integer(c, "id", at);
+            Connector connector = connectors.apply(id);
+            if (connector == null) {
+                throw new TraceFormatException(at + ".id " + id + " names no connector of the rebuilt simulation");
+            }
+            connectorStates.add(new ConnectorState(connector, TraceJson.exact(c, "length", at),
+                    TraceJson.exact(c, "tension", at)));
+        }
+        List<WarmStartState.Point> points = new ArrayList<>();
+        for (JsonNode p : array(world, "contacts", where)) {
+            String at = where + ".contacts[" + points.size() + "]";
+            points.add(new WarmStartState.Point(DoubleBits.parse64(TraceJson.text(p, "pairKey", at), at + ".pairKey"),
+                    (int) TraceJson.integer(p, "featureId", at), TraceJson.exact(p, "normalImpulse", at),
+                    TraceJson.exact(p, "tangentImpulse", at), p.path("anchored").asBoolean(),
+                    TraceJson.exact(p, "anchorAx", at), TraceJson.exact(p, "anchorAy", at),
+                    TraceJson.exact(p, "anchorBx", at), TraceJson.exact(p, "anchorBy", at)));
+        }
+        DynamicsState dynamics = new DynamicsState(bodyStates, connectorStates,
+                (int) TraceJson.integer(world, "nextBodyId", where), (int) TraceJson.integer(world, "nextConnectorId", where));
+        return new WorldState(dynamics, WarmStartState.of(points), TraceJson.integer(world, "updateCount", where),
+                TraceJson.exact(world, "timeBase", where), TraceJson.integer(world, "timeBaseCount", where),
+                TraceJson.exact(world, "timeDeltaT", where),
+                DoubleBits.parse64(TraceJson.text(world, "stateHash", where), where + ".stateHash"),
+                ConfigJson.read(TraceJson.child(world, "config", where), where + ".config"));
+    }
+
+    private static BodyState readBody(JsonNode b, IntFunction<Body> bodies, String at) {
+        int id = (int) TraceJson.integer(b, "id", at);
+        Body body = bodies.apply(id);
+        if (body == null) {
+            throw new TraceFormatException(at + ".id " + id + " names no body of the rebuilt simulation");
+        }
+        return new BodyState(body, TraceJson.exact(b, "centerX", at), TraceJson.exact(b, "centerY", at),
+                TraceJson.exact(b, "angle", at), TraceJson.exact(b, "vx", at), TraceJson.exact(b, "vy", at),
+                TraceJson.exact(b, "angularVelocity", at), TraceJson.exact(b, "pendingForceX", at),
+                TraceJson.exact(b, "pendingForceY", at), TraceJson.exact(b, "pendingTorque", at),
+                b.path("positionFrozen").asBoolean(), b.path("rotationFrozen").asBoolean(),
+                b.path("intangible").asBoolean(), (int) TraceJson.integer(b, "tags", at),
+                (int) TraceJson.integer(b, "canCollideWith", at), body.userData(), body.callbacks());
+    }
+
+    private static JsonNode array(JsonNode node, String name, String where) {
+        JsonNode value = TraceJson.child(node, name, where);
+        if (!value.isArray()) {
+            throw new TraceFormatException(where + "." + name + " must be an array but was " + value.getNodeType());
+        }
+        return value;
+    }
+}

@@ -1,0 +1,77 @@
+package spacetow.trace;
+
+import java.io.IOException;
+import java.io.OutputStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.util.List;
+import spacetow.input.InputFrame;
+
+/**
+ * Runs a simulation and records it: per update, the input frame, the events, the state (every
+ * {@code stateEvery} updates and always the last), a keyframe every {@code keyframeEvery}. Only
+ * reads the simulation (snapshot, hash, captured state), so states are bit-identical with and
+ * without recording.
+ */
+public final class Recorder {
+    private Recorder() {
+    }
+
+    /** What a recording produced. */
+    public record Result(long updates, long finalHash, Path file) {
+    }
+
+    /**
+     * Records {@code run} for {@code updates} updates into {@code out}, atomically: the trace is
+     * written to {@code out + ".partial"} and renamed when complete, so {@code out} is never half
+     * written (after a kill, the .partial file holds every flushed chunk and can be recovered).
+     * Game runs take their frames from {@code frames}; scene runs ignore them.
+     */
+    public static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options, Path out)
+            throws IOException {
+        Path partial = out.resolveSibling(out.getFileName() + ".partial");
+        long hash;
+        try (OutputStream stream = Files.newOutputStream(partial)) {
+            hash = record(Simulations.build(run), run, frames, updates, options, stream);
+        } catch (IOException | RuntimeException e) {
+            Files.deleteIfExists(partial);
+            throw e;
+        }
+        Files.move(partial, out, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+        return new Result(updates, hash, out);
+    }
+
+    /** Drives {@code simulation} and writes the trace to {@code out}; returns the final state hash. */
+    static long record(Simulation simulation, RunInfo run, List<InputFrame> frames, long updates,
+            RecordingOptions options, OutputStream out) throws IOException {
+        if (updates < 1) {
+            throw new IllegalArgumentException("a recording needs at least 1 update but was asked for " + updates);
+        }
+        boolean game = run.kind().equals("game");
+        try (TraceWriter writer = new TraceWriter(out, options, run)) {
+            for (long k = 1; k <= updates; k++) {
+                InputFrame frame = game && k - 1 < frames.size() ? frames.get((int) (k - 1)) : InputFrame.NONE;
+                List<? extends Record> events = simulation.step(frame);
+                if (k == 1) {
+                    writer.writeScene(run, simulation.snapshot(), simulation);
+                }
+                if (game) {
+                    writer.writeInput(k, frame);
+                }
+                for (Record event : events) {
+                    writer.writeEvent(k, event);
+                }
+                if (k % options.stateEvery() == 0 || k == updates) {
+                    writer.writeState(k, simulation.snapshot(), simulation.stateHash(), simulation);
+                }
+                if (options.keyframeEvery() > 0 && k % options.keyframeEvery() == 0) {
+                    writer.writeKeyframe(k, simulation.captureWorld());
+                }
+                writer.endUpdate(k);
+            }
+            writer.finish();
+        }
+        return simulation.stateHash();
+    }
+}

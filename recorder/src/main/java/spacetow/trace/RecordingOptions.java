@@ -1,0 +1,63 @@
+package spacetow.trace;
+
+import spacetow.mcap.Compression;
+
+/**
+ * How a run is recorded.
+ *
+ * @param stateEvery a {@code /state} message every this many updates (1 = every update); the last
+ *     update is always recorded
+ * @param keyframeEvery a {@code /keyframes} message every this many updates; 0 = none
+ * @param foxglove also write {@code /foxglove/scene} and {@code /foxglove/log}
+ * @param chunkBytes a chunk is written and flushed to the file once this many bytes of records
+ *     are waiting
+ * @param flushSeconds ... or once this much simulated time has passed since the last flush, so a
+ *     killed recorder loses at most the last chunk
+ * @param compression chunk compression
+ */
+public record RecordingOptions(int stateEvery, int keyframeEvery, boolean foxglove, long chunkBytes,
+        double flushSeconds, Compression compression) {
+    public static final long DEFAULT_CHUNK_BYTES = 256 * 1024;
+    public static final double DEFAULT_FLUSH_SECONDS = 10.0;
+
+    public RecordingOptions {
+        if (stateEvery < 1) {
+            throw new IllegalArgumentException("state interval must be >= 1 update but was " + stateEvery);
+        }
+        if (keyframeEvery < 0) {
+            throw new IllegalArgumentException("keyframe interval must be >= 0 updates (0 = none) but was " + keyframeEvery);
+        }
+        if (chunkBytes < 1024 || chunkBytes > (1L << 30)) {
+            throw new IllegalArgumentException("chunk size must be from 1024 to 1073741824 bytes but was " + chunkBytes);
+        }
+        if (!(flushSeconds > 0.0) || !Double.isFinite(flushSeconds)) {
+            throw new IllegalArgumentException("flush interval must be > 0 simulated seconds but was " + flushSeconds);
+        }
+    }
+
+    /** Every update, keyframes every 500, no Foxglove channels, 256 KiB chunks or 10 s, zstd. */
+    public static RecordingOptions defaults() {
+        return new RecordingOptions(1, TraceFormat.DEFAULT_KEYFRAME_EVERY, false, DEFAULT_CHUNK_BYTES,
+                DEFAULT_FLUSH_SECONDS, Compression.ZSTD);
+    }
+
+    public RecordingOptions withStateEvery(int n) {
+        return new RecordingOptions(n, keyframeEvery, foxglove, chunkBytes, flushSeconds, compression);
+    }
+
+    public RecordingOptions withKeyframeEvery(int n) {
+        return new RecordingOptions(stateEvery, n, foxglove, chunkBytes, flushSeconds, compression);
+    }
+
+    public RecordingOptions withFoxglove(boolean on) {
+        return new RecordingOptions(stateEvery, keyframeEvery, on, chunkBytes, flushSeconds, compression);
+    }
+
+    public RecordingOptions withFlush(long bytes, double seconds) {
+        return new RecordingOptions(stateEvery, keyframeEvery, foxglove, bytes, seconds, compression);
+    }
+
+    public RecordingOptions withCompression(Compression value) {
+        return new RecordingOptions(stateEvery, keyframeEvery, foxglove, chunkBytes, flushSeconds, value);
+    }
+}

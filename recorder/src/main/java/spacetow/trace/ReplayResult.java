@@ -1,0 +1,18 @@
+package spacetow.trace;
+
+/**
+ * The outcome of a replay.
+ *
+ * @param firstCompared the first update compared (1, or the --from update)
+ * @param lastUpdate the last update simulated
+ * @param resumedFrom the keyframe update the replay started from (0 = from the start)
+ * @param statesCompared recorded states compared
+ * @param divergence the first difference, or null when the re-simulation matched the trace
+ * @param hashes the re-simulation's state hash after update k at index k (0 where not simulated)
+ */
+public record ReplayResult(long firstCompared, long lastUpdate, long resumedFrom, long statesCompared,
+        Divergence divergence, long[] hashes) {
+    public boolean matches() {
+        return divergence == null;
+    }
+}

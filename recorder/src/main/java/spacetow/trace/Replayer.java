@@ -1,0 +1,157 @@
+package spacetow.trace;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import crappy.dynamics.BodyType;
+import crappy.world.BodySnapshot;
+import crappy.world.WorldSnapshot;
+import java.nio.charset.StandardCharsets;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.function.UnaryOperator;
+import spacetow.input.InputFrame;
+import spacetow.level.LevelDef;
+import spacetow.level.SceneDef;
+
+/**
+ * Re-simulates a trace from its own level, configuration, seed and inputs and compares every
+ * recorded update: the state hash first, and on a mismatch each body field by its bits; then the
+ * update's events, and every keyframe against the re-simulation's full state. Stops at the first
+ * difference.
+ *
+ * <p>{@code from}: comparison starts at that update. The simulation resumes at the nearest
+ * keyframe at or before it when it can be restored (plain scenes); a game session, whose own
+ * state keyframes do not hold, is re-simulated from the start up to it, which is checked against
+ * the keyframe on the way.
+ */
+public final class Replayer {
+    private final Trace trace;
+    private final UnaryOperator<SceneDef> sceneHook;
+    private final UnaryOperator<LevelDef> levelHook;
+    private final TraceJson.Buffer json = new TraceJson.Buffer();
+
+    public Replayer(Trace trace) {
+        this(trace, UnaryOperator.identity(), UnaryOperator.identity());
+    }
+
+    /** A replayer whose level or scene is altered before building (tests: a 1-ulp change to a start value). */
+    Replayer(Trace trace, UnaryOperator<SceneDef> sceneHook, UnaryOperator<LevelDef> levelHook) {
+        this.trace = trace;
+        this.sceneHook = sceneHook;
+        this.levelHook = levelHook;
+    }
+
+    /** The whole trace. */
+    public ReplayResult replay() {
+        return replay(1);
+    }
+
+    /** Compares updates {@code from} .. the last; rejects an update outside the trace. */
+    public ReplayResult replay(long from) {
+        if (from < 1 || from > trace.updates()) {
+            throw new IllegalArgumentException("--from must be an update from 1 to " + trace.updates() + " but was " + from);
+        }
+        Simulation simulation = Simulations.build(trace.run(), sceneHook, levelHook);
+        long[] hashes = new long[(int) trace.updates() + 1];
+        long start = 0;
+        Map.Entry<Long, JsonNode> keyframe = trace.keyframes().floorEntry(from);
+        if (keyframe != null && simulation.canRestore()) {
+            simulation.restore(TraceJson.child(keyframe.getValue(), "world", "/keyframes message"),
+                    "/keyframes message of update " + keyframe.getKey() + ".world");
+            start = keyframe.getKey();
+            hashes[(int) start] = simulation.stateHash();
+        }
+        long compared = 0;
+        for (long k = start + 1; k <= trace.updates(); k++) {
+            List<? extends Record> events = simulation.step(frame(k));
+            hashes[(int) k] = simulation.stateHash();
+            Divergence divergence = null;
+            if (k >= from) {
+                StateRecord recorded = trace.states().get(k);
+                if (recorded != null) {
+                    compared++;
+                    divergence = compareState(recorded, simulation);
+                }
+                if (divergence == null) {
+                    divergence = compareEvents(k, events);
+                }
+            }
+            if (divergence == null && trace.keyframes().containsKey(k) && (k >= from || !simulation.canRestore())) {
+                divergence = compareKeyframe(k, simulation);
+            }
+            if (divergence != null) {
+                return new ReplayResult(from, k, start, compared, divergence, hashes);
+            }
+        }
+        return new ReplayResult(from, trace.updates(), start, compared, null, hashes);
+    }
+
+    private InputFrame frame(long update) {
+        return update - 1 < trace.inputs().size() ? trace.inputs().get((int) (update - 1)) : InputFrame.NONE;
+    }
+
+    /** Hash first; on a mismatch the bodies present, then each field of each body, by bits. */
+    private static Divergence compareState(StateRecord recorded, Simulation simulation) {
+        long actualHash = simulation.stateHash();
+        if (actualHash == recorded.hash()) {
+            return null;
+        }
+        WorldSnapshot snapshot = simulation.snapshot();
+        List<BodySnapshot> moving = new ArrayList<>();
+        for (BodySnapshot b : snapshot.bodies()) {
+            if (b.type() != BodyType.STATIC) {
+                moving.add(b);
+            }
+        }
+        long update = recorded.update();
+        for (BodyRow row : recorded.bodies()) {
+            BodySnapshot actual = snapshot.body(row.id());
+            if (actual == null || actual.type() == BodyType.STATIC) {
+                return new Divergence(update, row.label(), "body", "present", "absent");
+            }
+            for (BodyField field : BodyField.values()) {
+                double expected = row.value(field);
+                double got = field.of(actual);
+                if (Double.doubleToRawLongBits(expected) != Double.doubleToRawLongBits(got)) {
+                    return new Divergence(update, row.label(), field.key(), DoubleBits.describe(expected),
+                            DoubleBits.describe(got));
+                }
+            }
+        }
+        for (BodySnapshot b : moving) {
+            if (recorded.body(b.id()) == null) {
+                return new Divergence(update, b.id() + " (" + simulation.role(b.id(), b.tags()) + ")", "body", "absent",
+                        "present");
+            }
+        }
+        // Same moving bodies and values: the difference is in what else the hash covers (static bodies, count).
+        return new Divergence(update, "", "hash", DoubleBits.hex64(recorded.hash()), DoubleBits.hex64(actualHash));
+    }
+
+    private Divergence compareEvents(long update, List<? extends Record> events) {
+        List<String> expected = trace.events().getOrDefault(update, List.of());
+        List<String> actual = new ArrayList<>(events.size());
+        for (Record event : events) {
+            actual.add(new String(json.write(g -> EventJson.write(g, update, event)), StandardCharsets.UTF_8));
+        }
+        for (int i = 0; i < Math.max(expected.size(), actual.size()); i++) {
+            String e = i < expected.size() ? expected.get(i) : "no event";
+            String a = i < actual.size() ? actual.get(i) : "no event";
+            if (!e.equals(a)) {
+                return new Divergence(update, "", "event", e, a);
+            }
+        }
+        return null;
+    }
+
+    /** The keyframe's world object against the re-simulation's, compared as their exact (bits-only) JSON. */
+    private Divergence compareKeyframe(long update, Simulation simulation) {
+        JsonNode recorded = TraceJson.child(trace.keyframes().get(update), "world", "/keyframes message");
+        JsonNode actual = TraceJson.parse(json.write(g -> KeyframeCodec.write(g, simulation.captureWorld())),
+                "re-simulated keyframe");
+        if (recorded.equals(actual)) {
+            return null;
+        }
+        return new Divergence(update, "", "keyframe", "the recorded full state", "a different full state");
+    }
+}

@@ -1,0 +1,34 @@
+package spacetow.trace;
+
+import crappy.world.WorldConfig;
+
+/**
+ * Everything a replay rebuilds a run from, as the run metadata and the {@code /scene} message
+ * carry it: the kind of run, the level or scene file (its name and whole text, so a trace stays
+ * replayable after the shipped levels change), the world configuration the updates ran with, the
+ * seed, and where the input came from.
+ *
+ * @param kind "game" (a SpaceTow level) or "scene" (a plain engine scene)
+ * @param sourceFile the level or scene file's name, e.g. "level1.json"
+ * @param sourceText the file's text, byte for byte as read
+ * @param inputSource the input script's name ("none" for scenes)
+ * @param inputSha256 SHA-256 of the input script's text ("" for scenes)
+ */
+public record RunInfo(String kind, String sourceFile, String sourceText, WorldConfig config, long seed,
+        String inputSource, String inputSha256) {
+    public RunInfo {
+        if (!kind.equals("game") && !kind.equals("scene")) {
+            throw new IllegalArgumentException("run kind must be 'game' or 'scene' but was '" + kind + "'");
+        }
+    }
+
+    /** The level or scene id: the file name without directories and ".json". */
+    public String sourceId() {
+        String name = sourceFile.substring(sourceFile.lastIndexOf('/') + 1);
+        return name.endsWith(".json") ? name.substring(0, name.length() - 5) : name;
+    }
+
+    public String sourceSha256() {
+        return Sha256.hex(sourceText);
+    }
+}

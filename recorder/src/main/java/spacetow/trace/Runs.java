@@ -1,0 +1,112 @@
+package spacetow.trace;
+
+import crappy.dynamics.Integrator;
+import crappy.world.WorldConfig;
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.charset.StandardCharsets;
+import java.util.Locale;
+import java.util.Map;
+import spacetow.input.InputScript;
+import spacetow.level.EngineDefs;
+import spacetow.level.LevelCatalog;
+import spacetow.level.LevelDef;
+import spacetow.level.SceneDef;
+import spacetow.level.SceneFiles;
+
+/**
+ * Builds the {@link RunInfo} of a recording: a shipped level with an input script, or a scene
+ * file, each with optional configuration overrides ({@code key=value}: gravityX, gravityY,
+ * deltaT, iterations, substeps, integrator).
+ */
+public final class Runs {
+    private static final String LEVEL_DIRECTORY = "spacetow/levels/";
+
+    private Runs() {
+    }
+
+    /** Shipped level {@code number} (1-based) played from {@code script}. */
+    public static RunInfo level(int number, InputScript script, String scriptText, Map<String, String> overrides,
+            long seed) {
+        LevelCatalog catalog = LevelCatalog.shipped();
+        LevelDef level = catalog.level(number - 1);
+        String file = level.id() + ".json";
+        String text = resource(LEVEL_DIRECTORY + file);
+        WorldConfig config = override(EngineDefs.worldConfig(level.scene().world()), overrides);
+        return new RunInfo("game", file, text, config, seed, script.name(), Sha256.hex(scriptText));
+    }
+
+    /** A plain scene file's text; {@code file} is its name. */
+    public static RunInfo scene(String file, String text, Map<String, String> overrides) {
+        SceneDef scene = SceneFiles.parseScene(file, text);
+        WorldConfig config = override(EngineDefs.worldConfig(scene.world()), overrides);
+        return new RunInfo("scene", file, text, config, 0, "none", "");
+    }
+
+    /** {@code config} with each {@code key=value} of {@code overrides} applied, in key order. */
+    public static WorldConfig override(WorldConfig config, Map<String, String> overrides) {
+        WorldConfig result = config;
+        for (Map.Entry<String, String> entry : new java.util.TreeMap<>(overrides).entrySet()) {
+            result = apply(result, entry.getKey(), entry.getValue());
+        }
+        return result;
+    }
+
+    private static WorldConfig apply(WorldConfig config, String key, String value) {
+        try {
+            return switch (key) {
+                case "gravityX" -> config.withGravity(number(key, value), config.gravity().y());
+                case "gravityY" -> config.withGravity(config.gravity().x(), number(key, value));
+                case "deltaT" -> config.withDeltaT(number(key, value));
+                case "iterations" -> config.withIterations(integer(key, value));
+                case "substeps" -> config.withSubsteps(integer(key, value));
+                case "integrator" -> config.withIntegrator(integrator(value));
+                default -> throw new IllegalArgumentException("config key must be one of gravityX, gravityY, deltaT,"
+                        + " iterations, substeps, integrator but was '" + key + "'");
+            };
+        } catch (IllegalArgumentException e) {
+            throw new IllegalArgumentException("--config " + key + "=" + value + ": " + e.getMessage(), e);
+        }
+    }
+
+    private static double number(String key, String value) {
+        try {
+            return Double.parseDouble(value);
+        } catch (NumberFormatException e) {
+            throw new IllegalArgumentException(key + " must be a number but was '" + value + "'");
+        }
+    }
+
+    private static int integer(String key, String value) {
+        try {
+            return Integer.parseInt(value);
+        } catch (NumberFormatException e) {
+            throw new IllegalArgumentException(key + " must be an integer but was '" + value + "'");
+        }
+    }
+
+    private static Integrator integrator(String value) {
+        for (Integrator integrator : Integrator.values()) {
+            if (integrator.name().equalsIgnoreCase(value) || Simulations.fileName(integrator).equals(value)) {
+                return integrator;
+            }
+        }
+        StringBuilder names = new StringBuilder();
+        for (Integrator integrator : Integrator.values()) {
+            names.append(names.length() == 0 ? "" : ", ").append(Simulations.fileName(integrator));
+        }
+        throw new IllegalArgumentException("integrator must be one of " + names + " but was '"
+                + value.toLowerCase(Locale.ROOT) + "'");
+    }
+
+    private static String resource(String name) {
+        try (InputStream in = Runs.class.getClassLoader().getResourceAsStream(name)) {
+            if (in == null) {
+                throw new IllegalStateException("level resource " + name + " is missing from the class path");
+            }
+            return new String(in.readAllBytes(), StandardCharsets.UTF_8);
+        } catch (IOException e) {
+            throw new java.io.UncheckedIOException("cannot read level resource " + name, e);
+        }
+    }
+}

@@ -1,0 +1,99 @@
+package spacetow.trace;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import crappy.dynamics.Body;
+import crappy.dynamics.Connector;
+import crappy.world.World;
+import crappy.world.WorldConfig;
+import crappy.world.WorldSnapshot;
+import crappy.world.WorldState;
+import java.util.List;
+import spacetow.input.InputFrame;
+import spacetow.level.SceneBuilder;
+import spacetow.level.SceneDef;
+
+/**
+ * A plain engine scene, no game rules: every update is one {@code World.update()}; input frames
+ * are ignored. All bodies and connectors come from the scene file, so a keyframe can be restored
+ * onto a freshly built copy by id.
+ */
+final class SceneSimulation implements Simulation {
+    private final SceneBuilder.BuiltScene built;
+    private final World world;
+
+    SceneSimulation(SceneDef scene, WorldConfig config) {
+        built = SceneBuilder.build(scene);
+        world = built.world();
+        world.setConfig(config);
+    }
+
+    @Override
+    public String kind() {
+        return "scene";
+    }
+
+    @Override
+    public WorldConfig config() {
+        return world.config();
+    }
+
+    @Override
+    public List<? extends Record> step(InputFrame frame) {
+        world.update();
+        return List.of();
+    }
+
+    @Override
+    public WorldSnapshot snapshot() {
+        return world.snapshot();
+    }
+
+    @Override
+    public long stateHash() {
+        return world.stateHash();
+    }
+
+    /** The scene body's name, or "body #id" for an unnamed one. */
+    @Override
+    public String role(int id, int tags) {
+        for (var entry : built.named().entrySet()) {
+            if (entry.getValue().id() == id) {
+                return entry.getKey();
+            }
+        }
+        return "body #" + id;
+    }
+
+    @Override
+    public WorldState captureWorld() {
+        return world.capture();
+    }
+
+    @Override
+    public boolean canRestore() {
+        return true;
+    }
+
+    @Override
+    public void restore(JsonNode state, String where) {
+        world.restore(KeyframeCodec.read(state, this::body, this::connector, where));
+    }
+
+    private Body body(int id) {
+        for (Body b : built.bodies()) {
+            if (b.id() == id) {
+                return b;
+            }
+        }
+        return null;
+    }
+
+    private Connector connector(int id) {
+        for (Connector c : built.connectors()) {
+            if (c.id() == id) {
+                return c;
+            }
+        }
+        return null;
+    }
+}

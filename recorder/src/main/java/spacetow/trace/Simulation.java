@@ -1,0 +1,44 @@
+package spacetow.trace;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import crappy.world.WorldConfig;
+import crappy.world.WorldSnapshot;
+import crappy.world.WorldState;
+import java.util.List;
+import spacetow.input.InputFrame;
+
+/**
+ * What the recorder and the replayer drive: a game session or a plain engine scene, one update per
+ * {@link #step}. Implementations add nothing to the simulation; they only read it.
+ */
+interface Simulation {
+    /** "game" or "scene", as the run metadata names it. */
+    String kind();
+
+    /** The configuration the updates run with. */
+    WorldConfig config();
+
+    /** One update driven by {@code frame}; returns the events it produced (game event records), in order. */
+    List<? extends Record> step(InputFrame frame);
+
+    /** The world at the end of the last update. */
+    WorldSnapshot snapshot();
+
+    /** The state hash after the last update. */
+    long stateHash();
+
+    /** The role of body {@code id} in traces: "ship", "payload", "debris #2", a scene body's name. */
+    String role(int id, int tags);
+
+    /** The full engine state, for keyframes. */
+    WorldState captureWorld();
+
+    /** True when {@link #restore} can put a fresh simulation into a keyframe's state. */
+    boolean canRestore();
+
+    /**
+     * Puts this simulation, freshly built from the same source, into the state of a keyframe's
+     * {@code world} object. Only called when {@link #canRestore()}.
+     */
+    void restore(JsonNode world, String where);
+}

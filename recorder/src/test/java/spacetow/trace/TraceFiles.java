@@ -1,0 +1,66 @@
+package spacetow.trace;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.stream.Stream;
+import spacetow.input.InputScript;
+
+/** Test inputs from the repository: fixture scenes and input scripts. */
+final class TraceFiles {
+    private TraceFiles() {
+    }
+
+    static Path root() {
+        String root = System.getProperty("spacetow.repo.root");
+        return root == null ? Path.of("..").toAbsolutePath().normalize() : Path.of(root);
+    }
+
+    static RunInfo pendulum() {
+        return scene("pendulum.json");
+    }
+
+    static RunInfo scene(String name) {
+        Path file = root().resolve("fixtures/scenes").resolve(name);
+        return Runs.scene(name, read(file), Map.of());
+    }
+
+    static String read(Path file) {
+        try {
+            return Files.readString(file, StandardCharsets.UTF_8);
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    /** The fixture input scripts for level {@code number}: fixtures/inputs/level{number}*.txt, in name order. */
+    static List<Path> scripts(int number) {
+        Path dir = root().resolve("fixtures/inputs");
+        if (!Files.isDirectory(dir)) {
+            return List.of();
+        }
+        try (Stream<Path> files = Files.list(dir)) {
+            List<Path> matching = new ArrayList<>();
+            files.filter(p -> {
+                String n = p.getFileName().toString();
+                return n.startsWith("level" + number) && !Character.isDigit(n.charAt(("level" + number).length()));
+            }).sorted().forEach(matching::add);
+            return matching;
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    static InputScript script(Path file) {
+        try {
+            return InputScript.read(file);
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+}
