@@ -1,0 +1,147 @@
+package spacetow.trace;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import crappy.math.Vec2;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.Random;
+import java.util.function.UnaryOperator;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.DynamicTest;
+import org.junit.jupiter.api.TestFactory;
+import org.junit.jupiter.api.io.TempDir;
+import spacetow.input.InputScript;
+import spacetow.level.LevelDef;
+import spacetow.level.Pose;
+
+/** Every level's fixture scripts (fixtures/inputs/levelN-*.txt) recorded, replayed and checked. */
+class LevelTraceTest {
+    private static final int LEVELS = 3;
+
+    @TempDir
+    Path dir;
+
+    private record Recorded(RunInfo run, InputScript script, Path file, Trace trace) {
+    }
+
+    private Recorded record(int level, Path scriptFile, String name, RecordingOptions options) throws IOException {
+        InputScript script = TraceFiles.script(scriptFile);
+        RunInfo run = Runs.level(level, script, TraceFiles.read(scriptFile), Map.of(), 42);
+        Path out = dir.resolve(name + ".mcap");
+        Recorder.record(run, script.frames(), script.size(), options, out);
+        return new Recorded(run, script, out, TraceReader.read(out));
+    }
+
+    @TestFactory
+    Stream<DynamicTest> everyFixtureScriptReplaysWithZeroDivergences() {
+        List<DynamicTest> tests = new ArrayList<>();
+        for (int level = 1; level <= LEVELS; level++) {
+            List<Path> scripts = TraceFiles.scripts(level);
+            assertFalse(scripts.isEmpty(), "no fixture scripts for level " + level);
+            for (Path script : scripts) {
+                int n = level;
+                String name = script.getFileName().toString();
+                tests.add(DynamicTest.dynamicTest(name, () -> {
+                    Recorded r = record(n, script, name, RecordingOptions.defaults());
+                    assertEquals(r.script().size(), r.trace().updates());
+                    ReplayResult result = new Replayer(r.trace()).replay();
+                    assertNull(result.divergence(), () -> result.divergence().describe());
+                    assertEquals(r.script().size(), result.statesCompared());
+                }));
+            }
+        }
+        return tests.stream();
+    }
+
+    @TestFactory
+    Stream<DynamicTest> recordingTwiceGivesByteIdenticalFilesAndTheSameHashesAsNoRecording() {
+        List<DynamicTest> tests = new ArrayList<>();
+        for (int level = 1; level <= LEVELS; level++) {
+            int n = level;
+            Path script = TraceFiles.scripts(level).get(0);
+            tests.add(DynamicTest.dynamicTest("level " + level + " " + script.getFileName(), () -> {
+                RecordingOptions options = RecordingOptions.defaults().withFoxglove(true);
+                Recorded a = record(n, script, "a", options);
+                Recorded b = record(n, script, "b", options);
+                assertArrayEquals(Files.readAllBytes(a.file()), Files.readAllBytes(b.file()));
+                Simulation plain = Simulations.build(a.run());
+                for (int k = 1; k <= a.script().size(); k++) {
+                    plain.step(a.script().frame(k - 1));
+                    assertEquals(a.trace().states().get((long) k).hash(), plain.stateHash(), "update " + k);
+                }
+            }));
+        }
+        return tests.stream();
+    }
+
+    @TestFactory
+    Stream<DynamicTest> oneUlpInTheShipStartIsReportedAtTheFirstDifferingUpdate() {
+        List<DynamicTest> tests = new ArrayList<>();
+        for (int level = 1; level <= LEVELS; level++) {
+            int n = level;
+            Path script = TraceFiles.scripts(level).get(0);
+            tests.add(DynamicTest.dynamicTest("level " + level, () -> {
+                Recorded r = record(n, script, "ulp", RecordingOptions.defaults());
+                // y, not x: every level starts the ship at x = 0, and 1 ulp of 0 (4.9e-324) is lost
+                // when the engine forms the centre of mass it stores, so it changes nothing at all.
+                UnaryOperator<LevelDef> nudge = l -> new LevelDef(l.id(), l.title(), l.scene(), l.walls(),
+                        new Pose(new Vec2(l.ship().position().x(), Math.nextUp(l.ship().position().y())),
+                                l.ship().angle()),
+                        l.payload(), l.finishStart(), l.finishEnd(), l.background(), l.interludes());
+                ReplayResult result = new Replayer(r.trace(), UnaryOperator.identity(), nudge).replay();
+                Divergence d = result.divergence();
+                assertNotNull(d, "a 1-ulp change went unnoticed");
+                long firstDiffering = firstDifferingHash(r, nudge);
+                assertEquals(firstDiffering, d.update(), d.describe());
+                assertTrue(d.body().endsWith("(ship)"), d.describe());
+                assertEquals("y", d.field(), d.describe());
+            }));
+        }
+        return tests.stream();
+    }
+
+    /** Independently of the replayer: the first update whose hash differs from the trace's. */
+    private static long firstDifferingHash(Recorded r, UnaryOperator<LevelDef> hook) {
+        Simulation s = Simulations.build(r.run(), UnaryOperator.identity(), hook);
+        for (int k = 1; k <= r.script().size(); k++) {
+            s.step(r.script().frame(k - 1));
+            if (s.stateHash() != r.trace().states().get((long) k).hash()) {
+                return k;
+            }
+        }
+        return -1;
+    }
+
+    @TestFactory
+    Stream<DynamicTest> replayFromFiveSeededRandomUpdatesEqualsTheFullReplay() {
+        List<DynamicTest> tests = new ArrayList<>();
+        for (int level = 1; level <= LEVELS; level++) {
+            int n = level;
+            Path script = TraceFiles.scripts(level).get(0);
+            tests.add(DynamicTest.dynamicTest("level " + level, () -> {
+                Recorded r = record(n, script, "from", RecordingOptions.defaults().withKeyframeEvery(200));
+                ReplayResult full = new Replayer(r.trace()).replay();
+                Random random = new Random(1000 + n);
+                for (int i = 0; i < 5; i++) {
+                    long from = 1 + random.nextInt((int) r.trace().updates());
+                    ReplayResult part = new Replayer(r.trace()).replay(from);
+                    assertNull(part.divergence(), () -> part.divergence().describe());
+                    for (long k = from; k <= r.trace().updates(); k++) {
+                        assertEquals(full.hashes()[(int) k], part.hashes()[(int) k], "from " + from + ", update " + k);
+                    }
+                }
+            }));
+        }
+        return tests.stream();
+    }
+}
