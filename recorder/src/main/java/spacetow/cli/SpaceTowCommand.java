@@ -9,7 +9,13 @@ import picocli.CommandLine.Option;
         mixinStandardHelpOptions = true,
         versionProvider = VersionProvider.class,
         description = "Deterministic replay and regression harness for the SpaceTow game and the CRAPPY engine.",
-        subcommands = {})
+        subcommands = {
+                RecordCommand.class,
+                ReplayCommand.class,
+                VerifyCommand.class,
+                InfoCommand.class,
+                SimCommand.class,
+        })
 public final class SpaceTowCommand implements Runnable {
 
     @Option(names = "--verbose", description = "Print stack traces for errors.", scope = picocli.CommandLine.ScopeType.INHERIT)

@@ -1,0 +1,85 @@
+package spacetow.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Map;
+import java.util.TreeMap;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+import spacetow.trace.Trace;
+
+/** {@code spacetow info}: what a trace holds. */
+@Command(name = "info", mixinStandardHelpOptions = true,
+        description = "Show a trace's level, updates, simulated duration, events, configuration and versions.")
+final class InfoCommand implements Callable<Integer> {
+    @Spec
+    CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "FILE", description = "Trace (.mcap).")
+    Path file;
+
+    @Override
+    public Integer call() throws IOException {
+        Trace trace = TraceFiles.read(file);
+        PrintWriter out = spec.commandLine().getOut();
+        Map<String, String> run = trace.runMetadata();
+        line(out, "file", file + " (" + Files.size(file) + " bytes)");
+        line(out, "kind", trace.run().kind());
+        line(out, "level", trace.run().sourceId() + " (" + trace.run().sourceFile() + ", sha256 "
+                + trace.run().sourceSha256() + ")");
+        line(out, "updates", Long.toString(trace.updates()));
+        line(out, "duration", Durations.seconds(trace.updates(), trace.run().config().deltaT()) + " simulated");
+        line(out, "states", trace.states().size() + " (every " + trace.stateEvery() + " updates)");
+        line(out, "keyframes", trace.keyframes().size() + (trace.keyframeEvery() > 0
+                ? " (every " + trace.keyframeEvery() + " updates)" : " (none)"));
+        line(out, "events", trace.eventCount() + eventKinds(trace));
+        line(out, "config", run.get("world_config"));
+        line(out, "seed", run.get("seed"));
+        line(out, "input", trace.run().inputSource() + (trace.run().inputSha256().isEmpty() ? ""
+                : " (sha256 " + trace.run().inputSha256() + ")"));
+        line(out, "format", "version " + run.get("format_version"));
+        line(out, "engine", run.get("engine_version"));
+        StringBuilder env = new StringBuilder();
+        for (Map.Entry<String, String> e : trace.environment().entrySet()) {
+            env.append(env.length() == 0 ? "" : ", ").append(e.getKey()).append('=').append(e.getValue());
+        }
+        line(out, "recorded on", env.toString());
+        out.flush();
+        return ExitCode.OK;
+    }
+
+    private static String eventKinds(Trace trace) {
+        Map<String, Integer> counts = new TreeMap<>();
+        for (List<String> events : trace.events().values()) {
+            for (String event : events) {
+                counts.merge(kind(event), 1, Integer::sum);
+            }
+        }
+        if (counts.isEmpty()) {
+            return "";
+        }
+        StringBuilder sb = new StringBuilder(" (");
+        counts.forEach((k, n) -> sb.append(sb.length() == 2 ? "" : ", ").append(k).append(' ').append(n));
+        return sb.append(')').toString();
+    }
+
+    /** The kind field of an event's JSON text, which the trace writer always puts second. */
+    private static String kind(String json) {
+        int at = json.indexOf("\"kind\":\"");
+        if (at < 0) {
+            return "?";
+        }
+        int start = at + 8;
+        return json.substring(start, json.indexOf('"', start));
+    }
+
+    private static void line(PrintWriter out, String key, String value) {
+        out.printf("%-12s %s%n", key + ":", value);
+    }
+}

@@ -1,0 +1,49 @@
+package spacetow.cli;
+
+import java.util.LinkedHashMap;
+import java.util.Locale;
+import java.util.Map;
+import picocli.CommandLine.Option;
+import spacetow.mcap.Compression;
+import spacetow.trace.RecordingOptions;
+import spacetow.trace.TraceFormat;
+
+/** Options shared by {@code record} and {@code sim}: world configuration overrides and how to record. */
+final class RecordingOptionsMixin {
+    @Option(names = "--config", paramLabel = "KEY=VALUE",
+            description = "Override the world configuration: gravityX, gravityY, deltaT, iterations, substeps, integrator. Repeatable.")
+    Map<String, String> config = new LinkedHashMap<>();
+
+    @Option(names = "--state-every", paramLabel = "N", defaultValue = "1",
+            description = "Record the state every N updates (the last update always). Default: ${DEFAULT-VALUE}.")
+    int stateEvery;
+
+    @Option(names = "--keyframe-every", paramLabel = "N", defaultValue = "" + TraceFormat.DEFAULT_KEYFRAME_EVERY,
+            description = "Write a full snapshot every N updates for seeking; 0 for none. Default: ${DEFAULT-VALUE}.")
+    int keyframeEvery;
+
+    @Option(names = "--foxglove", description = "Also write /foxglove/scene and /foxglove/log for viewing in Foxglove.")
+    boolean foxglove;
+
+    @Option(names = "--compression", paramLabel = "zstd|lz4|none", defaultValue = "zstd",
+            description = "Chunk compression. Default: ${DEFAULT-VALUE}.")
+    String compression;
+
+    RecordingOptions options() {
+        try {
+            return RecordingOptions.defaults().withStateEvery(stateEvery).withKeyframeEvery(keyframeEvery)
+                    .withFoxglove(foxglove).withCompression(compression());
+        } catch (IllegalArgumentException e) {
+            throw new UserInputException(e.getMessage(), e);
+        }
+    }
+
+    private Compression compression() {
+        return switch (compression.toLowerCase(Locale.ROOT)) {
+            case "zstd" -> Compression.ZSTD;
+            case "lz4" -> Compression.LZ4;
+            case "none" -> Compression.NONE;
+            default -> throw new UserInputException("--compression must be zstd, lz4 or none but was '" + compression + "'");
+        };
+    }
+}

@@ -1,0 +1,48 @@
+package spacetow.cli;
+
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+import spacetow.trace.ReplayResult;
+import spacetow.trace.Replayer;
+import spacetow.trace.Trace;
+
+/** {@code spacetow replay}: re-simulates a trace and reports the first divergence. */
+@Command(name = "replay", mixinStandardHelpOptions = true,
+        description = {"Re-simulate a trace from its own inputs, level and configuration and compare every recorded update,"
+                + " by state hash, then by field.",
+                "Exit 0 when it matches, 3 at the first divergence (update, body, field, expected and actual bits)."})
+final class ReplayCommand implements Callable<Integer> {
+    @Spec
+    CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "FILE", description = "Trace (.mcap).")
+    Path file;
+
+    @Option(names = "--from", paramLabel = "UPDATE",
+            description = "Compare from this update on, resuming at the nearest keyframe at or before it.")
+    Long from;
+
+    @Override
+    public Integer call() {
+        Trace trace = TraceFiles.read(file);
+        long start = from == null ? 1 : from;
+        if (start < 1 || start > trace.updates()) {
+            throw new UserInputException("--from must be an update from 1 to " + trace.updates() + " but was " + start);
+        }
+        ReplayResult result = new Replayer(trace).replay(start);
+        String what = trace.run().sourceId() + ", updates " + result.firstCompared() + ".." + trace.updates()
+                + (result.resumedFrom() > 0 ? ", resumed at keyframe " + result.resumedFrom() : "");
+        if (result.matches()) {
+            spec.commandLine().getOut().println(file + ": OK (" + what + ", " + result.statesCompared()
+                    + " states compared, no divergence)");
+            return ExitCode.OK;
+        }
+        spec.commandLine().getOut().println(file + ": " + result.divergence().describe());
+        return ExitCode.DIVERGED;
+    }
+}

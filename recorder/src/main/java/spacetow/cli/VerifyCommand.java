@@ -1,0 +1,83 @@
+package spacetow.cli;
+
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+import spacetow.trace.ReplayResult;
+import spacetow.trace.Replayer;
+import spacetow.trace.Trace;
+
+/** {@code spacetow verify}: replays many traces and prints a summary table. */
+@Command(name = "verify", mixinStandardHelpOptions = true,
+        description = {"Replay every given trace and print a summary table (progress on a terminal only).",
+                "Exit 0 when all match, 3 when any diverged, otherwise 2 when any could not be read."})
+final class VerifyCommand implements Callable<Integer> {
+    @Spec
+    CommandSpec spec;
+
+    @Parameters(arity = "1..*", paramLabel = "FILE", description = "Traces (.mcap).")
+    List<Path> files;
+
+    /** Whether to show progress; a terminal only, so piped output stays a clean table. */
+    boolean progress = System.console() != null;
+
+    private record Row(String file, String level, String updates, String result) {
+    }
+
+    @Override
+    public Integer call() {
+        PrintWriter err = spec.commandLine().getErr();
+        List<Row> rows = new ArrayList<>();
+        boolean diverged = false;
+        boolean unreadable = false;
+        for (int i = 0; i < files.size(); i++) {
+            Path file = files.get(i);
+            if (progress) {
+                err.print("\rverifying " + (i + 1) + "/" + files.size() + ": " + file + " ");
+                err.flush();
+            }
+            try {
+                Trace trace = TraceFiles.read(file);
+                ReplayResult result = new Replayer(trace).replay();
+                diverged |= !result.matches();
+                rows.add(new Row(file.toString(), trace.run().sourceId(), Long.toString(trace.updates()),
+                        result.matches() ? "ok" : "DIVERGED: " + result.divergence().describe()));
+            } catch (UserInputException e) {
+                unreadable = true;
+                rows.add(new Row(file.toString(), "-", "-", "UNREADABLE: " + e.getMessage()));
+            }
+        }
+        if (progress) {
+            err.println();
+        }
+        print(spec.commandLine().getOut(), rows);
+        return diverged ? ExitCode.DIVERGED : unreadable ? ExitCode.BAD_INPUT : ExitCode.OK;
+    }
+
+    private static void print(PrintWriter out, List<Row> rows) {
+        int fileWidth = "FILE".length();
+        int levelWidth = "LEVEL".length();
+        int updatesWidth = "UPDATES".length();
+        for (Row r : rows) {
+            fileWidth = Math.max(fileWidth, r.file().length());
+            levelWidth = Math.max(levelWidth, r.level().length());
+            updatesWidth = Math.max(updatesWidth, r.updates().length());
+        }
+        String format = "%-" + fileWidth + "s  %-" + levelWidth + "s  %" + updatesWidth + "s  %s%n";
+        out.printf(Locale.ROOT, format, "FILE", "LEVEL", "UPDATES", "RESULT");
+        int ok = 0;
+        for (Row r : rows) {
+            out.printf(Locale.ROOT, format, r.file(), r.level(), r.updates(), r.result());
+            ok += r.result().equals("ok") ? 1 : 0;
+        }
+        out.printf(Locale.ROOT, "%d of %d traces ok%n", ok, rows.size());
+        out.flush();
+    }
+}
