@@ -15,6 +15,7 @@ import picocli.CommandLine.Option;
                 VerifyCommand.class,
                 InfoCommand.class,
                 SimCommand.class,
+                spacetow.cli.mcap.McapCommand.class,
         })
 public final class SpaceTowCommand implements Runnable {
 
