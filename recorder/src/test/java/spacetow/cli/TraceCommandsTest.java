@@ -1,0 +1,137 @@
+package spacetow.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import spacetow.trace.DivergentTraces;
+
+class TraceCommandsTest {
+    @TempDir
+    Path dir;
+
+    private record Run(int code, String out, String err) {
+    }
+
+    private static Run run(String... args) {
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        int code = Main.run(new PrintWriter(out, true), new PrintWriter(err, true), args);
+        return new Run(code, out.toString(), err.toString());
+    }
+
+    private static Path repo(String relative) {
+        String root = System.getProperty("spacetow.repo.root", "..");
+        return Path.of(root).resolve(relative);
+    }
+
+    private Path sim(String name, int updates) {
+        Path out = dir.resolve(name);
+        Run r = run("sim", repo("fixtures/scenes/pendulum.json").toString(), "--updates", "" + updates, "--out",
+                out.toString(), "--keyframe-every", "40");
+        assertEquals(ExitCode.OK, r.code(), r.err());
+        return out;
+    }
+
+    @Test
+    void simRecordsAndReplayMatches() {
+        Path trace = sim("p.mcap", 120);
+        assertTrue(Files.isRegularFile(trace));
+        Run replay = run("replay", trace.toString());
+        assertEquals(ExitCode.OK, replay.code(), replay.err());
+        assertTrue(replay.out().contains(": OK (pendulum, updates 1..120, 120 states compared"), replay.out());
+        Run from = run("replay", trace.toString(), "--from", "95");
+        assertEquals(ExitCode.OK, from.code(), from.err());
+        assertTrue(from.out().contains("updates 95..120, resumed at keyframe 80"), from.out());
+    }
+
+    @Test
+    void recordPlaysALevelScriptAndInfoDescribesIt() {
+        Path out = dir.resolve("l1.mcap");
+        Run r = run("record", "--level", "1", "--input", repo("fixtures/inputs/level1-crash.txt").toString(), "--out",
+                out.toString(), "--foxglove");
+        assertEquals(ExitCode.OK, r.code(), r.err());
+        assertTrue(r.out().startsWith("recorded level1: "), r.out());
+        Run info = run("info", out.toString());
+        assertEquals(ExitCode.OK, info.code(), info.err());
+        assertTrue(info.out().contains("level:       level1 (level1.json, sha256 "), info.out());
+        assertTrue(info.out().contains("crash 1"), info.out());
+        assertTrue(info.out().contains("\"integrator\":\"SEMI_IMPLICIT_EULER\""), info.out());
+        assertEquals(ExitCode.OK, run("replay", out.toString()).code());
+    }
+
+    @Test
+    void divergenceExitsThreeNamingUpdateBodyFieldAndBits() throws IOException {
+        Path bad = dir.resolve("bad.mcap");
+        DivergentTraces.pendulum(bad, 30);
+        Run r = run("replay", bad.toString());
+        assertEquals(ExitCode.DIVERGED, r.code(), r.out() + r.err());
+        assertTrue(r.out().matches("(?s).*first divergence at update 1, body 1 \\(bob\\), field y: expected 0x[0-9a-f]{16} \\(.*\\), got 0x[0-9a-f]{16} \\(.*\\)\\R"),
+                r.out());
+    }
+
+    @Test
+    void verifyPrintsATableAndExitsThreeWhenAnyDiverged() throws IOException {
+        Path good = sim("good.mcap", 20);
+        Path bad = dir.resolve("bad.mcap");
+        DivergentTraces.pendulum(bad, 20);
+        Run r = run("verify", good.toString(), bad.toString());
+        assertEquals(ExitCode.DIVERGED, r.code(), r.err());
+        String[] lines = r.out().split("\\R");
+        assertTrue(lines[0].matches("FILE +LEVEL +UPDATES +RESULT"), lines[0]);
+        assertTrue(lines[1].endsWith("ok"), lines[1]);
+        assertTrue(lines[2].contains("DIVERGED: first divergence at update 1"), lines[2]);
+        assertEquals("1 of 2 traces ok", lines[3]);
+        assertEquals("", r.err(), "no progress when not on a terminal");
+        assertEquals(ExitCode.OK, run("verify", good.toString()).code());
+    }
+
+    @Test
+    void badInputIsOneLineAndExitTwo() throws IOException {
+        Path notMcap = dir.resolve("not.mcap");
+        Files.writeString(notMcap, "hello");
+        Path script = dir.resolve("bad.txt");
+        Files.writeString(script, "10 none\n5 jump\n");
+        Path out = dir.resolve("never.mcap");
+        Path trace = sim("t.mcap", 10);
+        String[][] cases = {
+            {"replay", dir.resolve("missing.mcap").toString()},
+            {"replay", notMcap.toString()},
+            {"replay", trace.toString(), "--from", "11"},
+            {"info", notMcap.toString()},
+            {"record", "--level", "9", "--input", repo("fixtures/inputs/level1-crash.txt").toString(), "--out", out.toString()},
+            {"record", "--level", "1", "--input", script.toString(), "--out", out.toString()},
+            {"record", "--level", "1", "--input", dir.resolve("none.txt").toString(), "--out", out.toString()},
+            {"sim", repo("fixtures/scenes/pendulum.json").toString(), "--updates", "0", "--out", out.toString()},
+            {"sim", repo("fixtures/scenes/pendulum.json").toString(), "--updates", "5", "--out", out.toString(), "--config", "warp=9"},
+            {"sim", repo("fixtures/scenes/pendulum.json").toString(), "--updates", "5", "--out", out.toString(), "--config", "deltaT=-1"},
+            {"sim", repo("fixtures/scenes/pendulum.json").toString(), "--updates", "5", "--out", dir.resolve("no/such/dir.mcap").toString()},
+            {"sim", script.toString(), "--updates", "5", "--out", out.toString()},
+        };
+        for (String[] args : cases) {
+            Run r = run(args);
+            String what = String.join(" ", args) + " -> " + r.err();
+            assertEquals(ExitCode.BAD_INPUT, r.code(), what);
+            assertTrue(r.err().startsWith("spacetow: "), what);
+            assertEquals(1, r.err().strip().lines().count(), what);
+            assertFalse(r.err().contains("Exception"), what);
+            assertFalse(Files.exists(out), what);
+        }
+    }
+
+    @Test
+    void everyCommandHasHelp() {
+        for (String command : new String[] {"record", "replay", "verify", "info", "sim"}) {
+            Run r = run(command, "--help");
+            assertEquals(ExitCode.OK, r.code(), command);
+            assertTrue(r.out().startsWith("Usage: spacetow " + command), r.out());
+        }
+    }
+}
