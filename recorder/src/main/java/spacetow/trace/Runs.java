@@ -7,7 +7,6 @@ import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
 import java.util.Locale;
 import java.util.Map;
-import spacetow.input.InputScript;
 import spacetow.level.EngineDefs;
 import spacetow.level.LevelCatalog;
 import spacetow.level.LevelDef;
@@ -25,15 +24,19 @@ public final class Runs {
     private Runs() {
     }
 
-    /** Shipped level {@code number} (1-based) played from {@code script}. */
-    public static RunInfo level(int number, InputScript script, String scriptText, Map<String, String> overrides,
+    /**
+     * Shipped level {@code number} (1-based) played from an input script; {@code inputName} (the
+     * script's file name, without directories, so the metadata does not depend on where it was
+     * run from) and the hash of {@code scriptText} go into the metadata.
+     */
+    public static RunInfo level(int number, String inputName, String scriptText, Map<String, String> overrides,
             long seed) {
         LevelCatalog catalog = LevelCatalog.shipped();
         LevelDef level = catalog.level(number - 1);
         String file = level.id() + ".json";
         String text = resource(LEVEL_DIRECTORY + file);
         WorldConfig config = override(EngineDefs.worldConfig(level.scene().world()), overrides);
-        return new RunInfo("game", file, text, config, seed, script.name(), Sha256.hex(scriptText));
+        return new RunInfo("game", file, text, config, seed, inputName, Sha256.hex(scriptText));
     }
 
     /** A plain scene file's text; {@code file} is its name. */

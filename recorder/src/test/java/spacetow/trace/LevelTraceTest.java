@@ -36,7 +36,7 @@ class LevelTraceTest {
 
     private Recorded record(int level, Path scriptFile, String name, RecordingOptions options) throws IOException {
         InputScript script = TraceFiles.script(scriptFile);
-        RunInfo run = Runs.level(level, script, TraceFiles.read(scriptFile), Map.of(), 42);
+        RunInfo run = Runs.level(level, scriptFile.getFileName().toString(), TraceFiles.read(scriptFile), Map.of(), 42);
         Path out = dir.resolve(name + ".mcap");
         Recorder.record(run, script.frames(), script.size(), options, out);
         return new Recorded(run, script, out, TraceReader.read(out));
