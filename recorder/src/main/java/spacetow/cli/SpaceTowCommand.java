@@ -10,7 +10,12 @@ import picocli.CommandLine.Option;
         versionProvider = VersionProvider.class,
         description = "Deterministic replay and regression harness for the SpaceTow game and the CRAPPY engine.",
         subcommands = {
-            spacetow.cli.mcap.McapCommand.class,
+                RecordCommand.class,
+                ReplayCommand.class,
+                VerifyCommand.class,
+                InfoCommand.class,
+                SimCommand.class,
+                spacetow.cli.mcap.McapCommand.class,
         })
 public final class SpaceTowCommand implements Runnable {
 
