@@ -25,7 +25,9 @@ final class InputScriptParser {
     }
 
     List<InputFrame> parse() {
-        String[] lines = text.split("\r?\n", -1);
+        // A byte-order mark, as some editors write, is not part of the first line.
+        String body = text.startsWith("\uFEFF") ? text.substring(1) : text;
+        String[] lines = body.split("\r?\n", -1);
         for (int i = 0; i < lines.length; i++) {
             parseLine(i + 1, lines[i]);
         }

@@ -33,7 +33,9 @@ final class NodeParser {
     }
 
     Node parse(String text) {
-        try (JsonParser parser = FACTORY.createParser(text)) {
+        // A byte-order mark, as some editors write, is not JSON; columns count from after it.
+        String body = text.startsWith("\uFEFF") ? text.substring(1) : text;
+        try (JsonParser parser = FACTORY.createParser(body)) {
             JsonToken first = parser.nextToken();
             if (first == null) {
                 throw new FormatException(file, 1, 1, "file is empty, expected a JSON object");

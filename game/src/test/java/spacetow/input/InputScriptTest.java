@@ -78,4 +78,11 @@ class InputScriptTest {
     void emptyScriptHasNoFrames() {
         assertEquals(0, InputScript.parse("e.txt", "# nothing\n\n").size());
     }
+
+    @Test
+    void byteOrderMarkAndWindowsLineEndingsAreAccepted() {
+        InputScript script = InputScript.parse("bom.txt", "\uFEFF2 up\r\n1 none\r\n");
+        assertEquals(3, script.size());
+        assertEquals(InputFrame.NONE.with(Control.THRUST), script.frame(1));
+    }
 }

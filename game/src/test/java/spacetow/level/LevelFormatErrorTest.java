@@ -155,6 +155,11 @@ class LevelFormatErrorTest {
     }
 
     @Test
+    void byteOrderMarkIsAccepted() {
+        assertEquals("test", SceneFiles.parseLevel("levels/test.json", "\uFEFF" + VALID).id());
+    }
+
+    @Test
     void emptyFileIsReported() {
         FormatException e = assertThrows(FormatException.class, () -> SceneFiles.parseScene("e.json", "  \n"));
         assertEquals("e.json:1:1: file is empty, expected a JSON object", e.getMessage());
