@@ -5,8 +5,10 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Map;
 import spacetow.game.GameEvent;
 import spacetow.game.GameSession;
+import spacetow.input.InputFrame;
 import spacetow.input.InputScriptWriter;
 import spacetow.level.LevelCatalog;
 
@@ -47,7 +49,7 @@ public final class LevelPilot {
         }
     }
 
-    private static final java.util.Map<String, String> DESCRIPTIONS = java.util.Map.of(
+    private static final Map<String, String> DESCRIPTIONS = Map.of(
             "complete", "fly in, tow the payload out past the finish line, level complete",
             "crash", "release the ship, let it fall onto the cave floor, respawn with a key press",
             "lose", "fly in, tow the payload, then drop it onto the floor (payload and ship crash), respawn");
@@ -58,9 +60,9 @@ public final class LevelPilot {
 
     static Autopilot crash(int level) {
         Autopilot pilot = new Autopilot(session(level));
-        pilot.press(new spacetow.input.InputFrame(false, false, true, false, false), 1);
+        pilot.press(new InputFrame(false, false, true, false, false), 1);
         pilot.idle(400);
-        pilot.press(new spacetow.input.InputFrame(false, false, false, false, true), 1);
+        pilot.press(new InputFrame(false, false, false, false, true), 1);
         pilot.idle(50);
         return pilot;
     }
@@ -73,7 +75,7 @@ public final class LevelPilot {
         }
         pilot.hold(route(level, true).get(route(level, true).size() - 1).plus(0, 0.3), 150, false);
         pilot.idle(400);
-        pilot.press(new spacetow.input.InputFrame(false, false, false, false, true), 1);
+        pilot.press(new InputFrame(false, false, false, false, true), 1);
         pilot.idle(50);
         return pilot;
     }
