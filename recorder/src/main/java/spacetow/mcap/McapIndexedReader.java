@@ -1,6 +1,5 @@
 package spacetow.mcap;
 
-import java.io.BufferedInputStream;
 import java.io.Closeable;
 import java.io.IOException;
 import java.nio.channels.Channels;
@@ -33,7 +32,7 @@ public final class McapIndexedReader implements Closeable {
     private final Header header;
     private final Footer footer;
     private final Summary summary;
-    /** Messages outside any chunk (unchunked files), found by the opening scan. */
+    /** Where the messages outside any chunk (unchunked files) are, found by the opening scan. */
     private final List<IndexedMessage> looseMessages;
 
     private McapIndexedReader(SeekableSource source, Header header, Footer footer, Summary summary,
@@ -202,13 +201,11 @@ public final class McapIndexedReader implements Closeable {
     private static void scanDataSection(SeekableSource source, SummaryBuilder builder, List<IndexedMessage> loose)
             throws IOException {
         source.channel().position(0);
-        // Buffered: the scan reads many small record prefixes, each of which would otherwise be a read call.
-        McapStreamReader reader = new McapStreamReader(
-                new BufferedInputStream(Channels.newInputStream(source.channel()), 1 << 16), new ReadOptions(true, false));
+        McapStreamReader reader = new McapStreamReader(Channels.newInputStream(source.channel()),
+                new ReadOptions(true, false));
         List<ChunkIndex> scanned = new ArrayList<>();
         List<AttachmentIndex> attachments = new ArrayList<>();
         List<MetadataIndex> metadata = new ArrayList<>();
-        long ordinal = 0;
         for (McapRecord record = reader.next(); record != null; record = reader.next()) {
             if (record instanceof DataEnd) {
                 break;
@@ -223,7 +220,7 @@ public final class McapIndexedReader implements Closeable {
                         reader.position() - offset, Map.of(), 0, chunk.compression(), chunk.records().length,
                         chunk.uncompressedSize()));
             } else if (record instanceof Message message) {
-                loose.add(new IndexedMessage(message, -1, ordinal++));
+                loose.add(new IndexedMessage(message.logTime(), message.channelId(), offset));
             } else if (record instanceof Attachment a) {
                 attachments.add(new AttachmentIndex(offset, reader.position() - offset, a.logTime(), a.createTime(),
                         a.data().length, a.name(), a.mediaType()));
@@ -245,8 +242,11 @@ public final class McapIndexedReader implements Closeable {
         }
     }
 
-    /** A message found outside chunks, with its order in the file for tie-breaking. */
-    record IndexedMessage(Message message, long chunkOffset, long ordinal) {
+    /**
+     * A message found outside chunks: enough to filter and order it; the message itself is read
+     * again from {@code offset} when it is returned, so a scan holds 16 bytes per message, not its data.
+     */
+    record IndexedMessage(long logTime, int channelId, long offset) {
     }
 
     /** Collects summary records, and schemas and channels met while scanning. */

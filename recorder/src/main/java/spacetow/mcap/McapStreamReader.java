@@ -1,5 +1,7 @@
 package spacetow.mcap;
 
+import java.io.BufferedInputStream;
+import java.io.ByteArrayInputStream;
 import java.io.Closeable;
 import java.io.IOException;
 import java.io.InputStream;
@@ -20,7 +22,8 @@ import java.util.zip.CRC32;
  * with opcodes the specification does not define are skipped. Every malformation is a
  * {@link McapFormatException}.
  *
- * <p>{@link #close()} closes the underlying stream.
+ * <p>The stream is read through a 64 KiB buffer (unless it is already buffered or in memory), so
+ * the reader may consume bytes past the closing magic. {@link #close()} closes the underlying stream.
  */
 public final class McapStreamReader implements Closeable {
     /** Records longer than this cannot be held in one Java array. */
@@ -45,7 +48,8 @@ public final class McapStreamReader implements Closeable {
     }
 
     public McapStreamReader(InputStream in, ReadOptions options) {
-        this.in = in;
+        this.in = in instanceof BufferedInputStream || in instanceof ByteArrayInputStream ? in
+                : new BufferedInputStream(in, 1 << 16);
         this.options = options;
     }
 

@@ -21,7 +21,7 @@ import java.util.TreeSet;
 public final class MessageCursor {
     /** Log time (unsigned), then file order: deterministic because no two pending messages share both. */
     private static final Comparator<Pending> ORDER = (a, b) -> {
-        int byTime = Long.compareUnsigned(a.message().logTime(), b.message().logTime());
+        int byTime = Long.compareUnsigned(a.logTime(), b.logTime());
         if (byTime != 0) {
             return byTime;
         }
@@ -53,9 +53,8 @@ public final class MessageCursor {
         chunks.sort(Comparator.comparing(ChunkIndex::messageStartTime, Long::compareUnsigned)
                 .thenComparingLong(ChunkIndex::chunkStartOffset));
         for (McapIndexedReader.IndexedMessage loose : reader.looseMessages()) {
-            Message message = loose.message();
-            if (wantedChannels.contains(message.channelId()) && query.containsTime(message.logTime())) {
-                pending.add(new Pending(message, -1, loose.ordinal()));
+            if (wantedChannels.contains(loose.channelId()) && query.containsTime(loose.logTime())) {
+                pending.add(new Pending(loose.logTime(), null, -1, loose.offset()));
             }
         }
     }
@@ -63,17 +62,23 @@ public final class MessageCursor {
     /** The next matching message, or {@code null} when there are no more. */
     public MessageView next() throws IOException {
         while (nextChunk < chunks.size() && (pending.isEmpty()
-                || Long.compareUnsigned(chunks.get(nextChunk).messageStartTime(), pending.peek().message().logTime()) <= 0)) {
+                || Long.compareUnsigned(chunks.get(nextChunk).messageStartTime(), pending.peek().logTime()) <= 0)) {
             load(chunks.get(nextChunk++));
         }
         Pending next = pending.poll();
         if (next == null) {
             return null;
         }
+        Message message = next.message() != null ? next.message() : readLoose(next.offsetInChunk());
         Summary summary = reader.summary();
-        Channel channel = summary.channels().get(next.message().channelId());
+        Channel channel = summary.channels().get(message.channelId());
         Schema schema = channel.schemaId() == 0 ? null : summary.schemas().get(channel.schemaId());
-        return new MessageView(schema, channel, next.message());
+        return new MessageView(schema, channel, message);
+    }
+
+    /** A message outside chunks, read again from where the opening scan found it. */
+    private Message readLoose(long offset) throws IOException {
+        return (Message) reader.source().readRecord(offset, Opcode.MESSAGE, "message found by the scan").record();
     }
 
     /** With message indexes present, a chunk none of whose indexed channels is wanted can be skipped. */
@@ -98,7 +103,7 @@ public final class MessageCursor {
             for (ChunkContents.Entry entry : ChunkContents.parse(records, located.offset(), true)) {
                 if (entry.record() instanceof Message message && wantedChannels.contains(message.channelId())
                         && query.containsTime(message.logTime())) {
-                    pending.add(new Pending(message, located.offset(), entry.offsetInChunk()));
+                    pending.add(new Pending(message.logTime(), message, located.offset(), entry.offsetInChunk()));
                 }
             }
             return;
@@ -128,7 +133,7 @@ public final class MessageCursor {
                         "MessageIndex", "channel " + channelId + " at log time " + Long.toUnsignedString(index.logTimes()[i]),
                         "channel " + message.channelId() + " at log time " + Long.toUnsignedString(message.logTime()));
             }
-            pending.add(new Pending(message, chunkOffset, index.offsets()[i]));
+            pending.add(new Pending(message.logTime(), message, chunkOffset, index.offsets()[i]));
         }
     }
 
@@ -151,7 +156,11 @@ public final class MessageCursor {
                 new ByteSource(records, body, body + (int) length, chunkOffset, "Message at chunk offset " + offset), true);
     }
 
-    /** A decoded message waiting to be returned; fileOrder is its chunk's offset (-1: outside chunks). */
-    private record Pending(Message message, long fileOrder, long offsetInChunk) {
+    /**
+     * A message waiting to be returned. For messages in chunks: decoded, fileOrder is the chunk's
+     * offset. For messages outside chunks: not yet read (message null), fileOrder -1 and
+     * offsetInChunk their file offset.
+     */
+    private record Pending(long logTime, Message message, long fileOrder, long offsetInChunk) {
     }
 }

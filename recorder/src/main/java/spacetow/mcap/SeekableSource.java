@@ -6,15 +6,23 @@ import java.nio.channels.SeekableByteChannel;
 
 /**
  * Random access to a file of known size. Every read is checked against the size first, so no
- * length or offset field of the file can make it allocate more than the file holds.
+ * length or offset field of the file can make it allocate more than the file holds. Small reads
+ * are served from a 64 KiB window, so walking a file record by record (doctor, recovery) costs
+ * one channel read per window rather than two per record.
  */
 final class SeekableSource {
+    private static final int WINDOW = 1 << 16;
+
     private final SeekableByteChannel channel;
     private final long size;
+    private final byte[] window;
+    private long windowStart = -1;
+    private int windowLength;
 
     SeekableSource(SeekableByteChannel channel) throws IOException {
         this.channel = channel;
         this.size = channel.size();
+        this.window = new byte[(int) Math.min(WINDOW, size)];
     }
 
     long size() {
@@ -33,15 +41,29 @@ final class SeekableSource {
                     Long.toUnsignedString(length) + " bytes at offset " + Long.toUnsignedString(offset));
         }
         byte[] out = new byte[(int) length];
-        ByteBuffer buffer = ByteBuffer.wrap(out);
+        if (length <= window.length / 4) {
+            if (offset < windowStart || offset + length > windowStart + windowLength) {
+                windowStart = offset;
+                windowLength = (int) Math.min(window.length, size - offset);
+                fill(window, windowLength, offset, type, what);
+            }
+            System.arraycopy(window, (int) (offset - windowStart), out, 0, (int) length);
+        } else {
+            fill(out, out.length, offset, type, what);
+        }
+        return out;
+    }
+
+    private void fill(byte[] target, int length, long offset, String type, String what) throws IOException {
+        ByteBuffer buffer = ByteBuffer.wrap(target, 0, length);
         channel.position(offset);
         while (buffer.hasRemaining()) {
             if (channel.read(buffer) < 0) {
+                windowStart = -1;
                 throw new McapFormatException("file shrank while reading " + what, offset, type, length + " bytes",
                         buffer.position() + " bytes");
             }
         }
-        return out;
     }
 
     /**
