@@ -147,8 +147,9 @@ public final class McapDoctor {
     private void visit(SeekableSource.Located located) throws IOException {
         McapRecord record = located.record();
         long offset = located.offset();
-        if (located.opcode() != Opcode.MESSAGE_INDEX) {
-            lastChunk = located.opcode() == Opcode.CHUNK ? lastChunk : null;
+        // MessageIndex records belong to the chunk right before them; any other record ends that run.
+        if (located.opcode() != Opcode.MESSAGE_INDEX && located.opcode() != Opcode.CHUNK) {
+            lastChunk = null;
         }
         if (dataEndOffset >= 0) {
             summaryRecords.add(located);

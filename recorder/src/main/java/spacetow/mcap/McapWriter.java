@@ -31,6 +31,8 @@ import java.util.zip.CRC32;
  * <p>Chunked files: schemas, channels and messages go into the open chunk, which is written out
  * once its uncompressed records exceed the chunk size, on {@link #flush()}, before an attachment
  * or metadata record (so the file keeps the order of the calls), and at the end.
+ *
+ * <p>Not thread-safe: one thread writes at a time.
  */
 public final class McapWriter implements Closeable {
     /** The eight bytes every MCAP file starts and ends with. */

@@ -81,6 +81,32 @@ class McapDoctorTest {
                 report.problems().toString());
     }
 
+    @Test
+    void reportsIndexesThatDisagreeWithTheirRecords() throws IOException {
+        byte[] file = SampleFiles.write(McapWriterOptions.builder().chunkSize(1024).build(), 60);
+        long chunk = chunkOffset(file);
+        long start;
+        try (McapIndexedReader reader = McapIndexedReader.open(new InMemoryChannel(file))) {
+            start = reader.summary().chunkIndexes().get(0).messageStartTime();
+        }
+        int chunkIndex = (int) groupStart(file, Opcode.CHUNK_INDEX);
+        byte[] damaged = file.clone();
+        damaged[chunkIndex + 9] ^= 1; // low byte of the first ChunkIndex's message_start_time
+        DoctorReport report = check(damaged);
+        assertTrue(report.problems().contains("ChunkIndex for offset " + chunk + ": message_start_time " + (start ^ 1)
+                + " but the record has " + start), report.problems().toString());
+
+        byte[] badIndex = file.clone();
+        long indexOffset;
+        try (McapIndexedReader reader = McapIndexedReader.open(new InMemoryChannel(file))) {
+            indexOffset = reader.summary().chunkIndexes().get(1).messageIndexOffsets().get(1);
+        }
+        badIndex[(int) indexOffset + 9 + 2 + 4 + 8] ^= 4; // first entry's offset into the chunk
+        DoctorReport indexReport = check(badIndex);
+        assertTrue(indexReport.problems().stream().anyMatch(p -> p.startsWith("offset " + indexOffset
+                + ": MessageIndex: entry 0 ")), indexReport.problems().toString());
+    }
+
     static long chunkOffset(byte[] file) throws IOException {
         try (McapIndexedReader reader = McapIndexedReader.open(new InMemoryChannel(file))) {
             return reader.summary().chunkIndexes().get(0).chunkStartOffset();
