@@ -178,11 +178,11 @@ public final class McapWriter implements Closeable {
             return;
         }
         checkWritable();
-        writeChunk();
-        flushPending();
+        writeChunk();               // open chunk => Chunk, MessageIndex records
+        flushPending();             // every data byte counted in the data section CRC
         emit(new DataEnd(options.dataSectionCrc() ? dataCrc.getValue() : 0));
         finished = true;
-        writeSummaryAndFooter();
+        writeSummaryAndFooter();    // repeated schemas and channels, statistics, indexes => summary, Footer
         flushPending();
         out.flush();
     }
@@ -262,59 +262,82 @@ public final class McapWriter implements Closeable {
         chunk.reset();
     }
 
-    /** The summary groups in the order the official writers use, their offsets, then Footer and magic. */
+    /**
+     * The summary section, in the group order the official writers use, then the Footer and the
+     * closing magic. The summary is built in memory first because the Footer's CRC covers it.
+     */
     private void writeSummaryAndFooter() throws IOException {
-        long summaryStart = position();
-        ByteSink summary = new ByteSink(1 << 12);
-        List<SummaryOffset> offsets = new ArrayList<>();
+        SummarySection summary = new SummarySection(position());
         if (options.repeatSchemas()) {
-            group(summary, summaryStart, Opcode.SCHEMA, new ArrayList<>(schemas.values()), offsets);
+            summary.group(Opcode.SCHEMA, new ArrayList<>(schemas.values()));
         }
         if (options.repeatChannels()) {
-            group(summary, summaryStart, Opcode.CHANNEL, new ArrayList<>(channels.values()), offsets);
+            summary.group(Opcode.CHANNEL, new ArrayList<>(channels.values()));
         }
         if (options.statistics()) {
-            group(summary, summaryStart, Opcode.STATISTICS, List.of(statistics()), offsets);
+            summary.group(Opcode.STATISTICS, List.of(statistics()));
         }
-        group(summary, summaryStart, Opcode.CHUNK_INDEX, chunkIndexes, offsets);
-        group(summary, summaryStart, Opcode.ATTACHMENT_INDEX, attachmentIndexes, offsets);
-        group(summary, summaryStart, Opcode.METADATA_INDEX, metadataIndexes, offsets);
-        boolean hasSummary = summary.size() > 0;
-        long summaryOffsetStart = 0;
-        if (options.summaryOffsets() && !offsets.isEmpty()) {
-            summaryOffsetStart = summaryStart + summary.size();
-            for (SummaryOffset offset : offsets) {
-                RecordCodec.write(summary, offset, options.padRecords(), true);
-            }
-        }
-        long footerStart = hasSummary ? summaryStart : 0;
-        long crc = 0;
-        if (options.summaryCrc()) {
-            ByteSink footerPrefix = new ByteSink(32);
-            footerPrefix.u8(Opcode.FOOTER);
-            footerPrefix.u64(20);
-            footerPrefix.u64(footerStart);
-            footerPrefix.u64(summaryOffsetStart);
-            CRC32 crc32 = new CRC32();
-            crc32.update(summary.array(), 0, summary.size());
-            crc32.update(footerPrefix.array(), 0, footerPrefix.size());
-            crc = crc32.getValue();
-        }
-        pending.bytes(summary.array(), 0, summary.size());
-        emit(new Footer(footerStart, summaryOffsetStart, crc));
+        summary.group(Opcode.CHUNK_INDEX, chunkIndexes);
+        summary.group(Opcode.ATTACHMENT_INDEX, attachmentIndexes);
+        summary.group(Opcode.METADATA_INDEX, metadataIndexes);
+        long summaryStart = summary.isEmpty() ? 0 : summary.start;
+        long summaryOffsetStart = options.summaryOffsets() ? summary.writeSummaryOffsets() : 0;
+        long crc = options.summaryCrc() ? summary.crcWithFooter(summaryStart, summaryOffsetStart) : 0;
+        pending.bytes(summary.bytes.array(), 0, summary.bytes.size());
+        emit(new Footer(summaryStart, summaryOffsetStart, crc));
         pending.bytes(MAGIC);
     }
 
-    private void group(ByteSink summary, long summaryStart, int opcode, List<? extends McapRecord> records,
-            List<SummaryOffset> offsets) {
-        if (records.isEmpty()) {
-            return;
+    /** The summary section being built: its records, and a SummaryOffset for each non-empty group. */
+    private final class SummarySection {
+        final long start;
+        final ByteSink bytes = new ByteSink(1 << 12);
+        final List<SummaryOffset> offsets = new ArrayList<>();
+
+        SummarySection(long start) {
+            this.start = start;
         }
-        int start = summary.size();
-        for (McapRecord record : records) {
-            RecordCodec.write(summary, record, options.padRecords(), true);
+
+        boolean isEmpty() {
+            return bytes.size() == 0;
         }
-        offsets.add(new SummaryOffset(opcode, summaryStart + start, summary.size() - start));
+
+        /** Appends a group of records of one opcode; an empty group is left out altogether. */
+        void group(int opcode, List<? extends McapRecord> records) {
+            if (records.isEmpty()) {
+                return;
+            }
+            int groupStart = bytes.size();
+            for (McapRecord record : records) {
+                RecordCodec.write(bytes, record, options.padRecords(), true);
+            }
+            offsets.add(new SummaryOffset(opcode, start + groupStart, bytes.size() - groupStart));
+        }
+
+        /** Appends the SummaryOffset records; returns where they start, or 0 when there are none. */
+        long writeSummaryOffsets() {
+            if (offsets.isEmpty()) {
+                return 0;
+            }
+            long offsetsStart = start + bytes.size();
+            for (SummaryOffset offset : offsets) {
+                RecordCodec.write(bytes, offset, options.padRecords(), true);
+            }
+            return offsetsStart;
+        }
+
+        /** CRC32 of the summary section followed by the Footer's opcode, length and two offsets. */
+        long crcWithFooter(long summaryStart, long summaryOffsetStart) {
+            ByteSink footerPrefix = new ByteSink(32);
+            footerPrefix.u8(Opcode.FOOTER);
+            footerPrefix.u64(20);
+            footerPrefix.u64(summaryStart);
+            footerPrefix.u64(summaryOffsetStart);
+            CRC32 crc = new CRC32();
+            crc.update(bytes.array(), 0, bytes.size());
+            crc.update(footerPrefix.array(), 0, footerPrefix.size());
+            return crc.getValue();
+        }
     }
 
     private Statistics statistics() {
