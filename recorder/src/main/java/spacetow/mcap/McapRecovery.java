@@ -43,6 +43,7 @@ public final class McapRecovery {
     private final Map<Integer, Channel> channels = new LinkedHashMap<>();
     private final Map<Integer, Long> orphans = new TreeMap<>();
     private long bytesLost;
+    private long skippedPrivate;
     private boolean headerFound;
     private boolean headerWritten;
     private Statistics originalStatistics;
@@ -104,6 +105,9 @@ public final class McapRecovery {
         if (damagedFrom >= 0) {
             loss(damagedFrom, size - damagedFrom, "damaged or truncated bytes at the end of the file");
         }
+        if (skippedPrivate > 0) {
+            notes.add(skippedPrivate + " records with private opcodes (0x80-0xFF) skipped, as readers do");
+        }
         if (!dataEnded) {
             notes.add("no intact DataEnd: the file was cut short or never finished; summary and indexes rebuilt");
         }
@@ -130,8 +134,16 @@ public final class McapRecovery {
         byte[] prefix = source.read(position, RecordCodec.RECORD_PREFIX, "record", "record prefix");
         int opcode = prefix[0] & 0xFF;
         long length = McapStreamReader.littleEndian(prefix, 1);
-        if (!Opcode.isKnown(opcode) || length < 0 || length > size - position - RecordCodec.RECORD_PREFIX) {
+        if (length < 0 || length > size - position - RecordCodec.RECORD_PREFIX) {
             return Attempt.FAILED;
+        }
+        if (!Opcode.isKnown(opcode)) {
+            // Opcodes 0x80-0xFF are for private records, which readers skip; others are damage.
+            if (resynchronising || opcode < 0x80) {
+                return Attempt.FAILED;
+            }
+            skippedPrivate++;
+            return new Attempt(RecordCodec.RECORD_PREFIX + length, null, null);
         }
         if (resynchronising && !RESYNC_OPCODES.contains(opcode)) {
             return Attempt.FAILED;
