@@ -86,7 +86,8 @@ public final class McapRecovery {
                 continue;
             }
             if (damagedFrom >= 0) {
-                loss(damagedFrom, position - damagedFrom, "damaged bytes skipped until the next intact record");
+                damage(damagedFrom, position - damagedFrom, "damaged bytes skipped until the next intact record",
+                        dataEnded);
                 damagedFrom = -1;
             }
             if (attempt.record() instanceof Footer) {
@@ -103,7 +104,7 @@ public final class McapRecovery {
             position += attempt.length();
         }
         if (damagedFrom >= 0) {
-            loss(damagedFrom, size - damagedFrom, "damaged or truncated bytes at the end of the file");
+            damage(damagedFrom, size - damagedFrom, "damaged or truncated bytes at the end of the file", dataEnded);
         }
         if (skippedPrivate > 0) {
             notes.add(skippedPrivate + " records with private opcodes (0x80-0xFF) skipped, as readers do");
@@ -251,6 +252,15 @@ public final class McapRecovery {
 
     private void count(String type) {
         recovered.merge(type, 1L, Long::sum);
+    }
+
+    /** Damage after the DataEnd costs no data (the summary is rebuilt), so it is a note, not a loss. */
+    private void damage(long offset, long length, String what, boolean inSummary) {
+        if (inSummary) {
+            notes.add("offset " + offset + ", " + length + " bytes of the summary section: " + what + " (rebuilt)");
+        } else {
+            loss(offset, length, what);
+        }
     }
 
     private void loss(long offset, long length, String what) {

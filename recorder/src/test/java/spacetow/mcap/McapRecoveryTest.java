@@ -95,6 +95,19 @@ class McapRecoveryTest {
     }
 
     @Test
+    void damageInTheSummaryLosesNoData() throws IOException {
+        byte[] file = SampleFiles.write(McapWriterOptions.builder().chunkSize(1024).build(), 100);
+        long summaryStart = McapIndexedReader.open(new InMemoryChannel(file)).footer().summaryStart();
+        byte[] damaged = file.clone();
+        damaged[(int) summaryStart + 3] = (byte) 0xEE; // the first summary record's length: framing broken
+        Result result = recover(damaged);
+        assertTrue(result.report().lossless(), result.report().losses().toString());
+        assertTrue(result.report().notes().stream().anyMatch(n -> n.contains("of the summary section")),
+                result.report().notes().toString());
+        assertEquals(SampleFiles.messages(100), messages(result.file()));
+    }
+
+    @Test
     void garbageRecoversNothing() throws IOException {
         byte[] garbage = new byte[500];
         new java.util.Random(7).nextBytes(garbage);
