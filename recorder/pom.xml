@@ -48,6 +48,10 @@
               <transformers>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
                   <mainClass>spacetow.cli.Main</mainClass>
+                  <manifestEntries>
+                    <!-- zstd-jni and lz4-java load native code; JDK 22+ warns unless the jar allows it. -->
+                    <Enable-Native-Access>ALL-UNNAMED</Enable-Native-Access>
+                  </manifestEntries>
                 </transformer>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ServicesResourceTransformer"/>
               </transformers>
