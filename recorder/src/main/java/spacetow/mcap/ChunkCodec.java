@@ -131,6 +131,30 @@ final class ChunkCodec {
         }
     }
 
+    /**
+     * As much of the start of a compressed stream as decodes, for a chunk cut short by the end of
+     * its file (at most {@code size} bytes). Decoders stop with an error where the input ends;
+     * whatever they produced before that is returned.
+     */
+    static byte[] expandPrefix(Compression compression, byte[] input, int size) {
+        if (compression == Compression.NONE) {
+            return Arrays.copyOf(input, Math.min(size, input.length));
+        }
+        ByteArrayOutputStream out = new ByteArrayOutputStream();
+        byte[] piece = new byte[1 << 16];
+        try (InputStream in = compression == Compression.ZSTD
+                ? new ZstdInputStream(new ByteArrayInputStream(input))
+                : new LZ4FrameInputStream(new ByteArrayInputStream(input))) {
+            int n;
+            while (out.size() < size && (n = in.read(piece, 0, Math.min(piece.length, size - out.size()))) > 0) {
+                out.write(piece, 0, n);
+            }
+        } catch (IOException | RuntimeException e) {
+            // Expected where the input was cut off; keep what came out before.
+        }
+        return out.toByteArray();
+    }
+
     /** Reads up to {@code size + 1} bytes (one more reveals an oversized stream), growing the buffer as data arrives. */
     private static byte[] readAtMost(InputStream in, int size, int inputLength) throws IOException {
         byte[] out = new byte[(int) Math.min(size + 1L, Math.max(1 << 16, 8L * inputLength))];

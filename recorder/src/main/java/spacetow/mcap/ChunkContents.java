@@ -13,6 +13,36 @@ final class ChunkContents {
     }
 
     /**
+     * The leading whole records of a chunk's records that were cut short: parsing stops at the
+     * first record that is incomplete or does not decode.
+     */
+    static List<Entry> parsePrefix(byte[] records) {
+        List<Entry> out = new ArrayList<>();
+        int position = 0;
+        while (records.length - position >= RecordCodec.RECORD_PREFIX) {
+            int opcode = records[position] & 0xFF;
+            long length = McapStreamReader.littleEndian(records, position + 1);
+            int bodyStart = position + RecordCodec.RECORD_PREFIX;
+            if (length < 0 || length > records.length - bodyStart) {
+                break;
+            }
+            int bodyEnd = bodyStart + (int) length;
+            if (opcode == Opcode.SCHEMA || opcode == Opcode.CHANNEL || opcode == Opcode.MESSAGE) {
+                try {
+                    out.add(new Entry(position, RecordCodec.decode(opcode,
+                            new ByteSource(records, bodyStart, bodyEnd, -1, "Chunk", position), true)));
+                } catch (McapFormatException e) {
+                    break;
+                }
+            } else if (Opcode.isKnown(opcode)) {
+                break;
+            }
+            position = bodyEnd;
+        }
+        return out;
+    }
+
+    /**
      * Parses every record of {@code records}. Only Schema, Channel and Message may appear in a
      * chunk; records with opcodes the specification does not define are skipped.
      *

@@ -78,6 +78,9 @@ public final class McapRecovery {
         long damagedFrom = -1;
         while (position < size) {
             Attempt attempt = attempt(position, damagedFrom >= 0);
+            if (attempt.length() < 0 && damagedFrom < 0 && !dataEnded) {
+                salvageCutChunk(position);
+            }
             if (attempt.length() < 0) {
                 if (damagedFrom < 0) {
                     damagedFrom = position;
@@ -169,6 +172,51 @@ public final class McapRecovery {
             loss(position, RecordCodec.RECORD_PREFIX + length, Opcode.name(opcode) + " dropped: " + e.getMessage());
             return new Attempt(RecordCodec.RECORD_PREFIX + length, null, null);
         }
+    }
+
+    /**
+     * A compressed Chunk that runs past the end of the file (a recording cut off while writing
+     * it): as much of its records as decodes is expanded and every whole record at its start is
+     * kept. The walk then resynchronises after the chunk's start as for any damage, so a chunk
+     * whose length field was corrupted rather than cut still lets the records after it be found.
+     * (An uncompressed chunk needs none of this: resynchronising finds the records inside it.)
+     */
+    private void salvageCutChunk(long position) throws IOException {
+        long size = source.size();
+        if (size - position < RecordCodec.RECORD_PREFIX) {
+            return;
+        }
+        byte[] prefix = source.read(position, RecordCodec.RECORD_PREFIX, "Chunk", "record prefix");
+        long length = McapStreamReader.littleEndian(prefix, 1);
+        long available = size - position - RecordCodec.RECORD_PREFIX;
+        if ((prefix[0] & 0xFF) != Opcode.CHUNK || (length >= 0 && length <= available)) {
+            return;
+        }
+        byte[] body = source.read(position + RecordCodec.RECORD_PREFIX, available, "Chunk", "cut chunk");
+        ByteSource in = new ByteSource(body, 0, body.length, position, "Chunk");
+        List<ChunkContents.Entry> entries;
+        try {
+            in.u64("message_start_time");
+            in.u64("message_end_time");
+            long uncompressedSize = in.u64("uncompressed_size");
+            in.u32("uncompressed_crc");
+            Compression compression = Compression.fromWireName(in.string("compression"));
+            in.u64("records length");
+            if (compression == null || compression == Compression.NONE || uncompressedSize < 0
+                    || uncompressedSize > ChunkCodec.MAX_CHUNK) {
+                return;
+            }
+            byte[] records = in.bytes(in.remaining(), "records");
+            entries = ChunkContents.parsePrefix(ChunkCodec.expandPrefix(compression, records, (int) uncompressedSize));
+        } catch (McapFormatException e) {
+            return;
+        }
+        finishHeader();
+        for (ChunkContents.Entry entry : entries) {
+            keepData(entry.record());
+        }
+        losses.add("offset " + position + ": Chunk runs past the end of the file; " + entries.size()
+                + " whole records recovered from the start of its records");
     }
 
     private void keep(long position, Attempt attempt) throws IOException {

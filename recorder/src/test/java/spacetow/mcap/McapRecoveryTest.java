@@ -55,6 +55,26 @@ class McapRecoveryTest {
     }
 
     @Test
+    void chunkCutShortStillGivesBackTheMessagesAtItsStart() throws IOException {
+        for (Compression c : new Compression[] {Compression.ZSTD, Compression.LZ4}) {
+            byte[] file = SampleFiles.write(McapWriterOptions.builder().compression(c).build(), 2000);
+            long chunk;
+            long length;
+            try (McapIndexedReader reader = McapIndexedReader.open(new InMemoryChannel(file))) {
+                ChunkIndex last = reader.summary().chunkIndexes().get(reader.summary().chunkIndexes().size() - 1);
+                chunk = last.chunkStartOffset();
+                length = last.chunkLength();
+            }
+            Result result = recover(Arrays.copyOf(file, (int) (chunk + length * 3 / 4)));
+            long got = result.report().count("Message");
+            assertTrue(got > 100 && got < 2000, c + ": expected the messages at the start of the cut chunk, got " + got);
+            assertEquals(SampleFiles.messages(2000).subList(0, (int) got), messages(result.file()));
+            assertTrue(result.report().losses().stream().anyMatch(l -> l.contains("Chunk runs past the end of the file")),
+                    result.report().losses().toString());
+        }
+    }
+
+    @Test
     void truncatedUncompressedChunkGivesBackItsWholeMessages() throws IOException {
         byte[] file = SampleFiles.write(McapWriterOptions.builder().compression(Compression.NONE).build(), 100);
         long chunk = McapDoctorTest.chunkOffset(file);
