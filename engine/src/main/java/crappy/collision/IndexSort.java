@@ -3,8 +3,8 @@ package crappy.collision;
 /**
  * Stable merge sort of proxy indices by a double key, ties broken by proxy id. Written out (rather
  * than sorting boxed indices with a comparator) so the per-iteration sort allocates nothing; O(n
- * log n) worst case, and close to O(n) on the nearly sorted input that coherent motion produces,
- * because already ordered runs are detected and skipped.
+ * log n) worst case, and close to O(n) on input that is already nearly in order (rows of bodies
+ * created left to right), because halves that are already in order are not merged.
  */
 final class IndexSort {
     private IndexSort() {
@@ -22,7 +22,7 @@ final class IndexSort {
         sort(idx, from, mid, keys, proxies, scratch);
         sort(idx, mid, to, keys, proxies, scratch);
         if (!less(idx[mid], idx[mid - 1], keys, proxies)) {
-            return; // halves already in order: coherent scenes mostly end here
+            return; // halves already in order: nothing to merge
         }
         System.arraycopy(idx, from, scratch, from, to - from);
         int i = from;

@@ -102,12 +102,4 @@ final class ContactConstraint {
             sliding[i] = false;
         }
     }
-
-    double deepest() {
-        double d = Double.POSITIVE_INFINITY;
-        for (int i = 0; i < pointCount; i++) {
-            d = Math.min(d, separation[i]);
-        }
-        return d;
-    }
 }

@@ -249,11 +249,6 @@ public final class Contacts {
         return touched + 1;
     }
 
-    /** Contacts found in the current iteration (touching or speculative). */
-    public int contactCount() {
-        return constraintCount;
-    }
-
     /** The warm-start cache, for the world's full state. */
     public WarmStartState capture() {
         return cache.capture();

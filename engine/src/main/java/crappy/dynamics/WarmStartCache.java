@@ -83,10 +83,6 @@ final class WarmStartCache {
         current = e;
     }
 
-    void clear() {
-        current.size = 0;
-    }
-
     /** An immutable copy of the cache. */
     WarmStartState capture() {
         return new WarmStartState(current.copy());
@@ -95,10 +91,6 @@ final class WarmStartCache {
     void restore(WarmStartState state) {
         current = state.entries().copy();
         next = new Entries();
-    }
-
-    int size() {
-        return current.size;
     }
 
     /** Primitive columns of the cache. */
