@@ -53,18 +53,29 @@ public final class PolygonShape implements Shape {
         this.vertices = Collections.unmodifiableList(vs);
         this.normals = Collections.unmodifiableList(ns);
 
-        // Triangle fan from vertex 0 (not from the origin) so shapes far from the origin keep their
-        // precision. For a triangle (0, e1, e2): area D/2, centroid (e1+e2)/3, polar second moment
-        // about vertex 0 = D/12 (e1·e1 + e1·e2 + e2·e2), where D = e1 × e2.
+        // Triangle fan from the vertex mean (not from the origin), one triangle per face, so shapes
+        // far from the origin keep their precision and symmetric shapes get an exactly symmetric
+        // centroid (a box's opposite faces cancel term by term). For a triangle (0, e1, e2): area
+        // D/2, centroid (e1+e2)/3, polar second moment about 0 = D/12 (e1·e1 + e1·e2 + e2·e2),
+        // where D = e1 × e2.
+        double refX = 0.0;
+        double refY = 0.0;
+        for (int i = 0; i < n; i++) {
+            refX += xs[i];
+            refY += ys[i];
+        }
+        refX /= n;
+        refY /= n;
         double sumArea = 0.0;
         double sumCx = 0.0;
         double sumCy = 0.0;
         double sumJ = 0.0;
-        for (int i = 1; i + 1 < n; i++) {
-            double e1x = xs[i] - xs[0];
-            double e1y = ys[i] - ys[0];
-            double e2x = xs[i + 1] - xs[0];
-            double e2y = ys[i + 1] - ys[0];
+        for (int i = 0; i < n; i++) {
+            int j = (i + 1) % n;
+            double e1x = xs[i] - refX;
+            double e1y = ys[i] - refY;
+            double e2x = xs[j] - refX;
+            double e2y = ys[j] - refY;
             double d = e1x * e2y - e1y * e2x;
             double triArea = 0.5 * d;
             sumArea += triArea;
@@ -75,7 +86,7 @@ public final class PolygonShape implements Shape {
         double cRelX = sumCx / sumArea;
         double cRelY = sumCy / sumArea;
         this.area = sumArea;
-        this.centroid = new Vec2(xs[0] + cRelX, ys[0] + cRelY);
+        this.centroid = new Vec2(refX + cRelX, refY + cRelY);
         this.unitInertiaAboutCentroid = sumJ - sumArea * (cRelX * cRelX + cRelY * cRelY);
         double r = Double.POSITIVE_INFINITY;
         for (int i = 0; i < n; i++) {
