@@ -15,7 +15,9 @@ import java.util.Arrays;
  * interval overlaps √n others); with rows of a few proxies' height the overlaps per proxy stay
  * bounded, so the cost is O(n log n) for the sorts plus O(n + pairs) for the sweeps. Proxies
  * spanning more than {@link #MAX_ROWS} rows (long walls on kinematic bodies) are tested against
- * every proxy directly. Reads: the moving {@link AabbSet} and the static index; writes: the pairs.
+ * every proxy directly. Each moving proxy then queries the static index, in row order so
+ * consecutive queries are near each other. Reads: the moving {@link AabbSet} and the static index;
+ * writes: the pairs.
  */
 public final class BroadPhase {
     /** A proxy spanning more rows than this is handled directly rather than listed in each row. */
@@ -33,17 +35,13 @@ public final class BroadPhase {
     /** Clears {@code out} and fills it with every overlapping moving–moving and moving–static pair, sorted. */
     public void findPairs(AabbSet moving, StaticIndex statics, PairBuffer out) {
         out.clear();
-        int n = moving.size();
-        if (n > 0) {
-            movingPairs(moving, out);
-        }
-        for (int i = 0; i < n; i++) {
-            statics.query(moving.id(i), moving.minX(i), moving.minY(i), moving.maxX(i), moving.maxY(i), out);
+        if (moving.size() > 0) {
+            movingPairs(moving, statics, out);
         }
         out.sortUnique();
     }
 
-    private void movingPairs(AabbSet s, PairBuffer out) {
+    private void movingPairs(AabbSet s, StaticIndex statics, PairBuffer out) {
         int n = s.size();
         ensureProxies(n);
         double low = Double.POSITIVE_INFINITY;
@@ -67,9 +65,11 @@ public final class BroadPhase {
         for (int r = 0; r < rows; r++) {
             IndexSort.sort(entries, rowStart[r], rowStart[r + 1], keys, s, scratch);
             sweepRow(s, r, out);
+            queryStatics(s, r, statics, out);
         }
         for (int k = 0; k < bigCount; k++) {
             int i = big[k];
+            statics.query(s.id(i), s.minX(i), s.minY(i), s.maxX(i), s.maxY(i), out);
             for (int j = 0; j < n; j++) {
                 boolean jBig = firstRow[j] < 0;
                 if (j != i && (!jBig || j > i) && s.overlaps(i, j) && s.id(i) != s.id(j)) {
@@ -140,6 +140,19 @@ public final class BroadPhase {
                 if (Math.max(firstRow[i], firstRow[j]) == row && s.overlaps(i, j) && s.id(i) != s.id(j)) {
                     out.add(s.id(i), s.id(j));
                 }
+            }
+        }
+    }
+
+    /**
+     * Static pairs of the proxies whose first row is {@code row}, in the row's x order: queries
+     * that follow each other are close in space, so the tree nodes they visit are still in cache.
+     */
+    private void queryStatics(AabbSet s, int row, StaticIndex statics, PairBuffer out) {
+        for (int a = rowStart[row], end = rowStart[row + 1]; a < end; a++) {
+            int i = entries[a];
+            if (firstRow[i] == row) {
+                statics.query(s.id(i), s.minX(i), s.minY(i), s.maxX(i), s.maxY(i), out);
             }
         }
     }

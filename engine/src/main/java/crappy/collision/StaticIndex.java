@@ -22,10 +22,8 @@ public final class StaticIndex {
     private final AabbSet proxies = new AabbSet();
     private final int[] order;
     private int nodeCount;
-    private double[] nMinX;
-    private double[] nMinY;
-    private double[] nMaxX;
-    private double[] nMaxY;
+    /** Node bounds interleaved (minX, minY, maxX, maxY per node) so a node test touches one cache line. */
+    private double[] bounds;
     /** Inner node: index of the left child (right = left + 1 is not assumed); leaf: -1. */
     private int[] left;
     private int[] right;
@@ -43,10 +41,7 @@ public final class StaticIndex {
             order[i] = i;
         }
         int maxNodes = Math.max(1, 2 * n);
-        nMinX = new double[maxNodes];
-        nMinY = new double[maxNodes];
-        nMaxX = new double[maxNodes];
-        nMaxY = new double[maxNodes];
+        bounds = new double[4 * maxNodes];
         left = new int[maxNodes];
         right = new int[maxNodes];
         first = new int[maxNodes];
@@ -98,10 +93,10 @@ public final class StaticIndex {
             cMaxX = Math.max(cMaxX, cx);
             cMaxY = Math.max(cMaxY, cy);
         }
-        nMinX[node] = minX;
-        nMinY[node] = minY;
-        nMaxX[node] = maxX;
-        nMaxY[node] = maxY;
+        bounds[4 * node] = minX;
+        bounds[4 * node + 1] = minY;
+        bounds[4 * node + 2] = maxX;
+        bounds[4 * node + 3] = maxY;
         first[node] = from;
         count[node] = to - from;
         if (to - from <= LEAF_SIZE) {
@@ -133,7 +128,8 @@ public final class StaticIndex {
         stack[top++] = 0;
         while (top > 0) {
             int node = stack[--top];
-            if (nMinX[node] > maxX || minX > nMaxX[node] || nMinY[node] > maxY || minY > nMaxY[node]) {
+            int b = 4 * node;
+            if (bounds[b] > maxX || minX > bounds[b + 2] || bounds[b + 1] > maxY || minY > bounds[b + 3]) {
                 continue;
             }
             if (left[node] < 0) {

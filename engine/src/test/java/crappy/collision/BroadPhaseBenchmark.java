@@ -13,7 +13,7 @@ public final class BroadPhaseBenchmark {
     }
 
     public static void main(String[] args) {
-        System.out.println("| bodies | broad phase (µs/iteration) | brute force (µs/iteration) | pairs |");
+        System.out.println("| bodies | broad phase (CPU µs/iteration) | brute force (CPU µs/iteration) | pairs |");
         System.out.println("|---:|---:|---:|---:|");
         for (int n : new int[] {100, 1_000, 10_000}) {
             run(n);
@@ -74,15 +74,18 @@ public final class BroadPhaseBenchmark {
         void run(int frame);
     }
 
-    /** Nanoseconds for {@code frames} frames, after as many warm-up frames. */
+    /** Thread CPU time rather than wall time, so other load on the machine does not count. */
+    private static final java.lang.management.ThreadMXBean CPU = java.lang.management.ManagementFactory.getThreadMXBean();
+
+    /** CPU nanoseconds for {@code frames} frames, after as many warm-up frames. */
     private static long time(int frames, Frame f) {
         for (int i = 0; i < frames; i++) {
             f.run(i);
         }
-        long t0 = System.nanoTime();
+        long t0 = CPU.getCurrentThreadCpuTime();
         for (int i = 0; i < frames; i++) {
             f.run(i);
         }
-        return System.nanoTime() - t0;
+        return CPU.getCurrentThreadCpuTime() - t0;
     }
 }

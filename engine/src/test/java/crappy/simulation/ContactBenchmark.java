@@ -10,7 +10,7 @@ import java.lang.management.ManagementFactory;
 import java.util.function.Supplier;
 
 /**
- * Cost of contact scenes at the default configuration: µs and bytes allocated per update in
+ * Cost of contact scenes at the default configuration: thread CPU µs and bytes allocated per update in
  * steady state. Run:
  * {@code mvn -o -q -pl engine test-compile && java -cp engine/target/classes:engine/target/test-classes crappy.simulation.ContactBenchmark}
  */
@@ -19,7 +19,7 @@ public final class ContactBenchmark {
     }
 
     public static void main(String[] args) {
-        System.out.println("| scene | µs/update | bytes allocated/update |");
+        System.out.println("| scene | CPU µs/update | bytes allocated/update |");
         System.out.println("|---|---:|---:|");
         measure("box resting on a floor", () -> {
             World w = new World();
@@ -58,11 +58,11 @@ public final class ContactBenchmark {
         long tid = Thread.currentThread().getId();
         int n = 1000;
         long bytes0 = mx.getThreadAllocatedBytes(tid);
-        long t0 = System.nanoTime();
+        long t0 = mx.getCurrentThreadCpuTime();
         for (int i = 0; i < n; i++) {
             w.update();
         }
-        long t1 = System.nanoTime();
+        long t1 = mx.getCurrentThreadCpuTime();
         long bytes1 = mx.getThreadAllocatedBytes(tid);
         System.out.printf("| %s | %.1f | %d |%n", name, (t1 - t0) / 1e3 / n, (bytes1 - bytes0) / n);
     }
