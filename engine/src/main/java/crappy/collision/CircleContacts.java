@@ -76,10 +76,12 @@ final class CircleContacts {
     /**
      * A one-sided edge against a circle. The circle is pushed out along the edge normal while its
      * centre projects onto the edge and lies no more than {@code depth} behind the face; past
-     * either end the radius-0 end circle pushes it away from the end point.
+     * either end the radius-0 end circle pushes it away from the end point, unless that end is
+     * smooth ({@code smoothEnds}, see {@link WorldPolygon#smoothEnds}): there the neighbouring
+     * edge's face takes over, and an end contact would be a ghost bump at the seam.
      */
-    static void edgeCircle(double sx, double sy, double ex, double ey, double depth, double cx, double cy, double r,
-            double margin, Manifold out) {
+    static void edgeCircle(double sx, double sy, double ex, double ey, double depth, int smoothEnds, double cx,
+            double cy, double r, double margin, Manifold out) {
         out.clear();
         double dx = ex - sx;
         double dy = ey - sy;
@@ -93,10 +95,16 @@ final class CircleContacts {
             return;
         }
         double t = (wx * dx + wy * dy) / (len * len);
-        if (t <= 0.0) {
-            endCircle(sx, sy, nx, ny, cx, cy, r, margin, 1, out);
-        } else if (t >= 1.0) {
-            endCircle(ex, ey, nx, ny, cx, cy, r, margin, 2, out);
+        boolean smoothStart = (smoothEnds & WorldPolygon.SMOOTH_START) != 0;
+        boolean smoothEnd = (smoothEnds & WorldPolygon.SMOOTH_END) != 0;
+        if (t < 0.0 || (t == 0.0 && !smoothStart)) {
+            if (!smoothStart) {
+                endCircle(sx, sy, nx, ny, cx, cy, r, margin, 1, out);
+            }
+        } else if (t > 1.0 || (t == 1.0 && !smoothEnd)) {
+            if (!smoothEnd) {
+                endCircle(ex, ey, nx, ny, cx, cy, r, margin, 2, out);
+            }
         } else {
             faceCircle(nx, ny, h, cx, cy, r, 0, out);
         }

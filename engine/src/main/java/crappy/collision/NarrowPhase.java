@@ -35,11 +35,22 @@ public final class NarrowPhase {
     }
 
     public void collide(Shape a, Pose ta, Shape b, Pose tb, double margin, Manifold out) {
+        collide(a, ta, 0, b, tb, 0, margin, out);
+    }
+
+    /**
+     * As {@link #collide(Shape, Pose, Shape, Pose, double, Manifold)}, with smooth-end flags for
+     * edges: bit 1 = the start meets a neighbouring edge that continues the surface flat or
+     * concavely, bit 2 = the same for the end (see {@link SmoothEnds}). No end contact is made at
+     * a smooth end, so bodies slide over seams between edges without catching. Ignored for other
+     * shapes.
+     */
+    public void collide(Shape a, Pose ta, int smoothA, Shape b, Pose tb, int smoothB, double margin, Manifold out) {
         if (rank(a) > rank(b)) {
-            collideOrdered(b, tb, a, ta, margin, out);
+            collideOrdered(b, tb, smoothB, a, ta, smoothA, margin, out);
             out.flip();
         } else {
-            collideOrdered(a, ta, b, tb, margin, out);
+            collideOrdered(a, ta, smoothA, b, tb, smoothB, margin, out);
         }
     }
 
@@ -54,11 +65,12 @@ public final class NarrowPhase {
         return s instanceof EdgeShape ? 2 : 3;
     }
 
-    private void collideOrdered(Shape a, Pose ta, Shape b, Pose tb, double margin, Manifold out) {
+    private void collideOrdered(Shape a, Pose ta, int smoothA, Shape b, Pose tb, int smoothB, double margin,
+            Manifold out) {
         if (a instanceof CircleShape ca) {
             double cx = ta.worldX(ca.center().x(), ca.center().y());
             double cy = ta.worldY(ca.center().x(), ca.center().y());
-            circleAgainst(cx, cy, ca.radius(), b, tb, margin, out);
+            circleAgainst(cx, cy, ca.radius(), b, tb, smoothB, margin, out);
         } else if (a instanceof PolygonShape pa) {
             polyA.set(pa, ta);
             if (b instanceof PolygonShape pb) {
@@ -66,6 +78,7 @@ public final class NarrowPhase {
                 polygons.polygonPolygon(polyA, polyB, margin, out);
             } else if (b instanceof EdgeShape eb) {
                 polyB.setSegment(eb.start(), eb.end(), tb);
+                polyB.smoothEnds = smoothB;
                 polygons.edgePolygon(polyB, eb.depth(), polyA, margin, out);
                 out.flip();
             } else {
@@ -74,12 +87,13 @@ public final class NarrowPhase {
                 polygons.polygonPolygon(polyA, polyB, margin, out);
             }
         } else {
-            segmentSegment(a, ta, b, tb, margin, out);
+            segmentSegment(a, ta, smoothA, b, tb, smoothB, margin, out);
         }
     }
 
     /** Circle (world centre, radius) as shape A against B; the normal points from the circle to B. */
-    private void circleAgainst(double cx, double cy, double r, Shape b, Pose tb, double margin, Manifold out) {
+    private void circleAgainst(double cx, double cy, double r, Shape b, Pose tb, int smoothB, double margin,
+            Manifold out) {
         if (b instanceof CircleShape cb) {
             double bx = tb.worldX(cb.center().x(), cb.center().y());
             double by = tb.worldY(cb.center().x(), cb.center().y());
@@ -91,8 +105,8 @@ public final class NarrowPhase {
             CircleContacts.polygonCircle(polyB, cx, cy, r, margin, out);
         } else if (b instanceof EdgeShape eb) {
             polyB.setSegment(eb.start(), eb.end(), tb);
-            CircleContacts.edgeCircle(polyB.x[0], polyB.y[0], polyB.x[1], polyB.y[1], eb.depth(), cx, cy, r,
-                    margin, out);
+            CircleContacts.edgeCircle(polyB.x[0], polyB.y[0], polyB.x[1], polyB.y[1], eb.depth(), smoothB, cx, cy,
+                    r, margin, out);
         } else {
             LineShape lb = (LineShape) b;
             polyB.setSegment(lb.start(), lb.end(), tb);
@@ -102,9 +116,12 @@ public final class NarrowPhase {
     }
 
     /** Edge or line A against edge or line B: the deepest end-point contact, one point. */
-    private void segmentSegment(Shape a, Pose ta, Shape b, Pose tb, double margin, Manifold out) {
+    private void segmentSegment(Shape a, Pose ta, int smoothA, Shape b, Pose tb, int smoothB, double margin,
+            Manifold out) {
         setSegment(polyA, a, ta);
+        polyA.smoothEnds = smoothA;
         setSegment(polyB, b, tb);
+        polyB.smoothEnds = smoothB;
         out.clear();
         for (int end = 0; end < 2; end++) {
             pointAgainst(polyA, a, polyB.x[end], polyB.y[end], margin, scratch);
@@ -125,7 +142,8 @@ public final class NarrowPhase {
     /** A radius-0 point against a segment shape (edge rules or line rules). */
     private static void pointAgainst(WorldPolygon seg, Shape s, double px, double py, double margin, Manifold out) {
         if (s instanceof EdgeShape e) {
-            CircleContacts.edgeCircle(seg.x[0], seg.y[0], seg.x[1], seg.y[1], e.depth(), px, py, 0.0, margin, out);
+            CircleContacts.edgeCircle(seg.x[0], seg.y[0], seg.x[1], seg.y[1], e.depth(), seg.smoothEnds, px, py, 0.0,
+                    margin, out);
         } else {
             CircleContacts.polygonCircle(seg, px, py, 0.0, margin, out);
         }

@@ -114,12 +114,40 @@ final class PolygonContacts {
         }
         if (bestPolyFace >= 0 && bestPolySep > minN + REFERENCE_BIAS) {
             clipAgainst(b, bestPolyFace, edge, margin, bestPolyFace, out);
+            dropSmoothEnds(edge.smoothEnds, out);
             if (out.pointCount > 0) {
                 out.flip();
                 return;
             }
         }
         clipAgainst(edge, 1, b, margin, 1, out);
+    }
+
+    /**
+     * Removes end contacts at smooth ends (where a neighbouring edge continues the surface): the
+     * points that are an edge end itself, not a clip point. A polygon sliding along a floor made of
+     * several edges would otherwise catch on each seam.
+     */
+    private void dropSmoothEnds(int smoothEnds, Manifold out) {
+        if (smoothEnds == 0) {
+            return;
+        }
+        int kept = 0;
+        for (int i = 0; i < out.pointCount; i++) {
+            int vertex = (out.featureId[i] >> 8) & 0x7f;
+            boolean clipped = ((out.featureId[i] >> 8) & 0x80) != 0;
+            int bit = vertex == 0 ? WorldPolygon.SMOOTH_START : WorldPolygon.SMOOTH_END;
+            if (!clipped && (smoothEnds & bit) != 0) {
+                continue;
+            }
+            out.pointX[kept] = out.pointX[i];
+            out.pointY[kept] = out.pointY[i];
+            out.separation[kept] = out.separation[i];
+            out.featureId[kept] = out.featureId[i];
+            out.vertexPoint[kept] = out.vertexPoint[i];
+            kept++;
+        }
+        out.pointCount = kept;
     }
 
     private static double segmentSeparation(WorldPolygon b, int k, double px, double py) {

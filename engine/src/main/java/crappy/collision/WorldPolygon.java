@@ -17,6 +17,14 @@ final class WorldPolygon {
     double[] ny = new double[8];
     double centroidX;
     double centroidY;
+    /**
+     * For an edge: which ends meet a neighbouring edge smoothly (bit {@link #SMOOTH_START}, bit
+     * {@link #SMOOTH_END}); the narrow phase makes no end contact there. Set after {@link #setSegment}.
+     */
+    int smoothEnds;
+
+    static final int SMOOTH_START = 1;
+    static final int SMOOTH_END = 2;
 
     private void ensure(int n) {
         if (x.length < n) {
@@ -49,6 +57,7 @@ final class WorldPolygon {
 
     void setSegment(Vec2 start, Vec2 end, Pose t) {
         ensure(2);
+        smoothEnds = 0;
         double c = t.cos;
         double s = t.sin;
         double px = t.x;

@@ -7,6 +7,7 @@ import crappy.collision.NarrowPhase;
 import crappy.collision.PairBuffer;
 import crappy.collision.Pose;
 import crappy.collision.ShapeBounds;
+import crappy.collision.SmoothEnds;
 import crappy.collision.StaticIndex;
 import crappy.geometry.CircleShape;
 import crappy.geometry.EdgeShape;
@@ -48,6 +49,8 @@ public final class Contacts {
     private Body[] byId = new Body[16];
     private Pose[] poseById = new Pose[16];
     private double[] travelById = new double[16];
+    /** {@link SmoothEnds} flags of static edges (0 for every other body). */
+    private int[] smoothById = new int[16];
     private double[] reachById = new double[16];
     private boolean[] reachKnown = new boolean[16];
     private int[] tagsHitById = new int[16];
@@ -85,6 +88,7 @@ public final class Contacts {
             byId = Arrays.copyOf(byId, cap);
             poseById = Arrays.copyOf(poseById, cap);
             travelById = Arrays.copyOf(travelById, cap);
+            smoothById = Arrays.copyOf(smoothById, cap);
             reachById = Arrays.copyOf(reachById, cap);
             reachKnown = Arrays.copyOf(reachKnown, cap);
             tagsHitById = Arrays.copyOf(tagsHitById, cap);
@@ -122,6 +126,40 @@ public final class Contacts {
             }
         }
         staticIndex = StaticIndex.of(set);
+        markSmoothEnds();
+    }
+
+    /** Finds the static edges whose ends join a neighbour smoothly (see {@link SmoothEnds}). */
+    private void markSmoothEnds() {
+        int edges = 0;
+        for (Body b : indexedStatics) {
+            if (b.shape() instanceof EdgeShape) {
+                edges++;
+            }
+        }
+        double[] sx = new double[edges];
+        double[] sy = new double[edges];
+        double[] ex = new double[edges];
+        double[] ey = new double[edges];
+        int k = 0;
+        for (Body b : indexedStatics) {
+            if (b.shape() instanceof EdgeShape e) {
+                double c = b.cos;
+                double s = b.sin;
+                sx[k] = c * e.start().x() - s * e.start().y() + b.originX();
+                sy[k] = s * e.start().x() + c * e.start().y() + b.originY();
+                ex[k] = c * e.end().x() - s * e.end().y() + b.originX();
+                ey[k] = s * e.end().x() + c * e.end().y() + b.originY();
+                k++;
+            }
+        }
+        int[] flags = SmoothEnds.of(sx, sy, ex, ey);
+        k = 0;
+        for (Body b : indexedStatics) {
+            if (b.shape() instanceof EdgeShape) {
+                smoothById[b.id()] = flags[k++];
+            }
+        }
     }
 
     /** The body's current pose, in its reused {@link Pose}. */
@@ -179,7 +217,8 @@ public final class Contacts {
                 continue;
             }
             double margin = travelById[a.id()] + travelById[b.id()] + BASE_MARGIN;
-            narrowPhase.collide(a.shape(), poseById[a.id()], b.shape(), poseById[b.id()], margin, manifold);
+            narrowPhase.collide(a.shape(), poseById[a.id()], smoothById[a.id()], b.shape(), poseById[b.id()],
+                    smoothById[b.id()], margin, manifold);
             if (manifold.pointCount() > 0) {
                 nextConstraint().set(a, b, manifold);
             }

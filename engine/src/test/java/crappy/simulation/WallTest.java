@@ -65,6 +65,46 @@ class WallTest {
         assertEquals(-5.0, up.velocity().y(), 1e-9);
     }
 
+    /** A level floor built from many short edges: a box slides across the seams without catching on them. */
+    @Test
+    void boxSlidesOverSeamsBetweenEdgesWithoutCatching() {
+        World w = new World();
+        for (int i = -10; i < 10; i++) {
+            w.addBody(BodyDef.staticBody(new EdgeShape(new Vec2(i, 0), new Vec2(i + 1, 0), 0.2)).withMaterial(0, 0));
+        }
+        Body box = w.addBody(BodyDef.dynamic(PolygonShape.box(0.3, 0.2)).withPosition(-9, 0.2).withVelocity(3, 0)
+                .withMaterial(0, 0));
+        double lowest = Double.POSITIVE_INFINITY;
+        double highest = Double.NEGATIVE_INFINITY;
+        for (int u = 0; u < 250; u++) {
+            w.update();
+            lowest = Math.min(lowest, box.position().y());
+            highest = Math.max(highest, box.position().y());
+        }
+        assertEquals(6.0, box.position().x(), 0.01, "frictionless: 5 s at 3 m/s");
+        assertEquals(3.0, box.velocity().x(), 1e-6, "no seam took any speed");
+        assertTrue(highest - lowest < 1e-3, "no bump at the seams: height varied by " + (highest - lowest));
+        assertEquals(0.0, box.angle(), 1e-6);
+    }
+
+    /** Over a ridge (a convex joint) the end circles stay: a ball rolls over the top without sinking into it. */
+    @Test
+    void ballRollsOverARidgeWithoutSinking() {
+        World w = new World();
+        w.addBody(BodyDef.staticBody(new EdgeShape(new Vec2(-4, -0.4), new Vec2(0, 0), 0.3)).withMaterial(0, 0.8));
+        w.addBody(BodyDef.staticBody(new EdgeShape(new Vec2(0, 0), new Vec2(4, -0.4), 0.3)).withMaterial(0, 0.8));
+        double r = 0.25;
+        Body ball = w.addBody(BodyDef.dynamic(CircleShape.of(r)).withPosition(-2, -0.2 + r * 1.01).withVelocity(3, 0.3)
+                .withMaterial(0, 0.8));
+        double worst = 0;
+        for (int u = 0; u < 150; u++) {
+            w.update();
+            worst = Math.max(worst, r - ball.position().length());
+        }
+        assertTrue(ball.position().x() > 2, "the ball rolled over the top, at " + ball.position());
+        assertTrue(worst < 0.01 * r, "the ball sank into the ridge by " + worst);
+    }
+
     @Test
     void boxRestsFlatOnALine() {
         World w = new World();
