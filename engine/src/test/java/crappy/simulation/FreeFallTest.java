@@ -101,6 +101,9 @@ class FreeFallTest {
         Body wheel = world.addBody(BodyDef.dynamic(crappy.geometry.PolygonShape.box(0.5, 0.2)));
         double torque = 3.0;
         int updates = 100;
+        // The polygon's computed centroid is within rounding of the origin, not exactly on it.
+        double startX = wheel.centerOfMassX();
+        double startY = wheel.centerOfMassY();
         for (int i = 0; i < updates; i++) {
             wheel.applyTorque(torque);
             world.update();
@@ -110,7 +113,7 @@ class FreeFallTest {
         double lag = integrator == Integrator.SEMI_IMPLICIT_EULER ? alpha * t * h / 2 : 0.0;
         assertEquals(0.5 * alpha * t * t + lag, wheel.angle(), 1e-9 * alpha);
         assertEquals(alpha * t, wheel.angularVelocity(), 1e-9 * alpha);
-        assertEquals(0.0, wheel.centerOfMassX(), 0.0, "a pure torque does not move the centre of mass");
-        assertEquals(0.0, wheel.centerOfMassY(), 0.0);
+        assertEquals(startX, wheel.centerOfMassX(), 0.0, "a pure torque does not move the centre of mass");
+        assertEquals(startY, wheel.centerOfMassY(), 0.0);
     }
 }
