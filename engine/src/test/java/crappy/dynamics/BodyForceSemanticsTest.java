@@ -112,6 +112,24 @@ class BodyForceSemanticsTest {
     }
 
     @Test
+    void viewIsReadOnlyAndLive() {
+        World world = new World();
+        Object data = "ship";
+        Body ship = world.addBody(BodyDef.dynamic(DISC).withUserData(data).withTags(0b101, 0b011).withIntangible(true));
+        BodyView view = ship.view();
+        Object asObject = view;
+        assertTrue(!(asObject instanceof Body), "a view cannot be cast back to the body");
+        assertEquals(ship.id(), view.id());
+        assertEquals(data, view.userData());
+        assertEquals(0b101, view.tags());
+        assertEquals(0b011, view.canCollideWith());
+        assertTrue(view.isIntangible());
+        world.update();
+        assertEquals(ship.velocity(), view.velocity(), "live: follows the body");
+        assertEquals(ship.position(), view.transform().position());
+    }
+
+    @Test
     void nonFiniteForcesAndImpulsesAreRejectedWithFieldAndValue() {
         World world = new World();
         Body ball = world.addBody(BodyDef.dynamic(DISC));
