@@ -29,6 +29,25 @@ class SameJvmDeterminismTest {
                 DeterminismScene.hashes(WorldConfig.DEFAULT, 300));
     }
 
+    /** Worlds share no mutable state: four running at once on four threads give the sequential hashes. */
+    @Test
+    void concurrentWorldsOnSeveralThreadsGiveTheSameHashes() throws Exception {
+        WorldConfig config = DeterminismScene.light(Integrator.RK4);
+        long[] sequential = DeterminismScene.hashes(config, 300);
+        java.util.concurrent.ExecutorService pool = java.util.concurrent.Executors.newFixedThreadPool(4);
+        try {
+            java.util.List<java.util.concurrent.Future<long[]>> runs = new java.util.ArrayList<>();
+            for (int i = 0; i < 4; i++) {
+                runs.add(pool.submit(() -> DeterminismScene.hashes(config, 300)));
+            }
+            for (java.util.concurrent.Future<long[]> run : runs) {
+                assertArrayEquals(sequential, run.get());
+            }
+        } finally {
+            pool.shutdownNow();
+        }
+    }
+
     /**
      * Pinned: the hash after 400 updates of the scene at the light configuration. A change here
      * means simulation results changed; if that was intended, re-pin with the printed value and say
