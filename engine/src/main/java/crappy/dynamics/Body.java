@@ -8,6 +8,7 @@ import crappy.math.Transform;
 import crappy.math.Vec2;
 import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.Locale;
 
 /**
  * A rigid body: one shape, its mass properties, its motion state and its collision filter.
@@ -657,7 +658,7 @@ public final class Body {
 
     @Override
     public String toString() {
-        return "body " + id + " (" + type().name().toLowerCase(java.util.Locale.ROOT) + " " + shape.kind() + ")";
+        return "body " + id + " (" + type().name().toLowerCase(Locale.ROOT) + " " + shape.kind() + ")";
     }
 
     /** The read-only view: delegates reads, has no way to write. */

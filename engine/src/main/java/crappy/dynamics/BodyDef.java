@@ -3,6 +3,7 @@ package crappy.dynamics;
 import crappy.geometry.MassProperties;
 import crappy.geometry.Shape;
 import crappy.math.Vec2;
+import java.util.Locale;
 
 /**
  * Everything needed to create a body, validated on construction: a definition that exists is one
@@ -52,7 +53,7 @@ public record BodyDef(BodyType type, Shape shape, Vec2 position, double angle, V
     /** Moving bodies divide by mass and inertia, so both must be positive. */
     private static void checkMovable(BodyType type, Shape shape, double density) {
         MassProperties mp = shape.massProperties(density);
-        String name = type.name().toLowerCase(java.util.Locale.ROOT);
+        String name = type.name().toLowerCase(Locale.ROOT);
         if (!(mp.mass() > 0.0)) {
             throw new IllegalArgumentException("a " + name + " body needs mass > 0 but its " + shape.kind()
                     + " shape at density " + density + " has mass " + mp.mass());

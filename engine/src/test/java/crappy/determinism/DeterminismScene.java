@@ -3,6 +3,7 @@ package crappy.determinism;
 import crappy.dynamics.Body;
 import crappy.dynamics.BodyDef;
 import crappy.dynamics.ConnectorDef;
+import crappy.dynamics.Integrator;
 import crappy.dynamics.Truncation;
 import crappy.geometry.CircleShape;
 import crappy.geometry.LineShape;
@@ -12,6 +13,7 @@ import crappy.math.DMath;
 import crappy.math.Vec2;
 import crappy.world.World;
 import crappy.world.WorldConfig;
+import java.util.function.DoubleUnaryOperator;
 
 /**
  * A scripted connector scene that exercises every integration path: a swinging chain of discs and
@@ -53,7 +55,7 @@ final class DeterminismScene {
         return world;
     }
 
-    private static java.util.function.DoubleUnaryOperator truncation(int i) {
+    private static DoubleUnaryOperator truncation(int i) {
         switch (i % 4) {
             case 0:
                 return Truncation.none();
@@ -125,7 +127,7 @@ final class DeterminismScene {
     }
 
     /** A lighter configuration (10 iterations of 2 sub-steps) for runs in interpreted child JVMs. */
-    static WorldConfig light(crappy.dynamics.Integrator integrator) {
+    static WorldConfig light(Integrator integrator) {
         return WorldConfig.DEFAULT.withIterations(10).withIntegrator(integrator);
     }
 }

@@ -6,6 +6,11 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import crappy.dynamics.Integrator;
 import crappy.world.StateHash;
 import crappy.world.WorldConfig;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
@@ -34,13 +39,13 @@ class SameJvmDeterminismTest {
     void concurrentWorldsOnSeveralThreadsGiveTheSameHashes() throws Exception {
         WorldConfig config = DeterminismScene.light(Integrator.RK4);
         long[] sequential = DeterminismScene.hashes(config, 300);
-        java.util.concurrent.ExecutorService pool = java.util.concurrent.Executors.newFixedThreadPool(4);
+        ExecutorService pool = Executors.newFixedThreadPool(4);
         try {
-            java.util.List<java.util.concurrent.Future<long[]>> runs = new java.util.ArrayList<>();
+            List<Future<long[]>> runs = new ArrayList<>();
             for (int i = 0; i < 4; i++) {
                 runs.add(pool.submit(() -> DeterminismScene.hashes(config, 300)));
             }
-            for (java.util.concurrent.Future<long[]> run : runs) {
+            for (Future<long[]> run : runs) {
                 assertArrayEquals(sequential, run.get());
             }
         } finally {

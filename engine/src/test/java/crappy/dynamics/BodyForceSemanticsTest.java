@@ -10,6 +10,7 @@ import crappy.math.Vec2;
 import crappy.world.World;
 import crappy.world.WorldConfig;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.function.Executable;
 
 /**
  * The seed's force semantics per body type, freezing, and programmer forces and impulses.
@@ -147,7 +148,7 @@ class BodyForceSemanticsTest {
         assertEquals(Vec2.ZERO, ball.velocity());
     }
 
-    static void assertMessage(org.junit.jupiter.api.function.Executable call, String expected) {
+    static void assertMessage(Executable call, String expected) {
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class, call);
         assertTrue(e.getMessage().contains(expected), "message '" + e.getMessage() + "' should contain '" + expected + "'");
     }

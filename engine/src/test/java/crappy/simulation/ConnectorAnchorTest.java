@@ -7,6 +7,7 @@ import crappy.dynamics.BodyDef;
 import crappy.dynamics.Connector;
 import crappy.dynamics.ConnectorDef;
 import crappy.dynamics.Integrator;
+import crappy.dynamics.Truncation;
 import crappy.geometry.CircleShape;
 import crappy.geometry.PolygonShape;
 import crappy.math.DMath;
@@ -35,7 +36,7 @@ class ConnectorAnchorTest {
         Body post = world.addBody(BodyDef.staticBody(CircleShape.of(0.1)).withPosition(0.5, 2.0));
         // Anchor 0.5 right of the centre; the post 2 above it; natural length 1 => tension k·1 = 10, straight up.
         Connector c = world.addConnector(new ConnectorDef(box, new Vec2(0.5, 0.0), post, Vec2.ZERO, 1.0, K, 0.0,
-                crappy.dynamics.Truncation.none(), true));
+                Truncation.none(), true));
         world.update();
         double tension = K * (2.0 - 1.0);
         assertEquals(tension, c.tension(), 1e-12);

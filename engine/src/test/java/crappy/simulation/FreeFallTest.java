@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import crappy.dynamics.Body;
 import crappy.dynamics.BodyDef;
 import crappy.dynamics.Integrator;
+import crappy.geometry.PolygonShape;
 import crappy.world.World;
 import crappy.world.WorldConfig;
 import org.junit.jupiter.api.Test;
@@ -98,7 +99,7 @@ class FreeFallTest {
     void constantTorqueSpinsUpAsTheClosedFormPredicts(Integrator integrator) {
         double h = 0.01;
         World world = new World(Scenes.coarse(integrator, h, 0.0, 0.0));
-        Body wheel = world.addBody(BodyDef.dynamic(crappy.geometry.PolygonShape.box(0.5, 0.2)));
+        Body wheel = world.addBody(BodyDef.dynamic(PolygonShape.box(0.5, 0.2)));
         double torque = 3.0;
         int updates = 100;
         // The polygon's computed centroid is within rounding of the origin, not exactly on it.

@@ -3,6 +3,7 @@ package crappy.simulation;
 import crappy.dynamics.Integrator;
 import crappy.geometry.CircleShape;
 import crappy.math.DMath;
+import crappy.math.Vec2;
 import crappy.world.WorldConfig;
 
 /** Shared helpers for the scenario tests. */
@@ -17,6 +18,6 @@ final class Scenes {
 
     /** One iteration of one sub-step per update: the sub-step equals deltaT, for step-size studies. */
     static WorldConfig coarse(Integrator integrator, double deltaT, double gx, double gy) {
-        return new WorldConfig(new crappy.math.Vec2(gx, gy), deltaT, 1, 1, integrator);
+        return new WorldConfig(new Vec2(gx, gy), deltaT, 1, 1, integrator);
     }
 }
