@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import crappy.geometry.CircleShape;
 import crappy.geometry.PolygonShape;
+import crappy.math.DMath;
 import crappy.math.Vec2;
 import crappy.world.World;
 import crappy.world.WorldConfig;
@@ -110,6 +111,18 @@ class BodyForceSemanticsTest {
         world.update();
         assertEquals(DT, box.velocityY(), 1e-12);
         assertEquals(box.mass() / box.inertia() * DT, box.angularVelocity(), 1e-12);
+    }
+
+    @Test
+    void teleportPlacesTheOriginAndTurnsTheShapeWithIt() {
+        World world = new World();
+        Body disc = world.addBody(BodyDef.dynamic(new CircleShape(new Vec2(1, 0), 0.5)));
+        assertEquals(new Vec2(1, 0), disc.centerOfMass());
+        disc.setTransform(2, 3, DMath.PI / 2);
+        assertEquals(2.0, disc.positionX(), 1e-15);
+        assertEquals(3.0, disc.positionY(), 1e-15);
+        assertEquals(2.0, disc.centerOfMassX(), 1e-15, "local (1, 0) turned a quarter is (0, 1)");
+        assertEquals(4.0, disc.centerOfMassY(), 1e-15);
     }
 
     @Test
