@@ -36,7 +36,7 @@ final class ReplayCommand implements Callable<Integer> {
         }
         ReplayResult result = new Replayer(trace).replay(start);
         String what = trace.run().sourceId() + ", updates " + result.firstCompared() + ".." + trace.updates()
-                + (result.resumedFrom() > 0 ? ", resumed at keyframe " + result.resumedFrom() : "");
+                + resumed(trace, result);
         if (result.matches()) {
             spec.commandLine().getOut().println(file + ": OK (" + what + ", " + result.statesCompared()
                     + " states compared, no divergence)");
@@ -44,5 +44,16 @@ final class ReplayCommand implements Callable<Integer> {
         }
         spec.commandLine().getOut().println(file + ": " + result.divergence().describe());
         return ExitCode.DIVERGED;
+    }
+
+    /** How the replay got to its first compared update. */
+    private static String resumed(Trace trace, ReplayResult result) {
+        if (result.resumedFrom() > 0) {
+            return ", resumed at keyframe " + result.resumedFrom();
+        }
+        if (result.firstCompared() > 1 && trace.keyframes().floorKey(result.firstCompared()) != null) {
+            return ", re-simulated from update 1 with keyframes checked (game keyframes are not restorable)";
+        }
+        return "";
     }
 }

@@ -26,7 +26,7 @@ final class VerifyCommand implements Callable<Integer> {
     List<Path> files;
 
     /** Whether to show progress; a terminal only, so piped output stays a clean table. */
-    boolean progress = System.console() != null;
+    boolean progress = Terminal.interactive();
 
     private record Row(String file, String level, String updates, String result) {
     }

@@ -6,6 +6,8 @@ package spacetow.trace;
  * 19), so comparisons read these and never the human-readable number beside them.
  */
 public final class DoubleBits {
+    private static final char[] HEX = "0123456789abcdef".toCharArray();
+
     private DoubleBits() {
     }
 
@@ -16,8 +18,13 @@ public final class DoubleBits {
 
     /** {@code bits} as 16 lowercase hex digits, leading zeros kept. */
     public static String hex64(long bits) {
-        String digits = Long.toHexString(bits);
-        return "0".repeat(16 - digits.length()) + digits;
+        // Called for every double of every recorded update, so no intermediate strings.
+        char[] digits = new char[16];
+        for (int i = 15; i >= 0; i--) {
+            digits[i] = HEX[(int) (bits & 0xf)];
+            bits >>>= 4;
+        }
+        return new String(digits);
     }
 
     /** The double whose raw bits {@code text} spells; {@code where} names the field in the message. */

@@ -74,14 +74,45 @@ class KilledRecorderTest {
             return inner.step(frame);
         }
 
-        public String kind() { return inner.kind(); }
-        public WorldConfig config() { return inner.config(); }
-        public WorldSnapshot snapshot() { return inner.snapshot(); }
-        public long stateHash() { return inner.stateHash(); }
-        public String role(int id, int tags) { return inner.role(id, tags); }
-        public WorldState captureWorld() { return inner.captureWorld(); }
-        public boolean canRestore() { return inner.canRestore(); }
-        public void restore(JsonNode world, String where) { inner.restore(world, where); }
+        @Override
+        public String kind() {
+            return inner.kind();
+        }
+
+        @Override
+        public WorldConfig config() {
+            return inner.config();
+        }
+
+        @Override
+        public WorldSnapshot snapshot() {
+            return inner.snapshot();
+        }
+
+        @Override
+        public long stateHash() {
+            return inner.stateHash();
+        }
+
+        @Override
+        public String role(int id, int tags) {
+            return inner.role(id, tags);
+        }
+
+        @Override
+        public WorldState captureWorld() {
+            return inner.captureWorld();
+        }
+
+        @Override
+        public boolean canRestore() {
+            return inner.canRestore();
+        }
+
+        @Override
+        public void restore(JsonNode world, String where) {
+            inner.restore(world, where);
+        }
     }
 
     @Test

@@ -68,7 +68,7 @@ class LevelTraceTest {
         List<DynamicTest> tests = new ArrayList<>();
         for (int level = 1; level <= LEVELS; level++) {
             int n = level;
-            Path script = TraceFiles.scripts(level).get(0);
+            Path script = TraceFiles.script(level, "lose");
             tests.add(DynamicTest.dynamicTest("level " + level + " " + script.getFileName(), () -> {
                 RecordingOptions options = RecordingOptions.defaults().withFoxglove(true);
                 Recorded a = record(n, script, "a", options);
@@ -89,7 +89,7 @@ class LevelTraceTest {
         List<DynamicTest> tests = new ArrayList<>();
         for (int level = 1; level <= LEVELS; level++) {
             int n = level;
-            Path script = TraceFiles.scripts(level).get(0);
+            Path script = TraceFiles.script(level, "crash");
             tests.add(DynamicTest.dynamicTest("level " + level, () -> {
                 Recorded r = record(n, script, "ulp", RecordingOptions.defaults());
                 // y, not x: every level starts the ship at x = 0, and 1 ulp of 0 (4.9e-324) is lost
@@ -127,7 +127,8 @@ class LevelTraceTest {
         List<DynamicTest> tests = new ArrayList<>();
         for (int level = 1; level <= LEVELS; level++) {
             int n = level;
-            Path script = TraceFiles.scripts(level).get(0);
+            // The tow-then-lose scripts: rope, contacts, crash and debris all happen in them.
+            Path script = TraceFiles.script(level, "lose");
             tests.add(DynamicTest.dynamicTest("level " + level, () -> {
                 Recorded r = record(n, script, "from", RecordingOptions.defaults().withKeyframeEvery(200));
                 ReplayResult full = new Replayer(r.trace()).replay();

@@ -110,4 +110,14 @@ class SceneTraceTest {
         assertTrue(trace.states().containsKey(UPDATES));
         assertNull(new Replayer(trace).replay().divergence());
     }
+
+    @Test
+    void keyframeDifferencesAreNamedByTheirPath() {
+        com.fasterxml.jackson.databind.JsonNode a = TraceJson.parse(
+                "{\"bodies\":[{\"id\":1,\"vxBits\":\"3ff0000000000000\"}],\"contacts\":[]}".getBytes(), "a");
+        com.fasterxml.jackson.databind.JsonNode b = TraceJson.parse(
+                "{\"bodies\":[{\"id\":1,\"vxBits\":\"3ff0000000000001\"}],\"contacts\":[]}".getBytes(), "b");
+        assertEquals("world.bodies[0].vxBits", Replayer.firstDifference("world", a, b));
+        assertNull(Replayer.firstDifference("world", a, a));
+    }
 }

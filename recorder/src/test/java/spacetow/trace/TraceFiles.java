@@ -56,6 +56,15 @@ final class TraceFiles {
         }
     }
 
+    /** fixtures/inputs/level{number}-{kind}.txt. */
+    static Path script(int number, String kind) {
+        Path file = root().resolve("fixtures/inputs/level" + number + "-" + kind + ".txt");
+        if (!Files.isRegularFile(file)) {
+            throw new IllegalStateException("missing fixture script " + file);
+        }
+        return file;
+    }
+
     static InputScript script(Path file) {
         try {
             return InputScript.read(file);
