@@ -60,6 +60,10 @@
               <transformers>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
                   <mainClass>spacetow.cli.Main</mainClass>
+                  <manifestEntries>
+                    <!-- zstd-jni loads a native library; JDK 22+ warns unless the jar allows it. -->
+                    <Enable-Native-Access>ALL-UNNAMED</Enable-Native-Access>
+                  </manifestEntries>
                 </transformer>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ServicesResourceTransformer"/>
               </transformers>
