@@ -1,5 +1,6 @@
 package spacetow.cli;
 
+import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
@@ -34,7 +35,18 @@ final class ReplayCommand implements Callable<Integer> {
         if (start < 1 || start > trace.updates()) {
             throw new UserInputException("--from must be an update from 1 to " + trace.updates() + " but was " + start);
         }
-        ReplayResult result = new Replayer(trace).replay(start);
+        PrintWriter err = spec.commandLine().getErr();
+        boolean progress = Terminal.interactive();
+        ReplayResult result = new Replayer(trace).replay(start, update -> {
+            if (progress) {
+                err.print("\rreplaying: update " + update + " of " + trace.updates());
+                err.flush();
+            }
+        });
+        if (progress) {
+            err.print("\r\033[K");
+            err.flush();
+        }
         String what = trace.run().sourceId() + ", updates " + result.firstCompared() + ".." + trace.updates()
                 + resumed(trace, result);
         if (result.matches()) {

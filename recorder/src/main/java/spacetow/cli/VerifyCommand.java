@@ -45,7 +45,13 @@ final class VerifyCommand implements Callable<Integer> {
             }
             try {
                 Trace trace = TraceFiles.read(file);
-                ReplayResult result = new Replayer(trace).replay();
+                String at = "\rverifying " + (i + 1) + "/" + files.size() + ": " + file + ", update ";
+                ReplayResult result = new Replayer(trace).replay(1, update -> {
+                    if (progress) {
+                        err.print(at + update + " of " + trace.updates() + " ");
+                        err.flush();
+                    }
+                });
                 diverged |= !result.matches();
                 rows.add(new Row(file.toString(), trace.run().sourceId(), Long.toString(trace.updates()),
                         result.matches() ? "ok" : "DIVERGED: " + result.divergence().describe()));

@@ -8,6 +8,7 @@ import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
+import java.util.function.LongConsumer;
 import java.util.function.UnaryOperator;
 import spacetow.input.InputFrame;
 import spacetow.level.LevelDef;
@@ -25,6 +26,9 @@ import spacetow.level.SceneDef;
  * the keyframe on the way.
  */
 public final class Replayer {
+    /** Updates between two progress reports. */
+    public static final int PROGRESS_EVERY = 250;
+
     private final Trace trace;
     private final UnaryOperator<SceneDef> sceneHook;
     private final UnaryOperator<LevelDef> levelHook;
@@ -48,6 +52,15 @@ public final class Replayer {
 
     /** Compares updates {@code from} .. the last; rejects an update outside the trace. */
     public ReplayResult replay(long from) {
+        return replay(from, update -> {
+        });
+    }
+
+    /**
+     * As {@link #replay(long)}, telling {@code progress} the update reached every
+     * {@link #PROGRESS_EVERY} updates (for a progress display; it cannot affect the replay).
+     */
+    public ReplayResult replay(long from, LongConsumer progress) {
         if (from < 1 || from > trace.updates()) {
             throw new IllegalArgumentException("--from must be an update from 1 to " + trace.updates() + " but was " + from);
         }
@@ -65,6 +78,9 @@ public final class Replayer {
         for (long k = start + 1; k <= trace.updates(); k++) {
             List<? extends Record> events = simulation.step(frame(k));
             hashes[(int) k] = simulation.stateHash();
+            if (k % PROGRESS_EVERY == 0) {
+                progress.accept(k);
+            }
             Divergence divergence = null;
             if (k >= from) {
                 StateRecord recorded = trace.states().get(k);

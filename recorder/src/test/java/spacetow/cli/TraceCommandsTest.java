@@ -127,6 +127,22 @@ class TraceCommandsTest {
     }
 
     @Test
+    void configOverridesAreRecordedAndReplayed() {
+        Path out = dir.resolve("c.mcap");
+        Run r = run("sim", repo("fixtures/scenes/pendulum.json").toString(), "--updates", "50", "--out", out.toString(),
+                "--config", "iterations=20", "--config", "integrator=rk4", "--config", "gravityY=-1.5",
+                "--state-every", "10", "--compression", "lz4");
+        assertEquals(ExitCode.OK, r.code(), r.err());
+        Run info = run("info", out.toString());
+        assertTrue(info.out().contains("\"gravityY\":-1.5"), info.out());
+        assertTrue(info.out().contains("\"iterations\":20,\"substeps\":2,\"integrator\":\"RK4\""), info.out());
+        assertTrue(info.out().contains("states:      5 (every 10 updates)"), info.out());
+        Run replay = run("replay", out.toString());
+        assertEquals(ExitCode.OK, replay.code(), replay.out() + replay.err());
+        assertTrue(replay.out().contains("5 states compared"), replay.out());
+    }
+
+    @Test
     void everyCommandHasHelp() {
         for (String command : new String[] {"record", "replay", "verify", "info", "sim"}) {
             Run r = run(command, "--help");
