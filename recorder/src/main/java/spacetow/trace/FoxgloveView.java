@@ -10,6 +10,8 @@ import crappy.geometry.Shape;
 import crappy.math.DMath;
 import crappy.math.Vec2;
 import crappy.world.BodySnapshot;
+import crappy.world.ConnectorSnapshot;
+import crappy.world.WorldSnapshot;
 import java.io.IOException;
 import java.util.ArrayList;
 import java.util.List;
@@ -26,6 +28,7 @@ final class FoxgloveView {
     private static final int CIRCLE_SEGMENTS = 24;
     private static final int LINE_STRIP = 0;
     private static final int LINE_LOOP = 1;
+    private static final int LINE_LIST = 2;
     private static final int INFO = 2;
     private static final int WARNING = 3;
 
@@ -50,8 +53,9 @@ final class FoxgloveView {
     }
 
     /** Moving bodies at their poses; deletions for moving bodies shown before and gone now. */
-    void writeMoving(JsonGenerator g, long logTime, List<BodySnapshot> bodies, Simulation simulation)
+    void writeMoving(JsonGenerator g, long logTime, WorldSnapshot snapshot, Simulation simulation)
             throws IOException {
+        List<BodySnapshot> bodies = snapshot.bodies();
         TreeSet<Integer> now = new TreeSet<>();
         for (BodySnapshot b : bodies) {
             if (b.type() != BodyType.STATIC) {
@@ -76,9 +80,36 @@ final class FoxgloveView {
                 entity(g, logTime, "body " + b.id(), simulation.role(b.id(), b.tags()), List.of(b), 1.0f, 0.8f, 0.2f);
             }
         }
+        connectors(g, logTime, snapshot.connectors());
         g.writeEndArray();
         g.writeEndObject();
         shown = now;
+    }
+
+    /** Every connector (the tow rope) as a segment between its world anchors: one entity, replaced each time. */
+    private static void connectors(JsonGenerator g, long logTime, List<ConnectorSnapshot> connectors)
+            throws IOException {
+        entityStart(g, logTime, "connectors", "connectors");
+        g.writeArrayFieldStart("lines");
+        g.writeStartObject();
+        g.writeNumberField("type", LINE_LIST);
+        pose(g, 0.0, 0.0, 0.0);
+        g.writeNumberField("thickness", 0.02);
+        g.writeBooleanField("scale_invariant", false);
+        g.writeArrayFieldStart("points");
+        for (ConnectorSnapshot c : connectors) {
+            point(g, c.anchorAx(), c.anchorAy());
+            point(g, c.anchorBx(), c.anchorBy());
+        }
+        g.writeEndArray();
+        color(g, 0.3f, 0.9f, 1.0f);
+        g.writeArrayFieldStart("colors");
+        g.writeEndArray();
+        g.writeArrayFieldStart("indices");
+        g.writeEndArray();
+        g.writeEndObject();
+        g.writeEndArray();
+        entityEnd(g);
     }
 
     /** One game event as a foxglove.Log; crashes and broken ropes are warnings. */
@@ -96,6 +127,17 @@ final class FoxgloveView {
 
     private static void entity(JsonGenerator g, long logTime, String id, String role, List<BodySnapshot> bodies,
             float r, float gr, float b) throws IOException {
+        entityStart(g, logTime, id, role);
+        g.writeArrayFieldStart("lines");
+        for (BodySnapshot body : bodies) {
+            line(g, body, r, gr, b);
+        }
+        g.writeEndArray();
+        entityEnd(g);
+    }
+
+    /** The fields of a SceneEntity before its lines, with every other primitive list empty. */
+    private static void entityStart(JsonGenerator g, long logTime, String id, String role) throws IOException {
         g.writeStartObject();
         time(g, "timestamp", logTime);
         g.writeStringField("frame_id", "world");
@@ -115,11 +157,10 @@ final class FoxgloveView {
             g.writeArrayFieldStart(empty);
             g.writeEndArray();
         }
-        g.writeArrayFieldStart("lines");
-        for (BodySnapshot body : bodies) {
-            line(g, body, r, gr, b);
-        }
-        g.writeEndArray();
+    }
+
+    /** The fields of a SceneEntity after its lines. */
+    private static void entityEnd(JsonGenerator g) throws IOException {
         for (String empty : List.of("triangles", "texts", "models")) {
             g.writeArrayFieldStart(empty);
             g.writeEndArray();
@@ -133,40 +174,53 @@ final class FoxgloveView {
         boolean closed = shape instanceof PolygonShape || shape instanceof CircleShape;
         g.writeStartObject();
         g.writeNumberField("type", closed ? LINE_LOOP : LINE_STRIP);
+        pose(g, body.x(), body.y(), body.angle());
+        g.writeNumberField("thickness", 0.03);
+        g.writeBooleanField("scale_invariant", false);
+        g.writeArrayFieldStart("points");
+        for (Vec2 p : outline(shape)) {
+            point(g, p.x(), p.y());
+        }
+        g.writeEndArray();
+        color(g, r, gr, b);
+        g.writeArrayFieldStart("colors");
+        g.writeEndArray();
+        g.writeArrayFieldStart("indices");
+        g.writeEndArray();
+        g.writeEndObject();
+    }
+
+    /** A pose in the plane: position (x, y, 0), rotation by {@code angle} about z as a quaternion. */
+    private static void pose(JsonGenerator g, double x, double y, double angle) throws IOException {
         g.writeObjectFieldStart("pose");
         g.writeObjectFieldStart("position");
-        g.writeNumberField("x", body.x());
-        g.writeNumberField("y", body.y());
+        g.writeNumberField("x", x);
+        g.writeNumberField("y", y);
         g.writeNumberField("z", 0.0);
         g.writeEndObject();
         g.writeObjectFieldStart("orientation");
         g.writeNumberField("x", 0.0);
         g.writeNumberField("y", 0.0);
-        g.writeNumberField("z", DMath.sin(body.angle() * 0.5));
-        g.writeNumberField("w", DMath.cos(body.angle() * 0.5));
+        g.writeNumberField("z", DMath.sin(angle * 0.5));
+        g.writeNumberField("w", DMath.cos(angle * 0.5));
         g.writeEndObject();
         g.writeEndObject();
-        g.writeNumberField("thickness", 0.03);
-        g.writeBooleanField("scale_invariant", false);
-        g.writeArrayFieldStart("points");
-        for (Vec2 p : outline(shape)) {
-            g.writeStartObject();
-            g.writeNumberField("x", p.x());
-            g.writeNumberField("y", p.y());
-            g.writeNumberField("z", 0.0);
-            g.writeEndObject();
-        }
-        g.writeEndArray();
+    }
+
+    private static void point(JsonGenerator g, double x, double y) throws IOException {
+        g.writeStartObject();
+        g.writeNumberField("x", x);
+        g.writeNumberField("y", y);
+        g.writeNumberField("z", 0.0);
+        g.writeEndObject();
+    }
+
+    private static void color(JsonGenerator g, float r, float gr, float b) throws IOException {
         g.writeObjectFieldStart("color");
         g.writeNumberField("r", r);
         g.writeNumberField("g", gr);
         g.writeNumberField("b", b);
         g.writeNumberField("a", 1.0f);
-        g.writeEndObject();
-        g.writeArrayFieldStart("colors");
-        g.writeEndArray();
-        g.writeArrayFieldStart("indices");
-        g.writeEndArray();
         g.writeEndObject();
     }
 

@@ -170,7 +170,7 @@ final class TraceWriter implements Closeable {
         });
         if (options.foxglove()) {
             write(TraceChannel.FOXGLOVE_SCENE, logTime(update),
-                    g -> foxglove.writeMoving(g, logTime(update), snapshot.bodies(), simulation));
+                    g -> foxglove.writeMoving(g, logTime(update), snapshot, simulation));
         }
     }
 
