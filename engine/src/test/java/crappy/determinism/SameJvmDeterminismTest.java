@@ -6,6 +6,11 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import crappy.dynamics.Integrator;
 import crappy.world.StateHash;
 import crappy.world.WorldConfig;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
@@ -27,6 +32,25 @@ class SameJvmDeterminismTest {
     void defaultConfigurationTwiceGivesTheSameHashes() {
         assertArrayEquals(DeterminismScene.hashes(WorldConfig.DEFAULT, 300),
                 DeterminismScene.hashes(WorldConfig.DEFAULT, 300));
+    }
+
+    /** Worlds share no mutable state: four running at once on four threads give the sequential hashes. */
+    @Test
+    void concurrentWorldsOnSeveralThreadsGiveTheSameHashes() throws Exception {
+        WorldConfig config = DeterminismScene.light(Integrator.RK4);
+        long[] sequential = DeterminismScene.hashes(config, 300);
+        ExecutorService pool = Executors.newFixedThreadPool(4);
+        try {
+            List<Future<long[]>> runs = new ArrayList<>();
+            for (int i = 0; i < 4; i++) {
+                runs.add(pool.submit(() -> DeterminismScene.hashes(config, 300)));
+            }
+            for (Future<long[]> run : runs) {
+                assertArrayEquals(sequential, run.get());
+            }
+        } finally {
+            pool.shutdownNow();
+        }
     }
 
     /**

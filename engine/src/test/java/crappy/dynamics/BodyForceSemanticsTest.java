@@ -6,10 +6,12 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import crappy.geometry.CircleShape;
 import crappy.geometry.PolygonShape;
+import crappy.math.DMath;
 import crappy.math.Vec2;
 import crappy.world.World;
 import crappy.world.WorldConfig;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.function.Executable;
 
 /**
  * The seed's force semantics per body type, freezing, and programmer forces and impulses.
@@ -112,6 +114,36 @@ class BodyForceSemanticsTest {
     }
 
     @Test
+    void teleportPlacesTheOriginAndTurnsTheShapeWithIt() {
+        World world = new World();
+        Body disc = world.addBody(BodyDef.dynamic(new CircleShape(new Vec2(1, 0), 0.5)));
+        assertEquals(new Vec2(1, 0), disc.centerOfMass());
+        disc.setTransform(2, 3, DMath.PI / 2);
+        assertEquals(2.0, disc.positionX(), 1e-15);
+        assertEquals(3.0, disc.positionY(), 1e-15);
+        assertEquals(2.0, disc.centerOfMassX(), 1e-15, "local (1, 0) turned a quarter is (0, 1)");
+        assertEquals(4.0, disc.centerOfMassY(), 1e-15);
+    }
+
+    @Test
+    void viewIsReadOnlyAndLive() {
+        World world = new World();
+        Object data = "ship";
+        Body ship = world.addBody(BodyDef.dynamic(DISC).withUserData(data).withTags(0b101, 0b011).withIntangible(true));
+        BodyView view = ship.view();
+        Object asObject = view;
+        assertTrue(!(asObject instanceof Body), "a view cannot be cast back to the body");
+        assertEquals(ship.id(), view.id());
+        assertEquals(data, view.userData());
+        assertEquals(0b101, view.tags());
+        assertEquals(0b011, view.canCollideWith());
+        assertTrue(view.isIntangible());
+        world.update();
+        assertEquals(ship.velocity(), view.velocity(), "live: follows the body");
+        assertEquals(ship.position(), view.transform().position());
+    }
+
+    @Test
     void nonFiniteForcesAndImpulsesAreRejectedWithFieldAndValue() {
         World world = new World();
         Body ball = world.addBody(BodyDef.dynamic(DISC));
@@ -129,7 +161,7 @@ class BodyForceSemanticsTest {
         assertEquals(Vec2.ZERO, ball.velocity());
     }
 
-    static void assertMessage(org.junit.jupiter.api.function.Executable call, String expected) {
+    static void assertMessage(Executable call, String expected) {
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class, call);
         assertTrue(e.getMessage().contains(expected), "message '" + e.getMessage() + "' should contain '" + expected + "'");
     }
