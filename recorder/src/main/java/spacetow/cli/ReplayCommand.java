@@ -9,7 +9,6 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 import spacetow.trace.ReplayResult;
-import spacetow.trace.Replayer;
 import spacetow.trace.Trace;
 
 /** {@code spacetow replay}: re-simulates a trace and reports the first divergence. */
@@ -37,7 +36,7 @@ final class ReplayCommand implements Callable<Integer> {
         }
         PrintWriter err = spec.commandLine().getErr();
         boolean progress = Terminal.interactive();
-        ReplayResult result = new Replayer(trace).replay(start, update -> {
+        ReplayResult result = TraceFiles.replay(file, trace, start, update -> {
             if (progress) {
                 err.print("\rreplaying: update " + update + " of " + trace.updates());
                 err.flush();

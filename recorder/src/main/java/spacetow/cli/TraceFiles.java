@@ -5,8 +5,11 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
+import java.util.function.LongConsumer;
 import spacetow.input.FormatException;
 import spacetow.mcap.McapFormatException;
+import spacetow.trace.ReplayResult;
+import spacetow.trace.Replayer;
 import spacetow.trace.Trace;
 import spacetow.trace.TraceFormatException;
 import spacetow.trace.TraceReader;
@@ -30,6 +33,21 @@ final class TraceFiles {
             throw new UserInputException(file + ": the embedded level does not parse: " + e.getMessage(), e);
         } catch (IOException e) {
             throw new UserInputException(file + ": cannot read: " + e.getMessage(), e);
+        }
+    }
+
+    /**
+     * Replays {@code trace}; a trace whose content only shows its damage during the replay (a
+     * keyframe that does not fit, an embedded level that no longer parses) is bad input, not a
+     * harness error.
+     */
+    static ReplayResult replay(Path file, Trace trace, long from, LongConsumer progress) {
+        try {
+            return new Replayer(trace).replay(from, progress);
+        } catch (TraceFormatException e) {
+            throw new UserInputException(file + ": not a valid trace: " + e.getMessage(), e);
+        } catch (FormatException e) {
+            throw new UserInputException(file + ": the embedded level does not parse: " + e.getMessage(), e);
         }
     }
 

@@ -11,7 +11,6 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 import spacetow.trace.ReplayResult;
-import spacetow.trace.Replayer;
 import spacetow.trace.Trace;
 
 /** {@code spacetow verify}: replays many traces and prints a summary table. */
@@ -46,7 +45,7 @@ final class VerifyCommand implements Callable<Integer> {
             try {
                 Trace trace = TraceFiles.read(file);
                 String at = "\rverifying " + (i + 1) + "/" + files.size() + ": " + file + ", update ";
-                ReplayResult result = new Replayer(trace).replay(1, update -> {
+                ReplayResult result = TraceFiles.replay(file, trace, 1, update -> {
                     if (progress) {
                         err.print(at + update + " of " + trace.updates() + " ");
                         err.flush();

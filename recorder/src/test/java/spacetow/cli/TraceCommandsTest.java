@@ -91,6 +91,9 @@ class TraceCommandsTest {
         assertEquals("1 of 2 traces ok", lines[3]);
         assertEquals("", r.err(), "no progress when not on a terminal");
         assertEquals(ExitCode.OK, run("verify", good.toString()).code());
+        Run missing = run("verify", good.toString(), dir.resolve("missing.mcap").toString());
+        assertEquals(ExitCode.BAD_INPUT, missing.code(), missing.out());
+        assertTrue(missing.out().contains("UNREADABLE: " + dir.resolve("missing.mcap") + ": no such file"), missing.out());
     }
 
     @Test
