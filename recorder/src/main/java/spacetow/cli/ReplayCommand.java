@@ -1,5 +1,6 @@
 package spacetow.cli;
 
+import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
@@ -8,7 +9,6 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 import spacetow.trace.ReplayResult;
-import spacetow.trace.Replayer;
 import spacetow.trace.Trace;
 
 /** {@code spacetow replay}: re-simulates a trace and reports the first divergence. */
@@ -34,9 +34,20 @@ final class ReplayCommand implements Callable<Integer> {
         if (start < 1 || start > trace.updates()) {
             throw new UserInputException("--from must be an update from 1 to " + trace.updates() + " but was " + start);
         }
-        ReplayResult result = new Replayer(trace).replay(start);
+        PrintWriter err = spec.commandLine().getErr();
+        boolean progress = Terminal.interactive();
+        ReplayResult result = TraceFiles.replay(file, trace, start, update -> {
+            if (progress) {
+                err.print("\rreplaying: update " + update + " of " + trace.updates());
+                err.flush();
+            }
+        });
+        if (progress) {
+            err.print("\r\033[K");
+            err.flush();
+        }
         String what = trace.run().sourceId() + ", updates " + result.firstCompared() + ".." + trace.updates()
-                + (result.resumedFrom() > 0 ? ", resumed at keyframe " + result.resumedFrom() : "");
+                + resumed(trace, result);
         if (result.matches()) {
             spec.commandLine().getOut().println(file + ": OK (" + what + ", " + result.statesCompared()
                     + " states compared, no divergence)");
@@ -44,5 +55,16 @@ final class ReplayCommand implements Callable<Integer> {
         }
         spec.commandLine().getOut().println(file + ": " + result.divergence().describe());
         return ExitCode.DIVERGED;
+    }
+
+    /** How the replay got to its first compared update. */
+    private static String resumed(Trace trace, ReplayResult result) {
+        if (result.resumedFrom() > 0) {
+            return ", resumed at keyframe " + result.resumedFrom();
+        }
+        if (result.firstCompared() > 1 && trace.keyframes().floorKey(result.firstCompared()) != null) {
+            return ", re-simulated from update 1 with keyframes checked (game keyframes are not restorable)";
+        }
+        return "";
     }
 }
