@@ -11,6 +11,9 @@ import picocli.CommandLine.Option;
         description = "Deterministic replay and regression harness for the SpaceTow game and the CRAPPY engine.",
         subcommands = {
             spacetow.cli.mcap.McapCommand.class,
+            spacetow.cli.desktop.PlayCommand.class,
+            spacetow.cli.desktop.ViewCommand.class,
+            spacetow.cli.desktop.RenderCommand.class,
         })
 public final class SpaceTowCommand implements Runnable {
 

@@ -1,0 +1,76 @@
+package spacetow.cli.desktop;
+
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.util.concurrent.Callable;
+import javax.imageio.ImageIO;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+import spacetow.cli.ExitCode;
+import spacetow.cli.UserInputException;
+import spacetow.desktop.FrameRender;
+import spacetow.trace.Trace;
+
+/**
+ * {@code spacetow render FILE --update N --out frame.png}: draws one update of a game trace as the
+ * window would, without a display ({@code -Djava.awt.headless=true} works). The PNG is written to a
+ * temporary file beside the target and renamed, so a failed render leaves no partial picture.
+ */
+@Command(name = "render", mixinStandardHelpOptions = true,
+        description = "Draw one update of a game trace to a PNG, headless.")
+public final class RenderCommand implements Callable<Integer> {
+    @Parameters(index = "0", paramLabel = "FILE", description = "The trace (.mcap) of a SpaceTow level.")
+    Path file;
+
+    @Option(names = "--update", paramLabel = "N", required = true, description = "The update to draw, from 1.")
+    long update;
+
+    @Option(names = "--out", paramLabel = "PNG", required = true, description = "Where to write the picture.")
+    Path out;
+
+    @Option(names = "--width", paramLabel = "PX", defaultValue = "960", description = "Image width (default 960).")
+    int width;
+
+    @Option(names = "--height", paramLabel = "PX", defaultValue = "540", description = "Image height (default 540).")
+    int height;
+
+    @Option(names = "--debug", description = "Draw the debug overlay (AABBs, normals, incircles, velocity and orientation lines).")
+    boolean debug;
+
+    @Option(names = "--fit", description = "Show the whole level instead of the camera's view.")
+    boolean fit;
+
+    @Spec
+    CommandSpec spec;
+
+    @Override
+    public Integer call() throws IOException {
+        TraceFiles.requireOutputDirectory(out, "--out");
+        Trace trace = TraceFiles.readGameTrace(file);
+        try {
+            FrameRender.check(trace, update, width, height);
+        } catch (IllegalArgumentException e) {
+            throw new UserInputException(file + ": " + e.getMessage(), e);
+        }
+        BufferedImage image = FrameRender.render(trace, update, width, height, debug, fit);
+        Path target = out.toAbsolutePath();
+        Path temp = Files.createTempFile(target.getParent(), "." + target.getFileName() + ".", ".tmp");
+        try {
+            if (!ImageIO.write(image, "png", temp.toFile())) {
+                throw new IOException("no PNG writer available");
+            }
+            Files.move(temp, target, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+        } finally {
+            Files.deleteIfExists(temp);
+        }
+        spec.commandLine().getOut().println("rendered update " + update + " of " + file + " to " + out + " (" + width
+                + " \u00d7 " + height + ")");
+        return ExitCode.OK;
+    }
+}

@@ -1,0 +1,70 @@
+package spacetow.cli.desktop;
+
+import java.awt.GraphicsEnvironment;
+import java.io.IOException;
+import java.nio.file.AccessDeniedException;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import spacetow.cli.UserInputException;
+import spacetow.mcap.McapFormatException;
+import spacetow.trace.Trace;
+import spacetow.trace.TraceFormatException;
+import spacetow.trace.TraceReader;
+
+/** Reading game traces and checking output paths and the display, with one-line errors for the desktop commands. */
+final class TraceFiles {
+    private TraceFiles() {
+    }
+
+    /** The game trace in {@code file}; a missing, damaged or scene trace is a {@link UserInputException}. */
+    static Trace readGameTrace(Path file) {
+        if (!Files.exists(file)) {
+            throw new UserInputException(file + ": no such file");
+        }
+        if (!Files.isRegularFile(file)) {
+            throw new UserInputException(file + ": not a regular file");
+        }
+        Trace trace;
+        try {
+            trace = TraceReader.read(file);
+        } catch (McapFormatException e) {
+            throw new UserInputException(file + ": not a valid MCAP file: " + e.getMessage(), e);
+        } catch (TraceFormatException e) {
+            throw new UserInputException(file + ": not a valid trace: " + e.getMessage(), e);
+        } catch (NoSuchFileException e) {
+            throw new UserInputException(file + ": no such file", e);
+        } catch (AccessDeniedException e) {
+            throw new UserInputException(file + ": permission denied", e);
+        } catch (IOException e) {
+            throw new UserInputException(file + ": " + e, e);
+        }
+        if (!trace.run().kind().equals("game")) {
+            throw new UserInputException(file + ": run kind is '" + trace.run().kind()
+                    + "', expected a game trace (a SpaceTow level played from inputs)");
+        }
+        return trace;
+    }
+
+    /** Rejects an output path whose directory does not exist, before any work is done. */
+    static void requireOutputDirectory(Path out, String option) {
+        Path dir = out.toAbsolutePath().getParent();
+        if (dir == null || !Files.isDirectory(dir)) {
+            throw new UserInputException(option + " " + out + ": directory " + dir + " does not exist");
+        }
+        if (Files.isDirectory(out)) {
+            throw new UserInputException(option + " " + out + ": is a directory, expected a file name");
+        }
+    }
+
+    /** Rejects running a window without a display, naming why. */
+    static void requireDisplay(String command) {
+        if (GraphicsEnvironment.isHeadless()) {
+            String why = Boolean.getBoolean("java.awt.headless") ? "java.awt.headless is true"
+                    : "no display is available (DISPLAY is " + (System.getenv("DISPLAY") == null ? "unset" : "'"
+                            + System.getenv("DISPLAY") + "'") + ")";
+            throw new UserInputException(command + " opens a window, but " + why
+                    + "; use 'spacetow render' for pictures without a display");
+        }
+    }
+}

@@ -1,0 +1,26 @@
+package spacetow.cli.desktop;
+
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Parameters;
+import spacetow.cli.ExitCode;
+import spacetow.desktop.Viewer;
+import spacetow.trace.Trace;
+
+/** {@code spacetow view FILE}: plays a game trace in a window, with pause, step, seek and speed. */
+@Command(name = "view", mixinStandardHelpOptions = true,
+        description = "Play a game trace in a window: Space pause, Left/Right step, PgUp/PgDn keyframes, "
+                + "Home/End, +/- speed, F3 debug, Esc quit.")
+public final class ViewCommand implements Callable<Integer> {
+    @Parameters(index = "0", paramLabel = "FILE", description = "The trace (.mcap) of a SpaceTow level.")
+    Path file;
+
+    @Override
+    public Integer call() throws InterruptedException {
+        Trace trace = TraceFiles.readGameTrace(file);
+        TraceFiles.requireDisplay("view");
+        Viewer.run(trace, file.getFileName().toString());
+        return ExitCode.OK;
+    }
+}

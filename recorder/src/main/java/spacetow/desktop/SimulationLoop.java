@@ -1,0 +1,100 @@
+package spacetow.desktop;
+
+import java.util.concurrent.LinkedBlockingQueue;
+import java.util.concurrent.TimeUnit;
+import java.util.function.Consumer;
+import java.util.function.Supplier;
+
+/**
+ * The simulation thread: calls {@code tick} once per period (the world's deltaT of wall time, or a
+ * multiple in the viewer) and hands each resulting frame to {@code publish}. The wall clock only
+ * paces the calls; it never reaches the simulation, which sees nothing but input frames.
+ *
+ * <p>Work for the simulation from other threads (seek, step, pause) is queued with {@link #run}
+ * and done on this thread between ticks, so the simulation has exactly one thread. When the
+ * machine cannot keep up, the loop runs late rather than bursting many updates to catch up: the
+ * game slows down instead of jumping.
+ */
+final class SimulationLoop {
+    /** How many periods behind the loop may fall before it stops trying to catch up. */
+    private static final int MAX_BEHIND = 3;
+
+    private final Supplier<ViewFrame> tick;
+    private final Consumer<ViewFrame> publish;
+    private final LinkedBlockingQueue<Runnable> work = new LinkedBlockingQueue<>();
+    private final Thread thread;
+    private volatile long periodNanos;
+    private volatile boolean paused;
+    private volatile boolean stopped;
+
+    SimulationLoop(String name, long periodNanos, Supplier<ViewFrame> tick, Consumer<ViewFrame> publish) {
+        if (periodNanos < 1) {
+            throw new IllegalArgumentException("simulation period must be >= 1 ns but was " + periodNanos);
+        }
+        this.periodNanos = periodNanos;
+        this.tick = tick;
+        this.publish = publish;
+        this.thread = new Thread(this::loop, name);
+        this.thread.setDaemon(true);
+    }
+
+    void start() {
+        thread.start();
+    }
+
+    /** Stops ticking; queued work still runs if already started. Safe to call more than once. */
+    void stop() {
+        stopped = true;
+        work.add(() -> { });
+    }
+
+    /** Waits for the thread to end (after {@link #stop}). */
+    void join() throws InterruptedException {
+        thread.join();
+    }
+
+    void setPaused(boolean on) {
+        paused = on;
+        work.add(() -> { });
+    }
+
+    boolean isPaused() {
+        return paused;
+    }
+
+    void setPeriodNanos(long nanos) {
+        periodNanos = Math.max(1, nanos);
+    }
+
+    /** Runs {@code task} on the simulation thread before the next tick, then publishes nothing itself. */
+    void run(Runnable task) {
+        work.add(task);
+    }
+
+    private void loop() {
+        long next = System.nanoTime();
+        try {
+            while (!stopped) {
+                long wait = paused ? TimeUnit.MILLISECONDS.toNanos(250) : next - System.nanoTime();
+                Runnable task = wait > 0 ? work.poll(wait, TimeUnit.NANOSECONDS) : work.poll();
+                if (task != null) {
+                    task.run();
+                    continue;
+                }
+                if (paused || stopped) {
+                    next = System.nanoTime();
+                    continue;
+                }
+                publish.accept(tick.get());
+                long period = periodNanos;
+                next += period;
+                long now = System.nanoTime();
+                if (now - next > MAX_BEHIND * period) {
+                    next = now;
+                }
+            }
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+    }
+}

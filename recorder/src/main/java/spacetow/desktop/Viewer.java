@@ -1,0 +1,161 @@
+package spacetow.desktop;
+
+import java.awt.event.KeyEvent;
+import java.util.Locale;
+import spacetow.trace.Trace;
+
+/**
+ * A game trace played in the window. Keys: Space pauses and resumes; Right or period steps one
+ * update forward and Left or comma one back (pausing first); Page Down and Page Up seek to the
+ * next and previous keyframe; Home and End go to the first and last update; + and − (or ] and [)
+ * change speed from ¼× to 8×; F3 toggles the debug overlay; Escape asks whether to quit.
+ * The status line shows the update, speed, and whether the re-simulation still matches the trace.
+ */
+public final class Viewer implements DesktopWindow.Controller {
+    static final String TITLE = "SpaceTow trace viewer";
+    /** Playback speeds; index {@link #NORMAL} is real time. */
+    private static final double[] SPEEDS = {0.25, 0.5, 1.0, 2.0, 4.0, 8.0};
+    private static final int NORMAL = 2;
+
+    private final TracePlayback playback;
+    private final String name;
+    private final GameCanvas canvas;
+    private final SimulationLoop loop;
+    private final long basePeriod;
+    private volatile int speed = NORMAL;
+    private volatile boolean playing = true;
+
+    private Viewer(Trace trace, String name) {
+        this.playback = new TracePlayback(trace);
+        this.name = name;
+        this.canvas = new GameCanvas(RenderOptions.PLAIN.withMuted(true));
+        this.basePeriod = Math.round(trace.run().config().deltaT() * 1e9);
+        this.loop = new SimulationLoop("spacetow-viewer", basePeriod, this::tick, canvas::show);
+        playback.seek(1);
+        canvas.show(frame());
+    }
+
+    /** Opens {@code trace} (named {@code name} in the status line) and plays it until the user quits. */
+    public static void run(Trace trace, String name) throws InterruptedException {
+        Viewer viewer = new Viewer(trace, name);
+        DesktopWindow window = DesktopWindow.open(TITLE + " \u2014 " + name, viewer.canvas, viewer, "Close the viewer?");
+        viewer.loop.start();
+        window.awaitClosed();
+        viewer.loop.join();
+    }
+
+    /** One tick at the current speed: 1 update per period below 1×, several per period above. Simulation thread. */
+    private ViewFrame tick() {
+        if (playing) {
+            double s = SPEEDS[speed];
+            int steps = s > 1.0 ? (int) s : 1;
+            for (int i = 0; i < steps; i++) {
+                playback.step();
+            }
+            if (playback.position() >= playback.length()) {
+                playing = false;
+            }
+        }
+        return frame();
+    }
+
+    private ViewFrame frame() {
+        return playback.frame(status());
+    }
+
+    /** "update 120/900 · 1× · playing · keyframes 500, 1000 · matches trace". */
+    String status() {
+        StringBuilder sb = new StringBuilder(name).append("  update ").append(playback.position()).append('/')
+                .append(playback.length()).append("  ").append(speedText(SPEEDS[speed])).append("\u00d7  ")
+                .append(playing ? "playing" : "paused");
+        sb.append("  keyframes ").append(playback.keyframes().size());
+        long diverged = playback.divergedAt();
+        sb.append(diverged == 0 ? "  matches trace" : "  DIVERGES at update " + diverged);
+        return sb.toString();
+    }
+
+    private static String speedText(double s) {
+        return s >= 1.0 ? String.format(Locale.ROOT, "%.0f", s) : String.format(Locale.ROOT, "%.2f", s);
+    }
+
+    /** Runs {@code task} on the simulation thread, then shows the resulting frame. */
+    private void control(Runnable task) {
+        loop.run(() -> {
+            task.run();
+            canvas.show(frame());
+        });
+    }
+
+    /** Seeks to {@code update} on the simulation thread, pausing playback. */
+    void seek(long update) {
+        control(() -> {
+            playing = false;
+            playback.seek(Math.max(1, update));
+        });
+    }
+
+    @Override
+    public void keyPressed(KeyEvent e) {
+        switch (e.getKeyCode()) {
+            case KeyEvent.VK_SPACE -> control(() -> {
+                if (!playing && playback.position() >= playback.length()) {
+                    playback.seek(1);
+                }
+                playing = !playing;
+            });
+            case KeyEvent.VK_RIGHT, KeyEvent.VK_PERIOD -> control(() -> {
+                playing = false;
+                playback.step();
+            });
+            case KeyEvent.VK_LEFT, KeyEvent.VK_COMMA -> control(() -> {
+                playing = false;
+                playback.seek(Math.max(1, playback.position() - 1));
+            });
+            case KeyEvent.VK_PAGE_DOWN -> control(() -> {
+                playing = false;
+                Long next = playback.keyframes().higher(playback.position());
+                playback.seek(next == null ? playback.length() : next);
+            });
+            case KeyEvent.VK_PAGE_UP -> control(() -> {
+                playing = false;
+                Long previous = playback.keyframes().lower(playback.position());
+                playback.seek(previous == null ? 1 : previous);
+            });
+            case KeyEvent.VK_HOME -> seek(1);
+            case KeyEvent.VK_END -> seek(playback.length());
+            case KeyEvent.VK_PLUS, KeyEvent.VK_EQUALS, KeyEvent.VK_ADD, KeyEvent.VK_CLOSE_BRACKET -> changeSpeed(1);
+            case KeyEvent.VK_MINUS, KeyEvent.VK_SUBTRACT, KeyEvent.VK_OPEN_BRACKET -> changeSpeed(-1);
+            default -> {
+            }
+        }
+    }
+
+    private void changeSpeed(int by) {
+        control(() -> {
+            speed = Math.max(0, Math.min(SPEEDS.length - 1, speed + by));
+            double s = SPEEDS[speed];
+            loop.setPeriodNanos(s < 1.0 ? Math.round(basePeriod / s) : basePeriod);
+        });
+    }
+
+    @Override
+    public void pause() {
+        loop.setPaused(true);
+    }
+
+    @Override
+    public void resume() {
+        loop.setPaused(false);
+    }
+
+    @Override
+    public void quit() {
+        loop.stop();
+    }
+
+    @Override
+    public boolean toggleMute() {
+        // Traces carry no sound; the viewer stays muted.
+        return true;
+    }
+}

@@ -1,0 +1,100 @@
+package spacetow.desktop;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Map;
+import javax.imageio.ImageIO;
+import org.junit.jupiter.api.AfterAll;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import spacetow.input.InputScript;
+import spacetow.trace.Recorder;
+import spacetow.trace.RecordingOptions;
+import spacetow.trace.ReplayResult;
+import spacetow.trace.Replayer;
+import spacetow.trace.Trace;
+import spacetow.trace.TraceReader;
+import spacetow.trace.Runs;
+
+/**
+ * The window, end to end, on an X display (a virtual one in CI): {@code play} driven by Robot key
+ * presses records a trace that replays with zero divergences, with screenshots at three window
+ * sizes and a quit through the pause prompt; {@code view} plays a recorded fixture trace and seeks.
+ * Screenshots are kept in {@code target/desktop-test/} to look at.
+ */
+class DesktopTest {
+    private static final Path OUT = Path.of("target", "desktop-test");
+    private static VirtualDisplay display;
+
+    @BeforeAll
+    static void display() throws IOException, InterruptedException {
+        display = VirtualDisplay.acquire();
+        Files.createDirectories(OUT);
+    }
+
+    @AfterAll
+    static void closeDisplay() throws InterruptedException {
+        if (display != null) {
+            display.close();
+        }
+    }
+
+    @Test
+    void playDrivenByKeysRecordsATraceThatReplaysWithZeroDivergences() throws Exception {
+        Files.deleteIfExists(OUT.resolve("play.mcap"));
+        ChildJvm.Result run = ChildJvm.run(display.name(), List.of(), DesktopDriver.class.getName(), 120, "play",
+                OUT.toString());
+        assertEquals(0, run.exitCode(), run.output());
+
+        Trace trace = TraceReader.read(OUT.resolve("play.mcap"));
+        assertEquals("game", trace.run().kind());
+        assertEquals("keyboard", trace.run().inputSource());
+        assertTrue(trace.updates() > 50, "the game ran for " + trace.updates() + " updates");
+        assertTrue(trace.inputs().stream().anyMatch(f -> f.thrust()), "some update had thrust held");
+        ReplayResult replay = new Replayer(trace).replay();
+        assertTrue(replay.matches(), () -> "first divergence: " + replay.divergence());
+        assertEquals(trace.updates(), replay.statesCompared());
+
+        for (int[] size : DesktopDriver.SIZES) {
+            BufferedImage shot = ImageIO.read(OUT.resolve("play-" + size[0] + "x" + size[1] + ".png").toFile());
+            assertTrue(shot.getWidth() > size[0] / 2 && shot.getHeight() > size[1] / 2, "screenshot size");
+            assertTrue(distinctColours(shot) > 20, "the screenshot shows a picture, not a blank window");
+        }
+    }
+
+    @Test
+    void viewPlaysARecordedTraceAndSeeksByKeyframes() throws Exception {
+        Path script = Path.of(System.getProperty("spacetow.repo.root", "..")).resolve("fixtures/inputs/level1-complete.txt");
+        String text = Files.readString(script);
+        InputScript input = InputScript.parse(script.getFileName().toString(), text);
+        Path file = OUT.resolve("level1-complete.mcap");
+        Recorder.record(Runs.level(1, input, text, Map.of(), 0), input.frames(), input.size(),
+                RecordingOptions.defaults(), file);
+        Trace trace = TraceReader.read(file);
+        long lastKeyframe = trace.keyframes().lastKey();
+        assertTrue(lastKeyframe < trace.updates(), "the fixture ends after its last keyframe");
+
+        ChildJvm.Result run = ChildJvm.run(display.name(),
+                List.of("-Dtrace.updates=" + trace.updates(), "-Dtrace.lastKeyframe=" + lastKeyframe),
+                DesktopDriver.class.getName(), 120, "view", file.toString(), OUT.toString());
+        assertEquals(0, run.exitCode(), run.output());
+        assertTrue(distinctColours(ImageIO.read(OUT.resolve("view-keyframe.png").toFile())) > 20);
+    }
+
+    /** Distinct colours in a coarse sample of the image. */
+    static int distinctColours(BufferedImage image) {
+        java.util.TreeSet<Integer> colours = new java.util.TreeSet<>();
+        for (int y = 0; y < image.getHeight(); y += 4) {
+            for (int x = 0; x < image.getWidth(); x += 4) {
+                colours.add(image.getRGB(x, y) & 0xffffff);
+            }
+        }
+        return colours.size();
+    }
+}
