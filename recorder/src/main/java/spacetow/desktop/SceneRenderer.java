@@ -17,6 +17,8 @@ import java.awt.image.BufferedImage;
 final class SceneRenderer {
     private static final Color BARS = Color.BLACK;
     private Backdrop backdrop;
+    private Rock rock;
+    private ViewFrame rockFrame;
 
     /** Paints {@code frame} over the whole {@code width × height} area of {@code g}. */
     void paint(Graphics2D g, int width, int height, ViewFrame frame, RenderOptions options) {
@@ -35,7 +37,7 @@ final class SceneRenderer {
                     ? ScreenTransform.fit(frame.levelBounds(), view.width(), view.height(), Math.max(4, view.height() / 40))
                     : view.transform(frame.camera());
             backdrop(frame).paint(v, t);
-            WorldPainter.paint(v, t, frame);
+            WorldPainter.paint(v, t, frame, rock(frame));
             if (options.debug()) {
                 SnapshotPainter.paint(frame.world(), new GraphicsDraw(v, t, GraphicsDraw.OVERLAY));
             }
@@ -55,6 +57,16 @@ final class SceneRenderer {
             g.dispose();
         }
         return image;
+    }
+
+    /** The level's rock, worked out again only when the level changes (its title or bounds). */
+    private Rock rock(ViewFrame frame) {
+        if (rock == null || !rockFrame.levelTitle().equals(frame.levelTitle())
+                || !rockFrame.levelBounds().equals(frame.levelBounds())) {
+            rock = Rock.of(frame.world(), frame.levelBounds());
+            rockFrame = frame;
+        }
+        return rock;
     }
 
     private Backdrop backdrop(ViewFrame frame) {

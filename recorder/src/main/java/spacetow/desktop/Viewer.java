@@ -28,7 +28,7 @@ public final class Viewer implements DesktopWindow.Controller {
     private Viewer(Trace trace, String name) {
         this.playback = new TracePlayback(trace);
         this.name = name;
-        this.canvas = new GameCanvas(RenderOptions.PLAIN.withMuted(true));
+        this.canvas = new GameCanvas(RenderOptions.PLAIN);
         this.basePeriod = Math.round(trace.run().config().deltaT() * 1e9);
         this.loop = new SimulationLoop("spacetow-viewer", basePeriod, this::tick, canvas::show);
         playback.seek(1);
@@ -155,7 +155,7 @@ public final class Viewer implements DesktopWindow.Controller {
 
     @Override
     public boolean toggleMute() {
-        // Traces carry no sound; the viewer stays muted.
-        return true;
+        // The viewer plays no sound, so there is nothing to mute.
+        return false;
     }
 }

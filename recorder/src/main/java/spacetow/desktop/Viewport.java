@@ -21,10 +21,16 @@ record Viewport(int x, int y, int width, int height) {
     static Viewport fit(int componentWidth, int componentHeight) {
         int w = Math.max(1, componentWidth);
         int h = Math.max(1, componentHeight);
-        int viewW = Math.min(w, (int) ((long) h * ASPECT_WIDTH / ASPECT_HEIGHT));
-        int viewH = Math.min(h, (int) ((long) viewW * ASPECT_HEIGHT / ASPECT_WIDTH));
-        viewW = Math.max(1, viewW);
-        viewH = Math.max(1, viewH);
+        int viewW;
+        int viewH;
+        if ((long) w * ASPECT_HEIGHT >= (long) h * ASPECT_WIDTH) {
+            // Wider than 16:9: full height, bars left and right.
+            viewH = h;
+            viewW = Math.max(1, Math.min(w, (int) Math.round(h * (double) ASPECT_WIDTH / ASPECT_HEIGHT)));
+        } else {
+            viewW = w;
+            viewH = Math.max(1, Math.min(h, (int) Math.round(w * (double) ASPECT_HEIGHT / ASPECT_WIDTH)));
+        }
         return new Viewport((w - viewW) / 2, (h - viewH) / 2, viewW, viewH);
     }
 

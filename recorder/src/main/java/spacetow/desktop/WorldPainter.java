@@ -13,6 +13,7 @@ import crappy.world.ConnectorSnapshot;
 import java.awt.BasicStroke;
 import java.awt.Color;
 import java.awt.Graphics2D;
+import java.awt.geom.AffineTransform;
 import java.awt.geom.Ellipse2D;
 import java.awt.geom.Line2D;
 import java.awt.geom.Path2D;
@@ -41,12 +42,14 @@ final class WorldPainter {
     }
 
     /** Paints every body in id order, then connectors. Reads only the frame. */
-    static void paint(Graphics2D g, ScreenTransform t, ViewFrame frame) {
+    static void paint(Graphics2D g, ScreenTransform t, ViewFrame frame, Rock rock) {
         float px = (float) Math.max(1.0, t.screenLength(0.04));
+        g.setColor(ROCK);
+        g.fill(rock.inView(toView(t)));
         for (BodySnapshot body : frame.world().bodies()) {
             Layer layer = Layer.ofTags(body.tags());
             if (layer == Layer.WALLS) {
-                paintWall(g, t, body, px);
+                paintWall(g, t, body, px, !rock.covers(body.id()));
             } else if (layer == Layer.SHIP) {
                 if (frame.input().thrust() && frame.phase() == Phase.PLAYING && !frame.shipFrozen()) {
                     paintFlame(g, t, body, frame.update());
@@ -69,8 +72,14 @@ final class WorldPainter {
         g.setStroke(new BasicStroke(1.0f));
     }
 
-    /** An edge: the rock band from its face to its depth behind it, then the face line. */
-    private static void paintWall(Graphics2D g, ScreenTransform t, BodySnapshot body, float px) {
+    /** The affine form of {@code t}: world metres to view pixels, y flipped. */
+    static AffineTransform toView(ScreenTransform t) {
+        double s = t.pixelsPerMetre();
+        return new AffineTransform(s, 0.0, 0.0, -s, 0.5 * t.width() - t.centerX() * s, 0.5 * t.height() + t.centerY() * s);
+    }
+
+    /** An edge: the rock band from its face to its depth behind it (unless {@link Rock} drew it), then the face line. */
+    private static void paintWall(Graphics2D g, ScreenTransform t, BodySnapshot body, float px, boolean band) {
         Shape shape = body.shape();
         Vec2 a;
         Vec2 b;
@@ -87,17 +96,17 @@ final class WorldPainter {
             fillShape(g, t, body, ROCK, ROCK_FACE, px);
             return;
         }
-        if (depth > 0.0) {
+        if (band && depth > 0.0) {
             // The face looks along (b - a) rotated anticlockwise, so the rock is on the other side.
             Vec2 back = b.minus(a).perp().normalized().times(-depth);
-            Path2D.Double band = new Path2D.Double();
-            band.moveTo(t.screenX(a.x()), t.screenY(a.y()));
-            band.lineTo(t.screenX(b.x()), t.screenY(b.y()));
-            band.lineTo(t.screenX(b.x() + back.x()), t.screenY(b.y() + back.y()));
-            band.lineTo(t.screenX(a.x() + back.x()), t.screenY(a.y() + back.y()));
-            band.closePath();
+            Path2D.Double quad = new Path2D.Double();
+            quad.moveTo(t.screenX(a.x()), t.screenY(a.y()));
+            quad.lineTo(t.screenX(b.x()), t.screenY(b.y()));
+            quad.lineTo(t.screenX(b.x() + back.x()), t.screenY(b.y() + back.y()));
+            quad.lineTo(t.screenX(a.x() + back.x()), t.screenY(a.y() + back.y()));
+            quad.closePath();
             g.setColor(ROCK);
-            g.fill(band);
+            g.fill(quad);
         }
         g.setColor(ROCK_FACE);
         g.setStroke(new BasicStroke(Math.max(1.5f, px), BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));

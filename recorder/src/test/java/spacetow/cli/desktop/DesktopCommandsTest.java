@@ -1,0 +1,136 @@
+package spacetow.cli.desktop;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.awt.GraphicsEnvironment;
+import java.awt.image.BufferedImage;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Map;
+import java.util.stream.Stream;
+import javax.imageio.ImageIO;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import spacetow.cli.Main;
+import spacetow.input.InputScript;
+import spacetow.trace.Recorder;
+import spacetow.trace.RecordingOptions;
+import spacetow.trace.Runs;
+
+/** The play, view and render commands' exit codes and one-line errors, and render without a display. */
+class DesktopCommandsTest {
+    @TempDir
+    static Path dir;
+    private static Path trace;
+
+    record Run(int code, String out, String err) {
+    }
+
+    static Run run(String... args) {
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        int code = Main.run(new PrintWriter(out, true), new PrintWriter(err, true), args);
+        return new Run(code, out.toString(), err.toString());
+    }
+
+    @BeforeAll
+    static void record() throws IOException {
+        Path script = Path.of(System.getProperty("spacetow.repo.root", "..")).resolve("fixtures/inputs/level2-crash.txt");
+        String text = Files.readString(script);
+        InputScript input = InputScript.parse(script.getFileName().toString(), text);
+        trace = dir.resolve("level2.mcap");
+        Recorder.record(Runs.level(2, input, text, Map.of(), 0), input.frames(), 200, RecordingOptions.defaults(), trace);
+    }
+
+    @Test
+    void renderDrawsOneUpdateToAPngWithoutADisplay() throws Exception {
+        Path png = dir.resolve("frame.png");
+        // A JVM of its own, headless and without DISPLAY: what the command promises.
+        List<String> command = List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+                "-Djava.awt.headless=true", "-cp", System.getProperty("java.class.path"), Main.class.getName(), "render",
+                trace.toString(), "--update", "150", "--out", png.toString(), "--width", "480", "--height", "270",
+                "--debug");
+        ProcessBuilder builder = new ProcessBuilder(command).redirectErrorStream(true);
+        builder.environment().remove("DISPLAY");
+        Process process = builder.start();
+        String output = new String(process.getInputStream().readAllBytes());
+        assertEquals(0, process.waitFor(), output);
+        assertTrue(output.contains("rendered update 150"), output);
+        BufferedImage image = ImageIO.read(png.toFile());
+        assertEquals(480, image.getWidth());
+        assertEquals(270, image.getHeight());
+    }
+
+    @Test
+    void renderRejectsAnUpdateOutsideTheTraceAndLeavesNoFile() {
+        Path png = dir.resolve("none.png");
+        Run r = run("render", trace.toString(), "--update", "201", "--out", png.toString());
+        assertEquals(2, r.code());
+        assertEquals("spacetow: " + trace + ": --update must be from 1 to 200 but was 201", r.err().trim());
+        assertFalse(Files.exists(png));
+        assertEquals(2, run("render", trace.toString(), "--update", "0", "--out", png.toString()).code());
+    }
+
+    @Test
+    void renderRejectsAMissingTraceABadSizeAndAMissingDirectory() {
+        Run missing = run("render", dir.resolve("nope.mcap").toString(), "--update", "1", "--out",
+                dir.resolve("x.png").toString());
+        assertEquals(2, missing.code());
+        assertEquals("spacetow: " + dir.resolve("nope.mcap") + ": no such file", missing.err().trim());
+        Run size = run("render", trace.toString(), "--update", "1", "--out", dir.resolve("x.png").toString(), "--width",
+                "2");
+        assertEquals(2, size.code());
+        assertTrue(size.err().contains("image size must be from 16 to 8192 pixels each way but was 2"), size.err());
+        Run noDir = run("render", trace.toString(), "--update", "1", "--out", dir.resolve("no/such/x.png").toString());
+        assertEquals(2, noDir.code());
+        assertTrue(noDir.err().contains("does not exist"), noDir.err());
+    }
+
+    @Test
+    void renderRejectsAFileThatIsNotATrace() throws IOException {
+        Path junk = dir.resolve("junk.mcap");
+        Files.writeString(junk, "not an mcap file");
+        Run r = run("render", junk.toString(), "--update", "1", "--out", dir.resolve("j.png").toString());
+        assertEquals(2, r.code());
+        assertTrue(r.err().startsWith("spacetow: " + junk + ": not a valid"), r.err());
+        assertEquals(1, r.err().trim().lines().count(), "one line");
+    }
+
+    @Test
+    void playRejectsALevelThatDoesNotExist() {
+        Run r = run("play", "--level", "4");
+        assertEquals(2, r.code());
+        assertEquals("spacetow: --level must be from 1 to 3 but was 4", r.err().trim());
+        assertEquals(2, run("play", "--level", "1", "--record", dir.resolve("no/such/dir/p.mcap").toString()).code());
+    }
+
+    @Test
+    void playAndViewSayWhyWhenThereIsNoDisplay() {
+        if (!GraphicsEnvironment.isHeadless()) {
+            return; // a display is available here; DesktopTest drives the windows instead
+        }
+        Run play = run("play");
+        assertEquals(2, play.code());
+        assertTrue(play.err().contains("play opens a window, but"), play.err());
+        Run view = run("view", trace.toString());
+        assertEquals(2, view.code());
+        assertTrue(view.err().contains("view opens a window, but"), view.err());
+    }
+
+    @Test
+    void viewRejectsAMissingTrace() throws IOException {
+        Run r = run("view", dir.resolve("missing.mcap").toString());
+        assertEquals(2, r.code());
+        assertEquals("spacetow: " + dir.resolve("missing.mcap") + ": no such file", r.err().trim());
+        try (Stream<Path> files = Files.list(dir)) {
+            assertTrue(files.noneMatch(p -> p.getFileName().toString().endsWith(".tmp")), "no temporary files left");
+        }
+    }
+}

@@ -1,0 +1,52 @@
+package spacetow.desktop;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
+import java.nio.file.Path;
+import java.util.List;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import spacetow.trace.Trace;
+import spacetow.trace.TraceReader;
+
+class TracePlaybackTest {
+    @TempDir
+    static Path dir;
+    private static Trace trace;
+
+    @BeforeAll
+    static void record() throws Exception {
+        trace = TraceReader.read(TestTraces.record(1, "level1-crash.txt", 400, 100, dir.resolve("t.mcap")));
+    }
+
+    @Test
+    void seekingForwardAndBackLandsOnTheRecordedStateEveryTime() {
+        TracePlayback playback = new TracePlayback(trace);
+        for (long target : List.of(250L, 100L, 399L, 1L, 400L, 37L)) {
+            playback.seek(target);
+            assertEquals(target, playback.position());
+            assertEquals(trace.states().get(target).hash(), playback.frame("").world().stateHash(), "update " + target);
+        }
+        assertEquals(0, playback.divergedAt());
+    }
+
+    @Test
+    void keyframesAreTheSeekStops() {
+        TracePlayback playback = new TracePlayback(trace);
+        assertEquals(List.of(100L, 200L, 300L, 400L), List.copyOf(playback.keyframes()));
+        playback.seek(1000);
+        assertEquals(400, playback.position(), "seeking past the end stops at the last update");
+    }
+
+    @Test
+    void framesCarryTheSessionStateTheHudShows() {
+        TracePlayback playback = new TracePlayback(trace);
+        playback.seek(1);
+        ViewFrame first = playback.frame("status");
+        assertEquals(1, first.update());
+        assertEquals(1, first.levelNumber());
+        assertEquals("status", first.status());
+        assertEquals("Level 1: The Pit", first.levelTitle());
+    }
+}
