@@ -195,7 +195,7 @@ public final class DesktopDriver {
                         + ": " + command.err);
             }
             for (Frame f : Frame.getFrames()) {
-                if (f instanceof JFrame jf && f.isShowing() && f.getTitle().startsWith(titlePrefix)) {
+                if (f instanceof JFrame jf && f.isShowing() && f.getTitle() != null && f.getTitle().startsWith(titlePrefix)) {
                     found[0] = jf;
                     return true;
                 }

@@ -8,19 +8,14 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import java.util.Map;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
-import spacetow.input.InputScript;
-import spacetow.trace.Recorder;
-import spacetow.trace.RecordingOptions;
 import spacetow.trace.ReplayResult;
 import spacetow.trace.Replayer;
 import spacetow.trace.Trace;
 import spacetow.trace.TraceReader;
-import spacetow.trace.Runs;
 
 /**
  * The window, end to end, on an X display (a virtual one in CI): {@code play} driven by Robot key
@@ -70,12 +65,8 @@ class DesktopTest {
 
     @Test
     void viewPlaysARecordedTraceAndSeeksByKeyframes() throws Exception {
-        Path script = Path.of(System.getProperty("spacetow.repo.root", "..")).resolve("fixtures/inputs/level1-complete.txt");
-        String text = Files.readString(script);
-        InputScript input = InputScript.parse(script.getFileName().toString(), text);
-        Path file = OUT.resolve("level1-complete.mcap");
-        Recorder.record(Runs.level(1, input, text, Map.of(), 0), input.frames(), input.size(),
-                RecordingOptions.defaults(), file);
+        // The first 1100 updates of the level 1 fixture that completes it: keyframes at 500 and 1000.
+        Path file = TestTraces.record(1, "level1-complete.txt", 1100, 500, OUT.resolve("level1-complete.mcap"));
         Trace trace = TraceReader.read(file);
         long lastKeyframe = trace.keyframes().lastKey();
         assertTrue(lastKeyframe < trace.updates(), "the fixture ends after its last keyframe");
