@@ -127,6 +127,14 @@ final class DesktopWindow {
         }
     }
 
+    /** Closes the window without asking (the simulation failed); {@link #awaitClosed} returns. Any thread. */
+    void closeNow() {
+        SwingUtilities.invokeLater(() -> {
+            frame.dispose();
+            closed.countDown();
+        });
+    }
+
     /** Blocks until the player has quit. */
     void awaitClosed() throws InterruptedException {
         closed.await();

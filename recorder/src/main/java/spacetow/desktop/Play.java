@@ -49,9 +49,16 @@ public final class Play implements DesktopWindow.Controller {
                 "Quit SpaceTow?");
         window.onFocusLost(play.keys::clear);
         play.canvas.addKeyListener(play.keys);
+        play.loop.onFailure(() -> {
+            play.sound.close();
+            window.closeNow();
+        });
         play.loop.start();
         window.awaitClosed();
         play.loop.join();
+        if (play.loop.failure() != null) {
+            throw play.loop.failure();
+        }
         return List.copyOf(play.played);
     }
 

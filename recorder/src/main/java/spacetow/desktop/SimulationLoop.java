@@ -26,6 +26,8 @@ final class SimulationLoop {
     private volatile long periodNanos;
     private volatile boolean paused;
     private volatile boolean stopped;
+    private volatile RuntimeException failure;
+    private volatile Runnable onFailure = () -> { };
 
     SimulationLoop(String name, long periodNanos, Supplier<ViewFrame> tick, Consumer<ViewFrame> publish) {
         if (periodNanos < 1) {
@@ -62,6 +64,16 @@ final class SimulationLoop {
         return paused;
     }
 
+    /** Called (on the simulation thread) if a tick or queued task throws; the loop has stopped by then. */
+    void onFailure(Runnable action) {
+        onFailure = action;
+    }
+
+    /** What stopped the loop by throwing, or null. */
+    RuntimeException failure() {
+        return failure;
+    }
+
     void setPeriodNanos(long nanos) {
         periodNanos = Math.max(1, nanos);
     }
@@ -95,6 +107,11 @@ final class SimulationLoop {
             }
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
+        } catch (RuntimeException e) {
+            // A bug in the game or the frame building: stop cleanly and let the command report it.
+            failure = e;
+            stopped = true;
+            onFailure.run();
         }
     }
 }

@@ -111,14 +111,18 @@ final class Sound implements AutoCloseable {
     private void mix() {
         short[] block = new short[BLOCK];
         byte[] bytes = new byte[BLOCK * 2];
-        while (running) {
-            fill(block);
-            for (int i = 0; i < BLOCK; i++) {
-                short s = muted ? 0 : block[i];
-                bytes[2 * i] = (byte) s;
-                bytes[2 * i + 1] = (byte) (s >> 8);
+        try {
+            while (running) {
+                fill(block);
+                for (int i = 0; i < BLOCK; i++) {
+                    short s = muted ? 0 : block[i];
+                    bytes[2 * i] = (byte) s;
+                    bytes[2 * i + 1] = (byte) (s >> 8);
+                }
+                line.write(bytes, 0, bytes.length);
             }
-            line.write(bytes, 0, bytes.length);
+        } catch (IllegalStateException | IllegalArgumentException e) {
+            // The line was closed under the write, or the device went away: sound simply stops.
         }
     }
 

@@ -39,9 +39,13 @@ public final class Viewer implements DesktopWindow.Controller {
     public static void run(Trace trace, String name) throws InterruptedException {
         Viewer viewer = new Viewer(trace, name);
         DesktopWindow window = DesktopWindow.open(TITLE + " \u2014 " + name, viewer.canvas, viewer, "Close the viewer?");
+        viewer.loop.onFailure(window::closeNow);
         viewer.loop.start();
         window.awaitClosed();
         viewer.loop.join();
+        if (viewer.loop.failure() != null) {
+            throw viewer.loop.failure();
+        }
     }
 
     /** One tick at the current speed: 1 update per period below 1×, several per period above. Simulation thread. */
