@@ -10,10 +10,15 @@ import picocli.CommandLine.Option;
         versionProvider = VersionProvider.class,
         description = "Deterministic replay and regression harness for the SpaceTow game and the CRAPPY engine.",
         subcommands = {
-            spacetow.cli.mcap.McapCommand.class,
-            spacetow.cli.desktop.PlayCommand.class,
-            spacetow.cli.desktop.ViewCommand.class,
-            spacetow.cli.desktop.RenderCommand.class,
+                RecordCommand.class,
+                ReplayCommand.class,
+                VerifyCommand.class,
+                InfoCommand.class,
+                SimCommand.class,
+                spacetow.cli.mcap.McapCommand.class,
+                spacetow.cli.desktop.PlayCommand.class,
+                spacetow.cli.desktop.ViewCommand.class,
+                spacetow.cli.desktop.RenderCommand.class,
         })
 public final class SpaceTowCommand implements Runnable {
 
