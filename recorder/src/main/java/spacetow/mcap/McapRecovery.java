@@ -43,6 +43,7 @@ public final class McapRecovery {
     private final Map<Integer, Channel> channels = new LinkedHashMap<>();
     private final Map<Integer, Long> orphans = new TreeMap<>();
     private long bytesLost;
+    private long skippedPrivate;
     private boolean headerFound;
     private boolean headerWritten;
     private Statistics originalStatistics;
@@ -85,7 +86,8 @@ public final class McapRecovery {
                 continue;
             }
             if (damagedFrom >= 0) {
-                loss(damagedFrom, position - damagedFrom, "damaged bytes skipped until the next intact record");
+                damage(damagedFrom, position - damagedFrom, "damaged bytes skipped until the next intact record",
+                        dataEnded);
                 damagedFrom = -1;
             }
             if (attempt.record() instanceof Footer) {
@@ -102,7 +104,10 @@ public final class McapRecovery {
             position += attempt.length();
         }
         if (damagedFrom >= 0) {
-            loss(damagedFrom, size - damagedFrom, "damaged or truncated bytes at the end of the file");
+            damage(damagedFrom, size - damagedFrom, "damaged or truncated bytes at the end of the file", dataEnded);
+        }
+        if (skippedPrivate > 0) {
+            notes.add(skippedPrivate + " records with private opcodes (0x80-0xFF) skipped, as readers do");
         }
         if (!dataEnded) {
             notes.add("no intact DataEnd: the file was cut short or never finished; summary and indexes rebuilt");
@@ -130,8 +135,16 @@ public final class McapRecovery {
         byte[] prefix = source.read(position, RecordCodec.RECORD_PREFIX, "record", "record prefix");
         int opcode = prefix[0] & 0xFF;
         long length = McapStreamReader.littleEndian(prefix, 1);
-        if (!Opcode.isKnown(opcode) || length < 0 || length > size - position - RecordCodec.RECORD_PREFIX) {
+        if (length < 0 || length > size - position - RecordCodec.RECORD_PREFIX) {
             return Attempt.FAILED;
+        }
+        if (!Opcode.isKnown(opcode)) {
+            // Opcodes 0x80-0xFF are for private records, which readers skip; others are damage.
+            if (resynchronising || opcode < 0x80) {
+                return Attempt.FAILED;
+            }
+            skippedPrivate++;
+            return new Attempt(RecordCodec.RECORD_PREFIX + length, null, null);
         }
         if (resynchronising && !RESYNC_OPCODES.contains(opcode)) {
             return Attempt.FAILED;
@@ -239,6 +252,15 @@ public final class McapRecovery {
 
     private void count(String type) {
         recovered.merge(type, 1L, Long::sum);
+    }
+
+    /** Damage after the DataEnd costs no data (the summary is rebuilt), so it is a note, not a loss. */
+    private void damage(long offset, long length, String what, boolean inSummary) {
+        if (inSummary) {
+            notes.add("offset " + offset + ", " + length + " bytes of the summary section: " + what + " (rebuilt)");
+        } else {
+            loss(offset, length, what);
+        }
     }
 
     private void loss(long offset, long length, String what) {

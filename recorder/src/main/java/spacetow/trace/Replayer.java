@@ -8,6 +8,7 @@ import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
+import java.util.function.LongConsumer;
 import java.util.function.UnaryOperator;
 import spacetow.input.InputFrame;
 import spacetow.level.LevelDef;
@@ -25,6 +26,9 @@ import spacetow.level.SceneDef;
  * the keyframe on the way.
  */
 public final class Replayer {
+    /** Updates between two progress reports. */
+    public static final int PROGRESS_EVERY = 250;
+
     private final Trace trace;
     private final UnaryOperator<SceneDef> sceneHook;
     private final UnaryOperator<LevelDef> levelHook;
@@ -48,6 +52,15 @@ public final class Replayer {
 
     /** Compares updates {@code from} .. the last; rejects an update outside the trace. */
     public ReplayResult replay(long from) {
+        return replay(from, update -> {
+        });
+    }
+
+    /**
+     * As {@link #replay(long)}, telling {@code progress} the update reached every
+     * {@link #PROGRESS_EVERY} updates (for a progress display; it cannot affect the replay).
+     */
+    public ReplayResult replay(long from, LongConsumer progress) {
         if (from < 1 || from > trace.updates()) {
             throw new IllegalArgumentException("--from must be an update from 1 to " + trace.updates() + " but was " + from);
         }
@@ -65,6 +78,9 @@ public final class Replayer {
         for (long k = start + 1; k <= trace.updates(); k++) {
             List<? extends Record> events = simulation.step(frame(k));
             hashes[(int) k] = simulation.stateHash();
+            if (k % PROGRESS_EVERY == 0) {
+                progress.accept(k);
+            }
             Divergence divergence = null;
             if (k >= from) {
                 StateRecord recorded = trace.states().get(k);
@@ -149,9 +165,53 @@ public final class Replayer {
         JsonNode recorded = TraceJson.child(trace.keyframes().get(update), "world", "/keyframes message");
         JsonNode actual = TraceJson.parse(json.write(g -> KeyframeCodec.write(g, simulation.captureWorld())),
                 "re-simulated keyframe");
-        if (recorded.equals(actual)) {
+        String path = firstDifference("world", recorded, actual);
+        if (path == null) {
             return null;
         }
-        return new Divergence(update, "", "keyframe", "the recorded full state", "a different full state");
+        return new Divergence(update, "", "keyframe " + path, leaf(recorded, path), leaf(actual, path));
+    }
+
+    /** The path ("world.bodies[2].vxBits") of the first value that differs, or null when none does. */
+    static String firstDifference(String path, JsonNode a, JsonNode b) {
+        if (a == null || b == null || a.getNodeType() != b.getNodeType()) {
+            return a == null && b == null ? null : path;
+        }
+        if (a.isObject()) {
+            java.util.Iterator<String> names = a.fieldNames();
+            while (names.hasNext()) {
+                String name = names.next();
+                String found = firstDifference(path + "." + name, a.get(name), b.get(name));
+                if (found != null) {
+                    return found;
+                }
+            }
+            return a.size() == b.size() ? null : path;
+        }
+        if (a.isArray()) {
+            for (int i = 0; i < Math.min(a.size(), b.size()); i++) {
+                String found = firstDifference(path + "[" + i + "]", a.get(i), b.get(i));
+                if (found != null) {
+                    return found;
+                }
+            }
+            return a.size() == b.size() ? null : path + " (" + a.size() + " vs " + b.size() + " elements)";
+        }
+        return a.equals(b) ? null : path;
+    }
+
+    private static String leaf(JsonNode root, String path) {
+        JsonNode node = root;
+        for (String part : path.replaceAll(" \\(.*\\)$", "").substring("world".length()).split("(?=[.\\[])")) {
+            if (part.isEmpty() || node == null) {
+                continue;
+            }
+            node = part.startsWith("[") ? node.get(Integer.parseInt(part.substring(1, part.length() - 1)))
+                    : node.get(part.substring(1));
+        }
+        if (node == null) {
+            return "absent";
+        }
+        return node.isContainerNode() ? node.size() + " elements" : node.isTextual() ? node.asText() : node.toString();
     }
 }
