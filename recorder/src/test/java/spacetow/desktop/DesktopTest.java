@@ -5,6 +5,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.awt.image.BufferedImage;
 import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
@@ -12,6 +14,7 @@ import javax.imageio.ImageIO;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
+import spacetow.cli.Main;
 import spacetow.trace.ReplayResult;
 import spacetow.trace.Replayer;
 import spacetow.trace.Trace;
@@ -55,6 +58,11 @@ class DesktopTest {
         ReplayResult replay = new Replayer(trace).replay();
         assertTrue(replay.matches(), () -> "first divergence: " + replay.divergence());
         assertEquals(trace.updates(), replay.statesCompared());
+        StringWriter out = new StringWriter();
+        int code = Main.run(new PrintWriter(out, true), new PrintWriter(new StringWriter(), true), "replay",
+                OUT.resolve("play.mcap").toString());
+        assertEquals(0, code, "spacetow replay: " + out);
+        assertTrue(out.toString().contains(": OK"), out.toString());
 
         for (int[] size : DesktopDriver.SIZES) {
             BufferedImage shot = ImageIO.read(OUT.resolve("play-" + size[0] + "x" + size[1] + ".png").toFile());

@@ -22,7 +22,7 @@ final class TestTraces {
     static Path record(int level, String script, long updates, int keyframeEvery, Path out) throws IOException {
         String text = Files.readString(fixture(script));
         InputScript input = InputScript.parse(script, text);
-        Recorder.record(Runs.level(level, input, text, Map.of(), 0), input.frames(), Math.min(updates, input.size()),
+        Recorder.record(Runs.level(level, script, text, Map.of(), 0), input.frames(), Math.min(updates, input.size()),
                 RecordingOptions.defaults().withKeyframeEvery(keyframeEvery), out);
         return out;
     }

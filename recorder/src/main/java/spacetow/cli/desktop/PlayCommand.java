@@ -15,7 +15,6 @@ import spacetow.cli.UserInputException;
 import spacetow.desktop.Play;
 import spacetow.game.GameSession;
 import spacetow.input.InputFrame;
-import spacetow.input.InputScript;
 import spacetow.input.InputScriptWriter;
 import spacetow.level.LevelCatalog;
 import spacetow.trace.DoubleBits;
@@ -56,9 +55,9 @@ public final class PlayCommand implements Callable<Integer> {
             throw new UserInputException("--level must be from 1 to " + catalog.size() + " but was " + level);
         }
         if (record != null) {
-            TraceFiles.requireOutputDirectory(record, "--record");
+            DesktopFiles.requireOutputDirectory(record, "--record");
         }
-        TraceFiles.requireDisplay("play");
+        DesktopFiles.requireDisplay("play");
         PrintWriter out = spec.commandLine().getOut();
         if (record == null) {
             Play.run(new GameSession(catalog.levels(), level - 1, seed), "", mute);
@@ -79,7 +78,6 @@ public final class PlayCommand implements Callable<Integer> {
 
     /** The run of level N played from {@code frames} from the keyboard. */
     private RunInfo run(List<InputFrame> frames) {
-        String text = InputScriptWriter.write(frames);
-        return Runs.level(level, new InputScript("keyboard", frames), text, Map.of(), seed);
+        return Runs.level(level, "keyboard", InputScriptWriter.write(frames), Map.of(), seed);
     }
 }

@@ -51,8 +51,8 @@ public final class RenderCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        TraceFiles.requireOutputDirectory(out, "--out");
-        Trace trace = TraceFiles.readGameTrace(file);
+        DesktopFiles.requireOutputDirectory(out, "--out");
+        Trace trace = DesktopFiles.readGameTrace(file);
         try {
             FrameRender.check(trace, update, width, height);
         } catch (IllegalArgumentException e) {

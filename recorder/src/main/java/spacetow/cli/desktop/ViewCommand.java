@@ -18,8 +18,8 @@ public final class ViewCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws InterruptedException {
-        Trace trace = TraceFiles.readGameTrace(file);
-        TraceFiles.requireDisplay("view");
+        Trace trace = DesktopFiles.readGameTrace(file);
+        DesktopFiles.requireDisplay("view");
         Viewer.run(trace, file.getFileName().toString());
         return ExitCode.OK;
     }

@@ -46,7 +46,7 @@ class DesktopCommandsTest {
         String text = Files.readString(script);
         InputScript input = InputScript.parse(script.getFileName().toString(), text);
         trace = dir.resolve("level2.mcap");
-        Recorder.record(Runs.level(2, input, text, Map.of(), 0), input.frames(), 200, RecordingOptions.defaults(), trace);
+        Recorder.record(Runs.level(2, script.getFileName().toString(), text, Map.of(), 0), input.frames(), 200, RecordingOptions.defaults(), trace);
     }
 
     @Test
@@ -99,7 +99,7 @@ class DesktopCommandsTest {
         Files.writeString(junk, "not an mcap file");
         Run r = run("render", junk.toString(), "--update", "1", "--out", dir.resolve("j.png").toString());
         assertEquals(2, r.code());
-        assertTrue(r.err().startsWith("spacetow: " + junk + ": not a valid"), r.err());
+        assertTrue(r.err().startsWith("spacetow: " + junk + ": not a"), r.err());
         assertEquals(1, r.err().trim().lines().count(), "one line");
     }
 

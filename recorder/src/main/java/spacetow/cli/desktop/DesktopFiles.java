@@ -7,14 +7,15 @@ import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import spacetow.cli.UserInputException;
+import spacetow.input.FormatException;
 import spacetow.mcap.McapFormatException;
 import spacetow.trace.Trace;
 import spacetow.trace.TraceFormatException;
 import spacetow.trace.TraceReader;
 
 /** Reading game traces and checking output paths and the display, with one-line errors for the desktop commands. */
-final class TraceFiles {
-    private TraceFiles() {
+final class DesktopFiles {
+    private DesktopFiles() {
     }
 
     /** The game trace in {@code file}; a missing, damaged or scene trace is a {@link UserInputException}. */
@@ -29,9 +30,11 @@ final class TraceFiles {
         try {
             trace = TraceReader.read(file);
         } catch (McapFormatException e) {
-            throw new UserInputException(file + ": not a valid MCAP file: " + e.getMessage(), e);
+            throw new UserInputException(file + ": not a readable MCAP file: " + e.getMessage(), e);
         } catch (TraceFormatException e) {
             throw new UserInputException(file + ": not a valid trace: " + e.getMessage(), e);
+        } catch (FormatException e) {
+            throw new UserInputException(file + ": the embedded level does not parse: " + e.getMessage(), e);
         } catch (NoSuchFileException e) {
             throw new UserInputException(file + ": no such file", e);
         } catch (AccessDeniedException e) {
