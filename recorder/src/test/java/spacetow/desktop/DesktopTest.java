@@ -73,8 +73,12 @@ class DesktopTest {
 
     @Test
     void viewPlaysARecordedTraceAndSeeksByKeyframes() throws Exception {
-        // The first 1100 updates of the level 1 fixture that completes it: keyframes at 500 and 1000.
-        Path file = TestTraces.record(1, "level1-complete.txt", 1100, 500, OUT.resolve("level1-complete.mcap"));
+        Path file = goldenTrace();
+        if (file == null) {
+            // No golden traces in this checkout: the first 1100 updates of the level 1 fixture that
+            // completes it, recorded here (keyframes at 500 and 1000).
+            file = TestTraces.record(1, "level1-complete.txt", 1100, 500, OUT.resolve("level1-complete.mcap"));
+        }
         Trace trace = TraceReader.read(file);
         long lastKeyframe = trace.keyframes().lastKey();
         assertTrue(lastKeyframe < trace.updates(), "the fixture ends after its last keyframe");
@@ -84,6 +88,32 @@ class DesktopTest {
                 DesktopDriver.class.getName(), 120, "view", file.toString(), OUT.toString());
         assertEquals(0, run.exitCode(), run.output());
         assertTrue(distinctColours(ImageIO.read(OUT.resolve("view-keyframe.png").toFile())) > 20);
+    }
+
+    /** The smallest golden game trace with a keyframe before its end, or null when there is none. */
+    private static Path goldenTrace() throws IOException {
+        Path golden = Path.of(System.getProperty("spacetow.repo.root", "..")).resolve("golden");
+        if (!Files.isDirectory(golden)) {
+            return null;
+        }
+        List<Path> files;
+        try (java.util.stream.Stream<Path> all = Files.walk(golden)) {
+            files = all.filter(p -> p.toString().endsWith(".mcap")).sorted(java.util.Comparator.comparingLong(p -> {
+                try {
+                    return Files.size(p);
+                } catch (IOException e) {
+                    return Long.MAX_VALUE;
+                }
+            })).toList();
+        }
+        for (Path file : files) {
+            Trace trace = TraceReader.read(file);
+            if (trace.run().kind().equals("game") && !trace.keyframes().isEmpty()
+                    && trace.keyframes().lastKey() < trace.updates()) {
+                return file;
+            }
+        }
+        return null;
     }
 
     /** Distinct colours in a coarse sample of the image. */
