@@ -54,6 +54,8 @@ public final class Contacts {
     private boolean[] hitById = new boolean[16];
     private int[] touchedIds = new int[16];
     private int maxBodyId = -1;
+    private int tagUnion;
+    private int maskUnion;
     private ContactConstraint[] constraints = new ContactConstraint[16];
     private int constraintCount;
 
@@ -67,15 +69,49 @@ public final class Contacts {
         refreshLookup(bodies);
         refreshStaticIndex(bodies);
         movingBounds.clear();
+        boolean skip = dynamics.skipsUnusedStages();
+        if (skip) {
+            collectFilterUnions(bodies);
+        }
         for (int i = 0; i < dynamics.movingCount; i++) {
             Body b = dynamics.moving[i];
+            if (skip && cannotCollideAtAll(b)) {
+                continue;
+            }
             int id = b.id();
             Pose pose = poseOf(b);
-            double travel = (Math.sqrt(b.vx * b.vx + b.vy * b.vy) + Math.abs(b.w) * reach(b)) * h;
+            double travel = b.type() == BodyType.STATIC ? 0.0
+                    : (Math.sqrt(b.vx * b.vx + b.vy * b.vy) + Math.abs(b.w) * reach(b)) * h;
             travelById[id] = travel;
             ShapeBounds.add(movingBounds, id, b.shape(), pose, travel + BASE_MARGIN);
         }
         broadPhase.findPairs(movingBounds, staticIndex, pairs);
+    }
+
+    /** OR of every body's tags, and of every body's can-collide mask (negative: some body accepts anything). */
+    private void collectFilterUnions(List<Body> bodies) {
+        int tags = 0;
+        int masks = 0;
+        for (int i = 0, n = bodies.size(); i < n; i++) {
+            Body b = bodies.get(i);
+            tags |= b.tags();
+            masks |= b.canCollideWith();
+        }
+        tagUnion = tags;
+        maskUnion = masks;
+    }
+
+    /**
+     * True when no body in the world could pass {@link ContactFilter#mayTouch} with {@code b}: its
+     * mask admits none of the tags present, or no mask admits its tags. Such a body gets no
+     * broad-phase proxy; every pair it would have been in is rejected by the filter anyway, so
+     * the contacts are the same.
+     */
+    private boolean cannotCollideAtAll(Body b) {
+        int mask = b.canCollideWith();
+        boolean admitsSome = mask < 0 || (mask & tagUnion) != 0;
+        boolean admittedBySome = maskUnion < 0 || (maskUnion & b.tags()) != 0;
+        return !admitsSome || !admittedBySome;
     }
 
     private void refreshLookup(List<Body> bodies) {

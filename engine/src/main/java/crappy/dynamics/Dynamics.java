@@ -17,9 +17,22 @@ public final class Dynamics {
     private final ArrayList<Connector> connectors = new ArrayList<>();
     private final List<Body> bodiesView = Collections.unmodifiableList(bodies);
     private final List<Connector> connectorsView = Collections.unmodifiableList(connectors);
-    /** Dynamic and kinematic bodies in the world, in id order: the only ones integration touches. */
+    /**
+     * Dynamic and kinematic bodies in the world, in id order: the only ones integration and the
+     * broad phase's moving proxies touch (every body, static ones too, while stage skipping is off).
+     */
     Body[] moving = new Body[16];
     int movingCount;
+    /** Skip work a scene does not need; off only to measure what that saves. See {@link #setStageSkipping}. */
+    private boolean skipUnused = true;
+    /**
+     * Every moving body's force accumulator already holds gravity plus its latched force for
+     * {@link #forcesGx}, {@link #forcesGy}: true only while there are no connectors, since then
+     * nothing in a force evaluation depends on the state being evaluated.
+     */
+    private boolean forcesValid;
+    private long forcesGx;
+    private long forcesGy;
     private final Object idLock = new Object();
     private int nextBodyId;
     private int nextConnectorId;
@@ -118,6 +131,7 @@ public final class Dynamics {
             return false;
         }
         connector.inWorld = false;
+        forcesValid = false;
         connectors.remove(connector);
         connector.bodyA().connectors.remove(connector);
         connector.bodyA().connectorsChanged();
@@ -149,10 +163,33 @@ public final class Dynamics {
         return o instanceof Body b ? b.id() : ((Connector) o).id();
     }
 
+    /**
+     * Stage skipping (on by default): no force re-evaluation at trial states while there are no
+     * connectors (forces are then constant through an update), no integration of static bodies,
+     * and no broad-phase proxies for bodies that can collide with nothing. Off, every stage visits
+     * every body at every evaluation, as a pipeline that models nothing about its scene would.
+     * Results are bit-identical either way; the switch exists to measure the saving (the
+     * accuracy study's stage table).
+     */
+    public void setStageSkipping(boolean enabled) {
+        skipUnused = enabled;
+        rebuildMoving();
+    }
+
+    /** True unless stage skipping was turned off. */
+    public boolean skipsUnusedStages() {
+        return skipUnused;
+    }
+
+    private boolean integrates(Body b) {
+        return !skipUnused || b.type() != BodyType.STATIC;
+    }
+
     private void rebuildMoving() {
+        forcesValid = false;
         int n = 0;
         for (Body b : bodies) {
-            if (b.type() != BodyType.STATIC) {
+            if (integrates(b)) {
                 n++;
             }
         }
@@ -161,7 +198,7 @@ public final class Dynamics {
         }
         int i = 0;
         for (Body b : bodies) {
-            if (b.type() != BodyType.STATIC) {
+            if (integrates(b)) {
                 moving[i++] = b;
             }
         }
@@ -178,6 +215,7 @@ public final class Dynamics {
      * forces (constant for this update) and clears the pending ones.
      */
     public void latchUserForces() {
+        forcesValid = false;
         for (int i = 0; i < movingCount; i++) {
             moving[i].latchUserForces();
         }
@@ -200,13 +238,29 @@ public final class Dynamics {
 
     /** End of an update. Clears every moving body's latched forces. */
     public void clearUserForces() {
+        forcesValid = false;
         for (int i = 0; i < movingCount; i++) {
             moving[i].clearUserForces();
         }
     }
 
-    /** One force evaluation at the current (trial) state: gravity, latched forces, connector tension. */
+    /**
+     * One force evaluation at the current (trial) state: gravity, latched forces, connector tension.
+     * Without connectors the result cannot depend on the state, so while skipping it is computed
+     * once per update (and again when the moving bodies or gravity change) and then reused: the
+     * same values, bit for bit, without the pass.
+     */
     void evaluateForces(double gx, double gy) {
+        if (skipUnused && connectors.isEmpty()) {
+            long bx = Double.doubleToRawLongBits(gx);
+            long by = Double.doubleToRawLongBits(gy);
+            if (forcesValid && bx == forcesGx && by == forcesGy) {
+                return;
+            }
+            forcesValid = true;
+            forcesGx = bx;
+            forcesGy = by;
+        }
         for (int i = 0; i < movingCount; i++) {
             moving[i].resetForces(gx, gy);
         }

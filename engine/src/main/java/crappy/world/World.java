@@ -69,6 +69,15 @@ public final class World {
         config = requireConfig(newConfig);
     }
 
+    /**
+     * Stage skipping, on by default: see {@link Dynamics#setStageSkipping}. Turning it off exists only
+     * to measure what the skipping saves; results are bit-identical either way.
+     */
+    public void setStageSkipping(boolean enabled) {
+        requireNotUpdating("setStageSkipping");
+        dynamics.setStageSkipping(enabled);
+    }
+
     /** Completed updates. */
     public long updateCount() {
         return updateCount;

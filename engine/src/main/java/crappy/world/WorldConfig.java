@@ -47,6 +47,16 @@ public record WorldConfig(Vec2 gravity, double deltaT, int iterations, int subst
         }
     }
 
+    /** The engine defaults with the solver knobs of the named {@link Preset} ({@code fast}, {@code default}, {@code accurate}). */
+    public static WorldConfig preset(String name) {
+        return Preset.named(name).config();
+    }
+
+    /** This configuration with the solver knobs of {@code preset}; gravity and deltaT kept. */
+    public WorldConfig withPreset(Preset preset) {
+        return preset.applyTo(this);
+    }
+
     /** Simulated seconds per iteration: deltaT / iterations. */
     public double iterationDeltaT() {
         return deltaT / iterations;

@@ -53,6 +53,7 @@ public final class GameSession {
     private Camera camera;
     private InputFrame previous = InputFrame.NONE;
     private int update;
+    private boolean stageSkipping = true;
 
     /**
      * A session playing {@code levels} in order from {@code first} (0-based).
@@ -189,6 +190,7 @@ public final class GameSession {
         levelIndex = index;
         level = levels.get(index);
         world = LevelBodies.world(level);
+        world.setStageSkipping(stageSkipping);
         rope = null;
         phase = Phase.PLAYING;
         crashSite = null;
@@ -324,6 +326,16 @@ public final class GameSession {
     private void emit(GameEvent event) {
         events.add(event);
         stepEvents.add(event);
+    }
+
+    /**
+     * Whether the worlds of this session skip stages a scene does not need (on by default). Turning
+     * it off exists only to measure what the skipping saves (docs/accuracy.md); results are
+     * bit-identical either way.
+     */
+    public void setStageSkipping(boolean enabled) {
+        stageSkipping = enabled;
+        world.setStageSkipping(enabled);
     }
 
     // ---- read-only state ----

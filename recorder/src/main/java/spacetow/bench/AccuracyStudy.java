@@ -1,0 +1,199 @@
+package spacetow.bench;
+
+import crappy.dynamics.Integrator;
+import crappy.world.Preset;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.lang.management.ManagementFactory;
+import java.lang.management.ThreadMXBean;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.Comparator;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Locale;
+import java.util.Set;
+import spacetow.input.InputScript;
+import spacetow.level.LevelCatalog;
+import spacetow.level.LevelDef;
+
+/**
+ * The speed-versus-accuracy study ({@code spacetow bench accuracy}): every scene at every point of a
+ * grid over integrator × iterations per update × sub-steps per iteration (simulated time per update
+ * fixed at each scene's deltaT), plus the presets, plus the levels with stage skipping off.
+ *
+ * <p>Cost is CPU time of the simulating thread (so other work on the machine inflates it less than
+ * wall time would), per simulated second, the median of the timed runs after warm-up runs, all in
+ * this JVM. Every run of a point is the same deterministic computation, so the error is that of the
+ * first timed run.
+ */
+public final class AccuracyStudy {
+    static final int[] FULL_ITERATIONS = {1, 2, 5, 10, 25, 50, 100, 200};
+    static final int[] FULL_SUBSTEPS = {1, 2, 4};
+    static final int[] QUICK_ITERATIONS = {2, 10, 100};
+    static final int[] QUICK_SUBSTEPS = {1, 2};
+    /** Updates of each level's script in a quick run (full runs play whole scripts). */
+    static final int QUICK_LEVEL_UPDATES = 300;
+
+    private final boolean quick;
+    private final Path repoRoot;
+    private final PrintWriter progress;
+    private final ThreadMXBean threads = ManagementFactory.getThreadMXBean();
+
+    /** Results of a study: every point, and the stage-skipping table. */
+    record Results(boolean quick, List<StudyPoint> points, List<StageCost> stages) {
+    }
+
+    /**
+     * Runs the study and writes its files into {@code outDir}; progress lines go to {@code progress}.
+     * Returns the files written.
+     */
+    public static List<Path> generate(boolean quick, Path repoRoot, Path outDir, PrintWriter progress) throws IOException {
+        Results results = new AccuracyStudy(quick, repoRoot, progress).run();
+        return new StudyReport(results).writeTo(outDir);
+    }
+
+    AccuracyStudy(boolean quick, Path repoRoot, PrintWriter progress) {
+        this.quick = quick;
+        this.repoRoot = repoRoot;
+        this.progress = progress;
+    }
+
+    /** The closed-form reference scenes, in table order. */
+    static List<Scenario> referenceScenes() {
+        return List.of(BallisticScene.freeFall(), BallisticScene.projectile(), SpringScene.undamped(),
+                SpringScene.damped(), new PendulumScene(), new BounceScene(), InclineScene.sliding(),
+                InclineScene.rolling(), new StackScene());
+    }
+
+    /** The levels with their completing scripts (a prefix of each in quick runs; quick plays level 1 only). */
+    List<LevelScenario> levels() throws IOException {
+        LevelCatalog catalog = LevelCatalog.shipped();
+        List<LevelScenario> levels = new ArrayList<>();
+        int count = quick ? 1 : catalog.size();
+        for (int i = 0; i < count; i++) {
+            LevelDef level = catalog.level(i);
+            Path file = repoRoot.resolve("fixtures").resolve("inputs").resolve(level.id() + "-complete.txt");
+            InputScript script = InputScript.read(file);
+            levels.add(new LevelScenario(level, script, quick ? QUICK_LEVEL_UPDATES : script.size()));
+        }
+        return levels;
+    }
+
+    /** The grid, then any preset not on it. */
+    List<Setting> settings() {
+        Set<Setting> all = new LinkedHashSet<>();
+        for (Integrator integrator : Integrator.values()) {
+            for (int iterations : quick ? QUICK_ITERATIONS : FULL_ITERATIONS) {
+                for (int substeps : quick ? QUICK_SUBSTEPS : FULL_SUBSTEPS) {
+                    all.add(new Setting(integrator, iterations, substeps));
+                }
+            }
+        }
+        for (Preset preset : Preset.values()) {
+            all.add(Setting.of(preset));
+        }
+        return List.copyOf(all);
+    }
+
+    Results run() throws IOException {
+        List<Scenario> scenes = new ArrayList<>(referenceScenes());
+        List<LevelScenario> levels = levels();
+        scenes.addAll(levels);
+        List<Setting> settings = settings();
+        List<StudyPoint> points = new ArrayList<>();
+        for (Scenario scene : scenes) {
+            boolean level = scene instanceof LevelScenario;
+            int warmups = level ? 0 : 1;
+            int timed = quick || level ? 1 : 5;
+            List<StudyPoint> ofScene = new ArrayList<>();
+            for (Setting setting : settings) {
+                ofScene.add(measure(scene, setting, warmups, timed));
+            }
+            points.addAll(markFrontier(ofScene));
+            progress.printf(Locale.ROOT, "%-16s %d settings measured%n", scene.name(), settings.size());
+            progress.flush();
+        }
+        List<StageCost> stages = new ArrayList<>();
+        for (LevelScenario level : levels) {
+            stages.add(stageCost(level, quick ? 1 : 3));
+        }
+        return new Results(quick, points, stages);
+    }
+
+    private StudyPoint measure(Scenario scene, Setting setting, int warmups, int timed) {
+        for (int i = 0; i < warmups; i++) {
+            runOnce(scene.start(setting));
+        }
+        double[] costs = new double[timed];
+        Outcome outcome = null;
+        for (int r = 0; r < timed; r++) {
+            Trial trial = scene.start(setting);
+            costs[r] = runOnce(trial);
+            if (r == 0) {
+                outcome = trial.outcome();
+            }
+        }
+        return new StudyPoint(scene.name(), scene.errorKind(), setting, median(costs), outcome, false);
+    }
+
+    /** Runs a trial to its end; returns CPU ns per simulated second. */
+    private double runOnce(Trial trial) {
+        long start = threads.getCurrentThreadCpuTime(); // determinism-exempt: benchmark timing
+        while (trial.step()) {
+            // the trial observes itself after every update
+        }
+        long elapsed = threads.getCurrentThreadCpuTime() - start; // determinism-exempt: benchmark timing
+        return elapsed / (trial.updates() * trial.deltaT());
+    }
+
+    private StageCost stageCost(LevelScenario level, int timed) {
+        Setting setting = level.ownSetting();
+        double[] skipped = new double[timed];
+        double[] full = new double[timed];
+        boolean identical = true;
+        for (int r = 0; r < timed; r++) {
+            Trial on = level.start(setting, true);
+            skipped[r] = runOnce(on);
+            Trial off = level.start(setting, false);
+            full[r] = runOnce(off);
+            identical &= sameBits(on.outcome(), off.outcome());
+        }
+        progress.printf(Locale.ROOT, "%-16s stage skipping measured%n", level.name());
+        progress.flush();
+        return new StageCost(level.name(), setting, median(skipped), median(full), identical);
+    }
+
+    private static boolean sameBits(Outcome a, Outcome b) {
+        return Double.doubleToRawLongBits(a.error()) == Double.doubleToRawLongBits(b.error())
+                && a.note().equals(b.note());
+    }
+
+    static double median(double[] values) {
+        double[] sorted = values.clone();
+        Arrays.sort(sorted);
+        int n = sorted.length;
+        return n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+    }
+
+    /** Marks the Pareto frontier of one scene's points: stable, and strictly better than every cheaper stable point. */
+    static List<StudyPoint> markFrontier(List<StudyPoint> points) {
+        List<StudyPoint> byCost = new ArrayList<>(points);
+        byCost.sort(Comparator.comparingDouble(StudyPoint::nsPerSimSecond));
+        double best = Double.POSITIVE_INFINITY;
+        Set<StudyPoint> frontier = new LinkedHashSet<>();
+        for (StudyPoint p : byCost) {
+            double e = p.outcome().error();
+            if (p.outcome().stable() && Double.isFinite(e) && e < best) {
+                best = e;
+                frontier.add(p);
+            }
+        }
+        List<StudyPoint> marked = new ArrayList<>();
+        for (StudyPoint p : points) {
+            marked.add(p.withFrontier(frontier.contains(p)));
+        }
+        return marked;
+    }
+}

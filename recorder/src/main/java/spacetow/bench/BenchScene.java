@@ -1,0 +1,25 @@
+package spacetow.bench;
+
+import crappy.world.World;
+import crappy.world.WorldConfig;
+
+/**
+ * One of the standard scenes used to compare 2D engines ({@code spacetow bench scene}): how to
+ * build it, how many updates it runs, and the quality figure printed beside its cost.
+ */
+interface BenchScene {
+    /** The name the command line uses. */
+    String name();
+
+    /** The key of the quality figure in the printed line, e.g. {@code max_overlap}. */
+    String qualityName();
+
+    /** Updates one run simulates. */
+    int updates();
+
+    /** A fresh world holding the scene, simulated with {@code config}. */
+    World build(WorldConfig config);
+
+    /** A probe for the quality figure of a run of {@code world}; call it after every update. */
+    QualityProbe probe(World world);
+}

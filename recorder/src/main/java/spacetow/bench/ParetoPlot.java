@@ -1,0 +1,87 @@
+package spacetow.bench;
+
+import crappy.dynamics.Integrator;
+import crappy.world.Preset;
+import java.awt.BasicStroke;
+import java.awt.Color;
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.List;
+import org.jfree.chart.ChartUtils;
+import org.jfree.chart.JFreeChart;
+import org.jfree.chart.axis.LogAxis;
+import org.jfree.chart.axis.NumberTickUnit;
+import org.jfree.chart.plot.XYPlot;
+import org.jfree.chart.renderer.xy.XYLineAndShapeRenderer;
+import org.jfree.data.xy.XYSeries;
+import org.jfree.data.xy.XYSeriesCollection;
+
+/**
+ * One scene's Pareto plot: error against cost, both logarithmic, one colour per integrator, the
+ * frontier as a line and the presets marked. Unstable points are left out. An error of exactly 0
+ * (free fall is exact for the higher-order integrators) is drawn at {@link #ERROR_FLOOR}.
+ */
+final class ParetoPlot {
+    static final double ERROR_FLOOR = 1e-16;
+    static final int WIDTH = 900;
+    static final int HEIGHT = 560;
+
+    private ParetoPlot() {
+    }
+
+    static void write(String scene, List<StudyPoint> points, Path file) throws IOException {
+        System.setProperty("java.awt.headless", "true");
+        XYSeriesCollection data = new XYSeriesCollection();
+        for (Integrator integrator : Integrator.values()) {
+            XYSeries series = new XYSeries(new Setting(integrator, 1, 1).integratorLabel(), false, true);
+            for (StudyPoint p : points) {
+                if (p.setting().integrator() == integrator && p.outcome().stable() && Double.isFinite(p.outcome().error())) {
+                    series.add(p.nsPerSimSecond() / 1e3, Math.max(ERROR_FLOOR, p.outcome().error()));
+                }
+            }
+            data.addSeries(series);
+        }
+        XYSeries frontier = new XYSeries("frontier", true, true);
+        for (StudyPoint p : StudyReport.frontierOf(points)) {
+            frontier.add(p.nsPerSimSecond() / 1e3, Math.max(ERROR_FLOOR, p.outcome().error()));
+        }
+        data.addSeries(frontier);
+        XYSeries presets = new XYSeries("presets", false, true);
+        for (Preset preset : Preset.values()) {
+            StudyPoint p = StudyReport.presetPoint(points, preset);
+            if (p.outcome().stable() && Double.isFinite(p.outcome().error())) {
+                presets.add(p.nsPerSimSecond() / 1e3, Math.max(ERROR_FLOOR, p.outcome().error()));
+            }
+        }
+        data.addSeries(presets);
+        String kind = points.get(0).errorKind();
+        LogAxis x = new LogAxis("cost: CPU µs per simulated second");
+        LogAxis y = new LogAxis("error (" + kind + ")");
+        x.setSmallestValue(1e-3);
+        y.setSmallestValue(ERROR_FLOOR);
+        // one tick per power of ten on both axes
+        x.setTickUnit(new NumberTickUnit(1.0));
+        y.setTickUnit(new NumberTickUnit(1.0));
+        XYLineAndShapeRenderer renderer = new XYLineAndShapeRenderer();
+        Color[] colours = {new Color(0x1f77b4), new Color(0xff7f0e), new Color(0x2ca02c)};
+        for (int i = 0; i < colours.length; i++) {
+            renderer.setSeriesLinesVisible(i, false);
+            renderer.setSeriesPaint(i, colours[i]);
+        }
+        int f = colours.length;
+        renderer.setSeriesShapesVisible(f, false);
+        renderer.setSeriesPaint(f, Color.BLACK);
+        renderer.setSeriesStroke(f, new BasicStroke(1.5f));
+        renderer.setSeriesLinesVisible(f + 1, false);
+        renderer.setSeriesPaint(f + 1, Color.RED);
+        renderer.setSeriesShape(f + 1, new java.awt.geom.Ellipse2D.Double(-6, -6, 12, 12));
+        XYPlot plot = new XYPlot(data, x, y, renderer);
+        plot.setBackgroundPaint(Color.WHITE);
+        plot.setDomainGridlinePaint(Color.LIGHT_GRAY);
+        plot.setRangeGridlinePaint(Color.LIGHT_GRAY);
+        JFreeChart chart = new JFreeChart(scene + ": error against cost (" + points.size() + " settings)",
+                JFreeChart.DEFAULT_TITLE_FONT, plot, true);
+        chart.setBackgroundPaint(Color.WHITE);
+        ChartUtils.saveChartAsPNG(file.toFile(), chart, WIDTH, HEIGHT);
+    }
+}

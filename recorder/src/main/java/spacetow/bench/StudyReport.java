@@ -1,0 +1,120 @@
+package spacetow.bench;
+
+import crappy.world.Preset;
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import java.util.stream.Stream;
+
+/**
+ * Writes a study's results into a directory: {@code results.csv} (every point), {@code stages.csv}
+ * (stage skipping), {@code results.md} (the tables docs/accuracy.md refers to) and one Pareto plot
+ * per scene, {@code <scene>.png}. Files are written to a temporary directory beside the target and
+ * moved into place only when all of them are complete.
+ */
+final class StudyReport {
+    static final String CSV_HEADER = "scene,error_kind,integrator,iterations,substeps,ns_per_sim_s,error,"
+            + "energy_drift,max_penetration,stable,frontier,note";
+
+    private final AccuracyStudy.Results results;
+
+    StudyReport(AccuracyStudy.Results results) {
+        this.results = results;
+    }
+
+    /** Writes every file into {@code dir} (created if missing); returns the files written. */
+    List<Path> writeTo(Path dir) throws IOException {
+        Path target = dir.toAbsolutePath();
+        Files.createDirectories(target);
+        Path temp = Files.createTempDirectory(target.getParent(), ".accuracy-");
+        try {
+            Map<String, byte[]> files = new LinkedHashMap<>();
+            files.put("results.csv", csv().getBytes(StandardCharsets.UTF_8));
+            files.put("stages.csv", stagesCsv().getBytes(StandardCharsets.UTF_8));
+            files.put("results.md", new StudyTables(results).markdown().getBytes(StandardCharsets.UTF_8));
+            for (Map.Entry<String, byte[]> e : files.entrySet()) {
+                Files.write(temp.resolve(e.getKey()), e.getValue());
+            }
+            List<String> names = new ArrayList<>(files.keySet());
+            for (String scene : scenes()) {
+                ParetoPlot.write(scene, pointsOf(scene), temp.resolve(scene + ".png"));
+                names.add(scene + ".png");
+            }
+            List<Path> written = new ArrayList<>();
+            for (String name : names) {
+                Path to = target.resolve(name);
+                Files.move(temp.resolve(name), to, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+                written.add(to);
+            }
+            return written;
+        } finally {
+            try (Stream<Path> left = Files.list(temp)) {
+                for (Path p : left.toList()) {
+                    Files.deleteIfExists(p);
+                }
+            }
+            Files.deleteIfExists(temp);
+        }
+    }
+
+    List<String> scenes() {
+        return results.points().stream().map(StudyPoint::scene).distinct().toList();
+    }
+
+    List<StudyPoint> pointsOf(String scene) {
+        return results.points().stream().filter(p -> p.scene().equals(scene)).toList();
+    }
+
+    String csv() {
+        StringBuilder sb = new StringBuilder(CSV_HEADER).append('\n');
+        for (StudyPoint p : results.points()) {
+            Outcome o = p.outcome();
+            sb.append(String.format(Locale.ROOT, "%s,%s,%s,%d,%d,%.0f,%s,%s,%s,%s,%s,%s%n", p.scene(), p.errorKind(),
+                    p.setting().integratorLabel(), p.setting().iterations(), p.setting().substeps(),
+                    p.nsPerSimSecond(), number(o.error()), number(o.energyDrift()), number(o.maxPenetration()),
+                    o.stable(), p.frontier(), o.note()));
+        }
+        return sb.toString();
+    }
+
+    String stagesCsv() {
+        StringBuilder sb = new StringBuilder("level,integrator,iterations,substeps,skipped_ns_per_sim_s,"
+                + "full_ns_per_sim_s,saving,identical\n");
+        for (StageCost s : results.stages()) {
+            sb.append(String.format(Locale.ROOT, "%s,%s,%d,%d,%.0f,%.0f,%.3f,%s%n", s.level(),
+                    s.setting().integratorLabel(), s.setting().iterations(), s.setting().substeps(), s.skippedNs(),
+                    s.fullNs(), s.saving(), s.identical()));
+        }
+        return sb.toString();
+    }
+
+    /** Four significant digits in plain or scientific notation; NaN and Infinity spelled out for the CSV. */
+    static String number(double v) {
+        if (Double.isNaN(v)) {
+            return "NaN";
+        }
+        if (Double.isInfinite(v)) {
+            return v > 0 ? "Infinity" : "-Infinity";
+        }
+        return String.format(Locale.ROOT, "%.4g", v);
+    }
+
+    /** The point of {@code preset} in a scene's points. */
+    static StudyPoint presetPoint(List<StudyPoint> points, Preset preset) {
+        Setting s = Setting.of(preset);
+        return points.stream().filter(p -> p.setting().equals(s)).findFirst().orElseThrow();
+    }
+
+    static List<StudyPoint> frontierOf(List<StudyPoint> points) {
+        return points.stream().filter(StudyPoint::frontier)
+                .sorted(Comparator.comparingDouble(StudyPoint::nsPerSimSecond)).toList();
+    }
+}

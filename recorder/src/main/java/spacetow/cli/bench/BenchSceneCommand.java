@@ -1,0 +1,54 @@
+package spacetow.cli.bench;
+
+import crappy.world.Preset;
+import java.io.PrintWriter;
+import java.util.List;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import spacetow.bench.SceneBenchmark;
+import spacetow.cli.ExitCode;
+import spacetow.cli.UserInputException;
+
+/**
+ * {@code spacetow bench scene rain|pyramid|cave}: one standard comparison scene at deltaT 1/60 s,
+ * gravity (0, −10); prints {@code scene=<name> us_per_update=<median> hash=<hex> <quality>=<value>}.
+ */
+@Command(name = "scene", mixinStandardHelpOptions = true,
+        description = "Run a standard engine-comparison scene and print: scene=<name> us_per_update=<median of 5 "
+                + "after a warm-up> hash=<final state hash> <quality>=<value>.")
+final class BenchSceneCommand implements Callable<Integer> {
+    @Parameters(arity = "1..*", paramLabel = "SCENE", description = "rain, pyramid or cave (several allowed).")
+    List<String> scenes;
+
+    @Option(names = "--preset", paramLabel = "NAME", description = "Solver preset: fast, default or accurate (default: ${DEFAULT-VALUE}).")
+    String preset = "fast";
+
+    @Spec
+    CommandSpec spec;
+
+    @Override
+    public Integer call() {
+        Preset chosen;
+        try {
+            chosen = Preset.named(preset);
+        } catch (IllegalArgumentException e) {
+            throw new UserInputException("--preset " + e.getMessage());
+        }
+        for (String scene : scenes) {
+            if (!SceneBenchmark.names().contains(scene)) {
+                throw new UserInputException("scene must be one of " + String.join(", ", SceneBenchmark.names())
+                        + " but was " + scene);
+            }
+        }
+        PrintWriter out = spec.commandLine().getOut();
+        for (String scene : scenes) {
+            out.println(SceneBenchmark.run(scene, chosen).line());
+            out.flush();
+        }
+        return ExitCode.OK;
+    }
+}
