@@ -377,6 +377,7 @@ public final class Body {
 
     public void setTags(int newTags) {
         tags = newTags;
+        owner.version++;
     }
 
     /** Tag mask of what this body may collide with; negative means anything. */
@@ -386,6 +387,7 @@ public final class Body {
 
     public void setCanCollideWith(int mask) {
         canCollideWith = mask;
+        owner.version++;
     }
 
     /** True when contacts with this body are detected and reported but apply no force. */

@@ -45,6 +45,7 @@ final class ContactSolver {
 
     /** Reads the contacts' geometry and bodies' velocities; writes velocities, positions and the cache. */
     void solve(ContactConstraint[] cs, int n, double h, int maxBodyId, WarmStartCache cache) {
+        cache.beginLookups();
         for (int k = 0; k < n; k++) {
             prepare(cs[k], cache);
         }
@@ -166,21 +167,57 @@ final class ContactSolver {
         }
     }
 
+    /**
+     * One velocity pass over one contact. Both bodies' velocities are held in locals for the
+     * contact's points and written back once: the same operations in the same order as applying
+     * each impulse to the bodies directly, so the result is bit-identical, without re-reading the
+     * bodies after every impulse.
+     */
     private static void solveVelocity(ContactConstraint c, double h) {
+        Body a = c.a;
+        Body b = c.b;
+        double vax = a.vx;
+        double vay = a.vy;
+        double wa = a.w;
+        double vbx = b.vx;
+        double vby = b.vy;
+        double wb = b.w;
+        double mA = c.invMassA;
+        double mB = c.invMassB;
+        double iA = c.invInertiaA;
+        double iB = c.invInertiaB;
+        double nx = c.nx;
+        double ny = c.ny;
         double tx = c.tx();
         double ty = c.ty();
+        int n = c.pointCount;
         // friction first, so the normal impulse (the more important) has the last word each pass
-        for (int i = 0; i < c.pointCount; i++) {
-            double vt = relativeVelocityX(c, i) * tx + relativeVelocityY(c, i) * ty;
+        for (int i = 0; i < n; i++) {
+            double rax = c.rAx[i];
+            double ray = c.rAy[i];
+            double rbx = c.rBx[i];
+            double rby = c.rBy[i];
+            double vt = ((vbx - wb * rby) - (vax - wa * ray)) * tx + ((vby + wb * rbx) - (vay + wa * rax)) * ty;
             double maxFriction = c.friction * c.normalImpulse[i];
             double old = c.tangentImpulse[i];
             double updated = Math.max(-maxFriction, Math.min(maxFriction, old - c.tangentMass[i] * vt));
             c.tangentImpulse[i] = updated;
             double d = updated - old;
-            applyImpulse(c, i, d * tx, d * ty);
+            double px = d * tx;
+            double py = d * ty;
+            vax -= mA * px;
+            vay -= mA * py;
+            wa -= iA * (rax * py - ray * px);
+            vbx += mB * px;
+            vby += mB * py;
+            wb += iB * (rbx * py - rby * px);
         }
-        for (int i = 0; i < c.pointCount; i++) {
-            double vn = relativeVelocityX(c, i) * c.nx + relativeVelocityY(c, i) * c.ny;
+        for (int i = 0; i < n; i++) {
+            double rax = c.rAx[i];
+            double ray = c.rAy[i];
+            double rbx = c.rBx[i];
+            double rby = c.rBy[i];
+            double vn = ((vbx - wb * rby) - (vax - wa * ray)) * nx + ((vby + wb * rbx) - (vay + wa * rax)) * ny;
             // a gap s may close at up to s/h this iteration: the speculative allowance
             double allowance = c.separation[i] > 0.0 ? c.separation[i] / h : 0.0;
             double old = c.normalImpulse[i];
@@ -188,8 +225,21 @@ final class ContactSolver {
             c.normalImpulse[i] = updated;
             c.maxNormalImpulse[i] = Math.max(c.maxNormalImpulse[i], updated);
             double d = updated - old;
-            applyImpulse(c, i, d * c.nx, d * c.ny);
+            double px = d * nx;
+            double py = d * ny;
+            vax -= mA * px;
+            vay -= mA * py;
+            wa -= iA * (rax * py - ray * px);
+            vbx += mB * px;
+            vby += mB * py;
+            wb += iB * (rbx * py - rby * px);
         }
+        a.vx = vax;
+        a.vy = vay;
+        a.w = wa;
+        b.vx = vbx;
+        b.vy = vby;
+        b.w = wb;
     }
 
     /**

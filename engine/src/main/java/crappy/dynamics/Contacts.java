@@ -55,6 +55,8 @@ public final class Contacts {
     private int[] touchedIds = new int[16];
     private int maxBodyId = -1;
     private int tagUnion;
+    /** The {@link Dynamics#version} the id table, static index and filter unions were built at. */
+    private long seenVersion = -1;
     private int maskUnion;
     private ContactConstraint[] constraints = new ContactConstraint[16];
     private int constraintCount;
@@ -66,13 +68,14 @@ public final class Contacts {
      */
     public void findPairs(Dynamics dynamics, double h) {
         List<Body> bodies = dynamics.bodies();
-        refreshLookup(bodies);
-        refreshStaticIndex(bodies);
-        movingBounds.clear();
         boolean skip = dynamics.skipsUnusedStages();
-        if (skip) {
+        if (!skip || dynamics.version != seenVersion) {
+            refreshLookup(bodies);
+            refreshStaticIndex(bodies);
             collectFilterUnions(bodies);
+            seenVersion = dynamics.version;
         }
+        movingBounds.clear();
         for (int i = 0; i < dynamics.movingCount; i++) {
             Body b = dynamics.moving[i];
             if (skip && cannotCollideAtAll(b)) {

@@ -31,6 +31,12 @@ public final class Dynamics {
      * nothing in a force evaluation depends on the state being evaluated.
      */
     private boolean forcesValid;
+    /**
+     * Counts changes to the body list and to any body's collision filter, so per-iteration lookups
+     * built from them (the contact stage's id table, static index and filter unions) are rebuilt
+     * only when something changed.
+     */
+    long version;
     private long forcesGx;
     private long forcesGy;
     private final Object idLock = new Object();
@@ -187,6 +193,7 @@ public final class Dynamics {
 
     private void rebuildMoving() {
         forcesValid = false;
+        version++;
         int n = 0;
         for (Body b : bodies) {
             if (integrates(b)) {

@@ -16,9 +16,44 @@ final class WarmStartCache {
     private Entries current = new Entries();
     private Entries next = new Entries();
 
-    /** Index of the entry for (pairKey, featureId), or -1. */
+    /** Where the last lookup's pair key starts; lookups made in ascending key order only move it forwards. */
+    private int cursor;
+    private long cursorKey = Long.MIN_VALUE;
+
+    /** Starts a round of lookups (one iteration's contacts, in ascending pair-key order). */
+    void beginLookups() {
+        cursor = 0;
+        cursorKey = Long.MIN_VALUE;
+    }
+
+    /**
+     * Index of the entry for (pairKey, featureId), or -1. Contacts ask in ascending pair-key order,
+     * so the first entry with a key of at least {@code pairKey} is found by walking on from the last
+     * one (a merge of two sorted lists) instead of a binary search per point; an out-of-order key
+     * falls back to the binary search. Either way it is the same entry.
+     */
     int find(long pairKey, int featureId) {
         Entries e = current;
+        int lo;
+        if (pairKey >= cursorKey) {
+            lo = cursor;
+            while (lo < e.size && e.pairKey[lo] < pairKey) {
+                lo++;
+            }
+        } else {
+            lo = firstAtLeast(e, pairKey);
+        }
+        cursor = lo;
+        cursorKey = pairKey;
+        for (int i = lo; i < e.size && e.pairKey[i] == pairKey; i++) {
+            if (e.featureId[i] == featureId) {
+                return i;
+            }
+        }
+        return -1;
+    }
+
+    private static int firstAtLeast(Entries e, long pairKey) {
         int lo = 0;
         int hi = e.size;
         while (lo < hi) {
@@ -29,12 +64,7 @@ final class WarmStartCache {
                 hi = mid;
             }
         }
-        for (int i = lo; i < e.size && e.pairKey[i] == pairKey; i++) {
-            if (e.featureId[i] == featureId) {
-                return i;
-            }
-        }
-        return -1;
+        return lo;
     }
 
     double normalImpulse(int i) {
@@ -81,6 +111,7 @@ final class WarmStartCache {
         }
         next = current;
         current = e;
+        beginLookups();
     }
 
     void clear() {
@@ -93,6 +124,7 @@ final class WarmStartCache {
     }
 
     void restore(WarmStartState state) {
+        beginLookups();
         current = state.entries().copy();
         next = new Entries();
     }

@@ -24,6 +24,7 @@ public final class World {
     private final Dynamics dynamics = new Dynamics();
     private final Contacts contacts = new Contacts();
     private final SnapshotPublisher publisher = new SnapshotPublisher();
+    private final StateHasher hasher = new StateHasher();
     private final Object queueLock = new Object();
     private ArrayList<PendingChange> queued = new ArrayList<>();
     private ArrayList<PendingChange> draining = new ArrayList<>();
@@ -324,7 +325,7 @@ public final class World {
             timeDeltaT = active.deltaT();
         }
         updateCount++;
-        stateHash = StateHash.of(updateCount, dynamics.bodies());
+        stateHash = hasher.hash(updateCount, dynamics.bodies());
     }
 
     /** Reads every body and connector; writes the staging copy readers build {@link #snapshot()} from. */
