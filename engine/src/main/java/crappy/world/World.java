@@ -37,6 +37,8 @@ public final class World {
     private long timeBaseCount;
     private double timeDeltaT;
     private long stateHash;
+    /** The non-finite value that stopped an update; further updates are refused until a restore. */
+    private NonFiniteStateException failure;
 
     /** A world with the static defaults ({@link WorldConfig#DEFAULT}). */
     public World() {
@@ -184,6 +186,7 @@ public final class World {
                 dispatchCallbacks();
                 applyChangesFromCallbacks();
             }
+            checkFinite();
             finishUpdate();
             publishSnapshot();
             return stateHash;
@@ -194,6 +197,7 @@ public final class World {
 
     /** Marks the world as updating on this thread, so callback requests go to the per-iteration queue. */
     private void beginUpdate(WorldConfig cfg) {
+        requireHealthy("update");
         synchronized (queueLock) {
             if (updatingThread != null) {
                 throw new IllegalStateException("world is locked: update called during update " + (updateCount + 1));
@@ -304,6 +308,28 @@ public final class World {
     }
 
     /**
+     * End of the iterations. Reads every moving body's motion state and every connector's length and
+     * tension; writes nothing, or on the first NaN or infinity (in id order) records the failure and
+     * throws {@link NonFiniteStateException}, so the update count, the state hash and the snapshot
+     * stay those of the last good update and no recorder ever sees the value.
+     */
+    private void checkFinite() {
+        try {
+            FiniteCheck.check(updateCount + 1, dynamics.bodies(), dynamics.connectors());
+        } catch (NonFiniteStateException e) {
+            failure = e;
+            throw e;
+        }
+    }
+
+    private void requireHealthy(String what) {
+        if (failure != null) {
+            throw new IllegalStateException("world failed: " + failure.getMessage() + "; " + what
+                    + " refused until a captured state is restored");
+        }
+    }
+
+    /**
      * End of the update. Reads the active deltaT and every body's state; writes the update count,
      * the clock and the state hash, and clears the latched programmer forces.
      */
@@ -331,6 +357,7 @@ public final class World {
      */
     public WorldState capture() {
         requireNotUpdating("capture");
+        requireHealthy("capture");
         synchronized (queueLock) {
             if (!queued.isEmpty()) {
                 throw new IllegalStateException("cannot capture: " + queued.size()
@@ -362,6 +389,7 @@ public final class World {
         timeDeltaT = state.timeDeltaT();
         stateHash = state.stateHash();
         config = state.config();
+        failure = null;
         publishSnapshot();
     }
 
