@@ -38,6 +38,8 @@ public final class Body {
     /** Centre of mass in body-local coordinates. */
     final double localCx;
     final double localCy;
+    /** Penetration this body's contacts leave uncorrected (see {@link ContactSolver#slopFor}). */
+    final double slop;
     /** The {@link Dynamics} that created this body; a body belongs to exactly one world. */
     final Dynamics owner;
     private final BodyView view = new View();
@@ -103,6 +105,7 @@ public final class Body {
         MassProperties mp = shape.massProperties(def.density());
         this.localCx = mp.centroid().x();
         this.localCy = mp.centroid().y();
+        this.slop = ContactSolver.slopFor(shape);
         if (def.type() == BodyType.STATIC) {
             this.mass = mp.mass();
             this.inertia = mp.inertiaAboutCentroid();

@@ -24,6 +24,8 @@ final class ContactConstraint {
     boolean touching;
     double friction;
     double restitution;
+    /** Penetration left uncorrected: the smaller of the two bodies' {@link ContactSolver#slopFor} values. */
+    double slop;
     double invMassA;
     double invMassB;
     double invInertiaA;
@@ -83,6 +85,7 @@ final class ContactConstraint {
         touching = false;
         friction = mixFriction(bodyA.friction(), bodyB.friction());
         restitution = mixRestitution(bodyA.restitution(), bodyB.restitution());
+        slop = Math.min(bodyA.slop, bodyB.slop);
         nx = m.normalX();
         ny = m.normalY();
         pointCount = m.pointCount();

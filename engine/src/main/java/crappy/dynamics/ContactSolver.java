@@ -1,5 +1,8 @@
 package crappy.dynamics;
 
+import crappy.geometry.CircleShape;
+import crappy.geometry.PolygonShape;
+import crappy.geometry.Shape;
 import java.util.Arrays;
 
 /**
@@ -27,6 +30,12 @@ final class ContactSolver {
     static final int POSITION_PASSES = 2;
     /** Penetration tolerated without correction (m): keeps resting contacts touching, so they do not chatter. */
     static final double LINEAR_SLOP = 0.0005;
+    /**
+     * A body thinner than LINEAR_SLOP / SLOP_FRACTION (0.01 m of incircle radius) tolerates only this
+     * fraction of its own half-thickness: an absolute slop would let a 1 mm box rest half sunk and a
+     * 0.5 mm ball rest wholly inside the floor (docs/stability.md, sizes).
+     */
+    static final double SLOP_FRACTION = 0.05;
     /** Fraction of the remaining penetration removed per position pass. */
     static final double POSITION_RATE = 0.2;
     /** Largest position correction per point per pass (m): deep overlaps are resolved gradually, not explosively. */
@@ -35,6 +44,21 @@ final class ContactSolver {
     static final double RESTITUTION_THRESHOLD = 0.05;
     /** Static-friction slip (m) beyond which an anchor is dropped as stale. */
     static final double ANCHOR_RESET = 0.01;
+
+    /**
+     * The penetration a body tolerates: LINEAR_SLOP, or SLOP_FRACTION of its half-thickness (circle
+     * radius, polygon incircle radius) when that is smaller. Edges and lines are walls of no
+     * thickness and take LINEAR_SLOP; a pair uses the smaller of its two bodies' values.
+     */
+    static double slopFor(Shape shape) {
+        double halfThickness = Double.POSITIVE_INFINITY;
+        if (shape instanceof CircleShape c) {
+            halfThickness = c.radius();
+        } else if (shape instanceof PolygonShape p) {
+            halfThickness = p.incircleRadius();
+        }
+        return Math.min(LINEAR_SLOP, SLOP_FRACTION * halfThickness);
+    }
 
     private double[] dx = new double[16];
     private double[] dy = new double[16];
@@ -265,7 +289,7 @@ final class ContactSolver {
             double dbx = dx[ib] - da[ib] * c.rBy[i];
             double dby = dy[ib] + da[ib] * c.rBx[i];
             double s = c.separation[i] + (dbx - dax) * c.nx + (dby - day) * c.ny;
-            double corr = Math.max(-MAX_CORRECTION, Math.min(0.0, POSITION_RATE * (s + LINEAR_SLOP)));
+            double corr = Math.max(-MAX_CORRECTION, Math.min(0.0, POSITION_RATE * (s + c.slop)));
             if (corr < 0.0) {
                 double lambda = -corr * c.normalMass[i];
                 displace(c, i, lambda * c.nx, lambda * c.ny);
