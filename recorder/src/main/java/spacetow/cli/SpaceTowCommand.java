@@ -11,6 +11,7 @@ import picocli.CommandLine.Option;
         description = "Deterministic replay and regression harness for the SpaceTow game and the CRAPPY engine.",
         subcommands = {
             spacetow.cli.mcap.McapCommand.class,
+            spacetow.cli.bench.BenchCommand.class,
         })
 public final class SpaceTowCommand implements Runnable {
 

@@ -1,0 +1,20 @@
+package spacetow.cli.bench;
+
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Spec;
+
+/** {@code spacetow bench}: the engine's measurement commands; on its own it lists them. */
+@Command(name = "bench", mixinStandardHelpOptions = true, description = "Measure the engine: stability at the extremes.",
+        subcommands = {
+            ExtremesCommand.class,
+        })
+public final class BenchCommand implements Runnable {
+    @Spec
+    CommandSpec spec;
+
+    @Override
+    public void run() {
+        spec.commandLine().usage(spec.commandLine().getOut());
+    }
+}
