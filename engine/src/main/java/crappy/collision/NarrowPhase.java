@@ -25,6 +25,8 @@ public final class NarrowPhase {
     private final WorldPolygon polyB = new WorldPolygon();
     private final PolygonContacts polygons = new PolygonContacts();
     private final Manifold scratch = new Manifold();
+    /** Feature ids of a segment's end points met by a polygon beyond the segment's end: apart from faces and vertices (256+). */
+    private static final int END_POINT = 512;
 
     private final Pose poseA = new Pose();
     private final Pose poseB = new Pose();
@@ -68,10 +70,14 @@ public final class NarrowPhase {
                 polyB.setSegment(eb.start(), eb.end(), tb);
                 polygons.edgePolygon(polyB, eb.depth(), polyA, margin, out);
                 out.flip();
+                if (inFrontOf(polyB, polyA)) {
+                    segmentEndsIfNothing(polyA, polyB, margin, out);
+                }
             } else {
                 LineShape lb = (LineShape) b;
                 polyB.setSegment(lb.start(), lb.end(), tb);
                 polygons.polygonPolygon(polyA, polyB, margin, out);
+                segmentEndsIfNothing(polyA, polyB, margin, out);
             }
         } else {
             segmentSegment(a, ta, b, tb, margin, out);
@@ -129,6 +135,29 @@ public final class NarrowPhase {
         } else {
             CircleContacts.polygonCircle(seg, px, py, 0.0, margin, out);
         }
+    }
+
+    /**
+     * Polygon A beyond an end of segment B: face clipping finds no point when A's faces and B's
+     * face do not overlap side-on, yet A may still be within the speculative margin of B's end
+     * point, and a polygon travelling hundreds of its sizes per iteration can reach the segment
+     * from beyond its end in one iteration (it would pass straight through otherwise). The nearer end
+     * point as a radius-0 circle against A then gives the contact, as circles get it; the normal
+     * points from A to B. Does nothing when the faces already gave a point.
+     */
+    private void segmentEndsIfNothing(WorldPolygon poly, WorldPolygon seg, double margin, Manifold out) {
+        if (out.pointCount > 0) {
+            return;
+        }
+        for (int end = 0; end < 2; end++) {
+            CircleContacts.polygonCircle(poly, seg.x[end], seg.y[end], 0.0, margin, scratch);
+            keepDeeper(scratch, false, END_POINT + end, out);
+        }
+    }
+
+    /** Whether polygon p's centroid is on the solid face's side of edge e's line (a one-way edge ignores the rest). */
+    private static boolean inFrontOf(WorldPolygon e, WorldPolygon p) {
+        return e.nx[1] * (p.centroidX - e.x[0]) + e.ny[1] * (p.centroidY - e.y[0]) >= 0.0;
     }
 
     private static void keepDeeper(Manifold candidate, boolean flip, int id, Manifold out) {

@@ -208,4 +208,28 @@ class NarrowPhaseTest {
         }
         assertTrue(contacts > 500, "random poses should touch often, got " + contacts);
     }
+
+    /**
+     * A small box far beyond the end of a wall but within the speculative margin: face clipping
+     * finds no overlap side-on, so the wall's end point gives the contact, as it does for a circle;
+     * without it a box at 10⁴ units/s reached the wall from beyond its end and passed through.
+     */
+    @Test
+    void polygonBeyondAWallEndMeetsTheEndPoint() {
+        Vec2 c = new Vec2(16.58, 13.70);
+        double d = c.minus(new Vec2(5, 0)).length();
+        for (Shape wall : List.of(LINE, FLOOR)) {
+            collide(PolygonShape.box(0.01, 0.005), Transform.of(c.x(), c.y(), 2.71), wall, Transform.IDENTITY, 20);
+            assertEquals(1, m.pointCount(), wall.kind());
+            assertTrue(m.separation(0) > d - 0.0112 && m.separation(0) < d - 0.005, wall.kind() + " " + m.separation(0));
+            assertEquals((5 - c.x()) / d, m.normalX(), 1e-3, wall.kind());
+            assertEquals(-c.y() / d, m.normalY(), 1e-3, wall.kind());
+        }
+    }
+
+    @Test
+    void polygonBehindAOneWayEdgeGetsNoEndPointContact() {
+        collide(PolygonShape.box(0.01, 0.005), Transform.of(16.58, -13.70, 2.71), FLOOR, Transform.IDENTITY, 20);
+        assertEquals(0, m.pointCount());
+    }
 }
