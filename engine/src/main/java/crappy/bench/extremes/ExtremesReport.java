@@ -119,8 +119,10 @@ public final class ExtremesReport {
                 }
             }
         }
-        for (FastBodies.Wall wall : FastBodies.Wall.values()) {
-            speedRow(FastBodies.Bullet.BOX, wall, 1e4, 1000);
+        for (FastBodies.Bullet bullet : FastBodies.Bullet.values()) {
+            for (FastBodies.Wall wall : FastBodies.Wall.values()) {
+                speedRow(bullet, wall, 1e4, 10);
+            }
         }
     }
 
@@ -189,21 +191,22 @@ public final class ExtremesReport {
         restRow(fast, scale.longUpdates());
         restRow(WorldConfig.DEFAULT, Math.min(scale.longUpdates(), 10_000));
         for (Integrator integrator : Integrator.values()) {
-            long start = System.nanoTime();
+            long start = System.nanoTime(); // determinism-exempt: benchmark timing, not simulation
             LongRuns.SpringResult r = LongRuns.spring(LongRuns.fastConfig(integrator), scale.longUpdates());
-            double micros = (System.nanoTime() - start) / 1e3 / scale.longUpdates();
+            double micros = (System.nanoTime() - start) / 1e3 / scale.longUpdates(); // determinism-exempt: benchmark timing
             row("long", String.format(Locale.ROOT, "undamped spring, %s, %s updates, %s (%.1f µs/update)",
                     integrator, sci(scale.longUpdates()), describe(r.config()), micros), "E/E0 range",
-                    String.format(Locale.ROOT, "[%.6f, %.6f]", r.minEnergyRatio(), r.maxEnergyRatio()),
+                    String.format(Locale.ROOT, "[%.6f, %.6f] (closed form [%.6f, %.6f])", r.minEnergyRatio(),
+                            r.maxEnergyRatio(), r.expectedLow(), r.expectedHigh()),
                     String.format(Locale.ROOT, "within [%.6f, %.6f]", r.boundLow(), r.boundHigh()),
                     r.minEnergyRatio() >= r.boundLow() - 1e-9 && r.maxEnergyRatio() <= r.boundHigh() + 1e-9);
         }
     }
 
     private void restRow(WorldConfig config, long updates) {
-        long start = System.nanoTime();
+        long start = System.nanoTime(); // determinism-exempt: benchmark timing, not simulation
         LongRuns.RestResult r = LongRuns.rest(config, updates);
-        double micros = (System.nanoTime() - start) / 1e3 / updates;
+        double micros = (System.nanoTime() - start) / 1e3 / updates; // determinism-exempt: benchmark timing
         row("long", String.format(Locale.ROOT, "resting box, %s updates, %s (%.1f µs/update)", sci(updates),
                 describe(config), micros), "max creep, settle, tilt",
                 sci(r.creep()) + ", " + sci(r.settle()) + ", " + sci(r.tilt()),

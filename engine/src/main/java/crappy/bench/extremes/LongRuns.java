@@ -20,8 +20,10 @@ import crappy.world.WorldConfig;
  * <p>Spring: a disc of mass 1 on an undamped connector (k = 100, so ω = 10 rad/s) to a static
  * anchor, released from a stretch of 0.1, no gravity. Semi-implicit Euler conserves a modified
  * energy exactly, so the true energy E stays within [E₀/(1 + hω/2), E₀/(1 − hω/2)] for ever (h the
- * sub-step); RK4 loses energy slowly, improved Euler gains it without bound. Figure: the range of
- * E/E₀ over the run.
+ * sub-step). RK4 and improved Euler scale the energy by an exact factor per sub-step: with
+ * x = hω, |1 + ix − x²/2|² = 1 + x⁴/4 for improved Euler (it grows without bound) and
+ * 1 − x⁶/72 + x⁸/576 for RK4 (it decays). Figure: the range of E/E₀ over the run, beside the
+ * closed-form range after n sub-steps.
  */
 public final class LongRuns {
     /** Spring stiffness of the long spring run. */
@@ -35,7 +37,7 @@ public final class LongRuns {
 
     /** Energy range of the spring run, and the bound semi-implicit Euler guarantees. */
     public record SpringResult(WorldConfig config, long updates, double minEnergyRatio, double maxEnergyRatio,
-            double boundLow, double boundHigh) {
+            double boundLow, double boundHigh, double expectedLow, double expectedHigh) {
     }
 
     private LongRuns() {
@@ -82,7 +84,17 @@ public final class LongRuns {
             hi = Math.max(hi, e);
         }
         double hw = cfg.substepDeltaT() * Math.sqrt(SPRING_K / m);
-        return new SpringResult(cfg, updates, lo, hi, 1 / (1 + hw / 2), 1 / (1 - hw / 2));
+        double low = 1 / (1 + hw / 2);
+        double high = 1 / (1 - hw / 2);
+        double substeps = (double) updates * cfg.iterations() * cfg.substeps();
+        double x2 = hw * hw;
+        return switch (cfg.integrator()) {
+            case SEMI_IMPLICIT_EULER -> new SpringResult(cfg, updates, lo, hi, low, high, low, high);
+            case IMPROVED_EULER -> new SpringResult(cfg, updates, lo, hi, low, high, 1,
+                    DMath.exp(substeps * DMath.log(1 + x2 * x2 / 4)));
+            case RK4 -> new SpringResult(cfg, updates, lo, hi, low, high,
+                    DMath.exp(substeps * DMath.log(1 - x2 * x2 * x2 / 72 + x2 * x2 * x2 * x2 / 576)), 1);
+        };
     }
 
     /** The configuration of the long runs in {@code spacetow bench extremes}: 10 iterations of 1 sub-step per 0.02 s. */
