@@ -87,7 +87,7 @@ public final class ExtremesReport {
     }
 
     private void mass() {
-        double[][] cases = {{1e3, 100}, {1e4, 100}, {1e4, 400}, {1e6, 100}, {1e6, 1000}, {1e6, 4000}};
+        double[][] cases = {{1e3, 100}, {1e4, 100}, {1e4, 400}, {1e6, 100}, {1e6, 1000}, {1e6, 4000}, {1e6, 8000}};
         for (double[] c : cases) {
             MassRatio.StackResult r = MassRatio.stack(c[0], (int) c[1], 250);
             boolean holds = r.topOverlap() <= 0.01 && r.bottomOverlap() <= 0.01 && r.slide() <= 0.01;
