@@ -4,14 +4,16 @@ import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Spec;
 
-/** {@code spacetow bench}: what the engine costs and how accurate it is. */
+/** {@code spacetow bench}: the engine's measurement commands; on its own it lists them. */
 @Command(
         name = "bench",
         mixinStandardHelpOptions = true,
-        description = "Measure the engine: the speed-versus-accuracy study and the standard comparison scenes.",
+        description = "Measure the engine: the speed-versus-accuracy study, the standard comparison scenes"
+                + " and stability at the extremes.",
         subcommands = {
             BenchAccuracyCommand.class,
-            BenchSceneCommand.class
+            BenchSceneCommand.class,
+            ExtremesCommand.class,
         })
 public final class BenchCommand implements Runnable {
     @Spec
