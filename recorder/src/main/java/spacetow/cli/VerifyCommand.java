@@ -26,7 +26,7 @@ final class VerifyCommand implements Callable<Integer> {
     List<Path> files;
 
     /** Whether to show progress; a terminal only, so piped output stays a clean table. */
-    boolean progress = System.console() != null;
+    boolean progress = Terminal.interactive();
 
     private record Row(String file, String level, String updates, String result) {
     }
@@ -45,7 +45,13 @@ final class VerifyCommand implements Callable<Integer> {
             }
             try {
                 Trace trace = TraceFiles.read(file);
-                ReplayResult result = new Replayer(trace).replay();
+                String at = "\rverifying " + (i + 1) + "/" + files.size() + ": " + file + ", update ";
+                ReplayResult result = new Replayer(trace).replay(1, update -> {
+                    if (progress) {
+                        err.print(at + update + " of " + trace.updates() + " ");
+                        err.flush();
+                    }
+                });
                 diverged |= !result.matches();
                 rows.add(new Row(file.toString(), trace.run().sourceId(), Long.toString(trace.updates()),
                         result.matches() ? "ok" : "DIVERGED: " + result.divergence().describe()));
