@@ -158,7 +158,7 @@ public final class NarrowPhase {
     /**
      * Polygon A beyond an end of segment B: face clipping finds no point when A's faces and B's
      * face do not overlap side-on, yet A may still be within the speculative margin of B's end
-     * point, and a polygon travelling hundreds of its sizes per iteration can reach the segment
+     * point (unless that end is smooth), and a polygon travelling hundreds of its sizes per iteration can reach the segment
      * from beyond its end in one iteration (it would pass straight through otherwise). The nearer end
      * point as a radius-0 circle against A then gives the contact, as circles get it; the normal
      * points from A to B. Does nothing when the faces already gave a point.
@@ -168,6 +168,10 @@ public final class NarrowPhase {
             return;
         }
         for (int end = 0; end < 2; end++) {
+            int smoothBit = end == 0 ? WorldPolygon.SMOOTH_START : WorldPolygon.SMOOTH_END;
+            if ((seg.smoothEnds & smoothBit) != 0) {
+                continue; // the neighbouring edge's face holds the polygon there: an end point would be a ghost contact
+            }
             CircleContacts.polygonCircle(poly, seg.x[end], seg.y[end], 0.0, margin, scratch);
             keepDeeper(scratch, false, END_POINT + end, out);
         }
