@@ -15,7 +15,9 @@ import java.util.ArrayList;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.Set;
+import java.util.TreeMap;
 import spacetow.input.InputFrame;
 import spacetow.level.InterludeDef;
 import spacetow.level.LevelDef;
@@ -62,15 +64,39 @@ public final class GameSession {
      * @param seed seeds the debris; recorded with traces
      */
     public GameSession(List<LevelDef> levels, int first, long seed) {
+        this(checked(levels, first, "first level"), seed);
+        startLevel(first);
+    }
+
+    private GameSession(List<LevelDef> levels, long seed) {
+        this.levels = List.copyOf(levels);
+        this.seed = seed;
+    }
+
+    private static List<LevelDef> checked(List<LevelDef> levels, int index, String what) {
         if (levels.isEmpty()) {
             throw new IllegalArgumentException("a game session needs at least one level");
         }
-        if (first < 0 || first >= levels.size()) {
-            throw new IllegalArgumentException("first level must be from 1 to " + levels.size() + " but was " + (first + 1));
+        if (index < 0 || index >= levels.size()) {
+            throw new IllegalArgumentException(what + " must be from 1 to " + levels.size() + " but was " + (index + 1));
         }
-        this.levels = List.copyOf(levels);
-        this.seed = seed;
-        startLevel(first);
+        return levels;
+    }
+
+    /**
+     * A session continuing, possibly in another process, from the update where {@code state} and
+     * the engine state {@code world} were captured ({@link #captureSession()}, {@link #captureWorld()}),
+     * with the same levels and seed as the original: stepped with the same frames from there, it
+     * gives exactly the original's states and events. Its {@link #events()} start at the resume.
+     *
+     * <p>The current level's world is rebuilt from its definition, the ship, payload, debris and
+     * rope are created again with their recorded ids, and then the engine state is restored onto
+     * them.
+     */
+    public static GameSession resume(List<LevelDef> levels, long seed, SessionState state, WorldStateSource world) {
+        GameSession session = new GameSession(checked(levels, state.levelIndex(), "levelIndex"), seed);
+        session.rebuild(state, world);
+        return session;
     }
 
     /**
@@ -139,12 +165,20 @@ public final class GameSession {
         if (distance > Rules.TOW_RANGE) {
             return;
         }
-        Vec2 payloadCentroid = payload.shape().massProperties(1.0).centroid();
-        rope = world.addConnector(new ConnectorDef(ship, Rules.TOW_ANCHOR, payload, payloadCentroid,
-                ConnectorDef.IMPLICIT_LENGTH, Rules.ROPE_STIFFNESS, Rules.ROPE_DAMPING,
-                Truncation.partialTanh(Rules.ROPE_LIMIT, Rules.ROPE_SAFE_PROPORTION), false));
+        rope = world.addConnector(ropeDef(ConnectorDef.IMPLICIT_LENGTH));
         emit(new GameEvent.TowAttached(update, anchor, center, distance));
         unfreezePayload();
+    }
+
+    /**
+     * The tow rope between the ship's tow anchor and the payload's centroid. Attached in play, its
+     * natural length is implicit (measured when it joins the world); rebuilt, it is the recorded one.
+     */
+    private ConnectorDef ropeDef(double naturalLength) {
+        Vec2 payloadCentroid = payload.shape().massProperties(1.0).centroid();
+        return new ConnectorDef(ship, Rules.TOW_ANCHOR, payload, payloadCentroid, naturalLength,
+                Rules.ROPE_STIFFNESS, Rules.ROPE_DAMPING,
+                Truncation.partialTanh(Rules.ROPE_LIMIT, Rules.ROPE_SAFE_PROPORTION), false);
     }
 
     /** Shows each interlude the first time the ship's centre is inside its region. */
@@ -203,24 +237,34 @@ public final class GameSession {
     }
 
     private void spawnShipAndPayload() {
+        ship = newShip();
+        payload = newPayload();
+        shipFrozen = true;
+        payloadFrozen = true;
+    }
+
+    /** A ship at the level's start whose contacts go to the ship rules. */
+    private Body newShip() {
         Body newShip = LevelBodies.ship(world, level);
-        ship = newShip;
         newShip.setCallbacks(new BodyCallbacks() {
             @Override
             public void collidedWith(BodyView other) {
                 shipTouched(newShip, other);
             }
         });
+        return newShip;
+    }
+
+    /** A payload at the level's start whose contacts go to the payload rules. */
+    private Body newPayload() {
         Body newPayload = LevelBodies.payload(world, level);
-        payload = newPayload;
         newPayload.setCallbacks(new BodyCallbacks() {
             @Override
             public void collidedWith(BodyView other) {
                 payloadTouched(newPayload, other);
             }
         });
-        shipFrozen = true;
-        payloadFrozen = true;
+        return newPayload;
     }
 
     private void respawn() {
@@ -379,6 +423,26 @@ public final class GameSession {
     }
 
     /**
+     * The game's own state after the last update, as a plain value; with {@link #captureWorld()}
+     * of the same update it is all {@link #resume} needs.
+     */
+    public SessionState captureSession() {
+        List<Integer> debris = new ArrayList<>();
+        for (Body body : world.bodies()) {
+            if (body.userData() == Layer.DEBRIS) {
+                debris.add(body.id());
+            }
+        }
+        return new SessionState(update, levelIndex, phase, idOf(ship), idOf(payload), debris,
+                rope == null ? SessionState.NONE : rope.id(), rope == null ? Double.NaN : rope.naturalLength(), shipFrozen, payloadFrozen, crashSite, winUpdate,
+                levelFuel, totalFuel, new ArrayList<>(shownInterludes), camera.center(), camera.target(), previous);
+    }
+
+    private static int idOf(Body body) {
+        return body == null ? SessionState.NONE : body.id();
+    }
+
+    /**
      * The whole session state after the last update, world and game rules alike, so that a replay
      * can seek back to it with {@link #restore}. Refused (IllegalStateException from the engine)
      * while bodies are still queued to join the world: before the first update and in the update
@@ -386,38 +450,139 @@ public final class GameSession {
      */
     public Checkpoint capture() {
         WorldState worldState = world.capture();
-        return new Checkpoint(this, levelIndex, world, worldState, ship, payload, rope, shipFrozen, payloadFrozen,
-                phase, crashSite, winUpdate, levelFuel, totalFuel, new ArrayList<>(shownInterludes),
-                camera.center(), camera.target(), previous, update, events.size());
+        return new Checkpoint(this, world, worldState, captureSession(), events.size());
     }
 
     /** Puts the session back to {@code checkpoint}; later events are forgotten. */
     public void restore(Checkpoint checkpoint) {
         if (checkpoint.owner != this) {
-            throw new IllegalArgumentException("checkpoint of update " + checkpoint.update
+            throw new IllegalArgumentException("checkpoint of update " + checkpoint.update()
                     + " belongs to another game session");
         }
-        levelIndex = checkpoint.levelIndex;
+        levelIndex = checkpoint.session.levelIndex();
         level = levels.get(levelIndex);
         world = checkpoint.world;
         world.restore(checkpoint.worldState);
-        ship = checkpoint.ship;
-        payload = checkpoint.payload;
-        rope = checkpoint.rope;
-        shipFrozen = checkpoint.shipFrozen;
-        payloadFrozen = checkpoint.payloadFrozen;
-        phase = checkpoint.phase;
-        crashSite = checkpoint.crashSite;
-        winUpdate = checkpoint.winUpdate;
-        levelFuel = checkpoint.levelFuel;
-        totalFuel = checkpoint.totalFuel;
-        shownInterludes.clear();
-        shownInterludes.addAll(checkpoint.shownInterludes);
-        camera = new Camera(checkpoint.cameraCenter);
-        camera.snapTo(checkpoint.cameraCenter, checkpoint.cameraTarget);
-        previous = checkpoint.previous;
-        update = checkpoint.update;
+        apply(checkpoint.session);
         events.subList(checkpoint.eventCount, events.size()).clear();
+    }
+
+    /**
+     * Rebuilds the level of {@code state} in a new world with the game's bodies and rope under their
+     * recorded ids, restores the engine state onto them, then the game state. Reads the level
+     * definition, {@code state} and {@code source}; writes the whole session.
+     */
+    private void rebuild(SessionState state, WorldStateSource source) {
+        levelIndex = state.levelIndex();
+        level = levels.get(levelIndex);
+        LevelBodies.LevelWorld built = LevelBodies.build(level);
+        world = built.world();
+        world.setStageSkipping(stageSkipping);
+        // TreeMaps: the game's bodies must be created in ascending id order (ids are given out in creation order).
+        TreeMap<Integer, Body> bodies = new TreeMap<>();
+        for (Body body : built.bodies()) {
+            bodies.put(body.id(), body);
+        }
+        TreeMap<Integer, Layer> wanted = new TreeMap<>();
+        putId(wanted, state.shipId(), Layer.SHIP);
+        putId(wanted, state.payloadId(), Layer.PAYLOAD);
+        for (int id : state.debrisIds()) {
+            putId(wanted, id, Layer.DEBRIS);
+        }
+        for (Map.Entry<Integer, Layer> entry : wanted.entrySet()) {
+            bodies.put(entry.getKey(), recreate(entry.getValue(), entry.getKey()));
+        }
+        TreeMap<Integer, Connector> connectors = new TreeMap<>();
+        for (Connector connector : built.connectors()) {
+            connectors.put(connector.id(), connector);
+        }
+        if (state.ropeId() != SessionState.NONE) {
+            ship = bodies.get(state.shipId());
+            payload = bodies.get(state.payloadId());
+            if (ship == null || payload == null) {
+                throw new IllegalArgumentException("ropeId " + state.ropeId() + " needs a ship and a payload, but shipId is "
+                        + state.shipId() + " and payloadId " + state.payloadId());
+            }
+            connectors.put(state.ropeId(), recreateRope(state.ropeId(), state.ropeLength()));
+        }
+        world.restore(source.resolve(bodies::get, connectors::get));
+        apply(state);
+    }
+
+    private static void putId(TreeMap<Integer, Layer> wanted, int id, Layer layer) {
+        if (id == SessionState.NONE) {
+            return;
+        }
+        Layer before = wanted.put(id, layer);
+        if (before != null) {
+            throw new IllegalArgumentException("body id " + id + " is given as both " + before + " and " + layer);
+        }
+    }
+
+    /**
+     * A new body of {@code layer} with id {@code id}. Ids are handed out in creation order and are
+     * never reused, so the ids of bodies that had left the original world are used up by creating
+     * bodies that never join this one (the restore drops everything still queued).
+     */
+    private Body recreate(Layer layer, int id) {
+        Body body;
+        do {
+            body = switch (layer) {
+                case SHIP -> newShip();
+                case PAYLOAD -> newPayload();
+                default -> LevelBodies.debris(world, Vec2.ZERO, 0.0, Vec2.ZERO, 0.0);
+            };
+        } while (body.id() < id);
+        if (body.id() != id) {
+            throw new IllegalArgumentException(layer.name().toLowerCase(Locale.ROOT) + " body id " + id
+                    + " is taken: the level and the lower game ids already use ids up to " + (body.id() - 1));
+        }
+        return body;
+    }
+
+    /** A new rope of natural length {@code length} between the rebuilt ship and payload with id {@code id}, used-up ids skipped as for bodies. */
+    private Connector recreateRope(int id, double length) {
+        if (!(length > 0.0) || !Double.isFinite(length)) {
+            throw new IllegalArgumentException("ropeLength must be finite and > 0 with a rope but was " + length);
+        }
+        Connector connector;
+        do {
+            connector = world.addConnector(ropeDef(length));
+        } while (connector.id() < id);
+        if (connector.id() != id) {
+            throw new IllegalArgumentException("ropeId " + id + " is taken: the level already uses connector ids up to "
+                    + (connector.id() - 1));
+        }
+        return connector;
+    }
+
+    /** Sets the game state from {@code state}; the world must already hold its engine state. */
+    private void apply(SessionState state) {
+        ship = state.shipId() == SessionState.NONE ? null : world.body(state.shipId());
+        payload = state.payloadId() == SessionState.NONE ? null : world.body(state.payloadId());
+        rope = state.ropeId() == SessionState.NONE ? null : connector(state.ropeId());
+        shipFrozen = state.shipFrozen();
+        payloadFrozen = state.payloadFrozen();
+        phase = state.phase();
+        crashSite = state.crashSite();
+        winUpdate = state.winUpdate();
+        levelFuel = state.levelFuel();
+        totalFuel = state.totalFuel();
+        shownInterludes.clear();
+        shownInterludes.addAll(state.shownInterludes());
+        camera = new Camera(state.cameraCenter());
+        camera.snapTo(state.cameraCenter(), state.cameraTarget());
+        previous = state.previousInput();
+        update = state.update();
+    }
+
+    private Connector connector(int id) {
+        for (Connector connector : world.connectors()) {
+            if (connector.id() == id) {
+                return connector;
+            }
+        }
+        throw new IllegalArgumentException("ropeId " + id + " names no connector in the world after update " + world.updateCount());
     }
 
     /** The engine's state hash after the last update (FNV-1a 64 over every body's state in id order). */

@@ -2,12 +2,15 @@ package spacetow.game;
 
 import crappy.dynamics.Body;
 import crappy.dynamics.BodyDef;
+import crappy.dynamics.Connector;
 import crappy.geometry.CircleShape;
 import crappy.geometry.LineShape;
 import crappy.geometry.PolygonShape;
 import crappy.geometry.Shape;
 import crappy.math.Vec2;
 import crappy.world.World;
+import java.util.ArrayList;
+import java.util.List;
 import spacetow.level.EngineDefs;
 import spacetow.level.LevelDef;
 import spacetow.level.Pose;
@@ -29,15 +32,28 @@ final class LevelBodies {
 
     /** A world with the level's configuration, scene bodies, walls and finish line (no ship or payload yet). */
     static World world(LevelDef level) {
+        return build(level).world();
+    }
+
+    /**
+     * As {@link #world}, also handing back every body and connector created, in creation order:
+     * they are still queued, so a restore onto this world must be given them by id.
+     */
+    static LevelWorld build(LevelDef level) {
         World world = new World(EngineDefs.worldConfig(level.scene().world()));
-        SceneBuilder.addTo(world, level.scene());
+        SceneBuilder.BuiltScene scene = SceneBuilder.addTo(world, level.scene());
+        List<Body> bodies = new ArrayList<>(scene.bodies());
         for (ShapeDef shape : level.walls().shapes()) {
-            world.addBody(onLayer(BodyDef.staticBody(EngineDefs.shape(shape)), Layer.WALLS)
-                    .withMaterial(level.walls().restitution(), level.walls().friction()));
+            bodies.add(world.addBody(onLayer(BodyDef.staticBody(EngineDefs.shape(shape)), Layer.WALLS)
+                    .withMaterial(level.walls().restitution(), level.walls().friction())));
         }
         Shape finish = new LineShape(level.finishStart(), level.finishEnd());
-        world.addBody(onLayer(BodyDef.staticBody(finish), Layer.FINISH_LINE).withIntangible(true));
-        return world;
+        bodies.add(world.addBody(onLayer(BodyDef.staticBody(finish), Layer.FINISH_LINE).withIntangible(true)));
+        return new LevelWorld(world, List.copyOf(bodies), scene.connectors());
+    }
+
+    /** A level's world with the bodies and connectors {@link #build} created for it, in creation order. */
+    record LevelWorld(World world, List<Body> bodies, List<Connector> connectors) {
     }
 
     /** A frozen ship at its start pose; the caller sets its callbacks. */
