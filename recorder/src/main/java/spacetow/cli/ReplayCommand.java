@@ -60,10 +60,10 @@ final class ReplayCommand implements Callable<Integer> {
     /** How the replay got to its first compared update. */
     private static String resumed(Trace trace, ReplayResult result) {
         if (result.resumedFrom() > 0) {
-            return ", resumed at keyframe " + result.resumedFrom();
+            return ", resumed at keyframe " + result.resumedFrom() + " (" + result.updatesSimulated() + " updates simulated)";
         }
         if (result.firstCompared() > 1 && trace.keyframes().floorKey(result.firstCompared()) != null) {
-            return ", re-simulated from update 1 with keyframes checked (game keyframes are not restorable)";
+            return ", re-simulated from update 1 with keyframes checked (its keyframes hold no game session state)";
         }
         return "";
     }

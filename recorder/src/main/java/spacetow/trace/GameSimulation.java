@@ -5,9 +5,11 @@ import crappy.world.WorldConfig;
 import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
 import java.util.List;
+import java.util.Optional;
 import java.util.TreeMap;
 import spacetow.game.GameSession;
 import spacetow.game.Layer;
+import spacetow.game.SessionState;
 import spacetow.input.InputFrame;
 import spacetow.level.EngineDefs;
 import spacetow.level.LevelDef;
@@ -17,15 +19,19 @@ import spacetow.level.LevelDef;
  * first appear (debris #0, #1, ...), which is id order, so the numbering is the same on every run.
  *
  * <p>A game session's own state (phase, rope, frozen flags, camera) is not part of the engine's
- * state, so keyframes of game traces are checked against a re-simulation rather than restored
- * ({@link #canRestore()} is false).
+ * state: keyframes carry it as their {@code session} object, and a keyframe without one (written
+ * before keyframes had it) cannot be restored, only checked against a re-simulation.
  */
 final class GameSimulation implements Simulation {
-    private final GameSession session;
+    private final LevelDef level;
+    private final long seed;
+    private GameSession session;
     private final WorldConfig config;
     private final TreeMap<Integer, Integer> debrisNumbers = new TreeMap<>();
 
     GameSimulation(LevelDef level, long seed) {
+        this.level = level;
+        this.seed = seed;
         session = new GameSession(List.of(level), 0, seed);
         config = EngineDefs.worldConfig(level.scene().world());
     }
@@ -76,12 +82,33 @@ final class GameSimulation implements Simulation {
     }
 
     @Override
-    public boolean canRestore() {
-        return false;
+    public Optional<SessionState> captureSession() {
+        return Optional.of(session.captureSession());
     }
 
     @Override
-    public void restore(JsonNode world, String where) {
-        throw new UnsupportedOperationException("game sessions are not restored from keyframes");
+    public boolean canRestore(JsonNode keyframe) {
+        JsonNode s = keyframe.get("session");
+        return s != null && s.isObject();
+    }
+
+    /**
+     * A new session resumed from the keyframe; debris numbering starts again from the debris in the
+     * world, in id order, which is the order they first appeared in (debris never leaves the world).
+     */
+    @Override
+    public void restore(JsonNode keyframe, String where) {
+        SessionState state = SessionCodec.read(TraceJson.child(keyframe, "session", where), where + ".session");
+        JsonNode world = TraceJson.child(keyframe, "world", where);
+        try {
+            session = GameSession.resume(List.of(level), seed, state,
+                    (bodies, connectors) -> KeyframeCodec.read(world, bodies, connectors, where + ".world"));
+        } catch (IllegalArgumentException e) {
+            throw new TraceFormatException(where + ": " + e.getMessage(), e);
+        }
+        debrisNumbers.clear();
+        for (int id : state.debrisIds()) {
+            debrisNumbers.put(id, debrisNumbers.size());
+        }
     }
 }

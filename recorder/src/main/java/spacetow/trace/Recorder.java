@@ -66,7 +66,7 @@ public final class Recorder {
                     writer.writeState(k, simulation.snapshot(), simulation.stateHash(), simulation);
                 }
                 if (options.keyframeEvery() > 0 && k % options.keyframeEvery() == 0) {
-                    writer.writeKeyframe(k, simulation.captureWorld());
+                    writer.writeKeyframe(k, simulation.captureWorld(), simulation.captureSession());
                 }
                 writer.endUpdate(k);
             }

@@ -15,4 +15,9 @@ public record ReplayResult(long firstCompared, long lastUpdate, long resumedFrom
     public boolean matches() {
         return divergence == null;
     }
+
+    /** Updates the replay simulated: from the keyframe it resumed at (or the start) to the last. */
+    public long updatesSimulated() {
+        return lastUpdate - resumedFrom;
+    }
 }

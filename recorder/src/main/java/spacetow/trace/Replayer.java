@@ -8,8 +8,10 @@ import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
+import java.util.Optional;
 import java.util.function.LongConsumer;
 import java.util.function.UnaryOperator;
+import spacetow.game.SessionState;
 import spacetow.input.InputFrame;
 import spacetow.level.LevelDef;
 import spacetow.level.SceneDef;
@@ -21,9 +23,10 @@ import spacetow.level.SceneDef;
  * difference.
  *
  * <p>{@code from}: comparison starts at that update. The simulation resumes at the nearest
- * keyframe at or before it when it can be restored (plain scenes); a game session, whose own
- * state keyframes do not hold, is re-simulated from the start up to it, which is checked against
- * the keyframe on the way.
+ * keyframe at or before it when that keyframe can be restored (always for plain scenes; for games
+ * when it holds the session's own state, as every keyframe written now does). Otherwise (a game
+ * keyframe of an older recording) the run is re-simulated from the start, and every keyframe on
+ * the way is checked against the re-simulation.
  */
 public final class Replayer {
     /** Updates between two progress reports. */
@@ -68,9 +71,8 @@ public final class Replayer {
         long[] hashes = new long[(int) trace.updates() + 1];
         long start = 0;
         Map.Entry<Long, JsonNode> keyframe = trace.keyframes().floorEntry(from);
-        if (keyframe != null && simulation.canRestore()) {
-            simulation.restore(TraceJson.child(keyframe.getValue(), "world", "/keyframes message"),
-                    "/keyframes message of update " + keyframe.getKey() + ".world");
+        if (keyframe != null && simulation.canRestore(keyframe.getValue())) {
+            simulation.restore(keyframe.getValue(), "/keyframes message of update " + keyframe.getKey());
             start = keyframe.getKey();
             hashes[(int) start] = simulation.stateHash();
         }
@@ -92,7 +94,7 @@ public final class Replayer {
                     divergence = compareEvents(k, events);
                 }
             }
-            if (divergence == null && trace.keyframes().containsKey(k) && (k >= from || !simulation.canRestore())) {
+            if (divergence == null && trace.keyframes().containsKey(k) && (k >= from || start == 0)) {
                 divergence = compareKeyframe(k, simulation);
             }
             if (divergence != null) {
@@ -160,16 +162,32 @@ public final class Replayer {
         return null;
     }
 
-    /** The keyframe's world object against the re-simulation's, compared as their exact (bits-only) JSON. */
+    /**
+     * The keyframe's world object, and its session object when it has one, against the
+     * re-simulation's, compared as their exact (bits-only) JSON.
+     */
     private Divergence compareKeyframe(long update, Simulation simulation) {
-        JsonNode recorded = TraceJson.child(trace.keyframes().get(update), "world", "/keyframes message");
-        JsonNode actual = TraceJson.parse(json.write(g -> KeyframeCodec.write(g, simulation.captureWorld())),
-                "re-simulated keyframe");
-        String path = firstDifference("world", recorded, actual);
+        JsonNode keyframe = trace.keyframes().get(update);
+        Divergence world = compareKeyframePart(update, "world", TraceJson.child(keyframe, "world", "/keyframes message"),
+                json.write(g -> KeyframeCodec.write(g, simulation.captureWorld())));
+        JsonNode session = keyframe.get("session");
+        if (world != null || session == null || session.isNull()) {
+            return world;
+        }
+        Optional<SessionState> actual = simulation.captureSession();
+        if (actual.isEmpty()) {
+            return new Divergence(update, "", "keyframe session", "present", "absent");
+        }
+        return compareKeyframePart(update, "session", session, json.write(g -> SessionCodec.write(g, actual.get())));
+    }
+
+    private static Divergence compareKeyframePart(long update, String name, JsonNode recorded, byte[] actualJson) {
+        JsonNode actual = TraceJson.parse(actualJson, "re-simulated keyframe");
+        String path = firstDifference(name, recorded, actual);
         if (path == null) {
             return null;
         }
-        return new Divergence(update, "", "keyframe " + path, leaf(recorded, path), leaf(actual, path));
+        return new Divergence(update, "", "keyframe " + path, leaf(recorded, path, name), leaf(actual, path, name));
     }
 
     /** The path ("world.bodies[2].vxBits") of the first value that differs, or null when none does. */
@@ -200,9 +218,9 @@ public final class Replayer {
         return a.equals(b) ? null : path;
     }
 
-    private static String leaf(JsonNode root, String path) {
+    private static String leaf(JsonNode root, String path, String rootName) {
         JsonNode node = root;
-        for (String part : path.replaceAll(" \\(.*\\)$", "").substring("world".length()).split("(?=[.\\[])")) {
+        for (String part : path.replaceAll(" \\(.*\\)$", "").substring(rootName.length()).split("(?=[.\\[])")) {
             if (part.isEmpty() || node == null) {
                 continue;
             }

@@ -8,6 +8,8 @@ import crappy.world.WorldConfig;
 import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
 import java.util.List;
+import java.util.Optional;
+import spacetow.game.SessionState;
 import spacetow.input.InputFrame;
 import spacetow.level.SceneBuilder;
 import spacetow.level.SceneDef;
@@ -70,13 +72,19 @@ final class SceneSimulation implements Simulation {
     }
 
     @Override
-    public boolean canRestore() {
+    public Optional<SessionState> captureSession() {
+        return Optional.empty();
+    }
+
+    @Override
+    public boolean canRestore(JsonNode keyframe) {
         return true;
     }
 
     @Override
-    public void restore(JsonNode state, String where) {
-        world.restore(KeyframeCodec.read(state, this::body, this::connector, where));
+    public void restore(JsonNode keyframe, String where) {
+        world.restore(KeyframeCodec.read(TraceJson.child(keyframe, "world", where), this::body, this::connector,
+                where + ".world"));
     }
 
     private Body body(int id) {

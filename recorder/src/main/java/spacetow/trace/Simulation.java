@@ -5,6 +5,8 @@ import crappy.world.WorldConfig;
 import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
 import java.util.List;
+import java.util.Optional;
+import spacetow.game.SessionState;
 import spacetow.input.InputFrame;
 
 /**
@@ -33,12 +35,18 @@ interface Simulation {
     /** The full engine state, for keyframes. */
     WorldState captureWorld();
 
-    /** True when {@link #restore} can put a fresh simulation into a keyframe's state. */
-    boolean canRestore();
+    /** The game session's own state, for keyframes of game runs; empty for a plain scene. */
+    Optional<SessionState> captureSession();
 
     /**
-     * Puts this simulation, freshly built from the same source, into the state of a keyframe's
-     * {@code world} object. Only called when {@link #canRestore()}.
+     * True when {@link #restore} can put a fresh simulation into the state of {@code keyframe}: a
+     * plain scene always, a game only from a keyframe with a {@code session} object.
      */
-    void restore(JsonNode world, String where);
+    boolean canRestore(JsonNode keyframe);
+
+    /**
+     * Puts this simulation, freshly built from the same source, into the state of a
+     * {@code /keyframes} message. Only called when {@link #canRestore(JsonNode)}.
+     */
+    void restore(JsonNode keyframe, String where);
 }

@@ -12,7 +12,9 @@ import java.util.EnumMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Optional;
 import java.util.TreeMap;
+import spacetow.game.SessionState;
 import spacetow.input.InputFrame;
 import spacetow.mcap.Channel;
 import spacetow.mcap.Header;
@@ -174,13 +176,18 @@ final class TraceWriter implements Closeable {
         }
     }
 
-    void writeKeyframe(long update, WorldState state) throws IOException {
+    /** A {@code /keyframes} message: the engine state and, for a game, the session's own state. */
+    void writeKeyframe(long update, WorldState state, Optional<SessionState> session) throws IOException {
         write(TraceChannel.KEYFRAMES, logTime(update), g -> {
             g.writeStartObject();
             g.writeNumberField("update", update);
             g.writeStringField("hash", DoubleBits.hex64(state.stateHash()));
             g.writeFieldName("world");
             KeyframeCodec.write(g, state);
+            if (session.isPresent()) {
+                g.writeFieldName("session");
+                SessionCodec.write(g, session.get());
+            }
             g.writeEndObject();
         });
     }

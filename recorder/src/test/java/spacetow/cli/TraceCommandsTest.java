@@ -68,6 +68,18 @@ class TraceCommandsTest {
     }
 
     @Test
+    void replayFromResumesAGameTraceAtTheNearestKeyframe() {
+        Path out = dir.resolve("crash.mcap");
+        Run r = run("record", "--level", "1", "--input", repo("fixtures/inputs/level1-crash.txt").toString(), "--out",
+                out.toString(), "--keyframe-every", "100");
+        assertEquals(ExitCode.OK, r.code(), r.err());
+        Run from = run("replay", out.toString(), "--from", "250");
+        assertEquals(ExitCode.OK, from.code(), from.err());
+        assertTrue(from.out().contains(": OK (level1, updates 250..452, resumed at keyframe 200 (252 updates simulated), "
+                + "203 states compared, no divergence)"), from.out());
+    }
+
+    @Test
     void divergenceExitsThreeNamingUpdateBodyFieldAndBits() throws IOException {
         Path bad = dir.resolve("bad.mcap");
         DivergentTraces.pendulum(bad, 30);

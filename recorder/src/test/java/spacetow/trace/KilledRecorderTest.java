@@ -15,6 +15,8 @@ import java.nio.channels.SeekableByteChannel;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Optional;
+import spacetow.game.SessionState;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import spacetow.input.InputFrame;
@@ -105,13 +107,18 @@ class KilledRecorderTest {
         }
 
         @Override
-        public boolean canRestore() {
-            return inner.canRestore();
+        public Optional<SessionState> captureSession() {
+            return inner.captureSession();
         }
 
         @Override
-        public void restore(JsonNode world, String where) {
-            inner.restore(world, where);
+        public boolean canRestore(JsonNode keyframe) {
+            return inner.canRestore(keyframe);
+        }
+
+        @Override
+        public void restore(JsonNode keyframe, String where) {
+            inner.restore(keyframe, where);
         }
     }
 

@@ -7,6 +7,8 @@ import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
 import crappy.math.Vec2;
 import java.io.IOException;
 import java.nio.file.Files;
@@ -15,6 +17,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.Random;
+import java.util.TreeMap;
 import java.util.function.UnaryOperator;
 import java.util.stream.Stream;
 import org.junit.jupiter.api.DynamicTest;
@@ -133,16 +136,54 @@ class LevelTraceTest {
                 Recorded r = record(n, script, "from", RecordingOptions.defaults().withKeyframeEvery(200));
                 ReplayResult full = new Replayer(r.trace()).replay();
                 Random random = new Random(1000 + n);
+                long updates = r.trace().updates();
                 for (int i = 0; i < 5; i++) {
-                    long from = 1 + random.nextInt((int) r.trace().updates());
+                    long from = 1 + random.nextInt((int) updates);
                     ReplayResult part = new Replayer(r.trace()).replay(from);
                     assertNull(part.divergence(), () -> part.divergence().describe());
-                    for (long k = from; k <= r.trace().updates(); k++) {
+                    // Resumed at the keyframe at or before --from (every 200 updates), not re-simulated from update 1.
+                    long keyframe = from / 200 * 200;
+                    assertEquals(keyframe, part.resumedFrom(), "from " + from);
+                    assertEquals(updates - keyframe, part.updatesSimulated(), "from " + from);
+                    for (long k = from; k <= updates; k++) {
                         assertEquals(full.hashes()[(int) k], part.hashes()[(int) k], "from " + from + ", update " + k);
                     }
                 }
             }));
         }
         return tests.stream();
+    }
+
+    /** Keyframes written before they held the game session's state still replay: from update 1, each checked on the way. */
+    @TestFactory
+    Stream<DynamicTest> gameKeyframesWithoutSessionStateAreCheckedFromTheStart() throws IOException {
+        Recorded r = record(1, TraceFiles.script(1, "lose"), "old", RecordingOptions.defaults().withKeyframeEvery(200));
+        Trace trace = r.trace();
+        TreeMap<Long, JsonNode> keyframes = new TreeMap<>();
+        for (Map.Entry<Long, JsonNode> e : trace.keyframes().entrySet()) {
+            assertTrue(e.getValue().has("session"), "keyframe " + e.getKey() + " of a game trace has no session");
+            ObjectNode old = e.getValue().deepCopy();
+            old.remove("session");
+            keyframes.put(e.getKey(), old);
+        }
+        Trace older = new Trace(trace.run(), trace.runMetadata(), trace.environment(), trace.inputs(), trace.states(),
+                trace.events(), keyframes, trace.updates(), trace.stateEvery(), trace.keyframeEvery());
+        return Stream.of(DynamicTest.dynamicTest("replay --from 950", () -> {
+            ReplayResult result = new Replayer(older).replay(950);
+            assertNull(result.divergence(), () -> result.divergence().describe());
+            assertEquals(0, result.resumedFrom());
+            assertEquals(trace.updates(), result.updatesSimulated());
+        }), DynamicTest.dynamicTest("a changed session value is a keyframe divergence", () -> {
+            TreeMap<Long, JsonNode> changed = new TreeMap<>(trace.keyframes());
+            ObjectNode k400 = trace.keyframes().get(400L).deepCopy();
+            ((ObjectNode) k400.get("session")).put("shipFrozen", !k400.get("session").get("shipFrozen").asBoolean());
+            changed.put(400L, k400);
+            Trace bad = new Trace(trace.run(), trace.runMetadata(), trace.environment(), trace.inputs(), trace.states(),
+                    trace.events(), changed, trace.updates(), trace.stateEvery(), trace.keyframeEvery());
+            ReplayResult result = new Replayer(bad).replay();
+            assertNotNull(result.divergence());
+            assertEquals(400, result.divergence().update());
+            assertEquals("keyframe session.shipFrozen", result.divergence().field());
+        }));
     }
 }

@@ -1,0 +1,153 @@
+package spacetow.trace;
+
+import com.fasterxml.jackson.core.JsonGenerator;
+import com.fasterxml.jackson.databind.JsonNode;
+import crappy.math.Vec2;
+import java.io.IOException;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import spacetow.game.CameraTarget;
+import spacetow.game.Phase;
+import spacetow.game.SessionState;
+import spacetow.input.InputFrame;
+
+/**
+ * A game session's own state ({@link SessionState}) as the {@code session} object of a
+ * {@code /keyframes} message, and back. Like the rest of a keyframe, doubles are written as raw
+ * bits only; ids of absent bodies or rope are JSON null; enumerations are lowercase names.
+ */
+final class SessionCodec {
+    private SessionCodec() {
+    }
+
+    /** Writes {@code s} as one JSON object. */
+    static void write(JsonGenerator g, SessionState s) throws IOException {
+        g.writeStartObject();
+        g.writeNumberField("update", s.update());
+        g.writeNumberField("levelIndex", s.levelIndex());
+        g.writeStringField("phase", s.phase().name().toLowerCase(Locale.ROOT));
+        id(g, "shipId", s.shipId());
+        id(g, "payloadId", s.payloadId());
+        g.writeArrayFieldStart("debrisIds");
+        for (int id : s.debrisIds()) {
+            g.writeNumber(id);
+        }
+        g.writeEndArray();
+        id(g, "ropeId", s.ropeId());
+        bits(g, "ropeLength", s.ropeLength());
+        g.writeBooleanField("shipFrozen", s.shipFrozen());
+        g.writeBooleanField("payloadFrozen", s.payloadFrozen());
+        g.writeFieldName("crashSite");
+        if (s.crashSite() == null) {
+            g.writeNull();
+        } else {
+            point(g, s.crashSite());
+        }
+        g.writeNumberField("winUpdate", s.winUpdate());
+        bits(g, "levelFuel", s.levelFuel());
+        bits(g, "totalFuel", s.totalFuel());
+        g.writeArrayFieldStart("shownInterludes");
+        for (String id : s.shownInterludes()) {
+            g.writeString(id);
+        }
+        g.writeEndArray();
+        g.writeFieldName("cameraCenter");
+        point(g, s.cameraCenter());
+        g.writeStringField("cameraTarget", s.cameraTarget().name().toLowerCase(Locale.ROOT));
+        g.writeNumberField("previousInput", s.previousInput().bits());
+        g.writeEndObject();
+    }
+
+    private static void id(JsonGenerator g, String name, int id) throws IOException {
+        if (id == SessionState.NONE) {
+            g.writeNullField(name);
+        } else {
+            g.writeNumberField(name, id);
+        }
+    }
+
+    private static void point(JsonGenerator g, Vec2 p) throws IOException {
+        g.writeStartObject();
+        bits(g, "x", p.x());
+        bits(g, "y", p.y());
+        g.writeEndObject();
+    }
+
+    private static void bits(JsonGenerator g, String name, double value) throws IOException {
+        g.writeStringField(name + "Bits", DoubleBits.hex(value));
+    }
+
+    /** The state a {@code session} object describes; {@code where} names it in errors. */
+    static SessionState read(JsonNode s, String where) {
+        List<Integer> debris = new ArrayList<>();
+        for (JsonNode id : array(s, "debrisIds", where)) {
+            if (!id.canConvertToInt() || !id.isIntegralNumber()) {
+                throw new TraceFormatException(where + ".debrisIds[" + debris.size() + "] must be an integer but was " + id);
+            }
+            debris.add(id.asInt());
+        }
+        List<String> interludes = new ArrayList<>();
+        for (JsonNode id : array(s, "shownInterludes", where)) {
+            if (!id.isTextual()) {
+                throw new TraceFormatException(where + ".shownInterludes[" + interludes.size() + "] must be a string but was " + id);
+            }
+            interludes.add(id.asText());
+        }
+        JsonNode crash = s.get("crashSite");
+        try {
+            return new SessionState((int) TraceJson.integer(s, "update", where), (int) TraceJson.integer(s, "levelIndex", where),
+                    named(Phase.class, s, "phase", where), id(s, "shipId", where), id(s, "payloadId", where), debris,
+                    id(s, "ropeId", where), TraceJson.exact(s, "ropeLength", where), bool(s, "shipFrozen", where),
+                    bool(s, "payloadFrozen", where),
+                    crash == null || crash.isNull() ? null : point(crash, where + ".crashSite"),
+                    (int) TraceJson.integer(s, "winUpdate", where), TraceJson.exact(s, "levelFuel", where),
+                    TraceJson.exact(s, "totalFuel", where), interludes,
+                    point(TraceJson.child(s, "cameraCenter", where), where + ".cameraCenter"),
+                    named(CameraTarget.class, s, "cameraTarget", where),
+                    InputFrame.ofBits((int) TraceJson.integer(s, "previousInput", where)));
+        } catch (IllegalArgumentException e) {
+            throw new TraceFormatException(where + ": " + e.getMessage(), e);
+        }
+    }
+
+    private static int id(JsonNode s, String name, String where) {
+        JsonNode value = s.get(name);
+        return value != null && value.isNull() ? SessionState.NONE : (int) TraceJson.integer(s, name, where);
+    }
+
+    private static boolean bool(JsonNode s, String name, String where) {
+        JsonNode value = s.get(name);
+        if (value == null || !value.isBoolean()) {
+            throw new TraceFormatException(where + "." + name + " must be true or false but was "
+                    + (value == null ? "missing" : value.toString()));
+        }
+        return value.asBoolean();
+    }
+
+    private static Vec2 point(JsonNode p, String where) {
+        return new Vec2(TraceJson.exact(p, "x", where), TraceJson.exact(p, "y", where));
+    }
+
+    private static <E extends Enum<E>> E named(Class<E> type, JsonNode s, String name, String where) {
+        String text = TraceJson.text(s, name, where);
+        for (E value : type.getEnumConstants()) {
+            if (value.name().toLowerCase(Locale.ROOT).equals(text)) {
+                return value;
+            }
+        }
+        List<String> known = new ArrayList<>();
+        for (E value : type.getEnumConstants()) {
+            known.add(value.name().toLowerCase(Locale.ROOT));
+        }
+        throw new TraceFormatException(where + "." + name + " must be one of " + known + " but was \"" + text + "\"");
+    }
+
+    private static JsonNode array(JsonNode node, String name, String where) {
+        JsonNode value = TraceJson.child(node, name, where);
+        if (!value.isArray()) {
+            throw new TraceFormatException(where + "." + name + " must be an array but was " + value.getNodeType());
+        }
+        return value;
+    }
+}
