@@ -56,10 +56,11 @@ public class RestingBoxTest {
     /** The full-length figure: {@code java -cp ... crappy.simulation.RestingBoxTest [updates]}. */
     public static void main(String[] args) {
         int updates = args.length > 0 ? Integer.parseInt(args[0]) : 100_000;
-        long t0 = System.nanoTime();
+        java.lang.management.ThreadMXBean cpu = java.lang.management.ManagementFactory.getThreadMXBean();
+        long t0 = cpu.getCurrentThreadCpuTime();
         Figures f = run(updates);
-        System.out.printf("%d updates: max penetration %.3e (%.3f%% of size), max speed %.3e, max tilt %.3e, %.1f µs/update%n",
+        System.out.printf("%d updates: max penetration %.3e (%.3f%% of size), max speed %.3e, max tilt %.3e, %.1f CPU µs/update%n",
                 updates, f.penetration(), 100 * f.penetration() / SIZE, f.speed(), f.tilt(),
-                (System.nanoTime() - t0) / 1e3 / (updates + 100));
+                (cpu.getCurrentThreadCpuTime() - t0) / 1e3 / (updates + 100));
     }
 }
