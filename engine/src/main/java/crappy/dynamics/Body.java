@@ -39,6 +39,8 @@ public final class Body {
     /** Centre of mass in body-local coordinates. */
     final double localCx;
     final double localCy;
+    /** Penetration this body's contacts leave uncorrected (see {@link ContactSolver#slopFor}). */
+    final double slop;
     /** The {@link Dynamics} that created this body; a body belongs to exactly one world. */
     final Dynamics owner;
     private final BodyView view = new View();
@@ -104,6 +106,7 @@ public final class Body {
         MassProperties mp = shape.massProperties(def.density());
         this.localCx = mp.centroid().x();
         this.localCy = mp.centroid().y();
+        this.slop = ContactSolver.slopFor(shape);
         this.mass = mp.mass();
         this.inertia = mp.inertiaAboutCentroid();
         // A static body's shape may be massless (edges, lines); it never divides by its mass.
@@ -373,6 +376,7 @@ public final class Body {
 
     public void setTags(int newTags) {
         tags = newTags;
+        owner.version++;
     }
 
     /** Tag mask of what this body may collide with; negative means anything. */
@@ -382,6 +386,7 @@ public final class Body {
 
     public void setCanCollideWith(int mask) {
         canCollideWith = mask;
+        owner.version++;
     }
 
     /** True when contacts with this body are detected and reported but apply no force. */

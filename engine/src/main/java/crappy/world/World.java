@@ -24,6 +24,7 @@ public final class World {
     private final Dynamics dynamics = new Dynamics();
     private final Contacts contacts = new Contacts();
     private final SnapshotPublisher publisher = new SnapshotPublisher();
+    private final StateHasher hasher = new StateHasher();
     private final Object queueLock = new Object();
     private ArrayList<PendingChange> queued = new ArrayList<>();
     private ArrayList<PendingChange> draining = new ArrayList<>();
@@ -37,6 +38,8 @@ public final class World {
     private long timeBaseCount;
     private double timeDeltaT;
     private long stateHash;
+    /** The non-finite value that stopped an update; further updates are refused until a restore. */
+    private NonFiniteStateException failure;
 
     /** A world with the static defaults ({@link WorldConfig#DEFAULT}). */
     public World() {
@@ -67,6 +70,15 @@ public final class World {
     public void setConfig(WorldConfig newConfig) {
         requireNotUpdating("setConfig");
         config = requireConfig(newConfig);
+    }
+
+    /**
+     * Stage skipping, on by default: see {@link Dynamics#setStageSkipping}. Turning it off exists only
+     * to measure what the skipping saves; results are bit-identical either way.
+     */
+    public void setStageSkipping(boolean enabled) {
+        requireNotUpdating("setStageSkipping");
+        dynamics.setStageSkipping(enabled);
     }
 
     /** Completed updates. */
@@ -206,6 +218,7 @@ public final class World {
                 dispatchCallbacks();
                 applyChangesFromCallbacks();
             }
+            checkFinite();
             finishUpdate();
             publishSnapshot();
             return stateHash;
@@ -216,6 +229,7 @@ public final class World {
 
     /** Marks the world as updating on this thread, so callback requests go to the per-iteration queue. */
     private void beginUpdate(WorldConfig cfg) {
+        requireHealthy("update");
         synchronized (queueLock) {
             if (updatingThread != null) {
                 throw new IllegalStateException("world is locked: update called during update " + (updateCount + 1));
@@ -326,6 +340,28 @@ public final class World {
     }
 
     /**
+     * End of the iterations. Reads every moving body's motion state and every connector's length and
+     * tension; writes nothing, or on the first NaN or infinity (in id order) records the failure and
+     * throws {@link NonFiniteStateException}, so the update count, the state hash and the snapshot
+     * stay those of the last good update and no recorder ever sees the value.
+     */
+    private void checkFinite() {
+        try {
+            FiniteCheck.check(updateCount + 1, dynamics.bodies(), dynamics.connectors());
+        } catch (NonFiniteStateException e) {
+            failure = e;
+            throw e;
+        }
+    }
+
+    private void requireHealthy(String what) {
+        if (failure != null) {
+            throw new IllegalStateException("world failed: " + failure.getMessage() + "; " + what
+                    + " refused until a captured state is restored");
+        }
+    }
+
+    /**
      * End of the update. Reads the active deltaT and every body's state; writes the update count,
      * the clock and the state hash, and clears the latched programmer forces.
      */
@@ -337,7 +373,7 @@ public final class World {
             timeDeltaT = active.deltaT();
         }
         updateCount++;
-        stateHash = StateHash.of(updateCount, dynamics.bodies());
+        stateHash = hasher.hash(updateCount, dynamics.bodies());
     }
 
     /** Reads every body and connector; writes the staging copy readers build {@link #snapshot()} from. */
@@ -353,6 +389,7 @@ public final class World {
      */
     public WorldState capture() {
         requireNotUpdating("capture");
+        requireHealthy("capture");
         synchronized (queueLock) {
             if (!queued.isEmpty()) {
                 throw new IllegalStateException("cannot capture: " + queued.size()
@@ -384,6 +421,7 @@ public final class World {
         timeDeltaT = state.timeDeltaT();
         stateHash = state.stateHash();
         config = state.config();
+        failure = null;
         publishSnapshot();
     }
 
