@@ -16,8 +16,8 @@ import java.util.Locale;
 
 /**
  * Cost of one update in steady state for a 100-body connector scene: bytes allocated on the
- * updating thread (target 0) and wall-clock nanoseconds, per integrator, with collision handling
- * on and off. The scene: 10 chains of 10 bodies (discs and boxes, off-centre anchors, so they turn)
+ * updating thread (target 0), wall-clock nanoseconds and the thread's CPU nanoseconds (less
+ * disturbed by other load on the machine), per integrator, with collision handling on and off. The scene: 10 chains of 10 bodies (discs and boxes, off-centre anchors, so they turn)
  * hanging from static pivots on damped, partial-tanh-truncated connectors, at the default
  * configuration.
  *
@@ -30,7 +30,7 @@ public final class UpdateBenchmark {
 
     /** One measurement: averages over the measured updates, and the hash after the last one. */
     public record Result(Integrator integrator, boolean collisions, int bodies, double bytesPerUpdate,
-            double nanosPerUpdate, long finalHash) {
+            double nanosPerUpdate, double cpuNanosPerUpdate, long finalHash) {
     }
 
     private UpdateBenchmark() {
@@ -68,28 +68,31 @@ public final class UpdateBenchmark {
         long probeStart = threads.getThreadAllocatedBytes(thread);
         long probeOverhead = threads.getThreadAllocatedBytes(thread) - probeStart;
         long bytesBefore = threads.getThreadAllocatedBytes(thread);
+        long cpuStart = threads.getCurrentThreadCpuTime();
         long start = System.nanoTime(); // determinism-exempt: benchmark timing, outside the simulation
         long hash = 0;
         for (int i = 0; i < measured; i++) {
             hash = world.update();
         }
         long elapsed = System.nanoTime() - start; // determinism-exempt: benchmark timing, outside the simulation
+        long cpu = threads.getCurrentThreadCpuTime() - cpuStart;
         long bytes = threads.getThreadAllocatedBytes(thread) - bytesBefore - probeOverhead;
         int moving = world.bodies().size() - CHAINS;
-        return new Result(integrator, collisions, moving, (double) bytes / measured, (double) elapsed / measured, hash);
+        return new Result(integrator, collisions, moving, (double) bytes / measured, (double) elapsed / measured,
+                (double) cpu / measured, hash);
     }
 
     public static void main(String[] args) {
-        int warmup = args.length > 0 ? Integer.parseInt(args[0]) : 500;
+        int warmup = args.length > 0 ? Integer.parseInt(args[0]) : 1000;
         int measured = args.length > 1 ? Integer.parseInt(args[1]) : 500;
-        System.out.printf(Locale.ROOT, "%-20s %-10s %6s %14s %14s  %s%n", "integrator", "collisions", "bodies",
-                "bytes/update", "ns/update", "final hash");
+        System.out.printf(Locale.ROOT, "%-20s %-10s %6s %14s %14s %14s  %s%n", "integrator", "collisions", "bodies",
+                "bytes/update", "ns/update", "cpu ns/update", "final hash");
         for (boolean collisions : new boolean[] {false, true}) {
             for (Integrator integrator : Integrator.values()) {
                 Result r = run(integrator, collisions, warmup, measured);
-                System.out.printf(Locale.ROOT, "%-20s %-10s %6d %14.1f %14.0f  %s%n", r.integrator(),
+                System.out.printf(Locale.ROOT, "%-20s %-10s %6d %14.1f %14.0f %14.0f  %s%n", r.integrator(),
                         r.collisions() ? "on" : "off", r.bodies(), r.bytesPerUpdate(), r.nanosPerUpdate(),
-                        StateHash.hex(r.finalHash()));
+                        r.cpuNanosPerUpdate(), StateHash.hex(r.finalHash()));
             }
         }
     }
