@@ -64,9 +64,11 @@ public final class UpdateBenchmark {
         }
         com.sun.management.ThreadMXBean threads = (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
         long thread = Thread.currentThread().getId();
-        // The probe itself may allocate (a JDK may wrap the id in an array): measure it empty and subtract.
+        // The probes themselves may allocate (a JDK may wrap the id in an array, or initialise lazily on
+        // first use): call each once, then measure the allocation probe empty and subtract it.
+        threads.getCurrentThreadCpuTime();
         long probeStart = threads.getThreadAllocatedBytes(thread);
-        long probeOverhead = threads.getThreadAllocatedBytes(thread) - probeStart;
+        long probeOverhead = threads.getThreadAllocatedBytes(thread) - probeStart + cpuProbeOverhead(threads, thread);
         long bytesBefore = threads.getThreadAllocatedBytes(thread);
         long cpuStart = threads.getCurrentThreadCpuTime();
         long start = System.nanoTime(); // determinism-exempt: benchmark timing, outside the simulation
@@ -80,6 +82,15 @@ public final class UpdateBenchmark {
         int moving = world.bodies().size() - CHAINS;
         return new Result(integrator, collisions, moving, (double) bytes / measured, (double) elapsed / measured,
                 (double) cpu / measured, hash);
+    }
+
+    /** Bytes one CPU-time probe allocates, measured around a lone call. */
+    private static long cpuProbeOverhead(com.sun.management.ThreadMXBean threads, long thread) {
+        long before = threads.getThreadAllocatedBytes(thread);
+        threads.getCurrentThreadCpuTime();
+        long after = threads.getThreadAllocatedBytes(thread);
+        long empty = threads.getThreadAllocatedBytes(thread) - after;
+        return Math.max(0, after - before - empty);
     }
 
     public static void main(String[] args) {
