@@ -1,5 +1,8 @@
 package crappy.dynamics;
 
+import crappy.geometry.CircleShape;
+import crappy.geometry.PolygonShape;
+import crappy.geometry.Shape;
 import java.util.Arrays;
 
 /**
@@ -27,6 +30,12 @@ final class ContactSolver {
     static final int POSITION_PASSES = 2;
     /** Penetration tolerated without correction (m): keeps resting contacts touching, so they do not chatter. */
     static final double LINEAR_SLOP = 0.0005;
+    /**
+     * A body thinner than LINEAR_SLOP / SLOP_FRACTION (0.01 m of incircle radius) tolerates only this
+     * fraction of its own half-thickness: an absolute slop would let a 1 mm box rest half sunk and a
+     * 0.5 mm ball rest wholly inside the floor (docs/stability.md, sizes).
+     */
+    static final double SLOP_FRACTION = 0.05;
     /** Fraction of the remaining penetration removed per position pass. */
     static final double POSITION_RATE = 0.2;
     /** Largest position correction per point per pass (m): deep overlaps are resolved gradually, not explosively. */
@@ -35,6 +44,21 @@ final class ContactSolver {
     static final double RESTITUTION_THRESHOLD = 0.05;
     /** Static-friction slip (m) beyond which an anchor is dropped as stale. */
     static final double ANCHOR_RESET = 0.01;
+
+    /**
+     * The penetration a body tolerates: LINEAR_SLOP, or SLOP_FRACTION of its half-thickness (circle
+     * radius, polygon incircle radius) when that is smaller. Edges and lines are walls of no
+     * thickness and take LINEAR_SLOP; a pair uses the smaller of its two bodies' values.
+     */
+    static double slopFor(Shape shape) {
+        double halfThickness = Double.POSITIVE_INFINITY;
+        if (shape instanceof CircleShape c) {
+            halfThickness = c.radius();
+        } else if (shape instanceof PolygonShape p) {
+            halfThickness = p.incircleRadius();
+        }
+        return Math.min(LINEAR_SLOP, SLOP_FRACTION * halfThickness);
+    }
 
     private double[] dx = new double[16];
     private double[] dy = new double[16];
@@ -45,6 +69,7 @@ final class ContactSolver {
 
     /** Reads the contacts' geometry and bodies' velocities; writes velocities, positions and the cache. */
     void solve(ContactConstraint[] cs, int n, double h, int maxBodyId, WarmStartCache cache) {
+        cache.beginLookups();
         for (int k = 0; k < n; k++) {
             prepare(cs[k], cache);
         }
@@ -166,21 +191,57 @@ final class ContactSolver {
         }
     }
 
+    /**
+     * One velocity pass over one contact. Both bodies' velocities are held in locals for the
+     * contact's points and written back once: the same operations in the same order as applying
+     * each impulse to the bodies directly, so the result is bit-identical, without re-reading the
+     * bodies after every impulse.
+     */
     private static void solveVelocity(ContactConstraint c, double h) {
+        Body a = c.a;
+        Body b = c.b;
+        double vax = a.vx;
+        double vay = a.vy;
+        double wa = a.w;
+        double vbx = b.vx;
+        double vby = b.vy;
+        double wb = b.w;
+        double mA = c.invMassA;
+        double mB = c.invMassB;
+        double iA = c.invInertiaA;
+        double iB = c.invInertiaB;
+        double nx = c.nx;
+        double ny = c.ny;
         double tx = c.tx();
         double ty = c.ty();
+        int n = c.pointCount;
         // friction first, so the normal impulse (the more important) has the last word each pass
-        for (int i = 0; i < c.pointCount; i++) {
-            double vt = relativeVelocityX(c, i) * tx + relativeVelocityY(c, i) * ty;
+        for (int i = 0; i < n; i++) {
+            double rax = c.rAx[i];
+            double ray = c.rAy[i];
+            double rbx = c.rBx[i];
+            double rby = c.rBy[i];
+            double vt = ((vbx - wb * rby) - (vax - wa * ray)) * tx + ((vby + wb * rbx) - (vay + wa * rax)) * ty;
             double maxFriction = c.friction * c.normalImpulse[i];
             double old = c.tangentImpulse[i];
             double updated = Math.max(-maxFriction, Math.min(maxFriction, old - c.tangentMass[i] * vt));
             c.tangentImpulse[i] = updated;
             double d = updated - old;
-            applyImpulse(c, i, d * tx, d * ty);
+            double px = d * tx;
+            double py = d * ty;
+            vax -= mA * px;
+            vay -= mA * py;
+            wa -= iA * (rax * py - ray * px);
+            vbx += mB * px;
+            vby += mB * py;
+            wb += iB * (rbx * py - rby * px);
         }
-        for (int i = 0; i < c.pointCount; i++) {
-            double vn = relativeVelocityX(c, i) * c.nx + relativeVelocityY(c, i) * c.ny;
+        for (int i = 0; i < n; i++) {
+            double rax = c.rAx[i];
+            double ray = c.rAy[i];
+            double rbx = c.rBx[i];
+            double rby = c.rBy[i];
+            double vn = ((vbx - wb * rby) - (vax - wa * ray)) * nx + ((vby + wb * rbx) - (vay + wa * rax)) * ny;
             // a gap s may close at up to s/h this iteration: the speculative allowance
             double allowance = c.separation[i] > 0.0 ? c.separation[i] / h : 0.0;
             double old = c.normalImpulse[i];
@@ -188,8 +249,21 @@ final class ContactSolver {
             c.normalImpulse[i] = updated;
             c.maxNormalImpulse[i] = Math.max(c.maxNormalImpulse[i], updated);
             double d = updated - old;
-            applyImpulse(c, i, d * c.nx, d * c.ny);
+            double px = d * nx;
+            double py = d * ny;
+            vax -= mA * px;
+            vay -= mA * py;
+            wa -= iA * (rax * py - ray * px);
+            vbx += mB * px;
+            vby += mB * py;
+            wb += iB * (rbx * py - rby * px);
         }
+        a.vx = vax;
+        a.vy = vay;
+        a.w = wa;
+        b.vx = vbx;
+        b.vy = vby;
+        b.w = wb;
     }
 
     /**
@@ -265,7 +339,7 @@ final class ContactSolver {
             double dbx = dx[ib] - da[ib] * c.rBy[i];
             double dby = dy[ib] + da[ib] * c.rBx[i];
             double s = c.separation[i] + (dbx - dax) * c.nx + (dby - day) * c.ny;
-            double corr = Math.max(-MAX_CORRECTION, Math.min(0.0, POSITION_RATE * (s + LINEAR_SLOP)));
+            double corr = Math.max(-MAX_CORRECTION, Math.min(0.0, POSITION_RATE * (s + c.slop)));
             if (corr < 0.0) {
                 double lambda = -corr * c.normalMass[i];
                 displace(c, i, lambda * c.nx, lambda * c.ny);

@@ -16,6 +16,10 @@ import picocli.CommandLine.Option;
                 InfoCommand.class,
                 SimCommand.class,
                 spacetow.cli.mcap.McapCommand.class,
+                spacetow.cli.desktop.PlayCommand.class,
+                spacetow.cli.desktop.ViewCommand.class,
+                spacetow.cli.desktop.RenderCommand.class,
+                spacetow.cli.bench.BenchCommand.class,
         })
 public final class SpaceTowCommand implements Runnable {
 
