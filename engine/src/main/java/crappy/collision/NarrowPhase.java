@@ -168,8 +168,9 @@ public final class NarrowPhase {
             return;
         }
         for (int end = 0; end < 2; end++) {
-            if ((seg.smoothEnds & (end == 0 ? WorldPolygon.SMOOTH_START : WorldPolygon.SMOOTH_END)) != 0) {
-                continue; // a neighbouring edge continues the surface here: an end contact would be a ghost
+            int smoothBit = end == 0 ? WorldPolygon.SMOOTH_START : WorldPolygon.SMOOTH_END;
+            if ((seg.smoothEnds & smoothBit) != 0) {
+                continue; // the neighbouring edge's face holds the polygon there: an end point would be a ghost contact
             }
             CircleContacts.polygonCircle(poly, seg.x[end], seg.y[end], 0.0, margin, scratch);
             keepDeeper(scratch, false, END_POINT + end, out);
