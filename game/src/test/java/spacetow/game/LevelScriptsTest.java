@@ -24,102 +24,102 @@ class LevelScriptsTest {
     static Stream<Arguments> scripts() {
         return Stream.of(
                 Arguments.of("level1-complete", """
-                    0 unfrozen SHIP 0a36a2f4d0a2b4e1
-                    790 tow_attached - 1b91ecb09bdfe606
-                    790 unfrozen PAYLOAD 1b91ecb09bdfe606
-                    1728 win - 8016bd5c41642c55
-                    1728 tow_broken LEVEL_WON 8016bd5c41642c55
+                    0 unfrozen SHIP 41882412935b1fe9
+                    790 tow_attached - 8987d50cb39a97f6
+                    790 unfrozen PAYLOAD 8987d50cb39a97f6
+                    1728 win - 8160f83c8a9e7472
+                    1728 tow_broken LEVEL_WON 8160f83c8a9e7472
                     1878 level_complete level1 88201fb960ff6465
                     1878 level_started level2 88201fb960ff6465
                     end 1889 4a551ace88493ab2
                     """),
                 Arguments.of("level1-crash", """
                     0 unfrozen SHIP d530299b398af1d2
-                    175 crash SHIP/WALLS 44990526244e4aa4
-                    175 debris_spawned SHIP/6 44990526244e4aa4
-                    401 respawn - 6417ee248ac95973
-                    end 452 82eacdaf71c150eb
+                    175 crash SHIP/WALLS 921672dd3db6c20d
+                    175 debris_spawned SHIP/6 921672dd3db6c20d
+                    401 respawn - 5eb45f4ed60e5924
+                    end 452 9b85c1ba94f7e060
                     """),
                 Arguments.of("level1-lose", """
-                    0 unfrozen SHIP 0a36a2f4d0a2b4e1
-                    790 tow_attached - 1b91ecb09bdfe606
-                    790 unfrozen PAYLOAD 1b91ecb09bdfe606
-                    1065 tow_broken PAYLOAD_CRASHED d8e57f3552406589
-                    1065 crash PAYLOAD/WALLS d8e57f3552406589
-                    1065 debris_spawned PAYLOAD/6 d8e57f3552406589
-                    1087 crash SHIP/WALLS 9362864188a3038a
-                    1087 debris_spawned SHIP/6 9362864188a3038a
-                    1345 respawn - 88da3acb5a0ae497
-                    end 1396 56d08bcf2770f8bb
+                    0 unfrozen SHIP 41882412935b1fe9
+                    790 tow_attached - 8987d50cb39a97f6
+                    790 unfrozen PAYLOAD 8987d50cb39a97f6
+                    1065 tow_broken PAYLOAD_CRASHED efae7a17204dab64
+                    1065 crash PAYLOAD/WALLS efae7a17204dab64
+                    1065 debris_spawned PAYLOAD/6 efae7a17204dab64
+                    1087 crash SHIP/WALLS 20d2d1ef6f97ed90
+                    1087 debris_spawned SHIP/6 20d2d1ef6f97ed90
+                    1345 respawn - 22b5f35c6aae8db9
+                    end 1396 8b38ae0822a44527
                     """),
                 Arguments.of("level2-complete", """
-                    0 unfrozen SHIP d6b87b5b52f398e2
-                    1531 tow_attached - cb8d49f8f105ae4d
-                    1531 unfrozen PAYLOAD cb8d49f8f105ae4d
-                    3232 win - ad1a7fdcb0c3c168
-                    3232 tow_broken LEVEL_WON ad1a7fdcb0c3c168
+                    0 unfrozen SHIP f39fdfaa2596c712
+                    1531 tow_attached - 111e52e7606fa14b
+                    1531 unfrozen PAYLOAD 111e52e7606fa14b
+                    3232 win - 66f197071b16f767
+                    3232 tow_broken LEVEL_WON 66f197071b16f767
                     3382 level_complete level2 88201fb960ff6465
                     3382 level_started level3 88201fb960ff6465
                     end 3393 0acc700f4f4b6e6a
                     """),
                 Arguments.of("level2-crash", """
                     0 unfrozen SHIP 3bd3ce2d380572f1
-                    273 crash SHIP/WALLS 00c5256762bd158c
-                    273 debris_spawned SHIP/6 00c5256762bd158c
-                    401 respawn - c49df8e406dccbd8
-                    end 452 acefc94544dfe3b1
+                    273 crash SHIP/WALLS 3ef928c5e478b935
+                    273 debris_spawned SHIP/6 3ef928c5e478b935
+                    401 respawn - be00ebbc734dfd71
+                    end 452 47f43ee6c8aaae7e
                     """),
                 Arguments.of("level2-lose", """
-                    0 unfrozen SHIP d6b87b5b52f398e2
-                    1531 tow_attached - cb8d49f8f105ae4d
-                    1531 unfrozen PAYLOAD cb8d49f8f105ae4d
-                    1826 tow_broken PAYLOAD_CRASHED 62689c5afdb64b02
-                    1826 crash PAYLOAD/WALLS 62689c5afdb64b02
-                    1826 debris_spawned PAYLOAD/6 62689c5afdb64b02
-                    1846 crash SHIP/WALLS 990f357057cbca14
-                    1846 debris_spawned SHIP/6 990f357057cbca14
-                    2086 respawn - 8765a530d8b0027f
-                    end 2137 ca65ebc132abf521
+                    0 unfrozen SHIP f39fdfaa2596c712
+                    1531 tow_attached - 111e52e7606fa14b
+                    1531 unfrozen PAYLOAD 111e52e7606fa14b
+                    1826 tow_broken PAYLOAD_CRASHED 7e17b0d9c6e6f6bf
+                    1826 crash PAYLOAD/WALLS 7e17b0d9c6e6f6bf
+                    1826 debris_spawned PAYLOAD/6 7e17b0d9c6e6f6bf
+                    1846 crash SHIP/WALLS 08c01ec123f18132
+                    1846 debris_spawned SHIP/6 08c01ec123f18132
+                    2086 respawn - 703b25004af424c1
+                    end 2137 7a6d0601675f917c
                     """),
                 Arguments.of("level3-complete", """
-                    0 unfrozen SHIP 0117a039fae7ff12
-                    162 interlude_shown descent 8fadaad142faa5f3
+                    0 unfrozen SHIP 4cb53e929bad9722
+                    162 interlude_shown descent 0204cd8ea5d898da
                     554 interlude_shown tunnel cde4064015d5bf1c
-                    1110 interlude_shown well 64f052b4564ad390
-                    1655 interlude_shown gallery b5cef745f7d86d6f
+                    1110 interlude_shown well a2affa9a74752381
+                    1655 interlude_shown gallery 7c9d568a14e26824
                     2230 interlude_shown vault 54da1d03301f98c1
-                    2751 tow_attached - 3fcfba398cb4232a
-                    2751 unfrozen PAYLOAD 3fcfba398cb4232a
-                    6229 win - f767fe81959c6485
-                    6229 tow_broken LEVEL_WON f767fe81959c6485
-                    6379 level_complete level3 ff5a8e5c1503afc9
-                    6379 game_complete - ff5a8e5c1503afc9
-                    end 6390 6d09312d4c4bd633
+                    2751 tow_attached - 6ff2bd6ad00ac275
+                    2751 unfrozen PAYLOAD 6ff2bd6ad00ac275
+                    6229 win - 60f33bed4a0ff4dd
+                    6229 tow_broken LEVEL_WON 60f33bed4a0ff4dd
+                    6379 level_complete level3 9e78d731ef6bdb25
+                    6379 game_complete - 9e78d731ef6bdb25
+                    end 6390 e35a0c1f7720979e
                     """),
                 Arguments.of("level3-crash", """
                     0 unfrozen SHIP 0dd9d5b6127be71d
-                    166 interlude_shown descent 01a151d952c38429
-                    253 crash SHIP/WALLS b0a17d6d00eab603
-                    253 debris_spawned SHIP/6 b0a17d6d00eab603
-                    401 respawn - ad2a99161183ea68
-                    end 452 174ceb4b8f3a0a3e
+                    166 interlude_shown descent a4aacce25bf32aaa
+                    253 crash SHIP/WALLS 3f4441040df26d22
+                    253 debris_spawned SHIP/6 3f4441040df26d22
+                    401 respawn - 5c05bc576cdf4dce
+                    end 452 63401fb0add73da5
                     """),
                 Arguments.of("level3-lose", """
-                    0 unfrozen SHIP 0117a039fae7ff12
-                    162 interlude_shown descent 8fadaad142faa5f3
+                    0 unfrozen SHIP 4cb53e929bad9722
+                    162 interlude_shown descent 0204cd8ea5d898da
                     554 interlude_shown tunnel cde4064015d5bf1c
-                    1110 interlude_shown well 64f052b4564ad390
-                    1655 interlude_shown gallery b5cef745f7d86d6f
+                    1110 interlude_shown well a2affa9a74752381
+                    1655 interlude_shown gallery 7c9d568a14e26824
                     2230 interlude_shown vault 54da1d03301f98c1
-                    2751 tow_attached - 3fcfba398cb4232a
-                    2751 unfrozen PAYLOAD 3fcfba398cb4232a
-                    3044 tow_broken PAYLOAD_CRASHED 4d468a98a38f78a7
-                    3044 crash PAYLOAD/WALLS 4d468a98a38f78a7
-                    3044 debris_spawned PAYLOAD/6 4d468a98a38f78a7
-                    3064 crash SHIP/WALLS 82c0b58270b7c8f4
-                    3064 debris_spawned SHIP/6 82c0b58270b7c8f4
-                    3306 respawn - 67c0c88ee9c7067c
-                    end 3357 8c357e1f12a4bb2f
+                    2751 tow_attached - 6ff2bd6ad00ac275
+                    2751 unfrozen PAYLOAD 6ff2bd6ad00ac275
+                    3044 tow_broken PAYLOAD_CRASHED 58fb21794818243d
+                    3044 crash PAYLOAD/WALLS 58fb21794818243d
+                    3044 debris_spawned PAYLOAD/6 58fb21794818243d
+                    3064 crash SHIP/WALLS c25d8a46140a8934
+                    3064 debris_spawned SHIP/6 c25d8a46140a8934
+                    3306 respawn - f196dc40780841e8
+                    end 3357 4938acd0295dd830
                     """));
     }
 
