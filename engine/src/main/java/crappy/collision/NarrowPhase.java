@@ -158,10 +158,10 @@ public final class NarrowPhase {
     /**
      * Polygon A beyond an end of segment B: face clipping finds no point when A's faces and B's
      * face do not overlap side-on, yet A may still be within the speculative margin of B's end
-     * point (unless that end is smooth), and a polygon travelling hundreds of its sizes per iteration can reach the segment
+     * point, and a polygon travelling hundreds of its sizes per iteration can reach the segment
      * from beyond its end in one iteration (it would pass straight through otherwise). The nearer end
      * point as a radius-0 circle against A then gives the contact, as circles get it; the normal
-     * points from A to B. Does nothing when the faces already gave a point.
+     * points from A to B. Does nothing when the faces already gave a point, nor at a smooth end.
      */
     private void segmentEndsIfNothing(WorldPolygon poly, WorldPolygon seg, double margin, Manifold out) {
         if (out.pointCount > 0) {
