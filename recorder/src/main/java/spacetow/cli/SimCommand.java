@@ -1,5 +1,6 @@
 package spacetow.cli;
 
+import crappy.world.NonFiniteStateException;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.List;
@@ -50,7 +51,13 @@ final class SimCommand implements Callable<Integer> {
             throw new UserInputException(e.getMessage(), e);
         }
         TraceFiles.checkOutput(out);
-        Recorder.Result result = Recorder.record(run, List.of(), updates, recording.options(), out);
+        Recorder.Result result;
+        try {
+            result = Recorder.record(run, List.of(), updates, recording.options(), out);
+        } catch (NonFiniteStateException e) {
+            // The set-up (scene, configuration overrides) cannot be simulated: bad input, not a harness bug.
+            throw new UserInputException("the simulation of " + run.sourceFile() + " broke down: " + e.getMessage(), e);
+        }
         spec.commandLine().getOut().println("recorded " + run.sourceId() + ": " + result.updates() + " updates ("
                 + Durations.seconds(result.updates(), run.config().deltaT()) + " simulated), final hash "
                 + DoubleBits.hex64(result.finalHash()) + " -> " + out);

@@ -117,6 +117,9 @@ class TraceCommandsTest {
             {"sim", repo("fixtures/scenes/pendulum.json").toString(), "--updates", "5", "--out", out.toString(), "--config", "deltaT=-1"},
             {"sim", repo("fixtures/scenes/pendulum.json").toString(), "--updates", "5", "--out", dir.resolve("no/such/dir.mcap").toString()},
             {"sim", script.toString(), "--updates", "5", "--out", out.toString()},
+            // Ten times the pendulum's stiffness limit for this step: the connector blows up.
+            {"sim", repo("fixtures/scenes/pendulum.json").toString(), "--updates", "100", "--out", out.toString(),
+                "--config", "iterations=1", "--config", "substeps=1", "--config", "deltaT=1"},
         };
         for (String[] args : cases) {
             Run r = run(args);
