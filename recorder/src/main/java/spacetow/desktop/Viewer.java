@@ -16,6 +16,8 @@ public final class Viewer implements DesktopWindow.Controller {
     /** Playback speeds; index {@link #NORMAL} is real time. */
     private static final double[] SPEEDS = {0.25, 0.5, 1.0, 2.0, 4.0, 8.0};
     private static final int NORMAL = 2;
+    /** Seeks longer than this many updates forward show a notice while they run. */
+    private static final long SEEK_NOTICE_UPDATES = 500;
 
     private final TracePlayback playback;
     private final String name;
@@ -92,38 +94,44 @@ public final class Viewer implements DesktopWindow.Controller {
 
     /** Seeks to {@code update} on the simulation thread, pausing playback. */
     void seek(long update) {
-        control(() -> {
-            playing = false;
-            playback.seek(Math.max(1, update));
-        });
+        control(() -> seekNow(update));
+    }
+
+    /**
+     * Pauses and seeks (simulation thread). Going back re-simulates from the start, which takes a
+     * while on a long trace, so the current picture says so meanwhile.
+     */
+    private void seekNow(long update) {
+        playing = false;
+        long target = Math.max(1, Math.min(playback.length(), update));
+        if (target < playback.position() || target - playback.position() > SEEK_NOTICE_UPDATES) {
+            canvas.show(playback.frame("seeking to update " + target + " ..."));
+        }
+        playback.seek(target);
     }
 
     @Override
     public void keyPressed(KeyEvent e) {
         switch (e.getKeyCode()) {
             case KeyEvent.VK_SPACE -> control(() -> {
-                if (!playing && playback.position() >= playback.length()) {
-                    playback.seek(1);
+                boolean play = !playing;
+                if (play && playback.position() >= playback.length()) {
+                    seekNow(1);
                 }
-                playing = !playing;
+                playing = play;
             });
             case KeyEvent.VK_RIGHT, KeyEvent.VK_PERIOD -> control(() -> {
                 playing = false;
                 playback.step();
             });
-            case KeyEvent.VK_LEFT, KeyEvent.VK_COMMA -> control(() -> {
-                playing = false;
-                playback.seek(Math.max(1, playback.position() - 1));
-            });
+            case KeyEvent.VK_LEFT, KeyEvent.VK_COMMA -> control(() -> seekNow(playback.position() - 1));
             case KeyEvent.VK_PAGE_DOWN -> control(() -> {
-                playing = false;
                 Long next = playback.keyframes().higher(playback.position());
-                playback.seek(next == null ? playback.length() : next);
+                seekNow(next == null ? playback.length() : next);
             });
             case KeyEvent.VK_PAGE_UP -> control(() -> {
-                playing = false;
                 Long previous = playback.keyframes().lower(playback.position());
-                playback.seek(previous == null ? 1 : previous);
+                seekNow(previous == null ? 1 : previous);
             });
             case KeyEvent.VK_HOME -> seek(1);
             case KeyEvent.VK_END -> seek(playback.length());

@@ -17,7 +17,8 @@ import spacetow.trace.TraceReader;
 
 /**
  * The pictures in docs/levels.md and docs/desktop.md: every shipped level has one, drawn by the
- * headless renderer from a trace of its fixture script. {@code -Ddocs.pictures.update=true}
+ * headless renderer from a trace of its fixture script (docs/desktop.md also shows the icon and
+ * two debug and interlude views made here). {@code -Ddocs.pictures.update=true}
  * redraws them (refused under CI); otherwise the test checks that each exists and is a picture of
  * the expected size.
  */
@@ -59,6 +60,7 @@ class LevelPicturesTest {
         write(FrameRender.render(level1, 1000, WIDTH, HEIGHT, true, false), "level1-debug.png");
         Trace level3 = TraceReader.read(TestTraces.record(3, "level3-complete.txt", 400, 0, dir.resolve("l3.mcap")));
         write(FrameRender.render(level3, 400, WIDTH, HEIGHT, false, false), "level3-interlude.png");
+        write(GameIcon.image(128), "icon.png");
     }
 
     private static void write(BufferedImage image, String name) throws IOException {

@@ -32,6 +32,19 @@ class TracePlaybackTest {
     }
 
     @Test
+    void steppingBackThroughKeptFramesShowsTheRecordedStates() {
+        TracePlayback playback = new TracePlayback(trace);
+        playback.seek(400);
+        for (long k = 399; k > 400 - TracePlayback.KEPT; k -= 7) {
+            playback.seek(k);
+            assertEquals(trace.states().get(k).hash(), playback.frame("").world().stateHash(), "update " + k);
+            assertEquals(k, playback.frame("").update());
+        }
+        playback.step();
+        assertEquals(trace.states().get(playback.position()).hash(), playback.frame("").world().stateHash());
+    }
+
+    @Test
     void keyframesAreTheSeekStops() {
         TracePlayback playback = new TracePlayback(trace);
         assertEquals(List.of(100L, 200L, 300L, 400L), List.copyOf(playback.keyframes()));

@@ -70,6 +70,7 @@ public final class PlayCommand implements Callable<Integer> {
             spec.commandLine().getErr().println("spacetow: nothing recorded: the game was quit before its first update");
             return ExitCode.OK;
         }
+        out.println("recording " + frames.size() + " updates of level " + level + " to " + record + " ...");
         Recorder.Result result = Recorder.record(run(frames), frames, frames.size(), RecordingOptions.defaults(), record);
         out.println("recorded " + result.updates() + " updates of level " + level + " to " + record
                 + " (final state hash " + DoubleBits.hex64(result.finalHash()) + ")");
