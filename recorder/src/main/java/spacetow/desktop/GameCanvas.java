@@ -5,6 +5,7 @@ import java.awt.Graphics;
 import java.awt.Graphics2D;
 import java.util.concurrent.atomic.AtomicReference;
 import javax.swing.JComponent;
+import javax.swing.SwingUtilities;
 
 /**
  * The component the game is drawn on. The simulation thread {@link #show}s each new frame; painting
@@ -18,7 +19,24 @@ final class GameCanvas extends JComponent {
     private final transient SceneRenderer renderer = new SceneRenderer();
     private volatile transient RenderOptions options;
 
-    GameCanvas(RenderOptions options) {
+    /** A canvas made on the event thread, as Swing components must be; callable from any thread. */
+    static GameCanvas create(RenderOptions options) {
+        if (SwingUtilities.isEventDispatchThread()) {
+            return new GameCanvas(options);
+        }
+        GameCanvas[] made = new GameCanvas[1];
+        try {
+            SwingUtilities.invokeAndWait(() -> made[0] = new GameCanvas(options));
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IllegalStateException("interrupted while creating the game view", e);
+        } catch (java.lang.reflect.InvocationTargetException e) {
+            throw new IllegalStateException("could not create the game view: " + e.getCause(), e.getCause());
+        }
+        return made[0];
+    }
+
+    private GameCanvas(RenderOptions options) {
         this.options = options;
         setPreferredSize(new Dimension(960, 540));
         setFocusable(true);

@@ -30,7 +30,7 @@ public final class Play implements DesktopWindow.Controller {
         this.session = session;
         this.status = status;
         this.sound = Sound.open(muted);
-        this.canvas = new GameCanvas(RenderOptions.PLAIN.withMuted(muted));
+        this.canvas = GameCanvas.create(RenderOptions.PLAIN.withMuted(muted));
         WorldConfig config = EngineDefs.worldConfig(session.level().scene().world());
         long period = Math.round(config.deltaT() * 1e9);
         this.loop = new SimulationLoop("spacetow-simulation", period, this::tick, canvas::show);

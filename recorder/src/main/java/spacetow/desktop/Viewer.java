@@ -30,7 +30,7 @@ public final class Viewer implements DesktopWindow.Controller {
     private Viewer(Trace trace, String name) {
         this.playback = new TracePlayback(trace);
         this.name = name;
-        this.canvas = new GameCanvas(RenderOptions.PLAIN);
+        this.canvas = GameCanvas.create(RenderOptions.PLAIN);
         this.basePeriod = Math.round(trace.run().config().deltaT() * 1e9);
         this.loop = new SimulationLoop("spacetow-viewer", basePeriod, this::tick, canvas::show);
         playback.seek(1);
