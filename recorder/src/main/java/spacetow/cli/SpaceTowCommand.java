@@ -19,6 +19,7 @@ import picocli.CommandLine.Option;
                 spacetow.cli.desktop.PlayCommand.class,
                 spacetow.cli.desktop.ViewCommand.class,
                 spacetow.cli.desktop.RenderCommand.class,
+                spacetow.cli.bench.BenchCommand.class,
         })
 public final class SpaceTowCommand implements Runnable {
 
