@@ -31,9 +31,7 @@ public final class Play implements DesktopWindow.Controller {
         this.status = status;
         this.sound = Sound.open(muted);
         this.canvas = GameCanvas.create(RenderOptions.PLAIN.withMuted(muted));
-        WorldConfig config = EngineDefs.worldConfig(session.level().scene().world());
-        long period = Math.round(config.deltaT() * 1e9);
-        this.loop = new SimulationLoop("spacetow-simulation", period, this::tick, canvas::show);
+        this.loop = new SimulationLoop("spacetow-simulation", periodNanos(session), this::tick, canvas::show);
         canvas.show(Frames.of(session, InputFrame.NONE, status));
     }
 
@@ -62,10 +60,20 @@ public final class Play implements DesktopWindow.Controller {
         return List.copyOf(play.played);
     }
 
+    /** Wall time per update: the current level's deltaT, so the game runs in real time. */
+    private static long periodNanos(GameSession session) {
+        WorldConfig config = EngineDefs.worldConfig(session.level().scene().world());
+        return Math.round(config.deltaT() * 1e9);
+    }
+
     /** One update: sample the keys, step the session, start the sounds, build the frame. Simulation thread only. */
     private ViewFrame tick() {
         InputFrame frame = keys.sample();
+        int levelBefore = session.levelIndex();
         List<GameEvent> events = session.step(frame);
+        if (session.levelIndex() != levelBefore) {
+            loop.setPeriodNanos(periodNanos(session));
+        }
         played.add(frame);
         sound.setThrusting(frame.thrust() && session.phase() == Phase.PLAYING && !session.isShipFrozen());
         sound.onEvents(events);
