@@ -91,6 +91,8 @@ public final class DesktopDriver {
 
         SwingUtilities.invokeLater(() -> frame.dispatchEvent(new WindowEvent(frame, WindowEvent.WINDOW_CLOSING)));
         JDialog prompt = awaitDialog();
+        // An update already running when the game paused may still publish its frame: let it land.
+        robot.delay(200);
         long paused = update(canvas);
         robot.delay(400);
         check("closing the window pauses the game", update(canvas) == paused);
