@@ -104,6 +104,22 @@ class DesktopCommandsTest {
     }
 
     @Test
+    void renderAndViewRefuseAPlainSceneTrace() throws IOException {
+        Path scene = Path.of(System.getProperty("spacetow.repo.root", "..")).resolve("fixtures/scenes/pendulum.json");
+        Path sceneTrace = dir.resolve("pendulum.mcap");
+        Recorder.record(Runs.scene("pendulum.json", Files.readString(scene), Map.of()), List.of(), 20,
+                RecordingOptions.defaults(), sceneTrace);
+        String expected = "spacetow: " + sceneTrace + ": run kind is 'scene', expected a game trace (a SpaceTow level"
+                + " played from inputs)";
+        Run render = run("render", sceneTrace.toString(), "--update", "1", "--out", dir.resolve("s.png").toString());
+        assertEquals(2, render.code());
+        assertEquals(expected, render.err().trim());
+        Run view = run("view", sceneTrace.toString());
+        assertEquals(2, view.code());
+        assertEquals(expected, view.err().trim());
+    }
+
+    @Test
     void playRejectsALevelThatDoesNotExist() {
         Run r = run("play", "--level", "4");
         assertEquals(2, r.code());
