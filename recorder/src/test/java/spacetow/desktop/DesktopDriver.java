@@ -137,7 +137,7 @@ public final class DesktopDriver {
         check("view exits 0 after quitting through the prompt", command.await() == 0);
     }
 
-    // ---- helpers ----
+    // ---- robot and window utilities ----
 
     private static long update(GameCanvas canvas) {
         ViewFrame f = canvas.latest();
