@@ -15,4 +15,11 @@ public record LevelDef(String id, String title, SceneDef scene, WallsDef walls, 
     public LevelDef {
         interludes = List.copyOf(interludes);
     }
+
+    /** This level with its scene simulated at {@code world} (e.g. {@code world().withPreset(p)}); everything else kept. */
+    public LevelDef withWorld(WorldDef world) {
+        SceneDef s = scene;
+        return new LevelDef(id, title, new SceneDef(s.name(), world, s.bodies(), s.connectors()), walls, ship, payload,
+                finishStart, finishEnd, background, interludes);
+    }
 }

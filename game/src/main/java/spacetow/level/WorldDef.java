@@ -1,6 +1,8 @@
 package spacetow.level;
 
+import crappy.dynamics.Integrator;
 import crappy.math.Vec2;
+import crappy.world.Preset;
 
 /**
  * A world's configuration as a scene gives it. Unset fields take the engine's defaults (20 ms per
@@ -17,4 +19,14 @@ public record WorldDef(Vec2 gravity, double deltaT, int iterations, int substeps
 
     public static final WorldDef DEFAULT =
             new WorldDef(DEFAULT_GRAVITY, DEFAULT_DELTA_T, DEFAULT_ITERATIONS, DEFAULT_SUBSTEPS, null);
+
+    /** This configuration with other solver knobs; gravity and deltaT kept. */
+    public WorldDef withSolver(Integrator newIntegrator, int newIterations, int newSubsteps) {
+        return new WorldDef(gravity, deltaT, newIterations, newSubsteps, EngineDefs.integratorName(newIntegrator));
+    }
+
+    /** This configuration with the solver knobs of {@code preset} (what {@code --preset} selects). */
+    public WorldDef withPreset(Preset preset) {
+        return withSolver(preset.integrator(), preset.iterations(), preset.substeps());
+    }
 }

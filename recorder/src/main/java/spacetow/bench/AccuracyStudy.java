@@ -31,7 +31,7 @@ import spacetow.level.LevelDef;
 public final class AccuracyStudy {
     static final int[] FULL_ITERATIONS = {1, 2, 5, 10, 25, 50, 100, 200};
     static final int[] FULL_SUBSTEPS = {1, 2, 4};
-    static final int[] QUICK_ITERATIONS = {2, 10, 100};
+    static final int[] QUICK_ITERATIONS = {2, 20};
     static final int[] QUICK_SUBSTEPS = {1, 2};
     /** Updates of each level's script in a quick run (full runs play whole scripts). */
     static final int QUICK_LEVEL_UPDATES = 300;

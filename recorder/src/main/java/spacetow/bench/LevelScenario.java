@@ -1,13 +1,13 @@
 package spacetow.bench;
 
 import crappy.dynamics.BodyView;
+import crappy.world.WorldConfig;
 import java.util.List;
 import spacetow.game.GameSession;
 import spacetow.game.Phase;
 import spacetow.input.InputScript;
 import spacetow.level.LevelDef;
-import spacetow.level.SceneDef;
-import spacetow.level.WorldDef;
+import spacetow.level.EngineDefs;
 
 /**
  * A SpaceTow level played by its completing script, judged against a high-resolution reference run
@@ -41,28 +41,14 @@ final class LevelScenario implements Scenario {
 
     /** The level's own solver knobs (what the game plays at). */
     Setting ownSetting() {
-        WorldDef w = level.scene().world();
-        return new Setting(crappy.world.WorldConfig.DEFAULT_INTEGRATOR, w.iterations(), w.substeps());
+        WorldConfig config = EngineDefs.worldConfig(level.scene().world());
+        return new Setting(config.integrator(), config.iterations(), config.substeps());
     }
 
     /** The level with its world configured by {@code setting}; geometry, gravity and deltaT unchanged. */
     LevelDef at(Setting setting) {
-        WorldDef w = level.scene().world();
-        SceneDef scene = level.scene();
-        WorldDef tuned = new WorldDef(w.gravity(), w.deltaT(), setting.iterations(), setting.substeps(),
-                fileName(setting));
-        return new LevelDef(level.id(), level.title(), new SceneDef(scene.name(), tuned, scene.bodies(),
-                scene.connectors()), level.walls(), level.ship(), level.payload(), level.finishStart(),
-                level.finishEnd(), level.background(), level.interludes());
-    }
-
-    /** The integrator as level files spell it. */
-    private static String fileName(Setting setting) {
-        return switch (setting.integrator()) {
-            case SEMI_IMPLICIT_EULER -> "semiImplicitEuler";
-            case IMPROVED_EULER -> "improvedEuler";
-            case RK4 -> "rk4";
-        };
+        return level.withWorld(level.scene().world().withSolver(setting.integrator(), setting.iterations(),
+                setting.substeps()));
     }
 
     /** Plays the reference once (it is not timed) and keeps its ship and payload tracks. */

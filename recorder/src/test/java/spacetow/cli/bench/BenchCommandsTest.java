@@ -1,0 +1,93 @@
+package spacetow.cli.bench;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import spacetow.cli.ExitCode;
+import spacetow.cli.Main;
+
+/** {@code spacetow bench scene} and {@code spacetow bench accuracy --quick}: exit codes, output, files. */
+class BenchCommandsTest {
+    /** What `bench scene cave` (fast preset) ends on; the scene is deterministic, so this is exact. */
+    static final String CAVE_FAST_HASH = "133337af8da72d6a";
+
+    private record Run(int code, String out, String err) {
+    }
+
+    private static Run run(String... args) {
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        int code = Main.run(new PrintWriter(out, true), new PrintWriter(err, true), args);
+        return new Run(code, out.toString(), err.toString());
+    }
+
+    @Test
+    void caveScenePrintsTheDocumentedLineWithItsPinnedHash() {
+        Run r = run("bench", "scene", "cave");
+        assertEquals(ExitCode.OK, r.code(), r.err());
+        String line = r.out().strip();
+        assertTrue(line.matches("scene=cave us_per_update=\\d+\\.\\d hash=[0-9a-f]{16} max_penetration=\\d+\\.\\d{6}"), line);
+        assertTrue(line.contains("hash=" + CAVE_FAST_HASH), "actual line: " + line);
+    }
+
+    @Test
+    void unknownSceneIsBadInputNamingTheChoices() {
+        Run r = run("bench", "scene", "moon");
+        assertEquals(ExitCode.BAD_INPUT, r.code());
+        assertEquals("spacetow: scene must be one of rain, pyramid, cave but was moon", r.err().strip());
+    }
+
+    @Test
+    void unknownPresetIsBadInputNamingTheChoices() {
+        Run r = run("bench", "scene", "cave", "--preset", "turbo");
+        assertEquals(ExitCode.BAD_INPUT, r.code());
+        assertEquals("spacetow: --preset preset must be one of fast, default, accurate but was turbo", r.err().strip());
+    }
+
+    @Test
+    void benchWithoutSubcommandListsThem() {
+        Run r = run("bench");
+        assertEquals(ExitCode.OK, r.code());
+        assertTrue(r.out().contains("accuracy") && r.out().contains("scene"), r.out());
+    }
+
+    @Test
+    void quickStudyWritesCsvTablesAndPlots(@TempDir Path dir) throws IOException {
+        Path out = dir.resolve("accuracy");
+        Run r = run("bench", "accuracy", "--quick", "--out", out.toString());
+        assertEquals(ExitCode.OK, r.code(), r.err());
+        List<String> csv = Files.readAllLines(out.resolve("results.csv"));
+        assertEquals("scene,error_kind,integrator,iterations,substeps,ns_per_sim_s,error,energy_drift,max_penetration,"
+                + "stable,frontier,note", csv.get(0));
+        // 9 reference scenes and level 1, each at the quick grid (3 integrators × 2 × 2) plus 3 presets
+        long scenes = csv.stream().skip(1).map(l -> l.substring(0, l.indexOf(','))).distinct().count();
+        assertEquals(10, scenes);
+        assertEquals(1 + 10 * (3 * 2 * 2 + 3), csv.size());
+        assertTrue(csv.stream().anyMatch(l -> l.endsWith(",true,true,")), "some stable frontier point");
+        assertTrue(Files.readString(out.resolve("results.md")).contains("## Pareto frontiers"));
+        assertTrue(Files.readAllLines(out.resolve("stages.csv")).get(1).startsWith("level1,sie,100,2,"));
+        for (String scene : List.of("free_fall", "pendulum", "stack", "level1")) {
+            byte[] png = Files.readAllBytes(out.resolve(scene + ".png"));
+            assertTrue(png.length > 1000 && png[1] == 'P' && png[2] == 'N' && png[3] == 'G', scene + ".png");
+        }
+        try (var left = Files.list(dir)) {
+            assertEquals(List.of(out), left.toList(), "no temporary directory left behind");
+        }
+    }
+
+    @Test
+    void outputPathThatIsAFileIsBadInput(@TempDir Path dir) throws IOException {
+        Path file = Files.writeString(dir.resolve("taken"), "x");
+        Run r = run("bench", "accuracy", "--quick", "--out", file.toString());
+        assertEquals(ExitCode.BAD_INPUT, r.code());
+        assertTrue(r.err().strip().endsWith("exists and is not a directory"), r.err());
+    }
+}
