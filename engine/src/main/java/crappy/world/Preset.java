@@ -13,12 +13,19 @@ import java.util.Locale;
  * {@code PresetBoundsTest}; they are measured at deltaT 0.02 s, gravity (0, -9.81).
  */
 public enum Preset {
-    /** Fewest iterations that keep every reference scene stable: for many bodies or quick previews. */
-    FAST(10, 1, Integrator.SEMI_IMPLICIT_EULER),
-    /** The engine's own defaults (the seed's): 100 iterations, 2 sub-steps, semi-implicit Euler. */
-    DEFAULT(WorldConfig.DEFAULT_ITERATIONS, WorldConfig.DEFAULT_SUBSTEPS, WorldConfig.DEFAULT_INTEGRATOR),
-    /** Smallest errors on the frontier for about ten times the default's cost. */
-    ACCURATE(400, 4, Integrator.SEMI_IMPLICIT_EULER);
+    /**
+     * RK4, 5 iterations of 1 sub-step: the cheapest setting the study found stable on every
+     * reference scene and level; about a tenth of the engine defaults' cost.
+     */
+    FAST(5, 1, Integrator.RK4),
+    /**
+     * RK4, 25 iterations of 1 sub-step: smaller errors than the engine defaults (semi-implicit
+     * Euler, 100 × 2) on every scene but the resting stack, at about a third of their cost. The
+     * engine's own defaults stay as they are, so existing levels and traces keep their hashes.
+     */
+    DEFAULT(25, 1, Integrator.RK4),
+    /** RK4, 200 iterations of 2 sub-steps: the smallest contact errors, for a few times the engine defaults' cost. */
+    ACCURATE(200, 2, Integrator.RK4);
 
     private final int iterations;
     private final int substeps;

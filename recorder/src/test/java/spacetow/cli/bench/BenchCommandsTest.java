@@ -17,7 +17,7 @@ import spacetow.cli.Main;
 /** {@code spacetow bench scene} and {@code spacetow bench accuracy --quick}: exit codes, output, files. */
 class BenchCommandsTest {
     /** What `bench scene cave` (fast preset) ends on; the scene is deterministic, so this is exact. */
-    static final String CAVE_FAST_HASH = "133337af8da72d6a";
+    static final String CAVE_FAST_HASH = "bdf65b53b3e01e9b";
 
     private record Run(int code, String out, String err) {
     }
@@ -67,7 +67,7 @@ class BenchCommandsTest {
         List<String> csv = Files.readAllLines(out.resolve("results.csv"));
         assertEquals("scene,error_kind,integrator,iterations,substeps,ns_per_sim_s,error,energy_drift,max_penetration,"
                 + "stable,frontier,note", csv.get(0));
-        // 9 reference scenes and level 1, each at the quick grid (3 integrators × 2 × 2) plus 3 presets
+        // 9 reference scenes and level 1, each at the quick grid (3 integrators × 2 × 2) plus the 3 presets
         long scenes = csv.stream().skip(1).map(l -> l.substring(0, l.indexOf(','))).distinct().count();
         assertEquals(10, scenes);
         assertEquals(1 + 10 * (3 * 2 * 2 + 3), csv.size());
