@@ -254,8 +254,13 @@ public final class ExtremesReport {
 
     /** The row as a Markdown table row: setting | measured | figure | bound | verdict. */
     public static String markdown(Row r) {
-        return "| " + r.extreme() + " | " + r.setting() + " | " + r.measured() + " | " + r.figure().replace("|", "\\|")
-                + " | " + r.bound() + " | " + (r.holds() ? "holds" : "**breaks**") + " |";
+        return "| " + cell(r.extreme()) + " | " + cell(r.setting()) + " | " + cell(r.measured()) + " | "
+                + cell(r.figure()) + " | " + cell(r.bound()) + " | " + (r.holds() ? "holds" : "**breaks**") + " |";
+    }
+
+    /** A table cell: a literal | (as in |vy|) would end the cell, so it is escaped. */
+    private static String cell(String text) {
+        return text.replace("|", "\\|");
     }
 
     /** Header of {@link #markdown}. */
