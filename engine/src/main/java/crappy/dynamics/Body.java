@@ -8,6 +8,7 @@ import crappy.math.Transform;
 import crappy.math.Vec2;
 import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.Locale;
 
 /**
  * A rigid body: one shape, its mass properties, its motion state and its collision filter.
@@ -375,6 +376,7 @@ public final class Body {
 
     public void setTags(int newTags) {
         tags = newTags;
+        owner.version++;
     }
 
     /** Tag mask of what this body may collide with; negative means anything. */
@@ -384,6 +386,7 @@ public final class Body {
 
     public void setCanCollideWith(int mask) {
         canCollideWith = mask;
+        owner.version++;
     }
 
     /** True when contacts with this body are detected and reported but apply no force. */
@@ -660,7 +663,7 @@ public final class Body {
 
     @Override
     public String toString() {
-        return "body " + id + " (" + type().name().toLowerCase(java.util.Locale.ROOT) + " " + shape.kind() + ")";
+        return "body " + id + " (" + type().name().toLowerCase(Locale.ROOT) + " " + shape.kind() + ")";
     }
 
     /** The read-only view: delegates reads, has no way to write. */

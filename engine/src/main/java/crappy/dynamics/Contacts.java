@@ -7,6 +7,7 @@ import crappy.collision.NarrowPhase;
 import crappy.collision.PairBuffer;
 import crappy.collision.Pose;
 import crappy.collision.ShapeBounds;
+import crappy.collision.SmoothEnds;
 import crappy.collision.StaticIndex;
 import crappy.geometry.CircleShape;
 import crappy.geometry.EdgeShape;
@@ -48,12 +49,18 @@ public final class Contacts {
     private Body[] byId = new Body[16];
     private Pose[] poseById = new Pose[16];
     private double[] travelById = new double[16];
+    /** {@link SmoothEnds} flags of static edges (0 for every other body). */
+    private int[] smoothById = new int[16];
     private double[] reachById = new double[16];
     private boolean[] reachKnown = new boolean[16];
     private int[] tagsHitById = new int[16];
     private boolean[] hitById = new boolean[16];
     private int[] touchedIds = new int[16];
     private int maxBodyId = -1;
+    private int tagUnion;
+    /** The {@link Dynamics#version} the id table, static index and filter unions were built at. */
+    private long seenVersion = -1;
+    private int maskUnion;
     private ContactConstraint[] constraints = new ContactConstraint[16];
     private int constraintCount;
 
@@ -64,18 +71,53 @@ public final class Contacts {
      */
     public void findPairs(Dynamics dynamics, double h) {
         List<Body> bodies = dynamics.bodies();
-        refreshLookup(bodies);
-        refreshStaticIndex(bodies);
+        boolean skip = dynamics.skipsUnusedStages();
+        if (!skip || dynamics.version != seenVersion) {
+            refreshLookup(bodies);
+            refreshStaticIndex(bodies);
+            collectFilterUnions(bodies);
+            seenVersion = dynamics.version;
+        }
         movingBounds.clear();
         for (int i = 0; i < dynamics.movingCount; i++) {
             Body b = dynamics.moving[i];
+            if (skip && cannotCollideAtAll(b)) {
+                continue;
+            }
             int id = b.id();
             Pose pose = poseOf(b);
-            double travel = (Math.sqrt(b.vx * b.vx + b.vy * b.vy) + Math.abs(b.w) * reach(b)) * h;
+            double travel = b.type() == BodyType.STATIC ? 0.0
+                    : (Math.sqrt(b.vx * b.vx + b.vy * b.vy) + Math.abs(b.w) * reach(b)) * h;
             travelById[id] = travel;
             ShapeBounds.add(movingBounds, id, b.shape(), pose, travel + BASE_MARGIN);
         }
         broadPhase.findPairs(movingBounds, staticIndex, pairs);
+    }
+
+    /** OR of every body's tags, and of every body's can-collide mask (negative: some body accepts anything). */
+    private void collectFilterUnions(List<Body> bodies) {
+        int tags = 0;
+        int masks = 0;
+        for (int i = 0, n = bodies.size(); i < n; i++) {
+            Body b = bodies.get(i);
+            tags |= b.tags();
+            masks |= b.canCollideWith();
+        }
+        tagUnion = tags;
+        maskUnion = masks;
+    }
+
+    /**
+     * True when no body in the world could pass {@link ContactFilter#mayTouch} with {@code b}: its
+     * mask admits none of the tags present, or no mask admits its tags. Such a body gets no
+     * broad-phase proxy; every pair it would have been in is rejected by the filter anyway, so
+     * the contacts are the same.
+     */
+    private boolean cannotCollideAtAll(Body b) {
+        int mask = b.canCollideWith();
+        boolean admitsSome = mask < 0 || (mask & tagUnion) != 0;
+        boolean admittedBySome = maskUnion < 0 || (maskUnion & b.tags()) != 0;
+        return !admitsSome || !admittedBySome;
     }
 
     private void refreshLookup(List<Body> bodies) {
@@ -85,6 +127,7 @@ public final class Contacts {
             byId = Arrays.copyOf(byId, cap);
             poseById = Arrays.copyOf(poseById, cap);
             travelById = Arrays.copyOf(travelById, cap);
+            smoothById = Arrays.copyOf(smoothById, cap);
             reachById = Arrays.copyOf(reachById, cap);
             reachKnown = Arrays.copyOf(reachKnown, cap);
             tagsHitById = Arrays.copyOf(tagsHitById, cap);
@@ -122,6 +165,40 @@ public final class Contacts {
             }
         }
         staticIndex = StaticIndex.of(set);
+        markSmoothEnds();
+    }
+
+    /** Finds the static edges whose ends join a neighbour smoothly (see {@link SmoothEnds}). */
+    private void markSmoothEnds() {
+        int edges = 0;
+        for (Body b : indexedStatics) {
+            if (b.shape() instanceof EdgeShape) {
+                edges++;
+            }
+        }
+        double[] sx = new double[edges];
+        double[] sy = new double[edges];
+        double[] ex = new double[edges];
+        double[] ey = new double[edges];
+        int k = 0;
+        for (Body b : indexedStatics) {
+            if (b.shape() instanceof EdgeShape e) {
+                double c = b.cos;
+                double s = b.sin;
+                sx[k] = c * e.start().x() - s * e.start().y() + b.originX();
+                sy[k] = s * e.start().x() + c * e.start().y() + b.originY();
+                ex[k] = c * e.end().x() - s * e.end().y() + b.originX();
+                ey[k] = s * e.end().x() + c * e.end().y() + b.originY();
+                k++;
+            }
+        }
+        int[] flags = SmoothEnds.of(sx, sy, ex, ey);
+        k = 0;
+        for (Body b : indexedStatics) {
+            if (b.shape() instanceof EdgeShape) {
+                smoothById[b.id()] = flags[k++];
+            }
+        }
     }
 
     /** The body's current pose, in its reused {@link Pose}. */
@@ -179,7 +256,8 @@ public final class Contacts {
                 continue;
             }
             double margin = travelById[a.id()] + travelById[b.id()] + BASE_MARGIN;
-            narrowPhase.collide(a.shape(), poseById[a.id()], b.shape(), poseById[b.id()], margin, manifold);
+            narrowPhase.collide(a.shape(), poseById[a.id()], smoothById[a.id()], b.shape(), poseById[b.id()],
+                    smoothById[b.id()], margin, manifold);
             if (manifold.pointCount() > 0) {
                 nextConstraint().set(a, b, manifold);
             }
@@ -247,11 +325,6 @@ public final class Contacts {
         }
         touchedIds[touched] = id;
         return touched + 1;
-    }
-
-    /** Contacts found in the current iteration (touching or speculative). */
-    public int contactCount() {
-        return constraintCount;
     }
 
     /** The warm-start cache, for the world's full state. */

@@ -43,6 +43,7 @@ public final class McapRecovery {
     private final Map<Integer, Channel> channels = new LinkedHashMap<>();
     private final Map<Integer, Long> orphans = new TreeMap<>();
     private long bytesLost;
+    private long skippedPrivate;
     private boolean headerFound;
     private boolean headerWritten;
     private Statistics originalStatistics;
@@ -77,6 +78,9 @@ public final class McapRecovery {
         long damagedFrom = -1;
         while (position < size) {
             Attempt attempt = attempt(position, damagedFrom >= 0);
+            if (attempt.length() < 0 && damagedFrom < 0 && !dataEnded) {
+                salvageCutChunk(position);
+            }
             if (attempt.length() < 0) {
                 if (damagedFrom < 0) {
                     damagedFrom = position;
@@ -85,7 +89,8 @@ public final class McapRecovery {
                 continue;
             }
             if (damagedFrom >= 0) {
-                loss(damagedFrom, position - damagedFrom, "damaged bytes skipped until the next intact record");
+                damage(damagedFrom, position - damagedFrom, "damaged bytes skipped until the next intact record",
+                        dataEnded);
                 damagedFrom = -1;
             }
             if (attempt.record() instanceof Footer) {
@@ -102,7 +107,10 @@ public final class McapRecovery {
             position += attempt.length();
         }
         if (damagedFrom >= 0) {
-            loss(damagedFrom, size - damagedFrom, "damaged or truncated bytes at the end of the file");
+            damage(damagedFrom, size - damagedFrom, "damaged or truncated bytes at the end of the file", dataEnded);
+        }
+        if (skippedPrivate > 0) {
+            notes.add(skippedPrivate + " records with private opcodes (0x80-0xFF) skipped, as readers do");
         }
         if (!dataEnded) {
             notes.add("no intact DataEnd: the file was cut short or never finished; summary and indexes rebuilt");
@@ -130,8 +138,16 @@ public final class McapRecovery {
         byte[] prefix = source.read(position, RecordCodec.RECORD_PREFIX, "record", "record prefix");
         int opcode = prefix[0] & 0xFF;
         long length = McapStreamReader.littleEndian(prefix, 1);
-        if (!Opcode.isKnown(opcode) || length < 0 || length > size - position - RecordCodec.RECORD_PREFIX) {
+        if (length < 0 || length > size - position - RecordCodec.RECORD_PREFIX) {
             return Attempt.FAILED;
+        }
+        if (!Opcode.isKnown(opcode)) {
+            // Opcodes 0x80-0xFF are for private records, which readers skip; others are damage.
+            if (resynchronising || opcode < 0x80) {
+                return Attempt.FAILED;
+            }
+            skippedPrivate++;
+            return new Attempt(RecordCodec.RECORD_PREFIX + length, null, null);
         }
         if (resynchronising && !RESYNC_OPCODES.contains(opcode)) {
             return Attempt.FAILED;
@@ -156,6 +172,51 @@ public final class McapRecovery {
             loss(position, RecordCodec.RECORD_PREFIX + length, Opcode.name(opcode) + " dropped: " + e.getMessage());
             return new Attempt(RecordCodec.RECORD_PREFIX + length, null, null);
         }
+    }
+
+    /**
+     * A compressed Chunk that runs past the end of the file (a recording cut off while writing
+     * it): as much of its records as decodes is expanded and every whole record at its start is
+     * kept. The walk then resynchronises after the chunk's start as for any damage, so a chunk
+     * whose length field was corrupted rather than cut still lets the records after it be found.
+     * (An uncompressed chunk needs none of this: resynchronising finds the records inside it.)
+     */
+    private void salvageCutChunk(long position) throws IOException {
+        long size = source.size();
+        if (size - position < RecordCodec.RECORD_PREFIX) {
+            return;
+        }
+        byte[] prefix = source.read(position, RecordCodec.RECORD_PREFIX, "Chunk", "record prefix");
+        long length = McapStreamReader.littleEndian(prefix, 1);
+        long available = size - position - RecordCodec.RECORD_PREFIX;
+        if ((prefix[0] & 0xFF) != Opcode.CHUNK || (length >= 0 && length <= available)) {
+            return;
+        }
+        byte[] body = source.read(position + RecordCodec.RECORD_PREFIX, available, "Chunk", "cut chunk");
+        ByteSource in = new ByteSource(body, 0, body.length, position, "Chunk");
+        List<ChunkContents.Entry> entries;
+        try {
+            in.u64("message_start_time");
+            in.u64("message_end_time");
+            long uncompressedSize = in.u64("uncompressed_size");
+            in.u32("uncompressed_crc");
+            Compression compression = Compression.fromWireName(in.string("compression"));
+            in.u64("records length");
+            if (compression == null || compression == Compression.NONE || uncompressedSize < 0
+                    || uncompressedSize > ChunkCodec.MAX_CHUNK) {
+                return;
+            }
+            byte[] records = in.bytes(in.remaining(), "records");
+            entries = ChunkContents.parsePrefix(ChunkCodec.expandPrefix(compression, records, (int) uncompressedSize));
+        } catch (McapFormatException e) {
+            return;
+        }
+        finishHeader();
+        for (ChunkContents.Entry entry : entries) {
+            keepData(entry.record());
+        }
+        losses.add("offset " + position + ": Chunk runs past the end of the file; " + entries.size()
+                + " whole records recovered from the start of its records");
     }
 
     private void keep(long position, Attempt attempt) throws IOException {
@@ -239,6 +300,15 @@ public final class McapRecovery {
 
     private void count(String type) {
         recovered.merge(type, 1L, Long::sum);
+    }
+
+    /** Damage after the DataEnd costs no data (the summary is rebuilt), so it is a note, not a loss. */
+    private void damage(long offset, long length, String what, boolean inSummary) {
+        if (inSummary) {
+            notes.add("offset " + offset + ", " + length + " bytes of the summary section: " + what + " (rebuilt)");
+        } else {
+            loss(offset, length, what);
+        }
     }
 
     private void loss(long offset, long length, String what) {

@@ -5,8 +5,14 @@ import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Spec;
 
 /** {@code spacetow bench}: the engine's measurement commands; on its own it lists them. */
-@Command(name = "bench", mixinStandardHelpOptions = true, description = "Measure the engine: stability at the extremes.",
+@Command(
+        name = "bench",
+        mixinStandardHelpOptions = true,
+        description = "Measure the engine: the speed-versus-accuracy study, the standard comparison scenes"
+                + " and stability at the extremes.",
         subcommands = {
+            BenchAccuracyCommand.class,
+            BenchSceneCommand.class,
             ExtremesCommand.class,
         })
 public final class BenchCommand implements Runnable {
