@@ -161,13 +161,18 @@ public final class NarrowPhase {
      * point, and a polygon travelling hundreds of its sizes per iteration can reach the segment
      * from beyond its end in one iteration (it would pass straight through otherwise). The nearer end
      * point as a radius-0 circle against A then gives the contact, as circles get it; the normal
-     * points from A to B. Does nothing when the faces already gave a point.
+     * points from A to B. Does nothing when the faces already gave a point, and skips smooth ends
+     * (where a neighbouring edge's face takes over, as elsewhere).
      */
     private void segmentEndsIfNothing(WorldPolygon poly, WorldPolygon seg, double margin, Manifold out) {
         if (out.pointCount > 0) {
             return;
         }
         for (int end = 0; end < 2; end++) {
+            int smooth = end == 0 ? WorldPolygon.SMOOTH_START : WorldPolygon.SMOOTH_END;
+            if ((seg.smoothEnds & smooth) != 0) {
+                continue; // a neighbouring edge continues the surface there: its face holds the polygon
+            }
             CircleContacts.polygonCircle(poly, seg.x[end], seg.y[end], 0.0, margin, scratch);
             keepDeeper(scratch, false, END_POINT + end, out);
         }
