@@ -36,6 +36,9 @@ final class ContactSolver {
     /** Static-friction slip (m) beyond which an anchor is dropped as stale. */
     static final double ANCHOR_RESET = 0.01;
 
+    /** {@link #POSITION_RATE}, or the test hook's value ({@link PositionRateHook}), fixed for this world. */
+    private final double positionRate = PositionRateHook.value();
+
     private double[] dx = new double[16];
     private double[] dy = new double[16];
     private double[] da = new double[16];
@@ -265,14 +268,14 @@ final class ContactSolver {
             double dbx = dx[ib] - da[ib] * c.rBy[i];
             double dby = dy[ib] + da[ib] * c.rBx[i];
             double s = c.separation[i] + (dbx - dax) * c.nx + (dby - day) * c.ny;
-            double corr = Math.max(-MAX_CORRECTION, Math.min(0.0, POSITION_RATE * (s + LINEAR_SLOP)));
+            double corr = Math.max(-MAX_CORRECTION, Math.min(0.0, positionRate * (s + LINEAR_SLOP)));
             if (corr < 0.0) {
                 double lambda = -corr * c.normalMass[i];
                 displace(c, i, lambda * c.nx, lambda * c.ny);
             }
             if (c.anchored[i] && !c.sliding[i]) {
                 double st = c.slip[i] + (dbx - dax) * tx + (dby - day) * ty;
-                double corrT = Math.max(-MAX_CORRECTION, Math.min(MAX_CORRECTION, POSITION_RATE * st));
+                double corrT = Math.max(-MAX_CORRECTION, Math.min(MAX_CORRECTION, positionRate * st));
                 double lambda = -corrT * c.tangentMass[i];
                 displace(c, i, lambda * tx, lambda * ty);
             }
