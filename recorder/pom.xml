@@ -31,6 +31,11 @@
       <groupId>at.yawk.lz4</groupId>
       <artifactId>lz4-java</artifactId>
     </dependency>
+    <dependency>
+      <!-- Error-growth plots of trace diffs (the plot option of spacetow diff). -->
+      <groupId>org.jfree</groupId>
+      <artifactId>jfreechart</artifactId>
+    </dependency>
   </dependencies>
   <build>
     <resources>

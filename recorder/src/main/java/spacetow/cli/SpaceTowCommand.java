@@ -15,6 +15,8 @@ import picocli.CommandLine.Option;
                 VerifyCommand.class,
                 InfoCommand.class,
                 SimCommand.class,
+                DiffCommand.class,
+                GoldenCommand.class,
                 spacetow.cli.mcap.McapCommand.class,
         })
 public final class SpaceTowCommand implements Runnable {

@@ -1,0 +1,79 @@
+package spacetow.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
+import spacetow.golden.GoldenEntry;
+import spacetow.golden.GoldenException;
+import spacetow.golden.GoldenRepo;
+import spacetow.golden.GoldenUpdater;
+import spacetow.trace.diff.DiffText;
+
+/** {@code spacetow golden update}: re-records goldens on purpose, atomically, and says what changed. */
+@Command(name = "update", mixinStandardHelpOptions = true,
+        description = {"Re-record the selected goldens from their manifest entries, each written to a temporary file",
+                "and renamed over the old one only when complete; unchanged goldens are left as they are.",
+                "Prints what changed (the first divergence of each). Refused when CI is set. Exit 0 done, 2 refused."})
+final class GoldenUpdateCommand implements Callable<Integer> {
+    @Spec
+    CommandSpec spec;
+
+    @Option(names = "--only", paramLabel = "NAME", split = ",", description = "Only these goldens (e.g. level1-complete).")
+    List<String> only;
+
+    @Option(names = "--level", paramLabel = "N", description = "Only the goldens of level N.")
+    Integer level;
+
+    @Option(names = "--root", paramLabel = "DIR", description = "Repository root (default as for golden verify).")
+    Path root;
+
+    /** The process environment; tests replace it. */
+    Map<String, String> environment = System.getenv();
+
+    @Override
+    public Integer call() throws IOException {
+        try {
+            GoldenUpdater.refuseUnderCi(environment);
+        } catch (GoldenException e) {
+            throw new UserInputException(e.getMessage(), e);
+        }
+        GoldenRepo repo = GoldenCommand.repo(root);
+        List<GoldenEntry> entries = GoldenSelection.select(repo.manifest(), only, level, null);
+        GoldenUpdater updater = new GoldenUpdater(repo);
+        PrintWriter out = spec.commandLine().getOut();
+        int changed = 0;
+        for (GoldenEntry entry : entries) {
+            GoldenUpdater.Outcome outcome;
+            try {
+                outcome = updater.update(entry);
+            } catch (GoldenException e) {
+                throw new UserInputException(e.getMessage(), e);
+            }
+            switch (outcome.change()) {
+                case UNCHANGED -> out.println(entry.label() + ": unchanged");
+                case NEW -> out.println(entry.label() + ": new golden " + repo.relative(repo.golden(entry)));
+                case CHANGED -> {
+                    out.println(entry.label() + ": CHANGED, golden replaced");
+                    DiffText.render(outcome.report()).lines().forEach(line -> out.println("  " + line));
+                }
+            }
+            changed += outcome.change() == GoldenUpdater.Change.UNCHANGED ? 0 : 1;
+            out.flush();
+        }
+        for (String orphan : repo.orphans()) {
+            out.println("note: golden/" + orphan + " is not in the manifest (golden verify fails until it is deleted"
+                    + " or listed)");
+        }
+        out.println("golden update: " + changed + " of " + entries.size() + " changed or new; review with git diff"
+                + " --stat golden/ and commit them with the change that caused them");
+        out.flush();
+        return ExitCode.OK;
+    }
+}

@@ -1,0 +1,134 @@
+package spacetow.golden;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Iterator;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.TreeSet;
+import spacetow.mcap.Compression;
+import spacetow.trace.RecordingOptions;
+
+/**
+ * {@code golden/manifest.json} (docs/golden.md): how goldens are recorded and one entry per golden
+ * trace, in a fixed order (the order of the suite and of shards).
+ */
+public record GoldenManifest(int version, RecordingOptions recording, List<GoldenEntry> entries) {
+    /** The only manifest version there is. */
+    public static final int VERSION = 1;
+
+    public GoldenManifest {
+        entries = List.copyOf(entries);
+    }
+
+    /** The entry named {@code name} ("level1-complete"), or null. */
+    public GoldenEntry entry(String name) {
+        for (GoldenEntry e : entries) {
+            if (e.name().equals(name)) {
+                return e;
+            }
+        }
+        return null;
+    }
+
+    /** Reads and checks a manifest; every problem is a {@link GoldenException} naming the file and field. */
+    public static GoldenManifest read(Path file) {
+        JsonNode root;
+        try {
+            root = new ObjectMapper().readTree(Files.readString(file));
+        } catch (NoSuchFileException e) {
+            throw new GoldenException(file + ": no such file (the golden manifest)");
+        } catch (IOException e) {
+            throw new GoldenException(file + ": not readable JSON: " + e.getMessage().lines().findFirst().orElse(""));
+        }
+        if (root == null || !root.isObject()) {
+            throw new GoldenException(file + ": must be a JSON object");
+        }
+        int version = (int) integer(file, root, "version", "");
+        if (version != VERSION) {
+            throw new GoldenException(file + ": version must be " + VERSION + " but was " + version);
+        }
+        RecordingOptions recording = recording(file, child(file, root, "recording", ""));
+        List<GoldenEntry> entries = new ArrayList<>();
+        TreeSet<String> names = new TreeSet<>();
+        JsonNode list = child(file, root, "entries", "");
+        if (!list.isArray() || list.isEmpty()) {
+            throw new GoldenException(file + ": entries must be a non-empty array");
+        }
+        for (JsonNode node : list) {
+            String where = "entries[" + entries.size() + "]";
+            GoldenEntry entry = entry(file, node, where);
+            if (!names.add(entry.name())) {
+                throw new GoldenException(file + ": " + where + ".trace " + entry.trace() + " is listed twice");
+            }
+            entries.add(entry);
+        }
+        return new GoldenManifest(version, recording, entries);
+    }
+
+    private static RecordingOptions recording(Path file, JsonNode node) {
+        RecordingOptions options = RecordingOptions.defaults();
+        try {
+            options = options.withStateEvery((int) integer(file, node, "stateEvery", "recording"))
+                    .withKeyframeEvery((int) integer(file, node, "keyframeEvery", "recording"));
+            String compression = text(file, node, "compression", "recording");
+            return options.withCompression(Compression.valueOf(compression.toUpperCase(java.util.Locale.ROOT)));
+        } catch (IllegalArgumentException e) {
+            throw new GoldenException(file + ": recording: " + e.getMessage());
+        }
+    }
+
+    private static GoldenEntry entry(Path file, JsonNode node, String where) {
+        Map<String, String> config = new LinkedHashMap<>();
+        JsonNode c = node.get("config");
+        if (c != null) {
+            if (!c.isObject()) {
+                throw new GoldenException(file + ": " + where + ".config must be an object of key: value text");
+            }
+            for (Iterator<Map.Entry<String, JsonNode>> it = c.fields(); it.hasNext(); ) {
+                Map.Entry<String, JsonNode> e = it.next();
+                config.put(e.getKey(), e.getValue().asText());
+            }
+        }
+        JsonNode seed = node.get("seed");
+        try {
+            return new GoldenEntry(text(file, node, "trace", where), (int) integer(file, node, "level", where),
+                    text(file, node, "script", where), config, seed == null ? 0 : integer(file, node, "seed", where),
+                    text(file, node, "covers", where));
+        } catch (IllegalArgumentException e) {
+            throw new GoldenException(file + ": " + where + ": " + e.getMessage());
+        }
+    }
+
+    private static JsonNode child(Path file, JsonNode node, String name, String where) {
+        JsonNode child = node.get(name);
+        if (child == null) {
+            throw new GoldenException(file + ": " + (where.isEmpty() ? "" : where + ".") + name + " is missing");
+        }
+        return child;
+    }
+
+    private static long integer(Path file, JsonNode node, String name, String where) {
+        JsonNode child = child(file, node, name, where);
+        if (!child.isIntegralNumber()) {
+            throw new GoldenException(file + ": " + (where.isEmpty() ? "" : where + ".") + name
+                    + " must be an integer but was " + child);
+        }
+        return child.asLong();
+    }
+
+    private static String text(Path file, JsonNode node, String name, String where) {
+        JsonNode child = child(file, node, name, where);
+        if (!child.isTextual()) {
+            throw new GoldenException(file + ": " + (where.isEmpty() ? "" : where + ".") + name
+                    + " must be a string but was " + child);
+        }
+        return child.asText();
+    }
+}

@@ -1,0 +1,104 @@
+package spacetow.golden;
+
+import java.io.IOException;
+import java.nio.file.DirectoryStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.TreeSet;
+
+/**
+ * Where the golden suite's files are: the repository root, {@code golden/} with its manifest, and
+ * {@code target/golden-actual/}, where a verification that fails leaves the fresh trace for review
+ * (ignored by git, like every {@code target/}).
+ */
+public final class GoldenRepo {
+    /** Set by the {@code ./spacetow} launcher to the checkout it lives in. */
+    public static final String ROOT_PROPERTY = "spacetow.repo.root";
+    static final String MANIFEST = "manifest.json";
+    /** Files in golden/ that are not traces. */
+    private static final List<String> NOT_TRACES = List.of(MANIFEST, "README.md");
+
+    private final Path root;
+    private final GoldenManifest manifest;
+
+    private GoldenRepo(Path root, GoldenManifest manifest) {
+        this.root = root;
+        this.manifest = manifest;
+    }
+
+    /** The repository at {@code root}, with its manifest read and checked. */
+    public static GoldenRepo at(Path root) {
+        Path dir = root.resolve("golden");
+        if (!Files.isDirectory(dir)) {
+            throw new GoldenException(root + " has no golden/ directory: not a SpaceTow checkout");
+        }
+        return new GoldenRepo(root, GoldenManifest.read(dir.resolve(MANIFEST)));
+    }
+
+    /**
+     * The repository the launcher named ({@value #ROOT_PROPERTY}), else the nearest directory at
+     * or above {@code start} that holds {@code golden/manifest.json}.
+     */
+    public static GoldenRepo locate(Path start) {
+        String property = System.getProperty(ROOT_PROPERTY);
+        if (property != null && !property.isEmpty()) {
+            return at(Path.of(property));
+        }
+        for (Path p = start.toAbsolutePath().normalize(); p != null; p = p.getParent()) {
+            if (Files.isRegularFile(p.resolve("golden").resolve(MANIFEST))) {
+                return at(p);
+            }
+        }
+        throw new GoldenException("no golden/manifest.json in " + start.toAbsolutePath().normalize()
+                + " or any directory above it: run from a SpaceTow checkout or pass --root");
+    }
+
+    public Path root() {
+        return root;
+    }
+
+    public GoldenManifest manifest() {
+        return manifest;
+    }
+
+    public Path goldenDir() {
+        return root.resolve("golden");
+    }
+
+    public Path golden(GoldenEntry entry) {
+        return goldenDir().resolve(entry.trace());
+    }
+
+    /** Where a failing verification leaves the fresh trace of {@code entry}. */
+    public Path actual(GoldenEntry entry) {
+        return root.resolve("target").resolve("golden-actual").resolve(entry.trace());
+    }
+
+    public Path script(GoldenEntry entry) {
+        return root.resolve(entry.script());
+    }
+
+    /** {@code path} relative to the root, for commands a person can paste. */
+    public String relative(Path path) {
+        return root.toAbsolutePath().normalize().relativize(path.toAbsolutePath().normalize()).toString();
+    }
+
+    /** Files in golden/ that no manifest entry names (sorted), including leftovers of an interrupted update. */
+    public List<String> orphans() {
+        TreeSet<String> found = new TreeSet<>();
+        try (DirectoryStream<Path> files = Files.newDirectoryStream(goldenDir())) {
+            for (Path file : files) {
+                found.add(file.getFileName().toString());
+            }
+        } catch (IOException e) {
+            throw new GoldenException("cannot list " + goldenDir() + ": " + e.getMessage(), e);
+        }
+        found.removeAll(NOT_TRACES);
+        for (GoldenEntry entry : manifest.entries()) {
+            found.remove(entry.trace());
+        }
+        return new ArrayList<>(found);
+    }
+}

@@ -1,0 +1,103 @@
+package spacetow.golden;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.util.Map;
+import spacetow.mcap.McapFormatException;
+import spacetow.trace.Trace;
+import spacetow.trace.TraceFormatException;
+import spacetow.trace.TraceReader;
+import spacetow.trace.diff.DiffReport;
+import spacetow.trace.diff.Tolerance;
+import spacetow.trace.diff.TraceDiff;
+
+/**
+ * Re-records goldens, on purpose only. Each entry is recorded to {@code golden/NAME.mcap.new}
+ * (itself written as a {@code .partial} file and renamed), diffed against the current golden, and
+ * only then renamed over it in one atomic move: however the update is interrupted, every golden
+ * is either the old file or the complete new one, never half written. A golden whose behaviour
+ * did not change is left untouched (its bytes would only differ in the environment record).
+ * Refused when the {@code CI} environment variable is set, so a CI run can never bless a change.
+ */
+public final class GoldenUpdater {
+    /** Suffix of the complete new recording waiting to replace a golden. */
+    static final String NEW_SUFFIX = ".new";
+
+    private final GoldenRepo repo;
+    /** Runs just before a golden is replaced (tests interrupt the update there). */
+    private final Runnable beforeReplace;
+
+    public GoldenUpdater(GoldenRepo repo) {
+        this(repo, () -> {
+        });
+    }
+
+    GoldenUpdater(GoldenRepo repo, Runnable beforeReplace) {
+        this.repo = repo;
+        this.beforeReplace = beforeReplace;
+    }
+
+    /** What an update did to one golden. */
+    public enum Change {
+        /** There was no golden (or an unreadable one); now there is. */
+        NEW,
+        /** The fresh run behaves the same; the golden was kept as it was. */
+        UNCHANGED,
+        /** The fresh run differs; the golden was replaced. */
+        CHANGED
+    }
+
+    /**
+     * The outcome for one entry.
+     *
+     * @param report the diff of the old golden against the new one (null for NEW)
+     */
+    public record Outcome(GoldenEntry entry, Change change, DiffReport report) {
+    }
+
+    /** Throws when {@code environment} has a non-empty {@code CI}: goldens are never updated by CI. */
+    public static void refuseUnderCi(Map<String, String> environment) {
+        String ci = environment.get("CI");
+        if (ci != null && !ci.isEmpty()) {
+            throw new GoldenException("golden update refused: the CI environment variable is set (CI=" + ci
+                    + "); goldens change only on purpose, on a developer machine, after reviewing the diff");
+        }
+    }
+
+    public Outcome update(GoldenEntry entry) throws IOException {
+        Path golden = repo.golden(entry);
+        Path fresh = golden.resolveSibling(entry.trace() + NEW_SUFFIX);
+        Files.deleteIfExists(fresh);
+        Files.deleteIfExists(fresh.resolveSibling(fresh.getFileName() + ".partial"));
+        GoldenRecording.of(repo, entry).record(repo, fresh);
+        try {
+            Trace next = TraceReader.read(fresh);
+            Trace old = readable(golden);
+            DiffReport report = old == null ? null
+                    : TraceDiff.compare(old, next, Tolerance.exact(), repo.relative(golden), repo.relative(fresh));
+            if (report != null && report.same()) {
+                Files.delete(fresh);
+                return new Outcome(entry, Change.UNCHANGED, report);
+            }
+            beforeReplace.run();
+            Files.move(fresh, golden, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+            return new Outcome(entry, old == null ? Change.NEW : Change.CHANGED, report);
+        } finally {
+            Files.deleteIfExists(fresh);
+        }
+    }
+
+    /** The golden, or null when there is none or it cannot be read (it is then simply replaced). */
+    private static Trace readable(Path golden) throws IOException {
+        if (!Files.exists(golden)) {
+            return null;
+        }
+        try {
+            return TraceReader.read(golden);
+        } catch (McapFormatException | TraceFormatException e) {
+            return null;
+        }
+    }
+}

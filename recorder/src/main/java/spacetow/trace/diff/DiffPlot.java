@@ -1,0 +1,68 @@
+package spacetow.trace.diff;
+
+import java.awt.Color;
+import java.io.IOException;
+import java.io.OutputStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import org.jfree.chart.ChartFactory;
+import org.jfree.chart.ChartUtils;
+import org.jfree.chart.JFreeChart;
+import org.jfree.chart.axis.LogAxis;
+import org.jfree.chart.plot.PlotOrientation;
+import org.jfree.chart.plot.XYPlot;
+import org.jfree.data.xy.XYSeries;
+import org.jfree.data.xy.XYSeriesCollection;
+
+/**
+ * The error growth as a PNG: the largest absolute error of each field group against the update,
+ * on a logarithmic axis (errors of one ulp and of metres belong on one chart). Updates with no
+ * error are left out, as a log axis cannot show zero. Written to a temporary file and renamed, so
+ * the target is never half written.
+ */
+public final class DiffPlot {
+    static final int WIDTH = 1000;
+    static final int HEIGHT = 560;
+
+    private DiffPlot() {
+    }
+
+    public static void write(DiffReport r, Path file) throws IOException {
+        System.setProperty("java.awt.headless", "true");
+        XYSeriesCollection data = new XYSeriesCollection();
+        for (FieldGroup group : FieldGroup.values()) {
+            XYSeries series = new XYSeries(group.key(), false, false);
+            double[] errors = r.errors()[group.ordinal()];
+            for (int k = 1; k < errors.length; k++) {
+                double e = errors[k];
+                if (e > 0.0 && Double.isFinite(e)) {
+                    series.add(k, e);
+                }
+            }
+            data.addSeries(series);
+        }
+        String mode = r.tolerance().isExact() ? "exact" : "tolerance";
+        JFreeChart chart = ChartFactory.createXYLineChart("Error growth: " + r.actualName() + " against "
+                + r.expectedName() + " (" + mode + ")", "update", "largest absolute error", data,
+                PlotOrientation.VERTICAL, true, false, false);
+        XYPlot plot = chart.getXYPlot();
+        plot.setBackgroundPaint(Color.WHITE);
+        plot.setDomainGridlinePaint(Color.LIGHT_GRAY);
+        plot.setRangeGridlinePaint(Color.LIGHT_GRAY);
+        LogAxis axis = new LogAxis("largest absolute error (log scale)");
+        axis.setSmallestValue(1e-300);
+        plot.setRangeAxis(axis);
+        if (r.lastCompared() > 0) {
+            plot.getDomainAxis().setRange(0.0, Math.max(1.0, r.lastCompared()));
+        }
+        Path partial = file.resolveSibling(file.getFileName() + ".partial");
+        try (OutputStream out = Files.newOutputStream(partial)) {
+            ChartUtils.writeChartAsPNG(out, chart, WIDTH, HEIGHT);
+        } catch (IOException | RuntimeException e) {
+            Files.deleteIfExists(partial);
+            throw e;
+        }
+        Files.move(partial, file, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+    }
+}

@@ -1,0 +1,113 @@
+package spacetow.trace.diff;
+
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * What {@link TraceDiff} found: the first divergence, a bounded list of the differences that are
+ * not single values (bodies, events, inputs, keyframes, hashes, length), every metadata
+ * difference, counts per kind, the worst value per field group, and the error of every compared
+ * update for the growth curve. Rendered by {@link DiffText}, {@link DiffJson} and {@link DiffPlot}.
+ *
+ * @param expectedName the expected trace's name in reports (its path)
+ * @param actualName the actual trace's name
+ * @param tolerance the comparison used
+ * @param deltaT simulated seconds per update (of the expected trace)
+ * @param expectedUpdates updates the expected trace lasts
+ * @param actualUpdates updates the actual trace lasts
+ * @param comparedStates updates whose {@code /state} was compared (present in both)
+ * @param first the first divergence, or null when the traces are the same (metadata only
+ *     differences: the first of them)
+ * @param metadata every run metadata difference
+ * @param listed the first {@link #LISTED} differences other than values and metadata, in update order
+ * @param counts differences per {@link Difference.Kind}, by ordinal
+ * @param groups the worst value per {@link FieldGroup}, by ordinal
+ * @param divergentUpdates updates with at least one difference
+ * @param firstDivergentUpdate the first of them, 0 if none
+ * @param lastDivergentUpdate the last of them, 0 if none
+ * @param notes differences that do not count (the engine version), for a person
+ * @param errors {@code errors[group][k]}: the largest absolute error of that group at update k
+ *     over the bodies present in both traces (0 where not compared)
+ */
+public record DiffReport(String expectedName, String actualName, Tolerance tolerance, double deltaT,
+        long expectedUpdates, long actualUpdates, long comparedStates, Difference first, List<Difference> metadata,
+        List<Difference> listed, long[] counts, List<GroupSummary> groups, long divergentUpdates,
+        long firstDivergentUpdate, long lastDivergentUpdate, List<String> notes, double[][] errors) {
+    /** At most this many non-value differences are kept for listing; the counts cover all. */
+    public static final int LISTED = 100;
+
+    /**
+     * The worst value of one field group.
+     *
+     * @param group the group
+     * @param maxError the largest absolute error over every compared value of the group
+     * @param worst the value difference with that error (the first, on ties), or null when the
+     *     group has no divergent value
+     * @param divergentValues values of the group beyond the tolerance (exact mode: with other bits)
+     */
+    public record GroupSummary(FieldGroup group, double maxError, Difference worst, long divergentValues) {
+    }
+
+    /**
+     * The largest error of each group over updates {@code from..to}: one point of the growth curve.
+     *
+     * @param maxErrors by {@link FieldGroup} ordinal
+     */
+    public record Bucket(long from, long to, double[] maxErrors) {
+        /** The largest error over every group. */
+        public double maxError() {
+            double m = 0.0;
+            for (double e : maxErrors) {
+                m = Math.max(m, e);
+            }
+            return m;
+        }
+    }
+
+    /** Whether nothing that counts differs. */
+    public boolean same() {
+        return first == null;
+    }
+
+    public long count(Difference.Kind kind) {
+        return counts[kind.ordinal()];
+    }
+
+    /** Differences of every kind. */
+    public long total() {
+        long n = 0;
+        for (long c : counts) {
+            n += c;
+        }
+        return n;
+    }
+
+    /** The last update with compared values. */
+    public long lastCompared() {
+        return errors[0].length - 1;
+    }
+
+    /**
+     * The growth curve: updates 1..{@link #lastCompared()} cut into at most {@code buckets}
+     * equal runs (the last may be shorter), each with its largest error per group.
+     */
+    public List<Bucket> growth(int buckets) {
+        long n = lastCompared();
+        List<Bucket> result = new ArrayList<>();
+        if (n == 0 || buckets < 1) {
+            return result;
+        }
+        long width = (n + buckets - 1) / buckets;
+        for (long from = 1; from <= n; from += width) {
+            long to = Math.min(n, from + width - 1);
+            double[] max = new double[FieldGroup.values().length];
+            for (FieldGroup g : FieldGroup.values()) {
+                for (long k = from; k <= to; k++) {
+                    max[g.ordinal()] = Math.max(max[g.ordinal()], errors[g.ordinal()][(int) k]);
+                }
+            }
+            result.add(new Bucket(from, to, max));
+        }
+        return result;
+    }
+}

@@ -1,0 +1,231 @@
+package spacetow.trace.diff;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.TreeMap;
+import java.util.TreeSet;
+import spacetow.input.InputFrame;
+import spacetow.trace.BodyField;
+import spacetow.trace.BodyRow;
+import spacetow.trace.StateRecord;
+import spacetow.trace.Trace;
+import spacetow.trace.diff.Difference.Kind;
+
+/**
+ * Compares two traces update by update: the run metadata (every key of the run record except the
+ * engine version, which is only noted; never the environment record), the length, the inputs,
+ * the body sets and every field of every body present in both, the state hash (exact mode), the
+ * events and the keyframes (exact mode). Unlike a replay it does not stop at the first difference:
+ * it measures how the error grows over the whole run.
+ *
+ * <p>Deterministic: updates in order, bodies in the expected trace's id order, metadata keys sorted.
+ */
+public final class TraceDiff {
+    /** Run metadata that is reported but does not make traces differ: it changes with every release. */
+    static final String NOTED_ONLY = "engine_version";
+
+    private final Trace expected;
+    private final Trace actual;
+    private final Tolerance tolerance;
+    private final double deltaT;
+    private final EventComparison events;
+    private final List<Difference> metadata = new ArrayList<>();
+    private final List<Difference> listed = new ArrayList<>();
+    private final List<String> notes = new ArrayList<>();
+    private final long[] counts = new long[Kind.values().length];
+    private final double[] maxError = new double[FieldGroup.values().length];
+    private final Difference[] worst = new Difference[FieldGroup.values().length];
+    private final long[] divergentValues = new long[FieldGroup.values().length];
+    /** Bodies whose presence or identity currently differs: reported when that starts, not every update. */
+    private final TreeSet<Integer> bodyMismatch = new TreeSet<>();
+    private final double[][] errors;
+    private Difference first;
+    private long divergentUpdates;
+    private long firstDivergent;
+    private long lastDivergent;
+
+    private TraceDiff(Trace expected, Trace actual, Tolerance tolerance) {
+        this.expected = expected;
+        this.actual = actual;
+        this.tolerance = tolerance;
+        this.deltaT = expected.run().config().deltaT();
+        this.events = new EventComparison(tolerance);
+        this.errors = new double[FieldGroup.values().length][(int) Math.min(expected.updates(), actual.updates()) + 1];
+    }
+
+    /** Compares {@code actual} against {@code expected}; the names are for the report. */
+    public static DiffReport compare(Trace expected, Trace actual, Tolerance tolerance, String expectedName,
+            String actualName) {
+        TraceDiff diff = new TraceDiff(expected, actual, tolerance);
+        long compared = diff.run();
+        List<DiffReport.GroupSummary> groups = new ArrayList<>();
+        for (FieldGroup g : FieldGroup.values()) {
+            groups.add(new DiffReport.GroupSummary(g, diff.maxError[g.ordinal()], diff.worst[g.ordinal()],
+                    diff.divergentValues[g.ordinal()]));
+        }
+        Difference first = diff.first != null ? diff.first : diff.metadata.isEmpty() ? null : diff.metadata.get(0);
+        return new DiffReport(expectedName, actualName, tolerance, diff.deltaT, expected.updates(), actual.updates(),
+                compared, first, List.copyOf(diff.metadata), List.copyOf(diff.listed), diff.counts, List.copyOf(groups),
+                diff.divergentUpdates, diff.firstDivergent, diff.lastDivergent, List.copyOf(diff.notes), diff.errors);
+    }
+
+    /** Every stage in update order; returns the number of states compared. */
+    private long run() {
+        compareMetadata();
+        long common = Math.min(expected.updates(), actual.updates());
+        long compared = 0;
+        for (long k = 1; k <= common; k++) {
+            compareInput(k);
+            StateRecord e = expected.states().get(k);
+            StateRecord a = actual.states().get(k);
+            if (e != null && a != null) {
+                compared++;
+                compareState(k, e, a);
+            }
+            for (Difference d : events.compare(k, k * deltaT, expected.events().getOrDefault(k, List.of()),
+                    actual.events().getOrDefault(k, List.of()))) {
+                add(d);
+            }
+            if (tolerance.isExact()) {
+                compareKeyframe(k);
+            }
+        }
+        if (expected.updates() != actual.updates()) {
+            add(Difference.of(Kind.LENGTH, common + 1, (common + 1) * deltaT, "", "updates",
+                    expected.updates() + " updates", actual.updates() + " updates"));
+        }
+        return compared;
+    }
+
+    private void compareMetadata() {
+        TreeMap<String, String> keys = new TreeMap<>(expected.runMetadata());
+        for (Map.Entry<String, String> entry : actual.runMetadata().entrySet()) {
+            keys.putIfAbsent(entry.getKey(), entry.getValue());
+        }
+        for (String key : keys.keySet()) {
+            String e = expected.runMetadata().getOrDefault(key, "(absent)");
+            String a = actual.runMetadata().getOrDefault(key, "(absent)");
+            if (e.equals(a)) {
+                continue;
+            }
+            if (key.equals(NOTED_ONLY)) {
+                notes.add(key + " differs: expected " + e + ", got " + a + " (not compared)");
+            } else {
+                metadata.add(Difference.of(Kind.METADATA, 0, 0.0, "", key, e, a));
+                counts[Kind.METADATA.ordinal()]++;
+            }
+        }
+    }
+
+    private void compareInput(long k) {
+        if (k > expected.inputs().size() || k > actual.inputs().size()) {
+            return;
+        }
+        InputFrame e = expected.inputs().get((int) (k - 1));
+        InputFrame a = actual.inputs().get((int) (k - 1));
+        if (e.bits() != a.bits()) {
+            add(Difference.of(Kind.INPUT, k, k * deltaT, "", "bits", e.toString(), a.toString()));
+        }
+    }
+
+    private void compareState(long k, StateRecord e, StateRecord a) {
+        boolean valuesDiffer = false;
+        for (BodyRow row : e.bodies()) {
+            BodyRow other = a.body(row.id());
+            if (other == null) {
+                bodyStarts(k, Kind.BODY_DISAPPEARED, row, "present", "absent");
+                continue;
+            }
+            if (!row.role().equals(other.role()) || !row.type().equals(other.type())) {
+                bodyStarts(k, Kind.BODY_CHANGED, row, row.role() + " " + row.type(), other.role() + " " + other.type());
+                continue;
+            }
+            bodyMismatch.remove(row.id());
+            valuesDiffer |= compareValues(k, row, other);
+        }
+        for (BodyRow other : a.bodies()) {
+            if (e.body(other.id()) == null) {
+                bodyStarts(k, Kind.BODY_APPEARED, other, "absent", "present");
+            }
+        }
+        if (tolerance.isExact() && !valuesDiffer && e.hash() != a.hash() && counts(k)) {
+            add(Difference.of(Kind.HASH, k, k * deltaT, "", "hash", "0x" + spacetow.trace.DoubleBits.hex64(e.hash()),
+                    "0x" + spacetow.trace.DoubleBits.hex64(a.hash())));
+        }
+    }
+
+    /** Whether update {@code k} has no body set difference yet (a hash difference would only repeat it). */
+    private boolean counts(long k) {
+        return lastDivergent != k;
+    }
+
+    private void bodyStarts(long k, Kind kind, BodyRow row, String e, String a) {
+        if (bodyMismatch.add(row.id())) {
+            add(Difference.of(kind, k, k * deltaT, row.label(), "body", e, a));
+        } else {
+            markUpdate(k);
+        }
+    }
+
+    /** Every field of one body; returns whether any is beyond the tolerance. */
+    private boolean compareValues(long k, BodyRow e, BodyRow a) {
+        boolean differ = false;
+        for (BodyField field : BodyField.values()) {
+            FieldGroup group = FieldGroup.of(field);
+            double ev = e.value(field);
+            double av = a.value(field);
+            double error = Tolerance.error(ev, av);
+            int g = group.ordinal();
+            errors[g][(int) k] = Math.max(errors[g][(int) k], error);
+            if (tolerance.matches(group, ev, av)) {
+                maxError[g] = Math.max(maxError[g], error);
+                continue;
+            }
+            differ = true;
+            Difference d = new Difference(Kind.VALUE, k, k * deltaT, e.label(), field.key(), Numbers.decimal(ev),
+                    Numbers.decimal(av), Numbers.hex(ev), Numbers.hex(av), error);
+            divergentValues[g]++;
+            if (worst[g] == null || error > worst[g].error()) {
+                worst[g] = d;
+            }
+            maxError[g] = Math.max(maxError[g], error);
+            add(d);
+        }
+        return differ;
+    }
+
+    private void compareKeyframe(long k) {
+        JsonNode e = expected.keyframes().get(k);
+        JsonNode a = actual.keyframes().get(k);
+        if (e == null || a == null) {
+            return;
+        }
+        String path = JsonPaths.firstDifference("keyframe", e, a);
+        if (path != null) {
+            add(Difference.of(Kind.KEYFRAME, k, k * deltaT, "", path, JsonPaths.leaf(e, path), JsonPaths.leaf(a, path)));
+        }
+    }
+
+    private void add(Difference d) {
+        counts[d.kind().ordinal()]++;
+        markUpdate(d.update());
+        if (first == null) {
+            first = d;
+        }
+        if (d.kind() != Kind.VALUE && listed.size() < DiffReport.LISTED) {
+            listed.add(d);
+        }
+    }
+
+    private void markUpdate(long k) {
+        if (lastDivergent != k) {
+            divergentUpdates++;
+            lastDivergent = k;
+            if (firstDivergent == 0) {
+                firstDivergent = k;
+            }
+        }
+    }
+}
