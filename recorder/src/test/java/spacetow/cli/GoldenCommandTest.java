@@ -1,0 +1,115 @@
+package spacetow.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Map;
+import java.util.concurrent.TimeUnit;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import picocli.CommandLine;
+import spacetow.golden.GoldenFixtures;
+
+class GoldenCommandTest {
+    @TempDir
+    Path dir;
+
+    private record Run(int code, String out, String err) {
+    }
+
+    /** Runs a command line with {@code environment} as the update command's environment. */
+    private static Run run(Map<String, String> environment, String... args) {
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        CommandLine line = Main.newCommandLine();
+        line.setOut(new PrintWriter(out, true));
+        line.setErr(new PrintWriter(err, true));
+        ((GoldenUpdateCommand) line.getSubcommands().get("golden").getSubcommands().get("update").getCommand())
+                .environment = environment;
+        int code = line.execute(args);
+        return new Run(code, out.toString(), err.toString());
+    }
+
+    private static Run run(String... args) {
+        return run(Map.of(), args);
+    }
+
+    @Test
+    void verifyPrintsATableAndShardsSplitTheSuite() throws IOException {
+        GoldenFixtures.copy(dir, "level1-crash", "level2-crash", "level3-crash");
+        Run all = run("golden", "verify", "--root", dir.toString());
+        assertEquals(ExitCode.OK, all.code(), all.out() + all.err());
+        assertTrue(all.out().startsWith("GOLDEN"), all.out());
+        assertTrue(all.out().contains("golden: 3 of 3 ok"), all.out());
+        assertEquals("", all.err(), "no progress when not on a terminal");
+        Run first = run("golden", "verify", "--root", dir.toString(), "--shard", "1/2");
+        Run second = run("golden", "verify", "--root", dir.toString(), "--shard", "2/2");
+        assertTrue(first.out().contains("level1/level1-crash") && first.out().contains("level3/level3-crash"), first.out());
+        assertFalse(first.out().contains("level2/level2-crash"), first.out());
+        assertTrue(second.out().contains("level2/level2-crash") && second.out().contains("golden: 1 of 1 ok (shard 2/2)"),
+                second.out());
+        Run level = run("golden", "verify", "--root", dir.toString(), "--level", "3");
+        assertTrue(level.out().contains("golden: 1 of 1 ok"), level.out());
+    }
+
+    @Test
+    void verifyFailsOnAMissingGoldenAndOnAFileNotInTheManifest() throws IOException {
+        GoldenFixtures.copy(dir, "level1-crash", "level2-crash");
+        Files.move(dir.resolve("golden/level2-crash.mcap"), dir.resolve("golden/renamed.mcap"));
+        Run r = run("golden", "verify", "--root", dir.toString());
+        assertEquals(ExitCode.DIVERGED, r.code(), r.out());
+        assertTrue(r.out().contains("MISSING: golden golden/level2-crash.mcap is missing"), r.out());
+        assertTrue(r.out().contains("golden/renamed.mcap is not in the manifest"), r.out());
+        assertTrue(r.out().contains("golden: 1 of 2 ok, 1 file(s) not in the manifest"), r.out());
+    }
+
+    @Test
+    void badSelectionsExitTwo() throws IOException {
+        GoldenFixtures.copy(dir, "level1-crash");
+        Run shard = run("golden", "verify", "--root", dir.toString(), "--shard", "3/2");
+        assertEquals(ExitCode.BAD_INPUT, shard.code());
+        assertTrue(shard.err().contains("--shard must be K/N with 1 <= K <= N, e.g. 2/3, but was '3/2'"), shard.err());
+        Run only = run("golden", "verify", "--root", dir.toString(), "--only", "level9-crash");
+        assertEquals(ExitCode.BAD_INPUT, only.code());
+        assertTrue(only.err().contains("--only level9-crash: no manifest entry has that name; entries: level1-crash"),
+                only.err());
+        Run root = run("golden", "verify", "--root", dir.resolve("nowhere").toString());
+        assertEquals(ExitCode.BAD_INPUT, root.code());
+    }
+
+    @Test
+    void updateRefusesUnderCiAndOtherwiseSaysWhatChanged() throws IOException {
+        GoldenFixtures.copy(dir, "level1-crash");
+        byte[] before = Files.readAllBytes(dir.resolve("golden/level1-crash.mcap"));
+        Run refused = run(Map.of("CI", "true"), "golden", "update", "--root", dir.toString());
+        assertEquals(ExitCode.BAD_INPUT, refused.code());
+        assertEquals(1, refused.err().lines().count(), refused.err());
+        assertTrue(refused.err().contains("golden update refused: the CI environment variable is set (CI=true)"),
+                refused.err());
+        Run done = run("golden", "update", "--root", dir.toString(), "--only", "level1-crash");
+        assertEquals(ExitCode.OK, done.code(), done.err());
+        assertTrue(done.out().contains("level1/level1-crash: unchanged"), done.out());
+        assertTrue(java.util.Arrays.equals(before, Files.readAllBytes(dir.resolve("golden/level1-crash.mcap"))));
+    }
+
+    /** The refusal with a real environment variable, in a separate process. */
+    @Test
+    void updateRefusesInAProcessWithCiSet() throws Exception {
+        GoldenFixtures.copy(dir, "level1-crash");
+        ProcessBuilder builder = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+                "-cp", System.getProperty("java.class.path"), "spacetow.cli.Main", "golden", "update", "--root",
+                dir.toString()).redirectErrorStream(true);
+        builder.environment().put("CI", "true");
+        Process p = builder.start();
+        String output = new String(p.getInputStream().readAllBytes());
+        assertTrue(p.waitFor(60, TimeUnit.SECONDS));
+        assertEquals(ExitCode.BAD_INPUT, p.exitValue(), output);
+        assertTrue(output.contains("golden update refused"), output);
+    }
+}

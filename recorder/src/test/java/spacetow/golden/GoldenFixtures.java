@@ -1,0 +1,49 @@
+package spacetow.golden;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+
+/** The real repository's goldens, and small copies of it for tests that change files. */
+public final class GoldenFixtures {
+    private GoldenFixtures() {
+    }
+
+    /** The checkout the tests run in. */
+    public static GoldenRepo repo() {
+        return GoldenRepo.locate(Path.of(""));
+    }
+
+    /**
+     * A repository in {@code dir} holding only the goldens {@code names} (copied, with their
+     * scripts) and a manifest listing just them, so a test can change files freely.
+     */
+    public static GoldenRepo copy(Path dir, String... names) throws IOException {
+        GoldenRepo real = repo();
+        ObjectMapper mapper = new ObjectMapper();
+        ObjectNode manifest = (ObjectNode) mapper.readTree(real.goldenDir().resolve(GoldenRepo.MANIFEST).toFile());
+        ArrayNode kept = mapper.createArrayNode();
+        Files.createDirectories(dir.resolve("golden"));
+        for (JsonNode entry : manifest.get("entries")) {
+            String trace = entry.get("trace").asText();
+            if (List.of(names).contains(trace.substring(0, trace.length() - ".mcap".length()))) {
+                kept.add(entry);
+                Files.copy(real.goldenDir().resolve(trace), dir.resolve("golden").resolve(trace));
+                Path script = dir.resolve(entry.get("script").asText());
+                Files.createDirectories(script.getParent());
+                if (!Files.exists(script)) {
+                    Files.copy(real.root().resolve(entry.get("script").asText()), script);
+                }
+            }
+        }
+        manifest.set("entries", kept);
+        mapper.writerWithDefaultPrettyPrinter().writeValue(dir.resolve("golden").resolve(GoldenRepo.MANIFEST).toFile(),
+                manifest);
+        return GoldenRepo.at(dir);
+    }
+}
