@@ -24,6 +24,8 @@ final class ContactConstraint {
     boolean touching;
     double friction;
     double restitution;
+    /** Penetration left uncorrected: the smaller of the two bodies' {@link ContactSolver#slopFor} values. */
+    double slop;
     double invMassA;
     double invMassB;
     double invInertiaA;
@@ -83,6 +85,7 @@ final class ContactConstraint {
         touching = false;
         friction = mixFriction(bodyA.friction(), bodyB.friction());
         restitution = mixRestitution(bodyA.restitution(), bodyB.restitution());
+        slop = Math.min(bodyA.slop, bodyB.slop);
         nx = m.normalX();
         ny = m.normalY();
         pointCount = m.pointCount();
@@ -101,13 +104,5 @@ final class ContactConstraint {
             anchored[i] = false;
             sliding[i] = false;
         }
-    }
-
-    double deepest() {
-        double d = Double.POSITIVE_INFINITY;
-        for (int i = 0; i < pointCount; i++) {
-            d = Math.min(d, separation[i]);
-        }
-        return d;
     }
 }

@@ -18,6 +18,10 @@ import picocli.CommandLine.Option;
                 DiffCommand.class,
                 GoldenCommand.class,
                 spacetow.cli.mcap.McapCommand.class,
+                spacetow.cli.desktop.PlayCommand.class,
+                spacetow.cli.desktop.ViewCommand.class,
+                spacetow.cli.desktop.RenderCommand.class,
+                spacetow.cli.bench.BenchCommand.class,
         })
 public final class SpaceTowCommand implements Runnable {
 

@@ -91,6 +91,9 @@ class TraceCommandsTest {
         assertEquals("1 of 2 traces ok", lines[3]);
         assertEquals("", r.err(), "no progress when not on a terminal");
         assertEquals(ExitCode.OK, run("verify", good.toString()).code());
+        Run missing = run("verify", good.toString(), dir.resolve("missing.mcap").toString());
+        assertEquals(ExitCode.BAD_INPUT, missing.code(), missing.out());
+        assertTrue(missing.out().contains("UNREADABLE: " + dir.resolve("missing.mcap") + ": no such file"), missing.out());
     }
 
     @Test
@@ -114,6 +117,9 @@ class TraceCommandsTest {
             {"sim", repo("fixtures/scenes/pendulum.json").toString(), "--updates", "5", "--out", out.toString(), "--config", "deltaT=-1"},
             {"sim", repo("fixtures/scenes/pendulum.json").toString(), "--updates", "5", "--out", dir.resolve("no/such/dir.mcap").toString()},
             {"sim", script.toString(), "--updates", "5", "--out", out.toString()},
+            // Ten times the pendulum's stiffness limit for this step: the connector blows up.
+            {"sim", repo("fixtures/scenes/pendulum.json").toString(), "--updates", "100", "--out", out.toString(),
+                "--config", "iterations=1", "--config", "substeps=1", "--config", "deltaT=1"},
         };
         for (String[] args : cases) {
             Run r = run(args);
