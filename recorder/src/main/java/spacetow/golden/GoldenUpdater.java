@@ -76,7 +76,8 @@ public final class GoldenUpdater {
             Trace next = TraceReader.read(fresh);
             Trace old = readable(golden);
             DiffReport report = old == null ? null
-                    : TraceDiff.compare(old, next, Tolerance.exact(), repo.relative(golden), repo.relative(fresh));
+                    : TraceDiff.compare(old, next, Tolerance.exact(), repo.relative(golden),
+                            repo.relative(golden) + " (re-recorded)");
             if (report != null && report.same()) {
                 Files.delete(fresh);
                 return new Outcome(entry, Change.UNCHANGED, report);
