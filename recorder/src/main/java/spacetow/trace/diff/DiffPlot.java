@@ -47,6 +47,10 @@ public final class DiffPlot {
                 + r.expectedName() + " (" + mode + ")", "update", "largest absolute error", data,
                 PlotOrientation.VERTICAL, true, false, false);
         XYPlot plot = chart.getXYPlot();
+        Color[] colors = {new Color(0xd62728), new Color(0x1f77b4), new Color(0x2ca02c), new Color(0x9467bd)};
+        for (int i = 0; i < colors.length; i++) {
+            plot.getRenderer().setSeriesPaint(i, colors[i]);
+        }
         plot.setBackgroundPaint(Color.WHITE);
         plot.setDomainGridlinePaint(Color.LIGHT_GRAY);
         plot.setRangeGridlinePaint(Color.LIGHT_GRAY);

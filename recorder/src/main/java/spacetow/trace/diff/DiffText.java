@@ -31,9 +31,9 @@ public final class DiffText {
         }
         sb.append("traces differ (").append(mode).append("): expected ").append(r.expectedName()).append(", actual ")
                 .append(r.actualName()).append('\n');
+        metadata(sb, r);
         first(sb, r.first());
         summary(sb, r);
-        metadata(sb, r);
         listed(sb, r);
         growth(sb, r);
         notes(sb, r);
@@ -82,7 +82,7 @@ public final class DiffText {
 
     private static void metadata(StringBuilder sb, DiffReport r) {
         for (Difference d : r.metadata()) {
-            sb.append("  metadata ").append(d.field()).append(": expected ").append(cut(d.expected())).append(", actual ")
+            sb.append("metadata ").append(d.field()).append(": expected ").append(cut(d.expected())).append(", actual ")
                     .append(cut(d.actual())).append('\n');
         }
     }

@@ -5,6 +5,8 @@ import java.util.Iterator;
 
 /** Where two JSON trees first differ ("keyframe.world.bodies[2].vxBits") and what each holds there. */
 final class JsonPaths {
+    private static final com.fasterxml.jackson.databind.ObjectMapper MAPPER = new com.fasterxml.jackson.databind.ObjectMapper();
+
     private JsonPaths() {
     }
 
@@ -54,5 +56,23 @@ final class JsonPaths {
             return "absent";
         }
         return node.isContainerNode() ? node.size() + " elements" : node.isTextual() ? node.asText() : node.toString();
+    }
+
+    /** {@code text} parsed when it is a JSON object, else null. */
+    static JsonNode object(String text) {
+        if (!text.startsWith("{")) {
+            return null;
+        }
+        try {
+            JsonNode node = MAPPER.readTree(text);
+            return node != null && node.isObject() ? node : null;
+        } catch (java.io.IOException e) {
+            return null;
+        }
+    }
+
+    /** A leaf for a person: text without quotes, anything else as JSON. */
+    static String text(JsonNode node) {
+        return node.isTextual() ? node.asText() : node.toString();
     }
 }

@@ -113,10 +113,39 @@ public final class TraceDiff {
             if (key.equals(NOTED_ONLY)) {
                 notes.add(key + " differs: expected " + e + ", got " + a + " (not compared)");
             } else {
-                metadata.add(Difference.of(Kind.METADATA, 0, 0.0, "", key, e, a));
-                counts[Kind.METADATA.ordinal()]++;
+                for (Difference d : metadataDifferences(key, e, a)) {
+                    metadata.add(d);
+                    counts[Kind.METADATA.ordinal()]++;
+                }
             }
         }
+    }
+
+    /**
+     * One difference per differing member when both values are JSON objects (world_config:
+     * "world_config.iterations: 100 / 25" says more than two long lines), else one for the key.
+     */
+    private static List<Difference> metadataDifferences(String key, String e, String a) {
+        List<Difference> result = new ArrayList<>();
+        JsonNode en = JsonPaths.object(e);
+        JsonNode an = JsonPaths.object(a);
+        if (en != null && an != null) {
+            TreeSet<String> names = new TreeSet<>();
+            en.fieldNames().forEachRemaining(names::add);
+            an.fieldNames().forEachRemaining(names::add);
+            for (String name : names) {
+                JsonNode ev = en.get(name);
+                JsonNode av = an.get(name);
+                if (ev == null || !ev.equals(av)) {
+                    result.add(Difference.of(Kind.METADATA, 0, 0.0, "", key + "." + name,
+                            ev == null ? "(absent)" : JsonPaths.text(ev), av == null ? "(absent)" : JsonPaths.text(av)));
+                }
+            }
+        }
+        if (result.isEmpty()) {
+            result.add(Difference.of(Kind.METADATA, 0, 0.0, "", key, e, a));
+        }
+        return result;
     }
 
     private void compareInput(long k) {

@@ -190,6 +190,16 @@ class TraceDiffTest {
         assertFalse(r.same());
         assertEquals("seed", r.metadata().get(0).field());
         assertEquals(Kind.METADATA, r.first().kind());
+        run.remove("seed");
+        run.put("seed", base.runMetadata().get("seed"));
+        run.put("world_config", base.runMetadata().get("world_config").replace("\"iterations\":100", "\"iterations\":25"));
+        r = diff(other, Tolerance.exact());
+        assertEquals(1, r.metadata().size(), r.metadata().toString());
+        assertEquals("world_config.iterations", r.metadata().get(0).field());
+        assertEquals("100", r.metadata().get(0).expected());
+        assertEquals("25", r.metadata().get(0).actual());
+        assertTrue(DiffText.render(r).contains("metadata world_config.iterations: expected 100, actual 25"),
+                DiffText.render(r));
     }
 
     @Test
