@@ -32,6 +32,7 @@
       <artifactId>lz4-java</artifactId>
     </dependency>
     <dependency>
+      <!-- Error-growth plots of trace diffs (the plot option of spacetow diff). -->
       <groupId>org.jfree</groupId>
       <artifactId>jfreechart</artifactId>
     </dependency>
@@ -50,6 +51,16 @@
       </resource>
     </resources>
     <plugins>
+      <plugin>
+        <!-- Reports name dynamic tests by their display names: a golden failure reads "level1/level1-complete". -->
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-surefire-plugin</artifactId>
+        <configuration>
+          <statelessTestsetReporter implementation="org.apache.maven.plugin.surefire.extensions.junit5.JUnit5Xml30StatelessReporter">
+            <usePhrasedTestCaseMethodName>true</usePhrasedTestCaseMethodName>
+          </statelessTestsetReporter>
+        </configuration>
+      </plugin>
       <plugin>
         <!-- One runnable jar for the ./spacetow launcher. -->
         <groupId>org.apache.maven.plugins</groupId>
