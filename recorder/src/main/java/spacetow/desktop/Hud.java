@@ -57,7 +57,17 @@ final class Hud {
 
         List<String> message = message(frame);
         g.setFont(font);
-        int y = height / 3;
+        // High in the view: the camera keeps the ship and payload near the middle.
+        int y = height / 5;
+        if (!message.isEmpty()) {
+            int boxW = 0;
+            for (String line : message) {
+                boxW = Math.max(boxW, fm.stringWidth(line));
+            }
+            g.setColor(BOX);
+            g.fillRoundRect((width - boxW) / 2 - margin, y - fm.getAscent() - margin / 2, boxW + 2 * margin,
+                    message.size() * fm.getHeight() + margin, margin, margin);
+        }
         for (String line : message) {
             shadowed(g, line, (width - fm.stringWidth(line)) / 2, y, frame.phase() == Phase.CRASHED ? ALERT : MESSAGE);
             y += fm.getHeight();

@@ -60,6 +60,9 @@ class LevelPicturesTest {
         write(FrameRender.render(level1, 1000, WIDTH, HEIGHT, true, false), "level1-debug.png");
         Trace level3 = TraceReader.read(TestTraces.record(3, "level3-complete.txt", 400, 0, dir.resolve("l3.mcap")));
         write(FrameRender.render(level3, 400, WIDTH, HEIGHT, false, false), "level3-interlude.png");
+        write(FrameRender.render(level1, 780, WIDTH, HEIGHT, false, false), "hud-tow-in-range.png");
+        Trace won = TraceReader.read(TestTraces.record(1, "level1-complete.txt", 1750, 0, dir.resolve("won.mcap")));
+        write(FrameRender.render(won, 1750, WIDTH, HEIGHT, false, false), "hud-level-complete.png");
         write(GameIcon.image(128), "icon.png");
     }
 
