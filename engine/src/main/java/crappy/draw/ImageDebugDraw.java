@@ -5,9 +5,6 @@ import java.awt.BasicStroke;
 import java.awt.Color;
 import java.awt.Graphics2D;
 import java.awt.RenderingHints;
-import java.awt.geom.Ellipse2D;
-import java.awt.geom.Line2D;
-import java.awt.geom.Path2D;
 import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.file.Files;
@@ -22,10 +19,9 @@ import javax.imageio.ImageIO;
  * for tests, thumbnails and trace viewers. Anti-aliasing is off so pixel colours are exact.
  */
 public final class ImageDebugDraw implements DebugDraw {
-    private final ScreenTransform transform;
-    private final Set<Layer> layers;
     private final BufferedImage image;
     private final Graphics2D g;
+    private final Graphics2DDebugDraw strokes;
 
     /** Draws every layer. */
     public ImageDebugDraw(ScreenTransform transform) {
@@ -36,13 +32,12 @@ public final class ImageDebugDraw implements DebugDraw {
         if (transform == null) {
             throw new IllegalArgumentException("screen transform must not be null");
         }
-        this.transform = transform;
-        this.layers = layers.isEmpty() ? EnumSet.noneOf(Layer.class) : EnumSet.copyOf(layers);
         this.image = new BufferedImage(transform.width(), transform.height(), BufferedImage.TYPE_INT_RGB);
         this.g = image.createGraphics();
         g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_OFF);
         g.setRenderingHint(RenderingHints.KEY_STROKE_CONTROL, RenderingHints.VALUE_STROKE_PURE);
         g.setStroke(new BasicStroke(1.0f));
+        this.strokes = new Graphics2DDebugDraw(g, transform, layers);
         clear(Palette.BACKGROUND);
     }
 
@@ -78,38 +73,26 @@ public final class ImageDebugDraw implements DebugDraw {
 
     @Override
     public ScreenTransform screenTransform() {
-        return transform;
+        return strokes.screenTransform();
     }
 
     @Override
     public boolean shows(Layer layer) {
-        return layers.contains(layer);
+        return strokes.shows(layer);
     }
 
     @Override
     public void drawLine(double x1, double y1, double x2, double y2, int rgb) {
-        g.setColor(new Color(rgb));
-        g.draw(new Line2D.Double(x1, y1, x2, y2));
+        strokes.drawLine(x1, y1, x2, y2, rgb);
     }
 
     @Override
     public void drawCircle(double cx, double cy, double radius, int rgb) {
-        g.setColor(new Color(rgb));
-        g.draw(new Ellipse2D.Double(cx - radius, cy - radius, 2 * radius, 2 * radius));
+        strokes.drawCircle(cx, cy, radius, rgb);
     }
 
     @Override
     public void drawPolygon(double[] xs, double[] ys, int count, int rgb) {
-        if (count < 2) {
-            return;
-        }
-        Path2D.Double path = new Path2D.Double();
-        path.moveTo(xs[0], ys[0]);
-        for (int i = 1; i < count; i++) {
-            path.lineTo(xs[i], ys[i]);
-        }
-        path.closePath();
-        g.setColor(new Color(rgb));
-        g.draw(path);
+        strokes.drawPolygon(xs, ys, count, rgb);
     }
 }

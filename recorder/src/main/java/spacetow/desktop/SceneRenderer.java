@@ -1,11 +1,14 @@
 package spacetow.desktop;
 
+import crappy.draw.Graphics2DDebugDraw;
+import crappy.draw.Layer;
 import crappy.draw.ScreenTransform;
 import crappy.draw.SnapshotPainter;
 import java.awt.Color;
 import java.awt.Graphics2D;
 import java.awt.RenderingHints;
 import java.awt.image.BufferedImage;
+import java.util.EnumSet;
 
 /**
  * Draws one {@link ViewFrame} into any area: bars around the fixed-aspect view, the level's
@@ -39,7 +42,7 @@ final class SceneRenderer {
             backdrop(frame).paint(v, t);
             WorldPainter.paint(v, t, frame, rock(frame));
             if (options.debug()) {
-                SnapshotPainter.paint(frame.world(), new GraphicsDraw(v, t, GraphicsDraw.OVERLAY));
+                SnapshotPainter.paint(frame.world(), new Graphics2DDebugDraw(v, t, EnumSet.allOf(Layer.class)));
             }
             Hud.paint(v, view.width(), view.height(), frame, options);
         } finally {

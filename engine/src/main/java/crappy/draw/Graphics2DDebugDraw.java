@@ -1,8 +1,5 @@
-package spacetow.desktop;
+package crappy.draw;
 
-import crappy.draw.DebugDraw;
-import crappy.draw.Layer;
-import crappy.draw.ScreenTransform;
 import java.awt.Color;
 import java.awt.Graphics2D;
 import java.awt.geom.Ellipse2D;
@@ -12,23 +9,22 @@ import java.util.EnumSet;
 import java.util.Set;
 
 /**
- * The engine's {@link DebugDraw} onto a Swing {@link Graphics2D} already translated to the view,
- * showing only the chosen layers. This is the debug overlay: the engine's own painter decides what
- * each layer looks like (AABBs white, normals grey, velocities red, orientations blue, incircles,
- * rope hued by stretch).
+ * A {@link DebugDraw} onto any {@link Graphics2D}: an off-screen image ({@link ImageDebugDraw}) or a
+ * window's paint call. The caller owns the graphics context (its transform, hints and stroke); this
+ * class only strokes lines, circles and polygons in screen coordinates, for the chosen layers.
  */
-final class GraphicsDraw implements DebugDraw {
-    /** What the overlay shows: everything the engine can draw. */
-    static final Set<Layer> OVERLAY = EnumSet.allOf(Layer.class);
-
+public final class Graphics2DDebugDraw implements DebugDraw {
     private final Graphics2D g;
     private final ScreenTransform transform;
     private final Set<Layer> layers;
 
-    GraphicsDraw(Graphics2D g, ScreenTransform transform, Set<Layer> layers) {
+    public Graphics2DDebugDraw(Graphics2D g, ScreenTransform transform, Set<Layer> layers) {
+        if (g == null || transform == null) {
+            throw new IllegalArgumentException("graphics and screen transform must not be null");
+        }
         this.g = g;
         this.transform = transform;
-        this.layers = EnumSet.copyOf(layers);
+        this.layers = layers.isEmpty() ? EnumSet.noneOf(Layer.class) : EnumSet.copyOf(layers);
     }
 
     @Override
