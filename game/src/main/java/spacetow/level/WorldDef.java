@@ -3,6 +3,7 @@ package spacetow.level;
 import crappy.dynamics.Integrator;
 import crappy.math.Vec2;
 import crappy.world.Preset;
+import crappy.world.WorldConfig;
 
 /**
  * A world's configuration as a scene gives it. Unset fields take the engine's defaults (20 ms per
@@ -19,6 +20,17 @@ public record WorldDef(Vec2 gravity, double deltaT, int iterations, int substeps
 
     public static final WorldDef DEFAULT =
             new WorldDef(DEFAULT_GRAVITY, DEFAULT_DELTA_T, DEFAULT_ITERATIONS, DEFAULT_SUBSTEPS, null);
+
+    /** The scene-file form of an engine configuration. */
+    public static WorldDef of(WorldConfig config) {
+        return new WorldDef(config.gravity(), config.deltaT(), config.iterations(), config.substeps(),
+                integratorName(config.integrator()));
+    }
+
+    /** The name scene files give an integrator: SEMI_IMPLICIT_EULER is "semiImplicitEuler". */
+    public static String integratorName(Integrator integrator) {
+        return EngineDefs.integratorName(integrator);
+    }
 
     /** This configuration with other solver knobs; gravity and deltaT kept. */
     public WorldDef withSolver(Integrator newIntegrator, int newIterations, int newSubsteps) {

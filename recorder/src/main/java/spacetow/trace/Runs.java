@@ -12,6 +12,7 @@ import spacetow.level.LevelCatalog;
 import spacetow.level.LevelDef;
 import spacetow.level.SceneDef;
 import spacetow.level.SceneFiles;
+import spacetow.level.WorldDef;
 
 /**
  * Builds the {@link RunInfo} of a recording: a shipped level with an input script, or a scene
@@ -90,13 +91,13 @@ public final class Runs {
 
     private static Integrator integrator(String value) {
         for (Integrator integrator : Integrator.values()) {
-            if (integrator.name().equalsIgnoreCase(value) || Simulations.fileName(integrator).equals(value)) {
+            if (integrator.name().equalsIgnoreCase(value) || WorldDef.integratorName(integrator).equals(value)) {
                 return integrator;
             }
         }
         StringBuilder names = new StringBuilder();
         for (Integrator integrator : Integrator.values()) {
-            names.append(names.length() == 0 ? "" : ", ").append(Simulations.fileName(integrator));
+            names.append(names.length() == 0 ? "" : ", ").append(WorldDef.integratorName(integrator));
         }
         throw new IllegalArgumentException("integrator must be one of " + names + " but was '"
                 + value.toLowerCase(Locale.ROOT) + "'");

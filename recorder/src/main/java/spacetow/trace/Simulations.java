@@ -1,8 +1,6 @@
 package spacetow.trace;
 
-import crappy.dynamics.Integrator;
 import crappy.world.WorldConfig;
-import java.util.Locale;
 import java.util.function.UnaryOperator;
 import spacetow.level.LevelDef;
 import spacetow.level.SceneDef;
@@ -31,25 +29,9 @@ final class Simulations {
     /** {@code level} with its world configuration replaced by {@code config}. */
     static LevelDef withConfig(LevelDef level, WorldConfig config) {
         SceneDef scene = level.scene();
-        WorldDef world = new WorldDef(config.gravity(), config.deltaT(), config.iterations(), config.substeps(),
-                fileName(config.integrator()));
+        WorldDef world = WorldDef.of(config);
         return new LevelDef(level.id(), level.title(), new SceneDef(scene.name(), world, scene.bodies(), scene.connectors()),
                 level.walls(), level.ship(), level.payload(), level.finishStart(), level.finishEnd(),
                 level.background(), level.interludes());
-    }
-
-    /** The name scene files give an integrator: SEMI_IMPLICIT_EULER is "semiImplicitEuler". */
-    static String fileName(Integrator integrator) {
-        StringBuilder sb = new StringBuilder();
-        boolean upper = false;
-        for (char c : integrator.name().toLowerCase(Locale.ROOT).toCharArray()) {
-            if (c == '_') {
-                upper = true;
-            } else {
-                sb.append(upper ? Character.toUpperCase(c) : c);
-                upper = false;
-            }
-        }
-        return sb.toString();
     }
 }
