@@ -478,6 +478,13 @@ public final class GameSession {
         LevelBodies.LevelWorld built = LevelBodies.build(level);
         world = built.world();
         world.setStageSkipping(stageSkipping);
+        if (!built.connectors().isEmpty()) {
+            // A level connector with an implicit natural length measures it when it joins the world,
+            // originally in the level's first update from the start poses; the engine state does not
+            // hold natural lengths. So the rebuilt level runs its own first update, where its
+            // connectors join and measure exactly as they did then; the restore overwrites the rest.
+            world.update();
+        }
         // TreeMaps: the game's bodies must be created in ascending id order (ids are given out in creation order).
         TreeMap<Integer, Body> bodies = new TreeMap<>();
         for (Body body : built.bodies()) {

@@ -26,6 +26,7 @@ import spacetow.input.InputFrame;
 import spacetow.input.InputScript;
 import spacetow.level.LevelCatalog;
 import spacetow.level.LevelDef;
+import spacetow.level.SceneFiles;
 
 /**
  * A session resumed from a stored state ({@link GameSession#resume}) on a fresh world, as another
@@ -112,6 +113,34 @@ class ResumeTest {
             return List.of("early", "crashed, before the respawn");
         }
         return List.of("early", "towing", "crashed, before the respawn");
+    }
+
+    /** A level's own connector with an implicit length keeps the length it measured at the level's start. */
+    @Test
+    void aLevelConnectorWithAnImplicitLengthResumesExactly() {
+        String text = "{ \"format\": \"spacetow-level\", \"version\": 1, \"name\": \"pendulum\","
+                + " \"world\": { \"gravity\": [0, -1] },"
+                + " \"bodies\": [ { \"name\": \"pivot\", \"type\": \"static\", \"position\": [50, 50],"
+                + " \"shape\": { \"kind\": \"circle\", \"radius\": 0.05 }, \"tags\": 0, \"canCollideWith\": 0 },"
+                + " { \"name\": \"bob\", \"type\": \"dynamic\", \"position\": [52, 50],"
+                + " \"shape\": { \"kind\": \"circle\", \"radius\": 0.25 }, \"tags\": 0, \"canCollideWith\": 0 } ],"
+                + " \"connectors\": [ { \"bodyA\": \"pivot\", \"bodyB\": \"bob\", \"stiffness\": 200, \"damping\": 1,"
+                + " \"truncation\": { \"rule\": \"none\" }, \"collide\": false } ],"
+                + " \"game\": { \"ship\": { \"position\": [0, 0] }, \"payload\": { \"position\": [10, 0] },"
+                + " \"finishLine\": { \"start\": [90, -90], \"end\": [90, 90] },"
+                + " \"walls\": { \"shapes\": [ { \"kind\": \"chain\", \"closed\": true, \"depth\": 1,"
+                + " \"points\": [[-100, -100], [100, -100], [100, 100], [-100, 100]] } ] }, \"interludes\": [] } }";
+        List<LevelDef> levels = List.of(SceneFiles.parseLevel("pendulum.json", text));
+        GameSession original = new GameSession(levels, 0, SEED);
+        for (int i = 0; i < 150; i++) {
+            original.step(InputFrame.NONE);
+        }
+        GameSession resumed = GameSession.resume(levels, SEED, original.captureSession(), byIds(original.captureWorld()));
+        for (int u = 151; u <= 300; u++) {
+            original.step(InputFrame.NONE);
+            resumed.step(InputFrame.NONE);
+            assertEquals(original.stateHash(), resumed.stateHash(), "update " + u);
+        }
     }
 
     @Test

@@ -81,8 +81,18 @@ final class SceneSimulation implements Simulation {
         return true;
     }
 
+    /**
+     * Restores the keyframe onto the fresh build. A connector with an implicit natural length
+     * measures it when it joins the world, in the recorded run at the start of update 1 from the
+     * bodies' start poses, and the engine state does not hold natural lengths. So the fresh build
+     * first runs its own update 1, where its connectors join and measure exactly as they did then;
+     * the restore overwrites everything else that update changed.
+     */
     @Override
     public void restore(JsonNode keyframe, String where) {
+        if (world.updateCount() == 0) {
+            world.update();
+        }
         world.restore(KeyframeCodec.read(TraceJson.child(keyframe, "world", where), this::body, this::connector,
                 where + ".world"));
     }

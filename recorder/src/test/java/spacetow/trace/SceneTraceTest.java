@@ -103,6 +103,20 @@ class SceneTraceTest {
         }
     }
 
+    /** The natural length measured when the connector first joined is kept, not measured again at the keyframe. */
+    @Test
+    void aConnectorWithAnImplicitLengthResumesExactly() throws IOException {
+        String text = TraceFiles.read(TraceFiles.root().resolve("fixtures/scenes/pendulum.json"));
+        assertTrue(text.contains("\"naturalLength\": 2.0, "), "pendulum.json gives its rope length");
+        RunInfo run = Runs.scene("pendulum-implicit.json", text.replace("\"naturalLength\": 2.0, ", ""), java.util.Map.of());
+        Path out = dir.resolve("implicit.mcap");
+        Recorder.record(run, List.of(), 120, RecordingOptions.defaults().withKeyframeEvery(40), out);
+        Trace trace = TraceReader.read(out);
+        ReplayResult part = new Replayer(trace).replay(95);
+        assertNull(part.divergence(), () -> part.divergence().describe());
+        assertEquals(80, part.resumedFrom());
+    }
+
     @Test
     void everyNthStateIsRecordedPlusTheLast() throws IOException {
         Trace trace = TraceReader.read(record(RecordingOptions.defaults().withStateEvery(7)));
