@@ -62,6 +62,9 @@ final class ReplayCommand implements Callable<Integer> {
         if (result.resumedFrom() > 0) {
             return ", resumed at keyframe " + result.resumedFrom();
         }
+        if (trace.inputsPastEnd() > 0) {
+            return ", cut short: " + trace.inputsPastEnd() + " inputs after the last recorded state not replayed";
+        }
         if (result.firstCompared() > 1 && trace.keyframes().floorKey(result.firstCompared()) != null) {
             return ", re-simulated from update 1 with keyframes checked (game keyframes are not restorable)";
         }

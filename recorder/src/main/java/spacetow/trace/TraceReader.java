@@ -157,7 +157,10 @@ public final class TraceReader {
                 throw new TraceFormatException("the /scene message's level text has SHA-256 " + info.sourceSha256()
                         + " but metadata level_sha256 is " + recordedHash);
             }
-            long updates = Math.max(states.isEmpty() ? 0 : states.lastKey(), inputs.size());
+            // A complete recording always ends with a state, so inputs past the last state mean the
+            // file was cut short (a recovered trace): its last updates' records may be incomplete,
+            // and the trace ends at the last update whose state survived.
+            long updates = states.isEmpty() ? inputs.size() : states.lastKey();
             if (updates == 0) {
                 throw new TraceFormatException("the trace has no /state or /input messages");
             }
