@@ -55,7 +55,7 @@ final class RecordCommand implements Callable<Integer> {
             throw new UserInputException(e.getMessage(), e);
         }
         TraceFiles.checkOutput(out);
-        Recorder.Result result = Recorder.record(run, script.frames(), script.size(), recording.options(), out);
+        Recorder.Result result = TraceFiles.record(run, script.frames(), script.size(), recording.options(), out);
         spec.commandLine().getOut().println("recorded " + run.sourceId() + ": " + result.updates() + " updates ("
                 + Durations.seconds(result.updates(), run.config().deltaT()) + " simulated), final hash "
                 + spacetow.trace.DoubleBits.hex64(result.finalHash()) + " -> " + out);

@@ -50,7 +50,7 @@ final class SimCommand implements Callable<Integer> {
             throw new UserInputException(e.getMessage(), e);
         }
         TraceFiles.checkOutput(out);
-        Recorder.Result result = Recorder.record(run, List.of(), updates, recording.options(), out);
+        Recorder.Result result = TraceFiles.record(run, List.of(), updates, recording.options(), out);
         spec.commandLine().getOut().println("recorded " + run.sourceId() + ": " + result.updates() + " updates ("
                 + Durations.seconds(result.updates(), run.config().deltaT()) + " simulated), final hash "
                 + DoubleBits.hex64(result.finalHash()) + " -> " + out);

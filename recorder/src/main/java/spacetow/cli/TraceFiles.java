@@ -2,17 +2,25 @@ package spacetow.cli;
 
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.AccessDeniedException;
+import java.nio.file.FileSystemException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.function.LongConsumer;
 import spacetow.input.FormatException;
+import spacetow.input.InputFrame;
 import spacetow.mcap.McapFormatException;
 import spacetow.trace.ReplayResult;
+import spacetow.trace.Recorder;
+import spacetow.trace.RecordingOptions;
 import spacetow.trace.Replayer;
+import spacetow.trace.RunInfo;
 import spacetow.trace.Trace;
 import spacetow.trace.TraceFormatException;
 import spacetow.trace.TraceReader;
+import spacetow.trace.TraceWriteException;
 
 /** File handling shared by the trace commands: each failure becomes one line naming the file. */
 final class TraceFiles {
@@ -71,5 +79,33 @@ final class TraceFiles {
         if (Files.isDirectory(out)) {
             throw new UserInputException("--out " + out + " is a directory, expected a file name");
         }
+    }
+
+    /**
+     * Records {@code run} to {@code out}. A write that fails part-way (a full disk) is one line
+     * that says where the chunks written so far are kept and how to get them back; a file that
+     * cannot be created at all is one line naming it.
+     */
+    static Recorder.Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options,
+            Path out) {
+        try {
+            return Recorder.record(run, frames, updates, options, out);
+        } catch (TraceWriteException e) {
+            throw new UserInputException(e.getMessage() + "; what was written before it is kept there: recover it with"
+                    + " 'spacetow mcap recover " + e.partial() + " OUT.mcap'", e);
+        } catch (IOException e) {
+            throw new UserInputException("--out " + out + ": cannot write: " + reason(e), e);
+        }
+    }
+
+    /** The reason of an I/O failure without the exception's class name. */
+    static String reason(IOException e) {
+        if (e instanceof AccessDeniedException) {
+            return "permission denied";
+        }
+        if (e instanceof FileSystemException f && f.getReason() != null) {
+            return f.getReason();
+        }
+        return e.getMessage() == null ? e.getClass().getSimpleName() : e.getMessage();
     }
 }

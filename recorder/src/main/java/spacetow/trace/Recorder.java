@@ -22,19 +22,39 @@ public final class Recorder {
     public record Result(long updates, long finalHash, Path file) {
     }
 
+    /** Opens the stream a recording is written to (tests substitute a failing one). */
+    interface Opener {
+        OutputStream open(Path file) throws IOException;
+    }
+
     /**
      * Records {@code run} for {@code updates} updates into {@code out}, atomically: the trace is
      * written to {@code out + ".partial"} and renamed when complete, so {@code out} is never half
-     * written (after a kill, the .partial file holds every flushed chunk and can be recovered).
+     * written. After a kill, the .partial file holds every flushed chunk and can be recovered; after
+     * a write failure (a full disk) it is kept for the same reason and a {@link TraceWriteException}
+     * names it. Any other failure (bad input, a non-finite state) removes it.
      * Game runs take their frames from {@code frames}; scene runs ignore them.
      */
     public static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options, Path out)
             throws IOException {
+        return record(run, frames, updates, options, out, Files::newOutputStream);
+    }
+
+    static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options, Path out,
+            Opener opener) throws IOException {
         Path partial = out.resolveSibling(out.getFileName() + ".partial");
+        Simulation simulation = Simulations.build(run);
+        long[] update = new long[1];
         long hash;
-        try (OutputStream stream = Files.newOutputStream(partial)) {
-            hash = record(Simulations.build(run), run, frames, updates, options, stream);
-        } catch (IOException | RuntimeException e) {
+        try (OutputStream stream = opener.open(partial)) {
+            hash = record(simulation, run, frames, updates, options, stream, update);
+        } catch (IOException e) {
+            if (update[0] == 0 || !Files.exists(partial) || Files.size(partial) == 0) {
+                Files.deleteIfExists(partial);
+                throw e;
+            }
+            throw new TraceWriteException(partial, update[0], e);
+        } catch (RuntimeException e) {
             Files.deleteIfExists(partial);
             throw e;
         }
@@ -45,12 +65,19 @@ public final class Recorder {
     /** Drives {@code simulation} and writes the trace to {@code out}; returns the final state hash. */
     static long record(Simulation simulation, RunInfo run, List<InputFrame> frames, long updates,
             RecordingOptions options, OutputStream out) throws IOException {
+        return record(simulation, run, frames, updates, options, out, new long[1]);
+    }
+
+    /** As above, keeping the update being recorded in {@code current[0]} (0 while the file is opened). */
+    private static long record(Simulation simulation, RunInfo run, List<InputFrame> frames, long updates,
+            RecordingOptions options, OutputStream out, long[] current) throws IOException {
         if (updates < 1) {
             throw new IllegalArgumentException("a recording needs at least 1 update but was asked for " + updates);
         }
         boolean game = run.kind().equals("game");
         try (TraceWriter writer = new TraceWriter(out, options, run)) {
             for (long k = 1; k <= updates; k++) {
+                current[0] = k;
                 InputFrame frame = game && k - 1 < frames.size() ? frames.get((int) (k - 1)) : InputFrame.NONE;
                 List<? extends Record> events = simulation.step(frame);
                 if (k == 1) {
