@@ -9,11 +9,12 @@ import picocli.CommandLine.Spec;
         name = "bench",
         mixinStandardHelpOptions = true,
         description = "Measure the engine: the speed-versus-accuracy study, the standard comparison scenes"
-                + " and stability at the extremes.",
+                + " and stability at the extremes; fuzz the readers of user files.",
         subcommands = {
             BenchAccuracyCommand.class,
             BenchSceneCommand.class,
             ExtremesCommand.class,
+            BenchFuzzCommand.class,
         })
 public final class BenchCommand implements Runnable {
     @Spec
