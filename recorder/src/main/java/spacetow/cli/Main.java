@@ -29,8 +29,9 @@ public final class Main {
         CommandLine commandLine = new CommandLine(root);
         commandLine.setExitCodeExceptionMapper(Main::exitCodeFor);
         commandLine.setParameterExceptionHandler((ex, args) -> {
-            ex.getCommandLine().getErr().println("spacetow: " + ex.getMessage());
-            ex.getCommandLine().getErr().println("Try '" + ex.getCommandLine().getCommandSpec().qualifiedName() + " --help'.");
+            // One line, like every other error: the problem, then where the usage is.
+            ex.getCommandLine().getErr().println("spacetow: " + ex.getMessage() + " (see '"
+                    + ex.getCommandLine().getCommandSpec().qualifiedName() + " --help')");
             return ExitCode.BAD_INPUT;
         });
         commandLine.setExecutionExceptionHandler((ex, cmd, parseResult) -> {
