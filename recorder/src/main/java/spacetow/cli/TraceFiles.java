@@ -1,6 +1,7 @@
 package spacetow.cli;
 
 import java.io.IOException;
+import java.nio.charset.CharacterCodingException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.AccessDeniedException;
 import java.nio.file.FileSystemException;
@@ -29,18 +30,22 @@ final class TraceFiles {
 
     /** Reads a trace, turning every way it can be unreadable into a {@link UserInputException}. */
     static Trace read(Path file) {
+        if (Files.isDirectory(file)) {
+            throw new UserInputException(file + " is a directory, expected a trace file");
+        }
         try {
             return TraceReader.read(file);
         } catch (NoSuchFileException e) {
             throw new UserInputException(file + ": no such file");
         } catch (McapFormatException e) {
-            throw new UserInputException(file + ": not a readable MCAP file: " + e.getMessage(), e);
+            throw new UserInputException(file + ": not a readable MCAP file: " + e.getMessage()
+                    + " (if the recording was cut short, 'spacetow mcap recover' gets its intact part back)", e);
         } catch (TraceFormatException e) {
             throw new UserInputException(file + ": not a valid trace: " + e.getMessage(), e);
         } catch (FormatException e) {
             throw new UserInputException(file + ": the embedded level does not parse: " + e.getMessage(), e);
         } catch (IOException e) {
-            throw new UserInputException(file + ": cannot read: " + e.getMessage(), e);
+            throw new UserInputException(file + ": cannot read: " + reason(e), e);
         }
     }
 
@@ -61,12 +66,17 @@ final class TraceFiles {
 
     /** A text file's content, or a one-line error naming it and what it is for. */
     static String text(Path file, String what) {
+        if (Files.isDirectory(file)) {
+            throw new UserInputException(what + " " + file + " is a directory, expected a file");
+        }
         try {
             return Files.readString(file, StandardCharsets.UTF_8);
         } catch (NoSuchFileException e) {
             throw new UserInputException(what + " " + file + ": no such file");
+        } catch (CharacterCodingException e) {
+            throw new UserInputException(what + " " + file + ": not UTF-8 text, expected a text file", e);
         } catch (IOException e) {
-            throw new UserInputException(what + " " + file + ": cannot read: " + e.getMessage(), e);
+            throw new UserInputException(what + " " + file + ": cannot read: " + reason(e), e);
         }
     }
 

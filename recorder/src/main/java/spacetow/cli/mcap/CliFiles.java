@@ -25,7 +25,9 @@ final class CliFiles {
         } else if (e instanceof AccessDeniedException) {
             return new UserInputException(file + ": permission denied", e);
         }
-        return new UserInputException(file + ": " + e, e);
+        String reason = e instanceof java.nio.file.FileSystemException f && f.getReason() != null ? f.getReason()
+                : e.getMessage() == null ? e.getClass().getSimpleName() : e.getMessage();
+        return new UserInputException(file + ": cannot read: " + reason, e);
     }
 
     static McapIndexedReader openIndexed(Path file) {
