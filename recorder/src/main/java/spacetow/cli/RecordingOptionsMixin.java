@@ -30,6 +30,12 @@ final class RecordingOptionsMixin {
     String compression;
 
     RecordingOptions options() {
+        if (stateEvery < 1) {
+            throw new UserInputException("--state-every must be >= 1 update but was " + stateEvery);
+        }
+        if (keyframeEvery < 0) {
+            throw new UserInputException("--keyframe-every must be >= 0 updates (0 = none) but was " + keyframeEvery);
+        }
         try {
             return RecordingOptions.defaults().withStateEvery(stateEvery).withKeyframeEvery(keyframeEvery)
                     .withFoxglove(foxglove).withCompression(compression());
