@@ -221,6 +221,14 @@ final class SceneReader {
         for (Vec2 c : List.of(new Vec2(-hw, -hh), new Vec2(hw, -hh), new Vec2(hw, hh), new Vec2(-hw, hh))) {
             corners.add(rot.apply(c).plus(center));
         }
+        // Far from the origin a small box's corners round to the same doubles: say so here, where
+        // the file can be pointed at, rather than let the engine refuse the polygon.
+        String problem = PolygonCheck.problem(corners);
+        if (problem != null) {
+            throw f.fail("halfWidth", f.pathOf("halfWidth") + " " + hw + " and halfHeight " + hh + " at center "
+                    + show(center) + " give a box that " + problem + " in double precision, expected a box whose"
+                    + " corners stay distinct");
+        }
         return new ShapeDef.Polygon(corners);
     }
 
