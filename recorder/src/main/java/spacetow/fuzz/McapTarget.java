@@ -38,13 +38,18 @@ final class McapTarget implements FuzzTarget {
         return "mcap";
     }
 
-    /** Small files of every layout: zstd, lz4 and uncompressed chunks, and unchunked. */
+    /**
+     * Small files of every layout: zstd, lz4 and uncompressed chunks, and unchunked; with CRCs, and
+     * without them, so that mutations also reach the record parsers behind the CRC checks.
+     */
     @Override
     public List<byte[]> corpus() {
         return List.of(sample(McapWriterOptions.builder().compression(Compression.ZSTD).chunkSize(512).build()),
                 sample(McapWriterOptions.builder().compression(Compression.LZ4).chunkSize(512).build()),
                 sample(McapWriterOptions.builder().compression(Compression.NONE).chunkSize(512).build()),
-                sample(McapWriterOptions.builder().chunked(false).build()));
+                sample(McapWriterOptions.builder().chunked(false).build()),
+                sample(McapWriterOptions.builder().compression(Compression.NONE).chunkSize(512).crcs(false).build()),
+                sample(McapWriterOptions.builder().chunked(false).crcs(false).build()));
     }
 
     @Override
