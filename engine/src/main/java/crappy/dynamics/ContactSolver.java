@@ -45,6 +45,9 @@ final class ContactSolver {
     /** Static-friction slip (m) beyond which an anchor is dropped as stale. */
     static final double ANCHOR_RESET = 0.01;
 
+    /** {@link #POSITION_RATE}, or the test hook's value ({@link PositionRateHook}), fixed for this world. */
+    private final double positionRate = PositionRateHook.value();
+
     /**
      * The penetration a body tolerates: LINEAR_SLOP, or SLOP_FRACTION of its half-thickness (circle
      * radius, polygon incircle radius) when that is smaller. Edges and lines are walls of no
@@ -59,9 +62,6 @@ final class ContactSolver {
         }
         return Math.min(LINEAR_SLOP, SLOP_FRACTION * halfThickness);
     }
-
-    /** {@link #POSITION_RATE}, or the test hook's value ({@link PositionRateHook}), fixed for this world. */
-    private final double positionRate = PositionRateHook.value();
 
     private double[] dx = new double[16];
     private double[] dy = new double[16];

@@ -1,5 +1,6 @@
 package spacetow.cli;
 
+import crappy.world.NonFiniteStateException;
 import java.io.IOException;
 import java.nio.charset.CharacterCodingException;
 import java.nio.charset.StandardCharsets;
@@ -92,7 +93,8 @@ final class TraceFiles {
     }
 
     /**
-     * Records {@code run} to {@code out}. A write that fails part-way (a full disk) is one line
+     * Records {@code run} to {@code out}. A simulation that breaks down (a non-finite state) is bad
+     * input naming the source file. A write that fails part-way (a full disk) is one line
      * that says where the chunks written so far are kept and how to get them back; a file that
      * cannot be created at all is one line naming it.
      */
@@ -100,6 +102,9 @@ final class TraceFiles {
             Path out) {
         try {
             return Recorder.record(run, frames, updates, options, out);
+        } catch (NonFiniteStateException e) {
+            // The set-up (scene, configuration overrides) cannot be simulated: bad input, not a harness bug.
+            throw new UserInputException("the simulation of " + run.sourceFile() + " broke down: " + e.getMessage(), e);
         } catch (TraceWriteException e) {
             throw new UserInputException(e.getMessage() + "; what was written before it is kept there: recover it with"
                     + " 'spacetow mcap recover " + e.partial() + " OUT.mcap'", e);
