@@ -11,9 +11,9 @@ import org.junit.jupiter.api.Test;
 
 /**
  * A unit box dropped onto a floor edge settles on its face, not on its centroid (the seed's
- * polygon bug), and then stays put. The issue asks for 100 000 updates; that takes about 14 s, so
- * the suite runs 10 000 updates (200 simulated seconds, a million contact iterations) and the
- * full length is a benchmark command: {@code java -cp engine/target/classes:engine/target/test-classes
+ * polygon bug), and then stays put for 100 000 updates (2000 simulated seconds, ten million
+ * contact iterations; about 14 s of CPU). The same run with its figures and timing is also a
+ * command: {@code java -cp engine/target/classes:engine/target/test-classes
  * crappy.simulation.RestingBoxTest 100000} (figures in docs/collision.md).
  */
 public class RestingBoxTest {
@@ -47,7 +47,7 @@ public class RestingBoxTest {
 
     @Test
     void boxRestsOnItsFaceNotItsCentroid() {
-        Figures f = run(10_000);
+        Figures f = run(100_000);
         assertTrue(f.penetration() < 0.005 * SIZE, "penetration " + f.penetration());
         assertTrue(f.speed() < 1e-4, "speed " + f.speed());
         assertTrue(f.tilt() < 1e-6, "bottom corners differ in height by " + f.tilt());
