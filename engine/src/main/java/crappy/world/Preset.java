@@ -20,8 +20,9 @@ public enum Preset {
     FAST(5, 1, Integrator.RK4),
     /**
      * RK4, 25 iterations of 1 sub-step: smaller errors than the engine defaults (semi-implicit
-     * Euler, 100 × 2) on every scene but the resting stack, at about a third of their cost. The
-     * engine's own defaults stay as they are, so existing levels and traces keep their hashes.
+     * Euler, 100 × 2) on every study scene except two contact scenes (sliding incline, resting
+     * stack, where only iterations help), and cheaper on all but level 3. The engine's own defaults
+     * stay as they are, so existing levels and traces keep their hashes.
      */
     DEFAULT(25, 1, Integrator.RK4),
     /** RK4, 200 iterations of 2 sub-steps: the smallest contact errors, for a few times the engine defaults' cost. */

@@ -81,7 +81,7 @@ public final class AccuracyStudy {
         return levels;
     }
 
-    /** The grid, then any preset not on it. */
+    /** The grid, then any preset not on it, then the engine's built-in defaults if not on it. */
     List<Setting> settings() {
         Set<Setting> all = new LinkedHashSet<>();
         for (Integrator integrator : Integrator.values()) {
@@ -94,6 +94,7 @@ public final class AccuracyStudy {
         for (Preset preset : Preset.values()) {
             all.add(Setting.of(preset));
         }
+        all.add(StudyTables.ENGINE_DEFAULTS);
         return List.copyOf(all);
     }
 

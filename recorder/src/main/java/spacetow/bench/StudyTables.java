@@ -2,11 +2,15 @@ package spacetow.bench;
 
 import crappy.dynamics.Integrator;
 import crappy.world.Preset;
+import crappy.world.WorldConfig;
 import java.util.List;
 import java.util.Locale;
 
 /** The Markdown tables of a study ({@code docs/accuracy/results.md}): presets, knobs, frontiers, stages, stability. */
 final class StudyTables {
+    /** The engine's built-in configuration (the seed's, what levels use unless told otherwise). */
+    static final Setting ENGINE_DEFAULTS = new Setting(WorldConfig.DEFAULT_INTEGRATOR, WorldConfig.DEFAULT_ITERATIONS,
+            WorldConfig.DEFAULT_SUBSTEPS);
     private final AccuracyStudy.Results results;
     private final StudyReport report;
     private final StringBuilder md = new StringBuilder();
@@ -34,13 +38,14 @@ final class StudyTables {
     }
 
     private void presets() {
-        md.append("## Presets\n\n");
+        md.append("## Presets\n\nEach preset's error and cost on every scene, beside the engine's built-in defaults.\n\n");
         md.append("| scene | error kind |");
         for (Preset p : Preset.values()) {
             md.append(' ').append(p.label()).append(" (").append(Setting.of(p).label()).append(") error | cost |");
         }
+        md.append(" engine defaults (").append(ENGINE_DEFAULTS.label()).append(") error | cost |");
         md.append("\n|---|---|");
-        for (int i = 0; i < Preset.values().length; i++) {
+        for (int i = 0; i <= Preset.values().length; i++) {
             md.append("---:|---:|");
         }
         md.append('\n');
@@ -51,14 +56,16 @@ final class StudyTables {
                 StudyPoint pt = StudyReport.presetPoint(points, p);
                 md.append(' ').append(error(pt)).append(" | ").append(micros(pt.nsPerSimSecond())).append(" |");
             }
+            StudyPoint d = find(points, ENGINE_DEFAULTS);
+            md.append(' ').append(error(d)).append(" | ").append(micros(d.nsPerSimSecond())).append(" |");
             md.append('\n');
         }
         md.append('\n');
     }
 
-    /** What each knob buys, from the default setting: error and cost relative to it. */
+    /** What each knob buys, from the engine's built-in defaults: error and cost relative to them. */
     private void knobs() {
-        Setting base = Setting.of(Preset.DEFAULT);
+        Setting base = ENGINE_DEFAULTS;
         Setting[] variants = {
             new Setting(base.integrator(), base.iterations() / 10, base.substeps()),
             new Setting(base.integrator(), base.iterations() * 2, base.substeps()),
@@ -67,8 +74,8 @@ final class StudyTables {
             new Setting(Integrator.RK4, base.iterations(), base.substeps()),
         };
         md.append("## What each knob buys\n\n");
-        md.append("Error and cost of single-knob changes from the default (").append(base.label())
-                .append("); cost as a multiple of the default's.\n\n| scene | ").append(base.label()).append(" error |");
+        md.append("Error and cost of single-knob changes from the engine's built-in defaults (").append(base.label())
+                .append("); cost as a multiple of theirs.\n\n| scene | ").append(base.label()).append(" error |");
         for (Setting v : variants) {
             md.append(' ').append(v.label()).append(" error | cost × |");
         }
@@ -103,8 +110,7 @@ final class StudyTables {
         for (String scene : report.scenes()) {
             List<String> bad = report.pointsOf(scene).stream().filter(p -> !p.outcome().stable())
                     .map(p -> p.setting().label()).toList();
-            String listed = bad.size() <= 12 ? String.join(", ", bad)
-                    : String.join(", ", bad.subList(0, 12)) + ", … (" + (bad.size() - 12) + " more)";
+            String listed = String.join(", ", bad);
             md.append("| ").append(scene).append(" | ").append(bad.size()).append(" | ").append(listed).append(" |\n");
         }
         md.append('\n');

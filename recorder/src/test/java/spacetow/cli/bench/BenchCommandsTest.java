@@ -67,10 +67,11 @@ class BenchCommandsTest {
         List<String> csv = Files.readAllLines(out.resolve("results.csv"));
         assertEquals("scene,error_kind,integrator,iterations,substeps,ns_per_sim_s,error,energy_drift,max_penetration,"
                 + "stable,frontier,note", csv.get(0));
-        // 9 reference scenes and level 1, each at the quick grid (3 integrators × 2 × 2) plus the 3 presets
+        // 9 reference scenes and level 1, each at the quick grid (3 integrators × 2 × 2), the 3 presets and
+        // the engine's built-in defaults
         long scenes = csv.stream().skip(1).map(l -> l.substring(0, l.indexOf(','))).distinct().count();
         assertEquals(10, scenes);
-        assertEquals(1 + 10 * (3 * 2 * 2 + 3), csv.size());
+        assertEquals(1 + 10 * (3 * 2 * 2 + 3 + 1), csv.size());
         assertTrue(csv.stream().anyMatch(l -> l.endsWith(",true,true,")), "some stable frontier point");
         assertTrue(Files.readString(out.resolve("results.md")).contains("## Pareto frontiers"));
         assertTrue(Files.readAllLines(out.resolve("stages.csv")).get(1).startsWith("level1,sie,100,2,"));
