@@ -91,9 +91,9 @@ public final class SceneBenchmark {
         throw new IllegalArgumentException("scene must be one of " + String.join(", ", names()) + " but was " + name);
     }
 
-    /** {@code SceneBenchmark <scene> [preset]}: prints the scene's line. */
+    /** {@code SceneBenchmark <scene> [preset]} (default fast, as the command): prints the scene's line. */
     public static void main(String[] args) {
-        Preset preset = args.length > 1 ? Preset.named(args[1]) : Preset.DEFAULT;
+        Preset preset = args.length > 1 ? Preset.named(args[1]) : Preset.FAST;
         System.out.println(run(args[0], preset).line());
     }
 }
