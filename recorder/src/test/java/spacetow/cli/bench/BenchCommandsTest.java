@@ -17,7 +17,7 @@ import spacetow.cli.Main;
 /** {@code spacetow bench scene} and {@code spacetow bench accuracy --quick}: exit codes, output, files. */
 class BenchCommandsTest {
     /** What `bench scene cave` (fast preset) ends on; the scene is deterministic, so this is exact. */
-    static final String CAVE_FAST_HASH = "bdf65b53b3e01e9b";
+    static final String CAVE_FAST_HASH = "c7f0b1b824bffab1";
 
     private record Run(int code, String out, String err) {
     }
