@@ -50,7 +50,7 @@ final class RecordCommand implements Callable<Integer> {
         }
         RunInfo run;
         try {
-            run = Runs.level(level, input.getFileName().toString(), text, recording.config, seed);
+            run = Runs.level(level, input.getFileName().toString(), text, recording.configOverrides(), seed);
         } catch (IllegalArgumentException e) {
             throw new UserInputException(e.getMessage(), e);
         }

@@ -3,6 +3,7 @@ package spacetow.cli;
 import java.util.LinkedHashMap;
 import java.util.Locale;
 import java.util.Map;
+import crappy.world.Preset;
 import picocli.CommandLine.Option;
 import spacetow.mcap.Compression;
 import spacetow.trace.RecordingOptions;
@@ -10,9 +11,36 @@ import spacetow.trace.TraceFormat;
 
 /** Options shared by {@code record} and {@code sim}: world configuration overrides and how to record. */
 final class RecordingOptionsMixin {
+    @Option(names = "--preset", paramLabel = "fast|default|accurate",
+            description = "Solver settings from the speed-versus-accuracy study (docs/accuracy.md): iterations,"
+                    + " sub-steps and integrator; the scene keeps its gravity and deltaT. --config entries win.")
+    String preset;
+
     @Option(names = "--config", paramLabel = "KEY=VALUE",
             description = "Override the world configuration: gravityX, gravityY, deltaT, iterations, substeps, integrator. Repeatable.")
     Map<String, String> config = new LinkedHashMap<>();
+
+    /**
+     * The configuration overrides to record with: the preset's solver knobs, if one was named, then
+     * every {@code --config} entry over them. The trace stores the resulting configuration, so a
+     * replay uses it without being told the preset again.
+     */
+    Map<String, String> configOverrides() {
+        Map<String, String> overrides = new LinkedHashMap<>();
+        if (preset != null) {
+            Preset p;
+            try {
+                p = Preset.named(preset);
+            } catch (IllegalArgumentException e) {
+                throw new UserInputException("--preset: " + e.getMessage(), e);
+            }
+            overrides.put("iterations", Integer.toString(p.iterations()));
+            overrides.put("substeps", Integer.toString(p.substeps()));
+            overrides.put("integrator", p.integrator().name());
+        }
+        overrides.putAll(config);
+        return overrides;
+    }
 
     @Option(names = "--state-every", paramLabel = "N", defaultValue = "1",
             description = "Record the state every N updates (the last update always). Default: ${DEFAULT-VALUE}.")

@@ -68,6 +68,34 @@ class TraceCommandsTest {
     }
 
     @Test
+    void presetSetsTheSolverKnobsTheTraceKeepsAndConfigEntriesWin() {
+        Path fast = dir.resolve("fast.mcap");
+        Run r = run("record", "--level", "1", "--input", repo("fixtures/inputs/level1-crash.txt").toString(), "--out",
+                fast.toString(), "--preset", "fast");
+        assertEquals(ExitCode.OK, r.code(), r.err());
+        Run info = run("info", fast.toString());
+        assertTrue(info.out().contains("\"iterations\":5,\"substeps\":1,\"integrator\":\"RK4\""), info.out());
+        assertEquals(ExitCode.OK, run("replay", fast.toString()).code(), "a preset trace replays from its own config");
+
+        Path scene = dir.resolve("accurate.mcap");
+        Run s = run("sim", repo("fixtures/scenes/pendulum.json").toString(), "--updates", "20", "--out", scene.toString(),
+                "--preset", "accurate", "--config", "iterations=150");
+        assertEquals(ExitCode.OK, s.code(), s.err());
+        Run sceneInfo = run("info", scene.toString());
+        assertTrue(sceneInfo.out().contains("\"iterations\":150,\"substeps\":2,\"integrator\":\"RK4\""), sceneInfo.out());
+    }
+
+    @Test
+    void unknownPresetIsBadInputNamingTheChoices() {
+        Path out = dir.resolve("x.mcap");
+        Run r = run("record", "--level", "1", "--input", repo("fixtures/inputs/level1-crash.txt").toString(), "--out",
+                out.toString(), "--preset", "turbo");
+        assertEquals(ExitCode.BAD_INPUT, r.code());
+        assertEquals("spacetow: --preset: preset must be one of fast, default, accurate but was turbo", r.err().strip());
+        assertFalse(Files.exists(out));
+    }
+
+    @Test
     void replayFromResumesAGameTraceAtTheNearestKeyframe() {
         Path out = dir.resolve("crash.mcap");
         Run r = run("record", "--level", "1", "--input", repo("fixtures/inputs/level1-crash.txt").toString(), "--out",
