@@ -1,7 +1,9 @@
 package spacetow.desktop;
 
 import com.fasterxml.jackson.databind.JsonNode;
+import java.util.Map;
 import java.util.NavigableSet;
+import java.util.Optional;
 import java.util.TreeMap;
 import spacetow.game.GameSession;
 import spacetow.input.InputFrame;
@@ -15,12 +17,12 @@ import spacetow.trace.TraceSessions;
  * of the trace. Every recorded state hash and keyframe hash passed on the way is checked, so what
  * is shown is what was recorded, and a mismatch is reported with its update.
  *
- * <p>Seeking forward steps on from the current update. Seeking backward shows a kept frame when
- * the target is among the last {@link #KEPT} updates simulated (so stepping back is instant), and
- * otherwise starts a new session: a game trace's keyframes hold the engine's state but not the
- * session's own (phase, rope, frozen flags, camera), so, as in the replayer, keyframes are the seek
- * stops and check points rather than restore points. Not thread-safe: one thread (the viewer's
- * simulation thread) drives it.
+ * <p>Seeking shows a kept frame when the target is among the last {@link #KEPT} updates simulated
+ * (so stepping back is instant). Otherwise it resumes the session at the nearest keyframe at or
+ * before the target when that is ahead of the current update or the target lies behind it (as
+ * {@code replay --from} does), and steps on from there. A trace whose keyframes carry no game state
+ * (written before they had it) is re-simulated from its start instead. Not thread-safe: one thread
+ * (the viewer's simulation thread) drives it.
  */
 final class TracePlayback {
     /** Frames kept for stepping back without re-simulating: about 5 s of play. */
@@ -35,6 +37,8 @@ final class TracePlayback {
     /** The update shown: {@link #simulated}, or an earlier one from {@link #kept}. */
     private long position;
     private long divergedAt;
+    /** Updates stepped in all, for seeing what a seek cost. */
+    private long work;
 
     TracePlayback(Trace trace) {
         this.trace = trace;
@@ -55,6 +59,11 @@ final class TracePlayback {
         return divergedAt;
     }
 
+    /** Updates stepped since this playback was made (seeks through kept frames or keyframes cost fewer). */
+    long updatesStepped() {
+        return work;
+    }
+
     /** Update numbers of the trace's keyframes, ascending. */
     NavigableSet<Long> keyframes() {
         return trace.keyframes().navigableKeySet();
@@ -63,16 +72,37 @@ final class TracePlayback {
     /** Moves to just after update {@code target} (clamped to 0 .. length). */
     void seek(long target) {
         long goal = Math.max(0, Math.min(length(), target));
-        if (goal < simulated && !kept.containsKey(goal)) {
-            session = TraceSessions.gameSession(trace.run());
-            simulated = 0;
-            last = InputFrame.NONE;
-            kept.clear();
+        if (!kept.containsKey(goal) && !resumeAtKeyframeBefore(goal) && goal < simulated) {
+            restart(TraceSessions.gameSession(trace.run()), 0);
         }
         while (simulated < goal) {
             simulateOne(goal);
         }
         position = goal;
+    }
+
+    /**
+     * Resumes at the nearest keyframe at or before {@code goal} when it saves simulating: it lies
+     * ahead of the current update, or {@code goal} lies behind it. False when no keyframe serves.
+     */
+    private boolean resumeAtKeyframeBefore(long goal) {
+        Map.Entry<Long, JsonNode> keyframe = trace.keyframes().floorEntry(goal);
+        if (keyframe == null || (keyframe.getKey() <= simulated && goal >= simulated)) {
+            return false;
+        }
+        long update = keyframe.getKey();
+        Optional<GameSession> resumed = TraceSessions.resumedAt(trace.run(), keyframe.getValue(), update);
+        resumed.ifPresent(s -> restart(s, update));
+        return resumed.isPresent();
+    }
+
+    /** Continues from {@code fresh}, which has done {@code updates} updates. */
+    private void restart(GameSession fresh, long updates) {
+        session = fresh;
+        simulated = updates;
+        int index = (int) updates - 1;
+        last = index >= 0 && index < trace.inputs().size() ? trace.inputs().get(index) : InputFrame.NONE;
+        kept.clear();
     }
 
     /** One update forward, unless at the end. */
@@ -92,6 +122,7 @@ final class TracePlayback {
         last = index < trace.inputs().size() ? trace.inputs().get(index) : InputFrame.NONE;
         session.step(last);
         simulated++;
+        work++;
         check(simulated);
         if (goal - simulated < KEPT) {
             kept.put(simulated, Frames.of(session, last, ""));

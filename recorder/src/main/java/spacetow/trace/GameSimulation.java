@@ -36,6 +36,11 @@ final class GameSimulation implements Simulation {
         config = EngineDefs.worldConfig(level.scene().world());
     }
 
+    /** The session played now (a new one after {@link #restore}). */
+    GameSession session() {
+        return session;
+    }
+
     @Override
     public String kind() {
         return "game";

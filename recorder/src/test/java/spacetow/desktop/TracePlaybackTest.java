@@ -53,6 +53,24 @@ class TracePlaybackTest {
     }
 
     @Test
+    void seekingResumesAtTheNearestKeyframeInsteadOfReplayingFromTheStart() {
+        TracePlayback playback = new TracePlayback(trace);
+        playback.seek(330);
+        assertEquals(30, playback.updatesStepped(), "a jump forward starts at keyframe 300");
+        assertEquals(trace.states().get(330L).hash(), playback.frame("").world().stateHash());
+        playback.seek(40);
+        assertEquals(30 + 40, playback.updatesStepped(), "far back, before the first keyframe: from the start");
+        playback.seek(399);
+        playback.seek(120);
+        assertEquals(30 + 40 + 99 + 20, playback.updatesStepped(), "back beyond the kept frames: from keyframe 100");
+        for (long k = 120; k <= 400; k += 40) {
+            playback.seek(k);
+            assertEquals(trace.states().get(k).hash(), playback.frame("").world().stateHash(), "update " + k);
+        }
+        assertEquals(0, playback.divergedAt());
+    }
+
+    @Test
     void framesCarryTheSessionStateTheHudShows() {
         TracePlayback playback = new TracePlayback(trace);
         playback.seek(1);
