@@ -6,6 +6,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import crappy.dynamics.BodyDef;
 import crappy.geometry.CircleShape;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicReference;
 import org.junit.jupiter.api.Test;
@@ -28,6 +30,9 @@ class SnapshotConcurrencyTest {
         AtomicBoolean done = new AtomicBoolean();
         AtomicReference<String> problem = new AtomicReference<>();
         int[] seen = new int[1];
+        // The reader must be running before the updates start: on a busy machine it might otherwise
+        // not be scheduled until they are over, and the test would check nothing.
+        CountDownLatch readerRunning = new CountDownLatch(1);
         Thread reader = new Thread(() -> {
             long lastCount = -1;
             while (!done.get() && problem.get() == null) {
@@ -43,9 +48,11 @@ class SnapshotConcurrencyTest {
                     }
                 }
                 seen[0]++;
+                readerRunning.countDown();
             }
         });
         reader.start();
+        assertTrue(readerRunning.await(60, TimeUnit.SECONDS), "reader thread never ran");
         for (int i = 0; i < 2000; i++) {
             world.update();
         }
