@@ -11,6 +11,7 @@ import crappy.math.Vec2;
 import crappy.world.StateHash;
 import crappy.world.World;
 import crappy.world.WorldConfig;
+import java.io.PrintWriter;
 import java.lang.management.ManagementFactory;
 import java.util.Locale;
 
@@ -21,7 +22,8 @@ import java.util.Locale;
  * hanging from static pivots on damped, partial-tanh-truncated connectors, at the default
  * configuration.
  *
- * <p>Run: {@code mvn -q -pl engine package -DskipTests && java -cp engine/target/classes
+ * <p>Run: {@code ./spacetow bench update [--warmup N] [--measured N]}, or without the CLI
+ * {@code mvn -q -pl engine package -DskipTests && java -cp engine/target/classes
  * crappy.bench.UpdateBenchmark [warmupUpdates] [measuredUpdates]}.
  */
 public final class UpdateBenchmark {
@@ -96,15 +98,22 @@ public final class UpdateBenchmark {
     public static void main(String[] args) {
         int warmup = args.length > 0 ? Integer.parseInt(args[0]) : 1000;
         int measured = args.length > 1 ? Integer.parseInt(args[1]) : 500;
-        System.out.printf(Locale.ROOT, "%-20s %-10s %6s %14s %14s %14s  %s%n", "integrator", "collisions", "bodies",
+        PrintWriter out = new PrintWriter(System.out, true);
+        report(out, warmup, measured);
+    }
+
+    /** Runs every integrator with collisions off and on and prints one table row each. */
+    public static void report(PrintWriter out, int warmup, int measured) {
+        out.printf(Locale.ROOT, "%-20s %-10s %6s %14s %14s %14s  %s%n", "integrator", "collisions", "bodies",
                 "bytes/update", "ns/update", "cpu ns/update", "final hash");
         for (boolean collisions : new boolean[] {false, true}) {
             for (Integrator integrator : Integrator.values()) {
                 Result r = run(integrator, collisions, warmup, measured);
-                System.out.printf(Locale.ROOT, "%-20s %-10s %6d %14.1f %14.0f %14.0f  %s%n", r.integrator(),
+                out.printf(Locale.ROOT, "%-20s %-10s %6d %14.1f %14.0f %14.0f  %s%n", r.integrator(),
                         r.collisions() ? "on" : "off", r.bodies(), r.bytesPerUpdate(), r.nanosPerUpdate(),
                         r.cpuNanosPerUpdate(), StateHash.hex(r.finalHash()));
             }
         }
+        out.flush();
     }
 }

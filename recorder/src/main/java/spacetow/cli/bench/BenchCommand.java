@@ -13,6 +13,7 @@ import picocli.CommandLine.Spec;
         subcommands = {
             BenchAccuracyCommand.class,
             BenchSceneCommand.class,
+            BenchUpdateCommand.class,
             ExtremesCommand.class,
             BenchFuzzCommand.class,
         })

@@ -53,6 +53,23 @@ class BenchCommandsTest {
     }
 
     @Test
+    void updateBenchmarkPrintsARowPerIntegratorWithCollisionsOffAndOn() {
+        Run r = run("bench", "update", "--warmup", "3", "--measured", "2");
+        assertEquals(ExitCode.OK, r.code(), r.err());
+        List<String> lines = r.out().strip().lines().toList();
+        assertTrue(lines.get(0).startsWith("integrator") && lines.get(0).contains("bytes/update"), r.out());
+        assertEquals(1 + 2 * crappy.dynamics.Integrator.values().length, lines.size(), r.out());
+        assertTrue(lines.stream().skip(1).allMatch(l -> l.contains(" 100 ")), "100 moving bodies per row: " + r.out());
+    }
+
+    @Test
+    void updateBenchmarkRejectsANonPositiveMeasuredCount() {
+        Run r = run("bench", "update", "--measured", "0");
+        assertEquals(ExitCode.BAD_INPUT, r.code());
+        assertEquals("spacetow: --measured must be >= 1 update but was 0", r.err().strip());
+    }
+
+    @Test
     void benchWithoutSubcommandListsThem() {
         Run r = run("bench");
         assertEquals(ExitCode.OK, r.code());
