@@ -3,6 +3,6 @@
  * closed-form or untranslated reference: mass ratios, speeds against thin walls, sizes, distance
  * from the origin, stiff connectors, long runs and the range of deltaT. The engine's fast tests run
  * them at small sizes; {@code spacetow bench extremes} runs them at full length
- * ({@link crappy.bench.extremes.ExtremesReport}). Results and limits: docs/stability.md.
+ * ({@code spacetow.bench.extremes.ExtremesReport} in the recorder, which times them outside the engine). Results and limits: docs/stability.md.
  */
 package crappy.bench.extremes;

@@ -1,12 +1,12 @@
 package spacetow.cli.bench;
 
-import crappy.bench.UpdateBenchmark;
 import java.io.PrintWriter;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
+import spacetow.bench.UpdateBenchmark;
 import spacetow.cli.ExitCode;
 import spacetow.cli.UserInputException;
 

@@ -1,6 +1,5 @@
 package spacetow.cli.bench;
 
-import crappy.bench.extremes.ExtremesReport;
 import java.io.PrintWriter;
 import java.util.ArrayList;
 import java.util.List;
@@ -10,6 +9,7 @@ import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
+import spacetow.bench.extremes.ExtremesReport;
 import spacetow.cli.ExitCode;
 import spacetow.cli.UserInputException;
 

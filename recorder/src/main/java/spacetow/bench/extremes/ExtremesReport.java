@@ -1,5 +1,13 @@
-package crappy.bench.extremes;
+package spacetow.bench.extremes;
 
+import crappy.bench.extremes.BadInput;
+import crappy.bench.extremes.DeltaTRange;
+import crappy.bench.extremes.FarFromOrigin;
+import crappy.bench.extremes.FastBodies;
+import crappy.bench.extremes.LongRuns;
+import crappy.bench.extremes.MassRatio;
+import crappy.bench.extremes.Sizes;
+import crappy.bench.extremes.StiffConnector;
 import crappy.dynamics.Integrator;
 import crappy.world.WorldConfig;
 import java.util.ArrayList;

@@ -1,4 +1,4 @@
-package crappy.bench;
+package spacetow.bench;
 
 import crappy.dynamics.Body;
 import crappy.dynamics.BodyDef;
@@ -22,9 +22,9 @@ import java.util.Locale;
  * hanging from static pivots on damped, partial-tanh-truncated connectors, at the default
  * configuration.
  *
- * <p>Run: {@code ./spacetow bench update [--warmup N] [--measured N]}, or without the CLI
- * {@code mvn -q -pl engine package -DskipTests && java -cp engine/target/classes
- * crappy.bench.UpdateBenchmark [warmupUpdates] [measuredUpdates]}.
+ * <p>Run: {@code ./spacetow bench update [--warmup N] [--measured N]}, or {@code java -cp
+ * recorder/target/spacetow.jar spacetow.bench.UpdateBenchmark [warmupUpdates] [measuredUpdates]}.
+ * It lives beside the other benchmarks, outside the engine, because it reads the clock.
  */
 public final class UpdateBenchmark {
     public static final int CHAINS = 10;
