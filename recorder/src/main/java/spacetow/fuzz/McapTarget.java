@@ -12,6 +12,7 @@ import spacetow.mcap.AttachmentIndex;
 import spacetow.mcap.Channel;
 import spacetow.mcap.Compression;
 import spacetow.mcap.Header;
+import spacetow.mcap.InMemoryChannel;
 import spacetow.mcap.McapDoctor;
 import spacetow.mcap.McapFormatException;
 import spacetow.mcap.McapIndexedReader;
@@ -63,7 +64,7 @@ final class McapTarget implements FuzzTarget {
         while (stream.next() != null) {
             // every record, chunks expanded and CRCs checked
         }
-        try (McapIndexedReader reader = McapIndexedReader.open(new ByteArrayChannel(data))) {
+        try (McapIndexedReader reader = McapIndexedReader.open(new InMemoryChannel(data))) {
             reader.readMessages(MessageQuery.all());
             for (AttachmentIndex index : reader.summary().attachmentIndexes()) {
                 reader.readAttachment(index);
@@ -74,8 +75,8 @@ final class McapTarget implements FuzzTarget {
         } catch (McapFormatException e) {
             // The indexed reader rejected it; the doctor and the recovery must still cope.
         }
-        McapDoctor.check(new ByteArrayChannel(data));
-        McapRecovery.recover(new ByteArrayChannel(data), new ByteArrayOutputStream(),
+        McapDoctor.check(new InMemoryChannel(data));
+        McapRecovery.recover(new InMemoryChannel(data), new ByteArrayOutputStream(),
                 McapWriterOptions.builder().compression(Compression.NONE).build());
     }
 

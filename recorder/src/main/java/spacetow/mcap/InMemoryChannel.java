@@ -1,21 +1,28 @@
-package spacetow.fuzz;
+package spacetow.mcap;
 
 import java.nio.ByteBuffer;
+import java.nio.channels.ClosedChannelException;
 import java.nio.channels.NonWritableChannelException;
 import java.nio.channels.SeekableByteChannel;
 
-/** A read-only channel over bytes in memory, so the indexed reader, doctor and recovery read a case without a file. */
-final class ByteArrayChannel implements SeekableByteChannel {
+/**
+ * A read-only {@link SeekableByteChannel} over bytes in memory, so the indexed reader, the doctor and
+ * recovery can read an MCAP file that is not on disk (a received buffer, a test or fuzz case).
+ */
+public final class InMemoryChannel implements SeekableByteChannel {
     private final byte[] data;
     private long position;
     private boolean open = true;
 
-    ByteArrayChannel(byte[] data) {
+    public InMemoryChannel(byte[] data) {
         this.data = data;
     }
 
     @Override
-    public int read(ByteBuffer dst) {
+    public int read(ByteBuffer dst) throws ClosedChannelException {
+        if (!open) {
+            throw new ClosedChannelException();
+        }
         if (position >= data.length) {
             return -1;
         }
@@ -37,9 +44,6 @@ final class ByteArrayChannel implements SeekableByteChannel {
 
     @Override
     public SeekableByteChannel position(long newPosition) {
-        if (newPosition < 0) {
-            throw new IllegalArgumentException("position must be >= 0 but was " + newPosition);
-        }
         position = newPosition;
         return this;
     }
