@@ -183,53 +183,10 @@ public final class Replayer {
 
     private static Divergence compareKeyframePart(long update, String name, JsonNode recorded, byte[] actualJson) {
         JsonNode actual = TraceJson.parse(actualJson, "re-simulated keyframe");
-        String path = firstDifference(name, recorded, actual);
+        String path = JsonPaths.firstDifference(name, recorded, actual);
         if (path == null) {
             return null;
         }
-        return new Divergence(update, "", "keyframe " + path, leaf(recorded, path, name), leaf(actual, path, name));
-    }
-
-    /** The path ("world.bodies[2].vxBits") of the first value that differs, or null when none does. */
-    static String firstDifference(String path, JsonNode a, JsonNode b) {
-        if (a == null || b == null || a.getNodeType() != b.getNodeType()) {
-            return a == null && b == null ? null : path;
-        }
-        if (a.isObject()) {
-            java.util.Iterator<String> names = a.fieldNames();
-            while (names.hasNext()) {
-                String name = names.next();
-                String found = firstDifference(path + "." + name, a.get(name), b.get(name));
-                if (found != null) {
-                    return found;
-                }
-            }
-            return a.size() == b.size() ? null : path;
-        }
-        if (a.isArray()) {
-            for (int i = 0; i < Math.min(a.size(), b.size()); i++) {
-                String found = firstDifference(path + "[" + i + "]", a.get(i), b.get(i));
-                if (found != null) {
-                    return found;
-                }
-            }
-            return a.size() == b.size() ? null : path + " (" + a.size() + " vs " + b.size() + " elements)";
-        }
-        return a.equals(b) ? null : path;
-    }
-
-    private static String leaf(JsonNode root, String path, String rootName) {
-        JsonNode node = root;
-        for (String part : path.replaceAll(" \\(.*\\)$", "").substring(rootName.length()).split("(?=[.\\[])")) {
-            if (part.isEmpty() || node == null) {
-                continue;
-            }
-            node = part.startsWith("[") ? node.get(Integer.parseInt(part.substring(1, part.length() - 1)))
-                    : node.get(part.substring(1));
-        }
-        if (node == null) {
-            return "absent";
-        }
-        return node.isContainerNode() ? node.size() + " elements" : node.isTextual() ? node.asText() : node.toString();
+        return new Divergence(update, "", "keyframe " + path, JsonPaths.leaf(recorded, path), JsonPaths.leaf(actual, path));
     }
 }

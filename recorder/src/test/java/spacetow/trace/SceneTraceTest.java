@@ -131,7 +131,7 @@ class SceneTraceTest {
                 "{\"bodies\":[{\"id\":1,\"vxBits\":\"3ff0000000000000\"}],\"contacts\":[]}".getBytes(), "a");
         com.fasterxml.jackson.databind.JsonNode b = TraceJson.parse(
                 "{\"bodies\":[{\"id\":1,\"vxBits\":\"3ff0000000000001\"}],\"contacts\":[]}".getBytes(), "b");
-        assertEquals("world.bodies[0].vxBits", Replayer.firstDifference("world", a, b));
-        assertNull(Replayer.firstDifference("world", a, a));
+        assertEquals("world.bodies[0].vxBits", JsonPaths.firstDifference("world", a, b));
+        assertNull(JsonPaths.firstDifference("world", a, a));
     }
 }

@@ -9,6 +9,7 @@ import java.util.TreeSet;
 import spacetow.input.InputFrame;
 import spacetow.trace.BodyField;
 import spacetow.trace.BodyRow;
+import spacetow.trace.JsonPaths;
 import spacetow.trace.StateRecord;
 import spacetow.trace.Trace;
 import spacetow.trace.diff.Difference.Kind;

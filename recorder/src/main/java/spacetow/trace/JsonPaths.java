@@ -1,17 +1,17 @@
-package spacetow.trace.diff;
+package spacetow.trace;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import java.util.Iterator;
 
 /** Where two JSON trees first differ ("keyframe.world.bodies[2].vxBits") and what each holds there. */
-final class JsonPaths {
+public final class JsonPaths {
     private static final com.fasterxml.jackson.databind.ObjectMapper MAPPER = new com.fasterxml.jackson.databind.ObjectMapper();
 
     private JsonPaths() {
     }
 
     /** The path of the first differing value, depth first in the expected tree's field order, or null. */
-    static String firstDifference(String path, JsonNode e, JsonNode a) {
+    public static String firstDifference(String path, JsonNode e, JsonNode a) {
         if (e == null || a == null || e.getNodeType() != a.getNodeType()) {
             return e == null && a == null ? null : path;
         }
@@ -38,7 +38,7 @@ final class JsonPaths {
     }
 
     /** The value at {@code path} (as made by {@link #firstDifference}) for a person. */
-    static String leaf(JsonNode root, String path) {
+    public static String leaf(JsonNode root, String path) {
         JsonNode node = root;
         int start = 0;
         while (start < path.length() && path.charAt(start) != '.' && path.charAt(start) != '[') {
@@ -59,7 +59,7 @@ final class JsonPaths {
     }
 
     /** {@code text} parsed when it is a JSON object, else null. */
-    static JsonNode object(String text) {
+    public static JsonNode object(String text) {
         if (!text.startsWith("{")) {
             return null;
         }
@@ -72,7 +72,7 @@ final class JsonPaths {
     }
 
     /** A leaf for a person: text without quotes, anything else as JSON. */
-    static String text(JsonNode node) {
+    public static String text(JsonNode node) {
         return node.isTextual() ? node.asText() : node.toString();
     }
 }
