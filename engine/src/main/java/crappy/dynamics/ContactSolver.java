@@ -24,10 +24,6 @@ import java.util.Arrays;
  * instead of passing through (see docs/collision.md).
  */
 final class ContactSolver {
-    /** Velocity passes per iteration; warm starting makes a few enough at 100 iterations per update. */
-    static final int VELOCITY_PASSES = 4;
-    /** Position passes per iteration. */
-    static final int POSITION_PASSES = 2;
     /** Penetration tolerated without correction (m): keeps resting contacts touching, so they do not chatter. */
     static final double LINEAR_SLOP = 0.0005;
     /**
@@ -69,9 +65,29 @@ final class ContactSolver {
     private boolean[] marked = new boolean[16];
     private Body[] displaced = new Body[16];
     private int displacedCount;
+    /** Velocities before the solve, by body id, for {@link ImpulseTiming#THIS_ITERATION}. */
+    private double[] startVx = new double[16];
+    private double[] startVy = new double[16];
+    private double[] startW = new double[16];
+    private boolean[] started = new boolean[16];
+    private Body[] startedBodies = new Body[16];
+    private int startedCount;
 
-    /** Reads the contacts' geometry and bodies' velocities; writes velocities, positions and the cache. */
-    void solve(ContactConstraint[] cs, int n, double h, int maxBodyId, WarmStartCache cache) {
+    /**
+     * Reads the contacts' geometry and bodies' velocities; writes velocities, positions and the cache.
+     * {@code h} is the iteration's length and {@code fraction} the integrator's
+     * {@link Integrator#constantAccelerationFraction}, used only by {@link ImpulseTiming#THIS_ITERATION}.
+     */
+    void solve(ContactConstraint[] cs, int n, double h, int maxBodyId, WarmStartCache cache, ContactSettings settings,
+            double fraction) {
+        ensure(maxBodyId + 1);
+        boolean thisIteration = settings.timing() == ImpulseTiming.THIS_ITERATION;
+        if (thisIteration) {
+            for (int k = 0; k < n; k++) {
+                recordStart(cs[k].a);
+                recordStart(cs[k].b);
+            }
+        }
         cache.beginLookups();
         for (int k = 0; k < n; k++) {
             prepare(cs[k], cache);
@@ -81,10 +97,12 @@ final class ContactSolver {
                 warmStart(cs[k]);
             }
         }
-        for (int pass = 0; pass < VELOCITY_PASSES; pass++) {
+        // the time over which a speculative gap may close: h, or f·h when impulses move bodies this iteration
+        double gapTime = thisIteration ? fraction * h : h;
+        for (int pass = 0; pass < settings.velocityPasses(); pass++) {
             for (int k = 0; k < n; k++) {
                 if (solvable(cs[k])) {
-                    solveVelocity(cs[k], h);
+                    solveVelocity(cs[k], gapTime, thisIteration);
                 }
             }
         }
@@ -95,7 +113,50 @@ final class ContactSolver {
             finish(cs[k]);
         }
         cache.store(cs, n);
-        correctPositions(cs, n, maxBodyId);
+        if (thisIteration) {
+            displaceByVelocityChange(fraction * h);
+        }
+        correctPositions(cs, n, settings.positionPasses());
+    }
+
+    /** Remembers {@code b}'s velocity before the solve, the first time it appears in a contact. */
+    private void recordStart(Body b) {
+        int id = b.id();
+        if (started[id]) {
+            return;
+        }
+        started[id] = true;
+        startVx[id] = b.vx;
+        startVy[id] = b.vy;
+        startW[id] = b.w;
+        if (startedCount == startedBodies.length) {
+            startedBodies = Arrays.copyOf(startedBodies, startedCount * 2);
+        }
+        startedBodies[startedCount++] = b;
+    }
+
+    /**
+     * {@link ImpulseTiming#THIS_ITERATION}: every body the impulses changed is also moved by its
+     * velocity change times {@code scale} (= f·H), in the displacement accumulators, so position
+     * correction sees the separations the bodies now end the iteration with.
+     */
+    private void displaceByVelocityChange(double scale) {
+        for (int k = 0; k < startedCount; k++) {
+            Body b = startedBodies[k];
+            int id = b.id();
+            double ddx = (b.vx - startVx[id]) * scale;
+            double ddy = (b.vy - startVy[id]) * scale;
+            double dda = (b.w - startW[id]) * scale;
+            started[id] = false;
+            startedBodies[k] = null;
+            if (ddx != 0.0 || ddy != 0.0 || dda != 0.0) {
+                mark(b);
+                dx[id] += ddx;
+                dy[id] += ddy;
+                da[id] += dda;
+            }
+        }
+        startedCount = 0;
     }
 
     private static boolean solvable(ContactConstraint c) {
@@ -200,7 +261,7 @@ final class ContactSolver {
      * each impulse to the bodies directly, so the result is bit-identical, without re-reading the
      * bodies after every impulse.
      */
-    private static void solveVelocity(ContactConstraint c, double h) {
+    private static void solveVelocity(ContactConstraint c, double gapTime, boolean thisIteration) {
         Body a = c.a;
         Body b = c.b;
         double vax = a.vx;
@@ -245,8 +306,7 @@ final class ContactSolver {
             double rbx = c.rBx[i];
             double rby = c.rBy[i];
             double vn = ((vbx - wb * rby) - (vax - wa * ray)) * nx + ((vby + wb * rbx) - (vay + wa * rax)) * ny;
-            // a gap s may close at up to s/h this iteration: the speculative allowance
-            double allowance = c.separation[i] > 0.0 ? c.separation[i] / h : 0.0;
+            double allowance = allowance(c, i, gapTime, thisIteration);
             double old = c.normalImpulse[i];
             double updated = Math.max(0.0, old - c.normalMass[i] * (vn + allowance));
             c.normalImpulse[i] = updated;
@@ -267,6 +327,21 @@ final class ContactSolver {
         b.vx = vbx;
         b.vy = vby;
         b.w = wb;
+    }
+
+    /**
+     * The speculative allowance: how fast point i may still approach. The seed's timing: a gap s
+     * may close at up to s/h this iteration, a touching point not at all. When the impulse moves
+     * the bodies this iteration, the point was found at the end of this iteration's motion, made at
+     * the approach velocity v₀ measured before the solve; a velocity v moves it by (v − v₀)·f·h
+     * more, so it may approach at up to s/(f·h) − v₀, which ends the iteration just touching.
+     */
+    private static double allowance(ContactConstraint c, int i, double gapTime, boolean thisIteration) {
+        if (thisIteration) {
+            double allowed = c.separation[i] / gapTime - c.approachVelocity[i];
+            return allowed > 0.0 ? allowed : 0.0;
+        }
+        return c.separation[i] > 0.0 ? c.separation[i] / gapTime : 0.0;
     }
 
     /**
@@ -309,9 +384,8 @@ final class ContactSolver {
      * static-friction points are moved back along the tangent the same way. Positions only: no
      * velocity changes. Reads contacts; writes body positions through {@link Body#moveBy}.
      */
-    private void correctPositions(ContactConstraint[] cs, int n, int maxBodyId) {
-        ensure(maxBodyId + 1);
-        for (int pass = 0; pass < POSITION_PASSES; pass++) {
+    private void correctPositions(ContactConstraint[] cs, int n, int passes) {
+        for (int pass = 0; pass < passes; pass++) {
             for (int k = 0; k < n; k++) {
                 if (solvable(cs[k])) {
                     correct(cs[k]);
@@ -392,6 +466,10 @@ final class ContactSolver {
             dy = Arrays.copyOf(dy, cap);
             da = Arrays.copyOf(da, cap);
             marked = Arrays.copyOf(marked, cap);
+            startVx = Arrays.copyOf(startVx, cap);
+            startVy = Arrays.copyOf(startVy, cap);
+            startW = Arrays.copyOf(startW, cap);
+            started = Arrays.copyOf(started, cap);
         }
     }
 }

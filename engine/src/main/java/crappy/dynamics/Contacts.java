@@ -278,11 +278,12 @@ public final class Contacts {
     }
 
     /**
-     * Contact response for an iteration of length {@code h}. Reads contacts and bodies' velocities;
-     * writes velocities, positions (correction) and the warm-start cache.
+     * Contact response for an iteration of length {@code h} with {@code settings}; {@code fraction}
+     * is the integrator's {@link Integrator#constantAccelerationFraction}. Reads contacts and bodies'
+     * velocities; writes velocities, positions (correction) and the warm-start cache.
      */
-    public void solve(double h) {
-        solver.solve(constraints, constraintCount, h, maxBodyId, cache);
+    public void solve(double h, ContactSettings settings, double fraction) {
+        solver.solve(constraints, constraintCount, h, maxBodyId, cache, settings, fraction);
     }
 
     /**

@@ -81,6 +81,20 @@ public enum Integrator {
         }
     };
 
+    /**
+     * The fraction f of a H² that this integrator turns into displacement when a constant
+     * acceleration a acts over an iteration of length H in {@code substeps} equal sub-steps:
+     * ½ for improved Euler and RK4 (exact for constant acceleration), (n + 1)/(2n) for semi-implicit
+     * Euler with n sub-steps (each sub-step moves with its end velocity). Used by
+     * {@link ImpulseTiming#THIS_ITERATION}.
+     */
+    public double constantAccelerationFraction(int substeps) {
+        if (this == SEMI_IMPLICIT_EULER) {
+            return (substeps + 1.0) / (2.0 * substeps);
+        }
+        return 0.5;
+    }
+
     /** Advances every moving body of {@code dynamics} by one sub-step {@code h} under gravity (gx, gy). */
     abstract void advance(Dynamics dynamics, double h, double gx, double gy);
 }

@@ -1,5 +1,6 @@
 package crappy.world;
 
+import crappy.dynamics.ContactSettings;
 import crappy.dynamics.Integrator;
 import java.util.Locale;
 
@@ -31,6 +32,7 @@ public enum Preset {
     private final int iterations;
     private final int substeps;
     private final Integrator integrator;
+    private final ContactSettings contacts = ContactSettings.DEFAULT;
 
     Preset(int iterations, int substeps, Integrator integrator) {
         this.iterations = iterations;
@@ -50,9 +52,13 @@ public enum Preset {
         return integrator;
     }
 
+    public ContactSettings contacts() {
+        return contacts;
+    }
+
     /** {@code base} with this preset's iterations, sub-steps and integrator; gravity and deltaT kept. */
     public WorldConfig applyTo(WorldConfig base) {
-        return new WorldConfig(base.gravity(), base.deltaT(), iterations, substeps, integrator);
+        return new WorldConfig(base.gravity(), base.deltaT(), iterations, substeps, integrator, contacts);
     }
 
     /** The engine defaults (gravity (0, -9.81), deltaT 0.02 s) with this preset's solver knobs. */

@@ -305,7 +305,7 @@ public final class World {
      * positions (penetration correction) and the warm-start cache.
      */
     private void solveContacts() {
-        contacts.solve(active.iterationDeltaT());
+        contacts.solve(active.iterationDeltaT(), active.contacts(), active.constantAccelerationFraction());
     }
 
     /** Reads this iteration's contacts; calls collidedWith per touching pair, then collidedWithTags per body, in id order. */

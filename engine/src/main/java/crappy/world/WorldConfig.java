@@ -1,5 +1,6 @@
 package crappy.world;
 
+import crappy.dynamics.ContactSettings;
 import crappy.dynamics.Integrator;
 import crappy.math.Vec2;
 
@@ -14,8 +15,10 @@ import crappy.math.Vec2;
  * @param iterations iterations per update, >= 1
  * @param substeps integrator sub-steps per iteration, >= 1
  * @param integrator how a sub-step advances the bodies
+ * @param contacts the contact solver's passes per iteration and impulse timing
  */
-public record WorldConfig(Vec2 gravity, double deltaT, int iterations, int substeps, Integrator integrator) {
+public record WorldConfig(Vec2 gravity, double deltaT, int iterations, int substeps, Integrator integrator,
+        ContactSettings contacts) {
     public static final Vec2 DEFAULT_GRAVITY = new Vec2(0.0, -9.81);
     public static final double DEFAULT_DELTA_T = 0.02;
     public static final int DEFAULT_ITERATIONS = 100;
@@ -24,6 +27,11 @@ public record WorldConfig(Vec2 gravity, double deltaT, int iterations, int subst
     /** 20 ms per update, 100 iterations, 2 sub-steps, gravity (0, -9.81), semi-implicit Euler. */
     public static final WorldConfig DEFAULT = new WorldConfig(DEFAULT_GRAVITY, DEFAULT_DELTA_T, DEFAULT_ITERATIONS,
             DEFAULT_SUBSTEPS, DEFAULT_INTEGRATOR);
+
+    /** A configuration with the default contact settings ({@link ContactSettings#DEFAULT}). */
+    public WorldConfig(Vec2 gravity, double deltaT, int iterations, int substeps, Integrator integrator) {
+        this(gravity, deltaT, iterations, substeps, integrator, ContactSettings.DEFAULT);
+    }
 
     public WorldConfig {
         if (gravity == null || !gravity.isFinite()) {
@@ -44,6 +52,9 @@ public record WorldConfig(Vec2 gravity, double deltaT, int iterations, int subst
         }
         if (integrator == null) {
             throw new IllegalArgumentException("world integrator must not be null");
+        }
+        if (contacts == null) {
+            throw new IllegalArgumentException("world contacts must not be null");
         }
     }
 
@@ -68,22 +79,31 @@ public record WorldConfig(Vec2 gravity, double deltaT, int iterations, int subst
     }
 
     public WorldConfig withGravity(double gx, double gy) {
-        return new WorldConfig(new Vec2(gx, gy), deltaT, iterations, substeps, integrator);
+        return new WorldConfig(new Vec2(gx, gy), deltaT, iterations, substeps, integrator, contacts);
     }
 
     public WorldConfig withDeltaT(double newDeltaT) {
-        return new WorldConfig(gravity, newDeltaT, iterations, substeps, integrator);
+        return new WorldConfig(gravity, newDeltaT, iterations, substeps, integrator, contacts);
     }
 
     public WorldConfig withIterations(int newIterations) {
-        return new WorldConfig(gravity, deltaT, newIterations, substeps, integrator);
+        return new WorldConfig(gravity, deltaT, newIterations, substeps, integrator, contacts);
     }
 
     public WorldConfig withSubsteps(int newSubsteps) {
-        return new WorldConfig(gravity, deltaT, iterations, newSubsteps, integrator);
+        return new WorldConfig(gravity, deltaT, iterations, newSubsteps, integrator, contacts);
+    }
+
+    public WorldConfig withContacts(ContactSettings newContacts) {
+        return new WorldConfig(gravity, deltaT, iterations, substeps, integrator, newContacts);
+    }
+
+    /** The fraction of a constant acceleration's H² this configuration's integrator turns into displacement per iteration. */
+    public double constantAccelerationFraction() {
+        return integrator.constantAccelerationFraction(substeps);
     }
 
     public WorldConfig withIntegrator(Integrator newIntegrator) {
-        return new WorldConfig(gravity, deltaT, iterations, substeps, newIntegrator);
+        return new WorldConfig(gravity, deltaT, iterations, substeps, newIntegrator, contacts);
     }
 }

@@ -8,6 +8,12 @@ import crappy.world.WorldConfig;
  * build it, how many updates it runs, and the quality figure printed beside its cost.
  */
 interface BenchScene {
+    /**
+     * Restitution of the falling and stacked bodies (rain, pyramid): none, the default of the
+     * engines these scenes compare against, so a resting contact is never asked to bounce.
+     */
+    double STACKING_RESTITUTION = 0.0;
+
     /** The name the command line uses. */
     String name();
 

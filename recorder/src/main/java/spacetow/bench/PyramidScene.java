@@ -41,7 +41,8 @@ final class PyramidScene implements BenchScene {
             int count = ROWS - row;
             for (int i = 0; i < count; i++) {
                 double x = (i - 0.5 * (count - 1)) * PITCH;
-                world.addBody(BodyDef.dynamic(box).withPosition(x, HALF_SIZE + row * 2 * HALF_SIZE));
+                world.addBody(BodyDef.dynamic(box).withMaterial(STACKING_RESTITUTION, BodyDef.DEFAULT_FRICTION)
+                        .withPosition(x, HALF_SIZE + row * 2 * HALF_SIZE));
             }
         }
         return world;

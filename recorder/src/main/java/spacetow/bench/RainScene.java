@@ -54,7 +54,8 @@ final class RainScene implements BenchScene {
             for (int column = 0; column < COLUMNS; column++) {
                 double x = -0.5 * (COLUMNS - 1) * PITCH + column * PITCH + shift - 0.25 * PITCH;
                 double y = 2.0 + row * PITCH;
-                world.addBody(BodyDef.dynamic(circle).withPosition(x, y));
+                world.addBody(BodyDef.dynamic(circle).withMaterial(STACKING_RESTITUTION, BodyDef.DEFAULT_FRICTION)
+                        .withPosition(x, y));
             }
         }
         return world;
