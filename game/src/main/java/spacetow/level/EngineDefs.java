@@ -1,6 +1,7 @@
 package spacetow.level;
 
 import crappy.dynamics.BodyType;
+import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
 import crappy.dynamics.Truncation;
 import crappy.geometry.CircleShape;
@@ -14,7 +15,7 @@ import java.util.function.DoubleUnaryOperator;
 
 /**
  * Translates checked file definitions into the engine's own: shapes, body types, truncation
- * rules, integrators, world configuration. Nothing here can fail for a definition {@link SceneReader} accepted.
+ * rules, integrators, impulse timings, world configuration. Nothing here can fail for a definition {@link SceneReader} accepted.
  */
 public final class EngineDefs {
     private EngineDefs() {
@@ -53,7 +54,7 @@ public final class EngineDefs {
 
     public static WorldConfig worldConfig(WorldDef def) {
         Integrator integrator = def.integrator() == null ? WorldConfig.DEFAULT_INTEGRATOR : integrator(def.integrator());
-        return new WorldConfig(def.gravity(), def.deltaT(), def.iterations(), def.substeps(), integrator);
+        return new WorldConfig(def.gravity(), def.deltaT(), def.iterations(), def.substeps(), integrator, def.contacts());
     }
 
     /** The integrator a file names, e.g. {@code "semiImplicitEuler"} for SEMI_IMPLICIT_EULER; null if none. */
@@ -68,9 +69,37 @@ public final class EngineDefs {
 
     /** SEMI_IMPLICIT_EULER is written {@code semiImplicitEuler}. */
     static String integratorName(Integrator integrator) {
+        return camelCase(integrator.name());
+    }
+
+    /** The impulse timing a file names, e.g. {@code "thisIteration"} for THIS_ITERATION; null if none. */
+    static ImpulseTiming timing(String fileName) {
+        for (ImpulseTiming timing : ImpulseTiming.values()) {
+            if (timingName(timing).equals(fileName)) {
+                return timing;
+            }
+        }
+        return null;
+    }
+
+    /** THIS_ITERATION is written {@code thisIteration}, in the style of the integrator names. */
+    static String timingName(ImpulseTiming timing) {
+        return camelCase(timing.name());
+    }
+
+    static String timingNames() {
+        StringBuilder sb = new StringBuilder();
+        for (ImpulseTiming timing : ImpulseTiming.values()) {
+            sb.append(sb.length() == 0 ? "" : ", ").append(timingName(timing));
+        }
+        return sb.toString();
+    }
+
+    /** An enum constant's name as files write it: lower camel case, SEMI_IMPLICIT_EULER is semiImplicitEuler. */
+    private static String camelCase(String constant) {
         StringBuilder sb = new StringBuilder();
         boolean upper = false;
-        for (char c : integrator.name().toLowerCase(Locale.ROOT).toCharArray()) {
+        for (char c : constant.toLowerCase(Locale.ROOT).toCharArray()) {
             if (c == '_') {
                 upper = true;
             } else {

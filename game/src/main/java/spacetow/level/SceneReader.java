@@ -1,5 +1,7 @@
 package spacetow.level;
 
+import crappy.dynamics.ContactSettings;
+import crappy.dynamics.ImpulseTiming;
 import crappy.geometry.Aabb;
 import crappy.math.Rot;
 import crappy.math.Vec2;
@@ -27,6 +29,8 @@ final class SceneReader {
     private static final Set<String> COLOUR_DIGITS = Set.of("0123456789abcdefABCDEF".split(""));
 
     /** The engine's defaults, so that a scene file means the same as the equivalent code. */
+    /** Upper bound of the contact pass counts a file may ask for, like the bound on sub-steps: a typo, not a setting. */
+    static final int MAX_PASSES = 1000;
     static final double DEFAULT_FRICTION = 0.3;
     static final double DEFAULT_RESTITUTION = 0.5;
 
@@ -100,13 +104,28 @@ final class SceneReader {
                 f.number("deltaT", WorldDef.DEFAULT_DELTA_T, Fields.Bound.between(1e-6, 1.0, "from 0.000001 to 1")),
                 f.integer("iterations", WorldDef.DEFAULT_ITERATIONS, 1, 100_000),
                 f.integer("substeps", WorldDef.DEFAULT_SUBSTEPS, 1, 1000),
-                f.string("integrator", null));
+                f.string("integrator", null),
+                f.has("contacts") ? contacts(f.object("contacts")) : ContactSettings.DEFAULT);
         if (world.integrator() != null && EngineDefs.integrator(world.integrator()) == null) {
             throw f.fail("integrator", f.pathOf("integrator") + " must be one of " + EngineDefs.integratorNames()
                     + " but was '" + world.integrator() + "'");
         }
         f.finish();
         return world;
+    }
+
+    /** The world's contact settings; each absent field takes its value from {@link ContactSettings#DEFAULT}. */
+    private ContactSettings contacts(Fields f) {
+        int velocityPasses = f.integer("velocityPasses", ContactSettings.DEFAULT_VELOCITY_PASSES, 1, MAX_PASSES);
+        int positionPasses = f.integer("positionPasses", ContactSettings.DEFAULT_POSITION_PASSES, 0, MAX_PASSES);
+        String timingName = f.string("impulseTiming", EngineDefs.timingName(ContactSettings.DEFAULT.timing()));
+        ImpulseTiming timing = EngineDefs.timing(timingName);
+        if (timing == null) {
+            throw f.fail("impulseTiming", f.pathOf("impulseTiming") + " must be one of " + EngineDefs.timingNames()
+                    + " but was '" + timingName + "'");
+        }
+        f.finish();
+        return new ContactSettings(velocityPasses, positionPasses, timing);
     }
 
     /** One body; a named body is also entered in {@code byName}, whose names must be unique. */

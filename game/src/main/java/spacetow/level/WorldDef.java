@@ -1,5 +1,7 @@
 package spacetow.level;
 
+import crappy.dynamics.ContactSettings;
+import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
 import crappy.math.Vec2;
 import crappy.world.Preset;
@@ -7,12 +9,15 @@ import crappy.world.WorldConfig;
 
 /**
  * A world's configuration as a scene gives it. Unset fields take the engine's defaults (20 ms per
- * update, 100 iterations, 2 sub-steps, gravity (0, -9.81)); SpaceTow levels set gravity (0, -0.95).
+ * update, 100 iterations, 2 sub-steps, gravity (0, -9.81), {@link ContactSettings#DEFAULT});
+ * SpaceTow levels set gravity (0, -0.95).
  *
  * @param deltaT     simulated seconds per update
  * @param integrator integrator name, or null for the engine default
+ * @param contacts   the contact solver's passes and impulse timing (the file's {@code contacts} object)
  */
-public record WorldDef(Vec2 gravity, double deltaT, int iterations, int substeps, String integrator) {
+public record WorldDef(Vec2 gravity, double deltaT, int iterations, int substeps, String integrator,
+        ContactSettings contacts) {
     public static final Vec2 DEFAULT_GRAVITY = new Vec2(0.0, -9.81);
     public static final double DEFAULT_DELTA_T = 0.02;
     public static final int DEFAULT_ITERATIONS = 100;
@@ -21,10 +26,21 @@ public record WorldDef(Vec2 gravity, double deltaT, int iterations, int substeps
     public static final WorldDef DEFAULT =
             new WorldDef(DEFAULT_GRAVITY, DEFAULT_DELTA_T, DEFAULT_ITERATIONS, DEFAULT_SUBSTEPS, null);
 
-    /** The scene-file form of an engine configuration. */
+    public WorldDef {
+        if (contacts == null) {
+            throw new IllegalArgumentException("world contacts must not be null");
+        }
+    }
+
+    /** A configuration with the default contact settings. */
+    public WorldDef(Vec2 gravity, double deltaT, int iterations, int substeps, String integrator) {
+        this(gravity, deltaT, iterations, substeps, integrator, ContactSettings.DEFAULT);
+    }
+
+    /** The scene-file form of an engine configuration, contact settings included. */
     public static WorldDef of(WorldConfig config) {
         return new WorldDef(config.gravity(), config.deltaT(), config.iterations(), config.substeps(),
-                integratorName(config.integrator()));
+                integratorName(config.integrator()), config.contacts());
     }
 
     /** The name scene files give an integrator: SEMI_IMPLICIT_EULER is "semiImplicitEuler". */
@@ -32,13 +48,24 @@ public record WorldDef(Vec2 gravity, double deltaT, int iterations, int substeps
         return EngineDefs.integratorName(integrator);
     }
 
-    /** This configuration with other solver knobs; gravity and deltaT kept. */
-    public WorldDef withSolver(Integrator newIntegrator, int newIterations, int newSubsteps) {
-        return new WorldDef(gravity, deltaT, newIterations, newSubsteps, EngineDefs.integratorName(newIntegrator));
+    /** The name scene files give an impulse timing: THIS_ITERATION is "thisIteration". */
+    public static String timingName(ImpulseTiming timing) {
+        return EngineDefs.timingName(timing);
     }
 
-    /** This configuration with the solver knobs of {@code preset} (what {@code --preset} selects). */
+    /** This configuration with other solver knobs; gravity, deltaT and the contact settings kept. */
+    public WorldDef withSolver(Integrator newIntegrator, int newIterations, int newSubsteps) {
+        return new WorldDef(gravity, deltaT, newIterations, newSubsteps, EngineDefs.integratorName(newIntegrator),
+                contacts);
+    }
+
+    /** This configuration with other contact settings; everything else kept. */
+    public WorldDef withContacts(ContactSettings newContacts) {
+        return new WorldDef(gravity, deltaT, iterations, substeps, integrator, newContacts);
+    }
+
+    /** This configuration with the solver knobs and contact settings of {@code preset} (what {@code --preset} selects). */
     public WorldDef withPreset(Preset preset) {
-        return withSolver(preset.integrator(), preset.iterations(), preset.substeps());
+        return withSolver(preset.integrator(), preset.iterations(), preset.substeps()).withContacts(preset.contacts());
     }
 }
