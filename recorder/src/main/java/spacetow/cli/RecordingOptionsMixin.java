@@ -3,6 +3,7 @@ package spacetow.cli;
 import java.util.LinkedHashMap;
 import java.util.Locale;
 import java.util.Map;
+import crappy.dynamics.ContactSettings;
 import crappy.world.Preset;
 import picocli.CommandLine.Option;
 import spacetow.mcap.Compression;
@@ -13,17 +14,19 @@ import spacetow.trace.TraceFormat;
 final class RecordingOptionsMixin {
     @Option(names = "--preset", paramLabel = "fast|default|accurate",
             description = "Solver settings from the speed-versus-accuracy study (docs/accuracy.md): iterations,"
-                    + " sub-steps and integrator; the scene keeps its gravity and deltaT. --config entries win.")
+                    + " sub-steps, integrator and contact settings; the scene keeps its gravity and deltaT."
+                    + " --config entries win.")
     String preset;
 
     @Option(names = "--config", paramLabel = "KEY=VALUE",
-            description = "Override the world configuration: gravityX, gravityY, deltaT, iterations, substeps, integrator. Repeatable.")
+            description = "Override the world configuration: gravityX, gravityY, deltaT, iterations, substeps, integrator,"
+                    + " velocityPasses, positionPasses, impulseTiming (NEXT_ITERATION or THIS_ITERATION). Repeatable.")
     Map<String, String> config = new LinkedHashMap<>();
 
     /**
-     * The configuration overrides to record with: the preset's solver knobs, if one was named, then
-     * every {@code --config} entry over them. The trace stores the resulting configuration, so a
-     * replay uses it without being told the preset again.
+     * The configuration overrides to record with: the preset's solver knobs and contact settings,
+     * if one was named, then every {@code --config} entry over them. The trace stores the resulting
+     * configuration, so a replay uses it without being told the preset again.
      */
     Map<String, String> configOverrides() {
         Map<String, String> overrides = new LinkedHashMap<>();
@@ -37,6 +40,10 @@ final class RecordingOptionsMixin {
             overrides.put("iterations", Integer.toString(p.iterations()));
             overrides.put("substeps", Integer.toString(p.substeps()));
             overrides.put("integrator", p.integrator().name());
+            ContactSettings contacts = p.contacts();
+            overrides.put("velocityPasses", Integer.toString(contacts.velocityPasses()));
+            overrides.put("positionPasses", Integer.toString(contacts.positionPasses()));
+            overrides.put("impulseTiming", contacts.timing().name());
         }
         overrides.putAll(config);
         return overrides;

@@ -2,12 +2,20 @@ package spacetow.trace;
 
 import com.fasterxml.jackson.core.JsonGenerator;
 import com.fasterxml.jackson.databind.JsonNode;
+import crappy.dynamics.ContactSettings;
+import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
 import crappy.math.Vec2;
 import crappy.world.WorldConfig;
 import java.io.IOException;
 
-/** A {@link WorldConfig} as trace JSON: gravity, deltaT (exact, with bits), iterations, substeps, integrator. */
+/**
+ * A {@link WorldConfig} as trace JSON: gravity, deltaT (exact, with bits), iterations, substeps,
+ * integrator, and the contact settings ({@code velocityPasses}, {@code positionPasses},
+ * {@code impulseTiming}) only when they differ from {@link ContactSettings#DEFAULT}. Leaving the
+ * defaults out keeps every trace recorded before contact settings existed byte for byte what a
+ * recording of the same run gives today; a reader takes each absent field as its default.
+ */
 final class ConfigJson {
     private ConfigJson() {
     }
@@ -20,6 +28,12 @@ final class ConfigJson {
         g.writeNumberField("iterations", config.iterations());
         g.writeNumberField("substeps", config.substeps());
         g.writeStringField("integrator", config.integrator().name());
+        ContactSettings contacts = config.contacts();
+        if (!contacts.isDefault()) {
+            g.writeNumberField("velocityPasses", contacts.velocityPasses());
+            g.writeNumberField("positionPasses", contacts.positionPasses());
+            g.writeStringField("impulseTiming", contacts.timing().name());
+        }
         g.writeEndObject();
     }
 
@@ -35,12 +49,63 @@ final class ConfigJson {
         } catch (IllegalArgumentException e) {
             throw new TraceFormatException(where + ".integrator names no integrator: '" + integratorName + "'");
         }
+        ContactSettings contacts = contacts(node, where);
         try {
             return new WorldConfig(new Vec2(TraceJson.exact(node, "gravityX", where), TraceJson.exact(node, "gravityY", where)),
                     TraceJson.exact(node, "deltaT", where), (int) TraceJson.integer(node, "iterations", where),
-                    (int) TraceJson.integer(node, "substeps", where), integrator);
+                    (int) TraceJson.integer(node, "substeps", where), integrator, contacts);
         } catch (IllegalArgumentException e) {
             throw new TraceFormatException(where + ": " + e.getMessage(), e);
         }
+    }
+
+    /** The contact settings of a configuration object; each absent field is its default. */
+    private static ContactSettings contacts(JsonNode node, String where) {
+        int velocityPasses = passes(node, "velocityPasses", ContactSettings.DEFAULT_VELOCITY_PASSES, 1, where);
+        int positionPasses = passes(node, "positionPasses", ContactSettings.DEFAULT_POSITION_PASSES, 0, where);
+        ImpulseTiming timing = ContactSettings.DEFAULT.timing();
+        if (node.has("impulseTiming")) {
+            String name = TraceJson.text(node, "impulseTiming", where);
+            timing = timing(name);
+            if (timing == null) {
+                throw new TraceFormatException(where + ".impulseTiming must be one of " + timingNames() + " but was '"
+                        + name + "'");
+            }
+        }
+        return new ContactSettings(velocityPasses, positionPasses, timing);
+    }
+
+    private static int passes(JsonNode node, String name, int fallback, int min, String where) {
+        if (!node.has(name)) {
+            return fallback;
+        }
+        JsonNode raw = node.get(name);
+        if (!raw.isIntegralNumber()) {
+            // TraceJson.integer would truncate 2.5 to 2; a pass count must be written as an integer
+            throw new TraceFormatException(where + "." + name + " must be an integer but was " + raw);
+        }
+        long value = TraceJson.integer(node, name, where);
+        if (value < min || value > Integer.MAX_VALUE) {
+            throw new TraceFormatException(where + "." + name + " must be an integer from " + min + " to "
+                    + Integer.MAX_VALUE + " but was " + value);
+        }
+        return (int) value;
+    }
+
+    private static ImpulseTiming timing(String name) {
+        for (ImpulseTiming timing : ImpulseTiming.values()) {
+            if (timing.name().equals(name)) {
+                return timing;
+            }
+        }
+        return null;
+    }
+
+    private static String timingNames() {
+        StringBuilder sb = new StringBuilder();
+        for (ImpulseTiming timing : ImpulseTiming.values()) {
+            sb.append(sb.length() == 0 ? "" : ", ").append(timing.name());
+        }
+        return sb.toString();
     }
 }

@@ -1,5 +1,7 @@
 package spacetow.trace;
 
+import crappy.dynamics.ContactSettings;
+import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
 import crappy.world.WorldConfig;
 import java.io.IOException;
@@ -17,10 +19,15 @@ import spacetow.level.WorldDef;
 /**
  * Builds the {@link RunInfo} of a recording: a shipped level with an input script, or a scene
  * file, each with optional configuration overrides ({@code key=value}: gravityX, gravityY,
- * deltaT, iterations, substeps, integrator).
+ * deltaT, iterations, substeps, integrator, and the contact settings velocityPasses,
+ * positionPasses, impulseTiming).
  */
 public final class Runs {
     private static final String LEVEL_DIRECTORY = "spacetow/levels/";
+
+    /** The keys {@link #override} knows, as its error lists them. */
+    private static final String KEYS = "gravityX, gravityY, deltaT, iterations, substeps, integrator, velocityPasses,"
+            + " positionPasses, impulseTiming";
 
     private Runs() {
     }
@@ -65,8 +72,14 @@ public final class Runs {
                 case "iterations" -> config.withIterations(integer(key, value));
                 case "substeps" -> config.withSubsteps(integer(key, value));
                 case "integrator" -> config.withIntegrator(integrator(value));
-                default -> throw new IllegalArgumentException("config key must be one of gravityX, gravityY, deltaT,"
-                        + " iterations, substeps, integrator but was '" + key + "'");
+                case "velocityPasses" -> config.withContacts(new ContactSettings(integer(key, value),
+                        config.contacts().positionPasses(), config.contacts().timing()));
+                case "positionPasses" -> config.withContacts(new ContactSettings(config.contacts().velocityPasses(),
+                        integer(key, value), config.contacts().timing()));
+                case "impulseTiming" -> config.withContacts(new ContactSettings(config.contacts().velocityPasses(),
+                        config.contacts().positionPasses(), timing(value)));
+                default -> throw new IllegalArgumentException("config key must be one of " + KEYS + " but was '"
+                        + key + "'");
             };
         } catch (IllegalArgumentException e) {
             throw new IllegalArgumentException("--config " + key + "=" + value + ": " + e.getMessage(), e);
@@ -101,6 +114,20 @@ public final class Runs {
         }
         throw new IllegalArgumentException("integrator must be one of " + names + " but was '"
                 + value.toLowerCase(Locale.ROOT) + "'");
+    }
+
+    /** An impulse timing by its engine name in any case ({@code THIS_ITERATION}) or its file name ({@code thisIteration}). */
+    private static ImpulseTiming timing(String value) {
+        for (ImpulseTiming timing : ImpulseTiming.values()) {
+            if (timing.name().equalsIgnoreCase(value) || WorldDef.timingName(timing).equals(value)) {
+                return timing;
+            }
+        }
+        StringBuilder names = new StringBuilder();
+        for (ImpulseTiming timing : ImpulseTiming.values()) {
+            names.append(names.length() == 0 ? "" : ", ").append(timing.name());
+        }
+        throw new IllegalArgumentException("impulseTiming must be one of " + names + " but was '" + value + "'");
     }
 
     private static String resource(String name) {

@@ -60,7 +60,8 @@ final class TraceWriter implements Closeable {
             if (channel.isFoxglove() && !options.foxglove()) {
                 continue;
             }
-            mcap.writeSchema(new Schema(channel.id, channel.schemaName, "jsonschema", TraceSchemas.bytes(channel)));
+            mcap.writeSchema(new Schema(channel.id, channel.schemaName, "jsonschema",
+                    TraceSchemas.bytes(channel, run.config())));
             mcap.writeChannel(new Channel(channel.id, channel.id, channel.topic, "json", Map.of()));
         }
     }

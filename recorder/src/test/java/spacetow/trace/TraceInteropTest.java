@@ -4,6 +4,8 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.junit.jupiter.api.Assertions.fail;
 
+import crappy.dynamics.ContactSettings;
+import crappy.dynamics.ImpulseTiming;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
@@ -49,12 +51,21 @@ class TraceInteropTest {
         Path scene = dir.resolve("pendulum.mcap");
         Recorder.record(TraceFiles.pendulum(), List.of(), 300, options, scene);
         command.add(scene.toString());
+        // Contact settings other than the defaults are written, so that trace embeds the keyframe
+        // schema that allows them; the checker holds its keyframes to it.
+        Path contacts = dir.resolve("pendulum-contacts.mcap");
+        RunInfo pendulum = TraceFiles.pendulum();
+        RunInfo custom = new RunInfo(pendulum.kind(), pendulum.sourceFile(), pendulum.sourceText(),
+                pendulum.config().withContacts(new ContactSettings(8, 3, ImpulseTiming.THIS_ITERATION)),
+                pendulum.seed(), pendulum.inputSource(), pendulum.inputSha256());
+        Recorder.record(custom, List.of(), 300, options, contacts);
+        command.add(contacts.toString());
         Path log = dir.resolve("python.log");
         Process process = new ProcessBuilder(command).redirectErrorStream(true).redirectOutput(log.toFile()).start();
         assertTrue(process.waitFor(300, TimeUnit.SECONDS), "check_traces.py did not finish within 300 s");
         String output = Files.readString(log);
         assertEquals(0, process.exitValue(), output);
-        assertTrue(output.contains("4 traces checked"), output);
+        assertTrue(output.contains("5 traces checked"), output);
     }
 
     private static void requirePython() throws InterruptedException {

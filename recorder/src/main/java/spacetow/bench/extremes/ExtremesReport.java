@@ -8,6 +8,7 @@ import crappy.bench.extremes.LongRuns;
 import crappy.bench.extremes.MassRatio;
 import crappy.bench.extremes.Sizes;
 import crappy.bench.extremes.StiffConnector;
+import crappy.dynamics.ContactSettings;
 import crappy.dynamics.Integrator;
 import crappy.world.WorldConfig;
 import java.util.ArrayList;
@@ -244,9 +245,13 @@ public final class ExtremesReport {
         }
     }
 
-    private static String describe(WorldConfig c) {
-        return String.format(Locale.ROOT, "deltaT %s, %d iterations × %d sub-steps", sci(c.deltaT()), c.iterations(),
-                c.substeps());
+    /** The row's setting; contact settings only when not the defaults, so default rows read as they always have. */
+    static String describe(WorldConfig c) {
+        String text = String.format(Locale.ROOT, "deltaT %s, %d iterations × %d sub-steps", sci(c.deltaT()),
+                c.iterations(), c.substeps());
+        ContactSettings contacts = c.contacts();
+        return contacts.isDefault() ? text : text + String.format(Locale.ROOT, ", contacts %d velocity + %d position"
+                + " passes, impulses %s", contacts.velocityPasses(), contacts.positionPasses(), contacts.timing());
     }
 
     /** Three significant digits in scientific notation, Locale.ROOT, so the text is the same everywhere. */

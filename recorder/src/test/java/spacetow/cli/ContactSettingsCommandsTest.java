@@ -1,0 +1,151 @@
+package spacetow.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import crappy.dynamics.ContactSettings;
+import crappy.dynamics.ImpulseTiming;
+import crappy.world.Preset;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Map;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import spacetow.trace.Trace;
+import spacetow.trace.TraceReader;
+
+/** The contact settings on the command line: chosen with --config or --preset, kept in the trace, replayed from it. */
+class ContactSettingsCommandsTest {
+    private static final String CONTACT_FIELDS =
+            "\"velocityPasses\":8,\"positionPasses\":3,\"impulseTiming\":\"THIS_ITERATION\"";
+
+    @TempDir
+    Path dir;
+
+    private record Run(int code, String out, String err) {
+    }
+
+    private static Run run(String... args) {
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        int code = Main.run(new PrintWriter(out, true), new PrintWriter(err, true), args);
+        return new Run(code, out.toString(), err.toString());
+    }
+
+    private static String repo(String relative) {
+        return Path.of(System.getProperty("spacetow.repo.root", "..")).resolve(relative).toString();
+    }
+
+    /** Level 1's crash script (the ship hits the cave wall, debris lands), keyframes every 100 updates. */
+    private Run recordLevel1(Path out, String... config) {
+        String[] base = {"record", "--level", "1", "--input", repo("fixtures/inputs/level1-crash.txt"), "--out",
+            out.toString(), "--keyframe-every", "100"};
+        String[] args = new String[base.length + config.length];
+        System.arraycopy(base, 0, args, 0, base.length);
+        System.arraycopy(config, 0, args, base.length, config.length);
+        Run r = run(args);
+        assertEquals(ExitCode.OK, r.code(), r.err());
+        return r;
+    }
+
+    @Test
+    void aTraceRecordedWithOtherContactSettingsVerifiesAndResumesFromItsKeyframes() throws IOException {
+        Path custom = dir.resolve("custom.mcap");
+        recordLevel1(custom, "--config", "impulseTiming=THIS_ITERATION", "--config", "velocityPasses=8",
+                "--config", "positionPasses=3");
+        Run verify = run("verify", custom.toString());
+        assertEquals(ExitCode.OK, verify.code(), verify.out() + verify.err());
+        assertTrue(verify.out().contains("1 of 1 traces ok"), verify.out());
+        Run from = run("replay", custom.toString(), "--from", "250");
+        assertEquals(ExitCode.OK, from.code(), from.out() + from.err());
+        assertTrue(from.out().contains("resumed at keyframe 200"), from.out());
+
+        // The settings reach the engine: the same script under the defaults ends in another state,
+        // so the zero divergences above are the stored settings being replayed, not an idle knob.
+        Path plain = dir.resolve("plain.mcap");
+        recordLevel1(plain);
+        Trace a = TraceReader.read(custom);
+        Trace b = TraceReader.read(plain);
+        assertNotEquals(a.states().lastEntry().getValue().hash(), b.states().lastEntry().getValue().hash());
+    }
+
+    @Test
+    void theStoredConfigurationCarriesTheContactSettings() throws IOException {
+        Path custom = dir.resolve("custom.mcap");
+        recordLevel1(custom, "--config", "impulseTiming=this_iteration", "--config", "velocityPasses=8",
+                "--config", "positionPasses=3");
+        Trace trace = TraceReader.read(custom);
+        assertEquals(new ContactSettings(8, 3, ImpulseTiming.THIS_ITERATION), trace.run().config().contacts());
+        assertTrue(trace.runMetadata().get("world_config").endsWith("\"integrator\":\"SEMI_IMPLICIT_EULER\","
+                + CONTACT_FIELDS + "}"), trace.runMetadata().get("world_config"));
+        assertTrue(trace.keyframes().firstEntry().getValue().path("world").path("config").toString()
+                .contains(CONTACT_FIELDS), "keyframes carry them too");
+        Run info = run("info", custom.toString());
+        assertEquals(ExitCode.OK, info.code(), info.err());
+        assertTrue(info.out().contains(CONTACT_FIELDS), info.out());
+    }
+
+    @Test
+    void defaultContactSettingsLeaveTheStoredConfigurationAsBefore() throws IOException {
+        Path explicit = dir.resolve("explicit.mcap");
+        recordLevel1(explicit, "--config", "velocityPasses=4", "--config", "positionPasses=2",
+                "--config", "impulseTiming=nextIteration");
+        Path plain = dir.resolve("plain.mcap");
+        recordLevel1(plain);
+        String config = TraceReader.read(explicit).runMetadata().get("world_config");
+        assertFalse(config.contains("Passes") || config.contains("impulseTiming"), config);
+        assertEquals(-1L, Files.mismatch(explicit, plain), "the same run, the same bytes");
+    }
+
+    @Test
+    void aSceneTakesContactSettingsToo() {
+        Path out = dir.resolve("p.mcap");
+        Run r = run("sim", repo("fixtures/scenes/pendulum.json"), "--updates", "30", "--out", out.toString(),
+                "--config", "positionPasses=0");
+        assertEquals(ExitCode.OK, r.code(), r.err());
+        Run info = run("info", out.toString());
+        assertTrue(info.out().contains("\"velocityPasses\":4,\"positionPasses\":0,\"impulseTiming\":\"NEXT_ITERATION\""),
+                info.out());
+        assertEquals(ExitCode.OK, run("replay", out.toString()).code());
+    }
+
+    @Test
+    void aPresetPutsItsContactSettingsIntoTheOverrides() {
+        for (Preset preset : Preset.values()) {
+            RecordingOptionsMixin options = new RecordingOptionsMixin();
+            options.preset = preset.label();
+            Map<String, String> overrides = options.configOverrides();
+            assertEquals(Integer.toString(preset.contacts().velocityPasses()), overrides.get("velocityPasses"));
+            assertEquals(Integer.toString(preset.contacts().positionPasses()), overrides.get("positionPasses"));
+            assertEquals(preset.contacts().timing().name(), overrides.get("impulseTiming"));
+        }
+        RecordingOptionsMixin options = new RecordingOptionsMixin();
+        options.preset = "fast";
+        options.config.put("velocityPasses", "9");
+        assertEquals("9", options.configOverrides().get("velocityPasses"), "--config entries win over the preset");
+    }
+
+    @Test
+    void badContactValuesAreOneLineNamingKeyValueAndExpectation() {
+        Path out = dir.resolve("never.mcap");
+        String[][] cases = {
+            {"velocityPasses=0", "spacetow: --config velocityPasses=0: contact velocityPasses must be >= 1 but was 0"},
+            {"positionPasses=-1", "spacetow: --config positionPasses=-1: contact positionPasses must be >= 0 but was -1"},
+            {"velocityPasses=many", "spacetow: --config velocityPasses=many: velocityPasses must be an integer but was 'many'"},
+            {"impulseTiming=SOON", "spacetow: --config impulseTiming=SOON: impulseTiming must be one of NEXT_ITERATION,"
+                    + " THIS_ITERATION but was 'SOON'"},
+        };
+        for (String[] c : cases) {
+            Run r = run("sim", repo("fixtures/scenes/pendulum.json"), "--updates", "5", "--out", out.toString(),
+                    "--config", c[0]);
+            assertEquals(ExitCode.BAD_INPUT, r.code(), c[0]);
+            assertEquals(c[1], r.err().strip());
+            assertFalse(Files.exists(out), c[0]);
+        }
+    }
+}
