@@ -115,6 +115,30 @@ class ContactSettingsCommandsTest {
     }
 
     @Test
+    void aSceneFilesContactSettingsAreRecordedAndOverriddenByConfigEntries() throws IOException {
+        String pendulum = Files.readString(Path.of(repo("fixtures/scenes/pendulum.json")));
+        String world = "\"iterations\": 100, \"substeps\": 2 }";
+        assertTrue(pendulum.contains(world));
+        Path scene = dir.resolve("stacked.json");
+        Files.writeString(scene, pendulum.replace(world, "\"iterations\": 100, \"substeps\": 2,"
+                + " \"contacts\": { \"velocityPasses\": 8, \"positionPasses\": 3, \"impulseTiming\": \"thisIteration\" } }"));
+        Path fromFile = dir.resolve("file.mcap");
+        Run r = run("sim", scene.toString(), "--updates", "150", "--out", fromFile.toString(), "--keyframe-every", "50");
+        assertEquals(ExitCode.OK, r.code(), r.err());
+        Trace trace = TraceReader.read(fromFile);
+        assertTrue(trace.runMetadata().get("world_config").contains(CONTACT_FIELDS),
+                trace.runMetadata().get("world_config"));
+        assertEquals(ExitCode.OK, run("replay", fromFile.toString(), "--from", "120").code());
+
+        Path overridden = dir.resolve("overridden.mcap");
+        Run o = run("sim", scene.toString(), "--updates", "150", "--out", overridden.toString(),
+                "--config", "impulseTiming=NEXT_ITERATION");
+        assertEquals(ExitCode.OK, o.code(), o.err());
+        assertEquals(new ContactSettings(8, 3, ImpulseTiming.NEXT_ITERATION),
+                TraceReader.read(overridden).run().config().contacts());
+    }
+
+    @Test
     void aPresetPutsItsContactSettingsIntoTheOverrides() {
         for (Preset preset : Preset.values()) {
             RecordingOptionsMixin options = new RecordingOptionsMixin();
