@@ -29,7 +29,7 @@ final class SceneReader {
     private static final Set<String> COLOUR_DIGITS = Set.of("0123456789abcdefABCDEF".split(""));
 
     /** The engine's defaults, so that a scene file means the same as the equivalent code. */
-    /** Upper bound of the contact pass counts a file may ask for, like the bound on sub-steps: a typo, not a setting. */
+    /** Most contact passes a file may ask for; like the bound on sub-steps, more is a typo, not a setting. */
     static final int MAX_PASSES = 1000;
     static final double DEFAULT_FRICTION = 0.3;
     static final double DEFAULT_RESTITUTION = 0.5;

@@ -64,7 +64,7 @@ public record WorldDef(Vec2 gravity, double deltaT, int iterations, int substeps
         return new WorldDef(gravity, deltaT, iterations, substeps, integrator, newContacts);
     }
 
-    /** This configuration with the solver knobs and contact settings of {@code preset} (what {@code --preset} selects). */
+    /** This configuration with the solver knobs and contact settings of {@code preset} ({@code --preset}). */
     public WorldDef withPreset(Preset preset) {
         return withSolver(preset.integrator(), preset.iterations(), preset.substeps()).withContacts(preset.contacts());
     }
