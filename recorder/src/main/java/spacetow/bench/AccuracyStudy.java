@@ -1,5 +1,7 @@
 package spacetow.bench;
 
+import crappy.dynamics.ContactSettings;
+import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
 import crappy.world.Preset;
 import java.io.IOException;
@@ -21,7 +23,10 @@ import spacetow.level.LevelDef;
 /**
  * The speed-versus-accuracy study ({@code spacetow bench accuracy}): every scene at every point of a
  * grid over integrator × iterations per update × sub-steps per iteration (simulated time per update
- * fixed at each scene's deltaT), plus the presets, plus the levels with stage skipping off.
+ * fixed at each scene's deltaT) at the default contact settings, a smaller grid with same-iteration
+ * impulses and more contact passes, pass-count variations at one RK4 iteration, plus the presets,
+ * plus the levels with stage skipping off. Levels run only the points with default contact settings
+ * ({@link LevelScenario}).
  *
  * <p>Cost is CPU time of the simulating thread (so other work on the machine inflates it less than
  * wall time would), per simulated second, the median of the timed runs after warm-up runs, all in
@@ -33,6 +38,18 @@ public final class AccuracyStudy {
     static final int[] FULL_SUBSTEPS = {1, 2, 4};
     static final int[] QUICK_ITERATIONS = {2, 20};
     static final int[] QUICK_SUBSTEPS = {1, 2};
+    /**
+     * Same-iteration impulses need few iterations, so their grid stops where the default timing's
+     * starts to pay off; many iterations at this timing would repeat what the default grid shows.
+     */
+    static final int[] THIS_ITERATION_ITERATIONS = {1, 2, 5};
+    static final int[] THIS_ITERATION_SUBSTEPS = {1, 2, 4};
+    /** The contact settings of the same-iteration grid: enough passes to keep a 20-row pyramid standing at one iteration. */
+    static final ContactSettings THIS_ITERATION_CONTACTS = new ContactSettings(8, 3, ImpulseTiming.THIS_ITERATION);
+    static final int[] VELOCITY_PASSES = {4, 8, 12};
+    static final int[] POSITION_PASSES = {2, 3, 6};
+    /** Sub-steps of the RK4 one-iteration points at which the pass counts vary, under both timings. */
+    static final int[] PASS_STUDY_SUBSTEPS = {1, 4};
     /** Updates of each level's script in a quick run (full runs play whole scripts). */
     static final int QUICK_LEVEL_UPDATES = 300;
 
@@ -81,21 +98,49 @@ public final class AccuracyStudy {
         return levels;
     }
 
-    /** The grid, then any preset not on it, then the engine's built-in defaults if not on it. */
+    /**
+     * The grid at the default contact settings, then the same-iteration grid, then the pass-count
+     * variations, then any preset not on them, then the engine's built-in defaults if not on them.
+     * A quick run has a small default grid and one same-iteration point per integrator.
+     */
     List<Setting> settings() {
         Set<Setting> all = new LinkedHashSet<>();
-        for (Integrator integrator : Integrator.values()) {
-            for (int iterations : quick ? QUICK_ITERATIONS : FULL_ITERATIONS) {
-                for (int substeps : quick ? QUICK_SUBSTEPS : FULL_SUBSTEPS) {
-                    all.add(new Setting(integrator, iterations, substeps));
-                }
-            }
+        addGrid(all, quick ? QUICK_ITERATIONS : FULL_ITERATIONS, quick ? QUICK_SUBSTEPS : FULL_SUBSTEPS,
+                ContactSettings.DEFAULT);
+        if (quick) {
+            addGrid(all, new int[] {1}, new int[] {1}, THIS_ITERATION_CONTACTS);
+        } else {
+            addGrid(all, THIS_ITERATION_ITERATIONS, THIS_ITERATION_SUBSTEPS, THIS_ITERATION_CONTACTS);
+            addPassVariations(all);
         }
         for (Preset preset : Preset.values()) {
             all.add(Setting.of(preset));
         }
         all.add(StudyTables.ENGINE_DEFAULTS);
         return List.copyOf(all);
+    }
+
+    private static void addGrid(Set<Setting> all, int[] iterationCounts, int[] substepCounts, ContactSettings contacts) {
+        for (Integrator integrator : Integrator.values()) {
+            for (int iterations : iterationCounts) {
+                for (int substeps : substepCounts) {
+                    all.add(new Setting(integrator, iterations, substeps, contacts));
+                }
+            }
+        }
+    }
+
+    /** RK4 at one iteration: every velocity × position pass count, under both impulse timings. */
+    private static void addPassVariations(Set<Setting> all) {
+        for (ImpulseTiming timing : ImpulseTiming.values()) {
+            for (int substeps : PASS_STUDY_SUBSTEPS) {
+                for (int velocity : VELOCITY_PASSES) {
+                    for (int position : POSITION_PASSES) {
+                        all.add(new Setting(Integrator.RK4, 1, substeps, new ContactSettings(velocity, position, timing)));
+                    }
+                }
+            }
+        }
     }
 
     Results run() throws IOException {
@@ -110,10 +155,12 @@ public final class AccuracyStudy {
             int timed = quick || level ? 1 : 5;
             List<StudyPoint> ofScene = new ArrayList<>();
             for (Setting setting : settings) {
-                ofScene.add(measure(scene, setting, warmups, timed));
+                if (scene.supports(setting)) {
+                    ofScene.add(measure(scene, setting, warmups, timed));
+                }
             }
             points.addAll(markFrontier(ofScene));
-            progress.printf(Locale.ROOT, "%-16s %d settings measured%n", scene.name(), settings.size());
+            progress.printf(Locale.ROOT, "%-16s %d settings measured%n", scene.name(), ofScene.size());
             progress.flush();
         }
         List<StageCost> stages = new ArrayList<>();

@@ -15,6 +15,10 @@ import spacetow.level.EngineDefs;
  * the divergence, the largest distance between the ship's (and the payload's) centre of mass in the
  * run and in the reference at the end of the same update, over the updates where both runs have
  * that body. The note says whether the script still completes the level at this setting.
+ *
+ * <p>Levels run at the default contact settings only: the game builds a level's world from its
+ * {@code WorldDef}, which names integrator, iterations and sub-steps but no contact settings. The
+ * reference therefore has the default contact settings too, as it always had.
  */
 final class LevelScenario implements Scenario {
     private final LevelDef level;
@@ -39,7 +43,13 @@ final class LevelScenario implements Scenario {
         return "divergence_m";
     }
 
-    /** The level's own solver knobs (what the game plays at). */
+    /** Only settings with the default contact settings, the ones a level's world can be given. */
+    @Override
+    public boolean supports(Setting setting) {
+        return setting.contacts().isDefault();
+    }
+
+    /** The level's own solver knobs (what the game plays at), with the default contact settings. */
     Setting ownSetting() {
         WorldConfig config = EngineDefs.worldConfig(level.scene().world());
         return new Setting(config.integrator(), config.iterations(), config.substeps());
@@ -47,6 +57,10 @@ final class LevelScenario implements Scenario {
 
     /** The level with its world configured by {@code setting}; geometry, gravity and deltaT unchanged. */
     LevelDef at(Setting setting) {
+        if (!supports(setting)) {
+            throw new IllegalArgumentException("level " + level.id() + " runs at the default contact settings only but the setting was "
+                    + setting.label());
+        }
         return level.withWorld(level.scene().world().withSolver(setting.integrator(), setting.iterations(),
                 setting.substeps()));
     }

@@ -1,9 +1,13 @@
 package spacetow.bench;
 
+import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
 import crappy.world.Preset;
 import java.awt.BasicStroke;
 import java.awt.Color;
+import java.awt.Polygon;
+import java.awt.Shape;
+import java.awt.geom.Rectangle2D;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.List;
@@ -17,14 +21,17 @@ import org.jfree.data.xy.XYSeries;
 import org.jfree.data.xy.XYSeriesCollection;
 
 /**
- * One scene's Pareto plot: error against cost, both logarithmic, one colour per integrator, the
- * frontier as a line and the presets marked. Unstable points are left out. An error of exactly 0
+ * One scene's Pareto plot: error against cost, both logarithmic, one colour per integrator, squares
+ * for next-iteration impulses and triangles for same-iteration ones, the frontier as a line and the
+ * presets marked. Unstable points are left out. An error of exactly 0
  * (free fall is exact for the higher-order integrators) is drawn at {@link #ERROR_FLOOR}.
  */
 final class ParetoPlot {
     static final double ERROR_FLOOR = 1e-16;
     static final int WIDTH = 900;
     static final int HEIGHT = 560;
+    private static final Shape SQUARE = new Rectangle2D.Double(-3, -3, 6, 6);
+    private static final Shape TRIANGLE = new Polygon(new int[] {0, 4, -4}, new int[] {-4, 4, 4}, 3);
 
     private ParetoPlot() {
     }
@@ -32,14 +39,21 @@ final class ParetoPlot {
     static void write(String scene, List<StudyPoint> points, Path file) throws IOException {
         System.setProperty("java.awt.headless", "true");
         XYSeriesCollection data = new XYSeriesCollection();
+        XYLineAndShapeRenderer renderer = new XYLineAndShapeRenderer();
+        Color[] colours = {new Color(0x1f77b4), new Color(0xff7f0e), new Color(0x2ca02c)};
         for (Integrator integrator : Integrator.values()) {
-            XYSeries series = new XYSeries(new Setting(integrator, 1, 1).integratorLabel(), false, true);
-            for (StudyPoint p : points) {
-                if (p.setting().integrator() == integrator && p.outcome().stable() && Double.isFinite(p.outcome().error())) {
-                    series.add(p.nsPerSimSecond() / 1e3, Math.max(ERROR_FLOOR, p.outcome().error()));
+            for (ImpulseTiming timing : ImpulseTiming.values()) {
+                XYSeries series = pointSeries(points, integrator, timing);
+                if (series.isEmpty()) {
+                    // levels have no same-iteration points; an empty series would only clutter the legend
+                    continue;
                 }
+                int i = data.getSeriesCount();
+                data.addSeries(series);
+                renderer.setSeriesLinesVisible(i, false);
+                renderer.setSeriesPaint(i, colours[integrator.ordinal()]);
+                renderer.setSeriesShape(i, timing == ImpulseTiming.NEXT_ITERATION ? SQUARE : TRIANGLE);
             }
-            data.addSeries(series);
         }
         XYSeries frontier = new XYSeries("frontier", true, true);
         for (StudyPoint p : StudyReport.frontierOf(points)) {
@@ -62,13 +76,7 @@ final class ParetoPlot {
         // one tick per power of ten on both axes
         x.setTickUnit(new NumberTickUnit(1.0));
         y.setTickUnit(new NumberTickUnit(1.0));
-        XYLineAndShapeRenderer renderer = new XYLineAndShapeRenderer();
-        Color[] colours = {new Color(0x1f77b4), new Color(0xff7f0e), new Color(0x2ca02c)};
-        for (int i = 0; i < colours.length; i++) {
-            renderer.setSeriesLinesVisible(i, false);
-            renderer.setSeriesPaint(i, colours[i]);
-        }
-        int f = colours.length;
+        int f = data.getSeriesCount() - 2;
         renderer.setSeriesShapesVisible(f, false);
         renderer.setSeriesPaint(f, Color.BLACK);
         renderer.setSeriesStroke(f, new BasicStroke(1.5f));
@@ -83,5 +91,19 @@ final class ParetoPlot {
                 JFreeChart.DEFAULT_TITLE_FONT, plot, true);
         chart.setBackgroundPaint(Color.WHITE);
         ChartUtils.saveChartAsPNG(file.toFile(), chart, WIDTH, HEIGHT);
+    }
+
+    /** The stable points of one integrator and impulse timing, named e.g. {@code rk4 next}. */
+    private static XYSeries pointSeries(List<StudyPoint> points, Integrator integrator, ImpulseTiming timing) {
+        String name = new Setting(integrator, 1, 1).integratorLabel() + " " + Setting.timingLabel(timing);
+        XYSeries series = new XYSeries(name, false, true);
+        for (StudyPoint p : points) {
+            Setting s = p.setting();
+            if (s.integrator() == integrator && s.contacts().timing() == timing && p.outcome().stable()
+                    && Double.isFinite(p.outcome().error())) {
+                series.add(p.nsPerSimSecond() / 1e3, Math.max(ERROR_FLOOR, p.outcome().error()));
+            }
+        }
+        return series;
     }
 }

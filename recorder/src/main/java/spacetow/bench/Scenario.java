@@ -8,6 +8,11 @@ interface Scenario {
     /** What the primary error measures, e.g. {@code position_m} or {@code relative_period}. */
     String errorKind();
 
-    /** A fresh run of the scene at {@code setting}. */
+    /** A fresh run of the scene at {@code setting}; only for settings it {@link #supports}. */
     Trial start(Setting setting);
+
+    /** Whether the scene can run at {@code setting}; the study leaves the other grid points out for it. */
+    default boolean supports(Setting setting) {
+        return true;
+    }
 }

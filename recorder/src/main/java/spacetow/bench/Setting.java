@@ -1,23 +1,37 @@
 package spacetow.bench;
 
+import crappy.dynamics.ContactSettings;
+import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
 import crappy.world.Preset;
 import crappy.world.WorldConfig;
 import java.util.Locale;
 
-/** One point of the study's grid: the solver knobs a world runs with; gravity and deltaT stay the scene's. */
-record Setting(Integrator integrator, int iterations, int substeps) {
+/**
+ * One point of the study's grid: the solver knobs a world runs with — integrator, iterations per
+ * update, sub-steps per iteration and the contact solver's settings; gravity and deltaT stay the scene's.
+ */
+record Setting(Integrator integrator, int iterations, int substeps, ContactSettings contacts) {
+    /** A setting with the engine's default contact settings (4 velocity, 2 position passes, next-iteration impulses). */
+    Setting(Integrator integrator, int iterations, int substeps) {
+        this(integrator, iterations, substeps, ContactSettings.DEFAULT);
+    }
+
     static Setting of(Preset preset) {
-        return new Setting(preset.integrator(), preset.iterations(), preset.substeps());
+        return new Setting(preset.integrator(), preset.iterations(), preset.substeps(), preset.contacts());
     }
 
     WorldConfig applyTo(WorldConfig base) {
-        return new WorldConfig(base.gravity(), base.deltaT(), iterations, substeps, integrator);
+        return new WorldConfig(base.gravity(), base.deltaT(), iterations, substeps, integrator, contacts);
     }
 
-    /** Eight times the iterations and the sub-steps: the high-resolution reference for levels. */
+    /**
+     * Eight times the iterations and the sub-steps, same integrator and contact settings: the
+     * high-resolution reference for levels. A level's own setting has the default contact settings
+     * (level files cannot name others), so its reference is the same run whatever the compared point's contacts.
+     */
     Setting refined() {
-        return new Setting(integrator, 8 * iterations, 8 * substeps);
+        return new Setting(integrator, 8 * iterations, 8 * substeps, contacts);
     }
 
     /** Short name of the integrator for tables: {@code sie}, {@code heun}, {@code rk4}. */
@@ -29,7 +43,21 @@ record Setting(Integrator integrator, int iterations, int substeps) {
         };
     }
 
+    /** Short name of the impulse timing for tables: {@code next} or {@code this} (iteration). */
+    String timingLabel() {
+        return timingLabel(contacts.timing());
+    }
+
+    static String timingLabel(ImpulseTiming timing) {
+        return switch (timing) {
+            case NEXT_ITERATION -> "next";
+            case THIS_ITERATION -> "this";
+        };
+    }
+
+    /** integrator/iterations/sub-steps/velocity passes/position passes/timing, e.g. {@code rk4/1/1/8/3/this}. */
     String label() {
-        return String.format(Locale.ROOT, "%s/%d/%d", integratorLabel(), iterations, substeps);
+        return String.format(Locale.ROOT, "%s/%d/%d/%d/%d/%s", integratorLabel(), iterations, substeps,
+                contacts.velocityPasses(), contacts.positionPasses(), timingLabel());
     }
 }

@@ -21,8 +21,10 @@ import java.util.stream.Stream;
  * moved into place only when all of them are complete.
  */
 final class StudyReport {
-    static final String CSV_HEADER = "scene,error_kind,integrator,iterations,substeps,ns_per_sim_s,error,"
-            + "energy_drift,max_penetration,stable,frontier,note";
+    static final String CSV_HEADER = "scene,error_kind,integrator,iterations,substeps,velocity_passes,position_passes,"
+            + "timing,ns_per_sim_s,error,energy_drift,max_penetration,stable,frontier,note";
+    static final String STAGES_HEADER = "level,integrator,iterations,substeps,velocity_passes,position_passes,timing,"
+            + "skipped_ns_per_sim_s,full_ns_per_sim_s,saving,identical";
 
     private final AccuracyStudy.Results results;
 
@@ -77,23 +79,27 @@ final class StudyReport {
         StringBuilder sb = new StringBuilder(CSV_HEADER).append('\n');
         for (StudyPoint p : results.points()) {
             Outcome o = p.outcome();
-            sb.append(String.format(Locale.ROOT, "%s,%s,%s,%d,%d,%.0f,%s,%s,%s,%s,%s,%s%n", p.scene(), p.errorKind(),
-                    p.setting().integratorLabel(), p.setting().iterations(), p.setting().substeps(),
-                    p.nsPerSimSecond(), number(o.error()), number(o.energyDrift()), number(o.maxPenetration()),
+            sb.append(String.format(Locale.ROOT, "%s,%s,%s,%.0f,%s,%s,%s,%s,%s,%s%n", p.scene(), p.errorKind(),
+                    settingColumns(p.setting()), p.nsPerSimSecond(), number(o.error()), number(o.energyDrift()),
+                    number(o.maxPenetration()),
                     o.stable(), p.frontier(), o.note()));
         }
         return sb.toString();
     }
 
     String stagesCsv() {
-        StringBuilder sb = new StringBuilder("level,integrator,iterations,substeps,skipped_ns_per_sim_s,"
-                + "full_ns_per_sim_s,saving,identical\n");
+        StringBuilder sb = new StringBuilder(STAGES_HEADER).append('\n');
         for (StageCost s : results.stages()) {
-            sb.append(String.format(Locale.ROOT, "%s,%s,%d,%d,%.0f,%.0f,%.3f,%s%n", s.level(),
-                    s.setting().integratorLabel(), s.setting().iterations(), s.setting().substeps(), s.skippedNs(),
-                    s.fullNs(), s.saving(), s.identical()));
+            sb.append(String.format(Locale.ROOT, "%s,%s,%.0f,%.0f,%.3f,%s%n", s.level(), settingColumns(s.setting()),
+                    s.skippedNs(), s.fullNs(), s.saving(), s.identical()));
         }
         return sb.toString();
+    }
+
+    /** The CSV columns integrator to timing of a setting, e.g. {@code rk4,1,1,8,3,this}. */
+    static String settingColumns(Setting s) {
+        return String.format(Locale.ROOT, "%s,%d,%d,%d,%d,%s", s.integratorLabel(), s.iterations(), s.substeps(),
+                s.contacts().velocityPasses(), s.contacts().positionPasses(), s.timingLabel());
     }
 
     /** Four significant digits in plain or scientific notation; NaN and Infinity spelled out for the CSV. */

@@ -1,5 +1,7 @@
 package spacetow.bench;
 
+import crappy.dynamics.ContactSettings;
+import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
 import crappy.world.Preset;
 import crappy.world.WorldConfig;
@@ -27,10 +29,13 @@ final class StudyTables {
                 .append("simulating thread in microseconds per simulated second (median of the timed runs). ")
                 .append("Errors: `position_m` metres, `relative_period` and `relative_height` fractions, ")
                 .append("`divergence_m` metres from the 8×/8× reference run. Settings are written ")
-                .append("integrator/iterations per update/sub-steps per iteration (sie = semi-implicit Euler, ")
-                .append("heun = improved Euler, rk4 = Runge-Kutta 4).\n\n");
+                .append("integrator/iterations per update/sub-steps per iteration/contact velocity passes/")
+                .append("contact position passes/impulse timing (sie = semi-implicit Euler, ")
+                .append("heun = improved Euler, rk4 = Runge-Kutta 4; next = impulses move bodies from the next ")
+                .append("iteration, the engine's default, this = from the iteration that found the contact).\n\n");
         presets();
         knobs();
+        contactKnobs();
         stability();
         stages();
         frontiers();
@@ -75,7 +80,42 @@ final class StudyTables {
         };
         md.append("## What each knob buys\n\n");
         md.append("Error and cost of single-knob changes from the engine's built-in defaults (").append(base.label())
-                .append("); cost as a multiple of theirs.\n\n| scene | ").append(base.label()).append(" error |");
+                .append("); cost as a multiple of theirs.\n\n");
+        knobTable(base, variants);
+    }
+
+    /**
+     * What the contact settings buy at one RK4 iteration per update: impulse timing, then pass
+     * counts, then sub-steps, from the default contact settings. Levels run the default contact
+     * settings only, so their variant cells are empty.
+     */
+    private void contactKnobs() {
+        Setting base = new Setting(Integrator.RK4, 1, 1);
+        ContactSettings tuned = AccuracyStudy.THIS_ITERATION_CONTACTS;
+        Setting[] variants = {
+            new Setting(Integrator.RK4, 1, 1, new ContactSettings(ContactSettings.DEFAULT_VELOCITY_PASSES,
+                    ContactSettings.DEFAULT_POSITION_PASSES, ImpulseTiming.THIS_ITERATION)),
+            new Setting(Integrator.RK4, 1, 1, tuned),
+            new Setting(Integrator.RK4, 1, 1, new ContactSettings(tuned.velocityPasses(), tuned.positionPasses(),
+                    ImpulseTiming.NEXT_ITERATION)),
+            new Setting(Integrator.RK4, 1, 1, new ContactSettings(12, 6, ImpulseTiming.THIS_ITERATION)),
+            new Setting(Integrator.RK4, 1, 4, tuned),
+            new Setting(Integrator.RK4, 2, 1, tuned),
+        };
+        md.append("## What contact settings buy\n\n");
+        if (results.points().stream().noneMatch(p -> p.setting().equals(base))) {
+            md.append("Not in this run: its grid has no ").append(base.label()).append(" point.\n\n");
+            return;
+        }
+        md.append("Error and cost of contact-setting changes from ").append(base.label())
+                .append(" (RK4, one iteration of one sub-step, default contact settings); cost as a multiple of its. ")
+                .append("Levels run the default contact settings only.\n\n");
+        knobTable(base, variants);
+    }
+
+    /** One row per scene: the base point's error, then each variant's error and cost relative to the base. */
+    private void knobTable(Setting base, Setting[] variants) {
+        md.append("| scene | ").append(base.label()).append(" error |");
         for (Setting v : variants) {
             md.append(' ').append(v.label()).append(" error | cost × |");
         }
@@ -87,10 +127,10 @@ final class StudyTables {
         for (String scene : report.scenes()) {
             List<StudyPoint> points = report.pointsOf(scene);
             StudyPoint b = find(points, base);
-            md.append("| ").append(scene).append(" | ").append(error(b)).append(" |");
+            md.append("| ").append(scene).append(" | ").append(b == null ? "–" : error(b)).append(" |");
             for (Setting v : variants) {
                 StudyPoint p = find(points, v);
-                if (p == null) {
+                if (p == null || b == null) {
                     md.append(" – | – |");
                 } else {
                     md.append(' ').append(error(p)).append(" | ")
@@ -104,14 +144,16 @@ final class StudyTables {
 
     private void stability() {
         md.append("## Stability\n\nPoints that blew up or penetrated deeper than ")
-                .append(Trial.PENETRATION_BOUND).append(" m, out of ")
-                .append(report.pointsOf(report.scenes().get(0)).size()).append(" per scene.\n\n")
-                .append("| scene | unstable | settings |\n|---|---:|---|\n");
+                .append(Trial.PENETRATION_BOUND).append(" m, out of the points each scene ran (levels run only ")
+                .append("those with the default contact settings).\n\n")
+                .append("| scene | unstable | of | settings |\n|---|---:|---:|---|\n");
         for (String scene : report.scenes()) {
-            List<String> bad = report.pointsOf(scene).stream().filter(p -> !p.outcome().stable())
+            List<StudyPoint> points = report.pointsOf(scene);
+            List<String> bad = points.stream().filter(p -> !p.outcome().stable())
                     .map(p -> p.setting().label()).toList();
             String listed = String.join(", ", bad);
-            md.append("| ").append(scene).append(" | ").append(bad.size()).append(" | ").append(listed).append(" |\n");
+            md.append("| ").append(scene).append(" | ").append(bad.size()).append(" | ").append(points.size())
+                    .append(" | ").append(listed).append(" |\n");
         }
         md.append('\n');
     }

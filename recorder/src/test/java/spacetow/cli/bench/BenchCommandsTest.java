@@ -82,16 +82,28 @@ class BenchCommandsTest {
         Run r = run("bench", "accuracy", "--quick", "--out", out.toString());
         assertEquals(ExitCode.OK, r.code(), r.err());
         List<String> csv = Files.readAllLines(out.resolve("results.csv"));
-        assertEquals("scene,error_kind,integrator,iterations,substeps,ns_per_sim_s,error,energy_drift,max_penetration,"
-                + "stable,frontier,note", csv.get(0));
-        // 9 reference scenes and level 1, each at the quick grid (3 integrators × 2 × 2), the 3 presets and
-        // the engine's built-in defaults
+        assertEquals("scene,error_kind,integrator,iterations,substeps,velocity_passes,position_passes,timing,"
+                + "ns_per_sim_s,error,energy_drift,max_penetration,stable,frontier,note", csv.get(0));
+        // 9 reference scenes, each at the quick grid (3 integrators × 2 × 2), one same-iteration point per
+        // integrator (1 iteration, 1 sub-step, 8 velocity and 3 position passes), the 3 presets and the
+        // engine's built-in defaults; level 1 at all of them but the same-iteration points
         long scenes = csv.stream().skip(1).map(l -> l.substring(0, l.indexOf(','))).distinct().count();
         assertEquals(10, scenes);
-        assertEquals(1 + 10 * (3 * 2 * 2 + 3 + 1), csv.size());
+        assertEquals(1 + 9 * (3 * 2 * 2 + 3 + 3 + 1) + (3 * 2 * 2 + 3 + 1), csv.size());
         assertTrue(csv.stream().anyMatch(l -> l.endsWith(",true,true,")), "some stable frontier point");
-        assertTrue(Files.readString(out.resolve("results.md")).contains("## Pareto frontiers"));
-        assertTrue(Files.readAllLines(out.resolve("stages.csv")).get(1).startsWith("level1,sie,100,2,"));
+        for (String integrator : List.of("sie", "heun", "rk4")) {
+            String point = "stack,position_m," + integrator + ",1,1,8,3,this,";
+            assertEquals(1, csv.stream().filter(l -> l.startsWith(point)).count(), point);
+        }
+        assertTrue(csv.stream().filter(l -> l.startsWith("level1,")).allMatch(l -> l.contains(",4,2,next,")),
+                "level 1 runs the default contact settings only");
+        String md = Files.readString(out.resolve("results.md"));
+        assertTrue(md.contains("## Pareto frontiers"));
+        assertTrue(md.contains("rk4/1/1/8/3/this"), "same-iteration point named in the tables");
+        List<String> stages = Files.readAllLines(out.resolve("stages.csv"));
+        assertEquals("level,integrator,iterations,substeps,velocity_passes,position_passes,timing,"
+                + "skipped_ns_per_sim_s,full_ns_per_sim_s,saving,identical", stages.get(0));
+        assertTrue(stages.get(1).startsWith("level1,sie,100,2,4,2,next,"), stages.get(1));
         for (String scene : List.of("free_fall", "pendulum", "stack", "level1")) {
             byte[] png = Files.readAllBytes(out.resolve(scene + ".png"));
             assertTrue(png.length > 1000 && png[1] == 'P' && png[2] == 'N' && png[3] == 'G', scene + ".png");

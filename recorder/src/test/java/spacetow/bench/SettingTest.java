@@ -1,0 +1,85 @@
+package spacetow.bench;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import crappy.dynamics.ContactSettings;
+import crappy.dynamics.ImpulseTiming;
+import crappy.dynamics.Integrator;
+import crappy.world.Preset;
+import crappy.world.World;
+import crappy.world.WorldConfig;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Path;
+import org.junit.jupiter.api.Test;
+
+/** A study setting carries its contact settings into the world, its label and its reference. */
+class SettingTest {
+    private static final ContactSettings TUNED = new ContactSettings(8, 3, ImpulseTiming.THIS_ITERATION);
+
+    @Test
+    void contactSettingsReachTheWorldConfigWithGravityAndDeltaTKept() {
+        Setting s = new Setting(Integrator.RK4, 1, 4, TUNED);
+        WorldConfig base = WorldConfig.DEFAULT.withGravity(0.0, -10.0).withDeltaT(1.0 / 60.0);
+        WorldConfig config = s.applyTo(base);
+        assertEquals(TUNED, config.contacts());
+        assertEquals(Integrator.RK4, config.integrator());
+        assertEquals(1, config.iterations());
+        assertEquals(4, config.substeps());
+        assertEquals(base.gravity(), config.gravity());
+        assertEquals(Double.doubleToRawLongBits(base.deltaT()), Double.doubleToRawLongBits(config.deltaT()));
+        assertEquals(TUNED, new World(config).config().contacts(), "a world built from the setting keeps them");
+    }
+
+    @Test
+    void threeKnobSettingHasTheDefaultContactSettings() {
+        Setting s = new Setting(Integrator.SEMI_IMPLICIT_EULER, 100, 2);
+        assertEquals(ContactSettings.DEFAULT, s.contacts());
+        assertEquals(ContactSettings.DEFAULT, s.applyTo(WorldConfig.DEFAULT).contacts());
+        assertEquals(WorldConfig.DEFAULT, s.applyTo(WorldConfig.DEFAULT), "the engine defaults, contacts included");
+    }
+
+    @Test
+    void presetSettingTakesThePresetsContactSettings() {
+        for (Preset preset : Preset.values()) {
+            assertEquals(preset.contacts(), Setting.of(preset).contacts(), preset.label());
+            assertEquals(preset.config(), Setting.of(preset).applyTo(WorldConfig.DEFAULT), preset.label());
+        }
+    }
+
+    @Test
+    void labelShowsPassesAndTiming() {
+        assertEquals("rk4/1/1/8/3/this", new Setting(Integrator.RK4, 1, 1, TUNED).label());
+        assertEquals("sie/100/2/4/2/next", new Setting(Integrator.SEMI_IMPLICIT_EULER, 100, 2).label());
+        assertEquals("heun,2,4,8,3,this", StudyReport.settingColumns(new Setting(Integrator.IMPROVED_EULER, 2, 4, TUNED)));
+    }
+
+    @Test
+    void refinedKeepsContactSettingsAndMultipliesTheResolution() {
+        Setting r = new Setting(Integrator.RK4, 2, 1, TUNED).refined();
+        assertEquals(new Setting(Integrator.RK4, 16, 8, TUNED), r);
+    }
+
+    @Test
+    void levelReferenceStaysAtTheDefaultContactSettings() throws IOException {
+        LevelScenario level = quickStudy().levels().get(0);
+        Setting own = level.ownSetting();
+        assertTrue(own.contacts().isDefault(), own.label());
+        assertEquals(new Setting(own.integrator(), 8 * own.iterations(), 8 * own.substeps()), own.refined());
+        assertTrue(level.supports(new Setting(Integrator.RK4, 5, 1)));
+        Setting tuned = new Setting(Integrator.RK4, 1, 1, TUNED);
+        assertFalse(level.supports(tuned));
+        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> level.at(tuned));
+        assertTrue(e.getMessage().contains("rk4/1/1/8/3/this"), e.getMessage());
+    }
+
+    static AccuracyStudy quickStudy() {
+        String root = System.getProperty("spacetow.repo.root");
+        Path repo = root == null ? Path.of("..").toAbsolutePath().normalize() : Path.of(root);
+        return new AccuracyStudy(true, repo, new PrintWriter(new StringWriter()));
+    }
+}

@@ -1,0 +1,81 @@
+package spacetow.bench;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import crappy.dynamics.ContactSettings;
+import crappy.dynamics.ImpulseTiming;
+import crappy.dynamics.Integrator;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Path;
+import java.util.HashSet;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+
+/** The study's grid: the default-contacts grid kept, same-iteration points and pass-count variations added. */
+class StudyGridTest {
+    private static final ContactSettings TUNED = new ContactSettings(8, 3, ImpulseTiming.THIS_ITERATION);
+
+    private static List<Setting> grid(boolean quick) {
+        return new AccuracyStudy(quick, Path.of("."), new PrintWriter(new StringWriter())).settings();
+    }
+
+    @Test
+    void fullGridKeepsTheDefaultContactsGrid() {
+        List<Setting> grid = grid(false);
+        for (Integrator integrator : Integrator.values()) {
+            for (int iterations : new int[] {1, 2, 5, 10, 25, 50, 100, 200}) {
+                for (int substeps : new int[] {1, 2, 4}) {
+                    Setting s = new Setting(integrator, iterations, substeps);
+                    assertTrue(grid.contains(s), s.label());
+                }
+            }
+        }
+    }
+
+    @Test
+    void fullGridHasTheSameIterationGridForEveryIntegrator() {
+        List<Setting> grid = grid(false);
+        for (Integrator integrator : Integrator.values()) {
+            for (int iterations : new int[] {1, 2, 5}) {
+                for (int substeps : new int[] {1, 2, 4}) {
+                    Setting s = new Setting(integrator, iterations, substeps, TUNED);
+                    assertTrue(grid.contains(s), s.label());
+                }
+            }
+        }
+    }
+
+    @Test
+    void fullGridVariesPassCountsAtOneRk4IterationUnderBothTimings() {
+        List<Setting> grid = grid(false);
+        for (ImpulseTiming timing : ImpulseTiming.values()) {
+            for (int substeps : new int[] {1, 4}) {
+                for (int velocity : new int[] {4, 8, 12}) {
+                    for (int position : new int[] {2, 3, 6}) {
+                        Setting s = new Setting(Integrator.RK4, 1, substeps, new ContactSettings(velocity, position, timing));
+                        assertTrue(grid.contains(s), s.label());
+                    }
+                }
+            }
+        }
+    }
+
+    @Test
+    void fullGridSizeAndNoDuplicates() {
+        List<Setting> grid = grid(false);
+        assertEquals(grid.size(), new HashSet<>(grid).size());
+        // 72 at the default contacts (presets and engine defaults among them), 27 same-iteration,
+        // 2 × 2 × 9 pass variations less the 4 already on the two grids
+        assertEquals(72 + 27 + 32, grid.size());
+        assertEquals(72, grid.stream().filter(s -> s.contacts().isDefault()).count());
+    }
+
+    @Test
+    void quickGridHasASameIterationPoint() {
+        List<Setting> grid = grid(true);
+        assertTrue(grid.stream().anyMatch(s -> s.contacts().timing() == ImpulseTiming.THIS_ITERATION), grid.toString());
+        assertTrue(grid.contains(new Setting(Integrator.RK4, 1, 1, TUNED)));
+    }
+}
