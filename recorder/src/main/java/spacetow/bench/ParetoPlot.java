@@ -63,7 +63,7 @@ final class ParetoPlot {
         XYSeries presets = new XYSeries("presets", false, true);
         for (Preset preset : Preset.values()) {
             StudyPoint p = StudyReport.presetPoint(points, preset);
-            if (p.outcome().stable() && Double.isFinite(p.outcome().error())) {
+            if (p != null && p.outcome().stable() && Double.isFinite(p.outcome().error())) {
                 presets.add(p.nsPerSimSecond() / 1e3, Math.max(ERROR_FLOOR, p.outcome().error()));
             }
         }

@@ -113,10 +113,13 @@ final class StudyReport {
         return String.format(Locale.ROOT, "%.4g", v);
     }
 
-    /** The point of {@code preset} in a scene's points. */
+    /**
+     * The point of {@code preset} in a scene's points, or null when the scene did not run it (a level
+     * does not run a preset with other than the default contact settings).
+     */
     static StudyPoint presetPoint(List<StudyPoint> points, Preset preset) {
         Setting s = Setting.of(preset);
-        return points.stream().filter(p -> p.setting().equals(s)).findFirst().orElseThrow();
+        return points.stream().filter(p -> p.setting().equals(s)).findFirst().orElse(null);
     }
 
     static List<StudyPoint> frontierOf(List<StudyPoint> points) {

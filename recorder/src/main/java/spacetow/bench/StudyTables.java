@@ -59,7 +59,11 @@ final class StudyTables {
             md.append("| ").append(scene).append(" | ").append(points.get(0).errorKind()).append(" |");
             for (Preset p : Preset.values()) {
                 StudyPoint pt = StudyReport.presetPoint(points, p);
-                md.append(' ').append(error(pt)).append(" | ").append(micros(pt.nsPerSimSecond())).append(" |");
+                if (pt == null) {
+                    md.append(" – | – |");
+                } else {
+                    md.append(' ').append(error(pt)).append(" | ").append(micros(pt.nsPerSimSecond())).append(" |");
+                }
             }
             StudyPoint d = find(points, ENGINE_DEFAULTS);
             md.append(' ').append(error(d)).append(" | ").append(micros(d.nsPerSimSecond())).append(" |");
