@@ -59,6 +59,7 @@ final class ContactSolver {
         return Math.min(LINEAR_SLOP, SLOP_FRACTION * halfThickness);
     }
 
+    private final VelocityPasses velocityPasses = new VelocityPasses();
     private double[] dx = new double[16];
     private double[] dy = new double[16];
     private double[] da = new double[16];
@@ -99,13 +100,9 @@ final class ContactSolver {
         }
         // the time over which a speculative gap may close: h, or f·h when impulses move bodies this iteration
         double gapTime = thisIteration ? fraction * h : h;
-        for (int pass = 0; pass < settings.velocityPasses(); pass++) {
-            for (int k = 0; k < n; k++) {
-                if (solvable(cs[k])) {
-                    solveVelocity(cs[k], gapTime, thisIteration);
-                }
-            }
-        }
+        velocityPasses.pack(cs, n, maxBodyId, gapTime, thisIteration);
+        velocityPasses.run(settings.velocityPasses());
+        velocityPasses.unpack(cs);
         for (int k = 0; k < n; k++) {
             if (solvable(cs[k])) {
                 applyRestitution(cs[k]);
@@ -159,7 +156,7 @@ final class ContactSolver {
         startedCount = 0;
     }
 
-    private static boolean solvable(ContactConstraint c) {
+    static boolean solvable(ContactConstraint c) {
         return !c.sensorOnly && (c.invMassA + c.invMassB + c.invInertiaA + c.invInertiaB) > 0.0;
     }
 
@@ -256,87 +253,13 @@ final class ContactSolver {
     }
 
     /**
-     * One velocity pass over one contact. Both bodies' velocities are held in locals for the
-     * contact's points and written back once: the same operations in the same order as applying
-     * each impulse to the bodies directly, so the result is bit-identical, without re-reading the
-     * bodies after every impulse.
-     */
-    private static void solveVelocity(ContactConstraint c, double gapTime, boolean thisIteration) {
-        Body a = c.a;
-        Body b = c.b;
-        double vax = a.vx;
-        double vay = a.vy;
-        double wa = a.w;
-        double vbx = b.vx;
-        double vby = b.vy;
-        double wb = b.w;
-        double mA = c.invMassA;
-        double mB = c.invMassB;
-        double iA = c.invInertiaA;
-        double iB = c.invInertiaB;
-        double nx = c.nx;
-        double ny = c.ny;
-        double tx = c.tx();
-        double ty = c.ty();
-        int n = c.pointCount;
-        // friction first, so the normal impulse (the more important) has the last word each pass
-        for (int i = 0; i < n; i++) {
-            double rax = c.rAx[i];
-            double ray = c.rAy[i];
-            double rbx = c.rBx[i];
-            double rby = c.rBy[i];
-            double vt = ((vbx - wb * rby) - (vax - wa * ray)) * tx + ((vby + wb * rbx) - (vay + wa * rax)) * ty;
-            double maxFriction = c.friction * c.normalImpulse[i];
-            double old = c.tangentImpulse[i];
-            double updated = Math.max(-maxFriction, Math.min(maxFriction, old - c.tangentMass[i] * vt));
-            c.tangentImpulse[i] = updated;
-            double d = updated - old;
-            double px = d * tx;
-            double py = d * ty;
-            vax -= mA * px;
-            vay -= mA * py;
-            wa -= iA * (rax * py - ray * px);
-            vbx += mB * px;
-            vby += mB * py;
-            wb += iB * (rbx * py - rby * px);
-        }
-        for (int i = 0; i < n; i++) {
-            double rax = c.rAx[i];
-            double ray = c.rAy[i];
-            double rbx = c.rBx[i];
-            double rby = c.rBy[i];
-            double vn = ((vbx - wb * rby) - (vax - wa * ray)) * nx + ((vby + wb * rbx) - (vay + wa * rax)) * ny;
-            double allowance = allowance(c, i, gapTime, thisIteration);
-            double old = c.normalImpulse[i];
-            double updated = Math.max(0.0, old - c.normalMass[i] * (vn + allowance));
-            c.normalImpulse[i] = updated;
-            c.maxNormalImpulse[i] = Math.max(c.maxNormalImpulse[i], updated);
-            double d = updated - old;
-            double px = d * nx;
-            double py = d * ny;
-            vax -= mA * px;
-            vay -= mA * py;
-            wa -= iA * (rax * py - ray * px);
-            vbx += mB * px;
-            vby += mB * py;
-            wb += iB * (rbx * py - rby * px);
-        }
-        a.vx = vax;
-        a.vy = vay;
-        a.w = wa;
-        b.vx = vbx;
-        b.vy = vby;
-        b.w = wb;
-    }
-
-    /**
      * The speculative allowance: how fast point i may still approach. The seed's timing: a gap s
      * may close at up to s/h this iteration, a touching point not at all. When the impulse moves
      * the bodies this iteration, the point was found at the end of this iteration's motion, made at
      * the approach velocity v₀ measured before the solve; a velocity v moves it by (v − v₀)·f·h
      * more, so it may approach at up to s/(f·h) − v₀, which ends the iteration just touching.
      */
-    private static double allowance(ContactConstraint c, int i, double gapTime, boolean thisIteration) {
+    static double allowance(ContactConstraint c, int i, double gapTime, boolean thisIteration) {
         if (thisIteration) {
             double allowed = c.separation[i] / gapTime - c.approachVelocity[i];
             return allowed > 0.0 ? allowed : 0.0;
@@ -416,14 +339,15 @@ final class ContactSolver {
             double dbx = dx[ib] - da[ib] * c.rBy[i];
             double dby = dy[ib] + da[ib] * c.rBx[i];
             double s = c.separation[i] + (dbx - dax) * c.nx + (dby - day) * c.ny;
-            double corr = Math.max(-MAX_CORRECTION, Math.min(0.0, positionRate * (s + c.slop)));
-            if (corr < 0.0) {
+            double wanted = positionRate * (s + c.slop);
+            if (wanted < 0.0) {
+                double corr = wanted < -MAX_CORRECTION ? -MAX_CORRECTION : wanted;
                 double lambda = -corr * c.normalMass[i];
                 displace(c, i, lambda * c.nx, lambda * c.ny);
             }
             if (c.anchored[i] && !c.sliding[i]) {
                 double st = c.slip[i] + (dbx - dax) * tx + (dby - day) * ty;
-                double corrT = Math.max(-MAX_CORRECTION, Math.min(MAX_CORRECTION, positionRate * st));
+                double corrT = VelocityPasses.clampSymmetric(positionRate * st, MAX_CORRECTION);
                 double lambda = -corrT * c.tangentMass[i];
                 displace(c, i, lambda * tx, lambda * ty);
             }

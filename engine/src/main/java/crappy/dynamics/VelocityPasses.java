@@ -1,0 +1,261 @@
+package crappy.dynamics;
+
+import java.util.Arrays;
+
+/**
+ * The contact solver's velocity passes, run over a packed copy of the iteration's contacts: every
+ * value a pass reads sits in one flat array, contact after contact, and the bodies' velocities in
+ * three more, indexed by a per-solve slot. The passes are the solver's hot loop (the same contacts
+ * are swept several times per iteration), and reading each point's lever arms, masses and impulses
+ * from a ContactConstraint's dozen small arrays, and velocities from Body objects, is what made
+ * them slow. The arithmetic is the same operations in the same order as applying each impulse to
+ * the bodies directly, so results are bit-identical to solving on the objects.
+ *
+ * <p>Use: {@link #pack} after warm starting, {@link #run}, then {@link #unpack}, which writes the
+ * accumulated impulses back to the contacts and the velocities back to the bodies.
+ */
+final class VelocityPasses {
+    private static final int MAX_POINTS = ContactConstraint.MAX_POINTS;
+    // per contact: masses, normal, friction; then per point the values below
+    private static final int INV_MASS_A = 0;
+    private static final int INV_MASS_B = 1;
+    private static final int INV_INERTIA_A = 2;
+    private static final int INV_INERTIA_B = 3;
+    private static final int NORMAL_X = 4;
+    private static final int NORMAL_Y = 5;
+    private static final int FRICTION = 6;
+    private static final int HEADER = 8;
+    private static final int R_AX = 0;
+    private static final int R_AY = 1;
+    private static final int R_BX = 2;
+    private static final int R_BY = 3;
+    private static final int NORMAL_MASS = 4;
+    private static final int TANGENT_MASS = 5;
+    private static final int NORMAL_IMPULSE = 6;
+    private static final int TANGENT_IMPULSE = 7;
+    private static final int MAX_NORMAL_IMPULSE = 8;
+    private static final int ALLOWANCE = 9;
+    private static final int POINT_STRIDE = 10;
+    private static final int STRIDE = HEADER + MAX_POINTS * POINT_STRIDE;
+
+    private double[] data = new double[16 * STRIDE];
+    /** Per packed contact: its index in the caller's array, slot of A, slot of B, point count. */
+    private int[] meta = new int[16 * 4];
+    private int count;
+    private double[] vx = new double[16];
+    private double[] vy = new double[16];
+    private double[] w = new double[16];
+    private Body[] slotBodies = new Body[16];
+    private int slots;
+    /** Slot + 1 of each body id in this solve (0: none yet). */
+    private int[] slotById = new int[16];
+
+    /**
+     * Copies the solvable contacts of {@code cs[0..n)} and their bodies' current velocities.
+     * {@code gapTime} and {@code thisIteration} fix each point's speculative allowance for the solve.
+     */
+    void pack(ContactConstraint[] cs, int n, int maxBodyId, double gapTime, boolean thisIteration) {
+        ensureIds(maxBodyId + 1);
+        count = 0;
+        slots = 0;
+        for (int k = 0; k < n; k++) {
+            ContactConstraint c = cs[k];
+            if (ContactSolver.solvable(c)) {
+                packContact(k, c, gapTime, thisIteration);
+            }
+        }
+    }
+
+    private void packContact(int index, ContactConstraint c, double gapTime, boolean thisIteration) {
+        if ((count + 1) * STRIDE > data.length) {
+            data = Arrays.copyOf(data, 2 * data.length);
+            meta = Arrays.copyOf(meta, 2 * meta.length);
+        }
+        int base = count * STRIDE;
+        data[base + INV_MASS_A] = c.invMassA;
+        data[base + INV_MASS_B] = c.invMassB;
+        data[base + INV_INERTIA_A] = c.invInertiaA;
+        data[base + INV_INERTIA_B] = c.invInertiaB;
+        data[base + NORMAL_X] = c.nx;
+        data[base + NORMAL_Y] = c.ny;
+        data[base + FRICTION] = c.friction;
+        for (int i = 0; i < c.pointCount; i++) {
+            int p = base + HEADER + i * POINT_STRIDE;
+            data[p + R_AX] = c.rAx[i];
+            data[p + R_AY] = c.rAy[i];
+            data[p + R_BX] = c.rBx[i];
+            data[p + R_BY] = c.rBy[i];
+            data[p + NORMAL_MASS] = c.normalMass[i];
+            data[p + TANGENT_MASS] = c.tangentMass[i];
+            data[p + NORMAL_IMPULSE] = c.normalImpulse[i];
+            data[p + TANGENT_IMPULSE] = c.tangentImpulse[i];
+            data[p + MAX_NORMAL_IMPULSE] = c.maxNormalImpulse[i];
+            data[p + ALLOWANCE] = ContactSolver.allowance(c, i, gapTime, thisIteration);
+        }
+        int m = count * 4;
+        meta[m] = index;
+        meta[m + 1] = slotOf(c.a);
+        meta[m + 2] = slotOf(c.b);
+        meta[m + 3] = c.pointCount;
+        count++;
+    }
+
+    private int slotOf(Body b) {
+        int id = b.id();
+        int slot = slotById[id] - 1;
+        if (slot >= 0) {
+            return slot;
+        }
+        if (slots == vx.length) {
+            int cap = 2 * slots;
+            vx = Arrays.copyOf(vx, cap);
+            vy = Arrays.copyOf(vy, cap);
+            w = Arrays.copyOf(w, cap);
+            slotBodies = Arrays.copyOf(slotBodies, cap);
+        }
+        slot = slots++;
+        slotById[id] = slot + 1;
+        slotBodies[slot] = b;
+        vx[slot] = b.vx;
+        vy[slot] = b.vy;
+        w[slot] = b.w;
+        return slot;
+    }
+
+    /** {@code passes} sweeps over the packed contacts, in contact order. */
+    void run(int passes) {
+        for (int pass = 0; pass < passes; pass++) {
+            for (int k = 0; k < count; k++) {
+                solveContact(k);
+            }
+        }
+    }
+
+    /**
+     * One velocity pass over one contact: friction first, so the normal impulse (the more
+     * important) has the last word each pass; a point may approach at up to its allowance.
+     */
+    private void solveContact(int k) {
+        int base = k * STRIDE;
+        int sa = meta[k * 4 + 1];
+        int sb = meta[k * 4 + 2];
+        int n = meta[k * 4 + 3];
+        double[] d = data;
+        double vax = vx[sa];
+        double vay = vy[sa];
+        double wa = w[sa];
+        double vbx = vx[sb];
+        double vby = vy[sb];
+        double wb = w[sb];
+        double mA = d[base + INV_MASS_A];
+        double mB = d[base + INV_MASS_B];
+        double iA = d[base + INV_INERTIA_A];
+        double iB = d[base + INV_INERTIA_B];
+        double nx = d[base + NORMAL_X];
+        double ny = d[base + NORMAL_Y];
+        double friction = d[base + FRICTION];
+        double tx = ny;
+        double ty = -nx;
+        for (int i = 0; i < n; i++) {
+            int p = base + HEADER + i * POINT_STRIDE;
+            double rax = d[p + R_AX];
+            double ray = d[p + R_AY];
+            double rbx = d[p + R_BX];
+            double rby = d[p + R_BY];
+            double vt = ((vbx - wb * rby) - (vax - wa * ray)) * tx + ((vby + wb * rbx) - (vay + wa * rax)) * ty;
+            double maxFriction = friction * d[p + NORMAL_IMPULSE];
+            double old = d[p + TANGENT_IMPULSE];
+            double updated = clampSymmetric(old - d[p + TANGENT_MASS] * vt, maxFriction);
+            d[p + TANGENT_IMPULSE] = updated;
+            double delta = updated - old;
+            double px = delta * tx;
+            double py = delta * ty;
+            vax -= mA * px;
+            vay -= mA * py;
+            wa -= iA * (rax * py - ray * px);
+            vbx += mB * px;
+            vby += mB * py;
+            wb += iB * (rbx * py - rby * px);
+        }
+        for (int i = 0; i < n; i++) {
+            int p = base + HEADER + i * POINT_STRIDE;
+            double rax = d[p + R_AX];
+            double ray = d[p + R_AY];
+            double rbx = d[p + R_BX];
+            double rby = d[p + R_BY];
+            double vn = ((vbx - wb * rby) - (vax - wa * ray)) * nx + ((vby + wb * rbx) - (vay + wa * rax)) * ny;
+            double old = d[p + NORMAL_IMPULSE];
+            double updated = clampNormal(old - d[p + NORMAL_MASS] * (vn + d[p + ALLOWANCE]));
+            d[p + NORMAL_IMPULSE] = updated;
+            double most = d[p + MAX_NORMAL_IMPULSE];
+            d[p + MAX_NORMAL_IMPULSE] = updated > most ? updated : most;
+            double delta = updated - old;
+            double px = delta * nx;
+            double py = delta * ny;
+            vax -= mA * px;
+            vay -= mA * py;
+            wa -= iA * (rax * py - ray * px);
+            vbx += mB * px;
+            vby += mB * py;
+            wb += iB * (rbx * py - rby * px);
+        }
+        vx[sa] = vax;
+        vy[sa] = vay;
+        w[sa] = wa;
+        vx[sb] = vbx;
+        vy[sb] = vby;
+        w[sb] = wb;
+    }
+
+    /*
+     * The clamps are comparisons rather than Math.min/max: on the hot path a predictable branch is
+     * cheaper than the intrinsics' NaN and signed-zero handling. Both give the same bits as
+     * Math.max(-limit, Math.min(limit, x)) and Math.max(0.0, x) for every finite input, signed
+     * zeros included (NaN only arises in a state the finite check rejects anyway), and the
+     * running maximum compares two values that are never negative zero.
+     */
+
+    /** Math.max(-limit, Math.min(limit, x)) for limit >= +0.0. */
+    static double clampSymmetric(double x, double limit) {
+        if (x > limit) {
+            return limit;
+        }
+        double low = -limit;
+        return x < low ? low : x;
+    }
+
+    /** Math.max(0.0, x): -0.0 and negatives give +0.0, NaN stays NaN. */
+    private static double clampNormal(double x) {
+        return x <= 0.0 ? 0.0 : x;
+    }
+
+    /** Writes the accumulated impulses back to {@code cs} and the velocities back to the bodies. */
+    void unpack(ContactConstraint[] cs) {
+        for (int k = 0; k < count; k++) {
+            ContactConstraint c = cs[meta[k * 4]];
+            int base = k * STRIDE;
+            for (int i = 0; i < c.pointCount; i++) {
+                int p = base + HEADER + i * POINT_STRIDE;
+                c.normalImpulse[i] = data[p + NORMAL_IMPULSE];
+                c.tangentImpulse[i] = data[p + TANGENT_IMPULSE];
+                c.maxNormalImpulse[i] = data[p + MAX_NORMAL_IMPULSE];
+            }
+        }
+        for (int s = 0; s < slots; s++) {
+            Body b = slotBodies[s];
+            b.vx = vx[s];
+            b.vy = vy[s];
+            b.w = w[s];
+            slotById[b.id()] = 0;
+            slotBodies[s] = null;
+        }
+        slots = 0;
+        count = 0;
+    }
+
+    private void ensureIds(int n) {
+        if (slotById.length < n) {
+            slotById = Arrays.copyOf(slotById, Math.max(n, 2 * slotById.length));
+        }
+    }
+}
