@@ -59,20 +59,7 @@ final class ContactSolver {
         return Math.min(LINEAR_SLOP, SLOP_FRACTION * halfThickness);
     }
 
-    private final VelocityPasses velocityPasses = new VelocityPasses();
-    private double[] dx = new double[16];
-    private double[] dy = new double[16];
-    private double[] da = new double[16];
-    private boolean[] marked = new boolean[16];
-    private Body[] displaced = new Body[16];
-    private int displacedCount;
-    /** Velocities before the solve, by body id, for {@link ImpulseTiming#THIS_ITERATION}. */
-    private double[] startVx = new double[16];
-    private double[] startVy = new double[16];
-    private double[] startW = new double[16];
-    private boolean[] started = new boolean[16];
-    private Body[] startedBodies = new Body[16];
-    private int startedCount;
+    private final PackedContacts packed = new PackedContacts();
 
     /**
      * Reads the contacts' geometry and bodies' velocities; writes velocities, positions and the cache.
@@ -81,28 +68,17 @@ final class ContactSolver {
      */
     void solve(ContactConstraint[] cs, int n, double h, int maxBodyId, WarmStartCache cache, ContactSettings settings,
             double fraction) {
-        ensure(maxBodyId + 1);
         boolean thisIteration = settings.timing() == ImpulseTiming.THIS_ITERATION;
-        if (thisIteration) {
-            for (int k = 0; k < n; k++) {
-                recordStart(cs[k].a);
-                recordStart(cs[k].b);
-            }
-        }
         cache.beginLookups();
         for (int k = 0; k < n; k++) {
             prepare(cs[k], cache);
         }
-        for (int k = 0; k < n; k++) {
-            if (solvable(cs[k])) {
-                warmStart(cs[k]);
-            }
-        }
         // the time over which a speculative gap may close: h, or f·h when impulses move bodies this iteration
         double gapTime = thisIteration ? fraction * h : h;
-        velocityPasses.pack(cs, n, maxBodyId, gapTime, thisIteration);
-        velocityPasses.run(settings.velocityPasses());
-        velocityPasses.unpack(cs);
+        packed.pack(cs, n, maxBodyId, gapTime, thisIteration);
+        packed.warmStart();
+        packed.velocityPasses(settings.velocityPasses());
+        packed.unpackVelocities(cs);
         for (int k = 0; k < n; k++) {
             if (solvable(cs[k])) {
                 applyRestitution(cs[k]);
@@ -111,49 +87,10 @@ final class ContactSolver {
         }
         cache.store(cs, n);
         if (thisIteration) {
-            displaceByVelocityChange(fraction * h);
+            packed.displaceByVelocityChange(fraction * h);
         }
-        correctPositions(cs, n, settings.positionPasses());
-    }
-
-    /** Remembers {@code b}'s velocity before the solve, the first time it appears in a contact. */
-    private void recordStart(Body b) {
-        int id = b.id();
-        if (started[id]) {
-            return;
-        }
-        started[id] = true;
-        startVx[id] = b.vx;
-        startVy[id] = b.vy;
-        startW[id] = b.w;
-        if (startedCount == startedBodies.length) {
-            startedBodies = Arrays.copyOf(startedBodies, startedCount * 2);
-        }
-        startedBodies[startedCount++] = b;
-    }
-
-    /**
-     * {@link ImpulseTiming#THIS_ITERATION}: every body the impulses changed is also moved by its
-     * velocity change times {@code scale} (= f·H), in the displacement accumulators, so position
-     * correction sees the separations the bodies now end the iteration with.
-     */
-    private void displaceByVelocityChange(double scale) {
-        for (int k = 0; k < startedCount; k++) {
-            Body b = startedBodies[k];
-            int id = b.id();
-            double ddx = (b.vx - startVx[id]) * scale;
-            double ddy = (b.vy - startVy[id]) * scale;
-            double dda = (b.w - startW[id]) * scale;
-            started[id] = false;
-            startedBodies[k] = null;
-            if (ddx != 0.0 || ddy != 0.0 || dda != 0.0) {
-                mark(b);
-                dx[id] += ddx;
-                dy[id] += ddy;
-                da[id] += dda;
-            }
-        }
-        startedCount = 0;
+        packed.positionPasses(cs, settings.positionPasses(), positionRate, MAX_CORRECTION);
+        packed.applyDisplacements();
     }
 
     static boolean solvable(ContactConstraint c) {
@@ -244,14 +181,6 @@ final class ContactSolver {
         b.w += c.invInertiaB * (c.rBx[i] * py - c.rBy[i] * px);
     }
 
-    private static void warmStart(ContactConstraint c) {
-        for (int i = 0; i < c.pointCount; i++) {
-            double pn = c.normalImpulse[i];
-            double pt = c.tangentImpulse[i];
-            applyImpulse(c, i, pn * c.nx + pt * c.tx(), pn * c.ny + pt * c.ty());
-        }
-    }
-
     /**
      * The speculative allowance: how fast point i may still approach. The seed's timing: a gap s
      * may close at up to s/h this iteration, a touching point not at all. When the impulse moves
@@ -298,102 +227,5 @@ final class ContactSolver {
             touching |= c.separation[i] <= 0.0 || c.maxNormalImpulse[i] > 0.0;
         }
         c.touching = touching;
-    }
-
-    /**
-     * Position correction, non-linear Gauss–Seidel style: each pass estimates every point's current
-     * separation from the displacements made so far (linearised in the rotation) and moves both
-     * bodies apart along the normal by a fraction of the penetration beyond the slop; anchored
-     * static-friction points are moved back along the tangent the same way. Positions only: no
-     * velocity changes. Reads contacts; writes body positions through {@link Body#moveBy}.
-     */
-    private void correctPositions(ContactConstraint[] cs, int n, int passes) {
-        for (int pass = 0; pass < passes; pass++) {
-            for (int k = 0; k < n; k++) {
-                if (solvable(cs[k])) {
-                    correct(cs[k]);
-                }
-            }
-        }
-        for (int k = 0; k < displacedCount; k++) {
-            Body b = displaced[k];
-            int id = b.id();
-            b.moveBy(dx[id], dy[id], da[id]);
-            dx[id] = 0.0;
-            dy[id] = 0.0;
-            da[id] = 0.0;
-            marked[id] = false;
-            displaced[k] = null;
-        }
-        displacedCount = 0;
-    }
-
-    private void correct(ContactConstraint c) {
-        int ia = c.a.id();
-        int ib = c.b.id();
-        double tx = c.tx();
-        double ty = c.ty();
-        for (int i = 0; i < c.pointCount; i++) {
-            double dax = dx[ia] - da[ia] * c.rAy[i];
-            double day = dy[ia] + da[ia] * c.rAx[i];
-            double dbx = dx[ib] - da[ib] * c.rBy[i];
-            double dby = dy[ib] + da[ib] * c.rBx[i];
-            double s = c.separation[i] + (dbx - dax) * c.nx + (dby - day) * c.ny;
-            double wanted = positionRate * (s + c.slop);
-            if (wanted < 0.0) {
-                double corr = wanted < -MAX_CORRECTION ? -MAX_CORRECTION : wanted;
-                double lambda = -corr * c.normalMass[i];
-                displace(c, i, lambda * c.nx, lambda * c.ny);
-            }
-            if (c.anchored[i] && !c.sliding[i]) {
-                double st = c.slip[i] + (dbx - dax) * tx + (dby - day) * ty;
-                double corrT = VelocityPasses.clampSymmetric(positionRate * st, MAX_CORRECTION);
-                double lambda = -corrT * c.tangentMass[i];
-                displace(c, i, lambda * tx, lambda * ty);
-            }
-        }
-    }
-
-    /** Moves A by −P·(1/mA) and B by +P·(1/mB), with the matching turns, in the displacement accumulators. */
-    private void displace(ContactConstraint c, int i, double px, double py) {
-        if (c.invMassA != 0.0 || c.invInertiaA != 0.0) {
-            int id = mark(c.a);
-            dx[id] -= c.invMassA * px;
-            dy[id] -= c.invMassA * py;
-            da[id] -= c.invInertiaA * (c.rAx[i] * py - c.rAy[i] * px);
-        }
-        if (c.invMassB != 0.0 || c.invInertiaB != 0.0) {
-            int id = mark(c.b);
-            dx[id] += c.invMassB * px;
-            dy[id] += c.invMassB * py;
-            da[id] += c.invInertiaB * (c.rBx[i] * py - c.rBy[i] * px);
-        }
-    }
-
-    /** Records {@code b} as displaced the first time (in contact order, so moveBy runs in a fixed order). */
-    private int mark(Body b) {
-        int id = b.id();
-        if (!marked[id]) {
-            marked[id] = true;
-            if (displacedCount == displaced.length) {
-                displaced = Arrays.copyOf(displaced, displacedCount * 2);
-            }
-            displaced[displacedCount++] = b;
-        }
-        return id;
-    }
-
-    private void ensure(int n) {
-        if (dx.length < n) {
-            int cap = Math.max(n, 2 * dx.length);
-            dx = Arrays.copyOf(dx, cap);
-            dy = Arrays.copyOf(dy, cap);
-            da = Arrays.copyOf(da, cap);
-            marked = Arrays.copyOf(marked, cap);
-            startVx = Arrays.copyOf(startVx, cap);
-            startVy = Arrays.copyOf(startVy, cap);
-            startW = Arrays.copyOf(startW, cap);
-            started = Arrays.copyOf(started, cap);
-        }
     }
 }

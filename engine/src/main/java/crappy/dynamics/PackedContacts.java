@@ -3,18 +3,19 @@ package crappy.dynamics;
 import java.util.Arrays;
 
 /**
- * The contact solver's velocity passes, run over a packed copy of the iteration's contacts: every
- * value a pass reads sits in one flat array, contact after contact, and the bodies' velocities in
- * three more, indexed by a per-solve slot. The passes are the solver's hot loop (the same contacts
- * are swept several times per iteration), and reading each point's lever arms, masses and impulses
- * from a ContactConstraint's dozen small arrays, and velocities from Body objects, is what made
- * them slow. The arithmetic is the same operations in the same order as applying each impulse to
- * the bodies directly, so results are bit-identical to solving on the objects.
+ * The contact solver's working copy of one iteration's solvable contacts and their bodies: every
+ * value the repeated passes read sits in one flat array, contact after contact, and each body's
+ * velocity and position-correction displacement in slot-indexed arrays (a slot per body met in
+ * this solve). The passes are the solver's hot loops (the same contacts are swept many times per
+ * iteration), and reading each point's lever arms, masses and impulses from a ContactConstraint's
+ * dozen small arrays, and velocities from Body objects, is what made them slow. Every pass does
+ * the same operations in the same order as the object form did, so results are bit-identical.
  *
- * <p>Use: {@link #pack} after warm starting, {@link #run}, then {@link #unpack}, which writes the
- * accumulated impulses back to the contacts and the velocities back to the bodies.
+ * <p>Use, per solve: {@link #pack} (after prepare), {@link #warmStart}, {@link #velocityPasses},
+ * {@link #unpackVelocities}; later {@link #displaceByVelocityChange} when impulses move bodies this
+ * iteration, {@link #positionPasses}, then {@link #applyDisplacements}.
  */
-final class VelocityPasses {
+final class PackedContacts {
     private static final int MAX_POINTS = ContactConstraint.MAX_POINTS;
     // per contact: masses, normal, friction; then per point the values below
     private static final int INV_MASS_A = 0;
@@ -24,6 +25,7 @@ final class VelocityPasses {
     private static final int NORMAL_X = 4;
     private static final int NORMAL_Y = 5;
     private static final int FRICTION = 6;
+    private static final int SLOP = 7;
     private static final int HEADER = 8;
     private static final int R_AX = 0;
     private static final int R_AY = 1;
@@ -35,7 +37,11 @@ final class VelocityPasses {
     private static final int TANGENT_IMPULSE = 7;
     private static final int MAX_NORMAL_IMPULSE = 8;
     private static final int ALLOWANCE = 9;
-    private static final int POINT_STRIDE = 10;
+    private static final int SEPARATION = 10;
+    private static final int SLIP = 11;
+    /** 1.0 while a static-friction anchor holds (anchored and not sliding), else 0.0. */
+    private static final int HOLDING = 12;
+    private static final int POINT_STRIDE = 13;
     private static final int STRIDE = HEADER + MAX_POINTS * POINT_STRIDE;
 
     private double[] data = new double[16 * STRIDE];
@@ -45,13 +51,21 @@ final class VelocityPasses {
     private double[] vx = new double[16];
     private double[] vy = new double[16];
     private double[] w = new double[16];
+    private double[] startVx = new double[16];
+    private double[] startVy = new double[16];
+    private double[] startW = new double[16];
+    private double[] dx = new double[16];
+    private double[] dy = new double[16];
+    private double[] da = new double[16];
+    private boolean[] moved = new boolean[16];
     private Body[] slotBodies = new Body[16];
     private int slots;
     /** Slot + 1 of each body id in this solve (0: none yet). */
     private int[] slotById = new int[16];
 
     /**
-     * Copies the solvable contacts of {@code cs[0..n)} and their bodies' current velocities.
+     * Copies the solvable contacts of {@code cs[0..n)} and their bodies' current velocities (also
+     * kept as the start velocities {@link #displaceByVelocityChange} measures changes from).
      * {@code gapTime} and {@code thisIteration} fix each point's speculative allowance for the solve.
      */
     void pack(ContactConstraint[] cs, int n, int maxBodyId, double gapTime, boolean thisIteration) {
@@ -79,6 +93,7 @@ final class VelocityPasses {
         data[base + NORMAL_X] = c.nx;
         data[base + NORMAL_Y] = c.ny;
         data[base + FRICTION] = c.friction;
+        data[base + SLOP] = c.slop;
         for (int i = 0; i < c.pointCount; i++) {
             int p = base + HEADER + i * POINT_STRIDE;
             data[p + R_AX] = c.rAx[i];
@@ -91,6 +106,8 @@ final class VelocityPasses {
             data[p + TANGENT_IMPULSE] = c.tangentImpulse[i];
             data[p + MAX_NORMAL_IMPULSE] = c.maxNormalImpulse[i];
             data[p + ALLOWANCE] = ContactSolver.allowance(c, i, gapTime, thisIteration);
+            data[p + SEPARATION] = c.separation[i];
+            data[p + SLIP] = c.slip[i];
         }
         int m = count * 4;
         meta[m] = index;
@@ -111,6 +128,13 @@ final class VelocityPasses {
             vx = Arrays.copyOf(vx, cap);
             vy = Arrays.copyOf(vy, cap);
             w = Arrays.copyOf(w, cap);
+            startVx = Arrays.copyOf(startVx, cap);
+            startVy = Arrays.copyOf(startVy, cap);
+            startW = Arrays.copyOf(startW, cap);
+            dx = Arrays.copyOf(dx, cap);
+            dy = Arrays.copyOf(dy, cap);
+            da = Arrays.copyOf(da, cap);
+            moved = Arrays.copyOf(moved, cap);
             slotBodies = Arrays.copyOf(slotBodies, cap);
         }
         slot = slots++;
@@ -119,11 +143,46 @@ final class VelocityPasses {
         vx[slot] = b.vx;
         vy[slot] = b.vy;
         w[slot] = b.w;
+        startVx[slot] = b.vx;
+        startVy[slot] = b.vy;
+        startW[slot] = b.w;
         return slot;
     }
 
+    /** Applies every point's warm-started impulses (normal and friction), in contact order. */
+    void warmStart() {
+        for (int k = 0; k < count; k++) {
+            int base = k * STRIDE;
+            int sa = meta[k * 4 + 1];
+            int sb = meta[k * 4 + 2];
+            int n = meta[k * 4 + 3];
+            double nx = data[base + NORMAL_X];
+            double ny = data[base + NORMAL_Y];
+            double tx = ny;
+            double ty = -nx;
+            for (int i = 0; i < n; i++) {
+                int p = base + HEADER + i * POINT_STRIDE;
+                double pn = data[p + NORMAL_IMPULSE];
+                double pt = data[p + TANGENT_IMPULSE];
+                applyImpulse(base, p, sa, sb, pn * nx + pt * tx, pn * ny + pt * ty);
+            }
+        }
+    }
+
+    /** −P to A, +P to B at point p, with the torques r × P. */
+    private void applyImpulse(int base, int p, int sa, int sb, double px, double py) {
+        double mA = data[base + INV_MASS_A];
+        double mB = data[base + INV_MASS_B];
+        vx[sa] -= mA * px;
+        vy[sa] -= mA * py;
+        w[sa] -= data[base + INV_INERTIA_A] * (data[p + R_AX] * py - data[p + R_AY] * px);
+        vx[sb] += mB * px;
+        vy[sb] += mB * py;
+        w[sb] += data[base + INV_INERTIA_B] * (data[p + R_BX] * py - data[p + R_BY] * px);
+    }
+
     /** {@code passes} sweeps over the packed contacts, in contact order. */
-    void run(int passes) {
+    void velocityPasses(int passes) {
         for (int pass = 0; pass < passes; pass++) {
             for (int k = 0; k < count; k++) {
                 solveContact(k);
@@ -229,8 +288,11 @@ final class VelocityPasses {
         return x <= 0.0 ? 0.0 : x;
     }
 
-    /** Writes the accumulated impulses back to {@code cs} and the velocities back to the bodies. */
-    void unpack(ContactConstraint[] cs) {
+    /**
+     * Writes the accumulated impulses back to {@code cs} and the velocities back to the bodies.
+     * Slots stay assigned for the position stages.
+     */
+    void unpackVelocities(ContactConstraint[] cs) {
         for (int k = 0; k < count; k++) {
             ContactConstraint c = cs[meta[k * 4]];
             int base = k * STRIDE;
@@ -246,6 +308,114 @@ final class VelocityPasses {
             b.vx = vx[s];
             b.vy = vy[s];
             b.w = w[s];
+        }
+    }
+
+    /**
+     * {@link ImpulseTiming#THIS_ITERATION}: every body whose velocity the solve changed (restitution
+     * included, so read from the bodies) is also moved by that change times {@code scale} (= f·H).
+     */
+    void displaceByVelocityChange(double scale) {
+        for (int s = 0; s < slots; s++) {
+            Body b = slotBodies[s];
+            double ddx = (b.vx - startVx[s]) * scale;
+            double ddy = (b.vy - startVy[s]) * scale;
+            double dda = (b.w - startW[s]) * scale;
+            if (ddx != 0.0 || ddy != 0.0 || dda != 0.0) {
+                moved[s] = true;
+                dx[s] += ddx;
+                dy[s] += ddy;
+                da[s] += dda;
+            }
+        }
+    }
+
+    /**
+     * Position correction, non-linear Gauss–Seidel style: each pass estimates every point's current
+     * separation from the displacements made so far (linearised in the rotation) and moves both
+     * bodies apart along the normal by {@code rate} of the penetration beyond the slop, at most
+     * {@code maxCorrection}; points whose static-friction anchor holds are moved back along the
+     * tangent the same way. Reads each contact's sliding flags, set after the velocity stages.
+     */
+    void positionPasses(ContactConstraint[] cs, int passes, double rate, double maxCorrection) {
+        for (int k = 0; k < count; k++) {
+            ContactConstraint c = cs[meta[k * 4]];
+            int base = k * STRIDE;
+            for (int i = 0; i < c.pointCount; i++) {
+                data[base + HEADER + i * POINT_STRIDE + HOLDING] = c.anchored[i] && !c.sliding[i] ? 1.0 : 0.0;
+            }
+        }
+        for (int pass = 0; pass < passes; pass++) {
+            for (int k = 0; k < count; k++) {
+                correctContact(k, rate, maxCorrection);
+            }
+        }
+    }
+
+    private void correctContact(int k, double rate, double maxCorrection) {
+        int base = k * STRIDE;
+        int sa = meta[k * 4 + 1];
+        int sb = meta[k * 4 + 2];
+        int n = meta[k * 4 + 3];
+        double[] d = data;
+        double nx = d[base + NORMAL_X];
+        double ny = d[base + NORMAL_Y];
+        double tx = ny;
+        double ty = -nx;
+        double slop = d[base + SLOP];
+        for (int i = 0; i < n; i++) {
+            int p = base + HEADER + i * POINT_STRIDE;
+            double dax = dx[sa] - da[sa] * d[p + R_AY];
+            double day = dy[sa] + da[sa] * d[p + R_AX];
+            double dbx = dx[sb] - da[sb] * d[p + R_BY];
+            double dby = dy[sb] + da[sb] * d[p + R_BX];
+            double s = d[p + SEPARATION] + (dbx - dax) * nx + (dby - day) * ny;
+            double wanted = rate * (s + slop);
+            if (wanted < 0.0) {
+                double corr = wanted < -maxCorrection ? -maxCorrection : wanted;
+                double lambda = -corr * d[p + NORMAL_MASS];
+                displace(base, p, sa, sb, lambda * nx, lambda * ny);
+            }
+            if (d[p + HOLDING] != 0.0) {
+                double st = d[p + SLIP] + (dbx - dax) * tx + (dby - day) * ty;
+                double corrT = clampSymmetric(rate * st, maxCorrection);
+                double lambda = -corrT * d[p + TANGENT_MASS];
+                displace(base, p, sa, sb, lambda * tx, lambda * ty);
+            }
+        }
+    }
+
+    /** Moves A by −P·(1/mA) and B by +P·(1/mB), with the matching turns; bodies that cannot move are left alone. */
+    private void displace(int base, int p, int sa, int sb, double px, double py) {
+        double mA = data[base + INV_MASS_A];
+        double iA = data[base + INV_INERTIA_A];
+        if (mA != 0.0 || iA != 0.0) {
+            moved[sa] = true;
+            dx[sa] -= mA * px;
+            dy[sa] -= mA * py;
+            da[sa] -= iA * (data[p + R_AX] * py - data[p + R_AY] * px);
+        }
+        double mB = data[base + INV_MASS_B];
+        double iB = data[base + INV_INERTIA_B];
+        if (mB != 0.0 || iB != 0.0) {
+            moved[sb] = true;
+            dx[sb] += mB * px;
+            dy[sb] += mB * py;
+            da[sb] += iB * (data[p + R_BX] * py - data[p + R_BY] * px);
+        }
+    }
+
+    /** Moves every displaced body by its accumulated displacement and releases the slots. */
+    void applyDisplacements() {
+        for (int s = 0; s < slots; s++) {
+            Body b = slotBodies[s];
+            if (moved[s]) {
+                b.moveBy(dx[s], dy[s], da[s]);
+                moved[s] = false;
+            }
+            dx[s] = 0.0;
+            dy[s] = 0.0;
+            da[s] = 0.0;
             slotById[b.id()] = 0;
             slotBodies[s] = null;
         }
