@@ -26,7 +26,16 @@ final class PackedContacts {
     private static final int NORMAL_Y = 5;
     private static final int FRICTION = 6;
     private static final int SLOP = 7;
-    private static final int HEADER = 8;
+    /** Inverse mass times the tangent and normal components, per body: an impulse's push. */
+    private static final int PUSH_TAX = 8;
+    private static final int PUSH_TAY = 9;
+    private static final int PUSH_TBX = 10;
+    private static final int PUSH_TBY = 11;
+    private static final int PUSH_NAX = 12;
+    private static final int PUSH_NAY = 13;
+    private static final int PUSH_NBX = 14;
+    private static final int PUSH_NBY = 15;
+    private static final int HEADER = 16;
     private static final int R_AX = 0;
     private static final int R_AY = 1;
     private static final int R_BX = 2;
@@ -41,7 +50,17 @@ final class PackedContacts {
     private static final int SLIP = 11;
     /** 1.0 while a static-friction anchor holds (anchored and not sliding), else 0.0. */
     private static final int HOLDING = 12;
-    private static final int POINT_STRIDE = 13;
+    /** Inverse inertia times r × t and r × n for each body: how an impulse along t or n turns it. */
+    private static final int TURN_TA = 13;
+    private static final int TURN_TB = 14;
+    private static final int TURN_NA = 15;
+    private static final int TURN_NB = 16;
+    /** r × t and r × n for each body: how its spin moves the point along t or n. */
+    private static final int ARM_TA = 17;
+    private static final int ARM_TB = 18;
+    private static final int ARM_NA = 19;
+    private static final int ARM_NB = 20;
+    private static final int POINT_STRIDE = 21;
     private static final int STRIDE = HEADER + MAX_POINTS * POINT_STRIDE;
 
     private double[] data = new double[16 * STRIDE];
@@ -94,6 +113,16 @@ final class PackedContacts {
         data[base + NORMAL_Y] = c.ny;
         data[base + FRICTION] = c.friction;
         data[base + SLOP] = c.slop;
+        double tx = c.tx();
+        double ty = c.ty();
+        data[base + PUSH_TAX] = c.invMassA * tx;
+        data[base + PUSH_TAY] = c.invMassA * ty;
+        data[base + PUSH_TBX] = c.invMassB * tx;
+        data[base + PUSH_TBY] = c.invMassB * ty;
+        data[base + PUSH_NAX] = c.invMassA * c.nx;
+        data[base + PUSH_NAY] = c.invMassA * c.ny;
+        data[base + PUSH_NBX] = c.invMassB * c.nx;
+        data[base + PUSH_NBY] = c.invMassB * c.ny;
         for (int i = 0; i < c.pointCount; i++) {
             int p = base + HEADER + i * POINT_STRIDE;
             data[p + R_AX] = c.rAx[i];
@@ -108,6 +137,18 @@ final class PackedContacts {
             data[p + ALLOWANCE] = ContactSolver.allowance(c, i, gapTime, thisIteration);
             data[p + SEPARATION] = c.separation[i];
             data[p + SLIP] = c.slip[i];
+            double armTA = c.rAx[i] * ty - c.rAy[i] * tx;
+            double armTB = c.rBx[i] * ty - c.rBy[i] * tx;
+            double armNA = c.rAx[i] * c.ny - c.rAy[i] * c.nx;
+            double armNB = c.rBx[i] * c.ny - c.rBy[i] * c.nx;
+            data[p + ARM_TA] = armTA;
+            data[p + ARM_TB] = armTB;
+            data[p + ARM_NA] = armNA;
+            data[p + ARM_NB] = armNB;
+            data[p + TURN_TA] = c.invInertiaA * armTA;
+            data[p + TURN_TB] = c.invInertiaB * armTB;
+            data[p + TURN_NA] = c.invInertiaA * armNA;
+            data[p + TURN_NB] = c.invInertiaB * armNB;
         }
         int m = count * 4;
         meta[m] = index;
@@ -206,57 +247,41 @@ final class PackedContacts {
         double vbx = vx[sb];
         double vby = vy[sb];
         double wb = w[sb];
-        double mA = d[base + INV_MASS_A];
-        double mB = d[base + INV_MASS_B];
-        double iA = d[base + INV_INERTIA_A];
-        double iB = d[base + INV_INERTIA_B];
         double nx = d[base + NORMAL_X];
         double ny = d[base + NORMAL_Y];
-        double friction = d[base + FRICTION];
         double tx = ny;
         double ty = -nx;
+        double friction = d[base + FRICTION];
         for (int i = 0; i < n; i++) {
             int p = base + HEADER + i * POINT_STRIDE;
-            double rax = d[p + R_AX];
-            double ray = d[p + R_AY];
-            double rbx = d[p + R_BX];
-            double rby = d[p + R_BY];
-            double vt = ((vbx - wb * rby) - (vax - wa * ray)) * tx + ((vby + wb * rbx) - (vay + wa * rax)) * ty;
+            double vt = ((vbx - vax) * tx + (vby - vay) * ty) + (wb * d[p + ARM_TB] - wa * d[p + ARM_TA]);
             double maxFriction = friction * d[p + NORMAL_IMPULSE];
             double old = d[p + TANGENT_IMPULSE];
             double updated = clampSymmetric(old - d[p + TANGENT_MASS] * vt, maxFriction);
             d[p + TANGENT_IMPULSE] = updated;
             double delta = updated - old;
-            double px = delta * tx;
-            double py = delta * ty;
-            vax -= mA * px;
-            vay -= mA * py;
-            wa -= iA * (rax * py - ray * px);
-            vbx += mB * px;
-            vby += mB * py;
-            wb += iB * (rbx * py - rby * px);
+            vax -= d[base + PUSH_TAX] * delta;
+            vay -= d[base + PUSH_TAY] * delta;
+            wa -= d[p + TURN_TA] * delta;
+            vbx += d[base + PUSH_TBX] * delta;
+            vby += d[base + PUSH_TBY] * delta;
+            wb += d[p + TURN_TB] * delta;
         }
         for (int i = 0; i < n; i++) {
             int p = base + HEADER + i * POINT_STRIDE;
-            double rax = d[p + R_AX];
-            double ray = d[p + R_AY];
-            double rbx = d[p + R_BX];
-            double rby = d[p + R_BY];
-            double vn = ((vbx - wb * rby) - (vax - wa * ray)) * nx + ((vby + wb * rbx) - (vay + wa * rax)) * ny;
+            double vn = ((vbx - vax) * nx + (vby - vay) * ny) + (wb * d[p + ARM_NB] - wa * d[p + ARM_NA]);
             double old = d[p + NORMAL_IMPULSE];
             double updated = clampNormal(old - d[p + NORMAL_MASS] * (vn + d[p + ALLOWANCE]));
             d[p + NORMAL_IMPULSE] = updated;
             double most = d[p + MAX_NORMAL_IMPULSE];
             d[p + MAX_NORMAL_IMPULSE] = updated > most ? updated : most;
             double delta = updated - old;
-            double px = delta * nx;
-            double py = delta * ny;
-            vax -= mA * px;
-            vay -= mA * py;
-            wa -= iA * (rax * py - ray * px);
-            vbx += mB * px;
-            vby += mB * py;
-            wb += iB * (rbx * py - rby * px);
+            vax -= d[base + PUSH_NAX] * delta;
+            vay -= d[base + PUSH_NAY] * delta;
+            wa -= d[p + TURN_NA] * delta;
+            vbx += d[base + PUSH_NBX] * delta;
+            vby += d[base + PUSH_NBY] * delta;
+            wb += d[p + TURN_NB] * delta;
         }
         vx[sa] = vax;
         vy[sa] = vay;
@@ -363,45 +388,47 @@ final class PackedContacts {
         double tx = ny;
         double ty = -nx;
         double slop = d[base + SLOP];
+        boolean movesA = d[base + INV_MASS_A] != 0.0 || d[base + INV_INERTIA_A] != 0.0;
+        boolean movesB = d[base + INV_MASS_B] != 0.0 || d[base + INV_INERTIA_B] != 0.0;
         for (int i = 0; i < n; i++) {
             int p = base + HEADER + i * POINT_STRIDE;
-            double dax = dx[sa] - da[sa] * d[p + R_AY];
-            double day = dy[sa] + da[sa] * d[p + R_AX];
-            double dbx = dx[sb] - da[sb] * d[p + R_BY];
-            double dby = dy[sb] + da[sb] * d[p + R_BX];
-            double s = d[p + SEPARATION] + (dbx - dax) * nx + (dby - day) * ny;
+            // relative displacement of the point so far, linearised in the turns
+            double relX = dx[sb] - dx[sa];
+            double relY = dy[sb] - dy[sa];
+            double s = d[p + SEPARATION] + ((relX * nx + relY * ny) + (da[sb] * d[p + ARM_NB] - da[sa] * d[p + ARM_NA]));
             double wanted = rate * (s + slop);
             if (wanted < 0.0) {
                 double corr = wanted < -maxCorrection ? -maxCorrection : wanted;
                 double lambda = -corr * d[p + NORMAL_MASS];
-                displace(base, p, sa, sb, lambda * nx, lambda * ny);
+                displace(base + PUSH_NAX, p + TURN_NA, p + TURN_NB, sa, sb, movesA, movesB, lambda);
             }
             if (d[p + HOLDING] != 0.0) {
-                double st = d[p + SLIP] + (dbx - dax) * tx + (dby - day) * ty;
+                double st = d[p + SLIP] + ((relX * tx + relY * ty) + (da[sb] * d[p + ARM_TB] - da[sa] * d[p + ARM_TA]));
                 double corrT = clampSymmetric(rate * st, maxCorrection);
                 double lambda = -corrT * d[p + TANGENT_MASS];
-                displace(base, p, sa, sb, lambda * tx, lambda * ty);
+                displace(base + PUSH_TAX, p + TURN_TA, p + TURN_TB, sa, sb, movesA, movesB, lambda);
             }
         }
     }
 
-    /** Moves A by −P·(1/mA) and B by +P·(1/mB), with the matching turns; bodies that cannot move are left alone. */
-    private void displace(int base, int p, int sa, int sb, double px, double py) {
-        double mA = data[base + INV_MASS_A];
-        double iA = data[base + INV_INERTIA_A];
-        if (mA != 0.0 || iA != 0.0) {
+    /**
+     * Moves A back and B forward by {@code lambda} along one direction: {@code push} indexes that
+     * direction's four inverse-mass components (A x, A y, B x, B y), {@code turnA}/{@code turnB}
+     * the matching turns. Bodies that cannot move are left alone (and not marked as moved).
+     */
+    private void displace(int push, int turnA, int turnB, int sa, int sb, boolean movesA, boolean movesB,
+            double lambda) {
+        if (movesA) {
             moved[sa] = true;
-            dx[sa] -= mA * px;
-            dy[sa] -= mA * py;
-            da[sa] -= iA * (data[p + R_AX] * py - data[p + R_AY] * px);
+            dx[sa] -= data[push] * lambda;
+            dy[sa] -= data[push + 1] * lambda;
+            da[sa] -= data[turnA] * lambda;
         }
-        double mB = data[base + INV_MASS_B];
-        double iB = data[base + INV_INERTIA_B];
-        if (mB != 0.0 || iB != 0.0) {
+        if (movesB) {
             moved[sb] = true;
-            dx[sb] += mB * px;
-            dy[sb] += mB * py;
-            da[sb] += iB * (data[p + R_BX] * py - data[p + R_BY] * px);
+            dx[sb] += data[push + 2] * lambda;
+            dy[sb] += data[push + 3] * lambda;
+            da[sb] += data[turnB] * lambda;
         }
     }
 

@@ -35,22 +35,22 @@ class LevelScriptsTest {
                     """),
                 Arguments.of("level1-crash", """
                     0 unfrozen SHIP d530299b398af1d2
-                    175 crash SHIP/WALLS 921672dd3db6c20d
-                    175 debris_spawned SHIP/6 921672dd3db6c20d
-                    401 respawn - 5eb45f4ed60e5924
-                    end 452 9b85c1ba94f7e060
+                    175 crash SHIP/WALLS dc1845f4d4ff5ebf
+                    175 debris_spawned SHIP/6 dc1845f4d4ff5ebf
+                    401 respawn - d133d9e1eb9fb0d6
+                    end 452 ce03645de6293994
                     """),
                 Arguments.of("level1-lose", """
                     0 unfrozen SHIP 41882412935b1fe9
                     790 tow_attached - 8987d50cb39a97f6
                     790 unfrozen PAYLOAD 8987d50cb39a97f6
-                    1065 tow_broken PAYLOAD_CRASHED efae7a17204dab64
-                    1065 crash PAYLOAD/WALLS efae7a17204dab64
-                    1065 debris_spawned PAYLOAD/6 efae7a17204dab64
-                    1087 crash SHIP/WALLS 20d2d1ef6f97ed90
-                    1087 debris_spawned SHIP/6 20d2d1ef6f97ed90
-                    1345 respawn - 22b5f35c6aae8db9
-                    end 1396 8b38ae0822a44527
+                    1065 tow_broken PAYLOAD_CRASHED 3504fb353e5ccc6a
+                    1065 crash PAYLOAD/WALLS 3504fb353e5ccc6a
+                    1065 debris_spawned PAYLOAD/6 3504fb353e5ccc6a
+                    1087 crash SHIP/WALLS e42a3d6df0a2e16c
+                    1087 debris_spawned SHIP/6 e42a3d6df0a2e16c
+                    1345 respawn - c8343938a12107ea
+                    end 1396 ba6c53359637a85a
                     """),
                 Arguments.of("level2-complete", """
                     0 unfrozen SHIP f39fdfaa2596c712
@@ -64,22 +64,22 @@ class LevelScriptsTest {
                     """),
                 Arguments.of("level2-crash", """
                     0 unfrozen SHIP 3bd3ce2d380572f1
-                    273 crash SHIP/WALLS 3ef928c5e478b935
-                    273 debris_spawned SHIP/6 3ef928c5e478b935
-                    401 respawn - be00ebbc734dfd71
-                    end 452 47f43ee6c8aaae7e
+                    273 crash SHIP/WALLS aa7f80ebfd1174bd
+                    273 debris_spawned SHIP/6 aa7f80ebfd1174bd
+                    401 respawn - f2b187e02e73ff70
+                    end 452 1126081029c99c73
                     """),
                 Arguments.of("level2-lose", """
                     0 unfrozen SHIP f39fdfaa2596c712
                     1531 tow_attached - 111e52e7606fa14b
                     1531 unfrozen PAYLOAD 111e52e7606fa14b
-                    1826 tow_broken PAYLOAD_CRASHED 7e17b0d9c6e6f6bf
-                    1826 crash PAYLOAD/WALLS 7e17b0d9c6e6f6bf
-                    1826 debris_spawned PAYLOAD/6 7e17b0d9c6e6f6bf
-                    1846 crash SHIP/WALLS 08c01ec123f18132
-                    1846 debris_spawned SHIP/6 08c01ec123f18132
-                    2086 respawn - 703b25004af424c1
-                    end 2137 7a6d0601675f917c
+                    1826 tow_broken PAYLOAD_CRASHED 349b6088f3c2c8ec
+                    1826 crash PAYLOAD/WALLS 349b6088f3c2c8ec
+                    1826 debris_spawned PAYLOAD/6 349b6088f3c2c8ec
+                    1846 crash SHIP/WALLS 738c0a445e70db18
+                    1846 debris_spawned SHIP/6 738c0a445e70db18
+                    2086 respawn - d2a784340fcbbe7a
+                    end 2137 eda996915b3d4df1
                     """),
                 Arguments.of("level3-complete", """
                     0 unfrozen SHIP 4cb53e929bad9722
@@ -99,10 +99,10 @@ class LevelScriptsTest {
                 Arguments.of("level3-crash", """
                     0 unfrozen SHIP 0dd9d5b6127be71d
                     166 interlude_shown descent a4aacce25bf32aaa
-                    253 crash SHIP/WALLS 3f4441040df26d22
-                    253 debris_spawned SHIP/6 3f4441040df26d22
-                    401 respawn - 5c05bc576cdf4dce
-                    end 452 63401fb0add73da5
+                    253 crash SHIP/WALLS 00cf3879781b8f91
+                    253 debris_spawned SHIP/6 00cf3879781b8f91
+                    401 respawn - bbf509b8ffbce1cd
+                    end 452 2f14379f9f5f987d
                     """),
                 Arguments.of("level3-lose", """
                     0 unfrozen SHIP 4cb53e929bad9722
@@ -113,13 +113,13 @@ class LevelScriptsTest {
                     2230 interlude_shown vault 54da1d03301f98c1
                     2751 tow_attached - 6ff2bd6ad00ac275
                     2751 unfrozen PAYLOAD 6ff2bd6ad00ac275
-                    3044 tow_broken PAYLOAD_CRASHED 58fb21794818243d
-                    3044 crash PAYLOAD/WALLS 58fb21794818243d
-                    3044 debris_spawned PAYLOAD/6 58fb21794818243d
-                    3064 crash SHIP/WALLS c25d8a46140a8934
-                    3064 debris_spawned SHIP/6 c25d8a46140a8934
-                    3306 respawn - f196dc40780841e8
-                    end 3357 4938acd0295dd830
+                    3044 tow_broken PAYLOAD_CRASHED 680dc1baa3250b14
+                    3044 crash PAYLOAD/WALLS 680dc1baa3250b14
+                    3044 debris_spawned PAYLOAD/6 680dc1baa3250b14
+                    3064 crash SHIP/WALLS 35e5b47e12c597d3
+                    3064 debris_spawned SHIP/6 35e5b47e12c597d3
+                    3306 respawn - e8c0bb864a120d3b
+                    end 3357 9eabfb584a13cb7c
                     """));
     }
 
