@@ -155,9 +155,7 @@ public final class AccuracyStudy {
             int timed = quick || level ? 1 : 5;
             List<StudyPoint> ofScene = new ArrayList<>();
             for (Setting setting : settings) {
-                if (scene.supports(setting)) {
-                    ofScene.add(measure(scene, setting, warmups, timed));
-                }
+                ofScene.add(measure(scene, setting, warmups, timed));
             }
             points.addAll(markFrontier(ofScene));
             progress.printf(Locale.ROOT, "%-16s %d settings measured%n", scene.name(), ofScene.size());

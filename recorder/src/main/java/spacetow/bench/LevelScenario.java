@@ -43,26 +43,16 @@ final class LevelScenario implements Scenario {
         return "divergence_m";
     }
 
-    /** Only settings with the default contact settings, the ones a level's world can be given. */
-    @Override
-    public boolean supports(Setting setting) {
-        return setting.contacts().isDefault();
-    }
-
-    /** The level's own solver knobs (what the game plays at), with the default contact settings. */
+    /** The level's own solver knobs (what the game plays at), contact settings included. */
     Setting ownSetting() {
         WorldConfig config = EngineDefs.worldConfig(level.scene().world());
-        return new Setting(config.integrator(), config.iterations(), config.substeps());
+        return new Setting(config.integrator(), config.iterations(), config.substeps(), config.contacts());
     }
 
     /** The level with its world configured by {@code setting}; geometry, gravity and deltaT unchanged. */
     LevelDef at(Setting setting) {
-        if (!supports(setting)) {
-            throw new IllegalArgumentException("level " + level.id() + " runs at the default contact settings only but the setting was "
-                    + setting.label());
-        }
         return level.withWorld(level.scene().world().withSolver(setting.integrator(), setting.iterations(),
-                setting.substeps()));
+                setting.substeps()).withContacts(setting.contacts()));
     }
 
     /** Plays the reference once (it is not timed) and keeps its ship and payload tracks. */

@@ -8,11 +8,6 @@ interface Scenario {
     /** What the primary error measures, e.g. {@code position_m} or {@code relative_period}. */
     String errorKind();
 
-    /** A fresh run of the scene at {@code setting}; only for settings it {@link #supports}. */
+    /** A fresh run of the scene at {@code setting}. */
     Trial start(Setting setting);
-
-    /** Whether the scene can run at {@code setting}; the study leaves the other grid points out for it. */
-    default boolean supports(Setting setting) {
-        return true;
-    }
 }

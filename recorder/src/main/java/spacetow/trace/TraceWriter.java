@@ -61,7 +61,7 @@ final class TraceWriter implements Closeable {
                 continue;
             }
             mcap.writeSchema(new Schema(channel.id, channel.schemaName, "jsonschema",
-                    TraceSchemas.bytes(channel, run.config())));
+                    TraceSchemas.bytes(channel)));
             mcap.writeChannel(new Channel(channel.id, channel.id, channel.topic, "json", Map.of()));
         }
     }

@@ -1,8 +1,6 @@
 package spacetow.bench;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertFalse;
-import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import crappy.dynamics.ContactSettings;
@@ -65,16 +63,13 @@ class SettingTest {
     }
 
     @Test
-    void levelReferenceStaysAtTheDefaultContactSettings() throws IOException {
+    void levelReferenceStaysAtTheDefaultContactSettingsAndLevelsTakeAnyOther() throws IOException {
         LevelScenario level = quickStudy().levels().get(0);
         Setting own = level.ownSetting();
         assertTrue(own.contacts().isDefault(), own.label());
         assertEquals(new Setting(own.integrator(), 8 * own.iterations(), 8 * own.substeps()), own.refined());
-        assertTrue(level.supports(new Setting(Integrator.RK4, 5, 1)));
         Setting tuned = new Setting(Integrator.RK4, 1, 1, TUNED);
-        assertFalse(level.supports(tuned));
-        IllegalArgumentException e = assertThrows(IllegalArgumentException.class, () -> level.at(tuned));
-        assertTrue(e.getMessage().contains("rk4/1/1/8/3/this"), e.getMessage());
+        assertEquals(TUNED, spacetow.level.EngineDefs.worldConfig(level.at(tuned).scene().world()).contacts());
     }
 
     static AccuracyStudy quickStudy() {

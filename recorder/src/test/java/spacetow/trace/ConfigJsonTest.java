@@ -1,6 +1,5 @@
 package spacetow.trace;
 
-import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
@@ -84,18 +83,12 @@ class ConfigJsonTest {
     }
 
     @Test
-    void theKeyframeSchemaIsTheShippedOneUnlessTheContactSettingsDiffer() {
-        byte[] shipped = TraceSchemas.bytes(TraceChannel.KEYFRAMES);
-        assertArrayEquals(shipped, TraceSchemas.bytes(TraceChannel.KEYFRAMES, WorldConfig.DEFAULT));
-        assertArrayEquals(TraceSchemas.bytes(TraceChannel.STATE), TraceSchemas.bytes(TraceChannel.STATE, CUSTOM));
-        JsonNode extended = TraceJson.parse(TraceSchemas.bytes(TraceChannel.KEYFRAMES, CUSTOM), "schema");
-        JsonNode properties = extended.path("$defs").path("config").path("properties");
+    void theKeyframeSchemaAllowsTheContactFieldsAsOptional() {
+        JsonNode config = TraceJson.parse(TraceSchemas.bytes(TraceChannel.KEYFRAMES), "schema").path("$defs").path("config");
+        JsonNode properties = config.path("properties");
         assertEquals(1, properties.path("velocityPasses").path("minimum").asInt());
         assertEquals(0, properties.path("positionPasses").path("minimum").asInt());
         assertEquals("[\"NEXT_ITERATION\",\"THIS_ITERATION\"]", properties.path("impulseTiming").path("enum").toString());
-        assertFalse(extended.path("$defs").path("config").path("required").toString().contains("Passes"),
-                "the contact fields stay optional");
-        assertEquals(TraceJson.parse(shipped, "schema").path("properties"), extended.path("properties"),
-                "the rest of the schema is unchanged");
+        assertFalse(config.path("required").toString().contains("Passes"), "the contact fields stay optional");
     }
 }

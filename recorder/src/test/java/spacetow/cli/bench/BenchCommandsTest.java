@@ -17,7 +17,7 @@ import spacetow.cli.Main;
 /** {@code spacetow bench scene} and {@code spacetow bench accuracy --quick}: exit codes, output, files. */
 class BenchCommandsTest {
     /** What `bench scene cave` (fast preset) ends on; the scene is deterministic, so this is exact. */
-    static final String CAVE_FAST_HASH = "c7f0b1b824bffab1";
+    static final String CAVE_FAST_HASH = "d0c3dcb7dc395d6a";
 
     private record Run(int code, String out, String err) {
     }
@@ -86,17 +86,17 @@ class BenchCommandsTest {
                 + "ns_per_sim_s,error,energy_drift,max_penetration,stable,frontier,note", csv.get(0));
         // 9 reference scenes, each at the quick grid (3 integrators × 2 × 2), one same-iteration point per
         // integrator (1 iteration, 1 sub-step, 8 velocity and 3 position passes), the 3 presets and the
-        // engine's built-in defaults; level 1 at all of them but the same-iteration points
+        // engine's built-in defaults; level 1 at all of them too
         long scenes = csv.stream().skip(1).map(l -> l.substring(0, l.indexOf(','))).distinct().count();
         assertEquals(10, scenes);
-        assertEquals(1 + 9 * (3 * 2 * 2 + 3 + 3 + 1) + (3 * 2 * 2 + 3 + 1), csv.size());
+        assertEquals(1 + 10 * (3 * 2 * 2 + 3 + 3 + 1), csv.size());
         assertTrue(csv.stream().anyMatch(l -> l.endsWith(",true,true,")), "some stable frontier point");
         for (String integrator : List.of("sie", "heun", "rk4")) {
             String point = "stack,position_m," + integrator + ",1,1,8,3,this,";
             assertEquals(1, csv.stream().filter(l -> l.startsWith(point)).count(), point);
         }
-        assertTrue(csv.stream().filter(l -> l.startsWith("level1,")).allMatch(l -> l.contains(",4,2,next,")),
-                "level 1 runs the default contact settings only");
+        assertEquals(3, csv.stream().filter(l -> l.startsWith("level1,") && l.contains(",1,1,8,3,this,")).count(),
+                "level 1 runs the same-iteration points too");
         String md = Files.readString(out.resolve("results.md"));
         assertTrue(md.contains("## Pareto frontiers"));
         assertTrue(md.contains("rk4/1/1/8/3/this"), "same-iteration point named in the tables");
