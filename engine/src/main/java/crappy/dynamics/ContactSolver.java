@@ -97,14 +97,18 @@ final class ContactSolver {
                 warmStart(cs[k]);
             }
         }
-        // the time over which a speculative gap may close: h, or f·h when impulses move bodies this iteration
-        double gapTime = thisIteration ? fraction * h : h;
+        // 0 for the seed's timing: an impulse moves nothing in the iteration that finds it
+        double moveFraction = thisIteration ? fraction : 0.0;
         for (int pass = 0; pass < settings.velocityPasses(); pass++) {
             for (int k = 0; k < n; k++) {
                 if (solvable(cs[k])) {
-                    solveVelocity(cs[k], gapTime, thisIteration);
+                    solveVelocity(cs[k], h, moveFraction);
                 }
             }
+        }
+        if (thisIteration) {
+            // before restitution: a bounce starts at the touch, not over the iteration before it
+            displaceByVelocityChange(fraction * h);
         }
         for (int k = 0; k < n; k++) {
             if (solvable(cs[k])) {
@@ -113,9 +117,6 @@ final class ContactSolver {
             finish(cs[k]);
         }
         cache.store(cs, n);
-        if (thisIteration) {
-            displaceByVelocityChange(fraction * h);
-        }
         correctPositions(cs, n, settings.positionPasses());
     }
 
@@ -261,7 +262,7 @@ final class ContactSolver {
      * each impulse to the bodies directly, so the result is bit-identical, without re-reading the
      * bodies after every impulse.
      */
-    private static void solveVelocity(ContactConstraint c, double gapTime, boolean thisIteration) {
+    private static void solveVelocity(ContactConstraint c, double h, double moveFraction) {
         Body a = c.a;
         Body b = c.b;
         double vax = a.vx;
@@ -306,7 +307,7 @@ final class ContactSolver {
             double rbx = c.rBx[i];
             double rby = c.rBy[i];
             double vn = ((vbx - wb * rby) - (vax - wa * ray)) * nx + ((vby + wb * rbx) - (vay + wa * rax)) * ny;
-            double allowance = allowance(c, i, gapTime, thisIteration);
+            double allowance = allowance(c, i, h, moveFraction);
             double old = c.normalImpulse[i];
             double updated = Math.max(0.0, old - c.normalMass[i] * (vn + allowance));
             c.normalImpulse[i] = updated;
@@ -330,18 +331,20 @@ final class ContactSolver {
     }
 
     /**
-     * The speculative allowance: how fast point i may still approach. The seed's timing: a gap s
-     * may close at up to s/h this iteration, a touching point not at all. When the impulse moves
-     * the bodies this iteration, the point was found at the end of this iteration's motion, made at
-     * the approach velocity v₀ measured before the solve; a velocity v moves it by (v − v₀)·f·h
-     * more, so it may approach at up to s/(f·h) − v₀, which ends the iteration just touching.
+     * The speculative allowance: how fast point i may still approach, so that it ends the next
+     * iteration's motion no closer than touching. The point was found at separation s after this
+     * iteration's motion. A velocity v moves it by v·h in the next iteration and, when impulses
+     * move the bodies this iteration (fraction f > 0), by (v − v₀)·f·h more in this one, v₀ being
+     * the approach velocity measured before the solve: s + (v − v₀)·f·h + v·h >= 0 gives an
+     * allowance (s/h − f·v₀)/(1 + f). For f = 0 (the seed's timing) that is s/h. A resting contact
+     * (s = −f·g·h², v₀ = −g·h) gets 0, so its support cancels the gravity drop exactly.
      */
-    private static double allowance(ContactConstraint c, int i, double gapTime, boolean thisIteration) {
-        if (thisIteration) {
-            double allowed = c.separation[i] / gapTime - c.approachVelocity[i];
+    private static double allowance(ContactConstraint c, int i, double h, double moveFraction) {
+        if (moveFraction > 0.0) {
+            double allowed = (c.separation[i] / h - moveFraction * c.approachVelocity[i]) / (1.0 + moveFraction);
             return allowed > 0.0 ? allowed : 0.0;
         }
-        return c.separation[i] > 0.0 ? c.separation[i] / gapTime : 0.0;
+        return c.separation[i] > 0.0 ? c.separation[i] / h : 0.0;
     }
 
     /**
