@@ -331,17 +331,23 @@ final class ContactSolver {
     }
 
     /**
-     * The speculative allowance: how fast point i may still approach, so that it ends the next
-     * iteration's motion no closer than touching. The point was found at separation s after this
-     * iteration's motion. A velocity v moves it by v·h in the next iteration and, when impulses
-     * move the bodies this iteration (fraction f > 0), by (v − v₀)·f·h more in this one, v₀ being
-     * the approach velocity measured before the solve: s + (v − v₀)·f·h + v·h >= 0 gives an
-     * allowance (s/h − f·v₀)/(1 + f). For f = 0 (the seed's timing) that is s/h. A resting contact
-     * (s = −f·g·h², v₀ = −g·h) gets 0, so its support cancels the gravity drop exactly.
+     * The speculative allowance: how fast point i may still approach. The seed's timing (fraction
+     * f = 0): a gap s may close at up to s/h over the next iteration's motion, a touching point
+     * not at all. When impulses move the bodies this iteration (f > 0), the point was found at s
+     * after this iteration's motion, made at the approach velocity v₀ measured before the solve; a
+     * velocity v moves it by (v − v₀)·f·h more in this iteration and by v·h in the next. It may
+     * approach at up to the smaller of s/(f·h) − v₀ (it ends this iteration no deeper than it is,
+     * touching if apart; a resting contact, s = −f·g·h² and v₀ = −g·h, gets 0, so its support
+     * cancels the gravity drop exactly) and ((s + slop)/h − f·v₀)/(1 + f) (it ends the next
+     * iteration no deeper than the slop, so a fast body cannot cross a thin wall then).
      */
     private static double allowance(ContactConstraint c, int i, double h, double moveFraction) {
         if (moveFraction > 0.0) {
-            double allowed = (c.separation[i] / h - moveFraction * c.approachVelocity[i]) / (1.0 + moveFraction);
+            double s = c.separation[i];
+            double v0 = c.approachVelocity[i];
+            double thisOne = s / (moveFraction * h) - v0;
+            double nextOne = ((s + c.slop) / h - moveFraction * v0) / (1.0 + moveFraction);
+            double allowed = Math.min(thisOne, nextOne);
             return allowed > 0.0 ? allowed : 0.0;
         }
         return c.separation[i] > 0.0 ? c.separation[i] / h : 0.0;
