@@ -21,7 +21,8 @@ import org.junit.jupiter.api.Test;
  * [e²h, e²h + (1 − e²)·u·H].
  *
  * <p>{@link ImpulseTiming#THIS_ITERATION} with fraction f: the point may approach at
- * (s/H + f·u)/(1 + f), so the passes remove u·(1 − τ)/(1 + f) and move the ball back up by
+ * (s/H + f·u)/(1 + f) (plus slop/((1 + f)·H), which shifts the start by under 0.2 mm, inside
+ * the slack below), so the passes remove u·(1 − τ)/(1 + f) and move the ball back up by
  * f·H times that; the bounce then starts from there. The apex is e²h + u·H·(f/(1 + f) +
  * τ·(1/(1 + f) − e²)): between min and max of f/(1 + f) and 1 − e², times u·H, above e²h.
  *
