@@ -73,12 +73,16 @@ final class ContactSolver {
         for (int k = 0; k < n; k++) {
             prepare(cs[k], cache);
         }
-        // the time over which a speculative gap may close: h, or f·h when impulses move bodies this iteration
-        double gapTime = thisIteration ? fraction * h : h;
-        packed.pack(cs, n, maxBodyId, gapTime, thisIteration);
+        // 0 for the seed's timing: an impulse moves nothing in the iteration that finds it
+        double moveFraction = thisIteration ? fraction : 0.0;
+        packed.pack(cs, n, maxBodyId, h, moveFraction);
         packed.warmStart();
         packed.velocityPasses(settings.velocityPasses());
         packed.unpackVelocities(cs);
+        if (thisIteration) {
+            // before restitution: a bounce starts at the touch, not over the iteration before it
+            packed.displaceByVelocityChange(fraction * h);
+        }
         for (int k = 0; k < n; k++) {
             if (solvable(cs[k])) {
                 applyRestitution(cs[k]);
@@ -86,9 +90,6 @@ final class ContactSolver {
             finish(cs[k]);
         }
         cache.store(cs, n);
-        if (thisIteration) {
-            packed.displaceByVelocityChange(fraction * h);
-        }
         packed.positionPasses(cs, settings.positionPasses(), positionRate, MAX_CORRECTION);
         packed.applyDisplacements();
     }
@@ -182,18 +183,26 @@ final class ContactSolver {
     }
 
     /**
-     * The speculative allowance: how fast point i may still approach. The seed's timing: a gap s
-     * may close at up to s/h this iteration, a touching point not at all. When the impulse moves
-     * the bodies this iteration, the point was found at the end of this iteration's motion, made at
-     * the approach velocity v₀ measured before the solve; a velocity v moves it by (v − v₀)·f·h
-     * more, so it may approach at up to s/(f·h) − v₀, which ends the iteration just touching.
+     * The speculative allowance: how fast point i may still approach. The seed's timing (fraction
+     * f = 0): a gap s may close at up to s/h over the next iteration's motion, a touching point
+     * not at all. When impulses move the bodies this iteration (f > 0), the point was found at s
+     * after this iteration's motion, made at the approach velocity v₀ measured before the solve; a
+     * velocity v moves it by (v − v₀)·f·h more in this iteration and by v·h in the next. It may
+     * approach at up to the smaller of s/(f·h) − v₀ (it ends this iteration no deeper than it is,
+     * touching if apart; a resting contact, s = −f·g·h² and v₀ = −g·h, gets 0, so its support
+     * cancels the gravity drop exactly) and ((s + slop)/h − f·v₀)/(1 + f) (it ends the next
+     * iteration no deeper than the slop, so a fast body cannot cross a thin wall then).
      */
-    static double allowance(ContactConstraint c, int i, double gapTime, boolean thisIteration) {
-        if (thisIteration) {
-            double allowed = c.separation[i] / gapTime - c.approachVelocity[i];
+    static double allowance(ContactConstraint c, int i, double h, double moveFraction) {
+        if (moveFraction > 0.0) {
+            double s = c.separation[i];
+            double v0 = c.approachVelocity[i];
+            double thisOne = s / (moveFraction * h) - v0;
+            double nextOne = ((s + c.slop) / h - moveFraction * v0) / (1.0 + moveFraction);
+            double allowed = Math.min(thisOne, nextOne);
             return allowed > 0.0 ? allowed : 0.0;
         }
-        return c.separation[i] > 0.0 ? c.separation[i] / gapTime : 0.0;
+        return c.separation[i] > 0.0 ? c.separation[i] / h : 0.0;
     }
 
     /**

@@ -85,21 +85,22 @@ final class PackedContacts {
     /**
      * Copies the solvable contacts of {@code cs[0..n)} and their bodies' current velocities (also
      * kept as the start velocities {@link #displaceByVelocityChange} measures changes from).
-     * {@code gapTime} and {@code thisIteration} fix each point's speculative allowance for the solve.
+     * {@code h} and {@code moveFraction} fix each point's speculative allowance for the solve
+     * ({@link ContactSolver#allowance}).
      */
-    void pack(ContactConstraint[] cs, int n, int maxBodyId, double gapTime, boolean thisIteration) {
+    void pack(ContactConstraint[] cs, int n, int maxBodyId, double h, double moveFraction) {
         ensureIds(maxBodyId + 1);
         count = 0;
         slots = 0;
         for (int k = 0; k < n; k++) {
             ContactConstraint c = cs[k];
             if (ContactSolver.solvable(c)) {
-                packContact(k, c, gapTime, thisIteration);
+                packContact(k, c, h, moveFraction);
             }
         }
     }
 
-    private void packContact(int index, ContactConstraint c, double gapTime, boolean thisIteration) {
+    private void packContact(int index, ContactConstraint c, double h, double moveFraction) {
         if ((count + 1) * STRIDE > data.length) {
             data = Arrays.copyOf(data, 2 * data.length);
             meta = Arrays.copyOf(meta, 2 * meta.length);
@@ -134,7 +135,7 @@ final class PackedContacts {
             data[p + NORMAL_IMPULSE] = c.normalImpulse[i];
             data[p + TANGENT_IMPULSE] = c.tangentImpulse[i];
             data[p + MAX_NORMAL_IMPULSE] = c.maxNormalImpulse[i];
-            data[p + ALLOWANCE] = ContactSolver.allowance(c, i, gapTime, thisIteration);
+            data[p + ALLOWANCE] = ContactSolver.allowance(c, i, h, moveFraction);
             data[p + SEPARATION] = c.separation[i];
             data[p + SLIP] = c.slip[i];
             double armTA = c.rAx[i] * ty - c.rAy[i] * tx;
@@ -337,8 +338,8 @@ final class PackedContacts {
     }
 
     /**
-     * {@link ImpulseTiming#THIS_ITERATION}: every body whose velocity the solve changed (restitution
-     * included, so read from the bodies) is also moved by that change times {@code scale} (= f·H).
+     * {@link ImpulseTiming#THIS_ITERATION}: every body whose velocity the velocity passes changed
+     * (read from the bodies, before restitution) is also moved by that change times {@code scale} (= f·H).
      */
     void displaceByVelocityChange(double scale) {
         for (int s = 0; s < slots; s++) {
