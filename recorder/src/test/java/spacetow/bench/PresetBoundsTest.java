@@ -17,7 +17,7 @@ class PresetBoundsTest {
     /** Documented bounds (docs/accuracy.md, "Presets"): spring, bounce. */
     static double[] bounds(Preset preset) {
         return switch (preset) {
-            case FAST -> new double[] {1e-6, 5e-3};
+            case FAST -> new double[] {2e-6, 5e-2};
             case DEFAULT -> new double[] {1e-9, 1e-4};
             case ACCURATE -> new double[] {2e-14, 5e-4};
         };

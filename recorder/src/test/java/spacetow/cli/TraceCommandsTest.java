@@ -74,7 +74,8 @@ class TraceCommandsTest {
                 fast.toString(), "--preset", "fast");
         assertEquals(ExitCode.OK, r.code(), r.err());
         Run info = run("info", fast.toString());
-        assertTrue(info.out().contains("\"iterations\":5,\"substeps\":1,\"integrator\":\"RK4\""), info.out());
+        assertTrue(info.out().contains("\"iterations\":1,\"substeps\":4,\"integrator\":\"RK4\",\"velocityPasses\":8,"
+                + "\"positionPasses\":3,\"impulseTiming\":\"THIS_ITERATION\""), info.out());
         assertEquals(ExitCode.OK, run("replay", fast.toString()).code(), "a preset trace replays from its own config");
 
         Path scene = dir.resolve("accurate.mcap");
