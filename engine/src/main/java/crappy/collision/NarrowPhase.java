@@ -21,8 +21,6 @@ import crappy.math.Transform;
  * <p>One instance per world: it keeps scratch buffers, so calls allocate nothing in steady state.
  */
 public final class NarrowPhase {
-    private final WorldPolygon polyA = new WorldPolygon();
-    private final WorldPolygon polyB = new WorldPolygon();
     private final PolygonContacts polygons = new PolygonContacts();
     private final Manifold scratch = new Manifold();
     /** Feature ids of a segment's end points met by a polygon beyond the segment's end: apart from faces and vertices (256+). */
@@ -30,6 +28,8 @@ public final class NarrowPhase {
 
     private final Pose poseA = new Pose();
     private final Pose poseB = new Pose();
+    /** B's pose when a caller passes one pose object for both shapes: each pose keeps one placed shape. */
+    private final Pose sharedB = new Pose();
 
     /** Convenience form taking immutable transforms (tests, tools); allocation-free callers use {@link Pose}. */
     public void collide(Shape a, Transform ta, Shape b, Transform tb, double margin, Manifold out) {
@@ -47,7 +47,9 @@ public final class NarrowPhase {
      * a smooth end, so bodies slide over seams between edges without catching. Ignored for other
      * shapes.
      */
-    public void collide(Shape a, Pose ta, int smoothA, Shape b, Pose tb, int smoothB, double margin, Manifold out) {
+    public void collide(Shape a, Pose ta, int smoothA, Shape b, Pose tbGiven, int smoothB, double margin,
+            Manifold out) {
+        Pose tb = tbGiven == ta ? sharedB.set(ta.x, ta.y, ta.cos, ta.sin) : tbGiven;
         if (rank(a) > rank(b)) {
             collideOrdered(b, tb, smoothB, a, ta, smoothA, margin, out);
             out.flip();
@@ -74,13 +76,11 @@ public final class NarrowPhase {
             double cy = ta.worldY(ca.center().x(), ca.center().y());
             circleAgainst(cx, cy, ca.radius(), b, tb, smoothB, margin, out);
         } else if (a instanceof PolygonShape pa) {
-            polyA.set(pa, ta);
+            WorldPolygon polyA = ta.polygon(pa);
             if (b instanceof PolygonShape pb) {
-                polyB.set(pb, tb);
-                polygons.polygonPolygon(polyA, polyB, margin, out);
+                polygons.polygonPolygon(polyA, tb.polygon(pb), margin, out);
             } else if (b instanceof EdgeShape eb) {
-                polyB.setSegment(eb.start(), eb.end(), tb);
-                polyB.smoothEnds = smoothB;
+                WorldPolygon polyB = tb.segment(eb, eb.start(), eb.end(), smoothB);
                 polygons.edgePolygon(polyB, eb.depth(), polyA, margin, out);
                 out.flip();
                 if (inFrontOf(polyB, polyA)) {
@@ -88,7 +88,7 @@ public final class NarrowPhase {
                 }
             } else {
                 LineShape lb = (LineShape) b;
-                polyB.setSegment(lb.start(), lb.end(), tb);
+                WorldPolygon polyB = tb.segment(lb, lb.start(), lb.end(), 0);
                 polygons.polygonPolygon(polyA, polyB, margin, out);
                 segmentEndsIfNothing(polyA, polyB, margin, out);
             }
@@ -107,16 +107,14 @@ public final class NarrowPhase {
             return;
         }
         if (b instanceof PolygonShape pb) {
-            polyB.set(pb, tb);
-            CircleContacts.polygonCircle(polyB, cx, cy, r, margin, out);
+            CircleContacts.polygonCircle(tb.polygon(pb), cx, cy, r, margin, out);
         } else if (b instanceof EdgeShape eb) {
-            polyB.setSegment(eb.start(), eb.end(), tb);
+            WorldPolygon polyB = tb.segment(eb, eb.start(), eb.end(), smoothB);
             CircleContacts.edgeCircle(polyB.x[0], polyB.y[0], polyB.x[1], polyB.y[1], eb.depth(), smoothB, cx, cy,
                     r, margin, out);
         } else {
             LineShape lb = (LineShape) b;
-            polyB.setSegment(lb.start(), lb.end(), tb);
-            CircleContacts.polygonCircle(polyB, cx, cy, r, margin, out);
+            CircleContacts.polygonCircle(tb.segment(lb, lb.start(), lb.end(), 0), cx, cy, r, margin, out);
         }
         out.flip();
     }
@@ -124,10 +122,8 @@ public final class NarrowPhase {
     /** Edge or line A against edge or line B: the deepest end-point contact, one point. */
     private void segmentSegment(Shape a, Pose ta, int smoothA, Shape b, Pose tb, int smoothB, double margin,
             Manifold out) {
-        setSegment(polyA, a, ta);
-        polyA.smoothEnds = smoothA;
-        setSegment(polyB, b, tb);
-        polyB.smoothEnds = smoothB;
+        WorldPolygon polyA = segment(a, ta, smoothA);
+        WorldPolygon polyB = segment(b, tb, smoothB);
         out.clear();
         for (int end = 0; end < 2; end++) {
             pointAgainst(polyA, a, polyB.x[end], polyB.y[end], margin, scratch);
@@ -137,12 +133,12 @@ public final class NarrowPhase {
         }
     }
 
-    private static void setSegment(WorldPolygon p, Shape s, Pose t) {
+    private static WorldPolygon segment(Shape s, Pose t, int smoothEnds) {
         if (s instanceof EdgeShape e) {
-            p.setSegment(e.start(), e.end(), t);
-        } else if (s instanceof LineShape l) {
-            p.setSegment(l.start(), l.end(), t);
+            return t.segment(e, e.start(), e.end(), smoothEnds);
         }
+        LineShape l = (LineShape) s;
+        return t.segment(l, l.start(), l.end(), smoothEnds);
     }
 
     /** A radius-0 point against a segment shape (edge rules or line rules). */
