@@ -21,18 +21,30 @@ final class PolygonContacts {
     private final int[] clipId = new int[2];
     private int bestFace;
 
-    /** Separation of B from A along A's face normals; the maximum, with its face in {@link #bestFace}. */
-    private double maxSeparation(WorldPolygon a, WorldPolygon b) {
+    /**
+     * Separation of B from A along A's face normals: the maximum, with its face in {@link #bestFace}.
+     * Once a face's running minimum is no more than the best so far, that face cannot win and its
+     * remaining vertices are skipped; once a face separates by more than {@code margin} the pair
+     * is apart and that face's separation is returned at once (the caller then only checks it
+     * against the margin). The chosen face and value are those of the full search.
+     */
+    private double maxSeparation(WorldPolygon a, WorldPolygon b, double margin) {
         double best = Double.NEGATIVE_INFINITY;
         bestFace = 0;
         for (int i = 0; i < a.count; i++) {
             double min = Double.POSITIVE_INFINITY;
             for (int j = 0; j < b.count; j++) {
                 min = Math.min(min, a.nx[i] * (b.x[j] - a.x[i]) + a.ny[i] * (b.y[j] - a.y[i]));
+                if (min <= best) {
+                    break;
+                }
             }
             if (min > best) {
                 best = min;
                 bestFace = i;
+                if (best > margin) {
+                    return best;
+                }
             }
         }
         return best;
@@ -40,12 +52,12 @@ final class PolygonContacts {
 
     void polygonPolygon(WorldPolygon a, WorldPolygon b, double margin, Manifold out) {
         out.clear();
-        double sepA = maxSeparation(a, b);
+        double sepA = maxSeparation(a, b, margin);
         int faceA = bestFace;
         if (sepA > margin) {
             return;
         }
-        double sepB = maxSeparation(b, a);
+        double sepB = maxSeparation(b, a, margin);
         int faceB = bestFace;
         if (sepB > margin) {
             return;
