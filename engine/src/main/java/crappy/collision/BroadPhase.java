@@ -9,11 +9,13 @@ import java.util.Arrays;
  * reported, exactly once, in id order.
  *
  * <p>Moving proxies: row-partitioned sort-and-sweep. The plane is cut into horizontal rows about
- * twice the mean proxy height; each proxy is listed in every row it spans, each row is sorted by
- * lower x bound and swept, and a pair is reported only in the first row both share, so it is
+ * twice the mean proxy height; each proxy is listed in every row it spans, in order of lower x
+ * bound (one sort of all proxies, started from the last call's order, so each row comes out
+ * sorted), each row is swept, and a pair is reported only in the first row both share, so it is
  * reported once. A plain sweep along one axis costs O(n^1.5) for bodies spread over a plane (each
  * interval overlaps √n others); with rows of a few proxies' height the overlaps per proxy stay
- * bounded, so the cost is O(n log n) for the sorts plus O(n + pairs) for the sweeps. Proxies
+ * bounded, so the cost is O(n log n) for the sort (near O(n) when little moved) plus O(n + pairs)
+ * for the sweeps. Proxies
  * spanning more than {@link #MAX_ROWS} rows (long walls on kinematic bodies) are tested against
  * every proxy directly. Each moving proxy then queries the static index, in row order so
  * consecutive queries are near each other. Reads: the moving {@link AabbSet} and the static index;
@@ -30,7 +32,13 @@ public final class BroadPhase {
     private int[] rowStart = new int[0];
     private int[] rowCursor = new int[0];
     private int[] entries = new int[0];
-    private int[] scratch = new int[0];
+    /**
+     * Proxy indices in (lower x bound, id) order, kept from the last call as the starting point of
+     * the next sort: bodies move little per iteration, so the order is nearly right already.
+     */
+    private int[] order = new int[0];
+    private int[] orderScratch = new int[0];
+    private int orderSize;
 
     /** Clears {@code out} and fills it with every overlapping moving–moving and moving–static pair, sorted. */
     public void findPairs(AabbSet moving, StaticIndex statics, PairBuffer out) {
@@ -61,9 +69,9 @@ public final class BroadPhase {
         }
         int rows = (int) Math.min(4L * n, (long) (extent / rowHeight) + 1);
         int bigCount = assignRows(s, low, rowHeight, rows);
+        sortByLowerX(s, n);
         fillRows(n, rows);
         for (int r = 0; r < rows; r++) {
-            IndexSort.sort(entries, rowStart[r], rowStart[r + 1], keys, s, scratch);
             sweepRow(s, r, out);
             queryStatics(s, r, statics, out);
         }
@@ -97,7 +105,25 @@ public final class BroadPhase {
         return bigCount;
     }
 
-    /** Counting sort of (row, proxy) entries by row, proxies in index order within a row. */
+    /**
+     * Sorts {@link #order} by lower x bound, ties by id, starting from last call's order (or index
+     * order when the proxy count changed). The merge sort skips halves already in order, so on
+     * the nearly sorted order of a scene that moved a little this is close to one pass.
+     */
+    private void sortByLowerX(AabbSet s, int n) {
+        if (orderSize != n) {
+            for (int i = 0; i < n; i++) {
+                order[i] = i;
+            }
+            orderSize = n;
+        }
+        IndexSort.sort(order, 0, n, keys, s, orderScratch);
+    }
+
+    /**
+     * Counting sort of (row, proxy) entries by row, taking proxies in {@link #order}, so each row
+     * comes out sorted by lower x bound (ties by id) as the sweep needs, without sorting rows.
+     */
     private void fillRows(int n, int rows) {
         if (rowStart.length < rows + 1) {
             rowStart = new int[Math.max(rows + 1, 2 * rowStart.length)];
@@ -116,10 +142,10 @@ public final class BroadPhase {
         }
         if (entries.length < total) {
             entries = new int[Math.max(total, 2 * entries.length)];
-            scratch = new int[entries.length];
         }
         System.arraycopy(rowStart, 0, rowCursor, 0, rows);
-        for (int i = 0; i < n; i++) {
+        for (int k = 0; k < n; k++) {
+            int i = order[k];
             for (int r = firstRow[i]; r <= lastRow[i]; r++) {
                 entries[rowCursor[r]++] = i;
             }
@@ -163,6 +189,9 @@ public final class BroadPhase {
             firstRow = new int[cap];
             lastRow = new int[cap];
             keys = new double[cap];
+            order = new int[cap];
+            orderScratch = new int[cap];
+            orderSize = -1;
         }
         if (big.length < n) {
             big = new int[Math.max(n, 2 * big.length)];

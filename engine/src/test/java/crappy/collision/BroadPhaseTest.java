@@ -138,4 +138,25 @@ class BroadPhaseTest {
             assertArrayEquals(pairs(slow), pairs(fast));
         }
     }
+
+    /** The order kept from the last call is only a starting point: unrelated boxes of the same count still pair exactly. */
+    @Test
+    void sameCountOfUnrelatedProxiesStaysExact() {
+        Random rnd = new Random(11);
+        BroadPhase broad = new BroadPhase();
+        PairBuffer fast = new PairBuffer();
+        PairBuffer slow = new PairBuffer();
+        AabbSet moving = new AabbSet();
+        for (int frame = 0; frame < 50; frame++) {
+            moving.clear();
+            for (int i = 0; i < 120; i++) {
+                double x = 30 * rnd.nextDouble();
+                double y = 30 * rnd.nextDouble();
+                moving.add(rnd.nextInt(400), x, y, x + 2 * rnd.nextDouble(), y + 2 * rnd.nextDouble());
+            }
+            broad.findPairs(moving, StaticIndex.EMPTY, fast);
+            BruteForceBroadPhase.findPairs(moving, new AabbSet(), slow);
+            assertArrayEquals(pairs(slow), pairs(fast), "frame " + frame);
+        }
+    }
 }
