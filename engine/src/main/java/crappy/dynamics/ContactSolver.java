@@ -59,19 +59,7 @@ final class ContactSolver {
         return Math.min(LINEAR_SLOP, SLOP_FRACTION * halfThickness);
     }
 
-    private double[] dx = new double[16];
-    private double[] dy = new double[16];
-    private double[] da = new double[16];
-    private boolean[] marked = new boolean[16];
-    private Body[] displaced = new Body[16];
-    private int displacedCount;
-    /** Velocities before the solve, by body id, for {@link ImpulseTiming#THIS_ITERATION}. */
-    private double[] startVx = new double[16];
-    private double[] startVy = new double[16];
-    private double[] startW = new double[16];
-    private boolean[] started = new boolean[16];
-    private Body[] startedBodies = new Body[16];
-    private int startedCount;
+    private final PackedContacts packed = new PackedContacts();
 
     /**
      * Reads the contacts' geometry and bodies' velocities; writes velocities, positions and the cache.
@@ -80,31 +68,20 @@ final class ContactSolver {
      */
     void solve(ContactConstraint[] cs, int n, double h, int maxBodyId, WarmStartCache cache, ContactSettings settings,
             double fraction) {
-        ensure(maxBodyId + 1);
         boolean thisIteration = settings.timing() == ImpulseTiming.THIS_ITERATION;
-        if (thisIteration) {
-            for (int k = 0; k < n; k++) {
-                recordStart(cs[k].a);
-                recordStart(cs[k].b);
-            }
-        }
         cache.beginLookups();
         for (int k = 0; k < n; k++) {
             prepare(cs[k], cache);
         }
-        for (int k = 0; k < n; k++) {
-            if (solvable(cs[k])) {
-                warmStart(cs[k]);
-            }
-        }
-        // the time over which a speculative gap may close: h, or f·h when impulses move bodies this iteration
-        double gapTime = thisIteration ? fraction * h : h;
-        for (int pass = 0; pass < settings.velocityPasses(); pass++) {
-            for (int k = 0; k < n; k++) {
-                if (solvable(cs[k])) {
-                    solveVelocity(cs[k], gapTime, thisIteration);
-                }
-            }
+        // 0 for the seed's timing: an impulse moves nothing in the iteration that finds it
+        double moveFraction = thisIteration ? fraction : 0.0;
+        packed.pack(cs, n, maxBodyId, h, moveFraction);
+        packed.warmStart();
+        packed.velocityPasses(settings.velocityPasses());
+        packed.unpackVelocities(cs);
+        if (thisIteration) {
+            // before restitution: a bounce starts at the touch, not over the iteration before it
+            packed.displaceByVelocityChange(fraction * h);
         }
         for (int k = 0; k < n; k++) {
             if (solvable(cs[k])) {
@@ -113,53 +90,11 @@ final class ContactSolver {
             finish(cs[k]);
         }
         cache.store(cs, n);
-        if (thisIteration) {
-            displaceByVelocityChange(fraction * h);
-        }
-        correctPositions(cs, n, settings.positionPasses());
+        packed.positionPasses(cs, settings.positionPasses(), positionRate, MAX_CORRECTION);
+        packed.applyDisplacements();
     }
 
-    /** Remembers {@code b}'s velocity before the solve, the first time it appears in a contact. */
-    private void recordStart(Body b) {
-        int id = b.id();
-        if (started[id]) {
-            return;
-        }
-        started[id] = true;
-        startVx[id] = b.vx;
-        startVy[id] = b.vy;
-        startW[id] = b.w;
-        if (startedCount == startedBodies.length) {
-            startedBodies = Arrays.copyOf(startedBodies, startedCount * 2);
-        }
-        startedBodies[startedCount++] = b;
-    }
-
-    /**
-     * {@link ImpulseTiming#THIS_ITERATION}: every body the impulses changed is also moved by its
-     * velocity change times {@code scale} (= f·H), in the displacement accumulators, so position
-     * correction sees the separations the bodies now end the iteration with.
-     */
-    private void displaceByVelocityChange(double scale) {
-        for (int k = 0; k < startedCount; k++) {
-            Body b = startedBodies[k];
-            int id = b.id();
-            double ddx = (b.vx - startVx[id]) * scale;
-            double ddy = (b.vy - startVy[id]) * scale;
-            double dda = (b.w - startW[id]) * scale;
-            started[id] = false;
-            startedBodies[k] = null;
-            if (ddx != 0.0 || ddy != 0.0 || dda != 0.0) {
-                mark(b);
-                dx[id] += ddx;
-                dy[id] += ddy;
-                da[id] += dda;
-            }
-        }
-        startedCount = 0;
-    }
-
-    private static boolean solvable(ContactConstraint c) {
+    static boolean solvable(ContactConstraint c) {
         return !c.sensorOnly && (c.invMassA + c.invMassB + c.invInertiaA + c.invInertiaB) > 0.0;
     }
 
@@ -247,101 +182,27 @@ final class ContactSolver {
         b.w += c.invInertiaB * (c.rBx[i] * py - c.rBy[i] * px);
     }
 
-    private static void warmStart(ContactConstraint c) {
-        for (int i = 0; i < c.pointCount; i++) {
-            double pn = c.normalImpulse[i];
-            double pt = c.tangentImpulse[i];
-            applyImpulse(c, i, pn * c.nx + pt * c.tx(), pn * c.ny + pt * c.ty());
-        }
-    }
-
     /**
-     * One velocity pass over one contact. Both bodies' velocities are held in locals for the
-     * contact's points and written back once: the same operations in the same order as applying
-     * each impulse to the bodies directly, so the result is bit-identical, without re-reading the
-     * bodies after every impulse.
+     * The speculative allowance: how fast point i may still approach. The seed's timing (fraction
+     * f = 0): a gap s may close at up to s/h over the next iteration's motion, a touching point
+     * not at all. When impulses move the bodies this iteration (f > 0), the point was found at s
+     * after this iteration's motion, made at the approach velocity v₀ measured before the solve; a
+     * velocity v moves it by (v − v₀)·f·h more in this iteration and by v·h in the next. It may
+     * approach at up to the smaller of s/(f·h) − v₀ (it ends this iteration no deeper than it is,
+     * touching if apart; a resting contact, s = −f·g·h² and v₀ = −g·h, gets 0, so its support
+     * cancels the gravity drop exactly) and ((s + slop)/h − f·v₀)/(1 + f) (it ends the next
+     * iteration no deeper than the slop, so a fast body cannot cross a thin wall then).
      */
-    private static void solveVelocity(ContactConstraint c, double gapTime, boolean thisIteration) {
-        Body a = c.a;
-        Body b = c.b;
-        double vax = a.vx;
-        double vay = a.vy;
-        double wa = a.w;
-        double vbx = b.vx;
-        double vby = b.vy;
-        double wb = b.w;
-        double mA = c.invMassA;
-        double mB = c.invMassB;
-        double iA = c.invInertiaA;
-        double iB = c.invInertiaB;
-        double nx = c.nx;
-        double ny = c.ny;
-        double tx = c.tx();
-        double ty = c.ty();
-        int n = c.pointCount;
-        // friction first, so the normal impulse (the more important) has the last word each pass
-        for (int i = 0; i < n; i++) {
-            double rax = c.rAx[i];
-            double ray = c.rAy[i];
-            double rbx = c.rBx[i];
-            double rby = c.rBy[i];
-            double vt = ((vbx - wb * rby) - (vax - wa * ray)) * tx + ((vby + wb * rbx) - (vay + wa * rax)) * ty;
-            double maxFriction = c.friction * c.normalImpulse[i];
-            double old = c.tangentImpulse[i];
-            double updated = Math.max(-maxFriction, Math.min(maxFriction, old - c.tangentMass[i] * vt));
-            c.tangentImpulse[i] = updated;
-            double d = updated - old;
-            double px = d * tx;
-            double py = d * ty;
-            vax -= mA * px;
-            vay -= mA * py;
-            wa -= iA * (rax * py - ray * px);
-            vbx += mB * px;
-            vby += mB * py;
-            wb += iB * (rbx * py - rby * px);
-        }
-        for (int i = 0; i < n; i++) {
-            double rax = c.rAx[i];
-            double ray = c.rAy[i];
-            double rbx = c.rBx[i];
-            double rby = c.rBy[i];
-            double vn = ((vbx - wb * rby) - (vax - wa * ray)) * nx + ((vby + wb * rbx) - (vay + wa * rax)) * ny;
-            double allowance = allowance(c, i, gapTime, thisIteration);
-            double old = c.normalImpulse[i];
-            double updated = Math.max(0.0, old - c.normalMass[i] * (vn + allowance));
-            c.normalImpulse[i] = updated;
-            c.maxNormalImpulse[i] = Math.max(c.maxNormalImpulse[i], updated);
-            double d = updated - old;
-            double px = d * nx;
-            double py = d * ny;
-            vax -= mA * px;
-            vay -= mA * py;
-            wa -= iA * (rax * py - ray * px);
-            vbx += mB * px;
-            vby += mB * py;
-            wb += iB * (rbx * py - rby * px);
-        }
-        a.vx = vax;
-        a.vy = vay;
-        a.w = wa;
-        b.vx = vbx;
-        b.vy = vby;
-        b.w = wb;
-    }
-
-    /**
-     * The speculative allowance: how fast point i may still approach. The seed's timing: a gap s
-     * may close at up to s/h this iteration, a touching point not at all. When the impulse moves
-     * the bodies this iteration, the point was found at the end of this iteration's motion, made at
-     * the approach velocity v₀ measured before the solve; a velocity v moves it by (v − v₀)·f·h
-     * more, so it may approach at up to s/(f·h) − v₀, which ends the iteration just touching.
-     */
-    private static double allowance(ContactConstraint c, int i, double gapTime, boolean thisIteration) {
-        if (thisIteration) {
-            double allowed = c.separation[i] / gapTime - c.approachVelocity[i];
+    static double allowance(ContactConstraint c, int i, double h, double moveFraction) {
+        if (moveFraction > 0.0) {
+            double s = c.separation[i];
+            double v0 = c.approachVelocity[i];
+            double thisOne = s / (moveFraction * h) - v0;
+            double nextOne = ((s + c.slop) / h - moveFraction * v0) / (1.0 + moveFraction);
+            double allowed = Math.min(thisOne, nextOne);
             return allowed > 0.0 ? allowed : 0.0;
         }
-        return c.separation[i] > 0.0 ? c.separation[i] / gapTime : 0.0;
+        return c.separation[i] > 0.0 ? c.separation[i] / h : 0.0;
     }
 
     /**
@@ -375,101 +236,5 @@ final class ContactSolver {
             touching |= c.separation[i] <= 0.0 || c.maxNormalImpulse[i] > 0.0;
         }
         c.touching = touching;
-    }
-
-    /**
-     * Position correction, non-linear Gauss–Seidel style: each pass estimates every point's current
-     * separation from the displacements made so far (linearised in the rotation) and moves both
-     * bodies apart along the normal by a fraction of the penetration beyond the slop; anchored
-     * static-friction points are moved back along the tangent the same way. Positions only: no
-     * velocity changes. Reads contacts; writes body positions through {@link Body#moveBy}.
-     */
-    private void correctPositions(ContactConstraint[] cs, int n, int passes) {
-        for (int pass = 0; pass < passes; pass++) {
-            for (int k = 0; k < n; k++) {
-                if (solvable(cs[k])) {
-                    correct(cs[k]);
-                }
-            }
-        }
-        for (int k = 0; k < displacedCount; k++) {
-            Body b = displaced[k];
-            int id = b.id();
-            b.moveBy(dx[id], dy[id], da[id]);
-            dx[id] = 0.0;
-            dy[id] = 0.0;
-            da[id] = 0.0;
-            marked[id] = false;
-            displaced[k] = null;
-        }
-        displacedCount = 0;
-    }
-
-    private void correct(ContactConstraint c) {
-        int ia = c.a.id();
-        int ib = c.b.id();
-        double tx = c.tx();
-        double ty = c.ty();
-        for (int i = 0; i < c.pointCount; i++) {
-            double dax = dx[ia] - da[ia] * c.rAy[i];
-            double day = dy[ia] + da[ia] * c.rAx[i];
-            double dbx = dx[ib] - da[ib] * c.rBy[i];
-            double dby = dy[ib] + da[ib] * c.rBx[i];
-            double s = c.separation[i] + (dbx - dax) * c.nx + (dby - day) * c.ny;
-            double corr = Math.max(-MAX_CORRECTION, Math.min(0.0, positionRate * (s + c.slop)));
-            if (corr < 0.0) {
-                double lambda = -corr * c.normalMass[i];
-                displace(c, i, lambda * c.nx, lambda * c.ny);
-            }
-            if (c.anchored[i] && !c.sliding[i]) {
-                double st = c.slip[i] + (dbx - dax) * tx + (dby - day) * ty;
-                double corrT = Math.max(-MAX_CORRECTION, Math.min(MAX_CORRECTION, positionRate * st));
-                double lambda = -corrT * c.tangentMass[i];
-                displace(c, i, lambda * tx, lambda * ty);
-            }
-        }
-    }
-
-    /** Moves A by −P·(1/mA) and B by +P·(1/mB), with the matching turns, in the displacement accumulators. */
-    private void displace(ContactConstraint c, int i, double px, double py) {
-        if (c.invMassA != 0.0 || c.invInertiaA != 0.0) {
-            int id = mark(c.a);
-            dx[id] -= c.invMassA * px;
-            dy[id] -= c.invMassA * py;
-            da[id] -= c.invInertiaA * (c.rAx[i] * py - c.rAy[i] * px);
-        }
-        if (c.invMassB != 0.0 || c.invInertiaB != 0.0) {
-            int id = mark(c.b);
-            dx[id] += c.invMassB * px;
-            dy[id] += c.invMassB * py;
-            da[id] += c.invInertiaB * (c.rBx[i] * py - c.rBy[i] * px);
-        }
-    }
-
-    /** Records {@code b} as displaced the first time (in contact order, so moveBy runs in a fixed order). */
-    private int mark(Body b) {
-        int id = b.id();
-        if (!marked[id]) {
-            marked[id] = true;
-            if (displacedCount == displaced.length) {
-                displaced = Arrays.copyOf(displaced, displacedCount * 2);
-            }
-            displaced[displacedCount++] = b;
-        }
-        return id;
-    }
-
-    private void ensure(int n) {
-        if (dx.length < n) {
-            int cap = Math.max(n, 2 * dx.length);
-            dx = Arrays.copyOf(dx, cap);
-            dy = Arrays.copyOf(dy, cap);
-            da = Arrays.copyOf(da, cap);
-            marked = Arrays.copyOf(marked, cap);
-            startVx = Arrays.copyOf(startVx, cap);
-            startVy = Arrays.copyOf(startVy, cap);
-            startW = Arrays.copyOf(startW, cap);
-            started = Arrays.copyOf(started, cap);
-        }
     }
 }

@@ -4,7 +4,11 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.io.UncheckedIOException;
 
-/** The JSON Schemas traces embed, read from the class path byte for byte. */
+/**
+ * The JSON Schemas traces embed, read from the class path byte for byte. The keyframe schema's
+ * configuration allows the three contact-settings fields, which keyframes of runs at the default
+ * contact settings leave out.
+ */
 final class TraceSchemas {
     private TraceSchemas() {
     }
