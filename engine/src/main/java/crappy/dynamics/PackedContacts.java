@@ -35,7 +35,24 @@ final class PackedContacts {
     private static final int PUSH_NAY = 13;
     private static final int PUSH_NBX = 14;
     private static final int PUSH_NBY = 15;
-    private static final int HEADER = 16;
+    /**
+     * Two-point contacts: 1.0 when their normal impulses are solved together, the 2×2 effective
+     * mass K (K11, K12, K22) and its inverse (M11, M12, M22).
+     */
+    private static final int BLOCK = 16;
+    private static final int K11 = 17;
+    private static final int K12 = 18;
+    private static final int K22 = 19;
+    private static final int M11 = 20;
+    private static final int M12 = 21;
+    private static final int M22 = 22;
+    private static final int HEADER = 24;
+    /**
+     * Largest condition number (K11² over det K) at which two points are solved as a block: beyond
+     * it the points are nearly redundant (they sit almost on one line through both centres of
+     * mass) and the inverse would amplify rounding, so they are solved one after the other.
+     */
+    private static final double MAX_BLOCK_CONDITION = 1000.0;
     private static final int R_AX = 0;
     private static final int R_AY = 1;
     private static final int R_BX = 2;
@@ -151,12 +168,42 @@ final class PackedContacts {
             data[p + TURN_NA] = c.invInertiaA * armNA;
             data[p + TURN_NB] = c.invInertiaB * armNB;
         }
+        packBlock(base, c);
         int m = count * 4;
         meta[m] = index;
         meta[m + 1] = slotOf(c.a);
         meta[m + 2] = slotOf(c.b);
         meta[m + 3] = c.pointCount;
         count++;
+    }
+
+    /** The 2×2 effective mass of a two-point contact's normal impulses, when well conditioned. */
+    private void packBlock(int base, ContactConstraint c) {
+        data[base + BLOCK] = 0.0;
+        if (c.pointCount != 2) {
+            return;
+        }
+        int p1 = base + HEADER;
+        int p2 = p1 + POINT_STRIDE;
+        double masses = c.invMassA + c.invMassB;
+        double a1 = data[p1 + ARM_NA];
+        double b1 = data[p1 + ARM_NB];
+        double a2 = data[p2 + ARM_NA];
+        double b2 = data[p2 + ARM_NB];
+        double k11 = masses + c.invInertiaA * a1 * a1 + c.invInertiaB * b1 * b1;
+        double k22 = masses + c.invInertiaA * a2 * a2 + c.invInertiaB * b2 * b2;
+        double k12 = masses + c.invInertiaA * a1 * a2 + c.invInertiaB * b1 * b2;
+        double det = k11 * k22 - k12 * k12;
+        if (!(k11 * k11 < MAX_BLOCK_CONDITION * det)) {
+            return;
+        }
+        data[base + BLOCK] = 1.0;
+        data[base + K11] = k11;
+        data[base + K12] = k12;
+        data[base + K22] = k22;
+        data[base + M11] = k22 / det;
+        data[base + M12] = -k12 / det;
+        data[base + M22] = k11 / det;
     }
 
     private int slotOf(Body b) {
@@ -268,6 +315,16 @@ final class PackedContacts {
             vby += d[base + PUSH_TBY] * delta;
             wb += d[p + TURN_TB] * delta;
         }
+        if (d[base + BLOCK] != 0.0) {
+            vx[sa] = vax;
+            vy[sa] = vay;
+            w[sa] = wa;
+            vx[sb] = vbx;
+            vy[sb] = vby;
+            w[sb] = wb;
+            solveNormalPair(base, sa, sb);
+            return;
+        }
         for (int i = 0; i < n; i++) {
             int p = base + HEADER + i * POINT_STRIDE;
             double vn = ((vbx - vax) * nx + (vby - vay) * ny) + (wb * d[p + ARM_NB] - wa * d[p + ARM_NA]);
@@ -290,6 +347,63 @@ final class PackedContacts {
         vx[sb] = vbx;
         vy[sb] = vby;
         w[sb] = wb;
+    }
+
+    /**
+     * Both normal impulses of a two-point contact at once: the accumulated impulses x ≥ 0 that make
+     * each point's normal velocity plus allowance w ≥ 0 with x·w = 0 (a 2×2 linear
+     * complementarity problem), found by trying the four cases in turn: both points pushing, only
+     * the first, only the second, neither. Solving the pair exactly keeps a face contact from
+     * rocking between its corners, which point-by-point passes leave half-corrected; the friction
+     * impulses are already applied, as for single points.
+     */
+    private void solveNormalPair(int base, int sa, int sb) {
+        double[] d = data;
+        int p1 = base + HEADER;
+        int p2 = p1 + POINT_STRIDE;
+        double nx = d[base + NORMAL_X];
+        double ny = d[base + NORMAL_Y];
+        double relX = vx[sb] - vx[sa];
+        double relY = vy[sb] - vy[sa];
+        double wa = w[sa];
+        double wb = w[sb];
+        double vn1 = (relX * nx + relY * ny) + (wb * d[p1 + ARM_NB] - wa * d[p1 + ARM_NA]);
+        double vn2 = (relX * nx + relY * ny) + (wb * d[p2 + ARM_NB] - wa * d[p2 + ARM_NA]);
+        double a1 = d[p1 + NORMAL_IMPULSE];
+        double a2 = d[p2 + NORMAL_IMPULSE];
+        double k12 = d[base + K12];
+        // velocities the pair would have with no normal impulse at all, plus the allowances
+        double b1 = vn1 + d[p1 + ALLOWANCE] - (d[base + K11] * a1 + k12 * a2);
+        double b2 = vn2 + d[p2 + ALLOWANCE] - (k12 * a1 + d[base + K22] * a2);
+        double x1 = -(d[base + M11] * b1 + d[base + M12] * b2);
+        double x2 = -(d[base + M12] * b1 + d[base + M22] * b2);
+        if (!(x1 >= 0.0 && x2 >= 0.0)) {
+            x1 = -d[p1 + NORMAL_MASS] * b1;
+            x2 = 0.0;
+            if (!(x1 >= 0.0 && k12 * x1 + b2 >= 0.0)) {
+                x1 = 0.0;
+                x2 = -d[p2 + NORMAL_MASS] * b2;
+                if (!(x2 >= 0.0 && k12 * x2 + b1 >= 0.0)) {
+                    x2 = 0.0;
+                    if (!(b1 >= 0.0 && b2 >= 0.0)) {
+                        return; // no complementary solution (degenerate input): leave the impulses
+                    }
+                }
+            }
+        }
+        double d1 = x1 - a1;
+        double d2 = x2 - a2;
+        double sum = d1 + d2;
+        vx[sa] -= d[base + PUSH_NAX] * sum;
+        vy[sa] -= d[base + PUSH_NAY] * sum;
+        w[sa] = wa - (d[p1 + TURN_NA] * d1 + d[p2 + TURN_NA] * d2);
+        vx[sb] += d[base + PUSH_NBX] * sum;
+        vy[sb] += d[base + PUSH_NBY] * sum;
+        w[sb] = wb + (d[p1 + TURN_NB] * d1 + d[p2 + TURN_NB] * d2);
+        d[p1 + NORMAL_IMPULSE] = x1;
+        d[p2 + NORMAL_IMPULSE] = x2;
+        d[p1 + MAX_NORMAL_IMPULSE] = x1 > d[p1 + MAX_NORMAL_IMPULSE] ? x1 : d[p1 + MAX_NORMAL_IMPULSE];
+        d[p2 + MAX_NORMAL_IMPULSE] = x2 > d[p2 + MAX_NORMAL_IMPULSE] ? x2 : d[p2 + MAX_NORMAL_IMPULSE];
     }
 
     /*

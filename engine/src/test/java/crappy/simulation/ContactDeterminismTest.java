@@ -25,7 +25,7 @@ import org.junit.jupiter.params.provider.MethodSource;
 class ContactDeterminismTest {
     private static final int UPDATES = 100;
     /** Update 100 of the contact scene; changes only when contact behaviour is changed on purpose. */
-    private static final String PINNED = "8633a12ec02afa5a";
+    private static final String PINNED = "0aa735d855f74b3f";
 
     static Stream<Arguments> jvms() {
         List<String> homes = new ArrayList<>();

@@ -35,22 +35,22 @@ class LevelScriptsTest {
                     """),
                 Arguments.of("level1-crash", """
                     0 unfrozen SHIP d530299b398af1d2
-                    175 crash SHIP/WALLS dc1845f4d4ff5ebf
-                    175 debris_spawned SHIP/6 dc1845f4d4ff5ebf
-                    401 respawn - d133d9e1eb9fb0d6
-                    end 452 ce03645de6293994
+                    175 crash SHIP/WALLS cf84124282af7f70
+                    175 debris_spawned SHIP/6 cf84124282af7f70
+                    401 respawn - c29442f2d95bb3c3
+                    end 452 9467fc1b2a1f20b4
                     """),
                 Arguments.of("level1-lose", """
                     0 unfrozen SHIP 41882412935b1fe9
                     790 tow_attached - 8987d50cb39a97f6
                     790 unfrozen PAYLOAD 8987d50cb39a97f6
-                    1065 tow_broken PAYLOAD_CRASHED 3504fb353e5ccc6a
-                    1065 crash PAYLOAD/WALLS 3504fb353e5ccc6a
-                    1065 debris_spawned PAYLOAD/6 3504fb353e5ccc6a
-                    1087 crash SHIP/WALLS e42a3d6df0a2e16c
-                    1087 debris_spawned SHIP/6 e42a3d6df0a2e16c
-                    1345 respawn - c8343938a12107ea
-                    end 1396 ba6c53359637a85a
+                    1065 tow_broken PAYLOAD_CRASHED b61862c11e873a16
+                    1065 crash PAYLOAD/WALLS b61862c11e873a16
+                    1065 debris_spawned PAYLOAD/6 b61862c11e873a16
+                    1087 crash SHIP/WALLS 18aaa5602658a0aa
+                    1087 debris_spawned SHIP/6 18aaa5602658a0aa
+                    1345 respawn - 006de32fefa580e5
+                    end 1396 71cf1b5a6e14abe8
                     """),
                 Arguments.of("level2-complete", """
                     0 unfrozen SHIP f39fdfaa2596c712
@@ -64,22 +64,22 @@ class LevelScriptsTest {
                     """),
                 Arguments.of("level2-crash", """
                     0 unfrozen SHIP 3bd3ce2d380572f1
-                    273 crash SHIP/WALLS aa7f80ebfd1174bd
-                    273 debris_spawned SHIP/6 aa7f80ebfd1174bd
-                    401 respawn - f2b187e02e73ff70
-                    end 452 1126081029c99c73
+                    273 crash SHIP/WALLS 00269b757ab90c68
+                    273 debris_spawned SHIP/6 00269b757ab90c68
+                    401 respawn - a84d1223249377e3
+                    end 452 afd097c1dd219fd7
                     """),
                 Arguments.of("level2-lose", """
                     0 unfrozen SHIP f39fdfaa2596c712
                     1531 tow_attached - 111e52e7606fa14b
                     1531 unfrozen PAYLOAD 111e52e7606fa14b
-                    1826 tow_broken PAYLOAD_CRASHED 349b6088f3c2c8ec
-                    1826 crash PAYLOAD/WALLS 349b6088f3c2c8ec
-                    1826 debris_spawned PAYLOAD/6 349b6088f3c2c8ec
-                    1846 crash SHIP/WALLS 738c0a445e70db18
-                    1846 debris_spawned SHIP/6 738c0a445e70db18
-                    2086 respawn - d2a784340fcbbe7a
-                    end 2137 eda996915b3d4df1
+                    1826 tow_broken PAYLOAD_CRASHED 5ddd10f8003d1237
+                    1826 crash PAYLOAD/WALLS 5ddd10f8003d1237
+                    1826 debris_spawned PAYLOAD/6 5ddd10f8003d1237
+                    1846 crash SHIP/WALLS c73be458633519e3
+                    1846 debris_spawned SHIP/6 c73be458633519e3
+                    2086 respawn - 8c6c49ed999ca943
+                    end 2137 32be2227e0423f12
                     """),
                 Arguments.of("level3-complete", """
                     0 unfrozen SHIP 4cb53e929bad9722
@@ -99,10 +99,10 @@ class LevelScriptsTest {
                 Arguments.of("level3-crash", """
                     0 unfrozen SHIP 0dd9d5b6127be71d
                     166 interlude_shown descent a4aacce25bf32aaa
-                    253 crash SHIP/WALLS 00cf3879781b8f91
-                    253 debris_spawned SHIP/6 00cf3879781b8f91
-                    401 respawn - bbf509b8ffbce1cd
-                    end 452 2f14379f9f5f987d
+                    253 crash SHIP/WALLS 66015262b504dcac
+                    253 debris_spawned SHIP/6 66015262b504dcac
+                    401 respawn - f935062f8a008705
+                    end 452 21776a6f8f526172
                     """),
                 Arguments.of("level3-lose", """
                     0 unfrozen SHIP 4cb53e929bad9722
@@ -113,13 +113,13 @@ class LevelScriptsTest {
                     2230 interlude_shown vault 54da1d03301f98c1
                     2751 tow_attached - 6ff2bd6ad00ac275
                     2751 unfrozen PAYLOAD 6ff2bd6ad00ac275
-                    3044 tow_broken PAYLOAD_CRASHED 680dc1baa3250b14
-                    3044 crash PAYLOAD/WALLS 680dc1baa3250b14
-                    3044 debris_spawned PAYLOAD/6 680dc1baa3250b14
-                    3064 crash SHIP/WALLS 35e5b47e12c597d3
-                    3064 debris_spawned SHIP/6 35e5b47e12c597d3
-                    3306 respawn - e8c0bb864a120d3b
-                    end 3357 9eabfb584a13cb7c
+                    3044 tow_broken PAYLOAD_CRASHED 3b21120a89d3c395
+                    3044 crash PAYLOAD/WALLS 3b21120a89d3c395
+                    3044 debris_spawned PAYLOAD/6 3b21120a89d3c395
+                    3064 crash SHIP/WALLS b68538657d8e2615
+                    3064 debris_spawned SHIP/6 b68538657d8e2615
+                    3306 respawn - eb0ac81ea04e68dc
+                    end 3357 b6f4b6f2f83e5f7e
                     """));
     }
 
