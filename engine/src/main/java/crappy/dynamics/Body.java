@@ -61,6 +61,12 @@ public final class Body {
     double angle;
     double cos;
     double sin;
+    /**
+     * True while cos and sin lag the angle: set by a Runge-Kutta stage that nothing will read the
+     * orientation of ({@link #stepFromStart} with {@code orientationRead} false), cleared by the
+     * next {@link #setAngle}, which every integrator step ends with.
+     */
+    private boolean trigStale;
     /** Velocity of the centre of mass. */
     double vx;
     double vy;
@@ -161,10 +167,11 @@ public final class Body {
 
     /** Sets the angle, recomputing cos and sin only when its bits change (trig is the costly part). */
     void setAngle(double newAngle) {
-        if (Double.doubleToRawLongBits(newAngle) != Double.doubleToRawLongBits(angle)) {
+        if (trigStale || Double.doubleToRawLongBits(newAngle) != Double.doubleToRawLongBits(angle)) {
             angle = newAngle;
             cos = DMath.cos(newAngle);
             sin = DMath.sin(newAngle);
+            trigStale = false;
         }
     }
 
@@ -240,8 +247,13 @@ public final class Body {
         slopeW += weight * angularAcceleration();
     }
 
-    /** Moves to start + scale · k, with k taken at the current state (a Runge-Kutta stage). */
-    void stepFromStart(double scale) {
+    /**
+     * Moves to start + scale · k, with k taken at the current state (a Runge-Kutta stage). When
+     * {@code orientationRead} is false nothing reads this stage's cos and sin (the forces do not
+     * depend on the state: no connectors), so they are left to the step's final {@link #setAngle};
+     * they are a pure function of the angle's bits, so the result is the same.
+     */
+    void stepFromStart(double scale, boolean orientationRead) {
         double kx = vx;
         double ky = vy;
         double ka = w;
@@ -250,7 +262,12 @@ public final class Body {
         double kw = angularAcceleration();
         cx = startCx + scale * kx;
         cy = startCy + scale * ky;
-        setAngle(startAngle + scale * ka);
+        if (orientationRead) {
+            setAngle(startAngle + scale * ka);
+        } else {
+            angle = startAngle + scale * ka;
+            trigStale = true;
+        }
         vx = startVx + scale * kvx;
         vy = startVy + scale * kvy;
         w = startW + scale * kw;

@@ -253,6 +253,15 @@ public final class Dynamics {
     }
 
     /**
+     * Whether a force evaluation reads the bodies' orientation: only connectors do (gravity and
+     * the latched programmer forces are fixed for the update), so without them an integrator's
+     * intermediate stages need no cos and sin.
+     */
+    boolean forcesReadOrientation() {
+        return !connectors.isEmpty();
+    }
+
+    /**
      * One force evaluation at the current (trial) state: gravity, latched forces, connector tension.
      * Without connectors the result cannot depend on the state, so while skipping it is computed
      * once per update (and again when the moving bodies or gravity change) and then reused: the

@@ -35,11 +35,12 @@ public enum Integrator {
         void advance(Dynamics dynamics, double h, double gx, double gy) {
             Body[] moving = dynamics.moving;
             int n = dynamics.movingCount;
+            boolean oriented = dynamics.forcesReadOrientation();
             dynamics.evaluateForces(gx, gy);
             for (int i = 0; i < n; i++) {
                 moving[i].saveStart();
                 moving[i].addSlope(1.0);
-                moving[i].stepFromStart(h);
+                moving[i].stepFromStart(h, oriented);
             }
             dynamics.evaluateForces(gx, gy);
             for (int i = 0; i < n; i++) {
@@ -57,21 +58,22 @@ public enum Integrator {
         void advance(Dynamics dynamics, double h, double gx, double gy) {
             Body[] moving = dynamics.moving;
             int n = dynamics.movingCount;
+            boolean oriented = dynamics.forcesReadOrientation();
             dynamics.evaluateForces(gx, gy);
             for (int i = 0; i < n; i++) {
                 moving[i].saveStart();
                 moving[i].addSlope(1.0);
-                moving[i].stepFromStart(0.5 * h);
+                moving[i].stepFromStart(0.5 * h, oriented);
             }
             dynamics.evaluateForces(gx, gy);
             for (int i = 0; i < n; i++) {
                 moving[i].addSlope(2.0);
-                moving[i].stepFromStart(0.5 * h);
+                moving[i].stepFromStart(0.5 * h, oriented);
             }
             dynamics.evaluateForces(gx, gy);
             for (int i = 0; i < n; i++) {
                 moving[i].addSlope(2.0);
-                moving[i].stepFromStart(h);
+                moving[i].stepFromStart(h, oriented);
             }
             dynamics.evaluateForces(gx, gy);
             for (int i = 0; i < n; i++) {

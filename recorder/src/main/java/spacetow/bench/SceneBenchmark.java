@@ -16,8 +16,10 @@ import java.util.Locale;
  * {@code spacetow bench scene}: the cost of one of the standard comparison scenes at deltaT 1/60 s
  * and gravity (0, -10), with a preset's solver knobs.
  *
- * <p>Procedure: one untimed run that watches the quality figure after every update (it is also the
- * JIT warm-up), then {@link #TIMED_RUNS} timed runs of a freshly built world without the probe.
+ * <p>Procedure: one untimed run that watches the quality figure after every update, then
+ * {@link #EXTRA_WARMUP_RUNS} more untimed runs (together the JIT warm-up: one run of the shorter
+ * scenes is not enough for the compiler to settle), then {@link #TIMED_RUNS} timed runs of a
+ * freshly built world without the probe.
  * The cost is the median timed run divided by the updates per run, in CPU time of the simulating
  * thread: on a machine shared with other work, wall time would also count the time the thread
  * waits for a core. Every run must end on the same
@@ -27,6 +29,7 @@ public final class SceneBenchmark {
     public static final double DELTA_T = 1.0 / 60.0;
     public static final Vec2 GRAVITY = new Vec2(0.0, -10.0);
     public static final int TIMED_RUNS = 5;
+    public static final int EXTRA_WARMUP_RUNS = 2;
     private static final ThreadMXBean THREADS = ManagementFactory.getThreadMXBean();
     private static final List<BenchScene> SCENES = List.of(new RainScene(), new PyramidScene(), new CaveScene());
 
@@ -64,22 +67,31 @@ public final class SceneBenchmark {
             probe.observe();
         }
         long hash = probed.stateHash();
+        for (int r = 0; r < EXTRA_WARMUP_RUNS; r++) {
+            runOnce(scene, config, hash, name, "warm-up run " + (r + 1));
+        }
         long[] nanos = new long[TIMED_RUNS];
         for (int r = 0; r < TIMED_RUNS; r++) {
-            World world = scene.build(config);
-            long start = THREADS.getCurrentThreadCpuTime(); // determinism-exempt: benchmark timing around whole runs
-            for (int i = 0; i < scene.updates(); i++) {
-                world.update();
-            }
-            nanos[r] = THREADS.getCurrentThreadCpuTime() - start; // determinism-exempt: benchmark timing
-            if (world.stateHash() != hash) {
-                throw new IllegalStateException("scene " + name + " is not deterministic: run " + (r + 1)
-                        + " ended on hash " + StateHash.hex(world.stateHash()) + ", the first on " + StateHash.hex(hash));
-            }
+            nanos[r] = runOnce(scene, config, hash, name, "timed run " + (r + 1));
         }
         Arrays.sort(nanos);
         double micros = nanos[TIMED_RUNS / 2] / 1e3 / scene.updates();
         return new Result(scene.name(), preset, scene.updates(), micros, hash, scene.qualityName(), probe.value());
+    }
+
+    /** CPU nanoseconds of one run of a freshly built world; it must end on {@code hash}. */
+    private static long runOnce(BenchScene scene, WorldConfig config, long hash, String name, String what) {
+        World world = scene.build(config);
+        long start = THREADS.getCurrentThreadCpuTime(); // determinism-exempt: benchmark timing around whole runs
+        for (int i = 0; i < scene.updates(); i++) {
+            world.update();
+        }
+        long nanos = THREADS.getCurrentThreadCpuTime() - start; // determinism-exempt: benchmark timing
+        if (world.stateHash() != hash) {
+            throw new IllegalStateException("scene " + name + " is not deterministic: " + what + " ended on hash "
+                    + StateHash.hex(world.stateHash()) + ", the first run on " + StateHash.hex(hash));
+        }
+        return nanos;
     }
 
     private static BenchScene scene(String name) {
