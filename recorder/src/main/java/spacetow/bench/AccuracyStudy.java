@@ -43,13 +43,13 @@ public final class AccuracyStudy {
      * starts to pay off; many iterations at this timing would repeat what the default grid shows.
      */
     static final int[] THIS_ITERATION_ITERATIONS = {1, 2, 5};
-    static final int[] THIS_ITERATION_SUBSTEPS = {1, 2, 4};
+    static final int[] THIS_ITERATION_SUBSTEPS = {1, 2, 3, 4};
     /** The contact settings of the same-iteration grid: enough passes to keep a 20-row pyramid standing at one iteration. */
     static final ContactSettings THIS_ITERATION_CONTACTS = new ContactSettings(8, 3, ImpulseTiming.THIS_ITERATION);
-    static final int[] VELOCITY_PASSES = {4, 8, 12};
+    static final int[] VELOCITY_PASSES = {4, 6, 8, 12};
     static final int[] POSITION_PASSES = {2, 3, 6};
     /** Sub-steps of the RK4 one-iteration points at which the pass counts vary, under both timings. */
-    static final int[] PASS_STUDY_SUBSTEPS = {1, 4};
+    static final int[] PASS_STUDY_SUBSTEPS = {1, 3, 4};
     /** Updates of each level's script in a quick run (full runs play whole scripts). */
     static final int QUICK_LEVEL_UPDATES = 300;
 

@@ -66,10 +66,11 @@ class StudyGridTest {
     void fullGridSizeAndNoDuplicates() {
         List<Setting> grid = grid(false);
         assertEquals(grid.size(), new HashSet<>(grid).size());
-        // 72 at the default contacts (presets and engine defaults among them), 27 same-iteration,
-        // 2 × 2 × 9 pass variations less the 4 already on the two grids
-        assertEquals(72 + 27 + 32, grid.size());
-        assertEquals(72, grid.stream().filter(s -> s.contacts().isDefault()).count());
+        // 72 at the default contacts (presets and engine defaults among them), 36 same-iteration,
+        // 2 timings × 3 sub-step counts × 12 pass variations less the 5 already on the two grids
+        // (4/2/next at 1 and 4 sub-steps, 8/3/this at 1, 3 and 4)
+        assertEquals(72 + 36 + 67, grid.size());
+        assertEquals(73, grid.stream().filter(s -> s.contacts().isDefault()).count());
     }
 
     @Test
