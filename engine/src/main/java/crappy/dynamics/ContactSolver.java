@@ -38,6 +38,13 @@ final class ContactSolver {
     static final double MAX_CORRECTION = 0.01;
     /** Approach speed (m/s) below which a contact does not bounce: resting contacts stay at rest. */
     static final double RESTITUTION_THRESHOLD = 0.05;
+    /**
+     * The threshold also covers this many times the approach speed gravity builds over one
+     * iteration (|g|·H): at few iterations per update a body at rest meets its support at about
+     * |g|·H every iteration (0.17 m/s at 60 Hz), which a fixed 0.05 m/s would turn into a bounce
+     * every update. At the engine defaults 2·|g|·H is 0.004 m/s, so the fixed value applies.
+     */
+    static final double RESTING_APPROACH_FACTOR = 2.0;
     /** Static-friction slip (m) beyond which an anchor is dropped as stale. */
     static final double ANCHOR_RESET = 0.01;
 
@@ -67,7 +74,7 @@ final class ContactSolver {
      * {@link Integrator#constantAccelerationFraction}, used only by {@link ImpulseTiming#THIS_ITERATION}.
      */
     void solve(ContactConstraint[] cs, int n, double h, int maxBodyId, WarmStartCache cache, ContactSettings settings,
-            double fraction) {
+            double fraction, double gravity) {
         boolean thisIteration = settings.timing() == ImpulseTiming.THIS_ITERATION;
         cache.beginLookups();
         for (int k = 0; k < n; k++) {
@@ -83,9 +90,10 @@ final class ContactSolver {
             // before restitution: a bounce starts at the touch, not over the iteration before it
             packed.displaceByVelocityChange(fraction * h);
         }
+        double bounceThreshold = Math.max(RESTITUTION_THRESHOLD, RESTING_APPROACH_FACTOR * gravity * h);
         for (int k = 0; k < n; k++) {
             if (solvable(cs[k])) {
-                applyRestitution(cs[k]);
+                applyRestitution(cs[k], bounceThreshold);
             }
             finish(cs[k]);
         }
@@ -210,12 +218,12 @@ final class ContactSolver {
      * normal velocity −e·(approach velocity). Done after the passes so the resting answer is found
      * first, and only where a push happened, so a speculative point that never closed does not bounce.
      */
-    private static void applyRestitution(ContactConstraint c) {
+    private static void applyRestitution(ContactConstraint c, double threshold) {
         if (c.restitution == 0.0) {
             return;
         }
         for (int i = 0; i < c.pointCount; i++) {
-            if (c.approachVelocity[i] > -RESTITUTION_THRESHOLD || c.maxNormalImpulse[i] == 0.0) {
+            if (c.approachVelocity[i] > -threshold || c.maxNormalImpulse[i] == 0.0) {
                 continue;
             }
             double vn = relativeVelocityX(c, i) * c.nx + relativeVelocityY(c, i) * c.ny;

@@ -279,11 +279,12 @@ public final class Contacts {
 
     /**
      * Contact response for an iteration of length {@code h} with {@code settings}; {@code fraction}
-     * is the integrator's {@link Integrator#constantAccelerationFraction}. Reads contacts and bodies'
+     * is the integrator's {@link Integrator#constantAccelerationFraction} and {@code gravity} the
+     * magnitude of the world's gravity (it sets how slow an approach counts as resting). Reads contacts and bodies'
      * velocities; writes velocities, positions (correction) and the warm-start cache.
      */
-    public void solve(double h, ContactSettings settings, double fraction) {
-        solver.solve(constraints, constraintCount, h, maxBodyId, cache, settings, fraction);
+    public void solve(double h, ContactSettings settings, double fraction, double gravity) {
+        solver.solve(constraints, constraintCount, h, maxBodyId, cache, settings, fraction, gravity);
     }
 
     /**

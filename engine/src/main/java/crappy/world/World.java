@@ -305,7 +305,8 @@ public final class World {
      * positions (penetration correction) and the warm-start cache.
      */
     private void solveContacts() {
-        contacts.solve(active.iterationDeltaT(), active.contacts(), active.constantAccelerationFraction());
+        contacts.solve(active.iterationDeltaT(), active.contacts(), active.constantAccelerationFraction(),
+                active.gravity().length());
     }
 
     /** Reads this iteration's contacts; calls collidedWith per touching pair, then collidedWithTags per body, in id order. */

@@ -35,7 +35,8 @@ final class PyramidScene implements BenchScene {
     @Override
     public World build(WorldConfig config) {
         World world = new World(config);
-        world.addBody(BodyDef.staticBody(PolygonShape.box(40.0, 0.5)).withPosition(0.0, -0.5));
+        world.addBody(BodyDef.staticBody(PolygonShape.box(40.0, 0.5))
+                .withMaterial(STACKING_RESTITUTION, BodyDef.DEFAULT_FRICTION).withPosition(0.0, -0.5));
         PolygonShape box = PolygonShape.box(HALF_SIZE, HALF_SIZE);
         for (int row = 0; row < ROWS; row++) {
             int count = ROWS - row;

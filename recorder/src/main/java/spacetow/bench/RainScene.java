@@ -40,14 +40,18 @@ final class RainScene implements BenchScene {
         return 600;
     }
 
+    /** A static box of the container, with the scene's material. */
+    private static BodyDef still(double halfWidth, double halfHeight, double x, double y) {
+        return BodyDef.staticBody(PolygonShape.box(halfWidth, halfHeight))
+                .withMaterial(STACKING_RESTITUTION, BodyDef.DEFAULT_FRICTION).withPosition(x, y);
+    }
+
     @Override
     public World build(WorldConfig config) {
         World world = new World(config);
-        world.addBody(BodyDef.staticBody(PolygonShape.box(HALF_WIDTH + 1.0, 0.5)).withPosition(0.0, -0.5));
-        world.addBody(BodyDef.staticBody(PolygonShape.box(0.5, WALL_HEIGHT / 2)).withPosition(-HALF_WIDTH - 0.5,
-                WALL_HEIGHT / 2));
-        world.addBody(BodyDef.staticBody(PolygonShape.box(0.5, WALL_HEIGHT / 2)).withPosition(HALF_WIDTH + 0.5,
-                WALL_HEIGHT / 2));
+        world.addBody(still(HALF_WIDTH + 1.0, 0.5, 0.0, -0.5));
+        world.addBody(still(0.5, WALL_HEIGHT / 2, -HALF_WIDTH - 0.5, WALL_HEIGHT / 2));
+        world.addBody(still(0.5, WALL_HEIGHT / 2, HALF_WIDTH + 0.5, WALL_HEIGHT / 2));
         CircleShape circle = CircleShape.of(RADIUS);
         for (int row = 0; row < ROWS; row++) {
             double shift = row % 2 == 0 ? 0.0 : 0.5 * PITCH;
