@@ -20,8 +20,8 @@ public enum Preset {
      * RK4, 1 iteration of 4 sub-steps, 8 velocity and 3 position passes, impulses moving bodies in
      * the iteration that finds them: one collision pass per update, like the usual 60 Hz game
      * engines; the cheapest setting the study found stable on every reference scene and level
-     * (4 sub-steps keep the stiff connectors stable), a twentieth to a sixtieth of the engine
-     * defaults' cost on contact scenes. Coarse: level 3's completing script, recorded at the
+     * (4 sub-steps keep the stiff connectors stable), a twentieth to an eightieth of the
+     * engine defaults' cost on contact scenes. Coarse: level 3's completing script, recorded at the
      * engine defaults, does not complete at it.
      */
     FAST(1, 4, Integrator.RK4, new ContactSettings(8, 3, ImpulseTiming.THIS_ITERATION)),
