@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import crappy.dynamics.Body;
 import crappy.geometry.CircleShape;
 import crappy.world.World;
+import crappy.world.WorldConfig;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -17,7 +18,12 @@ import org.junit.jupiter.api.Test;
 class BounceTest {
     /** Highest point of the ball's bottom after the first bounce; it starts {@code drop} above the floor. */
     static double firstApex(double e, double drop) {
-        World world = new World();
+        return firstApex(WorldConfig.DEFAULT, e, drop);
+    }
+
+    /** {@link #firstApex(double, double)} in a world at {@code config}. */
+    static double firstApex(WorldConfig config, double e, double drop) {
+        World world = new World(config);
         ContactScenes.floor(world, 5, 0.0, 0.0);
         double r = 0.1;
         Body ball = ContactScenes.dynamic(world, CircleShape.of(r), 0, drop + r, 0.0, e);

@@ -2,12 +2,16 @@ package crappy.simulation;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static crappy.simulation.ConservedQuantities.angularMomentum;
+import static crappy.simulation.ConservedQuantities.body;
+import static crappy.simulation.ConservedQuantities.kineticEnergy;
+import static crappy.simulation.ConservedQuantities.momentumX;
+import static crappy.simulation.ConservedQuantities.momentumY;
+import static crappy.simulation.ConservedQuantities.run;
 
 import crappy.dynamics.Body;
-import crappy.dynamics.BodyDef;
 import crappy.geometry.CircleShape;
 import crappy.geometry.PolygonShape;
-import crappy.geometry.Shape;
 import crappy.math.Vec2;
 import crappy.world.World;
 import crappy.world.WorldConfig;
@@ -26,51 +30,6 @@ class CollisionConservationTest {
         return new World(new WorldConfig(Vec2.ZERO, d.deltaT(), d.iterations(), d.substeps(), d.integrator()));
     }
 
-    private static Body body(World w, Shape s, double x, double y, double vx, double vy, double density, double e,
-            double mu) {
-        return w.addBody(BodyDef.dynamic(s).withPosition(x, y).withVelocity(vx, vy).withDensity(density)
-                .withMaterial(e, mu));
-    }
-
-    private static double momentumX(List<Body> bodies) {
-        double p = 0;
-        for (Body b : bodies) {
-            p += b.mass() * b.velocity().x();
-        }
-        return p;
-    }
-
-    private static double momentumY(List<Body> bodies) {
-        double p = 0;
-        for (Body b : bodies) {
-            p += b.mass() * b.velocity().y();
-        }
-        return p;
-    }
-
-    private static double energy(List<Body> bodies) {
-        double k = 0;
-        for (Body b : bodies) {
-            k += 0.5 * b.mass() * b.velocity().lengthSquared() + 0.5 * b.inertia() * b.angularVelocity() * b.angularVelocity();
-        }
-        return k;
-    }
-
-    /** L about the origin: Σ m·(c × v) + I·ω, c the centre of mass. */
-    private static double angularMomentum(List<Body> bodies) {
-        double l = 0;
-        for (Body b : bodies) {
-            l += b.mass() * b.centerOfMass().cross(b.velocity()) + b.inertia() * b.angularVelocity();
-        }
-        return l;
-    }
-
-    private static void run(World w, int updates) {
-        for (int i = 0; i < updates; i++) {
-            w.update();
-        }
-    }
-
     @Test
     void headOnElasticHitConservesMomentumAndEnergy() {
         World w = zeroGravity();
@@ -79,14 +38,14 @@ class CollisionConservationTest {
         w.update(); // bodies join at the first update
         double px = momentumX(w.bodies());
         double py = momentumY(w.bodies());
-        double k = energy(w.bodies());
+        double k = kineticEnergy(w.bodies());
         run(w, 100);
         assertTrue(w.bodies().get(0).velocity().x() < 2.9, "the bodies must actually have collided");
         double scale = Math.abs(px) + w.bodies().get(0).mass() * 3;
-        System.out.println("head-on dp " + (momentumX(w.bodies()) - px) / scale + " dE " + (energy(w.bodies()) / k - 1));
+        System.out.println("head-on dp " + (momentumX(w.bodies()) - px) / scale + " dE " + (kineticEnergy(w.bodies()) / k - 1));
         assertEquals(px, momentumX(w.bodies()), 1e-9 * scale);
         assertEquals(py, momentumY(w.bodies()), 1e-9 * scale);
-        assertEquals(k, energy(w.bodies()), 0.01 * k);
+        assertEquals(k, kineticEnergy(w.bodies()), 0.01 * k);
     }
 
     @Test

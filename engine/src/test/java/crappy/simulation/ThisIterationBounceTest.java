@@ -2,11 +2,8 @@ package crappy.simulation;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import crappy.dynamics.Body;
 import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
-import crappy.geometry.CircleShape;
-import crappy.world.World;
 import crappy.world.WorldConfig;
 import org.junit.jupiter.api.Test;
 
@@ -33,27 +30,9 @@ import org.junit.jupiter.api.Test;
  */
 class ThisIterationBounceTest {
     private static final double DROP = 1.0;
-    private static final double RADIUS = 0.1;
 
     static double firstApex(WorldConfig config, double e) {
-        World world = new World(config);
-        ContactScenes.floor(world, 5, 0.0, 0.0);
-        Body ball = ContactScenes.dynamic(world, CircleShape.of(RADIUS), 0, DROP + RADIUS, 0.0, e);
-        boolean bounced = false;
-        double apex = 0;
-        for (int u = 0; u < 400; u++) {
-            world.update();
-            double y = ball.position().y() - RADIUS;
-            double vy = ball.velocity().y();
-            bounced |= vy > 0;
-            if (bounced) {
-                apex = Math.max(apex, y);
-                if (vy < 0) {
-                    break;
-                }
-            }
-        }
-        return apex;
+        return BounceTest.firstApex(config, e, DROP);
     }
 
     /** {low, high} of apex − e²h from the class comment. */

@@ -2,13 +2,17 @@ package crappy.simulation;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static crappy.simulation.ConservedQuantities.angularMomentum;
+import static crappy.simulation.ConservedQuantities.body;
+import static crappy.simulation.ConservedQuantities.kineticEnergy;
+import static crappy.simulation.ConservedQuantities.momentumX;
+import static crappy.simulation.ConservedQuantities.momentumY;
+import static crappy.simulation.ConservedQuantities.run;
 
 import crappy.dynamics.Body;
-import crappy.dynamics.BodyDef;
 import crappy.dynamics.ImpulseTiming;
 import crappy.geometry.CircleShape;
 import crappy.geometry.PolygonShape;
-import crappy.geometry.Shape;
 import crappy.math.Vec2;
 import crappy.world.World;
 import crappy.world.WorldConfig;
@@ -37,42 +41,6 @@ class ThisIterationConservationTest {
         return c.withGravity(0, 0);
     }
 
-    private static Body body(World w, Shape s, double x, double y, double vx, double vy, double density, double e,
-            double mu) {
-        return w.addBody(BodyDef.dynamic(s).withPosition(x, y).withVelocity(vx, vy).withDensity(density)
-                .withMaterial(e, mu));
-    }
-
-    private static double momentum(List<Body> bodies, boolean x) {
-        double p = 0;
-        for (Body b : bodies) {
-            p += b.mass() * (x ? b.velocity().x() : b.velocity().y());
-        }
-        return p;
-    }
-
-    private static double energy(List<Body> bodies) {
-        double k = 0;
-        for (Body b : bodies) {
-            k += 0.5 * b.mass() * b.velocity().lengthSquared() + 0.5 * b.inertia() * b.angularVelocity() * b.angularVelocity();
-        }
-        return k;
-    }
-
-    private static double angularMomentum(List<Body> bodies) {
-        double l = 0;
-        for (Body b : bodies) {
-            l += b.mass() * b.centerOfMass().cross(b.velocity()) + b.inertia() * b.angularVelocity();
-        }
-        return l;
-    }
-
-    private static void run(World w, int updates) {
-        for (int i = 0; i < updates; i++) {
-            w.update();
-        }
-    }
-
     @Test
     void headOnElasticHitKeepsMomentumAndKineticEnergy() {
         for (WorldConfig config : CoarseSettings.grid(ImpulseTiming.THIS_ITERATION, 1, 2)) {
@@ -81,18 +49,18 @@ class ThisIterationConservationTest {
             body(w, CircleShape.of(0.3), 1, 0.1, -1, 0, 3.0, 1.0, 0.0);
             w.update(); // bodies join at the first update
             List<Body> bodies = w.bodies();
-            double px = momentum(bodies, true);
-            double py = momentum(bodies, false);
-            double k = energy(bodies);
+            double px = momentumX(bodies);
+            double py = momentumY(bodies);
+            double k = kineticEnergy(bodies);
             run(w, 100);
             assertTrue(a.velocity().x() < 2.9, "the bodies must actually have collided");
             double scale = Math.abs(px) + a.mass() * 3;
-            double dp = (momentum(bodies, true) - px) / scale;
-            double dk = energy(bodies) / k - 1;
+            double dp = (momentumX(bodies) - px) / scale;
+            double dk = kineticEnergy(bodies) / k - 1;
             System.out.printf("head-on e=1 %s: dp %.1e dE %.1e%n", CoarseSettings.label(config), dp, dk);
-            assertEquals(px, momentum(bodies, true), 1e-9 * scale, CoarseSettings.label(config));
-            assertEquals(py, momentum(bodies, false), 1e-9 * scale, CoarseSettings.label(config));
-            assertEquals(k, energy(bodies), 1e-9 * k, CoarseSettings.label(config));
+            assertEquals(px, momentumX(bodies), 1e-9 * scale, CoarseSettings.label(config));
+            assertEquals(py, momentumY(bodies), 1e-9 * scale, CoarseSettings.label(config));
+            assertEquals(k, kineticEnergy(bodies), 1e-9 * k, CoarseSettings.label(config));
         }
     }
 
@@ -104,8 +72,8 @@ class ThisIterationConservationTest {
             Body b = body(w, PolygonShape.box(0.4, 0.4), 1, -0.3, -1, 0.5, 2.0, 0.5, 0.6);
             w.update();
             List<Body> bodies = w.bodies();
-            double px = momentum(bodies, true);
-            double py = momentum(bodies, false);
+            double px = momentumX(bodies);
+            double py = momentumY(bodies);
             double l = angularMomentum(bodies);
             Vec2 pa = a.velocity().times(a.mass());
             double closing = a.velocity().minus(b.velocity()).length();
@@ -119,9 +87,9 @@ class ThisIterationConservationTest {
                     + Math.max(a.mass(), b.mass()) * closing * h * closing;
             double dl = angularMomentum(bodies) - l;
             System.out.printf("off-centre %s: dp %.1e dL %.2e (bound %.2e)%n", CoarseSettings.label(config),
-                    (momentum(bodies, true) - px) / pScale, dl, bound);
-            assertEquals(px, momentum(bodies, true), 1e-9 * pScale, CoarseSettings.label(config));
-            assertEquals(py, momentum(bodies, false), 1e-9 * pScale, CoarseSettings.label(config));
+                    (momentumX(bodies) - px) / pScale, dl, bound);
+            assertEquals(px, momentumX(bodies), 1e-9 * pScale, CoarseSettings.label(config));
+            assertEquals(py, momentumY(bodies), 1e-9 * pScale, CoarseSettings.label(config));
             assertTrue(Math.abs(dl) <= bound, CoarseSettings.label(config) + ": L changed by " + dl + ", bound " + bound);
         }
     }
