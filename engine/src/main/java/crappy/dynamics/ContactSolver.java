@@ -3,7 +3,6 @@ package crappy.dynamics;
 import crappy.geometry.CircleShape;
 import crappy.geometry.PolygonShape;
 import crappy.geometry.Shape;
-import java.util.Arrays;
 
 /**
  * Sequential-impulse contact solver, run once per iteration on that iteration's contacts.
@@ -15,9 +14,11 @@ import java.util.Arrays;
  * (normal ≥ 0, |friction| ≤ μ·normal), which makes the repeated passes converge to the resting
  * answer, and they are warm-started from the last iteration.
  *
- * <p>Stages: prepare (masses, approach velocity, warm-start lookup, friction anchors) → warm start
- * → velocity passes (friction, then normal with speculative allowance) → restitution → store
- * impulses → position correction. Penetration is removed by moving bodies (non-linear Gauss–Seidel
+ * <p>Stages: prepare (masses, approach velocity, warm-start lookup, friction anchors) → pack
+ * ({@link PackedContacts}) → warm start → velocity passes (friction point by point, then normal
+ * with speculative allowance, a two-point contact's pair at once) → write back → with
+ * {@link ImpulseTiming#THIS_ITERATION} the displacement by the velocity change → restitution →
+ * store impulses → position correction. Penetration is removed by moving bodies (non-linear Gauss–Seidel
  * on positions), never by adding velocity, so correction adds no kinetic energy; the normal
  * velocity target only ever removes approach. A speculative point (separation s > 0) lets the
  * bodies approach at up to s/h, so a fast body stops exactly at the surface within one iteration
@@ -71,7 +72,8 @@ final class ContactSolver {
     /**
      * Reads the contacts' geometry and bodies' velocities; writes velocities, positions and the cache.
      * {@code h} is the iteration's length and {@code fraction} the integrator's
-     * {@link Integrator#constantAccelerationFraction}, used only by {@link ImpulseTiming#THIS_ITERATION}.
+     * {@link Integrator#constantAccelerationFraction}, used only by {@link ImpulseTiming#THIS_ITERATION},
+     * and {@code gravity} the magnitude of the world's gravity, which sets the bounce threshold.
      */
     void solve(ContactConstraint[] cs, int n, double h, int maxBodyId, WarmStartCache cache, ContactSettings settings,
             double fraction, double gravity) {
