@@ -8,8 +8,11 @@ import java.util.Arrays;
  * velocity and position-correction displacement in slot-indexed arrays (a slot per body met in
  * this solve). The passes are the solver's hot loops (the same contacts are swept many times per
  * iteration), and reading each point's lever arms, masses and impulses from a ContactConstraint's
- * dozen small arrays, and velocities from Body objects, is what made them slow. Every pass does
- * the same operations in the same order as the object form did, so results are bit-identical.
+ * dozen small arrays, and velocities from Body objects, is what made them slow. Whatever does not
+ * change within a solve is computed once here: each point's lever arms crossed with the normal and
+ * the tangent, each body's inverse mass times those directions and inverse inertia times the
+ * arms, the speculative allowances, and a two-point contact's 2×2 effective mass and inverse, so
+ * an impulse's dependency chain is short.
  *
  * <p>Use, per solve: {@link #pack} (after prepare), {@link #warmStart}, {@link #velocityPasses},
  * {@link #unpackVelocities}; later {@link #displaceByVelocityChange} when impulses move bodies this
