@@ -73,7 +73,7 @@ public final class AabbSet {
     }
 
     /** Closed-interval overlap of proxies i and j (touching counts, so no contact is missed). */
-    boolean overlaps(int i, int j) {
+    public boolean overlaps(int i, int j) {
         return minX[i] <= maxX[j] && minX[j] <= maxX[i] && minY[i] <= maxY[j] && minY[j] <= maxY[i];
     }
 }

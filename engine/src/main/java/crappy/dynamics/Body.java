@@ -27,6 +27,10 @@ import java.util.Locale;
  * at a constant rate for that whole update and are cleared at its end. Impulses change the
  * velocity at once. Call the mutating methods from the thread that runs the update (between
  * updates, or from a callback during one); readers on other threads use the world's snapshot.
+ *
+ * <p>Sleeping (only when the world's {@link SleepSettings} enable it): an asleep body is not
+ * simulated and has zero velocity. Every mutator that changes its motion, forces, freezing or
+ * collision filter wakes it, as does {@link #wake()}.
  */
 public final class Body {
     private final int id;
@@ -100,6 +104,10 @@ public final class Body {
 
     /** Connectors attached to this body, in connector id order. */
     final ArrayList<Connector> connectors = new ArrayList<>(2);
+    /** Not simulated until woken ({@link SleepSettings}); velocities are 0 while set. */
+    boolean asleep;
+    /** Simulated seconds this body has been still at the ends of updates ({@link SleepSettings}); 0 while sleeping is off. */
+    double stillTime;
     /** Sorted ids of bodies this body must not collide with (from collisions-disabled connectors). */
     private int[] cannotCollide = new int[0];
     boolean inWorld;
@@ -392,6 +400,9 @@ public final class Body {
     }
 
     public void setTags(int newTags) {
+        if (newTags != tags) {
+            wake();
+        }
         tags = newTags;
         owner.version++;
     }
@@ -402,6 +413,9 @@ public final class Body {
     }
 
     public void setCanCollideWith(int mask) {
+        if (mask != canCollideWith) {
+            wake();
+        }
         canCollideWith = mask;
         owner.version++;
     }
@@ -412,6 +426,9 @@ public final class Body {
     }
 
     public void setIntangible(boolean value) {
+        if (value != intangible) {
+            wake();
+        }
         intangible = value;
     }
 
@@ -462,6 +479,9 @@ public final class Body {
 
     /** Freezing stops the body where it is: linear velocity becomes zero and stays zero while frozen. */
     public void setPositionFrozen(boolean frozen) {
+        if (frozen != positionFrozen) {
+            wake();
+        }
         positionFrozen = frozen;
         if (frozen) {
             vx = 0.0;
@@ -475,10 +495,46 @@ public final class Body {
 
     /** Freezing stops the rotation: angular velocity becomes zero and stays zero while frozen. */
     public void setRotationFrozen(boolean frozen) {
+        if (frozen != rotationFrozen) {
+            wake();
+        }
         rotationFrozen = frozen;
         if (frozen) {
             w = 0.0;
         }
+    }
+
+    // ---- sleeping ----
+
+    /** True while this body is asleep: not simulated, velocities 0 (see {@link SleepSettings}). */
+    public boolean isAsleep() {
+        return asleep;
+    }
+
+    /** Simulated seconds this body has been still at the ends of updates; 0 while sleeping is off. */
+    public double stillTime() {
+        return stillTime;
+    }
+
+    /**
+     * Wakes this body, and through its connectors every body joined to it, and restarts its still
+     * time, so it stays awake for at least the world's timeToSleep. Harmless on an awake body.
+     */
+    public void wake() {
+        stillTime = 0.0;
+        if (asleep) {
+            asleep = false;
+            owner.woke(this);
+        }
+    }
+
+    /** Puts this body to sleep (the sleep stage, for a whole still island): velocities become 0. */
+    void fallAsleep() {
+        asleep = true;
+        vx = 0.0;
+        vy = 0.0;
+        w = 0.0;
+        owner.sleepersChanged();
     }
 
     // ---- motion state ----
@@ -554,6 +610,7 @@ public final class Body {
         Checks.finite("body y", y);
         Checks.finite("body angle", newAngle);
         requireMovable("moved");
+        wake();
         placeOrigin(x, y, newAngle);
     }
 
@@ -562,6 +619,7 @@ public final class Body {
         Checks.finite("body vx", newVx);
         Checks.finite("body vy", newVy);
         requireMovable("given a velocity");
+        wake();
         if (!positionFrozen) {
             vx = newVx;
             vy = newVy;
@@ -572,6 +630,7 @@ public final class Body {
     public void setAngularVelocity(double newW) {
         Checks.finite("body angularVelocity", newW);
         requireMovable("given an angular velocity");
+        wake();
         if (!rotationFrozen) {
             w = newW;
         }
@@ -609,6 +668,7 @@ public final class Body {
     public void applyTorque(double t) {
         Checks.finite("torque", t);
         if (type() != BodyType.STATIC) {
+            wake();
             pendingTorque += t;
         }
     }
@@ -637,6 +697,7 @@ public final class Body {
     public void applyAngularImpulse(double j) {
         Checks.finite("angular impulse", j);
         if (type() != BodyType.STATIC && !rotationFrozen) {
+            wake();
             w += j * inverseInertia;
         }
     }
@@ -654,6 +715,7 @@ public final class Body {
         if (type() == BodyType.STATIC) {
             return;
         }
+        wake();
         pendingForceX += fx;
         pendingForceY += fy;
         pendingTorque += rx * fy - ry * fx;
@@ -663,6 +725,7 @@ public final class Body {
         if (type() == BodyType.STATIC) {
             return;
         }
+        wake();
         if (!positionFrozen) {
             vx += jx * inverseMass;
             vy += jy * inverseMass;

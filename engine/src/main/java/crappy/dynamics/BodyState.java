@@ -4,16 +4,19 @@ package crappy.dynamics;
  * Every changeable value of a body at one moment (its shape, mass and type never change), so the
  * body can be put back bit for bit. Angles are stored without their cosine and sine, which are
  * recomputed through the same deterministic function that produced them.
+ *
+ * @param asleep whether the body is asleep ({@link SleepSettings})
+ * @param stillTime simulated seconds the body has been still (0 while sleeping is off)
  */
 public record BodyState(Body body, double centerX, double centerY, double angle, double vx, double vy, double w,
         double pendingForceX, double pendingForceY, double pendingTorque, boolean positionFrozen,
         boolean rotationFrozen, boolean intangible, int tags, int canCollideWith, Object userData,
-        BodyCallbacks callbacks) {
+        BodyCallbacks callbacks, boolean asleep, double stillTime) {
 
     static BodyState of(Body b) {
         return new BodyState(b, b.cx, b.cy, b.angle, b.vx, b.vy, b.w, b.pendingForceX, b.pendingForceY,
                 b.pendingTorque, b.isPositionFrozen(), b.isRotationFrozen(), b.isIntangible(), b.tags(),
-                b.canCollideWith(), b.userData(), b.callbacks());
+                b.canCollideWith(), b.userData(), b.callbacks(), b.asleep, b.stillTime);
     }
 
     void applyTo(Body b) {
@@ -29,5 +32,8 @@ public record BodyState(Body body, double centerX, double centerY, double angle,
         b.setCanCollideWith(canCollideWith);
         b.setUserData(userData);
         b.setCallbacks(callbacks);
+        // last: the setters above wake a body whose filter or freezing they change
+        b.asleep = asleep;
+        b.stillTime = stillTime;
     }
 }

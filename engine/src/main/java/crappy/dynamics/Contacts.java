@@ -63,6 +63,12 @@ public final class Contacts {
     private int maskUnion;
     private ContactConstraint[] constraints = new ContactConstraint[16];
     private int constraintCount;
+    /** Pairs the narrow phase skipped because both bodies rest and one is asleep; revisited when bodies wake. */
+    private int[] deferred = new int[16];
+    private int deferredCount;
+    private final SleepStage sleepStage = new SleepStage();
+    private final AabbSet wakeBounds = new AabbSet();
+    private final Pose wakePose = new Pose();
 
     /**
      * Broad phase. Reads every body's shape and transform and moving bodies' velocities; writes
@@ -70,6 +76,7 @@ public final class Contacts {
      * has changed (static bodies never move).
      */
     public void findPairs(Dynamics dynamics, double h) {
+        dynamics.refreshSleepLists();
         List<Body> bodies = dynamics.bodies();
         boolean skip = dynamics.skipsUnusedStages();
         if (!skip || dynamics.version != seenVersion) {
@@ -90,6 +97,14 @@ public final class Contacts {
                     : (Math.sqrt(b.vx * b.vx + b.vy * b.vy) + Math.abs(b.w) * reach(b)) * h;
             travelById[id] = travel;
             ShapeBounds.add(movingBounds, id, b.shape(), pose, travel + BASE_MARGIN);
+        }
+        for (int i = 0; i < dynamics.sleeperCount; i++) {
+            Body b = dynamics.sleepers[i];
+            if (skip && cannotCollideAtAll(b)) {
+                continue;
+            }
+            travelById[b.id()] = 0.0;
+            ShapeBounds.add(movingBounds, b.id(), b.shape(), poseOf(b), BASE_MARGIN);
         }
         broadPhase.findPairs(movingBounds, staticIndex, pairs);
     }
@@ -246,21 +261,128 @@ public final class Contacts {
     /**
      * Narrow phase. Reads candidate pairs, the contact filter (tags, masks, cannot-collide sets) and
      * transforms; writes one contact per touching or nearly touching pair, in pair order.
+     *
+     * <p>Sleeping: a pair of two resting bodies (static, asleep, or kinematic and not moving) with
+     * one of them asleep is skipped, since neither can push the other. A contact between an asleep
+     * body and an active one wakes the asleep one; waking then spreads through the skipped pairs to
+     * everything the woken bodies touch, and the pass is made again so that the contacts are those
+     * of the woken bodies, still in pair order. Without sleepers this is one plain pass.
      */
     public void collide() {
+        while (collideOnce()) {
+            spreadWaking();
+        }
+    }
+
+    /** One narrow-phase pass over every pair; true when it woke a body (its contacts are then incomplete). */
+    private boolean collideOnce() {
         constraintCount = 0;
+        deferredCount = 0;
+        boolean woke = false;
         for (int k = 0, n = pairs.size(); k < n; k++) {
             Body a = byId[pairs.lowId(k)];
             Body b = byId[pairs.highId(k)];
             if (!ContactFilter.mayTouch(a, b)) {
                 continue;
             }
-            double margin = travelById[a.id()] + travelById[b.id()] + BASE_MARGIN;
-            narrowPhase.collide(a.shape(), poseById[a.id()], smoothById[a.id()], b.shape(), poseById[b.id()],
-                    smoothById[b.id()], margin, manifold);
-            if (manifold.pointCount() > 0) {
+            if ((a.asleep || b.asleep) && rests(a) && rests(b)) {
+                defer(k);
+                continue;
+            }
+            if (collidePair(a, b)) {
+                if (a.asleep || b.asleep) {
+                    woke |= wakeEither(a, b);
+                }
                 nextConstraint().set(a, b, manifold);
             }
+        }
+        return woke;
+    }
+
+    /** Runs the narrow phase on (a, b) into {@link #manifold}; true when it reported a point. */
+    private boolean collidePair(Body a, Body b) {
+        double margin = travelById[a.id()] + travelById[b.id()] + BASE_MARGIN;
+        narrowPhase.collide(a.shape(), poseById[a.id()], smoothById[a.id()], b.shape(), poseById[b.id()],
+                smoothById[b.id()], margin, manifold);
+        return manifold.pointCount() > 0;
+    }
+
+    /** Static, asleep, or kinematic without velocity: a body that cannot disturb a sleeper. */
+    private static boolean rests(Body b) {
+        return b.type() == BodyType.STATIC || b.asleep
+                || (b.type() == BodyType.KINEMATIC && b.vx == 0.0 && b.vy == 0.0 && b.w == 0.0);
+    }
+
+    /** Wakes whichever of a and b is asleep; true when one was. */
+    private static boolean wakeEither(Body a, Body b) {
+        if (a.asleep) {
+            a.wake();
+            return true;
+        }
+        if (b.asleep) {
+            b.wake();
+            return true;
+        }
+        return false;
+    }
+
+    private void defer(int pair) {
+        if (deferredCount == deferred.length) {
+            deferred = Arrays.copyOf(deferred, 2 * deferredCount);
+        }
+        deferred[deferredCount++] = pair;
+    }
+
+    /**
+     * Wakes, until nothing changes, every asleep body of a skipped pair whose other body is now
+     * awake and touches it: waking spreads through a sleeping island as far as contact reaches.
+     */
+    private void spreadWaking() {
+        boolean woke = true;
+        while (woke) {
+            woke = false;
+            for (int i = 0; i < deferredCount; i++) {
+                Body a = byId[pairs.lowId(deferred[i])];
+                Body b = byId[pairs.highId(deferred[i])];
+                if (a.asleep != b.asleep && !rests(a.asleep ? b : a) && collidePair(a, b)) {
+                    woke |= wakeEither(a, b);
+                }
+            }
+        }
+    }
+
+    /**
+     * Wakes every asleep body whose bounds (grown by the base margin) meet those of {@code body}:
+     * called before {@code body} leaves the world, so nothing it was holding up stays hanging.
+     * Waking spreads from them through contact in the next narrow phase.
+     */
+    public void wakeSleepersNear(Dynamics dynamics, Body body) {
+        if (!dynamics.anyAsleep()) {
+            return;
+        }
+        wakeBounds.clear();
+        addBounds(body);
+        for (int i = 0, n = dynamics.sleeperCount; i < n; i++) {
+            Body s = dynamics.sleepers[i];
+            addBounds(s);
+            if (wakeBounds.overlaps(0, wakeBounds.size() - 1)) {
+                s.wake();
+            }
+        }
+    }
+
+    private void addBounds(Body b) {
+        wakePose.set(b.originX(), b.originY(), b.cos, b.sin);
+        ShapeBounds.add(wakeBounds, b.id(), b.shape(), wakePose, BASE_MARGIN);
+    }
+
+    /**
+     * End of an update: the sleep stage ({@link SleepStage}) over the last iteration's contacts.
+     * Does nothing while {@code settings} keep sleeping off.
+     */
+    public void updateSleep(Dynamics dynamics, SleepSettings settings, double deltaT) {
+        if (settings.enabled()) {
+            sleepStage.update(dynamics, constraints, constraintCount, settings, deltaT);
         }
     }
 

@@ -23,6 +23,14 @@ public final class Dynamics {
      */
     Body[] moving = new Body[16];
     int movingCount;
+    /**
+     * Asleep bodies in the world, in id order ({@link SleepSettings}): not integrated, but still
+     * broad-phase proxies, so that anything coming near them is found and wakes them.
+     */
+    Body[] sleepers = new Body[0];
+    int sleeperCount;
+    /** A body fell asleep or woke since {@link #moving} and {@link #sleepers} were built. */
+    private boolean sleepChanged;
     /** Skip work a scene does not need; off only to measure what that saves. See {@link #setStageSkipping}. */
     private boolean skipUnused = true;
     /**
@@ -125,6 +133,8 @@ public final class Dynamics {
             return false;
         }
         connector.inWorld = true;
+        connector.bodyA().wake();
+        connector.bodyB().wake();
         connector.joinWorld();
         connectors.add(insertionIndex(connectors, connector.id()), connector);
         attach(connector.bodyA(), connector);
@@ -138,6 +148,8 @@ public final class Dynamics {
             return false;
         }
         connector.inWorld = false;
+        connector.bodyA().wake();
+        connector.bodyB().wake();
         forcesValid = false;
         connectors.remove(connector);
         connector.bodyA().connectors.remove(connector);
@@ -189,18 +201,37 @@ public final class Dynamics {
     }
 
     private boolean integrates(Body b) {
-        return !skipUnused || b.type() != BodyType.STATIC;
+        return (!skipUnused || b.type() != BodyType.STATIC) && !b.asleep;
     }
 
     private void rebuildMoving() {
-        forcesValid = false;
         version++;
+        rebuildLists();
+    }
+
+    /** Rebuilds {@link #moving} and {@link #sleepers} from the body list. */
+    private void rebuildLists() {
+        forcesValid = false;
+        sleepChanged = false;
         int n = 0;
+        int asleep = 0;
         for (Body b : bodies) {
             if (integrates(b)) {
                 n++;
+            } else if (b.asleep) {
+                asleep++;
             }
         }
+        if (sleepers.length < asleep || asleep == 0) {
+            sleepers = new Body[asleep];
+        }
+        int k = 0;
+        for (Body b : bodies) {
+            if (b.asleep) {
+                sleepers[k++] = b;
+            }
+        }
+        sleeperCount = asleep;
         if (moving.length < n) {
             moving = new Body[Math.max(n, 2 * moving.length)];
         }
@@ -216,6 +247,47 @@ public final class Dynamics {
         movingCount = n;
     }
 
+    // ---- sleeping ----
+
+    /** {@code body} has just woken: the lists change, and every body joined to it by a connector wakes too. */
+    void woke(Body body) {
+        sleepChanged = true;
+        forcesValid = false;
+        for (int i = 0, n = body.connectors.size(); i < n; i++) {
+            Connector c = body.connectors.get(i);
+            c.bodyA().wake();
+            c.bodyB().wake();
+        }
+    }
+
+    /** A body has just fallen asleep. */
+    void sleepersChanged() {
+        sleepChanged = true;
+        forcesValid = false;
+    }
+
+    /** Brings {@link #moving} and {@link #sleepers} up to date after bodies fell asleep or woke. */
+    void refreshSleepLists() {
+        if (sleepChanged) {
+            rebuildLists();
+        }
+    }
+
+    /** True while some body in the world is asleep. */
+    public boolean anyAsleep() {
+        refreshSleepLists();
+        return sleeperCount > 0;
+    }
+
+    /** Wakes every asleep body (see {@link Body#wake()}); still times of awake bodies are kept. */
+    public void wakeAll() {
+        refreshSleepLists();
+        for (int i = 0, n = sleeperCount; i < n; i++) {
+            sleepers[i].wake();
+        }
+        refreshSleepLists();
+    }
+
     // ---- stages ----
 
     /**
@@ -223,6 +295,7 @@ public final class Dynamics {
      * forces (constant for this update) and clears the pending ones.
      */
     public void latchUserForces() {
+        refreshSleepLists();
         forcesValid = false;
         for (int i = 0; i < movingCount; i++) {
             moving[i].latchUserForces();
@@ -236,6 +309,7 @@ public final class Dynamics {
      * nothing when no body moves.
      */
     public void integrate(Integrator integrator, double h, int substeps, double gx, double gy) {
+        refreshSleepLists();
         if (movingCount == 0) {
             return;
         }
@@ -246,6 +320,7 @@ public final class Dynamics {
 
     /** End of an update. Clears every moving body's latched forces. */
     public void clearUserForces() {
+        refreshSleepLists();
         forcesValid = false;
         for (int i = 0; i < movingCount; i++) {
             moving[i].clearUserForces();

@@ -16,10 +16,11 @@ import crappy.math.Vec2;
  * @param sin sine of {@code angle}
  * @param centerX world x of the centre of mass
  * @param centerY world y of the centre of mass
+ * @param asleep whether the body was asleep ({@link crappy.dynamics.SleepSettings})
  */
 public record BodySnapshot(int id, BodyType type, Shape shape, double x, double y, double angle, double cos,
         double sin, double vx, double vy, double w, double centerX, double centerY, int tags, int canCollideWith,
-        boolean intangible, boolean positionFrozen, boolean rotationFrozen) {
+        boolean intangible, boolean positionFrozen, boolean rotationFrozen, boolean asleep) {
 
     public Transform transform() {
         return new Transform(new Vec2(x, y), new Rot(cos, sin));

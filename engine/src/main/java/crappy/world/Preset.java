@@ -65,7 +65,7 @@ public enum Preset {
 
     /** {@code base} with this preset's iterations, sub-steps and integrator; gravity and deltaT kept. */
     public WorldConfig applyTo(WorldConfig base) {
-        return new WorldConfig(base.gravity(), base.deltaT(), iterations, substeps, integrator, contacts);
+        return new WorldConfig(base.gravity(), base.deltaT(), iterations, substeps, integrator, contacts, base.sleep());
     }
 
     /** The engine defaults (gravity (0, -9.81), deltaT 0.02 s) with this preset's solver knobs. */

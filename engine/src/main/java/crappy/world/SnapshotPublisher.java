@@ -75,7 +75,7 @@ final class SnapshotPublisher {
             bodyInts[k + 1] = b.tags();
             bodyInts[k + 2] = b.canCollideWith();
             bodyInts[k + 3] = b.type().ordinal() | (b.isIntangible() ? 4 : 0) | (b.isPositionFrozen() ? 8 : 0)
-                    | (b.isRotationFrozen() ? 16 : 0);
+                    | (b.isRotationFrozen() ? 16 : 0) | (b.isAsleep() ? 32 : 0);
             shapes[i] = b.shape();
         }
         Arrays.fill(shapes, n, bodyCount > n ? bodyCount : n, null);
@@ -127,7 +127,8 @@ final class SnapshotPublisher {
             bodies.add(new BodySnapshot(bodyInts[k], TYPES[flags & 3], shapes[i], bodyDoubles[d], bodyDoubles[d + 1],
                     bodyDoubles[d + 2], bodyDoubles[d + 3], bodyDoubles[d + 4], bodyDoubles[d + 5],
                     bodyDoubles[d + 6], bodyDoubles[d + 7], bodyDoubles[d + 8], bodyDoubles[d + 9], bodyInts[k + 1],
-                    bodyInts[k + 2], (flags & 4) != 0, (flags & 8) != 0, (flags & 16) != 0));
+                    bodyInts[k + 2], (flags & 4) != 0, (flags & 8) != 0, (flags & 16) != 0,
+                    (flags & 32) != 0));
         }
         List<ConnectorSnapshot> connectors = new ArrayList<>(connectorCount);
         for (int i = 0; i < connectorCount; i++) {

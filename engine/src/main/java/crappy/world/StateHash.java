@@ -11,7 +11,9 @@ import java.util.List;
  *   <li>the number of bodies in the world,</li>
  *   <li>for every body in id order: its id, then the raw bits
  *       ({@link Double#doubleToRawLongBits}) of origin x, origin y, angle, velocity x, velocity y
- *       and angular velocity.</li>
+ *       and angular velocity; then, only for a body that is asleep or has a still time other than
+ *       +0.0 ({@link crappy.dynamics.SleepSettings}), 1 if asleep else 0, and the raw bits of its
+ *       still time. A world that never sleeps therefore hashes exactly as before sleeping existed.</li>
  * </ol>
  * Raw bits, not values, so -0.0 and 0.0 and different NaNs all count as different states.
  */
@@ -36,8 +38,18 @@ public final class StateHash {
             h = mix(h, b.velocityX());
             h = mix(h, b.velocityY());
             h = mix(h, b.angularVelocity());
+            h = mixSleep(h, b);
         }
         return h;
+    }
+
+    /** Feeds a body's sleep state when it is not the initial one (awake, still time +0.0). */
+    static long mixSleep(long hash, Body b) {
+        long still = Double.doubleToRawLongBits(b.stillTime());
+        if (!b.isAsleep() && still == 0L) {
+            return hash;
+        }
+        return mix(mix(hash, b.isAsleep() ? 1L : 0L), still);
     }
 
     /** Feeds the 8 bytes of {@code value}, least significant first. */

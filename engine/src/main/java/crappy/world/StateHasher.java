@@ -77,7 +77,8 @@ final class StateHasher {
         h = StateHash.mix(h, b.angle());
         h = StateHash.mix(h, b.velocityX());
         h = StateHash.mix(h, b.velocityY());
-        return StateHash.mix(h, b.angularVelocity());
+        h = StateHash.mix(h, b.angularVelocity());
+        return StateHash.mixSleep(h, b);
     }
 
     /** A tabulated run of static bodies: h_out = multiplier · h_in + constant[h_in mod 256]. */

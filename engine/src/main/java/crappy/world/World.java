@@ -208,6 +208,7 @@ public final class World {
     public long update(WorldConfig override) {
         beginUpdate(requireConfig(override));
         try {
+            wakeAllIfSleepingOff();
             applyQueuedChanges();
             latchUserForces();
             for (int i = 0; i < active.iterations(); i++) {
@@ -245,6 +246,21 @@ public final class World {
         synchronized (queueLock) {
             updatingThread = null;
         }
+    }
+
+    /** Start of the update: with sleeping off in the active configuration, nothing stays asleep. */
+    private void wakeAllIfSleepingOff() {
+        if (!active.sleep().enabled()) {
+            dynamics.wakeAll();
+        }
+    }
+
+    /**
+     * Wakes every asleep body (see {@link Body#wake()}), for changes the engine cannot see, such as
+     * a new gravity. Call between updates or from a callback.
+     */
+    public void wakeAll() {
+        dynamics.wakeAll();
     }
 
     /**
@@ -330,6 +346,9 @@ public final class World {
         if (change instanceof PendingChange.AddBody c) {
             dynamics.insert(c.body());
         } else if (change instanceof PendingChange.RemoveBody c) {
+            if (c.body().isInWorld()) {
+                contacts.wakeSleepersNear(dynamics, c.body());
+            }
             if (dynamics.remove(c.body())) {
                 c.body().callbacks().removedFromWorld();
             }
@@ -363,11 +382,14 @@ public final class World {
     }
 
     /**
-     * End of the update. Reads the active deltaT and every body's state; writes the update count,
-     * the clock and the state hash, and clears the latched programmer forces.
+     * End of the update. Reads the active deltaT and every body's state; clears the latched
+     * programmer forces, runs the sleep stage when the active configuration enables sleeping
+     * (still times, islands, falling asleep), and writes the update count, the clock and the state
+     * hash.
      */
     private void finishUpdate() {
         dynamics.clearUserForces();
+        contacts.updateSleep(dynamics, active.sleep(), active.deltaT());
         if (Double.doubleToRawLongBits(active.deltaT()) != Double.doubleToRawLongBits(timeDeltaT)) {
             timeBase = time();
             timeBaseCount = updateCount;

@@ -2,6 +2,7 @@ package crappy.world;
 
 import crappy.dynamics.ContactSettings;
 import crappy.dynamics.Integrator;
+import crappy.dynamics.SleepSettings;
 import crappy.math.Vec2;
 
 /**
@@ -16,9 +17,10 @@ import crappy.math.Vec2;
  * @param substeps integrator sub-steps per iteration, >= 1
  * @param integrator how a sub-step advances the bodies
  * @param contacts the contact solver's passes per iteration and impulse timing
+ * @param sleep whether and when still bodies stop being simulated
  */
 public record WorldConfig(Vec2 gravity, double deltaT, int iterations, int substeps, Integrator integrator,
-        ContactSettings contacts) {
+        ContactSettings contacts, SleepSettings sleep) {
     public static final Vec2 DEFAULT_GRAVITY = new Vec2(0.0, -9.81);
     public static final double DEFAULT_DELTA_T = 0.02;
     public static final int DEFAULT_ITERATIONS = 100;
@@ -28,9 +30,15 @@ public record WorldConfig(Vec2 gravity, double deltaT, int iterations, int subst
     public static final WorldConfig DEFAULT = new WorldConfig(DEFAULT_GRAVITY, DEFAULT_DELTA_T, DEFAULT_ITERATIONS,
             DEFAULT_SUBSTEPS, DEFAULT_INTEGRATOR);
 
-    /** A configuration with the default contact settings ({@link ContactSettings#DEFAULT}). */
+    /** A configuration with the default contact settings ({@link ContactSettings#DEFAULT}) and no sleeping. */
     public WorldConfig(Vec2 gravity, double deltaT, int iterations, int substeps, Integrator integrator) {
         this(gravity, deltaT, iterations, substeps, integrator, ContactSettings.DEFAULT);
+    }
+
+    /** A configuration with no sleeping ({@link SleepSettings#OFF}). */
+    public WorldConfig(Vec2 gravity, double deltaT, int iterations, int substeps, Integrator integrator,
+            ContactSettings contacts) {
+        this(gravity, deltaT, iterations, substeps, integrator, contacts, SleepSettings.OFF);
     }
 
     public WorldConfig {
@@ -56,6 +64,9 @@ public record WorldConfig(Vec2 gravity, double deltaT, int iterations, int subst
         if (contacts == null) {
             throw new IllegalArgumentException("world contacts must not be null");
         }
+        if (sleep == null) {
+            throw new IllegalArgumentException("world sleep must not be null");
+        }
     }
 
     /** The engine defaults with the solver knobs of the named {@link Preset} ({@code fast}, {@code default}, {@code accurate}). */
@@ -79,23 +90,27 @@ public record WorldConfig(Vec2 gravity, double deltaT, int iterations, int subst
     }
 
     public WorldConfig withGravity(double gx, double gy) {
-        return new WorldConfig(new Vec2(gx, gy), deltaT, iterations, substeps, integrator, contacts);
+        return new WorldConfig(new Vec2(gx, gy), deltaT, iterations, substeps, integrator, contacts, sleep);
     }
 
     public WorldConfig withDeltaT(double newDeltaT) {
-        return new WorldConfig(gravity, newDeltaT, iterations, substeps, integrator, contacts);
+        return new WorldConfig(gravity, newDeltaT, iterations, substeps, integrator, contacts, sleep);
     }
 
     public WorldConfig withIterations(int newIterations) {
-        return new WorldConfig(gravity, deltaT, newIterations, substeps, integrator, contacts);
+        return new WorldConfig(gravity, deltaT, newIterations, substeps, integrator, contacts, sleep);
     }
 
     public WorldConfig withSubsteps(int newSubsteps) {
-        return new WorldConfig(gravity, deltaT, iterations, newSubsteps, integrator, contacts);
+        return new WorldConfig(gravity, deltaT, iterations, newSubsteps, integrator, contacts, sleep);
+    }
+
+    public WorldConfig withSleep(SleepSettings newSleep) {
+        return new WorldConfig(gravity, deltaT, iterations, substeps, integrator, contacts, newSleep);
     }
 
     public WorldConfig withContacts(ContactSettings newContacts) {
-        return new WorldConfig(gravity, deltaT, iterations, substeps, integrator, newContacts);
+        return new WorldConfig(gravity, deltaT, iterations, substeps, integrator, newContacts, sleep);
     }
 
     /** The fraction of a constant acceleration's H² this configuration's integrator turns into displacement per iteration. */
@@ -104,6 +119,6 @@ public record WorldConfig(Vec2 gravity, double deltaT, int iterations, int subst
     }
 
     public WorldConfig withIntegrator(Integrator newIntegrator) {
-        return new WorldConfig(gravity, deltaT, iterations, substeps, newIntegrator, contacts);
+        return new WorldConfig(gravity, deltaT, iterations, substeps, newIntegrator, contacts, sleep);
     }
 }

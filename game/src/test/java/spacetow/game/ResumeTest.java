@@ -168,7 +168,8 @@ class ResumeTest {
                 assertNotNull(body, "no rebuilt body " + b.body().id());
                 bodyStates.add(new BodyState(body, b.centerX(), b.centerY(), b.angle(), b.vx(), b.vy(), b.w(),
                         b.pendingForceX(), b.pendingForceY(), b.pendingTorque(), b.positionFrozen(), b.rotationFrozen(),
-                        b.intangible(), b.tags(), b.canCollideWith(), body.userData(), body.callbacks()));
+                        b.intangible(), b.tags(), b.canCollideWith(), body.userData(), body.callbacks(), b.asleep(),
+                        b.stillTime()));
             }
             List<ConnectorState> connectorStates = new ArrayList<>();
             for (ConnectorState c : state.dynamics().connectors()) {

@@ -1,6 +1,7 @@
 package spacetow.bench;
 
 import crappy.dynamics.Integrator;
+import crappy.dynamics.SleepSettings;
 import crappy.math.Vec2;
 import crappy.world.Preset;
 import crappy.world.StateHash;
@@ -51,15 +52,23 @@ public final class SceneBenchmark {
         return SCENES.stream().map(BenchScene::name).toList();
     }
 
-    /** The configuration every scene runs at: deltaT 1/60 s, gravity (0, -10), the preset's knobs. */
-    public static WorldConfig config(Preset preset) {
-        return preset.applyTo(new WorldConfig(GRAVITY, DELTA_T, 1, 1, Integrator.SEMI_IMPLICIT_EULER));
+    /**
+     * The configuration every scene runs at: deltaT 1/60 s, gravity (0, -10), the preset's knobs,
+     * and {@code sleep} ({@link SleepSettings#OFF} unless asked for).
+     */
+    public static WorldConfig config(Preset preset, SleepSettings sleep) {
+        return preset.applyTo(new WorldConfig(GRAVITY, DELTA_T, 1, 1, Integrator.SEMI_IMPLICIT_EULER)).withSleep(sleep);
     }
 
-    /** Runs the scene called {@code name}; an unknown name is rejected naming the known ones. */
+    /** Runs the scene called {@code name} without sleeping; an unknown name is rejected naming the known ones. */
     public static Result run(String name, Preset preset) {
+        return run(name, preset, SleepSettings.OFF);
+    }
+
+    /** Runs the scene called {@code name} with {@code sleep}. */
+    public static Result run(String name, Preset preset, SleepSettings sleep) {
         BenchScene scene = scene(name);
-        WorldConfig config = config(preset);
+        WorldConfig config = config(preset, sleep);
         World probed = scene.build(config);
         QualityProbe probe = scene.probe(probed);
         for (int i = 0; i < scene.updates(); i++) {
@@ -103,9 +112,10 @@ public final class SceneBenchmark {
         throw new IllegalArgumentException("scene must be one of " + String.join(", ", names()) + " but was " + name);
     }
 
-    /** {@code SceneBenchmark <scene> [preset]} (default fast, as the command): prints the scene's line. */
+    /** {@code SceneBenchmark <scene> [preset [sleep]]} (default fast, no sleeping, as the command): prints the scene's line. */
     public static void main(String[] args) {
         Preset preset = args.length > 1 ? Preset.named(args[1]) : Preset.FAST;
-        System.out.println(run(args[0], preset).line());
+        SleepSettings sleep = args.length > 2 && args[2].equals("sleep") ? SleepSettings.ON : SleepSettings.OFF;
+        System.out.println(run(args[0], preset, sleep).line());
     }
 }

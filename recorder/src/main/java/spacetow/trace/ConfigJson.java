@@ -5,6 +5,7 @@ import com.fasterxml.jackson.databind.JsonNode;
 import crappy.dynamics.ContactSettings;
 import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
+import crappy.dynamics.SleepSettings;
 import crappy.math.Vec2;
 import crappy.world.WorldConfig;
 import java.io.IOException;
@@ -12,9 +13,12 @@ import java.io.IOException;
 /**
  * A {@link WorldConfig} as trace JSON: gravity, deltaT (exact, with bits), iterations, substeps,
  * integrator, and the contact settings ({@code velocityPasses}, {@code positionPasses},
- * {@code impulseTiming}) only when they differ from {@link ContactSettings#DEFAULT}. Leaving the
- * defaults out keeps every trace recorded before contact settings existed byte for byte what a
- * recording of the same run gives today; a reader takes each absent field as its default.
+ * {@code impulseTiming}) only when they differ from {@link ContactSettings#DEFAULT}, and the sleep
+ * settings ({@code sleep}, {@code sleepLinearTolerance}, {@code sleepAngularTolerance},
+ * {@code timeToSleep}, the doubles exact with bits) only when they differ from
+ * {@link SleepSettings#OFF}. Leaving the defaults out keeps every trace recorded before these
+ * settings existed byte for byte what a recording of the same run gives today; a reader takes
+ * each absent field as its default.
  */
 final class ConfigJson {
     private ConfigJson() {
@@ -34,6 +38,13 @@ final class ConfigJson {
             g.writeNumberField("positionPasses", contacts.positionPasses());
             g.writeStringField("impulseTiming", contacts.timing().name());
         }
+        SleepSettings sleep = config.sleep();
+        if (!sleep.isDefault()) {
+            g.writeBooleanField("sleep", sleep.enabled());
+            TraceJson.exact(g, "sleepLinearTolerance", sleep.linearTolerance());
+            TraceJson.exact(g, "sleepAngularTolerance", sleep.angularTolerance());
+            TraceJson.exact(g, "timeToSleep", sleep.timeToSleep());
+        }
         g.writeEndObject();
     }
 
@@ -51,9 +62,10 @@ final class ConfigJson {
         }
         ContactSettings contacts = contacts(node, where);
         try {
+            SleepSettings sleep = sleep(node, where);
             return new WorldConfig(new Vec2(TraceJson.exact(node, "gravityX", where), TraceJson.exact(node, "gravityY", where)),
                     TraceJson.exact(node, "deltaT", where), (int) TraceJson.integer(node, "iterations", where),
-                    (int) TraceJson.integer(node, "substeps", where), integrator, contacts);
+                    (int) TraceJson.integer(node, "substeps", where), integrator, contacts, sleep);
         } catch (IllegalArgumentException e) {
             throw new TraceFormatException(where + ": " + e.getMessage(), e);
         }
@@ -73,6 +85,25 @@ final class ConfigJson {
             }
         }
         return new ContactSettings(velocityPasses, positionPasses, timing);
+    }
+
+    /** The sleep settings of a configuration object; each absent field is its default. */
+    private static SleepSettings sleep(JsonNode node, String where) {
+        boolean enabled = SleepSettings.OFF.enabled();
+        if (node.has("sleep")) {
+            JsonNode raw = node.get("sleep");
+            if (!raw.isBoolean()) {
+                throw new TraceFormatException(where + ".sleep must be true or false but was " + raw);
+            }
+            enabled = raw.booleanValue();
+        }
+        return new SleepSettings(enabled, optionalExact(node, "sleepLinearTolerance", SleepSettings.DEFAULT_LINEAR_TOLERANCE, where),
+                optionalExact(node, "sleepAngularTolerance", SleepSettings.DEFAULT_ANGULAR_TOLERANCE, where),
+                optionalExact(node, "timeToSleep", SleepSettings.DEFAULT_TIME_TO_SLEEP, where));
+    }
+
+    private static double optionalExact(JsonNode node, String name, double fallback, String where) {
+        return node.has(name + "Bits") ? TraceJson.exact(node, name, where) : fallback;
     }
 
     private static int passes(JsonNode node, String name, int fallback, int min, String where) {

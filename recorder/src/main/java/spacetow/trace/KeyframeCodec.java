@@ -79,6 +79,11 @@ final class KeyframeCodec {
         g.writeBooleanField("intangible", b.intangible());
         g.writeNumberField("tags", b.tags());
         g.writeNumberField("canCollideWith", b.canCollideWith());
+        // only a body that has ever been still under sleeping carries these, so older keyframes read the same
+        if (b.asleep() || Double.doubleToRawLongBits(b.stillTime()) != 0L) {
+            g.writeBooleanField("asleep", b.asleep());
+            bits(g, "stillTime", b.stillTime());
+        }
         g.writeEndObject();
     }
 
@@ -151,7 +156,8 @@ final class KeyframeCodec {
                 TraceJson.exact(b, "pendingForceY", at), TraceJson.exact(b, "pendingTorque", at),
                 b.path("positionFrozen").asBoolean(), b.path("rotationFrozen").asBoolean(),
                 b.path("intangible").asBoolean(), (int) TraceJson.integer(b, "tags", at),
-                (int) TraceJson.integer(b, "canCollideWith", at), body.userData(), body.callbacks());
+                (int) TraceJson.integer(b, "canCollideWith", at), body.userData(), body.callbacks(),
+                b.path("asleep").asBoolean(), b.has("stillTimeBits") ? TraceJson.exact(b, "stillTime", at) : 0.0);
     }
 
     private static JsonNode array(JsonNode node, String name, String where) {

@@ -1,5 +1,6 @@
 package spacetow.cli.bench;
 
+import crappy.dynamics.SleepSettings;
 import crappy.world.Preset;
 import java.io.PrintWriter;
 import java.util.List;
@@ -27,6 +28,10 @@ final class BenchSceneCommand implements Callable<Integer> {
     @Option(names = "--preset", paramLabel = "NAME", description = "Solver preset: fast, default or accurate (default: ${DEFAULT-VALUE}).")
     String preset = "fast";
 
+    @Option(names = "--sleep", description = "Let still bodies fall asleep (engine default tolerances: 0.01 m/s, "
+            + "2 deg/s, 0.5 s), as the reference engines do by default. Off unless given.")
+    boolean sleep;
+
     @Spec
     CommandSpec spec;
 
@@ -46,7 +51,7 @@ final class BenchSceneCommand implements Callable<Integer> {
         }
         PrintWriter out = spec.commandLine().getOut();
         for (String scene : scenes) {
-            out.println(SceneBenchmark.run(scene, chosen).line());
+            out.println(SceneBenchmark.run(scene, chosen, sleep ? SleepSettings.ON : SleepSettings.OFF).line());
             out.flush();
         }
         return ExitCode.OK;

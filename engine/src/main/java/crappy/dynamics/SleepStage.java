@@ -1,0 +1,114 @@
+package crappy.dynamics;
+
+import java.util.Arrays;
+
+/**
+ * The end-of-update sleep stage ({@link SleepSettings}): advances every awake dynamic body's still
+ * time, joins bodies into islands through the last iteration's contacts and the connectors, and
+ * puts to sleep every island whose every body has been still for the settings' timeToSleep.
+ *
+ * <p>Islands are dynamic bodies only: a static body, or a kinematic one, does not join the bodies
+ * resting on it into one island (that would join everything standing on the ground). A kinematic
+ * body that moves keeps what it touches, or is connected to, awake.
+ *
+ * <p>Deterministic: bodies are visited in id order, contacts in pair order, connectors in id order,
+ * and an island's representative is its lowest body id, so the islands do not depend on the order
+ * joins happen in.
+ */
+final class SleepStage {
+    private int[] parent = new int[16];
+    private double[] islandStill = new double[16];
+
+    void update(Dynamics dynamics, ContactConstraint[] contacts, int contactCount, SleepSettings settings,
+            double deltaT) {
+        dynamics.refreshSleepLists();
+        Body[] moving = dynamics.moving;
+        int n = dynamics.movingCount;
+        if (n == 0) {
+            return;
+        }
+        ensureCapacity(moving[n - 1].id() + 1);
+        for (int i = 0; i < n; i++) {
+            Body b = moving[i];
+            parent[b.id()] = b.id();
+            islandStill[b.id()] = Double.POSITIVE_INFINITY;
+            if (b.type() == BodyType.DYNAMIC) {
+                b.stillTime = settings.still(b.vx, b.vy, b.w) ? b.stillTime + deltaT : 0.0;
+            }
+        }
+        for (int k = 0; k < contactCount; k++) {
+            join(contacts[k].a, contacts[k].b);
+        }
+        for (Connector c : dynamics.connectors()) {
+            join(c.bodyA(), c.bodyB());
+        }
+        for (int i = 0; i < n; i++) {
+            Body b = moving[i];
+            if (islands(b)) {
+                int root = find(b.id());
+                islandStill[root] = Math.min(islandStill[root], b.stillTime);
+            }
+        }
+        for (int i = 0; i < n; i++) {
+            Body b = moving[i];
+            if (islands(b) && islandStill[find(b.id())] >= settings.timeToSleep()) {
+                b.fallAsleep();
+            }
+        }
+    }
+
+    /** Awake dynamic bodies in the world are the ones islands are made of. */
+    private static boolean islands(Body b) {
+        return b.type() == BodyType.DYNAMIC && b.inWorld && !b.asleep;
+    }
+
+    /** A kinematic body with any velocity: it disturbs what it touches. */
+    private static boolean drives(Body b) {
+        return b.type() == BodyType.KINEMATIC && b.inWorld && (b.vx != 0.0 || b.vy != 0.0 || b.w != 0.0);
+    }
+
+    private void join(Body a, Body b) {
+        boolean islandA = islands(a);
+        boolean islandB = islands(b);
+        if (islandA && islandB) {
+            union(a.id(), b.id());
+        } else if (islandA && drives(b)) {
+            a.stillTime = 0.0;
+        } else if (islandB && drives(a)) {
+            b.stillTime = 0.0;
+        }
+    }
+
+    private int find(int id) {
+        int root = id;
+        while (parent[root] != root) {
+            root = parent[root];
+        }
+        int at = id;
+        while (parent[at] != root) {
+            int next = parent[at];
+            parent[at] = root;
+            at = next;
+        }
+        return root;
+    }
+
+    /** Joins two islands under the lower of their representatives. */
+    private void union(int x, int y) {
+        int rx = find(x);
+        int ry = find(y);
+        if (rx < ry) {
+            parent[ry] = rx;
+        } else if (ry < rx) {
+            parent[rx] = ry;
+        }
+    }
+
+    private void ensureCapacity(int size) {
+        if (parent.length < size) {
+            int cap = Math.max(size, 2 * parent.length);
+            parent = Arrays.copyOf(parent, cap);
+            islandStill = Arrays.copyOf(islandStill, cap);
+        }
+    }
+}
