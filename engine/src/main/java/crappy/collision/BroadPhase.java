@@ -42,14 +42,23 @@ public final class BroadPhase {
 
     /** Clears {@code out} and fills it with every overlapping moving–moving and moving–static pair, sorted. */
     public void findPairs(AabbSet moving, StaticIndex statics, PairBuffer out) {
+        findPairs(moving, statics, StaticIndex.EMPTY, out);
+    }
+
+    /**
+     * As {@link #findPairs(AabbSet, StaticIndex, PairBuffer)}, with a second fixed index whose
+     * proxies pair with moving ones but never with each other or with the statics: the asleep
+     * bodies, which cannot disturb one another or what they rest on.
+     */
+    public void findPairs(AabbSet moving, StaticIndex statics, StaticIndex sleepers, PairBuffer out) {
         out.clear();
         if (moving.size() > 0) {
-            movingPairs(moving, statics, out);
+            movingPairs(moving, statics, sleepers, out);
         }
         out.sortUnique();
     }
 
-    private void movingPairs(AabbSet s, StaticIndex statics, PairBuffer out) {
+    private void movingPairs(AabbSet s, StaticIndex statics, StaticIndex sleepers, PairBuffer out) {
         int n = s.size();
         ensureProxies(n);
         double low = Double.POSITIVE_INFINITY;
@@ -74,10 +83,12 @@ public final class BroadPhase {
         for (int r = 0; r < rows; r++) {
             sweepRow(s, r, out);
             queryStatics(s, r, statics, out);
+            queryStatics(s, r, sleepers, out);
         }
         for (int k = 0; k < bigCount; k++) {
             int i = big[k];
             statics.query(s.id(i), s.minX(i), s.minY(i), s.maxX(i), s.maxY(i), out);
+            sleepers.query(s.id(i), s.minX(i), s.minY(i), s.maxX(i), s.maxY(i), out);
             for (int j = 0; j < n; j++) {
                 boolean jBig = firstRow[j] < 0;
                 if (j != i && (!jBig || j > i) && s.overlaps(i, j) && s.id(i) != s.id(j)) {

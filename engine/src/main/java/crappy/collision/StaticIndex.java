@@ -120,7 +120,7 @@ public final class StaticIndex {
      * Reports the id of every static proxy whose bounds overlap the query box (closed intervals),
      * paired with {@code queryId}, into {@code out}. Allocation-free once the stack has grown.
      */
-    void query(int queryId, double minX, double minY, double maxX, double maxY, PairBuffer out) {
+    public void query(int queryId, double minX, double minY, double maxX, double maxY, PairBuffer out) {
         if (proxies.size() == 0) {
             return;
         }

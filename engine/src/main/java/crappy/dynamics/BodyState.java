@@ -5,7 +5,8 @@ package crappy.dynamics;
  * body can be put back bit for bit. Angles are stored without their cosine and sine, which are
  * recomputed through the same deterministic function that produced them.
  *
- * @param asleep whether the body is asleep ({@link SleepSettings})
+ * @param asleep whether the body is asleep ({@link SleepSettings}); put back by {@link Dynamics#restore}
+ *     after the connectors, whose insertion wakes their bodies
  * @param stillTime simulated seconds the body has been still (0 while sleeping is off)
  */
 public record BodyState(Body body, double centerX, double centerY, double angle, double vx, double vy, double w,
@@ -32,8 +33,5 @@ public record BodyState(Body body, double centerX, double centerY, double angle,
         b.setCanCollideWith(canCollideWith);
         b.setUserData(userData);
         b.setCallbacks(callbacks);
-        // last: the setters above wake a body whose filter or freezing they change
-        b.asleep = asleep;
-        b.stillTime = stillTime;
     }
 }

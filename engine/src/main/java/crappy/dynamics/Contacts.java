@@ -63,9 +63,20 @@ public final class Contacts {
     private int maskUnion;
     private ContactConstraint[] constraints = new ContactConstraint[16];
     private int constraintCount;
-    /** Pairs the narrow phase skipped because both bodies rest and one is asleep; revisited when bodies wake. */
-    private int[] deferred = new int[16];
-    private int deferredCount;
+    /**
+     * The asleep bodies' bounds (grown by the base margin): a fixed index like the statics', rebuilt
+     * only when bodies fall asleep or wake ({@link Dynamics#listsVersion}).
+     */
+    private StaticIndex sleeperIndex = StaticIndex.EMPTY;
+    private long sleeperIndexVersion = -1;
+    private final AabbSet sleeperBounds = new AabbSet();
+    /** Bodies woken by the current narrow-phase pass, from which waking spreads. */
+    private Body[] woken = new Body[16];
+    private int wokenCount;
+    private final PairBuffer neighbours = new PairBuffer();
+    /** The arguments of the last {@link #findPairs}, to find pairs again once bodies have woken. */
+    private Dynamics pairsDynamics;
+    private double pairsH;
     private final SleepStage sleepStage = new SleepStage();
     private final AabbSet wakeBounds = new AabbSet();
     private final Pose wakePose = new Pose();
@@ -76,6 +87,8 @@ public final class Contacts {
      * has changed (static bodies never move).
      */
     public void findPairs(Dynamics dynamics, double h) {
+        pairsDynamics = dynamics;
+        pairsH = h;
         dynamics.refreshSleepLists();
         List<Body> bodies = dynamics.bodies();
         boolean skip = dynamics.skipsUnusedStages();
@@ -98,15 +111,29 @@ public final class Contacts {
             travelById[id] = travel;
             ShapeBounds.add(movingBounds, id, b.shape(), pose, travel + BASE_MARGIN);
         }
+        refreshSleeperIndex(dynamics, skip);
+        broadPhase.findPairs(movingBounds, staticIndex, sleeperIndex, pairs);
+    }
+
+    /**
+     * Rebuilds the sleepers' index when the set of asleep bodies has changed. Asleep bodies do not
+     * move (anything that would move one wakes it), so their poses and bounds stay valid meanwhile.
+     */
+    private void refreshSleeperIndex(Dynamics dynamics, boolean skip) {
+        if (dynamics.listsVersion == sleeperIndexVersion) {
+            return;
+        }
+        sleeperIndexVersion = dynamics.listsVersion;
+        sleeperBounds.clear();
         for (int i = 0; i < dynamics.sleeperCount; i++) {
             Body b = dynamics.sleepers[i];
             if (skip && cannotCollideAtAll(b)) {
                 continue;
             }
             travelById[b.id()] = 0.0;
-            ShapeBounds.add(movingBounds, b.id(), b.shape(), poseOf(b), BASE_MARGIN);
+            ShapeBounds.add(sleeperBounds, b.id(), b.shape(), poseOf(b), BASE_MARGIN);
         }
-        broadPhase.findPairs(movingBounds, staticIndex, pairs);
+        sleeperIndex = sleeperBounds.size() == 0 ? StaticIndex.EMPTY : StaticIndex.of(sleeperBounds);
     }
 
     /** OR of every body's tags, and of every body's can-collide mask (negative: some body accepts anything). */
@@ -262,44 +289,45 @@ public final class Contacts {
      * Narrow phase. Reads candidate pairs, the contact filter (tags, masks, cannot-collide sets) and
      * transforms; writes one contact per touching or nearly touching pair, in pair order.
      *
-     * <p>Sleeping: a pair of two resting bodies (static, asleep, or kinematic and not moving) with
-     * one of them asleep is skipped, since neither can push the other. A contact between an asleep
-     * body and an active one wakes the asleep one; waking then spreads through the skipped pairs to
-     * everything the woken bodies touch, and the pass is made again so that the contacts are those
+     * <p>Sleeping: asleep bodies pair only with moving ones (the broad phase keeps them in their
+     * own index), and a pair of an asleep body with a kinematic one at rest is skipped, since
+     * neither can push the other. A contact between an asleep body and an active one wakes the
+     * asleep one; waking then spreads from it to every asleep body it touches, and so on through
+     * the island, and the pairs are found and the pass made again, so that the contacts are those
      * of the woken bodies, still in pair order. Without sleepers this is one plain pass.
      */
     public void collide() {
         while (collideOnce()) {
             spreadWaking();
+            findPairs(pairsDynamics, pairsH);
         }
     }
 
     /** One narrow-phase pass over every pair; true when it woke a body (its contacts are then incomplete). */
     private boolean collideOnce() {
         constraintCount = 0;
-        deferredCount = 0;
-        boolean woke = false;
+        wokenCount = 0;
         for (int k = 0, n = pairs.size(); k < n; k++) {
             Body a = byId[pairs.lowId(k)];
             Body b = byId[pairs.highId(k)];
             if (!ContactFilter.mayTouch(a, b)) {
                 continue;
             }
-            if ((a.asleep || b.asleep) && rests(a) && rests(b)) {
-                defer(k);
+            boolean sleeperInPair = a.asleep || b.asleep;
+            if (sleeperInPair && rests(a) && rests(b)) {
                 continue;
             }
             if (collidePair(a, b)) {
-                if (a.asleep || b.asleep) {
-                    woke |= wakeEither(a, b);
+                if (sleeperInPair) {
+                    wakeSleeperOf(a, b);
                 }
                 nextConstraint().set(a, b, manifold);
             }
         }
-        return woke;
+        return wokenCount > 0;
     }
 
-    /** Runs the narrow phase on (a, b) into {@link #manifold}; true when it reported a point. */
+    /** Runs the narrow phase on (a, b), a the lower id, into {@link #manifold}; true when it reported a point. */
     private boolean collidePair(Body a, Body b) {
         double margin = travelById[a.id()] + travelById[b.id()] + BASE_MARGIN;
         narrowPhase.collide(a.shape(), poseById[a.id()], smoothById[a.id()], b.shape(), poseById[b.id()],
@@ -313,39 +341,38 @@ public final class Contacts {
                 || (b.type() == BodyType.KINEMATIC && b.vx == 0.0 && b.vy == 0.0 && b.w == 0.0);
     }
 
-    /** Wakes whichever of a and b is asleep; true when one was. */
-    private static boolean wakeEither(Body a, Body b) {
-        if (a.asleep) {
-            a.wake();
-            return true;
+    /** Wakes whichever of a and b is asleep and remembers it, so waking spreads from it. */
+    private void wakeSleeperOf(Body a, Body b) {
+        Body sleeper = a.asleep ? a : b;
+        if (!sleeper.asleep) {
+            return;
         }
-        if (b.asleep) {
-            b.wake();
-            return true;
+        sleeper.wake();
+        if (wokenCount == woken.length) {
+            woken = Arrays.copyOf(woken, 2 * wokenCount);
         }
-        return false;
-    }
-
-    private void defer(int pair) {
-        if (deferredCount == deferred.length) {
-            deferred = Arrays.copyOf(deferred, 2 * deferredCount);
-        }
-        deferred[deferredCount++] = pair;
+        woken[wokenCount++] = sleeper;
     }
 
     /**
-     * Wakes, until nothing changes, every asleep body of a skipped pair whose other body is now
-     * awake and touches it: waking spreads through a sleeping island as far as contact reaches.
+     * Breadth first from the bodies this pass woke: every asleep body whose bounds meet a woken
+     * one's (in the sleepers' index, still as it was before anything woke) and that the narrow
+     * phase finds touching it wakes too. Woken bodies are not moving yet, so their bounds are
+     * those of the index.
      */
     private void spreadWaking() {
-        boolean woke = true;
-        while (woke) {
-            woke = false;
-            for (int i = 0; i < deferredCount; i++) {
-                Body a = byId[pairs.lowId(deferred[i])];
-                Body b = byId[pairs.highId(deferred[i])];
-                if (a.asleep != b.asleep && !rests(a.asleep ? b : a) && collidePair(a, b)) {
-                    woke |= wakeEither(a, b);
+        for (int q = 0; q < wokenCount; q++) {
+            Body w = woken[q];
+            neighbours.clear();
+            wakeBounds.clear();
+            ShapeBounds.add(wakeBounds, w.id(), w.shape(), poseById[w.id()], BASE_MARGIN);
+            sleeperIndex.query(w.id(), wakeBounds.minX(0), wakeBounds.minY(0), wakeBounds.maxX(0), wakeBounds.maxY(0),
+                    neighbours);
+            for (int k = 0, n = neighbours.size(); k < n; k++) {
+                Body a = byId[neighbours.lowId(k)];
+                Body b = byId[neighbours.highId(k)];
+                if ((a.asleep || b.asleep) && ContactFilter.mayTouch(a, b) && collidePair(a, b)) {
+                    wakeSleeperOf(a, b);
                 }
             }
         }

@@ -31,6 +31,8 @@ public final class Dynamics {
     int sleeperCount;
     /** A body fell asleep or woke since {@link #moving} and {@link #sleepers} were built. */
     private boolean sleepChanged;
+    /** Counts rebuilds of {@link #moving} and {@link #sleepers}, so indexes built from them know when to rebuild. */
+    long listsVersion;
     /** Skip work a scene does not need; off only to measure what that saves. See {@link #setStageSkipping}. */
     private boolean skipUnused = true;
     /**
@@ -213,6 +215,7 @@ public final class Dynamics {
     private void rebuildLists() {
         forcesValid = false;
         sleepChanged = false;
+        listsVersion++;
         int n = 0;
         int asleep = 0;
         for (Body b : bodies) {
@@ -403,6 +406,12 @@ public final class Dynamics {
             c.length = s.length();
             c.tension = s.tension();
         }
+        // last: inserting a connector wakes its bodies, but a restore puts back the captured sleep state
+        for (BodyState s : state.bodies()) {
+            s.body().asleep = s.asleep();
+            s.body().stillTime = s.stillTime();
+        }
+        rebuildLists();
         synchronized (idLock) {
             nextBodyId = state.nextBodyId();
             nextConnectorId = state.nextConnectorId();
