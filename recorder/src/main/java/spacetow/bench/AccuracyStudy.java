@@ -3,6 +3,7 @@ package spacetow.bench;
 import crappy.dynamics.ContactSettings;
 import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
+import crappy.dynamics.SleepSettings;
 import crappy.world.Preset;
 import java.io.IOException;
 import java.io.PrintWriter;
@@ -100,8 +101,9 @@ public final class AccuracyStudy {
 
     /**
      * The grid at the default contact settings, then the same-iteration grid, then the pass-count
-     * variations, then any preset not on them, then the engine's built-in defaults if not on them.
-     * A quick run has a small default grid and one same-iteration point per integrator.
+     * variations, then any preset not on them, then the engine's built-in defaults if not on them,
+     * then every preset with sleeping on ({@link SleepSettings#ON}). A quick run has a small default
+     * grid, one same-iteration point per integrator and only the fast preset with sleeping.
      */
     List<Setting> settings() {
         Set<Setting> all = new LinkedHashSet<>();
@@ -117,6 +119,9 @@ public final class AccuracyStudy {
             all.add(Setting.of(preset));
         }
         all.add(StudyTables.ENGINE_DEFAULTS);
+        for (Preset preset : quick ? new Preset[] {Preset.FAST} : Preset.values()) {
+            all.add(Setting.of(preset).withSleep(SleepSettings.ON));
+        }
         return List.copyOf(all);
     }
 

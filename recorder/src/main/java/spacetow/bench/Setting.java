@@ -3,18 +3,30 @@ package spacetow.bench;
 import crappy.dynamics.ContactSettings;
 import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
+import crappy.dynamics.SleepSettings;
 import crappy.world.Preset;
 import crappy.world.WorldConfig;
 import java.util.Locale;
 
 /**
  * One point of the study's grid: the solver knobs a world runs with — integrator, iterations per
- * update, sub-steps per iteration and the contact solver's settings; gravity and deltaT stay the scene's.
+ * update, sub-steps per iteration, the contact solver's settings and body sleeping; gravity and
+ * deltaT stay the scene's.
  */
-record Setting(Integrator integrator, int iterations, int substeps, ContactSettings contacts) {
+record Setting(Integrator integrator, int iterations, int substeps, ContactSettings contacts, SleepSettings sleep) {
     /** A setting with the engine's default contact settings (4 velocity, 2 position passes, next-iteration impulses). */
     Setting(Integrator integrator, int iterations, int substeps) {
         this(integrator, iterations, substeps, ContactSettings.DEFAULT);
+    }
+
+    /** A setting without sleeping. */
+    Setting(Integrator integrator, int iterations, int substeps, ContactSettings contacts) {
+        this(integrator, iterations, substeps, contacts, SleepSettings.OFF);
+    }
+
+    /** This setting with {@code newSleep}. */
+    Setting withSleep(SleepSettings newSleep) {
+        return new Setting(integrator, iterations, substeps, contacts, newSleep);
     }
 
     static Setting of(Preset preset) {
@@ -22,7 +34,7 @@ record Setting(Integrator integrator, int iterations, int substeps, ContactSetti
     }
 
     WorldConfig applyTo(WorldConfig base) {
-        return new WorldConfig(base.gravity(), base.deltaT(), iterations, substeps, integrator, contacts);
+        return new WorldConfig(base.gravity(), base.deltaT(), iterations, substeps, integrator, contacts, sleep);
     }
 
     /**
@@ -31,7 +43,7 @@ record Setting(Integrator integrator, int iterations, int substeps, ContactSetti
      * (level files cannot name others), so its reference is the same run whatever the compared point's contacts.
      */
     Setting refined() {
-        return new Setting(integrator, 8 * iterations, 8 * substeps, contacts);
+        return new Setting(integrator, 8 * iterations, 8 * substeps, contacts, sleep);
     }
 
     /** Short name of the integrator for tables: {@code sie}, {@code heun}, {@code rk4}. */
@@ -55,9 +67,12 @@ record Setting(Integrator integrator, int iterations, int substeps, ContactSetti
         };
     }
 
-    /** integrator/iterations/sub-steps/velocity passes/position passes/timing, e.g. {@code rk4/1/1/8/3/this}. */
+    /**
+     * integrator/iterations/sub-steps/velocity passes/position passes/timing, e.g.
+     * {@code rk4/1/1/8/3/this}, with {@code +sleep} when sleeping is on.
+     */
     String label() {
-        return String.format(Locale.ROOT, "%s/%d/%d/%d/%d/%s", integratorLabel(), iterations, substeps,
-                contacts.velocityPasses(), contacts.positionPasses(), timingLabel());
+        return String.format(Locale.ROOT, "%s/%d/%d/%d/%d/%s%s", integratorLabel(), iterations, substeps,
+                contacts.velocityPasses(), contacts.positionPasses(), timingLabel(), sleep.enabled() ? "+sleep" : "");
     }
 }

@@ -22,9 +22,9 @@ import java.util.stream.Stream;
  */
 final class StudyReport {
     static final String CSV_HEADER = "scene,error_kind,integrator,iterations,substeps,velocity_passes,position_passes,"
-            + "timing,ns_per_sim_s,error,energy_drift,max_penetration,stable,frontier,note";
+            + "timing,sleep,ns_per_sim_s,error,energy_drift,max_penetration,stable,frontier,note";
     static final String STAGES_HEADER = "level,integrator,iterations,substeps,velocity_passes,position_passes,timing,"
-            + "skipped_ns_per_sim_s,full_ns_per_sim_s,saving,identical";
+            + "sleep,skipped_ns_per_sim_s,full_ns_per_sim_s,saving,identical";
 
     private final AccuracyStudy.Results results;
 
@@ -96,10 +96,11 @@ final class StudyReport {
         return sb.toString();
     }
 
-    /** The CSV columns integrator to timing of a setting, e.g. {@code rk4,1,1,8,3,this}. */
+    /** The CSV columns integrator to sleep of a setting, e.g. {@code rk4,1,1,8,3,this,off}. */
     static String settingColumns(Setting s) {
-        return String.format(Locale.ROOT, "%s,%d,%d,%d,%d,%s", s.integratorLabel(), s.iterations(), s.substeps(),
-                s.contacts().velocityPasses(), s.contacts().positionPasses(), s.timingLabel());
+        return String.format(Locale.ROOT, "%s,%d,%d,%d,%d,%s,%s", s.integratorLabel(), s.iterations(), s.substeps(),
+                s.contacts().velocityPasses(), s.contacts().positionPasses(), s.timingLabel(),
+                s.sleep().enabled() ? "on" : "off");
     }
 
     /** Four significant digits in plain or scientific notation; NaN and Infinity spelled out for the CSV. */

@@ -3,6 +3,7 @@ package spacetow.bench;
 import crappy.dynamics.ContactSettings;
 import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
+import crappy.dynamics.SleepSettings;
 import crappy.world.Preset;
 import crappy.world.WorldConfig;
 import java.util.List;
@@ -36,6 +37,7 @@ final class StudyTables {
         presets();
         knobs();
         contactKnobs();
+        sleeping();
         stability();
         stages();
         frontiers();
@@ -115,6 +117,44 @@ final class StudyTables {
                 .append(" (RK4, one iteration of one sub-step, default contact settings); cost as a multiple of its. ")
                 .append("Levels run the default contact settings only.\n\n");
         knobTable(base, variants);
+    }
+
+    /**
+     * What sleeping buys: each preset's error without and with sleeping, and the cost with sleeping
+     * as a multiple of the cost without. Scenes whose bodies are never still for the time to sleep
+     * show the bookkeeping's overhead; scenes that come to rest show the saving and the error of
+     * freezing them.
+     */
+    private void sleeping() {
+        md.append("## What sleeping buys\n\n");
+        md.append("Each preset without and with sleeping on (tolerances 0.01 m/s and 2°/s for 0.5 s); ")
+                .append("cost × is the cost with sleeping as a multiple of the cost without.\n\n");
+        md.append("| scene |");
+        for (Preset p : Preset.values()) {
+            md.append(' ').append(p.label()).append(" error | +sleep error | cost × |");
+        }
+        md.append("\n|---|");
+        for (int i = 0; i < Preset.values().length; i++) {
+            md.append("---:|---:|---:|");
+        }
+        md.append('\n');
+        for (String scene : report.scenes()) {
+            List<StudyPoint> points = report.pointsOf(scene);
+            md.append("| ").append(scene).append(" |");
+            for (Preset p : Preset.values()) {
+                StudyPoint off = find(points, Setting.of(p));
+                StudyPoint on = find(points, Setting.of(p).withSleep(SleepSettings.ON));
+                if (off == null || on == null) {
+                    md.append(" – | – | – |");
+                } else {
+                    md.append(' ').append(error(off)).append(" | ").append(error(on)).append(" | ")
+                            .append(String.format(Locale.ROOT, "%.2f", on.nsPerSimSecond() / off.nsPerSimSecond()))
+                            .append(" |");
+                }
+            }
+            md.append('\n');
+        }
+        md.append('\n');
     }
 
     /** One row per scene: the base point's error, then each variant's error and cost relative to the base. */

@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import crappy.dynamics.ContactSettings;
 import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
+import crappy.dynamics.SleepSettings;
 import crappy.world.Preset;
 import crappy.world.World;
 import crappy.world.WorldConfig;
@@ -50,10 +51,21 @@ class SettingTest {
     }
 
     @Test
-    void labelShowsPassesAndTiming() {
+    void labelShowsPassesTimingAndSleeping() {
         assertEquals("rk4/1/1/8/3/this", new Setting(Integrator.RK4, 1, 1, TUNED).label());
         assertEquals("sie/100/2/4/2/next", new Setting(Integrator.SEMI_IMPLICIT_EULER, 100, 2).label());
-        assertEquals("heun,2,4,8,3,this", StudyReport.settingColumns(new Setting(Integrator.IMPROVED_EULER, 2, 4, TUNED)));
+        assertEquals("rk4/1/4/8/3/this+sleep", new Setting(Integrator.RK4, 1, 4, TUNED).withSleep(SleepSettings.ON).label());
+        assertEquals("heun,2,4,8,3,this,off", StudyReport.settingColumns(new Setting(Integrator.IMPROVED_EULER, 2, 4, TUNED)));
+        assertEquals("heun,2,4,8,3,this,on",
+                StudyReport.settingColumns(new Setting(Integrator.IMPROVED_EULER, 2, 4, TUNED).withSleep(SleepSettings.ON)));
+    }
+
+    @Test
+    void sleepingReachesTheWorldAndTheReference() {
+        Setting s = Setting.of(Preset.FAST).withSleep(SleepSettings.ON);
+        assertEquals(SleepSettings.ON, s.applyTo(WorldConfig.DEFAULT).sleep());
+        assertEquals(SleepSettings.ON, s.refined().sleep());
+        assertEquals(SleepSettings.OFF, Setting.of(Preset.FAST).applyTo(WorldConfig.DEFAULT).sleep());
     }
 
     @Test

@@ -6,6 +6,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import crappy.dynamics.ContactSettings;
 import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
+import crappy.dynamics.SleepSettings;
+import crappy.world.Preset;
 import java.io.PrintWriter;
 import java.io.StringWriter;
 import java.nio.file.Path;
@@ -68,9 +70,13 @@ class StudyGridTest {
         assertEquals(grid.size(), new HashSet<>(grid).size());
         // 72 at the default contacts (presets and engine defaults among them), 36 same-iteration,
         // 2 timings × 3 sub-step counts × 12 pass variations less the 5 already on the two grids
-        // (4/2/next at 1 and 4 sub-steps, 8/3/this at 1, 3 and 4)
-        assertEquals(72 + 36 + 67, grid.size());
-        assertEquals(73, grid.stream().filter(s -> s.contacts().isDefault()).count());
+        // (4/2/next at 1 and 4 sub-steps, 8/3/this at 1, 3 and 4), and the three presets with sleeping
+        assertEquals(72 + 36 + 67 + 3, grid.size());
+        assertEquals(73 + 2, grid.stream().filter(s -> s.contacts().isDefault()).count());
+        for (Preset preset : Preset.values()) {
+            assertTrue(grid.contains(Setting.of(preset).withSleep(SleepSettings.ON)), preset.label());
+        }
+        assertEquals(3, grid.stream().filter(s -> s.sleep().enabled()).count());
     }
 
     @Test
