@@ -1,0 +1,119 @@
+package spacetow.bench;
+
+import crappy.dynamics.BodyDef;
+import crappy.dynamics.BodyType;
+import crappy.world.StateHash;
+import java.lang.management.ManagementFactory;
+import java.lang.management.ThreadMXBean;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Locale;
+
+/**
+ * {@code ReferenceBenchmark <jbox2d|dyn4j> <rain|pyramid|cave> <on|off>}: one standard scene of
+ * {@code spacetow bench scene}, converted from the world CRAPPY's scene class builds, simulated in a
+ * reference engine with its resting-body optimisation on or off, timed as {@link SceneBenchmark}
+ * times CRAPPY.
+ *
+ * <p>Procedure (as SceneBenchmark's): one untimed run in which the scene's own quality probe
+ * watches the mirrored poses after every step, then {@link SceneBenchmark#EXTRA_WARMUP_RUNS} more
+ * untimed runs, then {@link SceneBenchmark#TIMED_RUNS} timed runs, each of a freshly converted world;
+ * the cost is the median run's CPU time of this thread divided by the steps per run. Every run
+ * must end on the same poses as the first (a fingerprint of every body's origin and angle).
+ *
+ * <p>Prints a check line (body counts and total dynamic mass, reference against CRAPPY), then
+ * {@code engine=<e> scene=<s> rest=<on|off> us_per_update=<median> quality=<value>}.
+ */
+public final class ReferenceBenchmark {
+    private static final ThreadMXBean THREADS = ManagementFactory.getThreadMXBean();
+
+    private ReferenceBenchmark() {
+    }
+
+    public static void main(String[] args) {
+        if (args.length != 3) {
+            throw new IllegalArgumentException("arguments must be <jbox2d|dyn4j> <rain|pyramid|cave> <on|off> but were "
+                    + String.join(" ", args));
+        }
+        String engine = args[0];
+        SceneWorld scene = SceneWorld.of(args[1]);
+        boolean rest = onOff(args[2]);
+        ReferenceWorld probed = convert(engine, scene.defs(), rest);
+        System.out.println(check(engine, scene, probed));
+        QualityProbe probe = scene.scene().probe(scene.mirror());
+        int updates = scene.scene().updates();
+        for (int i = 0; i < updates; i++) {
+            probed.step();
+            scene.mirror(probed);
+            probe.observe();
+        }
+        long poses = fingerprint(probed);
+        for (int r = 0; r < SceneBenchmark.EXTRA_WARMUP_RUNS; r++) {
+            runOnce(engine, scene, rest, poses);
+        }
+        long[] nanos = new long[SceneBenchmark.TIMED_RUNS];
+        for (int r = 0; r < nanos.length; r++) {
+            nanos[r] = runOnce(engine, scene, rest, poses);
+        }
+        Arrays.sort(nanos);
+        double micros = nanos[nanos.length / 2] / 1e3 / updates;
+        System.out.println(String.format(Locale.ROOT, "engine=%s scene=%s rest=%s us_per_update=%.1f quality=%.6f",
+                engine, scene.scene().name(), args[2], micros, probe.value()));
+    }
+
+    private static boolean onOff(String value) {
+        return switch (value) {
+            case "on" -> true;
+            case "off" -> false;
+            default -> throw new IllegalArgumentException("rest must be on or off but was " + value);
+        };
+    }
+
+    private static ReferenceWorld convert(String engine, List<BodyDef> defs, boolean rest) {
+        return switch (engine) {
+            case "jbox2d" -> new JBox2dWorld(defs, rest);
+            case "dyn4j" -> new Dyn4jWorld(defs, rest);
+            default -> throw new IllegalArgumentException("engine must be jbox2d or dyn4j but was " + engine);
+        };
+    }
+
+    /** CPU nanoseconds of one run of a freshly converted world; it must end on {@code poses}. */
+    private static long runOnce(String engine, SceneWorld scene, boolean rest, long poses) {
+        ReferenceWorld world = convert(engine, scene.defs(), rest);
+        int updates = scene.scene().updates();
+        long start = THREADS.getCurrentThreadCpuTime();
+        for (int i = 0; i < updates; i++) {
+            world.step();
+        }
+        long nanos = THREADS.getCurrentThreadCpuTime() - start;
+        if (fingerprint(world) != poses) {
+            throw new IllegalStateException(engine + " on scene " + scene.scene().name()
+                    + " is not repeatable: a run ended on other poses than the first");
+        }
+        return nanos;
+    }
+
+    private static long fingerprint(ReferenceWorld world) {
+        long h = StateHash.OFFSET_BASIS;
+        for (int i = 0; i < world.bodyCount(); i++) {
+            h = StateHash.mix(h, world.originX(i));
+            h = StateHash.mix(h, world.originY(i));
+            h = StateHash.mix(h, world.angle(i));
+        }
+        return h;
+    }
+
+    private static String check(String engine, SceneWorld scene, ReferenceWorld world) {
+        int dynamic = 0;
+        double mass = 0.0;
+        for (int i = 0; i < scene.defs().size(); i++) {
+            if (scene.defs().get(i).type() == BodyType.DYNAMIC) {
+                dynamic++;
+                mass += world.mass(i);
+            }
+        }
+        return String.format(Locale.ROOT, "check engine=%s scene=%s bodies=%d crappy_bodies=%d dynamic=%d"
+                + " dynamic_mass=%.6f crappy_dynamic_mass=%.6f", engine, scene.scene().name(), world.bodyCount(),
+                scene.mirror().bodies().size(), dynamic, mass, scene.dynamicMass());
+    }
+}

@@ -1,0 +1,66 @@
+package spacetow.bench;
+
+import crappy.dynamics.Body;
+import crappy.dynamics.BodyDef;
+import crappy.dynamics.BodyType;
+import crappy.dynamics.Definitions;
+import crappy.dynamics.SleepSettings;
+import crappy.world.Preset;
+import crappy.world.World;
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * One standard scene as CRAPPY builds it, made ready for a reference engine: the definitions of its
+ * bodies in creation order (what the converters read) and the CRAPPY world itself, which serves as
+ * a mirror: after each reference step the dynamic bodies' poses are copied into it, so the scene's
+ * own {@link QualityProbe} measures the reference run exactly as it measures CRAPPY's.
+ *
+ * <p>A CRAPPY world takes in added bodies at its next update, so the world is updated once to list
+ * them; the definitions, not that update's state, are what the converters use, and every pose the
+ * probe reads is overwritten by the mirror first.
+ */
+record SceneWorld(BenchScene scene, World mirror, List<BodyDef> defs) {
+    private static final List<BenchScene> SCENES = List.of(new RainScene(), new PyramidScene(), new CaveScene());
+
+    /** The scene called {@code name}, built; an unknown name is rejected naming the known ones. */
+    static SceneWorld of(String name) {
+        for (BenchScene scene : SCENES) {
+            if (scene.name().equals(name)) {
+                return of(scene);
+            }
+        }
+        throw new IllegalArgumentException("scene must be one of rain, pyramid, cave but was " + name);
+    }
+
+    private static SceneWorld of(BenchScene scene) {
+        World world = scene.build(SceneBenchmark.config(Preset.FAST, SleepSettings.OFF));
+        world.update();
+        List<BodyDef> defs = new ArrayList<>();
+        for (Body body : world.bodies()) {
+            defs.add(Definitions.of(body));
+        }
+        return new SceneWorld(scene, world, List.copyOf(defs));
+    }
+
+    /** Copies the pose of every dynamic body of {@code reference} into the matching mirror body. */
+    void mirror(ReferenceWorld reference) {
+        List<Body> bodies = mirror.bodies();
+        for (int i = 0; i < bodies.size(); i++) {
+            if (bodies.get(i).type() == BodyType.DYNAMIC) {
+                bodies.get(i).setTransform(reference.originX(i), reference.originY(i), reference.angle(i));
+            }
+        }
+    }
+
+    /** Total mass of CRAPPY's dynamic bodies. */
+    double dynamicMass() {
+        double total = 0.0;
+        for (Body body : mirror.bodies()) {
+            if (body.type() == BodyType.DYNAMIC) {
+                total += body.mass();
+            }
+        }
+        return total;
+    }
+}
