@@ -1,12 +1,15 @@
 package spacetow.bench;
 
 import crappy.dynamics.BodyDef;
+import crappy.geometry.MassProperties;
 import crappy.math.Vec2;
 import java.util.List;
 import org.jbox2d.collision.shapes.CircleShape;
 import org.jbox2d.collision.shapes.EdgeShape;
+import org.jbox2d.collision.shapes.MassData;
 import org.jbox2d.collision.shapes.PolygonShape;
 import org.jbox2d.collision.shapes.Shape;
+import org.jbox2d.common.Settings;
 import org.jbox2d.dynamics.Body;
 import org.jbox2d.dynamics.BodyType;
 import org.jbox2d.dynamics.FixtureDef;
@@ -17,10 +20,14 @@ import org.jbox2d.dynamics.World;
  * order: static or dynamic type, origin position, angle, velocity of the centre of mass, angular
  * velocity, density, friction and restitution copied (to float, JBox2D's precision).
  *
- * <p>Shapes: a circle maps to a CircleShape (radius and centre); a polygon to a PolygonShape with
- * the same vertices (JBox2D adds its polygon skin of 0.01 around it, so touching boxes start 0.02
- * deep in each other and are pushed apart); a one-way edge to a two-sided EdgeShape with ghost
- * vertices from {@link EdgeNeighbours} (JBox2D edges have no depth behind them).
+ * <p>Shapes: a circle maps to a CircleShape (radius and centre). JBox2D collides polygons with a
+ * skin of {@code Settings.polygonRadius} (0.01) around them, so a polygon maps to a PolygonShape inset
+ * by that radius: its collision outline is then CRAPPY's (up to corners rounded by 0.01), and boxes
+ * that touch in the scene touch in JBox2D instead of starting 0.02 deep in each other. Its mass,
+ * centroid and inertia are set to CRAPPY's, which the smaller core alone would not have. A one-way
+ * edge maps to a two-sided EdgeShape with ghost vertices from {@link EdgeNeighbours}; it keeps its
+ * skin (insetting a chain of edges would open its joints), so bodies stop about 0.01 short of the
+ * edge (less the 0.005 slop JBox2D lets them sink), and it has no depth behind it.
  * Materials combine as in CRAPPY: friction √(μA·μB), restitution max(eA, eB); JBox2D bounces only
  * above 1 m/s of approach. Steps are 1/60 s with 8 velocity and 3 position iterations; continuous
  * collision (time of impact against static bodies) is on, as by default. {@code sleep} is JBox2D's
@@ -60,6 +67,9 @@ final class JBox2dWorld implements ReferenceWorld {
         fd.friction = (float) def.friction();
         fd.restitution = (float) def.restitution();
         body.createFixture(fd);
+        if (def.type() == crappy.dynamics.BodyType.DYNAMIC) {
+            body.setMassData(massData(def));
+        }
         return body;
     }
 
@@ -71,10 +81,7 @@ final class JBox2dWorld implements ReferenceWorld {
             return circle;
         }
         if (def.shape() instanceof crappy.geometry.PolygonShape p) {
-            org.jbox2d.common.Vec2[] vertices = new org.jbox2d.common.Vec2[p.vertexCount()];
-            for (int k = 0; k < vertices.length; k++) {
-                vertices[k] = new org.jbox2d.common.Vec2((float) p.vertexX(k), (float) p.vertexY(k));
-            }
+            org.jbox2d.common.Vec2[] vertices = inset(p, Settings.polygonRadius);
             PolygonShape polygon = new PolygonShape();
             polygon.set(vertices, vertices.length);
             return polygon;
@@ -94,6 +101,34 @@ final class JBox2dWorld implements ReferenceWorld {
         }
         throw new IllegalArgumentException("body " + i + " shape must be a circle, polygon or edge but was "
                 + def.shape().kind());
+    }
+
+    /**
+     * The polygon's vertices moved inwards so every face lies {@code r} inside the original's: each
+     * vertex goes along the bisector of its two outward face normals a and b by r / cos(half the
+     * angle between them), which is r · (a + b) / (1 + a·b).
+     */
+    private static org.jbox2d.common.Vec2[] inset(crappy.geometry.PolygonShape p, double r) {
+        int n = p.vertexCount();
+        org.jbox2d.common.Vec2[] vertices = new org.jbox2d.common.Vec2[n];
+        for (int k = 0; k < n; k++) {
+            Vec2 a = p.normals().get((k + n - 1) % n);
+            Vec2 b = p.normals().get(k);
+            double scale = r / (1.0 + a.dot(b));
+            vertices[k] = new org.jbox2d.common.Vec2((float) (p.vertexX(k) - scale * (a.x() + b.x())),
+                    (float) (p.vertexY(k) - scale * (a.y() + b.y())));
+        }
+        return vertices;
+    }
+
+    /** CRAPPY's mass, centroid and inertia about the origin, so the inset polygon loses no mass. */
+    private static MassData massData(BodyDef def) {
+        MassProperties mp = def.shape().massProperties(def.density());
+        MassData data = new MassData();
+        data.mass = (float) mp.mass();
+        data.center.set(vec(mp.centroid()));
+        data.I = (float) mp.inertiaAboutOrigin();
+        return data;
     }
 
     private static org.jbox2d.common.Vec2 vec(Vec2 v) {
