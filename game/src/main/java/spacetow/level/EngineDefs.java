@@ -15,8 +15,8 @@ import java.util.function.DoubleUnaryOperator;
 
 /**
  * Translates checked file definitions into the engine's own: shapes, body types, truncation
- * rules, integrators, impulse timings, world configuration. Nothing here can fail for a definition
- * {@link SceneReader} accepted.
+ * rules, integrators, impulse timings, world configuration (contact and sleep settings included).
+ * Nothing here can fail for a definition {@link SceneReader} accepted.
  */
 public final class EngineDefs {
     private EngineDefs() {
@@ -56,7 +56,7 @@ public final class EngineDefs {
     public static WorldConfig worldConfig(WorldDef def) {
         Integrator integrator = def.integrator() == null ? WorldConfig.DEFAULT_INTEGRATOR : integrator(def.integrator());
         return new WorldConfig(def.gravity(), def.deltaT(), def.iterations(), def.substeps(), integrator,
-                def.contacts());
+                def.contacts(), def.sleep());
     }
 
     /** The integrator a file names, e.g. {@code "semiImplicitEuler"} for SEMI_IMPLICIT_EULER; null if none. */

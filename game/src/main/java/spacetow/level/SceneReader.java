@@ -2,6 +2,7 @@ package spacetow.level;
 
 import crappy.dynamics.ContactSettings;
 import crappy.dynamics.ImpulseTiming;
+import crappy.dynamics.SleepSettings;
 import crappy.geometry.Aabb;
 import crappy.math.Rot;
 import crappy.math.Vec2;
@@ -105,7 +106,8 @@ final class SceneReader {
                 f.integer("iterations", WorldDef.DEFAULT_ITERATIONS, 1, 100_000),
                 f.integer("substeps", WorldDef.DEFAULT_SUBSTEPS, 1, 1000),
                 f.string("integrator", null),
-                f.has("contacts") ? contacts(f.object("contacts")) : ContactSettings.DEFAULT);
+                f.has("contacts") ? contacts(f.object("contacts")) : ContactSettings.DEFAULT,
+                f.has("sleep") ? sleep(f.object("sleep")) : SleepSettings.OFF);
         if (world.integrator() != null && EngineDefs.integrator(world.integrator()) == null) {
             throw f.fail("integrator", f.pathOf("integrator") + " must be one of " + EngineDefs.integratorNames()
                     + " but was '" + world.integrator() + "'");
@@ -126,6 +128,20 @@ final class SceneReader {
         }
         f.finish();
         return new ContactSettings(velocityPasses, positionPasses, timing);
+    }
+
+    /**
+     * The world's sleep settings. Giving the object asks for sleeping, so {@code enabled} defaults
+     * to true here (an absent object is {@link SleepSettings#OFF}); each absent tolerance takes the
+     * engine default. The bounds are the engine's ({@link SleepSettings}).
+     */
+    private SleepSettings sleep(Fields f) {
+        boolean enabled = f.bool("enabled", true);
+        double linear = f.number("linearTolerance", SleepSettings.DEFAULT_LINEAR_TOLERANCE, Fields.Bound.nonNegative());
+        double angular = f.number("angularTolerance", SleepSettings.DEFAULT_ANGULAR_TOLERANCE, Fields.Bound.nonNegative());
+        double time = f.number("timeToSleep", SleepSettings.DEFAULT_TIME_TO_SLEEP, Fields.Bound.positive());
+        f.finish();
+        return new SleepSettings(enabled, linear, angular, time);
     }
 
     /** One body; a named body is also entered in {@code byName}, whose names must be unique. */
