@@ -20,13 +20,16 @@ final class RecordingOptionsMixin {
 
     @Option(names = "--config", paramLabel = "KEY=VALUE",
             description = "Override the world configuration: gravityX, gravityY, deltaT, iterations, substeps, integrator,"
-                    + " velocityPasses, positionPasses, impulseTiming (NEXT_ITERATION or THIS_ITERATION). Repeatable.")
+                    + " velocityPasses, positionPasses, impulseTiming (NEXT_ITERATION or THIS_ITERATION),"
+                    + " sleep (true or false), sleepLinearTolerance (m/s, >= 0), sleepAngularTolerance (rad/s, >= 0),"
+                    + " timeToSleep (s, > 0). Repeatable.")
     Map<String, String> config = new LinkedHashMap<>();
 
     /**
      * The configuration overrides to record with: the preset's solver knobs and contact settings,
      * if one was named, then every {@code --config} entry over them. The trace stores the resulting
-     * configuration, so a replay uses it without being told the preset again.
+     * configuration, so a replay uses it without being told the preset again. A preset leaves the
+     * sleep settings alone: they are the scene's, or the {@code --config} entries'.
      */
     Map<String, String> configOverrides() {
         Map<String, String> overrides = new LinkedHashMap<>();

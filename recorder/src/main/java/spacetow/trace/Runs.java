@@ -3,6 +3,7 @@ package spacetow.trace;
 import crappy.dynamics.ContactSettings;
 import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
+import crappy.dynamics.SleepSettings;
 import crappy.world.WorldConfig;
 import java.io.IOException;
 import java.io.InputStream;
@@ -19,15 +20,16 @@ import spacetow.level.WorldDef;
 /**
  * Builds the {@link RunInfo} of a recording: a shipped level with an input script, or a scene
  * file, each with optional configuration overrides ({@code key=value}: gravityX, gravityY,
- * deltaT, iterations, substeps, integrator, and the contact settings velocityPasses,
- * positionPasses, impulseTiming).
+ * deltaT, iterations, substeps, integrator, the contact settings velocityPasses,
+ * positionPasses, impulseTiming, and the sleep settings sleep, sleepLinearTolerance,
+ * sleepAngularTolerance, timeToSleep).
  */
 public final class Runs {
     private static final String LEVEL_DIRECTORY = "spacetow/levels/";
 
     /** The keys {@link #override} knows, as its error lists them. */
     private static final String KEYS = "gravityX, gravityY, deltaT, iterations, substeps, integrator, velocityPasses,"
-            + " positionPasses, impulseTiming";
+            + " positionPasses, impulseTiming, sleep, sleepLinearTolerance, sleepAngularTolerance, timeToSleep";
 
     private Runs() {
     }
@@ -78,6 +80,13 @@ public final class Runs {
                         integer(key, value), config.contacts().timing()));
                 case "impulseTiming" -> config.withContacts(new ContactSettings(config.contacts().velocityPasses(),
                         config.contacts().positionPasses(), timing(value)));
+                case "sleep" -> config.withSleep(config.sleep().withEnabled(bool(key, value)));
+                case "sleepLinearTolerance" -> config.withSleep(new SleepSettings(config.sleep().enabled(),
+                        number(key, value), config.sleep().angularTolerance(), config.sleep().timeToSleep()));
+                case "sleepAngularTolerance" -> config.withSleep(new SleepSettings(config.sleep().enabled(),
+                        config.sleep().linearTolerance(), number(key, value), config.sleep().timeToSleep()));
+                case "timeToSleep" -> config.withSleep(new SleepSettings(config.sleep().enabled(),
+                        config.sleep().linearTolerance(), config.sleep().angularTolerance(), number(key, value)));
                 default -> throw new IllegalArgumentException("config key must be one of " + KEYS + " but was '"
                         + key + "'");
             };
@@ -92,6 +101,15 @@ public final class Runs {
         } catch (NumberFormatException e) {
             throw new IllegalArgumentException(key + " must be a number but was '" + value + "'");
         }
+    }
+
+    /** Exactly {@code true} or {@code false}, as JSON and scene files write them; anything else is a typo. */
+    private static boolean bool(String key, String value) {
+        return switch (value) {
+            case "true" -> true;
+            case "false" -> false;
+            default -> throw new IllegalArgumentException(key + " must be true or false but was '" + value + "'");
+        };
     }
 
     private static int integer(String key, String value) {

@@ -68,6 +68,8 @@ class ErrorCatalogTest {
         Files.writeString(dir.resolve("kind.json"), pendulum.replace("\"kind\": \"circle\", \"radius\": 0.25",
                 "\"kind\": \"blob\", \"radius\": 0.25"));
         Files.writeString(dir.resolve("format.json"), pendulum.replace("crappy-scene", "other-scene"));
+        Files.writeString(dir.resolve("sleep.json"), pendulum.replace("\"substeps\": 2 }",
+                "\"substeps\": 2, \"sleep\": { \"timeToSleep\": 0 } }"));
         Files.writeString(dir.resolve("not-mcap.mcap"), "hello, not an MCAP file\n");
         Path good = dir.resolve("good.mcap");
         assertEquals(ExitCode.OK, run("sim", repo("fixtures/scenes/pendulum.json").toString(), "--updates", "60",

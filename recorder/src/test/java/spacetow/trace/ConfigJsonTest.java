@@ -9,13 +9,17 @@ import com.fasterxml.jackson.databind.JsonNode;
 import crappy.dynamics.ContactSettings;
 import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
+import crappy.dynamics.SleepSettings;
 import crappy.math.Vec2;
 import crappy.world.WorldConfig;
 import java.nio.charset.StandardCharsets;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
 
-/** The world configuration as trace JSON: contact settings written only when not the defaults, read back in full. */
+/**
+ * The world configuration as trace JSON: contact and sleep settings written only when not the
+ * defaults, read back in full.
+ */
 class ConfigJsonTest {
     private static final String WHERE = "metadata world_config";
     private static final WorldConfig CUSTOM = new WorldConfig(new Vec2(0.0, -0.95), 0.02, 5, 1, Integrator.RK4,
@@ -90,5 +94,73 @@ class ConfigJsonTest {
         assertEquals(0, properties.path("positionPasses").path("minimum").asInt());
         assertEquals("[\"NEXT_ITERATION\",\"THIS_ITERATION\"]", properties.path("impulseTiming").path("enum").toString());
         assertFalse(config.path("required").toString().contains("Passes"), "the contact fields stay optional");
+    }
+
+    /** Tolerances whose decimal text would not give their bits back if rounded: 0.1 + 0.2, π/90, 1/3. */
+    private static final SleepSettings ODD_SLEEP = new SleepSettings(true, 0.1 + 0.2, Math.PI / 90.0, 1.0 / 3.0);
+
+    @Test
+    void sleepSettingsAreWrittenLastWithTheirBitsAndReadBackExactly() {
+        WorldConfig config = CUSTOM.withSleep(ODD_SLEEP);
+        String text = ConfigJson.text(config);
+        assertTrue(text.endsWith("\"impulseTiming\":\"THIS_ITERATION\",\"sleep\":true,"
+                + "\"sleepLinearTolerance\":0.30000000000000004,\"sleepLinearToleranceBits\":\"3fd3333333333334\","
+                + "\"sleepAngularTolerance\":0.03490658503988659,\"sleepAngularToleranceBits\":\"3fa1df46a2529d39\","
+                + "\"timeToSleep\":0.3333333333333333,\"timeToSleepBits\":\"3fd5555555555555\"}"), text);
+        SleepSettings back = ConfigJson.read(json(text), WHERE).sleep();
+        assertTrue(back.enabled());
+        assertEquals(Double.doubleToRawLongBits(ODD_SLEEP.linearTolerance()), Double.doubleToRawLongBits(back.linearTolerance()));
+        assertEquals(Double.doubleToRawLongBits(ODD_SLEEP.angularTolerance()), Double.doubleToRawLongBits(back.angularTolerance()));
+        assertEquals(Double.doubleToRawLongBits(ODD_SLEEP.timeToSleep()), Double.doubleToRawLongBits(back.timeToSleep()));
+        assertEquals(config, ConfigJson.read(json(text), WHERE));
+    }
+
+    @Test
+    void sleepingOffWithOtherTolerancesIsStillWritten() {
+        WorldConfig config = WorldConfig.DEFAULT.withSleep(ODD_SLEEP.withEnabled(false));
+        String text = ConfigJson.text(config);
+        assertTrue(text.contains("\"integrator\":\"SEMI_IMPLICIT_EULER\",\"sleep\":false,"), text);
+        assertEquals(config, ConfigJson.read(json(text), WHERE));
+    }
+
+    @Test
+    void absentSleepFieldsAreTheDefaults() {
+        assertEquals(SleepSettings.OFF, ConfigJson.read(json(ConfigJson.text(WorldConfig.DEFAULT)), WHERE).sleep());
+        assertFalse(ConfigJson.text(WorldConfig.DEFAULT.withSleep(SleepSettings.OFF)).contains("sleep"));
+        String onlySwitch = ConfigJson.text(WorldConfig.DEFAULT).replace("}", ",\"sleep\":true}");
+        assertEquals(SleepSettings.ON, ConfigJson.read(json(onlySwitch), WHERE).sleep());
+        String onlyTime = ConfigJson.text(WorldConfig.DEFAULT).replace("}", ",\"timeToSleep\":2.0,"
+                + "\"timeToSleepBits\":\"4000000000000000\"}");
+        assertEquals(new SleepSettings(false, SleepSettings.DEFAULT_LINEAR_TOLERANCE,
+                SleepSettings.DEFAULT_ANGULAR_TOLERANCE, 2.0), ConfigJson.read(json(onlyTime), WHERE).sleep());
+    }
+
+    @Test
+    void badSleepValuesNameTheFieldTheValueAndWhatWasExpected() {
+        Map<String, String> cases = Map.of(
+                "\"sleep\":\"yes\"", WHERE + ".sleep must be true or false but was \"yes\"",
+                "\"sleep\":1", WHERE + ".sleep must be true or false but was 1",
+                "\"sleepLinearToleranceBits\":\"bff0000000000000\"", WHERE
+                        + ": sleep linearTolerance must be >= 0 and finite but was -1.0",
+                "\"sleepAngularToleranceBits\":\"7ff8000000000000\"", WHERE
+                        + ": sleep angularTolerance must be >= 0 and finite but was NaN",
+                "\"timeToSleepBits\":\"0000000000000000\"", WHERE + ": sleep timeToSleep must be > 0 and finite but was 0.0");
+        for (Map.Entry<String, String> c : cases.entrySet()) {
+            String text = ConfigJson.text(WorldConfig.DEFAULT).replace("}", "," + c.getKey() + "}");
+            TraceFormatException e = assertThrows(TraceFormatException.class, () -> ConfigJson.read(json(text), WHERE),
+                    c.getKey());
+            assertEquals(c.getValue(), e.getMessage(), c.getKey());
+        }
+    }
+
+    @Test
+    void theKeyframeSchemaAllowsTheSleepFieldsAsOptional() {
+        JsonNode config = TraceJson.parse(TraceSchemas.bytes(TraceChannel.KEYFRAMES), "schema").path("$defs").path("config");
+        JsonNode properties = config.path("properties");
+        assertEquals("boolean", properties.path("sleep").path("type").asText());
+        for (String name : new String[] {"sleepLinearTolerance", "sleepAngularTolerance", "timeToSleep"}) {
+            assertTrue(properties.has(name) && properties.has(name + "Bits"), name);
+        }
+        assertFalse(config.path("required").toString().contains("leep"), "the sleep fields stay optional");
     }
 }
