@@ -4,6 +4,8 @@ package crappy.draw;
 final class Palette {
     static final int STATIC = 0xb0b0b0;
     static final int DYNAMIC = 0x40c0ff;
+    /** A dynamic body asleep ({@link crappy.dynamics.SleepSettings}): the dynamic blue, dimmed and greyed. */
+    static final int ASLEEP = 0x406c80;
     static final int KINEMATIC = 0xff60ff;
     static final int INTANGIBLE = 0x606060;
     static final int AABB = 0xffffff;

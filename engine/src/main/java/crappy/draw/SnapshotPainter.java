@@ -14,7 +14,8 @@ import crappy.world.WorldSnapshot;
 /**
  * Draws a {@link WorldSnapshot} through a {@link DebugDraw}: bodies in id order (shape, bounding
  * box, edge normals, velocity and orientation lines, polygon incircles, each layer only when shown),
- * then connectors hued by stretch. Reads only the immutable snapshot, so it may run on any thread
+ * then connectors hued by stretch. Shapes are coloured by body type; an asleep body is drawn dimmed,
+ * so which bodies the engine has stopped simulating shows at a glance. Reads only the immutable snapshot, so it may run on any thread
  * while the world keeps updating.
  */
 public final class SnapshotPainter {
@@ -112,6 +113,9 @@ public final class SnapshotPainter {
     private static int colour(BodySnapshot body) {
         if (body.intangible()) {
             return Palette.INTANGIBLE;
+        }
+        if (body.asleep()) {
+            return Palette.ASLEEP;
         }
         switch (body.type()) {
             case STATIC:

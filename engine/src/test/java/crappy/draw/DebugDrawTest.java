@@ -8,6 +8,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import crappy.dynamics.Body;
 import crappy.dynamics.BodyDef;
 import crappy.dynamics.ConnectorDef;
+import crappy.dynamics.SleepSettings;
 import crappy.geometry.Aabb;
 import crappy.geometry.CircleShape;
 import crappy.geometry.EdgeShape;
@@ -147,6 +148,52 @@ class DebugDrawTest {
         assertEquals(2, count(colours, Palette.VELOCITY), "moving bodies only");
         assertEquals(5, count(colours, Palette.ORIENTATION));
         assertEquals(1, count(colours, YELLOW));
+    }
+
+    /** Colours of the shapes drawn, one per body in id order. */
+    private static List<Integer> shapeColours(WorldSnapshot snapshot) {
+        List<Integer> colours = new ArrayList<>();
+        DebugDraw recorder = new DebugDraw() {
+            @Override
+            public ScreenTransform screenTransform() {
+                return VIEW;
+            }
+
+            @Override
+            public boolean shows(Layer layer) {
+                return layer == Layer.SHAPES;
+            }
+
+            @Override
+            public void drawLine(double x1, double y1, double x2, double y2, int rgb) {
+                colours.add(rgb);
+            }
+
+            @Override
+            public void drawCircle(double cx, double cy, double radius, int rgb) {
+                colours.add(rgb);
+            }
+
+            @Override
+            public void drawPolygon(double[] xs, double[] ys, int count, int rgb) {
+                colours.add(rgb);
+            }
+        };
+        SnapshotPainter.paint(snapshot, recorder);
+        return colours;
+    }
+
+    @Test
+    void anAsleepBodyIsDrawnDimmedAndAnAwakeOneAsUsual() {
+        World world = new World(WorldConfig.DEFAULT.withSleep(SleepSettings.ON));
+        world.addBody(BodyDef.staticBody(PolygonShape.box(5.0, 0.5)).withPosition(0.0, -0.5));
+        Body resting = world.addBody(BodyDef.dynamic(PolygonShape.box(0.5, 0.5)).withPosition(0.0, 0.5));
+        Body falling = world.addBody(BodyDef.dynamic(CircleShape.of(0.5)).withPosition(20.0, 1000.0));
+        for (int i = 0; i < 500 && !resting.isAsleep(); i++) {
+            world.update();
+        }
+        assertTrue(resting.isAsleep() && !falling.isAsleep(), "the resting box sleeps, the falling ball does not");
+        assertEquals(List.of(Palette.STATIC, Palette.ASLEEP, Palette.DYNAMIC), shapeColours(world.snapshot()));
     }
 
     private static long count(List<Integer> colours, int rgb) {
