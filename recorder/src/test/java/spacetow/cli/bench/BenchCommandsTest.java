@@ -38,6 +38,20 @@ class BenchCommandsTest {
         assertTrue(line.contains("hash=" + CAVE_FAST_HASH), "actual line: " + line);
     }
 
+    /**
+     * With {@code --sleep} the cave ends in the same state: the bouncing ship is never still for
+     * the 0.5 s it would need to fall asleep, and a body that never sleeps and ends moving (still
+     * time 0) hashes as without sleeping ({@link crappy.world.StateHash}).
+     */
+    @Test
+    void caveSceneWithSleepingEndsOnTheSameHashBecauseTheShipNeverRests() {
+        Run r = run("bench", "scene", "cave", "--sleep");
+        assertEquals(ExitCode.OK, r.code(), r.err());
+        String line = r.out().strip();
+        assertTrue(line.matches("scene=cave us_per_update=\\d+\\.\\d hash=[0-9a-f]{16} max_penetration=\\d+\\.\\d{6}"), line);
+        assertTrue(line.contains("hash=" + CAVE_FAST_HASH), "actual line: " + line);
+    }
+
     @Test
     void unknownSceneIsBadInputNamingTheChoices() {
         Run r = run("bench", "scene", "moon");
