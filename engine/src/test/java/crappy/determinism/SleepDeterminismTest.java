@@ -28,6 +28,8 @@ import org.junit.jupiter.api.Test;
  */
 class SleepDeterminismTest {
     private static final int UPDATES = 480;
+    /** The scene's hash after its last update; a change to sleeping's rules moves it, deliberately or not. */
+    private static final String PINNED = "737132e6fac1807a";
     private static final WorldConfig CONFIG = new WorldConfig(new Vec2(0.0, -10.0), 1.0 / 60.0, 1, 4, Integrator.RK4,
             new ContactSettings(8, 3, ImpulseTiming.THIS_ITERATION), SleepSettings.ON);
 
@@ -97,6 +99,14 @@ class SleepDeterminismTest {
         for (int u = 0; u < UPDATES; u++) {
             assertEquals(StateHash.hex(a[u]), StateHash.hex(b[u]), "update " + (u + 1));
         }
+    }
+
+    @Test
+    void pinnedFinalHash() {
+        long[] h = run(build(true), 0, UPDATES);
+        String actual = StateHash.hex(h[UPDATES - 1]);
+        System.out.println("sleep scene final hash " + actual);
+        assertEquals(PINNED, actual, "sleep scene hash changed; if the change is intended, pin " + actual);
     }
 
     @Test
