@@ -20,7 +20,8 @@ import org.junit.jupiter.params.provider.MethodSource;
 /**
  * The contact scene of {@link ContactHashRunner} gives the same hash at every update in this JVM
  * and in child JVMs run interpreter-only, C1-only and C2-only (and on every JDK listed in
- * {@code crappy.test.extraJavaHomes}), and its final hash is pinned.
+ * {@code crappy.test.extraJavaHomes}), and its final hash is pinned; so does the sleeping scene of
+ * {@link SleepHashRunner}.
  */
 class ContactDeterminismTest {
     private static final int UPDATES = 100;
@@ -55,12 +56,25 @@ class ContactDeterminismTest {
     @ParameterizedTest(name = "{1} on {0}")
     @MethodSource("jvms")
     void childJvmGivesTheSameHashes(String javaHome, String flag) throws Exception {
-        long[] h = ContactHashRunner.hashes(UPDATES);
+        assertChildAgrees(javaHome, flag, ContactHashRunner.hashes(UPDATES), ContactHashRunner.class.getName(),
+                Integer.toString(UPDATES));
+    }
+
+    /** The sleeping scene of {@link SleepHashRunner}: falling asleep, waking and restoring sleep state across JIT modes. */
+    @ParameterizedTest(name = "{1} on {0}")
+    @MethodSource("jvms")
+    void childJvmGivesTheSameHashesWithSleepers(String javaHome, String flag) throws Exception {
+        assertChildAgrees(javaHome, flag, SleepHashRunner.hashes(), SleepHashRunner.class.getName());
+    }
+
+    /** Runs {@code runner} in a child JVM and compares its "update hash" lines with {@code h}. */
+    private static void assertChildAgrees(String javaHome, String flag, long[] h, String... runner) throws Exception {
         Path out = Files.createTempFile("crappy-contact-hashes", ".txt");
         try {
-            ProcessBuilder pb = new ProcessBuilder(Path.of(javaHome, "bin", "java").toString(), flag, "-cp",
-                    System.getProperty("java.class.path"), ContactHashRunner.class.getName(),
-                    Integer.toString(UPDATES));
+            List<String> command = new ArrayList<>(List.of(Path.of(javaHome, "bin", "java").toString(), flag, "-cp",
+                    System.getProperty("java.class.path")));
+            command.addAll(List.of(runner));
+            ProcessBuilder pb = new ProcessBuilder(command);
             pb.redirectErrorStream(true);
             pb.redirectOutput(out.toFile());
             Process p = pb.start();
@@ -71,8 +85,8 @@ class ContactDeterminismTest {
             assertTrue(finished, "child JVM " + flag + " did not finish in 180 s");
             List<String> lines = Files.readAllLines(out, StandardCharsets.UTF_8);
             assertEquals(0, p.exitValue(), "child JVM " + flag + " failed: " + String.join("\n", lines));
-            assertEquals(UPDATES, lines.size(), "lines from the child JVM");
-            for (int i = 0; i < UPDATES; i++) {
+            assertEquals(h.length, lines.size(), "lines from the child JVM");
+            for (int i = 0; i < h.length; i++) {
                 assertEquals((i + 1) + " " + StateHash.hex(h[i]), lines.get(i),
                         "first divergence under " + flag + " on " + javaHome);
             }
