@@ -97,13 +97,13 @@ class BenchCommandsTest {
         assertEquals(ExitCode.OK, r.code(), r.err());
         List<String> csv = Files.readAllLines(out.resolve("results.csv"));
         assertEquals("scene,error_kind,integrator,iterations,substeps,velocity_passes,position_passes,timing,"
-                + "ns_per_sim_s,error,energy_drift,max_penetration,stable,frontier,note", csv.get(0));
+                + "sleep,ns_per_sim_s,error,energy_drift,max_penetration,stable,frontier,note", csv.get(0));
         // 9 reference scenes, each at the quick grid (3 integrators × 2 × 2), one same-iteration point per
-        // integrator (1 iteration, 1 sub-step, 8 velocity and 3 position passes), the 3 presets and the
-        // engine's built-in defaults; level 1 at all of them too
+        // integrator (1 iteration, 1 sub-step, 8 velocity and 3 position passes), the 3 presets, the
+        // engine's built-in defaults and the fast preset with sleeping on; level 1 at all of them too
         long scenes = csv.stream().skip(1).map(l -> l.substring(0, l.indexOf(','))).distinct().count();
         assertEquals(10, scenes);
-        assertEquals(1 + 10 * (3 * 2 * 2 + 3 + 3 + 1), csv.size());
+        assertEquals(1 + 10 * (3 * 2 * 2 + 3 + 3 + 1 + 1), csv.size());
         assertTrue(csv.stream().anyMatch(l -> l.endsWith(",true,true,")), "some stable frontier point");
         for (String integrator : List.of("sie", "heun", "rk4")) {
             String point = "stack,position_m," + integrator + ",1,1,8,3,this,";
@@ -115,7 +115,7 @@ class BenchCommandsTest {
         assertTrue(md.contains("## Pareto frontiers"));
         assertTrue(md.contains("rk4/1/1/8/3/this"), "same-iteration point named in the tables");
         List<String> stages = Files.readAllLines(out.resolve("stages.csv"));
-        assertEquals("level,integrator,iterations,substeps,velocity_passes,position_passes,timing,"
+        assertEquals("level,integrator,iterations,substeps,velocity_passes,position_passes,timing,sleep,"
                 + "skipped_ns_per_sim_s,full_ns_per_sim_s,saving,identical", stages.get(0));
         assertTrue(stages.get(1).startsWith("level1,sie,100,2,4,2,next,"), stages.get(1));
         for (String scene : List.of("free_fall", "pendulum", "stack", "level1")) {
