@@ -15,8 +15,8 @@ import crappy.world.WorldSnapshot;
  * Draws a {@link WorldSnapshot} through a {@link DebugDraw}: bodies in id order (shape, bounding
  * box, edge normals, velocity and orientation lines, polygon incircles, each layer only when shown),
  * then connectors hued by stretch. Shapes are coloured by body type; an asleep body is drawn dimmed,
- * so which bodies the engine has stopped simulating shows at a glance. Reads only the immutable snapshot, so it may run on any thread
- * while the world keeps updating.
+ * so which bodies the engine has stopped simulating shows at a glance. Reads only the immutable
+ * snapshot, so it may run on any thread while the world keeps updating.
  */
 public final class SnapshotPainter {
     /** World length of drawn edge normals, in metres. */
