@@ -46,13 +46,13 @@ final class LevelScenario implements Scenario {
     /** The level's own solver knobs (what the game plays at), contact settings included. */
     Setting ownSetting() {
         WorldConfig config = EngineDefs.worldConfig(level.scene().world());
-        return new Setting(config.integrator(), config.iterations(), config.substeps(), config.contacts());
+        return new Setting(config.integrator(), config.iterations(), config.substeps(), config.contacts(), config.sleep());
     }
 
-    /** The level with its world configured by {@code setting}; geometry, gravity and deltaT unchanged. */
+    /** The level with its world configured by {@code setting} (sleeping too); geometry, gravity and deltaT unchanged. */
     LevelDef at(Setting setting) {
         return level.withWorld(level.scene().world().withSolver(setting.integrator(), setting.iterations(),
-                setting.substeps()).withContacts(setting.contacts()));
+                setting.substeps()).withContacts(setting.contacts()).withSleep(setting.sleep()));
     }
 
     /** Plays the reference once (it is not timed) and keeps its ship and payload tracks. */

@@ -84,6 +84,14 @@ class SettingTest {
         assertEquals(TUNED, spacetow.level.EngineDefs.worldConfig(level.at(tuned).scene().world()).contacts());
     }
 
+    @Test
+    void aLevelTakesTheSettingsSleepingAndItsReferenceSleepsAsItDoes() throws IOException {
+        LevelScenario level = quickStudy().levels().get(0);
+        Setting sleeping = Setting.of(Preset.FAST).withSleep(SleepSettings.ON);
+        assertEquals(SleepSettings.ON, spacetow.level.EngineDefs.worldConfig(level.at(sleeping).scene().world()).sleep());
+        assertEquals(SleepSettings.OFF, level.ownSetting().sleep(), "levels ship with sleeping off");
+    }
+
     static AccuracyStudy quickStudy() {
         String root = System.getProperty("spacetow.repo.root");
         Path repo = root == null ? Path.of("..").toAbsolutePath().normalize() : Path.of(root);
