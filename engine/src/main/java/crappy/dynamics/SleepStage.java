@@ -1,6 +1,7 @@
 package crappy.dynamics;
 
 import java.util.Arrays;
+import java.util.List;
 
 /**
  * The end-of-update sleep stage ({@link SleepSettings}): advances every awake dynamic body's still
@@ -39,8 +40,9 @@ final class SleepStage {
         for (int k = 0; k < contactCount; k++) {
             join(contacts[k].a, contacts[k].b);
         }
-        for (Connector c : dynamics.connectors()) {
-            join(c.bodyA(), c.bodyB());
+        List<Connector> connectors = dynamics.connectors();
+        for (int k = 0, m = connectors.size(); k < m; k++) {
+            join(connectors.get(k).bodyA(), connectors.get(k).bodyB());
         }
         for (int i = 0; i < n; i++) {
             Body b = moving[i];

@@ -30,9 +30,10 @@ import spacetow.level.LevelDef;
  * ({@link LevelScenario}).
  *
  * <p>Cost is CPU time of the simulating thread (so other work on the machine inflates it less than
- * wall time would), per simulated second, the median of the timed runs after warm-up runs, all in
- * this JVM. Every run of a point is the same deterministic computation, so the error is that of the
- * first timed run.
+ * wall time would), per simulated second, all in this JVM: for a reference scene the median of
+ * {@link #TIMED_ROUNDS} rounds that each time every setting once, after an untimed round; for a
+ * level one run. Every run of a point is the same deterministic computation, so the error is that
+ * of any run.
  */
 public final class AccuracyStudy {
     static final int[] FULL_ITERATIONS = {1, 2, 5, 10, 25, 50, 100, 200};
@@ -51,6 +52,10 @@ public final class AccuracyStudy {
     static final int[] POSITION_PASSES = {2, 3, 6};
     /** Sub-steps of the RK4 one-iteration points at which the pass counts vary, under both timings. */
     static final int[] PASS_STUDY_SUBSTEPS = {1, 3, 4};
+    /** Timed rounds over a reference scene's settings in a full run (a quick run times one). */
+    static final int TIMED_ROUNDS = 5;
+    /** A timed sample of a reference scene repeats its run until it has taken this much CPU time (ns). */
+    static final double MIN_SAMPLE_NANOS = 2e6;
     /** Updates of each level's script in a quick run (full runs play whole scripts). */
     static final int QUICK_LEVEL_UPDATES = 300;
 
@@ -155,13 +160,8 @@ public final class AccuracyStudy {
         List<Setting> settings = settings();
         List<StudyPoint> points = new ArrayList<>();
         for (Scenario scene : scenes) {
-            boolean level = scene instanceof LevelScenario;
-            int warmups = level ? 0 : 1;
-            int timed = quick || level ? 1 : 5;
-            List<StudyPoint> ofScene = new ArrayList<>();
-            for (Setting setting : settings) {
-                ofScene.add(measure(scene, setting, warmups, timed));
-            }
+            List<StudyPoint> ofScene = scene instanceof LevelScenario ? measureOnce(scene, settings)
+                    : measureInRounds(scene, settings);
             points.addAll(markFrontier(ofScene));
             progress.printf(Locale.ROOT, "%-16s %d settings measured%n", scene.name(), ofScene.size());
             progress.flush();
@@ -173,20 +173,57 @@ public final class AccuracyStudy {
         return new Results(quick, points, stages);
     }
 
-    private StudyPoint measure(Scenario scene, Setting setting, int warmups, int timed) {
-        for (int i = 0; i < warmups; i++) {
-            runOnce(scene.start(setting));
-        }
-        double[] costs = new double[timed];
-        Outcome outcome = null;
-        for (int r = 0; r < timed; r++) {
-            Trial trial = scene.start(setting);
-            costs[r] = runOnce(trial);
-            if (r == 0) {
-                outcome = trial.outcome();
+    /**
+     * A reference scene at every setting, in rounds: one untimed round over all the settings, then
+     * {@link #TIMED_ROUNDS} timed rounds, each timing every setting once; a point's cost is the
+     * median of its rounds. Interleaving means a passing disturbance (the compiler recompiling after
+     * a new code path, other work on the machine) lands in one round of many points rather than in
+     * every run of one point, where the median could not remove it. Each timed sample repeats the
+     * run until it has taken {@link #MIN_SAMPLE_NANOS}, so the shortest runs are not timed alone.
+     */
+    private List<StudyPoint> measureInRounds(Scenario scene, List<Setting> settings) {
+        int rounds = quick ? 1 : TIMED_ROUNDS;
+        double minimum = quick ? 0.0 : MIN_SAMPLE_NANOS;
+        double[][] costs = new double[settings.size()][rounds];
+        Outcome[] outcomes = new Outcome[settings.size()];
+        for (int round = -1; round < rounds; round++) {
+            for (int i = 0; i < settings.size(); i++) {
+                Trial first = scene.start(settings.get(i));
+                double cost = sample(scene, settings.get(i), first, minimum);
+                if (round >= 0) {
+                    costs[i][round] = cost;
+                    outcomes[i] = first.outcome();
+                }
             }
         }
-        return new StudyPoint(scene.name(), scene.errorKind(), setting, median(costs), outcome, false);
+        List<StudyPoint> out = new ArrayList<>();
+        for (int i = 0; i < settings.size(); i++) {
+            out.add(new StudyPoint(scene.name(), scene.errorKind(), settings.get(i), median(costs[i]), outcomes[i], false));
+        }
+        return out;
+    }
+
+    /** Runs {@code first}, then fresh trials until {@code minimum} CPU ns are spent; returns ns per simulated second. */
+    private double sample(Scenario scene, Setting setting, Trial first, double minimum) {
+        double nanos = runOnce(first) * first.updates() * first.deltaT();
+        double simulated = first.updates() * first.deltaT();
+        while (nanos < minimum) {
+            Trial trial = scene.start(setting);
+            nanos += runOnce(trial) * trial.updates() * trial.deltaT();
+            simulated += trial.updates() * trial.deltaT();
+        }
+        return nanos / simulated;
+    }
+
+    /** A level at every setting, one timed run each without warm-up: a level's run is long. */
+    private List<StudyPoint> measureOnce(Scenario scene, List<Setting> settings) {
+        List<StudyPoint> out = new ArrayList<>();
+        for (Setting setting : settings) {
+            Trial trial = scene.start(setting);
+            double cost = runOnce(trial);
+            out.add(new StudyPoint(scene.name(), scene.errorKind(), setting, cost, trial.outcome(), false));
+        }
+        return out;
     }
 
     /** Runs a trial to its end; returns CPU ns per simulated second. */
