@@ -4,13 +4,12 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static spacetow.cli.CliRun.run;
 
 import crappy.dynamics.ContactSettings;
 import crappy.dynamics.ImpulseTiming;
 import crappy.world.Preset;
 import java.io.IOException;
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Map;
@@ -27,28 +26,18 @@ class ContactSettingsCommandsTest {
     @TempDir
     Path dir;
 
-    private record Run(int code, String out, String err) {
-    }
-
-    private static Run run(String... args) {
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        int code = Main.run(new PrintWriter(out, true), new PrintWriter(err, true), args);
-        return new Run(code, out.toString(), err.toString());
-    }
-
     private static String repo(String relative) {
         return Path.of(System.getProperty("spacetow.repo.root", "..")).resolve(relative).toString();
     }
 
     /** Level 1's crash script (the ship hits the cave wall, debris lands), keyframes every 100 updates. */
-    private Run recordLevel1(Path out, String... config) {
+    private CliRun recordLevel1(Path out, String... config) {
         String[] base = {"record", "--level", "1", "--input", repo("fixtures/inputs/level1-crash.txt"), "--out",
             out.toString(), "--keyframe-every", "100"};
         String[] args = new String[base.length + config.length];
         System.arraycopy(base, 0, args, 0, base.length);
         System.arraycopy(config, 0, args, base.length, config.length);
-        Run r = run(args);
+        CliRun r = run(args);
         assertEquals(ExitCode.OK, r.code(), r.err());
         return r;
     }
@@ -58,10 +47,10 @@ class ContactSettingsCommandsTest {
         Path custom = dir.resolve("custom.mcap");
         recordLevel1(custom, "--config", "impulseTiming=THIS_ITERATION", "--config", "velocityPasses=8",
                 "--config", "positionPasses=3");
-        Run verify = run("verify", custom.toString());
+        CliRun verify = run("verify", custom.toString());
         assertEquals(ExitCode.OK, verify.code(), verify.out() + verify.err());
         assertTrue(verify.out().contains("1 of 1 traces ok"), verify.out());
-        Run from = run("replay", custom.toString(), "--from", "250");
+        CliRun from = run("replay", custom.toString(), "--from", "250");
         assertEquals(ExitCode.OK, from.code(), from.out() + from.err());
         assertTrue(from.out().contains("resumed at keyframe 200"), from.out());
 
@@ -85,7 +74,7 @@ class ContactSettingsCommandsTest {
                 + CONTACT_FIELDS + "}"), trace.runMetadata().get("world_config"));
         assertTrue(trace.keyframes().firstEntry().getValue().path("world").path("config").toString()
                 .contains(CONTACT_FIELDS), "keyframes carry them too");
-        Run info = run("info", custom.toString());
+        CliRun info = run("info", custom.toString());
         assertEquals(ExitCode.OK, info.code(), info.err());
         assertTrue(info.out().contains(CONTACT_FIELDS), info.out());
     }
@@ -105,10 +94,10 @@ class ContactSettingsCommandsTest {
     @Test
     void aSceneTakesContactSettingsToo() {
         Path out = dir.resolve("p.mcap");
-        Run r = run("sim", repo("fixtures/scenes/pendulum.json"), "--updates", "30", "--out", out.toString(),
+        CliRun r = run("sim", repo("fixtures/scenes/pendulum.json"), "--updates", "30", "--out", out.toString(),
                 "--config", "positionPasses=0");
         assertEquals(ExitCode.OK, r.code(), r.err());
-        Run info = run("info", out.toString());
+        CliRun info = run("info", out.toString());
         assertTrue(info.out().contains("\"velocityPasses\":4,\"positionPasses\":0,\"impulseTiming\":\"NEXT_ITERATION\""),
                 info.out());
         assertEquals(ExitCode.OK, run("replay", out.toString()).code());
@@ -123,7 +112,7 @@ class ContactSettingsCommandsTest {
         Files.writeString(scene, pendulum.replace(world, "\"iterations\": 100, \"substeps\": 2,"
                 + " \"contacts\": { \"velocityPasses\": 8, \"positionPasses\": 3, \"impulseTiming\": \"thisIteration\" } }"));
         Path fromFile = dir.resolve("file.mcap");
-        Run r = run("sim", scene.toString(), "--updates", "150", "--out", fromFile.toString(), "--keyframe-every", "50");
+        CliRun r = run("sim", scene.toString(), "--updates", "150", "--out", fromFile.toString(), "--keyframe-every", "50");
         assertEquals(ExitCode.OK, r.code(), r.err());
         Trace trace = TraceReader.read(fromFile);
         assertTrue(trace.runMetadata().get("world_config").contains(CONTACT_FIELDS),
@@ -131,7 +120,7 @@ class ContactSettingsCommandsTest {
         assertEquals(ExitCode.OK, run("replay", fromFile.toString(), "--from", "120").code());
 
         Path overridden = dir.resolve("overridden.mcap");
-        Run o = run("sim", scene.toString(), "--updates", "150", "--out", overridden.toString(),
+        CliRun o = run("sim", scene.toString(), "--updates", "150", "--out", overridden.toString(),
                 "--config", "impulseTiming=NEXT_ITERATION");
         assertEquals(ExitCode.OK, o.code(), o.err());
         assertEquals(new ContactSettings(8, 3, ImpulseTiming.NEXT_ITERATION),
@@ -165,7 +154,7 @@ class ContactSettingsCommandsTest {
                     + " THIS_ITERATION but was 'SOON'"},
         };
         for (String[] c : cases) {
-            Run r = run("sim", repo("fixtures/scenes/pendulum.json"), "--updates", "5", "--out", out.toString(),
+            CliRun r = run("sim", repo("fixtures/scenes/pendulum.json"), "--updates", "5", "--out", out.toString(),
                     "--config", c[0]);
             assertEquals(ExitCode.BAD_INPUT, r.code(), c[0]);
             assertEquals(c[1], r.err().strip());

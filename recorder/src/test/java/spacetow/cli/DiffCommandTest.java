@@ -4,11 +4,10 @@ import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static spacetow.cli.CliRun.run;
 
 import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.IOException;
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Arrays;
@@ -31,16 +30,6 @@ class DiffCommandTest {
     static Path a2;
     static Path b;
 
-    private record Run(int code, String out, String err) {
-    }
-
-    private static Run run(String... args) {
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        int code = Main.run(new PrintWriter(out, true), new PrintWriter(err, true), args);
-        return new Run(code, out.toString(), err.toString());
-    }
-
     @BeforeAll
     static void record() throws IOException {
         String scene = Path.of(System.getProperty("spacetow.repo.root", "..")).resolve("fixtures/scenes/pendulum.json")
@@ -55,17 +44,17 @@ class DiffCommandTest {
 
     @Test
     void identicalTracesExitZero() {
-        Run r = run("diff", a.toString(), a2.toString());
+        CliRun r = run("diff", a.toString(), a2.toString());
         assertEquals(ExitCode.OK, r.code(), r.out() + r.err());
         assertTrue(r.out().startsWith("same (exact mode)"), r.out());
     }
 
     @Test
     void aPerturbationWithinTheToleranceIsTheSameOnlyInToleranceMode() {
-        Run tolerant = run("diff", a.toString(), b.toString(), "--tolerance", "1e-9");
+        CliRun tolerant = run("diff", a.toString(), b.toString(), "--tolerance", "1e-9");
         assertEquals(ExitCode.OK, tolerant.code(), tolerant.out() + tolerant.err());
         assertTrue(tolerant.out().startsWith("same (tolerance mode)"), tolerant.out());
-        Run exact = run("diff", a.toString(), b.toString());
+        CliRun exact = run("diff", a.toString(), b.toString());
         assertEquals(ExitCode.DIVERGED, exact.code(), exact.out() + exact.err());
         assertTrue(exact.out().contains("first divergence: update 1 (t = 0.020 s), body "), exact.out());
         assertTrue(exact.out().contains("field y"), exact.out());
@@ -73,14 +62,14 @@ class DiffCommandTest {
 
     @Test
     void aPerturbationBeyondTheToleranceDiffers() {
-        Run r = run("diff", a.toString(), b.toString(), "--tolerance", "position=1e-300", "--tolerance", "velocity=1e-9");
+        CliRun r = run("diff", a.toString(), b.toString(), "--tolerance", "position=1e-300", "--tolerance", "velocity=1e-9");
         assertEquals(ExitCode.DIVERGED, r.code(), r.out() + r.err());
         assertTrue(r.out().startsWith("traces differ (tolerance mode)"), r.out());
     }
 
     @Test
     void jsonIsValidAndNamesTheFirstDivergence() throws IOException {
-        Run r = run("diff", a.toString(), b.toString(), "--json");
+        CliRun r = run("diff", a.toString(), b.toString(), "--json");
         assertEquals(ExitCode.DIVERGED, r.code());
         var json = new ObjectMapper().readTree(r.out());
         assertEquals("spacetow.diff/1", json.get("schema").asText());
@@ -91,7 +80,7 @@ class DiffCommandTest {
     @Test
     void plotIsAPng() throws IOException {
         Path png = dir.resolve("error.png");
-        Run r = run("diff", a.toString(), b.toString(), "--plot", png.toString());
+        CliRun r = run("diff", a.toString(), b.toString(), "--plot", png.toString());
         assertEquals(ExitCode.DIVERGED, r.code(), r.err());
         byte[] head = Arrays.copyOf(Files.readAllBytes(png), 8);
         assertArrayEquals(new byte[] {(byte) 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'}, head);
@@ -100,15 +89,15 @@ class DiffCommandTest {
 
     @Test
     void badInputExitsTwoWithOneLine() {
-        Run missing = run("diff", a.toString(), dir.resolve("nope.mcap").toString());
+        CliRun missing = run("diff", a.toString(), dir.resolve("nope.mcap").toString());
         assertEquals(ExitCode.BAD_INPUT, missing.code());
         assertEquals(1, missing.err().lines().count(), missing.err());
         assertTrue(missing.err().contains("nope.mcap: no such file"), missing.err());
-        Run spec = run("diff", a.toString(), b.toString(), "--tolerance", "speed=1");
+        CliRun spec = run("diff", a.toString(), b.toString(), "--tolerance", "speed=1");
         assertEquals(ExitCode.BAD_INPUT, spec.code());
         assertTrue(spec.err().contains("field group must be one of position, angle, velocity, angularVelocity (or all)"
                 + " but was 'speed'"), spec.err());
-        Run negative = run("diff", a.toString(), b.toString(), "--tolerance", "-1");
+        CliRun negative = run("diff", a.toString(), b.toString(), "--tolerance", "-1");
         assertEquals(ExitCode.BAD_INPUT, negative.code());
         assertTrue(negative.err().contains("must be a finite number >= 0 but was -1.0"), negative.err());
     }

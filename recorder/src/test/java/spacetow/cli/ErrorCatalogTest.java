@@ -2,12 +2,11 @@ package spacetow.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static spacetow.cli.CliRun.run;
 
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.OutputStream;
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -73,7 +72,7 @@ class ErrorCatalogTest {
         Files.writeString(dir.resolve("not-mcap.mcap"), "hello, not an MCAP file\n");
         Path good = dir.resolve("good.mcap");
         assertEquals(ExitCode.OK, run("sim", repo("fixtures/scenes/pendulum.json").toString(), "--updates", "60",
-                "--out", good.toString()).code);
+                "--out", good.toString()).code());
         plainMcap(dir.resolve("plain.mcap"));
         // Cut from the plain file, whose bytes do not depend on the JDK (a trace's environment record does).
         byte[] bytes = Files.readAllBytes(dir.resolve("plain.mcap"));
@@ -83,16 +82,6 @@ class ErrorCatalogTest {
 
     private static Path repo(String relative) {
         return Path.of(System.getProperty("spacetow.repo.root", "..")).resolve(relative).toAbsolutePath().normalize();
-    }
-
-    private record Run(int code, String out, String err) {
-    }
-
-    private static Run run(String... args) {
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        int code = Main.run(new PrintWriter(out, true), new PrintWriter(err, true), args);
-        return new Run(code, out.toString(), err.toString());
     }
 
     /** A valid MCAP file that is not a trace: no run metadata. */
@@ -160,7 +149,7 @@ class ErrorCatalogTest {
         String[] args = c.command().replace("DIR", base).replace("REPO", repo("").toString()).split(" +");
         assertEquals("spacetow", args[0]);
         List<String> before = listing();
-        Run r = run(java.util.Arrays.copyOfRange(args, 1, args.length));
+        CliRun r = run(java.util.Arrays.copyOfRange(args, 1, args.length));
         String expected = c.message().replace("DIR", base).replace("REPO", repo("").toString());
         assertEquals(c.exit(), r.code(), r.err());
         assertEquals(expected + System.lineSeparator(), r.err(), "the one line on standard error");

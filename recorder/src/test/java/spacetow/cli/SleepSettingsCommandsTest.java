@@ -4,12 +4,11 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static spacetow.cli.CliRun.run;
 
 import crappy.dynamics.SleepSettings;
 import crappy.world.Preset;
 import java.io.IOException;
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Map;
@@ -25,16 +24,6 @@ class SleepSettingsCommandsTest {
     @TempDir
     Path dir;
 
-    private record Run(int code, String out, String err) {
-    }
-
-    private static Run run(String... args) {
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        int code = Main.run(new PrintWriter(out, true), new PrintWriter(err, true), args);
-        return new Run(code, out.toString(), err.toString());
-    }
-
     private static String repo(String relative) {
         return Path.of(System.getProperty("spacetow.repo.root", "..")).resolve(relative).toString();
     }
@@ -46,7 +35,7 @@ class SleepSettingsCommandsTest {
         String[] args = new String[base.length + extra.length];
         System.arraycopy(base, 0, args, 0, base.length);
         System.arraycopy(extra, 0, args, base.length, extra.length);
-        Run r = run(args);
+        CliRun r = run(args);
         assertEquals(ExitCode.OK, r.code(), r.err());
         return out;
     }
@@ -55,13 +44,13 @@ class SleepSettingsCommandsTest {
     void aSceneWithSleepingOnVerifiesAndResumesFromAKeyframeWithBodiesAsleep() throws IOException {
         Path trace = sim("sleeping-stack.json", "stack.mcap");
         assertEquals(STACK_SLEEP, TraceReader.read(trace).run().config().sleep());
-        Run verify = run("verify", trace.toString());
+        CliRun verify = run("verify", trace.toString());
         assertEquals(ExitCode.OK, verify.code(), verify.out() + verify.err());
         assertTrue(verify.out().contains("1 of 1 traces ok"), verify.out());
-        Run from = run("replay", trace.toString(), "--from", "90");
+        CliRun from = run("replay", trace.toString(), "--from", "90");
         assertEquals(ExitCode.OK, from.code(), from.out() + from.err());
         assertTrue(from.out().contains("resumed at keyframe 80"), from.out());
-        Run info = run("info", trace.toString());
+        CliRun info = run("info", trace.toString());
         assertTrue(info.out().contains("\"sleep\":true,\"sleepLinearTolerance\":0.01,"), info.out());
     }
 
@@ -76,7 +65,7 @@ class SleepSettingsCommandsTest {
         assertNotEquals(on.states().lastEntry().getValue().hash(),
                 TraceReader.read(off).states().lastEntry().getValue().hash(), "sleeping changes the run");
         for (Path p : new Path[] {off, tuned}) {
-            Run verify = run("verify", p.toString());
+            CliRun verify = run("verify", p.toString());
             assertEquals(ExitCode.OK, verify.code(), p + ": " + verify.out() + verify.err());
         }
     }
@@ -91,7 +80,7 @@ class SleepSettingsCommandsTest {
     @Test
     void aLevelRecordedWithSleepingOnVerifies() throws IOException {
         Path out = dir.resolve("level1.mcap");
-        Run r = run("record", "--level", "1", "--input", repo("fixtures/inputs/level1-crash.txt"), "--out",
+        CliRun r = run("record", "--level", "1", "--input", repo("fixtures/inputs/level1-crash.txt"), "--out",
                 out.toString(), "--keyframe-every", "100", "--preset", "fast", "--config", "sleep=true");
         assertEquals(ExitCode.OK, r.code(), r.err());
         Trace trace = TraceReader.read(out);
@@ -99,9 +88,9 @@ class SleepSettingsCommandsTest {
         assertEquals(Preset.FAST.iterations(), trace.run().config().iterations());
         assertTrue(trace.keyframes().values().stream().anyMatch(k -> k.toString().contains("\"asleep\":true")),
                 "the crash debris comes to rest and sleeps");
-        Run verify = run("verify", out.toString());
+        CliRun verify = run("verify", out.toString());
         assertEquals(ExitCode.OK, verify.code(), verify.out() + verify.err());
-        Run from = run("replay", out.toString(), "--from", "250");
+        CliRun from = run("replay", out.toString(), "--from", "250");
         assertEquals(ExitCode.OK, from.code(), from.out() + from.err());
     }
 
@@ -131,7 +120,7 @@ class SleepSettingsCommandsTest {
                     + " but was Infinity"},
         };
         for (String[] c : cases) {
-            Run r = run("sim", repo("fixtures/scenes/pendulum.json"), "--updates", "5", "--out", out.toString(),
+            CliRun r = run("sim", repo("fixtures/scenes/pendulum.json"), "--updates", "5", "--out", out.toString(),
                     "--config", c[0]);
             assertEquals(ExitCode.BAD_INPUT, r.code(), c[0]);
             assertEquals(c[1], r.err().strip());

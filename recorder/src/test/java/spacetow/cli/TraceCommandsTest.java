@@ -3,10 +3,9 @@ package spacetow.cli;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static spacetow.cli.CliRun.run;
 
 import java.io.IOException;
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
@@ -17,16 +16,6 @@ class TraceCommandsTest {
     @TempDir
     Path dir;
 
-    private record Run(int code, String out, String err) {
-    }
-
-    private static Run run(String... args) {
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        int code = Main.run(new PrintWriter(out, true), new PrintWriter(err, true), args);
-        return new Run(code, out.toString(), err.toString());
-    }
-
     private static Path repo(String relative) {
         String root = System.getProperty("spacetow.repo.root", "..");
         return Path.of(root).resolve(relative);
@@ -34,7 +23,7 @@ class TraceCommandsTest {
 
     private Path sim(String name, int updates) {
         Path out = dir.resolve(name);
-        Run r = run("sim", repo("fixtures/scenes/pendulum.json").toString(), "--updates", "" + updates, "--out",
+        CliRun r = run("sim", repo("fixtures/scenes/pendulum.json").toString(), "--updates", "" + updates, "--out",
                 out.toString(), "--keyframe-every", "40");
         assertEquals(ExitCode.OK, r.code(), r.err());
         return out;
@@ -44,10 +33,10 @@ class TraceCommandsTest {
     void simRecordsAndReplayMatches() {
         Path trace = sim("p.mcap", 120);
         assertTrue(Files.isRegularFile(trace));
-        Run replay = run("replay", trace.toString());
+        CliRun replay = run("replay", trace.toString());
         assertEquals(ExitCode.OK, replay.code(), replay.err());
         assertTrue(replay.out().contains(": OK (pendulum, updates 1..120, 120 states compared"), replay.out());
-        Run from = run("replay", trace.toString(), "--from", "95");
+        CliRun from = run("replay", trace.toString(), "--from", "95");
         assertEquals(ExitCode.OK, from.code(), from.err());
         assertTrue(from.out().contains("updates 95..120, resumed at keyframe 80"), from.out());
     }
@@ -55,11 +44,11 @@ class TraceCommandsTest {
     @Test
     void recordPlaysALevelScriptAndInfoDescribesIt() {
         Path out = dir.resolve("l1.mcap");
-        Run r = run("record", "--level", "1", "--input", repo("fixtures/inputs/level1-crash.txt").toString(), "--out",
+        CliRun r = run("record", "--level", "1", "--input", repo("fixtures/inputs/level1-crash.txt").toString(), "--out",
                 out.toString(), "--foxglove");
         assertEquals(ExitCode.OK, r.code(), r.err());
         assertTrue(r.out().startsWith("recorded level1: "), r.out());
-        Run info = run("info", out.toString());
+        CliRun info = run("info", out.toString());
         assertEquals(ExitCode.OK, info.code(), info.err());
         assertTrue(info.out().contains("level:       level1 (level1.json, sha256 "), info.out());
         assertTrue(info.out().contains("crash 1"), info.out());
@@ -70,26 +59,26 @@ class TraceCommandsTest {
     @Test
     void presetSetsTheSolverKnobsTheTraceKeepsAndConfigEntriesWin() {
         Path fast = dir.resolve("fast.mcap");
-        Run r = run("record", "--level", "1", "--input", repo("fixtures/inputs/level1-crash.txt").toString(), "--out",
+        CliRun r = run("record", "--level", "1", "--input", repo("fixtures/inputs/level1-crash.txt").toString(), "--out",
                 fast.toString(), "--preset", "fast");
         assertEquals(ExitCode.OK, r.code(), r.err());
-        Run info = run("info", fast.toString());
+        CliRun info = run("info", fast.toString());
         assertTrue(info.out().contains("\"iterations\":1,\"substeps\":4,\"integrator\":\"RK4\",\"velocityPasses\":8,"
                 + "\"positionPasses\":3,\"impulseTiming\":\"THIS_ITERATION\""), info.out());
         assertEquals(ExitCode.OK, run("replay", fast.toString()).code(), "a preset trace replays from its own config");
 
         Path scene = dir.resolve("accurate.mcap");
-        Run s = run("sim", repo("fixtures/scenes/pendulum.json").toString(), "--updates", "20", "--out", scene.toString(),
+        CliRun s = run("sim", repo("fixtures/scenes/pendulum.json").toString(), "--updates", "20", "--out", scene.toString(),
                 "--preset", "accurate", "--config", "iterations=150");
         assertEquals(ExitCode.OK, s.code(), s.err());
-        Run sceneInfo = run("info", scene.toString());
+        CliRun sceneInfo = run("info", scene.toString());
         assertTrue(sceneInfo.out().contains("\"iterations\":150,\"substeps\":2,\"integrator\":\"RK4\""), sceneInfo.out());
     }
 
     @Test
     void unknownPresetIsBadInputNamingTheChoices() {
         Path out = dir.resolve("x.mcap");
-        Run r = run("record", "--level", "1", "--input", repo("fixtures/inputs/level1-crash.txt").toString(), "--out",
+        CliRun r = run("record", "--level", "1", "--input", repo("fixtures/inputs/level1-crash.txt").toString(), "--out",
                 out.toString(), "--preset", "turbo");
         assertEquals(ExitCode.BAD_INPUT, r.code());
         assertEquals("spacetow: --preset: preset must be one of fast, default, accurate but was turbo", r.err().strip());
@@ -99,10 +88,10 @@ class TraceCommandsTest {
     @Test
     void replayFromResumesAGameTraceAtTheNearestKeyframe() {
         Path out = dir.resolve("crash.mcap");
-        Run r = run("record", "--level", "1", "--input", repo("fixtures/inputs/level1-crash.txt").toString(), "--out",
+        CliRun r = run("record", "--level", "1", "--input", repo("fixtures/inputs/level1-crash.txt").toString(), "--out",
                 out.toString(), "--keyframe-every", "100");
         assertEquals(ExitCode.OK, r.code(), r.err());
-        Run from = run("replay", out.toString(), "--from", "250");
+        CliRun from = run("replay", out.toString(), "--from", "250");
         assertEquals(ExitCode.OK, from.code(), from.err());
         assertTrue(from.out().contains(": OK (level1, updates 250..452, resumed at keyframe 200 (252 updates simulated), "
                 + "203 states compared, no divergence)"), from.out());
@@ -112,7 +101,7 @@ class TraceCommandsTest {
     void divergenceExitsThreeNamingUpdateBodyFieldAndBits() throws IOException {
         Path bad = dir.resolve("bad.mcap");
         DivergentTraces.pendulum(bad, 30);
-        Run r = run("replay", bad.toString());
+        CliRun r = run("replay", bad.toString());
         assertEquals(ExitCode.DIVERGED, r.code(), r.out() + r.err());
         assertTrue(r.out().matches("(?s).*first divergence at update 1, body 1 \\(bob\\), field y: expected 0x[0-9a-f]{16} \\(.*\\), got 0x[0-9a-f]{16} \\(.*\\)\\R"),
                 r.out());
@@ -123,7 +112,7 @@ class TraceCommandsTest {
         Path good = sim("good.mcap", 20);
         Path bad = dir.resolve("bad.mcap");
         DivergentTraces.pendulum(bad, 20);
-        Run r = run("verify", good.toString(), bad.toString());
+        CliRun r = run("verify", good.toString(), bad.toString());
         assertEquals(ExitCode.DIVERGED, r.code(), r.err());
         String[] lines = r.out().split("\\R");
         assertTrue(lines[0].matches("FILE +LEVEL +UPDATES +RESULT"), lines[0]);
@@ -132,7 +121,7 @@ class TraceCommandsTest {
         assertEquals("1 of 2 traces ok", lines[3]);
         assertEquals("", r.err(), "no progress when not on a terminal");
         assertEquals(ExitCode.OK, run("verify", good.toString()).code());
-        Run missing = run("verify", good.toString(), dir.resolve("missing.mcap").toString());
+        CliRun missing = run("verify", good.toString(), dir.resolve("missing.mcap").toString());
         assertEquals(ExitCode.BAD_INPUT, missing.code(), missing.out());
         assertTrue(missing.out().contains("UNREADABLE: " + dir.resolve("missing.mcap") + ": no such file"), missing.out());
     }
@@ -163,7 +152,7 @@ class TraceCommandsTest {
                 "--config", "iterations=1", "--config", "substeps=1", "--config", "deltaT=1"},
         };
         for (String[] args : cases) {
-            Run r = run(args);
+            CliRun r = run(args);
             String what = String.join(" ", args) + " -> " + r.err();
             assertEquals(ExitCode.BAD_INPUT, r.code(), what);
             assertTrue(r.err().startsWith("spacetow: "), what);
@@ -176,15 +165,15 @@ class TraceCommandsTest {
     @Test
     void configOverridesAreRecordedAndReplayed() {
         Path out = dir.resolve("c.mcap");
-        Run r = run("sim", repo("fixtures/scenes/pendulum.json").toString(), "--updates", "50", "--out", out.toString(),
+        CliRun r = run("sim", repo("fixtures/scenes/pendulum.json").toString(), "--updates", "50", "--out", out.toString(),
                 "--config", "iterations=20", "--config", "integrator=rk4", "--config", "gravityY=-1.5",
                 "--state-every", "10", "--compression", "lz4");
         assertEquals(ExitCode.OK, r.code(), r.err());
-        Run info = run("info", out.toString());
+        CliRun info = run("info", out.toString());
         assertTrue(info.out().contains("\"gravityY\":-1.5"), info.out());
         assertTrue(info.out().contains("\"iterations\":20,\"substeps\":2,\"integrator\":\"RK4\""), info.out());
         assertTrue(info.out().contains("states:      5 (every 10 updates)"), info.out());
-        Run replay = run("replay", out.toString());
+        CliRun replay = run("replay", out.toString());
         assertEquals(ExitCode.OK, replay.code(), replay.out() + replay.err());
         assertTrue(replay.out().contains("5 states compared"), replay.out());
     }
@@ -192,7 +181,7 @@ class TraceCommandsTest {
     @Test
     void everyCommandHasHelp() {
         for (String command : new String[] {"record", "replay", "verify", "info", "sim"}) {
-            Run r = run(command, "--help");
+            CliRun r = run(command, "--help");
             assertEquals(ExitCode.OK, r.code(), command);
             assertTrue(r.out().startsWith("Usage: spacetow " + command), r.out());
         }

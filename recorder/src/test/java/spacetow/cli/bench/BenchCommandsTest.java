@@ -2,36 +2,25 @@ package spacetow.cli.bench;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
+import static spacetow.cli.CliRun.run;
 
 import java.io.IOException;
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import spacetow.cli.CliRun;
 import spacetow.cli.ExitCode;
-import spacetow.cli.Main;
 
 /** {@code spacetow bench scene} and {@code spacetow bench accuracy --quick}: exit codes, output, files. */
 class BenchCommandsTest {
     /** What `bench scene cave` (fast preset) ends on; the scene is deterministic, so this is exact. */
     static final String CAVE_FAST_HASH = "e9851274005d2e4d";
 
-    private record Run(int code, String out, String err) {
-    }
-
-    private static Run run(String... args) {
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        int code = Main.run(new PrintWriter(out, true), new PrintWriter(err, true), args);
-        return new Run(code, out.toString(), err.toString());
-    }
-
     @Test
     void caveScenePrintsTheDocumentedLineWithItsPinnedHash() {
-        Run r = run("bench", "scene", "cave");
+        CliRun r = run("bench", "scene", "cave");
         assertEquals(ExitCode.OK, r.code(), r.err());
         String line = r.out().strip();
         assertTrue(line.matches("scene=cave us_per_update=\\d+\\.\\d hash=[0-9a-f]{16} max_penetration=\\d+\\.\\d{6}"), line);
@@ -45,7 +34,7 @@ class BenchCommandsTest {
      */
     @Test
     void caveSceneWithSleepingEndsOnTheSameHashBecauseTheShipNeverRests() {
-        Run r = run("bench", "scene", "cave", "--sleep");
+        CliRun r = run("bench", "scene", "cave", "--sleep");
         assertEquals(ExitCode.OK, r.code(), r.err());
         String line = r.out().strip();
         assertTrue(line.matches("scene=cave us_per_update=\\d+\\.\\d hash=[0-9a-f]{16} max_penetration=\\d+\\.\\d{6}"), line);
@@ -54,21 +43,21 @@ class BenchCommandsTest {
 
     @Test
     void unknownSceneIsBadInputNamingTheChoices() {
-        Run r = run("bench", "scene", "moon");
+        CliRun r = run("bench", "scene", "moon");
         assertEquals(ExitCode.BAD_INPUT, r.code());
         assertEquals("spacetow: scene must be one of rain, pyramid, cave but was moon", r.err().strip());
     }
 
     @Test
     void unknownPresetIsBadInputNamingTheChoices() {
-        Run r = run("bench", "scene", "cave", "--preset", "turbo");
+        CliRun r = run("bench", "scene", "cave", "--preset", "turbo");
         assertEquals(ExitCode.BAD_INPUT, r.code());
         assertEquals("spacetow: --preset preset must be one of fast, default, accurate but was turbo", r.err().strip());
     }
 
     @Test
     void updateBenchmarkPrintsARowPerIntegratorWithCollisionsOffAndOn() {
-        Run r = run("bench", "update", "--warmup", "3", "--measured", "2");
+        CliRun r = run("bench", "update", "--warmup", "3", "--measured", "2");
         assertEquals(ExitCode.OK, r.code(), r.err());
         List<String> lines = r.out().strip().lines().toList();
         assertTrue(lines.get(0).startsWith("integrator") && lines.get(0).contains("bytes/update"), r.out());
@@ -78,14 +67,14 @@ class BenchCommandsTest {
 
     @Test
     void updateBenchmarkRejectsANonPositiveMeasuredCount() {
-        Run r = run("bench", "update", "--measured", "0");
+        CliRun r = run("bench", "update", "--measured", "0");
         assertEquals(ExitCode.BAD_INPUT, r.code());
         assertEquals("spacetow: --measured must be >= 1 update but was 0", r.err().strip());
     }
 
     @Test
     void benchWithoutSubcommandListsThem() {
-        Run r = run("bench");
+        CliRun r = run("bench");
         assertEquals(ExitCode.OK, r.code());
         assertTrue(r.out().contains("accuracy") && r.out().contains("scene"), r.out());
     }
@@ -93,7 +82,7 @@ class BenchCommandsTest {
     @Test
     void quickStudyWritesCsvTablesAndPlots(@TempDir Path dir) throws IOException {
         Path out = dir.resolve("accuracy");
-        Run r = run("bench", "accuracy", "--quick", "--out", out.toString());
+        CliRun r = run("bench", "accuracy", "--quick", "--out", out.toString());
         assertEquals(ExitCode.OK, r.code(), r.err());
         List<String> csv = Files.readAllLines(out.resolve("results.csv"));
         assertEquals("scene,error_kind,integrator,iterations,substeps,velocity_passes,position_passes,timing,"
@@ -130,7 +119,7 @@ class BenchCommandsTest {
     @Test
     void outputPathThatIsAFileIsBadInput(@TempDir Path dir) throws IOException {
         Path file = Files.writeString(dir.resolve("taken"), "x");
-        Run r = run("bench", "accuracy", "--quick", "--out", file.toString());
+        CliRun r = run("bench", "accuracy", "--quick", "--out", file.toString());
         assertEquals(ExitCode.BAD_INPUT, r.code());
         assertTrue(r.err().strip().endsWith("exists and is not a directory"), r.err());
     }
