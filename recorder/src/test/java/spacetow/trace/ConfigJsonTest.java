@@ -78,12 +78,7 @@ class ConfigJsonTest {
                 "\"impulseTiming\":\"thisIteration\"", WHERE + ".impulseTiming must be one of NEXT_ITERATION,"
                         + " THIS_ITERATION but was 'thisIteration'",
                 "\"impulseTiming\":3", WHERE + ".impulseTiming must be a string but was 3");
-        for (Map.Entry<String, String> c : cases.entrySet()) {
-            String text = ConfigJson.text(WorldConfig.DEFAULT).replace("}", "," + c.getKey() + "}");
-            TraceFormatException e = assertThrows(TraceFormatException.class, () -> ConfigJson.read(json(text), WHERE),
-                    c.getKey());
-            assertEquals(c.getValue(), e.getMessage(), c.getKey());
-        }
+        assertRejected(cases);
     }
 
     @Test
@@ -145,12 +140,7 @@ class ConfigJsonTest {
                 "\"sleepAngularToleranceBits\":\"7ff8000000000000\"", WHERE
                         + ": sleep angularTolerance must be >= 0 and finite but was NaN",
                 "\"timeToSleepBits\":\"0000000000000000\"", WHERE + ": sleep timeToSleep must be > 0 and finite but was 0.0");
-        for (Map.Entry<String, String> c : cases.entrySet()) {
-            String text = ConfigJson.text(WorldConfig.DEFAULT).replace("}", "," + c.getKey() + "}");
-            TraceFormatException e = assertThrows(TraceFormatException.class, () -> ConfigJson.read(json(text), WHERE),
-                    c.getKey());
-            assertEquals(c.getValue(), e.getMessage(), c.getKey());
-        }
+        assertRejected(cases);
     }
 
     @Test
@@ -162,5 +152,15 @@ class ConfigJsonTest {
             assertTrue(properties.has(name) && properties.has(name + "Bits"), name);
         }
         assertFalse(config.path("required").toString().contains("leep"), "the sleep fields stay optional");
+    }
+
+    /** Each key: a field appended to the default configuration's JSON; each value: the exact message reading it gives. */
+    private static void assertRejected(Map<String, String> cases) {
+        for (Map.Entry<String, String> c : cases.entrySet()) {
+            String text = ConfigJson.text(WorldConfig.DEFAULT).replace("}", "," + c.getKey() + "}");
+            TraceFormatException e = assertThrows(TraceFormatException.class, () -> ConfigJson.read(json(text), WHERE),
+                    c.getKey());
+            assertEquals(c.getValue(), e.getMessage(), c.getKey());
+        }
     }
 }
