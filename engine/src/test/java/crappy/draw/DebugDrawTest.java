@@ -24,6 +24,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.EnumSet;
 import java.util.List;
+import java.util.Set;
 import java.util.stream.Stream;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
@@ -119,29 +120,7 @@ class DebugDrawTest {
 
     @Test
     void everyLayerReachesTheDrawingPrimitives() {
-        List<Integer> colours = new ArrayList<>();
-        DebugDraw recorder = new DebugDraw() {
-            @Override
-            public ScreenTransform screenTransform() {
-                return VIEW;
-            }
-
-            @Override
-            public void drawLine(double x1, double y1, double x2, double y2, int rgb) {
-                colours.add(rgb);
-            }
-
-            @Override
-            public void drawCircle(double cx, double cy, double radius, int rgb) {
-                colours.add(rgb);
-            }
-
-            @Override
-            public void drawPolygon(double[] xs, double[] ys, int count, int rgb) {
-                colours.add(rgb);
-            }
-        };
-        SnapshotPainter.paint(scene(), recorder);
+        List<Integer> colours = coloursDrawn(scene(), EnumSet.allOf(Layer.class));
         assertEquals(5, count(colours, Palette.AABB), "one box per body");
         assertEquals(1, count(colours, Palette.EDGE_NORMAL), "one edge");
         assertEquals(1, count(colours, Palette.INCIRCLE), "one polygon");
@@ -152,6 +131,11 @@ class DebugDrawTest {
 
     /** Colours of the shapes drawn, one per body in id order. */
     private static List<Integer> shapeColours(WorldSnapshot snapshot) {
+        return coloursDrawn(snapshot, EnumSet.of(Layer.SHAPES));
+    }
+
+    /** The colour of every primitive drawn for {@code snapshot} with {@code layers} shown, in drawing order. */
+    private static List<Integer> coloursDrawn(WorldSnapshot snapshot, Set<Layer> layers) {
         List<Integer> colours = new ArrayList<>();
         DebugDraw recorder = new DebugDraw() {
             @Override
@@ -161,7 +145,7 @@ class DebugDrawTest {
 
             @Override
             public boolean shows(Layer layer) {
-                return layer == Layer.SHAPES;
+                return layers.contains(layer);
             }
 
             @Override
