@@ -1,6 +1,7 @@
 package crappy.dynamics;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.Collections;
 import java.util.List;
 
@@ -225,8 +226,8 @@ public final class Dynamics {
                 asleep++;
             }
         }
-        if (sleepers.length < asleep || asleep == 0) {
-            sleepers = new Body[asleep];
+        if (sleepers.length < asleep) {
+            sleepers = new Body[Math.max(asleep, 2 * sleepers.length)];
         }
         int k = 0;
         for (Body b : bodies) {
@@ -234,6 +235,8 @@ public final class Dynamics {
                 sleepers[k++] = b;
             }
         }
+        // drop references to bodies no longer asleep (or no longer in the world)
+        Arrays.fill(sleepers, asleep, Math.max(asleep, sleeperCount), null);
         sleeperCount = asleep;
         if (moving.length < n) {
             moving = new Body[Math.max(n, 2 * moving.length)];
