@@ -1,5 +1,7 @@
 package spacetow.cli;
 
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
 import java.io.PrintWriter;
 import java.io.StringWriter;
 
@@ -11,5 +13,15 @@ public record CliRun(int code, String out, String err) {
         StringWriter err = new StringWriter();
         int code = Main.run(new PrintWriter(out, true), new PrintWriter(err, true), args);
         return new CliRun(code, out.toString(), err.toString());
+    }
+
+    /** Runs {@code base} followed by {@code extra} and asserts it exits 0 (failing with its stderr). */
+    public static CliRun runOk(String[] base, String... extra) {
+        String[] args = new String[base.length + extra.length];
+        System.arraycopy(base, 0, args, 0, base.length);
+        System.arraycopy(extra, 0, args, base.length, extra.length);
+        CliRun r = run(args);
+        assertEquals(ExitCode.OK, r.code(), r.err());
+        return r;
     }
 }

@@ -34,12 +34,7 @@ class ContactSettingsCommandsTest {
     private CliRun recordLevel1(Path out, String... config) {
         String[] base = {"record", "--level", "1", "--input", repo("fixtures/inputs/level1-crash.txt"), "--out",
             out.toString(), "--keyframe-every", "100"};
-        String[] args = new String[base.length + config.length];
-        System.arraycopy(base, 0, args, 0, base.length);
-        System.arraycopy(config, 0, args, base.length, config.length);
-        CliRun r = run(args);
-        assertEquals(ExitCode.OK, r.code(), r.err());
-        return r;
+        return CliRun.runOk(base, config);
     }
 
     @Test

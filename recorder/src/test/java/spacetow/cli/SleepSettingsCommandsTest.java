@@ -32,11 +32,7 @@ class SleepSettingsCommandsTest {
         Path out = dir.resolve(name);
         String[] base = {"sim", repo("fixtures/scenes/" + scene), "--updates", "150", "--out", out.toString(),
             "--keyframe-every", "40"};
-        String[] args = new String[base.length + extra.length];
-        System.arraycopy(base, 0, args, 0, base.length);
-        System.arraycopy(extra, 0, args, base.length, extra.length);
-        CliRun r = run(args);
-        assertEquals(ExitCode.OK, r.code(), r.err());
+        CliRun.runOk(base, extra);
         return out;
     }
 
