@@ -45,6 +45,14 @@ class SleepingTest {
         return w.addBody(BodyDef.dynamic(PolygonShape.box(0.5, 0.5)).withPosition(x, y + 0.5).withMaterial(0.0, 0.5));
     }
 
+    /** A unit box on the ground, run until it has fallen asleep. */
+    private static Body asleepBoxOnGround(World w) {
+        ground(w);
+        Body box = restingBox(w, 0.0, 0.0);
+        runUntilAsleep(w, box);
+        return box;
+    }
+
     private static void run(World w, int updates) {
         for (int i = 0; i < updates; i++) {
             w.update();
@@ -88,9 +96,7 @@ class SleepingTest {
     @Test
     void anAsleepBodyIsFrozenBitForBit() {
         World w = new World(config(9.81));
-        ground(w);
-        Body box = restingBox(w, 0.0, 0.0);
-        runUntilAsleep(w, box);
+        Body box = asleepBoxOnGround(w);
         long x = Double.doubleToRawLongBits(box.positionX());
         long y = Double.doubleToRawLongBits(box.positionY());
         long angle = Double.doubleToRawLongBits(box.angle());
@@ -222,9 +228,7 @@ class SleepingTest {
     @Test
     void changingWhatABodyIsWakesItAndRepeatingItDoesNot() {
         World w = new World(config(9.81));
-        ground(w);
-        Body box = restingBox(w, 0.0, 0.0);
-        runUntilAsleep(w, box);
+        Body box = asleepBoxOnGround(w);
         box.setTags(box.tags());
         box.setIntangible(box.isIntangible());
         box.setPositionFrozen(box.isPositionFrozen());
@@ -244,9 +248,7 @@ class SleepingTest {
     @Test
     void anUpdateWithSleepingOffWakesEverything() {
         World w = new World(config(9.81));
-        ground(w);
-        Body box = restingBox(w, 0.0, 0.0);
-        runUntilAsleep(w, box);
+        Body box = asleepBoxOnGround(w);
         w.update(w.config().withSleep(SleepSettings.OFF));
         assertFalse(box.isAsleep());
         double still = box.stillTime();
