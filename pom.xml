@@ -26,6 +26,7 @@
     <lz4.version>1.14.1</lz4.version>
     <jfreechart.version>1.5.6</jfreechart.version>
     <jqwik.version>1.9.3</jqwik.version>
+    <archunit.version>1.5.0</archunit.version>
   </properties>
 
   <dependencyManagement>
@@ -68,6 +69,12 @@
         <version>${jqwik.version}</version>
       </dependency>
       <dependency>
+        <!-- Architecture rules: the module and package boundaries of docs/architecture.md, checked in the tests. -->
+        <groupId>com.tngtech.archunit</groupId>
+        <artifactId>archunit-junit5</artifactId>
+        <version>${archunit.version}</version>
+      </dependency>
+      <dependency>
         <groupId>dev.spacetow</groupId>
         <artifactId>engine</artifactId>
         <version>${project.version}</version>
@@ -75,6 +82,31 @@
       <dependency>
         <groupId>dev.spacetow</groupId>
         <artifactId>game</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>dev.spacetow</groupId>
+        <artifactId>mcap</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>dev.spacetow</groupId>
+        <artifactId>mcap-conformance</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>dev.spacetow</groupId>
+        <artifactId>trace</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>dev.spacetow</groupId>
+        <artifactId>bench</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>dev.spacetow</groupId>
+        <artifactId>desktop</artifactId>
         <version>${project.version}</version>
       </dependency>
     </dependencies>

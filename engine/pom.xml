@@ -18,6 +18,13 @@
     <crappy.test.extraJavaHomes>/usr/lib/jvm/temurin-25-jdk-amd64</crappy.test.extraJavaHomes>
   </properties>
 
+  <dependencies>
+    <dependency>
+      <groupId>com.tngtech.archunit</groupId>
+      <artifactId>archunit-junit5</artifactId>
+      <scope>test</scope>
+    </dependency>
+  </dependencies>
   <build>
     <plugins>
       <plugin>

@@ -3,7 +3,7 @@
 # for the comparison in docs/accuracy.md: every scene in JBox2D 2.2.1.1 and dyn4j 5.0.2, each with
 # its resting-body optimisation (JBox2D sleeping, dyn4j at-rest detection) on and off. The reference
 # worlds are converted from the worlds CRAPPY's own scene classes build (spacetow/bench/*.java here,
-# compiled against recorder/target/spacetow.jar, which the launcher builds when missing or stale). Fetches the two engines'
+# compiled against recorder/cli/target/spacetow.jar, which the launcher builds when missing or stale). Fetches the two engines'
 # jars from Maven Central into the local repository; not part of the build or the tests.
 # Prints, per run, a check line (body counts, total dynamic mass against CRAPPY's) and
 #   engine=<jbox2d|dyn4j> scene=<name> rest=<on|off> us_per_update=<median> quality=<value>
@@ -12,7 +12,7 @@ cd "$(dirname "$0")"
 repo="${MAVEN_REPO:-$HOME/.m2/repository}"
 jbox2d="$repo/org/jbox2d/jbox2d-library/2.2.1.1/jbox2d-library-2.2.1.1.jar"
 dyn4j="$repo/org/dyn4j/dyn4j/5.0.2/dyn4j-5.0.2.jar"
-spacetow="../../recorder/target/spacetow.jar"
+spacetow="../../recorder/cli/target/spacetow.jar"
 [ -f "$jbox2d" ] || mvn -q dependency:get -Dartifact=org.jbox2d:jbox2d-library:2.2.1.1
 [ -f "$dyn4j" ] || mvn -q dependency:get -Dartifact=org.dyn4j:dyn4j:5.0.2
 ../../spacetow --version >/dev/null # the launcher builds the jar when missing or older than the sources

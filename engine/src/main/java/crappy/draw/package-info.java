@@ -1,7 +1,7 @@
 /**
- * Debug drawing (the seed's I_CrappilyDrawStuff): the {@link crappy.draw.DebugDraw} primitives and
- * layer toggles, the {@link crappy.draw.ScreenTransform} from world to screen, the
- * {@link crappy.draw.SnapshotPainter} that draws an immutable world snapshot through them, and a
- * headless {@link crappy.draw.ImageDebugDraw} that renders to a BufferedImage and PNG.
+ * Debug drawing without a toolkit: the {@link crappy.draw.DebugDraw} primitives and layer toggles,
+ * the {@link crappy.draw.ScreenTransform} from world to screen, the {@link crappy.draw.Palette} and
+ * the {@link crappy.draw.SnapshotPainter} that draws an immutable world snapshot through them. The
+ * AWT implementations live with the desktop front end, so the engine needs no windowing code.
  */
 package crappy.draw;

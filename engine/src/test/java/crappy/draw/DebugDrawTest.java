@@ -1,7 +1,6 @@
 package crappy.draw;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -18,19 +17,13 @@ import crappy.math.Vec2;
 import crappy.world.World;
 import crappy.world.WorldConfig;
 import crappy.world.WorldSnapshot;
-import java.awt.image.BufferedImage;
-import java.nio.file.Files;
-import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.EnumSet;
 import java.util.List;
 import java.util.Set;
-import java.util.stream.Stream;
-import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
-import org.junit.jupiter.api.io.TempDir;
 
-/** Connector hues, the world-to-screen transform, layer toggles and headless PNG rendering. */
+/** Connector hues, the world-to-screen transform, layer toggles and the asleep colour. */
 class DebugDrawTest {
     private static final int YELLOW = 0xffff00;
     private static final ScreenTransform VIEW = new ScreenTransform(50, 0, 1.5, 400, 300);
@@ -80,42 +73,6 @@ class DebugDrawTest {
         world.addConnector(ConnectorDef.between(post, box, 0.0));
         world.update(WorldConfig.DEFAULT.withGravity(0, 0).withIterations(1).withSubsteps(1).withDeltaT(1e-9));
         return world.snapshot();
-    }
-
-    /** True when {@code rgb} appears within one pixel of (x, y): strokes may round either way. */
-    private static boolean near(BufferedImage image, double x, double y, int rgb) {
-        for (int dx = -1; dx <= 1; dx++) {
-            for (int dy = -1; dy <= 1; dy++) {
-                int px = (int) Math.floor(x) + dx;
-                int py = (int) Math.floor(y) + dy;
-                if ((image.getRGB(px, py) & 0xffffff) == rgb) {
-                    return true;
-                }
-            }
-        }
-        return false;
-    }
-
-    @Test
-    void rendersShapesAndConnectorsWhereTheTransformPutsThem() {
-        // Bounding boxes hidden: they are drawn last and would cover the outlines they touch.
-        ImageDebugDraw draw = new ImageDebugDraw(VIEW, EnumSet.complementOf(EnumSet.of(Layer.AABBS)));
-        SnapshotPainter.paint(scene(), draw);
-        BufferedImage image = draw.image();
-        assertTrue(near(image, VIEW.screenX(0.5), VIEW.screenY(2.0), Palette.DYNAMIC), "circle's right edge");
-        assertTrue(near(image, VIEW.screenX(2.0), VIEW.screenY(0.0), Palette.STATIC), "the line");
-        assertTrue(near(image, VIEW.screenX(0.0), VIEW.screenY(3.0), YELLOW), "connector at natural length");
-        assertTrue(near(image, VIEW.screenX(3.3), VIEW.screenY(2.85), Palette.KINEMATIC), "box's right face");
-        assertTrue(near(image, VIEW.screenX(0.125), VIEW.screenY(2.0), Palette.VELOCITY),
-                "velocity line: 1 m/s × 0.25 s from the centre, half way along");
-    }
-
-    @Test
-    void hiddenLayersAreNotDrawn() {
-        ImageDebugDraw draw = new ImageDebugDraw(VIEW, EnumSet.of(Layer.SHAPES));
-        SnapshotPainter.paint(scene(), draw);
-        assertFalse(near(draw.image(), VIEW.screenX(0.0), VIEW.screenY(3.0), YELLOW), "connectors hidden");
-        assertTrue(near(draw.image(), VIEW.screenX(0.5), VIEW.screenY(2.0), Palette.DYNAMIC), "shapes still shown");
     }
 
     @Test
@@ -182,20 +139,5 @@ class DebugDrawTest {
 
     private static long count(List<Integer> colours, int rgb) {
         return colours.stream().filter(c -> c == rgb).count();
-    }
-
-    @Test
-    void writesAPngAtomically(@TempDir Path dir) throws Exception {
-        ImageDebugDraw draw = new ImageDebugDraw(VIEW);
-        SnapshotPainter.paint(scene(), draw);
-        Path png = dir.resolve("scene.png");
-        draw.writePng(png);
-        BufferedImage back = ImageIO.read(png.toFile());
-        assertEquals(400, back.getWidth());
-        assertEquals(300, back.getHeight());
-        assertEquals(draw.image().getRGB(200, 75), back.getRGB(200, 75));
-        try (Stream<Path> files = Files.list(dir)) {
-            assertEquals(List.of(png), files.toList(), "no temporary file left behind");
-        }
     }
 }

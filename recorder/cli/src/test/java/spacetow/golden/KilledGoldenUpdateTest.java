@@ -1,0 +1,55 @@
+package spacetow.golden;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.TimeUnit;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * The real thing: a {@code golden update} process killed while it records. It runs the whole CLI
+ * in a child JVM, so it lives with the CLI's tests.
+ */
+class KilledGoldenUpdateTest {
+    @TempDir
+    Path dir;
+
+    @Test
+    void aKilledUpdateProcessLeavesTheOldGoldenIntact() throws Exception {
+        GoldenRepo repo = GoldenFixtures.copy(dir, "level3-lose");
+        GoldenEntry entry = repo.manifest().entry("level3-lose");
+        byte[] old = Files.readAllBytes(repo.golden(entry));
+        Path partial = repo.goldenDir().resolve(entry.trace() + GoldenUpdater.NEW_SUFFIX + ".partial");
+        List<String> command = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+                "-D" + GoldenVerifierTest.HOOK + "=0.21", "-cp", System.getProperty("java.class.path"),
+                "spacetow.cli.Main", "golden", "update", "--root", dir.toString()));
+        ProcessBuilder builder = new ProcessBuilder(command).redirectErrorStream(true)
+                .redirectOutput(dir.resolve("update.log").toFile());
+        builder.environment().remove("CI");
+        Process process = builder.start();
+        try {
+            long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(60);
+            while (!Files.exists(partial) && process.isAlive() && System.nanoTime() < deadline) {
+                Thread.sleep(5);
+            }
+            assertTrue(Files.exists(partial), "the update never started writing: "
+                    + Files.readString(dir.resolve("update.log")));
+            process.destroyForcibly();
+            process.waitFor(30, TimeUnit.SECONDS);
+        } finally {
+            process.destroyForcibly();
+        }
+        assertArrayEquals(old, Files.readAllBytes(repo.golden(entry)), "the golden was touched by the killed update");
+        assertTrue(new GoldenVerifier(repo).verify(entry).ok());
+        assertFalse(repo.orphans().isEmpty(), "the leftover is visible to verification");
+        assertEquals(GoldenUpdater.Change.UNCHANGED, new GoldenUpdater(repo).update(entry).change());
+        assertTrue(repo.orphans().isEmpty(), "the next update cleans up: " + repo.orphans());
+    }
+}

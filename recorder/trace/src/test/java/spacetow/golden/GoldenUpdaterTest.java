@@ -1,0 +1,85 @@
+package spacetow.golden;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.attribute.FileTime;
+import java.util.Map;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+class GoldenUpdaterTest {
+    @TempDir
+    Path dir;
+
+    @Test
+    void refusedWhenCiIsSetToAnything() {
+        for (String value : new String[] {"true", "1", "false"}) {
+            GoldenException e = assertThrows(GoldenException.class, () -> GoldenUpdater.refuseUnderCi(Map.of("CI", value)));
+            assertTrue(e.getMessage().startsWith("golden update refused: the CI environment variable is set (CI=" + value),
+                    e.getMessage());
+        }
+        GoldenUpdater.refuseUnderCi(Map.of());
+        GoldenUpdater.refuseUnderCi(Map.of("CI", ""));
+    }
+
+    @Test
+    void anUnchangedGoldenIsLeftUntouchedAndAMissingOneIsRecorded() throws IOException {
+        GoldenRepo repo = GoldenFixtures.copy(dir, "level3-crash");
+        GoldenEntry entry = repo.manifest().entry("level3-crash");
+        Path golden = repo.golden(entry);
+        FileTime before = FileTime.fromMillis(1_000_000_000L);
+        Files.setLastModifiedTime(golden, before);
+        assertEquals(GoldenUpdater.Change.UNCHANGED, new GoldenUpdater(repo).update(entry).change());
+        assertEquals(before, Files.getLastModifiedTime(golden), "an unchanged golden is not rewritten");
+        byte[] bytes = Files.readAllBytes(golden);
+        Files.delete(golden);
+        assertEquals(GoldenUpdater.Change.NEW, new GoldenUpdater(repo).update(entry).change());
+        assertTrue(new GoldenVerifier(repo).verify(entry).ok());
+        assertTrue(repo.orphans().isEmpty(), "no temporary file is left: " + repo.orphans());
+        assertEquals(bytes.length, Files.size(golden));
+    }
+
+    @Test
+    void aChangedGoldenIsReplacedAndTheChangeReported() throws IOException {
+        GoldenRepo repo = GoldenFixtures.copy(dir, "level3-crash");
+        GoldenEntry entry = repo.manifest().entry("level3-crash");
+        GoldenUpdater.Outcome outcome;
+        System.setProperty(GoldenVerifierTest.HOOK, "0.21");
+        try {
+            outcome = new GoldenUpdater(repo).update(entry);
+        } finally {
+            System.clearProperty(GoldenVerifierTest.HOOK);
+        }
+        assertEquals(GoldenUpdater.Change.CHANGED, outcome.change());
+        assertFalse(outcome.report().same());
+        assertFalse(new GoldenVerifier(repo).verify(entry).ok(), "the golden now holds the changed behaviour");
+        assertEquals(GoldenUpdater.Change.CHANGED, new GoldenUpdater(repo).update(entry).change());
+        assertTrue(new GoldenVerifier(repo).verify(entry).ok());
+    }
+
+    @Test
+    void anUpdateInterruptedBeforeTheRenameLeavesTheOldGoldenIntact() throws IOException {
+        GoldenRepo repo = GoldenFixtures.copy(dir, "level3-crash");
+        GoldenEntry entry = repo.manifest().entry("level3-crash");
+        byte[] old = Files.readAllBytes(repo.golden(entry));
+        System.setProperty(GoldenVerifierTest.HOOK, "0.21");
+        try {
+            GoldenUpdater interrupted = new GoldenUpdater(repo, () -> {
+                throw new IllegalStateException("interrupted");
+            });
+            assertThrows(IllegalStateException.class, () -> interrupted.update(entry));
+        } finally {
+            System.clearProperty(GoldenVerifierTest.HOOK);
+        }
+        assertArrayEquals(old, Files.readAllBytes(repo.golden(entry)));
+        assertTrue(new GoldenVerifier(repo).verify(entry).ok());
+        assertTrue(repo.orphans().isEmpty(), "the temporary file is removed: " + repo.orphans());
+    }
+}
