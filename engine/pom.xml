@@ -13,9 +13,9 @@
   <description>Deterministic double-precision 2D rigid-body engine. No runtime dependencies.</description>
 
   <properties>
-    <!-- Further JDKs the cross-JVM determinism test also runs the scene on (path-separated;
-         missing ones are skipped). Override with -Dcrappy.test.extraJavaHomes=... -->
-    <crappy.test.extraJavaHomes>/usr/lib/jvm/temurin-25-jdk-amd64</crappy.test.extraJavaHomes>
+    <!-- JDKs the cross-JVM determinism tests run on besides the ones found beside the running JDK
+         (path-separated, e.g. -Dcrappy.test.extraJavaHomes=/opt/jdk-21). -->
+    <crappy.test.extraJavaHomes></crappy.test.extraJavaHomes>
   </properties>
 
   <dependencies>

@@ -5,7 +5,6 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import crappy.dynamics.Integrator;
 import crappy.world.StateHash;
-import java.io.File;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
@@ -21,24 +20,16 @@ import org.junit.jupiter.params.provider.MethodSource;
 /**
  * The scene's per-update hashes, for every integrator, in child JVMs: interpreter only
  * ({@code -Xint}), C1 only ({@code -XX:TieredStopAtLevel=1}) and C2 only
- * ({@code -XX:-TieredCompilation}), must equal this JVM's. The child is the {@code java} of
- * {@code java.home} (and of every JDK listed in the system property
- * {@code crappy.test.extraJavaHomes}, path-separated, skipping those that do not exist) on this
- * test's class path.
+ * ({@code -XX:-TieredCompilation}), must equal this JVM's, on every JDK {@link Jdks} finds (the
+ * running one and one of each other feature release installed beside it), with this test's class
+ * path.
  */
 class CrossJvmDeterminismTest {
     private static final int UPDATES = 300;
 
     static Stream<Arguments> jvms() {
         List<Arguments> out = new ArrayList<>();
-        List<String> homes = new ArrayList<>();
-        homes.add(System.getProperty("java.home"));
-        String extra = System.getProperty("crappy.test.extraJavaHomes", "");
-        for (String home : extra.split(File.pathSeparator)) {
-            if (!home.isBlank() && Files.isExecutable(Path.of(home, "bin", "java"))) {
-                homes.add(home);
-            }
-        }
+        List<String> homes = Jdks.homes();
         for (String home : homes) {
             for (String flag : new String[] {"-Xint", "-XX:TieredStopAtLevel=1", "-XX:-TieredCompilation"}) {
                 out.add(Arguments.of(home, flag));

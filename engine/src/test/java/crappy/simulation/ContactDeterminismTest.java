@@ -3,8 +3,8 @@ package crappy.simulation;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import crappy.determinism.Jdks;
 import crappy.world.StateHash;
-import java.io.File;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -29,13 +29,7 @@ class ContactDeterminismTest {
     private static final String PINNED = "0aa735d855f74b3f";
 
     static Stream<Arguments> jvms() {
-        List<String> homes = new ArrayList<>();
-        homes.add(System.getProperty("java.home"));
-        for (String home : System.getProperty("crappy.test.extraJavaHomes", "").split(File.pathSeparator)) {
-            if (!home.isBlank() && Files.isExecutable(Path.of(home, "bin", "java"))) {
-                homes.add(home);
-            }
-        }
+        List<String> homes = Jdks.homes();
         List<Arguments> out = new ArrayList<>();
         for (String home : homes) {
             for (String flag : new String[] {"-Xint", "-XX:TieredStopAtLevel=1", "-XX:-TieredCompilation"}) {
