@@ -1,6 +1,5 @@
 package crappy.architecture;
 
-import static com.tngtech.archunit.lang.syntax.ArchRuleDefinition.classes;
 import static com.tngtech.archunit.lang.syntax.ArchRuleDefinition.noClasses;
 import static com.tngtech.archunit.library.dependencies.SlicesRuleDefinition.slices;
 
@@ -24,8 +23,9 @@ class EngineBoundariesTest {
             .because("the engine is a library: drawing toolkits, file formats and measurement live in other modules");
 
     @ArchTest
-    static final ArchRule collisionIsInternal = classes().that().resideInAPackage("crappy.collision..")
-            .should().onlyBeAccessed().byAnyPackage("crappy.collision..", "crappy.dynamics..")
+    static final ArchRule collisionIsInternal = noClasses()
+            .that().resideOutsideOfPackages("crappy.collision..", "crappy.dynamics..")
+            .should().dependOnClassesThat().resideInAPackage("crappy.collision..")
             .because("narrow- and broad-phase internals are driven by the dynamics' step, not by callers");
 
     @ArchTest
