@@ -67,8 +67,8 @@ public final class Body {
     double sin;
     /**
      * True while cos and sin lag the angle: set by a Runge-Kutta stage that nothing will read the
-     * orientation of ({@link #stepFromStart} with {@code orientationRead} false), cleared by the
-     * next {@link #setAngle}, which every integrator step ends with.
+     * orientation of ({@link #setAngleLeavingTrig}), cleared by the next {@link #setAngle}, which
+     * every integrator step ends with.
      */
     private boolean trigStale;
     /** Velocity of the centre of mass. */
@@ -85,22 +85,10 @@ public final class Body {
     double userForceY;
     double userTorque;
 
-    // Force accumulator of one evaluation, and integrator scratch (start state, weighted slope sums).
+    // Force accumulator of one evaluation.
     double forceX;
     double forceY;
     double torque;
-    double startCx;
-    double startCy;
-    double startAngle;
-    double startVx;
-    double startVy;
-    double startW;
-    double slopeCx;
-    double slopeCy;
-    double slopeAngle;
-    double slopeVx;
-    double slopeVy;
-    double slopeW;
 
     /** Connectors attached to this body, in connector id order. */
     final ArrayList<Connector> connectors = new ArrayList<>(2);
@@ -227,68 +215,13 @@ public final class Body {
         return rotationFrozen ? 0.0 : torque * inverseInertia;
     }
 
-    // ---- integrator steps: k = (vx, vy, ω, ax, ay, α) is the slope at the current (trial) state ----
-
-    /** Remembers the current state as the start of a sub-step. */
-    void saveStart() {
-        startCx = cx;
-        startCy = cy;
-        startAngle = angle;
-        startVx = vx;
-        startVy = vy;
-        startW = w;
-        slopeCx = 0.0;
-        slopeCy = 0.0;
-        slopeAngle = 0.0;
-        slopeVx = 0.0;
-        slopeVy = 0.0;
-        slopeW = 0.0;
-    }
-
-    /** Adds weight · k to the slope sums (forces must have been evaluated at the current state). */
-    void addSlope(double weight) {
-        slopeCx += weight * vx;
-        slopeCy += weight * vy;
-        slopeAngle += weight * w;
-        slopeVx += weight * accelerationX();
-        slopeVy += weight * accelerationY();
-        slopeW += weight * angularAcceleration();
-    }
-
     /**
-     * Moves to start + scale · k, with k taken at the current state (a Runge-Kutta stage). When
-     * {@code orientationRead} is false nothing reads this stage's cos and sin (the forces do not
-     * depend on the state: no connectors), so they are left to the step's final {@link #setAngle};
-     * they are a pure function of the angle's bits, so the result is the same.
+     * Sets the angle but leaves cos and sin as they are, until the next {@link #setAngle}: for a
+     * Runge-Kutta stage whose orientation nothing reads ({@link RungeKuttaScratch#stepFromStart}).
      */
-    void stepFromStart(double scale, boolean orientationRead) {
-        double kx = vx;
-        double ky = vy;
-        double ka = w;
-        double kvx = accelerationX();
-        double kvy = accelerationY();
-        double kw = angularAcceleration();
-        cx = startCx + scale * kx;
-        cy = startCy + scale * ky;
-        if (orientationRead) {
-            setAngle(startAngle + scale * ka);
-        } else {
-            angle = startAngle + scale * ka;
-            trigStale = true;
-        }
-        vx = startVx + scale * kvx;
-        vy = startVy + scale * kvy;
-        w = startW + scale * kw;
-    }
-
-    /** Moves to start + scale · (slope sums): the final combination of a Runge-Kutta step. */
-    void finishFromSlope(double scale) {
-        cx = startCx + scale * slopeCx;
-        cy = startCy + scale * slopeCy;
-        setAngle(startAngle + scale * slopeAngle);
-        vx = startVx + scale * slopeVx;
-        vy = startVy + scale * slopeVy;
-        w = startW + scale * slopeW;
+    void setAngleLeavingTrig(double newAngle) {
+        angle = newAngle;
+        trigStale = true;
     }
 
     /** Semi-implicit Euler: velocity from the force at the current state, then position from the new velocity. */

@@ -14,11 +14,14 @@ import crappy.geometry.Shape;
  * (normal ≥ 0, |friction| ≤ μ·normal), which makes the repeated passes converge to the resting
  * answer, and they are warm-started from the last iteration.
  *
- * <p>Stages: prepare (masses, approach velocity, warm-start lookup, friction anchors) → pack
- * ({@link PackedContacts}) → warm start → velocity passes (friction point by point, then normal
- * with speculative allowance, a two-point contact's pair at once) → write back → with
+ * <p>Stages, each on the one {@link ContactSet} the narrow phase wrote: prepare
+ * ({@link ContactPreparation}: masses, arms, approach velocity, warm-start lookup, friction
+ * anchors, allowances; the solvable contacts' bodies get {@link SolverBodies} slots) → warm start
+ * → velocity passes ({@link VelocityPasses}: friction point by point, then normal with speculative
+ * allowance, a two-point contact's pair at once) → store velocities → with
  * {@link ImpulseTiming#THIS_ITERATION} the displacement by the velocity change → restitution →
- * store impulses → position correction. Penetration is removed by moving bodies (non-linear Gauss–Seidel
+ * store impulses in the warm-start cache → position correction ({@link PositionPasses}) → apply
+ * displacements. Penetration is removed by moving bodies (non-linear Gauss–Seidel
  * on positions), never by adding velocity, so correction adds no kinetic energy; the normal
  * velocity target only ever removes approach. A speculative point (separation s > 0) lets the
  * bodies approach at up to s/h, so a fast body stops exactly at the surface within one iteration
@@ -49,9 +52,6 @@ final class ContactSolver {
     /** Static-friction slip (m) beyond which an anchor is dropped as stale. */
     static final double ANCHOR_RESET = 0.01;
 
-    /** {@link #POSITION_RATE}, or the test hook's value ({@link PositionRateHook}), fixed for this world. */
-    private final double positionRate = PositionRateHook.value();
-
     /**
      * The penetration a body tolerates: LINEAR_SLOP, or SLOP_FRACTION of its half-thickness (circle
      * radius, polygon incircle radius) when that is smaller. Edges and lines are walls of no
@@ -67,152 +67,76 @@ final class ContactSolver {
         return Math.min(LINEAR_SLOP, SLOP_FRACTION * halfThickness);
     }
 
-    private final PackedContacts packed = new PackedContacts();
+    private final SolverBodies bodies = new SolverBodies();
+    /** Indexes of the contacts the solver pushes on (not sensors, some body movable), in contact order. */
+    private int[] solvable = new int[16];
+    private int solvableCount;
 
     /**
-     * Reads the contacts' geometry and bodies' velocities; writes velocities, positions and the cache.
+     * Solves one iteration's contacts in place. Reads their geometry and the bodies' velocities;
+     * writes the contacts' impulses, sliding and touching flags, velocities, positions and the cache.
      * {@code h} is the iteration's length and {@code fraction} the integrator's
      * {@link Integrator#constantAccelerationFraction}, used only by {@link ImpulseTiming#THIS_ITERATION},
      * and {@code gravity} the magnitude of the world's gravity, which sets the bounce threshold.
      */
-    void solve(ContactConstraint[] cs, int n, double h, int maxBodyId, WarmStartCache cache, ContactSettings settings,
+    void solve(ContactSet set, double h, int maxBodyId, WarmStartCache cache, ContactSettings settings,
             double fraction, double gravity) {
         boolean thisIteration = settings.timing() == ImpulseTiming.THIS_ITERATION;
-        cache.beginLookups();
-        for (int k = 0; k < n; k++) {
-            prepare(cs[k], cache);
-        }
-        // 0 for the seed's timing: an impulse moves nothing in the iteration that finds it
+        // 0 for NEXT_ITERATION: an impulse moves nothing in the iteration that finds it
         double moveFraction = thisIteration ? fraction : 0.0;
-        packed.pack(cs, n, maxBodyId, h, moveFraction);
-        packed.warmStart();
-        packed.velocityPasses(settings.velocityPasses());
-        packed.unpackVelocities(cs);
+        prepare(set, cache, maxBodyId, h, moveFraction);
+        VelocityPasses.warmStart(set, solvable, solvableCount, bodies);
+        VelocityPasses.solve(set, solvable, solvableCount, bodies, settings.velocityPasses());
+        bodies.storeVelocities();
         if (thisIteration) {
             // before restitution: a bounce starts at the touch, not over the iteration before it
-            packed.displaceByVelocityChange(fraction * h);
+            bodies.displaceByVelocityChange(fraction * h);
         }
-        double bounceThreshold = Math.max(RESTITUTION_THRESHOLD, RESTING_APPROACH_FACTOR * gravity * h);
-        for (int k = 0; k < n; k++) {
-            if (solvable(cs[k])) {
-                applyRestitution(cs[k], bounceThreshold);
-            }
-            finish(cs[k]);
-        }
-        cache.store(cs, n);
-        packed.positionPasses(cs, settings.positionPasses(), positionRate, MAX_CORRECTION);
-        packed.applyDisplacements();
-    }
-
-    static boolean solvable(ContactConstraint c) {
-        return !c.sensorOnly && (c.invMassA + c.invMassB + c.invInertiaA + c.invInertiaB) > 0.0;
-    }
-
-    private static void prepare(ContactConstraint c, WarmStartCache cache) {
-        Body a = c.a;
-        Body b = c.b;
-        c.invMassA = a.solverInverseMass();
-        c.invMassB = b.solverInverseMass();
-        c.invInertiaA = a.solverInverseInertia();
-        c.invInertiaB = b.solverInverseInertia();
-        double tx = c.tx();
-        double ty = c.ty();
-        for (int i = 0; i < c.pointCount; i++) {
-            double rnA = c.rAx[i] * c.ny - c.rAy[i] * c.nx;
-            double rnB = c.rBx[i] * c.ny - c.rBy[i] * c.nx;
-            double kn = c.invMassA + c.invMassB + c.invInertiaA * rnA * rnA + c.invInertiaB * rnB * rnB;
-            c.normalMass[i] = kn > 0.0 ? 1.0 / kn : 0.0;
-            double rtA = c.rAx[i] * ty - c.rAy[i] * tx;
-            double rtB = c.rBx[i] * ty - c.rBy[i] * tx;
-            double kt = c.invMassA + c.invMassB + c.invInertiaA * rtA * rtA + c.invInertiaB * rtB * rtB;
-            c.tangentMass[i] = kt > 0.0 ? 1.0 / kt : 0.0;
-            c.approachVelocity[i] = relativeVelocityX(c, i) * c.nx + relativeVelocityY(c, i) * c.ny;
-            int entry = c.sensorOnly ? -1 : cache.find(c.pairKey, c.featureId[i]);
-            if (entry >= 0) {
-                c.normalImpulse[i] = cache.normalImpulse(entry);
-                c.tangentImpulse[i] = cache.tangentImpulse(entry);
-            }
-            if (c.vertexPoint[i]) {
-                anchor(c, i, entry, cache);
-            }
-        }
+        restituteAndFinish(set, Math.max(RESTITUTION_THRESHOLD, RESTING_APPROACH_FACTOR * gravity * h));
+        cache.store(set);
+        PositionPasses.correct(set, solvable, solvableCount, bodies, settings.positionPasses(), POSITION_RATE,
+                MAX_CORRECTION);
+        bodies.applyDisplacements();
     }
 
     /**
-     * Static friction anchor: the material points of both bodies at the contact, kept while the
-     * contact holds without sliding. Their tangential drift is the slip the velocity passes cannot
-     * see (gravity moves a resting body a little inside each integration step); position
-     * correction takes it back out, so a box on a slope it should stick to stays put.
+     * Prepare: every contact's masses, lever arms and effective masses, approach velocities,
+     * warm-started impulses and friction anchors; then, for each solvable contact in order, its
+     * speculative allowances, its two-point block and its bodies' solver slots.
      */
-    private static void anchor(ContactConstraint c, int i, int entry, WarmStartCache cache) {
-        Body a = c.a;
-        Body b = c.b;
-        if (entry >= 0 && cache.anchored(entry)) {
-            double pax = a.centerX() + a.cos * cache.anchorAx(entry) - a.sin * cache.anchorAy(entry);
-            double pay = a.centerY() + a.sin * cache.anchorAx(entry) + a.cos * cache.anchorAy(entry);
-            double pbx = b.centerX() + b.cos * cache.anchorBx(entry) - b.sin * cache.anchorBy(entry);
-            double pby = b.centerY() + b.sin * cache.anchorBx(entry) + b.cos * cache.anchorBy(entry);
-            double slip = (pbx - pax) * c.tx() + (pby - pay) * c.ty();
-            if (Math.abs(slip) <= ANCHOR_RESET) {
-                c.anchorAx[i] = cache.anchorAx(entry);
-                c.anchorAy[i] = cache.anchorAy(entry);
-                c.anchorBx[i] = cache.anchorBx(entry);
-                c.anchorBy[i] = cache.anchorBy(entry);
-                c.slip[i] = slip;
-                c.anchored[i] = true;
-                return;
+    private void prepare(ContactSet set, WarmStartCache cache, int maxBodyId, double h, double moveFraction) {
+        cache.beginLookups();
+        bodies.begin(maxBodyId);
+        solvableCount = 0;
+        if (solvable.length < set.count) {
+            solvable = new int[Math.max(set.count, 2 * solvable.length)];
+        }
+        for (int k = 0; k < set.count; k++) {
+            ContactPreparation.prepare(set, k, cache);
+            if (solvable(set, k)) {
+                solvable[solvableCount++] = k;
+                ContactPreparation.prepareSolvable(set, k, h, moveFraction);
+                set.slotA[k] = bodies.slotOf(set.bodyA[k]);
+                set.slotB[k] = bodies.slotOf(set.bodyB[k]);
             }
         }
-        c.anchorAx[i] = a.cos * c.rAx[i] + a.sin * c.rAy[i];
-        c.anchorAy[i] = -a.sin * c.rAx[i] + a.cos * c.rAy[i];
-        c.anchorBx[i] = b.cos * c.rBx[i] + b.sin * c.rBy[i];
-        c.anchorBy[i] = -b.sin * c.rBx[i] + b.cos * c.rBy[i];
-        c.slip[i] = 0.0;
-        c.anchored[i] = true;
     }
 
-    /** x of the velocity of B's point minus A's point at contact point i: (vB + ωB×rB) − (vA + ωA×rA). */
-    private static double relativeVelocityX(ContactConstraint c, int i) {
-        return (c.b.vx - c.b.w * c.rBy[i]) - (c.a.vx - c.a.w * c.rAy[i]);
+    private static boolean solvable(ContactSet set, int k) {
+        double[] d = set.data;
+        int base = k * ContactSet.STRIDE;
+        return !set.sensorOnly[k] && (d[base + ContactSet.INV_MASS_A] + d[base + ContactSet.INV_MASS_B]
+                + d[base + ContactSet.INV_INERTIA_A] + d[base + ContactSet.INV_INERTIA_B]) > 0.0;
     }
 
-    private static double relativeVelocityY(ContactConstraint c, int i) {
-        return (c.b.vy + c.b.w * c.rBx[i]) - (c.a.vy + c.a.w * c.rAx[i]);
-    }
-
-    /** Applies impulse (px, py) at point i: −P to A, +P to B, with the torques r × P. */
-    private static void applyImpulse(ContactConstraint c, int i, double px, double py) {
-        Body a = c.a;
-        Body b = c.b;
-        a.vx -= c.invMassA * px;
-        a.vy -= c.invMassA * py;
-        a.w -= c.invInertiaA * (c.rAx[i] * py - c.rAy[i] * px);
-        b.vx += c.invMassB * px;
-        b.vy += c.invMassB * py;
-        b.w += c.invInertiaB * (c.rBx[i] * py - c.rBy[i] * px);
-    }
-
-    /**
-     * The speculative allowance: how fast point i may still approach. The seed's timing (fraction
-     * f = 0): a gap s may close at up to s/h over the next iteration's motion, a touching point
-     * not at all. When impulses move the bodies this iteration (f > 0), the point was found at s
-     * after this iteration's motion, made at the approach velocity v₀ measured before the solve; a
-     * velocity v moves it by (v − v₀)·f·h more in this iteration and by v·h in the next. It may
-     * approach at up to the smaller of s/(f·h) − v₀ (it ends this iteration no deeper than it is,
-     * touching if apart; a resting contact, s = −f·g·h² and v₀ = −g·h, gets 0, so its support
-     * cancels the gravity drop exactly) and ((s + slop)/h − f·v₀)/(1 + f) (it ends the next
-     * iteration no deeper than the slop, so a fast body cannot cross a thin wall then).
-     */
-    static double allowance(ContactConstraint c, int i, double h, double moveFraction) {
-        if (moveFraction > 0.0) {
-            double s = c.separation[i];
-            double v0 = c.approachVelocity[i];
-            double thisOne = s / (moveFraction * h) - v0;
-            double nextOne = ((s + c.slop) / h - moveFraction * v0) / (1.0 + moveFraction);
-            double allowed = Math.min(thisOne, nextOne);
-            return allowed > 0.0 ? allowed : 0.0;
+    /** Restitution on every solvable contact, then each contact's sliding and touching flags. */
+    private static void restituteAndFinish(ContactSet set, double bounceThreshold) {
+        for (int k = 0; k < set.count; k++) {
+            if (solvable(set, k)) {
+                applyRestitution(set, k, bounceThreshold);
+            }
+            finish(set, k);
         }
-        return c.separation[i] > 0.0 ? c.separation[i] / h : 0.0;
     }
 
     /**
@@ -220,31 +144,53 @@ final class ContactSolver {
      * normal velocity −e·(approach velocity). Done after the passes so the resting answer is found
      * first, and only where a push happened, so a speculative point that never closed does not bounce.
      */
-    private static void applyRestitution(ContactConstraint c, double threshold) {
-        if (c.restitution == 0.0) {
+    private static void applyRestitution(ContactSet set, int k, double threshold) {
+        double e = set.restitution[k];
+        if (e == 0.0) {
             return;
         }
-        for (int i = 0; i < c.pointCount; i++) {
-            if (c.approachVelocity[i] > -threshold || c.maxNormalImpulse[i] == 0.0) {
+        double[] d = set.data;
+        int base = k * ContactSet.STRIDE;
+        Body a = set.bodyA[k];
+        Body b = set.bodyB[k];
+        double nx = d[base + ContactSet.NORMAL_X];
+        double ny = d[base + ContactSet.NORMAL_Y];
+        for (int i = 0; i < set.pointCount[k]; i++) {
+            int p = ContactSet.point(k, i);
+            double approach = set.approachVelocity[k * ContactSet.MAX_POINTS + i];
+            if (approach > -threshold || d[p + ContactSet.MAX_NORMAL_IMPULSE] == 0.0) {
                 continue;
             }
-            double vn = relativeVelocityX(c, i) * c.nx + relativeVelocityY(c, i) * c.ny;
-            double old = c.normalImpulse[i];
-            double updated = Math.max(0.0, old - c.normalMass[i] * (vn + c.restitution * c.approachVelocity[i]));
-            c.normalImpulse[i] = updated;
-            double d = updated - old;
-            applyImpulse(c, i, d * c.nx, d * c.ny);
+            double vn = ContactPreparation.relativeVelocityX(a, b, d, p) * nx + ContactPreparation.relativeVelocityY(a, b, d, p) * ny;
+            double old = d[p + ContactSet.NORMAL_IMPULSE];
+            double updated = Math.max(0.0, old - d[p + ContactSet.NORMAL_MASS] * (vn + e * approach));
+            d[p + ContactSet.NORMAL_IMPULSE] = updated;
+            double delta = updated - old;
+            double px = delta * nx;
+            double py = delta * ny;
+            // −P to A, +P to B at the point, with the torques r × P
+            a.vx -= d[base + ContactSet.INV_MASS_A] * px;
+            a.vy -= d[base + ContactSet.INV_MASS_A] * py;
+            a.w -= d[base + ContactSet.INV_INERTIA_A] * (d[p + ContactSet.R_AX] * py - d[p + ContactSet.R_AY] * px);
+            b.vx += d[base + ContactSet.INV_MASS_B] * px;
+            b.vy += d[base + ContactSet.INV_MASS_B] * py;
+            b.w += d[base + ContactSet.INV_INERTIA_B] * (d[p + ContactSet.R_BX] * py - d[p + ContactSet.R_BY] * px);
         }
     }
 
     /** Marks sliding points (friction at its bound) and whether the pair touched this iteration. */
-    private static void finish(ContactConstraint c) {
+    private static void finish(ContactSet set, int k) {
+        double[] d = set.data;
+        double friction = d[k * ContactSet.STRIDE + ContactSet.FRICTION];
         boolean touching = false;
-        for (int i = 0; i < c.pointCount; i++) {
-            double limit = c.friction * c.normalImpulse[i];
-            c.sliding[i] = !(c.normalImpulse[i] > 0.0) || Math.abs(c.tangentImpulse[i]) >= limit * (1.0 - 1e-9);
-            touching |= c.separation[i] <= 0.0 || c.maxNormalImpulse[i] > 0.0;
+        for (int i = 0; i < set.pointCount[k]; i++) {
+            int p = ContactSet.point(k, i);
+            double normal = d[p + ContactSet.NORMAL_IMPULSE];
+            double limit = friction * normal;
+            set.sliding[k * ContactSet.MAX_POINTS + i] = !(normal > 0.0)
+                    || Math.abs(d[p + ContactSet.TANGENT_IMPULSE]) >= limit * (1.0 - 1e-9);
+            touching |= d[p + ContactSet.SEPARATION] <= 0.0 || d[p + ContactSet.MAX_NORMAL_IMPULSE] > 0.0;
         }
-        c.touching = touching;
+        set.touching[k] = touching;
     }
 }

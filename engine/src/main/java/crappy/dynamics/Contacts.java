@@ -61,8 +61,8 @@ public final class Contacts {
     /** The {@link Dynamics#version} the id table, static index and filter unions were built at. */
     private long seenVersion = -1;
     private int maskUnion;
-    private ContactConstraint[] constraints = new ContactConstraint[16];
-    private int constraintCount;
+    /** This iteration's contacts: written by {@link #collide}, solved in place, read by the callbacks and sleep. */
+    private final ContactSet contacts = new ContactSet();
     /**
      * The asleep bodies' bounds (grown by the base margin): a fixed index like the statics', rebuilt
      * only when bodies fall asleep or wake ({@link Dynamics#listsVersion}).
@@ -305,7 +305,7 @@ public final class Contacts {
 
     /** One narrow-phase pass over every pair; true when it woke a body (its contacts are then incomplete). */
     private boolean collideOnce() {
-        constraintCount = 0;
+        contacts.clear();
         wokenCount = 0;
         for (int k = 0, n = pairs.size(); k < n; k++) {
             Body a = byId[pairs.lowId(k)];
@@ -321,7 +321,7 @@ public final class Contacts {
                 if (sleeperInPair) {
                     wakeSleeperOf(a, b);
                 }
-                nextConstraint().set(a, b, manifold);
+                contacts.add(a, b, manifold);
             }
         }
         return wokenCount > 0;
@@ -409,21 +409,8 @@ public final class Contacts {
      */
     public void updateSleep(Dynamics dynamics, SleepSettings settings, double deltaT) {
         if (settings.enabled()) {
-            sleepStage.update(dynamics, constraints, constraintCount, settings, deltaT);
+            sleepStage.update(dynamics, contacts, settings, deltaT);
         }
-    }
-
-    private ContactConstraint nextConstraint() {
-        if (constraintCount == constraints.length) {
-            constraints = Arrays.copyOf(constraints, constraintCount * 2);
-        }
-        ContactConstraint c = constraints[constraintCount];
-        if (c == null) {
-            c = new ContactConstraint();
-            constraints[constraintCount] = c;
-        }
-        constraintCount++;
-        return c;
     }
 
     /**
@@ -433,7 +420,7 @@ public final class Contacts {
      * velocities; writes velocities, positions (correction) and the warm-start cache.
      */
     public void solve(double h, ContactSettings settings, double fraction, double gravity) {
-        solver.solve(constraints, constraintCount, h, maxBodyId, cache, settings, fraction, gravity);
+        solver.solve(contacts, h, maxBodyId, cache, settings, fraction, gravity);
     }
 
     /**
@@ -443,15 +430,16 @@ public final class Contacts {
      */
     public void dispatchCallbacks() {
         int touched = 0;
-        for (int k = 0; k < constraintCount; k++) {
-            ContactConstraint c = constraints[k];
-            if (!c.touching) {
+        for (int k = 0; k < contacts.count; k++) {
+            if (!contacts.touching[k]) {
                 continue;
             }
-            c.a.callbacks().collidedWith(c.b.view());
-            c.b.callbacks().collidedWith(c.a.view());
-            touched = markHit(c.a, c.b.tags(), touched);
-            touched = markHit(c.b, c.a.tags(), touched);
+            Body a = contacts.bodyA[k];
+            Body b = contacts.bodyB[k];
+            a.callbacks().collidedWith(b.view());
+            b.callbacks().collidedWith(a.view());
+            touched = markHit(a, b.tags(), touched);
+            touched = markHit(b, a.tags(), touched);
         }
         Arrays.sort(touchedIds, 0, touched);
         for (int k = 0; k < touched; k++) {
@@ -486,6 +474,6 @@ public final class Contacts {
     /** Puts back a captured cache; the next iteration warm-starts from it exactly as the original run did. */
     public void restore(WarmStartState state) {
         cache.restore(state);
-        constraintCount = 0;
+        contacts.clear();
     }
 }

@@ -48,6 +48,8 @@ public final class Dynamics {
      * only when something changed.
      */
     long version;
+    /** The integrators' per-sub-step scratch (start state, slope sums), with room for every moving body. */
+    private final RungeKuttaScratch scratch = new RungeKuttaScratch();
     private long forcesGx;
     private long forcesGy;
     private final Object idLock = new Object();
@@ -319,8 +321,9 @@ public final class Dynamics {
         if (movingCount == 0) {
             return;
         }
+        scratch.ensure(movingCount);
         for (int s = 0; s < substeps; s++) {
-            integrator.advance(this, h, gx, gy);
+            integrator.advance(this, scratch, h, gx, gy);
         }
     }
 

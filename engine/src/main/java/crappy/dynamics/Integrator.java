@@ -16,7 +16,7 @@ public enum Integrator {
      */
     SEMI_IMPLICIT_EULER {
         @Override
-        void advance(Dynamics dynamics, double h, double gx, double gy) {
+        void advance(Dynamics dynamics, RungeKuttaScratch scratch, double h, double gx, double gy) {
             dynamics.evaluateForces(gx, gy);
             for (int i = 0; i < dynamics.movingCount; i++) {
                 dynamics.moving[i].symplecticEulerStep(h);
@@ -32,20 +32,20 @@ public enum Integrator {
      */
     IMPROVED_EULER {
         @Override
-        void advance(Dynamics dynamics, double h, double gx, double gy) {
+        void advance(Dynamics dynamics, RungeKuttaScratch scratch, double h, double gx, double gy) {
             Body[] moving = dynamics.moving;
             int n = dynamics.movingCount;
             boolean oriented = dynamics.forcesReadOrientation();
             dynamics.evaluateForces(gx, gy);
             for (int i = 0; i < n; i++) {
-                moving[i].saveStart();
-                moving[i].addSlope(1.0);
-                moving[i].stepFromStart(h, oriented);
+                scratch.saveStart(i, moving[i]);
+                scratch.addSlope(i, moving[i], 1.0);
+                scratch.stepFromStart(i, moving[i], h, oriented);
             }
             dynamics.evaluateForces(gx, gy);
             for (int i = 0; i < n; i++) {
-                moving[i].addSlope(1.0);
-                moving[i].finishFromSlope(0.5 * h);
+                scratch.addSlope(i, moving[i], 1.0);
+                scratch.finishFromSlope(i, moving[i], 0.5 * h);
             }
         }
     },
@@ -55,30 +55,30 @@ public enum Integrator {
      */
     RK4 {
         @Override
-        void advance(Dynamics dynamics, double h, double gx, double gy) {
+        void advance(Dynamics dynamics, RungeKuttaScratch scratch, double h, double gx, double gy) {
             Body[] moving = dynamics.moving;
             int n = dynamics.movingCount;
             boolean oriented = dynamics.forcesReadOrientation();
             dynamics.evaluateForces(gx, gy);
             for (int i = 0; i < n; i++) {
-                moving[i].saveStart();
-                moving[i].addSlope(1.0);
-                moving[i].stepFromStart(0.5 * h, oriented);
+                scratch.saveStart(i, moving[i]);
+                scratch.addSlope(i, moving[i], 1.0);
+                scratch.stepFromStart(i, moving[i], 0.5 * h, oriented);
             }
             dynamics.evaluateForces(gx, gy);
             for (int i = 0; i < n; i++) {
-                moving[i].addSlope(2.0);
-                moving[i].stepFromStart(0.5 * h, oriented);
+                scratch.addSlope(i, moving[i], 2.0);
+                scratch.stepFromStart(i, moving[i], 0.5 * h, oriented);
             }
             dynamics.evaluateForces(gx, gy);
             for (int i = 0; i < n; i++) {
-                moving[i].addSlope(2.0);
-                moving[i].stepFromStart(h, oriented);
+                scratch.addSlope(i, moving[i], 2.0);
+                scratch.stepFromStart(i, moving[i], h, oriented);
             }
             dynamics.evaluateForces(gx, gy);
             for (int i = 0; i < n; i++) {
-                moving[i].addSlope(1.0);
-                moving[i].finishFromSlope(h / 6.0);
+                scratch.addSlope(i, moving[i], 1.0);
+                scratch.finishFromSlope(i, moving[i], h / 6.0);
             }
         }
     };
@@ -97,6 +97,9 @@ public enum Integrator {
         return 0.5;
     }
 
-    /** Advances every moving body of {@code dynamics} by one sub-step {@code h} under gravity (gx, gy). */
-    abstract void advance(Dynamics dynamics, double h, double gx, double gy);
+    /**
+     * Advances every moving body of {@code dynamics} by one sub-step {@code h} under gravity (gx, gy);
+     * {@code scratch}, with room for every moving body, holds the Runge-Kutta stages.
+     */
+    abstract void advance(Dynamics dynamics, RungeKuttaScratch scratch, double h, double gx, double gy);
 }

@@ -20,8 +20,7 @@ final class SleepStage {
     private int[] parent = new int[16];
     private double[] islandStill = new double[16];
 
-    void update(Dynamics dynamics, ContactConstraint[] contacts, int contactCount, SleepSettings settings,
-            double deltaT) {
+    void update(Dynamics dynamics, ContactSet contacts, SleepSettings settings, double deltaT) {
         dynamics.refreshSleepLists();
         Body[] moving = dynamics.moving;
         int n = dynamics.movingCount;
@@ -37,8 +36,8 @@ final class SleepStage {
                 b.stillTime = settings.still(b.vx, b.vy, b.w) ? b.stillTime + deltaT : 0.0;
             }
         }
-        for (int k = 0; k < contactCount; k++) {
-            join(contacts[k].a, contacts[k].b);
+        for (int k = 0; k < contacts.count; k++) {
+            join(contacts.bodyA[k], contacts.bodyB[k]);
         }
         List<Connector> connectors = dynamics.connectors();
         for (int k = 0, m = connectors.size(); k < m; k++) {

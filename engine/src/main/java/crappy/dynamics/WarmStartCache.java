@@ -95,18 +95,21 @@ final class WarmStartCache {
         return current.anchorBy[i];
     }
 
-    /** Replaces the cache with the points of {@code constraints[0..count)}, which are in pair-key order. */
-    void store(ContactConstraint[] constraints, int count) {
+    /** Replaces the cache with the points of {@code set}'s contacts, which are in pair-key order. */
+    void store(ContactSet set) {
         Entries e = next;
         e.size = 0;
-        for (int k = 0; k < count; k++) {
-            ContactConstraint c = constraints[k];
-            if (c.sensorOnly) {
+        double[] d = set.data;
+        for (int k = 0; k < set.count; k++) {
+            if (set.sensorOnly[k]) {
                 continue;
             }
-            for (int i = 0; i < c.pointCount; i++) {
-                e.add(c.pairKey, c.featureId[i], c.normalImpulse[i], c.tangentImpulse[i],
-                        c.anchored[i] && !c.sliding[i], c.anchorAx[i], c.anchorAy[i], c.anchorBx[i], c.anchorBy[i]);
+            for (int i = 0; i < set.pointCount[k]; i++) {
+                int p = ContactSet.point(k, i);
+                int q = k * ContactSet.MAX_POINTS + i;
+                e.add(set.pairKey[k], set.featureId[q], d[p + ContactSet.NORMAL_IMPULSE],
+                        d[p + ContactSet.TANGENT_IMPULSE], set.anchored[q] && !set.sliding[q], set.anchorAx[q],
+                        set.anchorAy[q], set.anchorBx[q], set.anchorBy[q]);
             }
         }
         next = current;

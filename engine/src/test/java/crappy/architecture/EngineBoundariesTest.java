@@ -11,8 +11,9 @@ import com.tngtech.archunit.lang.ArchRule;
 
 /**
  * What the engine's main code may use: the JDK's core only (no windowing, no JSON, no benchmark
- * or game code), collision internals seen by the dynamics that drive them and nobody else, and
- * packages without cycles. A violation fails the build with the offending class and member.
+ * or game code), collision internals seen by the dynamics that drive them and nobody else,
+ * packages without cycles, and no system property or environment variable (behaviour comes from
+ * configuration only). A violation fails the build with the offending class and member.
  */
 @AnalyzeClasses(packages = "crappy", importOptions = ImportOption.DoNotIncludeTests.class)
 class EngineBoundariesTest {
@@ -27,6 +28,9 @@ class EngineBoundariesTest {
     static final ArchRule collisionIsInternal = classes().that().resideInAPackage("crappy.collision..")
             .should().onlyBeAccessed().byAnyPackage("crappy.collision..", "crappy.dynamics..")
             .because("narrow- and broad-phase internals are driven by the dynamics' step, not by callers");
+
+    @ArchTest
+    static final ArchRule noPropertiesOrEnvironment = EngineRules.NO_PROPERTIES_OR_ENVIRONMENT;
 
     @ArchTest
     static final ArchRule packagesFreeOfCycles = slices().matching("crappy.(*)..").should().beFreeOfCycles();

@@ -27,8 +27,10 @@ class KilledGoldenUpdateTest {
         GoldenEntry entry = repo.manifest().entry("level3-lose");
         byte[] old = Files.readAllBytes(repo.golden(entry));
         Path partial = repo.goldenDir().resolve(entry.trace() + GoldenUpdater.NEW_SUFFIX + ".partial");
+        // the child reads the manifest: there the entry asks for a run its golden does not hold
+        GoldenFixtures.withManifestConfig(repo, GoldenFixtures.CHANGED_RUN);
         List<String> command = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
-                "-D" + GoldenVerifierTest.HOOK + "=0.21", "-cp", System.getProperty("java.class.path"),
+                "-cp", System.getProperty("java.class.path"),
                 "spacetow.cli.Main", "golden", "update", "--root", dir.toString()));
         ProcessBuilder builder = new ProcessBuilder(command).redirectErrorStream(true)
                 .redirectOutput(dir.resolve("update.log").toFile());
@@ -46,6 +48,7 @@ class KilledGoldenUpdateTest {
         } finally {
             process.destroyForcibly();
         }
+        GoldenFixtures.withManifestConfig(repo, entry.config());
         assertArrayEquals(old, Files.readAllBytes(repo.golden(entry)), "the golden was touched by the killed update");
         assertTrue(new GoldenVerifier(repo).verify(entry).ok());
         assertFalse(repo.orphans().isEmpty(), "the leftover is visible to verification");

@@ -50,13 +50,8 @@ class GoldenUpdaterTest {
     void aChangedGoldenIsReplacedAndTheChangeReported() throws IOException {
         GoldenRepo repo = GoldenFixtures.copy(dir, "level3-crash");
         GoldenEntry entry = repo.manifest().entry("level3-crash");
-        GoldenUpdater.Outcome outcome;
-        System.setProperty(GoldenVerifierTest.HOOK, "0.21");
-        try {
-            outcome = new GoldenUpdater(repo).update(entry);
-        } finally {
-            System.clearProperty(GoldenVerifierTest.HOOK);
-        }
+        GoldenUpdater.Outcome outcome = new GoldenUpdater(repo).update(GoldenFixtures.withConfig(entry,
+                GoldenFixtures.CHANGED_RUN));
         assertEquals(GoldenUpdater.Change.CHANGED, outcome.change());
         assertFalse(outcome.report().same());
         assertFalse(new GoldenVerifier(repo).verify(entry).ok(), "the golden now holds the changed behaviour");
@@ -69,15 +64,11 @@ class GoldenUpdaterTest {
         GoldenRepo repo = GoldenFixtures.copy(dir, "level3-crash");
         GoldenEntry entry = repo.manifest().entry("level3-crash");
         byte[] old = Files.readAllBytes(repo.golden(entry));
-        System.setProperty(GoldenVerifierTest.HOOK, "0.21");
-        try {
-            GoldenUpdater interrupted = new GoldenUpdater(repo, () -> {
-                throw new IllegalStateException("interrupted");
-            });
-            assertThrows(IllegalStateException.class, () -> interrupted.update(entry));
-        } finally {
-            System.clearProperty(GoldenVerifierTest.HOOK);
-        }
+        GoldenUpdater interrupted = new GoldenUpdater(repo, () -> {
+            throw new IllegalStateException("interrupted");
+        });
+        GoldenEntry changed = GoldenFixtures.withConfig(entry, GoldenFixtures.CHANGED_RUN);
+        assertThrows(IllegalStateException.class, () -> interrupted.update(changed));
         assertArrayEquals(old, Files.readAllBytes(repo.golden(entry)));
         assertTrue(new GoldenVerifier(repo).verify(entry).ok());
         assertTrue(repo.orphans().isEmpty(), "the temporary file is removed: " + repo.orphans());

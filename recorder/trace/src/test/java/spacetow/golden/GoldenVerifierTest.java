@@ -12,36 +12,28 @@ import org.junit.jupiter.api.io.TempDir;
 import spacetow.trace.diff.Difference;
 
 class GoldenVerifierTest {
-    /** The engine's test hook (crappy.dynamics.PositionRateHook): one contact constant. */
-    static final String HOOK = "crappy.test.positionRate";
-
     @TempDir
     Path dir;
 
     /**
-     * A one-constant engine change (the contact position rate 0.2 -> 0.21) must fail the suite at
-     * the first contact that needs correcting, named with its update, body and field.
+     * A change in how contacts are corrected (one more position pass than the golden was recorded
+     * with) must fail the suite at the first contact that needs correcting, named with its update,
+     * body and field.
      */
     @Test
-    void aOneConstantEngineChangeFailsWithTheFirstDivergentUpdateNamed() throws IOException {
+    void aChangeInContactCorrectionFailsWithTheFirstDivergentUpdateNamed() throws IOException {
         GoldenRepo repo = GoldenFixtures.copy(dir, "level1-crash");
         GoldenEntry entry = repo.manifest().entry("level1-crash");
-        GoldenResult result;
-        System.setProperty(HOOK, "0.21");
-        try {
-            result = new GoldenVerifier(repo).verify(entry);
-        } finally {
-            System.clearProperty(HOOK);
-        }
+        GoldenResult result = new GoldenVerifier(repo).verify(GoldenFixtures.withConfig(entry, GoldenFixtures.CHANGED_RUN));
         assertEquals(GoldenResult.Status.DIVERGED, result.status(), result.details());
         Difference first = result.report().first();
         assertEquals(Difference.Kind.VALUE, first.kind());
-        assertTrue(first.update() > 1, "the hook only changes contact correction, so the first updates still match");
+        assertTrue(first.update() > 1, "only contact correction changed, so the first updates still match");
         assertTrue(result.details().contains("first divergence: update " + first.update() + " (t = "), result.details());
         assertTrue(result.details().contains("body " + first.body() + ", field " + first.field()), result.details());
         assertTrue(result.details().contains("reproduce: ./spacetow golden verify --only level1-crash"), result.details());
         assertTrue(Files.isRegularFile(repo.actual(entry)), "the fresh trace is kept for review");
-        // Without the hook the same golden verifies again, and the review copy is cleared.
+        // As recorded, the same golden verifies again, and the review copy is cleared.
         GoldenResult again = new GoldenVerifier(repo).verify(entry);
         assertTrue(again.ok(), again.details());
         assertTrue(!Files.exists(repo.actual(entry)));

@@ -42,14 +42,11 @@ class InterruptedUpdateTest {
                 throw new IllegalStateException("interrupted");
             }
         });
-        System.setProperty(GoldenVerifierTest.HOOK, "0.21");
-        try {
-            assertEquals(GoldenUpdater.Change.CHANGED, updater.update(entries.get(0)).change());
-            assertThrows(IllegalStateException.class, () -> updater.update(entries.get(1)));
-            assertTrue(new GoldenVerifier(repo).verify(entries.get(0)).ok(), "the replaced golden is the new recording");
-        } finally {
-            System.clearProperty(GoldenVerifierTest.HOOK);
-        }
+        GoldenEntry first = GoldenFixtures.withConfig(entries.get(0), GoldenFixtures.CHANGED_RUN);
+        GoldenEntry second = GoldenFixtures.withConfig(entries.get(1), GoldenFixtures.CHANGED_RUN);
+        assertEquals(GoldenUpdater.Change.CHANGED, updater.update(first).change());
+        assertThrows(IllegalStateException.class, () -> updater.update(second));
+        assertTrue(new GoldenVerifier(repo).verify(first).ok(), "the replaced golden is the new recording");
         assertFalse(java.util.Arrays.equals(old.get(0), Files.readAllBytes(repo.golden(entries.get(0)))));
         for (int i = 1; i < entries.size(); i++) {
             assertArrayEquals(old.get(i), Files.readAllBytes(repo.golden(entries.get(i))), entries.get(i).trace());

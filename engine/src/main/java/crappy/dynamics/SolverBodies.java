@@ -1,0 +1,116 @@
+package crappy.dynamics;
+
+import java.util.Arrays;
+
+/**
+ * The contact solver's scratch state for the bodies of one solve: a slot per body met, in the order
+ * the contacts meet them, holding its velocity while the passes work on it, the velocity it started
+ * the solve with, and the displacement position correction has given it so far. Flat arrays, so
+ * the passes read velocities without touching Body objects; the slots are released when the
+ * displacements are applied, at the end of every solve.
+ */
+final class SolverBodies {
+    double[] vx = new double[16];
+    double[] vy = new double[16];
+    double[] w = new double[16];
+    double[] dx = new double[16];
+    double[] dy = new double[16];
+    double[] da = new double[16];
+    boolean[] moved = new boolean[16];
+    private double[] startVx = new double[16];
+    private double[] startVy = new double[16];
+    private double[] startW = new double[16];
+    private Body[] bodies = new Body[16];
+    private int slots;
+    /** Slot + 1 of each body id in this solve (0: none yet). */
+    private int[] slotById = new int[16];
+
+    /** Starts a solve over bodies with ids up to {@code maxBodyId}. */
+    void begin(int maxBodyId) {
+        if (slotById.length < maxBodyId + 1) {
+            slotById = Arrays.copyOf(slotById, Math.max(maxBodyId + 1, 2 * slotById.length));
+        }
+    }
+
+    /** The slot of {@code b}, taken (with its current velocity) the first time the solve meets it. */
+    int slotOf(Body b) {
+        int id = b.id();
+        int slot = slotById[id] - 1;
+        if (slot >= 0) {
+            return slot;
+        }
+        if (slots == vx.length) {
+            grow(2 * slots);
+        }
+        slot = slots++;
+        slotById[id] = slot + 1;
+        bodies[slot] = b;
+        vx[slot] = b.vx;
+        vy[slot] = b.vy;
+        w[slot] = b.w;
+        startVx[slot] = b.vx;
+        startVy[slot] = b.vy;
+        startW[slot] = b.w;
+        return slot;
+    }
+
+    private void grow(int cap) {
+        vx = Arrays.copyOf(vx, cap);
+        vy = Arrays.copyOf(vy, cap);
+        w = Arrays.copyOf(w, cap);
+        startVx = Arrays.copyOf(startVx, cap);
+        startVy = Arrays.copyOf(startVy, cap);
+        startW = Arrays.copyOf(startW, cap);
+        dx = Arrays.copyOf(dx, cap);
+        dy = Arrays.copyOf(dy, cap);
+        da = Arrays.copyOf(da, cap);
+        moved = Arrays.copyOf(moved, cap);
+        bodies = Arrays.copyOf(bodies, cap);
+    }
+
+    /** Writes the slots' velocities back to their bodies; the slots stay for the position stages. */
+    void storeVelocities() {
+        for (int s = 0; s < slots; s++) {
+            Body b = bodies[s];
+            b.vx = vx[s];
+            b.vy = vy[s];
+            b.w = w[s];
+        }
+    }
+
+    /**
+     * {@link ImpulseTiming#THIS_ITERATION}: every body whose velocity the velocity passes changed
+     * (read from the bodies, before restitution) is also moved by that change times {@code scale} (= f·H).
+     */
+    void displaceByVelocityChange(double scale) {
+        for (int s = 0; s < slots; s++) {
+            Body b = bodies[s];
+            double ddx = (b.vx - startVx[s]) * scale;
+            double ddy = (b.vy - startVy[s]) * scale;
+            double dda = (b.w - startW[s]) * scale;
+            if (ddx != 0.0 || ddy != 0.0 || dda != 0.0) {
+                moved[s] = true;
+                dx[s] += ddx;
+                dy[s] += ddy;
+                da[s] += dda;
+            }
+        }
+    }
+
+    /** Moves every displaced body by its accumulated displacement and releases the slots. */
+    void applyDisplacements() {
+        for (int s = 0; s < slots; s++) {
+            Body b = bodies[s];
+            if (moved[s]) {
+                b.moveBy(dx[s], dy[s], da[s]);
+                moved[s] = false;
+            }
+            dx[s] = 0.0;
+            dy[s] = 0.0;
+            da[s] = 0.0;
+            slotById[b.id()] = 0;
+            bodies[s] = null;
+        }
+        slots = 0;
+    }
+}
