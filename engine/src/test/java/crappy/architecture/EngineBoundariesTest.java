@@ -30,8 +30,8 @@ class EngineBoundariesTest {
             .because("narrow- and broad-phase internals are driven by the dynamics' step, not by callers");
 
     @ArchTest
-    static final ArchRule noPropertiesOrEnvironment = EngineRules.NO_PROPERTIES_OR_ENVIRONMENT;
+    static final ArchRule packagesFreeOfCycles = slices().matching("crappy.(*)..").should().beFreeOfCycles();
 
     @ArchTest
-    static final ArchRule packagesFreeOfCycles = slices().matching("crappy.(*)..").should().beFreeOfCycles();
+    static final ArchRule noPropertiesOrEnvironment = EngineRules.NO_PROPERTIES_OR_ENVIRONMENT;
 }
