@@ -63,6 +63,20 @@ public final class Dynamics {
     }
 
     /**
+     * Creates a body with id {@code id}, for rebuilding a captured state in a new registry: the ids
+     * from the next one up to {@code id} are skipped (in the captured registry they belonged to
+     * bodies that have gone) and never given out. Rejected when {@code id} is already given out.
+     */
+    public Body createBodyWithId(int id, BodyDef def) {
+        Checks.notNull("body definition", def);
+        synchronized (idLock) {
+            requireFree("body", id, nextBodyId);
+            nextBodyId = id + 1;
+            return new Body(this, id, def);
+        }
+    }
+
+    /**
      * Creates a connector with the next id. It joins the simulation, and an implicit natural length
      * is measured, when {@link #insert(Connector)} is called.
      */
@@ -72,6 +86,25 @@ public final class Dynamics {
         requireOwned(def.bodyB());
         synchronized (idLock) {
             return new Connector(nextConnectorId++, def);
+        }
+    }
+
+    /** As {@link #createConnector}, with id {@code id}, skipping ids as {@link #createBodyWithId} does. */
+    public Connector createConnectorWithId(int id, ConnectorDef def) {
+        Checks.notNull("connector definition", def);
+        requireOwned(def.bodyA());
+        requireOwned(def.bodyB());
+        synchronized (idLock) {
+            requireFree("connector", id, nextConnectorId);
+            nextConnectorId = id + 1;
+            return new Connector(id, def);
+        }
+    }
+
+    private static void requireFree(String what, int id, int next) {
+        if (id < next) {
+            throw new IllegalArgumentException(what + " id " + id + " is already given out: the next free " + what
+                    + " id is " + next);
         }
     }
 

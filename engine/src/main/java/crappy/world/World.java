@@ -106,6 +106,19 @@ public final class World {
     }
 
     /**
+     * As {@link #addBody}, with id {@code id}: for rebuilding a captured state in a new world, whose
+     * bodies must carry their captured ids before {@link #restore}. The ids from the next one up to
+     * {@code id} are skipped (in the captured world they belonged to bodies that have left it) and
+     * never given out; the restore then sets the next id to the captured one. Create the bodies in
+     * ascending id order: an id already given out is rejected with a message naming it.
+     */
+    public Body addBodyWithId(int id, BodyDef def) {
+        Body body = dynamics.createBodyWithId(id, def);
+        enqueue(new PendingChange.AddBody(body));
+        return body;
+    }
+
+    /**
      * Queues the removal of {@code body} and of every connector attached to it; its
      * {@link crappy.dynamics.BodyCallbacks#removedFromWorld()} fires when it is applied. Removing a
      * body twice, or one already removed, is harmless.
@@ -122,6 +135,13 @@ public final class World {
      */
     public Connector addConnector(ConnectorDef def) {
         Connector connector = dynamics.createConnector(def);
+        enqueue(new PendingChange.AddConnector(connector));
+        return connector;
+    }
+
+    /** As {@link #addConnector}, with id {@code id}, for rebuilding a captured state as {@link #addBodyWithId} does. */
+    public Connector addConnectorWithId(int id, ConnectorDef def) {
+        Connector connector = dynamics.createConnectorWithId(id, def);
         enqueue(new PendingChange.AddConnector(connector));
         return connector;
     }
