@@ -3,6 +3,8 @@ package spacetow.game;
 import crappy.dynamics.Body;
 import crappy.dynamics.BodyDef;
 import crappy.dynamics.Connector;
+import crappy.dynamics.ConnectorDef;
+import crappy.dynamics.Truncation;
 import crappy.geometry.CircleShape;
 import crappy.geometry.LineShape;
 import crappy.geometry.PolygonShape;
@@ -19,9 +21,10 @@ import spacetow.level.ShapeDef;
 
 /**
  * Creates the bodies of a level in a fixed order, so body ids are the same on every run: the
- * level's own scene bodies, then one static body per wall shape, the finish line, and then the
- * ship and payload (which are created again, with new ids, on every respawn). Each game body
- * carries its {@link Layer} as tags, mask and user data.
+ * level's own scene bodies, then one static body per wall shape, the finish line; and defines the
+ * game's own bodies and the rope, which the session adds (the ship and payload are created again,
+ * with new ids, on every respawn). Each game body carries its {@link Layer} as tags, mask and user
+ * data.
  */
 final class LevelBodies {
     private static final PolygonShape SHIP_SHAPE = PolygonShape.of(Rules.SHIP_VERTICES);
@@ -56,24 +59,36 @@ final class LevelBodies {
     record LevelWorld(World world, List<Body> bodies, List<Connector> connectors) {
     }
 
-    /** A frozen ship at its start pose; the caller sets its callbacks. */
-    static Body ship(World world, LevelDef level) {
-        return world.addBody(movable(SHIP_SHAPE, Rules.SHIP_DENSITY, level.ship(), Layer.SHIP));
+    /** A frozen ship at the level's start pose; the caller sets its callbacks. */
+    static BodyDef ship(LevelDef level) {
+        return movable(SHIP_SHAPE, Rules.SHIP_DENSITY, level.ship(), Layer.SHIP);
     }
 
-    /** A frozen payload at its start pose; the caller sets its callbacks. */
-    static Body payload(World world, LevelDef level) {
-        return world.addBody(movable(PAYLOAD_SHAPE, Rules.PAYLOAD_DENSITY, level.payload(), Layer.PAYLOAD));
+    /** A frozen payload at the level's start pose; the caller sets its callbacks. */
+    static BodyDef payload(LevelDef level) {
+        return movable(PAYLOAD_SHAPE, Rules.PAYLOAD_DENSITY, level.payload(), Layer.PAYLOAD);
     }
 
     /** One piece of cosmetic debris. */
-    static Body debris(World world, Vec2 at, double angle, Vec2 velocity, double spin) {
+    static BodyDef debris(Vec2 at, double angle, Vec2 velocity, double spin) {
         PolygonShape shape = PolygonShape.box(Rules.DEBRIS_HALF_SIZE, Rules.DEBRIS_HALF_SIZE * 0.6);
-        return world.addBody(onLayer(BodyDef.dynamic(shape), Layer.DEBRIS)
+        return onLayer(BodyDef.dynamic(shape), Layer.DEBRIS)
                 .withPosition(at.x(), at.y()).withAngle(angle)
                 .withVelocity(velocity.x(), velocity.y()).withAngularVelocity(spin)
                 .withDensity(Rules.DEBRIS_DENSITY)
-                .withMaterial(Rules.BODY_RESTITUTION, Rules.BODY_FRICTION));
+                .withMaterial(Rules.BODY_RESTITUTION, Rules.BODY_FRICTION);
+    }
+
+    /**
+     * The tow rope between the ship's tow anchor and the payload's centroid. Attached in play, its
+     * natural length is implicit ({@link ConnectorDef#IMPLICIT_LENGTH}: measured when it joins the
+     * world); rebuilt, it is the recorded one.
+     */
+    static ConnectorDef rope(Body ship, Body payload, double naturalLength) {
+        Vec2 payloadCentroid = payload.shape().massProperties(1.0).centroid();
+        return new ConnectorDef(ship, Rules.TOW_ANCHOR, payload, payloadCentroid, naturalLength,
+                Rules.ROPE_STIFFNESS, Rules.ROPE_DAMPING,
+                Truncation.partialTanh(Rules.ROPE_LIMIT, Rules.ROPE_SAFE_PROPORTION), false);
     }
 
     private static BodyDef movable(Shape shape, double density, Pose pose, Layer layer) {
