@@ -2,91 +2,169 @@ package spacetow.trace;
 
 import com.fasterxml.jackson.core.JsonGenerator;
 import com.fasterxml.jackson.core.io.NumberOutput;
+import com.fasterxml.jackson.databind.JsonNode;
 import crappy.math.Vec2;
 import java.io.IOException;
-import java.lang.reflect.InvocationTargetException;
-import java.lang.reflect.RecordComponent;
+import java.io.UncheckedIOException;
 import java.util.Locale;
+import spacetow.game.EventReader;
+import spacetow.game.EventWriter;
 import spacetow.game.GameEvent;
 
 /**
- * A game event as one {@code /events} message: the trace update it happened in, its kind, then
- * its record components in declaration order (a fixed order, so the bytes are stable). Doubles
- * are exact (with bits), points are {x, y} objects, enums are lowercase names. The event's own
- * 0-based frame index is not repeated: {@code update} is that index + 1, the update after which
- * the matching {@code /state} is taken.
+ * A game event as one {@code /events} message and back: the trace update it happened in, its
+ * kind, then its own fields as the event writes them ({@link GameEvent#writeFields}, declaration
+ * order, so the bytes are stable). Doubles are exact (with bits), points are {x, y} objects, enums
+ * are lowercase names. The event's own 0-based frame index is not repeated: {@code update} is
+ * that index + 1, the update after which the matching {@code /state} is taken.
  */
 final class EventJson {
     private EventJson() {
     }
 
-    static void write(JsonGenerator g, long update, Record event) throws IOException {
+    static void write(JsonGenerator g, long update, GameEvent event) throws IOException {
         g.writeStartObject();
         g.writeNumberField("update", update);
-        g.writeStringField("kind", kind(event));
-        for (RecordComponent component : event.getClass().getRecordComponents()) {
-            if (component.getName().equals("update")) {
-                continue;
-            }
-            Object value = value(event, component);
-            g.writeFieldName(component.getName());
-            writeValue(g, component.getName(), value);
-        }
+        g.writeStringField("kind", event.kind());
+        event.writeFields(new Fields(g));
         g.writeEndObject();
     }
 
-    /** "crash what=ship where=(1.5, 2.25) hit=walls": the event for a person (the Foxglove log). */
-    static String describe(Record event) {
-        StringBuilder sb = new StringBuilder(kind(event));
-        for (RecordComponent component : event.getClass().getRecordComponents()) {
-            if (component.getName().equals("update")) {
-                continue;
-            }
-            sb.append(' ').append(component.getName()).append('=').append(text(value(event, component)));
-        }
-        return sb.toString();
-    }
-
-    static String kind(Record event) {
-        return event instanceof GameEvent e ? e.kind() : event.getClass().getSimpleName();
-    }
-
-    private static Object value(Record event, RecordComponent component) {
+    /**
+     * The event an {@code /events} message describes, as {@link #write} wrote it; {@code where}
+     * names the message in errors.
+     */
+    static GameEvent read(JsonNode message, String where) {
+        int update = (int) TraceJson.integer(message, "update", where) - 1;
+        String kind = TraceJson.text(message, "kind", where);
         try {
-            return component.getAccessor().invoke(event);
-        } catch (IllegalAccessException | InvocationTargetException e) {
-            throw new IllegalStateException("cannot read " + component.getName() + " of " + event, e);
+            return GameEvent.read(kind, update, new Values(message, where));
+        } catch (IllegalArgumentException e) {
+            throw new TraceFormatException(where + ".kind: " + e.getMessage(), e);
         }
     }
 
-    private static void writeValue(JsonGenerator g, String name, Object value) throws IOException {
-        if (value instanceof Double d) {
-            g.writeNumber(d);
-            g.writeStringField(name + "Bits", DoubleBits.hex(d));
-        } else if (value instanceof Integer || value instanceof Long) {
-            g.writeNumber(((Number) value).longValue());
-        } else if (value instanceof Vec2 v) {
-            ShapeJson.vec(g, v);
-        } else if (value instanceof Enum<?> e) {
-            g.writeString(e.name().toLowerCase(Locale.ROOT));
-        } else if (value instanceof Boolean b) {
-            g.writeBoolean(b);
-        } else {
-            g.writeString(String.valueOf(value));
+    /** "crash what=ship where=(1.5, 2.25) hit=walls": the event for a person (the Foxglove log). */
+    static String describe(GameEvent event) {
+        Description description = new Description(event.kind());
+        try {
+            event.writeFields(description);
+        } catch (IOException e) {
+            throw new UncheckedIOException("a description is built in memory and cannot fail", e);
+        }
+        return description.text.toString();
+    }
+
+    private static String lowercase(Enum<?> value) {
+        return value.name().toLowerCase(Locale.ROOT);
+    }
+
+    /** Fields as JSON: doubles with their bits, points as objects, constants by lowercase name. */
+    private static final class Fields implements EventWriter {
+        private final JsonGenerator g;
+
+        Fields(JsonGenerator g) {
+            this.g = g;
+        }
+
+        @Override
+        public void text(String name, String value) throws IOException {
+            g.writeStringField(name, String.valueOf(value));
+        }
+
+        @Override
+        public void integer(String name, long value) throws IOException {
+            g.writeNumberField(name, value);
+        }
+
+        @Override
+        public void number(String name, double value) throws IOException {
+            TraceJson.exact(g, name, value);
+        }
+
+        @Override
+        public void point(String name, Vec2 value) throws IOException {
+            g.writeFieldName(name);
+            ShapeJson.vec(g, value);
+        }
+
+        @Override
+        public void constant(String name, Enum<?> value) throws IOException {
+            g.writeStringField(name, lowercase(value));
         }
     }
 
-    /** Numbers through Jackson's shortest-form writer: the same text on every JDK. */
-    private static String text(Object value) {
-        if (value instanceof Double d) {
-            return NumberOutput.toString(d, true);
+    /** Fields read back from a message: doubles from their bits. */
+    private static final class Values implements EventReader {
+        private final JsonNode message;
+        private final String where;
+
+        Values(JsonNode message, String where) {
+            this.message = message;
+            this.where = where;
         }
-        if (value instanceof Vec2 v) {
-            return "(" + NumberOutput.toString(v.x(), true) + ", " + NumberOutput.toString(v.y(), true) + ")";
+
+        @Override
+        public String text(String name) {
+            return TraceJson.text(message, name, where);
         }
-        if (value instanceof Enum<?> e) {
-            return e.name().toLowerCase(Locale.ROOT);
+
+        @Override
+        public long integer(String name) {
+            return TraceJson.integer(message, name, where);
         }
-        return String.valueOf(value);
+
+        @Override
+        public double number(String name) {
+            return TraceJson.exact(message, name, where);
+        }
+
+        @Override
+        public Vec2 point(String name) {
+            return TraceJson.point(TraceJson.child(message, name, where), where + "." + name);
+        }
+
+        @Override
+        public <E extends Enum<E>> E constant(String name, Class<E> type) {
+            return TraceJson.named(type, message, name, where);
+        }
+    }
+
+    /** Fields as {@code name=value} words; numbers through Jackson's shortest-form writer, the same text on every JDK. */
+    private static final class Description implements EventWriter {
+        private final StringBuilder text;
+
+        Description(String kind) {
+            text = new StringBuilder(kind);
+        }
+
+        private void field(String name, String value) {
+            text.append(' ').append(name).append('=').append(value);
+        }
+
+        @Override
+        public void text(String name, String value) {
+            field(name, String.valueOf(value));
+        }
+
+        @Override
+        public void integer(String name, long value) {
+            field(name, Long.toString(value));
+        }
+
+        @Override
+        public void number(String name, double value) {
+            field(name, NumberOutput.toString(value, true));
+        }
+
+        @Override
+        public void point(String name, Vec2 value) {
+            field(name, "(" + NumberOutput.toString(value.x(), true) + ", " + NumberOutput.toString(value.y(), true) + ")");
+        }
+
+        @Override
+        public void constant(String name, Enum<?> value) {
+            field(name, lowercase(value));
+        }
     }
 }

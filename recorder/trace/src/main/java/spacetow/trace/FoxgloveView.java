@@ -16,6 +16,7 @@ import java.io.IOException;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.TreeSet;
+import spacetow.game.GameEvent;
 
 /**
  * The optional Foxglove channels: {@code /foxglove/scene} ({@code foxglove.SceneUpdate}: static
@@ -113,8 +114,8 @@ final class FoxgloveView {
     }
 
     /** One game event as a foxglove.Log; crashes and broken ropes are warnings. */
-    static void writeLog(JsonGenerator g, long logTime, long update, Record event) throws IOException {
-        String kind = EventJson.kind(event);
+    static void writeLog(JsonGenerator g, long logTime, long update, GameEvent event) throws IOException {
+        String kind = event.kind();
         g.writeStartObject();
         time(g, "timestamp", logTime);
         g.writeNumberField("level", kind.equals("crash") || kind.equals("tow_broken") ? WARNING : INFO);

@@ -7,6 +7,7 @@ import crappy.world.WorldState;
 import java.util.List;
 import java.util.Optional;
 import java.util.TreeMap;
+import spacetow.game.GameEvent;
 import spacetow.game.GameSession;
 import spacetow.game.Layer;
 import spacetow.game.SessionState;
@@ -52,9 +53,8 @@ final class GameSimulation implements Simulation {
     }
 
     @Override
-    public List<? extends Record> step(InputFrame frame) {
-        List<? extends Record> events = session.step(frame).stream().map(e -> (Record) e).toList();
-        return events;
+    public List<GameEvent> step(InputFrame frame) {
+        return session.step(frame);
     }
 
     @Override

@@ -6,6 +6,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.util.List;
+import spacetow.game.GameEvent;
 import spacetow.input.InputFrame;
 
 /**
@@ -79,14 +80,14 @@ public final class Recorder {
             for (long k = 1; k <= updates; k++) {
                 current[0] = k;
                 InputFrame frame = game && k - 1 < frames.size() ? frames.get((int) (k - 1)) : InputFrame.NONE;
-                List<? extends Record> events = simulation.step(frame);
+                List<GameEvent> events = simulation.step(frame);
                 if (k == 1) {
                     writer.writeScene(run, simulation.snapshot(), simulation);
                 }
                 if (game) {
                     writer.writeInput(k, frame);
                 }
-                for (Record event : events) {
+                for (GameEvent event : events) {
                     writer.writeEvent(k, event);
                 }
                 if (k % options.stateEvery() == 0 || k == updates) {

@@ -11,6 +11,7 @@ import java.util.Map;
 import java.util.Optional;
 import java.util.function.LongConsumer;
 import java.util.function.UnaryOperator;
+import spacetow.game.GameEvent;
 import spacetow.game.SessionState;
 import spacetow.input.InputFrame;
 import spacetow.level.LevelDef;
@@ -78,7 +79,7 @@ public final class Replayer {
         }
         long compared = 0;
         for (long k = start + 1; k <= trace.updates(); k++) {
-            List<? extends Record> events = simulation.step(frame(k));
+            List<GameEvent> events = simulation.step(frame(k));
             hashes[(int) k] = simulation.stateHash();
             if (k % PROGRESS_EVERY == 0) {
                 progress.accept(k);
@@ -146,10 +147,10 @@ public final class Replayer {
         return new Divergence(update, "", "hash", DoubleBits.hex64(recorded.hash()), DoubleBits.hex64(actualHash));
     }
 
-    private Divergence compareEvents(long update, List<? extends Record> events) {
+    private Divergence compareEvents(long update, List<GameEvent> events) {
         List<String> expected = trace.events().getOrDefault(update, List.of());
         List<String> actual = new ArrayList<>(events.size());
-        for (Record event : events) {
+        for (GameEvent event : events) {
             actual.add(new String(json.write(g -> EventJson.write(g, update, event)), StandardCharsets.UTF_8));
         }
         for (int i = 0; i < Math.max(expected.size(), actual.size()); i++) {

@@ -9,6 +9,7 @@ import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
 import java.util.List;
 import java.util.Optional;
+import spacetow.game.GameEvent;
 import spacetow.game.SessionState;
 import spacetow.input.InputFrame;
 import spacetow.level.SceneBuilder;
@@ -40,7 +41,7 @@ final class SceneSimulation implements Simulation {
     }
 
     @Override
-    public List<? extends Record> step(InputFrame frame) {
+    public List<GameEvent> step(InputFrame frame) {
         world.update();
         return List.of();
     }

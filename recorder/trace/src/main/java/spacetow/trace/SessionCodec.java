@@ -97,14 +97,14 @@ final class SessionCodec {
         JsonNode crash = s.get("crashSite");
         try {
             return new SessionState((int) TraceJson.integer(s, "update", where), (int) TraceJson.integer(s, "levelIndex", where),
-                    named(Phase.class, s, "phase", where), id(s, "shipId", where), id(s, "payloadId", where), debris,
+                    TraceJson.named(Phase.class, s, "phase", where), id(s, "shipId", where), id(s, "payloadId", where), debris,
                     id(s, "ropeId", where), TraceJson.exact(s, "ropeLength", where), bool(s, "shipFrozen", where),
                     bool(s, "payloadFrozen", where),
-                    crash == null || crash.isNull() ? null : point(crash, where + ".crashSite"),
+                    crash == null || crash.isNull() ? null : TraceJson.point(crash, where + ".crashSite"),
                     (int) TraceJson.integer(s, "winUpdate", where), TraceJson.exact(s, "levelFuel", where),
                     TraceJson.exact(s, "totalFuel", where), interludes,
-                    point(TraceJson.child(s, "cameraCenter", where), where + ".cameraCenter"),
-                    named(CameraTarget.class, s, "cameraTarget", where),
+                    TraceJson.point(TraceJson.child(s, "cameraCenter", where), where + ".cameraCenter"),
+                    TraceJson.named(CameraTarget.class, s, "cameraTarget", where),
                     InputFrame.ofBits((int) TraceJson.integer(s, "previousInput", where)));
         } catch (IllegalArgumentException e) {
             throw new TraceFormatException(where + ": " + e.getMessage(), e);
@@ -123,24 +123,6 @@ final class SessionCodec {
                     + (value == null ? "missing" : value.toString()));
         }
         return value.asBoolean();
-    }
-
-    private static Vec2 point(JsonNode p, String where) {
-        return new Vec2(TraceJson.exact(p, "x", where), TraceJson.exact(p, "y", where));
-    }
-
-    private static <E extends Enum<E>> E named(Class<E> type, JsonNode s, String name, String where) {
-        String text = TraceJson.text(s, name, where);
-        for (E value : type.getEnumConstants()) {
-            if (value.name().toLowerCase(Locale.ROOT).equals(text)) {
-                return value;
-            }
-        }
-        List<String> known = new ArrayList<>();
-        for (E value : type.getEnumConstants()) {
-            known.add(value.name().toLowerCase(Locale.ROOT));
-        }
-        throw new TraceFormatException(where + "." + name + " must be one of " + known + " but was \"" + text + "\"");
     }
 
     private static JsonNode array(JsonNode node, String name, String where) {

@@ -6,6 +6,7 @@ import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
 import java.util.List;
 import java.util.Optional;
+import spacetow.game.GameEvent;
 import spacetow.game.SessionState;
 import spacetow.input.InputFrame;
 
@@ -20,8 +21,8 @@ interface Simulation {
     /** The configuration the updates run with. */
     WorldConfig config();
 
-    /** One update driven by {@code frame}; returns the events it produced (game event records), in order. */
-    List<? extends Record> step(InputFrame frame);
+    /** One update driven by {@code frame}; returns the game events it produced, in order (none for a plain scene). */
+    List<GameEvent> step(InputFrame frame);
 
     /** The world at the end of the last update. */
     WorldSnapshot snapshot();

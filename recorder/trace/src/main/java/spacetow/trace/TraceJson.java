@@ -5,9 +5,13 @@ import com.fasterxml.jackson.core.JsonGenerator;
 import com.fasterxml.jackson.core.StreamWriteFeature;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
+import crappy.math.Vec2;
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.UncheckedIOException;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
 
 /**
  * JSON as traces write and read it. Messages are written field by field in a fixed order with
@@ -67,6 +71,26 @@ final class TraceJson {
         } catch (IOException e) {
             throw new TraceFormatException(where + " is not valid JSON: " + e.getMessage(), e);
         }
+    }
+
+    /** The point a {x, xBits, y, yBits} object describes, from its bits. */
+    static Vec2 point(JsonNode p, String where) {
+        return new Vec2(TraceJson.exact(p, "x", where), TraceJson.exact(p, "y", where));
+    }
+
+    /** The constant of {@code type} whose lowercase name string field {@code name} holds. */
+    static <E extends Enum<E>> E named(Class<E> type, JsonNode s, String name, String where) {
+        String text = TraceJson.text(s, name, where);
+        for (E value : type.getEnumConstants()) {
+            if (value.name().toLowerCase(Locale.ROOT).equals(text)) {
+                return value;
+            }
+        }
+        List<String> known = new ArrayList<>();
+        for (E value : type.getEnumConstants()) {
+            known.add(value.name().toLowerCase(Locale.ROOT));
+        }
+        throw new TraceFormatException(where + "." + name + " must be one of " + known + " but was \"" + text + "\"");
     }
 
     /** Writes one JSON value into a reused buffer and hands back its bytes. */

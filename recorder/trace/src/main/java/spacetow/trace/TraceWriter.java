@@ -14,6 +14,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.Optional;
 import java.util.TreeMap;
+import spacetow.game.GameEvent;
 import spacetow.game.SessionState;
 import spacetow.input.InputFrame;
 import spacetow.mcap.Channel;
@@ -140,7 +141,7 @@ final class TraceWriter implements Closeable {
         });
     }
 
-    void writeEvent(long update, Record event) throws IOException {
+    void writeEvent(long update, GameEvent event) throws IOException {
         write(TraceChannel.EVENTS, logTime(update), g -> EventJson.write(g, update, event));
         if (options.foxglove()) {
             write(TraceChannel.FOXGLOVE_LOG, logTime(update), g -> FoxgloveView.writeLog(g, logTime(update), update, event));

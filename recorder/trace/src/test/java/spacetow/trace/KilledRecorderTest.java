@@ -16,6 +16,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Optional;
+import spacetow.game.GameEvent;
 import spacetow.game.SessionState;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -68,7 +69,7 @@ class KilledRecorderTest {
         }
 
         @Override
-        public List<? extends Record> step(InputFrame frame) {
+        public List<GameEvent> step(InputFrame frame) {
             if (++updates == KILLED_AT) {
                 stream.dead = true;
                 throw new IllegalStateException("killed");
