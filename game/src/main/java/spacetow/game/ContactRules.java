@@ -5,6 +5,7 @@ import crappy.dynamics.BodyCallbacks;
 import crappy.dynamics.BodyView;
 import crappy.math.DMath;
 import crappy.math.Vec2;
+import java.util.function.BiConsumer;
 
 /**
  * What a touch means in SpaceTow (docs/game-rules.md): the ship or payload hitting a wall crashes
@@ -23,21 +24,19 @@ final class ContactRules {
 
     /** {@code body}, a new ship, with its contacts going to the ship rules. */
     Body asShip(Body body) {
-        body.setCallbacks(new BodyCallbacks() {
-            @Override
-            public void collidedWith(BodyView other) {
-                shipTouched(body, other);
-            }
-        });
-        return body;
+        return touching(body, this::shipTouched);
     }
 
     /** {@code body}, a new payload, with its contacts going to the payload rules. */
     Body asPayload(Body body) {
+        return touching(body, this::payloadTouched);
+    }
+
+    private static Body touching(Body body, BiConsumer<Body, BodyView> rule) {
         body.setCallbacks(new BodyCallbacks() {
             @Override
             public void collidedWith(BodyView other) {
-                payloadTouched(body, other);
+                rule.accept(body, other);
             }
         });
         return body;
