@@ -6,14 +6,14 @@ import java.util.function.Function;
 import java.util.function.ToIntFunction;
 
 /**
- * A bounding-volume tree over static geometry, built once (the seed's "factory that turns a
- * collection of static bodies into the static index"), queried every iteration.
+ * A bounding-volume tree over static geometry, built once from the static bodies by
+ * {@link #of}, queried every iteration.
  *
  * <p>Built top-down: each node splits its proxies at the median centre along the longer side of
  * their centres' bounds, ties broken by id, so the tree depends only on the input and not on any
  * hash or memory address. Median splits keep depth at log₂(n); a query costs O(log n + hits) for
- * well-spread geometry. Unlike the seed's quadtree a proxy lives in exactly one leaf, so nothing is
- * tested twice and the cost cannot exceed that of a linear scan plus the node visits.
+ * well-spread geometry. Unlike a quadtree, which files a proxy that straddles a split in several
+ * cells, a proxy lives in exactly one leaf, so nothing is tested twice and the cost cannot exceed that of a linear scan plus the node visits.
  */
 public final class StaticIndex {
     private static final int LEAF_SIZE = 4;

@@ -1,7 +1,7 @@
 package crappy.draw;
 
 /**
- * The seed's connector colouring: yellow at natural length, redder as it is compressed (pure red at
+ * Connector colouring: yellow at natural length, redder as it is compressed (pure red at
  * half its natural length or less), greener as it is stretched (pure green at 1.5× or more). The
  * hue runs linearly from 0° (red) through 60° (yellow) to 120° (green) at full saturation and
  * brightness: hue = 60° + 120°·(stretch - 1), clamped.

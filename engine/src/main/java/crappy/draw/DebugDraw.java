@@ -1,7 +1,7 @@
 package crappy.draw;
 
 /**
- * The debug-drawing interface (the seed's I_CrappilyDrawStuff, after Box2D's b2DebugDraw): an
+ * The debug-drawing interface (after Box2D's b2DebugDraw): an
  * implementation supplies a few primitives in screen pixels and a {@link ScreenTransform};
  * {@link SnapshotPainter} turns a world snapshot into calls to them. Colours are 0xRRGGBB.
  * Every layer is shown unless {@link #shows(Layer)} is overridden to hide it.

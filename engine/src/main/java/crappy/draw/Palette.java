@@ -1,6 +1,6 @@
 package crappy.draw;
 
-/** Debug-draw colours (0xRRGGBB), after the seed's screenshots. */
+/** Debug-draw colours (0xRRGGBB), one per body kind and overlay, chosen to stand apart on the dark background. */
 public final class Palette {
     public static final int STATIC = 0xb0b0b0;
     public static final int DYNAMIC = 0x40c0ff;

@@ -3,10 +3,10 @@ package crappy.draw;
 import crappy.geometry.Aabb;
 
 /**
- * World-to-screen mapping (the seed's graphics transform): world point {@code (centerX, centerY)}
+ * World-to-screen mapping: world point {@code (centerX, centerY)}
  * lands in the middle of a {@code width × height} pixel screen, one metre is {@code pixelsPerMetre}
  * pixels, and y points up in the world but down on the screen. Every value is checked finite on
- * construction, so a camera can never jump to NaN or infinity (a seed bug).
+ * construction, so a camera can never jump to NaN or infinity.
  */
 public record ScreenTransform(double pixelsPerMetre, double centerX, double centerY, int width, int height) {
     public ScreenTransform {

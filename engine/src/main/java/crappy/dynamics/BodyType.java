@@ -1,7 +1,7 @@
 package crappy.dynamics;
 
 /**
- * How a body takes part in the simulation (the seed's three kinds).
+ * How a body takes part in the simulation: one of three kinds.
  *
  * <ul>
  *   <li>{@link #STATIC}: never moves and accepts no force, impulse or velocity at all.</li>

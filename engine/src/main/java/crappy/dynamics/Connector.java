@@ -4,7 +4,7 @@ import crappy.math.Vec2;
 import java.util.function.DoubleUnaryOperator;
 
 /**
- * An elastic connector (the seed's CrappyConnector): Hooke's law with damping between an anchor on
+ * An elastic connector: Hooke's law with damping between an anchor on
  * each body, the tension passed through a truncation rule.
  *
  * <p>With d the anchor distance, L the natural length and ḋ the rate d grows at (relative anchor
@@ -12,7 +12,7 @@ import java.util.function.DoubleUnaryOperator;
  * the anchors together: A gets +T·u and B gets -T·u at their anchors, u the unit vector from A's
  * anchor to B's, so each body also gets the torque r × F its lever arm r predicts. At d = 0 the
  * direction is undefined and no force is applied. The tension is evaluated afresh at every force
- * evaluation of every sub-step (the seed's mid-timestep force), and acts only on bodies that take
+ * evaluation of every sub-step (never held from the start of the update), and acts only on bodies that take
  * engine forces (dynamic ones).
  */
 public final class Connector {

@@ -4,7 +4,7 @@ import crappy.math.Vec2;
 import java.util.function.DoubleUnaryOperator;
 
 /**
- * An elastic connector between two bodies (the seed's CrappyConnector), validated on construction.
+ * An elastic connector between two bodies ({@link Connector}), validated on construction.
  *
  * @param localAnchorA where it attaches to A, in A's local coordinates (relative to A's origin)
  * @param localAnchorB where it attaches to B, in B's local coordinates

@@ -1,7 +1,7 @@
 package crappy.dynamics;
 
 /**
- * Which candidate pairs become contacts (the seed's collision-layer semantics). Two bodies may
+ * Which candidate pairs become contacts (collision layers; docs/collision.md). Two bodies may
  * touch when each one's can-collide mask accepts the other's tags (a negative mask accepts
  * anything; otherwise at least one tag bit must be shared), neither is in the other's cannot-collide
  * set (connectors with collisions disabled), and at least one is not static. Intangible and frozen

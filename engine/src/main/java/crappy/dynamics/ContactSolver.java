@@ -82,7 +82,7 @@ final class ContactSolver {
         for (int k = 0; k < n; k++) {
             prepare(cs[k], cache);
         }
-        // 0 for the seed's timing: an impulse moves nothing in the iteration that finds it
+        // 0 for NEXT_ITERATION timing: an impulse moves nothing in the iteration that finds it
         double moveFraction = thisIteration ? fraction : 0.0;
         packed.pack(cs, n, maxBodyId, h, moveFraction);
         packed.warmStart();
@@ -193,8 +193,8 @@ final class ContactSolver {
     }
 
     /**
-     * The speculative allowance: how fast point i may still approach. The seed's timing (fraction
-     * f = 0): a gap s may close at up to s/h over the next iteration's motion, a touching point
+     * The speculative allowance: how fast point i may still approach. With NEXT_ITERATION timing
+     * (fraction f = 0): a gap s may close at up to s/h over the next iteration's motion, a touching point
      * not at all. When impulses move the bodies this iteration (f > 0), the point was found at s
      * after this iteration's motion, made at the approach velocity v₀ measured before the solve; a
      * velocity v moves it by (v − v₀)·f·h more in this iteration and by v·h in the next. It may

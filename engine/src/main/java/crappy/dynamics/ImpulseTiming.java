@@ -6,7 +6,7 @@ package crappy.dynamics;
  */
 public enum ImpulseTiming {
     /**
-     * The seed's order: an impulse changes velocities only, so it moves the bodies from the next
+     * The default: an impulse changes velocities only, so it moves the bodies from the next
      * iteration on. A resting body sinks by its integrator's gravity drop every iteration and
      * position correction lifts it back out, which needs many iterations per update to stay small.
      */

@@ -4,7 +4,7 @@ import crappy.math.DMath;
 import java.util.function.DoubleUnaryOperator;
 
 /**
- * The named tension-truncation rules of the connector (the seed's set). A connector takes any
+ * The named tension-truncation rules of the connector. A connector takes any
  * {@link DoubleUnaryOperator}; these are the ready-made ones. All are odd functions (compression is
  * truncated like tension) and map 0 to 0.
  */

@@ -10,8 +10,9 @@ import java.util.List;
 
 /**
  * A convex polygon (body-local), stored anticlockwise. Concave, self-intersecting, collinear and
- * coincident vertex lists are rejected rather than handled approximately: the seed accepted them
- * and then collided polygons as circles, which is how polygons came to rest on their centroids.
+ * coincident vertex lists are rejected rather than handled approximately: an engine that accepts them
+ * must fall back to an approximation such as a bounding circle, and a polygon collided as a circle
+ * rests on its centroid instead of its face.
  *
  * <p>Vertices and outward face normals are also kept in primitive arrays so the narrow phase can
  * read them without allocating ({@link #vertexX(int)} etc.).

@@ -1,7 +1,7 @@
 package crappy.math;
 
 /**
- * A rotation held as its cosine and sine (the seed's Rot2D idea, as in Box2D's b2Rot): angles wrap
+ * A rotation held as its cosine and sine (as Box2D's b2Rot): angles wrap
  * naturally and rotating a vector needs no trigonometry.
  */
 public record Rot(double cos, double sin) {

@@ -6,7 +6,7 @@ import crappy.dynamics.SleepSettings;
 import crappy.math.Vec2;
 
 /**
- * The parameters of an update, per world with static defaults (the seed's), and overridable per
+ * The parameters of an update, per world with static defaults (the {@code DEFAULT_*} constants), and overridable per
  * update call. One update simulates {@code deltaT} seconds in {@code iterations} iterations (each
  * followed by collision handling) of {@code substeps} integrator sub-steps, so one sub-step is
  * h = deltaT / (iterations · substeps).

@@ -4,8 +4,8 @@ import java.util.List;
 
 /**
  * The world as it was at the end of one update: immutable, so a renderer or recorder on another
- * thread reads a consistent state without locking the simulation (this replaces the seed's
- * per-collection locks and their flicker).
+ * thread reads a consistent state without locking the simulation (per-collection locks would let a
+ * renderer see one collection already updated and another not, a picture that flickers).
  *
  * @param updateCount completed updates when this was taken
  * @param time simulated seconds at that point

@@ -6,7 +6,7 @@ import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 
 /**
- * Finds calls that break the determinism contract (DESIGN.md §5, docs/determinism.md) in Java
+ * Finds calls that break the determinism contract (docs/determinism.md) in Java
  * source text. Comments, string and character literals and text blocks are blanked first, so
  * documentation may name a banned call. A line whose comment contains {@code determinism-exempt:}
  * followed by a reason is skipped (for code outside the simulation, such as a benchmark's clock).

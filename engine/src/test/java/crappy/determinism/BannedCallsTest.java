@@ -14,7 +14,7 @@ import java.util.stream.Collectors;
 import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 
-/** engine/ and game/ main sources contain no call that breaks the determinism contract (DESIGN.md §5). */
+/** engine/ and game/ main sources contain no call that breaks the determinism contract (docs/determinism.md). */
 class BannedCallsTest {
 
     static Path repoRoot() {
@@ -53,7 +53,7 @@ class BannedCallsTest {
             }
         }
         assertTrue(files > 10, "scanned only " + files + " files under " + root);
-        assertTrue(violations.isEmpty(), "banned calls (DESIGN.md §5):\n" + violations.stream()
+        assertTrue(violations.isEmpty(), "banned calls (docs/determinism.md):\n" + violations.stream()
                 .map(Object::toString).collect(Collectors.joining("\n")));
     }
 

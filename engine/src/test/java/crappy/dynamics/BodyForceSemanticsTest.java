@@ -14,7 +14,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.function.Executable;
 
 /**
- * The seed's force semantics per body type, freezing, and programmer forces and impulses.
+ * Force semantics per body type ({@link BodyType}), freezing, and programmer forces and impulses.
  * Velocities after one update of n equal sub-steps are compared with F·deltaT/m to 1e-12 relative:
  * the sum of n equal increments differs from the product only by rounding.
  */

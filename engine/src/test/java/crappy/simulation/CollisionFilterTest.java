@@ -58,7 +58,7 @@ class CollisionFilterTest {
         return new World(new WorldConfig(Vec2.ZERO, d.deltaT(), d.iterations(), d.substeps(), d.integrator()));
     }
 
-    /** The seed's SpaceTow layers: debris passes through the ship but lands on the walls. */
+    /** SpaceTow's layers: debris passes through the ship but lands on the walls. */
     @Test
     void layersFollowTheSeedsMaskSemantics() {
         World w = new World();

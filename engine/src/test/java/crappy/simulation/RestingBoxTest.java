@@ -10,8 +10,8 @@ import crappy.world.World;
 import org.junit.jupiter.api.Test;
 
 /**
- * A unit box dropped onto a floor edge settles on its face, not on its centroid (the seed's
- * polygon bug), and then stays put for 100 000 updates (2000 simulated seconds, ten million
+ * A unit box dropped onto a floor edge settles on its face, not on its centroid (as it
+ * would if polygons were collided as circles), and then stays put for 100 000 updates (2000 simulated seconds, ten million
  * contact iterations; about 14 s of CPU). The same run with its figures and timing is also a
  * command: {@code java -cp engine/target/classes:engine/target/test-classes
  * crappy.simulation.RestingBoxTest 100000} (figures in docs/collision.md).

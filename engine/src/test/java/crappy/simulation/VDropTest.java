@@ -18,7 +18,7 @@ import java.util.Random;
 import org.junit.jupiter.api.Test;
 
 /**
- * The seed's acute-corner bug: with velocity overwrites, one wall of a V could push a body through
+ * Acute corners: with velocity overwrites, one wall of a V could push a body through
  * the other. Circles and polygons are dropped into V-shaped static edges with openings from 20° to
  * 80°; none may end outside the V or overlapping a wall by more than 1% of its size.
  */

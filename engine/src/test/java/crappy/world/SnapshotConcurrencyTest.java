@@ -15,8 +15,8 @@ import org.junit.jupiter.api.Test;
 /**
  * A reader thread taking snapshots while the world updates always sees one complete update: ten
  * identical bodies falling side by side must have bit-identical heights in every snapshot, and
- * update counts never go backwards. (The seed's per-collection locks let a renderer see a mixture,
- * which showed as flicker.)
+ * update counts never go backwards. (Per-collection locks would let a renderer see a mixture of
+ * two updates, which shows as flicker.)
  */
 class SnapshotConcurrencyTest {
 

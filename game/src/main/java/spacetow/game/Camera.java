@@ -7,15 +7,15 @@ import crappy.math.Vec2;
  * to the target (exponential smoothing, {@link #SMOOTHING} per update). Pure and deterministic, so
  * it lives in the game state and replays exactly.
  *
- * <p>The seed's camera sometimes jumped to NaN or infinity when the ship respawned. Here no
- * non-finite value can get in: a non-finite target is replaced by the fallback point (the ship's
+ * <p>A respawn moves the target far in one update, the moment a camera is most likely to produce
+ * NaN or infinity. Here no non-finite value can get in: a non-finite target is replaced by the fallback point (the ship's
  * start), and should a step ever give a non-finite centre (a target near the limits of double
  * range) the camera snaps to the fallback; a non-finite fallback is replaced by the origin.
  */
 public final class Camera {
     /** Fraction of the remaining distance covered per update: about 0.3 s half-life at 50 updates/s. */
     public static final double SMOOTHING = 0.05;
-    /** Height of the visible world in world units (the seed's "visible world size of 10"). */
+    /** Height of the visible world in world units; see docs/level-design.md for the scale. */
     public static final double VIEW_HEIGHT = 10.0;
 
     private Vec2 center;

@@ -1,7 +1,7 @@
 package spacetow.game;
 
 /**
- * The collision layers of SpaceTow, exactly as the seed report lists them: each body carries its
+ * The collision layers of SpaceTow (docs/game-rules.md): each body carries its
  * layer's bit as its tags and may only touch the layers in its {@link #canCollideWith()} mask.
  *
  * <pre>

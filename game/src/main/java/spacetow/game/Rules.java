@@ -5,7 +5,7 @@ import java.util.List;
 
 /**
  * SpaceTow's tuning: sizes, masses, forces and timings. Scale: the visible world is about 10 units
- * high (the seed's "visible world size of 10"), so the ship is about 0.5 units across; gravity is
+ * high ({@link Camera#VIEW_HEIGHT}), so the ship is about 0.5 units across; gravity is
  * (0, -0.95) units/s² (set by the level files). Masses follow from densities and areas.
  */
 public final class Rules {

@@ -26,7 +26,7 @@ import spacetow.input.InputFrame;
 import spacetow.level.LevelDef;
 
 /**
- * The seed's collision layers, rule by rule: first every pair of layers in the real engine (two
+ * The collision layers of docs/game-rules.md, rule by rule: first every pair of layers in the real engine (two
  * overlapping discs carrying the layers' tags and masks: do they touch?), then the rules as the
  * game plays them.
  */

@@ -7,7 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;
 
-/** The layer table as the seed report states it, pair by pair. */
+/** The layer table as docs/game-rules.md states it, pair by pair. */
 class LayerTest {
     @Test
     void shipTouchesOnlyWallsAndPayload() {

@@ -12,7 +12,7 @@ import spacetow.input.InputFrame;
 import spacetow.input.InputScript;
 import spacetow.level.LevelCatalog;
 
-/** The camera through a crash and a respawn (where the seed's camera jumped to NaN): finite throughout, targets in order. */
+/** The camera through a crash and a respawn (where a careless camera would jump to NaN): finite throughout, targets in order. */
 class SessionCameraTest {
     @Test
     void followsShipThenCrashSiteThenShipAgainAndStaysFinite() throws IOException {

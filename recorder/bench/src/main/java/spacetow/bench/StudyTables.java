@@ -11,7 +11,7 @@ import java.util.Locale;
 
 /** The Markdown tables of a study ({@code docs/accuracy/results.md}): presets, knobs, frontiers, stages, stability. */
 final class StudyTables {
-    /** The engine's built-in configuration (the seed's, what levels use unless told otherwise). */
+    /** The engine's built-in configuration (what levels use unless told otherwise). */
     static final Setting ENGINE_DEFAULTS = new Setting(WorldConfig.DEFAULT_INTEGRATOR, WorldConfig.DEFAULT_ITERATIONS,
             WorldConfig.DEFAULT_SUBSTEPS);
     private final AccuracyStudy.Results results;

@@ -1,6 +1,6 @@
 package spacetow.cli;
 
-/** The CLI's exit codes, in one place (DESIGN.md §9). */
+/** The CLI's exit codes, in one place; docs/errors.md lists them for users. */
 public final class ExitCode {
     /** Success: the command did what was asked; for comparisons, no difference. */
     public static final int OK = 0;

@@ -10,7 +10,7 @@ import javax.swing.SwingUtilities;
 /**
  * The component the game is drawn on. The simulation thread {@link #show}s each new frame; painting
  * draws whatever frame is latest and never waits for the simulation (no locks are shared, so
- * nothing can make a paint skip a body: the seed's flicker bug).
+ * nothing can make a paint skip a body, which would show as flicker).
  */
 final class GameCanvas extends JComponent {
     private static final long serialVersionUID = 1L;

@@ -11,8 +11,8 @@ import spacetow.level.BackgroundDef;
 /**
  * Everything the window draws for one update, copied out of the game session by the simulation
  * thread at the end of the update and published whole. It is immutable, so painting on the event
- * thread reads a consistent picture without locks and without waiting on the simulation (the seed's
- * flicker came from painting through locks shared with the update loop).
+ * thread reads a consistent picture without locks and without waiting on the simulation (painting
+ * through locks shared with the update loop would flicker).
  *
  * @param world the engine's snapshot after the update
  * @param update updates done so far in the session (or the trace's update number in the viewer)

@@ -8,7 +8,7 @@ import spacetow.game.Camera;
  * Where the game view sits inside a component of any size: the largest 16:9 rectangle that fits,
  * centred, with bars on the other sides. The view always shows {@link Camera#VIEW_HEIGHT} metres of
  * world vertically, so resizing the window rescales the picture instead of showing more or less of
- * the cave (the seed's "playable at any window size").
+ * the cave: the game is playable at any window size.
  *
  * @param x left of the view in component pixels
  * @param y top of the view in component pixels

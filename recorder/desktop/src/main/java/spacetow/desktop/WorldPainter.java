@@ -24,7 +24,7 @@ import spacetow.game.Phase;
  * Draws the game's bodies as the player sees them, from the snapshot alone: cave walls as a band of
  * rock behind each edge's solid face, the ship (with a flame while thrusting), the payload, debris
  * and the rope, coloured by stretch as the engine's debug draw colours connectors. The finish line
- * is invisible, as in the seed; the debug overlay shows it.
+ * is invisible to the player; the debug overlay shows it.
  */
 final class WorldPainter {
     private static final Color ROCK = new Color(0x2a2630);
