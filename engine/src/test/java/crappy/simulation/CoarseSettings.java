@@ -7,6 +7,7 @@ import crappy.math.Vec2;
 import crappy.world.WorldConfig;
 import java.util.ArrayList;
 import java.util.List;
+import org.junit.jupiter.api.Named;
 
 /**
  * The coarse solver settings the impulse-timing scenario tests run at: few iterations per update
@@ -42,6 +43,16 @@ final class CoarseSettings {
             }
         }
         return out;
+    }
+
+    /** {@code config} as a parameterised test's argument, named by its {@link #label}. */
+    static Named<WorldConfig> named(WorldConfig config) {
+        return Named.of(label(config), config);
+    }
+
+    /** Whether {@code config} is the engine's default rather than one of the coarse settings. */
+    static boolean isDefault(WorldConfig config) {
+        return config.equals(WorldConfig.DEFAULT);
     }
 
     static String label(WorldConfig c) {

@@ -80,7 +80,7 @@ class SleepingTest {
         World w = new World(config(9.81));
         ground(w);
         Body box = restingBox(w, 0.0, 0.0);
-        // a box placed on its support with same-iteration impulses never moves (ThisIterationRestingBoxTest)
+        // a box placed on its support with same-iteration impulses never moves (RestingBoxTest)
         for (int k = 1; k < UPDATES_TO_SLEEP; k++) {
             w.update();
             assertFalse(box.isAsleep(), "asleep too early, after update " + k);
