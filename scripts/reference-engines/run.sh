@@ -2,9 +2,11 @@
 # The reference engines on this project's standard scenes (spacetow bench scene rain|pyramid|cave),
 # for the comparison in docs/accuracy.md: every scene in JBox2D 2.2.1.1 and dyn4j 5.0.2, each with
 # its resting-body optimisation (JBox2D sleeping, dyn4j at-rest detection) on and off. The reference
-# worlds are converted from the worlds CRAPPY's own scene classes build (spacetow/bench/*.java here,
-# compiled against recorder/cli/target/spacetow.jar, which the launcher builds when missing or stale). Fetches the two engines'
-# jars from Maven Central into the local repository; not part of the build or the tests.
+# worlds are converted from the worlds CRAPPY's own scene classes build (reference/*.java here, a
+# package of its own using the public spacetow.bench.SceneBenchmark.scene, BenchScene and
+# QualityProbe and crappy.dynamics.Body.def, compiled against recorder/cli/target/spacetow.jar,
+# which the launcher builds when missing or stale). Fetches the two engines' jars from Maven
+# Central into the local repository; not part of the build or the tests.
 # Prints, per run, a check line (body counts, total dynamic mass against CRAPPY's) and
 #   engine=<jbox2d|dyn4j> scene=<name> rest=<on|off> us_per_update=<median> quality=<value>
 set -euo pipefail
@@ -19,11 +21,11 @@ spacetow="../../recorder/cli/target/spacetow.jar"
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 classpath="$out:$spacetow:$jbox2d:$dyn4j"
-javac -d "$out" -cp "$classpath" crappy/dynamics/*.java spacetow/bench/*.java
+javac -d "$out" -cp "$classpath" reference/*.java
 for scene in rain pyramid cave; do
   for engine in jbox2d dyn4j; do
     for rest in on off; do
-      java -cp "$classpath" spacetow.bench.ReferenceBenchmark "$engine" "$scene" "$rest"
+      java -cp "$classpath" reference.ReferenceBenchmark "$engine" "$scene" "$rest"
     done
   done
 done

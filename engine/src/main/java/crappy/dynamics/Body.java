@@ -367,7 +367,7 @@ public final class Body {
         cannotCollide = Arrays.copyOf(ids, unique);
     }
 
-    BodyDef def() {
+    public BodyDef def() {
         return def;
     }
 

@@ -5,9 +5,11 @@ import crappy.world.WorldConfig;
 
 /**
  * One of the standard scenes used to compare 2D engines ({@code spacetow bench scene}): how to
- * build it, how many updates it runs, and the quality figure printed beside its cost.
+ * build it, how many updates it runs, and the quality figure printed beside its cost. Public so
+ * that a comparison with another engine (scripts/reference-engines) can build the same world and
+ * measure it with the same probe; {@link SceneBenchmark#scene(String)} looks one up by name.
  */
-interface BenchScene {
+public interface BenchScene {
     /**
      * Restitution of the falling and stacked bodies (rain, pyramid): none, the default of the
      * engines these scenes compare against, so a resting contact is never asked to bounce.

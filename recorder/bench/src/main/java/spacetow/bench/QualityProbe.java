@@ -1,7 +1,7 @@
 package spacetow.bench;
 
 /** Watches a scene's world after each update and keeps its quality figure (e.g. the deepest overlap seen). */
-interface QualityProbe {
+public interface QualityProbe {
     /** Reads the world's state after one update. */
     void observe();
 

@@ -103,7 +103,8 @@ public final class SceneBenchmark {
         return nanos;
     }
 
-    private static BenchScene scene(String name) {
+    /** The scene called {@code name}; an unknown name is rejected naming the known ones. */
+    public static BenchScene scene(String name) {
         for (BenchScene s : SCENES) {
             if (s.name().equals(name)) {
                 return s;

@@ -1,4 +1,4 @@
-package spacetow.bench;
+package reference;
 
 import crappy.dynamics.BodyDef;
 import crappy.geometry.MassProperties;

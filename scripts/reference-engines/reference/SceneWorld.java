@@ -1,12 +1,14 @@
-package spacetow.bench;
+package reference;
 
 import crappy.dynamics.Body;
 import crappy.dynamics.BodyDef;
 import crappy.dynamics.BodyType;
-import crappy.dynamics.Definitions;
 import crappy.dynamics.SleepSettings;
 import crappy.world.Preset;
 import crappy.world.World;
+import spacetow.bench.BenchScene;
+import spacetow.bench.QualityProbe;
+import spacetow.bench.SceneBenchmark;
 import java.util.ArrayList;
 import java.util.List;
 
@@ -21,24 +23,14 @@ import java.util.List;
  * probe reads is overwritten by the mirror first.
  */
 record SceneWorld(BenchScene scene, World mirror, List<BodyDef> defs) {
-    private static final List<BenchScene> SCENES = List.of(new RainScene(), new PyramidScene(), new CaveScene());
-
-    /** The scene called {@code name}, built; an unknown name is rejected naming the known ones. */
+    /** The scene called {@code name} ({@link SceneBenchmark#scene}), built; an unknown name is rejected naming the known ones. */
     static SceneWorld of(String name) {
-        for (BenchScene scene : SCENES) {
-            if (scene.name().equals(name)) {
-                return of(scene);
-            }
-        }
-        throw new IllegalArgumentException("scene must be one of rain, pyramid, cave but was " + name);
-    }
-
-    private static SceneWorld of(BenchScene scene) {
+        BenchScene scene = SceneBenchmark.scene(name);
         World world = scene.build(SceneBenchmark.config(Preset.FAST, SleepSettings.OFF));
         world.update();
         List<BodyDef> defs = new ArrayList<>();
         for (Body body : world.bodies()) {
-            defs.add(Definitions.of(body));
+            defs.add(body.def());
         }
         return new SceneWorld(scene, world, List.copyOf(defs));
     }

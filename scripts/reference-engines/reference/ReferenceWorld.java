@@ -1,4 +1,4 @@
-package spacetow.bench;
+package reference;
 
 /**
  * A reference engine's world converted from a {@link SceneWorld}: body i is the scene's body i

@@ -1,8 +1,10 @@
-package spacetow.bench;
+package reference;
 
 import crappy.dynamics.BodyDef;
 import crappy.dynamics.BodyType;
 import crappy.world.StateHash;
+import spacetow.bench.QualityProbe;
+import spacetow.bench.SceneBenchmark;
 import java.lang.management.ManagementFactory;
 import java.lang.management.ThreadMXBean;
 import java.util.Arrays;
