@@ -21,8 +21,7 @@ public record LineShape(Vec2 start, Vec2 end) implements Shape {
     /** Lines are walls, not matter: mass and inertia 0, centroid at the midpoint. */
     @Override
     public MassProperties massProperties(double density) {
-        ShapeChecks.density(density);
-        return new MassProperties(0.0, start.plus(end).times(0.5), 0.0);
+        return MassProperties.ofWall(start, end, density);
     }
 
     @Override

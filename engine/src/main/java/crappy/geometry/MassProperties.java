@@ -15,6 +15,15 @@ public record MassProperties(double mass, Vec2 centroid, double inertiaAboutOrig
     }
 
     /**
+     * A wall's (edge or line) from {@code start} to {@code end}: walls are not matter, so mass and
+     * inertia are 0 at any valid density; the centroid is the midpoint.
+     */
+    static MassProperties ofWall(Vec2 start, Vec2 end, double density) {
+        ShapeChecks.density(density);
+        return new MassProperties(0.0, start.plus(end).times(0.5), 0.0);
+    }
+
+    /**
      * Parallel axis theorem: I_centroid = I_origin - m·|c|². Clamped at 0 because for a point-like
      * shape far from its origin the subtraction can round a few ulps below zero.
      */

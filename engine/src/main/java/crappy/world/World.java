@@ -167,18 +167,9 @@ public final class World {
      */
     public Body body(int id) {
         List<Body> bodies = dynamics.bodies();
-        int lo = 0;
-        int hi = bodies.size() - 1;
-        while (lo <= hi) {
-            int mid = (lo + hi) >>> 1;
-            int midId = bodies.get(mid).id();
-            if (midId < id) {
-                lo = mid + 1;
-            } else if (midId > id) {
-                hi = mid - 1;
-            } else {
-                return bodies.get(mid);
-            }
+        int index = IdOrder.indexOf(bodies, Body::id, id);
+        if (index >= 0) {
+            return bodies.get(index);
         }
         throw new IllegalArgumentException("no body with id " + id + " is in the world after update " + updateCount);
     }

@@ -22,19 +22,7 @@ public record WorldSnapshot(long updateCount, double time, long stateHash, List<
 
     /** The body with {@code id}, or null when none (binary search: bodies are in id order). */
     public BodySnapshot body(int id) {
-        int lo = 0;
-        int hi = bodies.size() - 1;
-        while (lo <= hi) {
-            int mid = (lo + hi) >>> 1;
-            int midId = bodies.get(mid).id();
-            if (midId < id) {
-                lo = mid + 1;
-            } else if (midId > id) {
-                hi = mid - 1;
-            } else {
-                return bodies.get(mid);
-            }
-        }
-        return null;
+        int index = IdOrder.indexOf(bodies, BodySnapshot::id, id);
+        return index < 0 ? null : bodies.get(index);
     }
 }

@@ -41,11 +41,6 @@ final class BallisticScene implements Scenario {
     }
 
     @Override
-    public String errorKind() {
-        return "position_m";
-    }
-
-    @Override
     public Trial start(Setting setting) {
         World world = new World(setting.applyTo(WorldConfig.DEFAULT));
         Body ball = world.addBody(BodyDef.dynamic(CircleShape.of(0.1)).withDensity(1.0 / (Math.PI * 0.01))

@@ -45,11 +45,6 @@ final class InclineScene implements Scenario {
     }
 
     @Override
-    public String errorKind() {
-        return "position_m";
-    }
-
-    @Override
     public Trial start(Setting setting) {
         World world = new World(setting.applyTo(WorldConfig.DEFAULT));
         double ux = DMath.cos(ANGLE);

@@ -44,11 +44,6 @@ final class SpringScene implements Scenario {
     }
 
     @Override
-    public String errorKind() {
-        return "position_m";
-    }
-
-    @Override
     public Trial start(Setting setting) {
         World world = new World(setting.applyTo(WorldConfig.DEFAULT.withGravity(0.0, 0.0)));
         Body anchor = world.addBody(BodyDef.staticBody(CircleShape.of(0.05)).withTags(0, 0));

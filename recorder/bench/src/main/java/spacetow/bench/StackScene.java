@@ -23,11 +23,6 @@ final class StackScene implements Scenario {
     }
 
     @Override
-    public String errorKind() {
-        return "position_m";
-    }
-
-    @Override
     public Trial start(Setting setting) {
         World world = new World(setting.applyTo(WorldConfig.DEFAULT));
         world.addBody(BodyDef.staticBody(PolygonShape.box(5.0, 0.5)).withPosition(0.0, -0.5));

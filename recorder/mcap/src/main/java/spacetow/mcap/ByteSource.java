@@ -74,22 +74,21 @@ final class ByteSource {
     }
 
     long u32(String field) throws McapFormatException {
-        need(4, field);
-        long value = 0;
-        for (int i = 3; i >= 0; i--) {
-            value = value << 8 | (buffer[position + i] & 0xFF);
-        }
-        position += 4;
-        return value;
+        return littleEndian(4, field);
     }
 
     long u64(String field) throws McapFormatException {
-        need(8, field);
+        return littleEndian(8, field);
+    }
+
+    /** The next {@code size} bytes as an unsigned little-endian number (size 8 fills the long's sign bit). */
+    private long littleEndian(int size, String field) throws McapFormatException {
+        need(size, field);
         long value = 0;
-        for (int i = 7; i >= 0; i--) {
+        for (int i = size - 1; i >= 0; i--) {
             value = value << 8 | (buffer[position + i] & 0xFF);
         }
-        position += 8;
+        position += size;
         return value;
     }
 

@@ -305,35 +305,26 @@ public final class McapDoctor {
                     + ", expected " + expectedStart);
         }
         checkSummaryCrc(footer, footerOffset);
-        Statistics statistics = null;
-        List<ChunkIndex> chunkIndexes = new ArrayList<>();
-        List<AttachmentIndex> attachmentIndexes = new ArrayList<>();
-        List<MetadataIndex> metadataIndexes = new ArrayList<>();
+        SummaryBuilder summary = new SummaryBuilder();
         List<SeekableSource.Located> offsets = new ArrayList<>();
         for (SeekableSource.Located located : summaryRecords) {
             McapRecord record = located.record();
-            if (record instanceof Statistics s) {
-                statistics = s;
-            } else if (record instanceof ChunkIndex c) {
-                chunkIndexes.add(c);
-            } else if (record instanceof AttachmentIndex a) {
-                attachmentIndexes.add(a);
-            } else if (record instanceof MetadataIndex m) {
-                metadataIndexes.add(m);
-            } else if (record instanceof SummaryOffset) {
-                offsets.add(located);
+            if (record instanceof SummaryOffset) {
+                offsets.add(located); // checked with their offsets in the file
             } else if (record instanceof Schema s) {
                 checkRepeated(located.offset(), "schema", s.id(), s, schemas.get(s.id()));
             } else if (record instanceof Channel c) {
                 checkRepeated(located.offset(), "channel", c.id(), c, channels.get(c.id()));
+            } else {
+                summary.add(record);
             }
         }
-        if (statistics != null) {
-            checkStatistics(statistics);
+        if (summary.statistics != null) {
+            checkStatistics(summary.statistics);
         }
-        checkChunkIndexes(chunkIndexes);
-        checkAttachmentIndexes(attachmentIndexes);
-        checkMetadataIndexes(metadataIndexes);
+        checkChunkIndexes(summary.chunkIndexes);
+        checkAttachmentIndexes(summary.attachmentIndexes);
+        checkMetadataIndexes(summary.metadataIndexes);
         checkSummaryOffsets(offsets, footer, footerOffset);
     }
 
