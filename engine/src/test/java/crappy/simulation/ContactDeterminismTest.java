@@ -1,20 +1,12 @@
 package crappy.simulation;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import crappy.determinism.ChildJvms;
 import crappy.world.StateHash;
-import java.io.File;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
-import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
-import java.util.concurrent.TimeUnit;
-import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
-import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
 
 /**
@@ -28,23 +20,6 @@ class ContactDeterminismTest {
     /** Update 100 of the contact scene; changes only when contact behaviour is changed on purpose. */
     private static final String PINNED = "0aa735d855f74b3f";
 
-    static Stream<Arguments> jvms() {
-        List<String> homes = new ArrayList<>();
-        homes.add(System.getProperty("java.home"));
-        for (String home : System.getProperty("crappy.test.extraJavaHomes", "").split(File.pathSeparator)) {
-            if (!home.isBlank() && Files.isExecutable(Path.of(home, "bin", "java"))) {
-                homes.add(home);
-            }
-        }
-        List<Arguments> out = new ArrayList<>();
-        for (String home : homes) {
-            for (String flag : new String[] {"-Xint", "-XX:TieredStopAtLevel=1", "-XX:-TieredCompilation"}) {
-                out.add(Arguments.of(home, flag));
-            }
-        }
-        return out.stream();
-    }
-
     @Test
     void pinnedHash() {
         long[] h = ContactHashRunner.hashes(UPDATES);
@@ -54,7 +29,7 @@ class ContactDeterminismTest {
     }
 
     @ParameterizedTest(name = "{1} on {0}")
-    @MethodSource("jvms")
+    @MethodSource("crappy.determinism.ChildJvms#jvms")
     void childJvmGivesTheSameHashes(String javaHome, String flag) throws Exception {
         assertChildAgrees(javaHome, flag, ContactHashRunner.hashes(UPDATES), ContactHashRunner.class.getName(),
                 Integer.toString(UPDATES));
@@ -62,36 +37,18 @@ class ContactDeterminismTest {
 
     /** The sleeping scene of {@link SleepHashRunner}: falling asleep, waking and restoring sleep state across JIT modes. */
     @ParameterizedTest(name = "{1} on {0}")
-    @MethodSource("jvms")
+    @MethodSource("crappy.determinism.ChildJvms#jvms")
     void childJvmGivesTheSameHashesWithSleepers(String javaHome, String flag) throws Exception {
         assertChildAgrees(javaHome, flag, SleepHashRunner.hashes(), SleepHashRunner.class.getName());
     }
 
     /** Runs {@code runner} in a child JVM and compares its "update hash" lines with {@code h}. */
     private static void assertChildAgrees(String javaHome, String flag, long[] h, String... runner) throws Exception {
-        Path out = Files.createTempFile("crappy-contact-hashes", ".txt");
-        try {
-            List<String> command = new ArrayList<>(List.of(Path.of(javaHome, "bin", "java").toString(), flag, "-cp",
-                    System.getProperty("java.class.path")));
-            command.addAll(List.of(runner));
-            ProcessBuilder pb = new ProcessBuilder(command);
-            pb.redirectErrorStream(true);
-            pb.redirectOutput(out.toFile());
-            Process p = pb.start();
-            boolean finished = p.waitFor(180, TimeUnit.SECONDS);
-            if (!finished) {
-                p.destroyForcibly();
-            }
-            assertTrue(finished, "child JVM " + flag + " did not finish in 180 s");
-            List<String> lines = Files.readAllLines(out, StandardCharsets.UTF_8);
-            assertEquals(0, p.exitValue(), "child JVM " + flag + " failed: " + String.join("\n", lines));
-            assertEquals(h.length, lines.size(), "lines from the child JVM");
-            for (int i = 0; i < h.length; i++) {
-                assertEquals((i + 1) + " " + StateHash.hex(h[i]), lines.get(i),
-                        "first divergence under " + flag + " on " + javaHome);
-            }
-        } finally {
-            Files.deleteIfExists(out);
+        List<String> lines = ChildJvms.run(javaHome, flag, runner);
+        assertEquals(h.length, lines.size(), "lines from the child JVM");
+        for (int i = 0; i < h.length; i++) {
+            assertEquals((i + 1) + " " + StateHash.hex(h[i]), lines.get(i),
+                    "first divergence under " + flag + " on " + javaHome);
         }
     }
 }

@@ -1,9 +1,12 @@
 package spacetow.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 
 import java.io.PrintWriter;
 import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
 
 /** One in-process run of the CLI, as the command tests make it: exit code and everything printed. */
 public record CliRun(int code, String out, String err) {
@@ -23,5 +26,14 @@ public record CliRun(int code, String out, String err) {
         CliRun r = run(args);
         assertEquals(ExitCode.OK, r.code(), r.err());
         return r;
+    }
+
+    /** Runs {@code args} and asserts it is refused as bad input with exactly {@code message} and writes no {@code out}. */
+    public static void assertRejected(Path out, String message, String... args) {
+        CliRun r = run(args);
+        String command = String.join(" ", args);
+        assertEquals(ExitCode.BAD_INPUT, r.code(), command);
+        assertEquals(message, r.err().strip(), command);
+        assertFalse(Files.exists(out), command);
     }
 }

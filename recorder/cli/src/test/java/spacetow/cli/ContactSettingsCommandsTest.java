@@ -149,11 +149,8 @@ class ContactSettingsCommandsTest {
                     + " THIS_ITERATION but was 'SOON'"},
         };
         for (String[] c : cases) {
-            CliRun r = run("sim", repo("fixtures/scenes/pendulum.json"), "--updates", "5", "--out", out.toString(),
-                    "--config", c[0]);
-            assertEquals(ExitCode.BAD_INPUT, r.code(), c[0]);
-            assertEquals(c[1], r.err().strip());
-            assertFalse(Files.exists(out), c[0]);
+            CliRun.assertRejected(out, c[1], "sim", repo("fixtures/scenes/pendulum.json"), "--updates", "5", "--out",
+                    out.toString(), "--config", c[0]);
         }
     }
 }

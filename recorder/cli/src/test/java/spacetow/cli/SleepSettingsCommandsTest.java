@@ -9,7 +9,6 @@ import static spacetow.cli.CliRun.run;
 import crappy.dynamics.SleepSettings;
 import crappy.world.Preset;
 import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
@@ -116,11 +115,8 @@ class SleepSettingsCommandsTest {
                     + " but was Infinity"},
         };
         for (String[] c : cases) {
-            CliRun r = run("sim", repo("fixtures/scenes/pendulum.json"), "--updates", "5", "--out", out.toString(),
-                    "--config", c[0]);
-            assertEquals(ExitCode.BAD_INPUT, r.code(), c[0]);
-            assertEquals(c[1], r.err().strip());
-            assertFalse(Files.exists(out), c[0]);
+            CliRun.assertRejected(out, c[1], "sim", repo("fixtures/scenes/pendulum.json"), "--updates", "5", "--out",
+                    out.toString(), "--config", c[0]);
         }
     }
 }
