@@ -5,7 +5,6 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import static spacetow.cli.CliRun.run;
 
 import java.io.IOException;
-import java.io.InputStream;
 import java.io.OutputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -23,14 +22,11 @@ import org.junit.jupiter.api.TestFactory;
 import org.junit.jupiter.api.io.TempDir;
 import spacetow.mcap.Channel;
 import spacetow.mcap.Header;
-import spacetow.mcap.McapRecord;
-import spacetow.mcap.McapStreamReader;
 import spacetow.mcap.McapWriter;
 import spacetow.mcap.McapWriterOptions;
 import spacetow.mcap.Message;
 import spacetow.mcap.Metadata;
-import spacetow.mcap.ReadOptions;
-import spacetow.mcap.Schema;
+import spacetow.trace.McapRecordCopy;
 
 /**
  * Every row of docs/errors.md, run as written: the command exits with the row's code, prints the
@@ -95,27 +91,14 @@ class ErrorCatalogTest {
 
     /** {@code in} copied to {@code out} with one run metadata value changed. */
     private static void rewriteMetadata(Path in, Path out, String key, String value) throws IOException {
-        try (InputStream input = Files.newInputStream(in); OutputStream output = Files.newOutputStream(out);
-                McapWriter writer = new McapWriter(output, McapWriterOptions.defaults())) {
-            McapStreamReader reader = new McapStreamReader(input, ReadOptions.defaults());
-            for (McapRecord r = reader.next(); r != null; r = reader.next()) {
-                if (r instanceof Header h) {
-                    writer.writeHeader(h);
-                } else if (r instanceof Metadata m) {
-                    Map<String, String> values = new TreeMap<>(m.metadata());
-                    if (m.name().equals("spacetow.run")) {
-                        values.put(key, value);
-                    }
-                    writer.writeMetadata(new Metadata(m.name(), values));
-                } else if (r instanceof Schema s) {
-                    writer.writeSchema(s);
-                } else if (r instanceof Channel c) {
-                    writer.writeChannel(c);
-                } else if (r instanceof Message m) {
-                    writer.writeMessage(m);
-                }
+        McapRecordCopy.copy(in, out, r -> {
+            if (r instanceof Metadata m && m.name().equals("spacetow.run")) {
+                Map<String, String> values = new TreeMap<>(m.metadata());
+                values.put(key, value);
+                return new Metadata(m.name(), values);
             }
-        }
+            return r;
+        });
     }
 
     static List<Case> cases() throws IOException {

@@ -4,9 +4,6 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNull;
 
 import java.io.IOException;
-import java.io.InputStream;
-import java.io.OutputStream;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.HashSet;
 import java.util.Map;
@@ -15,15 +12,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import spacetow.input.InputScript;
 import spacetow.mcap.Channel;
-import spacetow.mcap.Header;
-import spacetow.mcap.McapRecord;
-import spacetow.mcap.McapStreamReader;
-import spacetow.mcap.McapWriter;
-import spacetow.mcap.McapWriterOptions;
 import spacetow.mcap.Message;
-import spacetow.mcap.Metadata;
-import spacetow.mcap.ReadOptions;
-import spacetow.mcap.Schema;
 
 /**
  * A trace cut short inside an update (a chunk closed by size between an update's input and its
@@ -62,27 +51,14 @@ class CutShortTraceTest {
         long lastState = TraceFormat.logTime(CUT_AFTER, deltaT);
         long lastInput = TraceFormat.logTime(CUT_AFTER + 2, deltaT);
         Set<Integer> stateChannels = new HashSet<>();
-        try (InputStream input = Files.newInputStream(in); OutputStream output = Files.newOutputStream(out);
-                McapWriter writer = new McapWriter(output, McapWriterOptions.defaults())) {
-            McapStreamReader reader = new McapStreamReader(input, ReadOptions.defaults());
-            for (McapRecord r = reader.next(); r != null; r = reader.next()) {
-                if (r instanceof Header h) {
-                    writer.writeHeader(h);
-                } else if (r instanceof Metadata m) {
-                    writer.writeMetadata(m);
-                } else if (r instanceof Schema s) {
-                    writer.writeSchema(s);
-                } else if (r instanceof Channel c) {
-                    writer.writeChannel(c);
-                    if (c.topic().equals(TraceFormat.STATE) || c.topic().equals(TraceFormat.KEYFRAMES)) {
-                        stateChannels.add(c.id());
-                    }
-                } else if (r instanceof Message m
-                        && m.logTime() <= (stateChannels.contains(m.channelId()) ? lastState : lastInput)) {
-                    writer.writeMessage(m);
-                }
+        McapRecordCopy.copy(in, out, r -> {
+            if (r instanceof Channel c && (c.topic().equals(TraceFormat.STATE) || c.topic().equals(TraceFormat.KEYFRAMES))) {
+                stateChannels.add(c.id());
             }
-            writer.finish();
-        }
+            if (r instanceof Message m && m.logTime() > (stateChannels.contains(m.channelId()) ? lastState : lastInput)) {
+                return null;
+            }
+            return r;
+        });
     }
 }
