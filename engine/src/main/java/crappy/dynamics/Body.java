@@ -281,7 +281,7 @@ public final class Body {
         }
     }
 
-    /** Rebuilds the cannot-collide set from the attached connectors (the seed's clear-and-refill). */
+    /** Rebuilds the cannot-collide set from the attached connectors: cleared and refilled, never patched. */
     void connectorsChanged() {
         int[] ids = new int[connectors.size()];
         int n = 0;

@@ -24,11 +24,12 @@ public enum Integrator {
         }
     },
     /**
-     * The seed's improved Euler (Heun's method), second order: predict with the slope at the start,
-     * k1, then re-evaluate the connector forces at the predicted state for k2 and advance by
-     * h·(k1 + k2)/2. The seed evaluated the acceleration once and assumed it constant over the step;
-     * re-evaluating at the predicted state is the mid-timestep force its report asks for. Exact for
-     * constant acceleration (free fall). Two force evaluations.
+     * Improved Euler (Heun's method), second order: predict with the slope at the start, k1, then
+     * re-evaluate the connector forces at the predicted state for k2 and advance by h·(k1 + k2)/2.
+     * Evaluating the acceleration once and holding it constant over the step would make it first
+     * order in the connector forces; re-evaluating at the predicted state is what makes it second
+     * order (docs/engine.md, integrators). Exact for constant acceleration (free fall). Two force
+     * evaluations.
      */
     IMPROVED_EULER {
         @Override
