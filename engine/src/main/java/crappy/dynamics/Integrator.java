@@ -37,12 +37,7 @@ public enum Integrator {
             Body[] moving = dynamics.moving;
             int n = dynamics.movingCount;
             boolean oriented = dynamics.forcesReadOrientation();
-            dynamics.evaluateForces(gx, gy);
-            for (int i = 0; i < n; i++) {
-                scratch.saveStart(i, moving[i]);
-                scratch.addSlope(i, moving[i], 1.0);
-                scratch.stepFromStart(i, moving[i], h, oriented);
-            }
+            firstStage(dynamics, scratch, h, gx, gy, oriented);
             dynamics.evaluateForces(gx, gy);
             for (int i = 0; i < n; i++) {
                 scratch.addSlope(i, moving[i], 1.0);
@@ -60,12 +55,7 @@ public enum Integrator {
             Body[] moving = dynamics.moving;
             int n = dynamics.movingCount;
             boolean oriented = dynamics.forcesReadOrientation();
-            dynamics.evaluateForces(gx, gy);
-            for (int i = 0; i < n; i++) {
-                scratch.saveStart(i, moving[i]);
-                scratch.addSlope(i, moving[i], 1.0);
-                scratch.stepFromStart(i, moving[i], 0.5 * h, oriented);
-            }
+            firstStage(dynamics, scratch, 0.5 * h, gx, gy, oriented);
             dynamics.evaluateForces(gx, gy);
             for (int i = 0; i < n; i++) {
                 scratch.addSlope(i, moving[i], 2.0);
@@ -96,6 +86,21 @@ public enum Integrator {
             return (substeps + 1.0) / (2.0 * substeps);
         }
         return 0.5;
+    }
+
+    /**
+     * The first stage of the Runge-Kutta methods: forces at the start, every moving body's start
+     * state kept and its slope k1 added, then stepped {@code step} along k1 from the start.
+     */
+    private static void firstStage(Dynamics dynamics, RungeKuttaScratch scratch, double step, double gx, double gy,
+            boolean oriented) {
+        Body[] moving = dynamics.moving;
+        dynamics.evaluateForces(gx, gy);
+        for (int i = 0; i < dynamics.movingCount; i++) {
+            scratch.saveStart(i, moving[i]);
+            scratch.addSlope(i, moving[i], 1.0);
+            scratch.stepFromStart(i, moving[i], step, oriented);
+        }
     }
 
     /**

@@ -57,18 +57,16 @@ final class PositionPasses {
 
     private static void correctContact(ContactSet set, int k, SolverBodies bodies, double rate,
             double maxCorrection) {
-        double[] d = set.data;
-        double[] dx = bodies.dx;
-        double[] dy = bodies.dy;
-        double[] da = bodies.da;
         int base = k * STRIDE;
         int sa = set.slotA[k];
         int sb = set.slotB[k];
         int n = set.pointCount[k];
+        double[] d = set.data;
+        double[] dx = bodies.dx;
+        double[] dy = bodies.dy;
+        double[] da = bodies.da;
         double nx = d[base + NORMAL_X];
         double ny = d[base + NORMAL_Y];
-        double tx = ny;
-        double ty = -nx;
         double slop = d[base + SLOP];
         boolean movesA = d[base + INV_MASS_A] != 0.0 || d[base + INV_INERTIA_A] != 0.0;
         boolean movesB = d[base + INV_MASS_B] != 0.0 || d[base + INV_INERTIA_B] != 0.0;
@@ -85,7 +83,8 @@ final class PositionPasses {
                 displace(d, base + PUSH_NAX, p + TURN_NA, p + TURN_NB, sa, sb, movesA, movesB, lambda, bodies);
             }
             if (d[p + HOLDING] != 0.0) {
-                double st = d[p + SLIP] + ((relX * tx + relY * ty) + (da[sb] * d[p + ARM_TB] - da[sa] * d[p + ARM_TA]));
+                // along the tangent (ny, -nx); relY * -nx added is relY * nx subtracted, to the bit
+                double st = d[p + SLIP] + ((relX * ny - relY * nx) + (da[sb] * d[p + ARM_TB] - da[sa] * d[p + ARM_TA]));
                 double corrT = VelocityPasses.clampSymmetric(rate * st, maxCorrection);
                 double lambda = -corrT * d[p + TANGENT_MASS];
                 displace(d, base + PUSH_TAX, p + TURN_TA, p + TURN_TB, sa, sb, movesA, movesB, lambda, bodies);

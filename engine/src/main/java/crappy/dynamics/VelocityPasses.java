@@ -138,31 +138,24 @@ final class VelocityPasses {
             vby += d[base + PUSH_TBY] * delta;
             wb += d[p + TURN_TB] * delta;
         }
-        if (d[base + BLOCK] != 0.0) {
-            vx[sa] = vax;
-            vy[sa] = vay;
-            w[sa] = wa;
-            vx[sb] = vbx;
-            vy[sb] = vby;
-            w[sb] = wb;
-            solveNormalPair(d, base, sa, sb, bodies);
-            return;
-        }
-        for (int i = 0; i < n; i++) {
-            int p = base + HEADER + i * POINT_STRIDE;
-            double vn = ((vbx - vax) * nx + (vby - vay) * ny) + (wb * d[p + ARM_NB] - wa * d[p + ARM_NA]);
-            double old = d[p + NORMAL_IMPULSE];
-            double updated = clampNormal(old - d[p + NORMAL_MASS] * (vn + d[p + ALLOWANCE]));
-            d[p + NORMAL_IMPULSE] = updated;
-            double most = d[p + MAX_NORMAL_IMPULSE];
-            d[p + MAX_NORMAL_IMPULSE] = updated > most ? updated : most;
-            double delta = updated - old;
-            vax -= d[base + PUSH_NAX] * delta;
-            vay -= d[base + PUSH_NAY] * delta;
-            wa -= d[p + TURN_NA] * delta;
-            vbx += d[base + PUSH_NBX] * delta;
-            vby += d[base + PUSH_NBY] * delta;
-            wb += d[p + TURN_NB] * delta;
+        boolean block = d[base + BLOCK] != 0.0;
+        if (!block) {
+            for (int i = 0; i < n; i++) {
+                int p = base + HEADER + i * POINT_STRIDE;
+                double vn = ((vbx - vax) * nx + (vby - vay) * ny) + (wb * d[p + ARM_NB] - wa * d[p + ARM_NA]);
+                double old = d[p + NORMAL_IMPULSE];
+                double updated = clampNormal(old - d[p + NORMAL_MASS] * (vn + d[p + ALLOWANCE]));
+                d[p + NORMAL_IMPULSE] = updated;
+                double most = d[p + MAX_NORMAL_IMPULSE];
+                d[p + MAX_NORMAL_IMPULSE] = updated > most ? updated : most;
+                double delta = updated - old;
+                vax -= d[base + PUSH_NAX] * delta;
+                vay -= d[base + PUSH_NAY] * delta;
+                wa -= d[p + TURN_NA] * delta;
+                vbx += d[base + PUSH_NBX] * delta;
+                vby += d[base + PUSH_NBY] * delta;
+                wb += d[p + TURN_NB] * delta;
+            }
         }
         vx[sa] = vax;
         vy[sa] = vay;
@@ -170,6 +163,10 @@ final class VelocityPasses {
         vx[sb] = vbx;
         vy[sb] = vby;
         w[sb] = wb;
+        if (block) {
+            // the two points' normal impulses together, from the velocities after friction
+            solveNormalPair(d, base, sa, sb, bodies);
+        }
     }
 
     /**
