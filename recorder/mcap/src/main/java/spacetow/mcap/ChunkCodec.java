@@ -12,21 +12,24 @@ import java.io.UncheckedIOException;
 import java.util.Arrays;
 import java.util.zip.CRC32;
 import net.jpountz.lz4.LZ4Factory;
-import net.jpountz.lz4.LZ4FrameInputStream;
 import net.jpountz.lz4.LZ4FrameOutputStream;
 import net.jpountz.xxhash.XXHashFactory;
 
 /**
- * Compresses chunk records for the writer and expands them for the readers. Expansion trusts the
- * stated size for allocation only up to {@link #DIRECT_LIMIT} and 64 times the compressed size:
- * beyond that chunks are decompressed as a stream into a buffer that grows with the bytes actually
- * produced, so a corrupt size field costs at most what the data really holds.
+ * Compresses chunk records for the writer and expands them for the readers. A stated size above
+ * the reader's chunk limit ({@link ReadOptions#maxChunkBytes()}) is refused before anything is
+ * allocated. Below it, expansion trusts the stated size for allocation only up to
+ * {@link #DIRECT_LIMIT} and 64 times the compressed size: beyond that chunks are decompressed as a
+ * stream into a buffer that grows with the bytes actually produced, and every decoder stops one
+ * byte past the stated size, so neither a corrupt size field nor a bomb costs more than the limit.
  */
 final class ChunkCodec {
     /** Chunks up to this stated size are decompressed into one buffer of exactly that size. */
     private static final long DIRECT_LIMIT = 64L << 20;
     /** The largest chunk a Java array can hold. */
     static final long MAX_CHUNK = Integer.MAX_VALUE - 8;
+    /** Names the limit in messages, so a caller can tell a refused size from a corrupt one. */
+    static final String CHUNK_LIMIT = "the chunk limit";
 
     /**
      * One zstd context per thread: creating a context costs more than compressing a small chunk.
@@ -73,15 +76,19 @@ final class ChunkCodec {
     }
 
     /**
-     * The uncompressed records of {@code chunk}, checked against its stated size and, when
-     * {@code validateCrc} and the stored CRC is not 0, its CRC.
+     * The uncompressed records of {@code chunk}, checked against its stated size, which must not
+     * exceed {@code maxChunkBytes}, and, when {@code validateCrc} and the stored CRC is not 0,
+     * its CRC. Output is produced as a stream that stops at the stated size, so a chunk that
+     * really expands further (a decompression bomb) costs no more than its stated size.
      *
      * @param offset file offset of the Chunk record, for error messages
      */
-    static byte[] decompress(Chunk chunk, long offset, boolean validateCrc) throws McapFormatException {
+    static byte[] decompress(Chunk chunk, long offset, boolean validateCrc, long maxChunkBytes)
+            throws McapFormatException {
         long size = chunk.uncompressedSize();
-        if (size < 0 || size > MAX_CHUNK) {
-            throw new McapFormatException("chunk too large", offset, "Chunk", "uncompressed_size <= " + MAX_CHUNK,
+        if (size < 0 || size > Math.min(maxChunkBytes, MAX_CHUNK)) {
+            throw new McapFormatException("chunk too large", offset, "Chunk",
+                    "uncompressed_size <= " + Math.min(maxChunkBytes, MAX_CHUNK) + " bytes (" + CHUNK_LIMIT + ")",
                     Long.toUnsignedString(size));
         }
         byte[] records;
@@ -111,17 +118,19 @@ final class ChunkCodec {
 
     private static byte[] expand(Compression compression, byte[] input, int size, long offset) throws McapFormatException {
         try {
+            if (compression == Compression.LZ4) {
+                // One byte over the stated size reveals an oversized frame as a size mismatch.
+                return Lz4FrameDecoder.decode(input, (int) Math.min(MAX_CHUNK, size + 1L), size);
+            }
             // One exact buffer only when the stated size is plausible for the input; otherwise grow as data arrives.
-            if (compression == Compression.ZSTD && size <= DIRECT_LIMIT && size <= Math.max(1 << 20, 64L * input.length)) {
+            if (size <= DIRECT_LIMIT && size <= Math.max(1 << 20, 64L * input.length)) {
                 byte[] out = new byte[size];
                 ZstdDecompressCtx context = DECOMPRESSOR.get();
                 context.reset();
                 int produced = context.decompressByteArray(out, 0, size, input, 0, input.length);
                 return produced == size ? out : Arrays.copyOf(out, produced);
             }
-            try (InputStream in = compression == Compression.ZSTD
-                    ? new ZstdInputStream(new ByteArrayInputStream(input))
-                    : new LZ4FrameInputStream(new ByteArrayInputStream(input))) {
+            try (InputStream in = new ZstdInputStream(new ByteArrayInputStream(input))) {
                 return readAtMost(in, size, input.length);
             }
         } catch (IOException | RuntimeException e) {
@@ -140,11 +149,12 @@ final class ChunkCodec {
         if (compression == Compression.NONE) {
             return Arrays.copyOf(input, Math.min(size, input.length));
         }
+        if (compression == Compression.LZ4) {
+            return Lz4FrameDecoder.decodePrefix(input, size);
+        }
         ByteArrayOutputStream out = new ByteArrayOutputStream();
         byte[] piece = new byte[1 << 16];
-        try (InputStream in = compression == Compression.ZSTD
-                ? new ZstdInputStream(new ByteArrayInputStream(input))
-                : new LZ4FrameInputStream(new ByteArrayInputStream(input))) {
+        try (InputStream in = new ZstdInputStream(new ByteArrayInputStream(input))) {
             int n;
             while (out.size() < size && (n = in.read(piece, 0, Math.min(piece.length, size - out.size()))) > 0) {
                 out.write(piece, 0, n);

@@ -43,6 +43,31 @@ final class ChunkContents {
     }
 
     /**
+     * The Schema and Channel records of a chunk's records, decoding nothing else: what a reader
+     * that finds its messages through the message indexes still checks against what it knows.
+     */
+    static List<McapRecord> definitions(byte[] records, long chunkOffset) throws McapFormatException {
+        List<McapRecord> out = new ArrayList<>();
+        int position = 0;
+        while (records.length - position >= RecordCodec.RECORD_PREFIX) {
+            int opcode = records[position] & 0xFF;
+            long length = McapStreamReader.littleEndian(records, position + 1);
+            int bodyStart = position + RecordCodec.RECORD_PREFIX;
+            if (length < 0 || length > records.length - bodyStart) {
+                throw new McapFormatException("truncated " + Opcode.name(opcode) + " record at chunk offset " + position,
+                        chunkOffset, "Chunk", Long.toUnsignedString(length) + " bytes",
+                        (records.length - bodyStart) + " bytes left in the chunk");
+            }
+            if (opcode == Opcode.SCHEMA || opcode == Opcode.CHANNEL) {
+                out.add(RecordCodec.decode(opcode, new ByteSource(records, bodyStart, bodyStart + (int) length,
+                        chunkOffset, "Chunk", position), true));
+            }
+            position = bodyStart + (int) length;
+        }
+        return out;
+    }
+
+    /**
      * Parses every record of {@code records}. Only Schema, Channel and Message may appear in a
      * chunk; records with opcodes the specification does not define are skipped.
      *

@@ -46,9 +46,14 @@ public final class McapDoctor {
         this.source = source;
     }
 
-    /** Checks the file on {@code channel} (read from the start; not closed). */
+    /** Checks the file on {@code channel} (read from the start; not closed) with the default limits. */
     public static DoctorReport check(SeekableByteChannel channel) throws IOException {
-        McapDoctor doctor = new McapDoctor(new SeekableSource(channel));
+        return check(channel, ReadOptions.defaults());
+    }
+
+    /** Checks the file on {@code channel}; chunks and records beyond the limits of {@code options} are problems. */
+    public static DoctorReport check(SeekableByteChannel channel, ReadOptions options) throws IOException {
+        McapDoctor doctor = new McapDoctor(new SeekableSource(channel, options));
         doctor.run();
         return new DoctorReport(doctor.problems, doctor.records, doctor.chunks.size(), doctor.messages);
     }
@@ -113,6 +118,13 @@ public final class McapDoctor {
         if (length < 0 || length > size - position - RecordCodec.RECORD_PREFIX) {
             problem(position, Opcode.name(opcode), "record length " + Long.toUnsignedString(length)
                     + " runs past the end of the file (" + (size - position - RecordCodec.RECORD_PREFIX) + " bytes left)");
+            return null;
+        }
+        try {
+            source.checkRecordLength(position, opcode, length);
+        } catch (McapFormatException e) {
+            problem(e);
+            problem(position, Opcode.name(opcode), "not read: the check stops here");
             return null;
         }
         byte[] body = source.read(position + RecordCodec.RECORD_PREFIX, length, Opcode.name(opcode), "record body");
@@ -238,7 +250,7 @@ public final class McapDoctor {
         chunks.put(located.offset(), seen);
         lastChunk = seen;
         try {
-            byte[] records = ChunkCodec.decompress(chunk, located.offset(), true);
+            byte[] records = ChunkCodec.decompress(chunk, located.offset(), true, source.maxChunkBytes());
             long first = 0;
             long last = 0;
             int count = 0;

@@ -32,11 +32,14 @@ public final class McapIndexedReader implements Closeable {
     private final Header header;
     private final Footer footer;
     private final Summary summary;
+    /** The summary's schemas and channels, and those met since in the chunks read: redefinitions are refused. */
+    private final Definitions definitions;
     /** Where the messages outside any chunk (unchunked files) are, found by the opening scan. */
     private final List<IndexedMessage> looseMessages;
 
     private McapIndexedReader(SeekableSource source, Header header, Footer footer, Summary summary,
-            List<IndexedMessage> looseMessages) {
+            Definitions definitions, List<IndexedMessage> looseMessages) {
+        this.definitions = definitions;
         this.source = source;
         this.header = header;
         this.footer = footer;
@@ -44,11 +47,16 @@ public final class McapIndexedReader implements Closeable {
         this.looseMessages = looseMessages;
     }
 
-    /** Opens a file for reading. */
+    /** Opens a file for reading with {@link ReadOptions#defaults()}. */
     public static McapIndexedReader open(Path path) throws IOException {
+        return open(path, ReadOptions.defaults());
+    }
+
+    /** Opens a file for reading within the limits of {@code options} (CRCs are always checked). */
+    public static McapIndexedReader open(Path path, ReadOptions options) throws IOException {
         SeekableByteChannel channel = Files.newByteChannel(path);
         try {
-            return open(channel);
+            return open(channel, options);
         } catch (IOException | RuntimeException e) {
             channel.close();
             throw e;
@@ -57,7 +65,12 @@ public final class McapIndexedReader implements Closeable {
 
     /** Reads the file's header, footer and summary from {@code channel}, which this reader then owns. */
     public static McapIndexedReader open(SeekableByteChannel channel) throws IOException {
-        SeekableSource source = new SeekableSource(channel);
+        return open(channel, ReadOptions.defaults());
+    }
+
+    /** As {@link #open(SeekableByteChannel)}, within the limits of {@code options}. */
+    public static McapIndexedReader open(SeekableByteChannel channel, ReadOptions options) throws IOException {
+        SeekableSource source = new SeekableSource(channel, options);
         long size = source.size();
         long minimum = 2L * McapWriter.MAGIC.length + RecordCodec.RECORD_PREFIX + FOOTER_RECORD;
         if (size < minimum) {
@@ -74,11 +87,11 @@ public final class McapIndexedReader implements Closeable {
             readSummarySection(source, footer, footerOffset, builder);
         }
         List<IndexedMessage> loose = new ArrayList<>();
-        boolean needScan = builder.chunkIndexes.isEmpty() || builder.channels.isEmpty();
+        boolean needScan = builder.chunkIndexes.isEmpty() || builder.definitions.channels().isEmpty();
         if (needScan) {
             scanDataSection(source, builder, loose);
         }
-        return new McapIndexedReader(source, header, footer, builder.build(), loose);
+        return new McapIndexedReader(source, header, footer, builder.build(), builder.definitions, loose);
     }
 
     public Header header() {
@@ -137,6 +150,10 @@ public final class McapIndexedReader implements Closeable {
         return source;
     }
 
+    Definitions definitions() {
+        return definitions;
+    }
+
     List<IndexedMessage> looseMessages() {
         return looseMessages;
     }
@@ -188,7 +205,8 @@ public final class McapIndexedReader implements Closeable {
             int bodyStart = prefix.position();
             if (Opcode.isKnown(opcode)) {
                 builder.add(RecordCodec.decode(opcode,
-                        new ByteSource(section, bodyStart, bodyStart + (int) length, offset, Opcode.name(opcode)), true));
+                        new ByteSource(section, bodyStart, bodyStart + (int) length, offset, Opcode.name(opcode)), true),
+                        offset);
             }
             position = bodyStart + (int) length;
         }
@@ -202,7 +220,7 @@ public final class McapIndexedReader implements Closeable {
             throws IOException {
         source.channel().position(0);
         McapStreamReader reader = new McapStreamReader(Channels.newInputStream(source.channel()),
-                new ReadOptions(true, false));
+                new ReadOptions(true, false, source.maxChunkBytes()));
         List<ChunkIndex> scanned = new ArrayList<>();
         List<AttachmentIndex> attachments = new ArrayList<>();
         List<MetadataIndex> metadata = new ArrayList<>();
@@ -212,9 +230,9 @@ public final class McapIndexedReader implements Closeable {
             }
             long offset = reader.recordOffset();
             if (record instanceof Chunk chunk) {
-                byte[] records = ChunkCodec.decompress(chunk, offset, true);
+                byte[] records = ChunkCodec.decompress(chunk, offset, true, source.maxChunkBytes());
                 for (ChunkContents.Entry entry : ChunkContents.parse(records, offset, true)) {
-                    builder.learn(entry.record());
+                    builder.definitions.learn(entry.record(), offset);
                 }
                 scanned.add(new ChunkIndex(chunk.messageStartTime(), chunk.messageEndTime(), offset,
                         reader.position() - offset, Map.of(), 0, chunk.compression(), chunk.records().length,
@@ -227,7 +245,7 @@ public final class McapIndexedReader implements Closeable {
             } else if (record instanceof Metadata m) {
                 metadata.add(new MetadataIndex(offset, reader.position() - offset, m.name()));
             } else {
-                builder.learn(record);
+                builder.definitions.learn(record, offset);
             }
         }
         // Keep what the summary had; fill in only the indexes it lacked.
@@ -251,15 +269,14 @@ public final class McapIndexedReader implements Closeable {
 
     /** Collects summary records, and schemas and channels met while scanning. */
     private static final class SummaryBuilder {
-        final Map<Integer, Schema> schemas = new LinkedHashMap<>();
-        final Map<Integer, Channel> channels = new LinkedHashMap<>();
+        final Definitions definitions = new Definitions();
         Statistics statistics;
         final List<ChunkIndex> chunkIndexes = new ArrayList<>();
         final List<AttachmentIndex> attachmentIndexes = new ArrayList<>();
         final List<MetadataIndex> metadataIndexes = new ArrayList<>();
         final List<SummaryOffset> summaryOffsets = new ArrayList<>();
 
-        void add(McapRecord record) {
+        void add(McapRecord record, long offset) throws McapFormatException {
             if (record instanceof Statistics s) {
                 statistics = s;
             } else if (record instanceof ChunkIndex c) {
@@ -271,20 +288,12 @@ public final class McapIndexedReader implements Closeable {
             } else if (record instanceof SummaryOffset s) {
                 summaryOffsets.add(s);
             } else {
-                learn(record);
-            }
-        }
-
-        void learn(McapRecord record) {
-            if (record instanceof Schema s) {
-                schemas.putIfAbsent(s.id(), s);
-            } else if (record instanceof Channel c) {
-                channels.putIfAbsent(c.id(), c);
+                definitions.learn(record, offset);
             }
         }
 
         Summary build() {
-            return new Summary(schemas, channels, statistics, chunkIndexes, attachmentIndexes, metadataIndexes,
+            return new Summary(definitions.schemas(), definitions.channels(), statistics, chunkIndexes, attachmentIndexes, metadataIndexes,
                     summaryOffsets);
         }
     }

@@ -42,6 +42,7 @@ public final class McapRecovery {
     private final Map<Integer, Schema> schemas = new LinkedHashMap<>();
     private final Map<Integer, Channel> channels = new LinkedHashMap<>();
     private final Map<Integer, Long> orphans = new TreeMap<>();
+    private final Definitions definitions = new Definitions();
     private long bytesLost;
     private long skippedPrivate;
     private boolean headerFound;
@@ -61,7 +62,16 @@ public final class McapRecovery {
      */
     public static RecoveryReport recover(SeekableByteChannel input, OutputStream output, McapWriterOptions options)
             throws IOException {
-        McapRecovery recovery = new McapRecovery(new SeekableSource(input), new McapWriter(output, options));
+        return recover(input, output, options, ReadOptions.defaults());
+    }
+
+    /**
+     * As {@link #recover(SeekableByteChannel, OutputStream, McapWriterOptions)}; records and chunks
+     * beyond the limits of {@code limits} are dropped as losses without being read.
+     */
+    public static RecoveryReport recover(SeekableByteChannel input, OutputStream output, McapWriterOptions options,
+            ReadOptions limits) throws IOException {
+        McapRecovery recovery = new McapRecovery(new SeekableSource(input, limits), new McapWriter(output, options));
         recovery.run();
         recovery.writer.finish();
         return new RecoveryReport(recovery.recovered, recovery.losses, recovery.notes, recovery.bytesLost,
@@ -152,6 +162,15 @@ public final class McapRecovery {
         if (resynchronising && !RESYNC_OPCODES.contains(opcode)) {
             return Attempt.FAILED;
         }
+        try {
+            source.checkRecordLength(position, opcode, length);
+        } catch (McapFormatException e) {
+            if (resynchronising) {
+                return Attempt.FAILED;
+            }
+            loss(position, RecordCodec.RECORD_PREFIX + length, Opcode.name(opcode) + " dropped: " + e.getMessage());
+            return new Attempt(RecordCodec.RECORD_PREFIX + length, null, null);
+        }
         byte[] body = source.read(position + RecordCodec.RECORD_PREFIX, length, Opcode.name(opcode), "record body");
         try {
             McapRecord record = RecordCodec.decode(opcode, new ByteSource(body, 0, body.length, position,
@@ -161,7 +180,7 @@ public final class McapRecovery {
             }
             List<ChunkContents.Entry> contents = null;
             if (record instanceof Chunk chunk) {
-                contents = ChunkContents.parse(ChunkCodec.decompress(chunk, position, true), position, true);
+                contents = ChunkContents.parse(ChunkCodec.decompress(chunk, position, true, source.maxChunkBytes()), position, true);
             }
             return new Attempt(RecordCodec.RECORD_PREFIX + length, record, contents);
         } catch (McapFormatException e) {
@@ -189,7 +208,8 @@ public final class McapRecovery {
         byte[] prefix = source.read(position, RecordCodec.RECORD_PREFIX, "Chunk", "record prefix");
         long length = McapStreamReader.littleEndian(prefix, 1);
         long available = size - position - RecordCodec.RECORD_PREFIX;
-        if ((prefix[0] & 0xFF) != Opcode.CHUNK || (length >= 0 && length <= available)) {
+        if ((prefix[0] & 0xFF) != Opcode.CHUNK || (length >= 0 && length <= available)
+                || available > source.maxChunkBytes()) {
             return;
         }
         byte[] body = source.read(position + RecordCodec.RECORD_PREFIX, available, "Chunk", "cut chunk");
@@ -203,7 +223,7 @@ public final class McapRecovery {
             Compression compression = Compression.fromWireName(in.string("compression"));
             in.u64("records length");
             if (compression == null || compression == Compression.NONE || uncompressedSize < 0
-                    || uncompressedSize > ChunkCodec.MAX_CHUNK) {
+                    || uncompressedSize > source.maxChunkBytes()) {
                 return;
             }
             byte[] records = in.bytes(in.remaining(), "records");
@@ -213,7 +233,7 @@ public final class McapRecovery {
         }
         finishHeader();
         for (ChunkContents.Entry entry : entries) {
-            keepData(entry.record());
+            keepData(entry.record(), position);
         }
         losses.add("offset " + position + ": Chunk runs past the end of the file; " + entries.size()
                 + " whole records recovered from the start of its records");
@@ -235,14 +255,16 @@ public final class McapRecovery {
         finishHeader();
         if (record instanceof Chunk) {
             for (ChunkContents.Entry entry : attempt.contents()) {
-                keepData(entry.record());
+                keepData(entry.record(), position);
             }
         } else {
-            keepData(record);
+            keepData(record, position);
         }
     }
 
-    private void keepData(McapRecord record) throws IOException {
+    private void keepData(McapRecord record, long offset) throws IOException {
+        // A conflicting redefinition cannot be recovered from: which definition the later messages mean is unknowable.
+        definitions.learn(record, offset);
         if (record instanceof Schema s) {
             if (s.id() != 0 && schemas.putIfAbsent(s.id(), s) == null) {
                 writer.writeSchema(s);

@@ -18,7 +18,8 @@ import java.util.zip.CRC32;
  * <p>Checks: both magics, Header first, every record's length against the bytes that really
  * follow (a record body is read in growing pieces, so a huge length on a short file fails after
  * reading what is there, not after allocating what it claims), every non-zero CRC, and that the
- * file does not end before its Footer. Bytes after a record's known fields are skipped. Records
+ * file does not end before its Footer, that no schema or channel id is redefined differently
+ * ({@link Definitions}), and that no chunk or record passes the limits of {@link ReadOptions}. Bytes after a record's known fields are skipped. Records
  * with opcodes the specification does not define are skipped. Every malformation is a
  * {@link McapFormatException}.
  *
@@ -35,6 +36,7 @@ public final class McapStreamReader implements Closeable {
     private final CRC32 dataCrc = new CRC32();
     private final CRC32 summaryCrc = new CRC32();
     private final ArrayDeque<McapRecord> chunkRecords = new ArrayDeque<>();
+    private final Definitions definitions = new Definitions();
     private long position;
     private long recordOffset = -1;
     private boolean started;
@@ -86,8 +88,10 @@ public final class McapStreamReader implements Closeable {
                 return record;
             }
             if (record instanceof Chunk chunk && options.expandChunks()) {
-                byte[] records = ChunkCodec.decompress(chunk, recordOffset, options.validateCrcs());
+                byte[] records = ChunkCodec.decompress(chunk, recordOffset, options.validateCrcs(),
+                        options.maxChunkBytes());
                 for (ChunkContents.Entry entry : ChunkContents.parse(records, recordOffset, options.validateCrcs())) {
+                    definitions.learn(entry.record(), recordOffset);
                     chunkRecords.add(entry.record());
                 }
                 if (chunkRecords.isEmpty()) {
@@ -95,6 +99,7 @@ public final class McapStreamReader implements Closeable {
                 }
                 return chunkRecords.poll();
             }
+            definitions.learn(record, recordOffset);
             return record;
         }
     }
@@ -114,9 +119,10 @@ public final class McapStreamReader implements Closeable {
         if (!headerSeen && opcode != Opcode.HEADER) {
             throw new McapFormatException("first record is not a Header", recordOffset, type, "Header", type);
         }
-        if (length < 0 || length > MAX_RECORD) {
-            throw new McapFormatException("record too long", recordOffset, type, "length <= " + MAX_RECORD,
-                    Long.toUnsignedString(length));
+        if (Long.compareUnsigned(length, options.maxRecordBytes()) > 0) {
+            // Past the limit the body is skipped, not held: a short file is still reported as cut short.
+            skipExactly(length, type, Long.toUnsignedString(length) + " bytes of record body");
+            SeekableSource.checkRecordLength(recordOffset, opcode, length, options);
         }
         byte[] body = readExactly((int) length, type, length + " bytes of record body");
         trackCrcs(opcode, prefix, body);
@@ -196,6 +202,23 @@ public final class McapStreamReader implements Closeable {
         }
         position += length;
         return buffer;
+    }
+
+    /** Skips {@code length} bytes (unsigned) without holding them; a stream that ends first is a truncated file. */
+    private void skipExactly(long length, String type, String expected) throws IOException {
+        long skipped = 0;
+        byte[] piece = new byte[1 << 16];
+        while (Long.compareUnsigned(skipped, length) < 0) {
+            long left = length - skipped;
+            int n = in.read(piece, 0, Long.compareUnsigned(left, piece.length) < 0 ? (int) left : piece.length);
+            if (n < 0) {
+                position += skipped;
+                throw new McapFormatException("truncated file", recordOffset, type, expected,
+                        "end of file after " + skipped + " bytes at offset " + position);
+            }
+            skipped += n;
+        }
+        position += length;
     }
 
     static long littleEndian(byte[] bytes, int offset) {

@@ -98,15 +98,20 @@ public final class MessageCursor {
         SeekableSource source = reader.source();
         SeekableSource.Located located = source.readRecord(index.chunkStartOffset(), Opcode.CHUNK, "ChunkIndex offset");
         McapIndexedReader.checkLength(located, index.chunkLength(), "ChunkIndex");
-        byte[] records = ChunkCodec.decompress((Chunk) located.record(), located.offset(), true);
+        byte[] records = ChunkCodec.decompress((Chunk) located.record(), located.offset(), true,
+                source.maxChunkBytes());
         if (index.messageIndexOffsets().isEmpty()) {
             for (ChunkContents.Entry entry : ChunkContents.parse(records, located.offset(), true)) {
+                reader.definitions().learn(entry.record(), located.offset());
                 if (entry.record() instanceof Message message && wantedChannels.contains(message.channelId())
                         && query.containsTime(message.logTime())) {
                     pending.add(new Pending(message.logTime(), message, located.offset(), entry.offsetInChunk()));
                 }
             }
             return;
+        }
+        for (McapRecord definition : ChunkContents.definitions(records, located.offset())) {
+            reader.definitions().learn(definition, located.offset());
         }
         for (Map.Entry<Integer, Long> entry : index.messageIndexOffsets().entrySet()) {
             if (wantedChannels.contains(entry.getKey())) {

@@ -14,13 +14,15 @@ final class SeekableSource {
     private static final int WINDOW = 1 << 16;
 
     private final SeekableByteChannel channel;
+    private final ReadOptions limits;
     private final long size;
     private final byte[] window;
     private long windowStart = -1;
     private int windowLength;
 
-    SeekableSource(SeekableByteChannel channel) throws IOException {
+    SeekableSource(SeekableByteChannel channel, ReadOptions limits) throws IOException {
         this.channel = channel;
+        this.limits = limits;
         this.size = channel.size();
         this.window = new byte[(int) Math.min(WINDOW, size)];
     }
@@ -31,6 +33,28 @@ final class SeekableSource {
 
     SeekableByteChannel channel() {
         return channel;
+    }
+
+    /** The largest chunk expansion accepted ({@link ReadOptions#maxChunkBytes()}). */
+    long maxChunkBytes() {
+        return limits.maxChunkBytes();
+    }
+
+    /**
+     * Refuses a record body longer than {@link ReadOptions#maxRecordBytes()} before it is read,
+     * so no length field can make a reader hold more than the limit, however large the file.
+     */
+    void checkRecordLength(long offset, int opcode, long length) throws McapFormatException {
+        checkRecordLength(offset, opcode, length, limits);
+    }
+
+    static void checkRecordLength(long offset, int opcode, long length, ReadOptions limits) throws McapFormatException {
+        if (Long.compareUnsigned(length, limits.maxRecordBytes()) > 0) {
+            throw new McapFormatException("record too long", offset, Opcode.name(opcode),
+                    "length <= " + limits.maxRecordBytes() + " bytes (" + ChunkCodec.CHUNK_LIMIT + " "
+                            + limits.maxChunkBytes() + " and room for compression)",
+                    Long.toUnsignedString(length));
+        }
     }
 
     /** Exactly {@code length} bytes at {@code offset}; {@code what} names them for the error. */
@@ -80,6 +104,7 @@ final class SeekableSource {
         }
         long length = McapStreamReader.littleEndian(prefix, 1);
         String type = Opcode.name(opcode);
+        checkRecordLength(offset, opcode, length);
         byte[] body = read(offset + RecordCodec.RECORD_PREFIX, length, type, type + " record body");
         McapRecord record = Opcode.isKnown(opcode)
                 ? RecordCodec.decode(opcode, new ByteSource(body, 0, body.length, offset, type), true)
