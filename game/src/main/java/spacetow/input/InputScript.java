@@ -12,7 +12,8 @@ import java.util.List;
  */
 public record InputScript(String name, List<InputFrame> frames) {
     public InputScript {
-        frames = List.copyOf(frames);
+        // A parsed script's compact list is already immutable; copying it would take four times its memory.
+        frames = frames instanceof FrameList ? frames : List.copyOf(frames);
     }
 
     /** Reads and parses a script file; the file's name is used in error messages. */

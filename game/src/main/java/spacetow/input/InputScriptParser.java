@@ -17,7 +17,11 @@ final class InputScriptParser {
 
     private final String file;
     private final String text;
-    private final List<InputFrame> frames = new ArrayList<>();
+    /** The script as runs (count, frame bits), one per line: the limit is checked on their sum before any frame is made. */
+    private int[] counts = new int[16];
+    private byte[] runBits = new byte[16];
+    private int runs;
+    private long total;
 
     InputScriptParser(String file, String text) {
         this.file = file;
@@ -31,7 +35,7 @@ final class InputScriptParser {
         for (int i = 0; i < lines.length; i++) {
             parseLine(i + 1, lines[i]);
         }
-        return frames;
+        return new FrameList(counts, runBits, runs, (int) total);
     }
 
     private void parseLine(int lineNumber, String line) {
@@ -53,13 +57,17 @@ final class InputScriptParser {
                     + "' after the controls, expected one word of controls joined by '+' (no spaces) or a # comment");
         }
         InputFrame frame = parseControls(lineNumber, words.get(1));
-        if ((long) frames.size() + count > MAX_FRAMES) {
+        if (total + count > MAX_FRAMES) {
             throw error(lineNumber, countWord.start() + 1, "script would be longer than " + MAX_FRAMES
-                    + " updates (this line brings it to " + ((long) frames.size() + count) + ")");
+                    + " updates (this line brings it to " + (total + count) + ")");
         }
-        for (int i = 0; i < count; i++) {
-            frames.add(frame);
+        if (runs == counts.length) {
+            counts = java.util.Arrays.copyOf(counts, 2 * runs);
+            runBits = java.util.Arrays.copyOf(runBits, 2 * runs);
         }
+        counts[runs] = count;
+        runBits[runs++] = (byte) frame.bits();
+        total += count;
     }
 
     private int parseCount(int lineNumber, Token word) {
@@ -67,11 +75,11 @@ final class InputScriptParser {
         for (int i = 0; i < s.length(); i++) {
             if (s.charAt(i) < '0' || s.charAt(i) > '9') {
                 throw error(lineNumber, word.start() + 1, "count must be a whole number of updates from 1 to "
-                        + MAX_RUN + " but was '" + s + "'");
+                        + MAX_RUN + " but was " + Echo.quote(s));
             }
         }
         if (s.length() > 9 || Integer.parseInt(s) > MAX_RUN) {
-            throw error(lineNumber, word.start() + 1, "count must be at most " + MAX_RUN + " but was " + s);
+            throw error(lineNumber, word.start() + 1, "count must be at most " + MAX_RUN + " but was " + Echo.cut(s));
         }
         int count = Integer.parseInt(s);
         if (count == 0) {
@@ -106,15 +114,15 @@ final class InputScriptParser {
                     + "', expected a control name before and after each '+'");
         }
         if (part.equalsIgnoreCase("none")) {
-            throw error(lineNumber, column, "'none' cannot be combined with other controls in '" + word + "'");
+            throw error(lineNumber, column, "'none' cannot be combined with other controls in " + Echo.quote(word));
         }
         Control control = Control.byName(part);
         if (control == null) {
-            throw error(lineNumber, column, "unknown control '" + part + "', expected one of "
+            throw error(lineNumber, column, "unknown control " + Echo.quote(part) + ", expected one of "
                     + Control.allNames() + " (or none)");
         }
         if (frame.holds(control)) {
-            throw error(lineNumber, column, "control '" + part + "' is listed twice in '" + word + "'");
+            throw error(lineNumber, column, "control " + Echo.quote(part) + " is listed twice in " + Echo.quote(word));
         }
         return frame.with(control);
     }

@@ -6,6 +6,7 @@ import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Set;
 import java.util.function.Function;
+import spacetow.input.Echo;
 import spacetow.input.FormatException;
 
 /**
@@ -52,7 +53,7 @@ final class Fields {
         expected.add(field);
         Node value = node.fields.get(field);
         if (value == null) {
-            throw error(file, node, "missing field '" + field + "' in " + nameOf(path));
+            throw error(file, node, "missing field " + Echo.quote(field) + " in " + nameOf(path));
         }
         return value;
     }
@@ -101,7 +102,7 @@ final class Fields {
     private double checked(String field, Node value, Bound bound) {
         double x = numberValue(pathOf(field), value);
         if (!bound.test(x)) {
-            throw error(file, value, pathOf(field) + " must be " + bound.text() + " but was " + value.text);
+            throw error(file, value, pathOf(field) + " must be " + bound.text() + " but was " + Echo.cut(value.text));
         }
         return x;
     }
@@ -156,7 +157,7 @@ final class Fields {
         for (String name : node.fields.keySet()) {
             if (!expected.contains(name)) {
                 Node key = node.keys.get(name);
-                throw error(file, key, "unknown field '" + name + "' in " + nameOf(path)
+                throw error(file, key, "unknown field " + Echo.quote(name) + " in " + nameOf(path)
                         + ", expected one of " + String.join(", ", expected));
             }
         }
@@ -222,7 +223,7 @@ final class Fields {
             throw error(file, value, at + " must be a whole number but was " + value.text);
         }
         if (x < min || x > max) {
-            throw error(file, value, at + " must be from " + min + " to " + max + " but was " + value.text);
+            throw error(file, value, at + " must be from " + min + " to " + max + " but was " + Echo.cut(value.text));
         }
         return (int) x;
     }

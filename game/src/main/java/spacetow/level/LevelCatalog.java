@@ -8,6 +8,7 @@ import java.util.ArrayList;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Set;
+import spacetow.input.Echo;
 import spacetow.input.FormatException;
 
 /**
@@ -36,7 +37,7 @@ public final class LevelCatalog {
         Fields index = Fields.of(indexName, "", new NodeParser(indexName).parse(resource(loader, indexName)));
         String format = index.string("format");
         if (!format.equals("spacetow-level-index")) {
-            throw index.fail("format", "format must be 'spacetow-level-index' but was '" + format + "'");
+            throw index.fail("format", "format must be 'spacetow-level-index' but was " + Echo.quote(format));
         }
         int version = index.integer("version", Integer.MIN_VALUE, Integer.MAX_VALUE);
         if (version != 1) {
@@ -46,10 +47,10 @@ public final class LevelCatalog {
         List<LevelDef> levels = index.list("levels", true, e -> {
             String file = e.string();
             if (!seen.add(file)) {
-                throw e.fail(e.path + " '" + file + "' is listed twice, expected each level once");
+                throw e.fail(e.path + " " + Echo.quote(file) + " is listed twice, expected each level once");
             }
             if (file.contains("/") || !file.endsWith(".json")) {
-                throw e.fail(e.path + " must be a file name ending in .json beside the index but was '" + file + "'");
+                throw e.fail(e.path + " must be a file name ending in .json beside the index but was " + Echo.quote(file));
             }
             String text = loader.getResource(directory + file) == null ? null : resource(loader, directory + file);
             if (text == null) {
@@ -102,7 +103,7 @@ public final class LevelCatalog {
             }
             ids.add(level.id());
         }
-        throw new IllegalArgumentException("no level '" + id + "', expected one of " + String.join(", ", ids));
+        throw new IllegalArgumentException("no level " + Echo.quote(id) + ", expected one of " + String.join(", ", ids));
     }
 
     /** The 0-based position of {@code id} in play order. */

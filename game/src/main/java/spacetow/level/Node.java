@@ -3,6 +3,7 @@ package spacetow.level;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import spacetow.input.Echo;
 
 /**
  * One JSON value with the line and column where it starts, so that validation, which runs after
@@ -61,6 +62,6 @@ final class Node {
 
     /** The value for messages: strings quoted, everything else as written. */
     String shown() {
-        return kind == Kind.STRING ? "'" + text + "'" : text;
+        return kind == Kind.STRING ? Echo.quote(text) : text;
     }
 }

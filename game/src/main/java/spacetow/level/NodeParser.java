@@ -11,6 +11,7 @@ import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import spacetow.input.Echo;
 import spacetow.input.FormatException;
 
 /**
@@ -21,12 +22,18 @@ import spacetow.input.FormatException;
 final class NodeParser {
     /** Deep nesting has no use in a level; this bounds the recursion. */
     private static final int MAX_DEPTH = 64;
+    /**
+     * The most values (objects, arrays, strings, numbers...) a file may hold: about 100 000 bodies.
+     * Counted while parsing, so a huge file is refused before its tree is built, not after.
+     */
+    static final int MAX_VALUES = 1_000_000;
 
     private static final JsonFactory FACTORY = JsonFactory.builder()
             .streamReadConstraints(StreamReadConstraints.builder().maxNestingDepth(MAX_DEPTH).build())
             .build();
 
     private final String file;
+    private int values;
 
     NodeParser(String file) {
         this.file = file;
@@ -62,6 +69,10 @@ final class NodeParser {
         int line = at.getLineNr();
         int column = at.getColumnNr();
         JsonToken token = p.currentToken();
+        if (++values > MAX_VALUES) {
+            throw new FormatException(file, line, column, "more than " + MAX_VALUES + " JSON values, the most a scene"
+                    + " or level may hold (about 100 000 bodies)");
+        }
         return switch (token) {
             case START_OBJECT -> object(p, line, column);
             case START_ARRAY -> array(p, line, column);
@@ -84,8 +95,8 @@ final class NodeParser {
             Node key = Node.scalar(Node.Kind.STRING, keyAt.getLineNr(), keyAt.getColumnNr(), name, 0.0, false);
             if (keys.containsKey(name)) {
                 Node first = keys.get(name);
-                throw new FormatException(file, key.line, key.column, "duplicate field '" + name
-                        + "', first given at line " + first.line + ", expected each field once");
+                throw new FormatException(file, key.line, key.column, "duplicate field " + Echo.quote(name)
+                        + ", first given at line " + first.line + ", expected each field once");
             }
             p.nextToken();
             keys.put(name, key);

@@ -12,6 +12,7 @@ import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import spacetow.input.Echo;
 import spacetow.input.FormatException;
 
 /**
@@ -58,7 +59,7 @@ final class SceneReader {
         Fields top = Fields.of(file, "", root);
         String format = header(top);
         if (!format.equals(LEVEL_FORMAT)) {
-            throw top.fail("format", "format must be '" + LEVEL_FORMAT + "' for a level but was '" + format + "'");
+            throw top.fail("format", "format must be " + Echo.quote(LEVEL_FORMAT) + " for a level but was " + Echo.quote(format));
         }
         SceneDef scene = sceneParts(top);
         Fields game = top.object("game");
@@ -79,8 +80,8 @@ final class SceneReader {
     private String header(Fields top) {
         String format = top.string("format");
         if (!format.equals(SCENE_FORMAT) && !format.equals(LEVEL_FORMAT)) {
-            throw top.fail("format", "format must be '" + SCENE_FORMAT + "' or '" + LEVEL_FORMAT + "' but was '"
-                    + format + "'");
+            throw top.fail("format", "format must be " + Echo.quote(SCENE_FORMAT) + " or " + Echo.quote(LEVEL_FORMAT) + " but was "
+                    + Echo.quote(format));
         }
         int version = top.integer("version", Integer.MIN_VALUE, Integer.MAX_VALUE);
         if (version != VERSION) {
@@ -110,7 +111,7 @@ final class SceneReader {
                 f.has("sleep") ? sleep(f.object("sleep")) : SleepSettings.OFF);
         if (world.integrator() != null && EngineDefs.integrator(world.integrator()) == null) {
             throw f.fail("integrator", f.pathOf("integrator") + " must be one of " + EngineDefs.integratorNames()
-                    + " but was '" + world.integrator() + "'");
+                    + " but was " + Echo.quote(world.integrator()));
         }
         f.finish();
         return world;
@@ -124,7 +125,7 @@ final class SceneReader {
         ImpulseTiming timing = EngineDefs.timing(timingName);
         if (timing == null) {
             throw f.fail("impulseTiming", f.pathOf("impulseTiming") + " must be one of " + EngineDefs.timingNames()
-                    + " but was '" + timingName + "'");
+                    + " but was " + Echo.quote(timingName));
         }
         f.finish();
         return new ContactSettings(velocityPasses, positionPasses, timing);
@@ -148,7 +149,7 @@ final class SceneReader {
     private BodyDef body(Fields f, Map<String, BodyDef> byName) {
         String name = f.string("name", null);
         if (name != null && byName.containsKey(name)) {
-            throw f.fail("name", f.pathOf("name") + " '" + name + "' is used by an earlier body, expected unique names");
+            throw f.fail("name", f.pathOf("name") + " " + Echo.quote(name) + " is used by an earlier body, expected unique names");
         }
         BodyKind type = bodyKind(f);
         Vec2 position = f.vec("position", Vec2.ZERO);
@@ -167,6 +168,9 @@ final class SceneReader {
         if (moving && density <= 0.0) {
             throw f.fail("density", f.pathOf("density") + " of a " + typeName + " body must be > 0 but was "
                     + f.required("density").text);
+        }
+        if (moving) {
+            DerivedQuantities.check(f, shape, density, velocity, angularVelocity);
         }
         if (type == BodyKind.STATIC && (velocity.x() != 0.0 || velocity.y() != 0.0 || angularVelocity != 0.0)) {
             throw f.fail(velocity.x() != 0.0 || velocity.y() != 0.0 ? "velocity" : "angularVelocity",
@@ -192,7 +196,7 @@ final class SceneReader {
                 return kind;
             }
         }
-        throw f.fail("type", f.pathOf("type") + " must be one of static, dynamic, kinematic but was '" + type + "'");
+        throw f.fail("type", f.pathOf("type") + " must be one of static, dynamic, kinematic but was " + Echo.quote(type));
     }
 
     /**
@@ -223,7 +227,7 @@ final class SceneReader {
                 shapes.addAll(chain(f));
             }
             default -> throw f.fail("kind", f.pathOf("kind") + " must be one of circle, edge, line, polygon, box"
-                    + (allowChain ? ", chain" : "") + " but was '" + kind + "'");
+                    + (allowChain ? ", chain" : "") + " but was " + Echo.quote(kind));
         }
         f.finish();
         return shapes;
@@ -293,7 +297,7 @@ final class SceneReader {
         String a = bodyRef(f, "bodyA", byName);
         String b = bodyRef(f, "bodyB", byName);
         if (a.equals(b)) {
-            throw f.fail("bodyB", f.pathOf("bodyB") + " must differ from bodyA but both are '" + a + "'");
+            throw f.fail("bodyB", f.pathOf("bodyB") + " must differ from bodyA but both are " + Echo.quote(a));
         }
         ConnectorDef connector = new ConnectorDef(a, f.vec("anchorA", Vec2.ZERO), b, f.vec("anchorB", Vec2.ZERO),
                 f.number("naturalLength", Double.NaN, Fields.Bound.nonNegative()),
@@ -310,9 +314,9 @@ final class SceneReader {
         if (!byName.containsKey(name)) {
             List<String> names = new ArrayList<>();
             for (String n : byName.keySet()) {
-                names.add("'" + n + "'");
+                names.add("" + Echo.quote(n));
             }
-            throw f.fail(field, f.pathOf(field) + " names no body: '" + name + "', expected one of "
+            throw f.fail(field, f.pathOf(field) + " names no body: " + Echo.quote(name) + ", expected one of "
                     + (names.isEmpty() ? "(no named bodies)" : String.join(", ", names)));
         }
         return name;
@@ -322,7 +326,7 @@ final class SceneReader {
         String rule = f.string("rule");
         if (!TRUNCATION_RULES.contains(rule)) {
             throw f.fail("rule", f.pathOf("rule") + " must be one of " + String.join(", ", TRUNCATION_RULES)
-                    + " but was '" + rule + "'");
+                    + " but was " + Echo.quote(rule));
         }
         boolean limited = rule.equals("standard") || rule.equals("tanh") || rule.equals("partialTanh");
         double limit = limited ? f.number("limit", Fields.Bound.positive()) : Double.NaN;
@@ -370,7 +374,7 @@ final class SceneReader {
             ok = COLOUR_DIGITS.contains(value.substring(i, i + 1));
         }
         if (!ok) {
-            throw f.fail(field, f.pathOf(field) + " must be a colour '#rrggbb' but was '" + value + "'");
+            throw f.fail(field, f.pathOf(field) + " must be a colour '#rrggbb' but was " + Echo.quote(value));
         }
         return value;
     }
@@ -381,7 +385,7 @@ final class SceneReader {
             Fields f = e.object();
             String id = f.string("id");
             if (!ids.add(id)) {
-                throw f.fail("id", f.pathOf("id") + " '" + id + "' is used by an earlier interlude, expected unique ids");
+                throw f.fail("id", f.pathOf("id") + " " + Echo.quote(id) + " is used by an earlier interlude, expected unique ids");
             }
             Fields region = f.object("region");
             Vec2 min = region.vec("min");

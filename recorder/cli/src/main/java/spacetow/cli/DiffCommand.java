@@ -6,6 +6,7 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
@@ -26,6 +27,9 @@ import spacetow.trace.diff.TraceDiff;
 final class DiffCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
+
+    @Mixin
+    ReadLimitsMixin limits;
 
     @Parameters(index = "0", paramLabel = "A", description = "Expected trace (.mcap).")
     Path expected;
@@ -55,8 +59,8 @@ final class DiffCommand implements Callable<Integer> {
         if (plot != null) {
             TraceFiles.checkOutput(plot);
         }
-        Trace a = TraceFiles.read(expected);
-        Trace b = TraceFiles.read(actual);
+        Trace a = TraceFiles.read(expected, limits.readOptions());
+        Trace b = TraceFiles.read(actual, limits.readOptions());
         DiffReport report = TraceDiff.compare(a, b, mode, expected.toString(), actual.toString());
         PrintWriter out = spec.commandLine().getOut();
         out.print(json ? DiffJson.render(report) : DiffText.render(report));

@@ -9,6 +9,7 @@ import java.util.Map;
 import java.util.TreeMap;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
@@ -21,12 +22,15 @@ final class InfoCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
+    @Mixin
+    ReadLimitsMixin limits;
+
     @Parameters(index = "0", paramLabel = "FILE", description = "Trace (.mcap).")
     Path file;
 
     @Override
     public Integer call() throws IOException {
-        Trace trace = TraceFiles.read(file);
+        Trace trace = TraceFiles.read(file, limits.readOptions());
         PrintWriter out = spec.commandLine().getOut();
         Map<String, String> run = trace.runMetadata();
         line(out, "file", file + " (" + Files.size(file) + " bytes)");

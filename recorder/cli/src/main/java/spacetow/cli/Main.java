@@ -8,6 +8,9 @@ import picocli.CommandLine;
  * else returns an exit code, so tests can run commands in-process.
  */
 public final class Main {
+    /** The longest error line printed. */
+    private static final int MAX_ERROR = 1000;
+
     private Main() {
     }
 
@@ -37,7 +40,7 @@ public final class Main {
         commandLine.setExecutionExceptionHandler((ex, cmd, parseResult) -> {
             boolean verbose = root.verbose;
             if (ex instanceof UserInputException) {
-                cmd.getErr().println("spacetow: " + ex.getMessage());
+                cmd.getErr().println("spacetow: " + oneLine(ex.getMessage()));
             } else {
                 cmd.getErr().println("spacetow: internal error: " + ex);
             }
@@ -47,6 +50,16 @@ public final class Main {
             return exitCodeFor(ex);
         });
         return commandLine;
+    }
+
+    /**
+     * The last guard on an error line: messages quote user content cut to {@link spacetow.input.Echo#MAX}
+     * characters where they are made, and whatever still slips through is cut here, so no input
+     * can make the error a flood.
+     */
+    static String oneLine(String message) {
+        String line = String.valueOf(message).replace("\n", "\\n").replace("\r", "\\r");
+        return line.length() <= MAX_ERROR ? line : line.substring(0, MAX_ERROR) + "... (" + line.length() + " characters)";
     }
 
     private static int exitCodeFor(Throwable ex) {

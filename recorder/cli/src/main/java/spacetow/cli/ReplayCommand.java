@@ -4,6 +4,7 @@ import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
@@ -20,6 +21,9 @@ final class ReplayCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
+    @Mixin
+    ReadLimitsMixin limits;
+
     @Parameters(index = "0", paramLabel = "FILE", description = "Trace (.mcap).")
     Path file;
 
@@ -29,7 +33,7 @@ final class ReplayCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        Trace trace = TraceFiles.read(file);
+        Trace trace = TraceFiles.read(file, limits.readOptions());
         long start = from == null ? 1 : from;
         if (start < 1 || start > trace.updates()) {
             throw new UserInputException("--from must be an update from 1 to " + trace.updates() + " but was " + start);

@@ -14,6 +14,7 @@ import java.util.function.LongConsumer;
 import spacetow.input.FormatException;
 import spacetow.input.InputFrame;
 import spacetow.mcap.McapFormatException;
+import spacetow.mcap.ReadOptions;
 import spacetow.trace.ReplayResult;
 import spacetow.trace.Recorder;
 import spacetow.trace.RecordingOptions;
@@ -26,20 +27,26 @@ import spacetow.trace.TraceWriteException;
 
 /** File handling shared by the trace commands: each failure becomes one line naming the file. */
 final class TraceFiles {
+    /**
+     * The largest scene or input script read: 16 MiB, over a thousand times the shipped levels and
+     * more than a 100 000-body scene (the most {@code NodeParser} accepts) takes.
+     */
+    static final long MAX_TEXT_BYTES = 16L << 20;
+
     private TraceFiles() {
     }
 
     /** Reads a trace, turning every way it can be unreadable into a {@link UserInputException}. */
-    static Trace read(Path file) {
+    static Trace read(Path file, ReadOptions limits) {
         if (Files.isDirectory(file)) {
             throw new UserInputException(file + " is a directory, expected a trace file");
         }
         try {
-            return TraceReader.read(file);
+            return TraceReader.read(file, limits);
         } catch (NoSuchFileException e) {
             throw new UserInputException(file + ": no such file");
         } catch (McapFormatException e) {
-            throw new UserInputException(file + ": not a readable MCAP file: " + e.getMessage()
+            throw new UserInputException(file + ": not a readable MCAP file: " + e.getMessage() + ReadLimitsMixin.hint(e)
                     + " (if the recording was cut short, 'spacetow mcap recover' gets its intact part back)", e);
         } catch (TraceFormatException e) {
             throw new UserInputException(file + ": not a valid trace: " + e.getMessage(), e);
@@ -65,12 +72,21 @@ final class TraceFiles {
         }
     }
 
-    /** A text file's content, or a one-line error naming it and what it is for. */
+    /**
+     * A text file's content, or a one-line error naming it and what it is for. Files over
+     * {@link #MAX_TEXT_BYTES} are refused before they are read: a scene or script that large is
+     * not one a person wrote, and reading it would take memory in proportion.
+     */
     static String text(Path file, String what) {
         if (Files.isDirectory(file)) {
             throw new UserInputException(what + " " + file + " is a directory, expected a file");
         }
         try {
+            long size = Files.size(file);
+            if (size > MAX_TEXT_BYTES) {
+                throw new UserInputException(what + " " + file + " is " + size + " bytes, more than the " + MAX_TEXT_BYTES
+                        + " bytes (16 MiB) a scene or input script may be");
+            }
             return Files.readString(file, StandardCharsets.UTF_8);
         } catch (NoSuchFileException e) {
             throw new UserInputException(what + " " + file + ": no such file");

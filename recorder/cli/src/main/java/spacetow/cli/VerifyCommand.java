@@ -7,6 +7,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
@@ -20,6 +21,9 @@ import spacetow.trace.Trace;
 final class VerifyCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
+
+    @Mixin
+    ReadLimitsMixin limits;
 
     @Parameters(arity = "1..*", paramLabel = "FILE", description = "Traces (.mcap).")
     List<Path> files;
@@ -43,7 +47,7 @@ final class VerifyCommand implements Callable<Integer> {
                 err.flush();
             }
             try {
-                Trace trace = TraceFiles.read(file);
+                Trace trace = TraceFiles.read(file, limits.readOptions());
                 String at = "\rverifying " + (i + 1) + "/" + files.size() + ": " + file + ", update ";
                 ReplayResult result = TraceFiles.replay(file, trace, 1, update -> {
                     if (progress) {

@@ -14,15 +14,17 @@ package spacetow.mcap;
  * @param validateCrcs check every non-zero CRC (data section, chunks, attachments, summary)
  * @param expandChunks return the records inside each chunk in place of the Chunk record
  *     ({@link McapStreamReader} only)
- * @param maxChunkBytes the largest uncompressed chunk accepted, in 1..{@link ChunkCodec#MAX_CHUNK}
+ * @param maxChunkBytes the largest uncompressed chunk accepted, in 1..{@link #MAX_CHUNK_BYTES}
  */
 public record ReadOptions(boolean validateCrcs, boolean expandChunks, long maxChunkBytes) {
     /** The default chunk limit: 64 MiB, 64 times the chunk size our writer closes chunks at. */
     public static final long DEFAULT_MAX_CHUNK_BYTES = 64L << 20;
+    /** The highest chunk limit: the largest array Java can hold. */
+    public static final long MAX_CHUNK_BYTES = ChunkCodec.MAX_CHUNK;
 
     public ReadOptions {
-        if (maxChunkBytes < 1 || maxChunkBytes > ChunkCodec.MAX_CHUNK) {
-            throw new IllegalArgumentException("maxChunkBytes must be in 1.." + ChunkCodec.MAX_CHUNK + " but was "
+        if (maxChunkBytes < 1 || maxChunkBytes > MAX_CHUNK_BYTES) {
+            throw new IllegalArgumentException("maxChunkBytes must be in 1.." + MAX_CHUNK_BYTES + " but was "
                     + maxChunkBytes);
         }
     }

@@ -17,6 +17,7 @@ import spacetow.mcap.MessageQuery;
 import spacetow.mcap.MessageView;
 import spacetow.mcap.Metadata;
 import spacetow.mcap.MetadataIndex;
+import spacetow.mcap.ReadOptions;
 
 /**
  * Reads a trace file into a {@link Trace}, checking what a replay relies on: the format version,
@@ -32,7 +33,12 @@ public final class TraceReader {
     }
 
     public static Trace read(Path file) throws IOException {
-        try (McapIndexedReader reader = McapIndexedReader.open(file)) {
+        return read(file, ReadOptions.defaults());
+    }
+
+    /** Reads {@code file} within the MCAP reader limits of {@code limits} (chunk size). */
+    public static Trace read(Path file, ReadOptions limits) throws IOException {
+        try (McapIndexedReader reader = McapIndexedReader.open(file, limits)) {
             Map<String, String> run = metadata(reader, TraceFormat.RUN_METADATA, true);
             Map<String, String> environment = metadata(reader, TraceFormat.ENVIRONMENT_METADATA, false);
             checkVersion(run);

@@ -6,9 +6,11 @@ import java.nio.file.AccessDeniedException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
+import spacetow.cli.ReadLimitsMixin;
 import spacetow.cli.UserInputException;
 import spacetow.input.FormatException;
 import spacetow.mcap.McapFormatException;
+import spacetow.mcap.ReadOptions;
 import spacetow.trace.Trace;
 import spacetow.trace.TraceFormatException;
 import spacetow.trace.TraceReader;
@@ -19,7 +21,7 @@ final class DesktopFiles {
     }
 
     /** The game trace in {@code file}; a missing, damaged or scene trace is a {@link UserInputException}. */
-    static Trace readGameTrace(Path file) {
+    static Trace readGameTrace(Path file, ReadOptions limits) {
         if (!Files.exists(file)) {
             throw new UserInputException(file + ": no such file");
         }
@@ -28,9 +30,10 @@ final class DesktopFiles {
         }
         Trace trace;
         try {
-            trace = TraceReader.read(file);
+            trace = TraceReader.read(file, limits);
         } catch (McapFormatException e) {
-            throw new UserInputException(file + ": not a readable MCAP file: " + e.getMessage(), e);
+            throw new UserInputException(file + ": not a readable MCAP file: " + e.getMessage()
+                    + ReadLimitsMixin.hint(e), e);
         } catch (TraceFormatException e) {
             throw new UserInputException(file + ": not a valid trace: " + e.getMessage(), e);
         } catch (FormatException e) {

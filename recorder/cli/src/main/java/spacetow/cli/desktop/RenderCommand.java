@@ -8,11 +8,13 @@ import java.nio.file.StandardCopyOption;
 import java.util.concurrent.Callable;
 import javax.imageio.ImageIO;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 import spacetow.cli.ExitCode;
+import spacetow.cli.ReadLimitsMixin;
 import spacetow.cli.UserInputException;
 import spacetow.desktop.FrameRender;
 import spacetow.trace.Trace;
@@ -49,10 +51,13 @@ public final class RenderCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
+    @Mixin
+    ReadLimitsMixin limits;
+
     @Override
     public Integer call() throws IOException {
         DesktopFiles.requireOutputDirectory(out, "--out");
-        Trace trace = DesktopFiles.readGameTrace(file);
+        Trace trace = DesktopFiles.readGameTrace(file, limits.readOptions());
         try {
             FrameRender.check(trace, update, width, height);
         } catch (IllegalArgumentException e) {

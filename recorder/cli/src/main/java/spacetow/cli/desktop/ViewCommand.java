@@ -3,8 +3,10 @@ package spacetow.cli.desktop;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Parameters;
 import spacetow.cli.ExitCode;
+import spacetow.cli.ReadLimitsMixin;
 import spacetow.desktop.Viewer;
 import spacetow.trace.Trace;
 
@@ -16,9 +18,12 @@ public final class ViewCommand implements Callable<Integer> {
     @Parameters(index = "0", paramLabel = "FILE", description = "The trace (.mcap) of a SpaceTow level.")
     Path file;
 
+    @Mixin
+    ReadLimitsMixin limits;
+
     @Override
     public Integer call() throws InterruptedException {
-        Trace trace = DesktopFiles.readGameTrace(file);
+        Trace trace = DesktopFiles.readGameTrace(file, limits.readOptions());
         DesktopFiles.requireDisplay("view");
         Viewer.run(trace, file.getFileName().toString());
         return ExitCode.OK;

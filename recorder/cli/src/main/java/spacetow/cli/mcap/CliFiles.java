@@ -7,9 +7,11 @@ import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
+import spacetow.cli.ReadLimitsMixin;
 import spacetow.cli.UserInputException;
 import spacetow.mcap.McapFormatException;
 import spacetow.mcap.McapIndexedReader;
+import spacetow.mcap.ReadOptions;
 
 /** File handling shared by the mcap commands: one-line errors, and output that appears whole or not at all. */
 final class CliFiles {
@@ -19,7 +21,8 @@ final class CliFiles {
     /** The user-facing error for a failure on {@code file}. */
     static UserInputException error(Path file, IOException e) {
         if (e instanceof McapFormatException) {
-            return new UserInputException(file + ": not a valid MCAP file: " + e.getMessage(), e);
+            return new UserInputException(file + ": not a valid MCAP file: " + e.getMessage()
+                    + ReadLimitsMixin.hint((McapFormatException) e), e);
         } else if (e instanceof NoSuchFileException) {
             return new UserInputException(file + ": no such file", e);
         } else if (e instanceof AccessDeniedException) {
@@ -30,10 +33,10 @@ final class CliFiles {
         return new UserInputException(file + ": cannot read: " + reason, e);
     }
 
-    static McapIndexedReader openIndexed(Path file) {
+    static McapIndexedReader openIndexed(Path file, ReadOptions limits) {
         requireFile(file);
         try {
-            return McapIndexedReader.open(file);
+            return McapIndexedReader.open(file, limits);
         } catch (IOException e) {
             throw error(file, e);
         }

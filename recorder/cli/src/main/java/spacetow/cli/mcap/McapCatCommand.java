@@ -15,11 +15,13 @@ import java.util.List;
 import java.util.Set;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import spacetow.cli.ExitCode;
+import spacetow.cli.ReadLimitsMixin;
 import spacetow.cli.UserInputException;
 import spacetow.mcap.McapIndexedReader;
 import spacetow.mcap.Message;
@@ -52,6 +54,9 @@ final class McapCatCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
+    @Mixin
+    ReadLimitsMixin limits;
+
     @Override
     public Integer call() {
         long startTime = start == null ? 0 : nanos("--start", start);
@@ -61,7 +66,7 @@ final class McapCatCommand implements Callable<Integer> {
         }
         Set<String> wanted = new LinkedHashSet<>(topics);
         PrintWriter out = spec.commandLine().getOut();
-        try (McapIndexedReader reader = CliFiles.openIndexed(file)) {
+        try (McapIndexedReader reader = CliFiles.openIndexed(file, limits.readOptions())) {
             for (String topic : wanted) {
                 if (reader.summary().channels().values().stream().noneMatch(c -> c.topic().equals(topic))) {
                     throw new UserInputException(file + ": no channel with topic " + topic);

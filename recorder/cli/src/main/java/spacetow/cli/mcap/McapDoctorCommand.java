@@ -7,10 +7,12 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import spacetow.cli.ExitCode;
+import spacetow.cli.ReadLimitsMixin;
 import spacetow.mcap.DoctorReport;
 import spacetow.mcap.McapDoctor;
 
@@ -24,12 +26,15 @@ final class McapDoctorCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
+    @Mixin
+    ReadLimitsMixin limits;
+
     @Override
     public Integer call() {
         CliFiles.requireFile(file);
         DoctorReport report;
         try (SeekableByteChannel channel = Files.newByteChannel(file)) {
-            report = McapDoctor.check(channel);
+            report = McapDoctor.check(channel, limits.readOptions());
         } catch (IOException e) {
             throw CliFiles.error(file, e);
         }

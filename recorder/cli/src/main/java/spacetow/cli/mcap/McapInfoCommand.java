@@ -9,10 +9,12 @@ import java.util.Map;
 import java.util.TreeMap;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import spacetow.cli.ExitCode;
+import spacetow.cli.ReadLimitsMixin;
 import spacetow.mcap.Channel;
 import spacetow.mcap.ChunkIndex;
 import spacetow.mcap.McapIndexedReader;
@@ -33,10 +35,13 @@ final class McapInfoCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
+    @Mixin
+    ReadLimitsMixin limits;
+
     @Override
     public Integer call() throws IOException {
         PrintWriter out = spec.commandLine().getOut();
-        try (McapIndexedReader reader = CliFiles.openIndexed(file)) {
+        try (McapIndexedReader reader = CliFiles.openIndexed(file, limits.readOptions())) {
             Figures figures = figures(reader);
             Summary summary = reader.summary();
             out.println("file:        " + file + " (" + Files.size(file) + " bytes)");

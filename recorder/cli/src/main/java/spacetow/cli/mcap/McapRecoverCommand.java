@@ -7,11 +7,13 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import spacetow.cli.ExitCode;
+import spacetow.cli.ReadLimitsMixin;
 import spacetow.cli.UserInputException;
 import spacetow.mcap.Compression;
 import spacetow.mcap.McapRecovery;
@@ -36,6 +38,9 @@ final class McapRecoverCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
+    @Mixin
+    ReadLimitsMixin limits;
+
     @Override
     public Integer call() throws IOException {
         CliFiles.requireFile(input);
@@ -46,7 +51,7 @@ final class McapRecoverCommand implements Callable<Integer> {
         RecoveryReport[] report = new RecoveryReport[1];
         try (SeekableByteChannel channel = Files.newByteChannel(input)) {
             CliFiles.writeAtomically(output, out -> {
-                report[0] = McapRecovery.recover(channel, out, options);
+                report[0] = McapRecovery.recover(channel, out, options, limits.readOptions());
                 if (report[0].nothingRecovered()) {
                     throw new NothingRecovered();
                 }
