@@ -53,8 +53,8 @@ final class InputScriptParser {
         }
         if (words.size() > 2) {
             Token extra = words.get(2);
-            throw error(lineNumber, extra.start() + 1, "unexpected '" + extra.text()
-                    + "' after the controls, expected one word of controls joined by '+' (no spaces) or a # comment");
+            throw error(lineNumber, extra.start() + 1, "unexpected " + Echo.quote(extra.text())
+                    + " after the controls, expected one word of controls joined by '+' (no spaces) or a # comment");
         }
         InputFrame frame = parseControls(lineNumber, words.get(1));
         if (total + count > MAX_FRAMES) {
@@ -110,8 +110,8 @@ final class InputScriptParser {
 
     private InputFrame addControl(int lineNumber, int column, String word, String part, InputFrame frame) {
         if (part.isEmpty()) {
-            throw error(lineNumber, column, "empty control name in '" + word
-                    + "', expected a control name before and after each '+'");
+            throw error(lineNumber, column, "empty control name in " + Echo.quote(word)
+                    + ", expected a control name before and after each '+'");
         }
         if (part.equalsIgnoreCase("none")) {
             throw error(lineNumber, column, "'none' cannot be combined with other controls in " + Echo.quote(word));

@@ -24,14 +24,11 @@ final class DerivedQuantities {
         try {
             mass = EngineDefs.shape(shape).massProperties(density);
         } catch (IllegalArgumentException e) {
-            throw f.fail(cause, given + " gives a mass that is not a finite number, expected a mass below "
-                    + Double.MAX_VALUE + " (a smaller density or shape)");
+            throw f.fail(cause, given + " gives a mass or moment of inertia that is not a finite number, expected both"
+                    + " below " + Double.MAX_VALUE + " (a smaller density or shape)");
         }
+        // Finite: the inertia about the origin is, and the parallel-axis shift only subtracts from it.
         double inertia = mass.inertiaAboutCentroid();
-        if (!Double.isFinite(inertia)) {
-            throw f.fail(cause, given + " gives a moment of inertia that is not a finite number (mass " + mass.mass()
-                    + "), expected a finite one (a smaller density or shape)");
-        }
         double linear = 0.5 * mass.mass() * velocity.lengthSquared();
         double angular = 0.5 * inertia * angularVelocity * angularVelocity;
         if (!Double.isFinite(linear) || !Double.isFinite(linear + angular)) {

@@ -2,7 +2,9 @@ package spacetow.input;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
 
@@ -29,5 +31,32 @@ class InputScriptErrorTest {
         assertEquals(line, e.line(), kind);
         assertEquals(column, e.column(), kind);
         assertEquals("level1.txt:" + line + ":" + column + ": " + detail, e.getMessage());
+    }
+
+    @Test
+    void scriptOverTheLimitIsRefusedBeforeItsFramesAreMade() {
+        // 77 bytes declaring 50 000 001 updates: refused from the counts alone, with no frame list built.
+        String text = "10000000 up\n".repeat(5) + "1 up\n" + "#".repeat(11) + "\n";
+        assertEquals(77, text.length());
+        FormatException e = assertThrows(FormatException.class, () -> InputScript.parse("long.txt", text));
+        assertEquals("long.txt:6:1: script would be longer than 50000000 updates (this line brings it to 50000001)",
+                e.getMessage());
+    }
+
+    @Test
+    void longScriptIsHeldOneBytePerUpdate() {
+        InputScript script = InputScript.parse("long.txt", "10000000 up+left\n10000000 none\n");
+        assertEquals(20_000_000, script.size());
+        assertEquals(InputFrame.NONE.with(Control.THRUST).with(Control.LEFT), script.frame(9_999_999));
+        assertEquals(InputFrame.NONE, script.frame(10_000_000));
+    }
+
+    @Test
+    void echoedWordIsCut() {
+        FormatException e = assertThrows(FormatException.class,
+                () -> InputScript.parse("x.txt", "5 up " + "z".repeat(10_000) + "\n"));
+        String shown = e.getMessage().substring(0, Math.min(300, e.getMessage().length()));
+        assertTrue(e.getMessage().length() < 300, shown);
+        assertTrue(e.getMessage().contains("'" + "z".repeat(100) + "... (10000 characters)'"), shown);
     }
 }

@@ -158,6 +158,22 @@ class LevelFormatErrorTest {
                 mistake("sleep not an object", "\"substeps\": 2 }",
                         "\"substeps\": 2, \"sleep\": true }", "true }",
                         "world.sleep must be an object but was true or false"),
+                mistake("mass overflows", "\"radius\": 0.3 }, \"density\": 2", "\"radius\": 2 }, \"density\": 1e308", "1e308",
+                        "bodies[0].density 1e308 gives a mass or moment of inertia that is not a finite number, expected"
+                                + " both below " + Double.MAX_VALUE + " (a smaller density or shape)"),
+                mistake("inertia overflows", "\"radius\": 0.3 }, \"density\": 2", "\"radius\": 1e100 }, \"density\": 1e-80",
+                        "1e-80", "bodies[0].density 1e-80 gives a mass or moment of inertia that is not a finite number,"
+                                + " expected both below " + Double.MAX_VALUE + " (a smaller density or shape)"),
+                mistake("default density, huge shape", "\"radius\": 0.3 }, \"density\": 2", "\"radius\": 1e160 }",
+                        "{ \"kind\": \"circle\", \"radius\": 1e160", "the default density 1 and bodies[0].shape gives a mass"
+                                + " or moment of inertia that is not a finite number, expected both below " + Double.MAX_VALUE
+                                + " (a smaller density or shape)"),
+                mistake("kinetic energy overflows", "\"position\": [1, 2],", "\"position\": [1, 2], \"velocity\": [1e155, 0],",
+                        "[1e155, 0]", "bodies[0].velocity gives a kinetic energy that is not a finite number with mass"
+                                + " 0.5654866776461628, expected a finite one (a smaller speed or mass)"),
+                mistake("long type echoed cut", "\"type\": \"static\"", "\"type\": \"" + "s".repeat(5000) + "\"", "\"sss",
+                        "bodies[1].type must be one of static, dynamic, kinematic but was '" + "s".repeat(100)
+                                + "... (5000 characters)'"),
                 mistake("trailing content", "\n}\n", "\n}\n[1]\n", "[1]",
                         "unexpected content after the end of the JSON document"));
     }

@@ -1,6 +1,7 @@
 package spacetow.golden;
 
 import java.util.Map;
+import spacetow.input.Echo;
 import java.util.TreeMap;
 
 /**
@@ -18,7 +19,8 @@ public record GoldenEntry(String trace, int level, String script, Map<String, St
         String covers) {
     public GoldenEntry {
         if (!trace.matches("[A-Za-z0-9][A-Za-z0-9_.-]*\\.mcap")) {
-            throw new IllegalArgumentException("trace must be a plain file name ending in .mcap but was '" + trace + "'");
+            throw new IllegalArgumentException("trace must be a plain file name ending in .mcap but was "
+                    + Echo.quote(trace));
         }
         if (level < 1) {
             throw new IllegalArgumentException("level must be >= 1 but was " + level);
@@ -26,7 +28,28 @@ public record GoldenEntry(String trace, int level, String script, Map<String, St
         if (script.isEmpty()) {
             throw new IllegalArgumentException("script must name an input script but was empty");
         }
+        if (!insideRoot(script)) {
+            throw new IllegalArgumentException("script must be a path relative to the repository root, without '..',"
+                    + " but was " + Echo.quote(script));
+        }
         config = new TreeMap<>(config);
+    }
+
+    /**
+     * Whether {@code path} stays inside the directory it is resolved against: not absolute (no
+     * leading slash or backslash, no drive letter) and no {@code ..} component. Symbolic links are
+     * checked where the file is opened ({@link GoldenRepo#script}).
+     */
+    static boolean insideRoot(String path) {
+        if (path.startsWith("/") || path.startsWith("\\") || path.matches("^[A-Za-z]:.*")) {
+            return false;
+        }
+        for (String part : path.split("[/\\\\]")) {
+            if (part.equals("..")) {
+                return false;
+            }
+        }
+        return true;
     }
 
     /** The trace's name without ".mcap": what {@code --only} takes. */

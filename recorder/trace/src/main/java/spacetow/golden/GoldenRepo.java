@@ -76,8 +76,26 @@ public final class GoldenRepo {
         return root.resolve("target").resolve("golden-actual").resolve(entry.trace());
     }
 
+    /**
+     * The entry's input script. Its real path (symbolic links followed) must lie inside the
+     * repository: a manifest is data, and must not make a command read files elsewhere.
+     */
     public Path script(GoldenEntry entry) {
-        return root.resolve(entry.script());
+        Path file = root.resolve(entry.script());
+        if (!Files.exists(file)) {
+            return file;
+        }
+        try {
+            Path real = file.toRealPath();
+            Path realRoot = root.toRealPath();
+            if (!real.startsWith(realRoot)) {
+                throw new GoldenException(entry.label() + ": input script " + entry.script() + " resolves to " + real
+                        + ", outside the repository " + realRoot + ", expected a file inside it");
+            }
+            return file;
+        } catch (IOException e) {
+            throw new GoldenException(entry.label() + ": input script " + entry.script() + ": " + e.getMessage(), e);
+        }
     }
 
     /** {@code path} relative to the root, for commands a person can paste. */
