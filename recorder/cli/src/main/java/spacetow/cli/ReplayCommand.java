@@ -33,7 +33,8 @@ final class ReplayCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        Trace trace = TraceFiles.read(file, limits.readOptions());
+        // Resuming at a keyframe, only the chunks from it on are read: seeking costs what is replayed.
+        Trace trace = TraceFiles.readFrom(file, limits.readOptions(), from == null ? 1 : from);
         long start = from == null ? 1 : from;
         if (start < 1 || start > trace.updates()) {
             throw new UserInputException("--from must be an update from 1 to " + trace.updates() + " but was " + start);

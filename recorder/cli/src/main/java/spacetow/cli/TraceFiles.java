@@ -38,11 +38,16 @@ final class TraceFiles {
 
     /** Reads a trace, turning every way it can be unreadable into a {@link UserInputException}. */
     static Trace read(Path file, ReadOptions limits) {
+        return readWith(file, () -> TraceReader.read(file, limits));
+    }
+
+    /** What {@code reading} reads from {@code file}, every failure as one line naming the file. */
+    private static Trace readWith(Path file, TraceRead reading) {
         if (Files.isDirectory(file)) {
             throw new UserInputException(file + " is a directory, expected a trace file");
         }
         try {
-            return TraceReader.read(file, limits);
+            return reading.read();
         } catch (NoSuchFileException e) {
             throw new UserInputException(file + ": no such file");
         } catch (McapFormatException e) {
@@ -58,6 +63,21 @@ final class TraceFiles {
     }
 
     /**
+     * The part of a trace that a replay from {@code from} needs, read through the file's indexes
+     * from the nearest keyframe on ({@link TraceReader#readFrom}), or the whole trace when the
+     * replay cannot resume at a keyframe there.
+     */
+    static Trace readFrom(Path file, ReadOptions limits, long from) {
+        if (from > 1) {
+            Trace part = readWith(file, () -> TraceReader.readFrom(file, limits, from));
+            if (part != null && from <= part.updates() && new Replayer(part).canResume(from)) {
+                return part;
+            }
+        }
+        return read(file, limits);
+    }
+
+    /**
      * Replays {@code trace}; a trace whose content only shows its damage during the replay (a
      * keyframe that does not fit, an embedded level that no longer parses) is bad input, not a
      * harness error.
@@ -70,6 +90,11 @@ final class TraceFiles {
         } catch (FormatException e) {
             throw new UserInputException(file + ": the embedded level does not parse: " + e.getMessage(), e);
         }
+    }
+
+    /** A read of a trace file. */
+    private interface TraceRead {
+        Trace read() throws IOException;
     }
 
     /**

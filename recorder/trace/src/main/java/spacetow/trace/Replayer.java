@@ -48,6 +48,15 @@ public final class Replayer {
         this.levelHook = levelHook;
     }
 
+    /**
+     * Whether a replay from {@code from} resumes at a keyframe (the nearest at or before it can be
+     * restored), so that it needs no message before that keyframe ({@link TraceReader#readFrom}).
+     */
+    public boolean canResume(long from) {
+        Map.Entry<Long, JsonNode> keyframe = trace.keyframes().floorEntry(from);
+        return keyframe != null && Simulations.build(trace.run(), sceneHook, levelHook).canRestore(keyframe.getValue());
+    }
+
     /** The whole trace. */
     public ReplayResult replay() {
         return replay(1);

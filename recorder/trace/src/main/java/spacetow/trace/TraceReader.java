@@ -42,12 +42,44 @@ public final class TraceReader {
             Map<String, String> run = metadata(reader, TraceFormat.RUN_METADATA, true);
             Map<String, String> environment = metadata(reader, TraceFormat.ENVIRONMENT_METADATA, false);
             checkVersion(run);
-            Parsed parsed = new Parsed();
-            MessageCursor cursor = reader.messages(new MessageQuery(TOPICS, 0, MessageQuery.NO_END));
-            for (MessageView view = cursor.next(); view != null; view = cursor.next()) {
-                parsed.add(view.channel().topic(), view.message().data());
-            }
+            Parsed parsed = new Parsed(0);
+            read(reader, new MessageQuery(TOPICS, 0, MessageQuery.NO_END), parsed);
             return parsed.trace(run, environment);
+        }
+    }
+
+    /**
+     * The part of {@code file} a replay from update {@code from} needs: the scene, and every
+     * message from the nearest keyframe at or before {@code from} to the end. Only the chunks that
+     * hold those messages are read (through the file's indexes), so the cost does not grow with
+     * what lies before the keyframe. Returns null when the trace has no keyframe there (none
+     * recorded, or {@code from} before the first), for the caller to read the whole trace.
+     */
+    public static Trace readFrom(Path file, ReadOptions limits, long from) throws IOException {
+        try (McapIndexedReader reader = McapIndexedReader.open(file, limits)) {
+            Map<String, String> run = metadata(reader, TraceFormat.RUN_METADATA, true);
+            Map<String, String> environment = metadata(reader, TraceFormat.ENVIRONMENT_METADATA, false);
+            checkVersion(run);
+            long every = number(run, "keyframe_every");
+            long keyframe = every > 0 ? from / every * every : 0;
+            if (keyframe < 1) {
+                return null;
+            }
+            double deltaT = ConfigJson.read(TraceJson.parse(required(run, "world_config").getBytes(StandardCharsets.UTF_8),
+                    "metadata world_config"), "metadata world_config").deltaT();
+            Parsed parsed = new Parsed(keyframe);
+            read(reader, new MessageQuery(Set.of(TraceFormat.SCENE), 0, MessageQuery.NO_END), parsed);
+            Set<String> rest = new java.util.TreeSet<>(TOPICS);
+            rest.remove(TraceFormat.SCENE);
+            read(reader, new MessageQuery(rest, TraceFormat.logTime(keyframe, deltaT), MessageQuery.NO_END), parsed);
+            return parsed.keyframes.containsKey(keyframe) ? parsed.trace(run, environment) : null;
+        }
+    }
+
+    private static void read(McapIndexedReader reader, MessageQuery query, Parsed parsed) throws IOException {
+        MessageCursor cursor = reader.messages(query);
+        for (MessageView view = cursor.next(); view != null; view = cursor.next()) {
+            parsed.add(view.channel().topic(), view.message().data());
         }
     }
 
@@ -93,16 +125,23 @@ public final class TraceReader {
 
     /** Messages sorted by topic while reading. */
     private static final class Parsed {
+        /** How many inputs were not read: the first one read is that of update firstInput + 1. */
+        private final int firstInput;
         private JsonNode scene;
         private final List<InputFrame> inputs = new ArrayList<>();
         private final NavigableMap<Long, StateRecord> states = new TreeMap<>();
         private final NavigableMap<Long, List<String>> events = new TreeMap<>();
         private final NavigableMap<Long, JsonNode> keyframes = new TreeMap<>();
 
+        /** @param firstUpdate the first update whose input is read (0 or 1: all of them) */
+        Parsed(long firstUpdate) {
+            this.firstInput = (int) Math.max(0, firstUpdate - 1);
+        }
+
         void add(String topic, byte[] data) {
             switch (topic) {
                 case TraceFormat.SCENE -> scene = TraceJson.parse(data, "/scene message");
-                case TraceFormat.INPUT -> input(TraceJson.parse(data, "/input message " + (inputs.size() + 1)));
+                case TraceFormat.INPUT -> input(TraceJson.parse(data, "/input message " + (firstInput + inputs.size() + 1)));
                 case TraceFormat.STATE -> state(TraceJson.parse(data, "/state message"));
                 case TraceFormat.EVENTS -> {
                     JsonNode node = TraceJson.parse(data, "/events message");
@@ -119,10 +158,11 @@ public final class TraceReader {
         }
 
         private void input(JsonNode node) {
-            String where = "/input message " + (inputs.size() + 1);
+            long expected = firstInput + inputs.size() + 1;
+            String where = "/input message " + expected;
             long update = TraceJson.integer(node, "update", where);
-            if (update != inputs.size() + 1) {
-                throw new TraceFormatException(where + ".update must be " + (inputs.size() + 1) + " but was " + update);
+            if (update != expected) {
+                throw new TraceFormatException(where + ".update must be " + expected + " but was " + update);
             }
             try {
                 inputs.add(InputFrame.ofBits((int) TraceJson.integer(node, "bits", where)));
@@ -166,11 +206,12 @@ public final class TraceReader {
             // A complete recording always ends with a state, so inputs past the last state mean the
             // file was cut short (a recovered trace): its last updates' records may be incomplete,
             // and the trace ends at the last update whose state survived.
-            long updates = states.isEmpty() ? inputs.size() : states.lastKey();
+            List<InputFrame> frames = firstInput == 0 ? inputs : new InputsFrom(firstInput, inputs);
+            long updates = states.isEmpty() ? frames.size() : states.lastKey();
             if (updates == 0) {
                 throw new TraceFormatException("the trace has no /state or /input messages");
             }
-            return new Trace(info, run, environment, inputs, states, events, keyframes, updates,
+            return new Trace(info, run, environment, frames, states, events, keyframes, updates,
                     (int) number(run, "state_every"), (int) number(run, "keyframe_every"));
         }
     }
