@@ -51,8 +51,9 @@ final class TraceFiles {
         } catch (NoSuchFileException e) {
             throw new UserInputException(file + ": no such file");
         } catch (McapFormatException e) {
-            throw new UserInputException(file + ": not a readable MCAP file: " + e.getMessage() + ReadLimitsMixin.hint(e)
-                    + " (if the recording was cut short, 'spacetow mcap recover' gets its intact part back)", e);
+            String limit = ReadLimitsMixin.hint(e);
+            throw new UserInputException(file + ": not a readable MCAP file: " + e.getMessage() + limit + (!limit.isEmpty() ? ""
+                    : " (if the recording was cut short, 'spacetow mcap recover' gets its intact part back)"), e);
         } catch (TraceFormatException e) {
             throw new UserInputException(file + ": not a valid trace: " + e.getMessage(), e);
         } catch (FormatException e) {

@@ -1,0 +1,107 @@
+package spacetow.cli.hostile;
+
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import java.io.IOException;
+import java.io.OutputStream;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import spacetow.cli.Main;
+import spacetow.golden.GoldenFixtures;
+import spacetow.mcap.Chunk;
+import spacetow.mcap.Compression;
+import spacetow.mcap.HostileFiles;
+
+/**
+ * Generates the hostile inputs of the reading side: decompression bombs and a conflicting channel
+ * grafted onto a real trace, golden manifests whose script escapes the repository, an input script
+ * that declares too many updates, scenes too large or overflowing. Nothing here is committed: a
+ * bomb is kilobytes on disk but 2 GB once expanded, so it is made where it is used.
+ *
+ * <p>The writing side (outputs that are devices or FIFOs, concurrent writers, symbolic links in
+ * place of temporary files, full disks) gets its own generator beside this one, with its outputs
+ * in their own directory, and {@link HostileCorpusTest} a matching test.
+ *
+ * <p>Run by hand: {@code java -cp <test classpath> spacetow.cli.hostile.HostileCorpus DIR}.
+ */
+public final class HostileCorpus {
+    /** What each bomb really expands to: far beyond any small heap. */
+    static final long BOMB = 2_100_000_000L;
+    /** The input script of the audit: 77 bytes declaring 50 000 001 updates. */
+    static final String LONG_SCRIPT = "10000000 up\n".repeat(5) + "1 up\n" + "#".repeat(11) + "\n";
+
+    private HostileCorpus() {
+    }
+
+    public static void main(String[] args) throws IOException {
+        write(Path.of(args[0]));
+    }
+
+    /** Writes every hostile file into {@code dir} (which must exist). */
+    static void write(Path dir) throws IOException {
+        Path clean = dir.resolve("clean.mcap");
+        record(clean);
+        byte[] trace = Files.readAllBytes(clean);
+        for (Compression compression : List.of(Compression.ZSTD, Compression.LZ4)) {
+            Chunk bomb = HostileFiles.bombChunk(compression, BOMB, BOMB);
+            String name = "bomb-" + compression.wireName();
+            Files.write(dir.resolve(name + ".mcap"), HostileFiles.graft(trace, List.of(bomb)));
+            Chunk lying = new Chunk(0, 0, 1 << 20, 0, bomb.compression(), bomb.records());
+            Files.write(dir.resolve(name + "-lying.mcap"), HostileFiles.graft(trace, List.of(lying)));
+        }
+        Files.write(dir.resolve("conflicting-channel.mcap"),
+                HostileFiles.graft(trace, List.of(HostileFiles.conflictingChannelFor(trace))));
+        Files.writeString(dir.resolve("long-script.txt"), LONG_SCRIPT);
+        writeScenes(dir);
+        escapingRepo(dir.resolve("repo-absolute"), "/etc/passwd");
+        escapingRepo(dir.resolve("repo-dotdot"), "../../../../../../../../etc/passwd");
+        Path linked = escapingRepo(dir.resolve("repo-symlink"), "fixtures/inputs/outside.txt");
+        Files.createSymbolicLink(linked.resolve("fixtures/inputs/outside.txt"), Path.of("/etc/passwd"));
+    }
+
+    /** A small, valid trace of the pendulum scene, for the grafts and for diff. */
+    private static void record(Path out) {
+        StringWriter err = new StringWriter();
+        String scene = Path.of(System.getProperty("spacetow.repo.root", "..")).resolve("fixtures/scenes/pendulum.json")
+                .toString();
+        int code = Main.run(new PrintWriter(new StringWriter()), new PrintWriter(err), "sim", scene, "--updates", "60",
+                "--keyframe-every", "20", "--out", out.toString());
+        if (code != 0) {
+            throw new IllegalStateException("recording the clean trace failed: " + err);
+        }
+    }
+
+    /** A million bodies (55 MB), a million values in a small file, and a density whose mass overflows. */
+    private static void writeScenes(Path dir) throws IOException {
+        String head = "{\"format\":\"crappy-scene\",\"version\":1,\"name\":\"hostile\",\"world\":{\"gravity\":[0,-9.81],"
+                + "\"deltaT\":0.02},\"bodies\":[";
+        try (OutputStream out = Files.newOutputStream(dir.resolve("million-bodies.json"))) {
+            out.write(head.getBytes(StandardCharsets.US_ASCII));
+            byte[] body = "{\"type\":\"static\",\"shape\":{\"kind\":\"circle\",\"radius\":1}},"
+                    .getBytes(StandardCharsets.US_ASCII);
+            for (int i = 0; i < 999_999; i++) {
+                out.write(body);
+            }
+            out.write("{\"type\":\"static\",\"shape\":{\"kind\":\"circle\",\"radius\":1}}]}".getBytes(StandardCharsets.US_ASCII));
+        }
+        Files.writeString(dir.resolve("million-values.json"), head + "{\"type\":\"static\",\"shape\":{\"kind\":\"polygon\","
+                + "\"vertices\":[" + "[0,0],".repeat(600_000) + "[0,0]]}}]}");
+        Files.writeString(dir.resolve("density-1e308.json"), head + "{\"type\":\"dynamic\",\"shape\":{\"kind\":\"circle\","
+                + "\"radius\":2},\"density\":1e308}]}");
+    }
+
+    /** A repository holding golden level1-crash, its manifest entry's script replaced by {@code script}. */
+    private static Path escapingRepo(Path root, String script) throws IOException {
+        GoldenFixtures.copy(root, "level1-crash");
+        Path manifest = root.resolve("golden/manifest.json");
+        ObjectMapper mapper = new ObjectMapper();
+        ObjectNode node = (ObjectNode) mapper.readTree(manifest.toFile());
+        ((ObjectNode) node.get("entries").get(0)).put("script", script);
+        mapper.writerWithDefaultPrettyPrinter().writeValue(manifest.toFile(), node);
+        return root;
+    }
+}
