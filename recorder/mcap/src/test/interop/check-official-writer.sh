@@ -11,9 +11,12 @@ here="$root/recorder/mcap/src/test/interop"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
+"$root/spacetow" --version >/dev/null
 python3 "$here/official_matrix.py" write "$work" > "$work/files.txt"
+pairs=()
 while read -r file; do
   "$root/spacetow" mcap doctor "$file" > "$work/doctor.txt" || { cat "$work/doctor.txt"; exit 1; }
-  "$root/spacetow" mcap cat "$file" --json > "$work/cat.jsonl"
-  python3 "$here/official_matrix.py" check "$file" "$work/cat.jsonl"
+  "$root/spacetow" mcap cat "$file" --json > "$file.jsonl"
+  pairs+=("$file" "$file.jsonl")
 done < "$work/files.txt"
+python3 "$here/official_matrix.py" check "${pairs[@]}"

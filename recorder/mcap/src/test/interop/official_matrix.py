@@ -1,7 +1,8 @@
 """The official Python MCAP writer's output matrix, for check-official-writer.sh.
 
-usage: official_matrix.py write OUT_DIR          writes every variant, prints their paths
-       official_matrix.py check FILE CAT_JSONL   checks `spacetow mcap cat FILE --json` output
+usage: official_matrix.py write OUT_DIR                     writes every variant, prints their paths
+       official_matrix.py check FILE CAT_JSONL [FILE CAT_JSONL...]
+                                                           checks `spacetow mcap cat FILE --json` outputs
 
 Variants: zstd, lz4 and no compression, each at chunk sizes 1 KiB, 64 KiB, 1 MiB and 8 MiB, plus
 unchunked. The lz4 ones come as the writer makes them (lz4.frame defaults: linked 64 KiB blocks,
@@ -83,8 +84,7 @@ def write(path, compression, options, listing):
     lz4.frame.compress = ORIGINAL_LZ4_COMPRESS
 
 
-def check(path, cat_path):
-    expected = messages()
+def check(path, cat_path, expected):
     with open(cat_path) as f:
         lines = f.read().splitlines()
     if len(lines) != len(expected):
@@ -113,6 +113,8 @@ if __name__ == "__main__":
             write(path, compression, options, listing)
             print(path)
     elif sys.argv[1] == "check":
-        check(sys.argv[2], sys.argv[3])
+        listing = messages()
+        for i in range(2, len(sys.argv), 2):
+            check(sys.argv[i], sys.argv[i + 1], listing)
     else:
         fail("unknown command " + sys.argv[1])

@@ -21,12 +21,11 @@ final class ChunkContents {
         int position = 0;
         while (records.length - position >= RecordCodec.RECORD_PREFIX) {
             int opcode = records[position] & 0xFF;
-            long length = McapStreamReader.littleEndian(records, position + 1);
             int bodyStart = position + RecordCodec.RECORD_PREFIX;
-            if (length < 0 || length > records.length - bodyStart) {
+            int bodyEnd = bodyEnd(records, position);
+            if (bodyEnd < 0) {
                 break;
             }
-            int bodyEnd = bodyStart + (int) length;
             if (opcode == Opcode.SCHEMA || opcode == Opcode.CHANNEL || opcode == Opcode.MESSAGE) {
                 try {
                     out.add(new Entry(position, RecordCodec.decode(opcode,
@@ -51,20 +50,26 @@ final class ChunkContents {
         int position = 0;
         while (records.length - position >= RecordCodec.RECORD_PREFIX) {
             int opcode = records[position] & 0xFF;
-            long length = McapStreamReader.littleEndian(records, position + 1);
-            int bodyStart = position + RecordCodec.RECORD_PREFIX;
-            if (length < 0 || length > records.length - bodyStart) {
+            int bodyEnd = bodyEnd(records, position);
+            if (bodyEnd < 0) {
                 throw new McapFormatException("truncated " + Opcode.name(opcode) + " record at chunk offset " + position,
-                        chunkOffset, "Chunk", Long.toUnsignedString(length) + " bytes",
-                        (records.length - bodyStart) + " bytes left in the chunk");
+                        chunkOffset, "Chunk", Long.toUnsignedString(McapStreamReader.littleEndian(records, position + 1))
+                                + " bytes", (records.length - position - RecordCodec.RECORD_PREFIX) + " bytes left in the chunk");
             }
             if (opcode == Opcode.SCHEMA || opcode == Opcode.CHANNEL) {
-                out.add(RecordCodec.decode(opcode, new ByteSource(records, bodyStart, bodyStart + (int) length,
+                out.add(RecordCodec.decode(opcode, new ByteSource(records, position + RecordCodec.RECORD_PREFIX, bodyEnd,
                         chunkOffset, "Chunk", position), true));
             }
-            position = bodyStart + (int) length;
+            position = bodyEnd;
         }
         return out;
+    }
+
+    /** Where the record starting at {@code position} ends, or -1 when its length runs past the records. */
+    private static int bodyEnd(byte[] records, int position) {
+        long length = McapStreamReader.littleEndian(records, position + 1);
+        int bodyStart = position + RecordCodec.RECORD_PREFIX;
+        return length < 0 || length > records.length - bodyStart ? -1 : bodyStart + (int) length;
     }
 
     /**

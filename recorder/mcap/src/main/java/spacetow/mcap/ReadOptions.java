@@ -8,8 +8,8 @@ package spacetow.mcap;
  * allocated, and decompression stops as soon as the output would pass it), and no record may be
  * longer than {@link #maxRecordBytes()}. A reader therefore holds at most a few times this much
  * per file at once (the compressed record, its expansion and the records parsed from it), plus the
- * summary section and indexes. Readers met larger chunks than this only from other writers: ours
- * and the official ones close a chunk at a few MiB.
+ * summary section and indexes. Ours and the official writers close a chunk at a few MiB, so only
+ * an unusual writer (or a hostile file) makes larger ones.
  *
  * @param validateCrcs check every non-zero CRC (data section, chunks, attachments, summary)
  * @param expandChunks return the records inside each chunk in place of the Chunk record

@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.fasterxml.jackson.databind.JsonNode;
@@ -26,6 +27,7 @@ import org.junit.jupiter.api.io.TempDir;
 import spacetow.input.InputScript;
 import spacetow.level.LevelDef;
 import spacetow.level.Pose;
+import spacetow.mcap.ReadOptions;
 
 /** Every level's fixture scripts (fixtures/inputs/levelN-*.txt) recorded, replayed and checked. */
 class LevelTraceTest {
@@ -148,10 +150,33 @@ class LevelTraceTest {
                     for (long k = from; k <= updates; k++) {
                         assertEquals(full.hashes()[(int) k], part.hashes()[(int) k], "from " + from + ", update " + k);
                     }
+                    assertSameFromTheKeyframeOn(r.file(), from, keyframe, part);
                 }
             }));
         }
         return tests.stream();
+    }
+
+    /**
+     * The trace read from the keyframe on ({@link TraceReader#readFrom}, what {@code replay --from}
+     * reads) holds no message before the keyframe and replays exactly like the whole trace.
+     */
+    private static void assertSameFromTheKeyframeOn(Path file, long from, long keyframe, ReplayResult whole)
+            throws IOException {
+        Trace read = TraceReader.readFrom(file, ReadOptions.defaults(), from);
+        if (keyframe == 0) {
+            assertNull(read, "from " + from + " is before the first keyframe");
+            return;
+        }
+        assertEquals(keyframe, read.keyframes().firstKey(), "from " + from);
+        assertTrue(read.states().firstKey() >= keyframe, "from " + from);
+        assertThrows(IllegalStateException.class, () -> read.inputs().get((int) keyframe - 2));
+        ReplayResult part = new Replayer(read).replay(from);
+        assertNull(part.divergence(), () -> part.divergence().describe());
+        assertEquals(whole.statesCompared(), part.statesCompared(), "from " + from);
+        for (long k = from; k <= read.updates(); k++) {
+            assertEquals(whole.hashes()[(int) k], part.hashes()[(int) k], "from " + from + ", update " + k);
+        }
     }
 
     /** Keyframes written before they held the game session's state still replay: from update 1, each checked on the way. */
