@@ -21,12 +21,11 @@ final class ChunkContents {
         int position = 0;
         while (records.length - position >= RecordCodec.RECORD_PREFIX) {
             int opcode = records[position] & 0xFF;
-            long length = McapStreamReader.littleEndian(records, position + 1);
             int bodyStart = position + RecordCodec.RECORD_PREFIX;
-            if (length < 0 || length > records.length - bodyStart) {
+            int bodyEnd = bodyEnd(records, position);
+            if (bodyEnd < 0) {
                 break;
             }
-            int bodyEnd = bodyStart + (int) length;
             if (opcode == Opcode.SCHEMA || opcode == Opcode.CHANNEL || opcode == Opcode.MESSAGE) {
                 try {
                     out.add(new Entry(position, RecordCodec.decode(opcode,
@@ -40,6 +39,37 @@ final class ChunkContents {
             position = bodyEnd;
         }
         return out;
+    }
+
+    /**
+     * The Schema and Channel records of a chunk's records, decoding nothing else: what a reader
+     * that finds its messages through the message indexes still checks against what it knows.
+     */
+    static List<McapRecord> definitions(byte[] records, long chunkOffset) throws McapFormatException {
+        List<McapRecord> out = new ArrayList<>();
+        int position = 0;
+        while (records.length - position >= RecordCodec.RECORD_PREFIX) {
+            int opcode = records[position] & 0xFF;
+            int bodyEnd = bodyEnd(records, position);
+            if (bodyEnd < 0) {
+                throw new McapFormatException("truncated " + Opcode.name(opcode) + " record at chunk offset " + position,
+                        chunkOffset, "Chunk", Long.toUnsignedString(McapStreamReader.littleEndian(records, position + 1))
+                                + " bytes", (records.length - position - RecordCodec.RECORD_PREFIX) + " bytes left in the chunk");
+            }
+            if (opcode == Opcode.SCHEMA || opcode == Opcode.CHANNEL) {
+                out.add(RecordCodec.decode(opcode, new ByteSource(records, position + RecordCodec.RECORD_PREFIX, bodyEnd,
+                        chunkOffset, "Chunk", position), true));
+            }
+            position = bodyEnd;
+        }
+        return out;
+    }
+
+    /** Where the record starting at {@code position} ends, or -1 when its length runs past the records. */
+    private static int bodyEnd(byte[] records, int position) {
+        long length = McapStreamReader.littleEndian(records, position + 1);
+        int bodyStart = position + RecordCodec.RECORD_PREFIX;
+        return length < 0 || length > records.length - bodyStart ? -1 : bodyStart + (int) length;
     }
 
     /**

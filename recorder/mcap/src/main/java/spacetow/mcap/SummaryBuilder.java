@@ -1,24 +1,30 @@
 package spacetow.mcap;
 
 import java.util.ArrayList;
-import java.util.LinkedHashMap;
 import java.util.List;
-import java.util.Map;
 
 /**
- * Sorts summary records by kind, and collects the schemas and channels met while scanning; the
- * indexed reader builds its {@link Summary} with it and the doctor checks the lists it gathers.
+ * Sorts summary records by kind, and collects the schemas and channels met while scanning
+ * (refusing a conflicting redefinition, see {@link Definitions}); the indexed reader builds its
+ * {@link Summary} with it and the doctor checks the index lists it gathers.
  */
 final class SummaryBuilder {
-    final Map<Integer, Schema> schemas = new LinkedHashMap<>();
-    final Map<Integer, Channel> channels = new LinkedHashMap<>();
+    final Definitions definitions = new Definitions();
     Statistics statistics;
     final List<ChunkIndex> chunkIndexes = new ArrayList<>();
     final List<AttachmentIndex> attachmentIndexes = new ArrayList<>();
     final List<MetadataIndex> metadataIndexes = new ArrayList<>();
     final List<SummaryOffset> summaryOffsets = new ArrayList<>();
 
-    void add(McapRecord record) {
+    /** Sorts one summary record found at {@code offset}; a Schema or Channel is learned. */
+    void add(McapRecord record, long offset) throws McapFormatException {
+        if (!addIndexRecord(record)) {
+            definitions.learn(record, offset);
+        }
+    }
+
+    /** Sorts a Statistics, index or summary-offset record; false, and nothing kept, for any other. */
+    boolean addIndexRecord(McapRecord record) {
         if (record instanceof Statistics s) {
             statistics = s;
         } else if (record instanceof ChunkIndex c) {
@@ -30,20 +36,13 @@ final class SummaryBuilder {
         } else if (record instanceof SummaryOffset s) {
             summaryOffsets.add(s);
         } else {
-            learn(record);
+            return false;
         }
-    }
-
-    void learn(McapRecord record) {
-        if (record instanceof Schema s) {
-            schemas.putIfAbsent(s.id(), s);
-        } else if (record instanceof Channel c) {
-            channels.putIfAbsent(c.id(), c);
-        }
+        return true;
     }
 
     Summary build() {
-        return new Summary(schemas, channels, statistics, chunkIndexes, attachmentIndexes, metadataIndexes,
-                summaryOffsets);
+        return new Summary(definitions.schemas(), definitions.channels(), statistics, chunkIndexes, attachmentIndexes,
+                metadataIndexes, summaryOffsets);
     }
 }
