@@ -11,7 +11,9 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 import spacetow.trace.Trace;
+import spacetow.trace.diff.DiffHtml;
 import spacetow.trace.diff.DiffJson;
+import spacetow.trace.diff.DiffOptions;
 import spacetow.trace.diff.DiffPlot;
 import spacetow.trace.diff.DiffReport;
 import spacetow.trace.diff.DiffText;
@@ -20,8 +22,10 @@ import spacetow.trace.diff.TraceDiff;
 
 /** {@code spacetow diff}: compares two traces and reports the first divergence and how the error grows. */
 @Command(name = "diff", mixinStandardHelpOptions = true,
-        description = {"Compare trace B (actual) against trace A (expected): metadata, length, inputs, bodies,",
-                "every field, events and keyframes. Exact (bitwise) unless --tolerance is given.",
+        description = {"Compare trace B (actual) against trace A (expected) and tell the story first: how each run",
+                "ended, the events aligned, the first numeric divergence, per-body errors; then length, inputs,",
+                "every field and keyframes. Exact (bitwise) unless --tolerance is given. Metadata differences are",
+                "reported in their own section and count only with --strict-metadata.",
                 "Exit 0 when the same, 3 when they differ, 2 on bad input (see docs/golden.md)."})
 final class DiffCommand implements Callable<Integer> {
     @Spec
@@ -38,8 +42,19 @@ final class DiffCommand implements Callable<Integer> {
                     "angularVelocity, or all, the default). Repeatable; groups not named get 0."})
     List<String> tolerance;
 
-    @Option(names = "--json", description = "Print the report as JSON (schema spacetow.diff/1, docs/golden.md).")
+    @Option(names = "--strict-metadata", description = "Metadata differences (seed, level, script, configuration) make the traces differ.")
+    boolean strictMetadata;
+
+    @Option(names = "--ignore", paramLabel = "FIELD", split = ",",
+            description = "Leave these metadata fields out (a key such as seed, or a member such as world_config.iterations).")
+    List<String> ignore;
+
+    @Option(names = "--json", description = "Print the report as JSON (schema spacetow.diff/2, docs/golden.md).")
     boolean json;
+
+    @Option(names = "--html", paramLabel = "DIR",
+            description = "Also write a self-contained HTML report (story, event timeline, error plot) to DIR/index.html.")
+    Path html;
 
     @Option(names = "--plot", paramLabel = "FILE.png", description = "Also draw the error against the update as a PNG.")
     Path plot;
@@ -55,15 +70,26 @@ final class DiffCommand implements Callable<Integer> {
         if (plot != null) {
             TraceFiles.checkOutput(plot);
         }
+        if (html != null) {
+            HtmlReport.checkOutput(html);
+        }
         Trace a = TraceFiles.read(expected);
         Trace b = TraceFiles.read(actual);
-        DiffReport report = TraceDiff.compare(a, b, mode, expected.toString(), actual.toString());
+        DiffReport report = TraceDiff.compare(a, b, DiffOptions.of(mode, strictMetadata, ignore), expected.toString(),
+                actual.toString());
         PrintWriter out = spec.commandLine().getOut();
         out.print(json ? DiffJson.render(report) : DiffText.render(report));
         if (plot != null) {
             DiffPlot.write(report, plot);
             if (!json) {
                 out.println("plot: " + plot);
+            }
+        }
+        if (html != null) {
+            Path index = HtmlReport.write(html, "diff " + expected.getFileName() + " " + actual.getFileName(),
+                    DiffHtml.section(report, "diff"));
+            if (!json) {
+                out.println("html: " + index);
             }
         }
         out.flush();

@@ -9,8 +9,10 @@ import spacetow.golden.GoldenRepo;
 
 /** {@code spacetow golden}: the golden-trace regression suite (docs/golden.md). */
 @Command(name = "golden", mixinStandardHelpOptions = true,
-        description = "Verify the golden traces against what the code records today, or re-record them on purpose.",
-        subcommands = {GoldenVerifyCommand.class, GoldenUpdateCommand.class})
+        description = {"Verify the golden traces against what the code records today; review, accept or reject the",
+                "pending recordings a verify leaves; add new goldens; or re-record them on purpose (docs/golden.md)."},
+        subcommands = {GoldenVerifyCommand.class, GoldenPendingCommand.class, GoldenReviewCommand.class,
+                GoldenAcceptCommand.class, GoldenRejectCommand.class, GoldenAddCommand.class, GoldenUpdateCommand.class})
 final class GoldenCommand implements Runnable {
     @Spec
     CommandSpec spec;

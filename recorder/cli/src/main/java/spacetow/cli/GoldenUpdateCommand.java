@@ -4,10 +4,10 @@ import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.List;
-import java.util.Map;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 import spacetow.golden.GoldenEntry;
@@ -20,7 +20,8 @@ import spacetow.trace.diff.DiffText;
 @Command(name = "update", mixinStandardHelpOptions = true,
         description = {"Re-record the selected goldens from their manifest entries, each written to a temporary file",
                 "and renamed over the old one only when complete; unchanged goldens are left as they are.",
-                "Prints what changed (the first divergence of each). Refused when CI is set. Exit 0 done, 2 refused."})
+                "Prints what changed (the story of each). Skips review: golden verify + golden review is the usual way.",
+                "Refused in CI. Exit 0 done, 2 refused."})
 final class GoldenUpdateCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
@@ -34,16 +35,12 @@ final class GoldenUpdateCommand implements Callable<Integer> {
     @Option(names = "--root", paramLabel = "DIR", description = "Repository root (default as for golden verify).")
     Path root;
 
-    /** The process environment; tests replace it. */
-    Map<String, String> environment = System.getenv();
+    @Mixin
+    CiOptions ci;
 
     @Override
     public Integer call() throws IOException {
-        try {
-            GoldenUpdater.refuseUnderCi(environment);
-        } catch (GoldenException e) {
-            throw new UserInputException(e.getMessage(), e);
-        }
+        ci.refuse("golden update");
         GoldenRepo repo = GoldenCommand.repo(root);
         List<GoldenEntry> entries = GoldenSelection.select(repo.manifest(), only, level, null);
         GoldenUpdater updater = new GoldenUpdater(repo);

@@ -1,16 +1,18 @@
 package spacetow.cli;
 
+import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 import spacetow.golden.GoldenEntry;
+import spacetow.golden.GoldenException;
 import spacetow.golden.GoldenRepo;
 import spacetow.golden.GoldenResult;
 import spacetow.golden.GoldenVerifier;
@@ -18,8 +20,9 @@ import spacetow.golden.GoldenVerifier;
 /** {@code spacetow golden verify}: re-simulates every selected golden and prints a summary table. */
 @Command(name = "verify", mixinStandardHelpOptions = true,
         description = {"Re-simulate each golden trace from its manifest entry and compare it bit for bit.",
-                "A missing golden, or a file in golden/ the manifest does not list, fails too.",
-                "Progress on a terminal only. Exit 0 when all match, 3 on any failure, 2 on bad input."})
+                "Outside CI a golden that differs (or is missing) is recorded as pending for golden review/accept;",
+                "in CI nothing is written to golden/ and pending goldens fail. A file in golden/ the manifest does",
+                "not list fails too. Progress on a terminal only. Exit 0 when all match, 3 on any failure, 2 on bad input."})
 final class GoldenVerifyCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
@@ -30,74 +33,87 @@ final class GoldenVerifyCommand implements Callable<Integer> {
     @Option(names = "--shard", paramLabel = "K/N", description = "Only the K-th of N shards (CI split), e.g. 1/3.")
     String shard;
 
-    @Option(names = "--only", paramLabel = "NAME", split = ",", description = "Only these goldens (e.g. level1-complete).")
+    @Option(names = "--only", paramLabel = "NAME", split = ",",
+            description = "Only these goldens: level1-crash, golden/level1-crash.mcap, level1/level1-crash or a glob (level1-*).")
     List<String> only;
+
+    @Option(names = {"-j", "--jobs"}, paramLabel = "N",
+            description = "Verify N goldens at a time. Default: the available cores. Output order is the manifest's.")
+    Integer jobs;
 
     @Option(names = "--root", paramLabel = "DIR", description = "Repository root. Default: the launcher's checkout, or the"
             + " nearest directory above the working directory with golden/manifest.json.")
     Path root;
 
+    @Mixin
+    CiOptions ci;
+
+    @Mixin
+    ReportOptions reports;
+
+    @Option(names = "--html", paramLabel = "DIR",
+            description = "Also write a self-contained HTML report (story, event timeline, error plots) to DIR/index.html.")
+    Path html;
+
     /** Whether to show progress; a terminal only, so piped output stays a clean table. */
     boolean progress = Terminal.interactive();
 
     @Override
-    public Integer call() {
+    public Integer call() throws IOException {
         GoldenRepo repo = GoldenCommand.repo(root);
         List<GoldenEntry> entries = GoldenSelection.select(repo.manifest(), only, level, shard);
-        PrintWriter out = spec.commandLine().getOut();
-        PrintWriter err = spec.commandLine().getErr();
-        GoldenVerifier verifier = new GoldenVerifier(repo);
-        List<GoldenResult> results = new ArrayList<>();
-        long start = System.nanoTime();
-        for (int i = 0; i < entries.size(); i++) {
-            GoldenEntry entry = entries.get(i);
-            String at = "\rgolden " + (i + 1) + "/" + entries.size() + ": " + entry.label() + ", update ";
-            results.add(verifier.verify(entry, update -> {
-                if (progress) {
-                    err.print(at + update + " ");
-                    err.flush();
-                }
-            }));
-        }
-        if (progress) {
-            err.print("\r" + " ".repeat(72) + "\r");
-            err.flush();
-        }
-        List<String> orphans = repo.orphans();
-        table(out, results);
-        int failed = 0;
-        for (GoldenResult r : results) {
-            if (!r.ok()) {
-                failed++;
-                out.println();
-                out.print(r.details());
+        boolean inCi = ci.on();
+        GoldenVerifier verifier = new GoldenVerifier(repo, !inCi);
+        for (GoldenEntry entry : entries) {
+            try {
+                verifier.check(entry);
+            } catch (GoldenException e) {
+                throw new UserInputException(e.getMessage(), e);
             }
         }
-        for (String orphan : orphans) {
-            out.println();
-            out.println("golden/" + orphan + " is not in the manifest: " + (orphan.endsWith(".partial")
-                    || orphan.endsWith(".new") ? "left by an interrupted update; delete it or run golden update"
-                    : "add a manifest entry for it or delete it"));
+        reports.checkOutputs();
+        if (html != null) {
+            HtmlReport.checkOutput(html);
         }
-        out.printf(Locale.ROOT, "%ngolden: %d of %d ok%s%s, %.1f s%n", results.size() - failed, results.size(),
-                shard == null ? "" : " (shard " + shard + ")",
-                orphans.isEmpty() ? "" : ", " + orphans.size() + " file(s) not in the manifest",
-                (System.nanoTime() - start) / 1e9);
+        long start = System.nanoTime();
+        List<GoldenResult> results = new ParallelVerify(verifier, entries, jobs(), progress ? spec.commandLine().getErr()
+                : null).run();
+        List<String> pending = pendingNames(repo);
+        GoldenVerifyOutcome outcome = new GoldenVerifyOutcome(repo, results, repo.orphans(), inCi ? pending : List.of(),
+                inCi ? List.of() : pending, inCi, shard, (System.nanoTime() - start) / 1e9);
+        PrintWriter out = spec.commandLine().getOut();
+        out.print(reports.json ? outcome.json() : outcome.text());
+        reports.writeJunit("golden", outcome.junitCases());
+        if (html != null) {
+            Path index = HtmlReport.write(html, "golden verify", outcome.html());
+            if (!reports.json) {
+                out.println("html: " + index);
+            }
+        }
         out.flush();
-        return failed == 0 && orphans.isEmpty() ? ExitCode.OK : ExitCode.DIVERGED;
+        return outcome.passed() ? ExitCode.OK : ExitCode.DIVERGED;
     }
 
-    private static void table(PrintWriter out, List<GoldenResult> results) {
-        int width = "GOLDEN".length();
-        for (GoldenResult r : results) {
-            width = Math.max(width, r.entry().label().length());
-        }
-        String format = "%-" + width + "s  %7s  %7s  %s%n";
-        out.printf(Locale.ROOT, format, "GOLDEN", "UPDATES", "TIME", "RESULT");
-        for (GoldenResult r : results) {
-            out.printf(Locale.ROOT, format, r.entry().label(), r.updates() == 0 ? "-" : Long.toString(r.updates()),
-                    String.format(Locale.ROOT, "%.1f s", r.millis() / 1000.0),
-                    r.ok() ? "ok" : r.status().name() + ": " + r.summary());
+    private static List<String> pendingNames(GoldenRepo repo) {
+        try {
+            return repo.pending().names();
+        } catch (GoldenException e) {
+            throw new UserInputException(e.getMessage(), e);
         }
     }
+
+    private int jobs() {
+        if (jobs == null) {
+            return Runtime.getRuntime().availableProcessors();
+        }
+        if (jobs < 1) {
+            throw new UserInputException("--jobs must be >= 1 but was " + jobs);
+        }
+        return jobs;
+    }
+
+    static String seconds(long millis) {
+        return String.format(Locale.ROOT, "%.1f s", millis / 1000.0);
+    }
+
 }

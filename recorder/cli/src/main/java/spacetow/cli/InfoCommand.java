@@ -1,5 +1,7 @@
 package spacetow.cli;
 
+import com.fasterxml.jackson.core.JsonGenerator;
+import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Files;
@@ -9,6 +11,7 @@ import java.util.Map;
 import java.util.TreeMap;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
@@ -18,17 +21,29 @@ import spacetow.trace.Trace;
 @Command(name = "info", mixinStandardHelpOptions = true,
         description = "Show a trace's level, updates, simulated duration, events, configuration and versions.")
 final class InfoCommand implements Callable<Integer> {
+    private static final ObjectMapper MAPPER = new ObjectMapper();
+
     @Spec
     CommandSpec spec;
 
     @Parameters(index = "0", paramLabel = "FILE", description = "Trace (.mcap).")
     Path file;
 
+    @Option(names = "--json", description = "Print the information as JSON (schema spacetow.info/1, docs/golden.md).")
+    boolean json;
+
+    static final String SCHEMA = "spacetow.info/1";
+
     @Override
     public Integer call() throws IOException {
         Trace trace = TraceFiles.read(file);
         PrintWriter out = spec.commandLine().getOut();
         Map<String, String> run = trace.runMetadata();
+        if (json) {
+            out.print(JsonText.object(g -> json(g, trace)));
+            out.flush();
+            return ExitCode.OK;
+        }
         line(out, "file", file + " (" + Files.size(file) + " bytes)");
         line(out, "kind", trace.run().kind());
         line(out, "level", trace.run().sourceId() + " (" + trace.run().sourceFile() + ", sha256 "
@@ -54,13 +69,54 @@ final class InfoCommand implements Callable<Integer> {
         return ExitCode.OK;
     }
 
-    private static String eventKinds(Trace trace) {
+    private void json(JsonGenerator g, Trace trace) throws IOException {
+        Map<String, String> run = trace.runMetadata();
+        g.writeStringField("schema", SCHEMA);
+        g.writeStringField("file", file.toString());
+        g.writeNumberField("bytes", Files.size(file));
+        g.writeStringField("kind", trace.run().kind());
+        g.writeStringField("level", trace.run().sourceId());
+        g.writeStringField("sourceFile", trace.run().sourceFile());
+        g.writeStringField("sourceSha256", trace.run().sourceSha256());
+        g.writeNumberField("updates", trace.updates());
+        g.writeNumberField("seconds", trace.updates() * trace.run().config().deltaT());
+        g.writeNumberField("states", trace.states().size());
+        g.writeNumberField("stateEvery", trace.stateEvery());
+        g.writeNumberField("keyframes", trace.keyframes().size());
+        g.writeNumberField("keyframeEvery", trace.keyframeEvery());
+        g.writeNumberField("events", trace.eventCount());
+        g.writeObjectFieldStart("eventKinds");
+        for (Map.Entry<String, Integer> e : eventCounts(trace).entrySet()) {
+            g.writeNumberField(e.getKey(), e.getValue());
+        }
+        g.writeEndObject();
+        g.writeFieldName("config");
+        g.writeTree(MAPPER.readTree(run.getOrDefault("world_config", "{}")));
+        g.writeNumberField("seed", trace.run().seed());
+        g.writeStringField("input", trace.run().inputSource());
+        g.writeStringField("inputSha256", trace.run().inputSha256());
+        JsonText.string(g, "formatVersion", run.get("format_version"));
+        JsonText.string(g, "engineVersion", run.get("engine_version"));
+        g.writeObjectFieldStart("environment");
+        for (Map.Entry<String, String> e : new TreeMap<>(trace.environment()).entrySet()) {
+            g.writeStringField(e.getKey(), e.getValue());
+        }
+        g.writeEndObject();
+    }
+
+    /** Events per kind, kinds sorted. */
+    private static Map<String, Integer> eventCounts(Trace trace) {
         Map<String, Integer> counts = new TreeMap<>();
         for (List<String> events : trace.events().values()) {
             for (String event : events) {
                 counts.merge(kind(event), 1, Integer::sum);
             }
         }
+        return counts;
+    }
+
+    private static String eventKinds(Trace trace) {
+        Map<String, Integer> counts = eventCounts(trace);
         if (counts.isEmpty()) {
             return "";
         }

@@ -30,7 +30,8 @@ final class RecordCommand implements Callable<Integer> {
     @Option(names = "--out", required = true, paramLabel = "FILE", description = "Trace to write (.mcap); written atomically.")
     Path out;
 
-    @Option(names = "--seed", paramLabel = "SEED", defaultValue = "0", description = "Seed for the debris. Default: ${DEFAULT-VALUE}.")
+    @Option(names = "--seed", paramLabel = "SEED", defaultValue = "" + spacetow.trace.Runs.DEFAULT_SEED,
+            description = "Seed for the debris. Default: ${DEFAULT-VALUE}, as the goldens.")
     long seed;
 
     @Mixin

@@ -1,9 +1,12 @@
 package spacetow.cli;
 
+import java.io.IOException;
 import java.io.PrintWriter;
+import java.util.List;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
@@ -27,13 +30,20 @@ final class ReplayCommand implements Callable<Integer> {
             description = "Compare from this update on, resuming at the nearest keyframe at or before it.")
     Long from;
 
+    @Mixin
+    ReportOptions reports;
+
+    static final String SCHEMA = "spacetow.replay/1";
+
     @Override
-    public Integer call() {
+    public Integer call() throws IOException {
+        reports.checkOutputs();
         Trace trace = TraceFiles.read(file);
         long start = from == null ? 1 : from;
         if (start < 1 || start > trace.updates()) {
             throw new UserInputException("--from must be an update from 1 to " + trace.updates() + " but was " + start);
         }
+        long started = System.nanoTime();
         PrintWriter err = spec.commandLine().getErr();
         boolean progress = Terminal.interactive();
         ReplayResult result = TraceFiles.replay(file, trace, start, update -> {
@@ -48,13 +58,25 @@ final class ReplayCommand implements Callable<Integer> {
         }
         String what = trace.run().sourceId() + ", updates " + result.firstCompared() + ".." + trace.updates()
                 + resumed(trace, result);
-        if (result.matches()) {
-            spec.commandLine().getOut().println(file + ": OK (" + what + ", " + result.statesCompared()
-                    + " states compared, no divergence)");
-            return ExitCode.OK;
+        PrintWriter out = spec.commandLine().getOut();
+        if (reports.json) {
+            out.print(JsonText.object(g -> {
+                g.writeStringField("schema", SCHEMA);
+                TraceReports.replayFields(g, file, trace, result);
+                g.writeStringField("resumed", resumed(trace, result).replaceFirst("^, ", ""));
+            }));
+        } else if (result.matches()) {
+            out.println(file + ": OK (" + what + ", " + result.statesCompared() + " states compared, no divergence)");
+        } else {
+            out.println(file + ": " + result.divergence().describe());
         }
-        spec.commandLine().getOut().println(file + ": " + result.divergence().describe());
-        return ExitCode.DIVERGED;
+        out.flush();
+        reports.writeJunit("replay", List.of(TraceReports.junitCase(file, result, seconds(started))));
+        return result.matches() ? ExitCode.OK : ExitCode.DIVERGED;
+    }
+
+    private static double seconds(long started) {
+        return (System.nanoTime() - started) / 1e9;
     }
 
     /** How the replay got to its first compared update. */

@@ -1,5 +1,6 @@
 package spacetow.cli;
 
+import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -7,6 +8,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
@@ -27,12 +29,20 @@ final class VerifyCommand implements Callable<Integer> {
     /** Whether to show progress; a terminal only, so piped output stays a clean table. */
     boolean progress = Terminal.interactive();
 
+    @Mixin
+    ReportOptions reports;
+
+    static final String SCHEMA = "spacetow.verify/1";
+
     private record Row(String file, String level, String updates, String result) {
     }
 
     @Override
-    public Integer call() {
+    public Integer call() throws IOException {
+        reports.checkOutputs();
         PrintWriter err = spec.commandLine().getErr();
+        List<JsonText.Fields> json = new ArrayList<>();
+        List<JUnitXml.Case> cases = new ArrayList<>();
         List<Row> rows = new ArrayList<>();
         boolean diverged = false;
         boolean unreadable = false;
@@ -42,6 +52,7 @@ final class VerifyCommand implements Callable<Integer> {
                 err.print("\rverifying " + (i + 1) + "/" + files.size() + ": " + file + " ");
                 err.flush();
             }
+            long started = System.nanoTime();
             try {
                 Trace trace = TraceFiles.read(file);
                 String at = "\rverifying " + (i + 1) + "/" + files.size() + ": " + file + ", update ";
@@ -54,16 +65,47 @@ final class VerifyCommand implements Callable<Integer> {
                 diverged |= !result.matches();
                 rows.add(new Row(file.toString(), trace.run().sourceId(), Long.toString(trace.updates()),
                         result.matches() ? "ok" : "DIVERGED: " + result.divergence().describe()));
+                json.add(g -> TraceReports.replayFields(g, file, trace, result));
+                cases.add(TraceReports.junitCase(file, result, (System.nanoTime() - started) / 1e9));
             } catch (UserInputException e) {
                 unreadable = true;
                 rows.add(new Row(file.toString(), "-", "-", "UNREADABLE: " + e.getMessage()));
+                json.add(g -> {
+                    g.writeStringField("file", file.toString());
+                    g.writeStringField("status", "unreadable");
+                    g.writeStringField("error", e.getMessage());
+                });
+                cases.add(new JUnitXml.Case(file.toString(), "verify", (System.nanoTime() - started) / 1e9,
+                        "UNREADABLE: " + e.getMessage(), e.getMessage(), true));
             }
         }
         if (progress) {
             err.println();
         }
-        print(spec.commandLine().getOut(), rows);
+        if (reports.json) {
+            printJson(spec.commandLine().getOut(), rows, json);
+        } else {
+            print(spec.commandLine().getOut(), rows);
+        }
+        reports.writeJunit("verify", cases);
         return diverged ? ExitCode.DIVERGED : unreadable ? ExitCode.BAD_INPUT : ExitCode.OK;
+    }
+
+    /** {"schema", "ok", "total", "traces": [each trace as replay --json writes it, less its schema]}. */
+    private static void printJson(PrintWriter out, List<Row> rows, List<JsonText.Fields> traces) {
+        out.print(JsonText.object(g -> {
+            g.writeStringField("schema", SCHEMA);
+            g.writeNumberField("ok", rows.stream().filter(r -> r.result().equals("ok")).count());
+            g.writeNumberField("total", rows.size());
+            g.writeArrayFieldStart("traces");
+            for (JsonText.Fields trace : traces) {
+                g.writeStartObject();
+                trace.write(g);
+                g.writeEndObject();
+            }
+            g.writeEndArray();
+        }));
+        out.flush();
     }
 
     private static void print(PrintWriter out, List<Row> rows) {

@@ -56,7 +56,7 @@ class DiffCommandTest {
         assertTrue(tolerant.out().startsWith("same (tolerance mode)"), tolerant.out());
         CliRun exact = run("diff", a.toString(), b.toString());
         assertEquals(ExitCode.DIVERGED, exact.code(), exact.out() + exact.err());
-        assertTrue(exact.out().contains("first divergence: update 1 (t = 0.020 s), body "), exact.out());
+        assertTrue(exact.out().contains("first numeric divergence: update 1 (t = 0.020 s), body "), exact.out());
         assertTrue(exact.out().contains("field y"), exact.out());
     }
 
@@ -72,7 +72,7 @@ class DiffCommandTest {
         CliRun r = run("diff", a.toString(), b.toString(), "--json");
         assertEquals(ExitCode.DIVERGED, r.code());
         var json = new ObjectMapper().readTree(r.out());
-        assertEquals("spacetow.diff/1", json.get("schema").asText());
+        assertEquals("spacetow.diff/2", json.get("schema").asText());
         assertFalse(json.get("same").asBoolean());
         assertEquals(1, json.get("firstDivergence").get("update").asLong());
     }

@@ -20,18 +20,21 @@ class GoldenCommandTest {
     @TempDir
     Path dir;
 
-    private record Run(int code, String out, String err) {
+    record Run(int code, String out, String err) {
     }
 
-    /** Runs a command line with {@code environment} as the update command's environment. */
-    private static Run run(Map<String, String> environment, String... args) {
+    /** Runs a command line with {@code environment} as every golden command's environment. */
+    static Run run(Map<String, String> environment, String... args) {
         StringWriter out = new StringWriter();
         StringWriter err = new StringWriter();
         CommandLine line = Main.newCommandLine();
         line.setOut(new PrintWriter(out, true));
         line.setErr(new PrintWriter(err, true));
-        ((GoldenUpdateCommand) line.getSubcommands().get("golden").getSubcommands().get("update").getCommand())
-                .environment = environment;
+        for (CommandLine sub : line.getSubcommands().get("golden").getSubcommands().values()) {
+            if (sub.getMixins().get("ci") instanceof CiOptions ci) {
+                ci.environment = environment;
+            }
+        }
         int code = line.execute(args);
         return new Run(code, out.toString(), err.toString());
     }
@@ -62,7 +65,7 @@ class GoldenCommandTest {
     void verifyFailsOnAMissingGoldenAndOnAFileNotInTheManifest() throws IOException {
         GoldenFixtures.copy(dir, "level1-crash", "level2-crash");
         Files.move(dir.resolve("golden/level2-crash.mcap"), dir.resolve("golden/renamed.mcap"));
-        Run r = run("golden", "verify", "--root", dir.toString());
+        Run r = run("golden", "verify", "--root", dir.toString(), "--ci");
         assertEquals(ExitCode.DIVERGED, r.code(), r.out());
         assertTrue(r.out().contains("MISSING: golden golden/level2-crash.mcap is missing"), r.out());
         assertTrue(r.out().contains("golden/renamed.mcap is not in the manifest"), r.out());
@@ -77,7 +80,7 @@ class GoldenCommandTest {
         assertTrue(shard.err().contains("--shard must be K/N with 1 <= K <= N, e.g. 2/3, but was '3/2'"), shard.err());
         Run only = run("golden", "verify", "--root", dir.toString(), "--only", "level9-crash");
         assertEquals(ExitCode.BAD_INPUT, only.code());
-        assertTrue(only.err().contains("--only level9-crash: no manifest entry has that name; entries: level1-crash"),
+        assertTrue(only.err().contains("--only level9-crash: no golden has that name; goldens: level1-crash"),
                 only.err());
         Run root = run("golden", "verify", "--root", dir.resolve("nowhere").toString());
         assertEquals(ExitCode.BAD_INPUT, root.code());

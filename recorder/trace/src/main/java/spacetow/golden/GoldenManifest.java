@@ -2,7 +2,9 @@ package spacetow.golden;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
+import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
@@ -22,6 +24,7 @@ import spacetow.trace.RecordingOptions;
 public record GoldenManifest(int version, RecordingOptions recording, List<GoldenEntry> entries) {
     /** The only manifest version there is. */
     public static final int VERSION = 1;
+    private static final ObjectMapper MAPPER = new ObjectMapper();
 
     public GoldenManifest {
         entries = List.copyOf(entries);
@@ -41,7 +44,7 @@ public record GoldenManifest(int version, RecordingOptions recording, List<Golde
     public static GoldenManifest read(Path file) {
         JsonNode root;
         try {
-            root = new ObjectMapper().readTree(Files.readString(file));
+            root = MAPPER.readTree(Files.readString(file));
         } catch (NoSuchFileException e) {
             throw new GoldenException(file + ": no such file (the golden manifest)");
         } catch (IOException e) {
@@ -72,6 +75,52 @@ public record GoldenManifest(int version, RecordingOptions recording, List<Golde
         return new GoldenManifest(version, recording, entries);
     }
 
+    /** A single entry in a file of its own (a golden added but not yet accepted). */
+    static GoldenEntry entryFromFile(Path file) {
+        JsonNode node;
+        try {
+            node = MAPPER.readTree(Files.readString(file));
+        } catch (IOException e) {
+            throw new GoldenException(file + ": not readable JSON: " + e.getMessage().lines().findFirst().orElse(""));
+        }
+        if (node == null || !node.isObject()) {
+            throw new GoldenException(file + ": must be a JSON object (a manifest entry)");
+        }
+        return entry(file, node, "entry");
+    }
+
+    /** One entry as the manifest's one-line JSON object, keys in the documented order. */
+    static String entryJson(GoldenEntry entry) {
+        ObjectNode node = MAPPER.createObjectNode();
+        node.put("trace", entry.trace());
+        node.put("level", entry.level());
+        node.put("script", entry.script());
+        ObjectNode config = node.putObject("config");
+        for (Map.Entry<String, String> e : entry.config().entrySet()) {
+            config.put(e.getKey(), e.getValue());
+        }
+        node.put("seed", entry.seed());
+        node.put("covers", entry.covers());
+        try {
+            return MAPPER.writeValueAsString(node);
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    /**
+     * The manifest text with {@code entry} appended to its entries: the text is edited, not
+     * re-serialised, so the hand-kept layout of the other entries stays as it is.
+     */
+    static String withEntry(String text, GoldenEntry entry) {
+        int close = text.lastIndexOf(']');
+        int last = close < 0 ? -1 : text.lastIndexOf('}', close);
+        if (last < 0) {
+            throw new GoldenException("golden/" + GoldenRepo.MANIFEST + ": cannot find the end of its entries array");
+        }
+        return text.substring(0, last + 1) + ",\n    " + entryJson(entry) + text.substring(last + 1);
+    }
+
     private static RecordingOptions recording(Path file, JsonNode node) {
         RecordingOptions options = RecordingOptions.defaults();
         try {
@@ -99,7 +148,7 @@ public record GoldenManifest(int version, RecordingOptions recording, List<Golde
         JsonNode seed = node.get("seed");
         try {
             return new GoldenEntry(text(file, node, "trace", where), (int) integer(file, node, "level", where),
-                    text(file, node, "script", where), config, seed == null ? 0 : integer(file, node, "seed", where),
+                    text(file, node, "script", where), config, seed == null ? spacetow.trace.Runs.DEFAULT_SEED : integer(file, node, "seed", where),
                     text(file, node, "covers", where));
         } catch (IllegalArgumentException e) {
             throw new GoldenException(file + ": " + where + ": " + e.getMessage());

@@ -17,8 +17,8 @@ public final class GoldenRepo {
     /** Set by the {@code ./spacetow} launcher to the checkout it lives in. */
     public static final String ROOT_PROPERTY = "spacetow.repo.root";
     static final String MANIFEST = "manifest.json";
-    /** Files in golden/ that are not traces. */
-    private static final List<String> NOT_TRACES = List.of(MANIFEST, "README.md");
+    /** Files in golden/ that are not traces, and the folder of pending recordings. */
+    private static final List<String> NOT_TRACES = List.of(MANIFEST, "README.md", GoldenPending.DIR);
 
     private final Path root;
     private final GoldenManifest manifest;
@@ -74,6 +74,11 @@ public final class GoldenRepo {
     /** Where a failing verification leaves the fresh trace of {@code entry}. */
     public Path actual(GoldenEntry entry) {
         return root.resolve("target").resolve("golden-actual").resolve(entry.trace());
+    }
+
+    /** The recordings waiting for review in golden/.pending/. */
+    public GoldenPending pending() {
+        return new GoldenPending(this);
     }
 
     public Path script(GoldenEntry entry) {

@@ -1,5 +1,6 @@
 package spacetow.golden;
 
+import java.nio.file.Path;
 import spacetow.trace.diff.DiffReport;
 
 /**
@@ -13,9 +14,11 @@ import spacetow.trace.diff.DiffReport;
  *     reproduce, inspect and (on purpose) accept it; "" when ok
  * @param report the diff of the golden against the fresh run, when one was made, else null
  * @param millis wall time taken (reporting only)
+ * @param fresh where the fresh recording was left (a pending golden, or target/golden-actual/ in
+ *     CI), or null when none was kept
  */
 public record GoldenResult(GoldenEntry entry, Status status, long updates, String summary, String details,
-        DiffReport report, long millis) {
+        DiffReport report, long millis, Path fresh) {
 
     /** What verification concluded. */
     public enum Status {
@@ -23,8 +26,10 @@ public record GoldenResult(GoldenEntry entry, Status status, long updates, Strin
         OK,
         /** The fresh run differs from the golden. */
         DIVERGED,
-        /** The manifest lists a golden that is not in golden/. */
+        /** The manifest lists a golden that is not in golden/ (in CI: nothing is recorded). */
         MISSING,
+        /** The manifest lists a golden that is not in golden/; it was recorded as pending. */
+        NEW,
         /** The golden, its script or its level cannot be read. */
         BROKEN
     }

@@ -19,7 +19,7 @@ import spacetow.trace.diff.TraceDiff;
  * only then renamed over it in one atomic move: however the update is interrupted, every golden
  * is either the old file or the complete new one, never half written. A golden whose behaviour
  * did not change is left untouched (its bytes would only differ in the environment record).
- * Refused when the {@code CI} environment variable is set, so a CI run can never bless a change.
+ * Refused in CI ({@link Ci}), so a CI run can never bless a change.
  */
 public final class GoldenUpdater {
     /** Suffix of the complete new recording waiting to replace a golden. */
@@ -57,12 +57,16 @@ public final class GoldenUpdater {
     public record Outcome(GoldenEntry entry, Change change, DiffReport report) {
     }
 
-    /** Throws when {@code environment} has a non-empty {@code CI}: goldens are never updated by CI. */
+    /** Throws when {@code environment} says CI ({@link Ci#on(Map)}): goldens are never updated by CI. */
     public static void refuseUnderCi(Map<String, String> environment) {
-        String ci = environment.get("CI");
-        if (ci != null && !ci.isEmpty()) {
-            throw new GoldenException("golden update refused: the CI environment variable is set (CI=" + ci
-                    + "); goldens change only on purpose, on a developer machine, after reviewing the diff");
+        refuseUnderCi(null, environment, "golden update");
+    }
+
+    /** Throws when CI is on (the override, else the environment): {@code what} would write to golden/. */
+    public static void refuseUnderCi(Boolean override, Map<String, String> environment, String what) {
+        if (Ci.on(override, environment)) {
+            throw new GoldenException(what + " refused: " + Ci.why(override, environment)
+                    + "; goldens change only on purpose, on a developer machine, after reviewing the diff");
         }
     }
 

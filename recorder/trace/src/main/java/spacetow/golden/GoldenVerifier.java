@@ -12,22 +12,47 @@ import spacetow.trace.TraceFormatException;
 import spacetow.trace.TraceReader;
 import spacetow.trace.diff.DiffReport;
 import spacetow.trace.diff.DiffText;
-import spacetow.trace.diff.Tolerance;
+import spacetow.trace.diff.DiffOptions;
 import spacetow.trace.diff.TraceDiff;
 
 /**
  * Verifies goldens against what the code records today. Fast path: when the golden was recorded
  * from exactly today's run (same level text, script, configuration, seed and recording options),
  * a replay of its inputs that matches every state hash, event and keyframe proves the fresh run
- * identical. Otherwise — a different run, or any divergence — the entry is recorded afresh into
- * {@code target/golden-actual/} and diffed against the golden in exact mode, so the failure
- * names the first divergent update, body and field, with the growth of the error after it.
+ * identical. Otherwise — a different run, or any divergence — the entry is recorded afresh and
+ * diffed against the golden in exact mode, so the failure names the first divergent update, body
+ * and field, with the growth of the error after it.
+ *
+ * <p>Where the fresh recording goes: outside CI it becomes a pending golden
+ * ({@code golden/.pending/NAME.mcap}, {@link GoldenPending}) for {@code golden review} or
+ * {@code golden accept}, and a missing golden is recorded there as a new one; in CI nothing is
+ * written to {@code golden/}, the fresh trace goes to {@code target/golden-actual/}. A golden that
+ * verifies clears its stale pending recording (outside CI). Safe to run for several entries at
+ * once: each writes only its own files.
  */
 public final class GoldenVerifier {
     private final GoldenRepo repo;
+    private final boolean writePending;
 
+    /** A verifier that never writes to golden/ (as in CI). */
     public GoldenVerifier(GoldenRepo repo) {
+        this(repo, false);
+    }
+
+    /** {@code writePending}: record fresh runs that differ (or are new) as pending goldens. */
+    public GoldenVerifier(GoldenRepo repo, boolean writePending) {
         this.repo = repo;
+        this.writePending = writePending;
+    }
+
+    /** Checks that the entry can be recorded (its script reads, its level exists); a {@link GoldenException} if not. */
+    public void check(GoldenEntry entry) {
+        GoldenRecording.of(repo, entry);
+    }
+
+    /** Where a fresh recording of {@code entry} that differs is left. */
+    public Path freshTrace(GoldenEntry entry) {
+        return writePending ? repo.pending().trace(entry.name()) : repo.actual(entry);
     }
 
     public GoldenResult verify(GoldenEntry entry) {
@@ -39,26 +64,27 @@ public final class GoldenVerifier {
     public GoldenResult verify(GoldenEntry entry, LongConsumer progress) {
         long start = System.nanoTime();
         Path golden = repo.golden(entry);
-        if (!Files.exists(golden)) {
-            return failure(entry, GoldenResult.Status.MISSING, 0, "golden " + repo.relative(golden) + " is missing",
-                    "golden " + repo.relative(golden) + " is listed in the manifest but missing.\n" + commands(entry, false),
-                    null, start);
-        }
         try {
+            if (!Files.exists(golden)) {
+                return missing(entry, start);
+            }
             GoldenRecording today = GoldenRecording.of(repo, entry);
             Trace expected = TraceReader.read(golden);
             if (sameRun(expected, today)) {
                 ReplayResult replay = new Replayer(expected).replay(1, progress);
                 if (replay.matches()) {
                     Files.deleteIfExists(repo.actual(entry));
+                    if (writePending) {
+                        repo.pending().clear(entry.name());
+                    }
                     return new GoldenResult(entry, GoldenResult.Status.OK, expected.updates(), "ok", "", null,
-                            millis(start));
+                            millis(start), null);
                 }
             }
-            Path actualFile = repo.actual(entry);
+            Path actualFile = freshTrace(entry);
             today.record(repo, actualFile);
             Trace actual = TraceReader.read(actualFile);
-            DiffReport report = TraceDiff.compare(expected, actual, Tolerance.exact(), repo.relative(golden),
+            DiffReport report = TraceDiff.compare(expected, actual, DiffOptions.strictExact(), repo.relative(golden),
                     repo.relative(actualFile));
             if (report.same()) {
                 // Only the replay saw a difference (it also checks keyframes of scenes resumed
@@ -83,6 +109,22 @@ public final class GoldenVerifier {
         }
     }
 
+    /** No golden: outside CI it is recorded as a pending new golden; either way the entry fails. */
+    private GoldenResult missing(GoldenEntry entry, long start) throws IOException {
+        String golden = repo.relative(repo.golden(entry));
+        if (!writePending) {
+            return failure(entry, GoldenResult.Status.MISSING, 0, "golden " + golden + " is missing",
+                    "golden " + golden + " is listed in the manifest but missing.\n" + commands(entry, false), null,
+                    start);
+        }
+        GoldenRecording today = GoldenRecording.of(repo, entry);
+        Path fresh = freshTrace(entry);
+        today.record(repo, fresh);
+        return failure(entry, GoldenResult.Status.NEW, today.updates(), "new golden, pending review as "
+                + repo.relative(fresh), entry.label() + ": " + golden + " does not exist yet; recorded as pending "
+                + repo.relative(fresh) + "\n" + commands(entry, false), null, start);
+    }
+
     /** Whether the golden was recorded from exactly the run the entry describes today. */
     private boolean sameRun(Trace golden, GoldenRecording today) {
         return golden.run().equals(today.run()) && golden.updates() == today.updates()
@@ -90,15 +132,9 @@ public final class GoldenVerifier {
                 && golden.keyframeEvery() == repo.manifest().recording().keyframeEvery();
     }
 
-    /** "first divergence at update 318 (t = 6.360 s), body 1 (ship), field vx: 0.1 -> 0.10000000000000002". */
+    /** The story in one line: "completed at update 1889 -> crashed ... ; first divergence: update 176 ...". */
     static String oneLine(DiffReport report) {
-        var d = report.first();
-        return "first divergence: " + d.kind().key() + " at " + d.where() + ": expected " + cut(d.expected())
-                + ", got " + cut(d.actual());
-    }
-
-    private static String cut(String text) {
-        return text.length() <= 60 ? text : text.substring(0, 60) + "...";
+        return DiffText.summary(report);
     }
 
     private String commands(GoldenEntry entry, boolean withActual) {
@@ -106,17 +142,26 @@ public final class GoldenVerifier {
         sb.append("reproduce: ./spacetow golden verify --only ").append(entry.name()).append('\n');
         if (withActual) {
             sb.append("inspect:   ./spacetow diff ").append(repo.relative(repo.golden(entry))).append(' ')
-                    .append(repo.relative(repo.actual(entry))).append(" --plot target/").append(entry.name())
-                    .append("-error.png\n");
+                    .append(repo.relative(freshTrace(entry))).append(" --html target/").append(entry.name())
+                    .append("-diff\n");
         }
-        sb.append("accept (only if the change is intended): ./spacetow golden update --only ").append(entry.name())
-                .append('\n');
+        if (writePending) {
+            sb.append("review:    ./spacetow golden review ").append(entry.name()).append('\n');
+            sb.append("accept (only if the change is intended): ./spacetow golden accept ").append(entry.name())
+                    .append('\n');
+        } else {
+            sb.append("accept (only if the change is intended, not in CI): ./spacetow golden verify --only ")
+                    .append(entry.name()).append(" && ./spacetow golden accept ").append(entry.name())
+                    .append(" (or golden update --only ").append(entry.name()).append(")\n");
+        }
         return sb.toString();
     }
 
-    private static GoldenResult failure(GoldenEntry entry, GoldenResult.Status status, long updates, String summary,
+    private GoldenResult failure(GoldenEntry entry, GoldenResult.Status status, long updates, String summary,
             String details, DiffReport report, long start) {
-        return new GoldenResult(entry, status, updates, summary, details, report, millis(start));
+        boolean kept = status == GoldenResult.Status.DIVERGED || status == GoldenResult.Status.NEW;
+        return new GoldenResult(entry, status, updates, summary, details, report, millis(start),
+                kept ? freshTrace(entry) : null);
     }
 
     private static long millis(long start) {

@@ -31,6 +31,12 @@ public final class Runs {
     private static final String KEYS = "gravityX, gravityY, deltaT, iterations, substeps, integrator, velocityPasses,"
             + " positionPasses, impulseTiming, sleep, sleepLinearTolerance, sleepAngularTolerance, timeToSleep";
 
+    /**
+     * The debris seed of a level run when none is given: the goldens' (the fixture scripts are
+     * designed with it), so {@code record} without {@code --seed} diffs clean against a golden.
+     */
+    public static final long DEFAULT_SEED = 1;
+
     private Runs() {
     }
 

@@ -19,14 +19,18 @@ class GoldenUpdaterTest {
     Path dir;
 
     @Test
-    void refusedWhenCiIsSetToAnything() {
-        for (String value : new String[] {"true", "1", "false"}) {
+    void refusedWhenCiIsOnButNotWhenItIsEmptyZeroOrFalse() {
+        for (String value : new String[] {"true", "1", "yes"}) {
             GoldenException e = assertThrows(GoldenException.class, () -> GoldenUpdater.refuseUnderCi(Map.of("CI", value)));
             assertTrue(e.getMessage().startsWith("golden update refused: the CI environment variable is set (CI=" + value),
                     e.getMessage());
         }
         GoldenUpdater.refuseUnderCi(Map.of());
-        GoldenUpdater.refuseUnderCi(Map.of("CI", ""));
+        for (String value : new String[] {"", "0", "false", "FALSE"}) {
+            GoldenUpdater.refuseUnderCi(Map.of("CI", value));
+        }
+        assertThrows(GoldenException.class, () -> GoldenUpdater.refuseUnderCi(true, Map.of(), "golden accept"));
+        GoldenUpdater.refuseUnderCi(false, Map.of("CI", "true"), "golden accept");
     }
 
     @Test

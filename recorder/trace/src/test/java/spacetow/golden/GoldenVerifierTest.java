@@ -37,7 +37,7 @@ class GoldenVerifierTest {
         Difference first = result.report().first();
         assertEquals(Difference.Kind.VALUE, first.kind());
         assertTrue(first.update() > 1, "the hook only changes contact correction, so the first updates still match");
-        assertTrue(result.details().contains("first divergence: update " + first.update() + " (t = "), result.details());
+        assertTrue(result.details().contains("first numeric divergence: update " + first.update() + " (t = "), result.details());
         assertTrue(result.details().contains("body " + first.body() + ", field " + first.field()), result.details());
         assertTrue(result.details().contains("reproduce: ./spacetow golden verify --only level1-crash"), result.details());
         assertTrue(Files.isRegularFile(repo.actual(entry)), "the fresh trace is kept for review");

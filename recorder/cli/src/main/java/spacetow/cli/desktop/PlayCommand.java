@@ -39,7 +39,8 @@ public final class PlayCommand implements Callable<Integer> {
     @Option(names = "--record", paramLabel = "FILE", description = "Record the playthrough of level N as a trace (.mcap).")
     Path record;
 
-    @Option(names = "--seed", paramLabel = "SEED", defaultValue = "0", description = "Seed of the crash debris (default 0).")
+    @Option(names = "--seed", paramLabel = "SEED", defaultValue = "" + spacetow.trace.Runs.DEFAULT_SEED,
+            description = "Seed of the crash debris. Default: ${DEFAULT-VALUE}, as the goldens.")
     long seed;
 
     @Option(names = "--mute", description = "Start with sound off (M toggles it).")

@@ -11,13 +11,13 @@ import spacetow.trace.diff.Difference.Kind;
 
 /**
  * The report for machines (schema in docs/golden.md, "diff JSON"): one object, keys in a fixed
- * order, bounded in size like the text (at most {@link DiffReport#LISTED} listed differences and
+ * order, the story first ({@link StoryJson}), bounded in size like the text (at most {@link DiffReport#LISTED} listed differences and
  * {@link #GROWTH_POINTS} growth points). Non-finite numbers are written as the strings "NaN",
  * "Infinity" (Jackson's default), so the output stays valid JSON.
  */
 public final class DiffJson {
     /** Identifies the layout; raised on any incompatible change. */
-    public static final String SCHEMA = "spacetow.diff/1";
+    public static final String SCHEMA = "spacetow.diff/2";
     /** Points of the growth curve. */
     public static final int GROWTH_POINTS = 50;
 
@@ -38,13 +38,20 @@ public final class DiffJson {
         return out + "\n";
     }
 
-    private static void write(JsonGenerator g, DiffReport r) throws IOException {
+    /** The report as one JSON object on {@code g} (for reports that embed diffs). */
+    public static void write(JsonGenerator g, DiffReport r) throws IOException {
         g.writeStartObject();
         g.writeStringField("schema", SCHEMA);
         g.writeStringField("expected", r.expectedName());
         g.writeStringField("actual", r.actualName());
         g.writeBooleanField("same", r.same());
         tolerance(g, r.tolerance());
+        g.writeBooleanField("strictMetadata", r.options().strictMetadata());
+        g.writeArrayFieldStart("ignored");
+        for (String field : r.options().ignore()) {
+            g.writeString(field);
+        }
+        g.writeEndArray();
         g.writeObjectFieldStart("updates");
         g.writeNumberField("expected", r.expectedUpdates());
         g.writeNumberField("actual", r.actualUpdates());
@@ -53,6 +60,7 @@ public final class DiffJson {
         g.writeNumberField("firstDiverged", r.firstDivergentUpdate());
         g.writeNumberField("lastDiverged", r.lastDivergentUpdate());
         g.writeEndObject();
+        StoryJson.write(g, r.story());
         g.writeFieldName("firstDivergence");
         difference(g, r.first());
         g.writeObjectFieldStart("counts");
@@ -109,7 +117,7 @@ public final class DiffJson {
         g.writeEndArray();
     }
 
-    private static void difference(JsonGenerator g, Difference d) throws IOException {
+    static void difference(JsonGenerator g, Difference d) throws IOException {
         if (d == null) {
             g.writeNull();
             return;
@@ -126,6 +134,7 @@ public final class DiffJson {
             g.writeStringField("expectedHex", d.expectedHex());
             g.writeStringField("actualHex", d.actualHex());
             g.writeNumberField("error", d.error());
+            g.writeNumberField("ulps", d.ulps());
         }
         g.writeEndObject();
     }

@@ -11,7 +11,7 @@ import java.util.List;
  *
  * @param expectedName the expected trace's name in reports (its path)
  * @param actualName the actual trace's name
- * @param tolerance the comparison used
+ * @param options the comparison used: tolerance, metadata strictness, ignored fields
  * @param deltaT simulated seconds per update (of the expected trace)
  * @param expectedUpdates updates the expected trace lasts
  * @param actualUpdates updates the actual trace lasts
@@ -28,13 +28,39 @@ import java.util.List;
  * @param notes differences that do not count (the engine version), for a person
  * @param errors {@code errors[group][k]}: the largest absolute error of that group at update k
  *     over the bodies present in both traces (0 where not compared)
+ * @param story how each run ended, the aligned events, the first value divergence and every body's errors
  */
-public record DiffReport(String expectedName, String actualName, Tolerance tolerance, double deltaT,
+public record DiffReport(String expectedName, String actualName, DiffOptions options, double deltaT,
         long expectedUpdates, long actualUpdates, long comparedStates, Difference first, List<Difference> metadata,
         List<Difference> listed, long[] counts, List<GroupSummary> groups, long divergentUpdates,
-        long firstDivergentUpdate, long lastDivergentUpdate, List<String> notes, double[][] errors) {
+        long firstDivergentUpdate, long lastDivergentUpdate, List<String> notes, double[][] errors, Story story) {
     /** At most this many non-value differences are kept for listing; the counts cover all. */
     public static final int LISTED = 100;
+
+    /**
+     * The story of a diff, told before the numbers.
+     *
+     * @param expected how run A ended
+     * @param actual how run B ended
+     * @param timeline the events of both, aligned
+     * @param firstValue the first value beyond the tolerance (with its distance in ulps), or null
+     * @param bodies every body seen, in id order
+     */
+    public record Story(RunOutcome expected, RunOutcome actual, EventTimeline timeline, Difference firstValue,
+            List<BodyErrors> bodies) {
+        public Story {
+            bodies = List.copyOf(bodies);
+        }
+
+        /** The bodies with any difference. */
+        public List<BodyErrors> differing() {
+            return bodies.stream().filter(BodyErrors::differs).toList();
+        }
+    }
+
+    public Tolerance tolerance() {
+        return options.tolerance();
+    }
 
     /**
      * The worst value of one field group.
@@ -64,9 +90,17 @@ public record DiffReport(String expectedName, String actualName, Tolerance toler
         }
     }
 
-    /** Whether nothing that counts differs. */
+    /**
+     * Whether nothing that counts differs: no state, input, event or length difference, and no
+     * metadata difference either when metadata is strict.
+     */
     public boolean same() {
-        return first == null;
+        return first == null || first.kind() == Difference.Kind.METADATA && !options.strictMetadata();
+    }
+
+    /** Whether the only differences are in metadata that does not count here. */
+    public boolean onlyMetadataDiffers() {
+        return first != null && same();
     }
 
     public long count(Difference.Kind kind) {

@@ -5,11 +5,18 @@ import java.util.Locale;
 import spacetow.trace.diff.Difference.Kind;
 
 /**
- * The report for a person, bounded whatever the size of the diff: the verdict, the first
- * divergence with both values in decimal and hex, the summary per field group, body and event
- * counts with the first few of each listed, metadata, and the error growth in ten steps.
+ * The report for a person, bounded whatever the size of the diff: the verdict, then the story
+ * ({@link StoryText}: outcomes, aligned events, first numeric divergence, bodies), the first
+ * divergence of any kind when it is not that value, the summary per field group, the first few
+ * other differences, the error growth in ten steps, and metadata in a section of its own.
  */
 public final class DiffText {
+    /**
+     * The most lines a report has, whatever the size of the diff: the story (outcomes, up to
+     * {@link StoryText#SHOWN_EVENTS} events, the first value, up to {@link StoryText#SHOWN_BODIES}
+     * bodies) and the numbers (groups, {@link #SHOWN} other differences, the growth).
+     */
+    public static final int MAX_LINES = 70;
     /** Non-value differences shown; the rest are counted. */
     static final int SHOWN = 8;
     /** Points of the growth curve. */
@@ -26,18 +33,30 @@ public final class DiffText {
         if (r.same()) {
             sb.append("same (").append(mode).append("): ").append(r.expectedName()).append(" and ").append(r.actualName())
                     .append(", ").append(r.comparedStates()).append(" states compared\n");
+            metadata(sb, r);
             notes(sb, r);
             return sb.toString();
         }
         sb.append("traces differ (").append(mode).append("): expected ").append(r.expectedName()).append(", actual ")
                 .append(r.actualName()).append('\n');
-        metadata(sb, r);
-        first(sb, r.first());
+        StoryText.render(sb, r);
+        if (r.first() != r.story().firstValue() && r.first().kind() != Kind.METADATA) {
+            first(sb, r.first());
+        }
         summary(sb, r);
         listed(sb, r);
         growth(sb, r);
+        metadata(sb, r);
         notes(sb, r);
         return sb.toString();
+    }
+
+    /**
+     * The story in one line, for tables and JUnit failure messages: how each run ended, how many
+     * events differ, and the first divergence (a value's with its distance in ulps).
+     */
+    public static String summary(DiffReport r) {
+        return StoryText.summary(r);
     }
 
     /** "first divergence: update 318 (t = 6.360 s), body 1 (ship), field vx" and the values. */
@@ -49,7 +68,7 @@ public final class DiffText {
         sb.append("  actual   ").append(cut(d.actual())).append(d.actualHex().isEmpty() ? "" : "  " + d.actualHex())
                 .append('\n');
         if (d.kind() == Kind.VALUE) {
-            sb.append("  error    ").append(Numbers.error(d.error())).append('\n');
+            sb.append("  error    ").append(Numbers.error(d.error())).append(" (").append(StoryText.ulps(d)).append(")\n");
         }
     }
 
@@ -81,8 +100,14 @@ public final class DiffText {
     }
 
     private static void metadata(StringBuilder sb, DiffReport r) {
+        if (r.metadata().isEmpty()) {
+            return;
+        }
+        sb.append("metadata (").append(r.options().strictMetadata() ? "compared: --strict-metadata"
+                : "not compared; --strict-metadata makes it count").append(r.options().ignore().isEmpty() ? ""
+                        : "; ignored: " + String.join(", ", r.options().ignore())).append("):\n");
         for (Difference d : r.metadata()) {
-            sb.append("metadata ").append(d.field()).append(": expected ").append(cut(d.expected())).append(", actual ")
+            sb.append("  metadata ").append(d.field()).append(": expected ").append(cut(d.expected())).append(", actual ")
                     .append(cut(d.actual())).append('\n');
         }
     }

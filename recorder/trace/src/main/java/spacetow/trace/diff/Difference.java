@@ -40,6 +40,15 @@ public record Difference(Kind kind, long update, double time, String body, Strin
         return new Difference(kind, update, time, body, field, expected, actual, "", "", Double.NaN);
     }
 
+    /** For a value: how many doubles apart the two are (-1 for NaN, or for a difference that is not a value). */
+    public long ulps() {
+        if (kind != Kind.VALUE) {
+            return -1;
+        }
+        return Numbers.ulps(Double.longBitsToDouble(Long.parseUnsignedLong(expectedHex.substring(2), 16)),
+                Double.longBitsToDouble(Long.parseUnsignedLong(actualHex.substring(2), 16)));
+    }
+
     /** "update 318 (t = 6.36 s), body 1 (ship), field vx". */
     public String where() {
         StringBuilder sb = new StringBuilder();
@@ -55,6 +64,11 @@ public record Difference(Kind kind, long update, double time, String body, Strin
             sb.append(", field ").append(field);
         }
         return sb.toString();
+    }
+
+    /** "value at update 318 (t = 6.360 s), body 1 (ship), field vx", the kind left out for values. */
+    public String describeKindAndWhere() {
+        return (kind == Kind.VALUE ? "" : kind.key() + " at ") + where();
     }
 
     /** One line: "update 318 (t = 6.36 s), body 1 (ship), field vx: expected 0.1 (0x3fb9...), got ... (0x...)". */

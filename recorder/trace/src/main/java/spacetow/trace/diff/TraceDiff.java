@@ -30,6 +30,8 @@ public final class TraceDiff {
     private final Trace expected;
     private final Trace actual;
     private final Tolerance tolerance;
+    private final DiffOptions options;
+    private final BodyTracker bodies = new BodyTracker();
     private final double deltaT;
     private final EventComparison events;
     private final List<Difference> metadata = new ArrayList<>();
@@ -43,23 +45,34 @@ public final class TraceDiff {
     private final TreeSet<Integer> bodyMismatch = new TreeSet<>();
     private final double[][] errors;
     private Difference first;
+    private Difference firstValue;
     private long divergentUpdates;
     private long firstDivergent;
     private long lastDivergent;
 
-    private TraceDiff(Trace expected, Trace actual, Tolerance tolerance) {
+    private TraceDiff(Trace expected, Trace actual, DiffOptions options) {
         this.expected = expected;
         this.actual = actual;
-        this.tolerance = tolerance;
+        this.options = options;
+        this.tolerance = options.tolerance();
         this.deltaT = expected.run().config().deltaT();
         this.events = new EventComparison(tolerance);
         this.errors = new double[FieldGroup.values().length][(int) Math.min(expected.updates(), actual.updates()) + 1];
     }
 
-    /** Compares {@code actual} against {@code expected}; the names are for the report. */
+    /**
+     * Compares {@code actual} against {@code expected} with strict metadata (as goldens are
+     * compared); the names are for the report.
+     */
     public static DiffReport compare(Trace expected, Trace actual, Tolerance tolerance, String expectedName,
             String actualName) {
-        TraceDiff diff = new TraceDiff(expected, actual, tolerance);
+        return compare(expected, actual, new DiffOptions(tolerance, true, java.util.Set.of()), expectedName, actualName);
+    }
+
+    /** Compares {@code actual} against {@code expected}; the names are for the report. */
+    public static DiffReport compare(Trace expected, Trace actual, DiffOptions options, String expectedName,
+            String actualName) {
+        TraceDiff diff = new TraceDiff(expected, actual, options);
         long compared = diff.run();
         List<DiffReport.GroupSummary> groups = new ArrayList<>();
         for (FieldGroup g : FieldGroup.values()) {
@@ -67,9 +80,12 @@ public final class TraceDiff {
                     diff.divergentValues[g.ordinal()]));
         }
         Difference first = diff.first != null ? diff.first : diff.metadata.isEmpty() ? null : diff.metadata.get(0);
-        return new DiffReport(expectedName, actualName, tolerance, diff.deltaT, expected.updates(), actual.updates(),
+        DiffReport.Story story = new DiffReport.Story(RunOutcome.of(expected), RunOutcome.of(actual),
+                EventTimeline.align(expected, actual), diff.firstValue, diff.bodies.result());
+        return new DiffReport(expectedName, actualName, options, diff.deltaT, expected.updates(), actual.updates(),
                 compared, first, List.copyOf(diff.metadata), List.copyOf(diff.listed), diff.counts, List.copyOf(groups),
-                diff.divergentUpdates, diff.firstDivergent, diff.lastDivergent, List.copyOf(diff.notes), diff.errors);
+                diff.divergentUpdates, diff.firstDivergent, diff.lastDivergent, List.copyOf(diff.notes), diff.errors,
+                story);
     }
 
     /** Every stage in update order; returns the number of states compared. */
@@ -108,13 +124,16 @@ public final class TraceDiff {
         for (String key : keys.keySet()) {
             String e = expected.runMetadata().getOrDefault(key, "(absent)");
             String a = actual.runMetadata().getOrDefault(key, "(absent)");
-            if (e.equals(a)) {
+            if (e.equals(a) || options.ignored(key)) {
                 continue;
             }
             if (key.equals(NOTED_ONLY)) {
                 notes.add(key + " differs: expected " + e + ", got " + a + " (not compared)");
             } else {
                 for (Difference d : metadataDifferences(key, e, a)) {
+                    if (options.ignored(d.field())) {
+                        continue;
+                    }
                     metadata.add(d);
                     counts[Kind.METADATA.ordinal()]++;
                 }
@@ -165,18 +184,22 @@ public final class TraceDiff {
         for (BodyRow row : e.bodies()) {
             BodyRow other = a.body(row.id());
             if (other == null) {
+                bodies.onlyExpected(k, row);
                 bodyStarts(k, Kind.BODY_DISAPPEARED, row, "present", "absent");
                 continue;
             }
             if (!row.role().equals(other.role()) || !row.type().equals(other.type())) {
+                bodies.changed(k, row);
                 bodyStarts(k, Kind.BODY_CHANGED, row, row.role() + " " + row.type(), other.role() + " " + other.type());
                 continue;
             }
+            bodies.both(row);
             bodyMismatch.remove(row.id());
             valuesDiffer |= compareValues(k, row, other);
         }
         for (BodyRow other : a.bodies()) {
             if (e.body(other.id()) == null) {
+                bodies.onlyActual(k, other);
                 bodyStarts(k, Kind.BODY_APPEARED, other, "absent", "present");
             }
         }
@@ -209,7 +232,9 @@ public final class TraceDiff {
             double error = Tolerance.error(ev, av);
             int g = group.ordinal();
             errors[g][(int) k] = Math.max(errors[g][(int) k], error);
-            if (tolerance.matches(group, ev, av)) {
+            boolean matches = tolerance.matches(group, ev, av);
+            bodies.value(k, e, group, error, !matches);
+            if (matches) {
                 maxError[g] = Math.max(maxError[g], error);
                 continue;
             }
@@ -221,6 +246,9 @@ public final class TraceDiff {
                 worst[g] = d;
             }
             maxError[g] = Math.max(maxError[g], error);
+            if (firstValue == null) {
+                firstValue = d;
+            }
             add(d);
         }
         return differ;

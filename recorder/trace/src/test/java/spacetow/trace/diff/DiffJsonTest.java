@@ -14,12 +14,13 @@ import spacetow.trace.BodyField;
 
 /** The JSON report against its documented schema (docs/golden.md, "diff JSON"). */
 class DiffJsonTest {
-    static final List<String> TOP = List.of("schema", "expected", "actual", "same", "mode", "tolerance", "updates",
+    static final List<String> TOP = List.of("schema", "expected", "actual", "same", "mode", "tolerance",
+            "strictMetadata", "ignored", "updates", "outcomes", "timeline", "firstNumericDivergence", "bodies",
             "firstDivergence", "counts", "groups", "metadata", "differences", "differencesOmitted", "growth", "notes");
     static final List<String> UPDATES = List.of("expected", "actual", "statesCompared", "diverged", "firstDiverged",
             "lastDiverged");
     static final List<String> VALUE = List.of("kind", "update", "time", "body", "field", "expected", "actual",
-            "expectedHex", "actualHex", "error");
+            "expectedHex", "actualHex", "error", "ulps");
     static final List<String> OTHER = VALUE.subList(0, 7);
 
     @BeforeAll

@@ -225,7 +225,7 @@ class TraceDiffTest {
         DiffReport r = diff(events(everywhere, events), Tolerance.exact());
         String text = DiffText.render(r);
         assertTrue(r.total() > 1000);
-        assertTrue(text.lines().count() < 45, text);
+        assertTrue(text.lines().count() < DiffText.MAX_LINES, text);
         assertTrue(text.contains("other differences (" + DiffText.SHOWN + " of "), text);
         assertTrue(r.listed().size() <= DiffReport.LISTED);
     }

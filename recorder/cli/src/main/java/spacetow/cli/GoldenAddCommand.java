@@ -1,0 +1,93 @@
+package spacetow.cli;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.Map;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import spacetow.golden.GoldenEntry;
+import spacetow.golden.GoldenException;
+import spacetow.golden.GoldenPending;
+import spacetow.golden.GoldenRepo;
+import spacetow.trace.Runs;
+import spacetow.trace.diff.RunOutcome;
+
+/** {@code spacetow golden add}: records a new golden as pending; accepting it adds it to the manifest. */
+@Command(name = "add", mixinStandardHelpOptions = true,
+        description = {"Record a new golden NAME from a level and an input script inside the repository, as pending:",
+                "golden accept NAME stores it and adds its manifest entry; golden reject NAME drops it.",
+                "Refused in CI. Exit 0 recorded, 2 on bad input."})
+final class GoldenAddCommand implements Callable<Integer> {
+    @Spec
+    CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "NAME", description = "The golden's name, e.g. level2-fuel (file golden/NAME.mcap).")
+    String name;
+
+    @Option(names = "--level", required = true, paramLabel = "N", description = "Level number, 1-based.")
+    int level;
+
+    @Option(names = "--input", required = true, paramLabel = "FILE", description = "Input script inside the repository.")
+    Path input;
+
+    @Option(names = "--config", paramLabel = "KEY=VALUE", description = "World configuration override, as for record. Repeatable.")
+    Map<String, String> config = new LinkedHashMap<>();
+
+    @Option(names = "--seed", paramLabel = "SEED", defaultValue = "" + Runs.DEFAULT_SEED,
+            description = "Debris seed. Default: ${DEFAULT-VALUE}, as every golden.")
+    long seed;
+
+    @Option(names = "--covers", paramLabel = "TEXT", description = "What the golden exercises, for a person.")
+    String covers;
+
+    @Option(names = "--root", paramLabel = "DIR", description = "Repository root (default as for golden verify).")
+    Path root;
+
+    @Mixin
+    CiOptions ci;
+
+    @Override
+    public Integer call() throws IOException {
+        ci.refuse("golden add");
+        GoldenRepo repo = GoldenCommand.repo(root);
+        String script = script(repo);
+        GoldenEntry entry;
+        try {
+            entry = new GoldenEntry(GoldenSelection.bare(name) + ".mcap", level, script, config, seed,
+                    covers == null ? "level " + level + " from " + script : covers);
+        } catch (IllegalArgumentException e) {
+            throw new UserInputException("golden add " + name + ": " + e.getMessage(), e);
+        }
+        GoldenPending pending = repo.pending();
+        try {
+            pending.add(entry);
+        } catch (GoldenException e) {
+            throw new UserInputException(e.getMessage(), e);
+        }
+        spec.commandLine().getOut().println("recorded " + entry.name() + " as a pending new golden "
+                + repo.relative(pending.trace(entry.name())) + ": " + RunOutcome.of(pending.read(entry.name())).describe()
+                + "\naccept with ./spacetow golden accept " + entry.name() + " (or golden review)");
+        return ExitCode.OK;
+    }
+
+    /** The script as a path relative to the repository root, which the manifest stores. */
+    private String script(GoldenRepo repo) {
+        Path file = input.toAbsolutePath().normalize();
+        Path base = repo.root().toAbsolutePath().normalize();
+        if (!Files.isRegularFile(file)) {
+            throw new UserInputException("--input " + input + ": no such file, expected an input script");
+        }
+        if (!file.startsWith(base)) {
+            throw new UserInputException("--input " + input + ": must be inside the repository " + base
+                    + " (the manifest names scripts relative to it)");
+        }
+        return base.relativize(file).toString().replace('\\', '/');
+    }
+}

@@ -1,0 +1,133 @@
+package spacetow.cli;
+
+import java.io.BufferedReader;
+import java.io.IOException;
+import java.io.InputStreamReader;
+import java.io.PrintWriter;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Path;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import spacetow.golden.GoldenPending;
+import spacetow.golden.GoldenRepo;
+import spacetow.trace.diff.DiffHtml;
+import spacetow.trace.diff.DiffReport;
+import spacetow.trace.diff.DiffText;
+import spacetow.trace.diff.RunOutcome;
+
+/**
+ * {@code spacetow golden review}: walks the pending goldens on a terminal, as {@code cargo insta
+ * review} does: the story and the first divergence of each, where its HTML report with the error
+ * plots is, then accept, reject or skip.
+ */
+@Command(name = "review", mixinStandardHelpOptions = true,
+        description = {"Walk the pending goldens (all, or the named ones) on a terminal: for each the story (how the",
+                "runs end, the events, the first divergence), where its HTML report and plots are, then",
+                "[a]ccept, [r]eject, [s]kip or [q]uit. Needs a terminal; elsewhere use golden accept|reject.",
+                "Refused in CI. Exit 0 when reviewed, 2 on bad input."})
+final class GoldenReviewCommand implements Callable<Integer> {
+    @Spec
+    CommandSpec spec;
+
+    @Parameters(arity = "0..*", paramLabel = "NAME", description = "Pending goldens to review (default: all).")
+    List<String> names;
+
+    @Option(names = "--root", paramLabel = "DIR", description = "Repository root (default as for golden verify).")
+    Path root;
+
+    @Mixin
+    CiOptions ci;
+
+    /** The answers; tests set it, otherwise the terminal's input. */
+    BufferedReader input;
+
+    @Override
+    public Integer call() throws IOException {
+        ci.refuse("golden review");
+        GoldenRepo repo = GoldenCommand.repo(root);
+        GoldenPending pending = repo.pending();
+        List<String> chosen = PendingSelection.resolve(pending, names, false, "golden review", true, true);
+        PrintWriter out = spec.commandLine().getOut();
+        if (chosen.isEmpty()) {
+            out.println("no pending goldens");
+            out.flush();
+            return ExitCode.OK;
+        }
+        BufferedReader answers = answers();
+        int accepted = 0;
+        int rejected = 0;
+        for (int i = 0; i < chosen.size(); i++) {
+            String name = chosen.get(i);
+            out.println("=== " + (i + 1) + "/" + chosen.size() + " " + name + (pending.isNew(name) ? " (new golden)" : ""));
+            show(out, repo, pending, name);
+            String answer = ask(out, answers);
+            if (answer.equals("a")) {
+                pending.accept(name);
+                accepted++;
+                out.println("accepted: golden/" + name + ".mcap");
+            } else if (answer.equals("r")) {
+                pending.reject(name);
+                rejected++;
+                out.println("rejected: golden/.pending/" + name + ".mcap deleted");
+            } else if (answer.equals("q")) {
+                break;
+            } else {
+                out.println("skipped: still pending");
+            }
+        }
+        out.println("golden review: " + accepted + " accepted, " + rejected + " rejected, "
+                + pending.names().size() + " still pending");
+        out.flush();
+        return ExitCode.OK;
+    }
+
+    private void show(PrintWriter out, GoldenRepo repo, GoldenPending pending, String name) throws IOException {
+        DiffReport report = pending.diff(name);
+        if (report == null) {
+            out.println("new golden: " + RunOutcome.of(pending.read(name)).describe());
+            out.println("trace:  " + repo.relative(pending.trace(name)) + " (./spacetow info " + repo.relative(
+                    pending.trace(name)) + ")");
+            return;
+        }
+        out.print(DiffText.render(report));
+        Path dir = repo.root().resolve("target").resolve("golden-review").resolve(name);
+        Path index = HtmlReport.write(dir, "golden review " + name, DiffHtml.section(report, "golden-" + name));
+        out.println("plots:  " + repo.relative(index) + " (HTML: event timeline, first divergence, error plot)");
+    }
+
+    /** One of a, r, s, q; end of input quits. */
+    private static String ask(PrintWriter out, BufferedReader answers) throws IOException {
+        while (true) {
+            out.print("[a]ccept, [r]eject, [s]kip, [q]uit? ");
+            out.flush();
+            String line = answers.readLine();
+            if (line == null) {
+                out.println();
+                return "q";
+            }
+            String a = line.trim().toLowerCase(Locale.ROOT);
+            if (List.of("a", "r", "s", "q").contains(a)) {
+                return a;
+            }
+            out.println("answer a, r, s or q");
+        }
+    }
+
+    private BufferedReader answers() {
+        if (input != null) {
+            return input;
+        }
+        if (!Terminal.interactive()) {
+            throw new UserInputException("golden review needs a terminal; without one use golden accept NAME...|--all"
+                    + " or golden reject NAME...|--all (golden pending lists them)");
+        }
+        return new BufferedReader(new InputStreamReader(System.in, StandardCharsets.UTF_8));
+    }
+}

@@ -1,0 +1,216 @@
+package spacetow.golden;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.DirectoryStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.TreeSet;
+import spacetow.mcap.McapFormatException;
+import spacetow.trace.Trace;
+import spacetow.trace.TraceFormatException;
+import spacetow.trace.TraceReader;
+import spacetow.trace.diff.DiffOptions;
+import spacetow.trace.diff.DiffReport;
+import spacetow.trace.diff.DiffText;
+import spacetow.trace.diff.RunOutcome;
+import spacetow.trace.diff.TraceDiff;
+
+/**
+ * {@code golden/.pending/}: fresh recordings waiting for a person to accept or reject them, as
+ * insta's {@code .snap.new} files (ignored by git). {@code NAME.mcap} is what the entry records
+ * today; a golden added with {@code golden add} also has {@code NAME.entry.json}, its manifest
+ * entry to be, since the manifest lists only accepted goldens.
+ *
+ * <p>Accepting moves the pending trace over {@code golden/NAME.mcap} in one atomic rename; for
+ * an added golden the manifest is then replaced the same way (written to a temporary file and
+ * renamed), so a killed accept leaves either nothing changed or a golden the next verify names
+ * as not in the manifest, never a half-written file.
+ */
+public final class GoldenPending {
+    static final String DIR = ".pending";
+    private static final String ENTRY_SUFFIX = ".entry.json";
+
+    private final GoldenRepo repo;
+
+    GoldenPending(GoldenRepo repo) {
+        this.repo = repo;
+    }
+
+    public Path dir() {
+        return repo.goldenDir().resolve(DIR);
+    }
+
+    /** Where the pending recording of golden {@code name} is. */
+    public Path trace(String name) {
+        return dir().resolve(name + ".mcap");
+    }
+
+    private Path entryFile(String name) {
+        return dir().resolve(name + ENTRY_SUFFIX);
+    }
+
+    /** Names with a pending recording, sorted (deterministic listing). */
+    public List<String> names() {
+        TreeSet<String> names = new TreeSet<>();
+        if (!Files.isDirectory(dir())) {
+            return List.of();
+        }
+        try (DirectoryStream<Path> files = Files.newDirectoryStream(dir(), "*.mcap")) {
+            for (Path file : files) {
+                String f = file.getFileName().toString();
+                names.add(f.substring(0, f.length() - ".mcap".length()));
+            }
+        } catch (IOException e) {
+            throw new GoldenException("cannot list " + repo.relative(dir()) + ": " + e.getMessage(), e);
+        }
+        return new ArrayList<>(names);
+    }
+
+    /** Whether {@code name} is a new golden (no manifest entry yet), not a change to one. */
+    public boolean isNew(String name) {
+        return repo.manifest().entry(name) == null;
+    }
+
+    /** The manifest entry of a pending golden: the manifest's own, or the one {@code golden add} left. */
+    public GoldenEntry entry(String name) {
+        GoldenEntry listed = repo.manifest().entry(name);
+        if (listed != null) {
+            return listed;
+        }
+        Path file = entryFile(name);
+        if (!Files.isRegularFile(file)) {
+            throw new GoldenException(repo.relative(trace(name)) + ": no manifest entry is named " + name
+                    + " and there is no " + repo.relative(file) + " from golden add; reject it or add the entry");
+        }
+        return GoldenManifest.entryFromFile(file);
+    }
+
+    /** Reads the pending trace; one that does not read is a {@link GoldenException} naming it. */
+    public Trace read(String name) {
+        Path file = trace(name);
+        if (!Files.isRegularFile(file)) {
+            throw new GoldenException(name + " has no pending change (no " + repo.relative(file) + "); pending: "
+                    + (names().isEmpty() ? "none" : String.join(", ", names())));
+        }
+        try {
+            return TraceReader.read(file);
+        } catch (McapFormatException | TraceFormatException | spacetow.input.FormatException e) {
+            throw new GoldenException(repo.relative(file) + " is not a valid trace: " + e.getMessage()
+                    + "; reject it (golden reject " + name + ") and verify again", e);
+        } catch (IOException e) {
+            throw new GoldenException(repo.relative(file) + ": cannot read: " + e.getMessage(), e);
+        }
+    }
+
+    /** Checks that every name has a readable pending trace and an entry, before anything is changed. */
+    public void check(List<String> names) {
+        for (String name : names) {
+            read(name);
+            entry(name);
+        }
+    }
+
+    /** Makes the pending recording of {@code name} the golden (and, for an added golden, lists it). */
+    public void accept(String name) throws IOException {
+        read(name);
+        GoldenEntry entry = entry(name);
+        Path manifestPartial = null;
+        if (isNew(name)) {
+            Path manifest = repo.goldenDir().resolve(GoldenRepo.MANIFEST);
+            manifestPartial = manifest.resolveSibling(GoldenRepo.MANIFEST + ".partial");
+            String text = GoldenManifest.withEntry(Files.readString(manifest, StandardCharsets.UTF_8), entry);
+            Files.writeString(manifestPartial, text, StandardCharsets.UTF_8);
+        }
+        Files.move(trace(name), repo.golden(entry), StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+        if (manifestPartial != null) {
+            Files.move(manifestPartial, manifestPartial.resolveSibling(GoldenRepo.MANIFEST),
+                    StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+        }
+        Files.deleteIfExists(entryFile(name));
+        deleteDirIfEmpty();
+    }
+
+    /** Drops the pending recording of {@code name} (and its entry to be). */
+    public void reject(String name) throws IOException {
+        if (!Files.exists(trace(name))) {
+            read(name);
+        }
+        Files.delete(trace(name));
+        Files.deleteIfExists(entryFile(name));
+        deleteDirIfEmpty();
+    }
+
+    /** Removes a pending recording made stale by a verification that passed. */
+    void clear(String name) throws IOException {
+        Files.deleteIfExists(trace(name));
+        deleteDirIfEmpty();
+    }
+
+    /**
+     * The pending change of {@code name} against its golden, in exact mode with strict metadata,
+     * or null for a new golden (or one whose stored trace is gone).
+     */
+    public DiffReport diff(String name) {
+        Trace fresh = read(name);
+        GoldenEntry entry = entry(name);
+        Path golden = repo.golden(entry);
+        if (isNew(name) || !Files.exists(golden)) {
+            return null;
+        }
+        Trace stored;
+        try {
+            stored = TraceReader.read(golden);
+        } catch (TraceFormatException | spacetow.input.FormatException | IOException e) {
+            return null; // an unreadable golden is simply replaced: the change is then a new golden
+        }
+        return TraceDiff.compare(stored, fresh, DiffOptions.strictExact(), repo.relative(golden),
+                repo.relative(trace(name)));
+    }
+
+    /** One line of story: what accepting {@code name} would change. */
+    public String story(String name) {
+        DiffReport report = diff(name);
+        if (report == null) {
+            return "new golden: " + RunOutcome.of(read(name)).describe();
+        }
+        return report.same() ? "same as the golden (nothing to accept)" : DiffText.summary(report);
+    }
+
+    /**
+     * {@code golden add}: records {@code entry} as a pending new golden, with its manifest entry
+     * beside it. Refuses a name the manifest or the pending folder already has.
+     */
+    public void add(GoldenEntry entry) throws IOException {
+        if (repo.manifest().entry(entry.name()) != null) {
+            throw new GoldenException("golden add " + entry.name() + ": the manifest already has a golden of that name");
+        }
+        if (Files.exists(trace(entry.name()))) {
+            throw new GoldenException("golden add " + entry.name() + ": " + repo.relative(trace(entry.name()))
+                    + " is already pending; accept or reject it first");
+        }
+        GoldenRecording recording = GoldenRecording.of(repo, entry);
+        recording.record(repo, trace(entry.name()));
+        writeEntry(entry);
+    }
+
+    /** Records the pending entry of a golden to be added (its trace is recorded beside it). */
+    void writeEntry(GoldenEntry entry) throws IOException {
+        Files.createDirectories(dir());
+        Files.writeString(entryFile(entry.name()), GoldenManifest.entryJson(entry) + "\n", StandardCharsets.UTF_8);
+    }
+
+    private void deleteDirIfEmpty() throws IOException {
+        if (Files.isDirectory(dir())) {
+            try (DirectoryStream<Path> files = Files.newDirectoryStream(dir())) {
+                if (files.iterator().hasNext()) {
+                    return;
+                }
+            }
+            Files.delete(dir());
+        }
+    }
+}
