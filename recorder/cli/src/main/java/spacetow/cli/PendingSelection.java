@@ -25,9 +25,19 @@ final class PendingSelection {
     static List<String> resolve(GoldenPending pending, List<String> names, boolean all, String command,
             boolean emptyMeansAll, boolean readable) {
         List<String> available = names(pending);
-        if (all || (emptyMeansAll && (names == null || names.isEmpty()))) {
-            return available;
+        List<String> result = all || emptyMeansAll && (names == null || names.isEmpty()) ? available
+                : named(available, names, command);
+        if (readable) {
+            try {
+                pending.check(result);
+            } catch (GoldenException e) {
+                throw new UserInputException(e.getMessage(), e);
+            }
         }
+        return result;
+    }
+
+    private static List<String> named(List<String> available, List<String> names, String command) {
         if (names == null || names.isEmpty()) {
             throw new UserInputException(command + ": name the pending goldens or give --all; pending: " + list(available));
         }
@@ -47,16 +57,7 @@ final class PendingSelection {
             }
             chosen.addAll(these);
         }
-        List<String> result = new ArrayList<>(chosen);
-        if (!readable) {
-            return result;
-        }
-        try {
-            pending.check(result);
-        } catch (GoldenException e) {
-            throw new UserInputException(e.getMessage(), e);
-        }
-        return result;
+        return new ArrayList<>(chosen);
     }
 
     private static List<String> names(GoldenPending pending) {

@@ -5,59 +5,41 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Map;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import picocli.CommandLine;
 import spacetow.golden.GoldenFixtures;
 
 class GoldenCommandTest {
     @TempDir
     Path dir;
 
-    record Run(int code, String out, String err) {
+    private static GoldenCli run(Map<String, String> environment, String... args) {
+        return GoldenCli.run(environment, args);
     }
 
-    /** Runs a command line with {@code environment} as every golden command's environment. */
-    static Run run(Map<String, String> environment, String... args) {
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        CommandLine line = Main.newCommandLine();
-        line.setOut(new PrintWriter(out, true));
-        line.setErr(new PrintWriter(err, true));
-        for (CommandLine sub : line.getSubcommands().get("golden").getSubcommands().values()) {
-            if (sub.getMixins().get("ci") instanceof CiOptions ci) {
-                ci.environment = environment;
-            }
-        }
-        int code = line.execute(args);
-        return new Run(code, out.toString(), err.toString());
-    }
-
-    private static Run run(String... args) {
-        return run(Map.of(), args);
+    private static GoldenCli run(String... args) {
+        return GoldenCli.run(args);
     }
 
     @Test
     void verifyPrintsATableAndShardsSplitTheSuite() throws IOException {
         GoldenFixtures.copy(dir, "level1-crash", "level2-crash", "level3-crash");
-        Run all = run("golden", "verify", "--root", dir.toString());
+        GoldenCli all = run("golden", "verify", "--root", dir.toString());
         assertEquals(ExitCode.OK, all.code(), all.out() + all.err());
         assertTrue(all.out().startsWith("GOLDEN"), all.out());
         assertTrue(all.out().contains("golden: 3 of 3 ok"), all.out());
         assertEquals("", all.err(), "no progress when not on a terminal");
-        Run first = run("golden", "verify", "--root", dir.toString(), "--shard", "1/2");
-        Run second = run("golden", "verify", "--root", dir.toString(), "--shard", "2/2");
+        GoldenCli first = run("golden", "verify", "--root", dir.toString(), "--shard", "1/2");
+        GoldenCli second = run("golden", "verify", "--root", dir.toString(), "--shard", "2/2");
         assertTrue(first.out().contains("level1/level1-crash") && first.out().contains("level3/level3-crash"), first.out());
         assertFalse(first.out().contains("level2/level2-crash"), first.out());
         assertTrue(second.out().contains("level2/level2-crash") && second.out().contains("golden: 1 of 1 ok (shard 2/2)"),
                 second.out());
-        Run level = run("golden", "verify", "--root", dir.toString(), "--level", "3");
+        GoldenCli level = run("golden", "verify", "--root", dir.toString(), "--level", "3");
         assertTrue(level.out().contains("golden: 1 of 1 ok"), level.out());
     }
 
@@ -65,7 +47,7 @@ class GoldenCommandTest {
     void verifyFailsOnAMissingGoldenAndOnAFileNotInTheManifest() throws IOException {
         GoldenFixtures.copy(dir, "level1-crash", "level2-crash");
         Files.move(dir.resolve("golden/level2-crash.mcap"), dir.resolve("golden/renamed.mcap"));
-        Run r = run("golden", "verify", "--root", dir.toString(), "--ci");
+        GoldenCli r = run("golden", "verify", "--root", dir.toString(), "--ci");
         assertEquals(ExitCode.DIVERGED, r.code(), r.out());
         assertTrue(r.out().contains("MISSING: golden golden/level2-crash.mcap is missing"), r.out());
         assertTrue(r.out().contains("golden/renamed.mcap is not in the manifest"), r.out());
@@ -75,14 +57,14 @@ class GoldenCommandTest {
     @Test
     void badSelectionsExitTwo() throws IOException {
         GoldenFixtures.copy(dir, "level1-crash");
-        Run shard = run("golden", "verify", "--root", dir.toString(), "--shard", "3/2");
+        GoldenCli shard = run("golden", "verify", "--root", dir.toString(), "--shard", "3/2");
         assertEquals(ExitCode.BAD_INPUT, shard.code());
         assertTrue(shard.err().contains("--shard must be K/N with 1 <= K <= N, e.g. 2/3, but was '3/2'"), shard.err());
-        Run only = run("golden", "verify", "--root", dir.toString(), "--only", "level9-crash");
+        GoldenCli only = run("golden", "verify", "--root", dir.toString(), "--only", "level9-crash");
         assertEquals(ExitCode.BAD_INPUT, only.code());
         assertTrue(only.err().contains("--only level9-crash: no golden has that name; goldens: level1-crash"),
                 only.err());
-        Run root = run("golden", "verify", "--root", dir.resolve("nowhere").toString());
+        GoldenCli root = run("golden", "verify", "--root", dir.resolve("nowhere").toString());
         assertEquals(ExitCode.BAD_INPUT, root.code());
     }
 
@@ -90,12 +72,12 @@ class GoldenCommandTest {
     void updateRefusesUnderCiAndOtherwiseSaysWhatChanged() throws IOException {
         GoldenFixtures.copy(dir, "level1-crash");
         byte[] before = Files.readAllBytes(dir.resolve("golden/level1-crash.mcap"));
-        Run refused = run(Map.of("CI", "true"), "golden", "update", "--root", dir.toString());
+        GoldenCli refused = run(Map.of("CI", "true"), "golden", "update", "--root", dir.toString());
         assertEquals(ExitCode.BAD_INPUT, refused.code());
         assertEquals(1, refused.err().lines().count(), refused.err());
         assertTrue(refused.err().contains("golden update refused: the CI environment variable is set (CI=true)"),
                 refused.err());
-        Run done = run("golden", "update", "--root", dir.toString(), "--only", "level1-crash");
+        GoldenCli done = run("golden", "update", "--root", dir.toString(), "--only", "level1-crash");
         assertEquals(ExitCode.OK, done.code(), done.err());
         assertTrue(done.out().contains("level1/level1-crash: unchanged"), done.out());
         assertTrue(java.util.Arrays.equals(before, Files.readAllBytes(dir.resolve("golden/level1-crash.mcap"))));

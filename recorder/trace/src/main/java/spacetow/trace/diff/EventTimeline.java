@@ -66,7 +66,7 @@ public record EventTimeline(List<Entry> entries) {
         while (i < n || j < m) {
             if (i < n && j < m && a.get(i).identity().equals(b.get(j).identity()) && lcs[i][j] == lcs[i + 1][j + 1] + 1) {
                 entries.add(new Entry(a.get(i).identity(), a.get(i).update(), b.get(j).update(),
-                        a.get(i).json().equals(b.get(j).json())));
+                        a.get(i).update() == b.get(j).update() && a.get(i).json().equals(b.get(j).json())));
                 i++;
                 j++;
             } else if (skipExpected(a, b, lcs, i, j)) {
