@@ -47,16 +47,12 @@ final class GoldenAddCommand implements Callable<Integer> {
     @Option(names = "--covers", paramLabel = "TEXT", description = "What the golden exercises, for a person.")
     String covers;
 
-    @Option(names = "--root", paramLabel = "DIR", description = "Repository root (default as for golden verify).")
-    Path root;
-
     @Mixin
-    CiOptions ci;
+    GoldenContext golden;
 
     @Override
     public Integer call() throws IOException {
-        ci.refuse("golden add");
-        GoldenRepo repo = GoldenCommand.repo(root);
+        GoldenRepo repo = golden.writable("golden add");
         String script = script(repo);
         GoldenEntry entry;
         try {

@@ -1,11 +1,8 @@
 package spacetow.cli;
 
-import java.nio.file.Path;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Spec;
-import spacetow.golden.GoldenException;
-import spacetow.golden.GoldenRepo;
 
 /** {@code spacetow golden}: the golden-trace regression suite (docs/golden.md). */
 @Command(name = "golden", mixinStandardHelpOptions = true,
@@ -20,14 +17,5 @@ final class GoldenCommand implements Runnable {
     @Override
     public void run() {
         spec.commandLine().usage(spec.commandLine().getOut());
-    }
-
-    /** The repository at {@code root}, or the one around the working directory; problems are bad input. */
-    static GoldenRepo repo(Path root) {
-        try {
-            return root != null ? GoldenRepo.at(root) : GoldenRepo.locate(Path.of(""));
-        } catch (GoldenException e) {
-            throw new UserInputException(e.getMessage(), e);
-        }
     }
 }

@@ -1,12 +1,11 @@
 package spacetow.cli;
 
 import java.io.PrintWriter;
-import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
-import picocli.CommandLine.Option;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Spec;
 import spacetow.golden.GoldenException;
 import spacetow.golden.GoldenPending;
@@ -20,12 +19,12 @@ final class GoldenPendingCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
-    @Option(names = "--root", paramLabel = "DIR", description = "Repository root (default as for golden verify).")
-    Path root;
+    @Mixin
+    GoldenContext golden;
 
     @Override
     public Integer call() {
-        GoldenRepo repo = GoldenCommand.repo(root);
+        GoldenRepo repo = golden.repo();
         GoldenPending pending = repo.pending();
         PrintWriter out = spec.commandLine().getOut();
         List<String> names = PendingSelection.resolve(pending, null, true, "golden pending", true, false);

@@ -12,7 +12,6 @@ import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
-import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import spacetow.golden.GoldenPending;
@@ -39,19 +38,15 @@ final class GoldenReviewCommand implements Callable<Integer> {
     @Parameters(arity = "0..*", paramLabel = "NAME", description = "Pending goldens to review (default: all).")
     List<String> names;
 
-    @Option(names = "--root", paramLabel = "DIR", description = "Repository root (default as for golden verify).")
-    Path root;
-
     @Mixin
-    CiOptions ci;
+    GoldenContext golden;
 
     /** The answers; tests set it, otherwise the terminal's input. */
     BufferedReader input;
 
     @Override
     public Integer call() throws IOException {
-        ci.refuse("golden review");
-        GoldenRepo repo = GoldenCommand.repo(root);
+        GoldenRepo repo = golden.writable("golden review");
         GoldenPending pending = repo.pending();
         List<String> chosen = PendingSelection.resolve(pending, names, false, "golden review", true, true);
         PrintWriter out = spec.commandLine().getOut();

@@ -2,7 +2,6 @@ package spacetow.cli;
 
 import java.io.IOException;
 import java.io.PrintWriter;
-import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
@@ -32,16 +31,12 @@ final class GoldenUpdateCommand implements Callable<Integer> {
     @Option(names = "--level", paramLabel = "N", description = "Only the goldens of level N.")
     Integer level;
 
-    @Option(names = "--root", paramLabel = "DIR", description = "Repository root (default as for golden verify).")
-    Path root;
-
     @Mixin
-    CiOptions ci;
+    GoldenContext golden;
 
     @Override
     public Integer call() throws IOException {
-        ci.refuse("golden update");
-        GoldenRepo repo = GoldenCommand.repo(root);
+        GoldenRepo repo = golden.writable("golden update");
         List<GoldenEntry> entries = GoldenSelection.select(repo.manifest(), only, level, null);
         GoldenUpdater updater = new GoldenUpdater(repo);
         PrintWriter out = spec.commandLine().getOut();

@@ -41,12 +41,8 @@ final class GoldenVerifyCommand implements Callable<Integer> {
             description = "Verify N goldens at a time. Default: the available cores. Output order is the manifest's.")
     Integer jobs;
 
-    @Option(names = "--root", paramLabel = "DIR", description = "Repository root. Default: the launcher's checkout, or the"
-            + " nearest directory above the working directory with golden/manifest.json.")
-    Path root;
-
     @Mixin
-    CiOptions ci;
+    GoldenContext golden;
 
     @Mixin
     ReportOptions reports;
@@ -60,9 +56,9 @@ final class GoldenVerifyCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        GoldenRepo repo = GoldenCommand.repo(root);
+        GoldenRepo repo = golden.repo();
         List<GoldenEntry> entries = GoldenSelection.select(repo.manifest(), only, level, shard);
-        boolean inCi = ci.on();
+        boolean inCi = golden.ciOn();
         GoldenVerifier verifier = new GoldenVerifier(repo, !inCi);
         for (GoldenEntry entry : entries) {
             try {

@@ -7,6 +7,7 @@ import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.util.List;
 import java.util.Locale;
+import spacetow.trace.diff.HtmlPage;
 
 /**
  * {@code --junit FILE}: the JUnit XML that CI services show as test results (the de facto schema
@@ -73,25 +74,15 @@ final class JUnitXml {
         return sb.append("</testsuite>\n").toString();
     }
 
-    /** XML text or attribute: markup characters escaped, characters XML 1.0 cannot hold dropped. */
+    /** XML text or attribute: characters XML 1.0 cannot hold dropped, then markup escaped as for HTML. */
     static String escape(String text) {
         StringBuilder sb = new StringBuilder(text.length());
         for (int i = 0; i < text.length(); i++) {
             char c = text.charAt(i);
-            switch (c) {
-                case '&' -> sb.append("&amp;");
-                case '<' -> sb.append("&lt;");
-                case '>' -> sb.append("&gt;");
-                case '"' -> sb.append("&quot;");
-                case '\n', '\t' -> sb.append(c);
-                case '\r' -> sb.append("&#13;");
-                default -> {
-                    if (c >= 0x20 && c != 0xFFFE && c != 0xFFFF) {
-                        sb.append(c);
-                    }
-                }
+            if (c == '\n' || c == '\t' || c >= 0x20 && c != 0xFFFE && c != 0xFFFF) {
+                sb.append(c);
             }
         }
-        return sb.toString();
+        return HtmlPage.escape(sb.toString());
     }
 }

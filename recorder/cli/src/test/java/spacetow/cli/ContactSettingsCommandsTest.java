@@ -30,10 +30,13 @@ class ContactSettingsCommandsTest {
         return Path.of(System.getProperty("spacetow.repo.root", "..")).resolve(relative).toString();
     }
 
-    /** Level 1's crash script (the ship hits the cave wall, debris lands), keyframes every 100 updates. */
+    /**
+     * Level 1's crash script (the ship hits the cave wall, debris lands), keyframes every 100
+     * updates, debris seed 0 (the debris these tests were written with; record's default is now 1).
+     */
     private CliRun recordLevel1(Path out, String... config) {
         String[] base = {"record", "--level", "1", "--input", repo("fixtures/inputs/level1-crash.txt"), "--out",
-            out.toString(), "--keyframe-every", "100"};
+            out.toString(), "--keyframe-every", "100", "--seed", "0"};
         return CliRun.runOk(base, config);
     }
 

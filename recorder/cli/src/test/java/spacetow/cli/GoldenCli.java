@@ -28,8 +28,8 @@ record GoldenCli(int code, String out, String err) {
         line.setOut(new PrintWriter(out, true));
         line.setErr(new PrintWriter(err, true));
         for (CommandLine sub : line.getSubcommands().get("golden").getSubcommands().values()) {
-            if (sub.getMixins().get("ci") instanceof CiOptions ci) {
-                ci.environment = environment;
+            if (sub.getMixins().get("golden") instanceof GoldenContext golden) {
+                golden.environment = environment;
             }
             if (answers != null && sub.getCommand() instanceof GoldenReviewCommand review) {
                 review.input = new BufferedReader(new StringReader(answers));

@@ -144,10 +144,12 @@ public final class GoldenPending {
         deleteDirIfEmpty();
     }
 
-    /** Removes a pending recording made stale by a verification that passed. */
+    /**
+     * Removes a pending recording made stale by a verification that passed. The folder stays:
+     * other goldens verified at the same time may be writing into it.
+     */
     void clear(String name) throws IOException {
         Files.deleteIfExists(trace(name));
-        deleteDirIfEmpty();
     }
 
     /**

@@ -1,0 +1,55 @@
+package spacetow.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.util.List;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import spacetow.golden.GoldenPending;
+
+/**
+ * {@code golden accept} and {@code golden reject}: one decision applied to the named pending
+ * goldens (or {@code --all}), every name checked before the first is acted on.
+ */
+abstract class PendingDecisionCommand implements Callable<Integer> {
+    @Spec
+    CommandSpec spec;
+
+    @Parameters(arity = "0..*", paramLabel = "NAME", description = "Pending goldens (names, golden/NAME.mcap or globs).")
+    List<String> names;
+
+    @Option(names = "--all", description = "Every pending golden.")
+    boolean all;
+
+    @Mixin
+    GoldenContext golden;
+
+    /** "golden accept". */
+    abstract String command();
+
+    /** Whether the pending trace must read before the decision (not to throw a damaged one away). */
+    abstract boolean needsReadable();
+
+    /** Applies the decision to one pending golden; returns the line to print. */
+    abstract String decide(GoldenPending pending, String name) throws IOException;
+
+    /** The closing line for {@code count} decisions. */
+    abstract String done(int count);
+
+    @Override
+    public Integer call() throws IOException {
+        GoldenPending pending = golden.writable(command()).pending();
+        List<String> chosen = PendingSelection.resolve(pending, names, all, command(), false, needsReadable());
+        PrintWriter out = spec.commandLine().getOut();
+        for (String name : chosen) {
+            out.println(decide(pending, name));
+        }
+        out.println(command() + ": " + done(chosen.size()));
+        out.flush();
+        return ExitCode.OK;
+    }
+}
