@@ -1,0 +1,34 @@
+package spacetow.cli;
+
+import java.io.IOException;
+import picocli.CommandLine.Command;
+import spacetow.golden.GoldenPending;
+
+/** {@code spacetow golden accept}: makes pending recordings the goldens, each in one atomic rename. */
+@Command(name = "accept", mixinStandardHelpOptions = true,
+        description = {"Make the pending recordings of the named goldens (or --all) the stored goldens: each replaces",
+                "golden/NAME.mcap in one atomic rename; an added golden also joins the manifest. Every name is",
+                "checked first, so a bad one changes nothing. Refused in CI. Exit 0 done, 2 bad name or refused."})
+final class GoldenAcceptCommand extends PendingDecisionCommand {
+    @Override
+    String command() {
+        return "golden accept";
+    }
+
+    @Override
+    boolean needsReadable() {
+        return true;
+    }
+
+    @Override
+    String decide(GoldenPending pending, String name) throws IOException {
+        boolean added = pending.isNew(name);
+        pending.accept(name);
+        return "accepted " + name + ": golden/" + name + ".mcap " + (added ? "added to the manifest" : "replaced");
+    }
+
+    @Override
+    String done(int count) {
+        return count + " accepted; commit golden/ with the change that caused them";
+    }
+}
