@@ -1,0 +1,79 @@
+package spacetow.trace;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Map;
+import java.util.Optional;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import spacetow.input.InputFrame;
+import spacetow.input.InputScript;
+
+/** A level recorded while it is stepped holds what {@link Recorder} writes from the same frames. */
+class LiveRecordingTest {
+    @TempDir
+    Path dir;
+
+    @Test
+    void streamedRecordingMatchesTheRecorderAndReplaysWithZeroDivergences() throws Exception {
+        Path scriptFile = TraceFiles.script(1, "complete");
+        InputScript script = TraceFiles.script(scriptFile);
+        RunInfo run = Runs.level(1, "keyboard", TraceFiles.read(scriptFile), Map.of(), 3);
+        Path recorded = dir.resolve("recorded.mcap");
+        Recorder.record(run, script.frames(), script.size(), RecordingOptions.defaults(), recorded);
+
+        RunInfo live = new RunInfo(run.kind(), run.sourceFile(), run.sourceText(), run.config(), run.seed(), "keyboard", "");
+        Path streamed = dir.resolve("streamed.mcap");
+        LiveRecording recording = LiveRecording.start(live, RecordingOptions.defaults(), streamed);
+        assertTrue(Files.exists(dir.resolve("streamed.mcap.partial")), "the file is written while playing");
+        for (InputFrame frame : script.frames()) {
+            recording.step(frame);
+        }
+        Optional<Recorder.Result> result = recording.finish();
+        assertTrue(result.isPresent());
+        assertEquals(0, recording.unwritten());
+        assertFalse(Files.exists(dir.resolve("streamed.mcap.partial")));
+
+        Trace expected = TraceReader.read(recorded);
+        Trace actual = TraceReader.read(streamed);
+        assertEquals(expected.updates(), actual.updates());
+        assertEquals(expected.inputs(), actual.inputs());
+        assertEquals(expected.events(), actual.events());
+        assertEquals(expected.keyframes(), actual.keyframes());
+        assertEquals(expected.states().size(), actual.states().size());
+        for (long update : expected.states().keySet()) {
+            assertEquals(expected.states().get(update).hash(), actual.states().get(update).hash(), "update " + update);
+        }
+        ReplayResult replay = new Replayer(actual).replay();
+        assertTrue(replay.matches(), () -> "first divergence: " + replay.divergence());
+    }
+
+    @Test
+    void theLastUpdateIsRecordedWhateverTheStateInterval() throws Exception {
+        RunInfo run = Runs.level(1, "keyboard", "", Map.of(), 0);
+        Path out = dir.resolve("sparse.mcap");
+        LiveRecording recording = LiveRecording.start(run, RecordingOptions.defaults().withStateEvery(7), out);
+        for (int i = 0; i < 30; i++) {
+            recording.step(InputFrame.NONE.with(spacetow.input.Control.THRUST));
+        }
+        recording.finish();
+        Trace trace = TraceReader.read(out);
+        assertEquals(30, trace.updates());
+        assertEquals(30L, trace.states().lastKey());
+        assertTrue(new Replayer(trace).replay().matches());
+    }
+
+    @Test
+    void nothingIsKeptWhenNoUpdateWasRecorded() throws Exception {
+        Path out = dir.resolve("empty.mcap");
+        LiveRecording recording = LiveRecording.start(Runs.level(2, "keyboard", "", Map.of(), 0),
+                RecordingOptions.defaults(), out);
+        assertTrue(recording.finish().isEmpty());
+        assertFalse(Files.exists(out));
+        assertFalse(Files.exists(dir.resolve("empty.mcap.partial")));
+    }
+}
