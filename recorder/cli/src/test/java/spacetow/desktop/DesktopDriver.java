@@ -7,50 +7,60 @@ import java.awt.Frame;
 import java.awt.Point;
 import java.awt.Rectangle;
 import java.awt.Robot;
-import java.awt.Window;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
-import java.awt.event.WindowEvent;
 import java.awt.image.BufferedImage;
 import java.io.PrintWriter;
 import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.BooleanSupplier;
 import javax.imageio.ImageIO;
-import javax.swing.JDialog;
 import javax.swing.JFrame;
 import javax.swing.SwingUtilities;
 import spacetow.cli.Main;
+import spacetow.input.InputFrame;
+import spacetow.input.InputScript;
 
 /**
  * Drives the real {@code play} and {@code view} commands on a display with {@link Robot} key
  * presses, in a JVM of its own (started by {@link DesktopTest} with DISPLAY pointing at a virtual X
  * server). Prints one line per check and exits 0 when every check passed.
  *
- * <p>{@code play OUT_DIR}: level 1 recorded to OUT_DIR/play.mcap; thrust and turn; screenshots at
- * three window sizes; the close button pauses and the prompt resumes; Escape then Q quits.
- * {@code view TRACE OUT_DIR}: the trace plays; End, Page Up and Home seek; screenshot; quit.
+ * <p>{@code play OUT_DIR SCRIPT}: under the {@link SteppedClock} (the JVM runs with
+ * {@code -Dspacetow.desktop.steppedClock=true}), the title screen; Enter starts level 1, recorded
+ * to OUT_DIR/play.mcap; the input script's keys are pressed and released through the Robot and
+ * each held for exactly its number of updates; the outcome screen; R restarts (recorded to
+ * play-2.mcap); screenshots at three window sizes; Escape pauses without covering the ship; Q
+ * quits. Screenshots of the title, the flight and the outcome go to OUT_DIR.
+ * {@code view TRACE OUT_DIR}: the trace plays; End, Page Up and Home seek; a click on the
+ * timeline seeks; screenshot; quit.
  */
 public final class DesktopDriver {
     private static final long TIMEOUT_MS = 30_000;
     /** Window sizes the play test shoots, all different in shape, so the letterboxing is exercised. */
     static final int[][] SIZES = {{640, 400}, {1024, 576}, {900, 900}};
+    /** The window size of the screenshots compared against the stored ones. */
+    static final int SHOT_WIDTH = 960;
+    static final int SHOT_HEIGHT = 540;
+    /** The flight screenshot is taken after this update (towing the payload out). */
+    static final long FLIGHT_SHOT_UPDATE = 1300;
 
     private final Robot robot;
     private final Path outDir;
 
     private DesktopDriver(Path outDir) throws Exception {
         this.robot = new Robot();
-        this.robot.setAutoDelay(15);
+        this.robot.setAutoDelay(0);
         this.outDir = outDir;
     }
 
     public static void main(String[] args) throws Exception {
         try {
             if (args[0].equals("play")) {
-                new DesktopDriver(Path.of(args[1])).play();
+                new DesktopDriver(Path.of(args[1])).play(Path.of(args[2]));
             } else {
                 new DesktopDriver(Path.of(args[2])).view(Path.of(args[1]));
             }
@@ -64,51 +74,148 @@ public final class DesktopDriver {
         Runtime.getRuntime().halt(0);
     }
 
-    private void play() throws Exception {
+    private void play(Path script) throws Exception {
+        SteppedClock clock = SteppedClock.ifEnabled();
+        check("the window runs on the stepped clock", clock != null);
         Path trace = outDir.resolve("play.mcap");
         Command command = Command.start("play", "--level", "1", "--record", trace.toString(), "--mute");
         JFrame frame = awaitFrame(Play.TITLE, command);
         GameCanvas canvas = find(frame, GameCanvas.class);
+        resize(frame, SHOT_WIDTH, SHOT_HEIGHT);
         focus(frame, canvas);
-        long before = update(canvas);
-        await("the game updates on its own", () -> update(canvas) > before + 20);
-        hold(KeyEvent.VK_UP, 600);
-        hold(KeyEvent.VK_LEFT, 250);
-        hold(KeyEvent.VK_UP, 300);
-        hold(KeyEvent.VK_D, 250);
-        await("the ship was unfrozen by the keys", () -> !canvas.latest().shipFrozen());
-        check("fuel was used by thrust", canvas.latest().levelFuel() > 0.0);
+        await("the title screen", () -> heading(canvas).equals("SpaceTow"));
+        screenshot(frame, canvas, outDir.resolve("title.png"));
+
+        press(KeyEvent.VK_ENTER);
+        await("Enter starts level 1", () -> canvas.latest() != null && canvas.latest().levelNumber() == 1
+                && !(canvas.overlay() instanceof Card c && c.heading().equals("SpaceTow")));
+        await("the keys are shown on first play", () -> canvas.overlay() != Overlay.NONE);
+        fly(clock, canvas, frame, InputScript.read(script).frames());
+        await("the outcome screen", () -> heading(canvas).endsWith("complete!"));
+        await("the outcome says the recording is saved", () -> outcomeText(canvas).contains("recording saved to play.mcap"));
+        check("the first completed run is the best", outcomeText(canvas).contains("new best!"));
+        screenshot(frame, canvas, outDir.resolve("outcome.png"));
+
+        press(KeyEvent.VK_R);
+        await("R restarts the level", () -> canvas.overlay() == Overlay.NONE && canvas.latest().update() == 0);
+        hold(clock, canvas, KeyEvent.VK_UP, 20);
+        advance(clock, 30);
+        check("the restarted attempt flew", canvas.latest().update() == 50 && canvas.latest().levelFuel() > 0.0);
         for (int[] size : SIZES) {
             resize(frame, size[0], size[1]);
-            Path shot = outDir.resolve("play-" + size[0] + "x" + size[1] + ".png");
-            screenshot(frame, shot);
-            hold(KeyEvent.VK_UP, 200);
+            screenshot(frame, canvas, outDir.resolve("play-" + size[0] + "x" + size[1] + ".png"));
         }
-        press(KeyEvent.VK_F3);
-        robot.delay(300);
-        screenshot(frame, outDir.resolve("play-debug.png"));
-        press(KeyEvent.VK_F3);
-
-        SwingUtilities.invokeLater(() -> frame.dispatchEvent(new WindowEvent(frame, WindowEvent.WINDOW_CLOSING)));
-        JDialog prompt = awaitDialog();
-        // An update already running when the game paused may still publish its frame: let it land.
-        robot.delay(200);
-        long paused = update(canvas);
-        robot.delay(400);
-        check("closing the window pauses the game", update(canvas) == paused);
-        screenshot(prompt, outDir.resolve("play-prompt.png"));
-        press(KeyEvent.VK_N);
-        await("N resumes the game", () -> update(canvas) > paused + 10);
-        check("the window is still open after resuming", frame.isDisplayable());
-
-        focus(frame, canvas);
         press(KeyEvent.VK_ESCAPE);
-        awaitDialog();
+        await("Escape shows the pause banner", () -> heading(canvas).equals("Paused"));
+        long paused = canvas.latest().update();
+        clock.advance(25);
+        clock.awaitDone(TIMEOUT_MS);
+        check("the game stands still while paused", canvas.latest().update() == paused);
+        screenshot(frame, canvas, outDir.resolve("play-paused.png"));
         press(KeyEvent.VK_Q);
         int code = command.await();
-        check("play exits 0 after quitting through the prompt", code == 0);
-        check("the recording exists", Files.size(trace) > 0);
+        check("play exits 0 after Q", code == 0);
+        check("the first recording exists", Files.size(trace) > 0);
+        check("the restarted attempt has its own recording", Files.size(outDir.resolve("play-2.mcap")) > 0);
         System.out.println("out: " + command.out.toString().trim());
+    }
+
+    /**
+     * Plays {@code frames} through the keyboard: before each run of equal frames, the keys that
+     * change are pressed or released, then exactly that many updates run.
+     */
+    private void fly(SteppedClock clock, GameCanvas canvas, JFrame frame, List<InputFrame> frames) throws Exception {
+        InputFrame held = InputFrame.NONE;
+        long done = 0;
+        boolean shot = false;
+        int i = 0;
+        while (i < frames.size()) {
+            InputFrame want = frames.get(i);
+            int run = 1;
+            while (i + run < frames.size() && frames.get(i + run).equals(want)) {
+                run++;
+            }
+            setKeys(held, want);
+            held = want;
+            awaitHeld(canvas, want);
+            advance(clock, run);
+            done += run;
+            i += run;
+            if (!shot && done >= FLIGHT_SHOT_UPDATE) {
+                shot = true;
+                check("towing at the flight screenshot", canvas.latest().towing());
+                screenshot(frame, canvas, outDir.resolve("flight.png"));
+            }
+        }
+        setKeys(held, InputFrame.NONE);
+        awaitHeld(canvas, InputFrame.NONE);
+        System.out.println("ok: flew " + done + " updates from the script");
+    }
+
+    /** Waits until the game's key sampler holds exactly {@code want}: the key events have arrived. */
+    private static void awaitHeld(GameCanvas canvas, InputFrame want) throws Exception {
+        KeySampler sampler = null;
+        for (java.awt.event.KeyListener listener : canvas.getKeyListeners()) {
+            if (listener instanceof KeySampler k) {
+                sampler = k;
+            }
+        }
+        KeySampler keys = sampler;
+        long end = System.currentTimeMillis() + TIMEOUT_MS;
+        while (!keys.held().equals(want)) {
+            if (System.currentTimeMillis() > end) {
+                throw new AssertionError("the keys " + want + " never arrived; held " + keys.held());
+            }
+            Thread.sleep(1);
+        }
+    }
+
+    private void setKeys(InputFrame from, InputFrame to) {
+        key(KeyEvent.VK_LEFT, from.left(), to.left());
+        key(KeyEvent.VK_RIGHT, from.right(), to.right());
+        key(KeyEvent.VK_UP, from.thrust(), to.thrust());
+        key(KeyEvent.VK_SPACE, from.tow(), to.tow());
+        key(KeyEvent.VK_X, from.other(), to.other());
+        robot.waitForIdle();
+    }
+
+    private void key(int code, boolean was, boolean now) {
+        if (now && !was) {
+            robot.keyPress(code);
+        } else if (was && !now) {
+            robot.keyRelease(code);
+        }
+    }
+
+    /** Holds {@code key} for exactly {@code updates} updates. */
+    private void hold(SteppedClock clock, GameCanvas canvas, int key, int updates) throws Exception {
+        robot.keyPress(key);
+        robot.waitForIdle();
+        awaitHeld(canvas, InputFrame.NONE.with(KeySampler.control(key)));
+        advance(clock, updates);
+        robot.keyRelease(key);
+        robot.waitForIdle();
+        awaitHeld(canvas, InputFrame.NONE);
+    }
+
+    private static void advance(SteppedClock clock, long updates) throws Exception {
+        clock.advance(updates);
+        clock.awaitDone(TIMEOUT_MS);
+    }
+
+    private static String heading(GameCanvas canvas) {
+        return canvas.overlay() instanceof Card card ? card.heading() : "";
+    }
+
+    private static String outcomeText(GameCanvas canvas) {
+        if (!(canvas.overlay() instanceof Card card)) {
+            return "";
+        }
+        StringBuilder sb = new StringBuilder();
+        for (Card.Row row : card.rows()) {
+            sb.append(row.left()).append(' ').append(row.right()).append('\n');
+        }
+        return sb.toString();
     }
 
     private void view(Path trace) throws Exception {
@@ -123,8 +230,12 @@ public final class DesktopDriver {
         await("End seeks to the last update", () -> update(canvas) == length);
         press(KeyEvent.VK_PAGE_UP);
         await("Page Up seeks back to the last keyframe", () -> update(canvas) == lastKeyframe);
-        screenshot(frame, outDir.resolve("view-keyframe.png"));
-        check("the status line says the re-simulation matches", canvas.latest().status().contains("matches trace"));
+        screenshot(frame, canvas, outDir.resolve("view-keyframe.png"));
+        check("the viewer shows its timeline", canvas.overlay() instanceof Timeline);
+        check("the timeline says the re-simulation matches", ((Timeline) canvas.overlay()).check().equals("matches trace"));
+        clickTimeline(canvas, 0.5);
+        long middle = 1 + Math.round(0.5 * (length - 1));
+        await("a click on the middle of the timeline seeks there", () -> Math.abs(update(canvas) - middle) <= 2);
         press(KeyEvent.VK_HOME);
         await("Home seeks to update 1", () -> update(canvas) == 1);
         press(KeyEvent.VK_RIGHT);
@@ -132,9 +243,7 @@ public final class DesktopDriver {
         press(KeyEvent.VK_SPACE);
         await("Space plays again", () -> update(canvas) > 10);
         press(KeyEvent.VK_ESCAPE);
-        awaitDialog();
-        press(KeyEvent.VK_Q);
-        check("view exits 0 after quitting through the prompt", command.await() == 0);
+        check("view exits 0 after Escape", command.await() == 0);
     }
 
     // ---- robot and window utilities ----
@@ -156,16 +265,26 @@ public final class DesktopDriver {
         await("the game has keyboard focus", target::isFocusOwner);
     }
 
-    private void hold(int key, int millis) {
+    private void press(int key) {
         robot.keyPress(key);
-        robot.delay(millis);
         robot.keyRelease(key);
+        robot.waitForIdle();
     }
 
-    private void press(int key) {
-        // Not Robot.waitForIdle: the game repaints 50 times a second, so the event queue is never idle for long.
-        hold(key, 60);
-        robot.delay(100);
+    /** Clicks the timeline at {@code fraction} of its length. */
+    private void clickTimeline(GameCanvas canvas, double fraction) throws Exception {
+        Point[] at = new Point[1];
+        SwingUtilities.invokeAndWait(() -> {
+            Viewport view = Viewport.fit(canvas.getWidth(), canvas.getHeight());
+            Rectangle bar = Timeline.bar(view.width(), view.height());
+            Point p = canvas.getLocationOnScreen();
+            at[0] = new Point(p.x + view.x() + bar.x + (int) Math.round(fraction * (bar.width - 1)),
+                    p.y + view.y() + bar.y + bar.height / 2);
+        });
+        robot.mouseMove(at[0].x, at[0].y);
+        robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+        robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+        robot.waitForIdle();
     }
 
     private void resize(JFrame frame, int width, int height) throws Exception {
@@ -174,16 +293,19 @@ public final class DesktopDriver {
             frame.validate();
         });
         await("the window is " + width + " × " + height, () -> frame.getSize().equals(new Dimension(width, height)));
-        robot.delay(400);
+        robot.waitForIdle();
     }
 
-    private void screenshot(Window window, Path file) throws Exception {
+    /** The canvas as it is on the screen, once everything asked for has been painted. */
+    private void screenshot(JFrame frame, GameCanvas canvas, Path file) throws Exception {
         Rectangle[] bounds = new Rectangle[1];
+        robot.waitForIdle();
         SwingUtilities.invokeAndWait(() -> {
-            Container content = window instanceof JFrame f ? f.getContentPane() : ((JDialog) window).getContentPane();
-            Point p = content.getLocationOnScreen();
-            bounds[0] = new Rectangle(p.x, p.y, content.getWidth(), content.getHeight());
+            canvas.paintImmediately(0, 0, canvas.getWidth(), canvas.getHeight());
+            Point p = canvas.getLocationOnScreen();
+            bounds[0] = new Rectangle(p.x, p.y, canvas.getWidth(), canvas.getHeight());
         });
+        robot.waitForIdle();
         BufferedImage image = robot.createScreenCapture(bounds[0]);
         ImageIO.write(image, "png", file.toFile());
         System.out.println("screenshot " + file.getFileName() + " " + image.getWidth() + "x" + image.getHeight());
@@ -199,20 +321,6 @@ public final class DesktopDriver {
             for (Frame f : Frame.getFrames()) {
                 if (f instanceof JFrame jf && f.isShowing() && f.getTitle() != null && f.getTitle().startsWith(titlePrefix)) {
                     found[0] = jf;
-                    return true;
-                }
-            }
-            return false;
-        });
-        return found[0];
-    }
-
-    private static JDialog awaitDialog() throws Exception {
-        JDialog[] found = new JDialog[1];
-        await("the pause prompt", () -> {
-            for (Window w : Window.getWindows()) {
-                if (w instanceof JDialog d && d.isShowing() && QuitPrompt.TITLE.equals(d.getTitle()) && d.isFocused()) {
-                    found[0] = d;
                     return true;
                 }
             }

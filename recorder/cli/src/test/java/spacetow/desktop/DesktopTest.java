@@ -10,20 +10,24 @@ import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Map;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import spacetow.cli.Main;
+import spacetow.input.InputFrame;
+import spacetow.input.InputScript;
 import spacetow.trace.ReplayResult;
 import spacetow.trace.Replayer;
 import spacetow.trace.Trace;
 import spacetow.trace.TraceReader;
 
 /**
- * The window, end to end, on an X display (a virtual one in CI): {@code play} driven by Robot key
- * presses records a trace that replays with zero divergences, with screenshots at three window
- * sizes and a quit through the pause prompt; {@code view} plays a recorded fixture trace and seeks.
+ * The window, end to end, on an X display (a virtual one in CI): {@code play} from its title screen
+ * through a scripted flight of level 1 on a stepped clock, the outcome, a restart and quitting,
+ * with recordings that replay bit for bit and screenshots compared against stored ones;
+ * {@code view} plays a recorded fixture trace, seeks by keys and by a click on the timeline.
  * Screenshots are kept in {@code target/desktop-test/} to look at.
  */
 class DesktopTest {
@@ -44,31 +48,53 @@ class DesktopTest {
     }
 
     @Test
-    void playDrivenByKeysRecordsATraceThatReplaysWithZeroDivergences() throws Exception {
-        Files.deleteIfExists(OUT.resolve("play.mcap"));
-        ChildJvm.Result run = ChildJvm.run(display.name(), List.of(), DesktopDriver.class.getName(), 120, "play",
-                OUT.toString());
+    void aScriptedFlightThroughTheWindowRecordsATraceThatReplaysBitForBit() throws Exception {
+        for (String name : List.of("play.mcap", "play-2.mcap")) {
+            Files.deleteIfExists(OUT.resolve(name));
+        }
+        Path config = OUT.resolve("config");
+        Path best = config.resolve("spacetow").resolve("best-runs.json");
+        Files.deleteIfExists(best);
+        Path script = Path.of(System.getProperty("spacetow.repo.root", "../..")).resolve("fixtures/inputs/level1-complete.txt");
+        ChildJvm.Result run = ChildJvm.run(display.name(), Map.of("XDG_CONFIG_HOME", config.toAbsolutePath().toString()),
+                List.of("-Dspacetow.desktop.steppedClock=true"), DesktopDriver.class.getName(), 300, "play",
+                OUT.toString(), script.toString());
         assertEquals(0, run.exitCode(), run.output());
 
         Trace trace = TraceReader.read(OUT.resolve("play.mcap"));
         assertEquals("game", trace.run().kind());
         assertEquals("keyboard", trace.run().inputSource());
-        assertTrue(trace.updates() > 50, "the game ran for " + trace.updates() + " updates");
-        assertTrue(trace.inputs().stream().anyMatch(f -> f.thrust()), "some update had thrust held");
-        ReplayResult replay = new Replayer(trace).replay();
-        assertTrue(replay.matches(), () -> "first divergence: " + replay.divergence());
-        assertEquals(trace.updates(), replay.statesCompared());
-        StringWriter out = new StringWriter();
-        int code = Main.run(new PrintWriter(out, true), new PrintWriter(new StringWriter(), true), "replay",
-                OUT.resolve("play.mcap").toString());
-        assertEquals(0, code, "spacetow replay: " + out);
-        assertTrue(out.toString().contains(": OK"), out.toString());
+        List<InputFrame> frames = InputScript.read(script).frames();
+        assertTrue(trace.updates() <= frames.size(), "the level completed within the script");
+        assertEquals(frames.subList(0, (int) trace.updates()), trace.inputs(),
+                "every key was held for exactly the updates the script says");
+        assertTrue(trace.events().values().stream().flatMap(List::stream).anyMatch(e -> e.contains("level_complete")));
+        assertReplaysBitForBit(OUT.resolve("play.mcap"));
+        assertReplaysBitForBit(OUT.resolve("play-2.mcap"));
+        assertEquals(50, TraceReader.read(OUT.resolve("play-2.mcap")).updates());
+        assertTrue(Files.readString(best).contains("\"level1\""), "the best run was kept in " + best);
 
+        for (String screen : List.of("title", "flight", "outcome")) {
+            Screenshots.assertMatchesStored(OUT.resolve(screen + ".png"), screen);
+        }
         for (int[] size : DesktopDriver.SIZES) {
             BufferedImage shot = ImageIO.read(OUT.resolve("play-" + size[0] + "x" + size[1] + ".png").toFile());
             assertTrue(shot.getWidth() > size[0] / 2 && shot.getHeight() > size[1] / 2, "screenshot size");
             assertTrue(distinctColours(shot) > 20, "the screenshot shows a picture, not a blank window");
         }
+    }
+
+    /** Replays {@code file} through the replayer and through {@code spacetow replay}: zero divergences. */
+    private static void assertReplaysBitForBit(Path file) throws IOException {
+        Trace trace = TraceReader.read(file);
+        ReplayResult replay = new Replayer(trace).replay();
+        assertTrue(replay.matches(), () -> file + ": first divergence: " + replay.divergence());
+        assertEquals(trace.updates(), replay.statesCompared());
+        StringWriter out = new StringWriter();
+        int code = Main.run(new PrintWriter(out, true), new PrintWriter(new StringWriter(), true), "replay",
+                file.toString());
+        assertEquals(0, code, "spacetow replay: " + out);
+        assertTrue(out.toString().contains(": OK"), out.toString());
     }
 
     @Test

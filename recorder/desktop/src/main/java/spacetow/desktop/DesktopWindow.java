@@ -2,6 +2,8 @@ package spacetow.desktop;
 
 import java.awt.BorderLayout;
 import java.awt.Dimension;
+import java.awt.GraphicsDevice;
+import java.awt.Rectangle;
 import java.awt.event.FocusAdapter;
 import java.awt.event.FocusEvent;
 import java.awt.event.KeyAdapter;
@@ -16,38 +18,32 @@ import javax.swing.WindowConstants;
 
 /**
  * The resizable window around a {@link GameCanvas}, shared by the game and the trace viewer: the
- * custom icon, Escape or the close button pauses and asks whether to quit, F3 toggles the debug
- * overlay and M mutes. What pausing, quitting and other keys mean is the {@link Controller}'s.
+ * custom icon, F3 toggles the debug overlay, M mutes and F11 toggles fullscreen. Every other key,
+ * and the close button, are the {@link Controller}'s: the window never asks anything in a dialog,
+ * so nothing covers the game.
  */
 final class DesktopWindow {
     /** What the window asks of the game or viewer behind it (all called on the event thread). */
     interface Controller {
-        void pause();
-
-        void resume();
-
-        /** The player chose to quit: stop the simulation and sound. */
-        void quit();
+        /** The window's close button: the controller quits (through {@link #close}) when it is ready. */
+        void closeRequested();
 
         /** Mute toggled; returns whether sound is now muted. */
         boolean toggleMute();
 
         /** A key the window does not handle itself. */
-        default void keyPressed(KeyEvent e) {
-        }
+        void keyPressed(KeyEvent e);
     }
 
     private final JFrame frame;
     private final GameCanvas canvas;
     private final Controller controller;
-    private final String question;
     private final CountDownLatch closed = new CountDownLatch(1);
-    private boolean asking;
+    private Rectangle windowedBounds;
 
-    private DesktopWindow(String title, GameCanvas canvas, Controller controller, String question) {
+    private DesktopWindow(String title, GameCanvas canvas, Controller controller) {
         this.canvas = canvas;
         this.controller = controller;
-        this.question = question;
         frame = new JFrame(title);
         frame.setIconImages(GameIcon.images());
         frame.setDefaultCloseOperation(WindowConstants.DO_NOTHING_ON_CLOSE);
@@ -58,7 +54,7 @@ final class DesktopWindow {
         frame.addWindowListener(new WindowAdapter() {
             @Override
             public void windowClosing(WindowEvent e) {
-                askToQuit();
+                controller.closeRequested();
             }
         });
         canvas.addKeyListener(new KeyAdapter() {
@@ -67,16 +63,18 @@ final class DesktopWindow {
                 windowKey(e);
             }
         });
+        // Tab must reach the game, not move the focus.
+        canvas.setFocusTraversalKeysEnabled(false);
         frame.pack();
         frame.setLocationRelativeTo(null);
     }
 
     /** Creates and shows the window on the event thread; returns once it is visible. */
-    static DesktopWindow open(String title, GameCanvas canvas, Controller controller, String question) {
+    static DesktopWindow open(String title, GameCanvas canvas, Controller controller) {
         DesktopWindow[] made = new DesktopWindow[1];
         try {
             SwingUtilities.invokeAndWait(() -> {
-                made[0] = new DesktopWindow(title, canvas, controller, question);
+                made[0] = new DesktopWindow(title, canvas, controller);
                 made[0].frame.setVisible(true);
                 canvas.requestFocusInWindow();
             });
@@ -101,46 +99,50 @@ final class DesktopWindow {
 
     private void windowKey(KeyEvent e) {
         switch (e.getKeyCode()) {
-            case KeyEvent.VK_ESCAPE -> SwingUtilities.invokeLater(this::askToQuit);
             case KeyEvent.VK_F3 -> canvas.setOptions(canvas.options().withDebug(!canvas.options().debug()));
             case KeyEvent.VK_M -> canvas.setOptions(canvas.options().withMuted(controller.toggleMute()));
+            case KeyEvent.VK_F11 -> toggleFullscreen();
             default -> controller.keyPressed(e);
         }
     }
 
-    /** Pauses, asks, then quits or resumes. Event thread only; a second request while asking is ignored. */
-    void askToQuit() {
-        if (asking || closed.getCount() == 0) {
-            return;
-        }
-        asking = true;
-        controller.pause();
-        boolean quit = QuitPrompt.ask(frame, question);
-        asking = false;
-        if (quit) {
-            controller.quit();
-            frame.dispose();
-            closed.countDown();
+    /** Fullscreen on the window's screen, or back to the window it was. Event thread. */
+    void toggleFullscreen() {
+        GraphicsDevice device = frame.getGraphicsConfiguration().getDevice();
+        if (device.getFullScreenWindow() == frame) {
+            device.setFullScreenWindow(null);
+            if (windowedBounds != null) {
+                frame.setBounds(windowedBounds);
+            }
         } else {
-            controller.resume();
-            canvas.requestFocusInWindow();
+            windowedBounds = frame.getBounds();
+            device.setFullScreenWindow(frame);
         }
+        canvas.requestFocusInWindow();
     }
 
-    /** Closes the window without asking (the simulation failed); {@link #awaitClosed} returns. Any thread. */
-    void closeNow() {
+    boolean isFullscreen() {
+        return frame.getGraphicsConfiguration().getDevice().getFullScreenWindow() == frame;
+    }
+
+    /** Closes the window; {@link #awaitClosed} returns. Any thread. */
+    void close() {
         SwingUtilities.invokeLater(() -> {
+            GraphicsDevice device = frame.getGraphicsConfiguration().getDevice();
+            if (device.getFullScreenWindow() == frame) {
+                device.setFullScreenWindow(null);
+            }
             frame.dispose();
             closed.countDown();
         });
     }
 
-    /** Blocks until the player has quit. */
+    /** Blocks until the window is closed. */
     void awaitClosed() throws InterruptedException {
         closed.await();
     }
 
-    /** Waits up to {@code millis} for the player to quit; true if they did. */
+    /** Waits up to {@code millis} for the window to close; true if it did. */
     boolean awaitClosed(long millis) throws InterruptedException {
         return closed.await(millis, TimeUnit.MILLISECONDS);
     }

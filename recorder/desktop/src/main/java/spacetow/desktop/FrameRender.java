@@ -22,7 +22,7 @@ public final class FrameRender {
         TracePlayback playback = new TracePlayback(trace);
         playback.seek(update);
         ViewFrame frame = playback.frame("");
-        return new SceneRenderer().image(width, height, frame, new RenderOptions(debug, false, fitLevel));
+        return new SceneRenderer().image(width, height, frame, new RenderOptions(debug, false, fitLevel, true, true));
     }
 
     /** Rejects an update outside 1 .. the trace's length or a non-positive size, naming the value. */

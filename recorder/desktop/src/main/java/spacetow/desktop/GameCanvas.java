@@ -3,6 +3,7 @@ package spacetow.desktop;
 import java.awt.Dimension;
 import java.awt.Graphics;
 import java.awt.Graphics2D;
+import java.util.concurrent.atomic.AtomicLong;
 import java.util.concurrent.atomic.AtomicReference;
 import javax.swing.JComponent;
 import javax.swing.SwingUtilities;
@@ -18,6 +19,9 @@ final class GameCanvas extends JComponent {
     private final transient AtomicReference<ViewFrame> latest = new AtomicReference<>();
     private final transient SceneRenderer renderer = new SceneRenderer();
     private volatile transient RenderOptions options;
+    private volatile transient Overlay overlay = Overlay.NONE;
+    private final transient AtomicLong repaints = new AtomicLong();
+    private volatile transient PaintListener painted;
 
     /** A canvas made on the event thread, as Swing components must be; callable from any thread. */
     static GameCanvas create(RenderOptions options) {
@@ -43,10 +47,32 @@ final class GameCanvas extends JComponent {
         setDoubleBuffered(true);
     }
 
-    /** Publishes {@code frame} (any thread) and asks for a repaint. */
+    /**
+     * Publishes {@code frame} (any thread) and asks for a repaint when it draws a different
+     * picture from the previous one: a window standing still costs no painting.
+     */
     void show(ViewFrame frame) {
-        latest.set(frame);
+        ViewFrame previous = latest.getAndSet(frame);
+        if (!frame.looksLike(previous)) {
+            repaints.incrementAndGet();
+            repaint();
+        }
+    }
+
+    /** Sets what is drawn over the game view (any thread) and repaints. */
+    void setOverlay(Overlay value) {
+        overlay = value;
+        repaints.incrementAndGet();
         repaint();
+    }
+
+    Overlay overlay() {
+        return overlay;
+    }
+
+    /** Repaints asked for so far (tests and the idle benchmark check that a still window asks for none). */
+    long repaintsRequested() {
+        return repaints.get();
     }
 
     /** The frame painted next (null before the first). */
@@ -60,11 +86,27 @@ final class GameCanvas extends JComponent {
 
     void setOptions(RenderOptions value) {
         options = value;
+        repaints.incrementAndGet();
         repaint();
+    }
+
+    /** Called after each paint with its start and end ({@link System#nanoTime}): the frame-time benchmark listens. */
+    void onPainted(PaintListener listener) {
+        painted = listener;
+    }
+
+    /** Hears of each paint. */
+    interface PaintListener {
+        void painted(long startNanos, long endNanos);
     }
 
     @Override
     protected void paintComponent(Graphics g) {
-        renderer.paint((Graphics2D) g, getWidth(), getHeight(), latest.get(), options);
+        long start = System.nanoTime();
+        renderer.paint((Graphics2D) g, getWidth(), getHeight(), latest.get(), options, overlay);
+        PaintListener listener = painted;
+        if (listener != null) {
+            listener.painted(start, System.nanoTime());
+        }
     }
 }

@@ -55,7 +55,7 @@ final class Hud {
             shadowed(g, frame.status(), margin, height - margin - sm.getDescent(), DIM);
         }
 
-        List<String> message = message(frame);
+        List<String> message = message(frame, options.prompts());
         g.setFont(font);
         // High in the view: the camera keeps the ship and payload near the middle.
         int y = height / 5;
@@ -77,16 +77,26 @@ final class Hud {
         }
     }
 
-    /** The lines of the central message for this frame; empty when there is nothing to say. */
+    /** The lines of the central message for a player: what happened and what to press. */
     static List<String> message(ViewFrame frame) {
+        return message(frame, true);
+    }
+
+    /**
+     * The lines of the central message for this frame; empty when there is nothing to say. Without
+     * {@code prompts} (the viewer, where nobody plays) only what happened is said, never what to press.
+     */
+    static List<String> message(ViewFrame frame, boolean prompts) {
         return switch (frame.phase()) {
-            case CRASHED -> List.of("Crashed!", "Press any key to try again");
+            case CRASHED -> prompts ? List.of("Crashed!", "Press any key to try again") : List.of("Crashed!");
             case WON -> List.of("Level complete!",
                     "Fuel used " + String.format(Locale.ROOT, "%.1f", frame.levelFuel()) + " N\u00b7s");
             case COMPLETE -> List.of("Game complete!",
-                    "Total fuel used " + String.format(Locale.ROOT, "%.1f", frame.totalFuel()) + " N\u00b7s",
-                    "Press Esc to quit");
+                    "Total fuel used " + String.format(Locale.ROOT, "%.1f", frame.totalFuel()) + " N\u00b7s");
             case PLAYING -> {
+                if (!prompts) {
+                    yield List.of();
+                }
                 if (frame.shipFrozen()) {
                     yield List.of("Arrow keys or W A D to fly");
                 }

@@ -29,9 +29,16 @@ final class KeySampler extends KeyAdapter {
         };
     }
 
-    /** Escape (pause), F3 (debug overlay) and M (mute) belong to the window, not the game. */
+    /**
+     * Escape and P (pause), R (restart), H and F1 (keys), F3 (debug overlay), F11 (fullscreen) and
+     * M (mute) belong to the window, not the game.
+     */
     static boolean isWindowKey(int keyCode) {
-        return keyCode == KeyEvent.VK_ESCAPE || keyCode == KeyEvent.VK_F3 || keyCode == KeyEvent.VK_M;
+        return switch (keyCode) {
+            case KeyEvent.VK_ESCAPE, KeyEvent.VK_P, KeyEvent.VK_R, KeyEvent.VK_H, KeyEvent.VK_F1, KeyEvent.VK_F3,
+                    KeyEvent.VK_F11, KeyEvent.VK_M -> true;
+            default -> false;
+        };
     }
 
     private static boolean isModifier(int keyCode) {
@@ -70,6 +77,17 @@ final class KeySampler extends KeyAdapter {
             held[i] = false;
             pressedSince[i] = false;
         }
+    }
+
+    /** The controls down now, without sampling (tests wait for a key to arrive before stepping). */
+    synchronized InputFrame held() {
+        InputFrame frame = InputFrame.NONE;
+        for (Control c : Control.values()) {
+            if (held[c.ordinal()]) {
+                frame = frame.with(c);
+            }
+        }
+        return frame;
     }
 
     /** The frame for the update about to run: held now or pressed since the last sample. */

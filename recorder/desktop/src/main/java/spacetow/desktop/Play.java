@@ -1,101 +1,336 @@
 package spacetow.desktop;
 
-import crappy.world.WorldConfig;
-import java.util.ArrayList;
+import java.awt.event.KeyEvent;
+import java.io.IOException;
+import java.io.UncheckedIOException;
 import java.util.List;
+import java.util.Optional;
 import spacetow.game.GameEvent;
 import spacetow.game.GameSession;
 import spacetow.game.Phase;
 import spacetow.input.InputFrame;
-import spacetow.level.EngineDefs;
+import spacetow.level.LevelCatalog;
+import spacetow.level.LevelDef;
 
 /**
- * SpaceTow in a window: the session runs on the simulation thread at its fixed update rate, one
- * sampled {@link InputFrame} per update, and publishes a {@link ViewFrame} after each; the window
- * paints the latest; sounds follow the events. Every frame fed to the session is kept, in order,
- * so the playthrough can be recorded as a trace afterwards (same frames, same states).
+ * SpaceTow in a window: the title screen with level select, attempts at a level played on the
+ * simulation thread at the level's fixed update rate (one sampled {@link InputFrame} per update),
+ * the pause banner, the outcome with the best run, restart, and quitting once every recording is
+ * written.
+ *
+ * <p>Threads: key events arrive on the event thread; game keys go to the {@link KeySampler}, every
+ * other key is queued to the simulation thread with {@link SimulationLoop#run}, which owns all of
+ * this class's state. The loop is paused on every screen but play, so a window at the title,
+ * paused or showing an outcome does no work at all; while playing, a frame that draws the same
+ * picture as the last is not repainted.
  */
 public final class Play implements DesktopWindow.Controller {
     static final String TITLE = "SpaceTow";
 
-    private final GameSession session;
-    private final String status;
+    /** Which screen the window shows. */
+    enum Screen {
+        TITLE, PLAYING, PAUSED, OUTCOME, QUITTING
+    }
+
+    /** Updates the recording may fall behind before the window says it is still writing. */
+    private static final long BACKLOG_NOTICE = 50;
+
+    private final Attempts attempts;
+    private final List<LevelDef> levels = LevelCatalog.shipped().levels();
     private final KeySampler keys = new KeySampler();
-    private final List<InputFrame> played = new ArrayList<>();
     private final GameCanvas canvas;
     private final SimulationLoop loop;
     private final Sound sound;
+    private final BestRuns bestRuns;
+    private DesktopWindow window;
+    private volatile Screen screen = Screen.TITLE;
+    private int selected;
+    private Attempt attempt;
+    private boolean keysShown;
+    private boolean firstAttempt = true;
+    private boolean keysUntilFlying;
+    private boolean behind;
+    private String notice;
+    private Overlay outcome = Overlay.NONE;
 
-    private Play(GameSession session, String status, boolean muted) {
-        this.session = session;
-        this.status = status;
+    private Play(Attempts attempts, int firstLevel, boolean muted, BestRuns bestRuns) {
+        this.attempts = attempts;
+        this.selected = firstLevel - 1;
+        this.bestRuns = bestRuns;
+        this.notice = bestRuns.takeProblem();
         this.sound = Sound.open(muted);
-        this.canvas = GameCanvas.create(RenderOptions.PLAIN.withMuted(muted));
-        this.loop = new SimulationLoop("spacetow-simulation", periodNanos(session), this::tick, canvas::show);
-        canvas.show(Frames.of(session, InputFrame.NONE, status));
+        this.canvas = GameCanvas.create(RenderOptions.PLAIN.withMuted(muted).withHud(false));
+        this.loop = new SimulationLoop("spacetow-simulation", 20_000_000L, this::tick, canvas::show);
+        loop.setPaused(true);
+        showTitle();
     }
 
     /**
-     * Plays {@code session} in a new window until the player quits through the pause prompt, and
-     * returns the frames that drove each update, in order.
-     *
-     * @param status a line shown at the bottom of the view (e.g. where the recording goes); may be empty
+     * Opens the window at the title screen (level {@code firstLevel} selected) and returns when the
+     * player has quit and every recording is written. Best runs are kept in {@link BestRuns#defaultFile()}.
      */
-    public static List<InputFrame> run(GameSession session, String status, boolean muted) throws InterruptedException {
-        Play play = new Play(session, status, muted);
-        DesktopWindow window = DesktopWindow.open(TITLE, play.canvas, play,
-                "Quit SpaceTow?");
+    public static void run(Attempts attempts, int firstLevel, boolean muted) throws InterruptedException {
+        Play play = new Play(attempts, firstLevel, muted, BestRuns.open(BestRuns.defaultFile()));
+        if (play.notice != null) {
+            System.err.println("spacetow: " + play.notice);
+        }
+        DesktopWindow window = DesktopWindow.open(TITLE, play.canvas, play);
+        play.window = window;
         window.onFocusLost(play.keys::clear);
         play.canvas.addKeyListener(play.keys);
         play.loop.onFailure(() -> {
             play.sound.close();
-            window.closeNow();
+            window.close();
         });
         play.loop.start();
         window.awaitClosed();
+        play.loop.stop();
         play.loop.join();
         if (play.loop.failure() != null) {
             throw play.loop.failure();
         }
-        return List.copyOf(play.played);
     }
 
-    /** Wall time per update: the current level's deltaT, so the game runs in real time. */
-    private static long periodNanos(GameSession session) {
-        WorldConfig config = EngineDefs.worldConfig(session.level().scene().world());
-        return Math.round(config.deltaT() * 1e9);
+    Screen screen() {
+        return screen;
     }
 
-    /** One update: sample the keys, step the session, start the sounds, build the frame. Simulation thread only. */
+    /** One update of the attempt being played; null (nothing to publish) on any other screen. Simulation thread. */
     private ViewFrame tick() {
-        InputFrame frame = keys.sample();
-        int levelBefore = session.levelIndex();
-        List<GameEvent> events = session.step(frame);
-        if (session.levelIndex() != levelBefore) {
-            loop.setPeriodNanos(periodNanos(session));
+        if (screen != Screen.PLAYING) {
+            return null;
         }
-        played.add(frame);
+        InputFrame frame = keys.sample();
+        GameSession session = attempt.session();
+        List<GameEvent> events = attempt.step(frame);
         sound.setThrusting(frame.thrust() && session.phase() == Phase.PLAYING && !session.isShipFrozen());
         sound.onEvents(events);
-        return Frames.of(session, frame, status);
+        for (GameEvent event : events) {
+            if (event instanceof GameEvent.LevelComplete complete) {
+                finishLevel(complete);
+            }
+        }
+        if (screen != Screen.PLAYING) {
+            return Frames.of(session, frame, "");
+        }
+        boolean nowBehind = attempt.unwritten() > BACKLOG_NOTICE;
+        boolean flying = keysUntilFlying && !session.isShipFrozen();
+        if (nowBehind != behind || flying) {
+            behind = nowBehind;
+            if (flying) {
+                // The keys shown on first play go away once the ship flies.
+                keysUntilFlying = false;
+                keysShown = false;
+            }
+            refreshOverlay();
+        }
+        return Frames.of(session, frame, attempt.status());
     }
 
-    @Override
-    public void pause() {
+    /** The level is complete: pause, keep the best run, show the outcome, complete the recording. */
+    private void finishLevel(GameEvent.LevelComplete complete) {
+        GameSession session = attempt.session();
+        long updates = session.updates();
+        BestRuns.Run run = new BestRuns.Run(updates, updates * attempt.deltaT(), complete.fuelUsed());
+        Optional<BestRuns.Run> previous = bestRuns.best(session.level().id());
+        boolean newBest = bestRuns.offer(session.level().id(), run);
+        String problem = bestRuns.takeProblem();
+        if (problem != null) {
+            System.err.println("spacetow: " + problem);
+        }
+        screen = Screen.OUTCOME;
         loop.setPaused(true);
+        canvas.setOptions(canvas.options().withHud(false));
         sound.setThrusting(false);
+        boolean last = attempt.levelNumber() >= levels.size();
+        String title = session.level().title();
+        outcome = PlayScreens.outcome(title, run, previous, newBest, last, attempt.isRecorded() ? "saving the recording ..." : "");
+        refreshOverlay();
+        String saved = endAttempt();
+        outcome = PlayScreens.outcome(title, run, previous, newBest, last, saved);
+        refreshOverlay();
     }
 
-    @Override
-    public void resume() {
+    /** Completes the current attempt's recording; returns what to tell the player ("" when not recording). */
+    private String endAttempt() {
+        if (attempt == null) {
+            return "";
+        }
+        Attempt ended = attempt;
+        attempt = null;
+        try {
+            attempts.finish(ended);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+        }
+        List<String> report = attempts.report();
+        if (!ended.isRecorded() || report.isEmpty()) {
+            return "";
+        }
+        String last = report.get(report.size() - 1);
+        return last.startsWith("recorded ") ? "recording saved to " + ended.fileName() : last;
+    }
+
+    private void start(int levelIndex) {
+        if (attempt != null) {
+            screen = Screen.QUITTING;
+            canvas.setOverlay(PlayScreens.saving("saving the recording ..."));
+            endAttempt();
+        }
+        selected = levelIndex;
+        try {
+            attempt = attempts.start(levelIndex + 1);
+        } catch (IOException e) {
+            throw new UncheckedIOException("cannot start recording level " + (levelIndex + 1) + ": " + e.getMessage(), e);
+        }
         keys.clear();
+        keysShown = firstAttempt || keysShown;
+        keysUntilFlying = firstAttempt;
+        firstAttempt = false;
+        behind = false;
+        canvas.setOptions(canvas.options().withHud(true));
+        canvas.show(Frames.of(attempt.session(), InputFrame.NONE, attempt.status()));
+        loop.setPeriodNanos(attempt.periodNanos());
+        screen = Screen.PLAYING;
+        refreshOverlay();
         loop.setPaused(false);
     }
 
-    @Override
-    public void quit() {
-        loop.stop();
+    private void showTitle() {
+        if (attempt != null) {
+            screen = Screen.QUITTING;
+            canvas.setOverlay(PlayScreens.saving("saving the recording ..."));
+            endAttempt();
+        }
+        screen = Screen.TITLE;
+        loop.setPaused(true);
+        sound.setThrusting(false);
+        canvas.setOptions(canvas.options().withHud(false));
+        GameSession preview = new GameSession(List.of(levels.get(selected)), 0, 0);
+        canvas.show(Frames.of(preview, InputFrame.NONE, ""));
+        refreshOverlay();
+    }
+
+    private void pause(boolean on) {
+        screen = on ? Screen.PAUSED : Screen.PLAYING;
+        if (on) {
+            sound.setThrusting(false);
+        } else {
+            keys.clear();
+        }
+        loop.setPaused(on);
+        refreshOverlay();
+    }
+
+    private void quit() {
+        screen = Screen.QUITTING;
+        loop.setPaused(true);
+        if (attempt != null && attempt.isRecorded()) {
+            canvas.setOverlay(PlayScreens.saving("saving the recording ..."));
+        }
+        endAttempt();
         sound.close();
+        loop.stop();
+        window.close();
+    }
+
+    /** Sets the overlay for the current screen. Simulation thread. */
+    private void refreshOverlay() {
+        Overlay overlay = switch (screen) {
+            case TITLE -> PlayScreens.title(levels, selected, bestRuns, notice);
+            case PLAYING -> behind ? PlayScreens.saving("writing the recording ...") : Overlay.NONE;
+            case PAUSED -> PlayScreens.pause();
+            case OUTCOME -> outcome;
+            case QUITTING -> Overlay.NONE;
+        };
+        if (keysShown && (screen == Screen.PLAYING || screen == Screen.PAUSED || screen == Screen.TITLE)) {
+            overlay = overlay.then(PlayScreens.keys());
+        }
+        canvas.setOverlay(overlay);
+    }
+
+    /** A key that is not the window's own: handled on the simulation thread. */
+    @Override
+    public void keyPressed(KeyEvent e) {
+        int code = e.getKeyCode();
+        loop.run(() -> key(code));
+    }
+
+    private void key(int code) {
+        if (code == KeyEvent.VK_H || code == KeyEvent.VK_F1) {
+            keysShown = !keysShown;
+            keysUntilFlying = false;
+            refreshOverlay();
+            return;
+        }
+        switch (screen) {
+            case TITLE -> titleKey(code);
+            case PLAYING -> {
+                if (code == KeyEvent.VK_ESCAPE || code == KeyEvent.VK_P) {
+                    pause(true);
+                } else if (code == KeyEvent.VK_R) {
+                    start(selected);
+                }
+            }
+            case PAUSED -> pausedKey(code);
+            case OUTCOME -> outcomeKey(code);
+            case QUITTING -> {
+            }
+        }
+    }
+
+    private void titleKey(int code) {
+        switch (code) {
+            case KeyEvent.VK_UP, KeyEvent.VK_W, KeyEvent.VK_LEFT -> select(selected - 1);
+            case KeyEvent.VK_DOWN, KeyEvent.VK_S, KeyEvent.VK_RIGHT -> select(selected + 1);
+            case KeyEvent.VK_ENTER, KeyEvent.VK_SPACE -> start(selected);
+            case KeyEvent.VK_Q, KeyEvent.VK_ESCAPE -> quit();
+            default -> {
+                int digit = code - KeyEvent.VK_1;
+                if (digit >= 0 && digit < levels.size()) {
+                    select(digit);
+                }
+            }
+        }
+    }
+
+    private void select(int index) {
+        selected = Math.floorMod(index, levels.size());
+        showTitle();
+    }
+
+    private void pausedKey(int code) {
+        switch (code) {
+            case KeyEvent.VK_ESCAPE, KeyEvent.VK_P, KeyEvent.VK_ENTER -> pause(false);
+            case KeyEvent.VK_R -> start(selected);
+            case KeyEvent.VK_T -> showTitle();
+            case KeyEvent.VK_Q -> quit();
+            default -> {
+            }
+        }
+    }
+
+    private void outcomeKey(int code) {
+        switch (code) {
+            case KeyEvent.VK_ENTER -> {
+                if (selected + 1 < levels.size()) {
+                    start(selected + 1);
+                } else {
+                    showTitle();
+                }
+            }
+            case KeyEvent.VK_R -> start(selected);
+            case KeyEvent.VK_ESCAPE, KeyEvent.VK_T -> showTitle();
+            case KeyEvent.VK_Q -> quit();
+            default -> {
+            }
+        }
+    }
+
+    /** The close button quits from any screen (recordings are written first). */
+    @Override
+    public void closeRequested() {
+        loop.run(this::quit);
     }
 
     @Override

@@ -25,6 +25,11 @@ final class SceneRenderer {
 
     /** Paints {@code frame} over the whole {@code width × height} area of {@code g}. */
     void paint(Graphics2D g, int width, int height, ViewFrame frame, RenderOptions options) {
+        paint(g, width, height, frame, options, Overlay.NONE);
+    }
+
+    /** As above, with {@code overlay} drawn over the view last. */
+    void paint(Graphics2D g, int width, int height, ViewFrame frame, RenderOptions options, Overlay overlay) {
         g.setColor(BARS);
         g.fillRect(0, 0, width, height);
         if (frame == null) {
@@ -44,7 +49,10 @@ final class SceneRenderer {
             if (options.debug()) {
                 SnapshotPainter.paint(frame.world(), new Graphics2DDebugDraw(v, t, EnumSet.allOf(Layer.class)));
             }
-            Hud.paint(v, view.width(), view.height(), frame, options);
+            if (options.hud()) {
+                Hud.paint(v, view.width(), view.height(), frame, options);
+            }
+            overlay.paint(v, view.width(), view.height());
         } finally {
             v.dispose();
         }

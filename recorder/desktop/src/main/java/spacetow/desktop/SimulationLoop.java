@@ -14,6 +14,9 @@ import java.util.function.Supplier;
  * and done on this thread between ticks, so the simulation has exactly one thread. When the
  * machine cannot keep up, the loop runs late rather than bursting many updates to catch up: the
  * game slows down instead of jumping.
+ *
+ * <p>A tick that returns null publishes nothing (nothing changed, so nothing is repainted). Under
+ * {@link SteppedClock} the loop ticks only the updates a test grants.
  */
 final class SimulationLoop {
     /** How many periods behind the loop may fall before it stops trying to catch up. */
@@ -28,6 +31,8 @@ final class SimulationLoop {
     private volatile boolean stopped;
     private volatile RuntimeException failure;
     private volatile Runnable onFailure = () -> { };
+    /** Null in real time; the test clock otherwise. */
+    private final SteppedClock clock = SteppedClock.ifEnabled();
 
     SimulationLoop(String name, long periodNanos, Supplier<ViewFrame> tick, Consumer<ViewFrame> publish) {
         if (periodNanos < 1) {
@@ -87,17 +92,29 @@ final class SimulationLoop {
         long next = System.nanoTime();
         try {
             while (!stopped) {
-                long wait = paused ? TimeUnit.MILLISECONDS.toNanos(250) : next - System.nanoTime();
-                Runnable task = wait > 0 ? work.poll(wait, TimeUnit.NANOSECONDS) : work.poll();
+                Runnable task = work.poll(waitNanos(next), TimeUnit.NANOSECONDS);
                 if (task != null) {
                     task.run();
                     continue;
                 }
                 if (paused || stopped) {
                     next = System.nanoTime();
+                    if (clock != null) {
+                        clock.discard();
+                    }
                     continue;
                 }
-                publish.accept(tick.get());
+                if (clock != null && !clock.hasPermit()) {
+                    continue;
+                }
+                ViewFrame frame = tick.get();
+                if (frame != null) {
+                    publish.accept(frame);
+                }
+                if (clock != null) {
+                    clock.completed();
+                    continue;
+                }
                 long period = periodNanos;
                 next += period;
                 long now = System.nanoTime();
@@ -113,5 +130,16 @@ final class SimulationLoop {
             stopped = true;
             onFailure.run();
         }
+    }
+
+    /** How long to wait for queued work before the next tick: until it is due, or a while when paused. */
+    private long waitNanos(long next) {
+        if (paused) {
+            return TimeUnit.MILLISECONDS.toNanos(250);
+        }
+        if (clock != null) {
+            return clock.hasPermit() ? 0 : TimeUnit.MILLISECONDS.toNanos(5);
+        }
+        return next - System.nanoTime();
     }
 }

@@ -2,6 +2,7 @@ package spacetow.desktop;
 
 import crappy.geometry.Aabb;
 import crappy.math.Vec2;
+import crappy.world.BodySnapshot;
 import crappy.world.WorldSnapshot;
 import java.util.List;
 import spacetow.game.Phase;
@@ -30,6 +31,36 @@ public record ViewFrame(WorldSnapshot world, long update, String levelTitle, int
         boolean towing, boolean shipFrozen, InputFrame input, List<String> interlude, String status) {
     public ViewFrame {
         interlude = List.copyOf(interlude);
+    }
+
+    /**
+     * True when {@code other} draws the same picture: every body in the same pose, the same rope,
+     * camera, HUD values and text. The update number and body velocities are not compared (the
+     * plain picture does not show them), so a game standing still is not repainted 50 times a second.
+     */
+    public boolean looksLike(ViewFrame other) {
+        return other != null && samePoses(world.bodies(), other.world.bodies())
+                && world.connectors().equals(other.world.connectors()) && camera.equals(other.camera)
+                && levelNumber == other.levelNumber && levelTitle.equals(other.levelTitle) && phase == other.phase
+                && Double.compare(levelFuel, other.levelFuel) == 0 && Double.compare(totalFuel, other.totalFuel) == 0
+                && towInRange == other.towInRange && towing == other.towing && shipFrozen == other.shipFrozen
+                && input.equals(other.input) && interlude.equals(other.interlude) && status.equals(other.status);
+    }
+
+    private static boolean samePoses(List<BodySnapshot> a, List<BodySnapshot> b) {
+        if (a.size() != b.size()) {
+            return false;
+        }
+        for (int i = 0; i < a.size(); i++) {
+            BodySnapshot p = a.get(i);
+            BodySnapshot q = b.get(i);
+            if (p.id() != q.id() || Double.compare(p.x(), q.x()) != 0 || Double.compare(p.y(), q.y()) != 0
+                    || Double.compare(p.cos(), q.cos()) != 0 || Double.compare(p.sin(), q.sin()) != 0
+                    || p.asleep() != q.asleep()) {
+                return false;
+            }
+        }
+        return true;
     }
 
     /** This frame with another status line. */

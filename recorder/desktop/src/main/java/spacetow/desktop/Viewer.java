@@ -1,15 +1,20 @@
 package spacetow.desktop;
 
 import java.awt.event.KeyEvent;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
+import java.util.NavigableMap;
 import java.util.Locale;
 import spacetow.trace.Trace;
 
 /**
- * A game trace played in the window. Keys: Space pauses and resumes; Right or period steps one
- * update forward and Left or comma one back (pausing first); Page Down and Page Up seek to the
- * next and previous keyframe; Home and End go to the first and last update; + and − (or ] and [)
- * change speed from ¼× to 8×; F3 toggles the debug overlay; Escape asks whether to quit.
- * The status line shows the update, speed, and whether the re-simulation still matches the trace.
+ * A game trace played in the window, without any of the game's prompts (nobody plays here). Keys:
+ * Space pauses and resumes; Right or period steps one update forward and Left or comma one back
+ * (pausing first), with Shift five seconds; Page Down and Page Up seek to the next and previous
+ * keyframe; Home and End go to the first and last update; + and − (or ] and [) change speed from
+ * ¼× to 8×; F3 toggles the debug overlay; Escape or Q closes. A click on the timeline seeks there.
+ * The timeline shows the update, the simulated time, the speed, the trace's events and keyframes,
+ * and whether the re-simulation still matches the trace. A paused viewer does no work.
  */
 public final class Viewer implements DesktopWindow.Controller {
     static final String TITLE = "SpaceTow trace viewer";
@@ -27,10 +32,16 @@ public final class Viewer implements DesktopWindow.Controller {
     private volatile int speed = NORMAL;
     private volatile boolean playing = true;
 
+    private final NavigableMap<Long, String> marks;
+    private final double deltaT;
+    private DesktopWindow window;
+
     private Viewer(Trace trace, String name) {
         this.playback = new TracePlayback(trace);
         this.name = name;
-        this.canvas = GameCanvas.create(RenderOptions.PLAIN);
+        this.marks = Timeline.marks(trace.events());
+        this.deltaT = trace.run().config().deltaT();
+        this.canvas = GameCanvas.create(RenderOptions.PLAIN.withPrompts(false));
         this.basePeriod = Math.round(trace.run().config().deltaT() * 1e9);
         this.loop = new SimulationLoop("spacetow-viewer", basePeriod, this::tick, canvas::show);
         playback.seek(1);
@@ -40,8 +51,15 @@ public final class Viewer implements DesktopWindow.Controller {
     /** Opens {@code trace} (named {@code name} in the status line) and plays it until the user quits. */
     public static void run(Trace trace, String name) throws InterruptedException {
         Viewer viewer = new Viewer(trace, name);
-        DesktopWindow window = DesktopWindow.open(TITLE + " \u2014 " + name, viewer.canvas, viewer, "Close the viewer?");
-        viewer.loop.onFailure(window::closeNow);
+        DesktopWindow window = DesktopWindow.open(TITLE + " \u2014 " + name, viewer.canvas, viewer);
+        viewer.window = window;
+        viewer.canvas.addMouseListener(new MouseAdapter() {
+            @Override
+            public void mousePressed(MouseEvent e) {
+                viewer.clicked(e.getX(), e.getY());
+            }
+        });
+        viewer.loop.onFailure(window::close);
         viewer.loop.start();
         window.awaitClosed();
         viewer.loop.join();
@@ -50,34 +68,50 @@ public final class Viewer implements DesktopWindow.Controller {
         }
     }
 
-    /** One tick at the current speed: 1 update per period below 1×, several per period above. Simulation thread. */
+    /**
+     * One tick at the current speed: 1 update per period below 1×, several per period above; null
+     * (nothing to repaint) while paused. Simulation thread.
+     */
     private ViewFrame tick() {
-        if (playing) {
-            double s = SPEEDS[speed];
-            int steps = s > 1.0 ? (int) s : 1;
-            for (int i = 0; i < steps; i++) {
-                playback.step();
-            }
-            if (playback.position() >= playback.length()) {
-                playing = false;
-            }
+        if (!playing) {
+            return null;
+        }
+        double s = SPEEDS[speed];
+        int steps = s > 1.0 ? (int) s : 1;
+        for (int i = 0; i < steps; i++) {
+            playback.step();
+        }
+        if (playback.position() >= playback.length()) {
+            playing = false;
         }
         return frame();
     }
 
+    /** The frame shown now, with the timeline set to match. */
     private ViewFrame frame() {
+        canvas.setOverlay(new Timeline(playback.position(), playback.length(), deltaT, marks, playback.keyframes(),
+                speedText(SPEEDS[speed]), playing, check()));
         return playback.frame(status());
     }
 
-    /** "update 120/900 · 1× · playing · keyframes 500, 1000 · matches trace". */
-    String status() {
-        StringBuilder sb = new StringBuilder(name).append("  update ").append(playback.position()).append('/')
-                .append(playback.length()).append("  ").append(speedText(SPEEDS[speed])).append("\u00d7  ")
-                .append(playing ? "playing" : "paused");
-        sb.append("  keyframes ").append(playback.keyframes().size());
+    /** "matches trace" or "DIVERGES at update N". */
+    private String check() {
         long diverged = playback.divergedAt();
-        sb.append(diverged == 0 ? "  matches trace" : "  DIVERGES at update " + diverged);
-        return sb.toString();
+        return diverged == 0 ? "matches trace" : "DIVERGES at update " + diverged;
+    }
+
+    /** The status line under the timeline: the file and the keys. */
+    String status() {
+        return name + "   Space play/pause   \u2190 \u2192 step   click the bar to seek   + \u2212 speed   Esc close";
+    }
+
+    /** A click in the window: on the timeline it seeks there. Event thread. */
+    private void clicked(int x, int y) {
+        Viewport view = Viewport.fit(canvas.getWidth(), canvas.getHeight());
+        long update = Timeline.updateAt(x - view.x(), y - view.y(), view.width(), view.height(), playback.length());
+        if (update > 0) {
+            seek(update);
+        }
     }
 
     private static String speedText(double s) {
@@ -120,11 +154,21 @@ public final class Viewer implements DesktopWindow.Controller {
                 }
                 playing = play;
             });
-            case KeyEvent.VK_RIGHT, KeyEvent.VK_PERIOD -> control(() -> {
-                playing = false;
-                playback.step();
-            });
-            case KeyEvent.VK_LEFT, KeyEvent.VK_COMMA -> control(() -> seekNow(playback.position() - 1));
+            case KeyEvent.VK_RIGHT, KeyEvent.VK_PERIOD -> {
+                if (e.isShiftDown()) {
+                    control(() -> seekNow(playback.position() + jump()));
+                } else {
+                    control(() -> {
+                        playing = false;
+                        playback.step();
+                    });
+                }
+            }
+            case KeyEvent.VK_LEFT, KeyEvent.VK_COMMA -> {
+                long by = e.isShiftDown() ? jump() : 1;
+                control(() -> seekNow(playback.position() - by));
+            }
+            case KeyEvent.VK_ESCAPE, KeyEvent.VK_Q -> closeRequested();
             case KeyEvent.VK_PAGE_DOWN -> control(() -> {
                 Long next = playback.keyframes().higher(playback.position());
                 seekNow(next == null ? playback.length() : next);
@@ -150,19 +194,15 @@ public final class Viewer implements DesktopWindow.Controller {
         });
     }
 
-    @Override
-    public void pause() {
-        loop.setPaused(true);
+    /** Updates in five seconds of the trace (the Shift+arrow jump). */
+    private long jump() {
+        return Math.max(1, Math.round(5.0 / deltaT));
     }
 
     @Override
-    public void resume() {
-        loop.setPaused(false);
-    }
-
-    @Override
-    public void quit() {
+    public void closeRequested() {
         loop.stop();
+        window.close();
     }
 
     @Override

@@ -19,6 +19,7 @@ import java.awt.geom.Line2D;
 import java.awt.geom.Path2D;
 import spacetow.game.Layer;
 import spacetow.game.Phase;
+import spacetow.game.Rules;
 
 /**
  * Draws the game's bodies as the player sees them, from the snapshot alone: cave walls as a band of
@@ -37,6 +38,24 @@ final class WorldPainter {
     private static final Color PAYLOAD_EDGE = new Color(0x7a4a10);
     private static final Color DEBRIS = new Color(0x9aa0a8);
     private static final Color OTHER = new Color(0x40c0ff);
+    private static final Color NOSE = new Color(0xe04030);
+    private static final Color COCKPIT = new Color(0x60d8ff);
+    private static final Color ROPE_EDGE = new Color(0, 0, 0, 140);
+    private static final Color RANGE_NEAR = new Color(255, 255, 255, 70);
+    private static final Color RANGE_IN = new Color(0x70ff90);
+    /** The tow range is drawn once the ship is within this many tow ranges of the payload. */
+    private static final double RANGE_SHOWN_WITHIN = 2.0;
+
+    /**
+     * The ship as drawn, in its own coordinates (nose along +y): a dart inside the collision
+     * triangle's extent, narrow at the nose and swept back to two wing tips, so that its heading
+     * reads at a glance even when it is small. The collision shape is the triangle of
+     * {@link Rules#SHIP_VERTICES}; the debug overlay draws that.
+     */
+    private static final double[][] HULL = {
+        {0.0, 0.34}, {0.09, 0.05}, {0.26, -0.19}, {0.1, -0.12}, {0.06, -0.17},
+        {-0.06, -0.17}, {-0.1, -0.12}, {-0.26, -0.19}, {-0.09, 0.05}};
+    private static final double[][] NOSE_TIP = {{0.0, 0.34}, {0.045, 0.2}, {-0.045, 0.2}};
 
     private WorldPainter() {
     }
@@ -46,6 +65,7 @@ final class WorldPainter {
         float px = (float) Math.max(1.0, t.screenLength(0.04));
         g.setColor(ROCK);
         g.fill(rock.inView(toView(t)));
+        paintTowRange(g, t, frame, px);
         for (BodySnapshot body : frame.world().bodies()) {
             Layer layer = Layer.ofTags(body.tags());
             if (layer == Layer.WALLS) {
@@ -54,7 +74,7 @@ final class WorldPainter {
                 if (frame.input().thrust() && frame.phase() == Phase.PLAYING && !frame.shipFrozen()) {
                     paintFlame(g, t, body, frame.update());
                 }
-                fillShape(g, t, body, SHIP_FILL, SHIP_EDGE, px);
+                paintShip(g, t, body, px);
             } else if (layer == Layer.PAYLOAD) {
                 fillShape(g, t, body, PAYLOAD_FILL, PAYLOAD_EDGE, px);
             } else if (layer == Layer.DEBRIS) {
@@ -63,11 +83,18 @@ final class WorldPainter {
                 fillShape(g, t, body, null, OTHER, px);
             }
         }
-        g.setStroke(new BasicStroke(Math.max(1.5f, px * 0.8f), BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+        BasicStroke under = new BasicStroke(Math.max(3.5f, px * 1.6f), BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND);
+        BasicStroke line = new BasicStroke(Math.max(2.0f, px * 0.9f), BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND);
         for (ConnectorSnapshot c : frame.world().connectors()) {
+            // A dark edge under the tension colour keeps the line readable over any sky.
+            Line2D.Double rope = new Line2D.Double(t.screenX(c.anchorAx()), t.screenY(c.anchorAy()),
+                    t.screenX(c.anchorBx()), t.screenY(c.anchorBy()));
+            g.setStroke(under);
+            g.setColor(ROPE_EDGE);
+            g.draw(rope);
+            g.setStroke(line);
             g.setColor(new Color(ConnectorHue.rgb(c.stretch())));
-            g.draw(new Line2D.Double(t.screenX(c.anchorAx()), t.screenY(c.anchorAy()), t.screenX(c.anchorBx()),
-                    t.screenY(c.anchorBy())));
+            g.draw(rope);
         }
         g.setStroke(new BasicStroke(1.0f));
     }
@@ -114,9 +141,81 @@ final class WorldPainter {
         g.setStroke(new BasicStroke(1.0f));
     }
 
+    /** The hull, its red nose and the cockpit. */
+    private static void paintShip(Graphics2D g, ScreenTransform t, BodySnapshot ship, float px) {
+        Path2D.Double hull = local(t, ship, HULL);
+        g.setColor(SHIP_FILL);
+        g.fill(hull);
+        g.setColor(NOSE);
+        g.fill(local(t, ship, NOSE_TIP));
+        g.setColor(SHIP_EDGE);
+        g.setStroke(new BasicStroke(Math.max(1.0f, px * 0.6f), BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+        g.draw(hull);
+        g.setStroke(new BasicStroke(1.0f));
+        Vec2 c = world(ship, new Vec2(0.0, 0.0));
+        double r = Math.max(1.5, t.screenLength(0.05));
+        g.setColor(COCKPIT);
+        g.fill(new Ellipse2D.Double(t.screenX(c.x()) - r, t.screenY(c.y()) - r, 2 * r, 2 * r));
+    }
+
+    /**
+     * The tow range as a ring around the payload while the ship is near and not towing: faint when
+     * out of range, green (with a dotted line from the ship's tow anchor) when Space would attach.
+     */
+    private static void paintTowRange(Graphics2D g, ScreenTransform t, ViewFrame frame, float px) {
+        if (frame.phase() != Phase.PLAYING || frame.towing()) {
+            return;
+        }
+        BodySnapshot ship = null;
+        BodySnapshot payload = null;
+        for (BodySnapshot body : frame.world().bodies()) {
+            Layer layer = Layer.ofTags(body.tags());
+            if (layer == Layer.SHIP) {
+                ship = body;
+            } else if (layer == Layer.PAYLOAD) {
+                payload = body;
+            }
+        }
+        if (ship == null || payload == null) {
+            return;
+        }
+        Vec2 anchor = world(ship, Rules.TOW_ANCHOR);
+        Vec2 centre = payload.centerOfMass();
+        if (anchor.distance(centre) > RANGE_SHOWN_WITHIN * Rules.TOW_RANGE) {
+            return;
+        }
+        double r = t.screenLength(Rules.TOW_RANGE);
+        float dash = Math.max(3.0f, px * 2.0f);
+        g.setStroke(new BasicStroke(Math.max(1.0f, px * 0.5f), BasicStroke.CAP_BUTT, BasicStroke.JOIN_ROUND, 10.0f,
+                new float[] {dash, dash}, 0.0f));
+        g.setColor(frame.towInRange() ? RANGE_IN : RANGE_NEAR);
+        g.draw(new Ellipse2D.Double(t.screenX(centre.x()) - r, t.screenY(centre.y()) - r, 2 * r, 2 * r));
+        if (frame.towInRange()) {
+            g.draw(new Line2D.Double(t.screenX(anchor.x()), t.screenY(anchor.y()), t.screenX(centre.x()),
+                    t.screenY(centre.y())));
+        }
+        g.setStroke(new BasicStroke(1.0f));
+    }
+
+    /** A closed path through body-local points. */
+    private static Path2D.Double local(ScreenTransform t, BodySnapshot body, double[][] points) {
+        Path2D.Double p = new Path2D.Double();
+        for (int i = 0; i < points.length; i++) {
+            Vec2 v = world(body, new Vec2(points[i][0], points[i][1]));
+            if (i == 0) {
+                p.moveTo(t.screenX(v.x()), t.screenY(v.y()));
+            } else {
+                p.lineTo(t.screenX(v.x()), t.screenY(v.y()));
+            }
+        }
+        p.closePath();
+        return p;
+    }
+
     /** A flickering flame out of the ship's tail (local −y), longer on alternate updates. */
     private static void paintFlame(Graphics2D g, ScreenTransform t, BodySnapshot ship, long update) {
-        double length = (update & 1L) == 0 ? 0.55 : 0.42;
+        // Short enough that a tow line hanging straight behind the ship shows beyond it.
+        double length = (update & 1L) == 0 ? 0.36 : 0.28;
         Path2D.Double outer = flame(t, ship, 0.12, length);
         Path2D.Double inner = flame(t, ship, 0.06, length * 0.6);
         g.setColor(FLAME_OUTER);
@@ -126,9 +225,9 @@ final class WorldPainter {
     }
 
     private static Path2D.Double flame(ScreenTransform t, BodySnapshot ship, double halfWidth, double length) {
-        Vec2 left = world(ship, new Vec2(-halfWidth, -0.15));
-        Vec2 right = world(ship, new Vec2(halfWidth, -0.15));
-        Vec2 tip = world(ship, new Vec2(0.0, -0.15 - length));
+        Vec2 left = world(ship, new Vec2(-halfWidth, -0.16));
+        Vec2 right = world(ship, new Vec2(halfWidth, -0.16));
+        Vec2 tip = world(ship, new Vec2(0.0, -0.16 - length));
         Path2D.Double p = new Path2D.Double();
         p.moveTo(t.screenX(left.x()), t.screenY(left.y()));
         p.lineTo(t.screenX(tip.x()), t.screenY(tip.y()));

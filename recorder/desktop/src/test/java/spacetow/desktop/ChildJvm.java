@@ -24,6 +24,12 @@ final class ChildJvm {
      */
     static Result run(String display, List<String> jvmOptions, String mainClass, long timeoutSeconds, String... args)
             throws IOException, InterruptedException {
+        return run(display, Map.of(), jvmOptions, mainClass, timeoutSeconds, args);
+    }
+
+    /** As above, with {@code environment} added to the child's environment. */
+    static Result run(String display, Map<String, String> environment, List<String> jvmOptions, String mainClass,
+            long timeoutSeconds, String... args) throws IOException, InterruptedException {
         List<String> command = new ArrayList<>();
         command.add(Path.of(System.getProperty("java.home"), "bin", "java").toString());
         command.addAll(jvmOptions);
@@ -33,6 +39,7 @@ final class ChildJvm {
         command.addAll(List.of(args));
         ProcessBuilder builder = new ProcessBuilder(command).redirectErrorStream(true);
         Map<String, String> env = builder.environment();
+        env.putAll(environment);
         if (display == null) {
             env.remove("DISPLAY");
         } else {

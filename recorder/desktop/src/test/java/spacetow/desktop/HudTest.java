@@ -30,4 +30,12 @@ class HudTest {
         assertEquals("Game complete!", complete.get(0));
         assertTrue(complete.get(1).contains("56.8"), complete.toString());
     }
+
+    @Test
+    void withoutPromptsNothingAsksForAKey() {
+        assertEquals(List.of(), Hud.message(frame(Phase.PLAYING, true, false), false));
+        assertEquals(List.of(), Hud.message(frame(Phase.PLAYING, false, true), false));
+        assertEquals(List.of("Crashed!"), Hud.message(frame(Phase.CRASHED, false, false), false));
+        assertEquals("Level complete!", Hud.message(frame(Phase.WON, false, false), false).get(0));
+    }
 }

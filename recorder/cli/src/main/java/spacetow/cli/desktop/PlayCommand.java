@@ -1,10 +1,7 @@
 package spacetow.cli.desktop;
 
-import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
-import java.util.List;
-import java.util.Map;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -12,31 +9,24 @@ import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 import spacetow.cli.ExitCode;
 import spacetow.cli.UserInputException;
+import spacetow.desktop.Attempts;
 import spacetow.desktop.Play;
-import spacetow.game.GameSession;
-import spacetow.input.InputFrame;
-import spacetow.input.InputScriptWriter;
 import spacetow.level.LevelCatalog;
-import spacetow.trace.DoubleBits;
-import spacetow.trace.Recorder;
-import spacetow.trace.RecordingOptions;
-import spacetow.trace.RunInfo;
-import spacetow.trace.Runs;
-import spacetow.trace.TraceSessions;
 
 /**
- * {@code spacetow play [--level N] [--record FILE]}: SpaceTow in a window. Without {@code --record}
- * the levels are played from N to the last. With it, level N alone is played (a trace holds one
- * level) and, after the player quits, the frames that drove every update are recorded as a trace,
- * re-simulated through the recorder, so {@code spacetow replay FILE} verifies it bit for bit.
+ * {@code spacetow play [--level N] [--record FILE]}: SpaceTow in a window, from its title screen
+ * with level N selected. With {@code --record}, every attempt at a level is recorded while it is
+ * played (the first to FILE, later ones to FILE-2, FILE-3 ... beside it), so quitting only
+ * completes the files; {@code spacetow replay FILE} verifies each bit for bit.
  */
 @Command(name = "play", mixinStandardHelpOptions = true,
-        description = "Play SpaceTow in a window (arrows or W/A/D fly, Space tows, Esc pauses, F3 debug, M mute).")
+        description = "Play SpaceTow in a window (arrows or W/A/D fly, Space tows, Esc pauses, R restarts, H keys, "
+                + "F11 fullscreen, F3 debug, M mute).")
 public final class PlayCommand implements Callable<Integer> {
-    @Option(names = "--level", paramLabel = "N", defaultValue = "1", description = "Level to start at, from 1 (default 1).")
+    @Option(names = "--level", paramLabel = "N", defaultValue = "1", description = "Level selected on the title screen, from 1 (default 1).")
     int level;
 
-    @Option(names = "--record", paramLabel = "FILE", description = "Record the playthrough of level N as a trace (.mcap).")
+    @Option(names = "--record", paramLabel = "FILE", description = "Record each attempt as a trace (.mcap): FILE, then FILE-2 ...")
     Path record;
 
     @Option(names = "--seed", paramLabel = "SEED", defaultValue = "0", description = "Seed of the crash debris (default 0).")
@@ -49,7 +39,7 @@ public final class PlayCommand implements Callable<Integer> {
     CommandSpec spec;
 
     @Override
-    public Integer call() throws IOException, InterruptedException {
+    public Integer call() throws InterruptedException {
         LevelCatalog catalog = LevelCatalog.shipped();
         if (level < 1 || level > catalog.size()) {
             throw new UserInputException("--level must be from 1 to " + catalog.size() + " but was " + level);
@@ -58,27 +48,15 @@ public final class PlayCommand implements Callable<Integer> {
             DesktopFiles.requireOutputDirectory(record, "--record");
         }
         DesktopFiles.requireDisplay("play");
+        Attempts attempts = record == null ? Attempts.unrecorded(seed) : Attempts.recordedTo(record, seed);
+        Play.run(attempts, level, mute);
         PrintWriter out = spec.commandLine().getOut();
-        if (record == null) {
-            Play.run(new GameSession(catalog.levels(), level - 1, seed), "", mute);
-            return ExitCode.OK;
+        for (String line : attempts.report()) {
+            out.println(line);
         }
-        GameSession session = TraceSessions.gameSession(run(List.of()));
-        List<InputFrame> frames = Play.run(session,
-                "recording level " + level + " to " + record.getFileName() + " (Esc, then Q, saves it)", mute);
-        if (frames.isEmpty()) {
-            spec.commandLine().getErr().println("spacetow: nothing recorded: the game was quit before its first update");
-            return ExitCode.OK;
+        if (record != null && attempts.report().isEmpty()) {
+            spec.commandLine().getErr().println("spacetow: nothing recorded: no level was started");
         }
-        out.println("recording " + frames.size() + " updates of level " + level + " to " + record + " ...");
-        Recorder.Result result = Recorder.record(run(frames), frames, frames.size(), RecordingOptions.defaults(), record);
-        out.println("recorded " + result.updates() + " updates of level " + level + " to " + record
-                + " (final state hash " + DoubleBits.hex64(result.finalHash()) + ")");
-        return ExitCode.OK;
-    }
-
-    /** The run of level N played from {@code frames} from the keyboard. */
-    private RunInfo run(List<InputFrame> frames) {
-        return Runs.level(level, "keyboard", InputScriptWriter.write(frames), Map.of(), seed);
+        return attempts.failed() ? ExitCode.INTERNAL : ExitCode.OK;
     }
 }

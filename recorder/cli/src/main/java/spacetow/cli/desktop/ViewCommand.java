@@ -10,8 +10,8 @@ import spacetow.trace.Trace;
 
 /** {@code spacetow view FILE}: plays a game trace in a window, with pause, step, seek and speed. */
 @Command(name = "view", mixinStandardHelpOptions = true,
-        description = "Play a game trace in a window: Space pause, Left/Right step, PgUp/PgDn keyframes, "
-                + "Home/End, +/- speed, F3 debug, Esc quit.")
+        description = "Play a game trace in a window: Space pause, Left/Right step (Shift: 5 s), click the timeline to seek, "
+                + "PgUp/PgDn keyframes, Home/End, +/- speed, F3 debug, Esc quit.")
 public final class ViewCommand implements Callable<Integer> {
     @Parameters(index = "0", paramLabel = "FILE", description = "The trace (.mcap) of a SpaceTow level.")
     Path file;

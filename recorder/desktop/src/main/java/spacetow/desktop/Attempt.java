@@ -1,0 +1,77 @@
+package spacetow.desktop;
+
+import crappy.world.WorldConfig;
+import java.io.IOException;
+import java.util.List;
+import java.util.Optional;
+import spacetow.game.GameEvent;
+import spacetow.game.GameSession;
+import spacetow.input.InputFrame;
+import spacetow.level.EngineDefs;
+import spacetow.trace.LiveRecording;
+import spacetow.trace.Recorder;
+
+/**
+ * One try at one level in the window: its game session and, when recording, the trace written as
+ * it is played ({@link LiveRecording}), so that finishing it only completes the file.
+ */
+final class Attempt {
+    private final int levelNumber;
+    private final GameSession session;
+    private final LiveRecording recording;
+
+    Attempt(int levelNumber, GameSession session, LiveRecording recording) {
+        this.levelNumber = levelNumber;
+        this.session = session;
+        this.recording = recording;
+    }
+
+    int levelNumber() {
+        return levelNumber;
+    }
+
+    /** The session played; read only (stepped through {@link #step}). */
+    GameSession session() {
+        return session;
+    }
+
+    /** One update; recorded when recording. Simulation thread only. */
+    List<GameEvent> step(InputFrame frame) {
+        return recording == null ? session.step(frame) : recording.step(frame);
+    }
+
+    /** Wall time per update: the level's deltaT, so the game runs in real time. */
+    long periodNanos() {
+        WorldConfig config = EngineDefs.worldConfig(session.level().scene().world());
+        return Math.round(config.deltaT() * 1e9);
+    }
+
+    /** The level's deltaT in seconds. */
+    double deltaT() {
+        return EngineDefs.worldConfig(session.level().scene().world()).deltaT();
+    }
+
+    /** The status line: where the recording goes, or empty. */
+    String status() {
+        return recording == null ? "" : "recording to " + recording.file().getFileName();
+    }
+
+    /** Updates played but not yet in the file (0 when not recording). Any thread. */
+    long unwritten() {
+        return recording == null ? 0 : recording.unwritten();
+    }
+
+    /** Completes the recording: empty when not recording or nothing was played. */
+    Optional<Recorder.Result> finish() throws IOException, InterruptedException {
+        return recording == null ? Optional.empty() : recording.finish();
+    }
+
+    /** The recording's file name (without directories), or empty when not recording. */
+    String fileName() {
+        return recording == null ? "" : recording.file().getFileName().toString();
+    }
+
+    boolean isRecorded() {
+        return recording != null;
+    }
+}

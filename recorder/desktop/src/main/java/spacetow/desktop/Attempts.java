@@ -1,0 +1,113 @@
+package spacetow.desktop;
+
+import java.io.IOException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import spacetow.game.GameSession;
+import spacetow.level.LevelCatalog;
+import spacetow.trace.DoubleBits;
+import spacetow.trace.LiveRecording;
+import spacetow.trace.Recorder;
+import spacetow.trace.RecordingOptions;
+import spacetow.trace.RunInfo;
+import spacetow.trace.Runs;
+import spacetow.trace.TraceSessions;
+
+/**
+ * How the window starts a try at a level, and what became of the recordings. Every attempt plays
+ * one level from its start in a session built as the replayer builds it (the shipped level's
+ * text, its world configuration, the seed). When recording, each attempt is a trace of its own:
+ * the first goes to the file given, later ones (after a restart or the next level) to the same
+ * name with {@code -2}, {@code -3} ... before the extension, so no attempt overwrites another.
+ */
+public final class Attempts {
+    private final long seed;
+    private final Path recordTo;
+    private final List<String> report = new ArrayList<>();
+    private int recorded;
+    private boolean failed;
+
+    private Attempts(long seed, Path recordTo) {
+        this.seed = seed;
+        this.recordTo = recordTo;
+    }
+
+    /** Attempts that are played and not recorded. */
+    public static Attempts unrecorded(long seed) {
+        return new Attempts(seed, null);
+    }
+
+    /** Attempts each recorded as a trace: the first to {@code file}, later ones beside it. */
+    public static Attempts recordedTo(Path file, long seed) {
+        return new Attempts(seed, file);
+    }
+
+    /** Number of shipped levels. */
+    static int levels() {
+        return LevelCatalog.shipped().size();
+    }
+
+    /** A new attempt at level {@code number} (1-based). */
+    Attempt start(int number) throws IOException {
+        RunInfo base = Runs.level(number, "keyboard", "", Map.of(), seed);
+        if (recordTo == null) {
+            GameSession session = TraceSessions.gameSession(base);
+            return new Attempt(number, session, null);
+        }
+        // The input script is not known when the file starts: its hash is left empty.
+        RunInfo run = new RunInfo(base.kind(), base.sourceFile(), base.sourceText(), base.config(), base.seed(),
+                "keyboard", "");
+        recorded++;
+        LiveRecording recording = LiveRecording.start(run, RecordingOptions.defaults(), fileOf(recorded));
+        return new Attempt(number, recording.session(), recording);
+    }
+
+    /** The file of the {@code n}th recorded attempt. */
+    Path fileOf(int n) {
+        if (n == 1) {
+            return recordTo;
+        }
+        String name = recordTo.getFileName().toString();
+        int dot = name.lastIndexOf('.');
+        String renamed = dot > 0 ? name.substring(0, dot) + "-" + n + name.substring(dot) : name + "-" + n;
+        return recordTo.resolveSibling(renamed);
+    }
+
+    /** Completes {@code attempt}'s recording, noting the result in {@link #report()}. */
+    void finish(Attempt attempt) throws InterruptedException {
+        if (!attempt.isRecorded()) {
+            return;
+        }
+        try {
+            Optional<Recorder.Result> result = attempt.finish();
+            synchronized (report) {
+                report.add(result.map(r -> "recorded " + r.updates() + " updates of level " + attempt.levelNumber()
+                        + " to " + r.file() + " (final state hash " + DoubleBits.hex64(r.finalHash()) + ")")
+                        .orElse("nothing recorded for an attempt at level " + attempt.levelNumber()
+                                + ": it ended before its first update"));
+            }
+        } catch (IOException e) {
+            synchronized (report) {
+                failed = true;
+                report.add("recording failed: " + e.getMessage());
+            }
+        }
+    }
+
+    /** One line per recorded attempt, in the order they ended. */
+    public List<String> report() {
+        synchronized (report) {
+            return List.copyOf(report);
+        }
+    }
+
+    /** True when writing some recording failed. */
+    public boolean failed() {
+        synchronized (report) {
+            return failed;
+        }
+    }
+}
