@@ -22,6 +22,8 @@ final class GameCanvas extends JComponent {
     private volatile transient Overlay overlay = Overlay.NONE;
     private final transient AtomicLong repaints = new AtomicLong();
     private volatile transient PaintListener painted;
+    /** The frame of the last repaint asked for by {@link #show}. Written by the publishing thread only. */
+    private transient ViewFrame repainted;
 
     /** A canvas made on the event thread, as Swing components must be; callable from any thread. */
     static GameCanvas create(RenderOptions options) {
@@ -52,8 +54,11 @@ final class GameCanvas extends JComponent {
      * picture from the previous one: a window standing still costs no painting.
      */
     void show(ViewFrame frame) {
-        ViewFrame previous = latest.getAndSet(frame);
-        if (!frame.looksLike(previous)) {
+        latest.set(frame);
+        // Against the frame last repainted, not the previous one: changes too small to see add up
+        // until they can be seen, and then the picture is repainted.
+        if (!frame.looksLike(repainted)) {
+            repainted = frame;
             repaints.incrementAndGet();
             repaint();
         }

@@ -21,8 +21,10 @@ import spacetow.level.LevelDef;
  * <p>Threads: key events arrive on the event thread; game keys go to the {@link KeySampler}, every
  * other key is queued to the simulation thread with {@link SimulationLoop#run}, which owns all of
  * this class's state. The loop is paused on every screen but play, so a window at the title,
- * paused or showing an outcome does no work at all; while playing, a frame that draws the same
- * picture as the last is not repainted.
+ * paused or showing an outcome does no work at all. A level waits for the first key that flies the
+ * ship (left, right or thrust) before its first update, so the window idles at no cost there too
+ * and the run's time starts with the player; while playing, a frame that draws the same picture
+ * as the last repainted one is not repainted.
  */
 public final class Play implements DesktopWindow.Controller {
     static final String TITLE = "SpaceTow";
@@ -102,6 +104,11 @@ public final class Play implements DesktopWindow.Controller {
         }
         InputFrame frame = keys.sample();
         GameSession session = attempt.session();
+        if (session.updates() == 0 && !frame.left() && !frame.right() && !frame.thrust()) {
+            // Until the first key that flies, everything is frozen at its start: the level waits
+            // (no update, nothing recorded, the clock of the run not started) and costs nothing.
+            return null;
+        }
         List<GameEvent> events = attempt.step(frame);
         sound.setThrusting(frame.thrust() && session.phase() == Phase.PLAYING && !session.isShipFrozen());
         sound.onEvents(events);

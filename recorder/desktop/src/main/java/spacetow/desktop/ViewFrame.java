@@ -34,13 +34,22 @@ public record ViewFrame(WorldSnapshot world, long update, String levelTitle, int
     }
 
     /**
+     * Positions (metres) and rotation terms closer than this draw the same picture: a ten-thousandth
+     * of a metre is a hundredth of a pixel even in a 4K-high window showing 10 m.
+     */
+    static final double UNSEEN = 1e-4;
+
+    /**
      * True when {@code other} draws the same picture: every body in the same pose, the same rope,
-     * camera, HUD values and text. The update number and body velocities are not compared (the
-     * plain picture does not show them), so a game standing still is not repainted 50 times a second.
+     * camera, HUD values and text, to within {@link #UNSEEN}. The update number and body
+     * velocities are not compared (the plain picture does not show them), so a game standing still,
+     * or a camera creeping the last fraction of a pixel towards its target, is not repainted 50
+     * times a second.
      */
     public boolean looksLike(ViewFrame other) {
         return other != null && samePoses(world.bodies(), other.world.bodies())
-                && world.connectors().equals(other.world.connectors()) && camera.equals(other.camera)
+                && world.connectors().equals(other.world.connectors()) && close(camera.x(), other.camera.x())
+                && close(camera.y(), other.camera.y())
                 && levelNumber == other.levelNumber && levelTitle.equals(other.levelTitle) && phase == other.phase
                 && Double.compare(levelFuel, other.levelFuel) == 0 && Double.compare(totalFuel, other.totalFuel) == 0
                 && towInRange == other.towInRange && towing == other.towing && shipFrozen == other.shipFrozen
@@ -54,13 +63,16 @@ public record ViewFrame(WorldSnapshot world, long update, String levelTitle, int
         for (int i = 0; i < a.size(); i++) {
             BodySnapshot p = a.get(i);
             BodySnapshot q = b.get(i);
-            if (p.id() != q.id() || Double.compare(p.x(), q.x()) != 0 || Double.compare(p.y(), q.y()) != 0
-                    || Double.compare(p.cos(), q.cos()) != 0 || Double.compare(p.sin(), q.sin()) != 0
-                    || p.asleep() != q.asleep()) {
+            if (p.id() != q.id() || !close(p.x(), q.x()) || !close(p.y(), q.y()) || !close(p.cos(), q.cos())
+                    || !close(p.sin(), q.sin()) || p.asleep() != q.asleep()) {
                 return false;
             }
         }
         return true;
+    }
+
+    private static boolean close(double a, double b) {
+        return Math.abs(a - b) < UNSEEN;
     }
 
     /** This frame with another status line. */

@@ -45,6 +45,9 @@ public final class DesktopIdleBench {
         try {
             bench.viewer(TraceReader.read(Path.of(args[0])));
             bench.play(InputScript.read(Path.of(args[1])).frames());
+        } catch (Exception | AssertionError e) {
+            System.out.println("desktop-bench: FAILED: " + e);
+            e.printStackTrace(System.out);
         } finally {
             System.out.flush();
             Runtime.getRuntime().halt(0);
@@ -80,8 +83,9 @@ public final class DesktopIdleBench {
         GameCanvas canvas = canvasOf(Play.TITLE);
         cpu("play, title screen", canvas);
         press(KeyEvent.VK_ENTER);
-        await(() -> canvas.latest() != null && canvas.latest().update() > 10);
-        cpu("play, ship waiting at its start", canvas);
+        // The level waits for the first key that flies: the HUD is on, no update has run.
+        await(() -> canvas.options().hud());
+        cpu("play, level waiting for its first key", canvas);
         press(KeyEvent.VK_ESCAPE);
         cpu("play, paused", canvas);
         press(KeyEvent.VK_ESCAPE);
