@@ -143,6 +143,12 @@ public final class GameSession {
     /** Torque for left/right (left anticlockwise), thrust along the heading; thrust impulse counts as fuel. */
     private void steer(InputFrame frame) {
         double torque = (frame.left() ? Rules.TURN_TORQUE : 0.0) - (frame.right() ? Rules.TURN_TORQUE : 0.0);
+        // The optional flight assist: a torque against the spin, -c·I·ω, so that without the keys
+        // ω falls by the factor (1 - c·deltaT) each update (exactly so when nothing else turns the ship).
+        double damping = level().shipAngularDamping();
+        if (damping > 0.0) {
+            torque -= damping * ship.inertia() * ship.angularVelocity();
+        }
         if (torque != 0.0) {
             ship.applyTorque(torque);
         }

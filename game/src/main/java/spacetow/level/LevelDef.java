@@ -9,9 +9,12 @@ import java.util.List;
  * background and interlude texts. Game rules (layers, tow rope, crash and win) are code, not data.
  *
  * @param id the level's file name without {@code .json}
+ * @param shipAngularDamping the optional flight assist (1/s, 0 = none, the default): the game damps
+ *     the ship's rotation by this rate, so it stops turning soon after the keys are released
  */
 public record LevelDef(String id, String title, SceneDef scene, WallsDef walls, Pose ship, Pose payload,
-        Vec2 finishStart, Vec2 finishEnd, BackgroundDef background, List<InterludeDef> interludes) {
+        Vec2 finishStart, Vec2 finishEnd, BackgroundDef background, List<InterludeDef> interludes,
+        double shipAngularDamping) {
     public LevelDef {
         interludes = List.copyOf(interludes);
     }
@@ -20,6 +23,6 @@ public record LevelDef(String id, String title, SceneDef scene, WallsDef walls, 
     public LevelDef withWorld(WorldDef world) {
         SceneDef s = scene;
         return new LevelDef(id, title, new SceneDef(s.name(), world, s.bodies(), s.connectors()), walls, ship, payload,
-                finishStart, finishEnd, background, interludes);
+                finishStart, finishEnd, background, interludes, shipAngularDamping);
     }
 }

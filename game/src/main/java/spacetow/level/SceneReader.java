@@ -21,6 +21,9 @@ import spacetow.input.FormatException;
  * {@link FormatException} at the offending value: file, line, column, value and expectation.
  */
 final class SceneReader {
+    /** Above this the damping per update (rate × deltaT) would no longer be a small step at 50 updates/s. */
+    static final double MAX_ANGULAR_DAMPING = 20.0;
+
     static final String SCENE_FORMAT = "crappy-scene";
     static final String LEVEL_FORMAT = "spacetow-level";
     static final int VERSION = 1;
@@ -71,9 +74,25 @@ final class SceneReader {
         finish.finish();
         BackgroundDef background = background(game);
         List<InterludeDef> interludes = interludes(game);
+        double angularDamping = angularDamping(game);
         game.finish();
         return new LevelDef(id, scene.name(), scene, walls, ship, payload, finishLine[0], finishLine[1],
-                background, interludes);
+                background, interludes, angularDamping);
+    }
+
+    /** The optional flight assist {@code "assist": {"angularDamping": rate}}; 0 (none) when absent. */
+    private double angularDamping(Fields game) {
+        if (!game.has("assist")) {
+            return 0.0;
+        }
+        Fields f = game.object("assist");
+        double rate = f.number("angularDamping", 0.0, Fields.Bound.nonNegative());
+        if (rate * 0.0 != 0.0 || rate > MAX_ANGULAR_DAMPING) {
+            throw f.fail("angularDamping", f.pathOf("angularDamping") + " must be from 0 to " + MAX_ANGULAR_DAMPING
+                    + " per second but was " + rate);
+        }
+        f.finish();
+        return rate;
     }
 
     private String header(Fields top) {

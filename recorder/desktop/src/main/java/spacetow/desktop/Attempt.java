@@ -19,11 +19,13 @@ final class Attempt {
     private final int levelNumber;
     private final GameSession session;
     private final LiveRecording recording;
+    private final boolean assist;
 
-    Attempt(int levelNumber, GameSession session, LiveRecording recording) {
+    Attempt(int levelNumber, GameSession session, LiveRecording recording, boolean assist) {
         this.levelNumber = levelNumber;
         this.session = session;
         this.recording = recording;
+        this.assist = assist;
     }
 
     int levelNumber() {
@@ -51,9 +53,13 @@ final class Attempt {
         return EngineDefs.worldConfig(session.level().scene().world()).deltaT();
     }
 
-    /** The status line: where the recording goes, or empty. */
+    /** The status line: where the recording goes and whether the flight assist is on; empty for neither. */
     String status() {
-        return recording == null ? "" : "recording to " + recording.file().getFileName();
+        String recorded = recording == null ? "" : "recording to " + recording.file().getFileName();
+        if (!assist) {
+            return recorded;
+        }
+        return recorded.isEmpty() ? "flight assist on" : recorded + "   flight assist on";
     }
 
     /** Updates played but not yet in the file (0 when not recording). Any thread. */

@@ -50,19 +50,23 @@ public final class Attempts {
         return LevelCatalog.shipped().size();
     }
 
-    /** A new attempt at level {@code number} (1-based). */
-    Attempt start(int number) throws IOException {
-        RunInfo base = Runs.level(number, "keyboard", "", Map.of(), seed);
+    /**
+     * A new attempt at level {@code number} (1-based); with {@code assist}, the level's text gains
+     * the flight assist ({@link FlightAssist}), so a recording carries it and replays exactly.
+     */
+    Attempt start(int number, boolean assist) throws IOException {
+        RunInfo shipped = Runs.level(number, "keyboard", "", Map.of(), seed);
+        RunInfo base = assist ? FlightAssist.applied(shipped) : shipped;
         if (recordTo == null) {
             GameSession session = TraceSessions.gameSession(base);
-            return new Attempt(number, session, null);
+            return new Attempt(number, session, null, assist);
         }
         // The input script is not known when the file starts: its hash is left empty.
         RunInfo run = new RunInfo(base.kind(), base.sourceFile(), base.sourceText(), base.config(), base.seed(),
                 "keyboard", "");
         recorded++;
         LiveRecording recording = LiveRecording.start(run, RecordingOptions.defaults(), fileOf(recorded));
-        return new Attempt(number, recording.session(), recording);
+        return new Attempt(number, recording.session(), recording, assist);
     }
 
     /** The file of the {@code n}th recorded attempt. */

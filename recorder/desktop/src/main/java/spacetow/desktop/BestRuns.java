@@ -80,6 +80,11 @@ final class BestRuns {
         }
     }
 
+    /** The key of a level's best run: its id, with {@code +assist} for runs flown with the flight assist. */
+    static String key(String levelId, boolean assist) {
+        return assist ? levelId + "+assist" : levelId;
+    }
+
     Path file() {
         return file;
     }

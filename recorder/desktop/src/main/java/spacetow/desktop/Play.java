@@ -49,6 +49,7 @@ public final class Play implements DesktopWindow.Controller {
     private int selected;
     private Attempt attempt;
     private boolean keysShown;
+    private boolean assist;
     private boolean firstAttempt = true;
     private boolean keysUntilFlying;
     private boolean behind;
@@ -139,8 +140,9 @@ public final class Play implements DesktopWindow.Controller {
         GameSession session = attempt.session();
         long updates = session.updates();
         BestRuns.Run run = new BestRuns.Run(updates, updates * attempt.deltaT(), complete.fuelUsed());
-        Optional<BestRuns.Run> previous = bestRuns.best(session.level().id());
-        boolean newBest = bestRuns.offer(session.level().id(), run);
+        String key = BestRuns.key(session.level().id(), assist);
+        Optional<BestRuns.Run> previous = bestRuns.best(key);
+        boolean newBest = bestRuns.offer(key, run);
         String problem = bestRuns.takeProblem();
         if (problem != null) {
             System.err.println("spacetow: " + problem);
@@ -186,7 +188,7 @@ public final class Play implements DesktopWindow.Controller {
         }
         selected = levelIndex;
         try {
-            attempt = attempts.start(levelIndex + 1);
+            attempt = attempts.start(levelIndex + 1, assist);
         } catch (IOException e) {
             throw new UncheckedIOException("cannot start recording level " + (levelIndex + 1) + ": " + e.getMessage(), e);
         }
@@ -244,7 +246,7 @@ public final class Play implements DesktopWindow.Controller {
     /** Sets the overlay for the current screen. Simulation thread. */
     private void refreshOverlay() {
         Overlay overlay = switch (screen) {
-            case TITLE -> PlayScreens.title(levels, selected, bestRuns, notice);
+            case TITLE -> PlayScreens.title(levels, selected, bestRuns, assist, notice);
             case PLAYING -> behind ? PlayScreens.saving("writing the recording ...") : Overlay.NONE;
             case PAUSED -> PlayScreens.pause();
             case OUTCOME -> outcome;
@@ -288,10 +290,14 @@ public final class Play implements DesktopWindow.Controller {
 
     private void titleKey(int code) {
         switch (code) {
-            case KeyEvent.VK_UP, KeyEvent.VK_W, KeyEvent.VK_LEFT -> select(selected - 1);
-            case KeyEvent.VK_DOWN, KeyEvent.VK_S, KeyEvent.VK_RIGHT -> select(selected + 1);
+            case KeyEvent.VK_UP, KeyEvent.VK_W -> select(selected - 1);
+            case KeyEvent.VK_DOWN, KeyEvent.VK_S -> select(selected + 1);
             case KeyEvent.VK_ENTER, KeyEvent.VK_SPACE -> start(selected);
             case KeyEvent.VK_Q, KeyEvent.VK_ESCAPE -> quit();
+            case KeyEvent.VK_A -> {
+                assist = !assist;
+                refreshOverlay();
+            }
             default -> {
                 int digit = code - KeyEvent.VK_1;
                 if (digit >= 0 && digit < levels.size()) {

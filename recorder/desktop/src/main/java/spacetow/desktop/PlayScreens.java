@@ -27,19 +27,20 @@ final class PlayScreens {
     }
 
     /** The title screen: the levels with their best runs, the selected one marked. */
-    static Card title(List<LevelDef> levels, int selected, BestRuns best, String notice) {
+    static Card title(List<LevelDef> levels, int selected, BestRuns best, boolean assist, String notice) {
         List<Row> rows = new ArrayList<>();
         rows.add(Row.text("Fly into the cave and tow the payload out."));
         rows.add(Row.text(""));
         for (int i = 0; i < levels.size(); i++) {
             LevelDef level = levels.get(i);
             String mark = i == selected ? "\u25b6 " + (i + 1) : "   " + (i + 1);
-            String bestText = best.best(level.id()).map(r -> "   best " + run(r)).orElse("");
+            String bestText = best.best(BestRuns.key(level.id(), assist)).map(r -> "   best " + run(r)).orElse("");
             rows.add(new Row(mark, level.title() + bestText));
         }
         rows.add(Row.text(""));
         rows.add(new Row("\u2191 \u2193  or  1-" + levels.size(), "choose a level"));
         rows.add(new Row("Enter", "play"));
+        rows.add(new Row("A", "flight assist (damped turning): " + (assist ? "on" : "off")));
         rows.add(new Row("H", "keys     F11  fullscreen     Q  quit"));
         if (notice != null) {
             rows.add(Row.text(""));

@@ -32,6 +32,6 @@ final class Simulations {
         WorldDef world = WorldDef.of(config);
         return new LevelDef(level.id(), level.title(), new SceneDef(scene.name(), world, scene.bodies(), scene.connectors()),
                 level.walls(), level.ship(), level.payload(), level.finishStart(), level.finishEnd(),
-                level.background(), level.interludes());
+                level.background(), level.interludes(), level.shipAngularDamping());
     }
 }
