@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Desktop benchmark: CPU used by a paused viewer and by the play window when idle (title screen,
 # ship waiting at its start, paused), as % of one core over SECONDS (default 30), then the
-# paint-to-paint interval and paint time (p50, p99, max) while level 1 is flown from
-# fixtures/inputs/level1-complete.txt on the real clock for SECONDS. The window runs on DISPLAY,
+# paint-to-paint interval and paint time (p50, p99, max) while level 1 is flown and recorded from
+# fixtures/inputs/level1-complete.txt on the real clock for SECONDS, and the time quitting takes. The window runs on DISPLAY,
 # or on a virtual X server (Xvfb) started here when DISPLAY is unset.
 #
 # Usage: scripts/desktop-bench.sh [SECONDS]

@@ -105,6 +105,13 @@ public final class DesktopDriver {
             resize(frame, size[0], size[1]);
             screenshot(frame, canvas, outDir.resolve("play-" + size[0] + "x" + size[1] + ".png"));
         }
+        Dimension windowed = frame.getSize();
+        Dimension screen = java.awt.Toolkit.getDefaultToolkit().getScreenSize();
+        press(KeyEvent.VK_F11);
+        await("F11 fills the screen", () -> frame.getSize().equals(screen));
+        press(KeyEvent.VK_F11);
+        await("F11 again gives the window back its size", () -> frame.getSize().equals(windowed));
+        focus(frame, canvas);
         press(KeyEvent.VK_ESCAPE);
         await("Escape shows the pause banner", () -> heading(canvas).equals("Paused"));
         long paused = canvas.latest().update();

@@ -266,43 +266,35 @@ public final class Play implements DesktopWindow.Controller {
     }
 
     private void key(int code) {
-        if (code == KeyEvent.VK_H || code == KeyEvent.VK_F1) {
-            keysShown = !keysShown;
-            keysUntilFlying = false;
-            refreshOverlay();
-            return;
-        }
-        switch (screen) {
-            case TITLE -> titleKey(code);
-            case PLAYING -> {
-                if (code == KeyEvent.VK_ESCAPE || code == KeyEvent.VK_P) {
-                    pause(true);
-                } else if (code == KeyEvent.VK_R) {
-                    start(selected);
-                }
+        switch (PlayKeys.action(screen, code)) {
+            case TOGGLE_KEYS -> {
+                keysShown = !keysShown;
+                keysUntilFlying = false;
+                refreshOverlay();
             }
-            case PAUSED -> pausedKey(code);
-            case OUTCOME -> outcomeKey(code);
-            case QUITTING -> {
-            }
-        }
-    }
-
-    private void titleKey(int code) {
-        switch (code) {
-            case KeyEvent.VK_UP, KeyEvent.VK_W -> select(selected - 1);
-            case KeyEvent.VK_DOWN, KeyEvent.VK_S -> select(selected + 1);
-            case KeyEvent.VK_ENTER, KeyEvent.VK_SPACE -> start(selected);
-            case KeyEvent.VK_Q, KeyEvent.VK_ESCAPE -> quit();
-            case KeyEvent.VK_A -> {
+            case PREVIOUS_LEVEL -> select(selected - 1);
+            case NEXT_LEVEL -> select(selected + 1);
+            case SELECT_1 -> select(0);
+            case SELECT_2 -> select(1);
+            case SELECT_3 -> select(2);
+            case TOGGLE_ASSIST -> {
                 assist = !assist;
                 refreshOverlay();
             }
-            default -> {
-                int digit = code - KeyEvent.VK_1;
-                if (digit >= 0 && digit < levels.size()) {
-                    select(digit);
+            case START -> start(selected);
+            case PAUSE -> pause(true);
+            case RESUME -> pause(false);
+            case RESTART -> start(selected);
+            case TITLE -> showTitle();
+            case CONTINUE -> {
+                if (selected + 1 < levels.size()) {
+                    start(selected + 1);
+                } else {
+                    showTitle();
                 }
+            }
+            case QUIT -> quit();
+            case NOTHING -> {
             }
         }
     }
@@ -310,34 +302,6 @@ public final class Play implements DesktopWindow.Controller {
     private void select(int index) {
         selected = Math.floorMod(index, levels.size());
         showTitle();
-    }
-
-    private void pausedKey(int code) {
-        switch (code) {
-            case KeyEvent.VK_ESCAPE, KeyEvent.VK_P, KeyEvent.VK_ENTER -> pause(false);
-            case KeyEvent.VK_R -> start(selected);
-            case KeyEvent.VK_T -> showTitle();
-            case KeyEvent.VK_Q -> quit();
-            default -> {
-            }
-        }
-    }
-
-    private void outcomeKey(int code) {
-        switch (code) {
-            case KeyEvent.VK_ENTER -> {
-                if (selected + 1 < levels.size()) {
-                    start(selected + 1);
-                } else {
-                    showTitle();
-                }
-            }
-            case KeyEvent.VK_R -> start(selected);
-            case KeyEvent.VK_ESCAPE, KeyEvent.VK_T -> showTitle();
-            case KeyEvent.VK_Q -> quit();
-            default -> {
-            }
-        }
     }
 
     /** The close button quits from any screen (recordings are written first). */

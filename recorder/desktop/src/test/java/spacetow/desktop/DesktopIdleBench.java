@@ -20,9 +20,10 @@ import spacetow.trace.TraceReader;
  * What the window costs when nothing happens, and how evenly it paints when something does: the
  * CPU used by this whole JVM (every thread: simulation, painting, the trace writer, the JIT and GC)
  * as a percentage of one core over {@code SECONDS} of wall time, for a paused viewer, the play
- * window at its title screen, with a level started and the ship waiting at its start, and paused;
- * then the paint-to-paint interval and the paint time while level 1 is flown from its fixture
- * script on the real clock for {@code SECONDS}. Run by {@code scripts/desktop-bench.sh}, which
+ * window at its title screen, with a level started and waiting for its first key, and paused; then
+ * the paint-to-paint interval and the paint time while level 1 is flown (and recorded) from its
+ * fixture script on the real clock for {@code SECONDS}, and how long quitting takes to complete the
+ * recording. Run by {@code scripts/desktop-bench.sh}, which
  * provides the display; prints one line per figure.
  *
  * <p>Usage: {@code DesktopIdleBench TRACE SCRIPT [SECONDS]}.
@@ -72,9 +73,10 @@ public final class DesktopIdleBench {
     }
 
     private void play(List<InputFrame> script) throws Exception {
+        Path recording = java.nio.file.Files.createTempDirectory("desktop-bench").resolve("bench.mcap");
         Thread play = new Thread(() -> {
             try {
-                Play.run(Attempts.unrecorded(0), 1, true);
+                Play.run(Attempts.recordedTo(recording, 0), 1, true);
             } catch (InterruptedException e) {
                 Thread.currentThread().interrupt();
             }
@@ -91,8 +93,13 @@ public final class DesktopIdleBench {
         press(KeyEvent.VK_ESCAPE);
         frames(canvas, script);
         press(KeyEvent.VK_ESCAPE);
-        press(KeyEvent.VK_Q);
-        play.join(10_000);
+        robot.keyPress(KeyEvent.VK_Q);
+        robot.keyRelease(KeyEvent.VK_Q);
+        long quit = System.nanoTime();
+        play.join(30_000);
+        System.out.printf(Locale.ROOT, "quit (Q to the window closed, recording of %d updates complete): %.0f ms, %d bytes%n",
+                TraceReader.read(recording).updates(), (System.nanoTime() - quit) / 1e6,
+                java.nio.file.Files.size(recording));
     }
 
     /** CPU of this JVM over the measuring time, after a settling second, with the repaints asked for. */

@@ -1,0 +1,58 @@
+package spacetow.desktop;
+
+import java.awt.event.KeyEvent;
+
+/**
+ * What a key means on each screen of the game window (the game's own flying keys go to the
+ * {@link KeySampler} instead). One table, so that the keys card, the docs and the window agree.
+ */
+final class PlayKeys {
+    /** What the window does. */
+    enum Action {
+        NOTHING, TOGGLE_KEYS, PREVIOUS_LEVEL, NEXT_LEVEL, SELECT_1, SELECT_2, SELECT_3, TOGGLE_ASSIST, START, PAUSE,
+        RESUME, RESTART, TITLE, CONTINUE, QUIT
+    }
+
+    private PlayKeys() {
+    }
+
+    /** The action of {@code keyCode} on {@code screen}. */
+    static Action action(Play.Screen screen, int keyCode) {
+        if (keyCode == KeyEvent.VK_H || keyCode == KeyEvent.VK_F1) {
+            return Action.TOGGLE_KEYS;
+        }
+        return switch (screen) {
+            case TITLE -> switch (keyCode) {
+                case KeyEvent.VK_UP, KeyEvent.VK_W -> Action.PREVIOUS_LEVEL;
+                case KeyEvent.VK_DOWN, KeyEvent.VK_S -> Action.NEXT_LEVEL;
+                case KeyEvent.VK_1 -> Action.SELECT_1;
+                case KeyEvent.VK_2 -> Action.SELECT_2;
+                case KeyEvent.VK_3 -> Action.SELECT_3;
+                case KeyEvent.VK_A -> Action.TOGGLE_ASSIST;
+                case KeyEvent.VK_ENTER, KeyEvent.VK_SPACE -> Action.START;
+                case KeyEvent.VK_Q, KeyEvent.VK_ESCAPE -> Action.QUIT;
+                default -> Action.NOTHING;
+            };
+            case PLAYING -> switch (keyCode) {
+                case KeyEvent.VK_ESCAPE, KeyEvent.VK_P -> Action.PAUSE;
+                case KeyEvent.VK_R -> Action.RESTART;
+                default -> Action.NOTHING;
+            };
+            case PAUSED -> switch (keyCode) {
+                case KeyEvent.VK_ESCAPE, KeyEvent.VK_P, KeyEvent.VK_ENTER -> Action.RESUME;
+                case KeyEvent.VK_R -> Action.RESTART;
+                case KeyEvent.VK_T -> Action.TITLE;
+                case KeyEvent.VK_Q -> Action.QUIT;
+                default -> Action.NOTHING;
+            };
+            case OUTCOME -> switch (keyCode) {
+                case KeyEvent.VK_ENTER -> Action.CONTINUE;
+                case KeyEvent.VK_R -> Action.RESTART;
+                case KeyEvent.VK_ESCAPE, KeyEvent.VK_T -> Action.TITLE;
+                case KeyEvent.VK_Q -> Action.QUIT;
+                default -> Action.NOTHING;
+            };
+            case QUITTING -> Action.NOTHING;
+        };
+    }
+}
