@@ -66,6 +66,12 @@ final class PlayLoop {
     /** Torque for left/right (left anticlockwise), thrust along the heading; thrust impulse counts as fuel. */
     private void steer(InputFrame frame) {
         double torque = (frame.left() ? Rules.TURN_TORQUE : 0.0) - (frame.right() ? Rules.TURN_TORQUE : 0.0);
+        // The optional flight assist: a torque against the spin, -c·I·ω, so that without the keys
+        // ω falls by the factor (1 - c·deltaT) each update (exactly so when nothing else turns the ship).
+        double damping = s.level.shipAngularDamping();
+        if (damping > 0.0) {
+            torque -= damping * s.ship.inertia() * s.ship.angularVelocity();
+        }
         if (torque != 0.0) {
             s.ship.applyTorque(torque);
         }

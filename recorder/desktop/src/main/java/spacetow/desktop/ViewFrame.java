@@ -2,6 +2,7 @@ package spacetow.desktop;
 
 import crappy.geometry.Aabb;
 import crappy.math.Vec2;
+import crappy.world.BodySnapshot;
 import crappy.world.WorldSnapshot;
 import java.util.List;
 import spacetow.game.Phase;
@@ -30,6 +31,48 @@ public record ViewFrame(WorldSnapshot world, long update, String levelTitle, int
         boolean towing, boolean shipFrozen, InputFrame input, List<String> interlude, String status) {
     public ViewFrame {
         interlude = List.copyOf(interlude);
+    }
+
+    /**
+     * Positions (metres) and rotation terms closer than this draw the same picture: a ten-thousandth
+     * of a metre is a hundredth of a pixel even in a 4K-high window showing 10 m.
+     */
+    static final double UNSEEN = 1e-4;
+
+    /**
+     * True when {@code other} draws the same picture: every body in the same pose, the same rope,
+     * camera, HUD values and text, to within {@link #UNSEEN}. The update number and body
+     * velocities are not compared (the plain picture does not show them), so a game standing still,
+     * or a camera creeping the last fraction of a pixel towards its target, is not repainted 50
+     * times a second.
+     */
+    public boolean looksLike(ViewFrame other) {
+        return other != null && samePoses(world.bodies(), other.world.bodies())
+                && world.connectors().equals(other.world.connectors()) && close(camera.x(), other.camera.x())
+                && close(camera.y(), other.camera.y())
+                && levelNumber == other.levelNumber && levelTitle.equals(other.levelTitle) && phase == other.phase
+                && Double.compare(levelFuel, other.levelFuel) == 0 && Double.compare(totalFuel, other.totalFuel) == 0
+                && towInRange == other.towInRange && towing == other.towing && shipFrozen == other.shipFrozen
+                && input.equals(other.input) && interlude.equals(other.interlude) && status.equals(other.status);
+    }
+
+    private static boolean samePoses(List<BodySnapshot> a, List<BodySnapshot> b) {
+        if (a.size() != b.size()) {
+            return false;
+        }
+        for (int i = 0; i < a.size(); i++) {
+            BodySnapshot p = a.get(i);
+            BodySnapshot q = b.get(i);
+            if (p.id() != q.id() || !close(p.x(), q.x()) || !close(p.y(), q.y()) || !close(p.cos(), q.cos())
+                    || !close(p.sin(), q.sin()) || p.asleep() != q.asleep()) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    private static boolean close(double a, double b) {
+        return Math.abs(a - b) < UNSEEN;
     }
 
     /** This frame with another status line. */
