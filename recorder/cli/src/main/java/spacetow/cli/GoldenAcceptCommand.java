@@ -6,9 +6,10 @@ import spacetow.golden.GoldenPending;
 
 /** {@code spacetow golden accept}: makes pending recordings the goldens, each in one atomic rename. */
 @Command(name = "accept", mixinStandardHelpOptions = true,
-        description = {"Make the pending recordings of the named goldens (or --all) the stored goldens: each replaces",
-                "golden/NAME.mcap in one atomic rename; an added golden also joins the manifest. Every name is",
-                "checked first, so a bad one changes nothing. Refused in CI. Exit 0 done, 2 bad name or refused."})
+        description = {"Make pending recordings the stored goldens.",
+                "Each replaces golden/NAME.mcap in one atomic rename; an added golden also joins the manifest.",
+                "Every name is checked first, so a bad one changes nothing. Refused in CI.",
+                "Exit 0 done, 2 bad name or refused."})
 final class GoldenAcceptCommand extends PendingDecisionCommand {
     @Override
     String command() {

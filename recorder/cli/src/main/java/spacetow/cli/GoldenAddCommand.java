@@ -21,8 +21,9 @@ import spacetow.trace.diff.RunOutcome;
 
 /** {@code spacetow golden add}: records a new golden as pending; accepting it adds it to the manifest. */
 @Command(name = "add", mixinStandardHelpOptions = true,
-        description = {"Record a new golden NAME from a level and an input script inside the repository, as pending:",
-                "golden accept NAME stores it and adds its manifest entry; golden reject NAME drops it.",
+        description = {"Record a new golden as pending.",
+                "NAME is recorded from a level and an input script inside the repository; golden accept NAME",
+                "stores it and adds its manifest entry, golden reject NAME drops it.",
                 "Refused in CI. Exit 0 recorded, 2 on bad input."})
 final class GoldenAddCommand implements Callable<Integer> {
     @Spec

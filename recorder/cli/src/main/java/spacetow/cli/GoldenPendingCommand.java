@@ -13,8 +13,9 @@ import spacetow.golden.GoldenRepo;
 
 /** {@code spacetow golden pending}: lists the pending goldens, one line of story each. */
 @Command(name = "pending", mixinStandardHelpOptions = true,
-        description = {"List the recordings in golden/.pending/ waiting for review, with one line of story each",
-                "(how the runs end, how many events differ, the first divergence). Exit 0; 2 on a bad pending file."})
+        description = {"List the pending goldens, with one line of story each.",
+                "The story: how the runs end, how many events differ, the first divergence.",
+                "Exit 0; 2 on a pending file that is not a valid trace."})
 final class GoldenPendingCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;

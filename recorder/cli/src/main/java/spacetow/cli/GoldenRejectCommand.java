@@ -6,8 +6,8 @@ import spacetow.golden.GoldenPending;
 
 /** {@code spacetow golden reject}: drops pending recordings, leaving the goldens as they are. */
 @Command(name = "reject", mixinStandardHelpOptions = true,
-        description = {"Delete the pending recordings of the named goldens (or --all); the stored goldens stay as they",
-                "are. Every name is checked first, so a bad one changes nothing. Refused in CI.",
+        description = {"Delete pending recordings; the stored goldens stay as they are.",
+                "Every name is checked first, so a bad one changes nothing. Refused in CI.",
                 "Exit 0 done, 2 bad name or refused."})
 final class GoldenRejectCommand extends PendingDecisionCommand {
     @Override

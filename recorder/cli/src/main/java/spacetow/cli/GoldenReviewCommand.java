@@ -27,10 +27,10 @@ import spacetow.trace.diff.RunOutcome;
  * plots is, then accept, reject or skip.
  */
 @Command(name = "review", mixinStandardHelpOptions = true,
-        description = {"Walk the pending goldens (all, or the named ones) on a terminal: for each the story (how the",
-                "runs end, the events, the first divergence), where its HTML report and plots are, then",
-                "[a]ccept, [r]eject, [s]kip or [q]uit. Needs a terminal; elsewhere use golden accept|reject.",
-                "Refused in CI. Exit 0 when reviewed, 2 on bad input."})
+        description = {"Walk the pending goldens on a terminal: accept, reject or skip each.",
+                "For each: the story (how the runs end, the events, the first divergence), where its HTML report",
+                "and plots are, then [a]ccept, [r]eject, [s]kip or [q]uit. Without a terminal use golden",
+                "accept|reject. Refused in CI. Exit 0 when reviewed, 2 on bad input."})
 final class GoldenReviewCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;

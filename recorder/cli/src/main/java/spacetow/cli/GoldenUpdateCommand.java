@@ -17,9 +17,10 @@ import spacetow.trace.diff.DiffText;
 
 /** {@code spacetow golden update}: re-records goldens on purpose, atomically, and says what changed. */
 @Command(name = "update", mixinStandardHelpOptions = true,
-        description = {"Re-record the selected goldens from their manifest entries, each written to a temporary file",
-                "and renamed over the old one only when complete; unchanged goldens are left as they are.",
-                "Prints what changed (the story of each). Skips review: golden verify + golden review is the usual way.",
+        description = {"Re-record goldens at once, without review.",
+                "Each selected golden is re-recorded from its manifest entry to a temporary file and renamed over",
+                "the old one only when complete; unchanged goldens are left as they are. Prints what changed.",
+                "golden verify + golden review is the usual way.",
                 "Refused in CI. Exit 0 done, 2 refused."})
 final class GoldenUpdateCommand implements Callable<Integer> {
     @Spec

@@ -20,9 +20,10 @@ import spacetow.golden.GoldenVerifier;
 /** {@code spacetow golden verify}: re-simulates every selected golden and prints a summary table. */
 @Command(name = "verify", mixinStandardHelpOptions = true,
         description = {"Re-simulate each golden trace from its manifest entry and compare it bit for bit.",
-                "Outside CI a golden that differs (or is missing) is recorded as pending for golden review/accept;",
-                "in CI nothing is written to golden/ and pending goldens fail. A file in golden/ the manifest does",
-                "not list fails too. Progress on a terminal only. Exit 0 when all match, 3 on any failure, 2 on bad input."})
+                "Outside CI a golden that differs (or is missing) is recorded as pending for review.",
+                "In CI nothing is written to golden/ and pending goldens fail.",
+                "A file in golden/ the manifest does not list fails too. Progress on a terminal only.",
+                "Exit 0 when all match, 3 on any failure, 2 on bad input."})
 final class GoldenVerifyCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
