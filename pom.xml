@@ -27,6 +27,9 @@
     <jfreechart.version>1.5.6</jfreechart.version>
     <jqwik.version>1.9.3</jqwik.version>
     <archunit.version>1.5.0</archunit.version>
+    <progressbar.version>0.10.2</progressbar.version>
+    <!-- The git commit a build is made from; the ./spacetow launcher passes it when it builds. -->
+    <spacetow.commit>unknown</spacetow.commit>
   </properties>
 
   <dependencyManagement>
@@ -59,6 +62,12 @@
         <version>${lz4.version}</version>
       </dependency>
       <dependency>
+        <!-- Progress bars on a terminal (updates done / total, rate, ETA) for the long commands. -->
+        <groupId>me.tongfei</groupId>
+        <artifactId>progressbar</artifactId>
+        <version>${progressbar.version}</version>
+      </dependency>
+      <dependency>
         <groupId>org.jfree</groupId>
         <artifactId>jfreechart</artifactId>
         <version>${jfreechart.version}</version>
@@ -82,6 +91,11 @@
       <dependency>
         <groupId>dev.spacetow</groupId>
         <artifactId>game</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>dev.spacetow</groupId>
+        <artifactId>files</artifactId>
         <version>${project.version}</version>
       </dependency>
       <dependency>

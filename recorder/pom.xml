@@ -13,6 +13,7 @@
   <name>SpaceTow recorder</name>
   <description>The MCAP library, traces and goldens, benchmarks, the desktop front end and the CLI.</description>
   <modules>
+    <module>files</module>
     <module>mcap</module>
     <module>mcap-conformance</module>
     <module>trace</module>

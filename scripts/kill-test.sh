@@ -26,12 +26,20 @@ fail() {
   exit 1
 }
 
+# The partial file of a recording to $1 (OUT.<unique>.partial), or nothing while there is none.
+partial_of() {
+  local f
+  for f in "$1".*.partial; do
+    [ -e "$f" ] && { echo "$f"; return; }
+  done
+}
+
 # Starts a recording in the background; sets $pid once its .partial file exists.
 start_recording() {
   local out="$1"
   JAVA_OPTS="${record_opts:-$cds}" ./spacetow record --level "$level" --input "$script" --out "$out" >"$out.log" 2>&1 &
   pid=$!
-  while [ ! -e "$out.partial" ] && [ ! -e "$out" ] && kill -0 "$pid" 2>/dev/null; do
+  while [ -z "$(partial_of "$out")" ] && [ ! -e "$out" ] && kill -0 "$pid" 2>/dev/null; do
     sleep 0.01
   done
 }
@@ -70,31 +78,32 @@ for moment in $moments; do
     kill -KILL "$pid" 2>/dev/null || true
     wait "$pid" 2>/dev/null || true
     [ -e "$out" ] || break
-    rm -f "$out" "$out.partial"
+    rm -f "$out" "$out".*.partial
     delay=$(python3 -c "print('%.3f' % ($delay / 2))")
   done
-  [ -e "$out.partial" ] || fail "kill $i: no partial file"
-  size=$(stat -c %s "$out.partial")
+  partial=$(partial_of "$out")
+  [ -n "$partial" ] || fail "kill $i: no partial file"
+  size=$(stat -c %s "$partial")
   set +e
-  JAVA_OPTS="$quick" ./spacetow mcap recover "$out.partial" "$out.rec" >"$out.recover.log" 2>&1
+  JAVA_OPTS="$quick" ./spacetow mcap recover "$partial" "$out.rec" >"$out.recover.log" 2>&1
   rc=$?
   set -e
   case $rc in
     0|3) ;;
-    1)
+    2)
       # Nothing recovered: only right if no chunk was complete yet.
       chunks=$(python3 -c "
 import sys; sys.path.insert(0, 'scripts'); import kill_check
-print(kill_check.completed('$out.partial')[0])")
+print(kill_check.completed('$partial')[0])")
       [ "$chunks" = 0 ] || fail "kill $i: nothing recovered from $size bytes holding $chunks completed chunks"
-      echo "kill $i at $delay s: $size bytes, no completed chunk yet, nothing to recover (exit 1)"
+      echo "kill $i at $delay s: $size bytes, no completed chunk yet, nothing to recover (exit 2)"
       nothing=$((nothing + 1))
       continue ;;
     *) fail "kill $i: mcap recover exited $rc: $(cat "$out.recover.log")" ;;
   esac
   JAVA_OPTS="$quick" ./spacetow mcap doctor "$out.rec" >"$out.doctor.log" 2>&1 \
     || fail "kill $i: mcap doctor rejects the recovered file: $(cat "$out.doctor.log")"
-  read -r chunks in_chunks messages states < <(python3 scripts/kill_check.py "$out.partial" "$out.rec") \
+  read -r chunks in_chunks messages states < <(python3 scripts/kill_check.py "$partial" "$out.rec") \
     || fail "kill $i: the official reader check failed"
   echo "kill $i at $delay s: $size bytes, $chunks completed chunks ($in_chunks messages), recovered $messages messages, $states states"
   recovered+=("$out.rec")

@@ -14,6 +14,10 @@
   <dependencies>
     <dependency>
       <groupId>dev.spacetow</groupId>
+      <artifactId>files</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>dev.spacetow</groupId>
       <artifactId>trace</artifactId>
     </dependency>
     <dependency>
@@ -27,6 +31,10 @@
     <dependency>
       <groupId>dev.spacetow</groupId>
       <artifactId>mcap-conformance</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>me.tongfei</groupId>
+      <artifactId>progressbar</artifactId>
     </dependency>
     <dependency>
       <groupId>info.picocli</groupId>
@@ -64,6 +72,18 @@
     </dependency>
   </dependencies>
   <build>
+    <resources>
+      <resource>
+        <!-- The product version and git commit that the version option prints. -->
+        <directory>src/main/resources</directory>
+        <filtering>true</filtering>
+        <includes><include>spacetow/cli/build.properties</include></includes>
+      </resource>
+      <resource>
+        <directory>src/main/resources</directory>
+        <excludes><exclude>spacetow/cli/build.properties</exclude></excludes>
+      </resource>
+    </resources>
     <plugins>
       <plugin>
         <!-- One runnable jar for the ./spacetow launcher. -->

@@ -14,6 +14,10 @@
   <dependencies>
     <dependency>
       <groupId>dev.spacetow</groupId>
+      <artifactId>files</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>dev.spacetow</groupId>
       <artifactId>game</artifactId>
     </dependency>
     <dependency>

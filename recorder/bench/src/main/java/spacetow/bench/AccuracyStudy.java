@@ -69,12 +69,13 @@ public final class AccuracyStudy {
     }
 
     /**
-     * Runs the study and writes its files into {@code outDir}; progress lines go to {@code progress}.
-     * Returns the files written.
+     * Runs the study and writes its files into {@code outDir}, replacing an earlier study's files
+     * only when {@code replace} is set; progress lines go to {@code progress}. Returns the files written.
      */
-    public static List<Path> generate(boolean quick, Path repoRoot, Path outDir, PrintWriter progress) throws IOException {
+    public static List<Path> generate(boolean quick, Path repoRoot, Path outDir, boolean replace, PrintWriter progress)
+            throws IOException {
         Results results = new AccuracyStudy(quick, repoRoot, progress).run();
-        return new StudyReport(results).writeTo(outDir);
+        return new StudyReport(results).writeTo(outDir, replace);
     }
 
     AccuracyStudy(boolean quick, Path repoRoot, PrintWriter progress) {

@@ -9,7 +9,7 @@ import java.awt.Polygon;
 import java.awt.Shape;
 import java.awt.geom.Rectangle2D;
 import java.io.IOException;
-import java.nio.file.Path;
+import java.io.OutputStream;
 import java.util.List;
 import org.jfree.chart.ChartUtils;
 import org.jfree.chart.JFreeChart;
@@ -36,7 +36,7 @@ final class ParetoPlot {
     private ParetoPlot() {
     }
 
-    static void write(String scene, List<StudyPoint> points, Path file) throws IOException {
+    static void write(String scene, List<StudyPoint> points, OutputStream out) throws IOException {
         System.setProperty("java.awt.headless", "true");
         XYSeriesCollection data = new XYSeriesCollection();
         XYLineAndShapeRenderer renderer = new XYLineAndShapeRenderer();
@@ -90,7 +90,7 @@ final class ParetoPlot {
         JFreeChart chart = new JFreeChart(scene + ": error against cost (" + points.size() + " settings)",
                 JFreeChart.DEFAULT_TITLE_FONT, plot, true);
         chart.setBackgroundPaint(Color.WHITE);
-        ChartUtils.saveChartAsPNG(file.toFile(), chart, WIDTH, HEIGHT);
+        ChartUtils.writeChartAsPNG(out, chart, WIDTH, HEIGHT);
     }
 
     /** The stable points of one integrator and impulse timing, named e.g. {@code rk4 next}. */

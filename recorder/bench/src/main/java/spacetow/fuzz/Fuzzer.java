@@ -2,6 +2,7 @@ package spacetow.fuzz;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.function.LongConsumer;
 
 /**
  * Runs seeded mutations of a target's corpus through the target and sorts every case into
@@ -36,6 +37,12 @@ public final class Fuzzer {
 
     /** Runs cases {@code firstCase} .. {@code firstCase + cases - 1} of the run seeded {@code seed}. */
     public FuzzReport run(long seed, long firstCase, long cases) {
+        return run(seed, firstCase, cases, done -> {
+        });
+    }
+
+    /** As {@link #run(long, long, long)}; {@code progress} hears the number of cases done now and then (display only). */
+    public FuzzReport run(long seed, long firstCase, long cases, LongConsumer progress) {
         List<Mutator> mutators = new ArrayList<>();
         for (byte[] input : target.corpus()) {
             mutators.add(new Mutator(input, target.text()));
@@ -45,7 +52,7 @@ public final class Fuzzer {
         thread.setDaemon(true);
         long start = System.nanoTime();
         thread.start();
-        String hang = watch(thread, worker);
+        String hang = watch(thread, worker, progress);
         long elapsed = System.nanoTime() - start;
         synchronized (worker) {
             List<String> failures = new ArrayList<>(worker.failures);
@@ -58,7 +65,7 @@ public final class Fuzzer {
     }
 
     /** Waits for the worker; returns a hang description when a case overruns the bound, else null. */
-    private String watch(Thread thread, Worker worker) {
+    private String watch(Thread thread, Worker worker, LongConsumer progress) {
         while (thread.isAlive()) {
             try {
                 thread.join(WATCH_MILLIS);
@@ -66,6 +73,7 @@ public final class Fuzzer {
                 Thread.currentThread().interrupt();
                 return "interrupted while case " + worker.current + " ran";
             }
+            progress.accept(Math.max(0, worker.current - worker.first));
             long started = worker.caseStarted;
             if (thread.isAlive() && started != 0 && System.nanoTime() - started > caseLimitNanos) {
                 worker.stop = true;

@@ -58,7 +58,9 @@ class StudyTablesTest {
         StudyReport report = new StudyReport(results());
         for (String scene : report.scenes()) {
             Path png = dir.resolve(scene + ".png");
-            ParetoPlot.write(scene, report.pointsOf(scene), png);
+            try (java.io.OutputStream out = Files.newOutputStream(png)) {
+                ParetoPlot.write(scene, report.pointsOf(scene), out);
+            }
             assertTrue(Files.size(png) > 1000, scene);
         }
     }

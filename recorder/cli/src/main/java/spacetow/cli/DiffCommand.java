@@ -1,15 +1,18 @@
 package spacetow.cli;
 
 import java.io.IOException;
+import java.io.OutputStream;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
+import spacetow.files.OutputFile;
 import spacetow.trace.Trace;
 import spacetow.trace.diff.DiffJson;
 import spacetow.trace.diff.DiffPlot;
@@ -44,6 +47,9 @@ final class DiffCommand implements Callable<Integer> {
     @Option(names = "--plot", paramLabel = "FILE.png", description = "Also draw the error against the update as a PNG.")
     Path plot;
 
+    @Mixin
+    ForceOption force;
+
     @Override
     public Integer call() throws IOException {
         Tolerance mode;
@@ -52,21 +58,32 @@ final class DiffCommand implements Callable<Integer> {
         } catch (IllegalArgumentException e) {
             throw new UserInputException(e.getMessage(), e);
         }
-        if (plot != null) {
-            TraceFiles.checkOutput(plot);
-        }
-        Trace a = TraceFiles.read(expected);
-        Trace b = TraceFiles.read(actual);
-        DiffReport report = TraceDiff.compare(a, b, mode, expected.toString(), actual.toString());
-        PrintWriter out = spec.commandLine().getOut();
-        out.print(json ? DiffJson.render(report) : DiffText.render(report));
-        if (plot != null) {
-            DiffPlot.write(report, plot);
-            if (!json) {
+        try (OutputFile plotFile = plot == null ? null
+                : Outputs.claim("--plot", plot, force.force(), List.of(expected, actual))) {
+            Trace a = TraceFiles.read(expected);
+            Trace b = TraceFiles.read(actual);
+            DiffReport report = TraceDiff.compare(a, b, mode, expected.toString(), actual.toString());
+            if (plotFile != null) {
+                writePlot(report, plotFile);
+            }
+            PrintWriter out = spec.commandLine().getOut();
+            out.print(json ? DiffJson.render(report) : DiffText.render(report));
+            if (plot != null && !json) {
                 out.println("plot: " + plot);
             }
+            out.flush();
+            return report.same() ? ExitCode.OK : ExitCode.DIVERGED;
         }
-        out.flush();
-        return report.same() ? ExitCode.OK : ExitCode.DIVERGED;
+    }
+
+    private static void writePlot(DiffReport report, OutputFile file) {
+        try {
+            try (OutputStream stream = file.open()) {
+                DiffPlot.write(report, stream);
+            }
+            file.commit();
+        } catch (IOException e) {
+            throw Outputs.writeFailed("--plot", file.target(), e);
+        }
     }
 }

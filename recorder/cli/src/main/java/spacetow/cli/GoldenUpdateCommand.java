@@ -10,6 +10,8 @@ import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
+import spacetow.files.ExclusiveLock;
+import spacetow.files.OutputRefusedException;
 import spacetow.golden.GoldenEntry;
 import spacetow.golden.GoldenException;
 import spacetow.golden.GoldenRepo;
@@ -46,6 +48,23 @@ final class GoldenUpdateCommand implements Callable<Integer> {
         }
         GoldenRepo repo = GoldenCommand.repo(root);
         List<GoldenEntry> entries = GoldenSelection.select(repo.manifest(), only, level, null);
+        try (ExclusiveLock lock = lock(repo)) {
+            return update(repo, entries);
+        }
+    }
+
+    /** The lock on golden/ held for the whole update: a second update at once is refused, not interleaved. */
+    static ExclusiveLock lock(GoldenRepo repo) {
+        try {
+            return repo.lock();
+        } catch (OutputRefusedException e) {
+            throw new UserInputException(e.getMessage(), e);
+        } catch (IOException e) {
+            throw Outputs.writeFailed(null, repo.goldenDir(), e);
+        }
+    }
+
+    private int update(GoldenRepo repo, List<GoldenEntry> entries) throws IOException {
         GoldenUpdater updater = new GoldenUpdater(repo);
         PrintWriter out = spec.commandLine().getOut();
         int changed = 0;

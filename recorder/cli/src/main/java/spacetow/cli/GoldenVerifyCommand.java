@@ -37,31 +37,20 @@ final class GoldenVerifyCommand implements Callable<Integer> {
             + " nearest directory above the working directory with golden/manifest.json.")
     Path root;
 
-    /** Whether to show progress; a terminal only, so piped output stays a clean table. */
-    boolean progress = Terminal.interactive();
-
     @Override
     public Integer call() {
         GoldenRepo repo = GoldenCommand.repo(root);
         List<GoldenEntry> entries = GoldenSelection.select(repo.manifest(), only, level, shard);
         PrintWriter out = spec.commandLine().getOut();
-        PrintWriter err = spec.commandLine().getErr();
         GoldenVerifier verifier = new GoldenVerifier(repo);
         List<GoldenResult> results = new ArrayList<>();
         long start = System.nanoTime();
         for (int i = 0; i < entries.size(); i++) {
             GoldenEntry entry = entries.get(i);
-            String at = "\rgolden " + (i + 1) + "/" + entries.size() + ": " + entry.label() + ", update ";
-            results.add(verifier.verify(entry, update -> {
-                if (progress) {
-                    err.print(at + update + " ");
-                    err.flush();
-                }
-            }));
-        }
-        if (progress) {
-            err.print("\r" + " ".repeat(72) + "\r");
-            err.flush();
+            try (Progress progress = Progress.start(spec, "golden " + (i + 1) + "/" + entries.size() + " "
+                    + entry.label(), verifier.updates(entry), "updates")) {
+                results.add(verifier.verify(entry, progress::stepTo));
+            }
         }
         List<String> orphans = repo.orphans();
         table(out, results);

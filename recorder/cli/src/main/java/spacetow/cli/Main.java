@@ -2,6 +2,7 @@ package spacetow.cli;
 
 import java.io.PrintWriter;
 import picocli.CommandLine;
+import spacetow.files.OutputFile;
 
 /**
  * Entry point of the {@code spacetow} CLI. Only this class calls {@link System#exit}; everything
@@ -12,7 +13,12 @@ public final class Main {
     }
 
     public static void main(String[] args) {
-        System.exit(run(new PrintWriter(System.out, true), new PrintWriter(System.err, true), args));
+        // Runs only when the process is stopped by a signal: a normal end removes it first.
+        Thread interrupted = new Thread(() -> System.err.println(Interruption.report(OutputFile.abandonAll())));
+        Runtime.getRuntime().addShutdownHook(interrupted);
+        int code = run(new PrintWriter(System.out, true), new PrintWriter(System.err, true), args);
+        Runtime.getRuntime().removeShutdownHook(interrupted);
+        System.exit(code);
     }
 
     /** Runs one command line with the given streams and returns its exit code. */
@@ -27,6 +33,12 @@ public final class Main {
     static CommandLine newCommandLine() {
         SpaceTowCommand root = new SpaceTowCommand();
         CommandLine commandLine = new CommandLine(root);
+        commandLine.setCaseInsensitiveEnumValuesAllowed(true);
+        // -V/--version prints the same on every command (each has the standard help options).
+        everyCommand(commandLine, c -> {
+            c.getCommandSpec().versionProvider(new VersionProvider());
+            CommandExamples.addTo(c);
+        });
         commandLine.setExitCodeExceptionMapper(Main::exitCodeFor);
         commandLine.setParameterExceptionHandler((ex, args) -> {
             // One line, like every other error: the problem, then where the usage is.
@@ -47,6 +59,14 @@ public final class Main {
             return exitCodeFor(ex);
         });
         return commandLine;
+    }
+
+    /** Applies {@code action} to {@code line} and every command below it, depth first, in declaration order. */
+    static void everyCommand(CommandLine line, java.util.function.Consumer<CommandLine> action) {
+        action.accept(line);
+        for (CommandLine sub : line.getSubcommands().values()) {
+            everyCommand(sub, action);
+        }
     }
 
     private static int exitCodeFor(Throwable ex) {

@@ -2,33 +2,40 @@ package spacetow.cli;
 
 import java.io.IOException;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
+import spacetow.files.OutputFile;
 import spacetow.input.FormatException;
 import spacetow.input.InputScript;
 import spacetow.trace.Recorder;
+import spacetow.trace.RecordingOptions;
 import spacetow.trace.RunInfo;
-import spacetow.trace.Runs;
 
 /** {@code spacetow record}: plays a level from an input script headless and records the trace. */
 @Command(name = "record", mixinStandardHelpOptions = true,
-        description = "Play a level from an input script (no window) and record every update to an MCAP trace.")
+        description = "Play a level (shipped, or any level file) from an input script, with no window, and record"
+                + " every update to an MCAP trace.")
 final class RecordCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
-    @Option(names = "--level", required = true, paramLabel = "N", description = "Level number, 1-based.")
-    int level;
+    @Mixin
+    LevelChoice level;
 
     @Option(names = "--input", required = true, paramLabel = "SCRIPT", description = "Input script (docs/input-format.md).")
     Path input;
 
-    @Option(names = "--out", required = true, paramLabel = "FILE", description = "Trace to write (.mcap); written atomically.")
+    @Option(names = {"-o", "--out"}, required = true, paramLabel = "FILE",
+            description = "Trace to write (.mcap), or - for standard output; written atomically.")
     Path out;
+
+    @Mixin
+    ForceOption force;
 
     @Option(names = "--seed", paramLabel = "SEED", defaultValue = "0", description = "Seed for the debris. Default: ${DEFAULT-VALUE}.")
     long seed;
@@ -36,8 +43,15 @@ final class RecordCommand implements Callable<Integer> {
     @Mixin
     RecordingOptionsMixin recording;
 
+    private List<Path> inputs() {
+        List<Path> inputs = new java.util.ArrayList<>(level.inputs());
+        inputs.add(input);
+        return inputs;
+    }
+
     @Override
     public Integer call() throws IOException {
+        level.check(true);
         String text = TraceFiles.text(input, "input script");
         InputScript script;
         try {
@@ -48,17 +62,12 @@ final class RecordCommand implements Callable<Integer> {
         if (script.size() == 0) {
             throw new UserInputException("input script " + input + " has no frames, expected at least one update");
         }
-        RunInfo run;
-        try {
-            run = Runs.level(level, input.getFileName().toString(), text, recording.configOverrides(), seed);
-        } catch (IllegalArgumentException e) {
-            throw new UserInputException(e.getMessage(), e);
+        RunInfo run = level.run(1, input.getFileName().toString(), text, recording.configOverrides(), seed);
+        RecordingOptions options = recording.options();
+        try (OutputFile file = Outputs.claimOrStandardOutput("--out", out, force.force(), inputs())) {
+            Recorder.Result result = TraceFiles.record(run, script.frames(), script.size(), options, file);
+            RecordingOptionsMixin.summary(Outputs.reportStream(file, spec.commandLine()), run, result, out);
         }
-        TraceFiles.checkOutput(out);
-        Recorder.Result result = TraceFiles.record(run, script.frames(), script.size(), recording.options(), out);
-        spec.commandLine().getOut().println("recorded " + run.sourceId() + ": " + result.updates() + " updates ("
-                + Durations.seconds(result.updates(), run.config().deltaT()) + " simulated), final hash "
-                + spacetow.trace.DoubleBits.hex64(result.finalHash()) + " -> " + out);
         return ExitCode.OK;
     }
 }

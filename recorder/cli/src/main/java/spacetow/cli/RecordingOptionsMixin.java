@@ -1,18 +1,28 @@
 package spacetow.cli;
 
+import java.io.PrintWriter;
+import java.nio.file.Path;
 import java.util.LinkedHashMap;
 import java.util.Locale;
 import java.util.Map;
 import crappy.dynamics.ContactSettings;
 import crappy.world.Preset;
+import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
 import spacetow.mcap.Compression;
+import spacetow.trace.DoubleBits;
+import spacetow.trace.Recorder;
 import spacetow.trace.RecordingOptions;
+import spacetow.trace.RunInfo;
 import spacetow.trace.TraceFormat;
 
 /** Options shared by {@code record} and {@code sim}: world configuration overrides and how to record. */
 final class RecordingOptionsMixin {
-    @Option(names = "--preset", paramLabel = "fast|default|accurate",
+    @Spec(Spec.Target.MIXEE)
+    CommandSpec spec;
+
+    @Option(names = "--preset", paramLabel = PresetNames.LABELS,
             description = "Solver settings from the speed-versus-accuracy study (docs/accuracy.md): iterations,"
                     + " sub-steps, integrator and contact settings; the scene keeps its gravity and deltaT."
                     + " --config entries win.")
@@ -34,12 +44,7 @@ final class RecordingOptionsMixin {
     Map<String, String> configOverrides() {
         Map<String, String> overrides = new LinkedHashMap<>();
         if (preset != null) {
-            Preset p;
-            try {
-                p = Preset.named(preset);
-            } catch (IllegalArgumentException e) {
-                throw new UserInputException("--preset: " + e.getMessage(), e);
-            }
+            Preset p = PresetNames.named(spec, "--preset", preset);
             overrides.put("iterations", Integer.toString(p.iterations()));
             overrides.put("substeps", Integer.toString(p.substeps()));
             overrides.put("integrator", p.integrator().name());
@@ -80,6 +85,14 @@ final class RecordingOptionsMixin {
         } catch (IllegalArgumentException e) {
             throw new UserInputException(e.getMessage(), e);
         }
+    }
+
+    /** The line {@code record} and {@code sim} end with: what was recorded, its final hash, where it is. */
+    static void summary(PrintWriter out, RunInfo run, Recorder.Result result, Path file) {
+        out.println("recorded " + run.sourceId() + ": " + result.updates() + " updates ("
+                + Durations.seconds(result.updates(), run.config().deltaT()) + " simulated), final hash "
+                + DoubleBits.hex64(result.finalHash()) + " -> " + file);
+        out.flush();
     }
 
     private Compression compression() {

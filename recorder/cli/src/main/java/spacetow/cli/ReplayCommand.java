@@ -1,6 +1,5 @@
 package spacetow.cli;
 
-import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
@@ -23,28 +22,21 @@ final class ReplayCommand implements Callable<Integer> {
     @Parameters(index = "0", paramLabel = "FILE", description = "Trace (.mcap).")
     Path file;
 
-    @Option(names = "--from", paramLabel = "UPDATE",
-            description = "Compare from this update on, resuming at the nearest keyframe at or before it.")
-    Long from;
+    @Option(names = "--from", paramLabel = "UPDATE|TIME",
+            description = "Compare from this update (600) or simulated time (12s, 250ms) on, resuming at the nearest"
+                    + " keyframe at or before it.")
+    String from;
 
     @Override
     public Integer call() {
         Trace trace = TraceFiles.read(file);
-        long start = from == null ? 1 : from;
+        long start = from == null ? 1 : TimeArgument.parse("--from", from).update(trace.run().config().deltaT());
         if (start < 1 || start > trace.updates()) {
             throw new UserInputException("--from must be an update from 1 to " + trace.updates() + " but was " + start);
         }
-        PrintWriter err = spec.commandLine().getErr();
-        boolean progress = Terminal.interactive();
-        ReplayResult result = TraceFiles.replay(file, trace, start, update -> {
-            if (progress) {
-                err.print("\rreplaying: update " + update + " of " + trace.updates());
-                err.flush();
-            }
-        });
-        if (progress) {
-            err.print("\r\033[K");
-            err.flush();
+        ReplayResult result;
+        try (Progress progress = Progress.start(spec, "replaying " + file, trace.updates(), "updates")) {
+            result = TraceFiles.replay(file, trace, start, progress::stepTo);
         }
         String what = trace.run().sourceId() + ", updates " + result.firstCompared() + ".." + trace.updates()
                 + resumed(trace, result);

@@ -10,9 +10,10 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
+import spacetow.files.OutputFile;
 import spacetow.input.FormatException;
-import spacetow.trace.DoubleBits;
 import spacetow.trace.Recorder;
+import spacetow.trace.RecordingOptions;
 import spacetow.trace.RunInfo;
 import spacetow.trace.Runs;
 
@@ -29,8 +30,12 @@ final class SimCommand implements Callable<Integer> {
     @Option(names = "--updates", required = true, paramLabel = "N", description = "Number of updates to run.")
     long updates;
 
-    @Option(names = "--out", required = true, paramLabel = "FILE", description = "Trace to write (.mcap); written atomically.")
+    @Option(names = {"-o", "--out"}, required = true, paramLabel = "FILE",
+            description = "Trace to write (.mcap), or - for standard output; written atomically.")
     Path out;
+
+    @Mixin
+    ForceOption force;
 
     @Mixin
     RecordingOptionsMixin recording;
@@ -49,11 +54,11 @@ final class SimCommand implements Callable<Integer> {
         } catch (IllegalArgumentException e) {
             throw new UserInputException(e.getMessage(), e);
         }
-        TraceFiles.checkOutput(out);
-        Recorder.Result result = TraceFiles.record(run, List.of(), updates, recording.options(), out);
-        spec.commandLine().getOut().println("recorded " + run.sourceId() + ": " + result.updates() + " updates ("
-                + Durations.seconds(result.updates(), run.config().deltaT()) + " simulated), final hash "
-                + DoubleBits.hex64(result.finalHash()) + " -> " + out);
+        RecordingOptions options = recording.options();
+        try (OutputFile file = Outputs.claimOrStandardOutput("--out", out, force.force(), List.of(scene))) {
+            Recorder.Result result = TraceFiles.record(run, List.of(), updates, options, file);
+            RecordingOptionsMixin.summary(Outputs.reportStream(file, spec.commandLine()), run, result, out);
+        }
         return ExitCode.OK;
     }
 }

@@ -22,11 +22,16 @@ import picocli.CommandLine.Option;
                 spacetow.cli.desktop.ViewCommand.class,
                 spacetow.cli.desktop.RenderCommand.class,
                 spacetow.cli.bench.BenchCommand.class,
+                CompletionCommand.class,
         })
 public final class SpaceTowCommand implements Runnable {
 
     @Option(names = "--verbose", description = "Print stack traces for errors.", scope = picocli.CommandLine.ScopeType.INHERIT)
     boolean verbose;
+
+    @Option(names = {"-q", "--quiet"}, description = "Show no progress (bars on a terminal, periodic lines otherwise).",
+            scope = picocli.CommandLine.ScopeType.INHERIT)
+    boolean quiet;
 
     @picocli.CommandLine.Spec
     picocli.CommandLine.Model.CommandSpec spec;

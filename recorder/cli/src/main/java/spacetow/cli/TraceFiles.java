@@ -4,13 +4,13 @@ import crappy.world.NonFiniteStateException;
 import java.io.IOException;
 import java.nio.charset.CharacterCodingException;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.AccessDeniedException;
-import java.nio.file.FileSystemException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.function.LongConsumer;
+import spacetow.files.OutputFile;
+import spacetow.files.OutputWriteException;
 import spacetow.input.FormatException;
 import spacetow.input.InputFrame;
 import spacetow.mcap.McapFormatException;
@@ -46,7 +46,7 @@ final class TraceFiles {
         } catch (FormatException e) {
             throw new UserInputException(file + ": the embedded level does not parse: " + e.getMessage(), e);
         } catch (IOException e) {
-            throw new UserInputException(file + ": cannot read: " + reason(e), e);
+            throw new UserInputException(file + ": cannot read: " + OutputWriteException.reason(e), e);
         }
     }
 
@@ -77,29 +77,18 @@ final class TraceFiles {
         } catch (CharacterCodingException e) {
             throw new UserInputException(what + " " + file + ": not UTF-8 text, expected a text file", e);
         } catch (IOException e) {
-            throw new UserInputException(what + " " + file + ": cannot read: " + reason(e), e);
-        }
-    }
-
-    /** Checks that {@code out} can be created: its directory exists and it is not a directory. */
-    static void checkOutput(Path out) {
-        Path parent = out.toAbsolutePath().getParent();
-        if (parent != null && !Files.isDirectory(parent)) {
-            throw new UserInputException("--out " + out + ": directory " + parent + " does not exist");
-        }
-        if (Files.isDirectory(out)) {
-            throw new UserInputException("--out " + out + " is a directory, expected a file name");
+            throw new UserInputException(what + " " + file + ": cannot read: " + OutputWriteException.reason(e), e);
         }
     }
 
     /**
-     * Records {@code run} to {@code out}. A simulation that breaks down (a non-finite state) is bad
-     * input naming the source file. A write that fails part-way (a full disk) is one line
-     * that says where the chunks written so far are kept and how to get them back; a file that
-     * cannot be created at all is one line naming it.
+     * Records {@code run} to the claimed {@code out}. A simulation that breaks down (a non-finite
+     * state) is bad input naming the source file. A write that fails part-way (a full disk) is one
+     * line that says where the chunks written so far are kept and how to get them back; a file
+     * that cannot be written at all is one line naming it.
      */
     static Recorder.Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options,
-            Path out) {
+            OutputFile out) {
         try {
             return Recorder.record(run, frames, updates, options, out);
         } catch (NonFiniteStateException e) {
@@ -109,18 +98,7 @@ final class TraceFiles {
             throw new UserInputException(e.getMessage() + "; what was written before it is kept there: recover it with"
                     + " 'spacetow mcap recover " + e.partial() + " OUT.mcap'", e);
         } catch (IOException e) {
-            throw new UserInputException("--out " + out + ": cannot write: " + reason(e), e);
+            throw Outputs.writeFailed("--out", out.target(), e);
         }
-    }
-
-    /** The reason of an I/O failure without the exception's class name. */
-    static String reason(IOException e) {
-        if (e instanceof AccessDeniedException) {
-            return "permission denied";
-        }
-        if (e instanceof FileSystemException f && f.getReason() != null) {
-            return f.getReason();
-        }
-        return e.getMessage() == null ? e.getClass().getSimpleName() : e.getMessage();
     }
 }

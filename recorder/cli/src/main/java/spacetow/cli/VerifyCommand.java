@@ -24,33 +24,23 @@ final class VerifyCommand implements Callable<Integer> {
     @Parameters(arity = "1..*", paramLabel = "FILE", description = "Traces (.mcap).")
     List<Path> files;
 
-    /** Whether to show progress; a terminal only, so piped output stays a clean table. */
-    boolean progress = Terminal.interactive();
-
     private record Row(String file, String level, String updates, String result) {
     }
 
     @Override
     public Integer call() {
-        PrintWriter err = spec.commandLine().getErr();
         List<Row> rows = new ArrayList<>();
         boolean diverged = false;
         boolean unreadable = false;
         for (int i = 0; i < files.size(); i++) {
             Path file = files.get(i);
-            if (progress) {
-                err.print("\rverifying " + (i + 1) + "/" + files.size() + ": " + file + " ");
-                err.flush();
-            }
             try {
                 Trace trace = TraceFiles.read(file);
-                String at = "\rverifying " + (i + 1) + "/" + files.size() + ": " + file + ", update ";
-                ReplayResult result = TraceFiles.replay(file, trace, 1, update -> {
-                    if (progress) {
-                        err.print(at + update + " of " + trace.updates() + " ");
-                        err.flush();
-                    }
-                });
+                ReplayResult result;
+                try (Progress progress = Progress.start(spec, "verifying " + (i + 1) + "/" + files.size() + " " + file,
+                        trace.updates(), "updates")) {
+                    result = TraceFiles.replay(file, trace, 1, progress::stepTo);
+                }
                 diverged |= !result.matches();
                 rows.add(new Row(file.toString(), trace.run().sourceId(), Long.toString(trace.updates()),
                         result.matches() ? "ok" : "DIVERGED: " + result.divergence().describe()));
@@ -58,9 +48,6 @@ final class VerifyCommand implements Callable<Integer> {
                 unreadable = true;
                 rows.add(new Row(file.toString(), "-", "-", "UNREADABLE: " + e.getMessage()));
             }
-        }
-        if (progress) {
-            err.println();
         }
         print(spec.commandLine().getOut(), rows);
         return diverged ? ExitCode.DIVERGED : unreadable ? ExitCode.BAD_INPUT : ExitCode.OK;

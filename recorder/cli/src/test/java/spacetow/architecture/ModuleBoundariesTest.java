@@ -22,6 +22,7 @@ class ModuleBoundariesTest {
     static final ArchRule modulesDependOnlyDownwards = layeredArchitecture().consideringOnlyDependenciesInLayers()
             .layer("engine").definedBy("crappy..")
             .layer("game").definedBy("spacetow.level..", "spacetow.game..", "spacetow.input..")
+            .layer("files").definedBy("spacetow.files..")
             .layer("mcap").definedBy("spacetow.mcap")
             .layer("mcap-conformance").definedBy("spacetow.mcap.conformance..")
             .layer("trace").definedBy("spacetow.trace..", "spacetow.golden..")
@@ -33,6 +34,7 @@ class ModuleBoundariesTest {
             .whereLayer("bench").mayOnlyBeAccessedByLayers("cli")
             .whereLayer("mcap-conformance").mayOnlyBeAccessedByLayers("cli")
             .whereLayer("trace").mayOnlyBeAccessedByLayers("desktop", "cli")
+            .whereLayer("files").mayOnlyBeAccessedByLayers("trace", "bench", "desktop", "cli")
             .whereLayer("mcap").mayOnlyBeAccessedByLayers("mcap-conformance", "trace", "bench", "desktop", "cli")
             .whereLayer("game").mayOnlyBeAccessedByLayers("trace", "bench", "desktop", "cli")
             .whereLayer("engine").mayOnlyBeAccessedByLayers("game", "trace", "bench", "desktop", "cli");
@@ -42,6 +44,11 @@ class ModuleBoundariesTest {
             .should().onlyDependOnClassesThat().resideInAnyPackage(
                     "java..", "spacetow.mcap..", "com.github.luben.zstd..", "net.jpountz..")
             .because("the MCAP library is usable alone: it knows nothing of traces, games or engines");
+
+    @ArchTest
+    static final ArchRule outputFilesNeedOnlyTheJdk = classes().that().resideInAPackage("spacetow.files..")
+            .should().onlyDependOnClassesThat().resideInAnyPackage("java..", "spacetow.files..")
+            .because("every writing command shares one small output-file facility that knows nothing of what it writes");
 
     @ArchTest
     static final ArchRule picocliOnlyInTheCli = noClasses().that().resideOutsideOfPackage("spacetow.cli..")

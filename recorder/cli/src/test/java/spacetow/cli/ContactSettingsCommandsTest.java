@@ -126,7 +126,7 @@ class ContactSettingsCommandsTest {
     void aPresetPutsItsContactSettingsIntoTheOverrides() {
         for (Preset preset : Preset.values()) {
             RecordingOptionsMixin options = new RecordingOptionsMixin();
-            options.preset = preset.label();
+            options.preset = PresetNames.label(preset);
             Map<String, String> overrides = options.configOverrides();
             assertEquals(Integer.toString(preset.contacts().velocityPasses()), overrides.get("velocityPasses"));
             assertEquals(Integer.toString(preset.contacts().positionPasses()), overrides.get("positionPasses"));

@@ -84,7 +84,9 @@ class DiffCommandTest {
         assertEquals(ExitCode.DIVERGED, r.code(), r.err());
         byte[] head = Arrays.copyOf(Files.readAllBytes(png), 8);
         assertArrayEquals(new byte[] {(byte) 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'}, head);
-        assertFalse(Files.exists(dir.resolve("error.png.partial")));
+        try (java.util.stream.Stream<Path> files = Files.list(dir)) {
+            assertTrue(files.noneMatch(p -> p.toString().endsWith(".partial")), "no partial plot left");
+        }
     }
 
     @Test

@@ -14,7 +14,9 @@ import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import picocli.CommandLine;
+import spacetow.files.ExclusiveLock;
 import spacetow.golden.GoldenFixtures;
+import spacetow.golden.GoldenRepo;
 
 class GoldenCommandTest {
     @TempDir
@@ -111,5 +113,20 @@ class GoldenCommandTest {
         assertTrue(p.waitFor(60, TimeUnit.SECONDS));
         assertEquals(ExitCode.BAD_INPUT, p.exitValue(), output);
         assertTrue(output.contains("golden update refused"), output);
+    }
+
+    @Test
+    void aSecondUpdateIsRefusedWhileOneHoldsGolden() throws IOException {
+        GoldenRepo repo = GoldenFixtures.copy(dir, "level1-crash");
+        try (ExclusiveLock held = repo.lock()) {
+            Run second = run("golden", "update", "--root", dir.toString());
+            assertEquals(ExitCode.BAD_INPUT, second.code(), second.out() + second.err());
+            assertEquals("spacetow: golden/ is in use by another process (pid " + ProcessHandle.current().pid()
+                    + "); try again when it has finished", second.err().strip());
+        }
+        Run after = run("golden", "update", "--root", dir.toString());
+        assertEquals(ExitCode.OK, after.code(), after.err());
+        assertTrue(repo.orphans().isEmpty(), "no lock file left: " + repo.orphans());
+        assertFalse(Files.exists(repo.goldenDir().resolve(".lock")));
     }
 }

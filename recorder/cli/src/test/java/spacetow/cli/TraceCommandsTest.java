@@ -81,8 +81,24 @@ class TraceCommandsTest {
         CliRun r = run("record", "--level", "1", "--input", repo("fixtures/inputs/level1-crash.txt").toString(), "--out",
                 out.toString(), "--preset", "turbo");
         assertEquals(ExitCode.BAD_INPUT, r.code());
-        assertEquals("spacetow: --preset: preset must be one of fast, default, accurate but was turbo", r.err().strip());
+        assertEquals("spacetow: --preset: preset must be one of fast, balanced, accurate but was 'turbo'", r.err().strip());
         assertFalse(Files.exists(out));
+    }
+
+    @Test
+    void theOldPresetNameDefaultStillWorksWithANotice() {
+        Path old = dir.resolve("old.mcap");
+        Path renamed = dir.resolve("balanced.mcap");
+        String script = repo("fixtures/inputs/level1-crash.txt").toString();
+        CliRun r = run("record", "--level", "1", "--input", script, "--out", old.toString(), "--preset", "default");
+        assertEquals(ExitCode.OK, r.code(), r.err());
+        assertEquals("spacetow: note: --preset default is deprecated and will be removed; use --preset balanced (the same"
+                + " settings; they are not the engine's default configuration)", r.err().strip());
+        CliRun b = run("record", "--level", "1", "--input", script, "--out", renamed.toString(), "--preset", "BALANCED");
+        assertEquals(ExitCode.OK, b.code(), b.err());
+        assertEquals("", b.err());
+        assertEquals(r.out().substring(r.out().indexOf("final hash")).replace(old.toString(), ""),
+                b.out().substring(b.out().indexOf("final hash")).replace(renamed.toString(), ""), "the same settings");
     }
 
     @Test
@@ -95,6 +111,10 @@ class TraceCommandsTest {
         assertEquals(ExitCode.OK, from.code(), from.err());
         assertTrue(from.out().contains(": OK (level1, updates 250..452, resumed at keyframe 200 (252 updates simulated), "
                 + "203 states compared, no divergence)"), from.out());
+        CliRun seconds = run("replay", out.toString(), "--from", "5s");
+        assertEquals(ExitCode.OK, seconds.code(), seconds.err());
+        assertTrue(seconds.out().contains(": OK (level1, updates 250..452, resumed at keyframe 200"), "5 s at 50 Hz is"
+                + " update 250: " + seconds.out());
     }
 
     @Test

@@ -5,6 +5,8 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.io.IOException;
+import java.nio.file.DirectoryStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -26,7 +28,7 @@ class KilledGoldenUpdateTest {
         GoldenRepo repo = GoldenFixtures.copy(dir, "level3-lose");
         GoldenEntry entry = repo.manifest().entry("level3-lose");
         byte[] old = Files.readAllBytes(repo.golden(entry));
-        Path partial = repo.goldenDir().resolve(entry.trace() + GoldenUpdater.NEW_SUFFIX + ".partial");
+        String fresh = entry.trace() + GoldenUpdater.NEW_SUFFIX;
         List<String> command = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
                 "-D" + GoldenVerifierTest.HOOK + "=0.21", "-cp", System.getProperty("java.class.path"),
                 "spacetow.cli.Main", "golden", "update", "--root", dir.toString()));
@@ -36,10 +38,10 @@ class KilledGoldenUpdateTest {
         Process process = builder.start();
         try {
             long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(60);
-            while (!Files.exists(partial) && process.isAlive() && System.nanoTime() < deadline) {
+            while (!partialExists(repo.goldenDir(), fresh) && process.isAlive() && System.nanoTime() < deadline) {
                 Thread.sleep(5);
             }
-            assertTrue(Files.exists(partial), "the update never started writing: "
+            assertTrue(partialExists(repo.goldenDir(), fresh), "the update never started writing: "
                     + Files.readString(dir.resolve("update.log")));
             process.destroyForcibly();
             process.waitFor(30, TimeUnit.SECONDS);
@@ -51,5 +53,12 @@ class KilledGoldenUpdateTest {
         assertFalse(repo.orphans().isEmpty(), "the leftover is visible to verification");
         assertEquals(GoldenUpdater.Change.UNCHANGED, new GoldenUpdater(repo).update(entry).change());
         assertTrue(repo.orphans().isEmpty(), "the next update cleans up: " + repo.orphans());
+    }
+
+    /** Whether the update is writing {@code fresh}: a {@code FRESH.<unique>.partial} file exists. */
+    private static boolean partialExists(Path goldenDir, String fresh) throws IOException {
+        try (DirectoryStream<Path> partials = Files.newDirectoryStream(goldenDir, fresh + ".*.partial")) {
+            return partials.iterator().hasNext();
+        }
     }
 }

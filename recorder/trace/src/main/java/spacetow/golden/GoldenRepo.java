@@ -7,6 +7,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.TreeSet;
+import spacetow.files.ExclusiveLock;
 
 /**
  * Where the golden suite's files are: the repository root, {@code golden/} with its manifest, and
@@ -19,6 +20,8 @@ public final class GoldenRepo {
     static final String MANIFEST = "manifest.json";
     /** Files in golden/ that are not traces. */
     private static final List<String> NOT_TRACES = List.of(MANIFEST, "README.md");
+    /** The lock file of golden/ (see {@link #lock()}). */
+    static final String LOCK = ".lock";
 
     private final Path root;
     private final GoldenManifest manifest;
@@ -85,12 +88,24 @@ public final class GoldenRepo {
         return root.toAbsolutePath().normalize().relativize(path.toAbsolutePath().normalize()).toString();
     }
 
+    /**
+     * Takes the lock on golden/ that every command changing it holds for its whole run, so two
+     * updates never interleave; refused at once (naming the holder) while another run holds it.
+     */
+    public ExclusiveLock lock() throws IOException {
+        return ExclusiveLock.acquire(goldenDir().resolve(LOCK), relative(goldenDir()) + "/");
+    }
+
     /** Files in golden/ that no manifest entry names (sorted), including leftovers of an interrupted update. */
     public List<String> orphans() {
         TreeSet<String> found = new TreeSet<>();
         try (DirectoryStream<Path> files = Files.newDirectoryStream(goldenDir())) {
             for (Path file : files) {
-                found.add(file.getFileName().toString());
+                String name = file.getFileName().toString();
+                // Lock files hold no data; one left by a killed run is harmless and goes with the next.
+                if (!(name.startsWith(".") && name.endsWith(".lock"))) {
+                    found.add(name);
+                }
             }
         } catch (IOException e) {
             throw new GoldenException("cannot list " + goldenDir() + ": " + e.getMessage(), e);

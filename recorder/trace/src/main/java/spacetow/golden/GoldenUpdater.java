@@ -1,6 +1,7 @@
 package spacetow.golden;
 
 import java.io.IOException;
+import java.nio.file.DirectoryStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
@@ -15,7 +16,7 @@ import spacetow.trace.diff.TraceDiff;
 
 /**
  * Re-records goldens, on purpose only. Each entry is recorded to {@code golden/NAME.mcap.new}
- * (itself written as a {@code .partial} file and renamed), diffed against the current golden, and
+ * (itself written as a unique {@code .partial} file and renamed), diffed against the current golden, and
  * only then renamed over it in one atomic move: however the update is interrupted, every golden
  * is either the old file or the complete new one, never half written. A golden whose behaviour
  * did not change is left untouched (its bytes would only differ in the environment record).
@@ -70,7 +71,7 @@ public final class GoldenUpdater {
         Path golden = repo.golden(entry);
         Path fresh = golden.resolveSibling(entry.trace() + NEW_SUFFIX);
         Files.deleteIfExists(fresh);
-        Files.deleteIfExists(fresh.resolveSibling(fresh.getFileName() + ".partial"));
+        deleteLeftovers(fresh);
         GoldenRecording.of(repo, entry).record(repo, fresh);
         try {
             Trace next = TraceReader.read(fresh);
@@ -87,6 +88,19 @@ public final class GoldenUpdater {
             return new Outcome(entry, old == null ? Change.NEW : Change.CHANGED, report);
         } finally {
             Files.deleteIfExists(fresh);
+        }
+    }
+
+    /**
+     * Removes the partial files an interrupted update of this golden left; callers hold the lock
+     * on golden/ ({@link GoldenRepo#lock()}), so no live update is writing them.
+     */
+    private static void deleteLeftovers(Path fresh) throws IOException {
+        try (DirectoryStream<Path> partials = Files.newDirectoryStream(fresh.getParent(),
+                fresh.getFileName() + ".*.partial")) {
+            for (Path partial : partials) {
+                Files.deleteIfExists(partial);
+            }
         }
     }
 

@@ -35,6 +35,15 @@ public final class GoldenVerifier {
         });
     }
 
+    /** The updates {@code entry} runs (its script's length), for progress displays; 0 when it cannot be read. */
+    public long updates(GoldenEntry entry) {
+        try {
+            return GoldenRecording.of(repo, entry).updates();
+        } catch (GoldenException e) {
+            return 0;
+        }
+    }
+
     /** Verifies one entry; {@code progress} hears the update reached now and then (display only). */
     public GoldenResult verify(GoldenEntry entry, LongConsumer progress) {
         long start = System.nanoTime();

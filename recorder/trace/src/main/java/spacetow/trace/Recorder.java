@@ -4,8 +4,8 @@ import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.List;
+import spacetow.files.OutputFile;
 import spacetow.input.InputFrame;
 
 /**
@@ -22,44 +22,52 @@ public final class Recorder {
     public record Result(long updates, long finalHash, Path file) {
     }
 
-    /** Opens the stream a recording is written to (tests substitute a failing one). */
+    /** Wraps the stream a recording is written to (tests substitute a failing one). */
     interface Opener {
-        OutputStream open(Path file) throws IOException;
+        OutputStream open(OutputStream file) throws IOException;
     }
 
     /**
-     * Records {@code run} for {@code updates} updates into {@code out}, atomically: the trace is
-     * written to {@code out + ".partial"} and renamed when complete, so {@code out} is never half
-     * written. After a kill, the .partial file holds every flushed chunk and can be recovered; after
-     * a write failure (a full disk) it is kept for the same reason and a {@link TraceWriteException}
-     * names it. Any other failure (bad input, a non-finite state) removes it.
-     * Game runs take their frames from {@code frames}; scene runs ignore them.
+     * Records {@code run} for {@code updates} updates into {@code out}, replacing it if it exists;
+     * as {@link #record(RunInfo, List, long, RecordingOptions, OutputFile)} with {@code out} claimed here.
      */
     public static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options, Path out)
             throws IOException {
-        return record(run, frames, updates, options, out, Files::newOutputStream);
+        try (OutputFile file = OutputFile.claim(out, true, List.of())) {
+            return record(run, frames, updates, options, file);
+        }
     }
 
-    static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options, Path out,
+    /**
+     * Records {@code run} for {@code updates} updates into the claimed {@code out}, atomically: the
+     * trace is written to a unique {@code .partial} file beside it and renamed when complete, so
+     * {@code out} is never half written. After a kill, the .partial file holds every flushed chunk
+     * and can be recovered; after a write failure (a full disk) it is kept for the same reason and
+     * a {@link TraceWriteException} names it. Any other failure (bad input, a non-finite state)
+     * removes it. Game runs take their frames from {@code frames}; scene runs ignore them.
+     */
+    public static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options,
+            OutputFile out) throws IOException {
+        return record(run, frames, updates, options, out, stream -> stream);
+    }
+
+    static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options, OutputFile out,
             Opener opener) throws IOException {
-        Path partial = out.resolveSibling(out.getFileName() + ".partial");
         Simulation simulation = Simulations.build(run);
         long[] update = new long[1];
         long hash;
-        try (OutputStream stream = opener.open(partial)) {
+        try (OutputStream stream = opener.open(out.open())) {
+            out.recoverable();
             hash = record(simulation, run, frames, updates, options, stream, update);
         } catch (IOException e) {
-            if (update[0] == 0 || !Files.exists(partial) || Files.size(partial) == 0) {
-                Files.deleteIfExists(partial);
+            Path partial = out.partial();
+            if (update[0] == 0 || partial == null || !Files.exists(partial) || Files.size(partial) == 0) {
                 throw e;
             }
-            throw new TraceWriteException(partial, update[0], e);
-        } catch (RuntimeException e) {
-            Files.deleteIfExists(partial);
-            throw e;
+            throw new TraceWriteException(out.keepPartial(), update[0], e);
         }
-        Files.move(partial, out, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-        return new Result(updates, hash, out);
+        out.commit();
+        return new Result(updates, hash, out.target());
     }
 
     /** Drives {@code simulation} and writes the trace to {@code out}; returns the final state hash. */

@@ -49,6 +49,18 @@ public final class Runs {
         return new RunInfo("game", file, text, config, seed, inputName, Sha256.hex(scriptText));
     }
 
+    /**
+     * A level file of the documented format (docs/level-design.md), named {@code file} (its name
+     * without directories), played from an input script as {@link #level} plays a shipped one; a
+     * file that does not parse is a FormatException with its line and column.
+     */
+    public static RunInfo levelFile(String file, String text, String inputName, String scriptText,
+            Map<String, String> overrides, long seed) {
+        LevelDef level = SceneFiles.parseLevel(file, text);
+        WorldConfig config = override(EngineDefs.worldConfig(level.scene().world()), overrides);
+        return new RunInfo("game", file, text, config, seed, inputName, Sha256.hex(scriptText));
+    }
+
     /** A plain scene file's text; {@code file} is its name. */
     public static RunInfo scene(String file, String text, Map<String, String> overrides) {
         SceneDef scene = SceneFiles.parseScene(file, text);

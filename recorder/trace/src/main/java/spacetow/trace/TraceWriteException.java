@@ -2,6 +2,7 @@ package spacetow.trace;
 
 import java.io.IOException;
 import java.nio.file.Path;
+import spacetow.files.OutputWriteException;
 
 /**
  * Writing a trace failed part-way (a full disk, a device gone): carries the update being recorded
@@ -31,6 +32,6 @@ public final class TraceWriteException extends IOException {
     }
 
     private static String reason(IOException cause) {
-        return cause.getMessage() == null ? cause.getClass().getSimpleName() : cause.getMessage();
+        return OutputWriteException.reason(cause);
     }
 }

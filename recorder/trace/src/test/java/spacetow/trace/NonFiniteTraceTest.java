@@ -39,7 +39,7 @@ class NonFiniteTraceTest {
     Path dir;
 
     @Test
-    void overflowInsideTheSimulationFailsTheRecordingAndLeavesNoTrace() {
+    void overflowInsideTheSimulationFailsTheRecordingAndLeavesNoTrace() throws java.io.IOException {
         Path out = dir.resolve("blowup.mcap");
         RunInfo run = Runs.scene("blowup.json", SCENE, Map.of());
         NonFiniteStateException e = assertThrows(NonFiniteStateException.class,
@@ -49,6 +49,8 @@ class NonFiniteTraceTest {
         assertEquals(1, e.id());
         assertTrue(e.getMessage().matches("update \\d+: body 1 field \\w+ became (NaN|-?Infinity) .*"), e.getMessage());
         assertFalse(Files.exists(out), "no trace");
-        assertFalse(Files.exists(dir.resolve("blowup.mcap.partial")), "no partial trace");
+        try (java.util.stream.Stream<Path> left = Files.list(dir)) {
+            assertEquals(List.of(), left.toList(), "no partial trace");
+        }
     }
 }

@@ -13,8 +13,10 @@ import java.nio.channels.SeekableByteChannel;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import spacetow.files.OutputFile;
 import spacetow.mcap.McapRecovery;
 import spacetow.mcap.McapWriterOptions;
 import spacetow.mcap.RecoveryReport;
@@ -62,11 +64,14 @@ class WriteFailureTest {
         RunInfo run = TraceFiles.pendulum();
         Path out = dir.resolve("pendulum.mcap");
         RecordingOptions options = RecordingOptions.defaults().withFlush(16 * 1024, 2.0);
-        TraceWriteException e = assertThrows(TraceWriteException.class,
-                () -> Recorder.record(run, List.of(), 5000, options, out, file -> new FullDisk(Files.newOutputStream(file))));
+        TraceWriteException e;
+        try (OutputFile file = OutputFile.claim(out, false, List.of())) {
+            e = assertThrows(TraceWriteException.class,
+                    () -> Recorder.record(run, List.of(), 5000, options, file, FullDisk::new));
+        }
 
-        Path partial = dir.resolve("pendulum.mcap.partial");
-        assertEquals(partial, e.partial());
+        Path partial = e.partial();
+        assertTrue(partial.getFileName().toString().matches("pendulum\\.mcap\\.[0-9a-f]{8}\\.partial"), partial.toString());
         assertEquals("writing " + partial + " failed while recording update " + e.update() + ": " + DISK_FULL,
                 e.getMessage());
         assertFalse(Files.exists(out), "the trace itself is never half written");
@@ -87,15 +92,19 @@ class WriteFailureTest {
     }
 
     @Test
-    void aFileThatCannotBeOpenedLeavesNothingBehind() {
+    void aFileThatCannotBeOpenedLeavesNothingBehind() throws IOException {
         RunInfo run = TraceFiles.pendulum();
         Path out = dir.resolve("pendulum.mcap");
-        IOException e = assertThrows(IOException.class, () -> Recorder.record(run, List.of(), 10,
-                RecordingOptions.defaults(), out, file -> {
-                    throw new IOException(DISK_FULL);
-                }));
+        IOException e;
+        try (OutputFile file = OutputFile.claim(out, false, List.of())) {
+            e = assertThrows(IOException.class, () -> Recorder.record(run, List.of(), 10,
+                    RecordingOptions.defaults(), file, stream -> {
+                        throw new IOException(DISK_FULL);
+                    }));
+        }
         assertFalse(e instanceof TraceWriteException, "nothing was written, so there is nothing to recover");
-        assertFalse(Files.exists(out));
-        assertFalse(Files.exists(dir.resolve("pendulum.mcap.partial")));
+        try (Stream<Path> left = Files.list(dir)) {
+            assertEquals(List.of(), left.toList(), "no trace, partial file or lock left");
+        }
     }
 }

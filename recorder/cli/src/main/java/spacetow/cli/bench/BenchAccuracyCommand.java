@@ -8,12 +8,19 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 import spacetow.bench.AccuracyStudy;
+import spacetow.cli.DeprecatedSpelling;
 import spacetow.cli.ExitCode;
+import spacetow.cli.ForceOption;
+import spacetow.cli.Outputs;
 import spacetow.cli.UserInputException;
+import spacetow.files.ExclusiveLock;
+import spacetow.files.OutputRefusedException;
+import spacetow.files.OutputWriteException;
 
 /**
  * {@code spacetow bench accuracy}: runs the speed-versus-accuracy study and writes its CSV,
@@ -21,35 +28,71 @@ import spacetow.cli.UserInputException;
  */
 @Command(name = "accuracy", mixinStandardHelpOptions = true,
         description = "Run the speed-versus-accuracy study: reference scenes and levels over integrator × iterations × "
-                + "sub-steps; write results.csv, stages.csv, results.md and one Pareto plot per scene.")
+                + "sub-steps; write results.csv, stages.csv, results.md and one Pareto plot per scene into "
+                + "target/bench/accuracy (or --out-dir); docs/accuracy is rewritten only with --write-docs.")
 final class BenchAccuracyCommand implements Callable<Integer> {
     @Option(names = "--quick", description = "A small grid and a prefix of level 1 only (seconds, for tests); "
             + "the documented figures come from a full run.")
     boolean quick;
 
-    @Option(names = "--out", paramLabel = "DIR", description = "Output directory (default: docs/accuracy in the repository).")
-    Path out;
+    @Option(names = "--out-dir", paramLabel = "DIR", description = "Output directory, created if missing (default: "
+            + "target/bench/accuracy in the repository); files of an earlier study there are replaced only with --force.")
+    Path outDir;
+
+    @Option(names = "--out", paramLabel = "DIR", hidden = true, description = "Old spelling of --out-dir.")
+    Path oldOut;
+
+    @Option(names = "--write-docs", description = "Write into docs/accuracy in the repository, replacing the published"
+            + " figures (a full run, then commit them with the change that moved them).")
+    boolean writeDocs;
+
+    @Mixin
+    ForceOption force;
 
     @Spec
     CommandSpec spec;
 
     @Override
     public Integer call() throws IOException {
-        Path root = RepoRoot.get();
-        Path dir = out != null ? out : root.resolve("docs").resolve("accuracy");
-        if (Files.exists(dir) && !Files.isDirectory(dir)) {
-            throw new UserInputException("--out " + dir + " exists and is not a directory");
+        if (oldOut != null) {
+            DeprecatedSpelling.notice(spec, "--out", "--out-dir");
+            outDir = outDir == null ? oldOut : outDir;
         }
+        if (writeDocs && outDir != null) {
+            throw new UserInputException("--write-docs and --out-dir name two places; give one of them");
+        }
+        Path root = RepoRoot.get();
+        Path dir = directory(root, writeDocs, outDir);
+        // The default place is a build folder, rewritten like any build output; docs only when asked by name.
+        boolean replace = writeDocs || outDir == null || force.force();
+        if (Files.exists(dir) && !Files.isDirectory(dir)) {
+            throw new UserInputException("--out-dir " + dir + " exists and is not a directory");
+        }
+        if (!replace && Files.exists(dir.resolve("results.csv"))) {
+            throw new UserInputException("--out-dir " + dir + " already holds a study (results.csv); pass -f/--force"
+                    + " to replace it");
+        }
+        Files.createDirectories(dir);
         PrintWriter err = spec.commandLine().getErr();
         List<Path> written;
-        try {
-            written = AccuracyStudy.generate(quick, root, dir, err);
+        try (ExclusiveLock lock = Outputs.lockDirectory("--out-dir", dir)) {
+            written = AccuracyStudy.generate(quick, root, dir, replace, err);
         } catch (NoSuchFileException e) {
             throw new UserInputException(e.getFile() + ": no such file (is " + root + " the repository root?)", e);
+        } catch (OutputRefusedException | OutputWriteException e) {
+            throw new UserInputException("--out-dir " + e.getMessage(), e);
         }
         PrintWriter o = spec.commandLine().getOut();
         o.println("wrote " + written.size() + " files to " + dir);
         o.flush();
         return ExitCode.OK;
+    }
+
+    /** Where the study goes: docs/accuracy only when asked by name, else --out-dir, else the build folder. */
+    static Path directory(Path root, boolean writeDocs, Path outDir) {
+        if (writeDocs) {
+            return root.resolve("docs").resolve("accuracy");
+        }
+        return outDir != null ? outDir : root.resolve("target").resolve("bench").resolve("accuracy");
     }
 }

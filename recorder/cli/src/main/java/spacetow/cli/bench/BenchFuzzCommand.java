@@ -10,6 +10,7 @@ import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 import spacetow.cli.ExitCode;
+import spacetow.cli.Progress;
 import spacetow.cli.UserInputException;
 import spacetow.fuzz.FuzzReport;
 import spacetow.fuzz.FuzzTarget;
@@ -71,7 +72,10 @@ final class BenchFuzzCommand implements Callable<Integer> {
         PrintWriter out = spec.commandLine().getOut();
         boolean failed = false;
         for (FuzzTarget target : chosen) {
-            FuzzReport report = new Fuzzer(target, caseLimitMillis).run(seed, firstCase, cases);
+            FuzzReport report;
+            try (Progress progress = Progress.start(spec, "fuzzing " + target.name(), cases, "cases")) {
+                report = new Fuzzer(target, caseLimitMillis).run(seed, firstCase, cases, progress::stepTo);
+            }
             out.printf(Locale.ROOT, "target=%s seed=%d cases=%d accepted=%d rejected=%d failures=%d cases_per_s=%.0f"
                     + " slowest_ms=%.1f (case %d)%n", report.target(), report.seed(), report.cases(), report.accepted(),
                     report.rejected(), report.failures().size(), report.casesPerSecond(), report.slowestNanos() / 1e6,

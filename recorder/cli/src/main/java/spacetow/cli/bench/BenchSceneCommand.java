@@ -12,6 +12,7 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import spacetow.bench.SceneBenchmark;
 import spacetow.cli.ExitCode;
+import spacetow.cli.PresetNames;
 import spacetow.cli.UserInputException;
 
 /**
@@ -25,7 +26,7 @@ final class BenchSceneCommand implements Callable<Integer> {
     @Parameters(arity = "1..*", paramLabel = "SCENE", description = "rain, pyramid or cave (several allowed).")
     List<String> scenes;
 
-    @Option(names = "--preset", paramLabel = "NAME", description = "Solver preset: fast, default or accurate (default: ${DEFAULT-VALUE}).")
+    @Option(names = "--preset", paramLabel = PresetNames.LABELS, description = "Solver preset (default: ${DEFAULT-VALUE}).")
     String preset = "fast";
 
     @Option(names = "--sleep", description = "Let still bodies fall asleep (engine default tolerances: 0.01 m/s, "
@@ -37,12 +38,7 @@ final class BenchSceneCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        Preset chosen;
-        try {
-            chosen = Preset.named(preset);
-        } catch (IllegalArgumentException e) {
-            throw new UserInputException("--preset " + e.getMessage());
-        }
+        Preset chosen = PresetNames.named(spec, "--preset", preset);
         for (String scene : scenes) {
             if (!SceneBenchmark.names().contains(scene)) {
                 throw new UserInputException("scene must be one of " + String.join(", ", SceneBenchmark.names())

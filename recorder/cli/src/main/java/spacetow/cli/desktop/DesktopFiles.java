@@ -49,25 +49,30 @@ final class DesktopFiles {
         return trace;
     }
 
-    /** Rejects an output path whose directory does not exist, before any work is done. */
-    static void requireOutputDirectory(Path out, String option) {
-        Path dir = out.toAbsolutePath().getParent();
-        if (dir == null || !Files.isDirectory(dir)) {
-            throw new UserInputException(option + " " + out + ": directory " + dir + " does not exist");
+    /**
+     * Rejects running a window without a usable display, naming why: none at all (headless), or
+     * one that cannot be reached (DISPLAY names a server that is gone), found by asking for its
+     * screens before any window is made. The cause is kept for --verbose.
+     */
+    static void requireDisplay(String command) {
+        String display = System.getenv("DISPLAY");
+        String named = display == null ? "unset" : "'" + display + "'";
+        if (GraphicsEnvironment.isHeadless()) {
+            String why = Boolean.getBoolean("java.awt.headless") ? "java.awt.headless is true"
+                    : "no display is available (DISPLAY is " + named + ")";
+            throw noDisplay(command, why, null);
         }
-        if (Files.isDirectory(out)) {
-            throw new UserInputException(option + " " + out + ": is a directory, expected a file name");
+        try {
+            if (GraphicsEnvironment.getLocalGraphicsEnvironment().getScreenDevices().length == 0) {
+                throw noDisplay(command, "the display has no screens (DISPLAY is " + named + ")", null);
+            }
+        } catch (java.awt.AWTError | java.awt.HeadlessException | InternalError | UnsatisfiedLinkError e) {
+            throw noDisplay(command, "the display cannot be reached (DISPLAY is " + named + ")", e);
         }
     }
 
-    /** Rejects running a window without a display, naming why. */
-    static void requireDisplay(String command) {
-        if (GraphicsEnvironment.isHeadless()) {
-            String why = Boolean.getBoolean("java.awt.headless") ? "java.awt.headless is true"
-                    : "no display is available (DISPLAY is " + (System.getenv("DISPLAY") == null ? "unset" : "'"
-                            + System.getenv("DISPLAY") + "'") + ")";
-            throw new UserInputException(command + " opens a window, but " + why
-                    + "; use 'spacetow render' for pictures without a display");
-        }
+    private static UserInputException noDisplay(String command, String why, Throwable cause) {
+        return new UserInputException(command + " opens a window and needs a display, but " + why
+                + "; use 'spacetow render' for pictures without a display", cause);
     }
 }

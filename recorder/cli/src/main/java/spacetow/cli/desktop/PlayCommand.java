@@ -7,21 +7,25 @@ import java.util.List;
 import java.util.Map;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 import spacetow.cli.ExitCode;
+import spacetow.cli.ForceOption;
+import spacetow.cli.LevelChoice;
+import spacetow.cli.Outputs;
 import spacetow.cli.UserInputException;
 import spacetow.desktop.Play;
+import spacetow.files.OutputFile;
 import spacetow.game.GameSession;
 import spacetow.input.InputFrame;
 import spacetow.input.InputScriptWriter;
-import spacetow.level.LevelCatalog;
+import spacetow.level.LevelDef;
 import spacetow.trace.DoubleBits;
 import spacetow.trace.Recorder;
 import spacetow.trace.RecordingOptions;
 import spacetow.trace.RunInfo;
-import spacetow.trace.Runs;
 import spacetow.trace.TraceSessions;
 
 /**
@@ -31,10 +35,11 @@ import spacetow.trace.TraceSessions;
  * re-simulated through the recorder, so {@code spacetow replay FILE} verifies it bit for bit.
  */
 @Command(name = "play", mixinStandardHelpOptions = true,
-        description = "Play SpaceTow in a window (arrows or W/A/D fly, Space tows, Esc pauses, F3 debug, M mute).")
+        description = "Play SpaceTow in a window (arrows or W/A/D fly, Space tows, Esc pauses, F3 debug, M mute),"
+                + " from level N (default 1) or a level file of your own.")
 public final class PlayCommand implements Callable<Integer> {
-    @Option(names = "--level", paramLabel = "N", defaultValue = "1", description = "Level to start at, from 1 (default 1).")
-    int level;
+    @Mixin
+    LevelChoice choice;
 
     @Option(names = "--record", paramLabel = "FILE", description = "Record the playthrough of level N as a trace (.mcap).")
     Path record;
@@ -45,24 +50,37 @@ public final class PlayCommand implements Callable<Integer> {
     @Option(names = "--mute", description = "Start with sound off (M toggles it).")
     boolean mute;
 
+    @Mixin
+    ForceOption force;
+
     @Spec
     CommandSpec spec;
 
+    /** The shipped level number (for messages), once the choice is checked. */
+    private int level;
+
     @Override
     public Integer call() throws IOException, InterruptedException {
-        LevelCatalog catalog = LevelCatalog.shipped();
-        if (level < 1 || level > catalog.size()) {
-            throw new UserInputException("--level must be from 1 to " + catalog.size() + " but was " + level);
+        choice.check(false);
+        level = choice.number(1);
+        List<LevelDef> levels = choice.levels();
+        if (choice.file() == null && (level < 1 || level > levels.size())) {
+            throw new UserInputException("--level must be from 1 to " + levels.size() + " but was " + level);
         }
-        if (record != null) {
-            DesktopFiles.requireOutputDirectory(record, "--record");
-        }
-        DesktopFiles.requireDisplay("play");
-        PrintWriter out = spec.commandLine().getOut();
         if (record == null) {
-            Play.run(new GameSession(catalog.levels(), level - 1, seed), "", mute);
+            DesktopFiles.requireDisplay("play");
+            Play.run(new GameSession(levels, choice.file() == null ? level - 1 : 0, seed), "", mute);
             return ExitCode.OK;
         }
+        try (OutputFile trace = Outputs.claim("--record", record, force.force(), choice.inputs())) {
+            DesktopFiles.requireDisplay("play");
+            return playAndRecord(trace);
+        }
+    }
+
+    /** Plays level N alone and records its frames to {@code trace}, held since before the window opened. */
+    private int playAndRecord(OutputFile trace) throws IOException, InterruptedException {
+        PrintWriter out = spec.commandLine().getOut();
         GameSession session = TraceSessions.gameSession(run(List.of()));
         List<InputFrame> frames = Play.run(session,
                 "recording level " + level + " to " + record.getFileName() + " (Esc, then Q, saves it)", mute);
@@ -71,14 +89,19 @@ public final class PlayCommand implements Callable<Integer> {
             return ExitCode.OK;
         }
         out.println("recording " + frames.size() + " updates of level " + level + " to " + record + " ...");
-        Recorder.Result result = Recorder.record(run(frames), frames, frames.size(), RecordingOptions.defaults(), record);
+        Recorder.Result result;
+        try {
+            result = Recorder.record(run(frames), frames, frames.size(), RecordingOptions.defaults(), trace);
+        } catch (IOException e) {
+            throw Outputs.writeFailed("--record", record, e);
+        }
         out.println("recorded " + result.updates() + " updates of level " + level + " to " + record
                 + " (final state hash " + DoubleBits.hex64(result.finalHash()) + ")");
         return ExitCode.OK;
     }
 
-    /** The run of level N played from {@code frames} from the keyboard. */
+    /** The run of the chosen level played from {@code frames} from the keyboard. */
     private RunInfo run(List<InputFrame> frames) {
-        return Runs.level(level, "keyboard", InputScriptWriter.write(frames), Map.of(), seed);
+        return choice.run(1, "keyboard", InputScriptWriter.write(frames), Map.of(), seed);
     }
 }

@@ -2,25 +2,30 @@ package spacetow.cli.desktop;
 
 import java.awt.image.BufferedImage;
 import java.io.IOException;
-import java.nio.file.Files;
+import java.io.OutputStream;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
+import java.util.List;
 import java.util.concurrent.Callable;
 import javax.imageio.ImageIO;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 import spacetow.cli.ExitCode;
+import spacetow.cli.ForceOption;
+import spacetow.cli.Outputs;
 import spacetow.cli.UserInputException;
 import spacetow.desktop.FrameRender;
+import spacetow.files.OutputFile;
 import spacetow.trace.Trace;
 
 /**
  * {@code spacetow render FILE --update N --out frame.png}: draws one update of a game trace as the
  * window would, without a display ({@code -Djava.awt.headless=true} works). The PNG is written to a
- * temporary file beside the target and renamed, so a failed render leaves no partial picture.
+ * temporary file beside the target and renamed (spacetow.files.OutputFile), so a failed render
+ * leaves no partial picture.
  */
 @Command(name = "render", mixinStandardHelpOptions = true,
         description = "Draw one update of a game trace to a PNG, headless.")
@@ -31,8 +36,12 @@ public final class RenderCommand implements Callable<Integer> {
     @Option(names = "--update", paramLabel = "N", required = true, description = "The update to draw, from 1.")
     long update;
 
-    @Option(names = "--out", paramLabel = "PNG", required = true, description = "Where to write the picture.")
+    @Option(names = {"-o", "--out"}, paramLabel = "PNG", required = true,
+            description = "Where to write the picture (.png), or - for standard output.")
     Path out;
+
+    @Mixin
+    ForceOption force;
 
     @Option(names = "--width", paramLabel = "PX", defaultValue = "960", description = "Image width (default 960).")
     int width;
@@ -51,26 +60,33 @@ public final class RenderCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        DesktopFiles.requireOutputDirectory(out, "--out");
-        Trace trace = DesktopFiles.readGameTrace(file);
-        try {
-            FrameRender.check(trace, update, width, height);
-        } catch (IllegalArgumentException e) {
-            throw new UserInputException(file + ": " + e.getMessage(), e);
-        }
-        BufferedImage image = FrameRender.render(trace, update, width, height, debug, fit);
-        Path target = out.toAbsolutePath();
-        Path temp = Files.createTempFile(target.getParent(), "." + target.getFileName() + ".", ".tmp");
-        try {
-            if (!ImageIO.write(image, "png", temp.toFile())) {
-                throw new IOException("no PNG writer available");
+        // A picture needs no display: headless AWT draws the same pixels, and an unreachable DISPLAY cannot fail it.
+        System.setProperty("java.awt.headless", "true");
+        try (OutputFile png = Outputs.claimOrStandardOutput("--out", out, force.force(), List.of(file))) {
+            Trace trace = DesktopFiles.readGameTrace(file);
+            try {
+                FrameRender.check(trace, update, width, height);
+            } catch (IllegalArgumentException e) {
+                throw new UserInputException(file + ": " + e.getMessage(), e);
             }
-            Files.move(temp, target, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-        } finally {
-            Files.deleteIfExists(temp);
+            BufferedImage image = FrameRender.render(trace, update, width, height, debug, fit);
+            write(image, png);
+            Outputs.reportStream(png, spec.commandLine()).println("rendered update " + update + " of " + file + " to "
+                    + out + " (" + width + " \u00d7 " + height + ")");
         }
-        spec.commandLine().getOut().println("rendered update " + update + " of " + file + " to " + out + " (" + width
-                + " \u00d7 " + height + ")");
         return ExitCode.OK;
+    }
+
+    private static void write(BufferedImage image, OutputFile png) {
+        try {
+            try (OutputStream stream = png.open()) {
+                if (!ImageIO.write(image, "png", stream)) {
+                    throw new IllegalStateException("no PNG writer available");
+                }
+            }
+            png.commit();
+        } catch (IOException e) {
+            throw Outputs.writeFailed("--out", png.target(), e);
+        }
     }
 }

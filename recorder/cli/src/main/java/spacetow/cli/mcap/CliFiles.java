@@ -1,17 +1,15 @@
 package spacetow.cli.mcap;
 
 import java.io.IOException;
-import java.io.OutputStream;
 import java.nio.file.AccessDeniedException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import spacetow.cli.UserInputException;
 import spacetow.mcap.McapFormatException;
 import spacetow.mcap.McapIndexedReader;
 
-/** File handling shared by the mcap commands: one-line errors, and output that appears whole or not at all. */
+/** File handling shared by the mcap commands: one-line errors naming the file. */
 final class CliFiles {
     private CliFiles() {
     }
@@ -45,37 +43,6 @@ final class CliFiles {
         }
         if (!Files.isRegularFile(file)) {
             throw new UserInputException(file + ": not a regular file");
-        }
-    }
-
-    /** Writes output through {@link Body}. */
-    interface Body {
-        void write(OutputStream out) throws IOException;
-    }
-
-    /**
-     * Writes {@code target} through a temporary file in the same directory, renamed into place only
-     * when {@code body} completes; on any failure the temporary file is removed and {@code target}
-     * is untouched.
-     */
-    static void writeAtomically(Path target, Body body) throws IOException {
-        Path absolute = target.toAbsolutePath();
-        Path dir = absolute.getParent();
-        if (dir == null || !Files.isDirectory(dir)) {
-            throw new UserInputException(target + ": directory " + dir + " does not exist");
-        }
-        Path temp = Files.createTempFile(dir, "." + absolute.getFileName() + ".", ".tmp");
-        boolean done = false;
-        try {
-            try (OutputStream out = Files.newOutputStream(temp)) {
-                body.write(out);
-            }
-            Files.move(temp, absolute, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-            done = true;
-        } finally {
-            if (!done) {
-                Files.deleteIfExists(temp);
-            }
         }
     }
 }

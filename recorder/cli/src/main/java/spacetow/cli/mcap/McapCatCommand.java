@@ -19,7 +19,9 @@ import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
+import spacetow.cli.DeprecatedSpelling;
 import spacetow.cli.ExitCode;
+import spacetow.cli.TimeArgument;
 import spacetow.cli.UserInputException;
 import spacetow.mcap.McapIndexedReader;
 import spacetow.mcap.Message;
@@ -39,10 +41,12 @@ final class McapCatCommand implements Callable<Integer> {
     @Option(names = "--topics", split = ",", paramLabel = "TOPIC", description = "Only these topics (comma-separated).")
     List<String> topics = new ArrayList<>();
 
-    @Option(names = "--start", paramLabel = "NS", description = "Only messages with log time >= NS nanoseconds.")
+    @Option(names = "--start", paramLabel = "TIME", description = "Only messages with log time >= TIME, with a unit"
+            + " (1.5s, 250ms, 1500us, 40ns; a bare number is nanoseconds, deprecated).")
     String start;
 
-    @Option(names = "--end", paramLabel = "NS", description = "Only messages with log time < NS nanoseconds.")
+    @Option(names = "--end", paramLabel = "TIME", description = "Only messages with log time < TIME, with a unit"
+            + " as for --start.")
     String end;
 
     @Option(names = "--json", description = "One JSON object per message: topic, sequence, log_time, publish_time, "
@@ -78,12 +82,25 @@ final class McapCatCommand implements Callable<Integer> {
         return ExitCode.OK;
     }
 
-    private static long nanos(String option, String text) {
+    /** A log time: with a unit as everywhere else, or (the old spelling) a bare number of nanoseconds. */
+    private long nanos(String option, String text) {
+        if (!text.isEmpty() && text.chars().allMatch(Character::isDigit)) {
+            try {
+                long value = Long.parseUnsignedLong(text);
+                DeprecatedSpelling.notice(spec, option + " " + text + " (a time without a unit)", option + " " + text
+                        + "ns");
+                return value;
+            } catch (NumberFormatException e) {
+                throw new UserInputException(option + " must be a log time in nanoseconds (0.."
+                        + Long.toUnsignedString(-1L) + ") but was " + text);
+            }
+        }
+        TimeArgument time = TimeArgument.parseTime(option, text);
         try {
-            return Long.parseUnsignedLong(text);
-        } catch (NumberFormatException e) {
-            throw new UserInputException(option + " must be a log time in nanoseconds (0.." + Long.toUnsignedString(-1L)
-                    + ") but was " + text);
+            return time.nanoseconds();
+        } catch (ArithmeticException e) {
+            throw new UserInputException(option + " " + text + " is beyond the largest log time ("
+                    + Long.MAX_VALUE + "ns)");
         }
     }
 

@@ -7,17 +7,23 @@ import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.OutputStream;
-import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
+import spacetow.cli.DeprecatedSpelling;
 import spacetow.cli.ExitCode;
+import spacetow.cli.ForceOption;
+import spacetow.cli.Outputs;
 import spacetow.cli.UserInputException;
+import spacetow.files.OutputFile;
+import spacetow.files.OutputWriteException;
 import spacetow.mcap.conformance.ConformanceRunner;
 
 /** {@code spacetow mcap conformance read|write}: the runners the MCAP conformance suite drives. */
@@ -56,16 +62,30 @@ final class McapConformanceCommand implements Runnable {
 
     /** Writer test: the file of the variant FILE.json describes. */
     @Command(name = "write", mixinStandardHelpOptions = true, description = "Write the MCAP file of the variant FILE.json describes (its data records "
-            + "and features; no compression, all CRCs) to standard output or --output.")
+            + "and features; no compression, all CRCs) to standard output or -o/--out.")
     static final class Write implements Callable<Integer> {
         @Parameters(index = "0", paramLabel = "FILE.json", description = "A conformance-suite JSON file.")
         Path json;
 
-        @Option(names = {"-o", "--output"}, paramLabel = "FILE", description = "Write here instead of standard output.")
+        @Option(names = {"-o", "--out"}, paramLabel = "FILE", description = "Write here instead of standard output"
+                + " (- is standard output).")
         Path output;
+
+        @Option(names = "--output", paramLabel = "FILE", hidden = true, description = "Old spelling of --out.")
+        Path oldOutput;
+
+        @Mixin
+        ForceOption force;
+
+        @Spec
+        CommandSpec spec;
 
         @Override
         public Integer call() throws IOException {
+            if (oldOutput != null) {
+                DeprecatedSpelling.notice(spec, "--output", "-o/--out");
+                output = output == null ? oldOutput : output;
+            }
             CliFiles.requireFile(json);
             JsonNode document;
             try {
@@ -82,12 +102,14 @@ final class McapConformanceCommand implements Runnable {
             } catch (IllegalArgumentException | IllegalStateException e) {
                 throw new UserInputException(json + ": " + e.getMessage(), e);
             }
-            if (output == null) {
-                PrintStream stdout = System.out;
-                bytes.writeTo(stdout);
-                stdout.flush();
-            } else {
-                CliFiles.writeAtomically(output, (OutputStream out) -> bytes.writeTo(out));
+            Path target = output == null ? Path.of(OutputFile.STANDARD_OUTPUT) : output;
+            try (OutputFile file = Outputs.claimOrStandardOutput("--out", target, force.force(), List.of(json))) {
+                try (OutputStream out = file.open()) {
+                    bytes.writeTo(out);
+                }
+                file.commit();
+            } catch (OutputWriteException e) {
+                throw Outputs.writeFailed("--out", target, e);
             }
             return ExitCode.OK;
         }

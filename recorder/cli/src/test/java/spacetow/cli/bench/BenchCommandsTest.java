@@ -1,5 +1,6 @@
 package spacetow.cli.bench;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static spacetow.cli.CliRun.run;
@@ -52,7 +53,7 @@ class BenchCommandsTest {
     void unknownPresetIsBadInputNamingTheChoices() {
         CliRun r = run("bench", "scene", "cave", "--preset", "turbo");
         assertEquals(ExitCode.BAD_INPUT, r.code());
-        assertEquals("spacetow: --preset preset must be one of fast, default, accurate but was turbo", r.err().strip());
+        assertEquals("spacetow: --preset: preset must be one of fast, balanced, accurate but was 'turbo'", r.err().strip());
     }
 
     @Test
@@ -82,7 +83,7 @@ class BenchCommandsTest {
     @Test
     void quickStudyWritesCsvTablesAndPlots(@TempDir Path dir) throws IOException {
         Path out = dir.resolve("accuracy");
-        CliRun r = run("bench", "accuracy", "--quick", "--out", out.toString());
+        CliRun r = run("bench", "accuracy", "--quick", "--out-dir", out.toString());
         assertEquals(ExitCode.OK, r.code(), r.err());
         List<String> csv = Files.readAllLines(out.resolve("results.csv"));
         assertEquals("scene,error_kind,integrator,iterations,substeps,velocity_passes,position_passes,timing,"
@@ -114,6 +115,24 @@ class BenchCommandsTest {
         try (var left = Files.list(dir)) {
             assertEquals(List.of(out), left.toList(), "no temporary directory left behind");
         }
+        try (var left = Files.list(out)) {
+            assertTrue(left.noneMatch(p -> p.toString().endsWith(".partial") || p.toString().endsWith(".lock")),
+                    "no temporary or lock file left behind");
+        }
+        byte[] csvBytes = Files.readAllBytes(out.resolve("results.csv"));
+        CliRun again = run("bench", "accuracy", "--quick", "--out-dir", out.toString());
+        assertEquals(ExitCode.BAD_INPUT, again.code());
+        assertEquals("spacetow: --out-dir " + out + " already holds a study (results.csv); pass -f/--force to replace it",
+                again.err().strip());
+        assertArrayEquals(csvBytes, Files.readAllBytes(out.resolve("results.csv")));
+    }
+
+    @Test
+    void theStudyGoesToTheBuildFolderUnlessDocsAreAskedForByName() {
+        Path root = Path.of("/repo");
+        assertEquals(root.resolve("target/bench/accuracy"), BenchAccuracyCommand.directory(root, false, null));
+        assertEquals(root.resolve("docs/accuracy"), BenchAccuracyCommand.directory(root, true, null));
+        assertEquals(Path.of("elsewhere"), BenchAccuracyCommand.directory(root, false, Path.of("elsewhere")));
     }
 
     @Test
@@ -121,6 +140,7 @@ class BenchCommandsTest {
         Path file = Files.writeString(dir.resolve("taken"), "x");
         CliRun r = run("bench", "accuracy", "--quick", "--out", file.toString());
         assertEquals(ExitCode.BAD_INPUT, r.code());
+        assertTrue(r.err().startsWith("spacetow: note: --out is deprecated and will be removed; use --out-dir\n"), r.err());
         assertTrue(r.err().strip().endsWith("exists and is not a directory"), r.err());
     }
 }

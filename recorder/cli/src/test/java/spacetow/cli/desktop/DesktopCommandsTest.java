@@ -134,10 +134,44 @@ class DesktopCommandsTest {
         }
         Run play = run("play");
         assertEquals(2, play.code());
-        assertTrue(play.err().contains("play opens a window, but"), play.err());
+        assertTrue(play.err().contains("play opens a window and needs a display, but"), play.err());
         Run view = run("view", trace.toString());
         assertEquals(2, view.code());
-        assertTrue(view.err().contains("view opens a window, but"), view.err());
+        assertTrue(view.err().contains("view opens a window and needs a display, but"), view.err());
+    }
+
+    /** A DISPLAY that names no server: play explains in one line, render draws anyway (headless). */
+    @Test
+    void anUnreachableDisplayIsOneLineForPlayAndNoObstacleForRender() throws Exception {
+        Path png = dir.resolve("unreachable.png");
+        ProcessResult render = child(":97", "render", trace.toString(), "--update", "5", "--out", png.toString());
+        assertEquals(0, render.code(), render.output());
+        assertTrue(Files.size(png) > 1000);
+        ProcessResult play = child(":97", "play");
+        assertEquals(2, play.code(), play.output());
+        assertEquals("spacetow: play opens a window and needs a display, but the display cannot be reached (DISPLAY is"
+                + " ':97'); use 'spacetow render' for pictures without a display", play.output().strip());
+    }
+
+    private record ProcessResult(int code, String output) {
+    }
+
+    /** Runs the CLI in a child JVM with {@code DISPLAY} set to {@code display}. */
+    private ProcessResult child(String display, String... args) throws Exception {
+        List<String> command = new java.util.ArrayList<>(List.of(
+                Path.of(System.getProperty("java.home"), "bin", "java").toString(), "-cp",
+                System.getProperty("java.class.path"), "spacetow.cli.Main"));
+        command.addAll(List.of(args));
+        Path log = Files.createTempFile(dir, "child", ".log");
+        ProcessBuilder builder = new ProcessBuilder(command).redirectErrorStream(true).redirectOutput(log.toFile());
+        builder.environment().put("DISPLAY", display);
+        Process process = builder.start();
+        if (!process.waitFor(60, java.util.concurrent.TimeUnit.SECONDS)) {
+            process.destroyForcibly();
+        }
+        String output = Files.readString(log);
+        Files.delete(log);
+        return new ProcessResult(process.exitValue(), output);
     }
 
     @Test

@@ -111,8 +111,8 @@ class McapCommandsTest {
         assertEquals(ExitCode.OK, all.code(), all.err());
         assertEquals(300, all.outLines().size());
         assertEquals("1000000000 /state [Pose] [123 34 115 116 101 112 34 58 48 44...]", all.outLines().get(0));
-        Run some = run("mcap", "cat", sample.toString(), "--topics", "/events,/raw", "--start", "1010000000",
-                "--end", "1020000000");
+        Run some = run("mcap", "cat", sample.toString(), "--topics", "/events,/raw", "--start", "1.01s",
+                "--end", "1020ms");
         assertEquals(ExitCode.OK, some.code(), some.err());
         assertEquals(7, some.outLines().size(), some.out());
         assertTrue(some.outLines().stream().noneMatch(l -> l.contains("/state")));
@@ -120,8 +120,18 @@ class McapCommandsTest {
     }
 
     @Test
+    void catStillTakesBareNanosecondsWithANotice() {
+        Run old = run("mcap", "cat", sample.toString(), "--start", "1010000000", "--end", "1020000000");
+        Run units = run("mcap", "cat", sample.toString(), "--start", "1.01s", "--end", "1020ms");
+        assertEquals(ExitCode.OK, old.code(), old.err());
+        assertEquals(units.out(), old.out());
+        assertEquals(2, old.err().lines().filter(l -> l.startsWith("spacetow: note: --")
+                && l.contains("(a time without a unit) is deprecated")).count(), old.err());
+    }
+
+    @Test
     void catJsonGivesOneObjectPerLine() throws IOException {
-        Run run = run("mcap", "cat", sample.toString(), "--json", "--topics", "/state,/raw", "--end", "1000000002");
+        Run run = run("mcap", "cat", sample.toString(), "--json", "--topics", "/state,/raw", "--end", "1000000002ns");
         assertEquals(ExitCode.OK, run.code(), run.err());
         JsonNode first = new ObjectMapper().readTree(run.outLines().get(0));
         assertEquals("/state", first.get("topic").asText());
@@ -133,9 +143,9 @@ class McapCommandsTest {
     @Test
     void catRejectsBadOptionsInOneLine() {
         assertOneLineError(run("mcap", "cat", sample.toString(), "--start", "soon"), ExitCode.BAD_INPUT,
-                "--start must be a log time in nanoseconds");
-        assertOneLineError(run("mcap", "cat", sample.toString(), "--start", "5", "--end", "4"), ExitCode.BAD_INPUT,
-                "must not be after --end");
+                "--start must be a time with a unit (1.5s, 250ms, 1500us, 40ns) but was 'soon'");
+        assertOneLineError(run("mcap", "cat", sample.toString(), "--start", "5us", "--end", "4000ns"),
+                ExitCode.BAD_INPUT, "must not be after --end");
         assertOneLineError(run("mcap", "cat", sample.toString(), "--topics", "/nope"), ExitCode.BAD_INPUT,
                 "no channel with topic /nope");
     }
@@ -160,11 +170,12 @@ class McapCommandsTest {
         Path junk = Files.write(dir.resolve("junk.bin"), new byte[100]);
         Path junkOut = dir.resolve("junk-recovered.mcap");
         Run nothing = run("mcap", "recover", junk.toString(), junkOut.toString());
-        assertEquals(ExitCode.INTERNAL, nothing.code());
+        assertEquals(ExitCode.BAD_INPUT, nothing.code());
         assertTrue(nothing.err().contains("nothing recovered"), nothing.err());
         assertFalse(Files.exists(junkOut));
         try (Stream<Path> files = Files.list(dir)) {
-            assertTrue(files.noneMatch(p -> p.toString().endsWith(".tmp")), "no temporary files left behind");
+            assertTrue(files.noneMatch(p -> p.toString().endsWith(".partial") || p.toString().endsWith(".lock")),
+                    "no temporary files left behind");
         }
         assertOneLineError(run("mcap", "recover", sample.toString(), out.toString(), "--compression", "gzip"),
                 ExitCode.BAD_INPUT, "--compression must be zstd, lz4 or none but was gzip");

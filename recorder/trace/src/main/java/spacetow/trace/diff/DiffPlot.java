@@ -3,9 +3,6 @@ package spacetow.trace.diff;
 import java.awt.Color;
 import java.io.IOException;
 import java.io.OutputStream;
-import java.nio.file.Files;
-import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import org.jfree.chart.ChartFactory;
 import org.jfree.chart.ChartUtils;
 import org.jfree.chart.JFreeChart;
@@ -18,8 +15,8 @@ import org.jfree.data.xy.XYSeriesCollection;
 /**
  * The error growth as a PNG: the largest absolute error of each field group against the update,
  * on a logarithmic axis (errors of one ulp and of metres belong on one chart). Updates with no
- * error are left out, as a log axis cannot show zero. Written to a temporary file and renamed, so
- * the target is never half written.
+ * error are left out, as a log axis cannot show zero. Written to a stream: the command puts the
+ * file in place (spacetow.files.OutputFile), so the target is never half written.
  */
 public final class DiffPlot {
     static final int WIDTH = 1000;
@@ -28,7 +25,7 @@ public final class DiffPlot {
     private DiffPlot() {
     }
 
-    public static void write(DiffReport r, Path file) throws IOException {
+    public static void write(DiffReport r, OutputStream out) throws IOException {
         System.setProperty("java.awt.headless", "true");
         XYSeriesCollection data = new XYSeriesCollection();
         for (FieldGroup group : FieldGroup.values()) {
@@ -60,13 +57,6 @@ public final class DiffPlot {
         if (r.lastCompared() > 0) {
             plot.getDomainAxis().setRange(0.0, Math.max(1.0, r.lastCompared()));
         }
-        Path partial = file.resolveSibling(file.getFileName() + ".partial");
-        try (OutputStream out = Files.newOutputStream(partial)) {
-            ChartUtils.writeChartAsPNG(out, chart, WIDTH, HEIGHT);
-        } catch (IOException | RuntimeException e) {
-            Files.deleteIfExists(partial);
-            throw e;
-        }
-        Files.move(partial, file, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+        ChartUtils.writeChartAsPNG(out, chart, WIDTH, HEIGHT);
     }
 }

@@ -1,0 +1,77 @@
+package spacetow.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.file.Path;
+import java.util.List;
+import spacetow.files.ExclusiveLock;
+import spacetow.files.OutputFile;
+import spacetow.files.OutputRefusedException;
+import spacetow.files.OutputWriteException;
+
+/**
+ * How every writing command claims its outputs (spacetow.files.OutputFile does the work): refused
+ * outputs and failed writes become one line naming the option and the file, exit 2.
+ */
+public final class Outputs {
+    private Outputs() {
+    }
+
+    /**
+     * Claims {@code out}, named by {@code option} (null for a positional parameter), before any
+     * work: replaced only with {@code force}, never when it is one of {@code inputs}.
+     */
+    public static OutputFile claim(String option, Path out, boolean force, List<Path> inputs) {
+        if (OutputFile.isStandardOutput(out)) {
+            throw new UserInputException(prefix(option) + "'-' (standard output) is not possible here, expected a file name");
+        }
+        try {
+            return OutputFile.claim(out, force, inputs);
+        } catch (OutputRefusedException e) {
+            throw refused(option, e);
+        } catch (IOException e) {
+            throw writeFailed(option, out, e);
+        }
+    }
+
+    /** As {@link #claim}, but {@code -} writes to standard output (for formats that can be streamed). */
+    public static OutputFile claimOrStandardOutput(String option, Path out, boolean force, List<Path> inputs) {
+        if (OutputFile.isStandardOutput(out)) {
+            return OutputFile.standardOutput(System.out);
+        }
+        return claim(option, out, force, inputs);
+    }
+
+    /**
+     * Locks the folder {@code dir} a command writes several files into, for its whole run, through
+     * a hidden {@code .lock} file in it; refused while another process holds it.
+     */
+    public static ExclusiveLock lockDirectory(String option, Path dir) {
+        try {
+            return ExclusiveLock.acquire(dir.resolve(".lock"), dir.toString());
+        } catch (OutputRefusedException e) {
+            throw refused(option, e);
+        } catch (IOException e) {
+            throw writeFailed(option, dir, e);
+        }
+    }
+
+    /** Where a command's own report goes: standard error when the output itself is on standard output. */
+    public static PrintWriter reportStream(OutputFile out, picocli.CommandLine commandLine) {
+        return out.isStandardOutput() ? commandLine.getErr() : commandLine.getOut();
+    }
+
+    /** A write that failed once the work had started: bad environment, one line, exit 2. */
+    public static UserInputException writeFailed(String option, Path out, IOException e) {
+        return new UserInputException(prefix(option) + out + ": cannot write: " + OutputWriteException.reason(e), e);
+    }
+
+    private static UserInputException refused(String option, OutputRefusedException e) {
+        String advice = e.reason() == OutputRefusedException.Reason.EXISTS ? "; pass -f/--force to replace it" : "";
+        return new UserInputException(prefix(option) + e.getMessage() + advice, e);
+    }
+
+    private static String prefix(String option) {
+        return option == null ? "" : option + " ";
+    }
+}

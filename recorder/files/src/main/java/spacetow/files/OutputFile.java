@@ -1,0 +1,304 @@
+package spacetow.files;
+
+import java.io.BufferedOutputStream;
+import java.io.FilterOutputStream;
+import java.io.IOException;
+import java.io.OutputStream;
+import java.nio.channels.Channels;
+import java.nio.channels.FileChannel;
+import java.nio.file.FileAlreadyExistsException;
+import java.nio.file.Files;
+import java.nio.file.LinkOption;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.nio.file.StandardOpenOption;
+import java.util.ArrayList;
+import java.util.Collection;
+import java.util.Collections;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Set;
+import java.util.UUID;
+
+/**
+ * One output of a command, claimed before the work starts and written safely:
+ * <ul>
+ * <li>{@link #claim} refuses, before anything is computed, an output whose folder is missing, that
+ * is a directory, a device, a FIFO or a socket, that is the same file as an input (links and
+ * {@code ./x} against {@code x} included), that exists when replacing it was not asked for, that
+ * cannot be written, or that another process is writing; it then holds a lock on the output for
+ * the whole run;</li>
+ * <li>{@link #open} creates a temporary file beside the output under a unique name, with
+ * {@code CREATE_NEW} and {@code NOFOLLOW_LINKS}, so nothing planted at that name (a symbolic link)
+ * is ever written through;</li>
+ * <li>{@link #commit} syncs it and renames it over the output in one atomic step; {@link #close}
+ * without a commit removes it. The output is always either what it was or complete.</li>
+ * </ul>
+ * A write that fails is an {@link OutputWriteException} naming the output and the reason. The
+ * standard output ({@code -}) can stand in for a file where a format allows it.
+ */
+public final class OutputFile implements AutoCloseable {
+    /** The name that means standard output, where a command allows it. */
+    public static final String STANDARD_OUTPUT = "-";
+
+    /**
+     * The outputs being written now, in the order they were opened, so that a process stopped by
+     * a signal can say what it kept and discarded ({@link #abandonAll}); the shutdown hook that
+     * asks runs on another thread, hence the synchronisation.
+     */
+    private static final Set<OutputFile> OPEN = Collections.synchronizedSet(new LinkedHashSet<>());
+
+    private final Path target;
+    private final Path destination;
+    private final boolean replace;
+    private final ExclusiveLock lock;
+    private final OutputStream standardOutput;
+    private Path partial;
+    private FileChannel channel;
+    private OutputStream stream;
+    private boolean committed;
+    private boolean keep;
+    private boolean recoverable;
+
+    private OutputFile(Path target, Path destination, boolean replace, ExclusiveLock lock, OutputStream standardOutput) {
+        this.target = target;
+        this.destination = destination;
+        this.replace = replace;
+        this.lock = lock;
+        this.standardOutput = standardOutput;
+    }
+
+    /** Whether {@code path} is the name {@code -}, standard output. */
+    public static boolean isStandardOutput(Path path) {
+        return path.toString().equals(STANDARD_OUTPUT);
+    }
+
+    /** Standard output as an output: nothing to lock, nothing to rename; {@link #open} returns {@code out}. */
+    public static OutputFile standardOutput(OutputStream out) {
+        return new OutputFile(Path.of(STANDARD_OUTPUT), null, true, null, out);
+    }
+
+    /**
+     * Claims {@code target}, replacing an existing file only when {@code replace} is set and never
+     * when it is one of {@code inputs}; see the class comment for what is refused.
+     *
+     * @throws OutputRefusedException naming the output and why it is refused
+     */
+    public static OutputFile claim(Path target, boolean replace, Collection<Path> inputs) throws IOException {
+        Path destination = OutputChecks.destination(target);
+        OutputChecks.requireReplaceable(target, destination);
+        ExclusiveLock lock = ExclusiveLock.acquire(lockFile(destination), target.toString());
+        try {
+            OutputChecks.requireAllowed(target, destination, replace, inputs);
+            return new OutputFile(target, destination, replace, lock, null);
+        } catch (IOException | RuntimeException e) {
+            lock.close();
+            throw e;
+        }
+    }
+
+    /** The output as it was named (for messages). */
+    public Path target() {
+        return target;
+    }
+
+    public boolean isStandardOutput() {
+        return standardOutput != null;
+    }
+
+    /**
+     * The stream to write the output to: a new temporary file beside it (once per claim). Closing
+     * the stream flushes it; only {@link #commit} puts the file in place. Every failure of the
+     * stream is an {@link OutputWriteException} naming the output.
+     */
+    public OutputStream open() throws IOException {
+        if (stream != null) {
+            throw new IllegalStateException(target + " is already open");
+        }
+        if (isStandardOutput()) {
+            stream = new Tagged(target, new BufferedOutputStream(new FilterOutputStream(standardOutput) {
+                @Override
+                public void close() throws IOException {
+                    flush();
+                }
+            }, 1 << 16));
+            return stream;
+        }
+        channel = createPartial();
+        stream = new Tagged(target, new BufferedOutputStream(Channels.newOutputStream(channel), 1 << 16));
+        OPEN.add(this);
+        return stream;
+    }
+
+    /** The temporary file being written, or null before {@link #open} and for standard output. */
+    public Path partial() {
+        return partial;
+    }
+
+    /** Syncs the written file to disk and renames it over the output. */
+    public void commit() throws IOException {
+        if (stream == null) {
+            throw new IllegalStateException(target + " was never opened");
+        }
+        try {
+            stream.flush();
+            if (isStandardOutput()) {
+                committed = true;
+                return;
+            }
+            channel.force(true);
+            channel.close();
+        } catch (IOException e) {
+            throw e instanceof OutputWriteException ? e : new OutputWriteException(target, e);
+        }
+        // Checked again under the lock: a program that does not take it may have made a file meanwhile.
+        OutputChecks.requireReplaceable(target, destination);
+        OutputChecks.requireAbsentUnlessReplacing(target, destination, replace);
+        try {
+            Files.move(partial, destination, StandardCopyOption.ATOMIC_MOVE);
+        } catch (IOException e) {
+            throw new OutputWriteException(target, e);
+        }
+        committed = true;
+        syncDirectory(destination.getParent());
+    }
+
+    /**
+     * Keeps the temporary file when this output is closed without a commit (a recording that
+     * failed part-way keeps what reached the disk, for recovery) and returns it.
+     */
+    public Path keepPartial() {
+        keep = true;
+        return partial;
+    }
+
+    /**
+     * Marks what is written as worth keeping if the process is stopped before the commit: what
+     * reached the disk can be recovered (a trace's complete chunks).
+     */
+    public void recoverable() {
+        recoverable = true;
+    }
+
+    /**
+     * For a process being stopped (Ctrl-C, a kill): removes the temporary files of every output
+     * still open unless {@link #recoverable()}, and says for each what happened to it.
+     */
+    public static List<String> abandonAll() {
+        List<String> said = new ArrayList<>();
+        synchronized (OPEN) {
+            for (OutputFile file : OPEN) {
+                if (file.recoverable) {
+                    said.add(file.target + " not written; what was written so far is kept in " + file.partial);
+                } else {
+                    try {
+                        Files.deleteIfExists(file.partial);
+                        said.add(file.target + " not written");
+                    } catch (IOException e) {
+                        said.add(file.target + " not written; " + file.partial + " could not be removed");
+                    }
+                }
+            }
+            OPEN.clear();
+        }
+        return said;
+    }
+
+    /** Removes the temporary file unless committed or kept, and releases the output. */
+    @Override
+    public void close() throws IOException {
+        OPEN.remove(this);
+        try {
+            if (channel != null && channel.isOpen()) {
+                channel.close();
+            }
+            if (!committed && !keep && partial != null) {
+                Files.deleteIfExists(partial);
+            }
+        } finally {
+            if (lock != null) {
+                lock.close();
+            }
+        }
+    }
+
+    /** {@code .NAME.lock} beside the output: hidden, and removed again when the run ends. */
+    static Path lockFile(Path destination) {
+        return destination.resolveSibling("." + destination.getFileName() + ".lock");
+    }
+
+    /** {@code NAME.<unique>.partial} beside the output, created new, never through a link. */
+    private FileChannel createPartial() throws IOException {
+        for (int attempt = 0; ; attempt++) {
+            Path candidate = destination.resolveSibling(destination.getFileName() + "."
+                    + UUID.randomUUID().toString().substring(0, 8) + ".partial");
+            try {
+                FileChannel created = FileChannel.open(candidate, StandardOpenOption.CREATE_NEW,
+                        StandardOpenOption.WRITE, LinkOption.NOFOLLOW_LINKS);
+                partial = candidate;
+                return created;
+            } catch (FileAlreadyExistsException e) {
+                if (attempt == 10) {
+                    throw new OutputWriteException(target, e);
+                }
+            } catch (IOException e) {
+                throw new OutputWriteException(target, e);
+            }
+        }
+    }
+
+    /** Makes the rename itself durable; a file system that cannot sync a directory is left as it is. */
+    private static void syncDirectory(Path dir) {
+        try (FileChannel d = FileChannel.open(dir, StandardOpenOption.READ)) {
+            d.force(true);
+        } catch (IOException e) {
+            // Not every platform can open a directory; the file itself is already synced.
+        }
+    }
+
+    /** Turns every failure of the stream into one naming the output. */
+    private static final class Tagged extends FilterOutputStream {
+        private final Path file;
+
+        Tagged(Path file, OutputStream out) {
+            super(out);
+            this.file = file;
+        }
+
+        @Override
+        public void write(int b) throws IOException {
+            try {
+                out.write(b);
+            } catch (IOException e) {
+                throw tag(e);
+            }
+        }
+
+        @Override
+        public void write(byte[] b, int off, int len) throws IOException {
+            try {
+                out.write(b, off, len);
+            } catch (IOException e) {
+                throw tag(e);
+            }
+        }
+
+        @Override
+        public void flush() throws IOException {
+            try {
+                out.flush();
+            } catch (IOException e) {
+                throw tag(e);
+            }
+        }
+
+        @Override
+        public void close() throws IOException {
+            flush();
+        }
+
+        private IOException tag(IOException e) {
+            return e instanceof OutputWriteException ? e : new OutputWriteException(file, e);
+        }
+    }
+}
