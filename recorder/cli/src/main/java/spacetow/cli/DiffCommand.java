@@ -23,8 +23,8 @@ import spacetow.trace.diff.TraceDiff;
 
 /** {@code spacetow diff}: compares two traces and reports the first divergence and how the error grows. */
 @Command(name = "diff", mixinStandardHelpOptions = true,
-        description = {"Compare trace B (actual) against trace A (expected): metadata, length, inputs, bodies,",
-                "every field, events and keyframes. Exact (bitwise) unless --tolerance is given.",
+        description = {"Compare trace B (actual) against trace A (expected), bit for bit unless --tolerance is given.",
+                "Compared: metadata, length, inputs, bodies, every field, events and keyframes.",
                 "Exit 0 when the same, 3 when they differ, 2 on bad input (see docs/golden.md)."})
 final class DiffCommand implements Callable<Integer> {
     @Spec

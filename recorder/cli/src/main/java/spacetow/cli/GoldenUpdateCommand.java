@@ -20,8 +20,9 @@ import spacetow.trace.diff.DiffText;
 
 /** {@code spacetow golden update}: re-records goldens on purpose, atomically, and says what changed. */
 @Command(name = "update", mixinStandardHelpOptions = true,
-        description = {"Re-record the selected goldens from their manifest entries, each written to a temporary file",
-                "and renamed over the old one only when complete; unchanged goldens are left as they are.",
+        description = {"Re-record the selected goldens from their manifest entries; unchanged ones are left as they are.",
+                "Each is written to a temporary file and renamed over the old one only when complete; golden/ is"
+                        + " locked meanwhile.",
                 "Prints what changed (the first divergence of each). Refused when CI is set. Exit 0 done, 2 refused."})
 final class GoldenUpdateCommand implements Callable<Integer> {
     @Spec

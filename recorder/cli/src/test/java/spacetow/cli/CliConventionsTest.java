@@ -43,8 +43,13 @@ class CliConventionsTest {
         List<String> bad = new ArrayList<>();
         for (CommandLine line : commands()) {
             CommandSpec spec = line.getCommandSpec();
-            if (!sentence(text(spec.usageMessage().description()))) {
-                bad.add(spec.qualifiedName() + ": '" + text(spec.usageMessage().description()) + "'");
+            String[] description = spec.usageMessage().description();
+            if (!sentence(text(description))) {
+                bad.add(spec.qualifiedName() + ": '" + text(description) + "'");
+            }
+            // The first line is the summary in the parent's command list: a whole sentence too.
+            if (description.length > 1 && !sentence(description[0].strip())) {
+                bad.add(spec.qualifiedName() + " summary: '" + description[0] + "'");
             }
             for (OptionSpec option : spec.options()) {
                 if (!option.hidden() && !sentence(text(option.description()))) {

@@ -86,6 +86,25 @@ class TraceCommandsTest {
     }
 
     @Test
+    void aLevelFileRecordsAsTheShippedLevelDoes() throws IOException {
+        Path script = repo("fixtures/inputs/level1-crash.txt");
+        Path shipped = dir.resolve("shipped.mcap");
+        Path fromFile = dir.resolve("from-file.mcap");
+        Path levels = Files.createDirectory(dir.resolve("levels"));
+        Path level = Files.copy(repo("game/src/main/resources/spacetow/levels/level1.json"), levels.resolve("level1.json"));
+        CliRun a = run("record", "--level", "1", "--input", script.toString(), "-o", shipped.toString());
+        CliRun b = run("record", "--level-file", level.toString(), "--input", script.toString(), "-o", fromFile.toString());
+        assertEquals(ExitCode.OK, b.code(), b.err());
+        assertEquals(a.out().replace(shipped.toString(), "OUT"), b.out().replace(fromFile.toString(), "OUT"),
+                "the same level, the same run");
+        assertEquals(ExitCode.OK, run("replay", fromFile.toString()).code());
+        CliRun clash = run("record", "--level-file", level.toString(), "--input", script.toString(), "-o",
+                level.toString(), "-f");
+        assertEquals(ExitCode.BAD_INPUT, clash.code());
+        assertTrue(clash.err().contains("is also an input"), clash.err());
+    }
+
+    @Test
     void theOldPresetNameDefaultStillWorksWithANotice() {
         Path old = dir.resolve("old.mcap");
         Path renamed = dir.resolve("balanced.mcap");

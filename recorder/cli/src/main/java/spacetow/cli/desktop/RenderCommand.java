@@ -16,6 +16,7 @@ import picocli.CommandLine.Model.CommandSpec;
 import spacetow.cli.ExitCode;
 import spacetow.cli.ForceOption;
 import spacetow.cli.Outputs;
+import spacetow.cli.TimeArgument;
 import spacetow.cli.UserInputException;
 import spacetow.desktop.FrameRender;
 import spacetow.files.OutputFile;
@@ -33,8 +34,11 @@ public final class RenderCommand implements Callable<Integer> {
     @Parameters(index = "0", paramLabel = "FILE", description = "The trace (.mcap) of a SpaceTow level.")
     Path file;
 
-    @Option(names = "--update", paramLabel = "N", required = true, description = "The update to draw, from 1.")
-    long update;
+    @Option(names = "--update", paramLabel = "N|TIME", required = true,
+            description = "The update to draw, from 1 (500), or the first update ending at a simulated time (10s).")
+    String at;
+
+    private long update;
 
     @Option(names = {"-o", "--out"}, paramLabel = "PNG", required = true,
             description = "Where to write the picture (.png), or - for standard output.")
@@ -64,6 +68,7 @@ public final class RenderCommand implements Callable<Integer> {
         System.setProperty("java.awt.headless", "true");
         try (OutputFile png = Outputs.claimOrStandardOutput("--out", out, force.force(), List.of(file))) {
             Trace trace = DesktopFiles.readGameTrace(file);
+            update = TimeArgument.parse("--update", at).update(trace.run().config().deltaT());
             try {
                 FrameRender.check(trace, update, width, height);
             } catch (IllegalArgumentException e) {

@@ -79,7 +79,7 @@ final class McapRecoverCommand implements Callable<Integer> {
     }
 
     static Compression compression(String name) {
-        switch (name) {
+        switch (name.toLowerCase(java.util.Locale.ROOT)) {
             case "zstd":
                 return Compression.ZSTD;
             case "lz4":
