@@ -65,7 +65,10 @@ final class RecordCommand implements Callable<Integer> {
         RunInfo run = level.run(1, input.getFileName().toString(), text, recording.configOverrides(), seed);
         RecordingOptions options = recording.options();
         try (OutputFile file = Outputs.claimOrStandardOutput("--out", out, force.force(), inputs())) {
-            Recorder.Result result = TraceFiles.record(run, script.frames(), script.size(), options, file);
+            Recorder.Result result;
+            try (Progress progress = Progress.start(spec, "recording " + out, script.size(), "updates")) {
+                result = TraceFiles.record(run, script.frames(), script.size(), options, file, progress);
+            }
             RecordingOptionsMixin.summary(Outputs.reportStream(file, spec.commandLine()), run, result, out);
         }
         return ExitCode.OK;

@@ -56,7 +56,10 @@ final class SimCommand implements Callable<Integer> {
         }
         RecordingOptions options = recording.options();
         try (OutputFile file = Outputs.claimOrStandardOutput("--out", out, force.force(), List.of(scene))) {
-            Recorder.Result result = TraceFiles.record(run, List.of(), updates, options, file);
+            Recorder.Result result;
+            try (Progress progress = Progress.start(spec, "recording " + out, updates, "updates")) {
+                result = TraceFiles.record(run, List.of(), updates, options, file, progress);
+            }
             RecordingOptionsMixin.summary(Outputs.reportStream(file, spec.commandLine()), run, result, out);
         }
         return ExitCode.OK;

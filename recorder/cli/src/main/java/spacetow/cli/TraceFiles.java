@@ -88,9 +88,9 @@ final class TraceFiles {
      * that cannot be written at all is one line naming it.
      */
     static Recorder.Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options,
-            OutputFile out) {
+            OutputFile out, Progress progress) {
         try {
-            return Recorder.record(run, frames, updates, options, out);
+            return Recorder.record(run, frames, updates, options, out, progress::stepTo);
         } catch (NonFiniteStateException e) {
             // The set-up (scene, configuration overrides) cannot be simulated: bad input, not a harness bug.
             throw new UserInputException("the simulation of " + run.sourceFile() + " broke down: " + e.getMessage(), e);

@@ -5,6 +5,7 @@ import java.io.OutputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.function.LongConsumer;
 import spacetow.files.OutputFile;
 import spacetow.input.InputFrame;
 
@@ -48,17 +49,27 @@ public final class Recorder {
      */
     public static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options,
             OutputFile out) throws IOException {
-        return record(run, frames, updates, options, out, stream -> stream);
+        return record(run, frames, updates, options, out, k -> {
+        });
+    }
+
+    /** As above; {@code progress} hears each update as it starts (display only: it cannot change the run). */
+    public static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options,
+            OutputFile out, LongConsumer progress) throws IOException {
+        return record(run, frames, updates, options, out, stream -> stream, progress);
     }
 
     static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options, OutputFile out,
-            Opener opener) throws IOException {
+            Opener opener, LongConsumer progress) throws IOException {
         Simulation simulation = Simulations.build(run);
         long[] update = new long[1];
         long hash;
         try (OutputStream stream = opener.open(out.open())) {
             out.recoverable();
-            hash = record(simulation, run, frames, updates, options, stream, update);
+            hash = record(simulation, run, frames, updates, options, stream, k -> {
+                update[0] = k;
+                progress.accept(k);
+            });
         } catch (IOException e) {
             Path partial = out.partial();
             if (update[0] == 0 || partial == null || !Files.exists(partial) || Files.size(partial) == 0) {
@@ -73,19 +84,20 @@ public final class Recorder {
     /** Drives {@code simulation} and writes the trace to {@code out}; returns the final state hash. */
     static long record(Simulation simulation, RunInfo run, List<InputFrame> frames, long updates,
             RecordingOptions options, OutputStream out) throws IOException {
-        return record(simulation, run, frames, updates, options, out, new long[1]);
+        return record(simulation, run, frames, updates, options, out, k -> {
+        });
     }
 
-    /** As above, keeping the update being recorded in {@code current[0]} (0 while the file is opened). */
+    /** As above, telling {@code current} the update about to be recorded. */
     private static long record(Simulation simulation, RunInfo run, List<InputFrame> frames, long updates,
-            RecordingOptions options, OutputStream out, long[] current) throws IOException {
+            RecordingOptions options, OutputStream out, LongConsumer current) throws IOException {
         if (updates < 1) {
             throw new IllegalArgumentException("a recording needs at least 1 update but was asked for " + updates);
         }
         boolean game = run.kind().equals("game");
         try (TraceWriter writer = new TraceWriter(out, options, run)) {
             for (long k = 1; k <= updates; k++) {
-                current[0] = k;
+                current.accept(k);
                 InputFrame frame = game && k - 1 < frames.size() ? frames.get((int) (k - 1)) : InputFrame.NONE;
                 List<? extends Record> events = simulation.step(frame);
                 if (k == 1) {

@@ -67,7 +67,8 @@ class WriteFailureTest {
         TraceWriteException e;
         try (OutputFile file = OutputFile.claim(out, false, List.of())) {
             e = assertThrows(TraceWriteException.class,
-                    () -> Recorder.record(run, List.of(), 5000, options, file, FullDisk::new));
+                    () -> Recorder.record(run, List.of(), 5000, options, file, FullDisk::new, k -> {
+                    }));
         }
 
         Path partial = e.partial();
@@ -100,6 +101,7 @@ class WriteFailureTest {
             e = assertThrows(IOException.class, () -> Recorder.record(run, List.of(), 10,
                     RecordingOptions.defaults(), file, stream -> {
                         throw new IOException(DISK_FULL);
+                    }, k -> {
                     }));
         }
         assertFalse(e instanceof TraceWriteException, "nothing was written, so there is nothing to recover");
