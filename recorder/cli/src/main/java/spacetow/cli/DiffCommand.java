@@ -1,6 +1,7 @@
 package spacetow.cli;
 
 import java.io.IOException;
+import java.io.OutputStream;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.List;
@@ -11,6 +12,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
+import spacetow.files.OutputFile;
 import spacetow.trace.Trace;
 import spacetow.trace.diff.DiffHtml;
 import spacetow.trace.diff.DiffJson;
@@ -63,6 +65,9 @@ final class DiffCommand implements Callable<Integer> {
     @Option(names = "--plot", paramLabel = "FILE.png", description = "Also draw the error against the update as a PNG.")
     Path plot;
 
+    @Mixin
+    ForceOption force;
+
     @Override
     public Integer call() throws IOException {
         Tolerance mode;
@@ -71,32 +76,43 @@ final class DiffCommand implements Callable<Integer> {
         } catch (IllegalArgumentException e) {
             throw new UserInputException(e.getMessage(), e);
         }
-        if (plot != null) {
-            TraceFiles.checkOutput(plot);
-        }
         if (html != null) {
             HtmlReport.checkOutput(html);
         }
-        Trace a = TraceFiles.read(expected, limits.readOptions());
-        Trace b = TraceFiles.read(actual, limits.readOptions());
-        DiffReport report = TraceDiff.compare(a, b, DiffOptions.of(mode, strictMetadata, ignore), expected.toString(),
-                actual.toString());
-        PrintWriter out = spec.commandLine().getOut();
-        out.print(json ? DiffJson.render(report) : DiffText.render(report));
-        if (plot != null) {
-            DiffPlot.write(report, plot);
-            if (!json) {
+        try (OutputFile plotFile = plot == null ? null
+                : Outputs.claim("--plot", plot, force.force(), List.of(expected, actual))) {
+            Trace a = TraceFiles.read(expected, limits.readOptions());
+            Trace b = TraceFiles.read(actual, limits.readOptions());
+            DiffReport report = TraceDiff.compare(a, b, DiffOptions.of(mode, strictMetadata, ignore),
+                    expected.toString(), actual.toString());
+            if (plotFile != null) {
+                writePlot(report, plotFile);
+            }
+            PrintWriter out = spec.commandLine().getOut();
+            out.print(json ? DiffJson.render(report) : DiffText.render(report));
+            if (plot != null && !json) {
                 out.println("plot: " + plot);
             }
-        }
-        if (html != null) {
-            Path index = HtmlReport.write(html, "diff " + expected.getFileName() + " " + actual.getFileName(),
-                    DiffHtml.section(report, "diff"));
-            if (!json) {
-                out.println("html: " + index);
+            if (html != null) {
+                Path index = HtmlReport.write(html, "diff " + expected.getFileName() + " " + actual.getFileName(),
+                        DiffHtml.section(report, "diff"));
+                if (!json) {
+                    out.println("html: " + index);
+                }
             }
+            out.flush();
+            return report.same() ? ExitCode.OK : ExitCode.DIVERGED;
         }
-        out.flush();
-        return report.same() ? ExitCode.OK : ExitCode.DIVERGED;
+    }
+
+    private static void writePlot(DiffReport report, OutputFile file) {
+        try {
+            try (OutputStream stream = file.open()) {
+                DiffPlot.write(report, stream);
+            }
+            file.commit();
+        } catch (IOException e) {
+            throw Outputs.writeFailed("--plot", file.target(), e);
+        }
     }
 }

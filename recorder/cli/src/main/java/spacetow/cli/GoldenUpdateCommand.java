@@ -9,6 +9,8 @@ import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
+import spacetow.files.ExclusiveLock;
+import spacetow.files.OutputRefusedException;
 import spacetow.golden.GoldenEntry;
 import spacetow.golden.GoldenException;
 import spacetow.golden.GoldenRepo;
@@ -19,7 +21,8 @@ import spacetow.trace.diff.DiffText;
 @Command(name = "update", mixinStandardHelpOptions = true,
         description = {"Re-record goldens at once, without review.",
                 "Each selected golden is re-recorded from its manifest entry to a temporary file and renamed over",
-                "the old one only when complete; unchanged goldens are left as they are. Prints what changed.",
+                "the old one only when complete; unchanged goldens are left as they are; golden/ is locked meanwhile.",
+                "Prints what changed.",
                 "golden verify + golden review is the usual way.",
                 "Refused in CI. Exit 0 done, 2 refused."})
 final class GoldenUpdateCommand implements Callable<Integer> {
@@ -39,6 +42,23 @@ final class GoldenUpdateCommand implements Callable<Integer> {
     public Integer call() throws IOException {
         GoldenRepo repo = golden.writable("golden update");
         List<GoldenEntry> entries = GoldenSelection.select(repo.manifest(), only, level, null);
+        try (ExclusiveLock lock = lock(repo)) {
+            return update(repo, entries);
+        }
+    }
+
+    /** The lock on golden/ held for the whole update: a second update at once is refused, not interleaved. */
+    static ExclusiveLock lock(GoldenRepo repo) {
+        try {
+            return repo.lock();
+        } catch (OutputRefusedException e) {
+            throw new UserInputException(e.getMessage(), e);
+        } catch (IOException e) {
+            throw Outputs.writeFailed(null, repo.goldenDir(), e);
+        }
+    }
+
+    private int update(GoldenRepo repo, List<GoldenEntry> entries) throws IOException {
         GoldenUpdater updater = new GoldenUpdater(repo);
         PrintWriter out = spec.commandLine().getOut();
         int changed = 0;

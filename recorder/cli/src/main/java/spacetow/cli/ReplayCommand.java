@@ -29,9 +29,10 @@ final class ReplayCommand implements Callable<Integer> {
     @Parameters(index = "0", paramLabel = "FILE", description = "Trace (.mcap).")
     Path file;
 
-    @Option(names = "--from", paramLabel = "UPDATE",
-            description = "Compare from this update on, resuming at the nearest keyframe at or before it.")
-    Long from;
+    @Option(names = "--from", paramLabel = "UPDATE|TIME",
+            description = "Compare from this update (600) or simulated time (12s, 250ms) on, resuming at the nearest"
+                    + " keyframe at or before it.")
+    String from;
 
     @Mixin
     ReportOptions reports;
@@ -41,24 +42,19 @@ final class ReplayCommand implements Callable<Integer> {
     @Override
     public Integer call() throws IOException {
         reports.checkOutputs();
-        // Resuming at a keyframe, only the chunks from it on are read: seeking costs what is replayed.
-        Trace trace = TraceFiles.readFrom(file, limits.readOptions(), from == null ? 1 : from);
-        long start = from == null ? 1 : from;
+        TimeArgument at = from == null ? null : TimeArgument.parse("--from", from);
+        // Resuming at a keyframe, only the chunks from it on are read: seeking costs what is replayed. A
+        // time needs the trace's deltaT first, so it reads the whole trace.
+        Trace trace = at == null || at.hasUnit() ? TraceFiles.read(file, limits.readOptions())
+                : TraceFiles.readFrom(file, limits.readOptions(), at.update(1.0));
+        long start = at == null ? 1 : at.update(trace.run().config().deltaT());
         if (start < 1 || start > trace.updates()) {
             throw new UserInputException("--from must be an update from 1 to " + trace.updates() + " but was " + start);
         }
         long started = System.nanoTime();
-        PrintWriter err = spec.commandLine().getErr();
-        boolean progress = Terminal.interactive();
-        ReplayResult result = TraceFiles.replay(file, trace, start, update -> {
-            if (progress) {
-                err.print("\rreplaying: update " + update + " of " + trace.updates());
-                err.flush();
-            }
-        });
-        if (progress) {
-            err.print("\r\033[K");
-            err.flush();
+        ReplayResult result;
+        try (Progress progress = Progress.start(spec, "replaying " + file, trace.updates(), "updates")) {
+            result = TraceFiles.replay(file, trace, start, progress::stepTo);
         }
         String what = trace.run().sourceId() + ", updates " + result.firstCompared() + ".." + trace.updates()
                 + resumed(trace, result);

@@ -29,9 +29,6 @@ final class VerifyCommand implements Callable<Integer> {
     @Parameters(arity = "1..*", paramLabel = "FILE", description = "Traces (.mcap).")
     List<Path> files;
 
-    /** Whether to show progress; a terminal only, so piped output stays a clean table. */
-    boolean progress = Terminal.interactive();
-
     @Mixin
     ReportOptions reports;
 
@@ -43,7 +40,6 @@ final class VerifyCommand implements Callable<Integer> {
     @Override
     public Integer call() throws IOException {
         reports.checkOutputs();
-        PrintWriter err = spec.commandLine().getErr();
         List<JsonText.Fields> json = new ArrayList<>();
         List<JUnitXml.Case> cases = new ArrayList<>();
         List<Row> rows = new ArrayList<>();
@@ -51,20 +47,14 @@ final class VerifyCommand implements Callable<Integer> {
         boolean unreadable = false;
         for (int i = 0; i < files.size(); i++) {
             Path file = files.get(i);
-            if (progress) {
-                err.print("\rverifying " + (i + 1) + "/" + files.size() + ": " + file + " ");
-                err.flush();
-            }
             long started = System.nanoTime();
             try {
                 Trace trace = TraceFiles.read(file, limits.readOptions());
-                String at = "\rverifying " + (i + 1) + "/" + files.size() + ": " + file + ", update ";
-                ReplayResult result = TraceFiles.replay(file, trace, 1, update -> {
-                    if (progress) {
-                        err.print(at + update + " of " + trace.updates() + " ");
-                        err.flush();
-                    }
-                });
+                ReplayResult result;
+                try (Progress progress = Progress.start(spec, "verifying " + (i + 1) + "/" + files.size() + " " + file,
+                        trace.updates(), "updates")) {
+                    result = TraceFiles.replay(file, trace, 1, progress::stepTo);
+                }
                 diverged |= !result.matches();
                 rows.add(new Row(file.toString(), trace.run().sourceId(), Long.toString(trace.updates()),
                         result.matches() ? "ok" : "DIVERGED: " + result.divergence().describe()));
@@ -81,9 +71,6 @@ final class VerifyCommand implements Callable<Integer> {
                 cases.add(new JUnitXml.Case(file.toString(), "verify", (System.nanoTime() - started) / 1e9,
                         "UNREADABLE: " + e.getMessage(), e.getMessage(), true));
             }
-        }
-        if (progress) {
-            err.println();
         }
         if (reports.json) {
             printJson(spec.commandLine().getOut(), rows, json);

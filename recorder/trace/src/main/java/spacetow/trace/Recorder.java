@@ -4,8 +4,9 @@ import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.List;
+import java.util.function.LongConsumer;
+import spacetow.files.OutputFile;
 import spacetow.game.GameEvent;
 import spacetow.input.InputFrame;
 
@@ -23,62 +24,81 @@ public final class Recorder {
     public record Result(long updates, long finalHash, Path file) {
     }
 
-    /** Opens the stream a recording is written to (tests substitute a failing one). */
+    /** Wraps the stream a recording is written to (tests substitute a failing one). */
     interface Opener {
-        OutputStream open(Path file) throws IOException;
+        OutputStream open(OutputStream file) throws IOException;
     }
 
     /**
-     * Records {@code run} for {@code updates} updates into {@code out}, atomically: the trace is
-     * written to {@code out + ".partial"} and renamed when complete, so {@code out} is never half
-     * written. After a kill, the .partial file holds every flushed chunk and can be recovered; after
-     * a write failure (a full disk) it is kept for the same reason and a {@link TraceWriteException}
-     * names it. Any other failure (bad input, a non-finite state) removes it.
-     * Game runs take their frames from {@code frames}; scene runs ignore them.
+     * Records {@code run} for {@code updates} updates into {@code out}, replacing it if it exists;
+     * as {@link #record(RunInfo, List, long, RecordingOptions, OutputFile)} with {@code out} claimed here.
      */
     public static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options, Path out)
             throws IOException {
-        return record(run, frames, updates, options, out, Files::newOutputStream);
+        try (OutputFile file = OutputFile.claim(out, true, List.of())) {
+            return record(run, frames, updates, options, file);
+        }
     }
 
-    static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options, Path out,
-            Opener opener) throws IOException {
-        Path partial = out.resolveSibling(out.getFileName() + ".partial");
+    /**
+     * Records {@code run} for {@code updates} updates into the claimed {@code out}, atomically: the
+     * trace is written to a unique {@code .partial} file beside it and renamed when complete, so
+     * {@code out} is never half written. After a kill, the .partial file holds every flushed chunk
+     * and can be recovered; after a write failure (a full disk) it is kept for the same reason and
+     * a {@link TraceWriteException} names it. Any other failure (bad input, a non-finite state)
+     * removes it. Game runs take their frames from {@code frames}; scene runs ignore them.
+     */
+    public static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options,
+            OutputFile out) throws IOException {
+        return record(run, frames, updates, options, out, k -> {
+        });
+    }
+
+    /** As above; {@code progress} hears each update as it starts (display only: it cannot change the run). */
+    public static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options,
+            OutputFile out, LongConsumer progress) throws IOException {
+        return record(run, frames, updates, options, out, stream -> stream, progress);
+    }
+
+    static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options, OutputFile out,
+            Opener opener, LongConsumer progress) throws IOException {
         Simulation simulation = Simulations.build(run);
         long[] update = new long[1];
         long hash;
-        try (OutputStream stream = opener.open(partial)) {
-            hash = record(simulation, run, frames, updates, options, stream, update);
+        try (OutputStream stream = opener.open(out.open())) {
+            out.recoverable();
+            hash = record(simulation, run, frames, updates, options, stream, k -> {
+                update[0] = k;
+                progress.accept(k);
+            });
         } catch (IOException e) {
-            if (update[0] == 0 || !Files.exists(partial) || Files.size(partial) == 0) {
-                Files.deleteIfExists(partial);
+            Path partial = out.partial();
+            if (update[0] == 0 || partial == null || !Files.exists(partial) || Files.size(partial) == 0) {
                 throw e;
             }
-            throw new TraceWriteException(partial, update[0], e);
-        } catch (RuntimeException e) {
-            Files.deleteIfExists(partial);
-            throw e;
+            throw new TraceWriteException(out.keepPartial(), update[0], e);
         }
-        Files.move(partial, out, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-        return new Result(updates, hash, out);
+        out.commit();
+        return new Result(updates, hash, out.target());
     }
 
     /** Drives {@code simulation} and writes the trace to {@code out}; returns the final state hash. */
     static long record(Simulation simulation, RunInfo run, List<InputFrame> frames, long updates,
             RecordingOptions options, OutputStream out) throws IOException {
-        return record(simulation, run, frames, updates, options, out, new long[1]);
+        return record(simulation, run, frames, updates, options, out, k -> {
+        });
     }
 
-    /** As above, keeping the update being recorded in {@code current[0]} (0 while the file is opened). */
+    /** As above, telling {@code current} the update about to be recorded. */
     private static long record(Simulation simulation, RunInfo run, List<InputFrame> frames, long updates,
-            RecordingOptions options, OutputStream out, long[] current) throws IOException {
+            RecordingOptions options, OutputStream out, LongConsumer current) throws IOException {
         if (updates < 1) {
             throw new IllegalArgumentException("a recording needs at least 1 update but was asked for " + updates);
         }
         boolean game = run.kind().equals("game");
         try (TraceWriter writer = new TraceWriter(out, options, run)) {
             for (long k = 1; k <= updates; k++) {
-                current[0] = k;
+                current.accept(k);
                 InputFrame frame = game && k - 1 < frames.size() ? frames.get((int) (k - 1)) : InputFrame.NONE;
                 List<GameEvent> events = simulation.step(frame);
                 if (k == 1) {
