@@ -97,9 +97,9 @@ public final class DesktopIdleBench {
         robot.keyRelease(KeyEvent.VK_Q);
         long quit = System.nanoTime();
         play.join(30_000);
+        double millis = (System.nanoTime() - quit) / 1e6;
         System.out.printf(Locale.ROOT, "quit (Q to the window closed, recording of %d updates complete): %.0f ms, %d bytes%n",
-                TraceReader.read(recording).updates(), (System.nanoTime() - quit) / 1e6,
-                java.nio.file.Files.size(recording));
+                TraceReader.read(recording).updates(), millis, java.nio.file.Files.size(recording));
     }
 
     /** CPU of this JVM over the measuring time, after a settling second, with the repaints asked for. */
