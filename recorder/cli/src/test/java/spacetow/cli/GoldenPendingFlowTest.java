@@ -9,7 +9,6 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Map;
-import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import spacetow.golden.GoldenFixtures;
@@ -18,20 +17,24 @@ import spacetow.golden.GoldenRepo;
 /**
  * The pending-golden loop as a user of snapshot tests expects it: a verify outside CI records
  * what differs as pending, review/accept/reject decide, CI writes nothing and fails on anything
- * pending, and bad input changes nothing. The engine's test hook (position rate 0.21) stands in
- * for a code change that moves level1-crash.
+ * pending, and bad input changes nothing. One position-correction pass more than level1-crash was
+ * recorded with, set in the copy's manifest, stands in for a code change that moves it.
  */
 class GoldenPendingFlowTest {
-    static final String HOOK = "crappy.test.positionRate";
     static final Map<String, String> LOCAL = Map.of();
     static final Map<String, String> CI = Map.of("CI", "true");
 
     @TempDir
     Path dir;
 
-    @AfterEach
-    void clearHook() {
-        System.clearProperty(HOOK);
+    /** Stands in for a code change: the entry asks for a run its golden does not hold. */
+    private void changeTheCode() throws IOException {
+        GoldenFixtures.withManifestConfig(GoldenRepo.at(dir), GoldenFixtures.CHANGED_RUN);
+    }
+
+    /** Takes the change back: the entry's own configuration again. */
+    private void undoTheChange() throws IOException {
+        GoldenFixtures.withManifestConfig(GoldenRepo.at(dir), Map.of());
     }
 
     private GoldenCli golden(Map<String, String> environment, String... args) {
@@ -51,10 +54,10 @@ class GoldenPendingFlowTest {
         return dir.resolve("golden/.pending/level1-crash.mcap");
     }
 
-    /** Verifies level1-crash with the hook on, outside CI: it differs and is left pending. */
+    /** Verifies level1-crash with the change in place, outside CI: it differs and is left pending. */
     private GoldenCli changeAndVerify() throws IOException {
         GoldenFixtures.copy(dir, "level1-crash");
-        System.setProperty(HOOK, "0.21");
+        changeTheCode();
         GoldenCli r = golden(LOCAL, "verify");
         assertEquals(ExitCode.DIVERGED, r.code(), r.out() + r.err());
         return r;
@@ -83,14 +86,14 @@ class GoldenPendingFlowTest {
     @Test
     void ciWritesNothingToGoldenAndFailsOnWhatIsPending() throws IOException {
         GoldenFixtures.copy(dir, "level1-crash");
-        System.setProperty(HOOK, "0.21");
+        changeTheCode();
         GoldenCli ci = golden(CI, "verify");
         assertEquals(ExitCode.DIVERGED, ci.code());
         assertFalse(Files.exists(pending().getParent()), "CI writes nothing to golden/");
         assertTrue(Files.isRegularFile(dir.resolve("target/golden-actual/level1-crash.mcap")));
         assertTrue(ci.out().contains("would be pending (CI: nothing written to golden/): level1-crash"), ci.out());
         assertEquals(ExitCode.DIVERGED, golden(LOCAL, "verify").code());
-        System.clearProperty(HOOK);
+        undoTheChange();
         GoldenCli unreviewed = golden(CI, "verify");
         assertEquals(ExitCode.DIVERGED, unreviewed.code(), unreviewed.out());
         assertTrue(unreviewed.out().contains("unreviewed pending goldens in golden/.pending/ (CI fails until they are"
@@ -164,7 +167,7 @@ class GoldenPendingFlowTest {
         assertEquals(ExitCode.BAD_INPUT, golden(LOCAL, "pending").code(), "the story of a damaged file cannot be told");
         assertEquals(ExitCode.OK, golden(LOCAL, "reject", "level1-crash").code(), "a damaged file can be rejected");
         Files.delete(dir.resolve("fixtures/inputs/level1-crash.txt"));
-        System.clearProperty(HOOK);
+        undoTheChange();
         GoldenCli noScript = golden(LOCAL, "verify");
         assertEquals(ExitCode.BAD_INPUT, noScript.code());
         assertEquals("spacetow: level1/level1-crash: input script fixtures/inputs/level1-crash.txt: no such file\n",

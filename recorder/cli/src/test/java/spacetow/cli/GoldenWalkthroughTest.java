@@ -75,7 +75,7 @@ class GoldenWalkthroughTest {
             }
             assertEquals(expected, code, step + "\n" + output);
         }
-        assertEquals(List.of("verify", "pending", "review", "verify", "pending", "git"), kinds);
+        assertEquals(List.of("sed", "verify", "pending", "review", "verify", "pending", "git"), kinds);
         assertFalse(Files.exists(dir.resolve("golden/.pending")));
         assertEquals("", shell("git status --porcelain golden/")[1], "the accepted golden is committed");
         assertEquals("2", shell("git rev-list --count HEAD")[1].strip());
