@@ -1,5 +1,6 @@
 package spacetow.game;
 
+import crappy.dynamics.Body;
 import crappy.dynamics.ConnectorDef;
 import crappy.math.Vec2;
 import java.util.List;
@@ -21,7 +22,7 @@ final class PlayLoop {
     }
 
     /**
-     * One update, in order: {@link #applyInput} (the single point where input enters: unfreeze,
+     * One update, in order: {@link #clearOldDebris} → {@link #applyInput} (the single point where input enters: unfreeze,
      * torque, thrust, tow, respawn) → {@code World.update()} (during which the ship's and
      * payload's callbacks apply the contact rules: crashes, hits and the win) →
      * {@link #showInterludes} → {@link #advanceLevel} → {@link #moveCamera}. Returns the events of
@@ -30,6 +31,7 @@ final class PlayLoop {
      */
     List<GameEvent> step(InputFrame frame) {
         s.events.beginUpdate();
+        clearOldDebris();
         applyInput(frame);
         s.world.update();
         showInterludes();
@@ -38,6 +40,31 @@ final class PlayLoop {
         s.previous = frame;
         s.update++;
         return s.events.thisUpdate();
+    }
+
+    /**
+     * Keeps the level's bound on debris ({@code DebrisDef}): the oldest pieces beyond it, lowest
+     * ids first, leave as this update starts. Decided from the world between updates, which is
+     * what a session state captures, so a resumed session removes exactly the same pieces; queued
+     * here, the removals apply at the start of {@code World.update()}, so no change is pending
+     * between updates, where a checkpoint may be taken.
+     */
+    private void clearOldDebris() {
+        int excess = -s.level.debris().maxPieces();
+        for (Body body : s.world.bodies()) {
+            if (body.userData() == Layer.DEBRIS) {
+                excess++;
+            }
+        }
+        for (Body body : s.world.bodies()) {
+            if (excess <= 0) {
+                return;
+            }
+            if (body.userData() == Layer.DEBRIS) {
+                s.world.removeBody(body);
+                excess--;
+            }
+        }
     }
 
     /** Input enters here and nowhere else. Reads the frame and the previous one; writes forces, freezing, rope, respawn. */

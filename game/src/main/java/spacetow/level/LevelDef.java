@@ -6,12 +6,12 @@ import java.util.List;
 /**
  * A SpaceTow level: a plain scene (world configuration and any extra bodies and connectors) plus
  * the game's parts: cave walls, ship and payload start poses, the invisible finish line, the
- * background and interlude texts. Game rules (layers, tow rope, crash and win) are code, not data.
+ * background, interlude texts and how much crash debris it keeps. Game rules (layers, tow rope, crash and win) are code, not data.
  *
  * @param id the level's file name without {@code .json}
  */
 public record LevelDef(String id, String title, SceneDef scene, WallsDef walls, Pose ship, Pose payload,
-        Vec2 finishStart, Vec2 finishEnd, BackgroundDef background, List<InterludeDef> interludes) {
+        Vec2 finishStart, Vec2 finishEnd, BackgroundDef background, List<InterludeDef> interludes, DebrisDef debris) {
     public LevelDef {
         interludes = List.copyOf(interludes);
     }
@@ -20,6 +20,11 @@ public record LevelDef(String id, String title, SceneDef scene, WallsDef walls, 
     public LevelDef withWorld(WorldDef world) {
         SceneDef s = scene;
         return new LevelDef(id, title, new SceneDef(s.name(), world, s.bodies(), s.connectors()), walls, ship, payload,
-                finishStart, finishEnd, background, interludes);
+                finishStart, finishEnd, background, interludes, debris);
+    }
+
+    /** This level keeping {@code debris} instead of its own debris bound; everything else kept. */
+    public LevelDef withDebris(DebrisDef debris) {
+        return new LevelDef(id, title, scene, walls, ship, payload, finishStart, finishEnd, background, interludes, debris);
     }
 }

@@ -71,9 +71,10 @@ final class SceneReader {
         finish.finish();
         BackgroundDef background = background(game);
         List<InterludeDef> interludes = interludes(game);
+        DebrisDef debris = DebrisDef.read(game);
         game.finish();
         return new LevelDef(id, scene.name(), scene, walls, ship, payload, finishLine[0], finishLine[1],
-                background, interludes);
+                background, interludes, debris);
     }
 
     private String header(Fields top) {

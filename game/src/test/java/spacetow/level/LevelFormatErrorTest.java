@@ -39,6 +39,7 @@ class LevelFormatErrorTest {
                 "finishLine": { "start": [-5, 0], "end": [5, 0] },
                 "walls": { "shapes": [ { "kind": "chain", "closed": true, "points": [[-5, -10], [5, -10], [5, 5], [-5, 5]] } ] },
                 "background": { "top": "#000000", "bottom": "#102030" },
+                "debris": { "maxPieces": 24 },
                 "interludes": [ { "id": "a", "region": { "min": [0, 0], "max": [1, 1] }, "lines": ["hello"] } ]
               }
             }
@@ -51,6 +52,14 @@ class LevelFormatErrorTest {
         assertEquals(2, level.scene().bodies().size());
         assertEquals(4, level.walls().shapes().size());
         assertTrue(Double.isNaN(level.scene().connectors().get(0).naturalLength()));
+        assertEquals(new DebrisDef(24), level.debris());
+    }
+
+    @Test
+    void aLevelWithoutADebrisBoundKeepsTheDefault() {
+        LevelDef level = SceneFiles.parseLevel("levels/test.json", VALID.replace("\"debris\": { \"maxPieces\": 24 },", ""));
+        assertEquals(DebrisDef.DEFAULT, level.debris());
+        assertEquals(60, level.debris().maxPieces());
     }
 
     static Stream<Arguments> mistakes() {
@@ -109,6 +118,14 @@ class LevelFormatErrorTest {
                         "bodies[0].shape.kind 'chain' is only allowed in game.walls.shapes, expected circle, edge, line, polygon or box"),
                 mistake("bad colour", "\"#102030\"", "\"#10203\"", "\"#10203\"",
                         "game.background.bottom must be a colour '#rrggbb' but was '#10203'"),
+                mistake("negative debris bound", "\"maxPieces\": 24", "\"maxPieces\": -1", "-1 }",
+                        "game.debris.maxPieces must be from 0 to 10000 but was -1"),
+                mistake("fractional debris bound", "\"maxPieces\": 24", "\"maxPieces\": 2.5", "2.5",
+                        "game.debris.maxPieces must be a whole number but was 2.5"),
+                mistake("debris bound too large", "\"maxPieces\": 24", "\"maxPieces\": 1e9", "1e9",
+                        "game.debris.maxPieces must be from 0 to 10000 but was 1e9"),
+                mistake("unknown debris field", "\"maxPieces\": 24", "\"lifetime\": 24", "\"lifetime\"",
+                        "unknown field 'lifetime' in game.debris, expected one of maxPieces"),
                 mistake("inverted interlude region", "\"max\": [1, 1]", "\"max\": [1, -1]", "[1, -1]",
                         "game.interludes[0].region.max must be above and right of min [0.0, 0.0] but was [1.0, -1.0]"),
                 mistake("wrong format name", "\"spacetow-level\"", "\"spacetow-levle\"", "\"spacetow-levle\"",

@@ -28,10 +28,6 @@ final class Simulations {
 
     /** {@code level} with its world configuration replaced by {@code config}. */
     static LevelDef withConfig(LevelDef level, WorldConfig config) {
-        SceneDef scene = level.scene();
-        WorldDef world = WorldDef.of(config);
-        return new LevelDef(level.id(), level.title(), new SceneDef(scene.name(), world, scene.bodies(), scene.connectors()),
-                level.walls(), level.ship(), level.payload(), level.finishStart(), level.finishEnd(),
-                level.background(), level.interludes());
+        return level.withWorld(WorldDef.of(config));
     }
 }

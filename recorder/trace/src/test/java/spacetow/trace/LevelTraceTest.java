@@ -100,7 +100,7 @@ class LevelTraceTest {
                 UnaryOperator<LevelDef> nudge = l -> new LevelDef(l.id(), l.title(), l.scene(), l.walls(),
                         new Pose(new Vec2(l.ship().position().x(), Math.nextUp(l.ship().position().y())),
                                 l.ship().angle()),
-                        l.payload(), l.finishStart(), l.finishEnd(), l.background(), l.interludes());
+                        l.payload(), l.finishStart(), l.finishEnd(), l.background(), l.interludes(), l.debris());
                 ReplayResult result = new Replayer(r.trace(), UnaryOperator.identity(), nudge).replay();
                 Divergence d = result.divergence();
                 assertNotNull(d, "a 1-ulp change went unnoticed");

@@ -14,6 +14,7 @@ import picocli.CommandLine.Spec;
             BenchAccuracyCommand.class,
             BenchSceneCommand.class,
             BenchUpdateCommand.class,
+            BenchLongPlayCommand.class,
             ExtremesCommand.class,
             BenchFuzzCommand.class,
         })
