@@ -9,8 +9,8 @@ package spacetow.level;
  * @param maxPieces the most debris pieces in the world during an update, 0 for none at all
  */
 public record DebrisDef(int maxPieces) {
-    /** Ten wrecks of six pieces: more than any shipped level's recorded play ever held, so every golden is unchanged. */
-    public static final int DEFAULT_MAX_PIECES = 60;
+    /** Five wrecks of six pieces: more than any golden ever holds (so every golden is unchanged), and few enough that a pile of debris costs the update little. */
+    public static final int DEFAULT_MAX_PIECES = 30;
     /** Above this, a level would keep so much debris that the bound no longer protects long play. */
     public static final int LARGEST_MAX_PIECES = 10_000;
     public static final DebrisDef DEFAULT = new DebrisDef(DEFAULT_MAX_PIECES);

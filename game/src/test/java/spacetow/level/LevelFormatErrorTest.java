@@ -59,7 +59,7 @@ class LevelFormatErrorTest {
     void aLevelWithoutADebrisBoundKeepsTheDefault() {
         LevelDef level = SceneFiles.parseLevel("levels/test.json", VALID.replace("\"debris\": { \"maxPieces\": 24 },", ""));
         assertEquals(DebrisDef.DEFAULT, level.debris());
-        assertEquals(60, level.debris().maxPieces());
+        assertEquals(30, level.debris().maxPieces());
     }
 
     static Stream<Arguments> mistakes() {
@@ -122,8 +122,8 @@ class LevelFormatErrorTest {
                         "game.debris.maxPieces must be from 0 to 10000 but was -1"),
                 mistake("fractional debris bound", "\"maxPieces\": 24", "\"maxPieces\": 2.5", "2.5",
                         "game.debris.maxPieces must be a whole number but was 2.5"),
-                mistake("debris bound too large", "\"maxPieces\": 24", "\"maxPieces\": 1e9", "1e9",
-                        "game.debris.maxPieces must be from 0 to 10000 but was 1e9"),
+                mistake("debris bound too large", "\"maxPieces\": 24", "\"maxPieces\": 20000", "20000",
+                        "game.debris.maxPieces must be from 0 to 10000 but was 20000"),
                 mistake("unknown debris field", "\"maxPieces\": 24", "\"lifetime\": 24", "\"lifetime\"",
                         "unknown field 'lifetime' in game.debris, expected one of maxPieces"),
                 mistake("inverted interlude region", "\"max\": [1, 1]", "\"max\": [1, -1]", "[1, -1]",
