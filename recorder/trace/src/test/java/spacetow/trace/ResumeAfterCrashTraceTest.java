@@ -57,7 +57,7 @@ class ResumeAfterCrashTraceTest {
      * of points that are not anchored, which the solver never reads and which a resumed world does
      * not have, so a later keyframe's {@code contacts} can differ there while the state does not.
      */
-    private static Trace onlyKeyframe(Trace trace, long from) {
+    static Trace onlyKeyframe(Trace trace, long from) {
         return new Trace(trace.run(), trace.runMetadata(), trace.environment(), trace.inputs(), trace.states(),
                 trace.events(), new TreeMap<>(Map.of(from, trace.keyframes().get(from))), trace.updates(),
                 trace.stateEvery(), trace.keyframeEvery());
