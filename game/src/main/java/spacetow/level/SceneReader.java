@@ -76,9 +76,10 @@ final class SceneReader {
         BackgroundDef background = background(game);
         List<InterludeDef> interludes = interludes(game);
         double angularDamping = angularDamping(game);
+        DebrisDef debris = DebrisDef.read(game);
         game.finish();
         return new LevelDef(id, scene.name(), scene, walls, ship, payload, finishLine[0], finishLine[1],
-                background, interludes, angularDamping);
+                background, interludes, angularDamping, debris);
     }
 
     /** The optional flight assist {@code "assist": {"angularDamping": rate}}; 0 (none) when absent. */

@@ -18,7 +18,7 @@ class ShipAssistTest {
 
     private static LevelDef withDamping(LevelDef l, double rate) {
         return new LevelDef(l.id(), l.title(), l.scene(), l.walls(), l.ship(), l.payload(), l.finishStart(),
-                l.finishEnd(), l.background(), l.interludes(), rate);
+                l.finishEnd(), l.background(), l.interludes(), rate, l.debris());
     }
 
     /** Spins the ship with left for 10 updates, lets go for 40; returns {ω after 10, ω after 50}. */
