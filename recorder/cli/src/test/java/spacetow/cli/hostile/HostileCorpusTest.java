@@ -97,12 +97,11 @@ class HostileCorpusTest {
             CliRun r = CliRun.run("golden", "verify", "--root", dir.resolve(repo).toString());
             String printed = r.out() + r.err();
             assertFalse(printed.contains("root:"), repo + " printed the outside file: " + printed);
+            // Bad input, refused before anything is recorded (exit 2), however the path escapes.
+            assertEquals(ExitCode.BAD_INPUT, r.code(), printed);
             if (repo.equals("repo-symlink")) {
-                // The manifest is well formed; its entry fails, reported like any broken golden (exit 3).
-                assertEquals(ExitCode.DIVERGED, r.code(), printed);
                 assertTrue(printed.contains("resolves to /etc/passwd, outside the repository"), printed);
             } else {
-                assertEquals(ExitCode.BAD_INPUT, r.code(), printed);
                 assertTrue(printed.contains("script must be a path relative to the repository root, without '..'"), printed);
             }
         }
