@@ -60,8 +60,14 @@ final class RecordingOptionsMixin {
             description = "Write a full snapshot every N updates for seeking; 0 for none. Default: ${DEFAULT-VALUE}.")
     int keyframeEvery;
 
-    @Option(names = "--foxglove", description = "Also write /foxglove/scene and /foxglove/log for viewing in Foxglove.")
+    @Option(names = "--foxglove", description = "Also write the Foxglove channels (/foxglove/scene, /foxglove/level,"
+            + " /foxglove/transforms, /foxglove/log) for viewing in Foxglove or Lichtblick.")
     boolean foxglove;
+
+    @Option(names = "--format-version", paramLabel = "1|2", defaultValue = "" + TraceFormat.VERSION,
+            description = "Trace format to write: 2 (Protobuf) or 1 (JSON, for tools that only read version 1)."
+                    + " Default: ${DEFAULT-VALUE}.")
+    int formatVersion;
 
     @Option(names = "--compression", paramLabel = "zstd|lz4|none", defaultValue = "zstd",
             description = "Chunk compression. Default: ${DEFAULT-VALUE}.")
@@ -76,7 +82,7 @@ final class RecordingOptionsMixin {
         }
         try {
             return RecordingOptions.defaults().withStateEvery(stateEvery).withKeyframeEvery(keyframeEvery)
-                    .withFoxglove(foxglove).withCompression(compression());
+                    .withFoxglove(foxglove).withCompression(compression()).withFormatVersion(formatVersion);
         } catch (IllegalArgumentException e) {
             throw new UserInputException(e.getMessage(), e);
         }

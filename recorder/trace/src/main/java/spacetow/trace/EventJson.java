@@ -6,6 +6,8 @@ import crappy.math.Vec2;
 import java.io.IOException;
 import java.lang.reflect.InvocationTargetException;
 import java.lang.reflect.RecordComponent;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.Locale;
 import spacetow.game.GameEvent;
 
@@ -21,18 +23,52 @@ final class EventJson {
     }
 
     static void write(JsonGenerator g, long update, Record event) throws IOException {
+        write(g, update, kind(event), fields(event));
+    }
+
+    /**
+     * The same object from its parts, as a format-2 trace carries them: values are Double, Long,
+     * Vec2, Boolean or String (enumerations as their lowercase names), which write as the record
+     * components they came from.
+     */
+    static void write(JsonGenerator g, long update, String kind, List<Field> fields) throws IOException {
         g.writeStartObject();
         g.writeNumberField("update", update);
-        g.writeStringField("kind", kind(event));
+        g.writeStringField("kind", kind);
+        for (Field field : fields) {
+            g.writeFieldName(field.name());
+            writeValue(g, field.name(), field.value());
+        }
+        g.writeEndObject();
+    }
+
+    /** One field of an event: its name and its value as a Double, Long, Vec2, Boolean or String. */
+    record Field(String name, Object value) {
+    }
+
+    /** The event's record components but {@code update}, in declaration order, as {@link Field}s. */
+    static List<Field> fields(Record event) {
+        List<Field> fields = new ArrayList<>();
         for (RecordComponent component : event.getClass().getRecordComponents()) {
             if (component.getName().equals("update")) {
                 continue;
             }
-            Object value = value(event, component);
-            g.writeFieldName(component.getName());
-            writeValue(g, component.getName(), value);
+            fields.add(new Field(component.getName(), normal(value(event, component))));
         }
-        g.writeEndObject();
+        return fields;
+    }
+
+    private static Object normal(Object value) {
+        if (value instanceof Integer || value instanceof Long) {
+            return ((Number) value).longValue();
+        }
+        if (value instanceof Enum<?> e) {
+            return e.name().toLowerCase(Locale.ROOT);
+        }
+        if (value instanceof Double || value instanceof Vec2 || value instanceof Boolean) {
+            return value;
+        }
+        return String.valueOf(value);
     }
 
     /** "crash what=ship where=(1.5, 2.25) hit=walls": the event for a person (the Foxglove log). */
@@ -63,16 +99,14 @@ final class EventJson {
         if (value instanceof Double d) {
             g.writeNumber(d);
             g.writeStringField(name + "Bits", DoubleBits.hex(d));
-        } else if (value instanceof Integer || value instanceof Long) {
-            g.writeNumber(((Number) value).longValue());
+        } else if (value instanceof Long n) {
+            g.writeNumber(n);
         } else if (value instanceof Vec2 v) {
             ShapeJson.vec(g, v);
-        } else if (value instanceof Enum<?> e) {
-            g.writeString(e.name().toLowerCase(Locale.ROOT));
         } else if (value instanceof Boolean b) {
             g.writeBoolean(b);
         } else {
-            g.writeString(String.valueOf(value));
+            g.writeString((String) value);
         }
     }
 

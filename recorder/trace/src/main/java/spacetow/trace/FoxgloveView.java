@@ -224,7 +224,7 @@ final class FoxgloveView {
         g.writeEndObject();
     }
 
-    private static List<Vec2> outline(Shape shape) {
+    static List<Vec2> outline(Shape shape) {
         if (shape instanceof PolygonShape p) {
             return p.vertices();
         }

@@ -75,7 +75,7 @@ public final class Recorder {
             throw new IllegalArgumentException("a recording needs at least 1 update but was asked for " + updates);
         }
         boolean game = run.kind().equals("game");
-        try (TraceWriter writer = new TraceWriter(out, options, run)) {
+        try (TraceOutput writer = open(out, options, run)) {
             for (long k = 1; k <= updates; k++) {
                 current[0] = k;
                 InputFrame frame = game && k - 1 < frames.size() ? frames.get((int) (k - 1)) : InputFrame.NONE;
@@ -100,5 +100,10 @@ public final class Recorder {
             writer.finish();
         }
         return simulation.stateHash();
+    }
+
+    private static TraceOutput open(OutputStream out, RecordingOptions options, RunInfo run) throws IOException {
+        return options.formatVersion() == TraceFormat.VERSION_1 ? new JsonTraceWriter(out, options, run)
+                : new ProtobufTraceWriter(out, options, run);
     }
 }

@@ -9,16 +9,19 @@ import spacetow.mcap.Compression;
  *     update is always recorded
  * @param keyframeEvery a {@code /keyframes} message every this many updates; 0 = none
  * @param foxglove also write {@code /foxglove/scene} and {@code /foxglove/log}
- * @param chunkBytes a chunk is written and flushed to the file once this many bytes of records
+ * @param chunkBytes a chunk is closed and written to the file once this many bytes of records
  *     are waiting
- * @param flushSeconds ... or once this much simulated time has passed since the last flush, so a
- *     killed recorder loses at most the last chunk
+ * @param flushSeconds format 2: a message is in the file at most this many seconds of wall time
+ *     after it was recorded, so a killed recorder loses at most that much work (format 1
+ *     flushes every 10 simulated seconds instead)
  * @param compression chunk compression
+ * @param formatVersion the trace format written: {@link TraceFormat#VERSION} or
+ *     {@link TraceFormat#VERSION_1}
  */
 public record RecordingOptions(int stateEvery, int keyframeEvery, boolean foxglove, long chunkBytes,
-        double flushSeconds, Compression compression) {
+        double flushSeconds, Compression compression, int formatVersion) {
     public static final long DEFAULT_CHUNK_BYTES = 256 * 1024;
-    public static final double DEFAULT_FLUSH_SECONDS = 10.0;
+    public static final double DEFAULT_FLUSH_SECONDS = 1.0;
 
     public RecordingOptions {
         if (stateEvery < 1) {
@@ -31,33 +34,41 @@ public record RecordingOptions(int stateEvery, int keyframeEvery, boolean foxglo
             throw new IllegalArgumentException("chunk size must be from 1024 to 1073741824 bytes but was " + chunkBytes);
         }
         if (!(flushSeconds > 0.0) || !Double.isFinite(flushSeconds)) {
-            throw new IllegalArgumentException("flush interval must be > 0 simulated seconds but was " + flushSeconds);
+            throw new IllegalArgumentException("flush interval must be > 0 seconds but was " + flushSeconds);
+        }
+        if (formatVersion != TraceFormat.VERSION && formatVersion != TraceFormat.VERSION_1) {
+            throw new IllegalArgumentException("trace format version must be " + TraceFormat.VERSION_1 + " or "
+                    + TraceFormat.VERSION + " but was " + formatVersion);
         }
     }
 
-    /** Every update, keyframes every 500, no Foxglove channels, 256 KiB chunks or 10 s, zstd. */
+    /** Every update, keyframes every 500, no Foxglove channels, 256 KiB chunks or 1 s, zstd, format 2. */
     public static RecordingOptions defaults() {
         return new RecordingOptions(1, TraceFormat.DEFAULT_KEYFRAME_EVERY, false, DEFAULT_CHUNK_BYTES,
-                DEFAULT_FLUSH_SECONDS, Compression.ZSTD);
+                DEFAULT_FLUSH_SECONDS, Compression.ZSTD, TraceFormat.VERSION);
     }
 
     public RecordingOptions withStateEvery(int n) {
-        return new RecordingOptions(n, keyframeEvery, foxglove, chunkBytes, flushSeconds, compression);
+        return new RecordingOptions(n, keyframeEvery, foxglove, chunkBytes, flushSeconds, compression, formatVersion);
     }
 
     public RecordingOptions withKeyframeEvery(int n) {
-        return new RecordingOptions(stateEvery, n, foxglove, chunkBytes, flushSeconds, compression);
+        return new RecordingOptions(stateEvery, n, foxglove, chunkBytes, flushSeconds, compression, formatVersion);
     }
 
     public RecordingOptions withFoxglove(boolean on) {
-        return new RecordingOptions(stateEvery, keyframeEvery, on, chunkBytes, flushSeconds, compression);
+        return new RecordingOptions(stateEvery, keyframeEvery, on, chunkBytes, flushSeconds, compression, formatVersion);
     }
 
     public RecordingOptions withFlush(long bytes, double seconds) {
-        return new RecordingOptions(stateEvery, keyframeEvery, foxglove, bytes, seconds, compression);
+        return new RecordingOptions(stateEvery, keyframeEvery, foxglove, bytes, seconds, compression, formatVersion);
     }
 
     public RecordingOptions withCompression(Compression value) {
-        return new RecordingOptions(stateEvery, keyframeEvery, foxglove, chunkBytes, flushSeconds, value);
+        return new RecordingOptions(stateEvery, keyframeEvery, foxglove, chunkBytes, flushSeconds, value, formatVersion);
+    }
+
+    public RecordingOptions withFormatVersion(int version) {
+        return new RecordingOptions(stateEvery, keyframeEvery, foxglove, chunkBytes, flushSeconds, compression, version);
     }
 }

@@ -1,8 +1,10 @@
 package spacetow.trace;
 
 /**
- * The channels of a trace, with their fixed ids (schema id = channel id), topics and the names of
- * their JSON Schemas (resources under {@code spacetow/trace/schemas/}).
+ * The channels of a trace, with their fixed ids (schema id = channel id), topics and schema
+ * names. Version 1 embeds JSON Schemas (resources under {@code spacetow/trace/schemas/} and
+ * {@code spacetow/trace/foxglove/}); version 2 embeds each message's Protobuf
+ * {@code FileDescriptorSet} ({@link TraceDescriptors}), compiled from {@code src/main/proto}.
  */
 enum TraceChannel {
     INPUT(1, TraceFormat.INPUT, "spacetow.Input"),
@@ -11,7 +13,9 @@ enum TraceChannel {
     SCENE(4, TraceFormat.SCENE, "spacetow.Scene"),
     KEYFRAMES(5, TraceFormat.KEYFRAMES, "spacetow.Keyframe"),
     FOXGLOVE_SCENE(6, TraceFormat.FOXGLOVE_SCENE, "foxglove.SceneUpdate"),
-    FOXGLOVE_LOG(7, TraceFormat.FOXGLOVE_LOG, "foxglove.Log");
+    FOXGLOVE_LOG(7, TraceFormat.FOXGLOVE_LOG, "foxglove.Log"),
+    FOXGLOVE_LEVEL(8, TraceFormat.FOXGLOVE_LEVEL, "foxglove.SceneUpdate"),
+    FOXGLOVE_TRANSFORMS(9, TraceFormat.FOXGLOVE_TRANSFORMS, "foxglove.FrameTransforms");
 
     final int id;
     final String topic;
@@ -23,11 +27,26 @@ enum TraceChannel {
         this.schemaName = schemaName;
     }
 
-    boolean isFoxglove() {
-        return this == FOXGLOVE_SCENE || this == FOXGLOVE_LOG;
+    /** The channel of {@code topic}; only called with a trace topic. */
+    static TraceChannel ofTopic(String topic) {
+        for (TraceChannel channel : values()) {
+            if (channel.topic.equals(topic)) {
+                return channel;
+            }
+        }
+        throw new IllegalArgumentException("no trace channel has topic " + topic);
     }
 
-    /** The schema resource: our own under schemas/, Foxglove's published ones under foxglove/. */
+    boolean isFoxglove() {
+        return schemaName.startsWith("foxglove.");
+    }
+
+    /** Whether a trace of format {@code version} has this channel (the last two are new in version 2). */
+    boolean inVersion(int version) {
+        return version >= TraceFormat.VERSION || id <= FOXGLOVE_LOG.id;
+    }
+
+    /** Version 1's JSON Schema resource: our own under schemas/, Foxglove's published ones under foxglove/. */
     String schemaResource() {
         return isFoxglove()
                 ? "/spacetow/trace/foxglove/" + schemaName.substring("foxglove.".length()) + ".json"

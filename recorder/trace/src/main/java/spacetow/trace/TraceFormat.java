@@ -6,8 +6,10 @@ package spacetow.trace;
  * format change and follows the versioning policy in that document.
  */
 public final class TraceFormat {
-    /** Raised on any change a version-1 reader could not read or would misread. */
-    public static final int VERSION = 1;
+    /** The version written: raised on any change an older reader could not read or would misread. */
+    public static final int VERSION = 2;
+    /** JSON messages with JSON Schemas; still read, and written on request. */
+    public static final int VERSION_1 = 1;
     /** The MCAP Header profile of every trace. */
     public static final String PROFILE = "spacetow";
     /** The MCAP Header library: deliberately without a version, so the bytes do not change with releases. */
@@ -20,6 +22,10 @@ public final class TraceFormat {
     public static final String KEYFRAMES = "/keyframes";
     public static final String FOXGLOVE_SCENE = "/foxglove/scene";
     public static final String FOXGLOVE_LOG = "/foxglove/log";
+    /** Version 2: the level's static bodies, once, apart from the moving ones so a seek keeps it on screen. */
+    public static final String FOXGLOVE_LEVEL = "/foxglove/level";
+    /** Version 2: one transform per moving body (frame {@code world} to the body's role). */
+    public static final String FOXGLOVE_TRANSFORMS = "/foxglove/transforms";
 
     /** Metadata record with what a replay needs; compared between traces. */
     public static final String RUN_METADATA = "spacetow.run";
@@ -28,6 +34,11 @@ public final class TraceFormat {
 
     /** A keyframe every this many updates unless told otherwise. */
     public static final int DEFAULT_KEYFRAME_EVERY = 500;
+
+    /** Formats this reader knows. */
+    public static boolean isKnown(int version) {
+        return version == VERSION_1 || version == VERSION;
+    }
 
     private TraceFormat() {
     }

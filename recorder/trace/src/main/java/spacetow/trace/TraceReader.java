@@ -1,28 +1,29 @@
 package spacetow.trace;
 
-import com.fasterxml.jackson.databind.JsonNode;
 import java.io.IOException;
+import java.nio.charset.CharacterCodingException;
+import java.nio.charset.CodingErrorAction;
 import java.nio.charset.StandardCharsets;
+import java.nio.ByteBuffer;
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.List;
 import java.util.Map;
-import java.util.NavigableMap;
 import java.util.Set;
 import java.util.TreeMap;
-import spacetow.input.InputFrame;
+import spacetow.mcap.Attachment;
+import spacetow.mcap.AttachmentIndex;
 import spacetow.mcap.McapIndexedReader;
 import spacetow.mcap.MessageCursor;
 import spacetow.mcap.MessageQuery;
 import spacetow.mcap.MessageView;
 import spacetow.mcap.Metadata;
 import spacetow.mcap.MetadataIndex;
+import spacetow.trace.proto.Scene;
 
 /**
- * Reads a trace file into a {@link Trace}, checking what a replay relies on: the format version,
- * that the embedded level matches its recorded hash, that inputs are contiguous and that every
- * message is well formed. Problems are {@link TraceFormatException}s naming the message and field;
- * a damaged MCAP file raises the MCAP library's exception.
+ * Reads a trace file of either format into a {@link Trace}, checking what a replay relies on: the
+ * format version, that the embedded level matches its recorded hash, that inputs are contiguous
+ * and that every message is well formed. Problems are {@link TraceFormatException}s naming the
+ * channel, message and field; a damaged MCAP file raises the MCAP library's exception.
  */
 public final class TraceReader {
     private static final Set<String> TOPICS = Set.of(TraceFormat.INPUT, TraceFormat.STATE, TraceFormat.EVENTS,
@@ -35,13 +36,79 @@ public final class TraceReader {
         try (McapIndexedReader reader = McapIndexedReader.open(file)) {
             Map<String, String> run = metadata(reader, TraceFormat.RUN_METADATA, true);
             Map<String, String> environment = metadata(reader, TraceFormat.ENVIRONMENT_METADATA, false);
-            checkVersion(run);
-            Parsed parsed = new Parsed();
-            MessageCursor cursor = reader.messages(new MessageQuery(TOPICS, 0, MessageQuery.NO_END));
-            for (MessageView view = cursor.next(); view != null; view = cursor.next()) {
-                parsed.add(view.channel().topic(), view.message().data());
+            int version = version(run);
+            TraceContents contents = new TraceContents();
+            if (version == TraceFormat.VERSION_1) {
+                JsonMessages messages = new JsonMessages(contents);
+                forEachMessage(reader, view -> messages.add(view.channel().topic(), view.message().data()));
+            } else {
+                ProtobufSchemas.check(reader.summary());
+                ProtobufMessages messages = new ProtobufMessages(contents);
+                forEachMessage(reader, view -> messages.add(view.channel().topic(), view.message().sequence(),
+                        view.message().data()));
+                source(reader, messages.scene(), contents);
             }
-            return parsed.trace(run, environment);
+            return contents.trace(run, environment);
+        }
+    }
+
+    /** The format version of a trace's run metadata, or a format error when this reader does not know it. */
+    public static int version(Map<String, String> run) {
+        String text = run.get("format_version");
+        int version;
+        try {
+            version = text == null ? -1 : Integer.parseInt(text);
+        } catch (NumberFormatException e) {
+            version = -1;
+        }
+        if (!TraceFormat.isKnown(version)) {
+            throw new TraceFormatException("metadata format_version is " + (text == null ? "missing" : "'" + text + "'")
+                    + ", expected " + TraceFormat.VERSION_1 + " or " + TraceFormat.VERSION
+                    + " (a trace of a newer format needs a newer spacetow)");
+        }
+        return version;
+    }
+
+    private interface MessageSink {
+        void add(MessageView view);
+    }
+
+    private static void forEachMessage(McapIndexedReader reader, MessageSink sink) throws IOException {
+        MessageCursor cursor = reader.messages(new MessageQuery(TOPICS, 0, MessageQuery.NO_END));
+        for (MessageView view = cursor.next(); view != null; view = cursor.next()) {
+            sink.add(view);
+        }
+    }
+
+    /** Format 2: the level or scene file, the attachment the {@code /scene} message names, checked against its hash. */
+    private static void source(McapIndexedReader reader, Scene scene, TraceContents contents) throws IOException {
+        if (scene == null) {
+            throw new TraceFormatException("channel " + TraceFormat.SCENE + " has no message, expected one spacetow.Scene");
+        }
+        String name = scene.getSourceFile();
+        for (AttachmentIndex index : reader.summary().attachmentIndexes()) {
+            if (index.name().equals(name)) {
+                Attachment attachment = reader.readAttachment(index);
+                String sha = Sha256.hex(attachment.data());
+                if (!sha.equals(scene.getSourceSha256())) {
+                    throw new TraceFormatException("attachment " + name + " has SHA-256 " + sha
+                            + " but the /scene message says " + scene.getSourceSha256());
+                }
+                contents.sourceFile = name;
+                contents.sourceText = utf8(attachment.data(), name);
+                return;
+            }
+        }
+        throw new TraceFormatException("the /scene message names source file " + name
+                + " but the trace has no attachment of that name, expected the level or scene file");
+    }
+
+    private static String utf8(byte[] data, String name) {
+        try {
+            return StandardCharsets.UTF_8.newDecoder().onMalformedInput(CodingErrorAction.REPORT)
+                    .onUnmappableCharacter(CodingErrorAction.REPORT).decode(ByteBuffer.wrap(data)).toString();
+        } catch (CharacterCodingException e) {
+            throw new TraceFormatException("attachment " + name + " is not UTF-8 text, expected a level or scene file", e);
         }
     }
 
@@ -59,14 +126,6 @@ public final class TraceReader {
         return new TreeMap<>();
     }
 
-    private static void checkVersion(Map<String, String> run) {
-        String version = run.get("format_version");
-        if (!String.valueOf(TraceFormat.VERSION).equals(version)) {
-            throw new TraceFormatException("metadata format_version must be " + TraceFormat.VERSION + " but was "
-                    + (version == null ? "missing" : "'" + version + "'"));
-        }
-    }
-
     static String required(Map<String, String> map, String key) {
         String value = map.get(key);
         if (value == null) {
@@ -82,90 +141,6 @@ public final class TraceReader {
         } catch (NumberFormatException e) {
             throw new TraceFormatException("metadata " + TraceFormat.RUN_METADATA + "." + key
                     + " must be an integer but was '" + value + "'");
-        }
-    }
-
-    /** Messages sorted by topic while reading. */
-    private static final class Parsed {
-        private JsonNode scene;
-        private final List<InputFrame> inputs = new ArrayList<>();
-        private final NavigableMap<Long, StateRecord> states = new TreeMap<>();
-        private final NavigableMap<Long, List<String>> events = new TreeMap<>();
-        private final NavigableMap<Long, JsonNode> keyframes = new TreeMap<>();
-
-        void add(String topic, byte[] data) {
-            switch (topic) {
-                case TraceFormat.SCENE -> scene = TraceJson.parse(data, "/scene message");
-                case TraceFormat.INPUT -> input(TraceJson.parse(data, "/input message " + (inputs.size() + 1)));
-                case TraceFormat.STATE -> state(TraceJson.parse(data, "/state message"));
-                case TraceFormat.EVENTS -> {
-                    JsonNode node = TraceJson.parse(data, "/events message");
-                    long update = TraceJson.integer(node, "update", "/events message");
-                    events.computeIfAbsent(update, k -> new ArrayList<>()).add(new String(data, StandardCharsets.UTF_8));
-                }
-                case TraceFormat.KEYFRAMES -> {
-                    JsonNode node = TraceJson.parse(data, "/keyframes message");
-                    keyframes.put(TraceJson.integer(node, "update", "/keyframes message"), node);
-                }
-                default -> {
-                }
-            }
-        }
-
-        private void input(JsonNode node) {
-            String where = "/input message " + (inputs.size() + 1);
-            long update = TraceJson.integer(node, "update", where);
-            if (update != inputs.size() + 1) {
-                throw new TraceFormatException(where + ".update must be " + (inputs.size() + 1) + " but was " + update);
-            }
-            try {
-                inputs.add(InputFrame.ofBits((int) TraceJson.integer(node, "bits", where)));
-            } catch (IllegalArgumentException e) {
-                throw new TraceFormatException(where + ".bits: " + e.getMessage(), e);
-            }
-        }
-
-        private void state(JsonNode node) {
-            long update = TraceJson.integer(node, "update", "/state message");
-            String where = "/state message of update " + update;
-            long hash = DoubleBits.parse64(TraceJson.text(node, "hash", where), where + ".hash");
-            List<BodyRow> rows = new ArrayList<>();
-            for (JsonNode b : TraceJson.child(node, "bodies", where)) {
-                String at = where + ".bodies[" + rows.size() + "]";
-                double[] values = new double[BodyField.values().length];
-                for (BodyField field : BodyField.values()) {
-                    values[field.ordinal()] = TraceJson.exact(b, field.key(), at);
-                }
-                rows.add(new BodyRow((int) TraceJson.integer(b, "id", at), TraceJson.text(b, "role", at),
-                        TraceJson.text(b, "type", at), values));
-            }
-            states.put(update, new StateRecord(update, hash, rows));
-        }
-
-        Trace trace(Map<String, String> run, Map<String, String> environment) {
-            if (scene == null) {
-                throw new TraceFormatException("the trace has no /scene message");
-            }
-            String source = TraceJson.text(scene, "source", "/scene message");
-            String sourceFile = TraceJson.text(scene, "sourceFile", "/scene message");
-            String recordedHash = required(run, "level_sha256");
-            RunInfo info = new RunInfo(required(run, "kind"), sourceFile, source,
-                    ConfigJson.read(TraceJson.parse(required(run, "world_config").getBytes(StandardCharsets.UTF_8),
-                            "metadata world_config"), "metadata world_config"),
-                    number(run, "seed"), required(run, "input_source"), required(run, "input_sha256"));
-            if (!info.sourceSha256().equals(recordedHash)) {
-                throw new TraceFormatException("the /scene message's level text has SHA-256 " + info.sourceSha256()
-                        + " but metadata level_sha256 is " + recordedHash);
-            }
-            // A complete recording always ends with a state, so inputs past the last state mean the
-            // file was cut short (a recovered trace): its last updates' records may be incomplete,
-            // and the trace ends at the last update whose state survived.
-            long updates = states.isEmpty() ? inputs.size() : states.lastKey();
-            if (updates == 0) {
-                throw new TraceFormatException("the trace has no /state or /input messages");
-            }
-            return new Trace(info, run, environment, inputs, states, events, keyframes, updates,
-                    (int) number(run, "state_every"), (int) number(run, "keyframe_every"));
         }
     }
 }

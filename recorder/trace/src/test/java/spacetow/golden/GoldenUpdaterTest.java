@@ -13,6 +13,9 @@ import java.nio.file.attribute.FileTime;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import spacetow.trace.TraceReader;
+import spacetow.trace.diff.Tolerance;
+import spacetow.trace.diff.TraceDiff;
 
 class GoldenUpdaterTest {
     @TempDir
@@ -38,12 +41,14 @@ class GoldenUpdaterTest {
         Files.setLastModifiedTime(golden, before);
         assertEquals(GoldenUpdater.Change.UNCHANGED, new GoldenUpdater(repo).update(entry).change());
         assertEquals(before, Files.getLastModifiedTime(golden), "an unchanged golden is not rewritten");
-        byte[] bytes = Files.readAllBytes(golden);
+        Path old = Files.copy(golden, dir.resolve("old.mcap"));
         Files.delete(golden);
         assertEquals(GoldenUpdater.Change.NEW, new GoldenUpdater(repo).update(entry).change());
         assertTrue(new GoldenVerifier(repo).verify(entry).ok());
         assertTrue(repo.orphans().isEmpty(), "no temporary file is left: " + repo.orphans());
-        assertEquals(bytes.length, Files.size(golden));
+        // Chunks close by wall time too, so the bytes may differ; the recorded run may not.
+        assertTrue(TraceDiff.compare(TraceReader.read(old), TraceReader.read(golden), Tolerance.exact(), "old", "new")
+                .same());
     }
 
     @Test

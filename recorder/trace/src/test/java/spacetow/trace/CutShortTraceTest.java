@@ -14,6 +14,7 @@ import java.util.Set;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import spacetow.input.InputScript;
+import spacetow.mcap.Attachment;
 import spacetow.mcap.Channel;
 import spacetow.mcap.Header;
 import spacetow.mcap.McapRecord;
@@ -70,6 +71,8 @@ class CutShortTraceTest {
                     writer.writeHeader(h);
                 } else if (r instanceof Metadata m) {
                     writer.writeMetadata(m);
+                } else if (r instanceof Attachment a) {
+                    writer.writeAttachment(new Attachment(a.logTime(), a.createTime(), a.name(), a.mediaType(), a.data()));
                 } else if (r instanceof Schema s) {
                     writer.writeSchema(s);
                 } else if (r instanceof Channel c) {

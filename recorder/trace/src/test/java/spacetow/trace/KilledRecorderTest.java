@@ -25,13 +25,14 @@ import spacetow.mcap.McapWriterOptions;
 import spacetow.mcap.RecoveryReport;
 
 /**
- * A recorder killed mid-run: the file then holds exactly the bytes handed to the operating system
- * so far. With the flush cadence, every chunk but the last one open survives, so the recovered
- * trace reaches to within one flush interval of the kill, and replays without divergence.
+ * A format-1 recorder killed mid-run: the file then holds exactly the bytes handed to the
+ * operating system so far. With its flush cadence in simulated time, every chunk but the last one
+ * open survives, so the recovered trace reaches to within one flush interval of the kill, and
+ * replays without divergence. (Format 2 flushes by wall time: KilledRecordingProcessTest kills a
+ * real recording process.)
  */
 class KilledRecorderTest {
     private static final int KILLED_AT = 1777;
-    private static final double FLUSH_SECONDS = 2.0;
 
     @TempDir
     Path dir;
@@ -126,7 +127,8 @@ class KilledRecorderTest {
     void killedRecorderLosesAtMostTheLastChunk() throws IOException {
         RunInfo run = TraceFiles.pendulum();
         DyingStream stream = new DyingStream();
-        RecordingOptions options = RecordingOptions.defaults().withFlush(64 * 1024, FLUSH_SECONDS);
+        RecordingOptions options = RecordingOptions.defaults().withFlush(64 * 1024, 1.0)
+                .withFormatVersion(TraceFormat.VERSION_1);
         try {
             Recorder.record(new Killing(Simulations.build(run), stream), run, List.of(), 3000, options, stream);
         } catch (IllegalStateException expected) {
@@ -140,7 +142,7 @@ class KilledRecorderTest {
         }
         Trace trace = TraceReader.read(recovered);
         long last = trace.states().lastKey();
-        long perFlush = Math.round(FLUSH_SECONDS / run.config().deltaT());
+        long perFlush = Math.round(JsonTraceWriter.FLUSH_SIMULATED_SECONDS / run.config().deltaT());
         assertTrue(last < KILLED_AT && last >= KILLED_AT - 1 - perFlush,
                 "recovered up to update " + last + " of " + (KILLED_AT - 1) + "; " + report);
         assertEquals(last, trace.states().size(), "every update up to the last recovered one is there");

@@ -66,8 +66,13 @@ class LevelTraceTest {
         return tests.stream();
     }
 
+    /**
+     * Format 2 closes chunks by wall time too, so two recordings may cut their chunks differently
+     * but hold the same messages; with chunks closed by size alone (and in format 1) the files
+     * are byte-identical.
+     */
     @TestFactory
-    Stream<DynamicTest> recordingTwiceGivesByteIdenticalFilesAndTheSameHashesAsNoRecording() {
+    Stream<DynamicTest> recordingTwiceGivesTheSameMessagesAndTheSameHashesAsNoRecording() {
         List<DynamicTest> tests = new ArrayList<>();
         for (int level = 1; level <= LEVELS; level++) {
             int n = level;
@@ -76,7 +81,13 @@ class LevelTraceTest {
                 RecordingOptions options = RecordingOptions.defaults().withFoxglove(true);
                 Recorded a = record(n, script, "a", options);
                 Recorded b = record(n, script, "b", options);
-                assertArrayEquals(Files.readAllBytes(a.file()), Files.readAllBytes(b.file()));
+                assertEquals(TraceFiles.messages(a.file()), TraceFiles.messages(b.file()));
+                RecordingOptions bySize = options.withFlush(options.chunkBytes(), 1e6);
+                assertArrayEquals(Files.readAllBytes(record(n, script, "c", bySize).file()),
+                        Files.readAllBytes(record(n, script, "d", bySize).file()));
+                RecordingOptions v1 = options.withFormatVersion(TraceFormat.VERSION_1);
+                assertArrayEquals(Files.readAllBytes(record(n, script, "e", v1).file()),
+                        Files.readAllBytes(record(n, script, "f", v1).file()));
                 Simulation plain = Simulations.build(a.run());
                 for (int k = 1; k <= a.script().size(); k++) {
                     plain.step(a.script().frame(k - 1));

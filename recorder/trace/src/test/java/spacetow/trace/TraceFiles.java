@@ -1,6 +1,7 @@
 package spacetow.trace;
 
 import java.io.IOException;
+import java.io.InputStream;
 import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
@@ -10,6 +11,10 @@ import java.util.List;
 import java.util.Map;
 import java.util.stream.Stream;
 import spacetow.input.InputScript;
+import spacetow.mcap.McapRecord;
+import spacetow.mcap.McapStreamReader;
+import spacetow.mcap.Message;
+import spacetow.mcap.ReadOptions;
 
 /** Test inputs from the repository: fixture scenes and input scripts. */
 final class TraceFiles {
@@ -71,5 +76,21 @@ final class TraceFiles {
         } catch (IOException e) {
             throw new UncheckedIOException(e);
         }
+    }
+
+    /** Every message of an MCAP file in file order (chunk boundaries and summary left out). */
+    static List<Message> messages(Path file) {
+        List<Message> messages = new ArrayList<>();
+        try (InputStream in = Files.newInputStream(file)) {
+            McapStreamReader reader = new McapStreamReader(in, ReadOptions.defaults());
+            for (McapRecord r = reader.next(); r != null; r = reader.next()) {
+                if (r instanceof Message m) {
+                    messages.add(m);
+                }
+            }
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+        return messages;
     }
 }

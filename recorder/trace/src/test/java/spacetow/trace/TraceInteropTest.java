@@ -20,7 +20,7 @@ import org.junit.jupiter.api.io.TempDir;
 import spacetow.input.InputScript;
 
 /**
- * Traces through the official Python MCAP reader (mcap 1.6.0, CRCs on) and python jsonschema:
+ * Format-1 traces (still written on request) through the official Python MCAP reader (mcap 1.6.0, CRCs on) and python jsonschema:
  * every message against its channel's schema, the Foxglove ones against the shipped published
  * schemas (recorder/trace/src/test/interop/check_traces.py; check-traces.sh also compares those with the
  * npm package). Skipped without python3, mcap 1.6.0 and jsonschema, except in CI (CI=true), where
@@ -31,7 +31,7 @@ class TraceInteropTest {
     Path dir;
 
     @Test
-    void tracesPassTheOfficialReaderAndTheirSchemas() throws IOException, InterruptedException {
+    void formatOneTracesPassTheOfficialReaderAndTheirSchemas() throws IOException, InterruptedException {
         requirePython();
         List<String> command = new ArrayList<>(List.of("python3",
                 TraceFiles.root().resolve("recorder/trace/src/test/interop/check_traces.py").toString()));
@@ -39,7 +39,8 @@ class TraceInteropTest {
         command.add(shipped);
         command.add(shipped);
         // Every 5th state keeps the Python side quick; the shape of the messages is the same.
-        RecordingOptions options = RecordingOptions.defaults().withFoxglove(true).withKeyframeEvery(100).withStateEvery(5);
+        RecordingOptions options = RecordingOptions.defaults().withFoxglove(true).withKeyframeEvery(100).withStateEvery(5)
+                .withFormatVersion(TraceFormat.VERSION_1);
         for (int level = 1; level <= 3; level++) {
             Path scriptFile = TraceFiles.script(level, "crash");
             InputScript script = TraceFiles.script(scriptFile);

@@ -4,6 +4,7 @@ import com.fasterxml.jackson.databind.JsonNode;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
+import java.util.Set;
 import java.util.TreeMap;
 import java.util.TreeSet;
 import spacetow.input.InputFrame;
@@ -16,7 +17,7 @@ import spacetow.trace.diff.Difference.Kind;
 
 /**
  * Compares two traces update by update: the run metadata (every key of the run record except the
- * engine version, which is only noted; never the environment record), the length, the inputs,
+ * engine and format versions, which are only noted; never the environment record), the length, the inputs,
  * the body sets and every field of every body present in both, the state hash (exact mode), the
  * events and the keyframes (exact mode). Unlike a replay it does not stop at the first difference:
  * it measures how the error grows over the whole run.
@@ -24,8 +25,11 @@ import spacetow.trace.diff.Difference.Kind;
  * <p>Deterministic: updates in order, bodies in the expected trace's id order, metadata keys sorted.
  */
 public final class TraceDiff {
-    /** Run metadata that is reported but does not make traces differ: it changes with every release. */
-    static final String NOTED_ONLY = "engine_version";
+    /**
+     * Run metadata that is reported but does not make traces differ: the engine version changes
+     * with every release, and a run reads the same from either trace format.
+     */
+    static final Set<String> NOTED_ONLY = Set.of("engine_version", "format_version");
 
     private final Trace expected;
     private final Trace actual;
@@ -111,7 +115,7 @@ public final class TraceDiff {
             if (e.equals(a)) {
                 continue;
             }
-            if (key.equals(NOTED_ONLY)) {
+            if (NOTED_ONLY.contains(key)) {
                 notes.add(key + " differs: expected " + e + ", got " + a + " (not compared)");
             } else {
                 for (Difference d : metadataDifferences(key, e, a)) {

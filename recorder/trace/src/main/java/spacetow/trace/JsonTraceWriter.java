@@ -5,7 +5,6 @@ import crappy.dynamics.BodyType;
 import crappy.world.BodySnapshot;
 import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
-import java.io.Closeable;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.util.EnumMap;
@@ -25,16 +24,18 @@ import spacetow.mcap.Metadata;
 import spacetow.mcap.Schema;
 
 /**
- * Writes one trace (docs/trace-format.md) to a stream: Header, the two metadata records, every
+ * Writes one trace of format version 1 (JSON messages; docs/trace-format.md) to a stream: Header, the two metadata records, every
  * schema and channel, then messages update by update. Reads only what it is given; nothing here
  * touches the simulation.
  *
  * <p>Flush cadence: after each update, once {@link RecordingOptions#chunkBytes()} of records are
- * waiting or {@link RecordingOptions#flushSeconds()} of simulated time have passed, the open chunk
+ * waiting or {@link #FLUSH_SIMULATED_SECONDS} of simulated time have passed, the open chunk
  * is written and the stream flushed, so a recorder killed at any moment leaves every earlier chunk
  * complete in the file.
  */
-final class TraceWriter implements Closeable {
+final class JsonTraceWriter implements TraceOutput {
+    /** Format 1's flush cadence in simulated time, as it always was. */
+    static final double FLUSH_SIMULATED_SECONDS = 10.0;
     private final McapWriter mcap;
     private final RecordingOptions options;
     private final double deltaT;
@@ -44,7 +45,7 @@ final class TraceWriter implements Closeable {
     private long bytesSinceFlush;
     private long lastFlushUpdate;
 
-    TraceWriter(OutputStream out, RecordingOptions options, RunInfo run) throws IOException {
+    JsonTraceWriter(OutputStream out, RecordingOptions options, RunInfo run) throws IOException {
         this.options = options;
         this.deltaT = run.config().deltaT();
         // The library's own chunk limit sits above ours so that chunks close on our cadence, flushed.
@@ -54,10 +55,10 @@ final class TraceWriter implements Closeable {
                 .build();
         mcap = new McapWriter(out, mcapOptions);
         mcap.writeHeader(new Header(TraceFormat.PROFILE, TraceFormat.LIBRARY));
-        mcap.writeMetadata(new Metadata(TraceFormat.RUN_METADATA, runMetadata(run, options)));
+        mcap.writeMetadata(new Metadata(TraceFormat.RUN_METADATA, runMetadata(run, options, TraceFormat.VERSION_1)));
         mcap.writeMetadata(new Metadata(TraceFormat.ENVIRONMENT_METADATA, environment()));
         for (TraceChannel channel : TraceChannel.values()) {
-            if (channel.isFoxglove() && !options.foxglove()) {
+            if (!channel.inVersion(TraceFormat.VERSION_1) || channel.isFoxglove() && !options.foxglove()) {
                 continue;
             }
             mcap.writeSchema(new Schema(channel.id, channel.schemaName, "jsonschema",
@@ -66,9 +67,9 @@ final class TraceWriter implements Closeable {
         }
     }
 
-    static Map<String, String> runMetadata(RunInfo run, RecordingOptions options) {
+    static Map<String, String> runMetadata(RunInfo run, RecordingOptions options, int formatVersion) {
         Map<String, String> m = new TreeMap<>();
-        m.put("format_version", Integer.toString(TraceFormat.VERSION));
+        m.put("format_version", Integer.toString(formatVersion));
         m.put("engine_version", Versions.engine());
         m.put("kind", run.kind());
         m.put("level_id", run.sourceId());
@@ -97,7 +98,8 @@ final class TraceWriter implements Closeable {
     }
 
     /** The {@code /scene} message (log time 0) and, with Foxglove on, the level's static outline. */
-    void writeScene(RunInfo run, WorldSnapshot first, Simulation simulation) throws IOException {
+    @Override
+    public void writeScene(RunInfo run, WorldSnapshot first, Simulation simulation) throws IOException {
         write(TraceChannel.SCENE, 0, g -> {
             g.writeStartObject();
             g.writeStringField("kind", run.kind());
@@ -126,7 +128,8 @@ final class TraceWriter implements Closeable {
         }
     }
 
-    void writeInput(long update, InputFrame frame) throws IOException {
+    @Override
+    public void writeInput(long update, InputFrame frame) throws IOException {
         write(TraceChannel.INPUT, logTime(update), g -> {
             g.writeStartObject();
             g.writeNumberField("update", update);
@@ -140,7 +143,8 @@ final class TraceWriter implements Closeable {
         });
     }
 
-    void writeEvent(long update, Record event) throws IOException {
+    @Override
+    public void writeEvent(long update, Record event) throws IOException {
         write(TraceChannel.EVENTS, logTime(update), g -> EventJson.write(g, update, event));
         if (options.foxglove()) {
             write(TraceChannel.FOXGLOVE_LOG, logTime(update), g -> FoxgloveView.writeLog(g, logTime(update), update, event));
@@ -148,7 +152,8 @@ final class TraceWriter implements Closeable {
     }
 
     /** The {@code /state} message: every dynamic and kinematic body of {@code snapshot}, in id order. */
-    void writeState(long update, WorldSnapshot snapshot, long hash, Simulation simulation) throws IOException {
+    @Override
+    public void writeState(long update, WorldSnapshot snapshot, long hash, Simulation simulation) throws IOException {
         write(TraceChannel.STATE, logTime(update), g -> {
             g.writeStartObject();
             g.writeNumberField("update", update);
@@ -178,7 +183,8 @@ final class TraceWriter implements Closeable {
     }
 
     /** A {@code /keyframes} message: the engine state and, for a game, the session's own state. */
-    void writeKeyframe(long update, WorldState state, Optional<SessionState> session) throws IOException {
+    @Override
+    public void writeKeyframe(long update, WorldState state, Optional<SessionState> session) throws IOException {
         write(TraceChannel.KEYFRAMES, logTime(update), g -> {
             g.writeStartObject();
             g.writeNumberField("update", update);
@@ -194,9 +200,10 @@ final class TraceWriter implements Closeable {
     }
 
     /** End of an update's messages: flushes a chunk when the cadence says so. */
-    void endUpdate(long update) throws IOException {
+    @Override
+    public void endUpdate(long update) throws IOException {
         double sinceFlush = (update - lastFlushUpdate) * deltaT;
-        if (bytesSinceFlush >= options.chunkBytes() || sinceFlush >= options.flushSeconds()) {
+        if (bytesSinceFlush >= options.chunkBytes() || sinceFlush >= FLUSH_SIMULATED_SECONDS) {
             mcap.flush();
             bytesSinceFlush = 0;
             lastFlushUpdate = update;
@@ -204,7 +211,8 @@ final class TraceWriter implements Closeable {
     }
 
     /** Completes the file: last chunk, summary, footer. */
-    void finish() throws IOException {
+    @Override
+    public void finish() throws IOException {
         mcap.finish();
     }
 

@@ -1,0 +1,144 @@
+package spacetow.trace;
+
+import com.google.protobuf.Timestamp;
+import crappy.dynamics.BodyType;
+import crappy.geometry.CircleShape;
+import crappy.geometry.PolygonShape;
+import crappy.math.DMath;
+import crappy.math.Vec2;
+import crappy.world.BodySnapshot;
+import crappy.world.ConnectorSnapshot;
+import crappy.world.WorldSnapshot;
+import foxglove.ColorOuterClass.Color;
+import foxglove.FrameTransformOuterClass.FrameTransform;
+import foxglove.FrameTransformsOuterClass.FrameTransforms;
+import foxglove.KeyValuePairOuterClass.KeyValuePair;
+import foxglove.LinePrimitiveOuterClass.LinePrimitive;
+import foxglove.LogOuterClass.Log;
+import foxglove.Point3OuterClass.Point3;
+import foxglove.PoseOuterClass.Pose;
+import foxglove.QuaternionOuterClass.Quaternion;
+import foxglove.SceneEntityDeletionOuterClass.SceneEntityDeletion;
+import foxglove.SceneEntityOuterClass.SceneEntity;
+import foxglove.SceneUpdateOuterClass.SceneUpdate;
+import foxglove.Vector3OuterClass.Vector3;
+import java.util.List;
+import java.util.TreeSet;
+
+/**
+ * The Foxglove channels of a format-2 trace, in the official Protobuf schemas: the level's static
+ * bodies once on {@code /foxglove/level} (its own topic, so the viewer, which shows the latest
+ * message of every topic after a seek, keeps it on screen), the moving bodies and the connectors
+ * on {@code /foxglove/scene} with every {@code /state}, a transform per moving body on
+ * {@code /foxglove/transforms} (frame {@code world} to a frame named after the body's role, so a
+ * panel can follow {@code ship}), and each game event on {@code /foxglove/log}. Only for viewing:
+ * replays never read them. Trigonometry goes through {@link DMath}, so the bytes are reproducible.
+ */
+final class FoxgloveProto {
+    static final String WORLD_FRAME = "world";
+    private static final Color LEVEL_COLOR = color(0.6f, 0.6f, 0.7f);
+    private static final Color BODY_COLOR = color(1.0f, 0.8f, 0.2f);
+    private static final Color ROPE_COLOR = color(0.3f, 0.9f, 1.0f);
+
+    /** Ids of moving bodies drawn by the last update, to delete the ones that went away. */
+    private TreeSet<Integer> shown = new TreeSet<>();
+
+    /** Every static body as a line strip or loop at its pose, as one entity {@code level}. */
+    static byte[] level(List<BodySnapshot> bodies) {
+        SceneEntity.Builder level = entity(0, "level", "level");
+        for (BodySnapshot b : bodies) {
+            if (b.type() == BodyType.STATIC) {
+                level.addLines(outline(b, LEVEL_COLOR));
+            }
+        }
+        return SceneUpdate.newBuilder().addEntities(level).build().toByteArray();
+    }
+
+    /** Moving bodies at their poses, the connectors, and deletions for moving bodies gone since the last call. */
+    byte[] moving(long logTime, WorldSnapshot snapshot, Simulation simulation) {
+        SceneUpdate.Builder update = SceneUpdate.newBuilder();
+        TreeSet<Integer> now = new TreeSet<>();
+        for (BodySnapshot b : snapshot.bodies()) {
+            if (b.type() != BodyType.STATIC) {
+                now.add(b.id());
+                update.addEntities(entity(logTime, "body " + b.id(), simulation.role(b.id(), b.tags()))
+                        .addLines(outline(b, BODY_COLOR)));
+            }
+        }
+        for (int id : shown) {
+            if (!now.contains(id)) {
+                update.addDeletions(SceneEntityDeletion.newBuilder().setTimestamp(timestamp(logTime))
+                        .setType(SceneEntityDeletion.Type.MATCHING_ID).setId("body " + id));
+            }
+        }
+        LinePrimitive.Builder rope = LinePrimitive.newBuilder().setType(LinePrimitive.Type.LINE_LIST)
+                .setPose(pose(0.0, 0.0, 0.0)).setThickness(0.02).setColor(ROPE_COLOR);
+        for (ConnectorSnapshot c : snapshot.connectors()) {
+            rope.addPoints(point(c.anchorAx(), c.anchorAy())).addPoints(point(c.anchorBx(), c.anchorBy()));
+        }
+        update.addEntities(entity(logTime, "connectors", "connectors").addLines(rope));
+        shown = now;
+        return update.build().toByteArray();
+    }
+
+    /** Frame {@code world} to each moving body's frame, named after its role. */
+    static byte[] transforms(long logTime, WorldSnapshot snapshot, Simulation simulation) {
+        FrameTransforms.Builder all = FrameTransforms.newBuilder();
+        for (BodySnapshot b : snapshot.bodies()) {
+            if (b.type() != BodyType.STATIC) {
+                Pose pose = pose(b.x(), b.y(), b.angle());
+                all.addTransforms(FrameTransform.newBuilder().setTimestamp(timestamp(logTime))
+                        .setParentFrameId(WORLD_FRAME).setChildFrameId(simulation.role(b.id(), b.tags()))
+                        .setTranslation(Vector3.newBuilder().setX(b.x()).setY(b.y()))
+                        .setRotation(pose.getOrientation()));
+            }
+        }
+        return all.build().toByteArray();
+    }
+
+    /** One game event; crashes and broken ropes are warnings. */
+    static byte[] log(long logTime, long update, Record event) {
+        String kind = EventJson.kind(event);
+        return Log.newBuilder().setTimestamp(timestamp(logTime))
+                .setLevel(kind.equals("crash") || kind.equals("tow_broken") ? Log.Level.WARNING : Log.Level.INFO)
+                .setMessage("update " + update + ": " + EventJson.describe(event)).setName("spacetow")
+                .build().toByteArray();
+    }
+
+    private static SceneEntity.Builder entity(long logTime, String id, String role) {
+        return SceneEntity.newBuilder().setTimestamp(timestamp(logTime)).setFrameId(WORLD_FRAME).setId(id)
+                .addMetadata(KeyValuePair.newBuilder().setKey("role").setValue(role));
+    }
+
+    /** The body's outline in its own frame, placed by its pose; polygons and circles closed. */
+    private static LinePrimitive outline(BodySnapshot body, Color color) {
+        boolean closed = body.shape() instanceof PolygonShape || body.shape() instanceof CircleShape;
+        LinePrimitive.Builder line = LinePrimitive.newBuilder()
+                .setType(closed ? LinePrimitive.Type.LINE_LOOP : LinePrimitive.Type.LINE_STRIP)
+                .setPose(pose(body.x(), body.y(), body.angle())).setThickness(0.03).setColor(color);
+        for (Vec2 p : FoxgloveView.outline(body.shape())) {
+            line.addPoints(point(p.x(), p.y()));
+        }
+        return line.build();
+    }
+
+    /** A pose in the plane: position (x, y, 0), rotation by {@code angle} about z. */
+    private static Pose pose(double x, double y, double angle) {
+        return Pose.newBuilder().setPosition(Vector3.newBuilder().setX(x).setY(y))
+                .setOrientation(Quaternion.newBuilder().setZ(DMath.sin(angle * 0.5)).setW(DMath.cos(angle * 0.5)))
+                .build();
+    }
+
+    private static Point3 point(double x, double y) {
+        return Point3.newBuilder().setX(x).setY(y).build();
+    }
+
+    private static Color color(float r, float g, float b) {
+        return Color.newBuilder().setR(r).setG(g).setB(b).setA(1.0).build();
+    }
+
+    static Timestamp timestamp(long logTime) {
+        return Timestamp.newBuilder().setSeconds(logTime / 1_000_000_000L).setNanos((int) (logTime % 1_000_000_000L))
+                .build();
+    }
+}

@@ -1,0 +1,140 @@
+package spacetow.trace;
+
+import java.nio.charset.StandardCharsets;
+import java.util.Arrays;
+
+/**
+ * A reused buffer that Protobuf messages are encoded into field by field (the wire format of
+ * protobuf.dev/programming-guides/encoding), for the messages written every update: it allocates
+ * nothing once grown but the finished message's own array. Fields follow proto3's implicit
+ * presence: a zero number, false, an empty string or a double whose bits are all zero is left
+ * out, exactly as the generated code does, so a decoder sees the same message (-0.0 is written).
+ *
+ * <p>Nested messages: {@link #beginMessage} reserves room for the length and {@link #endMessage}
+ * fills it in, moving the body when its length needs more than the reserved byte.
+ */
+final class ProtoBuffer {
+    private static final int VARINT = 0;
+    private static final int FIXED64 = 1;
+    private static final int LENGTH_DELIMITED = 2;
+
+    private byte[] bytes = new byte[1 << 12];
+    private int size;
+
+    void clear() {
+        size = 0;
+    }
+
+    byte[] toByteArray() {
+        return Arrays.copyOf(bytes, size);
+    }
+
+    void uint64(int field, long value) {
+        if (value != 0) {
+            tag(field, VARINT);
+            varint(value);
+        }
+    }
+
+    void sint64(int field, long value) {
+        if (value != 0) {
+            tag(field, VARINT);
+            varint((value << 1) ^ (value >> 63));
+        }
+    }
+
+    void bool(int field, boolean value) {
+        if (value) {
+            tag(field, VARINT);
+            varint(1);
+        }
+    }
+
+    void fixed64(int field, long value) {
+        if (value != 0) {
+            tag(field, FIXED64);
+            raw64(value);
+        }
+    }
+
+    void dbl(int field, double value) {
+        fixed64(field, Double.doubleToRawLongBits(value));
+    }
+
+    /** A string field from its UTF-8 bytes (callers keep repeated strings encoded). */
+    void utf8(int field, byte[] value) {
+        if (value.length > 0) {
+            tag(field, LENGTH_DELIMITED);
+            varint(value.length);
+            ensure(value.length);
+            System.arraycopy(value, 0, bytes, size, value.length);
+            size += value.length;
+        }
+    }
+
+    void string(int field, String value) {
+        utf8(field, value.getBytes(StandardCharsets.UTF_8));
+    }
+
+    /** Starts a nested message field; returns the mark to hand to {@link #endMessage}. */
+    int beginMessage(int field) {
+        tag(field, LENGTH_DELIMITED);
+        ensure(1);
+        size++;
+        return size;
+    }
+
+    void endMessage(int mark) {
+        int length = size - mark;
+        int lengthSize = varintSize(length);
+        if (lengthSize > 1) {
+            ensure(lengthSize - 1);
+            System.arraycopy(bytes, mark, bytes, mark + lengthSize - 1, length);
+            size += lengthSize - 1;
+        }
+        int at = mark - 1;
+        long v = length;
+        while ((v & ~0x7FL) != 0) {
+            bytes[at++] = (byte) ((v & 0x7F) | 0x80);
+            v >>>= 7;
+        }
+        bytes[at] = (byte) v;
+    }
+
+    private void tag(int field, int wireType) {
+        varint(((long) field << 3) | wireType);
+    }
+
+    private void varint(long value) {
+        ensure(10);
+        long v = value;
+        while ((v & ~0x7FL) != 0) {
+            bytes[size++] = (byte) ((v & 0x7F) | 0x80);
+            v >>>= 7;
+        }
+        bytes[size++] = (byte) v;
+    }
+
+    private void raw64(long value) {
+        ensure(8);
+        for (int i = 0; i < 8; i++) {
+            bytes[size++] = (byte) (value >>> (8 * i));
+        }
+    }
+
+    private static int varintSize(long value) {
+        int n = 1;
+        long v = value;
+        while ((v & ~0x7FL) != 0) {
+            v >>>= 7;
+            n++;
+        }
+        return n;
+    }
+
+    private void ensure(int more) {
+        if (size + more > bytes.length) {
+            bytes = Arrays.copyOf(bytes, Math.max(bytes.length * 2, size + more));
+        }
+    }
+}

@@ -1,0 +1,222 @@
+package spacetow.trace;
+
+import crappy.dynamics.BodyType;
+import crappy.geometry.CircleShape;
+import crappy.geometry.EdgeShape;
+import crappy.geometry.LineShape;
+import crappy.geometry.PolygonShape;
+import crappy.geometry.Shape;
+import crappy.math.Vec2;
+import crappy.world.BodySnapshot;
+import crappy.world.WorldSnapshot;
+import crappy.world.WorldState;
+import java.io.IOException;
+import java.io.OutputStream;
+import java.nio.charset.StandardCharsets;
+import java.util.EnumMap;
+import java.util.HashMap;
+import java.util.Map;
+import java.util.Optional;
+import spacetow.game.SessionState;
+import spacetow.input.InputFrame;
+import spacetow.mcap.Attachment;
+import spacetow.mcap.Channel;
+import spacetow.mcap.Header;
+import spacetow.mcap.McapWriter;
+import spacetow.mcap.McapWriterOptions;
+import spacetow.mcap.Message;
+import spacetow.mcap.Metadata;
+import spacetow.mcap.Schema;
+import spacetow.trace.proto.Body;
+import spacetow.trace.proto.Circle;
+import spacetow.trace.proto.Edge;
+import spacetow.trace.proto.Input;
+import spacetow.trace.proto.Keyframe;
+import spacetow.trace.proto.Line;
+import spacetow.trace.proto.Polygon;
+import spacetow.trace.proto.Scene;
+import spacetow.trace.proto.SceneBody;
+import spacetow.trace.proto.State;
+
+/**
+ * Writes one trace of format version 2 (Protobuf messages; docs/trace-format.md).
+ *
+ * <p>Crash safety: the Header, both metadata records, every schema and channel and the level or
+ * scene file (an attachment, its bytes unchanged) are written and flushed by the constructor,
+ * before the first update is simulated. After that the messages go to a
+ * {@link BackgroundMcapWriter}, which closes chunks by size and within
+ * {@link RecordingOptions#flushSeconds()} of wall time.
+ *
+ * <p>The messages of every update ({@code /input}, {@code /state}) are encoded by hand into one
+ * reused {@link ProtoBuffer} with the field numbers the generated classes take from the
+ * {@code .proto} files, allocating only the message itself; the rare ones (scene, events,
+ * keyframes, Foxglove's) go through the generated builders.
+ */
+final class ProtobufTraceWriter implements TraceOutput {
+    static final String SOURCE_MEDIA_TYPE = "application/json";
+
+    private final RecordingOptions options;
+    private final double deltaT;
+    private final BackgroundMcapWriter out;
+    private final Map<TraceChannel, long[]> sequences = new EnumMap<>(TraceChannel.class);
+    private final ProtoBuffer buffer = new ProtoBuffer();
+    private final Map<String, byte[]> roles = new HashMap<>();
+    private final TraceJson.Buffer json = new TraceJson.Buffer();
+    private final FoxgloveProto foxglove = new FoxgloveProto();
+
+    ProtobufTraceWriter(OutputStream stream, RecordingOptions options, RunInfo run) throws IOException {
+        this.options = options;
+        this.deltaT = run.config().deltaT();
+        McapWriter mcap = new McapWriter(stream, McapWriterOptions.builder()
+                .compression(options.compression())
+                .chunkSize(options.chunkBytes())
+                .build());
+        mcap.writeHeader(new Header(TraceFormat.PROFILE, TraceFormat.LIBRARY));
+        mcap.writeMetadata(new Metadata(TraceFormat.RUN_METADATA,
+                JsonTraceWriter.runMetadata(run, options, TraceFormat.VERSION)));
+        mcap.writeMetadata(new Metadata(TraceFormat.ENVIRONMENT_METADATA, JsonTraceWriter.environment()));
+        for (TraceChannel channel : TraceChannel.values()) {
+            if (channel.isFoxglove() && !options.foxglove()) {
+                continue;
+            }
+            sequences.put(channel, new long[1]);
+            mcap.writeSchema(new Schema(channel.id, channel.schemaName, "protobuf", TraceDescriptors.schemaData(channel)));
+            mcap.writeChannel(new Channel(channel.id, channel.id, channel.topic, "protobuf", Map.of()));
+        }
+        mcap.writeAttachment(new Attachment(0, 0, run.sourceFile(), SOURCE_MEDIA_TYPE,
+                run.sourceText().getBytes(StandardCharsets.UTF_8)));
+        mcap.flush();
+        out = new BackgroundMcapWriter(mcap, Math.round(options.flushSeconds() * 1e9));
+    }
+
+    private long logTime(long update) {
+        return TraceFormat.logTime(update, deltaT);
+    }
+
+    @Override
+    public void writeScene(RunInfo run, WorldSnapshot first, Simulation simulation) throws IOException {
+        Scene.Builder scene = Scene.newBuilder().setKind(run.kind()).setId(run.sourceId())
+                .setSourceFile(run.sourceFile()).setSourceSha256(run.sourceSha256());
+        for (BodySnapshot b : first.bodies()) {
+            SceneBody.Builder body = SceneBody.newBuilder().setId(b.id()).setRole(simulation.role(b.id(), b.tags()))
+                    .setTypeValue(typeNumber(b.type())).setX(b.x()).setY(b.y()).setAngle(b.angle());
+            shape(body, b.shape());
+            scene.addBodies(body);
+        }
+        write(TraceChannel.SCENE, 0, scene.build().toByteArray());
+        if (options.foxglove()) {
+            write(TraceChannel.FOXGLOVE_LEVEL, 0, FoxgloveProto.level(first.bodies()));
+        }
+    }
+
+    private static void shape(SceneBody.Builder body, Shape shape) {
+        if (shape instanceof CircleShape c) {
+            body.setCircle(Circle.newBuilder().setCenter(EventProto.point(c.center())).setRadius(c.radius()));
+        } else if (shape instanceof EdgeShape e) {
+            body.setEdge(Edge.newBuilder().setStart(EventProto.point(e.start())).setEnd(EventProto.point(e.end()))
+                    .setDepth(e.depth()));
+        } else if (shape instanceof LineShape l) {
+            body.setLine(Line.newBuilder().setStart(EventProto.point(l.start())).setEnd(EventProto.point(l.end())));
+        } else if (shape instanceof PolygonShape p) {
+            Polygon.Builder polygon = Polygon.newBuilder();
+            for (Vec2 v : p.vertices()) {
+                polygon.addVertices(EventProto.point(v));
+            }
+            body.setPolygon(polygon);
+        }
+    }
+
+    @Override
+    public void writeInput(long update, InputFrame frame) throws IOException {
+        buffer.clear();
+        buffer.uint64(Input.UPDATE_FIELD_NUMBER, update);
+        buffer.uint64(Input.BITS_FIELD_NUMBER, frame.bits());
+        buffer.bool(Input.LEFT_FIELD_NUMBER, frame.left());
+        buffer.bool(Input.RIGHT_FIELD_NUMBER, frame.right());
+        buffer.bool(Input.THRUST_FIELD_NUMBER, frame.thrust());
+        buffer.bool(Input.TOW_FIELD_NUMBER, frame.tow());
+        buffer.bool(Input.OTHER_FIELD_NUMBER, frame.other());
+        write(TraceChannel.INPUT, logTime(update), buffer.toByteArray());
+    }
+
+    @Override
+    public void writeEvent(long update, Record event) throws IOException {
+        write(TraceChannel.EVENTS, logTime(update), EventProto.encode(update, event));
+        if (options.foxglove()) {
+            write(TraceChannel.FOXGLOVE_LOG, logTime(update), FoxgloveProto.log(logTime(update), update, event));
+        }
+    }
+
+    @Override
+    public void writeState(long update, WorldSnapshot snapshot, long hash, Simulation simulation) throws IOException {
+        buffer.clear();
+        buffer.uint64(State.UPDATE_FIELD_NUMBER, update);
+        buffer.fixed64(State.HASH_FIELD_NUMBER, hash);
+        for (BodySnapshot b : snapshot.bodies()) {
+            if (b.type() == BodyType.STATIC) {
+                continue;
+            }
+            int mark = buffer.beginMessage(State.BODIES_FIELD_NUMBER);
+            buffer.uint64(Body.ID_FIELD_NUMBER, b.id());
+            buffer.utf8(Body.ROLE_FIELD_NUMBER, role(simulation.role(b.id(), b.tags())));
+            buffer.uint64(Body.TYPE_FIELD_NUMBER, typeNumber(b.type()));
+            buffer.dbl(Body.X_FIELD_NUMBER, b.x());
+            buffer.dbl(Body.Y_FIELD_NUMBER, b.y());
+            buffer.dbl(Body.ANGLE_FIELD_NUMBER, b.angle());
+            buffer.dbl(Body.VX_FIELD_NUMBER, b.vx());
+            buffer.dbl(Body.VY_FIELD_NUMBER, b.vy());
+            buffer.dbl(Body.ANGULAR_VELOCITY_FIELD_NUMBER, b.w());
+            buffer.endMessage(mark);
+        }
+        long time = logTime(update);
+        write(TraceChannel.STATE, time, buffer.toByteArray());
+        if (options.foxglove()) {
+            write(TraceChannel.FOXGLOVE_SCENE, time, foxglove.moving(time, snapshot, simulation));
+            write(TraceChannel.FOXGLOVE_TRANSFORMS, time, FoxgloveProto.transforms(time, snapshot, simulation));
+        }
+    }
+
+    static int typeNumber(BodyType type) {
+        return switch (type) {
+            case STATIC -> spacetow.trace.proto.BodyType.STATIC_VALUE;
+            case DYNAMIC -> spacetow.trace.proto.BodyType.DYNAMIC_VALUE;
+            case KINEMATIC -> spacetow.trace.proto.BodyType.KINEMATIC_VALUE;
+        };
+    }
+
+    /** A role's UTF-8 bytes, encoded once per distinct role. */
+    private byte[] role(String role) {
+        return roles.computeIfAbsent(role, r -> r.getBytes(StandardCharsets.UTF_8));
+    }
+
+    @Override
+    public void writeKeyframe(long update, WorldState state, Optional<SessionState> session) throws IOException {
+        Keyframe.Builder keyframe = Keyframe.newBuilder().setUpdate(update).setHash(state.stateHash())
+                .setWorldJson(new String(json.write(g -> KeyframeCodec.write(g, state)), StandardCharsets.UTF_8));
+        if (session.isPresent()) {
+            keyframe.setSessionJson(new String(json.write(g -> SessionCodec.write(g, session.get())),
+                    StandardCharsets.UTF_8));
+        }
+        write(TraceChannel.KEYFRAMES, logTime(update), keyframe.build().toByteArray());
+    }
+
+    @Override
+    public void endUpdate(long update) {
+        // Chunks close by size in the MCAP writer and by wall time in the background writer.
+    }
+
+    @Override
+    public void finish() throws IOException {
+        out.finish();
+    }
+
+    @Override
+    public void close() throws IOException {
+        out.close();
+    }
+
+    private void write(TraceChannel channel, long logTime, byte[] data) throws IOException {
+        long sequence = ++sequences.get(channel)[0];
+        out.write(new Message(channel.id, sequence, logTime, logTime, data));
+    }
+}

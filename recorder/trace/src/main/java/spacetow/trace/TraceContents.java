@@ -1,0 +1,78 @@
+package spacetow.trace;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import java.nio.charset.StandardCharsets;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.NavigableMap;
+import java.util.TreeMap;
+import spacetow.input.InputFrame;
+
+/**
+ * The messages of a trace sorted by topic while reading, in the form both formats read into, so
+ * that replay, verify, info, diff and the golden suite see a version-1 and a version-2 trace of
+ * one run as the same {@link Trace}: states as rows of exact doubles, events as the JSON text of
+ * docs/trace-format.md, keyframes as their JSON objects.
+ */
+final class TraceContents {
+    String sourceFile;
+    String sourceText;
+    private final List<InputFrame> inputs = new ArrayList<>();
+    private final NavigableMap<Long, StateRecord> states = new TreeMap<>();
+    private final NavigableMap<Long, List<String>> events = new TreeMap<>();
+    private final NavigableMap<Long, JsonNode> keyframes = new TreeMap<>();
+
+    /** The input of the next update; {@code where} names the message for errors. */
+    void input(long update, long bits, String where) {
+        if (update != inputs.size() + 1) {
+            throw new TraceFormatException(where + ".update must be " + (inputs.size() + 1) + " but was " + update);
+        }
+        try {
+            inputs.add(InputFrame.ofBits((int) bits));
+        } catch (IllegalArgumentException e) {
+            throw new TraceFormatException(where + ".bits: " + e.getMessage(), e);
+        }
+    }
+
+    int inputCount() {
+        return inputs.size();
+    }
+
+    void state(StateRecord state) {
+        states.put(state.update(), state);
+    }
+
+    void event(long update, String json) {
+        events.computeIfAbsent(update, k -> new ArrayList<>()).add(json);
+    }
+
+    void keyframe(long update, JsonNode keyframe) {
+        keyframes.put(update, keyframe);
+    }
+
+    Trace trace(Map<String, String> run, Map<String, String> environment) {
+        if (sourceText == null) {
+            throw new TraceFormatException("the trace has no /scene message");
+        }
+        String recordedHash = TraceReader.required(run, "level_sha256");
+        RunInfo info = new RunInfo(TraceReader.required(run, "kind"), sourceFile, sourceText,
+                ConfigJson.read(TraceJson.parse(TraceReader.required(run, "world_config").getBytes(StandardCharsets.UTF_8),
+                        "metadata world_config"), "metadata world_config"),
+                TraceReader.number(run, "seed"), TraceReader.required(run, "input_source"),
+                TraceReader.required(run, "input_sha256"));
+        if (!info.sourceSha256().equals(recordedHash)) {
+            throw new TraceFormatException("the /scene message's level text has SHA-256 " + info.sourceSha256()
+                    + " but metadata level_sha256 is " + recordedHash);
+        }
+        // A complete recording always ends with a state, so inputs past the last state mean the
+        // file was cut short (a recovered trace): its last updates' records may be incomplete,
+        // and the trace ends at the last update whose state survived.
+        long updates = states.isEmpty() ? inputs.size() : states.lastKey();
+        if (updates == 0) {
+            throw new TraceFormatException("the trace has no /state or /input messages");
+        }
+        return new Trace(info, run, environment, inputs, states, events, keyframes, updates,
+                (int) TraceReader.number(run, "state_every"), (int) TraceReader.number(run, "keyframe_every"));
+    }
+}

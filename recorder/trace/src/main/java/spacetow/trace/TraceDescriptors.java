@@ -1,0 +1,60 @@
+package spacetow.trace;
+
+import com.google.protobuf.DescriptorProtos.FileDescriptorSet;
+import com.google.protobuf.Descriptors.Descriptor;
+import com.google.protobuf.Descriptors.FileDescriptor;
+import java.util.ArrayList;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Set;
+import spacetow.trace.proto.Event;
+import spacetow.trace.proto.Input;
+import spacetow.trace.proto.Keyframe;
+import spacetow.trace.proto.Scene;
+import spacetow.trace.proto.State;
+
+/**
+ * The Protobuf schemas of a version-2 trace: per channel, the message descriptor compiled from
+ * {@code src/main/proto} and the {@code FileDescriptorSet} embedded as its MCAP schema (the
+ * message's file and every file it imports, imports first, as MCAP's protobuf profile asks).
+ */
+final class TraceDescriptors {
+    private TraceDescriptors() {
+    }
+
+    static Descriptor descriptor(TraceChannel channel) {
+        return switch (channel) {
+            case INPUT -> Input.getDescriptor();
+            case STATE -> State.getDescriptor();
+            case EVENTS -> Event.getDescriptor();
+            case SCENE -> Scene.getDescriptor();
+            case KEYFRAMES -> Keyframe.getDescriptor();
+            case FOXGLOVE_SCENE, FOXGLOVE_LEVEL -> foxglove.SceneUpdateOuterClass.SceneUpdate.getDescriptor();
+            case FOXGLOVE_LOG -> foxglove.LogOuterClass.Log.getDescriptor();
+            case FOXGLOVE_TRANSFORMS -> foxglove.FrameTransformsOuterClass.FrameTransforms.getDescriptor();
+        };
+    }
+
+    /** The schema record's data: a serialized FileDescriptorSet. */
+    static byte[] schemaData(TraceChannel channel) {
+        Set<FileDescriptor> files = new LinkedHashSet<>();
+        addWithImports(descriptor(channel).getFile(), files);
+        FileDescriptorSet.Builder set = FileDescriptorSet.newBuilder();
+        for (FileDescriptor file : files) {
+            set.addFile(file.toProto());
+        }
+        return set.build().toByteArray();
+    }
+
+    /** Depth first, imports before the file, each once; the order of imports as declared, so the bytes are stable. */
+    private static void addWithImports(FileDescriptor file, Set<FileDescriptor> files) {
+        if (files.contains(file)) {
+            return;
+        }
+        List<FileDescriptor> imports = new ArrayList<>(file.getDependencies());
+        for (FileDescriptor dependency : imports) {
+            addWithImports(dependency, files);
+        }
+        files.add(file);
+    }
+}

@@ -1,0 +1,35 @@
+package spacetow.trace;
+
+import crappy.world.WorldSnapshot;
+import crappy.world.WorldState;
+import java.io.Closeable;
+import java.io.IOException;
+import java.util.Optional;
+import spacetow.game.SessionState;
+import spacetow.input.InputFrame;
+
+/**
+ * What a recording writes, update by update, whatever the format: {@link Recorder} calls these
+ * in the order of docs/trace-format.md (the scene after update 1; per update the input, the
+ * events, the state, a keyframe, then {@link #endUpdate}).
+ */
+interface TraceOutput extends Closeable {
+    /** The {@code /scene} message (log time 0) and, with Foxglove on, the level's static outline. */
+    void writeScene(RunInfo run, WorldSnapshot first, Simulation simulation) throws IOException;
+
+    void writeInput(long update, InputFrame frame) throws IOException;
+
+    void writeEvent(long update, Record event) throws IOException;
+
+    /** The {@code /state} message: every dynamic and kinematic body of {@code snapshot}, in id order. */
+    void writeState(long update, WorldSnapshot snapshot, long hash, Simulation simulation) throws IOException;
+
+    /** A {@code /keyframes} message: the engine state and, for a game, the session's own state. */
+    void writeKeyframe(long update, WorldState state, Optional<SessionState> session) throws IOException;
+
+    /** End of an update's messages. */
+    void endUpdate(long update) throws IOException;
+
+    /** Completes the file: last chunk, summary, footer. */
+    void finish() throws IOException;
+}
