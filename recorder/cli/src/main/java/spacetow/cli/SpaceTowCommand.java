@@ -17,6 +17,7 @@ import picocli.CommandLine.Option;
                 SimCommand.class,
                 DiffCommand.class,
                 GoldenCommand.class,
+                TraceCommand.class,
                 spacetow.cli.mcap.McapCommand.class,
                 spacetow.cli.desktop.PlayCommand.class,
                 spacetow.cli.desktop.ViewCommand.class,

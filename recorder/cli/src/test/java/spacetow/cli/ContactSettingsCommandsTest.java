@@ -10,11 +10,18 @@ import crappy.dynamics.ContactSettings;
 import crappy.dynamics.ImpulseTiming;
 import crappy.world.Preset;
 import java.io.IOException;
+import java.io.InputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import spacetow.mcap.McapRecord;
+import spacetow.mcap.McapStreamReader;
+import spacetow.mcap.Message;
+import spacetow.mcap.ReadOptions;
 import spacetow.trace.Trace;
 import spacetow.trace.TraceReader;
 
@@ -83,7 +90,8 @@ class ContactSettingsCommandsTest {
         recordLevel1(plain);
         String config = TraceReader.read(explicit).runMetadata().get("world_config");
         assertFalse(config.contains("Passes") || config.contains("impulseTiming"), config);
-        assertEquals(-1L, Files.mismatch(explicit, plain), "the same run, the same bytes");
+        // Chunks close by wall time too, so the bytes may differ; the messages may not.
+        assertEquals(messages(plain), messages(explicit), "the same run, the same messages");
     }
 
     @Test
@@ -155,5 +163,18 @@ class ContactSettingsCommandsTest {
             assertEquals(c[1], r.err().strip());
             assertFalse(Files.exists(out), c[0]);
         }
+    }
+
+    private static List<Message> messages(Path file) throws IOException {
+        List<Message> messages = new ArrayList<>();
+        try (InputStream in = Files.newInputStream(file)) {
+            McapStreamReader reader = new McapStreamReader(in, ReadOptions.defaults());
+            for (McapRecord r = reader.next(); r != null; r = reader.next()) {
+                if (r instanceof Message m) {
+                    messages.add(m);
+                }
+            }
+        }
+        return messages;
     }
 }

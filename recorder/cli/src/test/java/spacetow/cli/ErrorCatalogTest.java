@@ -21,6 +21,7 @@ import org.junit.jupiter.api.DynamicTest;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestFactory;
 import org.junit.jupiter.api.io.TempDir;
+import spacetow.mcap.Attachment;
 import spacetow.mcap.Channel;
 import spacetow.mcap.Header;
 import spacetow.mcap.McapRecord;
@@ -113,6 +114,8 @@ class ErrorCatalogTest {
                     writer.writeChannel(c);
                 } else if (r instanceof Message m) {
                     writer.writeMessage(m);
+                } else if (r instanceof Attachment a) {
+                    writer.writeAttachment(new Attachment(a.logTime(), a.createTime(), a.name(), a.mediaType(), a.data()));
                 }
             }
         }

@@ -76,7 +76,8 @@ public record GoldenManifest(int version, RecordingOptions recording, List<Golde
         RecordingOptions options = RecordingOptions.defaults();
         try {
             options = options.withStateEvery((int) integer(file, node, "stateEvery", "recording"))
-                    .withKeyframeEvery((int) integer(file, node, "keyframeEvery", "recording"));
+                    .withKeyframeEvery((int) integer(file, node, "keyframeEvery", "recording"))
+                    .withFormatVersion((int) integer(file, node, "formatVersion", "recording"));
             String compression = text(file, node, "compression", "recording");
             return options.withCompression(Compression.valueOf(compression.toUpperCase(java.util.Locale.ROOT)));
         } catch (IllegalArgumentException e) {

@@ -8,6 +8,7 @@ import java.nio.file.Path;
 import spacetow.input.FormatException;
 import spacetow.input.InputScript;
 import spacetow.trace.Recorder;
+import spacetow.trace.RecordingOptions;
 import spacetow.trace.RunInfo;
 import spacetow.trace.Runs;
 
@@ -55,7 +56,12 @@ final class GoldenRecording {
 
     /** Records the run to {@code out} (atomically: a .partial file renamed when complete). */
     void record(GoldenRepo repo, Path out) throws IOException {
+        record(repo, out, repo.manifest().recording());
+    }
+
+    /** As above with other recording options (tests: the same run in the other trace format). */
+    void record(GoldenRepo repo, Path out, RecordingOptions options) throws IOException {
         Files.createDirectories(out.toAbsolutePath().getParent());
-        Recorder.record(run, script.frames(), script.size(), repo.manifest().recording(), out);
+        Recorder.record(run, script.frames(), script.size(), options, out);
     }
 }

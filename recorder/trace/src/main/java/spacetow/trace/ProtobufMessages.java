@@ -1,7 +1,6 @@
 package spacetow.trace;
 
-import com.fasterxml.jackson.databind.node.JsonNodeFactory;
-import com.fasterxml.jackson.databind.node.ObjectNode;
+import com.fasterxml.jackson.databind.JsonNode;
 import com.google.protobuf.InvalidProtocolBufferException;
 import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
@@ -81,16 +80,16 @@ final class ProtobufMessages {
         contents.event(event.getUpdate(), new String(text, StandardCharsets.UTF_8));
     }
 
-    /** The keyframe as format 1 holds it: {update, hash, world, session?}. */
+    /** The keyframe as format 1 holds it, {update, hash, world, session?}, parsed from the same text. */
     private void keyframe(Keyframe keyframe, String where) {
-        ObjectNode node = JsonNodeFactory.instance.objectNode();
-        node.put("update", keyframe.getUpdate());
-        node.put("hash", DoubleBits.hex64(keyframe.getHash()));
-        node.set("world", TraceJson.parse(keyframe.getWorldJson().getBytes(StandardCharsets.UTF_8), where + " world_json"));
+        StringBuilder text = new StringBuilder("{\"update\":").append(keyframe.getUpdate())
+                .append(",\"hash\":\"").append(DoubleBits.hex64(keyframe.getHash()))
+                .append("\",\"world\":").append(keyframe.getWorldJson());
         if (!keyframe.getSessionJson().isEmpty()) {
-            node.set("session", TraceJson.parse(keyframe.getSessionJson().getBytes(StandardCharsets.UTF_8),
-                    where + " session_json"));
+            text.append(",\"session\":").append(keyframe.getSessionJson());
         }
+        JsonNode node = TraceJson.parse(text.append('}').toString().getBytes(StandardCharsets.UTF_8),
+                where + " (world_json, session_json)");
         contents.keyframe(keyframe.getUpdate(), node);
     }
 }

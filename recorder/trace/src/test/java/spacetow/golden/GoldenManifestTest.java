@@ -61,7 +61,7 @@ class GoldenManifestTest {
         Files.createDirectories(dir.resolve("golden"));
         Path file = dir.resolve("golden/manifest.json");
         Files.writeString(file, "{\"version\": 1, \"recording\": {\"stateEvery\": 1, \"keyframeEvery\": 500,"
-                + " \"compression\": \"zstd\"}, \"entries\": [{\"trace\": \"a.mcap\", \"level\": 0, \"script\": \"s.txt\","
+                + " \"compression\": \"zstd\", \"formatVersion\": 2}, \"entries\": [{\"trace\": \"a.mcap\", \"level\": 0, \"script\": \"s.txt\","
                 + " \"covers\": \"x\"}]}");
         GoldenException e = assertThrows(GoldenException.class, () -> GoldenRepo.at(dir));
         assertTrue(e.getMessage().contains("entries[0]: level must be >= 1 but was 0"), e.getMessage());
@@ -69,7 +69,7 @@ class GoldenManifestTest {
         e = assertThrows(GoldenException.class, () -> GoldenRepo.at(dir));
         assertTrue(e.getMessage().contains("version must be 1 but was 2"), e.getMessage());
         Files.writeString(file, "{\"version\": 1, \"recording\": {\"stateEvery\": 1, \"keyframeEvery\": 500,"
-                + " \"compression\": \"zstd\"}, \"entries\": [{\"trace\": \"a.mcap\", \"level\": 1, \"script\": \"s.txt\","
+                + " \"compression\": \"zstd\", \"formatVersion\": 2}, \"entries\": [{\"trace\": \"a.mcap\", \"level\": 1, \"script\": \"s.txt\","
                 + " \"covers\": \"x\"}, {\"trace\": \"a.mcap\", \"level\": 1, \"script\": \"s.txt\", \"covers\": \"y\"}]}");
         e = assertThrows(GoldenException.class, () -> GoldenRepo.at(dir));
         assertTrue(e.getMessage().contains("entries[1].trace a.mcap is listed twice"), e.getMessage());

@@ -1,0 +1,50 @@
+package spacetow.cli;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.Spec;
+import picocli.CommandLine.Model.CommandSpec;
+import spacetow.mcap.McapFormatException;
+import spacetow.trace.Trace;
+import spacetow.trace.TraceFormatException;
+import spacetow.trace.TraceUpgrade;
+
+/** {@code spacetow trace upgrade IN OUT}: a format-1 trace converted to format 2, every value unchanged. */
+@Command(name = "upgrade", mixinStandardHelpOptions = true,
+        description = "Convert a format-1 trace to format 2 without simulating: every message keeps its channel,"
+                + " sequence, log time and exact values. The Foxglove channels of format 1 are left out"
+                + " (re-record with --foxglove). OUT is written atomically and never IN.")
+final class TraceUpgradeCommand implements Callable<Integer> {
+    @Spec
+    CommandSpec spec;
+
+    @Parameters(index = "0", paramLabel = "IN", description = "Format-1 trace to read.")
+    Path in;
+
+    @Parameters(index = "1", paramLabel = "OUT", description = "Format-2 trace to write.")
+    Path out;
+
+    @Override
+    public Integer call() throws IOException {
+        Trace trace = TraceFiles.read(in);
+        if (Files.exists(out) && Files.isSameFile(in, out)) {
+            throw new UserInputException("OUT " + out + " is IN: the upgrade never overwrites its input");
+        }
+        TraceFiles.checkOutput(out);
+        TraceUpgrade.Result result;
+        try {
+            result = TraceUpgrade.upgrade(in, out);
+        } catch (TraceFormatException e) {
+            throw new UserInputException(in + ": " + e.getMessage(), e);
+        } catch (McapFormatException e) {
+            throw new UserInputException(in + ": not a readable MCAP file: " + e.getMessage(), e);
+        }
+        spec.commandLine().getOut().println("upgraded " + in + " to format 2: " + result.messages() + " messages, "
+                + trace.updates() + " updates -> " + out);
+        return ExitCode.OK;
+    }
+}

@@ -1,0 +1,112 @@
+package spacetow.trace;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import java.io.IOException;
+import java.io.OutputStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
+import java.util.Map;
+import java.util.Set;
+import java.util.TreeMap;
+import spacetow.mcap.Attachment;
+import spacetow.mcap.Channel;
+import spacetow.mcap.McapIndexedReader;
+import spacetow.mcap.McapWriter;
+import spacetow.mcap.McapWriterOptions;
+import spacetow.mcap.Message;
+import spacetow.mcap.MessageCursor;
+import spacetow.mcap.MessageQuery;
+import spacetow.mcap.MessageView;
+import spacetow.mcap.Metadata;
+import spacetow.mcap.MetadataIndex;
+import spacetow.mcap.Schema;
+
+/**
+ * Converts a format-1 trace to format 2 message by message, without simulating: every message
+ * keeps its channel, sequence number and log time, every double its bits, and the level or scene
+ * text becomes the attachment. The run and environment metadata are copied, with
+ * {@code format_version} 2. Version 1's Foxglove channels are left out (they are only for viewing;
+ * re-record with {@code --foxglove} for the version-2 ones).
+ */
+public final class TraceUpgrade {
+    private static final Set<String> TOPICS = Set.of(TraceFormat.INPUT, TraceFormat.STATE, TraceFormat.EVENTS,
+            TraceFormat.SCENE, TraceFormat.KEYFRAMES);
+
+    private TraceUpgrade() {
+    }
+
+    /** What an upgrade wrote. */
+    public record Result(long messages, Path file) {
+    }
+
+    /**
+     * Writes the format-2 form of {@code in} to {@code out} (through {@code out.partial}, renamed
+     * when complete). {@code in} must be a readable format-1 trace; it is read whole first, so a
+     * bad one leaves nothing behind.
+     */
+    public static Result upgrade(Path in, Path out) throws IOException {
+        TraceReader.read(in);
+        Path partial = out.resolveSibling(out.getFileName() + ".partial");
+        long messages;
+        try (McapIndexedReader reader = McapIndexedReader.open(in); OutputStream stream = Files.newOutputStream(partial);
+                McapWriter writer = new McapWriter(stream, McapWriterOptions.builder()
+                        .chunkSize(RecordingOptions.DEFAULT_CHUNK_BYTES).build())) {
+            Map<String, String> run = metadata(reader, TraceFormat.RUN_METADATA);
+            if (TraceReader.version(run) != TraceFormat.VERSION_1) {
+                throw new TraceFormatException("metadata format_version is '" + run.get("format_version")
+                        + "', expected 1: only a format-1 trace can be upgraded");
+            }
+            run.put("format_version", Integer.toString(TraceFormat.VERSION));
+            writer.writeHeader(reader.header());
+            writer.writeMetadata(new Metadata(TraceFormat.RUN_METADATA, run));
+            writer.writeMetadata(new Metadata(TraceFormat.ENVIRONMENT_METADATA,
+                    metadata(reader, TraceFormat.ENVIRONMENT_METADATA)));
+            for (TraceChannel channel : TraceChannel.values()) {
+                if (!channel.isFoxglove()) {
+                    writer.writeSchema(new Schema(channel.id, channel.schemaName, "protobuf",
+                            TraceDescriptors.schemaData(channel)));
+                    writer.writeChannel(new Channel(channel.id, channel.id, channel.topic, "protobuf", Map.of()));
+                }
+            }
+            messages = copyMessages(reader, writer);
+            writer.finish();
+        } catch (IOException | RuntimeException e) {
+            Files.deleteIfExists(partial);
+            throw e;
+        }
+        Files.move(partial, out, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+        return new Result(messages, out);
+    }
+
+    private static long copyMessages(McapIndexedReader reader, McapWriter writer) throws IOException {
+        long count = 0;
+        MessageCursor cursor = reader.messages(new MessageQuery(TOPICS, 0, MessageQuery.NO_END));
+        for (MessageView view = cursor.next(); view != null; view = cursor.next()) {
+            String topic = view.channel().topic();
+            Message m = view.message();
+            String where = "/" + topic.substring(1) + " message " + m.sequence();
+            JsonNode node = TraceJson.parse(m.data(), where);
+            if (topic.equals(TraceFormat.SCENE)) {
+                writer.writeAttachment(new Attachment(0, 0, TraceJson.text(node, "sourceFile", where),
+                        ProtobufTraceWriter.SOURCE_MEDIA_TYPE,
+                        TraceJson.text(node, "source", where).getBytes(StandardCharsets.UTF_8)));
+            }
+            byte[] data = JsonToProtobuf.convert(topic, node, where);
+            TraceChannel channel = TraceChannel.ofTopic(topic);
+            writer.writeMessage(new Message(channel.id, m.sequence(), m.logTime(), m.publishTime(), data));
+            count++;
+        }
+        return count;
+    }
+
+    private static Map<String, String> metadata(McapIndexedReader reader, String name) throws IOException {
+        for (MetadataIndex index : reader.summary().metadataIndexes()) {
+            if (index.name().equals(name)) {
+                return new TreeMap<>(reader.readMetadata(index).metadata());
+            }
+        }
+        return new TreeMap<>();
+    }
+}
