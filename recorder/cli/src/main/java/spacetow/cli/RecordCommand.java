@@ -10,7 +10,6 @@ import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 import spacetow.input.FormatException;
 import spacetow.input.InputScript;
-import spacetow.trace.Recorder;
 import spacetow.trace.RunInfo;
 import spacetow.trace.Runs;
 
@@ -55,10 +54,7 @@ final class RecordCommand implements Callable<Integer> {
             throw new UserInputException(e.getMessage(), e);
         }
         TraceFiles.checkOutput(out);
-        Recorder.Result result = TraceFiles.record(run, script.frames(), script.size(), recording.options(), out);
-        spec.commandLine().getOut().println("recorded " + run.sourceId() + ": " + result.updates() + " updates ("
-                + Durations.seconds(result.updates(), run.config().deltaT()) + " simulated), final hash "
-                + spacetow.trace.DoubleBits.hex64(result.finalHash()) + " -> " + out);
-        return ExitCode.OK;
+        return TraceFiles.recordStoppable(run, script.frames(), script.size(), recording.options(), out,
+                spec.commandLine().getOut());
     }
 }

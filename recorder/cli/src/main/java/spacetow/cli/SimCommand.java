@@ -11,8 +11,6 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 import spacetow.input.FormatException;
-import spacetow.trace.DoubleBits;
-import spacetow.trace.Recorder;
 import spacetow.trace.RunInfo;
 import spacetow.trace.Runs;
 
@@ -50,10 +48,7 @@ final class SimCommand implements Callable<Integer> {
             throw new UserInputException(e.getMessage(), e);
         }
         TraceFiles.checkOutput(out);
-        Recorder.Result result = TraceFiles.record(run, List.of(), updates, recording.options(), out);
-        spec.commandLine().getOut().println("recorded " + run.sourceId() + ": " + result.updates() + " updates ("
-                + Durations.seconds(result.updates(), run.config().deltaT()) + " simulated), final hash "
-                + DoubleBits.hex64(result.finalHash()) + " -> " + out);
-        return ExitCode.OK;
+        return TraceFiles.recordStoppable(run, List.of(), updates, recording.options(), out,
+                spec.commandLine().getOut());
     }
 }

@@ -2,6 +2,7 @@ package spacetow.cli;
 
 import crappy.world.NonFiniteStateException;
 import java.io.IOException;
+import java.io.PrintWriter;
 import java.nio.charset.CharacterCodingException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.AccessDeniedException;
@@ -10,6 +11,7 @@ import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.function.BooleanSupplier;
 import java.util.function.LongConsumer;
 import spacetow.input.FormatException;
 import spacetow.input.InputFrame;
@@ -99,9 +101,9 @@ final class TraceFiles {
      * cannot be created at all is one line naming it.
      */
     static Recorder.Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options,
-            Path out) {
+            Path out, BooleanSupplier stop) {
         try {
-            return Recorder.record(run, frames, updates, options, out);
+            return Recorder.record(run, frames, updates, options, out, stop);
         } catch (NonFiniteStateException e) {
             // The set-up (scene, configuration overrides) cannot be simulated: bad input, not a harness bug.
             throw new UserInputException("the simulation of " + run.sourceFile() + " broke down: " + e.getMessage(), e);
@@ -111,6 +113,26 @@ final class TraceFiles {
         } catch (IOException e) {
             throw new UserInputException("--out " + out + ": cannot write: " + reason(e), e);
         }
+    }
+
+    /**
+     * Records {@code run} with SIGINT and SIGTERM turned into a stop request; returns the exit code.
+     * A stopped recording prints one line with the updates kept, and exits 130 or 143.
+     */
+    static int recordStoppable(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options, Path out,
+            PrintWriter printer) throws IOException {
+        StopSignals signals = new StopSignals();
+        Recorder.Result result = signals.during(stop -> record(run, frames, updates, options, out, stop));
+        if (result.stopped()) {
+            printer.println("stopped by " + signals.received() + ": kept " + result.updates() + " of " + updates
+                    + " updates in " + out + " (a complete trace), final hash "
+                    + spacetow.trace.DoubleBits.hex64(result.finalHash()));
+            return signals.exitCode();
+        }
+        printer.println("recorded " + run.sourceId() + ": " + result.updates() + " updates ("
+                + Durations.seconds(result.updates(), run.config().deltaT()) + " simulated), final hash "
+                + spacetow.trace.DoubleBits.hex64(result.finalHash()) + " -> " + out);
+        return ExitCode.OK;
     }
 
     /** The reason of an I/O failure without the exception's class name. */

@@ -6,6 +6,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.util.List;
+import java.util.function.BooleanSupplier;
 import spacetow.input.InputFrame;
 
 /**
@@ -18,9 +19,17 @@ public final class Recorder {
     private Recorder() {
     }
 
-    /** What a recording produced. */
-    public record Result(long updates, long finalHash, Path file) {
+    /**
+     * What a recording produced.
+     *
+     * @param updates the updates in the trace: all that were asked for, or fewer when stopped
+     * @param stopped true when a stop request ended the recording early (the trace is still complete)
+     */
+    public record Result(long updates, long finalHash, Path file, boolean stopped) {
     }
+
+    /** Never asks a recording to stop. */
+    public static final BooleanSupplier NEVER = () -> false;
 
     /** Opens the stream a recording is written to (tests substitute a failing one). */
     interface Opener {
@@ -37,17 +46,32 @@ public final class Recorder {
      */
     public static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options, Path out)
             throws IOException {
-        return record(run, frames, updates, options, out, Files::newOutputStream);
+        return record(run, frames, updates, options, out, NEVER);
+    }
+
+    /**
+     * As above; {@code stop} is asked after every update, and once it says true the recording ends
+     * there (that update's state is written whatever the state interval) and the file is completed
+     * as a valid trace of the updates done: a SIGINT or SIGTERM handler sets it.
+     */
+    public static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options, Path out,
+            BooleanSupplier stop) throws IOException {
+        return record(run, frames, updates, options, out, Files::newOutputStream, stop);
     }
 
     static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options, Path out,
             Opener opener) throws IOException {
+        return record(run, frames, updates, options, out, opener, NEVER);
+    }
+
+    private static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options, Path out,
+            Opener opener, BooleanSupplier stop) throws IOException {
         Path partial = out.resolveSibling(out.getFileName() + ".partial");
         Simulation simulation = Simulations.build(run);
         long[] update = new long[1];
         long hash;
         try (OutputStream stream = opener.open(partial)) {
-            hash = record(simulation, run, frames, updates, options, stream, update);
+            hash = record(simulation, run, frames, updates, options, stream, update, stop);
         } catch (IOException e) {
             if (update[0] == 0 || !Files.exists(partial) || Files.size(partial) == 0) {
                 Files.deleteIfExists(partial);
@@ -59,18 +83,21 @@ public final class Recorder {
             throw e;
         }
         Files.move(partial, out, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-        return new Result(updates, hash, out);
+        return new Result(update[0], hash, out, update[0] < updates);
     }
 
     /** Drives {@code simulation} and writes the trace to {@code out}; returns the final state hash. */
     static long record(Simulation simulation, RunInfo run, List<InputFrame> frames, long updates,
             RecordingOptions options, OutputStream out) throws IOException {
-        return record(simulation, run, frames, updates, options, out, new long[1]);
+        return record(simulation, run, frames, updates, options, out, new long[1], NEVER);
     }
 
-    /** As above, keeping the update being recorded in {@code current[0]} (0 while the file is opened). */
+    /**
+     * As above, keeping the update being recorded in {@code current[0]} (0 while the file is
+     * opened; the last update recorded once done) and ending early when {@code stop} says so.
+     */
     private static long record(Simulation simulation, RunInfo run, List<InputFrame> frames, long updates,
-            RecordingOptions options, OutputStream out, long[] current) throws IOException {
+            RecordingOptions options, OutputStream out, long[] current, BooleanSupplier stop) throws IOException {
         if (updates < 1) {
             throw new IllegalArgumentException("a recording needs at least 1 update but was asked for " + updates);
         }
@@ -89,13 +116,18 @@ public final class Recorder {
                 for (Record event : events) {
                     writer.writeEvent(k, event);
                 }
-                if (k % options.stateEvery() == 0 || k == updates) {
+                // A trace always ends with a state, so a stopped recording writes the last one too.
+                boolean last = k == updates || stop.getAsBoolean();
+                if (k % options.stateEvery() == 0 || last) {
                     writer.writeState(k, simulation.snapshot(), simulation.stateHash(), simulation);
                 }
                 if (options.keyframeEvery() > 0 && k % options.keyframeEvery() == 0) {
                     writer.writeKeyframe(k, simulation.captureWorld(), simulation.captureSession());
                 }
                 writer.endUpdate(k);
+                if (last) {
+                    break;
+                }
             }
             writer.finish();
         }
