@@ -41,9 +41,11 @@ class SceneTraceTest {
         assertEquals(UPDATES, result.statesCompared());
     }
 
+    /** With chunks closed by size alone: the wall-time flush is the only thing that may cut them differently. */
     @Test
     void recordingTwiceGivesTheSameBytes() throws IOException {
-        RecordingOptions options = RecordingOptions.defaults().withFoxglove(true).withKeyframeEvery(50);
+        RecordingOptions options = RecordingOptions.defaults().withFoxglove(true).withKeyframeEvery(50)
+                .withFlush(RecordingOptions.DEFAULT_CHUNK_BYTES, 1e6);
         Path first = record(options);
         byte[] a = Files.readAllBytes(first);
         Files.delete(first);
