@@ -3,9 +3,8 @@ package spacetow.trace;
 import java.io.IOException;
 import java.io.InterruptedIOException;
 import java.io.UncheckedIOException;
-import java.util.concurrent.ArrayBlockingQueue;
-import java.util.concurrent.BlockingQueue;
-import java.util.concurrent.TimeUnit;
+import java.util.ArrayList;
+import java.util.List;
 import spacetow.mcap.McapWriter;
 import spacetow.mcap.Message;
 
@@ -17,20 +16,24 @@ import spacetow.mcap.Message;
  * stalled. Chunks therefore close by wall time as well as by size, so two recordings of one run
  * may cut their chunks differently; the messages are the same.
  *
- * <p>The queue is bounded: a simulation faster than the disk waits for it rather than filling
- * the memory. A write failure on the writing thread is kept and thrown to the simulating thread
- * at its next call.
+ * <p>Handing over costs the simulating thread an uncontended lock and a list append: the writing
+ * thread is woken only for a full batch, and otherwise collects what is waiting every
+ * {@link #COLLECT_NANOS}, so there is no thread wake-up per message. The backlog is bounded: a
+ * simulation faster than the disk waits for it rather than filling the memory. A write failure on
+ * the writing thread is kept and thrown to the simulating thread at its next call.
  */
 final class BackgroundMcapWriter implements AutoCloseable {
-    private static final Object FINISH = new Object();
-    private static final int QUEUE_MESSAGES = 1 << 14;
+    private static final int BATCH = 4096;
+    private static final int MAX_BACKLOG = 64 * BATCH;
+    private static final long COLLECT_NANOS = 50_000_000L;
 
     private final McapWriter mcap;
     private final long flushNanos;
-    private final BlockingQueue<Object> queue = new ArrayBlockingQueue<>(QUEUE_MESSAGES);
+    private final Object lock = new Object();
+    private List<Message> waiting = new ArrayList<>(BATCH);
+    private boolean finishRequested;
     private final Thread thread;
     private volatile IOException failure;
-    private boolean finishSent;
 
     /** Takes over {@code mcap}, whose header, schemas and channels are written: from now on only this class writes it. */
     BackgroundMcapWriter(McapWriter mcap, long flushNanos) {
@@ -43,16 +46,21 @@ final class BackgroundMcapWriter implements AutoCloseable {
 
     void write(Message message) throws IOException {
         checkFailure();
-        put(message);
+        synchronized (lock) {
+            while (waiting.size() >= MAX_BACKLOG && failure == null) {
+                awaitDrain();
+            }
+            waiting.add(message);
+            if (waiting.size() == BATCH) {
+                lock.notifyAll();
+            }
+        }
     }
 
     /** Writes every message handed over, then the summary and footer; returns once the file is complete. */
     void finish() throws IOException {
         checkFailure();
-        if (!finishSent) {
-            finishSent = true;
-            put(FINISH);
-        }
+        requestFinish();
         join();
         checkFailure();
     }
@@ -61,32 +69,49 @@ final class BackgroundMcapWriter implements AutoCloseable {
     @Override
     public void close() throws IOException {
         try {
-            if (!finishSent) {
-                finishSent = true;
-                put(FINISH);
-            }
+            requestFinish();
             join();
         } finally {
             mcap.close();
         }
     }
 
+    private void requestFinish() {
+        synchronized (lock) {
+            finishRequested = true;
+            lock.notifyAll();
+        }
+    }
+
     private void run() {
+        List<Message> batch = new ArrayList<>(BATCH);
         long deadline = 0;
         boolean unflushed = false;
         try {
             while (true) {
-                Object item = unflushed ? queue.poll(deadline - System.nanoTime(), TimeUnit.NANOSECONDS) : queue.take();
-                if (item == FINISH) {
+                boolean finishing;
+                synchronized (lock) {
+                    long wait = unflushed ? Math.min(COLLECT_NANOS, deadline - System.nanoTime()) : COLLECT_NANOS;
+                    if (waiting.size() < BATCH && !finishRequested && wait > 0) {
+                        lock.wait(wait / 1_000_000L, (int) (wait % 1_000_000L));
+                    }
+                    List<Message> taken = waiting;
+                    waiting = batch;
+                    batch = taken;
+                    finishing = finishRequested;
+                    lock.notifyAll();
+                }
+                for (Message message : batch) {
+                    mcap.writeMessage(message);
+                }
+                if (!batch.isEmpty() && !unflushed) {
+                    unflushed = true;
+                    deadline = System.nanoTime() + flushNanos - COLLECT_NANOS;
+                }
+                batch.clear();
+                if (finishing) {
                     mcap.finish();
                     return;
-                }
-                if (item != null) {
-                    mcap.writeMessage((Message) item);
-                    if (!unflushed) {
-                        unflushed = true;
-                        deadline = System.nanoTime() + flushNanos;
-                    }
                 }
                 if (unflushed && System.nanoTime() - deadline >= 0) {
                     mcap.flush();
@@ -95,26 +120,17 @@ final class BackgroundMcapWriter implements AutoCloseable {
             }
         } catch (IOException | UncheckedIOException | IllegalArgumentException | IllegalStateException e) {
             failure = e instanceof IOException io ? io : new IOException(e.getMessage(), e);
-            drainUntilFinish();
+            synchronized (lock) {
+                lock.notifyAll();
+            }
         } catch (InterruptedException e) {
             failure = new InterruptedIOException("trace writer interrupted");
         }
     }
 
-    /** After a failure: keeps taking messages so the simulating thread never blocks, until it finishes. */
-    private void drainUntilFinish() {
+    private void awaitDrain() throws InterruptedIOException {
         try {
-            while (queue.take() != FINISH) {
-                continue;
-            }
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-        }
-    }
-
-    private void put(Object item) throws IOException {
-        try {
-            queue.put(item);
+            lock.wait();
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             throw new InterruptedIOException("interrupted while writing the trace");

@@ -12,6 +12,7 @@ import picocli.CommandLine.Spec;
                 + " and stability at the extremes; fuzz the readers of user files.",
         subcommands = {
             BenchAccuracyCommand.class,
+            BenchRecordCommand.class,
             BenchSceneCommand.class,
             BenchUpdateCommand.class,
             ExtremesCommand.class,
