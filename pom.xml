@@ -30,6 +30,7 @@
     <progressbar.version>0.10.2</progressbar.version>
     <!-- The git commit a build is made from; the ./spacetow launcher passes it when it builds. -->
     <spacetow.commit>unknown</spacetow.commit>
+    <protobuf.version>4.36.2</protobuf.version>
   </properties>
 
   <dependencyManagement>
@@ -45,6 +46,11 @@
         <groupId>com.fasterxml.jackson.core</groupId>
         <artifactId>jackson-databind</artifactId>
         <version>${jackson.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>com.google.protobuf</groupId>
+        <artifactId>protobuf-java</artifactId>
+        <version>${protobuf.version}</version>
       </dependency>
       <dependency>
         <groupId>info.picocli</groupId>
@@ -158,6 +164,12 @@
               <spacetow.repo.root>${maven.multiModuleProjectDirectory}</spacetow.repo.root>
             </systemPropertyVariables>
           </configuration>
+        </plugin>
+        <plugin>
+          <!-- Compiles src/main/proto with a protoc it fetches from Maven Central itself. -->
+          <groupId>io.github.ascopes</groupId>
+          <artifactId>protobuf-maven-plugin</artifactId>
+          <version>3.10.3</version>
         </plugin>
         <plugin>
           <groupId>org.apache.maven.plugins</groupId>

@@ -12,7 +12,6 @@ import picocli.CommandLine.Model.CommandSpec;
 import spacetow.files.OutputFile;
 import spacetow.input.FormatException;
 import spacetow.input.InputScript;
-import spacetow.trace.Recorder;
 import spacetow.trace.RecordingOptions;
 import spacetow.trace.RunInfo;
 
@@ -66,12 +65,7 @@ final class RecordCommand implements Callable<Integer> {
         RunInfo run = level.run(1, input.getFileName().toString(), text, recording.configOverrides(), seed);
         RecordingOptions options = recording.options();
         try (OutputFile file = Outputs.claimOrStandardOutput("--out", out, force.force(), inputs())) {
-            Recorder.Result result;
-            try (Progress progress = Progress.start(spec, "recording " + out, script.size(), "updates")) {
-                result = TraceFiles.record(run, script.frames(), script.size(), options, file, progress);
-            }
-            RecordingOptionsMixin.summary(Outputs.reportStream(file, spec.commandLine()), run, result, out);
+            return TraceFiles.recordStoppable(spec, run, script.frames(), script.size(), options, file, out);
         }
-        return ExitCode.OK;
     }
 }

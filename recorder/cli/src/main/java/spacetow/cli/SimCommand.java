@@ -12,7 +12,6 @@ import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 import spacetow.files.OutputFile;
 import spacetow.input.FormatException;
-import spacetow.trace.Recorder;
 import spacetow.trace.RecordingOptions;
 import spacetow.trace.RunInfo;
 import spacetow.trace.Runs;
@@ -56,12 +55,7 @@ final class SimCommand implements Callable<Integer> {
         }
         RecordingOptions options = recording.options();
         try (OutputFile file = Outputs.claimOrStandardOutput("--out", out, force.force(), List.of(scene))) {
-            Recorder.Result result;
-            try (Progress progress = Progress.start(spec, "recording " + out, updates, "updates")) {
-                result = TraceFiles.record(run, List.of(), updates, options, file, progress);
-            }
-            RecordingOptionsMixin.summary(Outputs.reportStream(file, spec.commandLine()), run, result, out);
+            return TraceFiles.recordStoppable(spec, run, List.of(), updates, options, file, out);
         }
-        return ExitCode.OK;
     }
 }

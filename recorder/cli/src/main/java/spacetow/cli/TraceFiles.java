@@ -2,19 +2,23 @@ package spacetow.cli;
 
 import crappy.world.NonFiniteStateException;
 import java.io.IOException;
+import java.io.PrintWriter;
 import java.nio.charset.CharacterCodingException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.function.BooleanSupplier;
 import java.util.function.LongConsumer;
+import picocli.CommandLine.Model.CommandSpec;
 import spacetow.files.OutputFile;
 import spacetow.files.OutputWriteException;
 import spacetow.input.FormatException;
 import spacetow.input.InputFrame;
 import spacetow.mcap.McapFormatException;
 import spacetow.mcap.ReadOptions;
+import spacetow.trace.DoubleBits;
 import spacetow.trace.ReplayResult;
 import spacetow.trace.Recorder;
 import spacetow.trace.RecordingOptions;
@@ -130,9 +134,9 @@ final class TraceFiles {
      * that cannot be written at all is one line naming it.
      */
     static Recorder.Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options,
-            OutputFile out, Progress progress) {
+            OutputFile out, Progress progress, BooleanSupplier stop) {
         try {
-            return Recorder.record(run, frames, updates, options, out, progress::stepTo);
+            return Recorder.record(run, frames, updates, options, out, progress::stepTo, stop);
         } catch (NonFiniteStateException e) {
             // The set-up (scene, configuration overrides) cannot be simulated: bad input, not a harness bug.
             throw new UserInputException("the simulation of " + run.sourceFile() + " broke down: " + e.getMessage(), e);
@@ -142,5 +146,29 @@ final class TraceFiles {
         } catch (IOException e) {
             throw Outputs.writeFailed("--out", out.target(), e);
         }
+    }
+
+    /**
+     * Records {@code run} to the claimed {@code file} ({@code out} as the user named it) with
+     * SIGINT and SIGTERM turned into a stop request, showing progress; returns the exit code. A
+     * stopped recording is still a complete trace of the updates done: it prints one line with the
+     * updates kept and exits 130 or 143.
+     */
+    static int recordStoppable(CommandSpec spec, RunInfo run, List<InputFrame> frames, long updates,
+            RecordingOptions options, OutputFile file, Path out) throws IOException {
+        StopSignals signals = new StopSignals();
+        Recorder.Result result;
+        try (Progress progress = Progress.start(spec, "recording " + out, updates, "updates")) {
+            result = signals.during(stop -> record(run, frames, updates, options, file, progress, stop));
+        }
+        PrintWriter report = Outputs.reportStream(file, spec.commandLine());
+        if (!result.stopped()) {
+            RecordingOptionsMixin.summary(report, run, result, out);
+            return ExitCode.OK;
+        }
+        report.println("stopped by " + signals.received() + ": kept " + result.updates() + " of " + updates
+                + " updates in " + out + " (a complete trace), final hash " + DoubleBits.hex64(result.finalHash()));
+        report.flush();
+        return signals.exitCode();
     }
 }

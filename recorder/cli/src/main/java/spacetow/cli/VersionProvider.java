@@ -17,10 +17,11 @@ final class VersionProvider implements IVersionProvider {
         Properties build = build();
         String version = build.getProperty("version", "development");
         String commit = build.getProperty("commit", "unknown");
-        String format = Integer.toString(TraceFormat.VERSION);
         return new String[] {
             "spacetow " + version + " (commit " + commit + ")",
-            "trace format: writes " + format + ", reads " + format + " (MCAP profile '" + TraceFormat.PROFILE + "')",
+            "trace format: writes " + TraceFormat.VERSION + " (" + TraceFormat.VERSION_1 + " with --format-version "
+                    + TraceFormat.VERSION_1 + "), reads " + TraceFormat.VERSION_1 + " and " + TraceFormat.VERSION
+                    + " (MCAP profile '" + TraceFormat.PROFILE + "')",
             "java: " + System.getProperty("java.version") + " (" + System.getProperty("java.vm.name") + ")",
         };
     }

@@ -22,7 +22,7 @@ class CliConventionsTest {
     /** The commands that write files, each with the option naming its output. */
     private static final Set<String> WRITERS = Set.of("spacetow record", "spacetow sim", "spacetow diff",
             "spacetow render", "spacetow play", "spacetow mcap recover", "spacetow mcap conformance write",
-            "spacetow bench accuracy");
+            "spacetow bench accuracy", "spacetow trace upgrade");
 
     private static List<CommandLine> commands() {
         List<CommandLine> all = new ArrayList<>();
@@ -125,7 +125,7 @@ class CliConventionsTest {
         assertEquals(ExitCode.OK, root.code());
         List<String> lines = root.out().lines().toList();
         assertTrue(lines.get(0).matches("spacetow \\S+ \\(commit \\S+\\)"), lines.get(0));
-        assertTrue(lines.get(1).startsWith("trace format: writes 1, reads 1"), lines.get(1));
+        assertTrue(lines.get(1).startsWith("trace format: writes 2 (1 with --format-version 1), reads 1 and 2"), lines.get(1));
         for (CommandLine line : commands()) {
             List<String> words = new ArrayList<>(Arrays.asList(line.getCommandSpec().qualifiedName().split(" ")));
             words.remove(0);

@@ -25,6 +25,8 @@ import org.junit.jupiter.api.TestFactory;
 import org.junit.jupiter.api.io.TempDir;
 import spacetow.files.OutputFile;
 import spacetow.mcap.McapTestFiles;
+import spacetow.trace.Trace;
+import spacetow.trace.TraceReader;
 
 /**
  * Every command that writes a file, against every way its output can be wrong: the output is an
@@ -236,7 +238,8 @@ class OutputSafetyTest {
         return child;
     }
 
-    private static boolean writing(Path out) throws IOException {
+    /** The recording to {@code out} has started: its unique {@code .partial} file exists. */
+    static boolean writing(Path out) throws IOException {
         try (Stream<Path> files = Files.list(out.getParent())) {
             return files.anyMatch(p -> p.getFileName().toString().matches(out.getFileName() + "\\.[0-9a-f]{8}\\.partial"));
         }
@@ -260,14 +263,13 @@ class OutputSafetyTest {
                     + "); try again when it has finished", second.err().strip());
             first.destroy();
             String last = ended(first);
-            assertTrue(last.matches("143 spacetow: interrupted; " + java.util.regex.Pattern.quote(out.toString())
-                    + " not written; what was written so far is kept in .*busy\\.mcap\\.[0-9a-f]{8}\\.partial \\(recover"
-                    + " a kept trace with 'spacetow mcap recover PARTIAL OUT.mcap'\\)"), last);
+            assertTrue(last.matches("143 stopped by SIGTERM: kept [0-9]+ of 50000000 updates in "
+                    + java.util.regex.Pattern.quote(out.toString()) + " \\(a complete trace\\), final hash [0-9a-f]{16}"), last);
         } finally {
             first.destroyForcibly();
         }
-        assertFalse(Files.exists(out), "a stopped recording never appears at its output");
-        CliRun after = run("sim", scene.toString(), "--updates", "10", "--out", out.toString());
+        assertStoppedTrace(out);
+        CliRun after = run("sim", scene.toString(), "--updates", "10", "--out", out.toString(), "--force");
         assertEquals(ExitCode.OK, after.code(), "the lock went with the process: " + after.err());
     }
 
@@ -279,11 +281,20 @@ class OutputSafetyTest {
             Process kill = new ProcessBuilder("kill", "-INT", Long.toString(child.pid())).start();
             assertEquals(0, kill.waitFor());
             String last = ended(child);
-            assertTrue(last.startsWith("130 spacetow: interrupted; " + out + " not written; what was written so far is"
-                    + " kept in "), last);
+            assertTrue(last.startsWith("130 stopped by SIGINT: kept "), last);
+            assertTrue(last.contains(" of 50000000 updates in " + out + " (a complete trace)"), last);
         } finally {
             child.destroyForcibly();
         }
+        assertStoppedTrace(out);
+    }
+
+    /** A stopped recording is a complete trace at its output, with no temporary file left beside it. */
+    private void assertStoppedTrace(Path out) throws IOException {
+        Trace trace = TraceReader.read(out);
+        assertTrue(trace.updates() > 0 && trace.updates() < 50_000_000L, "kept " + trace.updates());
+        assertEquals(trace.updates(), trace.states().lastKey(), "the last update kept has its state");
+        assertFalse(writing(out), "no .partial file is left");
     }
 
     @TestFactory

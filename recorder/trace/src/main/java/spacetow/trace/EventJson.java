@@ -6,6 +6,8 @@ import com.fasterxml.jackson.databind.JsonNode;
 import crappy.math.Vec2;
 import java.io.IOException;
 import java.io.UncheckedIOException;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.Locale;
 import spacetow.game.EventReader;
 import spacetow.game.EventWriter;
@@ -28,6 +30,48 @@ final class EventJson {
         g.writeStringField("kind", event.kind());
         event.writeFields(new Fields(g));
         g.writeEndObject();
+    }
+
+    /**
+     * The same object from its parts, as a format-2 trace carries them: values are Double, Long,
+     * Vec2, Boolean or String (constants as their lowercase names), written as {@link GameEvent#writeFields}
+     * writes them, so the bytes are those of {@link #write(JsonGenerator, long, GameEvent)}.
+     */
+    static void write(JsonGenerator g, long update, String kind, List<Field> fields) throws IOException {
+        g.writeStartObject();
+        g.writeNumberField("update", update);
+        g.writeStringField("kind", kind);
+        Fields out = new Fields(g);
+        for (Field field : fields) {
+            Object value = field.value();
+            if (value instanceof Double d) {
+                out.number(field.name(), d);
+            } else if (value instanceof Long n) {
+                out.integer(field.name(), n);
+            } else if (value instanceof Vec2 v) {
+                out.point(field.name(), v);
+            } else if (value instanceof Boolean b) {
+                g.writeBooleanField(field.name(), b);
+            } else {
+                out.text(field.name(), (String) value);
+            }
+        }
+        g.writeEndObject();
+    }
+
+    /** One field of an event: its name and its value as a Double, Long, Vec2, Boolean or String. */
+    record Field(String name, Object value) {
+    }
+
+    /** The event's fields in the order it writes them, as {@link Field}s. */
+    static List<Field> fields(GameEvent event) {
+        Collected collected = new Collected();
+        try {
+            event.writeFields(collected);
+        } catch (IOException e) {
+            throw new UncheckedIOException("fields are collected in memory and cannot fail", e);
+        }
+        return collected.fields;
     }
 
     /**
@@ -165,6 +209,36 @@ final class EventJson {
         @Override
         public void constant(String name, Enum<?> value) {
             field(name, lowercase(value));
+        }
+    }
+
+    /** Fields as {@link Field}s: integers as Long, doubles as Double, points as Vec2, constants as lowercase names. */
+    private static final class Collected implements EventWriter {
+        private final List<Field> fields = new ArrayList<>();
+
+        @Override
+        public void text(String name, String value) {
+            fields.add(new Field(name, String.valueOf(value)));
+        }
+
+        @Override
+        public void integer(String name, long value) {
+            fields.add(new Field(name, value));
+        }
+
+        @Override
+        public void number(String name, double value) {
+            fields.add(new Field(name, value));
+        }
+
+        @Override
+        public void point(String name, Vec2 value) {
+            fields.add(new Field(name, value));
+        }
+
+        @Override
+        public void constant(String name, Enum<?> value) {
+            fields.add(new Field(name, lowercase(value)));
         }
     }
 }

@@ -21,7 +21,7 @@ import spacetow.input.InputFrame;
  * The caller steps the session through {@link #step} (on its own thread, as fast as the game
  * runs); each update's records (input, events, the immutable snapshot and hash, a captured
  * keyframe every {@code keyframeEvery}) are handed to a writer thread that serialises them through
- * the same {@link TraceWriter} as {@link Recorder}, so the file is the one {@code record} would
+ * the same {@link TraceOutput} as {@link Recorder}, so the file is the one {@code record} would
  * write from the same frames, except that the input script is not known when the file starts:
  * its {@code input_sha256} is empty.
  *
@@ -46,7 +46,7 @@ public final class LiveRecording {
     private final AtomicLong written = new AtomicLong();
     private final Thread writerThread;
     private final OutputStream stream;
-    private final TraceWriter writer;
+    private final TraceOutput writer;
     private long stepped;
     private volatile IOException failure;
 
@@ -57,9 +57,9 @@ public final class LiveRecording {
         this.partial = out.resolveSibling(out.getFileName() + ".partial");
         this.simulation = (GameSimulation) Simulations.build(run);
         this.stream = Files.newOutputStream(partial);
-        TraceWriter opened;
+        TraceOutput opened;
         try {
-            opened = new TraceWriter(stream, options, run);
+            opened = Recorder.open(stream, options, run);
         } catch (IOException | RuntimeException e) {
             stream.close();
             Files.deleteIfExists(partial);

@@ -5,6 +5,7 @@ import java.io.OutputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.function.BooleanSupplier;
 import java.util.function.LongConsumer;
 import spacetow.files.OutputFile;
 import spacetow.game.GameEvent;
@@ -20,9 +21,21 @@ public final class Recorder {
     private Recorder() {
     }
 
-    /** What a recording produced. */
-    public record Result(long updates, long finalHash, Path file) {
+    /**
+     * What a recording produced.
+     *
+     * @param updates the updates in the trace: all that were asked for, or fewer when stopped
+     * @param stopped true when a stop request ended the recording early (the trace is still complete)
+     */
+    public record Result(long updates, long finalHash, Path file, boolean stopped) {
+        /** A recording that ran to the end. */
+        public Result(long updates, long finalHash, Path file) {
+            this(updates, finalHash, file, false);
+        }
     }
+
+    /** Never asks a recording to stop. */
+    public static final BooleanSupplier NEVER = () -> false;
 
     /** Wraps the stream a recording is written to (tests substitute a failing one). */
     interface Opener {
@@ -57,11 +70,26 @@ public final class Recorder {
     /** As above; {@code progress} hears each update as it starts (display only: it cannot change the run). */
     public static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options,
             OutputFile out, LongConsumer progress) throws IOException {
-        return record(run, frames, updates, options, out, stream -> stream, progress);
+        return record(run, frames, updates, options, out, progress, NEVER);
+    }
+
+    /**
+     * As above; {@code stop} is asked after every update, and once it says true the recording ends
+     * there (that update's state is written whatever the state interval) and the file is completed
+     * as a valid trace of the updates done: a SIGINT or SIGTERM handler sets it.
+     */
+    public static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options,
+            OutputFile out, LongConsumer progress, BooleanSupplier stop) throws IOException {
+        return record(run, frames, updates, options, out, stream -> stream, progress, stop);
     }
 
     static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options, OutputFile out,
             Opener opener, LongConsumer progress) throws IOException {
+        return record(run, frames, updates, options, out, opener, progress, NEVER);
+    }
+
+    private static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options,
+            OutputFile out, Opener opener, LongConsumer progress, BooleanSupplier stop) throws IOException {
         Simulation simulation = Simulations.build(run);
         long[] update = new long[1];
         long hash;
@@ -70,7 +98,7 @@ public final class Recorder {
             hash = record(simulation, run, frames, updates, options, stream, k -> {
                 update[0] = k;
                 progress.accept(k);
-            });
+            }, stop);
         } catch (IOException e) {
             Path partial = out.partial();
             if (update[0] == 0 || partial == null || !Files.exists(partial) || Files.size(partial) == 0) {
@@ -79,24 +107,27 @@ public final class Recorder {
             throw new TraceWriteException(out.keepPartial(), update[0], e);
         }
         out.commit();
-        return new Result(updates, hash, out.target());
+        return new Result(update[0], hash, out.target(), update[0] < updates);
     }
 
     /** Drives {@code simulation} and writes the trace to {@code out}; returns the final state hash. */
     static long record(Simulation simulation, RunInfo run, List<InputFrame> frames, long updates,
             RecordingOptions options, OutputStream out) throws IOException {
         return record(simulation, run, frames, updates, options, out, k -> {
-        });
+        }, NEVER);
     }
 
-    /** As above, telling {@code current} the update about to be recorded. */
+    /**
+     * As above, telling {@code current} the update about to be recorded and ending early when
+     * {@code stop} says so.
+     */
     private static long record(Simulation simulation, RunInfo run, List<InputFrame> frames, long updates,
-            RecordingOptions options, OutputStream out, LongConsumer current) throws IOException {
+            RecordingOptions options, OutputStream out, LongConsumer current, BooleanSupplier stop) throws IOException {
         if (updates < 1) {
             throw new IllegalArgumentException("a recording needs at least 1 update but was asked for " + updates);
         }
         boolean game = run.kind().equals("game");
-        try (TraceWriter writer = new TraceWriter(out, options, run)) {
+        try (TraceOutput writer = open(out, options, run)) {
             for (long k = 1; k <= updates; k++) {
                 current.accept(k);
                 InputFrame frame = game && k - 1 < frames.size() ? frames.get((int) (k - 1)) : InputFrame.NONE;
@@ -110,16 +141,27 @@ public final class Recorder {
                 for (GameEvent event : events) {
                     writer.writeEvent(k, event);
                 }
-                if (k % options.stateEvery() == 0 || k == updates) {
+                // A trace always ends with a state, so a stopped recording writes the last one too.
+                boolean last = k == updates || stop.getAsBoolean();
+                if (k % options.stateEvery() == 0 || last) {
                     writer.writeState(k, simulation.snapshot(), simulation.stateHash(), simulation);
                 }
                 if (options.keyframeEvery() > 0 && k % options.keyframeEvery() == 0) {
                     writer.writeKeyframe(k, simulation.captureWorld(), simulation.captureSession());
                 }
                 writer.endUpdate(k);
+                if (last) {
+                    break;
+                }
             }
             writer.finish();
         }
         return simulation.stateHash();
+    }
+
+    /** The writer of {@code options.formatVersion()}. */
+    static TraceOutput open(OutputStream out, RecordingOptions options, RunInfo run) throws IOException {
+        return options.formatVersion() == TraceFormat.VERSION_1 ? new JsonTraceWriter(out, options, run)
+                : new ProtobufTraceWriter(out, options, run);
     }
 }

@@ -6,7 +6,7 @@
  *   <li>{@link spacetow.trace.Runs} and {@link spacetow.trace.RunInfo}: what a run is built from
  *       (level or scene text, world configuration, seed, input source).</li>
  *   <li>{@link spacetow.trace.Recorder}: runs the simulation and writes the trace through
- *       {@code TraceWriter}; it only reads the simulation, so states are the same with and without
+ *       {@code TraceOutput} (format 2 by default, format 1 on request); it only reads the simulation, so states are the same with and without
  *       recording.</li>
  *   <li>{@link spacetow.trace.TraceReader} and {@link spacetow.trace.Trace}: a trace read and
  *       checked.</li>

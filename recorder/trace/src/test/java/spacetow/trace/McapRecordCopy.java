@@ -6,6 +6,7 @@ import java.io.OutputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.function.UnaryOperator;
+import spacetow.mcap.Attachment;
 import spacetow.mcap.Channel;
 import spacetow.mcap.Header;
 import spacetow.mcap.McapRecord;
@@ -23,7 +24,7 @@ public final class McapRecordCopy {
     }
 
     /**
-     * Writes the header, metadata, schemas, channels and messages of {@code in} to {@code out} in
+     * Writes the header, metadata, schemas, channels, messages and attachments of {@code in} to {@code out} in
      * their order, each as {@code edit} returns it; a record it returns null for is left out.
      * Summary and index records are not copied: the writer makes its own.
      */
@@ -43,6 +44,8 @@ public final class McapRecordCopy {
                     writer.writeChannel(c);
                 } else if (edited instanceof Message m) {
                     writer.writeMessage(m);
+                } else if (edited instanceof Attachment a) {
+                    writer.writeAttachment(new Attachment(a.logTime(), a.createTime(), a.name(), a.mediaType(), a.data()));
                 }
             }
             writer.finish();
