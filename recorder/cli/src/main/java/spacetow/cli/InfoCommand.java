@@ -24,14 +24,14 @@ import spacetow.trace.Trace;
 final class InfoCommand implements Callable<Integer> {
     private static final ObjectMapper MAPPER = new ObjectMapper();
 
+    @Parameters(index = "0", paramLabel = "FILE", description = "Trace (.mcap).")
+    Path file;
+
     @Spec
     CommandSpec spec;
 
     @Mixin
     ReadLimitsMixin limits;
-
-    @Parameters(index = "0", paramLabel = "FILE", description = "Trace (.mcap).")
-    Path file;
 
     @Option(names = "--json", description = "Print the information as JSON (schema spacetow.info/1, docs/golden.md).")
     boolean json;

@@ -255,17 +255,11 @@ final class WorldPainter {
     private static java.awt.Shape outline(ScreenTransform t, BodySnapshot body) {
         Shape shape = body.shape();
         if (shape instanceof PolygonShape polygon) {
-            Path2D.Double p = new Path2D.Double();
-            for (int i = 0; i < polygon.vertexCount(); i++) {
-                Vec2 v = world(body, new Vec2(polygon.vertexX(i), polygon.vertexY(i)));
-                if (i == 0) {
-                    p.moveTo(t.screenX(v.x()), t.screenY(v.y()));
-                } else {
-                    p.lineTo(t.screenX(v.x()), t.screenY(v.y()));
-                }
+            double[][] vertices = new double[polygon.vertexCount()][];
+            for (int i = 0; i < vertices.length; i++) {
+                vertices[i] = new double[] {polygon.vertexX(i), polygon.vertexY(i)};
             }
-            p.closePath();
-            return p;
+            return local(t, body, vertices);
         }
         if (shape instanceof CircleShape circle) {
             Vec2 c = world(body, circle.center());

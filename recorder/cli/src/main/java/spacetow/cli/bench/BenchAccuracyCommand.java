@@ -54,10 +54,7 @@ final class BenchAccuracyCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        if (oldOut != null) {
-            DeprecatedSpelling.notice(spec, "--out", "--out-dir");
-            outDir = outDir == null ? oldOut : outDir;
-        }
+        outDir = DeprecatedSpelling.either(spec, "--out", "--out-dir", outDir, oldOut);
         if (writeDocs && outDir != null) {
             throw new UserInputException("--write-docs and --out-dir name two places; give one of them");
         }

@@ -55,11 +55,11 @@ final class McapCatCommand implements Callable<Integer> {
             + "data (parsed for json channels, base64 otherwise).")
     boolean json;
 
-    @Spec
-    CommandSpec spec;
-
     @Mixin
     ReadLimitsMixin limits;
+
+    @Spec
+    CommandSpec spec;
 
     @Override
     public Integer call() {

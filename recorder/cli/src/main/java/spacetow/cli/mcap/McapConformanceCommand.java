@@ -74,18 +74,15 @@ final class McapConformanceCommand implements Runnable {
         @Option(names = "--output", paramLabel = "FILE", hidden = true, description = "Old spelling of --out.")
         Path oldOutput;
 
-        @Mixin
-        ForceOption force;
-
         @Spec
         CommandSpec spec;
 
+        @Mixin
+        ForceOption force;
+
         @Override
         public Integer call() throws IOException {
-            if (oldOutput != null) {
-                DeprecatedSpelling.notice(spec, "--output", "-o/--out");
-                output = output == null ? oldOutput : output;
-            }
+            output = DeprecatedSpelling.either(spec, "--output", "-o/--out", output, oldOutput);
             CliFiles.requireFile(json);
             JsonNode document;
             try {

@@ -29,14 +29,14 @@ import spacetow.mcap.Summary;
 @Command(name = "info", mixinStandardHelpOptions = true, description = "Print library, profile, message count, duration, start and end, chunks and "
         + "compression, and per-channel message counts and rates.")
 final class McapInfoCommand implements Callable<Integer> {
+    @Mixin
+    ReadLimitsMixin limits;
+
     @Parameters(index = "0", paramLabel = "FILE", description = "The MCAP file.")
     Path file;
 
     @Spec
     CommandSpec spec;
-
-    @Mixin
-    ReadLimitsMixin limits;
 
     @Override
     public Integer call() throws IOException {
