@@ -8,7 +8,6 @@ import crappy.world.StateHash;
 import crappy.world.World;
 import crappy.world.WorldConfig;
 import java.lang.management.ManagementFactory;
-import java.lang.management.ThreadMXBean;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
@@ -25,22 +24,28 @@ import java.util.Locale;
  * thread: on a machine shared with other work, wall time would also count the time the thread
  * waits for a core. Every run must end on the same
  * state hash as the first; a mismatch is a determinism failure, reported as an error.
+ * The bytes allocated per update are the simulating thread's allocation counter over the update
+ * loops of all timed runs (building the worlds excluded), divided by the updates they ran.
  */
 public final class SceneBenchmark {
     public static final double DELTA_T = 1.0 / 60.0;
     public static final Vec2 GRAVITY = new Vec2(0.0, -10.0);
     public static final int TIMED_RUNS = 5;
     public static final int EXTRA_WARMUP_RUNS = 2;
-    private static final ThreadMXBean THREADS = ManagementFactory.getThreadMXBean();
+    private static final com.sun.management.ThreadMXBean THREADS =
+            (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
     private static final List<BenchScene> SCENES = List.of(new RainScene(), new PyramidScene(), new CaveScene());
 
     /** One scene's figures. */
     public record Result(String scene, Preset preset, int updates, double microsPerUpdate, long hash,
-            String qualityName, double quality) {
-        /** The documented line: {@code scene=<name> us_per_update=<median> hash=<hex> <quality>=<value>}. */
+            String qualityName, double quality, long bytesPerUpdate) {
+        /**
+         * The documented line: {@code scene=<name> us_per_update=<median> hash=<hex> <quality>=<value>
+         * bytes_per_update=<mean>}.
+         */
         public String line() {
-            return String.format(Locale.ROOT, "scene=%s us_per_update=%.1f hash=%s %s=%.6f", scene, microsPerUpdate,
-                    StateHash.hex(hash), qualityName, quality);
+            return String.format(Locale.ROOT, "scene=%s us_per_update=%.1f hash=%s %s=%.6f bytes_per_update=%d", scene,
+                    microsPerUpdate, StateHash.hex(hash), qualityName, quality, bytesPerUpdate);
         }
     }
 
@@ -80,27 +85,39 @@ public final class SceneBenchmark {
             runOnce(scene, config, hash, name, "warm-up run " + (r + 1));
         }
         long[] nanos = new long[TIMED_RUNS];
+        long bytes = 0;
         for (int r = 0; r < TIMED_RUNS; r++) {
-            nanos[r] = runOnce(scene, config, hash, name, "timed run " + (r + 1));
+            RunCost cost = runOnce(scene, config, hash, name, "timed run " + (r + 1));
+            nanos[r] = cost.nanos();
+            bytes += cost.bytes();
         }
         Arrays.sort(nanos);
         double micros = nanos[TIMED_RUNS / 2] / 1e3 / scene.updates();
-        return new Result(scene.name(), preset, scene.updates(), micros, hash, scene.qualityName(), probe.value());
+        long bytesPerUpdate = Math.round((double) bytes / ((long) TIMED_RUNS * scene.updates()));
+        return new Result(scene.name(), preset, scene.updates(), micros, hash, scene.qualityName(), probe.value(),
+                bytesPerUpdate);
     }
 
-    /** CPU nanoseconds of one run of a freshly built world; it must end on {@code hash}. */
-    private static long runOnce(BenchScene scene, WorldConfig config, long hash, String name, String what) {
+    /** What one run's updates cost the simulating thread: CPU nanoseconds and bytes allocated. */
+    private record RunCost(long nanos, long bytes) {
+    }
+
+    /** The cost of one run of a freshly built world; it must end on {@code hash}. */
+    private static RunCost runOnce(BenchScene scene, WorldConfig config, long hash, String name, String what) {
         World world = scene.build(config);
+        long thread = Thread.currentThread().getId();
+        long allocated = THREADS.getThreadAllocatedBytes(thread);
         long start = THREADS.getCurrentThreadCpuTime(); // determinism-exempt: benchmark timing around whole runs
         for (int i = 0; i < scene.updates(); i++) {
             world.update();
         }
         long nanos = THREADS.getCurrentThreadCpuTime() - start; // determinism-exempt: benchmark timing
+        long bytes = THREADS.getThreadAllocatedBytes(thread) - allocated;
         if (world.stateHash() != hash) {
             throw new IllegalStateException("scene " + name + " is not deterministic: " + what + " ended on hash "
                     + StateHash.hex(world.stateHash()) + ", the first run on " + StateHash.hex(hash));
         }
-        return nanos;
+        return new RunCost(nanos, bytes);
     }
 
     /** The scene called {@code name}; an unknown name is rejected naming the known ones. */

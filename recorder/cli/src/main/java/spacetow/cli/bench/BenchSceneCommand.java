@@ -16,11 +16,13 @@ import spacetow.cli.UserInputException;
 
 /**
  * {@code spacetow bench scene rain|pyramid|cave}: one standard comparison scene at deltaT 1/60 s,
- * gravity (0, −10); prints {@code scene=<name> us_per_update=<median> hash=<hex> <quality>=<value>}.
+ * gravity (0, −10); prints {@code scene=<name> us_per_update=<median> hash=<hex> <quality>=<value>
+ * bytes_per_update=<mean>}.
  */
 @Command(name = "scene", mixinStandardHelpOptions = true,
         description = "Run a standard engine-comparison scene and print: scene=<name> us_per_update=<median of 5 "
-                + "after a warm-up> hash=<final state hash> <quality>=<value>.")
+                + "after a warm-up> hash=<final state hash> <quality>=<value> bytes_per_update=<bytes allocated "
+                + "per update, mean over the timed runs>.")
 final class BenchSceneCommand implements Callable<Integer> {
     @Parameters(arity = "1..*", paramLabel = "SCENE", description = "rain, pyramid or cave (several allowed).")
     List<String> scenes;
