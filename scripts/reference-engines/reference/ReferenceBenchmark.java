@@ -1,7 +1,6 @@
 package reference;
 
 import crappy.dynamics.BodyDef;
-import crappy.dynamics.BodyType;
 import crappy.world.StateHash;
 import spacetow.bench.QualityProbe;
 import spacetow.bench.SceneBenchmark;
@@ -41,7 +40,7 @@ public final class ReferenceBenchmark {
         SceneWorld scene = SceneWorld.of(args[1]);
         boolean rest = onOff(args[2]);
         ReferenceWorld probed = convert(engine, scene.defs(), rest);
-        System.out.println(check(engine, scene, probed));
+        System.out.println(scene.check(engine, probed));
         QualityProbe probe = scene.scene().probe(scene.mirror());
         int updates = scene.scene().updates();
         for (int i = 0; i < updates; i++) {
@@ -103,19 +102,5 @@ public final class ReferenceBenchmark {
             h = StateHash.mix(h, world.angle(i));
         }
         return h;
-    }
-
-    private static String check(String engine, SceneWorld scene, ReferenceWorld world) {
-        int dynamic = 0;
-        double mass = 0.0;
-        for (int i = 0; i < scene.defs().size(); i++) {
-            if (scene.defs().get(i).type() == BodyType.DYNAMIC) {
-                dynamic++;
-                mass += world.mass(i);
-            }
-        }
-        return String.format(Locale.ROOT, "check engine=%s scene=%s bodies=%d crappy_bodies=%d dynamic=%d"
-                + " dynamic_mass=%.6f crappy_dynamic_mass=%.6f", engine, scene.scene().name(), world.bodyCount(),
-                scene.mirror().bodies().size(), dynamic, mass, scene.dynamicMass());
     }
 }

@@ -11,6 +11,7 @@ import spacetow.bench.QualityProbe;
 import spacetow.bench.SceneBenchmark;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Locale;
 
 /**
  * One standard scene as CRAPPY builds it, made ready for a reference engine: the definitions of its
@@ -54,5 +55,20 @@ record SceneWorld(BenchScene scene, World mirror, List<BodyDef> defs) {
             }
         }
         return total;
+    }
+
+    /** A check line: body counts and total dynamic mass of {@code reference} against this scene's. */
+    String check(String engine, ReferenceWorld reference) {
+        int dynamic = 0;
+        double mass = 0.0;
+        for (int i = 0; i < defs.size(); i++) {
+            if (defs.get(i).type() == BodyType.DYNAMIC) {
+                dynamic++;
+                mass += reference.mass(i);
+            }
+        }
+        return String.format(Locale.ROOT, "check engine=%s scene=%s bodies=%d crappy_bodies=%d dynamic=%d"
+                + " dynamic_mass=%.6f crappy_dynamic_mass=%.6f", engine, scene.name(), reference.bodyCount(),
+                mirror.bodies().size(), dynamic, mass, dynamicMass());
     }
 }
