@@ -172,7 +172,7 @@ public final class LiveRecording {
             }
             writer.writeInput(k, u.frame());
             for (GameEvent event : u.events()) {
-                writer.writeEvent(k, (Record) event);
+                writer.writeEvent(k, event);
             }
             if (k % options.stateEvery() == 0) {
                 writer.writeState(k, u.snapshot(), u.hash(), simulation);
