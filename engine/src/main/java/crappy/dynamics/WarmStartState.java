@@ -27,7 +27,10 @@ public final class WarmStartState {
 
     /**
      * One cached contact point, as plain values, so a state can be written out (trace keyframes)
-     * and read back in another process.
+     * and read back in another process. The anchors mean something only when {@code anchored}:
+     * otherwise the solver never reads them and they hold whatever the cache's reused storage last
+     * held there (a point that slid, an earlier contact), so two states that continue identically
+     * may differ in them.
      */
     public record Point(long pairKey, int featureId, double normalImpulse, double tangentImpulse, boolean anchored,
             double anchorAx, double anchorAy, double anchorBx, double anchorBy) {

@@ -174,7 +174,8 @@ public final class Replayer {
 
     /**
      * The keyframe's world object, and its session object when it has one, against the
-     * re-simulation's, compared as their exact (bits-only) JSON.
+     * re-simulation's, compared as their exact (bits-only) JSON, leaving out the anchors of contact
+     * points that are not anchored ({@link KeyframeComparison}).
      */
     private Divergence compareKeyframe(long update, Simulation simulation) {
         JsonNode keyframe = trace.keyframes().get(update);
@@ -193,7 +194,7 @@ public final class Replayer {
 
     private static Divergence compareKeyframePart(long update, String name, JsonNode recorded, byte[] actualJson) {
         JsonNode actual = TraceJson.parse(actualJson, "re-simulated keyframe");
-        String path = JsonPaths.firstDifference(name, recorded, actual);
+        String path = KeyframeComparison.firstDifference(name, recorded, actual);
         if (path == null) {
             return null;
         }

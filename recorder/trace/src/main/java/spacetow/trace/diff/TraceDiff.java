@@ -10,6 +10,7 @@ import spacetow.input.InputFrame;
 import spacetow.trace.BodyField;
 import spacetow.trace.BodyRow;
 import spacetow.trace.JsonPaths;
+import spacetow.trace.KeyframeComparison;
 import spacetow.trace.StateRecord;
 import spacetow.trace.Trace;
 import spacetow.trace.diff.Difference.Kind;
@@ -260,7 +261,7 @@ public final class TraceDiff {
         if (e == null || a == null) {
             return;
         }
-        String path = JsonPaths.firstDifference("keyframe", e, a);
+        String path = KeyframeComparison.firstDifference("keyframe", e, a);
         if (path != null) {
             add(Difference.of(Kind.KEYFRAME, k, k * deltaT, "", path, JsonPaths.leaf(e, path), JsonPaths.leaf(a, path)));
         }
