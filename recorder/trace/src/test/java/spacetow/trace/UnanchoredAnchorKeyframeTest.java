@@ -43,19 +43,19 @@ class UnanchoredAnchorKeyframeTest {
 
     @Test
     void crashWithThisIterationImpulsesReplaysFromUpdate250() throws IOException {
-        Trace trace = record("crash", SOLVER, 1, 100);
-        assertLeftoverAt(trace, 300);
-        ReplayResult result = new Replayer(trace).replay(250);
-        assertEquals(200, result.resumedFrom());
-        assertNull(result.divergence(), () -> result.divergence().describe());
+        assertReplaysFrom(record("crash", SOLVER, 1, 100), 250, 200, 300);
     }
 
     @Test
     void loseWithAKeyframeEveryUpdateReplaysFromUpdate1088() throws IOException {
-        Trace trace = record("lose", Map.of(), 42, 1);
-        assertLeftoverAt(trace, 1118);
-        ReplayResult result = new Replayer(trace).replay(1088);
-        assertEquals(1088, result.resumedFrom());
+        assertReplaysFrom(record("lose", Map.of(), 42, 1), 1088, 1088, 1118);
+    }
+
+    /** Resumed at {@code keyframe}, a replay from {@code from} matches, past the leftover at {@code leftover}. */
+    private static void assertReplaysFrom(Trace trace, long from, long keyframe, long leftover) {
+        assertLeftoverAt(trace, leftover);
+        ReplayResult result = new Replayer(trace).replay(from);
+        assertEquals(keyframe, result.resumedFrom());
         assertNull(result.divergence(), () -> result.divergence().describe());
     }
 
