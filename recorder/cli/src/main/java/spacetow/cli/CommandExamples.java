@@ -28,6 +28,11 @@ final class CommandExamples {
         m.put("spacetow golden", List.of("spacetow golden verify --level 1"));
         m.put("spacetow golden verify", List.of("spacetow golden verify --only level1-crash"));
         m.put("spacetow golden update", List.of("spacetow golden update --only level1-crash"));
+        m.put("spacetow golden pending", List.of("spacetow golden pending"));
+        m.put("spacetow golden review", List.of("spacetow golden review level1-crash"));
+        m.put("spacetow golden accept", List.of("spacetow golden accept level1-crash", "spacetow golden accept --all"));
+        m.put("spacetow golden reject", List.of("spacetow golden reject level1-crash"));
+        m.put("spacetow golden add", List.of("spacetow golden add level1-tow --level 1 --input fixtures/inputs/level1-complete.txt"));
         m.put("spacetow mcap", List.of("spacetow mcap doctor l1.mcap"));
         m.put("spacetow mcap info", List.of("spacetow mcap info l1.mcap"));
         m.put("spacetow mcap doctor", List.of("spacetow mcap doctor l1.mcap"));
@@ -45,6 +50,7 @@ final class CommandExamples {
         m.put("spacetow bench scene", List.of("spacetow bench scene cave --sleep"));
         m.put("spacetow bench update", List.of("spacetow bench update --measured 1000"));
         m.put("spacetow bench extremes", List.of("spacetow bench extremes --only mass,speed"));
+        m.put("spacetow bench long-play", List.of("spacetow bench long-play --minutes 10 --report-every 1"));
         m.put("spacetow bench fuzz", List.of("spacetow bench fuzz --target level --cases 10000"));
         m.put("spacetow completion", List.of("source <(spacetow completion bash)"));
         return m;

@@ -25,10 +25,10 @@ import spacetow.trace.diff.TraceDiff;
 
 /** {@code spacetow diff}: compares two traces and reports the first divergence and how the error grows. */
 @Command(name = "diff", mixinStandardHelpOptions = true,
-        description = {"Compare trace B (actual) against trace A (expected) and tell the story first: how each run",
-                "ended, the events aligned, the first numeric divergence, per-body errors; then length, inputs,",
-                "every field and keyframes. Exact (bitwise) unless --tolerance is given. Metadata differences are",
-                "reported in their own section and count only with --strict-metadata.",
+        description = {"Compare trace B (actual) against trace A (expected), telling the story first.",
+                "First how each run ended, the events aligned, the first numeric divergence and per-body errors;",
+                "then length, inputs, every field and keyframes. Exact (bitwise) unless --tolerance is given.",
+                "Metadata differences are reported in their own section and count only with --strict-metadata.",
                 "Exit 0 when the same, 3 when they differ, 2 on bad input (see docs/golden.md)."})
 final class DiffCommand implements Callable<Integer> {
     @Spec

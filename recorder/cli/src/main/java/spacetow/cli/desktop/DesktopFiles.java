@@ -52,12 +52,6 @@ final class DesktopFiles {
         return trace;
     }
 
-    /** The folder of {@code out} exists and {@code out} is not a folder (a recording streams to it while playing). */
-    static void requireOutputDirectory(Path out, String option) {
-        Path dir = out.toAbsolutePath().getParent();
-        if (dir == null || !Files.isDirectory(dir)) {
-            throw new UserInputException(option + " " + out + ": directory " + dir + " does not exist");
-        }
         if (Files.isDirectory(out)) {
             throw new UserInputException(option + " " + out + ": is a directory, expected a file name");
         }

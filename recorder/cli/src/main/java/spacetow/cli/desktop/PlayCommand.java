@@ -1,16 +1,22 @@
 package spacetow.cli.desktop;
 
+import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
-import picocli.CommandLine.Model.CommandSpec;
 import spacetow.cli.ExitCode;
+import spacetow.cli.ForceOption;
+import spacetow.cli.Outputs;
 import spacetow.cli.UserInputException;
 import spacetow.desktop.Attempts;
 import spacetow.desktop.Play;
+import spacetow.files.OutputFile;
 import spacetow.level.LevelCatalog;
 
 /**
@@ -36,6 +42,9 @@ public final class PlayCommand implements Callable<Integer> {
     @Option(names = "--mute", description = "Start with sound off (M toggles it).")
     boolean mute;
 
+    @Mixin
+    ForceOption force;
+
     @Spec
     CommandSpec spec;
 
@@ -45,11 +54,21 @@ public final class PlayCommand implements Callable<Integer> {
         if (level < 1 || level > catalog.size()) {
             throw new UserInputException("--level must be from 1 to " + catalog.size() + " but was " + level);
         }
-        if (record != null) {
-            DesktopFiles.requireOutputDirectory(record, "--record");
+        if (record == null) {
+            DesktopFiles.requireDisplay("play");
+            return play(Attempts.unrecorded(seed));
         }
-        DesktopFiles.requireDisplay("play");
-        Attempts attempts = record == null ? Attempts.unrecorded(seed) : Attempts.recordedTo(record, seed);
+        // The output rules (docs/cli.md#outputs) hold before the window opens, and the claim locks
+        // FILE for the whole game against a second writer; each attempt streams to its own file.
+        try (OutputFile claimed = Outputs.claim("--record", record, force.force(), List.of())) {
+            DesktopFiles.requireDisplay("play");
+            return play(Attempts.recordedTo(record, seed));
+        } catch (IOException e) {
+            throw Outputs.writeFailed("--record", record, e);
+        }
+    }
+
+    private int play(Attempts attempts) throws InterruptedException {
         Play.run(attempts, level, mute);
         PrintWriter out = spec.commandLine().getOut();
         for (String line : attempts.report()) {
