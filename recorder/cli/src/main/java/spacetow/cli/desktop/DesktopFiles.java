@@ -52,11 +52,6 @@ final class DesktopFiles {
         return trace;
     }
 
-        if (Files.isDirectory(out)) {
-            throw new UserInputException(option + " " + out + ": is a directory, expected a file name");
-        }
-    }
-
     /**
      * Rejects running a window without a usable display, naming why: none at all (headless), or
      * one that cannot be reached (DISPLAY names a server that is gone), found by asking for its
