@@ -4,7 +4,7 @@
 # Python MCAP reader (mcap 1.6.0, CRCs on) and python jsonschema. See check_traces.py.
 # Usage: recorder/trace/src/test/interop/check-traces.sh   (from anywhere; needs node/npm, python3, mcap, jsonschema)
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../../../.." && pwd)"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../../../../.." && pwd)"
 here="$root/recorder/trace/src/test/interop"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
