@@ -21,13 +21,11 @@ import spacetow.golden.GoldenFixtures;
 
 /**
  * Runs the walkthrough of docs/golden.md line by line in a scratch repository holding
- * level1-crash: every {@code $ ./spacetow ...} line in-process (with {@code --root} added, a
- * leading {@code JAVA_OPTS=-Dkey=value} as a system property, {@code answer X} typed at the
- * prompt), every other {@code $} line in a shell; each must exit as its {@code # exit N} says.
+ * level1-crash: every {@code $ ./spacetow ...} line in-process (with {@code --root} added and
+ * {@code answer X} typed at the prompt), every other {@code $} line in a shell; each must exit as its {@code # exit N} says.
  */
 class GoldenWalkthroughTest {
     static final Pattern STEP = Pattern.compile("^\\$ (.*?)\\s+# exit (\\d+)(?:, answer (\\w+))?$");
-    static final Pattern PROPERTY = Pattern.compile("^JAVA_OPTS=-D([^=\\s]+)=(\\S+) ");
 
     @TempDir
     Path dir;
@@ -82,22 +80,9 @@ class GoldenWalkthroughTest {
     }
 
     private GoldenCli spacetow(String command, String answer) {
-        Matcher property = PROPERTY.matcher(command);
-        String key = null;
-        if (property.find()) {
-            key = property.group(1);
-            System.setProperty(key, property.group(2));
-            command = command.substring(property.end());
-        }
-        try {
-            List<String> args = new ArrayList<>(Arrays.asList(command.replaceFirst("^\\./spacetow ", "").split("\\s+")));
-            args.addAll(List.of("--root", dir.toString()));
-            return GoldenCli.answering(Map.of(), answer == null ? null : answer + "\n", args.toArray(String[]::new));
-        } finally {
-            if (key != null) {
-                System.clearProperty(key);
-            }
-        }
+        List<String> args = new ArrayList<>(Arrays.asList(command.replaceFirst("^\\./spacetow ", "").split("\\s+")));
+        args.addAll(List.of("--root", dir.toString()));
+        return GoldenCli.answering(Map.of(), answer == null ? null : answer + "\n", args.toArray(String[]::new));
     }
 
     /** Runs {@code command} with sh in the scratch repository: {exit code, output}. */
