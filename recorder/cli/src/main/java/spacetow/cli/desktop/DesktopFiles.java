@@ -52,17 +52,6 @@ final class DesktopFiles {
         return trace;
     }
 
-    /** The folder of {@code out} exists and {@code out} is not a folder (a recording streams to it while playing). */
-    static void requireOutputDirectory(Path out, String option) {
-        Path dir = out.toAbsolutePath().getParent();
-        if (dir == null || !Files.isDirectory(dir)) {
-            throw new UserInputException(option + " " + out + ": directory " + dir + " does not exist");
-        }
-        if (Files.isDirectory(out)) {
-            throw new UserInputException(option + " " + out + ": is a directory, expected a file name");
-        }
-    }
-
     /**
      * Rejects running a window without a usable display, naming why: none at all (headless), or
      * one that cannot be reached (DISPLAY names a server that is gone), found by asking for its
