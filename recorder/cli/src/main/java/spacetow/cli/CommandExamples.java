@@ -52,6 +52,9 @@ final class CommandExamples {
         m.put("spacetow bench extremes", List.of("spacetow bench extremes --only mass,speed"));
         m.put("spacetow bench long-play", List.of("spacetow bench long-play --minutes 10 --report-every 1"));
         m.put("spacetow bench fuzz", List.of("spacetow bench fuzz --target level --cases 10000"));
+        m.put("spacetow bench record", List.of("spacetow bench record --runs 3"));
+        m.put("spacetow trace", List.of("spacetow trace upgrade old.mcap new.mcap"));
+        m.put("spacetow trace upgrade", List.of("spacetow trace upgrade old.mcap new.mcap"));
         m.put("spacetow completion", List.of("source <(spacetow completion bash)"));
         return m;
     }
