@@ -65,6 +65,7 @@ echo "kill-test: $kills kills, seed $seed, level $level ($script); an uninterrup
 
 recovered=()
 nothing=0
+setup=0
 i=0
 for moment in $moments; do
   i=$((i + 1))
@@ -105,6 +106,13 @@ print(kill_check.completed('$partial')[0])")
     || fail "kill $i: mcap doctor rejects the recovered file: $(cat "$out.doctor.log")"
   read -r chunks in_chunks messages states < <(python3 scripts/kill_check.py "$partial" "$out.rec") \
     || fail "kill $i: the official reader check failed"
+  if [ "$states" = 0 ]; then
+    # Killed before the first update reached the file: format 2 has already flushed the header,
+    # schemas, channels and the scene attachment, which come back, but there is no update to replay.
+    echo "kill $i at $delay s: $size bytes, $chunks completed chunks ($in_chunks messages), the run's setup recovered, no update yet"
+    setup=$((setup + 1))
+    continue
+  fi
   echo "kill $i at $delay s: $size bytes, $chunks completed chunks ($in_chunks messages), recovered $messages messages, $states states"
   recovered+=("$out.rec")
   echo "$out.rec $states" >>"$work/expected"
@@ -122,4 +130,4 @@ while read -r file states; do
     || fail "$file: expected $states verified updates: $(grep "$file" "$work/verify.log")"
 done <"$work/expected"
 echo "kill-test: OK: $kills kills, ${#recovered[@]} recovered and verified (every completed chunk back, doctor and" \
-  "the official reader accept them, every recovered update replayed), $nothing before the first chunk"
+  "the official reader accept them, every recovered update replayed), $setup with the setup only, $nothing before the first chunk"
