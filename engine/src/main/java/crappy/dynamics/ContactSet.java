@@ -102,6 +102,9 @@ final class ContactSet {
     int[] slotB = new int[16];
     // per point
     int[] featureId = new int[16 * MAX_POINTS];
+    /** The narrow phase's world point, kept only for {@link ContactReadout}: the solver never reads it. */
+    double[] worldX = new double[16 * MAX_POINTS];
+    double[] worldY = new double[16 * MAX_POINTS];
     boolean[] vertexPoint = new boolean[16 * MAX_POINTS];
     /** Normal relative velocity before solving: what restitution reflects. */
     double[] approachVelocity = new double[16 * MAX_POINTS];
@@ -157,6 +160,8 @@ final class ContactSet {
             int p = point(k, i);
             int q = k * MAX_POINTS + i;
             featureId[q] = m.featureId(i);
+            worldX[q] = m.pointX(i);
+            worldY[q] = m.pointY(i);
             vertexPoint[q] = m.isVertexPoint(i);
             data[p + SEPARATION] = m.separation(i);
             data[p + R_AX] = m.pointX(i) - a.centerX();
@@ -185,6 +190,8 @@ final class ContactSet {
         slotB = Arrays.copyOf(slotB, n);
         int points = n * MAX_POINTS;
         featureId = Arrays.copyOf(featureId, points);
+        worldX = Arrays.copyOf(worldX, points);
+        worldY = Arrays.copyOf(worldY, points);
         vertexPoint = Arrays.copyOf(vertexPoint, points);
         approachVelocity = Arrays.copyOf(approachVelocity, points);
         anchorAx = Arrays.copyOf(anchorAx, points);

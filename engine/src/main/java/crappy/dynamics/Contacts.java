@@ -7,6 +7,7 @@ import crappy.collision.PairBuffer;
 import crappy.collision.Pose;
 import crappy.collision.ShapeBounds;
 import java.util.Arrays;
+import java.util.List;
 
 /**
  * The collision stages of one world, run once per iteration in this order: {@link #findPairs}
@@ -201,6 +202,14 @@ public final class Contacts {
      */
     public void dispatchCallbacks() {
         callbacks.dispatch(contacts, pairFinder.maxBodyId());
+    }
+
+    /**
+     * The contact points of the last iteration, in pair (id) order, with the impulses the solver
+     * left on them: a copy, empty before the first update and right after a restore.
+     */
+    public List<ContactPoint> points() {
+        return ContactReadout.points(contacts);
     }
 
     /** The warm-start cache, for the world's full state. */

@@ -4,6 +4,7 @@ import crappy.dynamics.Body;
 import crappy.dynamics.BodyDef;
 import crappy.dynamics.Connector;
 import crappy.dynamics.ConnectorDef;
+import crappy.dynamics.ContactPoint;
 import crappy.dynamics.Contacts;
 import crappy.dynamics.Dynamics;
 import java.util.ArrayList;
@@ -197,6 +198,15 @@ public final class World {
     /** Connectors in the world, in id order: live and read-only; for the simulation thread. */
     public List<Connector> connectors() {
         return dynamics.connectors();
+    }
+
+    /**
+     * The contact points of the last iteration of the last update, in pair (id) order, each with
+     * its two bodies, point, normal, separation and the impulses it received: a read-only copy for
+     * the simulation thread, empty before the first update and after a {@link #restore}.
+     */
+    public List<ContactPoint> contactPoints() {
+        return contacts.points();
     }
 
     /** The state published at the end of the last update; safe on any thread. */

@@ -2,6 +2,7 @@ package spacetow.game;
 
 import crappy.dynamics.Body;
 import crappy.dynamics.BodyView;
+import crappy.dynamics.ContactPoint;
 import crappy.math.Vec2;
 import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
@@ -95,6 +96,11 @@ public final class GameSession {
     /** The world as it was at the end of the last update. */
     public WorldSnapshot snapshot() {
         return s.world.snapshot();
+    }
+
+    /** The contact points of the last update's last iteration, in pair order, for traces that record contacts. */
+    public List<ContactPoint> contactPoints() {
+        return s.world.contactPoints();
     }
 
     /** The world's full state after the last update (every body, connector and contact), for trace keyframes. */

@@ -1,6 +1,7 @@
 package spacetow.trace;
 
 import com.fasterxml.jackson.databind.JsonNode;
+import crappy.dynamics.ContactPoint;
 import crappy.world.WorldConfig;
 import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
@@ -60,6 +61,11 @@ final class GameSimulation implements Simulation {
     @Override
     public WorldSnapshot snapshot() {
         return session.snapshot();
+    }
+
+    @Override
+    public List<ContactPoint> contactPoints() {
+        return session.contactPoints();
     }
 
     @Override

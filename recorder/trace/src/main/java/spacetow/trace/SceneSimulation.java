@@ -3,6 +3,7 @@ package spacetow.trace;
 import com.fasterxml.jackson.databind.JsonNode;
 import crappy.dynamics.Body;
 import crappy.dynamics.Connector;
+import crappy.dynamics.ContactPoint;
 import crappy.world.World;
 import crappy.world.WorldConfig;
 import crappy.world.WorldSnapshot;
@@ -49,6 +50,11 @@ final class SceneSimulation implements Simulation {
     @Override
     public WorldSnapshot snapshot() {
         return world.snapshot();
+    }
+
+    @Override
+    public List<ContactPoint> contactPoints() {
+        return world.contactPoints();
     }
 
     @Override

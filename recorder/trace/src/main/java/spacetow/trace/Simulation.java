@@ -1,6 +1,7 @@
 package spacetow.trace;
 
 import com.fasterxml.jackson.databind.JsonNode;
+import crappy.dynamics.ContactPoint;
 import crappy.world.WorldConfig;
 import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
@@ -26,6 +27,9 @@ interface Simulation {
 
     /** The world at the end of the last update. */
     WorldSnapshot snapshot();
+
+    /** The contact points of the last update's last iteration, in pair order (recorded with {@code --contacts}). */
+    List<ContactPoint> contactPoints();
 
     /** The state hash after the last update. */
     long stateHash();

@@ -1,5 +1,6 @@
 package spacetow.trace;
 
+import crappy.dynamics.ContactPoint;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -91,6 +92,11 @@ class KilledRecorderTest {
         @Override
         public WorldSnapshot snapshot() {
             return inner.snapshot();
+        }
+
+        @Override
+        public List<ContactPoint> contactPoints() {
+            return inner.contactPoints();
         }
 
         @Override

@@ -1,5 +1,6 @@
 package spacetow.trace;
 
+import crappy.dynamics.ContactPoint;
 import crappy.world.WorldConfig;
 import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
@@ -69,6 +70,11 @@ final class PacedRecording {
         @Override
         public WorldSnapshot snapshot() {
             return inner.snapshot();
+        }
+
+        @Override
+        public List<ContactPoint> contactPoints() {
+            return inner.contactPoints();
         }
 
         @Override
