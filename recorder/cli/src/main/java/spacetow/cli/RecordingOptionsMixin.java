@@ -69,6 +69,11 @@ final class RecordingOptionsMixin {
             + " /foxglove/transforms, /foxglove/log) for viewing in Foxglove or Lichtblick.")
     boolean foxglove;
 
+    @Option(names = "--contacts", description = "Also write /contacts: every contact point of every update (its two"
+            + " bodies, point, normal, separation, normal and tangent impulse); with --foxglove also the normals as"
+            + " arrows on /foxglove/contacts. Format 2 only.")
+    boolean contacts;
+
     @Option(names = "--format-version", paramLabel = "1|2", defaultValue = "" + TraceFormat.VERSION,
             description = "Trace format to write: 2 (Protobuf) or 1 (JSON, for tools that only read version 1)."
                     + " Default: ${DEFAULT-VALUE}.")
@@ -87,7 +92,8 @@ final class RecordingOptionsMixin {
         }
         try {
             return RecordingOptions.defaults().withStateEvery(stateEvery).withKeyframeEvery(keyframeEvery)
-                    .withFoxglove(foxglove).withCompression(compression()).withFormatVersion(formatVersion);
+                    .withFoxglove(foxglove).withCompression(compression()).withFormatVersion(formatVersion)
+                    .withContacts(contacts);
         } catch (IllegalArgumentException e) {
             throw new UserInputException(e.getMessage(), e);
         }

@@ -2,6 +2,7 @@ package spacetow.trace;
 
 import com.fasterxml.jackson.core.JsonGenerator;
 import crappy.dynamics.BodyType;
+import crappy.dynamics.ContactPoint;
 import crappy.world.BodySnapshot;
 import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
@@ -59,7 +60,7 @@ final class JsonTraceWriter implements TraceOutput {
         mcap.writeMetadata(new Metadata(TraceFormat.RUN_METADATA, runMetadata(run, options, TraceFormat.VERSION_1)));
         mcap.writeMetadata(new Metadata(TraceFormat.ENVIRONMENT_METADATA, environment()));
         for (TraceChannel channel : TraceChannel.values()) {
-            if (!channel.inVersion(TraceFormat.VERSION_1) || channel.isFoxglove() && !options.foxglove()) {
+            if (!channel.writtenWith(options)) {
                 continue;
             }
             mcap.writeSchema(new Schema(channel.id, channel.schemaName, "jsonschema",
@@ -82,6 +83,10 @@ final class JsonTraceWriter implements TraceOutput {
         m.put("input_sha256", run.inputSha256());
         m.put("state_every", Integer.toString(options.stateEvery()));
         m.put("keyframe_every", Integer.toString(options.keyframeEvery()));
+        // Only when on, so that traces recorded without contacts keep the metadata they always had.
+        if (options.contacts()) {
+            m.put("contacts", "true");
+        }
         return m;
     }
 
@@ -181,6 +186,12 @@ final class JsonTraceWriter implements TraceOutput {
             write(TraceChannel.FOXGLOVE_SCENE, logTime(update),
                     g -> foxglove.writeMoving(g, logTime(update), snapshot, simulation));
         }
+    }
+
+    /** Format 1 has no contacts channel, and {@link RecordingOptions} refuses contacts with format 1. */
+    @Override
+    public void writeContacts(long update, List<ContactPoint> points, Simulation simulation) {
+        throw new IllegalStateException("format 1 traces have no " + TraceFormat.CONTACTS + " channel");
     }
 
     /** A {@code /keyframes} message: the engine state and, for a game, the session's own state. */

@@ -6,6 +6,7 @@ import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.List;
 import spacetow.trace.proto.Body;
+import spacetow.trace.proto.Contacts;
 import spacetow.trace.proto.Event;
 import spacetow.trace.proto.Input;
 import spacetow.trace.proto.Keyframe;
@@ -43,6 +44,10 @@ final class ProtobufMessages {
                 case TraceFormat.STATE -> state(State.parseFrom(data));
                 case TraceFormat.EVENTS -> event(Event.parseFrom(data), where(topic, sequence));
                 case TraceFormat.KEYFRAMES -> keyframe(Keyframe.parseFrom(data), where(topic, sequence));
+                case TraceFormat.CONTACTS -> {
+                    Contacts message = Contacts.parseFrom(data);
+                    contents.contacts(message.getUpdate(), ContactProto.decode(message));
+                }
                 default -> {
                 }
             }

@@ -22,7 +22,7 @@ import spacetow.mcap.Summary;
 final class ProtobufSchemas {
     private static final Set<TraceChannel> REQUIRED = Set.of(TraceChannel.SCENE, TraceChannel.STATE);
     private static final List<TraceChannel> OURS = List.of(TraceChannel.INPUT, TraceChannel.STATE,
-            TraceChannel.EVENTS, TraceChannel.SCENE, TraceChannel.KEYFRAMES);
+            TraceChannel.EVENTS, TraceChannel.SCENE, TraceChannel.KEYFRAMES, TraceChannel.CONTACTS);
 
     private ProtobufSchemas() {
     }

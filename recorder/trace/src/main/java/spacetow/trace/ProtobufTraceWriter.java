@@ -1,6 +1,7 @@
 package spacetow.trace;
 
 import crappy.dynamics.BodyType;
+import crappy.dynamics.ContactPoint;
 import crappy.geometry.CircleShape;
 import crappy.geometry.EdgeShape;
 import crappy.geometry.LineShape;
@@ -15,6 +16,7 @@ import java.io.OutputStream;
 import java.nio.charset.StandardCharsets;
 import java.util.EnumMap;
 import java.util.HashMap;
+import java.util.List;
 import java.util.Map;
 import java.util.Optional;
 import spacetow.game.GameEvent;
@@ -77,7 +79,7 @@ final class ProtobufTraceWriter implements TraceOutput {
                 JsonTraceWriter.runMetadata(run, options, TraceFormat.VERSION)));
         mcap.writeMetadata(new Metadata(TraceFormat.ENVIRONMENT_METADATA, JsonTraceWriter.environment()));
         for (TraceChannel channel : TraceChannel.values()) {
-            if (channel.isFoxglove() && !options.foxglove()) {
+            if (!channel.writtenWith(options)) {
                 continue;
             }
             sequences.put(channel, new long[1]);
@@ -188,6 +190,15 @@ final class ProtobufTraceWriter implements TraceOutput {
     /** A role's UTF-8 bytes, encoded once per distinct role. */
     private byte[] role(String role) {
         return roles.computeIfAbsent(role, r -> r.getBytes(StandardCharsets.UTF_8));
+    }
+
+    @Override
+    public void writeContacts(long update, List<ContactPoint> points, Simulation simulation) throws IOException {
+        long time = logTime(update);
+        write(TraceChannel.CONTACTS, time, ContactProto.encode(update, points, simulation));
+        if (options.foxglove()) {
+            write(TraceChannel.FOXGLOVE_CONTACTS, time, FoxgloveContacts.arrows(time, update, points));
+        }
     }
 
     @Override

@@ -146,6 +146,9 @@ public final class Recorder {
                 if (k % options.stateEvery() == 0 || last) {
                     writer.writeState(k, simulation.snapshot(), simulation.stateHash(), simulation);
                 }
+                if (options.contacts()) {
+                    writer.writeContacts(k, simulation.contactPoints(), simulation);
+                }
                 if (options.keyframeEvery() > 0 && k % options.keyframeEvery() == 0) {
                     writer.writeKeyframe(k, simulation.captureWorld(), simulation.captureSession());
                 }

@@ -17,9 +17,11 @@ import spacetow.mcap.Compression;
  * @param compression chunk compression
  * @param formatVersion the trace format written: {@link TraceFormat#VERSION} or
  *     {@link TraceFormat#VERSION_1}
+ * @param contacts format 2 only: also write {@code /contacts} (and, with {@code foxglove}, the
+ *     contact normals as arrows on {@code /foxglove/contacts})
  */
 public record RecordingOptions(int stateEvery, int keyframeEvery, boolean foxglove, long chunkBytes,
-        double flushSeconds, Compression compression, int formatVersion) {
+        double flushSeconds, Compression compression, int formatVersion, boolean contacts) {
     public static final long DEFAULT_CHUNK_BYTES = 256 * 1024;
     public static final double DEFAULT_FLUSH_SECONDS = 1.0;
 
@@ -40,35 +42,51 @@ public record RecordingOptions(int stateEvery, int keyframeEvery, boolean foxglo
             throw new IllegalArgumentException("trace format version must be " + TraceFormat.VERSION_1 + " or "
                     + TraceFormat.VERSION + " but was " + formatVersion);
         }
+        if (contacts && formatVersion != TraceFormat.VERSION) {
+            throw new IllegalArgumentException("contacts are recorded only in trace format " + TraceFormat.VERSION
+                    + " but the format asked for is " + formatVersion);
+        }
     }
 
     /** Every update, keyframes every 500, no Foxglove channels, 256 KiB chunks or 1 s, zstd, format 2. */
     public static RecordingOptions defaults() {
         return new RecordingOptions(1, TraceFormat.DEFAULT_KEYFRAME_EVERY, false, DEFAULT_CHUNK_BYTES,
-                DEFAULT_FLUSH_SECONDS, Compression.ZSTD, TraceFormat.VERSION);
+                DEFAULT_FLUSH_SECONDS, Compression.ZSTD, TraceFormat.VERSION, false);
     }
 
     public RecordingOptions withStateEvery(int n) {
-        return new RecordingOptions(n, keyframeEvery, foxglove, chunkBytes, flushSeconds, compression, formatVersion);
+        return new RecordingOptions(n, keyframeEvery, foxglove, chunkBytes, flushSeconds, compression,
+                formatVersion, contacts);
     }
 
     public RecordingOptions withKeyframeEvery(int n) {
-        return new RecordingOptions(stateEvery, n, foxglove, chunkBytes, flushSeconds, compression, formatVersion);
+        return new RecordingOptions(stateEvery, n, foxglove, chunkBytes, flushSeconds, compression, formatVersion,
+                contacts);
     }
 
     public RecordingOptions withFoxglove(boolean on) {
-        return new RecordingOptions(stateEvery, keyframeEvery, on, chunkBytes, flushSeconds, compression, formatVersion);
+        return new RecordingOptions(stateEvery, keyframeEvery, on, chunkBytes, flushSeconds, compression,
+                formatVersion, contacts);
     }
 
     public RecordingOptions withFlush(long bytes, double seconds) {
-        return new RecordingOptions(stateEvery, keyframeEvery, foxglove, bytes, seconds, compression, formatVersion);
+        return new RecordingOptions(stateEvery, keyframeEvery, foxglove, bytes, seconds, compression,
+                formatVersion, contacts);
     }
 
     public RecordingOptions withCompression(Compression value) {
-        return new RecordingOptions(stateEvery, keyframeEvery, foxglove, chunkBytes, flushSeconds, value, formatVersion);
+        return new RecordingOptions(stateEvery, keyframeEvery, foxglove, chunkBytes, flushSeconds, value,
+                formatVersion, contacts);
     }
 
     public RecordingOptions withFormatVersion(int version) {
-        return new RecordingOptions(stateEvery, keyframeEvery, foxglove, chunkBytes, flushSeconds, compression, version);
+        return new RecordingOptions(stateEvery, keyframeEvery, foxglove, chunkBytes, flushSeconds, compression,
+                version, contacts);
+    }
+
+    public RecordingOptions withContacts(boolean on) {
+        return new RecordingOptions(stateEvery, keyframeEvery, foxglove, chunkBytes, flushSeconds, compression,
+                formatVersion,
+                on);
     }
 }

@@ -4,6 +4,7 @@ import com.fasterxml.jackson.databind.JsonNode;
 import java.util.List;
 import java.util.Map;
 import java.util.NavigableMap;
+import java.util.TreeMap;
 import spacetow.input.InputFrame;
 
 /**
@@ -13,10 +14,39 @@ import spacetow.input.InputFrame;
  * @param inputs frame k-1 drove update k
  * @param updates the number of updates the run lasted: its last recorded state (or input, when no
  *     state was recorded)
+ * @param contacts per update, its contact points (empty unless recorded with contacts)
  */
 public record Trace(RunInfo run, Map<String, String> runMetadata, Map<String, String> environment,
         List<InputFrame> inputs, NavigableMap<Long, StateRecord> states, NavigableMap<Long, List<String>> events,
-        NavigableMap<Long, JsonNode> keyframes, long updates, int stateEvery, int keyframeEvery) {
+        NavigableMap<Long, JsonNode> keyframes, long updates, int stateEvery, int keyframeEvery,
+        NavigableMap<Long, List<ContactRecord>> contacts) {
+
+    /** A trace without contacts. */
+    public Trace(RunInfo run, Map<String, String> runMetadata, Map<String, String> environment, List<InputFrame> inputs,
+            NavigableMap<Long, StateRecord> states, NavigableMap<Long, List<String>> events,
+            NavigableMap<Long, JsonNode> keyframes, long updates, int stateEvery, int keyframeEvery) {
+        this(run, runMetadata, environment, inputs, states, events, keyframes, updates, stateEvery, keyframeEvery,
+                new TreeMap<>());
+    }
+
+    /**
+     * The first update the trace holds: 1, or for a trace branched from another at update N
+     * ({@code record --from-trace}), N + 1.
+     */
+    public long firstUpdate() {
+        return parentUpdate() + 1;
+    }
+
+    /** The parent's update a branched trace continues from (its first keyframe), or 0 for a trace that starts at the beginning. */
+    public long parentUpdate() {
+        String at = runMetadata.get(TraceFormat.PARENT_UPDATE);
+        return at == null ? 0 : Long.parseLong(at);
+    }
+
+    /** Whether the trace was recorded with contacts ({@code /contacts} on every update). */
+    public boolean hasContacts() {
+        return "true".equals(runMetadata.get("contacts"));
+    }
 
     /**
      * Inputs recorded after the last update with a state: only a trace cut short (recovered after

@@ -15,7 +15,9 @@ enum TraceChannel {
     FOXGLOVE_SCENE(6, TraceFormat.FOXGLOVE_SCENE, "foxglove.SceneUpdate"),
     FOXGLOVE_LOG(7, TraceFormat.FOXGLOVE_LOG, "foxglove.Log"),
     FOXGLOVE_LEVEL(8, TraceFormat.FOXGLOVE_LEVEL, "foxglove.SceneUpdate"),
-    FOXGLOVE_TRANSFORMS(9, TraceFormat.FOXGLOVE_TRANSFORMS, "foxglove.FrameTransforms");
+    FOXGLOVE_TRANSFORMS(9, TraceFormat.FOXGLOVE_TRANSFORMS, "foxglove.FrameTransforms"),
+    CONTACTS(10, TraceFormat.CONTACTS, "spacetow.Contacts"),
+    FOXGLOVE_CONTACTS(11, TraceFormat.FOXGLOVE_CONTACTS, "foxglove.SceneUpdate");
 
     final int id;
     final String topic;
@@ -41,7 +43,18 @@ enum TraceChannel {
         return schemaName.startsWith("foxglove.");
     }
 
-    /** Whether a trace of format {@code version} has this channel (the last two are new in version 2). */
+    /** The contact channels, written only when a recording asks for contacts. */
+    boolean isContacts() {
+        return this == CONTACTS || this == FOXGLOVE_CONTACTS;
+    }
+
+    /** Whether a recording with {@code options} writes this channel. */
+    boolean writtenWith(RecordingOptions options) {
+        return (!isFoxglove() || options.foxglove()) && (!isContacts() || options.contacts())
+                && inVersion(options.formatVersion());
+    }
+
+    /** Whether a trace of format {@code version} has this channel (those after /foxglove/log are new in version 2). */
     boolean inVersion(int version) {
         return version >= TraceFormat.VERSION || id <= FOXGLOVE_LOG.id;
     }

@@ -24,6 +24,7 @@ final class TraceContents {
     private final NavigableMap<Long, StateRecord> states = new TreeMap<>();
     private final NavigableMap<Long, List<String>> events = new TreeMap<>();
     private final NavigableMap<Long, JsonNode> keyframes = new TreeMap<>();
+    private final NavigableMap<Long, List<ContactRecord>> contacts = new TreeMap<>();
 
     /** @param firstUpdate the first update whose input is read (0 or 1: all of them) */
     TraceContents(long firstUpdate) {
@@ -60,6 +61,10 @@ final class TraceContents {
         keyframes.put(update, keyframe);
     }
 
+    void contacts(long update, List<ContactRecord> points) {
+        contacts.put(update, points);
+    }
+
     boolean hasKeyframe(long update) {
         return keyframes.containsKey(update);
     }
@@ -87,6 +92,6 @@ final class TraceContents {
             throw new TraceFormatException("the trace has no /state or /input messages");
         }
         return new Trace(info, run, environment, frames, states, events, keyframes, updates,
-                (int) TraceReader.number(run, "state_every"), (int) TraceReader.number(run, "keyframe_every"));
+                (int) TraceReader.number(run, "state_every"), (int) TraceReader.number(run, "keyframe_every"), contacts);
     }
 }

@@ -7,6 +7,7 @@ import java.util.ArrayList;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Set;
+import spacetow.trace.proto.Contacts;
 import spacetow.trace.proto.Event;
 import spacetow.trace.proto.Input;
 import spacetow.trace.proto.Keyframe;
@@ -29,7 +30,8 @@ final class TraceDescriptors {
             case EVENTS -> Event.getDescriptor();
             case SCENE -> Scene.getDescriptor();
             case KEYFRAMES -> Keyframe.getDescriptor();
-            case FOXGLOVE_SCENE, FOXGLOVE_LEVEL -> foxglove.SceneUpdateOuterClass.SceneUpdate.getDescriptor();
+            case CONTACTS -> Contacts.getDescriptor();
+            case FOXGLOVE_SCENE, FOXGLOVE_LEVEL, FOXGLOVE_CONTACTS -> foxglove.SceneUpdateOuterClass.SceneUpdate.getDescriptor();
             case FOXGLOVE_LOG -> foxglove.LogOuterClass.Log.getDescriptor();
             case FOXGLOVE_TRANSFORMS -> foxglove.FrameTransformsOuterClass.FrameTransforms.getDescriptor();
         };

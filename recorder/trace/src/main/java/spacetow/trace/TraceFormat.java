@@ -27,10 +27,23 @@ public final class TraceFormat {
     /** Version 2: one transform per moving body (frame {@code world} to the body's role). */
     public static final String FOXGLOVE_TRANSFORMS = "/foxglove/transforms";
 
+    /** Version 2, with {@code --contacts}: every contact point of every update. */
+    public static final String CONTACTS = "/contacts";
+    /** Version 2, with {@code --contacts} and Foxglove on: the contact normals as arrows. */
+    public static final String FOXGLOVE_CONTACTS = "/foxglove/contacts";
+
     /** Metadata record with what a replay needs; compared between traces. */
     public static final String RUN_METADATA = "spacetow.run";
     /** Metadata record with the recording machine's JDK and OS; never compared. */
     public static final String ENVIRONMENT_METADATA = "spacetow.environment";
+
+    /**
+     * Run metadata of a branched trace ({@code record --from-trace}): the parent trace's file name,
+     * the SHA-256 of its bytes, and the update of the parent the branch continues from.
+     */
+    public static final String PARENT_FILE = "parent_file";
+    public static final String PARENT_SHA256 = "parent_sha256";
+    public static final String PARENT_UPDATE = "parent_update";
 
     /** A keyframe every this many updates unless told otherwise. */
     public static final int DEFAULT_KEYFRAME_EVERY = 500;

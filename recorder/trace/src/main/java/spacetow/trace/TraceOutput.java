@@ -1,9 +1,11 @@
 package spacetow.trace;
 
+import crappy.dynamics.ContactPoint;
 import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
 import java.io.Closeable;
 import java.io.IOException;
+import java.util.List;
 import java.util.Optional;
 import spacetow.game.GameEvent;
 import spacetow.game.SessionState;
@@ -24,6 +26,12 @@ interface TraceOutput extends Closeable {
 
     /** The {@code /state} message: every dynamic and kinematic body of {@code snapshot}, in id order. */
     void writeState(long update, WorldSnapshot snapshot, long hash, Simulation simulation) throws IOException;
+
+    /**
+     * The {@code /contacts} message of an update (recordings with contacts only) and, with Foxglove
+     * on, its arrows.
+     */
+    void writeContacts(long update, List<ContactPoint> points, Simulation simulation) throws IOException;
 
     /** A {@code /keyframes} message: the engine state and, for a game, the session's own state. */
     void writeKeyframe(long update, WorldState state, Optional<SessionState> session) throws IOException;

@@ -29,7 +29,7 @@ import spacetow.trace.proto.Scene;
  */
 public final class TraceReader {
     private static final Set<String> TOPICS = Set.of(TraceFormat.INPUT, TraceFormat.STATE, TraceFormat.EVENTS,
-            TraceFormat.SCENE, TraceFormat.KEYFRAMES);
+            TraceFormat.SCENE, TraceFormat.KEYFRAMES, TraceFormat.CONTACTS);
 
     private TraceReader() {
     }

@@ -76,7 +76,7 @@ public final class TraceUpgrade {
             writer.writeMetadata(new Metadata(TraceFormat.ENVIRONMENT_METADATA,
                     metadata(reader, TraceFormat.ENVIRONMENT_METADATA)));
             for (TraceChannel channel : TraceChannel.values()) {
-                if (!channel.isFoxglove()) {
+                if (!channel.isFoxglove() && !channel.isContacts()) {
                     writer.writeSchema(new Schema(channel.id, channel.schemaName, "protobuf",
                             TraceDescriptors.schemaData(channel)));
                     writer.writeChannel(new Channel(channel.id, channel.id, channel.topic, "protobuf", Map.of()));

@@ -45,9 +45,11 @@ public record DiffReport(String expectedName, String actualName, DiffOptions opt
      * @param timeline the events of both, aligned
      * @param firstValue the first value beyond the tolerance (with its distance in ulps), or null
      * @param bodies every body seen, in id order
+     * @param firstContact the first contact point that differs, when both traces have contacts
+     *     (exact mode), or null
      */
     public record Story(RunOutcome expected, RunOutcome actual, EventTimeline timeline, Difference firstValue,
-            List<BodyErrors> bodies) {
+            List<BodyErrors> bodies, Difference firstContact) {
         public Story {
             bodies = List.copyOf(bodies);
         }

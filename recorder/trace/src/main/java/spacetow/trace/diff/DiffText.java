@@ -43,6 +43,9 @@ public final class DiffText {
         if (r.first() != r.story().firstValue() && r.first().kind() != Kind.METADATA) {
             first(sb, r.first());
         }
+        if (r.story().firstContact() != null && r.story().firstContact() != r.first()) {
+            firstContact(sb, r.story().firstContact());
+        }
         summary(sb, r);
         listed(sb, r);
         growth(sb, r);
@@ -72,6 +75,15 @@ public final class DiffText {
         }
     }
 
+    /** "first contact that differs: update 318 (t = 6.360 s), body 0 (scene #0) - 1 (ship), field contact #1 normalImpulse". */
+    private static void firstContact(StringBuilder sb, Difference d) {
+        sb.append("first contact that differs: ").append(d.where()).append('\n');
+        sb.append("  expected ").append(cut(d.expected())).append(d.expectedHex().isEmpty() ? "" : "  " + d.expectedHex())
+                .append('\n');
+        sb.append("  actual   ").append(cut(d.actual())).append(d.actualHex().isEmpty() ? "" : "  " + d.actualHex())
+                .append('\n');
+    }
+
     private static void summary(StringBuilder sb, DiffReport r) {
         sb.append(String.format(Locale.ROOT, "summary: %d of %d updates differ (first %d, last %d); %d values beyond %s%n",
                 r.divergentUpdates(), Math.max(r.expectedUpdates(), r.actualUpdates()), r.firstDivergentUpdate(),
@@ -92,10 +104,11 @@ public final class DiffText {
                 "  bodies: %d appeared, %d disappeared, %d changed; events: %d missing, %d extra, %d changed%n",
                 r.count(Kind.BODY_APPEARED), r.count(Kind.BODY_DISAPPEARED), r.count(Kind.BODY_CHANGED),
                 r.count(Kind.EVENT_MISSING), r.count(Kind.EVENT_EXTRA), r.count(Kind.EVENT_CHANGED)));
-        long other = r.count(Kind.INPUT) + r.count(Kind.HASH) + r.count(Kind.KEYFRAME);
+        long other = r.count(Kind.INPUT) + r.count(Kind.HASH) + r.count(Kind.KEYFRAME) + r.count(Kind.CONTACT);
         if (other > 0) {
-            sb.append(String.format(Locale.ROOT, "  inputs: %d differ; hashes alone: %d; keyframes: %d differ%n",
-                    r.count(Kind.INPUT), r.count(Kind.HASH), r.count(Kind.KEYFRAME)));
+            sb.append(String.format(Locale.ROOT, "  inputs: %d differ; hashes alone: %d; keyframes: %d differ%s%n",
+                    r.count(Kind.INPUT), r.count(Kind.HASH), r.count(Kind.KEYFRAME),
+                    r.count(Kind.CONTACT) > 0 ? "; contacts differ" : ""));
         }
     }
 

@@ -21,7 +21,9 @@ public record Difference(Kind kind, long update, double time, String body, Strin
     public enum Kind {
         METADATA("metadata"), LENGTH("length"), INPUT("input"), BODY_APPEARED("bodyAppeared"),
         BODY_DISAPPEARED("bodyDisappeared"), BODY_CHANGED("bodyChanged"), VALUE("value"), HASH("hash"),
-        EVENT_MISSING("eventMissing"), EVENT_EXTRA("eventExtra"), EVENT_CHANGED("eventChanged"), KEYFRAME("keyframe");
+        EVENT_MISSING("eventMissing"), EVENT_EXTRA("eventExtra"), EVENT_CHANGED("eventChanged"), KEYFRAME("keyframe"),
+        /** The first contact point that differs (traces recorded with contacts, exact mode); one at most. */
+        CONTACT("contact");
 
         private final String key;
 

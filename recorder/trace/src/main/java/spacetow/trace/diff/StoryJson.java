@@ -25,6 +25,8 @@ final class StoryJson {
         g.writeFieldName("firstNumericDivergence");
         DiffJson.difference(g, s.firstValue());
         bodies(g, s.differing());
+        g.writeFieldName("firstContactDifference");
+        DiffJson.difference(g, s.firstContact());
     }
 
     private static void outcome(JsonGenerator g, String name, RunOutcome o) throws IOException {

@@ -23,14 +23,19 @@ import spacetow.trace.diff.Difference.Kind;
  * events and the keyframes (exact mode). Unlike a replay it does not stop at the first difference:
  * it measures how the error grows over the whole run.
  *
+ * <p>Updates are compared by their absolute numbers from the first one both traces have, so a
+ * trace branched from another ({@code record --from-trace}) lines up with its parent. With contacts
+ * in both traces, the first contact point that differs is named ({@link ContactComparison}).
+ *
  * <p>Deterministic: updates in order, bodies in the expected trace's id order, metadata keys sorted.
  */
 public final class TraceDiff {
     /**
      * Run metadata that is reported but does not make traces differ: the engine version changes
-     * with every release, and a run reads the same from either trace format.
+     * with every release, a run reads the same from either trace format, and recording contacts
+     * adds a channel without changing the run.
      */
-    static final Set<String> NOTED_ONLY = Set.of("engine_version", "format_version");
+    static final Set<String> NOTED_ONLY = Set.of("engine_version", "format_version", "contacts");
 
     private final Trace expected;
     private final Trace actual;
@@ -51,6 +56,7 @@ public final class TraceDiff {
     private final double[][] errors;
     private Difference first;
     private Difference firstValue;
+    private Difference firstContact;
     private long divergentUpdates;
     private long firstDivergent;
     private long lastDivergent;
@@ -86,7 +92,7 @@ public final class TraceDiff {
         }
         Difference first = diff.first != null ? diff.first : diff.metadata.isEmpty() ? null : diff.metadata.get(0);
         DiffReport.Story story = new DiffReport.Story(RunOutcome.of(expected), RunOutcome.of(actual),
-                EventTimeline.align(expected, actual), diff.firstValue, diff.bodies.result());
+                EventTimeline.align(expected, actual), diff.firstValue, diff.bodies.result(), diff.firstContact);
         return new DiffReport(expectedName, actualName, options, diff.deltaT, expected.updates(), actual.updates(),
                 compared, first, List.copyOf(diff.metadata), List.copyOf(diff.listed), diff.counts, List.copyOf(groups),
                 diff.divergentUpdates, diff.firstDivergent, diff.lastDivergent, List.copyOf(diff.notes), diff.errors,
@@ -96,15 +102,20 @@ public final class TraceDiff {
     /** Every stage in update order; returns the number of states compared. */
     private long run() {
         compareMetadata();
+        firstContact = tolerance.isExact() ? ContactComparison.first(expected, actual, deltaT) : null;
         long common = Math.min(expected.updates(), actual.updates());
         long compared = 0;
-        for (long k = 1; k <= common; k++) {
+        // A branched trace starts after its parent's update: updates line up by their absolute numbers.
+        for (long k = Math.max(expected.firstUpdate(), actual.firstUpdate()); k <= common; k++) {
             compareInput(k);
             StateRecord e = expected.states().get(k);
             StateRecord a = actual.states().get(k);
             if (e != null && a != null) {
                 compared++;
                 compareState(k, e, a);
+            }
+            if (firstContact != null && firstContact.update() == k) {
+                add(firstContact);
             }
             for (Difference d : events.compare(k, k * deltaT, expected.events().getOrDefault(k, List.of()),
                     actual.events().getOrDefault(k, List.of()))) {
