@@ -130,7 +130,7 @@ public final class DiffJson {
         g.writeStringField("field", d.field());
         g.writeStringField("expected", d.expected());
         g.writeStringField("actual", d.actual());
-        if (d.kind() == Kind.VALUE) {
+        if (!d.expectedHex().isEmpty()) {
             g.writeStringField("expectedHex", d.expectedHex());
             g.writeStringField("actualHex", d.actualHex());
             g.writeNumberField("error", d.error());

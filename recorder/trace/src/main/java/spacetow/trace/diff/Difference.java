@@ -42,9 +42,9 @@ public record Difference(Kind kind, long update, double time, String body, Strin
         return new Difference(kind, update, time, body, field, expected, actual, "", "", Double.NaN);
     }
 
-    /** For a value: how many doubles apart the two are (-1 for NaN, or for a difference that is not a value). */
+    /** For a value (or a contact's value): how many doubles apart the two are (-1 for NaN, or for a difference that is not a value). */
     public long ulps() {
-        if (kind != Kind.VALUE) {
+        if (expectedHex.isEmpty()) {
             return -1;
         }
         return Numbers.ulps(Double.longBitsToDouble(Long.parseUnsignedLong(expectedHex.substring(2), 16)),

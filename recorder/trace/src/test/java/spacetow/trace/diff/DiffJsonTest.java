@@ -16,7 +16,7 @@ import spacetow.trace.BodyField;
 class DiffJsonTest {
     static final List<String> TOP = List.of("schema", "expected", "actual", "same", "mode", "tolerance",
             "strictMetadata", "ignored", "updates", "outcomes", "timeline", "firstNumericDivergence", "bodies",
-            "firstDivergence", "counts", "groups", "metadata", "differences", "differencesOmitted", "growth", "notes");
+            "firstContactDifference", "firstDivergence", "counts", "groups", "metadata", "differences", "differencesOmitted", "growth", "notes");
     static final List<String> UPDATES = List.of("expected", "actual", "statesCompared", "diverged", "firstDiverged",
             "lastDiverged");
     static final List<String> VALUE = List.of("kind", "update", "time", "body", "field", "expected", "actual",
