@@ -52,7 +52,13 @@ final class InfoCommand implements Callable<Integer> {
         line(out, "kind", trace.run().kind());
         line(out, "level", trace.run().sourceId() + " (" + trace.run().sourceFile() + ", sha256 "
                 + trace.run().sourceSha256() + ")");
-        line(out, "updates", Long.toString(trace.updates()));
+        line(out, "updates", Long.toString(trace.updates()) + (trace.parentUpdate() == 0 ? ""
+                : " (" + trace.firstUpdate() + ".." + trace.updates() + ": " + (trace.updates() - trace.parentUpdate())
+                        + " after its parent's update " + trace.parentUpdate() + ")"));
+        if (trace.run().parent() != null) {
+            line(out, "branched from", trace.run().parent().file() + " (sha256 " + trace.run().parent().sha256()
+                    + ") at update " + trace.run().parent().update());
+        }
         line(out, "duration", Durations.seconds(trace.updates(), trace.run().config().deltaT()) + " simulated");
         line(out, "states", trace.states().size() + " (every " + trace.stateEvery() + " updates)");
         line(out, "keyframes", trace.keyframes().size() + (trace.keyframeEvery() > 0
@@ -83,6 +89,13 @@ final class InfoCommand implements Callable<Integer> {
         g.writeStringField("sourceFile", trace.run().sourceFile());
         g.writeStringField("sourceSha256", trace.run().sourceSha256());
         g.writeNumberField("updates", trace.updates());
+        if (trace.run().parent() != null) {
+            g.writeObjectFieldStart("parent");
+            g.writeStringField("file", trace.run().parent().file());
+            g.writeStringField("sha256", trace.run().parent().sha256());
+            g.writeNumberField("update", trace.run().parent().update());
+            g.writeEndObject();
+        }
         g.writeNumberField("seconds", trace.updates() * trace.run().config().deltaT());
         g.writeNumberField("states", trace.states().size());
         g.writeNumberField("stateEvery", trace.stateEvery());

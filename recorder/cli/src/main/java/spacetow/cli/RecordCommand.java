@@ -12,6 +12,8 @@ import picocli.CommandLine.Model.CommandSpec;
 import spacetow.files.OutputFile;
 import spacetow.input.FormatException;
 import spacetow.input.InputScript;
+import spacetow.trace.Branch;
+import spacetow.trace.Recorder;
 import spacetow.trace.RecordingOptions;
 import spacetow.trace.RunInfo;
 
@@ -43,15 +45,29 @@ final class RecordCommand implements Callable<Integer> {
     @Mixin
     RecordingOptionsMixin recording;
 
+    @Option(names = "--from-trace", paramLabel = "TRACE",
+            description = "Continue the run of this game trace from update --at with the inputs of --input instead of"
+                    + " recording from the start: the level, configuration and seed are the trace's, and the new trace"
+                    + " starts with a keyframe and names its parent (docs/trace-format.md, Branching).")
+    Path fromTrace;
+
+    @Option(names = "--at", paramLabel = "N", description = "With --from-trace: the update of TRACE to continue from"
+            + " (the first frame of --input drives update N + 1).")
+    Long at;
+
     private List<Path> inputs() {
         List<Path> inputs = new java.util.ArrayList<>(level.inputs());
         inputs.add(input);
+        if (fromTrace != null) {
+            inputs.add(fromTrace);
+        }
         return inputs;
     }
 
     @Override
     public Integer call() throws IOException {
-        level.check(true);
+        BranchStart.check(spec, level, recording, fromTrace, at);
+        level.check(fromTrace == null);
         String text = TraceFiles.text(input, "input script");
         InputScript script;
         try {
@@ -62,8 +78,16 @@ final class RecordCommand implements Callable<Integer> {
         if (script.size() == 0) {
             throw new UserInputException("input script " + input + " has no frames, expected at least one update");
         }
-        RunInfo run = level.run(1, input.getFileName().toString(), text, recording.configOverrides(), seed);
         RecordingOptions options = recording.options();
+        if (fromTrace != null) {
+            Branch branch = BranchStart.branch(fromTrace, at, input.getFileName().toString(), text);
+            try (OutputFile file = Outputs.claimOrStandardOutput("--out", out, force.force(), inputs())) {
+                return TraceFiles.recordStoppable(spec, branch.run(), script.size(), file, out,
+                        (progress, stop) -> Recorder.record(branch, script.frames(), options, file,
+                                k -> progress.accept(k - branch.at()), stop));
+            }
+        }
+        RunInfo run = level.run(1, input.getFileName().toString(), text, recording.configOverrides(), seed);
         try (OutputFile file = Outputs.claimOrStandardOutput("--out", out, force.force(), inputs())) {
             return TraceFiles.recordStoppable(spec, run, script.frames(), script.size(), options, file, out);
         }

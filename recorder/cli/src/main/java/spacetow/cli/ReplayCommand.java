@@ -47,9 +47,10 @@ final class ReplayCommand implements Callable<Integer> {
         // time needs the trace's deltaT first, so it reads the whole trace.
         Trace trace = at == null || at.hasUnit() ? TraceFiles.read(file, limits.readOptions())
                 : TraceFiles.readFrom(file, limits.readOptions(), at.update(1.0));
-        long start = at == null ? 1 : at.update(trace.run().config().deltaT());
-        if (start < 1 || start > trace.updates()) {
-            throw new UserInputException("--from must be an update from 1 to " + trace.updates() + " but was " + start);
+        long start = at == null ? trace.firstUpdate() : at.update(trace.run().config().deltaT());
+        if (start < trace.firstUpdate() || start > trace.updates()) {
+            throw new UserInputException("--from must be an update from " + trace.firstUpdate() + " to " + trace.updates()
+                    + " but was " + start);
         }
         long started = System.nanoTime();
         ReplayResult result;

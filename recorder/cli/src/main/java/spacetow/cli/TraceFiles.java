@@ -135,8 +135,19 @@ final class TraceFiles {
      */
     static Recorder.Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options,
             OutputFile out, Progress progress, BooleanSupplier stop) {
+        return record(run, out, (p, s) -> Recorder.record(run, frames, updates, options, out, p, s), progress, stop);
+    }
+
+    /** A recording that reports each update to a progress display and asks {@code stop} after each. */
+    interface Recording {
+        Recorder.Result record(LongConsumer progress, BooleanSupplier stop) throws IOException;
+    }
+
+    /** As above, for any {@code recording} of {@code run} into {@code out}. */
+    private static Recorder.Result record(RunInfo run, OutputFile out, Recording recording, Progress progress,
+            BooleanSupplier stop) {
         try {
-            return Recorder.record(run, frames, updates, options, out, progress::stepTo, stop);
+            return recording.record(progress::stepTo, stop);
         } catch (NonFiniteStateException e) {
             // The set-up (scene, configuration overrides) cannot be simulated: bad input, not a harness bug.
             throw new UserInputException("the simulation of " + run.sourceFile() + " broke down: " + e.getMessage(), e);
@@ -156,10 +167,17 @@ final class TraceFiles {
      */
     static int recordStoppable(CommandSpec spec, RunInfo run, List<InputFrame> frames, long updates,
             RecordingOptions options, OutputFile file, Path out) throws IOException {
+        return recordStoppable(spec, run, updates, file, out,
+                (p, s) -> Recorder.record(run, frames, updates, options, file, p, s));
+    }
+
+    /** As above, for any {@code recording} of {@code updates} updates of {@code run}. */
+    static int recordStoppable(CommandSpec spec, RunInfo run, long updates, OutputFile file, Path out,
+            Recording recording) throws IOException {
         StopSignals signals = new StopSignals();
         Recorder.Result result;
         try (Progress progress = Progress.start(spec, "recording " + out, updates, "updates")) {
-            result = signals.during(stop -> record(run, frames, updates, options, file, progress, stop));
+            result = signals.during(stop -> record(run, file, recording, progress, stop));
         }
         PrintWriter report = Outputs.reportStream(file, spec.commandLine());
         if (!result.stopped()) {

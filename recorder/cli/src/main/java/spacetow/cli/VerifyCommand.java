@@ -53,7 +53,7 @@ final class VerifyCommand implements Callable<Integer> {
                 ReplayResult result;
                 try (Progress progress = Progress.start(spec, "verifying " + (i + 1) + "/" + files.size() + " " + file,
                         trace.updates(), "updates")) {
-                    result = TraceFiles.replay(file, trace, 1, progress::stepTo);
+                    result = TraceFiles.replay(file, trace, trace.firstUpdate(), progress::stepTo);
                 }
                 diverged |= !result.matches();
                 rows.add(new Row(file.toString(), trace.run().sourceId(), Long.toString(trace.updates()),

@@ -80,7 +80,7 @@ public final class GoldenVerifier {
             GoldenRecording today = GoldenRecording.of(repo, entry);
             Trace expected = TraceReader.read(golden);
             if (sameRun(expected, today)) {
-                ReplayResult replay = new Replayer(expected).replay(1, progress);
+                ReplayResult replay = new Replayer(expected).replay(expected.firstUpdate(), progress);
                 if (replay.matches()) {
                     Files.deleteIfExists(repo.actual(entry));
                     if (writePending) {

@@ -83,7 +83,12 @@ final class JsonTraceWriter implements TraceOutput {
         m.put("input_sha256", run.inputSha256());
         m.put("state_every", Integer.toString(options.stateEvery()));
         m.put("keyframe_every", Integer.toString(options.keyframeEvery()));
-        // Only when on, so that traces recorded without contacts keep the metadata they always had.
+        // Only when used, so that other traces keep the metadata they always had.
+        if (run.parent() != null) {
+            m.put(TraceFormat.PARENT_FILE, run.parent().file());
+            m.put(TraceFormat.PARENT_SHA256, run.parent().sha256());
+            m.put(TraceFormat.PARENT_UPDATE, Long.toString(run.parent().update()));
+        }
         if (options.contacts()) {
             m.put("contacts", "true");
         }

@@ -90,13 +90,31 @@ public final class Recorder {
 
     private static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options,
             OutputFile out, Opener opener, LongConsumer progress, BooleanSupplier stop) throws IOException {
-        Simulation simulation = Simulations.build(run);
+        return record(Simulations.build(run), 0, run, frames, updates, options, out, opener, progress, stop);
+    }
+
+    /**
+     * Records {@code branch}: its run continued from the parent's update with {@code frames}
+     * (frame 0 drives the update after it), for {@code frames.size()} updates, into the claimed
+     * {@code out}, as {@link #record(RunInfo, List, long, RecordingOptions, OutputFile, LongConsumer,
+     * BooleanSupplier)} records a run from the start. The trace begins with a keyframe of the
+     * parent's update; {@link Result#updates()} counts the updates after it.
+     */
+    public static Result record(Branch branch, List<InputFrame> frames, RecordingOptions options, OutputFile out,
+            LongConsumer progress, BooleanSupplier stop) throws IOException {
+        return record(branch.simulation(), branch.at(), branch.run(), frames, frames.size(), options, out,
+                stream -> stream, progress, stop);
+    }
+
+    private static Result record(Simulation simulation, long first, RunInfo run, List<InputFrame> frames, long updates,
+            RecordingOptions options, OutputFile out, Opener opener, LongConsumer progress, BooleanSupplier stop)
+            throws IOException {
         long[] update = new long[1];
         long hash;
         try (OutputStream stream = opener.open(out.open())) {
             out.recoverable();
-            hash = record(simulation, run, frames, updates, options, stream, k -> {
-                update[0] = k;
+            hash = record(simulation, first, run, frames, updates, options, stream, k -> {
+                update[0] = k - first;
                 progress.accept(k);
             }, stop);
         } catch (IOException e) {
@@ -113,24 +131,32 @@ public final class Recorder {
     /** Drives {@code simulation} and writes the trace to {@code out}; returns the final state hash. */
     static long record(Simulation simulation, RunInfo run, List<InputFrame> frames, long updates,
             RecordingOptions options, OutputStream out) throws IOException {
-        return record(simulation, run, frames, updates, options, out, k -> {
+        return record(simulation, 0, run, frames, updates, options, out, k -> {
         }, NEVER);
     }
 
     /**
-     * As above, telling {@code current} the update about to be recorded and ending early when
-     * {@code stop} says so.
+     * As above for {@code updates} updates after update {@code first} (0: from the start; else the
+     * update {@code simulation} has been restored to, whose keyframe the trace starts with),
+     * telling {@code current} the update about to be recorded and ending early when {@code stop}
+     * says so. Frame j of {@code frames} drives update first + 1 + j.
      */
-    private static long record(Simulation simulation, RunInfo run, List<InputFrame> frames, long updates,
+    private static long record(Simulation simulation, long first, RunInfo run, List<InputFrame> frames, long updates,
             RecordingOptions options, OutputStream out, LongConsumer current, BooleanSupplier stop) throws IOException {
         if (updates < 1) {
             throw new IllegalArgumentException("a recording needs at least 1 update but was asked for " + updates);
         }
         boolean game = run.kind().equals("game");
         try (TraceOutput writer = open(out, options, run)) {
-            for (long k = 1; k <= updates; k++) {
+            if (first > 0) {
+                writer.writeScene(run, simulation.snapshot(), simulation);
+                writer.writeKeyframe(first, simulation.captureWorld(), simulation.captureSession());
+            }
+            long end = first + updates;
+            for (long k = first + 1; k <= end; k++) {
                 current.accept(k);
-                InputFrame frame = game && k - 1 < frames.size() ? frames.get((int) (k - 1)) : InputFrame.NONE;
+                long index = k - 1 - first;
+                InputFrame frame = game && index < frames.size() ? frames.get((int) index) : InputFrame.NONE;
                 List<GameEvent> events = simulation.step(frame);
                 if (k == 1) {
                     writer.writeScene(run, simulation.snapshot(), simulation);
@@ -142,7 +168,7 @@ public final class Recorder {
                     writer.writeEvent(k, event);
                 }
                 // A trace always ends with a state, so a stopped recording writes the last one too.
-                boolean last = k == updates || stop.getAsBoolean();
+                boolean last = k == end || stop.getAsBoolean();
                 if (k % options.stateEvery() == 0 || last) {
                     writer.writeState(k, simulation.snapshot(), simulation.stateHash(), simulation);
                 }

@@ -28,6 +28,9 @@ import spacetow.level.SceneDef;
  * when it holds the session's own state, as every keyframe written now does). Otherwise (a game
  * keyframe of an older recording) the run is re-simulated from the start, and every keyframe on
  * the way is checked against the re-simulation.
+ *
+ * <p>A branched trace ({@link Trace#parentUpdate()}) starts from its first keyframe: a replay
+ * restores it and compares from the update after it.
  */
 public final class Replayer {
     /** Updates between two progress reports. */
@@ -58,9 +61,9 @@ public final class Replayer {
         return keyframe != null && Simulations.build(trace.run(), sceneHook, levelHook).canRestore(keyframe.getValue());
     }
 
-    /** The whole trace. */
+    /** The whole trace: from update 1, or for a branched trace from the update after its first keyframe. */
     public ReplayResult replay() {
-        return replay(1);
+        return replay(trace.firstUpdate());
     }
 
     /** Compares updates {@code from} .. the last; rejects an update outside the trace. */
@@ -74,8 +77,9 @@ public final class Replayer {
      * {@link #PROGRESS_EVERY} updates (for a progress display; it cannot affect the replay).
      */
     public ReplayResult replay(long from, LongConsumer progress) {
-        if (from < 1 || from > trace.updates()) {
-            throw new IllegalArgumentException("--from must be an update from 1 to " + trace.updates() + " but was " + from);
+        if (from < trace.firstUpdate() || from > trace.updates()) {
+            throw new IllegalArgumentException("--from must be an update from " + trace.firstUpdate() + " to "
+                    + trace.updates() + " but was " + from);
         }
         Simulation simulation = Simulations.build(trace.run(), sceneHook, levelHook);
         long[] hashes = new long[(int) trace.updates() + 1];
@@ -85,6 +89,10 @@ public final class Replayer {
             simulation.restore(keyframe.getValue(), "/keyframes message of update " + keyframe.getKey());
             start = keyframe.getKey();
             hashes[(int) start] = simulation.stateHash();
+        } else if (trace.parentUpdate() > 0) {
+            throw new TraceFormatException("a branched trace starts with a keyframe of update " + trace.parentUpdate()
+                    + " that restores the run, but " + (keyframe == null ? "it has none"
+                    : "its keyframe of update " + keyframe.getKey() + " has no session object"));
         }
         long compared = 0;
         for (long k = start + 1; k <= trace.updates(); k++) {

@@ -13,13 +13,25 @@ import crappy.world.WorldConfig;
  * @param sourceText the file's text, byte for byte as read
  * @param inputSource the input script's name ("none" for scenes)
  * @param inputSha256 SHA-256 of the input script's text ("" for scenes)
+ * @param parent the trace this run continues from one of its updates, or null for a run from the start
  */
 public record RunInfo(String kind, String sourceFile, String sourceText, WorldConfig config, long seed,
-        String inputSource, String inputSha256) {
+        String inputSource, String inputSha256, Parent parent) {
     public RunInfo {
         if (!kind.equals("game") && !kind.equals("scene")) {
             throw new IllegalArgumentException("run kind must be 'game' or 'scene' but was '" + kind + "'");
         }
+    }
+
+    /** A run from the start. */
+    public RunInfo(String kind, String sourceFile, String sourceText, WorldConfig config, long seed,
+            String inputSource, String inputSha256) {
+        this(kind, sourceFile, sourceText, config, seed, inputSource, inputSha256, null);
+    }
+
+    /** This run continued from {@code parent} with the inputs of {@code inputSource}. */
+    public RunInfo branchedFrom(Parent from, String source, String sha256) {
+        return new RunInfo(kind, sourceFile, sourceText, config, seed, source, sha256, from);
     }
 
     /** The level or scene id: the file name without directories and ".json". */

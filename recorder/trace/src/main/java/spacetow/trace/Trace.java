@@ -39,8 +39,7 @@ public record Trace(RunInfo run, Map<String, String> runMetadata, Map<String, St
 
     /** The parent's update a branched trace continues from (its first keyframe), or 0 for a trace that starts at the beginning. */
     public long parentUpdate() {
-        String at = runMetadata.get(TraceFormat.PARENT_UPDATE);
-        return at == null ? 0 : Long.parseLong(at);
+        return run.parent() == null ? 0 : run.parent().update();
     }
 
     /** Whether the trace was recorded with contacts ({@code /contacts} on every update). */

@@ -69,6 +69,20 @@ final class TraceContents {
         return keyframes.containsKey(update);
     }
 
+    /** The parent of a branched trace, from its metadata, or null. */
+    static Parent parent(Map<String, String> run) {
+        if (!run.containsKey(TraceFormat.PARENT_UPDATE)) {
+            return null;
+        }
+        long update = TraceReader.number(run, TraceFormat.PARENT_UPDATE);
+        if (update < 1) {
+            throw new TraceFormatException("metadata " + TraceFormat.RUN_METADATA + "." + TraceFormat.PARENT_UPDATE
+                    + " must be >= 1 but was " + update);
+        }
+        return new Parent(TraceReader.required(run, TraceFormat.PARENT_FILE),
+                TraceReader.required(run, TraceFormat.PARENT_SHA256), update);
+    }
+
     Trace trace(Map<String, String> run, Map<String, String> environment) {
         if (sourceText == null) {
             throw new TraceFormatException("the trace has no /scene message");
@@ -78,7 +92,7 @@ final class TraceContents {
                 ConfigJson.read(TraceJson.parse(TraceReader.required(run, "world_config").getBytes(StandardCharsets.UTF_8),
                         "metadata world_config"), "metadata world_config"),
                 TraceReader.number(run, "seed"), TraceReader.required(run, "input_source"),
-                TraceReader.required(run, "input_sha256"));
+                TraceReader.required(run, "input_sha256"), parent(run));
         if (!info.sourceSha256().equals(recordedHash)) {
             throw new TraceFormatException("the /scene message's level text has SHA-256 " + info.sourceSha256()
                     + " but metadata level_sha256 is " + recordedHash);

@@ -44,7 +44,9 @@ public final class TraceReader {
             Map<String, String> run = metadata(reader, TraceFormat.RUN_METADATA, true);
             Map<String, String> environment = metadata(reader, TraceFormat.ENVIRONMENT_METADATA, false);
             int version = version(run);
-            TraceContents contents = new TraceContents(0);
+            // A branched trace's inputs start after its parent's update.
+            Parent parent = TraceContents.parent(run);
+            TraceContents contents = new TraceContents(parent == null ? 0 : parent.update() + 1);
             Messages messages = messages(reader, version, contents);
             messages.read(reader, new MessageQuery(TOPICS, 0, MessageQuery.NO_END));
             messages.finish(reader);
@@ -65,13 +67,16 @@ public final class TraceReader {
             Map<String, String> environment = metadata(reader, TraceFormat.ENVIRONMENT_METADATA, false);
             int version = version(run);
             long every = number(run, "keyframe_every");
-            long keyframe = every > 0 ? from / every * every : 0;
+            Parent parent = TraceContents.parent(run);
+            long start = parent == null ? 0 : parent.update();
+            // A branched trace has a keyframe where it starts, whatever the interval.
+            long keyframe = Math.max(every > 0 ? from / every * every : 0, from >= start ? start : 0);
             if (keyframe < 1) {
                 return null;
             }
             double deltaT = ConfigJson.read(TraceJson.parse(required(run, "world_config").getBytes(StandardCharsets.UTF_8),
                     "metadata world_config"), "metadata world_config").deltaT();
-            TraceContents contents = new TraceContents(keyframe);
+            TraceContents contents = new TraceContents(Math.max(keyframe, start + 1));
             Messages messages = messages(reader, version, contents);
             messages.read(reader, new MessageQuery(Set.of(TraceFormat.SCENE), 0, MessageQuery.NO_END));
             Set<String> rest = new TreeSet<>(TOPICS);

@@ -48,9 +48,14 @@ public record EventTimeline(List<Entry> entries) {
     private record Event(long update, String identity, String json) {
     }
 
+    /**
+     * The events of both traces from the first update both hold (a trace branched from the other
+     * has none of the updates before its branch point), aligned.
+     */
     public static EventTimeline align(Trace expected, Trace actual) {
-        List<Event> a = events(expected);
-        List<Event> b = events(actual);
+        long first = Math.max(expected.firstUpdate(), actual.firstUpdate());
+        List<Event> a = events(expected, first);
+        List<Event> b = events(actual, first);
         int n = a.size();
         int m = b.size();
         int[][] lcs = new int[n + 1][m + 1];
@@ -113,9 +118,9 @@ public record EventTimeline(List<Entry> entries) {
         return identical() == entries.size();
     }
 
-    private static List<Event> events(Trace trace) {
+    private static List<Event> events(Trace trace, long first) {
         List<Event> result = new ArrayList<>();
-        for (Map.Entry<Long, List<String>> e : trace.events().entrySet()) {
+        for (Map.Entry<Long, List<String>> e : trace.events().tailMap(first, true).entrySet()) {
             for (String json : e.getValue()) {
                 JsonNode event = RunOutcome.parse(json);
                 String kind = event.path("kind").asText();
