@@ -19,7 +19,8 @@ final class CommandExamples {
     private static Map<String, List<String>> table() {
         Map<String, List<String>> m = new TreeMap<>();
         m.put("spacetow", List.of("spacetow golden verify", "spacetow record --level 1 --input fixtures/inputs/level1-complete.txt -o l1.mcap"));
-        m.put("spacetow record", List.of("spacetow record --level 1 --input fixtures/inputs/level1-complete.txt -o l1.mcap"));
+        m.put("spacetow record", List.of("spacetow record --level 1 --input fixtures/inputs/level1-complete.txt -o l1.mcap",
+                "spacetow record --from-trace l1.mcap --at 700 --input fixtures/inputs/level1-crash.txt -o branch.mcap"));
         m.put("spacetow replay", List.of("spacetow replay l1.mcap --from 1200"));
         m.put("spacetow verify", List.of("spacetow verify golden/level1-complete.mcap golden/level2-complete.mcap"));
         m.put("spacetow info", List.of("spacetow info l1.mcap"));
