@@ -4,6 +4,7 @@ import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
 import java.io.IOException;
 import java.io.OutputStream;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
@@ -28,6 +29,10 @@ import spacetow.input.InputFrame;
  * <p>The trace goes to {@code out + ".partial"}, flushed chunk by chunk on the writer's cadence,
  * and is renamed to {@code out} by {@link #finish}, so {@code out} is never half written and a
  * killed game leaves a partial file that {@code spacetow mcap recover} can rescue.
+ *
+ * <p>A recording may also start in the middle of play ({@link #startFrom}): the trace then begins
+ * with a keyframe of the game's state, as a branched trace does ({@code record --from-trace}),
+ * and its session is that keyframe restored, so the recording continues exactly as its replay will.
  */
 public final class LiveRecording {
     /** One update's records, captured on the game's thread. */
@@ -47,19 +52,27 @@ public final class LiveRecording {
     private final Thread writerThread;
     private final OutputStream stream;
     private final TraceOutput writer;
+    /** The update the recording started after: 0 from the start, else the keyframe it begins with. */
+    private final long first;
     private long stepped;
     private volatile IOException failure;
 
-    private LiveRecording(RunInfo run, RecordingOptions options, Path out) throws IOException {
+    private LiveRecording(RunInfo run, RecordingOptions options, Path out, GameSession playing) throws IOException {
         this.run = run;
         this.options = options;
         this.out = out;
         this.partial = out.resolveSibling(out.getFileName() + ".partial");
         this.simulation = (GameSimulation) Simulations.build(run);
+        this.first = playing == null ? 0 : playing.updates();
+        this.stepped = first;
+        written.set(first);
         this.stream = Files.newOutputStream(partial);
         TraceOutput opened;
         try {
             opened = Recorder.open(stream, options, run);
+            if (playing != null) {
+                continueFrom(playing, opened);
+            }
         } catch (IOException | RuntimeException e) {
             stream.close();
             Files.deleteIfExists(partial);
@@ -76,7 +89,39 @@ public final class LiveRecording {
         if (!run.kind().equals("game")) {
             throw new IllegalArgumentException("run of " + run.sourceFile() + " is a plain scene, expected a game run");
         }
-        return new LiveRecording(run, options, out);
+        return new LiveRecording(run, options, out, null);
+    }
+
+    /**
+     * Starts recording {@code playing}, a session of the game run {@code run} that has already
+     * made at least one update, from its current state: the trace starts with a keyframe of it and
+     * its metadata names no parent file, only the update ({@link Parent} with an empty file name).
+     * From here on step {@link #session()} through {@link #step}, not {@code playing}.
+     */
+    public static LiveRecording startFrom(RunInfo run, RecordingOptions options, Path out, GameSession playing)
+            throws IOException {
+        if (playing.updates() < 1) {
+            throw new IllegalArgumentException("a recording from the current state needs a session that has made an"
+                    + " update; start one from the beginning instead");
+        }
+        RunInfo continued = run.branchedFrom(new Parent("", "", playing.updates()), run.inputSource(), run.inputSha256());
+        return new LiveRecording(continued, options, out, playing);
+    }
+
+    /**
+     * Restores this recording's session from {@code playing}'s state through the keyframe it
+     * writes (so exactly as a replay restores it), and writes the scene and that keyframe.
+     */
+    private void continueFrom(GameSession playing, TraceOutput opened) throws IOException {
+        WorldState world = playing.captureWorld();
+        SessionState state = playing.captureSession();
+        TraceJson.Buffer json = new TraceJson.Buffer();
+        String text = "{\"world\":" + new String(json.write(g -> KeyframeCodec.write(g, world)), StandardCharsets.UTF_8)
+                + ",\"session\":" + new String(json.write(g -> SessionCodec.write(g, state)), StandardCharsets.UTF_8) + "}";
+        simulation.restore(TraceJson.parse(text.getBytes(StandardCharsets.UTF_8), "the state at update " + first),
+                "the state at update " + first);
+        opened.writeScene(run, simulation.snapshot(), simulation);
+        opened.writeKeyframe(first, simulation.captureWorld(), simulation.captureSession());
     }
 
     /** The session being recorded, built as the replayer builds it. Read it; step it only through {@link #step}. */
@@ -103,7 +148,7 @@ public final class LiveRecording {
 
     /** Updates recorded so far. */
     public long updates() {
-        return stepped;
+        return stepped - first;
     }
 
     /** Updates stepped but not yet handed to the file; 0 once everything is written. Any thread. */
@@ -125,13 +170,13 @@ public final class LiveRecording {
         queue.add(END);
         writerThread.join();
         try (stream) {
-            if (failure == null && stepped > 0) {
+            if (failure == null && stepped > first) {
                 writer.finish();
             }
         } catch (IOException e) {
             failure = failure == null ? e : failure;
         }
-        if (stepped == 0) {
+        if (stepped == first) {
             Files.deleteIfExists(partial);
             return Optional.empty();
         }
@@ -139,7 +184,7 @@ public final class LiveRecording {
             throw new TraceWriteException(partial, written.get() + 1, failure);
         }
         Files.move(partial, out, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-        return Optional.of(new Recorder.Result(stepped, simulation.session().stateHash(), out));
+        return Optional.of(new Recorder.Result(stepped - first, simulation.session().stateHash(), out));
     }
 
     /** The writer thread: serialises queued updates in order until {@link #END}. */

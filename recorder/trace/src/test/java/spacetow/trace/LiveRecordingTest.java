@@ -76,4 +76,37 @@ class LiveRecordingTest {
         assertFalse(Files.exists(out));
         assertFalse(Files.exists(dir.resolve("empty.mcap.partial")));
     }
+
+    @Test
+    void aRecordingStartedInTheMiddleOfPlayBeginsWithAKeyframeAndContinuesTheRunBitForBit() throws Exception {
+        Path scriptFile = TraceFiles.script(1, "complete");
+        InputScript script = TraceFiles.script(scriptFile);
+        RunInfo run = Runs.level(1, "keyboard", "", Map.of(), 3);
+        Path whole = dir.resolve("whole.mcap");
+        Recorder.record(run, script.frames(), script.size(), RecordingOptions.defaults(), whole);
+        int at = 321;
+        spacetow.game.GameSession playing = TraceSessions.gameSession(run);
+        for (int i = 0; i < at; i++) {
+            playing.step(script.frames().get(i));
+        }
+        Path out = dir.resolve("from-here.mcap");
+        LiveRecording recording = LiveRecording.startFrom(run, RecordingOptions.defaults(), out, playing);
+        assertEquals(0, recording.unwritten());
+        for (int i = at; i < script.size(); i++) {
+            recording.step(script.frames().get(i));
+        }
+        Recorder.Result result = recording.finish().orElseThrow();
+        assertEquals(script.size() - at, result.updates());
+
+        Trace expected = TraceReader.read(whole);
+        Trace actual = TraceReader.read(out);
+        assertEquals(at + 1, actual.firstUpdate());
+        assertEquals(at, actual.keyframes().firstKey());
+        assertEquals("", actual.run().parent().file());
+        for (long k = at + 1; k <= expected.updates(); k++) {
+            assertEquals(expected.states().get(k), actual.states().get(k), "update " + k);
+        }
+        ReplayResult replay = new Replayer(actual).replay();
+        assertTrue(replay.matches(), () -> "first divergence: " + replay.divergence());
+    }
 }
