@@ -10,6 +10,7 @@ import spacetow.input.InputFrame;
 import spacetow.level.EngineDefs;
 import spacetow.trace.LiveRecording;
 import spacetow.trace.Recorder;
+import spacetow.trace.RunInfo;
 
 /**
  * One try at one level in the window: its game session and, when recording, the trace written as
@@ -17,15 +18,31 @@ import spacetow.trace.Recorder;
  */
 final class Attempt {
     private final int levelNumber;
-    private final GameSession session;
-    private final LiveRecording recording;
+    private final RunInfo run;
+    private GameSession session;
+    private LiveRecording recording;
     private final boolean assist;
 
-    Attempt(int levelNumber, GameSession session, LiveRecording recording, boolean assist) {
+    Attempt(int levelNumber, RunInfo run, GameSession session, LiveRecording recording, boolean assist) {
         this.levelNumber = levelNumber;
+        this.run = run;
         this.session = session;
         this.recording = recording;
         this.assist = assist;
+    }
+
+    /** The run played (the level's text, configuration and seed), as a recording names it. */
+    RunInfo run() {
+        return run;
+    }
+
+    /**
+     * From now on the attempt is recorded by {@code started}, a recording begun from this
+     * attempt's current state, and plays its session. Simulation thread only.
+     */
+    void recordFromHere(LiveRecording started) {
+        session = started.session();
+        recording = started;
     }
 
     int levelNumber() {

@@ -1,6 +1,7 @@
 package spacetow.desktop;
 
 import java.io.IOException;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -26,23 +27,31 @@ import spacetow.trace.TraceSessions;
 public final class Attempts {
     private final long seed;
     private final Path recordTo;
+    /** Where F5 puts a recording started in the middle of play when no --record file was given. */
+    private final Path midPlayFolder;
     private final List<String> report = new ArrayList<>();
     private int recorded;
     private boolean failed;
 
-    private Attempts(long seed, Path recordTo) {
+    private Attempts(long seed, Path recordTo, Path midPlayFolder) {
         this.seed = seed;
         this.recordTo = recordTo;
+        this.midPlayFolder = midPlayFolder;
     }
 
-    /** Attempts that are played and not recorded. */
+    /** Attempts that are played and not recorded (unless F5 starts a recording: in the working folder). */
     public static Attempts unrecorded(long seed) {
-        return new Attempts(seed, null);
+        return unrecorded(seed, Path.of(""));
+    }
+
+    /** As above, recordings started with F5 going to {@code midPlayFolder}. */
+    static Attempts unrecorded(long seed, Path midPlayFolder) {
+        return new Attempts(seed, null, midPlayFolder);
     }
 
     /** Attempts each recorded as a trace: the first to {@code file}, later ones beside it. */
     public static Attempts recordedTo(Path file, long seed) {
-        return new Attempts(seed, file);
+        return new Attempts(seed, file, file.toAbsolutePath().getParent());
     }
 
     /** Number of shipped levels. */
@@ -57,16 +66,47 @@ public final class Attempts {
     Attempt start(int number, boolean assist) throws IOException {
         RunInfo shipped = Runs.level(number, "keyboard", "", Map.of(), seed);
         RunInfo base = assist ? FlightAssist.applied(shipped) : shipped;
-        if (recordTo == null) {
-            GameSession session = TraceSessions.gameSession(base);
-            return new Attempt(number, session, null, assist);
-        }
         // The input script is not known when the file starts: its hash is left empty.
         RunInfo run = new RunInfo(base.kind(), base.sourceFile(), base.sourceText(), base.config(), base.seed(),
                 "keyboard", "");
+        if (recordTo == null) {
+            GameSession session = TraceSessions.gameSession(run);
+            return new Attempt(number, run, session, null, assist);
+        }
         recorded++;
         LiveRecording recording = LiveRecording.start(run, RecordingOptions.defaults(), fileOf(recorded));
-        return new Attempt(number, recording.session(), recording, assist);
+        return new Attempt(number, run, recording.session(), recording, assist);
+    }
+
+    /**
+     * Starts recording {@code attempt}, played unrecorded so far, from its current state (F5 in the
+     * window), to {@code level<N>-from-<update>.mcap} in the working folder (beside the
+     * {@code --record} file when one was given), never over an existing file.
+     * Returns the file, or null when the attempt is recorded already. An attempt that has not made
+     * its first update is recorded from the start as usual.
+     */
+    Path recordFromHere(Attempt attempt) throws IOException {
+        if (attempt.isRecorded()) {
+            return null;
+        }
+        GameSession playing = attempt.session();
+        Path file = midPlayFile(attempt.levelNumber(), playing.updates());
+        LiveRecording recording = playing.updates() == 0
+                ? LiveRecording.start(attempt.run(), RecordingOptions.defaults(), file)
+                : LiveRecording.startFrom(attempt.run(), RecordingOptions.defaults(), file, playing);
+        attempt.recordFromHere(recording);
+        return file;
+    }
+
+    /** A file that does not exist yet for a recording started at {@code update} of level {@code number}. */
+    private Path midPlayFile(int number, int update) {
+        Path folder = midPlayFolder;
+        String stem = "level" + number + "-from-" + update;
+        Path file = folder.resolve(stem + ".mcap");
+        for (int n = 2; Files.exists(file) || Files.exists(file.resolveSibling(file.getFileName() + ".partial")); n++) {
+            file = folder.resolve(stem + "-" + n + ".mcap");
+        }
+        return file;
     }
 
     /** The file of the {@code n}th recorded attempt. */

@@ -30,13 +30,13 @@ final class KeySampler extends KeyAdapter {
     }
 
     /**
-     * Escape and P (pause), R (restart), H and F1 (keys), F3 (debug overlay), F11 (fullscreen) and
-     * M (mute) belong to the window, not the game.
+     * Escape and P (pause), R (restart), H and F1 (keys), F3 (debug overlay), F5 (record from
+     * here), F11 (fullscreen) and M (mute) belong to the window, not the game.
      */
     static boolean isWindowKey(int keyCode) {
         return switch (keyCode) {
             case KeyEvent.VK_ESCAPE, KeyEvent.VK_P, KeyEvent.VK_R, KeyEvent.VK_H, KeyEvent.VK_F1, KeyEvent.VK_F3,
-                    KeyEvent.VK_F11, KeyEvent.VK_M -> true;
+                    KeyEvent.VK_F5, KeyEvent.VK_F11, KeyEvent.VK_M -> true;
             default -> false;
         };
     }

@@ -294,8 +294,21 @@ public final class Play implements DesktopWindow.Controller {
                 }
             }
             case QUIT -> quit();
+            case RECORD_FROM_HERE -> recordFromHere();
             case NOTHING -> {
             }
+        }
+    }
+
+    /** F5 while playing: record the attempt from its current state on (nothing when it is recorded already). */
+    private void recordFromHere() {
+        try {
+            if (attempts.recordFromHere(attempt) != null) {
+                refreshOverlay();
+            }
+        } catch (IOException e) {
+            // The game goes on unrecorded; the terminal says why, as it does for the best-runs file.
+            System.err.println("spacetow: cannot start recording: " + e.getMessage());
         }
     }
 

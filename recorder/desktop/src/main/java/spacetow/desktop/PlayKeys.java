@@ -10,7 +10,7 @@ final class PlayKeys {
     /** What the window does. */
     enum Action {
         NOTHING, TOGGLE_KEYS, PREVIOUS_LEVEL, NEXT_LEVEL, SELECT_1, SELECT_2, SELECT_3, TOGGLE_ASSIST, START, PAUSE,
-        RESUME, RESTART, TITLE, CONTINUE, QUIT
+        RESUME, RESTART, TITLE, CONTINUE, QUIT, RECORD_FROM_HERE
     }
 
     private PlayKeys() {
@@ -36,6 +36,7 @@ final class PlayKeys {
             case PLAYING -> switch (keyCode) {
                 case KeyEvent.VK_ESCAPE, KeyEvent.VK_P -> Action.PAUSE;
                 case KeyEvent.VK_R -> Action.RESTART;
+                case KeyEvent.VK_F5 -> Action.RECORD_FROM_HERE;
                 default -> Action.NOTHING;
             };
             case PAUSED -> switch (keyCode) {

@@ -21,6 +21,7 @@ final class PlayScreens {
             new Row("H  or  F1", "show or hide these keys"),
             new Row("F11", "fullscreen"),
             new Row("F3", "debug overlay"),
+            new Row("F5", "record from here"),
             new Row("M", "sound on or off"));
 
     private PlayScreens() {

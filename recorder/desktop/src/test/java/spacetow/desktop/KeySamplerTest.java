@@ -51,6 +51,7 @@ class KeySamplerTest {
         assertEquals(Control.OTHER, KeySampler.control(KeyEvent.VK_X));
         assertNull(KeySampler.control(KeyEvent.VK_ESCAPE));
         assertNull(KeySampler.control(KeyEvent.VK_F3));
+        assertNull(KeySampler.control(KeyEvent.VK_F5));
         assertNull(KeySampler.control(KeyEvent.VK_M));
         assertNull(KeySampler.control(KeyEvent.VK_SHIFT));
     }

@@ -15,6 +15,8 @@ class PlayKeysTest {
         assertEquals(Action.TOGGLE_ASSIST, PlayKeys.action(Screen.TITLE, KeyEvent.VK_A));
         assertEquals(Action.PAUSE, PlayKeys.action(Screen.PLAYING, KeyEvent.VK_ESCAPE));
         assertEquals(Action.RESTART, PlayKeys.action(Screen.PLAYING, KeyEvent.VK_R));
+        assertEquals(Action.RECORD_FROM_HERE, PlayKeys.action(Screen.PLAYING, KeyEvent.VK_F5));
+        assertEquals(Action.NOTHING, PlayKeys.action(Screen.TITLE, KeyEvent.VK_F5));
         assertEquals(Action.RESUME, PlayKeys.action(Screen.PAUSED, KeyEvent.VK_P));
         assertEquals(Action.TITLE, PlayKeys.action(Screen.PAUSED, KeyEvent.VK_T));
         assertEquals(Action.QUIT, PlayKeys.action(Screen.PAUSED, KeyEvent.VK_Q));
