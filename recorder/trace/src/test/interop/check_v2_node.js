@@ -1,6 +1,6 @@
 // Format-2 traces (docs/trace-format.md) through @mcap/core's indexed reader and protobufjs, run by
 // TraceProtobufInteropTest: every message of every channel decoded with the schema embedded in the
-// trace, the /input, /state and /events values compared with EXPECTED (written by the Java reader),
+// trace, the /input, /state, /events and /contacts values compared with EXPECTED (written by the Java reader),
 // doubles by their IEEE 754 bits.
 //
 // usage: node check_v2_node.js TRACE EXPECTED.json [TRACE EXPECTED.json]...   (NODE_PATH: the modules)
@@ -58,10 +58,25 @@ function checkEvent(path, m, expected) {
   }
 }
 
+function checkContacts(path, m, want) {
+  const where = `${path}: /contacts of update ${m.update}`;
+  if (!want) fail(`${where}: not in the expected contacts`);
+  if (m.points.length !== want.points.length) fail(`${where}: ${m.points.length} points, expected ${want.points.length}`);
+  m.points.forEach((p, i) => {
+    const w = want.points[i];
+    const got = [p.x, p.y, p.normal_x, p.normal_y, p.separation, p.normal_impulse, p.tangent_impulse].map(bits);
+    if (p.body_a !== w.bodyA || p.role_a !== w.roleA || p.body_b !== w.bodyB || p.role_b !== w.roleB
+        || got.join() !== w.bits.join()) {
+      fail(`${where}: point ${i} is ${p.body_a} ${p.role_a} ${p.body_b} ${p.role_b} ${got}, expected ${JSON.stringify(w)}`);
+    }
+  });
+}
+
 async function check(path, expectedPath) {
   const expected = JSON.parse(fs.readFileSync(expectedPath, "utf8"));
   const states = new Map(expected.states.map((s) => [s.update, s]));
   const events = expected.events.slice();
+  const contacts = new Map(expected.contacts.map((c) => [c.update, c]));
   const bytes = fs.readFileSync(path);
   const readable = {
     size: async () => BigInt(bytes.length),
@@ -90,12 +105,18 @@ async function check(path, expectedPath) {
       states.delete(key);
     } else if (channel.topic === "/input") {
       if (decoded.bits !== expected.inputs[Number(decoded.update) - 1]) fail(`${path}: /input of update ${decoded.update}`);
+    } else if (channel.topic === "/contacts") {
+      const key = Number(decoded.update);
+      checkContacts(path, decoded, contacts.get(key));
+      contacts.delete(key);
     } else if (channel.topic === "/events") {
       if (events.length === 0) fail(`${path}: more /events messages than expected`);
       checkEvent(path, decoded, events.shift());
     }
   }
-  if (states.size !== 0 || events.length !== 0) fail(`${path}: ${states.size} states, ${events.length} events not found`);
+  if (states.size !== 0 || events.length !== 0 || contacts.size !== 0) {
+    fail(`${path}: ${states.size} states, ${events.length} events, ${contacts.size} contact messages not found`);
+  }
   const total = Object.values(counts).reduce((a, b) => a + b, 0);
   if (BigInt(total) !== reader.statistics.messageCount) fail(`${path}: decoded ${total} of ${reader.statistics.messageCount}`);
   console.log(`${path}: ok, every message decoded: ${Object.keys(counts).sort().map((t) => `${t} ${counts[t]}`).join(", ")}`);

@@ -4,7 +4,7 @@ on) and its Protobuf decoder (mcap-protobuf-support 0.6.0), run by TraceProtobuf
 usage: check_v2_python.py TRACE EXPECTED.json [TRACE EXPECTED.json]...
 
 Every message of every channel is decoded with the schema embedded in the trace. The /input,
-/state and /events values are compared with EXPECTED (written by the Java reader): integers
+/state, /events and /contacts values are compared with EXPECTED (written by the Java reader): integers
 exactly, doubles by their IEEE 754 bits. Prints one line per trace; exits non-zero on the first
 difference.
 """
@@ -64,11 +64,26 @@ def check_event(path, message, expected):
             fail("%s: field %s is %r, expected %r" % (where, field.name, value, want[field.name]))
 
 
+def check_contacts(path, message, expected):
+    where = "%s: /contacts of update %d" % (path, message.update)
+    if expected is None:
+        fail(where + ": not in the expected contacts")
+    if len(message.points) != len(expected["points"]):
+        fail("%s: %d points, expected %d" % (where, len(message.points), len(expected["points"])))
+    for point, want in zip(message.points, expected["points"]):
+        got = [bits(point.x), bits(point.y), bits(point.normal_x), bits(point.normal_y), bits(point.separation),
+               bits(point.normal_impulse), bits(point.tangent_impulse)]
+        names = [point.body_a, point.role_a, point.body_b, point.role_b]
+        if names != [want["bodyA"], want["roleA"], want["bodyB"], want["roleB"]] or got != want["bits"]:
+            fail("%s: point %s %s, expected %s" % (where, names, got, want))
+
+
 def check(path, expected_path):
     with open(expected_path) as f:
         expected = json.load(f)
     states = {s["update"]: s for s in expected["states"]}
     events = list(expected["events"])
+    contacts = {c["update"]: c for c in expected["contacts"]}
     counts = {}
     with open(path, "rb") as f:
         reader = make_reader(f, validate_crcs=True, decoder_factories=[DecoderFactory()])
@@ -83,12 +98,15 @@ def check(path, expected_path):
                 want = expected["inputs"][decoded.update - 1]
                 if decoded.bits != want:
                     fail("%s: /input of update %d has bits %d, expected %d" % (path, decoded.update, decoded.bits, want))
+            elif channel.topic == "/contacts":
+                check_contacts(path, decoded, contacts.pop(decoded.update, None))
             elif channel.topic == "/events":
                 if not events:
                     fail(path + ": more /events messages than expected")
                 check_event(path, decoded, events.pop(0))
-    if states or events:
-        fail("%s: %d states and %d events expected but not found" % (path, len(states), len(events)))
+    if states or events or contacts:
+        fail("%s: %d states, %d events and %d contact messages expected but not found"
+             % (path, len(states), len(events), len(contacts)))
     if sum(counts.values()) != total:
         fail("%s: decoded %d messages of %d" % (path, sum(counts.values()), total))
     print("%s: ok, every message decoded: %s" % (path, ", ".join("%s %d" % (t, counts[t]) for t in sorted(counts))))

@@ -25,7 +25,8 @@ import spacetow.input.InputScript;
  * Format-2 traces with every channel (Foxglove's included) decoded outside Java: by the official
  * Python MCAP reader with mcap-protobuf-support 0.6.0 (check_v2_python.py) and by @mcap/core with
  * protobufjs in Node (check_v2_node.js, modules in {@code SPACETOW_INTEROP_NODE_MODULES}). Both
- * compare the /input, /state and /events values with what the Java reader read, doubles by bits.
+ * compare the /input, /state, /events and /contacts values with what the Java reader read, doubles
+ * by bits (the traces are recorded with contacts, so /contacts and /foxglove/contacts are there too).
  * Skipped when the tools are missing, except in CI (CI=true), where it fails: .ci/run installs them.
  */
 class TraceProtobufInteropTest {
@@ -44,7 +45,8 @@ class TraceProtobufInteropTest {
             Assumptions.abort(problem);
         }
         List<String> pairs = new ArrayList<>();
-        RecordingOptions options = RecordingOptions.defaults().withFoxglove(true).withKeyframeEvery(100).withStateEvery(5);
+        RecordingOptions options = RecordingOptions.defaults().withFoxglove(true).withKeyframeEvery(100).withStateEvery(5)
+                .withContacts(true);
         for (int level = 1; level <= 3; level++) {
             Path scriptFile = TraceFiles.script(level, "crash");
             InputScript script = TraceFiles.script(scriptFile);
@@ -91,6 +93,17 @@ class TraceProtobufInteropTest {
         }
         ArrayNode events = root.putArray("events");
         t.events().values().forEach(list -> list.forEach(events::add));
+        ArrayNode contacts = root.putArray("contacts");
+        for (Map.Entry<Long, List<ContactRecord>> update : t.contacts().entrySet()) {
+            ArrayNode points = contacts.addObject().put("update", update.getKey()).putArray("points");
+            for (ContactRecord c : update.getValue()) {
+                ArrayNode bits = points.addObject().put("bodyA", c.bodyA()).put("roleA", c.roleA()).put("bodyB", c.bodyB())
+                        .put("roleB", c.roleB()).putArray("bits");
+                for (ContactField field : ContactField.values()) {
+                    bits.add(DoubleBits.hex(c.value(field)));
+                }
+            }
+        }
         Path out = dir.resolve(trace.getFileName() + ".expected.json");
         mapper.writeValue(out.toFile(), root);
         return out;
