@@ -24,6 +24,7 @@ final class TraceContents {
     private final NavigableMap<Long, StateRecord> states = new TreeMap<>();
     private final NavigableMap<Long, List<String>> events = new TreeMap<>();
     private final NavigableMap<Long, JsonNode> keyframes = new TreeMap<>();
+    private final NavigableMap<Long, List<ContactRecord>> contacts = new TreeMap<>();
 
     /** @param firstUpdate the first update whose input is read (0 or 1: all of them) */
     TraceContents(long firstUpdate) {
@@ -60,8 +61,26 @@ final class TraceContents {
         keyframes.put(update, keyframe);
     }
 
+    void contacts(long update, List<ContactRecord> points) {
+        contacts.put(update, points);
+    }
+
     boolean hasKeyframe(long update) {
         return keyframes.containsKey(update);
+    }
+
+    /** The parent of a branched trace, from its metadata, or null. */
+    static Parent parent(Map<String, String> run) {
+        if (!run.containsKey(TraceFormat.PARENT_UPDATE)) {
+            return null;
+        }
+        long update = TraceReader.number(run, TraceFormat.PARENT_UPDATE);
+        if (update < 1) {
+            throw new TraceFormatException("metadata " + TraceFormat.RUN_METADATA + "." + TraceFormat.PARENT_UPDATE
+                    + " must be >= 1 but was " + update);
+        }
+        return new Parent(TraceReader.required(run, TraceFormat.PARENT_FILE),
+                TraceReader.required(run, TraceFormat.PARENT_SHA256), update);
     }
 
     Trace trace(Map<String, String> run, Map<String, String> environment) {
@@ -73,7 +92,7 @@ final class TraceContents {
                 ConfigJson.read(TraceJson.parse(TraceReader.required(run, "world_config").getBytes(StandardCharsets.UTF_8),
                         "metadata world_config"), "metadata world_config"),
                 TraceReader.number(run, "seed"), TraceReader.required(run, "input_source"),
-                TraceReader.required(run, "input_sha256"));
+                TraceReader.required(run, "input_sha256"), parent(run));
         if (!info.sourceSha256().equals(recordedHash)) {
             throw new TraceFormatException("the /scene message's level text has SHA-256 " + info.sourceSha256()
                     + " but metadata level_sha256 is " + recordedHash);
@@ -87,6 +106,6 @@ final class TraceContents {
             throw new TraceFormatException("the trace has no /state or /input messages");
         }
         return new Trace(info, run, environment, frames, states, events, keyframes, updates,
-                (int) TraceReader.number(run, "state_every"), (int) TraceReader.number(run, "keyframe_every"));
+                (int) TraceReader.number(run, "state_every"), (int) TraceReader.number(run, "keyframe_every"), contacts);
     }
 }

@@ -21,7 +21,9 @@ public record Difference(Kind kind, long update, double time, String body, Strin
     public enum Kind {
         METADATA("metadata"), LENGTH("length"), INPUT("input"), BODY_APPEARED("bodyAppeared"),
         BODY_DISAPPEARED("bodyDisappeared"), BODY_CHANGED("bodyChanged"), VALUE("value"), HASH("hash"),
-        EVENT_MISSING("eventMissing"), EVENT_EXTRA("eventExtra"), EVENT_CHANGED("eventChanged"), KEYFRAME("keyframe");
+        EVENT_MISSING("eventMissing"), EVENT_EXTRA("eventExtra"), EVENT_CHANGED("eventChanged"), KEYFRAME("keyframe"),
+        /** The first contact point that differs (traces recorded with contacts, exact mode); one at most. */
+        CONTACT("contact");
 
         private final String key;
 
@@ -40,9 +42,9 @@ public record Difference(Kind kind, long update, double time, String body, Strin
         return new Difference(kind, update, time, body, field, expected, actual, "", "", Double.NaN);
     }
 
-    /** For a value: how many doubles apart the two are (-1 for NaN, or for a difference that is not a value). */
+    /** For a value (or a contact's value): how many doubles apart the two are (-1 for NaN, or for a difference that is not a value). */
     public long ulps() {
-        if (kind != Kind.VALUE) {
+        if (expectedHex.isEmpty()) {
             return -1;
         }
         return Numbers.ulps(Double.longBitsToDouble(Long.parseUnsignedLong(expectedHex.substring(2), 16)),
