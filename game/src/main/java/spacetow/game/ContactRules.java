@@ -122,8 +122,9 @@ final class ContactRules {
             double spread = random.between(0.0, Rules.DEBRIS_SCATTER);
             double speed = random.between(0.2, 1.0) * Rules.DEBRIS_SPEED;
             Vec2 unit = Vec2.fromAngle(direction);
-            s.world.addBody(LevelBodies.debris(where.plus(unit.times(spread)), random.between(0.0, DMath.TWO_PI),
+            Body piece = s.world.addBody(LevelBodies.debris(where.plus(unit.times(spread)), random.between(0.0, DMath.TWO_PI),
                     velocity.times(0.5).plus(unit.times(speed)), random.between(-1.0, 1.0) * Rules.DEBRIS_SPIN));
+            s.debrisBorn.put(piece.id(), s.update);
         }
         s.emit(new GameEvent.DebrisSpawned(s.update, from, Rules.DEBRIS_PIECES, debrisSeed));
     }

@@ -1,9 +1,10 @@
 package spacetow.game;
 
-import crappy.dynamics.Body;
 import crappy.dynamics.ConnectorDef;
 import crappy.math.Vec2;
+import java.util.Iterator;
 import java.util.List;
+import java.util.Map;
 import spacetow.input.InputFrame;
 import spacetow.level.InterludeDef;
 
@@ -43,27 +44,26 @@ final class PlayLoop {
     }
 
     /**
-     * Keeps the level's bound on debris ({@code DebrisDef}): the oldest pieces beyond it, lowest
-     * ids first, leave as this update starts. Decided from the world between updates, which is
-     * what a session state captures, so a resumed session removes exactly the same pieces; queued
-     * here, the removals apply at the start of {@code World.update()}, so no change is pending
-     * between updates, where a checkpoint may be taken.
+     * Keeps the level's rules on debris ({@code DebrisDef}): pieces whose lifetime is over, and the
+     * oldest pieces beyond the bound, lowest ids first, leave as this update starts. Decided from
+     * the session between updates (each piece's spawning update, which a session state captures),
+     * so a resumed session removes exactly the same pieces; queued here, the removals apply at the
+     * start of {@code World.update()}, so no change is pending between updates, where a checkpoint
+     * may be taken. Deterministic because ids ascend in creation order: the oldest piece is the
+     * first in {@code debrisBorn}, and the first to expire.
      */
     private void clearOldDebris() {
-        int excess = -s.level.debris().maxPieces();
-        for (Body body : s.world.bodies()) {
-            if (body.userData() == Layer.DEBRIS) {
-                excess++;
-            }
-        }
-        for (Body body : s.world.bodies()) {
-            if (excess <= 0) {
+        long lifetime = s.level.debris().lifetimeUpdates(s.world.config().deltaT());
+        int excess = s.debrisBorn.size() - s.level.debris().maxPieces();
+        for (Iterator<Map.Entry<Integer, Integer>> pieces = s.debrisBorn.entrySet().iterator(); pieces.hasNext(); ) {
+            Map.Entry<Integer, Integer> piece = pieces.next();
+            boolean expired = s.update - piece.getValue() >= lifetime;
+            if (!expired && excess <= 0) {
                 return;
             }
-            if (body.userData() == Layer.DEBRIS) {
-                s.world.removeBody(body);
-                excess--;
-            }
+            s.world.removeBody(s.world.body(piece.getKey()));
+            pieces.remove();
+            excess--;
         }
     }
 
@@ -171,6 +171,7 @@ final class PlayLoop {
         s.level = s.levels.get(index);
         s.world = LevelBodies.world(s.level);
         s.world.setStageSkipping(s.stageSkipping);
+        s.debrisBorn.clear();
         s.rope = null;
         s.phase = Phase.PLAYING;
         s.crashSite = null;

@@ -7,6 +7,7 @@ import crappy.world.World;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Set;
+import java.util.TreeMap;
 import spacetow.input.InputFrame;
 import spacetow.level.LevelDef;
 
@@ -33,6 +34,11 @@ final class PlayState {
     Body ship;
     /** The payload, or null while destroyed. */
     Body payload;
+    /**
+     * Engine id of every debris piece in the world to the update that spawned it. A TreeMap:
+     * ascending ids are creation order, so the oldest pieces come first, the same on every run.
+     */
+    final TreeMap<Integer, Integer> debrisBorn = new TreeMap<>();
     /** The tow rope, or null when not towing. */
     Connector rope;
     boolean shipFrozen;

@@ -28,13 +28,9 @@ final class SessionRestore {
 
     /** The game's own state after the last update. */
     static SessionState capture(PlayState s) {
-        List<Integer> debris = new ArrayList<>();
-        for (Body body : s.world.bodies()) {
-            if (body.userData() == Layer.DEBRIS) {
-                debris.add(body.id());
-            }
-        }
-        return new SessionState(s.update, s.levelIndex, s.phase, idOf(s.ship), idOf(s.payload), debris,
+        List<Integer> debris = new ArrayList<>(s.debrisBorn.keySet());
+        List<Integer> born = new ArrayList<>(s.debrisBorn.values());
+        return new SessionState(s.update, s.levelIndex, s.phase, idOf(s.ship), idOf(s.payload), debris, born,
                 s.rope == null ? SessionState.NONE : s.rope.id(), s.rope == null ? Double.NaN : s.rope.naturalLength(),
                 s.shipFrozen, s.payloadFrozen, s.crashSite, s.winUpdate, s.levelFuel, s.totalFuel,
                 new ArrayList<>(s.shownInterludes), s.camera.center(), s.camera.target(), s.previous);
@@ -177,6 +173,10 @@ final class SessionRestore {
         s.totalFuel = state.totalFuel();
         s.shownInterludes.clear();
         s.shownInterludes.addAll(state.shownInterludes());
+        s.debrisBorn.clear();
+        for (int i = 0; i < state.debrisIds().size(); i++) {
+            s.debrisBorn.put(state.debrisIds().get(i), state.debrisBorn().get(i));
+        }
         s.camera = new Camera(state.cameraCenter());
         s.camera.snapTo(state.cameraCenter(), state.cameraTarget());
         s.previous = state.previousInput();

@@ -20,6 +20,7 @@ import spacetow.input.InputFrame;
  * @param shipId engine id of the ship, {@link #NONE} while it is destroyed
  * @param payloadId engine id of the payload, {@link #NONE} while it is destroyed
  * @param debrisIds engine ids of every debris piece in the world, ascending
+ * @param debrisBorn for each of {@code debrisIds}, the update that spawned it (its lifetime counts from there)
  * @param ropeId engine id of the tow rope's connector, {@link #NONE} when not towing
  * @param ropeLength the rope's natural length, m, measured when it was attached (the engine's own
  *     state holds only its current length); NaN when not towing
@@ -31,7 +32,7 @@ import spacetow.input.InputFrame;
  * @param previousInput the frame of the last update
  */
 public record SessionState(int update, int levelIndex, Phase phase, int shipId, int payloadId, List<Integer> debrisIds,
-        int ropeId, double ropeLength, boolean shipFrozen, boolean payloadFrozen, Vec2 crashSite, int winUpdate, double levelFuel,
+        List<Integer> debrisBorn, int ropeId, double ropeLength, boolean shipFrozen, boolean payloadFrozen, Vec2 crashSite, int winUpdate, double levelFuel,
         double totalFuel, List<String> shownInterludes, Vec2 cameraCenter, CameraTarget cameraTarget,
         InputFrame previousInput) {
     /** The id of a body or connector that does not exist. */
@@ -50,10 +51,20 @@ public record SessionState(int update, int levelIndex, Phase phase, int shipId, 
         for (int id : debrisIds) {
             requireId("debrisIds", id);
         }
+        if (debrisBorn.size() != debrisIds.size()) {
+            throw new IllegalArgumentException("debrisBorn must give one update for each of the " + debrisIds.size()
+                    + " debrisIds but gives " + debrisBorn.size());
+        }
+        for (int born : debrisBorn) {
+            if (born < 0 || born > update) {
+                throw new IllegalArgumentException("debrisBorn must hold updates from 0 to " + update + " but holds " + born);
+            }
+        }
         if (phase == null || cameraTarget == null || cameraCenter == null || previousInput == null) {
             throw new IllegalArgumentException("phase, cameraCenter, cameraTarget and previousInput must not be null");
         }
         debrisIds = List.copyOf(debrisIds);
+        debrisBorn = List.copyOf(debrisBorn);
         shownInterludes = List.copyOf(shownInterludes);
     }
 

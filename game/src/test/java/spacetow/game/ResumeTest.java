@@ -149,7 +149,7 @@ class ResumeTest {
         original.step(InputFrame.NONE);
         SessionState s = original.captureSession();
         SessionState bad = new SessionState(s.update(), s.levelIndex(), s.phase(), 0, s.payloadId(), s.debrisIds(),
-                s.ropeId(), s.ropeLength(), s.shipFrozen(), s.payloadFrozen(), s.crashSite(), s.winUpdate(), s.levelFuel(),
+                s.debrisBorn(),                s.ropeId(), s.ropeLength(), s.shipFrozen(), s.payloadFrozen(), s.crashSite(), s.winUpdate(), s.levelFuel(),
                 s.totalFuel(), s.shownInterludes(), s.cameraCenter(), s.cameraTarget(), s.previousInput());
         IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
                 () -> GameSession.resume(LEVELS, SEED, bad, byIds(original.captureWorld())));

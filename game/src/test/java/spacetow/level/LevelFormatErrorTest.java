@@ -56,6 +56,14 @@ class LevelFormatErrorTest {
     }
 
     @Test
+    void aDebrisLifetimeIsReadInSeconds() {
+        LevelDef level = SceneFiles.parseLevel("levels/test.json", VALID.replace("\"maxPieces\": 24",
+                "\"lifetime\": 8.0, \"maxPieces\": 24"));
+        assertEquals(new DebrisDef(24, 8.0), level.debris());
+        assertEquals(400, level.debris().lifetimeUpdates(0.02));
+    }
+
+    @Test
     void aLevelWithoutADebrisBoundKeepsTheDefault() {
         LevelDef level = SceneFiles.parseLevel("levels/test.json", VALID.replace("\"debris\": { \"maxPieces\": 24 },", ""));
         assertEquals(DebrisDef.DEFAULT, level.debris());
@@ -124,8 +132,12 @@ class LevelFormatErrorTest {
                         "game.debris.maxPieces must be a whole number but was 2.5"),
                 mistake("debris bound too large", "\"maxPieces\": 24", "\"maxPieces\": 20000", "20000",
                         "game.debris.maxPieces must be from 0 to 10000 but was 20000"),
-                mistake("unknown debris field", "\"maxPieces\": 24", "\"lifetime\": 24", "\"lifetime\"",
-                        "unknown field 'lifetime' in game.debris, expected one of maxPieces"),
+                mistake("unknown debris field", "\"maxPieces\": 24", "\"lifespan\": 24", "\"lifespan\"",
+                        "unknown field 'lifespan' in game.debris, expected one of maxPieces, lifetime"),
+                mistake("zero debris lifetime", "\"maxPieces\": 24", "\"lifetime\": 0", "0 }",
+                        "game.debris.lifetime must be > 0 and at most 86400.0 (seconds) but was 0"),
+                mistake("debris lifetime not a number", "\"maxPieces\": 24", "\"lifetime\": \"8s\"", "\"8s\"",
+                        "game.debris.lifetime must be a number but was '8s'"),
                 mistake("inverted interlude region", "\"max\": [1, 1]", "\"max\": [1, -1]", "[1, -1]",
                         "game.interludes[0].region.max must be above and right of min [0.0, 0.0] but was [1.0, -1.0]"),
                 mistake("wrong format name", "\"spacetow-level\"", "\"spacetow-levle\"", "\"spacetow-levle\"",

@@ -189,11 +189,15 @@ public final class Replayer {
         if (actual.isEmpty()) {
             return new Divergence(update, "", "keyframe session", "present", "absent");
         }
-        return compareKeyframePart(update, "session", session, json.write(g -> SessionCodec.write(g, actual.get())));
+        JsonNode written = TraceJson.parse(json.write(g -> SessionCodec.write(g, actual.get())), "re-simulated keyframe");
+        return compareKeyframePart(update, "session", session, SessionCodec.asRecorded(session, written));
     }
 
     private static Divergence compareKeyframePart(long update, String name, JsonNode recorded, byte[] actualJson) {
-        JsonNode actual = TraceJson.parse(actualJson, "re-simulated keyframe");
+        return compareKeyframePart(update, name, recorded, TraceJson.parse(actualJson, "re-simulated keyframe"));
+    }
+
+    private static Divergence compareKeyframePart(long update, String name, JsonNode recorded, JsonNode actual) {
         String path = KeyframeComparison.firstDifference(name, recorded, actual);
         if (path == null) {
             return null;

@@ -1,5 +1,8 @@
 package spacetow.trace;
 
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+
 import crappy.dynamics.ContactSettings;
 import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
@@ -65,6 +68,25 @@ public final class Runs {
         LevelDef level = SceneFiles.parseLevel(file, text);
         WorldConfig config = override(EngineDefs.worldConfig(level.scene().world()), overrides);
         return new RunInfo("game", file, text, config, seed, inputName, Sha256.hex(scriptText));
+    }
+
+    /**
+     * The text of shipped level {@code number} with its {@code game.debris} object replaced by
+     * {@code maxPieces} and {@code lifetime}, as a level file of its own (for benchmarks that vary
+     * the debris rules and record what they ran).
+     */
+    public static String withDebris(int number, int maxPieces, double lifetime) {
+        LevelDef level = LevelCatalog.shipped().level(number - 1);
+        ObjectMapper mapper = new ObjectMapper();
+        try {
+            ObjectNode root = (ObjectNode) mapper.readTree(resource(LEVEL_DIRECTORY + level.id() + ".json"));
+            ObjectNode debris = ((ObjectNode) root.get("game")).putObject("debris");
+            debris.put("maxPieces", maxPieces);
+            debris.put("lifetime", lifetime);
+            return mapper.writerWithDefaultPrettyPrinter().writeValueAsString(root) + "\n";
+        } catch (IOException e) {
+            throw new java.io.UncheckedIOException("cannot rewrite level resource " + level.id() + ".json", e);
+        }
     }
 
     /** A plain scene file's text; {@code file} is its name. */

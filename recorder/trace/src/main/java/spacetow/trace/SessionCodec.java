@@ -2,6 +2,7 @@ package spacetow.trace;
 
 import com.fasterxml.jackson.core.JsonGenerator;
 import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
 import crappy.math.Vec2;
 import java.io.IOException;
 import java.util.ArrayList;
@@ -18,6 +19,9 @@ import spacetow.input.InputFrame;
  * bits only; ids of absent bodies or rope are JSON null; enumerations are lowercase names.
  */
 final class SessionCodec {
+    /** The spawning update of each debris piece; keyframes written before debris had a lifetime lack it. */
+    static final String DEBRIS_BORN = "debrisBorn";
+
     private SessionCodec() {
     }
 
@@ -32,6 +36,11 @@ final class SessionCodec {
         g.writeArrayFieldStart("debrisIds");
         for (int id : s.debrisIds()) {
             g.writeNumber(id);
+        }
+        g.writeEndArray();
+        g.writeArrayFieldStart(DEBRIS_BORN);
+        for (int update : s.debrisBorn()) {
+            g.writeNumber(update);
         }
         g.writeEndArray();
         id(g, "ropeId", s.ropeId());
@@ -78,6 +87,20 @@ final class SessionCodec {
         g.writeStringField(name + "Bits", DoubleBits.hex(value));
     }
 
+    /**
+     * {@code actual}, a session object written now, as a keyframe of {@code recorded}'s time would
+     * hold it: without the debris lifetimes when {@code recorded} has none (it was written before
+     * debris had a lifetime, and {@link #read} counts them from the keyframe instead).
+     */
+    static JsonNode asRecorded(JsonNode recorded, JsonNode actual) {
+        if (recorded.has(DEBRIS_BORN) || !actual.isObject()) {
+            return actual;
+        }
+        ObjectNode copy = ((ObjectNode) actual).deepCopy();
+        copy.remove(DEBRIS_BORN);
+        return copy;
+    }
+
     /** The state a {@code session} object describes; {@code where} names it in errors. */
     static SessionState read(JsonNode s, String where) {
         List<Integer> debris = new ArrayList<>();
@@ -86,6 +109,21 @@ final class SessionCodec {
                 throw new TraceFormatException(where + ".debrisIds[" + debris.size() + "] must be an integer but was " + id);
             }
             debris.add(id.asInt());
+        }
+        List<Integer> born = new ArrayList<>();
+        if (s.has(DEBRIS_BORN)) {
+            for (JsonNode update : array(s, DEBRIS_BORN, where)) {
+                if (!update.canConvertToInt() || !update.isIntegralNumber()) {
+                    throw new TraceFormatException(where + "." + DEBRIS_BORN + "[" + born.size()
+                            + "] must be an integer but was " + update);
+                }
+                born.add(update.asInt());
+            }
+        } else {
+            // Written before debris had a lifetime: count it from this keyframe, which no recording
+            // of that time outlived by a lifetime (the default is longer than any of them).
+            int update = (int) TraceJson.integer(s, "update", where);
+            debris.forEach(id -> born.add(update));
         }
         List<String> interludes = new ArrayList<>();
         for (JsonNode id : array(s, "shownInterludes", where)) {
@@ -97,7 +135,7 @@ final class SessionCodec {
         JsonNode crash = s.get("crashSite");
         try {
             return new SessionState((int) TraceJson.integer(s, "update", where), (int) TraceJson.integer(s, "levelIndex", where),
-                    TraceJson.named(Phase.class, s, "phase", where), id(s, "shipId", where), id(s, "payloadId", where), debris,
+                    TraceJson.named(Phase.class, s, "phase", where), id(s, "shipId", where), id(s, "payloadId", where), debris, born,
                     id(s, "ropeId", where), TraceJson.exact(s, "ropeLength", where), bool(s, "shipFrozen", where),
                     bool(s, "payloadFrozen", where),
                     crash == null || crash.isNull() ? null : TraceJson.point(crash, where + ".crashSite"),
