@@ -4,10 +4,10 @@ import java.io.IOException;
 import picocli.CommandLine.Command;
 import spacetow.golden.GoldenPending;
 
-/** {@code spacetow golden accept}: makes pending recordings the goldens, each in one atomic rename. */
+/** {@code spacetow golden accept}: makes pending recordings the goldens, each (trace and manifest) in one atomic step. */
 @Command(name = "accept", mixinStandardHelpOptions = true,
         description = {"Make pending recordings the stored goldens.",
-                "Each replaces golden/NAME.mcap in one atomic rename; an added golden also joins the manifest.",
+                "Each replaces golden/NAME.mcap (an added golden also joins the manifest) in one atomic step.",
                 "Every name is checked first, so a bad one changes nothing. Refused in CI.",
                 "Exit 0 done, 2 bad name or refused."})
 final class GoldenAcceptCommand extends PendingDecisionCommand {

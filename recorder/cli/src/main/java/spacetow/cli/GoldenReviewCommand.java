@@ -14,6 +14,7 @@ import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
+import spacetow.files.ExclusiveLock;
 import spacetow.golden.GoldenPending;
 import spacetow.golden.GoldenRepo;
 import spacetow.trace.diff.DiffHtml;
@@ -47,6 +48,13 @@ final class GoldenReviewCommand implements Callable<Integer> {
     @Override
     public Integer call() throws IOException {
         GoldenRepo repo = golden.writable("golden review");
+        try (ExclusiveLock lock = GoldenUpdateCommand.lock(repo)) {
+            return review(repo);
+        }
+    }
+
+    /** The walk, holding the lock on golden/ (an accept never interleaves with an update). */
+    private int review(GoldenRepo repo) throws IOException {
         GoldenPending pending = repo.pending();
         List<String> chosen = PendingSelection.resolve(pending, names, false, "golden review", true, true);
         PrintWriter out = spec.commandLine().getOut();

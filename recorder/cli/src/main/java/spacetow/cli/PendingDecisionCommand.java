@@ -9,11 +9,14 @@ import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
+import spacetow.files.ExclusiveLock;
 import spacetow.golden.GoldenPending;
+import spacetow.golden.GoldenRepo;
 
 /**
  * {@code golden accept} and {@code golden reject}: one decision applied to the named pending
- * goldens (or {@code --all}), every name checked before the first is acted on.
+ * goldens (or {@code --all}), every name checked before the first is acted on, holding the lock
+ * on golden/ throughout (so an accept never interleaves with an update or another accept).
  */
 abstract class PendingDecisionCommand implements Callable<Integer> {
     @Spec
@@ -42,14 +45,17 @@ abstract class PendingDecisionCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        GoldenPending pending = golden.writable(command()).pending();
-        List<String> chosen = PendingSelection.resolve(pending, names, all, command(), false, needsReadable());
-        PrintWriter out = spec.commandLine().getOut();
-        for (String name : chosen) {
-            out.println(decide(pending, name));
+        GoldenRepo repo = golden.writable(command());
+        try (ExclusiveLock lock = GoldenUpdateCommand.lock(repo)) {
+            GoldenPending pending = repo.pending();
+            List<String> chosen = PendingSelection.resolve(pending, names, all, command(), false, needsReadable());
+            PrintWriter out = spec.commandLine().getOut();
+            for (String name : chosen) {
+                out.println(decide(pending, name));
+            }
+            out.println(command() + ": " + done(chosen.size()));
+            out.flush();
+            return ExitCode.OK;
         }
-        out.println(command() + ": " + done(chosen.size()));
-        out.flush();
-        return ExitCode.OK;
     }
 }

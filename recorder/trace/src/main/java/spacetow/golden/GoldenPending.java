@@ -25,10 +25,9 @@ import spacetow.trace.diff.TraceDiff;
  * today; a golden added with {@code golden add} also has {@code NAME.entry.json}, its manifest
  * entry to be, since the manifest lists only accepted goldens.
  *
- * <p>Accepting moves the pending trace over {@code golden/NAME.mcap} in one atomic rename; for
- * an added golden the manifest is then replaced the same way (written to a temporary file and
- * renamed), so a killed accept leaves either nothing changed or a golden the next verify names
- * as not in the manifest, never a half-written file.
+ * <p>Accepting replaces {@code golden/NAME.mcap} and, for an added golden, the manifest in one
+ * atomic step whose commit point is a single rename ({@link AcceptJournal}): a killed accept
+ * leaves either nothing changed or an accept that the next command taking the lock finishes.
  */
 public final class GoldenPending {
     static final String DIR = ".pending";
@@ -114,24 +113,31 @@ public final class GoldenPending {
         }
     }
 
-    /** Makes the pending recording of {@code name} the golden (and, for an added golden, lists it). */
+    /**
+     * Makes the pending recording of {@code name} the golden and, for an added golden, lists it in
+     * the manifest, in one atomic step ({@link AcceptJournal}). Hold the lock on golden/.
+     */
     public void accept(String name) throws IOException {
+        accept(name, step -> {
+        });
+    }
+
+    /** As above; {@code reached} hears each step of the accept (tests interrupt it there). */
+    void accept(String name, java.util.function.Consumer<String> reached) throws IOException {
         read(name);
         GoldenEntry entry = entry(name);
-        Path manifestPartial = null;
+        String manifest = null;
         if (isNew(name)) {
-            Path manifest = repo.goldenDir().resolve(GoldenRepo.MANIFEST);
-            manifestPartial = manifest.resolveSibling(GoldenRepo.MANIFEST + ".partial");
-            String text = GoldenManifest.withEntry(Files.readString(manifest, StandardCharsets.UTF_8), entry);
-            Files.writeString(manifestPartial, text, StandardCharsets.UTF_8);
+            Path file = repo.goldenDir().resolve(GoldenRepo.MANIFEST);
+            manifest = GoldenManifest.withEntry(Files.readString(file, StandardCharsets.UTF_8), entry);
         }
-        Files.move(trace(name), repo.golden(entry), StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-        if (manifestPartial != null) {
-            Files.move(manifestPartial, manifestPartial.resolveSibling(GoldenRepo.MANIFEST),
-                    StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-        }
+        AcceptJournal.accept(repo, name, entry, manifest, reached);
+    }
+
+    /** Removes what is left of {@code name}'s pending change once it is accepted. */
+    void forget(String name) throws IOException {
+        Files.deleteIfExists(trace(name));
         Files.deleteIfExists(entryFile(name));
-        deleteDirIfEmpty();
     }
 
     /** Drops the pending recording of {@code name} (and its entry to be). */
@@ -141,7 +147,7 @@ public final class GoldenPending {
         }
         Files.delete(trace(name));
         Files.deleteIfExists(entryFile(name));
-        deleteDirIfEmpty();
+        removeDirIfEmpty();
     }
 
     /**
@@ -205,7 +211,7 @@ public final class GoldenPending {
         Files.writeString(entryFile(entry.name()), GoldenManifest.entryJson(entry) + "\n", StandardCharsets.UTF_8);
     }
 
-    private void deleteDirIfEmpty() throws IOException {
+    void removeDirIfEmpty() throws IOException {
         if (Files.isDirectory(dir())) {
             try (DirectoryStream<Path> files = Files.newDirectoryStream(dir())) {
                 if (files.iterator().hasNext()) {

@@ -114,9 +114,18 @@ public final class GoldenRepo {
     /**
      * Takes the lock on golden/ that every command changing it holds for its whole run, so two
      * updates never interleave; refused at once (naming the holder) while another run holds it.
+     * Holding it, first finishes an accept that was interrupted after its commit point and drops
+     * one interrupted before it ({@link AcceptJournal#recover}).
      */
     public ExclusiveLock lock() throws IOException {
-        return ExclusiveLock.acquire(goldenDir().resolve(LOCK), relative(goldenDir()) + "/");
+        ExclusiveLock lock = ExclusiveLock.acquire(goldenDir().resolve(LOCK), relative(goldenDir()) + "/");
+        try {
+            AcceptJournal.recover(this);
+        } catch (IOException | RuntimeException e) {
+            lock.close();
+            throw e;
+        }
+        return lock;
     }
 
     /** Files in golden/ that no manifest entry names (sorted), including leftovers of an interrupted update. */
