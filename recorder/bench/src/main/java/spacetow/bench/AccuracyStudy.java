@@ -17,6 +17,7 @@ import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Locale;
 import java.util.Set;
+import java.util.function.LongConsumer;
 import spacetow.input.InputScript;
 import spacetow.level.LevelCatalog;
 import spacetow.level.LevelDef;
@@ -62,6 +63,7 @@ public final class AccuracyStudy {
     private final boolean quick;
     private final Path repoRoot;
     private final PrintWriter progress;
+    private final LongConsumer stepsDone;
     private final ThreadMXBean threads = ManagementFactory.getThreadMXBean();
 
     /** Results of a study: every point, and the stage-skipping table. */
@@ -74,14 +76,33 @@ public final class AccuracyStudy {
      */
     public static List<Path> generate(boolean quick, Path repoRoot, Path outDir, boolean replace, PrintWriter progress)
             throws IOException {
-        Results results = new AccuracyStudy(quick, repoRoot, progress).run();
+        return generate(quick, repoRoot, outDir, replace, progress, done -> {
+        });
+    }
+
+    /** As above; {@code stepsDone} hears how many of the {@link #steps} are done after each (display only). */
+    public static List<Path> generate(boolean quick, Path repoRoot, Path outDir, boolean replace, PrintWriter progress,
+            LongConsumer stepsDone) throws IOException {
+        Results results = new AccuracyStudy(quick, repoRoot, progress, stepsDone).run();
         return new StudyReport(results).writeTo(outDir, replace);
     }
 
+    /** The steps of a study, for a progress total: every scene measured, then each level's stage costs. */
+    public static long steps(boolean quick) {
+        int levels = quick ? 1 : LevelCatalog.shipped().size();
+        return referenceScenes().size() + 2L * levels;
+    }
+
     AccuracyStudy(boolean quick, Path repoRoot, PrintWriter progress) {
+        this(quick, repoRoot, progress, done -> {
+        });
+    }
+
+    private AccuracyStudy(boolean quick, Path repoRoot, PrintWriter progress, LongConsumer stepsDone) {
         this.quick = quick;
         this.repoRoot = repoRoot;
         this.progress = progress;
+        this.stepsDone = stepsDone;
     }
 
     /** The closed-form reference scenes, in table order. */
@@ -160,16 +181,19 @@ public final class AccuracyStudy {
         scenes.addAll(levels);
         List<Setting> settings = settings();
         List<StudyPoint> points = new ArrayList<>();
+        long done = 0;
         for (Scenario scene : scenes) {
             List<StudyPoint> ofScene = scene instanceof LevelScenario ? measureOnce(scene, settings)
                     : measureInRounds(scene, settings);
             points.addAll(markFrontier(ofScene));
             progress.printf(Locale.ROOT, "%-16s %d settings measured%n", scene.name(), ofScene.size());
             progress.flush();
+            stepsDone.accept(++done);
         }
         List<StageCost> stages = new ArrayList<>();
         for (LevelScenario level : levels) {
             stages.add(stageCost(level, quick ? 1 : 3));
+            stepsDone.accept(++done);
         }
         return new Results(quick, points, stages);
     }

@@ -15,6 +15,7 @@ import spacetow.golden.GoldenEntry;
 import spacetow.golden.GoldenException;
 import spacetow.golden.GoldenRepo;
 import spacetow.golden.GoldenUpdater;
+import spacetow.golden.GoldenVerifier;
 import spacetow.trace.diff.DiffText;
 
 /** {@code spacetow golden update}: re-records goldens on purpose, atomically, and says what changed. */
@@ -62,23 +63,14 @@ final class GoldenUpdateCommand implements Callable<Integer> {
         GoldenUpdater updater = new GoldenUpdater(repo);
         PrintWriter out = spec.commandLine().getOut();
         int changed = 0;
-        for (GoldenEntry entry : entries) {
-            GoldenUpdater.Outcome outcome;
-            try {
-                outcome = updater.update(entry);
-            } catch (GoldenException e) {
-                throw new UserInputException(e.getMessage(), e);
+        GoldenVerifier counter = new GoldenVerifier(repo);
+        try (Progress progress = Progress.start(spec, "golden update", ParallelVerify.updates(counter, entries), "updates")) {
+            long done = 0;
+            for (GoldenEntry entry : entries) {
+                changed += updateOne(repo, updater, entry, out);
+                done += counter.updates(entry);
+                progress.stepTo(done);
             }
-            switch (outcome.change()) {
-                case UNCHANGED -> out.println(entry.label() + ": unchanged");
-                case NEW -> out.println(entry.label() + ": new golden " + repo.relative(repo.golden(entry)));
-                case CHANGED -> {
-                    out.println(entry.label() + ": CHANGED, golden replaced");
-                    DiffText.render(outcome.report()).lines().forEach(line -> out.println("  " + line));
-                }
-            }
-            changed += outcome.change() == GoldenUpdater.Change.UNCHANGED ? 0 : 1;
-            out.flush();
         }
         for (String orphan : repo.orphans()) {
             out.println("note: golden/" + orphan + " is not in the manifest (golden verify fails until it is deleted"
@@ -88,5 +80,26 @@ final class GoldenUpdateCommand implements Callable<Integer> {
                 + " --stat golden/ and commit them with the change that caused them");
         out.flush();
         return ExitCode.OK;
+    }
+
+    /** Re-records one golden and prints what became of it; 1 when it changed or is new. */
+    private static int updateOne(GoldenRepo repo, GoldenUpdater updater, GoldenEntry entry, PrintWriter out)
+            throws IOException {
+        GoldenUpdater.Outcome outcome;
+        try {
+            outcome = updater.update(entry);
+        } catch (GoldenException e) {
+            throw new UserInputException(e.getMessage(), e);
+        }
+        switch (outcome.change()) {
+            case UNCHANGED -> out.println(entry.label() + ": unchanged");
+            case NEW -> out.println(entry.label() + ": new golden " + repo.relative(repo.golden(entry)));
+            case CHANGED -> {
+                out.println(entry.label() + ": CHANGED, golden replaced");
+                DiffText.render(outcome.report()).lines().forEach(line -> out.println("  " + line));
+            }
+        }
+        out.flush();
+        return outcome.change() == GoldenUpdater.Change.UNCHANGED ? 0 : 1;
     }
 }

@@ -73,8 +73,11 @@ final class GoldenVerifyCommand implements Callable<Integer> {
             HtmlReport.checkOutput(html);
         }
         long start = System.nanoTime();
-        List<GoldenResult> results = new ParallelVerify(verifier, entries, jobs(), progress ? spec.commandLine().getErr()
-                : null).run();
+        List<GoldenResult> results;
+        try (Progress shown = progress ? Progress.start(spec, "golden verify", ParallelVerify.updates(verifier, entries),
+                "updates") : Progress.none()) {
+            results = new ParallelVerify(verifier, entries, jobs(), shown).run();
+        }
         List<String> pending = pendingNames(repo);
         GoldenVerifyOutcome outcome = new GoldenVerifyOutcome(repo, results, repo.orphans(), inCi ? pending : List.of(),
                 inCi ? List.of() : pending, inCi, shard, (System.nanoTime() - start) / 1e9);

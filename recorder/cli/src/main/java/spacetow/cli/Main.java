@@ -16,8 +16,10 @@ public final class Main {
     }
 
     public static void main(String[] args) {
-        // Runs only when the process is stopped by a signal: a normal end removes it first.
-        Thread interrupted = new Thread(() -> System.err.println(Interruption.report(OutputFile.abandonAll())));
+        // Runs only when the process is stopped by a signal: a normal end removes it first. On a
+        // terminal a progress bar may hold the line, so the report starts on a line of its own.
+        Thread interrupted = new Thread(() -> System.err.println((Terminal.interactive() ? "\n" : "")
+                + Interruption.report(OutputFile.abandonAll())));
         Runtime.getRuntime().addShutdownHook(interrupted);
         int code = run(new PrintWriter(System.out, true), new PrintWriter(System.err, true), args);
         Runtime.getRuntime().removeShutdownHook(interrupted);

@@ -1,13 +1,11 @@
 package spacetow.cli;
 
-import java.io.PrintWriter;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
-import java.util.concurrent.atomic.AtomicInteger;
 import spacetow.golden.GoldenEntry;
 import spacetow.golden.GoldenResult;
 import spacetow.golden.GoldenVerifier;
@@ -21,15 +19,26 @@ final class ParallelVerify {
     private final GoldenVerifier verifier;
     private final List<GoldenEntry> entries;
     private final int jobs;
-    /** Where progress goes (a terminal), or null. */
-    private final PrintWriter progress;
-    private final AtomicInteger done = new AtomicInteger();
+    private final Progress progress;
+    /** Updates each entry has reached, and their sum: what the progress shows. */
+    private final long[] reached;
+    private long done;
 
-    ParallelVerify(GoldenVerifier verifier, List<GoldenEntry> entries, int jobs, PrintWriter progress) {
+    ParallelVerify(GoldenVerifier verifier, List<GoldenEntry> entries, int jobs, Progress progress) {
         this.verifier = verifier;
         this.entries = entries;
         this.jobs = Math.max(1, Math.min(jobs, Math.max(1, entries.size())));
         this.progress = progress;
+        this.reached = new long[entries.size()];
+    }
+
+    /** The updates the entries run in all (their scripts' lengths), for the progress total. */
+    static long updates(GoldenVerifier verifier, List<GoldenEntry> entries) {
+        long total = 0;
+        for (GoldenEntry entry : entries) {
+            total += verifier.updates(entry);
+        }
+        return total;
     }
 
     List<GoldenResult> run() {
@@ -40,8 +49,9 @@ final class ParallelVerify {
         });
         try {
             List<Future<GoldenResult>> futures = new ArrayList<>();
-            for (GoldenEntry entry : entries) {
-                futures.add(pool.submit(() -> verify(entry)));
+            for (int i = 0; i < entries.size(); i++) {
+                int index = i;
+                futures.add(pool.submit(() -> verify(index)));
             }
             List<GoldenResult> results = new ArrayList<>();
             for (Future<GoldenResult> f : futures) {
@@ -50,31 +60,22 @@ final class ParallelVerify {
             return results;
         } finally {
             pool.shutdownNow();
-            if (progress != null) {
-                progress.print("\r" + " ".repeat(72) + "\r");
-                progress.flush();
-            }
         }
     }
 
-    private GoldenResult verify(GoldenEntry entry) {
-        GoldenResult result = verifier.verify(entry, update -> {
-            if (progress != null && jobs == 1) {
-                show("golden " + (done.get() + 1) + "/" + entries.size() + ": " + entry.label() + ", update " + update);
-            }
-        });
-        int n = done.incrementAndGet();
-        if (progress != null) {
-            show("golden: " + n + " of " + entries.size() + " done (" + jobs + " at a time), last " + entry.label());
-        }
+    private GoldenResult verify(int index) {
+        GoldenEntry entry = entries.get(index);
+        GoldenResult result = verifier.verify(entry, update -> reach(index, update));
+        reach(index, verifier.updates(entry));
         return result;
     }
 
-    private synchronized void show(String line) {
-        progress.print("\r" + line + " ");
-        progress.flush();
+    /** Entry {@code index} has reached {@code update}; deterministic output does not depend on it (display only). */
+    private synchronized void reach(int index, long update) {
+        done += Math.max(0, update - reached[index]);
+        reached[index] = Math.max(reached[index], update);
+        progress.stepTo(done);
     }
-
     private static GoldenResult get(Future<GoldenResult> future) {
         try {
             return future.get();

@@ -50,8 +50,21 @@ public final class Progress implements AutoCloseable {
         return new Progress(task, total, unit, null, spec.commandLine().getErr());
     }
 
-    /** {@code done} of the total are done. */
-    public void stepTo(long done) {
+    /**
+     * As {@link #start}, but nothing when standard output is not a terminal: for commands whose
+     * standard error must stay clean when piped (a table or report that scripts read).
+     */
+    public static Progress onTerminal(picocli.CommandLine.Model.CommandSpec spec, String task, long total, String unit) {
+        return Terminal.interactive() ? start(spec, task, total, unit) : none();
+    }
+
+    /** Progress that shows nothing. */
+    public static Progress none() {
+        return new Progress("", 0, "", null, null);
+    }
+
+    /** {@code done} of the total are done; safe to call from several threads. */
+    public synchronized void stepTo(long done) {
         if (bar != null) {
             bar.stepTo(done);
         } else if (plain != null) {
@@ -73,7 +86,7 @@ public final class Progress implements AutoCloseable {
     }
 
     @Override
-    public void close() {
+    public synchronized void close() {
         if (bar != null) {
             bar.close();
         }

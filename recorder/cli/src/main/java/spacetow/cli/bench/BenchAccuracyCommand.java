@@ -15,6 +15,7 @@ import picocli.CommandLine.Spec;
 import spacetow.bench.AccuracyStudy;
 import spacetow.cli.DeprecatedSpelling;
 import spacetow.cli.ExitCode;
+import spacetow.cli.Progress;
 import spacetow.cli.ForceOption;
 import spacetow.cli.Outputs;
 import spacetow.cli.UserInputException;
@@ -73,7 +74,9 @@ final class BenchAccuracyCommand implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         List<Path> written;
         try (ExclusiveLock lock = Outputs.lockDirectory("--out-dir", dir)) {
-            written = AccuracyStudy.generate(quick, root, dir, replace, err);
+            try (Progress progress = Progress.onTerminal(spec, "bench accuracy", AccuracyStudy.steps(quick), "steps")) {
+                written = AccuracyStudy.generate(quick, root, dir, replace, err, progress::stepTo);
+            }
         } catch (NoSuchFileException e) {
             throw new UserInputException(e.getFile() + ": no such file (is " + root + " the repository root?)", e);
         } catch (OutputRefusedException | OutputWriteException e) {

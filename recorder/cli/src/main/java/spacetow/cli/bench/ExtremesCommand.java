@@ -4,6 +4,8 @@ import java.io.PrintWriter;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import java.util.Set;
+import java.util.TreeSet;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Model.CommandSpec;
@@ -11,6 +13,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 import spacetow.bench.extremes.ExtremesReport;
 import spacetow.cli.ExitCode;
+import spacetow.cli.Progress;
 import spacetow.cli.UserInputException;
 
 /**
@@ -63,12 +66,19 @@ final class ExtremesCommand implements Callable<Integer> {
             ExtremesReport.markdownHeader().forEach(out::println);
         }
         int[] counts = new int[2];
-        ExtremesReport.run(names.isEmpty() ? ExtremesReport.EXTREMES : names,
-                new ExtremesReport.Scale(longUpdates, shots), row -> {
-                    out.println(markdown ? ExtremesReport.markdown(row) : ExtremesReport.format(row));
-                    out.flush();
-                    counts[row.holds() ? 0 : 1]++;
-                });
+        List<String> chosen = names.isEmpty() ? ExtremesReport.EXTREMES : names;
+        // The extremes run in their fixed order; progress counts those whose rows have begun.
+        Set<String> begun = new TreeSet<>();
+        try (Progress progress = Progress.onTerminal(spec, "bench extremes", chosen.size(), "extremes")) {
+            ExtremesReport.run(chosen, new ExtremesReport.Scale(longUpdates, shots), row -> {
+                if (begun.add(row.extreme())) {
+                    progress.stepTo(begun.size() - 1);
+                }
+                out.println(markdown ? ExtremesReport.markdown(row) : ExtremesReport.format(row));
+                out.flush();
+                counts[row.holds() ? 0 : 1]++;
+            });
+        }
         if (!markdown) {
             out.println(counts[0] + " cases hold, " + counts[1] + " break (documented limits: docs/stability.md)");
         }
