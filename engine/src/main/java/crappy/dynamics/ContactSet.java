@@ -103,7 +103,7 @@ final class ContactSet {
     // per point
     int[] featureId = new int[16 * MAX_POINTS];
     boolean[] vertexPoint = new boolean[16 * MAX_POINTS];
-    /** Normal relative velocity before solving: what restitution reflects. */
+    /** Normal relative velocity before solving: the approach this iteration's motion was made at (allowances). */
     double[] approachVelocity = new double[16 * MAX_POINTS];
     /** Friction anchors in each body's frame (about its centre of mass), valid when {@link #anchored}. */
     double[] anchorAx = new double[16 * MAX_POINTS];

@@ -16,11 +16,12 @@ import crappy.geometry.Shape;
  *
  * <p>Stages, each on the one {@link ContactSet} the narrow phase wrote: prepare
  * ({@link ContactPreparation}: masses, arms, approach velocity, warm-start lookup, friction
- * anchors, allowances; the solvable contacts' bodies get {@link SolverBodies} slots) → warm start
- * → velocity passes ({@link VelocityPasses}: friction point by point, then normal with speculative
- * allowance, a two-point contact's pair at once) → store velocities → with
- * {@link ImpulseTiming#THIS_ITERATION} the displacement by the velocity change → restitution →
- * store impulses in the warm-start cache → position correction ({@link PositionPasses}) → apply
+ * anchors, allowances; the solvable contacts' bodies get {@link SolverBodies} slots) → impacts
+ * ({@link ImpactPasses}: restitution as sequential pairwise impacts, a two-point contact's pair at
+ * once) → warm start → velocity passes ({@link VelocityPasses}: friction point by point, then
+ * normal with speculative allowance, a two-point contact's pair at once) → store velocities → with
+ * {@link ImpulseTiming#THIS_ITERATION} the displacement by the passes' velocity change → store
+ * impulses in the warm-start cache → position correction ({@link PositionPasses}) → apply
  * displacements. Penetration is removed by moving bodies (non-linear Gauss–Seidel
  * on positions), never by adding velocity, so correction adds no kinetic energy; the normal
  * velocity target only ever removes approach. A speculative point (separation s > 0) lets the
@@ -68,6 +69,7 @@ final class ContactSolver {
     }
 
     private final SolverBodies bodies = new SolverBodies();
+    private final ImpactPasses impacts = new ImpactPasses();
     /** Indexes of the contacts the solver pushes on (not sensors, some body movable), in contact order. */
     private int[] solvable = new int[16];
     private int solvableCount;
@@ -85,14 +87,19 @@ final class ContactSolver {
         // 0 for NEXT_ITERATION: an impulse moves nothing in the iteration that finds it
         double moveFraction = thisIteration ? fraction : 0.0;
         prepare(set, cache, maxBodyId, h, moveFraction);
+        boolean bounced = impacts.solve(set, solvable, solvableCount, bodies,
+                Math.max(RESTITUTION_THRESHOLD, RESTING_APPROACH_FACTOR * gravity * h));
+        if (bounced && thisIteration) {
+            // a bounce changes velocities only: what the passes change is measured from after it
+            bodies.restartVelocityChange();
+        }
         VelocityPasses.warmStart(set, solvable, solvableCount, bodies);
         VelocityPasses.solve(set, solvable, solvableCount, bodies, settings.velocityPasses());
         bodies.storeVelocities();
         if (thisIteration) {
-            // before restitution: a bounce starts at the touch, not over the iteration before it
             bodies.displaceByVelocityChange(fraction * h);
         }
-        restituteAndFinish(set, Math.max(RESTITUTION_THRESHOLD, RESTING_APPROACH_FACTOR * gravity * h));
+        finishAll(set);
         cache.store(set);
         PositionPasses.correct(set, solvable, solvableCount, bodies, settings.positionPasses(), POSITION_RATE,
                 MAX_CORRECTION);
@@ -129,52 +136,10 @@ final class ContactSolver {
                 + d[base + ContactSet.INV_INERTIA_A] + d[base + ContactSet.INV_INERTIA_B]) > 0.0;
     }
 
-    /** Restitution on every solvable contact, then each contact's sliding and touching flags. */
-    private static void restituteAndFinish(ContactSet set, double bounceThreshold) {
+    /** Each contact's sliding and touching flags. */
+    private static void finishAll(ContactSet set) {
         for (int k = 0; k < set.count; k++) {
-            if (solvable(set, k)) {
-                applyRestitution(set, k, bounceThreshold);
-            }
             finish(set, k);
-        }
-    }
-
-    /**
-     * Bounce: points that were approaching faster than the threshold and actually pushed get the
-     * normal velocity −e·(approach velocity). Done after the passes so the resting answer is found
-     * first, and only where a push happened, so a speculative point that never closed does not bounce.
-     */
-    private static void applyRestitution(ContactSet set, int k, double threshold) {
-        double e = set.restitution[k];
-        if (e == 0.0) {
-            return;
-        }
-        double[] d = set.data;
-        int base = k * ContactSet.STRIDE;
-        Body a = set.bodyA[k];
-        Body b = set.bodyB[k];
-        double nx = d[base + ContactSet.NORMAL_X];
-        double ny = d[base + ContactSet.NORMAL_Y];
-        for (int i = 0; i < set.pointCount[k]; i++) {
-            int p = ContactSet.point(k, i);
-            double approach = set.approachVelocity[k * ContactSet.MAX_POINTS + i];
-            if (approach > -threshold || d[p + ContactSet.MAX_NORMAL_IMPULSE] == 0.0) {
-                continue;
-            }
-            double vn = ContactPreparation.relativeVelocityX(a, b, d, p) * nx + ContactPreparation.relativeVelocityY(a, b, d, p) * ny;
-            double old = d[p + ContactSet.NORMAL_IMPULSE];
-            double updated = Math.max(0.0, old - d[p + ContactSet.NORMAL_MASS] * (vn + e * approach));
-            d[p + ContactSet.NORMAL_IMPULSE] = updated;
-            double delta = updated - old;
-            double px = delta * nx;
-            double py = delta * ny;
-            // −P to A, +P to B at the point, with the torques r × P
-            a.vx -= d[base + ContactSet.INV_MASS_A] * px;
-            a.vy -= d[base + ContactSet.INV_MASS_A] * py;
-            a.w -= d[base + ContactSet.INV_INERTIA_A] * (d[p + ContactSet.R_AX] * py - d[p + ContactSet.R_AY] * px);
-            b.vx += d[base + ContactSet.INV_MASS_B] * px;
-            b.vy += d[base + ContactSet.INV_MASS_B] * py;
-            b.w += d[base + ContactSet.INV_INERTIA_B] * (d[p + ContactSet.R_BX] * py - d[p + ContactSet.R_BY] * px);
         }
     }
 

@@ -78,9 +78,18 @@ final class SolverBodies {
         }
     }
 
+    /** From now on {@link #displaceByVelocityChange} measures the change from the slots' current velocities. */
+    void restartVelocityChange() {
+        for (int s = 0; s < slots; s++) {
+            startVx[s] = vx[s];
+            startVy[s] = vy[s];
+            startW[s] = w[s];
+        }
+    }
+
     /**
      * {@link ImpulseTiming#THIS_ITERATION}: every body whose velocity the velocity passes changed
-     * (read from the bodies, before restitution) is also moved by that change times {@code scale} (= f·H).
+     * (read from the bodies) is also moved by that change times {@code scale} (= f·H).
      */
     void displaceByVelocityChange(double scale) {
         for (int s = 0; s < slots; s++) {

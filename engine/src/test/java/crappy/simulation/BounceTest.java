@@ -19,30 +19,20 @@ import org.junit.jupiter.params.provider.MethodSource;
  * A ball dropped h = 1 m from rest onto a static floor edge rises to e²·h, for e = 0.5 and 0.8.
  * Restitution combines as the larger of the two, so the floor gets e = 0 and the ball e.
  *
- * <p>At the default configuration the tolerance is 2% (the figure asked for); the known error
- * sources are far smaller: sampling the apex only at update boundaries (at most g·(0.01 s)²/2 =
- * 0.5 mm), and the bounce starting up to one iteration's travel (≤ 1 mm) above the floor because
- * the speculative contact stops the ball at the surface.
+ * <p>At the default configuration the tolerance is 2% (the figure asked for). The bounce itself is
+ * exact for a constant gravity wherever the touch fell inside the iteration: the contact found at
+ * gap s with approach speed u_s sends the ball back at √(e²·(u_s² + 2gs) − 2gs), the speed it would
+ * have at s after leaving the floor at e times its speed there (ImpactPasses), so the speculative
+ * stop above the floor costs nothing.
  *
  * <p>At the coarse settings ({@link CoarseSettings}, 1 and 2 iterations, 1 and 4 sub-steps, both
- * impulse timings) the apex lies in a band worked out from how the solver meets the floor. H is
- * the iteration, u = √(2gh) the impact speed, τ ∈ [0, 1) the part of the next iteration's travel
- * that the gap s = τ·u·H left after the last free iteration is.
- *
- * <p>{@link ImpulseTiming#NEXT_ITERATION}: the speculative point stops the ball at the gap s and
- * turns it round at e times its speed there, u² − 2gs, so the apex is e²h + (1 − e²)·s: in
- * [e²h, e²h + (1 − e²)·u·H].
- *
- * <p>{@link ImpulseTiming#THIS_ITERATION} with fraction f: the point may approach at
- * (s/H + f·u)/(1 + f) (plus slop/((1 + f)·H), which shifts the start by under 0.2 mm, inside
- * the slack below), so the passes remove u·(1 − τ)/(1 + f) and move the ball back up by
- * f·H times that; the bounce then starts from there. The apex is e²h + u·H·(f/(1 + f) +
- * τ·(1/(1 + f) − e²)): between min and max of f/(1 + f) and 1 − e², times u·H, above e²h.
- *
- * <p>Semi-implicit Euler's own flight error adds −e(1 + e)·u·h/2 (sub-step h): its positions run
- * as if the velocity were half a step's gravity late, which costs u·h/2 on the way down and
- * e·u·h/2 on the way up. RK4 flies exactly. Slack g·deltaT²: the apex is sampled at update ends
- * (at most g·deltaT²/8 low) and the terms of order g·H² left out above are smaller.
+ * impulse timings) what is left is the integrator's flight. RK4 flies exactly. Semi-implicit
+ * Euler's positions run as if the velocity were half a step's gravity late, which costs u·h/2 on
+ * the way down and e·u·h/2 on the way up (sub-step h, u = √(2gh) the impact speed): the apex is
+ * e²h − e(1 + e)·u·h/2. Slack g·deltaT²: the apex is sampled at update ends (at most g·deltaT²/8
+ * low), and semi-implicit Euler's departure from the parabola between the gap and the floor,
+ * which the rebound speed's energy balance does not see, is of order g·h·H (measured up to
+ * 1.03·g·deltaT² at one sub-step of 1/60 s); 2·g·deltaT² covers both.
  */
 class BounceTest {
     private static final double DROP = 1.0;
@@ -78,19 +68,13 @@ class BounceTest {
         }
         double g = CoarseSettings.G;
         double u = Math.sqrt(2 * g * DROP);
-        double iteration = config.iterationDeltaT();
-        double a = 0;
-        double b = 1 - e * e;
-        if (config.contacts().timing() == ImpulseTiming.THIS_ITERATION) {
-            double f = config.constantAccelerationFraction();
-            a = f / (1 + f);
-        }
         double flight = config.integrator() == Integrator.SEMI_IMPLICIT_EULER
                 ? -e * (1 + e) * u * config.substepDeltaT() / 2
                 : 0.0;
-        double slack = g * config.deltaT() * config.deltaT();
-        return new double[] {Math.min(a, b) * u * iteration + flight - slack,
-                Math.max(a, b) * u * iteration + flight + slack};
+        double slack = config.integrator() == Integrator.SEMI_IMPLICIT_EULER
+                ? 2 * g * config.deltaT() * config.deltaT()
+                : g * config.deltaT() * config.deltaT();
+        return new double[] {flight - slack, flight + slack};
     }
 
     /** For e = 0.5 and 0.8: the default configuration, then every coarse one. */

@@ -26,7 +26,9 @@ import org.junit.jupiter.params.provider.MethodSource;
 /**
  * Small fast bodies (a radius-0.1 circle, a 0.16 × 0.1 box) against thin walls (a zero-thickness
  * edge, a line). Shots come from random directions at random points of the wall; the body's centre
- * must stay on the side it started on.
+ * must stay on the side it started on while it is over the wall (|x| within the wall's half
+ * length plus the body's reach): a shot that glances off and flies past the wall's end may fall
+ * below it under gravity without having crossed it.
  *
  * <p>At the default configuration (100 iterations of 0.2 ms per update), 100 shots at 500 units/s
  * from 3 to 4 units away: the circle moves its own radius every iteration, so without speculative
@@ -43,6 +45,9 @@ class TunnellingTest {
     private static final Shape LINE = new LineShape(new Vec2(-5, 0), new Vec2(5, 0));
     private static final Shape CIRCLE = CircleShape.of(0.1);
     private static final Shape BOX = PolygonShape.box(0.08, 0.05);
+    private static final double WALL_HALF_LENGTH = 5.0;
+    /** The largest distance from either bullet's centre to its boundary: the box's half diagonal, 0.094. */
+    private static final double BULLET_REACH = 0.1;
 
     /**
      * How shots are fired: at {@code config}, {@code shots} of them at {@code speed}, each starting
@@ -100,9 +105,10 @@ class TunnellingTest {
             for (int u = 0; u < 10; u++) {
                 world.update();
                 double y = b.centerOfMass().y();
+                boolean overWall = Math.abs(b.centerOfMass().x()) <= WALL_HALF_LENGTH + BULLET_REACH;
                 int s = shot;
                 int step = u;
-                assertTrue(y > 0, () -> salvo + ": " + bullet.kind() + " shot " + s + " passed through the "
+                assertTrue(y > 0 || !overWall, () -> salvo + ": " + bullet.kind() + " shot " + s + " passed through the "
                         + wall.kind() + " at update " + step + ": centre y = " + y);
             }
         }
