@@ -2,6 +2,7 @@ package spacetow.bench.extremes;
 
 import crappy.dynamics.ContactSettings;
 import crappy.dynamics.Integrator;
+import crappy.world.Preset;
 import crappy.world.WorldConfig;
 import java.util.ArrayList;
 import java.util.List;
@@ -95,6 +96,17 @@ public final class ExtremesReport {
             row("mass", String.format(Locale.ROOT, "heavy box on light 1:%s, %d iterations", sci(c[0]), (int) c[1]),
                     "max overlap top/bottom, slide (5 s)",
                     sci(r.topOverlap()) + " / " + sci(r.bottomOverlap()) + ", " + sci(r.slide()), "each <= 0.01", holds);
+        }
+        // per preset, 10 s: where heavy-on-light stops holding (docs/stability.md, mass ratios)
+        for (Preset preset : Preset.values()) {
+            for (double ratio : new double[] {1e3, 1e4, 1e5, 1e6}) {
+                MassRatio.StackResult r = MassRatio.stack(preset.config(), ratio, 500);
+                boolean holds = r.topOverlap() <= 0.01 && r.bottomOverlap() <= 0.01 && r.slide() <= 0.01;
+                row("mass", String.format(Locale.ROOT, "heavy box on light 1:%s, preset %s", sci(ratio), preset.label()),
+                        "max overlap top/bottom, slide (10 s)",
+                        sci(r.topOverlap()) + " / " + sci(r.bottomOverlap()) + ", " + sci(r.slide()), "each <= 0.01",
+                        holds);
+            }
         }
     }
 

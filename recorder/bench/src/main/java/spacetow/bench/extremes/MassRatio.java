@@ -43,7 +43,13 @@ public final class MassRatio {
 
     /** Runs the stack for {@code updates} updates of the default configuration with {@code iterations}. */
     public static StackResult stack(double ratio, int iterations, int updates) {
-        World world = new World(WorldConfig.DEFAULT.withIterations(iterations));
+        return stack(WorldConfig.DEFAULT.withIterations(iterations), ratio, updates);
+    }
+
+    /** Runs the stack for {@code updates} updates at {@code config}. */
+    public static StackResult stack(WorldConfig config, double ratio, int updates) {
+        int iterations = config.iterations();
+        World world = new World(config);
         world.addBody(BodyDef.staticBody(PolygonShape.box(5, 0.5)).withPosition(0, -0.5));
         Body light = world.addBody(BodyDef.dynamic(PolygonShape.box(0.5, 0.5)).withPosition(0, 0.5));
         Body heavy = world.addBody(BodyDef.dynamic(PolygonShape.box(0.5, 0.5)).withPosition(0, 1.5)
