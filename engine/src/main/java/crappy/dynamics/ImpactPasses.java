@@ -21,13 +21,7 @@ import static crappy.dynamics.ContactSet.NORMAL_X;
 import static crappy.dynamics.ContactSet.NORMAL_Y;
 import static crappy.dynamics.ContactSet.POINT_STRIDE;
 import static crappy.dynamics.ContactSet.PUSH_NAX;
-import static crappy.dynamics.ContactSet.PUSH_NAY;
-import static crappy.dynamics.ContactSet.PUSH_NBX;
-import static crappy.dynamics.ContactSet.PUSH_NBY;
 import static crappy.dynamics.ContactSet.PUSH_TAX;
-import static crappy.dynamics.ContactSet.PUSH_TAY;
-import static crappy.dynamics.ContactSet.PUSH_TBX;
-import static crappy.dynamics.ContactSet.PUSH_TBY;
 import static crappy.dynamics.ContactSet.SEPARATION;
 import static crappy.dynamics.ContactSet.STRIDE;
 import static crappy.dynamics.ContactSet.TANGENT_MASS;
@@ -219,12 +213,21 @@ final class ImpactPasses {
 
     /** Impulse {@code x} along the normal at the point at p: −P to A, +P to B. */
     private static void applyNormal(double[] d, int base, int p, int sa, int sb, SolverBodies bodies, double x) {
-        bodies.vx[sa] -= d[base + PUSH_NAX] * x;
-        bodies.vy[sa] -= d[base + PUSH_NAY] * x;
-        bodies.w[sa] -= d[p + TURN_NA] * x;
-        bodies.vx[sb] += d[base + PUSH_NBX] * x;
-        bodies.vy[sb] += d[base + PUSH_NBY] * x;
-        bodies.w[sb] += d[p + TURN_NB] * x;
+        push(d, base + PUSH_NAX, p + TURN_NA, p + TURN_NB, sa, sb, bodies, x);
+    }
+
+    /**
+     * Impulse {@code x} along one direction: {@code push} indexes that direction's four
+     * inverse-mass components (A x, A y, B x, B y), {@code turnA}/{@code turnB} the matching turns.
+     */
+    private static void push(double[] d, int push, int turnA, int turnB, int sa, int sb, SolverBodies bodies,
+            double x) {
+        bodies.vx[sa] -= d[push] * x;
+        bodies.vy[sa] -= d[push + 1] * x;
+        bodies.w[sa] -= d[turnA] * x;
+        bodies.vx[sb] += d[push + 2] * x;
+        bodies.vy[sb] += d[push + 3] * x;
+        bodies.w[sb] += d[turnB] * x;
     }
 
     /** The friction impulse that stops the point's sliding, within ±{@code limit}. */
@@ -238,11 +241,6 @@ final class ImpactPasses {
         double vt = ((bodies.vx[sb] - bodies.vx[sa]) * tx + (bodies.vy[sb] - bodies.vy[sa]) * ty)
                 + (bodies.w[sb] * d[p + ARM_TB] - bodies.w[sa] * d[p + ARM_TA]);
         double t = VelocityPasses.clampSymmetric(-d[p + TANGENT_MASS] * vt, limit);
-        bodies.vx[sa] -= d[base + PUSH_TAX] * t;
-        bodies.vy[sa] -= d[base + PUSH_TAY] * t;
-        bodies.w[sa] -= d[p + TURN_TA] * t;
-        bodies.vx[sb] += d[base + PUSH_TBX] * t;
-        bodies.vy[sb] += d[base + PUSH_TBY] * t;
-        bodies.w[sb] += d[p + TURN_TB] * t;
+        push(d, base + PUSH_TAX, p + TURN_TA, p + TURN_TB, sa, sb, bodies, t);
     }
 }

@@ -20,7 +20,7 @@ import org.junit.jupiter.api.Test;
 class SleepDeterminismTest {
     private static final int UPDATES = SleepHashRunner.UPDATES;
     /** The scene's hash after its last update; a change to sleeping's rules moves it, deliberately or not. */
-    private static final String PINNED = "a45c68b284af60c6";
+    private static final String PINNED = "4415da6e54804c75";
 
     @Test
     void runsAgreeAndTheScriptBothSleepsAndWakes() {

@@ -11,7 +11,9 @@ import crappy.world.WorldConfig;
  * Bouncing ball: a disc of radius 0.25 with restitution 0.8, no friction, dropped from rest with a
  * 2 m gap above a static floor (restitution 0), 1.5 s. Exact: the first bounce rises to a gap of
  * e²·h = 1.28 m. Error: |apex gap − e²h| / e²h, the apex being the highest point between the
- * first bounce and the end of the run.
+ * first bounce and the end of the run, each update's state carried to the top of its free flight
+ * (gap + vy²/(2g) while rising): the updates' ends miss the top by up to g·(deltaT/2)²/2, 4e-4 of
+ * e²h at deltaT 0.02, which would otherwise hide every error below that.
  */
 final class BounceScene implements Scenario {
     static final double RADIUS = 0.25;
@@ -35,6 +37,7 @@ final class BounceScene implements Scenario {
         Body ball = world.addBody(BodyDef.dynamic(CircleShape.of(RADIUS)).withPosition(0.0, RADIUS + DROP)
                 .withMaterial(RESTITUTION, 0.0));
         double expected = RESTITUTION * RESTITUTION * DROP;
+        double g = -world.config().gravity().y();
         return new ClosedFormTrial(world, 1.5) {
             private boolean bounced;
             private double apex = Double.NEGATIVE_INFINITY;
@@ -46,7 +49,8 @@ final class BounceScene implements Scenario {
                 deepest = Math.max(deepest, -gap);
                 bounced |= ball.velocityY() > 0.0;
                 if (bounced) {
-                    apex = Math.max(apex, gap);
+                    double rise = ball.velocityY() > 0.0 ? ball.velocityY() * ball.velocityY() / (2.0 * g) : 0.0;
+                    apex = Math.max(apex, gap + rise);
                 }
             }
 
