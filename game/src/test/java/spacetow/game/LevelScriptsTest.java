@@ -35,22 +35,22 @@ class LevelScriptsTest {
                     """),
                 Arguments.of("level1-crash", """
                     0 unfrozen SHIP d530299b398af1d2
-                    175 crash SHIP/WALLS cf84124282af7f70
-                    175 debris_spawned SHIP/6 cf84124282af7f70
-                    401 respawn - c29442f2d95bb3c3
-                    end 452 9467fc1b2a1f20b4
+                    175 crash SHIP/WALLS 0d9a7381e561859f
+                    175 debris_spawned SHIP/6 0d9a7381e561859f
+                    401 respawn - 2fc293358642f3e2
+                    end 452 a5877fa488622155
                     """),
                 Arguments.of("level1-lose", """
                     0 unfrozen SHIP 41882412935b1fe9
                     790 tow_attached - 8987d50cb39a97f6
                     790 unfrozen PAYLOAD 8987d50cb39a97f6
-                    1065 tow_broken PAYLOAD_CRASHED b61862c11e873a16
-                    1065 crash PAYLOAD/WALLS b61862c11e873a16
-                    1065 debris_spawned PAYLOAD/6 b61862c11e873a16
-                    1087 crash SHIP/WALLS 18aaa5602658a0aa
-                    1087 debris_spawned SHIP/6 18aaa5602658a0aa
-                    1345 respawn - 006de32fefa580e5
-                    end 1396 71cf1b5a6e14abe8
+                    1065 tow_broken PAYLOAD_CRASHED ad59fde3bdc5a60c
+                    1065 crash PAYLOAD/WALLS ad59fde3bdc5a60c
+                    1065 debris_spawned PAYLOAD/6 ad59fde3bdc5a60c
+                    1087 crash SHIP/WALLS c2407298ed7b5455
+                    1087 debris_spawned SHIP/6 c2407298ed7b5455
+                    1345 respawn - 097722b31cffb751
+                    end 1396 a308b42aad45682b
                     """),
                 Arguments.of("level2-complete", """
                     0 unfrozen SHIP f39fdfaa2596c712
@@ -64,22 +64,22 @@ class LevelScriptsTest {
                     """),
                 Arguments.of("level2-crash", """
                     0 unfrozen SHIP 3bd3ce2d380572f1
-                    273 crash SHIP/WALLS 00269b757ab90c68
-                    273 debris_spawned SHIP/6 00269b757ab90c68
-                    401 respawn - a84d1223249377e3
-                    end 452 afd097c1dd219fd7
+                    273 crash SHIP/WALLS 54572aa9ee3cfd42
+                    273 debris_spawned SHIP/6 54572aa9ee3cfd42
+                    401 respawn - 2db48865286a803f
+                    end 452 b94d9947cf3366eb
                     """),
                 Arguments.of("level2-lose", """
                     0 unfrozen SHIP f39fdfaa2596c712
                     1531 tow_attached - 111e52e7606fa14b
                     1531 unfrozen PAYLOAD 111e52e7606fa14b
-                    1826 tow_broken PAYLOAD_CRASHED 5ddd10f8003d1237
-                    1826 crash PAYLOAD/WALLS 5ddd10f8003d1237
-                    1826 debris_spawned PAYLOAD/6 5ddd10f8003d1237
-                    1846 crash SHIP/WALLS c73be458633519e3
-                    1846 debris_spawned SHIP/6 c73be458633519e3
-                    2086 respawn - 8c6c49ed999ca943
-                    end 2137 32be2227e0423f12
+                    1826 tow_broken PAYLOAD_CRASHED 562e396780ba57a5
+                    1826 crash PAYLOAD/WALLS 562e396780ba57a5
+                    1826 debris_spawned PAYLOAD/6 562e396780ba57a5
+                    1846 crash SHIP/WALLS 57ddadf24183e64c
+                    1846 debris_spawned SHIP/6 57ddadf24183e64c
+                    2086 respawn - 1f7876bb9b4eef26
+                    end 2137 37ea974bd0aa367d
                     """),
                 Arguments.of("level3-complete", """
                     0 unfrozen SHIP 4cb53e929bad9722
@@ -99,10 +99,10 @@ class LevelScriptsTest {
                 Arguments.of("level3-crash", """
                     0 unfrozen SHIP 0dd9d5b6127be71d
                     166 interlude_shown descent a4aacce25bf32aaa
-                    253 crash SHIP/WALLS 66015262b504dcac
-                    253 debris_spawned SHIP/6 66015262b504dcac
-                    401 respawn - f935062f8a008705
-                    end 452 21776a6f8f526172
+                    253 crash SHIP/WALLS e055a97806898e8d
+                    253 debris_spawned SHIP/6 e055a97806898e8d
+                    401 respawn - cfaef86b8424f3f4
+                    end 452 73b85fb9c92057e1
                     """),
                 Arguments.of("level3-lose", """
                     0 unfrozen SHIP 4cb53e929bad9722
@@ -113,13 +113,13 @@ class LevelScriptsTest {
                     2230 interlude_shown vault 54da1d03301f98c1
                     2751 tow_attached - 6ff2bd6ad00ac275
                     2751 unfrozen PAYLOAD 6ff2bd6ad00ac275
-                    3044 tow_broken PAYLOAD_CRASHED 3b21120a89d3c395
-                    3044 crash PAYLOAD/WALLS 3b21120a89d3c395
-                    3044 debris_spawned PAYLOAD/6 3b21120a89d3c395
-                    3064 crash SHIP/WALLS b68538657d8e2615
-                    3064 debris_spawned SHIP/6 b68538657d8e2615
-                    3306 respawn - eb0ac81ea04e68dc
-                    end 3357 b6f4b6f2f83e5f7e
+                    3044 tow_broken PAYLOAD_CRASHED da8475c2cbae103f
+                    3044 crash PAYLOAD/WALLS da8475c2cbae103f
+                    3044 debris_spawned PAYLOAD/6 da8475c2cbae103f
+                    3064 crash SHIP/WALLS c22c1ee310b0b449
+                    3064 debris_spawned SHIP/6 c22c1ee310b0b449
+                    3306 respawn - e17229b3da1d67da
+                    end 3357 e1972c3ecceddc7f
                     """));
     }
 
