@@ -15,5 +15,7 @@ public enum Layer {
     /** The incircle of every polygon. */
     INCIRCLES,
     /** Connectors, hued by stretch (see {@link ConnectorHue}). */
-    CONNECTORS
+    CONNECTORS,
+    /** Joints (orange): a rod between a distance joint's anchors, a ring at a hinge, a square at a weld. */
+    JOINTS
 }

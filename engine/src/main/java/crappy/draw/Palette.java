@@ -13,6 +13,7 @@ public final class Palette {
     public static final int VELOCITY = 0xff3030;
     public static final int ORIENTATION = 0x4060ff;
     public static final int INCIRCLE = 0x80ff80;
+    public static final int JOINT = 0xffa030;
     public static final int BACKGROUND = 0x101018;
 
     private Palette() {

@@ -9,12 +9,13 @@ import crappy.geometry.PolygonShape;
 import crappy.geometry.Shape;
 import crappy.world.BodySnapshot;
 import crappy.world.ConnectorSnapshot;
+import crappy.world.JointSnapshot;
 import crappy.world.WorldSnapshot;
 
 /**
  * Draws a {@link WorldSnapshot} through a {@link DebugDraw}: bodies in id order (shape, bounding
  * box, edge normals, velocity and orientation lines, polygon incircles, each layer only when shown),
- * then connectors hued by stretch. Shapes are coloured by body type; an asleep body is drawn dimmed,
+ * then connectors hued by stretch, then joints. Shapes are coloured by body type; an asleep body is drawn dimmed,
  * so which bodies the engine has stopped simulating shows at a glance. Reads only the immutable
  * snapshot, so it may run on any thread while the world keeps updating.
  */
@@ -36,6 +37,29 @@ public final class SnapshotPainter {
                         t.screenY(c.anchorBy()), ConnectorHue.rgb(c.stretch()));
             }
         }
+        if (draw.shows(Layer.JOINTS)) {
+            for (JointSnapshot j : snapshot.joints()) {
+                paintJoint(j, draw, t);
+            }
+        }
+    }
+
+    /** Screen radius (pixels) of a hinge's ring and half side of a weld's square. */
+    private static final double JOINT_MARK = 4.0;
+
+    private static void paintJoint(JointSnapshot j, DebugDraw draw, ScreenTransform t) {
+        double ax = t.screenX(j.anchorAx());
+        double ay = t.screenY(j.anchorAy());
+        double bx = t.screenX(j.anchorBx());
+        double by = t.screenY(j.anchorBy());
+        switch (j.kind()) {
+            case REVOLUTE -> draw.drawCircle(bx, by, JOINT_MARK, Palette.JOINT);
+            case WELD -> draw.drawPolygon(new double[] {bx - JOINT_MARK, bx + JOINT_MARK, bx + JOINT_MARK, bx - JOINT_MARK},
+                    new double[] {by - JOINT_MARK, by - JOINT_MARK, by + JOINT_MARK, by + JOINT_MARK}, 4, Palette.JOINT);
+            default -> { }
+        }
+        // the anchors part only when the joint is pulled apart (always, for a distance joint's rod)
+        draw.drawLine(ax, ay, bx, by, Palette.JOINT);
     }
 
     private static void paintBody(BodySnapshot body, DebugDraw draw, ScreenTransform t) {

@@ -48,6 +48,8 @@ public final class Body {
     /** The {@link Dynamics} that created this body; a body belongs to exactly one world. */
     final Dynamics owner;
     private final BodyView view = new View();
+    /** The scripted motion of a kinematic body ({@link ScriptedMotion}), or null. */
+    final KinematicScript script;
 
     private boolean positionFrozen;
     private boolean rotationFrozen;
@@ -92,6 +94,8 @@ public final class Body {
 
     /** Connectors attached to this body, in connector id order. */
     final ArrayList<Connector> connectors = new ArrayList<>(2);
+    /** Joints attached to this body, in joint id order. */
+    final ArrayList<Joint> joints = new ArrayList<>(0);
     /** Not simulated until woken ({@link SleepSettings}); velocities are 0 while set. */
     boolean asleep;
     /** Simulated seconds this body has been still at the ends of updates ({@link SleepSettings}); 0 while sleeping is off. */
@@ -109,8 +113,9 @@ public final class Body {
         this.localCx = mp.centroid().x();
         this.localCy = mp.centroid().y();
         this.slop = ContactSolver.slopFor(shape);
-        this.mass = mp.mass();
-        this.inertia = mp.inertiaAboutCentroid();
+        this.mass = def.bodyMass();
+        this.inertia = def.bodyInertia();
+        this.script = def.script();
         // A static body's shape may be massless (edges, lines); it never divides by its mass.
         boolean moves = def.type() != BodyType.STATIC;
         this.inverseMass = moves ? 1.0 / mass : 0.0;
@@ -128,6 +133,24 @@ public final class Body {
         this.vx = positionFrozen ? 0.0 : def.velocity().x();
         this.vy = positionFrozen ? 0.0 : def.velocity().y();
         this.w = rotationFrozen ? 0.0 : def.angularVelocity();
+        if (script != null) {
+            followScript(0.0);
+        }
+    }
+
+    /**
+     * A scripted kinematic body takes its script's pose at simulated time {@code t} exactly, and the
+     * velocity of the script's segment from {@code t} on (of the origin, converted to the centre of
+     * mass: v_c = v_o + ω × (c − o)).
+     */
+    void followScript(double t) {
+        KinematicScript s = script;
+        int k = s.segmentAt(t);
+        placeOrigin(s.x(k, t), s.y(k, t), s.angle(k, t));
+        double turn = s.angularVelocity(k);
+        vx = s.velocityX(k) - turn * (cy - originY());
+        vy = s.velocityY(k) + turn * (cx - originX());
+        w = turn;
     }
 
     // ---- contact-solver interface (package-private, stable) ----
@@ -281,13 +304,18 @@ public final class Body {
         }
     }
 
-    /** Rebuilds the cannot-collide set from the attached connectors: cleared and refilled, never patched. */
+    /** Rebuilds the cannot-collide set from the attached connectors and joints: cleared and refilled, never patched. */
     void connectorsChanged() {
-        int[] ids = new int[connectors.size()];
+        int[] ids = new int[connectors.size() + joints.size()];
         int n = 0;
         for (Connector c : connectors) {
             if (!c.collisionsEnabled()) {
                 ids[n++] = c.other(this).id();
+            }
+        }
+        for (Joint j : joints) {
+            if (!j.collisionsEnabled()) {
+                ids[n++] = j.other(this).id();
             }
         }
         Arrays.sort(ids, 0, n);

@@ -18,6 +18,10 @@ public final class Dynamics {
     private final ArrayList<Connector> connectors = new ArrayList<>();
     private final List<Body> bodiesView = Collections.unmodifiableList(bodies);
     private final List<Connector> connectorsView = Collections.unmodifiableList(connectors);
+    /** The joints between these bodies (registry and stage). */
+    private final Joints joints = new Joints();
+    /** Whether some moving body follows a script ({@link #followScripts}); rebuilt with {@link #moving}. */
+    private boolean anyScripted;
     /**
      * Dynamic and kinematic bodies in the world, in id order: the only ones integration and the
      * broad phase's moving proxies touch (every body, static ones too, while stage skipping is off).
@@ -131,6 +135,11 @@ public final class Dynamics {
         return connectorsView;
     }
 
+    /** The joints of this world: registry and stage. */
+    public Joints joints() {
+        return joints;
+    }
+
     /** Puts a created body into the simulation, keeping id order. No-op when it is already in. */
     public void insert(Body body) {
         requireOwned(body);
@@ -143,7 +152,7 @@ public final class Dynamics {
     }
 
     /**
-     * Takes a body out of the simulation together with every connector attached to it. Returns false
+     * Takes a body out of the simulation together with every connector and joint attached to it. Returns false
      * when it was not in. Fires no callback: the world does that.
      */
     public boolean remove(Body body) {
@@ -153,6 +162,7 @@ public final class Dynamics {
         while (!body.connectors.isEmpty()) {
             remove(body.connectors.get(body.connectors.size() - 1));
         }
+        joints.removeAttachedTo(body);
         body.inWorld = false;
         bodies.remove(body);
         rebuildMoving();
@@ -277,9 +287,11 @@ public final class Dynamics {
             moving = new Body[Math.max(n, 2 * moving.length)];
         }
         int i = 0;
+        anyScripted = false;
         for (Body b : bodies) {
             if (integrates(b)) {
                 moving[i++] = b;
+                anyScripted |= b.script != null;
             }
         }
         for (int j = i; j < movingCount; j++) {
@@ -298,6 +310,9 @@ public final class Dynamics {
             Connector c = body.connectors.get(i);
             c.bodyA().wake();
             c.bodyB().wake();
+        }
+        for (int i = 0, n = body.joints.size(); i < n; i++) {
+            body.joints.get(i).other(body).wake();
         }
     }
 
@@ -360,6 +375,24 @@ public final class Dynamics {
         }
     }
 
+    /**
+     * After the integration of an iteration ending at simulated time {@code t}: every scripted
+     * kinematic body is put exactly where its script says for {@code t}, with the script's velocity
+     * from then on (see {@link KinematicScript}). Reads the scripts; writes those bodies' poses and
+     * velocities. Costs nothing when no body follows a script.
+     */
+    public void followScripts(double t) {
+        refreshSleepLists();
+        if (!anyScripted) {
+            return;
+        }
+        for (int i = 0; i < movingCount; i++) {
+            if (moving[i].script != null) {
+                moving[i].followScript(t);
+            }
+        }
+    }
+
     /** End of an update. Clears every moving body's latched forces. */
     public void clearUserForces() {
         refreshSleepLists();
@@ -416,7 +449,7 @@ public final class Dynamics {
             connectorStates.add(new ConnectorState(c, c.length, c.tension));
         }
         synchronized (idLock) {
-            return new DynamicsState(bodyStates, connectorStates, nextBodyId, nextConnectorId);
+            return new DynamicsState(bodyStates, connectorStates, nextBodyId, nextConnectorId, joints.capture());
         }
     }
 
@@ -445,7 +478,8 @@ public final class Dynamics {
             c.length = s.length();
             c.tension = s.tension();
         }
-        // last: inserting a connector wakes its bodies, but a restore puts back the captured sleep state
+        joints.restore(state.joints());
+        // last: inserting a connector or joint wakes its bodies, but a restore puts back the captured sleep state
         for (BodyState s : state.bodies()) {
             s.body().asleep = s.asleep();
             s.body().stillTime = s.stillTime();

@@ -2,9 +2,9 @@ package crappy.dynamics;
 
 import java.util.List;
 
-/** A captured {@link Dynamics}: bodies and connectors in id order plus the id allocators. Immutable. */
+/** A captured {@link Dynamics}: bodies, connectors and joints in id order plus the id allocators. Immutable. */
 public record DynamicsState(List<BodyState> bodies, List<ConnectorState> connectors, int nextBodyId,
-        int nextConnectorId) {
+        int nextConnectorId, JointsState joints) {
     public DynamicsState {
         bodies = List.copyOf(bodies);
         connectors = List.copyOf(connectors);

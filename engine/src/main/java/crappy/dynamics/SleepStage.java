@@ -43,6 +43,10 @@ final class SleepStage {
         for (int k = 0, m = connectors.size(); k < m; k++) {
             join(connectors.get(k).bodyA(), connectors.get(k).bodyB());
         }
+        List<Joint> joints = dynamics.joints().joints();
+        for (int k = 0, m = joints.size(); k < m; k++) {
+            join(joints.get(k).bodyA(), joints.get(k).bodyB());
+        }
         for (int i = 0; i < n; i++) {
             Body b = moving[i];
             if (islands(b)) {

@@ -2,6 +2,7 @@ package crappy.world;
 
 import crappy.dynamics.Body;
 import crappy.dynamics.Connector;
+import crappy.dynamics.Joint;
 
 /** A queued add or remove, applied at the next documented point of the update (see {@link World}). */
 sealed interface PendingChange {
@@ -15,5 +16,11 @@ sealed interface PendingChange {
     }
 
     record RemoveConnector(Connector connector) implements PendingChange {
+    }
+
+    record AddJoint(Joint joint) implements PendingChange {
+    }
+
+    record RemoveJoint(Joint joint) implements PendingChange {
     }
 }

@@ -3,6 +3,8 @@ package crappy.world;
 import crappy.dynamics.Body;
 import crappy.dynamics.BodyType;
 import crappy.dynamics.Connector;
+import crappy.dynamics.Joint;
+import crappy.dynamics.JointKind;
 import crappy.geometry.Shape;
 import java.util.ArrayList;
 import java.util.Arrays;
@@ -20,6 +22,9 @@ final class SnapshotPublisher {
     private static final int BODY_INTS = 4;
     private static final int CONNECTOR_DOUBLES = 7;
     private static final int CONNECTOR_INTS = 3;
+    private static final int JOINT_DOUBLES = 4;
+    private static final int JOINT_INTS = 4;
+    private static final JointKind[] KINDS = JointKind.values();
     private static final BodyType[] TYPES = BodyType.values();
 
     private final Object lock = new Object();
@@ -33,18 +38,23 @@ final class SnapshotPublisher {
     private int connectorCount;
     private double[] connectorDoubles = new double[0];
     private int[] connectorInts = new int[0];
+    private int jointCount;
+    private double[] jointDoubles = new double[0];
+    private int[] jointInts = new int[0];
     private long version;
     private long cachedVersion = -1;
     private WorldSnapshot cached;
 
-    /** Copies the state of {@code bodies} and {@code connectors} (both in id order) as the latest. */
-    void publish(long count, double simulatedTime, long hash, List<Body> bodies, List<Connector> connectors) {
+    /** Copies the state of {@code bodies}, {@code connectors} and {@code joints} (all in id order) as the latest. */
+    void publish(long count, double simulatedTime, long hash, List<Body> bodies, List<Connector> connectors,
+            List<Joint> joints) {
         synchronized (lock) {
             updateCount = count;
             time = simulatedTime;
             stateHash = hash;
             stageBodies(bodies);
             stageConnectors(connectors);
+            stageJoints(joints);
             version++;
         }
     }
@@ -107,6 +117,29 @@ final class SnapshotPublisher {
         connectorCount = n;
     }
 
+    private void stageJoints(List<Joint> joints) {
+        int n = joints.size();
+        if (jointInts.length < n * JOINT_INTS) {
+            int capacity = Math.max(n, 2 * jointInts.length / JOINT_INTS);
+            jointDoubles = new double[capacity * JOINT_DOUBLES];
+            jointInts = new int[capacity * JOINT_INTS];
+        }
+        for (int i = 0; i < n; i++) {
+            Joint j = joints.get(i);
+            int d = i * JOINT_DOUBLES;
+            jointDoubles[d] = j.worldAnchorAX();
+            jointDoubles[d + 1] = j.worldAnchorAY();
+            jointDoubles[d + 2] = j.worldAnchorBX();
+            jointDoubles[d + 3] = j.worldAnchorBY();
+            int k = i * JOINT_INTS;
+            jointInts[k] = j.id();
+            jointInts[k + 1] = j.kind().ordinal();
+            jointInts[k + 2] = j.bodyA().id();
+            jointInts[k + 3] = j.bodyB().id();
+        }
+        jointCount = n;
+    }
+
     /** The latest published state as an immutable snapshot (the same object until the next publish). */
     WorldSnapshot latest() {
         synchronized (lock) {
@@ -138,6 +171,13 @@ final class SnapshotPublisher {
                     connectorDoubles[d], connectorDoubles[d + 1], connectorDoubles[d + 2], connectorDoubles[d + 3],
                     connectorDoubles[d + 4], connectorDoubles[d + 5], connectorDoubles[d + 6]));
         }
-        return new WorldSnapshot(updateCount, time, stateHash, bodies, connectors);
+        List<JointSnapshot> joints = new ArrayList<>(jointCount);
+        for (int i = 0; i < jointCount; i++) {
+            int d = i * JOINT_DOUBLES;
+            int k = i * JOINT_INTS;
+            joints.add(new JointSnapshot(jointInts[k], KINDS[jointInts[k + 1]], jointInts[k + 2], jointInts[k + 3],
+                    jointDoubles[d], jointDoubles[d + 1], jointDoubles[d + 2], jointDoubles[d + 3]));
+        }
+        return new WorldSnapshot(updateCount, time, stateHash, bodies, connectors, joints);
     }
 }

@@ -1,6 +1,7 @@
 package crappy.world;
 
 import crappy.dynamics.Body;
+import crappy.dynamics.Joint;
 import java.util.List;
 
 /**
@@ -14,6 +15,10 @@ import java.util.List;
  *       and angular velocity; then, only for a body that is asleep or has a still time other than
  *       +0.0 ({@link crappy.dynamics.SleepSettings}), 1 if asleep else 0, and the raw bits of its
  *       still time. A world that never sleeps therefore hashes exactly as before sleeping existed.</li>
+ *   <li>only when the world has joints: their number, then for every joint in id order its id and
+ *       the raw bits of its accumulated impulses ({@link Joint#impulses()}), which carry into the
+ *       next update through the warm start. A world without joints hashes exactly as before joints
+ *       existed.</li>
  * </ol>
  * Raw bits, not values, so -0.0 and 0.0 and different NaNs all count as different states.
  */
@@ -39,6 +44,28 @@ public final class StateHash {
             h = mix(h, b.velocityY());
             h = mix(h, b.angularVelocity());
             h = mixSleep(h, b);
+        }
+        return h;
+    }
+
+    /** The state hash of {@code bodies} and {@code joints} (both in id order) after {@code updateCount} updates. */
+    public static long of(long updateCount, List<Body> bodies, List<Joint> joints) {
+        return mixJoints(of(updateCount, bodies), joints);
+    }
+
+    /** Feeds the joints' part: nothing at all when there are none. */
+    static long mixJoints(long hash, List<Joint> joints) {
+        int n = joints.size();
+        if (n == 0) {
+            return hash;
+        }
+        long h = mix(hash, (long) n);
+        for (int i = 0; i < n; i++) {
+            Joint j = joints.get(i);
+            h = mix(h, (long) j.id());
+            for (double impulse : j.impulses()) {
+                h = mix(h, impulse);
+            }
         }
         return h;
     }

@@ -2,6 +2,7 @@ package crappy.world;
 
 import crappy.dynamics.Body;
 import crappy.dynamics.BodyType;
+import crappy.dynamics.Joint;
 import java.util.List;
 
 /**
@@ -24,6 +25,11 @@ final class StateHasher {
     static final int MIN_RUN = 8;
     private Run[] runs = new Run[4];
     private int runCount;
+
+    /** The same value as {@link StateHash#of}{@code (updateCount, bodies, joints)}. */
+    long hash(long updateCount, List<Body> bodies, List<Joint> joints) {
+        return StateHash.mixJoints(hash(updateCount, bodies), joints);
+    }
 
     /** The same value as {@link StateHash#of}{@code (updateCount, bodies)}. */
     long hash(long updateCount, List<Body> bodies) {

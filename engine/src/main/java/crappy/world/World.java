@@ -6,6 +6,8 @@ import crappy.dynamics.Connector;
 import crappy.dynamics.ConnectorDef;
 import crappy.dynamics.Contacts;
 import crappy.dynamics.Dynamics;
+import crappy.dynamics.Joint;
+import crappy.dynamics.JointDef;
 import java.util.ArrayList;
 import java.util.List;
 
@@ -49,7 +51,7 @@ public final class World {
     public World(WorldConfig config) {
         this.config = requireConfig(config);
         this.timeDeltaT = config.deltaT();
-        this.stateHash = StateHash.of(0, dynamics.bodies());
+        this.stateHash = StateHash.of(0, dynamics.bodies(), dynamics.joints().joints());
         publishSnapshot();
     }
 
@@ -155,6 +157,43 @@ public final class World {
         enqueue(new PendingChange.RemoveConnector(connector));
     }
 
+    /**
+     * Creates a joint now (its id is the next in creation order), its world anchors fixed to the
+     * bodies where they are now; it joins the world at the next apply point, unless one of its
+     * bodies has left the world by then, in which case it is dropped (docs/joints.md).
+     */
+    public Joint addJoint(JointDef def) {
+        if (def == null) {
+            throw new IllegalArgumentException("joint definition must not be null");
+        }
+        requireOwnBody(def.bodyA());
+        requireOwnBody(def.bodyB());
+        Joint joint = dynamics.joints().create(def);
+        enqueue(new PendingChange.AddJoint(joint));
+        return joint;
+    }
+
+    /** As {@link #addJoint}, with id {@code id}, for rebuilding a captured state as {@link #addBodyWithId} does. */
+    public Joint addJointWithId(int id, JointDef def) {
+        if (def == null) {
+            throw new IllegalArgumentException("joint definition must not be null");
+        }
+        requireOwnBody(def.bodyA());
+        requireOwnBody(def.bodyB());
+        Joint joint = dynamics.joints().createWithId(id, def);
+        enqueue(new PendingChange.AddJoint(joint));
+        return joint;
+    }
+
+    /** Queues the removal of {@code joint}; removing it twice is harmless. */
+    public void removeJoint(Joint joint) {
+        if (joint == null) {
+            throw new IllegalArgumentException("joint must not be null");
+        }
+        requireOwnBody(joint.bodyA());
+        enqueue(new PendingChange.RemoveJoint(joint));
+    }
+
     private void requireOwnBody(Body body) {
         if (body == null) {
             throw new IllegalArgumentException("body must not be null");
@@ -199,6 +238,11 @@ public final class World {
         return dynamics.connectors();
     }
 
+    /** Joints in the world, in id order: live and read-only; for the simulation thread. */
+    public List<Joint> joints() {
+        return dynamics.joints().joints();
+    }
+
     /** The state published at the end of the last update; safe on any thread. */
     public WorldSnapshot snapshot() {
         return publisher.latest();
@@ -224,9 +268,11 @@ public final class World {
             latchUserForces();
             for (int i = 0; i < active.iterations(); i++) {
                 integrate();
+                followScripts(i);
                 findPairs();
                 collide();
                 solveContacts();
+                solveJoints();
                 dispatchCallbacks();
                 applyChangesFromCallbacks();
             }
@@ -315,6 +361,32 @@ public final class World {
     }
 
     /**
+     * Scripted kinematic bodies take their scripts' poses at the end of iteration {@code i} exactly
+     * (docs/joints.md). The last iteration ends at the time {@link #time()} reports after the
+     * update, computed the same way, so a script is followed to the bit at every update.
+     */
+    private void followScripts(int i) {
+        double end;
+        if (i == active.iterations() - 1) {
+            boolean sameDeltaT = Double.doubleToRawLongBits(active.deltaT()) == Double.doubleToRawLongBits(timeDeltaT);
+            end = sameDeltaT ? timeBase + (updateCount + 1 - timeBaseCount) * timeDeltaT : time() + active.deltaT();
+        } else {
+            end = time() + (i + 1) * active.iterationDeltaT();
+        }
+        dynamics.followScripts(end);
+    }
+
+    /**
+     * Joint stage, after the contacts (docs/joints.md). Reads joints and their bodies' poses and
+     * velocities; writes velocities, poses and the joints' impulses. The passes are the contact
+     * settings' counts.
+     */
+    private void solveJoints() {
+        dynamics.joints().solve(active.iterationDeltaT(), active.contacts().velocityPasses(),
+                active.contacts().positionPasses());
+    }
+
+    /**
      * Broad phase. Reads bodies' shapes, transforms and velocities (for the speculative margin);
      * writes candidate pairs in id order. See docs/collision.md.
      */
@@ -367,6 +439,10 @@ public final class World {
             dynamics.insert(c.connector());
         } else if (change instanceof PendingChange.RemoveConnector c) {
             dynamics.remove(c.connector());
+        } else if (change instanceof PendingChange.AddJoint c) {
+            dynamics.joints().insert(c.joint());
+        } else if (change instanceof PendingChange.RemoveJoint c) {
+            dynamics.joints().remove(c.joint());
         }
     }
 
@@ -407,12 +483,13 @@ public final class World {
             timeDeltaT = active.deltaT();
         }
         updateCount++;
-        stateHash = hasher.hash(updateCount, dynamics.bodies());
+        stateHash = hasher.hash(updateCount, dynamics.bodies(), dynamics.joints().joints());
     }
 
     /** Reads every body and connector; writes the staging copy readers build {@link #snapshot()} from. */
     private void publishSnapshot() {
-        publisher.publish(updateCount, time(), stateHash, dynamics.bodies(), dynamics.connectors());
+        publisher.publish(updateCount, time(), stateHash, dynamics.bodies(), dynamics.connectors(),
+                dynamics.joints().joints());
     }
 
     // ---- full state ----

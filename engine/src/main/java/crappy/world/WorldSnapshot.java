@@ -12,12 +12,14 @@ import java.util.List;
  * @param stateHash the {@link StateHash} of that state
  * @param bodies every body, in id order
  * @param connectors every connector, in id order
+ * @param joints every joint, in id order
  */
 public record WorldSnapshot(long updateCount, double time, long stateHash, List<BodySnapshot> bodies,
-        List<ConnectorSnapshot> connectors) {
+        List<ConnectorSnapshot> connectors, List<JointSnapshot> joints) {
     public WorldSnapshot {
         bodies = List.copyOf(bodies);
         connectors = List.copyOf(connectors);
+        joints = List.copyOf(joints);
     }
 
     /** The body with {@code id}, or null when none (binary search: bodies are in id order). */

@@ -10,6 +10,7 @@ import crappy.dynamics.Connector;
 import crappy.dynamics.ConnectorDef;
 import crappy.dynamics.ConnectorState;
 import crappy.dynamics.DynamicsState;
+import crappy.dynamics.JointsState;
 import crappy.geometry.CircleShape;
 import java.util.ArrayList;
 import java.util.List;
@@ -94,7 +95,7 @@ class RebuildWithIdsTest {
             connectorStates.add(new ConnectorState(connector, c.length(), c.tension()));
         }
         DynamicsState dynamics = new DynamicsState(bodyStates, connectorStates, state.dynamics().nextBodyId(),
-                state.dynamics().nextConnectorId());
+                state.dynamics().nextConnectorId(), JointsState.EMPTY);
         return new WorldState(dynamics, state.contacts(), state.updateCount(), state.timeBase(), state.timeBaseCount(),
                 state.timeDeltaT(), state.stateHash(), state.config());
     }

@@ -50,7 +50,7 @@ class SteadyStateAllocationTest {
             }
             dynamics.clearUserForces();
             sink[0] += StateHash.of(sink[0], dynamics.bodies());
-            publisher.publish(1, 0.02, sink[0], dynamics.bodies(), dynamics.connectors());
+            publisher.publish(1, 0.02, sink[0], dynamics.bodies(), dynamics.connectors(), dynamics.joints().joints());
         };
         for (int i = 0; i < 200; i++) {
             update.run();

@@ -10,6 +10,7 @@ import crappy.dynamics.BodyState;
 import crappy.dynamics.Connector;
 import crappy.dynamics.ConnectorState;
 import crappy.dynamics.DynamicsState;
+import crappy.dynamics.JointsState;
 import crappy.dynamics.WarmStartState;
 import crappy.world.WorldState;
 import java.io.IOException;
@@ -178,7 +179,7 @@ class ResumeTest {
                 connectorStates.add(new ConnectorState(connector, c.length(), c.tension()));
             }
             DynamicsState dynamics = new DynamicsState(bodyStates, connectorStates, state.dynamics().nextBodyId(),
-                    state.dynamics().nextConnectorId());
+                    state.dynamics().nextConnectorId(), JointsState.EMPTY);
             return new WorldState(dynamics, WarmStartState.of(state.contacts().points()), state.updateCount(),
                     state.timeBase(), state.timeBaseCount(), state.timeDeltaT(), state.stateHash(), state.config());
         };

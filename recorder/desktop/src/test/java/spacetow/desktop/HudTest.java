@@ -14,7 +14,7 @@ import spacetow.level.BackgroundDef;
 
 class HudTest {
     private static ViewFrame frame(Phase phase, boolean frozen, boolean inRange) {
-        return new ViewFrame(new WorldSnapshot(0, 0.0, 0L, List.of(), List.of()), 10, "Level 1: The Pit", 1,
+        return new ViewFrame(new WorldSnapshot(0, 0.0, 0L, List.of(), List.of(), List.of()), 10, "Level 1: The Pit", 1,
                 BackgroundDef.DEFAULT, new Aabb(-5, -10, 5, 5), phase, 12.34, 56.78, Vec2.ZERO, inRange, false, frozen,
                 InputFrame.NONE, List.of(), "");
     }

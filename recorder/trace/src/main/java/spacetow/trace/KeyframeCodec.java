@@ -7,6 +7,9 @@ import crappy.dynamics.BodyState;
 import crappy.dynamics.Connector;
 import crappy.dynamics.ConnectorState;
 import crappy.dynamics.DynamicsState;
+import crappy.dynamics.Joint;
+import crappy.dynamics.JointState;
+import crappy.dynamics.JointsState;
 import crappy.dynamics.WarmStartState;
 import crappy.world.WorldState;
 import java.io.IOException;
@@ -54,12 +57,34 @@ final class KeyframeCodec {
             g.writeEndObject();
         }
         g.writeEndArray();
+        writeJoints(g, dynamics.joints());
         g.writeArrayFieldStart("contacts");
         for (WarmStartState.Point p : state.contacts().points()) {
             writeContact(g, p);
         }
         g.writeEndArray();
         g.writeEndObject();
+    }
+
+    /** Only a world that has had joints writes them, so keyframes of worlds without read as before. */
+    private static void writeJoints(JsonGenerator g, JointsState joints) throws IOException {
+        if (joints.joints().isEmpty() && joints.nextJointId() == 0) {
+            return;
+        }
+        g.writeNumberField("nextJointId", joints.nextJointId());
+        bits(g, "jointLastH", joints.lastH());
+        g.writeArrayFieldStart("joints");
+        for (JointState j : joints.joints()) {
+            g.writeStartObject();
+            g.writeNumberField("id", j.joint().id());
+            g.writeArrayFieldStart("impulseBits");
+            for (double impulse : j.impulses()) {
+                g.writeString(DoubleBits.hex(impulse));
+            }
+            g.writeEndArray();
+            g.writeEndObject();
+        }
+        g.writeEndArray();
     }
 
     private static void writeBody(JsonGenerator g, BodyState b) throws IOException {
@@ -111,6 +136,12 @@ final class KeyframeCodec {
      * restoring simulation has none, which is a format error).
      */
     static WorldState read(JsonNode world, IntFunction<Body> bodies, IntFunction<Connector> connectors, String where) {
+        return read(world, bodies, connectors, id -> null, where);
+    }
+
+    /** As {@link #read(JsonNode, IntFunction, IntFunction, String)}, for a world with joints, which {@code joints} gives by id. */
+    static WorldState read(JsonNode world, IntFunction<Body> bodies, IntFunction<Connector> connectors,
+            IntFunction<Joint> joints, String where) {
         List<BodyState> bodyStates = new ArrayList<>();
         for (JsonNode b : array(world, "bodies", where)) {
             bodyStates.add(readBody(b, bodies, where + ".bodies[" + bodyStates.size() + "]"));
@@ -136,12 +167,40 @@ final class KeyframeCodec {
                     TraceJson.exact(p, "anchorBx", at), TraceJson.exact(p, "anchorBy", at)));
         }
         DynamicsState dynamics = new DynamicsState(bodyStates, connectorStates,
-                (int) TraceJson.integer(world, "nextBodyId", where), (int) TraceJson.integer(world, "nextConnectorId", where));
+                (int) TraceJson.integer(world, "nextBodyId", where), (int) TraceJson.integer(world, "nextConnectorId", where),
+                readJoints(world, joints, where));
         return new WorldState(dynamics, WarmStartState.of(points), TraceJson.integer(world, "updateCount", where),
                 TraceJson.exact(world, "timeBase", where), TraceJson.integer(world, "timeBaseCount", where),
                 TraceJson.exact(world, "timeDeltaT", where),
                 DoubleBits.parse64(TraceJson.text(world, "stateHash", where), where + ".stateHash"),
                 ConfigJson.read(TraceJson.child(world, "config", where), where + ".config"));
+    }
+
+    private static JointsState readJoints(JsonNode world, IntFunction<Joint> joints, String where) {
+        if (!world.has("joints")) {
+            return JointsState.EMPTY;
+        }
+        List<JointState> states = new ArrayList<>();
+        for (JsonNode j : array(world, "joints", where)) {
+            String at = where + ".joints[" + states.size() + "]";
+            int id = (int) TraceJson.integer(j, "id", at);
+            Joint joint = joints.apply(id);
+            if (joint == null) {
+                throw new TraceFormatException(at + ".id " + id + " names no joint of the rebuilt simulation");
+            }
+            JsonNode impulses = j.path("impulseBits");
+            double[] values = new double[impulses.size()];
+            if (values.length != joint.impulses().length) {
+                throw new TraceFormatException(at + ".impulseBits has " + values.length + " values, expected "
+                        + joint.impulses().length + " for a " + joint.kind().name().toLowerCase(java.util.Locale.ROOT) + " joint");
+            }
+            for (int i = 0; i < values.length; i++) {
+                values[i] = DoubleBits.parse(impulses.get(i).asText(), at + ".impulseBits[" + i + "]");
+            }
+            states.add(new JointState(joint, values));
+        }
+        return new JointsState(states, (int) TraceJson.integer(world, "nextJointId", where),
+                TraceJson.exact(world, "jointLastH", where));
     }
 
     private static BodyState readBody(JsonNode b, IntFunction<Body> bodies, String at) {
