@@ -11,8 +11,12 @@ import crappy.math.Vec2;
  * @param intangible      detects contacts and reports them but exerts no force
  * @param frozenPosition  position held fixed until unfrozen
  * @param frozenRotation  orientation held fixed until unfrozen
+ * @param mass            mass replacing the shape's, or NaN
+ * @param inertia         moment of inertia about the centre of mass replacing the shape's, or NaN
+ * @param script          a kinematic body's scripted motion, or null
  */
 public record BodyDef(String name, BodyKind type, Vec2 position, double angle, Vec2 velocity,
         double angularVelocity, ShapeDef shape, double density, double friction, double restitution,
-        int tags, int canCollideWith, boolean intangible, boolean frozenPosition, boolean frozenRotation) {
+        int tags, int canCollideWith, boolean intangible, boolean frozenPosition, boolean frozenRotation,
+        double mass, double inertia, ScriptDef script) {
 }

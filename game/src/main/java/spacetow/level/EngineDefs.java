@@ -1,9 +1,13 @@
 package spacetow.level;
 
+import crappy.dynamics.Body;
 import crappy.dynamics.BodyType;
+import crappy.dynamics.DistanceJointDef;
 import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
+import crappy.dynamics.RevoluteJointDef;
 import crappy.dynamics.Truncation;
+import crappy.dynamics.WeldJointDef;
 import crappy.geometry.CircleShape;
 import crappy.geometry.EdgeShape;
 import crappy.geometry.LineShape;
@@ -14,7 +18,7 @@ import java.util.Locale;
 import java.util.function.DoubleUnaryOperator;
 
 /**
- * Translates checked file definitions into the engine's own: shapes, body types, truncation
+ * Translates checked file definitions into the engine's own: shapes, body types, joints, truncation
  * rules, integrators, impulse timings, world configuration (contact and sleep settings included).
  * Nothing here can fail for a definition {@link SceneReader} accepted.
  */
@@ -50,6 +54,17 @@ public final class EngineDefs {
             case "tanh" -> Truncation.tanh(def.limit());
             case "partialTanh" -> Truncation.partialTanh(def.limit(), def.safe());
             default -> Truncation.none();
+        };
+    }
+
+    /** The engine's definition of a checked joint between {@code a} and {@code b}. */
+    public static crappy.dynamics.JointDef joint(JointDef def, Body a, Body b) {
+        return switch (def.kind()) {
+            case REVOLUTE -> new RevoluteJointDef(a, b, def.anchor(), def.limited(), def.lowerAngle(), def.upperAngle(),
+                    def.motor(), def.motorSpeed(), def.maxMotorTorque(), def.collide());
+            case DISTANCE -> new DistanceJointDef(a, b, def.anchorA(), def.anchorB(), def.length(), def.frequency(),
+                    def.dampingRatio(), def.collide());
+            case WELD -> new WeldJointDef(a, b, def.anchor(), def.collide());
         };
     }
 

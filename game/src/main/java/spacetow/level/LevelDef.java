@@ -22,7 +22,7 @@ public record LevelDef(String id, String title, SceneDef scene, WallsDef walls, 
     /** This level with its scene simulated at {@code world} (e.g. {@code world().withPreset(p)}); everything else kept. */
     public LevelDef withWorld(WorldDef world) {
         SceneDef s = scene;
-        return new LevelDef(id, title, new SceneDef(s.name(), world, s.bodies(), s.connectors()), walls, ship, payload,
+        return new LevelDef(id, title, new SceneDef(s.name(), world, s.bodies(), s.connectors(), s.joints()), walls, ship, payload,
                 finishStart, finishEnd, background, interludes, shipAngularDamping, debris);
     }
 

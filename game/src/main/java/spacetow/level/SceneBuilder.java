@@ -3,6 +3,7 @@ package spacetow.level;
 import crappy.dynamics.Body;
 import crappy.dynamics.BodyDef;
 import crappy.dynamics.Connector;
+import crappy.dynamics.Joint;
 import crappy.dynamics.ConnectorDef;
 import crappy.world.World;
 import java.util.ArrayList;
@@ -12,7 +13,7 @@ import java.util.Map;
 
 /**
  * Builds engine objects from a checked scene: bodies in file order (so their ids follow it), then
- * connectors in file order. Reads: a {@link SceneDef}; writes: bodies and connectors queued into a
+ * connectors, then joints, each in file order. Reads: a {@link SceneDef}; writes: bodies and connectors queued into a
  * world, which joins them at the start of its next update.
  */
 public final class SceneBuilder {
@@ -45,7 +46,11 @@ public final class SceneBuilder {
                     Double.isNaN(c.naturalLength()) ? ConnectorDef.IMPLICIT_LENGTH : c.naturalLength(),
                     c.stiffness(), c.damping(), EngineDefs.truncation(c.truncation()), c.collide())));
         }
-        return new BuiltScene(world, bodies, named, connectors);
+        List<Joint> joints = new ArrayList<>();
+        for (spacetow.level.JointDef j : scene.joints()) {
+            joints.add(world.addJoint(EngineDefs.joint(j, named.get(j.bodyA()), named.get(j.bodyB()))));
+        }
+        return new BuiltScene(world, bodies, named, connectors, joints);
     }
 
     private static List<BodyDef> bodyDefs(SceneDef scene) {
@@ -60,12 +65,16 @@ public final class SceneBuilder {
                     .withMaterial(b.restitution(), b.friction())
                     .withTags(b.tags(), b.canCollideWith())
                     .withIntangible(b.intangible())
-                    .withFrozen(b.frozenPosition(), b.frozenRotation()));
+                    .withFrozen(b.frozenPosition(), b.frozenRotation())
+                    .withMass(b.mass(), b.inertia())
+                    .withScript(b.script() == null ? null
+                            : b.script().toEngine(b.position().x(), b.position().y(), b.angle())));
         }
         return defs;
     }
 
-    /** A built scene: its world, its bodies in file order, the named ones by name, its connectors. */
-    public record BuiltScene(World world, List<Body> bodies, Map<String, Body> named, List<Connector> connectors) {
+    /** A built scene: its world, its bodies in file order, the named ones by name, its connectors and joints. */
+    public record BuiltScene(World world, List<Body> bodies, Map<String, Body> named, List<Connector> connectors,
+            List<Joint> joints) {
     }
 }

@@ -117,7 +117,9 @@ final class SceneReader {
         Map<String, BodyDef> byName = new LinkedHashMap<>();
         List<BodyDef> bodies = top.list("bodies", false, e -> body(e.object(), byName));
         List<ConnectorDef> connectors = top.list("connectors", false, e -> connector(e.object(), byName));
-        return new SceneDef(name, world, bodies, connectors);
+        JointReader joints = new JointReader((f, field) -> bodyRef(f, field, byName));
+        List<JointDef> jointDefs = top.list("joints", false, e -> joints.joint(e.object(), byName));
+        return new SceneDef(name, world, bodies, connectors, jointDefs);
     }
 
     private WorldDef world(Fields f) {
@@ -192,16 +194,31 @@ final class SceneReader {
         if (moving) {
             DerivedQuantities.check(f, shape, density, velocity, angularVelocity);
         }
+        double friction = f.number("friction", DEFAULT_FRICTION, Fields.Bound.nonNegative());
+        double restitution = f.number("restitution", DEFAULT_RESTITUTION, Fields.Bound.between(0.0, 1.0, "from 0 to 1"));
+        int tags = f.integer("tags", 0, Integer.MIN_VALUE, Integer.MAX_VALUE);
+        int canCollideWith = f.integer("canCollideWith", -1, Integer.MIN_VALUE, Integer.MAX_VALUE);
+        boolean intangible = f.bool("intangible", false);
+        boolean frozenPosition = f.bool("frozenPosition", false);
+        boolean frozenRotation = f.bool("frozenRotation", false);
+        double mass = f.number("mass", Double.NaN, Fields.Bound.positive());
+        double inertia = f.number("inertia", Double.NaN, Fields.Bound.positive());
+        if (!moving && (!Double.isNaN(mass) || !Double.isNaN(inertia))) {
+            throw f.fail(Double.isNaN(mass) ? "inertia" : "mass", f.path() + " is static, so it cannot have a mass or inertia");
+        }
+        ScriptDef script = null;
+        if (f.has("script")) {
+            if (type != BodyKind.KINEMATIC) {
+                throw f.fail("script", f.pathOf("script") + " is only for kinematic bodies but " + f.path() + " is " + typeName);
+            }
+            script = ScriptReader.script(f.object("script"));
+        }
         if (type == BodyKind.STATIC && (velocity.x() != 0.0 || velocity.y() != 0.0 || angularVelocity != 0.0)) {
             throw f.fail(velocity.x() != 0.0 || velocity.y() != 0.0 ? "velocity" : "angularVelocity",
                     f.path() + " is static, so it cannot have a velocity or angularVelocity");
         }
-        BodyDef body = new BodyDef(name, type, position, angle, velocity, angularVelocity, shape, density,
-                f.number("friction", DEFAULT_FRICTION, Fields.Bound.nonNegative()),
-                f.number("restitution", DEFAULT_RESTITUTION, Fields.Bound.between(0.0, 1.0, "from 0 to 1")),
-                f.integer("tags", 0, Integer.MIN_VALUE, Integer.MAX_VALUE),
-                f.integer("canCollideWith", -1, Integer.MIN_VALUE, Integer.MAX_VALUE),
-                f.bool("intangible", false), f.bool("frozenPosition", false), f.bool("frozenRotation", false));
+        BodyDef body = new BodyDef(name, type, position, angle, velocity, angularVelocity, shape, density, friction,
+                restitution, tags, canCollideWith, intangible, frozenPosition, frozenRotation, mass, inertia, script);
         f.finish();
         if (name != null) {
             byName.put(name, body);

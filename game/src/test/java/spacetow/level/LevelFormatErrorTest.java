@@ -69,7 +69,7 @@ class LevelFormatErrorTest {
                 mistake("unknown field (typo)", "\"density\": 2", "\"desnity\": 2", "\"desnity\"",
                         "unknown field 'desnity' in bodies[0], expected one of name, type, position, angle, velocity,"
                                 + " angularVelocity, shape, density, friction, restitution, tags, canCollideWith,"
-                                + " intangible, frozenPosition, frozenRotation"),
+                                + " intangible, frozenPosition, frozenRotation, mass, inertia, script"),
                 mistake("duplicate field", "\"version\": 1,", "\"version\": 1, \"version\": 1,", "\"version\": 1,\n",
                         "duplicate field 'version', first given at line 3, expected each field once"),
                 mistake("missing required field", "\"payload\": { \"position\": [2, -7] },", "", "{\n    \"ship\"",

@@ -3,6 +3,7 @@ package spacetow.trace;
 import com.fasterxml.jackson.databind.JsonNode;
 import crappy.dynamics.Body;
 import crappy.dynamics.Connector;
+import crappy.dynamics.Joint;
 import crappy.world.World;
 import crappy.world.WorldConfig;
 import crappy.world.WorldSnapshot;
@@ -95,13 +96,22 @@ final class SceneSimulation implements Simulation {
             world.update();
         }
         world.restore(KeyframeCodec.read(TraceJson.child(keyframe, "world", where), this::body, this::connector,
-                where + ".world"));
+                this::joint, where + ".world"));
     }
 
     private Body body(int id) {
         for (Body b : built.bodies()) {
             if (b.id() == id) {
                 return b;
+            }
+        }
+        return null;
+    }
+
+    private Joint joint(int id) {
+        for (Joint j : built.joints()) {
+            if (j.id() == id) {
+                return j;
             }
         }
         return null;

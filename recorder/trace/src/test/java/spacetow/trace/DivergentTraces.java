@@ -26,8 +26,9 @@ public final class DivergentTraces {
             BodyDef b = bodies.get(1);
             bodies.set(1, new BodyDef(b.name(), b.type(), new Vec2(b.position().x(), Math.nextUp(b.position().y())),
                     b.angle(), b.velocity(), b.angularVelocity(), b.shape(), b.density(), b.friction(), b.restitution(),
-                    b.tags(), b.canCollideWith(), b.intangible(), b.frozenPosition(), b.frozenRotation()));
-            return new SceneDef(scene.name(), scene.world(), bodies, scene.connectors());
+                    b.tags(), b.canCollideWith(), b.intangible(), b.frozenPosition(), b.frozenRotation(),
+                    b.mass(), b.inertia(), b.script()));
+            return new SceneDef(scene.name(), scene.world(), bodies, scene.connectors(), scene.joints());
         };
         try (OutputStream stream = Files.newOutputStream(out)) {
             Recorder.record(Simulations.build(run, nudge, UnaryOperator.identity()), run, List.of(), updates,

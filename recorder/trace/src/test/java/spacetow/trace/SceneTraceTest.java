@@ -77,8 +77,8 @@ class SceneTraceTest {
             bodies.set(1, new BodyDef(bob.name(), bob.type(), new Vec2(Math.nextUp(p.x()), p.y()), bob.angle(),
                     bob.velocity(), bob.angularVelocity(), bob.shape(), bob.density(), bob.friction(),
                     bob.restitution(), bob.tags(), bob.canCollideWith(), bob.intangible(), bob.frozenPosition(),
-                    bob.frozenRotation()));
-            return new SceneDef(scene.name(), scene.world(), bodies, scene.connectors());
+                    bob.frozenRotation(), bob.mass(), bob.inertia(), bob.script()));
+            return new SceneDef(scene.name(), scene.world(), bodies, scene.connectors(), scene.joints());
         };
         ReplayResult result = new Replayer(trace, nudgeBobX, UnaryOperator.identity()).replay();
         Divergence d = result.divergence();
