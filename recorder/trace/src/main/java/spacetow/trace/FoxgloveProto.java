@@ -8,6 +8,7 @@ import crappy.math.DMath;
 import crappy.math.Vec2;
 import crappy.world.BodySnapshot;
 import crappy.world.ConnectorSnapshot;
+import crappy.world.JointSnapshot;
 import crappy.world.WorldSnapshot;
 import foxglove.ColorOuterClass.Color;
 import foxglove.FrameTransformOuterClass.FrameTransform;
@@ -40,6 +41,7 @@ final class FoxgloveProto {
     private static final Color LEVEL_COLOR = color(0.6f, 0.6f, 0.7f);
     private static final Color BODY_COLOR = color(1.0f, 0.8f, 0.2f);
     private static final Color ROPE_COLOR = color(0.3f, 0.9f, 1.0f);
+    private static final Color JOINT_COLOR = color(1.0f, 0.63f, 0.19f);
 
     /** Ids of moving bodies drawn by the last update, to delete the ones that went away. */
     private TreeSet<Integer> shown = new TreeSet<>();
@@ -78,8 +80,28 @@ final class FoxgloveProto {
             rope.addPoints(point(c.anchorAx(), c.anchorAy())).addPoints(point(c.anchorBx(), c.anchorBy()));
         }
         update.addEntities(entity(logTime, "connectors", "connectors").addLines(rope));
+        if (!snapshot.joints().isEmpty()) {
+            update.addEntities(entity(logTime, "joints", "joints").addLines(joints(snapshot)));
+        }
         shown = now;
         return update.build().toByteArray();
+    }
+
+    /** Half the size (m) of the cross drawn at a joint's anchor on body B. */
+    private static final double JOINT_MARK = 0.05;
+
+    /** Every joint as a segment between its anchors, with a small cross at the anchor on body B. */
+    private static LinePrimitive joints(WorldSnapshot snapshot) {
+        LinePrimitive.Builder lines = LinePrimitive.newBuilder().setType(LinePrimitive.Type.LINE_LIST)
+                .setPose(pose(0.0, 0.0, 0.0)).setThickness(0.02).setColor(JOINT_COLOR);
+        for (JointSnapshot j : snapshot.joints()) {
+            double x = j.anchorBx();
+            double y = j.anchorBy();
+            lines.addPoints(point(j.anchorAx(), j.anchorAy())).addPoints(point(x, y));
+            lines.addPoints(point(x - JOINT_MARK, y)).addPoints(point(x + JOINT_MARK, y));
+            lines.addPoints(point(x, y - JOINT_MARK)).addPoints(point(x, y + JOINT_MARK));
+        }
+        return lines.build();
     }
 
     /** Frame {@code world} to each moving body's frame, named after its role. */

@@ -8,6 +8,7 @@ import crappy.geometry.PolygonShape;
 import crappy.geometry.Shape;
 import crappy.math.Vec2;
 import crappy.world.BodySnapshot;
+import crappy.world.JointSnapshot;
 import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
 import java.io.IOException;
@@ -29,6 +30,7 @@ import spacetow.mcap.Message;
 import spacetow.mcap.Metadata;
 import spacetow.mcap.Schema;
 import spacetow.trace.proto.Body;
+import spacetow.trace.proto.Joint;
 import spacetow.trace.proto.Circle;
 import spacetow.trace.proto.Edge;
 import spacetow.trace.proto.Input;
@@ -167,6 +169,18 @@ final class ProtobufTraceWriter implements TraceOutput {
             buffer.dbl(Body.VX_FIELD_NUMBER, b.vx());
             buffer.dbl(Body.VY_FIELD_NUMBER, b.vy());
             buffer.dbl(Body.ANGULAR_VELOCITY_FIELD_NUMBER, b.w());
+            buffer.endMessage(mark);
+        }
+        for (JointSnapshot j : snapshot.joints()) {
+            int mark = buffer.beginMessage(State.JOINTS_FIELD_NUMBER);
+            buffer.uint64(Joint.ID_FIELD_NUMBER, j.id());
+            buffer.utf8(Joint.KIND_FIELD_NUMBER, role(j.kind().name().toLowerCase(java.util.Locale.ROOT)));
+            buffer.uint64(Joint.BODY_A_FIELD_NUMBER, j.bodyA());
+            buffer.uint64(Joint.BODY_B_FIELD_NUMBER, j.bodyB());
+            buffer.dbl(Joint.ANCHOR_AX_FIELD_NUMBER, j.anchorAx());
+            buffer.dbl(Joint.ANCHOR_AY_FIELD_NUMBER, j.anchorAy());
+            buffer.dbl(Joint.ANCHOR_BX_FIELD_NUMBER, j.anchorBx());
+            buffer.dbl(Joint.ANCHOR_BY_FIELD_NUMBER, j.anchorBy());
             buffer.endMessage(mark);
         }
         long time = logTime(update);
