@@ -32,10 +32,11 @@ import spacetow.trace.TraceWriteException;
 /** File handling shared by the trace commands: each failure becomes one line naming the file. */
 final class TraceFiles {
     /**
-     * The largest scene or input script read: 16 MiB, over a thousand times the shipped levels and
-     * more than a 100 000-body scene (the most {@code NodeParser} accepts) takes.
+     * The largest scene or input script read: 60 MiB, room for a 100 000-body scene of 50 MB and
+     * below the 64 MiB a trace record may be by default, so a trace carrying the scene as its
+     * attachment replays without raising a limit (docs/scene-format.md#limits).
      */
-    static final long MAX_TEXT_BYTES = 16L << 20;
+    static final long MAX_TEXT_BYTES = 60L << 20;
 
     private TraceFiles() {
     }
@@ -115,7 +116,7 @@ final class TraceFiles {
             long size = Files.size(file);
             if (size > MAX_TEXT_BYTES) {
                 throw new UserInputException(what + " " + file + " is " + size + " bytes, more than the " + MAX_TEXT_BYTES
-                        + " bytes (16 MiB) a scene or input script may be");
+                        + " bytes (60 MiB) a scene or input script may be");
             }
             return Files.readString(file, StandardCharsets.UTF_8);
         } catch (NoSuchFileException e) {

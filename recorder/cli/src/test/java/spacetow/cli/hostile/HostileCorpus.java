@@ -75,7 +75,10 @@ public final class HostileCorpus {
         }
     }
 
-    /** A million bodies (55 MB), a million values in a small file, and a density whose mass overflows. */
+    /**
+     * A million bodies (55 MB, six million values), six million values in a 12 MB file, nesting 71
+     * deep, a 21-million-character name, a 61 MiB file, and a density whose mass overflows.
+     */
     private static void writeScenes(Path dir) throws IOException {
         String head = "{\"format\":\"crappy-scene\",\"version\":1,\"name\":\"hostile\",\"world\":{\"gravity\":[0,-9.81],"
                 + "\"deltaT\":0.02},\"bodies\":[";
@@ -89,7 +92,15 @@ public final class HostileCorpus {
             out.write("{\"type\":\"static\",\"shape\":{\"kind\":\"circle\",\"radius\":1}}]}".getBytes(StandardCharsets.US_ASCII));
         }
         Files.writeString(dir.resolve("million-values.json"), head + "{\"type\":\"static\",\"shape\":{\"kind\":\"polygon\","
-                + "\"vertices\":[" + "[0,0],".repeat(600_000) + "[0,0]]}}]}");
+                + "\"vertices\":[" + "[0,0],".repeat(2_000_000) + "[0,0]]}}]}");
+        Files.writeString(dir.resolve("deep.json"), head.replace("\"bodies\":[", "\"description\":\"\",\"bodies\":")
+                + "[".repeat(70) + "]".repeat(70) + "}");
+        Files.writeString(dir.resolve("long-string.json"), "{\"format\":\"crappy-scene\",\"version\":1,\"name\":\""
+                + "x".repeat(21_000_000) + "\"}");
+        try (java.io.RandomAccessFile sparse = new java.io.RandomAccessFile(dir.resolve("oversized.json").toFile(), "rw")) {
+            // 61 MiB of nothing on disk: refused by its size before a byte is read
+            sparse.setLength(61L << 20);
+        }
         Files.writeString(dir.resolve("density-1e308.json"), head + "{\"type\":\"dynamic\",\"shape\":{\"kind\":\"circle\","
                 + "\"radius\":2},\"density\":1e308}]}");
     }

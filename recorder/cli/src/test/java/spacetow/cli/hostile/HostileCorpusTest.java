@@ -84,9 +84,17 @@ class HostileCorpusTest {
 
     @Test
     void oversizedAndOverflowingScenesAreRefusedWithTheirPlace() {
-        assertRefused("million-bodies.json", "bytes, more than the 16777216 bytes (16 MiB) a scene or input script may be");
+        assertRefused("million-bodies.json", "million-bodies.json:1:");
+        assertRefused("million-bodies.json", "the file holds 5000010 JSON values, more than the 5000000 a scene or level"
+                + " may hold");
         assertRefused("million-values.json", "million-values.json:1:");
-        assertRefused("million-values.json", "more than 1000000 JSON values");
+        assertRefused("million-values.json", "the file holds 6000018 JSON values, more than the 5000000");
+        assertRefused("oversized.json", "is 63963136 bytes, more than the 62914560 bytes (60 MiB) a scene or input script"
+                + " may be");
+        assertRefused("deep.json", "deep.json:1:188: nesting 65 levels deep here, more than the 64 levels a scene or"
+                + " level may nest");
+        assertRefused("long-string.json", "long-string.json:1:45: a string of 21000000 characters, more than the 1000000"
+                + " a scene or level may hold in one");
         assertRefused("density-1e308.json", "density-1e308.json:1:174: bodies[0].density 1e308 gives a mass or moment of"
                 + " inertia that is not a finite number");
     }
