@@ -34,7 +34,11 @@ public final class Dynamics {
      */
     Body[] sleepers = new Body[0];
     int sleeperCount;
-    /** A body fell asleep or woke since {@link #moving} and {@link #sleepers} were built. */
+    /**
+     * A body joined or left the world, fell asleep or woke since {@link #moving} and
+     * {@link #sleepers} were built: they are rebuilt when next needed ({@link #refreshSleepLists}),
+     * so adding n bodies at one apply point costs one rebuild, not n.
+     */
     private boolean sleepChanged;
     /** Counts rebuilds of {@link #moving} and {@link #sleepers}, so indexes built from them know when to rebuild. */
     long listsVersion;
@@ -252,9 +256,11 @@ public final class Dynamics {
         return (!skipUnused || b.type() != BodyType.STATIC) && !b.asleep;
     }
 
+    /** The body list changed: per-iteration lookups rebuild, and the moving lists before their next use. */
     private void rebuildMoving() {
         version++;
-        rebuildLists();
+        forcesValid = false;
+        sleepChanged = true;
     }
 
     /** Rebuilds {@link #moving} and {@link #sleepers} from the body list. */
@@ -322,7 +328,7 @@ public final class Dynamics {
         forcesValid = false;
     }
 
-    /** Brings {@link #moving} and {@link #sleepers} up to date after bodies fell asleep or woke. */
+    /** Brings {@link #moving} and {@link #sleepers} up to date after bodies joined, left, fell asleep or woke. */
     void refreshSleepLists() {
         if (sleepChanged) {
             rebuildLists();
