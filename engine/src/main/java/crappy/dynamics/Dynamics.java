@@ -18,6 +18,10 @@ public final class Dynamics {
     private final ArrayList<Connector> connectors = new ArrayList<>();
     private final List<Body> bodiesView = Collections.unmodifiableList(bodies);
     private final List<Connector> connectorsView = Collections.unmodifiableList(connectors);
+    /** The joints between these bodies (registry and stage). */
+    private final Joints joints = new Joints();
+    /** Whether some moving body follows a script ({@link #followScripts}); rebuilt with {@link #moving}. */
+    private boolean anyScripted;
     /**
      * Dynamic and kinematic bodies in the world, in id order: the only ones integration and the
      * broad phase's moving proxies touch (every body, static ones too, while stage skipping is off).
@@ -30,7 +34,11 @@ public final class Dynamics {
      */
     Body[] sleepers = new Body[0];
     int sleeperCount;
-    /** A body fell asleep or woke since {@link #moving} and {@link #sleepers} were built. */
+    /**
+     * A body joined or left the world, fell asleep or woke since {@link #moving} and
+     * {@link #sleepers} were built: they are rebuilt when next needed ({@link #refreshSleepLists}),
+     * so adding n bodies at one apply point costs one rebuild, not n.
+     */
     private boolean sleepChanged;
     /** Counts rebuilds of {@link #moving} and {@link #sleepers}, so indexes built from them know when to rebuild. */
     long listsVersion;
@@ -131,6 +139,11 @@ public final class Dynamics {
         return connectorsView;
     }
 
+    /** The joints of this world: registry and stage. */
+    public Joints joints() {
+        return joints;
+    }
+
     /** Puts a created body into the simulation, keeping id order. No-op when it is already in. */
     public void insert(Body body) {
         requireOwned(body);
@@ -143,7 +156,7 @@ public final class Dynamics {
     }
 
     /**
-     * Takes a body out of the simulation together with every connector attached to it. Returns false
+     * Takes a body out of the simulation together with every connector and joint attached to it. Returns false
      * when it was not in. Fires no callback: the world does that.
      */
     public boolean remove(Body body) {
@@ -153,6 +166,7 @@ public final class Dynamics {
         while (!body.connectors.isEmpty()) {
             remove(body.connectors.get(body.connectors.size() - 1));
         }
+        joints.removeAttachedTo(body);
         body.inWorld = false;
         bodies.remove(body);
         rebuildMoving();
@@ -242,9 +256,11 @@ public final class Dynamics {
         return (!skipUnused || b.type() != BodyType.STATIC) && !b.asleep;
     }
 
+    /** The body list changed: per-iteration lookups rebuild, and the moving lists before their next use. */
     private void rebuildMoving() {
         version++;
-        rebuildLists();
+        forcesValid = false;
+        sleepChanged = true;
     }
 
     /** Rebuilds {@link #moving} and {@link #sleepers} from the body list. */
@@ -277,9 +293,11 @@ public final class Dynamics {
             moving = new Body[Math.max(n, 2 * moving.length)];
         }
         int i = 0;
+        anyScripted = false;
         for (Body b : bodies) {
             if (integrates(b)) {
                 moving[i++] = b;
+                anyScripted |= b.script != null;
             }
         }
         for (int j = i; j < movingCount; j++) {
@@ -299,6 +317,9 @@ public final class Dynamics {
             c.bodyA().wake();
             c.bodyB().wake();
         }
+        for (int i = 0, n = body.joints.size(); i < n; i++) {
+            body.joints.get(i).other(body).wake();
+        }
     }
 
     /** A body has just fallen asleep. */
@@ -307,7 +328,7 @@ public final class Dynamics {
         forcesValid = false;
     }
 
-    /** Brings {@link #moving} and {@link #sleepers} up to date after bodies fell asleep or woke. */
+    /** Brings {@link #moving} and {@link #sleepers} up to date after bodies joined, left, fell asleep or woke. */
     void refreshSleepLists() {
         if (sleepChanged) {
             rebuildLists();
@@ -357,6 +378,24 @@ public final class Dynamics {
         scratch.ensure(movingCount);
         for (int s = 0; s < substeps; s++) {
             integrator.advance(this, scratch, h, gx, gy);
+        }
+    }
+
+    /**
+     * After the integration of an iteration ending at simulated time {@code t}: every scripted
+     * kinematic body is put exactly where its script says for {@code t}, with the script's velocity
+     * from then on (see {@link KinematicScript}). Reads the scripts; writes those bodies' poses and
+     * velocities. Costs nothing when no body follows a script.
+     */
+    public void followScripts(double t) {
+        refreshSleepLists();
+        if (!anyScripted) {
+            return;
+        }
+        for (int i = 0; i < movingCount; i++) {
+            if (moving[i].script != null) {
+                moving[i].followScript(t);
+            }
         }
     }
 
@@ -416,7 +455,7 @@ public final class Dynamics {
             connectorStates.add(new ConnectorState(c, c.length, c.tension));
         }
         synchronized (idLock) {
-            return new DynamicsState(bodyStates, connectorStates, nextBodyId, nextConnectorId);
+            return new DynamicsState(bodyStates, connectorStates, nextBodyId, nextConnectorId, joints.capture());
         }
     }
 
@@ -445,7 +484,8 @@ public final class Dynamics {
             c.length = s.length();
             c.tension = s.tension();
         }
-        // last: inserting a connector wakes its bodies, but a restore puts back the captured sleep state
+        joints.restore(state.joints());
+        // last: inserting a connector or joint wakes its bodies, but a restore puts back the captured sleep state
         for (BodyState s : state.bodies()) {
             s.body().asleep = s.asleep();
             s.body().stillTime = s.stillTime();
