@@ -78,6 +78,11 @@ final class RecordingOptionsMixin {
             description = "Chunk compression. Default: ${DEFAULT-VALUE}.")
     String compression;
 
+    @Option(names = "--compression-level", paramLabel = "N",
+            description = "Compression level: zstd -7..22 (default 3), lz4 0 = fast (default) or 1..17. Higher levels give"
+                    + " smaller files for more time on the writer thread (the goldens use zstd 19).")
+    Integer compressionLevel;
+
     RecordingOptions options() {
         if (stateEvery < 1) {
             throw new UserInputException("--state-every must be >= 1 update but was " + stateEvery);
@@ -87,7 +92,7 @@ final class RecordingOptionsMixin {
         }
         try {
             return RecordingOptions.defaults().withStateEvery(stateEvery).withKeyframeEvery(keyframeEvery)
-                    .withFoxglove(foxglove).withCompression(compression()).withFormatVersion(formatVersion);
+                    .withFoxglove(foxglove).withCompression(compression(), level()).withFormatVersion(formatVersion);
         } catch (IllegalArgumentException e) {
             throw new UserInputException(e.getMessage(), e);
         }
@@ -99,6 +104,10 @@ final class RecordingOptionsMixin {
                 + Durations.seconds(result.updates(), run.config().deltaT()) + " simulated), final hash "
                 + DoubleBits.hex64(result.finalHash()) + " -> " + file);
         out.flush();
+    }
+
+    private int level() {
+        return compressionLevel != null ? compressionLevel : RecordingOptions.defaultLevel(compression());
     }
 
     private Compression compression() {

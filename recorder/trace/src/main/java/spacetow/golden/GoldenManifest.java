@@ -127,8 +127,11 @@ public record GoldenManifest(int version, RecordingOptions recording, List<Golde
             options = options.withStateEvery((int) integer(file, node, "stateEvery", "recording"))
                     .withKeyframeEvery((int) integer(file, node, "keyframeEvery", "recording"))
                     .withFormatVersion((int) integer(file, node, "formatVersion", "recording"));
-            String compression = text(file, node, "compression", "recording");
-            return options.withCompression(Compression.valueOf(compression.toUpperCase(java.util.Locale.ROOT)));
+            Compression compression = Compression.valueOf(text(file, node, "compression", "recording")
+                    .toUpperCase(java.util.Locale.ROOT));
+            int level = node.has("compressionLevel") ? (int) integer(file, node, "compressionLevel", "recording")
+                    : RecordingOptions.defaultLevel(compression);
+            return options.withCompression(compression, level);
         } catch (IllegalArgumentException e) {
             throw new GoldenException(file + ": recording: " + e.getMessage());
         }

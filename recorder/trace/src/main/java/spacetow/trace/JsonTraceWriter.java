@@ -51,7 +51,7 @@ final class JsonTraceWriter implements TraceOutput {
         this.deltaT = run.config().deltaT();
         // The library's own chunk limit sits above ours so that chunks close on our cadence, flushed.
         McapWriterOptions mcapOptions = McapWriterOptions.builder()
-                .compression(options.compression())
+                .compression(options.compression(), options.compressionLevel())
                 .chunkSize(2 * options.chunkBytes())
                 .build();
         mcap = new McapWriter(out, mcapOptions);

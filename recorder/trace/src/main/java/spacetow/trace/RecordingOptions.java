@@ -1,6 +1,7 @@
 package spacetow.trace;
 
 import spacetow.mcap.Compression;
+import spacetow.mcap.McapWriterOptions;
 
 /**
  * How a run is recorded.
@@ -15,11 +16,14 @@ import spacetow.mcap.Compression;
  *     after it was recorded, so a killed recorder loses at most that much work (format 1
  *     flushes every 10 simulated seconds instead)
  * @param compression chunk compression
+ * @param compressionLevel zstd level (-7..22) or lz4 0 = fast, 1..17 = high compression; ignored
+ *     without compression. Higher levels cost the writer thread time, never the simulating one,
+ *     but a simulation faster than its writer waits for it (docs/trace-format.md, Size)
  * @param formatVersion the trace format written: {@link TraceFormat#VERSION} or
  *     {@link TraceFormat#VERSION_1}
  */
 public record RecordingOptions(int stateEvery, int keyframeEvery, boolean foxglove, long chunkBytes,
-        double flushSeconds, Compression compression, int formatVersion) {
+        double flushSeconds, Compression compression, int compressionLevel, int formatVersion) {
     public static final long DEFAULT_CHUNK_BYTES = 256 * 1024;
     public static final double DEFAULT_FLUSH_SECONDS = 1.0;
 
@@ -36,39 +40,56 @@ public record RecordingOptions(int stateEvery, int keyframeEvery, boolean foxglo
         if (!(flushSeconds > 0.0) || !Double.isFinite(flushSeconds)) {
             throw new IllegalArgumentException("flush interval must be > 0 seconds but was " + flushSeconds);
         }
+        McapWriterOptions.builder().compression(compression, compressionLevel).build();
         if (formatVersion != TraceFormat.VERSION && formatVersion != TraceFormat.VERSION_1) {
             throw new IllegalArgumentException("trace format version must be " + TraceFormat.VERSION_1 + " or "
                     + TraceFormat.VERSION + " but was " + formatVersion);
         }
     }
 
-    /** Every update, keyframes every 500, no Foxglove channels, 256 KiB chunks or 1 s, zstd, format 2. */
+    /** Every update, keyframes every 500, no Foxglove channels, 256 KiB chunks or 1 s, zstd level 3, format 2. */
     public static RecordingOptions defaults() {
         return new RecordingOptions(1, TraceFormat.DEFAULT_KEYFRAME_EVERY, false, DEFAULT_CHUNK_BYTES,
-                DEFAULT_FLUSH_SECONDS, Compression.ZSTD, TraceFormat.VERSION);
+                DEFAULT_FLUSH_SECONDS, Compression.ZSTD, defaultLevel(Compression.ZSTD), TraceFormat.VERSION);
+    }
+
+    /** The level a compression is used at unless one is given: zstd 3, lz4 fast. */
+    public static int defaultLevel(Compression compression) {
+        return compression == Compression.ZSTD ? McapWriterOptions.DEFAULT_ZSTD_LEVEL : 0;
     }
 
     public RecordingOptions withStateEvery(int n) {
-        return new RecordingOptions(n, keyframeEvery, foxglove, chunkBytes, flushSeconds, compression, formatVersion);
+        return new RecordingOptions(n, keyframeEvery, foxglove, chunkBytes, flushSeconds, compression,
+                compressionLevel, formatVersion);
     }
 
     public RecordingOptions withKeyframeEvery(int n) {
-        return new RecordingOptions(stateEvery, n, foxglove, chunkBytes, flushSeconds, compression, formatVersion);
+        return new RecordingOptions(stateEvery, n, foxglove, chunkBytes, flushSeconds, compression,
+                compressionLevel, formatVersion);
     }
 
     public RecordingOptions withFoxglove(boolean on) {
-        return new RecordingOptions(stateEvery, keyframeEvery, on, chunkBytes, flushSeconds, compression, formatVersion);
+        return new RecordingOptions(stateEvery, keyframeEvery, on, chunkBytes, flushSeconds, compression,
+                compressionLevel, formatVersion);
     }
 
     public RecordingOptions withFlush(long bytes, double seconds) {
-        return new RecordingOptions(stateEvery, keyframeEvery, foxglove, bytes, seconds, compression, formatVersion);
+        return new RecordingOptions(stateEvery, keyframeEvery, foxglove, bytes, seconds, compression, compressionLevel,
+                formatVersion);
     }
 
+    /** {@code value} at its default level ({@link #defaultLevel}). */
     public RecordingOptions withCompression(Compression value) {
-        return new RecordingOptions(stateEvery, keyframeEvery, foxglove, chunkBytes, flushSeconds, value, formatVersion);
+        return withCompression(value, defaultLevel(value));
+    }
+
+    public RecordingOptions withCompression(Compression value, int level) {
+        return new RecordingOptions(stateEvery, keyframeEvery, foxglove, chunkBytes, flushSeconds, value, level,
+                formatVersion);
     }
 
     public RecordingOptions withFormatVersion(int version) {
-        return new RecordingOptions(stateEvery, keyframeEvery, foxglove, chunkBytes, flushSeconds, compression, version);
+        return new RecordingOptions(stateEvery, keyframeEvery, foxglove, chunkBytes, flushSeconds, compression,
+                compressionLevel, version);
     }
 }
