@@ -1,6 +1,5 @@
 package spacetow.trace;
 
-import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonNode;
 import crappy.math.Vec2;
 import java.util.Iterator;
@@ -150,19 +149,11 @@ final class JsonToProtobuf {
     private static byte[] keyframe(JsonNode node, String where) {
         Keyframe.Builder keyframe = Keyframe.newBuilder().setUpdate(TraceJson.integer(node, "update", where))
                 .setHash(DoubleBits.parse64(TraceJson.text(node, "hash", where), where + ".hash"))
-                .setWorldJson(text(TraceJson.child(node, "world", where)));
+                .setWorld(KeyframeWorldProto.fromJson(TraceJson.child(node, "world", where), where + ".world"));
         JsonNode session = node.get("session");
         if (session != null && !session.isNull()) {
-            keyframe.setSessionJson(text(session));
+            keyframe.setSession(KeyframeSessionProto.fromJson(session, where + ".session"));
         }
         return keyframe.build().toByteArray();
-    }
-
-    private static String text(JsonNode node) {
-        try {
-            return TraceJson.MAPPER.writeValueAsString(node);
-        } catch (JsonProcessingException e) {
-            throw new IllegalStateException("a parsed JSON tree always writes", e);
-        }
     }
 }

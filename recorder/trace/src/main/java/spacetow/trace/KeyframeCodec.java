@@ -17,92 +17,18 @@ import java.util.function.IntFunction;
 /**
  * A full engine state ({@link WorldState}) as the {@code world} object of a {@code /keyframes}
  * message, and back. Every double is written as raw bits only ({@code ...Bits} fields), since a
- * keyframe is for machines. What cannot be written (user data, callbacks, shapes, connector
- * definitions) is taken from the objects of the world being restored, which the simulation
+ * keyframe is for machines. Format 2 stores the same state as typed fields
+ * ({@link KeyframeWorldProto}), which is also what this object is written from. What cannot be
+ * written (user data, callbacks, shapes, connector definitions) is taken from the objects of the world being restored, which the simulation
  * rebuilt from the same level.
  */
 final class KeyframeCodec {
     private KeyframeCodec() {
     }
 
-    /** Writes {@code state} as one JSON object. */
+    /** Writes {@code state} as one JSON object, through its typed message ({@link KeyframeWorldProto}). */
     static void write(JsonGenerator g, WorldState state) throws IOException {
-        g.writeStartObject();
-        g.writeNumberField("updateCount", state.updateCount());
-        bits(g, "timeBase", state.timeBase());
-        g.writeNumberField("timeBaseCount", state.timeBaseCount());
-        bits(g, "timeDeltaT", state.timeDeltaT());
-        g.writeStringField("stateHash", DoubleBits.hex64(state.stateHash()));
-        g.writeFieldName("config");
-        ConfigJson.write(g, state.config());
-        DynamicsState dynamics = state.dynamics();
-        g.writeNumberField("nextBodyId", dynamics.nextBodyId());
-        g.writeNumberField("nextConnectorId", dynamics.nextConnectorId());
-        g.writeArrayFieldStart("bodies");
-        for (BodyState b : dynamics.bodies()) {
-            writeBody(g, b);
-        }
-        g.writeEndArray();
-        g.writeArrayFieldStart("connectors");
-        for (ConnectorState c : dynamics.connectors()) {
-            g.writeStartObject();
-            g.writeNumberField("id", c.connector().id());
-            g.writeNumberField("bodyA", c.connector().bodyA().id());
-            g.writeNumberField("bodyB", c.connector().bodyB().id());
-            bits(g, "length", c.length());
-            bits(g, "tension", c.tension());
-            g.writeEndObject();
-        }
-        g.writeEndArray();
-        g.writeArrayFieldStart("contacts");
-        for (WarmStartState.Point p : state.contacts().points()) {
-            writeContact(g, p);
-        }
-        g.writeEndArray();
-        g.writeEndObject();
-    }
-
-    private static void writeBody(JsonGenerator g, BodyState b) throws IOException {
-        g.writeStartObject();
-        g.writeNumberField("id", b.body().id());
-        bits(g, "centerX", b.centerX());
-        bits(g, "centerY", b.centerY());
-        bits(g, "angle", b.angle());
-        bits(g, "vx", b.vx());
-        bits(g, "vy", b.vy());
-        bits(g, "angularVelocity", b.w());
-        bits(g, "pendingForceX", b.pendingForceX());
-        bits(g, "pendingForceY", b.pendingForceY());
-        bits(g, "pendingTorque", b.pendingTorque());
-        g.writeBooleanField("positionFrozen", b.positionFrozen());
-        g.writeBooleanField("rotationFrozen", b.rotationFrozen());
-        g.writeBooleanField("intangible", b.intangible());
-        g.writeNumberField("tags", b.tags());
-        g.writeNumberField("canCollideWith", b.canCollideWith());
-        // only a body that has ever been still under sleeping carries these, so older keyframes read the same
-        if (b.asleep() || Double.doubleToRawLongBits(b.stillTime()) != 0L) {
-            g.writeBooleanField("asleep", b.asleep());
-            bits(g, "stillTime", b.stillTime());
-        }
-        g.writeEndObject();
-    }
-
-    private static void writeContact(JsonGenerator g, WarmStartState.Point p) throws IOException {
-        g.writeStartObject();
-        g.writeStringField("pairKey", DoubleBits.hex64(p.pairKey()));
-        g.writeNumberField("featureId", p.featureId());
-        bits(g, "normalImpulse", p.normalImpulse());
-        bits(g, "tangentImpulse", p.tangentImpulse());
-        g.writeBooleanField("anchored", p.anchored());
-        bits(g, "anchorAx", p.anchorAx());
-        bits(g, "anchorAy", p.anchorAy());
-        bits(g, "anchorBx", p.anchorBx());
-        bits(g, "anchorBy", p.anchorBy());
-        g.writeEndObject();
-    }
-
-    private static void bits(JsonGenerator g, String name, double value) throws IOException {
-        g.writeStringField(name + "Bits", DoubleBits.hex(value));
+        KeyframeWorldProto.writeJson(g, KeyframeWorldProto.of(state), "keyframe.world");
     }
 
     /**

@@ -80,16 +80,31 @@ final class ProtobufMessages {
         contents.event(event.getUpdate(), new String(text, StandardCharsets.UTF_8));
     }
 
-    /** The keyframe as format 1 holds it, {update, hash, world, session?}, parsed from the same text. */
+    /**
+     * The keyframe as format 1 holds it, {update, hash, world, session?}: from the typed fields, or
+     * from the JSON text of a trace written before them.
+     */
     private void keyframe(Keyframe keyframe, String where) {
         StringBuilder text = new StringBuilder("{\"update\":").append(keyframe.getUpdate())
-                .append(",\"hash\":\"").append(DoubleBits.hex64(keyframe.getHash()))
-                .append("\",\"world\":").append(keyframe.getWorldJson());
-        if (!keyframe.getSessionJson().isEmpty()) {
-            text.append(",\"session\":").append(keyframe.getSessionJson());
+                .append(",\"hash\":\"").append(DoubleBits.hex64(keyframe.getHash())).append("\",\"world\":");
+        if (keyframe.hasWorld()) {
+            text.append(utf8(json.write(g -> KeyframeWorldProto.writeJson(g, keyframe.getWorld(), where + ".world"))));
+            if (keyframe.hasSession()) {
+                text.append(",\"session\":").append(utf8(json.write(g -> KeyframeSessionProto.writeJson(g,
+                        keyframe.getSession()))));
+            }
+        } else {
+            text.append(keyframe.getWorldJson());
+            if (!keyframe.getSessionJson().isEmpty()) {
+                text.append(",\"session\":").append(keyframe.getSessionJson());
+            }
         }
         JsonNode node = TraceJson.parse(text.append('}').toString().getBytes(StandardCharsets.UTF_8),
-                where + " (world_json, session_json)");
+                where + (keyframe.hasWorld() ? "" : " (world_json, session_json)"));
         contents.keyframe(keyframe.getUpdate(), node);
+    }
+
+    private static String utf8(byte[] bytes) {
+        return new String(bytes, StandardCharsets.UTF_8);
     }
 }

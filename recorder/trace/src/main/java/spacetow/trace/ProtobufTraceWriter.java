@@ -62,14 +62,13 @@ final class ProtobufTraceWriter implements TraceOutput {
     private final Map<TraceChannel, long[]> sequences = new EnumMap<>(TraceChannel.class);
     private final ProtoBuffer buffer = new ProtoBuffer();
     private final Map<String, byte[]> roles = new HashMap<>();
-    private final TraceJson.Buffer json = new TraceJson.Buffer();
     private final FoxgloveProto foxglove = new FoxgloveProto();
 
     ProtobufTraceWriter(OutputStream stream, RecordingOptions options, RunInfo run) throws IOException {
         this.options = options;
         this.deltaT = run.config().deltaT();
         McapWriter mcap = new McapWriter(stream, McapWriterOptions.builder()
-                .compression(options.compression())
+                .compression(options.compression(), options.compressionLevel())
                 .chunkSize(options.chunkBytes())
                 .build());
         mcap.writeHeader(new Header(TraceFormat.PROFILE, TraceFormat.LIBRARY));
@@ -193,11 +192,8 @@ final class ProtobufTraceWriter implements TraceOutput {
     @Override
     public void writeKeyframe(long update, WorldState state, Optional<SessionState> session) throws IOException {
         Keyframe.Builder keyframe = Keyframe.newBuilder().setUpdate(update).setHash(state.stateHash())
-                .setWorldJson(new String(json.write(g -> KeyframeCodec.write(g, state)), StandardCharsets.UTF_8));
-        if (session.isPresent()) {
-            keyframe.setSessionJson(new String(json.write(g -> SessionCodec.write(g, session.get())),
-                    StandardCharsets.UTF_8));
-        }
+                .setWorld(KeyframeWorldProto.of(state));
+        session.ifPresent(s -> keyframe.setSession(KeyframeSessionProto.of(s)));
         write(TraceChannel.KEYFRAMES, logTime(update), keyframe.build().toByteArray());
     }
 

@@ -2,11 +2,9 @@ package spacetow.trace;
 
 import com.fasterxml.jackson.core.JsonGenerator;
 import com.fasterxml.jackson.databind.JsonNode;
-import crappy.math.Vec2;
 import java.io.IOException;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Locale;
 import spacetow.game.CameraTarget;
 import spacetow.game.Phase;
 import spacetow.game.SessionState;
@@ -21,61 +19,9 @@ final class SessionCodec {
     private SessionCodec() {
     }
 
-    /** Writes {@code s} as one JSON object. */
+    /** Writes {@code s} as one JSON object, through its typed message ({@link KeyframeSessionProto}). */
     static void write(JsonGenerator g, SessionState s) throws IOException {
-        g.writeStartObject();
-        g.writeNumberField("update", s.update());
-        g.writeNumberField("levelIndex", s.levelIndex());
-        g.writeStringField("phase", s.phase().name().toLowerCase(Locale.ROOT));
-        id(g, "shipId", s.shipId());
-        id(g, "payloadId", s.payloadId());
-        g.writeArrayFieldStart("debrisIds");
-        for (int id : s.debrisIds()) {
-            g.writeNumber(id);
-        }
-        g.writeEndArray();
-        id(g, "ropeId", s.ropeId());
-        bits(g, "ropeLength", s.ropeLength());
-        g.writeBooleanField("shipFrozen", s.shipFrozen());
-        g.writeBooleanField("payloadFrozen", s.payloadFrozen());
-        g.writeFieldName("crashSite");
-        if (s.crashSite() == null) {
-            g.writeNull();
-        } else {
-            point(g, s.crashSite());
-        }
-        g.writeNumberField("winUpdate", s.winUpdate());
-        bits(g, "levelFuel", s.levelFuel());
-        bits(g, "totalFuel", s.totalFuel());
-        g.writeArrayFieldStart("shownInterludes");
-        for (String id : s.shownInterludes()) {
-            g.writeString(id);
-        }
-        g.writeEndArray();
-        g.writeFieldName("cameraCenter");
-        point(g, s.cameraCenter());
-        g.writeStringField("cameraTarget", s.cameraTarget().name().toLowerCase(Locale.ROOT));
-        g.writeNumberField("previousInput", s.previousInput().bits());
-        g.writeEndObject();
-    }
-
-    private static void id(JsonGenerator g, String name, int id) throws IOException {
-        if (id == SessionState.NONE) {
-            g.writeNullField(name);
-        } else {
-            g.writeNumberField(name, id);
-        }
-    }
-
-    private static void point(JsonGenerator g, Vec2 p) throws IOException {
-        g.writeStartObject();
-        bits(g, "x", p.x());
-        bits(g, "y", p.y());
-        g.writeEndObject();
-    }
-
-    private static void bits(JsonGenerator g, String name, double value) throws IOException {
-        g.writeStringField(name + "Bits", DoubleBits.hex(value));
+        KeyframeSessionProto.writeJson(g, KeyframeSessionProto.of(s));
     }
 
     /** The state a {@code session} object describes; {@code where} names it in errors. */
