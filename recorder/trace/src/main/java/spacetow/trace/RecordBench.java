@@ -6,95 +6,158 @@ import java.io.PrintWriter;
 import java.lang.management.ManagementFactory;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import spacetow.input.InputFrame;
 import spacetow.input.InputScript;
 
 /**
- * The figures of {@code spacetow bench record}: for each level's completing fixture script at the
- * engine defaults and at the {@code fast} preset, the cost of recording on the simulating thread
- * (its CPU time in a recorded run against the same run unrecorded, and per update; chunk building,
- * compression and writing run on the writer thread, whose time is not counted; CPU time, since the
- * machines this runs on are shared and wall time is disturbed far more), the bytes allocated per update on the simulating thread
- * beyond the plain run, format 2's size against format 1's (and bytes per moving body per update),
- * and replay plus verify speed of both formats. Each figure is the median of {@code runs} after one
- * warm-up round. Clocks are read here only, around whole runs, never inside the simulation.
+ * The figures of {@code spacetow bench record}: for each level's completing fixture script and for
+ * a scene of 1000 bodies, at the engine defaults and at the {@code fast} preset, the cost of
+ * recording on the simulating thread (its CPU time in a recorded run against the same run
+ * unrecorded, and per update; chunk building, compression and writing run on the writer thread,
+ * whose time is not counted; CPU time, since the machines this runs on are shared and wall time
+ * is disturbed far more), the bytes allocated per update on the simulating thread beyond the plain
+ * run, format 2's size against format 1's (per moving body per update, and per simulated minute),
+ * and replay plus verify speed of both formats. Each figure is the median of {@code runs} after
+ * one warm-up round; a last row records a long play (a crash every 10 s) once, for its bytes per
+ * simulated minute. Clocks are read here only, around whole runs, never inside the simulation.
  */
 public final class RecordBench {
     private static final com.sun.management.ThreadMXBean THREADS =
             (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
+    private static final int SCENE_BODIES = 1000;
+    private static final int SCENE_UPDATES = 300;
+    /** Long play: three simulated minutes of level 1 at 50 updates per second (its debris makes it slow). */
+    private static final int LONG_PLAY_UPDATES = 3 * 60 * 50;
+    /** Long play's crash period (10 s) and release delay, as {@code bench long-play} presses its keys. */
+    private static final int CRASH_PERIOD = 500;
+    private static final int RELEASE_AFTER = 2;
 
     private RecordBench() {
     }
 
     public static void report(PrintWriter out, Path root, int runs) throws IOException {
         Path dir = Files.createTempDirectory("record-bench");
-        out.printf(Locale.ROOT, "%-7s %-7s %7s %9s %9s %9s %9s %10s %9s %9s %8s %9s %9s %9s%n", "level", "preset",
+        out.printf(Locale.ROOT, "%-9s %-7s %7s %9s %9s %9s %9s %10s %9s %9s %8s %9s %9s %9s %9s%n", "run", "preset",
                 "updates", "plain ms", "record ms", "overhead", "us/update", "alloc B/u", "v1 KiB", "v2 KiB",
-                "v2/v1", "B/body/u", "replay v1", "replay v2");
+                "v2/v1", "B/body/u", "KiB/min", "replay v1", "replay v2");
         for (String preset : List.of("default", "fast")) {
+            Map<String, String> overrides = preset.equals("default") ? Map.of() : overrides(Preset.named(preset));
             for (int level = 1; level <= 3; level++) {
-                measure(out, root, dir, level, preset, 1, false);
-                measure(out, root, dir, level, preset, runs, true);
-                out.flush();
+                Path scriptFile = root.resolve("fixtures/inputs/level" + level + "-complete.txt");
+                String text = Files.readString(scriptFile);
+                InputScript script = InputScript.parse(scriptFile.toString(), text);
+                RunInfo run = Runs.level(level, scriptFile.getFileName().toString(), text, overrides, 0);
+                measure(out, dir, new Bench("level" + level, preset, run, script.frames(), script.size()), runs);
             }
+            RunInfo scene = Runs.scene("rain-" + SCENE_BODIES + ".json", rain(SCENE_BODIES), overrides);
+            measure(out, dir, new Bench(SCENE_BODIES + " body", preset, scene, List.of(), SCENE_UPDATES), runs);
         }
+        Bench longPlay = new Bench("long play", "default", Runs.level(1, "long-play.txt", "", Map.of(), 0),
+                longPlayFrames(), LONG_PLAY_UPDATES);
+        longPlay.print(out, longPlay.measure(dir, 1));
         out.println("plain, record: CPU ms of the simulating thread (median); replay = read + re-simulate + compare,"
-                + " wall ms; alloc = bytes allocated per update on the simulating thread beyond the plain run");
+                + " wall ms; alloc = bytes allocated per update on the simulating thread beyond the plain run;"
+                + " KiB/min = format-2 KiB per simulated minute; " + SCENE_BODIES + " body = circles raining into a"
+                + " box for " + SCENE_UPDATES + " updates; long play = level 1 for " + LONG_PLAY_UPDATES / 3000
+                + " simulated minutes with a crash every 10 s (the key presses of bench long-play), measured once");
+        out.flush();
     }
 
-    private static void measure(PrintWriter out, Path root, Path dir, int level, String preset, int runs, boolean print)
-            throws IOException {
-        Path scriptFile = root.resolve("fixtures/inputs/level" + level + "-complete.txt");
-        String text = Files.readString(scriptFile);
-        InputScript script = InputScript.parse(scriptFile.toString(), text);
-        Map<String, String> overrides = preset.equals("default") ? Map.of() : overrides(Preset.named(preset));
-        RunInfo run = Runs.level(level, scriptFile.getFileName().toString(), text, overrides, 0);
-        Path v1 = dir.resolve("l" + level + "-v1.mcap");
-        Path v2 = dir.resolve("l" + level + "-v2.mcap");
-        RecordingOptions options = RecordingOptions.defaults();
-        long[] plain = new long[runs];
-        long[] recorded = new long[runs];
-        long[] allocated = new long[runs];
-        long[] replay1 = new long[runs];
-        long[] replay2 = new long[runs];
-        long thread = Thread.currentThread().getId();
-        for (int r = 0; r < runs; r++) {
-            long a0 = THREADS.getThreadAllocatedBytes(thread);
-            long t0 = THREADS.getCurrentThreadCpuTime();
-            Simulation s = Simulations.build(run);
-            for (int k = 0; k < script.size(); k++) {
-                s.step(script.frame(k));
+    private static void measure(PrintWriter out, Path dir, Bench bench, int runs) throws IOException {
+        bench.measure(dir, 1);
+        bench.print(out, bench.measure(dir, runs));
+        out.flush();
+    }
+
+    /** One benchmarked run: a label, its preset's name, the run and its frames. */
+    private record Bench(String label, String preset, RunInfo run, List<InputFrame> frames, long updates) {
+        Path file(Path dir, int version) {
+            return dir.resolve(label.replace(' ', '-') + "-" + preset + "-v" + version + ".mcap");
+        }
+
+        /** Medians of {@code runs} measurements: plain, recorded, allocated, replay v1, replay v2. */
+        Figures measure(Path dir, int runs) throws IOException {
+            long[][] figures = new long[5][runs];
+            long thread = Thread.currentThread().getId();
+            RecordingOptions options = RecordingOptions.defaults();
+            for (int r = 0; r < runs; r++) {
+                long a0 = THREADS.getThreadAllocatedBytes(thread);
+                long t0 = THREADS.getCurrentThreadCpuTime();
+                Simulation s = Simulations.build(run);
+                for (int k = 0; k < updates; k++) {
+                    s.step(k < frames.size() ? frames.get(k) : InputFrame.NONE);
+                }
+                long t1 = THREADS.getCurrentThreadCpuTime();
+                long a1 = THREADS.getThreadAllocatedBytes(thread);
+                Recorder.record(run, frames, updates, options, file(dir, 2));
+                long t2 = THREADS.getCurrentThreadCpuTime();
+                long a2 = THREADS.getThreadAllocatedBytes(thread);
+                Recorder.record(run, frames, updates, options.withFormatVersion(TraceFormat.VERSION_1), file(dir, 1));
+                figures[0][r] = t1 - t0;
+                figures[1][r] = t2 - t1;
+                figures[2][r] = (a2 - a1) - (a1 - a0);
+                figures[3][r] = replay(file(dir, 1));
+                figures[4][r] = replay(file(dir, 2));
             }
-            long t1 = THREADS.getCurrentThreadCpuTime();
-            long a1 = THREADS.getThreadAllocatedBytes(thread);
-            Recorder.record(run, script.frames(), script.size(), options, v2);
-            long t2 = THREADS.getCurrentThreadCpuTime();
-            long a2 = THREADS.getThreadAllocatedBytes(thread);
-            Recorder.record(run, script.frames(), script.size(), options.withFormatVersion(TraceFormat.VERSION_1), v1);
-            plain[r] = t1 - t0;
-            recorded[r] = t2 - t1;
-            allocated[r] = (a2 - a1) - (a1 - a0);
-            replay1[r] = replay(v1);
-            replay2[r] = replay(v2);
+            long bodyUpdates = 0;
+            for (StateRecord state : TraceReader.read(file(dir, 2)).states().values()) {
+                bodyUpdates += state.bodies().size();
+            }
+            return new Figures(median(figures[0]), median(figures[1]), median(figures[2]), median(figures[3]),
+                    median(figures[4]), Files.size(file(dir, 1)), Files.size(file(dir, 2)), bodyUpdates);
         }
-        if (!print) {
-            return;
+
+        void print(PrintWriter out, Figures f) {
+            double minutes = updates * run.config().deltaT() / 60.0;
+            out.printf(Locale.ROOT, "%-9s %-7s %7d %9.1f %9.1f %8.2fx %9.2f %10.0f %9.1f %9.1f %7.1f%% %9.1f %9.1f"
+                    + " %9.1f %9.1f%n", label, preset, updates, f.plain / 1e6, f.recorded / 1e6,
+                    (double) f.recorded / f.plain, (f.recorded - f.plain) / 1e3 / updates,
+                    (double) f.allocated / updates, f.v1Bytes / 1024.0, f.v2Bytes / 1024.0,
+                    100.0 * f.v2Bytes / f.v1Bytes, (double) f.v2Bytes / f.bodyUpdates, f.v2Bytes / 1024.0 / minutes,
+                    f.replay1 / 1e6, f.replay2 / 1e6);
         }
-        Trace trace = TraceReader.read(v2);
-        long bodyUpdates = 0;
-        for (StateRecord state : trace.states().values()) {
-            bodyUpdates += state.bodies().size();
+    }
+
+    private record Figures(long plain, long recorded, long allocated, long replay1, long replay2, long v1Bytes,
+            long v2Bytes, long bodyUpdates) {
+    }
+
+    /**
+     * A scene of {@code n} circles raining into an open box, ten abreast and slightly staggered so
+     * that they tumble and collide: every moving value changes every update.
+     */
+    static String rain(int n) {
+        StringBuilder s = new StringBuilder("{\"format\": \"crappy-scene\", \"version\": 1, \"name\": \"rain\","
+                + " \"world\": {\"gravity\": [0, -9.81], \"deltaT\": 0.02, \"iterations\": 10, \"substeps\": 1},"
+                + " \"bodies\": [");
+        s.append("{\"name\": \"floor\", \"type\": \"static\", \"shape\": {\"kind\": \"line\", \"start\": [-12, 0],"
+                + " \"end\": [12, 0]}},");
+        s.append("{\"name\": \"left\", \"type\": \"static\", \"shape\": {\"kind\": \"line\", \"start\": [-12, 0],"
+                + " \"end\": [-12, 500]}},");
+        s.append("{\"name\": \"right\", \"type\": \"static\", \"shape\": {\"kind\": \"line\", \"start\": [12, 0],"
+                + " \"end\": [12, 500]}}");
+        for (int i = 0; i < n; i++) {
+            s.append(String.format(Locale.ROOT, ", {\"name\": \"drop %d\", \"type\": \"dynamic\", \"position\": [%.2f, %.2f],"
+                    + " \"shape\": {\"kind\": \"circle\", \"radius\": 0.4}, \"restitution\": 0.3}", i,
+                    -10 + 2.0 * (i % 10) + 0.1 * ((i / 10) % 3), 1 + 1.0 * (i / 10)));
         }
-        long n = script.size();
-        out.printf(Locale.ROOT, "%-7s %-7s %7d %9.1f %9.1f %8.2fx %9.2f %10.0f %9.1f %9.1f %7.1f%% %9.1f %9.1f %9.1f%n",
-                "level" + level, preset, n, median(plain) / 1e6, median(recorded) / 1e6,
-                (double) median(recorded) / median(plain), (median(recorded) - median(plain)) / 1e3 / n,
-                (double) median(allocated) / n, Files.size(v1) / 1024.0, Files.size(v2) / 1024.0,
-                100.0 * Files.size(v2) / Files.size(v1), (double) Files.size(v2) / bodyUpdates,
-                median(replay1) / 1e6, median(replay2) / 1e6);
+        return s.append("]}").toString();
+    }
+
+    /** A key pressed at the start of every crash period (the respawn) and a little later (the release). */
+    private static List<InputFrame> longPlayFrames() {
+        List<InputFrame> frames = new ArrayList<>(LONG_PLAY_UPDATES);
+        for (int k = 0; k < LONG_PLAY_UPDATES; k++) {
+            int phase = k % CRASH_PERIOD;
+            frames.add(phase == 0 || phase == RELEASE_AFTER ? new InputFrame(true, false, false, false, false)
+                    : InputFrame.NONE);
+        }
+        return frames;
     }
 
     private static Map<String, String> overrides(Preset p) {
