@@ -1,20 +1,18 @@
 #!/usr/bin/env bash
 # Prints what hostile inputs cost: time (s) and peak resident memory (MB) of each reading command
-# on decompression bombs under -Xmx256m, of `replay --from` near the end of a trace of ~470 MB
-# (against reading the whole of it, as `info` does), of validating a million-body scene, and of an
+# on decompression bombs under -Xmx256m, of `replay --from` near the end of a trace of ~300 MB
+# (scripts/bench-seek.sh), of validating a million-body scene, and of an
 # input script declaring 50 000 001 updates. Figures only: nothing here passes or fails.
 #
 # Usage: scripts/bench-hostile.sh   (needs python3 with zstandard and lz4; the seek trace is recorded
-# once, ~3 minutes, and kept in target/bench-hostile/)
+# once, a minute or two, and kept in target/bench-seek/)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 ./spacetow --version >/dev/null
 jar="$root/recorder/cli/target/spacetow.jar"
-cache="$root/target/bench-hostile"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-mkdir -p "$cache"
 
 # measure LABEL JVM-OPTIONS ARGS...: one line: label, exit code, seconds, peak RSS in MB.
 measure() {
@@ -62,23 +60,8 @@ for bomb in bomb-zstd bomb-lz4 bomb-zstd-lying bomb-lz4-lying; do
   measure "$bomb ($((size / 1024)) KB): mcap recover" "-Xmx256m" mcap recover "$work/$bomb.mcap" "$work/out.mcap"
 done
 
-echo "== seeking: replay --from near the end, against reading the whole trace"
-if [ ! -f "$cache/seek.mcap" ]; then
-  python3 - "$cache/seek.json" <<'PY'
-import json, sys
-bodies = [{"name": "floor", "type": "static", "shape": {"kind": "edge", "start": [-30, 0], "end": [30, 0], "depth": 0.5}}]
-for i in range(30):
-    bodies.append({"name": "b%d" % i, "type": "dynamic", "position": [-15 + i, 2 + i % 5],
-                   "shape": {"kind": "circle", "radius": 0.4}, "restitution": 0.9})
-json.dump({"format": "crappy-scene", "version": 1, "name": "seek bench",
-           "world": {"gravity": [0, -9.81], "deltaT": 0.02, "iterations": 10, "substeps": 1}, "bodies": bodies},
-          open(sys.argv[1], "w"))
-PY
-  java -jar "$jar" sim "$cache/seek.json" --updates 50000 --compression none --out "$cache/seek.mcap" >/dev/null
-fi
-echo "trace: $(($(stat -c %s "$cache/seek.mcap") / 1048576)) MB, 50000 updates, a keyframe every 500"
-measure "replay --from 49950" "" replay "$cache/seek.mcap" --from 49950
-measure "info (reads the whole trace)" "" info "$cache/seek.mcap"
+echo "== seeking: replay --from near the end, against reading the whole trace (scripts/bench-seek.sh)"
+"$root/scripts/bench-seek.sh"
 
 echo "== limits before allocating"
 python3 - "$work" <<'PY'

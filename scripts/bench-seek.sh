@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Prints what seeking costs: `replay --from` near the end of a trace of about 300 MB, against
+# reading the whole trace (`info`) and against starting the JVM (`--version`): wall seconds, CPU
+# seconds (user + system, which a loaded machine disturbs far less) and peak resident memory.
+# Figures only: nothing here passes or fails. The load average is printed with them.
+#
+# The trace is a plain scene of 200 bodies in free flight (no gravity, far apart, each with its own
+# velocity and spin, so every value changes every update), 25 000 updates, a keyframe every 500,
+# uncompressed so that the file is ~300 MB; recorded once and kept in target/bench-seek/.
+#
+# Usage: scripts/bench-seek.sh   (needs python3 and GNU time at /usr/bin/time)
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$root"
+./spacetow --version >/dev/null
+jar="$root/recorder/cli/target/spacetow.jar"
+cache="$root/target/bench-seek"
+mkdir -p "$cache"
+updates=25000
+
+# measure LABEL ARGS...: one line: label, exit code, wall and CPU seconds, peak RSS in MB.
+measure() {
+  local label="$1"
+  shift
+  local code=0
+  /usr/bin/time -f "%e %U %S %M" -o "$cache/time" java -jar "$jar" "$@" >/dev/null 2>"$cache/err" || code=$?
+  read -r wall user sys kb < <(tail -1 "$cache/time")
+  printf '%-34s exit %s  %6.2f s wall  %6.2f s cpu  %5d MB peak RSS  %s\n' "$label" "$code" "$wall" \
+    "$(echo "$user + $sys" | bc)" $((kb / 1024)) "$(grep -v '^Command exited' "$cache/err" | head -1 | cut -c1-80)"
+}
+
+if [ ! -f "$cache/seek.mcap" ]; then
+  python3 - "$cache/seek.json" <<'PY'
+import json, sys
+bodies = []
+for i in range(200):
+    bodies.append({"name": "b%d" % i, "type": "dynamic", "position": [(i % 20) * 10.0, (i // 20) * 10.0],
+                   "velocity": [0.1 + 0.01 * i, -0.2 + 0.003 * i], "angularVelocity": 0.5 + 0.01 * i,
+                   "shape": {"kind": "box", "halfWidth": 0.4, "halfHeight": 0.3}})
+json.dump({"format": "crappy-scene", "version": 1, "name": "seek bench",
+           "world": {"gravity": [0, 0], "deltaT": 0.02, "iterations": 1, "substeps": 1}, "bodies": bodies},
+          open(sys.argv[1], "w"))
+PY
+  java -jar "$jar" sim "$cache/seek.json" --updates "$updates" --compression none --out "$cache/seek.mcap" -f >/dev/null
+fi
+echo "trace: $(($(stat -c %s "$cache/seek.mcap") / 1048576)) MB, $updates updates of 200 bodies, a keyframe every 500;" \
+  "load average $(cut -d' ' -f1-3 /proc/loadavg)"
+measure "replay --from $((updates - 50))" replay "$cache/seek.mcap" --from $((updates - 50))
+measure "info (reads the whole trace)" info "$cache/seek.mcap"
+measure "(JVM start: --version)" --version
