@@ -74,6 +74,41 @@ class ErrorCatalogTest {
         byte[] bytes = Files.readAllBytes(dir.resolve("plain.mcap"));
         Files.write(dir.resolve("cut.mcap"), java.util.Arrays.copyOf(bytes, bytes.length - 20));
         rewriteMetadata(good, dir.resolve("v99.mcap"), "format_version", "99");
+        goldenCheckouts();
+    }
+
+    /**
+     * Checkouts for the golden commands' rows: {@code g-ok} with one listed golden (no trace, so
+     * only commands that fail before reading it are run on it), and one checkout per kind of bad
+     * manifest or pending file.
+     */
+    private static void goldenCheckouts() throws IOException {
+        String manifest = """
+                {
+                  "version": 1,
+                  "recording": {"stateEvery": 1, "keyframeEvery": 500, "compression": "zstd", "formatVersion": 2},
+                  "entries": [
+                    {"trace": "crash.mcap", "level": 1, "script": "fixtures/inputs/crash.txt", "config": {}, "seed": 1,
+                     "covers": "a short run"}
+                  ]
+                }
+                """;
+        goldenCheckout("g-ok", manifest);
+        goldenCheckout("g-badscript", manifest.replace("fixtures/inputs/crash.txt", "fixtures/inputs/missing.txt"));
+        goldenCheckout("g-escape", manifest.replace("fixtures/inputs/crash.txt", "../outside.txt"));
+        goldenCheckout("g-badmanifest", manifest.substring(0, 60));
+        Path pending = goldenCheckout("g-badpending", manifest).resolve("golden").resolve(".pending");
+        Files.createDirectory(pending);
+        Files.writeString(pending.resolve("crash.mcap"), "not a trace\n");
+    }
+
+    private static Path goldenCheckout(String name, String manifest) throws IOException {
+        Path root = dir.resolve(name);
+        Files.createDirectories(root.resolve("golden"));
+        Files.createDirectories(root.resolve("fixtures").resolve("inputs"));
+        Files.writeString(root.resolve("fixtures").resolve("inputs").resolve("crash.txt"), "5 none\n");
+        Files.writeString(root.resolve("golden").resolve("manifest.json"), manifest);
+        return root;
     }
 
     private static Path repo(String relative) {
