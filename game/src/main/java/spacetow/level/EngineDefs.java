@@ -10,7 +10,6 @@ import crappy.geometry.LineShape;
 import crappy.geometry.PolygonShape;
 import crappy.geometry.Shape;
 import crappy.world.WorldConfig;
-import java.util.Locale;
 import java.util.function.DoubleUnaryOperator;
 
 /**
@@ -48,7 +47,7 @@ public final class EngineDefs {
             case "zero" -> Truncation.zero();
             case "standard" -> Truncation.standard(def.limit());
             case "tanh" -> Truncation.tanh(def.limit());
-            case "partialTanh" -> Truncation.partialTanh(def.limit(), def.safe());
+            case "partial-tanh" -> Truncation.partialTanh(def.limit(), def.safe());
             default -> Truncation.none();
         };
     }
@@ -59,64 +58,31 @@ public final class EngineDefs {
                 def.contacts(), def.sleep());
     }
 
-    /** The integrator a file names, e.g. {@code "semiImplicitEuler"} for SEMI_IMPLICIT_EULER; null if none. */
+    /** The integrator a file names ({@code "semi-implicit-euler"}, or an older spelling, {@link EnumNames}); null if none. */
     static Integrator integrator(String fileName) {
-        for (Integrator integrator : Integrator.values()) {
-            if (integratorName(integrator).equals(fileName)) {
-                return integrator;
-            }
-        }
-        return null;
+        return EnumNames.parse(Integrator.class, fileName);
     }
 
-    /** SEMI_IMPLICIT_EULER is written {@code semiImplicitEuler}. */
+    /** SEMI_IMPLICIT_EULER is written {@code semi-implicit-euler}. */
     static String integratorName(Integrator integrator) {
-        return camelCase(integrator.name());
+        return EnumNames.kebab(integrator);
     }
 
-    /** The impulse timing a file names, e.g. {@code "thisIteration"} for THIS_ITERATION; null if none. */
+    /** The impulse timing a file names ({@code "this-iteration"}, or an older spelling); null if none. */
     static ImpulseTiming timing(String fileName) {
-        for (ImpulseTiming timing : ImpulseTiming.values()) {
-            if (timingName(timing).equals(fileName)) {
-                return timing;
-            }
-        }
-        return null;
+        return EnumNames.parse(ImpulseTiming.class, fileName);
     }
 
-    /** THIS_ITERATION is written {@code thisIteration}, in the style of the integrator names. */
+    /** THIS_ITERATION is written {@code this-iteration}. */
     static String timingName(ImpulseTiming timing) {
-        return camelCase(timing.name());
+        return EnumNames.kebab(timing);
     }
 
     static String timingNames() {
-        StringBuilder sb = new StringBuilder();
-        for (ImpulseTiming timing : ImpulseTiming.values()) {
-            sb.append(sb.length() == 0 ? "" : ", ").append(timingName(timing));
-        }
-        return sb.toString();
-    }
-
-    /** An enum constant's name as files write it: lower camel case, SEMI_IMPLICIT_EULER is semiImplicitEuler. */
-    private static String camelCase(String constant) {
-        StringBuilder sb = new StringBuilder();
-        boolean upper = false;
-        for (char c : constant.toLowerCase(Locale.ROOT).toCharArray()) {
-            if (c == '_') {
-                upper = true;
-            } else {
-                sb.append(upper ? Character.toUpperCase(c) : c);
-                upper = false;
-            }
-        }
-        return sb.toString();
+        return EnumNames.names(ImpulseTiming.class);
     }
 
     static String integratorNames() {
-        StringBuilder sb = new StringBuilder();
-        for (Integrator integrator : Integrator.values()) {
-            sb.append(sb.length() == 0 ? "" : ", ").append(integratorName(integrator));
-        }
-        return sb.toString();
+        return EnumNames.names(Integrator.class);
     }
 }

@@ -10,6 +10,7 @@ import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.LinkedHashSet;
 import java.util.List;
+import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
 import spacetow.input.Echo;
@@ -30,7 +31,7 @@ final class SceneReader {
     static final int VERSION = 1;
 
     private static final Set<String> TRUNCATION_RULES = new LinkedHashSet<>(
-            List.of("none", "zero", "standard", "tanh", "partialTanh"));
+            List.of("none", "zero", "standard", "tanh", "partial-tanh"));
     private static final Set<String> COLOUR_DIGITS = Set.of("0123456789abcdefABCDEF".split(""));
 
     /** The engine's defaults, so that a scene file means the same as the equivalent code. */
@@ -343,14 +344,17 @@ final class SceneReader {
     }
 
     private TruncationDef truncation(Fields f) {
-        String rule = f.string("rule");
+        // Read case-insensitively; the earlier spelling partialTanh is still accepted.
+        String given = f.string("rule");
+        String rule = given.trim().toLowerCase(Locale.ROOT).equals("partialtanh") ? "partial-tanh"
+                : given.trim().toLowerCase(Locale.ROOT);
         if (!TRUNCATION_RULES.contains(rule)) {
             throw f.fail("rule", f.pathOf("rule") + " must be one of " + String.join(", ", TRUNCATION_RULES)
-                    + " but was " + Echo.quote(rule));
+                    + " but was " + Echo.quote(given));
         }
-        boolean limited = rule.equals("standard") || rule.equals("tanh") || rule.equals("partialTanh");
+        boolean limited = rule.equals("standard") || rule.equals("tanh") || rule.equals("partial-tanh");
         double limit = limited ? f.number("limit", Fields.Bound.positive()) : Double.NaN;
-        double safe = rule.equals("partialTanh")
+        double safe = rule.equals("partial-tanh")
                 ? f.number("safe", new Fields.Bound("> 0 and < 1", x -> x > 0.0 && x < 1.0)) : Double.NaN;
         f.finish();
         return new TruncationDef(rule, limit, safe);

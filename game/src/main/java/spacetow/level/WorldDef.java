@@ -48,12 +48,12 @@ public record WorldDef(Vec2 gravity, double deltaT, int iterations, int substeps
                 integratorName(config.integrator()), config.contacts(), config.sleep());
     }
 
-    /** The name scene files give an integrator: SEMI_IMPLICIT_EULER is "semiImplicitEuler". */
+    /** The name scene files give an integrator: SEMI_IMPLICIT_EULER is "semi-implicit-euler". */
     public static String integratorName(Integrator integrator) {
         return EngineDefs.integratorName(integrator);
     }
 
-    /** The name scene files give an impulse timing: THIS_ITERATION is "thisIteration". */
+    /** The name scene files give an impulse timing: THIS_ITERATION is "this-iteration". */
     public static String timingName(ImpulseTiming timing) {
         return EngineDefs.timingName(timing);
     }

@@ -1,6 +1,8 @@
 package spacetow.level;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import crappy.dynamics.ContactSettings;
 import crappy.dynamics.ImpulseTiming;
@@ -63,9 +65,17 @@ class WorldContactsTest {
     }
 
     @Test
-    void timingNamesFollowTheIntegratorNamingStyle() {
-        assertEquals("nextIteration", WorldDef.timingName(ImpulseTiming.NEXT_ITERATION));
-        assertEquals("thisIteration", WorldDef.timingName(ImpulseTiming.THIS_ITERATION));
-        assertEquals("semiImplicitEuler", WorldDef.integratorName(Integrator.SEMI_IMPLICIT_EULER));
+    void enumeratedNamesAreKebabCaseAndEarlierSpellingsStillRead() {
+        assertEquals("next-iteration", WorldDef.timingName(ImpulseTiming.NEXT_ITERATION));
+        assertEquals("this-iteration", WorldDef.timingName(ImpulseTiming.THIS_ITERATION));
+        assertEquals("semi-implicit-euler", WorldDef.integratorName(Integrator.SEMI_IMPLICIT_EULER));
+        for (String spelling : new String[] {"this-iteration", "This-Iteration", "thisIteration", "THIS_ITERATION"}) {
+            assertEquals(ImpulseTiming.THIS_ITERATION, EngineDefs.timing(spelling), spelling);
+        }
+        assertEquals(Integrator.IMPROVED_EULER, EngineDefs.integrator("improvedEuler"));
+        assertTrue(EnumNames.isOldSpelling(Integrator.IMPROVED_EULER, "improvedEuler"));
+        assertFalse(EnumNames.isOldSpelling(Integrator.IMPROVED_EULER, "Improved-Euler"));
+        assertEquals(new ContactSettings(4, 2, ImpulseTiming.THIS_ITERATION),
+                scene("{ \"contacts\": { \"impulseTiming\": \"this-iteration\" } }").world().contacts());
     }
 }

@@ -10,6 +10,7 @@ import crappy.world.Preset;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
+import spacetow.level.EnumNames;
 import spacetow.mcap.Compression;
 import spacetow.trace.DoubleBits;
 import spacetow.trace.Recorder;
@@ -30,7 +31,7 @@ final class RecordingOptionsMixin {
 
     @Option(names = "--config", paramLabel = "KEY=VALUE",
             description = "Override the world configuration: gravityX, gravityY, deltaT, iterations, substeps, integrator,"
-                    + " velocityPasses, positionPasses, impulseTiming (NEXT_ITERATION or THIS_ITERATION),"
+                    + " velocityPasses, positionPasses, impulseTiming (next-iteration or this-iteration),"
                     + " sleep (true or false), sleepLinearTolerance (m/s, >= 0), sleepAngularTolerance (rad/s, >= 0),"
                     + " timeToSleep (s, > 0). Repeatable.")
     Map<String, String> config = new LinkedHashMap<>();
@@ -47,11 +48,11 @@ final class RecordingOptionsMixin {
             Preset p = PresetNames.named(spec, "--preset", preset);
             overrides.put("iterations", Integer.toString(p.iterations()));
             overrides.put("substeps", Integer.toString(p.substeps()));
-            overrides.put("integrator", p.integrator().name());
+            overrides.put("integrator", EnumNames.kebab(p.integrator()));
             ContactSettings contacts = p.contacts();
             overrides.put("velocityPasses", Integer.toString(contacts.velocityPasses()));
             overrides.put("positionPasses", Integer.toString(contacts.positionPasses()));
-            overrides.put("impulseTiming", contacts.timing().name());
+            overrides.put("impulseTiming", EnumNames.kebab(contacts.timing()));
         }
         overrides.putAll(config);
         return overrides;

@@ -11,14 +11,13 @@ import crappy.world.WorldConfig;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
-import java.util.Locale;
 import java.util.Map;
 import spacetow.level.EngineDefs;
+import spacetow.level.EnumNames;
 import spacetow.level.LevelCatalog;
 import spacetow.level.LevelDef;
 import spacetow.level.SceneDef;
 import spacetow.level.SceneFiles;
-import spacetow.level.WorldDef;
 
 /**
  * Builds the {@link RunInfo} of a recording: a shipped level with an input script, or a scene
@@ -160,32 +159,24 @@ public final class Runs {
         }
     }
 
+    /** An integrator in kebab-case ({@code rk4}, {@code semi-implicit-euler}) or an older spelling ({@link EnumNames}). */
     private static Integrator integrator(String value) {
-        for (Integrator integrator : Integrator.values()) {
-            if (integrator.name().equalsIgnoreCase(value) || WorldDef.integratorName(integrator).equals(value)) {
-                return integrator;
-            }
+        Integrator integrator = EnumNames.parse(Integrator.class, value);
+        if (integrator == null) {
+            throw new IllegalArgumentException("integrator must be one of " + EnumNames.names(Integrator.class)
+                    + " but was '" + value + "'");
         }
-        StringBuilder names = new StringBuilder();
-        for (Integrator integrator : Integrator.values()) {
-            names.append(names.length() == 0 ? "" : ", ").append(WorldDef.integratorName(integrator));
-        }
-        throw new IllegalArgumentException("integrator must be one of " + names + " but was '"
-                + value.toLowerCase(Locale.ROOT) + "'");
+        return integrator;
     }
 
-    /** An impulse timing by its engine name in any case ({@code THIS_ITERATION}) or its file name ({@code thisIteration}). */
+    /** An impulse timing in kebab-case ({@code this-iteration}) or an older spelling ({@code THIS_ITERATION}, {@code thisIteration}). */
     private static ImpulseTiming timing(String value) {
-        for (ImpulseTiming timing : ImpulseTiming.values()) {
-            if (timing.name().equalsIgnoreCase(value) || WorldDef.timingName(timing).equals(value)) {
-                return timing;
-            }
+        ImpulseTiming timing = EnumNames.parse(ImpulseTiming.class, value);
+        if (timing == null) {
+            throw new IllegalArgumentException("impulseTiming must be one of " + EnumNames.names(ImpulseTiming.class)
+                    + " but was '" + value + "'");
         }
-        StringBuilder names = new StringBuilder();
-        for (ImpulseTiming timing : ImpulseTiming.values()) {
-            names.append(names.length() == 0 ? "" : ", ").append(timing.name());
-        }
-        throw new IllegalArgumentException("impulseTiming must be one of " + names + " but was '" + value + "'");
+        return timing;
     }
 
     private static String resource(String name) {
