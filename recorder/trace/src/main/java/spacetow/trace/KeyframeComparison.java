@@ -23,7 +23,34 @@ public final class KeyframeComparison {
      * {@code world} object, ignoring the anchors of points that are not anchored.
      */
     public static String firstDifference(String path, JsonNode expected, JsonNode actual) {
-        return JsonPaths.firstDifference(path, meaningful(expected), meaningful(actual));
+        JsonNode e = meaningful(expected);
+        JsonNode a = meaningful(actual);
+        alignDebrisBorn(e, a);
+        return JsonPaths.firstDifference(path, e, a);
+    }
+
+    /**
+     * A keyframe written before debris had a lifetime has no {@code debrisBorn} in its session
+     * (its pieces count as spawned at the keyframe when it is read); against one written now, the
+     * field is left out of the other side too, so the rest still compares by its bits.
+     */
+    private static void alignDebrisBorn(JsonNode e, JsonNode a) {
+        JsonNode es = session(e);
+        JsonNode as = session(a);
+        if (es == null || as == null || es.has(SessionCodec.DEBRIS_BORN) == as.has(SessionCodec.DEBRIS_BORN)) {
+            return;
+        }
+        ((ObjectNode) es).remove(SessionCodec.DEBRIS_BORN);
+        ((ObjectNode) as).remove(SessionCodec.DEBRIS_BORN);
+    }
+
+    /** The session object of a whole keyframe message, or the node itself when it is one; null otherwise. */
+    private static JsonNode session(JsonNode node) {
+        if (node == null || !node.isObject()) {
+            return null;
+        }
+        JsonNode session = node.has("session") ? node.get("session") : node;
+        return session.isObject() && session.has("debrisIds") ? session : null;
     }
 
     /** A copy of {@code keyframe} (message or world object) without the anchors of unanchored points. */

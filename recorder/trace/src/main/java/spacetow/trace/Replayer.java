@@ -189,15 +189,11 @@ public final class Replayer {
         if (actual.isEmpty()) {
             return new Divergence(update, "", "keyframe session", "present", "absent");
         }
-        JsonNode written = TraceJson.parse(json.write(g -> SessionCodec.write(g, actual.get())), "re-simulated keyframe");
-        return compareKeyframePart(update, "session", session, SessionCodec.asRecorded(session, written));
+        return compareKeyframePart(update, "session", session, json.write(g -> SessionCodec.write(g, actual.get())));
     }
 
     private static Divergence compareKeyframePart(long update, String name, JsonNode recorded, byte[] actualJson) {
-        return compareKeyframePart(update, name, recorded, TraceJson.parse(actualJson, "re-simulated keyframe"));
-    }
-
-    private static Divergence compareKeyframePart(long update, String name, JsonNode recorded, JsonNode actual) {
+        JsonNode actual = TraceJson.parse(actualJson, "re-simulated keyframe");
         String path = KeyframeComparison.firstDifference(name, recorded, actual);
         if (path == null) {
             return null;

@@ -2,7 +2,6 @@ package spacetow.trace;
 
 import com.fasterxml.jackson.core.JsonGenerator;
 import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.node.ObjectNode;
 import crappy.math.Vec2;
 import java.io.IOException;
 import java.util.ArrayList;
@@ -85,20 +84,6 @@ final class SessionCodec {
 
     private static void bits(JsonGenerator g, String name, double value) throws IOException {
         g.writeStringField(name + "Bits", DoubleBits.hex(value));
-    }
-
-    /**
-     * {@code actual}, a session object written now, as a keyframe of {@code recorded}'s time would
-     * hold it: without the debris lifetimes when {@code recorded} has none (it was written before
-     * debris had a lifetime, and {@link #read} counts them from the keyframe instead).
-     */
-    static JsonNode asRecorded(JsonNode recorded, JsonNode actual) {
-        if (recorded.has(DEBRIS_BORN) || !actual.isObject()) {
-            return actual;
-        }
-        ObjectNode copy = ((ObjectNode) actual).deepCopy();
-        copy.remove(DEBRIS_BORN);
-        return copy;
     }
 
     /** The state a {@code session} object describes; {@code where} names it in errors. */
