@@ -141,7 +141,7 @@ class ContactSettingsCommandsTest {
             Map<String, String> overrides = options.configOverrides();
             assertEquals(Integer.toString(preset.contacts().velocityPasses()), overrides.get("velocityPasses"));
             assertEquals(Integer.toString(preset.contacts().positionPasses()), overrides.get("positionPasses"));
-            assertEquals(preset.contacts().timing().name(), overrides.get("impulseTiming"));
+            assertEquals(spacetow.level.EnumNames.kebab(preset.contacts().timing()), overrides.get("impulseTiming"));
         }
         RecordingOptionsMixin options = new RecordingOptionsMixin();
         options.preset = "fast";
@@ -156,8 +156,8 @@ class ContactSettingsCommandsTest {
             {"velocityPasses=0", "spacetow: --config velocityPasses=0: contact velocityPasses must be >= 1 but was 0"},
             {"positionPasses=-1", "spacetow: --config positionPasses=-1: contact positionPasses must be >= 0 but was -1"},
             {"velocityPasses=many", "spacetow: --config velocityPasses=many: velocityPasses must be an integer but was 'many'"},
-            {"impulseTiming=SOON", "spacetow: --config impulseTiming=SOON: impulseTiming must be one of NEXT_ITERATION,"
-                    + " THIS_ITERATION but was 'SOON'"},
+            {"impulseTiming=SOON", "spacetow: --config impulseTiming=SOON: impulseTiming must be one of next-iteration,"
+                    + " this-iteration but was 'SOON'"},
         };
         for (String[] c : cases) {
             CliRun.assertRejected(out, c[1], "sim", repo("fixtures/scenes/pendulum.json"), "--updates", "5", "--out",
