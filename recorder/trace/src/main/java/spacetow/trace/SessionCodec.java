@@ -2,7 +2,6 @@ package spacetow.trace;
 
 import com.fasterxml.jackson.core.JsonGenerator;
 import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.util.ArrayList;
 import java.util.List;
@@ -26,20 +25,6 @@ final class SessionCodec {
     /** Writes {@code s} as one JSON object, through its typed message ({@link KeyframeSessionProto}). */
     static void write(JsonGenerator g, SessionState s) throws IOException {
         KeyframeSessionProto.writeJson(g, KeyframeSessionProto.of(s));
-    }
-
-    /**
-     * {@code actual}, a session object written now, as a keyframe of {@code recorded}'s time would
-     * hold it: without the debris lifetimes when {@code recorded} has none (it was written before
-     * debris had a lifetime, and {@link #read} counts them from the keyframe instead).
-     */
-    static JsonNode asRecorded(JsonNode recorded, JsonNode actual) {
-        if (recorded.has(DEBRIS_BORN) || !actual.isObject()) {
-            return actual;
-        }
-        ObjectNode copy = ((ObjectNode) actual).deepCopy();
-        copy.remove(DEBRIS_BORN);
-        return copy;
     }
 
     /** The state a {@code session} object describes; {@code where} names it in errors. */
