@@ -42,7 +42,7 @@ final class CommandExamples {
         m.put("spacetow mcap conformance read", List.of("spacetow mcap conformance read file.mcap"));
         m.put("spacetow mcap conformance write", List.of("spacetow mcap conformance write variant.json -o variant.mcap"));
         m.put("spacetow mcap bench", List.of("spacetow mcap bench"));
-        m.put("spacetow play", List.of("spacetow play --level 2 --record mine.mcap"));
+        m.put("spacetow play", List.of("spacetow play --level 2 --record mine.mcap", "spacetow play --level-file my-cave.json"));
         m.put("spacetow view", List.of("spacetow view golden/level1-complete.mcap"));
         m.put("spacetow render", List.of("spacetow render golden/level1-complete.mcap --update 500 -o frame.png"));
         m.put("spacetow bench", List.of("spacetow bench scene cave pyramid rain"));

@@ -5,8 +5,6 @@ import java.util.List;
 import java.util.Map;
 import picocli.CommandLine.Option;
 import spacetow.input.FormatException;
-import spacetow.level.LevelCatalog;
-import spacetow.level.LevelDef;
 import spacetow.level.SceneFiles;
 import spacetow.trace.RunInfo;
 import spacetow.trace.Runs;
@@ -64,15 +62,17 @@ public final class LevelChoice {
         }
     }
 
-    /** The levels to play in a window: the file's level alone, or the shipped ones. */
-    public List<LevelDef> levels() {
-        if (file == null) {
-            return LevelCatalog.shipped().levels();
-        }
+    /**
+     * The text of level file {@code file}, read with the commands' rules for text inputs and checked
+     * as a level: a file that is not one is a {@link UserInputException} naming file, line and column.
+     */
+    public static String levelFileText(Path file) {
+        String text = TraceFiles.text(file, "level file");
         try {
-            return List.of(SceneFiles.parseLevel(file.getFileName().toString(), TraceFiles.text(file, "level file")));
+            SceneFiles.parseLevel(file.getFileName().toString(), text);
         } catch (FormatException e) {
             throw new UserInputException(e.getMessage(), e);
         }
+        return text;
     }
 }

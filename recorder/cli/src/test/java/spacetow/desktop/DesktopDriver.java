@@ -29,8 +29,9 @@ import spacetow.input.InputScript;
  * presses, in a JVM of its own (started by {@link DesktopTest} with DISPLAY pointing at a virtual X
  * server). Prints one line per check and exits 0 when every check passed.
  *
- * <p>{@code play OUT_DIR SCRIPT}: under the {@link SteppedClock} (the JVM runs with
- * {@code -Dspacetow.desktop.steppedClock=true}), the title screen; Enter starts level 1, recorded
+ * <p>{@code play OUT_DIR SCRIPT LEVEL_FILE}: under the {@link SteppedClock} (the JVM runs with
+ * {@code -Dspacetow.desktop.steppedClock=true}), the title screen offering the shipped levels and
+ * LEVEL_FILE's (selected); 1 picks level 1 and Enter starts it, recorded
  * to OUT_DIR/play.mcap; the input script's keys are pressed and released through the Robot and
  * each held for exactly its number of updates; the outcome screen; R restarts (recorded to
  * play-2.mcap); screenshots at three window sizes; Escape pauses without covering the ship; Q
@@ -60,7 +61,7 @@ public final class DesktopDriver {
     public static void main(String[] args) throws Exception {
         try {
             if (args[0].equals("play")) {
-                new DesktopDriver(Path.of(args[1])).play(Path.of(args[2]));
+                new DesktopDriver(Path.of(args[1])).play(Path.of(args[2]), Path.of(args[3]));
             } else {
                 new DesktopDriver(Path.of(args[2])).view(Path.of(args[1]));
             }
@@ -74,16 +75,21 @@ public final class DesktopDriver {
         Runtime.getRuntime().halt(0);
     }
 
-    private void play(Path script) throws Exception {
+    private void play(Path script, Path levelFile) throws Exception {
         SteppedClock clock = SteppedClock.ifEnabled();
         check("the window runs on the stepped clock", clock != null);
         Path trace = outDir.resolve("play.mcap");
-        Command command = Command.start("play", "--level", "1", "--record", trace.toString(), "--mute");
+        Command command = Command.start("play", "--level-file", levelFile.toString(), "--record", trace.toString(),
+                "--mute");
         JFrame frame = awaitFrame(Play.TITLE, command);
         GameCanvas canvas = find(frame, GameCanvas.class);
         resize(frame, SHOT_WIDTH, SHOT_HEIGHT);
         focus(frame, canvas);
         await("the title screen", () -> heading(canvas).equals("SpaceTow"));
+        check("the title screen offers the three levels and the level file, which is selected",
+                cardText(canvas).contains("Level 3: The Long Way Down") && cardText(canvas).contains("\u25b6 4 My Cave"));
+        press(KeyEvent.VK_1);
+        await("1 picks level 1", () -> cardText(canvas).contains("\u25b6 1 Level 1: The Pit"));
         screenshot(frame, canvas, outDir.resolve("title.png"));
 
         press(KeyEvent.VK_ENTER);
@@ -92,8 +98,8 @@ public final class DesktopDriver {
         await("the keys are shown on first play", () -> canvas.overlay() != Overlay.NONE);
         fly(clock, canvas, frame, InputScript.read(script).frames());
         await("the outcome screen", () -> heading(canvas).endsWith("complete!"));
-        await("the outcome says the recording is saved", () -> outcomeText(canvas).contains("recording saved to play.mcap"));
-        check("the first completed run is the best", outcomeText(canvas).contains("new best!"));
+        await("the outcome says the recording is saved", () -> cardText(canvas).contains("recording saved to play.mcap"));
+        check("the first completed run is the best", cardText(canvas).contains("new best!"));
         screenshot(frame, canvas, outDir.resolve("outcome.png"));
 
         press(KeyEvent.VK_R);
@@ -214,7 +220,7 @@ public final class DesktopDriver {
         return canvas.overlay() instanceof Card card ? card.heading() : "";
     }
 
-    private static String outcomeText(GameCanvas canvas) {
+    private static String cardText(GameCanvas canvas) {
         if (!(canvas.overlay() instanceof Card card)) {
             return "";
         }
@@ -303,19 +309,50 @@ public final class DesktopDriver {
         robot.waitForIdle();
     }
 
-    /** The canvas as it is on the screen, once everything asked for has been painted. */
+    /**
+     * The canvas as it is on the screen, once everything asked for has been painted: captured until
+     * two captures in a row agree, since the X server may still be showing what was there before
+     * (a loaded machine delays the window's pixels reaching the screen).
+     */
     private void screenshot(JFrame frame, GameCanvas canvas, Path file) throws Exception {
+        BufferedImage image = capture(canvas);
+        for (int tries = 0; tries < 50; tries++) {
+            Thread.sleep(100);
+            BufferedImage again = capture(canvas);
+            if (samePixels(image, again)) {
+                break;
+            }
+            image = again;
+        }
+        ImageIO.write(image, "png", file.toFile());
+        System.out.println("screenshot " + file.getFileName() + " " + image.getWidth() + "x" + image.getHeight());
+    }
+
+    private BufferedImage capture(GameCanvas canvas) throws Exception {
         Rectangle[] bounds = new Rectangle[1];
         robot.waitForIdle();
         SwingUtilities.invokeAndWait(() -> {
             canvas.paintImmediately(0, 0, canvas.getWidth(), canvas.getHeight());
+            java.awt.Toolkit.getDefaultToolkit().sync();
             Point p = canvas.getLocationOnScreen();
             bounds[0] = new Rectangle(p.x, p.y, canvas.getWidth(), canvas.getHeight());
         });
         robot.waitForIdle();
-        BufferedImage image = robot.createScreenCapture(bounds[0]);
-        ImageIO.write(image, "png", file.toFile());
-        System.out.println("screenshot " + file.getFileName() + " " + image.getWidth() + "x" + image.getHeight());
+        return robot.createScreenCapture(bounds[0]);
+    }
+
+    private static boolean samePixels(BufferedImage a, BufferedImage b) {
+        if (a.getWidth() != b.getWidth() || a.getHeight() != b.getHeight()) {
+            return false;
+        }
+        for (int y = 0; y < a.getHeight(); y++) {
+            for (int x = 0; x < a.getWidth(); x++) {
+                if (a.getRGB(x, y) != b.getRGB(x, y)) {
+                    return false;
+                }
+            }
+        }
+        return true;
     }
 
     private static JFrame awaitFrame(String titlePrefix, Command command) throws Exception {

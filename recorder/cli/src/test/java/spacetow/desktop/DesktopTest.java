@@ -13,7 +13,6 @@ import java.util.List;
 import java.util.Map;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.AfterAll;
-import org.junit.jupiter.api.Disabled;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import spacetow.cli.Main;
@@ -49,8 +48,6 @@ class DesktopTest {
     }
 
     @Test
-    @Disabled("the window's stepped clock and the Robot's key presses fall out of step by one update on this"
-            + " machine (a key lands an update late, or one update is left to run); the flight is kept for a fix")
     void aScriptedFlightThroughTheWindowRecordsATraceThatReplaysBitForBit() throws Exception {
         for (String name : List.of("play.mcap", "play-2.mcap")) {
             Files.deleteIfExists(OUT.resolve(name));
@@ -58,10 +55,15 @@ class DesktopTest {
         Path config = OUT.resolve("config");
         Path best = config.resolve("spacetow").resolve("best-runs.json");
         Files.deleteIfExists(best);
-        Path script = Path.of(System.getProperty("spacetow.repo.root", "../..")).resolve("fixtures/inputs/level1-complete.txt");
+        Path repo = Path.of(System.getProperty("spacetow.repo.root", "../.."));
+        Path script = repo.resolve("fixtures/inputs/level1-complete.txt");
+        // A player's own level on the title screen: level 2 renamed.
+        Path levelFile = OUT.resolve("my-cave.json");
+        Files.writeString(levelFile, Files.readString(repo.resolve("game/src/main/resources/spacetow/levels/level2.json"))
+                .replace("Level 2: The Dogleg", "My Cave"));
         ChildJvm.Result run = ChildJvm.run(display.name(), Map.of("XDG_CONFIG_HOME", config.toAbsolutePath().toString()),
                 List.of("-Dspacetow.desktop.steppedClock=true"), DesktopDriver.class.getName(), 300, "play",
-                OUT.toString(), script.toString());
+                OUT.toString(), script.toString(), levelFile.toString());
         assertEquals(0, run.exitCode(), run.output());
 
         Trace trace = TraceReader.read(OUT.resolve("play.mcap"));
@@ -121,7 +123,7 @@ class DesktopTest {
 
     /** The smallest golden game trace with a keyframe before its end, or null when there is none. */
     private static Path goldenTrace() throws IOException {
-        Path golden = Path.of(System.getProperty("spacetow.repo.root", "..")).resolve("golden");
+        Path golden = Path.of(System.getProperty("spacetow.repo.root", "../..")).resolve("golden");
         if (!Files.isDirectory(golden)) {
             return null;
         }

@@ -8,6 +8,8 @@ import java.util.Map;
 import java.util.Optional;
 import spacetow.game.GameSession;
 import spacetow.level.LevelCatalog;
+import spacetow.level.LevelDef;
+import spacetow.level.SceneFiles;
 import spacetow.trace.DoubleBits;
 import spacetow.trace.LiveRecording;
 import spacetow.trace.Recorder;
@@ -22,10 +24,16 @@ import spacetow.trace.TraceSessions;
  * text, its world configuration, the seed). When recording, each attempt is a trace of its own:
  * the first goes to the file given, later ones (after a restart or the next level) to the same
  * name with {@code -2}, {@code -3} ... before the extension, so no attempt overwrites another.
+ * The levels are the shipped ones and, after them, a level file when one was given
+ * ({@link #withLevelFile}).
  */
 public final class Attempts {
     private final long seed;
     private final Path recordTo;
+    private final List<PlayableLevel> levels = new ArrayList<>();
+    /** The level file's name and text when one was given (the last of {@link #levels}), else null. */
+    private String fileName;
+    private String fileText;
     private final List<String> report = new ArrayList<>();
     private int recorded;
     private boolean failed;
@@ -33,6 +41,10 @@ public final class Attempts {
     private Attempts(long seed, Path recordTo) {
         this.seed = seed;
         this.recordTo = recordTo;
+        List<LevelDef> shipped = LevelCatalog.shipped().levels();
+        for (int i = 0; i < shipped.size(); i++) {
+            levels.add(PlayableLevel.shipped(i + 1, shipped.get(i)));
+        }
     }
 
     /** Attempts that are played and not recorded. */
@@ -45,18 +57,40 @@ public final class Attempts {
         return new Attempts(seed, file);
     }
 
+    /**
+     * Adds the level of a level file after the shipped ones (parsed here: a file that is not a
+     * valid level throws {@link spacetow.input.FormatException} naming file, line and column).
+     * Returns this.
+     */
+    public Attempts withLevelFile(String name, String text) {
+        if (fileName != null) {
+            throw new IllegalStateException("a level file was already added: " + fileName);
+        }
+        levels.add(PlayableLevel.fromFile(name, SceneFiles.parseLevel(name, text)));
+        fileName = name;
+        fileText = text;
+        return this;
+    }
+
     /** Number of shipped levels. */
     static int levels() {
         return LevelCatalog.shipped().size();
     }
 
+    /** Every level the title screen offers, in order: the shipped ones, then the level file's. */
+    List<PlayableLevel> choices() {
+        return List.copyOf(levels);
+    }
+
     /**
-     * A new attempt at level {@code number} (1-based); with {@code assist}, the level's text gains
-     * the flight assist ({@link FlightAssist}), so a recording carries it and replays exactly.
+     * A new attempt at level {@code number} (1-based, of {@link #choices}); with {@code assist},
+     * the level's text gains the flight assist ({@link FlightAssist}), so a recording carries it
+     * and replays exactly.
      */
     Attempt start(int number, boolean assist) throws IOException {
-        RunInfo shipped = Runs.level(number, "keyboard", "", Map.of(), seed);
-        RunInfo base = assist ? FlightAssist.applied(shipped) : shipped;
+        RunInfo level = number <= levels() ? Runs.level(number, "keyboard", "", Map.of(), seed)
+                : Runs.levelFile(fileName, fileText, "keyboard", "", Map.of(), seed);
+        RunInfo base = assist ? FlightAssist.applied(level) : level;
         if (recordTo == null) {
             GameSession session = TraceSessions.gameSession(base);
             return new Attempt(number, session, null, assist);
@@ -88,10 +122,10 @@ public final class Attempts {
         try {
             Optional<Recorder.Result> result = attempt.finish();
             synchronized (report) {
-                report.add(result.map(r -> "recorded " + r.updates() + " updates of level " + attempt.levelNumber()
+                String label = levels.get(attempt.levelNumber() - 1).label();
+                report.add(result.map(r -> "recorded " + r.updates() + " updates of " + label
                         + " to " + r.file() + " (final state hash " + DoubleBits.hex64(r.finalHash()) + ")")
-                        .orElse("nothing recorded for an attempt at level " + attempt.levelNumber()
-                                + ": it ended before its first update"));
+                        .orElse("nothing recorded for an attempt at " + label + ": it ended before its first update"));
             }
         } catch (IOException e) {
             synchronized (report) {

@@ -8,7 +8,8 @@ import spacetow.input.InputFrame;
 /**
  * Turns key events (event thread) into one {@link InputFrame} per update (simulation thread). A
  * control counts as held during an update when it is down when the update is sampled or was
- * pressed at any moment since the previous sample, so a tap shorter than an update is not lost.
+ * pressed at any moment since the previous sample, so a tap shorter than an update is not lost;
+ * auto-repeated presses of a held key change nothing.
  *
  * <p>Keys: left arrow or A = left (anticlockwise), right arrow or D = right (clockwise), up arrow
  * or W = thrust, space = tow; any other key is "other" (respawn after a crash), except the window's
@@ -62,9 +63,16 @@ final class KeySampler extends KeyAdapter {
         }
     }
 
+    /**
+     * A key went down. Only a key that was up counts as pressed since the last sample: the keyboard's
+     * auto-repeat sends more presses of a key while it is held, and counting those would hold the
+     * key one update past its release whenever a repeat came after the last sample.
+     */
     synchronized void press(Control c) {
+        if (!held[c.ordinal()]) {
+            pressedSince[c.ordinal()] = true;
+        }
         held[c.ordinal()] = true;
-        pressedSince[c.ordinal()] = true;
     }
 
     synchronized void release(Control c) {

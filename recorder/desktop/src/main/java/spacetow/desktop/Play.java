@@ -9,8 +9,6 @@ import spacetow.game.GameEvent;
 import spacetow.game.GameSession;
 import spacetow.game.Phase;
 import spacetow.input.InputFrame;
-import spacetow.level.LevelCatalog;
-import spacetow.level.LevelDef;
 
 /**
  * SpaceTow in a window: the title screen with level select, attempts at a level played on the
@@ -38,7 +36,7 @@ public final class Play implements DesktopWindow.Controller {
     private static final long BACKLOG_NOTICE = 50;
 
     private final Attempts attempts;
-    private final List<LevelDef> levels = LevelCatalog.shipped().levels();
+    private final List<PlayableLevel> levels;
     private final KeySampler keys = new KeySampler();
     private final GameCanvas canvas;
     private final SimulationLoop loop;
@@ -58,6 +56,7 @@ public final class Play implements DesktopWindow.Controller {
 
     private Play(Attempts attempts, int firstLevel, boolean muted, BestRuns bestRuns) {
         this.attempts = attempts;
+        this.levels = attempts.choices();
         this.selected = firstLevel - 1;
         this.bestRuns = bestRuns;
         this.notice = bestRuns.takeProblem();
@@ -69,8 +68,9 @@ public final class Play implements DesktopWindow.Controller {
     }
 
     /**
-     * Opens the window at the title screen (level {@code firstLevel} selected) and returns when the
-     * player has quit and every recording is written. Best runs are kept in {@link BestRuns#defaultFile()}.
+     * Opens the window at the title screen (level {@code firstLevel} of {@code attempts}' levels
+     * selected) and returns when the player has quit and every recording is written. Best runs are
+     * kept in {@link BestRuns#defaultFile()}.
      */
     public static void run(Attempts attempts, int firstLevel, boolean muted) throws InterruptedException {
         Play play = new Play(attempts, firstLevel, muted, BestRuns.open(BestRuns.defaultFile()));
@@ -140,7 +140,7 @@ public final class Play implements DesktopWindow.Controller {
         GameSession session = attempt.session();
         long updates = session.updates();
         BestRuns.Run run = new BestRuns.Run(updates, updates * attempt.deltaT(), complete.fuelUsed());
-        String key = BestRuns.key(session.level().id(), assist);
+        String key = BestRuns.key(levels.get(attempt.levelNumber() - 1).bestRunId(), assist);
         Optional<BestRuns.Run> previous = bestRuns.best(key);
         boolean newBest = bestRuns.offer(key, run);
         String problem = bestRuns.takeProblem();
@@ -215,7 +215,7 @@ public final class Play implements DesktopWindow.Controller {
         loop.setPaused(true);
         sound.setThrusting(false);
         canvas.setOptions(canvas.options().withHud(false));
-        GameSession preview = new GameSession(List.of(levels.get(selected)), 0, 0);
+        GameSession preview = new GameSession(List.of(levels.get(selected).level()), 0, 0);
         canvas.show(Frames.of(preview, InputFrame.NONE, ""));
         refreshOverlay();
     }
@@ -274,9 +274,12 @@ public final class Play implements DesktopWindow.Controller {
             }
             case PREVIOUS_LEVEL -> select(selected - 1);
             case NEXT_LEVEL -> select(selected + 1);
-            case SELECT_1 -> select(0);
-            case SELECT_2 -> select(1);
-            case SELECT_3 -> select(2);
+            case SELECT -> {
+                int index = PlayKeys.levelIndex(code);
+                if (index < levels.size()) {
+                    select(index);
+                }
+            }
             case TOGGLE_ASSIST -> {
                 assist = !assist;
                 refreshOverlay();

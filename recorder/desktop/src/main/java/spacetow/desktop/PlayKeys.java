@@ -9,11 +9,19 @@ import java.awt.event.KeyEvent;
 final class PlayKeys {
     /** What the window does. */
     enum Action {
-        NOTHING, TOGGLE_KEYS, PREVIOUS_LEVEL, NEXT_LEVEL, SELECT_1, SELECT_2, SELECT_3, TOGGLE_ASSIST, START, PAUSE,
+        NOTHING, TOGGLE_KEYS, PREVIOUS_LEVEL, NEXT_LEVEL, SELECT, TOGGLE_ASSIST, START, PAUSE,
         RESUME, RESTART, TITLE, CONTINUE, QUIT
     }
 
     private PlayKeys() {
+    }
+
+    /** The level (0-based) a digit key selects on the title screen: 1 selects the first. */
+    static int levelIndex(int keyCode) {
+        if (keyCode < KeyEvent.VK_1 || keyCode > KeyEvent.VK_9) {
+            throw new IllegalArgumentException("not a level key: " + KeyEvent.getKeyText(keyCode));
+        }
+        return keyCode - KeyEvent.VK_1;
     }
 
     /** The action of {@code keyCode} on {@code screen}. */
@@ -25,9 +33,8 @@ final class PlayKeys {
             case TITLE -> switch (keyCode) {
                 case KeyEvent.VK_UP, KeyEvent.VK_W -> Action.PREVIOUS_LEVEL;
                 case KeyEvent.VK_DOWN, KeyEvent.VK_S -> Action.NEXT_LEVEL;
-                case KeyEvent.VK_1 -> Action.SELECT_1;
-                case KeyEvent.VK_2 -> Action.SELECT_2;
-                case KeyEvent.VK_3 -> Action.SELECT_3;
+                case KeyEvent.VK_1, KeyEvent.VK_2, KeyEvent.VK_3, KeyEvent.VK_4, KeyEvent.VK_5, KeyEvent.VK_6,
+                        KeyEvent.VK_7, KeyEvent.VK_8, KeyEvent.VK_9 -> Action.SELECT;
                 case KeyEvent.VK_A -> Action.TOGGLE_ASSIST;
                 case KeyEvent.VK_ENTER, KeyEvent.VK_SPACE -> Action.START;
                 case KeyEvent.VK_Q, KeyEvent.VK_ESCAPE -> Action.QUIT;

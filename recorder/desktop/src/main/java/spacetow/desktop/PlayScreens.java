@@ -6,7 +6,6 @@ import java.util.Locale;
 import java.util.Optional;
 import spacetow.desktop.Card.Place;
 import spacetow.desktop.Card.Row;
-import spacetow.level.LevelDef;
 
 /** The cards the game window shows: title screen, keys, pause banner, outcome and saving notices. */
 final class PlayScreens {
@@ -27,15 +26,15 @@ final class PlayScreens {
     }
 
     /** The title screen: the levels with their best runs, the selected one marked. */
-    static Card title(List<LevelDef> levels, int selected, BestRuns best, boolean assist, String notice) {
+    static Card title(List<PlayableLevel> levels, int selected, BestRuns best, boolean assist, String notice) {
         List<Row> rows = new ArrayList<>();
         rows.add(Row.text("Fly into the cave and tow the payload out."));
         rows.add(Row.text(""));
         for (int i = 0; i < levels.size(); i++) {
-            LevelDef level = levels.get(i);
+            PlayableLevel level = levels.get(i);
             String mark = i == selected ? "\u25b6 " + (i + 1) : "   " + (i + 1);
-            String bestText = best.best(BestRuns.key(level.id(), assist)).map(r -> "   best " + run(r)).orElse("");
-            rows.add(new Row(mark, level.title() + bestText));
+            String bestText = best.best(BestRuns.key(level.bestRunId(), assist)).map(r -> "   best " + run(r)).orElse("");
+            rows.add(new Row(mark, level.level().title() + bestText));
         }
         rows.add(Row.text(""));
         rows.add(new Row("\u2191 \u2193  or  1-" + levels.size(), "choose a level"));

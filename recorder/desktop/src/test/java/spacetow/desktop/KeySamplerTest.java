@@ -29,6 +29,16 @@ class KeySamplerTest {
     }
 
     @Test
+    void anAutoRepeatedPressDoesNotHoldAKeyPastItsRelease() {
+        KeySampler keys = new KeySampler();
+        keys.press(Control.RIGHT);
+        assertEquals(InputFrame.NONE.with(Control.RIGHT), keys.sample());
+        keys.press(Control.RIGHT); // auto-repeat while held, after the sample
+        keys.release(Control.RIGHT);
+        assertEquals(InputFrame.NONE, keys.sample(), "released before this update: not in it");
+    }
+
+    @Test
     void clearForgetsHeldAndTappedKeys() {
         KeySampler keys = new KeySampler();
         keys.press(Control.LEFT);

@@ -11,7 +11,7 @@ class PlayKeysTest {
     @Test
     void eachScreenHasItsKeys() {
         assertEquals(Action.START, PlayKeys.action(Screen.TITLE, KeyEvent.VK_ENTER));
-        assertEquals(Action.SELECT_2, PlayKeys.action(Screen.TITLE, KeyEvent.VK_2));
+        assertEquals(Action.SELECT, PlayKeys.action(Screen.TITLE, KeyEvent.VK_2));
         assertEquals(Action.TOGGLE_ASSIST, PlayKeys.action(Screen.TITLE, KeyEvent.VK_A));
         assertEquals(Action.PAUSE, PlayKeys.action(Screen.PLAYING, KeyEvent.VK_ESCAPE));
         assertEquals(Action.RESTART, PlayKeys.action(Screen.PLAYING, KeyEvent.VK_R));
@@ -23,6 +23,14 @@ class PlayKeysTest {
         for (Screen screen : Screen.values()) {
             assertEquals(Action.TOGGLE_KEYS, PlayKeys.action(screen, KeyEvent.VK_F1), screen.name());
         }
+    }
+
+    @Test
+    void digitKeysSelectTheLevelOfTheirNumber() {
+        assertEquals(0, PlayKeys.levelIndex(KeyEvent.VK_1));
+        assertEquals(3, PlayKeys.levelIndex(KeyEvent.VK_4));
+        assertEquals(Action.SELECT, PlayKeys.action(Screen.TITLE, KeyEvent.VK_4));
+        assertEquals(Action.NOTHING, PlayKeys.action(Screen.PLAYING, KeyEvent.VK_4));
     }
 
     @Test

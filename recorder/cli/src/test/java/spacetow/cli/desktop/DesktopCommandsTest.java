@@ -128,6 +128,25 @@ class DesktopCommandsTest {
     }
 
     @Test
+    void playChecksItsLevelFileBeforeOpeningAWindow() throws IOException {
+        Run both = run("play", "--level", "1", "--level-file", "x.json");
+        assertEquals(2, both.code());
+        assertEquals("spacetow: --level and --level-file name two levels; give one of them", both.err().trim());
+
+        Run missing = run("play", "--level-file", dir.resolve("missing.json").toString());
+        assertEquals(2, missing.code());
+        assertEquals("spacetow: level file " + dir.resolve("missing.json") + ": no such file", missing.err().trim());
+
+        Path bad = dir.resolve("bad-level.json");
+        Files.writeString(bad, "{\n  \"title\": \"Broken\",\n  \"walls\": 3\n}\n");
+        Run damaged = run("play", "--level-file", bad.toString());
+        assertEquals(2, damaged.code());
+        assertTrue(damaged.err().startsWith("spacetow: bad-level.json:"), damaged.err());
+        assertEquals(1, damaged.err().strip().lines().count(), damaged.err());
+        assertTrue(damaged.out().isEmpty(), damaged.out());
+    }
+
+    @Test
     void playAndViewSayWhyWhenThereIsNoDisplay() {
         if (!GraphicsEnvironment.isHeadless()) {
             return; // a display is available here; DesktopTest drives the windows instead
