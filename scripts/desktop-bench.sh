@@ -5,10 +5,21 @@
 # fixtures/inputs/level1-complete.txt on the real clock for SECONDS, and the time quitting takes. The window runs on DISPLAY,
 # or on a virtual X server (Xvfb) started here when DISPLAY is unset.
 #
+# With --long-flight, only the flight and quitting, after a long flight: level 1 crashed twenty
+# times (twenty times "1 up", "420 none", "1 any", "30 none": 9 040 updates, 181 s on the real
+# clock, every debris piece kept in every state), so quitting shows what completing a recording of
+# a long, heavy play costs.
+#
 # Usage: scripts/desktop-bench.sh [SECONDS]
+#        scripts/desktop-bench.sh --long-flight
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
+mode="all"
+if [ "${1:-}" = "--long-flight" ]; then
+  mode="long-flight"
+  shift
+fi
 seconds="${1:-30}"
 trace="golden/level1-complete.mcap"
 script="fixtures/inputs/level1-complete.txt"
@@ -33,4 +44,11 @@ if [ -z "${DISPLAY:-}" ]; then
   export DISPLAY=":$(head -1 "$work/display" | tr -d '[:space:]')"
 fi
 export XDG_CONFIG_HOME="$work/config"
+if [ "$mode" = "long-flight" ]; then
+  script="$work/long-flight.txt"
+  for _ in $(seq 20); do printf '1 up\n420 none\n1 any\n30 none\n'; done > "$script"
+  # The script's 9 040 updates take 180.8 s; a little more lets the last one run.
+  java ${JAVA_OPTS:-} -cp "$cp" spacetow.desktop.DesktopIdleBench --flight-only "$script" 185
+  exit 0
+fi
 java ${JAVA_OPTS:-} -cp "$cp" spacetow.desktop.DesktopIdleBench "$trace" "$script" "$seconds"

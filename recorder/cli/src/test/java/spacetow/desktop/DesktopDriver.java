@@ -1,7 +1,9 @@
 package spacetow.desktop;
 
-import java.awt.Component;
-import java.awt.Container;
+import static spacetow.desktop.WindowRobot.await;
+import static spacetow.desktop.WindowRobot.check;
+import static spacetow.desktop.WindowRobot.find;
+
 import java.awt.Dimension;
 import java.awt.Frame;
 import java.awt.Point;
@@ -16,8 +18,6 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.atomic.AtomicInteger;
-import java.util.function.BooleanSupplier;
-import javax.imageio.ImageIO;
 import javax.swing.JFrame;
 import javax.swing.SwingUtilities;
 import spacetow.cli.Main;
@@ -40,7 +40,7 @@ import spacetow.input.InputScript;
  * timeline seeks; screenshot; quit.
  */
 public final class DesktopDriver {
-    private static final long TIMEOUT_MS = 30_000;
+    private static final long TIMEOUT_MS = WindowRobot.TIMEOUT_MS;
     /** Window sizes the play test shoots, all different in shape, so the letterboxing is exercised. */
     static final int[][] SIZES = {{640, 400}, {1024, 576}, {900, 900}};
     /** The window size of the screenshots compared against the stored ones. */
@@ -49,12 +49,13 @@ public final class DesktopDriver {
     /** The flight screenshot is taken after this update (towing the payload out). */
     static final long FLIGHT_SHOT_UPDATE = 1300;
 
+    private final WindowRobot window;
     private final Robot robot;
     private final Path outDir;
 
     private DesktopDriver(Path outDir) throws Exception {
-        this.robot = new Robot();
-        this.robot.setAutoDelay(0);
+        this.window = new WindowRobot();
+        this.robot = window.robot();
         this.outDir = outDir;
     }
 
@@ -83,16 +84,16 @@ public final class DesktopDriver {
                 "--mute");
         JFrame frame = awaitFrame(Play.TITLE, command);
         GameCanvas canvas = find(frame, GameCanvas.class);
-        resize(frame, SHOT_WIDTH, SHOT_HEIGHT);
-        focus(frame, canvas);
+        window.resize(frame, SHOT_WIDTH, SHOT_HEIGHT);
+        window.focus(frame, canvas);
         await("the title screen", () -> heading(canvas).equals("SpaceTow"));
         check("the title screen offers the three levels and the level file, which is selected",
                 cardText(canvas).contains("Level 3: The Long Way Down") && cardText(canvas).contains("\u25b6 4 My Cave"));
-        press(KeyEvent.VK_1);
+        window.press(KeyEvent.VK_1);
         await("1 picks level 1", () -> cardText(canvas).contains("\u25b6 1 Level 1: The Pit"));
-        screenshot(frame, canvas, outDir.resolve("title.png"));
+        window.screenshot(canvas, outDir.resolve("title.png"));
 
-        press(KeyEvent.VK_ENTER);
+        window.press(KeyEvent.VK_ENTER);
         await("Enter starts level 1", () -> canvas.latest() != null && canvas.latest().levelNumber() == 1
                 && !(canvas.overlay() instanceof Card c && c.heading().equals("SpaceTow")));
         await("the keys are shown on first play", () -> canvas.overlay() != Overlay.NONE);
@@ -100,32 +101,42 @@ public final class DesktopDriver {
         await("the outcome screen", () -> heading(canvas).endsWith("complete!"));
         await("the outcome says the recording is saved", () -> cardText(canvas).contains("recording saved to play.mcap"));
         check("the first completed run is the best", cardText(canvas).contains("new best!"));
-        screenshot(frame, canvas, outDir.resolve("outcome.png"));
+        String time = String.format(java.util.Locale.ROOT, "Time %.2f s", canvas.latest().update() * 0.02);
+        check("the outcome gives the time (updates × deltaT) and the fuel used",
+                cardText(canvas).contains(time) && cardText(canvas).contains("Fuel used "));
+        window.screenshot(canvas, outDir.resolve("outcome.png"));
 
-        press(KeyEvent.VK_R);
+        window.press(KeyEvent.VK_R);
         await("R restarts the level", () -> canvas.overlay() == Overlay.NONE && canvas.latest().update() == 0);
+        window.press(KeyEvent.VK_H);
+        await("H shows the keys", () -> canvas.overlay() != Overlay.NONE);
+        window.press(KeyEvent.VK_F1);
+        await("F1 hides them again", () -> canvas.overlay() == Overlay.NONE);
         hold(clock, canvas, KeyEvent.VK_UP, 20);
         advance(clock, 30);
         check("the restarted attempt flew", canvas.latest().update() == 50 && canvas.latest().levelFuel() > 0.0);
         for (int[] size : SIZES) {
-            resize(frame, size[0], size[1]);
-            screenshot(frame, canvas, outDir.resolve("play-" + size[0] + "x" + size[1] + ".png"));
+            window.resize(frame, size[0], size[1]);
+            window.screenshot(canvas, outDir.resolve("play-" + size[0] + "x" + size[1] + ".png"));
         }
         Dimension windowed = frame.getSize();
         Dimension screen = java.awt.Toolkit.getDefaultToolkit().getScreenSize();
-        press(KeyEvent.VK_F11);
+        window.press(KeyEvent.VK_F11);
         await("F11 fills the screen", () -> frame.getSize().equals(screen));
-        press(KeyEvent.VK_F11);
+        window.press(KeyEvent.VK_F11);
         await("F11 again gives the window back its size", () -> frame.getSize().equals(windowed));
-        focus(frame, canvas);
-        press(KeyEvent.VK_ESCAPE);
+        window.focus(frame, canvas);
+        BufferedImage flying = window.stableCapture(canvas);
+        window.press(KeyEvent.VK_ESCAPE);
         await("Escape shows the pause banner", () -> heading(canvas).equals("Paused"));
+        check("the pause banner leaves the ship, in the middle of the view, in sight",
+                WindowRobot.sameMiddle(flying, window.stableCapture(canvas)));
         long paused = canvas.latest().update();
         clock.advance(25);
         clock.awaitDone(TIMEOUT_MS);
         check("the game stands still while paused", canvas.latest().update() == paused);
-        screenshot(frame, canvas, outDir.resolve("play-paused.png"));
-        press(KeyEvent.VK_Q);
+        window.screenshot(canvas, outDir.resolve("play-paused.png"));
+        window.press(KeyEvent.VK_Q);
         int code = command.await();
         check("play exits 0 after Q", code == 0);
         check("the first recording exists", Files.size(trace) > 0);
@@ -157,7 +168,7 @@ public final class DesktopDriver {
             if (!shot && done >= FLIGHT_SHOT_UPDATE) {
                 shot = true;
                 check("towing at the flight screenshot", canvas.latest().towing());
-                screenshot(frame, canvas, outDir.resolve("flight.png"));
+                window.screenshot(canvas, outDir.resolve("flight.png"));
             }
         }
         setKeys(held, InputFrame.NONE);
@@ -235,53 +246,37 @@ public final class DesktopDriver {
         Command command = Command.start("view", trace.toString());
         JFrame frame = awaitFrame(Viewer.TITLE, command);
         GameCanvas canvas = find(frame, GameCanvas.class);
-        focus(frame, canvas);
+        window.focus(frame, canvas);
         await("the trace plays", () -> update(canvas) > 30);
-        press(KeyEvent.VK_END);
+        window.press(KeyEvent.VK_END);
         long length = Long.parseLong(System.getProperty("trace.updates"));
         long lastKeyframe = Long.parseLong(System.getProperty("trace.lastKeyframe"));
         await("End seeks to the last update", () -> update(canvas) == length);
-        press(KeyEvent.VK_PAGE_UP);
+        window.press(KeyEvent.VK_PAGE_UP);
         await("Page Up seeks back to the last keyframe", () -> update(canvas) == lastKeyframe);
-        screenshot(frame, canvas, outDir.resolve("view-keyframe.png"));
+        window.screenshot(canvas, outDir.resolve("view-keyframe.png"));
         check("the viewer shows its timeline", canvas.overlay() instanceof Timeline);
         check("the timeline says the re-simulation matches", ((Timeline) canvas.overlay()).check().equals("matches trace"));
         clickTimeline(canvas, 0.5);
         long middle = 1 + Math.round(0.5 * (length - 1));
         await("a click on the middle of the timeline seeks there", () -> Math.abs(update(canvas) - middle) <= 2);
-        press(KeyEvent.VK_HOME);
+        window.press(KeyEvent.VK_HOME);
         await("Home seeks to update 1", () -> update(canvas) == 1);
-        press(KeyEvent.VK_RIGHT);
+        window.press(KeyEvent.VK_RIGHT);
         await("Right steps one update", () -> update(canvas) == 2);
-        press(KeyEvent.VK_SPACE);
+        window.press(KeyEvent.VK_SPACE);
         await("Space plays again", () -> update(canvas) > 10);
-        press(KeyEvent.VK_ESCAPE);
+        window.press(KeyEvent.VK_CLOSE_BRACKET);
+        await("] doubles the speed", () -> canvas.overlay() instanceof Timeline t && t.speed().equals("2"));
+        check("the timeline shows the update and the simulated time",
+                canvas.overlay() instanceof Timeline t && t.position() > 0 && t.deltaT() == 0.02);
+        window.press(KeyEvent.VK_ESCAPE);
         check("view exits 0 after Escape", command.await() == 0);
     }
-
-    // ---- robot and window utilities ----
 
     private static long update(GameCanvas canvas) {
         ViewFrame f = canvas.latest();
         return f == null ? -1 : f.update();
-    }
-
-    private void focus(JFrame frame, Component target) throws Exception {
-        Point p = target.getLocationOnScreen();
-        robot.mouseMove(p.x + target.getWidth() / 2, p.y + target.getHeight() / 2);
-        robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
-        robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
-        SwingUtilities.invokeAndWait(() -> {
-            frame.toFront();
-            target.requestFocusInWindow();
-        });
-        await("the game has keyboard focus", target::isFocusOwner);
-    }
-
-    private void press(int key) {
-        robot.keyPress(key);
-        robot.keyRelease(key);
-        robot.waitForIdle();
     }
 
     /** Clicks the timeline at {@code fraction} of its length. */
@@ -300,61 +295,6 @@ public final class DesktopDriver {
         robot.waitForIdle();
     }
 
-    private void resize(JFrame frame, int width, int height) throws Exception {
-        SwingUtilities.invokeAndWait(() -> {
-            frame.setSize(width, height);
-            frame.validate();
-        });
-        await("the window is " + width + " × " + height, () -> frame.getSize().equals(new Dimension(width, height)));
-        robot.waitForIdle();
-    }
-
-    /**
-     * The canvas as it is on the screen, once everything asked for has been painted: captured until
-     * two captures in a row agree, since the X server may still be showing what was there before
-     * (a loaded machine delays the window's pixels reaching the screen).
-     */
-    private void screenshot(JFrame frame, GameCanvas canvas, Path file) throws Exception {
-        BufferedImage image = capture(canvas);
-        for (int tries = 0; tries < 50; tries++) {
-            Thread.sleep(100);
-            BufferedImage again = capture(canvas);
-            if (samePixels(image, again)) {
-                break;
-            }
-            image = again;
-        }
-        ImageIO.write(image, "png", file.toFile());
-        System.out.println("screenshot " + file.getFileName() + " " + image.getWidth() + "x" + image.getHeight());
-    }
-
-    private BufferedImage capture(GameCanvas canvas) throws Exception {
-        Rectangle[] bounds = new Rectangle[1];
-        robot.waitForIdle();
-        SwingUtilities.invokeAndWait(() -> {
-            canvas.paintImmediately(0, 0, canvas.getWidth(), canvas.getHeight());
-            java.awt.Toolkit.getDefaultToolkit().sync();
-            Point p = canvas.getLocationOnScreen();
-            bounds[0] = new Rectangle(p.x, p.y, canvas.getWidth(), canvas.getHeight());
-        });
-        robot.waitForIdle();
-        return robot.createScreenCapture(bounds[0]);
-    }
-
-    private static boolean samePixels(BufferedImage a, BufferedImage b) {
-        if (a.getWidth() != b.getWidth() || a.getHeight() != b.getHeight()) {
-            return false;
-        }
-        for (int y = 0; y < a.getHeight(); y++) {
-            for (int x = 0; x < a.getWidth(); x++) {
-                if (a.getRGB(x, y) != b.getRGB(x, y)) {
-                    return false;
-                }
-            }
-        }
-        return true;
-    }
-
     private static JFrame awaitFrame(String titlePrefix, Command command) throws Exception {
         JFrame[] found = new JFrame[1];
         await("a visible window titled '" + titlePrefix + "'", () -> {
@@ -371,39 +311,6 @@ public final class DesktopDriver {
             return false;
         });
         return found[0];
-    }
-
-    private static <T> T find(Container root, Class<T> type) {
-        for (Component c : root.getComponents()) {
-            if (type.isInstance(c)) {
-                return type.cast(c);
-            }
-            if (c instanceof Container inner) {
-                T t = find(inner, type);
-                if (t != null) {
-                    return t;
-                }
-            }
-        }
-        return null;
-    }
-
-    private static void await(String what, BooleanSupplier condition) throws Exception {
-        long end = System.currentTimeMillis() + TIMEOUT_MS;
-        while (!condition.getAsBoolean()) {
-            if (System.currentTimeMillis() > end) {
-                throw new AssertionError("timed out waiting for: " + what);
-            }
-            Thread.sleep(20);
-        }
-        System.out.println("ok: " + what);
-    }
-
-    private static void check(String what, boolean condition) {
-        if (!condition) {
-            throw new AssertionError("failed: " + what);
-        }
-        System.out.println("ok: " + what);
     }
 
     /** A CLI command running on a thread of its own, as {@code spacetow ARGS} would run. */

@@ -26,7 +26,9 @@ import spacetow.trace.TraceReader;
  * recording. Run by {@code scripts/desktop-bench.sh}, which
  * provides the display; prints one line per figure.
  *
- * <p>Usage: {@code DesktopIdleBench TRACE SCRIPT [SECONDS]}.
+ * <p>Usage: {@code DesktopIdleBench TRACE SCRIPT [SECONDS]}, or {@code DesktopIdleBench --flight-only
+ * SCRIPT SECONDS} for the flight and quitting alone (run by {@code scripts/desktop-quit-bench.sh}
+ * after a long flight).
  */
 public final class DesktopIdleBench {
     private static final com.sun.management.OperatingSystemMXBean OS =
@@ -41,11 +43,15 @@ public final class DesktopIdleBench {
     }
 
     public static void main(String[] args) throws Exception {
-        long seconds = args.length > 2 ? Long.parseLong(args[2]) : 30;
+        boolean flightOnly = args[0].equals("--flight-only");
+        int first = flightOnly ? 1 : 0;
+        long seconds = args.length > first + 2 ? Long.parseLong(args[first + 2]) : 30;
         DesktopIdleBench bench = new DesktopIdleBench(seconds);
         try {
-            bench.viewer(TraceReader.read(Path.of(args[0])));
-            bench.play(InputScript.read(Path.of(args[1])).frames());
+            if (!flightOnly) {
+                bench.viewer(TraceReader.read(Path.of(args[first])));
+            }
+            bench.play(InputScript.read(Path.of(args[first + 1])).frames(), !flightOnly);
         } catch (Exception | AssertionError e) {
             System.out.println("desktop-bench: FAILED: " + e);
             e.printStackTrace(System.out);
@@ -72,7 +78,8 @@ public final class DesktopIdleBench {
         viewer.join(10_000);
     }
 
-    private void play(List<InputFrame> script) throws Exception {
+    /** The play window: idle figures when {@code idle}, then the scripted flight and quitting. */
+    private void play(List<InputFrame> script, boolean idle) throws Exception {
         Path recording = java.nio.file.Files.createTempDirectory("desktop-bench").resolve("bench.mcap");
         Thread play = new Thread(() -> {
             try {
@@ -83,14 +90,18 @@ public final class DesktopIdleBench {
         }, "play");
         play.start();
         GameCanvas canvas = canvasOf(Play.TITLE);
-        cpu("play, title screen", canvas);
+        if (idle) {
+            cpu("play, title screen", canvas);
+        }
         press(KeyEvent.VK_ENTER);
         // The level waits for the first key that flies: the HUD is on, no update has run.
         await(() -> canvas.options().hud());
-        cpu("play, level waiting for its first key", canvas);
-        press(KeyEvent.VK_ESCAPE);
-        cpu("play, paused", canvas);
-        press(KeyEvent.VK_ESCAPE);
+        if (idle) {
+            cpu("play, level waiting for its first key", canvas);
+            press(KeyEvent.VK_ESCAPE);
+            cpu("play, paused", canvas);
+            press(KeyEvent.VK_ESCAPE);
+        }
         frames(canvas, script);
         press(KeyEvent.VK_ESCAPE);
         robot.keyPress(KeyEvent.VK_Q);
@@ -171,6 +182,7 @@ public final class DesktopIdleBench {
         key(KeyEvent.VK_RIGHT, from.right(), to.right());
         key(KeyEvent.VK_UP, from.thrust(), to.thrust());
         key(KeyEvent.VK_SPACE, from.tow(), to.tow());
+        key(KeyEvent.VK_X, from.other(), to.other());
     }
 
     private void key(int code, boolean was, boolean now) {
