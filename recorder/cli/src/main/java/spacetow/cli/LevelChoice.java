@@ -10,9 +10,10 @@ import spacetow.trace.RunInfo;
 import spacetow.trace.Runs;
 
 /**
- * Which level {@code record} and {@code play} run: a shipped one by number, or any level file of
- * the documented format (docs/level-design.md), validated with file:line:col errors. At most one
- * of the two; without either, the command's default level.
+ * Which level {@code record} runs: a shipped one by number, or any level file of the documented
+ * format (docs/level-design.md), validated with file:line:col errors. At most one of the two;
+ * without either, the command's default level. {@code play}, which offers a level file beside the
+ * shipped levels, reads its file through {@link #levelFileText}.
  */
 public final class LevelChoice {
     @Option(names = "--level", paramLabel = "N", description = "Shipped level number, from 1.")

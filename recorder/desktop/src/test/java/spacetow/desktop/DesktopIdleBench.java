@@ -43,15 +43,16 @@ public final class DesktopIdleBench {
     }
 
     public static void main(String[] args) throws Exception {
+        // TRACE SCRIPT [SECONDS], or --flight-only SCRIPT SECONDS: the script and seconds are the last two.
         boolean flightOnly = args[0].equals("--flight-only");
-        int first = flightOnly ? 1 : 0;
-        long seconds = args.length > first + 2 ? Long.parseLong(args[first + 2]) : 30;
+        Path script = Path.of(args[1]);
+        long seconds = args.length > 2 ? Long.parseLong(args[2]) : 30;
         DesktopIdleBench bench = new DesktopIdleBench(seconds);
         try {
             if (!flightOnly) {
-                bench.viewer(TraceReader.read(Path.of(args[first])));
+                bench.viewer(TraceReader.read(Path.of(args[0])));
             }
-            bench.play(InputScript.read(Path.of(args[first + 1])).frames(), !flightOnly);
+            bench.play(InputScript.read(script).frames(), !flightOnly);
         } catch (Exception | AssertionError e) {
             System.out.println("desktop-bench: FAILED: " + e);
             e.printStackTrace(System.out);
