@@ -49,7 +49,7 @@ class TraceFormatDocTest {
     private static List<Descriptor> messages(String topic) {
         return switch (topic) {
             case "/input" -> List.of(Input.getDescriptor());
-            case "/state" -> List.of(State.getDescriptor(), Body.getDescriptor());
+            case "/state" -> List.of(State.getDescriptor(), Body.getDescriptor(), spacetow.trace.proto.Joint.getDescriptor());
             case "/contacts" -> List.of(Contacts.getDescriptor(), Contact.getDescriptor());
             default -> throw new IllegalArgumentException(topic);
         };
