@@ -25,27 +25,32 @@ import java.util.Locale;
  * waits for a core. Every run must end on the same
  * state hash as the first; a mismatch is a determinism failure, reported as an error.
  * The bytes allocated per update are the simulating thread's allocation counter over the update
- * loops of all timed runs (building the worlds excluded), divided by the updates they ran.
+ * loops of all timed runs (building the worlds excluded), divided by the updates they ran; the
+ * steady-state figure counts only the second half of each run, after a fresh world's buffers have
+ * grown to the scene's size.
  */
 public final class SceneBenchmark {
     public static final double DELTA_T = 1.0 / 60.0;
     public static final Vec2 GRAVITY = new Vec2(0.0, -10.0);
     public static final int TIMED_RUNS = 5;
     public static final int EXTRA_WARMUP_RUNS = 2;
-    private static final com.sun.management.ThreadMXBean THREADS =
+    static final com.sun.management.ThreadMXBean THREADS =
             (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
     private static final List<BenchScene> SCENES = List.of(new RainScene(), new PyramidScene(), new CaveScene());
 
     /** One scene's figures. */
     public record Result(String scene, Preset preset, int updates, double microsPerUpdate, long hash,
-            String qualityName, double quality, long bytesPerUpdate) {
+            String qualityName, double quality, long bytesPerUpdate, long steadyBytesPerUpdate, AsleepCost asleep) {
         /**
          * The documented line: {@code scene=<name> us_per_update=<median> hash=<hex> <quality>=<value>
-         * bytes_per_update=<mean>}.
+         * bytes_per_update=<mean> steady_bytes_per_update=<mean>}, and with sleeping on
+         * {@link AsleepCost#fields()} after it.
          */
         public String line() {
-            return String.format(Locale.ROOT, "scene=%s us_per_update=%.1f hash=%s %s=%.6f bytes_per_update=%d", scene,
-                    microsPerUpdate, StateHash.hex(hash), qualityName, quality, bytesPerUpdate);
+            String line = String.format(Locale.ROOT,
+                    "scene=%s us_per_update=%.1f hash=%s %s=%.6f bytes_per_update=%d steady_bytes_per_update=%d", scene,
+                    microsPerUpdate, StateHash.hex(hash), qualityName, quality, bytesPerUpdate, steadyBytesPerUpdate);
+            return asleep == null ? line : line + " " + asleep.fields();
         }
     }
 
@@ -76,9 +81,13 @@ public final class SceneBenchmark {
         WorldConfig config = config(preset, sleep);
         World probed = scene.build(config);
         QualityProbe probe = scene.probe(probed);
+        int asleepAt = -1;
         for (int i = 0; i < scene.updates(); i++) {
             probed.update();
             probe.observe();
+            if (asleepAt < 0 && sleep.enabled() && AsleepCost.allAsleep(probed)) {
+                asleepAt = i + 1;
+            }
         }
         long hash = probed.stateHash();
         for (int r = 0; r < EXTRA_WARMUP_RUNS; r++) {
@@ -86,20 +95,28 @@ public final class SceneBenchmark {
         }
         long[] nanos = new long[TIMED_RUNS];
         long bytes = 0;
+        long steadyBytes = 0;
         for (int r = 0; r < TIMED_RUNS; r++) {
             RunCost cost = runOnce(scene, config, hash, name, "timed run " + (r + 1));
             nanos[r] = cost.nanos();
             bytes += cost.bytes();
+            steadyBytes += cost.secondHalfBytes();
         }
         Arrays.sort(nanos);
         double micros = nanos[TIMED_RUNS / 2] / 1e3 / scene.updates();
         long bytesPerUpdate = Math.round((double) bytes / ((long) TIMED_RUNS * scene.updates()));
+        int secondHalf = scene.updates() - scene.updates() / 2;
+        long steadyPerUpdate = Math.round((double) steadyBytes / ((long) TIMED_RUNS * secondHalf));
+        AsleepCost asleep = sleep.enabled() ? AsleepCost.measure(scene, config, asleepAt) : null;
         return new Result(scene.name(), preset, scene.updates(), micros, hash, scene.qualityName(), probe.value(),
-                bytesPerUpdate);
+                bytesPerUpdate, steadyPerUpdate, asleep);
     }
 
-    /** What one run's updates cost the simulating thread: CPU nanoseconds and bytes allocated. */
-    private record RunCost(long nanos, long bytes) {
+    /**
+     * What one run's updates cost the simulating thread: CPU nanoseconds, bytes allocated, and the
+     * bytes allocated over the second half of its updates.
+     */
+    private record RunCost(long nanos, long bytes, long secondHalfBytes) {
     }
 
     /** The cost of one run of a freshly built world; it must end on {@code hash}. */
@@ -107,17 +124,23 @@ public final class SceneBenchmark {
         World world = scene.build(config);
         long thread = Thread.currentThread().getId();
         long allocated = THREADS.getThreadAllocatedBytes(thread);
+        long halfway = allocated;
+        int half = scene.updates() / 2;
         long start = THREADS.getCurrentThreadCpuTime(); // determinism-exempt: benchmark timing around whole runs
         for (int i = 0; i < scene.updates(); i++) {
+            if (i == half) {
+                halfway = THREADS.getThreadAllocatedBytes(thread);
+            }
             world.update();
         }
         long nanos = THREADS.getCurrentThreadCpuTime() - start; // determinism-exempt: benchmark timing
-        long bytes = THREADS.getThreadAllocatedBytes(thread) - allocated;
+        long end = THREADS.getThreadAllocatedBytes(thread);
+        long bytes = end - allocated;
         if (world.stateHash() != hash) {
             throw new IllegalStateException("scene " + name + " is not deterministic: " + what + " ended on hash "
                     + StateHash.hex(world.stateHash()) + ", the first run on " + StateHash.hex(hash));
         }
-        return new RunCost(nanos, bytes);
+        return new RunCost(nanos, bytes, end - halfway);
     }
 
     /** The scene called {@code name}; an unknown name is rejected naming the known ones. */

@@ -18,12 +18,15 @@ import spacetow.cli.UserInputException;
 /**
  * {@code spacetow bench scene rain|pyramid|cave}: one standard comparison scene at deltaT 1/60 s,
  * gravity (0, −10); prints {@code scene=<name> us_per_update=<median> hash=<hex> <quality>=<value>
- * bytes_per_update=<mean>}.
+ * bytes_per_update=<mean> steady_bytes_per_update=<mean>}, with {@code --sleep} followed by what an
+ * update costs once every body sleeps.
  */
 @Command(name = "scene", mixinStandardHelpOptions = true,
         description = "Run a standard engine-comparison scene and print: scene=<name> us_per_update=<median of 5 "
                 + "after a warm-up> hash=<final state hash> <quality>=<value> bytes_per_update=<bytes allocated "
-                + "per update, mean over the timed runs>.")
+                + "per update, mean over the timed runs> steady_bytes_per_update=<the same over the second half of "
+                + "each run>; with --sleep also asleep_at=<first update with every body asleep> all_asleep_us=<CPU "
+                + "us of an update once all sleep> all_asleep_us_per_1000=<the same per 1000 sleeping bodies>.")
 final class BenchSceneCommand implements Callable<Integer> {
     @Parameters(arity = "1..*", paramLabel = "SCENE", description = "rain, pyramid or cave (several allowed).")
     List<String> scenes;

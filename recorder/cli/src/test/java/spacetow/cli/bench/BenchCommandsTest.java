@@ -24,7 +24,7 @@ class BenchCommandsTest {
         CliRun r = run("bench", "scene", "cave");
         assertEquals(ExitCode.OK, r.code(), r.err());
         String line = r.out().strip();
-        assertTrue(line.matches("scene=cave us_per_update=\\d+\\.\\d hash=[0-9a-f]{16} max_penetration=\\d+\\.\\d{6} bytes_per_update=\\d+"), line);
+        assertTrue(line.matches("scene=cave us_per_update=\\d+\\.\\d hash=[0-9a-f]{16} max_penetration=\\d+\\.\\d{6} bytes_per_update=\\d+ steady_bytes_per_update=\\d+"), line);
         assertTrue(line.contains("hash=" + CAVE_FAST_HASH), "actual line: " + line);
     }
 
@@ -38,7 +38,7 @@ class BenchCommandsTest {
         CliRun r = run("bench", "scene", "cave", "--sleep");
         assertEquals(ExitCode.OK, r.code(), r.err());
         String line = r.out().strip();
-        assertTrue(line.matches("scene=cave us_per_update=\\d+\\.\\d hash=[0-9a-f]{16} max_penetration=\\d+\\.\\d{6} bytes_per_update=\\d+"), line);
+        assertTrue(line.matches("scene=cave us_per_update=\\d+\\.\\d hash=[0-9a-f]{16} max_penetration=\\d+\\.\\d{6} bytes_per_update=\\d+ steady_bytes_per_update=\\d+ asleep_at=-1 all_asleep_us=NaN all_asleep_us_per_1000=NaN"), line);
         assertTrue(line.contains("hash=" + CAVE_FAST_HASH), "actual line: " + line);
     }
 
