@@ -363,6 +363,7 @@ public final class Body {
             wake();
         }
         intangible = value;
+        owner.version++;
     }
 
     /** True when a connector with collisions disabled joins this body to {@code other}. */
@@ -420,6 +421,7 @@ public final class Body {
             vx = 0.0;
             vy = 0.0;
         }
+        owner.version++;
     }
 
     public boolean isRotationFrozen() {
@@ -435,6 +437,7 @@ public final class Body {
         if (frozen) {
             w = 0.0;
         }
+        owner.version++;
     }
 
     // ---- sleeping ----

@@ -314,6 +314,31 @@ public final class Dynamics {
         }
     }
 
+    /**
+     * How many bodies are awake and simulated (dynamic and kinematic ones, every body while stage
+     * skipping is off), bringing the lists up to date first. These, with {@link #moving(int)}, are
+     * the only bodies an update can change: an asleep body's state stays as it was until something
+     * wakes it, which puts it back in this list, and a static body never moves.
+     */
+    public int movingCount() {
+        refreshSleepLists();
+        return movingCount;
+    }
+
+    /** The awake simulated body at {@code index} of {@link #movingCount()}, in id order. */
+    public Body moving(int index) {
+        return moving[index];
+    }
+
+    /**
+     * Counts changes to the body list, to a body's collision filter and restores: state kept per
+     * body outside this registry (the state hash's terms, snapshot staging) must be rebuilt when it
+     * changed, since bodies may have come, gone or been put back.
+     */
+    public long bodiesVersion() {
+        return version;
+    }
+
     /** True while some body in the world is asleep. */
     public boolean anyAsleep() {
         refreshSleepLists();
@@ -450,6 +475,7 @@ public final class Dynamics {
             s.body().asleep = s.asleep();
             s.body().stillTime = s.stillTime();
         }
+        version++;
         rebuildLists();
         synchronized (idLock) {
             nextBodyId = state.nextBodyId();

@@ -3,11 +3,13 @@ package crappy.world;
 import crappy.dynamics.Body;
 import crappy.dynamics.BodyType;
 import crappy.dynamics.Connector;
+import crappy.dynamics.Dynamics;
 import java.util.List;
 
 /**
- * The end-of-update guard against NaN and infinity. Checks every moving body's motion state and
- * every connector's length and tension, in id order, so the first bad value reported is the same
+ * The end-of-update guard against NaN and infinity. Checks every awake moving body's motion state
+ * and every connector's length and tension, in id order, (asleep bodies are skipped: nothing changed
+ * them since they were checked awake) so the first bad value reported is the same
  * on every run. Allocates nothing unless it finds one.
  */
 final class FiniteCheck {
@@ -15,9 +17,9 @@ final class FiniteCheck {
     }
 
     /** Throws {@link NonFiniteStateException} naming the first non-finite field found in update {@code update}. */
-    static void check(long update, List<Body> bodies, List<Connector> connectors) {
-        for (int i = 0, n = bodies.size(); i < n; i++) {
-            Body b = bodies.get(i);
+    static void check(long update, Dynamics dynamics, List<Connector> connectors) {
+        for (int i = 0, n = dynamics.movingCount(); i < n; i++) {
+            Body b = dynamics.moving(i);
             if (b.type() != BodyType.STATIC) {
                 checkBody(update, b);
             }

@@ -13,7 +13,8 @@ import java.util.List;
  * thread: {@link #publish} copies primitive values into reused staging arrays under a short lock;
  * {@link #latest} builds the immutable {@link WorldSnapshot} from them on the reader's thread, only
  * when asked, and caches it until the next publish. Readers therefore always see one complete
- * update, never a mixture.
+ * update, never a mixture. After an update only the bodies it may have changed are copied
+ * ({@link UpdatedBodies}); everything is copied again when the body list changed.
  */
 final class SnapshotPublisher {
     private static final int BODY_DOUBLES = 10;
@@ -33,17 +34,38 @@ final class SnapshotPublisher {
     private int connectorCount;
     private double[] connectorDoubles = new double[0];
     private int[] connectorInts = new int[0];
+    /** Where each body's values sit in the staging arrays, by id, as of the last full copy. */
+    private int[] slotById = new int[16];
+    private long seenBodiesVersion = -1;
     private long version;
     private long cachedVersion = -1;
     private WorldSnapshot cached;
 
     /** Copies the state of {@code bodies} and {@code connectors} (both in id order) as the latest. */
     void publish(long count, double simulatedTime, long hash, List<Body> bodies, List<Connector> connectors) {
+        publish(count, simulatedTime, hash, bodies, connectors, -1, null);
+    }
+
+    /**
+     * As {@link #publish(long, double, long, List, List)}, copying only the {@code updated} bodies
+     * while {@code bodiesVersion} ({@link crappy.dynamics.Dynamics#bodiesVersion()}) is the one of
+     * the last full copy; {@code updated} null copies everything.
+     */
+    void publish(long count, double simulatedTime, long hash, List<Body> bodies, List<Connector> connectors,
+            long bodiesVersion, UpdatedBodies updated) {
         synchronized (lock) {
             updateCount = count;
             time = simulatedTime;
             stateHash = hash;
-            stageBodies(bodies);
+            if (updated != null && bodiesVersion == seenBodiesVersion) {
+                for (int i = 0, n = updated.count(); i < n; i++) {
+                    Body b = updated.get(i);
+                    stageBody(slotById[b.id()], b);
+                }
+            } else {
+                stageBodies(bodies);
+                seenBodiesVersion = updated == null ? -1 : bodiesVersion;
+            }
             stageConnectors(connectors);
             version++;
         }
@@ -57,29 +79,37 @@ final class SnapshotPublisher {
             bodyDoubles = new double[capacity * BODY_DOUBLES];
             bodyInts = new int[capacity * BODY_INTS];
         }
+        if (n > 0 && slotById.length <= bodies.get(n - 1).id()) {
+            slotById = new int[Math.max(bodies.get(n - 1).id() + 1, 2 * slotById.length)];
+        }
         for (int i = 0; i < n; i++) {
             Body b = bodies.get(i);
-            int d = i * BODY_DOUBLES;
-            bodyDoubles[d] = b.positionX();
-            bodyDoubles[d + 1] = b.positionY();
-            bodyDoubles[d + 2] = b.angle();
-            bodyDoubles[d + 3] = b.angleCos();
-            bodyDoubles[d + 4] = b.angleSin();
-            bodyDoubles[d + 5] = b.velocityX();
-            bodyDoubles[d + 6] = b.velocityY();
-            bodyDoubles[d + 7] = b.angularVelocity();
-            bodyDoubles[d + 8] = b.centerOfMassX();
-            bodyDoubles[d + 9] = b.centerOfMassY();
-            int k = i * BODY_INTS;
-            bodyInts[k] = b.id();
-            bodyInts[k + 1] = b.tags();
-            bodyInts[k + 2] = b.canCollideWith();
-            bodyInts[k + 3] = b.type().ordinal() | (b.isIntangible() ? 4 : 0) | (b.isPositionFrozen() ? 8 : 0)
-                    | (b.isRotationFrozen() ? 16 : 0) | (b.isAsleep() ? 32 : 0);
-            shapes[i] = b.shape();
+            slotById[b.id()] = i;
+            stageBody(i, b);
         }
         Arrays.fill(shapes, n, bodyCount > n ? bodyCount : n, null);
         bodyCount = n;
+    }
+
+    private void stageBody(int i, Body b) {
+        int d = i * BODY_DOUBLES;
+        bodyDoubles[d] = b.positionX();
+        bodyDoubles[d + 1] = b.positionY();
+        bodyDoubles[d + 2] = b.angle();
+        bodyDoubles[d + 3] = b.angleCos();
+        bodyDoubles[d + 4] = b.angleSin();
+        bodyDoubles[d + 5] = b.velocityX();
+        bodyDoubles[d + 6] = b.velocityY();
+        bodyDoubles[d + 7] = b.angularVelocity();
+        bodyDoubles[d + 8] = b.centerOfMassX();
+        bodyDoubles[d + 9] = b.centerOfMassY();
+        int k = i * BODY_INTS;
+        bodyInts[k] = b.id();
+        bodyInts[k + 1] = b.tags();
+        bodyInts[k + 2] = b.canCollideWith();
+        bodyInts[k + 3] = b.type().ordinal() | (b.isIntangible() ? 4 : 0) | (b.isPositionFrozen() ? 8 : 0)
+                | (b.isRotationFrozen() ? 16 : 0) | (b.isAsleep() ? 32 : 0);
+        shapes[i] = b.shape();
     }
 
     private void stageConnectors(List<Connector> connectors) {

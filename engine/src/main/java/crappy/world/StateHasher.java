@@ -1,118 +1,50 @@
 package crappy.world;
 
 import crappy.dynamics.Body;
-import crappy.dynamics.BodyType;
+import crappy.dynamics.Dynamics;
 import java.util.List;
 
 /**
- * Computes exactly {@link StateHash#of} but skips the byte-by-byte work for runs of consecutive
- * static bodies, whose bytes never change (a static body cannot be moved or given a velocity).
- *
- * <p>Why a run can be skipped: one FNV-1a step is h' = (h XOR b)·P (mod 2⁶⁴), and because b < 256,
- * h XOR b = h + δ with δ = ((h mod 256) XOR b) − (h mod 256), which depends on h's low byte only;
- * that low byte evolves on its own (l' = (l XOR b)·P mod 256). So over a fixed byte sequence of
- * length m, h_m = P^m·h_0 + C(l_0), where C depends only on the low byte l_0 of the starting hash.
- * For each run this class tabulates C for all 256 low bytes once (by hashing the run from h_0 =
- * l_0, which gives C(l_0) = h_m − P^m·l_0), then hashes the whole run with one multiply and add.
- * Arithmetic mod 2⁶⁴ is exact, so the result is bit-identical to the plain loop.
- *
- * <p>The table of a run is kept while the run holds the same body objects in the same order; any
- * change (a static body added or removed) rebuilds it.
+ * Keeps {@link StateHash} up to date incrementally: the sum of the bodies' terms is kept between
+ * updates, and an update re-hashes only the bodies it may have changed ({@link UpdatedBodies}),
+ * replacing each one's old term by its new one. An update in which every body is asleep therefore
+ * hashes no body at all. Whenever the body list changed ({@link Dynamics#bodiesVersion()}) every
+ * term is computed afresh. Sums mod 2⁶⁴ are exact, so the result is bit-identical to
+ * {@link StateHash#of}.
  */
 final class StateHasher {
-    /** Runs shorter than this are hashed directly: tabulating them would not pay for itself. */
-    static final int MIN_RUN = 8;
-    private Run[] runs = new Run[4];
-    private int runCount;
+    private long[] termById = new long[16];
+    private long sum;
+    private long seenVersion = -1;
 
-    /** The same value as {@link StateHash#of}{@code (updateCount, bodies)}. */
-    long hash(long updateCount, List<Body> bodies) {
-        long h = StateHash.mix(StateHash.OFFSET_BASIS, updateCount);
+    /** The same value as {@link StateHash#of}{@code (updateCount, dynamics.bodies())}. */
+    long hash(long updateCount, Dynamics dynamics, UpdatedBodies updated) {
+        List<Body> bodies = dynamics.bodies();
+        if (dynamics.bodiesVersion() != seenVersion) {
+            rehashAll(bodies);
+            seenVersion = dynamics.bodiesVersion();
+        } else {
+            for (int i = 0, n = updated.count(); i < n; i++) {
+                Body b = updated.get(i);
+                long term = StateHash.term(b);
+                sum += term - termById[b.id()];
+                termById[b.id()] = term;
+            }
+        }
+        return StateHash.combine(updateCount, bodies.size(), sum);
+    }
+
+    private void rehashAll(List<Body> bodies) {
         int n = bodies.size();
-        h = StateHash.mix(h, (long) n);
-        int used = 0;
-        int i = 0;
-        while (i < n) {
-            int end = staticRunEnd(bodies, i);
-            if (end - i >= MIN_RUN) {
-                Run run = runFor(used++, bodies, i, end);
-                h = run.multiplier * h + run.constant[(int) (h & 0xff)];
-                i = end;
-            } else {
-                h = mixBody(h, bodies.get(i));
-                i++;
-            }
+        if (n > 0 && termById.length <= bodies.get(n - 1).id()) {
+            termById = new long[Math.max(bodies.get(n - 1).id() + 1, 2 * termById.length)];
         }
-        runCount = used;
-        return h;
-    }
-
-    private static int staticRunEnd(List<Body> bodies, int from) {
-        int end = from;
-        while (end < bodies.size() && bodies.get(end).type() == BodyType.STATIC) {
-            end++;
-        }
-        return end;
-    }
-
-    /** The cached run at {@code slot} when it holds exactly bodies[from, to); otherwise a new one. */
-    private Run runFor(int slot, List<Body> bodies, int from, int to) {
-        if (slot < runCount && runs[slot].matches(bodies, from, to)) {
-            return runs[slot];
-        }
-        if (slot == runs.length) {
-            runs = java.util.Arrays.copyOf(runs, 2 * runs.length);
-        }
-        Run run = new Run(bodies, from, to);
-        runs[slot] = run;
-        runCount = Math.max(runCount, slot + 1);
-        return run;
-    }
-
-    /** One body's bytes, exactly as {@link StateHash#of} feeds them. */
-    static long mixBody(long hash, Body b) {
-        long h = StateHash.mix(hash, (long) b.id());
-        h = StateHash.mix(h, b.positionX());
-        h = StateHash.mix(h, b.positionY());
-        h = StateHash.mix(h, b.angle());
-        h = StateHash.mix(h, b.velocityX());
-        h = StateHash.mix(h, b.velocityY());
-        h = StateHash.mix(h, b.angularVelocity());
-        return StateHash.mixSleep(h, b);
-    }
-
-    /** A tabulated run of static bodies: h_out = multiplier · h_in + constant[h_in mod 256]. */
-    private static final class Run {
-        final Body[] bodies;
-        final long multiplier;
-        final long[] constant = new long[256];
-
-        Run(List<Body> source, int from, int to) {
-            bodies = source.subList(from, to).toArray(new Body[0]);
-            long m = 1;
-            for (int k = 0; k < 8 * 7 * bodies.length; k++) {
-                m *= StateHash.PRIME;
-            }
-            multiplier = m;
-            for (int low = 0; low < 256; low++) {
-                long h = low;
-                for (Body b : bodies) {
-                    h = mixBody(h, b);
-                }
-                constant[low] = h - m * low;
-            }
-        }
-
-        boolean matches(List<Body> source, int from, int to) {
-            if (to - from != bodies.length) {
-                return false;
-            }
-            for (int k = 0; k < bodies.length; k++) {
-                if (source.get(from + k) != bodies[k]) {
-                    return false;
-                }
-            }
-            return true;
+        sum = 0L;
+        for (int i = 0; i < n; i++) {
+            Body b = bodies.get(i);
+            long term = StateHash.term(b);
+            termById[b.id()] = term;
+            sum += term;
         }
     }
 }

@@ -25,6 +25,8 @@ public final class World {
     private final Contacts contacts = new Contacts();
     private final SnapshotPublisher publisher = new SnapshotPublisher();
     private final StateHasher hasher = new StateHasher();
+    /** The bodies the current update may have changed: all that the hash and the snapshot re-read. */
+    private final UpdatedBodies updated = new UpdatedBodies();
     private final Object queueLock = new Object();
     private ArrayList<PendingChange> queued = new ArrayList<>();
     private ArrayList<PendingChange> draining = new ArrayList<>();
@@ -232,7 +234,7 @@ public final class World {
             }
             checkFinite();
             finishUpdate();
-            publishSnapshot();
+            publishUpdatedSnapshot();
             return stateHash;
         } finally {
             endUpdate();
@@ -371,14 +373,15 @@ public final class World {
     }
 
     /**
-     * End of the iterations. Reads every moving body's motion state and every connector's length and
+     * End of the iterations. Reads every awake moving body's motion state (an asleep body's was
+     * checked while it was last awake and has not changed since) and every connector's length and
      * tension; writes nothing, or on the first NaN or infinity (in id order) records the failure and
      * throws {@link NonFiniteStateException}, so the update count, the state hash and the snapshot
      * stay those of the last good update and no recorder ever sees the value.
      */
     private void checkFinite() {
         try {
-            FiniteCheck.check(updateCount + 1, dynamics.bodies(), dynamics.connectors());
+            FiniteCheck.check(updateCount + 1, dynamics, dynamics.connectors());
         } catch (NonFiniteStateException e) {
             failure = e;
             throw e;
@@ -393,13 +396,14 @@ public final class World {
     }
 
     /**
-     * End of the update. Reads the active deltaT and every body's state; clears the latched
+     * End of the update. Reads the active deltaT and the awake bodies' state; clears the latched
      * programmer forces, runs the sleep stage when the active configuration enables sleeping
      * (still times, islands, falling asleep), and writes the update count, the clock and the state
-     * hash.
+     * hash, which re-hashes only the bodies that were awake before the sleep stage.
      */
     private void finishUpdate() {
         dynamics.clearUserForces();
+        updated.collect(dynamics);
         contacts.updateSleep(dynamics, active.sleep(), active.deltaT());
         if (Double.doubleToRawLongBits(active.deltaT()) != Double.doubleToRawLongBits(timeDeltaT)) {
             timeBase = time();
@@ -407,12 +411,18 @@ public final class World {
             timeDeltaT = active.deltaT();
         }
         updateCount++;
-        stateHash = hasher.hash(updateCount, dynamics.bodies());
+        stateHash = hasher.hash(updateCount, dynamics, updated);
     }
 
     /** Reads every body and connector; writes the staging copy readers build {@link #snapshot()} from. */
     private void publishSnapshot() {
         publisher.publish(updateCount, time(), stateHash, dynamics.bodies(), dynamics.connectors());
+    }
+
+    /** As {@link #publishSnapshot()} at the end of an update, copying only the bodies it may have changed. */
+    private void publishUpdatedSnapshot() {
+        publisher.publish(updateCount, time(), stateHash, dynamics.bodies(), dynamics.connectors(),
+                dynamics.bodiesVersion(), updated);
     }
 
     // ---- full state ----

@@ -60,9 +60,9 @@ class SameJvmDeterminismTest {
      */
     @ParameterizedTest
     @CsvSource({
-        "SEMI_IMPLICIT_EULER, 634e714968849004",
-        "IMPROVED_EULER, 73575249d168c7a3",
-        "RK4, 5f98ce961bf35fdf"})
+        "SEMI_IMPLICIT_EULER, 2aa1a290ecbc3567",
+        "IMPROVED_EULER, 437a195ef21c161d",
+        "RK4, bf159a3bdf72457e"})
     void pinnedHashAfter400Updates(Integrator integrator, String pinned) {
         long[] hashes = DeterminismScene.hashes(DeterminismScene.light(integrator), 400);
         String actual = StateHash.hex(hashes[399]);

@@ -18,7 +18,7 @@ import org.junit.jupiter.params.provider.MethodSource;
 class ContactDeterminismTest {
     private static final int UPDATES = 100;
     /** Update 100 of the contact scene; changes only when contact behaviour is changed on purpose. */
-    private static final String PINNED = "0aa735d855f74b3f";
+    private static final String PINNED = "6c5bcf8b2ca36e5a";
 
     @Test
     void pinnedHash() {

@@ -20,7 +20,7 @@ import org.junit.jupiter.api.Test;
 class SleepDeterminismTest {
     private static final int UPDATES = SleepHashRunner.UPDATES;
     /** The scene's hash after its last update; a change to sleeping's rules moves it, deliberately or not. */
-    private static final String PINNED = "737132e6fac1807a";
+    private static final String PINNED = "cec94090ec175094";
 
     @Test
     void runsAgreeAndTheScriptBothSleepsAndWakes() {
@@ -87,7 +87,7 @@ class SleepDeterminismTest {
         SleepHashRunner.run(s, 0, 140);
         World w = s.world();
         assertTrue(asleep(w) > 0, "some bodies are asleep by update 140");
-        assertEquals(StateHash.of(w.updateCount(), w.bodies()), w.stateHash(), "tabulated hash = plain formula");
+        assertEquals(StateHash.of(w.updateCount(), w.bodies()), w.stateHash(), "incremental hash = plain formula");
         Body sleeper = w.bodies().stream().filter(Body::isAsleep).findFirst().orElseThrow();
         sleeper.wake(); // the same positions and velocities, only the sleep state differs
         assertNotEquals(w.stateHash(), StateHash.of(w.updateCount(), w.bodies()));

@@ -24,102 +24,102 @@ class LevelScriptsTest {
     static Stream<Arguments> scripts() {
         return Stream.of(
                 Arguments.of("level1-complete", """
-                    0 unfrozen SHIP 41882412935b1fe9
-                    790 tow_attached - 8987d50cb39a97f6
-                    790 unfrozen PAYLOAD 8987d50cb39a97f6
-                    1728 win - 8160f83c8a9e7472
-                    1728 tow_broken LEVEL_WON 8160f83c8a9e7472
-                    1878 level_complete level1 88201fb960ff6465
-                    1878 level_started level2 88201fb960ff6465
-                    end 1889 4a551ace88493ab2
+                    0 unfrozen SHIP 0f33b0bdb516a12c
+                    790 tow_attached - e3c82918d193fe43
+                    790 unfrozen PAYLOAD e3c82918d193fe43
+                    1728 win - fc89ddd79f0b5f30
+                    1728 tow_broken LEVEL_WON fc89ddd79f0b5f30
+                    1878 level_complete level1 d9713223d0aaf119
+                    1878 level_started level2 d9713223d0aaf119
+                    end 1889 3abf9713c35448c9
                     """),
                 Arguments.of("level1-crash", """
-                    0 unfrozen SHIP d530299b398af1d2
-                    175 crash SHIP/WALLS cf84124282af7f70
-                    175 debris_spawned SHIP/6 cf84124282af7f70
-                    401 respawn - c29442f2d95bb3c3
-                    end 452 9467fc1b2a1f20b4
+                    0 unfrozen SHIP 5554919d0a791bc2
+                    175 crash SHIP/WALLS 156cdc38361fbea5
+                    175 debris_spawned SHIP/6 156cdc38361fbea5
+                    401 respawn - 08aca6d4b36a53e3
+                    end 452 a2b261a21dad8f5d
                     """),
                 Arguments.of("level1-lose", """
-                    0 unfrozen SHIP 41882412935b1fe9
-                    790 tow_attached - 8987d50cb39a97f6
-                    790 unfrozen PAYLOAD 8987d50cb39a97f6
-                    1065 tow_broken PAYLOAD_CRASHED b61862c11e873a16
-                    1065 crash PAYLOAD/WALLS b61862c11e873a16
-                    1065 debris_spawned PAYLOAD/6 b61862c11e873a16
-                    1087 crash SHIP/WALLS 18aaa5602658a0aa
-                    1087 debris_spawned SHIP/6 18aaa5602658a0aa
-                    1345 respawn - 006de32fefa580e5
-                    end 1396 71cf1b5a6e14abe8
+                    0 unfrozen SHIP 0f33b0bdb516a12c
+                    790 tow_attached - e3c82918d193fe43
+                    790 unfrozen PAYLOAD e3c82918d193fe43
+                    1065 tow_broken PAYLOAD_CRASHED 899ae9c7462eaf82
+                    1065 crash PAYLOAD/WALLS 899ae9c7462eaf82
+                    1065 debris_spawned PAYLOAD/6 899ae9c7462eaf82
+                    1087 crash SHIP/WALLS faa9b4ea927a2cdc
+                    1087 debris_spawned SHIP/6 faa9b4ea927a2cdc
+                    1345 respawn - abaed3c48370638d
+                    end 1396 e033d0b5dd38ba34
                     """),
                 Arguments.of("level2-complete", """
-                    0 unfrozen SHIP f39fdfaa2596c712
-                    1531 tow_attached - 111e52e7606fa14b
-                    1531 unfrozen PAYLOAD 111e52e7606fa14b
-                    3232 win - 66f197071b16f767
-                    3232 tow_broken LEVEL_WON 66f197071b16f767
-                    3382 level_complete level2 88201fb960ff6465
-                    3382 level_started level3 88201fb960ff6465
-                    end 3393 0acc700f4f4b6e6a
+                    0 unfrozen SHIP b637beeb3dfe87d3
+                    1531 tow_attached - 2e240fbf1362a030
+                    1531 unfrozen PAYLOAD 2e240fbf1362a030
+                    3232 win - 3d905ae1624e0edc
+                    3232 tow_broken LEVEL_WON 3d905ae1624e0edc
+                    3382 level_complete level2 d9713223d0aaf119
+                    3382 level_started level3 d9713223d0aaf119
+                    end 3393 fa83e92b49fbde53
                     """),
                 Arguments.of("level2-crash", """
-                    0 unfrozen SHIP 3bd3ce2d380572f1
-                    273 crash SHIP/WALLS 00269b757ab90c68
-                    273 debris_spawned SHIP/6 00269b757ab90c68
-                    401 respawn - a84d1223249377e3
-                    end 452 afd097c1dd219fd7
+                    0 unfrozen SHIP 430ab72ce0293b12
+                    273 crash SHIP/WALLS 826bc42abcde1aa5
+                    273 debris_spawned SHIP/6 826bc42abcde1aa5
+                    401 respawn - 708b448a50439592
+                    end 452 335e424094663cab
                     """),
                 Arguments.of("level2-lose", """
-                    0 unfrozen SHIP f39fdfaa2596c712
-                    1531 tow_attached - 111e52e7606fa14b
-                    1531 unfrozen PAYLOAD 111e52e7606fa14b
-                    1826 tow_broken PAYLOAD_CRASHED 5ddd10f8003d1237
-                    1826 crash PAYLOAD/WALLS 5ddd10f8003d1237
-                    1826 debris_spawned PAYLOAD/6 5ddd10f8003d1237
-                    1846 crash SHIP/WALLS c73be458633519e3
-                    1846 debris_spawned SHIP/6 c73be458633519e3
-                    2086 respawn - 8c6c49ed999ca943
-                    end 2137 32be2227e0423f12
+                    0 unfrozen SHIP b637beeb3dfe87d3
+                    1531 tow_attached - 2e240fbf1362a030
+                    1531 unfrozen PAYLOAD 2e240fbf1362a030
+                    1826 tow_broken PAYLOAD_CRASHED 4d41c61227385534
+                    1826 crash PAYLOAD/WALLS 4d41c61227385534
+                    1826 debris_spawned PAYLOAD/6 4d41c61227385534
+                    1846 crash SHIP/WALLS 8fc25cbb090a02f3
+                    1846 debris_spawned SHIP/6 8fc25cbb090a02f3
+                    2086 respawn - 65bb32fed147121c
+                    end 2137 d484eb8960f99d19
                     """),
                 Arguments.of("level3-complete", """
-                    0 unfrozen SHIP 4cb53e929bad9722
-                    162 interlude_shown descent 0204cd8ea5d898da
-                    554 interlude_shown tunnel cde4064015d5bf1c
-                    1110 interlude_shown well a2affa9a74752381
-                    1655 interlude_shown gallery 7c9d568a14e26824
-                    2230 interlude_shown vault 54da1d03301f98c1
-                    2751 tow_attached - 6ff2bd6ad00ac275
-                    2751 unfrozen PAYLOAD 6ff2bd6ad00ac275
-                    6229 win - 60f33bed4a0ff4dd
-                    6229 tow_broken LEVEL_WON 60f33bed4a0ff4dd
-                    6379 level_complete level3 9e78d731ef6bdb25
-                    6379 game_complete - 9e78d731ef6bdb25
-                    end 6390 e35a0c1f7720979e
+                    0 unfrozen SHIP 0c470ca2ee83cc79
+                    162 interlude_shown descent 9b5ae4f7e2ec9782
+                    554 interlude_shown tunnel d0b1dc8f4d60a9a8
+                    1110 interlude_shown well 7679fdbfda3937b8
+                    1655 interlude_shown gallery 47c4ecb1aba33c1f
+                    2230 interlude_shown vault 5fcf32b785b3d614
+                    2751 tow_attached - d40eba98385f3959
+                    2751 unfrozen PAYLOAD d40eba98385f3959
+                    6229 win - 4da34e4393a38d67
+                    6229 tow_broken LEVEL_WON 4da34e4393a38d67
+                    6379 level_complete level3 7967631314cedd95
+                    6379 game_complete - 7967631314cedd95
+                    end 6390 a36c37029f159cd1
                     """),
                 Arguments.of("level3-crash", """
-                    0 unfrozen SHIP 0dd9d5b6127be71d
-                    166 interlude_shown descent a4aacce25bf32aaa
-                    253 crash SHIP/WALLS 66015262b504dcac
-                    253 debris_spawned SHIP/6 66015262b504dcac
-                    401 respawn - f935062f8a008705
-                    end 452 21776a6f8f526172
+                    0 unfrozen SHIP 1953a2fa4328a948
+                    166 interlude_shown descent fc52c90802a0cafc
+                    253 crash SHIP/WALLS b133f8d7c61a6343
+                    253 debris_spawned SHIP/6 b133f8d7c61a6343
+                    401 respawn - bd9f9335b571af26
+                    end 452 0524b0a63c4f6234
                     """),
                 Arguments.of("level3-lose", """
-                    0 unfrozen SHIP 4cb53e929bad9722
-                    162 interlude_shown descent 0204cd8ea5d898da
-                    554 interlude_shown tunnel cde4064015d5bf1c
-                    1110 interlude_shown well a2affa9a74752381
-                    1655 interlude_shown gallery 7c9d568a14e26824
-                    2230 interlude_shown vault 54da1d03301f98c1
-                    2751 tow_attached - 6ff2bd6ad00ac275
-                    2751 unfrozen PAYLOAD 6ff2bd6ad00ac275
-                    3044 tow_broken PAYLOAD_CRASHED 3b21120a89d3c395
-                    3044 crash PAYLOAD/WALLS 3b21120a89d3c395
-                    3044 debris_spawned PAYLOAD/6 3b21120a89d3c395
-                    3064 crash SHIP/WALLS b68538657d8e2615
-                    3064 debris_spawned SHIP/6 b68538657d8e2615
-                    3306 respawn - eb0ac81ea04e68dc
-                    end 3357 b6f4b6f2f83e5f7e
+                    0 unfrozen SHIP 0c470ca2ee83cc79
+                    162 interlude_shown descent 9b5ae4f7e2ec9782
+                    554 interlude_shown tunnel d0b1dc8f4d60a9a8
+                    1110 interlude_shown well 7679fdbfda3937b8
+                    1655 interlude_shown gallery 47c4ecb1aba33c1f
+                    2230 interlude_shown vault 5fcf32b785b3d614
+                    2751 tow_attached - d40eba98385f3959
+                    2751 unfrozen PAYLOAD d40eba98385f3959
+                    3044 tow_broken PAYLOAD_CRASHED 8d1c0d452dfcac13
+                    3044 crash PAYLOAD/WALLS 8d1c0d452dfcac13
+                    3044 debris_spawned PAYLOAD/6 8d1c0d452dfcac13
+                    3064 crash SHIP/WALLS 4031bd5c182eff38
+                    3064 debris_spawned SHIP/6 4031bd5c182eff38
+                    3306 respawn - f31daa1c3abc6e6c
+                    end 3357 6ed199b1df791ed1
                     """));
     }
 

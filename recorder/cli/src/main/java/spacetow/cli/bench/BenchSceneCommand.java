@@ -38,6 +38,11 @@ final class BenchSceneCommand implements Callable<Integer> {
             + "2 deg/s, 0.5 s), as the reference engines do by default. Off unless given.")
     boolean sleep;
 
+    @Option(names = "--sleep-tolerance", paramLabel = "M_PER_S", description = "With sleeping on (implies --sleep): "
+            + "the largest speed that counts as still, in m/s; the angular tolerance scales with it (2 deg/s per "
+            + "0.01 m/s). Default: the engine's.")
+    Double sleepTolerance;
+
     @Spec
     CommandSpec spec;
 
@@ -50,11 +55,23 @@ final class BenchSceneCommand implements Callable<Integer> {
                         + " but was " + scene);
             }
         }
+        SleepSettings sleeping = sleepSettings();
         PrintWriter out = spec.commandLine().getOut();
         for (String scene : scenes) {
-            out.println(SceneBenchmark.run(scene, chosen, sleep ? SleepSettings.ON : SleepSettings.OFF).line());
+            out.println(SceneBenchmark.run(scene, chosen, sleeping).line());
             out.flush();
         }
         return ExitCode.OK;
+    }
+
+    private SleepSettings sleepSettings() {
+        if (sleepTolerance == null) {
+            return sleep ? SleepSettings.ON : SleepSettings.OFF;
+        }
+        if (!(sleepTolerance > 0.0) || sleepTolerance.isInfinite()) {
+            throw new UserInputException("--sleep-tolerance must be > 0 and finite but was " + sleepTolerance);
+        }
+        double perLinear = SleepSettings.DEFAULT_ANGULAR_TOLERANCE / SleepSettings.DEFAULT_LINEAR_TOLERANCE;
+        return new SleepSettings(true, sleepTolerance, sleepTolerance * perLinear, SleepSettings.ON.timeToSleep());
     }
 }

@@ -17,7 +17,7 @@ import spacetow.cli.ExitCode;
 /** {@code spacetow bench scene} and {@code spacetow bench accuracy --quick}: exit codes, output, files. */
 class BenchCommandsTest {
     /** What `bench scene cave` (fast preset) ends on; the scene is deterministic, so this is exact. */
-    static final String CAVE_FAST_HASH = "e9851274005d2e4d";
+    static final String CAVE_FAST_HASH = "118468cb2469d4d1";
 
     @Test
     void caveScenePrintsTheDocumentedLineWithItsPinnedHash() {
