@@ -7,7 +7,9 @@ import java.util.function.ToIntFunction;
 
 /**
  * A bounding-volume tree over static geometry, built once from the static bodies by
- * {@link #of}, queried every iteration.
+ * {@link #of}, queried every iteration; or, for proxies that change now and then (the asleep
+ * bodies), made by {@link #empty()} and refilled in place by {@link #rebuild}, which reuses its
+ * arrays once they are big enough, so falling asleep and waking allocate nothing in steady state.
  *
  * <p>Built top-down: each node splits its proxies at the median centre along the longer side of
  * their centres' bounds, ties broken by id, so the tree depends only on the input and not on any
@@ -20,7 +22,9 @@ public final class StaticIndex {
     public static final StaticIndex EMPTY = new StaticIndex(new AabbSet());
 
     private final AabbSet proxies = new AabbSet();
-    private final int[] order;
+    private int[] order = new int[0];
+    private double[] keys = new double[0];
+    private int[] scratch = new int[0];
     private int nodeCount;
     /** Node bounds interleaved (minX, minY, maxX, maxY per node) so a node test touches one cache line. */
     private double[] bounds;
@@ -32,29 +36,54 @@ public final class StaticIndex {
     private int[] stack;
 
     private StaticIndex(AabbSet source) {
-        for (int i = 0; i < source.size(); i++) {
-            proxies.add(source.id(i), source.minX(i), source.minY(i), source.maxX(i), source.maxY(i));
-        }
-        int n = proxies.size();
-        order = new int[n];
-        for (int i = 0; i < n; i++) {
-            order[i] = i;
-        }
-        int maxNodes = Math.max(1, 2 * n);
-        bounds = new double[4 * maxNodes];
-        left = new int[maxNodes];
-        right = new int[maxNodes];
-        first = new int[maxNodes];
-        count = new int[maxNodes];
-        if (n > 0) {
-            build(0, n, new double[n], new int[n]);
-        }
         stack = new int[64];
+        fill(source);
     }
 
     /** The index of the given proxies (copied; later changes to {@code proxies} do not affect it). */
     public static StaticIndex of(AabbSet proxies) {
         return new StaticIndex(proxies);
+    }
+
+    /** A new empty index, for {@link #rebuild} (unlike {@link #EMPTY}, which is shared and never changes). */
+    public static StaticIndex empty() {
+        return new StaticIndex(new AabbSet());
+    }
+
+    /** Replaces the proxies by a copy of {@code source}; the tree is the one {@link #of} would build. */
+    public void rebuild(AabbSet source) {
+        if (this == EMPTY) {
+            throw new IllegalStateException("StaticIndex.EMPTY is shared and cannot be rebuilt; use StaticIndex.empty()");
+        }
+        fill(source);
+    }
+
+    private void fill(AabbSet source) {
+        proxies.clear();
+        for (int i = 0; i < source.size(); i++) {
+            proxies.add(source.id(i), source.minX(i), source.minY(i), source.maxX(i), source.maxY(i));
+        }
+        int n = proxies.size();
+        if (order.length < n) {
+            order = new int[n];
+            keys = new double[n];
+            scratch = new int[n];
+        }
+        for (int i = 0; i < n; i++) {
+            order[i] = i;
+        }
+        int maxNodes = Math.max(1, 2 * n);
+        if (left == null || left.length < maxNodes) {
+            bounds = new double[4 * maxNodes];
+            left = new int[maxNodes];
+            right = new int[maxNodes];
+            first = new int[maxNodes];
+            count = new int[maxNodes];
+        }
+        nodeCount = 0;
+        if (n > 0) {
+            build(0, n, keys, scratch);
+        }
     }
 
     /** The index of {@code items}, each with its id and world bounds. */

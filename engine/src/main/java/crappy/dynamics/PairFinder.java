@@ -46,7 +46,7 @@ final class PairFinder {
      * The asleep bodies' bounds (grown by the base margin): a fixed index like the statics', rebuilt
      * only when bodies fall asleep or wake ({@link Dynamics#listsVersion}).
      */
-    private StaticIndex sleeperIndex = StaticIndex.EMPTY;
+    private final StaticIndex sleeperIndex = StaticIndex.empty();
     private long sleeperIndexVersion = -1;
     private final AabbSet sleeperBounds = new AabbSet();
     /** The arguments of the last {@link #findPairs}, to find pairs again once bodies have woken. */
@@ -145,7 +145,7 @@ final class PairFinder {
             travelById[b.id()] = 0.0;
             ShapeBounds.add(sleeperBounds, b.id(), b.shape(), poseOf(b), Contacts.BASE_MARGIN);
         }
-        sleeperIndex = sleeperBounds.size() == 0 ? StaticIndex.EMPTY : StaticIndex.of(sleeperBounds);
+        sleeperIndex.rebuild(sleeperBounds);
     }
 
     /** OR of every body's tags, and of every body's can-collide mask (negative: some body accepts anything). */

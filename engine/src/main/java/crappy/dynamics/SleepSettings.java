@@ -3,7 +3,10 @@ package crappy.dynamics;
 /**
  * Body sleeping: whether groups of dynamic bodies that have stayed nearly still for a while stop
  * being simulated until something disturbs them, and what counts as still. Off by default, so
- * worlds that do not ask for it keep their state hashes; the tolerances are Box2D's.
+ * worlds that do not ask for it keep their state hashes. The default tolerances, 0.05 m/s (Box2D's
+ * sleep threshold) and 10°/s, were chosen from a sweep of the standard scenes (docs/collision.md,
+ * "Choosing the tolerance"): the pyramid then sleeps at update 95 instead of 242, with its top box
+ * 0.034 m from its start instead of 0.024.
  *
  * <p>A body is still while |v| ≤ {@code linearTolerance} and |ω| ≤ {@code angularTolerance} at the
  * end of an update; its still time then grows by the update's deltaT (simulated time only), and
@@ -18,14 +21,14 @@ package crappy.dynamics;
  * @param timeToSleep how long an island must be still before it sleeps (s), > 0
  */
 public record SleepSettings(boolean enabled, double linearTolerance, double angularTolerance, double timeToSleep) {
-    public static final double DEFAULT_LINEAR_TOLERANCE = 0.01;
-    /** Two degrees per second, in radians per second (π/90). */
-    public static final double DEFAULT_ANGULAR_TOLERANCE = Math.PI / 90.0;
+    public static final double DEFAULT_LINEAR_TOLERANCE = 0.05;
+    /** Ten degrees per second, in radians per second (π/18). */
+    public static final double DEFAULT_ANGULAR_TOLERANCE = Math.PI / 18.0;
     public static final double DEFAULT_TIME_TO_SLEEP = 0.5;
     /** Sleeping off (the engine default). */
     public static final SleepSettings OFF =
             new SleepSettings(false, DEFAULT_LINEAR_TOLERANCE, DEFAULT_ANGULAR_TOLERANCE, DEFAULT_TIME_TO_SLEEP);
-    /** Sleeping on with the default tolerances: 0.01 m/s, 2°/s, 0.5 s. */
+    /** Sleeping on with the default tolerances: 0.05 m/s, 10°/s, 0.5 s. */
     public static final SleepSettings ON =
             new SleepSettings(true, DEFAULT_LINEAR_TOLERANCE, DEFAULT_ANGULAR_TOLERANCE, DEFAULT_TIME_TO_SLEEP);
 

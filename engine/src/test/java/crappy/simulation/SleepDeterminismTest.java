@@ -20,7 +20,7 @@ import org.junit.jupiter.api.Test;
 class SleepDeterminismTest {
     private static final int UPDATES = SleepHashRunner.UPDATES;
     /** The scene's hash after its last update; a change to sleeping's rules moves it, deliberately or not. */
-    private static final String PINNED = "cec94090ec175094";
+    private static final String PINNED = "89a5f61475d99e2e";
 
     @Test
     void runsAgreeAndTheScriptBothSleepsAndWakes() {

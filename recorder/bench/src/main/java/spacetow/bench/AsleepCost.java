@@ -22,7 +22,7 @@ import java.util.Locale;
  * @param microsPerUpdate CPU µs of one all-asleep update, or NaN when they were not reached
  */
 record AsleepCost(int asleepAt, int sleeping, double microsPerUpdate) {
-    static final int UPDATES = 2000;
+    static final int UPDATES = 20000;
     static final int RUNS = 5;
 
     /** {@code asleep_at=<update> all_asleep_us=<µs> all_asleep_us_per_1000=<µs per 1000 sleeping bodies>}. */

@@ -127,7 +127,7 @@ final class StudyTables {
      */
     private void sleeping() {
         md.append("## What sleeping buys\n\n");
-        md.append("Each preset without and with sleeping on (tolerances 0.01 m/s and 2°/s for 0.5 s); ")
+        md.append("Each preset without and with sleeping on (tolerances 0.05 m/s and 10°/s for 0.5 s); ")
                 .append("cost × is the cost with sleeping as a multiple of the cost without.\n\n");
         md.append("| scene |");
         for (Preset p : Preset.values()) {

@@ -34,8 +34,8 @@ final class BenchSceneCommand implements Callable<Integer> {
     @Option(names = "--preset", paramLabel = PresetNames.LABELS, description = "Solver preset (default: ${DEFAULT-VALUE}).")
     String preset = "fast";
 
-    @Option(names = "--sleep", description = "Let still bodies fall asleep (engine default tolerances: 0.01 m/s, "
-            + "2 deg/s, 0.5 s), as the reference engines do by default. Off unless given.")
+    @Option(names = "--sleep", description = "Let still bodies fall asleep (engine default tolerances: 0.05 m/s, "
+            + "10 deg/s, 0.5 s), as the reference engines do by default. Off unless given.")
     boolean sleep;
 
     @Option(names = "--sleep-tolerance", paramLabel = "M_PER_S", description = "With sleeping on (implies --sleep): "
