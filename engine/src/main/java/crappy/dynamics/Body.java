@@ -391,6 +391,7 @@ public final class Body {
             wake();
         }
         intangible = value;
+        owner.version++;
     }
 
     /** True when a connector with collisions disabled joins this body to {@code other}. */
@@ -448,6 +449,7 @@ public final class Body {
             vx = 0.0;
             vy = 0.0;
         }
+        owner.version++;
     }
 
     public boolean isRotationFrozen() {
@@ -463,6 +465,7 @@ public final class Body {
         if (frozen) {
             w = 0.0;
         }
+        owner.version++;
     }
 
     // ---- sleeping ----

@@ -18,12 +18,15 @@ import spacetow.cli.UserInputException;
 /**
  * {@code spacetow bench scene rain|pyramid|cave}: one standard comparison scene at deltaT 1/60 s,
  * gravity (0, −10); prints {@code scene=<name> us_per_update=<median> hash=<hex> <quality>=<value>
- * bytes_per_update=<mean>}.
+ * bytes_per_update=<mean> steady_bytes_per_update=<mean>}, with {@code --sleep} followed by what an
+ * update costs once every body sleeps.
  */
 @Command(name = "scene", mixinStandardHelpOptions = true,
         description = "Run a standard engine-comparison scene and print: scene=<name> us_per_update=<median of 5 "
                 + "after a warm-up> hash=<final state hash> <quality>=<value> bytes_per_update=<bytes allocated "
-                + "per update, mean over the timed runs>.")
+                + "per update, mean over the timed runs> steady_bytes_per_update=<the same over the second half of "
+                + "each run>; with --sleep also asleep_at=<first update with every body asleep> all_asleep_us=<CPU "
+                + "us of an update once all sleep> all_asleep_us_per_1000=<the same per 1000 sleeping bodies>.")
 final class BenchSceneCommand implements Callable<Integer> {
     @Parameters(arity = "1..*", paramLabel = "SCENE", description = "rain, pyramid or cave (several allowed).")
     List<String> scenes;
@@ -31,9 +34,14 @@ final class BenchSceneCommand implements Callable<Integer> {
     @Option(names = "--preset", paramLabel = PresetNames.LABELS, description = "Solver preset (default: ${DEFAULT-VALUE}).")
     String preset = "fast";
 
-    @Option(names = "--sleep", description = "Let still bodies fall asleep (engine default tolerances: 0.01 m/s, "
-            + "2 deg/s, 0.5 s), as the reference engines do by default. Off unless given.")
+    @Option(names = "--sleep", description = "Let still bodies fall asleep (engine default tolerances: 0.05 m/s, "
+            + "10 deg/s, 0.5 s), as the reference engines do by default. Off unless given.")
     boolean sleep;
+
+    @Option(names = "--sleep-tolerance", paramLabel = "M_PER_S", description = "With sleeping on (implies --sleep): "
+            + "the largest speed that counts as still, in m/s; the angular tolerance scales with it (2 deg/s per "
+            + "0.01 m/s). Default: the engine's.")
+    Double sleepTolerance;
 
     @Spec
     CommandSpec spec;
@@ -47,11 +55,23 @@ final class BenchSceneCommand implements Callable<Integer> {
                         + " but was " + scene);
             }
         }
+        SleepSettings sleeping = sleepSettings();
         PrintWriter out = spec.commandLine().getOut();
         for (String scene : scenes) {
-            out.println(SceneBenchmark.run(scene, chosen, sleep ? SleepSettings.ON : SleepSettings.OFF).line());
+            out.println(SceneBenchmark.run(scene, chosen, sleeping).line());
             out.flush();
         }
         return ExitCode.OK;
+    }
+
+    private SleepSettings sleepSettings() {
+        if (sleepTolerance == null) {
+            return sleep ? SleepSettings.ON : SleepSettings.OFF;
+        }
+        if (!(sleepTolerance > 0.0) || sleepTolerance.isInfinite()) {
+            throw new UserInputException("--sleep-tolerance must be > 0 and finite but was " + sleepTolerance);
+        }
+        double perLinear = SleepSettings.DEFAULT_ANGULAR_TOLERANCE / SleepSettings.DEFAULT_LINEAR_TOLERANCE;
+        return new SleepSettings(true, sleepTolerance, sleepTolerance * perLinear, SleepSettings.ON.timeToSleep());
     }
 }
