@@ -2,6 +2,7 @@ package spacetow.cli.bench;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static spacetow.cli.CliRun.run;
 
@@ -17,7 +18,9 @@ import spacetow.cli.ExitCode;
 /** {@code spacetow bench scene} and {@code spacetow bench accuracy --quick}: exit codes, output, files. */
 class BenchCommandsTest {
     /** What `bench scene cave` (fast preset) ends on; the scene is deterministic, so this is exact. */
-    static final String CAVE_FAST_HASH = "118468cb2469d4d1";
+    static final String CAVE_FAST_HASH = "8e5cc12d6f13b1f4";
+    /** The same with sleeping: the ship has come to rest and sleeps, so the end state differs. */
+    static final String CAVE_FAST_SLEEP_HASH = "c33e9ccdac7421fb";
 
     @Test
     void caveScenePrintsTheDocumentedLineWithItsPinnedHash() {
@@ -29,17 +32,19 @@ class BenchCommandsTest {
     }
 
     /**
-     * With {@code --sleep} the cave ends in the same state: the bouncing ship is never still for
-     * the 0.5 s it would need to fall asleep, and a body that never sleeps and ends moving (still
-     * time 0) hashes as without sleeping ({@link crappy.world.StateHash}).
+     * With {@code --sleep} the ship, bouncing with restitution 1 but losing energy to friction
+     * during each impact (docs/collision.md, Restitution), comes to rest about halfway through the
+     * run and falls asleep: the line reports the update and the cost of the all-asleep updates,
+     * and the run ends on its own pinned hash, different from the one without sleeping.
      */
     @Test
-    void caveSceneWithSleepingEndsOnTheSameHashBecauseTheShipNeverRests() {
+    void caveSceneWithSleepingFallsAsleepOnceTheShipRests() {
         CliRun r = run("bench", "scene", "cave", "--sleep");
         assertEquals(ExitCode.OK, r.code(), r.err());
         String line = r.out().strip();
-        assertTrue(line.matches("scene=cave us_per_update=\\d+\\.\\d hash=[0-9a-f]{16} max_penetration=\\d+\\.\\d{6} bytes_per_update=\\d+ steady_bytes_per_update=\\d+ asleep_at=-1 all_asleep_us=NaN all_asleep_us_per_1000=NaN"), line);
-        assertTrue(line.contains("hash=" + CAVE_FAST_HASH), "actual line: " + line);
+        assertTrue(line.matches("scene=cave us_per_update=\\d+\\.\\d hash=[0-9a-f]{16} max_penetration=\\d+\\.\\d{6} bytes_per_update=\\d+ steady_bytes_per_update=\\d+ asleep_at=\\d+ all_asleep_us=\\d+\\.\\d+ all_asleep_us_per_1000=\\d+\\.\\d+"), line);
+        assertTrue(line.contains("hash=" + CAVE_FAST_SLEEP_HASH), "actual line: " + line);
+        assertFalse(CAVE_FAST_SLEEP_HASH.equals(CAVE_FAST_HASH));
     }
 
     @Test
