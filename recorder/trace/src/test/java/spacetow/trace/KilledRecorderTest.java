@@ -1,14 +1,9 @@
 package spacetow.trace;
 
-import crappy.dynamics.ContactPoint;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import com.fasterxml.jackson.databind.JsonNode;
-import crappy.world.WorldConfig;
-import crappy.world.WorldSnapshot;
-import crappy.world.WorldState;
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.OutputStream;
@@ -16,9 +11,7 @@ import java.nio.channels.SeekableByteChannel;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import java.util.Optional;
 import spacetow.game.GameEvent;
-import spacetow.game.SessionState;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import spacetow.input.InputFrame;
@@ -60,13 +53,12 @@ class KilledRecorderTest {
     }
 
     /** The pendulum, which kills the recorder's output as update {@code KILLED_AT} is about to be recorded. */
-    private static final class Killing implements Simulation {
-        final Simulation inner;
+    private static final class Killing extends ForwardingSimulation {
         final DyingStream stream;
         long updates;
 
         Killing(Simulation inner, DyingStream stream) {
-            this.inner = inner;
+            super(inner);
             this.stream = stream;
         }
 
@@ -77,56 +69,6 @@ class KilledRecorderTest {
                 throw new IllegalStateException("killed");
             }
             return inner.step(frame);
-        }
-
-        @Override
-        public String kind() {
-            return inner.kind();
-        }
-
-        @Override
-        public WorldConfig config() {
-            return inner.config();
-        }
-
-        @Override
-        public WorldSnapshot snapshot() {
-            return inner.snapshot();
-        }
-
-        @Override
-        public List<ContactPoint> contactPoints() {
-            return inner.contactPoints();
-        }
-
-        @Override
-        public long stateHash() {
-            return inner.stateHash();
-        }
-
-        @Override
-        public String role(int id, int tags) {
-            return inner.role(id, tags);
-        }
-
-        @Override
-        public WorldState captureWorld() {
-            return inner.captureWorld();
-        }
-
-        @Override
-        public Optional<SessionState> captureSession() {
-            return inner.captureSession();
-        }
-
-        @Override
-        public boolean canRestore(JsonNode keyframe) {
-            return inner.canRestore(keyframe);
-        }
-
-        @Override
-        public void restore(JsonNode keyframe, String where) {
-            inner.restore(keyframe, where);
         }
     }
 

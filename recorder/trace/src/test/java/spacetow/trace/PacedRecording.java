@@ -1,18 +1,11 @@
 package spacetow.trace;
 
-import crappy.dynamics.ContactPoint;
-import crappy.world.WorldConfig;
-import crappy.world.WorldSnapshot;
-import crappy.world.WorldState;
-import com.fasterxml.jackson.databind.JsonNode;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
-import java.util.Optional;
 import spacetow.game.GameEvent;
-import spacetow.game.SessionState;
 import spacetow.input.InputFrame;
 
 /**
@@ -35,12 +28,11 @@ final class PacedRecording {
         }
     }
 
-    private static final class Paced implements Simulation {
-        private final Simulation inner;
+    private static final class Paced extends ForwardingSimulation {
         private long updates;
 
         Paced(Simulation inner) {
-            this.inner = inner;
+            super(inner);
         }
 
         @Override
@@ -55,56 +47,6 @@ final class PacedRecording {
             }
             updates++;
             return inner.step(frame);
-        }
-
-        @Override
-        public String kind() {
-            return inner.kind();
-        }
-
-        @Override
-        public WorldConfig config() {
-            return inner.config();
-        }
-
-        @Override
-        public WorldSnapshot snapshot() {
-            return inner.snapshot();
-        }
-
-        @Override
-        public List<ContactPoint> contactPoints() {
-            return inner.contactPoints();
-        }
-
-        @Override
-        public long stateHash() {
-            return inner.stateHash();
-        }
-
-        @Override
-        public String role(int id, int tags) {
-            return inner.role(id, tags);
-        }
-
-        @Override
-        public WorldState captureWorld() {
-            return inner.captureWorld();
-        }
-
-        @Override
-        public Optional<SessionState> captureSession() {
-            return inner.captureSession();
-        }
-
-        @Override
-        public boolean canRestore(JsonNode keyframe) {
-            return inner.canRestore(keyframe);
-        }
-
-        @Override
-        public void restore(JsonNode keyframe, String where) {
-            inner.restore(keyframe, where);
         }
     }
 }
