@@ -1,7 +1,6 @@
 package spacetow.cli;
 
 import java.io.IOException;
-import java.io.OutputStream;
 import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.List;
@@ -106,13 +105,6 @@ final class DiffCommand implements Callable<Integer> {
     }
 
     private static void writePlot(DiffReport report, OutputFile file) {
-        try {
-            try (OutputStream stream = file.open()) {
-                DiffPlot.write(report, stream);
-            }
-            file.commit();
-        } catch (IOException e) {
-            throw Outputs.writeFailed("--plot", file.target(), e);
-        }
+        Outputs.writeInMemoryFirst("--plot", file, stream -> DiffPlot.write(report, stream));
     }
 }

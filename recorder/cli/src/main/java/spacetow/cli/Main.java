@@ -3,6 +3,7 @@ package spacetow.cli;
 import java.io.PrintWriter;
 import picocli.CommandLine;
 import spacetow.files.OutputFile;
+import spacetow.files.SimulatedFullDisk;
 
 /**
  * Entry point of the {@code spacetow} CLI. Only this class calls {@link System#exit}; everything
@@ -15,7 +16,17 @@ public final class Main {
     private Main() {
     }
 
+    /**
+     * Set only by the tests of full-disk behaviour, which run the CLI in a child JVM: every output
+     * then fails with "No space left on device" after this many bytes (spacetow.files.SimulatedFullDisk).
+     */
+    static final String FULL_DISK_PROPERTY = "spacetow.test.full-disk-after";
+
     public static void main(String[] args) {
+        String fullDisk = System.getProperty(FULL_DISK_PROPERTY);
+        if (fullDisk != null) {
+            SimulatedFullDisk.after(Long.parseLong(fullDisk));
+        }
         // Runs only when the process is stopped by a signal: a normal end removes it first. On a
         // terminal a progress bar may hold the line, so the report starts on a line of its own.
         Thread interrupted = new Thread(() -> System.err.println((Terminal.interactive() ? "\n" : "")

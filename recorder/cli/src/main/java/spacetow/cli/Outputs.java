@@ -1,7 +1,10 @@
 package spacetow.cli;
 
+import java.io.ByteArrayOutputStream;
 import java.io.IOException;
+import java.io.OutputStream;
 import java.io.PrintWriter;
+import java.io.UncheckedIOException;
 import java.nio.file.Path;
 import java.util.List;
 import spacetow.files.ExclusiveLock;
@@ -59,6 +62,34 @@ public final class Outputs {
     /** Where a command's own report goes: standard error when the output itself is on standard output. */
     public static PrintWriter reportStream(OutputFile out, picocli.CommandLine commandLine) {
         return out.isStandardOutput() ? commandLine.getErr() : commandLine.getOut();
+    }
+
+    /** Something that writes a whole output to a stream. */
+    public interface Content {
+        void writeTo(OutputStream out) throws IOException;
+    }
+
+    /**
+     * Makes {@code content} in memory, then writes it to {@code file} and commits it; a failed
+     * write is {@link #writeFailed}. Encoders that wrap the stream's failure (ImageIO reports "I/O
+     * error writing PNG file!" instead of the disk being full) thus never stand between the
+     * operating system's reason and the user. For outputs small enough to hold whole (pictures).
+     */
+    public static void writeInMemoryFirst(String option, OutputFile file, Content content) {
+        ByteArrayOutputStream bytes = new ByteArrayOutputStream();
+        try {
+            content.writeTo(bytes);
+        } catch (IOException e) {
+            throw new UncheckedIOException("encoding " + file.target() + " in memory", e);
+        }
+        try {
+            try (OutputStream stream = file.open()) {
+                bytes.writeTo(stream);
+            }
+            file.commit();
+        } catch (IOException e) {
+            throw writeFailed(option, file.target(), e);
+        }
     }
 
     /** A write that failed once the work had started: bad environment, one line, exit 2. */

@@ -71,8 +71,7 @@ public final class ExclusiveLock implements AutoCloseable {
                 channel.close();
                 throw inUse(guarded, holder(file));
             }
-            channel.truncate(0);
-            channel.write(ByteBuffer.wrap(token.getBytes(StandardCharsets.UTF_8)), 0);
+            writeToken(file, guarded, channel, lock, token);
             FileChannel readBack = openExisting(file);
             if (readBack != null && token.equals(read(readBack))) {
                 return new ExclusiveLock(file, channel, readBack, lock);
@@ -85,6 +84,31 @@ public final class ExclusiveLock implements AutoCloseable {
             channel.close();
         }
         throw inUse(guarded, "");
+    }
+
+    /**
+     * Writes this holder's token into the locked file. When that fails (a full disk), the lock is
+     * let go and the file removed if it is still empty, which every holder's file is not: a failed
+     * run leaves no lock file behind and never removes another holder's.
+     */
+    private static void writeToken(Path file, String guarded, FileChannel channel, FileLock lock, String token)
+            throws IOException {
+        try {
+            channel.truncate(0);
+            channel.write(ByteBuffer.wrap(token.getBytes(StandardCharsets.UTF_8)), 0);
+        } catch (IOException e) {
+            try {
+                if (Files.size(file) == 0) {
+                    Files.deleteIfExists(file);
+                }
+            } catch (IOException gone) {
+                // Already removed: nothing is left behind.
+            } finally {
+                lock.release();
+                channel.close();
+            }
+            throw new OutputWriteException(Path.of(guarded), e);
+        }
     }
 
     private static FileChannel open(Path file, String guarded) throws IOException {

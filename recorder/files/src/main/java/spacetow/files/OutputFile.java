@@ -125,7 +125,8 @@ public final class OutputFile implements AutoCloseable {
             return stream;
         }
         channel = createPartial();
-        stream = new Tagged(target, new BufferedOutputStream(Channels.newOutputStream(channel), 1 << 16));
+        stream = new Tagged(target, new BufferedOutputStream(
+                SimulatedFullDisk.limit(partial, Channels.newOutputStream(channel)), 1 << 16));
         OPEN.add(this);
         return stream;
     }

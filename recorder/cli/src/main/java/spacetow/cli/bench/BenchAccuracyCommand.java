@@ -70,22 +70,43 @@ final class BenchAccuracyCommand implements Callable<Integer> {
             throw new UserInputException("--out-dir " + dir + " already holds a study (results.csv); pass -f/--force"
                     + " to replace it");
         }
+        boolean created = !Files.exists(dir);
         Files.createDirectories(dir);
-        PrintWriter err = spec.commandLine().getErr();
         List<Path> written;
+        try {
+            written = study(root, dir, replace);
+        } catch (RuntimeException e) {
+            if (created) {
+                removeIfEmpty(dir);
+            }
+            throw e;
+        }
+        PrintWriter o = spec.commandLine().getOut();
+        o.println("wrote " + written.size() + " files to " + dir);
+        o.flush();
+        return ExitCode.OK;
+    }
+
+    private List<Path> study(Path root, Path dir, boolean replace) throws IOException {
+        PrintWriter err = spec.commandLine().getErr();
         try (ExclusiveLock lock = Outputs.lockDirectory("--out-dir", dir)) {
             try (Progress progress = Progress.onTerminal(spec, "bench accuracy", AccuracyStudy.steps(quick), "steps")) {
-                written = AccuracyStudy.generate(quick, root, dir, replace, err, progress::stepTo);
+                return AccuracyStudy.generate(quick, root, dir, replace, err, progress::stepTo);
             }
         } catch (NoSuchFileException e) {
             throw new UserInputException(e.getFile() + ": no such file (is " + root + " the repository root?)", e);
         } catch (OutputRefusedException | OutputWriteException e) {
             throw new UserInputException("--out-dir " + e.getMessage(), e);
         }
-        PrintWriter o = spec.commandLine().getOut();
-        o.println("wrote " + written.size() + " files to " + dir);
-        o.flush();
-        return ExitCode.OK;
+    }
+
+    /** A folder this run created and could not fill is not left behind; one with anything in it is kept. */
+    private static void removeIfEmpty(Path dir) {
+        try {
+            Files.deleteIfExists(dir);
+        } catch (IOException e) {
+            // Not empty, or gone already: either way nothing of this run is left in it.
+        }
     }
 
     /** Where the study goes: docs/accuracy only when asked by name, else --out-dir, else the build folder. */

@@ -2,7 +2,6 @@ package spacetow.cli.desktop;
 
 import java.awt.image.BufferedImage;
 import java.io.IOException;
-import java.io.OutputStream;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.Callable;
@@ -87,15 +86,12 @@ public final class RenderCommand implements Callable<Integer> {
     }
 
     private static void write(BufferedImage image, OutputFile png) {
-        try {
-            try (OutputStream stream = png.open()) {
-                if (!ImageIO.write(image, "png", stream)) {
-                    throw new IllegalStateException("no PNG writer available");
-                }
+        // The picture is encoded in memory, so ImageIO needs no cache file in the temporary folder.
+        ImageIO.setUseCache(false);
+        Outputs.writeInMemoryFirst("--out", png, stream -> {
+            if (!ImageIO.write(image, "png", stream)) {
+                throw new IllegalStateException("no PNG writer available");
             }
-            png.commit();
-        } catch (IOException e) {
-            throw Outputs.writeFailed("--out", png.target(), e);
-        }
+        });
     }
 }

@@ -1,0 +1,169 @@
+package spacetow.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assumptions.assumeTrue;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.TimeUnit;
+import java.util.function.Function;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.AfterAll;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.DynamicTest;
+import org.junit.jupiter.api.TestFactory;
+import org.junit.jupiter.api.io.TempDir;
+import spacetow.mcap.McapTestFiles;
+
+/**
+ * Every command that writes, onto a full disk: it exits 2 with one line naming its output and the
+ * operating system's reason, and leaves nothing at the output path and no temporary file beside
+ * it. The disk fills in two ways: a small tmpfs filled to the brim (the real thing; needs the
+ * right to mount, so skipped with the reason where it is missing) and the CLI's simulated full
+ * disk (spacetow.files.SimulatedFullDisk), which always runs. Each command runs in a child JVM
+ * so the simulation never reaches the other tests.
+ */
+class FullDiskTest {
+    @TempDir
+    static Path inputs;
+
+    @TempDir
+    static Path scratch;
+
+    private static Path script;
+    private static Path scene;
+    private static Path trace;
+    private static Path formatOne;
+    private static Path json;
+    private static Path tmpfs;
+
+    /** One writing command, given the output it writes (a file, or a folder for bench accuracy). */
+    private record Writer(String name, Function<Path, List<String>> args) {
+    }
+
+    @BeforeAll
+    static void inputFiles() throws IOException {
+        script = Files.writeString(inputs.resolve("short.txt"), "30 up\n");
+        scene = Files.copy(repo("fixtures/scenes/pendulum.json"), inputs.resolve("pendulum.json"));
+        trace = inputs.resolve("level1.mcap");
+        CliRun.runOk(new String[] {"record", "--level", "1", "--input", script.toString(), "--out", trace.toString()});
+        formatOne = inputs.resolve("format1.mcap");
+        CliRun.runOk(new String[] {"sim", scene.toString(), "--updates", "20", "--format-version", "1", "--out",
+                formatOne.toString()});
+        json = McapTestFiles.corpus().resolve("OneMessage/OneMessage-ch-chx-mx-rch-rsh-st-sum.json");
+    }
+
+    @AfterAll
+    static void unmount() throws Exception {
+        if (tmpfs != null) {
+            command("umount", tmpfs.toString());
+        }
+    }
+
+    private static Path repo(String relative) {
+        return Path.of(System.getProperty("spacetow.repo.root", "../..")).resolve(relative);
+    }
+
+    private static List<Writer> writers() {
+        return List.of(
+                new Writer("record", out -> List.of("record", "--level", "1", "--input", script.toString(), "--out",
+                        out.toString())),
+                new Writer("sim", out -> List.of("sim", scene.toString(), "--updates", "20", "-o", out.toString())),
+                new Writer("render", out -> List.of("render", trace.toString(), "--update", "5", "-o", out.toString())),
+                new Writer("diff --plot", out -> List.of("diff", trace.toString(), trace.toString(), "--plot",
+                        out.toString())),
+                new Writer("mcap recover", out -> List.of("mcap", "recover", trace.toString(), out.toString())),
+                new Writer("mcap conformance write", out -> List.of("mcap", "conformance", "write", json.toString(),
+                        "-o", out.toString())),
+                new Writer("trace upgrade", out -> List.of("trace", "upgrade", formatOne.toString(), out.toString())),
+                new Writer("bench accuracy --out-dir", out -> List.of("bench", "accuracy", "--quick", "--out-dir",
+                        out.toString())));
+    }
+
+    @TestFactory
+    Stream<DynamicTest> onASimulatedFullDiskEveryWriterFailsCleanly() throws IOException {
+        Path root = Files.createDirectory(scratch.resolve("simulated"));
+        return writers().stream().map(w -> DynamicTest.dynamicTest(w.name(), () -> {
+            Path dir = Files.createDirectory(root.resolve(w.name().replace(' ', '-')));
+            assertFailsCleanly(w, dir, List.of("-D" + Main.FULL_DISK_PROPERTY + "=100"));
+        }));
+    }
+
+    @TestFactory
+    Stream<DynamicTest> onAFullTmpfsEveryWriterFailsCleanly() throws Exception {
+        Path disk = Files.createDirectory(scratch.resolve("tmpfs"));
+        String refused = command("mount", "-t", "tmpfs", "-o", "size=256k", "tmpfs", disk.toString());
+        assumeTrue(refused == null, "cannot mount a small tmpfs here (" + refused + "); the simulated full disk"
+                + " covers the same commands");
+        tmpfs = disk;
+        List<Writer> all = writers();
+        for (Writer w : all) {
+            Files.createDirectory(disk.resolve(w.name().replace(' ', '-')));
+        }
+        fill(disk);
+        return all.stream().map(w -> DynamicTest.dynamicTest(w.name(),
+                () -> assertFailsCleanly(w, disk.resolve(w.name().replace(' ', '-')), List.of())));
+    }
+
+    /** Writes to {@code disk} until it has no room left (a tmpfs counts pages, so small files fail too). */
+    private static void fill(Path disk) throws IOException {
+        byte[] block = new byte[4096];
+        try (var filler = Files.newOutputStream(disk.resolve("filler"))) {
+            while (true) {
+                filler.write(block);
+                filler.flush();
+            }
+        } catch (IOException e) {
+            assertTrue(String.valueOf(e.getMessage()).contains("No space left"), "filled: " + e);
+        }
+    }
+
+    private static void assertFailsCleanly(Writer w, Path dir, List<String> jvmOptions) throws Exception {
+        Path out = dir.resolve(w.name().startsWith("bench") ? "study" : "out.file");
+        Child r = runChild(jvmOptions, w.args().apply(out));
+        assertEquals(ExitCode.BAD_INPUT, r.code(), w.name() + ": " + r.err());
+        // bench accuracy reports each scene it measured before it writes; the error is the one line after.
+        List<String> lines = r.err().strip().lines().toList();
+        String line = lines.get(lines.size() - 1);
+        assertEquals(1, lines.stream().filter(l -> l.startsWith("spacetow: ")).count(), w.name() + ": one line: " + r.err());
+        assertTrue(line.startsWith("spacetow: ") && line.contains(out.getFileName().toString())
+                && line.endsWith("No space left on device"), w.name() + ": names the output and the reason: " + line);
+        assertTrue(!line.contains(inputs.toString()), w.name() + ": does not blame an input: " + line);
+        try (Stream<Path> left = Files.list(dir)) {
+            assertEquals(List.of(), left.toList(), w.name() + ": nothing at the output, no temporary or lock file");
+        }
+    }
+
+    private record Child(int code, String err) {
+    }
+
+    private static Child runChild(List<String> jvmOptions, List<String> args) throws Exception {
+        List<String> command = new ArrayList<>();
+        command.add(Path.of(System.getProperty("java.home"), "bin", "java").toString());
+        command.addAll(jvmOptions);
+        command.add("-Dspacetow.repo.root=" + repo("").toAbsolutePath().normalize());
+        command.addAll(List.of("-cp", System.getProperty("java.class.path"), "spacetow.cli.Main"));
+        command.addAll(args);
+        Path err = Files.createTempFile(inputs, "child", ".err");
+        Process child = new ProcessBuilder(command).redirectOutput(ProcessBuilder.Redirect.DISCARD)
+                .redirectError(err.toFile()).start();
+        assertTrue(child.waitFor(120, TimeUnit.SECONDS), "finished: " + args);
+        return new Child(child.exitValue(), Files.readString(err, StandardCharsets.UTF_8));
+    }
+
+    /** Runs a system command; null when it succeeded, else what it printed. */
+    private static String command(String... args) throws Exception {
+        try {
+            Process p = new ProcessBuilder(args).redirectErrorStream(true).start();
+            String said = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8).strip();
+            return p.waitFor() == 0 ? null : said.isEmpty() ? "exit " + p.exitValue() : said;
+        } catch (IOException e) {
+            return e.getMessage();
+        }
+    }
+}
