@@ -163,6 +163,12 @@ final class Fields {
         }
     }
 
+    /** The notice that field {@code field}, present, is spelt as it used to be; {@code current} is the spelling now. */
+    OldSpelling oldSpelling(String field, String current) {
+        Node at = node.fields.get(field);
+        return new OldSpelling(file, at.line, at.column, at.text, current);
+    }
+
     /** A failure located at a field of this object (or at the object if the field is absent). */
     FormatException fail(String field, String detail) {
         Node at = node.fields.get(field);

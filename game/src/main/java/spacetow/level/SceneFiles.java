@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.function.Consumer;
 import spacetow.input.FormatException;
 
 /**
@@ -12,17 +13,31 @@ import spacetow.input.FormatException;
  * and what was expected.
  */
 public final class SceneFiles {
+    /** For texts read again (a trace's recorded level), where the reader was told when the file was new. */
+    private static final Consumer<OldSpelling> IGNORED = notice -> {
+    };
+
     private SceneFiles() {
     }
 
     /** A plain scene from text; {@code file} names it in messages. A level file reads as its scene. */
     public static SceneDef parseScene(String file, String text) {
-        return new SceneReader(file).scene(new NodeParser(file).parse(text));
+        return parseScene(file, text, IGNORED);
+    }
+
+    /** As {@link #parseScene(String, String)}, telling {@code oldSpellings} of each value spelt as it used to be. */
+    public static SceneDef parseScene(String file, String text, Consumer<OldSpelling> oldSpellings) {
+        return new SceneReader(file, oldSpellings).scene(new NodeParser(file).parse(text));
     }
 
     /** A level from text; its id is {@code file} without directories and {@code .json}. */
     public static LevelDef parseLevel(String file, String text) {
-        return new SceneReader(file).level(idOf(file), new NodeParser(file).parse(text));
+        return parseLevel(file, text, IGNORED);
+    }
+
+    /** As {@link #parseLevel(String, String)}, telling {@code oldSpellings} of each value spelt as it used to be. */
+    public static LevelDef parseLevel(String file, String text, Consumer<OldSpelling> oldSpellings) {
+        return new SceneReader(file, oldSpellings).level(idOf(file), new NodeParser(file).parse(text));
     }
 
     public static SceneDef readScene(Path path) throws IOException {

@@ -2,6 +2,7 @@ package spacetow.level;
 
 import crappy.dynamics.ContactSettings;
 import crappy.dynamics.ImpulseTiming;
+import crappy.dynamics.Integrator;
 import crappy.dynamics.SleepSettings;
 import crappy.geometry.Aabb;
 import crappy.math.Rot;
@@ -13,6 +14,7 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
+import java.util.function.Consumer;
 import spacetow.input.Echo;
 import spacetow.input.FormatException;
 
@@ -41,9 +43,12 @@ final class SceneReader {
     static final double DEFAULT_RESTITUTION = 0.5;
 
     private final String file;
+    private final Consumer<OldSpelling> oldSpellings;
 
-    SceneReader(String file) {
+    /** A reader of {@code file} that tells {@code oldSpellings} of every value spelt as it used to be. */
+    SceneReader(String file, Consumer<OldSpelling> oldSpellings) {
         this.file = file;
+        this.oldSpellings = oldSpellings;
     }
 
     /** A plain scene; a level file is accepted too, and its game part ignored. */
@@ -132,9 +137,13 @@ final class SceneReader {
                 f.string("integrator", null),
                 f.has("contacts") ? contacts(f.object("contacts")) : ContactSettings.DEFAULT,
                 f.has("sleep") ? sleep(f.object("sleep")) : SleepSettings.OFF);
-        if (world.integrator() != null && EngineDefs.integrator(world.integrator()) == null) {
-            throw f.fail("integrator", f.pathOf("integrator") + " must be one of " + EngineDefs.integratorNames()
-                    + " but was " + Echo.quote(world.integrator()));
+        if (world.integrator() != null) {
+            Integrator integrator = EngineDefs.integrator(world.integrator());
+            if (integrator == null) {
+                throw f.fail("integrator", f.pathOf("integrator") + " must be one of " + EngineDefs.integratorNames()
+                        + " but was " + Echo.quote(world.integrator()));
+            }
+            noteOldSpelling(f, "integrator", integrator);
         }
         f.finish();
         return world;
@@ -149,6 +158,9 @@ final class SceneReader {
         if (timing == null) {
             throw f.fail("impulseTiming", f.pathOf("impulseTiming") + " must be one of " + EngineDefs.timingNames()
                     + " but was " + Echo.quote(timingName));
+        }
+        if (f.has("impulseTiming")) {
+            noteOldSpelling(f, "impulseTiming", timing);
         }
         f.finish();
         return new ContactSettings(velocityPasses, positionPasses, timing);
@@ -369,12 +381,23 @@ final class SceneReader {
             throw f.fail("rule", f.pathOf("rule") + " must be one of " + String.join(", ", TRUNCATION_RULES)
                     + " but was " + Echo.quote(given));
         }
+        if (!given.trim().toLowerCase(Locale.ROOT).equals(rule)) {
+            oldSpellings.accept(f.oldSpelling("rule", rule));
+        }
         boolean limited = rule.equals("standard") || rule.equals("tanh") || rule.equals("partial-tanh");
         double limit = limited ? f.number("limit", Fields.Bound.positive()) : Double.NaN;
         double safe = rule.equals("partial-tanh")
                 ? f.number("safe", new Fields.Bound("> 0 and < 1", x -> x > 0.0 && x < 1.0)) : Double.NaN;
         f.finish();
         return new TruncationDef(rule, limit, safe);
+    }
+
+    /** Tells of a value named in a spelling other than its kebab-case one (case aside, which is free). */
+    private void noteOldSpelling(Fields f, String field, Enum<?> value) {
+        String given = f.string(field, null);
+        if (EnumNames.isOldSpelling(value, given)) {
+            oldSpellings.accept(f.oldSpelling(field, EnumNames.kebab(value)));
+        }
     }
 
     private Pose pose(Fields f) {

@@ -3,8 +3,10 @@ package spacetow.cli;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Map;
+import java.util.function.Consumer;
 import picocli.CommandLine.Option;
 import spacetow.input.FormatException;
+import spacetow.level.OldSpelling;
 import spacetow.level.SceneFiles;
 import spacetow.trace.RunInfo;
 import spacetow.trace.Runs;
@@ -49,13 +51,15 @@ public final class LevelChoice {
     }
 
     /** The run of the chosen level from {@code inputName}'s script text. */
-    public RunInfo run(int fallback, String inputName, String scriptText, Map<String, String> overrides, long seed) {
+    public RunInfo run(int fallback, String inputName, String scriptText, Map<String, String> overrides, long seed,
+            Consumer<OldSpelling> oldSpellings) {
         try {
             if (file == null) {
                 return Runs.level(number(fallback), inputName, scriptText, overrides, seed);
             }
             String text = TraceFiles.text(file, "level file");
-            return Runs.levelFile(file.getFileName().toString(), text, inputName, scriptText, overrides, seed);
+            return Runs.levelFile(file.getFileName().toString(), text, inputName, scriptText, overrides, seed,
+                    oldSpellings);
         } catch (FormatException e) {
             throw new UserInputException(e.getMessage(), e);
         } catch (IllegalArgumentException e) {
@@ -66,11 +70,12 @@ public final class LevelChoice {
     /**
      * The text of level file {@code file}, read with the commands' rules for text inputs and checked
      * as a level: a file that is not one is a {@link UserInputException} naming file, line and column.
+     * Values spelt as they used to be are told to {@code oldSpellings}.
      */
-    public static String levelFileText(Path file) {
+    public static String levelFileText(Path file, Consumer<OldSpelling> oldSpellings) {
         String text = TraceFiles.text(file, "level file");
         try {
-            SceneFiles.parseLevel(file.getFileName().toString(), text);
+            SceneFiles.parseLevel(file.getFileName().toString(), text, oldSpellings);
         } catch (FormatException e) {
             throw new UserInputException(e.getMessage(), e);
         }

@@ -87,7 +87,8 @@ final class RecordCommand implements Callable<Integer> {
                                 k -> progress.accept(k - branch.at()), stop));
             }
         }
-        RunInfo run = level.run(1, input.getFileName().toString(), text, recording.configOverrides(), seed);
+        RunInfo run = level.run(1, input.getFileName().toString(), text, recording.configOverrides(), seed,
+                recording.oldSpellings());
         try (OutputFile file = Outputs.claimOrStandardOutput("--out", out, force.force(), inputs())) {
             return TraceFiles.recordStoppable(spec, run, script.frames(), script.size(), options, file, out);
         }

@@ -6,6 +6,8 @@ import java.util.LinkedHashMap;
 import java.util.Locale;
 import java.util.Map;
 import crappy.dynamics.ContactSettings;
+import crappy.dynamics.ImpulseTiming;
+import crappy.dynamics.Integrator;
 import crappy.world.Preset;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
@@ -36,6 +38,8 @@ final class RecordingOptionsMixin {
                     + " timeToSleep (s, > 0). Repeatable.")
     Map<String, String> config = new LinkedHashMap<>();
 
+    private OldSpellingNotices oldSpellings;
+
     /**
      * The configuration overrides to record with: the preset's solver knobs and contact settings,
      * if one was named, then every {@code --config} entry over them. The trace stores the resulting
@@ -55,7 +59,25 @@ final class RecordingOptionsMixin {
             overrides.put("impulseTiming", EnumNames.kebab(contacts.timing()));
         }
         overrides.putAll(config);
+        noteOldSpelling("integrator", Integrator.class);
+        noteOldSpelling("impulseTiming", ImpulseTiming.class);
         return overrides;
+    }
+
+    /** The notices of this run's old spellings, for the scene or level file it reads too. */
+    OldSpellingNotices oldSpellings() {
+        if (oldSpellings == null) {
+            oldSpellings = new OldSpellingNotices(spec);
+        }
+        return oldSpellings;
+    }
+
+    private <E extends Enum<E>> void noteOldSpelling(String key, Class<E> type) {
+        String given = config.get(key);
+        E value = given == null ? null : EnumNames.parse(type, given);
+        if (value != null && EnumNames.isOldSpelling(value, given)) {
+            oldSpellings().option("--config", key, given, EnumNames.kebab(value));
+        }
     }
 
     @Option(names = "--state-every", paramLabel = "N", defaultValue = "1",

@@ -47,7 +47,7 @@ final class SimCommand implements Callable<Integer> {
         String text = TraceFiles.text(scene, "scene");
         RunInfo run;
         try {
-            run = Runs.scene(scene.getFileName().toString(), text, recording.configOverrides());
+            run = Runs.scene(scene.getFileName().toString(), text, recording.configOverrides(), recording.oldSpellings());
         } catch (FormatException e) {
             throw new UserInputException(e.getMessage(), e);
         } catch (IllegalArgumentException e) {

@@ -12,10 +12,12 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
 import java.util.Map;
+import java.util.function.Consumer;
 import spacetow.level.EngineDefs;
 import spacetow.level.EnumNames;
 import spacetow.level.LevelCatalog;
 import spacetow.level.LevelDef;
+import spacetow.level.OldSpelling;
 import spacetow.level.SceneDef;
 import spacetow.level.SceneFiles;
 
@@ -64,7 +66,14 @@ public final class Runs {
      */
     public static RunInfo levelFile(String file, String text, String inputName, String scriptText,
             Map<String, String> overrides, long seed) {
-        LevelDef level = SceneFiles.parseLevel(file, text);
+        return levelFile(file, text, inputName, scriptText, overrides, seed, notice -> {
+        });
+    }
+
+    /** As {@link #levelFile(String, String, String, String, Map, long)}, telling {@code oldSpellings} of each value spelt as it used to be. */
+    public static RunInfo levelFile(String file, String text, String inputName, String scriptText,
+            Map<String, String> overrides, long seed, Consumer<OldSpelling> oldSpellings) {
+        LevelDef level = SceneFiles.parseLevel(file, text, oldSpellings);
         WorldConfig config = override(EngineDefs.worldConfig(level.scene().world()), overrides);
         return new RunInfo("game", file, text, config, seed, inputName, Sha256.hex(scriptText));
     }
@@ -90,7 +99,14 @@ public final class Runs {
 
     /** A plain scene file's text; {@code file} is its name. */
     public static RunInfo scene(String file, String text, Map<String, String> overrides) {
-        SceneDef scene = SceneFiles.parseScene(file, text);
+        return scene(file, text, overrides, notice -> {
+        });
+    }
+
+    /** As {@link #scene(String, String, Map)}, telling {@code oldSpellings} of each value spelt as it used to be. */
+    public static RunInfo scene(String file, String text, Map<String, String> overrides,
+            Consumer<OldSpelling> oldSpellings) {
+        SceneDef scene = SceneFiles.parseScene(file, text, oldSpellings);
         WorldConfig config = override(EngineDefs.worldConfig(scene.world()), overrides);
         return new RunInfo("scene", file, text, config, 0, "none", "");
     }

@@ -13,6 +13,7 @@ import picocli.CommandLine.Spec;
 import spacetow.cli.ExitCode;
 import spacetow.cli.ForceOption;
 import spacetow.cli.LevelChoice;
+import spacetow.cli.OldSpellingNotices;
 import spacetow.cli.Outputs;
 import spacetow.cli.UserInputException;
 import spacetow.desktop.Attempts;
@@ -63,7 +64,7 @@ public final class PlayCommand implements Callable<Integer> {
             throw new UserInputException("--level must be from 1 to " + catalog.size() + " but was " + level);
         }
         // The level file is read and checked before anything else, so a bad one opens no window.
-        String levelText = levelFile == null ? null : LevelChoice.levelFileText(levelFile);
+        String levelText = levelFile == null ? null : LevelChoice.levelFileText(levelFile, new OldSpellingNotices(spec));
         int selected = levelFile != null ? catalog.size() + 1 : level == null ? 1 : level;
         if (record == null) {
             DesktopFiles.requireDisplay("play");
