@@ -107,6 +107,8 @@ class DesktopTest {
     }
 
     @Test
+    @Disabled("on a fresh virtual display a click on the timeline once missed it (the click is aimed from the"
+            + " canvas's reported screen location, the same stale position as the flight's screenshots)")
     void viewPlaysARecordedTraceAndSeeksByKeyframes() throws Exception {
         Path file = goldenTrace();
         if (file == null) {
