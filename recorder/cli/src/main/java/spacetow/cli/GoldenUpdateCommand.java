@@ -36,6 +36,10 @@ final class GoldenUpdateCommand implements Callable<Integer> {
     @Option(names = "--level", paramLabel = "N", description = "Only the goldens of level N.")
     Integer level;
 
+    @Option(names = "--re-encode", description = "Also rewrite goldens whose run is unchanged but whose file the"
+            + " manifest's recording options now write differently (compression, indexes); every message stays as it was.")
+    boolean reencode;
+
     @Mixin
     GoldenContext golden;
 
@@ -60,7 +64,7 @@ final class GoldenUpdateCommand implements Callable<Integer> {
     }
 
     private int update(GoldenRepo repo, List<GoldenEntry> entries) throws IOException {
-        GoldenUpdater updater = new GoldenUpdater(repo);
+        GoldenUpdater updater = new GoldenUpdater(repo, reencode);
         PrintWriter out = spec.commandLine().getOut();
         int changed = 0;
         GoldenVerifier counter = new GoldenVerifier(repo);
@@ -93,6 +97,8 @@ final class GoldenUpdateCommand implements Callable<Integer> {
         }
         switch (outcome.change()) {
             case UNCHANGED -> out.println(entry.label() + ": unchanged");
+            case REENCODED -> out.println(entry.label() + ": re-encoded, every message unchanged (" + outcome.before()
+                    + " -> " + outcome.after() + " bytes)");
             case NEW -> out.println(entry.label() + ": new golden " + repo.relative(repo.golden(entry)));
             case CHANGED -> {
                 out.println(entry.label() + ": CHANGED, golden replaced");

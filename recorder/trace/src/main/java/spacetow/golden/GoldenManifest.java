@@ -131,7 +131,8 @@ public record GoldenManifest(int version, RecordingOptions recording, List<Golde
                     .toUpperCase(java.util.Locale.ROOT));
             int level = node.has("compressionLevel") ? (int) integer(file, node, "compressionLevel", "recording")
                     : RecordingOptions.defaultLevel(compression);
-            return options.withCompression(compression, level);
+            options = options.withCompression(compression, level);
+            return node.has("indexed") ? options.withIndexes(bool(file, node, "indexed", "recording")) : options;
         } catch (IllegalArgumentException e) {
             throw new GoldenException(file + ": recording: " + e.getMessage());
         }
@@ -174,6 +175,15 @@ public record GoldenManifest(int version, RecordingOptions recording, List<Golde
                     + " must be an integer but was " + child);
         }
         return child.asLong();
+    }
+
+    private static boolean bool(Path file, JsonNode node, String name, String where) {
+        JsonNode child = child(file, node, name, where);
+        if (!child.isBoolean()) {
+            throw new GoldenException(file + ": " + (where.isEmpty() ? "" : where + ".") + name
+                    + " must be true or false but was " + child);
+        }
+        return child.asBoolean();
     }
 
     private static String text(Path file, JsonNode node, String name, String where) {

@@ -29,15 +29,27 @@ public final class GoldenUpdater {
     private final GoldenRepo repo;
     /** Runs just before a golden is replaced (tests interrupt the update there). */
     private final Runnable beforeReplace;
+    /** Also replace a golden whose run is unchanged but whose file the manifest's recording options now write differently. */
+    private final boolean reencode;
 
     public GoldenUpdater(GoldenRepo repo) {
+        this(repo, false);
+    }
+
+    /** With {@code reencode}, a golden that behaves the same is still rewritten when its bytes would change. */
+    public GoldenUpdater(GoldenRepo repo, boolean reencode) {
         this(repo, () -> {
-        });
+        }, reencode);
     }
 
     GoldenUpdater(GoldenRepo repo, Runnable beforeReplace) {
+        this(repo, beforeReplace, false);
+    }
+
+    private GoldenUpdater(GoldenRepo repo, Runnable beforeReplace, boolean reencode) {
         this.repo = repo;
         this.beforeReplace = beforeReplace;
+        this.reencode = reencode;
     }
 
     /** What an update did to one golden. */
@@ -46,6 +58,11 @@ public final class GoldenUpdater {
         NEW,
         /** The fresh run behaves the same; the golden was kept as it was. */
         UNCHANGED,
+        /**
+         * The fresh run behaves the same (every message equal, every double by its bits) but is
+         * written differently (the manifest's recording options changed); the golden was replaced.
+         */
+        REENCODED,
         /** The fresh run differs; the golden was replaced. */
         CHANGED
     }
@@ -54,8 +71,10 @@ public final class GoldenUpdater {
      * The outcome for one entry.
      *
      * @param report the diff of the old golden against the new one (null for NEW)
+     * @param before the old golden's size in bytes (0 for NEW)
+     * @param after the new recording's size in bytes
      */
-    public record Outcome(GoldenEntry entry, Change change, DiffReport report) {
+    public record Outcome(GoldenEntry entry, Change change, DiffReport report, long before, long after) {
     }
 
     /** Throws when {@code environment} says CI ({@link Ci#on(Map)}): goldens are never updated by CI. */
@@ -78,18 +97,22 @@ public final class GoldenUpdater {
         deleteLeftovers(fresh);
         GoldenRecording.of(repo, entry).record(repo, fresh);
         try {
+            long before = Files.exists(golden) ? Files.size(golden) : 0;
+            long after = Files.size(fresh);
             Trace next = TraceReader.read(fresh);
             Trace old = readable(golden);
             DiffReport report = old == null ? null
                     : TraceDiff.compare(old, next, Tolerance.exact(), repo.relative(golden),
                             repo.relative(golden) + " (re-recorded)");
-            if (report != null && report.same()) {
+            boolean same = report != null && report.same();
+            if (same && !(reencode && Files.mismatch(fresh, golden) >= 0)) {
                 Files.delete(fresh);
-                return new Outcome(entry, Change.UNCHANGED, report);
+                return new Outcome(entry, Change.UNCHANGED, report, before, after);
             }
             beforeReplace.run();
             Files.move(fresh, golden, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-            return new Outcome(entry, old == null ? Change.NEW : Change.CHANGED, report);
+            return new Outcome(entry, same ? Change.REENCODED : old == null ? Change.NEW : Change.CHANGED, report,
+                    before, after);
         } finally {
             Files.deleteIfExists(fresh);
         }

@@ -74,6 +74,8 @@ final class ProtobufTraceWriter implements TraceOutput {
         McapWriter mcap = new McapWriter(stream, McapWriterOptions.builder()
                 .compression(options.compression(), options.compressionLevel())
                 .chunkSize(options.chunkBytes())
+                .messageIndexes(options.indexed())
+                .chunkIndexes(options.indexed())
                 .build());
         mcap.writeHeader(new Header(TraceFormat.PROFILE, TraceFormat.LIBRARY));
         mcap.writeMetadata(new Metadata(TraceFormat.RUN_METADATA,

@@ -23,10 +23,12 @@ import spacetow.mcap.McapWriterOptions;
  *     {@link TraceFormat#VERSION_1}
  * @param contacts format 2 only: also write {@code /contacts} (and, with {@code foxglove}, the
  *     contact normals as arrows on {@code /foxglove/contacts})
+ * @param indexed format 2: write the chunk and message indexes (16 bytes per message) that let a
+ *     reader seek; without them readers read the file from the start (docs/trace-format.md, Size)
  */
 public record RecordingOptions(int stateEvery, int keyframeEvery, boolean foxglove, long chunkBytes,
         double flushSeconds, Compression compression, int compressionLevel, int formatVersion,
-        boolean contacts) {
+        boolean contacts, boolean indexed) {
     public static final long DEFAULT_CHUNK_BYTES = 256 * 1024;
     public static final double DEFAULT_FLUSH_SECONDS = 1.0;
 
@@ -57,7 +59,7 @@ public record RecordingOptions(int stateEvery, int keyframeEvery, boolean foxglo
     /** Every update, keyframes every 500, no Foxglove channels, 256 KiB chunks or 1 s, zstd level 3, format 2. */
     public static RecordingOptions defaults() {
         return new RecordingOptions(1, TraceFormat.DEFAULT_KEYFRAME_EVERY, false, DEFAULT_CHUNK_BYTES,
-                DEFAULT_FLUSH_SECONDS, Compression.ZSTD, defaultLevel(Compression.ZSTD), TraceFormat.VERSION, false);
+                DEFAULT_FLUSH_SECONDS, Compression.ZSTD, defaultLevel(Compression.ZSTD), TraceFormat.VERSION, false, true);
     }
 
     /** The level a compression is used at unless one is given: zstd 3, lz4 fast. */
@@ -67,22 +69,22 @@ public record RecordingOptions(int stateEvery, int keyframeEvery, boolean foxglo
 
     public RecordingOptions withStateEvery(int n) {
         return new RecordingOptions(n, keyframeEvery, foxglove, chunkBytes, flushSeconds, compression,
-                compressionLevel, formatVersion, contacts);
+                compressionLevel, formatVersion, contacts, indexed);
     }
 
     public RecordingOptions withKeyframeEvery(int n) {
         return new RecordingOptions(stateEvery, n, foxglove, chunkBytes, flushSeconds, compression,
-                compressionLevel, formatVersion, contacts);
+                compressionLevel, formatVersion, contacts, indexed);
     }
 
     public RecordingOptions withFoxglove(boolean on) {
         return new RecordingOptions(stateEvery, keyframeEvery, on, chunkBytes, flushSeconds, compression,
-                compressionLevel, formatVersion, contacts);
+                compressionLevel, formatVersion, contacts, indexed);
     }
 
     public RecordingOptions withFlush(long bytes, double seconds) {
         return new RecordingOptions(stateEvery, keyframeEvery, foxglove, bytes, seconds, compression, compressionLevel,
-                formatVersion, contacts);
+                formatVersion, contacts, indexed);
     }
 
     /** {@code value} at its default level ({@link #defaultLevel}). */
@@ -92,16 +94,21 @@ public record RecordingOptions(int stateEvery, int keyframeEvery, boolean foxglo
 
     public RecordingOptions withCompression(Compression value, int level) {
         return new RecordingOptions(stateEvery, keyframeEvery, foxglove, chunkBytes, flushSeconds, value, level,
-                formatVersion, contacts);
+                formatVersion, contacts, indexed);
     }
 
     public RecordingOptions withFormatVersion(int version) {
         return new RecordingOptions(stateEvery, keyframeEvery, foxglove, chunkBytes, flushSeconds, compression,
-                compressionLevel, version, contacts);
+                compressionLevel, version, contacts, indexed);
     }
 
     public RecordingOptions withContacts(boolean on) {
         return new RecordingOptions(stateEvery, keyframeEvery, foxglove, chunkBytes, flushSeconds, compression,
-                compressionLevel, formatVersion, on);
+                compressionLevel, formatVersion, on, indexed);
+    }
+
+    public RecordingOptions withIndexes(boolean on) {
+        return new RecordingOptions(stateEvery, keyframeEvery, foxglove, chunkBytes, flushSeconds, compression,
+                compressionLevel, formatVersion, contacts, on);
     }
 }

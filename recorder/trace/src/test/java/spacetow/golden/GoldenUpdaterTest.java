@@ -55,6 +55,31 @@ class GoldenUpdaterTest {
                 .same());
     }
 
+    /**
+     * The manifest's recording options changed (here: indexes written again) but not the run: a
+     * plain update keeps the golden, a re-encoding update rewrites it, every message unchanged.
+     */
+    @Test
+    void reEncodingRewritesAGoldenWhoseRunIsUnchangedWithTheManifestsRecordingOptions() throws IOException {
+        GoldenRepo repo = GoldenFixtures.copy(dir, "level3-crash");
+        Path manifest = repo.goldenDir().resolve(GoldenRepo.MANIFEST);
+        Files.writeString(manifest, Files.readString(manifest).replace("\"indexed\" : false", "\"indexed\" : true"));
+        repo = GoldenRepo.at(dir);
+        assertTrue(repo.manifest().recording().indexed());
+        GoldenEntry entry = repo.manifest().entry("level3-crash");
+        Path golden = repo.golden(entry);
+        Path old = Files.copy(golden, dir.resolve("old.mcap"));
+        assertEquals(GoldenUpdater.Change.UNCHANGED, new GoldenUpdater(repo).update(entry).change());
+        GoldenUpdater.Outcome outcome = new GoldenUpdater(repo, true).update(entry);
+        assertEquals(GoldenUpdater.Change.REENCODED, outcome.change());
+        assertEquals(Files.size(old), outcome.before());
+        assertEquals(Files.size(golden), outcome.after());
+        assertTrue(outcome.after() > outcome.before(), "message and chunk indexes take room");
+        assertTrue(TraceDiff.compare(TraceReader.read(old), TraceReader.read(golden), Tolerance.exact(), "old", "new")
+                .same());
+        assertTrue(new GoldenVerifier(repo).verify(entry).ok());
+    }
+
     @Test
     void aChangedGoldenIsReplacedAndTheChangeReported() throws IOException {
         GoldenRepo repo = GoldenFixtures.copy(dir, "level3-crash");
