@@ -31,6 +31,13 @@ import java.util.List;
  * than byte by byte), which is also what makes re-hashing an awake body cheap.
  */
 public final class StateHash {
+    /**
+     * Which definition of the hash this is, for anything that stores hashes (a trace's metadata
+     * {@code hash_version}): 1 was FNV-1a 64 over every body's bytes in id order, 2 is the sum of
+     * terms above. Raise it with any change to what a hash covers or how it is computed, so that
+     * stored hashes of another definition are recognised as such rather than as divergences.
+     */
+    public static final int DEFINITION = 2;
     /** The FNV-1a 64 offset basis, for {@link #mix}. */
     public static final long OFFSET_BASIS = 0xcbf29ce484222325L;
     /** The FNV-1a 64 prime, for {@link #mix}. */

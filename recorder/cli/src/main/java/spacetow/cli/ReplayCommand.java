@@ -71,6 +71,9 @@ final class ReplayCommand implements Callable<Integer> {
         } else {
             out.println(file + ": " + result.divergence().describe());
         }
+        if (!reports.json && result.hashNote() != null) {
+            out.println("note: " + file + ": " + result.hashNote());
+        }
         out.flush();
         reports.writeJunit("replay", List.of(TraceReports.junitCase(file, result, seconds(started))));
         return result.matches() ? ExitCode.OK : ExitCode.DIVERGED;

@@ -24,6 +24,19 @@ final class TraceReports {
         g.writeNumberField("statesCompared", result.statesCompared());
         g.writeFieldName("divergence");
         divergence(g, result.divergence());
+        if (result.hashNote() != null) {
+            g.writeStringField("hashNote", result.hashNote());
+        }
+    }
+
+    /**
+     * The updates a trace holds, as verify's table shows them: their number, and for a branched
+     * trace (which holds the updates after its parent's) also which ones, e.g. {@code 1189 (701..1889)}.
+     */
+    static String updates(Trace trace) {
+        long held = trace.updates() - trace.parentUpdate();
+        return trace.parentUpdate() == 0 ? Long.toString(held)
+                : held + " (" + trace.firstUpdate() + ".." + trace.updates() + ")";
     }
 
     static void divergence(JsonGenerator g, Divergence d) throws IOException {

@@ -43,6 +43,7 @@ final class VerifyCommand implements Callable<Integer> {
         List<JsonText.Fields> json = new ArrayList<>();
         List<JUnitXml.Case> cases = new ArrayList<>();
         List<Row> rows = new ArrayList<>();
+        List<String> notes = new ArrayList<>();
         boolean diverged = false;
         boolean unreadable = false;
         for (int i = 0; i < files.size(); i++) {
@@ -56,7 +57,10 @@ final class VerifyCommand implements Callable<Integer> {
                     result = TraceFiles.replay(file, trace, trace.firstUpdate(), progress::stepTo);
                 }
                 diverged |= !result.matches();
-                rows.add(new Row(file.toString(), trace.run().sourceId(), Long.toString(trace.updates()),
+                if (result.hashNote() != null) {
+                    notes.add("note: " + file + ": " + result.hashNote());
+                }
+                rows.add(new Row(file.toString(), trace.run().sourceId(), TraceReports.updates(trace),
                         result.matches() ? "ok" : "DIVERGED: " + result.divergence().describe()));
                 json.add(g -> TraceReports.replayFields(g, file, trace, result));
                 cases.add(TraceReports.junitCase(file, result, (System.nanoTime() - started) / 1e9));
@@ -76,6 +80,8 @@ final class VerifyCommand implements Callable<Integer> {
             printJson(spec.commandLine().getOut(), rows, json);
         } else {
             print(spec.commandLine().getOut(), rows);
+            notes.forEach(spec.commandLine().getOut()::println);
+            spec.commandLine().getOut().flush();
         }
         reports.writeJunit("verify", cases);
         return diverged ? ExitCode.DIVERGED : unreadable ? ExitCode.BAD_INPUT : ExitCode.OK;

@@ -4,6 +4,7 @@ import com.fasterxml.jackson.core.JsonGenerator;
 import crappy.dynamics.BodyType;
 import crappy.dynamics.ContactPoint;
 import crappy.world.BodySnapshot;
+import crappy.world.StateHash;
 import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
 import java.io.IOException;
@@ -73,6 +74,7 @@ final class JsonTraceWriter implements TraceOutput {
         Map<String, String> m = new TreeMap<>();
         m.put("format_version", Integer.toString(formatVersion));
         m.put("engine_version", Versions.engine());
+        m.put(TraceFormat.HASH_VERSION, Integer.toString(StateHash.DEFINITION));
         m.put("kind", run.kind());
         m.put("level_id", run.sourceId());
         m.put("level_file", run.sourceFile());

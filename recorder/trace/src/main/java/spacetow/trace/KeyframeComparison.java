@@ -13,6 +13,8 @@ import java.util.List;
  * that is not anchored are left out of the comparison; everything else compares by its exact bits.
  */
 public final class KeyframeComparison {
+    private static final String HASH = "hash";
+    private static final String STATE_HASH = "stateHash";
     private static final List<String> ANCHOR_FIELDS = List.of("anchorAxBits", "anchorAyBits", "anchorBxBits", "anchorByBits");
 
     private KeyframeComparison() {
@@ -23,10 +25,33 @@ public final class KeyframeComparison {
      * {@code world} object, ignoring the anchors of points that are not anchored.
      */
     public static String firstDifference(String path, JsonNode expected, JsonNode actual) {
+        return firstDifference(path, expected, actual, true);
+    }
+
+    /**
+     * As above; without {@code hashes} the state hashes ({@code hash}, {@code world.stateHash})
+     * are left out too, for keyframes whose hashes were made by different state-hash definitions
+     * ({@link Trace#hashDefinition()}): the state itself still compares by its bits.
+     */
+    public static String firstDifference(String path, JsonNode expected, JsonNode actual, boolean hashes) {
         JsonNode e = meaningful(expected);
         JsonNode a = meaningful(actual);
         alignDebrisBorn(e, a);
+        if (!hashes) {
+            withoutHashes(e);
+            withoutHashes(a);
+        }
         return JsonPaths.firstDifference(path, e, a);
+    }
+
+    private static void withoutHashes(JsonNode keyframe) {
+        if (keyframe instanceof ObjectNode message) {
+            message.remove(HASH);
+            JsonNode world = message.has("world") ? message.get("world") : message;
+            if (world instanceof ObjectNode w) {
+                w.remove(STATE_HASH);
+            }
+        }
     }
 
     /**

@@ -9,9 +9,11 @@ package spacetow.trace;
  * @param statesCompared recorded states compared
  * @param divergence the first difference, or null when the re-simulation matched the trace
  * @param hashes the re-simulation's state hash after update k at index k (0 where not simulated)
+ * @param hashNote one line when the trace's hashes were not compared (another state-hash
+ *     definition) and states were compared by their bits instead; null when they were compared
  */
 public record ReplayResult(long firstCompared, long lastUpdate, long resumedFrom, long statesCompared,
-        Divergence divergence, long[] hashes) {
+        Divergence divergence, long[] hashes, String hashNote) {
     public boolean matches() {
         return divergence == null;
     }

@@ -3,6 +3,7 @@ package spacetow.trace;
 import com.fasterxml.jackson.databind.JsonNode;
 import crappy.dynamics.BodyType;
 import crappy.world.BodySnapshot;
+import crappy.world.StateHash;
 import crappy.world.WorldSnapshot;
 import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
@@ -31,6 +32,11 @@ import spacetow.level.SceneDef;
  *
  * <p>A branched trace ({@link Trace#parentUpdate()}) starts from its first keyframe: a replay
  * restores it and compares from the update after it.
+ *
+ * <p>A trace whose hashes were made by another state-hash definition than this engine's
+ * ({@link Trace#hashDefinition()}: another {@code hash_version}, or none) is compared by its
+ * states' bits alone: every body field of every recorded state and every keyframe value except the
+ * hashes. The result's note says so.
  */
 public final class Replayer {
     /** Updates between two progress reports. */
@@ -40,6 +46,10 @@ public final class Replayer {
     private final UnaryOperator<SceneDef> sceneHook;
     private final UnaryOperator<LevelDef> levelHook;
     private final TraceJson.Buffer json = new TraceJson.Buffer();
+    /** Whether the trace's hashes are of this engine's definition, so that they can be compared. */
+    private final boolean hashes;
+    /** Bits mode: a recorded hash differed from the re-simulated one while every body matched. */
+    private boolean hashesDisagreed;
 
     public Replayer(Trace trace) {
         this(trace, UnaryOperator.identity(), UnaryOperator.identity());
@@ -50,6 +60,7 @@ public final class Replayer {
         this.trace = trace;
         this.sceneHook = sceneHook;
         this.levelHook = levelHook;
+        this.hashes = trace.hashDefinition() == StateHash.DEFINITION;
     }
 
     /**
@@ -116,20 +127,39 @@ public final class Replayer {
                 divergence = compareKeyframe(k, simulation);
             }
             if (divergence != null) {
-                return new ReplayResult(from, k, start, compared, divergence, hashes);
+                return new ReplayResult(from, k, start, compared, divergence, hashes, hashNote());
             }
         }
-        return new ReplayResult(from, trace.updates(), start, compared, null, hashes);
+        return new ReplayResult(from, trace.updates(), start, compared, null, hashes, hashNote());
+    }
+
+    /** One line when the hashes were not compared, saying why; null when they were. */
+    private String hashNote() {
+        int recorded = trace.hashDefinition();
+        if (hashes) {
+            return null;
+        }
+        if (recorded > 0) {
+            return "recorded with state-hash definition " + recorded + ", this engine hashes with definition "
+                    + StateHash.DEFINITION + ": states compared by their bits, hashes not compared";
+        }
+        return hashesDisagreed
+                ? "no hash_version in its metadata and its hashes are of another state-hash definition than this"
+                        + " engine's (" + StateHash.DEFINITION + "): states compared by their bits, hashes not compared"
+                : null;
     }
 
     private InputFrame frame(long update) {
         return update - 1 < trace.inputs().size() ? trace.inputs().get((int) (update - 1)) : InputFrame.NONE;
     }
 
-    /** Hash first; on a mismatch the bodies present, then each field of each body, by bits. */
-    private static Divergence compareState(StateRecord recorded, Simulation simulation) {
+    /**
+     * Hash first; on a mismatch the bodies present, then each field of each body, by bits. With
+     * hashes of another definition, the bodies and their fields only.
+     */
+    private Divergence compareState(StateRecord recorded, Simulation simulation) {
         long actualHash = simulation.stateHash();
-        if (actualHash == recorded.hash()) {
+        if (hashes && actualHash == recorded.hash()) {
             return null;
         }
         WorldSnapshot snapshot = simulation.snapshot();
@@ -159,6 +189,10 @@ public final class Replayer {
                 return new Divergence(update, b.id() + " (" + simulation.role(b.id(), b.tags()) + ")", "body", "absent",
                         "present");
             }
+        }
+        if (!hashes) {
+            hashesDisagreed |= actualHash != recorded.hash();
+            return null;
         }
         // Same moving bodies and values: the difference is in what else the hash covers (static bodies, count).
         return new Divergence(update, "", "hash", DoubleBits.hex64(recorded.hash()), DoubleBits.hex64(actualHash));
@@ -200,9 +234,9 @@ public final class Replayer {
         return compareKeyframePart(update, "session", session, json.write(g -> SessionCodec.write(g, actual.get())));
     }
 
-    private static Divergence compareKeyframePart(long update, String name, JsonNode recorded, byte[] actualJson) {
+    private Divergence compareKeyframePart(long update, String name, JsonNode recorded, byte[] actualJson) {
         JsonNode actual = TraceJson.parse(actualJson, "re-simulated keyframe");
-        String path = KeyframeComparison.firstDifference(name, recorded, actual);
+        String path = KeyframeComparison.firstDifference(name, recorded, actual, hashes);
         if (path == null) {
             return null;
         }

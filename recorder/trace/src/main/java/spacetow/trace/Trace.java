@@ -42,6 +42,15 @@ public record Trace(RunInfo run, Map<String, String> runMetadata, Map<String, St
         return run.parent() == null ? 0 : run.parent().update();
     }
 
+    /**
+     * The state-hash definition its hashes were made with (metadata {@code hash_version}), or 0
+     * when the trace does not say (recorded before the key was written, or not a number).
+     */
+    public int hashDefinition() {
+        String value = runMetadata.get(TraceFormat.HASH_VERSION);
+        return value != null && value.matches("[1-9][0-9]{0,8}") ? Integer.parseInt(value) : 0;
+    }
+
     /** Whether the trace was recorded with contacts ({@code /contacts} on every update). */
     public boolean hasContacts() {
         return "true".equals(runMetadata.get("contacts"));

@@ -44,6 +44,11 @@ public final class TraceFormat {
     public static final String PARENT_FILE = "parent_file";
     public static final String PARENT_SHA256 = "parent_sha256";
     public static final String PARENT_UPDATE = "parent_update";
+    /**
+     * Run metadata: the state-hash definition ({@code crappy.world.StateHash#DEFINITION}) the
+     * trace's hashes were made with. Traces recorded before the key was written do not have it.
+     */
+    public static final String HASH_VERSION = "hash_version";
 
     /** A keyframe every this many updates unless told otherwise. */
     public static final int DEFAULT_KEYFRAME_EVERY = 500;

@@ -14,6 +14,7 @@ import spacetow.trace.JsonPaths;
 import spacetow.trace.KeyframeComparison;
 import spacetow.trace.StateRecord;
 import spacetow.trace.Trace;
+import spacetow.trace.TraceFormat;
 import spacetow.trace.diff.Difference.Kind;
 
 /**
@@ -32,10 +33,12 @@ import spacetow.trace.diff.Difference.Kind;
 public final class TraceDiff {
     /**
      * Run metadata that is reported but does not make traces differ: the engine version changes
-     * with every release, a run reads the same from either trace format, and recording contacts
-     * adds a channel without changing the run.
+     * with every release, a run reads the same from either trace format, recording contacts
+     * adds a channel without changing the run, and the state-hash definition changes what the
+     * hashes are, not the run (traces of two definitions compare by their states' bits alone).
      */
-    static final Set<String> NOTED_ONLY = Set.of("engine_version", "format_version", "contacts");
+    static final Set<String> NOTED_ONLY = Set.of("engine_version", "format_version", "contacts",
+            TraceFormat.HASH_VERSION);
 
     private final Trace expected;
     private final Trace actual;
@@ -219,10 +222,15 @@ public final class TraceDiff {
                 bodyStarts(k, Kind.BODY_APPEARED, other, "absent", "present");
             }
         }
-        if (tolerance.isExact() && !valuesDiffer && e.hash() != a.hash() && counts(k)) {
+        if (tolerance.isExact() && !valuesDiffer && sameHashDefinition() && e.hash() != a.hash() && counts(k)) {
             add(Difference.of(Kind.HASH, k, k * deltaT, "", "hash", "0x" + spacetow.trace.DoubleBits.hex64(e.hash()),
                     "0x" + spacetow.trace.DoubleBits.hex64(a.hash())));
         }
+    }
+
+    /** Whether both traces' hashes are of one state-hash definition, so that they compare. */
+    private boolean sameHashDefinition() {
+        return expected.hashDefinition() == actual.hashDefinition();
     }
 
     /** Whether update {@code k} has no body set difference yet (a hash difference would only repeat it). */
@@ -276,7 +284,7 @@ public final class TraceDiff {
         if (e == null || a == null) {
             return;
         }
-        String path = KeyframeComparison.firstDifference("keyframe", e, a);
+        String path = KeyframeComparison.firstDifference("keyframe", e, a, sameHashDefinition());
         if (path != null) {
             add(Difference.of(Kind.KEYFRAME, k, k * deltaT, "", path, JsonPaths.leaf(e, path), JsonPaths.leaf(a, path)));
         }
