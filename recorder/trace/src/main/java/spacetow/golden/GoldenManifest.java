@@ -132,6 +132,11 @@ public record GoldenManifest(int version, RecordingOptions recording, List<Golde
             int level = node.has("compressionLevel") ? (int) integer(file, node, "compressionLevel", "recording")
                     : RecordingOptions.defaultLevel(compression);
             options = options.withCompression(compression, level);
+            if (node.has("chunkBytes") || node.has("flushSeconds")) {
+                options = options.withFlush(node.has("chunkBytes") ? integer(file, node, "chunkBytes", "recording")
+                        : options.chunkBytes(), node.has("flushSeconds")
+                        ? integer(file, node, "flushSeconds", "recording") : options.flushSeconds());
+            }
             return node.has("indexed") ? options.withIndexes(bool(file, node, "indexed", "recording")) : options;
         } catch (IllegalArgumentException e) {
             throw new GoldenException(file + ": recording: " + e.getMessage());

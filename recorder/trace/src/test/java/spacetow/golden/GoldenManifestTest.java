@@ -74,4 +74,24 @@ class GoldenManifestTest {
         e = assertThrows(GoldenException.class, () -> GoldenRepo.at(dir));
         assertTrue(e.getMessage().contains("entries[1].trace a.mcap is listed twice"), e.getMessage());
     }
+
+    /**
+     * The goldens are written whole, in one chunk of records (no wall-time flush, so their bytes
+     * do not depend on the machine's speed) and without indexes: the smallest file the readers
+     * still read in full (docs/trace-format.md, Size).
+     */
+    @Test
+    void theGoldensRecordingOptionsAreReadAndABadOneIsRejected() throws IOException {
+        spacetow.trace.RecordingOptions recording = GoldenFixtures.repo().manifest().recording();
+        assertEquals(19, recording.compressionLevel());
+        assertEquals(false, recording.indexed());
+        assertEquals(16L << 20, recording.chunkBytes());
+        assertEquals(3600.0, recording.flushSeconds());
+        Files.createDirectories(dir.resolve("golden"));
+        Path file = dir.resolve("golden/manifest.json");
+        Files.writeString(file, "{\"version\": 1, \"recording\": {\"stateEvery\": 1, \"keyframeEvery\": 500,"
+                + " \"compression\": \"zstd\", \"formatVersion\": 2, \"indexed\": \"no\"}, \"entries\": []}");
+        GoldenException e = assertThrows(GoldenException.class, () -> GoldenRepo.at(dir));
+        assertTrue(e.getMessage().contains("recording.indexed must be true or false but was \"no\""), e.getMessage());
+    }
 }
