@@ -36,6 +36,8 @@ public final class RecordBench {
     /** Long play's crash period (10 s) and release delay, as {@code bench long-play} presses its keys. */
     private static final int CRASH_PERIOD = 500;
     private static final int RELEASE_AFTER = 2;
+    /** The zstd level of golden/manifest.json's recording options. */
+    private static final int GOLDEN_ZSTD_LEVEL = 19;
 
     private RecordBench() {
     }
@@ -52,20 +54,29 @@ public final class RecordBench {
                 String text = Files.readString(scriptFile);
                 InputScript script = InputScript.parse(scriptFile.toString(), text);
                 RunInfo run = Runs.level(level, scriptFile.getFileName().toString(), text, overrides, 0);
-                measure(out, dir, new Bench("level" + level, preset, run, script.frames(), script.size()), runs);
+                measure(out, dir, new Bench("level" + level, preset, run, script.frames(), script.size(), false), runs);
+                if (level == 1) {
+                    measure(out, dir, new Bench("level1 +c", preset, run, script.frames(), script.size(), true), runs);
+                }
             }
             RunInfo scene = Runs.scene("rain-" + SCENE_BODIES + ".json", rain(SCENE_BODIES), overrides);
-            measure(out, dir, new Bench(SCENE_BODIES + " body", preset, scene, List.of(), SCENE_UPDATES), runs);
+            measure(out, dir, new Bench(SCENE_BODIES + " body", preset, scene, List.of(), SCENE_UPDATES, false), runs);
         }
         Bench longPlay = new Bench("long play", "default", Runs.level(1, "long-play.txt", "", Map.of(), 0),
-                longPlayFrames(), LONG_PLAY_UPDATES);
+                longPlayFrames(), LONG_PLAY_UPDATES, false);
         longPlay.print(out, longPlay.measure(dir, 1));
-        out.println("plain, record: CPU ms of the simulating thread (median); replay = read + re-simulate + compare,"
+        out.println("level1 +c = level 1 recorded with --contacts (format 1 has no contacts: its v1 column is without);"
+                + " plain, record: CPU ms of the simulating thread (median); replay = read + re-simulate + compare,"
                 + " wall ms; alloc = bytes allocated per update on the simulating thread beyond the plain run;"
                 + " KiB/min = format-2 KiB per simulated minute; " + SCENE_BODIES + " body = circles raining into a"
                 + " box for " + SCENE_UPDATES + " updates; long play = level 1 for " + LONG_PLAY_UPDATES / 3000
                 + " simulated minutes with a crash every 10 s (the key presses of bench long-play), measured once");
         out.flush();
+    }
+
+    /** Where the bytes of the level 1 golden go ({@link TraceSizes}), at the goldens' zstd level. */
+    public static void sizes(PrintWriter out, Path root) throws IOException {
+        TraceSizes.report(out, root.resolve("golden/level1-complete.mcap"), GOLDEN_ZSTD_LEVEL);
     }
 
     private static void measure(PrintWriter out, Path dir, Bench bench, int runs) throws IOException {
@@ -74,17 +85,18 @@ public final class RecordBench {
         out.flush();
     }
 
-    /** One benchmarked run: a label, its preset's name, the run and its frames. */
-    private record Bench(String label, String preset, RunInfo run, List<InputFrame> frames, long updates) {
+    /** One benchmarked run: a label, its preset's name, the run and its frames, and whether contacts are recorded. */
+    private record Bench(String label, String preset, RunInfo run, List<InputFrame> frames, long updates,
+            boolean contacts) {
         Path file(Path dir, int version) {
-            return dir.resolve(label.replace(' ', '-') + "-" + preset + "-v" + version + ".mcap");
+            return dir.resolve(label.replace(' ', '-').replace("+", "") + "-" + preset + "-v" + version + ".mcap");
         }
 
         /** Medians of {@code runs} measurements: plain, recorded, allocated, replay v1, replay v2. */
         Figures measure(Path dir, int runs) throws IOException {
             long[][] figures = new long[5][runs];
             long thread = Thread.currentThread().getId();
-            RecordingOptions options = RecordingOptions.defaults();
+            RecordingOptions options = RecordingOptions.defaults().withContacts(contacts);
             for (int r = 0; r < runs; r++) {
                 long a0 = THREADS.getThreadAllocatedBytes(thread);
                 long t0 = THREADS.getCurrentThreadCpuTime();
@@ -97,7 +109,8 @@ public final class RecordBench {
                 Recorder.record(run, frames, updates, options, file(dir, 2));
                 long t2 = THREADS.getCurrentThreadCpuTime();
                 long a2 = THREADS.getThreadAllocatedBytes(thread);
-                Recorder.record(run, frames, updates, options.withFormatVersion(TraceFormat.VERSION_1), file(dir, 1));
+                Recorder.record(run, frames, updates, options.withContacts(false).withFormatVersion(TraceFormat.VERSION_1),
+                        file(dir, 1));
                 figures[0][r] = t1 - t0;
                 figures[1][r] = t2 - t1;
                 figures[2][r] = (a2 - a1) - (a1 - a0);

@@ -17,11 +17,16 @@ import spacetow.trace.RecordBench;
  */
 @Command(name = "record", mixinStandardHelpOptions = true,
         description = "Recording overhead (simulate+record against simulate only), allocation per update, format 2"
-                + " size against format 1, and replay speed of both, for each level at the defaults and at fast.")
+                + " size against format 1, and replay speed of both, for each level at the defaults and at fast;"
+                + " then where the bytes of a golden go.")
 final class BenchRecordCommand implements Callable<Integer> {
     @Option(names = "--runs", paramLabel = "N", defaultValue = "5",
             description = "Measured runs per figure (the median is printed), after one warm-up. Default: ${DEFAULT-VALUE}.")
     int runs;
+
+    @Option(names = "--sizes", description = "Only where the bytes of golden/level1-complete.mcap go: records by type,"
+            + " channels, and each /state field's cost at zstd 19, the goldens' level (seconds, not minutes).")
+    boolean sizes;
 
     @Spec
     CommandSpec spec;
@@ -31,7 +36,10 @@ final class BenchRecordCommand implements Callable<Integer> {
         if (runs < 1) {
             throw new UserInputException("--runs must be >= 1 but was " + runs);
         }
-        RecordBench.report(spec.commandLine().getOut(), RepoRoot.get(), runs);
+        if (!sizes) {
+            RecordBench.report(spec.commandLine().getOut(), RepoRoot.get(), runs);
+        }
+        RecordBench.sizes(spec.commandLine().getOut(), RepoRoot.get());
         return ExitCode.OK;
     }
 }
