@@ -17,9 +17,11 @@ import spacetow.trace.TraceUpgrade;
 
 /** {@code spacetow trace upgrade IN OUT}: a format-1 trace converted to format 2, every value unchanged. */
 @Command(name = "upgrade", mixinStandardHelpOptions = true,
-        description = "Convert a format-1 trace to format 2 without simulating: every message keeps its channel,"
-                + " sequence, log time and exact values. The Foxglove channels of format 1 are left out"
-                + " (re-record with --foxglove). OUT is written atomically and never IN.")
+        description = "Convert a format-1 trace to format 2: every message keeps its channel, sequence, log time and"
+                + " exact values. The Foxglove channels of format 1 are left out (re-record with --foxglove)."
+                + " State hashes of another definition than this engine's (hash_version) are recomputed by"
+                + " re-simulating when every state matches by its bits, else kept, saying why; a second line says"
+                + " which. OUT is written atomically and never IN.")
 final class TraceUpgradeCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
@@ -51,6 +53,7 @@ final class TraceUpgradeCommand implements Callable<Integer> {
         }
         spec.commandLine().getOut().println("upgraded " + in + " to format 2: " + result.messages() + " messages, "
                 + trace.updates() + " updates -> " + out);
+        spec.commandLine().getOut().println(result.hashes());
         return ExitCode.OK;
     }
 }

@@ -1,6 +1,8 @@
 package spacetow.trace;
 
 import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import crappy.world.StateHash;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.charset.StandardCharsets;
@@ -30,6 +32,12 @@ import spacetow.mcap.Schema;
  * text becomes the attachment. The run and environment metadata are copied, with
  * {@code format_version} 2. Version 1's Foxglove channels are left out (they are only for viewing;
  * re-record with {@code --foxglove} for the version-2 ones).
+ *
+ * <p>A trace whose hashes are not of this engine's state-hash definition (its {@code hash_version}
+ * is another, or absent) is re-simulated first: when every recorded state matches by its bits,
+ * the upgraded trace carries the re-simulation's hashes in {@code /state} and the keyframes and
+ * this engine's {@code hash_version}; when it does not, the hashes and the key are kept as they
+ * were and the result says why.
  */
 public final class TraceUpgrade {
     private static final Set<String> TOPICS = Set.of(TraceFormat.INPUT, TraceFormat.STATE, TraceFormat.EVENTS,
@@ -38,8 +46,13 @@ public final class TraceUpgrade {
     private TraceUpgrade() {
     }
 
-    /** What an upgrade wrote. */
-    public record Result(long messages, Path file) {
+    /**
+     * What an upgrade wrote.
+     *
+     * @param hashes one line on the state hashes: recomputed, already of this definition, or kept
+     *     and why
+     */
+    public record Result(long messages, Path file, String hashes) {
     }
 
     /**
@@ -60,7 +73,22 @@ public final class TraceUpgrade {
      * nothing behind.
      */
     public static Result upgrade(Path in, ReadOptions limits, OutputFile out) throws IOException {
-        TraceReader.read(in, limits);
+        Trace trace = TraceReader.read(in, limits);
+        long[] hashes = null;
+        String note = "hashes of state-hash definition " + StateHash.DEFINITION + ", as recorded";
+        if (trace.hashDefinition() != StateHash.DEFINITION) {
+            String recorded = trace.hashDefinition() == 0 ? "hashes of an unnamed state-hash definition"
+                    : "hashes of state-hash definition " + trace.hashDefinition();
+            ReplayResult replay = new Replayer(trace).replay();
+            if (replay.matches()) {
+                hashes = replay.hashes();
+                note = recorded + " recomputed with definition " + StateHash.DEFINITION
+                        + " (re-simulated: every state matches by its bits)";
+            } else {
+                note = recorded + " kept, hash_version unchanged: they cannot be recomputed, the re-simulation"
+                        + " differs (" + replay.divergence().describe() + ")";
+            }
+        }
         long messages;
         try (McapIndexedReader reader = McapIndexedReader.open(in, limits); OutputStream stream = out.open();
                 McapWriter writer = new McapWriter(stream, McapWriterOptions.builder()
@@ -71,6 +99,9 @@ public final class TraceUpgrade {
                         + "', expected 1: only a format-1 trace can be upgraded");
             }
             run.put("format_version", Integer.toString(TraceFormat.VERSION));
+            if (hashes != null) {
+                run.put(TraceFormat.HASH_VERSION, Integer.toString(StateHash.DEFINITION));
+            }
             writer.writeHeader(reader.header());
             writer.writeMetadata(new Metadata(TraceFormat.RUN_METADATA, run));
             writer.writeMetadata(new Metadata(TraceFormat.ENVIRONMENT_METADATA,
@@ -82,14 +113,15 @@ public final class TraceUpgrade {
                     writer.writeChannel(new Channel(channel.id, channel.id, channel.topic, "protobuf", Map.of()));
                 }
             }
-            messages = copyMessages(reader, writer);
+            messages = copyMessages(reader, writer, hashes);
             writer.finish();
         }
         out.commit();
-        return new Result(messages, out.target());
+        return new Result(messages, out.target(), note);
     }
 
-    private static long copyMessages(McapIndexedReader reader, McapWriter writer) throws IOException {
+    /** Copies every message converted; with {@code hashes}, the state hashes replaced by the re-simulated ones. */
+    private static long copyMessages(McapIndexedReader reader, McapWriter writer, long[] hashes) throws IOException {
         long count = 0;
         MessageCursor cursor = reader.messages(new MessageQuery(TOPICS, 0, MessageQuery.NO_END));
         for (MessageView view = cursor.next(); view != null; view = cursor.next()) {
@@ -102,12 +134,31 @@ public final class TraceUpgrade {
                         ProtobufTraceWriter.SOURCE_MEDIA_TYPE,
                         TraceJson.text(node, "source", where).getBytes(StandardCharsets.UTF_8)));
             }
+            if (hashes != null) {
+                rehash(topic, node, hashes, where);
+            }
             byte[] data = JsonToProtobuf.convert(topic, node, where);
             TraceChannel channel = TraceChannel.ofTopic(topic);
             writer.writeMessage(new Message(channel.id, m.sequence(), m.logTime(), m.publishTime(), data));
             count++;
         }
         return count;
+    }
+
+    /** A format-1 {@code /state} or {@code /keyframes} message's hashes (16 hex digits) set to the re-simulated ones. */
+    private static void rehash(String topic, JsonNode node, long[] hashes, String where) {
+        if (!topic.equals(TraceFormat.STATE) && !topic.equals(TraceFormat.KEYFRAMES)) {
+            return;
+        }
+        long update = TraceJson.child(node, "update", where).asLong();
+        if (update < 1 || update >= hashes.length || hashes[(int) update] == 0) {
+            return;
+        }
+        String hex = DoubleBits.hex64(hashes[(int) update]);
+        ((ObjectNode) node).put("hash", hex);
+        if (topic.equals(TraceFormat.KEYFRAMES) && node.get("world") instanceof ObjectNode world) {
+            world.put("stateHash", hex);
+        }
     }
 
     private static Map<String, String> metadata(McapIndexedReader reader, String name) throws IOException {
