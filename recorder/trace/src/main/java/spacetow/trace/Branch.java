@@ -1,6 +1,9 @@
 package spacetow.trace;
 
 import com.fasterxml.jackson.databind.JsonNode;
+import crappy.world.BodySnapshot;
+import crappy.world.StateHash;
+import crappy.world.WorldSnapshot;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.List;
@@ -46,10 +49,14 @@ public final class Branch {
         }
         Simulation simulation = Simulations.build(parent.run());
         long start = restore(parent, at, simulation);
+        // Hashes of another definition cannot be checked; the states then are, by their bits.
+        boolean hashes = parent.hashDefinition() == StateHash.DEFINITION;
         for (long k = start + 1; k <= at; k++) {
             simulation.step(frame(parent.inputs(), k));
             StateRecord recorded = parent.states().get(k);
-            if (recorded != null && recorded.hash() != simulation.stateHash()) {
+            if (recorded != null && !hashes) {
+                checkBits(recorded, simulation, at);
+            } else if (recorded != null && recorded.hash() != simulation.stateHash()) {
                 throw new IllegalArgumentException("does not replay up to update " + at + ": its state hash at update "
                         + k + " is " + DoubleBits.hex64(recorded.hash()) + " but the re-simulation gives "
                         + DoubleBits.hex64(simulation.stateHash()) + " ('spacetow replay' shows where)");
@@ -58,6 +65,20 @@ public final class Branch {
         Parent named = new Parent(parentFile.getFileName().toString(), Sha256.hex(parentFile), at);
         RunInfo run = parent.run().branchedFrom(named, inputName, Sha256.hex(scriptText));
         return new Branch(run, at, simulation);
+    }
+
+    private static void checkBits(StateRecord recorded, Simulation simulation, long at) {
+        WorldSnapshot snapshot = simulation.snapshot();
+        for (BodyRow row : recorded.bodies()) {
+            BodySnapshot actual = snapshot.body(row.id());
+            for (BodyField field : BodyField.values()) {
+                if (actual == null || Double.doubleToRawLongBits(row.value(field)) != Double.doubleToRawLongBits(field.of(actual))) {
+                    throw new IllegalArgumentException("does not replay up to update " + at + ": at update "
+                            + recorded.update() + " body " + row.label() + " differs in " + field.key()
+                            + " ('spacetow replay' shows where)");
+                }
+            }
+        }
     }
 
     /** Restores the nearest restorable keyframe at or before {@code at}; returns its update, 0 when there is none. */

@@ -31,15 +31,16 @@ class HashDefinitionTraceTest {
     Path dir;
 
     private Trace recorded;
+    private Path file;
 
     @BeforeEach
     void record() throws IOException {
         Path scriptFile = TraceFiles.script(1, "crash");
         InputScript script = TraceFiles.script(scriptFile);
         RunInfo run = Runs.level(1, scriptFile.getFileName().toString(), TraceFiles.read(scriptFile), Map.of(), 1);
-        Path out = dir.resolve("l1.mcap");
-        Recorder.record(run, script.frames(), 300, RecordingOptions.defaults().withKeyframeEvery(100), out);
-        recorded = TraceReader.read(out);
+        file = dir.resolve("l1.mcap");
+        Recorder.record(run, script.frames(), 300, RecordingOptions.defaults().withKeyframeEvery(100), file);
+        recorded = TraceReader.read(file);
     }
 
     @Test
@@ -76,6 +77,15 @@ class HashDefinitionTraceTest {
         assertNotNull(result.divergence());
         assertEquals(150, result.divergence().update());
         assertEquals("x", result.divergence().field());
+    }
+
+    @Test
+    void aBranchChecksAParentOfAnotherDefinitionByItsStatesBits() throws IOException {
+        Branch branch = Branch.of(withHashes(recorded, "1", 0, 0), file, 150, "other.txt", "");
+        assertEquals(150, branch.run().parent().update());
+        IllegalArgumentException e = org.junit.jupiter.api.Assertions.assertThrows(IllegalArgumentException.class,
+                () -> Branch.of(withHashes(recorded, "1", 120, 0), file, 150, "other.txt", ""));
+        assertTrue(e.getMessage().startsWith("does not replay up to update 150: at update 120 body "), e.getMessage());
     }
 
     @Test
