@@ -39,8 +39,18 @@ public final class AabbSet {
         add(id, box.minX(), box.minY(), box.maxX(), box.maxY());
     }
 
+    /** Makes room for {@code capacity} proxies at once, so filling up to that many later allocates nothing. */
+    public void reserve(int capacity) {
+        if (capacity > ids.length) {
+            resize(Math.max(capacity, 2 * ids.length));
+        }
+    }
+
     private void grow() {
-        int n = ids.length * 2;
+        resize(ids.length * 2);
+    }
+
+    private void resize(int n) {
         ids = Arrays.copyOf(ids, n);
         minX = Arrays.copyOf(minX, n);
         minY = Arrays.copyOf(minY, n);

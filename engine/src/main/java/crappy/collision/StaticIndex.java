@@ -58,19 +58,42 @@ public final class StaticIndex {
         fill(source);
     }
 
+    /**
+     * Makes room for {@code capacity} proxies, so a {@link #rebuild} with up to that many allocates
+     * nothing: the world reserves room for all its bodies when its body list changes, so that
+     * bodies falling asleep (the sleepers' index) never allocate.
+     */
+    public void reserve(int capacity) {
+        if (this == EMPTY) {
+            throw new IllegalStateException("StaticIndex.EMPTY is shared and cannot be reserved; use StaticIndex.empty()");
+        }
+        proxies.reserve(capacity);
+        ensureRoom(capacity);
+    }
+
     private void fill(AabbSet source) {
         proxies.clear();
+        proxies.reserve(source.size());
         for (int i = 0; i < source.size(); i++) {
             proxies.add(source.id(i), source.minX(i), source.minY(i), source.maxX(i), source.maxY(i));
         }
         int n = proxies.size();
+        ensureRoom(n);
+        for (int i = 0; i < n; i++) {
+            order[i] = i;
+        }
+        nodeCount = 0;
+        if (n > 0) {
+            build(0, n, keys, scratch);
+        }
+    }
+
+    /** Room for the order, sort scratch and nodes of {@code n} proxies (a tree of n leaves has under 2n nodes). */
+    private void ensureRoom(int n) {
         if (order.length < n) {
             order = new int[n];
             keys = new double[n];
             scratch = new int[n];
-        }
-        for (int i = 0; i < n; i++) {
-            order[i] = i;
         }
         int maxNodes = Math.max(1, 2 * n);
         if (left == null || left.length < maxNodes) {
@@ -79,10 +102,6 @@ public final class StaticIndex {
             right = new int[maxNodes];
             first = new int[maxNodes];
             count = new int[maxNodes];
-        }
-        nodeCount = 0;
-        if (n > 0) {
-            build(0, n, keys, scratch);
         }
     }
 

@@ -263,25 +263,33 @@ public final class Dynamics {
         sleepChanged = true;
     }
 
-    /** Rebuilds {@link #moving} and {@link #sleepers} from the body list. */
+    /**
+     * Rebuilds {@link #moving} and {@link #sleepers} from the body list. Both arrays keep room for
+     * every body in the world, so bodies falling asleep and waking never allocate (only a longer
+     * body list does); the loops index the list, since this runs too rarely for the compiler to
+     * remove an iterator.
+     */
     private void rebuildLists() {
         forcesValid = false;
         sleepChanged = false;
         listsVersion++;
+        int total = bodies.size();
         int n = 0;
         int asleep = 0;
-        for (Body b : bodies) {
+        for (int j = 0; j < total; j++) {
+            Body b = bodies.get(j);
             if (integrates(b)) {
                 n++;
             } else if (b.asleep) {
                 asleep++;
             }
         }
-        if (sleepers.length < asleep) {
-            sleepers = new Body[Math.max(asleep, 2 * sleepers.length)];
+        if (sleepers.length < total) {
+            sleepers = new Body[Math.max(total, 2 * sleepers.length)];
         }
         int k = 0;
-        for (Body b : bodies) {
+        for (int j = 0; j < total; j++) {
+            Body b = bodies.get(j);
             if (b.asleep) {
                 sleepers[k++] = b;
             }
@@ -289,12 +297,13 @@ public final class Dynamics {
         // drop references to bodies no longer asleep (or no longer in the world)
         Arrays.fill(sleepers, asleep, Math.max(asleep, sleeperCount), null);
         sleeperCount = asleep;
-        if (moving.length < n) {
-            moving = new Body[Math.max(n, 2 * moving.length)];
+        if (moving.length < total) {
+            moving = new Body[Math.max(total, 2 * moving.length)];
         }
         int i = 0;
         anyScripted = false;
-        for (Body b : bodies) {
+        for (int j = 0; j < total; j++) {
+            Body b = bodies.get(j);
             if (integrates(b)) {
                 moving[i++] = b;
                 anyScripted |= b.script != null;

@@ -186,6 +186,9 @@ final class PairFinder {
             reachKnown = Arrays.copyOf(reachKnown, cap);
         }
         maxBodyId = max;
+        // room for every body in the sleepers' index, so falling asleep never allocates
+        sleeperBounds.reserve(bodies.size());
+        sleeperIndex.reserve(bodies.size());
         for (int i = 0, n = bodies.size(); i < n; i++) {
             Body b = bodies.get(i);
             byId[b.id()] = b;

@@ -1,0 +1,48 @@
+package spacetow.bench;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
+import crappy.dynamics.SleepSettings;
+import crappy.world.Preset;
+import crappy.world.World;
+import java.lang.management.ManagementFactory;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
+
+/**
+ * Once a world's buffers have grown to its scene's size, an update allocates nothing: the second
+ * half of every bench scene's run, with sleeping off and on (bodies falling asleep and waking
+ * included), counted by the thread allocation counter that {@code bench scene} prints as
+ * {@code steady_bytes_per_update}. A behaviour, not a timing: the update loop has no allocation
+ * site left in steady state (the count is 0 under {@code -Xint} too), so the figure does not depend
+ * on what the compiler removes. One untimed run first, so the classes are loaded and the compiler
+ * has settled before the counted run.
+ */
+class SteadyStateAllocationTest {
+    private static final com.sun.management.ThreadMXBean THREADS =
+            (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
+
+    @ParameterizedTest(name = "{0} at fast, sleeping {1}")
+    @CsvSource({"cave, false", "cave, true", "pyramid, false", "pyramid, true", "rain, false", "rain, true"})
+    void secondHalfOfARunAllocatesNothing(String name, boolean sleep) {
+        BenchScene scene = SceneBenchmark.scene(name);
+        SleepSettings settings = sleep ? SleepSettings.ON : SleepSettings.OFF;
+        run(scene, settings);
+        assertEquals(0L, run(scene, settings), name + " allocated in the second half of its run (bytes)");
+    }
+
+    /** Runs a fresh world of {@code scene} at preset fast; the bytes allocated over its second half. */
+    private static long run(BenchScene scene, SleepSettings sleep) {
+        World world = scene.build(SceneBenchmark.config(Preset.FAST, sleep));
+        int half = scene.updates() / 2;
+        for (int i = 0; i < half; i++) {
+            world.update();
+        }
+        long thread = Thread.currentThread().getId();
+        long before = THREADS.getThreadAllocatedBytes(thread);
+        for (int i = half; i < scene.updates(); i++) {
+            world.update();
+        }
+        return THREADS.getThreadAllocatedBytes(thread) - before;
+    }
+}
