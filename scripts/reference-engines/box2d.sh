@@ -3,8 +3,12 @@
 # comparison in docs/accuracy.md: every scene with Box2D's sleeping on and off, 1/60 s steps,
 # 4 substeps, one thread. Not part of the build or the tests.
 #
-#   box2d.sh [BOX2D_SOURCE_DIR]     (or BOX2D_SOURCE=...; default: a clone of github.com/erincatto/box2d
+#   box2d.sh [--csv FILE] [BOX2D_SOURCE_DIR]
+#                                   (or BOX2D_SOURCE=...; default: a clone of github.com/erincatto/box2d
 #                                    at $BOX2D_COMMIT, 617d32a unless set, in box2d/source)
+#
+# --csv FILE also writes the results as the CSV `spacetow bench frontier` reads (its committed copy
+# is docs/accuracy/box2d-scenes.csv), with a comment line saying where and how they were measured.
 #
 # Builds the Box2D library (Release, AVX2, no samples, tests or benchmarks) into $BOX2D_BUILD
 # (default box2d/build; CMake rebuilds only what changed) and
@@ -17,6 +21,12 @@
 # Prints, per run, a check line (body counts, total dynamic mass against CRAPPY's) and
 #   engine=box2d scene=<name> rest=<on|off> us_per_update=<median> quality=<value> asleep_at=<update|-1>
 set -euo pipefail
+csv=""
+if [ "${1:-}" = "--csv" ]; then
+  [ -n "${2:-}" ] || { echo "box2d.sh: --csv needs a file name" >&2; exit 2; }
+  csv="$(cd "$(dirname "$2")" && pwd)/$(basename "$2")"
+  shift 2
+fi
 cd "$(dirname "$0")"
 here="$(pwd)"
 commit="${BOX2D_COMMIT:-617d32a}"
@@ -45,13 +55,27 @@ out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 classpath="$out:$spacetow"
 javac -d "$out" -cp "$classpath" -sourcepath . reference/Box2dScene.java
+declare -A quality_name=([rain]=max_overlap [pyramid]=top_drift [cave]=max_penetration)
+rows=""
 for scene in rain pyramid cave; do
   java -cp "$classpath" reference.Box2dScene export "$scene" "$out/$scene.txt"
   for rest in on off; do
     line="$("$build/box2d-driver" "$out/$scene.txt" "$rest" "$out/$scene-$rest.bin")"
     micros="$(sed -n 's/.* us_per_update=\([^ ]*\).*/\1/p' <<<"$line")"
     asleep="$(sed -n 's/.* asleep_at=\([^ ]*\).*/\1/p' <<<"$line")"
-    java -cp "$classpath" reference.Box2dScene probe "$scene" "$rest" "$out/$scene-$rest.bin" "$micros" "$asleep"
+    result="$(java -cp "$classpath" reference.Box2dScene probe "$scene" "$rest" "$out/$scene-$rest.bin" "$micros" "$asleep")"
+    echo "$result"
+    quality="$(sed -n 's/^engine=box2d .* quality=\([^ ]*\).*/\1/p' <<<"$result")"
+    rows+="box2d,$scene,$rest,$micros,${quality_name[$scene]},$quality,$asleep"$'\n'
     rm -f "$out/$scene-$rest.bin"
   done
 done
+if [ -n "$csv" ]; then
+  {
+    revision="$(git -C "$source" rev-parse --short HEAD 2>/dev/null || grep -m2 -o 'VERSION [0-9.]*' "$source/CMakeLists.txt" | tail -n1)"
+    echo "# Box2D v3 ($revision), one thread, AVX2, 4 substeps, 1/60 s; CPU us per update, median of 5 after three runs; $(date -u +%Y-%m-%d), load average $(cut -d' ' -f1-3 /proc/loadavg), $(nproc) cores"
+    echo "engine,scene,rest,us_per_update,quality_name,quality,asleep_at"
+    printf '%s' "$rows"
+  } > "$csv.tmp"
+  mv "$csv.tmp" "$csv"
+fi

@@ -14,8 +14,11 @@ import java.util.Locale;
  * "all-asleep update", which should do no per-body work), per update and per 1000 sleeping bodies.
  *
  * <p>Procedure: a fresh world is run through the scene's updates, then, when everything sleeps,
- * {@link #UPDATES} further updates are timed in CPU time of the simulating thread, as
- * {@link SceneBenchmark} times its runs, the median of {@link #RUNS} such batches.
+ * {@link #WARMUP_RUNS} untimed batches of {@link #UPDATES} updates let the compiler settle on the
+ * all-asleep path (the code was compiled while bodies were awake; timed at once, the first batches
+ * cost two to three times the settled figure), and then batches of {@link #UPDATES} updates are
+ * timed in CPU time of the simulating thread, as {@link SceneBenchmark} times its runs, the median
+ * of {@link #RUNS} such batches.
  *
  * @param asleepAt the first update after which every moving body is asleep, or -1 when that never happened
  * @param sleeping how many bodies sleep in the all-asleep updates (0 when they were not reached)
@@ -24,6 +27,7 @@ import java.util.Locale;
 record AsleepCost(int asleepAt, int sleeping, double microsPerUpdate) {
     static final int UPDATES = 20000;
     static final int RUNS = 5;
+    static final int WARMUP_RUNS = 10;
 
     /** {@code asleep_at=<update> all_asleep_us=<µs> all_asleep_us_per_1000=<µs per 1000 sleeping bodies>}. */
     String fields() {
@@ -52,6 +56,9 @@ record AsleepCost(int asleepAt, int sleeping, double microsPerUpdate) {
         }
         if (!allAsleep(world)) {
             return new AsleepCost(asleepAt, 0, Double.NaN);
+        }
+        for (int i = 0; i < WARMUP_RUNS * UPDATES; i++) {
+            world.update();
         }
         long[] nanos = new long[RUNS];
         for (int r = 0; r < RUNS; r++) {

@@ -49,6 +49,7 @@ final class CommandExamples {
         m.put("spacetow bench", List.of("spacetow bench scene cave pyramid rain"));
         m.put("spacetow bench accuracy", List.of("spacetow bench accuracy --quick --out-dir target/study"));
         m.put("spacetow bench scene", List.of("spacetow bench scene cave --sleep"));
+        m.put("spacetow bench frontier", List.of("spacetow bench frontier pyramid --quick --out-dir target/frontier"));
         m.put("spacetow bench update", List.of("spacetow bench update --measured 1000"));
         m.put("spacetow bench extremes", List.of("spacetow bench extremes --only mass,speed"));
         m.put("spacetow bench long-play", List.of("spacetow bench long-play --minutes 10 --report-every 1"));

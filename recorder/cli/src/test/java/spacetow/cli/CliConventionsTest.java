@@ -22,7 +22,7 @@ class CliConventionsTest {
     /** The commands that write files, each with the option naming its output. */
     private static final Set<String> WRITERS = Set.of("spacetow record", "spacetow sim", "spacetow diff",
             "spacetow render", "spacetow play", "spacetow mcap recover", "spacetow mcap conformance write",
-            "spacetow bench accuracy", "spacetow trace upgrade");
+            "spacetow bench accuracy", "spacetow bench frontier", "spacetow trace upgrade");
 
     private static List<CommandLine> commands() {
         List<CommandLine> all = new ArrayList<>();

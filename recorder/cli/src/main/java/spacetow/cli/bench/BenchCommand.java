@@ -14,6 +14,7 @@ import picocli.CommandLine.Spec;
             BenchAccuracyCommand.class,
             BenchRecordCommand.class,
             BenchSceneCommand.class,
+            BenchFrontierCommand.class,
             BenchUpdateCommand.class,
             BenchLongPlayCommand.class,
             ExtremesCommand.class,
