@@ -7,6 +7,7 @@
 # QualityProbe and crappy.dynamics.Body.def, compiled against recorder/cli/target/spacetow.jar,
 # which the launcher builds when missing or stale). Fetches the two engines' jars from Maven
 # Central into the local repository; not part of the build or the tests.
+#   run.sh [SCENE...]      (default: rain pyramid cave)
 # Prints, per run, a check line (body counts, total dynamic mass against CRAPPY's) and
 #   engine=<jbox2d|dyn4j> scene=<name> rest=<on|off> us_per_update=<median> quality=<value>
 set -euo pipefail
@@ -22,7 +23,10 @@ out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 classpath="$out:$spacetow:$jbox2d:$dyn4j"
 javac -d "$out" -cp "$classpath" reference/*.java
-for scene in rain pyramid cave; do
+scenes=("$@")
+[ ${#scenes[@]} -gt 0 ] || scenes=(rain pyramid cave)
+for scene in "${scenes[@]}"; do
+  case "$scene" in rain|pyramid|cave) ;; *) echo "run.sh: scene must be one of rain, pyramid, cave but was $scene" >&2; exit 2 ;; esac
   for engine in jbox2d dyn4j; do
     for rest in on off; do
       java -cp "$classpath" reference.ReferenceBenchmark "$engine" "$scene" "$rest"
