@@ -52,10 +52,12 @@ public final class BroadPhase {
      */
     public void findPairs(AabbSet moving, StaticIndex statics, StaticIndex sleepers, PairBuffer out) {
         out.clear();
+        // without a moving proxy there is no pair (fixed proxies never pair with each other), and
+        // nothing to sort: an update in which every body sleeps ends here
         if (moving.size() > 0) {
             movingPairs(moving, statics, sleepers, out);
+            out.sortUnique();
         }
-        out.sortUnique();
     }
 
     private void movingPairs(AabbSet s, StaticIndex statics, StaticIndex sleepers, PairBuffer out) {

@@ -15,10 +15,12 @@ import org.junit.jupiter.params.provider.CsvSource;
  * included), counted by the thread allocation counter that {@code bench scene} prints as
  * {@code steady_bytes_per_update}. A behaviour, not a timing: the update loop has no allocation
  * site left in steady state (the count is 0 under {@code -Xint} too), so the figure does not depend
- * on what the compiler removes. One untimed run first, so the classes are loaded and the compiler
- * has settled before the counted run.
+ * on what the compiler removes. One uncounted run first, so the classes are loaded and the
+ * compiler has settled; then two counted runs, of which the quieter must be exactly 0: a stage that
+ * allocates does so in every run, while a compiler transition (a deoptimisation re-materialising a
+ * scalar-replaced object, as in crappy.world.SteadyStateAllocationTest) happens once.
  */
-class SteadyStateAllocationTest {
+class BenchSceneAllocationTest {
     private static final com.sun.management.ThreadMXBean THREADS =
             (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
 
@@ -28,7 +30,10 @@ class SteadyStateAllocationTest {
         BenchScene scene = SceneBenchmark.scene(name);
         SleepSettings settings = sleep ? SleepSettings.ON : SleepSettings.OFF;
         run(scene, settings);
-        assertEquals(0L, run(scene, settings), name + " allocated in the second half of its run (bytes)");
+        long first = run(scene, settings);
+        long second = run(scene, settings);
+        assertEquals(0L, Math.min(first, second),
+                name + " allocated in the second half of both runs (bytes): " + first + ", " + second);
     }
 
     /** Runs a fresh world of {@code scene} at preset fast; the bytes allocated over its second half. */
