@@ -3,15 +3,13 @@ package spacetow.bench;
 import crappy.dynamics.SleepSettings;
 import crappy.world.Preset;
 import java.io.IOException;
-import java.io.OutputStream;
 import java.io.PrintWriter;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
-import spacetow.files.OutputFile;
+import java.util.Map;
 
 /**
  * {@code spacetow bench frontier}: our settings on the bench scenes beside another engine's
@@ -91,33 +89,12 @@ public final class SceneFrontier {
 
     private static List<Path> write(List<String> scenes, List<Point> ours, List<ReferencePoint> reference, Path dir,
             boolean replace) throws IOException {
-        Path target = dir.toAbsolutePath();
-        Files.createDirectories(target);
-        List<OutputFile> claimed = new ArrayList<>();
-        try {
-            claimed.add(OutputFile.claim(target.resolve("frontier.csv"), replace, List.of()));
-            for (String scene : scenes) {
-                claimed.add(OutputFile.claim(target.resolve(scene + ".png"), replace, List.of()));
-            }
-            try (OutputStream o = claimed.get(0).open()) {
-                o.write(csv(ours, reference, scenes).getBytes(StandardCharsets.UTF_8));
-            }
-            for (int i = 0; i < scenes.size(); i++) {
-                try (OutputStream o = claimed.get(i + 1).open()) {
-                    FrontierPlot.write(scenes.get(i), ours, reference, o);
-                }
-            }
-            List<Path> written = new ArrayList<>();
-            for (OutputFile file : claimed) {
-                file.commit();
-                written.add(file.target());
-            }
-            return written;
-        } finally {
-            for (OutputFile file : claimed) {
-                file.close();
-            }
+        Map<String, ReportFiles.Content> files = new LinkedHashMap<>();
+        files.put("frontier.csv", ReportFiles.text(csv(ours, reference, scenes)));
+        for (String scene : scenes) {
+            files.put(scene + ".png", out -> FrontierPlot.write(scene, ours, reference, out));
         }
+        return ReportFiles.write(dir, replace, files);
     }
 
     /** Every point, ours and the reference engine's, in the reference CSV's columns (engine crappy for ours). */

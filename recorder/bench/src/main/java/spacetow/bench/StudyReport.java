@@ -2,23 +2,17 @@ package spacetow.bench;
 
 import crappy.world.Preset;
 import java.io.IOException;
-import java.io.OutputStream;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
-import spacetow.files.OutputFile;
 
 /**
  * Writes a study's results into a directory: {@code results.csv} (every point), {@code stages.csv}
  * (stage skipping), {@code results.md} (the tables docs/accuracy.md refers to) and one Pareto plot
- * per scene, {@code <scene>.png}. Every file is claimed first, written to a temporary file beside
- * it, and all are renamed into place only when all of them are complete.
+ * per scene, {@code <scene>.png}, whole or not at all ({@link ReportFiles}).
  */
 final class StudyReport {
     static final String CSV_HEADER = "scene,error_kind,integrator,iterations,substeps,velocity_passes,position_passes,"
@@ -32,51 +26,19 @@ final class StudyReport {
         this.results = results;
     }
 
-    /** Writes one file of the report. */
-    private interface Content {
-        void write(OutputStream out) throws IOException;
-    }
-
     /**
      * Writes every file into {@code dir} (created if missing), replacing files of an earlier study
      * only when {@code replace} is set; returns the files written.
      */
     List<Path> writeTo(Path dir, boolean replace) throws IOException {
-        Path target = dir.toAbsolutePath();
-        Files.createDirectories(target);
-        Map<String, Content> files = new LinkedHashMap<>();
-        files.put("results.csv", text(csv()));
-        files.put("stages.csv", text(stagesCsv()));
-        files.put("results.md", text(new StudyTables(results).markdown()));
+        Map<String, ReportFiles.Content> files = new LinkedHashMap<>();
+        files.put("results.csv", ReportFiles.text(csv()));
+        files.put("stages.csv", ReportFiles.text(stagesCsv()));
+        files.put("results.md", ReportFiles.text(new StudyTables(results).markdown()));
         for (String scene : scenes()) {
             files.put(scene + ".png", out -> ParetoPlot.write(scene, pointsOf(scene), out));
         }
-        List<OutputFile> claimed = new ArrayList<>();
-        try {
-            for (String name : files.keySet()) {
-                claimed.add(OutputFile.claim(target.resolve(name), replace, List.of()));
-            }
-            int i = 0;
-            for (Content content : files.values()) {
-                try (OutputStream out = claimed.get(i++).open()) {
-                    content.write(out);
-                }
-            }
-            List<Path> written = new ArrayList<>();
-            for (OutputFile file : claimed) {
-                file.commit();
-                written.add(file.target());
-            }
-            return written;
-        } finally {
-            for (OutputFile file : claimed) {
-                file.close();
-            }
-        }
-    }
-
-    private static Content text(String s) {
-        return out -> out.write(s.getBytes(StandardCharsets.UTF_8));
+        return ReportFiles.write(dir, replace, files);
     }
 
     List<String> scenes() {
