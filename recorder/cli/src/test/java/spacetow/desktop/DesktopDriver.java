@@ -279,13 +279,13 @@ public final class DesktopDriver {
         return f == null ? -1 : f.update();
     }
 
-    /** Clicks the timeline at {@code fraction} of its length. */
+    /** Clicks the timeline at {@code fraction} of its length, aimed from where the screen shows the canvas. */
     private void clickTimeline(GameCanvas canvas, double fraction) throws Exception {
+        Point p = window.locate(canvas);
         Point[] at = new Point[1];
         SwingUtilities.invokeAndWait(() -> {
             Viewport view = Viewport.fit(canvas.getWidth(), canvas.getHeight());
             Rectangle bar = Timeline.bar(view.width(), view.height());
-            Point p = canvas.getLocationOnScreen();
             at[0] = new Point(p.x + view.x() + bar.x + (int) Math.round(fraction * (bar.width - 1)),
                     p.y + view.y() + bar.y + bar.height / 2);
         });

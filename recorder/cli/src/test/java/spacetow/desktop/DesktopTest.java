@@ -14,7 +14,6 @@ import java.util.Map;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
-import org.junit.jupiter.api.Disabled;
 import org.junit.jupiter.api.Test;
 import spacetow.cli.Main;
 import spacetow.input.InputFrame;
@@ -29,7 +28,7 @@ import spacetow.trace.TraceReader;
  * through a scripted flight of level 1 on a stepped clock, the outcome, a restart and quitting,
  * with recordings that replay bit for bit and screenshots compared against stored ones;
  * {@code view} plays a recorded fixture trace, seeks by keys and by a click on the timeline.
- * Screenshots are kept in {@code target/desktop-test/} to look at.
+ * Screenshots, and each driver's log of its checks, are kept in {@code target/desktop-test/} to look at.
  */
 class DesktopTest {
     private static final Path OUT = Path.of("target", "desktop-test");
@@ -49,9 +48,6 @@ class DesktopTest {
     }
 
     @Test
-    @Disabled("on a fresh virtual display the title screenshot was once captured from a stale window position"
-            + " (the canvas's reported location 320 x 230 pixels off its real one, 4.17 % of the pixels differing);"
-            + " kept for a fix of the capture, not of the tolerance")
     void aScriptedFlightThroughTheWindowRecordsATraceThatReplaysBitForBit() throws Exception {
         for (String name : List.of("play.mcap", "play-2.mcap")) {
             Files.deleteIfExists(OUT.resolve(name));
@@ -68,6 +64,7 @@ class DesktopTest {
         ChildJvm.Result run = ChildJvm.run(display.name(), Map.of("XDG_CONFIG_HOME", config.toAbsolutePath().toString()),
                 List.of("-Dspacetow.desktop.steppedClock=true"), DesktopDriver.class.getName(), 300, "play",
                 OUT.toString(), script.toString(), levelFile.toString());
+        Files.writeString(OUT.resolve("play-driver.log"), run.output());
         assertEquals(0, run.exitCode(), run.output());
 
         Trace trace = TraceReader.read(OUT.resolve("play.mcap"));
@@ -107,8 +104,6 @@ class DesktopTest {
     }
 
     @Test
-    @Disabled("on a fresh virtual display a click on the timeline once missed it (the click is aimed from the"
-            + " canvas's reported screen location, the same stale position as the flight's screenshots)")
     void viewPlaysARecordedTraceAndSeeksByKeyframes() throws Exception {
         Path file = goldenTrace();
         if (file == null) {
@@ -123,6 +118,7 @@ class DesktopTest {
         ChildJvm.Result run = ChildJvm.run(display.name(),
                 List.of("-Dtrace.updates=" + trace.updates(), "-Dtrace.lastKeyframe=" + lastKeyframe),
                 DesktopDriver.class.getName(), 120, "view", file.toString(), OUT.toString());
+        Files.writeString(OUT.resolve("view-driver.log"), run.output());
         assertEquals(0, run.exitCode(), run.output());
         assertTrue(distinctColours(ImageIO.read(OUT.resolve("view-keyframe.png").toFile())) > 20);
     }

@@ -20,6 +20,8 @@ import javax.swing.SwingUtilities;
  */
 final class WindowRobot {
     static final long TIMEOUT_MS = 30_000;
+    /** How far apart the two captures are that must find the window at the same place. */
+    static final long SETTLE_MS = 100;
 
     private final Robot robot;
 
@@ -33,7 +35,7 @@ final class WindowRobot {
     }
 
     void focus(JFrame frame, Component target) throws Exception {
-        Point p = target.getLocationOnScreen();
+        Point p = locate(target);
         robot.mouseMove(p.x + target.getWidth() / 2, p.y + target.getHeight() / 2);
         robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
         robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
@@ -70,11 +72,13 @@ final class WindowRobot {
         System.out.println("screenshot " + file.getFileName() + " " + image.getWidth() + "x" + image.getHeight());
     }
 
+    /** The canvas captured from where the screen shows it ({@link #locate}) until two captures agree. */
     BufferedImage stableCapture(GameCanvas canvas) throws Exception {
-        BufferedImage image = capture(canvas);
+        Point at = locate(canvas);
+        BufferedImage image = capture(canvas, at);
         for (int tries = 0; tries < 50; tries++) {
             Thread.sleep(100);
-            BufferedImage again = capture(canvas);
+            BufferedImage again = capture(canvas, at);
             if (samePixels(image, again)) {
                 break;
             }
@@ -83,17 +87,56 @@ final class WindowRobot {
         return image;
     }
 
-    BufferedImage capture(GameCanvas canvas) throws Exception {
-        Rectangle[] bounds = new Rectangle[1];
+    private BufferedImage capture(GameCanvas canvas, Point at) throws Exception {
+        Dimension[] size = new Dimension[1];
         robot.waitForIdle();
         SwingUtilities.invokeAndWait(() -> {
             canvas.paintImmediately(0, 0, canvas.getWidth(), canvas.getHeight());
             java.awt.Toolkit.getDefaultToolkit().sync();
-            Point p = canvas.getLocationOnScreen();
-            bounds[0] = new Rectangle(p.x, p.y, canvas.getWidth(), canvas.getHeight());
+            size[0] = canvas.getSize();
         });
         robot.waitForIdle();
-        return robot.createScreenCapture(bounds[0]);
+        return robot.createScreenCapture(new Rectangle(at, size[0]));
+    }
+
+    /**
+     * Where {@code target}'s top-left pixel is on the screen, asked of the screen rather than of AWT
+     * (see {@link ScreenMarker}): a marker is drawn over the corner and searched in captures of the
+     * whole screen until two captures {@value #SETTLE_MS} ms apart find it at the same place, so a
+     * window still being mapped or moved is waited for; then the marker is removed, and its
+     * removal seen on the screen, before the position is returned.
+     */
+    Point locate(Component target) throws Exception {
+        ScreenMarker[] marker = new ScreenMarker[1];
+        SwingUtilities.invokeAndWait(() -> marker[0] = ScreenMarker.drawOver(target));
+        Rectangle screen = new Rectangle(java.awt.Toolkit.getDefaultToolkit().getScreenSize());
+        long end = System.currentTimeMillis() + TIMEOUT_MS;
+        Point previous = null;
+        Point seen = null;
+        while (seen == null || !seen.equals(previous)) {
+            if (System.currentTimeMillis() > end) {
+                throw new AssertionError("the marker drawn over the window's corner never settled on the screen"
+                        + " (last found at " + seen + ")");
+            }
+            previous = seen;
+            Thread.sleep(SETTLE_MS);
+            robot.waitForIdle();
+            seen = ScreenMarker.find(robot.createScreenCapture(screen), screen.getLocation());
+        }
+        Point at = seen;
+        Point[] reported = new Point[1];
+        SwingUtilities.invokeAndWait(() -> {
+            marker[0].withdraw();
+            reported[0] = target.getLocationOnScreen();
+        });
+        Rectangle corner = new Rectangle(at.x, at.y, 2 * ScreenMarker.CELL, 2 * ScreenMarker.CELL);
+        awaitQuietly(() -> !ScreenMarker.anyOfItAt(robot.createScreenCapture(corner), 0, 0),
+                "the marker over the window's corner at " + at + " was never removed from the screen");
+        if (!reported[0].equals(at)) {
+            System.out.println("note: the screen shows the window's content at (" + at.x + ", " + at.y
+                    + "), AWT reports (" + reported[0].x + ", " + reported[0].y + ")");
+        }
+        return at;
     }
 
     /** True when the middle fifth of both pictures (where the camera keeps the ship) is the same. */
@@ -133,14 +176,18 @@ final class WindowRobot {
     }
 
     static void await(String what, BooleanSupplier condition) throws Exception {
+        awaitQuietly(condition, "timed out waiting for: " + what);
+        System.out.println("ok: " + what);
+    }
+
+    private static void awaitQuietly(BooleanSupplier condition, String failure) throws Exception {
         long end = System.currentTimeMillis() + TIMEOUT_MS;
         while (!condition.getAsBoolean()) {
             if (System.currentTimeMillis() > end) {
-                throw new AssertionError("timed out waiting for: " + what);
+                throw new AssertionError(failure);
             }
             Thread.sleep(20);
         }
-        System.out.println("ok: " + what);
     }
 
     static void check(String what, boolean condition) {
