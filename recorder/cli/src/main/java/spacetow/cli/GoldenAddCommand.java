@@ -57,7 +57,9 @@ final class GoldenAddCommand implements Callable<Integer> {
         String script = script(repo);
         GoldenEntry entry;
         try {
-            entry = new GoldenEntry(GoldenSelection.bare(name) + ".mcap", level, script, config, seed,
+            // Stored in the current spelling, so the manifest does not carry the old one on.
+            entry = new GoldenEntry(GoldenSelection.bare(name) + ".mcap", level, script,
+                    golden.oldSpellings().config("--config", config), seed,
                     covers == null ? "level " + level + " from " + script : covers);
         } catch (IllegalArgumentException e) {
             throw new UserInputException("golden add " + name + ": " + e.getMessage(), e);

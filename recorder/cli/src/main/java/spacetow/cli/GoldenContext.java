@@ -2,8 +2,11 @@ package spacetow.cli;
 
 import java.nio.file.Path;
 import java.util.Map;
+import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
+import picocli.CommandLine.Spec;
 import spacetow.golden.Ci;
+import spacetow.golden.GoldenEntry;
 import spacetow.golden.GoldenException;
 import spacetow.golden.GoldenRepo;
 import spacetow.golden.GoldenUpdater;
@@ -15,6 +18,9 @@ import spacetow.golden.GoldenUpdater;
  * nothing is written to golden/.
  */
 final class GoldenContext {
+    @Spec(Spec.Target.MIXEE)
+    CommandSpec spec;
+
     @Option(names = "--root", paramLabel = "DIR", description = "Repository root. Default: the launcher's checkout, or the"
             + " nearest directory above the working directory with golden/manifest.json.")
     Path root;
@@ -26,13 +32,32 @@ final class GoldenContext {
     /** The process environment; tests replace it. */
     Map<String, String> environment = System.getenv();
 
-    /** The repository at {@code --root}, or the one around the working directory; problems are bad input. */
+    private OldSpellingNotices oldSpellings;
+
+    /**
+     * The repository at {@code --root}, or the one around the working directory; problems are bad
+     * input. A manifest entry whose configuration spells a value the old way gets its notice.
+     */
     GoldenRepo repo() {
+        GoldenRepo repo;
         try {
-            return root != null ? GoldenRepo.at(root) : GoldenRepo.locate(Path.of(""));
+            repo = root != null ? GoldenRepo.at(root) : GoldenRepo.locate(Path.of(""));
         } catch (GoldenException e) {
             throw new UserInputException(e.getMessage(), e);
         }
+        String manifest = repo.relative(repo.goldenDir().resolve("manifest.json"));
+        for (GoldenEntry entry : repo.manifest().entries()) {
+            oldSpellings().config(manifest + " (" + entry.name() + ")", entry.config());
+        }
+        return repo;
+    }
+
+    /** The notices of this run's old spellings (each printed once). */
+    OldSpellingNotices oldSpellings() {
+        if (oldSpellings == null) {
+            oldSpellings = new OldSpellingNotices(spec);
+        }
+        return oldSpellings;
     }
 
     boolean ciOn() {

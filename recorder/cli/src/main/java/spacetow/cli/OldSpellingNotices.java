@@ -1,9 +1,14 @@
 package spacetow.cli;
 
+import crappy.dynamics.ImpulseTiming;
+import crappy.dynamics.Integrator;
+import java.util.LinkedHashMap;
+import java.util.Map;
 import java.util.Set;
 import java.util.TreeSet;
 import java.util.function.Consumer;
 import picocli.CommandLine.Model.CommandSpec;
+import spacetow.level.EnumNames;
 import spacetow.level.OldSpelling;
 
 /**
@@ -27,10 +32,27 @@ public final class OldSpellingNotices implements Consumer<OldSpelling> {
         }
     }
 
-    /** A value given to an option as {@code key=old}, such as {@code --config integrator=SEMI_IMPLICIT_EULER}. */
-    void option(String option, String key, String old, String current) {
-        if (told.add(old)) {
-            DeprecatedSpelling.notice(spec, option + " " + key + "=" + old, key + "=" + current);
+    /**
+     * The enumeration values of a configuration ({@code key=value} entries, as {@code --config}
+     * gives them and the golden manifest stores them) checked for old spellings, each noticed as
+     * {@code where key=old}; returns the configuration with every value in its current spelling.
+     */
+    Map<String, String> config(String where, Map<String, String> config) {
+        Map<String, String> current = new LinkedHashMap<>(config);
+        current(where, current, "integrator", Integrator.class);
+        current(where, current, "impulseTiming", ImpulseTiming.class);
+        return current;
+    }
+
+    private <E extends Enum<E>> void current(String where, Map<String, String> config, String key, Class<E> type) {
+        String given = config.get(key);
+        E value = given == null ? null : EnumNames.parse(type, given);
+        if (value != null && EnumNames.isOldSpelling(value, given)) {
+            String kebab = EnumNames.kebab(value);
+            if (told.add(given)) {
+                DeprecatedSpelling.notice(spec, where + " " + key + "=" + given, key + "=" + kebab);
+            }
+            config.put(key, kebab);
         }
     }
 }

@@ -6,8 +6,6 @@ import java.util.LinkedHashMap;
 import java.util.Locale;
 import java.util.Map;
 import crappy.dynamics.ContactSettings;
-import crappy.dynamics.ImpulseTiming;
-import crappy.dynamics.Integrator;
 import crappy.world.Preset;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
@@ -58,9 +56,7 @@ final class RecordingOptionsMixin {
             overrides.put("positionPasses", Integer.toString(contacts.positionPasses()));
             overrides.put("impulseTiming", EnumNames.kebab(contacts.timing()));
         }
-        overrides.putAll(config);
-        noteOldSpelling("integrator", Integrator.class);
-        noteOldSpelling("impulseTiming", ImpulseTiming.class);
+        overrides.putAll(oldSpellings().config("--config", config));
         return overrides;
     }
 
@@ -70,14 +66,6 @@ final class RecordingOptionsMixin {
             oldSpellings = new OldSpellingNotices(spec);
         }
         return oldSpellings;
-    }
-
-    private <E extends Enum<E>> void noteOldSpelling(String key, Class<E> type) {
-        String given = config.get(key);
-        E value = given == null ? null : EnumNames.parse(type, given);
-        if (value != null && EnumNames.isOldSpelling(value, given)) {
-            oldSpellings().option("--config", key, given, EnumNames.kebab(value));
-        }
     }
 
     @Option(names = "--state-every", paramLabel = "N", defaultValue = "1",

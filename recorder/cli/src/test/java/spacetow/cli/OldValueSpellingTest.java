@@ -7,13 +7,17 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import spacetow.golden.GoldenFixtures;
+import spacetow.golden.GoldenRepo;
 
 /**
  * Values spelt as they were before kebab-case (SEMI_IMPLICIT_EULER, thisIteration, partialTanh)
- * still read, in scene and level files and in --config, each with one deprecation notice per run
- * naming where it was, the old value and the new spelling; the kebab-case spellings print nothing.
+ * still read, in scene and level files, in --config (of record, sim and golden add) and in the
+ * golden manifest, each with one deprecation notice per run naming where it was, the old value and
+ * the new spelling; the kebab-case spellings print nothing.
  */
 class OldValueSpellingTest {
     @TempDir
@@ -91,5 +95,34 @@ class OldValueSpellingTest {
                 repo("fixtures/inputs/level1-crash.txt").toString(), "--out", dir.resolve("l.mcap").toString());
         assertEquals(ExitCode.OK, r.code(), r.err());
         assertEquals(notice(at(level, "IMPROVED_EULER") + ": ", "IMPROVED_EULER", "improved-euler"), r.err().strip());
+    }
+
+    @Test
+    void goldenAddNoticesAnOldSpellingInConfigAndStoresTheCurrentOne() throws IOException {
+        Path root = dir.resolve("repo");
+        GoldenFixtures.copy(root, "level1-crash");
+        String script = root.resolve("fixtures/inputs/level1-crash.txt").toString();
+        CliRun add = run("golden", "add", "level1-euler", "--level", "1", "--input", script, "--config",
+                "integrator=SEMI_IMPLICIT_EULER", "--root", root.toString(), "--no-ci");
+        assertEquals(ExitCode.OK, add.code(), add.err());
+        assertEquals(notice("--config ", "integrator=SEMI_IMPLICIT_EULER", "integrator=semi-implicit-euler"),
+                add.err().strip());
+        CliRun accept = run("golden", "accept", "level1-euler", "--root", root.toString(), "--no-ci");
+        assertEquals(ExitCode.OK, accept.code(), accept.err());
+        assertEquals("", accept.err(), "the manifest now holds the current spelling");
+        assertEquals(Map.of("integrator", "semi-implicit-euler"),
+                GoldenRepo.at(root).manifest().entry("level1-euler").config());
+    }
+
+    @Test
+    void anOldSpellingInTheGoldenManifestIsNoticedByTheGoldenCommands() throws IOException {
+        Path root = dir.resolve("repo");
+        GoldenFixtures.withManifestConfig(GoldenFixtures.copy(root, "level1-crash"),
+                Map.of("impulseTiming", "thisIteration"));
+        for (String command : List.of("pending", "verify")) {
+            CliRun r = run("golden", command, "--root", root.toString(), "--no-ci");
+            assertEquals(notice("golden/manifest.json (level1-crash) ", "impulseTiming=thisIteration",
+                    "impulseTiming=this-iteration"), r.err().strip().lines().findFirst().orElse(""), "golden " + command);
+        }
     }
 }
