@@ -35,9 +35,7 @@ public final class Progress implements AutoCloseable {
 
     /** Progress of {@code task} over {@code total} {@code unit}s, shown as the command's options and terminal say. */
     public static Progress start(picocli.CommandLine.Model.CommandSpec spec, String task, long total, String unit) {
-        Object root = spec.root().userObject();
-        boolean quiet = root instanceof SpaceTowCommand c && c.quiet;
-        if (quiet) {
+        if (quiet(spec)) {
             return new Progress(task, total, unit, null, null);
         }
         if (Terminal.interactive()) {
@@ -56,6 +54,19 @@ public final class Progress implements AutoCloseable {
      */
     public static Progress onTerminal(picocli.CommandLine.Model.CommandSpec spec, String task, long total, String unit) {
         return Terminal.interactive() ? start(spec, task, total, unit) : none();
+    }
+
+    /**
+     * Where a command's own progress lines go (one per scene measured, say): standard error, or
+     * nowhere with {@code --quiet}, which leaves only errors and the result a command prints.
+     */
+    public static PrintWriter lines(picocli.CommandLine.Model.CommandSpec spec) {
+        return quiet(spec) ? new PrintWriter(java.io.Writer.nullWriter()) : spec.commandLine().getErr();
+    }
+
+    /** Whether {@code -q/--quiet} was given, before or after the command's name (the option is inherited). */
+    static boolean quiet(picocli.CommandLine.Model.CommandSpec spec) {
+        return spec.root().userObject() instanceof SpaceTowCommand c && c.quiet;
     }
 
     /** Progress that shows nothing. */

@@ -30,7 +30,7 @@ public final class SpaceTowCommand implements Runnable {
     @Option(names = "--verbose", description = "Print stack traces for errors.", scope = picocli.CommandLine.ScopeType.INHERIT)
     boolean verbose;
 
-    @Option(names = {"-q", "--quiet"}, description = "Show no progress (bars on a terminal, periodic lines otherwise).",
+    @Option(names = {"-q", "--quiet"}, description = "Show no progress: no bar, no periodic or per-item lines.",
             scope = picocli.CommandLine.ScopeType.INHERIT)
     boolean quiet;
 

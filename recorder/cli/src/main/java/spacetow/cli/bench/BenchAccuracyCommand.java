@@ -88,10 +88,10 @@ final class BenchAccuracyCommand implements Callable<Integer> {
     }
 
     private List<Path> study(Path root, Path dir, boolean replace) throws IOException {
-        PrintWriter err = spec.commandLine().getErr();
+        PrintWriter lines = Progress.lines(spec);
         try (ExclusiveLock lock = Outputs.lockDirectory("--out-dir", dir)) {
             try (Progress progress = Progress.onTerminal(spec, "bench accuracy", AccuracyStudy.steps(quick), "steps")) {
-                return AccuracyStudy.generate(quick, root, dir, replace, err, progress::stepTo);
+                return AccuracyStudy.generate(quick, root, dir, replace, lines, progress::stepTo);
             }
         } catch (NoSuchFileException e) {
             throw new UserInputException(e.getFile() + ": no such file (is " + root + " the repository root?)", e);
