@@ -2,6 +2,7 @@ package spacetow.cli;
 
 import java.io.IOException;
 import java.io.PrintWriter;
+import java.nio.file.FileSystemException;
 import java.util.List;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
@@ -11,6 +12,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Spec;
 import spacetow.files.ExclusiveLock;
 import spacetow.files.OutputRefusedException;
+import spacetow.files.OutputWriteException;
 import spacetow.golden.GoldenEntry;
 import spacetow.golden.GoldenException;
 import spacetow.golden.GoldenRepo;
@@ -90,6 +92,10 @@ final class GoldenUpdateCommand implements Callable<Integer> {
             outcome = updater.update(entry);
         } catch (GoldenException e) {
             throw new UserInputException(e.getMessage(), e);
+        } catch (OutputWriteException | FileSystemException e) {
+            // The new recording goes beside the golden and replaces it only once complete.
+            throw new UserInputException("golden update " + entry.name() + ": cannot write "
+                    + repo.relative(repo.golden(entry)) + ": " + OutputWriteException.reason(e) + "; it is unchanged", e);
         }
         switch (outcome.change()) {
             case UNCHANGED -> out.println(entry.label() + ": unchanged");

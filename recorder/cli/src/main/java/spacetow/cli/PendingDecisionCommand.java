@@ -2,6 +2,7 @@ package spacetow.cli;
 
 import java.io.IOException;
 import java.io.PrintWriter;
+import java.nio.file.FileSystemException;
 import java.util.List;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Mixin;
@@ -10,6 +11,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import spacetow.files.ExclusiveLock;
+import spacetow.files.OutputWriteException;
 import spacetow.golden.GoldenPending;
 import spacetow.golden.GoldenRepo;
 
@@ -43,6 +45,19 @@ abstract class PendingDecisionCommand implements Callable<Integer> {
     /** The closing line for {@code count} decisions. */
     abstract String done(int count);
 
+    /**
+     * {@link #decide}, with a failure to write (a full disk) as one line: each decision is applied
+     * whole or not at all, so the golden and its pending recording are as they were.
+     */
+    private String decideOrSay(GoldenPending pending, String name) throws IOException {
+        try {
+            return decide(pending, name);
+        } catch (OutputWriteException | FileSystemException e) {
+            throw new UserInputException(command() + " " + name + ": cannot write golden/: " + OutputWriteException.reason(e)
+                    + "; its golden is unchanged and it is still pending", e);
+        }
+    }
+
     @Override
     public Integer call() throws IOException {
         GoldenRepo repo = golden.writable(command());
@@ -51,7 +66,7 @@ abstract class PendingDecisionCommand implements Callable<Integer> {
             List<String> chosen = PendingSelection.resolve(pending, names, all, command(), false, needsReadable());
             PrintWriter out = spec.commandLine().getOut();
             for (String name : chosen) {
-                out.println(decide(pending, name));
+                out.println(decideOrSay(pending, name));
             }
             out.println(command() + ": " + done(chosen.size()));
             out.flush();

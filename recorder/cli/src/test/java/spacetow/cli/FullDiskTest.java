@@ -8,8 +8,12 @@ import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.security.MessageDigest;
 import java.util.ArrayList;
+import java.util.HexFormat;
 import java.util.List;
+import java.util.Map;
+import java.util.TreeMap;
 import java.util.concurrent.TimeUnit;
 import java.util.function.Function;
 import java.util.stream.Stream;
@@ -18,6 +22,7 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.DynamicTest;
 import org.junit.jupiter.api.TestFactory;
 import org.junit.jupiter.api.io.TempDir;
+import spacetow.golden.GoldenFixtures;
 import spacetow.mcap.McapTestFiles;
 
 /**
@@ -26,7 +31,10 @@ import spacetow.mcap.McapTestFiles;
  * it. The disk fills in two ways: a small tmpfs filled to the brim (the real thing; needs the
  * right to mount, so skipped with the reason where it is missing) and the CLI's simulated full
  * disk (spacetow.files.SimulatedFullDisk), which always runs. Each command runs in a child JVM
- * so the simulation never reaches the other tests.
+ * so the simulation never reaches the other tests. The golden commands that write into golden/
+ * ({@code golden update}, {@code golden accept}) run against a repository of their own: one line
+ * with the reason, exit 2, and every file of the repository (golden/, its pending folder) exactly
+ * as it was.
  */
 class FullDiskTest {
     @TempDir
@@ -44,6 +52,15 @@ class FullDiskTest {
 
     /** One writing command, given the output it writes (a file, or a folder for bench accuracy). */
     private record Writer(String name, Function<Path, List<String>> args) {
+    }
+
+    /** A golden command run against a repository; {@code pending}: it needs a pending new golden there. */
+    private record GoldenWriter(String name, List<String> args, boolean pending) {
+    }
+
+    private static List<GoldenWriter> goldenWriters() {
+        return List.of(new GoldenWriter("golden update", List.of("golden", "update", "--only", "level1-crash"), false),
+                new GoldenWriter("golden accept", List.of("golden", "accept", "--all"), true));
     }
 
     @BeforeAll
@@ -95,9 +112,19 @@ class FullDiskTest {
     }
 
     @TestFactory
+    Stream<DynamicTest> onASimulatedFullDiskTheGoldenWritersLeaveTheRepositoryAsItWas() throws IOException {
+        Path root = Files.createDirectory(scratch.resolve("simulated-golden"));
+        return goldenWriters().stream().map(w -> DynamicTest.dynamicTest(w.name(), () -> {
+            Path repo = goldenRepo(Files.createDirectory(root.resolve(w.name().replace(' ', '-'))), w);
+            assertGoldenFailsCleanly(w, repo, List.of("-D" + Main.FULL_DISK_PROPERTY + "=100"));
+        }));
+    }
+
+    @TestFactory
     Stream<DynamicTest> onAFullTmpfsEveryWriterFailsCleanly() throws Exception {
         Path disk = Files.createDirectory(scratch.resolve("tmpfs"));
-        String refused = command("mount", "-t", "tmpfs", "-o", "size=256k", "tmpfs", disk.toString());
+        // Room for the golden writers' repositories (a golden and a pending recording of about 100 kB each).
+        String refused = command("mount", "-t", "tmpfs", "-o", "size=1m", "tmpfs", disk.toString());
         assumeTrue(refused == null, "cannot mount a small tmpfs here (" + refused + "); the simulated full disk"
                 + " covers the same commands");
         tmpfs = disk;
@@ -105,9 +132,53 @@ class FullDiskTest {
         for (Writer w : all) {
             Files.createDirectory(disk.resolve(w.name().replace(' ', '-')));
         }
+        Map<GoldenWriter, Path> repos = new java.util.LinkedHashMap<>();
+        for (GoldenWriter w : goldenWriters()) {
+            repos.put(w, goldenRepo(Files.createDirectory(disk.resolve(w.name().replace(' ', '-'))), w));
+        }
         fill(disk);
-        return all.stream().map(w -> DynamicTest.dynamicTest(w.name(),
-                () -> assertFailsCleanly(w, disk.resolve(w.name().replace(' ', '-')), List.of())));
+        return Stream.concat(all.stream().map(w -> DynamicTest.dynamicTest(w.name(),
+                () -> assertFailsCleanly(w, disk.resolve(w.name().replace(' ', '-')), List.of()))),
+                repos.entrySet().stream().map(e -> DynamicTest.dynamicTest(e.getKey().name(),
+                        () -> assertGoldenFailsCleanly(e.getKey(), e.getValue(), List.of()))));
+    }
+
+    /** A repository in {@code dir} with the golden level1-crash and, when {@code w} needs one, a pending new golden. */
+    private static Path goldenRepo(Path dir, GoldenWriter w) throws IOException {
+        Path root = dir.resolve("repo");
+        GoldenFixtures.copy(root, "level1-crash");
+        if (w.pending()) {
+            CliRun.runOk(new String[] {"golden", "add", "level1-again", "--level", "1", "--input",
+                    root.resolve("fixtures/inputs/level1-crash.txt").toString(), "--root", root.toString(), "--no-ci"});
+        }
+        return root;
+    }
+
+    private static void assertGoldenFailsCleanly(GoldenWriter w, Path root, List<String> jvmOptions) throws Exception {
+        Map<String, String> before = contents(root);
+        List<String> args = new ArrayList<>(w.args());
+        args.addAll(List.of("--root", root.toString(), "--no-ci"));
+        Child r = runChild(jvmOptions, args);
+        assertEquals(ExitCode.BAD_INPUT, r.code(), w.name() + ": " + r.err());
+        List<String> lines = r.err().strip().lines().toList();
+        assertEquals(1, lines.size(), w.name() + ": one line: " + r.err());
+        String line = lines.get(0);
+        assertTrue(line.startsWith("spacetow: ") && line.contains("golden") && line.contains("No space left on device"),
+                w.name() + ": names golden/ and the reason: " + line);
+        assertEquals(before, contents(root), w.name() + ": every file of the repository as it was, nothing added");
+    }
+
+    /** Every file under {@code root} (relative path, forward slashes) with a digest of its bytes. */
+    private static Map<String, String> contents(Path root) throws Exception {
+        Map<String, String> files = new TreeMap<>();
+        MessageDigest sha = MessageDigest.getInstance("SHA-256");
+        try (Stream<Path> all = Files.walk(root)) {
+            for (Path file : all.filter(Files::isRegularFile).toList()) {
+                files.put(root.relativize(file).toString().replace('\\', '/'),
+                        HexFormat.of().formatHex(sha.digest(Files.readAllBytes(file))));
+            }
+        }
+        return files;
     }
 
     /** Writes to {@code disk} until it has no room left (a tmpfs counts pages, so small files fail too). */

@@ -97,6 +97,20 @@ public final class OutputFile implements AutoCloseable {
         }
     }
 
+    /**
+     * Writes {@code text} (UTF-8) as the whole of {@code target}, replacing it: claimed, written to
+     * a temporary file and renamed into place, so a failure (a full disk) leaves the target as it
+     * was and is an {@link OutputWriteException} naming it.
+     */
+    public static void writeText(Path target, String text) throws IOException {
+        try (OutputFile file = claim(target, true, List.of())) {
+            try (OutputStream out = file.open()) {
+                out.write(text.getBytes(java.nio.charset.StandardCharsets.UTF_8));
+            }
+            file.commit();
+        }
+    }
+
     /** The output as it was named (for messages). */
     public Path target() {
         return target;

@@ -51,6 +51,14 @@ class OutputFileTest {
     }
 
     @Test
+    void writeTextReplacesTheWholeFileAndLeavesNothingElse() throws IOException {
+        Path out = Files.writeString(dir.resolve("manifest.json"), "old and longer");
+        OutputFile.writeText(out, "new \u00e9");
+        assertEquals("new \u00e9", Files.readString(out, StandardCharsets.UTF_8));
+        assertEquals(List.of("manifest.json"), names(), "no temporary or lock file is left");
+    }
+
+    @Test
     void anOutputClosedWithoutCommitLeavesTheOldFileAndNoTemporary() throws IOException {
         Path out = Files.writeString(dir.resolve("out.txt"), "old");
         try (OutputFile file = OutputFile.claim(out, true, List.of()); OutputStream s = file.open()) {

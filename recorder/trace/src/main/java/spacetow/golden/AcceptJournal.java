@@ -11,6 +11,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.TreeSet;
 import java.util.function.Consumer;
+import spacetow.files.OutputFile;
 
 /**
  * Accepting a pending golden as one atomic step, whose commit point is a single rename of a
@@ -54,12 +55,7 @@ final class AcceptJournal {
         Path staged = pending.dir().resolve(PREFIX + name + STAGED);
         Path committed = pending.dir().resolve(PREFIX + name);
         deleteTree(staged);
-        Files.createDirectory(staged);
-        stageTrace(pending.trace(name), staged.resolve(TRACE));
-        if (manifestText != null) {
-            Files.writeString(staged.resolve(MANIFEST), manifestText, StandardCharsets.UTF_8);
-        }
-        Files.writeString(staged.resolve(TARGET), entry.trace(), StandardCharsets.UTF_8);
+        stage(staged, pending.trace(name), entry, manifestText);
         reached.accept("staged");
         try {
             Files.move(staged, committed, StandardCopyOption.ATOMIC_MOVE);
@@ -69,6 +65,28 @@ final class AcceptJournal {
         }
         reached.accept("committed");
         apply(repo, name, committed, reached);
+    }
+
+    /**
+     * Fills the staged directory; a failure (a full disk) removes what it staged, so golden/ holds
+     * nothing of this accept and the pending recording is as it was.
+     */
+    private static void stage(Path staged, Path pendingTrace, GoldenEntry entry, String manifestText) throws IOException {
+        Files.createDirectory(staged);
+        try {
+            stageTrace(pendingTrace, staged.resolve(TRACE));
+            if (manifestText != null) {
+                OutputFile.writeText(staged.resolve(MANIFEST), manifestText);
+            }
+            OutputFile.writeText(staged.resolve(TARGET), entry.trace());
+        } catch (IOException | RuntimeException e) {
+            try {
+                deleteTree(staged);
+            } catch (IOException cleanup) {
+                e.addSuppressed(cleanup);
+            }
+            throw e;
+        }
     }
 
     /**

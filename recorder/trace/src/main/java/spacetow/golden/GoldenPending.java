@@ -9,6 +9,7 @@ import java.nio.file.StandardCopyOption;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.TreeSet;
+import spacetow.files.OutputFile;
 import spacetow.mcap.McapFormatException;
 import spacetow.trace.Trace;
 import spacetow.trace.TraceFormatException;
@@ -202,13 +203,20 @@ public final class GoldenPending {
         }
         GoldenRecording recording = GoldenRecording.of(repo, entry);
         recording.record(repo, trace(entry.name()));
-        writeEntry(entry);
+        try {
+            writeEntry(entry);
+        } catch (IOException | RuntimeException e) {
+            // A pending trace without its entry would be neither a new golden nor a change of one.
+            Files.deleteIfExists(trace(entry.name()));
+            removeDirIfEmpty();
+            throw e;
+        }
     }
 
     /** Records the pending entry of a golden to be added (its trace is recorded beside it). */
     void writeEntry(GoldenEntry entry) throws IOException {
         Files.createDirectories(dir());
-        Files.writeString(entryFile(entry.name()), GoldenManifest.entryJson(entry) + "\n", StandardCharsets.UTF_8);
+        OutputFile.writeText(entryFile(entry.name()), GoldenManifest.entryJson(entry) + "\n");
     }
 
     void removeDirIfEmpty() throws IOException {

@@ -11,6 +11,7 @@ import spacetow.trace.Recorder;
 import spacetow.trace.RecordingOptions;
 import spacetow.trace.RunInfo;
 import spacetow.trace.Runs;
+import spacetow.trace.TraceWriteException;
 
 /**
  * What a manifest entry records today: the shipped level, the entry's input script and
@@ -59,9 +60,19 @@ final class GoldenRecording {
         record(repo, out, repo.manifest().recording());
     }
 
-    /** As above with other recording options (tests: the same run in the other trace format). */
+    /**
+     * As above with other recording options (tests: the same run in the other trace format). A
+     * write that fails (a full disk) leaves nothing: a golden is recorded again, never recovered,
+     * so the partial file a trace otherwise keeps would only clutter golden/; the failure is the
+     * write's own error, naming {@code out} and the reason.
+     */
     void record(GoldenRepo repo, Path out, RecordingOptions options) throws IOException {
         Files.createDirectories(out.toAbsolutePath().getParent());
-        Recorder.record(run, script.frames(), script.size(), options, out);
+        try {
+            Recorder.record(run, script.frames(), script.size(), options, out);
+        } catch (TraceWriteException e) {
+            Files.deleteIfExists(e.partial());
+            throw e.getCause() instanceof IOException cause ? cause : e;
+        }
     }
 }
