@@ -13,6 +13,7 @@ import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Optional;
 import java.util.Set;
 import java.util.function.Consumer;
 import spacetow.input.Echo;
@@ -125,7 +126,20 @@ final class SceneReader {
         List<ConnectorDef> connectors = top.list("connectors", false, e -> connector(e.object(), byName));
         JointReader joints = new JointReader((f, field) -> bodyRef(f, field, byName));
         List<JointDef> jointDefs = top.list("joints", false, e -> joints.joint(e.object(), byName));
-        return new SceneDef(name, world, bodies, connectors, jointDefs);
+        Optional<AccuracyDef> accuracy = top.has("accuracy") ? Optional.of(accuracy(top.object("accuracy")))
+                : Optional.empty();
+        return new SceneDef(name, world, bodies, connectors, jointDefs, accuracy);
+    }
+
+    /** The accuracy the scene needs: at least one of the two bounds, each a positive number. */
+    private AccuracyDef accuracy(Fields f) {
+        double position = f.number("position", Double.POSITIVE_INFINITY, Fields.Bound.positive());
+        double energy = f.number("energy", Double.POSITIVE_INFINITY, Fields.Bound.positive());
+        f.finish();
+        if (!f.has("position") && !f.has("energy")) {
+            throw f.fail(f.path() + " must state position, energy or both but was empty");
+        }
+        return new AccuracyDef(position, energy);
     }
 
     private WorldDef world(Fields f) {
