@@ -133,6 +133,11 @@ public final class AccuracyStudy {
      * grid, one same-iteration point per integrator and only the fast preset with sleeping.
      */
     List<Setting> settings() {
+        return settings(quick);
+    }
+
+    /** The study's settings, in the order above; {@code quick} for the small grid. */
+    static List<Setting> settings(boolean quick) {
         Set<Setting> all = new LinkedHashSet<>();
         addGrid(all, quick ? QUICK_ITERATIONS : FULL_ITERATIONS, quick ? QUICK_SUBSTEPS : FULL_SUBSTEPS,
                 ContactSettings.DEFAULT);
