@@ -58,6 +58,10 @@ class ErrorCatalogTest {
         Files.writeString(dir.resolve("nocontrols.txt"), "12\n");
         Files.writeString(dir.resolve("ok.txt"), "5 none\n");
         String pendulum = Files.readString(repo("fixtures/scenes/pendulum.json"));
+        String drop = Files.readString(repo("fixtures/scenes/tune-drop.json"));
+        Files.writeString(dir.resolve("accuracy.json"), drop.replace("\"position\": 0.05", "\"position\": -0.05"));
+        Files.writeString(dir.resolve("accuracy-key.json"), drop.replace("\"position\": 0.05 }",
+                "\"position\": 0.05, \"energie\": 1 }"));
         Files.writeString(dir.resolve("syntax.json"), pendulum.substring(0, 200));
         Files.writeString(dir.resolve("radius.json"), pendulum.replace("\"radius\": 0.25", "\"radius\": -0.5"));
         Files.writeString(dir.resolve("kind.json"), pendulum.replace("\"kind\": \"circle\", \"radius\": 0.25",
