@@ -261,6 +261,25 @@ public final class Body {
         }
     }
 
+    /**
+     * Exact motion under the current, constant acceleration over {@code h}: x += h·v + ½h²·a,
+     * v += h·a, and likewise for the angle. What improved Euler and RK4 compute when the forces
+     * cannot change during the step, in one pass instead of their two or four stages; velocity
+     * moves the position even where the acceleration is held at zero, as in their stages.
+     */
+    void constantAccelerationStep(double h) {
+        double ax = accelerationX();
+        double ay = accelerationY();
+        double alpha = angularAcceleration();
+        double half = 0.5 * h * h;
+        cx += h * vx + half * ax;
+        cy += h * vy + half * ay;
+        setAngle(angle + h * w + half * alpha);
+        vx += h * ax;
+        vy += h * ay;
+        w += h * alpha;
+    }
+
     /** Starts a force evaluation: programmer force plus, for dynamic bodies, gravity m·g. */
     void resetForces(double gx, double gy) {
         if (takesEngineForces()) {

@@ -390,14 +390,25 @@ public final class Dynamics {
     }
 
     /**
-     * Integration of one iteration: {@code substeps} sub-steps of {@code h} with {@code integrator}.
-     * Reads gravity, latched forces, connector definitions and every moving body's state; writes
+     * Integration of one iteration: {@code substeps} sub-steps of {@code h} with {@code integrator};
+     * for improved Euler and RK4 without connectors, the one closed-form step those sub-steps
+     * compute exactly ({@link Integrator#exactForConstantAcceleration}). Reads gravity, latched forces, connector definitions and every moving body's state; writes
      * moving bodies' positions, angles and velocities and connectors' length and tension. Costs
      * nothing when no body moves.
      */
     public void integrate(Integrator integrator, double h, int substeps, double gx, double gy) {
         refreshSleepLists();
         if (movingCount == 0) {
+            return;
+        }
+        if (integrator.exactForConstantAcceleration() && connectors.isEmpty()) {
+            // Without connectors the forces cannot depend on the state, so the iteration's sub-steps
+            // are exact constant-acceleration motion: one closed-form step does them all.
+            evaluateForces(gx, gy);
+            double iteration = h * substeps;
+            for (int i = 0; i < movingCount; i++) {
+                moving[i].constantAccelerationStep(iteration);
+            }
             return;
         }
         scratch.ensure(movingCount);

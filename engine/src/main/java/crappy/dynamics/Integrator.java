@@ -75,6 +75,16 @@ public enum Integrator {
     };
 
     /**
+     * Whether this integrator is exact when the acceleration is constant over a sub-step (improved
+     * Euler and RK4). The engine then advances a world without connectors, whose forces cannot
+     * depend on the state, by the closed form of constant acceleration over a whole iteration: the
+     * same motion in exact arithmetic as every sub-step's stages, in one pass.
+     */
+    public boolean exactForConstantAcceleration() {
+        return this != SEMI_IMPLICIT_EULER;
+    }
+
+    /**
      * The fraction f of a H² that this integrator turns into displacement when a constant
      * acceleration a acts over an iteration of length H in {@code substeps} equal sub-steps:
      * ½ for improved Euler and RK4 (exact for constant acceleration), (n + 1)/(2n) for semi-implicit

@@ -17,23 +17,25 @@ import java.util.Locale;
  */
 public enum Preset {
     /**
-     * RK4, 1 iteration of 4 sub-steps, 8 velocity and 3 position passes, impulses moving bodies in
-     * the iteration that finds them: one collision pass per update, like the usual 60 Hz game
-     * engines; the cheapest setting the study found stable on every reference scene and level
-     * (4 sub-steps keep the stiff connectors stable), a twentieth to an eightieth of the
-     * engine defaults' cost on contact scenes. Coarse: level 3's completing script, recorded at the
-     * engine defaults, does not complete at it.
+     * RK4, 2 iterations of 2 sub-steps, 8 velocity and 3 position passes, impulses moving bodies in
+     * the iteration that finds them: two collision passes per update, the cheapest setting within
+     * 10 % of the study's frontier on every reference scene (one iteration per update is a third
+     * off it on the rolling incline, where next-iteration points are cheaper and more accurate),
+     * and stable on every scene and level (2 sub-steps keep the stiff connectors stable).
      */
-    FAST(1, 4, Integrator.RK4, new ContactSettings(8, 3, ImpulseTiming.THIS_ITERATION)),
+    FAST(2, 2, Integrator.RK4, new ContactSettings(8, 3, ImpulseTiming.THIS_ITERATION)),
     /**
-     * RK4, 25 iterations of 1 sub-step: smaller errors than the engine defaults (semi-implicit
-     * Euler, 100 × 2) on every study scene except two contact scenes (sliding incline, resting
-     * stack, where only iterations help), and cheaper on all but level 3. The engine's own defaults
-     * stay as they are, so existing levels and traces keep their hashes.
+     * RK4, 10 iterations of 1 sub-step, 8/3 passes, same-iteration impulses: contact errors a
+     * twenty-fifth of {@link #FAST}'s (they fall as the square of the iteration length), for 2 to
+     * 5 times its cost, and a 1:1000 heavy-on-light stack holds. The engine's own defaults stay as they are, so existing
+     * levels and traces keep their hashes.
      */
-    DEFAULT(25, 1, Integrator.RK4, ContactSettings.DEFAULT),
-    /** RK4, 200 iterations of 2 sub-steps: the smallest contact errors, for a few times the engine defaults' cost. */
-    ACCURATE(200, 2, Integrator.RK4, ContactSettings.DEFAULT);
+    DEFAULT(10, 1, Integrator.RK4, new ContactSettings(8, 3, ImpulseTiming.THIS_ITERATION)),
+    /**
+     * RK4, 25 iterations of 2 sub-steps, 8/3 passes, same-iteration impulses: the study's smallest
+     * contact errors and connector errors near rounding level, at 2.5 to 5 times {@link #DEFAULT}'s cost.
+     */
+    ACCURATE(25, 2, Integrator.RK4, new ContactSettings(8, 3, ImpulseTiming.THIS_ITERATION));
 
     private final int iterations;
     private final int substeps;

@@ -42,10 +42,11 @@ public final class AccuracyStudy {
     static final int[] QUICK_ITERATIONS = {2, 20};
     static final int[] QUICK_SUBSTEPS = {1, 2};
     /**
-     * Same-iteration impulses need few iterations, so their grid stops where the default timing's
-     * starts to pay off; many iterations at this timing would repeat what the default grid shows.
+     * Same-iteration impulses need few iterations, but their contact errors keep falling as the
+     * square of the iteration length (the stack's top box: 3.8 mm at one, 5.4 µm at 25), so the grid
+     * goes on to 25, where the most accurate preset sits.
      */
-    static final int[] THIS_ITERATION_ITERATIONS = {1, 2, 5};
+    static final int[] THIS_ITERATION_ITERATIONS = {1, 2, 5, 10, 25};
     static final int[] THIS_ITERATION_SUBSTEPS = {1, 2, 3, 4};
     /** The contact settings of the same-iteration grid: enough passes to keep a 20-row pyramid standing at one iteration. */
     static final ContactSettings THIS_ITERATION_CONTACTS = new ContactSettings(8, 3, ImpulseTiming.THIS_ITERATION);

@@ -17,8 +17,9 @@ import crappy.world.WorldConfig;
  * a = (2/3)·g·sin θ; static friction does no work, so ½m|v|² + ½Iω² + m·g·y is conserved (drift
  * against m·g times the exact height lost over the run).</li>
  * </ul>
- * Error: |distance travelled down the slope − a·t²/2| (m). Penetration: how far the body reaches
- * below the slope's surface.
+ * Error: the largest |distance travelled down the slope − a·t²/2| over the run, after every update
+ * (m): measured only at the end, a deviation can pass through zero there and make a coarse setting
+ * look exact. Penetration: how far the body reaches below the slope's surface.
  */
 final class InclineScene implements Scenario {
     static final double ANGLE = DMath.PI / 6;
@@ -65,9 +66,12 @@ final class InclineScene implements Scenario {
         return new ClosedFormTrial(world, SECONDS) {
             private double deepest;
             private double drift;
+            private double worst;
 
             @Override
             void observe(double t) {
+                double along = (x0 - body.positionX()) * ux + (y0 - body.positionY()) * uy;
+                worst = Math.max(worst, Math.abs(along - 0.5 * a * t * t));
                 double c = body.angleCos();
                 double s = body.angleSin();
                 if (rolling) {
@@ -87,9 +91,7 @@ final class InclineScene implements Scenario {
 
             @Override
             double error() {
-                double t = world.time();
-                double travelled = (x0 - body.positionX()) * ux + (y0 - body.positionY()) * uy;
-                return Math.abs(travelled - 0.5 * a * t * t);
+                return worst;
             }
 
             @Override

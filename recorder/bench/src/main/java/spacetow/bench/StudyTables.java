@@ -35,6 +35,7 @@ final class StudyTables {
                 .append("heun = improved Euler, rk4 = Runge-Kutta 4; next = impulses move bodies from the next ")
                 .append("iteration, the engine's default, this = from the iteration that found the contact).\n\n");
         presets();
+        presetsAgainstFrontier();
         knobs();
         contactKnobs();
         sleeping();
@@ -72,6 +73,48 @@ final class StudyTables {
             md.append('\n');
         }
         md.append('\n');
+    }
+
+    /**
+     * How far each preset lies from each scene's frontier ({@link FrontierDistance}): "on" or the
+     * percentage by which a stable point is both cheaper and more accurate.
+     */
+    private void presetsAgainstFrontier() {
+        md.append("## Presets against the frontier\n\nHow far each preset lies from the scene's Pareto frontier: `on`, or the ")
+                .append("largest ε such that a stable point without sleeping is both (1 + ε) times cheaper and (1 + ε) times more ")
+                .append("accurate (presets leave sleeping to the scene); ")
+                .append("errors below 1e-10 (the pendulum: 1e-5) count as equal. The presets must be within ")
+                .append(Math.round(100 * FrontierDistance.PRESET_LIMIT)).append(" % on every reference scene.\n\n| scene |");
+        for (Preset p : Preset.values()) {
+            md.append(' ').append(p.label()).append(" |");
+        }
+        md.append("\n|---|");
+        md.append("---:|".repeat(Preset.values().length)).append('\n');
+        for (String scene : report.scenes()) {
+            // presets leave sleeping to the scene, so they are held to the points without it
+            List<StudyPoint> stable = report.pointsOf(scene).stream().filter(pt -> pt.outcome().stable()
+                    && Double.isFinite(pt.outcome().error()) && !pt.setting().sleep().enabled()).toList();
+            double[] costs = stable.stream().mapToDouble(StudyPoint::nsPerSimSecond).toArray();
+            double[] errors = stable.stream().mapToDouble(pt -> pt.outcome().error()).toArray();
+            md.append("| ").append(scene).append(" |");
+            for (Preset p : Preset.values()) {
+                StudyPoint pt = StudyReport.presetPoint(report.pointsOf(scene), p);
+                md.append(' ').append(frontierDistance(pt, costs, errors, FrontierDistance.resolution(scene))).append(" |");
+            }
+            md.append('\n');
+        }
+        md.append('\n');
+    }
+
+    private static String frontierDistance(StudyPoint pt, double[] costs, double[] errors, double resolution) {
+        if (pt == null) {
+            return "–";
+        }
+        if (!pt.outcome().stable()) {
+            return "unstable";
+        }
+        double d = FrontierDistance.of(pt.nsPerSimSecond(), pt.outcome().error(), costs, errors, resolution);
+        return d == 0.0 ? "on" : String.format(Locale.ROOT, "%.1f %%", 100 * d);
     }
 
     /** What each knob buys, from the engine's built-in defaults: error and cost relative to them. */

@@ -18,8 +18,8 @@ class PresetBoundsTest {
     static double[] bounds(Preset preset) {
         return switch (preset) {
             case FAST -> new double[] {2e-6, 5e-2};
-            case DEFAULT -> new double[] {1e-9, 1e-4};
-            case ACCURATE -> new double[] {2e-14, 5e-4};
+            case DEFAULT -> new double[] {5e-8, 1e-4};
+            case ACCURATE -> new double[] {1e-10, 5e-4};
         };
     }
 

@@ -40,7 +40,7 @@ class StudyGridTest {
     void fullGridHasTheSameIterationGridForEveryIntegrator() {
         List<Setting> grid = grid(false);
         for (Integrator integrator : Integrator.values()) {
-            for (int iterations : new int[] {1, 2, 5}) {
+            for (int iterations : new int[] {1, 2, 5, 10, 25}) {
                 for (int substeps : new int[] {1, 2, 4}) {
                     Setting s = new Setting(integrator, iterations, substeps, TUNED);
                     assertTrue(grid.contains(s), s.label());
@@ -68,11 +68,13 @@ class StudyGridTest {
     void fullGridSizeAndNoDuplicates() {
         List<Setting> grid = grid(false);
         assertEquals(grid.size(), new HashSet<>(grid).size());
-        // 72 at the default contacts (presets and engine defaults among them), 36 same-iteration,
+        // 72 at the default contacts (engine defaults among them), 60 same-iteration,
         // 2 timings × 3 sub-step counts × 12 pass variations less the 5 already on the two grids
         // (4/2/next at 1 and 4 sub-steps, 8/3/this at 1, 3 and 4), and the three presets with sleeping
-        assertEquals(72 + 36 + 67 + 3, grid.size());
-        assertEquals(73 + 2, grid.stream().filter(s -> s.contacts().isDefault()).count());
+        assertEquals(72 + 60 + 67 + 3, grid.size());
+        // the default-contacts grid and rk4/1/3/4/2/next from the pass variations; the presets with
+        // sleeping have same-iteration impulses
+        assertEquals(73, grid.stream().filter(s -> s.contacts().isDefault()).count());
         for (Preset preset : Preset.values()) {
             assertTrue(grid.contains(Setting.of(preset).withSleep(SleepSettings.ON)), preset.label());
         }

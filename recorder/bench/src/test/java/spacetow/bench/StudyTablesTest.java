@@ -54,6 +54,15 @@ class StudyTablesTest {
     }
 
     @Test
+    void presetsAgainstTheFrontierAreOnItOrMissing() {
+        String md = new StudyTables(results()).markdown();
+        // every stack point costs twice the one before and has half its error: all on the frontier
+        assertTrue(md.contains("## Presets against the frontier"), md);
+        assertTrue(md.contains("| stack | on | on | on |\n"), md);
+        assertTrue(md.contains("| level1 | – | – | – |\n"), md);
+    }
+
+    @Test
     void plotsAreWrittenForScenesWithoutPresetPoints(@TempDir Path dir) throws IOException {
         StudyReport report = new StudyReport(results());
         for (String scene : report.scenes()) {

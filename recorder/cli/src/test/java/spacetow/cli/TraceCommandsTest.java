@@ -63,7 +63,7 @@ class TraceCommandsTest {
                 fast.toString(), "--preset", "fast");
         assertEquals(ExitCode.OK, r.code(), r.err());
         CliRun info = run("info", fast.toString());
-        assertTrue(info.out().contains("\"iterations\":1,\"substeps\":4,\"integrator\":\"RK4\",\"velocityPasses\":8,"
+        assertTrue(info.out().contains("\"iterations\":2,\"substeps\":2,\"integrator\":\"RK4\",\"velocityPasses\":8,"
                 + "\"positionPasses\":3,\"impulseTiming\":\"THIS_ITERATION\""), info.out());
         assertEquals(ExitCode.OK, run("replay", fast.toString()).code(), "a preset trace replays from its own config");
 

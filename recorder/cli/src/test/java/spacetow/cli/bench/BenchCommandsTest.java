@@ -18,9 +18,9 @@ import spacetow.cli.ExitCode;
 /** {@code spacetow bench scene} and {@code spacetow bench accuracy --quick}: exit codes, output, files. */
 class BenchCommandsTest {
     /** What `bench scene cave` (fast preset) ends on; the scene is deterministic, so this is exact. */
-    static final String CAVE_FAST_HASH = "8e5cc12d6f13b1f4";
+    static final String CAVE_FAST_HASH = "7e340d3ee3f3035b";
     /** The same with sleeping: the ship has come to rest and sleeps, so the end state differs. */
-    static final String CAVE_FAST_SLEEP_HASH = "c33e9ccdac7421fb";
+    static final String CAVE_FAST_SLEEP_HASH = "af035905a27ee374";
 
     @Test
     void caveScenePrintsTheDocumentedLineWithItsPinnedHash() {
