@@ -103,6 +103,8 @@ public final class Body {
     /** Sorted ids of bodies this body must not collide with (from collisions-disabled connectors). */
     private int[] cannotCollide = new int[0];
     boolean inWorld;
+    /** Position in the world's id-ordered body list while in it, −1 otherwise ({@link #index()}). */
+    int index = -1;
 
     Body(Dynamics owner, int id, BodyDef def) {
         this.owner = owner;
@@ -337,6 +339,17 @@ public final class Body {
     /** Stable id, allocated in creation order by the world. */
     public int id() {
         return id;
+    }
+
+    /**
+     * The body's position in its world's id-ordered body list (0 to the body count − 1), −1 while
+     * it is not in the world. Unlike the id it changes, when a body of lower id leaves (only then:
+     * such a change also changes {@link Dynamics#bodiesVersion()}); state kept per body outside the
+     * registry is indexed by it, so that it is bounded by the bodies in the world rather than by
+     * every id ever given out. Index order is id order, so loops over indexes keep the id order.
+     */
+    public int index() {
+        return index;
     }
 
     public BodyType type() {

@@ -8,22 +8,24 @@ import java.util.Arrays;
  * in id order, with the OR of the tags of everything it touched. Reads the contacts; writes
  * nothing of the simulation (what the callbacks do is theirs).
  *
- * <p>Deterministic because contacts are in pair order and the second round walks the touched ids
- * in ascending order, read off a bit set of them (one bit per id), which also keeps the stage free
- * of allocation: a general sort of the ids would allocate its run buffers on large inputs.
+ * <p>Deterministic because contacts are in pair order and the second round walks the touched
+ * bodies in ascending order of their {@link Body#index() index}, which is id order, read off a bit
+ * set of them (one bit per index), which also keeps the stage free of allocation: a general sort
+ * would allocate its run buffers on large inputs. Indexing by index rather than id keeps the
+ * arrays bounded by the bodies in the world.
  */
 final class CallbackDispatch {
-    private int[] tagsHitById = new int[16];
-    private Body[] hitById = new Body[16];
-    /** Bit {@code id} of word {@code id / 64} is set while body {@code id} has touched something this round. */
+    private int[] tagsHitByIndex = new int[16];
+    private Body[] hitByIndex = new Body[16];
+    /** Bit {@code i} of word {@code i / 64} is set while the body at index {@code i} has touched something this round. */
     private long[] touchedBits = new long[1];
 
-    /** Fires the callbacks of {@code contacts}, whose bodies have ids up to {@code maxBodyId}. */
-    void dispatch(ContactSet contacts, int maxBodyId) {
-        if (hitById.length <= maxBodyId) {
-            int cap = Math.max(maxBodyId + 1, 2 * hitById.length);
-            tagsHitById = Arrays.copyOf(tagsHitById, cap);
-            hitById = Arrays.copyOf(hitById, cap);
+    /** Fires the callbacks of {@code contacts}, whose bodies have indexes up to {@code maxBodyIndex}. */
+    void dispatch(ContactSet contacts, int maxBodyIndex) {
+        if (hitByIndex.length <= maxBodyIndex) {
+            int cap = Math.max(maxBodyIndex + 1, 2 * hitByIndex.length);
+            tagsHitByIndex = Arrays.copyOf(tagsHitByIndex, cap);
+            hitByIndex = Arrays.copyOf(hitByIndex, cap);
             touchedBits = Arrays.copyOf(touchedBits, (cap + 63) >>> 6);
         }
         boolean touched = false;
@@ -40,30 +42,35 @@ final class CallbackDispatch {
             touched = true;
         }
         if (touched) {
-            dispatchTags(maxBodyId);
+            dispatchTags(maxBodyIndex);
         }
+    }
+
+    /** How many bodies the per-body arrays have room for. */
+    int capacity() {
+        return hitByIndex.length;
     }
 
     /** Records that {@code body} touched something tagged {@code tags}. */
     private void markHit(Body body, int tags) {
-        int id = body.id();
-        tagsHitById[id] |= tags;
-        hitById[id] = body;
-        touchedBits[id >>> 6] |= 1L << id;
+        int index = body.index;
+        tagsHitByIndex[index] |= tags;
+        hitByIndex[index] = body;
+        touchedBits[index >>> 6] |= 1L << index;
     }
 
-    /** The second round: {@code collidedWithTags} per touched body in ascending id order, clearing the marks. */
-    private void dispatchTags(int maxBodyId) {
-        for (int word = 0, words = (maxBodyId >>> 6) + 1; word < words; word++) {
+    /** The second round: {@code collidedWithTags} per touched body in ascending index (id) order, clearing the marks. */
+    private void dispatchTags(int maxBodyIndex) {
+        for (int word = 0, words = (maxBodyIndex >>> 6) + 1; word < words; word++) {
             long bits = touchedBits[word];
             touchedBits[word] = 0L;
             while (bits != 0L) {
-                int id = (word << 6) + Long.numberOfTrailingZeros(bits);
+                int index = (word << 6) + Long.numberOfTrailingZeros(bits);
                 bits &= bits - 1;
-                int tags = tagsHitById[id];
-                Body body = hitById[id];
-                tagsHitById[id] = 0;
-                hitById[id] = null;
+                int tags = tagsHitByIndex[index];
+                Body body = hitByIndex[index];
+                tagsHitByIndex[index] = 0;
+                hitByIndex[index] = null;
                 body.callbacks().collidedWithTags(tags);
             }
         }

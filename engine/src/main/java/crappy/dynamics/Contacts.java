@@ -101,9 +101,9 @@ public final class Contacts {
     /** Runs the narrow phase on (a, b), a the lower id, into {@link #manifold}; true when it reported a point. */
     private boolean collidePair(Body a, Body b) {
         PairFinder f = pairFinder;
-        double margin = f.travel(a.id()) + f.travel(b.id()) + BASE_MARGIN;
-        narrowPhase.collide(a.shape(), f.pose(a.id()), f.smooth(a.id()), b.shape(), f.pose(b.id()),
-                f.smooth(b.id()), margin, manifold);
+        double margin = f.travel(a.index) + f.travel(b.index) + BASE_MARGIN;
+        narrowPhase.collide(a.shape(), f.pose(a.index), f.smooth(a.index), b.shape(), f.pose(b.index),
+                f.smooth(b.index), margin, manifold);
         return manifold.pointCount() > 0;
     }
 
@@ -137,8 +137,8 @@ public final class Contacts {
             Body w = woken[q];
             neighbours.clear();
             wakeBounds.clear();
-            ShapeBounds.add(wakeBounds, w.id(), w.shape(), pairFinder.pose(w.id()), BASE_MARGIN);
-            pairFinder.sleeperIndex().query(w.id(), wakeBounds.minX(0), wakeBounds.minY(0), wakeBounds.maxX(0), wakeBounds.maxY(0),
+            ShapeBounds.add(wakeBounds, w.index, w.shape(), pairFinder.pose(w.index), BASE_MARGIN);
+            pairFinder.sleeperIndex().query(w.index, wakeBounds.minX(0), wakeBounds.minY(0), wakeBounds.maxX(0), wakeBounds.maxY(0),
                     neighbours);
             for (int k = 0, n = neighbours.size(); k < n; k++) {
                 Body a = pairFinder.body(neighbours.lowId(k));
@@ -192,7 +192,7 @@ public final class Contacts {
      * velocities; writes velocities, positions (correction) and the warm-start cache.
      */
     public void solve(double h, ContactSettings settings, double fraction, double gravity) {
-        solver.solve(contacts, h, pairFinder.maxBodyId(), cache, settings, fraction, gravity);
+        solver.solve(contacts, h, pairFinder.maxBodyIndex(), cache, settings, fraction, gravity);
     }
 
     /**
@@ -201,7 +201,7 @@ public final class Contacts {
      * touched anything, in id order. Reads contacts; writes nothing.
      */
     public void dispatchCallbacks() {
-        callbacks.dispatch(contacts, pairFinder.maxBodyId());
+        callbacks.dispatch(contacts, pairFinder.maxBodyIndex());
     }
 
     /**
@@ -210,6 +210,15 @@ public final class Contacts {
      */
     public List<ContactPoint> points() {
         return ContactReadout.points(contacts);
+    }
+
+    /**
+     * How many bodies the contact stages' per-body storage (broad phase, callbacks, sleep) has room
+     * for: it grows with the bodies in the world at once, not with the ids given out, so that bodies
+     * coming and going for hours (crash debris) leave it flat.
+     */
+    public int perBodyCapacity() {
+        return Math.max(pairFinder.capacity(), Math.max(callbacks.capacity(), sleepStage.capacity()));
     }
 
     /** The warm-start cache, for the world's full state. */

@@ -151,7 +151,9 @@ public final class Dynamics {
             return;
         }
         body.inWorld = true;
-        bodies.add(insertionIndex(bodies, body.id()), body);
+        int at = insertionIndex(bodies, body.id());
+        bodies.add(at, body);
+        reindexFrom(at);
         rebuildMoving();
     }
 
@@ -168,9 +170,19 @@ public final class Dynamics {
         }
         joints.removeAttachedTo(body);
         body.inWorld = false;
-        bodies.remove(body);
+        int at = body.index;
+        bodies.remove(at);
+        body.index = -1;
+        reindexFrom(at);
         rebuildMoving();
         return true;
+    }
+
+    /** Brings {@link Body#index} of the bodies from list position {@code from} on up to date. */
+    private void reindexFrom(int from) {
+        for (int i = from, n = bodies.size(); i < n; i++) {
+            bodies.get(i).index = i;
+        }
     }
 
     /**

@@ -23,8 +23,8 @@ final class JointBodies {
     private double[] earlierCos = new double[16];
     private double[] earlierSin = new double[16];
     private int count;
-    /** Slot + 1 of each body id (0: not met yet). */
-    private int[] slotById = new int[16];
+    /** Slot + 1 of each body, by {@link Body#index() index} (0: not met yet). */
+    private int[] slotByIndex = new int[16];
 
     /**
      * Records {@code b}'s pose the first time the stage meets it, and its pose one iteration of
@@ -34,11 +34,11 @@ final class JointBodies {
         if (b.solverInverseMass() == 0.0 && b.solverInverseInertia() == 0.0) {
             return;
         }
-        int id = b.id();
-        if (id >= slotById.length) {
-            slotById = Arrays.copyOf(slotById, Math.max(id + 1, 2 * slotById.length));
+        int index = b.index;
+        if (index >= slotByIndex.length) {
+            slotByIndex = Arrays.copyOf(slotByIndex, Math.max(index + 1, 2 * slotByIndex.length));
         }
-        if (slotById[id] != 0) {
+        if (slotByIndex[index] != 0) {
             return;
         }
         if (count == bodies.length) {
@@ -64,13 +64,13 @@ final class JointBodies {
         double sn = turn == 0.0 ? 0.0 : DMath.sin(turn);
         earlierCos[count] = b.cos * c + b.sin * sn;
         earlierSin[count] = b.sin * c - b.cos * sn;
-        slotById[id] = ++count;
+        slotByIndex[index] = ++count;
     }
 
     /** The slot of {@code b}, or −1 when the stage does not move it. */
     int slotOf(Body b) {
-        int id = b.id();
-        return id < slotById.length ? slotById[id] - 1 : -1;
+        int index = b.index;
+        return index < slotByIndex.length ? slotByIndex[index] - 1 : -1;
     }
 
     double earlierX(int slot) {
@@ -96,7 +96,7 @@ final class JointBodies {
             b.vx += (b.cx - startX[s]) / h;
             b.vy += (b.cy - startY[s]) / h;
             b.w += (b.angle - startAngle[s]) / h;
-            slotById[b.id()] = 0;
+            slotByIndex[b.index] = 0;
             bodies[s] = null;
         }
         count = 0;

@@ -21,8 +21,14 @@ import java.util.List;
  * bodies' index (built once, rebuilt only when the set of static bodies changes), the asleep
  * bodies' index (rebuilt when bodies fall asleep or wake) and a sort-and-sweep over the moving
  * bodies' bounds, each grown by how far the body can travel in the iteration (see
- * {@link Contacts}). Keeps, per body id, what the narrow phase needs next: the body, its pose, its
+ * {@link Contacts}). Keeps, per body, what the narrow phase needs next: the body, its pose, its
  * travel and its smooth-end flags.
+ *
+ * <p>Proxies, pairs and that per-body state are keyed by the bodies' {@link Body#index() index}
+ * (their place in the id-ordered body list), not their id, so that what is kept is bounded by the
+ * bodies in the world however many have come and gone. Index order is id order, so the pairs come
+ * out in the same order either way. A body's index changes only when the body list changes, and
+ * then the lookup is rebuilt and every slot whose body changed is cleared of the last one's state.
  */
 final class PairFinder {
     private final BroadPhase broadPhase = new BroadPhase();
@@ -30,14 +36,16 @@ final class PairFinder {
     private final PairBuffer pairs = new PairBuffer();
     private StaticIndex staticIndex = StaticIndex.EMPTY;
     private Body[] indexedStatics = new Body[0];
-    private Body[] byId = new Body[16];
-    private Pose[] poseById = new Pose[16];
-    private double[] travelById = new double[16];
+    private Body[] byIndex = new Body[16];
+    private Pose[] poseByIndex = new Pose[16];
+    private double[] travelByIndex = new double[16];
     /** {@link SmoothEnds} flags of static edges (0 for every other body). */
-    private int[] smoothById = new int[16];
-    private double[] reachById = new double[16];
+    private int[] smoothByIndex = new int[16];
+    private double[] reachByIndex = new double[16];
     private boolean[] reachKnown = new boolean[16];
-    private int maxBodyId = -1;
+    /** The index of each static body in {@link #indexedStatics} when the static index was built. */
+    private int[] indexedStaticIndexes = new int[0];
+    private int maxBodyIndex = -1;
     private int tagUnion;
     /** The {@link Dynamics#version} the id table, static index and filter unions were built at. */
     private long seenVersion = -1;
@@ -63,24 +71,24 @@ final class PairFinder {
         findPairs(pairsDynamics, pairsH);
     }
 
-    /** The body with {@code id} (in the world when the pairs were found). */
-    Body body(int id) {
-        return byId[id];
+    /** The body at {@code index} (in the world when the pairs were found). */
+    Body body(int index) {
+        return byIndex[index];
     }
 
-    /** The pose of body {@code id} when the pairs were found. */
-    Pose pose(int id) {
-        return poseById[id];
+    /** The pose of the body at {@code index} when the pairs were found. */
+    Pose pose(int index) {
+        return poseByIndex[index];
     }
 
-    /** How far body {@code id} can travel in the iteration (0 for static and asleep bodies). */
-    double travel(int id) {
-        return travelById[id];
+    /** How far the body at {@code index} can travel in the iteration (0 for static and asleep bodies). */
+    double travel(int index) {
+        return travelByIndex[index];
     }
 
-    /** The {@link SmoothEnds} flags of body {@code id}. */
-    int smooth(int id) {
-        return smoothById[id];
+    /** The {@link SmoothEnds} flags of the body at {@code index}. */
+    int smooth(int index) {
+        return smoothByIndex[index];
     }
 
     /** The asleep bodies' index. */
@@ -88,9 +96,17 @@ final class PairFinder {
         return sleeperIndex;
     }
 
-    /** The largest body id in the world (-1 when it is empty). */
-    int maxBodyId() {
-        return maxBodyId;
+    /** The largest body index in the world, the body count − 1 (-1 when it is empty). */
+    int maxBodyIndex() {
+        return maxBodyIndex;
+    }
+
+    /**
+     * How many bodies the per-body arrays have room for: at least the bodies in the world, at most
+     * 16 or twice the most bodies there have been in it at once.
+     */
+    int capacity() {
+        return byIndex.length;
     }
 
     /**
@@ -116,12 +132,12 @@ final class PairFinder {
             if (skip && cannotCollideAtAll(b)) {
                 continue;
             }
-            int id = b.id();
+            int index = b.index;
             Pose pose = poseOf(b);
             double travel = b.type() == BodyType.STATIC ? 0.0
                     : (Math.sqrt(b.vx * b.vx + b.vy * b.vy) + Math.abs(b.w) * reach(b)) * h;
-            travelById[id] = travel;
-            ShapeBounds.add(movingBounds, id, b.shape(), pose, travel + Contacts.BASE_MARGIN);
+            travelByIndex[index] = travel;
+            ShapeBounds.add(movingBounds, index, b.shape(), pose, travel + Contacts.BASE_MARGIN);
         }
         refreshSleeperIndex(dynamics, skip);
         broadPhase.findPairs(movingBounds, staticIndex, sleeperIndex, pairs);
@@ -142,8 +158,8 @@ final class PairFinder {
             if (skip && cannotCollideAtAll(b)) {
                 continue;
             }
-            travelById[b.id()] = 0.0;
-            ShapeBounds.add(sleeperBounds, b.id(), b.shape(), poseOf(b), Contacts.BASE_MARGIN);
+            travelByIndex[b.index] = 0.0;
+            ShapeBounds.add(sleeperBounds, b.index, b.shape(), poseOf(b), Contacts.BASE_MARGIN);
         }
         sleeperIndex.rebuild(sleeperBounds);
     }
@@ -174,22 +190,34 @@ final class PairFinder {
         return !admitsSome || !admittedBySome;
     }
 
+    /**
+     * Puts every body at its index. A slot whose body changed forgets the last one's cached reach
+     * and smooth-end flags (a static edge that moved to another slot has them set again with the
+     * static index, which its move rebuilds); slots past the last body drop their bodies, so that
+     * bodies that left are not held.
+     */
     private void refreshLookup(List<Body> bodies) {
-        int max = bodies.isEmpty() ? -1 : bodies.get(bodies.size() - 1).id();
-        if (max >= byId.length) {
-            int cap = Math.max(max + 1, 2 * byId.length);
-            byId = Arrays.copyOf(byId, cap);
-            poseById = Arrays.copyOf(poseById, cap);
-            travelById = Arrays.copyOf(travelById, cap);
-            smoothById = Arrays.copyOf(smoothById, cap);
-            reachById = Arrays.copyOf(reachById, cap);
+        int n = bodies.size();
+        if (n > byIndex.length) {
+            int cap = Math.max(n, 2 * byIndex.length);
+            byIndex = Arrays.copyOf(byIndex, cap);
+            poseByIndex = Arrays.copyOf(poseByIndex, cap);
+            travelByIndex = Arrays.copyOf(travelByIndex, cap);
+            smoothByIndex = Arrays.copyOf(smoothByIndex, cap);
+            reachByIndex = Arrays.copyOf(reachByIndex, cap);
             reachKnown = Arrays.copyOf(reachKnown, cap);
         }
-        maxBodyId = max;
-        for (int i = 0, n = bodies.size(); i < n; i++) {
+        for (int i = 0; i < n; i++) {
             Body b = bodies.get(i);
-            byId[b.id()] = b;
+            if (byIndex[i] != b) {
+                byIndex[i] = b;
+                reachKnown[i] = false;
+                smoothByIndex[i] = 0;
+                travelByIndex[i] = 0.0;
+            }
         }
+        Arrays.fill(byIndex, n, Math.max(n, maxBodyIndex + 1), null);
+        maxBodyIndex = n - 1;
     }
 
     private void refreshStaticIndex(List<Body> bodies) {
@@ -198,7 +226,7 @@ final class PairFinder {
         for (int i = 0, n = bodies.size(); i < n; i++) {
             Body b = bodies.get(i);
             if (b.type() == BodyType.STATIC) {
-                same &= k < indexedStatics.length && indexedStatics[k] == b;
+                same &= k < indexedStatics.length && indexedStatics[k] == b && indexedStaticIndexes[k] == b.index;
                 k++;
             }
         }
@@ -206,14 +234,16 @@ final class PairFinder {
             return;
         }
         indexedStatics = new Body[k];
+        indexedStaticIndexes = new int[k];
         AabbSet set = new AabbSet();
         k = 0;
         for (int i = 0, n = bodies.size(); i < n; i++) {
             Body b = bodies.get(i);
             if (b.type() == BodyType.STATIC) {
+                indexedStaticIndexes[k] = b.index;
                 indexedStatics[k++] = b;
-                travelById[b.id()] = 0.0;
-                ShapeBounds.add(set, b.id(), b.shape(), poseOf(b), 0.0);
+                travelByIndex[b.index] = 0.0;
+                ShapeBounds.add(set, b.index, b.shape(), poseOf(b), 0.0);
             }
         }
         staticIndex = StaticIndex.of(set);
@@ -248,30 +278,30 @@ final class PairFinder {
         k = 0;
         for (Body b : indexedStatics) {
             if (b.shape() instanceof EdgeShape) {
-                smoothById[b.id()] = flags[k++];
+                smoothByIndex[b.index] = flags[k++];
             }
         }
     }
 
     /** The body's current pose, in its reused {@link Pose}. */
     private Pose poseOf(Body b) {
-        Pose p = poseById[b.id()];
+        Pose p = poseByIndex[b.index];
         if (p == null) {
             p = new Pose();
-            poseById[b.id()] = p;
+            poseByIndex[b.index] = p;
         }
         return p.set(b.originX(), b.originY(), b.cos, b.sin);
     }
 
     /** Largest distance from the centre of mass to the shape's boundary (cached: shapes are immutable). */
     private double reach(Body b) {
-        int id = b.id();
-        if (!reachKnown[id]) {
+        int index = b.index;
+        if (!reachKnown[index]) {
             Vec2 c = b.shape().massProperties(1.0).centroid();
-            reachById[id] = reachOf(b.shape(), c.x(), c.y());
-            reachKnown[id] = true;
+            reachByIndex[index] = reachOf(b.shape(), c.x(), c.y());
+            reachKnown[index] = true;
         }
-        return reachById[id];
+        return reachByIndex[index];
     }
 
     private static double reachOf(Shape s, double cx, double cy) {

@@ -14,10 +14,13 @@ import java.util.List;
  *
  * <p>Deterministic: bodies are visited in id order, contacts in pair order, connectors in id order,
  * and an island's representative is its lowest body id, so the islands do not depend on the order
- * joins happen in.
+ * joins happen in. The union-find runs over the bodies' {@link Body#index() indexes}, whose order
+ * is id order, so that its arrays are bounded by the bodies in the world.
  */
 final class SleepStage {
+    /** By body index: the index of the body's parent in its island's tree. */
     private int[] parent = new int[16];
+    /** By body index: the least still time of the island this body represents. */
     private double[] islandStill = new double[16];
 
     void update(Dynamics dynamics, ContactSet contacts, SleepSettings settings, double deltaT) {
@@ -27,11 +30,11 @@ final class SleepStage {
         if (n == 0) {
             return;
         }
-        ensureCapacity(moving[n - 1].id() + 1);
+        ensureCapacity(moving[n - 1].index + 1);
         for (int i = 0; i < n; i++) {
             Body b = moving[i];
-            parent[b.id()] = b.id();
-            islandStill[b.id()] = Double.POSITIVE_INFINITY;
+            parent[b.index] = b.index;
+            islandStill[b.index] = Double.POSITIVE_INFINITY;
             if (b.type() == BodyType.DYNAMIC) {
                 b.stillTime = settings.still(b.vx, b.vy, b.w) ? b.stillTime + deltaT : 0.0;
             }
@@ -50,13 +53,13 @@ final class SleepStage {
         for (int i = 0; i < n; i++) {
             Body b = moving[i];
             if (islands(b)) {
-                int root = find(b.id());
+                int root = find(b.index);
                 islandStill[root] = Math.min(islandStill[root], b.stillTime);
             }
         }
         for (int i = 0; i < n; i++) {
             Body b = moving[i];
-            if (islands(b) && islandStill[find(b.id())] >= settings.timeToSleep()) {
+            if (islands(b) && islandStill[find(b.index)] >= settings.timeToSleep()) {
                 b.fallAsleep();
             }
         }
@@ -76,7 +79,7 @@ final class SleepStage {
         boolean islandA = islands(a);
         boolean islandB = islands(b);
         if (islandA && islandB) {
-            union(a.id(), b.id());
+            union(a.index, b.index);
         } else if (islandA && drives(b)) {
             a.stillTime = 0.0;
         } else if (islandB && drives(a)) {
@@ -84,12 +87,12 @@ final class SleepStage {
         }
     }
 
-    private int find(int id) {
-        int root = id;
+    private int find(int index) {
+        int root = index;
         while (parent[root] != root) {
             root = parent[root];
         }
-        int at = id;
+        int at = index;
         while (parent[at] != root) {
             int next = parent[at];
             parent[at] = root;
@@ -107,6 +110,11 @@ final class SleepStage {
         } else if (ry < rx) {
             parent[rx] = ry;
         }
+    }
+
+    /** How many bodies the per-body arrays have room for. */
+    int capacity() {
+        return parent.length;
     }
 
     private void ensureCapacity(int size) {

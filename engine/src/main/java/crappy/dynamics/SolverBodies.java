@@ -22,20 +22,20 @@ final class SolverBodies {
     private double[] startW = new double[16];
     private Body[] bodies = new Body[16];
     private int slots;
-    /** Slot + 1 of each body id in this solve (0: none yet). */
-    private int[] slotById = new int[16];
+    /** Slot + 1 of each body in this solve, by {@link Body#index() index} (0: none yet). */
+    private int[] slotByIndex = new int[16];
 
-    /** Starts a solve over bodies with ids up to {@code maxBodyId}. */
-    void begin(int maxBodyId) {
-        if (slotById.length < maxBodyId + 1) {
-            slotById = Arrays.copyOf(slotById, Math.max(maxBodyId + 1, 2 * slotById.length));
+    /** Starts a solve over bodies with indexes up to {@code maxBodyIndex}. */
+    void begin(int maxBodyIndex) {
+        if (slotByIndex.length < maxBodyIndex + 1) {
+            slotByIndex = Arrays.copyOf(slotByIndex, Math.max(maxBodyIndex + 1, 2 * slotByIndex.length));
         }
     }
 
     /** The slot of {@code b}, taken (with its current velocity) the first time the solve meets it. */
     int slotOf(Body b) {
-        int id = b.id();
-        int slot = slotById[id] - 1;
+        int index = b.index;
+        int slot = slotByIndex[index] - 1;
         if (slot >= 0) {
             return slot;
         }
@@ -43,7 +43,7 @@ final class SolverBodies {
             grow(2 * slots);
         }
         slot = slots++;
-        slotById[id] = slot + 1;
+        slotByIndex[index] = slot + 1;
         bodies[slot] = b;
         vx[slot] = b.vx;
         vy[slot] = b.vy;
@@ -117,7 +117,7 @@ final class SolverBodies {
             dx[s] = 0.0;
             dy[s] = 0.0;
             da[s] = 0.0;
-            slotById[b.id()] = 0;
+            slotByIndex[b.index] = 0;
             bodies[s] = null;
         }
         slots = 0;

@@ -42,8 +42,6 @@ final class SnapshotPublisher {
     private int jointCount;
     private double[] jointDoubles = new double[0];
     private int[] jointInts = new int[0];
-    /** Where each body's values sit in the staging arrays, by id, as of the last full copy. */
-    private int[] slotById = new int[16];
     private long seenBodiesVersion = -1;
     private long version;
     private long cachedVersion = -1;
@@ -69,7 +67,8 @@ final class SnapshotPublisher {
             if (updated != null && bodiesVersion == seenBodiesVersion) {
                 for (int i = 0, n = updated.count(); i < n; i++) {
                     Body b = updated.get(i);
-                    stageBody(slotById[b.id()], b);
+                    // a body's slot is its index: the body list is as it was at the last full copy
+                    stageBody(b.index(), b);
                 }
             } else {
                 stageBodies(bodies);
@@ -89,13 +88,8 @@ final class SnapshotPublisher {
             bodyDoubles = new double[capacity * BODY_DOUBLES];
             bodyInts = new int[capacity * BODY_INTS];
         }
-        if (n > 0 && slotById.length <= bodies.get(n - 1).id()) {
-            slotById = new int[Math.max(bodies.get(n - 1).id() + 1, 2 * slotById.length)];
-        }
         for (int i = 0; i < n; i++) {
-            Body b = bodies.get(i);
-            slotById[b.id()] = i;
-            stageBody(i, b);
+            stageBody(i, bodies.get(i));
         }
         Arrays.fill(shapes, n, bodyCount > n ? bodyCount : n, null);
         bodyCount = n;

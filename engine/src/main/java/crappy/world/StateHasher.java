@@ -11,10 +11,11 @@ import java.util.List;
  * replacing each one's old term by its new one. An update in which every body is asleep therefore
  * hashes no body at all. Whenever the body list changed ({@link Dynamics#bodiesVersion()}) every
  * term is computed afresh. Sums mod 2⁶⁴ are exact, so the result is bit-identical to
- * {@link StateHash#of}.
+ * {@link StateHash#of}. The terms are kept by the bodies' {@link Body#index() index}, which holds
+ * while the body list is unchanged, so that they are bounded by the bodies in the world.
  */
 final class StateHasher {
-    private long[] termById = new long[16];
+    private long[] termByIndex = new long[16];
     private long sum;
     private long seenVersion = -1;
 
@@ -33,23 +34,27 @@ final class StateHasher {
             for (int i = 0, n = updated.count(); i < n; i++) {
                 Body b = updated.get(i);
                 long term = StateHash.term(b);
-                sum += term - termById[b.id()];
-                termById[b.id()] = term;
+                sum += term - termByIndex[b.index()];
+                termByIndex[b.index()] = term;
             }
         }
         return StateHash.combine(updateCount, bodies.size(), sum);
     }
 
+    /** How many bodies the kept terms have room for. */
+    int capacity() {
+        return termByIndex.length;
+    }
+
     private void rehashAll(List<Body> bodies) {
         int n = bodies.size();
-        if (n > 0 && termById.length <= bodies.get(n - 1).id()) {
-            termById = new long[Math.max(bodies.get(n - 1).id() + 1, 2 * termById.length)];
+        if (termByIndex.length < n) {
+            termByIndex = new long[Math.max(n, 2 * termByIndex.length)];
         }
         sum = 0L;
         for (int i = 0; i < n; i++) {
-            Body b = bodies.get(i);
-            long term = StateHash.term(b);
-            termById[b.id()] = term;
+            long term = StateHash.term(bodies.get(i));
+            termByIndex[i] = term;
             sum += term;
         }
     }

@@ -512,6 +512,14 @@ public final class World {
                 dynamics.joints().joints(), dynamics.bodiesVersion(), updated);
     }
 
+    /**
+     * How many bodies the world's per-body storage (the contact stages' and the state hash's) has
+     * room for: bounded by the most bodies in the world at once, however many ids have been given out.
+     */
+    int perBodyCapacity() {
+        return Math.max(contacts.perBodyCapacity(), hasher.capacity());
+    }
+
     // ---- full state ----
 
     /**
