@@ -45,13 +45,13 @@ final class Fields {
 
     boolean has(String field) {
         expected.add(field);
-        return node.fields.containsKey(field);
+        return node.has(field);
     }
 
     /** The raw node of a field that must be present. */
     Node required(String field) {
         expected.add(field);
-        Node value = node.fields.get(field);
+        Node value = node.get(field);
         if (value == null) {
             throw error(file, node, "missing field " + Echo.quote(field) + " in " + nameOf(path));
         }
@@ -61,7 +61,7 @@ final class Fields {
     /** The raw node of an optional field, or null. */
     Node optional(String field) {
         expected.add(field);
-        return node.fields.get(field);
+        return node.get(field);
     }
 
     Fields object(String field) {
@@ -146,17 +146,17 @@ final class Fields {
         if (value.kind != Node.Kind.ARRAY) {
             throw error(file, value, pathOf(field) + " must be an array but was " + value.kind.description);
         }
-        for (int i = 0; i < value.items.size(); i++) {
-            result.add(reader.apply(new Element(pathOf(field) + "[" + i + "]", value.items.get(i))));
+        for (int i = 0; i < value.size(); i++) {
+            result.add(reader.apply(new Element(pathOf(field) + "[" + i + "]", value.item(i))));
         }
         return result;
     }
 
     /** Rejects any field that no read asked for, naming the fields that are allowed here. */
     void finish() {
-        for (String name : node.fields.keySet()) {
+        for (String name : node.names()) {
             if (!expected.contains(name)) {
-                Node key = node.keys.get(name);
+                Node key = node.key(name);
                 throw error(file, key, "unknown field " + Echo.quote(name) + " in " + nameOf(path)
                         + ", expected one of " + String.join(", ", expected));
             }
@@ -165,13 +165,13 @@ final class Fields {
 
     /** The notice that field {@code field}, present, is spelt as it used to be; {@code current} is the spelling now. */
     OldSpelling oldSpelling(String field, String current) {
-        Node at = node.fields.get(field);
+        Node at = node.get(field);
         return new OldSpelling(file, at.line, at.column, at.text, current);
     }
 
     /** A failure located at a field of this object (or at the object if the field is absent). */
     FormatException fail(String field, String detail) {
-        Node at = node.fields.get(field);
+        Node at = node.get(field);
         return error(file, at == null ? node : at, detail);
     }
 
@@ -235,11 +235,11 @@ final class Fields {
     }
 
     private Vec2 vecValue(String at, Node value) {
-        if (value.kind != Node.Kind.ARRAY || value.items.size() != 2) {
-            String found = value.kind == Node.Kind.ARRAY ? "an array of " + value.items.size() : value.shown();
+        if (value.kind != Node.Kind.ARRAY || value.size() != 2) {
+            String found = value.kind == Node.Kind.ARRAY ? "an array of " + value.size() : value.shown();
             throw error(file, value, at + " must be a point [x, y] but was " + found);
         }
-        return new Vec2(numberValue(at + "[0]", value.items.get(0)), numberValue(at + "[1]", value.items.get(1)));
+        return new Vec2(numberValue(at + "[0]", value.item(0)), numberValue(at + "[1]", value.item(1)));
     }
 
     private static String nameOf(String path) {

@@ -8,7 +8,8 @@ import com.fasterxml.jackson.core.JsonToken;
 import com.fasterxml.jackson.core.StreamReadConstraints;
 import java.io.IOException;
 import java.util.ArrayList;
-import java.util.LinkedHashMap;
+import java.util.Arrays;
+import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import spacetow.input.Echo;
@@ -45,8 +46,17 @@ final class NodeParser {
                     .maxNumberLength(Integer.MAX_VALUE).build())
             .build();
 
+    /** Objects with more keys than this check for a repeated key through a map of them, not a scan. */
+    private static final int SCANNED_KEYS = 8;
+    /** Texts up to this long are shared between equal values ({@link #shared}): names, kinds and short numbers repeat. */
+    private static final int SHARED_TEXT_CHARS = 24;
+    /** How many distinct short texts are shared at most, so the sharing itself stays small. */
+    private static final int SHARED_TEXTS = 4096;
+
     private final String file;
     private int depth;
+    /** Short texts met so far, each kept once; only looked up, never iterated. */
+    private final Map<String, String> sharedTexts = new HashMap<>();
 
     NodeParser(String file) {
         this.file = file;
@@ -133,7 +143,7 @@ final class NodeParser {
             throw new FormatException(file, line, column, "a " + what + " of " + length + " characters, more than the "
                     + MAX_STRING_CHARS + " a scene or level may hold in one");
         }
-        return p.getText();
+        return shared(p.getText());
     }
 
     /** A number as written, refused at its place when longer than {@link #MAX_NUMBER_CHARS}. */
@@ -143,7 +153,25 @@ final class NodeParser {
             throw new FormatException(file, line, column, "a number written with " + length + " characters, more than the "
                     + MAX_NUMBER_CHARS + " a scene or level may use for one");
         }
-        return p.getText();
+        return shared(p.getText());
+    }
+
+    /**
+     * {@code text}, or an equal text met before: a scene's many bodies repeat the same kinds, names
+     * of fields and short numbers, and each is then held once instead of once per value.
+     */
+    private String shared(String text) {
+        if (text.length() > SHARED_TEXT_CHARS) {
+            return text;
+        }
+        String earlier = sharedTexts.get(text);
+        if (earlier != null) {
+            return earlier;
+        }
+        if (sharedTexts.size() < SHARED_TEXTS) {
+            sharedTexts.put(text, text);
+        }
+        return text;
     }
 
     /** Entering an object or array at (line, column): refused when it would nest deeper than {@link #MAX_DEPTH}. */
@@ -156,23 +184,37 @@ final class NodeParser {
 
     private Node object(JsonParser p, int line, int column) throws IOException {
         enter(line, column);
-        Map<String, Node> fields = new LinkedHashMap<>();
-        Map<String, Node> keys = new LinkedHashMap<>();
+        List<String> names = new ArrayList<>();
+        List<Node> values = new ArrayList<>();
+        long[] keyPositions = new long[4];
+        Map<String, Integer> seen = null;
         while (p.nextToken() == JsonToken.FIELD_NAME) {
             JsonLocation keyAt = p.currentTokenLocation();
             String name = string(p, keyAt.getLineNr(), keyAt.getColumnNr(), "field name");
-            Node key = Node.scalar(Node.Kind.STRING, keyAt.getLineNr(), keyAt.getColumnNr(), name, 0.0, false);
-            if (keys.containsKey(name)) {
-                Node first = keys.get(name);
-                throw new FormatException(file, key.line, key.column, "duplicate field " + Echo.quote(name)
-                        + ", first given at line " + first.line + ", expected each field once");
+            int first = names.size() <= SCANNED_KEYS ? names.indexOf(name) : seen.getOrDefault(name, -1);
+            if (first >= 0) {
+                throw new FormatException(file, keyAt.getLineNr(), keyAt.getColumnNr(), "duplicate field "
+                        + Echo.quote(name) + ", first given at line " + (int) (keyPositions[first] >>> 32)
+                        + ", expected each field once");
+            }
+            if (names.size() == keyPositions.length) {
+                keyPositions = Arrays.copyOf(keyPositions, 2 * keyPositions.length);
+            }
+            keyPositions[names.size()] = Node.position(keyAt.getLineNr(), keyAt.getColumnNr());
+            names.add(name);
+            if (names.size() == SCANNED_KEYS + 1) {
+                seen = new HashMap<>();
+                for (int i = 0; i < names.size(); i++) {
+                    seen.put(names.get(i), i);
+                }
+            } else if (seen != null) {
+                seen.put(name, names.size() - 1);
             }
             p.nextToken();
-            keys.put(name, key);
-            fields.put(name, value(p));
+            values.add(value(p));
         }
         depth--;
-        return Node.object(line, column, fields, keys);
+        return Node.object(line, column, names, values, Arrays.copyOf(keyPositions, names.size()));
     }
 
     private Node array(JsonParser p, int line, int column) throws IOException {
