@@ -1,6 +1,7 @@
 package spacetow.desktop;
 
 import com.fasterxml.jackson.databind.JsonNode;
+import java.util.List;
 import java.util.Map;
 import java.util.NavigableSet;
 import java.util.Optional;
@@ -21,14 +22,16 @@ import spacetow.trace.TraceSessions;
  * (so stepping back is instant). Otherwise it resumes the session at the nearest keyframe at or
  * before the target when that is ahead of the current update or the target lies behind it (as
  * {@code replay --from} does), and steps on from there. A trace whose keyframes carry no game state
- * (written before they had it) is re-simulated from its start instead. Not thread-safe: one thread
- * (the viewer's simulation thread) drives it.
+ * (written before they had it) is re-simulated from its start instead. The trace is read a
+ * window (keyframe to keyframe) at a time through its indexes ({@link TraceWindows}), so a seek
+ * reads only the window it lands in. Not thread-safe: one thread (the viewer's simulation thread)
+ * drives it.
  */
 final class TracePlayback {
     /** Frames kept for stepping back without re-simulating: about 5 s of play. */
     static final int KEPT = 256;
 
-    private final Trace trace;
+    private final TraceWindows trace;
     private final TreeMap<Long, ViewFrame> kept = new TreeMap<>();
     private GameSession session;
     private InputFrame last = InputFrame.NONE;
@@ -40,7 +43,12 @@ final class TracePlayback {
     /** Updates stepped in all, for seeing what a seek cost. */
     private long work;
 
+    /** Plays a trace already read whole. */
     TracePlayback(Trace trace) {
+        this(TraceWindows.whole(trace));
+    }
+
+    TracePlayback(TraceWindows trace) {
         this.trace = trace;
         this.session = TraceSessions.gameSession(trace.run());
     }
@@ -51,7 +59,7 @@ final class TracePlayback {
     }
 
     long length() {
-        return trace.updates();
+        return trace.length();
     }
 
     /** The first update whose re-simulated hash differed from the trace's, or 0 when none so far. */
@@ -66,7 +74,7 @@ final class TracePlayback {
 
     /** Update numbers of the trace's keyframes, ascending. */
     NavigableSet<Long> keyframes() {
-        return trace.keyframes().navigableKeySet();
+        return trace.keyframes();
     }
 
     /** Moves to just after update {@code target} (clamped to 0 .. length). */
@@ -86,8 +94,12 @@ final class TracePlayback {
      * ahead of the current update, or {@code goal} lies behind it. False when no keyframe serves.
      */
     private boolean resumeAtKeyframeBefore(long goal) {
-        Map.Entry<Long, JsonNode> keyframe = trace.keyframes().floorEntry(goal);
-        if (keyframe == null || (keyframe.getKey() <= simulated && goal >= simulated)) {
+        Long at = trace.keyframes().floor(goal);
+        if (at == null || (at <= simulated && goal >= simulated)) {
+            return false;
+        }
+        Map.Entry<Long, JsonNode> keyframe = trace.keyframeAtOrBefore(goal);
+        if (keyframe == null) {
             return false;
         }
         long update = keyframe.getKey();
@@ -100,8 +112,7 @@ final class TracePlayback {
     private void restart(GameSession fresh, long updates) {
         session = fresh;
         simulated = updates;
-        int index = (int) updates - 1;
-        last = index >= 0 && index < trace.inputs().size() ? trace.inputs().get(index) : InputFrame.NONE;
+        last = updates >= 1 ? input(updates) : InputFrame.NONE;
         kept.clear();
     }
 
@@ -118,8 +129,7 @@ final class TracePlayback {
 
     /** Steps the session once; keeps the frame when it is among the last {@link #KEPT} before {@code goal}. */
     private void simulateOne(long goal) {
-        int index = (int) simulated;
-        last = index < trace.inputs().size() ? trace.inputs().get(index) : InputFrame.NONE;
+        last = input(simulated + 1);
         session.step(last);
         simulated++;
         work++;
@@ -132,16 +142,23 @@ final class TracePlayback {
         }
     }
 
+    /** The input that drove {@code update}, or none past the recorded inputs. */
+    private InputFrame input(long update) {
+        List<InputFrame> inputs = trace.holding(update).inputs();
+        return update - 1 < inputs.size() ? inputs.get((int) (update - 1)) : InputFrame.NONE;
+    }
+
     private void check(long update) {
         if (divergedAt != 0) {
             return;
         }
-        StateRecord state = trace.states().get(update);
+        Trace window = trace.holding(update);
+        StateRecord state = window.states().get(update);
         if (state != null && state.hash() != session.stateHash()) {
             divergedAt = update;
             return;
         }
-        JsonNode keyframe = trace.keyframes().get(update);
+        JsonNode keyframe = window.keyframes().get(update);
         JsonNode world = keyframe == null ? null : keyframe.get("world");
         if (world != null && world.has("stateHash")
                 && !world.get("stateHash").asText().equals(DoubleBits.hex64(session.stateHash()))) {

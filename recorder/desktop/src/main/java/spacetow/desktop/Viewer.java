@@ -5,7 +5,6 @@ import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
 import java.util.NavigableMap;
 import java.util.Locale;
-import spacetow.trace.Trace;
 
 /**
  * A game trace played in the window, without any of the game's prompts (nobody plays here). Keys:
@@ -36,7 +35,7 @@ public final class Viewer implements DesktopWindow.Controller {
     private final double deltaT;
     private DesktopWindow window;
 
-    private Viewer(Trace trace, String name) {
+    private Viewer(TraceWindows trace, String name) {
         this.playback = new TracePlayback(trace);
         this.name = name;
         this.marks = Timeline.marks(trace.events());
@@ -49,7 +48,7 @@ public final class Viewer implements DesktopWindow.Controller {
     }
 
     /** Opens {@code trace} (named {@code name} in the status line) and plays it until the user quits. */
-    public static void run(Trace trace, String name) throws InterruptedException {
+    public static void run(TraceWindows trace, String name) throws InterruptedException {
         Viewer viewer = new Viewer(trace, name);
         DesktopWindow window = DesktopWindow.open(TITLE + " \u2014 " + name, viewer.canvas, viewer);
         viewer.window = window;

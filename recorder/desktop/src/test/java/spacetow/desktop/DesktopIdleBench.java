@@ -65,7 +65,7 @@ public final class DesktopIdleBench {
     private void viewer(Trace trace) throws Exception {
         Thread viewer = new Thread(() -> {
             try {
-                Viewer.run(trace, "bench");
+                Viewer.run(TraceWindows.whole(trace), "bench");
             } catch (InterruptedException e) {
                 Thread.currentThread().interrupt();
             }

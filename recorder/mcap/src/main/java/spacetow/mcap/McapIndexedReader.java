@@ -35,6 +35,8 @@ public final class McapIndexedReader implements Closeable {
     private final Definitions definitions;
     /** Where the messages outside any chunk (unchunked files) are, found by the opening scan. */
     private final List<IndexedMessage> looseMessages;
+    /** Chunks read and decompressed by this reader's cursors so far ({@link #chunksRead()}). */
+    private long chunksRead;
 
     private McapIndexedReader(SeekableSource source, Header header, Footer footer, Summary summary,
             Definitions definitions, List<IndexedMessage> looseMessages) {
@@ -114,6 +116,19 @@ public final class McapIndexedReader implements Closeable {
     /** A cursor over the matching messages in log-time order (ties: file order). */
     public MessageCursor messages(MessageQuery query) {
         return new MessageCursor(this, query);
+    }
+
+    /**
+     * How many chunks this reader's cursors have read and decompressed so far: what a query costs,
+     * so that a reader of a part of a file can show it read only the chunks it needed.
+     */
+    public long chunksRead() {
+        return chunksRead;
+    }
+
+    /** A cursor is about to read and decompress a chunk. */
+    void countChunkRead() {
+        chunksRead++;
     }
 
     /** Every matching message, in log-time order. */

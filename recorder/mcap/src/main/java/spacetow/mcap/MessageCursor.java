@@ -95,6 +95,7 @@ public final class MessageCursor {
     }
 
     private void load(ChunkIndex index) throws IOException {
+        reader.countChunkRead();
         SeekableSource source = reader.source();
         SeekableSource.Located located = source.readRecord(index.chunkStartOffset(), Opcode.CHUNK, "ChunkIndex offset");
         McapIndexedReader.checkLength(located, index.chunkLength(), "ChunkIndex");

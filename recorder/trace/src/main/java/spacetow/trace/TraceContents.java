@@ -65,6 +65,11 @@ final class TraceContents {
         contacts.put(update, points);
     }
 
+    /** The events read so far, by update. */
+    NavigableMap<Long, List<String>> events() {
+        return events;
+    }
+
     boolean hasKeyframe(long update) {
         return keyframes.containsKey(update);
     }

@@ -6,7 +6,9 @@ import java.nio.charset.CodingErrorAction;
 import java.nio.charset.StandardCharsets;
 import java.nio.ByteBuffer;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Map;
+import java.util.NavigableMap;
 import java.util.Set;
 import java.util.TreeMap;
 import java.util.TreeSet;
@@ -41,16 +43,7 @@ public final class TraceReader {
     /** Reads {@code file} within the MCAP reader limits of {@code limits} (chunk size). */
     public static Trace read(Path file, ReadOptions limits) throws IOException {
         try (McapIndexedReader reader = McapIndexedReader.open(file, limits)) {
-            Map<String, String> run = metadata(reader, TraceFormat.RUN_METADATA, true);
-            Map<String, String> environment = metadata(reader, TraceFormat.ENVIRONMENT_METADATA, false);
-            int version = version(run);
-            // A branched trace's inputs start after its parent's update.
-            Parent parent = TraceContents.parent(run);
-            TraceContents contents = new TraceContents(parent == null ? 0 : parent.update() + 1);
-            Messages messages = messages(reader, version, contents);
-            messages.read(reader, new MessageQuery(TOPICS, 0, MessageQuery.NO_END));
-            messages.finish(reader);
-            return contents.trace(run, environment);
+            return read(reader);
         }
     }
 
@@ -64,27 +57,91 @@ public final class TraceReader {
     public static Trace readFrom(Path file, ReadOptions limits, long from) throws IOException {
         try (McapIndexedReader reader = McapIndexedReader.open(file, limits)) {
             Map<String, String> run = metadata(reader, TraceFormat.RUN_METADATA, true);
-            Map<String, String> environment = metadata(reader, TraceFormat.ENVIRONMENT_METADATA, false);
-            int version = version(run);
-            long every = number(run, "keyframe_every");
-            Parent parent = TraceContents.parent(run);
-            long start = parent == null ? 0 : parent.update();
-            // A branched trace has a keyframe where it starts, whatever the interval.
-            long keyframe = Math.max(every > 0 ? from / every * every : 0, from >= start ? start : 0);
-            if (keyframe < 1) {
-                return null;
-            }
-            double deltaT = ConfigJson.read(TraceJson.parse(required(run, "world_config").getBytes(StandardCharsets.UTF_8),
-                    "metadata world_config"), "metadata world_config").deltaT();
-            TraceContents contents = new TraceContents(Math.max(keyframe, start + 1));
-            Messages messages = messages(reader, version, contents);
-            messages.read(reader, new MessageQuery(Set.of(TraceFormat.SCENE), 0, MessageQuery.NO_END));
-            Set<String> rest = new TreeSet<>(TOPICS);
-            rest.remove(TraceFormat.SCENE);
-            messages.read(reader, new MessageQuery(rest, TraceFormat.logTime(keyframe, deltaT), MessageQuery.NO_END));
-            messages.finish(reader);
-            return contents.hasKeyframe(keyframe) ? contents.trace(run, environment) : null;
+            version(run);
+            long keyframe = keyframeAtOrBefore(run, from);
+            return keyframe < 1 ? null : readWindow(reader, keyframe, Long.MAX_VALUE);
         }
+    }
+
+    /**
+     * A window of an open trace: the scene, and every message of updates {@code first} to
+     * {@code last} (both included; {@link Long#MAX_VALUE} for to the end), where {@code first} is
+     * a keyframe's update or 0 for the start. Only the chunks that hold those messages are read,
+     * through the file's indexes. The window is a {@link Trace} whose inputs, states, events and
+     * keyframes are those of its updates (its {@link Trace#updates()} is its last state), or null
+     * when {@code first} is not 0 and the trace has no keyframe there.
+     */
+    public static Trace readWindow(McapIndexedReader reader, long first, long last) throws IOException {
+        Map<String, String> run = metadata(reader, TraceFormat.RUN_METADATA, true);
+        Map<String, String> environment = metadata(reader, TraceFormat.ENVIRONMENT_METADATA, false);
+        int version = version(run);
+        Parent parent = TraceContents.parent(run);
+        long start = parent == null ? 0 : parent.update();
+        double deltaT = deltaT(run);
+        TraceContents contents = new TraceContents(Math.max(first, start + 1));
+        Messages messages = messages(reader, version, contents);
+        messages.read(reader, new MessageQuery(Set.of(TraceFormat.SCENE), 0, MessageQuery.NO_END));
+        Set<String> rest = new TreeSet<>(TOPICS);
+        rest.remove(TraceFormat.SCENE);
+        long end = last == Long.MAX_VALUE ? MessageQuery.NO_END : TraceFormat.logTime(last + 1, deltaT);
+        messages.read(reader, new MessageQuery(rest, TraceFormat.logTime(first, deltaT), end));
+        messages.finish(reader);
+        return first == 0 || contents.hasKeyframe(first) ? contents.trace(run, environment) : null;
+    }
+
+    /**
+     * The last window of an open trace ({@link #readWindow}): from the last keyframe its interval
+     * puts at or before its last message (a branched trace's first keyframe at the latest) to the
+     * end, or null when it has none there (no keyframes, or the trace ends before the first).
+     */
+    public static Trace readLastWindow(McapIndexedReader reader) throws IOException {
+        Map<String, String> run = metadata(reader, TraceFormat.RUN_METADATA, true);
+        version(run);
+        long end = reader.statistics() == null ? 0 : reader.statistics().messageEndTime();
+        long keyframe = keyframeAtOrBefore(run, Math.round(end / (deltaT(run) * 1e9)));
+        return keyframe < 1 ? null : readWindow(reader, keyframe, Long.MAX_VALUE);
+    }
+
+    /** The update of the nearest keyframe at or before {@code update} the run's interval gives, or 0. */
+    private static long keyframeAtOrBefore(Map<String, String> run, long update) {
+        long every = number(run, "keyframe_every");
+        Parent parent = TraceContents.parent(run);
+        long start = parent == null ? 0 : parent.update();
+        // A branched trace has a keyframe where it starts, whatever the interval.
+        return Math.max(every > 0 ? update / every * every : 0, update >= start ? start : 0);
+    }
+
+    private static double deltaT(Map<String, String> run) {
+        return ConfigJson.read(TraceJson.parse(required(run, "world_config").getBytes(StandardCharsets.UTF_8),
+                "metadata world_config"), "metadata world_config").deltaT();
+    }
+
+    /**
+     * Every game event of an open trace, by update, as {@link Trace#events()} has them: only the
+     * {@code /events} messages are decoded (every chunk is still read once, since they are spread
+     * over all of them), and nothing else is kept.
+     */
+    public static NavigableMap<Long, List<String>> events(McapIndexedReader reader) throws IOException {
+        Map<String, String> run = metadata(reader, TraceFormat.RUN_METADATA, true);
+        int version = version(run);
+        TraceContents contents = new TraceContents(0);
+        messages(reader, version, contents).read(reader, new MessageQuery(Set.of(TraceFormat.EVENTS), 0,
+                MessageQuery.NO_END));
+        return contents.events();
+    }
+
+    /** The whole trace of an open reader (as {@link #read(Path, ReadOptions)}). */
+    public static Trace read(McapIndexedReader reader) throws IOException {
+        Map<String, String> run = metadata(reader, TraceFormat.RUN_METADATA, true);
+        Map<String, String> environment = metadata(reader, TraceFormat.ENVIRONMENT_METADATA, false);
+        int version = version(run);
+        // A branched trace's inputs start after its parent's update.
+        Parent parent = TraceContents.parent(run);
+        TraceContents contents = new TraceContents(parent == null ? 0 : parent.update() + 1);
+        Messages messages = messages(reader, version, contents);
+        messages.read(reader, new MessageQuery(TOPICS, 0, MessageQuery.NO_END));
+        messages.finish(reader);
+        return contents.trace(run, environment);
     }
 
     /** The format version of a trace's run metadata, or a format error when this reader does not know it. */

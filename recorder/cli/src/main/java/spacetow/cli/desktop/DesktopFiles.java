@@ -11,6 +11,8 @@ import spacetow.cli.UserInputException;
 import spacetow.input.FormatException;
 import spacetow.mcap.McapFormatException;
 import spacetow.mcap.ReadOptions;
+import spacetow.desktop.TraceWindows;
+import spacetow.trace.RunInfo;
 import spacetow.trace.Trace;
 import spacetow.trace.TraceFormatException;
 import spacetow.trace.TraceReader;
@@ -22,15 +24,39 @@ final class DesktopFiles {
 
     /** The game trace in {@code file}; a missing, damaged or scene trace is a {@link UserInputException}. */
     static Trace readGameTrace(Path file, ReadOptions limits) {
+        Trace trace = read(file, () -> TraceReader.read(file, limits));
+        requireGame(file, trace.run());
+        return trace;
+    }
+
+    /**
+     * The game trace in {@code file} opened for the viewer, read a window at a time through its
+     * indexes; errors as {@link #readGameTrace}. The caller closes it.
+     */
+    static TraceWindows openGameTrace(Path file, ReadOptions limits) {
+        TraceWindows trace = read(file, () -> TraceWindows.open(file, limits));
+        try {
+            requireGame(file, trace.run());
+        } catch (UserInputException e) {
+            closeQuietly(trace);
+            throw e;
+        }
+        return trace;
+    }
+
+    private interface Reading<T> {
+        T read() throws IOException;
+    }
+
+    private static <T> T read(Path file, Reading<T> reading) {
         if (!Files.exists(file)) {
             throw new UserInputException(file + ": no such file");
         }
         if (!Files.isRegularFile(file)) {
             throw new UserInputException(file + ": not a regular file");
         }
-        Trace trace;
         try {
-            trace = TraceReader.read(file, limits);
+            return reading.read();
         } catch (McapFormatException e) {
             throw new UserInputException(file + ": not a readable MCAP file: " + e.getMessage()
                     + ReadLimitsMixin.hint(e), e);
@@ -45,11 +71,21 @@ final class DesktopFiles {
         } catch (IOException e) {
             throw new UserInputException(file + ": " + e, e);
         }
-        if (!trace.run().kind().equals("game")) {
-            throw new UserInputException(file + ": run kind is '" + trace.run().kind()
+    }
+
+    private static void requireGame(Path file, RunInfo run) {
+        if (!run.kind().equals("game")) {
+            throw new UserInputException(file + ": run kind is '" + run.kind()
                     + "', expected a game trace (a SpaceTow level played from inputs)");
         }
-        return trace;
+    }
+
+    private static void closeQuietly(TraceWindows trace) {
+        try {
+            trace.close();
+        } catch (IOException e) {
+            // refused already: the refusal is what the user needs to see
+        }
     }
 
     /**

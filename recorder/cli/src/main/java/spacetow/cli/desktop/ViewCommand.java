@@ -1,5 +1,6 @@
 package spacetow.cli.desktop;
 
+import java.io.IOException;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
@@ -7,8 +8,8 @@ import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Parameters;
 import spacetow.cli.ExitCode;
 import spacetow.cli.ReadLimitsMixin;
+import spacetow.desktop.TraceWindows;
 import spacetow.desktop.Viewer;
-import spacetow.trace.Trace;
 
 /** {@code spacetow view FILE}: plays a game trace in a window, with pause, step, seek and speed. */
 @Command(name = "view", mixinStandardHelpOptions = true,
@@ -22,10 +23,11 @@ public final class ViewCommand implements Callable<Integer> {
     ReadLimitsMixin limits;
 
     @Override
-    public Integer call() throws InterruptedException {
-        Trace trace = DesktopFiles.readGameTrace(file, limits.readOptions());
-        DesktopFiles.requireDisplay("view");
-        Viewer.run(trace, file.getFileName().toString());
+    public Integer call() throws InterruptedException, IOException {
+        try (TraceWindows trace = DesktopFiles.openGameTrace(file, limits.readOptions())) {
+            DesktopFiles.requireDisplay("view");
+            Viewer.run(trace, file.getFileName().toString());
+        }
         return ExitCode.OK;
     }
 }
