@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Prints what hostile inputs cost: time (s) and peak resident memory (MB) of each reading command
 # on decompression bombs under -Xmx256m, of `replay --from` near the end of a trace of ~300 MB
-# (scripts/bench-seek.sh), of validating a million-body scene, and of an
-# input script declaring 50 000 001 updates. Figures only: nothing here passes or fails.
+# (scripts/bench-seek.sh), of an input script declaring 50 000 001 updates, and of refusing scenes
+# of about a million bodies (scripts/bench-million-scene.sh). Figures only: nothing here passes or fails.
 #
 # Usage: scripts/bench-hostile.sh   (needs python3 with zstandard and lz4; the seek trace is recorded
 # once, a minute or two, and kept in target/bench-seek/)
@@ -67,14 +67,13 @@ echo "== limits before allocating"
 python3 - "$work" <<'PY'
 import sys
 head = '{"format":"crappy-scene","version":1,"name":"big","world":{"gravity":[0,-9.81],"deltaT":0.02},"bodies":[\n'
-with open(sys.argv[1] + "/named.json", "w") as f:
-    f.write(head + ",\n".join('{"name":"b%d","type":"dynamic","position":[%d,%d],"shape":{"kind":"circle","radius":0.4}}'
-                              % (1 if i == 4 else i, i % 1000, i // 1000) for i in range(1000000)) + "]}\n")
 with open(sys.argv[1] + "/values.json", "w") as f:
     f.write(head + '{"type":"static","shape":{"kind":"polygon","vertices":[' + "[0,0]," * 600000 + "[0,0]]}}]}")
 open(sys.argv[1] + "/long.txt", "w").write("10000000 up\n" * 5 + "1 up\n" + "#" * 11 + "\n")
 PY
-measure "scene of 10^6 bodies ($(($(stat -c %s "$work/named.json") / 1048576)) MB)" "" sim "$work/named.json" --updates 1 --out "$work/x.mcap"
 measure "scene of 1.2*10^6 values ($(($(stat -c %s "$work/values.json") / 1048576)) MB)" "" sim "$work/values.json" --updates 1 --out "$work/x.mcap"
 measure "77-byte script of 50 000 001 updates" "" record --level 1 --input "$work/long.txt" --out "$work/x.mcap"
 measure "(JVM start: --version)" "" --version
+
+echo "== scenes of about a million bodies (scripts/bench-million-scene.sh)"
+"$root/scripts/bench-million-scene.sh"
