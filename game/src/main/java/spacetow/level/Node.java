@@ -1,8 +1,8 @@
 package spacetow.level;
 
-import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.TreeMap;
 import spacetow.input.Echo;
 
 /**
@@ -43,7 +43,7 @@ final class Node {
     final boolean integral;
     /** An object's field names, in file order (empty for anything else). */
     private final String[] names;
-    /** An object's field values, in the order of {@link #names}, or an array's items. */
+    /** An object's field values, in the order of {@link #names}, or an array's items (null once {@link #take taken}). */
     private final Node[] values;
     /** Where each of an object's keys is written: line in the high 32 bits, column in the low. */
     private final long[] keyPositions;
@@ -119,6 +119,17 @@ final class Node {
         return values[i];
     }
 
+    /**
+     * This array's item {@code i}, which the array then no longer holds: for an array read once,
+     * item by item (a scene's bodies), so that each item's tree can be collected once it has been
+     * read, and the tree and what is made from it are not both held whole.
+     */
+    Node take(int i) {
+        Node item = values[i];
+        values[i] = null;
+        return item;
+    }
+
     /** The value for messages: strings quoted, everything else as written. */
     String shown() {
         return kind == Kind.STRING ? Echo.quote(text) : text;
@@ -138,7 +149,7 @@ final class Node {
     }
 
     private static Map<String, Integer> indexOf(String[] names) {
-        Map<String, Integer> index = new HashMap<>(2 * names.length);
+        Map<String, Integer> index = new TreeMap<>();
         for (int i = 0; i < names.length; i++) {
             index.put(names[i], i);
         }

@@ -9,9 +9,9 @@ import com.fasterxml.jackson.core.StreamReadConstraints;
 import java.io.IOException;
 import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.TreeMap;
 import spacetow.input.Echo;
 import spacetow.input.FormatException;
 
@@ -56,7 +56,7 @@ final class NodeParser {
     private final String file;
     private int depth;
     /** Short texts met so far, each kept once; only looked up, never iterated. */
-    private final Map<String, String> sharedTexts = new HashMap<>();
+    private final Map<String, String> sharedTexts = new TreeMap<>();
 
     NodeParser(String file) {
         this.file = file;
@@ -203,7 +203,7 @@ final class NodeParser {
             keyPositions[names.size()] = Node.position(keyAt.getLineNr(), keyAt.getColumnNr());
             names.add(name);
             if (names.size() == SCANNED_KEYS + 1) {
-                seen = new HashMap<>();
+                seen = new TreeMap<>();
                 for (int i = 0; i < names.size(); i++) {
                     seen.put(names.get(i), i);
                 }

@@ -121,7 +121,8 @@ final class SceneReader {
         String name = top.string("name");
         WorldDef world = top.has("world") ? world(top.object("world")) : WorldDef.DEFAULT;
         Map<String, BodyDef> byName = new LinkedHashMap<>();
-        List<BodyDef> bodies = top.list("bodies", false, e -> body(e.object(), byName));
+        // read once, so each body's tree goes as soon as its definition is made
+        List<BodyDef> bodies = top.listOnce("bodies", false, e -> body(e.object(), byName));
         List<ConnectorDef> connectors = top.list("connectors", false, e -> connector(e.object(), byName));
         JointReader joints = new JointReader((f, field) -> bodyRef(f, field, byName));
         List<JointDef> jointDefs = top.list("joints", false, e -> joints.joint(e.object(), byName));
