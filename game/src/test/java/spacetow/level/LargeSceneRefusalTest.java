@@ -51,7 +51,8 @@ class LargeSceneRefusalTest {
     void withoutTheRepeatTheLaterMistakeIsTheOneReported() {
         String text = scene(1_000, Set.of(), 10);
         FormatException e = assertThrows(FormatException.class, () -> SceneFiles.parseScene("many.json", text));
-        assertEquals("many.json:12:30: bodies[10].density must be >= 0 but was -1", e.getMessage());
+        assertEquals("many.json:12:" + (NEGATIVE.indexOf("-1") + 1) + ": bodies[10].density must be >= 0 but was -1",
+                e.getMessage());
     }
 
     @Test
