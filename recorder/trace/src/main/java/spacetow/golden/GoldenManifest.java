@@ -168,7 +168,7 @@ public record GoldenManifest(int version, RecordingOptions recording, List<Golde
     private static JsonNode child(Path file, JsonNode node, String name, String where) {
         JsonNode child = node.get(name);
         if (child == null) {
-            throw new GoldenException(file + ": " + (where.isEmpty() ? "" : where + ".") + name + " is missing");
+            throw new GoldenException(file + ": " + key(where, name) + " is missing");
         }
         return child;
     }
@@ -176,7 +176,7 @@ public record GoldenManifest(int version, RecordingOptions recording, List<Golde
     private static long integer(Path file, JsonNode node, String name, String where) {
         JsonNode child = child(file, node, name, where);
         if (!child.isIntegralNumber()) {
-            throw new GoldenException(file + ": " + (where.isEmpty() ? "" : where + ".") + name
+            throw new GoldenException(file + ": " + key(where, name)
                     + " must be an integer but was " + child);
         }
         return child.asLong();
@@ -185,16 +185,21 @@ public record GoldenManifest(int version, RecordingOptions recording, List<Golde
     private static boolean bool(Path file, JsonNode node, String name, String where) {
         JsonNode child = child(file, node, name, where);
         if (!child.isBoolean()) {
-            throw new GoldenException(file + ": " + (where.isEmpty() ? "" : where + ".") + name
+            throw new GoldenException(file + ": " + key(where, name)
                     + " must be true or false but was " + child);
         }
         return child.asBoolean();
     }
 
+    /** A field's place in messages: {@code recording.indexed}, or {@code version} at the top. */
+    private static String key(String where, String name) {
+        return (where.isEmpty() ? "" : where + ".") + name;
+    }
+
     private static String text(Path file, JsonNode node, String name, String where) {
         JsonNode child = child(file, node, name, where);
         if (!child.isTextual()) {
-            throw new GoldenException(file + ": " + (where.isEmpty() ? "" : where + ".") + name
+            throw new GoldenException(file + ": " + key(where, name)
                     + " must be a string but was " + child);
         }
         return child.asText();

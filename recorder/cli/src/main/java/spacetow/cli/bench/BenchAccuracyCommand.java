@@ -56,16 +56,10 @@ final class BenchAccuracyCommand implements Callable<Integer> {
     @Override
     public Integer call() throws IOException {
         outDir = DeprecatedSpelling.either(spec, "--out", "--out-dir", outDir, oldOut);
-        if (writeDocs && outDir != null) {
-            throw new UserInputException("--write-docs and --out-dir name two places; give one of them");
-        }
         Path root = RepoRoot.get();
-        Path dir = directory(root, writeDocs, outDir);
-        // The default place is a build folder, rewritten like any build output; docs only when asked by name.
-        boolean replace = writeDocs || outDir == null || force.force();
-        if (Files.exists(dir) && !Files.isDirectory(dir)) {
-            throw new UserInputException("--out-dir " + dir + " exists and is not a directory");
-        }
+        ReportDirectory report = ReportDirectory.choose(root, "accuracy", writeDocs, outDir, force.force());
+        Path dir = report.dir();
+        boolean replace = report.replace();
         if (!replace && Files.exists(dir.resolve("results.csv"))) {
             throw new UserInputException("--out-dir " + dir + " already holds a study (results.csv); pass -f/--force"
                     + " to replace it");
@@ -110,10 +104,4 @@ final class BenchAccuracyCommand implements Callable<Integer> {
     }
 
     /** Where the study goes: docs/accuracy only when asked by name, else --out-dir, else the build folder. */
-    static Path directory(Path root, boolean writeDocs, Path outDir) {
-        if (writeDocs) {
-            return root.resolve("docs").resolve("accuracy");
-        }
-        return outDir != null ? outDir : root.resolve("target").resolve("bench").resolve("accuracy");
-    }
 }

@@ -60,9 +60,6 @@ final class BenchFrontierCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        if (writeDocs && outDir != null) {
-            throw new UserInputException("--write-docs and --out-dir name two places; give one of them");
-        }
         List<String> chosen = scenes == null || scenes.isEmpty() ? SceneBenchmark.names() : scenes;
         for (String scene : chosen) {
             if (!SceneBenchmark.names().contains(scene)) {
@@ -73,12 +70,9 @@ final class BenchFrontierCommand implements Callable<Integer> {
         Path root = RepoRoot.get();
         Path file = box2d != null ? box2d : root.resolve("docs").resolve("accuracy").resolve("box2d-scenes.csv");
         List<ReferencePoint> reference = reference(file);
-        Path dir = writeDocs ? root.resolve("docs").resolve("accuracy").resolve("frontier")
-                : outDir != null ? outDir : root.resolve("target").resolve("bench").resolve("frontier");
-        if (Files.exists(dir) && !Files.isDirectory(dir)) {
-            throw new UserInputException("--out-dir " + dir + " exists and is not a directory");
-        }
-        boolean replace = writeDocs || outDir == null || force.force();
+        ReportDirectory report = ReportDirectory.choose(root, "frontier", writeDocs, outDir, force.force());
+        Path dir = report.dir();
+        boolean replace = report.replace();
         PrintWriter out = spec.commandLine().getOut();
         Files.createDirectories(dir);
         List<Path> written;

@@ -135,9 +135,9 @@ class BenchCommandsTest {
     @Test
     void theStudyGoesToTheBuildFolderUnlessDocsAreAskedForByName() {
         Path root = Path.of("/repo");
-        assertEquals(root.resolve("target/bench/accuracy"), BenchAccuracyCommand.directory(root, false, null));
-        assertEquals(root.resolve("docs/accuracy"), BenchAccuracyCommand.directory(root, true, null));
-        assertEquals(Path.of("elsewhere"), BenchAccuracyCommand.directory(root, false, Path.of("elsewhere")));
+        assertEquals(root.resolve("target/bench/accuracy"), ReportDirectory.folder(root, "accuracy", false, null));
+        assertEquals(root.resolve("docs/accuracy"), ReportDirectory.folder(root, "accuracy", true, null));
+        assertEquals(Path.of("elsewhere"), ReportDirectory.folder(root, "accuracy", false, Path.of("elsewhere")));
     }
 
     @Test
