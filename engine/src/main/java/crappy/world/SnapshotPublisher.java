@@ -170,6 +170,30 @@ final class SnapshotPublisher {
         jointCount = n;
     }
 
+    /** Copies the moving state of the latest published update into {@code into}: the values {@link #latest} holds. */
+    void read(BodyStates into) {
+        synchronized (lock) {
+            into.resize(bodyCount, jointCount);
+            for (int i = 0; i < bodyCount; i++) {
+                int d = i * BODY_DOUBLES;
+                int k = i * BODY_INTS;
+                int o = i * BodyStates.BODY_DOUBLES;
+                into.bodyDoubles[o] = bodyDoubles[d];
+                into.bodyDoubles[o + 1] = bodyDoubles[d + 1];
+                into.bodyDoubles[o + 2] = bodyDoubles[d + 2];
+                into.bodyDoubles[o + 3] = bodyDoubles[d + 5];
+                into.bodyDoubles[o + 4] = bodyDoubles[d + 6];
+                into.bodyDoubles[o + 5] = bodyDoubles[d + 7];
+                int m = i * BodyStates.BODY_INTS;
+                into.bodyInts[m] = bodyInts[k];
+                into.bodyInts[m + 1] = bodyInts[k + 3] & 3;
+                into.bodyInts[m + 2] = bodyInts[k + 1];
+            }
+            System.arraycopy(jointDoubles, 0, into.jointDoubles, 0, jointCount * JOINT_DOUBLES);
+            System.arraycopy(jointInts, 0, into.jointInts, 0, jointCount * JOINT_INTS);
+        }
+    }
+
     /** The latest published state as an immutable snapshot (the same object until the next publish). */
     WorldSnapshot latest() {
         synchronized (lock) {

@@ -260,6 +260,14 @@ public final class World {
         return publisher.latest();
     }
 
+    /**
+     * Copies the moving state of the state {@link #snapshot()} returns into {@code into}, without
+     * building a snapshot: for readers that visit every update; safe on any thread.
+     */
+    public void readBodies(BodyStates into) {
+        publisher.read(into);
+    }
+
     // ---- the update ----
 
     /** One update with this world's parameters. Returns the new state hash. */

@@ -18,7 +18,7 @@ import org.junit.jupiter.params.provider.EnumSource;
 
 /**
  * The engine-core stages of an update (force latching, integration with connectors, clearing,
- * state hash, snapshot staging) allocate nothing once warmed up: bytes allocated by this thread
+ * state hash, snapshot staging, the recorder's read-out of it) allocate nothing once warmed up: bytes allocated by this thread
  * (com.sun.management.ThreadMXBean) over a window of 20 updates must be exactly 0. This counts
  * allocations, not time, so it is deterministic: the code paths contain no {@code new} once the
  * staging arrays have grown to the scene's size.
@@ -42,6 +42,7 @@ class SteadyStateAllocationTest {
         }
         dynamics.insert(dynamics.createBody(BodyDef.kinematic(PolygonShape.box(1, 0.1)).withVelocity(0.5, 0)));
         SnapshotPublisher publisher = new SnapshotPublisher();
+        BodyStates readOut = new BodyStates();
         long[] sink = new long[1];
         Runnable update = () -> {
             dynamics.latchUserForces();
@@ -51,6 +52,7 @@ class SteadyStateAllocationTest {
             dynamics.clearUserForces();
             sink[0] += StateHash.of(sink[0], dynamics.bodies());
             publisher.publish(1, 0.02, sink[0], dynamics.bodies(), dynamics.connectors(), dynamics.joints().joints());
+            publisher.read(readOut);
         };
         for (int i = 0; i < 200; i++) {
             update.run();

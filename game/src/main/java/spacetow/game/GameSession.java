@@ -4,6 +4,7 @@ import crappy.dynamics.Body;
 import crappy.dynamics.BodyView;
 import crappy.dynamics.ContactPoint;
 import crappy.math.Vec2;
+import crappy.world.BodyStates;
 import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
 import java.util.List;
@@ -96,6 +97,11 @@ public final class GameSession {
     /** The world as it was at the end of the last update. */
     public WorldSnapshot snapshot() {
         return s.world.snapshot();
+    }
+
+    /** The moving state of {@link #snapshot()}, copied into {@code into} ({@link crappy.world.World#readBodies}). */
+    public void readBodies(BodyStates into) {
+        s.world.readBodies(into);
     }
 
     /** The contact points of the last update's last iteration, in pair order, for traces that record contacts. */

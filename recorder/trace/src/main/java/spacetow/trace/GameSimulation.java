@@ -2,6 +2,7 @@ package spacetow.trace;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import crappy.dynamics.ContactPoint;
+import crappy.world.BodyStates;
 import crappy.world.WorldConfig;
 import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
@@ -61,6 +62,11 @@ final class GameSimulation implements Simulation {
     @Override
     public WorldSnapshot snapshot() {
         return session.snapshot();
+    }
+
+    @Override
+    public void readBodies(BodyStates into) {
+        session.readBodies(into);
     }
 
     @Override

@@ -2,6 +2,7 @@ package spacetow.trace;
 
 import crappy.dynamics.BodyType;
 import crappy.dynamics.ContactPoint;
+import crappy.dynamics.JointKind;
 import crappy.geometry.CircleShape;
 import crappy.geometry.EdgeShape;
 import crappy.geometry.LineShape;
@@ -9,15 +10,15 @@ import crappy.geometry.PolygonShape;
 import crappy.geometry.Shape;
 import crappy.math.Vec2;
 import crappy.world.BodySnapshot;
-import crappy.world.JointSnapshot;
+import crappy.world.BodyStates;
 import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.charset.StandardCharsets;
 import java.util.EnumMap;
-import java.util.HashMap;
 import java.util.List;
+import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
 import spacetow.game.GameEvent;
@@ -59,13 +60,16 @@ import spacetow.trace.proto.State;
  */
 final class ProtobufTraceWriter implements TraceOutput {
     static final String SOURCE_MEDIA_TYPE = "application/json";
+    /** Each joint kind's name in {@code /state}, lower case, by ordinal: encoded once. */
+    private static final byte[][] JOINT_KINDS = jointKinds();
 
     private final RecordingOptions options;
     private final double deltaT;
     private final BackgroundMcapWriter out;
     private final Map<TraceChannel, long[]> sequences = new EnumMap<>(TraceChannel.class);
     private final ProtoBuffer buffer = new ProtoBuffer();
-    private final Map<String, byte[]> roles = new HashMap<>();
+    private final RoleBytes roles = new RoleBytes();
+    private final BodyStates bodies = new BodyStates();
     private final FoxgloveProto foxglove = new FoxgloveProto();
 
     ProtobufTraceWriter(OutputStream stream, RecordingOptions options, RunInfo run) throws IOException {
@@ -153,45 +157,69 @@ final class ProtobufTraceWriter implements TraceOutput {
         }
     }
 
+    /** For a snapshot taken elsewhere (a live recording's): copied into the reused read-out first. */
     @Override
     public void writeState(long update, WorldSnapshot snapshot, long hash, Simulation simulation) throws IOException {
+        bodies.copy(snapshot);
+        writeState(update, hash, simulation, options.foxglove() ? snapshot : null);
+    }
+
+    /** Reads the simulation's bodies into the reused read-out; the snapshot is built only for Foxglove's channels. */
+    @Override
+    public void writeState(long update, long hash, Simulation simulation) throws IOException {
+        simulation.readBodies(bodies);
+        writeState(update, hash, simulation, options.foxglove() ? simulation.snapshot() : null);
+    }
+
+    /** {@code /state} from {@link #bodies}, then Foxglove's channels from {@code snapshot} unless it is null (they are off). */
+    private void writeState(long update, long hash, Simulation simulation, WorldSnapshot snapshot) throws IOException {
         buffer.clear();
         buffer.uint64(State.UPDATE_FIELD_NUMBER, update);
         buffer.fixed64(State.HASH_FIELD_NUMBER, hash);
-        for (BodySnapshot b : snapshot.bodies()) {
-            if (b.type() == BodyType.STATIC) {
+        for (int i = 0, n = bodies.bodyCount(); i < n; i++) {
+            BodyType type = bodies.type(i);
+            if (type == BodyType.STATIC) {
                 continue;
             }
             int mark = buffer.beginMessage(State.BODIES_FIELD_NUMBER);
-            buffer.uint64(Body.ID_FIELD_NUMBER, b.id());
-            buffer.utf8(Body.ROLE_FIELD_NUMBER, role(simulation.role(b.id(), b.tags())));
-            buffer.uint64(Body.TYPE_FIELD_NUMBER, typeNumber(b.type()));
-            buffer.dbl(Body.X_FIELD_NUMBER, b.x());
-            buffer.dbl(Body.Y_FIELD_NUMBER, b.y());
-            buffer.dbl(Body.ANGLE_FIELD_NUMBER, b.angle());
-            buffer.dbl(Body.VX_FIELD_NUMBER, b.vx());
-            buffer.dbl(Body.VY_FIELD_NUMBER, b.vy());
-            buffer.dbl(Body.ANGULAR_VELOCITY_FIELD_NUMBER, b.w());
+            buffer.uint64(Body.ID_FIELD_NUMBER, bodies.id(i));
+            buffer.utf8(Body.ROLE_FIELD_NUMBER, roles.of(simulation, bodies.id(i), bodies.tags(i)));
+            buffer.uint64(Body.TYPE_FIELD_NUMBER, typeNumber(type));
+            buffer.dbl(Body.X_FIELD_NUMBER, bodies.x(i));
+            buffer.dbl(Body.Y_FIELD_NUMBER, bodies.y(i));
+            buffer.dbl(Body.ANGLE_FIELD_NUMBER, bodies.angle(i));
+            buffer.dbl(Body.VX_FIELD_NUMBER, bodies.vx(i));
+            buffer.dbl(Body.VY_FIELD_NUMBER, bodies.vy(i));
+            buffer.dbl(Body.ANGULAR_VELOCITY_FIELD_NUMBER, bodies.w(i));
             buffer.endMessage(mark);
         }
-        for (JointSnapshot j : snapshot.joints()) {
+        for (int j = 0, n = bodies.jointCount(); j < n; j++) {
             int mark = buffer.beginMessage(State.JOINTS_FIELD_NUMBER);
-            buffer.uint64(Joint.ID_FIELD_NUMBER, j.id());
-            buffer.utf8(Joint.KIND_FIELD_NUMBER, role(j.kind().name().toLowerCase(java.util.Locale.ROOT)));
-            buffer.uint64(Joint.BODY_A_FIELD_NUMBER, j.bodyA());
-            buffer.uint64(Joint.BODY_B_FIELD_NUMBER, j.bodyB());
-            buffer.dbl(Joint.ANCHOR_AX_FIELD_NUMBER, j.anchorAx());
-            buffer.dbl(Joint.ANCHOR_AY_FIELD_NUMBER, j.anchorAy());
-            buffer.dbl(Joint.ANCHOR_BX_FIELD_NUMBER, j.anchorBx());
-            buffer.dbl(Joint.ANCHOR_BY_FIELD_NUMBER, j.anchorBy());
+            buffer.uint64(Joint.ID_FIELD_NUMBER, bodies.jointId(j));
+            buffer.utf8(Joint.KIND_FIELD_NUMBER, JOINT_KINDS[bodies.jointKind(j).ordinal()]);
+            buffer.uint64(Joint.BODY_A_FIELD_NUMBER, bodies.jointBodyA(j));
+            buffer.uint64(Joint.BODY_B_FIELD_NUMBER, bodies.jointBodyB(j));
+            buffer.dbl(Joint.ANCHOR_AX_FIELD_NUMBER, bodies.jointAnchorAx(j));
+            buffer.dbl(Joint.ANCHOR_AY_FIELD_NUMBER, bodies.jointAnchorAy(j));
+            buffer.dbl(Joint.ANCHOR_BX_FIELD_NUMBER, bodies.jointAnchorBx(j));
+            buffer.dbl(Joint.ANCHOR_BY_FIELD_NUMBER, bodies.jointAnchorBy(j));
             buffer.endMessage(mark);
         }
         long time = logTime(update);
         write(TraceChannel.STATE, time, buffer.toByteArray());
-        if (options.foxglove()) {
+        if (snapshot != null) {
             write(TraceChannel.FOXGLOVE_SCENE, time, foxglove.moving(time, snapshot, simulation));
             write(TraceChannel.FOXGLOVE_TRANSFORMS, time, FoxgloveProto.transforms(time, snapshot, simulation));
         }
+    }
+
+    private static byte[][] jointKinds() {
+        JointKind[] kinds = JointKind.values();
+        byte[][] names = new byte[kinds.length][];
+        for (JointKind kind : kinds) {
+            names[kind.ordinal()] = kind.name().toLowerCase(Locale.ROOT).getBytes(StandardCharsets.UTF_8);
+        }
+        return names;
     }
 
     static int typeNumber(BodyType type) {
@@ -200,11 +228,6 @@ final class ProtobufTraceWriter implements TraceOutput {
             case DYNAMIC -> spacetow.trace.proto.BodyType.DYNAMIC_VALUE;
             case KINEMATIC -> spacetow.trace.proto.BodyType.KINEMATIC_VALUE;
         };
-    }
-
-    /** A role's UTF-8 bytes, encoded once per distinct role. */
-    private byte[] role(String role) {
-        return roles.computeIfAbsent(role, r -> r.getBytes(StandardCharsets.UTF_8));
     }
 
     @Override

@@ -170,7 +170,7 @@ public final class Recorder {
                 // A trace always ends with a state, so a stopped recording writes the last one too.
                 boolean last = k == end || stop.getAsBoolean();
                 if (k % options.stateEvery() == 0 || last) {
-                    writer.writeState(k, simulation.snapshot(), simulation.stateHash(), simulation);
+                    writer.writeState(k, simulation.stateHash(), simulation);
                 }
                 if (options.contacts()) {
                     writer.writeContacts(k, simulation.contactPoints(), simulation);

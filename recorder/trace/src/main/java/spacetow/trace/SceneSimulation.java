@@ -5,6 +5,7 @@ import crappy.dynamics.Body;
 import crappy.dynamics.Connector;
 import crappy.dynamics.ContactPoint;
 import crappy.dynamics.Joint;
+import crappy.world.BodyStates;
 import crappy.world.World;
 import crappy.world.WorldConfig;
 import crappy.world.WorldSnapshot;
@@ -51,6 +52,11 @@ final class SceneSimulation implements Simulation {
     @Override
     public WorldSnapshot snapshot() {
         return world.snapshot();
+    }
+
+    @Override
+    public void readBodies(BodyStates into) {
+        world.readBodies(into);
     }
 
     @Override

@@ -2,6 +2,7 @@ package spacetow.trace;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import crappy.dynamics.ContactPoint;
+import crappy.world.BodyStates;
 import crappy.world.WorldConfig;
 import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
@@ -27,6 +28,9 @@ interface Simulation {
 
     /** The world at the end of the last update. */
     WorldSnapshot snapshot();
+
+    /** The moving state of {@link #snapshot()}, copied into {@code into} without building a snapshot. */
+    void readBodies(BodyStates into);
 
     /** The contact points of the last update's last iteration, in pair order (recorded with {@code --contacts}). */
     List<ContactPoint> contactPoints();

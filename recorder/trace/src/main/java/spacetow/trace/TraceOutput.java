@@ -28,6 +28,15 @@ interface TraceOutput extends Closeable {
     void writeState(long update, WorldSnapshot snapshot, long hash, Simulation simulation) throws IOException;
 
     /**
+     * The {@code /state} message of the update {@code simulation} has just done, with its
+     * {@code hash}: as {@link #writeState(long, WorldSnapshot, long, Simulation)} of its snapshot,
+     * which a writer may read more cheaply ({@link Simulation#readBodies}).
+     */
+    default void writeState(long update, long hash, Simulation simulation) throws IOException {
+        writeState(update, simulation.snapshot(), hash, simulation);
+    }
+
+    /**
      * The {@code /contacts} message of an update (recordings with contacts only) and, with Foxglove
      * on, its arrows.
      */

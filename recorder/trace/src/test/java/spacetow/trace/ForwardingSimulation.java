@@ -2,6 +2,7 @@ package spacetow.trace;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import crappy.dynamics.ContactPoint;
+import crappy.world.BodyStates;
 import crappy.world.WorldConfig;
 import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
@@ -37,6 +38,11 @@ abstract class ForwardingSimulation implements Simulation {
     @Override
     public WorldSnapshot snapshot() {
         return inner.snapshot();
+    }
+
+    @Override
+    public void readBodies(BodyStates into) {
+        inner.readBodies(into);
     }
 
     @Override

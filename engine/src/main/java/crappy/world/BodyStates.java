@@ -1,0 +1,154 @@
+package crappy.world;
+
+import crappy.dynamics.BodyType;
+import crappy.dynamics.JointKind;
+
+/**
+ * A reusable read-out of the moving state of the last published update: each body's id, type,
+ * tags, pose and velocities and each joint's anchors, in primitive arrays that grow but are
+ * never reallocated once big enough. {@link World#readBodies} fills it with exactly the values
+ * {@link World#snapshot()} would hold, without building a snapshot object per body, for readers
+ * that visit every update (the trace recorder). Not thread-safe: one reader owns one instance.
+ */
+public final class BodyStates {
+    private static final BodyType[] TYPES = BodyType.values();
+    private static final JointKind[] KINDS = JointKind.values();
+    static final int BODY_DOUBLES = 6;
+    static final int BODY_INTS = 3;
+    static final int JOINT_DOUBLES = 4;
+    static final int JOINT_INTS = 4;
+
+    int bodyCount;
+    double[] bodyDoubles = new double[0];
+    int[] bodyInts = new int[0];
+    int jointCount;
+    double[] jointDoubles = new double[0];
+    int[] jointInts = new int[0];
+
+    /** Makes room for {@code bodies} bodies and {@code joints} joints, keeping the arrays when big enough. */
+    void resize(int bodies, int joints) {
+        if (bodyInts.length < bodies * BODY_INTS) {
+            bodyDoubles = new double[bodies * BODY_DOUBLES];
+            bodyInts = new int[bodies * BODY_INTS];
+        }
+        if (jointInts.length < joints * JOINT_INTS) {
+            jointDoubles = new double[joints * JOINT_DOUBLES];
+            jointInts = new int[joints * JOINT_INTS];
+        }
+        bodyCount = bodies;
+        jointCount = joints;
+    }
+
+    /** Copies the moving state of {@code snapshot}, as {@link World#readBodies} does of the latest one. */
+    public void copy(WorldSnapshot snapshot) {
+        resize(snapshot.bodies().size(), snapshot.joints().size());
+        for (int i = 0; i < bodyCount; i++) {
+            BodySnapshot b = snapshot.bodies().get(i);
+            int d = i * BODY_DOUBLES;
+            bodyDoubles[d] = b.x();
+            bodyDoubles[d + 1] = b.y();
+            bodyDoubles[d + 2] = b.angle();
+            bodyDoubles[d + 3] = b.vx();
+            bodyDoubles[d + 4] = b.vy();
+            bodyDoubles[d + 5] = b.w();
+            int k = i * BODY_INTS;
+            bodyInts[k] = b.id();
+            bodyInts[k + 1] = b.type().ordinal();
+            bodyInts[k + 2] = b.tags();
+        }
+        for (int j = 0; j < jointCount; j++) {
+            JointSnapshot s = snapshot.joints().get(j);
+            int d = j * JOINT_DOUBLES;
+            jointDoubles[d] = s.anchorAx();
+            jointDoubles[d + 1] = s.anchorAy();
+            jointDoubles[d + 2] = s.anchorBx();
+            jointDoubles[d + 3] = s.anchorBy();
+            int k = j * JOINT_INTS;
+            jointInts[k] = s.id();
+            jointInts[k + 1] = s.kind().ordinal();
+            jointInts[k + 2] = s.bodyA();
+            jointInts[k + 3] = s.bodyB();
+        }
+    }
+
+    /** Bodies read, in id order. */
+    public int bodyCount() {
+        return bodyCount;
+    }
+
+    public int id(int i) {
+        return bodyInts[i * BODY_INTS];
+    }
+
+    public BodyType type(int i) {
+        return TYPES[bodyInts[i * BODY_INTS + 1]];
+    }
+
+    public int tags(int i) {
+        return bodyInts[i * BODY_INTS + 2];
+    }
+
+    /** World x of the body origin, as {@link BodySnapshot#x()}. */
+    public double x(int i) {
+        return bodyDoubles[i * BODY_DOUBLES];
+    }
+
+    public double y(int i) {
+        return bodyDoubles[i * BODY_DOUBLES + 1];
+    }
+
+    public double angle(int i) {
+        return bodyDoubles[i * BODY_DOUBLES + 2];
+    }
+
+    public double vx(int i) {
+        return bodyDoubles[i * BODY_DOUBLES + 3];
+    }
+
+    public double vy(int i) {
+        return bodyDoubles[i * BODY_DOUBLES + 4];
+    }
+
+    /** Angular velocity, as {@link BodySnapshot#w()}. */
+    public double w(int i) {
+        return bodyDoubles[i * BODY_DOUBLES + 5];
+    }
+
+    /** Joints read, in id order. */
+    public int jointCount() {
+        return jointCount;
+    }
+
+    public int jointId(int j) {
+        return jointInts[j * JOINT_INTS];
+    }
+
+    public JointKind jointKind(int j) {
+        return KINDS[jointInts[j * JOINT_INTS + 1]];
+    }
+
+    public int jointBodyA(int j) {
+        return jointInts[j * JOINT_INTS + 2];
+    }
+
+    public int jointBodyB(int j) {
+        return jointInts[j * JOINT_INTS + 3];
+    }
+
+    /** World anchors, as {@link JointSnapshot#anchorAx()} and the others. */
+    public double jointAnchorAx(int j) {
+        return jointDoubles[j * JOINT_DOUBLES];
+    }
+
+    public double jointAnchorAy(int j) {
+        return jointDoubles[j * JOINT_DOUBLES + 1];
+    }
+
+    public double jointAnchorBx(int j) {
+        return jointDoubles[j * JOINT_DOUBLES + 2];
+    }
+
+    public double jointAnchorBy(int j) {
+        return jointDoubles[j * JOINT_DOUBLES + 3];
+    }
+}
