@@ -107,6 +107,9 @@ class QuietTest {
         m.put("spacetow bench long-play", List.of("bench", "long-play", "--minutes", "0.2", "--report-every", "0.1",
                 "--crash-every", "5", "--no-trace"));
         m.put("spacetow bench fuzz", List.of("bench", "fuzz", "--cases", "10"));
+        m.put("spacetow bench frontier", List.of("bench", "frontier", "cave", "--quick", "--out-dir", out("frontier")));
+        m.put("spacetow tune", List.of("tune", repo("fixtures/scenes/tune-stack.json").toString(), "--updates", "60",
+                "--rounds", "1"));
         m.put("spacetow completion", List.of("completion", "bash"));
         return m;
     }
