@@ -24,8 +24,8 @@ import spacetow.bench.SceneBenchmark;
  * {@link #SETTLE_UPDATES} updates at preset fast, with {@code velocityPasses} velocity passes per
  * iteration and the preset's position passes and timing. Every invocation starts from the same
  * settled state (restored before it, untimed), so the contacts are the same each time; the
- * difference between the scores at 8 and 1 passes, divided by 7 and by the preset's 4 iterations,
- * is one velocity pass over the pyramid's contacts.
+ * difference between the scores at 8 and 1 passes, divided by 7 and by the preset's iterations per
+ * update (2 at fast), is one velocity pass over the pyramid's contacts.
  */
 @State(Scope.Thread)
 @BenchmarkMode(Mode.AverageTime)
