@@ -138,19 +138,6 @@ final class Fields {
 
     /** Each element of an array field read by {@code reader}; an absent field gives an empty list. */
     <T> List<T> list(String field, boolean required, Function<Element, T> reader) {
-        return list(field, required, reader, false);
-    }
-
-    /**
-     * As {@link #list(String, boolean, Function)} for an array read only here: each element's tree
-     * is let go once read ({@link Node#take}), so a large array (a scene's bodies) is never held as
-     * a tree and as its definitions at once.
-     */
-    <T> List<T> listOnce(String field, boolean required, Function<Element, T> reader) {
-        return list(field, required, reader, true);
-    }
-
-    private <T> List<T> list(String field, boolean required, Function<Element, T> reader, boolean once) {
         Node value = required ? required(field) : optional(field);
         List<T> result = new ArrayList<>();
         if (value == null) {
@@ -160,7 +147,7 @@ final class Fields {
             throw error(file, value, pathOf(field) + " must be an array but was " + value.kind.description);
         }
         for (int i = 0; i < value.size(); i++) {
-            result.add(reader.apply(new Element(pathOf(field) + "[" + i + "]", once ? value.take(i) : value.item(i))));
+            result.add(reader.apply(new Element(pathOf(field) + "[" + i + "]", value.item(i))));
         }
         return result;
     }

@@ -11,10 +11,11 @@ import spacetow.input.Echo;
  * locations). Object fields keep their file order so that checks and error messages come out in
  * the order the user wrote them.
  *
- * <p>Compact, because a scene may hold millions of values and the whole tree is built before it
- * is read: an object keeps its names, values and key positions in three arrays (looked up by a
- * scan, or through a name index once it has more than {@link #SCANNED_FIELDS} fields), an array
- * its items in one, and no value keeps an empty collection of its own.
+ * <p>Compact, because a file may hold millions of values (a scene's bodies are streamed, but one
+ * body, a level's walls or a polygon may be large): an object keeps its names, values and key
+ * positions in three arrays (looked up by a scan, or through a name index once it has more than
+ * {@link #SCANNED_FIELDS} fields), an array its items in one, and no value keeps an empty
+ * collection of its own.
  */
 final class Node {
     enum Kind {
@@ -43,7 +44,7 @@ final class Node {
     final boolean integral;
     /** An object's field names, in file order (empty for anything else). */
     private final String[] names;
-    /** An object's field values, in the order of {@link #names}, or an array's items (null once {@link #take taken}). */
+    /** An object's field values, in the order of {@link #names}, or an array's items. */
     private final Node[] values;
     /** Where each of an object's keys is written: line in the high 32 bits, column in the low. */
     private final long[] keyPositions;
@@ -117,17 +118,6 @@ final class Node {
     /** This array's item {@code i}. */
     Node item(int i) {
         return values[i];
-    }
-
-    /**
-     * This array's item {@code i}, which the array then no longer holds: for an array read once,
-     * item by item (a scene's bodies), so that each item's tree can be collected once it has been
-     * read, and the tree and what is made from it are not both held whole.
-     */
-    Node take(int i) {
-        Node item = values[i];
-        values[i] = null;
-        return item;
     }
 
     /** The value for messages: strings quoted, everything else as written. */

@@ -7,6 +7,8 @@ import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.core.JsonToken;
 import com.fasterxml.jackson.core.StreamReadConstraints;
 import java.io.IOException;
+import java.io.Reader;
+import java.io.StringReader;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
@@ -23,16 +25,23 @@ import spacetow.input.FormatException;
  *
  * <p>The limits are ours, not Jackson's, so every refusal names the place, the limit and how large
  * the input was: Jackson's own constraints are set beyond ours and only catch what ours cannot (they
- * would report without a location). The value count is checked by a first streaming pass that
- * builds nothing, so a file with too many values is refused before its tree is allocated.
+ * would report without a location). Values are counted as they are read, in the one pass that
+ * builds the tree, and the count comes first: once any mistake is found, or the count passes
+ * {@link #MAX_VALUES}, nothing more is built and the rest of the file is only counted, so that a
+ * file with too many values is refused as such (with how many it holds) whatever else is wrong
+ * with it, and the tree never grows past the limit.
+ *
+ * <p>One array may be streamed ({@link Items}): the items of a field of the top-level object (a
+ * scene's bodies) are handed over one by one as each is read, and the tree keeps only an empty
+ * array in their place, so the whole file is never held as a tree.
  */
 final class NodeParser {
     /** Deep nesting has no use in a scene; this bounds the recursion. */
     static final int MAX_DEPTH = 64;
     /**
      * The most values (objects, arrays, strings, numbers...) a file may hold: a 100 000-body scene
-     * of named eight-sided polygons holds about 3 600 000 (36 a body). Counted before the tree is
-     * built, whose size it bounds (docs/scene-format.md#limits has the memory it takes).
+     * of named eight-sided polygons holds about 3 600 000 (36 a body). Counted as they are read,
+     * so the tree never holds more (docs/scene-format.md#limits has the memory it takes).
      */
     static final int MAX_VALUES = 5_000_000;
     /** The longest string or field name, in characters: far beyond any name or description. */
@@ -53,68 +62,120 @@ final class NodeParser {
     /** How many distinct short texts are shared at most, so the sharing itself stays small. */
     private static final int SHARED_TEXTS = 4096;
 
+    /** Takes the items of the streamed array, each as soon as it has been read, in file order. */
+    interface Items {
+        void item(int index, Node item);
+
+        /** The (empty) array left in the tree in place of the streamed one, once all its items are read. */
+        void streamedAs(Node array);
+    }
+
     private final String file;
+    /** The field of the top-level object whose array is streamed to {@link #items}, or null. */
+    private final String streamedField;
+    private final Items items;
     private int depth;
+    /** The values read so far, every one counted, built or not. */
+    private long values;
+    private int overLine;
+    private int overColumn;
     /** Short texts met so far, each kept once; only looked up, never iterated. */
     private final Map<String, String> sharedTexts = new TreeMap<>();
 
     NodeParser(String file) {
-        this.file = file;
+        this(file, null, null);
     }
 
+    /** A parser that hands the items of the top-level field {@code streamedField}, when an array, to {@code items}. */
+    NodeParser(String file, String streamedField, Items items) {
+        this.file = file;
+        this.streamedField = streamedField;
+        this.items = items;
+    }
+
+    /** The tree of {@code text}, whose streamed array's items have gone to the {@link Items}; one parser, one text. */
     Node parse(String text) {
-        // A byte-order mark, as some editors write, is not JSON; columns count from after it.
-        String body = text.startsWith("\uFEFF") ? text.substring(1) : text;
-        countValues(body);
-        try (JsonParser parser = FACTORY.createParser(body)) {
-            JsonToken first = parser.nextToken();
-            if (first == null) {
-                throw new FormatException(file, 1, 1, "file is empty, expected a JSON object");
+        try (JsonParser parser = FACTORY.createParser(reader(text))) {
+            try {
+                return document(parser);
+            } catch (FormatException mistake) {
+                countRest(parser);
+                throw values > MAX_VALUES ? tooManyValues() : mistake;
+            } catch (JsonProcessingException e) {
+                JsonLocation at = e.getLocation();
+                int line = at == null ? 0 : at.getLineNr();
+                int column = at == null ? 0 : at.getColumnNr();
+                throw new FormatException(file, line, column, "malformed JSON: " + firstLine(e.getOriginalMessage()));
             }
-            Node root = value(parser);
-            if (parser.nextToken() != null) {
-                JsonLocation at = parser.currentTokenLocation();
-                throw new FormatException(file, at.getLineNr(), at.getColumnNr(),
-                        "unexpected content after the end of the JSON document");
-            }
-            return root;
-        } catch (JsonProcessingException e) {
-            JsonLocation at = e.getLocation();
-            int line = at == null ? 0 : at.getLineNr();
-            int column = at == null ? 0 : at.getColumnNr();
-            throw new FormatException(file, line, column, "malformed JSON: " + firstLine(e.getOriginalMessage()));
         } catch (IOException e) {
             throw new FormatException(file, 0, 0, "cannot read: " + e.getMessage());
         }
     }
 
+    /** The text without a byte-order mark, as some editors write: it is not JSON, and columns count from after it. */
+    private static Reader reader(String text) throws IOException {
+        Reader reader = new StringReader(text);
+        if (text.startsWith("\uFEFF")) {
+            reader.skip(1);
+        }
+        return reader;
+    }
+
+    private Node document(JsonParser parser) throws IOException {
+        if (next(parser) == null) {
+            throw new FormatException(file, 1, 1, "file is empty, expected a JSON object");
+        }
+        Node root = value(parser);
+        if (next(parser) != null) {
+            JsonLocation at = parser.currentTokenLocation();
+            throw new FormatException(file, at.getLineNr(), at.getColumnNr(),
+                    "unexpected content after the end of the JSON document");
+        }
+        return root;
+    }
+
     /**
-     * The first pass: counts the values without building anything, and refuses the file at the
-     * first value over {@link #MAX_VALUES}, saying how many it holds. Syntax errors are left to the
-     * second pass, which reports them at their place.
+     * The next token, counting it if it is a value: the first value over {@link #MAX_VALUES}
+     * stops the building, and where it is written goes into the refusal.
      */
-    private void countValues(String body) {
-        long count = 0;
-        int line = 0;
-        int column = 0;
-        try (JsonParser parser = FACTORY.createParser(body)) {
-            for (JsonToken t = parser.nextToken(); t != null; t = parser.nextToken()) {
-                if (t == JsonToken.END_OBJECT || t == JsonToken.END_ARRAY || t == JsonToken.FIELD_NAME) {
-                    continue;
-                }
-                if (++count == MAX_VALUES + 1L) {
-                    JsonLocation at = parser.currentTokenLocation();
-                    line = at.getLineNr();
-                    column = at.getColumnNr();
-                }
+    private JsonToken next(JsonParser p) throws IOException {
+        JsonToken t = p.nextToken();
+        if (counted(p, t) && values > MAX_VALUES) {
+            throw tooManyValues();
+        }
+        return t;
+    }
+
+    /** Whether {@code t} is a value, counting it if so and noting where the first value over the limit is. */
+    private boolean counted(JsonParser p, JsonToken t) {
+        if (t == null || t == JsonToken.END_OBJECT || t == JsonToken.END_ARRAY || t == JsonToken.FIELD_NAME) {
+            return false;
+        }
+        if (++values == MAX_VALUES + 1L) {
+            JsonLocation at = p.currentTokenLocation();
+            overLine = at.getLineNr();
+            overColumn = at.getColumnNr();
+        }
+        return true;
+    }
+
+    /**
+     * After a mistake, the rest of the file counted without building anything, so the refusal can
+     * say how many values it holds; unreadable JSON ends the count where it is.
+     */
+    private void countRest(JsonParser p) {
+        try {
+            for (JsonToken t = p.nextToken(); t != null; t = p.nextToken()) {
+                counted(p, t);
             }
         } catch (IOException e) {
-            // malformed or beyond Jackson's bounds: the second pass reports it at its place
+            // malformed or beyond Jackson's bounds: the count ends here
         }
-        if (count > MAX_VALUES) {
-            throw new FormatException(file, line, column, "the file holds " + count + " JSON values, more than the "
-                    + MAX_VALUES + " a scene or level may hold (this is the first value over)");
-        }
+    }
+
+    private FormatException tooManyValues() {
+        return new FormatException(file, overLine, overColumn, "the file holds " + values + " JSON values, more than the "
+                + MAX_VALUES + " a scene or level may hold (this is the first value over)");
     }
 
     private Node value(JsonParser p) throws IOException {
@@ -185,10 +246,10 @@ final class NodeParser {
     private Node object(JsonParser p, int line, int column) throws IOException {
         enter(line, column);
         List<String> names = new ArrayList<>();
-        List<Node> values = new ArrayList<>();
+        List<Node> fields = new ArrayList<>();
         long[] keyPositions = new long[4];
         Map<String, Integer> seen = null;
-        while (p.nextToken() == JsonToken.FIELD_NAME) {
+        while (next(p) == JsonToken.FIELD_NAME) {
             JsonLocation keyAt = p.currentTokenLocation();
             String name = string(p, keyAt.getLineNr(), keyAt.getColumnNr(), "field name");
             int first = names.size() <= SCANNED_KEYS ? names.indexOf(name) : seen.getOrDefault(name, -1);
@@ -210,21 +271,35 @@ final class NodeParser {
             } else if (seen != null) {
                 seen.put(name, names.size() - 1);
             }
-            p.nextToken();
-            values.add(value(p));
+            boolean streamed = next(p) == JsonToken.START_ARRAY && depth == 1 && name.equals(streamedField);
+            fields.add(streamed ? streamedArray(p) : value(p));
         }
         depth--;
-        return Node.object(line, column, names, values, Arrays.copyOf(keyPositions, names.size()));
+        return Node.object(line, column, names, fields, Arrays.copyOf(keyPositions, names.size()));
     }
 
     private Node array(JsonParser p, int line, int column) throws IOException {
         enter(line, column);
-        List<Node> items = new ArrayList<>();
-        while (p.nextToken() != JsonToken.END_ARRAY) {
-            items.add(value(p));
+        List<Node> elements = new ArrayList<>();
+        while (next(p) != JsonToken.END_ARRAY) {
+            elements.add(value(p));
         }
         depth--;
-        return Node.array(line, column, items);
+        return Node.array(line, column, elements);
+    }
+
+    /** The streamed array: each item to {@link #items} once read, and an empty array at its place in the tree. */
+    private Node streamedArray(JsonParser p) throws IOException {
+        JsonLocation at = p.currentTokenLocation();
+        enter(at.getLineNr(), at.getColumnNr());
+        int index = 0;
+        while (next(p) != JsonToken.END_ARRAY) {
+            items.item(index++, value(p));
+        }
+        depth--;
+        Node placeholder = Node.array(at.getLineNr(), at.getColumnNr(), List.of());
+        items.streamedAs(placeholder);
+        return placeholder;
     }
 
     private static String firstLine(String message) {

@@ -27,7 +27,7 @@ public final class SceneFiles {
 
     /** As {@link #parseScene(String, String)}, telling {@code oldSpellings} of each value spelt as it used to be. */
     public static SceneDef parseScene(String file, String text, Consumer<OldSpelling> oldSpellings) {
-        return new SceneReader(file, oldSpellings).scene(new NodeParser(file).parse(text));
+        return new SceneReader(file, oldSpellings).scene(text);
     }
 
     /** A level from text; its id is {@code file} without directories and {@code .json}. */
@@ -37,7 +37,7 @@ public final class SceneFiles {
 
     /** As {@link #parseLevel(String, String)}, telling {@code oldSpellings} of each value spelt as it used to be. */
     public static LevelDef parseLevel(String file, String text, Consumer<OldSpelling> oldSpellings) {
-        return new SceneReader(file, oldSpellings).level(idOf(file), new NodeParser(file).parse(text));
+        return new SceneReader(file, oldSpellings).level(idOf(file), text);
     }
 
     public static SceneDef readScene(Path path) throws IOException {
