@@ -17,8 +17,9 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
-./spacetow --version >/dev/null
-jar="$root/recorder/cli/target/spacetow.jar"
+# SPACETOW_JAR runs another build of the CLI (to compare two commits) instead of building this one.
+if [ -z "${SPACETOW_JAR:-}" ]; then ./spacetow --version >/dev/null; fi
+jar="${SPACETOW_JAR:-$root/recorder/cli/target/spacetow.jar}"
 cache="$root/target/bench-million-scene"
 mkdir -p "$cache"
 

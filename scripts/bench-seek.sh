@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Prints what seeking costs: `replay --from` near the end of a trace of about 300 MB, against
-# reading the whole trace (`info`) and against starting the JVM (`--version`): wall seconds, CPU
-# seconds (user + system, which a loaded machine disturbs far less) and peak resident memory.
+# Prints what seeking costs: `replay --from` near the end of a trace of about 300 MB, and what the
+# commands that read a whole trace cost on it (`info`, `verify`, `diff`, `mcap cat`, `mcap doctor`),
+# against starting the JVM (`--version`): wall seconds, CPU seconds (user + system, which a loaded
+# machine disturbs far less) and peak resident memory.
 # Figures only: nothing here passes or fails. The load average is printed with them.
 #
 # The trace is a plain scene of 200 bodies in free flight (no gravity, far apart, each with its own
@@ -12,8 +13,9 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
-./spacetow --version >/dev/null
-jar="$root/recorder/cli/target/spacetow.jar"
+# SPACETOW_JAR runs another build of the CLI (to compare two commits) instead of building this one.
+if [ -z "${SPACETOW_JAR:-}" ]; then ./spacetow --version >/dev/null; fi
+jar="${SPACETOW_JAR:-$root/recorder/cli/target/spacetow.jar}"
 cache="$root/target/bench-seek"
 mkdir -p "$cache"
 updates=25000
@@ -46,5 +48,9 @@ fi
 echo "trace: $(($(stat -c %s "$cache/seek.mcap") / 1048576)) MB, $updates updates of 200 bodies, a keyframe every 500;" \
   "load average $(cut -d' ' -f1-3 /proc/loadavg)"
 measure "replay --from $((updates - 50))" replay "$cache/seek.mcap" --from $((updates - 50))
-measure "info (reads the whole trace)" info "$cache/seek.mcap"
+measure "info" info "$cache/seek.mcap"
+measure "verify" verify "$cache/seek.mcap"
+measure "diff (the trace against itself)" diff "$cache/seek.mcap" "$cache/seek.mcap"
+measure "mcap cat" mcap cat "$cache/seek.mcap"
+measure "mcap doctor" mcap doctor "$cache/seek.mcap"
 measure "(JVM start: --version)" --version
