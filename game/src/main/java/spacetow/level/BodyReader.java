@@ -46,7 +46,7 @@ final class BodyReader {
             DerivedQuantities.check(f, shape, density, velocity, angularVelocity);
         }
         double friction = f.number("friction", DEFAULT_FRICTION, Fields.Bound.nonNegative());
-        double restitution = f.number("restitution", DEFAULT_RESTITUTION, Fields.Bound.between(0.0, 1.0, "from 0 to 1"));
+        double restitution = f.number("restitution", DEFAULT_RESTITUTION, Fields.Bound.unit());
         int tags = f.integer("tags", 0, Integer.MIN_VALUE, Integer.MAX_VALUE);
         int canCollideWith = f.integer("canCollideWith", -1, Integer.MIN_VALUE, Integer.MAX_VALUE);
         boolean intangible = f.bool("intangible", false);

@@ -2,9 +2,7 @@ package spacetow.level;
 
 import crappy.math.Vec2;
 import java.util.ArrayList;
-import java.util.LinkedHashSet;
 import java.util.List;
-import java.util.Set;
 import java.util.function.Function;
 import spacetow.input.Echo;
 import spacetow.input.FormatException;
@@ -16,10 +14,17 @@ import spacetow.input.FormatException;
  * carry the field's path ({@code bodies[2].shape.radius}), the value as written and the bound.
  */
 final class Fields {
+    /** Room for the fields of a body, the largest object of a file, so the list is made once. */
+    private static final int EXPECTED_FIELDS = 24;
+
     private final String file;
     private final String path;
     private final Node node;
-    private final Set<String> expected = new LinkedHashSet<>();
+    /**
+     * The fields asked for, each once, in the order first asked: a list, not a hash set, as an
+     * object has a few dozen fields at most and a scene a million objects, each with its own.
+     */
+    private final List<String> expected = new ArrayList<>(EXPECTED_FIELDS);
 
     private Fields(String file, String path, Node node) {
         this.file = file;
@@ -44,13 +49,19 @@ final class Fields {
     }
 
     boolean has(String field) {
-        expected.add(field);
+        expect(field);
         return node.has(field);
+    }
+
+    private void expect(String field) {
+        if (!expected.contains(field)) {
+            expected.add(field);
+        }
     }
 
     /** The raw node of a field that must be present. */
     Node required(String field) {
-        expected.add(field);
+        expect(field);
         Node value = node.get(field);
         if (value == null) {
             throw error(file, node, "missing field " + Echo.quote(field) + " in " + nameOf(path));
@@ -60,7 +71,7 @@ final class Fields {
 
     /** The raw node of an optional field, or null. */
     Node optional(String field) {
-        expected.add(field);
+        expect(field);
         return node.get(field);
     }
 
@@ -256,12 +267,22 @@ final class Fields {
             return test.test(x);
         }
 
+        /** Made once: a scene reads these for every body, and a million bodies would make a million of each. */
+        private static final Bound POSITIVE = new Bound("> 0", x -> x > 0.0);
+        private static final Bound NON_NEGATIVE = new Bound(">= 0", x -> x >= 0.0);
+        private static final Bound UNIT = between(0.0, 1.0, "from 0 to 1");
+
         static Bound positive() {
-            return new Bound("> 0", x -> x > 0.0);
+            return POSITIVE;
         }
 
         static Bound nonNegative() {
-            return new Bound(">= 0", x -> x >= 0.0);
+            return NON_NEGATIVE;
+        }
+
+        /** From 0 to 1, both included (restitution). */
+        static Bound unit() {
+            return UNIT;
         }
 
         static Bound between(double lo, double hi, String text) {

@@ -62,7 +62,7 @@ final class GameReader {
 
     private static WallsDef walls(Fields f) {
         double friction = f.number("friction", 0.3, Fields.Bound.nonNegative());
-        double restitution = f.number("restitution", 0.0, Fields.Bound.between(0.0, 1.0, "from 0 to 1"));
+        double restitution = f.number("restitution", 0.0, Fields.Bound.unit());
         List<ShapeDef> shapes = new ArrayList<>();
         f.list("shapes", true, e -> shapes.addAll(ShapeReader.shape(e.object(), true)));
         if (shapes.isEmpty()) {
