@@ -6,7 +6,6 @@ import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
 import java.util.concurrent.Callable;
@@ -16,7 +15,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
-import spacetow.trace.Trace;
+import spacetow.trace.TraceOverview;
 
 /** {@code spacetow info}: what a trace holds. */
 @Command(name = "info", mixinStandardHelpOptions = true,
@@ -40,7 +39,7 @@ final class InfoCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        Trace trace = TraceFiles.read(file, limits.readOptions());
+        TraceOverview trace = TraceFiles.overview(file, limits);
         PrintWriter out = spec.commandLine().getOut();
         Map<String, String> run = trace.runMetadata();
         if (json) {
@@ -60,8 +59,8 @@ final class InfoCommand implements Callable<Integer> {
                     + ") at update " + trace.run().parent().update());
         }
         line(out, "duration", Durations.seconds(trace.updates(), trace.run().config().deltaT()) + " simulated");
-        line(out, "states", trace.states().size() + " (every " + trace.stateEvery() + " updates)");
-        line(out, "keyframes", trace.keyframes().size() + (trace.keyframeEvery() > 0
+        line(out, "states", trace.states() + " (every " + trace.stateEvery() + " updates)");
+        line(out, "keyframes", trace.keyframes() + (trace.keyframeEvery() > 0
                 ? " (every " + trace.keyframeEvery() + " updates)" : " (none)"));
         line(out, "events", trace.eventCount() + eventKinds(trace));
         line(out, "config", run.get("world_config"));
@@ -79,7 +78,7 @@ final class InfoCommand implements Callable<Integer> {
         return ExitCode.OK;
     }
 
-    private void json(JsonGenerator g, Trace trace) throws IOException {
+    private void json(JsonGenerator g, TraceOverview trace) throws IOException {
         Map<String, String> run = trace.runMetadata();
         g.writeStringField("schema", SCHEMA);
         g.writeStringField("file", file.toString());
@@ -97,13 +96,13 @@ final class InfoCommand implements Callable<Integer> {
             g.writeEndObject();
         }
         g.writeNumberField("seconds", trace.updates() * trace.run().config().deltaT());
-        g.writeNumberField("states", trace.states().size());
+        g.writeNumberField("states", trace.states());
         g.writeNumberField("stateEvery", trace.stateEvery());
-        g.writeNumberField("keyframes", trace.keyframes().size());
+        g.writeNumberField("keyframes", trace.keyframes());
         g.writeNumberField("keyframeEvery", trace.keyframeEvery());
         g.writeNumberField("events", trace.eventCount());
         g.writeObjectFieldStart("eventKinds");
-        for (Map.Entry<String, Integer> e : eventCounts(trace).entrySet()) {
+        for (Map.Entry<String, Integer> e : trace.eventKinds().entrySet()) {
             g.writeNumberField(e.getKey(), e.getValue());
         }
         g.writeEndObject();
@@ -121,35 +120,14 @@ final class InfoCommand implements Callable<Integer> {
         g.writeEndObject();
     }
 
-    /** Events per kind, kinds sorted. */
-    private static Map<String, Integer> eventCounts(Trace trace) {
-        Map<String, Integer> counts = new TreeMap<>();
-        for (List<String> events : trace.events().values()) {
-            for (String event : events) {
-                counts.merge(kind(event), 1, Integer::sum);
-            }
-        }
-        return counts;
-    }
-
-    private static String eventKinds(Trace trace) {
-        Map<String, Integer> counts = eventCounts(trace);
+    private static String eventKinds(TraceOverview trace) {
+        Map<String, Integer> counts = trace.eventKinds();
         if (counts.isEmpty()) {
             return "";
         }
         StringBuilder sb = new StringBuilder(" (");
         counts.forEach((k, n) -> sb.append(sb.length() == 2 ? "" : ", ").append(k).append(' ').append(n));
         return sb.append(')').toString();
-    }
-
-    /** The kind field of an event's JSON text, which the trace writer always puts second. */
-    private static String kind(String json) {
-        int at = json.indexOf("\"kind\":\"");
-        if (at < 0) {
-            return "?";
-        }
-        int start = at + 8;
-        return json.substring(start, json.indexOf('"', start));
     }
 
     private static void line(PrintWriter out, String key, String value) {

@@ -26,6 +26,7 @@ import spacetow.trace.Replayer;
 import spacetow.trace.RunInfo;
 import spacetow.trace.Trace;
 import spacetow.trace.TraceFormatException;
+import spacetow.trace.TraceOverview;
 import spacetow.trace.TraceReader;
 import spacetow.trace.TraceWriteException;
 
@@ -46,8 +47,16 @@ final class TraceFiles {
         return readWith(file, () -> TraceReader.read(file, limits));
     }
 
+    /**
+     * What a trace holds, counted one chunk at a time ({@link TraceReader#overview}), so memory does
+     * not grow with the trace; every way it can be unreadable is a {@link UserInputException}.
+     */
+    static TraceOverview overview(Path file, ReadLimitsMixin limits) {
+        return readWith(file, () -> TraceReader.overview(file, limits.readOptions()));
+    }
+
     /** What {@code reading} reads from {@code file}, every failure as one line naming the file. */
-    private static Trace readWith(Path file, TraceRead reading) {
+    private static <T> T readWith(Path file, TraceRead<T> reading) {
         if (Files.isDirectory(file)) {
             throw new UserInputException(file + " is a directory, expected a trace file");
         }
@@ -99,8 +108,8 @@ final class TraceFiles {
     }
 
     /** A read of a trace file. */
-    private interface TraceRead {
-        Trace read() throws IOException;
+    private interface TraceRead<T> {
+        T read() throws IOException;
     }
 
     /**

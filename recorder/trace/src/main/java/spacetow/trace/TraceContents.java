@@ -13,9 +13,10 @@ import spacetow.input.InputFrame;
  * The messages of a trace sorted by topic while reading, in the form both formats read into, so
  * that replay, verify, info, diff and the golden suite see a version-1 and a version-2 trace of
  * one run as the same {@link Trace}: states as rows of exact doubles, events as the JSON text of
- * docs/trace-format.md, keyframes as their JSON objects.
+ * docs/trace-format.md, keyframes as their JSON objects. {@link TraceTally} reads the same messages
+ * keeping only their counts.
  */
-final class TraceContents {
+class TraceContents {
     /** How many inputs are not read: the first one read is that of update firstInput + 1. */
     private final int firstInput;
     String sourceFile;
@@ -37,16 +38,28 @@ final class TraceContents {
         if (update != expected) {
             throw new TraceFormatException(where + ".update must be " + expected + " but was " + update);
         }
+        InputFrame frame;
         try {
-            inputs.add(InputFrame.ofBits((int) bits));
+            frame = InputFrame.ofBits((int) bits);
         } catch (IllegalArgumentException e) {
             throw new TraceFormatException(where + ".bits: " + e.getMessage(), e);
         }
+        keep(frame);
+    }
+
+    /** Keeps the input of the next update, checked. */
+    void keep(InputFrame frame) {
+        inputs.add(frame);
     }
 
     /** The updates whose inputs are read or skipped so far. */
     int inputCount() {
         return firstInput + inputs.size();
+    }
+
+    /** How many inputs are not read (those of updates up to the first one read). */
+    final int skippedInputs() {
+        return firstInput;
     }
 
     void state(StateRecord state) {
@@ -89,6 +102,21 @@ final class TraceContents {
     }
 
     Trace trace(Map<String, String> run, Map<String, String> environment) {
+        RunInfo info = runInfo(run);
+        // A complete recording always ends with a state, so inputs past the last state mean the
+        // file was cut short (a recovered trace): its last updates' records may be incomplete,
+        // and the trace ends at the last update whose state survived.
+        List<InputFrame> frames = firstInput == 0 ? inputs : new InputsFrom(firstInput, inputs);
+        long updates = states.isEmpty() ? frames.size() : states.lastKey();
+        if (updates == 0) {
+            throw new TraceFormatException("the trace has no /state or /input messages");
+        }
+        return new Trace(info, run, environment, frames, states, events, keyframes, updates,
+                (int) TraceReader.number(run, "state_every"), (int) TraceReader.number(run, "keyframe_every"), contacts);
+    }
+
+    /** What the trace was recorded from, its source text checked against the metadata's hash. */
+    final RunInfo runInfo(Map<String, String> run) {
         if (sourceText == null) {
             throw new TraceFormatException("the trace has no /scene message");
         }
@@ -102,15 +130,6 @@ final class TraceContents {
             throw new TraceFormatException("the /scene message's level text has SHA-256 " + info.sourceSha256()
                     + " but metadata level_sha256 is " + recordedHash);
         }
-        // A complete recording always ends with a state, so inputs past the last state mean the
-        // file was cut short (a recovered trace): its last updates' records may be incomplete,
-        // and the trace ends at the last update whose state survived.
-        List<InputFrame> frames = firstInput == 0 ? inputs : new InputsFrom(firstInput, inputs);
-        long updates = states.isEmpty() ? frames.size() : states.lastKey();
-        if (updates == 0) {
-            throw new TraceFormatException("the trace has no /state or /input messages");
-        }
-        return new Trace(info, run, environment, frames, states, events, keyframes, updates,
-                (int) TraceReader.number(run, "state_every"), (int) TraceReader.number(run, "keyframe_every"), contacts);
+        return info;
     }
 }

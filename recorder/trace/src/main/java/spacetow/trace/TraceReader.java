@@ -144,6 +144,26 @@ public final class TraceReader {
         return contents.trace(run, environment);
     }
 
+    /**
+     * What {@code file} holds, counted while its messages are read one chunk at a time and let go
+     * ({@link TraceTally}): every message is decoded and checked as {@link #read(Path, ReadOptions)}
+     * checks it, but only the counts, the metadata and the source text are kept, so the memory
+     * taken is that of a chunk, not of the trace.
+     */
+    public static TraceOverview overview(Path file, ReadOptions limits) throws IOException {
+        try (McapIndexedReader reader = McapIndexedReader.open(file, limits)) {
+            Map<String, String> run = metadata(reader, TraceFormat.RUN_METADATA, true);
+            Map<String, String> environment = metadata(reader, TraceFormat.ENVIRONMENT_METADATA, false);
+            int version = version(run);
+            Parent parent = TraceContents.parent(run);
+            TraceTally tally = new TraceTally(parent == null ? 0 : parent.update() + 1);
+            Messages messages = messages(reader, version, tally);
+            messages.read(reader, new MessageQuery(TOPICS, 0, MessageQuery.NO_END));
+            messages.finish(reader);
+            return tally.overview(run, environment);
+        }
+    }
+
     /** The format version of a trace's run metadata, or a format error when this reader does not know it. */
     public static int version(Map<String, String> run) {
         String text = run.get("format_version");

@@ -66,8 +66,13 @@ class ProtobufTraceErrorsTest {
         return out;
     }
 
+    /** The error of a whole read of {@code file}, which the overview (spacetow info) must give too. */
     private static String error(Path file) {
-        return assertThrows(TraceFormatException.class, () -> TraceReader.read(file)).getMessage();
+        String whole = assertThrows(TraceFormatException.class, () -> TraceReader.read(file)).getMessage();
+        String overview = assertThrows(TraceFormatException.class,
+                () -> TraceReader.overview(file, ReadOptions.defaults())).getMessage();
+        assertEquals(whole, overview, "the overview refuses what the whole read refuses, alike");
+        return whole;
     }
 
     @Test
