@@ -7,7 +7,6 @@ import java.util.Arrays;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
-import java.util.Objects;
 import java.util.TreeMap;
 import java.util.zip.CRC32;
 
@@ -29,7 +28,7 @@ public final class McapDoctor {
     private final Map<Integer, Channel> channels = new LinkedHashMap<>();
     private final Map<Integer, Long> messageCounts = new TreeMap<>();
     private final Map<Long, ChunkSeen> chunks = new LinkedHashMap<>();
-    private final Map<Long, SeekableSource.Located> attachments = new LinkedHashMap<>();
+    private final Map<Long, AttachmentSeen> attachments = new LinkedHashMap<>();
     private final Map<Long, SeekableSource.Located> metadata = new LinkedHashMap<>();
     private final List<SeekableSource.Located> summaryRecords = new ArrayList<>();
     private long records;
@@ -161,7 +160,7 @@ public final class McapDoctor {
         long offset = located.offset();
         // MessageIndex records belong to the chunk right before them; any other record ends that run.
         if (located.opcode() != Opcode.MESSAGE_INDEX && located.opcode() != Opcode.CHUNK) {
-            lastChunk = null;
+            leaveChunk();
         }
         if (dataEndOffset >= 0) {
             summaryRecords.add(located);
@@ -189,8 +188,9 @@ public final class McapDoctor {
             visitChunk(located, c);
         } else if (record instanceof MessageIndex m) {
             visitMessageIndex(located, m);
-        } else if (record instanceof Attachment) {
-            attachments.put(offset, located);
+        } else if (record instanceof Attachment a) {
+            attachments.put(offset, new AttachmentSeen(located.length(), a.logTime(), a.createTime(), a.data().length,
+                    a.name(), a.mediaType()));
         } else if (record instanceof Metadata) {
             metadata.put(offset, located);
         } else if (record instanceof DataEnd d) {
@@ -245,7 +245,16 @@ public final class McapDoctor {
         messageCounts.merge(m.channelId(), 1L, Long::sum);
     }
 
+    /** No MessageIndex can belong to the last chunk any more: its messages are let go. */
+    private void leaveChunk() {
+        if (lastChunk != null) {
+            lastChunk.messages = null;
+            lastChunk = null;
+        }
+    }
+
     private void visitChunk(SeekableSource.Located located, Chunk chunk) {
+        leaveChunk();
         ChunkSeen seen = new ChunkSeen(located, chunk);
         chunks.put(located.offset(), seen);
         lastChunk = seen;
@@ -292,7 +301,7 @@ public final class McapDoctor {
         long expected = lastChunk.messages.values().stream().filter(m -> m.channelId() == index.channelId()).count();
         if (expected != index.size()) {
             problem(located.offset(), "MessageIndex", "channel " + index.channelId() + " has " + index.size()
-                    + " entries but the chunk at " + lastChunk.located.offset() + " has " + expected + " of its messages");
+                    + " entries but the chunk at " + lastChunk.offset + " has " + expected + " of its messages");
         }
         for (int i = 0; i < index.size(); i++) {
             Message m = lastChunk.messages.get(index.offsets()[i]);
@@ -393,15 +402,14 @@ public final class McapDoctor {
                 problems.add(where + "no Chunk record starts there");
                 continue;
             }
-            Chunk c = seen.chunk;
             List<String> wrong = new ArrayList<>();
-            compare(wrong, "chunk_length", index.chunkLength(), seen.located.length());
-            compare(wrong, "message_start_time", index.messageStartTime(), c.messageStartTime());
-            compare(wrong, "message_end_time", index.messageEndTime(), c.messageEndTime());
-            compare(wrong, "compressed_size", index.compressedSize(), c.records().length);
-            compare(wrong, "uncompressed_size", index.uncompressedSize(), c.uncompressedSize());
-            if (!index.compression().equals(c.compression())) {
-                wrong.add("compression \"" + index.compression() + "\" but the chunk says \"" + c.compression() + "\"");
+            compare(wrong, "chunk_length", index.chunkLength(), seen.length);
+            compare(wrong, "message_start_time", index.messageStartTime(), seen.messageStartTime);
+            compare(wrong, "message_end_time", index.messageEndTime(), seen.messageEndTime);
+            compare(wrong, "compressed_size", index.compressedSize(), seen.compressedSize);
+            compare(wrong, "uncompressed_size", index.uncompressedSize(), seen.uncompressedSize);
+            if (!index.compression().equals(seen.compression)) {
+                wrong.add("compression \"" + index.compression() + "\" but the chunk says \"" + seen.compression + "\"");
             }
             if (!index.messageIndexOffsets().isEmpty()) {
                 compare(wrong, "message_index_length", index.messageIndexLength(), seen.indexLength);
@@ -427,17 +435,17 @@ public final class McapDoctor {
             problems.add("AttachmentIndex: " + indexes.size() + " attachment indexes for " + attachments.size() + " attachments");
         }
         for (AttachmentIndex index : indexes) {
-            SeekableSource.Located located = attachments.get(index.offset());
+            AttachmentSeen a = attachments.get(index.offset());
             String where = "AttachmentIndex for offset " + index.offset() + ": ";
-            if (located == null || !(located.record() instanceof Attachment a)) {
+            if (a == null) {
                 problems.add(where + "no intact Attachment record starts there");
                 continue;
             }
             List<String> wrong = new ArrayList<>();
-            compare(wrong, "length", index.length(), located.length());
+            compare(wrong, "length", index.length(), a.length());
             compare(wrong, "log_time", index.logTime(), a.logTime());
             compare(wrong, "create_time", index.createTime(), a.createTime());
-            compare(wrong, "data_size", index.dataSize(), a.data().length);
+            compare(wrong, "data_size", index.dataSize(), a.dataSize());
             if (!index.name().equals(a.name()) || !index.mediaType().equals(a.mediaType())) {
                 wrong.add("name/media_type \"" + index.name() + "\"/\"" + index.mediaType() + "\" but the attachment has \""
                         + a.name() + "\"/\"" + a.mediaType() + "\"");
@@ -498,17 +506,37 @@ public final class McapDoctor {
     }
 
     /** A chunk as the scan met it: its record, its messages by offset, and the MessageIndex records after it. */
+    /**
+     * What the cross-checks need of a chunk: its place and stated fields, and its MessageIndex
+     * records. Its messages are kept only while its MessageIndex records may still follow (until
+     * any other record), so the doctor holds one chunk's messages at a time, not the file's.
+     */
     private static final class ChunkSeen {
-        final SeekableSource.Located located;
-        final Chunk chunk;
-        final Map<Long, Message> messages = new TreeMap<>();
+        final long offset;
+        final long length;
+        final long messageStartTime;
+        final long messageEndTime;
+        final long compressedSize;
+        final long uncompressedSize;
+        final String compression;
+        Map<Long, Message> messages = new TreeMap<>();
         final Map<Integer, Long> indexes = new TreeMap<>();
         long indexLength;
         boolean damaged;
 
         ChunkSeen(SeekableSource.Located located, Chunk chunk) {
-            this.located = Objects.requireNonNull(located);
-            this.chunk = chunk;
+            this.offset = located.offset();
+            this.length = located.length();
+            this.messageStartTime = chunk.messageStartTime();
+            this.messageEndTime = chunk.messageEndTime();
+            this.compressedSize = chunk.records().length;
+            this.uncompressedSize = chunk.uncompressedSize();
+            this.compression = chunk.compression();
         }
+    }
+
+    /** What the cross-checks need of an attachment (not its data, which may be large). */
+    private record AttachmentSeen(long length, long logTime, long createTime, long dataSize, String name,
+            String mediaType) {
     }
 }
