@@ -25,7 +25,8 @@ measure() {
   local label="$1"
   shift
   local code=0
-  /usr/bin/time -f "%e %U %S %M" -o "$cache/time" java -jar "$jar" "$@" >/dev/null 2>"$cache/err" || code=$?
+  # shellcheck disable=SC2086
+  /usr/bin/time -f "%e %U %S %M" -o "$cache/time" java ${heap:-} -jar "$jar" "$@" >/dev/null 2>"$cache/err" || code=$?
   read -r wall user sys kb < <(tail -1 "$cache/time")
   printf '%-34s exit %s  %6.2f s wall  %6.2f s cpu  %5d MB peak RSS  %s\n' "$label" "$code" "$wall" \
     "$(echo "$user + $sys" | bc)" $((kb / 1024)) "$(grep -v '^Command exited' "$cache/err" | head -1 | cut -c1-80)"
@@ -48,9 +49,14 @@ fi
 echo "trace: $(($(stat -c %s "$cache/seek.mcap") / 1048576)) MB, $updates updates of 200 bodies, a keyframe every 500;" \
   "load average $(cut -d' ' -f1-3 /proc/loadavg)"
 measure "replay --from $((updates - 50))" replay "$cache/seek.mcap" --from $((updates - 50))
-measure "info" info "$cache/seek.mcap"
-measure "verify" verify "$cache/seek.mcap"
-measure "diff (the trace against itself)" diff "$cache/seek.mcap" "$cache/seek.mcap"
-measure "mcap cat" mcap cat "$cache/seek.mcap"
-measure "mcap doctor" mcap doctor "$cache/seek.mcap"
+# The whole-file readers twice: as run (the peak includes heap the JVM grows into when it makes
+# garbage fast), then in a 256 MB heap, where a reader whose memory grows with the file fails.
+for heap in "" "-Xmx256m"; do
+  measure "info ${heap}" info "$cache/seek.mcap"
+  measure "verify ${heap}" verify "$cache/seek.mcap"
+  measure "diff (the trace against itself) ${heap}" diff "$cache/seek.mcap" "$cache/seek.mcap"
+  measure "mcap cat ${heap}" mcap cat "$cache/seek.mcap"
+  measure "mcap doctor ${heap}" mcap doctor "$cache/seek.mcap"
+done
+heap=""
 measure "(JVM start: --version)" --version

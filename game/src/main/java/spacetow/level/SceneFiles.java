@@ -40,6 +40,18 @@ public final class SceneFiles {
         return new SceneReader(file, oldSpellings).level(idOf(file), text);
     }
 
+    /**
+     * A scene or level file checked whole, as what its {@code format} says (a level's game part
+     * too), telling {@code oldSpellings} of each value spelt as it used to be.
+     */
+    public static Checked check(String file, String text, Consumer<OldSpelling> oldSpellings) {
+        return new SceneReader(file, oldSpellings).file(idOf(file), text);
+    }
+
+    /** A checked file: {@code level} or {@code scene}, and its scene parts. */
+    public record Checked(String kind, SceneDef scene) {
+    }
+
     public static SceneDef readScene(Path path) throws IOException {
         return parseScene(path.getFileName().toString(), Files.readString(path, StandardCharsets.UTF_8));
     }

@@ -56,6 +56,21 @@ final class SceneReader {
         return GameReader.level(id, scene, game);
     }
 
+    /** Either kind of file, read as what its format says: a level's game part is checked too. */
+    SceneFiles.Checked file(String id, String text) {
+        Fields top = Fields.of(file, "", parse(text));
+        String format = header(top);
+        SceneDef scene = sceneParts(top);
+        if (!format.equals(LEVEL_FORMAT)) {
+            top.finish();
+            return new SceneFiles.Checked("scene", scene);
+        }
+        Fields game = top.object("game");
+        top.finish();
+        GameReader.level(id, scene, game);
+        return new SceneFiles.Checked("level", scene);
+    }
+
     /** The file's tree, its bodies already read into {@link #bodies}; one reader reads one text. */
     private Node parse(String text) {
         return new NodeParser(file, StreamedBodies.FIELD, bodies).parse(text);

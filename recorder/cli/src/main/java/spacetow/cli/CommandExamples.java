@@ -25,6 +25,7 @@ final class CommandExamples {
         m.put("spacetow verify", List.of("spacetow verify golden/level1-complete.mcap golden/level2-complete.mcap"));
         m.put("spacetow info", List.of("spacetow info l1.mcap"));
         m.put("spacetow sim", List.of("spacetow sim fixtures/scenes/pendulum.json --updates 600 -o pendulum.mcap"));
+        m.put("spacetow check", List.of("spacetow check fixtures/scenes/*.json"));
         m.put("spacetow tune", List.of("spacetow tune fixtures/scenes/tune-stack.json --updates 150"));
         m.put("spacetow diff", List.of("spacetow diff a.mcap b.mcap --tolerance position=1e-9 --plot err.png"));
         m.put("spacetow golden", List.of("spacetow golden verify --level 1"));

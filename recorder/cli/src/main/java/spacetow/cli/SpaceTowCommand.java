@@ -15,6 +15,7 @@ import picocli.CommandLine.Option;
                 VerifyCommand.class,
                 InfoCommand.class,
                 SimCommand.class,
+                CheckCommand.class,
                 TuneCommand.class,
                 DiffCommand.class,
                 GoldenCommand.class,

@@ -78,6 +78,7 @@ class QuietTest {
         m.put("spacetow record", List.of("record", "--level", "1", "--input", script.toString(), "-o", trace.toString()));
         m.put("spacetow sim", List.of("sim", scene.toString(), "--updates", "20", "--format-version", "1", "-o",
                 formatOne.toString()));
+        m.put("spacetow check", List.of("check", scene.toString()));
         m.put("spacetow replay", List.of("replay", trace.toString()));
         m.put("spacetow verify", List.of("verify", trace.toString()));
         m.put("spacetow info", List.of("info", trace.toString()));
