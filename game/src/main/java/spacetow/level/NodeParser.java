@@ -79,6 +79,14 @@ final class NodeParser {
     private long values;
     private int overLine;
     private int overColumn;
+    /**
+     * The names, values and key places of the object or array being read at each depth, reused
+     * from one to the next (a node copies what it keeps), so that reading a million small objects
+     * does not make a million sets of lists. Deterministic: only ever indexed by depth.
+     */
+    private final List<String>[] scratchNames = scratch();
+    private final List<Node>[] scratchNodes = scratch();
+    private final long[][] scratchPositions = new long[MAX_DEPTH + 1][4];
     /** Short texts met so far, each kept once; only looked up, never iterated. */
     private final Map<String, String> sharedTexts = new TreeMap<>();
 
@@ -91,6 +99,16 @@ final class NodeParser {
         this.file = file;
         this.streamedField = streamedField;
         this.items = items;
+    }
+
+    /** One empty list per depth a container can be read at (1 to {@link #MAX_DEPTH}; 0 unused). */
+    @SuppressWarnings("unchecked")
+    private static <T> List<T>[] scratch() {
+        List<T>[] lists = new List[MAX_DEPTH + 1];
+        for (int i = 0; i < lists.length; i++) {
+            lists[i] = new ArrayList<>();
+        }
+        return lists;
     }
 
     /** The tree of {@code text}, whose streamed array's items have gone to the {@link Items}; one parser, one text. */
@@ -245,9 +263,9 @@ final class NodeParser {
 
     private Node object(JsonParser p, int line, int column) throws IOException {
         enter(line, column);
-        List<String> names = new ArrayList<>();
-        List<Node> fields = new ArrayList<>();
-        long[] keyPositions = new long[4];
+        List<String> names = scratchNames[depth];
+        List<Node> fields = scratchNodes[depth];
+        long[] keyPositions = scratchPositions[depth];
         Map<String, Integer> seen = null;
         while (next(p) == JsonToken.FIELD_NAME) {
             JsonLocation keyAt = p.currentTokenLocation();
@@ -260,6 +278,7 @@ final class NodeParser {
             }
             if (names.size() == keyPositions.length) {
                 keyPositions = Arrays.copyOf(keyPositions, 2 * keyPositions.length);
+                scratchPositions[depth] = keyPositions;
             }
             keyPositions[names.size()] = Node.position(keyAt.getLineNr(), keyAt.getColumnNr());
             names.add(name);
@@ -274,18 +293,23 @@ final class NodeParser {
             boolean streamed = next(p) == JsonToken.START_ARRAY && depth == 1 && name.equals(streamedField);
             fields.add(streamed ? streamedArray(p) : value(p));
         }
+        Node object = Node.object(line, column, names, fields, Arrays.copyOf(keyPositions, names.size()));
+        names.clear();
+        fields.clear();
         depth--;
-        return Node.object(line, column, names, fields, Arrays.copyOf(keyPositions, names.size()));
+        return object;
     }
 
     private Node array(JsonParser p, int line, int column) throws IOException {
         enter(line, column);
-        List<Node> elements = new ArrayList<>();
+        List<Node> elements = scratchNodes[depth];
         while (next(p) != JsonToken.END_ARRAY) {
             elements.add(value(p));
         }
+        Node array = Node.array(line, column, elements);
+        elements.clear();
         depth--;
-        return Node.array(line, column, elements);
+        return array;
     }
 
     /** The streamed array: each item to {@link #items} once read, and an empty array at its place in the tree. */
