@@ -15,18 +15,21 @@ import spacetow.trace.Trace;
 import spacetow.trace.TraceFormatException;
 import spacetow.trace.TraceUpgrade;
 
-/** {@code spacetow trace upgrade IN OUT}: a format-1 trace converted to format 2, every value unchanged. */
+/**
+ * {@code spacetow trace upgrade IN OUT}: a format-1 trace converted to format 2, every value
+ * unchanged, or a format-2 trace re-hashed with this engine's state-hash definition.
+ */
 @Command(name = "upgrade", mixinStandardHelpOptions = true,
         description = "Convert a format-1 trace to format 2: every message keeps its channel, sequence, log time and"
                 + " exact values. The Foxglove channels of format 1 are left out (re-record with --foxglove)."
-                + " State hashes of another definition than this engine's (hash_version) are recomputed by"
-                + " re-simulating when every state matches by its bits, else kept, saying why; a second line says"
-                + " which. OUT is written atomically and never IN.")
+                + " A format-2 trace is copied as it is. Either way, state hashes of another definition than this"
+                + " engine's (hash_version) are recomputed by re-simulating when every state matches by its bits,"
+                + " else kept, saying why; a second line says which. OUT is written atomically and never IN.")
 final class TraceUpgradeCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
 
-    @Parameters(index = "0", paramLabel = "IN", description = "Format-1 trace to read.")
+    @Parameters(index = "0", paramLabel = "IN", description = "Trace to read (format 1 or 2).")
     Path in;
 
     @Parameters(index = "1", paramLabel = "OUT", description = "Format-2 trace to write.")
@@ -51,8 +54,9 @@ final class TraceUpgradeCommand implements Callable<Integer> {
         } catch (IOException e) {
             throw Outputs.writeFailed(null, out, e);
         }
-        spec.commandLine().getOut().println("upgraded " + in + " to format 2: " + result.messages() + " messages, "
-                + trace.updates() + " updates -> " + out);
+        spec.commandLine().getOut().println("upgraded " + in + (result.fromVersion() == 1 ? " to format 2: "
+                : " (already format 2, records copied): ") + result.messages() + " messages, " + trace.updates()
+                + " updates -> " + out);
         spec.commandLine().getOut().println(result.hashes());
         return ExitCode.OK;
     }

@@ -37,7 +37,8 @@ import spacetow.mcap.Schema;
  * is another, or absent) is re-simulated first: when every recorded state matches by its bits,
  * the upgraded trace carries the re-simulation's hashes in {@code /state} and the keyframes and
  * this engine's {@code hash_version}; when it does not, the hashes and the key are kept as they
- * were and the result says why.
+ * were and the result says why. A format-2 trace goes through the same check: its records are
+ * copied as they are, and only its hashes and {@code hash_version} change when they are recomputed.
  */
 public final class TraceUpgrade {
     private static final Set<String> TOPICS = Set.of(TraceFormat.INPUT, TraceFormat.STATE, TraceFormat.EVENTS,
@@ -51,8 +52,9 @@ public final class TraceUpgrade {
      *
      * @param hashes one line on the state hashes: recomputed, already of this definition, or kept
      *     and why
+     * @param fromVersion the format version of the trace read (2: only its hashes could change)
      */
-    public record Result(long messages, Path file, String hashes) {
+    public record Result(long messages, Path file, String hashes, int fromVersion) {
     }
 
     /**
@@ -68,8 +70,9 @@ public final class TraceUpgrade {
 
     /**
      * Writes the format-2 form of {@code in} to the claimed {@code out} (through its unique
-     * {@code .partial} file, renamed when complete). {@code in} must be a readable format-1 trace;
-     * it is read whole first, within the MCAP reader limits of {@code limits}, so a bad one leaves
+     * {@code .partial} file, renamed when complete). {@code in} must be a readable trace; one of
+     * format 2 is copied record by record, its hashes replaced when they are recomputed
+     * ({@link ProtobufRehash}). It is read whole first, within the MCAP reader limits of {@code limits}, so a bad one leaves
      * nothing behind.
      */
     public static Result upgrade(Path in, ReadOptions limits, OutputFile out) throws IOException {
@@ -89,15 +92,25 @@ public final class TraceUpgrade {
                         + " differs (" + replay.divergence().describe() + ")";
             }
         }
+        int version = TraceReader.version(trace.runMetadata());
         long messages;
+        if (version == TraceFormat.VERSION_1) {
+            messages = convert(in, limits, out, hashes);
+        } else {
+            try (OutputStream stream = out.open()) {
+                messages = ProtobufRehash.copy(in, limits, stream, hashes);
+            }
+        }
+        out.commit();
+        return new Result(messages, out.target(), note, version);
+    }
+
+    /** The format-1 trace {@code in} written in format 2; returns the number of messages. */
+    private static long convert(Path in, ReadOptions limits, OutputFile out, long[] hashes) throws IOException {
         try (McapIndexedReader reader = McapIndexedReader.open(in, limits); OutputStream stream = out.open();
                 McapWriter writer = new McapWriter(stream, McapWriterOptions.builder()
                         .chunkSize(RecordingOptions.DEFAULT_CHUNK_BYTES).build())) {
             Map<String, String> run = metadata(reader, TraceFormat.RUN_METADATA);
-            if (TraceReader.version(run) != TraceFormat.VERSION_1) {
-                throw new TraceFormatException("metadata format_version is '" + run.get("format_version")
-                        + "', expected 1: only a format-1 trace can be upgraded");
-            }
             run.put("format_version", Integer.toString(TraceFormat.VERSION));
             if (hashes != null) {
                 run.put(TraceFormat.HASH_VERSION, Integer.toString(StateHash.DEFINITION));
@@ -113,11 +126,10 @@ public final class TraceUpgrade {
                     writer.writeChannel(new Channel(channel.id, channel.id, channel.topic, "protobuf", Map.of()));
                 }
             }
-            messages = copyMessages(reader, writer, hashes);
+            long messages = copyMessages(reader, writer, hashes);
             writer.finish();
+            return messages;
         }
-        out.commit();
-        return new Result(messages, out.target(), note);
     }
 
     /** Copies every message converted; with {@code hashes}, the state hashes replaced by the re-simulated ones. */
