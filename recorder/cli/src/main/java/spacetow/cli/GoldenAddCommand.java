@@ -12,6 +12,7 @@ import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
+import spacetow.golden.GoldenBranch;
 import spacetow.golden.GoldenEntry;
 import spacetow.golden.GoldenException;
 import spacetow.golden.GoldenPending;
@@ -23,7 +24,8 @@ import spacetow.trace.diff.RunOutcome;
 @Command(name = "add", mixinStandardHelpOptions = true,
         description = {"Record a new golden as pending.",
                 "NAME is recorded from a level and an input script inside the repository; golden accept NAME",
-                "stores it and adds its manifest entry, golden reject NAME drops it.",
+                "stores it and adds its manifest entry, golden reject NAME drops it. With --branch-of PARENT --at N,",
+                "NAME continues the golden PARENT from its update N with the script's inputs (a branch).",
                 "Refused in CI. Exit 0 recorded, 2 on bad input."})
 final class GoldenAddCommand implements Callable<Integer> {
     @Spec
@@ -32,8 +34,15 @@ final class GoldenAddCommand implements Callable<Integer> {
     @Parameters(index = "0", paramLabel = "NAME", description = "The golden's name, e.g. level2-fuel (file golden/NAME.mcap).")
     String name;
 
-    @Option(names = "--level", required = true, paramLabel = "N", description = "Level number, 1-based.")
-    int level;
+    @Option(names = "--level", paramLabel = "N", description = "Level number, 1-based (not with --branch-of).")
+    Integer level;
+
+    @Option(names = "--branch-of", paramLabel = "PARENT", description = "A branch of the golden PARENT: its run"
+            + " (level, configuration, seed) continued from update --at with the inputs of --input.")
+    String branchOf;
+
+    @Option(names = "--at", paramLabel = "N", description = "With --branch-of: the update of PARENT to continue from.")
+    Long at;
 
     @Option(names = "--input", required = true, paramLabel = "FILE", description = "Input script inside the repository.")
     Path input;
@@ -57,10 +66,7 @@ final class GoldenAddCommand implements Callable<Integer> {
         String script = script(repo);
         GoldenEntry entry;
         try {
-            // Stored in the current spelling, so the manifest does not carry the old one on.
-            entry = new GoldenEntry(GoldenSelection.bare(name) + ".mcap", level, script,
-                    golden.oldSpellings().config("--config", config), seed,
-                    covers == null ? "level " + level + " from " + script : covers);
+            entry = branchOf == null ? fromStart(script) : branch(repo, script);
         } catch (IllegalArgumentException e) {
             throw new UserInputException("golden add " + name + ": " + e.getMessage(), e);
         }
@@ -74,6 +80,41 @@ final class GoldenAddCommand implements Callable<Integer> {
                 + repo.relative(pending.trace(entry.name())) + ": " + RunOutcome.of(pending.read(entry.name())).describe()
                 + "\naccept with ./spacetow golden accept " + entry.name() + " (or golden review)");
         return ExitCode.OK;
+    }
+
+    private GoldenEntry fromStart(String script) {
+        if (at != null) {
+            throw new UserInputException("golden add " + name + ": --at needs --branch-of: the golden whose run"
+                    + " continues from update " + at);
+        }
+        if (level == null) {
+            throw new UserInputException("golden add " + name + ": needs --level N (or --branch-of PARENT --at N)");
+        }
+        // Stored in the current spelling, so the manifest does not carry the old one on.
+        return new GoldenEntry(GoldenSelection.bare(name) + ".mcap", level, script,
+                golden.oldSpellings().config("--config", config), seed,
+                covers == null ? "level " + level + " from " + script : covers);
+    }
+
+    /** A branch of the golden --branch-of, on its level; level, configuration and seed are the parent's. */
+    private GoldenEntry branch(GoldenRepo repo, String script) {
+        if (at == null) {
+            throw new UserInputException("golden add " + name + ": --branch-of needs --at N: the update of "
+                    + branchOf + " to continue from");
+        }
+        if (level != null || !config.isEmpty() || spec.commandLine().getParseResult().hasMatchedOption("--seed")) {
+            throw new UserInputException("golden add " + name + ": --branch-of " + branchOf + " runs with its"
+                    + " parent's level, configuration and seed; leave out --level, --config and --seed");
+        }
+        String parentName = GoldenSelection.bare(branchOf);
+        GoldenEntry parent = repo.manifest().entry(parentName);
+        if (parent == null) {
+            throw new UserInputException("golden add " + name + ": --branch-of " + branchOf
+                    + ": no golden has that name; goldens: " + GoldenSelection.names(repo.manifest().entries()));
+        }
+        return GoldenEntry.branch(GoldenSelection.bare(name) + ".mcap", parent.level(), script,
+                new GoldenBranch(parentName, at), covers == null ? parentName + " from update " + at + " with "
+                        + script : covers);
     }
 
     /** The script as a path relative to the repository root, which the manifest stores. */

@@ -15,6 +15,7 @@ import spacetow.files.OutputRefusedException;
 import spacetow.files.OutputWriteException;
 import spacetow.golden.GoldenEntry;
 import spacetow.golden.GoldenException;
+import spacetow.golden.GoldenOrder;
 import spacetow.golden.GoldenRepo;
 import spacetow.golden.GoldenUpdater;
 import spacetow.golden.GoldenVerifier;
@@ -25,6 +26,7 @@ import spacetow.trace.diff.DiffText;
         description = {"Re-record goldens at once, without review.",
                 "Each selected golden is re-recorded from its manifest entry to a temporary file and renamed over",
                 "the old one only when complete; unchanged goldens are left as they are; golden/ is locked meanwhile.",
+                "A branch is re-recorded after its parent, and whenever its parent is selected.",
                 "Prints what changed.",
                 "golden verify + golden review is the usual way.",
                 "Refused in CI. Exit 0 done, 2 refused."})
@@ -48,7 +50,9 @@ final class GoldenUpdateCommand implements Callable<Integer> {
     @Override
     public Integer call() throws IOException {
         GoldenRepo repo = golden.writable("golden update");
-        List<GoldenEntry> entries = GoldenSelection.select(repo.manifest(), only, level, null);
+        // A branch is recorded from its parent's stored trace: after it, and again whenever it is.
+        List<GoldenEntry> entries = GoldenOrder.withBranches(repo.manifest(),
+                GoldenSelection.select(repo.manifest(), only, level, null));
         try (ExclusiveLock lock = lock(repo)) {
             return update(repo, entries);
         }

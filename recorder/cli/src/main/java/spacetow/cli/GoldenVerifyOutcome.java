@@ -85,12 +85,28 @@ record GoldenVerifyOutcome(GoldenRepo repo, List<GoldenResult> results, List<Str
         for (GoldenResult r : results) {
             width = Math.max(width, r.entry().label().length());
         }
-        String format = "%-" + width + "s  %7s  %7s  %s%n";
+        int updatesWidth = "UPDATES".length();
+        for (GoldenResult r : results) {
+            updatesWidth = Math.max(updatesWidth, updates(r).length());
+        }
+        String format = "%-" + width + "s  %" + updatesWidth + "s  %7s  %s%n";
         out.printf(Locale.ROOT, format, "GOLDEN", "UPDATES", "TIME", "RESULT");
         for (GoldenResult r : results) {
-            out.printf(Locale.ROOT, format, r.entry().label(), r.updates() == 0 ? "-" : Long.toString(r.updates()),
+            out.printf(Locale.ROOT, format, r.entry().label(), updates(r),
                     GoldenVerifyCommand.seconds(r.millis()), r.ok() ? "ok" : r.status().name() + ": " + r.summary());
         }
+    }
+
+    /** "1889", or for a branch the updates after its parent's and their range, "451 (1001..1451)", as verify shows them. */
+    private static String updates(GoldenResult r) {
+        if (r.updates() == 0) {
+            return "-";
+        }
+        if (!r.entry().isBranch() || r.updates() <= r.entry().branch().at()) {
+            return Long.toString(r.updates());
+        }
+        long at = r.entry().branch().at();
+        return (r.updates() - at) + " (" + (at + 1) + ".." + r.updates() + ")";
     }
 
     String json() {

@@ -42,6 +42,11 @@ abstract class PendingDecisionCommand implements Callable<Integer> {
     /** Applies the decision to one pending golden; returns the line to print. */
     abstract String decide(GoldenPending pending, String name) throws IOException;
 
+    /** The order the decisions are applied in; as chosen unless a decision depends on another. */
+    List<String> order(GoldenPending pending, List<String> chosen) {
+        return chosen;
+    }
+
     /** The closing line for {@code count} decisions. */
     abstract String done(int count);
 
@@ -63,7 +68,8 @@ abstract class PendingDecisionCommand implements Callable<Integer> {
         GoldenRepo repo = golden.writable(command());
         try (ExclusiveLock lock = GoldenUpdateCommand.lock(repo)) {
             GoldenPending pending = repo.pending();
-            List<String> chosen = PendingSelection.resolve(pending, names, all, command(), false, needsReadable());
+            List<String> chosen = order(pending,
+                    PendingSelection.resolve(pending, names, all, command(), false, needsReadable()));
             PrintWriter out = spec.commandLine().getOut();
             for (String name : chosen) {
                 out.println(decideOrSay(pending, name));

@@ -84,11 +84,14 @@ class QuietTest {
         m.put("spacetow diff", List.of("diff", trace.toString(), trace.toString(), "--plot", out("diff.png")));
         m.put("spacetow render", List.of("render", trace.toString(), "--update", "5", "-o", out("frame.png")));
         m.put("spacetow trace upgrade", List.of("trace", "upgrade", formatOne.toString(), out("upgraded.mcap")));
+        m.put("spacetow trace upgrade (format 2)", List.of("trace", "upgrade", trace.toString(), out("copied.mcap")));
         m.put("spacetow golden verify", with(List.of("golden", "verify"), golden));
         m.put("spacetow golden update", with(List.of("golden", "update", "--only", "level1-crash"), golden));
         Path goldenScript = Files.copy(script, root.resolve("fixtures/inputs/short.txt"));
         m.put("spacetow golden add", with(List.of("golden", "add", "level1-short", "--level", "1", "--input",
                 goldenScript.toString()), golden));
+        m.put("spacetow golden add --branch-of", with(List.of("golden", "add", "level1-crash-branch", "--branch-of",
+                "level1-crash", "--at", "200", "--input", goldenScript.toString()), golden));
         m.put("spacetow golden pending", with(List.of("golden", "pending"), golden));
         m.put("spacetow golden accept", with(List.of("golden", "accept", "--all"), golden));
         m.put("spacetow golden reject", with(List.of("golden", "reject", "--all"), golden));

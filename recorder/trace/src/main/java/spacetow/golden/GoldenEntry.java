@@ -1,8 +1,9 @@
 package spacetow.golden;
 
 import java.util.Map;
-import spacetow.input.Echo;
 import java.util.TreeMap;
+import spacetow.input.Echo;
+import spacetow.trace.Runs;
 
 /**
  * One golden trace as the manifest lists it.
@@ -14,9 +15,16 @@ import java.util.TreeMap;
  *     --config}); empty = the level's own configuration
  * @param seed the debris seed
  * @param covers what the trace exercises, for a person choosing which to look at
+ * @param branch where the golden continues another one from, or null for a run from the start; a
+ *     branch has no configuration of its own (empty) and its seed is unused: both are its parent's
  */
 public record GoldenEntry(String trace, int level, String script, Map<String, String> config, long seed,
-        String covers) {
+        String covers, GoldenBranch branch) {
+    /** A golden recorded from the start of its level. */
+    public GoldenEntry(String trace, int level, String script, Map<String, String> config, long seed, String covers) {
+        this(trace, level, script, config, seed, covers, null);
+    }
+
     public GoldenEntry {
         if (!trace.matches("[A-Za-z0-9][A-Za-z0-9_.-]*\\.mcap")) {
             throw new IllegalArgumentException("trace must be a plain file name ending in .mcap but was "
@@ -32,7 +40,23 @@ public record GoldenEntry(String trace, int level, String script, Map<String, St
             throw new IllegalArgumentException("script must be a path relative to the repository root, without '..',"
                     + " but was " + Echo.quote(script));
         }
+        if (branch != null && !config.isEmpty()) {
+            throw new IllegalArgumentException("a branch runs with its parent's configuration, so it has no config of"
+                    + " its own but was given " + new TreeMap<>(config));
+        }
+        if (branch != null && branch.parent().equals(name(trace))) {
+            throw new IllegalArgumentException("branch.parent must be another golden but was the entry itself");
+        }
         config = new TreeMap<>(config);
+    }
+
+    /** A golden that continues {@code branch.parent()} with the inputs of {@code script}, at its parent's level. */
+    public static GoldenEntry branch(String trace, int level, String script, GoldenBranch branch, String covers) {
+        return new GoldenEntry(trace, level, script, Map.of(), Runs.DEFAULT_SEED, covers, branch);
+    }
+
+    public boolean isBranch() {
+        return branch != null;
     }
 
     /**
@@ -54,6 +78,10 @@ public record GoldenEntry(String trace, int level, String script, Map<String, St
 
     /** The trace's name without ".mcap": what {@code --only} takes. */
     public String name() {
+        return name(trace);
+    }
+
+    private static String name(String trace) {
         return trace.substring(0, trace.length() - ".mcap".length());
     }
 

@@ -72,6 +72,7 @@ public record GoldenManifest(int version, RecordingOptions recording, List<Golde
             }
             entries.add(entry);
         }
+        GoldenOrder.check(file, entries);
         return new GoldenManifest(version, recording, entries);
     }
 
@@ -95,11 +96,17 @@ public record GoldenManifest(int version, RecordingOptions recording, List<Golde
         node.put("trace", entry.trace());
         node.put("level", entry.level());
         node.put("script", entry.script());
-        ObjectNode config = node.putObject("config");
-        for (Map.Entry<String, String> e : entry.config().entrySet()) {
-            config.put(e.getKey(), e.getValue());
+        if (entry.isBranch()) {
+            ObjectNode branch = node.putObject("branch");
+            branch.put("parent", entry.branch().parent());
+            branch.put("at", entry.branch().at());
+        } else {
+            ObjectNode config = node.putObject("config");
+            for (Map.Entry<String, String> e : entry.config().entrySet()) {
+                config.put(e.getKey(), e.getValue());
+            }
+            node.put("seed", entry.seed());
         }
-        node.put("seed", entry.seed());
         node.put("covers", entry.covers());
         try {
             return MAPPER.writeValueAsString(node);
@@ -156,10 +163,30 @@ public record GoldenManifest(int version, RecordingOptions recording, List<Golde
             }
         }
         JsonNode seed = node.get("seed");
+        GoldenBranch branch = node.has("branch") ? branch(file, node, where) : null;
+        if (branch != null && seed != null) {
+            throw new GoldenException(file + ": " + where + ".seed: a branch runs with its parent's seed, so it has no"
+                    + " seed of its own but was given " + seed);
+        }
         try {
             return new GoldenEntry(text(file, node, "trace", where), (int) integer(file, node, "level", where),
                     text(file, node, "script", where), config, seed == null ? spacetow.trace.Runs.DEFAULT_SEED : integer(file, node, "seed", where),
-                    text(file, node, "covers", where));
+                    text(file, node, "covers", where), branch);
+        } catch (IllegalArgumentException e) {
+            throw new GoldenException(file + ": " + where + ": " + e.getMessage());
+        }
+    }
+
+    /** {@code "branch": {"parent": NAME, "at": N}}. */
+    private static GoldenBranch branch(Path file, JsonNode node, String where) {
+        JsonNode branch = node.get("branch");
+        if (!branch.isObject()) {
+            throw new GoldenException(file + ": " + where + ".branch must be an object {\"parent\": NAME, \"at\": N}"
+                    + " but was " + branch);
+        }
+        String at = where + ".branch";
+        try {
+            return new GoldenBranch(text(file, branch, "parent", at), integer(file, branch, "at", at));
         } catch (IllegalArgumentException e) {
             throw new GoldenException(file + ": " + where + ": " + e.getMessage());
         }

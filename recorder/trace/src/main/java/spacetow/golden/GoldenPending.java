@@ -7,7 +7,9 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.TreeSet;
 import spacetow.files.OutputFile;
 import spacetow.mcap.McapFormatException;
@@ -133,6 +135,32 @@ public final class GoldenPending {
             manifest = GoldenManifest.withEntry(Files.readString(file, StandardCharsets.UTF_8), entry);
         }
         AcceptJournal.accept(repo, name, entry, manifest, reached);
+    }
+
+    /**
+     * Records the pending change of {@code name} again from what its entry records today: for a
+     * branch whose parent has just been accepted, so that the branch starts from the new parent.
+     * Hold the lock on golden/.
+     */
+    public void rerecord(String name) throws IOException {
+        read(name);
+        GoldenRecording.of(repo, entry(name)).record(repo, trace(name));
+    }
+
+    /**
+     * {@code names} in the order they are accepted: a parent before its branches (each branch is
+     * then recorded again from the accepted parent first), otherwise as given.
+     */
+    public List<String> acceptOrder(List<String> names) {
+        Map<GoldenEntry, String> byEntry = new LinkedHashMap<>();
+        for (String name : names) {
+            byEntry.put(entry(name), name);
+        }
+        List<String> ordered = new ArrayList<>();
+        for (GoldenEntry e : GoldenOrder.parentsFirst(repo.manifest(), byEntry.keySet())) {
+            ordered.add(byEntry.get(e));
+        }
+        return ordered;
     }
 
     /** Removes what is left of {@code name}'s pending change once it is accepted. */

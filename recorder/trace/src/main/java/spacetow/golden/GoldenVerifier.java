@@ -5,6 +5,8 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.function.LongConsumer;
 import spacetow.mcap.McapFormatException;
+import spacetow.trace.DoubleBits;
+import spacetow.trace.Parent;
 import spacetow.trace.ReplayResult;
 import spacetow.trace.Replayer;
 import spacetow.trace.Trace;
@@ -60,10 +62,13 @@ public final class GoldenVerifier {
         });
     }
 
-    /** The updates {@code entry} runs (its script's length), for progress displays; 0 when it cannot be read. */
+    /**
+     * The last update of {@code entry}'s trace (its script's length, after its parent's update for
+     * a branch), for progress displays; 0 when it cannot be read.
+     */
     public long updates(GoldenEntry entry) {
         try {
-            return GoldenRecording.of(repo, entry).updates();
+            return GoldenRecording.of(repo, entry).lastUpdate();
         } catch (GoldenException e) {
             return 0;
         }
@@ -90,11 +95,18 @@ public final class GoldenVerifier {
                             millis(start), null);
                 }
             }
+            String parentChange = parentChange(entry, expected, today);
             Path actualFile = freshTrace(entry);
             today.record(repo, actualFile);
             Trace actual = TraceReader.read(actualFile);
             DiffReport report = TraceDiff.compare(expected, actual, DiffOptions.strictExact(), repo.relative(golden),
                     repo.relative(actualFile));
+            if (parentChange != null) {
+                return failure(entry, GoldenResult.Status.DIVERGED, expected.updates(), parentChange + "; "
+                        + (report.same() ? "the fresh recording matches otherwise" : oneLine(report)),
+                        entry.label() + ": " + parentChange + "\n" + DiffText.render(report) + commands(entry, true),
+                        report, start);
+            }
             if (report.same()) {
                 // Only the replay saw a difference (it also checks keyframes of scenes resumed
                 // from); keep the fresh trace and say so rather than pass.
@@ -129,14 +141,35 @@ public final class GoldenVerifier {
         GoldenRecording today = GoldenRecording.of(repo, entry);
         Path fresh = freshTrace(entry);
         today.record(repo, fresh);
-        return failure(entry, GoldenResult.Status.NEW, today.updates(), "new golden, pending review as "
+        return failure(entry, GoldenResult.Status.NEW, today.lastUpdate(), "new golden, pending review as "
                 + repo.relative(fresh), entry.label() + ": " + golden + " does not exist yet; recorded as pending "
                 + repo.relative(fresh) + "\n" + commands(entry, false), null, start);
     }
 
+    /**
+     * For a branch whose parent's run is no longer the one it was recorded from (the parent's state
+     * at the branch's update differs), one line saying so; else null. A parent only re-encoded
+     * keeps its run, so its branches are unaffected.
+     */
+    private String parentChange(GoldenEntry entry, Trace golden, GoldenRecording today) throws IOException {
+        Parent recorded = golden.run().parent();
+        Parent now = today.run().parent();
+        if (!entry.isBranch() || recorded == null || now == null || recorded.start().equals(now.start())) {
+            return null;
+        }
+        String parent = repo.relative(repo.goldenDir().resolve(entry.branch().parent() + ".mcap"));
+        if (recorded.update() != now.update()) {
+            return "its parent update changed: the branch was recorded from update " + recorded.update() + " of "
+                    + recorded.file() + ", the manifest now says update " + now.update() + " of " + parent;
+        }
+        return "its parent changed: the state hash of " + parent + " at update " + now.update() + " is now "
+                + DoubleBits.hex64(now.stateHash()) + ", the branch was recorded from "
+                + DoubleBits.hex64(recorded.stateHash());
+    }
+
     /** Whether the golden was recorded from exactly the run the entry describes today. */
-    private boolean sameRun(Trace golden, GoldenRecording today) {
-        return golden.run().equals(today.run()) && golden.updates() == today.updates()
+    private boolean sameRun(Trace golden, GoldenRecording today) throws IOException {
+        return golden.run().sameRunAs(today.run()) && golden.updates() == today.lastUpdate()
                 && golden.stateEvery() == repo.manifest().recording().stateEvery()
                 && golden.keyframeEvery() == repo.manifest().recording().keyframeEvery();
     }

@@ -62,7 +62,8 @@ public final class Branch {
                         + DoubleBits.hex64(simulation.stateHash()) + " ('spacetow replay' shows where)");
             }
         }
-        Parent named = new Parent(parentFile.getFileName().toString(), Sha256.hex(parentFile), at);
+        Parent named = new Parent(parentFile.getFileName().toString(), Sha256.hex(parentFile), at,
+                simulation.stateHash());
         RunInfo run = parent.run().branchedFrom(named, inputName, Sha256.hex(scriptText));
         return new Branch(run, at, simulation);
     }

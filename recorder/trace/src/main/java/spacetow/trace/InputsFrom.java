@@ -34,4 +34,18 @@ final class InputsFrom extends AbstractList<InputFrame> implements RandomAccess 
     public int size() {
         return first + frames.size();
     }
+
+    /**
+     * Equal to inputs read from the same update holding the same frames (two branches, or a
+     * branch in two formats): the list's own equality would ask for the frames never read.
+     */
+    @Override
+    public boolean equals(Object o) {
+        return o instanceof InputsFrom other && first == other.first && frames.equals(other.frames);
+    }
+
+    @Override
+    public int hashCode() {
+        return 31 * first + frames.hashCode();
+    }
 }

@@ -90,6 +90,7 @@ final class JsonTraceWriter implements TraceOutput {
             m.put(TraceFormat.PARENT_FILE, run.parent().file());
             m.put(TraceFormat.PARENT_SHA256, run.parent().sha256());
             m.put(TraceFormat.PARENT_UPDATE, Long.toString(run.parent().update()));
+            m.put(TraceFormat.PARENT_STATE_HASH, DoubleBits.hex64(run.parent().stateHash()));
         }
         if (options.contacts()) {
             m.put("contacts", "true");

@@ -104,7 +104,7 @@ public final class LiveRecording {
             throw new IllegalArgumentException("a recording from the current state needs a session that has made an"
                     + " update; start one from the beginning instead");
         }
-        RunInfo continued = run.branchedFrom(new Parent("", "", playing.updates()), run.inputSource(), run.inputSha256());
+        RunInfo continued = run.branchedFrom(new Parent("", "", playing.updates(), playing.stateHash()), run.inputSource(), run.inputSha256());
         return new LiveRecording(continued, options, out, playing);
     }
 

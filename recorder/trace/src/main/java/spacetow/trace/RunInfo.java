@@ -34,6 +34,19 @@ public record RunInfo(String kind, String sourceFile, String sourceText, WorldCo
         return new RunInfo(kind, sourceFile, sourceText, config, seed, source, sha256, from);
     }
 
+    /**
+     * Whether {@code other} is the same run: equal but for the file its parent was read from
+     * ({@link Parent#start()}), so a branch stays the same run when its parent is re-encoded.
+     */
+    public boolean sameRunAs(RunInfo other) {
+        return startOnly().equals(other.startOnly());
+    }
+
+    private RunInfo startOnly() {
+        return parent == null ? this : new RunInfo(kind, sourceFile, sourceText, config, seed, inputSource, inputSha256,
+                parent.start());
+    }
+
     /** The level or scene id: the file name without directories and ".json". */
     public String sourceId() {
         String name = sourceFile.substring(sourceFile.lastIndexOf('/') + 1);

@@ -84,8 +84,11 @@ final class TraceContents {
             throw new TraceFormatException("metadata " + TraceFormat.RUN_METADATA + "." + TraceFormat.PARENT_UPDATE
                     + " must be >= 1 but was " + update);
         }
+        String hash = run.get(TraceFormat.PARENT_STATE_HASH);
         return new Parent(TraceReader.required(run, TraceFormat.PARENT_FILE),
-                TraceReader.required(run, TraceFormat.PARENT_SHA256), update);
+                TraceReader.required(run, TraceFormat.PARENT_SHA256), update,
+                hash == null ? 0 : DoubleBits.parse64(hash, "metadata " + TraceFormat.RUN_METADATA + "."
+                        + TraceFormat.PARENT_STATE_HASH));
     }
 
     Trace trace(Map<String, String> run, Map<String, String> environment) {

@@ -44,6 +44,7 @@ public final class TraceFormat {
     public static final String PARENT_FILE = "parent_file";
     public static final String PARENT_SHA256 = "parent_sha256";
     public static final String PARENT_UPDATE = "parent_update";
+    public static final String PARENT_STATE_HASH = "parent_state_hash";
     /**
      * Run metadata: the state-hash definition ({@code crappy.world.StateHash#DEFINITION}) the
      * trace's hashes were made with. Traces recorded before the key was written do not have it.

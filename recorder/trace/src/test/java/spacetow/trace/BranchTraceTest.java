@@ -73,8 +73,10 @@ class BranchTraceTest {
         assertEquals(AT + crash.size(), branch.updates());
         assertEquals(AT + 1, branch.states().firstKey());
         Parent named = branch.run().parent();
-        assertEquals(new Parent("parent.mcap", Sha256.hex(Files.readAllBytes(parentFile)), AT), named);
+        assertEquals(new Parent("parent.mcap", Sha256.hex(Files.readAllBytes(parentFile)), AT,
+                parent.states().get(AT).hash()), named);
         assertEquals("650", branch.runMetadata().get("parent_update"));
+        assertEquals(DoubleBits.hex64(parent.states().get(AT).hash()), branch.runMetadata().get("parent_state_hash"));
         assertEquals("level1-crash.txt", branch.run().inputSource());
         assertEquals(parent.states().get(AT).hash(), DoubleBits.parse64(branch.keyframes().get(AT).path("hash").asText(), "hash"));
     }

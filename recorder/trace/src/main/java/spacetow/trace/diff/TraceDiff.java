@@ -35,10 +35,12 @@ public final class TraceDiff {
      * Run metadata that is reported but does not make traces differ: the engine version changes
      * with every release, a run reads the same from either trace format, recording contacts
      * adds a channel without changing the run, and the state-hash definition changes what the
-     * hashes are, not the run (traces of two definitions compare by their states' bits alone).
+     * hashes are, not the run (traces of two definitions compare by their states' bits alone); a
+     * branch's parent file name and SHA-256 say which file it was made from, while its start is
+     * parent_update and parent_state_hash, which are compared.
      */
     static final Set<String> NOTED_ONLY = Set.of("engine_version", "format_version", "contacts",
-            TraceFormat.HASH_VERSION);
+            TraceFormat.HASH_VERSION, TraceFormat.PARENT_FILE, TraceFormat.PARENT_SHA256);
 
     private final Trace expected;
     private final Trace actual;
