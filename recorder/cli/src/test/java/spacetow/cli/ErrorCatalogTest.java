@@ -101,9 +101,18 @@ class ErrorCatalogTest {
         goldenCheckout("g-badscript", manifest.replace("fixtures/inputs/crash.txt", "fixtures/inputs/missing.txt"));
         goldenCheckout("g-escape", manifest.replace("fixtures/inputs/crash.txt", "../outside.txt"));
         goldenCheckout("g-badmanifest", manifest.substring(0, 60));
+        String root = "\"covers\": \"a short run\"}";
+        goldenCheckout("g-orphan", manifest.replace(root, root + ",\n" + branch("drop", "gone")));
+        goldenCheckout("g-cycle", manifest.replace(root, root + ",\n" + branch("b", "c") + ",\n" + branch("c", "b")));
         Path pending = goldenCheckout("g-badpending", manifest).resolve("golden").resolve(".pending");
         Files.createDirectory(pending);
         Files.writeString(pending.resolve("crash.mcap"), "not a trace\n");
+    }
+
+    /** A manifest entry for a branch {@code name} of {@code parent}. */
+    private static String branch(String name, String parent) {
+        return "    {\"trace\": \"" + name + ".mcap\", \"level\": 1, \"script\": \"fixtures/inputs/crash.txt\","
+                + " \"branch\": {\"parent\": \"" + parent + "\", \"at\": 2}, \"covers\": \"a branch\"}";
     }
 
     private static Path goldenCheckout(String name, String manifest) throws IOException {

@@ -96,14 +96,14 @@ final class GoldenRecording {
      * write's own error, naming {@code out} and the reason.
      */
     void record(GoldenRepo repo, Path out, RecordingOptions options) throws IOException {
+        Branch start = entry.isBranch() ? branch() : null; // a missing parent fails before anything is created
+        branch = null; // its simulation is consumed by the recording
         Files.createDirectories(out.toAbsolutePath().getParent());
         try {
-            if (!entry.isBranch()) {
+            if (start == null) {
                 Recorder.record(run, script.frames(), script.size(), options, out);
                 return;
             }
-            Branch start = branch();
-            branch = null; // its simulation is consumed by the recording
             try (OutputFile file = OutputFile.claim(out, true, List.of(parentFile()))) {
                 Recorder.record(start, script.frames(), options, file, update -> {
                 }, Recorder.NEVER);
