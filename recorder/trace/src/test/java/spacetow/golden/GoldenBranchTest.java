@@ -86,6 +86,7 @@ class GoldenBranchTest {
         assertEquals(List.of(parent, branch), GoldenOrder.withBranches(manifest, List.of(parent)));
         assertEquals(List.of(parent, branch), GoldenOrder.parentsFirst(manifest, List.of(branch, parent)));
         assertEquals(List.of(branch), GoldenOrder.withBranches(manifest, List.of(branch)));
+        assertEquals(List.of(PARENT, BRANCH), repo.pending().acceptOrder(List.of(BRANCH, PARENT)));
         assertEquals(GoldenUpdater.Change.UNCHANGED, new GoldenUpdater(repo).update(branch).change());
     }
 }

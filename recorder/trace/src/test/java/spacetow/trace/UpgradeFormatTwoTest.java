@@ -10,18 +10,14 @@ import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.HashMap;
 import java.util.HexFormat;
 import java.util.List;
 import java.util.Map;
-import java.util.TreeMap;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import spacetow.input.InputScript;
-import spacetow.mcap.Channel;
 import spacetow.mcap.Message;
-import spacetow.mcap.Metadata;
 import spacetow.trace.proto.Body;
 import spacetow.trace.proto.Keyframe;
 import spacetow.trace.proto.State;
@@ -95,26 +91,8 @@ class UpgradeFormatTwoTest {
      * update's state one ulp off.
      */
     private Path oldHashes(long changed) throws IOException {
-        Path out = dir.resolve("old-" + changed + ".mcap");
-        Map<Integer, String> topics = new HashMap<>();
-        McapRecordCopy.copy(fresh, out, r -> {
-            if (r instanceof Metadata m && m.name().equals(TraceFormat.RUN_METADATA)) {
-                Map<String, String> values = new TreeMap<>(m.metadata());
-                values.remove(TraceFormat.HASH_VERSION);
-                return new Metadata(m.name(), values);
-            }
-            if (r instanceof Channel c) {
-                topics.put(c.id(), c.topic());
-            }
-            if (r instanceof Message m && TraceFormat.STATE.equals(topics.get(m.channelId()))) {
-                return new Message(m.channelId(), m.sequence(), m.logTime(), m.publishTime(), state(m.data(), changed));
-            }
-            if (r instanceof Message m && TraceFormat.KEYFRAMES.equals(topics.get(m.channelId()))) {
-                return new Message(m.channelId(), m.sequence(), m.logTime(), m.publishTime(), keyframe(m.data()));
-            }
-            return r;
-        });
-        return out;
+        return OlderHashes.copy(fresh, dir.resolve("old-" + changed + ".mcap"),
+                (topic, data) -> topic.equals(TraceFormat.STATE) ? state(data, changed) : keyframe(data));
     }
 
     private static byte[] state(byte[] data, long changed) {

@@ -11,16 +11,11 @@ import crappy.world.StateHash;
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.file.Path;
-import java.util.HashMap;
 import java.util.Map;
-import java.util.TreeMap;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import spacetow.input.InputScript;
-import spacetow.mcap.Channel;
-import spacetow.mcap.Message;
-import spacetow.mcap.Metadata;
 
 /**
  * {@code trace upgrade} of a format-1 trace whose hashes are of another state-hash definition:
@@ -79,24 +74,7 @@ class UpgradeRehashTest {
      * that update's state one ulp off.
      */
     private Path oldHashes(long changed) throws IOException {
-        Path out = dir.resolve("old-" + changed + ".mcap");
-        Map<Integer, String> topics = new HashMap<>();
-        McapRecordCopy.copy(recorded, out, r -> {
-            if (r instanceof Metadata m && m.name().equals(TraceFormat.RUN_METADATA)) {
-                Map<String, String> values = new TreeMap<>(m.metadata());
-                values.remove(TraceFormat.HASH_VERSION);
-                return new Metadata(m.name(), values);
-            }
-            if (r instanceof Channel c) {
-                topics.put(c.id(), c.topic());
-            }
-            if (r instanceof Message m && (TraceFormat.STATE.equals(topics.get(m.channelId()))
-                    || TraceFormat.KEYFRAMES.equals(topics.get(m.channelId())))) {
-                return new Message(m.channelId(), m.sequence(), m.logTime(), m.publishTime(), edited(m.data(), changed));
-            }
-            return r;
-        });
-        return out;
+        return OlderHashes.copy(recorded, dir.resolve("old-" + changed + ".mcap"), (topic, data) -> edited(data, changed));
     }
 
     private static byte[] edited(byte[] data, long changed) {
