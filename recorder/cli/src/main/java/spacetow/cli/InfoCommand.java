@@ -16,6 +16,7 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
+import spacetow.trace.DoubleBits;
 import spacetow.trace.Trace;
 
 /** {@code spacetow info}: what a trace holds. */
@@ -57,7 +58,8 @@ final class InfoCommand implements Callable<Integer> {
                         + " after its parent's update " + trace.parentUpdate() + ")"));
         if (trace.run().parent() != null) {
             line(out, "branched from", trace.run().parent().file() + " (sha256 " + trace.run().parent().sha256()
-                    + ") at update " + trace.run().parent().update());
+                    + ") at update " + trace.run().parent().update() + ", state hash "
+                    + DoubleBits.hex64(trace.run().parent().stateHash()));
         }
         line(out, "duration", Durations.seconds(trace.updates(), trace.run().config().deltaT()) + " simulated");
         line(out, "states", trace.states().size() + " (every " + trace.stateEvery() + " updates)");
@@ -94,6 +96,7 @@ final class InfoCommand implements Callable<Integer> {
             g.writeStringField("file", trace.run().parent().file());
             g.writeStringField("sha256", trace.run().parent().sha256());
             g.writeNumberField("update", trace.run().parent().update());
+            g.writeStringField("stateHash", DoubleBits.hex64(trace.run().parent().stateHash()));
             g.writeEndObject();
         }
         g.writeNumberField("seconds", trace.updates() * trace.run().config().deltaT());

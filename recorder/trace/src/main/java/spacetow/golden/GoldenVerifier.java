@@ -162,6 +162,10 @@ public final class GoldenVerifier {
             return "its parent update changed: the branch was recorded from update " + recorded.update() + " of "
                     + recorded.file() + ", the manifest now says update " + now.update() + " of " + parent;
         }
+        if (recorded.stateHash() == 0) {
+            return "it was recorded before branches named their parent's state hash, so its start cannot be"
+                    + " checked; re-record it (golden update --only " + entry.name() + ")";
+        }
         return "its parent changed: the state hash of " + parent + " at update " + now.update() + " is now "
                 + DoubleBits.hex64(now.stateHash()) + ", the branch was recorded from "
                 + DoubleBits.hex64(recorded.stateHash());
