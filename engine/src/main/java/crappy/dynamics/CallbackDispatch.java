@@ -35,11 +35,25 @@ final class CallbackDispatch {
             }
             Body a = contacts.bodyA[k];
             Body b = contacts.bodyB[k];
-            a.callbacks().collidedWith(b.view());
-            b.callbacks().collidedWith(a.view());
-            markHit(a, b.tags());
-            markHit(b, a.tags());
-            touched = true;
+            // a body without callbacks (BodyCallbacks.NONE, whose methods do nothing) is neither
+            // told nor marked: the calls the others get, and their order, are the same
+            BodyCallbacks toA = a.callbacks();
+            BodyCallbacks toB = b.callbacks();
+            boolean toldA = toA != BodyCallbacks.NONE;
+            boolean toldB = toB != BodyCallbacks.NONE;
+            if (toldA) {
+                toA.collidedWith(b.view());
+            }
+            if (toldB) {
+                toB.collidedWith(a.view());
+            }
+            if (toldA) {
+                markHit(a, b.tags());
+            }
+            if (toldB) {
+                markHit(b, a.tags());
+            }
+            touched |= toldA || toldB;
         }
         if (touched) {
             dispatchTags(maxBodyIndex);
