@@ -39,7 +39,7 @@ public final class SceneBenchmark {
     private static final List<BenchScene> SCENES = List.of(new RainScene(), new PyramidScene(), new CaveScene());
 
     /** One scene's figures. */
-    public record Result(String scene, Preset preset, int updates, double microsPerUpdate, long hash,
+    public record Result(String scene, int updates, double microsPerUpdate, long hash,
             String qualityName, double quality, long bytesPerUpdate, long steadyBytesPerUpdate, AsleepCost asleep) {
         /**
          * The documented line: {@code scene=<name> us_per_update=<median> hash=<hex> <quality>=<value>
@@ -70,6 +70,16 @@ public final class SceneBenchmark {
         return preset.applyTo(new WorldConfig(GRAVITY, DELTA_T, 1, 1, Integrator.SEMI_IMPLICIT_EULER)).withSleep(sleep);
     }
 
+    /**
+     * The same with the solver knobs of {@code setting}, spelt as the study labels its points
+     * (integrator/iterations/substeps/velocity passes/position passes/timing, e.g.
+     * {@code sie/1/1/4/1/this}); a malformed one is rejected naming what is wrong.
+     */
+    public static WorldConfig config(String setting, SleepSettings sleep) {
+        return Setting.parse(setting).applyTo(new WorldConfig(GRAVITY, DELTA_T, 1, 1, Integrator.SEMI_IMPLICIT_EULER))
+                .withSleep(sleep);
+    }
+
     /** Runs the scene called {@code name} without sleeping; an unknown name is rejected naming the known ones. */
     public static Result run(String name, Preset preset) {
         return run(name, preset, SleepSettings.OFF);
@@ -77,8 +87,13 @@ public final class SceneBenchmark {
 
     /** Runs the scene called {@code name} with {@code sleep}. */
     public static Result run(String name, Preset preset, SleepSettings sleep) {
+        return run(name, config(preset, sleep));
+    }
+
+    /** Runs the scene called {@code name} with {@code config} (deltaT and gravity as {@link #config} sets them). */
+    public static Result run(String name, WorldConfig config) {
         BenchScene scene = scene(name);
-        WorldConfig config = config(preset, sleep);
+        SleepSettings sleep = config.sleep();
         World probed = scene.build(config);
         QualityProbe probe = scene.probe(probed);
         int asleepAt = -1;
@@ -108,7 +123,7 @@ public final class SceneBenchmark {
         int secondHalf = scene.updates() - scene.updates() / 2;
         long steadyPerUpdate = Math.round((double) steadyBytes / ((long) TIMED_RUNS * secondHalf));
         AsleepCost asleep = sleep.enabled() ? AsleepCost.measure(scene, config, asleepAt) : null;
-        return new Result(scene.name(), preset, scene.updates(), micros, hash, scene.qualityName(), probe.value(),
+        return new Result(scene.name(), scene.updates(), micros, hash, scene.qualityName(), probe.value(),
                 bytesPerUpdate, steadyPerUpdate, asleep);
     }
 

@@ -2,6 +2,7 @@ package spacetow.bench;
 
 import crappy.dynamics.SleepSettings;
 import crappy.world.Preset;
+import crappy.world.WorldConfig;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
@@ -17,45 +18,74 @@ import java.util.Map;
  * quality plot per scene, and for each reference point whether one of our settings dominates it:
  * no slower and no less accurate.
  *
- * <p>Our points are {@link SceneBenchmark#run} of each preset in {@link #settings}, with sleeping
+ * <p>Our points are {@link SceneBenchmark#run} of each setting in {@link #settings}, with sleeping
  * off and on; the reference points are read, not run, so the plots can be redrawn anywhere and
  * the other engine's figures stay those of the machine and load they were measured at.
  */
 public final class SceneFrontier {
-    /** One of our settings on a scene: a preset with sleeping off or on, and its measured line. */
-    record Point(Preset preset, boolean sleep, SceneBenchmark.Result result) {
-        /** As the command line spells the setting, e.g. {@code balanced --sleep}. */
-        String label() {
-            return (preset == Preset.DEFAULT ? "balanced" : preset.label()) + (sleep ? " --sleep" : "");
-        }
+    /**
+     * The study's operating points beside the presets (docs/accuracy.md, "Operating points"): per
+     * bench scene, the cheapest setting found that is no less accurate than Box2D v3 there —
+     * pyramid (top drift at most 0.039 m), then rain (deepest overlap at most 0.44 m). The cave
+     * needs none: {@code fast --sleep} already dominates Box2D there.
+     */
+    static final List<String> OPERATING_POINTS = List.of("sie/1/4/8/2/this", "sie/1/1/2/0/this");
 
+    /** One of our settings on a scene, as the command line spells it (e.g. {@code balanced --sleep}), and its measured line. */
+    record Point(String label, SceneBenchmark.Result result) {
         boolean dominates(ReferencePoint r) {
             return result.microsPerUpdate() <= r.microsPerUpdate() && result.quality() <= r.quality();
         }
     }
 
+    /** A setting to run, sleeping off and on: its label and its configuration with sleeping off. */
+    private record Candidate(String label, WorldConfig config) {
+    }
+
     private SceneFrontier() {
     }
 
-    /** Our settings: {@code fast} and {@code balanced} ({@link Preset#DEFAULT}), not {@code accurate}, whose 200 iterations would take hours on rain; {@code quick}: {@code fast} only. */
-    static List<Preset> settings(boolean quick) {
-        return quick ? List.of(Preset.FAST) : List.of(Preset.FAST, Preset.DEFAULT);
+    /**
+     * Our settings: {@code fast}, {@code balanced} ({@link Preset#DEFAULT}) and the
+     * {@link #OPERATING_POINTS}, not {@code accurate}, whose 50 collision passes per update would
+     * take hours on rain; {@code quick}: {@code fast} only; then each of {@code extra} (study labels
+     * such as {@code sie/1/1/4/1/this}) not already among them.
+     */
+    static List<Candidate> settings(boolean quick, List<String> extra) {
+        Map<String, Candidate> byLabel = new LinkedHashMap<>();
+        byLabel.put("fast", new Candidate("fast", SceneBenchmark.config(Preset.FAST, SleepSettings.OFF)));
+        if (!quick) {
+            byLabel.put("balanced", new Candidate("balanced", SceneBenchmark.config(Preset.DEFAULT, SleepSettings.OFF)));
+        }
+        List<String> labels = new ArrayList<>(quick ? List.of() : OPERATING_POINTS);
+        labels.addAll(extra);
+        for (String label : labels) {
+            String l = label.strip();
+            byLabel.putIfAbsent(l, new Candidate(l, SceneBenchmark.config(l, SleepSettings.OFF)));
+        }
+        return List.copyOf(byLabel.values());
+    }
+
+    /** Rejects a malformed setting label among {@code extra} before anything runs, naming what is wrong. */
+    public static void checkSettings(List<String> extra) {
+        settings(true, extra);
     }
 
     /**
-     * Runs {@code scenes}, prints one line per point and per reference point and one dominance line
-     * per reference point to {@code out}, and writes {@code frontier.csv} and {@code <scene>.png}
-     * into {@code dir} (whole or not at all; earlier files replaced only with {@code replace}).
-     * Returns the files written.
+     * Runs {@code scenes} at {@link #settings} (with {@code extra}), prints one line per point and
+     * per reference point and one dominance line per reference point to {@code out}, and writes
+     * {@code frontier.csv} and {@code <scene>.png} into {@code dir} (whole or not at all; earlier
+     * files replaced only with {@code replace}). Returns the files written.
      */
-    public static List<Path> run(List<String> scenes, List<ReferencePoint> reference, boolean quick, Path dir,
-            boolean replace, PrintWriter out) throws IOException {
+    public static List<Path> run(List<String> scenes, List<ReferencePoint> reference, boolean quick, List<String> extra,
+            Path dir, boolean replace, PrintWriter out) throws IOException {
+        List<Candidate> settings = settings(quick, extra);
         List<Point> ours = new ArrayList<>();
         for (String scene : scenes) {
-            for (Preset preset : settings(quick)) {
+            for (Candidate c : settings) {
                 for (boolean sleep : new boolean[] {false, true}) {
-                    Point p = new Point(preset, sleep,
-                            SceneBenchmark.run(scene, preset, sleep ? SleepSettings.ON : SleepSettings.OFF));
+                    Point p = new Point(c.label() + (sleep ? " --sleep" : ""),
+                            SceneBenchmark.run(scene, c.config().withSleep(sleep ? SleepSettings.ON : SleepSettings.OFF)));
                     out.println("ours " + p.label() + ": " + p.result().line());
                     out.flush();
                     ours.add(p);

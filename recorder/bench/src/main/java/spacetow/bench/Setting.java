@@ -68,6 +68,49 @@ record Setting(Integrator integrator, int iterations, int substeps, ContactSetti
     }
 
     /**
+     * The setting {@link #label} spells (without {@code +sleep}, and sleeping off), e.g.
+     * {@code sie/1/1/4/1/this}; anything else is rejected naming the part that is wrong and what it
+     * must be.
+     */
+    static Setting parse(String label) {
+        String[] f = label.strip().split("/", -1);
+        if (f.length != 6) {
+            throw new IllegalArgumentException("setting must be integrator/iterations/substeps/velocity passes/"
+                    + "position passes/timing, e.g. sie/1/1/4/1/this, but was '" + label + "'");
+        }
+        Integrator integrator = switch (f[0]) {
+            case "sie" -> Integrator.SEMI_IMPLICIT_EULER;
+            case "heun" -> Integrator.IMPROVED_EULER;
+            case "rk4" -> Integrator.RK4;
+            default -> throw new IllegalArgumentException("setting '" + label + "': integrator must be sie, heun or rk4 but was '"
+                    + f[0] + "'");
+        };
+        ImpulseTiming timing = switch (f[5]) {
+            case "this" -> ImpulseTiming.THIS_ITERATION;
+            case "next" -> ImpulseTiming.NEXT_ITERATION;
+            default -> throw new IllegalArgumentException("setting '" + label + "': timing must be this or next but was '"
+                    + f[5] + "'");
+        };
+        ContactSettings contacts = new ContactSettings(count(label, "velocity passes", f[3], 1),
+                count(label, "position passes", f[4], 0), timing);
+        return new Setting(integrator, count(label, "iterations", f[1], 1), count(label, "substeps", f[2], 1), contacts);
+    }
+
+    private static int count(String label, String what, String text, int least) {
+        int n;
+        try {
+            n = Integer.parseInt(text);
+        } catch (NumberFormatException e) {
+            n = Integer.MIN_VALUE;
+        }
+        if (n < least || n > 10_000) {
+            throw new IllegalArgumentException("setting '" + label + "': " + what + " must be an integer from " + least
+                    + " to 10000 but was '" + text + "'");
+        }
+        return n;
+    }
+
+    /**
      * integrator/iterations/sub-steps/velocity passes/position passes/timing, e.g.
      * {@code rk4/1/1/8/3/this}, with {@code +sleep} when sleeping is on.
      */

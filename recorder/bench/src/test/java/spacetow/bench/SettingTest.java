@@ -61,6 +61,35 @@ class SettingTest {
     }
 
     @Test
+    void parseReadsWhatLabelWrites() {
+        for (Setting s : new Setting[] {new Setting(Integrator.RK4, 2, 2, TUNED), new Setting(Integrator.SEMI_IMPLICIT_EULER, 100, 2),
+                new Setting(Integrator.IMPROVED_EULER, 1, 4, new ContactSettings(1, 0, ImpulseTiming.THIS_ITERATION))}) {
+            assertEquals(s, Setting.parse(s.label()), s.label());
+        }
+        assertEquals(Setting.of(Preset.FAST), Setting.parse(" rk4/2/2/8/3/this "), "surrounding blanks ignored");
+    }
+
+    @Test
+    void parseRejectsEachMalformedPartNamingItAndWhatItMustBe() {
+        assertEquals("setting must be integrator/iterations/substeps/velocity passes/position passes/timing, e.g. "
+                + "sie/1/1/4/1/this, but was 'rk4/2/2'", rejection("rk4/2/2"));
+        assertEquals("setting 'rk5/1/1/4/1/this': integrator must be sie, heun or rk4 but was 'rk5'",
+                rejection("rk5/1/1/4/1/this"));
+        assertEquals("setting 'sie/x/1/4/1/this': iterations must be an integer from 1 to 10000 but was 'x'",
+                rejection("sie/x/1/4/1/this"));
+        assertEquals("setting 'sie/1/1/0/1/this': velocity passes must be an integer from 1 to 10000 but was '0'",
+                rejection("sie/1/1/0/1/this"));
+        assertEquals("setting 'sie/1/1/4/-1/this': position passes must be an integer from 0 to 10000 but was '-1'",
+                rejection("sie/1/1/4/-1/this"));
+        assertEquals("setting 'sie/1/1/4/1/now': timing must be this or next but was 'now'", rejection("sie/1/1/4/1/now"));
+    }
+
+    private static String rejection(String label) {
+        return org.junit.jupiter.api.Assertions.assertThrows(IllegalArgumentException.class, () -> Setting.parse(label))
+                .getMessage();
+    }
+
+    @Test
     void sleepingReachesTheWorldAndTheReference() {
         Setting s = Setting.of(Preset.FAST).withSleep(SleepSettings.ON);
         assertEquals(SleepSettings.ON, s.applyTo(WorldConfig.DEFAULT).sleep());

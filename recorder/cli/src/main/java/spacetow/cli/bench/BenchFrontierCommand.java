@@ -5,6 +5,7 @@ import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
@@ -29,7 +30,8 @@ import spacetow.files.OutputWriteException;
  * points, one plot per scene, and which of our settings dominate each Box2D point (docs/bench.md).
  */
 @Command(name = "frontier", mixinStandardHelpOptions = true,
-        description = "Run the bench scenes at the presets fast and balanced, sleeping off and on, beside Box2D v3's "
+        description = "Run the bench scenes at the presets fast and balanced and the study's operating points (and any "
+                + "--setting), sleeping off and on, beside Box2D v3's "
                 + "committed points (docs/accuracy/box2d-scenes.csv): print every point and, per Box2D point, "
                 + "dominated_by=<our settings no slower and no less accurate, or none>; write frontier.csv and "
                 + "<scene>.png into target/bench/frontier (or --out-dir); docs/accuracy/frontier only with --write-docs.")
@@ -37,8 +39,14 @@ final class BenchFrontierCommand implements Callable<Integer> {
     @Parameters(arity = "0..*", paramLabel = "SCENE", description = "rain, pyramid or cave (default: all three).")
     List<String> scenes;
 
-    @Option(names = "--quick", description = "Preset fast only (for tests); the documented figures come from a full run.")
+    @Option(names = "--quick", description = "Preset fast (and any --setting) only, for tests; the documented figures "
+            + "come from a full run.")
     boolean quick;
+
+    @Option(names = "--setting", paramLabel = "SETTING", description = "Also run this setting, sleeping off and on, "
+            + "spelt integrator/iterations/substeps/velocity passes/position passes/timing as the accuracy study labels "
+            + "its points, e.g. sie/1/1/4/1/this (repeatable).")
+    List<String> settings = new ArrayList<>();
 
     @Option(names = "--box2d", paramLabel = "FILE", description = "Box2D's points, as scripts/reference-engines/box2d.sh "
             + "--csv writes them (default: docs/accuracy/box2d-scenes.csv in the repository).")
@@ -67,6 +75,11 @@ final class BenchFrontierCommand implements Callable<Integer> {
                         + " but was " + scene);
             }
         }
+        try {
+            SceneFrontier.checkSettings(settings);
+        } catch (IllegalArgumentException e) {
+            throw new UserInputException("--setting: " + e.getMessage(), e);
+        }
         Path root = RepoRoot.get();
         Path file = box2d != null ? box2d : root.resolve("docs").resolve("accuracy").resolve("box2d-scenes.csv");
         List<ReferencePoint> reference = reference(file);
@@ -77,7 +90,7 @@ final class BenchFrontierCommand implements Callable<Integer> {
         Files.createDirectories(dir);
         List<Path> written;
         try (ExclusiveLock lock = Outputs.lockDirectory("--out-dir", dir)) {
-            written = SceneFrontier.run(chosen, reference, quick, dir, replace, out);
+            written = SceneFrontier.run(chosen, reference, quick, settings, dir, replace, out);
         } catch (OutputRefusedException | OutputWriteException e) {
             throw new UserInputException("--out-dir " + e.getMessage(), e);
         }

@@ -2,6 +2,7 @@ package spacetow.cli.bench;
 
 import crappy.dynamics.SleepSettings;
 import crappy.world.Preset;
+import crappy.world.WorldConfig;
 import java.io.PrintWriter;
 import java.util.List;
 import java.util.concurrent.Callable;
@@ -34,6 +35,11 @@ final class BenchSceneCommand implements Callable<Integer> {
     @Option(names = "--preset", paramLabel = PresetNames.LABELS, description = "Solver preset (default: ${DEFAULT-VALUE}).")
     String preset = "fast";
 
+    @Option(names = "--setting", paramLabel = "SETTING", description = "Instead of --preset: the solver knobs spelt "
+            + "integrator/iterations/substeps/velocity passes/position passes/timing, as the accuracy study labels its "
+            + "points, e.g. sie/1/1/4/1/this.")
+    String setting;
+
     @Option(names = "--sleep", description = "Let still bodies fall asleep (engine default tolerances: 0.05 m/s, "
             + "10 deg/s, 0.5 s), as the reference engines do by default. Off unless given.")
     boolean sleep;
@@ -48,6 +54,9 @@ final class BenchSceneCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
+        if (setting != null && spec.commandLine().getParseResult().hasMatchedOption("--preset")) {
+            throw new UserInputException("--setting and --preset cannot both be given: --setting names every solver knob");
+        }
         Preset chosen = PresetNames.named(spec, "--preset", preset);
         for (String scene : scenes) {
             if (!SceneBenchmark.names().contains(scene)) {
@@ -58,10 +67,21 @@ final class BenchSceneCommand implements Callable<Integer> {
         SleepSettings sleeping = sleepSettings();
         PrintWriter out = spec.commandLine().getOut();
         for (String scene : scenes) {
-            out.println(SceneBenchmark.run(scene, chosen, sleeping).line());
+            out.println(SceneBenchmark.run(scene, config(chosen, sleeping)).line());
             out.flush();
         }
         return ExitCode.OK;
+    }
+
+    private WorldConfig config(Preset chosen, SleepSettings sleeping) {
+        if (setting == null) {
+            return SceneBenchmark.config(chosen, sleeping);
+        }
+        try {
+            return SceneBenchmark.config(setting, sleeping);
+        } catch (IllegalArgumentException e) {
+            throw new UserInputException("--setting: " + e.getMessage(), e);
+        }
     }
 
     private SleepSettings sleepSettings() {

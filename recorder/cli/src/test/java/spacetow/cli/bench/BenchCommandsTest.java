@@ -61,6 +61,31 @@ class BenchCommandsTest {
         assertEquals("spacetow: --preset: preset must be one of fast, balanced, accurate but was 'turbo'", r.err().strip());
     }
 
+    /** {@code --setting} spelt as fast's knobs runs the same world as {@code --preset fast}: the same pinned hash. */
+    @Test
+    void settingSpeltAsFastsKnobsEndsOnFastsHash() {
+        CliRun r = run("bench", "scene", "cave", "--setting", "rk4/2/2/8/3/this");
+        assertEquals(ExitCode.OK, r.code(), r.err());
+        assertTrue(r.out().contains("hash=" + CAVE_FAST_HASH), "actual line: " + r.out());
+    }
+
+    @Test
+    void malformedSettingIsBadInputNamingThePartAndWhatItMustBe() {
+        CliRun r = run("bench", "scene", "cave", "--setting", "sie/1/0/4/1/this");
+        assertEquals(ExitCode.BAD_INPUT, r.code());
+        assertEquals("spacetow: --setting: setting 'sie/1/0/4/1/this': substeps must be an integer from 1 to 10000 but was '0'",
+                r.err().strip());
+        assertEquals("", r.out());
+    }
+
+    @Test
+    void settingAndPresetTogetherAreBadInput() {
+        CliRun r = run("bench", "scene", "cave", "--setting", "sie/1/1/4/1/this", "--preset", "fast");
+        assertEquals(ExitCode.BAD_INPUT, r.code());
+        assertEquals("spacetow: --setting and --preset cannot both be given: --setting names every solver knob",
+                r.err().strip());
+    }
+
     @Test
     void updateBenchmarkPrintsARowPerIntegratorWithCollisionsOffAndOn() {
         CliRun r = run("bench", "update", "--warmup", "3", "--measured", "2");

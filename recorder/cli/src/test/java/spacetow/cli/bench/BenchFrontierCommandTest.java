@@ -40,6 +40,35 @@ class BenchFrontierCommandTest {
         assertEquals(5, rows.size(), "two of ours and two of box2d's: " + rows);
     }
 
+    /** A {@code --setting} is run beside the presets, sleeping off and on, and named as given in the dominance line. */
+    @Test
+    void aGivenSettingIsRunAndNamedInTheDominanceLines(@TempDir Path dir) throws IOException {
+        Path csv = dir.resolve("box2d.csv");
+        Files.writeString(csv, HEADER + "\nbox2d,cave,on,1000000,max_penetration,10,-1\n");
+        Path out = dir.resolve("out");
+        CliRun r = run("bench", "frontier", "cave", "--quick", "--setting", "sie/1/1/4/1/this", "--box2d", csv.toString(),
+                "--out-dir", out.toString());
+        assertEquals(ExitCode.OK, r.code(), r.err());
+        assertTrue(r.out().lines().anyMatch(l -> l.startsWith("ours sie/1/1/4/1/this --sleep: scene=cave ")), r.out());
+        assertTrue(r.out().lines().toList().contains("scene=cave versus=box2d_(sleeping_on) dominated_by="
+                + "fast,fast_--sleep,sie/1/1/4/1/this,sie/1/1/4/1/this_--sleep"), r.out());
+        assertEquals(6, Files.readAllLines(out.resolve("frontier.csv")).size(), "four of ours and one of box2d's");
+    }
+
+    @Test
+    void aMalformedSettingIsBadInputBeforeAnythingRuns(@TempDir Path dir) throws IOException {
+        Path csv = dir.resolve("box2d.csv");
+        Files.writeString(csv, HEADER + "\n");
+        Path out = dir.resolve("out");
+        CliRun r = run("bench", "frontier", "cave", "--quick", "--setting", "euler/1/1/4/1/this", "--box2d", csv.toString(),
+                "--out-dir", out.toString());
+        assertEquals(ExitCode.BAD_INPUT, r.code());
+        assertEquals("spacetow: --setting: setting 'euler/1/1/4/1/this': integrator must be sie, heun or rk4 but was 'euler'",
+                r.err().strip());
+        assertEquals("", r.out());
+        assertFalse(Files.exists(out));
+    }
+
     @Test
     void aMalformedReferenceFileIsBadInputNamingFileLineAndValue(@TempDir Path dir) throws IOException {
         Path csv = dir.resolve("box2d.csv");
