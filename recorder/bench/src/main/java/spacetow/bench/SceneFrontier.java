@@ -47,7 +47,7 @@ public final class SceneFrontier {
 
     /**
      * Our settings: {@code fast}, {@code balanced} ({@link Preset#DEFAULT}) and the
-     * {@link #OPERATING_POINTS}, not {@code accurate}, whose 50 collision passes per update would
+     * {@link #OPERATING_POINTS}, not {@code accurate}, whose 25 collision passes per update would
      * take hours on rain; {@code quick}: {@code fast} only; then each of {@code extra} (study labels
      * such as {@code sie/1/1/4/1/this}) not already among them.
      */

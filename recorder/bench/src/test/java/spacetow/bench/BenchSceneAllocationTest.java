@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import crappy.dynamics.SleepSettings;
 import crappy.world.Preset;
 import crappy.world.World;
+import crappy.world.WorldConfig;
 import java.lang.management.ManagementFactory;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.CsvSource;
@@ -19,26 +20,32 @@ import org.junit.jupiter.params.provider.CsvSource;
  * compiler has settled; then two counted runs, of which the quieter must be exactly 0: a stage that
  * allocates does so in every run, while a compiler transition (a deoptimisation re-materialising a
  * scalar-replaced object, as in crappy.world.SteadyStateAllocationTest) happens once.
+ *
+ * <p>Every scene at {@code fast}, and the cave at every preset, as far as test time allows: a
+ * {@code balanced} or {@code accurate} pyramid or rain run takes seconds to minutes
+ * ({@code bench frontier} prints their {@code balanced} figures, and docs/accuracy.md says how the
+ * {@code accurate} ones were measured).
  */
 class BenchSceneAllocationTest {
     private static final com.sun.management.ThreadMXBean THREADS =
             (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
 
-    @ParameterizedTest(name = "{0} at fast, sleeping {1}")
-    @CsvSource({"cave, false", "cave, true", "pyramid, false", "pyramid, true", "rain, false", "rain, true"})
-    void secondHalfOfARunAllocatesNothing(String name, boolean sleep) {
+    @ParameterizedTest(name = "{0} at {1}, sleeping {2}")
+    @CsvSource({"cave, fast, false", "cave, fast, true", "pyramid, fast, false", "pyramid, fast, true", "rain, fast, false",
+        "rain, fast, true", "cave, default, false", "cave, default, true", "cave, accurate, false", "cave, accurate, true"})
+    void secondHalfOfARunAllocatesNothing(String name, String preset, boolean sleep) {
         BenchScene scene = SceneBenchmark.scene(name);
-        SleepSettings settings = sleep ? SleepSettings.ON : SleepSettings.OFF;
-        run(scene, settings);
-        long first = run(scene, settings);
-        long second = run(scene, settings);
+        WorldConfig config = SceneBenchmark.config(Preset.named(preset), sleep ? SleepSettings.ON : SleepSettings.OFF);
+        run(scene, config);
+        long first = run(scene, config);
+        long second = run(scene, config);
         assertEquals(0L, Math.min(first, second),
-                name + " allocated in the second half of both runs (bytes): " + first + ", " + second);
+                name + " at " + preset + " allocated in the second half of both runs (bytes): " + first + ", " + second);
     }
 
-    /** Runs a fresh world of {@code scene} at preset fast; the bytes allocated over its second half. */
-    private static long run(BenchScene scene, SleepSettings sleep) {
-        World world = scene.build(SceneBenchmark.config(Preset.FAST, sleep));
+    /** Runs a fresh world of {@code scene} with {@code config}; the bytes allocated over its second half. */
+    private static long run(BenchScene scene, WorldConfig config) {
+        World world = scene.build(config);
         int half = scene.updates() / 2;
         for (int i = 0; i < half; i++) {
             world.update();
