@@ -177,11 +177,6 @@ public final class Body {
         return type() == BodyType.DYNAMIC && !rotationFrozen ? inverseInertia : 0.0;
     }
 
-    /** Whether the contact solver can move the body at all (a solver inverse mass or inertia above zero). */
-    boolean solverMovable() {
-        return solverInverseMass() > 0.0 || solverInverseInertia() > 0.0;
-    }
-
     /** Position correction: moves the centre of mass by (dx, dy) and turns about it by dAngle. */
     void moveBy(double dx, double dy, double dAngle) {
         cx += dx;

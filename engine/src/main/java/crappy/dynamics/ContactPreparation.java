@@ -8,8 +8,7 @@ package crappy.dynamics;
  * on, the speculative allowances and a two-point contact's 2×2 effective mass. Whatever does not
  * change within a solve is computed here once, so an impulse's dependency chain in the passes is
  * short. Reads the contacts' geometry, the bodies' velocities and poses and the warm-start cache;
- * writes each contact's constraint record, in its place in the colour-ordered
- * {@link ContactConstraints}, and the contacts' approach velocities and anchors.
+ * writes the contacts only.
  */
 final class ContactPreparation {
     /**
@@ -22,77 +21,64 @@ final class ContactPreparation {
     private ContactPreparation() {
     }
 
-    /**
-     * Masses, arms, effective masses, approach velocities, warm start and anchors of contact
-     * {@code k}, written into its constraint record.
-     */
-    static void prepare(ContactSet set, int k, ContactConstraints constraints, WarmStartCache cache) {
-        double[] d = constraints.data;
-        int base = set.record[k] * ContactConstraints.STRIDE;
+    /** Masses, arms, effective masses, approach velocities, warm start and anchors of contact {@code k}. */
+    static void prepare(ContactSet set, int k, WarmStartCache cache) {
+        double[] d = set.data;
+        int base = k * ContactSet.STRIDE;
         Body a = set.bodyA[k];
         Body b = set.bodyB[k];
         double mA = a.solverInverseMass();
         double mB = b.solverInverseMass();
         double iA = a.solverInverseInertia();
         double iB = b.solverInverseInertia();
-        d[base + ContactConstraints.INV_MASS_A] = mA;
-        d[base + ContactConstraints.INV_MASS_B] = mB;
-        d[base + ContactConstraints.INV_INERTIA_A] = iA;
-        d[base + ContactConstraints.INV_INERTIA_B] = iB;
-        double nx = set.normalX[k];
-        double ny = set.normalY[k];
-        d[base + ContactConstraints.NORMAL_X] = nx;
-        d[base + ContactConstraints.NORMAL_Y] = ny;
-        d[base + ContactConstraints.FRICTION] = set.friction[k];
-        d[base + ContactConstraints.SLOP] = set.slop[k];
+        d[base + ContactSet.INV_MASS_A] = mA;
+        d[base + ContactSet.INV_MASS_B] = mB;
+        d[base + ContactSet.INV_INERTIA_A] = iA;
+        d[base + ContactSet.INV_INERTIA_B] = iB;
+        double nx = d[base + ContactSet.NORMAL_X];
+        double ny = d[base + ContactSet.NORMAL_Y];
         // tangent: the normal turned 90° clockwise
         double tx = ny;
         double ty = -nx;
-        d[base + ContactConstraints.PUSH_TAX] = mA * tx;
-        d[base + ContactConstraints.PUSH_TAY] = mA * ty;
-        d[base + ContactConstraints.PUSH_TBX] = mB * tx;
-        d[base + ContactConstraints.PUSH_TBY] = mB * ty;
-        d[base + ContactConstraints.PUSH_NAX] = mA * nx;
-        d[base + ContactConstraints.PUSH_NAY] = mA * ny;
-        d[base + ContactConstraints.PUSH_NBX] = mB * nx;
-        d[base + ContactConstraints.PUSH_NBY] = mB * ny;
-        int first = set.sensorOnly[k] ? -1 : cache.findPair(set.pairKey[k]);
+        d[base + ContactSet.PUSH_TAX] = mA * tx;
+        d[base + ContactSet.PUSH_TAY] = mA * ty;
+        d[base + ContactSet.PUSH_TBX] = mB * tx;
+        d[base + ContactSet.PUSH_TBY] = mB * ty;
+        d[base + ContactSet.PUSH_NAX] = mA * nx;
+        d[base + ContactSet.PUSH_NAY] = mA * ny;
+        d[base + ContactSet.PUSH_NBX] = mB * nx;
+        d[base + ContactSet.PUSH_NBY] = mB * ny;
         for (int i = 0; i < set.pointCount[k]; i++) {
-            int p = base + ContactConstraints.HEADER + i * ContactConstraints.POINT_STRIDE;
+            int p = ContactSet.point(k, i);
             int q = k * ContactSet.MAX_POINTS + i;
-            double rAx = set.rAx[q];
-            double rAy = set.rAy[q];
-            double rBx = set.rBx[q];
-            double rBy = set.rBy[q];
-            d[p + ContactConstraints.R_AX] = rAx;
-            d[p + ContactConstraints.R_AY] = rAy;
-            d[p + ContactConstraints.R_BX] = rBx;
-            d[p + ContactConstraints.R_BY] = rBy;
-            d[p + ContactConstraints.SEPARATION] = set.separation[q];
+            double rAx = d[p + ContactSet.R_AX];
+            double rAy = d[p + ContactSet.R_AY];
+            double rBx = d[p + ContactSet.R_BX];
+            double rBy = d[p + ContactSet.R_BY];
             double rnA = rAx * ny - rAy * nx;
             double rnB = rBx * ny - rBy * nx;
             double kn = mA + mB + iA * rnA * rnA + iB * rnB * rnB;
-            d[p + ContactConstraints.NORMAL_MASS] = kn > 0.0 ? 1.0 / kn : 0.0;
+            d[p + ContactSet.NORMAL_MASS] = kn > 0.0 ? 1.0 / kn : 0.0;
             double rtA = rAx * ty - rAy * tx;
             double rtB = rBx * ty - rBy * tx;
             double kt = mA + mB + iA * rtA * rtA + iB * rtB * rtB;
-            d[p + ContactConstraints.TANGENT_MASS] = kt > 0.0 ? 1.0 / kt : 0.0;
-            d[p + ContactConstraints.ARM_TA] = rtA;
-            d[p + ContactConstraints.ARM_TB] = rtB;
-            d[p + ContactConstraints.ARM_NA] = rnA;
-            d[p + ContactConstraints.ARM_NB] = rnB;
-            d[p + ContactConstraints.TURN_TA] = iA * rtA;
-            d[p + ContactConstraints.TURN_TB] = iB * rtB;
-            d[p + ContactConstraints.TURN_NA] = iA * rnA;
-            d[p + ContactConstraints.TURN_NB] = iB * rnB;
-            set.approachVelocity[q] = relativeVelocityX(a, b, set, q) * nx + relativeVelocityY(a, b, set, q) * ny;
-            int entry = first < 0 ? -1 : cache.findPoint(first, set.featureId[q]);
-            d[p + ContactConstraints.NORMAL_IMPULSE] = entry >= 0 ? cache.normalImpulse(entry) : 0.0;
-            d[p + ContactConstraints.TANGENT_IMPULSE] = entry >= 0 ? cache.tangentImpulse(entry) : 0.0;
-            d[p + ContactConstraints.MAX_NORMAL_IMPULSE] = 0.0;
-            d[p + ContactConstraints.SLIP] = 0.0;
+            d[p + ContactSet.TANGENT_MASS] = kt > 0.0 ? 1.0 / kt : 0.0;
+            d[p + ContactSet.ARM_TA] = rtA;
+            d[p + ContactSet.ARM_TB] = rtB;
+            d[p + ContactSet.ARM_NA] = rnA;
+            d[p + ContactSet.ARM_NB] = rnB;
+            d[p + ContactSet.TURN_TA] = iA * rtA;
+            d[p + ContactSet.TURN_TB] = iB * rtB;
+            d[p + ContactSet.TURN_NA] = iA * rnA;
+            d[p + ContactSet.TURN_NB] = iB * rnB;
+            set.approachVelocity[q] = relativeVelocityX(a, b, d, p) * nx + relativeVelocityY(a, b, d, p) * ny;
+            int entry = set.sensorOnly[k] ? -1 : cache.find(set.pairKey[k], set.featureId[q]);
+            if (entry >= 0) {
+                d[p + ContactSet.NORMAL_IMPULSE] = cache.normalImpulse(entry);
+                d[p + ContactSet.TANGENT_IMPULSE] = cache.tangentImpulse(entry);
+            }
             if (set.vertexPoint[q]) {
-                anchor(set, k, i, p, d, entry, cache);
+                anchor(set, k, i, entry, cache);
             }
         }
     }
@@ -103,56 +89,56 @@ final class ContactPreparation {
      * see (gravity moves a resting body a little inside each integration step); position
      * correction takes it back out, so a box on a slope it should stick to stays put.
      */
-    private static void anchor(ContactSet set, int k, int i, int p, double[] d, int entry, WarmStartCache cache) {
+    private static void anchor(ContactSet set, int k, int i, int entry, WarmStartCache cache) {
         Body a = set.bodyA[k];
         Body b = set.bodyB[k];
+        double[] d = set.data;
+        int p = ContactSet.point(k, i);
         int q = k * ContactSet.MAX_POINTS + i;
         if (entry >= 0 && cache.anchored(entry)) {
             double pax = a.centerX() + a.cos * cache.anchorAx(entry) - a.sin * cache.anchorAy(entry);
             double pay = a.centerY() + a.sin * cache.anchorAx(entry) + a.cos * cache.anchorAy(entry);
             double pbx = b.centerX() + b.cos * cache.anchorBx(entry) - b.sin * cache.anchorBy(entry);
             double pby = b.centerY() + b.sin * cache.anchorBx(entry) + b.cos * cache.anchorBy(entry);
-            double slip = (pbx - pax) * set.normalY[k] + (pby - pay) * -set.normalX[k];
+            int base = k * ContactSet.STRIDE;
+            double slip = (pbx - pax) * d[base + ContactSet.NORMAL_Y] + (pby - pay) * -d[base + ContactSet.NORMAL_X];
             if (Math.abs(slip) <= ContactSolver.ANCHOR_RESET) {
                 set.anchorAx[q] = cache.anchorAx(entry);
                 set.anchorAy[q] = cache.anchorAy(entry);
                 set.anchorBx[q] = cache.anchorBx(entry);
                 set.anchorBy[q] = cache.anchorBy(entry);
-                d[p + ContactConstraints.SLIP] = slip;
+                d[p + ContactSet.SLIP] = slip;
                 set.anchored[q] = true;
                 return;
             }
         }
-        double rAx = set.rAx[q];
-        double rAy = set.rAy[q];
-        double rBx = set.rBx[q];
-        double rBy = set.rBy[q];
+        double rAx = d[p + ContactSet.R_AX];
+        double rAy = d[p + ContactSet.R_AY];
+        double rBx = d[p + ContactSet.R_BX];
+        double rBy = d[p + ContactSet.R_BY];
         set.anchorAx[q] = a.cos * rAx + a.sin * rAy;
         set.anchorAy[q] = -a.sin * rAx + a.cos * rAy;
         set.anchorBx[q] = b.cos * rBx + b.sin * rBy;
         set.anchorBy[q] = -b.sin * rBx + b.cos * rBy;
-        d[p + ContactConstraints.SLIP] = 0.0;
+        d[p + ContactSet.SLIP] = 0.0;
         set.anchored[q] = true;
     }
 
-    /** x of the velocity of B's point minus A's point at point q: (vB + ωB×rB) − (vA + ωA×rA). */
-    static double relativeVelocityX(Body a, Body b, ContactSet set, int q) {
-        return (b.vx - b.w * set.rBy[q]) - (a.vx - a.w * set.rAy[q]);
+    /** x of the velocity of B's point minus A's point at the point at p: (vB + ωB×rB) − (vA + ωA×rA). */
+    static double relativeVelocityX(Body a, Body b, double[] d, int p) {
+        return (b.vx - b.w * d[p + ContactSet.R_BY]) - (a.vx - a.w * d[p + ContactSet.R_AY]);
     }
 
-    static double relativeVelocityY(Body a, Body b, ContactSet set, int q) {
-        return (b.vy + b.w * set.rBx[q]) - (a.vy + a.w * set.rAx[q]);
+    static double relativeVelocityY(Body a, Body b, double[] d, int p) {
+        return (b.vy + b.w * d[p + ContactSet.R_BX]) - (a.vy + a.w * d[p + ContactSet.R_AX]);
     }
 
     /** The speculative allowances and the two-point block of contact {@code k}, which the solver pushes on. */
-    static void prepareSolvable(ContactSet set, int k, ContactConstraints constraints, double h,
-            double moveFraction) {
-        int j = set.record[k];
+    static void prepareSolvable(ContactSet set, int k, double h, double moveFraction) {
         for (int i = 0; i < set.pointCount[k]; i++) {
-            constraints.data[ContactConstraints.point(j, i) + ContactConstraints.ALLOWANCE] =
-                    allowance(set, k, i, h, moveFraction);
+            set.data[ContactSet.point(k, i) + ContactSet.ALLOWANCE] = allowance(set, k, i, h, moveFraction);
         }
-        prepareBlock(constraints.data, j, set.pointCount[k]);
+        prepareBlock(set, k);
     }
 
     /**
@@ -167,12 +153,11 @@ final class ContactPreparation {
      * iteration no deeper than the slop, so a fast body cannot cross a thin wall then).
      */
     private static double allowance(ContactSet set, int k, int i, double h, double moveFraction) {
-        int q = k * ContactSet.MAX_POINTS + i;
-        double s = set.separation[q];
+        double s = set.data[ContactSet.point(k, i) + ContactSet.SEPARATION];
         if (moveFraction > 0.0) {
-            double v0 = set.approachVelocity[q];
+            double v0 = set.approachVelocity[k * ContactSet.MAX_POINTS + i];
             double thisOne = s / (moveFraction * h) - v0;
-            double nextOne = ((s + set.slop[k]) / h - moveFraction * v0)
+            double nextOne = ((s + set.data[k * ContactSet.STRIDE + ContactSet.SLOP]) / h - moveFraction * v0)
                     / (1.0 + moveFraction);
             double allowed = Math.min(thisOne, nextOne);
             return allowed > 0.0 ? allowed : 0.0;
@@ -181,21 +166,22 @@ final class ContactPreparation {
     }
 
     /** The 2×2 effective mass of a two-point contact's normal impulses, when well conditioned. */
-    private static void prepareBlock(double[] d, int j, int pointCount) {
-        int base = j * ContactConstraints.STRIDE;
-        d[base + ContactConstraints.BLOCK] = 0.0;
-        if (pointCount != 2) {
+    private static void prepareBlock(ContactSet set, int k) {
+        double[] d = set.data;
+        int base = k * ContactSet.STRIDE;
+        d[base + ContactSet.BLOCK] = 0.0;
+        if (set.pointCount[k] != 2) {
             return;
         }
-        int p1 = ContactConstraints.point(j, 0);
-        int p2 = ContactConstraints.point(j, 1);
-        double iA = d[base + ContactConstraints.INV_INERTIA_A];
-        double iB = d[base + ContactConstraints.INV_INERTIA_B];
-        double masses = d[base + ContactConstraints.INV_MASS_A] + d[base + ContactConstraints.INV_MASS_B];
-        double a1 = d[p1 + ContactConstraints.ARM_NA];
-        double b1 = d[p1 + ContactConstraints.ARM_NB];
-        double a2 = d[p2 + ContactConstraints.ARM_NA];
-        double b2 = d[p2 + ContactConstraints.ARM_NB];
+        int p1 = ContactSet.point(k, 0);
+        int p2 = ContactSet.point(k, 1);
+        double iA = d[base + ContactSet.INV_INERTIA_A];
+        double iB = d[base + ContactSet.INV_INERTIA_B];
+        double masses = d[base + ContactSet.INV_MASS_A] + d[base + ContactSet.INV_MASS_B];
+        double a1 = d[p1 + ContactSet.ARM_NA];
+        double b1 = d[p1 + ContactSet.ARM_NB];
+        double a2 = d[p2 + ContactSet.ARM_NA];
+        double b2 = d[p2 + ContactSet.ARM_NB];
         double k11 = masses + iA * a1 * a1 + iB * b1 * b1;
         double k22 = masses + iA * a2 * a2 + iB * b2 * b2;
         double k12 = masses + iA * a1 * a2 + iB * b1 * b2;
@@ -203,12 +189,12 @@ final class ContactPreparation {
         if (!(k11 * k11 < MAX_BLOCK_CONDITION * det)) {
             return;
         }
-        d[base + ContactConstraints.BLOCK] = 1.0;
-        d[base + ContactConstraints.K11] = k11;
-        d[base + ContactConstraints.K12] = k12;
-        d[base + ContactConstraints.K22] = k22;
-        d[base + ContactConstraints.M11] = k22 / det;
-        d[base + ContactConstraints.M12] = -k12 / det;
-        d[base + ContactConstraints.M22] = k11 / det;
+        d[base + ContactSet.BLOCK] = 1.0;
+        d[base + ContactSet.K11] = k11;
+        d[base + ContactSet.K12] = k12;
+        d[base + ContactSet.K22] = k22;
+        d[base + ContactSet.M11] = k22 / det;
+        d[base + ContactSet.M12] = -k12 / det;
+        d[base + ContactSet.M22] = k11 / det;
     }
 }

@@ -17,17 +17,18 @@ final class ContactReadout {
     private ContactReadout() {
     }
 
-    static List<ContactPoint> points(ContactSet set, ContactConstraints constraints) {
+    static List<ContactPoint> points(ContactSet set) {
         List<ContactPoint> points = new ArrayList<>();
         for (int k = 0; k < set.count; k++) {
-            double nx = set.normalX[k];
-            double ny = set.normalY[k];
+            int base = k * ContactSet.STRIDE;
+            double nx = set.data[base + ContactSet.NORMAL_X];
+            double ny = set.data[base + ContactSet.NORMAL_Y];
             for (int i = 0; i < set.pointCount[k]; i++) {
-                int p = ContactConstraints.point(set.record[k], i);
+                int p = ContactSet.point(k, i);
                 int q = k * ContactSet.MAX_POINTS + i;
                 points.add(new ContactPoint(set.bodyA[k].id(), set.bodyB[k].id(), set.worldX[q], set.worldY[q], nx, ny,
-                        set.separation[q], constraints.data[p + ContactConstraints.NORMAL_IMPULSE],
-                        constraints.data[p + ContactConstraints.TANGENT_IMPULSE]));
+                        set.data[p + ContactSet.SEPARATION], set.data[p + ContactSet.NORMAL_IMPULSE],
+                        set.data[p + ContactSet.TANGENT_IMPULSE]));
             }
         }
         return List.copyOf(points);

@@ -4,14 +4,16 @@ import crappy.collision.Manifold;
 import java.util.Arrays;
 
 /**
- * One iteration's contacts, in pair (id) order: what the narrow phase found ({@link #add}) and what
- * the callbacks and the sleep stage read. Each contact is coloured as it is added
- * ({@link ContactColours}) and so has its place, {@link #record}, among the solver's
- * colour-ordered {@link ContactConstraints}, where prepare writes its constraint once and every
- * solver stage updates it in place. Nothing is copied from one stage's layout into another's.
+ * One iteration's contacts, in pair (id) order: the one representation every contact stage works
+ * on. The narrow phase writes each contact's geometry ({@link #add}); the solver prepares, solves
+ * and corrects it in place ({@link ContactSolver}); the callbacks and the sleep stage read which
+ * bodies touched. Nothing is copied from one stage's layout into another's.
  *
- * <p>Layout. Per contact ({@code k}) and per point ({@code k * MAX_POINTS + i}) primitive columns:
- * the geometry (normal, arms, separations), material, keys, warm-start anchors and flags. Arrays
+ * <p>Layout. Everything the solver's repeated passes read sits in one flat array, {@link #data},
+ * contact after contact ({@link #STRIDE} values each: a header, then {@link #POINT_STRIDE} values
+ * per point), because those passes are the hot loops (the same contacts are swept many times per
+ * iteration). Values only the once-per-iteration stages read (bodies, keys, warm-start anchors,
+ * flags) sit in their own arrays, per contact or per point ({@code k * MAX_POINTS + i}). Arrays
  * grow and are reused, so a steady scene allocates nothing.
  *
  * <p>Material combining rule: friction is the geometric mean √(μA·μB), so a frictionless surface
@@ -20,10 +22,70 @@ import java.util.Arrays;
  */
 final class ContactSet {
     static final int MAX_POINTS = Manifold.MAX_POINTS;
+    // per contact: masses, normal, friction, slop; then per point the values below
+    static final int INV_MASS_A = 0;
+    static final int INV_MASS_B = 1;
+    static final int INV_INERTIA_A = 2;
+    static final int INV_INERTIA_B = 3;
+    static final int NORMAL_X = 4;
+    static final int NORMAL_Y = 5;
+    static final int FRICTION = 6;
+    /** Penetration left uncorrected: the smaller of the two bodies' {@link ContactSolver#slopFor} values. */
+    static final int SLOP = 7;
+    /** Inverse mass times the tangent and normal components, per body: an impulse's push. */
+    static final int PUSH_TAX = 8;
+    static final int PUSH_TAY = 9;
+    static final int PUSH_TBX = 10;
+    static final int PUSH_TBY = 11;
+    static final int PUSH_NAX = 12;
+    static final int PUSH_NAY = 13;
+    static final int PUSH_NBX = 14;
+    static final int PUSH_NBY = 15;
+    /**
+     * Two-point contacts: 1.0 when their normal impulses are solved together, the 2×2 effective
+     * mass K (K11, K12, K22) and its inverse (M11, M12, M22).
+     */
+    static final int BLOCK = 16;
+    static final int K11 = 17;
+    static final int K12 = 18;
+    static final int K22 = 19;
+    static final int M11 = 20;
+    static final int M12 = 21;
+    static final int M22 = 22;
+    static final int HEADER = 24;
+    /** Contact point relative to each centre of mass, world axes. */
+    static final int R_AX = 0;
+    static final int R_AY = 1;
+    static final int R_BX = 2;
+    static final int R_BY = 3;
+    static final int NORMAL_MASS = 4;
+    static final int TANGENT_MASS = 5;
+    /** Accumulated impulses: warm-started from the last iteration, clamped in total (not per pass). */
+    static final int NORMAL_IMPULSE = 6;
+    static final int TANGENT_IMPULSE = 7;
+    static final int MAX_NORMAL_IMPULSE = 8;
+    /** How fast the point may still approach in the velocity passes ({@link ContactSolver#allowance}). */
+    static final int ALLOWANCE = 9;
+    static final int SEPARATION = 10;
+    /** Tangential slip since static friction last held, measured between the anchored material points. */
+    static final int SLIP = 11;
+    /** 1.0 while a static-friction anchor holds (anchored and not sliding), else 0.0. */
+    static final int HOLDING = 12;
+    /** Inverse inertia times r × t and r × n for each body: how an impulse along t or n turns it. */
+    static final int TURN_TA = 13;
+    static final int TURN_TB = 14;
+    static final int TURN_NA = 15;
+    static final int TURN_NB = 16;
+    /** r × t and r × n for each body: how its spin moves the point along t or n. */
+    static final int ARM_TA = 17;
+    static final int ARM_TB = 18;
+    static final int ARM_NA = 19;
+    static final int ARM_NB = 20;
+    static final int POINT_STRIDE = 21;
+    static final int STRIDE = HEADER + MAX_POINTS * POINT_STRIDE;
 
+    double[] data = new double[16 * STRIDE];
     int count;
-    /** The colours of the contacts added so far. */
-    final ContactColours colours = new ContactColours();
     // per contact
     Body[] bodyA = new Body[16];
     Body[] bodyB = new Body[16];
@@ -35,24 +97,11 @@ final class ContactSet {
     /** Any point touched (separation <= 0) or received an impulse during this iteration. */
     boolean[] touching = new boolean[16];
     double[] restitution = new double[16];
-    double[] friction = new double[16];
-    /** Penetration left uncorrected: the smaller of the two bodies' {@link ContactSolver#slopFor} values. */
-    double[] slop = new double[16];
-    double[] normalX = new double[16];
-    double[] normalY = new double[16];
-    /** The contact's colour group ({@link ContactColours}) and its rank in it, assigned by {@link #add}. */
-    int[] colour = new int[16];
-    int[] rank = new int[16];
-    /** The contact's constraint in {@link ContactConstraints}, set by its layout. */
-    int[] record = new int[16];
+    /** Each body's slot in {@link SolverBodies}, for contacts the solver pushes on. */
+    int[] slotA = new int[16];
+    int[] slotB = new int[16];
     // per point
     int[] featureId = new int[16 * MAX_POINTS];
-    double[] separation = new double[16 * MAX_POINTS];
-    /** Contact point relative to each centre of mass, world axes. */
-    double[] rAx = new double[16 * MAX_POINTS];
-    double[] rAy = new double[16 * MAX_POINTS];
-    double[] rBx = new double[16 * MAX_POINTS];
-    double[] rBy = new double[16 * MAX_POINTS];
     /** The narrow phase's world point, kept only for {@link ContactReadout}: the solver never reads it. */
     double[] worldX = new double[16 * MAX_POINTS];
     double[] worldY = new double[16 * MAX_POINTS];
@@ -75,54 +124,61 @@ final class ContactSet {
         return Math.max(ea, eb);
     }
 
-    /** Empties the set (and its colours) for the next narrow-phase pass. */
+    /** Empties the set for the next narrow-phase pass. */
     void clear() {
-        colours.clear();
         count = 0;
     }
 
+    /** Offset of contact {@code k}'s point {@code i} in {@link #data}. */
+    static int point(int k, int i) {
+        return k * STRIDE + HEADER + i * POINT_STRIDE;
+    }
+
     /**
-     * Appends the contact of {@code m} between {@code a} (lower id) and {@code b}: its geometry,
-     * material and colour, with no anchor.
+     * Appends the contact of {@code m} between {@code a} (lower id) and {@code b}: its geometry and
+     * material, with every impulse at zero and no anchor.
      */
     void add(Body a, Body b, Manifold m) {
         if (count == pairKey.length) {
             grow(2 * count);
         }
         int k = count++;
+        int base = k * STRIDE;
         bodyA[k] = a;
         bodyB[k] = b;
         pairKey[k] = ((long) a.id() << 32) | (b.id() & 0xffffffffL);
-        boolean sensor = a.isIntangible() || b.isIntangible();
-        sensorOnly[k] = sensor;
+        sensorOnly[k] = a.isIntangible() || b.isIntangible();
         touching[k] = false;
-        int group = colours.assign(a, b, !sensor && (a.solverMovable() || b.solverMovable()));
-        colour[k] = group;
-        rank[k] = colours.nextRank(group);
-        friction[k] = mixFriction(a.friction(), b.friction());
+        data[base + FRICTION] = mixFriction(a.friction(), b.friction());
         restitution[k] = mixRestitution(a.restitution(), b.restitution());
-        slop[k] = Math.min(a.slop, b.slop);
-        normalX[k] = m.normalX();
-        normalY[k] = m.normalY();
+        data[base + SLOP] = Math.min(a.slop, b.slop);
+        data[base + NORMAL_X] = m.normalX();
+        data[base + NORMAL_Y] = m.normalY();
         int n = m.pointCount();
         pointCount[k] = n;
         for (int i = 0; i < n; i++) {
+            int p = point(k, i);
             int q = k * MAX_POINTS + i;
             featureId[q] = m.featureId(i);
             worldX[q] = m.pointX(i);
             worldY[q] = m.pointY(i);
             vertexPoint[q] = m.isVertexPoint(i);
-            separation[q] = m.separation(i);
-            rAx[q] = m.pointX(i) - a.centerX();
-            rAy[q] = m.pointY(i) - a.centerY();
-            rBx[q] = m.pointX(i) - b.centerX();
-            rBy[q] = m.pointY(i) - b.centerY();
+            data[p + SEPARATION] = m.separation(i);
+            data[p + R_AX] = m.pointX(i) - a.centerX();
+            data[p + R_AY] = m.pointY(i) - a.centerY();
+            data[p + R_BX] = m.pointX(i) - b.centerX();
+            data[p + R_BY] = m.pointY(i) - b.centerY();
+            data[p + NORMAL_IMPULSE] = 0.0;
+            data[p + TANGENT_IMPULSE] = 0.0;
+            data[p + MAX_NORMAL_IMPULSE] = 0.0;
+            data[p + SLIP] = 0.0;
             anchored[q] = false;
             sliding[q] = false;
         }
     }
 
     private void grow(int n) {
+        data = Arrays.copyOf(data, n * STRIDE);
         bodyA = Arrays.copyOf(bodyA, n);
         bodyB = Arrays.copyOf(bodyB, n);
         pairKey = Arrays.copyOf(pairKey, n);
@@ -130,20 +186,10 @@ final class ContactSet {
         sensorOnly = Arrays.copyOf(sensorOnly, n);
         touching = Arrays.copyOf(touching, n);
         restitution = Arrays.copyOf(restitution, n);
-        friction = Arrays.copyOf(friction, n);
-        slop = Arrays.copyOf(slop, n);
-        normalX = Arrays.copyOf(normalX, n);
-        normalY = Arrays.copyOf(normalY, n);
-        colour = Arrays.copyOf(colour, n);
-        rank = Arrays.copyOf(rank, n);
-        record = Arrays.copyOf(record, n);
+        slotA = Arrays.copyOf(slotA, n);
+        slotB = Arrays.copyOf(slotB, n);
         int points = n * MAX_POINTS;
         featureId = Arrays.copyOf(featureId, points);
-        separation = Arrays.copyOf(separation, points);
-        rAx = Arrays.copyOf(rAx, points);
-        rAy = Arrays.copyOf(rAy, points);
-        rBx = Arrays.copyOf(rBx, points);
-        rBy = Arrays.copyOf(rBy, points);
         worldX = Arrays.copyOf(worldX, points);
         worldY = Arrays.copyOf(worldY, points);
         vertexPoint = Arrays.copyOf(vertexPoint, points);

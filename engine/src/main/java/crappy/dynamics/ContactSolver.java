@@ -14,13 +14,11 @@ import crappy.geometry.Shape;
  * (normal ≥ 0, |friction| ≤ μ·normal), which makes the repeated passes converge to the resting
  * answer, and they are warm-started from the last iteration.
  *
- * <p>Stages, on the {@link ContactSet} the narrow phase wrote (and coloured, {@link ContactColours})
- * and the {@link ContactConstraints} prepare writes from it, once, in colour order: layout (each
- * contact's place among the constraints) → prepare ({@link ContactPreparation}: masses, arms,
- * approach velocity, warm-start lookup, friction anchors, allowances; the solvable contacts'
- * bodies get {@link SolverBodies} slots) → impacts ({@link ImpactPasses}: restitution as
- * sequential pairwise impacts in pair order, a two-point contact's pair at once) → warm start →
- * velocity passes ({@link VelocityPasses}: colour after colour, friction point by point, then
+ * <p>Stages, each on the one {@link ContactSet} the narrow phase wrote: prepare
+ * ({@link ContactPreparation}: masses, arms, approach velocity, warm-start lookup, friction
+ * anchors, allowances; the solvable contacts' bodies get {@link SolverBodies} slots) → impacts
+ * ({@link ImpactPasses}: restitution as sequential pairwise impacts, a two-point contact's pair at
+ * once) → warm start → velocity passes ({@link VelocityPasses}: friction point by point, then
  * normal with speculative allowance, a two-point contact's pair at once) → store velocities → with
  * {@link ImpulseTiming#THIS_ITERATION} the displacement by the passes' velocity change → store
  * impulses in the warm-start cache → position correction ({@link PositionPasses}) → apply
@@ -72,13 +70,14 @@ final class ContactSolver {
 
     private final SolverBodies bodies = new SolverBodies();
     private final ImpactPasses impacts = new ImpactPasses();
-    /** The contacts' constraints, in colour order: written by prepare, solved in place. */
-    private final ContactConstraints constraints = new ContactConstraints();
+    /** Indexes of the contacts the solver pushes on (not sensors, some body movable), in contact order. */
+    private int[] solvable = new int[16];
+    private int solvableCount;
 
     /**
      * Solves one iteration's contacts in place. Reads their geometry and the bodies' velocities;
-     * writes the contacts' constraints (impulses), sliding and touching flags, velocities, positions
-     * and the cache. {@code h} is the iteration's length and {@code fraction} the integrator's
+     * writes the contacts' impulses, sliding and touching flags, velocities, positions and the cache.
+     * {@code h} is the iteration's length and {@code fraction} the integrator's
      * {@link Integrator#constantAccelerationFraction}, used only by {@link ImpulseTiming#THIS_ITERATION},
      * and {@code gravity} the magnitude of the world's gravity, which sets the bounce threshold.
      */
@@ -88,69 +87,74 @@ final class ContactSolver {
         // 0 for NEXT_ITERATION: an impulse moves nothing in the iteration that finds it
         double moveFraction = thisIteration ? fraction : 0.0;
         prepare(set, cache, maxBodyId, h, moveFraction);
-        boolean bounced = impacts.solve(set, constraints, bodies,
+        boolean bounced = impacts.solve(set, solvable, solvableCount, bodies,
                 Math.max(RESTITUTION_THRESHOLD, RESTING_APPROACH_FACTOR * gravity * h));
         if (bounced && thisIteration) {
             // a bounce changes velocities only: what the passes change is measured from after it
             bodies.restartVelocityChange();
         }
-        VelocityPasses.warmStart(constraints, bodies);
-        VelocityPasses.solve(constraints, bodies, settings.velocityPasses());
+        VelocityPasses.warmStart(set, solvable, solvableCount, bodies);
+        VelocityPasses.solve(set, solvable, solvableCount, bodies, settings.velocityPasses());
         bodies.storeVelocities();
         if (thisIteration) {
             bodies.displaceByVelocityChange(fraction * h);
         }
-        finishAll(set, constraints);
-        cache.store(set, constraints);
-        PositionPasses.correct(set, constraints, bodies, settings.positionPasses(), POSITION_RATE, MAX_CORRECTION);
+        finishAll(set);
+        cache.store(set);
+        PositionPasses.correct(set, solvable, solvableCount, bodies, settings.positionPasses(), POSITION_RATE,
+                MAX_CORRECTION);
         bodies.applyDisplacements();
     }
 
-    /** The constraints of the last solve, for the contact readout. */
-    ContactConstraints constraints() {
-        return constraints;
-    }
-
     /**
-     * Prepare: every contact's place among the constraints, its masses, lever arms and effective
-     * masses, approach velocities, warm-started impulses and friction anchors, written into its
-     * constraint; then, for each solvable contact in order, its speculative allowances, its
-     * two-point block and its bodies' solver slots.
+     * Prepare: every contact's masses, lever arms and effective masses, approach velocities,
+     * warm-started impulses and friction anchors; then, for each solvable contact in order, its
+     * speculative allowances, its two-point block and its bodies' solver slots.
      */
     private void prepare(ContactSet set, WarmStartCache cache, int maxBodyId, double h, double moveFraction) {
         cache.beginLookups();
         bodies.begin(maxBodyId);
-        constraints.layout(set);
+        solvableCount = 0;
+        if (solvable.length < set.count) {
+            solvable = new int[Math.max(set.count, 2 * solvable.length)];
+        }
         for (int k = 0; k < set.count; k++) {
-            ContactPreparation.prepare(set, k, constraints, cache);
-            int j = set.record[k];
-            if (j < constraints.solvable) {
-                ContactPreparation.prepareSolvable(set, k, constraints, h, moveFraction);
-                constraints.slotA[j] = bodies.slotOf(set.bodyA[k]);
-                constraints.slotB[j] = bodies.slotOf(set.bodyB[k]);
+            ContactPreparation.prepare(set, k, cache);
+            if (solvable(set, k)) {
+                solvable[solvableCount++] = k;
+                ContactPreparation.prepareSolvable(set, k, h, moveFraction);
+                set.slotA[k] = bodies.slotOf(set.bodyA[k]);
+                set.slotB[k] = bodies.slotOf(set.bodyB[k]);
             }
         }
     }
 
-    /** Each contact's sliding and touching flags, from its constraint. */
-    private static void finishAll(ContactSet set, ContactConstraints constraints) {
+    private static boolean solvable(ContactSet set, int k) {
+        double[] d = set.data;
+        int base = k * ContactSet.STRIDE;
+        return !set.sensorOnly[k] && (d[base + ContactSet.INV_MASS_A] + d[base + ContactSet.INV_MASS_B]
+                + d[base + ContactSet.INV_INERTIA_A] + d[base + ContactSet.INV_INERTIA_B]) > 0.0;
+    }
+
+    /** Each contact's sliding and touching flags. */
+    private static void finishAll(ContactSet set) {
         for (int k = 0; k < set.count; k++) {
-            finish(set, k, constraints.data);
+            finish(set, k);
         }
     }
 
     /** Marks sliding points (friction at its bound) and whether the pair touched this iteration. */
-    private static void finish(ContactSet set, int k, double[] d) {
-        int j = set.record[k];
-        double friction = d[j * ContactConstraints.STRIDE + ContactConstraints.FRICTION];
+    private static void finish(ContactSet set, int k) {
+        double[] d = set.data;
+        double friction = d[k * ContactSet.STRIDE + ContactSet.FRICTION];
         boolean touching = false;
         for (int i = 0; i < set.pointCount[k]; i++) {
-            int p = ContactConstraints.point(j, i);
-            double normal = d[p + ContactConstraints.NORMAL_IMPULSE];
+            int p = ContactSet.point(k, i);
+            double normal = d[p + ContactSet.NORMAL_IMPULSE];
             double limit = friction * normal;
             set.sliding[k * ContactSet.MAX_POINTS + i] = !(normal > 0.0)
-                    || Math.abs(d[p + ContactConstraints.TANGENT_IMPULSE]) >= limit * (1.0 - 1e-9);
-            touching |= d[p + ContactConstraints.SEPARATION] <= 0.0 || d[p + ContactConstraints.MAX_NORMAL_IMPULSE] > 0.0;
+                    || Math.abs(d[p + ContactSet.TANGENT_IMPULSE]) >= limit * (1.0 - 1e-9);
+            touching |= d[p + ContactSet.SEPARATION] <= 0.0 || d[p + ContactSet.MAX_NORMAL_IMPULSE] > 0.0;
         }
         set.touching[k] = touching;
     }

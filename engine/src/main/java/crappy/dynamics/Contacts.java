@@ -209,7 +209,7 @@ public final class Contacts {
      * left on them: a copy, empty before the first update and right after a restore.
      */
     public List<ContactPoint> points() {
-        return ContactReadout.points(contacts, solver.constraints());
+        return ContactReadout.points(contacts);
     }
 
     /**

@@ -1,38 +1,34 @@
 package crappy.dynamics;
 
-import static crappy.dynamics.ContactConstraints.ALLOWANCE;
-import static crappy.dynamics.ContactConstraints.ARM_NA;
-import static crappy.dynamics.ContactConstraints.ARM_NB;
-import static crappy.dynamics.ContactConstraints.ARM_TA;
-import static crappy.dynamics.ContactConstraints.ARM_TB;
-import static crappy.dynamics.ContactConstraints.BLOCK;
-import static crappy.dynamics.ContactConstraints.FRICTION;
-import static crappy.dynamics.ContactConstraints.HEADER;
-import static crappy.dynamics.ContactConstraints.K11;
-import static crappy.dynamics.ContactConstraints.K12;
-import static crappy.dynamics.ContactConstraints.K22;
-import static crappy.dynamics.ContactConstraints.M11;
-import static crappy.dynamics.ContactConstraints.M12;
-import static crappy.dynamics.ContactConstraints.M22;
-import static crappy.dynamics.ContactConstraints.MAX_NORMAL_IMPULSE;
-import static crappy.dynamics.ContactConstraints.MAX_POINTS;
-import static crappy.dynamics.ContactConstraints.NORMAL_MASS;
-import static crappy.dynamics.ContactConstraints.NORMAL_X;
-import static crappy.dynamics.ContactConstraints.NORMAL_Y;
-import static crappy.dynamics.ContactConstraints.POINT_STRIDE;
-import static crappy.dynamics.ContactConstraints.R_AX;
-import static crappy.dynamics.ContactConstraints.R_AY;
-import static crappy.dynamics.ContactConstraints.R_BX;
-import static crappy.dynamics.ContactConstraints.R_BY;
-import static crappy.dynamics.ContactConstraints.PUSH_NAX;
-import static crappy.dynamics.ContactConstraints.PUSH_TAX;
-import static crappy.dynamics.ContactConstraints.SEPARATION;
-import static crappy.dynamics.ContactConstraints.STRIDE;
-import static crappy.dynamics.ContactConstraints.TANGENT_MASS;
-import static crappy.dynamics.ContactConstraints.TURN_NA;
-import static crappy.dynamics.ContactConstraints.TURN_NB;
-import static crappy.dynamics.ContactConstraints.TURN_TA;
-import static crappy.dynamics.ContactConstraints.TURN_TB;
+import static crappy.dynamics.ContactSet.ALLOWANCE;
+import static crappy.dynamics.ContactSet.ARM_NA;
+import static crappy.dynamics.ContactSet.ARM_NB;
+import static crappy.dynamics.ContactSet.ARM_TA;
+import static crappy.dynamics.ContactSet.ARM_TB;
+import static crappy.dynamics.ContactSet.BLOCK;
+import static crappy.dynamics.ContactSet.FRICTION;
+import static crappy.dynamics.ContactSet.HEADER;
+import static crappy.dynamics.ContactSet.K11;
+import static crappy.dynamics.ContactSet.K12;
+import static crappy.dynamics.ContactSet.K22;
+import static crappy.dynamics.ContactSet.M11;
+import static crappy.dynamics.ContactSet.M12;
+import static crappy.dynamics.ContactSet.M22;
+import static crappy.dynamics.ContactSet.MAX_NORMAL_IMPULSE;
+import static crappy.dynamics.ContactSet.MAX_POINTS;
+import static crappy.dynamics.ContactSet.NORMAL_MASS;
+import static crappy.dynamics.ContactSet.NORMAL_X;
+import static crappy.dynamics.ContactSet.NORMAL_Y;
+import static crappy.dynamics.ContactSet.POINT_STRIDE;
+import static crappy.dynamics.ContactSet.PUSH_NAX;
+import static crappy.dynamics.ContactSet.PUSH_TAX;
+import static crappy.dynamics.ContactSet.SEPARATION;
+import static crappy.dynamics.ContactSet.STRIDE;
+import static crappy.dynamics.ContactSet.TANGENT_MASS;
+import static crappy.dynamics.ContactSet.TURN_NA;
+import static crappy.dynamics.ContactSet.TURN_NB;
+import static crappy.dynamics.ContactSet.TURN_TA;
+import static crappy.dynamics.ContactSet.TURN_TB;
 
 /**
  * Restitution as sequential pairwise impacts, on the velocities of {@link SolverBodies}, before
@@ -76,25 +72,24 @@ final class ImpactPasses {
     private final double[] x = new double[MAX_POINTS];
 
     /**
-     * Sweeps the solvable contacts of {@code set} with restitution > 0, in contact (pair) order
-     * (their constraints reached through {@link ContactSet#record}), until none impacts (or
+     * Sweeps the contacts of {@code order[0..count)} with restitution > 0 until none impacts (or
      * {@link #MAX_SWEEPS}); returns whether any did. Contacts without restitution cost one test.
      */
-    boolean solve(ContactSet set, ContactConstraints constraints, SolverBodies bodies, double threshold) {
-        if (bouncy.length < set.count) {
-            bouncy = new int[Math.max(set.count, 2 * bouncy.length)];
+    boolean solve(ContactSet set, int[] order, int count, SolverBodies bodies, double threshold) {
+        if (bouncy.length < count) {
+            bouncy = new int[Math.max(count, 2 * bouncy.length)];
         }
         int n = 0;
-        for (int k = 0; k < set.count; k++) {
-            if (set.restitution[k] > 0.0 && set.record[k] < constraints.solvable) {
-                bouncy[n++] = k;
+        for (int j = 0; j < count; j++) {
+            if (set.restitution[order[j]] > 0.0) {
+                bouncy[n++] = order[j];
             }
         }
         boolean any = false;
         for (int sweep = 0; sweep < MAX_SWEEPS && n > 0; sweep++) {
             boolean changed = false;
             for (int j = 0; j < n; j++) {
-                changed |= impact(set, bouncy[j], constraints, bodies, threshold);
+                changed |= impact(set, bouncy[j], bodies, threshold);
             }
             if (!changed) {
                 break;
@@ -105,22 +100,18 @@ final class ImpactPasses {
     }
 
     /** One contact's impact, if any of its points impacts; returns whether it did. */
-    private boolean impact(ContactSet set, int k, ContactConstraints constraints, SolverBodies bodies,
-            double threshold) {
-        double[] d = constraints.data;
-        int j = set.record[k];
-        int base = j * STRIDE;
+    private boolean impact(ContactSet set, int k, SolverBodies bodies, double threshold) {
+        double[] d = set.data;
+        int base = k * STRIDE;
         int n = set.pointCount[k];
-        int sa = constraints.slotA[j];
-        int sb = constraints.slotB[j];
         boolean impacting = false;
         for (int i = 0; i < n; i++) {
             int p = base + HEADER + i * POINT_STRIDE;
-            vn[i] = normalVelocity(d, base, p, sa, sb, bodies);
+            vn[i] = normalVelocity(d, base, p, set.slotA[k], set.slotB[k], bodies);
             double allowance = d[p + ALLOWANCE];
             if (vn[i] < -threshold && vn[i] + allowance < 0.0) {
                 impacting = true;
-                target[i] = reboundSpeed(set, k, i, d, base, vn[i]);
+                target[i] = reboundSpeed(set, k, i, vn[i]);
             } else {
                 target[i] = -allowance;
             }
@@ -134,17 +125,17 @@ final class ImpactPasses {
         } else {
             for (int i = 0; i < n; i++) {
                 int p = base + HEADER + i * POINT_STRIDE;
-                double now = normalVelocity(d, base, p, sa, sb, bodies);
+                double now = normalVelocity(d, base, p, set.slotA[k], set.slotB[k], bodies);
                 double xi = d[p + NORMAL_MASS] * (target[i] - now);
                 x[i] = xi > 0.0 ? xi : 0.0;
-                applyNormal(d, base, p, sa, sb, bodies, x[i]);
+                applyNormal(d, base, p, set.slotA[k], set.slotB[k], bodies, x[i]);
             }
         }
         boolean pushed = false;
         for (int i = 0; i < n; i++) {
             int p = base + HEADER + i * POINT_STRIDE;
             if (block) {
-                applyNormal(d, base, p, sa, sb, bodies, x[i]);
+                applyNormal(d, base, p, set.slotA[k], set.slotB[k], bodies, x[i]);
             }
             pushed |= x[i] > 0.0;
             d[p + MAX_NORMAL_IMPULSE] = x[i] > d[p + MAX_NORMAL_IMPULSE] ? x[i] : d[p + MAX_NORMAL_IMPULSE];
@@ -155,7 +146,7 @@ final class ImpactPasses {
             // speculative margin, found before the solve, covers
             double swing = target[i] - vn[i];
             double compression = swing > 0.0 && vn[i] < 0.0 ? x[i] * (-vn[i] / swing) : 0.0;
-            applyFriction(d, base, base + HEADER + i * POINT_STRIDE, sa, sb, bodies,
+            applyFriction(d, base, base + HEADER + i * POINT_STRIDE, set.slotA[k], set.slotB[k], bodies,
                     d[base + FRICTION] * compression);
         }
         return pushed;
@@ -166,16 +157,18 @@ final class ImpactPasses {
      * back to its gap (class comment). a is the relative normal acceleration at the point from the
      * bodies' force accumulators (the rotation's centripetal part left out).
      */
-    private static double reboundSpeed(ContactSet set, int k, int i, double[] d, int base, double vn) {
+    private static double reboundSpeed(ContactSet set, int k, int i, double vn) {
+        double[] d = set.data;
+        int base = k * STRIDE;
         int p = base + HEADER + i * POINT_STRIDE;
         Body a = set.bodyA[k];
         Body b = set.bodyB[k];
         double alphaA = a.angularAcceleration();
         double alphaB = b.angularAcceleration();
-        double ax = (b.accelerationX() - alphaB * d[p + R_BY])
-                - (a.accelerationX() - alphaA * d[p + R_AY]);
-        double ay = (b.accelerationY() + alphaB * d[p + R_BX])
-                - (a.accelerationY() + alphaA * d[p + R_AX]);
+        double ax = (b.accelerationX() - alphaB * d[p + ContactSet.R_BY])
+                - (a.accelerationX() - alphaA * d[p + ContactSet.R_AY]);
+        double ay = (b.accelerationY() + alphaB * d[p + ContactSet.R_BX])
+                - (a.accelerationY() + alphaA * d[p + ContactSet.R_AX]);
         double accel = ax * d[base + NORMAL_X] + ay * d[base + NORMAL_Y];
         double s = d[p + SEPARATION];
         double e = set.restitution[k];

@@ -1,57 +1,61 @@
 package crappy.dynamics;
 
-import static crappy.dynamics.ContactConstraints.ARM_NA;
-import static crappy.dynamics.ContactConstraints.ARM_NB;
-import static crappy.dynamics.ContactConstraints.ARM_TA;
-import static crappy.dynamics.ContactConstraints.ARM_TB;
-import static crappy.dynamics.ContactConstraints.HOLDING;
-import static crappy.dynamics.ContactConstraints.NORMAL_MASS;
-import static crappy.dynamics.ContactConstraints.NORMAL_X;
-import static crappy.dynamics.ContactConstraints.NORMAL_Y;
-import static crappy.dynamics.ContactConstraints.PUSH_NAX;
-import static crappy.dynamics.ContactConstraints.PUSH_TAX;
-import static crappy.dynamics.ContactConstraints.SEPARATION;
-import static crappy.dynamics.ContactConstraints.SLIP;
-import static crappy.dynamics.ContactConstraints.SLOP;
-import static crappy.dynamics.ContactConstraints.STRIDE;
-import static crappy.dynamics.ContactConstraints.TANGENT_MASS;
-import static crappy.dynamics.ContactConstraints.TURN_NA;
-import static crappy.dynamics.ContactConstraints.TURN_NB;
-import static crappy.dynamics.ContactConstraints.TURN_TA;
-import static crappy.dynamics.ContactConstraints.TURN_TB;
+import static crappy.dynamics.ContactSet.ARM_NA;
+import static crappy.dynamics.ContactSet.ARM_NB;
+import static crappy.dynamics.ContactSet.ARM_TA;
+import static crappy.dynamics.ContactSet.ARM_TB;
+import static crappy.dynamics.ContactSet.HOLDING;
+import static crappy.dynamics.ContactSet.INV_INERTIA_A;
+import static crappy.dynamics.ContactSet.INV_INERTIA_B;
+import static crappy.dynamics.ContactSet.INV_MASS_A;
+import static crappy.dynamics.ContactSet.INV_MASS_B;
+import static crappy.dynamics.ContactSet.MAX_POINTS;
+import static crappy.dynamics.ContactSet.NORMAL_MASS;
+import static crappy.dynamics.ContactSet.NORMAL_X;
+import static crappy.dynamics.ContactSet.NORMAL_Y;
+import static crappy.dynamics.ContactSet.PUSH_NAX;
+import static crappy.dynamics.ContactSet.PUSH_TAX;
+import static crappy.dynamics.ContactSet.SEPARATION;
+import static crappy.dynamics.ContactSet.SLIP;
+import static crappy.dynamics.ContactSet.SLOP;
+import static crappy.dynamics.ContactSet.STRIDE;
+import static crappy.dynamics.ContactSet.TANGENT_MASS;
+import static crappy.dynamics.ContactSet.TURN_NA;
+import static crappy.dynamics.ContactSet.TURN_NB;
+import static crappy.dynamics.ContactSet.TURN_TA;
+import static crappy.dynamics.ContactSet.TURN_TB;
 
 /**
- * The solver's position stage over the solvable {@link ContactConstraints} of a solve, in their
- * colour order: penetration
+ * The solver's position stage over the solvable contacts of a {@link ContactSet}: penetration
  * correction, non-linear Gauss–Seidel style. Each pass estimates every point's current separation
  * from the displacements made so far (linearised in the rotation) and moves both bodies apart along
  * the normal by {@code rate} of the penetration beyond the slop, at most {@code maxCorrection};
  * points whose static-friction anchor holds are moved back along the tangent the same way. Reads
- * the constraints' separations and slips and the contacts' anchors and sliding flags (set after the
- * velocity stages); writes the displacements of {@link SolverBodies}, of movable bodies only.
+ * the contacts' separations, slips and sliding flags (set after the velocity stages); writes the
+ * displacements of {@link SolverBodies}.
  */
 final class PositionPasses {
     private PositionPasses() {
     }
 
-    static void correct(ContactSet set, ContactConstraints constraints, SolverBodies bodies, int passes, double rate,
+    static void correct(ContactSet set, int[] order, int count, SolverBodies bodies, int passes, double rate,
             double maxCorrection) {
-        double[] d = constraints.data;
-        for (int j = 0, count = constraints.solvable; j < count; j++) {
-            int k = constraints.contact[j];
-            for (int i = 0; i < constraints.pointCount[j]; i++) {
-                int q = k * ContactSet.MAX_POINTS + i;
-                d[ContactConstraints.point(j, i) + HOLDING] = set.anchored[q] && !set.sliding[q] ? 1.0 : 0.0;
+        double[] d = set.data;
+        for (int j = 0; j < count; j++) {
+            int k = order[j];
+            for (int i = 0; i < set.pointCount[k]; i++) {
+                int q = k * MAX_POINTS + i;
+                d[ContactSet.point(k, i) + HOLDING] = set.anchored[q] && !set.sliding[q] ? 1.0 : 0.0;
             }
         }
         for (int pass = 0; pass < passes; pass++) {
-            for (int j = 0, count = constraints.solvable; j < count; j++) {
-                correctContact(constraints, j, bodies, rate, maxCorrection);
+            for (int j = 0; j < count; j++) {
+                correctContact(set, order[j], bodies, rate, maxCorrection);
             }
         }
     }
 
-    private static void correctContact(ContactConstraints set, int k, SolverBodies bodies, double rate,
+    private static void correctContact(ContactSet set, int k, SolverBodies bodies, double rate,
             double maxCorrection) {
         int base = k * STRIDE;
         int sa = set.slotA[k];
@@ -64,10 +68,10 @@ final class PositionPasses {
         double nx = d[base + NORMAL_X];
         double ny = d[base + NORMAL_Y];
         double slop = d[base + SLOP];
-        boolean movesA = set.movesA[k];
-        boolean movesB = set.movesB[k];
+        boolean movesA = d[base + INV_MASS_A] != 0.0 || d[base + INV_INERTIA_A] != 0.0;
+        boolean movesB = d[base + INV_MASS_B] != 0.0 || d[base + INV_INERTIA_B] != 0.0;
         for (int i = 0; i < n; i++) {
-            int p = ContactConstraints.point(k, i);
+            int p = ContactSet.point(k, i);
             // relative displacement of the point so far, linearised in the turns
             double relX = dx[sb] - dx[sa];
             double relY = dy[sb] - dy[sa];

@@ -27,13 +27,12 @@ final class WarmStartCache {
     }
 
     /**
-     * Index of the first entry of the pair {@code pairKey}, or -1: looked up once per contact, not
-     * per point. Contacts ask in ascending pair-key order, so the first entry with a key of at
-     * least {@code pairKey} is found by walking on from the last one (a merge of two sorted lists,
-     * one step per cached pair passed) instead of a binary search; an out-of-order key falls back
-     * to the binary search. Either way it is the same entry.
+     * Index of the entry for (pairKey, featureId), or -1. Contacts ask in ascending pair-key order,
+     * so the first entry with a key of at least {@code pairKey} is found by walking on from the last
+     * one (a merge of two sorted lists) instead of a binary search per point; an out-of-order key
+     * falls back to the binary search. Either way it is the same entry.
      */
-    int findPair(long pairKey) {
+    int find(long pairKey, int featureId) {
         Entries e = current;
         int lo;
         if (pairKey >= cursorKey) {
@@ -46,18 +45,7 @@ final class WarmStartCache {
         }
         cursor = lo;
         cursorKey = pairKey;
-        return lo < e.size && e.pairKey[lo] == pairKey ? lo : -1;
-    }
-
-    /**
-     * Index of the entry of feature {@code featureId} among the pair's entries starting at
-     * {@code first} (from {@link #findPair}), or -1: a match within the pair's manifold, at most
-     * {@link ContactSet#MAX_POINTS} entries.
-     */
-    int findPoint(int first, int featureId) {
-        Entries e = current;
-        long key = e.pairKey[first];
-        for (int i = first; i < e.size && e.pairKey[i] == key; i++) {
+        for (int i = lo; i < e.size && e.pairKey[i] == pairKey; i++) {
             if (e.featureId[i] == featureId) {
                 return i;
             }
@@ -107,23 +95,20 @@ final class WarmStartCache {
         return current.anchorBy[i];
     }
 
-    /**
-     * Replaces the cache with the points of {@code set}'s contacts, which are in pair-key order,
-     * with the impulses their constraints ended with.
-     */
-    void store(ContactSet set, ContactConstraints constraints) {
+    /** Replaces the cache with the points of {@code set}'s contacts, which are in pair-key order. */
+    void store(ContactSet set) {
         Entries e = next;
         e.size = 0;
-        double[] d = constraints.data;
+        double[] d = set.data;
         for (int k = 0; k < set.count; k++) {
             if (set.sensorOnly[k]) {
                 continue;
             }
             for (int i = 0; i < set.pointCount[k]; i++) {
-                int p = ContactConstraints.point(set.record[k], i);
+                int p = ContactSet.point(k, i);
                 int q = k * ContactSet.MAX_POINTS + i;
-                e.add(set.pairKey[k], set.featureId[q], d[p + ContactConstraints.NORMAL_IMPULSE],
-                        d[p + ContactConstraints.TANGENT_IMPULSE], set.anchored[q] && !set.sliding[q], set.anchorAx[q],
+                e.add(set.pairKey[k], set.featureId[q], d[p + ContactSet.NORMAL_IMPULSE],
+                        d[p + ContactSet.TANGENT_IMPULSE], set.anchored[q] && !set.sliding[q], set.anchorAx[q],
                         set.anchorAy[q], set.anchorBx[q], set.anchorBy[q]);
             }
         }

@@ -18,7 +18,7 @@ import org.junit.jupiter.params.provider.MethodSource;
 class ContactDeterminismTest {
     private static final int UPDATES = 100;
     /** Update 100 of the contact scene; changes only when contact behaviour is changed on purpose. */
-    private static final String PINNED = "4d7c5609d2810c75";
+    private static final String PINNED = "fdd1be5694f82b53";
 
     @Test
     void pinnedHash() {

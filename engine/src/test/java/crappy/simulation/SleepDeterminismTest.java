@@ -20,7 +20,7 @@ import org.junit.jupiter.api.Test;
 class SleepDeterminismTest {
     private static final int UPDATES = SleepHashRunner.UPDATES;
     /** The scene's hash after its last update; a change to sleeping's rules moves it, deliberately or not. */
-    private static final String PINNED = "d7c6c4606c16b3e2";
+    private static final String PINNED = "033721cc34ddc5d5";
 
     @Test
     void runsAgreeAndTheScriptBothSleepsAndWakes() {

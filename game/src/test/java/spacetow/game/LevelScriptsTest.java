@@ -35,22 +35,22 @@ class LevelScriptsTest {
                     """),
                 Arguments.of("level1-crash", """
                     0 unfrozen SHIP 5554919d0a791bc2
-                    175 crash SHIP/WALLS 228630ff45aeac25
-                    175 debris_spawned SHIP/6 228630ff45aeac25
-                    401 respawn - 2bfcd905e23d2c7a
-                    end 452 773e69302a731e65
+                    175 crash SHIP/WALLS b107c0c27e80179c
+                    175 debris_spawned SHIP/6 b107c0c27e80179c
+                    401 respawn - 9173621b43b850a7
+                    end 452 9dc5cd16d428a7e4
                     """),
                 Arguments.of("level1-lose", """
                     0 unfrozen SHIP 0f33b0bdb516a12c
                     790 tow_attached - e3c82918d193fe43
                     790 unfrozen PAYLOAD e3c82918d193fe43
-                    1065 tow_broken PAYLOAD_CRASHED 8c971eeeffc5bd43
-                    1065 crash PAYLOAD/WALLS 8c971eeeffc5bd43
-                    1065 debris_spawned PAYLOAD/6 8c971eeeffc5bd43
-                    1087 crash SHIP/WALLS 0121945a1984437e
-                    1087 debris_spawned SHIP/6 0121945a1984437e
-                    1345 respawn - 8b52eb098e59995c
-                    end 1396 5508c7930d3d519c
+                    1065 tow_broken PAYLOAD_CRASHED 053124fab61cfc0e
+                    1065 crash PAYLOAD/WALLS 053124fab61cfc0e
+                    1065 debris_spawned PAYLOAD/6 053124fab61cfc0e
+                    1087 crash SHIP/WALLS 8890ce12d2cb29ab
+                    1087 debris_spawned SHIP/6 8890ce12d2cb29ab
+                    1345 respawn - e0e36774a0971ae6
+                    end 1396 51652fab2e7ec785
                     """),
                 Arguments.of("level2-complete", """
                     0 unfrozen SHIP b637beeb3dfe87d3
@@ -64,22 +64,22 @@ class LevelScriptsTest {
                     """),
                 Arguments.of("level2-crash", """
                     0 unfrozen SHIP 430ab72ce0293b12
-                    273 crash SHIP/WALLS 40408da19692e860
-                    273 debris_spawned SHIP/6 40408da19692e860
-                    401 respawn - 1f3e442e8741ff7b
-                    end 452 1c6737713f950a37
+                    273 crash SHIP/WALLS e76f6544671c548f
+                    273 debris_spawned SHIP/6 e76f6544671c548f
+                    401 respawn - 8055e8c3cad49eca
+                    end 452 e6dd39c7a541f814
                     """),
                 Arguments.of("level2-lose", """
                     0 unfrozen SHIP b637beeb3dfe87d3
                     1531 tow_attached - 2e240fbf1362a030
                     1531 unfrozen PAYLOAD 2e240fbf1362a030
-                    1826 tow_broken PAYLOAD_CRASHED 3bbaad01cd0697a9
-                    1826 crash PAYLOAD/WALLS 3bbaad01cd0697a9
-                    1826 debris_spawned PAYLOAD/6 3bbaad01cd0697a9
-                    1846 crash SHIP/WALLS 1c4260484294ca7b
-                    1846 debris_spawned SHIP/6 1c4260484294ca7b
-                    2086 respawn - 0f8bd624e27959cb
-                    end 2137 919babf3643a2e99
+                    1826 tow_broken PAYLOAD_CRASHED 80e5bb8e93a65113
+                    1826 crash PAYLOAD/WALLS 80e5bb8e93a65113
+                    1826 debris_spawned PAYLOAD/6 80e5bb8e93a65113
+                    1846 crash SHIP/WALLS ed53c1085ee7846f
+                    1846 debris_spawned SHIP/6 ed53c1085ee7846f
+                    2086 respawn - 223b7eefff0bb9e8
+                    end 2137 ce77c43245684bcf
                     """),
                 Arguments.of("level3-complete", """
                     0 unfrozen SHIP 0c470ca2ee83cc79
@@ -99,10 +99,10 @@ class LevelScriptsTest {
                 Arguments.of("level3-crash", """
                     0 unfrozen SHIP 1953a2fa4328a948
                     166 interlude_shown descent fc52c90802a0cafc
-                    253 crash SHIP/WALLS 748c469e8dcba312
-                    253 debris_spawned SHIP/6 748c469e8dcba312
-                    401 respawn - fbeed352a37df764
-                    end 452 00810b7db1f7a936
+                    253 crash SHIP/WALLS c9587f98ee9a019d
+                    253 debris_spawned SHIP/6 c9587f98ee9a019d
+                    401 respawn - f3b3f3bbe10fb279
+                    end 452 e328158fb43b9a95
                     """),
                 Arguments.of("level3-lose", """
                     0 unfrozen SHIP 0c470ca2ee83cc79
@@ -113,13 +113,13 @@ class LevelScriptsTest {
                     2230 interlude_shown vault 5fcf32b785b3d614
                     2751 tow_attached - d40eba98385f3959
                     2751 unfrozen PAYLOAD d40eba98385f3959
-                    3044 tow_broken PAYLOAD_CRASHED 5cd94ebde98a4313
-                    3044 crash PAYLOAD/WALLS 5cd94ebde98a4313
-                    3044 debris_spawned PAYLOAD/6 5cd94ebde98a4313
-                    3064 crash SHIP/WALLS a0c6ede2cf3f89b1
-                    3064 debris_spawned SHIP/6 a0c6ede2cf3f89b1
-                    3306 respawn - 7fae0bf09195438e
-                    end 3357 52edbdbaf05fdabd
+                    3044 tow_broken PAYLOAD_CRASHED c9340af0e185d668
+                    3044 crash PAYLOAD/WALLS c9340af0e185d668
+                    3044 debris_spawned PAYLOAD/6 c9340af0e185d668
+                    3064 crash SHIP/WALLS 60953e77e34614b4
+                    3064 debris_spawned SHIP/6 60953e77e34614b4
+                    3306 respawn - 31d22924c24d1a1e
+                    end 3357 ac4e9f844959198d
                     """));
     }
 
