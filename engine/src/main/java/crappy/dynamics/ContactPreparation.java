@@ -48,6 +48,9 @@ final class ContactPreparation {
         d[base + ContactSet.PUSH_NAY] = mA * ny;
         d[base + ContactSet.PUSH_NBX] = mB * nx;
         d[base + ContactSet.PUSH_NBY] = mB * ny;
+        set.movesA[k] = mA != 0.0 || iA != 0.0;
+        set.movesB[k] = mB != 0.0 || iB != 0.0;
+        int first = set.sensorOnly[k] ? -1 : cache.findPair(set.pairKey[k]);
         for (int i = 0; i < set.pointCount[k]; i++) {
             int p = ContactSet.point(k, i);
             int q = k * ContactSet.MAX_POINTS + i;
@@ -72,7 +75,7 @@ final class ContactPreparation {
             d[p + ContactSet.TURN_NA] = iA * rnA;
             d[p + ContactSet.TURN_NB] = iB * rnB;
             set.approachVelocity[q] = relativeVelocityX(a, b, d, p) * nx + relativeVelocityY(a, b, d, p) * ny;
-            int entry = set.sensorOnly[k] ? -1 : cache.find(set.pairKey[k], set.featureId[q]);
+            int entry = cache.findPoint(first, set.featureId[q]);
             if (entry >= 0) {
                 d[p + ContactSet.NORMAL_IMPULSE] = cache.normalImpulse(entry);
                 d[p + ContactSet.TANGENT_IMPULSE] = cache.tangentImpulse(entry);

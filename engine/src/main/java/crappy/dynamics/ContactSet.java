@@ -100,6 +100,13 @@ final class ContactSet {
     /** Each body's slot in {@link SolverBodies}, for contacts the solver pushes on. */
     int[] slotA = new int[16];
     int[] slotB = new int[16];
+    /**
+     * Whether the solver can move each body (a solver inverse mass or inertia above zero), set by
+     * prepare: the passes never write an immovable body's velocity, so contacts sharing a floor do
+     * not wait on each other's writes to it.
+     */
+    boolean[] movesA = new boolean[16];
+    boolean[] movesB = new boolean[16];
     // per point
     int[] featureId = new int[16 * MAX_POINTS];
     /** The narrow phase's world point, kept only for {@link ContactReadout}: the solver never reads it. */
@@ -188,6 +195,8 @@ final class ContactSet {
         restitution = Arrays.copyOf(restitution, n);
         slotA = Arrays.copyOf(slotA, n);
         slotB = Arrays.copyOf(slotB, n);
+        movesA = Arrays.copyOf(movesA, n);
+        movesB = Arrays.copyOf(movesB, n);
         int points = n * MAX_POINTS;
         featureId = Arrays.copyOf(featureId, points);
         worldX = Arrays.copyOf(worldX, points);

@@ -5,10 +5,6 @@ import static crappy.dynamics.ContactSet.ARM_NB;
 import static crappy.dynamics.ContactSet.ARM_TA;
 import static crappy.dynamics.ContactSet.ARM_TB;
 import static crappy.dynamics.ContactSet.HOLDING;
-import static crappy.dynamics.ContactSet.INV_INERTIA_A;
-import static crappy.dynamics.ContactSet.INV_INERTIA_B;
-import static crappy.dynamics.ContactSet.INV_MASS_A;
-import static crappy.dynamics.ContactSet.INV_MASS_B;
 import static crappy.dynamics.ContactSet.MAX_POINTS;
 import static crappy.dynamics.ContactSet.NORMAL_MASS;
 import static crappy.dynamics.ContactSet.NORMAL_X;
@@ -68,8 +64,8 @@ final class PositionPasses {
         double nx = d[base + NORMAL_X];
         double ny = d[base + NORMAL_Y];
         double slop = d[base + SLOP];
-        boolean movesA = d[base + INV_MASS_A] != 0.0 || d[base + INV_INERTIA_A] != 0.0;
-        boolean movesB = d[base + INV_MASS_B] != 0.0 || d[base + INV_INERTIA_B] != 0.0;
+        boolean movesA = set.movesA[k];
+        boolean movesB = set.movesB[k];
         for (int i = 0; i < n; i++) {
             int p = ContactSet.point(k, i);
             // relative displacement of the point so far, linearised in the turns

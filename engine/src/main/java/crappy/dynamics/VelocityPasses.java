@@ -48,8 +48,11 @@ import static crappy.dynamics.ContactSet.TURN_TB;
  * The solver's velocity stages over the solvable contacts of a {@link ContactSet}, on the
  * velocities of {@link SolverBodies}: warm start, then the sequential-impulse passes (friction
  * point by point, then the normal impulses with speculative allowance, a two-point contact's pair
- * at once). Reads the contacts' prepared masses, arms and allowances; writes their accumulated
- * impulses and the slots' velocities.
+ * at once). A contact's two bodies' velocities stay in locals from its first read to its one
+ * write, and only bodies the solver can move are written ({@link ContactSet#movesA}): an immovable
+ * body's velocity would come back unchanged, but writing it would make every contact on one floor
+ * wait for the previous one's store. Reads the contacts' prepared masses, arms and allowances;
+ * writes their accumulated impulses and the slots' velocities.
  */
 final class VelocityPasses {
     private VelocityPasses() {
@@ -73,6 +76,14 @@ final class VelocityPasses {
             double ty = -nx;
             double mA = d[base + INV_MASS_A];
             double mB = d[base + INV_MASS_B];
+            double iA = d[base + INV_INERTIA_A];
+            double iB = d[base + INV_INERTIA_B];
+            double vax = vx[sa];
+            double vay = vy[sa];
+            double wa = w[sa];
+            double vbx = vx[sb];
+            double vby = vy[sb];
+            double wb = w[sb];
             for (int i = 0; i < n; i++) {
                 int p = base + HEADER + i * POINT_STRIDE;
                 double pn = d[p + NORMAL_IMPULSE];
@@ -80,13 +91,14 @@ final class VelocityPasses {
                 double px = pn * nx + pt * tx;
                 double py = pn * ny + pt * ty;
                 // −P to A, +P to B at the point, with the torques r × P
-                vx[sa] -= mA * px;
-                vy[sa] -= mA * py;
-                w[sa] -= d[base + INV_INERTIA_A] * (d[p + R_AX] * py - d[p + R_AY] * px);
-                vx[sb] += mB * px;
-                vy[sb] += mB * py;
-                w[sb] += d[base + INV_INERTIA_B] * (d[p + R_BX] * py - d[p + R_BY] * px);
+                vax -= mA * px;
+                vay -= mA * py;
+                wa -= iA * (d[p + R_AX] * py - d[p + R_AY] * px);
+                vbx += mB * px;
+                vby += mB * py;
+                wb += iB * (d[p + R_BX] * py - d[p + R_BY] * px);
             }
+            store(set, k, bodies, vax, vay, wa, vbx, vby, wb);
         }
     }
 
@@ -99,25 +111,39 @@ final class VelocityPasses {
         }
     }
 
+    /** Writes a contact's two bodies' velocities back to their slots, the movable ones only. */
+    private static void store(ContactSet set, int k, SolverBodies bodies, double vax, double vay, double wa,
+            double vbx, double vby, double wb) {
+        if (set.movesA[k]) {
+            int sa = set.slotA[k];
+            bodies.vx[sa] = vax;
+            bodies.vy[sa] = vay;
+            bodies.w[sa] = wa;
+        }
+        if (set.movesB[k]) {
+            int sb = set.slotB[k];
+            bodies.vx[sb] = vbx;
+            bodies.vy[sb] = vby;
+            bodies.w[sb] = wb;
+        }
+    }
+
     /**
      * One velocity pass over one contact: friction first, so the normal impulse (the more
      * important) has the last word each pass; a point may approach at up to its allowance.
      */
     private static void solveContact(ContactSet set, int k, SolverBodies bodies) {
         double[] d = set.data;
-        double[] vx = bodies.vx;
-        double[] vy = bodies.vy;
-        double[] w = bodies.w;
         int base = k * STRIDE;
         int sa = set.slotA[k];
         int sb = set.slotB[k];
         int n = set.pointCount[k];
-        double vax = vx[sa];
-        double vay = vy[sa];
-        double wa = w[sa];
-        double vbx = vx[sb];
-        double vby = vy[sb];
-        double wb = w[sb];
+        double vax = bodies.vx[sa];
+        double vay = bodies.vy[sa];
+        double wa = bodies.w[sa];
+        double vbx = bodies.vx[sb];
+        double vby = bodies.vy[sb];
+        double wb = bodies.w[sb];
         double nx = d[base + NORMAL_X];
         double ny = d[base + NORMAL_Y];
         double tx = ny;
@@ -138,8 +164,28 @@ final class VelocityPasses {
             vby += d[base + PUSH_TBY] * delta;
             wb += d[p + TURN_TB] * delta;
         }
-        boolean block = d[base + BLOCK] != 0.0;
-        if (!block) {
+        if (d[base + BLOCK] != 0.0) {
+            // the two points' normal impulses together, from the velocities after friction
+            int p1 = base + HEADER;
+            int p2 = p1 + POINT_STRIDE;
+            double relX = vbx - vax;
+            double relY = vby - vay;
+            double vn1 = (relX * nx + relY * ny) + (wb * d[p1 + ARM_NB] - wa * d[p1 + ARM_NA]);
+            double vn2 = (relX * nx + relY * ny) + (wb * d[p2 + ARM_NB] - wa * d[p2 + ARM_NA]);
+            double a1 = d[p1 + NORMAL_IMPULSE];
+            double a2 = d[p2 + NORMAL_IMPULSE];
+            if (solveNormalPair(d, base, p1, p2, vn1, vn2, a1, a2)) {
+                double d1 = d[p1 + NORMAL_IMPULSE] - a1;
+                double d2 = d[p2 + NORMAL_IMPULSE] - a2;
+                double sum = d1 + d2;
+                vax -= d[base + PUSH_NAX] * sum;
+                vay -= d[base + PUSH_NAY] * sum;
+                wa -= d[p1 + TURN_NA] * d1 + d[p2 + TURN_NA] * d2;
+                vbx += d[base + PUSH_NBX] * sum;
+                vby += d[base + PUSH_NBY] * sum;
+                wb += d[p1 + TURN_NB] * d1 + d[p2 + TURN_NB] * d2;
+            }
+        } else {
             for (int i = 0; i < n; i++) {
                 int p = base + HEADER + i * POINT_STRIDE;
                 double vn = ((vbx - vax) * nx + (vby - vay) * ny) + (wb * d[p + ARM_NB] - wa * d[p + ARM_NA]);
@@ -157,42 +203,22 @@ final class VelocityPasses {
                 wb += d[p + TURN_NB] * delta;
             }
         }
-        vx[sa] = vax;
-        vy[sa] = vay;
-        w[sa] = wa;
-        vx[sb] = vbx;
-        vy[sb] = vby;
-        w[sb] = wb;
-        if (block) {
-            // the two points' normal impulses together, from the velocities after friction
-            solveNormalPair(d, base, sa, sb, bodies);
-        }
+        store(set, k, bodies, vax, vay, wa, vbx, vby, wb);
     }
 
     /**
-     * Both normal impulses of a two-point contact at once: the accumulated impulses x ≥ 0 that make
-     * each point's normal velocity plus allowance w ≥ 0 with x·w = 0 (a 2×2 linear
-     * complementarity problem), found by trying the four cases in turn: both points pushing, only
-     * the first, only the second, neither. Solving the pair exactly keeps a face contact from
-     * rocking between its corners, which point-by-point passes leave half-corrected; the friction
-     * impulses are already applied, as for single points.
+     * Both normal impulses of a two-point contact at once, written over the accumulated ones
+     * ({@code a1}, {@code a2}, at normal velocities {@code vn1}, {@code vn2}) with their running
+     * maxima; false, writing nothing, when the pair has no complementary solution (degenerate
+     * input: the impulses are left as they are). The accumulated impulses x ≥ 0 make each point's
+     * normal velocity plus allowance w ≥ 0 with x·w = 0 (a 2×2 linear complementarity problem),
+     * found by trying the four cases in turn: both points pushing, only the first, only the second,
+     * neither. Solving the pair exactly keeps a face contact from rocking between its corners,
+     * which point-by-point passes leave half-corrected; the friction impulses are already applied,
+     * as for single points.
      */
-    private static void solveNormalPair(double[] d, int base, int sa, int sb, SolverBodies bodies) {
-        double[] vx = bodies.vx;
-        double[] vy = bodies.vy;
-        double[] w = bodies.w;
-        int p1 = base + HEADER;
-        int p2 = p1 + POINT_STRIDE;
-        double nx = d[base + NORMAL_X];
-        double ny = d[base + NORMAL_Y];
-        double relX = vx[sb] - vx[sa];
-        double relY = vy[sb] - vy[sa];
-        double wa = w[sa];
-        double wb = w[sb];
-        double vn1 = (relX * nx + relY * ny) + (wb * d[p1 + ARM_NB] - wa * d[p1 + ARM_NA]);
-        double vn2 = (relX * nx + relY * ny) + (wb * d[p2 + ARM_NB] - wa * d[p2 + ARM_NA]);
-        double a1 = d[p1 + NORMAL_IMPULSE];
-        double a2 = d[p2 + NORMAL_IMPULSE];
+    private static boolean solveNormalPair(double[] d, int base, int p1, int p2, double vn1, double vn2, double a1,
+            double a2) {
         double k12 = d[base + K12];
         // velocities the pair would have with no normal impulse at all, plus the allowances
         double b1 = vn1 + d[p1 + ALLOWANCE] - (d[base + K11] * a1 + k12 * a2);
@@ -208,24 +234,16 @@ final class VelocityPasses {
                 if (!(x2 >= 0.0 && k12 * x2 + b1 >= 0.0)) {
                     x2 = 0.0;
                     if (!(b1 >= 0.0 && b2 >= 0.0)) {
-                        return; // no complementary solution (degenerate input): leave the impulses
+                        return false;
                     }
                 }
             }
         }
-        double d1 = x1 - a1;
-        double d2 = x2 - a2;
-        double sum = d1 + d2;
-        vx[sa] -= d[base + PUSH_NAX] * sum;
-        vy[sa] -= d[base + PUSH_NAY] * sum;
-        w[sa] = wa - (d[p1 + TURN_NA] * d1 + d[p2 + TURN_NA] * d2);
-        vx[sb] += d[base + PUSH_NBX] * sum;
-        vy[sb] += d[base + PUSH_NBY] * sum;
-        w[sb] = wb + (d[p1 + TURN_NB] * d1 + d[p2 + TURN_NB] * d2);
         d[p1 + NORMAL_IMPULSE] = x1;
         d[p2 + NORMAL_IMPULSE] = x2;
         d[p1 + MAX_NORMAL_IMPULSE] = x1 > d[p1 + MAX_NORMAL_IMPULSE] ? x1 : d[p1 + MAX_NORMAL_IMPULSE];
         d[p2 + MAX_NORMAL_IMPULSE] = x2 > d[p2 + MAX_NORMAL_IMPULSE] ? x2 : d[p2 + MAX_NORMAL_IMPULSE];
+        return true;
     }
 
     /*

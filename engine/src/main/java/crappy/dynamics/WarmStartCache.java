@@ -27,12 +27,13 @@ final class WarmStartCache {
     }
 
     /**
-     * Index of the entry for (pairKey, featureId), or -1. Contacts ask in ascending pair-key order,
-     * so the first entry with a key of at least {@code pairKey} is found by walking on from the last
-     * one (a merge of two sorted lists) instead of a binary search per point; an out-of-order key
-     * falls back to the binary search. Either way it is the same entry.
+     * Index of the first entry of the pair {@code pairKey}, or -1: looked up once per contact, not
+     * per point. Contacts ask in ascending pair-key order, so the first entry with a key of at
+     * least {@code pairKey} is found by walking on from the last one (a merge of two sorted lists,
+     * one step per cached point passed) instead of a binary search; an out-of-order key falls back
+     * to the binary search. Either way it is the same entry.
      */
-    int find(long pairKey, int featureId) {
+    int findPair(long pairKey) {
         Entries e = current;
         int lo;
         if (pairKey >= cursorKey) {
@@ -45,7 +46,21 @@ final class WarmStartCache {
         }
         cursor = lo;
         cursorKey = pairKey;
-        for (int i = lo; i < e.size && e.pairKey[i] == pairKey; i++) {
+        return lo < e.size && e.pairKey[lo] == pairKey ? lo : -1;
+    }
+
+    /**
+     * Index of the entry of feature {@code featureId} among the entries of the pair that starts at
+     * {@code first} ({@link #findPair}; -1 for none), or -1: a match within the pair's manifold,
+     * at most {@link ContactSet#MAX_POINTS} entries.
+     */
+    int findPoint(int first, int featureId) {
+        if (first < 0) {
+            return -1;
+        }
+        Entries e = current;
+        long key = e.pairKey[first];
+        for (int i = first; i < e.size && e.pairKey[i] == key; i++) {
             if (e.featureId[i] == featureId) {
                 return i;
             }
