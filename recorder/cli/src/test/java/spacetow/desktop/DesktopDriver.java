@@ -48,6 +48,8 @@ public final class DesktopDriver {
     static final int SHOT_HEIGHT = 540;
     /** The flight screenshot is taken after this update (towing the payload out). */
     static final long FLIGHT_SHOT_UPDATE = 1300;
+    /** The flight logs a line each time it passes a multiple of this many updates. */
+    private static final long FLIGHT_LOG_UPDATES = 250;
 
     private final WindowRobot window;
     private final Robot robot;
@@ -60,6 +62,7 @@ public final class DesktopDriver {
     }
 
     public static void main(String[] args) throws Exception {
+        DriverLog.watchForStalls();
         try {
             if (args[0].equals("play")) {
                 new DesktopDriver(Path.of(args[1])).play(Path.of(args[2]), Path.of(args[3]));
@@ -67,7 +70,7 @@ public final class DesktopDriver {
                 new DesktopDriver(Path.of(args[2])).view(Path.of(args[1]));
             }
         } catch (Throwable t) {
-            System.out.println("FAILED: " + t);
+            DriverLog.line("FAILED: " + t);
             t.printStackTrace(System.out);
             System.out.flush();
             Runtime.getRuntime().halt(1);
@@ -113,7 +116,7 @@ public final class DesktopDriver {
         window.press(KeyEvent.VK_F1);
         await("F1 hides them again", () -> canvas.overlay() == Overlay.NONE);
         hold(clock, canvas, KeyEvent.VK_UP, 20);
-        advance(clock, 30);
+        advance(clock, canvas, 30);
         check("the restarted attempt flew", canvas.latest().update() == 50 && canvas.latest().levelFuel() > 0.0);
         for (int[] size : SIZES) {
             window.resize(frame, size[0], size[1]);
@@ -125,15 +128,15 @@ public final class DesktopDriver {
         await("F11 fills the screen", () -> frame.getSize().equals(screen));
         window.press(KeyEvent.VK_F11);
         await("F11 again gives the window back its size", () -> frame.getSize().equals(windowed));
+        DriverLog.line("the window's bounds after fullscreen and back, as AWT has them: " + frame.getBounds());
         window.focus(frame, canvas);
-        BufferedImage flying = window.stableCapture(canvas);
+        BufferedImage flying = window.stableCapture(canvas, "the flight before pausing");
         window.press(KeyEvent.VK_ESCAPE);
         await("Escape shows the pause banner", () -> heading(canvas).equals("Paused"));
         check("the pause banner leaves the ship, in the middle of the view, in sight",
-                WindowRobot.sameMiddle(flying, window.stableCapture(canvas)));
+                WindowRobot.sameMiddle(flying, window.stableCapture(canvas, "the pause banner")));
         long paused = canvas.latest().update();
-        clock.advance(25);
-        clock.awaitDone(TIMEOUT_MS);
+        advance(clock, canvas, 25);
         check("the game stands still while paused", canvas.latest().update() == paused);
         window.screenshot(canvas, outDir.resolve("play-paused.png"));
         window.press(KeyEvent.VK_Q);
@@ -141,7 +144,7 @@ public final class DesktopDriver {
         check("play exits 0 after Q", code == 0);
         check("the first recording exists", Files.size(trace) > 0);
         check("the restarted attempt has its own recording", Files.size(outDir.resolve("play-2.mcap")) > 0);
-        System.out.println("out: " + command.out.toString().trim());
+        DriverLog.line("out: " + command.out.toString().trim());
     }
 
     /**
@@ -153,16 +156,27 @@ public final class DesktopDriver {
         long done = 0;
         boolean shot = false;
         int i = 0;
+        int changes = 0;
+        long keyNanos = 0;
+        long updateNanos = 0;
         while (i < frames.size()) {
             InputFrame want = frames.get(i);
             int run = 1;
             while (i + run < frames.size() && frames.get(i + run).equals(want)) {
                 run++;
             }
+            long start = System.nanoTime();
             setKeys(held, want);
             held = want;
             awaitHeld(canvas, want);
-            advance(clock, run);
+            long keysArrived = System.nanoTime();
+            advance(clock, canvas, run);
+            keyNanos += keysArrived - start;
+            updateNanos += System.nanoTime() - keysArrived;
+            changes++;
+            if ((done + run) / FLIGHT_LOG_UPDATES > done / FLIGHT_LOG_UPDATES) {
+                DriverLog.line("flying: " + (done + run) + " of " + frames.size() + " updates");
+            }
             done += run;
             i += run;
             if (!shot && done >= FLIGHT_SHOT_UPDATE) {
@@ -173,7 +187,9 @@ public final class DesktopDriver {
         }
         setKeys(held, InputFrame.NONE);
         awaitHeld(canvas, InputFrame.NONE);
-        System.out.println("ok: flew " + done + " updates from the script");
+        DriverLog.line(String.format(java.util.Locale.ROOT,
+                "ok: flew %d updates from the script in %d runs of held keys: %.1f s until the keys arrived, %.1f s"
+                        + " running the updates", done, changes, keyNanos / 1e9, updateNanos / 1e9));
     }
 
     /** Waits until the game's key sampler holds exactly {@code want}: the key events have arrived. */
@@ -185,6 +201,7 @@ public final class DesktopDriver {
             }
         }
         KeySampler keys = sampler;
+        DriverLog.step("waiting for the game to hold the keys " + want);
         long end = System.currentTimeMillis() + TIMEOUT_MS;
         while (!keys.held().equals(want)) {
             if (System.currentTimeMillis() > end) {
@@ -194,13 +211,18 @@ public final class DesktopDriver {
         }
     }
 
+    /**
+     * Presses and releases the keys that change from {@code from} to {@code to}. Their arrival is
+     * confirmed by {@link #awaitHeld}, not by {@link Robot#waitForIdle}: that round trip through
+     * the event thread and the X server, once for each of the script's 1300 key changes, made the
+     * flight take 280 s instead of 40 s when the machine was busy.
+     */
     private void setKeys(InputFrame from, InputFrame to) {
         key(KeyEvent.VK_LEFT, from.left(), to.left());
         key(KeyEvent.VK_RIGHT, from.right(), to.right());
         key(KeyEvent.VK_UP, from.thrust(), to.thrust());
         key(KeyEvent.VK_SPACE, from.tow(), to.tow());
         key(KeyEvent.VK_X, from.other(), to.other());
-        robot.waitForIdle();
     }
 
     private void key(int code, boolean was, boolean now) {
@@ -214,17 +236,22 @@ public final class DesktopDriver {
     /** Holds {@code key} for exactly {@code updates} updates. */
     private void hold(SteppedClock clock, GameCanvas canvas, int key, int updates) throws Exception {
         robot.keyPress(key);
-        robot.waitForIdle();
         awaitHeld(canvas, InputFrame.NONE.with(KeySampler.control(key)));
-        advance(clock, updates);
+        advance(clock, canvas, updates);
         robot.keyRelease(key);
-        robot.waitForIdle();
         awaitHeld(canvas, InputFrame.NONE);
     }
 
-    private static void advance(SteppedClock clock, long updates) throws Exception {
+    /** Grants {@code updates} updates and waits until they have run. */
+    private static void advance(SteppedClock clock, GameCanvas canvas, long updates) throws Exception {
+        DriverLog.step("running " + updates + " updates on the stepped clock from update " + update(canvas));
         clock.advance(updates);
-        clock.awaitDone(TIMEOUT_MS);
+        try {
+            clock.awaitDone(TIMEOUT_MS);
+        } catch (IllegalStateException e) {
+            throw new AssertionError("running " + updates + " updates: " + e.getMessage() + " after "
+                    + TIMEOUT_MS / 1000 + " s; the window shows update " + update(canvas), e);
+        }
     }
 
     private static String heading(GameCanvas canvas) {
@@ -292,7 +319,6 @@ public final class DesktopDriver {
         robot.mouseMove(at[0].x, at[0].y);
         robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
         robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
-        robot.waitForIdle();
     }
 
     private static JFrame awaitFrame(String titlePrefix, Command command) throws Exception {
@@ -329,12 +355,13 @@ public final class DesktopDriver {
         }
 
         int await() throws InterruptedException {
+            DriverLog.step("waiting for the command to end");
             thread.join(TIMEOUT_MS);
             if (thread.isAlive()) {
-                throw new AssertionError("the command did not end after quitting");
+                throw new AssertionError("the command did not end in " + TIMEOUT_MS / 1000 + " s after quitting");
             }
             if (code.get() != 0) {
-                System.out.println("command stderr: " + err);
+                DriverLog.line("command stderr: " + err);
             }
             return code.get();
         }

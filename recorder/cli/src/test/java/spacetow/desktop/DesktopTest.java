@@ -14,7 +14,6 @@ import java.util.Map;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
-import org.junit.jupiter.api.Disabled;
 import org.junit.jupiter.api.Test;
 import spacetow.cli.Main;
 import spacetow.input.InputFrame;
@@ -49,8 +48,6 @@ class DesktopTest {
     }
 
     @Test
-    @Disabled("its run through the window took 64 s in one clean-clone CI run and over the child JVM's 300 s in"
-            + " another, stopping after F11 with every check passed so far; enabled again once the slow step is found")
     void aScriptedFlightThroughTheWindowRecordsATraceThatReplaysBitForBit() throws Exception {
         for (String name : List.of("play.mcap", "play-2.mcap")) {
             Files.deleteIfExists(OUT.resolve(name));
@@ -64,10 +61,9 @@ class DesktopTest {
         Path levelFile = OUT.resolve("my-cave.json");
         Files.writeString(levelFile, Files.readString(repo.resolve("game/src/main/resources/spacetow/levels/level2.json"))
                 .replace("Level 2: The Dogleg", "My Cave"));
-        ChildJvm.Result run = ChildJvm.run(display.name(), Map.of("XDG_CONFIG_HOME", config.toAbsolutePath().toString()),
-                List.of("-Dspacetow.desktop.steppedClock=true"), DesktopDriver.class.getName(), 300, "play",
-                OUT.toString(), script.toString(), levelFile.toString());
-        Files.writeString(OUT.resolve("play-driver.log"), run.output());
+        ChildJvm.Result run = drive("play-driver.log", Map.of("XDG_CONFIG_HOME", config.toAbsolutePath().toString()),
+                List.of("-Dspacetow.desktop.steppedClock=true"), 300, "play", OUT.toString(), script.toString(),
+                levelFile.toString());
         assertEquals(0, run.exitCode(), run.output());
 
         Trace trace = TraceReader.read(OUT.resolve("play.mcap"));
@@ -118,12 +114,29 @@ class DesktopTest {
         long lastKeyframe = trace.keyframes().lastKey();
         assertTrue(lastKeyframe < trace.updates(), "the fixture ends after its last keyframe");
 
-        ChildJvm.Result run = ChildJvm.run(display.name(),
-                List.of("-Dtrace.updates=" + trace.updates(), "-Dtrace.lastKeyframe=" + lastKeyframe),
-                DesktopDriver.class.getName(), 120, "view", file.toString(), OUT.toString());
-        Files.writeString(OUT.resolve("view-driver.log"), run.output());
+        ChildJvm.Result run = drive("view-driver.log", Map.of(),
+                List.of("-Dtrace.updates=" + trace.updates(), "-Dtrace.lastKeyframe=" + lastKeyframe), 120, "view",
+                file.toString(), OUT.toString());
         assertEquals(0, run.exitCode(), run.output());
         assertTrue(distinctColours(ImageIO.read(OUT.resolve("view-keyframe.png").toFile())) > 20);
+    }
+
+    /**
+     * Runs {@link DesktopDriver} with {@code args} in a JVM of its own on the display; its log goes
+     * to {@code OUT/log} also when it runs out of time.
+     */
+    private static ChildJvm.Result drive(String log, Map<String, String> environment, List<String> jvmOptions,
+            long timeoutSeconds, String... args) throws IOException, InterruptedException {
+        ChildJvm.Result run;
+        try {
+            run = ChildJvm.run(display.name(), environment, jvmOptions, DesktopDriver.class.getName(), timeoutSeconds,
+                    args);
+        } catch (AssertionError timedOut) {
+            Files.writeString(OUT.resolve(log), timedOut.getMessage());
+            throw timedOut;
+        }
+        Files.writeString(OUT.resolve(log), run.output());
+        return run;
     }
 
     /** The smallest golden game trace with a keyframe before its end, or null when there is none. */

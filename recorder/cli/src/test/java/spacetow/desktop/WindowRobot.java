@@ -22,6 +22,11 @@ final class WindowRobot {
     static final long TIMEOUT_MS = 30_000;
     /** How far apart the two captures are that must find the window at the same place. */
     static final long SETTLE_MS = 100;
+    /** The time between two captures of a stable capture, and how long it may try. */
+    static final long CAPTURE_GAP_MS = 100;
+    static final long CAPTURE_DEADLINE_MS = 20_000;
+    /** A wait for the event queue longer than this is logged. */
+    private static final long SLOW_IDLE_MS = 500;
 
     private final Robot robot;
 
@@ -36,6 +41,7 @@ final class WindowRobot {
 
     void focus(JFrame frame, Component target) throws Exception {
         Point p = locate(target);
+        DriverLog.step("clicking the canvas for keyboard focus");
         robot.mouseMove(p.x + target.getWidth() / 2, p.y + target.getHeight() / 2);
         robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
         robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
@@ -46,19 +52,37 @@ final class WindowRobot {
         await("the game has keyboard focus", target::isFocusOwner);
     }
 
+    /**
+     * Presses and releases {@code key}. It does not wait for the event queue to empty: every
+     * press is followed by a wait for its effect, and while the window animates (the viewer
+     * playing) the queue is never empty, so the robot would wait out AWT's own limit of 10 s.
+     */
     void press(int key) {
         robot.keyPress(key);
         robot.keyRelease(key);
+    }
+
+    /**
+     * {@link Robot#waitForIdle}, logged when slow: it returns once the event queue is empty, or
+     * after AWT's own time limit when something keeps posting events.
+     */
+    private void idle(String where) {
+        long start = System.nanoTime();
         robot.waitForIdle();
+        long millis = (System.nanoTime() - start) / 1_000_000;
+        if (millis >= SLOW_IDLE_MS) {
+            DriverLog.line("slow: waiting for the event queue to empty " + where + " took " + millis + " ms");
+        }
     }
 
     void resize(JFrame frame, int width, int height) throws Exception {
+        DriverLog.step("resizing the window to " + width + " × " + height);
         SwingUtilities.invokeAndWait(() -> {
             frame.setSize(width, height);
             frame.validate();
         });
         await("the window is " + width + " × " + height, () -> frame.getSize().equals(new Dimension(width, height)));
-        robot.waitForIdle();
+        idle("after resizing");
     }
 
     /**
@@ -67,35 +91,50 @@ final class WindowRobot {
      * (a loaded machine delays the window's pixels reaching the screen).
      */
     void screenshot(GameCanvas canvas, Path file) throws Exception {
-        BufferedImage image = stableCapture(canvas);
+        BufferedImage image = stableCapture(canvas, file.getFileName().toString());
         ImageIO.write(image, "png", file.toFile());
-        System.out.println("screenshot " + file.getFileName() + " " + image.getWidth() + "x" + image.getHeight());
+        DriverLog.line("screenshot " + file.getFileName() + " " + image.getWidth() + "x" + image.getHeight());
     }
 
-    /** The canvas captured from where the screen shows it ({@link #locate}) until two captures agree. */
-    BufferedImage stableCapture(GameCanvas canvas) throws Exception {
+    /**
+     * The canvas captured from where the screen shows it ({@link #locate}) until two captures
+     * {@value #CAPTURE_GAP_MS} ms apart agree; fails naming {@code what} and the last difference
+     * when none have agreed after {@value #CAPTURE_DEADLINE_MS} ms (something on the screen keeps
+     * changing).
+     */
+    BufferedImage stableCapture(GameCanvas canvas, String what) throws Exception {
         Point at = locate(canvas);
+        DriverLog.step("capturing " + what + " until two captures agree");
+        long end = System.currentTimeMillis() + CAPTURE_DEADLINE_MS;
         BufferedImage image = capture(canvas, at);
-        for (int tries = 0; tries < 50; tries++) {
-            Thread.sleep(100);
+        int captures = 1;
+        while (true) {
+            Thread.sleep(CAPTURE_GAP_MS);
             BufferedImage again = capture(canvas, at);
-            if (samePixels(image, again)) {
+            captures++;
+            String difference = difference(image, again);
+            if (difference == null) {
                 break;
+            }
+            if (System.currentTimeMillis() > end) {
+                throw new AssertionError("capturing " + what + ": no two captures in a row agreed in " + captures
+                        + " captures over " + CAPTURE_DEADLINE_MS / 1000 + " s; the last two differ in " + difference);
             }
             image = again;
         }
+        DriverLog.line("captured " + what + " " + captures + " times, the last two agree");
         return image;
     }
 
     private BufferedImage capture(GameCanvas canvas, Point at) throws Exception {
         Dimension[] size = new Dimension[1];
-        robot.waitForIdle();
+        idle("before a capture");
         SwingUtilities.invokeAndWait(() -> {
             canvas.paintImmediately(0, 0, canvas.getWidth(), canvas.getHeight());
             java.awt.Toolkit.getDefaultToolkit().sync();
             size[0] = canvas.getSize();
         });
-        robot.waitForIdle();
+        idle("after painting for a capture");
         return robot.createScreenCapture(new Rectangle(at, size[0]));
     }
 
@@ -107,12 +146,14 @@ final class WindowRobot {
      * removal seen on the screen, before the position is returned.
      */
     Point locate(Component target) throws Exception {
+        DriverLog.step("locating the canvas on the screen by the marker over its corner");
         ScreenMarker[] marker = new ScreenMarker[1];
         SwingUtilities.invokeAndWait(() -> marker[0] = ScreenMarker.drawOver(target));
         Rectangle screen = new Rectangle(java.awt.Toolkit.getDefaultToolkit().getScreenSize());
         long end = System.currentTimeMillis() + TIMEOUT_MS;
         Point previous = null;
         Point seen = null;
+        int scans = 0;
         while (seen == null || !seen.equals(previous)) {
             if (System.currentTimeMillis() > end) {
                 throw new AssertionError("the marker drawn over the window's corner never settled on the screen"
@@ -120,8 +161,9 @@ final class WindowRobot {
             }
             previous = seen;
             Thread.sleep(SETTLE_MS);
-            robot.waitForIdle();
+            idle("before a marker search");
             seen = ScreenMarker.find(robot.createScreenCapture(screen), screen.getLocation());
+            scans++;
         }
         Point at = seen;
         Point[] reported = new Point[1];
@@ -133,9 +175,10 @@ final class WindowRobot {
         awaitQuietly(() -> !ScreenMarker.anyOfItAt(robot.createScreenCapture(corner), 0, 0),
                 "the marker over the window's corner at " + at + " was never removed from the screen");
         if (!reported[0].equals(at)) {
-            System.out.println("note: the screen shows the window's content at (" + at.x + ", " + at.y
+            DriverLog.line("note: the screen shows the window's content at (" + at.x + ", " + at.y
                     + "), AWT reports (" + reported[0].x + ", " + reported[0].y + ")");
         }
+        DriverLog.line("located the canvas at (" + at.x + ", " + at.y + ") in " + scans + " screen captures");
         return at;
     }
 
@@ -147,17 +190,27 @@ final class WindowRobot {
     }
 
     private static boolean samePixels(BufferedImage a, BufferedImage b) {
+        return difference(a, b) == null;
+    }
+
+    /** Null when both pictures are the same, else how they differ (sizes, or how many pixels where). */
+    static String difference(BufferedImage a, BufferedImage b) {
         if (a.getWidth() != b.getWidth() || a.getHeight() != b.getHeight()) {
-            return false;
+            return "size: " + a.getWidth() + "x" + a.getHeight() + " then " + b.getWidth() + "x" + b.getHeight();
         }
+        long differing = 0;
+        Rectangle where = null;
         for (int y = 0; y < a.getHeight(); y++) {
             for (int x = 0; x < a.getWidth(); x++) {
                 if (a.getRGB(x, y) != b.getRGB(x, y)) {
-                    return false;
+                    differing++;
+                    where = where == null ? new Rectangle(x, y, 1, 1) : where.union(new Rectangle(x, y, 1, 1));
                 }
             }
         }
-        return true;
+        return where == null ? null : differing + " pixels within (" + where.x + ", " + where.y + ") to ("
+                + (where.x + where.width - 1) + ", " + (where.y + where.height - 1) + ") of " + a.getWidth() + "x"
+                + a.getHeight();
     }
 
     static <T> T find(Container root, Class<T> type) {
@@ -176,8 +229,9 @@ final class WindowRobot {
     }
 
     static void await(String what, BooleanSupplier condition) throws Exception {
+        DriverLog.step("waiting for: " + what);
         awaitQuietly(condition, "timed out waiting for: " + what);
-        System.out.println("ok: " + what);
+        DriverLog.line("ok: " + what);
     }
 
     private static void awaitQuietly(BooleanSupplier condition, String failure) throws Exception {
@@ -194,6 +248,6 @@ final class WindowRobot {
         if (!condition) {
             throw new AssertionError("failed: " + what);
         }
-        System.out.println("ok: " + what);
+        DriverLog.line("ok: " + what);
     }
 }
