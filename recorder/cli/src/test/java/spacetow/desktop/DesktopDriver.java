@@ -218,6 +218,7 @@ public final class DesktopDriver {
      * flight take 280 s instead of 40 s when the machine was busy.
      */
     private void setKeys(InputFrame from, InputFrame to) {
+        DriverLog.step("pressing and releasing keys for " + to);
         key(KeyEvent.VK_LEFT, from.left(), to.left());
         key(KeyEvent.VK_RIGHT, from.right(), to.right());
         key(KeyEvent.VK_UP, from.thrust(), to.thrust());

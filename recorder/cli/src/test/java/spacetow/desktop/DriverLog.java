@@ -11,9 +11,9 @@ import java.util.Map;
  *
  * <p>It also watches for a stalled driver: every wait of the driver has its own deadline and
  * fails with a line of its own, but a call into AWT can block with none (a task for a busy event
- * thread, a robot waiting for it). When no line is logged for {@link #STALL_MS}, the log names
- * the step that was under way, prints every thread's stack and ends the JVM with exit code 1,
- * long before the test's limit for the whole child JVM.
+ * thread, a robot waiting for it). When a step has run for {@link #STALL_MS} with no line logged,
+ * the log names it, prints every thread's stack and ends the JVM with exit code 1, long before
+ * the test's limit for the whole child JVM.
  */
 final class DriverLog {
     /** Longer than any single wait of the driver ({@link WindowRobot#TIMEOUT_MS}), well under the test's limit. */
@@ -21,6 +21,7 @@ final class DriverLog {
     private static final long START = System.nanoTime();
     private static long previous = START;
     private static String underWay = "starting";
+    private static long underWaySince = START;
 
     private DriverLog() {
     }
@@ -33,9 +34,10 @@ final class DriverLog {
         previous = now;
     }
 
-    /** Names the step now under way, for the stall report (not logged). */
+    /** Names the step now under way, for the stall report (not logged), and starts its stall clock. */
     static synchronized void step(String what) {
         underWay = what;
+        underWaySince = System.nanoTime();
     }
 
     /** Starts the stall watch on a daemon thread. */
@@ -55,12 +57,11 @@ final class DriverLog {
     }
 
     private static synchronized void checkStalled() {
-        long quiet = (System.nanoTime() - previous) / 1_000_000;
+        long quiet = (System.nanoTime() - Math.max(previous, underWaySince)) / 1_000_000;
         if (quiet < STALL_MS) {
             return;
         }
-        line("FAILED: stalled for " + quiet / 1000 + " s with no step finished, during: " + underWay
-                + "; the threads:");
+        line("FAILED: stalled for " + quiet / 1000 + " s, during: " + underWay + "; the threads:");
         Map<Thread, StackTraceElement[]> stacks = Thread.getAllStackTraces();
         stacks.keySet().stream().sorted(Comparator.comparing(Thread::getName)).forEach(t -> {
             System.out.println("\"" + t.getName() + "\" " + t.getState());

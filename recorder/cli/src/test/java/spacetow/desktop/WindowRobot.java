@@ -22,8 +22,9 @@ final class WindowRobot {
     static final long TIMEOUT_MS = 30_000;
     /** How far apart the two captures are that must find the window at the same place. */
     static final long SETTLE_MS = 100;
-    /** The time between two captures of a stable capture, and how long it may try. */
+    /** The time between two captures of a stable capture. */
     static final long CAPTURE_GAP_MS = 100;
+    /** How long a stable capture may try before it fails. */
     static final long CAPTURE_DEADLINE_MS = 20_000;
     /** A wait for the event queue longer than this is logged. */
     private static final long SLOW_IDLE_MS = 500;
@@ -58,6 +59,7 @@ final class WindowRobot {
      * playing) the queue is never empty, so the robot would wait out AWT's own limit of 10 s.
      */
     void press(int key) {
+        DriverLog.step("pressing " + java.awt.event.KeyEvent.getKeyText(key));
         robot.keyPress(key);
         robot.keyRelease(key);
     }
