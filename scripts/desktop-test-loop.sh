@@ -53,7 +53,7 @@ for i in $(seq 1 "$runs"); do
   counts="$(sed -n 4p "$reports/spacetow.desktop.DesktopTest.txt" 2>/dev/null | sed 's/, Time elapsed.*//')"
   times="$(grep -o 'testcase name="[a-zA-Z]*" classname="spacetow.desktop.DesktopTest" time="[0-9.]*"' \
       "$reports/TEST-spacetow.desktop.DesktopTest.xml" 2>/dev/null \
-      | sed 's/testcase name="\([a-z]*\)[^"]*".*time="\([0-9.]*\)"/\1 \2 s/' | paste -sd, -)"
+      | sed 's/testcase name="\([a-zA-Z]*\)".*time="\([0-9.]*\)"/\1 \2 s/' | paste -sd, -)"
   stale="$(cat "$work/run$i"/*-driver.log 2>/dev/null | grep -c 'note: the screen shows')"
   # Driver log lines read "ELAPSED s +STEP s  what": the line with the largest step time.
   slowest="$(awk '$3 ~ /^\+[0-9.]+$/ { t = substr($3, 2) + 0; if (t > max) { max = t; line = $0 } } END { print line }' \

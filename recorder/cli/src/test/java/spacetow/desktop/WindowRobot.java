@@ -162,8 +162,10 @@ final class WindowRobot {
                         + " (last found at " + seen + ")");
             }
             previous = seen;
+            // No wait for the event queue to empty here: the search itself sees when the marker
+            // is on the screen, and a window that animates (the viewer playing) keeps the queue
+            // busy, so that wait would last AWT's own limit of 10 s on each search.
             Thread.sleep(SETTLE_MS);
-            idle("before a marker search");
             seen = ScreenMarker.find(robot.createScreenCapture(screen), screen.getLocation());
             scans++;
         }
