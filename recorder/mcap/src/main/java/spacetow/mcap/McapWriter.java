@@ -51,7 +51,7 @@ public final class McapWriter implements Closeable {
     private final List<ChunkIndex> chunkIndexes = new ArrayList<>();
     private final List<AttachmentIndex> attachmentIndexes = new ArrayList<>();
     private final List<MetadataIndex> metadataIndexes = new ArrayList<>();
-    private final Map<Integer, Long> channelMessageCounts = new TreeMap<>();
+    private final ChannelCounts channelCounts = new ChannelCounts();
     private long messageCount;
     private long messageStartTime;
     private long messageEndTime;
@@ -110,28 +110,43 @@ public final class McapWriter implements Closeable {
         if (!register(channels, channel.id(), channel, "channel")) {
             return;
         }
+        channelCounts.add(channel.id());
         emitDataRecord(channel);
     }
 
     /** Writes a message on a channel written before. */
     public void writeMessage(Message message) throws IOException {
+        writeMessage(message.channelId(), message.sequence(), message.logTime(), message.publishTime(), message.data(),
+                0, message.data().length);
+    }
+
+    /**
+     * Writes a message from its fields, as {@link #writeMessage(Message)} writes a {@link Message}
+     * of them: the payload is {@code length} bytes of {@code data} from {@code offset}, copied
+     * before this returns, so the caller may reuse {@code data}. Allocates nothing once the open
+     * chunk and its index have grown, for a writer that sends many messages from one buffer.
+     */
+    public void writeMessage(int channelId, long sequence, long logTime, long publishTime, byte[] data, int offset,
+            int length) throws IOException {
         checkWritable();
-        if (!channels.containsKey(message.channelId())) {
-            throw new IllegalArgumentException("message on channel " + message.channelId()
-                    + ", which has not been written");
+        if (!channelCounts.known(channelId)) {
+            throw new IllegalArgumentException("message on channel " + channelId + ", which has not been written");
         }
-        if (messageCount == 0 || Long.compareUnsigned(message.logTime(), messageStartTime) < 0) {
-            messageStartTime = message.logTime();
+        Fields.u32("sequence", sequence);
+        Objects.checkFromIndexSize(offset, length, data.length);
+        if (messageCount == 0 || Long.compareUnsigned(logTime, messageStartTime) < 0) {
+            messageStartTime = logTime;
         }
-        if (messageCount == 0 || Long.compareUnsigned(message.logTime(), messageEndTime) > 0) {
-            messageEndTime = message.logTime();
+        if (messageCount == 0 || Long.compareUnsigned(logTime, messageEndTime) > 0) {
+            messageEndTime = logTime;
         }
         messageCount++;
-        channelMessageCounts.merge(message.channelId(), 1L, Long::sum);
+        channelCounts.count(channelId);
         if (chunk == null) {
-            emit(message);
+            RecordCodec.writeMessage(pending, channelId, sequence, logTime, publishTime, data, offset, length);
+            flushPendingIfFull();
         } else {
-            chunk.add(message);
+            chunk.addMessage(channelId, sequence, logTime, publishTime, data, offset, length);
             closeChunkIfFull();
         }
     }
@@ -342,16 +357,20 @@ public final class McapWriter implements Closeable {
 
     private Statistics statistics() {
         return new Statistics(messageCount, schemas.size(), channels.size(), attachmentCount, metadataCount, chunkCount,
-                messageStartTime, messageEndTime, channelMessageCounts);
+                messageStartTime, messageEndTime, channelCounts.nonZero());
     }
 
     /** Appends one record to the output and returns its length; flushes when enough has piled up. */
     private long emit(McapRecord record) throws IOException {
         long length = RecordCodec.write(pending, record, options.padRecords(), options.attachmentCrcs());
+        flushPendingIfFull();
+        return length;
+    }
+
+    private void flushPendingIfFull() throws IOException {
         if (pending.size() >= FLUSH_THRESHOLD) {
             flushPending();
         }
-        return length;
     }
 
     private void flushPending() throws IOException {

@@ -16,6 +16,8 @@ final class RecordCodec {
     static final int RECORD_PREFIX = 9;
     /** The filler some writers append to records; used only to produce the conformance "pad" variants. */
     private static final byte[] PADDING = {0x01, (byte) 0xFF, (byte) 0xFF};
+    /** A Message record's fields before its payload: channel id, sequence, log and publish time. */
+    private static final int MESSAGE_FIXED_FIELDS = 2 + 4 + 8 + 8;
 
     private RecordCodec() {
     }
@@ -36,6 +38,24 @@ final class RecordCodec {
             sink.bytes(PADDING);
         }
         sink.putU64(start + 1, sink.size() - start - RECORD_PREFIX);
+        return sink.size() - start;
+    }
+
+    /**
+     * Appends a Message record from its fields, as {@link #write} appends a {@link Message} of
+     * them, without building one: the payload is {@code length} bytes of {@code data} from
+     * {@code offset}. Returns the record's length including opcode and length prefix.
+     */
+    static int writeMessage(ByteSink sink, int channelId, long sequence, long logTime, long publishTime, byte[] data,
+            int offset, int length) {
+        int start = sink.size();
+        sink.u8(Opcode.MESSAGE);
+        sink.u64(MESSAGE_FIXED_FIELDS + length);
+        sink.u16(channelId);
+        sink.u32(sequence);
+        sink.u64(logTime);
+        sink.u64(publishTime);
+        sink.bytes(data, offset, length);
         return sink.size() - start;
     }
 

@@ -3,10 +3,8 @@ package spacetow.trace;
 import java.io.IOException;
 import java.io.InterruptedIOException;
 import java.io.UncheckedIOException;
-import java.util.ArrayList;
-import java.util.List;
+import java.util.concurrent.locks.LockSupport;
 import spacetow.mcap.McapWriter;
-import spacetow.mcap.Message;
 
 /**
  * Hands a recording's messages to a thread of their own, which builds the chunks, compresses
@@ -16,45 +14,71 @@ import spacetow.mcap.Message;
  * stalled. Chunks therefore close by wall time as well as by size, so two recordings of one run
  * may cut their chunks differently; the messages are the same.
  *
- * <p>Handing over costs the simulating thread an uncontended lock and a list append: the writing
- * thread is woken only for a full batch, and otherwise collects what is waiting every
- * {@link #COLLECT_NANOS}, so there is no thread wake-up per message. The backlog is bounded: a
- * simulation faster than the disk waits for it rather than filling the memory. A write failure on
+ * <p>Handing over is a copy into a {@link MessageRing} of fixed size: no lock, no object, no
+ * allocation per message. The writing thread is woken only once a quarter of the ring is waiting,
+ * and otherwise collects what is there every {@link #COLLECT_NANOS}, so there is no thread wake-up
+ * per message. A full ring makes the simulating thread wait for the writer (back-pressure), so a
+ * simulation faster than the disk and the compressor cannot fill the memory. A write failure on
  * the writing thread is kept and thrown to the simulating thread at its next call.
  */
 final class BackgroundMcapWriter implements AutoCloseable {
-    private static final int BATCH = 4096;
-    private static final int MAX_BACKLOG = 64 * BATCH;
+    /** The ring's size: four chunks of the default size, allocated once per recording. */
+    static final int RING_BYTES = 1 << 20;
     private static final long COLLECT_NANOS = 50_000_000L;
+    /** How long a producer waiting for room sleeps before it looks again (it is also woken). */
+    private static final long ROOM_POLL_NANOS = 1_000_000L;
 
     private final McapWriter mcap;
     private final long flushNanos;
-    private final Object lock = new Object();
-    private List<Message> waiting = new ArrayList<>(BATCH);
-    private boolean finishRequested;
+    private final MessageRing ring;
+    private final long wakeBytes;
+    private final MessageRing.Reader<IOException> toFile;
     private final Thread thread;
+    private volatile boolean writerParked;
+    private volatile Thread waitingProducer;
+    private volatile boolean finishRequested;
     private volatile IOException failure;
 
     /** Takes over {@code mcap}, whose header, schemas and channels are written: from now on only this class writes it. */
     BackgroundMcapWriter(McapWriter mcap, long flushNanos) {
+        this(mcap, flushNanos, RING_BYTES);
+    }
+
+    BackgroundMcapWriter(McapWriter mcap, long flushNanos, int ringBytes) {
         this.mcap = mcap;
         this.flushNanos = flushNanos;
+        this.ring = new MessageRing(ringBytes);
+        this.wakeBytes = ringBytes / 4;
+        this.toFile = (channel, sequence, logTime, data, offset, length) ->
+                mcap.writeMessage(channel, sequence, logTime, logTime, data, offset, length);
         this.thread = new Thread(this::run, "trace-writer");
         thread.setDaemon(true);
         thread.start();
     }
 
-    void write(Message message) throws IOException {
+    /**
+     * Hands over one message: {@code length} bytes of {@code data}, copied before this returns, so
+     * the caller reuses its buffer. Waits while the ring is full.
+     */
+    void write(int channelId, long sequence, long logTime, byte[] data, int length) throws IOException {
         checkFailure();
-        synchronized (lock) {
-            while (waiting.size() >= MAX_BACKLOG && failure == null) {
-                awaitDrain();
-            }
-            waiting.add(message);
-            if (waiting.size() == BATCH) {
-                lock.notifyAll();
-            }
+        int space = ring.spaceFor(length);
+        if (!ring.hasRoom(space)) {
+            awaitRoom(space);
         }
+        ring.publish(channelId, sequence, logTime, data, length);
+        if (writerParked && ring.backlog() >= wakeBytes) {
+            LockSupport.unpark(thread);
+        }
+    }
+
+    /** The largest backlog the ring held, in bytes: never more than {@link #ringBytes()}. */
+    long highWater() {
+        return ring.highWater();
+    }
+
+    int ringBytes() {
+        return ring.capacity();
     }
 
     /** Writes every message handed over, then the summary and footer; returns once the file is complete. */
@@ -77,38 +101,46 @@ final class BackgroundMcapWriter implements AutoCloseable {
     }
 
     private void requestFinish() {
-        synchronized (lock) {
-            finishRequested = true;
-            lock.notifyAll();
+        finishRequested = true;
+        LockSupport.unpark(thread);
+    }
+
+    private void awaitRoom(int space) throws IOException {
+        waitingProducer = Thread.currentThread();
+        try {
+            while (!ring.hasRoom(space)) {
+                checkFailure();
+                if (!thread.isAlive()) {
+                    throw new IOException("trace writer stopped with messages still to write");
+                }
+                LockSupport.unpark(thread);
+                LockSupport.parkNanos(this, ROOM_POLL_NANOS);
+                if (Thread.interrupted()) {
+                    Thread.currentThread().interrupt();
+                    throw new InterruptedIOException("interrupted while writing the trace");
+                }
+            }
+        } finally {
+            waitingProducer = null;
         }
     }
 
     private void run() {
-        List<Message> batch = new ArrayList<>(BATCH);
         long deadline = 0;
         boolean unflushed = false;
         try {
             while (true) {
-                boolean finishing;
-                synchronized (lock) {
-                    long wait = unflushed ? Math.min(COLLECT_NANOS, deadline - System.nanoTime()) : COLLECT_NANOS;
-                    if (waiting.size() < BATCH && !finishRequested && wait > 0) {
-                        lock.wait(wait / 1_000_000L, (int) (wait % 1_000_000L));
-                    }
-                    List<Message> taken = waiting;
-                    waiting = batch;
-                    batch = taken;
-                    finishing = finishRequested;
-                    lock.notifyAll();
+                // Read before draining: everything handed over before finish() was asked is then drained.
+                boolean finishing = finishRequested;
+                int written = ring.drain(toFile);
+                Thread producer = waitingProducer;
+                if (producer != null) {
+                    LockSupport.unpark(producer);
                 }
-                for (Message message : batch) {
-                    mcap.writeMessage(message);
-                }
-                if (!batch.isEmpty() && !unflushed) {
+                if (written > 0 && !unflushed) {
                     unflushed = true;
                     deadline = System.nanoTime() + flushNanos - COLLECT_NANOS;
                 }
-                batch.clear();
                 if (finishing) {
                     mcap.finish();
                     return;
@@ -117,23 +149,27 @@ final class BackgroundMcapWriter implements AutoCloseable {
                     mcap.flush();
                     unflushed = false;
                 }
+                long wait = unflushed ? Math.min(COLLECT_NANOS, deadline - System.nanoTime()) : COLLECT_NANOS;
+                park(wait);
             }
         } catch (IOException | UncheckedIOException | IllegalArgumentException | IllegalStateException e) {
             failure = e instanceof IOException io ? io : new IOException(e.getMessage(), e);
-            synchronized (lock) {
-                lock.notifyAll();
+            Thread producer = waitingProducer;
+            if (producer != null) {
+                LockSupport.unpark(producer);
             }
-        } catch (InterruptedException e) {
-            failure = new InterruptedIOException("trace writer interrupted");
         }
     }
 
-    private void awaitDrain() throws InterruptedIOException {
-        try {
-            lock.wait();
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-            throw new InterruptedIOException("interrupted while writing the trace");
+    /** Sleeps up to {@code nanos} unless a quarter of the ring is waiting or finish is asked (a missed wake-up costs one wait). */
+    private void park(long nanos) throws InterruptedIOException {
+        writerParked = true;
+        if (nanos > 0 && ring.backlog() < wakeBytes && !finishRequested) {
+            LockSupport.parkNanos(this, nanos);
+        }
+        writerParked = false;
+        if (Thread.interrupted()) {
+            throw new InterruptedIOException("trace writer interrupted");
         }
     }
 

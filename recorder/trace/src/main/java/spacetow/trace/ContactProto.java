@@ -1,7 +1,7 @@
 package spacetow.trace;
 
 import crappy.dynamics.ContactPoint;
-import crappy.world.BodySnapshot;
+import crappy.world.BodyStates;
 import java.util.ArrayList;
 import java.util.List;
 import spacetow.trace.proto.Contact;
@@ -16,23 +16,51 @@ final class ContactProto {
     private ContactProto() {
     }
 
-    static byte[] encode(long update, List<ContactPoint> points, Simulation simulation) {
-        Contacts.Builder message = Contacts.newBuilder().setUpdate(update);
-        for (ContactPoint p : points) {
-            message.addPoints(Contact.newBuilder()
-                    .setBodyA(p.bodyA()).setRoleA(role(p.bodyA(), simulation))
-                    .setBodyB(p.bodyB()).setRoleB(role(p.bodyB(), simulation))
-                    .setX(p.x()).setY(p.y()).setNormalX(p.normalX()).setNormalY(p.normalY())
-                    .setSeparation(p.separation()).setNormalImpulse(p.normalImpulse())
-                    .setTangentImpulse(p.tangentImpulse()));
+    /**
+     * Encodes the contacts into {@code into} (cleared first) as the generated {@code Contacts}
+     * would serialise them, each body's role found in {@code bodies} (the world just stepped, in id
+     * order); a body that left mid-update has an empty role, as it has no tags to name it by.
+     */
+    static void encode(long update, List<ContactPoint> points, BodyStates bodies, RoleBytes roles,
+            Simulation simulation, ProtoBuffer into) {
+        into.clear();
+        into.uint64(Contacts.UPDATE_FIELD_NUMBER, update);
+        for (int i = 0, n = points.size(); i < n; i++) {
+            ContactPoint p = points.get(i);
+            int mark = into.beginMessage(Contacts.POINTS_FIELD_NUMBER);
+            into.uint64(Contact.BODY_A_FIELD_NUMBER, p.bodyA());
+            into.utf8(Contact.ROLE_A_FIELD_NUMBER, role(p.bodyA(), bodies, roles, simulation));
+            into.uint64(Contact.BODY_B_FIELD_NUMBER, p.bodyB());
+            into.utf8(Contact.ROLE_B_FIELD_NUMBER, role(p.bodyB(), bodies, roles, simulation));
+            into.dbl(Contact.X_FIELD_NUMBER, p.x());
+            into.dbl(Contact.Y_FIELD_NUMBER, p.y());
+            into.dbl(Contact.NORMAL_X_FIELD_NUMBER, p.normalX());
+            into.dbl(Contact.NORMAL_Y_FIELD_NUMBER, p.normalY());
+            into.dbl(Contact.SEPARATION_FIELD_NUMBER, p.separation());
+            into.dbl(Contact.NORMAL_IMPULSE_FIELD_NUMBER, p.normalImpulse());
+            into.dbl(Contact.TANGENT_IMPULSE_FIELD_NUMBER, p.tangentImpulse());
+            into.endMessage(mark);
         }
-        return message.build().toByteArray();
     }
 
-    /** The role of body {@code id} in the world just stepped (a body that left mid-update keeps its id only). */
-    private static String role(int id, Simulation simulation) {
-        BodySnapshot body = simulation.snapshot().body(id);
-        return body == null ? "" : simulation.role(id, body.tags());
+    private static final byte[] NO_ROLE = new byte[0];
+
+    /** The role of body {@code id}, looked up by binary search in the id-ordered read-out. */
+    private static byte[] role(int id, BodyStates bodies, RoleBytes roles, Simulation simulation) {
+        int low = 0;
+        int high = bodies.bodyCount() - 1;
+        while (low <= high) {
+            int mid = (low + high) >>> 1;
+            int at = bodies.id(mid);
+            if (at < id) {
+                low = mid + 1;
+            } else if (at > id) {
+                high = mid - 1;
+            } else {
+                return roles.of(simulation, id, bodies.tags(mid));
+            }
+        }
+        return NO_ROLE;
     }
 
     static List<ContactRecord> decode(Contacts message) {

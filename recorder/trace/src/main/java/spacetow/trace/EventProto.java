@@ -1,8 +1,11 @@
 package spacetow.trace;
 
 import crappy.math.Vec2;
+import java.io.IOException;
+import java.io.UncheckedIOException;
 import java.util.ArrayList;
 import java.util.List;
+import spacetow.game.EventWriter;
 import spacetow.game.GameEvent;
 import spacetow.trace.proto.Event;
 import spacetow.trace.proto.EventField;
@@ -18,25 +21,68 @@ final class EventProto {
     private EventProto() {
     }
 
-    static byte[] encode(long update, GameEvent event) {
-        Event.Builder message = Event.newBuilder().setUpdate(update).setKind(event.kind());
-        for (EventJson.Field field : EventJson.fields(event)) {
-            EventField.Builder f = EventField.newBuilder().setName(field.name());
-            Object value = field.value();
-            if (value instanceof Double d) {
-                f.setNumber(d);
-            } else if (value instanceof Long n) {
-                f.setInteger(n);
-            } else if (value instanceof Vec2 v) {
-                f.setPoint(point(v));
-            } else if (value instanceof Boolean b) {
-                f.setFlag(b);
-            } else {
-                f.setText((String) value);
-            }
-            message.addFields(f);
+    /**
+     * Encodes the event into {@code into}'s buffer (cleared first), field by field as the generated
+     * {@code Event} would serialise it: the oneof's value is present even when zero or empty, a
+     * point's coordinates follow implicit presence. Allocates nothing for the ASCII names and
+     * constants every event has.
+     */
+    static void encode(long update, GameEvent event, Encoder into) {
+        into.out.clear();
+        into.out.uint64(Event.UPDATE_FIELD_NUMBER, update);
+        into.out.string(Event.KIND_FIELD_NUMBER, event.kind());
+        try {
+            event.writeFields(into);
+        } catch (IOException e) {
+            throw new UncheckedIOException("an event is encoded in memory and cannot fail", e);
         }
-        return message.build().toByteArray();
+    }
+
+    /** Writes an event's fields into {@code out} as {@code EventField} messages; kept by the writer and reused. */
+    record Encoder(ProtoBuffer out) implements EventWriter {
+        @Override
+        public void text(String name, String value) {
+            int mark = begin(name);
+            out.stringPresent(EventField.TEXT_FIELD_NUMBER, String.valueOf(value));
+            out.endMessage(mark);
+        }
+
+        @Override
+        public void integer(String name, long value) {
+            int mark = begin(name);
+            out.sint64Present(EventField.INTEGER_FIELD_NUMBER, value);
+            out.endMessage(mark);
+        }
+
+        @Override
+        public void number(String name, double value) {
+            int mark = begin(name);
+            out.dblPresent(EventField.NUMBER_FIELD_NUMBER, value);
+            out.endMessage(mark);
+        }
+
+        @Override
+        public void point(String name, Vec2 value) {
+            int mark = begin(name);
+            int point = out.beginMessage(EventField.POINT_FIELD_NUMBER);
+            out.dbl(Point.X_FIELD_NUMBER, value.x());
+            out.dbl(Point.Y_FIELD_NUMBER, value.y());
+            out.endMessage(point);
+            out.endMessage(mark);
+        }
+
+        @Override
+        public void constant(String name, Enum<?> value) {
+            int mark = begin(name);
+            out.utf8Present(EventField.TEXT_FIELD_NUMBER, LowercaseNames.of(value));
+            out.endMessage(mark);
+        }
+
+        private int begin(String name) {
+            int mark = out.beginMessage(Event.FIELDS_FIELD_NUMBER);
+            out.string(EventField.NAME_FIELD_NUMBER, name);
+            return mark;
+        }
     }
 
     static Point point(Vec2 v) {

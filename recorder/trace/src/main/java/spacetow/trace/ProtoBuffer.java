@@ -29,6 +29,15 @@ final class ProtoBuffer {
         return Arrays.copyOf(bytes, size);
     }
 
+    /** The encoded bytes so far: the first {@link #size()} of this array, valid until the next call. */
+    byte[] array() {
+        return bytes;
+    }
+
+    int size() {
+        return size;
+    }
+
     void uint64(int field, long value) {
         if (value != 0) {
             tag(field, VARINT);
@@ -61,6 +70,33 @@ final class ProtoBuffer {
         fixed64(field, Double.doubleToRawLongBits(value));
     }
 
+    /** A double that is written even when zero: a member of a oneof, whose presence is explicit. */
+    void dblPresent(int field, double value) {
+        tag(field, FIXED64);
+        raw64(Double.doubleToRawLongBits(value));
+    }
+
+    /** A sint64 that is written even when zero (a oneof member). */
+    void sint64Present(int field, long value) {
+        tag(field, VARINT);
+        varint((value << 1) ^ (value >> 63));
+    }
+
+    /** A string that is written even when empty (a oneof member). */
+    void stringPresent(int field, String value) {
+        tag(field, LENGTH_DELIMITED);
+        stringBody(value);
+    }
+
+    /** A string that is written even when empty (a oneof member), from its UTF-8 bytes. */
+    void utf8Present(int field, byte[] value) {
+        tag(field, LENGTH_DELIMITED);
+        varint(value.length);
+        ensure(value.length);
+        System.arraycopy(value, 0, bytes, size, value.length);
+        size += value.length;
+    }
+
     /** A string field from its UTF-8 bytes (callers keep repeated strings encoded). */
     void utf8(int field, byte[] value) {
         if (value.length > 0) {
@@ -73,7 +109,34 @@ final class ProtoBuffer {
     }
 
     void string(int field, String value) {
-        utf8(field, value.getBytes(StandardCharsets.UTF_8));
+        if (!value.isEmpty()) {
+            tag(field, LENGTH_DELIMITED);
+            stringBody(value);
+        }
+    }
+
+    /**
+     * Length and UTF-8 bytes of {@code value}: an ASCII string (every name, kind and role here)
+     * is copied char by char without allocating; any other goes through {@link String#getBytes},
+     * which replaces an unpaired surrogate with '?' as the generated code does.
+     */
+    private void stringBody(String value) {
+        int n = value.length();
+        for (int i = 0; i < n; i++) {
+            if (value.charAt(i) >= 0x80) {
+                byte[] utf8 = value.getBytes(StandardCharsets.UTF_8);
+                varint(utf8.length);
+                ensure(utf8.length);
+                System.arraycopy(utf8, 0, bytes, size, utf8.length);
+                size += utf8.length;
+                return;
+            }
+        }
+        varint(n);
+        ensure(n);
+        for (int i = 0; i < n; i++) {
+            bytes[size++] = (byte) value.charAt(i);
+        }
     }
 
     /** Starts a nested message field; returns the mark to hand to {@link #endMessage}. */

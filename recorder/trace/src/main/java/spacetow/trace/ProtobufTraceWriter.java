@@ -29,7 +29,6 @@ import spacetow.mcap.Channel;
 import spacetow.mcap.Header;
 import spacetow.mcap.McapWriter;
 import spacetow.mcap.McapWriterOptions;
-import spacetow.mcap.Message;
 import spacetow.mcap.Metadata;
 import spacetow.mcap.Schema;
 import spacetow.trace.proto.Body;
@@ -68,8 +67,11 @@ final class ProtobufTraceWriter implements TraceOutput {
     private final BackgroundMcapWriter out;
     private final Map<TraceChannel, long[]> sequences = new EnumMap<>(TraceChannel.class);
     private final ProtoBuffer buffer = new ProtoBuffer();
+    private final EventProto.Encoder events = new EventProto.Encoder(buffer);
     private final RoleBytes roles = new RoleBytes();
     private final BodyStates bodies = new BodyStates();
+    /** The update {@link #bodies} were read for (-1: none yet). */
+    private long bodiesUpdate = -1;
     private final FoxgloveProto foxglove = new FoxgloveProto();
 
     ProtobufTraceWriter(OutputStream stream, RecordingOptions options, RunInfo run) throws IOException {
@@ -146,12 +148,13 @@ final class ProtobufTraceWriter implements TraceOutput {
         buffer.bool(Input.THRUST_FIELD_NUMBER, frame.thrust());
         buffer.bool(Input.TOW_FIELD_NUMBER, frame.tow());
         buffer.bool(Input.OTHER_FIELD_NUMBER, frame.other());
-        write(TraceChannel.INPUT, logTime(update), buffer.toByteArray());
+        writeBuffer(TraceChannel.INPUT, logTime(update));
     }
 
     @Override
     public void writeEvent(long update, GameEvent event) throws IOException {
-        write(TraceChannel.EVENTS, logTime(update), EventProto.encode(update, event));
+        EventProto.encode(update, event, events);
+        writeBuffer(TraceChannel.EVENTS, logTime(update));
         if (options.foxglove()) {
             write(TraceChannel.FOXGLOVE_LOG, logTime(update), FoxgloveProto.log(logTime(update), update, event));
         }
@@ -161,13 +164,14 @@ final class ProtobufTraceWriter implements TraceOutput {
     @Override
     public void writeState(long update, WorldSnapshot snapshot, long hash, Simulation simulation) throws IOException {
         bodies.copy(snapshot);
+        bodiesUpdate = update;
         writeState(update, hash, simulation, options.foxglove() ? snapshot : null);
     }
 
     /** Reads the simulation's bodies into the reused read-out; the snapshot is built only for Foxglove's channels. */
     @Override
     public void writeState(long update, long hash, Simulation simulation) throws IOException {
-        simulation.readBodies(bodies);
+        readBodies(update, simulation);
         writeState(update, hash, simulation, options.foxglove() ? simulation.snapshot() : null);
     }
 
@@ -206,10 +210,18 @@ final class ProtobufTraceWriter implements TraceOutput {
             buffer.endMessage(mark);
         }
         long time = logTime(update);
-        write(TraceChannel.STATE, time, buffer.toByteArray());
+        writeBuffer(TraceChannel.STATE, time);
         if (snapshot != null) {
             write(TraceChannel.FOXGLOVE_SCENE, time, foxglove.moving(time, snapshot, simulation));
             write(TraceChannel.FOXGLOVE_TRANSFORMS, time, FoxgloveProto.transforms(time, snapshot, simulation));
+        }
+    }
+
+    /** Reads the simulation's bodies into {@link #bodies} unless they were read for this update already. */
+    private void readBodies(long update, Simulation simulation) {
+        if (bodiesUpdate != update) {
+            simulation.readBodies(bodies);
+            bodiesUpdate = update;
         }
     }
 
@@ -233,7 +245,9 @@ final class ProtobufTraceWriter implements TraceOutput {
     @Override
     public void writeContacts(long update, List<ContactPoint> points, Simulation simulation) throws IOException {
         long time = logTime(update);
-        write(TraceChannel.CONTACTS, time, ContactProto.encode(update, points, simulation));
+        readBodies(update, simulation);
+        ContactProto.encode(update, points, bodies, roles, simulation, buffer);
+        writeBuffer(TraceChannel.CONTACTS, time);
         if (options.foxglove()) {
             write(TraceChannel.FOXGLOVE_CONTACTS, time, FoxgloveContacts.arrows(time, update, points));
         }
@@ -263,7 +277,11 @@ final class ProtobufTraceWriter implements TraceOutput {
     }
 
     private void write(TraceChannel channel, long logTime, byte[] data) throws IOException {
-        long sequence = ++sequences.get(channel)[0];
-        out.write(new Message(channel.id, sequence, logTime, logTime, data));
+        out.write(channel.id, ++sequences.get(channel)[0], logTime, data, data.length);
+    }
+
+    /** The message encoded in {@link #buffer}, copied out by the hand-over. */
+    private void writeBuffer(TraceChannel channel, long logTime) throws IOException {
+        out.write(channel.id, ++sequences.get(channel)[0], logTime, buffer.array(), buffer.size());
     }
 }
