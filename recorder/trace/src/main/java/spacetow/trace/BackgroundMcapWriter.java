@@ -3,6 +3,9 @@ package spacetow.trace;
 import java.io.IOException;
 import java.io.InterruptedIOException;
 import java.io.UncheckedIOException;
+import java.lang.management.ManagementFactory;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.atomic.LongAdder;
 import java.util.concurrent.locks.LockSupport;
 import spacetow.mcap.McapWriter;
 
@@ -28,23 +31,39 @@ final class BackgroundMcapWriter implements AutoCloseable {
     /** How long a producer waiting for room sleeps before it looks again (it is also woken). */
     private static final long ROOM_POLL_NANOS = 1_000_000L;
 
+    /** Records written by the writing thread before any message. */
+    interface Opening {
+        void write(McapWriter mcap) throws IOException;
+    }
+
     private final McapWriter mcap;
+    private final Opening opening;
     private final long flushNanos;
     private final MessageRing ring;
     private final long wakeBytes;
     private final MessageRing.Reader<IOException> toFile;
     private final Thread thread;
+    /** CPU time of every writing thread that has ended, for {@code bench record} (a counter only: it changes nothing). */
+    private static final LongAdder WRITER_CPU_NANOS = new LongAdder();
+
+    private final CountDownLatch started = new CountDownLatch(1);
     private volatile boolean writerParked;
     private volatile Thread waitingProducer;
     private volatile boolean finishRequested;
     private volatile IOException failure;
 
-    /** Takes over {@code mcap}, whose header, schemas and channels are written: from now on only this class writes it. */
-    BackgroundMcapWriter(McapWriter mcap, long flushNanos) {
-        this(mcap, flushNanos, RING_BYTES);
+    /**
+     * Takes over {@code mcap}, whose header, schemas and channels are written: from now on only
+     * this class writes it. Its writing thread first writes {@code opening} (records that close
+     * the open chunk, such as an attachment) and flushes, and this returns once all that is in the
+     * file, so it is on disk before the first update.
+     */
+    BackgroundMcapWriter(McapWriter mcap, long flushNanos, Opening opening) throws IOException {
+        this(mcap, flushNanos, opening, RING_BYTES);
     }
 
-    BackgroundMcapWriter(McapWriter mcap, long flushNanos, int ringBytes) {
+    BackgroundMcapWriter(McapWriter mcap, long flushNanos, Opening opening, int ringBytes) throws IOException {
+        this.opening = opening;
         this.mcap = mcap;
         this.flushNanos = flushNanos;
         this.ring = new MessageRing(ringBytes);
@@ -54,6 +73,7 @@ final class BackgroundMcapWriter implements AutoCloseable {
         this.thread = new Thread(this::run, "trace-writer");
         thread.setDaemon(true);
         thread.start();
+        awaitStarted();
     }
 
     /**
@@ -70,6 +90,11 @@ final class BackgroundMcapWriter implements AutoCloseable {
         if (writerParked && ring.backlog() >= wakeBytes) {
             LockSupport.unpark(thread);
         }
+    }
+
+    /** The CPU time all finished writing threads took, in nanoseconds. */
+    static long writerCpuNanos() {
+        return WRITER_CPU_NANOS.sum();
     }
 
     /** The largest backlog the ring held, in bytes: never more than {@link #ringBytes()}. */
@@ -129,6 +154,9 @@ final class BackgroundMcapWriter implements AutoCloseable {
         long deadline = 0;
         boolean unflushed = false;
         try {
+            opening.write(mcap);
+            mcap.flush();
+            started.countDown();
             while (true) {
                 // Read before draining: everything handed over before finish() was asked is then drained.
                 boolean finishing = finishRequested;
@@ -143,6 +171,7 @@ final class BackgroundMcapWriter implements AutoCloseable {
                 }
                 if (finishing) {
                     mcap.finish();
+                    WRITER_CPU_NANOS.add(ManagementFactory.getThreadMXBean().getCurrentThreadCpuTime());
                     return;
                 }
                 if (unflushed && System.nanoTime() - deadline >= 0) {
@@ -154,6 +183,7 @@ final class BackgroundMcapWriter implements AutoCloseable {
             }
         } catch (IOException | UncheckedIOException | IllegalArgumentException | IllegalStateException e) {
             failure = e instanceof IOException io ? io : new IOException(e.getMessage(), e);
+            started.countDown();
             Thread producer = waitingProducer;
             if (producer != null) {
                 LockSupport.unpark(producer);
@@ -171,6 +201,17 @@ final class BackgroundMcapWriter implements AutoCloseable {
         if (Thread.interrupted()) {
             throw new InterruptedIOException("trace writer interrupted");
         }
+    }
+
+    /** Waits for the first flush; a failure of it is this constructor's. */
+    private void awaitStarted() throws IOException {
+        try {
+            started.await();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new InterruptedIOException("interrupted while starting the trace");
+        }
+        checkFailure();
     }
 
     private void join() throws IOException {

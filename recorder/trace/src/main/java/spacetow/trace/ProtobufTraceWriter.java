@@ -47,8 +47,9 @@ import spacetow.trace.proto.State;
  * Writes one trace of format version 2 (Protobuf messages; docs/trace-format.md).
  *
  * <p>Crash safety: the Header, both metadata records, every schema and channel and the level or
- * scene file (an attachment, its bytes unchanged) are written and flushed by the constructor,
- * before the first update is simulated. After that the messages go to a
+ * scene file (an attachment, its bytes unchanged) are written and flushed before the constructor
+ * returns, so before the first update is simulated (the attachment and the flush by the writer
+ * thread, as they compress the first chunk). After that the messages go to a
  * {@link BackgroundMcapWriter}, which closes chunks by size and within
  * {@link RecordingOptions#flushSeconds()} of wall time.
  *
@@ -95,10 +96,12 @@ final class ProtobufTraceWriter implements TraceOutput {
             mcap.writeSchema(new Schema(channel.id, channel.schemaName, "protobuf", TraceDescriptors.schemaData(channel)));
             mcap.writeChannel(new Channel(channel.id, channel.id, channel.topic, "protobuf", Map.of()));
         }
-        mcap.writeAttachment(new Attachment(0, 0, run.sourceFile(), SOURCE_MEDIA_TYPE,
-                run.sourceText().getBytes(StandardCharsets.UTF_8)));
-        mcap.flush();
-        out = new BackgroundMcapWriter(mcap, Math.round(options.flushSeconds() * 1e9));
+        Attachment source = new Attachment(0, 0, run.sourceFile(), SOURCE_MEDIA_TYPE,
+                run.sourceText().getBytes(StandardCharsets.UTF_8));
+        // On the writer thread, before its constructor returns: the attachment closes the chunk of
+        // schemas and channels, whose compression thus stays off the simulating thread.
+        out = new BackgroundMcapWriter(mcap, Math.round(options.flushSeconds() * 1e9),
+                m -> m.writeAttachment(source));
     }
 
     private long logTime(long update) {

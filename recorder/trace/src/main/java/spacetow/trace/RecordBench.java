@@ -8,9 +8,11 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import spacetow.files.OutputFile;
 import spacetow.input.InputFrame;
 import spacetow.input.InputScript;
 
@@ -24,7 +26,10 @@ import spacetow.input.InputScript;
  * run, format 2's size against format 1's (per moving body per update, and per simulated minute),
  * and replay plus verify speed of both formats. Each figure is the median of {@code runs} after
  * one warm-up round; a last row records a long play (a crash every 10 s) once, for its bytes per
- * simulated minute. Clocks are read here only, around whole runs, never inside the simulation.
+ * simulated minute. A second table splits the cost into setup and steady state (CPU and bytes the
+ * recording adds per update between updates N/4 and 3N/4, against the encoded message bytes),
+ * the writer thread's CPU, wall times, and each row's target and whether it is met. Clocks are
+ * read here only, around whole runs and at the two window marks, never inside the simulation.
  */
 public final class RecordBench {
     private static final com.sun.management.ThreadMXBean THREADS =
@@ -38,6 +43,10 @@ public final class RecordBench {
     private static final int RELEASE_AFTER = 2;
     /** The zstd level of golden/manifest.json's recording options. */
     private static final int GOLDEN_ZSTD_LEVEL = 19;
+    /** The targets of docs/bench.md: recording overhead at the engine defaults and at fast, and per update on the 2-body level. */
+    private static final double DEFAULT_TARGET = 1.15;
+    private static final double FAST_TARGET = 1.5;
+    private static final double TWO_BODY_US = 1.5;
 
     private RecordBench() {
     }
@@ -47,6 +56,7 @@ public final class RecordBench {
         out.printf(Locale.ROOT, "%-9s %-7s %7s %9s %9s %9s %9s %10s %9s %9s %8s %9s %9s %9s %9s%n", "run", "preset",
                 "updates", "plain ms", "record ms", "overhead", "us/update", "alloc B/u", "v1 KiB", "v2 KiB",
                 "v2/v1", "B/body/u", "KiB/min", "replay v1", "replay v2");
+        Map<Bench, Figures> measured = new LinkedHashMap<>();
         for (String preset : List.of("default", "fast")) {
             Map<String, String> overrides = preset.equals("default") ? Map.of() : overrides(Preset.named(preset));
             for (int level = 1; level <= 3; level++) {
@@ -54,23 +64,39 @@ public final class RecordBench {
                 String text = Files.readString(scriptFile);
                 InputScript script = InputScript.parse(scriptFile.toString(), text);
                 RunInfo run = Runs.level(level, scriptFile.getFileName().toString(), text, overrides, 0);
-                measure(out, dir, new Bench("level" + level, preset, run, script.frames(), script.size(), false), runs);
+                measure(out, dir, new Bench("level" + level, preset, run, script.frames(), script.size(), false), runs,
+                        measured);
                 if (level == 1) {
-                    measure(out, dir, new Bench("level1 +c", preset, run, script.frames(), script.size(), true), runs);
+                    measure(out, dir, new Bench("level1 +c", preset, run, script.frames(), script.size(), true), runs,
+                            measured);
                 }
             }
             RunInfo scene = Runs.scene("rain-" + SCENE_BODIES + ".json", rain(SCENE_BODIES), overrides);
-            measure(out, dir, new Bench(SCENE_BODIES + " body", preset, scene, List.of(), SCENE_UPDATES, false), runs);
+            measure(out, dir, new Bench(SCENE_BODIES + " body", preset, scene, List.of(), SCENE_UPDATES, false), runs,
+                    measured);
         }
         Bench longPlay = new Bench("long play", "default", Runs.level(1, "long-play.txt", "", Map.of(), 0),
                 longPlayFrames(), LONG_PLAY_UPDATES, false);
         longPlay.print(out, longPlay.measure(dir, 1));
         out.println("level1 +c = level 1 recorded with --contacts (format 1 has no contacts: its v1 column is without);"
-                + " plain, record: CPU ms of the simulating thread (median); replay = read + re-simulate + compare,"
-                + " wall ms; alloc = bytes allocated per update on the simulating thread beyond the plain run;"
-                + " KiB/min = format-2 KiB per simulated minute; " + SCENE_BODIES + " body = circles raining into a"
-                + " box for " + SCENE_UPDATES + " updates; long play = level 1 for " + LONG_PLAY_UPDATES / 3000
-                + " simulated minutes with a crash every 10 s (the key presses of bench long-play), measured once");
+                + " plain, record: CPU ms of the simulating thread (median); us/update = (record - plain) / updates;"
+                + " replay = read + re-simulate + compare, wall ms; alloc = bytes allocated per update on the"
+                + " simulating thread beyond the plain run, setup included; KiB/min = format-2 KiB per simulated"
+                + " minute; " + SCENE_BODIES + " body = circles raining into a box for " + SCENE_UPDATES + " updates;"
+                + " long play = level 1 for " + LONG_PLAY_UPDATES / 3000 + " simulated minutes with a crash every 10 s"
+                + " (the key presses of bench long-play), measured once");
+        out.println();
+        out.printf(Locale.ROOT, "%-9s %-7s %8s %9s %10s %9s %9s %9s %9s %8s %-17s %s%n", "run", "preset", "setup ms",
+                "steady us", "steady B/u", "msg B/u", "writer ms", "wall pl", "wall rec", "wall x", "target", "met");
+        measured.forEach((bench, figures) -> bench.printDetail(out, figures));
+        out.println("setup = the recording's cost outside its steady state (opening, claiming, syncing and renaming"
+                + " the file, the scene, keyframes, finishing), CPU ms of the simulating thread: record - plain -"
+                + " steady x updates; steady us, steady B/u = CPU us and bytes the recording adds to the simulating"
+                + " thread per update between updates N/4 and 3N/4 (keyframes in that window included); msg B/u ="
+                + " encoded message bytes per update, the bound on steady B/u; writer ms = CPU of the writer thread"
+                + " (chunks, compression, file); wall pl, wall rec = wall ms plain and recorded, wall x their ratio"
+                + " (the writer thread competes for the cores here); target: overhead (record / plain) and, for the"
+                + " 2-body level, us/update of the first table; met: both, and steady B/u <= msg B/u");
         out.flush();
     }
 
@@ -79,9 +105,12 @@ public final class RecordBench {
         TraceSizes.report(out, root.resolve("golden/level1-complete.mcap"), GOLDEN_ZSTD_LEVEL);
     }
 
-    private static void measure(PrintWriter out, Path dir, Bench bench, int runs) throws IOException {
+    private static void measure(PrintWriter out, Path dir, Bench bench, int runs, Map<Bench, Figures> measured)
+            throws IOException {
         bench.measure(dir, 1);
-        bench.print(out, bench.measure(dir, runs));
+        Figures figures = bench.measure(dir, runs);
+        bench.print(out, figures);
+        measured.put(bench, figures);
         out.flush();
     }
 
@@ -92,52 +121,151 @@ public final class RecordBench {
             return dir.resolve(label.replace(' ', '-').replace("+", "") + "-" + preset + "-v" + version + ".mcap");
         }
 
-        /** Medians of {@code runs} measurements: plain, recorded, allocated, replay v1, replay v2. */
+        /** Medians of {@code runs} measurements (see {@link Figures}). */
         Figures measure(Path dir, int runs) throws IOException {
-            long[][] figures = new long[5][runs];
-            long thread = Thread.currentThread().getId();
+            long[][] figures = new long[Figures.COUNT][runs];
             RecordingOptions options = RecordingOptions.defaults().withContacts(contacts);
+            long from = updates / 4;
+            long to = 3 * updates / 4;
             for (int r = 0; r < runs; r++) {
-                long a0 = THREADS.getThreadAllocatedBytes(thread);
+                long[] plainMarks = new long[4];
+                long w0 = System.nanoTime();
+                long a0 = THREADS.getCurrentThreadAllocatedBytes();
                 long t0 = THREADS.getCurrentThreadCpuTime();
                 Simulation s = Simulations.build(run);
                 for (int k = 0; k < updates; k++) {
+                    mark(k + 1, from, to, plainMarks);
                     s.step(k < frames.size() ? frames.get(k) : InputFrame.NONE);
                 }
                 long t1 = THREADS.getCurrentThreadCpuTime();
-                long a1 = THREADS.getThreadAllocatedBytes(thread);
-                Recorder.record(run, frames, updates, options, file(dir, 2));
+                long a1 = THREADS.getCurrentThreadAllocatedBytes();
+                long w1 = System.nanoTime();
+                long[] recordMarks = new long[4];
+                long writer0 = BackgroundMcapWriter.writerCpuNanos();
+                try (OutputFile out = OutputFile.claim(file(dir, 2), true, List.of())) {
+                    Recorder.record(run, frames, updates, options, out, k -> mark(k, from, to, recordMarks));
+                }
                 long t2 = THREADS.getCurrentThreadCpuTime();
-                long a2 = THREADS.getThreadAllocatedBytes(thread);
+                long a2 = THREADS.getCurrentThreadAllocatedBytes();
+                long w2 = System.nanoTime();
+                long writer = BackgroundMcapWriter.writerCpuNanos() - writer0;
                 Recorder.record(run, frames, updates, options.withContacts(false).withFormatVersion(TraceFormat.VERSION_1),
                         file(dir, 1));
-                figures[0][r] = t1 - t0;
-                figures[1][r] = t2 - t1;
-                figures[2][r] = (a2 - a1) - (a1 - a0);
-                figures[3][r] = replay(file(dir, 1));
-                figures[4][r] = replay(file(dir, 2));
+                long[] f = {t1 - t0, t2 - t1, (a2 - a1) - (a1 - a0), replay(file(dir, 1)), replay(file(dir, 2)),
+                    w1 - w0, w2 - w1, writer, (recordMarks[1] - recordMarks[0]) - (plainMarks[1] - plainMarks[0]),
+                    (recordMarks[3] - recordMarks[2]) - (plainMarks[3] - plainMarks[2])};
+                for (int i = 0; i < f.length; i++) {
+                    figures[i][r] = f[i];
+                }
             }
             long bodyUpdates = 0;
             for (StateRecord state : TraceReader.read(file(dir, 2)).states().values()) {
                 bodyUpdates += state.bodies().size();
             }
-            return new Figures(median(figures[0]), median(figures[1]), median(figures[2]), median(figures[3]),
-                    median(figures[4]), Files.size(file(dir, 1)), Files.size(file(dir, 2)), bodyUpdates);
+            long messageBytes = 0;
+            for (List<byte[]> messages : TraceSizes.messagesByTopic(file(dir, 2)).values()) {
+                for (byte[] m : messages) {
+                    messageBytes += m.length;
+                }
+            }
+            long[] medians = new long[Figures.COUNT];
+            for (int i = 0; i < medians.length; i++) {
+                medians[i] = median(figures[i]);
+            }
+            return new Figures(medians, Files.size(file(dir, 1)), Files.size(file(dir, 2)), bodyUpdates, messageBytes,
+                    to - from);
         }
 
         void print(PrintWriter out, Figures f) {
             double minutes = updates * run.config().deltaT() / 60.0;
             out.printf(Locale.ROOT, "%-9s %-7s %7d %9.1f %9.1f %8.2fx %9.2f %10.0f %9.1f %9.1f %7.1f%% %9.1f %9.1f"
-                    + " %9.1f %9.1f%n", label, preset, updates, f.plain / 1e6, f.recorded / 1e6,
-                    (double) f.recorded / f.plain, (f.recorded - f.plain) / 1e3 / updates,
-                    (double) f.allocated / updates, f.v1Bytes / 1024.0, f.v2Bytes / 1024.0,
+                    + " %9.1f %9.1f%n", label, preset, updates, f.plain() / 1e6, f.recorded() / 1e6,
+                    (double) f.recorded() / f.plain(), (f.recorded() - f.plain()) / 1e3 / updates,
+                    (double) f.allocated() / updates, f.v1Bytes / 1024.0, f.v2Bytes / 1024.0,
                     100.0 * f.v2Bytes / f.v1Bytes, (double) f.v2Bytes / f.bodyUpdates, f.v2Bytes / 1024.0 / minutes,
-                    f.replay1 / 1e6, f.replay2 / 1e6);
+                    f.replay1() / 1e6, f.replay2() / 1e6);
+        }
+
+        /** The second table's row: where the cost goes, and the figure each target is checked on. */
+        void printDetail(PrintWriter out, Figures f) {
+            double overhead = (double) f.recorded() / f.plain();
+            double perUpdate = (f.recorded() - f.plain()) / 1e3 / updates;
+            double steady = f.steadyCpu() / 1e3 / f.window;
+            double setup = (f.recorded() - f.plain() - f.steadyCpu() * (double) updates / f.window) / 1e6;
+            double steadyAlloc = (double) f.steadyAlloc() / f.window;
+            double messageBytes = (double) f.messageBytes / updates;
+            double maxOverhead = preset.equals("fast") ? FAST_TARGET : DEFAULT_TARGET;
+            boolean twoBody = label.equals("level1");
+            boolean met = overhead <= maxOverhead && (!twoBody || perUpdate <= TWO_BODY_US) && steadyAlloc <= messageBytes;
+            out.printf(Locale.ROOT, "%-9s %-7s %8.2f %9.2f %10.0f %9.0f %9.1f %9.1f %9.1f %7.2fx %-17s %s%n", label,
+                    preset, setup, steady, steadyAlloc, messageBytes, f.writer() / 1e6, f.plainWall() / 1e6,
+                    f.recordedWall() / 1e6, (double) f.recordedWall() / f.plainWall(),
+                    String.format(Locale.ROOT, "%.2fx%s", maxOverhead, twoBody ? String.format(Locale.ROOT,
+                            ", %.1f us/u", TWO_BODY_US) : ""), met ? "yes" : "no");
         }
     }
 
-    private record Figures(long plain, long recorded, long allocated, long replay1, long replay2, long v1Bytes,
-            long v2Bytes, long bodyUpdates) {
+    /** Samples CPU time and allocation at the start of updates {@code from} and {@code to}: the steady-state window. */
+    private static void mark(long update, long from, long to, long[] marks) {
+        if (update == from) {
+            marks[0] = THREADS.getCurrentThreadCpuTime();
+            marks[2] = THREADS.getCurrentThreadAllocatedBytes();
+        } else if (update == to) {
+            marks[1] = THREADS.getCurrentThreadCpuTime();
+            marks[3] = THREADS.getCurrentThreadAllocatedBytes();
+        }
+    }
+
+    /**
+     * Medians of one benchmark's measurements, by index: simulating-thread CPU ns plain and
+     * recorded, bytes allocated beyond the plain run, replay wall ns of v1 and v2, wall ns plain
+     * and recorded, the writer thread's CPU ns, and over the steady-state window the CPU ns and
+     * bytes the recording added; then the two files' sizes, body updates, message payload bytes
+     * and the window's length in updates.
+     */
+    private record Figures(long[] medians, long v1Bytes, long v2Bytes, long bodyUpdates, long messageBytes,
+            long window) {
+        static final int COUNT = 10;
+
+        long plain() {
+            return medians[0];
+        }
+
+        long recorded() {
+            return medians[1];
+        }
+
+        long allocated() {
+            return medians[2];
+        }
+
+        long replay1() {
+            return medians[3];
+        }
+
+        long replay2() {
+            return medians[4];
+        }
+
+        long plainWall() {
+            return medians[5];
+        }
+
+        long recordedWall() {
+            return medians[6];
+        }
+
+        long writer() {
+            return medians[7];
+        }
+
+        long steadyCpu() {
+            return medians[8];
+        }
+
+        long steadyAlloc() {
+            return medians[9];
+        }
     }
 
     /**

@@ -20,8 +20,6 @@ import spacetow.trace.proto.State;
  * message's file and every file it imports, imports first, as MCAP's protobuf profile asks).
  */
 final class TraceDescriptors {
-    private TraceDescriptors() {
-    }
 
     static Descriptor descriptor(TraceChannel channel) {
         return switch (channel) {
@@ -37,8 +35,27 @@ final class TraceDescriptors {
         };
     }
 
-    /** The schema record's data: a serialized FileDescriptorSet. */
+    /** Each channel's schema data by ordinal, serialised once: every recording writes them. */
+    private static final byte[][] SCHEMA_DATA = allSchemaData();
+
+    private TraceDescriptors() {
+    }
+
+    /** The schema record's data: a serialized FileDescriptorSet (a copy, the caller's to keep). */
     static byte[] schemaData(TraceChannel channel) {
+        return SCHEMA_DATA[channel.ordinal()].clone();
+    }
+
+    private static byte[][] allSchemaData() {
+        TraceChannel[] channels = TraceChannel.values();
+        byte[][] data = new byte[channels.length][];
+        for (TraceChannel channel : channels) {
+            data[channel.ordinal()] = serialize(channel);
+        }
+        return data;
+    }
+
+    private static byte[] serialize(TraceChannel channel) {
         Set<FileDescriptor> files = new LinkedHashSet<>();
         addWithImports(descriptor(channel).getFile(), files);
         FileDescriptorSet.Builder set = FileDescriptorSet.newBuilder();

@@ -74,7 +74,8 @@ public final class TraceSizes {
         return sizes;
     }
 
-    private static Map<String, List<byte[]>> messagesByTopic(Path file) throws IOException {
+    /** Every message's payload, by topic in name order. */
+    static Map<String, List<byte[]>> messagesByTopic(Path file) throws IOException {
         Map<Integer, String> topics = new TreeMap<>();
         Map<String, List<byte[]>> messages = new TreeMap<>();
         try (InputStream in = Files.newInputStream(file); McapStreamReader reader = new McapStreamReader(in)) {
