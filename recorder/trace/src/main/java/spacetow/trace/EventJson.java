@@ -90,13 +90,19 @@ final class EventJson {
 
     /** "crash what=ship where=(1.5, 2.25) hit=walls": the event for a person (the Foxglove log). */
     static String describe(GameEvent event) {
-        Description description = new Description(event.kind());
+        StringBuilder text = new StringBuilder();
+        describe(event, text);
+        return text.toString();
+    }
+
+    /** As {@link #describe(GameEvent)}, appended to {@code text} (a reused builder). */
+    static void describe(GameEvent event, StringBuilder text) {
+        text.append(event.kind());
         try {
-            event.writeFields(description);
+            event.writeFields(new Description(text));
         } catch (IOException e) {
             throw new UncheckedIOException("a description is built in memory and cannot fail", e);
         }
-        return description.text.toString();
     }
 
     private static String lowercase(Enum<?> value) {
@@ -178,8 +184,8 @@ final class EventJson {
     private static final class Description implements EventWriter {
         private final StringBuilder text;
 
-        Description(String kind) {
-            text = new StringBuilder(kind);
+        Description(StringBuilder text) {
+            this.text = text;
         }
 
         private void field(String name, String value) {

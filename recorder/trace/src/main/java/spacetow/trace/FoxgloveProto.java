@@ -7,6 +7,7 @@ import crappy.geometry.PolygonShape;
 import crappy.math.DMath;
 import crappy.math.Vec2;
 import crappy.world.BodySnapshot;
+import crappy.world.BodyStates;
 import crappy.world.ConnectorSnapshot;
 import crappy.world.JointSnapshot;
 import crappy.world.WorldSnapshot;
@@ -23,6 +24,7 @@ import foxglove.SceneEntityDeletionOuterClass.SceneEntityDeletion;
 import foxglove.SceneEntityOuterClass.SceneEntity;
 import foxglove.SceneUpdateOuterClass.SceneUpdate;
 import foxglove.Vector3OuterClass.Vector3;
+import java.nio.charset.StandardCharsets;
 import java.util.List;
 import java.util.TreeSet;
 import spacetow.game.GameEvent;
@@ -38,6 +40,8 @@ import spacetow.game.GameEvent;
  */
 final class FoxgloveProto {
     static final String WORLD_FRAME = "world";
+    private static final byte[] WORLD_FRAME_BYTES = WORLD_FRAME.getBytes(StandardCharsets.UTF_8);
+    private static final byte[] LOG_NAME = "spacetow".getBytes(StandardCharsets.UTF_8);
     private static final Color LEVEL_COLOR = color(0.6f, 0.6f, 0.7f);
     private static final Color BODY_COLOR = color(1.0f, 0.8f, 0.2f);
     private static final Color ROPE_COLOR = color(0.3f, 0.9f, 1.0f);
@@ -104,28 +108,57 @@ final class FoxgloveProto {
         return lines.build();
     }
 
-    /** Frame {@code world} to each moving body's frame, named after its role. */
-    static byte[] transforms(long logTime, WorldSnapshot snapshot, Simulation simulation) {
-        FrameTransforms.Builder all = FrameTransforms.newBuilder();
-        for (BodySnapshot b : snapshot.bodies()) {
-            if (b.type() != BodyType.STATIC) {
-                Pose pose = pose(b.x(), b.y(), b.angle());
-                all.addTransforms(FrameTransform.newBuilder().setTimestamp(timestamp(logTime))
-                        .setParentFrameId(WORLD_FRAME).setChildFrameId(simulation.role(b.id(), b.tags()))
-                        .setTranslation(Vector3.newBuilder().setX(b.x()).setY(b.y()))
-                        .setRotation(pose.getOrientation()));
+    /**
+     * Frame {@code world} to each moving body's frame, named after its role, encoded into
+     * {@code into} (cleared first) from the read-out of the update's bodies, as the generated
+     * {@code FrameTransforms} would serialise it: every sub-message present, zeros left out.
+     */
+    static void transforms(long logTime, BodyStates bodies, RoleBytes roles, Simulation simulation, ProtoBuffer into) {
+        into.clear();
+        for (int i = 0, n = bodies.bodyCount(); i < n; i++) {
+            if (bodies.type(i) == BodyType.STATIC) {
+                continue;
             }
+            int transform = into.beginMessage(FrameTransforms.TRANSFORMS_FIELD_NUMBER);
+            timestamp(FrameTransform.TIMESTAMP_FIELD_NUMBER, logTime, into);
+            into.utf8(FrameTransform.PARENT_FRAME_ID_FIELD_NUMBER, WORLD_FRAME_BYTES);
+            into.utf8(FrameTransform.CHILD_FRAME_ID_FIELD_NUMBER, roles.of(simulation, bodies.id(i), bodies.tags(i)));
+            int translation = into.beginMessage(FrameTransform.TRANSLATION_FIELD_NUMBER);
+            into.dbl(Vector3.X_FIELD_NUMBER, bodies.x(i));
+            into.dbl(Vector3.Y_FIELD_NUMBER, bodies.y(i));
+            into.endMessage(translation);
+            int rotation = into.beginMessage(FrameTransform.ROTATION_FIELD_NUMBER);
+            double half = bodies.angle(i) * 0.5;
+            into.dbl(Quaternion.Z_FIELD_NUMBER, DMath.sin(half));
+            into.dbl(Quaternion.W_FIELD_NUMBER, DMath.cos(half));
+            into.endMessage(rotation);
+            into.endMessage(transform);
         }
-        return all.build().toByteArray();
     }
 
-    /** One game event; crashes and broken ropes are warnings. */
-    static byte[] log(long logTime, long update, GameEvent event) {
+    /**
+     * One game event, encoded into {@code into} (cleared first) as the generated {@code Log}
+     * would serialise it; crashes and broken ropes are warnings. {@code text} is a reused builder.
+     */
+    static void log(long logTime, long update, GameEvent event, ProtoBuffer into, StringBuilder text) {
         String kind = event.kind();
-        return Log.newBuilder().setTimestamp(timestamp(logTime))
-                .setLevel(kind.equals("crash") || kind.equals("tow_broken") ? Log.Level.WARNING : Log.Level.INFO)
-                .setMessage("update " + update + ": " + EventJson.describe(event)).setName("spacetow")
-                .build().toByteArray();
+        text.setLength(0);
+        text.append("update ").append(update).append(": ");
+        EventJson.describe(event, text);
+        into.clear();
+        timestamp(Log.TIMESTAMP_FIELD_NUMBER, logTime, into);
+        into.uint64(Log.LEVEL_FIELD_NUMBER, kind.equals("crash") || kind.equals("tow_broken")
+                ? Log.Level.WARNING_VALUE : Log.Level.INFO_VALUE);
+        into.string(Log.MESSAGE_FIELD_NUMBER, text);
+        into.utf8(Log.NAME_FIELD_NUMBER, LOG_NAME);
+    }
+
+    /** A {@code google.protobuf.Timestamp} field (present even at time 0), from nanoseconds. */
+    private static void timestamp(int field, long logTime, ProtoBuffer into) {
+        int mark = into.beginMessage(field);
+        into.uint64(Timestamp.SECONDS_FIELD_NUMBER, logTime / 1_000_000_000L);
+        into.uint64(Timestamp.NANOS_FIELD_NUMBER, logTime % 1_000_000_000L);
+        into.endMessage(mark);
     }
 
     private static SceneEntity.Builder entity(long logTime, String id, String role) {

@@ -108,23 +108,23 @@ final class ProtoBuffer {
         }
     }
 
-    void string(int field, String value) {
-        if (!value.isEmpty()) {
+    void string(int field, CharSequence value) {
+        if (value.length() > 0) {
             tag(field, LENGTH_DELIMITED);
             stringBody(value);
         }
     }
 
     /**
-     * Length and UTF-8 bytes of {@code value}: an ASCII string (every name, kind and role here)
+     * Length and UTF-8 bytes of {@code value}: an ASCII text (every name, kind and role here)
      * is copied char by char without allocating; any other goes through {@link String#getBytes},
      * which replaces an unpaired surrogate with '?' as the generated code does.
      */
-    private void stringBody(String value) {
+    private void stringBody(CharSequence value) {
         int n = value.length();
         for (int i = 0; i < n; i++) {
             if (value.charAt(i) >= 0x80) {
-                byte[] utf8 = value.getBytes(StandardCharsets.UTF_8);
+                byte[] utf8 = value.toString().getBytes(StandardCharsets.UTF_8);
                 varint(utf8.length);
                 ensure(utf8.length);
                 System.arraycopy(utf8, 0, bytes, size, utf8.length);

@@ -69,6 +69,7 @@ final class ProtobufTraceWriter implements TraceOutput {
     private final Map<TraceChannel, long[]> sequences = new EnumMap<>(TraceChannel.class);
     private final ProtoBuffer buffer = new ProtoBuffer();
     private final EventProto.Encoder events = new EventProto.Encoder(buffer);
+    private final StringBuilder logText = new StringBuilder();
     private final RoleBytes roles = new RoleBytes();
     private final BodyStates bodies = new BodyStates();
     /** The update {@link #bodies} were read for (-1: none yet). */
@@ -159,7 +160,8 @@ final class ProtobufTraceWriter implements TraceOutput {
         EventProto.encode(update, event, events);
         writeBuffer(TraceChannel.EVENTS, logTime(update));
         if (options.foxglove()) {
-            write(TraceChannel.FOXGLOVE_LOG, logTime(update), FoxgloveProto.log(logTime(update), update, event));
+            FoxgloveProto.log(logTime(update), update, event, buffer, logText);
+            writeBuffer(TraceChannel.FOXGLOVE_LOG, logTime(update));
         }
     }
 
@@ -216,7 +218,8 @@ final class ProtobufTraceWriter implements TraceOutput {
         writeBuffer(TraceChannel.STATE, time);
         if (snapshot != null) {
             write(TraceChannel.FOXGLOVE_SCENE, time, foxglove.moving(time, snapshot, simulation));
-            write(TraceChannel.FOXGLOVE_TRANSFORMS, time, FoxgloveProto.transforms(time, snapshot, simulation));
+            FoxgloveProto.transforms(time, bodies, roles, simulation, buffer);
+            writeBuffer(TraceChannel.FOXGLOVE_TRANSFORMS, time);
         }
     }
 

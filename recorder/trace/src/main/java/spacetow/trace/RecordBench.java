@@ -75,16 +75,13 @@ public final class RecordBench {
             measure(out, dir, new Bench(SCENE_BODIES + " body", preset, scene, List.of(), SCENE_UPDATES, false), runs,
                     measured);
         }
-        Bench longPlay = new Bench("long play", "default", Runs.level(1, "long-play.txt", "", Map.of(), 0),
-                longPlayFrames(), LONG_PLAY_UPDATES, false);
-        longPlay.print(out, longPlay.measure(dir, 1));
         out.println("level1 +c = level 1 recorded with --contacts (format 1 has no contacts: its v1 column is without);"
                 + " plain, record: CPU ms of the simulating thread (median); us/update = (record - plain) / updates;"
                 + " replay = read + re-simulate + compare, wall ms; alloc = bytes allocated per update on the"
                 + " simulating thread beyond the plain run, setup included; KiB/min = format-2 KiB per simulated"
                 + " minute; " + SCENE_BODIES + " body = circles raining into a box for " + SCENE_UPDATES + " updates;"
-                + " long play = level 1 for " + LONG_PLAY_UPDATES / 3000 + " simulated minutes with a crash every 10 s"
-                + " (the key presses of bench long-play), measured once");
+                + " long play (last) = level 1 for " + LONG_PLAY_UPDATES / 3000 + " simulated minutes with a crash"
+                + " every 10 s (the key presses of bench long-play), measured once");
         out.println();
         out.printf(Locale.ROOT, "%-9s %-7s %8s %9s %10s %9s %9s %9s %9s %8s %-17s %s%n", "run", "preset", "setup ms",
                 "steady us", "steady B/u", "msg B/u", "writer ms", "wall pl", "wall rec", "wall x", "target", "met");
@@ -97,6 +94,12 @@ public final class RecordBench {
                 + " (chunks, compression, file); wall pl, wall rec = wall ms plain and recorded, wall x their ratio"
                 + " (the writer thread competes for the cores here); target: overhead (record / plain) and, for the"
                 + " 2-body level, us/update of the first table; met: both, and steady B/u <= msg B/u");
+        out.println();
+        out.println("long play (columns of the first table):");
+        out.flush();
+        Bench longPlay = new Bench("long play", "default", Runs.level(1, "long-play.txt", "", Map.of(), 0),
+                longPlayFrames(), LONG_PLAY_UPDATES, false);
+        longPlay.print(out, longPlay.measure(dir, 1));
         out.flush();
     }
 
