@@ -53,10 +53,11 @@ import spacetow.trace.proto.State;
  * {@link BackgroundMcapWriter}, which closes chunks by size and within
  * {@link RecordingOptions#flushSeconds()} of wall time.
  *
- * <p>The messages of every update ({@code /input}, {@code /state}) are encoded by hand into one
- * reused {@link ProtoBuffer} with the field numbers the generated classes take from the
- * {@code .proto} files, allocating only the message itself; the rare ones (scene, events,
- * keyframes, Foxglove's) go through the generated builders.
+ * <p>The messages of every update ({@code /input}, {@code /state}, {@code /events},
+ * {@code /contacts}, Foxglove's transforms and log) are encoded by hand into one reused
+ * {@link ProtoBuffer} with the field numbers the generated classes take from the {@code .proto}
+ * files, and copied from it into the writer's ring, allocating nothing; the rare ones (scene,
+ * keyframes) and Foxglove's scene updates go through the generated builders.
  */
 final class ProtobufTraceWriter implements TraceOutput {
     static final String SOURCE_MEDIA_TYPE = "application/json";
