@@ -20,8 +20,8 @@ import spacetow.mcap.Message;
  * allocation counter over a window of level 1 without keyframes (updates 550 to 950; keyframes
  * every 500), after a warm-up recording so that one-time initialisation stays out of it. The
  * bound is the payload bytes of the window's messages: a recorder that copied each message into
- * a fresh array would reach it with the array headers alone, one that built objects per message
- * would pass it.
+ * a fresh array would pass it with the arrays' headers alone, and one that built objects per
+ * message (builders, records) would pass it further.
  */
 class RecordingAllocationTest {
     private static final com.sun.management.ThreadMXBean THREADS =
