@@ -29,7 +29,6 @@ import spacetow.mcap.Channel;
 import spacetow.mcap.Header;
 import spacetow.mcap.McapWriter;
 import spacetow.mcap.McapWriterOptions;
-import spacetow.mcap.Message;
 import spacetow.mcap.Metadata;
 import spacetow.mcap.Schema;
 import spacetow.trace.proto.Body;
@@ -48,15 +47,17 @@ import spacetow.trace.proto.State;
  * Writes one trace of format version 2 (Protobuf messages; docs/trace-format.md).
  *
  * <p>Crash safety: the Header, both metadata records, every schema and channel and the level or
- * scene file (an attachment, its bytes unchanged) are written and flushed by the constructor,
- * before the first update is simulated. After that the messages go to a
+ * scene file (an attachment, its bytes unchanged) are written and flushed before the constructor
+ * returns, so before the first update is simulated (the attachment and the flush by the writer
+ * thread, as they compress the first chunk). After that the messages go to a
  * {@link BackgroundMcapWriter}, which closes chunks by size and within
  * {@link RecordingOptions#flushSeconds()} of wall time.
  *
- * <p>The messages of every update ({@code /input}, {@code /state}) are encoded by hand into one
- * reused {@link ProtoBuffer} with the field numbers the generated classes take from the
- * {@code .proto} files, allocating only the message itself; the rare ones (scene, events,
- * keyframes, Foxglove's) go through the generated builders.
+ * <p>The messages of every update ({@code /input}, {@code /state}, {@code /events},
+ * {@code /contacts}, Foxglove's transforms and log) are encoded by hand into one reused
+ * {@link ProtoBuffer} with the field numbers the generated classes take from the {@code .proto}
+ * files, and copied from it into the writer's ring, allocating nothing; the rare ones (scene,
+ * keyframes) and Foxglove's scene updates go through the generated builders.
  */
 final class ProtobufTraceWriter implements TraceOutput {
     static final String SOURCE_MEDIA_TYPE = "application/json";
@@ -68,8 +69,12 @@ final class ProtobufTraceWriter implements TraceOutput {
     private final BackgroundMcapWriter out;
     private final Map<TraceChannel, long[]> sequences = new EnumMap<>(TraceChannel.class);
     private final ProtoBuffer buffer = new ProtoBuffer();
+    private final EventProto.Encoder events = new EventProto.Encoder(buffer);
+    private final StringBuilder logText = new StringBuilder();
     private final RoleBytes roles = new RoleBytes();
     private final BodyStates bodies = new BodyStates();
+    /** The update {@link #bodies} were read for (-1: none yet). */
+    private long bodiesUpdate = -1;
     private final FoxgloveProto foxglove = new FoxgloveProto();
 
     ProtobufTraceWriter(OutputStream stream, RecordingOptions options, RunInfo run) throws IOException {
@@ -93,10 +98,12 @@ final class ProtobufTraceWriter implements TraceOutput {
             mcap.writeSchema(new Schema(channel.id, channel.schemaName, "protobuf", TraceDescriptors.schemaData(channel)));
             mcap.writeChannel(new Channel(channel.id, channel.id, channel.topic, "protobuf", Map.of()));
         }
-        mcap.writeAttachment(new Attachment(0, 0, run.sourceFile(), SOURCE_MEDIA_TYPE,
-                run.sourceText().getBytes(StandardCharsets.UTF_8)));
-        mcap.flush();
-        out = new BackgroundMcapWriter(mcap, Math.round(options.flushSeconds() * 1e9));
+        Attachment source = new Attachment(0, 0, run.sourceFile(), SOURCE_MEDIA_TYPE,
+                run.sourceText().getBytes(StandardCharsets.UTF_8));
+        // On the writer thread, before its constructor returns: the attachment closes the chunk of
+        // schemas and channels, whose compression thus stays off the simulating thread.
+        out = new BackgroundMcapWriter(mcap, Math.round(options.flushSeconds() * 1e9),
+                m -> m.writeAttachment(source));
     }
 
     private long logTime(long update) {
@@ -146,14 +153,16 @@ final class ProtobufTraceWriter implements TraceOutput {
         buffer.bool(Input.THRUST_FIELD_NUMBER, frame.thrust());
         buffer.bool(Input.TOW_FIELD_NUMBER, frame.tow());
         buffer.bool(Input.OTHER_FIELD_NUMBER, frame.other());
-        write(TraceChannel.INPUT, logTime(update), buffer.toByteArray());
+        writeBuffer(TraceChannel.INPUT, logTime(update));
     }
 
     @Override
     public void writeEvent(long update, GameEvent event) throws IOException {
-        write(TraceChannel.EVENTS, logTime(update), EventProto.encode(update, event));
+        EventProto.encode(update, event, events);
+        writeBuffer(TraceChannel.EVENTS, logTime(update));
         if (options.foxglove()) {
-            write(TraceChannel.FOXGLOVE_LOG, logTime(update), FoxgloveProto.log(logTime(update), update, event));
+            FoxgloveProto.log(logTime(update), update, event, buffer, logText);
+            writeBuffer(TraceChannel.FOXGLOVE_LOG, logTime(update));
         }
     }
 
@@ -161,13 +170,14 @@ final class ProtobufTraceWriter implements TraceOutput {
     @Override
     public void writeState(long update, WorldSnapshot snapshot, long hash, Simulation simulation) throws IOException {
         bodies.copy(snapshot);
+        bodiesUpdate = update;
         writeState(update, hash, simulation, options.foxglove() ? snapshot : null);
     }
 
     /** Reads the simulation's bodies into the reused read-out; the snapshot is built only for Foxglove's channels. */
     @Override
     public void writeState(long update, long hash, Simulation simulation) throws IOException {
-        simulation.readBodies(bodies);
+        readBodies(update, simulation);
         writeState(update, hash, simulation, options.foxglove() ? simulation.snapshot() : null);
     }
 
@@ -206,10 +216,19 @@ final class ProtobufTraceWriter implements TraceOutput {
             buffer.endMessage(mark);
         }
         long time = logTime(update);
-        write(TraceChannel.STATE, time, buffer.toByteArray());
+        writeBuffer(TraceChannel.STATE, time);
         if (snapshot != null) {
             write(TraceChannel.FOXGLOVE_SCENE, time, foxglove.moving(time, snapshot, simulation));
-            write(TraceChannel.FOXGLOVE_TRANSFORMS, time, FoxgloveProto.transforms(time, snapshot, simulation));
+            FoxgloveProto.transforms(time, bodies, roles, simulation, buffer);
+            writeBuffer(TraceChannel.FOXGLOVE_TRANSFORMS, time);
+        }
+    }
+
+    /** Reads the simulation's bodies into {@link #bodies} unless they were read for this update already. */
+    private void readBodies(long update, Simulation simulation) {
+        if (bodiesUpdate != update) {
+            simulation.readBodies(bodies);
+            bodiesUpdate = update;
         }
     }
 
@@ -233,7 +252,9 @@ final class ProtobufTraceWriter implements TraceOutput {
     @Override
     public void writeContacts(long update, List<ContactPoint> points, Simulation simulation) throws IOException {
         long time = logTime(update);
-        write(TraceChannel.CONTACTS, time, ContactProto.encode(update, points, simulation));
+        readBodies(update, simulation);
+        ContactProto.encode(update, points, bodies, roles, simulation, buffer);
+        writeBuffer(TraceChannel.CONTACTS, time);
         if (options.foxglove()) {
             write(TraceChannel.FOXGLOVE_CONTACTS, time, FoxgloveContacts.arrows(time, update, points));
         }
@@ -263,7 +284,11 @@ final class ProtobufTraceWriter implements TraceOutput {
     }
 
     private void write(TraceChannel channel, long logTime, byte[] data) throws IOException {
-        long sequence = ++sequences.get(channel)[0];
-        out.write(new Message(channel.id, sequence, logTime, logTime, data));
+        out.write(channel.id, ++sequences.get(channel)[0], logTime, data, data.length);
+    }
+
+    /** The message encoded in {@link #buffer}, copied out by the hand-over. */
+    private void writeBuffer(TraceChannel channel, long logTime) throws IOException {
+        out.write(channel.id, ++sequences.get(channel)[0], logTime, buffer.array(), buffer.size());
     }
 }
