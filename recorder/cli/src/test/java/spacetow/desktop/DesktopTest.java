@@ -126,7 +126,7 @@ class DesktopTest {
         assertTrue(distinctColours(ImageIO.read(OUT.resolve("view-keyframe.png").toFile())) > 20);
     }
 
-    /** The smallest golden game trace with a keyframe before its end, or null when there is none. */
+    /** The smallest golden game trace from the start with a keyframe before its end, or null when there is none. */
     private static Path goldenTrace() throws IOException {
         Path golden = Path.of(System.getProperty("spacetow.repo.root", "../..")).resolve("golden");
         if (!Files.isDirectory(golden)) {
@@ -144,7 +144,8 @@ class DesktopTest {
         }
         for (Path file : files) {
             Trace trace = TraceReader.read(file);
-            if (trace.run().kind().equals("game") && !trace.keyframes().isEmpty()
+            // From the start of its level (not a branch), since the driver also seeks to update 1.
+            if (trace.run().kind().equals("game") && trace.parentUpdate() == 0 && !trace.keyframes().isEmpty()
                     && trace.keyframes().lastKey() < trace.updates()) {
                 return file;
             }

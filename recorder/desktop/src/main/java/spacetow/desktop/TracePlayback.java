@@ -51,6 +51,10 @@ final class TracePlayback {
     TracePlayback(TraceWindows trace) {
         this.trace = trace;
         this.session = TraceSessions.gameSession(trace.run());
+        if (trace.start() > 0) {
+            restartFromStart();
+            position = simulated;
+        }
     }
 
     /** Updates done: 0 before the first update, {@link #length()} at the end. */
@@ -77,11 +81,11 @@ final class TracePlayback {
         return trace.keyframes();
     }
 
-    /** Moves to just after update {@code target} (clamped to 0 .. length). */
+    /** Moves to just after update {@code target} (clamped to 0 .. length, or a branch's first keyframe .. length). */
     void seek(long target) {
-        long goal = Math.max(0, Math.min(length(), target));
+        long goal = Math.max(trace.start(), Math.min(length(), target));
         if (!kept.containsKey(goal) && !resumeAtKeyframeBefore(goal) && goal < simulated) {
-            restart(TraceSessions.gameSession(trace.run()), 0);
+            restartFromStart();
         }
         while (simulated < goal) {
             simulateOne(goal);
@@ -106,6 +110,20 @@ final class TracePlayback {
         Optional<GameSession> resumed = TraceSessions.resumedAt(trace.run(), keyframe.getValue(), update);
         resumed.ifPresent(s -> restart(s, update));
         return resumed.isPresent();
+    }
+
+    /**
+     * Back to where the trace starts: a fresh session, or for a branch its first keyframe (the
+     * updates before it are its parent's, not in the trace).
+     */
+    private void restartFromStart() {
+        Map.Entry<Long, JsonNode> first = trace.start() == 0 ? null : trace.keyframeAtOrBefore(trace.start());
+        Optional<GameSession> resumed = first == null ? Optional.empty()
+                : TraceSessions.resumedAt(trace.run(), first.getValue(), first.getKey());
+        if (trace.start() > 0 && resumed.isEmpty()) {
+            throw new IllegalStateException("a branched trace without a keyframe that restores update " + trace.start());
+        }
+        restart(resumed.orElseGet(() -> TraceSessions.gameSession(trace.run())), trace.start());
     }
 
     /** Continues from {@code fresh}, which has done {@code updates} updates. */
@@ -144,6 +162,9 @@ final class TracePlayback {
 
     /** The input that drove {@code update}, or none past the recorded inputs. */
     private InputFrame input(long update) {
+        if (update <= trace.start()) {
+            return InputFrame.NONE; // the parent's input, not in a branched trace
+        }
         List<InputFrame> inputs = trace.holding(update).inputs();
         return update - 1 < inputs.size() ? inputs.get((int) (update - 1)) : InputFrame.NONE;
     }

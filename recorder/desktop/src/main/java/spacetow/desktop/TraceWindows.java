@@ -31,6 +31,8 @@ public final class TraceWindows implements Closeable {
     private final McapIndexedReader reader;
     private final RunInfo run;
     private final long length;
+    /** The update the trace starts after: 0, or a branch's parent update. */
+    private final long start;
     private final NavigableSet<Long> keyframes;
     private final NavigableMap<Long, List<String>> events;
     /** The window read last: it holds updates {@link #first} to {@link #last}. */
@@ -38,11 +40,12 @@ public final class TraceWindows implements Closeable {
     private long first;
     private long last;
 
-    private TraceWindows(McapIndexedReader reader, RunInfo run, long length, NavigableSet<Long> keyframes,
+    private TraceWindows(McapIndexedReader reader, RunInfo run, long length, long start, NavigableSet<Long> keyframes,
             NavigableMap<Long, List<String>> events, Trace window, long first, long last) {
         this.reader = reader;
         this.run = run;
         this.length = length;
+        this.start = start;
         this.keyframes = keyframes;
         this.events = events;
         this.window = window;
@@ -52,7 +55,7 @@ public final class TraceWindows implements Closeable {
 
     /** A trace already read whole: one window of every update. */
     static TraceWindows whole(Trace trace) {
-        return new TraceWindows(null, trace.run(), trace.updates(),
+        return new TraceWindows(null, trace.run(), trace.updates(), trace.parentUpdate(),
                 Collections.unmodifiableNavigableSet(new TreeSet<>(trace.keyframes().navigableKeySet())), trace.events(),
                 trace, 0, Long.MAX_VALUE);
     }
@@ -88,7 +91,7 @@ public final class TraceWindows implements Closeable {
         for (long k = (start / every + 1) * every; k <= tail.updates(); k += every) {
             keyframes.add(k);
         }
-        return new TraceWindows(reader, tail.run(), tail.updates(), Collections.unmodifiableNavigableSet(keyframes),
+        return new TraceWindows(reader, tail.run(), tail.updates(), start, Collections.unmodifiableNavigableSet(keyframes),
                 TraceReader.events(reader), tail, keyframes.floor(tail.updates()), Long.MAX_VALUE);
     }
 
@@ -105,6 +108,11 @@ public final class TraceWindows implements Closeable {
     /** The trace's updates: its last recorded state. */
     long length() {
         return length;
+    }
+
+    /** The update the trace starts after: 0, or for a branch its parent's update, whose keyframe it starts with. */
+    long start() {
+        return start;
     }
 
     /** Update numbers of the trace's keyframes, ascending. */

@@ -44,6 +44,24 @@ class TracePlaybackTest {
         assertEquals(trace.states().get(playback.position()).hash(), playback.frame("").world().stateHash());
     }
 
+    /** A branched trace holds only the updates after its parent's: playback starts at its first keyframe and stays in them. */
+    @Test
+    void aBranchedTracePlaysFromItsFirstKeyframe() throws Exception {
+        Path golden = Path.of(System.getProperty("spacetow.repo.root", "..")).resolve("golden/level1-complete-drop.mcap");
+        Trace branch = TraceReader.read(golden);
+        TracePlayback playback = new TracePlayback(branch);
+        assertEquals(branch.parentUpdate(), playback.position());
+        for (long target : List.of(1200L, 1001L, 0L, branch.updates())) {
+            playback.seek(target);
+            long shown = Math.max(branch.parentUpdate(), target);
+            assertEquals(shown, playback.position());
+            if (shown > branch.parentUpdate()) {
+                assertEquals(branch.states().get(shown).hash(), playback.frame("").world().stateHash(), "update " + shown);
+            }
+        }
+        assertEquals(0, playback.divergedAt());
+    }
+
     @Test
     void keyframesAreTheSeekStops() {
         TracePlayback playback = new TracePlayback(trace);
