@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Prints what seeking costs: `replay --from` near the end of a trace of about 300 MB, against
-# reading the whole trace (`info`) and against starting the JVM (`--version`): wall seconds, CPU
-# seconds (user + system, which a loaded machine disturbs far less) and peak resident memory.
+# Prints what seeking costs: `replay --from` near the end of a trace of about 300 MB, and what the
+# commands that read a whole trace cost on it (`info`, `verify`, `diff`, `mcap cat`, `mcap doctor`),
+# against starting the JVM (`--version`): wall seconds, CPU seconds (user + system, which a loaded
+# machine disturbs far less) and peak resident memory.
 # Figures only: nothing here passes or fails. The load average is printed with them.
 #
 # The trace is a plain scene of 200 bodies in free flight (no gravity, far apart, each with its own
@@ -12,8 +13,9 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
-./spacetow --version >/dev/null
-jar="$root/recorder/cli/target/spacetow.jar"
+# SPACETOW_JAR runs another build of the CLI (to compare two commits) instead of building this one.
+if [ -z "${SPACETOW_JAR:-}" ]; then ./spacetow --version >/dev/null; fi
+jar="${SPACETOW_JAR:-$root/recorder/cli/target/spacetow.jar}"
 cache="$root/target/bench-seek"
 mkdir -p "$cache"
 updates=25000
@@ -23,7 +25,8 @@ measure() {
   local label="$1"
   shift
   local code=0
-  /usr/bin/time -f "%e %U %S %M" -o "$cache/time" java -jar "$jar" "$@" >/dev/null 2>"$cache/err" || code=$?
+  # shellcheck disable=SC2086
+  /usr/bin/time -f "%e %U %S %M" -o "$cache/time" java ${heap:-} -jar "$jar" "$@" >/dev/null 2>"$cache/err" || code=$?
   read -r wall user sys kb < <(tail -1 "$cache/time")
   printf '%-34s exit %s  %6.2f s wall  %6.2f s cpu  %5d MB peak RSS  %s\n' "$label" "$code" "$wall" \
     "$(echo "$user + $sys" | bc)" $((kb / 1024)) "$(grep -v '^Command exited' "$cache/err" | head -1 | cut -c1-80)"
@@ -46,5 +49,14 @@ fi
 echo "trace: $(($(stat -c %s "$cache/seek.mcap") / 1048576)) MB, $updates updates of 200 bodies, a keyframe every 500;" \
   "load average $(cut -d' ' -f1-3 /proc/loadavg)"
 measure "replay --from $((updates - 50))" replay "$cache/seek.mcap" --from $((updates - 50))
-measure "info (reads the whole trace)" info "$cache/seek.mcap"
+# The whole-file readers twice: as run (the peak includes heap the JVM grows into when it makes
+# garbage fast), then in a 256 MB heap, where a reader whose memory grows with the file fails.
+for heap in "" "-Xmx256m"; do
+  measure "info ${heap}" info "$cache/seek.mcap"
+  measure "verify ${heap}" verify "$cache/seek.mcap"
+  measure "diff (the trace against itself) ${heap}" diff "$cache/seek.mcap" "$cache/seek.mcap"
+  measure "mcap cat ${heap}" mcap cat "$cache/seek.mcap"
+  measure "mcap doctor ${heap}" mcap doctor "$cache/seek.mcap"
+done
+heap=""
 measure "(JVM start: --version)" --version
