@@ -12,6 +12,7 @@ import java.util.NavigableMap;
 import java.util.Set;
 import java.util.TreeMap;
 import java.util.TreeSet;
+import java.util.function.LongFunction;
 import spacetow.mcap.Attachment;
 import spacetow.mcap.AttachmentIndex;
 import spacetow.mcap.McapIndexedReader;
@@ -132,16 +133,8 @@ public final class TraceReader {
 
     /** The whole trace of an open reader (as {@link #read(Path, ReadOptions)}). */
     public static Trace read(McapIndexedReader reader) throws IOException {
-        Map<String, String> run = metadata(reader, TraceFormat.RUN_METADATA, true);
-        Map<String, String> environment = metadata(reader, TraceFormat.ENVIRONMENT_METADATA, false);
-        int version = version(run);
-        // A branched trace's inputs start after its parent's update.
-        Parent parent = TraceContents.parent(run);
-        TraceContents contents = new TraceContents(parent == null ? 0 : parent.update() + 1);
-        Messages messages = messages(reader, version, contents);
-        messages.read(reader, new MessageQuery(TOPICS, 0, MessageQuery.NO_END));
-        messages.finish(reader);
-        return contents.trace(run, environment);
+        WholeRead<TraceContents> read = readAll(reader, TraceContents::new);
+        return read.contents().trace(read.run(), read.environment());
     }
 
     /**
@@ -152,16 +145,32 @@ public final class TraceReader {
      */
     public static TraceOverview overview(Path file, ReadOptions limits) throws IOException {
         try (McapIndexedReader reader = McapIndexedReader.open(file, limits)) {
-            Map<String, String> run = metadata(reader, TraceFormat.RUN_METADATA, true);
-            Map<String, String> environment = metadata(reader, TraceFormat.ENVIRONMENT_METADATA, false);
-            int version = version(run);
-            Parent parent = TraceContents.parent(run);
-            TraceTally tally = new TraceTally(parent == null ? 0 : parent.update() + 1);
-            Messages messages = messages(reader, version, tally);
-            messages.read(reader, new MessageQuery(TOPICS, 0, MessageQuery.NO_END));
-            messages.finish(reader);
-            return tally.overview(run, environment);
+            WholeRead<TraceTally> read = readAll(reader, TraceTally::new);
+            return read.contents().overview(read.run(), read.environment());
         }
+    }
+
+    /** What a read of every message gives: the contents it filled and the run's metadata. */
+    private record WholeRead<C extends TraceContents>(C contents, Map<String, String> run,
+            Map<String, String> environment) {
+    }
+
+    /**
+     * Reads every message of {@code reader} into the contents {@code contentsFrom} makes for the
+     * first update whose input the trace holds.
+     */
+    private static <C extends TraceContents> WholeRead<C> readAll(McapIndexedReader reader,
+            LongFunction<C> contentsFrom) throws IOException {
+        Map<String, String> run = metadata(reader, TraceFormat.RUN_METADATA, true);
+        Map<String, String> environment = metadata(reader, TraceFormat.ENVIRONMENT_METADATA, false);
+        int version = version(run);
+        // A branched trace's inputs start after its parent's update.
+        Parent parent = TraceContents.parent(run);
+        C contents = contentsFrom.apply(parent == null ? 0 : parent.update() + 1);
+        Messages messages = messages(reader, version, contents);
+        messages.read(reader, new MessageQuery(TOPICS, 0, MessageQuery.NO_END));
+        messages.finish(reader);
+        return new WholeRead<>(contents, run, environment);
     }
 
     /** The format version of a trace's run metadata, or a format error when this reader does not know it. */
