@@ -12,7 +12,7 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 import spacetow.files.OutputFile;
-import spacetow.trace.Trace;
+import spacetow.trace.TraceStream;
 import spacetow.trace.diff.DiffHtml;
 import spacetow.trace.diff.DiffJson;
 import spacetow.trace.diff.DiffOptions;
@@ -78,12 +78,13 @@ final class DiffCommand implements Callable<Integer> {
         if (html != null) {
             HtmlReport.checkOutput(html);
         }
+        // Both traces are walked side by side one chunk at a time: memory does not grow with them.
         try (OutputFile plotFile = plot == null ? null
-                : Outputs.claim("--plot", plot, force.force(), List.of(expected, actual))) {
-            Trace a = TraceFiles.read(expected, limits.readOptions());
-            Trace b = TraceFiles.read(actual, limits.readOptions());
-            DiffReport report = TraceDiff.compare(a, b, DiffOptions.of(mode, strictMetadata, ignore),
-                    expected.toString(), actual.toString());
+                : Outputs.claim("--plot", plot, force.force(), List.of(expected, actual));
+                TraceStream a = TraceFiles.stream(expected, limits.readOptions());
+                TraceStream b = TraceFiles.stream(actual, limits.readOptions())) {
+            DiffReport report = TraceFiles.walk(expected, () -> TraceDiff.compare(a, b,
+                    DiffOptions.of(mode, strictMetadata, ignore), expected.toString(), actual.toString()));
             if (plotFile != null) {
                 writePlot(report, plotFile);
             }

@@ -13,6 +13,8 @@ import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 import spacetow.trace.ReplayResult;
 import spacetow.trace.Trace;
+import spacetow.trace.TraceStream;
+import spacetow.trace.TraceUpdates;
 
 /** {@code spacetow replay}: re-simulates a trace and reports the first divergence. */
 @Command(name = "replay", mixinStandardHelpOptions = true,
@@ -43,18 +45,29 @@ final class ReplayCommand implements Callable<Integer> {
     public Integer call() throws IOException {
         reports.checkOutputs();
         TimeArgument at = from == null ? null : TimeArgument.parse("--from", from);
+        if (at == null) {
+            // From the start the trace is walked one chunk at a time: memory does not grow with it.
+            try (TraceStream trace = TraceFiles.stream(file, limits.readOptions())) {
+                return report(trace, trace.firstUpdate());
+            }
+        }
         // Resuming at a keyframe, only the chunks from it on are read: seeking costs what is replayed. A
         // time needs the trace's deltaT first, so it reads the whole trace.
-        Trace trace = at == null || at.hasUnit() ? TraceFiles.read(file, limits.readOptions())
+        Trace trace = at.hasUnit() ? TraceFiles.read(file, limits.readOptions())
                 : TraceFiles.readFrom(file, limits.readOptions(), at.update(1.0));
-        long start = at == null ? trace.firstUpdate() : at.update(trace.run().config().deltaT());
+        long start = at.update(trace.run().config().deltaT());
         if (start < trace.firstUpdate() || start > trace.updates()) {
             throw new UserInputException("--from must be an update from " + trace.firstUpdate() + " to " + trace.updates()
                     + " but was " + start);
         }
+        return report(trace, start);
+    }
+
+    /** Replays {@code trace} from update {@code start} and prints the result; returns the exit code. */
+    private int report(TraceUpdates trace, long start) throws IOException {
         long started = System.nanoTime();
         ReplayResult result;
-        try (Progress progress = Progress.start(spec, "replaying " + file, trace.updates(), "updates")) {
+        try (Progress progress = Progress.start(spec, "replaying " + file, trace.expectedUpdates(), "updates")) {
             result = TraceFiles.replay(file, trace, start, progress::stepTo);
         }
         String what = trace.run().sourceId() + ", updates " + result.firstCompared() + ".." + trace.updates()
@@ -84,14 +97,14 @@ final class ReplayCommand implements Callable<Integer> {
     }
 
     /** How the replay got to its first compared update. */
-    private static String resumed(Trace trace, ReplayResult result) {
+    private static String resumed(TraceUpdates trace, ReplayResult result) {
         if (result.resumedFrom() > 0) {
             return ", resumed at keyframe " + result.resumedFrom() + " (" + result.updatesSimulated() + " updates simulated)";
         }
         if (trace.inputsPastEnd() > 0) {
             return ", cut short: " + trace.inputsPastEnd() + " inputs after the last recorded state not replayed";
         }
-        if (result.firstCompared() > 1 && trace.keyframes().floorKey(result.firstCompared()) != null) {
+        if (result.firstCompared() > 1 && trace.keyframeAtOrBefore(result.firstCompared()) != null) {
             return ", re-simulated from update 1 with keyframes checked (its keyframes hold no game session state)";
         }
         return "";

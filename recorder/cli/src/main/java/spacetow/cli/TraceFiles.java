@@ -28,6 +28,8 @@ import spacetow.trace.Trace;
 import spacetow.trace.TraceFormatException;
 import spacetow.trace.TraceOverview;
 import spacetow.trace.TraceReader;
+import spacetow.trace.TraceStream;
+import spacetow.trace.TraceUpdates;
 import spacetow.trace.TraceWriteException;
 
 /** File handling shared by the trace commands: each failure becomes one line naming the file. */
@@ -55,13 +57,37 @@ final class TraceFiles {
         return readWith(file, () -> TraceReader.overview(file, limits.readOptions()));
     }
 
-    /** What {@code reading} reads from {@code file}, every failure as one line naming the file. */
+    /**
+     * {@code file} opened to be walked update by update ({@link TraceReader#stream}): its metadata
+     * and scene are read and checked now, every way they can be unreadable a {@link UserInputException}.
+     */
+    static TraceStream stream(Path file, ReadOptions limits) {
+        return readWith(file, () -> TraceReader.stream(file, limits));
+    }
+
+    /**
+     * What {@code walking} gives while it walks traces opened by {@link #stream}: a trace that
+     * cannot be read further on is one line naming that trace, any other failure one naming {@code file}.
+     */
+    static <T> T walk(Path file, TraceRead<T> walking) {
+        return readWith(file, walking);
+    }
+
+    /**
+     * What {@code reading} reads from {@code file}, every failure as one line naming the file (a
+     * failure part-way through a walk names the trace it met, {@link TraceStream.ReadFailure}).
+     */
     private static <T> T readWith(Path file, TraceRead<T> reading) {
         if (Files.isDirectory(file)) {
             throw new UserInputException(file + " is a directory, expected a trace file");
         }
         try {
             return reading.read();
+        } catch (TraceStream.ReadFailure e) {
+            return readWith(e.file(), () -> {
+                e.rethrowCause();
+                return null;
+            });
         } catch (NoSuchFileException e) {
             throw new UserInputException(file + ": no such file");
         } catch (McapFormatException e) {
@@ -93,22 +119,21 @@ final class TraceFiles {
     }
 
     /**
-     * Replays {@code trace}; a trace whose content only shows its damage during the replay (a
-     * keyframe that does not fit, an embedded level that no longer parses) is bad input, not a
-     * harness error.
+     * Replays {@code trace}, letting go of each update once compared ({@link Replayer#walking}); a
+     * trace whose content only shows its damage during the replay (a keyframe that does not fit,
+     * an embedded level that no longer parses, a chunk further on that does not read) is bad
+     * input, not a harness error, as is a {@code from} outside the trace.
      */
-    static ReplayResult replay(Path file, Trace trace, long from, LongConsumer progress) {
+    static ReplayResult replay(Path file, TraceUpdates trace, long from, LongConsumer progress) {
         try {
-            return new Replayer(trace).replay(from, progress);
-        } catch (TraceFormatException e) {
-            throw new UserInputException(file + ": not a valid trace: " + e.getMessage(), e);
-        } catch (FormatException e) {
-            throw new UserInputException(file + ": the embedded level does not parse: " + e.getMessage(), e);
+            return readWith(file, () -> Replayer.walking(trace).replay(from, progress));
+        } catch (IllegalArgumentException e) {
+            throw new UserInputException(e.getMessage(), e);
         }
     }
 
     /** A read of a trace file. */
-    private interface TraceRead<T> {
+    interface TraceRead<T> {
         T read() throws IOException;
     }
 

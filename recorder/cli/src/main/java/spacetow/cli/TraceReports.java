@@ -5,7 +5,7 @@ import java.io.IOException;
 import java.nio.file.Path;
 import spacetow.trace.Divergence;
 import spacetow.trace.ReplayResult;
-import spacetow.trace.Trace;
+import spacetow.trace.TraceUpdates;
 
 /** The parts of the replay and verify reports they share: a replay's fields, a divergence, a JUnit case. */
 final class TraceReports {
@@ -13,7 +13,7 @@ final class TraceReports {
     }
 
     /** The fields of one replayed trace (docs/golden.md, "JSON reports"). */
-    static void replayFields(JsonGenerator g, Path file, Trace trace, ReplayResult result) throws IOException {
+    static void replayFields(JsonGenerator g, Path file, TraceUpdates trace, ReplayResult result) throws IOException {
         g.writeStringField("file", file.toString());
         g.writeStringField("level", trace.run().sourceId());
         g.writeNumberField("updates", trace.updates());
@@ -33,7 +33,7 @@ final class TraceReports {
      * The updates a trace holds, as verify's table shows them: their number, and for a branched
      * trace (which holds the updates after its parent's) also which ones, e.g. {@code 1189 (701..1889)}.
      */
-    static String updates(Trace trace) {
+    static String updates(TraceUpdates trace) {
         long held = trace.updates() - trace.parentUpdate();
         return trace.parentUpdate() == 0 ? Long.toString(held)
                 : held + " (" + trace.firstUpdate() + ".." + trace.updates() + ")";

@@ -13,7 +13,7 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 import spacetow.trace.ReplayResult;
-import spacetow.trace.Trace;
+import spacetow.trace.TraceStream;
 
 /** {@code spacetow verify}: replays many traces and prints a summary table. */
 @Command(name = "verify", mixinStandardHelpOptions = true,
@@ -49,11 +49,11 @@ final class VerifyCommand implements Callable<Integer> {
         for (int i = 0; i < files.size(); i++) {
             Path file = files.get(i);
             long started = System.nanoTime();
-            try {
-                Trace trace = TraceFiles.read(file, limits.readOptions());
+            // Each trace is walked one chunk at a time and closed before the next is opened.
+            try (TraceStream trace = TraceFiles.stream(file, limits.readOptions())) {
                 ReplayResult result;
                 try (Progress progress = Progress.start(spec, "verifying " + (i + 1) + "/" + files.size() + " " + file,
-                        trace.updates(), "updates")) {
+                        trace.expectedUpdates(), "updates")) {
                     result = TraceFiles.replay(file, trace, trace.firstUpdate(), progress::stepTo);
                 }
                 diverged |= !result.matches();

@@ -42,12 +42,14 @@ public final class Replayer {
     /** Updates between two progress reports. */
     public static final int PROGRESS_EVERY = 250;
 
-    private final Trace trace;
+    private final TraceUpdates trace;
     private final UnaryOperator<SceneDef> sceneHook;
     private final UnaryOperator<LevelDef> levelHook;
     private final TraceJson.Buffer json = new TraceJson.Buffer();
     /** Whether the trace's hashes are of this engine's definition, so that they can be compared. */
     private final boolean hashes;
+    /** Whether the result keeps the hash of every update ({@link ReplayResult#hashes()}). */
+    private final boolean keepHashes;
     /** Bits mode: a recorded hash differed from the re-simulated one while every body matched. */
     private boolean hashesDisagreed;
 
@@ -55,9 +57,26 @@ public final class Replayer {
         this(trace, UnaryOperator.identity(), UnaryOperator.identity());
     }
 
+    /**
+     * A replayer of a trace walked update by update ({@link TraceStream}): each update is let go
+     * of once compared, the rest of the trace is read (not kept) after a divergence so that its
+     * length is known and a file damaged further on is still refused, and the result keeps no
+     * per-update hashes (its {@link ReplayResult#hashes()} is empty), so memory does not grow
+     * with the trace.
+     */
+    public static Replayer walking(TraceUpdates trace) {
+        return new Replayer(trace, UnaryOperator.identity(), UnaryOperator.identity(), false);
+    }
+
     /** A replayer whose level or scene is altered before building (tests: a 1-ulp change to a start value). */
     Replayer(Trace trace, UnaryOperator<SceneDef> sceneHook, UnaryOperator<LevelDef> levelHook) {
+        this(trace, sceneHook, levelHook, true);
+    }
+
+    private Replayer(TraceUpdates trace, UnaryOperator<SceneDef> sceneHook, UnaryOperator<LevelDef> levelHook,
+            boolean keepHashes) {
         this.trace = trace;
+        this.keepHashes = keepHashes;
         this.sceneHook = sceneHook;
         this.levelHook = levelHook;
         this.hashes = trace.hashDefinition() == StateHash.DEFINITION;
@@ -68,7 +87,7 @@ public final class Replayer {
      * restored), so that it needs no message before that keyframe ({@link TraceReader#readFrom}).
      */
     public boolean canResume(long from) {
-        Map.Entry<Long, JsonNode> keyframe = trace.keyframes().floorEntry(from);
+        Map.Entry<Long, JsonNode> keyframe = trace.keyframeAtOrBefore(from);
         return keyframe != null && Simulations.build(trace.run(), sceneHook, levelHook).canRestore(keyframe.getValue());
     }
 
@@ -88,33 +107,33 @@ public final class Replayer {
      * {@link #PROGRESS_EVERY} updates (for a progress display; it cannot affect the replay).
      */
     public ReplayResult replay(long from, LongConsumer progress) {
-        if (from < trace.firstUpdate() || from > trace.updates()) {
+        if (from < trace.firstUpdate() || !trace.has(from)) {
             throw new IllegalArgumentException("--from must be an update from " + trace.firstUpdate() + " to "
-                    + trace.updates() + " but was " + from);
+                    + trace.finish() + " but was " + from);
         }
         Simulation simulation = Simulations.build(trace.run(), sceneHook, levelHook);
-        long[] hashes = new long[(int) trace.updates() + 1];
+        UpdateHashes hashes = new UpdateHashes(keepHashes);
         long start = 0;
-        Map.Entry<Long, JsonNode> keyframe = trace.keyframes().floorEntry(from);
+        Map.Entry<Long, JsonNode> keyframe = trace.keyframeAtOrBefore(from);
         if (keyframe != null && simulation.canRestore(keyframe.getValue())) {
             simulation.restore(keyframe.getValue(), "/keyframes message of update " + keyframe.getKey());
             start = keyframe.getKey();
-            hashes[(int) start] = simulation.stateHash();
+            hashes.put(start, simulation.stateHash());
         } else if (trace.parentUpdate() > 0) {
             throw new TraceFormatException("a branched trace starts with a keyframe of update " + trace.parentUpdate()
                     + " that restores the run, but " + (keyframe == null ? "it has none"
                     : "its keyframe of update " + keyframe.getKey() + " has no session object"));
         }
         long compared = 0;
-        for (long k = start + 1; k <= trace.updates(); k++) {
+        for (long k = start + 1; trace.has(k); k++) {
             List<GameEvent> events = simulation.step(frame(k));
-            hashes[(int) k] = simulation.stateHash();
+            hashes.put(k, simulation.stateHash());
             if (k % PROGRESS_EVERY == 0) {
                 progress.accept(k);
             }
             Divergence divergence = null;
             if (k >= from) {
-                StateRecord recorded = trace.states().get(k);
+                StateRecord recorded = trace.state(k);
                 if (recorded != null) {
                     compared++;
                     divergence = compareState(recorded, simulation);
@@ -123,14 +142,16 @@ public final class Replayer {
                     divergence = compareEvents(k, events);
                 }
             }
-            if (divergence == null && trace.keyframes().containsKey(k) && (k >= from || start == 0)) {
+            if (divergence == null && trace.keyframe(k) != null && (k >= from || start == 0)) {
                 divergence = compareKeyframe(k, simulation);
             }
             if (divergence != null) {
-                return new ReplayResult(from, k, start, compared, divergence, hashes, hashNote());
+                return new ReplayResult(from, k, start, compared, divergence, hashes.all(trace.finish()), hashNote());
             }
+            trace.release(k);
         }
-        return new ReplayResult(from, trace.updates(), start, compared, null, hashes, hashNote());
+        long updates = trace.updates();
+        return new ReplayResult(from, updates, start, compared, null, hashes.all(updates), hashNote());
     }
 
     /** One line when the hashes were not compared, saying why; null when they were. */
@@ -150,7 +171,8 @@ public final class Replayer {
     }
 
     private InputFrame frame(long update) {
-        return update - 1 < trace.inputs().size() ? trace.inputs().get((int) (update - 1)) : InputFrame.NONE;
+        InputFrame frame = trace.input(update);
+        return frame == null ? InputFrame.NONE : frame;
     }
 
     /**
@@ -199,7 +221,7 @@ public final class Replayer {
     }
 
     private Divergence compareEvents(long update, List<GameEvent> events) {
-        List<String> expected = trace.events().getOrDefault(update, List.of());
+        List<String> expected = trace.events(update);
         List<String> actual = new ArrayList<>(events.size());
         for (GameEvent event : events) {
             actual.add(new String(json.write(g -> EventJson.write(g, update, event)), StandardCharsets.UTF_8));
@@ -220,7 +242,7 @@ public final class Replayer {
      * points that are not anchored ({@link KeyframeComparison}).
      */
     private Divergence compareKeyframe(long update, Simulation simulation) {
-        JsonNode keyframe = trace.keyframes().get(update);
+        JsonNode keyframe = trace.keyframe(update);
         Divergence world = compareKeyframePart(update, "world", TraceJson.child(keyframe, "world", "/keyframes message"),
                 json.write(g -> KeyframeCodec.write(g, simulation.captureWorld())));
         JsonNode session = keyframe.get("session");

@@ -19,7 +19,7 @@ import spacetow.input.InputFrame;
 public record Trace(RunInfo run, Map<String, String> runMetadata, Map<String, String> environment,
         List<InputFrame> inputs, NavigableMap<Long, StateRecord> states, NavigableMap<Long, List<String>> events,
         NavigableMap<Long, JsonNode> keyframes, long updates, int stateEvery, int keyframeEvery,
-        NavigableMap<Long, List<ContactRecord>> contacts) {
+        NavigableMap<Long, List<ContactRecord>> contacts) implements TraceUpdates {
 
     /** A trace without contacts. */
     public Trace(RunInfo run, Map<String, String> runMetadata, Map<String, String> environment, List<InputFrame> inputs,
@@ -29,39 +29,69 @@ public record Trace(RunInfo run, Map<String, String> runMetadata, Map<String, St
                 new TreeMap<>());
     }
 
-    /**
-     * The first update the trace holds: 1, or for a trace branched from another at update N
-     * ({@code record --from-trace}), N + 1.
-     */
-    public long firstUpdate() {
-        return parentUpdate() + 1;
-    }
-
-    /** The parent's update a branched trace continues from (its first keyframe), or 0 for a trace that starts at the beginning. */
-    public long parentUpdate() {
-        return run.parent() == null ? 0 : run.parent().update();
-    }
-
-    /**
-     * The state-hash definition its hashes were made with (metadata {@code hash_version}), or 0
-     * when the trace does not say (recorded before the key was written, or not a number).
-     */
-    public int hashDefinition() {
-        String value = runMetadata.get(TraceFormat.HASH_VERSION);
-        return value != null && value.matches("[1-9][0-9]{0,8}") ? Integer.parseInt(value) : 0;
-    }
-
-    /** Whether the trace was recorded with contacts ({@code /contacts} on every update). */
-    public boolean hasContacts() {
-        return "true".equals(runMetadata.get("contacts"));
-    }
-
-    /**
-     * Inputs recorded after the last update with a state: only a trace cut short (recovered after
-     * a killed recorder) has any, and they are not replayed because their updates may be incomplete.
-     */
+    @Override
     public long inputsPastEnd() {
         return Math.max(0, inputs.size() - updates);
+    }
+
+    @Override
+    public boolean has(long update) {
+        return update <= updates;
+    }
+
+    /** The input of {@code update}; a branched trace holds none before its first update (they are its parent's). */
+    @Override
+    public InputFrame input(long update) {
+        return update >= firstUpdate() && update - 1 < inputs.size() ? inputs.get((int) (update - 1)) : null;
+    }
+
+    @Override
+    public StateRecord state(long update) {
+        return states.get(update);
+    }
+
+    @Override
+    public List<String> events(long update) {
+        return events.getOrDefault(update, List.of());
+    }
+
+    @Override
+    public JsonNode keyframe(long update) {
+        return keyframes.get(update);
+    }
+
+    @Override
+    public Map.Entry<Long, JsonNode> keyframeAtOrBefore(long update) {
+        return keyframes.floorEntry(update);
+    }
+
+    @Override
+    public List<ContactRecord> contacts(long update) {
+        return contacts.get(update);
+    }
+
+    /** A trace read whole keeps everything: nothing to let go of. */
+    @Override
+    public void release(long update) {
+    }
+
+    @Override
+    public long finish() {
+        return updates;
+    }
+
+    @Override
+    public long lastHeld() {
+        long last = Math.max(updates, inputs.size());
+        for (NavigableMap<Long, ?> map : List.of(states, events, keyframes, contacts)) {
+            last = map.isEmpty() ? last : Math.max(last, map.lastKey());
+        }
+        return last;
+    }
+
+    @Override
+    public long expectedUpdates() {
+        return updates;
     }
 
     /** Number of events of every update. */

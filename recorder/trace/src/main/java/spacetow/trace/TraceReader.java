@@ -1,10 +1,7 @@
 package spacetow.trace;
 
 import java.io.IOException;
-import java.nio.charset.CharacterCodingException;
-import java.nio.charset.CodingErrorAction;
 import java.nio.charset.StandardCharsets;
-import java.nio.ByteBuffer;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Map;
@@ -13,16 +10,11 @@ import java.util.Set;
 import java.util.TreeMap;
 import java.util.TreeSet;
 import java.util.function.LongFunction;
-import spacetow.mcap.Attachment;
-import spacetow.mcap.AttachmentIndex;
 import spacetow.mcap.McapIndexedReader;
-import spacetow.mcap.MessageCursor;
 import spacetow.mcap.MessageQuery;
-import spacetow.mcap.MessageView;
 import spacetow.mcap.Metadata;
 import spacetow.mcap.MetadataIndex;
 import spacetow.mcap.ReadOptions;
-import spacetow.trace.proto.Scene;
 
 /**
  * Reads a trace file of either format into a {@link Trace}, checking what a replay relies on: the
@@ -31,7 +23,7 @@ import spacetow.trace.proto.Scene;
  * channel, message and field; a damaged MCAP file raises the MCAP library's exception.
  */
 public final class TraceReader {
-    private static final Set<String> TOPICS = Set.of(TraceFormat.INPUT, TraceFormat.STATE, TraceFormat.EVENTS,
+    static final Set<String> TOPICS = Set.of(TraceFormat.INPUT, TraceFormat.STATE, TraceFormat.EVENTS,
             TraceFormat.SCENE, TraceFormat.KEYFRAMES, TraceFormat.CONTACTS);
 
     private TraceReader() {
@@ -80,7 +72,7 @@ public final class TraceReader {
         long start = parent == null ? 0 : parent.update();
         double deltaT = deltaT(run);
         TraceContents contents = new TraceContents(Math.max(first, start + 1));
-        Messages messages = messages(reader, version, contents);
+        TraceMessages messages = TraceMessages.of(reader, version, contents);
         messages.read(reader, new MessageQuery(Set.of(TraceFormat.SCENE), 0, MessageQuery.NO_END));
         Set<String> rest = new TreeSet<>(TOPICS);
         rest.remove(TraceFormat.SCENE);
@@ -126,9 +118,23 @@ public final class TraceReader {
         Map<String, String> run = metadata(reader, TraceFormat.RUN_METADATA, true);
         int version = version(run);
         TraceContents contents = new TraceContents(0);
-        messages(reader, version, contents).read(reader, new MessageQuery(Set.of(TraceFormat.EVENTS), 0,
+        TraceMessages.of(reader, version, contents).read(reader, new MessageQuery(Set.of(TraceFormat.EVENTS), 0,
                 MessageQuery.NO_END));
         return contents.events();
+    }
+
+    /**
+     * {@code file} walked update by update, one chunk at a time ({@link TraceStream}): its metadata
+     * and scene are read and checked now, its updates as the caller walks them. The caller closes it.
+     */
+    public static TraceStream stream(Path file, ReadOptions limits) throws IOException {
+        McapIndexedReader reader = McapIndexedReader.open(file, limits);
+        try {
+            return TraceStream.open(file, reader);
+        } catch (IOException | RuntimeException e) {
+            reader.close();
+            throw e;
+        }
     }
 
     /** The whole trace of an open reader (as {@link #read(Path, ReadOptions)}). */
@@ -167,7 +173,7 @@ public final class TraceReader {
         // A branched trace's inputs start after its parent's update.
         Parent parent = TraceContents.parent(run);
         C contents = contentsFrom.apply(parent == null ? 0 : parent.update() + 1);
-        Messages messages = messages(reader, version, contents);
+        TraceMessages messages = TraceMessages.of(reader, version, contents);
         messages.read(reader, new MessageQuery(TOPICS, 0, MessageQuery.NO_END));
         messages.finish(reader);
         return new WholeRead<>(contents, run, environment);
@@ -190,74 +196,7 @@ public final class TraceReader {
         return version;
     }
 
-    /** The messages of one format read into {@link TraceContents}; {@link #finish} once all are read. */
-    private interface Messages {
-        void add(MessageView view);
-
-        default void finish(McapIndexedReader reader) throws IOException {
-        }
-
-        default void read(McapIndexedReader reader, MessageQuery query) throws IOException {
-            MessageCursor cursor = reader.messages(query);
-            for (MessageView view = cursor.next(); view != null; view = cursor.next()) {
-                add(view);
-            }
-        }
-    }
-
-    private static Messages messages(McapIndexedReader reader, int version, TraceContents contents) {
-        if (version == TraceFormat.VERSION_1) {
-            JsonMessages json = new JsonMessages(contents);
-            return view -> json.add(view.channel().topic(), view.message().data());
-        }
-        ProtobufSchemas.check(reader.summary());
-        ProtobufMessages protobuf = new ProtobufMessages(contents);
-        return new Messages() {
-            @Override
-            public void add(MessageView view) {
-                protobuf.add(view.channel().topic(), view.message().sequence(), view.message().data());
-            }
-
-            @Override
-            public void finish(McapIndexedReader r) throws IOException {
-                source(r, protobuf.scene(), contents);
-            }
-        };
-    }
-
-    /** Format 2: the level or scene file, the attachment the {@code /scene} message names, checked against its hash. */
-    private static void source(McapIndexedReader reader, Scene scene, TraceContents contents) throws IOException {
-        if (scene == null) {
-            throw new TraceFormatException("channel " + TraceFormat.SCENE + " has no message, expected one spacetow.Scene");
-        }
-        String name = scene.getSourceFile();
-        for (AttachmentIndex index : reader.summary().attachmentIndexes()) {
-            if (index.name().equals(name)) {
-                Attachment attachment = reader.readAttachment(index);
-                String sha = Sha256.hex(attachment.data());
-                if (!sha.equals(scene.getSourceSha256())) {
-                    throw new TraceFormatException("attachment " + name + " has SHA-256 " + sha
-                            + " but the /scene message says " + scene.getSourceSha256());
-                }
-                contents.sourceFile = name;
-                contents.sourceText = utf8(attachment.data(), name);
-                return;
-            }
-        }
-        throw new TraceFormatException("the /scene message names source file " + name
-                + " but the trace has no attachment of that name, expected the level or scene file");
-    }
-
-    private static String utf8(byte[] data, String name) {
-        try {
-            return StandardCharsets.UTF_8.newDecoder().onMalformedInput(CodingErrorAction.REPORT)
-                    .onUnmappableCharacter(CodingErrorAction.REPORT).decode(ByteBuffer.wrap(data)).toString();
-        } catch (CharacterCodingException e) {
-            throw new TraceFormatException("attachment " + name + " is not UTF-8 text, expected a level or scene file", e);
-        }
-    }
-
-    private static Map<String, String> metadata(McapIndexedReader reader, String name, boolean required)
+    static Map<String, String> metadata(McapIndexedReader reader, String name, boolean required)
             throws IOException {
         for (MetadataIndex index : reader.summary().metadataIndexes()) {
             if (index.name().equals(name)) {

@@ -1,10 +1,8 @@
 package spacetow.trace.diff;
 
 import java.util.List;
-import java.util.Map;
 import spacetow.trace.ContactField;
 import spacetow.trace.ContactRecord;
-import spacetow.trace.Trace;
 import spacetow.trace.diff.Difference.Kind;
 
 /**
@@ -18,25 +16,14 @@ final class ContactComparison {
     private ContactComparison() {
     }
 
-    /** The first contact difference over the updates both traces have, or null (also when either has no contacts). */
-    static Difference first(Trace expected, Trace actual, double deltaT) {
-        if (!expected.hasContacts() || !actual.hasContacts()) {
+    /**
+     * The first difference between the contact points two traces recorded at update {@code k}
+     * (at {@code time} seconds), or null when they match or either recorded none there.
+     */
+    static Difference compare(long k, double time, List<ContactRecord> e, List<ContactRecord> a) {
+        if (e == null || a == null) {
             return null;
         }
-        for (Map.Entry<Long, List<ContactRecord>> entry : expected.contacts().entrySet()) {
-            long k = entry.getKey();
-            List<ContactRecord> other = actual.contacts().get(k);
-            if (other != null) {
-                Difference d = compare(k, k * deltaT, entry.getValue(), other);
-                if (d != null) {
-                    return d;
-                }
-            }
-        }
-        return null;
-    }
-
-    private static Difference compare(long k, double time, List<ContactRecord> e, List<ContactRecord> a) {
         for (int i = 0; i < Math.min(e.size(), a.size()); i++) {
             ContactRecord ce = e.get(i);
             ContactRecord ca = a.get(i);

@@ -54,8 +54,49 @@ public record EventTimeline(List<Entry> entries) {
      */
     public static EventTimeline align(Trace expected, Trace actual) {
         long first = Math.max(expected.firstUpdate(), actual.firstUpdate());
-        List<Event> a = events(expected, first);
-        List<Event> b = events(actual, first);
+        return align(Side.of(expected, first), Side.of(actual, first));
+    }
+
+    /**
+     * One trace's events as the alignment takes them, told update by update in update order:
+     * those from the first update both traces hold, less {@code fuel_used}, at most
+     * {@link #MAX_EVENTS}.
+     */
+    static final class Side {
+        private final long first;
+        private final List<Event> events = new ArrayList<>();
+
+        Side(long first) {
+            this.first = first;
+        }
+
+        static Side of(Trace trace, long first) {
+            Side side = new Side(first);
+            for (Map.Entry<Long, List<String>> e : trace.events().tailMap(first, true).entrySet()) {
+                side.events(e.getKey(), e.getValue());
+            }
+            return side;
+        }
+
+        /** The events of update {@code update}, as their JSON text. */
+        void events(long update, List<String> texts) {
+            if (update < first) {
+                return;
+            }
+            for (String json : texts) {
+                JsonNode event = RunOutcome.parse(json);
+                String kind = event.path("kind").asText();
+                if (!kind.equals(LEFT_OUT) && events.size() < MAX_EVENTS) {
+                    events.add(new Event(update, identity(kind, event), json));
+                }
+            }
+        }
+    }
+
+    /** Both sides' events aligned. */
+    static EventTimeline align(Side expected, Side actual) {
+        List<Event> a = expected.events;
+        List<Event> b = actual.events;
         int n = a.size();
         int m = b.size();
         int[][] lcs = new int[n + 1][m + 1];
@@ -116,20 +157,6 @@ public record EventTimeline(List<Entry> entries) {
     /** Whether both stories are the same event for event. */
     public boolean same() {
         return identical() == entries.size();
-    }
-
-    private static List<Event> events(Trace trace, long first) {
-        List<Event> result = new ArrayList<>();
-        for (Map.Entry<Long, List<String>> e : trace.events().tailMap(first, true).entrySet()) {
-            for (String json : e.getValue()) {
-                JsonNode event = RunOutcome.parse(json);
-                String kind = event.path("kind").asText();
-                if (!kind.equals(LEFT_OUT) && result.size() < MAX_EVENTS) {
-                    result.add(new Event(e.getKey(), identity(kind, event), json));
-                }
-            }
-        }
-        return result;
     }
 
     /** The kind and every text field but the kind: what the event is, not where or how much. */

@@ -41,61 +41,81 @@ public record RunOutcome(Status status, long update, double time, double fuelUse
         }
     }
 
-    /**
-     * Walks the events in update order: a ship crash is a crash, a payload crash loses the level
-     * (and a ship crash after it does not make it a mere crash), a respawn puts the run back to
-     * running, a completed level (or game) completes it, a level started after that runs again.
-     */
+    /** How {@code trace} ended: its events walked in update order ({@link Walk}). */
     public static RunOutcome of(Trace trace) {
-        double deltaT = trace.run().config().deltaT();
-        Status status = Status.RUNNING;
-        long at = trace.updates();
-        String detail = "";
-        double fuel = 0.0;
-        int crashes = 0;
-        int respawns = 0;
+        Walk walk = new Walk(trace.run().config().deltaT());
         for (Map.Entry<Long, List<String>> e : trace.events().entrySet()) {
-            for (String text : e.getValue()) {
-                JsonNode event = parse(text);
-                String kind = event.path("kind").asText();
-                switch (kind) {
-                    case "crash" -> {
-                        crashes++;
-                        boolean payload = event.path("what").asText().equals("payload");
-                        if (payload || status != Status.LOST) {
-                            status = payload ? Status.LOST : Status.CRASHED;
-                            at = e.getKey();
-                            detail = event.path("what").asText() + " hit " + event.path("hit").asText();
-                        }
+            walk.events(e.getKey(), e.getValue());
+        }
+        return walk.outcome(trace.updates());
+    }
+
+    /**
+     * The outcome of a run told its events update by update, in update order: a ship crash is a
+     * crash, a payload crash loses the level (and a ship crash after it does not make it a mere
+     * crash), a respawn puts the run back to running, a completed level (or game) completes it, a
+     * level started after that runs again. It keeps only the standing so far.
+     */
+    static final class Walk {
+        private final double deltaT;
+        private Status status = Status.RUNNING;
+        private long at;
+        private String detail = "";
+        private double fuel;
+        private int crashes;
+        private int respawns;
+
+        Walk(double deltaT) {
+            this.deltaT = deltaT;
+        }
+
+        /** The events of update {@code update}, as their JSON text. */
+        void events(long update, List<String> events) {
+            for (String text : events) {
+                event(update, parse(text));
+            }
+        }
+
+        private void event(long update, JsonNode event) {
+            switch (event.path("kind").asText()) {
+                case "crash" -> {
+                    crashes++;
+                    boolean payload = event.path("what").asText().equals("payload");
+                    if (payload || status != Status.LOST) {
+                        status = payload ? Status.LOST : Status.CRASHED;
+                        at = update;
+                        detail = event.path("what").asText() + " hit " + event.path("hit").asText();
                     }
-                    case "respawn" -> {
-                        respawns++;
+                }
+                case "respawn" -> {
+                    respawns++;
+                    status = Status.RUNNING;
+                }
+                case "level_complete" -> {
+                    status = Status.COMPLETED;
+                    at = update;
+                    detail = event.path("levelId").asText();
+                    fuel = event.path("fuelUsed").asDouble();
+                }
+                case "game_complete" -> detail = detail.isEmpty() ? "game" : detail + ", game complete";
+                case "level_started" -> {
+                    if (status == Status.COMPLETED && update > at) {
                         status = Status.RUNNING;
+                        fuel = 0.0;
                     }
-                    case "level_complete" -> {
-                        status = Status.COMPLETED;
-                        at = e.getKey();
-                        detail = event.path("levelId").asText();
-                        fuel = event.path("fuelUsed").asDouble();
-                    }
-                    case "game_complete" -> detail = detail.isEmpty() ? "game" : detail + ", game complete";
-                    case "level_started" -> {
-                        if (status == Status.COMPLETED && e.getKey() > at) {
-                            status = Status.RUNNING;
-                            fuel = 0.0;
-                        }
-                    }
-                    case "fuel_used" -> fuel = event.path("total").asDouble();
-                    default -> {
-                    }
+                }
+                case "fuel_used" -> fuel = event.path("total").asDouble();
+                default -> {
                 }
             }
         }
-        if (status == Status.RUNNING) {
-            at = trace.updates();
-            detail = "";
+
+        /** How the run stands after its last update, {@code updates}. */
+        RunOutcome outcome(long updates) {
+            long end = status == Status.RUNNING ? updates : at;
+            return new RunOutcome(status, end, end * deltaT, fuel, crashes, respawns,
+                    status == Status.RUNNING ? "" : detail);
         }
-        return new RunOutcome(status, at, at * deltaT, fuel, crashes, respawns, detail);
     }
 
     /** "completed (level1) at update 1700 (t = 34.000 s), fuel used 12.300; 0 crashes, 0 respawns". */

@@ -13,7 +13,7 @@ import spacetow.trace.BodyRow;
 import spacetow.trace.JsonPaths;
 import spacetow.trace.KeyframeComparison;
 import spacetow.trace.StateRecord;
-import spacetow.trace.Trace;
+import spacetow.trace.TraceUpdates;
 import spacetow.trace.TraceFormat;
 import spacetow.trace.diff.Difference.Kind;
 
@@ -42,8 +42,8 @@ public final class TraceDiff {
     static final Set<String> NOTED_ONLY = Set.of("engine_version", "format_version", "contacts",
             TraceFormat.HASH_VERSION, TraceFormat.PARENT_FILE, TraceFormat.PARENT_SHA256);
 
-    private final Trace expected;
-    private final Trace actual;
+    private final TraceUpdates expected;
+    private final TraceUpdates actual;
     private final Tolerance tolerance;
     private final DiffOptions options;
     private final BodyTracker bodies = new BodyTracker();
@@ -58,7 +58,11 @@ public final class TraceDiff {
     private final long[] divergentValues = new long[FieldGroup.values().length];
     /** Bodies whose presence or identity currently differs: reported when that starts, not every update. */
     private final TreeSet<Integer> bodyMismatch = new TreeSet<>();
-    private final double[][] errors;
+    private final ErrorSeries errors = new ErrorSeries();
+    private final RunOutcome.Walk expectedOutcome;
+    private final RunOutcome.Walk actualOutcome;
+    private final EventTimeline.Side expectedEvents;
+    private final EventTimeline.Side actualEvents;
     private Difference first;
     private Difference firstValue;
     private Difference firstContact;
@@ -66,28 +70,36 @@ public final class TraceDiff {
     private long firstDivergent;
     private long lastDivergent;
 
-    private TraceDiff(Trace expected, Trace actual, DiffOptions options) {
+    private TraceDiff(TraceUpdates expected, TraceUpdates actual, DiffOptions options) {
         this.expected = expected;
         this.actual = actual;
         this.options = options;
         this.tolerance = options.tolerance();
         this.deltaT = expected.run().config().deltaT();
         this.events = new EventComparison(tolerance);
-        this.errors = new double[FieldGroup.values().length][(int) Math.min(expected.updates(), actual.updates()) + 1];
+        long first = Math.max(expected.firstUpdate(), actual.firstUpdate());
+        this.expectedOutcome = new RunOutcome.Walk(deltaT);
+        this.actualOutcome = new RunOutcome.Walk(actual.run().config().deltaT());
+        this.expectedEvents = new EventTimeline.Side(first);
+        this.actualEvents = new EventTimeline.Side(first);
     }
 
     /**
      * Compares {@code actual} against {@code expected} with strict metadata (as goldens are
      * compared); the names are for the report.
      */
-    public static DiffReport compare(Trace expected, Trace actual, Tolerance tolerance, String expectedName,
-            String actualName) {
+    public static DiffReport compare(TraceUpdates expected, TraceUpdates actual, Tolerance tolerance,
+            String expectedName, String actualName) {
         return compare(expected, actual, new DiffOptions(tolerance, true, java.util.Set.of()), expectedName, actualName);
     }
 
-    /** Compares {@code actual} against {@code expected}; the names are for the report. */
-    public static DiffReport compare(Trace expected, Trace actual, DiffOptions options, String expectedName,
-            String actualName) {
+    /**
+     * Compares {@code actual} against {@code expected}; the names are for the report. Both are
+     * walked side by side, each update let go of once compared, so two {@link spacetow.trace.TraceStream}s
+     * are compared in the memory of their windows and of what the report keeps.
+     */
+    public static DiffReport compare(TraceUpdates expected, TraceUpdates actual, DiffOptions options,
+            String expectedName, String actualName) {
         TraceDiff diff = new TraceDiff(expected, actual, options);
         long compared = diff.run();
         List<DiffReport.GroupSummary> groups = new ArrayList<>();
@@ -96,45 +108,91 @@ public final class TraceDiff {
                     diff.divergentValues[g.ordinal()]));
         }
         Difference first = diff.first != null ? diff.first : diff.metadata.isEmpty() ? null : diff.metadata.get(0);
-        DiffReport.Story story = new DiffReport.Story(RunOutcome.of(expected), RunOutcome.of(actual),
-                EventTimeline.align(expected, actual), diff.firstValue, diff.bodies.result(), diff.firstContact);
+        DiffReport.Story story = new DiffReport.Story(diff.expectedOutcome.outcome(expected.updates()),
+                diff.actualOutcome.outcome(actual.updates()), EventTimeline.align(diff.expectedEvents, diff.actualEvents),
+                diff.firstValue, diff.bodies.result(), diff.firstContact);
         return new DiffReport(expectedName, actualName, options, diff.deltaT, expected.updates(), actual.updates(),
                 compared, first, List.copyOf(diff.metadata), List.copyOf(diff.listed), diff.counts, List.copyOf(groups),
-                diff.divergentUpdates, diff.firstDivergent, diff.lastDivergent, List.copyOf(diff.notes), diff.errors,
-                story);
+                diff.divergentUpdates, diff.firstDivergent, diff.lastDivergent, List.copyOf(diff.notes),
+                diff.errors.upTo(Math.min(expected.updates(), actual.updates())), story);
     }
 
-    /** Every stage in update order; returns the number of states compared. */
+    /**
+     * Every stage in update order, both traces walked to their ends (each run's story takes all
+     * its events); returns the number of states compared.
+     */
     private long run() {
         compareMetadata();
-        firstContact = tolerance.isExact() ? ContactComparison.first(expected, actual, deltaT) : null;
-        long common = Math.min(expected.updates(), actual.updates());
-        long compared = 0;
         // A branched trace starts after its parent's update: updates line up by their absolute numbers.
-        for (long k = Math.max(expected.firstUpdate(), actual.firstUpdate()); k <= common; k++) {
-            compareInput(k);
-            StateRecord e = expected.states().get(k);
-            StateRecord a = actual.states().get(k);
-            if (e != null && a != null) {
-                compared++;
-                compareState(k, e, a);
+        long firstCompared = Math.max(expected.firstUpdate(), actual.firstUpdate());
+        long compared = 0;
+        for (long k = 0; ; k++) {
+            boolean inExpected = expected.has(k);
+            boolean inActual = actual.has(k);
+            if (!inExpected && !inActual) {
+                break;
             }
-            if (firstContact != null && firstContact.update() == k) {
-                add(firstContact);
+            if (inExpected) {
+                tell(expectedOutcome, expectedEvents, k, expected.events(k));
             }
-            for (Difference d : events.compare(k, k * deltaT, expected.events().getOrDefault(k, List.of()),
-                    actual.events().getOrDefault(k, List.of()))) {
-                add(d);
+            if (inActual) {
+                tell(actualOutcome, actualEvents, k, actual.events(k));
             }
-            if (tolerance.isExact()) {
-                compareKeyframe(k);
+            if (inExpected && inActual && k >= firstCompared) {
+                compared += compareUpdate(k);
+            }
+            // A trace that has ended keeps what it holds past its last state for its story (tellRest).
+            if (inExpected) {
+                expected.release(k);
+            }
+            if (inActual) {
+                actual.release(k);
             }
         }
+        tellRest(expected, expectedOutcome, expectedEvents);
+        tellRest(actual, actualOutcome, actualEvents);
+        long common = Math.min(expected.updates(), actual.updates());
         if (expected.updates() != actual.updates()) {
             add(Difference.of(Kind.LENGTH, common + 1, (common + 1) * deltaT, "", "updates",
                     expected.updates() + " updates", actual.updates() + " updates"));
         }
         return compared;
+    }
+
+    /** One update both traces have; returns 1 when its states were compared, else 0. */
+    private int compareUpdate(long k) {
+        compareInput(k);
+        StateRecord e = expected.state(k);
+        StateRecord a = actual.state(k);
+        if (e != null && a != null) {
+            compareState(k, e, a);
+        }
+        if (tolerance.isExact() && firstContact == null && expected.hasContacts() && actual.hasContacts()) {
+            firstContact = ContactComparison.compare(k, k * deltaT, expected.contacts(k), actual.contacts(k));
+            if (firstContact != null) {
+                add(firstContact);
+            }
+        }
+        for (Difference d : events.compare(k, k * deltaT, expected.events(k), actual.events(k))) {
+            add(d);
+        }
+        if (tolerance.isExact()) {
+            compareKeyframe(k);
+        }
+        return e != null && a != null ? 1 : 0;
+    }
+
+    /** The events of update {@code k} of one trace, told to its outcome and its side of the timeline. */
+    private static void tell(RunOutcome.Walk outcome, EventTimeline.Side timeline, long k, List<String> events) {
+        outcome.events(k, events);
+        timeline.events(k, events);
+    }
+
+    /** The events a trace cut short holds past its last state: part of its story, not of its updates. */
+    private static void tellRest(TraceUpdates trace, RunOutcome.Walk outcome, EventTimeline.Side timeline) {
+        for (long k = trace.updates() + 1; k <= trace.lastHeld(); k++) {
+            tell(outcome, timeline, k, trace.events(k));
+        }
     }
 
     private void compareMetadata() {
@@ -190,11 +248,11 @@ public final class TraceDiff {
     }
 
     private void compareInput(long k) {
-        if (k > expected.inputs().size() || k > actual.inputs().size()) {
+        InputFrame e = expected.input(k);
+        InputFrame a = actual.input(k);
+        if (e == null || a == null) {
             return;
         }
-        InputFrame e = expected.inputs().get((int) (k - 1));
-        InputFrame a = actual.inputs().get((int) (k - 1));
         if (e.bits() != a.bits()) {
             add(Difference.of(Kind.INPUT, k, k * deltaT, "", "bits", e.toString(), a.toString()));
         }
@@ -257,7 +315,7 @@ public final class TraceDiff {
             double av = a.value(field);
             double error = Tolerance.error(ev, av);
             int g = group.ordinal();
-            errors[g][(int) k] = Math.max(errors[g][(int) k], error);
+            errors.max(g, k, error);
             boolean matches = tolerance.matches(group, ev, av);
             bodies.value(k, e, group, error, !matches);
             if (matches) {
@@ -281,8 +339,8 @@ public final class TraceDiff {
     }
 
     private void compareKeyframe(long k) {
-        JsonNode e = expected.keyframes().get(k);
-        JsonNode a = actual.keyframes().get(k);
+        JsonNode e = expected.keyframe(k);
+        JsonNode a = actual.keyframe(k);
         if (e == null || a == null) {
             return;
         }
