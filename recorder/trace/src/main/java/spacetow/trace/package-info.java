@@ -9,7 +9,9 @@
  *       {@code TraceOutput} (format 2 by default, format 1 on request); it only reads the simulation, so states are the same with and without
  *       recording.</li>
  *   <li>{@link spacetow.trace.TraceReader} and {@link spacetow.trace.Trace}: a trace read and
- *       checked.</li>
+ *       checked; {@link spacetow.trace.TraceStream}: one walked update by update, read a chunk at a
+ *       time, so that replaying or comparing it takes the memory of a window, not of the trace
+ *       (both are {@link spacetow.trace.TraceUpdates}).</li>
  *   <li>{@link spacetow.trace.Replayer}: re-simulates a trace and reports the first
  *       {@link spacetow.trace.Divergence}.</li>
  * </ul>

@@ -3,9 +3,6 @@ package spacetow.trace.diff;
 import com.fasterxml.jackson.databind.JsonNode;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Map;
-import java.util.Set;
-import java.util.TreeMap;
 import java.util.TreeSet;
 import spacetow.input.InputFrame;
 import spacetow.trace.BodyField;
@@ -14,7 +11,6 @@ import spacetow.trace.JsonPaths;
 import spacetow.trace.KeyframeComparison;
 import spacetow.trace.StateRecord;
 import spacetow.trace.TraceUpdates;
-import spacetow.trace.TraceFormat;
 import spacetow.trace.diff.Difference.Kind;
 
 /**
@@ -31,17 +27,6 @@ import spacetow.trace.diff.Difference.Kind;
  * <p>Deterministic: updates in order, bodies in the expected trace's id order, metadata keys sorted.
  */
 public final class TraceDiff {
-    /**
-     * Run metadata that is reported but does not make traces differ: the engine version changes
-     * with every release, a run reads the same from either trace format, recording contacts
-     * adds a channel without changing the run, and the state-hash definition changes what the
-     * hashes are, not the run (traces of two definitions compare by their states' bits alone); a
-     * branch's parent file name and SHA-256 say which file it was made from, while its start is
-     * parent_update and parent_state_hash, which are compared.
-     */
-    static final Set<String> NOTED_ONLY = Set.of("engine_version", "format_version", "contacts",
-            TraceFormat.HASH_VERSION, TraceFormat.PARENT_FILE, TraceFormat.PARENT_SHA256);
-
     private final TraceUpdates expected;
     private final TraceUpdates actual;
     private final Tolerance tolerance;
@@ -196,55 +181,10 @@ public final class TraceDiff {
     }
 
     private void compareMetadata() {
-        TreeMap<String, String> keys = new TreeMap<>(expected.runMetadata());
-        for (Map.Entry<String, String> entry : actual.runMetadata().entrySet()) {
-            keys.putIfAbsent(entry.getKey(), entry.getValue());
-        }
-        for (String key : keys.keySet()) {
-            String e = expected.runMetadata().getOrDefault(key, "(absent)");
-            String a = actual.runMetadata().getOrDefault(key, "(absent)");
-            if (e.equals(a) || options.ignored(key)) {
-                continue;
-            }
-            if (NOTED_ONLY.contains(key)) {
-                notes.add(key + " differs: expected " + e + ", got " + a + " (not compared)");
-            } else {
-                for (Difference d : metadataDifferences(key, e, a)) {
-                    if (options.ignored(d.field())) {
-                        continue;
-                    }
-                    metadata.add(d);
-                    counts[Kind.METADATA.ordinal()]++;
-                }
-            }
-        }
-    }
-
-    /**
-     * One difference per differing member when both values are JSON objects (world_config:
-     * "world_config.iterations: 100 / 25" says more than two long lines), else one for the key.
-     */
-    private static List<Difference> metadataDifferences(String key, String e, String a) {
-        List<Difference> result = new ArrayList<>();
-        JsonNode en = JsonPaths.object(e);
-        JsonNode an = JsonPaths.object(a);
-        if (en != null && an != null) {
-            TreeSet<String> names = new TreeSet<>();
-            en.fieldNames().forEachRemaining(names::add);
-            an.fieldNames().forEachRemaining(names::add);
-            for (String name : names) {
-                JsonNode ev = en.get(name);
-                JsonNode av = an.get(name);
-                if (ev == null || !ev.equals(av)) {
-                    result.add(Difference.of(Kind.METADATA, 0, 0.0, "", key + "." + name,
-                            ev == null ? "(absent)" : JsonPaths.text(ev), av == null ? "(absent)" : JsonPaths.text(av)));
-                }
-            }
-        }
-        if (result.isEmpty()) {
-            result.add(Difference.of(Kind.METADATA, 0, 0.0, "", key, e, a));
-        }
-        return result;
+        MetadataComparison comparison = MetadataComparison.of(expected.runMetadata(), actual.runMetadata(), options);
+        metadata.addAll(comparison.differences());
+        notes.addAll(comparison.notes());
+        counts[Kind.METADATA.ordinal()] += comparison.differences().size();
     }
 
     private void compareInput(long k) {
