@@ -47,7 +47,7 @@ class CutShortTraceTest {
      * {@code CUT_AFTER + 2}: everything up to {@code CUT_AFTER}, then only the inputs and events of
      * the next two updates, none of their states.
      */
-    private static void copyCut(Path in, Path out, double deltaT) throws IOException {
+    static void copyCut(Path in, Path out, double deltaT) throws IOException {
         long lastState = TraceFormat.logTime(CUT_AFTER, deltaT);
         long lastInput = TraceFormat.logTime(CUT_AFTER + 2, deltaT);
         Set<Integer> stateChannels = new HashSet<>();

@@ -29,7 +29,8 @@ import spacetow.trace.diff.TraceDiff;
  * A trace walked one chunk at a time ({@link TraceStream}) is the trace read whole: every update
  * holds the same input, state, events, keyframe and contacts, a replay walking it gives the same
  * result, and a diff of two walked traces the same report, for both formats, goldens written as
- * one chunk, branched traces, traces with contacts and sparse states, and a trace that diverges.
+ * one chunk, branched traces, traces with contacts and sparse states, a trace cut short (inputs
+ * and events past its last state) and a trace that diverges.
  */
 class TraceStreamTest {
     @TempDir
@@ -57,7 +58,11 @@ class TraceStreamTest {
         Recorder.record(Runs.level(1, "level1-crash.txt", TraceFiles.read(TraceFiles.script(1, "crash")), Map.of(),
                 Runs.DEFAULT_SEED), script.frames(), script.size(),
                 RecordingOptions.defaults().withFormatVersion(TraceFormat.VERSION_1), crashV1);
-        files.addAll(List.of(v1, contacts, pendulum, divergent, crashV1));
+        Path cut = dir.resolve("level1-crash-cut.mcap");
+        CutShortTraceTest.copyCut(TraceFiles.root().resolve("golden/level1-crash.mcap"), cut,
+                Runs.level(1, "level1-crash.txt", TraceFiles.read(TraceFiles.script(1, "crash")), Map.of(),
+                        Runs.DEFAULT_SEED).config().deltaT());
+        files.addAll(List.of(v1, contacts, pendulum, divergent, crashV1, cut));
         try (Stream<Path> golden = Files.list(TraceFiles.root().resolve("golden"))) {
             files.addAll(golden.filter(p -> p.toString().endsWith(".mcap")).sorted().toList());
         }
@@ -131,6 +136,8 @@ class TraceStreamTest {
         pairs.add(Arguments.of(golden.resolve("level1-complete.mcap"), golden.resolve("level1-complete-drop.mcap")));
         pairs.add(Arguments.of(golden.resolve("level1-complete-drop.mcap"), golden.resolve("level1-complete.mcap")));
         pairs.add(Arguments.of(golden.resolve("level1-crash.mcap"), all.get(4)));
+        pairs.add(Arguments.of(golden.resolve("level1-crash.mcap"), all.get(5)));
+        pairs.add(Arguments.of(all.get(5), golden.resolve("level1-crash.mcap")));
         pairs.add(Arguments.of(golden.resolve("level1-crash.mcap"), golden.resolve("level1-crash-coarse.mcap")));
         pairs.add(Arguments.of(golden.resolve("level2-lose.mcap"), golden.resolve("level2-complete.mcap")));
         return pairs.stream();
