@@ -15,6 +15,7 @@ import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import spacetow.files.ExclusiveLock;
+import spacetow.golden.GoldenAcceptance;
 import spacetow.golden.GoldenPending;
 import spacetow.golden.GoldenRepo;
 import spacetow.trace.diff.DiffHtml;
@@ -25,13 +26,18 @@ import spacetow.trace.diff.RunOutcome;
 /**
  * {@code spacetow golden review}: walks the pending goldens on a terminal, as {@code cargo insta
  * review} does: the story and the first divergence of each, where its HTML report with the error
- * plots is, then accept, reject or skip.
+ * plots is, then accept, reject or skip. Accepting follows {@code golden accept}'s rules for
+ * branches ({@link GoldenAcceptance}): parents are reviewed first, a branch of a parent accepted in
+ * the walk is recorded again from it before it is shown, and the other branches of an accepted
+ * parent (those the walk does not come to) are verified again.
  */
 @Command(name = "review", mixinStandardHelpOptions = true,
         description = {"Walk the pending goldens on a terminal: accept, reject or skip each.",
                 "For each: the story (how the runs end, the events, the first divergence), where its HTML report",
-                "and plots are, then [a]ccept, [r]eject, [s]kip or [q]uit. Without a terminal use golden",
-                "accept|reject. Refused in CI. Exit 0 when reviewed, 2 on bad input."})
+                "and plots are, then [a]ccept, [r]eject, [s]kip or [q]uit. Parents come before their branches, as",
+                "in golden accept: a branch of a parent accepted here is recorded again from it before it is shown,",
+                "and any other branch of it is verified again and left pending if it differs. Without a terminal",
+                "use golden accept|reject. Refused in CI. Exit 0 when reviewed, 2 on bad input."})
 final class GoldenReviewCommand implements Callable<Integer> {
     @Spec
     CommandSpec spec;
@@ -64,27 +70,35 @@ final class GoldenReviewCommand implements Callable<Integer> {
             return ExitCode.OK;
         }
         BufferedReader answers = answers();
+        GoldenAcceptance acceptance = GoldenAcceptance.of(repo, chosen);
+        List<String> order = acceptance.order();
         int accepted = 0;
         int rejected = 0;
-        for (int i = 0; i < chosen.size(); i++) {
-            String name = chosen.get(i);
-            out.println("=== " + (i + 1) + "/" + chosen.size() + " " + name + (pending.isNew(name) ? " (new golden)" : ""));
+        for (int i = 0; i < order.size(); i++) {
+            String name = order.get(i);
+            out.println("=== " + (i + 1) + "/" + order.size() + " " + name + (pending.isNew(name) ? " (new golden)" : ""));
+            String recordedAgain = acceptance.prepare(name);
+            if (!recordedAgain.isEmpty()) {
+                out.println(recordedAgain);
+            }
             show(out, repo, pending, name);
             String answer = ask(out, answers);
             if (answer.equals("a")) {
-                pending.accept(name);
+                out.println(acceptance.accept(name));
                 accepted++;
-                out.println("accepted: golden/" + name + ".mcap");
             } else if (answer.equals("r")) {
                 pending.reject(name);
+                acceptance.passed(name);
                 rejected++;
                 out.println("rejected: golden/.pending/" + name + ".mcap deleted");
             } else if (answer.equals("q")) {
                 break;
             } else {
+                acceptance.passed(name);
                 out.println("skipped: still pending");
             }
         }
+        acceptance.finish().forEach(out::println);
         out.println("golden review: " + accepted + " accepted, " + rejected + " rejected, "
                 + pending.names().size() + " still pending");
         out.flush();
