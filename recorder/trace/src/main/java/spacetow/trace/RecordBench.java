@@ -64,18 +64,23 @@ public final class RecordBench {
                 String text = Files.readString(scriptFile);
                 InputScript script = InputScript.parse(scriptFile.toString(), text);
                 RunInfo run = Runs.level(level, scriptFile.getFileName().toString(), text, overrides, 0);
-                measure(out, dir, new Bench("level" + level, preset, run, script.frames(), script.size(), false), runs,
-                        measured);
+                measure(out, dir, new Bench("level" + level, preset, run, script.frames(), script.size(), false, false),
+                        runs, measured);
                 if (level == 1) {
-                    measure(out, dir, new Bench("level1 +c", preset, run, script.frames(), script.size(), true), runs,
-                            measured);
+                    measure(out, dir, new Bench("level1 +c", preset, run, script.frames(), script.size(), true, false),
+                            runs, measured);
+                    measure(out, dir, new Bench("level1 +fc", preset, run, script.frames(), script.size(), true, true),
+                            runs, measured);
                 }
             }
             RunInfo scene = Runs.scene("rain-" + SCENE_BODIES + ".json", rain(SCENE_BODIES), overrides);
-            measure(out, dir, new Bench(SCENE_BODIES + " body", preset, scene, List.of(), SCENE_UPDATES, false), runs,
-                    measured);
+            measure(out, dir, new Bench(SCENE_BODIES + " body", preset, scene, List.of(), SCENE_UPDATES, false, false),
+                    runs, measured);
+            measure(out, dir, new Bench(SCENE_BODIES + " +f", preset, scene, List.of(), SCENE_UPDATES, false, true),
+                    runs, measured);
         }
         out.println("level1 +c = level 1 recorded with --contacts (format 1 has no contacts: its v1 column is without);"
+                + " +f, +fc = also with --foxglove (as for the viewer; format 1's Foxglove channels are JSON);"
                 + " plain, record: CPU ms of the simulating thread (median); us/update = (record - plain) / updates;"
                 + " replay = read + re-simulate + compare, wall ms; alloc = bytes allocated per update on the"
                 + " simulating thread beyond the plain run, setup included; KiB/min = format-2 KiB per simulated"
@@ -98,7 +103,7 @@ public final class RecordBench {
         out.println("long play (columns of the first table):");
         out.flush();
         Bench longPlay = new Bench("long play", "default", Runs.level(1, "long-play.txt", "", Map.of(), 0),
-                longPlayFrames(), LONG_PLAY_UPDATES, false);
+                longPlayFrames(), LONG_PLAY_UPDATES, false, false);
         longPlay.print(out, longPlay.measure(dir, 1));
         out.flush();
     }
@@ -117,9 +122,9 @@ public final class RecordBench {
         out.flush();
     }
 
-    /** One benchmarked run: a label, its preset's name, the run and its frames, and whether contacts are recorded. */
+    /** One benchmarked run: a label, its preset's name, the run and its frames, and whether contacts and Foxglove's channels are recorded. */
     private record Bench(String label, String preset, RunInfo run, List<InputFrame> frames, long updates,
-            boolean contacts) {
+            boolean contacts, boolean foxglove) {
         Path file(Path dir, int version) {
             return dir.resolve(label.replace(' ', '-').replace("+", "") + "-" + preset + "-v" + version + ".mcap");
         }
@@ -127,7 +132,7 @@ public final class RecordBench {
         /** Medians of {@code runs} measurements (see {@link Figures}). */
         Figures measure(Path dir, int runs) throws IOException {
             long[][] figures = new long[Figures.COUNT][runs];
-            RecordingOptions options = RecordingOptions.defaults().withContacts(contacts);
+            RecordingOptions options = RecordingOptions.defaults().withContacts(contacts).withFoxglove(foxglove);
             long from = updates / 4;
             long to = 3 * updates / 4;
             for (int r = 0; r < runs; r++) {
