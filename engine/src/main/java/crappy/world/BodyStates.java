@@ -2,11 +2,13 @@ package crappy.world;
 
 import crappy.dynamics.BodyType;
 import crappy.dynamics.JointKind;
+import crappy.geometry.Shape;
+import java.util.Arrays;
 
 /**
  * A reusable read-out of the moving state of the last published update: each body's id, type,
- * tags, pose and velocities and each joint's anchors, in primitive arrays that grow but are
- * never reallocated once big enough. {@link World#readBodies} fills it with exactly the values
+ * tags, shape, pose and velocities, each connector's and each joint's anchors, in arrays that
+ * grow but are never reallocated once big enough (shapes are immutable and shared, not copied). {@link World#readBodies} fills it with exactly the values
  * {@link World#snapshot()} would hold, without building a snapshot object per body, for readers
  * that visit every update (the trace recorder). Not thread-safe: one reader owns one instance.
  */
@@ -17,20 +19,31 @@ public final class BodyStates {
     static final int BODY_INTS = 3;
     static final int JOINT_DOUBLES = 4;
     static final int JOINT_INTS = 4;
+    static final int CONNECTOR_DOUBLES = 4;
 
     int bodyCount;
     double[] bodyDoubles = new double[0];
     int[] bodyInts = new int[0];
+    Shape[] shapes = new Shape[0];
+    int connectorCount;
+    double[] connectorDoubles = new double[0];
     int jointCount;
     double[] jointDoubles = new double[0];
     int[] jointInts = new int[0];
 
-    /** Makes room for {@code bodies} bodies and {@code joints} joints, keeping the arrays when big enough. */
-    void resize(int bodies, int joints) {
+    /** Makes room for the bodies, connectors and joints, keeping the arrays when big enough. */
+    void resize(int bodies, int connectors, int joints) {
         if (bodyInts.length < bodies * BODY_INTS) {
             bodyDoubles = new double[bodies * BODY_DOUBLES];
             bodyInts = new int[bodies * BODY_INTS];
+            shapes = new Shape[bodies];
+        } else if (bodies < bodyCount) {
+            Arrays.fill(shapes, bodies, bodyCount, null); // the removed bodies' shapes are not held on to
         }
+        if (connectorDoubles.length < connectors * CONNECTOR_DOUBLES) {
+            connectorDoubles = new double[connectors * CONNECTOR_DOUBLES];
+        }
+        connectorCount = connectors;
         if (jointInts.length < joints * JOINT_INTS) {
             jointDoubles = new double[joints * JOINT_DOUBLES];
             jointInts = new int[joints * JOINT_INTS];
@@ -41,7 +54,7 @@ public final class BodyStates {
 
     /** Copies the moving state of {@code snapshot}, as {@link World#readBodies} does of the latest one. */
     public void copy(WorldSnapshot snapshot) {
-        resize(snapshot.bodies().size(), snapshot.joints().size());
+        resize(snapshot.bodies().size(), snapshot.connectors().size(), snapshot.joints().size());
         for (int i = 0; i < bodyCount; i++) {
             BodySnapshot b = snapshot.bodies().get(i);
             int d = i * BODY_DOUBLES;
@@ -55,6 +68,15 @@ public final class BodyStates {
             bodyInts[k] = b.id();
             bodyInts[k + 1] = b.type().ordinal();
             bodyInts[k + 2] = b.tags();
+            shapes[i] = b.shape();
+        }
+        for (int c = 0; c < connectorCount; c++) {
+            ConnectorSnapshot s = snapshot.connectors().get(c);
+            int d = c * CONNECTOR_DOUBLES;
+            connectorDoubles[d] = s.anchorAx();
+            connectorDoubles[d + 1] = s.anchorAy();
+            connectorDoubles[d + 2] = s.anchorBx();
+            connectorDoubles[d + 3] = s.anchorBy();
         }
         for (int j = 0; j < jointCount; j++) {
             JointSnapshot s = snapshot.joints().get(j);
@@ -88,6 +110,11 @@ public final class BodyStates {
         return bodyInts[i * BODY_INTS + 2];
     }
 
+    /** The body's shape (in its own frame), as {@link BodySnapshot#shape()}. */
+    public Shape shape(int i) {
+        return shapes[i];
+    }
+
     /** World x of the body origin, as {@link BodySnapshot#x()}. */
     public double x(int i) {
         return bodyDoubles[i * BODY_DOUBLES];
@@ -112,6 +139,28 @@ public final class BodyStates {
     /** Angular velocity, as {@link BodySnapshot#w()}. */
     public double w(int i) {
         return bodyDoubles[i * BODY_DOUBLES + 5];
+    }
+
+    /** Connectors read, in id order. */
+    public int connectorCount() {
+        return connectorCount;
+    }
+
+    /** World anchors, as {@link ConnectorSnapshot#anchorAx()} and the others. */
+    public double connectorAnchorAx(int c) {
+        return connectorDoubles[c * CONNECTOR_DOUBLES];
+    }
+
+    public double connectorAnchorAy(int c) {
+        return connectorDoubles[c * CONNECTOR_DOUBLES + 1];
+    }
+
+    public double connectorAnchorBx(int c) {
+        return connectorDoubles[c * CONNECTOR_DOUBLES + 2];
+    }
+
+    public double connectorAnchorBy(int c) {
+        return connectorDoubles[c * CONNECTOR_DOUBLES + 3];
     }
 
     /** Joints read, in id order. */

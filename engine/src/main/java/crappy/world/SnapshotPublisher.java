@@ -167,7 +167,7 @@ final class SnapshotPublisher {
     /** Copies the moving state of the latest published update into {@code into}: the values {@link #latest} holds. */
     void read(BodyStates into) {
         synchronized (lock) {
-            into.resize(bodyCount, jointCount);
+            into.resize(bodyCount, connectorCount, jointCount);
             for (int i = 0; i < bodyCount; i++) {
                 int d = i * BODY_DOUBLES;
                 int k = i * BODY_INTS;
@@ -182,6 +182,11 @@ final class SnapshotPublisher {
                 into.bodyInts[m] = bodyInts[k];
                 into.bodyInts[m + 1] = bodyInts[k + 3] & 3;
                 into.bodyInts[m + 2] = bodyInts[k + 1];
+                into.shapes[i] = shapes[i];
+            }
+            for (int c = 0; c < connectorCount; c++) {
+                System.arraycopy(connectorDoubles, c * CONNECTOR_DOUBLES, into.connectorDoubles,
+                        c * BodyStates.CONNECTOR_DOUBLES, BodyStates.CONNECTOR_DOUBLES);
             }
             System.arraycopy(jointDoubles, 0, into.jointDoubles, 0, jointCount * JOINT_DOUBLES);
             System.arraycopy(jointInts, 0, into.jointInts, 0, jointCount * JOINT_INTS);

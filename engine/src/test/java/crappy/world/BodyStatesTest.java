@@ -1,8 +1,10 @@
 package crappy.world;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertSame;
 
 import crappy.dynamics.BodyDef;
+import crappy.dynamics.ConnectorDef;
 import crappy.dynamics.RevoluteJointDef;
 import crappy.geometry.CircleShape;
 import crappy.geometry.LineShape;
@@ -12,8 +14,8 @@ import org.junit.jupiter.api.Test;
 
 /**
  * {@link World#readBodies} and {@link BodyStates#copy} hold exactly the values of the snapshot
- * (doubles compared by their bits), for static, dynamic and kinematic bodies and a joint, after
- * updates that changed every moving value.
+ * (doubles compared by their bits, shapes by identity), for static, dynamic and kinematic bodies,
+ * a connector and a joint, after updates that changed every moving value.
  */
 class BodyStatesTest {
 
@@ -24,32 +26,42 @@ class BodyStatesTest {
         var pivot = world.addBody(BodyDef.staticBody(CircleShape.of(0.05)).withPosition(0, 3));
         var rod = world.addBody(BodyDef.dynamic(PolygonShape.box(0.5, 0.05)).withPosition(0.5, 3));
         world.addJoint(RevoluteJointDef.hinge(pivot, rod, new Vec2(0, 3)));
-        world.addBody(BodyDef.dynamic(CircleShape.of(0.25)).withPosition(1, 1).withTags(6, -1));
+        var ball = world.addBody(BodyDef.dynamic(CircleShape.of(0.25)).withPosition(1, 1).withTags(6, -1));
+        world.addConnector(ConnectorDef.between(rod, ball, 40.0));
         world.addBody(BodyDef.kinematic(PolygonShape.box(1, 0.1)).withVelocity(0.5, 0.1));
         for (int i = 0; i < 30; i++) {
             world.update();
         }
         BodyStates read = new BodyStates();
         world.readBodies(read);
-        assertSame(world.snapshot(), read);
+        assertHolds(world.snapshot(), read);
         BodyStates copied = new BodyStates();
         copied.copy(world.snapshot());
-        assertSame(world.snapshot(), copied);
+        assertHolds(world.snapshot(), copied);
     }
 
-    private static void assertSame(WorldSnapshot snapshot, BodyStates states) {
+    private static void assertHolds(WorldSnapshot snapshot, BodyStates states) {
         assertEquals(snapshot.bodies().size(), states.bodyCount());
         for (int i = 0; i < states.bodyCount(); i++) {
             BodySnapshot b = snapshot.bodies().get(i);
             assertEquals(b.id(), states.id(i));
             assertEquals(b.type(), states.type(i));
             assertEquals(b.tags(), states.tags(i));
+            assertSame(b.shape(), states.shape(i));
             assertBits(b.x(), states.x(i));
             assertBits(b.y(), states.y(i));
             assertBits(b.angle(), states.angle(i));
             assertBits(b.vx(), states.vx(i));
             assertBits(b.vy(), states.vy(i));
             assertBits(b.w(), states.w(i));
+        }
+        assertEquals(snapshot.connectors().size(), states.connectorCount());
+        for (int c = 0; c < states.connectorCount(); c++) {
+            ConnectorSnapshot s = snapshot.connectors().get(c);
+            assertBits(s.anchorAx(), states.connectorAnchorAx(c));
+            assertBits(s.anchorAy(), states.connectorAnchorAy(c));
+            assertBits(s.anchorBx(), states.connectorAnchorBx(c));
+            assertBits(s.anchorBy(), states.connectorAnchorBy(c));
         }
         assertEquals(snapshot.joints().size(), states.jointCount());
         for (int j = 0; j < states.jointCount(); j++) {

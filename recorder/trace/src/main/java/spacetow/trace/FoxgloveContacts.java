@@ -3,13 +3,8 @@ package spacetow.trace;
 import crappy.dynamics.ContactPoint;
 import crappy.math.DMath;
 import foxglove.ArrowPrimitiveOuterClass.ArrowPrimitive;
-import foxglove.ColorOuterClass.Color;
 import foxglove.KeyValuePairOuterClass.KeyValuePair;
-import foxglove.PoseOuterClass.Pose;
-import foxglove.QuaternionOuterClass.Quaternion;
 import foxglove.SceneEntityOuterClass.SceneEntity;
-import foxglove.SceneUpdateOuterClass.SceneUpdate;
-import foxglove.Vector3OuterClass.Vector3;
 import java.util.List;
 
 /**
@@ -17,37 +12,55 @@ import java.util.List;
  * entity {@code contacts} holds an arrow per contact point, from the point along the normal (from
  * the lower-id body to the other). Points that are touching (separation at or below zero) are red,
  * speculative ones grey. The entity keeps its id from update to update, so each message replaces
- * the last one's arrows, and an update without contacts clears them. Only for viewing.
+ * the last one's arrows, and an update without contacts clears them. Only for viewing. Encoded by
+ * hand into the reused buffer, as the generated builders would serialise it: an arrow's fields
+ * after its pose (sizes and colour) are the same for every touching or speculative point, encoded
+ * once.
  */
 final class FoxgloveContacts {
     static final String ENTITY = "contacts";
+    private static final byte[] ENTITY_ID = FoxgloveProto.utf8(ENTITY);
+    private static final byte[] UPDATE_KEY = FoxgloveProto.utf8("update");
     /** Arrow size in metres: long enough to see at a level's scale, the same for every point. */
     private static final double SHAFT_LENGTH = 0.25;
     private static final double SHAFT_DIAMETER = 0.02;
     private static final double HEAD_LENGTH = 0.08;
     private static final double HEAD_DIAMETER = 0.06;
-    private static final Color TOUCHING = Color.newBuilder().setR(1.0).setG(0.2).setB(0.2).setA(1.0).build();
-    private static final Color SPECULATIVE = Color.newBuilder().setR(0.6).setG(0.6).setB(0.6).setA(0.8).build();
+    private static final byte[] TOUCHING = fieldsAfterPose(new double[] {1.0, 0.2, 0.2, 1.0});
+    private static final byte[] SPECULATIVE = fieldsAfterPose(new double[] {0.6, 0.6, 0.6, 0.8});
 
     private FoxgloveContacts() {
     }
 
-    static byte[] arrows(long logTime, long update, List<ContactPoint> points) {
-        SceneEntity.Builder entity = SceneEntity.newBuilder().setTimestamp(FoxgloveProto.timestamp(logTime))
-                .setFrameId(FoxgloveProto.WORLD_FRAME).setId(ENTITY)
-                .addMetadata(KeyValuePair.newBuilder().setKey("update").setValue(Long.toString(update)));
-        for (ContactPoint p : points) {
-            entity.addArrows(ArrowPrimitive.newBuilder().setPose(along(p)).setShaftLength(SHAFT_LENGTH)
-                    .setShaftDiameter(SHAFT_DIAMETER).setHeadLength(HEAD_LENGTH).setHeadDiameter(HEAD_DIAMETER)
-                    .setColor(p.separation() <= 0.0 ? TOUCHING : SPECULATIVE));
+    /** Encodes the update's arrows into {@code into} (cleared first); {@code text} is a reused builder. */
+    static void arrows(long logTime, long update, List<ContactPoint> points, ProtoBuffer into, StringBuilder text) {
+        into.clear();
+        int entity = FoxgloveProto.beginEntity(logTime, ENTITY_ID, into);
+        int pair = into.beginMessage(SceneEntity.METADATA_FIELD_NUMBER);
+        into.utf8(KeyValuePair.KEY_FIELD_NUMBER, UPDATE_KEY);
+        text.setLength(0);
+        into.string(KeyValuePair.VALUE_FIELD_NUMBER, text.append(update));
+        into.endMessage(pair);
+        for (int i = 0, n = points.size(); i < n; i++) {
+            ContactPoint p = points.get(i);
+            int arrow = into.beginMessage(SceneEntity.ARROWS_FIELD_NUMBER);
+            // An arrow points along its pose's x axis: the pose sits at the point, turned to the normal about z.
+            FoxgloveProto.pose(ArrowPrimitive.POSE_FIELD_NUMBER, p.x(), p.y(), DMath.atan2(p.normalY(), p.normalX()),
+                    into);
+            into.raw(p.separation() <= 0.0 ? TOUCHING : SPECULATIVE);
+            into.endMessage(arrow);
         }
-        return SceneUpdate.newBuilder().addEntities(entity).build().toByteArray();
+        into.endMessage(entity);
     }
 
-    /** An arrow points along its pose's x axis: the pose sits at the point, turned to the normal about z. */
-    private static Pose along(ContactPoint p) {
-        double half = 0.5 * DMath.atan2(p.normalY(), p.normalX());
-        return Pose.newBuilder().setPosition(Vector3.newBuilder().setX(p.x()).setY(p.y()))
-                .setOrientation(Quaternion.newBuilder().setZ(DMath.sin(half)).setW(DMath.cos(half))).build();
+    /** Shaft and head sizes (fields 2 to 5) and the colour (6) of an arrow. */
+    private static byte[] fieldsAfterPose(double[] color) {
+        ProtoBuffer fields = new ProtoBuffer();
+        fields.dbl(ArrowPrimitive.SHAFT_LENGTH_FIELD_NUMBER, SHAFT_LENGTH);
+        fields.dbl(ArrowPrimitive.SHAFT_DIAMETER_FIELD_NUMBER, SHAFT_DIAMETER);
+        fields.dbl(ArrowPrimitive.HEAD_LENGTH_FIELD_NUMBER, HEAD_LENGTH);
+        fields.dbl(ArrowPrimitive.HEAD_DIAMETER_FIELD_NUMBER, HEAD_DIAMETER);
+        FoxgloveProto.color(ArrowPrimitive.COLOR_FIELD_NUMBER, color, fields);
+        return fields.toByteArray();
     }
 }

@@ -2,110 +2,67 @@ package spacetow.trace;
 
 import com.google.protobuf.Timestamp;
 import crappy.dynamics.BodyType;
-import crappy.geometry.CircleShape;
-import crappy.geometry.PolygonShape;
 import crappy.math.DMath;
-import crappy.math.Vec2;
 import crappy.world.BodySnapshot;
 import crappy.world.BodyStates;
-import crappy.world.ConnectorSnapshot;
-import crappy.world.JointSnapshot;
-import crappy.world.WorldSnapshot;
 import foxglove.ColorOuterClass.Color;
 import foxglove.FrameTransformOuterClass.FrameTransform;
 import foxglove.FrameTransformsOuterClass.FrameTransforms;
 import foxglove.KeyValuePairOuterClass.KeyValuePair;
-import foxglove.LinePrimitiveOuterClass.LinePrimitive;
 import foxglove.LogOuterClass.Log;
 import foxglove.Point3OuterClass.Point3;
 import foxglove.PoseOuterClass.Pose;
 import foxglove.QuaternionOuterClass.Quaternion;
-import foxglove.SceneEntityDeletionOuterClass.SceneEntityDeletion;
 import foxglove.SceneEntityOuterClass.SceneEntity;
 import foxglove.SceneUpdateOuterClass.SceneUpdate;
 import foxglove.Vector3OuterClass.Vector3;
 import java.nio.charset.StandardCharsets;
 import java.util.List;
-import java.util.TreeSet;
 import spacetow.game.GameEvent;
 
 /**
  * The Foxglove channels of a format-2 trace, in the official Protobuf schemas: the level's static
  * bodies once on {@code /foxglove/level} (its own topic, so the viewer, which shows the latest
  * message of every topic after a seek, keeps it on screen), the moving bodies and the connectors
- * on {@code /foxglove/scene} with every {@code /state}, a transform per moving body on
- * {@code /foxglove/transforms} (frame {@code world} to a frame named after the body's role, so a
- * panel can follow {@code ship}), and each game event on {@code /foxglove/log}. Only for viewing:
- * replays never read them. Trigonometry goes through {@link DMath}, so the bytes are reproducible.
+ * on {@code /foxglove/scene} with every {@code /state} ({@link FoxgloveScene}), a transform per
+ * moving body on {@code /foxglove/transforms} (frame {@code world} to a frame named after the
+ * body's role, so a panel can follow {@code ship}), each game event on {@code /foxglove/log}, and
+ * the contact arrows ({@link FoxgloveContacts}). Only for viewing: replays never read them.
+ * Trigonometry goes through {@link DMath}, so the bytes are reproducible.
+ *
+ * <p>Every message is encoded by hand into a {@link ProtoBuffer}, as the generated classes would
+ * serialise it: fields in number order, zeros left out, every sub-message that the builders set
+ * present even when empty (a timestamp at time 0, a position at the origin). The shared pieces
+ * (timestamp, entity header, pose, point, colour) are here.
  */
 final class FoxgloveProto {
     static final String WORLD_FRAME = "world";
-    private static final byte[] WORLD_FRAME_BYTES = WORLD_FRAME.getBytes(StandardCharsets.UTF_8);
-    private static final byte[] LOG_NAME = "spacetow".getBytes(StandardCharsets.UTF_8);
-    private static final Color LEVEL_COLOR = color(0.6f, 0.6f, 0.7f);
-    private static final Color BODY_COLOR = color(1.0f, 0.8f, 0.2f);
-    private static final Color ROPE_COLOR = color(0.3f, 0.9f, 1.0f);
-    private static final Color JOINT_COLOR = color(1.0f, 0.63f, 0.19f);
+    private static final byte[] WORLD_FRAME_BYTES = utf8(WORLD_FRAME);
+    private static final byte[] LOG_NAME = utf8("spacetow");
+    static final byte[] ROLE_KEY = utf8("role");
+    private static final byte[] LEVEL = utf8("level");
+    /** Colours as r, g, b, a: the level's static bodies, moving bodies, the tow rope, joints. */
+    static final double[] LEVEL_COLOR = rgb(0.6f, 0.6f, 0.7f);
+    static final double[] BODY_COLOR = rgb(1.0f, 0.8f, 0.2f);
+    static final double[] ROPE_COLOR = rgb(0.3f, 0.9f, 1.0f);
+    static final double[] JOINT_COLOR = rgb(1.0f, 0.63f, 0.19f);
 
-    /** Ids of moving bodies drawn by the last update, to delete the ones that went away. */
-    private TreeSet<Integer> shown = new TreeSet<>();
+    private FoxgloveProto() {
+    }
 
-    /** Every static body as a line strip or loop at its pose, as one entity {@code level}. */
+    /** Every static body as a line strip or loop at its pose, as one entity {@code level} (written once). */
     static byte[] level(List<BodySnapshot> bodies) {
-        SceneEntity.Builder level = entity(0, "level", "level");
+        ProtoBuffer into = new ProtoBuffer();
+        FoxgloveOutlines outlines = new FoxgloveOutlines();
+        int entity = beginEntity(0, LEVEL, into);
+        metadata(ROLE_KEY, LEVEL, into);
         for (BodySnapshot b : bodies) {
             if (b.type() == BodyType.STATIC) {
-                level.addLines(outline(b, LEVEL_COLOR));
+                outlines.line(b.id(), b.shape(), LEVEL_COLOR, b.x(), b.y(), b.angle(), into);
             }
         }
-        return SceneUpdate.newBuilder().addEntities(level).build().toByteArray();
-    }
-
-    /** Moving bodies at their poses, the connectors, and deletions for moving bodies gone since the last call. */
-    byte[] moving(long logTime, WorldSnapshot snapshot, Simulation simulation) {
-        SceneUpdate.Builder update = SceneUpdate.newBuilder();
-        TreeSet<Integer> now = new TreeSet<>();
-        for (BodySnapshot b : snapshot.bodies()) {
-            if (b.type() != BodyType.STATIC) {
-                now.add(b.id());
-                update.addEntities(entity(logTime, "body " + b.id(), simulation.role(b.id(), b.tags()))
-                        .addLines(outline(b, BODY_COLOR)));
-            }
-        }
-        for (int id : shown) {
-            if (!now.contains(id)) {
-                update.addDeletions(SceneEntityDeletion.newBuilder().setTimestamp(timestamp(logTime))
-                        .setType(SceneEntityDeletion.Type.MATCHING_ID).setId("body " + id));
-            }
-        }
-        LinePrimitive.Builder rope = LinePrimitive.newBuilder().setType(LinePrimitive.Type.LINE_LIST)
-                .setPose(pose(0.0, 0.0, 0.0)).setThickness(0.02).setColor(ROPE_COLOR);
-        for (ConnectorSnapshot c : snapshot.connectors()) {
-            rope.addPoints(point(c.anchorAx(), c.anchorAy())).addPoints(point(c.anchorBx(), c.anchorBy()));
-        }
-        update.addEntities(entity(logTime, "connectors", "connectors").addLines(rope));
-        if (!snapshot.joints().isEmpty()) {
-            update.addEntities(entity(logTime, "joints", "joints").addLines(joints(snapshot)));
-        }
-        shown = now;
-        return update.build().toByteArray();
-    }
-
-    /** Half the size (m) of the cross drawn at a joint's anchor on body B. */
-    private static final double JOINT_MARK = 0.05;
-
-    /** Every joint as a segment between its anchors, with a small cross at the anchor on body B. */
-    private static LinePrimitive joints(WorldSnapshot snapshot) {
-        LinePrimitive.Builder lines = LinePrimitive.newBuilder().setType(LinePrimitive.Type.LINE_LIST)
-                .setPose(pose(0.0, 0.0, 0.0)).setThickness(0.02).setColor(JOINT_COLOR);
-        for (JointSnapshot j : snapshot.joints()) {
-            double x = j.anchorBx();
-            double y = j.anchorBy();
-            lines.addPoints(point(j.anchorAx(), j.anchorAy())).addPoints(point(x, y));
-            lines.addPoints(point(x - JOINT_MARK, y)).addPoints(point(x + JOINT_MARK, y));
-            lines.addPoints(point(x, y - JOINT_MARK)).addPoints(point(x, y + JOINT_MARK));
-        }
-        return lines.build();
+        into.endMessage(entity);
+        return into.toByteArray();
     }
 
     /**
@@ -127,11 +84,7 @@ final class FoxgloveProto {
             into.dbl(Vector3.X_FIELD_NUMBER, bodies.x(i));
             into.dbl(Vector3.Y_FIELD_NUMBER, bodies.y(i));
             into.endMessage(translation);
-            int rotation = into.beginMessage(FrameTransform.ROTATION_FIELD_NUMBER);
-            double half = bodies.angle(i) * 0.5;
-            into.dbl(Quaternion.Z_FIELD_NUMBER, DMath.sin(half));
-            into.dbl(Quaternion.W_FIELD_NUMBER, DMath.cos(half));
-            into.endMessage(rotation);
+            rotation(FrameTransform.ROTATION_FIELD_NUMBER, bodies.angle(i), into);
             into.endMessage(transform);
         }
     }
@@ -154,47 +107,77 @@ final class FoxgloveProto {
     }
 
     /** A {@code google.protobuf.Timestamp} field (present even at time 0), from nanoseconds. */
-    private static void timestamp(int field, long logTime, ProtoBuffer into) {
+    static void timestamp(int field, long logTime, ProtoBuffer into) {
         int mark = into.beginMessage(field);
         into.uint64(Timestamp.SECONDS_FIELD_NUMBER, logTime / 1_000_000_000L);
         into.uint64(Timestamp.NANOS_FIELD_NUMBER, logTime % 1_000_000_000L);
         into.endMessage(mark);
     }
 
-    private static SceneEntity.Builder entity(long logTime, String id, String role) {
-        return SceneEntity.newBuilder().setTimestamp(timestamp(logTime)).setFrameId(WORLD_FRAME).setId(id)
-                .addMetadata(KeyValuePair.newBuilder().setKey("role").setValue(role));
+    /**
+     * Starts a {@code SceneEntity} of a {@code SceneUpdate}: its timestamp, frame {@code world}
+     * and id; the caller adds metadata and primitives in field order and ends it with the mark.
+     */
+    static int beginEntity(long logTime, byte[] id, ProtoBuffer into) {
+        int entity = into.beginMessage(SceneUpdate.ENTITIES_FIELD_NUMBER);
+        timestamp(SceneEntity.TIMESTAMP_FIELD_NUMBER, logTime, into);
+        into.utf8(SceneEntity.FRAME_ID_FIELD_NUMBER, WORLD_FRAME_BYTES);
+        into.utf8(SceneEntity.ID_FIELD_NUMBER, id);
+        return entity;
     }
 
-    /** The body's outline in its own frame, placed by its pose; polygons and circles closed. */
-    private static LinePrimitive outline(BodySnapshot body, Color color) {
-        boolean closed = body.shape() instanceof PolygonShape || body.shape() instanceof CircleShape;
-        LinePrimitive.Builder line = LinePrimitive.newBuilder()
-                .setType(closed ? LinePrimitive.Type.LINE_LOOP : LinePrimitive.Type.LINE_STRIP)
-                .setPose(pose(body.x(), body.y(), body.angle())).setThickness(0.03).setColor(color);
-        for (Vec2 p : FoxgloveView.outline(body.shape())) {
-            line.addPoints(point(p.x(), p.y()));
-        }
-        return line.build();
+    /** One {@code KeyValuePair} of an entity's metadata. */
+    static void metadata(byte[] key, byte[] value, ProtoBuffer into) {
+        int pair = into.beginMessage(SceneEntity.METADATA_FIELD_NUMBER);
+        into.utf8(KeyValuePair.KEY_FIELD_NUMBER, key);
+        into.utf8(KeyValuePair.VALUE_FIELD_NUMBER, value);
+        into.endMessage(pair);
     }
 
     /** A pose in the plane: position (x, y, 0), rotation by {@code angle} about z. */
-    private static Pose pose(double x, double y, double angle) {
-        return Pose.newBuilder().setPosition(Vector3.newBuilder().setX(x).setY(y))
-                .setOrientation(Quaternion.newBuilder().setZ(DMath.sin(angle * 0.5)).setW(DMath.cos(angle * 0.5)))
-                .build();
+    static void pose(int field, double x, double y, double angle, ProtoBuffer into) {
+        int pose = into.beginMessage(field);
+        int position = into.beginMessage(Pose.POSITION_FIELD_NUMBER);
+        into.dbl(Vector3.X_FIELD_NUMBER, x);
+        into.dbl(Vector3.Y_FIELD_NUMBER, y);
+        into.endMessage(position);
+        rotation(Pose.ORIENTATION_FIELD_NUMBER, angle, into);
+        into.endMessage(pose);
     }
 
-    private static Point3 point(double x, double y) {
-        return Point3.newBuilder().setX(x).setY(y).build();
+    /** The quaternion of a rotation by {@code angle} about z: (0, 0, sin(angle/2), cos(angle/2)). */
+    private static void rotation(int field, double angle, ProtoBuffer into) {
+        int rotation = into.beginMessage(field);
+        double half = angle * 0.5;
+        into.dbl(Quaternion.Z_FIELD_NUMBER, DMath.sin(half));
+        into.dbl(Quaternion.W_FIELD_NUMBER, DMath.cos(half));
+        into.endMessage(rotation);
     }
 
-    private static Color color(float r, float g, float b) {
-        return Color.newBuilder().setR(r).setG(g).setB(b).setA(1.0).build();
+    /** A {@code Point3} in the plane (z = 0). */
+    static void point(int field, double x, double y, ProtoBuffer into) {
+        int point = into.beginMessage(field);
+        into.dbl(Point3.X_FIELD_NUMBER, x);
+        into.dbl(Point3.Y_FIELD_NUMBER, y);
+        into.endMessage(point);
     }
 
-    static Timestamp timestamp(long logTime) {
-        return Timestamp.newBuilder().setSeconds(logTime / 1_000_000_000L).setNanos((int) (logTime % 1_000_000_000L))
-                .build();
+    /** A {@code Color} from r, g, b, a. */
+    static void color(int field, double[] rgba, ProtoBuffer into) {
+        int color = into.beginMessage(field);
+        into.dbl(Color.R_FIELD_NUMBER, rgba[0]);
+        into.dbl(Color.G_FIELD_NUMBER, rgba[1]);
+        into.dbl(Color.B_FIELD_NUMBER, rgba[2]);
+        into.dbl(Color.A_FIELD_NUMBER, rgba[3]);
+        into.endMessage(color);
+    }
+
+    /** An opaque colour from single-precision components, as the viewer's palette was chosen. */
+    private static double[] rgb(float r, float g, float b) {
+        return new double[] {r, g, b, 1.0};
+    }
+
+    static byte[] utf8(String text) {
+        return text.getBytes(StandardCharsets.UTF_8);
     }
 }

@@ -139,6 +139,13 @@ final class ProtoBuffer {
         }
     }
 
+    /** Appends fields encoded earlier (by another buffer's {@link #toByteArray}) as they are. */
+    void raw(byte[] fields) {
+        ensure(fields.length);
+        System.arraycopy(fields, 0, bytes, size, fields.length);
+        size += fields.length;
+    }
+
     /** Starts a nested message field; returns the mark to hand to {@link #endMessage}. */
     int beginMessage(int field) {
         tag(field, LENGTH_DELIMITED);

@@ -54,10 +54,11 @@ import spacetow.trace.proto.State;
  * {@link RecordingOptions#flushSeconds()} of wall time.
  *
  * <p>The messages of every update ({@code /input}, {@code /state}, {@code /events},
- * {@code /contacts}, Foxglove's transforms and log) are encoded by hand into one reused
- * {@link ProtoBuffer} with the field numbers the generated classes take from the {@code .proto}
- * files, and copied from it into the writer's ring, allocating nothing; the rare ones (scene,
- * keyframes) and Foxglove's scene updates go through the generated builders.
+ * {@code /contacts}, and Foxglove's scene, contact arrows, transforms and log) are encoded by
+ * hand into one reused {@link ProtoBuffer} with the field numbers the generated classes take from
+ * the {@code .proto} files, straight from the reused read-out of the world's state (no snapshot),
+ * and copied from it into the writer's ring, allocating nothing; the rare ones (scene, keyframes)
+ * go through the generated builders.
  */
 final class ProtobufTraceWriter implements TraceOutput {
     static final String SOURCE_MEDIA_TYPE = "application/json";
@@ -75,7 +76,9 @@ final class ProtobufTraceWriter implements TraceOutput {
     private final BodyStates bodies = new BodyStates();
     /** The update {@link #bodies} were read for (-1: none yet). */
     private long bodiesUpdate = -1;
-    private final FoxgloveProto foxglove = new FoxgloveProto();
+    private final FoxgloveScene foxgloveScene = new FoxgloveScene();
+    /** Reused for the update number of the contact arrows' metadata. */
+    private final StringBuilder updateText = new StringBuilder();
 
     ProtobufTraceWriter(OutputStream stream, RecordingOptions options, RunInfo run) throws IOException {
         this.options = options;
@@ -171,18 +174,18 @@ final class ProtobufTraceWriter implements TraceOutput {
     public void writeState(long update, WorldSnapshot snapshot, long hash, Simulation simulation) throws IOException {
         bodies.copy(snapshot);
         bodiesUpdate = update;
-        writeState(update, hash, simulation, options.foxglove() ? snapshot : null);
+        writeStateOfBodies(update, hash, simulation);
     }
 
-    /** Reads the simulation's bodies into the reused read-out; the snapshot is built only for Foxglove's channels. */
+    /** Reads the simulation's bodies into the reused read-out, without building a snapshot. */
     @Override
     public void writeState(long update, long hash, Simulation simulation) throws IOException {
         readBodies(update, simulation);
-        writeState(update, hash, simulation, options.foxglove() ? simulation.snapshot() : null);
+        writeStateOfBodies(update, hash, simulation);
     }
 
-    /** {@code /state} from {@link #bodies}, then Foxglove's channels from {@code snapshot} unless it is null (they are off). */
-    private void writeState(long update, long hash, Simulation simulation, WorldSnapshot snapshot) throws IOException {
+    /** {@code /state} from {@link #bodies}, then Foxglove's scene and transforms from them if they are on. */
+    private void writeStateOfBodies(long update, long hash, Simulation simulation) throws IOException {
         buffer.clear();
         buffer.uint64(State.UPDATE_FIELD_NUMBER, update);
         buffer.fixed64(State.HASH_FIELD_NUMBER, hash);
@@ -217,8 +220,9 @@ final class ProtobufTraceWriter implements TraceOutput {
         }
         long time = logTime(update);
         writeBuffer(TraceChannel.STATE, time);
-        if (snapshot != null) {
-            write(TraceChannel.FOXGLOVE_SCENE, time, foxglove.moving(time, snapshot, simulation));
+        if (options.foxglove()) {
+            foxgloveScene.moving(time, bodies, roles, simulation, buffer);
+            writeBuffer(TraceChannel.FOXGLOVE_SCENE, time);
             FoxgloveProto.transforms(time, bodies, roles, simulation, buffer);
             writeBuffer(TraceChannel.FOXGLOVE_TRANSFORMS, time);
         }
@@ -256,7 +260,8 @@ final class ProtobufTraceWriter implements TraceOutput {
         ContactProto.encode(update, points, bodies, roles, simulation, buffer);
         writeBuffer(TraceChannel.CONTACTS, time);
         if (options.foxglove()) {
-            write(TraceChannel.FOXGLOVE_CONTACTS, time, FoxgloveContacts.arrows(time, update, points));
+            FoxgloveContacts.arrows(time, update, points, buffer, updateText);
+            writeBuffer(TraceChannel.FOXGLOVE_CONTACTS, time);
         }
     }
 

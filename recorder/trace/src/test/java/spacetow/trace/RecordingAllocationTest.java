@@ -7,8 +7,11 @@ import java.lang.management.ManagementFactory;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Map;
-import org.junit.jupiter.api.Test;
+import java.util.stream.Stream;
 import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.Arguments;
+import org.junit.jupiter.params.provider.MethodSource;
 import spacetow.files.OutputFile;
 import spacetow.input.InputFrame;
 import spacetow.input.InputScript;
@@ -21,7 +24,9 @@ import spacetow.mcap.Message;
  * every 500), after a warm-up recording so that one-time initialisation stays out of it. The
  * bound is the payload bytes of the window's messages: a recorder that copied each message into
  * a fresh array would pass it with the arrays' headers alone, and one that built objects per
- * message (builders, records) would pass it further.
+ * message (builders, records) would pass it further. With contacts, and with contacts and
+ * Foxglove's channels (scene, contact arrows, transforms, log) as a user recording for the viewer
+ * does.
  */
 class RecordingAllocationTest {
     private static final com.sun.management.ThreadMXBean THREADS =
@@ -32,13 +37,18 @@ class RecordingAllocationTest {
     @TempDir
     Path dir;
 
-    @Test
-    void steadyStateRecordingAllocatesLessThanItsMessages() throws IOException {
+    static Stream<Arguments> options() {
+        return Stream.of(Arguments.of("--contacts", RecordingOptions.defaults().withContacts(true)),
+                Arguments.of("--foxglove --contacts", RecordingOptions.defaults().withContacts(true).withFoxglove(true)));
+    }
+
+    @ParameterizedTest(name = "{0}")
+    @MethodSource("options")
+    void steadyStateRecordingAllocatesLessThanItsMessages(String name, RecordingOptions options) throws IOException {
         Path scriptFile = TraceFiles.script(1, "complete");
         InputScript script = TraceFiles.script(scriptFile);
         RunInfo run = Runs.level(1, scriptFile.getFileName().toString(), TraceFiles.read(scriptFile), Map.of(),
                 Runs.DEFAULT_SEED);
-        RecordingOptions options = RecordingOptions.defaults().withContacts(true);
         Path file = dir.resolve("level1.mcap");
         record(run, script, options, file);
         long[] recorded = record(run, script, options, file);
@@ -46,7 +56,7 @@ class RecordingAllocationTest {
         long added = (recorded[1] - recorded[0]) - (plain[1] - plain[0]);
         long messageBytes = messageBytes(file, run.config().deltaT());
         assertTrue(messageBytes > 0, "the window has messages");
-        assertTrue(added <= messageBytes, "recording updates " + FROM + ".." + TO + " allocated " + added
+        assertTrue(added <= messageBytes, name + ": recording updates " + FROM + ".." + TO + " allocated " + added
                 + " bytes beyond the plain run, more than the " + messageBytes + " bytes of their messages");
     }
 
