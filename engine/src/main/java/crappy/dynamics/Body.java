@@ -264,6 +264,46 @@ public final class Body {
     }
 
     /**
+     * The velocity half of {@link #symplecticEulerStep}, for the soft step's sub-steps: the
+     * contact solve runs between the two halves.
+     */
+    void integrateVelocity(double h) {
+        if (!positionFrozen) {
+            vx += h * forceX * inverseMass;
+            vy += h * forceY * inverseMass;
+        }
+        if (!rotationFrozen) {
+            w += h * torque * inverseInertia;
+        }
+    }
+
+    /**
+     * The position half of {@link #symplecticEulerStep}. With {@code trig} false cos and sin are
+     * left stale until {@link #refreshTrig}: nothing reads them between the soft step's sub-steps
+     * unless connectors do.
+     */
+    void integratePosition(double h, boolean trig) {
+        if (!positionFrozen) {
+            cx += h * vx;
+            cy += h * vy;
+        }
+        if (!rotationFrozen) {
+            if (trig) {
+                setAngle(angle + h * w);
+            } else {
+                setAngleLeavingTrig(angle + h * w);
+            }
+        }
+    }
+
+    /** Brings cos and sin up to date with the angle, when a step left them stale. */
+    void refreshTrig() {
+        if (trigStale) {
+            setAngle(angle);
+        }
+    }
+
+    /**
      * Exact motion under the current, constant acceleration over {@code h}: x += h·v + ½h²·a,
      * v += h·a, and likewise for the angle. What improved Euler and RK4 compute when the forces
      * cannot change during the step, in one pass instead of their two or four stages; velocity

@@ -70,6 +70,7 @@ final class ContactSolver {
 
     private final SolverBodies bodies = new SolverBodies();
     private final ImpactPasses impacts = new ImpactPasses();
+    private final SoftStepPasses softPasses = new SoftStepPasses();
     /** Indexes of the contacts the solver pushes on (not sensors, some body movable), in contact order. */
     private int[] solvable = new int[16];
     private int solvableCount;
@@ -103,6 +104,45 @@ final class ContactSolver {
         cache.store(set);
         PositionPasses.correct(set, solvable, solvableCount, bodies, settings.positionPasses(), POSITION_RATE,
                 MAX_CORRECTION);
+        bodies.applyDisplacements();
+    }
+
+    /**
+     * The soft step ({@link SoftStep}): one iteration's contacts, found at its start, solved inside
+     * its {@code substeps} sub-steps of {@code h}, which also integrate every moving body of
+     * {@code dynamics}. Per sub-step: velocities integrated (forces at the current state), the
+     * slots take them, warm start, the biased passes, velocities stored, positions integrated, the
+     * slots' shifts and turns measured, the relax pass, velocities stored. Then restitution, the
+     * bodies' cos and sin brought up to date, the sliding and touching flags and the warm-start
+     * store. Reads the contacts, the cache and the bodies; writes velocities, poses, the
+     * contacts' impulses and flags and the cache.
+     */
+    void solveSoft(ContactSet set, Dynamics dynamics, double h, int substeps, int maxBodyId, WarmStartCache cache,
+            ContactSettings settings, double gx, double gy) {
+        double iteration = h * substeps;
+        prepare(set, cache, maxBodyId, iteration, 0.0);
+        SoftStep soft = settings.softStep();
+        softPasses.prepare(soft, h);
+        for (int step = 0; step < substeps; step++) {
+            dynamics.integrateVelocities(h, gx, gy);
+            bodies.loadVelocities();
+            VelocityPasses.warmStart(set, solvable, solvableCount, bodies);
+            softPasses.solve(set, solvable, solvableCount, bodies, settings.velocityPasses(), true);
+            bodies.storeVelocities();
+            dynamics.integratePositions(h);
+            bodies.measureDisplacements();
+            if (soft.relax()) {
+                softPasses.solve(set, solvable, solvableCount, bodies, 1, false);
+                bodies.storeVelocities();
+            }
+        }
+        double gravity = Math.sqrt(gx * gx + gy * gy);
+        SoftStepPasses.restitution(set, solvable, solvableCount, bodies,
+                Math.max(RESTITUTION_THRESHOLD, RESTING_APPROACH_FACTOR * gravity * iteration));
+        bodies.storeVelocities();
+        dynamics.refreshTrig();
+        finishAll(set);
+        cache.store(set);
         bodies.applyDisplacements();
     }
 

@@ -196,6 +196,16 @@ public final class Contacts {
     }
 
     /**
+     * The soft step's contact response, which also integrates: {@code substeps} sub-steps of
+     * {@code h} ({@link ContactSolver#solveSoft}). Reads contacts, the cache, gravity (gx, gy) and
+     * every moving body of {@code dynamics}; writes their velocities and poses, connectors'
+     * length and tension, and the cache.
+     */
+    public void solveSoft(Dynamics dynamics, double h, int substeps, ContactSettings settings, double gx, double gy) {
+        solver.solveSoft(contacts, dynamics, h, substeps, pairFinder.maxBodyIndex(), cache, settings, gx, gy);
+    }
+
+    /**
      * Callbacks, after the impulses ({@link CallbackDispatch}): {@code collidedWith} on both bodies
      * of every touching pair in pair (id) order, then {@code collidedWithTags} once per body that
      * touched anything, in id order. Reads contacts; writes nothing.

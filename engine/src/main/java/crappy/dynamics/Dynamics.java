@@ -439,6 +439,42 @@ public final class Dynamics {
     }
 
     /**
+     * The velocity half of a soft-step sub-step ({@link SoftStep}): forces at the current state
+     * (gravity, latched forces, connectors), then every moving body's velocity advanced by
+     * {@code h}. Reads and writes as {@link #integrate}, velocities only.
+     */
+    void integrateVelocities(double h, double gx, double gy) {
+        refreshSleepLists();
+        evaluateForces(gx, gy);
+        for (int i = 0; i < movingCount; i++) {
+            moving[i].integrateVelocity(h);
+        }
+    }
+
+    /**
+     * The position half of a soft-step sub-step: every moving body advanced by {@code h} at its
+     * velocity, except scripted kinematic bodies, which {@link #followScripts} has already put at
+     * the iteration's end. cos and sin are kept current only when connectors read them; the rest
+     * wait for {@link #refreshTrig}.
+     */
+    void integratePositions(double h) {
+        boolean trig = forcesReadOrientation();
+        for (int i = 0; i < movingCount; i++) {
+            Body b = moving[i];
+            if (b.script == null) {
+                b.integratePosition(h, trig);
+            }
+        }
+    }
+
+    /** After a soft step's sub-steps: every moving body's cos and sin computed for its final angle. */
+    void refreshTrig() {
+        for (int i = 0; i < movingCount; i++) {
+            moving[i].refreshTrig();
+        }
+    }
+
+    /**
      * After the integration of an iteration ending at simulated time {@code t}: every scripted
      * kinematic body is put exactly where its script says for {@code t}, with the script's velocity
      * from then on (see {@link KinematicScript}). Reads the scripts; writes those bodies' poses and

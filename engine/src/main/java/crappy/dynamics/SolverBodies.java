@@ -20,6 +20,15 @@ final class SolverBodies {
     private double[] startVx = new double[16];
     private double[] startVy = new double[16];
     private double[] startW = new double[16];
+    /** The soft step's view of each slot's motion since the contacts were found: see {@link #measureDisplacements}. */
+    double[] shiftX = new double[16];
+    double[] shiftY = new double[16];
+    /** cos Δθ − 1 and sin Δθ of the turn since the contacts were found. */
+    double[] turnCosMinusOne = new double[16];
+    double[] turnSin = new double[16];
+    private double[] startCx = new double[16];
+    private double[] startCy = new double[16];
+    private double[] startAngle = new double[16];
     private Body[] bodies = new Body[16];
     private int slots;
     /** Slot + 1 of each body in this solve, by {@link Body#index() index} (0: none yet). */
@@ -51,6 +60,13 @@ final class SolverBodies {
         startVx[slot] = b.vx;
         startVy[slot] = b.vy;
         startW[slot] = b.w;
+        startCx[slot] = b.centerX();
+        startCy[slot] = b.centerY();
+        startAngle[slot] = b.angle;
+        shiftX[slot] = 0.0;
+        shiftY[slot] = 0.0;
+        turnCosMinusOne[slot] = 0.0;
+        turnSin[slot] = 0.0;
         return slot;
     }
 
@@ -65,6 +81,13 @@ final class SolverBodies {
         dy = Arrays.copyOf(dy, cap);
         da = Arrays.copyOf(da, cap);
         moved = Arrays.copyOf(moved, cap);
+        shiftX = Arrays.copyOf(shiftX, cap);
+        shiftY = Arrays.copyOf(shiftY, cap);
+        turnCosMinusOne = Arrays.copyOf(turnCosMinusOne, cap);
+        turnSin = Arrays.copyOf(turnSin, cap);
+        startCx = Arrays.copyOf(startCx, cap);
+        startCy = Arrays.copyOf(startCy, cap);
+        startAngle = Arrays.copyOf(startAngle, cap);
         bodies = Arrays.copyOf(bodies, cap);
     }
 
@@ -75,6 +98,32 @@ final class SolverBodies {
             b.vx = vx[s];
             b.vy = vy[s];
             b.w = w[s];
+        }
+    }
+
+    /** The soft step, after its sub-step integrated velocities: the slots take their bodies' velocities. */
+    void loadVelocities() {
+        for (int s = 0; s < slots; s++) {
+            Body b = bodies[s];
+            vx[s] = b.vx;
+            vy[s] = b.vy;
+            w[s] = b.w;
+        }
+    }
+
+    /**
+     * The soft step, after its sub-step integrated positions: each slot's shift of the centre of
+     * mass and turn since the contacts were found, from which the passes estimate every point's
+     * current separation without colliding again.
+     */
+    void measureDisplacements() {
+        for (int s = 0; s < slots; s++) {
+            Body b = bodies[s];
+            shiftX[s] = b.centerX() - startCx[s];
+            shiftY[s] = b.centerY() - startCy[s];
+            double turn = b.angle - startAngle[s];
+            turnCosMinusOne[s] = SmallTurn.cosMinusOne(turn);
+            turnSin[s] = SmallTurn.sin(turn);
         }
     }
 

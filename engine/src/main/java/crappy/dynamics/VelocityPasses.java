@@ -112,7 +112,7 @@ final class VelocityPasses {
     }
 
     /** Writes a contact's two bodies' velocities back to their slots, the movable ones only. */
-    private static void store(ContactSet set, int k, SolverBodies bodies, double vax, double vay, double wa,
+    static void store(ContactSet set, int k, SolverBodies bodies, double vax, double vay, double wa,
             double vbx, double vby, double wb) {
         if (set.movesA[k]) {
             int sa = set.slotA[k];

@@ -373,9 +373,14 @@ public final class World {
     /**
      * Integration of one iteration: (connector forces → integrator sub-step) × substeps. Reads the
      * active configuration, latched forces, connectors and every moving body's state; writes moving
-     * bodies' positions, angles, velocities and connectors' length and tension.
+     * bodies' positions, angles, velocities and connectors' length and tension. Nothing with the
+     * soft step, whose contact solve integrates ({@link crappy.dynamics.SoftStep}).
      */
     private void integrate() {
+        if (active.contacts().soft()) {
+            // the soft step integrates inside its contact solve, after finding the contacts
+            return;
+        }
         dynamics.integrate(active.integrator(), active.substepDeltaT(), active.substeps(), active.gravity().x(),
                 active.gravity().y());
     }
@@ -421,9 +426,15 @@ public final class World {
 
     /**
      * Contact response. Reads manifolds and the warm-start cache; writes velocities (impulses),
-     * positions (penetration correction) and the warm-start cache.
+     * positions (penetration correction) and the warm-start cache. With the soft step, the
+     * iteration's sub-steps too: velocities and poses of every moving body.
      */
     private void solveContacts() {
+        if (active.contacts().soft()) {
+            contacts.solveSoft(dynamics, active.substepDeltaT(), active.substeps(), active.contacts(),
+                    active.gravity().x(), active.gravity().y());
+            return;
+        }
         contacts.solve(active.iterationDeltaT(), active.contacts(), active.constantAccelerationFraction(),
                 active.gravity().length());
     }

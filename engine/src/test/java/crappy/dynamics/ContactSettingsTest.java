@@ -28,6 +28,34 @@ class ContactSettingsTest {
     }
 
     @Test
+    void badSoftStepConstantsAreRefusedWithTheirValue() {
+        assertEquals("soft step contactHertz must be > 0 and finite but was 0.0",
+                message(() -> SoftStep.ON.withContactHertz(0.0)));
+        assertEquals("soft step contactHertz must be > 0 and finite but was Infinity",
+                message(() -> SoftStep.ON.withContactHertz(Double.POSITIVE_INFINITY)));
+        assertEquals("soft step dampingRatio must be >= 0 and finite but was -1.0",
+                message(() -> SoftStep.ON.withDampingRatio(-1.0)));
+        assertEquals("soft step dampingRatio must be >= 0 and finite but was NaN",
+                message(() -> SoftStep.OFF.withDampingRatio(Double.NaN)));
+        assertEquals("soft step pushOutSpeed must be > 0 and finite but was -3.0",
+                message(() -> SoftStep.ON.withPushOutSpeed(-3.0)));
+        assertEquals("contact softStep must not be null",
+                message(() -> new ContactSettings(8, 3, ImpulseTiming.THIS_ITERATION, null)));
+    }
+
+    @Test
+    void theSoftStepIsOffByDefaultAndTurningItOnIsNotTheDefault() {
+        assertFalse(ContactSettings.DEFAULT.soft());
+        assertEquals(SoftStep.OFF, ContactSettings.DEFAULT.softStep());
+        ContactSettings on = ContactSettings.DEFAULT.withSoftStep(SoftStep.ON);
+        assertTrue(on.soft());
+        assertFalse(on.isDefault());
+        assertTrue(SoftStep.ON.hasDefaultConstants());
+        assertFalse(SoftStep.ON.withRelax(false).hasDefaultConstants());
+        assertEquals(0.0, SoftStep.ON.withDampingRatio(0.0).dampingRatio());
+    }
+
+    @Test
     void boundaryValuesAreAccepted() {
         ContactSettings s = new ContactSettings(1, 0, ImpulseTiming.THIS_ITERATION);
         assertEquals(1, s.velocityPasses());

@@ -12,13 +12,15 @@ import org.junit.jupiter.params.provider.MethodSource;
 /**
  * The contact scene of {@link ContactHashRunner} gives the same hash at every update in this JVM
  * and in child JVMs run interpreter-only, C1-only and C2-only (and on every JDK listed in
- * {@code crappy.test.extraJavaHomes}), and its final hash is pinned; so does the sleeping scene of
- * {@link SleepHashRunner}.
+ * {@code crappy.test.extraJavaHomes}), and its final hash is pinned, with the iteration mode and
+ * with the soft step; so does the sleeping scene of {@link SleepHashRunner}.
  */
 class ContactDeterminismTest {
     private static final int UPDATES = 100;
     /** Update 100 of the contact scene; changes only when contact behaviour is changed on purpose. */
     private static final String PINNED = "fdd1be5694f82b53";
+    /** Update 100 of the same scene with the soft step ({@link ContactHashRunner#SOFT}). */
+    private static final String PINNED_SOFT = "e0e2d9fc8d1cec1d";
 
     @Test
     void pinnedHash() {
@@ -26,6 +28,22 @@ class ContactDeterminismTest {
         String actual = StateHash.hex(h[UPDATES - 1]);
         System.out.println("contact scene hash at update " + UPDATES + ": " + actual);
         assertEquals(PINNED, actual, "contact scene hash changed; if the change is intended, pin " + actual);
+    }
+
+    @Test
+    void pinnedSoftStepHash() {
+        long[] h = ContactHashRunner.hashes(UPDATES, ContactHashRunner.SOFT);
+        String actual = StateHash.hex(h[UPDATES - 1]);
+        System.out.println("contact scene hash with the soft step at update " + UPDATES + ": " + actual);
+        assertEquals(PINNED_SOFT, actual, "soft-step contact scene hash changed; if the change is intended, pin " + actual);
+    }
+
+    /** The soft step integrates inside the contact solve and leaves trig stale between sub-steps: the same bits in every JIT mode. */
+    @ParameterizedTest(name = "{1} on {0}")
+    @MethodSource("crappy.determinism.ChildJvms#jvms")
+    void childJvmGivesTheSameHashesWithTheSoftStep(String javaHome, String flag) throws Exception {
+        assertChildAgrees(javaHome, flag, ContactHashRunner.hashes(UPDATES, ContactHashRunner.SOFT),
+                ContactHashRunner.class.getName(), Integer.toString(UPDATES), "soft");
     }
 
     @ParameterizedTest(name = "{1} on {0}")
