@@ -4,6 +4,7 @@ import crappy.dynamics.ContactSettings;
 import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
 import crappy.dynamics.SleepSettings;
+import crappy.dynamics.SoftStep;
 import java.util.function.Consumer;
 import spacetow.input.Echo;
 
@@ -57,8 +58,22 @@ final class WorldReader {
         if (f.has("impulseTiming")) {
             noteOldSpelling(f, "impulseTiming", timing);
         }
+        SoftStep soft = softStep(f);
         f.finish();
-        return new ContactSettings(velocityPasses, positionPasses, timing);
+        return new ContactSettings(velocityPasses, positionPasses, timing, soft);
+    }
+
+    /**
+     * The soft step's switch and constants ({@code softStep}, {@code contactHertz},
+     * {@code contactDampingRatio}, {@code pushOutSpeed}, {@code relax}), each absent one the engine's
+     * default ({@link SoftStep#OFF}); the bounds are the engine's.
+     */
+    private static SoftStep softStep(Fields f) {
+        return new SoftStep(f.bool("softStep", SoftStep.OFF.enabled()),
+                f.number("contactHertz", SoftStep.DEFAULT_CONTACT_HERTZ, Fields.Bound.positive()),
+                f.number("contactDampingRatio", SoftStep.DEFAULT_DAMPING_RATIO, Fields.Bound.nonNegative()),
+                f.number("pushOutSpeed", SoftStep.DEFAULT_PUSH_OUT_SPEED, Fields.Bound.positive()),
+                f.bool("relax", SoftStep.OFF.relax()));
     }
 
     /**

@@ -7,6 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import crappy.dynamics.ContactSettings;
 import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
+import crappy.dynamics.SoftStep;
 import crappy.math.Vec2;
 import crappy.world.Preset;
 import crappy.world.WorldConfig;
@@ -35,6 +36,20 @@ class WorldContactsTest {
         ContactSettings expected = new ContactSettings(8, 3, ImpulseTiming.THIS_ITERATION);
         assertEquals(expected, world.contacts());
         assertEquals(expected, EngineDefs.worldConfig(world).contacts());
+    }
+
+    @Test
+    void theSoftStepFieldsAreReadAndReachTheEngine() {
+        WorldDef world = scene("""
+                { "contacts": { "velocityPasses": 1, "softStep": true, "contactHertz": 20, "contactDampingRatio": 2.5,
+                                "pushOutSpeed": 1.5, "relax": false } }
+                """).world();
+        ContactSettings expected = new ContactSettings(1, 2, ImpulseTiming.NEXT_ITERATION,
+                new SoftStep(true, 20.0, 2.5, 1.5, false));
+        assertEquals(expected, world.contacts());
+        assertEquals(expected, EngineDefs.worldConfig(world).contacts());
+        assertEquals(ContactSettings.DEFAULT.withSoftStep(SoftStep.ON),
+                scene("{ \"contacts\": { \"softStep\": true } }").world().contacts());
     }
 
     @Test

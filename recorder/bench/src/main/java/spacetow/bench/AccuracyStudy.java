@@ -4,6 +4,7 @@ import crappy.dynamics.ContactSettings;
 import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
 import crappy.dynamics.SleepSettings;
+import crappy.dynamics.SoftStep;
 import crappy.world.Preset;
 import java.io.IOException;
 import java.io.PrintWriter;
@@ -54,6 +55,13 @@ public final class AccuracyStudy {
     static final int[] POSITION_PASSES = {2, 3, 6};
     /** Sub-steps of the RK4 one-iteration points at which the pass counts vary, under both timings. */
     static final int[] PASS_STUDY_SUBSTEPS = {1, 3, 4};
+    /**
+     * The soft step's part ({@link SoftStep}): one iteration per update, as Box2D v3 runs, its
+     * sub-steps against the biased passes per sub-step, relax on; 3 position passes for joints.
+     */
+    static final int[] SOFT_SUBSTEPS = {2, 4, 8};
+    static final int[] SOFT_VELOCITY_PASSES = {1, 2};
+    static final int SOFT_POSITION_PASSES = 3;
     /** Timed rounds over a reference scene's settings in a full run (a quick run times one). */
     static final int TIMED_ROUNDS = 5;
     /** A timed sample of a reference scene repeats its run until it has taken this much CPU time (ns). */
@@ -129,9 +137,10 @@ public final class AccuracyStudy {
 
     /**
      * The grid at the default contact settings, then the same-iteration grid, then the pass-count
-     * variations, then any preset not on them, then the engine's built-in defaults if not on them,
-     * then every preset with sleeping on ({@link SleepSettings#ON}). A quick run has a small default
-     * grid, one same-iteration point per integrator and only the fast preset with sleeping.
+     * variations, then the soft step's part, then any preset not on them, then the engine's
+     * built-in defaults if not on them, then every preset with sleeping on ({@link SleepSettings#ON}).
+     * A quick run has a small default grid, one same-iteration point per integrator, one soft-step
+     * point (4 sub-steps, 1 pass) and only the fast preset with sleeping.
      */
     List<Setting> settings() {
         return settings(quick);
@@ -144,9 +153,11 @@ public final class AccuracyStudy {
                 ContactSettings.DEFAULT);
         if (quick) {
             addGrid(all, new int[] {1}, new int[] {1}, THIS_ITERATION_CONTACTS);
+            addSoftStep(all, new int[] {4}, new int[] {1});
         } else {
             addGrid(all, THIS_ITERATION_ITERATIONS, THIS_ITERATION_SUBSTEPS, THIS_ITERATION_CONTACTS);
             addPassVariations(all);
+            addSoftStep(all, SOFT_SUBSTEPS, SOFT_VELOCITY_PASSES);
         }
         for (Preset preset : Preset.values()) {
             all.add(Setting.of(preset));
@@ -164,6 +175,16 @@ public final class AccuracyStudy {
                 for (int substeps : substepCounts) {
                     all.add(new Setting(integrator, iterations, substeps, contacts));
                 }
+            }
+        }
+    }
+
+    /** The soft step at one iteration: every sub-step count × biased passes per sub-step, relax on. */
+    private static void addSoftStep(Set<Setting> all, int[] substepCounts, int[] passCounts) {
+        for (int substeps : substepCounts) {
+            for (int passes : passCounts) {
+                all.add(new Setting(Integrator.SEMI_IMPLICIT_EULER, 1, substeps,
+                        new ContactSettings(passes, SOFT_POSITION_PASSES, ImpulseTiming.NEXT_ITERATION, SoftStep.ON)));
             }
         }
     }

@@ -55,6 +55,14 @@ final class ParetoPlot {
                 renderer.setSeriesShape(i, timing == ImpulseTiming.NEXT_ITERATION ? SQUARE : TRIANGLE);
             }
         }
+        XYSeries soft = softSeries(points);
+        if (!soft.isEmpty()) {
+            int i = data.getSeriesCount();
+            data.addSeries(soft);
+            renderer.setSeriesLinesVisible(i, false);
+            renderer.setSeriesPaint(i, new Color(0x9467bd));
+            renderer.setSeriesShape(i, SQUARE);
+        }
         XYSeries frontier = new XYSeries("frontier", true, true);
         for (StudyPoint p : StudyReport.frontierOf(points)) {
             frontier.add(p.nsPerSimSecond() / 1e3, Math.max(ERROR_FLOOR, p.outcome().error()));
@@ -99,11 +107,27 @@ final class ParetoPlot {
         XYSeries series = new XYSeries(name, false, true);
         for (StudyPoint p : points) {
             Setting s = p.setting();
-            if (s.integrator() == integrator && s.contacts().timing() == timing && p.outcome().stable()
-                    && Double.isFinite(p.outcome().error())) {
-                series.add(p.nsPerSimSecond() / 1e3, Math.max(ERROR_FLOOR, p.outcome().error()));
+            if (!s.contacts().soft() && s.integrator() == integrator && s.contacts().timing() == timing) {
+                addPoint(series, p);
             }
         }
         return series;
+    }
+
+    /** The stable soft-step points, named {@code soft}. */
+    private static XYSeries softSeries(List<StudyPoint> points) {
+        XYSeries series = new XYSeries("soft", false, true);
+        for (StudyPoint p : points) {
+            if (p.setting().contacts().soft()) {
+                addPoint(series, p);
+            }
+        }
+        return series;
+    }
+
+    private static void addPoint(XYSeries series, StudyPoint p) {
+        if (p.outcome().stable() && Double.isFinite(p.outcome().error())) {
+            series.add(p.nsPerSimSecond() / 1e3, Math.max(ERROR_FLOOR, p.outcome().error()));
+        }
     }
 }

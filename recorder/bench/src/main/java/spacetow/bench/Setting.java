@@ -4,6 +4,7 @@ import crappy.dynamics.ContactSettings;
 import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
 import crappy.dynamics.SleepSettings;
+import crappy.dynamics.SoftStep;
 import crappy.world.Preset;
 import crappy.world.WorldConfig;
 import java.util.Locale;
@@ -14,6 +15,10 @@ import java.util.Locale;
  * deltaT stay the scene's.
  */
 record Setting(Integrator integrator, int iterations, int substeps, ContactSettings contacts, SleepSettings sleep) {
+    private static final String SOFT = "soft";
+    private static final String RELAX = "relax";
+    private static final String NO_RELAX = "norelax";
+
     /** A setting with the engine's default contact settings (4 velocity, 2 position passes, next-iteration impulses). */
     Setting(Integrator integrator, int iterations, int substeps) {
         this(integrator, iterations, substeps, ContactSettings.DEFAULT);
@@ -46,8 +51,14 @@ record Setting(Integrator integrator, int iterations, int substeps, ContactSetti
         return new Setting(integrator, 8 * iterations, 8 * substeps, contacts, sleep);
     }
 
-    /** Short name of the integrator for tables: {@code sie}, {@code heun}, {@code rk4}. */
+    /**
+     * Short name of the integrator for tables: {@code sie}, {@code heun}, {@code rk4}, or
+     * {@code soft} for the soft step (whose sub-steps are semi-implicit Euler's, inside the contact solve).
+     */
     String integratorLabel() {
+        if (contacts.soft()) {
+            return SOFT;
+        }
         return switch (integrator) {
             case SEMI_IMPLICIT_EULER -> "sie";
             case IMPROVED_EULER -> "heun";
@@ -55,8 +66,14 @@ record Setting(Integrator integrator, int iterations, int substeps, ContactSetti
         };
     }
 
-    /** Short name of the impulse timing for tables: {@code next} or {@code this} (iteration). */
+    /**
+     * Short name of the impulse timing for tables: {@code next} or {@code this} (iteration); for
+     * the soft step, which has no timing, {@code relax} or {@code norelax}.
+     */
     String timingLabel() {
+        if (contacts.soft()) {
+            return contacts.softStep().relax() ? RELAX : NO_RELAX;
+        }
         return timingLabel(contacts.timing());
     }
 
@@ -69,31 +86,47 @@ record Setting(Integrator integrator, int iterations, int substeps, ContactSetti
 
     /**
      * The setting {@link #label} spells (without {@code +sleep}, and sleeping off), e.g.
-     * {@code sie/1/1/4/1/this}; anything else is rejected naming the part that is wrong and what it
-     * must be.
+     * {@code sie/1/1/4/1/this} or, for the soft step, {@code soft/1/4/1/3/relax} (its velocity
+     * passes are per sub-step; the position passes serve the joints); anything else is rejected
+     * naming the part that is wrong and what it must be.
      */
     static Setting parse(String label) {
         String[] f = label.strip().split("/", -1);
         if (f.length != 6) {
             throw new IllegalArgumentException("setting must be integrator/iterations/substeps/velocity passes/"
-                    + "position passes/timing, e.g. sie/1/1/4/1/this, but was '" + label + "'");
+                    + "position passes/timing, e.g. sie/1/1/4/1/this or soft/1/4/1/3/relax, but was '" + label + "'");
         }
+        boolean soft = f[0].equals(SOFT);
         Integrator integrator = switch (f[0]) {
-            case "sie" -> Integrator.SEMI_IMPLICIT_EULER;
+            case "sie", SOFT -> Integrator.SEMI_IMPLICIT_EULER;
             case "heun" -> Integrator.IMPROVED_EULER;
             case "rk4" -> Integrator.RK4;
-            default -> throw new IllegalArgumentException("setting '" + label + "': integrator must be sie, heun or rk4 but was '"
-                    + f[0] + "'");
+            default -> throw new IllegalArgumentException("setting '" + label
+                    + "': integrator must be sie, heun, rk4 or soft but was '" + f[0] + "'");
         };
-        ImpulseTiming timing = switch (f[5]) {
+        ContactSettings contacts = new ContactSettings(count(label, "velocity passes", f[3], 1),
+                count(label, "position passes", f[4], 0), ContactSettings.DEFAULT.timing());
+        contacts = soft ? contacts.withSoftStep(SoftStep.ON.withRelax(relax(label, f[5])))
+                : contacts.withTiming(timing(label, f[5]));
+        return new Setting(integrator, count(label, "iterations", f[1], 1), count(label, "substeps", f[2], 1), contacts);
+    }
+
+    private static ImpulseTiming timing(String label, String text) {
+        return switch (text) {
             case "this" -> ImpulseTiming.THIS_ITERATION;
             case "next" -> ImpulseTiming.NEXT_ITERATION;
             default -> throw new IllegalArgumentException("setting '" + label + "': timing must be this or next but was '"
-                    + f[5] + "'");
+                    + text + "'");
         };
-        ContactSettings contacts = new ContactSettings(count(label, "velocity passes", f[3], 1),
-                count(label, "position passes", f[4], 0), timing);
-        return new Setting(integrator, count(label, "iterations", f[1], 1), count(label, "substeps", f[2], 1), contacts);
+    }
+
+    private static boolean relax(String label, String text) {
+        return switch (text) {
+            case RELAX -> true;
+            case NO_RELAX -> false;
+            default -> throw new IllegalArgumentException("setting '" + label + "': a soft setting ends in relax or "
+                    + NO_RELAX + " but was '" + text + "'");
+        };
     }
 
     private static int count(String label, String what, String text, int least) {

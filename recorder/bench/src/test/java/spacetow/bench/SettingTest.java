@@ -72,8 +72,8 @@ class SettingTest {
     @Test
     void parseRejectsEachMalformedPartNamingItAndWhatItMustBe() {
         assertEquals("setting must be integrator/iterations/substeps/velocity passes/position passes/timing, e.g. "
-                + "sie/1/1/4/1/this, but was 'rk4/2/2'", rejection("rk4/2/2"));
-        assertEquals("setting 'rk5/1/1/4/1/this': integrator must be sie, heun or rk4 but was 'rk5'",
+                + "sie/1/1/4/1/this or soft/1/4/1/3/relax, but was 'rk4/2/2'", rejection("rk4/2/2"));
+        assertEquals("setting 'rk5/1/1/4/1/this': integrator must be sie, heun, rk4 or soft but was 'rk5'",
                 rejection("rk5/1/1/4/1/this"));
         assertEquals("setting 'sie/x/1/4/1/this': iterations must be an integer from 1 to 10000 but was 'x'",
                 rejection("sie/x/1/4/1/this"));
@@ -82,6 +82,22 @@ class SettingTest {
         assertEquals("setting 'sie/1/1/4/-1/this': position passes must be an integer from 0 to 10000 but was '-1'",
                 rejection("sie/1/1/4/-1/this"));
         assertEquals("setting 'sie/1/1/4/1/now': timing must be this or next but was 'now'", rejection("sie/1/1/4/1/now"));
+        assertEquals("setting 'soft/1/4/1/3/this': a soft setting ends in relax or norelax but was 'this'",
+                rejection("soft/1/4/1/3/this"));
+    }
+
+    @Test
+    void softStepSettingsAreLabelledSoftAndParsedBack() {
+        Setting soft = Setting.parse("soft/1/4/1/3/relax");
+        assertTrue(soft.contacts().soft());
+        assertEquals(Integrator.SEMI_IMPLICIT_EULER, soft.integrator());
+        assertEquals(4, soft.substeps());
+        assertEquals(1, soft.contacts().velocityPasses());
+        assertEquals("soft/1/4/1/3/relax", soft.label());
+        assertEquals("soft,1,4,1,3,relax,off", StudyReport.settingColumns(soft));
+        Setting noRelax = Setting.parse("soft/2/8/2/0/norelax");
+        assertEquals(false, noRelax.contacts().softStep().relax());
+        assertEquals("soft/2/8/2/0/norelax", noRelax.label());
     }
 
     private static String rejection(String label) {

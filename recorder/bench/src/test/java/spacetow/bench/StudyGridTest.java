@@ -70,8 +70,9 @@ class StudyGridTest {
         assertEquals(grid.size(), new HashSet<>(grid).size());
         // 72 at the default contacts (engine defaults among them), 60 same-iteration,
         // 2 timings × 3 sub-step counts × 12 pass variations less the 5 already on the two grids
-        // (4/2/next at 1 and 4 sub-steps, 8/3/this at 1, 3 and 4), and the three presets with sleeping
-        assertEquals(72 + 60 + 67 + 3, grid.size());
+        // (4/2/next at 1 and 4 sub-steps, 8/3/this at 1, 3 and 4), the soft step's 3 sub-step counts
+        // × 2 pass counts, and the three presets with sleeping
+        assertEquals(72 + 60 + 67 + 6 + 3, grid.size());
         // the default-contacts grid and rk4/1/3/4/2/next from the pass variations; the presets with
         // sleeping have same-iteration impulses
         assertEquals(73, grid.stream().filter(s -> s.contacts().isDefault()).count());
@@ -79,6 +80,17 @@ class StudyGridTest {
             assertTrue(grid.contains(Setting.of(preset).withSleep(SleepSettings.ON)), preset.label());
         }
         assertEquals(3, grid.stream().filter(s -> s.sleep().enabled()).count());
+    }
+
+    @Test
+    void theSoftStepPartRunsEverySubStepCountAgainstThePassCounts() {
+        List<Setting> grid = grid(false);
+        for (String label : new String[] {"soft/1/2/1/3/relax", "soft/1/4/1/3/relax", "soft/1/8/1/3/relax",
+                "soft/1/2/2/3/relax", "soft/1/4/2/3/relax", "soft/1/8/2/3/relax"}) {
+            assertTrue(grid.contains(Setting.parse(label)), label);
+        }
+        assertEquals(6, grid.stream().filter(s -> s.contacts().soft()).count());
+        assertTrue(grid(true).contains(Setting.parse("soft/1/4/1/3/relax")), "the quick grid has one soft point");
     }
 
     @Test

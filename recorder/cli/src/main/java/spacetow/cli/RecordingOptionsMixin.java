@@ -6,6 +6,7 @@ import java.util.LinkedHashMap;
 import java.util.Locale;
 import java.util.Map;
 import crappy.dynamics.ContactSettings;
+import crappy.dynamics.SoftStep;
 import crappy.world.Preset;
 import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
@@ -32,6 +33,8 @@ final class RecordingOptionsMixin {
     @Option(names = "--config", paramLabel = "KEY=VALUE",
             description = "Override the world configuration: gravityX, gravityY, deltaT, iterations, substeps, integrator,"
                     + " velocityPasses, positionPasses, impulseTiming (next-iteration or this-iteration),"
+                    + " softStep (true or false), contactHertz (Hz, > 0), contactDampingRatio (>= 0), pushOutSpeed"
+                    + " (m/s, > 0), relax (true or false),"
                     + " sleep (true or false), sleepLinearTolerance (m/s, >= 0), sleepAngularTolerance (rad/s, >= 0),"
                     + " timeToSleep (s, > 0). Repeatable.")
     Map<String, String> config = new LinkedHashMap<>();
@@ -51,13 +54,23 @@ final class RecordingOptionsMixin {
             overrides.put("iterations", Integer.toString(p.iterations()));
             overrides.put("substeps", Integer.toString(p.substeps()));
             overrides.put("integrator", EnumNames.kebab(p.integrator()));
-            ContactSettings contacts = p.contacts();
-            overrides.put("velocityPasses", Integer.toString(contacts.velocityPasses()));
-            overrides.put("positionPasses", Integer.toString(contacts.positionPasses()));
-            overrides.put("impulseTiming", EnumNames.kebab(contacts.timing()));
+            putContacts(overrides, p.contacts());
         }
         overrides.putAll(oldSpellings().config("--config", config));
         return overrides;
+    }
+
+    /** Every contact setting as the {@code --config} entries that ask for it, the soft step's included. */
+    static void putContacts(Map<String, String> overrides, ContactSettings contacts) {
+        overrides.put("velocityPasses", Integer.toString(contacts.velocityPasses()));
+        overrides.put("positionPasses", Integer.toString(contacts.positionPasses()));
+        overrides.put("impulseTiming", EnumNames.kebab(contacts.timing()));
+        SoftStep soft = contacts.softStep();
+        overrides.put("softStep", Boolean.toString(soft.enabled()));
+        overrides.put("contactHertz", Double.toString(soft.contactHertz()));
+        overrides.put("contactDampingRatio", Double.toString(soft.dampingRatio()));
+        overrides.put("pushOutSpeed", Double.toString(soft.pushOutSpeed()));
+        overrides.put("relax", Boolean.toString(soft.relax()));
     }
 
     /** The notices of this run's old spellings, for the scene or level file it reads too. */

@@ -89,9 +89,7 @@ final class SimCommand implements Callable<Integer> {
         overrides.put("iterations", Integer.toString(config.iterations()));
         overrides.put("substeps", Integer.toString(config.substeps()));
         overrides.put("integrator", EnumNames.kebab(config.integrator()));
-        overrides.put("velocityPasses", Integer.toString(config.contacts().velocityPasses()));
-        overrides.put("positionPasses", Integer.toString(config.contacts().positionPasses()));
-        overrides.put("impulseTiming", EnumNames.kebab(config.contacts().timing()));
+        RecordingOptionsMixin.putContacts(overrides, config.contacts());
         overrides.putAll(recording.configOverrides());
         return overrides;
     }

@@ -109,6 +109,23 @@ class ContactSettingsCommandsTest {
         assertEquals(ExitCode.OK, run("replay", out.toString()).code());
     }
 
+    /** The soft step from --config entries, in any order: stored in the trace and in its keyframes, replayed from both. */
+    @Test
+    void aSoftStepRunIsStoredAndReplayedFromItsKeyframes() throws IOException {
+        Path out = dir.resolve("soft.mcap");
+        CliRun r = run("sim", repo("fixtures/scenes/sleeping-stack.json"), "--updates", "150", "--out", out.toString(),
+                "--keyframe-every", "50", "--config", "velocityPasses=1", "--config", "softStep=true",
+                "--config", "iterations=1", "--config", "substeps=4", "--config", "relax=true");
+        assertEquals(ExitCode.OK, r.code(), r.err());
+        Trace trace = TraceReader.read(out);
+        assertTrue(trace.run().config().contacts().soft(), trace.runMetadata().get("world_config"));
+        assertEquals(1, trace.run().config().contacts().velocityPasses());
+        assertTrue(trace.keyframes().firstEntry().getValue().path("world").path("config").toString()
+                .contains("\"softStep\":true"), "keyframes carry it too");
+        assertEquals(ExitCode.OK, run("replay", out.toString()).code());
+        assertEquals(ExitCode.OK, run("replay", out.toString(), "--from", "120").code());
+    }
+
     @Test
     void aSceneFilesContactSettingsAreRecordedAndOverriddenByConfigEntries() throws IOException {
         String pendulum = Files.readString(Path.of(repo("fixtures/scenes/pendulum.json")));
@@ -158,6 +175,12 @@ class ContactSettingsCommandsTest {
             {"velocityPasses=many", "spacetow: --config velocityPasses=many: velocityPasses must be an integer but was 'many'"},
             {"impulseTiming=SOON", "spacetow: --config impulseTiming=SOON: impulseTiming must be one of next-iteration,"
                     + " this-iteration but was 'SOON'"},
+            {"contactHertz=0", "spacetow: --config contactHertz=0: soft step contactHertz must be > 0 and finite but"
+                    + " was 0.0"},
+            {"contactDampingRatio=-2", "spacetow: --config contactDampingRatio=-2: soft step dampingRatio must be >= 0"
+                    + " and finite but was -2.0"},
+            {"pushOutSpeed=fast", "spacetow: --config pushOutSpeed=fast: pushOutSpeed must be a number but was 'fast'"},
+            {"softStep=yes", "spacetow: --config softStep=yes: softStep must be true or false but was 'yes'"},
         };
         for (String[] c : cases) {
             CliRun.assertRejected(out, c[1], "sim", repo("fixtures/scenes/pendulum.json"), "--updates", "5", "--out",

@@ -6,6 +6,7 @@ import crappy.dynamics.ContactSettings;
 import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
 import crappy.dynamics.SleepSettings;
+import crappy.dynamics.SoftStep;
 import crappy.math.Vec2;
 import crappy.world.WorldConfig;
 import java.io.IOException;
@@ -13,7 +14,9 @@ import java.io.IOException;
 /**
  * A {@link WorldConfig} as trace JSON: gravity, deltaT (exact, with bits), iterations, substeps,
  * integrator, and the contact settings ({@code velocityPasses}, {@code positionPasses},
- * {@code impulseTiming}) only when they differ from {@link ContactSettings#DEFAULT}, and the sleep
+ * {@code impulseTiming}) only when they differ from {@link ContactSettings#DEFAULT}, with the soft
+ * step ({@code softStep}, {@code contactHertz}, {@code contactDampingRatio}, {@code pushOutSpeed},
+ * the doubles exact with bits, {@code relax}) only when it differs from {@link SoftStep#OFF}, and the sleep
  * settings ({@code sleep}, {@code sleepLinearTolerance}, {@code sleepAngularTolerance},
  * {@code timeToSleep}, the doubles exact with bits) only when they differ from
  * {@link SleepSettings#OFF}. Leaving the defaults out keeps every trace recorded before these
@@ -37,6 +40,14 @@ final class ConfigJson {
             g.writeNumberField("velocityPasses", contacts.velocityPasses());
             g.writeNumberField("positionPasses", contacts.positionPasses());
             g.writeStringField("impulseTiming", contacts.timing().name());
+            SoftStep soft = contacts.softStep();
+            if (!soft.equals(SoftStep.OFF)) {
+                g.writeBooleanField("softStep", soft.enabled());
+                TraceJson.exact(g, "contactHertz", soft.contactHertz());
+                TraceJson.exact(g, "contactDampingRatio", soft.dampingRatio());
+                TraceJson.exact(g, "pushOutSpeed", soft.pushOutSpeed());
+                g.writeBooleanField("relax", soft.relax());
+            }
         }
         SleepSettings sleep = config.sleep();
         if (!sleep.isDefault()) {
@@ -84,19 +95,36 @@ final class ConfigJson {
                         + name + "'");
             }
         }
-        return new ContactSettings(velocityPasses, positionPasses, timing);
+        return new ContactSettings(velocityPasses, positionPasses, timing, softStep(node, where));
+    }
+
+    /** The soft step of a configuration object; each absent field is its {@link SoftStep#OFF} value. */
+    private static SoftStep softStep(JsonNode node, String where) {
+        try {
+            return new SoftStep(flag(node, "softStep", SoftStep.OFF.enabled(), where),
+                    optionalExact(node, "contactHertz", SoftStep.DEFAULT_CONTACT_HERTZ, where),
+                    optionalExact(node, "contactDampingRatio", SoftStep.DEFAULT_DAMPING_RATIO, where),
+                    optionalExact(node, "pushOutSpeed", SoftStep.DEFAULT_PUSH_OUT_SPEED, where),
+                    flag(node, "relax", SoftStep.OFF.relax(), where));
+        } catch (IllegalArgumentException e) {
+            throw new TraceFormatException(where + ": " + e.getMessage(), e);
+        }
+    }
+
+    private static boolean flag(JsonNode node, String name, boolean fallback, String where) {
+        if (!node.has(name)) {
+            return fallback;
+        }
+        JsonNode raw = node.get(name);
+        if (!raw.isBoolean()) {
+            throw new TraceFormatException(where + "." + name + " must be true or false but was " + raw);
+        }
+        return raw.booleanValue();
     }
 
     /** The sleep settings of a configuration object; each absent field is its default. */
     private static SleepSettings sleep(JsonNode node, String where) {
-        boolean enabled = SleepSettings.OFF.enabled();
-        if (node.has("sleep")) {
-            JsonNode raw = node.get("sleep");
-            if (!raw.isBoolean()) {
-                throw new TraceFormatException(where + ".sleep must be true or false but was " + raw);
-            }
-            enabled = raw.booleanValue();
-        }
+        boolean enabled = flag(node, "sleep", SleepSettings.OFF.enabled(), where);
         return new SleepSettings(enabled, optionalExact(node, "sleepLinearTolerance", SleepSettings.DEFAULT_LINEAR_TOLERANCE, where),
                 optionalExact(node, "sleepAngularTolerance", SleepSettings.DEFAULT_ANGULAR_TOLERANCE, where),
                 optionalExact(node, "timeToSleep", SleepSettings.DEFAULT_TIME_TO_SLEEP, where));

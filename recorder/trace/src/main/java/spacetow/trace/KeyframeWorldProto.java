@@ -10,6 +10,7 @@ import crappy.dynamics.Integrator;
 import crappy.dynamics.JointState;
 import crappy.dynamics.JointsState;
 import crappy.dynamics.SleepSettings;
+import crappy.dynamics.SoftStep;
 import crappy.dynamics.WarmStartState;
 import crappy.math.Vec2;
 import crappy.world.WorldConfig;
@@ -22,6 +23,7 @@ import spacetow.trace.proto.KeyframeContact;
 import spacetow.trace.proto.KeyframeContactSettings;
 import spacetow.trace.proto.KeyframeJoint;
 import spacetow.trace.proto.KeyframeSleepSettings;
+import spacetow.trace.proto.KeyframeSoftStep;
 import spacetow.trace.proto.KeyframeWorld;
 
 /**
@@ -78,8 +80,16 @@ final class KeyframeWorldProto {
                 .setSubsteps(config.substeps()).setIntegrator(config.integrator().name());
         ContactSettings contacts = config.contacts();
         if (!contacts.isDefault()) {
-            c.setContactSettings(KeyframeContactSettings.newBuilder().setVelocityPasses(contacts.velocityPasses())
-                    .setPositionPasses(contacts.positionPasses()).setImpulseTiming(contacts.timing().name()));
+            KeyframeContactSettings.Builder settings = KeyframeContactSettings.newBuilder()
+                    .setVelocityPasses(contacts.velocityPasses()).setPositionPasses(contacts.positionPasses())
+                    .setImpulseTiming(contacts.timing().name());
+            SoftStep soft = contacts.softStep();
+            if (!soft.equals(SoftStep.OFF)) {
+                settings.setSoftStep(KeyframeSoftStep.newBuilder().setEnabled(soft.enabled())
+                        .setContactHertz(soft.contactHertz()).setContactDampingRatio(soft.dampingRatio())
+                        .setPushOutSpeed(soft.pushOutSpeed()).setRelax(soft.relax()));
+            }
+            c.setContactSettings(settings);
         }
         SleepSettings sleep = config.sleep();
         if (!sleep.isDefault()) {
@@ -90,13 +100,24 @@ final class KeyframeWorldProto {
         return c.build();
     }
 
+    /** The soft step of a contact-settings message: {@link SoftStep#OFF} when it has none. */
+    private static SoftStep softStep(KeyframeContactSettings settings) {
+        if (!settings.hasSoftStep()) {
+            return SoftStep.OFF;
+        }
+        KeyframeSoftStep s = settings.getSoftStep();
+        return new SoftStep(s.getEnabled(), s.getContactHertz(), s.getContactDampingRatio(), s.getPushOutSpeed(),
+                s.getRelax());
+    }
+
     /** The configuration a message describes; {@code where} names it in errors. */
     static WorldConfig config(KeyframeConfig c, String where) {
         try {
             ContactSettings contacts = !c.hasContactSettings() ? ContactSettings.DEFAULT
                     : new ContactSettings(c.getContactSettings().getVelocityPasses(),
                             c.getContactSettings().getPositionPasses(),
-                            ImpulseTiming.valueOf(c.getContactSettings().getImpulseTiming()));
+                            ImpulseTiming.valueOf(c.getContactSettings().getImpulseTiming()),
+                            softStep(c.getContactSettings()));
             KeyframeSleepSettings s = c.getSleepSettings();
             SleepSettings sleep = !c.hasSleepSettings() ? SleepSettings.OFF
                     : new SleepSettings(s.getSleep(), s.getLinearTolerance(), s.getAngularTolerance(), s.getTimeToSleep());

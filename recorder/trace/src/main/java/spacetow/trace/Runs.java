@@ -3,8 +3,8 @@ package spacetow.trace;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 
-import crappy.dynamics.ContactSettings;
 import crappy.dynamics.ImpulseTiming;
+import crappy.dynamics.SoftStep;
 import crappy.dynamics.Integrator;
 import crappy.dynamics.SleepSettings;
 import crappy.world.WorldConfig;
@@ -25,15 +25,17 @@ import spacetow.level.SceneFiles;
  * Builds the {@link RunInfo} of a recording: a shipped level with an input script, or a scene
  * file, each with optional configuration overrides ({@code key=value}: gravityX, gravityY,
  * deltaT, iterations, substeps, integrator, the contact settings velocityPasses,
- * positionPasses, impulseTiming, and the sleep settings sleep, sleepLinearTolerance,
- * sleepAngularTolerance, timeToSleep).
+ * positionPasses, impulseTiming, the soft step's softStep, contactHertz, contactDampingRatio,
+ * pushOutSpeed, relax, and the sleep settings sleep, sleepLinearTolerance, sleepAngularTolerance,
+ * timeToSleep).
  */
 public final class Runs {
     private static final String LEVEL_DIRECTORY = "spacetow/levels/";
 
     /** The keys {@link #override} knows, as its error lists them. */
     private static final String KEYS = "gravityX, gravityY, deltaT, iterations, substeps, integrator, velocityPasses,"
-            + " positionPasses, impulseTiming, sleep, sleepLinearTolerance, sleepAngularTolerance, timeToSleep";
+            + " positionPasses, impulseTiming, softStep, contactHertz, contactDampingRatio, pushOutSpeed, relax, sleep,"
+            + " sleepLinearTolerance, sleepAngularTolerance, timeToSleep";
 
     /**
      * The debris seed of a level run when none is given: the goldens' (the fixture scripts are
@@ -129,12 +131,15 @@ public final class Runs {
                 case "iterations" -> config.withIterations(integer(key, value));
                 case "substeps" -> config.withSubsteps(integer(key, value));
                 case "integrator" -> config.withIntegrator(integrator(value));
-                case "velocityPasses" -> config.withContacts(new ContactSettings(integer(key, value),
-                        config.contacts().positionPasses(), config.contacts().timing()));
-                case "positionPasses" -> config.withContacts(new ContactSettings(config.contacts().velocityPasses(),
-                        integer(key, value), config.contacts().timing()));
-                case "impulseTiming" -> config.withContacts(new ContactSettings(config.contacts().velocityPasses(),
-                        config.contacts().positionPasses(), timing(value)));
+                case "velocityPasses" -> config.withContacts(config.contacts().withVelocityPasses(integer(key, value)));
+                case "positionPasses" -> config.withContacts(config.contacts().withPositionPasses(integer(key, value)));
+                case "impulseTiming" -> config.withContacts(config.contacts().withTiming(timing(value)));
+                case "softStep" -> withSoftStep(config, config.contacts().softStep().withEnabled(bool(key, value)));
+                case "contactHertz" -> withSoftStep(config, config.contacts().softStep().withContactHertz(number(key, value)));
+                case "contactDampingRatio" -> withSoftStep(config,
+                        config.contacts().softStep().withDampingRatio(number(key, value)));
+                case "pushOutSpeed" -> withSoftStep(config, config.contacts().softStep().withPushOutSpeed(number(key, value)));
+                case "relax" -> withSoftStep(config, config.contacts().softStep().withRelax(bool(key, value)));
                 case "sleep" -> config.withSleep(config.sleep().withEnabled(bool(key, value)));
                 case "sleepLinearTolerance" -> config.withSleep(new SleepSettings(config.sleep().enabled(),
                         number(key, value), config.sleep().angularTolerance(), config.sleep().timeToSleep()));
@@ -148,6 +153,10 @@ public final class Runs {
         } catch (IllegalArgumentException e) {
             throw new IllegalArgumentException("--config " + key + "=" + value + ": " + e.getMessage(), e);
         }
+    }
+
+    private static WorldConfig withSoftStep(WorldConfig config, SoftStep soft) {
+        return config.withContacts(config.contacts().withSoftStep(soft));
     }
 
     private static double number(String key, String value) {

@@ -10,6 +10,7 @@ import crappy.dynamics.ContactSettings;
 import crappy.dynamics.ImpulseTiming;
 import crappy.dynamics.Integrator;
 import crappy.dynamics.SleepSettings;
+import crappy.dynamics.SoftStep;
 import crappy.math.Vec2;
 import crappy.world.WorldConfig;
 import java.nio.charset.StandardCharsets;
@@ -52,6 +53,24 @@ class ConfigJsonTest {
         String text = ConfigJson.text(config);
         assertTrue(text.contains("\"velocityPasses\":4,\"positionPasses\":2,\"impulseTiming\":\"THIS_ITERATION\""), text);
         assertEquals(config, ConfigJson.read(json(text), WHERE));
+    }
+
+    @Test
+    void theSoftStepIsWrittenAfterTheTimingWithItsBitsAndReadBackExactly() {
+        WorldConfig config = CUSTOM.withContacts(new ContactSettings(1, 3, ImpulseTiming.NEXT_ITERATION,
+                new SoftStep(true, 1.0 / 3.0, 0.1 + 0.2, 3.0, false)));
+        String text = ConfigJson.text(config);
+        assertTrue(text.contains("\"impulseTiming\":\"NEXT_ITERATION\",\"softStep\":true,\"contactHertz\":"), text);
+        assertTrue(text.endsWith("\"relax\":false}"), text);
+        assertEquals(config, ConfigJson.read(json(text), WHERE));
+        assertFalse(ConfigJson.text(CUSTOM).contains("softStep"), "the soft step off is not written");
+        String badHertz = ConfigJson.text(CUSTOM).replace("}", ",\"softStep\":true,\"contactHertz\":-1.0,"
+                + "\"contactHertzBits\":\"bff0000000000000\"}");
+        assertEquals(WHERE + ": soft step contactHertz must be > 0 and finite but was -1.0",
+                assertThrows(TraceFormatException.class, () -> ConfigJson.read(json(badHertz), WHERE)).getMessage());
+        String badFlag = ConfigJson.text(CUSTOM).replace("}", ",\"softStep\":1}");
+        assertEquals(WHERE + ".softStep must be true or false but was 1",
+                assertThrows(TraceFormatException.class, () -> ConfigJson.read(json(badFlag), WHERE)).getMessage());
     }
 
     @Test
