@@ -81,7 +81,9 @@ final class ContactSet {
     static final int ARM_TB = 18;
     static final int ARM_NA = 19;
     static final int ARM_NB = 20;
-    static final int POINT_STRIDE = 21;
+    /** The soft step's estimate of the point's separation at the bodies' current poses ({@link SoftStepPasses}). */
+    static final int CURRENT_SEPARATION = 21;
+    static final int POINT_STRIDE = 22;
     static final int STRIDE = HEADER + MAX_POINTS * POINT_STRIDE;
 
     double[] data = new double[16 * STRIDE];

@@ -127,12 +127,14 @@ final class ContactSolver {
             dynamics.integrateVelocities(h, gx, gy);
             bodies.loadVelocities();
             VelocityPasses.warmStart(set, solvable, solvableCount, bodies);
-            softPasses.solve(set, solvable, solvableCount, bodies, settings.velocityPasses(), true);
+            // the relax pass estimates the separations at the poses the next biased passes start from
+            boolean moved = step == 0 || !soft.relax();
+            softPasses.solve(set, solvable, solvableCount, bodies, settings.velocityPasses(), true, moved);
             bodies.storeVelocities();
             dynamics.integratePositions(h);
             bodies.measureDisplacements();
             if (soft.relax()) {
-                softPasses.solve(set, solvable, solvableCount, bodies, 1, false);
+                softPasses.solve(set, solvable, solvableCount, bodies, 1, false, true);
                 bodies.storeVelocities();
             }
         }

@@ -4,6 +4,7 @@ import static crappy.dynamics.ContactSet.ARM_NA;
 import static crappy.dynamics.ContactSet.ARM_NB;
 import static crappy.dynamics.ContactSet.ARM_TA;
 import static crappy.dynamics.ContactSet.ARM_TB;
+import static crappy.dynamics.ContactSet.CURRENT_SEPARATION;
 import static crappy.dynamics.ContactSet.FRICTION;
 import static crappy.dynamics.ContactSet.HEADER;
 import static crappy.dynamics.ContactSet.MAX_NORMAL_IMPULSE;
@@ -96,16 +97,23 @@ final class SoftStepPasses {
         pushOut = soft.pushOutSpeed();
     }
 
-    /** {@code passes} passes over the contacts {@code order[0..count)}, with or without the springs' bias. */
-    void solve(ContactSet set, int[] order, int count, SolverBodies bodies, int passes, boolean useBias) {
+    /**
+     * {@code passes} passes over the contacts {@code order[0..count)}, with or without the springs'
+     * bias. With {@code moved} (the bodies moved since the last pass: the first pass of a solve and
+     * the first after each position integration) the first pass estimates every point's current
+     * separation and keeps it ({@link ContactSet#CURRENT_SEPARATION}); the others read it, since
+     * velocity passes move nothing.
+     */
+    void solve(ContactSet set, int[] order, int count, SolverBodies bodies, int passes, boolean useBias, boolean moved) {
         for (int pass = 0; pass < passes; pass++) {
+            boolean estimate = moved && pass == 0;
             for (int j = 0; j < count; j++) {
-                solveContact(set, order[j], bodies, useBias);
+                solveContact(set, order[j], bodies, useBias, estimate);
             }
         }
     }
 
-    private void solveContact(ContactSet set, int k, SolverBodies bodies, boolean useBias) {
+    private void solveContact(ContactSet set, int k, SolverBodies bodies, boolean useBias, boolean estimate) {
         double[] d = set.data;
         int base = k * STRIDE;
         int sa = set.slotA[k];
@@ -123,12 +131,14 @@ final class SoftStepPasses {
         double biasRate = stiff ? staticBiasRate : contactBiasRate;
         double massScale = stiff ? staticMassScale : contactMassScale;
         double impulseScale = stiff ? staticImpulseScale : contactImpulseScale;
-        // the relative shift of the centres along the normal, common to every point
-        double shift = (bodies.shiftX[sb] - bodies.shiftX[sa]) * nx + (bodies.shiftY[sb] - bodies.shiftY[sa]) * ny;
+        if (estimate) {
+            estimateSeparations(set, k, bodies);
+        }
+        // only a bouncy contact's fastest approach is ever read (restitution)
+        boolean track = useBias && set.restitution[k] != 0.0;
         for (int i = 0; i < n; i++) {
             int p = base + HEADER + i * POINT_STRIDE;
-            double s = d[p + SEPARATION] + shift + turnedAlongNormal(bodies, sb, d[p + R_BX], d[p + R_BY], nx, ny)
-                    - turnedAlongNormal(bodies, sa, d[p + R_AX], d[p + R_AY], nx, ny);
+            double s = d[p + CURRENT_SEPARATION];
             double bias = 0.0;
             double scale = 1.0;
             double keep = 0.0;
@@ -141,7 +151,7 @@ final class SoftStepPasses {
                 keep = impulseScale;
             }
             double vn = ((vbx - vax) * nx + (vby - vay) * ny) + (wb * d[p + ARM_NB] - wa * d[p + ARM_NA]);
-            if (useBias) {
+            if (track) {
                 int q = k * ContactSet.MAX_POINTS + i;
                 if (vn < set.approachVelocity[q]) {
                     set.approachVelocity[q] = vn;
@@ -179,6 +189,24 @@ final class SoftStepPasses {
             wb += d[p + TURN_TB] * delta;
         }
         VelocityPasses.store(set, k, bodies, vax, vay, wa, vbx, vby, wb);
+    }
+
+    /** Each point's separation at the current poses: the narrow phase's, plus the relative shift and turns since. */
+    private static void estimateSeparations(ContactSet set, int k, SolverBodies bodies) {
+        double[] d = set.data;
+        int base = k * STRIDE;
+        int sa = set.slotA[k];
+        int sb = set.slotB[k];
+        double nx = d[base + NORMAL_X];
+        double ny = d[base + NORMAL_Y];
+        // the relative shift of the centres along the normal, common to every point
+        double shift = (bodies.shiftX[sb] - bodies.shiftX[sa]) * nx + (bodies.shiftY[sb] - bodies.shiftY[sa]) * ny;
+        for (int i = 0; i < set.pointCount[k]; i++) {
+            int p = base + HEADER + i * POINT_STRIDE;
+            d[p + CURRENT_SEPARATION] = d[p + SEPARATION] + shift
+                    + turnedAlongNormal(bodies, sb, d[p + R_BX], d[p + R_BY], nx, ny)
+                    - turnedAlongNormal(bodies, sa, d[p + R_AX], d[p + R_AY], nx, ny);
+        }
     }
 
     /** How far the turn of slot {@code s} since the contacts were found moved the anchor (rx, ry) along the normal. */
