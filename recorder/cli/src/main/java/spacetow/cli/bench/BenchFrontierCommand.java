@@ -45,7 +45,7 @@ final class BenchFrontierCommand implements Callable<Integer> {
 
     @Option(names = "--setting", paramLabel = "SETTING", description = "Also run this setting, sleeping off and on, "
             + "spelt integrator/iterations/substeps/velocity passes/position passes/timing as the accuracy study labels "
-            + "its points, e.g. sie/1/1/4/1/this (repeatable).")
+            + "its points, e.g. sie/1/1/4/1/this or soft/1/4/1/3/relax (repeatable).")
     List<String> settings = new ArrayList<>();
 
     @Option(names = "--box2d", paramLabel = "FILE", description = "Box2D's points, as scripts/reference-engines/box2d.sh "

@@ -37,7 +37,7 @@ final class BenchSceneCommand implements Callable<Integer> {
 
     @Option(names = "--setting", paramLabel = "SETTING", description = "Instead of --preset: the solver knobs spelt "
             + "integrator/iterations/substeps/velocity passes/position passes/timing, as the accuracy study labels its "
-            + "points, e.g. sie/1/1/4/1/this.")
+            + "points, e.g. sie/1/1/4/1/this or soft/1/4/1/3/relax.")
     String setting;
 
     @Option(names = "--sleep", description = "Let still bodies fall asleep (engine default tolerances: 0.05 m/s, "
