@@ -231,37 +231,42 @@ final class SoftStepPasses {
             if (e == 0.0) {
                 continue;
             }
-            int base = k * STRIDE;
-            int sa = set.slotA[k];
-            int sb = set.slotB[k];
-            double vax = bodies.vx[sa];
-            double vay = bodies.vy[sa];
-            double wa = bodies.w[sa];
-            double vbx = bodies.vx[sb];
-            double vby = bodies.vy[sb];
-            double wb = bodies.w[sb];
-            double nx = d[base + NORMAL_X];
-            double ny = d[base + NORMAL_Y];
             for (int i = 0; i < set.pointCount[k]; i++) {
-                int p = base + HEADER + i * POINT_STRIDE;
+                int p = ContactSet.point(k, i);
                 double approach = set.approachVelocity[k * ContactSet.MAX_POINTS + i];
                 if (approach > -threshold || d[p + MAX_NORMAL_IMPULSE] == 0.0) {
                     continue;
                 }
-                double vn = ((vbx - vax) * nx + (vby - vay) * ny) + (wb * d[p + ARM_NB] - wa * d[p + ARM_NA]);
-                double old = d[p + NORMAL_IMPULSE];
-                double trial = old - d[p + NORMAL_MASS] * (vn + e * approach);
-                double updated = trial <= 0.0 ? 0.0 : trial;
-                d[p + NORMAL_IMPULSE] = updated;
-                double delta = updated - old;
-                vax -= d[base + PUSH_NAX] * delta;
-                vay -= d[base + PUSH_NAY] * delta;
-                wa -= d[p + TURN_NA] * delta;
-                vbx += d[base + PUSH_NBX] * delta;
-                vby += d[base + PUSH_NBY] * delta;
-                wb += d[p + TURN_NB] * delta;
+                bounce(set, k, p, e * approach, bodies);
             }
-            VelocityPasses.store(set, k, bodies, vax, vay, wa, vbx, vby, wb);
+        }
+    }
+
+    /** Point {@code p} of contact {@code k} driven to the normal velocity −{@code target} through its accumulated impulse. */
+    private static void bounce(ContactSet set, int k, int p, double target, SolverBodies bodies) {
+        double[] d = set.data;
+        int base = k * STRIDE;
+        int sa = set.slotA[k];
+        int sb = set.slotB[k];
+        double[] vx = bodies.vx;
+        double[] vy = bodies.vy;
+        double[] w = bodies.w;
+        double vn = ((vx[sb] - vx[sa]) * d[base + NORMAL_X] + (vy[sb] - vy[sa]) * d[base + NORMAL_Y])
+                + (w[sb] * d[p + ARM_NB] - w[sa] * d[p + ARM_NA]);
+        double old = d[p + NORMAL_IMPULSE];
+        double trial = old - d[p + NORMAL_MASS] * (vn + target);
+        double updated = trial <= 0.0 ? 0.0 : trial;
+        d[p + NORMAL_IMPULSE] = updated;
+        double delta = updated - old;
+        if (set.movesA[k]) {
+            vx[sa] -= d[base + PUSH_NAX] * delta;
+            vy[sa] -= d[base + PUSH_NAY] * delta;
+            w[sa] -= d[p + TURN_NA] * delta;
+        }
+        if (set.movesB[k]) {
+            vx[sb] += d[base + PUSH_NBX] * delta;
+            vy[sb] += d[base + PUSH_NBY] * delta;
+            w[sb] += d[p + TURN_NB] * delta;
         }
     }
 }
