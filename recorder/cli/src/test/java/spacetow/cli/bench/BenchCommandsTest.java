@@ -119,11 +119,13 @@ class BenchCommandsTest {
         assertEquals("scene,error_kind,integrator,iterations,substeps,velocity_passes,position_passes,timing,"
                 + "sleep,ns_per_sim_s,error,energy_drift,max_penetration,stable,frontier,note", csv.get(0));
         // 9 reference scenes, each at the quick grid (3 integrators × 2 × 2), one same-iteration point per
-        // integrator (1 iteration, 1 sub-step, 8 velocity and 3 position passes), the 3 presets, the
-        // engine's built-in defaults and the fast preset with sleeping on; level 1 at all of them too
+        // integrator (1 iteration, 1 sub-step, 8 velocity and 3 position passes), one soft-step point
+        // (soft/1/4/1/3/relax), the 3 presets, the engine's built-in defaults and the fast preset with
+        // sleeping on; level 1 at all of them too
         long scenes = csv.stream().skip(1).map(l -> l.substring(0, l.indexOf(','))).distinct().count();
         assertEquals(10, scenes);
-        assertEquals(1 + 10 * (3 * 2 * 2 + 3 + 3 + 1 + 1), csv.size());
+        assertEquals(1 + 10 * (3 * 2 * 2 + 3 + 1 + 3 + 1 + 1), csv.size());
+        assertEquals(10, csv.stream().filter(l -> l.contains(",soft,1,4,1,3,relax,")).count(), "the soft point everywhere");
         assertTrue(csv.stream().anyMatch(l -> l.endsWith(",true,true,")), "some stable frontier point");
         for (String integrator : List.of("sie", "heun", "rk4")) {
             String point = "stack,position_m," + integrator + ",1,1,8,3,this,";

@@ -63,7 +63,7 @@ class BenchFrontierCommandTest {
         CliRun r = run("bench", "frontier", "cave", "--quick", "--setting", "euler/1/1/4/1/this", "--box2d", csv.toString(),
                 "--out-dir", out.toString());
         assertEquals(ExitCode.BAD_INPUT, r.code());
-        assertEquals("spacetow: --setting: setting 'euler/1/1/4/1/this': integrator must be sie, heun or rk4 but was 'euler'",
+        assertEquals("spacetow: --setting: setting 'euler/1/1/4/1/this': integrator must be sie, heun, rk4 or soft but was 'euler'",
                 r.err().strip());
         assertEquals("", r.out());
         assertFalse(Files.exists(out));
