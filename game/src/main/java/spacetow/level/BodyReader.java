@@ -30,7 +30,7 @@ final class BodyReader {
         Vec2 velocity = f.vec("velocity", Vec2.ZERO);
         double angularVelocity = f.number("angularVelocity", 0.0);
         ShapeDef shape = ShapeReader.shape(f.object("shape"), false).get(0);
-        double density = f.number("density", 1.0, Fields.Bound.nonNegative());
+        double density = f.number("density", 1.0, Bound.nonNegative());
         // Moving bodies divide by their mass and inertia, so they need an area and a positive density.
         boolean moving = type != BodyKind.STATIC;
         String typeName = type.fileName();
@@ -40,20 +40,20 @@ final class BodyReader {
         }
         if (moving && density <= 0.0) {
             throw f.fail("density", f.pathOf("density") + " of a " + typeName + " body must be > 0 but was "
-                    + f.required("density").text);
+                    + f.written("density"));
         }
         if (moving) {
             DerivedQuantities.check(f, shape, density, velocity, angularVelocity);
         }
-        double friction = f.number("friction", DEFAULT_FRICTION, Fields.Bound.nonNegative());
-        double restitution = f.number("restitution", DEFAULT_RESTITUTION, Fields.Bound.unit());
+        double friction = f.number("friction", DEFAULT_FRICTION, Bound.nonNegative());
+        double restitution = f.number("restitution", DEFAULT_RESTITUTION, Bound.unit());
         int tags = f.integer("tags", 0, Integer.MIN_VALUE, Integer.MAX_VALUE);
         int canCollideWith = f.integer("canCollideWith", -1, Integer.MIN_VALUE, Integer.MAX_VALUE);
         boolean intangible = f.bool("intangible", false);
         boolean frozenPosition = f.bool("frozenPosition", false);
         boolean frozenRotation = f.bool("frozenRotation", false);
-        double mass = f.number("mass", Double.NaN, Fields.Bound.positive());
-        double inertia = f.number("inertia", Double.NaN, Fields.Bound.positive());
+        double mass = f.number("mass", Double.NaN, Bound.positive());
+        double inertia = f.number("inertia", Double.NaN, Bound.positive());
         if (!moving && (!Double.isNaN(mass) || !Double.isNaN(inertia))) {
             throw f.fail(Double.isNaN(mass) ? "inertia" : "mass", f.path() + " is static, so it cannot have a mass or inertia");
         }

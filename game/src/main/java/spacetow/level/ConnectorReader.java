@@ -34,9 +34,9 @@ final class ConnectorReader {
             throw f.fail("bodyB", f.pathOf("bodyB") + " must differ from bodyA but both are " + Echo.quote(a));
         }
         ConnectorDef connector = new ConnectorDef(a, f.vec("anchorA", Vec2.ZERO), b, f.vec("anchorB", Vec2.ZERO),
-                f.number("naturalLength", Double.NaN, Fields.Bound.nonNegative()),
-                f.number("stiffness", Fields.Bound.nonNegative()),
-                f.number("damping", 0.0, Fields.Bound.nonNegative()),
+                f.number("naturalLength", Double.NaN, Bound.nonNegative()),
+                f.number("stiffness", Bound.nonNegative()),
+                f.number("damping", 0.0, Bound.nonNegative()),
                 f.has("truncation") ? truncation(f.object("truncation")) : TruncationDef.NONE,
                 f.bool("collide", true));
         f.finish();
@@ -70,9 +70,9 @@ final class ConnectorReader {
             oldSpellings.accept(f.oldSpelling("rule", rule));
         }
         boolean limited = rule.equals("standard") || rule.equals("tanh") || rule.equals("partial-tanh");
-        double limit = limited ? f.number("limit", Fields.Bound.positive()) : Double.NaN;
+        double limit = limited ? f.number("limit", Bound.positive()) : Double.NaN;
         double safe = rule.equals("partial-tanh")
-                ? f.number("safe", new Fields.Bound("> 0 and < 1", x -> x > 0.0 && x < 1.0)) : Double.NaN;
+                ? f.number("safe", new Bound("> 0 and < 1", x -> x > 0.0 && x < 1.0)) : Double.NaN;
         f.finish();
         return new TruncationDef(rule, limit, safe);
     }

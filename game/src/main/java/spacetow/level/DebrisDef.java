@@ -55,7 +55,7 @@ public record DebrisDef(int maxPieces, double lifetime) {
         }
         Fields f = game.object("debris");
         int maxPieces = f.integer("maxPieces", DEFAULT_MAX_PIECES, 0, LARGEST_MAX_PIECES);
-        double lifetime = f.number("lifetime", DEFAULT_LIFETIME, new Fields.Bound("> 0 and at most " + LONGEST_LIFETIME
+        double lifetime = f.number("lifetime", DEFAULT_LIFETIME, new Bound("> 0 and at most " + LONGEST_LIFETIME
                 + " (seconds)", x -> x > 0.0 && x <= LONGEST_LIFETIME));
         f.finish();
         return new DebrisDef(maxPieces, lifetime);

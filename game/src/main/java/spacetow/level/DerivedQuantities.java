@@ -18,12 +18,12 @@ final class DerivedQuantities {
 
     static void check(Fields f, ShapeDef shape, double density, Vec2 velocity, double angularVelocity) {
         String cause = f.has("density") ? "density" : "shape";
-        String given = f.has("density") ? f.pathOf("density") + " " + Echo.cut(f.required("density").text)
-                : "the default density 1 and " + f.pathOf("shape");
         MassProperties mass;
         try {
             mass = EngineDefs.shape(shape).massProperties(density);
         } catch (IllegalArgumentException e) {
+            String given = f.has("density") ? f.pathOf("density") + " " + Echo.cut(f.written("density"))
+                    : "the default density 1 and " + f.pathOf("shape");
             throw f.fail(cause, given + " gives a mass or moment of inertia that is not a finite number, expected both"
                     + " below " + Double.MAX_VALUE + " (a smaller density or shape)");
         }

@@ -45,7 +45,7 @@ final class GameReader {
             return 0.0;
         }
         Fields f = game.object("assist");
-        double rate = f.number("angularDamping", 0.0, Fields.Bound.nonNegative());
+        double rate = f.number("angularDamping", 0.0, Bound.nonNegative());
         if (rate * 0.0 != 0.0 || rate > MAX_ANGULAR_DAMPING) {
             throw f.fail("angularDamping", f.pathOf("angularDamping") + " must be from 0 to " + MAX_ANGULAR_DAMPING
                     + " per second but was " + rate);
@@ -61,8 +61,8 @@ final class GameReader {
     }
 
     private static WallsDef walls(Fields f) {
-        double friction = f.number("friction", 0.3, Fields.Bound.nonNegative());
-        double restitution = f.number("restitution", 0.0, Fields.Bound.unit());
+        double friction = f.number("friction", 0.3, Bound.nonNegative());
+        double restitution = f.number("restitution", 0.0, Bound.unit());
         List<ShapeDef> shapes = new ArrayList<>();
         f.list("shapes", true, e -> shapes.addAll(ShapeReader.shape(e.object(), true)));
         if (shapes.isEmpty()) {

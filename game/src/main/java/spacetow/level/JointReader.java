@@ -71,7 +71,7 @@ final class JointReader {
         if (motor) {
             Fields m = f.object("motor");
             speed = m.number("speed");
-            torque = m.number("maxTorque", Fields.Bound.nonNegative());
+            torque = m.number("maxTorque", Bound.nonNegative());
             m.finish();
         }
         return new JointDef(JointDef.Kind.REVOLUTE, a, b, anchor, Vec2.ZERO, Vec2.ZERO, limited, lower, upper, motor,
@@ -81,8 +81,8 @@ final class JointReader {
     private JointDef distance(Fields f, String a, String b) {
         return new JointDef(JointDef.Kind.DISTANCE, a, b, Vec2.ZERO, f.vec("anchorA", Vec2.ZERO),
                 f.vec("anchorB", Vec2.ZERO), false, 0.0, 0.0, false, 0.0, 0.0,
-                f.number("length", Double.NaN, Fields.Bound.nonNegative()),
-                f.number("frequency", 0.0, Fields.Bound.nonNegative()),
-                f.number("dampingRatio", 0.0, Fields.Bound.nonNegative()), f.bool("collide", false));
+                f.number("length", Double.NaN, Bound.nonNegative()),
+                f.number("frequency", 0.0, Bound.nonNegative()),
+                f.number("dampingRatio", 0.0, Bound.nonNegative()), f.bool("collide", false));
     }
 }

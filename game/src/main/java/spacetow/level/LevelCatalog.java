@@ -34,7 +34,8 @@ public final class LevelCatalog {
 
     static LevelCatalog load(ClassLoader loader, String directory) {
         String indexName = directory + INDEX;
-        Fields index = Fields.of(indexName, "", new NodeParser(indexName).parse(resource(loader, indexName)));
+        JsonSource source = new JsonSource(indexName, resource(loader, indexName));
+        Fields index = Fields.top(source, new NodeParser(source).parse());
         String format = index.string("format");
         if (!format.equals("spacetow-level-index")) {
             throw index.fail("format", "format must be 'spacetow-level-index' but was " + Echo.quote(format));
@@ -47,14 +48,14 @@ public final class LevelCatalog {
         List<LevelDef> levels = index.list("levels", true, e -> {
             String file = e.string();
             if (!seen.add(file)) {
-                throw e.fail(e.path + " " + Echo.quote(file) + " is listed twice, expected each level once");
+                throw e.fail(e.path() + " " + Echo.quote(file) + " is listed twice, expected each level once");
             }
             if (file.contains("/") || !file.endsWith(".json")) {
-                throw e.fail(e.path + " must be a file name ending in .json beside the index but was " + Echo.quote(file));
+                throw e.fail(e.path() + " must be a file name ending in .json beside the index but was " + Echo.quote(file));
             }
             String text = loader.getResource(directory + file) == null ? null : resource(loader, directory + file);
             if (text == null) {
-                throw e.fail(e.path + " names a missing file '" + directory + file + "'");
+                throw e.fail(e.path() + " names a missing file '" + directory + file + "'");
             }
             return SceneFiles.parseLevel(directory + file, text);
         });

@@ -12,10 +12,12 @@ import spacetow.input.Echo;
  * the order the user wrote them.
  *
  * <p>Compact, because a file may hold millions of values (a scene's bodies are streamed, but one
- * body, a level's walls or a polygon may be large): an object keeps its names, values and key
- * positions in three arrays (looked up by a scan, or through a name index once it has more than
- * {@link #SCANNED_FIELDS} fields), an array its items in one, and no value keeps an empty
- * collection of its own.
+ * body, a level's walls or a polygon may be large): an object keeps its names and values in two
+ * arrays (looked up by a scan, or through a name index once it has more than
+ * {@link #SCANNED_FIELDS} fields; objects with the same names in the same order share one array of
+ * them), an array its items in one, and no value keeps an empty collection of its own. What only a
+ * message needs is not kept: a key's place is found from its value's ({@link JsonSource#keyOf}),
+ * a number's characters are read from the file's text ({@link #text(JsonSource)}).
  */
 final class Node {
     enum Kind {
@@ -33,53 +35,62 @@ final class Node {
     private static final int SCANNED_FIELDS = 8;
     private static final String[] NO_NAMES = new String[0];
     private static final Node[] NO_NODES = new Node[0];
-    private static final long[] NO_POSITIONS = new long[0];
 
     final Kind kind;
     final int line;
     final int column;
-    /** The value as written in the file (for strings, the decoded string); used in messages. */
-    final String text;
+    /** Where the value starts in the text the parser read, in characters from its start. */
+    final int offset;
+    /** The value as written (for strings, the decoded string); null for a number, whose text is in the file. */
+    private final String text;
     final double number;
     final boolean integral;
-    /** An object's field names, in file order (empty for anything else). */
+    /** An object's field names, in file order (empty for anything else); shared, never changed. */
     private final String[] names;
     /** An object's field values, in the order of {@link #names}, or an array's items. */
     private final Node[] values;
-    /** Where each of an object's keys is written: line in the high 32 bits, column in the low. */
-    private final long[] keyPositions;
+    /**
+     * One bit per field name's hash modulo 32: a name whose bit is clear is not a field, so the
+     * many asks for absent fields (a body has two dozen, a file sets a few) end without a scan.
+     */
+    private final int nameBits;
     /** Field name to its place in {@link #names}, for objects with many fields; only looked up, never iterated. */
     private final Map<String, Integer> nameIndex;
 
-    private Node(Kind kind, int line, int column, String text, double number, boolean integral, String[] names,
-            Node[] values, long[] keyPositions) {
+    private Node(Kind kind, int line, int column, int offset, String text, double number, boolean integral, String[] names,
+            Node[] values) {
         this.kind = kind;
         this.line = line;
         this.column = column;
+        this.offset = offset;
         this.text = text;
         this.number = number;
         this.integral = integral;
         this.names = names;
         this.values = values;
-        this.keyPositions = keyPositions;
+        this.nameBits = bitsOf(names);
         this.nameIndex = names.length > SCANNED_FIELDS ? indexOf(names) : null;
     }
 
-    static Node scalar(Kind kind, int line, int column, String text, double number, boolean integral) {
-        return new Node(kind, line, column, text, number, integral, NO_NAMES, NO_NODES, NO_POSITIONS);
+    static Node scalar(Kind kind, int line, int column, int offset, String text) {
+        return new Node(kind, line, column, offset, text, 0.0, false, NO_NAMES, NO_NODES);
     }
 
-    /** An object of the fields {@code names} (distinct, in file order) with their values and the places of their keys. */
-    static Node object(int line, int column, List<String> names, List<Node> values, long[] keyPositions) {
-        return new Node(Kind.OBJECT, line, column, "{...}", 0.0, false, names.toArray(NO_NAMES),
-                values.toArray(NO_NODES), keyPositions);
+    /** A number starting at {@code offset}; its text is read from the file when a message shows it. */
+    static Node number(int line, int column, int offset, double number, boolean integral) {
+        return new Node(Kind.NUMBER, line, column, offset, null, number, integral, NO_NAMES, NO_NODES);
     }
 
-    static Node array(int line, int column, List<Node> items) {
-        return new Node(Kind.ARRAY, line, column, "[...]", 0.0, false, NO_NAMES, items.toArray(NO_NODES), NO_POSITIONS);
+    /** An object of the fields {@code names} (distinct, in file order; kept as given, not copied) with their values. */
+    static Node object(int line, int column, int offset, String[] names, List<Node> values) {
+        return new Node(Kind.OBJECT, line, column, offset, "{...}", 0.0, false, names, values.toArray(NO_NODES));
     }
 
-    /** The place of a key in {@link #keyPositions}' encoding. */
+    static Node array(int line, int column, int offset, List<Node> items) {
+        return new Node(Kind.ARRAY, line, column, offset, "[...]", 0.0, false, NO_NAMES, items.toArray(NO_NODES));
+    }
+
+    /** A place in a file as one number: line in the high 32 bits, column in the low. */
     static long position(int line, int column) {
         return ((long) line << 32) | (column & 0xFFFFFFFFL);
     }
@@ -95,19 +106,36 @@ final class Node {
         return at < 0 ? null : values[at];
     }
 
-    /** This object's field names in file order. */
-    List<String> names() {
-        return List.of(names);
+    /** The place of this object's field {@code name} among its fields, or -1. */
+    int find(String name) {
+        if ((nameBits & bitOf(name)) == 0) {
+            return -1;
+        }
+        if (nameIndex != null) {
+            Integer at = nameIndex.get(name);
+            return at == null ? -1 : at;
+        }
+        for (int i = 0; i < names.length; i++) {
+            if (names[i].equals(name)) {
+                return i;
+            }
+        }
+        return -1;
     }
 
-    /** The key of this object's field {@code name} as a string node at its place, or null. */
-    Node key(String name) {
-        int at = find(name);
-        if (at < 0) {
-            return null;
-        }
-        long position = keyPositions[at];
-        return scalar(Kind.STRING, (int) (position >>> 32), (int) position, name, 0.0, false);
+    /** How many fields this object has. */
+    int fieldCount() {
+        return names.length;
+    }
+
+    /** The name of this object's field {@code i}, in file order. */
+    String name(int i) {
+        return names[i];
+    }
+
+    /** The value of this object's field {@code i}, in file order. */
+    Node value(int i) {
+        return values[i];
     }
 
     /** How many items this array holds. */
@@ -120,22 +148,26 @@ final class Node {
         return values[i];
     }
 
-    /** The value for messages: strings quoted, everything else as written. */
-    String shown() {
-        return kind == Kind.STRING ? Echo.quote(text) : text;
+    /** The value as written in {@code source} (for strings, the decoded string); used in messages. */
+    String text(JsonSource source) {
+        return text != null ? text : source.numberAt(offset);
     }
 
-    private int find(String name) {
-        if (nameIndex != null) {
-            Integer at = nameIndex.get(name);
-            return at == null ? -1 : at;
+    /** The value for messages: strings quoted, everything else as written. */
+    String shown(JsonSource source) {
+        return kind == Kind.STRING ? Echo.quote(text) : text(source);
+    }
+
+    private static int bitOf(String name) {
+        return 1 << (name.hashCode() & 31);
+    }
+
+    private static int bitsOf(String[] names) {
+        int bits = 0;
+        for (String name : names) {
+            bits |= bitOf(name);
         }
-        for (int i = 0; i < names.length; i++) {
-            if (names[i].equals(name)) {
-                return i;
-            }
-        }
-        return -1;
+        return bits;
     }
 
     private static Map<String, Integer> indexOf(String[] names) {

@@ -6,9 +6,8 @@ import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.core.JsonToken;
 import com.fasterxml.jackson.core.StreamReadConstraints;
+import com.fasterxml.jackson.core.base.ParserBase;
 import java.io.IOException;
-import java.io.Reader;
-import java.io.StringReader;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
@@ -19,7 +18,9 @@ import spacetow.input.FormatException;
 
 /**
  * Reads JSON text into a located {@link Node} tree with Jackson's streaming parser: every value
- * keeps the line and column of its first character ({@link JsonLocation}). Syntax errors, duplicate
+ * keeps the line, column and offset of its first character, read from the parser's numbers for
+ * its token without making a {@link JsonLocation} (one per value would be most of what reading a
+ * large scene makes; {@code NodeParserLocationTest} holds them to Jackson's locations). Syntax errors, duplicate
  * keys, trailing content and the size limits ({@code docs/scene-format.md#limits}) are reported
  * here as {@link FormatException}s; meaning is checked later.
  *
@@ -57,10 +58,6 @@ final class NodeParser {
 
     /** Objects with more keys than this check for a repeated key through a map of them, not a scan. */
     private static final int SCANNED_KEYS = 8;
-    /** Texts up to this long are shared between equal values ({@link #shared}): names, kinds and short numbers repeat. */
-    private static final int SHARED_TEXT_CHARS = 24;
-    /** How many distinct short texts are shared at most, so the sharing itself stays small. */
-    private static final int SHARED_TEXTS = 4096;
 
     /** Takes the items of the streamed array, each as soon as it has been read, in file order. */
     interface Items {
@@ -70,6 +67,7 @@ final class NodeParser {
         void streamedAs(Node array);
     }
 
+    private final JsonSource source;
     private final String file;
     /** The field of the top-level object whose array is streamed to {@link #items}, or null. */
     private final String streamedField;
@@ -80,23 +78,24 @@ final class NodeParser {
     private int overLine;
     private int overColumn;
     /**
-     * The names, values and key places of the object or array being read at each depth, reused
-     * from one to the next (a node copies what it keeps), so that reading a million small objects
-     * does not make a million sets of lists. Deterministic: only ever indexed by depth.
+     * The names and values of the object or array being read at each depth, reused from one to the
+     * next (a node copies what it keeps), so that reading a million small objects does not make a
+     * million sets of lists. Deterministic: only ever indexed by depth.
      */
     private final List<String>[] scratchNames = scratch();
     private final List<Node>[] scratchNodes = scratch();
-    private final long[][] scratchPositions = new long[MAX_DEPTH + 1][4];
-    /** Short texts met so far, each kept once; only looked up, never iterated. */
-    private final Map<String, String> sharedTexts = new TreeMap<>();
+    /** The names of the last object read at each depth: the next one with the same names shares them. */
+    private final String[][] lastNames = new String[MAX_DEPTH + 1][];
+    private final SharedTexts sharedTexts = new SharedTexts();
 
-    NodeParser(String file) {
-        this(file, null, null);
+    NodeParser(JsonSource source) {
+        this(source, null, null);
     }
 
     /** A parser that hands the items of the top-level field {@code streamedField}, when an array, to {@code items}. */
-    NodeParser(String file, String streamedField, Items items) {
-        this.file = file;
+    NodeParser(JsonSource source, String streamedField, Items items) {
+        this.source = source;
+        this.file = source.file;
         this.streamedField = streamedField;
         this.items = items;
     }
@@ -111,11 +110,11 @@ final class NodeParser {
         return lists;
     }
 
-    /** The tree of {@code text}, whose streamed array's items have gone to the {@link Items}; one parser, one text. */
-    Node parse(String text) {
-        try (JsonParser parser = FACTORY.createParser(reader(text))) {
+    /** The tree of the source's text, whose streamed array's items have gone to the {@link Items}; one parser, one text. */
+    Node parse() {
+        try (JsonParser parser = FACTORY.createParser(source.reader())) {
             try {
-                return document(parser);
+                return document((ParserBase) parser);
             } catch (FormatException mistake) {
                 countRest(parser);
                 throw values > MAX_VALUES ? tooManyValues() : mistake;
@@ -130,16 +129,7 @@ final class NodeParser {
         }
     }
 
-    /** The text without a byte-order mark, as some editors write: it is not JSON, and columns count from after it. */
-    private static Reader reader(String text) throws IOException {
-        Reader reader = new StringReader(text);
-        if (text.startsWith("\uFEFF")) {
-            reader.skip(1);
-        }
-        return reader;
-    }
-
-    private Node document(JsonParser parser) throws IOException {
+    private Node document(ParserBase parser) throws IOException {
         if (next(parser) == null) {
             throw new FormatException(file, 1, 1, "file is empty, expected a JSON object");
         }
@@ -151,7 +141,6 @@ final class NodeParser {
         }
         return root;
     }
-
     /**
      * The next token, counting it if it is a value: the first value over {@link #MAX_VALUES}
      * stops the building, and where it is written goes into the refusal.
@@ -196,61 +185,47 @@ final class NodeParser {
                 + MAX_VALUES + " a scene or level may hold (this is the first value over)");
     }
 
-    private Node value(JsonParser p) throws IOException {
-        JsonLocation at = p.currentTokenLocation();
-        int line = at.getLineNr();
-        int column = at.getColumnNr();
+    /**
+     * The value at the current token. Its place is the parser's for the token: line, column and
+     * offset as the token's {@link JsonLocation} would give them (Jackson's own numbers for the
+     * token count the column and offset from one where the location counts from zero).
+     */
+    private Node value(ParserBase p) throws IOException {
+        int line = p.getTokenLineNr();
+        int column = p.getTokenColumnNr() - 1;
+        int offset = (int) (p.getTokenCharacterOffset() - 1);
         JsonToken token = p.currentToken();
         return switch (token) {
-            case START_OBJECT -> object(p, line, column);
-            case START_ARRAY -> array(p, line, column);
-            case VALUE_STRING -> Node.scalar(Node.Kind.STRING, line, column, string(p, line, column, "string"), 0.0, false);
-            case VALUE_NUMBER_INT -> Node.scalar(Node.Kind.NUMBER, line, column, number(p, line, column),
-                    p.getDoubleValue(), true);
-            case VALUE_NUMBER_FLOAT ->
-                    Node.scalar(Node.Kind.NUMBER, line, column, number(p, line, column), p.getDoubleValue(), false);
-            case VALUE_TRUE, VALUE_FALSE -> Node.scalar(Node.Kind.BOOLEAN, line, column, p.getText(), 0.0, false);
-            case VALUE_NULL -> Node.scalar(Node.Kind.NULL, line, column, "null", 0.0, false);
+            case START_OBJECT -> object(p, line, column, offset);
+            case START_ARRAY -> array(p, line, column, offset);
+            case VALUE_STRING -> Node.scalar(Node.Kind.STRING, line, column, offset, string(p, line, column, "string"));
+            case VALUE_NUMBER_INT -> Node.number(line, column, offset, number(p, line, column), true);
+            case VALUE_NUMBER_FLOAT -> Node.number(line, column, offset, number(p, line, column), false);
+            case VALUE_TRUE -> Node.scalar(Node.Kind.BOOLEAN, line, column, offset, "true");
+            case VALUE_FALSE -> Node.scalar(Node.Kind.BOOLEAN, line, column, offset, "false");
+            case VALUE_NULL -> Node.scalar(Node.Kind.NULL, line, column, offset, "null");
             default -> throw new FormatException(file, line, column, "unexpected JSON token " + token);
         };
     }
 
-    /** A string's text, refused at its place when longer than {@link #MAX_STRING_CHARS}. */
+    /** A string's text, refused at its place when longer than {@link #MAX_STRING_CHARS}; short ones shared. */
     private String string(JsonParser p, int line, int column, String what) throws IOException {
         int length = p.getTextLength();
         if (length > MAX_STRING_CHARS) {
             throw new FormatException(file, line, column, "a " + what + " of " + length + " characters, more than the "
                     + MAX_STRING_CHARS + " a scene or level may hold in one");
         }
-        return shared(p.getText());
+        return sharedTexts.of(p.getTextCharacters(), p.getTextOffset(), length);
     }
 
-    /** A number as written, refused at its place when longer than {@link #MAX_NUMBER_CHARS}. */
-    private String number(JsonParser p, int line, int column) throws IOException {
+    /** A number's value, refused at its place when written with more than {@link #MAX_NUMBER_CHARS} characters. */
+    private double number(JsonParser p, int line, int column) throws IOException {
         int length = p.getTextLength();
         if (length > MAX_NUMBER_CHARS) {
             throw new FormatException(file, line, column, "a number written with " + length + " characters, more than the "
                     + MAX_NUMBER_CHARS + " a scene or level may use for one");
         }
-        return shared(p.getText());
-    }
-
-    /**
-     * {@code text}, or an equal text met before: a scene's many bodies repeat the same kinds, names
-     * of fields and short numbers, and each is then held once instead of once per value.
-     */
-    private String shared(String text) {
-        if (text.length() > SHARED_TEXT_CHARS) {
-            return text;
-        }
-        String earlier = sharedTexts.get(text);
-        if (earlier != null) {
-            return earlier;
-        }
-        if (sharedTexts.size() < SHARED_TEXTS) {
-            sharedTexts.put(text, text);
-        }
-        return text;
+        return p.getDoubleValue();
     }
 
     /** Entering an object or array at (line, column): refused when it would nest deeper than {@link #MAX_DEPTH}. */
@@ -261,26 +236,20 @@ final class NodeParser {
         }
     }
 
-    private Node object(JsonParser p, int line, int column) throws IOException {
+    private Node object(ParserBase p, int line, int column, int offset) throws IOException {
         enter(line, column);
         List<String> names = scratchNames[depth];
         List<Node> fields = scratchNodes[depth];
-        long[] keyPositions = scratchPositions[depth];
         Map<String, Integer> seen = null;
         while (next(p) == JsonToken.FIELD_NAME) {
-            JsonLocation keyAt = p.currentTokenLocation();
-            String name = string(p, keyAt.getLineNr(), keyAt.getColumnNr(), "field name");
+            String name = fieldName(p);
             int first = names.size() <= SCANNED_KEYS ? names.indexOf(name) : seen.getOrDefault(name, -1);
             if (first >= 0) {
+                JsonLocation keyAt = p.currentTokenLocation();
                 throw new FormatException(file, keyAt.getLineNr(), keyAt.getColumnNr(), "duplicate field "
-                        + Echo.quote(name) + ", first given at line " + (int) (keyPositions[first] >>> 32)
+                        + Echo.quote(name) + ", first given at line " + (int) (source.keyOf(fields.get(first)) >>> 32)
                         + ", expected each field once");
             }
-            if (names.size() == keyPositions.length) {
-                keyPositions = Arrays.copyOf(keyPositions, 2 * keyPositions.length);
-                scratchPositions[depth] = keyPositions;
-            }
-            keyPositions[names.size()] = Node.position(keyAt.getLineNr(), keyAt.getColumnNr());
             names.add(name);
             if (names.size() == SCANNED_KEYS + 1) {
                 seen = new TreeMap<>();
@@ -293,35 +262,68 @@ final class NodeParser {
             boolean streamed = next(p) == JsonToken.START_ARRAY && depth == 1 && name.equals(streamedField);
             fields.add(streamed ? streamedArray(p) : value(p));
         }
-        Node object = Node.object(line, column, names, fields, Arrays.copyOf(keyPositions, names.size()));
+        Node object = Node.object(line, column, offset, namesOf(names), fields);
         names.clear();
         fields.clear();
         depth--;
         return object;
     }
 
-    private Node array(JsonParser p, int line, int column) throws IOException {
+    /**
+     * A field's name, refused at its key when longer than {@link #MAX_STRING_CHARS}. Jackson
+     * already holds each name once per file, so it is not shared again.
+     */
+    private String fieldName(JsonParser p) throws IOException {
+        int length = p.getTextLength();
+        if (length > MAX_STRING_CHARS) {
+            JsonLocation keyAt = p.currentTokenLocation();
+            throw new FormatException(file, keyAt.getLineNr(), keyAt.getColumnNr(), "a field name of " + length
+                    + " characters, more than the " + MAX_STRING_CHARS + " a scene or level may hold in one");
+        }
+        return p.currentName();
+    }
+
+    /** The names of the object just read: the array of the last object at this depth when they are the same names. */
+    private String[] namesOf(List<String> names) {
+        String[] last = lastNames[depth];
+        if (last != null && last.length == names.size()) {
+            int i = 0;
+            while (i < last.length && last[i].equals(names.get(i))) {
+                i++;
+            }
+            if (i == last.length) {
+                return last;
+            }
+        }
+        String[] own = names.toArray(new String[0]);
+        lastNames[depth] = own;
+        return own;
+    }
+
+    private Node array(ParserBase p, int line, int column, int offset) throws IOException {
         enter(line, column);
         List<Node> elements = scratchNodes[depth];
         while (next(p) != JsonToken.END_ARRAY) {
             elements.add(value(p));
         }
-        Node array = Node.array(line, column, elements);
+        Node array = Node.array(line, column, offset, elements);
         elements.clear();
         depth--;
         return array;
     }
 
     /** The streamed array: each item to {@link #items} once read, and an empty array at its place in the tree. */
-    private Node streamedArray(JsonParser p) throws IOException {
-        JsonLocation at = p.currentTokenLocation();
-        enter(at.getLineNr(), at.getColumnNr());
+    private Node streamedArray(ParserBase p) throws IOException {
+        int line = p.getTokenLineNr();
+        int column = p.getTokenColumnNr() - 1;
+        int offset = (int) (p.getTokenCharacterOffset() - 1);
+        enter(line, column);
         int index = 0;
         while (next(p) != JsonToken.END_ARRAY) {
             items.item(index++, value(p));
         }
         depth--;
-        Node placeholder = Node.array(at.getLineNr(), at.getColumnNr(), List.of());
+        Node placeholder = Node.array(line, column, offset, List.of());
         items.streamedAs(placeholder);
         return placeholder;
     }

@@ -27,7 +27,7 @@ public final class SceneFiles {
 
     /** As {@link #parseScene(String, String)}, telling {@code oldSpellings} of each value spelt as it used to be. */
     public static SceneDef parseScene(String file, String text, Consumer<OldSpelling> oldSpellings) {
-        return new SceneReader(file, oldSpellings).scene(text);
+        return new SceneReader(file, text, oldSpellings).scene();
     }
 
     /** A level from text; its id is {@code file} without directories and {@code .json}. */
@@ -37,7 +37,7 @@ public final class SceneFiles {
 
     /** As {@link #parseLevel(String, String)}, telling {@code oldSpellings} of each value spelt as it used to be. */
     public static LevelDef parseLevel(String file, String text, Consumer<OldSpelling> oldSpellings) {
-        return new SceneReader(file, oldSpellings).level(idOf(file), text);
+        return new SceneReader(file, text, oldSpellings).level(idOf(file));
     }
 
     /**
@@ -45,7 +45,7 @@ public final class SceneFiles {
      * too), telling {@code oldSpellings} of each value spelt as it used to be.
      */
     public static Checked check(String file, String text, Consumer<OldSpelling> oldSpellings) {
-        return new SceneReader(file, oldSpellings).file(idOf(file), text);
+        return new SceneReader(file, text, oldSpellings).file(idOf(file));
     }
 
     /** A checked file: {@code level} or {@code scene}, and its scene parts. */

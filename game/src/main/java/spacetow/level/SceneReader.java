@@ -20,20 +20,20 @@ final class SceneReader {
     static final String LEVEL_FORMAT = "spacetow-level";
     static final int VERSION = 1;
 
-    private final String file;
+    private final JsonSource source;
     private final Consumer<OldSpelling> oldSpellings;
     private final StreamedBodies bodies;
 
-    /** A reader of {@code file} that tells {@code oldSpellings} of every value spelt as it used to be. */
-    SceneReader(String file, Consumer<OldSpelling> oldSpellings) {
-        this.file = file;
+    /** A reader of {@code file}'s {@code text} that tells {@code oldSpellings} of every value spelt as it used to be. */
+    SceneReader(String file, String text, Consumer<OldSpelling> oldSpellings) {
+        this.source = new JsonSource(file, text);
         this.oldSpellings = oldSpellings;
-        this.bodies = new StreamedBodies(file);
+        this.bodies = new StreamedBodies(source);
     }
 
-    /** A plain scene from the file's {@code text}; a level file is accepted too, and its game part ignored. */
-    SceneDef scene(String text) {
-        Fields top = Fields.of(file, "", parse(text));
+    /** A plain scene from the file's text; a level file is accepted too, and its game part ignored. */
+    SceneDef scene() {
+        Fields top = parse();
         String format = header(top);
         SceneDef scene = sceneParts(top);
         if (format.equals(LEVEL_FORMAT)) {
@@ -43,9 +43,9 @@ final class SceneReader {
         return scene;
     }
 
-    /** A level from the file's {@code text}: the scene parts plus the required {@code game} object. */
-    LevelDef level(String id, String text) {
-        Fields top = Fields.of(file, "", parse(text));
+    /** A level from the file's text: the scene parts plus the required {@code game} object. */
+    LevelDef level(String id) {
+        Fields top = parse();
         String format = header(top);
         if (!format.equals(LEVEL_FORMAT)) {
             throw top.fail("format", "format must be " + Echo.quote(LEVEL_FORMAT) + " for a level but was " + Echo.quote(format));
@@ -57,8 +57,8 @@ final class SceneReader {
     }
 
     /** Either kind of file, read as what its format says: a level's game part is checked too. */
-    SceneFiles.Checked file(String id, String text) {
-        Fields top = Fields.of(file, "", parse(text));
+    SceneFiles.Checked file(String id) {
+        Fields top = parse();
         String format = header(top);
         SceneDef scene = sceneParts(top);
         if (!format.equals(LEVEL_FORMAT)) {
@@ -71,9 +71,9 @@ final class SceneReader {
         return new SceneFiles.Checked("level", scene);
     }
 
-    /** The file's tree, its bodies already read into {@link #bodies}; one reader reads one text. */
-    private Node parse(String text) {
-        return new NodeParser(file, StreamedBodies.FIELD, bodies).parse(text);
+    /** The file's top level, its bodies already read into {@link #bodies}; one reader reads its text once. */
+    private Fields parse() {
+        return Fields.top(source, new NodeParser(source, StreamedBodies.FIELD, bodies).parse());
     }
 
     private String header(Fields top) {
@@ -105,8 +105,8 @@ final class SceneReader {
 
     /** The accuracy the scene needs: at least one of the two bounds, each a positive number. */
     private AccuracyDef accuracy(Fields f) {
-        double position = f.number("position", Double.POSITIVE_INFINITY, Fields.Bound.positive());
-        double energy = f.number("energy", Double.POSITIVE_INFINITY, Fields.Bound.positive());
+        double position = f.number("position", Double.POSITIVE_INFINITY, Bound.positive());
+        double energy = f.number("energy", Double.POSITIVE_INFINITY, Bound.positive());
         f.finish();
         if (!f.has("position") && !f.has("energy")) {
             throw f.fail(f.path() + " must state position, energy or both but was empty");

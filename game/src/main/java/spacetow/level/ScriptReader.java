@@ -41,7 +41,7 @@ final class ScriptReader {
     }
 
     private static KinematicScript.Segment segment(Fields f) {
-        double duration = f.number("duration", Fields.Bound.positive());
+        double duration = f.number("duration", Bound.positive());
         Vec2 v = f.vec("velocity", Vec2.ZERO);
         double w = f.number("angularVelocity", 0.0);
         f.finish();
@@ -50,7 +50,7 @@ final class ScriptReader {
 
     /** One waypoint, whose time must come after {@code previous[0]} (the waypoint before, or time 0). */
     private static KinematicScript.Waypoint waypoint(Fields f, double[] previous) {
-        double time = f.number("time", Fields.Bound.positive());
+        double time = f.number("time", Bound.positive());
         if (!(time > previous[0])) {
             throw f.fail("time", f.pathOf("time") + " must be after " + previous[0] + " (the waypoint before) but was "
                     + time);

@@ -25,10 +25,10 @@ final class ShapeReader {
         List<ShapeDef> shapes = new ArrayList<>();
         switch (kind) {
             case "circle" -> shapes.add(new ShapeDef.Circle(f.vec("center", Vec2.ZERO),
-                    f.number("radius", Fields.Bound.positive())));
+                    f.number("radius", Bound.positive())));
             case "edge" -> {
                 Vec2[] ends = ends(f);
-                shapes.add(new ShapeDef.Edge(ends[0], ends[1], f.number("depth", 0.0, Fields.Bound.nonNegative())));
+                shapes.add(new ShapeDef.Edge(ends[0], ends[1], f.number("depth", 0.0, Bound.nonNegative())));
             }
             case "line" -> {
                 Vec2[] ends = ends(f);
@@ -75,8 +75,8 @@ final class ShapeReader {
     }
 
     private static ShapeDef.Polygon box(Fields f) {
-        double hw = f.number("halfWidth", Fields.Bound.positive());
-        double hh = f.number("halfHeight", Fields.Bound.positive());
+        double hw = f.number("halfWidth", Bound.positive());
+        double hh = f.number("halfHeight", Bound.positive());
         Vec2 center = f.vec("center", Vec2.ZERO);
         Rot rot = Rot.of(f.number("angle", 0.0));
         List<Vec2> corners = new ArrayList<>();
@@ -98,7 +98,7 @@ final class ShapeReader {
     private static List<ShapeDef> chain(Fields f) {
         List<Vec2> points = f.list("points", true, Fields.Element::vec);
         boolean closed = f.bool("closed", false);
-        double depth = f.number("depth", 0.0, Fields.Bound.nonNegative());
+        double depth = f.number("depth", 0.0, Bound.nonNegative());
         if (points.size() < 2) {
             throw f.fail("points", f.pathOf("points") + " has " + points.size() + " points, needs at least 2");
         }

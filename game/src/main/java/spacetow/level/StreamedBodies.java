@@ -21,15 +21,15 @@ import spacetow.input.FormatException;
 final class StreamedBodies implements NodeParser.Items {
     static final String FIELD = "bodies";
 
-    private final String file;
+    private final JsonSource source;
     /** Named bodies in file order, for the unique-name check and the references of connectors and joints. */
     private final Map<String, BodyDef> byName = new LinkedHashMap<>();
     private final List<BodyDef> bodies = new ArrayList<>();
     private FormatException mistake;
     private Node placeholder;
 
-    StreamedBodies(String file) {
-        this.file = file;
+    StreamedBodies(JsonSource source) {
+        this.source = source;
     }
 
     @Override
@@ -38,7 +38,7 @@ final class StreamedBodies implements NodeParser.Items {
             return;
         }
         try {
-            bodies.add(BodyReader.body(Fields.of(file, FIELD + "[" + index + "]", item), byName));
+            bodies.add(BodyReader.body(Fields.item(source, FIELD, index, item), byName));
         } catch (FormatException e) {
             mistake = e;
         }

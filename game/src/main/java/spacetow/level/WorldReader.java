@@ -26,7 +26,7 @@ final class WorldReader {
     WorldDef world(Fields f) {
         WorldDef world = new WorldDef(
                 f.vec("gravity", WorldDef.DEFAULT_GRAVITY),
-                f.number("deltaT", WorldDef.DEFAULT_DELTA_T, Fields.Bound.between(1e-6, 1.0, "from 0.000001 to 1")),
+                f.number("deltaT", WorldDef.DEFAULT_DELTA_T, Bound.between(1e-6, 1.0, "from 0.000001 to 1")),
                 f.integer("iterations", WorldDef.DEFAULT_ITERATIONS, 1, 100_000),
                 f.integer("substeps", WorldDef.DEFAULT_SUBSTEPS, 1, 1000),
                 f.string("integrator", null),
@@ -68,9 +68,9 @@ final class WorldReader {
      */
     private SleepSettings sleep(Fields f) {
         boolean enabled = f.bool("enabled", true);
-        double linear = f.number("linearTolerance", SleepSettings.DEFAULT_LINEAR_TOLERANCE, Fields.Bound.nonNegative());
-        double angular = f.number("angularTolerance", SleepSettings.DEFAULT_ANGULAR_TOLERANCE, Fields.Bound.nonNegative());
-        double time = f.number("timeToSleep", SleepSettings.DEFAULT_TIME_TO_SLEEP, Fields.Bound.positive());
+        double linear = f.number("linearTolerance", SleepSettings.DEFAULT_LINEAR_TOLERANCE, Bound.nonNegative());
+        double angular = f.number("angularTolerance", SleepSettings.DEFAULT_ANGULAR_TOLERANCE, Bound.nonNegative());
+        double time = f.number("timeToSleep", SleepSettings.DEFAULT_TIME_TO_SLEEP, Bound.positive());
         f.finish();
         return new SleepSettings(enabled, linear, angular, time);
     }
