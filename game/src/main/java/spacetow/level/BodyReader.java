@@ -15,6 +15,9 @@ final class BodyReader {
     static final double DEFAULT_FRICTION = 0.3;
     static final double DEFAULT_RESTITUTION = 0.5;
 
+    /** Made once: {@code values()} makes a new array each time, and a scene may have a million bodies. */
+    private static final BodyKind[] KINDS = BodyKind.values();
+
     private BodyReader() {
     }
 
@@ -29,7 +32,7 @@ final class BodyReader {
         double angle = f.number("angle", 0.0);
         Vec2 velocity = f.vec("velocity", Vec2.ZERO);
         double angularVelocity = f.number("angularVelocity", 0.0);
-        ShapeDef shape = ShapeReader.shape(f.object("shape"), false).get(0);
+        ShapeDef shape = ShapeReader.one(f.object("shape"));
         double density = f.number("density", 1.0, Bound.nonNegative());
         // Moving bodies divide by their mass and inertia, so they need an area and a positive density.
         boolean moving = type != BodyKind.STATIC;
@@ -79,7 +82,7 @@ final class BodyReader {
 
     private static BodyKind bodyKind(Fields f) {
         String type = f.string("type");
-        for (BodyKind kind : BodyKind.values()) {
+        for (BodyKind kind : KINDS) {
             if (kind.fileName().equals(type)) {
                 return kind;
             }

@@ -16,38 +16,44 @@ final class ShapeReader {
     private ShapeReader() {
     }
 
+    /** One shape of a body (no chains). */
+    static ShapeDef one(Fields f) {
+        String kind = f.string("kind");
+        ShapeDef shape = single(f, kind, false);
+        f.finish();
+        return shape;
+    }
+
     /**
      * One shape, or for a {@code chain} (allowed in walls only) the edges it stands for. Reads
      * {@code kind} first so that the fields expected in the message are the ones of that kind.
      */
     static List<ShapeDef> shape(Fields f, boolean allowChain) {
         String kind = f.string("kind");
-        List<ShapeDef> shapes = new ArrayList<>();
-        switch (kind) {
-            case "circle" -> shapes.add(new ShapeDef.Circle(f.vec("center", Vec2.ZERO),
-                    f.number("radius", Bound.positive())));
+        List<ShapeDef> shapes = allowChain && kind.equals("chain") ? chain(f) : List.of(single(f, kind, allowChain));
+        f.finish();
+        return shapes;
+    }
+
+    /** A shape that is not a chain, of kind {@code kind}; a chain is refused (as out of place or unknown). */
+    private static ShapeDef single(Fields f, String kind, boolean allowChain) {
+        return switch (kind) {
+            case "circle" -> new ShapeDef.Circle(f.vec("center", Vec2.ZERO), f.number("radius", Bound.positive()));
             case "edge" -> {
                 Vec2[] ends = ends(f);
-                shapes.add(new ShapeDef.Edge(ends[0], ends[1], f.number("depth", 0.0, Bound.nonNegative())));
+                yield new ShapeDef.Edge(ends[0], ends[1], f.number("depth", 0.0, Bound.nonNegative()));
             }
             case "line" -> {
                 Vec2[] ends = ends(f);
-                shapes.add(new ShapeDef.Line(ends[0], ends[1]));
+                yield new ShapeDef.Line(ends[0], ends[1]);
             }
-            case "polygon" -> shapes.add(polygon(f, f.list("vertices", true, Fields.Element::vec)));
-            case "box" -> shapes.add(box(f));
-            case "chain" -> {
-                if (!allowChain) {
-                    throw f.fail("kind", f.pathOf("kind") + " 'chain' is only allowed in game.walls.shapes,"
-                            + " expected circle, edge, line, polygon or box");
-                }
-                shapes.addAll(chain(f));
-            }
+            case "polygon" -> polygon(f, f.list("vertices", true, Fields.Element::vec));
+            case "box" -> box(f);
+            case "chain" -> throw f.fail("kind", f.pathOf("kind") + " 'chain' is only allowed in game.walls.shapes,"
+                    + " expected circle, edge, line, polygon or box");
             default -> throw f.fail("kind", f.pathOf("kind") + " must be one of circle, edge, line, polygon, box"
                     + (allowChain ? ", chain" : "") + " but was " + Echo.quote(kind));
-        }
-        f.finish();
-        return shapes;
+        };
     }
 
     /** The {@code start} and {@code end} of a segment, which must differ. */
