@@ -1,8 +1,6 @@
 package spacetow.level;
 
 import java.util.List;
-import java.util.Map;
-import java.util.TreeMap;
 import spacetow.input.Echo;
 
 /**
@@ -12,10 +10,9 @@ import spacetow.input.Echo;
  * the order the user wrote them.
  *
  * <p>Compact, because a file may hold millions of values (a scene's bodies are streamed, but one
- * body, a level's walls or a polygon may be large): an object keeps its names and values in two
- * arrays (looked up by a scan, or through a name index once it has more than
- * {@link #SCANNED_FIELDS} fields; objects with the same names in the same order share one array of
- * them), an array its items in one, and no value keeps an empty collection of its own. What only a
+ * body, a level's walls or a polygon may be large): an object keeps its values in an array and its
+ * names as {@link FieldNames}, which objects with the same names in the same order share, an array
+ * its items in one, and no value keeps an empty collection of its own. What only a
  * message needs is not kept: a key's place is found from its value's ({@link JsonSource#keyOf}),
  * a number's characters are read from the file's text ({@link #text(JsonSource)}).
  */
@@ -31,9 +28,6 @@ final class Node {
         }
     }
 
-    /** Objects with up to this many fields are searched by a scan; larger ones get a name index. */
-    private static final int SCANNED_FIELDS = 8;
-    private static final String[] NO_NAMES = new String[0];
     private static final Node[] NO_NODES = new Node[0];
 
     final Kind kind;
@@ -45,19 +39,11 @@ final class Node {
     private final String text;
     final double number;
     final boolean integral;
-    /** An object's field names, in file order (empty for anything else); shared, never changed. */
-    private final String[] names;
+    /** An object's field names, in file order (none for anything else). */
+    private final FieldNames names;
     /** An object's field values, in the order of {@link #names}, or an array's items. */
     private final Node[] values;
-    /**
-     * One bit per field name's hash modulo 32: a name whose bit is clear is not a field, so the
-     * many asks for absent fields (a body has two dozen, a file sets a few) end without a scan.
-     */
-    private final int nameBits;
-    /** Field name to its place in {@link #names}, for objects with many fields; only looked up, never iterated. */
-    private final Map<String, Integer> nameIndex;
-
-    private Node(Kind kind, int line, int column, int offset, String text, double number, boolean integral, String[] names,
+    private Node(Kind kind, int line, int column, int offset, String text, double number, boolean integral, FieldNames names,
             Node[] values) {
         this.kind = kind;
         this.line = line;
@@ -68,26 +54,24 @@ final class Node {
         this.integral = integral;
         this.names = names;
         this.values = values;
-        this.nameBits = bitsOf(names);
-        this.nameIndex = names.length > SCANNED_FIELDS ? indexOf(names) : null;
     }
 
     static Node scalar(Kind kind, int line, int column, int offset, String text) {
-        return new Node(kind, line, column, offset, text, 0.0, false, NO_NAMES, NO_NODES);
+        return new Node(kind, line, column, offset, text, 0.0, false, FieldNames.NONE, NO_NODES);
     }
 
     /** A number starting at {@code offset}; its text is read from the file when a message shows it. */
     static Node number(int line, int column, int offset, double number, boolean integral) {
-        return new Node(Kind.NUMBER, line, column, offset, null, number, integral, NO_NAMES, NO_NODES);
+        return new Node(Kind.NUMBER, line, column, offset, null, number, integral, FieldNames.NONE, NO_NODES);
     }
 
-    /** An object of the fields {@code names} (distinct, in file order; kept as given, not copied) with their values. */
-    static Node object(int line, int column, int offset, String[] names, List<Node> values) {
+    /** An object of the fields {@code names} with their values, in the same order. */
+    static Node object(int line, int column, int offset, FieldNames names, List<Node> values) {
         return new Node(Kind.OBJECT, line, column, offset, "{...}", 0.0, false, names, values.toArray(NO_NODES));
     }
 
     static Node array(int line, int column, int offset, List<Node> items) {
-        return new Node(Kind.ARRAY, line, column, offset, "[...]", 0.0, false, NO_NAMES, items.toArray(NO_NODES));
+        return new Node(Kind.ARRAY, line, column, offset, "[...]", 0.0, false, FieldNames.NONE, items.toArray(NO_NODES));
     }
 
     /** A place in a file as one number: line in the high 32 bits, column in the low. */
@@ -108,29 +92,17 @@ final class Node {
 
     /** The place of this object's field {@code name} among its fields, or -1. */
     int find(String name) {
-        if ((nameBits & bitOf(name)) == 0) {
-            return -1;
-        }
-        if (nameIndex != null) {
-            Integer at = nameIndex.get(name);
-            return at == null ? -1 : at;
-        }
-        for (int i = 0; i < names.length; i++) {
-            if (names[i].equals(name)) {
-                return i;
-            }
-        }
-        return -1;
+        return names.find(name);
     }
 
     /** How many fields this object has. */
     int fieldCount() {
-        return names.length;
+        return names.count();
     }
 
     /** The name of this object's field {@code i}, in file order. */
     String name(int i) {
-        return names[i];
+        return names.get(i);
     }
 
     /** The value of this object's field {@code i}, in file order. */
@@ -156,25 +128,5 @@ final class Node {
     /** The value for messages: strings quoted, everything else as written. */
     String shown(JsonSource source) {
         return kind == Kind.STRING ? Echo.quote(text) : text(source);
-    }
-
-    private static int bitOf(String name) {
-        return 1 << (name.hashCode() & 31);
-    }
-
-    private static int bitsOf(String[] names) {
-        int bits = 0;
-        for (String name : names) {
-            bits |= bitOf(name);
-        }
-        return bits;
-    }
-
-    private static Map<String, Integer> indexOf(String[] names) {
-        Map<String, Integer> index = new TreeMap<>();
-        for (int i = 0; i < names.length; i++) {
-            index.put(names[i], i);
-        }
-        return index;
     }
 }

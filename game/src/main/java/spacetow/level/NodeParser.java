@@ -85,8 +85,9 @@ final class NodeParser {
     private final List<String>[] scratchNames = scratch();
     private final List<Node>[] scratchNodes = scratch();
     /** The names of the last object read at each depth: the next one with the same names shares them. */
-    private final String[][] lastNames = new String[MAX_DEPTH + 1][];
+    private final FieldNames[] lastNames = new FieldNames[MAX_DEPTH + 1];
     private final SharedTexts sharedTexts = new SharedTexts();
+    private final SharedNumbers sharedNumbers = new SharedNumbers();
 
     NodeParser(JsonSource source) {
         this(source, null, null);
@@ -225,7 +226,7 @@ final class NodeParser {
             throw new FormatException(file, line, column, "a number written with " + length + " characters, more than the "
                     + MAX_NUMBER_CHARS + " a scene or level may use for one");
         }
-        return p.getDoubleValue();
+        return sharedNumbers.of(p);
     }
 
     /** Entering an object or array at (line, column): refused when it would nest deeper than {@link #MAX_DEPTH}. */
@@ -262,7 +263,8 @@ final class NodeParser {
             boolean streamed = next(p) == JsonToken.START_ARRAY && depth == 1 && name.equals(streamedField);
             fields.add(streamed ? streamedArray(p) : value(p));
         }
-        Node object = Node.object(line, column, offset, namesOf(names), fields);
+        lastNames[depth] = FieldNames.of(names, lastNames[depth]);
+        Node object = Node.object(line, column, offset, lastNames[depth], fields);
         names.clear();
         fields.clear();
         depth--;
@@ -281,23 +283,6 @@ final class NodeParser {
                     + " characters, more than the " + MAX_STRING_CHARS + " a scene or level may hold in one");
         }
         return p.currentName();
-    }
-
-    /** The names of the object just read: the array of the last object at this depth when they are the same names. */
-    private String[] namesOf(List<String> names) {
-        String[] last = lastNames[depth];
-        if (last != null && last.length == names.size()) {
-            int i = 0;
-            while (i < last.length && last[i].equals(names.get(i))) {
-                i++;
-            }
-            if (i == last.length) {
-                return last;
-            }
-        }
-        String[] own = names.toArray(new String[0]);
-        lastNames[depth] = own;
-        return own;
     }
 
     private Node array(ParserBase p, int line, int column, int offset) throws IOException {
