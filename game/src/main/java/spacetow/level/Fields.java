@@ -204,7 +204,7 @@ final class Fields {
         for (int i = 0; i < node.fieldCount(); i++) {
             boolean wasAsked = i < MASKED_FIELDS ? (asked & (1L << i)) != 0 : expected.contains(node.name(i));
             if (!wasAsked) {
-                long key = source.keyOf(node.value(i));
+                long key = source.keyOf(node.offset, node.line, node.column, node.name(i));
                 throw new FormatException(file, (int) (key >>> 32), (int) key, "unknown field " + Echo.quote(node.name(i))
                         + " in " + nameOf(path()) + ", expected one of " + String.join(", ", expected.names()));
             }

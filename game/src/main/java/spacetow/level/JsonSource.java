@@ -1,5 +1,8 @@
 package spacetow.level;
 
+import com.fasterxml.jackson.core.JsonLocation;
+import com.fasterxml.jackson.core.JsonParser;
+import com.fasterxml.jackson.core.JsonToken;
 import java.io.IOException;
 import java.io.Reader;
 import java.io.StringReader;
@@ -28,8 +31,13 @@ final class JsonSource {
 
     /** The text as the parser reads it. */
     Reader reader() throws IOException {
+        return readerFrom(0);
+    }
+
+    /** The text as the parser reads it, from {@code offset} on. */
+    private Reader readerFrom(int offset) throws IOException {
         Reader reader = new StringReader(text);
-        reader.skip(skipped);
+        reader.skip(skipped + (long) offset);
         return reader;
     }
 
@@ -48,50 +56,29 @@ final class JsonSource {
     }
 
     /**
-     * Where the key of the field whose value is {@code value} is written, as {@link Node#position}
-     * encodes it: found by reading back from the value over the colon to the key's opening quote
-     * (a quote inside a key is escaped by an odd number of backslashes), counting line breaks as the
-     * parser does ({@code \n}, {@code \r} and {@code \r\n} each one).
+     * Where the first key {@code name} of the object that starts at {@code offset}, {@code line} and
+     * {@code column} is written, as {@link Node#position} encodes it: found by reading the object
+     * again with the same parser, so the place is the one the parser itself gives the key (its
+     * lines count from the object's, and so do its columns on the object's first line). Only a
+     * message needs it, so the first reading keeps no key's place.
      */
-    long keyOf(Node value) {
-        int valueAt = value.offset + skipped;
-        int at = valueAt - 1;
-        int breaks = 0;
-        for (int pass = 0; pass < 2; pass++) {
-            for (; isWhitespace(text.charAt(at)); at--) {
-                breaks += isBreak(at) ? 1 : 0;
+    long keyOf(int offset, int line, int column, String name) {
+        try (JsonParser again = NodeParser.FACTORY.createParser(readerFrom(offset))) {
+            int depth = 0;
+            for (JsonToken t = again.nextToken(); t != null; t = again.nextToken()) {
+                if (t == JsonToken.START_OBJECT || t == JsonToken.START_ARRAY) {
+                    depth++;
+                } else if (t == JsonToken.END_OBJECT || t == JsonToken.END_ARRAY) {
+                    depth--;
+                } else if (t == JsonToken.FIELD_NAME && depth == 1 && again.currentName().equals(name)) {
+                    JsonLocation at = again.currentTokenLocation();
+                    int atColumn = at.getLineNr() == 1 ? column + at.getColumnNr() - 1 : at.getColumnNr();
+                    return Node.position(line + at.getLineNr() - 1, atColumn);
+                }
             }
-            at--; // the colon, then the key's closing quote
+        } catch (IOException e) {
+            throw new IllegalStateException("the object at offset " + offset + " of " + file + " reads differently again", e);
         }
-        while (text.charAt(at) != '"' || backslashesBefore(at) % 2 == 1) {
-            at--;
-        }
-        int line = value.line - breaks;
-        if (breaks == 0) {
-            return Node.position(line, value.column - (valueAt - at));
-        }
-        int lineStart = at;
-        while (lineStart > skipped && text.charAt(lineStart - 1) != '\n' && text.charAt(lineStart - 1) != '\r') {
-            lineStart--;
-        }
-        return Node.position(line, at - lineStart + 1);
-    }
-
-    private static boolean isWhitespace(char c) {
-        return c == ' ' || c == '\t' || c == '\n' || c == '\r';
-    }
-
-    /** Whether the character at {@code at} ends a line: a {@code \n}, or a {@code \r} not followed by one. */
-    private boolean isBreak(int at) {
-        char c = text.charAt(at);
-        return c == '\n' || c == '\r' && (at + 1 >= text.length() || text.charAt(at + 1) != '\n');
-    }
-
-    private int backslashesBefore(int at) {
-        int count = 0;
-        while (text.charAt(at - 1 - count) == '\\') {
-            count++;
-        }
-        return count;
+        throw new IllegalStateException("the object at offset " + offset + " of " + file + " has no key " + name);
     }
 }

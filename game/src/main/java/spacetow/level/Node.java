@@ -13,7 +13,7 @@ import spacetow.input.Echo;
  * body, a level's walls or a polygon may be large): an object keeps its values in an array and its
  * names as {@link FieldNames}, which objects with the same names in the same order share, an array
  * its items in one, and no value keeps an empty collection of its own. What only a
- * message needs is not kept: a key's place is found from its value's ({@link JsonSource#keyOf}),
+ * message needs is not kept: a key's place is found by reading its object again ({@link JsonSource#keyOf}),
  * a number's characters are read from the file's text ({@link #text(JsonSource)}).
  */
 final class Node {

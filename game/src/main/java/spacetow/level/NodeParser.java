@@ -50,7 +50,7 @@ final class NodeParser {
     /** The longest number as written, in characters (more digits than a double can hold, many times). */
     static final int MAX_NUMBER_CHARS = 1_000;
 
-    private static final JsonFactory FACTORY = JsonFactory.builder()
+    static final JsonFactory FACTORY = JsonFactory.builder()
             .streamReadConstraints(StreamReadConstraints.builder().maxNestingDepth(MAX_DEPTH + 1)
                     .maxStringLength(Integer.MAX_VALUE).maxNameLength(Integer.MAX_VALUE)
                     .maxNumberLength(Integer.MAX_VALUE).build())
@@ -61,6 +61,9 @@ final class NodeParser {
 
     /** Takes the items of the streamed array, each as soon as it has been read, in file order. */
     interface Items {
+        /** Whether the next item is wanted: one that is not is still read and checked as JSON, but not built. */
+        boolean wanted();
+
         void item(int index, Node item);
 
         /** The (empty) array left in the tree in place of the streamed one, once all its items are read. */
@@ -73,6 +76,8 @@ final class NodeParser {
     private final String streamedField;
     private final Items items;
     private int depth;
+    /** Whether values are being built: not while the items the {@link Items} no longer want are read. */
+    private boolean building = true;
     /** The values read so far, every one counted, built or not. */
     private long values;
     private int overLine;
@@ -187,9 +192,10 @@ final class NodeParser {
     }
 
     /**
-     * The value at the current token. Its place is the parser's for the token: line, column and
-     * offset as the token's {@link JsonLocation} would give them (Jackson's own numbers for the
-     * token count the column and offset from one where the location counts from zero).
+     * The value at the current token, or null when not {@link #building} (checked all the same).
+     * Its place is the parser's for the token: line, column and offset as the token's
+     * {@link JsonLocation} would give them (Jackson's own numbers for the token count the column
+     * and offset from one where the location counts from zero).
      */
     private Node value(ParserBase p) throws IOException {
         int line = p.getTokenLineNr();
@@ -199,34 +205,38 @@ final class NodeParser {
         return switch (token) {
             case START_OBJECT -> object(p, line, column, offset);
             case START_ARRAY -> array(p, line, column, offset);
-            case VALUE_STRING -> Node.scalar(Node.Kind.STRING, line, column, offset, string(p, line, column, "string"));
-            case VALUE_NUMBER_INT -> Node.number(line, column, offset, number(p, line, column), true);
-            case VALUE_NUMBER_FLOAT -> Node.number(line, column, offset, number(p, line, column), false);
-            case VALUE_TRUE -> Node.scalar(Node.Kind.BOOLEAN, line, column, offset, "true");
-            case VALUE_FALSE -> Node.scalar(Node.Kind.BOOLEAN, line, column, offset, "false");
-            case VALUE_NULL -> Node.scalar(Node.Kind.NULL, line, column, offset, "null");
+            case VALUE_STRING, VALUE_NUMBER_INT, VALUE_NUMBER_FLOAT, VALUE_TRUE, VALUE_FALSE, VALUE_NULL -> {
+                checkLength(p, token, line, column);
+                yield building ? scalar(p, token, line, column, offset) : null;
+            }
             default -> throw new FormatException(file, line, column, "unexpected JSON token " + token);
         };
     }
 
-    /** A string's text, refused at its place when longer than {@link #MAX_STRING_CHARS}; short ones shared. */
-    private String string(JsonParser p, int line, int column, String what) throws IOException {
+    /** A string longer than {@link #MAX_STRING_CHARS} or a number longer than {@link #MAX_NUMBER_CHARS} refused at its place. */
+    private void checkLength(JsonParser p, JsonToken token, int line, int column) throws IOException {
         int length = p.getTextLength();
-        if (length > MAX_STRING_CHARS) {
-            throw new FormatException(file, line, column, "a " + what + " of " + length + " characters, more than the "
+        if (token == JsonToken.VALUE_STRING && length > MAX_STRING_CHARS) {
+            throw new FormatException(file, line, column, "a string of " + length + " characters, more than the "
                     + MAX_STRING_CHARS + " a scene or level may hold in one");
         }
-        return sharedTexts.of(p.getTextCharacters(), p.getTextOffset(), length);
-    }
-
-    /** A number's value, refused at its place when written with more than {@link #MAX_NUMBER_CHARS} characters. */
-    private double number(JsonParser p, int line, int column) throws IOException {
-        int length = p.getTextLength();
-        if (length > MAX_NUMBER_CHARS) {
+        if (token.isNumeric() && length > MAX_NUMBER_CHARS) {
             throw new FormatException(file, line, column, "a number written with " + length + " characters, more than the "
                     + MAX_NUMBER_CHARS + " a scene or level may use for one");
         }
-        return sharedNumbers.of(p);
+    }
+
+    /** The string, number, boolean or null at the current token; short strings and numbers shared. */
+    private Node scalar(JsonParser p, JsonToken token, int line, int column, int offset) throws IOException {
+        return switch (token) {
+            case VALUE_STRING -> Node.scalar(Node.Kind.STRING, line, column, offset,
+                    sharedTexts.of(p.getTextCharacters(), p.getTextOffset(), p.getTextLength()));
+            case VALUE_NUMBER_INT -> Node.number(line, column, offset, sharedNumbers.of(p), true);
+            case VALUE_NUMBER_FLOAT -> Node.number(line, column, offset, sharedNumbers.of(p), false);
+            case VALUE_TRUE -> Node.scalar(Node.Kind.BOOLEAN, line, column, offset, "true");
+            case VALUE_FALSE -> Node.scalar(Node.Kind.BOOLEAN, line, column, offset, "false");
+            default -> Node.scalar(Node.Kind.NULL, line, column, offset, "null");
+        };
     }
 
     /** Entering an object or array at (line, column): refused when it would nest deeper than {@link #MAX_DEPTH}. */
@@ -248,7 +258,7 @@ final class NodeParser {
             if (first >= 0) {
                 JsonLocation keyAt = p.currentTokenLocation();
                 throw new FormatException(file, keyAt.getLineNr(), keyAt.getColumnNr(), "duplicate field "
-                        + Echo.quote(name) + ", first given at line " + (int) (source.keyOf(fields.get(first)) >>> 32)
+                        + Echo.quote(name) + ", first given at line " + (int) (source.keyOf(offset, line, column, name) >>> 32)
                         + ", expected each field once");
             }
             names.add(name);
@@ -263,8 +273,11 @@ final class NodeParser {
             boolean streamed = next(p) == JsonToken.START_ARRAY && depth == 1 && name.equals(streamedField);
             fields.add(streamed ? streamedArray(p) : value(p));
         }
-        lastNames[depth] = FieldNames.of(names, lastNames[depth]);
-        Node object = Node.object(line, column, offset, lastNames[depth], fields);
+        Node object = null;
+        if (building) {
+            lastNames[depth] = FieldNames.of(names, lastNames[depth]);
+            object = Node.object(line, column, offset, lastNames[depth], fields);
+        }
         names.clear();
         fields.clear();
         depth--;
@@ -291,7 +304,7 @@ final class NodeParser {
         while (next(p) != JsonToken.END_ARRAY) {
             elements.add(value(p));
         }
-        Node array = Node.array(line, column, offset, elements);
+        Node array = building ? Node.array(line, column, offset, elements) : null;
         elements.clear();
         depth--;
         return array;
@@ -305,8 +318,14 @@ final class NodeParser {
         enter(line, column);
         int index = 0;
         while (next(p) != JsonToken.END_ARRAY) {
-            items.item(index++, value(p));
+            building = items.wanted();
+            Node item = value(p);
+            if (building) {
+                items.item(index, item);
+            }
+            index++;
         }
+        building = true;
         depth--;
         Node placeholder = Node.array(line, column, offset, List.of());
         items.streamedAs(placeholder);

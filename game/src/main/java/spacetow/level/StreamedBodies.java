@@ -15,8 +15,9 @@ import spacetow.input.FormatException;
  * the rest of the file is still parsed (a syntax error or a limit anywhere in it comes first, as
  * the whole file must be JSON before its meaning is checked), and the fields read before the bodies
  * (format, version, name, world) are still checked before them, so the error reported is the one
- * it would be if the whole file had been read first. After a mistake no more bodies are made: the
- * first mistake is the one reported.
+ * it would be if the whole file had been read first. After a mistake no more bodies are made, nor
+ * their trees (the parser still reads and checks them as JSON): the first mistake is the one
+ * reported.
  */
 final class StreamedBodies implements NodeParser.Items {
     static final String FIELD = "bodies";
@@ -32,11 +33,14 @@ final class StreamedBodies implements NodeParser.Items {
         this.source = source;
     }
 
+    /** No more bodies after a mistake: the first one is the one reported. */
+    @Override
+    public boolean wanted() {
+        return mistake == null;
+    }
+
     @Override
     public void item(int index, Node item) {
-        if (mistake != null) {
-            return;
-        }
         try {
             bodies.add(BodyReader.body(Fields.item(source, FIELD, index, item), byName));
         } catch (FormatException e) {

@@ -16,9 +16,9 @@ import spacetow.input.FormatException;
 
 /**
  * The parser keeps only where each value starts, from Jackson's numbers for the token, and finds a
- * key's place and a number's text from the file's text when a message needs them: every one of
- * them must be what Jackson's own locations and text say, whatever the line breaks, tabs, escapes,
- * byte-order mark or characters outside the basic plane of the file.
+ * key's place (reading its object again) and a number's text from the file's text when a message
+ * needs them: every one of them must be what Jackson's own locations and text say, whatever the
+ * line breaks, tabs, escapes, byte-order mark or characters outside the basic plane of the file.
  */
 class NodeParserLocationTest {
     /** Files whose keys, colons and values are spread over lines in every way JSON allows. */
@@ -54,8 +54,9 @@ class NodeParserLocationTest {
     /** Each value and key of the tree in file order, as "value line:column text" or "key line:column name". */
     private static void walk(JsonSource source, Node node, Node asKeyOf, List<String> out) {
         if (asKeyOf != null) {
-            long key = source.keyOf(node);
-            out.add("key " + (int) (key >>> 32) + ":" + (int) key + " " + asKeyOf.name(indexIn(asKeyOf, node)));
+            String name = asKeyOf.name(indexIn(asKeyOf, node));
+            long key = source.keyOf(asKeyOf.offset, asKeyOf.line, asKeyOf.column, name);
+            out.add("key " + (int) (key >>> 32) + ":" + (int) key + " " + name);
         }
         out.add("value " + node.line + ":" + node.column + " " + node.text(source));
         if (node.kind == Node.Kind.OBJECT) {
