@@ -20,9 +20,9 @@ import spacetow.input.FormatException;
  * Reads JSON text into a located {@link Node} tree with Jackson's streaming parser: every value
  * keeps the line, column and offset of its first character, read from the parser's numbers for
  * its token without making a {@link JsonLocation} (one per value would be most of what reading a
- * large scene makes; {@code NodeParserLocationTest} holds them to Jackson's locations). Syntax errors, duplicate
- * keys, trailing content and the size limits ({@code docs/scene-format.md#limits}) are reported
- * here as {@link FormatException}s; meaning is checked later.
+ * large scene makes; {@code NodeParserLocationTest} holds them to Jackson's locations). Syntax
+ * errors, duplicate keys, trailing content and the size limits ({@code docs/scene-format.md#limits})
+ * are reported here as {@link FormatException}s; meaning is checked later.
  *
  * <p>The limits are ours, not Jackson's, so every refusal names the place, the limit and how large
  * the input was: Jackson's own constraints are set beyond ours and only catch what ours cannot (they
@@ -34,7 +34,8 @@ import spacetow.input.FormatException;
  *
  * <p>One array may be streamed ({@link Items}): the items of a field of the top-level object (a
  * scene's bodies) are handed over one by one as each is read, and the tree keeps only an empty
- * array in their place, so the whole file is never held as a tree.
+ * array in their place, so the whole file is never held as a tree; the items no longer wanted
+ * (those after a mistaken body) are read and checked alike but not built.
  */
 final class NodeParser {
     /** Deep nesting has no use in a scene; this bounds the recursion. */
