@@ -15,30 +15,34 @@ import spacetow.input.FormatException;
  * the rest of the file is still parsed (a syntax error or a limit anywhere in it comes first, as
  * the whole file must be JSON before its meaning is checked), and the fields read before the bodies
  * (format, version, name, world) are still checked before them, so the error reported is the one
- * it would be if the whole file had been read first. After a mistake no more bodies are made: the
- * first mistake is the one reported.
+ * it would be if the whole file had been read first. After a mistake no more bodies are made, nor
+ * their trees (the parser still reads and checks them as JSON): the first mistake is the one
+ * reported.
  */
 final class StreamedBodies implements NodeParser.Items {
     static final String FIELD = "bodies";
 
-    private final String file;
+    private final JsonSource source;
     /** Named bodies in file order, for the unique-name check and the references of connectors and joints. */
     private final Map<String, BodyDef> byName = new LinkedHashMap<>();
     private final List<BodyDef> bodies = new ArrayList<>();
     private FormatException mistake;
     private Node placeholder;
 
-    StreamedBodies(String file) {
-        this.file = file;
+    StreamedBodies(JsonSource source) {
+        this.source = source;
+    }
+
+    /** No more bodies after a mistake: the first one is the one reported. */
+    @Override
+    public boolean wanted() {
+        return mistake == null;
     }
 
     @Override
     public void item(int index, Node item) {
-        if (mistake != null) {
-            return;
-        }
         try {
-            bodies.add(BodyReader.body(Fields.of(file, FIELD + "[" + index + "]", item), byName));
+            bodies.add(BodyReader.body(Fields.item(source, FIELD, index, item), byName));
         } catch (FormatException e) {
             mistake = e;
         }
