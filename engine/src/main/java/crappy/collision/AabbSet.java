@@ -84,6 +84,7 @@ public final class AabbSet {
 
     /** Closed-interval overlap of proxies i and j (touching counts, so no contact is missed). */
     public boolean overlaps(int i, int j) {
-        return minX[i] <= maxX[j] && minX[j] <= maxX[i] && minY[i] <= maxY[j] && minY[j] <= maxY[i];
+        // & rather than &&: four well-mixed outcomes are cheaper computed than branched on
+        return minX[i] <= maxX[j] & minX[j] <= maxX[i] & minY[i] <= maxY[j] & minY[j] <= maxY[i];
     }
 }

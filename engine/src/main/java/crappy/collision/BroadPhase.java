@@ -175,8 +175,11 @@ public final class BroadPhase {
                 if (s.minX(j) > reach) {
                     break;
                 }
-                // report in the first row both span, so a pair sharing several rows appears once
-                if (Math.max(firstRow[i], firstRow[j]) == row && s.overlaps(i, j) && s.id(i) != s.id(j)) {
+                // report in the first row both span, so a pair sharing several rows appears once.
+                // The tests are combined without short-circuits: whether boxes of neighbouring rows
+                // meet is close to a coin toss, which a branch per test would mispredict
+                boolean firstShared = Math.max(firstRow[i], firstRow[j]) == row;
+                if (firstShared & s.overlaps(i, j) & s.id(i) != s.id(j)) {
                     out.add(s.id(i), s.id(j));
                 }
             }

@@ -49,6 +49,11 @@ public final class NarrowPhase {
      */
     public void collide(Shape a, Pose ta, int smoothA, Shape b, Pose tbGiven, int smoothB, double margin,
             Manifold out) {
+        if (a instanceof CircleShape ca && b instanceof CircleShape cb) {
+            // the pair a pile of circles is made of, taken before the general dispatch by rank
+            circleCircle(ca, ta, cb, tbGiven, margin, out);
+            return;
+        }
         Pose tb = tbGiven == ta ? sharedB.set(ta.x, ta.y, ta.cos, ta.sin) : tbGiven;
         if (rank(a) > rank(b)) {
             collideOrdered(b, tb, smoothB, a, ta, smoothA, margin, out);
@@ -56,6 +61,14 @@ public final class NarrowPhase {
         } else {
             collideOrdered(a, ta, smoothA, b, tb, smoothB, margin, out);
         }
+    }
+
+    private static void circleCircle(CircleShape a, Pose ta, CircleShape b, Pose tb, double margin, Manifold out) {
+        double ax = ta.worldX(a.center().x(), a.center().y());
+        double ay = ta.worldY(a.center().x(), a.center().y());
+        double bx = tb.worldX(b.center().x(), b.center().y());
+        double by = tb.worldY(b.center().x(), b.center().y());
+        CircleContacts.circleCircle(ax, ay, a.radius(), bx, by, b.radius(), margin, out);
     }
 
     /** Circle < polygon < edge < line: each routine takes its shapes in this order. */
@@ -97,15 +110,9 @@ public final class NarrowPhase {
         }
     }
 
-    /** Circle (world centre, radius) as shape A against B; the normal points from the circle to B. */
+    /** Circle (world centre, radius) as shape A against B, not a circle; the normal points from the circle to B. */
     private void circleAgainst(double cx, double cy, double r, Shape b, Pose tb, int smoothB, double margin,
             Manifold out) {
-        if (b instanceof CircleShape cb) {
-            double bx = tb.worldX(cb.center().x(), cb.center().y());
-            double by = tb.worldY(cb.center().x(), cb.center().y());
-            CircleContacts.circleCircle(cx, cy, r, bx, by, cb.radius(), margin, out);
-            return;
-        }
         if (b instanceof PolygonShape pb) {
             CircleContacts.polygonCircle(tb.polygon(pb), cx, cy, r, margin, out);
         } else if (b instanceof EdgeShape eb) {

@@ -26,7 +26,9 @@ public final class PairBuffer {
         if (size == pairs.length) {
             pairs = Arrays.copyOf(pairs, size * 2);
         }
-        pairs[size++] = a < b ? pack(a, b) : pack(b, a);
+        // min and max rather than a comparison: the broad phase meets ids in x order, not id order,
+        // so a branch on which is lower would be mispredicted about every other pair
+        pairs[size++] = pack(Math.min(a, b), Math.max(a, b));
     }
 
     static long pack(int low, int high) {

@@ -428,7 +428,8 @@ public final class Body {
 
     /** True when a connector with collisions disabled joins this body to {@code other}. */
     public boolean cannotCollideWith(Body other) {
-        return Arrays.binarySearch(cannotCollide, other.id) >= 0;
+        // most bodies have no such connector: skip the search, which the narrow phase asks per pair
+        return cannotCollide.length != 0 && Arrays.binarySearch(cannotCollide, other.id) >= 0;
     }
 
     public double restitution() {

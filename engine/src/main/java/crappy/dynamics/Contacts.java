@@ -46,6 +46,12 @@ public final class Contacts {
     private final PairBuffer neighbours = new PairBuffer();
     private final AabbSet wakeBounds = new AabbSet();
     private final Pose wakePose = new Pose();
+    /**
+     * Whether a body of some contact in {@link #contacts} had callbacks when the contact was made:
+     * without one the callback stage has nobody to tell and skips its pass over the contacts. No
+     * user code runs between the narrow phase and the callbacks, so none can be set meanwhile.
+     */
+    private boolean contactsHaveCallbacks;
 
     /**
      * Broad phase ({@link PairFinder}). Reads every body's shape and transform and moving bodies'
@@ -76,6 +82,7 @@ public final class Contacts {
     /** One narrow-phase pass over every pair; true when it woke a body (its contacts are then incomplete). */
     private boolean collideOnce() {
         contacts.clear();
+        contactsHaveCallbacks = false;
         wokenCount = 0;
         PairBuffer pairs = pairFinder.pairs();
         for (int k = 0, n = pairs.size(); k < n; k++) {
@@ -93,6 +100,7 @@ public final class Contacts {
                     wakeSleeperOf(a, b);
                 }
                 contacts.add(a, b, manifold);
+                contactsHaveCallbacks |= a.callbacks() != BodyCallbacks.NONE | b.callbacks() != BodyCallbacks.NONE;
             }
         }
         return wokenCount > 0;
@@ -201,7 +209,9 @@ public final class Contacts {
      * touched anything, in id order. Reads contacts; writes nothing.
      */
     public void dispatchCallbacks() {
-        callbacks.dispatch(contacts, pairFinder.maxBodyIndex());
+        if (contactsHaveCallbacks) {
+            callbacks.dispatch(contacts, pairFinder.maxBodyIndex());
+        }
     }
 
     /**
@@ -230,5 +240,6 @@ public final class Contacts {
     public void restore(WarmStartState state) {
         cache.restore(state);
         contacts.clear();
+        contactsHaveCallbacks = false;
     }
 }

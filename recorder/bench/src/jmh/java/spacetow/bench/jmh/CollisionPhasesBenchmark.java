@@ -13,20 +13,23 @@ import org.openjdk.jmh.annotations.State;
 
 /**
  * The broad and narrow phases, through whole updates (the engine's collision code is internal): a
- * lattice of {@code side²} still diamonds ({@link DiamondLattice}).
+ * lattice of {@code side²} still bodies ({@link Lattice}).
  * <ul>
- * <li>{@code broad}: pitch 3, no two bounding boxes overlap, so an update is the broad phase plus
- * per-body integration, with no pair for the narrow phase;</li>
- * <li>{@code narrow}: pitch 1, every diamond's bounding box overlaps its four diagonal neighbours'
- * but no two diamonds touch: about {@code 2 · side²} polygon tests that find no contact, so the
- * solver has nothing to do. This score minus {@code broad}'s is the narrow phase.</li>
+ * <li>{@code broad}: diamonds at pitch 3, no two bounding boxes overlap, so an update is the broad
+ * phase plus per-body integration, with no pair for the narrow phase;</li>
+ * <li>{@code narrow}: diamonds at pitch 1, every diamond's bounding box overlaps its four diagonal
+ * neighbours' but no two diamonds touch: about {@code 2 · side²} polygon tests that find no
+ * contact, so the solver has nothing to do. This score minus {@code broad}'s is the narrow phase;</li>
+ * <li>{@code circles}: circles at pitch 0.9, the same pattern of overlapping boxes without contact:
+ * about {@code 2 · side²} circle–circle tests (rain's pairs), the broad phase over as many pairs
+ * as {@code narrow}'s.</li>
  * </ul>
  */
 @State(Scope.Thread)
 @BenchmarkMode(Mode.AverageTime)
 @OutputTimeUnit(TimeUnit.MICROSECONDS)
 public class CollisionPhasesBenchmark {
-    @Param({"broad", "narrow"})
+    @Param({"broad", "narrow", "circles"})
     public String phase;
 
     @Param({"32"})
@@ -36,12 +39,12 @@ public class CollisionPhasesBenchmark {
 
     @Setup
     public void build() {
-        double pitch = switch (phase) {
-            case "broad" -> 3.0;
-            case "narrow" -> 1.0;
-            default -> throw new IllegalArgumentException("phase must be broad or narrow but was " + phase);
+        world = switch (phase) {
+            case "broad" -> Lattice.diamonds(side, 3.0);
+            case "narrow" -> Lattice.diamonds(side, 1.0);
+            case "circles" -> Lattice.circles(side, 0.9);
+            default -> throw new IllegalArgumentException("phase must be broad, narrow or circles but was " + phase);
         };
-        world = DiamondLattice.build(side, pitch);
     }
 
     @Benchmark
