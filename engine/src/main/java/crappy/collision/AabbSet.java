@@ -35,6 +35,14 @@ public final class AabbSet {
         size++;
     }
 
+    /** Replaces the bounds of proxy {@code i}, keeping its id. */
+    void set(int i, double minX, double minY, double maxX, double maxY) {
+        this.minX[i] = minX;
+        this.minY[i] = minY;
+        this.maxX[i] = maxX;
+        this.maxY[i] = maxY;
+    }
+
     public void add(int id, Aabb box) {
         add(id, box.minX(), box.minY(), box.maxX(), box.maxY());
     }

@@ -31,6 +31,23 @@ public final class PairBuffer {
         pairs[size++] = pack(Math.min(a, b), Math.max(a, b));
     }
 
+    /** Makes room for {@code capacity} pairs, so that {@link #addPackedIf} may be called that often. */
+    void reserve(int capacity) {
+        if (capacity > pairs.length) {
+            pairs = Arrays.copyOf(pairs, Math.max(capacity, 2 * pairs.length));
+        }
+    }
+
+    /**
+     * Appends an already packed pair when {@code keep}, without a branch (the slot is written
+     * either way and counted only when kept); the caller has {@link #reserve reserved} the room and
+     * appends in order, so no {@link #sortUnique} is needed.
+     */
+    void addPackedIf(long pair, boolean keep) {
+        pairs[size] = pair;
+        size += keep ? 1 : 0;
+    }
+
     static long pack(int low, int high) {
         return ((long) low << 32) | (high & 0xffffffffL);
     }

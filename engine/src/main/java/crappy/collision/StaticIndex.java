@@ -34,6 +34,8 @@ public final class StaticIndex {
     private int[] first;
     private int[] count;
     private int[] stack;
+    /** Counts the fillings of this index, so a user of its proxies can tell that they changed. */
+    private long generation;
 
     private StaticIndex(AabbSet source) {
         stack = new int[64];
@@ -72,6 +74,7 @@ public final class StaticIndex {
     }
 
     private void fill(AabbSet source) {
+        generation++;
         proxies.clear();
         proxies.reserve(source.size());
         for (int i = 0; i < source.size(); i++) {
@@ -116,6 +119,16 @@ public final class StaticIndex {
 
     public int size() {
         return proxies.size();
+    }
+
+    /** The indexed proxies; read only. */
+    AabbSet proxies() {
+        return proxies;
+    }
+
+    /** How many times the proxies have been (re)placed: another value means other proxies. */
+    long generation() {
+        return generation;
     }
 
     private int build(int from, int to, double[] keys, int[] scratch) {

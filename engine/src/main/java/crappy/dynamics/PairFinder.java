@@ -1,7 +1,7 @@
 package crappy.dynamics;
 
 import crappy.collision.AabbSet;
-import crappy.collision.BroadPhase;
+import crappy.collision.EnlargedPairs;
 import crappy.collision.PairBuffer;
 import crappy.collision.Pose;
 import crappy.collision.ShapeBounds;
@@ -19,10 +19,11 @@ import java.util.List;
 /**
  * The broad-phase stage: finds the candidate pairs of an iteration, in id order, from the static
  * bodies' index (built once, rebuilt only when the set of static bodies changes), the asleep
- * bodies' index (rebuilt when bodies fall asleep or wake) and a sort-and-sweep over the moving
- * bodies' bounds, each grown by how far the body can travel in the iteration (see
- * {@link Contacts}). Keeps, per body, what the narrow phase needs next: the body, its pose, its
- * travel and its smooth-end flags.
+ * bodies' index (rebuilt when bodies fall asleep or wake) and the moving bodies' bounds, each
+ * grown by how far the body can travel in the iteration (see {@link Contacts}), through
+ * {@link EnlargedPairs}, which keeps the pairs of enlarged bounds across iterations and sweeps
+ * again only when a body has left its enlarged bounds. Keeps, per body, what the narrow phase
+ * needs next: the body, its pose, its travel and its smooth-end flags.
  *
  * <p>Proxies, pairs and that per-body state are keyed by the bodies' {@link Body#index() index}
  * (their place in the id-ordered body list), not their id, so that what is kept is bounded by the
@@ -31,7 +32,7 @@ import java.util.List;
  * then the lookup is rebuilt and every slot whose body changed is cleared of the last one's state.
  */
 final class PairFinder {
-    private final BroadPhase broadPhase = new BroadPhase();
+    private final EnlargedPairs broadPhase = new EnlargedPairs();
     private final AabbSet movingBounds = new AabbSet();
     private final PairBuffer pairs = new PairBuffer();
     private StaticIndex staticIndex = StaticIndex.EMPTY;
