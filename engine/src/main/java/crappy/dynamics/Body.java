@@ -100,8 +100,13 @@ public final class Body {
     boolean asleep;
     /** Simulated seconds this body has been still at the ends of updates ({@link SleepSettings}); 0 while sleeping is off. */
     double stillTime;
-    /** Sorted ids of bodies this body must not collide with (from collisions-disabled connectors). */
-    private int[] cannotCollide = new int[0];
+    private static final int[] NO_IDS = new int[0];
+    /**
+     * Sorted ids of bodies this body must not collide with (from collisions-disabled connectors);
+     * {@link #NO_IDS} itself when there are none, so the narrow phase's filter can tell without
+     * reading another object.
+     */
+    private int[] cannotCollide = NO_IDS;
     boolean inWorld;
     /** Position in the world's id-ordered body list while in it, −1 otherwise ({@link #index()}). */
     int index = -1;
@@ -346,7 +351,7 @@ public final class Body {
                 ids[unique++] = ids[i];
             }
         }
-        cannotCollide = Arrays.copyOf(ids, unique);
+        cannotCollide = unique == 0 ? NO_IDS : Arrays.copyOf(ids, unique);
     }
 
     public BodyDef def() {
@@ -429,7 +434,7 @@ public final class Body {
     /** True when a connector with collisions disabled joins this body to {@code other}. */
     public boolean cannotCollideWith(Body other) {
         // most bodies have no such connector: skip the search, which the narrow phase asks per pair
-        return cannotCollide.length != 0 && Arrays.binarySearch(cannotCollide, other.id) >= 0;
+        return cannotCollide != NO_IDS && Arrays.binarySearch(cannotCollide, other.id) >= 0;
     }
 
     public double restitution() {
