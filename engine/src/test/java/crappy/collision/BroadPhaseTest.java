@@ -8,7 +8,8 @@ import java.util.Random;
 import org.junit.jupiter.api.Test;
 
 class BroadPhaseTest {
-    private static long[] pairs(PairBuffer b) {
+    /** The packed pairs of {@code b}, in its order. */
+    static long[] pairs(PairBuffer b) {
         long[] out = new long[b.size()];
         for (int i = 0; i < b.size(); i++) {
             out[i] = b.packed(i);

@@ -1,5 +1,6 @@
 package crappy.collision;
 
+import static crappy.collision.BroadPhaseTest.pairs;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 
 import java.util.Random;
@@ -16,14 +17,6 @@ import net.jqwik.api.constraints.IntRange;
  * many boxes touch exactly (closed intervals: touching counts), or spread at random.
  */
 class EnlargedPairsProperties {
-    private static long[] pairs(PairBuffer b) {
-        long[] out = new long[b.size()];
-        for (int i = 0; i < b.size(); i++) {
-            out[i] = b.packed(i);
-        }
-        return out;
-    }
-
     @Property(tries = 300)
     void everyIterationHasTheBruteForcePairsInIdOrder(@ForAll long seed, @ForAll @IntRange(max = 120) int movingCount,
             @ForAll @IntRange(max = 30) int staticCount, @ForAll @IntRange(max = 30) int sleeperCount,
