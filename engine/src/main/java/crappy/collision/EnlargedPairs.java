@@ -19,8 +19,8 @@ import java.util.Arrays;
  * <p>When the kept pairs have to be found again in two iterations running (a scene in free fall,
  * where boxes leave theirs every iteration), keeping them only adds work, so the next
  * {@link #DIRECT_ITERATIONS} iterations sweep the boxes themselves, as {@link BroadPhase} alone
- * does. Either way the pairs are the same; the choice depends on the simulation only, never on
- * timing.
+ * does; so does every iteration with fewer than {@link #FEWEST_KEPT} moving proxies. Either way the
+ * pairs are the same; the choice depends on the simulation only, never on timing.
  *
  * <p>Reads the moving {@link AabbSet} (ids: small dense body indexes) and the two fixed indexes;
  * writes the pairs. Allocates nothing once its arrays have grown to the scene.
@@ -30,6 +30,11 @@ public final class EnlargedPairs {
     static final double ENLARGEMENT = 0.1;
     /** Iterations swept directly after the kept pairs lasted no iteration. */
     static final int DIRECT_ITERATIONS = 8;
+    /**
+     * Fewer moving proxies than this are swept directly: the sweep of a handful (a ship and its
+     * payload) costs less than checking and filtering kept pairs.
+     */
+    static final int FEWEST_KEPT = 16;
 
     private final BroadPhase sweep = new BroadPhase();
     private final AabbSet enlarged = new AabbSet();
@@ -55,8 +60,8 @@ public final class EnlargedPairs {
      * StaticIndex, PairBuffer)}'s result.
      */
     public void findPairs(AabbSet moving, StaticIndex statics, StaticIndex sleepers, PairBuffer out) {
-        if (directLeft > 0) {
-            directLeft--;
+        if (directLeft > 0 || moving.size() < FEWEST_KEPT) {
+            directLeft = Math.max(0, directLeft - 1);
             keeping = false;
             sweep.findPairs(moving, statics, sleepers, out);
             return;
