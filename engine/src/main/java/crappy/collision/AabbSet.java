@@ -35,6 +35,14 @@ public final class AabbSet {
         size++;
     }
 
+    /** Replaces the bounds of proxy {@code i}, keeping its id. */
+    void set(int i, double minX, double minY, double maxX, double maxY) {
+        this.minX[i] = minX;
+        this.minY[i] = minY;
+        this.maxX[i] = maxX;
+        this.maxY[i] = maxY;
+    }
+
     public void add(int id, Aabb box) {
         add(id, box.minX(), box.minY(), box.maxX(), box.maxY());
     }
@@ -84,6 +92,7 @@ public final class AabbSet {
 
     /** Closed-interval overlap of proxies i and j (touching counts, so no contact is missed). */
     public boolean overlaps(int i, int j) {
-        return minX[i] <= maxX[j] && minX[j] <= maxX[i] && minY[i] <= maxY[j] && minY[j] <= maxY[i];
+        // & rather than &&: four well-mixed outcomes are cheaper computed than branched on
+        return minX[i] <= maxX[j] & minX[j] <= maxX[i] & minY[i] <= maxY[j] & minY[j] <= maxY[i];
     }
 }

@@ -26,7 +26,26 @@ public final class PairBuffer {
         if (size == pairs.length) {
             pairs = Arrays.copyOf(pairs, size * 2);
         }
-        pairs[size++] = a < b ? pack(a, b) : pack(b, a);
+        // min and max rather than a comparison: the broad phase meets ids in x order, not id order,
+        // so a branch on which is lower would be mispredicted about every other pair
+        pairs[size++] = pack(Math.min(a, b), Math.max(a, b));
+    }
+
+    /** Makes room for {@code capacity} pairs, so that {@link #addPackedIf} may be called that often. */
+    void reserve(int capacity) {
+        if (capacity > pairs.length) {
+            pairs = Arrays.copyOf(pairs, Math.max(capacity, 2 * pairs.length));
+        }
+    }
+
+    /**
+     * Appends an already packed pair when {@code keep}, without a branch (the slot is written
+     * either way and counted only when kept); the caller has {@link #reserve reserved} the room and
+     * appends in order, so no {@link #sortUnique} is needed.
+     */
+    void addPackedIf(long pair, boolean keep) {
+        pairs[size] = pair;
+        size += keep ? 1 : 0;
     }
 
     static long pack(int low, int high) {
