@@ -2,6 +2,7 @@ package spacetow.trace;
 
 import java.nio.charset.StandardCharsets;
 import java.util.Arrays;
+import java.util.List;
 
 /**
  * A reused buffer that Protobuf messages are encoded into field by field (the wire format of
@@ -56,6 +57,58 @@ final class ProtoBuffer {
         if (value) {
             tag(field, VARINT);
             varint(1);
+        }
+    }
+
+    /** A uint32 field: the int's 32 bits as an unsigned varint, as the generated code writes it. */
+    void uint32(int field, int value) {
+        if (value != 0) {
+            tag(field, VARINT);
+            varint(value & 0xFFFF_FFFFL);
+        }
+    }
+
+    /** An int32 field: a negative value is sign-extended to ten bytes, as Protobuf specifies. */
+    void int32(int field, int value) {
+        if (value != 0) {
+            tag(field, VARINT);
+            varint(value);
+        }
+    }
+
+    /** A sint32 field, zigzag encoded. */
+    void sint32(int field, int value) {
+        if (value != 0) {
+            tag(field, VARINT);
+            varint(((value << 1) ^ (value >> 31)) & 0xFFFF_FFFFL);
+        }
+    }
+
+    /** A repeated uint32 field, packed (proto3's default): one length-delimited run of varints; nothing when empty. */
+    void packedUint32(int field, List<Integer> values) {
+        if (values.isEmpty()) {
+            return;
+        }
+        int length = 0;
+        for (int v : values) {
+            length += varintSize(v & 0xFFFF_FFFFL);
+        }
+        tag(field, LENGTH_DELIMITED);
+        varint(length);
+        for (int v : values) {
+            varint(v & 0xFFFF_FFFFL);
+        }
+    }
+
+    /** A repeated double field, packed: one length-delimited run of 8-byte values; nothing when empty. */
+    void packedDoubles(int field, double[] values) {
+        if (values.length == 0) {
+            return;
+        }
+        tag(field, LENGTH_DELIMITED);
+        varint(8L * values.length);
+        for (double v : values) {
+            raw64(Double.doubleToRawLongBits(v));
         }
     }
 

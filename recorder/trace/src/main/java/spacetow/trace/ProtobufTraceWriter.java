@@ -36,7 +36,6 @@ import spacetow.trace.proto.Joint;
 import spacetow.trace.proto.Circle;
 import spacetow.trace.proto.Edge;
 import spacetow.trace.proto.Input;
-import spacetow.trace.proto.Keyframe;
 import spacetow.trace.proto.Line;
 import spacetow.trace.proto.Polygon;
 import spacetow.trace.proto.Scene;
@@ -56,8 +55,9 @@ import spacetow.trace.proto.State;
  * <p>The messages of every update ({@code /input}, {@code /state}, {@code /events},
  * {@code /contacts}, Foxglove's transforms and log) are encoded by hand into one reused
  * {@link ProtoBuffer} with the field numbers the generated classes take from the {@code .proto}
- * files, and copied from it into the writer's ring, allocating nothing; the rare ones (scene,
- * keyframes) and Foxglove's scene updates go through the generated builders.
+ * files, and copied from it into the writer's ring, allocating nothing; so are keyframes
+ * ({@link KeyframeProto}), whose builders cost about as much as all of a short run's states; the scene
+ * (once) and Foxglove's scene updates go through the generated builders.
  */
 final class ProtobufTraceWriter implements TraceOutput {
     static final String SOURCE_MEDIA_TYPE = "application/json";
@@ -262,10 +262,8 @@ final class ProtobufTraceWriter implements TraceOutput {
 
     @Override
     public void writeKeyframe(long update, WorldState state, Optional<SessionState> session) throws IOException {
-        Keyframe.Builder keyframe = Keyframe.newBuilder().setUpdate(update).setHash(state.stateHash())
-                .setWorld(KeyframeWorldProto.of(state));
-        session.ifPresent(s -> keyframe.setSession(KeyframeSessionProto.of(s)));
-        write(TraceChannel.KEYFRAMES, logTime(update), keyframe.build().toByteArray());
+        KeyframeProto.encode(update, state, session, buffer);
+        writeBuffer(TraceChannel.KEYFRAMES, logTime(update));
     }
 
     @Override
