@@ -32,7 +32,9 @@ import java.util.UUID;
  * {@code CREATE_NEW} and {@code NOFOLLOW_LINKS}, so nothing planted at that name (a symbolic link)
  * is ever written through;</li>
  * <li>{@link #commit} syncs it and renames it over the output in one atomic step; {@link #close}
- * without a commit removes it. The output is always either what it was or complete.</li>
+ * without a commit removes it. The output is always either what it was or complete. A writer
+ * that writes the stream on a thread of its own may {@link #sync} there once it is done, so the
+ * commit only renames.</li>
  * </ul>
  * A write that fails is an {@link OutputWriteException} naming the output and the reason. The
  * standard output ({@code -}) can stand in for a file where a format allows it.
@@ -55,7 +57,9 @@ public final class OutputFile implements AutoCloseable {
     private final OutputStream standardOutput;
     private Path partial;
     private FileChannel channel;
-    private OutputStream stream;
+    private Tagged stream;
+    /** The stream's byte count when {@link #sync} last synced it, or -1. */
+    private long syncedBytes = -1;
     private boolean committed;
     private boolean keep;
     private boolean recoverable;
@@ -150,7 +154,33 @@ public final class OutputFile implements AutoCloseable {
         return partial;
     }
 
-    /** Syncs the written file to disk and renames it over the output. */
+    /**
+     * Flushes what has been written to the stream and syncs it to the disk, on the thread that
+     * writes the stream (a writer thread that has just completed the file, so that the thread
+     * that commits need not wait for the disk); a {@link #commit} with nothing written since only
+     * renames. The committing thread must take the stream over from this one as it takes over the
+     * writes (the writer thread joined). Standard output is only flushed.
+     */
+    public void sync() throws IOException {
+        if (stream == null) {
+            throw new IllegalStateException(target + " was never opened");
+        }
+        stream.flush();
+        if (isStandardOutput()) {
+            return;
+        }
+        try {
+            channel.force(true);
+        } catch (IOException e) {
+            throw new OutputWriteException(target, e);
+        }
+        syncedBytes = stream.written;
+    }
+
+    /**
+     * Syncs the written file to disk (unless {@link #sync} did and nothing was written since) and
+     * renames it over the output.
+     */
     public void commit() throws IOException {
         if (stream == null) {
             throw new IllegalStateException(target + " was never opened");
@@ -161,7 +191,9 @@ public final class OutputFile implements AutoCloseable {
                 committed = true;
                 return;
             }
-            channel.force(true);
+            if (syncedBytes != stream.written) {
+                channel.force(true);
+            }
             channel.close();
         } catch (IOException e) {
             throw e instanceof OutputWriteException ? e : new OutputWriteException(target, e);
@@ -271,9 +303,10 @@ public final class OutputFile implements AutoCloseable {
         }
     }
 
-    /** Turns every failure of the stream into one naming the output. */
+    /** Turns every failure of the stream into one naming the output, and counts the bytes written. */
     private static final class Tagged extends FilterOutputStream {
         private final Path file;
+        private long written;
 
         Tagged(Path file, OutputStream out) {
             super(out);
@@ -284,6 +317,7 @@ public final class OutputFile implements AutoCloseable {
         public void write(int b) throws IOException {
             try {
                 out.write(b);
+                written++;
             } catch (IOException e) {
                 throw tag(e);
             }
@@ -293,6 +327,7 @@ public final class OutputFile implements AutoCloseable {
         public void write(byte[] b, int off, int len) throws IOException {
             try {
                 out.write(b, off, len);
+                written += len;
             } catch (IOException e) {
                 throw tag(e);
             }

@@ -23,6 +23,13 @@ import spacetow.mcap.McapWriter;
  * per message. A full ring makes the simulating thread wait for the writer (back-pressure), so a
  * simulation faster than the disk and the compressor cannot fill the memory. A write failure on
  * the writing thread is kept and thrown to the simulating thread at its next call.
+ *
+ * <p>The writing thread also does what the simulating thread would otherwise wait for: it writes
+ * the file's opening records ({@link Opening}: header, metadata, schemas, channels, the scene) and
+ * flushes them while the caller builds its simulation, and after the footer it syncs the file to
+ * the disk ({@link Sync}), so a commit only renames it. {@link #awaitOpened} (called before the
+ * first update is simulated, and by the first {@link #write} at the latest) returns once the
+ * opening is in the file.
  */
 final class BackgroundMcapWriter implements AutoCloseable {
     /** The ring's size: four chunks of the default size, allocated once per recording. */
@@ -36,8 +43,18 @@ final class BackgroundMcapWriter implements AutoCloseable {
         void write(McapWriter mcap) throws IOException;
     }
 
+    /** Makes the completed file durable (an fsync), on the writing thread, once its footer is written. */
+    interface Sync {
+        /** Nothing to sync: the caller makes the file durable itself, or it need not be. */
+        Sync NONE = () -> {
+        };
+
+        void toDisk() throws IOException;
+    }
+
     private final McapWriter mcap;
     private final Opening opening;
+    private final Sync sync;
     private final long flushNanos;
     private final MessageRing ring;
     private final long wakeBytes;
@@ -47,23 +64,32 @@ final class BackgroundMcapWriter implements AutoCloseable {
     private static final LongAdder WRITER_CPU_NANOS = new LongAdder();
 
     private final CountDownLatch started = new CountDownLatch(1);
+    /** Whether the producer has seen the opening written ({@link #awaitOpened}); the producer's own. */
+    private boolean opened;
+    /** Set by {@link #finish}: the file is to be completed and synced (not by {@link #close} after a failure). */
+    private volatile boolean complete;
     private volatile boolean writerParked;
     private volatile Thread waitingProducer;
     private volatile boolean finishRequested;
     private volatile IOException failure;
 
     /**
-     * Takes over {@code mcap}, whose header, schemas and channels are written: from now on only
-     * this class writes it. Its writing thread first writes {@code opening} (records that close
-     * the open chunk, such as an attachment) and flushes, and this returns once all that is in the
-     * file, so it is on disk before the first update.
+     * Takes over {@code mcap}: from now on only this class writes it. Its writing thread first
+     * writes {@code opening} (the records before any message; the header, unless the caller wrote
+     * it) and flushes, which {@link #awaitOpened} waits for; after {@link #finish} has written the
+     * footer it calls {@code sync}.
      */
-    BackgroundMcapWriter(McapWriter mcap, long flushNanos, Opening opening) throws IOException {
-        this(mcap, flushNanos, opening, RING_BYTES);
+    BackgroundMcapWriter(McapWriter mcap, long flushNanos, Opening opening, Sync sync) {
+        this(mcap, flushNanos, opening, sync, RING_BYTES);
     }
 
-    BackgroundMcapWriter(McapWriter mcap, long flushNanos, Opening opening, int ringBytes) throws IOException {
+    BackgroundMcapWriter(McapWriter mcap, long flushNanos, Opening opening, int ringBytes) {
+        this(mcap, flushNanos, opening, Sync.NONE, ringBytes);
+    }
+
+    private BackgroundMcapWriter(McapWriter mcap, long flushNanos, Opening opening, Sync sync, int ringBytes) {
         this.opening = opening;
+        this.sync = sync;
         this.mcap = mcap;
         this.flushNanos = flushNanos;
         this.ring = new MessageRing(ringBytes);
@@ -73,7 +99,6 @@ final class BackgroundMcapWriter implements AutoCloseable {
         this.thread = new Thread(this::run, "trace-writer");
         thread.setDaemon(true);
         thread.start();
-        awaitStarted();
     }
 
     /**
@@ -81,6 +106,9 @@ final class BackgroundMcapWriter implements AutoCloseable {
      * the caller reuses its buffer. Waits while the ring is full.
      */
     void write(int channelId, long sequence, long logTime, byte[] data, int length) throws IOException {
+        if (!opened) {
+            awaitOpened();
+        }
         checkFailure();
         int space = ring.spaceFor(length);
         if (!ring.hasRoom(space)) {
@@ -106,9 +134,10 @@ final class BackgroundMcapWriter implements AutoCloseable {
         return ring.capacity();
     }
 
-    /** Writes every message handed over, then the summary and footer; returns once the file is complete. */
+    /** Writes every message handed over, then the summary and footer, and syncs; returns once the file is complete. */
     void finish() throws IOException {
         checkFailure();
+        complete = true;
         requestFinish();
         join();
         checkFailure();
@@ -171,6 +200,9 @@ final class BackgroundMcapWriter implements AutoCloseable {
                 }
                 if (finishing) {
                     mcap.finish();
+                    if (complete) {
+                        sync.toDisk();
+                    }
                     WRITER_CPU_NANOS.add(ManagementFactory.getThreadMXBean().getCurrentThreadCpuTime());
                     return;
                 }
@@ -203,8 +235,15 @@ final class BackgroundMcapWriter implements AutoCloseable {
         }
     }
 
-    /** Waits for the first flush; a failure of it is this constructor's. */
-    private void awaitStarted() throws IOException {
+    /**
+     * Returns once the opening records are written and flushed (in the operating system's hands,
+     * so a process killed from then on leaves them in the file); a failure to write them is thrown
+     * here. The producer's thread only.
+     */
+    void awaitOpened() throws IOException {
+        if (opened) {
+            return;
+        }
         try {
             started.await();
         } catch (InterruptedException e) {
@@ -212,6 +251,7 @@ final class BackgroundMcapWriter implements AutoCloseable {
             throw new InterruptedIOException("interrupted while starting the trace");
         }
         checkFailure();
+        opened = true;
     }
 
     private void join() throws IOException {

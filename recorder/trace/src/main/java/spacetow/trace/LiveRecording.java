@@ -70,6 +70,7 @@ public final class LiveRecording {
         TraceOutput opened;
         try {
             opened = Recorder.open(stream, options, run);
+            opened.awaitOpened();
             if (playing != null) {
                 continueFrom(playing, opened);
             }

@@ -46,11 +46,12 @@ import spacetow.trace.proto.State;
  * Writes one trace of format version 2 (Protobuf messages; docs/trace-format.md).
  *
  * <p>Crash safety: the Header, both metadata records, every schema and channel and the level or
- * scene file (an attachment, its bytes unchanged) are written and flushed before the constructor
- * returns, so before the first update is simulated (the attachment and the flush by the writer
- * thread, as they compress the first chunk). After that the messages go to a
- * {@link BackgroundMcapWriter}, which closes chunks by size and within
- * {@link RecordingOptions#flushSeconds()} of wall time.
+ * scene file (an attachment, its bytes unchanged) are written and flushed by the writer thread of
+ * a {@link BackgroundMcapWriter} while the caller builds its simulation, and {@link #awaitOpened}
+ * returns once they are in the file, before the first update is simulated. After that the
+ * messages go to that writer, which closes chunks by size and within
+ * {@link RecordingOptions#flushSeconds()} of wall time, and once the footer is written syncs the
+ * file to the disk through the {@code sync} it was given (the caller's commit then only renames).
  *
  * <p>The messages of every update ({@code /input}, {@code /state}, {@code /events},
  * {@code /contacts}, Foxglove's transforms and log) are encoded by hand into one reused
@@ -77,33 +78,44 @@ final class ProtobufTraceWriter implements TraceOutput {
     private long bodiesUpdate = -1;
     private final FoxgloveProto foxglove = new FoxgloveProto();
 
-    ProtobufTraceWriter(OutputStream stream, RecordingOptions options, RunInfo run) throws IOException {
+    ProtobufTraceWriter(OutputStream stream, RecordingOptions options, RunInfo run, BackgroundMcapWriter.Sync sync) {
         this.options = options;
         this.deltaT = run.config().deltaT();
+        for (TraceChannel channel : TraceChannel.values()) {
+            if (channel.writtenWith(options)) {
+                sequences.put(channel, new long[1]);
+            }
+        }
         McapWriter mcap = new McapWriter(stream, McapWriterOptions.builder()
                 .compression(options.compression(), options.compressionLevel())
                 .chunkSize(options.chunkBytes())
                 .messageIndexes(options.indexed())
                 .chunkIndexes(options.indexed())
                 .build());
+        out = new BackgroundMcapWriter(mcap, Math.round(options.flushSeconds() * 1e9), m -> writeOpening(m, run),
+                sync);
+    }
+
+    /**
+     * On the writer thread: the records before any message. The attachment closes the chunk of
+     * schemas and channels, whose compression thus stays off the simulating thread too.
+     */
+    private void writeOpening(McapWriter mcap, RunInfo run) throws IOException {
         mcap.writeHeader(new Header(TraceFormat.PROFILE, TraceFormat.LIBRARY));
         mcap.writeMetadata(new Metadata(TraceFormat.RUN_METADATA,
                 JsonTraceWriter.runMetadata(run, options, TraceFormat.VERSION)));
         mcap.writeMetadata(new Metadata(TraceFormat.ENVIRONMENT_METADATA, JsonTraceWriter.environment()));
-        for (TraceChannel channel : TraceChannel.values()) {
-            if (!channel.writtenWith(options)) {
-                continue;
-            }
-            sequences.put(channel, new long[1]);
+        for (TraceChannel channel : sequences.keySet()) {
             mcap.writeSchema(new Schema(channel.id, channel.schemaName, "protobuf", TraceDescriptors.schemaData(channel)));
             mcap.writeChannel(new Channel(channel.id, channel.id, channel.topic, "protobuf", Map.of()));
         }
-        Attachment source = new Attachment(0, 0, run.sourceFile(), SOURCE_MEDIA_TYPE,
-                run.sourceText().getBytes(StandardCharsets.UTF_8));
-        // On the writer thread, before its constructor returns: the attachment closes the chunk of
-        // schemas and channels, whose compression thus stays off the simulating thread.
-        out = new BackgroundMcapWriter(mcap, Math.round(options.flushSeconds() * 1e9),
-                m -> m.writeAttachment(source));
+        mcap.writeAttachment(new Attachment(0, 0, run.sourceFile(), SOURCE_MEDIA_TYPE,
+                run.sourceText().getBytes(StandardCharsets.UTF_8)));
+    }
+
+    @Override
+    public void awaitOpened() throws IOException {
+        out.awaitOpened();
     }
 
     private long logTime(long update) {

@@ -7,6 +7,7 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.function.BooleanSupplier;
 import java.util.function.LongConsumer;
+import java.util.function.Supplier;
 import spacetow.files.OutputFile;
 import spacetow.game.GameEvent;
 import spacetow.input.InputFrame;
@@ -90,7 +91,7 @@ public final class Recorder {
 
     private static Result record(RunInfo run, List<InputFrame> frames, long updates, RecordingOptions options,
             OutputFile out, Opener opener, LongConsumer progress, BooleanSupplier stop) throws IOException {
-        return record(Simulations.build(run), 0, run, frames, updates, options, out, opener, progress, stop);
+        return record(() -> Simulations.build(run), 0, run, frames, updates, options, out, opener, progress, stop);
     }
 
     /**
@@ -102,18 +103,18 @@ public final class Recorder {
      */
     public static Result record(Branch branch, List<InputFrame> frames, RecordingOptions options, OutputFile out,
             LongConsumer progress, BooleanSupplier stop) throws IOException {
-        return record(branch.simulation(), branch.at(), branch.run(), frames, frames.size(), options, out,
+        return record(branch::simulation, branch.at(), branch.run(), frames, frames.size(), options, out,
                 stream -> stream, progress, stop);
     }
 
-    private static Result record(Simulation simulation, long first, RunInfo run, List<InputFrame> frames, long updates,
-            RecordingOptions options, OutputFile out, Opener opener, LongConsumer progress, BooleanSupplier stop)
-            throws IOException {
+    private static Result record(Supplier<Simulation> build, long first, RunInfo run, List<InputFrame> frames,
+            long updates, RecordingOptions options, OutputFile out, Opener opener, LongConsumer progress,
+            BooleanSupplier stop) throws IOException {
         long[] update = new long[1];
         long hash;
         try (OutputStream stream = opener.open(out.open())) {
             out.recoverable();
-            hash = record(simulation, first, run, frames, updates, options, stream, k -> {
+            hash = record(build, first, run, frames, updates, options, stream, out::sync, k -> {
                 update[0] = k - first;
                 progress.accept(k);
             }, stop);
@@ -131,23 +132,28 @@ public final class Recorder {
     /** Drives {@code simulation} and writes the trace to {@code out}; returns the final state hash. */
     static long record(Simulation simulation, RunInfo run, List<InputFrame> frames, long updates,
             RecordingOptions options, OutputStream out) throws IOException {
-        return record(simulation, 0, run, frames, updates, options, out, k -> {
+        return record(() -> simulation, 0, run, frames, updates, options, out, BackgroundMcapWriter.Sync.NONE, k -> {
         }, NEVER);
     }
 
     /**
      * As above for {@code updates} updates after update {@code first} (0: from the start; else the
-     * update {@code simulation} has been restored to, whose keyframe the trace starts with),
+     * update the built simulation has been restored to, whose keyframe the trace starts with),
      * telling {@code current} the update about to be recorded and ending early when {@code stop}
-     * says so. Frame j of {@code frames} drives update first + 1 + j.
+     * says so; {@code sync} makes the completed file durable (on the writer's thread, in format 2).
+     * Frame j of {@code frames} drives update first + 1 + j. The simulation is built while the
+     * writer's thread writes the file's opening, which is in the file before update 1.
      */
-    private static long record(Simulation simulation, long first, RunInfo run, List<InputFrame> frames, long updates,
-            RecordingOptions options, OutputStream out, LongConsumer current, BooleanSupplier stop) throws IOException {
+    private static long record(Supplier<Simulation> build, long first, RunInfo run, List<InputFrame> frames,
+            long updates, RecordingOptions options, OutputStream out, BackgroundMcapWriter.Sync sync,
+            LongConsumer current, BooleanSupplier stop) throws IOException {
         if (updates < 1) {
             throw new IllegalArgumentException("a recording needs at least 1 update but was asked for " + updates);
         }
         boolean game = run.kind().equals("game");
-        try (TraceOutput writer = open(out, options, run)) {
+        try (TraceOutput writer = open(out, options, run, sync)) {
+            Simulation simulation = build.get();
+            writer.awaitOpened();
             if (first > 0) {
                 writer.writeScene(run, simulation.snapshot(), simulation);
                 writer.writeKeyframe(first, simulation.captureWorld(), simulation.captureSession());
@@ -184,13 +190,19 @@ public final class Recorder {
                 }
             }
             writer.finish();
+            return simulation.stateHash();
         }
-        return simulation.stateHash();
     }
 
-    /** The writer of {@code options.formatVersion()}. */
+    /** The writer of {@code options.formatVersion()}; the caller syncs the completed file itself. */
     static TraceOutput open(OutputStream out, RecordingOptions options, RunInfo run) throws IOException {
+        return open(out, options, run, BackgroundMcapWriter.Sync.NONE);
+    }
+
+    /** As above; a format-2 writer calls {@code sync} on its own thread once the file is complete. */
+    static TraceOutput open(OutputStream out, RecordingOptions options, RunInfo run, BackgroundMcapWriter.Sync sync)
+            throws IOException {
         return options.formatVersion() == TraceFormat.VERSION_1 ? new JsonTraceWriter(out, options, run)
-                : new ProtobufTraceWriter(out, options, run);
+                : new ProtobufTraceWriter(out, options, run, sync);
     }
 }

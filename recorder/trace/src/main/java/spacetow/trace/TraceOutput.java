@@ -17,6 +17,14 @@ import spacetow.input.InputFrame;
  * events, the state, a keyframe, then {@link #endUpdate}).
  */
 interface TraceOutput extends Closeable {
+    /**
+     * Returns once the file's opening records (header, metadata, schemas, channels, the scene
+     * file) are written and flushed, which a writer may do on a thread of its own: called before
+     * the first update is simulated, so that a crash from then on leaves them in the file.
+     */
+    default void awaitOpened() throws IOException {
+    }
+
     /** The {@code /scene} message (log time 0) and, with Foxglove on, the level's static outline. */
     void writeScene(RunInfo run, WorldSnapshot first, Simulation simulation) throws IOException;
 

@@ -18,6 +18,7 @@ import java.util.Map;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
+import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import spacetow.mcap.McapRecovery;
 import spacetow.mcap.McapWriterOptions;
@@ -28,7 +29,9 @@ import spacetow.mcap.RecoveryReport;
  * appeared: {@code mcap recover} gets back the header, metadata, schemas, channels and the scene
  * file in every case, and every update whose messages were handed to the writer more than one
  * second before the kill. The margin of 0.25 s on top of that second covers what the promise
- * cannot: the time the writer thread needs to compress and write a chunk once it is due.
+ * cannot: the time the writer thread needs to compress and write a chunk once it is due. Killed
+ * right after its first update, it still leaves all of the file's opening, which the writer
+ * thread writes and flushes while the simulation is built and the first update waits for.
  */
 class KilledRecordingProcessTest {
     private static final long SECOND = 1_000_000_000L;
@@ -41,9 +44,7 @@ class KilledRecordingProcessTest {
     @ValueSource(longs = {500, 2000, 8000})
     void everythingOlderThanASecondIsRecovered(long killAfterMillis) throws IOException, InterruptedException {
         Path partial = dir.resolve("paced.mcap.partial");
-        Process child = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
-                "-cp", System.getProperty("java.class.path"), "-Dspacetow.repo.root=" + TraceFiles.root(),
-                PacedRecording.class.getName(), partial.toString()).redirectErrorStream(true).start();
+        Process child = pacedRecording(partial);
         List<long[]> done = new ArrayList<>();
         long killedAt;
         try (BufferedReader lines = new BufferedReader(new InputStreamReader(child.getInputStream(), StandardCharsets.UTF_8))) {
@@ -70,14 +71,7 @@ class KilledRecordingProcessTest {
             }
         }
         Path recovered = dir.resolve("recovered.mcap");
-        RecoveryReport report;
-        try (SeekableByteChannel in = Files.newByteChannel(partial); OutputStream out = Files.newOutputStream(recovered)) {
-            report = McapRecovery.recover(in, out, McapWriterOptions.defaults());
-        }
-        Map<String, Long> records = report.recovered();
-        assertEquals(2L, records.get("Metadata"), report.toString());
-        assertEquals(1L, records.get("Attachment"), "the scene file is written before the first update: " + report);
-        assertTrue(records.getOrDefault("Channel", 0L) >= 5, report.toString());
+        RecoveryReport report = recoverOpening(partial, recovered);
         if (due == 0) {
             return;
         }
@@ -86,5 +80,42 @@ class KilledRecordingProcessTest {
                 + ", recovered: " + trace.updates() + "; " + report);
         assertEquals(trace.updates(), trace.states().size(), "every update up to the last recovered one is there");
         assertNull(new Replayer(trace).replay().divergence());
+    }
+
+    @Test
+    void killedRightAfterItsFirstUpdateLeavesTheWholeOpening() throws IOException, InterruptedException {
+        Path partial = dir.resolve("first.mcap.partial");
+        Process child = pacedRecording(partial);
+        try (BufferedReader lines = new BufferedReader(new InputStreamReader(child.getInputStream(), StandardCharsets.UTF_8))) {
+            String line = lines.readLine();
+            while (line != null && !line.startsWith("done 1 ")) {
+                line = lines.readLine();
+            }
+            child.destroyForcibly();
+            assertTrue(line != null, "the recording ended before its first update");
+            assertTrue(child.waitFor(30, TimeUnit.SECONDS), "the killed recorder did not end");
+        }
+        RecoveryReport report = recoverOpening(partial, dir.resolve("recovered.mcap"));
+        assertTrue(report.count("Schema") >= 5, report.toString());
+        assertTrue(report.headerFound(), report.toString());
+    }
+
+    private static Process pacedRecording(Path partial) throws IOException {
+        return new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+                "-cp", System.getProperty("java.class.path"), "-Dspacetow.repo.root=" + TraceFiles.root(),
+                PacedRecording.class.getName(), partial.toString()).redirectErrorStream(true).start();
+    }
+
+    /** Recovers {@code partial} into {@code recovered}, asserting that the file's opening is all there. */
+    private static RecoveryReport recoverOpening(Path partial, Path recovered) throws IOException {
+        RecoveryReport report;
+        try (SeekableByteChannel in = Files.newByteChannel(partial); OutputStream out = Files.newOutputStream(recovered)) {
+            report = McapRecovery.recover(in, out, McapWriterOptions.defaults());
+        }
+        Map<String, Long> records = report.recovered();
+        assertEquals(2L, records.get("Metadata"), report.toString());
+        assertEquals(1L, records.get("Attachment"), "the scene file is written before the first update: " + report);
+        assertTrue(records.getOrDefault("Channel", 0L) >= 5, report.toString());
+        return report;
     }
 }
