@@ -38,9 +38,9 @@ final class BackgroundMcapWriter implements AutoCloseable {
     /** How long a producer waiting for room sleeps before it looks again (it is also woken). */
     private static final long ROOM_POLL_NANOS = 1_000_000L;
 
-    /** Records written by the writing thread before any message. */
+    /** On the writing thread, before any message: the file's writer, with the records that open the file written to it. */
     interface Opening {
-        void write(McapWriter mcap) throws IOException;
+        McapWriter open() throws IOException;
     }
 
     /** Makes the completed file durable (an fsync), on the writing thread, once its footer is written. */
@@ -52,13 +52,14 @@ final class BackgroundMcapWriter implements AutoCloseable {
         void toDisk() throws IOException;
     }
 
-    private final McapWriter mcap;
+    /** Made by the writing thread ({@link Opening}), as is the ring; the producer uses neither before {@link #awaitOpened}. */
+    private McapWriter mcap;
     private final Opening opening;
     private final Sync sync;
     private final long flushNanos;
-    private final MessageRing ring;
+    private final int ringBytes;
+    private MessageRing ring;
     private final long wakeBytes;
-    private final MessageRing.Reader<IOException> toFile;
     private final Thread thread;
     /** CPU time of every writing thread that has ended, for {@code bench record} (a counter only: it changes nothing). */
     private static final LongAdder WRITER_CPU_NANOS = new LongAdder();
@@ -74,28 +75,25 @@ final class BackgroundMcapWriter implements AutoCloseable {
     private volatile IOException failure;
 
     /**
-     * Takes over {@code mcap}: from now on only this class writes it. Its writing thread first
-     * writes {@code opening} (the records before any message; the header, unless the caller wrote
-     * it) and flushes, which {@link #awaitOpened} waits for; after {@link #finish} has written the
-     * footer it calls {@code sync}.
+     * Starts the writing thread, which first makes the ring and the file's writer through
+     * {@code opening} (the records before any message written to it) and flushes, which
+     * {@link #awaitOpened} waits for; from then on only this class writes the file. After
+     * {@link #finish} has written the footer the thread calls {@code sync}.
      */
-    BackgroundMcapWriter(McapWriter mcap, long flushNanos, Opening opening, Sync sync) {
-        this(mcap, flushNanos, opening, sync, RING_BYTES);
+    BackgroundMcapWriter(long flushNanos, Opening opening, Sync sync) {
+        this(flushNanos, opening, sync, RING_BYTES);
     }
 
-    BackgroundMcapWriter(McapWriter mcap, long flushNanos, Opening opening, int ringBytes) {
-        this(mcap, flushNanos, opening, Sync.NONE, ringBytes);
+    BackgroundMcapWriter(long flushNanos, Opening opening, int ringBytes) {
+        this(flushNanos, opening, Sync.NONE, ringBytes);
     }
 
-    private BackgroundMcapWriter(McapWriter mcap, long flushNanos, Opening opening, Sync sync, int ringBytes) {
+    private BackgroundMcapWriter(long flushNanos, Opening opening, Sync sync, int ringBytes) {
         this.opening = opening;
         this.sync = sync;
-        this.mcap = mcap;
         this.flushNanos = flushNanos;
-        this.ring = new MessageRing(ringBytes);
+        this.ringBytes = ringBytes;
         this.wakeBytes = ringBytes / 4;
-        this.toFile = (channel, sequence, logTime, data, offset, length) ->
-                mcap.writeMessage(channel, sequence, logTime, logTime, data, offset, length);
         this.thread = new Thread(this::run, "trace-writer");
         thread.setDaemon(true);
         thread.start();
@@ -131,7 +129,7 @@ final class BackgroundMcapWriter implements AutoCloseable {
     }
 
     int ringBytes() {
-        return ring.capacity();
+        return ringBytes;
     }
 
     /** Writes every message handed over, then the summary and footer, and syncs; returns once the file is complete. */
@@ -150,7 +148,10 @@ final class BackgroundMcapWriter implements AutoCloseable {
             requestFinish();
             join();
         } finally {
-            mcap.close();
+            // Null only when the opening failed before the writer was made: the caller closes its stream.
+            if (mcap != null) {
+                mcap.close();
+            }
         }
     }
 
@@ -183,7 +184,12 @@ final class BackgroundMcapWriter implements AutoCloseable {
         long deadline = 0;
         boolean unflushed = false;
         try {
-            opening.write(mcap);
+            // Made here, not by the caller: zeroing the ring and the writer's buffers stays off its thread.
+            ring = new MessageRing(ringBytes);
+            mcap = opening.open();
+            McapWriter file = mcap;
+            MessageRing.Reader<IOException> toFile = (channel, sequence, logTime, data, offset, length) ->
+                    file.writeMessage(channel, sequence, logTime, logTime, data, offset, length);
             mcap.flush();
             started.countDown();
             while (true) {

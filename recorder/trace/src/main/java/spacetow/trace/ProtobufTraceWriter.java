@@ -86,21 +86,21 @@ final class ProtobufTraceWriter implements TraceOutput {
                 sequences.put(channel, new long[1]);
             }
         }
+        out = new BackgroundMcapWriter(Math.round(options.flushSeconds() * 1e9), () -> open(stream, run), sync);
+    }
+
+    /**
+     * On the writer thread: the file's writer, with the records before any message. The attachment
+     * closes the chunk of schemas and channels, whose compression thus stays off the simulating
+     * thread too.
+     */
+    private McapWriter open(OutputStream stream, RunInfo run) throws IOException {
         McapWriter mcap = new McapWriter(stream, McapWriterOptions.builder()
                 .compression(options.compression(), options.compressionLevel())
                 .chunkSize(options.chunkBytes())
                 .messageIndexes(options.indexed())
                 .chunkIndexes(options.indexed())
                 .build());
-        out = new BackgroundMcapWriter(mcap, Math.round(options.flushSeconds() * 1e9), m -> writeOpening(m, run),
-                sync);
-    }
-
-    /**
-     * On the writer thread: the records before any message. The attachment closes the chunk of
-     * schemas and channels, whose compression thus stays off the simulating thread too.
-     */
-    private void writeOpening(McapWriter mcap, RunInfo run) throws IOException {
         mcap.writeHeader(new Header(TraceFormat.PROFILE, TraceFormat.LIBRARY));
         mcap.writeMetadata(new Metadata(TraceFormat.RUN_METADATA,
                 JsonTraceWriter.runMetadata(run, options, TraceFormat.VERSION)));
@@ -111,6 +111,7 @@ final class ProtobufTraceWriter implements TraceOutput {
         }
         mcap.writeAttachment(new Attachment(0, 0, run.sourceFile(), SOURCE_MEDIA_TYPE,
                 run.sourceText().getBytes(StandardCharsets.UTF_8)));
+        return mcap;
     }
 
     @Override

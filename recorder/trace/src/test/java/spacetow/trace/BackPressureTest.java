@@ -79,7 +79,7 @@ class BackPressureTest {
             mcap.writeHeader(new Header("test", "test"));
             mcap.writeSchema(new Schema(1, "bytes", "raw", new byte[0]));
             mcap.writeChannel(new Channel(1, 1, "/bytes", "raw", Map.of()));
-            BackgroundMcapWriter writer = new BackgroundMcapWriter(mcap, 1_000_000_000L, m -> { }, RING);
+            BackgroundMcapWriter writer = new BackgroundMcapWriter(1_000_000_000L, () -> mcap, RING);
             long before = THREADS.getCurrentThreadAllocatedBytes();
             for (int i = 0; i < MESSAGES; i++) {
                 int length = length(i);
