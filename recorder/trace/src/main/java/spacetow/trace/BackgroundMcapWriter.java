@@ -2,7 +2,6 @@ package spacetow.trace;
 
 import java.io.IOException;
 import java.io.InterruptedIOException;
-import java.io.UncheckedIOException;
 import java.lang.management.ManagementFactory;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.atomic.LongAdder;
@@ -219,7 +218,8 @@ final class BackgroundMcapWriter implements AutoCloseable {
                 long wait = unflushed ? Math.min(COLLECT_NANOS, deadline - System.nanoTime()) : COLLECT_NANOS;
                 park(wait);
             }
-        } catch (IOException | UncheckedIOException | IllegalArgumentException | IllegalStateException e) {
+        } catch (IOException | RuntimeException e) {
+            // Any failure, the opening's included: a producer waiting in awaitOpened must hear of it, not wait forever.
             failure = e instanceof IOException io ? io : new IOException(e.getMessage(), e);
             started.countDown();
             Thread producer = waitingProducer;
