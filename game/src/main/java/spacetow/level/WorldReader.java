@@ -70,9 +70,9 @@ final class WorldReader {
      */
     private static SoftStep softStep(Fields f) {
         return new SoftStep(f.bool("softStep", SoftStep.OFF.enabled()),
-                f.number("contactHertz", SoftStep.DEFAULT_CONTACT_HERTZ, Fields.Bound.positive()),
-                f.number("contactDampingRatio", SoftStep.DEFAULT_DAMPING_RATIO, Fields.Bound.nonNegative()),
-                f.number("pushOutSpeed", SoftStep.DEFAULT_PUSH_OUT_SPEED, Fields.Bound.positive()),
+                f.number("contactHertz", SoftStep.DEFAULT_CONTACT_HERTZ, Bound.positive()),
+                f.number("contactDampingRatio", SoftStep.DEFAULT_DAMPING_RATIO, Bound.nonNegative()),
+                f.number("pushOutSpeed", SoftStep.DEFAULT_PUSH_OUT_SPEED, Bound.positive()),
                 f.bool("relax", SoftStep.OFF.relax()));
     }
 

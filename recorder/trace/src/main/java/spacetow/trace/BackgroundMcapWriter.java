@@ -2,7 +2,6 @@ package spacetow.trace;
 
 import java.io.IOException;
 import java.io.InterruptedIOException;
-import java.io.UncheckedIOException;
 import java.lang.management.ManagementFactory;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.atomic.LongAdder;
@@ -23,6 +22,13 @@ import spacetow.mcap.McapWriter;
  * per message. A full ring makes the simulating thread wait for the writer (back-pressure), so a
  * simulation faster than the disk and the compressor cannot fill the memory. A write failure on
  * the writing thread is kept and thrown to the simulating thread at its next call.
+ *
+ * <p>The writing thread also does what the simulating thread would otherwise wait for: it writes
+ * the file's opening records ({@link Opening}: header, metadata, schemas, channels, the scene) and
+ * flushes them while the caller builds its simulation, and after the footer it syncs the file to
+ * the disk ({@link Sync}), so a commit only renames it. {@link #awaitOpened} (called before the
+ * first update is simulated, and by the first {@link #write} at the latest) returns once the
+ * opening is in the file.
  */
 final class BackgroundMcapWriter implements AutoCloseable {
     /** The ring's size: four chunks of the default size, allocated once per recording. */
@@ -31,49 +37,65 @@ final class BackgroundMcapWriter implements AutoCloseable {
     /** How long a producer waiting for room sleeps before it looks again (it is also woken). */
     private static final long ROOM_POLL_NANOS = 1_000_000L;
 
-    /** Records written by the writing thread before any message. */
+    /** On the writing thread, before any message: the file's writer, with the records that open the file written to it. */
     interface Opening {
-        void write(McapWriter mcap) throws IOException;
+        McapWriter open() throws IOException;
     }
 
-    private final McapWriter mcap;
+    /** Makes the completed file durable (an fsync), on the writing thread, once its footer is written. */
+    interface Sync {
+        /** Nothing to sync: the caller makes the file durable itself, or it need not be. */
+        Sync NONE = () -> {
+        };
+
+        void toDisk() throws IOException;
+    }
+
+    /** Made by the writing thread ({@link Opening}), as is the ring; the producer uses neither before {@link #awaitOpened}. */
+    private McapWriter mcap;
     private final Opening opening;
+    private final Sync sync;
     private final long flushNanos;
-    private final MessageRing ring;
+    private final int ringBytes;
+    private MessageRing ring;
     private final long wakeBytes;
-    private final MessageRing.Reader<IOException> toFile;
     private final Thread thread;
     /** CPU time of every writing thread that has ended, for {@code bench record} (a counter only: it changes nothing). */
     private static final LongAdder WRITER_CPU_NANOS = new LongAdder();
 
     private final CountDownLatch started = new CountDownLatch(1);
+    /** Whether the producer has seen the opening written ({@link #awaitOpened}); the producer's own. */
+    private boolean opened;
+    /** Set by {@link #finish}: the file is to be completed and synced (not by {@link #close} after a failure). */
+    private volatile boolean complete;
     private volatile boolean writerParked;
     private volatile Thread waitingProducer;
     private volatile boolean finishRequested;
     private volatile IOException failure;
 
     /**
-     * Takes over {@code mcap}, whose header, schemas and channels are written: from now on only
-     * this class writes it. Its writing thread first writes {@code opening} (records that close
-     * the open chunk, such as an attachment) and flushes, and this returns once all that is in the
-     * file, so it is on disk before the first update.
+     * Starts the writing thread, which first makes the ring and the file's writer through
+     * {@code opening} (the records before any message written to it) and flushes, which
+     * {@link #awaitOpened} waits for; from then on only this class writes the file. After
+     * {@link #finish} has written the footer the thread calls {@code sync}.
      */
-    BackgroundMcapWriter(McapWriter mcap, long flushNanos, Opening opening) throws IOException {
-        this(mcap, flushNanos, opening, RING_BYTES);
+    BackgroundMcapWriter(long flushNanos, Opening opening, Sync sync) {
+        this(flushNanos, opening, sync, RING_BYTES);
     }
 
-    BackgroundMcapWriter(McapWriter mcap, long flushNanos, Opening opening, int ringBytes) throws IOException {
+    BackgroundMcapWriter(long flushNanos, Opening opening, int ringBytes) {
+        this(flushNanos, opening, Sync.NONE, ringBytes);
+    }
+
+    private BackgroundMcapWriter(long flushNanos, Opening opening, Sync sync, int ringBytes) {
         this.opening = opening;
-        this.mcap = mcap;
+        this.sync = sync;
         this.flushNanos = flushNanos;
-        this.ring = new MessageRing(ringBytes);
+        this.ringBytes = ringBytes;
         this.wakeBytes = ringBytes / 4;
-        this.toFile = (channel, sequence, logTime, data, offset, length) ->
-                mcap.writeMessage(channel, sequence, logTime, logTime, data, offset, length);
         this.thread = new Thread(this::run, "trace-writer");
         thread.setDaemon(true);
         thread.start();
-        awaitStarted();
     }
 
     /**
@@ -81,6 +103,9 @@ final class BackgroundMcapWriter implements AutoCloseable {
      * the caller reuses its buffer. Waits while the ring is full.
      */
     void write(int channelId, long sequence, long logTime, byte[] data, int length) throws IOException {
+        if (!opened) {
+            awaitOpened();
+        }
         checkFailure();
         int space = ring.spaceFor(length);
         if (!ring.hasRoom(space)) {
@@ -103,12 +128,13 @@ final class BackgroundMcapWriter implements AutoCloseable {
     }
 
     int ringBytes() {
-        return ring.capacity();
+        return ringBytes;
     }
 
-    /** Writes every message handed over, then the summary and footer; returns once the file is complete. */
+    /** Writes every message handed over, then the summary and footer, and syncs; returns once the file is complete. */
     void finish() throws IOException {
         checkFailure();
+        complete = true;
         requestFinish();
         join();
         checkFailure();
@@ -121,7 +147,10 @@ final class BackgroundMcapWriter implements AutoCloseable {
             requestFinish();
             join();
         } finally {
-            mcap.close();
+            // Null only when the opening failed before the writer was made: the caller closes its stream.
+            if (mcap != null) {
+                mcap.close();
+            }
         }
     }
 
@@ -154,7 +183,12 @@ final class BackgroundMcapWriter implements AutoCloseable {
         long deadline = 0;
         boolean unflushed = false;
         try {
-            opening.write(mcap);
+            // Made here, not by the caller: zeroing the ring and the writer's buffers stays off its thread.
+            ring = new MessageRing(ringBytes);
+            mcap = opening.open();
+            McapWriter file = mcap;
+            MessageRing.Reader<IOException> toFile = (channel, sequence, logTime, data, offset, length) ->
+                    file.writeMessage(channel, sequence, logTime, logTime, data, offset, length);
             mcap.flush();
             started.countDown();
             while (true) {
@@ -171,6 +205,9 @@ final class BackgroundMcapWriter implements AutoCloseable {
                 }
                 if (finishing) {
                     mcap.finish();
+                    if (complete) {
+                        sync.toDisk();
+                    }
                     WRITER_CPU_NANOS.add(ManagementFactory.getThreadMXBean().getCurrentThreadCpuTime());
                     return;
                 }
@@ -181,7 +218,8 @@ final class BackgroundMcapWriter implements AutoCloseable {
                 long wait = unflushed ? Math.min(COLLECT_NANOS, deadline - System.nanoTime()) : COLLECT_NANOS;
                 park(wait);
             }
-        } catch (IOException | UncheckedIOException | IllegalArgumentException | IllegalStateException e) {
+        } catch (IOException | RuntimeException e) {
+            // Any failure, the opening's included: a producer waiting in awaitOpened must hear of it, not wait forever.
             failure = e instanceof IOException io ? io : new IOException(e.getMessage(), e);
             started.countDown();
             Thread producer = waitingProducer;
@@ -203,8 +241,15 @@ final class BackgroundMcapWriter implements AutoCloseable {
         }
     }
 
-    /** Waits for the first flush; a failure of it is this constructor's. */
-    private void awaitStarted() throws IOException {
+    /**
+     * Returns once the opening records are written and flushed (in the operating system's hands,
+     * so a process killed from then on leaves them in the file); a failure to write them is thrown
+     * here. The producer's thread only.
+     */
+    void awaitOpened() throws IOException {
+        if (opened) {
+            return;
+        }
         try {
             started.await();
         } catch (InterruptedException e) {
@@ -212,6 +257,7 @@ final class BackgroundMcapWriter implements AutoCloseable {
             throw new InterruptedIOException("interrupted while starting the trace");
         }
         checkFailure();
+        opened = true;
     }
 
     private void join() throws IOException {

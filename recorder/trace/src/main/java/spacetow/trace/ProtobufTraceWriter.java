@@ -36,7 +36,6 @@ import spacetow.trace.proto.Joint;
 import spacetow.trace.proto.Circle;
 import spacetow.trace.proto.Edge;
 import spacetow.trace.proto.Input;
-import spacetow.trace.proto.Keyframe;
 import spacetow.trace.proto.Line;
 import spacetow.trace.proto.Polygon;
 import spacetow.trace.proto.Scene;
@@ -47,18 +46,20 @@ import spacetow.trace.proto.State;
  * Writes one trace of format version 2 (Protobuf messages; docs/trace-format.md).
  *
  * <p>Crash safety: the Header, both metadata records, every schema and channel and the level or
- * scene file (an attachment, its bytes unchanged) are written and flushed before the constructor
- * returns, so before the first update is simulated (the attachment and the flush by the writer
- * thread, as they compress the first chunk). After that the messages go to a
- * {@link BackgroundMcapWriter}, which closes chunks by size and within
- * {@link RecordingOptions#flushSeconds()} of wall time.
+ * scene file (an attachment, its bytes unchanged) are written and flushed by the writer thread of
+ * a {@link BackgroundMcapWriter} while the caller builds its simulation, and {@link #awaitOpened}
+ * returns once they are in the file, before the first update is simulated. After that the
+ * messages go to that writer, which closes chunks by size and within
+ * {@link RecordingOptions#flushSeconds()} of wall time, and once the footer is written syncs the
+ * file to the disk through the {@code sync} it was given (the caller's commit then only renames).
  *
  * <p>The messages of every update ({@code /input}, {@code /state}, {@code /events},
  * {@code /contacts}, and Foxglove's scene, contact arrows, transforms and log) are encoded by
  * hand into one reused {@link ProtoBuffer} with the field numbers the generated classes take from
  * the {@code .proto} files, straight from the reused read-out of the world's state (no snapshot),
- * and copied from it into the writer's ring, allocating nothing; the rare ones (scene, keyframes)
- * go through the generated builders.
+ * and copied from it into the writer's ring, allocating nothing; so are keyframes
+ * ({@link KeyframeProto}), whose builders cost about as much as all of a short run's states; only
+ * the scene (written once) goes through the generated builders.
  */
 final class ProtobufTraceWriter implements TraceOutput {
     static final String SOURCE_MEDIA_TYPE = "application/json";
@@ -80,9 +81,23 @@ final class ProtobufTraceWriter implements TraceOutput {
     /** Reused for the update number of the contact arrows' metadata. */
     private final StringBuilder updateText = new StringBuilder();
 
-    ProtobufTraceWriter(OutputStream stream, RecordingOptions options, RunInfo run) throws IOException {
+    ProtobufTraceWriter(OutputStream stream, RecordingOptions options, RunInfo run, BackgroundMcapWriter.Sync sync) {
         this.options = options;
         this.deltaT = run.config().deltaT();
+        for (TraceChannel channel : TraceChannel.values()) {
+            if (channel.writtenWith(options)) {
+                sequences.put(channel, new long[1]);
+            }
+        }
+        out = new BackgroundMcapWriter(Math.round(options.flushSeconds() * 1e9), () -> open(stream, run), sync);
+    }
+
+    /**
+     * On the writer thread: the file's writer, with the records before any message. The attachment
+     * closes the chunk of schemas and channels, whose compression thus stays off the simulating
+     * thread too.
+     */
+    private McapWriter open(OutputStream stream, RunInfo run) throws IOException {
         McapWriter mcap = new McapWriter(stream, McapWriterOptions.builder()
                 .compression(options.compression(), options.compressionLevel())
                 .chunkSize(options.chunkBytes())
@@ -93,20 +108,18 @@ final class ProtobufTraceWriter implements TraceOutput {
         mcap.writeMetadata(new Metadata(TraceFormat.RUN_METADATA,
                 JsonTraceWriter.runMetadata(run, options, TraceFormat.VERSION)));
         mcap.writeMetadata(new Metadata(TraceFormat.ENVIRONMENT_METADATA, JsonTraceWriter.environment()));
-        for (TraceChannel channel : TraceChannel.values()) {
-            if (!channel.writtenWith(options)) {
-                continue;
-            }
-            sequences.put(channel, new long[1]);
+        for (TraceChannel channel : sequences.keySet()) {
             mcap.writeSchema(new Schema(channel.id, channel.schemaName, "protobuf", TraceDescriptors.schemaData(channel)));
             mcap.writeChannel(new Channel(channel.id, channel.id, channel.topic, "protobuf", Map.of()));
         }
-        Attachment source = new Attachment(0, 0, run.sourceFile(), SOURCE_MEDIA_TYPE,
-                run.sourceText().getBytes(StandardCharsets.UTF_8));
-        // On the writer thread, before its constructor returns: the attachment closes the chunk of
-        // schemas and channels, whose compression thus stays off the simulating thread.
-        out = new BackgroundMcapWriter(mcap, Math.round(options.flushSeconds() * 1e9),
-                m -> m.writeAttachment(source));
+        mcap.writeAttachment(new Attachment(0, 0, run.sourceFile(), SOURCE_MEDIA_TYPE,
+                run.sourceText().getBytes(StandardCharsets.UTF_8)));
+        return mcap;
+    }
+
+    @Override
+    public void awaitOpened() throws IOException {
+        out.awaitOpened();
     }
 
     private long logTime(long update) {
@@ -267,10 +280,8 @@ final class ProtobufTraceWriter implements TraceOutput {
 
     @Override
     public void writeKeyframe(long update, WorldState state, Optional<SessionState> session) throws IOException {
-        Keyframe.Builder keyframe = Keyframe.newBuilder().setUpdate(update).setHash(state.stateHash())
-                .setWorld(KeyframeWorldProto.of(state));
-        session.ifPresent(s -> keyframe.setSession(KeyframeSessionProto.of(s)));
-        write(TraceChannel.KEYFRAMES, logTime(update), keyframe.build().toByteArray());
+        KeyframeProto.encode(update, state, session, buffer);
+        writeBuffer(TraceChannel.KEYFRAMES, logTime(update));
     }
 
     @Override
