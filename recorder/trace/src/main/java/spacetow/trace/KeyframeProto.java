@@ -6,6 +6,7 @@ import crappy.dynamics.ContactSettings;
 import crappy.dynamics.JointState;
 import crappy.dynamics.JointsState;
 import crappy.dynamics.SleepSettings;
+import crappy.dynamics.SoftStep;
 import crappy.dynamics.WarmStartState;
 import crappy.math.Vec2;
 import crappy.world.WorldConfig;
@@ -22,6 +23,7 @@ import spacetow.trace.proto.KeyframeContactSettings;
 import spacetow.trace.proto.KeyframeJoint;
 import spacetow.trace.proto.KeyframeSession;
 import spacetow.trace.proto.KeyframeSleepSettings;
+import spacetow.trace.proto.KeyframeSoftStep;
 import spacetow.trace.proto.KeyframeWorld;
 import spacetow.trace.proto.Point;
 
@@ -107,6 +109,7 @@ final class KeyframeProto {
             out.uint32(KeyframeContactSettings.VELOCITY_PASSES_FIELD_NUMBER, contacts.velocityPasses());
             out.uint32(KeyframeContactSettings.POSITION_PASSES_FIELD_NUMBER, contacts.positionPasses());
             out.string(KeyframeContactSettings.IMPULSE_TIMING_FIELD_NUMBER, contacts.timing().name());
+            softStep(contacts.softStep(), out);
             out.endMessage(mark);
         }
         SleepSettings sleep = config.sleep();
@@ -118,6 +121,20 @@ final class KeyframeProto {
             out.dbl(KeyframeSleepSettings.TIME_TO_SLEEP_FIELD_NUMBER, sleep.timeToSleep());
             out.endMessage(mark);
         }
+    }
+
+    /** As {@link KeyframeWorldProto}: the soft step only when it is not {@link SoftStep#OFF}. */
+    private static void softStep(SoftStep soft, ProtoBuffer out) {
+        if (soft.equals(SoftStep.OFF)) {
+            return;
+        }
+        int mark = out.beginMessage(KeyframeContactSettings.SOFT_STEP_FIELD_NUMBER);
+        out.bool(KeyframeSoftStep.ENABLED_FIELD_NUMBER, soft.enabled());
+        out.dbl(KeyframeSoftStep.CONTACT_HERTZ_FIELD_NUMBER, soft.contactHertz());
+        out.dbl(KeyframeSoftStep.CONTACT_DAMPING_RATIO_FIELD_NUMBER, soft.dampingRatio());
+        out.dbl(KeyframeSoftStep.PUSH_OUT_SPEED_FIELD_NUMBER, soft.pushOutSpeed());
+        out.bool(KeyframeSoftStep.RELAX_FIELD_NUMBER, soft.relax());
+        out.endMessage(mark);
     }
 
     private static void body(BodyState b, ProtoBuffer out) {

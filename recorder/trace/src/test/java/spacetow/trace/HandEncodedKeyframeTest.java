@@ -23,7 +23,7 @@ import spacetow.trace.proto.Keyframe;
  * {@link KeyframeSessionProto#of}), at every 25th update of runs that between them reach every
  * kind of field: a crash (crash site, debris and their spawn updates, frozen bodies), towing (the
  * rope, a connector), a lost level, the {@code fast} preset (contact settings that are not the
- * default), joints (packed impulses), sleeping bodies (sleep settings, still times) and a plain
+ * default), the soft step (its own settings message), joints (packed impulses), sleeping bodies (sleep settings, still times) and a plain
  * scene (no session).
  */
 class HandEncodedKeyframeTest {
@@ -36,6 +36,7 @@ class HandEncodedKeyframeTest {
                 level(3, "lose", Map.of()),
                 level(1, "complete", Map.of("velocityPasses", "2", "positionPasses", "2",
                         "impulseTiming", "THIS_ITERATION", "integrator", "RK4")),
+                level(2, "complete", Map.of("softStep", "true", "contactHertz", "25", "relax", "false")),
                 Arguments.of("joints scene", TraceFiles.scene("joints.json"), List.of(), 400),
                 Arguments.of("sleeping stack", TraceFiles.scene("sleeping-stack.json"), List.of(), 300),
                 Arguments.of("pendulum", TraceFiles.pendulum(), List.of(), 200));
