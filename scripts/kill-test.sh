@@ -6,13 +6,20 @@
 # replay it with every recovered update's state verified.
 #
 # Usage: scripts/kill-test.sh [KILLS [SEED]]     (defaults: 20 kills, seed 11; KILL_TEST_LEVEL=N
-# records level N, default 1)
+# records level N, default 1; KILL_TEST_JAVA_OPTS gives the recorder's JVM options, default -Xint)
+#
+# The recorder runs interpreted (-Xint) by default: a compiled level-1 recording can finish in
+# half a second, before the first once-per-second chunk closes, so no kill could find an update
+# on disk. Interpreted, the same run writes for several seconds on any machine and the kills land
+# across several chunk closes. The bytes written are the same either way (same bits under every
+# JVM mode).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 kills="${1:-20}"
 seed="${2:-11}"
 level="${KILL_TEST_LEVEL:-1}"
+recorder_jvm="${KILL_TEST_JAVA_OPTS--Xint}"
 script="fixtures/inputs/level$level-complete.txt"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
@@ -37,7 +44,7 @@ partial_of() {
 # Starts a recording in the background; sets $pid once its .partial file exists.
 start_recording() {
   local out="$1"
-  JAVA_OPTS="${record_opts:-$cds}" ./spacetow record --level "$level" --input "$script" --out "$out" >"$out.log" 2>&1 &
+  JAVA_OPTS="$recorder_jvm ${record_opts:-$cds}" ./spacetow record --level "$level" --input "$script" --out "$out" >"$out.log" 2>&1 &
   pid=$!
   while [ -z "$(partial_of "$out")" ] && [ ! -e "$out" ] && kill -0 "$pid" 2>/dev/null; do
     sleep 0.01
@@ -61,7 +68,8 @@ moments=$(python3 -c "
 import random
 r = random.Random($seed)
 print(' '.join('%.3f' % r.random() for _ in range($kills)))")
-echo "kill-test: $kills kills, seed $seed, level $level ($script); an uninterrupted recording writes for $took s"
+echo "kill-test: $kills kills, seed $seed, level $level ($script), recorder JVM options '$recorder_jvm';" \
+  "an uninterrupted recording writes for $took s"
 
 recovered=()
 nothing=0
@@ -109,6 +117,9 @@ print(kill_check.completed('$partial')[0])")
   if [ "$states" = 0 ]; then
     # Killed before the first update reached the file: format 2 has already flushed the header,
     # schemas, channels and the scene attachment, which come back, but there is no update to replay.
+    # Chunks close at least once per second, so a run killed well past that must have updates back.
+    python3 -c "import sys; sys.exit(0 if $delay < 2.5 else 1)" \
+      || fail "kill $i at $delay s: no update recovered although chunks close once per second"
     echo "kill $i at $delay s: $size bytes, $chunks completed chunks ($in_chunks messages), the run's setup recovered, no update yet"
     setup=$((setup + 1))
     continue
