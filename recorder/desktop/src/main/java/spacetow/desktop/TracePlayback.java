@@ -1,7 +1,6 @@
 package spacetow.desktop;
 
 import com.fasterxml.jackson.databind.JsonNode;
-import java.util.List;
 import java.util.Map;
 import java.util.NavigableSet;
 import java.util.Optional;
@@ -9,7 +8,6 @@ import java.util.TreeMap;
 import spacetow.game.GameSession;
 import spacetow.input.InputFrame;
 import spacetow.trace.DoubleBits;
-import spacetow.trace.StateRecord;
 import spacetow.trace.Trace;
 import spacetow.trace.TraceSessions;
 
@@ -23,9 +21,9 @@ import spacetow.trace.TraceSessions;
  * before the target when that is ahead of the current update or the target lies behind it (as
  * {@code replay --from} does), and steps on from there. A trace whose keyframes carry no game state
  * (written before they had it) is re-simulated from its start instead. The trace is read a
- * window (keyframe to keyframe) at a time through its indexes ({@link TraceWindows}), so a seek
- * reads only the window it lands in. Not thread-safe: one thread (the viewer's simulation thread)
- * drives it.
+ * window (from a keyframe to the next, or fewer updates) at a time through its indexes
+ * ({@link TraceWindows}), so a seek reads only the windows from its keyframe to its target and
+ * memory holds one window. Not thread-safe: one thread (the viewer's simulation thread) drives it.
  */
 final class TracePlayback {
     /** Frames kept for stepping back without re-simulating: about 5 s of play. */
@@ -165,21 +163,20 @@ final class TracePlayback {
         if (update <= trace.start()) {
             return InputFrame.NONE; // the parent's input, not in a branched trace
         }
-        List<InputFrame> inputs = trace.holding(update).inputs();
-        return update - 1 < inputs.size() ? inputs.get((int) (update - 1)) : InputFrame.NONE;
+        InputFrame input = trace.holding(update).input(update);
+        return input == null ? InputFrame.NONE : input;
     }
 
     private void check(long update) {
         if (divergedAt != 0) {
             return;
         }
-        Trace window = trace.holding(update);
-        StateRecord state = window.states().get(update);
-        if (state != null && state.hash() != session.stateHash()) {
+        UpdateWindow window = trace.holding(update);
+        if (window.hasState(update) && window.stateHash(update) != session.stateHash()) {
             divergedAt = update;
             return;
         }
-        JsonNode keyframe = window.keyframes().get(update);
+        JsonNode keyframe = window.keyframe(update);
         JsonNode world = keyframe == null ? null : keyframe.get("world");
         if (world != null && world.has("stateHash")
                 && !world.get("stateHash").asText().equals(DoubleBits.hex64(session.stateHash()))) {

@@ -4,60 +4,80 @@ import com.fasterxml.jackson.databind.JsonNode;
 import java.io.Closeable;
 import java.io.IOException;
 import java.io.UncheckedIOException;
-import java.util.Collections;
 import java.nio.file.Path;
+import java.util.Collections;
 import java.util.List;
 import java.util.Map;
 import java.util.NavigableMap;
 import java.util.NavigableSet;
 import java.util.TreeSet;
+import spacetow.mcap.ChunkIndex;
 import spacetow.mcap.McapIndexedReader;
 import spacetow.mcap.ReadOptions;
+import spacetow.mcap.Statistics;
 import spacetow.trace.RunInfo;
 import spacetow.trace.Trace;
+import spacetow.trace.TraceFormatException;
+import spacetow.trace.TraceHeader;
+import spacetow.trace.TraceRanges;
 import spacetow.trace.TraceReader;
 
 /**
- * What {@link TracePlayback} reads of a trace, a window at a time: the updates from one keyframe to
- * the next (both included), read through the file's chunk and message indexes
- * ({@link TraceReader#readWindow}) when playback first needs one of them, so that a seek reads
- * only the chunks of the window it lands in (and the scene's), and memory holds one window, not
- * the trace. The trace's length comes from reading its last window. A trace without keyframes, or
- * one whose last keyframe is missing, is read whole once, as is a {@link Trace} already in memory.
- * Opening also reads the game events once (for the viewer's timeline), keeping only them. Not
- * thread-safe: the playback's thread drives it.
+ * What {@link TracePlayback} reads of a trace, a window at a time: a range of updates read through
+ * the file's chunk and message indexes ({@link TraceRanges#read}) when playback first needs one of
+ * them, so that a seek reads only the chunks of the window it lands in and memory holds one
+ * window, not the trace. Windows start at a keyframe (or the start) and end at the next one, or
+ * sooner: a window spans at most about {@link #WINDOW_BYTES} of the trace's uncompressed messages
+ * (judged from the chunk indexes' sizes, so at least one update and at most {@link #MAX_SPAN}), so
+ * that reading one decodes a bounded amount whatever the keyframe interval, and a trace without
+ * keyframes is read the same way. Of a window read only the inputs, state hashes and keyframes
+ * are kept ({@link UpdateWindow}).
+ *
+ * <p>Opening reads the header (metadata and scene, once), then the trace's length from its last
+ * window: the one ending at the last log time the summary or the chunk indexes give, walking back
+ * while it holds inputs but no state. A file whose stated end holds nothing (a damaged summary) is
+ * walked forward instead, a window at a time, to its last state. Opening also reads the game events
+ * once (for the viewer's timeline), keeping only them. A {@link Trace} already in memory is one
+ * window. Not thread-safe: the playback's thread drives it.
  */
 public final class TraceWindows implements Closeable {
+    /** About how many bytes of a trace's uncompressed messages one window spans. */
+    static final long WINDOW_BYTES = 4L << 20;
+    /** The most updates one window spans, whatever the trace's size per update. */
+    static final long MAX_SPAN = 1L << 16;
+    /** Updates per window when the file gives no chunk sizes to judge by (messages outside chunks). */
+    private static final long UNSIZED_SPAN = 256;
+
     private final McapIndexedReader reader;
+    private final TraceHeader header;
     private final RunInfo run;
     private final long length;
     /** The update the trace starts after: 0, or a branch's parent update. */
     private final long start;
+    private final long span;
     private final NavigableSet<Long> keyframes;
     private final NavigableMap<Long, List<String>> events;
-    /** The window read last: it holds updates {@link #first} to {@link #last}. */
-    private Trace window;
-    private long first;
-    private long last;
+    /** The window read last. */
+    private UpdateWindow window;
 
-    private TraceWindows(McapIndexedReader reader, RunInfo run, long length, long start, NavigableSet<Long> keyframes,
-            NavigableMap<Long, List<String>> events, Trace window, long first, long last) {
+    private TraceWindows(McapIndexedReader reader, TraceHeader header, RunInfo run, long length, long start, long span,
+            NavigableSet<Long> keyframes, NavigableMap<Long, List<String>> events, UpdateWindow window) {
         this.reader = reader;
+        this.header = header;
         this.run = run;
         this.length = length;
         this.start = start;
+        this.span = span;
         this.keyframes = keyframes;
         this.events = events;
         this.window = window;
-        this.first = first;
-        this.last = last;
     }
 
     /** A trace already read whole: one window of every update. */
     static TraceWindows whole(Trace trace) {
-        return new TraceWindows(null, trace.run(), trace.updates(), trace.parentUpdate(),
+        return new TraceWindows(null, null, trace.run(), trace.updates(), trace.parentUpdate(), Long.MAX_VALUE,
                 Collections.unmodifiableNavigableSet(new TreeSet<>(trace.keyframes().navigableKeySet())), trace.events(),
-                trace, 0, Long.MAX_VALUE);
+                UpdateWindow.of(trace, 0, trace.updates()));
     }
 
     /** The trace in {@code file}, read within {@code limits} a window at a time (see {@link #open(McapIndexedReader)}). */
@@ -71,28 +91,99 @@ public final class TraceWindows implements Closeable {
         }
     }
 
-    /**
-     * The trace of an open reader, read a window at a time from now on; the reader stays open until
-     * {@link #close}. A trace that cannot be read by windows is read whole now.
-     */
+    /** The trace of an open reader, read a window at a time from now on; the reader stays open until {@link #close}. */
     static TraceWindows open(McapIndexedReader reader) throws IOException {
-        Trace tail = TraceReader.readLastWindow(reader);
-        if (tail == null) {
-            TraceWindows whole = whole(TraceReader.read(reader));
-            reader.close();
-            return whole;
-        }
-        long start = tail.parentUpdate();
-        long every = tail.keyframeEvery();
+        TraceHeader header = TraceRanges.header(reader);
+        long start = header.parentUpdate();
+        long named = lastNamedUpdate(reader, header.run().config().deltaT());
+        long span = span(reader, Math.max(1, named - start));
+        UpdateWindow tail = tail(reader, header, named, span);
+        long length = tail.lastState() > 0 ? tail.lastState() : tail.lastInput();
         NavigableSet<Long> keyframes = new TreeSet<>();
         if (start > 0) {
             keyframes.add(start);
         }
-        for (long k = (start / every + 1) * every; k <= tail.updates(); k += every) {
-            keyframes.add(k);
+        long every = header.keyframeEvery();
+        if (every > 0) {
+            for (long k = (start / every + 1) * every; k <= length; k += every) {
+                keyframes.add(k);
+            }
         }
-        return new TraceWindows(reader, tail.run(), tail.updates(), start, Collections.unmodifiableNavigableSet(keyframes),
-                TraceReader.events(reader), tail, keyframes.floor(tail.updates()), Long.MAX_VALUE);
+        return new TraceWindows(reader, header, header.run(), length, start, span,
+                Collections.unmodifiableNavigableSet(keyframes), TraceReader.events(reader), tail);
+    }
+
+    /** The update of the last log time the statistics or the chunk indexes give (0 when they give none). */
+    private static long lastNamedUpdate(McapIndexedReader reader, double deltaT) {
+        Statistics statistics = reader.statistics();
+        long end = statistics == null ? 0 : statistics.messageEndTime();
+        for (ChunkIndex chunk : reader.summary().chunkIndexes()) {
+            if (Long.compareUnsigned(chunk.messageEndTime(), end) > 0) {
+                end = chunk.messageEndTime();
+            }
+        }
+        double nanos = end >= 0 ? end : 0x1p64 + end;
+        return Math.round(nanos / (deltaT * 1e9));
+    }
+
+    /** Updates per window: about {@link #WINDOW_BYTES} at the file's uncompressed bytes per update. */
+    private static long span(McapIndexedReader reader, long updates) {
+        double bytes = 0;
+        for (ChunkIndex chunk : reader.summary().chunkIndexes()) {
+            bytes += chunk.uncompressedSize() >= 0 ? chunk.uncompressedSize() : 0x1p64 + chunk.uncompressedSize();
+        }
+        if (bytes == 0) {
+            return UNSIZED_SPAN;
+        }
+        double fit = WINDOW_BYTES / (bytes / updates);
+        return (long) Math.max(1, Math.min(MAX_SPAN, fit));
+    }
+
+    /**
+     * The window holding the trace's last state: the one ending at {@code named}, or, while a
+     * window there holds inputs but no state, the one before it; the trace's inputs alone when it
+     * has no state at all. Walked forward from the start when the stated end holds nothing.
+     */
+    private static UpdateWindow tail(McapIndexedReader reader, TraceHeader header, long named, long span)
+            throws IOException {
+        long start = header.parentUpdate();
+        UpdateWindow last = null;
+        for (long to = Math.max(named, start + 1); to > start;) {
+            long from = Math.max(start, to - span);
+            UpdateWindow window = read(reader, header, from, to);
+            if (window.lastState() == 0 && window.lastInput() == 0) {
+                return forward(reader, header, span);
+            }
+            if (window.lastState() > 0) {
+                return window;
+            }
+            last = last == null ? window : last;
+            to = from - 1;
+        }
+        return last;
+    }
+
+    /** The window holding the trace's last state (or last input), found by reading windows from its start. */
+    private static UpdateWindow forward(McapIndexedReader reader, TraceHeader header, long span) throws IOException {
+        UpdateWindow lastState = null;
+        UpdateWindow lastInput = null;
+        for (long from = header.parentUpdate();; from += span) {
+            UpdateWindow window = read(reader, header, from, from + span);
+            if (window.lastState() == 0 && window.lastInput() == 0) {
+                break;
+            }
+            lastState = window.lastState() > 0 ? window : lastState;
+            lastInput = window;
+        }
+        if (lastInput == null) {
+            throw new TraceFormatException("the trace has no /state or /input messages");
+        }
+        return lastState != null ? lastState : lastInput;
+    }
+
+    private static UpdateWindow read(McapIndexedReader reader, TraceHeader header, long from, long to)
+            throws IOException {
+        return UpdateWindow.of(TraceRanges.read(reader, header, from, to), from, to);
     }
 
     /** What was run: level or scene, configuration, seed, inputs. */
@@ -121,10 +212,11 @@ public final class TraceWindows implements Closeable {
     }
 
     /** A window holding update {@code update}'s input, state and keyframe (1 ≤ update ≤ length). */
-    Trace holding(long update) {
-        if (update < first || update > last) {
+    UpdateWindow holding(long update) {
+        if (!window.holds(update)) {
             Long keyframe = keyframes.floor(update - 1);
-            load(keyframe == null ? 0 : keyframe);
+            long base = keyframe == null ? 0 : keyframe;
+            load(base + (update - 1 - base) / span * span);
         }
         return window;
     }
@@ -135,23 +227,19 @@ public final class TraceWindows implements Closeable {
         if (keyframe == null) {
             return null;
         }
-        if (keyframe < first || keyframe > last) {
+        if (!window.holds(keyframe)) {
             load(keyframe);
         }
-        JsonNode json = window.keyframes().get(keyframe);
+        JsonNode json = window.keyframe(keyframe);
         return json == null ? null : Map.entry(keyframe, json);
     }
 
-    /** Reads the window from keyframe {@code from} (0: the start) to the next keyframe. */
+    /** Reads the window from update {@code from} to the next keyframe, at most {@link #span} updates on. */
     private void load(long from) {
         Long next = keyframes.higher(from);
-        long to = next == null ? Long.MAX_VALUE : next;
+        long to = Math.max(from, Math.min(Math.min(from + span, length), next == null ? Long.MAX_VALUE : next));
         try {
-            Trace read = TraceReader.readWindow(reader, from, to);
-            // a keyframe missing from the file (a damaged trace): the updates from the start are read instead
-            window = read != null ? read : TraceReader.readWindow(reader, 0, to);
-            first = read != null ? from : 0;
-            last = to;
+            window = read(reader, header, from, to);
         } catch (IOException e) {
             throw new UncheckedIOException("cannot read the trace's updates from " + from + " on: " + e.getMessage(), e);
         }
@@ -163,5 +251,4 @@ public final class TraceWindows implements Closeable {
             reader.close();
         }
     }
-
 }

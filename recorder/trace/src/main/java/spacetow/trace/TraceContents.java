@@ -106,16 +106,37 @@ class TraceContents {
 
     Trace trace(Map<String, String> run, Map<String, String> environment) {
         RunInfo info = runInfo(run);
-        // A complete recording always ends with a state, so inputs past the last state mean the
-        // file was cut short (a recovered trace): its last updates' records may be incomplete,
-        // and the trace ends at the last update whose state survived.
-        List<InputFrame> frames = firstInput == 0 ? inputs : new InputsFrom(firstInput, inputs);
-        long updates = states.isEmpty() ? frames.size() : states.lastKey();
-        if (updates == 0) {
+        if (lastUpdate() == 0) {
             throw new TraceFormatException("the trace has no /state or /input messages");
         }
-        return new Trace(info, run, environment, frames, states, events, keyframes, updates,
-                (int) TraceReader.number(run, "state_every"), (int) TraceReader.number(run, "keyframe_every"), contacts);
+        return trace(info, run, environment, (int) TraceReader.number(run, "state_every"),
+                (int) TraceReader.number(run, "keyframe_every"));
+    }
+
+    /** The messages read as a range of the run {@code header} describes ({@link TraceRanges#read}), or null when they hold no input or state. */
+    Trace range(TraceHeader header) {
+        if (inputs.isEmpty() && states.isEmpty()) {
+            return null;
+        }
+        return trace(header.run(), header.runMetadata(), header.environment(), header.stateEvery(),
+                header.keyframeEvery());
+    }
+
+    private Trace trace(RunInfo info, Map<String, String> run, Map<String, String> environment, int stateEvery,
+            int keyframeEvery) {
+        List<InputFrame> frames = firstInput == 0 ? inputs : new InputsFrom(firstInput, inputs);
+        return new Trace(info, run, environment, frames, states, events, keyframes, lastUpdate(), stateEvery,
+                keyframeEvery, contacts);
+    }
+
+    /**
+     * The last update of what was read: its last state, or its last input when it holds no state. A
+     * complete recording always ends with a state, so inputs past the last state mean the file was
+     * cut short (a recovered trace): its last updates' records may be incomplete, and the trace
+     * ends at the last update whose state survived.
+     */
+    private long lastUpdate() {
+        return states.isEmpty() ? firstInput + inputs.size() : states.lastKey();
     }
 
     /** What the trace was recorded from, its source text checked against the metadata's hash. */

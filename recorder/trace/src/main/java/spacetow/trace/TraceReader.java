@@ -82,19 +82,6 @@ public final class TraceReader {
         return first == 0 || contents.hasKeyframe(first) ? contents.trace(run, environment) : null;
     }
 
-    /**
-     * The last window of an open trace ({@link #readWindow}): from the last keyframe its interval
-     * puts at or before its last message (a branched trace's first keyframe at the latest) to the
-     * end, or null when it has none there (no keyframes, or the trace ends before the first).
-     */
-    public static Trace readLastWindow(McapIndexedReader reader) throws IOException {
-        Map<String, String> run = metadata(reader, TraceFormat.RUN_METADATA, true);
-        version(run);
-        long end = reader.statistics() == null ? 0 : reader.statistics().messageEndTime();
-        long keyframe = keyframeAtOrBefore(run, Math.round(end / (deltaT(run) * 1e9)));
-        return keyframe < 1 ? null : readWindow(reader, keyframe, Long.MAX_VALUE);
-    }
-
     /** The update of the nearest keyframe at or before {@code update} the run's interval gives, or 0. */
     private static long keyframeAtOrBefore(Map<String, String> run, long update) {
         long every = number(run, "keyframe_every");
