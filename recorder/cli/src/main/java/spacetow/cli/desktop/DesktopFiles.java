@@ -2,6 +2,7 @@ package spacetow.cli.desktop;
 
 import java.awt.GraphicsEnvironment;
 import java.io.IOException;
+import java.io.UncheckedIOException;
 import java.nio.file.AccessDeniedException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
@@ -13,25 +14,17 @@ import spacetow.mcap.McapFormatException;
 import spacetow.mcap.ReadOptions;
 import spacetow.desktop.TraceWindows;
 import spacetow.trace.RunInfo;
-import spacetow.trace.Trace;
 import spacetow.trace.TraceFormatException;
-import spacetow.trace.TraceReader;
 
 /** Reading game traces and checking output paths and the display, with one-line errors for the desktop commands. */
 final class DesktopFiles {
     private DesktopFiles() {
     }
 
-    /** The game trace in {@code file}; a missing, damaged or scene trace is a {@link UserInputException}. */
-    static Trace readGameTrace(Path file, ReadOptions limits) {
-        Trace trace = read(file, () -> TraceReader.read(file, limits));
-        requireGame(file, trace.run());
-        return trace;
-    }
-
     /**
-     * The game trace in {@code file} opened for the viewer, read a window at a time through its
-     * indexes; errors as {@link #readGameTrace}. The caller closes it.
+     * The game trace in {@code file} opened for the viewer or a picture, read a window at a time
+     * through its indexes; a missing, damaged or scene trace is a {@link UserInputException}. The
+     * caller closes it.
      */
     static TraceWindows openGameTrace(Path file, ReadOptions limits) {
         TraceWindows trace = read(file, () -> TraceWindows.open(file, limits));
@@ -44,7 +37,8 @@ final class DesktopFiles {
         return trace;
     }
 
-    private interface Reading<T> {
+    /** Something read from a trace file, which may fail as reading it does. */
+    interface Reading<T> {
         T read() throws IOException;
     }
 
@@ -55,22 +49,39 @@ final class DesktopFiles {
         if (!Files.isRegularFile(file)) {
             throw new UserInputException(file + ": not a regular file");
         }
+        return reading(file, reading);
+    }
+
+    /**
+     * What {@code reading} gives, reading more of the trace in {@code file} (a window of an open
+     * trace, say); a damaged file or trace met on the way is a {@link UserInputException}.
+     */
+    static <T> T reading(Path file, Reading<T> reading) {
         try {
             return reading.read();
-        } catch (McapFormatException e) {
-            throw new UserInputException(file + ": not a readable MCAP file: " + e.getMessage()
-                    + ReadLimitsMixin.hint(e), e);
+        } catch (UncheckedIOException e) {
+            throw refused(file, e.getCause());
+        } catch (IOException e) {
+            throw refused(file, e);
         } catch (TraceFormatException e) {
             throw new UserInputException(file + ": not a valid trace: " + e.getMessage(), e);
         } catch (FormatException e) {
             throw new UserInputException(file + ": the embedded level does not parse: " + e.getMessage(), e);
-        } catch (NoSuchFileException e) {
-            throw new UserInputException(file + ": no such file", e);
-        } catch (AccessDeniedException e) {
-            throw new UserInputException(file + ": permission denied", e);
-        } catch (IOException e) {
-            throw new UserInputException(file + ": " + e, e);
         }
+    }
+
+    private static UserInputException refused(Path file, IOException e) {
+        if (e instanceof McapFormatException mcap) {
+            return new UserInputException(file + ": not a readable MCAP file: " + e.getMessage()
+                    + ReadLimitsMixin.hint(mcap), e);
+        }
+        if (e instanceof NoSuchFileException) {
+            return new UserInputException(file + ": no such file", e);
+        }
+        if (e instanceof AccessDeniedException) {
+            return new UserInputException(file + ": permission denied", e);
+        }
+        return new UserInputException(file + ": " + e, e);
     }
 
     private static void requireGame(Path file, RunInfo run) {

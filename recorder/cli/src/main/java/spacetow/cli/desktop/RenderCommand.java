@@ -20,7 +20,7 @@ import spacetow.cli.TimeArgument;
 import spacetow.cli.UserInputException;
 import spacetow.desktop.FrameRender;
 import spacetow.files.OutputFile;
-import spacetow.trace.Trace;
+import spacetow.desktop.TraceWindows;
 
 /**
  * {@code spacetow render FILE --update N --out frame.png}: draws one update of a game trace as the
@@ -69,15 +69,16 @@ public final class RenderCommand implements Callable<Integer> {
     public Integer call() throws IOException {
         // A picture needs no display: headless AWT draws the same pixels, and an unreachable DISPLAY cannot fail it.
         System.setProperty("java.awt.headless", "true");
-        try (OutputFile png = Outputs.claimOrStandardOutput("--out", out, force.force(), List.of(file))) {
-            Trace trace = DesktopFiles.readGameTrace(file, limits.readOptions());
+        try (OutputFile png = Outputs.claimOrStandardOutput("--out", out, force.force(), List.of(file));
+                TraceWindows trace = DesktopFiles.openGameTrace(file, limits.readOptions())) {
             update = TimeArgument.parse("--update", at).update(trace.run().config().deltaT());
             try {
                 FrameRender.check(trace, update, width, height);
             } catch (IllegalArgumentException e) {
                 throw new UserInputException(file + ": " + e.getMessage(), e);
             }
-            BufferedImage image = FrameRender.render(trace, update, width, height, debug, fit);
+            BufferedImage image = DesktopFiles.reading(file,
+                    () -> FrameRender.render(trace, update, width, height, debug, fit));
             write(image, png);
             Outputs.reportStream(png, spec.commandLine()).println("rendered update " + update + " of " + file + " to "
                     + out + " (" + width + " \u00d7 " + height + ")");
