@@ -42,7 +42,7 @@ import spacetow.trace.TraceReader;
  */
 public final class TraceWindows implements Closeable {
     /** About how many bytes of a trace's uncompressed messages one window spans. */
-    static final long WINDOW_BYTES = 4L << 20;
+    static final long WINDOW_BYTES = 2L << 20;
     /** The most updates one window spans, whatever the trace's size per update. */
     static final long MAX_SPAN = 1L << 16;
     /** Updates per window when the file gives no chunk sizes to judge by (messages outside chunks). */

@@ -1,0 +1,161 @@
+package spacetow.desktop;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import crappy.dynamics.BodyType;
+import crappy.world.BodySnapshot;
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
+import spacetow.input.InputScript;
+import spacetow.mcap.ChunkIndex;
+import spacetow.mcap.Compression;
+import spacetow.mcap.McapIndexedReader;
+import spacetow.mcap.ReadOptions;
+import spacetow.trace.BodyRow;
+import spacetow.trace.Recorder;
+import spacetow.trace.RecordingOptions;
+import spacetow.trace.Runs;
+import spacetow.trace.StateRecord;
+import spacetow.trace.TraceHeader;
+import spacetow.trace.TraceRanges;
+
+/**
+ * The viewer's model takes a bounded amount of memory whatever the size of the trace: in a child JVM
+ * whose heap is well below the trace's decompressed size (a whole read needs several times that
+ * size), a trace of level 1 with {@value #BODIES} extra boxes in free flight (no gravity, every value
+ * changing every update), written uncompressed, is opened and seeked to its start, middle and end,
+ * and every body of the state shown there equals the recorded one bit for bit. Once with a keyframe
+ * every 500 updates, once without keyframes (re-simulated from the start, read a window at a time
+ * all the same).
+ */
+class ViewerMemoryTest {
+    /** The child's heap. */
+    private static final int HEAP_MB = 16;
+    private static final int BODIES = 80;
+    private static final int UPDATES = 6000;
+
+    @TempDir
+    static Path dir;
+
+    private static Path level;
+
+    @BeforeAll
+    static void writeLevel() throws IOException {
+        level = Files.writeString(dir.resolve("crowded.json"), level(), StandardCharsets.UTF_8);
+    }
+
+    @ParameterizedTest(name = "keyframe every {0}")
+    @ValueSource(ints = {500, 0})
+    void seeksInASmallHeapShowTheRecordedStates(int keyframeEvery) throws Exception {
+        Path trace = record(keyframeEvery);
+        assertTrue(decompressedBytes(trace) > 2L * HEAP_MB << 20, "the trace is bigger than twice the child's heap");
+        List<Long> targets = List.of(1L, (long) UPDATES / 2, (long) UPDATES);
+        ChildJvm.Result child = ChildJvm.run(null, List.of("-Xmx" + HEAP_MB + "m", "-Djava.awt.headless=true"),
+                Seeks.class.getName(), 120, trace.toString(), targets.toString().replaceAll("[\\[\\] ]", ""));
+        assertEquals(0, child.exitCode(), child.output());
+        List<String> expected = new ArrayList<>();
+        try (McapIndexedReader reader = McapIndexedReader.open(trace)) {
+            TraceHeader header = TraceRanges.header(reader);
+            for (long target : targets) {
+                expected.add(recorded(TraceRanges.read(reader, header, target, target).state(target)));
+            }
+        }
+        assertEquals(expected, List.of(child.output().strip().split("\n")));
+    }
+
+    private static Path record(int keyframeEvery) throws IOException {
+        String script = UPDATES + " none\n";
+        Path out = dir.resolve("crowded-" + keyframeEvery + ".mcap");
+        Recorder.record(Runs.levelFile("crowded.json", Files.readString(level), "idle.txt", script, Map.of(), 0),
+                InputScript.parse("idle.txt", script).frames(), UPDATES, RecordingOptions.defaults()
+                        .withKeyframeEvery(keyframeEvery).withCompression(Compression.NONE), out);
+        return out;
+    }
+
+    private static long decompressedBytes(Path trace) throws IOException {
+        long bytes = 0;
+        try (McapIndexedReader reader = McapIndexedReader.open(trace)) {
+            for (ChunkIndex chunk : reader.summary().chunkIndexes()) {
+                bytes += chunk.uncompressedSize();
+            }
+        }
+        return bytes;
+    }
+
+    /** A recorded state as the child prints the state it shows: the update, then each body's id and values' bits. */
+    private static String recorded(StateRecord state) {
+        StringBuilder line = new StringBuilder("update " + state.update() + ":");
+        for (BodyRow row : state.bodies()) {
+            line.append(' ').append(row.id());
+            for (double value : row.values()) {
+                line.append(':').append(Long.toHexString(Double.doubleToRawLongBits(value)));
+            }
+        }
+        return line.toString();
+    }
+
+    /** Level 1 with {@value #BODIES} boxes far from the cave, each with its own velocity and spin, and no gravity. */
+    private static String level() throws IOException {
+        String text;
+        try (InputStream in = ViewerMemoryTest.class.getResourceAsStream("/spacetow/levels/level1.json")) {
+            text = new String(in.readAllBytes(), StandardCharsets.UTF_8);
+        }
+        StringBuilder bodies = new StringBuilder();
+        for (int i = 0; i < BODIES; i++) {
+            bodies.append(i == 0 ? "" : ",\n").append(String.format(Locale.ROOT,
+                    "{\"name\": \"b%d\", \"type\": \"dynamic\", \"position\": [%.1f, %.1f], \"velocity\": [%.3f, %.3f],"
+                            + " \"angularVelocity\": %.2f, \"shape\": {\"kind\": \"box\", \"halfWidth\": 0.4,"
+                            + " \"halfHeight\": 0.3}}",
+                    i, 100 + (i % 20) * 10.0, 100 + (i / 20) * 10.0, 0.1 + 0.01 * i, -0.2 + 0.003 * i, 0.5 + 0.01 * i));
+        }
+        String crowded = text.replace("\"gravity\": [0, -0.95]", "\"gravity\": [0, 0]")
+                .replace("\"game\": {", "\"bodies\": [\n" + bodies + "],\n  \"game\": {");
+        if (crowded.equals(text)) {
+            throw new IllegalStateException("level1.json no longer has the fields this test rewrites");
+        }
+        return crowded;
+    }
+
+    /**
+     * The child: opens {@code TRACE} as the viewer does, seeks to each of {@code TARGETS}
+     * (comma-separated) and prints the dynamic and kinematic bodies of the state shown there as
+     * {@link #recorded} prints a recorded state.
+     */
+    static final class Seeks {
+        public static void main(String[] args) throws IOException {
+            try (TraceWindows windows = TraceWindows.open(Path.of(args[0]), ReadOptions.defaults())) {
+                TracePlayback playback = new TracePlayback(windows);
+                for (String target : args[1].split(",")) {
+                    playback.seek(Long.parseLong(target));
+                    ViewFrame frame = playback.frame("");
+                    StringBuilder line = new StringBuilder("update " + frame.update() + ":");
+                    for (BodySnapshot body : frame.world().bodies()) {
+                        if (body.type() != BodyType.STATIC) {
+                            line.append(' ').append(body.id());
+                            for (double value : new double[] {body.x(), body.y(), body.angle(), body.vx(), body.vy(),
+                                    body.w()}) {
+                                line.append(':').append(Long.toHexString(Double.doubleToRawLongBits(value)));
+                            }
+                        }
+                    }
+                    System.out.println(line);
+                }
+                if (playback.divergedAt() != 0) {
+                    System.out.println("diverged at update " + playback.divergedAt());
+                }
+            }
+        }
+    }
+}
