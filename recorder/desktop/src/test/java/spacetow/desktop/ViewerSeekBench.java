@@ -6,6 +6,7 @@ import java.lang.management.MemoryPoolMXBean;
 import java.lang.management.MemoryType;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import spacetow.mcap.McapIndexedReader;
@@ -14,10 +15,14 @@ import spacetow.mcap.McapIndexedReader;
  * What the viewer's opening and seeking cost on a trace, without a window: the time to open it and
  * show its first update (what {@code spacetow view} does before the window appears), then the time
  * of each seek (to the middle, to 50 updates before the end, back to the start) and the chunks it
- * read, then the peak resident memory of this JVM (VmHWM) and the peak heap in use. Run by
- * {@code scripts/bench-seek.sh}; prints one line per figure and passes or fails nothing.
+ * read, then the peak resident memory of this JVM (VmHWM) and the peak heap in use (the sum of
+ * the heap pools' peaks, which may come at different moments). Run by {@code scripts/bench-seek.sh},
+ * which compiles it against the jar it measures; uses only what the viewer's model has offered since
+ * it first read traces a window at a time, so that older builds can be measured too. Prints one line
+ * per figure and passes or fails nothing.
  *
- * <p>Usage: {@code ViewerSeekBench TRACE}
+ * <p>Usage: {@code ViewerSeekBench TRACE [UPDATE...]}: the updates to seek to, in order, instead of
+ * the middle, 50 before the end and the start.
  */
 public final class ViewerSeekBench {
     private ViewerSeekBench() {
@@ -33,7 +38,11 @@ public final class ViewerSeekBench {
             playback.frame("");
             print("open and show update 1", started, reader.chunksRead(), 0);
             long length = playback.length();
-            for (long target : List.of(length / 2, length - 50, 1L)) {
+            List<Long> targets = new ArrayList<>();
+            for (int i = 1; i < args.length; i++) {
+                targets.add(Long.parseLong(args[i]));
+            }
+            for (long target : targets.isEmpty() ? List.of(length / 2, length - 50, 1L) : targets) {
                 long chunks = reader.chunksRead();
                 long stepped = playback.updatesStepped();
                 long start = System.nanoTime();
