@@ -90,7 +90,7 @@ class TraceWindowsTest {
     }
 
     @Test
-    void aTraceWithoutKeyframesIsReadWholeAndStillPlays() throws IOException {
+    void aTraceWithoutKeyframesIsReadInWindowsAndStillPlays() throws IOException {
         String name = "level1-crash.txt";
         String text = Files.readString(TestTraces.fixture(name));
         InputScript input = InputScript.parse(name, text);
@@ -103,6 +103,26 @@ class TraceWindowsTest {
             TracePlayback playback = new TracePlayback(windows);
             playback.seek(all.updates() / 2);
             assertEquals(all.states().get(all.updates() / 2).hash(), playback.frame("").world().stateHash());
+        }
+    }
+
+    /**
+     * The goldens are written as one chunk without message indexes: each window is read from that
+     * chunk, and every seek (forward, back, to the end) lands on the recorded state.
+     */
+    @Test
+    void anUnindexedGoldenPlaysAWindowAtATime() throws IOException {
+        Path golden = Path.of(System.getProperty("spacetow.repo.root", "..")).resolve("golden/level1-complete.mcap");
+        Trace all = TraceReader.read(golden);
+        try (TraceWindows windows = TraceWindows.open(golden, ReadOptions.defaults())) {
+            assertEquals(all.updates(), windows.length());
+            assertEquals(all.events(), windows.events());
+            TracePlayback playback = new TracePlayback(windows);
+            for (long target : List.of(1200L, 3L, all.updates(), 501L, 499L)) {
+                playback.seek(target);
+                assertEquals(all.states().get(target).hash(), playback.frame("").world().stateHash(), "update " + target);
+            }
+            assertEquals(0, playback.divergedAt());
         }
     }
 }
