@@ -3,6 +3,9 @@ package spacetow.desktop;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
 import crappy.dynamics.BodyType;
 import crappy.world.BodySnapshot;
 import java.io.IOException;
@@ -12,7 +15,6 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Locale;
 import java.util.Map;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.io.TempDir;
@@ -41,14 +43,15 @@ import spacetow.trace.TraceRanges;
  * all the same).
  */
 class ViewerMemoryTest {
-    /** The child's heap. */
+    /** The child's heap: the trace must be well above it. */
     private static final int HEAP_MB = 16;
+    /** Boxes and updates: 80 boxes for 6000 updates make a trace of about 35 MB. */
     private static final int BODIES = 80;
     private static final int UPDATES = 6000;
 
     @TempDir
     static Path dir;
-
+    /** The level file the traces are recorded from. */
     private static Path level;
 
     @BeforeAll
@@ -108,24 +111,21 @@ class ViewerMemoryTest {
 
     /** Level 1 with {@value #BODIES} boxes far from the cave, each with its own velocity and spin, and no gravity. */
     private static String level() throws IOException {
-        String text;
+        ObjectMapper json = new ObjectMapper();
+        ObjectNode level;
         try (InputStream in = ViewerMemoryTest.class.getResourceAsStream("/spacetow/levels/level1.json")) {
-            text = new String(in.readAllBytes(), StandardCharsets.UTF_8);
+            level = (ObjectNode) json.readTree(in);
         }
-        StringBuilder bodies = new StringBuilder();
+        ((ObjectNode) level.get("world")).putArray("gravity").add(0.0).add(0.0);
+        ArrayNode bodies = level.putArray("bodies");
         for (int i = 0; i < BODIES; i++) {
-            bodies.append(i == 0 ? "" : ",\n").append(String.format(Locale.ROOT,
-                    "{\"name\": \"b%d\", \"type\": \"dynamic\", \"position\": [%.1f, %.1f], \"velocity\": [%.3f, %.3f],"
-                            + " \"angularVelocity\": %.2f, \"shape\": {\"kind\": \"box\", \"halfWidth\": 0.4,"
-                            + " \"halfHeight\": 0.3}}",
-                    i, 100 + (i % 20) * 10.0, 100 + (i / 20) * 10.0, 0.1 + 0.01 * i, -0.2 + 0.003 * i, 0.5 + 0.01 * i));
+            ObjectNode box = bodies.addObject().put("name", "box" + i).put("type", "dynamic");
+            box.putArray("position").add(100 + (i % 20) * 10.0).add(100 + (i / 20) * 10.0);
+            box.putArray("velocity").add(0.1 + 0.01 * i).add(-0.2 + 0.003 * i);
+            box.put("angularVelocity", 0.5 + 0.01 * i);
+            box.putObject("shape").put("kind", "box").put("halfWidth", 0.4).put("halfHeight", 0.3);
         }
-        String crowded = text.replace("\"gravity\": [0, -0.95]", "\"gravity\": [0, 0]")
-                .replace("\"game\": {", "\"bodies\": [\n" + bodies + "],\n  \"game\": {");
-        if (crowded.equals(text)) {
-            throw new IllegalStateException("level1.json no longer has the fields this test rewrites");
-        }
-        return crowded;
+        return json.writeValueAsString(level);
     }
 
     /**
