@@ -1,6 +1,5 @@
 package spacetow.trace;
 
-import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
 import java.io.IOException;
 import java.io.OutputStream;
@@ -10,8 +9,6 @@ import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.util.List;
 import java.util.Optional;
-import java.util.concurrent.LinkedBlockingQueue;
-import java.util.concurrent.atomic.AtomicLong;
 import spacetow.game.GameEvent;
 import spacetow.game.GameSession;
 import spacetow.game.SessionState;
@@ -20,11 +17,13 @@ import spacetow.input.InputFrame;
 /**
  * A game recorded while it is played, so that nothing is left to simulate when the player quits.
  * The caller steps the session through {@link #step} (on its own thread, as fast as the game
- * runs); each update's records (input, events, the immutable snapshot and hash, a captured
- * keyframe every {@code keyframeEvery}) are handed to a writer thread that serialises them through
- * the same {@link TraceOutput} as {@link Recorder}, so the file is the one {@code record} would
- * write from the same frames, except that the input script is not known when the file starts:
- * its {@code input_sha256} is empty.
+ * runs); each update's records (input, events, state, a keyframe every {@code keyframeEvery}) are
+ * encoded as it is stepped, from the session itself, through the same {@link TraceOutput} as
+ * {@link Recorder}, whose writer thread compresses and writes them, so the file is the one
+ * {@code record} would write from the same frames, except that the input script is not known when
+ * the file starts: its {@code input_sha256} is empty. Nothing is allocated per update beyond what
+ * the game allocates and the encoded messages (no snapshot, no queued record): the encoded bytes
+ * wait in the trace writer's ring, and the game waits only if the writer falls a whole ring behind.
  *
  * <p>The trace goes to {@code out + ".partial"}, flushed chunk by chunk on the writer's cadence,
  * and is renamed to {@code out} by {@link #finish}, so {@code out} is never half written and a
@@ -35,26 +34,18 @@ import spacetow.input.InputFrame;
  * and its session is that keyframe restored, so the recording continues exactly as its replay will.
  */
 public final class LiveRecording {
-    /** One update's records, captured on the game's thread. */
-    private record Update(long number, InputFrame frame, List<GameEvent> events, WorldSnapshot snapshot, long hash,
-            WorldState keyframeWorld, Optional<SessionState> keyframeSession) {
-    }
-
-    private static final Update END = new Update(0, InputFrame.NONE, List.of(), null, 0, null, Optional.empty());
-
     private final RunInfo run;
     private final RecordingOptions options;
     private final Path out;
     private final Path partial;
     private final GameSimulation simulation;
-    private final LinkedBlockingQueue<Update> queue = new LinkedBlockingQueue<>();
-    private final AtomicLong written = new AtomicLong();
-    private final Thread writerThread;
     private final OutputStream stream;
     private final TraceOutput writer;
     /** The update the recording started after: 0 from the start, else the keyframe it begins with. */
     private final long first;
-    private long stepped;
+    private volatile long stepped;
+    /** The update whose records could not be written, once one could not. */
+    private long failedAt;
     private volatile IOException failure;
 
     private LiveRecording(RunInfo run, RecordingOptions options, Path out, GameSession playing) throws IOException {
@@ -65,7 +56,6 @@ public final class LiveRecording {
         this.simulation = (GameSimulation) Simulations.build(run);
         this.first = playing == null ? 0 : playing.updates();
         this.stepped = first;
-        written.set(first);
         this.stream = Files.newOutputStream(partial);
         TraceOutput opened;
         try {
@@ -80,9 +70,6 @@ public final class LiveRecording {
             throw e;
         }
         this.writer = opened;
-        this.writerThread = new Thread(this::drain, "spacetow-trace-writer");
-        this.writerThread.setDaemon(true);
-        this.writerThread.start();
     }
 
     /** Starts recording the game run {@code run} to {@code out}; the header is written before this returns. */
@@ -135,15 +122,15 @@ public final class LiveRecording {
         return out;
     }
 
-    /** One update driven by {@code frame}; its records are queued for the writer. Returns the update's events. */
+    /** One update driven by {@code frame}; its records are encoded for the writer. Returns the update's events. */
     public List<GameEvent> step(InputFrame frame) {
         GameSession session = simulation.session();
         List<GameEvent> events = session.step(frame);
-        stepped++;
-        boolean keyframe = options.keyframeEvery() > 0 && stepped % options.keyframeEvery() == 0;
-        queue.add(new Update(stepped, frame, events, session.snapshot(), session.stateHash(),
-                keyframe ? session.captureWorld() : null,
-                keyframe ? Optional.of(session.captureSession()) : Optional.empty()));
+        long k = stepped + 1;
+        if (failure == null) {
+            write(k, frame, events);
+        }
+        stepped = k;
         return events;
     }
 
@@ -152,9 +139,13 @@ public final class LiveRecording {
         return stepped - first;
     }
 
-    /** Updates stepped but not yet handed to the file; 0 once everything is written. Any thread. */
+    /**
+     * Updates stepped whose records are not yet encoded: 0 between steps, since each update's
+     * records are encoded as it is stepped (what is encoded but not yet in the file waits in the
+     * trace writer's ring). Any thread.
+     */
     public long unwritten() {
-        return stepped - written.get();
+        return 0;
     }
 
     /** The write failure that stopped the writer, or null. Any thread. */
@@ -168,10 +159,12 @@ public final class LiveRecording {
      * file and raises a {@link TraceWriteException} naming it. Call once, from the stepping thread.
      */
     public Optional<Recorder.Result> finish() throws IOException, InterruptedException {
-        queue.add(END);
-        writerThread.join();
         try (stream) {
             if (failure == null && stepped > first) {
+                // The last update's state is always recorded, as Recorder records it.
+                if (stepped % options.stateEvery() != 0) {
+                    writer.writeState(stepped, simulation.stateHash(), simulation);
+                }
                 writer.finish();
             }
         } catch (IOException e) {
@@ -182,52 +175,31 @@ public final class LiveRecording {
             return Optional.empty();
         }
         if (failure != null) {
-            throw new TraceWriteException(partial, written.get() + 1, failure);
+            throw new TraceWriteException(partial, failedAt, failure);
         }
         Files.move(partial, out, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
         return Optional.of(new Recorder.Result(stepped - first, simulation.session().stateHash(), out));
     }
 
-    /** The writer thread: serialises queued updates in order until {@link #END}. */
-    private void drain() {
-        Update last = null;
+    /** Encodes update {@code k}'s records from the session that has just done it. */
+    private void write(long k, InputFrame frame, List<GameEvent> events) {
         try {
-            for (Update u = queue.take(); u != END; u = queue.take()) {
-                if (failure == null) {
-                    write(u);
-                }
-                last = u;
-                written.set(u.number());
-            }
-            // The last update's state is always recorded, as Recorder records it.
-            if (failure == null && last != null && last.number() % options.stateEvery() != 0) {
-                writer.writeState(last.number(), last.snapshot(), last.hash(), simulation);
-            }
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-        } catch (IOException e) {
-            failure = e;
-        }
-    }
-
-    private void write(Update u) {
-        try {
-            long k = u.number();
             if (k == 1) {
-                writer.writeScene(run, u.snapshot(), simulation);
+                writer.writeScene(run, simulation.snapshot(), simulation);
             }
-            writer.writeInput(k, u.frame());
-            for (GameEvent event : u.events()) {
+            writer.writeInput(k, frame);
+            for (GameEvent event : events) {
                 writer.writeEvent(k, event);
             }
             if (k % options.stateEvery() == 0) {
-                writer.writeState(k, u.snapshot(), u.hash(), simulation);
+                writer.writeState(k, simulation.stateHash(), simulation);
             }
-            if (u.keyframeWorld() != null) {
-                writer.writeKeyframe(k, u.keyframeWorld(), u.keyframeSession());
+            if (options.keyframeEvery() > 0 && k % options.keyframeEvery() == 0) {
+                writer.writeKeyframe(k, simulation.captureWorld(), simulation.captureSession());
             }
             writer.endUpdate(k);
         } catch (IOException e) {
+            failedAt = k;
             failure = e;
         }
     }
