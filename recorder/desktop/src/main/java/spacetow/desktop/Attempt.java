@@ -79,11 +79,6 @@ final class Attempt {
         return recorded.isEmpty() ? "flight assist on" : recorded + "   flight assist on";
     }
 
-    /** Updates played but not yet in the file (0 when not recording). Any thread. */
-    long unwritten() {
-        return recording == null ? 0 : recording.unwritten();
-    }
-
     /** Completes the recording: empty when not recording or nothing was played. */
     Optional<Recorder.Result> finish() throws IOException, InterruptedException {
         return recording == null ? Optional.empty() : recording.finish();

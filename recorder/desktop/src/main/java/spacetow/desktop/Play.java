@@ -32,8 +32,6 @@ public final class Play implements DesktopWindow.Controller {
         TITLE, PLAYING, PAUSED, OUTCOME, QUITTING
     }
 
-    /** Updates the recording may fall behind before the window says it is still writing. */
-    private static final long BACKLOG_NOTICE = 50;
 
     private final Attempts attempts;
     private final List<PlayableLevel> levels;
@@ -50,7 +48,6 @@ public final class Play implements DesktopWindow.Controller {
     private boolean assist;
     private boolean firstAttempt = true;
     private boolean keysUntilFlying;
-    private boolean behind;
     private String notice;
     private Overlay outcome = Overlay.NONE;
 
@@ -121,15 +118,10 @@ public final class Play implements DesktopWindow.Controller {
         if (screen != Screen.PLAYING) {
             return Frames.of(session, frame, "");
         }
-        boolean nowBehind = attempt.unwritten() > BACKLOG_NOTICE;
-        boolean flying = keysUntilFlying && !session.isShipFrozen();
-        if (nowBehind != behind || flying) {
-            behind = nowBehind;
-            if (flying) {
-                // The keys shown on first play go away once the ship flies.
-                keysUntilFlying = false;
-                keysShown = false;
-            }
+        if (keysUntilFlying && !session.isShipFrozen()) {
+            // The keys shown on first play go away once the ship flies.
+            keysUntilFlying = false;
+            keysShown = false;
             refreshOverlay();
         }
         return Frames.of(session, frame, attempt.status());
@@ -196,7 +188,6 @@ public final class Play implements DesktopWindow.Controller {
         keysShown = firstAttempt || keysShown;
         keysUntilFlying = firstAttempt;
         firstAttempt = false;
-        behind = false;
         canvas.setOptions(canvas.options().withHud(true));
         canvas.show(Frames.of(attempt.session(), InputFrame.NONE, attempt.status()));
         loop.setPeriodNanos(attempt.periodNanos());
@@ -247,7 +238,7 @@ public final class Play implements DesktopWindow.Controller {
     private void refreshOverlay() {
         Overlay overlay = switch (screen) {
             case TITLE -> PlayScreens.title(levels, selected, bestRuns, assist, notice);
-            case PLAYING -> behind ? PlayScreens.saving("writing the recording ...") : Overlay.NONE;
+            case PLAYING -> Overlay.NONE;
             case PAUSED -> PlayScreens.pause();
             case OUTCOME -> outcome;
             case QUITTING -> Overlay.NONE;

@@ -139,15 +139,6 @@ public final class LiveRecording {
         return stepped - first;
     }
 
-    /**
-     * Updates stepped whose records are not yet encoded: 0 between steps, since each update's
-     * records are encoded as it is stepped (what is encoded but not yet in the file waits in the
-     * trace writer's ring). Any thread.
-     */
-    public long unwritten() {
-        return 0;
-    }
-
     /** The write failure that stopped the writer, or null. Any thread. */
     public IOException failure() {
         return failure;

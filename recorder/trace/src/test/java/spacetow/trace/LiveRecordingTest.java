@@ -35,7 +35,6 @@ class LiveRecordingTest {
         }
         Optional<Recorder.Result> result = recording.finish();
         assertTrue(result.isPresent());
-        assertEquals(0, recording.unwritten());
         assertFalse(Files.exists(dir.resolve("streamed.mcap.partial")));
 
         Trace expected = TraceReader.read(recorded);
@@ -91,7 +90,6 @@ class LiveRecordingTest {
         }
         Path out = dir.resolve("from-here.mcap");
         LiveRecording recording = LiveRecording.startFrom(run, RecordingOptions.defaults(), out, playing);
-        assertEquals(0, recording.unwritten());
         for (int i = at; i < script.size(); i++) {
             recording.step(script.frames().get(i));
         }
