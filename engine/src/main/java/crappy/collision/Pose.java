@@ -1,5 +1,6 @@
 package crappy.collision;
 
+import crappy.geometry.CircleShape;
 import crappy.geometry.PolygonShape;
 import crappy.geometry.Shape;
 import crappy.math.Transform;
@@ -51,6 +52,21 @@ public final class Pose {
         }
         placed.smoothEnds = smoothEnds;
         return placed;
+    }
+
+    /**
+     * Makes room now for placing {@code s} at this pose, so that the first contact of its body
+     * (for a static edge, possibly hours into a run) does not allocate: the polygon's arrays, sized
+     * for its vertices (two for a segment; nothing for a circle, which is never placed).
+     */
+    public void reserve(Shape s) {
+        if (s instanceof CircleShape) {
+            return;
+        }
+        if (placed == null) {
+            placed = new WorldPolygon();
+        }
+        placed.reserve(s instanceof PolygonShape p ? p.vertexCount() : 2);
     }
 
     private WorldPolygon keep(Shape s) {

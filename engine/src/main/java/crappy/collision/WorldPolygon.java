@@ -27,13 +27,18 @@ final class WorldPolygon {
     static final int SMOOTH_END = 2;
 
     private void ensure(int n) {
+        reserve(n);
+        count = n;
+    }
+
+    /** Room for a polygon of {@code n} vertices, so placing one later does not allocate. */
+    void reserve(int n) {
         if (x.length < n) {
             x = new double[n];
             y = new double[n];
             nx = new double[n];
             ny = new double[n];
         }
-        count = n;
     }
 
     void set(PolygonShape p, Pose t) {

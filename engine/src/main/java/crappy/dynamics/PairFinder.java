@@ -218,10 +218,26 @@ final class PairFinder {
                 reachKnown[i] = false;
                 smoothByIndex[i] = 0;
                 travelByIndex[i] = 0.0;
+                reserveFor(i, b);
             }
         }
         Arrays.fill(byIndex, n, Math.max(n, maxBodyIndex + 1), null);
         maxBodyIndex = n - 1;
+    }
+
+    /**
+     * Everything the stages will want for the body now at {@code index}, made now, when the body
+     * list changes, rather than on first use: its pose and the room to place its shape there, and
+     * its reach, so that a body's first contact, however late in a run, allocates nothing.
+     */
+    private void reserveFor(int index, Body b) {
+        Pose p = poseByIndex[index];
+        if (p == null) {
+            p = new Pose();
+            poseByIndex[index] = p;
+        }
+        p.reserve(b.shape());
+        reach(b);
     }
 
     private void refreshStaticIndex(List<Body> bodies) {

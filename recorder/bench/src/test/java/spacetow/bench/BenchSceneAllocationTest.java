@@ -21,7 +21,8 @@ import org.junit.jupiter.params.provider.CsvSource;
  * allocates does so in every run, while a compiler transition (a deoptimisation re-materialising a
  * scalar-replaced object, as in crappy.world.SteadyStateAllocationTest) happens once.
  *
- * <p>Every scene at {@code fast}, and the cave at every preset, as far as test time allows: a
+ * <p>Every scene at {@code fast} and at the soft step's {@code soft/1/4/1/3/relax}, and the cave at
+ * every preset, as far as test time allows: a
  * {@code balanced} or {@code accurate} pyramid or rain run takes seconds to minutes
  * ({@code bench frontier} prints their {@code balanced} figures, and docs/accuracy.md says how the
  * {@code accurate} ones were measured).
@@ -32,10 +33,15 @@ class BenchSceneAllocationTest {
 
     @ParameterizedTest(name = "{0} at {1}, sleeping {2}")
     @CsvSource({"cave, fast, false", "cave, fast, true", "pyramid, fast, false", "pyramid, fast, true", "rain, fast, false",
-        "rain, fast, true", "cave, default, false", "cave, default, true", "cave, accurate, false", "cave, accurate, true"})
+        "rain, fast, true", "cave, default, false", "cave, default, true", "cave, accurate, false", "cave, accurate, true",
+        "cave, soft/1/4/1/3/relax, false", "cave, soft/1/4/1/3/relax, true", "pyramid, soft/1/4/1/3/relax, false",
+        "pyramid, soft/1/4/1/3/relax, true", "rain, soft/1/4/1/3/relax, false", "rain, soft/1/4/1/3/relax, true"})
     void secondHalfOfARunAllocatesNothing(String name, String preset, boolean sleep) {
         BenchScene scene = SceneBenchmark.scene(name);
-        WorldConfig config = SceneBenchmark.config(Preset.named(preset), sleep ? SleepSettings.ON : SleepSettings.OFF);
+        SleepSettings sleeping = sleep ? SleepSettings.ON : SleepSettings.OFF;
+        // a preset by name, or any study setting by its label (the soft step's Box2D-like operating point)
+        WorldConfig config = preset.contains("/") ? SceneBenchmark.config(preset, sleeping)
+                : SceneBenchmark.config(Preset.named(preset), sleeping);
         run(scene, config);
         long first = run(scene, config);
         long second = run(scene, config);
