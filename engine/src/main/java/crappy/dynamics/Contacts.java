@@ -214,6 +214,17 @@ public final class Contacts {
     }
 
     /**
+     * What the iterations of an update in which nothing moves leave behind, without running them:
+     * with no moving proxy the broad phase finds no pair, so the contacts are empty and the solve
+     * stores an empty warm-start cache. Writes the contacts and the cache.
+     */
+    public void rest() {
+        contacts.clear();
+        contactsHaveCallbacks = false;
+        cache.store(contacts);
+    }
+
+    /**
      * Callbacks, after the impulses ({@link CallbackDispatch}): {@code collidedWith} on both bodies
      * of every touching pair in pair (id) order, then {@code collidedWithTags} once per body that
      * touched anything, in id order. Reads contacts; writes nothing.

@@ -286,15 +286,19 @@ public final class World {
             wakeAllIfSleepingOff();
             applyQueuedChanges();
             latchUserForces();
-            for (int i = 0; i < active.iterations(); i++) {
-                integrate();
-                followScripts(i);
-                findPairs();
-                collide();
-                solveContacts();
-                solveJoints();
-                dispatchCallbacks();
-                applyChangesFromCallbacks();
+            if (somethingMoves()) {
+                for (int i = 0; i < active.iterations(); i++) {
+                    integrate();
+                    followScripts(i);
+                    findPairs();
+                    collide();
+                    solveContacts();
+                    solveJoints();
+                    dispatchCallbacks();
+                    applyChangesFromCallbacks();
+                }
+            } else {
+                restIterations();
             }
             checkFinite();
             finishUpdate();
@@ -368,6 +372,25 @@ public final class World {
      */
     private void latchUserForces() {
         dynamics.latchUserForces();
+    }
+
+    /**
+     * Whether an iteration could change anything: some body is awake and simulated, or connectors
+     * or joints exist (their stages keep state of their own). False in an update in which every
+     * body is asleep or static, the one {@link #restIterations} stands for.
+     */
+    private boolean somethingMoves() {
+        return dynamics.movingCount() > 0 || !dynamics.connectors().isEmpty() || !dynamics.joints().joints().isEmpty();
+    }
+
+    /**
+     * The iterations of an update in which nothing moves, without running them: no moving proxy
+     * means no pair, so no contact, impulse or callback, and no body to integrate. What the
+     * iterations would leave is an empty contact set and an empty warm-start cache, which is what
+     * this writes; an all-asleep update therefore costs nothing per body (docs/step-pipeline.md).
+     */
+    private void restIterations() {
+        contacts.rest();
     }
 
     /**
