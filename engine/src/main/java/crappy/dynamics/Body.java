@@ -35,6 +35,8 @@ import java.util.Locale;
 public final class Body {
     private final int id;
     private final BodyDef def;
+    /** The definition's type, kept here: every stage asks it, per body and per pair. */
+    private final BodyType type;
     private final Shape shape;
     private final double mass;
     private final double inverseMass;
@@ -115,6 +117,7 @@ public final class Body {
         this.owner = owner;
         this.id = id;
         this.def = def;
+        this.type = def.type();
         this.shape = def.shape();
         MassProperties mp = shape.massProperties(def.density());
         this.localCx = mp.centroid().x();
@@ -417,7 +420,7 @@ public final class Body {
     }
 
     public BodyType type() {
-        return def.type();
+        return type;
     }
 
     public Shape shape() {
