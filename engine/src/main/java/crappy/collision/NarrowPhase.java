@@ -63,6 +63,15 @@ public final class NarrowPhase {
         }
     }
 
+    /**
+     * Two circles given by their world centres and radii: exactly what {@link #collide} makes of
+     * two circle shapes whose poses put their centres there. For a caller that keeps the centres.
+     */
+    public static void collideCircles(double ax, double ay, double ra, double bx, double by, double rb, double margin,
+            Manifold out) {
+        CircleContacts.circleCircle(ax, ay, ra, bx, by, rb, margin, out);
+    }
+
     private static void circleCircle(CircleShape a, Pose ta, CircleShape b, Pose tb, double margin, Manifold out) {
         double ax = ta.worldX(a.center().x(), a.center().y());
         double ay = ta.worldY(a.center().x(), a.center().y());

@@ -81,11 +81,13 @@ public final class Pose {
         return set(t.position().x(), t.position().y(), t.rotation().cos(), t.rotation().sin());
     }
 
-    double worldX(double lx, double ly) {
+    /** World x of the body-local point (lx, ly) at this pose. */
+    public double worldX(double lx, double ly) {
         return cos * lx - sin * ly + x;
     }
 
-    double worldY(double lx, double ly) {
+    /** World y of the body-local point (lx, ly) at this pose. */
+    public double worldY(double lx, double ly) {
         return sin * lx + cos * ly + y;
     }
 }

@@ -15,12 +15,16 @@ public final class ShapeBounds {
     private ShapeBounds() {
     }
 
+    /** A circle of {@code radius} whose centre is at world (cx, cy): the bounds {@link #add} gives it. */
+    public static void addCircle(AabbSet set, int id, double cx, double cy, double radius, double grow) {
+        double r = radius + grow;
+        set.add(id, cx - r, cy - r, cx + r, cy + r);
+    }
+
     public static void add(AabbSet set, int id, Shape shape, Pose pose, double grow) {
         if (shape instanceof CircleShape c) {
-            double cx = pose.worldX(c.center().x(), c.center().y());
-            double cy = pose.worldY(c.center().x(), c.center().y());
-            double r = c.radius() + grow;
-            set.add(id, cx - r, cy - r, cx + r, cy + r);
+            addCircle(set, id, pose.worldX(c.center().x(), c.center().y()), pose.worldY(c.center().x(), c.center().y()),
+                    c.radius(), grow);
         } else if (shape instanceof PolygonShape p) {
             double minX = Double.POSITIVE_INFINITY;
             double minY = Double.POSITIVE_INFINITY;

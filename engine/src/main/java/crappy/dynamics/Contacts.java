@@ -109,9 +109,18 @@ public final class Contacts {
     /** Runs the narrow phase on (a, b), a the lower id, into {@link #manifold}; true when it reported a point. */
     private boolean collidePair(Body a, Body b) {
         PairFinder f = pairFinder;
-        double margin = f.travel(a.index) + f.travel(b.index) + BASE_MARGIN;
-        narrowPhase.collide(a.shape(), f.pose(a.index), f.smooth(a.index), b.shape(), f.pose(b.index),
-                f.smooth(b.index), margin, manifold);
+        int ia = a.index;
+        int ib = b.index;
+        double margin = f.travel(ia) + f.travel(ib) + BASE_MARGIN;
+        CircleTable c = f.circles();
+        if (c.circle(ia) && c.circle(ib)) {
+            // the pair a pile of circles is made of, from the broad phase's flat centres
+            NarrowPhase.collideCircles(c.centreX(ia), c.centreY(ia), c.radius(ia), c.centreX(ib), c.centreY(ib),
+                    c.radius(ib), margin, manifold);
+        } else {
+            narrowPhase.collide(a.shape(), f.pose(ia), f.smooth(ia), b.shape(), f.pose(ib), f.smooth(ib), margin,
+                    manifold);
+        }
         return manifold.pointCount() > 0;
     }
 

@@ -44,6 +44,8 @@ final class PairFinder {
     private int[] smoothByIndex = new int[16];
     private double[] reachByIndex = new double[16];
     private boolean[] reachKnown = new boolean[16];
+    /** Circles' radii and world centres, for the narrow phase's circle pairs. */
+    private final CircleTable circles = new CircleTable();
     /** The index of each static body in {@link #indexedStatics} when the static index was built. */
     private int[] indexedStaticIndexes = new int[0];
     private int maxBodyIndex = -1;
@@ -92,6 +94,11 @@ final class PairFinder {
         return smoothByIndex[index];
     }
 
+    /** The circles among the bodies, with their world centres at {@link #pose}. */
+    CircleTable circles() {
+        return circles;
+    }
+
     /** The asleep bodies' index. */
     StaticIndex sleeperIndex() {
         return sleeperIndex;
@@ -138,7 +145,12 @@ final class PairFinder {
             double travel = b.type() == BodyType.STATIC ? 0.0
                     : (Math.sqrt(b.vx * b.vx + b.vy * b.vy) + Math.abs(b.w) * reach(b)) * h;
             travelByIndex[index] = travel;
-            ShapeBounds.add(movingBounds, index, b.shape(), pose, travel + Contacts.BASE_MARGIN);
+            if (circles.circle(index)) {
+                ShapeBounds.addCircle(movingBounds, index, circles.centreX(index), circles.centreY(index),
+                        circles.radius(index), travel + Contacts.BASE_MARGIN);
+            } else {
+                ShapeBounds.add(movingBounds, index, b.shape(), pose, travel + Contacts.BASE_MARGIN);
+            }
         }
         refreshSleeperIndex(dynamics, skip);
         broadPhase.findPairs(movingBounds, staticIndex, sleeperIndex, pairs);
@@ -207,6 +219,7 @@ final class PairFinder {
             smoothByIndex = Arrays.copyOf(smoothByIndex, cap);
             reachByIndex = Arrays.copyOf(reachByIndex, cap);
             reachKnown = Arrays.copyOf(reachKnown, cap);
+            circles.grow(cap);
         }
         // room for every body in the sleepers' index, so falling asleep never allocates
         sleeperBounds.reserve(n);
@@ -238,6 +251,7 @@ final class PairFinder {
         }
         p.reserve(b.shape());
         reach(b);
+        circles.assign(index, b.shape());
     }
 
     private void refreshStaticIndex(List<Body> bodies) {
@@ -303,14 +317,17 @@ final class PairFinder {
         }
     }
 
-    /** The body's current pose, in its reused {@link Pose}. */
+    /** The body's current pose, in its reused {@link Pose}, and a circle's world centre there. */
     private Pose poseOf(Body b) {
-        Pose p = poseByIndex[b.index];
+        int index = b.index;
+        Pose p = poseByIndex[index];
         if (p == null) {
             p = new Pose();
-            poseByIndex[b.index] = p;
+            poseByIndex[index] = p;
         }
-        return p.set(b.originX(), b.originY(), b.cos, b.sin);
+        p.set(b.originX(), b.originY(), b.cos, b.sin);
+        circles.place(index, p);
+        return p;
     }
 
     /** Largest distance from the centre of mass to the shape's boundary (cached: shapes are immutable). */

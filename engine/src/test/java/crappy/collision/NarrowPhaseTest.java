@@ -40,6 +40,34 @@ class NarrowPhaseTest {
     }
 
     @Test
+    void circlesFromTheirWorldCentresGiveTheShapesManifoldBitForBit() {
+        Random random = new Random(23);
+        Manifold fromCentres = new Manifold();
+        for (int trial = 0; trial < 2000; trial++) {
+            CircleShape a = new CircleShape(new Vec2(random.nextDouble() - 0.5, random.nextDouble() - 0.5),
+                    0.1 + random.nextDouble());
+            CircleShape b = new CircleShape(new Vec2(random.nextDouble() - 0.5, random.nextDouble() - 0.5),
+                    0.1 + random.nextDouble());
+            Pose pa = new Pose().set(Transform.of(4 * random.nextDouble(), 4 * random.nextDouble(), 7 * random.nextDouble()));
+            Pose pb = new Pose().set(Transform.of(4 * random.nextDouble(), 4 * random.nextDouble(), 7 * random.nextDouble()));
+            double margin = 0.1 * random.nextDouble();
+            narrow.collide(a, pa, b, pb, margin, m);
+            NarrowPhase.collideCircles(pa.worldX(a.center().x(), a.center().y()), pa.worldY(a.center().x(), a.center().y()),
+                    a.radius(), pb.worldX(b.center().x(), b.center().y()), pb.worldY(b.center().x(), b.center().y()),
+                    b.radius(), margin, fromCentres);
+            assertEquals(m.pointCount(), fromCentres.pointCount(), "trial " + trial);
+            if (m.pointCount() > 0) {
+                assertEquals(Double.doubleToRawLongBits(m.normalX()), Double.doubleToRawLongBits(fromCentres.normalX()));
+                assertEquals(Double.doubleToRawLongBits(m.normalY()), Double.doubleToRawLongBits(fromCentres.normalY()));
+                assertEquals(Double.doubleToRawLongBits(m.pointX(0)), Double.doubleToRawLongBits(fromCentres.pointX(0)));
+                assertEquals(Double.doubleToRawLongBits(m.pointY(0)), Double.doubleToRawLongBits(fromCentres.pointY(0)));
+                assertEquals(Double.doubleToRawLongBits(m.separation(0)),
+                        Double.doubleToRawLongBits(fromCentres.separation(0)));
+            }
+        }
+    }
+
+    @Test
     void boxOnFloorEdgeRestsOnTwoPointsAtItsCorners() {
         collide(FLOOR, Transform.IDENTITY, PolygonShape.box(1, 0.5), Transform.of(2, 0.49, 0), 0);
         assertEquals(2, m.pointCount());
