@@ -1,5 +1,6 @@
 package crappy.collision;
 
+import crappy.geometry.CircleShape;
 import crappy.geometry.PolygonShape;
 import crappy.geometry.Shape;
 import crappy.math.Transform;
@@ -53,6 +54,21 @@ public final class Pose {
         return placed;
     }
 
+    /**
+     * Makes room now for placing {@code s} at this pose, so that the first contact of its body
+     * (for a static edge, possibly hours into a run) does not allocate: the polygon's arrays, sized
+     * for its vertices (two for a segment; nothing for a circle, which is never placed).
+     */
+    public void reserve(Shape s) {
+        if (s instanceof CircleShape) {
+            return;
+        }
+        if (placed == null) {
+            placed = new WorldPolygon();
+        }
+        placed.reserve(s instanceof PolygonShape p ? p.vertexCount() : 2);
+    }
+
     private WorldPolygon keep(Shape s) {
         if (placed == null) {
             placed = new WorldPolygon();
@@ -65,11 +81,13 @@ public final class Pose {
         return set(t.position().x(), t.position().y(), t.rotation().cos(), t.rotation().sin());
     }
 
-    double worldX(double lx, double ly) {
+    /** World x of the body-local point (lx, ly) at this pose. */
+    public double worldX(double lx, double ly) {
         return cos * lx - sin * ly + x;
     }
 
-    double worldY(double lx, double ly) {
+    /** World y of the body-local point (lx, ly) at this pose. */
+    public double worldY(double lx, double ly) {
         return sin * lx + cos * ly + y;
     }
 }
