@@ -21,17 +21,22 @@ import spacetow.bench.SceneBenchmark;
 /**
  * The contact solver's velocity pass, through whole updates (the solver is internal): one update of
  * the bench pyramid ({@code spacetow bench scene pyramid}, 210 boxes) after it has settled for
- * {@link #SETTLE_UPDATES} updates at preset fast, with {@code velocityPasses} velocity passes per
- * iteration and the preset's position passes and timing. Every invocation starts from the same
+ * {@link #SETTLE_UPDATES} updates at {@code setting} (preset {@code fast}, or the soft step at
+ * {@code soft/1/4/1/3/relax}), with {@code velocityPasses} velocity passes per iteration (per
+ * sub-step for the soft step) and the setting's other knobs. Every invocation starts from the same
  * settled state (restored before it, untimed), so the contacts are the same each time; the
- * difference between the scores at 8 and 1 passes, divided by 7 and by the preset's iterations per
- * update (2 at fast), is one velocity pass over the pyramid's contacts.
+ * difference between the scores at 8 and 1 passes, divided by 7 and by the velocity solves per
+ * update (fast's 2 iterations; the soft step's 4 sub-steps), is one velocity pass over the
+ * pyramid's contacts.
  */
 @State(Scope.Thread)
 @BenchmarkMode(Mode.AverageTime)
 @OutputTimeUnit(TimeUnit.MICROSECONDS)
 public class SolverPassBenchmark {
     static final int SETTLE_UPDATES = 120;
+
+    @Param({"fast", "soft/1/4/1/3/relax"})
+    public String setting;
 
     @Param({"1", "8"})
     public int velocityPasses;
@@ -42,14 +47,15 @@ public class SolverPassBenchmark {
 
     @Setup(Level.Trial)
     public void settle() {
-        WorldConfig fast = SceneBenchmark.config(Preset.FAST, SleepSettings.OFF);
-        world = SceneBenchmark.scene("pyramid").build(fast);
+        WorldConfig base = setting.equals("fast") ? SceneBenchmark.config(Preset.FAST, SleepSettings.OFF)
+                : SceneBenchmark.config(setting, SleepSettings.OFF);
+        world = SceneBenchmark.scene("pyramid").build(base);
         for (int i = 0; i < SETTLE_UPDATES; i++) {
-            world.update();
+            world.update(base);
         }
         settled = world.capture();
-        ContactSettings contacts = fast.contacts();
-        config = fast.withContacts(new ContactSettings(velocityPasses, contacts.positionPasses(), contacts.timing()));
+        ContactSettings contacts = base.contacts();
+        config = base.withContacts(contacts.withVelocityPasses(velocityPasses));
     }
 
     @Setup(Level.Invocation)
