@@ -7,7 +7,9 @@ import java.util.Arrays;
  * One iteration's contacts, in pair (id) order: the one representation every contact stage works
  * on. The narrow phase writes each contact's geometry ({@link #add}); the solver prepares, solves
  * and corrects it in place ({@link ContactSolver}); the callbacks and the sleep stage read which
- * bodies touched. Nothing is copied from one stage's layout into another's.
+ * bodies touched. Nothing is copied from one stage's layout into another's, except by the soft
+ * step, whose many sweeps per iteration read a packed copy of the solvable contacts
+ * ({@link SoftConstraints}) and write their impulses back once.
  *
  * <p>Layout. Everything the solver's repeated passes read sits in one flat array, {@link #data},
  * contact after contact ({@link #STRIDE} values each: a header, then {@link #POINT_STRIDE} values
@@ -81,9 +83,7 @@ final class ContactSet {
     static final int ARM_TB = 18;
     static final int ARM_NA = 19;
     static final int ARM_NB = 20;
-    /** The soft step's estimate of the point's separation at the bodies' current poses ({@link SoftStepPasses}). */
-    static final int CURRENT_SEPARATION = 21;
-    static final int POINT_STRIDE = 22;
+    static final int POINT_STRIDE = 21;
     static final int STRIDE = HEADER + MAX_POINTS * POINT_STRIDE;
 
     double[] data = new double[16 * STRIDE];

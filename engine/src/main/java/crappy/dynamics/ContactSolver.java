@@ -71,6 +71,7 @@ final class ContactSolver {
     private final SolverBodies bodies = new SolverBodies();
     private final ImpactPasses impacts = new ImpactPasses();
     private final SoftStepPasses softPasses = new SoftStepPasses();
+    private final SoftConstraints softConstraints = new SoftConstraints();
     /** Indexes of the contacts the solver pushes on (not sensors, some body movable), in contact order. */
     private int[] solvable = new int[16];
     private int solvableCount;
@@ -112,9 +113,10 @@ final class ContactSolver {
      * its {@code substeps} sub-steps of {@code h}, which also integrate every moving body of
      * {@code dynamics}. Per sub-step: velocities integrated (forces at the current state), the
      * slots take them, warm start, the biased passes, velocities stored, positions integrated, the
-     * slots' shifts and turns measured, the relax pass, velocities stored. Then restitution, the
-     * bodies' cos and sin brought up to date, the sliding and touching flags and the warm-start
-     * store. Reads the contacts, the cache and the bodies; writes velocities, poses, the
+     * slots' shifts and turns measured, the relax pass, velocities stored; all on the solvable
+     * contacts packed once, after prepare, into {@link SoftConstraints}. Then restitution, the
+     * impulses written back to the contacts, the bodies' cos and sin brought up to date, the
+     * sliding and touching flags and the warm-start store. Reads the contacts, the cache and the bodies; writes velocities, poses, the
      * contacts' impulses and flags and the cache.
      */
     void solveSoft(ContactSet set, Dynamics dynamics, double h, int substeps, int maxBodyId, WarmStartCache cache,
@@ -123,24 +125,27 @@ final class ContactSolver {
         prepare(set, cache, maxBodyId, iteration, 0.0);
         SoftStep soft = settings.softStep();
         softPasses.prepare(soft, h);
+        SoftConstraints constraints = softConstraints;
+        constraints.gather(set, solvable, solvableCount);
         for (int step = 0; step < substeps; step++) {
             dynamics.integrateVelocities(h, gx, gy);
             bodies.loadVelocities();
-            VelocityPasses.warmStart(set, solvable, solvableCount, bodies);
+            SoftStepPasses.warmStart(constraints, bodies);
             // the relax pass estimates the separations at the poses the next biased passes start from
             boolean moved = step == 0 || !soft.relax();
-            softPasses.solve(set, solvable, solvableCount, bodies, settings.velocityPasses(), true, moved);
+            softPasses.solve(constraints, bodies, settings.velocityPasses(), true, moved);
             bodies.storeVelocities();
             dynamics.integratePositions(h);
             bodies.measureDisplacements();
             if (soft.relax()) {
-                softPasses.solve(set, solvable, solvableCount, bodies, 1, false, true);
+                softPasses.solve(constraints, bodies, 1, false, true);
                 bodies.storeVelocities();
             }
         }
         double gravity = Math.sqrt(gx * gx + gy * gy);
-        SoftStepPasses.restitution(set, solvable, solvableCount, bodies,
+        SoftStepPasses.restitution(constraints, bodies,
                 Math.max(RESTITUTION_THRESHOLD, RESTING_APPROACH_FACTOR * gravity * iteration));
+        constraints.scatter(set);
         bodies.storeVelocities();
         dynamics.refreshTrig();
         finishAll(set);

@@ -1,41 +1,52 @@
 package crappy.dynamics;
 
-import static crappy.dynamics.ContactSet.ARM_NA;
-import static crappy.dynamics.ContactSet.ARM_NB;
-import static crappy.dynamics.ContactSet.ARM_TA;
-import static crappy.dynamics.ContactSet.ARM_TB;
-import static crappy.dynamics.ContactSet.CURRENT_SEPARATION;
-import static crappy.dynamics.ContactSet.FRICTION;
-import static crappy.dynamics.ContactSet.HEADER;
-import static crappy.dynamics.ContactSet.MAX_NORMAL_IMPULSE;
-import static crappy.dynamics.ContactSet.NORMAL_IMPULSE;
-import static crappy.dynamics.ContactSet.NORMAL_MASS;
-import static crappy.dynamics.ContactSet.NORMAL_X;
-import static crappy.dynamics.ContactSet.NORMAL_Y;
-import static crappy.dynamics.ContactSet.POINT_STRIDE;
-import static crappy.dynamics.ContactSet.PUSH_NAX;
-import static crappy.dynamics.ContactSet.PUSH_NAY;
-import static crappy.dynamics.ContactSet.PUSH_NBX;
-import static crappy.dynamics.ContactSet.PUSH_NBY;
-import static crappy.dynamics.ContactSet.PUSH_TAX;
-import static crappy.dynamics.ContactSet.PUSH_TAY;
-import static crappy.dynamics.ContactSet.PUSH_TBX;
-import static crappy.dynamics.ContactSet.PUSH_TBY;
-import static crappy.dynamics.ContactSet.R_AX;
-import static crappy.dynamics.ContactSet.R_AY;
-import static crappy.dynamics.ContactSet.R_BX;
-import static crappy.dynamics.ContactSet.R_BY;
-import static crappy.dynamics.ContactSet.SEPARATION;
-import static crappy.dynamics.ContactSet.STRIDE;
-import static crappy.dynamics.ContactSet.TANGENT_IMPULSE;
-import static crappy.dynamics.ContactSet.TANGENT_MASS;
-import static crappy.dynamics.ContactSet.TURN_NA;
-import static crappy.dynamics.ContactSet.TURN_NB;
-import static crappy.dynamics.ContactSet.TURN_TA;
-import static crappy.dynamics.ContactSet.TURN_TB;
+import static crappy.dynamics.SoftConstraints.APPROACH;
+import static crappy.dynamics.SoftConstraints.ARM_NA;
+import static crappy.dynamics.SoftConstraints.ARM_NB;
+import static crappy.dynamics.SoftConstraints.ARM_TA;
+import static crappy.dynamics.SoftConstraints.ARM_TB;
+import static crappy.dynamics.SoftConstraints.BOUNCY;
+import static crappy.dynamics.SoftConstraints.CURRENT_SEPARATION;
+import static crappy.dynamics.SoftConstraints.FLAGS;
+import static crappy.dynamics.SoftConstraints.FRICTION;
+import static crappy.dynamics.SoftConstraints.HEADER;
+import static crappy.dynamics.SoftConstraints.INFO_STRIDE;
+import static crappy.dynamics.SoftConstraints.INV_INERTIA_A;
+import static crappy.dynamics.SoftConstraints.INV_INERTIA_B;
+import static crappy.dynamics.SoftConstraints.INV_MASS_A;
+import static crappy.dynamics.SoftConstraints.INV_MASS_B;
+import static crappy.dynamics.SoftConstraints.MAX_NORMAL_IMPULSE;
+import static crappy.dynamics.SoftConstraints.MOVES_A;
+import static crappy.dynamics.SoftConstraints.MOVES_B;
+import static crappy.dynamics.SoftConstraints.NORMAL_IMPULSE;
+import static crappy.dynamics.SoftConstraints.NORMAL_MASS;
+import static crappy.dynamics.SoftConstraints.NORMAL_X;
+import static crappy.dynamics.SoftConstraints.NORMAL_Y;
+import static crappy.dynamics.SoftConstraints.OFFSET;
+import static crappy.dynamics.SoftConstraints.POINT;
+import static crappy.dynamics.SoftConstraints.POINT_COUNT_MASK;
+import static crappy.dynamics.SoftConstraints.PUSH_AX;
+import static crappy.dynamics.SoftConstraints.PUSH_AY;
+import static crappy.dynamics.SoftConstraints.PUSH_BX;
+import static crappy.dynamics.SoftConstraints.PUSH_BY;
+import static crappy.dynamics.SoftConstraints.RESTITUTION;
+import static crappy.dynamics.SoftConstraints.R_AX;
+import static crappy.dynamics.SoftConstraints.R_AY;
+import static crappy.dynamics.SoftConstraints.R_BX;
+import static crappy.dynamics.SoftConstraints.R_BY;
+import static crappy.dynamics.SoftConstraints.SEPARATION;
+import static crappy.dynamics.SoftConstraints.SLOT_A;
+import static crappy.dynamics.SoftConstraints.SLOT_B;
+import static crappy.dynamics.SoftConstraints.STIFF;
+import static crappy.dynamics.SoftConstraints.TANGENT_IMPULSE;
+import static crappy.dynamics.SoftConstraints.TANGENT_MASS;
+import static crappy.dynamics.SoftConstraints.TURN_NA;
+import static crappy.dynamics.SoftConstraints.TURN_NB;
+import static crappy.dynamics.SoftConstraints.TURN_TA;
+import static crappy.dynamics.SoftConstraints.TURN_TB;
 
 /**
- * The soft step's velocity passes over the solvable contacts of a {@link ContactSet}, on the
+ * The soft step's warm start and velocity passes over the packed constraints of {@link SoftConstraints}, on the
  * velocities of {@link SolverBodies} ({@link SoftStep}). A pass visits each contact's points:
  * first the normal impulses, point by point, then friction, point by point, clamped by the normal
  * impulse just found. The normal target depends on the point's current separation s, estimated
@@ -52,7 +63,7 @@ import static crappy.dynamics.ContactSet.TURN_TB;
  * <li>s ≤ 0 in a relax pass: rigid, no bias, so the push's velocity is taken back out.</li>
  * </ul>
  * Accumulated impulses are clamped in total (normal ≥ 0, |friction| ≤ μ·normal). A biased pass
- * also keeps each point's fastest approach ({@link ContactSet#approachVelocity}, the least normal
+ * also keeps each point's fastest approach ({@link SoftConstraints#APPROACH}, the least normal
  * velocity it met before solving): a body that meets a surface within the iteration is bounced
  * at the speed it reached there, not at the smaller one it had when the contacts were found a
  * gap earlier. Reads the contacts' prepared masses and arms; writes their impulses, approaches
@@ -98,27 +109,96 @@ final class SoftStepPasses {
     }
 
     /**
-     * {@code passes} passes over the contacts {@code order[0..count)}, with or without the springs'
-     * bias. With {@code moved} (the bodies moved since the last pass: the first pass of a solve and
-     * the first after each position integration) the first pass estimates every point's current
-     * separation and keeps it ({@link ContactSet#CURRENT_SEPARATION}); the others read it, since
-     * velocity passes move nothing.
+     * Applies every point's warm-started impulses (normal and friction), constraint by
+     * constraint: {@link VelocityPasses#warmStart}'s arithmetic on the packed layout.
      */
-    void solve(ContactSet set, int[] order, int count, SolverBodies bodies, int passes, boolean useBias, boolean moved) {
+    static void warmStart(SoftConstraints c, SolverBodies bodies) {
+        double[] d = c.data;
+        int[] info = c.info;
+        double[] vx = bodies.vx;
+        double[] vy = bodies.vy;
+        double[] w = bodies.w;
+        for (int j = 0; j < c.count; j++) {
+            int at = j * INFO_STRIDE;
+            int sa = info[at + SLOT_A];
+            int sb = info[at + SLOT_B];
+            int flags = info[at + FLAGS];
+            int base = info[at + OFFSET];
+            double nx = d[base + NORMAL_X];
+            double ny = d[base + NORMAL_Y];
+            double tx = ny;
+            double ty = -nx;
+            double mA = d[base + INV_MASS_A];
+            double mB = d[base + INV_MASS_B];
+            double iA = d[base + INV_INERTIA_A];
+            double iB = d[base + INV_INERTIA_B];
+            double vax = vx[sa];
+            double vay = vy[sa];
+            double wa = w[sa];
+            double vbx = vx[sb];
+            double vby = vy[sb];
+            double wb = w[sb];
+            int n = flags & POINT_COUNT_MASK;
+            for (int i = 0; i < n; i++) {
+                int p = base + HEADER + i * POINT;
+                double pn = d[p + NORMAL_IMPULSE];
+                double pt = d[p + TANGENT_IMPULSE];
+                double px = pn * nx + pt * tx;
+                double py = pn * ny + pt * ty;
+                // −P to A, +P to B at the point, with the torques r × P
+                vax -= mA * px;
+                vay -= mA * py;
+                wa -= iA * (d[p + R_AX] * py - d[p + R_AY] * px);
+                vbx += mB * px;
+                vby += mB * py;
+                wb += iB * (d[p + R_BX] * py - d[p + R_BY] * px);
+            }
+            store(flags, sa, sb, bodies, vax, vay, wa, vbx, vby, wb);
+        }
+    }
+
+    /** Writes a constraint's two bodies' velocities back to their slots, the movable ones only. */
+    private static void store(int flags, int sa, int sb, SolverBodies bodies, double vax, double vay, double wa,
+            double vbx, double vby, double wb) {
+        if ((flags & MOVES_A) != 0) {
+            bodies.vx[sa] = vax;
+            bodies.vy[sa] = vay;
+            bodies.w[sa] = wa;
+        }
+        if ((flags & MOVES_B) != 0) {
+            bodies.vx[sb] = vbx;
+            bodies.vy[sb] = vby;
+            bodies.w[sb] = wb;
+        }
+    }
+
+    /**
+     * {@code passes} passes over the constraints, in order, with or without the springs' bias.
+     * With {@code moved} (the bodies moved since the last pass: the first pass of a solve and the
+     * first after each position integration) the first pass estimates every point's current
+     * separation and keeps it ({@link SoftConstraints#CURRENT_SEPARATION}); the others read it,
+     * since velocity passes move nothing.
+     */
+    void solve(SoftConstraints c, SolverBodies bodies, int passes, boolean useBias, boolean moved) {
         for (int pass = 0; pass < passes; pass++) {
             boolean estimate = moved && pass == 0;
-            for (int j = 0; j < count; j++) {
-                solveContact(set, order[j], bodies, useBias, estimate);
+            for (int j = 0; j < c.count; j++) {
+                solveConstraint(c, j, bodies, useBias, estimate);
             }
         }
     }
 
-    private void solveContact(ContactSet set, int k, SolverBodies bodies, boolean useBias, boolean estimate) {
-        double[] d = set.data;
-        int base = k * STRIDE;
-        int sa = set.slotA[k];
-        int sb = set.slotB[k];
-        int n = set.pointCount[k];
+    private void solveConstraint(SoftConstraints c, int j, SolverBodies bodies, boolean useBias, boolean estimate) {
+        double[] d = c.data;
+        int at = j * INFO_STRIDE;
+        int sa = c.info[at + SLOT_A];
+        int sb = c.info[at + SLOT_B];
+        int flags = c.info[at + FLAGS];
+        int base = c.info[at + OFFSET];
+        int n = flags & POINT_COUNT_MASK;
+        if (estimate) {
+            estimateSeparations(d, base, n, sa, sb, bodies);
+        }
         double vax = bodies.vx[sa];
         double vay = bodies.vy[sa];
         double wa = bodies.w[sa];
@@ -127,17 +207,19 @@ final class SoftStepPasses {
         double wb = bodies.w[sb];
         double nx = d[base + NORMAL_X];
         double ny = d[base + NORMAL_Y];
-        boolean stiff = !(set.movesA[k] && set.movesB[k]);
+        // a normal impulse's push on each body; a tangent impulse's is the same turned to t = (ny, −nx)
+        double pax = d[base + PUSH_AX];
+        double pay = d[base + PUSH_AY];
+        double pbx = d[base + PUSH_BX];
+        double pby = d[base + PUSH_BY];
+        boolean stiff = (flags & STIFF) != 0;
         double biasRate = stiff ? staticBiasRate : contactBiasRate;
         double massScale = stiff ? staticMassScale : contactMassScale;
         double impulseScale = stiff ? staticImpulseScale : contactImpulseScale;
-        if (estimate) {
-            estimateSeparations(set, k, bodies);
-        }
         // only a bouncy contact's fastest approach is ever read (restitution)
-        boolean track = useBias && set.restitution[k] != 0.0;
+        boolean track = useBias && (flags & BOUNCY) != 0;
         for (int i = 0; i < n; i++) {
-            int p = base + HEADER + i * POINT_STRIDE;
+            int p = base + HEADER + i * POINT;
             double s = d[p + CURRENT_SEPARATION];
             double bias = 0.0;
             double scale = 1.0;
@@ -151,11 +233,8 @@ final class SoftStepPasses {
                 keep = impulseScale;
             }
             double vn = ((vbx - vax) * nx + (vby - vay) * ny) + (wb * d[p + ARM_NB] - wa * d[p + ARM_NA]);
-            if (track) {
-                int q = k * ContactSet.MAX_POINTS + i;
-                if (vn < set.approachVelocity[q]) {
-                    set.approachVelocity[q] = vn;
-                }
+            if (track && vn < d[p + APPROACH]) {
+                d[p + APPROACH] = vn;
             }
             double old = d[p + NORMAL_IMPULSE];
             double trial = old - d[p + NORMAL_MASS] * (scale * vn + bias) - keep * old;
@@ -164,45 +243,42 @@ final class SoftStepPasses {
             double most = d[p + MAX_NORMAL_IMPULSE];
             d[p + MAX_NORMAL_IMPULSE] = updated > most ? updated : most;
             double delta = updated - old;
-            vax -= d[base + PUSH_NAX] * delta;
-            vay -= d[base + PUSH_NAY] * delta;
+            vax -= pax * delta;
+            vay -= pay * delta;
             wa -= d[p + TURN_NA] * delta;
-            vbx += d[base + PUSH_NBX] * delta;
-            vby += d[base + PUSH_NBY] * delta;
+            vbx += pbx * delta;
+            vby += pby * delta;
             wb += d[p + TURN_NB] * delta;
         }
         double tx = ny;
         double ty = -nx;
         double friction = d[base + FRICTION];
         for (int i = 0; i < n; i++) {
-            int p = base + HEADER + i * POINT_STRIDE;
+            int p = base + HEADER + i * POINT;
             double vt = ((vbx - vax) * tx + (vby - vay) * ty) + (wb * d[p + ARM_TB] - wa * d[p + ARM_TA]);
             double old = d[p + TANGENT_IMPULSE];
             double updated = VelocityPasses.clampSymmetric(old - d[p + TANGENT_MASS] * vt, friction * d[p + NORMAL_IMPULSE]);
             d[p + TANGENT_IMPULSE] = updated;
             double delta = updated - old;
-            vax -= d[base + PUSH_TAX] * delta;
-            vay -= d[base + PUSH_TAY] * delta;
+            // the tangent push (m·ny, −m·nx): the same products as the normal push, swapped and one negated
+            vax -= pay * delta;
+            vay += pax * delta;
             wa -= d[p + TURN_TA] * delta;
-            vbx += d[base + PUSH_TBX] * delta;
-            vby += d[base + PUSH_TBY] * delta;
+            vbx += pby * delta;
+            vby -= pbx * delta;
             wb += d[p + TURN_TB] * delta;
         }
-        VelocityPasses.store(set, k, bodies, vax, vay, wa, vbx, vby, wb);
+        store(flags, sa, sb, bodies, vax, vay, wa, vbx, vby, wb);
     }
 
     /** Each point's separation at the current poses: the narrow phase's, plus the relative shift and turns since. */
-    private static void estimateSeparations(ContactSet set, int k, SolverBodies bodies) {
-        double[] d = set.data;
-        int base = k * STRIDE;
-        int sa = set.slotA[k];
-        int sb = set.slotB[k];
+    private static void estimateSeparations(double[] d, int base, int n, int sa, int sb, SolverBodies bodies) {
         double nx = d[base + NORMAL_X];
         double ny = d[base + NORMAL_Y];
         // the relative shift of the centres along the normal, common to every point
         double shift = (bodies.shiftX[sb] - bodies.shiftX[sa]) * nx + (bodies.shiftY[sb] - bodies.shiftY[sa]) * ny;
-        for (int i = 0; i < set.pointCount[k]; i++) {
-            int p = base + HEADER + i * POINT_STRIDE;
+        for (int i = 0; i < n; i++) {
+            int p = base + HEADER + i * POINT;
             d[p + CURRENT_SEPARATION] = d[p + SEPARATION] + shift
                     + turnedAlongNormal(bodies, sb, d[p + R_BX], d[p + R_BY], nx, ny)
                     - turnedAlongNormal(bodies, sa, d[p + R_AX], d[p + R_AY], nx, ny);
@@ -223,31 +299,35 @@ final class SoftStepPasses {
      * two-point contact's points one after the other. Velocities only: the bounce moves the bodies
      * from the next iteration on.
      */
-    static void restitution(ContactSet set, int[] order, int count, SolverBodies bodies, double threshold) {
-        double[] d = set.data;
-        for (int j = 0; j < count; j++) {
-            int k = order[j];
-            double e = set.restitution[k];
-            if (e == 0.0) {
+    static void restitution(SoftConstraints c, SolverBodies bodies, double threshold) {
+        double[] d = c.data;
+        for (int j = 0; j < c.count; j++) {
+            int at = j * INFO_STRIDE;
+            int flags = c.info[at + FLAGS];
+            if ((flags & BOUNCY) == 0) {
                 continue;
             }
-            for (int i = 0; i < set.pointCount[k]; i++) {
-                int p = ContactSet.point(k, i);
-                double approach = set.approachVelocity[k * ContactSet.MAX_POINTS + i];
+            int base = c.info[at + OFFSET];
+            double e = d[base + RESTITUTION];
+            for (int i = 0; i < (flags & POINT_COUNT_MASK); i++) {
+                int p = base + HEADER + i * POINT;
+                double approach = d[p + APPROACH];
                 if (approach > -threshold || d[p + MAX_NORMAL_IMPULSE] == 0.0) {
                     continue;
                 }
-                bounce(set, k, p, e * approach, bodies);
+                bounce(c, j, p, e * approach, bodies);
             }
         }
     }
 
-    /** Point {@code p} of contact {@code k} driven to the normal velocity −{@code target} through its accumulated impulse. */
-    private static void bounce(ContactSet set, int k, int p, double target, SolverBodies bodies) {
-        double[] d = set.data;
-        int base = k * STRIDE;
-        int sa = set.slotA[k];
-        int sb = set.slotB[k];
+    /** Point {@code p} of constraint {@code j} driven to the normal velocity −{@code target} through its accumulated impulse. */
+    private static void bounce(SoftConstraints c, int j, int p, double target, SolverBodies bodies) {
+        double[] d = c.data;
+        int at = j * INFO_STRIDE;
+        int base = c.info[at + OFFSET];
+        int flags = c.info[at + FLAGS];
+        int sa = c.info[at + SLOT_A];
+        int sb = c.info[at + SLOT_B];
         double[] vx = bodies.vx;
         double[] vy = bodies.vy;
         double[] w = bodies.w;
@@ -258,14 +338,14 @@ final class SoftStepPasses {
         double updated = trial <= 0.0 ? 0.0 : trial;
         d[p + NORMAL_IMPULSE] = updated;
         double delta = updated - old;
-        if (set.movesA[k]) {
-            vx[sa] -= d[base + PUSH_NAX] * delta;
-            vy[sa] -= d[base + PUSH_NAY] * delta;
+        if ((flags & MOVES_A) != 0) {
+            vx[sa] -= d[base + PUSH_AX] * delta;
+            vy[sa] -= d[base + PUSH_AY] * delta;
             w[sa] -= d[p + TURN_NA] * delta;
         }
-        if (set.movesB[k]) {
-            vx[sb] += d[base + PUSH_NBX] * delta;
-            vy[sb] += d[base + PUSH_NBY] * delta;
+        if ((flags & MOVES_B) != 0) {
+            vx[sb] += d[base + PUSH_BX] * delta;
+            vy[sb] += d[base + PUSH_BY] * delta;
             w[sb] += d[p + TURN_NB] * delta;
         }
     }
