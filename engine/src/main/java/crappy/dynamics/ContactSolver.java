@@ -88,7 +88,7 @@ final class ContactSolver {
         boolean thisIteration = settings.timing() == ImpulseTiming.THIS_ITERATION;
         // 0 for NEXT_ITERATION: an impulse moves nothing in the iteration that finds it
         double moveFraction = thisIteration ? fraction : 0.0;
-        prepare(set, cache, maxBodyId, h, moveFraction);
+        prepare(set, cache, maxBodyId, h, moveFraction, true);
         boolean bounced = impacts.solve(set, solvable, solvableCount, bodies,
                 Math.max(RESTITUTION_THRESHOLD, RESTING_APPROACH_FACTOR * gravity * h));
         if (bounced && thisIteration) {
@@ -122,7 +122,8 @@ final class ContactSolver {
     void solveSoft(ContactSet set, Dynamics dynamics, double h, int substeps, int maxBodyId, WarmStartCache cache,
             ContactSettings settings, double gx, double gy) {
         double iteration = h * substeps;
-        prepare(set, cache, maxBodyId, iteration, 0.0);
+        // the soft passes read neither the allowances nor the two-point block
+        prepare(set, cache, maxBodyId, iteration, 0.0, false);
         SoftStep soft = settings.softStep();
         softPasses.prepare(soft, h);
         SoftConstraints constraints = softConstraints;
@@ -156,9 +157,11 @@ final class ContactSolver {
     /**
      * Prepare: every contact's masses, lever arms and effective masses, approach velocities,
      * warm-started impulses and friction anchors; then, for each solvable contact in order, its
-     * speculative allowances, its two-point block and its bodies' solver slots.
+     * bodies' solver slots and, with {@code speculative}, its speculative allowances and its
+     * two-point block.
      */
-    private void prepare(ContactSet set, WarmStartCache cache, int maxBodyId, double h, double moveFraction) {
+    private void prepare(ContactSet set, WarmStartCache cache, int maxBodyId, double h, double moveFraction,
+            boolean speculative) {
         cache.beginLookups();
         bodies.begin(maxBodyId);
         solvableCount = 0;
@@ -169,7 +172,9 @@ final class ContactSolver {
             ContactPreparation.prepare(set, k, cache);
             if (solvable(set, k)) {
                 solvable[solvableCount++] = k;
-                ContactPreparation.prepareSolvable(set, k, h, moveFraction);
+                if (speculative) {
+                    ContactPreparation.prepareSolvable(set, k, h, moveFraction);
+                }
                 set.slotA[k] = bodies.slotOf(set.bodyA[k]);
                 set.slotB[k] = bodies.slotOf(set.bodyB[k]);
             }

@@ -196,9 +196,6 @@ final class SoftStepPasses {
         int flags = c.info[at + FLAGS];
         int base = c.info[at + OFFSET];
         int n = flags & POINT_COUNT_MASK;
-        if (estimate) {
-            estimateSeparations(d, base, n, sa, sb, bodies);
-        }
         double vax = bodies.vx[sa];
         double vay = bodies.vy[sa];
         double wa = bodies.w[sa];
@@ -218,9 +215,13 @@ final class SoftStepPasses {
         double impulseScale = stiff ? staticImpulseScale : contactImpulseScale;
         // only a bouncy contact's fastest approach is ever read (restitution)
         boolean track = useBias && (flags & BOUNCY) != 0;
+        // the relative shift of the centres along the normal, common to every point
+        double shift = estimate
+                ? (bodies.shiftX[sb] - bodies.shiftX[sa]) * nx + (bodies.shiftY[sb] - bodies.shiftY[sa]) * ny
+                : 0.0;
         for (int i = 0; i < n; i++) {
             int p = base + HEADER + i * POINT;
-            double s = d[p + CURRENT_SEPARATION];
+            double s = estimate ? estimateSeparation(d, p, shift, sa, sb, nx, ny, bodies) : d[p + CURRENT_SEPARATION];
             double bias = 0.0;
             double scale = 1.0;
             double keep = 0.0;
@@ -271,18 +272,18 @@ final class SoftStepPasses {
         store(flags, sa, sb, bodies, vax, vay, wa, vbx, vby, wb);
     }
 
-    /** Each point's separation at the current poses: the narrow phase's, plus the relative shift and turns since. */
-    private static void estimateSeparations(double[] d, int base, int n, int sa, int sb, SolverBodies bodies) {
-        double nx = d[base + NORMAL_X];
-        double ny = d[base + NORMAL_Y];
-        // the relative shift of the centres along the normal, common to every point
-        double shift = (bodies.shiftX[sb] - bodies.shiftX[sa]) * nx + (bodies.shiftY[sb] - bodies.shiftY[sa]) * ny;
-        for (int i = 0; i < n; i++) {
-            int p = base + HEADER + i * POINT;
-            d[p + CURRENT_SEPARATION] = d[p + SEPARATION] + shift
-                    + turnedAlongNormal(bodies, sb, d[p + R_BX], d[p + R_BY], nx, ny)
-                    - turnedAlongNormal(bodies, sa, d[p + R_AX], d[p + R_AY], nx, ny);
-        }
+    /**
+     * The separation of the point at {@code p} at the current poses, kept for the passes that
+     * follow: the narrow phase's, plus the relative shift of the centres along the normal and
+     * both turns since.
+     */
+    private static double estimateSeparation(double[] d, int p, double shift, int sa, int sb, double nx, double ny,
+            SolverBodies bodies) {
+        double s = d[p + SEPARATION] + shift
+                + turnedAlongNormal(bodies, sb, d[p + R_BX], d[p + R_BY], nx, ny)
+                - turnedAlongNormal(bodies, sa, d[p + R_AX], d[p + R_AY], nx, ny);
+        d[p + CURRENT_SEPARATION] = s;
+        return s;
     }
 
     /** How far the turn of slot {@code s} since the contacts were found moved the anchor (rx, ry) along the normal. */
