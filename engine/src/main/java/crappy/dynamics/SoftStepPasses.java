@@ -233,12 +233,17 @@ final class SoftStepPasses {
                 scale = massScale;
                 keep = impulseScale;
             }
+            double old = d[p + NORMAL_IMPULSE];
+            double mass = d[p + NORMAL_MASS];
+            // λ_acc − m·(σ·vₙ + bias) − ι·λ_acc with everything but vₙ summed first: only the last
+            // multiply and subtract wait for the velocities the previous point changed
+            double rest = (old - keep * old) - mass * bias;
+            double gain = mass * scale;
             double vn = ((vbx - vax) * nx + (vby - vay) * ny) + (wb * d[p + ARM_NB] - wa * d[p + ARM_NA]);
             if (track && vn < d[p + APPROACH]) {
                 d[p + APPROACH] = vn;
             }
-            double old = d[p + NORMAL_IMPULSE];
-            double trial = old - d[p + NORMAL_MASS] * (scale * vn + bias) - keep * old;
+            double trial = rest - gain * vn;
             double updated = trial <= 0.0 ? 0.0 : trial;
             d[p + NORMAL_IMPULSE] = updated;
             double most = d[p + MAX_NORMAL_IMPULSE];

@@ -20,7 +20,7 @@ class ContactDeterminismTest {
     /** Update 100 of the contact scene; changes only when contact behaviour is changed on purpose. */
     private static final String PINNED = "fdd1be5694f82b53";
     /** Update 100 of the same scene with the soft step ({@link ContactHashRunner#SOFT}). */
-    private static final String PINNED_SOFT = "e0e2d9fc8d1cec1d";
+    private static final String PINNED_SOFT = "6aca5ab488ff97aa";
 
     @Test
     void pinnedHash() {
