@@ -1,6 +1,8 @@
 package spacetow.cli.bench;
 
+import crappy.dynamics.ContactSettings;
 import crappy.dynamics.SleepSettings;
+import crappy.dynamics.SoftStep;
 import crappy.world.Preset;
 import crappy.world.WorldConfig;
 import java.io.PrintWriter;
@@ -40,6 +42,15 @@ final class BenchSceneCommand implements Callable<Integer> {
             + "points, e.g. sie/1/1/4/1/this or soft/1/4/1/3/relax.")
     String setting;
 
+    @Option(names = "--contact-hertz", paramLabel = "HZ", description = "With a soft --setting: the contact spring's "
+            + "natural frequency in Hz (> 0; capped at an eighth of the sub-step rate). Default: "
+            + SoftStep.DEFAULT_CONTACT_HERTZ + ".")
+    Double contactHertz;
+
+    @Option(names = "--damping-ratio", paramLabel = "ZETA", description = "With a soft --setting: the contact spring's "
+            + "damping ratio (>= 0). Default: " + SoftStep.DEFAULT_DAMPING_RATIO + ".")
+    Double dampingRatio;
+
     @Option(names = "--sleep", description = "Let still bodies fall asleep (engine default tolerances: 0.05 m/s, "
             + "10 deg/s, 0.5 s), as the reference engines do by default. Off unless given.")
     boolean sleep;
@@ -74,14 +85,41 @@ final class BenchSceneCommand implements Callable<Integer> {
     }
 
     private WorldConfig config(Preset chosen, SleepSettings sleeping) {
+        WorldConfig config;
         if (setting == null) {
-            return SceneBenchmark.config(chosen, sleeping);
+            config = SceneBenchmark.config(chosen, sleeping);
+        } else {
+            try {
+                config = SceneBenchmark.config(setting, sleeping);
+            } catch (IllegalArgumentException e) {
+                throw new UserInputException("--setting: " + e.getMessage(), e);
+            }
         }
+        return withSpring(config);
+    }
+
+    /** The soft step's spring as --contact-hertz and --damping-ratio ask, which only a soft setting has. */
+    private WorldConfig withSpring(WorldConfig config) {
+        if (contactHertz == null && dampingRatio == null) {
+            return config;
+        }
+        String option = contactHertz != null ? "--contact-hertz" : "--damping-ratio";
+        ContactSettings contacts = config.contacts();
+        if (!contacts.soft()) {
+            throw new UserInputException(option + " needs a soft --setting, e.g. soft/1/4/1/3/relax");
+        }
+        SoftStep soft = contacts.softStep();
         try {
-            return SceneBenchmark.config(setting, sleeping);
+            if (contactHertz != null) {
+                soft = soft.withContactHertz(contactHertz);
+            }
+            if (dampingRatio != null) {
+                soft = soft.withDampingRatio(dampingRatio);
+            }
         } catch (IllegalArgumentException e) {
-            throw new UserInputException("--setting: " + e.getMessage(), e);
+            throw new UserInputException(e.getMessage(), e);
         }
+        return config.withContacts(contacts.withSoftStep(soft));
     }
 
     private SleepSettings sleepSettings() {

@@ -78,6 +78,34 @@ class BenchCommandsTest {
         assertEquals("", r.out());
     }
 
+    /** The spring's options move a soft run's result, and at the engine's defaults change nothing. */
+    @Test
+    void contactSpringOptionsSetTheSoftStepsSpring() {
+        CliRun plain = run("bench", "scene", "cave", "--setting", "soft/1/4/1/3/relax");
+        CliRun defaults = run("bench", "scene", "cave", "--setting", "soft/1/4/1/3/relax", "--contact-hertz", "30",
+                "--damping-ratio", "10");
+        CliRun stiffer = run("bench", "scene", "cave", "--setting", "soft/1/4/1/3/relax", "--contact-hertz", "60",
+                "--damping-ratio", "1");
+        assertEquals(ExitCode.OK, stiffer.code(), stiffer.err());
+        assertEquals(hashOf(plain.out()), hashOf(defaults.out()));
+        assertFalse(hashOf(plain.out()).equals(hashOf(stiffer.out())), stiffer.out());
+    }
+
+    @Test
+    void contactSpringOptionsNeedASoftSettingAndAValidValue() {
+        CliRun rigid = run("bench", "scene", "cave", "--contact-hertz", "60");
+        assertEquals(ExitCode.BAD_INPUT, rigid.code());
+        assertEquals("spacetow: --contact-hertz needs a soft --setting, e.g. soft/1/4/1/3/relax", rigid.err().strip());
+        CliRun negative = run("bench", "scene", "cave", "--setting", "soft/1/4/1/3/relax", "--damping-ratio", "-1");
+        assertEquals(ExitCode.BAD_INPUT, negative.code());
+        assertEquals("spacetow: soft step dampingRatio must be >= 0 and finite but was -1.0", negative.err().strip());
+        assertEquals("", negative.out());
+    }
+
+    private static String hashOf(String line) {
+        return line.replaceAll("(?s).*hash=([0-9a-f]{16}).*", "$1");
+    }
+
     @Test
     void settingAndPresetTogetherAreBadInput() {
         CliRun r = run("bench", "scene", "cave", "--setting", "sie/1/1/4/1/this", "--preset", "fast");
