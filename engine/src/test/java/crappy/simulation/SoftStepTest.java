@@ -69,6 +69,42 @@ class SoftStepTest {
     }
 
     /**
+     * A box (a two-point contact) and a ball (a one-point contact) resting on one floor, in one
+     * world: the soft step packs their constraints one after the other with no gap, and since they
+     * share only the floor, which the solver never moves, each ends where it ends alone, to the
+     * bit. The ball's one point carries its whole weight through a normal mass m_n = m (its arm
+     * is along the normal), so it sinks to g/ω², where ω = 2π·60 as for the box; tolerance 1e-9 m
+     * as for the box.
+     */
+    @Test
+    void boxAndBallOnOneFloorEachRestAsAlone() {
+        World both = new World(soft(4));
+        ContactScenes.floor(both, 5, 0.6, 0.0);
+        Body box = ContactScenes.dynamic(both, PolygonShape.box(0.5, 0.5), -2, 0.5, 0.6, 0.0);
+        Body ball = ContactScenes.dynamic(both, CircleShape.of(0.5), 2, 0.5, 0.6, 0.0);
+        World boxWorld = new World(soft(4));
+        ContactScenes.floor(boxWorld, 5, 0.6, 0.0);
+        Body boxAlone = ContactScenes.dynamic(boxWorld, PolygonShape.box(0.5, 0.5), -2, 0.5, 0.6, 0.0);
+        World ballWorld = new World(soft(4));
+        ContactScenes.floor(ballWorld, 5, 0.6, 0.0);
+        Body ballAlone = ContactScenes.dynamic(ballWorld, CircleShape.of(0.5), 2, 0.5, 0.6, 0.0);
+        for (int u = 0; u < 600; u++) {
+            both.update();
+            boxWorld.update();
+            ballWorld.update();
+            assertEquals(Double.doubleToLongBits(boxAlone.positionY()), Double.doubleToLongBits(box.positionY()),
+                    "box y, update " + (u + 1));
+            assertEquals(Double.doubleToLongBits(ballAlone.positionY()), Double.doubleToLongBits(ball.positionY()),
+                    "ball y, update " + (u + 1));
+        }
+        double omega = 2 * 2 * DMath.PI * 30;
+        System.out.printf("soft resting ball: depth %.6e (closed form %.6e)%n", 0.5 - ball.positionY(),
+                G / (omega * omega));
+        assertEquals(G / (omega * omega), 0.5 - ball.positionY(), 1e-9, "ball's resting depth");
+        assertEquals(1.25 * G / (omega * omega), 0.5 - box.positionY(), 1e-9, "box's resting depth");
+    }
+
+    /**
      * Without contacts a soft step is semi-implicit Euler's sub-steps: a thrown, spinning ball
      * follows y_n = y₀ + v₀·n·h − g·h²·n(n+1)/2 (within 1e-12 m over 2 s), and bit for bit the
      * path of the iteration mode with the same sub-steps.
