@@ -23,12 +23,12 @@ import spacetow.mcap.McapWriter;
  * simulation faster than the disk and the compressor cannot fill the memory. A write failure on
  * the writing thread is kept and thrown to the simulating thread at its next call.
  *
- * <p>The writing thread also does what the simulating thread would otherwise wait for: it writes
- * the file's opening records ({@link Opening}: header, metadata, schemas, channels, the scene) and
- * flushes them while the caller builds its simulation, and after the footer it syncs the file to
- * the disk ({@link Sync}), so a commit only renames it. {@link #awaitOpened} (called before the
- * first update is simulated, and by the first {@link #write} at the latest) returns once the
- * opening is in the file.
+ * <p>The writing thread also does what the simulating thread would otherwise wait for: it opens
+ * the file and writes its opening records ({@link Opening}: header, metadata, schemas, channels,
+ * the scene) and flushes them while the caller builds its simulation, and after the footer it
+ * completes the file ({@link Completion}: syncs it to the disk, then puts it in place).
+ * {@link #awaitOpened} (called before the first update is simulated, and by the first
+ * {@link #write} at the latest) returns once the opening is in the file.
  */
 final class BackgroundMcapWriter implements AutoCloseable {
     /** The ring's size: four chunks of the default size, allocated once per recording. */
@@ -42,19 +42,23 @@ final class BackgroundMcapWriter implements AutoCloseable {
         McapWriter open() throws IOException;
     }
 
-    /** Makes the completed file durable (an fsync), on the writing thread, once its footer is written. */
-    interface Sync {
-        /** Nothing to sync: the caller makes the file durable itself, or it need not be. */
-        Sync NONE = () -> {
+    /**
+     * Completes the file once its footer is written, on the writing thread: makes it durable (an
+     * fsync) and puts it in place, so the caller has neither to wait for the disk nor to spend
+     * its own time on the system calls.
+     */
+    interface Completion {
+        /** Nothing to do: the caller completes the file itself, or it need not be. */
+        Completion NONE = () -> {
         };
 
-        void toDisk() throws IOException;
+        void complete() throws IOException;
     }
 
     /** Made by the writing thread ({@link Opening}), as is the ring; the producer uses neither before {@link #awaitOpened}. */
     private McapWriter mcap;
     private final Opening opening;
-    private final Sync sync;
+    private final Completion completion;
     private final long flushNanos;
     private final int ringBytes;
     private MessageRing ring;
@@ -66,7 +70,7 @@ final class BackgroundMcapWriter implements AutoCloseable {
     private final CountDownLatch started = new CountDownLatch(1);
     /** Whether the producer has seen the opening written ({@link #awaitOpened}); the producer's own. */
     private boolean opened;
-    /** Set by {@link #finish}: the file is to be completed and synced (not by {@link #close} after a failure). */
+    /** Set by {@link #finish}: the file is to be completed (not by {@link #close} after a failure). */
     private volatile boolean complete;
     private volatile boolean writerParked;
     private volatile Thread waitingProducer;
@@ -77,19 +81,19 @@ final class BackgroundMcapWriter implements AutoCloseable {
      * Starts the writing thread, which first makes the ring and the file's writer through
      * {@code opening} (the records before any message written to it) and flushes, which
      * {@link #awaitOpened} waits for; from then on only this class writes the file. After
-     * {@link #finish} has written the footer the thread calls {@code sync}.
+     * {@link #finish} has written the footer the thread calls {@code completion}.
      */
-    BackgroundMcapWriter(long flushNanos, Opening opening, Sync sync) {
-        this(flushNanos, opening, sync, RING_BYTES);
+    BackgroundMcapWriter(long flushNanos, Opening opening, Completion completion) {
+        this(flushNanos, opening, completion, RING_BYTES);
     }
 
     BackgroundMcapWriter(long flushNanos, Opening opening, int ringBytes) {
-        this(flushNanos, opening, Sync.NONE, ringBytes);
+        this(flushNanos, opening, Completion.NONE, ringBytes);
     }
 
-    private BackgroundMcapWriter(long flushNanos, Opening opening, Sync sync, int ringBytes) {
+    private BackgroundMcapWriter(long flushNanos, Opening opening, Completion completion, int ringBytes) {
         this.opening = opening;
-        this.sync = sync;
+        this.completion = completion;
         this.flushNanos = flushNanos;
         this.ringBytes = ringBytes;
         this.wakeBytes = ringBytes / 4;
@@ -131,7 +135,7 @@ final class BackgroundMcapWriter implements AutoCloseable {
         return ringBytes;
     }
 
-    /** Writes every message handed over, then the summary and footer, and syncs; returns once the file is complete. */
+    /** Writes every message handed over, then the summary and footer, and completes the file; returns once it is complete. */
     void finish() throws IOException {
         checkFailure();
         complete = true;
@@ -206,7 +210,7 @@ final class BackgroundMcapWriter implements AutoCloseable {
                 if (finishing) {
                     mcap.finish();
                     if (complete) {
-                        sync.toDisk();
+                        completion.complete();
                     }
                     WRITER_CPU_NANOS.add(ManagementFactory.getThreadMXBean().getCurrentThreadCpuTime());
                     return;

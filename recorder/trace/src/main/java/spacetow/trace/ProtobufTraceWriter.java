@@ -14,7 +14,6 @@ import crappy.world.BodyStates;
 import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
 import java.io.IOException;
-import java.io.OutputStream;
 import java.nio.charset.StandardCharsets;
 import java.util.EnumMap;
 import java.util.List;
@@ -45,13 +44,14 @@ import spacetow.trace.proto.State;
 /**
  * Writes one trace of format version 2 (Protobuf messages; docs/trace-format.md).
  *
- * <p>Crash safety: the Header, both metadata records, every schema and channel and the level or
- * scene file (an attachment, its bytes unchanged) are written and flushed by the writer thread of
- * a {@link BackgroundMcapWriter} while the caller builds its simulation, and {@link #awaitOpened}
- * returns once they are in the file, before the first update is simulated. After that the
- * messages go to that writer, which closes chunks by size and within
- * {@link RecordingOptions#flushSeconds()} of wall time, and once the footer is written syncs the
- * file to the disk through the {@code sync} it was given (the caller's commit then only renames).
+ * <p>Crash safety: the file is created, and the Header, both metadata records, every schema and
+ * channel and the level or scene file (an attachment, its bytes unchanged) are written and flushed
+ * by the writer thread of a {@link BackgroundMcapWriter} while the caller builds its simulation,
+ * and {@link #awaitOpened} returns once they are in the file, before the first update is
+ * simulated. After that the messages go to that writer, which closes chunks by size and within
+ * {@link RecordingOptions#flushSeconds()} of wall time, and once the footer is written completes
+ * the file through the {@code completion} it was given (a recording's {@link TraceCommit}: the
+ * sync, then the rename).
  *
  * <p>The messages of every update ({@code /input}, {@code /state}, {@code /events},
  * {@code /contacts}, and Foxglove's scene, contact arrows, transforms and log) are encoded by
@@ -81,7 +81,7 @@ final class ProtobufTraceWriter implements TraceOutput {
     /** Reused for the update number of the contact arrows' metadata. */
     private final StringBuilder updateText = new StringBuilder();
 
-    ProtobufTraceWriter(OutputStream stream, RecordingOptions options, RunInfo run, BackgroundMcapWriter.Sync sync) {
+    ProtobufTraceWriter(Target target, RecordingOptions options, RunInfo run, BackgroundMcapWriter.Completion completion) {
         this.options = options;
         this.deltaT = run.config().deltaT();
         for (TraceChannel channel : TraceChannel.values()) {
@@ -89,16 +89,16 @@ final class ProtobufTraceWriter implements TraceOutput {
                 sequences.put(channel, new long[1]);
             }
         }
-        out = new BackgroundMcapWriter(Math.round(options.flushSeconds() * 1e9), () -> open(stream, run), sync);
+        out = new BackgroundMcapWriter(Math.round(options.flushSeconds() * 1e9), () -> open(target, run), completion);
     }
 
     /**
-     * On the writer thread: the file's writer, with the records before any message. The attachment
-     * closes the chunk of schemas and channels, whose compression thus stays off the simulating
-     * thread too.
+     * On the writer thread: the stream opened (creating the file) and the file's writer on it, with
+     * the records before any message. The attachment closes the chunk of schemas and channels,
+     * whose compression thus stays off the simulating thread too.
      */
-    private McapWriter open(OutputStream stream, RunInfo run) throws IOException {
-        McapWriter mcap = new McapWriter(stream, McapWriterOptions.builder()
+    private McapWriter open(Target target, RunInfo run) throws IOException {
+        McapWriter mcap = new McapWriter(target.open(), McapWriterOptions.builder()
                 .compression(options.compression(), options.compressionLevel())
                 .chunkSize(options.chunkBytes())
                 .messageIndexes(options.indexed())

@@ -56,7 +56,8 @@ public final class Recorder {
 
     /**
      * Records {@code run} for {@code updates} updates into the claimed {@code out}, atomically: the
-     * trace is written to a unique {@code .partial} file beside it and renamed when complete, so
+     * trace is written to a unique {@code .partial} file beside it and renamed when complete (in
+     * format 2 the writer's thread creates, syncs and renames it: {@link TraceCommit}), so
      * {@code out} is never half written. After a kill, the .partial file holds every flushed chunk
      * and can be recovered; after a write failure (a full disk) it is kept for the same reason and
      * a {@link TraceWriteException} names it. Any other failure (bad input, a non-finite state)
@@ -112,9 +113,10 @@ public final class Recorder {
             BooleanSupplier stop) throws IOException {
         long[] update = new long[1];
         long hash;
-        try (OutputStream stream = opener.open(out.open())) {
+        TraceCommit commit = new TraceCommit(out);
+        try {
             out.recoverable();
-            hash = record(build, first, run, frames, updates, options, stream, out::sync, k -> {
+            hash = record(build, first, run, frames, updates, options, () -> opener.open(out.open()), commit, k -> {
                 update[0] = k - first;
                 progress.accept(k);
             }, stop);
@@ -125,33 +127,35 @@ public final class Recorder {
             }
             throw new TraceWriteException(out.keepPartial(), update[0], e);
         }
-        out.commit();
+        commit.finish();
         return new Result(update[0], hash, out.target(), update[0] < updates);
     }
 
     /** Drives {@code simulation} and writes the trace to {@code out}; returns the final state hash. */
     static long record(Simulation simulation, RunInfo run, List<InputFrame> frames, long updates,
             RecordingOptions options, OutputStream out) throws IOException {
-        return record(() -> simulation, 0, run, frames, updates, options, out, BackgroundMcapWriter.Sync.NONE, k -> {
-        }, NEVER);
+        return record(() -> simulation, 0, run, frames, updates, options, () -> out,
+                BackgroundMcapWriter.Completion.NONE, k -> {
+                }, NEVER);
     }
 
     /**
      * As above for {@code updates} updates after update {@code first} (0: from the start; else the
      * update the built simulation has been restored to, whose keyframe the trace starts with),
      * telling {@code current} the update about to be recorded and ending early when {@code stop}
-     * says so; {@code sync} makes the completed file durable (on the writer's thread, in format 2).
-     * Frame j of {@code frames} drives update first + 1 + j. The simulation is built while the
-     * writer's thread writes the file's opening, which is in the file before update 1.
+     * says so; {@code completion} puts the completed file in place (on the writer's thread, in
+     * format 2). Frame j of {@code frames} drives update first + 1 + j. The simulation is built
+     * while the writer's thread opens {@code out} and writes the file's opening, which is in the
+     * file before update 1; the writer closes {@code out}.
      */
     private static long record(Supplier<Simulation> build, long first, RunInfo run, List<InputFrame> frames,
-            long updates, RecordingOptions options, OutputStream out, BackgroundMcapWriter.Sync sync,
+            long updates, RecordingOptions options, TraceOutput.Target out, BackgroundMcapWriter.Completion completion,
             LongConsumer current, BooleanSupplier stop) throws IOException {
         if (updates < 1) {
             throw new IllegalArgumentException("a recording needs at least 1 update but was asked for " + updates);
         }
         boolean game = run.kind().equals("game");
-        try (TraceOutput writer = open(out, options, run, sync)) {
+        try (TraceOutput writer = open(out, options, run, completion)) {
             Simulation simulation = build.get();
             writer.awaitOpened();
             if (first > 0) {
@@ -194,15 +198,18 @@ public final class Recorder {
         }
     }
 
-    /** The writer of {@code options.formatVersion()}; the caller syncs the completed file itself. */
+    /** The writer of {@code options.formatVersion()} into {@code out}; the caller completes the file itself. */
     static TraceOutput open(OutputStream out, RecordingOptions options, RunInfo run) throws IOException {
-        return open(out, options, run, BackgroundMcapWriter.Sync.NONE);
+        return open(() -> out, options, run, BackgroundMcapWriter.Completion.NONE);
     }
 
-    /** As above; a format-2 writer calls {@code sync} on its own thread once the file is complete. */
-    static TraceOutput open(OutputStream out, RecordingOptions options, RunInfo run, BackgroundMcapWriter.Sync sync)
-            throws IOException {
-        return options.formatVersion() == TraceFormat.VERSION_1 ? new JsonTraceWriter(out, options, run)
-                : new ProtobufTraceWriter(out, options, run, sync);
+    /**
+     * As above into the stream {@code out} opens: a format-2 writer opens it on its own thread and
+     * calls {@code completion} there once the file is complete; a format-1 writer opens it here.
+     */
+    static TraceOutput open(TraceOutput.Target out, RecordingOptions options, RunInfo run,
+            BackgroundMcapWriter.Completion completion) throws IOException {
+        return options.formatVersion() == TraceFormat.VERSION_1 ? new JsonTraceWriter(out.open(), options, run)
+                : new ProtobufTraceWriter(out, options, run, completion);
     }
 }

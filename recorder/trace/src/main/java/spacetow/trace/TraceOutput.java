@@ -5,6 +5,7 @@ import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
 import java.io.Closeable;
 import java.io.IOException;
+import java.io.OutputStream;
 import java.util.List;
 import java.util.Optional;
 import spacetow.game.GameEvent;
@@ -17,6 +18,11 @@ import spacetow.input.InputFrame;
  * events, the state, a keyframe, then {@link #endUpdate}).
  */
 interface TraceOutput extends Closeable {
+    /** Opens the stream a trace is written to, on whichever thread the writer writes from. */
+    interface Target {
+        OutputStream open() throws IOException;
+    }
+
     /**
      * Returns once the file's opening records (header, metadata, schemas, channels, the scene
      * file) are written and flushed, which a writer may do on a thread of its own: called before
