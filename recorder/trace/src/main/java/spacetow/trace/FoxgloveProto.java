@@ -3,7 +3,6 @@ package spacetow.trace;
 import com.google.protobuf.Timestamp;
 import crappy.dynamics.BodyType;
 import crappy.math.DMath;
-import crappy.world.BodySnapshot;
 import crappy.world.BodyStates;
 import foxglove.ColorOuterClass.Color;
 import foxglove.FrameTransformOuterClass.FrameTransform;
@@ -17,7 +16,6 @@ import foxglove.SceneEntityOuterClass.SceneEntity;
 import foxglove.SceneUpdateOuterClass.SceneUpdate;
 import foxglove.Vector3OuterClass.Vector3;
 import java.nio.charset.StandardCharsets;
-import java.util.List;
 import spacetow.game.GameEvent;
 
 /**
@@ -50,19 +48,22 @@ final class FoxgloveProto {
     private FoxgloveProto() {
     }
 
-    /** Every static body as a line strip or loop at its pose, as one entity {@code level} (written once). */
-    static byte[] level(List<BodySnapshot> bodies) {
-        ProtoBuffer into = new ProtoBuffer();
+    /**
+     * Every static body of the read-out as a line strip or loop at its pose, as one entity
+     * {@code level} (written once), encoded into {@code into} (cleared first).
+     */
+    static void level(BodyStates bodies, ProtoBuffer into) {
+        into.clear();
         FoxgloveOutlines outlines = new FoxgloveOutlines();
         int entity = beginEntity(0, LEVEL, into);
         metadata(ROLE_KEY, LEVEL, into);
-        for (BodySnapshot b : bodies) {
-            if (b.type() == BodyType.STATIC) {
-                outlines.line(b.id(), b.shape(), LEVEL_COLOR, b.x(), b.y(), b.angle(), into);
+        for (int i = 0, n = bodies.bodyCount(); i < n; i++) {
+            if (bodies.type(i) == BodyType.STATIC) {
+                outlines.line(bodies.id(i), bodies.shape(i), LEVEL_COLOR, bodies.x(i), bodies.y(i), bodies.angle(i),
+                        into);
             }
         }
         into.endMessage(entity);
-        return into.toByteArray();
     }
 
     /**

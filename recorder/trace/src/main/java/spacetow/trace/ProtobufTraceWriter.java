@@ -3,13 +3,6 @@ package spacetow.trace;
 import crappy.dynamics.BodyType;
 import crappy.dynamics.ContactPoint;
 import crappy.dynamics.JointKind;
-import crappy.geometry.CircleShape;
-import crappy.geometry.EdgeShape;
-import crappy.geometry.LineShape;
-import crappy.geometry.PolygonShape;
-import crappy.geometry.Shape;
-import crappy.math.Vec2;
-import crappy.world.BodySnapshot;
 import crappy.world.BodyStates;
 import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
@@ -32,13 +25,7 @@ import spacetow.mcap.Metadata;
 import spacetow.mcap.Schema;
 import spacetow.trace.proto.Body;
 import spacetow.trace.proto.Joint;
-import spacetow.trace.proto.Circle;
-import spacetow.trace.proto.Edge;
 import spacetow.trace.proto.Input;
-import spacetow.trace.proto.Line;
-import spacetow.trace.proto.Polygon;
-import spacetow.trace.proto.Scene;
-import spacetow.trace.proto.SceneBody;
 import spacetow.trace.proto.State;
 
 /**
@@ -58,8 +45,8 @@ import spacetow.trace.proto.State;
  * hand into one reused {@link ProtoBuffer} with the field numbers the generated classes take from
  * the {@code .proto} files, straight from the reused read-out of the world's state (no snapshot),
  * and copied from it into the writer's ring, allocating nothing; so are keyframes
- * ({@link KeyframeProto}), whose builders cost about as much as all of a short run's states; only
- * the scene (written once) goes through the generated builders.
+ * ({@link KeyframeProto}), whose builders cost about as much as all of a short run's states, and
+ * the scene ({@link SceneProto}), from the read-out of update 1 that its {@code /state} shares.
  */
 final class ProtobufTraceWriter implements TraceOutput {
     static final String SOURCE_MEDIA_TYPE = "application/json";
@@ -126,36 +113,28 @@ final class ProtobufTraceWriter implements TraceOutput {
         return TraceFormat.logTime(update, deltaT);
     }
 
+    /** For a snapshot taken elsewhere (a branch's start, a live recording's): copied into the reused read-out first. */
     @Override
     public void writeScene(RunInfo run, WorldSnapshot first, Simulation simulation) throws IOException {
-        Scene.Builder scene = Scene.newBuilder().setKind(run.kind()).setId(run.sourceId())
-                .setSourceFile(run.sourceFile()).setSourceSha256(run.sourceSha256());
-        for (BodySnapshot b : first.bodies()) {
-            SceneBody.Builder body = SceneBody.newBuilder().setId(b.id()).setRole(simulation.role(b.id(), b.tags()))
-                    .setTypeValue(typeNumber(b.type())).setX(b.x()).setY(b.y()).setAngle(b.angle());
-            shape(body, b.shape());
-            scene.addBodies(body);
-        }
-        write(TraceChannel.SCENE, 0, scene.build().toByteArray());
-        if (options.foxglove()) {
-            write(TraceChannel.FOXGLOVE_LEVEL, 0, FoxgloveProto.level(first.bodies()));
-        }
+        bodies.copy(first);
+        bodiesUpdate = -1;
+        writeSceneOfBodies(run, simulation);
     }
 
-    private static void shape(SceneBody.Builder body, Shape shape) {
-        if (shape instanceof CircleShape c) {
-            body.setCircle(Circle.newBuilder().setCenter(EventProto.point(c.center())).setRadius(c.radius()));
-        } else if (shape instanceof EdgeShape e) {
-            body.setEdge(Edge.newBuilder().setStart(EventProto.point(e.start())).setEnd(EventProto.point(e.end()))
-                    .setDepth(e.depth()));
-        } else if (shape instanceof LineShape l) {
-            body.setLine(Line.newBuilder().setStart(EventProto.point(l.start())).setEnd(EventProto.point(l.end())));
-        } else if (shape instanceof PolygonShape p) {
-            Polygon.Builder polygon = Polygon.newBuilder();
-            for (Vec2 v : p.vertices()) {
-                polygon.addVertices(EventProto.point(v));
-            }
-            body.setPolygon(polygon);
+    /** Reads the simulation's bodies into the reused read-out (which the update's {@code /state} then shares). */
+    @Override
+    public void writeScene(RunInfo run, long update, Simulation simulation) throws IOException {
+        readBodies(update, simulation);
+        writeSceneOfBodies(run, simulation);
+    }
+
+    /** {@code /scene} and, with Foxglove on, the level's outline, from {@link #bodies}. */
+    private void writeSceneOfBodies(RunInfo run, Simulation simulation) throws IOException {
+        SceneProto.encode(run, bodies, roles, simulation, buffer);
+        writeBuffer(TraceChannel.SCENE, 0);
+        if (options.foxglove()) {
+            FoxgloveProto.level(bodies, buffer);
+            writeBuffer(TraceChannel.FOXGLOVE_LEVEL, 0);
         }
     }
 
@@ -297,10 +276,6 @@ final class ProtobufTraceWriter implements TraceOutput {
     @Override
     public void close() throws IOException {
         out.close();
-    }
-
-    private void write(TraceChannel channel, long logTime, byte[] data) throws IOException {
-        out.write(channel.id, ++sequences.get(channel)[0], logTime, data, data.length);
     }
 
     /** The message encoded in {@link #buffer}, copied out by the hand-over. */

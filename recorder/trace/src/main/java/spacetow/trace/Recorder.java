@@ -169,7 +169,7 @@ public final class Recorder {
                 InputFrame frame = game && index < frames.size() ? frames.get((int) index) : InputFrame.NONE;
                 List<GameEvent> events = simulation.step(frame);
                 if (k == 1) {
-                    writer.writeScene(run, simulation.snapshot(), simulation);
+                    writer.writeScene(run, k, simulation);
                 }
                 if (game) {
                     writer.writeInput(k, frame);

@@ -26,6 +26,8 @@ import spacetow.level.SceneDef;
 final class SceneSimulation implements Simulation {
     private final SceneBuilder.BuiltScene built;
     private final World world;
+    /** {@link #namesById()}, once made. */
+    private String[] namesById;
 
     SceneSimulation(SceneDef scene, WorldConfig config) {
         built = SceneBuilder.build(scene);
@@ -72,12 +74,33 @@ final class SceneSimulation implements Simulation {
     /** The scene body's name, or "body #id" for an unnamed one. */
     @Override
     public String role(int id, int tags) {
-        for (var entry : built.named().entrySet()) {
-            if (entry.getValue().id() == id) {
-                return entry.getKey();
+        String[] names = namesById();
+        String name = id >= 0 && id < names.length ? names[id] : null;
+        return name != null ? name : "body #" + id;
+    }
+
+    /**
+     * The names by body id, made on the first ask, so that naming every body of a scene (its
+     * {@code /scene} message) is one pass over the names, not one per body. Were two names given
+     * to one body, the first in the file's order would be its name, as a search of the names in
+     * that order finds it.
+     */
+    private String[] namesById() {
+        if (namesById == null) {
+            int maxId = -1;
+            for (Body b : built.named().values()) {
+                maxId = Math.max(maxId, b.id());
             }
+            String[] names = new String[maxId + 1];
+            for (var entry : built.named().entrySet()) {
+                int id = entry.getValue().id();
+                if (names[id] == null) {
+                    names[id] = entry.getKey();
+                }
+            }
+            namesById = names;
         }
-        return "body #" + id;
+        return namesById;
     }
 
     @Override
@@ -111,8 +134,13 @@ final class SceneSimulation implements Simulation {
                 this::joint, where + ".world"));
     }
 
+    /** The body of {@code id}, or null: by index when the bodies are in id order from 0, as a built scene's are. */
     private Body body(int id) {
-        for (Body b : built.bodies()) {
+        List<Body> bodies = built.bodies();
+        if (id >= 0 && id < bodies.size() && bodies.get(id).id() == id) {
+            return bodies.get(id);
+        }
+        for (Body b : bodies) {
             if (b.id() == id) {
                 return b;
             }

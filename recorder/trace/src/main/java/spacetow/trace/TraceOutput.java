@@ -34,6 +34,11 @@ interface TraceOutput extends Closeable {
     /** The {@code /scene} message (log time 0) and, with Foxglove on, the level's static outline. */
     void writeScene(RunInfo run, WorldSnapshot first, Simulation simulation) throws IOException;
 
+    /** As above, of the simulation just after {@code update}: a writer may read its bodies without a snapshot. */
+    default void writeScene(RunInfo run, long update, Simulation simulation) throws IOException {
+        writeScene(run, simulation.snapshot(), simulation);
+    }
+
     void writeInput(long update, InputFrame frame) throws IOException;
 
     void writeEvent(long update, GameEvent event) throws IOException;

@@ -62,11 +62,12 @@ class FoxgloveSceneBytesTest {
             simulation.step(k <= frames.size() ? frames.get(k - 1) : InputFrame.NONE);
             long time = TraceFormat.logTime(k, run.config().deltaT());
             String where = name + ", update " + k + ": ";
-            if (k == 1) {
-                assertArrayEquals(FoxgloveBuilders.level(simulation.snapshot().bodies()),
-                        FoxgloveProto.level(simulation.snapshot().bodies()), where + "/foxglove/level");
-            }
             simulation.readBodies(bodies);
+            if (k == 1) {
+                FoxgloveProto.level(bodies, buffer);
+                assertArrayEquals(FoxgloveBuilders.level(simulation.snapshot().bodies()),
+                        Arrays.copyOf(buffer.array(), buffer.size()), where + "/foxglove/level");
+            }
             byte[] expected = builders.moving(time, simulation.snapshot(), simulation);
             scene.moving(time, bodies, roles, simulation, buffer);
             assertArrayEquals(expected, Arrays.copyOf(buffer.array(), buffer.size()), where + "/foxglove/scene");
