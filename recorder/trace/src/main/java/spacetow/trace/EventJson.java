@@ -1,7 +1,6 @@
 package spacetow.trace;
 
 import com.fasterxml.jackson.core.JsonGenerator;
-import com.fasterxml.jackson.core.io.NumberOutput;
 import com.fasterxml.jackson.databind.JsonNode;
 import crappy.math.Vec2;
 import java.io.IOException;
@@ -88,21 +87,11 @@ final class EventJson {
         }
     }
 
-    /** "crash what=ship where=(1.5, 2.25) hit=walls": the event for a person (the Foxglove log). */
+    /** "crash what=ship where=(1.5, 2.25) hit=walls": the event for a person (the Foxglove log; {@link EventDescription}). */
     static String describe(GameEvent event) {
-        StringBuilder text = new StringBuilder();
-        describe(event, text);
-        return text.toString();
-    }
-
-    /** As {@link #describe(GameEvent)}, appended to {@code text} (a reused builder). */
-    static void describe(GameEvent event, StringBuilder text) {
-        text.append(event.kind());
-        try {
-            event.writeFields(new Description(text));
-        } catch (IOException e) {
-            throw new UncheckedIOException("a description is built in memory and cannot fail", e);
-        }
+        EventDescription description = new EventDescription();
+        description.append(event);
+        return description.text().toString();
     }
 
     private static String lowercase(Enum<?> value) {
@@ -177,44 +166,6 @@ final class EventJson {
         @Override
         public <E extends Enum<E>> E constant(String name, Class<E> type) {
             return TraceJson.named(type, message, name, where);
-        }
-    }
-
-    /** Fields as {@code name=value} words; numbers through Jackson's shortest-form writer, the same text on every JDK. */
-    private static final class Description implements EventWriter {
-        private final StringBuilder text;
-
-        Description(StringBuilder text) {
-            this.text = text;
-        }
-
-        private void field(String name, String value) {
-            text.append(' ').append(name).append('=').append(value);
-        }
-
-        @Override
-        public void text(String name, String value) {
-            field(name, String.valueOf(value));
-        }
-
-        @Override
-        public void integer(String name, long value) {
-            field(name, Long.toString(value));
-        }
-
-        @Override
-        public void number(String name, double value) {
-            field(name, NumberOutput.toString(value, true));
-        }
-
-        @Override
-        public void point(String name, Vec2 value) {
-            field(name, "(" + NumberOutput.toString(value.x(), true) + ", " + NumberOutput.toString(value.y(), true) + ")");
-        }
-
-        @Override
-        public void constant(String name, Enum<?> value) {
-            field(name, lowercase(value));
         }
     }
 

@@ -92,13 +92,14 @@ final class FoxgloveProto {
 
     /**
      * One game event, encoded into {@code into} (cleared first) as the generated {@code Log}
-     * would serialise it; crashes and broken ropes are warnings. {@code text} is a reused builder.
+     * would serialise it; crashes and broken ropes are warnings. {@code description} is reused,
+     * so this allocates nothing.
      */
-    static void log(long logTime, long update, GameEvent event, ProtoBuffer into, StringBuilder text) {
+    static void log(long logTime, long update, GameEvent event, ProtoBuffer into, EventDescription description) {
         String kind = event.kind();
-        text.setLength(0);
+        StringBuilder text = description.cleared();
         text.append("update ").append(update).append(": ");
-        EventJson.describe(event, text);
+        description.append(event);
         into.clear();
         timestamp(Log.TIMESTAMP_FIELD_NUMBER, logTime, into);
         into.uint64(Log.LEVEL_FIELD_NUMBER, kind.equals("crash") || kind.equals("tow_broken")

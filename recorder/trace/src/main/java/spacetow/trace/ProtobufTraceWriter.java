@@ -59,7 +59,7 @@ final class ProtobufTraceWriter implements TraceOutput {
     private final Map<TraceChannel, long[]> sequences = new EnumMap<>(TraceChannel.class);
     private final ProtoBuffer buffer = new ProtoBuffer();
     private final EventProto.Encoder events = new EventProto.Encoder(buffer);
-    private final StringBuilder logText = new StringBuilder();
+    private final EventDescription logDescription = new EventDescription();
     private final RoleBytes roles = new RoleBytes();
     private final BodyStates bodies = new BodyStates();
     /** The update {@link #bodies} were read for (-1: none yet). */
@@ -156,7 +156,7 @@ final class ProtobufTraceWriter implements TraceOutput {
         EventProto.encode(update, event, events);
         writeBuffer(TraceChannel.EVENTS, logTime(update));
         if (options.foxglove()) {
-            FoxgloveProto.log(logTime(update), update, event, buffer, logText);
+            FoxgloveProto.log(logTime(update), update, event, buffer, logDescription);
             writeBuffer(TraceChannel.FOXGLOVE_LOG, logTime(update));
         }
     }
