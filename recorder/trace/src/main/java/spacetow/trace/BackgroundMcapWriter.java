@@ -104,21 +104,27 @@ final class BackgroundMcapWriter implements AutoCloseable {
 
     /**
      * Hands over one message: {@code length} bytes of {@code data}, copied before this returns, so
-     * the caller reuses its buffer. Waits while the ring is full.
+     * the caller reuses its buffer (one longer than a quarter of the ring in pieces, each as soon as
+     * there is room for it). Waits while the ring is full.
      */
     void write(int channelId, long sequence, long logTime, byte[] data, int length) throws IOException {
         if (!opened) {
             awaitOpened();
         }
         checkFailure();
-        int space = ring.spaceFor(length);
-        if (!ring.hasRoom(space)) {
-            awaitRoom(space);
-        }
-        ring.publish(channelId, sequence, logTime, data, length);
-        if (writerParked && ring.backlog() >= wakeBytes) {
-            LockSupport.unpark(thread);
-        }
+        int from = 0;
+        do {
+            int piece = ring.pieceOf(length - from);
+            int space = ring.spaceFor(piece);
+            if (!ring.hasRoom(space)) {
+                awaitRoom(space);
+            }
+            ring.publish(channelId, sequence, logTime, data, from, piece, from + piece == length);
+            from += piece;
+            if (writerParked && ring.backlog() >= wakeBytes) {
+                LockSupport.unpark(thread);
+            }
+        } while (from < length);
     }
 
     /** The CPU time all finished writing threads took, in nanoseconds. */

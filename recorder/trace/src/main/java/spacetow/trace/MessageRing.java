@@ -4,7 +4,6 @@ import java.lang.invoke.MethodHandles;
 import java.lang.invoke.VarHandle;
 import java.nio.ByteOrder;
 import java.util.Arrays;
-import java.util.concurrent.ConcurrentLinkedQueue;
 import java.util.concurrent.atomic.AtomicLong;
 
 /**
@@ -16,8 +15,10 @@ import java.util.concurrent.atomic.AtomicLong;
  * than the simulation slows the simulation down instead of growing the memory.
  *
  * <p>An entry never wraps: one that does not fit before the end of the ring is preceded by a
- * skip marker and starts again at 0. A message too large for a quarter of the ring travels as
- * its own array beside the ring, in order, marked by an entry without payload.
+ * skip marker and starts again at 0. A message longer than a quarter of the ring (a Foxglove
+ * scene of a thousand bodies) travels in pieces of a quarter, each its own entry published as
+ * room frees up, and the consumer joins them in a buffer of its own before handing the message
+ * on: the producer allocates nothing for it either, and the backlog stays within the ring.
  *
  * <p>One producer and one consumer thread (or threads handing the role over through
  * {@link Thread#start} and {@link Thread#join}). Each publishes its position with a release
@@ -25,23 +26,28 @@ import java.util.concurrent.atomic.AtomicLong;
  * before its end position, and the producer reuses bytes only after the consumer is done with them.
  */
 final class MessageRing {
-    /** Entry header: payload length (int; {@link #SKIP} or {@link #LARGE} for a marker), channel id (int), sequence, log time. */
+    /**
+     * Entry header: payload length (int; {@link #SKIP} for a skip marker, {@link #PIECE} - n for n
+     * bytes of a message whose rest follows in the next entries), channel id (int), sequence, log time.
+     */
     static final int HEADER = 24;
     private static final int SKIP = -1;
-    private static final int LARGE = -2;
+    private static final int PIECE = -2;
     private static final VarHandle INT = MethodHandles.byteArrayViewVarHandle(int[].class, ByteOrder.LITTLE_ENDIAN);
     private static final VarHandle LONG = MethodHandles.byteArrayViewVarHandle(long[].class, ByteOrder.LITTLE_ENDIAN);
 
     private final byte[] ring;
     private final int mask;
-    private final int largeFrom;
-    private final ConcurrentLinkedQueue<byte[]> large = new ConcurrentLinkedQueue<>();
+    private final int maxPiece;
     /** Bytes ever published (producer) and ever released (consumer); their difference is the backlog. */
     private final AtomicLong published = new AtomicLong();
     private final AtomicLong released = new AtomicLong();
     private long writePosition;
     private long readPosition;
     private long highWater;
+    /** The consumer's: the pieces of a message read so far, and their length. */
+    private byte[] joined = new byte[0];
+    private int joinedLength;
 
     /** A ring of {@code capacity} bytes, a power of two of at least 1 KiB. */
     MessageRing(int capacity) {
@@ -50,7 +56,7 @@ final class MessageRing {
         }
         ring = new byte[capacity];
         mask = capacity - 1;
-        largeFrom = capacity / 4;
+        maxPiece = capacity / 4;
     }
 
     int capacity() {
@@ -67,9 +73,14 @@ final class MessageRing {
         return published.get() - released.get();
     }
 
+    /** The payload of the next entry of a message with {@code remaining} bytes still to publish: all of them, or a quarter of the ring. */
+    int pieceOf(int remaining) {
+        return Math.min(remaining, maxPiece);
+    }
+
     /**
-     * The space an entry of {@code length} payload bytes needs at the producer's position,
-     * including a skip to the ring's start (a large message's entry is its header alone).
+     * The space an entry of {@code length} payload bytes ({@link #pieceOf}) needs at the
+     * producer's position, including a skip to the ring's start.
      */
     int spaceFor(int length) {
         int entry = entrySize(length);
@@ -84,10 +95,11 @@ final class MessageRing {
     }
 
     /**
-     * Publishes one message (producer thread); the caller has waited until {@link #hasRoom} of
-     * its {@link #spaceFor}. Large payloads are copied into an array of their own.
+     * Publishes {@code length} bytes of {@code data} from {@code from} (producer thread): a whole
+     * message, or one piece of it ({@link #pieceOf}) with {@code last} false until its last piece.
+     * The caller has waited until {@link #hasRoom} of its {@link #spaceFor}.
      */
-    void publish(int channelId, long sequence, long logTime, byte[] data, int length) {
+    void publish(int channelId, long sequence, long logTime, byte[] data, int from, int length, boolean last) {
         int entry = entrySize(length);
         int offset = (int) (writePosition & mask);
         if (entry > ring.length - offset) {
@@ -95,18 +107,13 @@ final class MessageRing {
             writePosition += ring.length - offset;
             offset = 0;
         }
-        if (length >= largeFrom) {
-            large.add(Arrays.copyOf(data, length));
-            writeHeader(LARGE, channelId, sequence, logTime, offset);
-        } else {
-            writeHeader(length, channelId, sequence, logTime, offset);
-            System.arraycopy(data, 0, ring, offset + HEADER, length);
-        }
+        writeHeader(last ? length : PIECE - length, channelId, sequence, logTime, offset);
+        System.arraycopy(data, from, ring, offset + HEADER, length);
         advance(entry);
     }
 
-    private int entrySize(int length) {
-        return length >= largeFrom ? HEADER : align(HEADER + length);
+    private static int entrySize(int length) {
+        return align(HEADER + length);
     }
 
     private void advance(int bytes) {
@@ -132,19 +139,32 @@ final class MessageRing {
             int length = intAt(offset);
             if (length == SKIP) {
                 readPosition += ring.length - offset;
-            } else if (length == LARGE) {
-                byte[] data = large.poll();
-                reader.message(intAt(offset + 4), longAt(offset + 8), longAt(offset + 16), data, 0, data.length);
-                readPosition += HEADER;
+            } else if (length <= PIECE) {
+                join(offset + HEADER, PIECE - length);
+                readPosition += entrySize(PIECE - length);
+            } else if (joinedLength > 0) {
+                join(offset + HEADER, length);
+                reader.message(intAt(offset + 4), longAt(offset + 8), longAt(offset + 16), joined, 0, joinedLength);
+                joinedLength = 0;
+                readPosition += entrySize(length);
                 count++;
             } else {
                 reader.message(intAt(offset + 4), longAt(offset + 8), longAt(offset + 16), ring, offset + HEADER, length);
-                readPosition += align(HEADER + length);
+                readPosition += entrySize(length);
                 count++;
             }
             released.lazySet(readPosition);
         }
         return count;
+    }
+
+    /** Appends a piece's payload to the message being joined (consumer thread; the buffer grows, then is reused). */
+    private void join(int at, int length) {
+        if (joined.length < joinedLength + length) {
+            joined = Arrays.copyOf(joined, Math.max(joinedLength + length, 2 * joined.length));
+        }
+        System.arraycopy(ring, at, joined, joinedLength, length);
+        joinedLength += length;
     }
 
     private void writeHeader(int length, int channelId, long sequence, long logTime, int offset) {

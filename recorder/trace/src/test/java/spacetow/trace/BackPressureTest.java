@@ -26,8 +26,8 @@ import spacetow.mcap.Schema;
  * A writer thread slower than the messages handed to it (a disk that takes 2 ms per write) makes
  * the producer wait instead of piling the messages up: the backlog never passes the ring's
  * capacity, the producer allocates nothing per message however long it waits, and every message
- * reaches the file intact and in order, including ones too large for the ring and ones that wrap
- * around its end.
+ * reaches the file intact and in order, including ones too large for the ring (handed over in
+ * pieces, which allocate nothing either) and ones that wrap around its end.
  */
 class BackPressureTest {
     private static final com.sun.management.ThreadMXBean THREADS =
@@ -92,15 +92,13 @@ class BackPressureTest {
             writer.close();
         }
         assertTrue(highWater <= RING, "backlog reached " + highWater + " bytes, more than the ring's " + RING);
-        long large = 0;
         long total = 0;
         for (int i = 0; i < MESSAGES; i++) {
             total += length(i);
-            large += length(i) >= RING / 4 ? length(i) + 64 : 0;
         }
         assertTrue(total > 50L * RING, "the messages are many times the ring");
-        assertTrue(allocated <= large + 4096, "the producer allocated " + allocated + " bytes for " + MESSAGES
-                + " messages; only the large ones (" + large + " bytes with their headers) should allocate");
+        assertTrue(allocated <= 4096, "the producer allocated " + allocated + " bytes for " + MESSAGES
+                + " messages, large ones included; it should allocate nothing per message");
         List<Message> messages = TraceFiles.messages(file);
         assertEquals(MESSAGES, messages.size());
         for (int i = 0; i < MESSAGES; i++) {
