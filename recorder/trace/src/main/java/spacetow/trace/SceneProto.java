@@ -10,7 +10,6 @@ import crappy.world.BodyStates;
 import java.util.List;
 import spacetow.trace.proto.Circle;
 import spacetow.trace.proto.Edge;
-import spacetow.trace.proto.Line;
 import spacetow.trace.proto.Point;
 import spacetow.trace.proto.Polygon;
 import spacetow.trace.proto.Scene;
@@ -55,16 +54,9 @@ final class SceneProto {
             into.dbl(Circle.RADIUS_FIELD_NUMBER, c.radius());
             into.endMessage(circle);
         } else if (shape instanceof EdgeShape e) {
-            int edge = into.beginMessage(SceneBody.EDGE_FIELD_NUMBER);
-            point(Edge.START_FIELD_NUMBER, e.start(), into);
-            point(Edge.END_FIELD_NUMBER, e.end(), into);
-            into.dbl(Edge.DEPTH_FIELD_NUMBER, e.depth());
-            into.endMessage(edge);
+            segment(SceneBody.EDGE_FIELD_NUMBER, e.start(), e.end(), e.depth(), into);
         } else if (shape instanceof LineShape l) {
-            int line = into.beginMessage(SceneBody.LINE_FIELD_NUMBER);
-            point(Line.START_FIELD_NUMBER, l.start(), into);
-            point(Line.END_FIELD_NUMBER, l.end(), into);
-            into.endMessage(line);
+            segment(SceneBody.LINE_FIELD_NUMBER, l.start(), l.end(), 0.0, into);
         } else if (shape instanceof PolygonShape p) {
             int polygon = into.beginMessage(SceneBody.POLYGON_FIELD_NUMBER);
             List<Vec2> vertices = p.vertices();
@@ -73,6 +65,18 @@ final class SceneProto {
             }
             into.endMessage(polygon);
         }
+    }
+
+    /**
+     * An {@code Edge}, or a {@code Line} with depth 0 (which is left out): a line's fields are an
+     * edge's first two, start and end under the same numbers.
+     */
+    private static void segment(int field, Vec2 start, Vec2 end, double depth, ProtoBuffer into) {
+        int segment = into.beginMessage(field);
+        point(Edge.START_FIELD_NUMBER, start, into);
+        point(Edge.END_FIELD_NUMBER, end, into);
+        into.dbl(Edge.DEPTH_FIELD_NUMBER, depth);
+        into.endMessage(segment);
     }
 
     /** A {@code Point}, present even at the origin (the builders set it). */
