@@ -20,8 +20,9 @@ import spacetow.input.InputScript;
  * The figures of {@code spacetow bench record}: for each level's completing fixture script and for
  * a scene of 1000 bodies, at the engine defaults and at the {@code fast} preset, the cost of
  * recording on the simulating thread (its CPU time in a recorded run against the same run
- * unrecorded, and per update; the file's opening records, chunk building, compression, writing
- * and the final sync run on the writer thread, whose time is reported apart, not counted; CPU time, since the machines this runs on are shared and wall time
+ * unrecorded, and per update; creating the file, its opening records, chunk building,
+ * compression, writing, the final sync and the rename run on the writer thread, whose time is
+ * reported apart, not counted; CPU time, since the machines this runs on are shared and wall time
  * is disturbed far more), the bytes allocated per update on the simulating thread beyond the plain
  * run, format 2's size against format 1's (per moving body per update, and per simulated minute),
  * and replay plus verify speed of both formats. Each figure is the median of {@code runs} after
@@ -91,14 +92,15 @@ public final class RecordBench {
         out.printf(Locale.ROOT, "%-9s %-7s %8s %9s %10s %9s %9s %9s %9s %8s %-17s %s%n", "run", "preset", "setup ms",
                 "steady us", "steady B/u", "msg B/u", "writer ms", "wall pl", "wall rec", "wall x", "target", "met");
         measured.forEach((bench, figures) -> bench.printDetail(out, figures));
-        out.println("setup = the recording's cost outside its steady state on the simulating thread (claiming,"
-                + " opening and renaming the file, starting the writer thread, the scene, keyframes outside the"
-                + " window, finishing; the file's opening records and its sync are the writer thread's, which the"
-                + " simulating thread waits for without CPU), CPU ms: record - plain - steady x updates; steady us,"
+        out.println("setup = the recording's cost outside its steady state on the simulating thread (claiming"
+                + " and releasing the output, starting the writer thread, the scene, keyframes outside the window,"
+                + " finishing; creating the file, its opening records, its sync and its rename are the writer"
+                + " thread's, which the simulating thread waits for without CPU), CPU ms: record - plain - steady x"
+                + " updates; steady us,"
                 + " steady B/u = CPU us and bytes the recording adds to the simulating thread per update between"
                 + " updates N/4 and 3N/4 (keyframes in that window included); msg B/u = encoded message bytes per"
-                + " update, the bound on steady B/u; writer ms = CPU of the writer thread (opening records, chunks,"
-                + " compression, file, sync); wall pl, wall rec = wall ms plain and recorded, wall x their ratio (the"
+                + " update, the bound on steady B/u; writer ms = CPU of the writer thread (file, opening records,"
+                + " chunks, compression, sync, rename); wall pl, wall rec = wall ms plain and recorded, wall x their ratio (the"
                 + " writer thread competes for the cores here); target: overhead (record / plain) and, for the"
                 + " 2-body level, us/update of the first table; met: both, and steady B/u <= msg B/u");
         out.println();
