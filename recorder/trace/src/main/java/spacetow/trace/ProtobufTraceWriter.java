@@ -3,18 +3,10 @@ package spacetow.trace;
 import crappy.dynamics.BodyType;
 import crappy.dynamics.ContactPoint;
 import crappy.dynamics.JointKind;
-import crappy.geometry.CircleShape;
-import crappy.geometry.EdgeShape;
-import crappy.geometry.LineShape;
-import crappy.geometry.PolygonShape;
-import crappy.geometry.Shape;
-import crappy.math.Vec2;
-import crappy.world.BodySnapshot;
 import crappy.world.BodyStates;
 import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
 import java.io.IOException;
-import java.io.OutputStream;
 import java.nio.charset.StandardCharsets;
 import java.util.EnumMap;
 import java.util.List;
@@ -33,33 +25,28 @@ import spacetow.mcap.Metadata;
 import spacetow.mcap.Schema;
 import spacetow.trace.proto.Body;
 import spacetow.trace.proto.Joint;
-import spacetow.trace.proto.Circle;
-import spacetow.trace.proto.Edge;
 import spacetow.trace.proto.Input;
-import spacetow.trace.proto.Line;
-import spacetow.trace.proto.Polygon;
-import spacetow.trace.proto.Scene;
-import spacetow.trace.proto.SceneBody;
 import spacetow.trace.proto.State;
 
 /**
  * Writes one trace of format version 2 (Protobuf messages; docs/trace-format.md).
  *
- * <p>Crash safety: the Header, both metadata records, every schema and channel and the level or
- * scene file (an attachment, its bytes unchanged) are written and flushed by the writer thread of
- * a {@link BackgroundMcapWriter} while the caller builds its simulation, and {@link #awaitOpened}
- * returns once they are in the file, before the first update is simulated. After that the
- * messages go to that writer, which closes chunks by size and within
- * {@link RecordingOptions#flushSeconds()} of wall time, and once the footer is written syncs the
- * file to the disk through the {@code sync} it was given (the caller's commit then only renames).
+ * <p>Crash safety: the file is created, and the Header, both metadata records, every schema and
+ * channel and the level or scene file (an attachment, its bytes unchanged) are written and flushed
+ * by the writer thread of a {@link BackgroundMcapWriter} while the caller builds its simulation,
+ * and {@link #awaitOpened} returns once they are in the file, before the first update is
+ * simulated. After that the messages go to that writer, which closes chunks by size and within
+ * {@link RecordingOptions#flushSeconds()} of wall time, and once the footer is written completes
+ * the file through the {@code completion} it was given (a recording's {@link TraceCommit}: the
+ * sync, then the rename).
  *
  * <p>The messages of every update ({@code /input}, {@code /state}, {@code /events},
  * {@code /contacts}, and Foxglove's scene, contact arrows, transforms and log) are encoded by
  * hand into one reused {@link ProtoBuffer} with the field numbers the generated classes take from
  * the {@code .proto} files, straight from the reused read-out of the world's state (no snapshot),
  * and copied from it into the writer's ring, allocating nothing; so are keyframes
- * ({@link KeyframeProto}), whose builders cost about as much as all of a short run's states; only
- * the scene (written once) goes through the generated builders.
+ * ({@link KeyframeProto}), whose builders cost about as much as all of a short run's states, and
+ * the scene ({@link SceneProto}), from the read-out of update 1 that its {@code /state} shares.
  */
 final class ProtobufTraceWriter implements TraceOutput {
     static final String SOURCE_MEDIA_TYPE = "application/json";
@@ -72,7 +59,7 @@ final class ProtobufTraceWriter implements TraceOutput {
     private final Map<TraceChannel, long[]> sequences = new EnumMap<>(TraceChannel.class);
     private final ProtoBuffer buffer = new ProtoBuffer();
     private final EventProto.Encoder events = new EventProto.Encoder(buffer);
-    private final StringBuilder logText = new StringBuilder();
+    private final EventDescription logDescription = new EventDescription();
     private final RoleBytes roles = new RoleBytes();
     private final BodyStates bodies = new BodyStates();
     /** The update {@link #bodies} were read for (-1: none yet). */
@@ -81,7 +68,7 @@ final class ProtobufTraceWriter implements TraceOutput {
     /** Reused for the update number of the contact arrows' metadata. */
     private final StringBuilder updateText = new StringBuilder();
 
-    ProtobufTraceWriter(OutputStream stream, RecordingOptions options, RunInfo run, BackgroundMcapWriter.Sync sync) {
+    ProtobufTraceWriter(Target target, RecordingOptions options, RunInfo run, BackgroundMcapWriter.Completion completion) {
         this.options = options;
         this.deltaT = run.config().deltaT();
         for (TraceChannel channel : TraceChannel.values()) {
@@ -89,16 +76,16 @@ final class ProtobufTraceWriter implements TraceOutput {
                 sequences.put(channel, new long[1]);
             }
         }
-        out = new BackgroundMcapWriter(Math.round(options.flushSeconds() * 1e9), () -> open(stream, run), sync);
+        out = new BackgroundMcapWriter(Math.round(options.flushSeconds() * 1e9), () -> open(target, run), completion);
     }
 
     /**
-     * On the writer thread: the file's writer, with the records before any message. The attachment
-     * closes the chunk of schemas and channels, whose compression thus stays off the simulating
-     * thread too.
+     * On the writer thread: the stream opened (creating the file) and the file's writer on it, with
+     * the records before any message. The attachment closes the chunk of schemas and channels,
+     * whose compression thus stays off the simulating thread too.
      */
-    private McapWriter open(OutputStream stream, RunInfo run) throws IOException {
-        McapWriter mcap = new McapWriter(stream, McapWriterOptions.builder()
+    private McapWriter open(Target target, RunInfo run) throws IOException {
+        McapWriter mcap = new McapWriter(target.open(), McapWriterOptions.builder()
                 .compression(options.compression(), options.compressionLevel())
                 .chunkSize(options.chunkBytes())
                 .messageIndexes(options.indexed())
@@ -126,36 +113,28 @@ final class ProtobufTraceWriter implements TraceOutput {
         return TraceFormat.logTime(update, deltaT);
     }
 
+    /** For a snapshot taken elsewhere (a branch's start, a live recording's): copied into the reused read-out first. */
     @Override
     public void writeScene(RunInfo run, WorldSnapshot first, Simulation simulation) throws IOException {
-        Scene.Builder scene = Scene.newBuilder().setKind(run.kind()).setId(run.sourceId())
-                .setSourceFile(run.sourceFile()).setSourceSha256(run.sourceSha256());
-        for (BodySnapshot b : first.bodies()) {
-            SceneBody.Builder body = SceneBody.newBuilder().setId(b.id()).setRole(simulation.role(b.id(), b.tags()))
-                    .setTypeValue(typeNumber(b.type())).setX(b.x()).setY(b.y()).setAngle(b.angle());
-            shape(body, b.shape());
-            scene.addBodies(body);
-        }
-        write(TraceChannel.SCENE, 0, scene.build().toByteArray());
-        if (options.foxglove()) {
-            write(TraceChannel.FOXGLOVE_LEVEL, 0, FoxgloveProto.level(first.bodies()));
-        }
+        bodies.copy(first);
+        bodiesUpdate = -1;
+        writeSceneOfBodies(run, simulation);
     }
 
-    private static void shape(SceneBody.Builder body, Shape shape) {
-        if (shape instanceof CircleShape c) {
-            body.setCircle(Circle.newBuilder().setCenter(EventProto.point(c.center())).setRadius(c.radius()));
-        } else if (shape instanceof EdgeShape e) {
-            body.setEdge(Edge.newBuilder().setStart(EventProto.point(e.start())).setEnd(EventProto.point(e.end()))
-                    .setDepth(e.depth()));
-        } else if (shape instanceof LineShape l) {
-            body.setLine(Line.newBuilder().setStart(EventProto.point(l.start())).setEnd(EventProto.point(l.end())));
-        } else if (shape instanceof PolygonShape p) {
-            Polygon.Builder polygon = Polygon.newBuilder();
-            for (Vec2 v : p.vertices()) {
-                polygon.addVertices(EventProto.point(v));
-            }
-            body.setPolygon(polygon);
+    /** Reads the simulation's bodies into the reused read-out (which the update's {@code /state} then shares). */
+    @Override
+    public void writeScene(RunInfo run, long update, Simulation simulation) throws IOException {
+        readBodies(update, simulation);
+        writeSceneOfBodies(run, simulation);
+    }
+
+    /** {@code /scene} and, with Foxglove on, the level's outline, from {@link #bodies}. */
+    private void writeSceneOfBodies(RunInfo run, Simulation simulation) throws IOException {
+        SceneProto.encode(run, bodies, roles, simulation, buffer);
+        writeBuffer(TraceChannel.SCENE, 0);
+        if (options.foxglove()) {
+            FoxgloveProto.level(bodies, buffer);
+            writeBuffer(TraceChannel.FOXGLOVE_LEVEL, 0);
         }
     }
 
@@ -177,7 +156,7 @@ final class ProtobufTraceWriter implements TraceOutput {
         EventProto.encode(update, event, events);
         writeBuffer(TraceChannel.EVENTS, logTime(update));
         if (options.foxglove()) {
-            FoxgloveProto.log(logTime(update), update, event, buffer, logText);
+            FoxgloveProto.log(logTime(update), update, event, buffer, logDescription);
             writeBuffer(TraceChannel.FOXGLOVE_LOG, logTime(update));
         }
     }
@@ -297,10 +276,6 @@ final class ProtobufTraceWriter implements TraceOutput {
     @Override
     public void close() throws IOException {
         out.close();
-    }
-
-    private void write(TraceChannel channel, long logTime, byte[] data) throws IOException {
-        out.write(channel.id, ++sequences.get(channel)[0], logTime, data, data.length);
     }
 
     /** The message encoded in {@link #buffer}, copied out by the hand-over. */

@@ -5,6 +5,7 @@ import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
 import java.io.Closeable;
 import java.io.IOException;
+import java.io.OutputStream;
 import java.util.List;
 import java.util.Optional;
 import spacetow.game.GameEvent;
@@ -17,6 +18,11 @@ import spacetow.input.InputFrame;
  * events, the state, a keyframe, then {@link #endUpdate}).
  */
 interface TraceOutput extends Closeable {
+    /** Opens the stream a trace is written to, on whichever thread the writer writes from. */
+    interface Target {
+        OutputStream open() throws IOException;
+    }
+
     /**
      * Returns once the file's opening records (header, metadata, schemas, channels, the scene
      * file) are written and flushed, which a writer may do on a thread of its own: called before
@@ -27,6 +33,11 @@ interface TraceOutput extends Closeable {
 
     /** The {@code /scene} message (log time 0) and, with Foxglove on, the level's static outline. */
     void writeScene(RunInfo run, WorldSnapshot first, Simulation simulation) throws IOException;
+
+    /** As above, of the simulation just after {@code update}: a writer may read its bodies without a snapshot. */
+    default void writeScene(RunInfo run, long update, Simulation simulation) throws IOException {
+        writeScene(run, simulation.snapshot(), simulation);
+    }
 
     void writeInput(long update, InputFrame frame) throws IOException;
 
