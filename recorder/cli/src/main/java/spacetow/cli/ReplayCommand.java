@@ -5,6 +5,8 @@ import java.io.PrintWriter;
 import java.util.List;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
+import java.util.function.Function;
+import java.util.function.LongConsumer;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -12,7 +14,7 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 import spacetow.trace.ReplayResult;
-import spacetow.trace.Trace;
+import spacetow.trace.ReplayStart;
 import spacetow.trace.TraceStream;
 import spacetow.trace.TraceUpdates;
 
@@ -48,36 +50,36 @@ final class ReplayCommand implements Callable<Integer> {
         if (at == null) {
             // From the start the trace is walked one chunk at a time: memory does not grow with it.
             try (TraceStream trace = TraceFiles.stream(file, limits.readOptions())) {
-                return report(trace, trace.firstUpdate());
+                return report(trace, progress -> TraceFiles.replay(file, trace, trace.firstUpdate(), progress), false);
             }
         }
-        // Resuming at a keyframe, only the chunks from it on are read: seeking costs what is replayed. A
-        // time needs the trace's deltaT first, so it reads the whole trace.
-        Trace trace = at.hasUnit() ? TraceFiles.read(file, limits.readOptions())
-                : TraceFiles.readFrom(file, limits.readOptions(), at.update(1.0));
-        long start = at.update(trace.run().config().deltaT());
-        if (start < trace.firstUpdate() || start > trace.updates()) {
-            throw new UserInputException("--from must be an update from " + trace.firstUpdate() + " to " + trace.updates()
-                    + " but was " + start);
+        // Resuming at a keyframe, the walk seeks through the indexes to its chunk: seeking costs what is replayed.
+        try (ReplayStart start = TraceFiles.seek(file, limits.readOptions(), at::update)) {
+            return report(start.trace(), progress -> TraceFiles.replay(file, start, progress),
+                    start.keyframeNotRestorable());
         }
-        return report(trace, start);
     }
 
-    /** Replays {@code trace} from update {@code start} and prints the result; returns the exit code. */
-    private int report(TraceUpdates trace, long start) throws IOException {
+    /**
+     * Runs {@code replay} of {@code trace} and prints the result; returns the exit code.
+     * {@code keyframesChecked}: it re-simulates from update 1 although keyframes precede its first
+     * compared update, because they cannot be restored.
+     */
+    private int report(TraceUpdates trace, Function<LongConsumer, ReplayResult> replay, boolean keyframesChecked)
+            throws IOException {
         long started = System.nanoTime();
         ReplayResult result;
         try (Progress progress = Progress.start(spec, "replaying " + file, trace.expectedUpdates(), "updates")) {
-            result = TraceFiles.replay(file, trace, start, progress::stepTo);
+            result = replay.apply(progress::stepTo);
         }
-        String what = trace.run().sourceId() + ", updates " + result.firstCompared() + ".." + trace.updates()
-                + resumed(trace, result);
+        String resumed = resumed(trace, result, keyframesChecked);
+        String what = trace.run().sourceId() + ", updates " + result.firstCompared() + ".." + trace.updates() + resumed;
         PrintWriter out = spec.commandLine().getOut();
         if (reports.json) {
             out.print(JsonText.object(g -> {
                 g.writeStringField("schema", SCHEMA);
                 TraceReports.replayFields(g, file, trace, result);
-                g.writeStringField("resumed", resumed(trace, result).replaceFirst("^, ", ""));
+                g.writeStringField("resumed", resumed.replaceFirst("^, ", ""));
             }));
         } else if (result.matches()) {
             out.println(file + ": OK (" + what + ", " + result.statesCompared() + " states compared, no divergence)");
@@ -97,14 +99,14 @@ final class ReplayCommand implements Callable<Integer> {
     }
 
     /** How the replay got to its first compared update. */
-    private static String resumed(TraceUpdates trace, ReplayResult result) {
+    private static String resumed(TraceUpdates trace, ReplayResult result, boolean keyframesChecked) {
         if (result.resumedFrom() > 0) {
             return ", resumed at keyframe " + result.resumedFrom() + " (" + result.updatesSimulated() + " updates simulated)";
         }
         if (trace.inputsPastEnd() > 0) {
             return ", cut short: " + trace.inputsPastEnd() + " inputs after the last recorded state not replayed";
         }
-        if (result.firstCompared() > 1 && trace.keyframeAtOrBefore(result.firstCompared()) != null) {
+        if (result.firstCompared() > 1 && keyframesChecked) {
             return ", re-simulated from update 1 with keyframes checked (its keyframes hold no game session state)";
         }
         return "";

@@ -10,6 +10,7 @@ import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.function.BooleanSupplier;
+import java.util.function.DoubleToLongFunction;
 import java.util.function.LongConsumer;
 import picocli.CommandLine.Model.CommandSpec;
 import spacetow.files.OutputFile;
@@ -22,6 +23,7 @@ import spacetow.trace.DoubleBits;
 import spacetow.trace.ReplayResult;
 import spacetow.trace.Recorder;
 import spacetow.trace.RecordingOptions;
+import spacetow.trace.ReplayStart;
 import spacetow.trace.Replayer;
 import spacetow.trace.RunInfo;
 import spacetow.trace.Trace;
@@ -104,18 +106,25 @@ final class TraceFiles {
     }
 
     /**
-     * The part of a trace that a replay from {@code from} needs, read through the file's indexes
-     * from the nearest keyframe on ({@link TraceReader#readFrom}), or the whole trace when the
-     * replay cannot resume at a keyframe there.
+     * {@code file} opened for a replay from the update {@code from} names ({@link ReplayStart}):
+     * walked from the keyframe it resumes at, found through the file's indexes, or from the start
+     * when none can be restored; a {@code from} outside the trace is a {@link UserInputException}.
      */
-    static Trace readFrom(Path file, ReadOptions limits, long from) {
-        if (from > 1) {
-            Trace part = readWith(file, () -> TraceReader.readFrom(file, limits, from));
-            if (part != null && from <= part.updates() && new Replayer(part).canResume(from)) {
-                return part;
-            }
+    static ReplayStart seek(Path file, ReadOptions limits, DoubleToLongFunction from) {
+        try {
+            return readWith(file, () -> ReplayStart.open(file, limits, from));
+        } catch (IllegalArgumentException e) {
+            throw new UserInputException(e.getMessage(), e);
         }
-        return read(file, limits);
+    }
+
+    /** Replays {@code start}'s trace as {@link #replay(Path, TraceUpdates, long, LongConsumer)} does. */
+    static ReplayResult replay(Path file, ReplayStart start, LongConsumer progress) {
+        try {
+            return readWith(file, () -> start.replay(progress));
+        } catch (IllegalArgumentException e) {
+            throw new UserInputException(e.getMessage(), e);
+        }
     }
 
     /**

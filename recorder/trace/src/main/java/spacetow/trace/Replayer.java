@@ -68,6 +68,14 @@ public final class Replayer {
         return new Replayer(trace, UnaryOperator.identity(), UnaryOperator.identity(), false);
     }
 
+    /**
+     * As {@link #walking}, but the result keeps the hash of every update (8 bytes each): what an
+     * upgrade that recomputes a trace's hashes writes back.
+     */
+    static Replayer walkingWithHashes(TraceUpdates trace) {
+        return new Replayer(trace, UnaryOperator.identity(), UnaryOperator.identity(), true);
+    }
+
     /** A replayer whose level or scene is altered before building (tests: a 1-ulp change to a start value). */
     Replayer(Trace trace, UnaryOperator<SceneDef> sceneHook, UnaryOperator<LevelDef> levelHook) {
         this(trace, sceneHook, levelHook, true);
@@ -108,13 +116,34 @@ public final class Replayer {
      */
     public ReplayResult replay(long from, LongConsumer progress) {
         if (from < trace.firstUpdate() || !trace.has(from)) {
-            throw new IllegalArgumentException("--from must be an update from " + trace.firstUpdate() + " to "
-                    + trace.finish() + " but was " + from);
+            throw outside(from);
         }
+        return replay(from, trace.keyframeAtOrBefore(from), progress);
+    }
+
+    /**
+     * As {@link #replay(long, LongConsumer)}, but re-simulated from the start without resuming at a
+     * keyframe, so that nothing is read ahead of the update being simulated: a trace walked from
+     * its start ({@link TraceStream}) is then held only a window at a time however far {@code from} is.
+     * Every keyframe on the way is checked; a {@code from} past the end is rejected once the end is reached.
+     */
+    ReplayResult replayFromStart(long from, LongConsumer progress) {
+        if (from < trace.firstUpdate()) {
+            throw outside(from);
+        }
+        return replay(from, null, progress);
+    }
+
+    private IllegalArgumentException outside(long from) {
+        return new IllegalArgumentException("--from must be an update from " + trace.firstUpdate() + " to "
+                + trace.finish() + " but was " + from);
+    }
+
+    /** Resumes at {@code keyframe} when it can be restored, else re-simulates from the start. */
+    private ReplayResult replay(long from, Map.Entry<Long, JsonNode> keyframe, LongConsumer progress) {
         Simulation simulation = Simulations.build(trace.run(), sceneHook, levelHook);
         UpdateHashes hashes = new UpdateHashes(keepHashes);
         long start = 0;
-        Map.Entry<Long, JsonNode> keyframe = trace.keyframeAtOrBefore(from);
         if (keyframe != null && simulation.canRestore(keyframe.getValue())) {
             simulation.restore(keyframe.getValue(), "/keyframes message of update " + keyframe.getKey());
             start = keyframe.getKey();
@@ -151,6 +180,9 @@ public final class Replayer {
             trace.release(k);
         }
         long updates = trace.updates();
+        if (updates < from) {
+            throw outside(from);
+        }
         return new ReplayResult(from, updates, start, compared, null, hashes.all(updates), hashNote());
     }
 

@@ -96,7 +96,7 @@ public final class TraceReader {
     }
 
     /** The update of the nearest keyframe at or before {@code update} the run's interval gives, or 0. */
-    private static long keyframeAtOrBefore(Map<String, String> run, long update) {
+    static long keyframeAtOrBefore(Map<String, String> run, long update) {
         long every = number(run, "keyframe_every");
         Parent parent = TraceContents.parent(run);
         long start = parent == null ? 0 : parent.update();
@@ -104,7 +104,7 @@ public final class TraceReader {
         return Math.max(every > 0 ? update / every * every : 0, update >= start ? start : 0);
     }
 
-    private static double deltaT(Map<String, String> run) {
+    static double deltaT(Map<String, String> run) {
         return ConfigJson.read(TraceJson.parse(required(run, "world_config").getBytes(StandardCharsets.UTF_8),
                 "metadata world_config"), "metadata world_config").deltaT();
     }
@@ -128,9 +128,17 @@ public final class TraceReader {
      * and scene are read and checked now, its updates as the caller walks them. The caller closes it.
      */
     public static TraceStream stream(Path file, ReadOptions limits) throws IOException {
+        return streamAt(file, limits, 0);
+    }
+
+    /**
+     * {@code file} walked from the keyframe of update {@code keyframe} on ({@link TraceStream#openAt}):
+     * only the chunks from that keyframe's on are read, through the file's indexes. The caller closes it.
+     */
+    public static TraceStream streamAt(Path file, ReadOptions limits, long keyframe) throws IOException {
         McapIndexedReader reader = McapIndexedReader.open(file, limits);
         try {
-            return TraceStream.open(file, reader);
+            return TraceStream.openAt(file, reader, keyframe);
         } catch (IOException | RuntimeException e) {
             reader.close();
             throw e;

@@ -6,6 +6,8 @@ import java.io.IOException;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Map;
+import java.util.Set;
+import java.util.TreeSet;
 import spacetow.input.InputFrame;
 import spacetow.mcap.McapIndexedReader;
 import spacetow.mcap.MessageCursor;
@@ -47,8 +49,9 @@ public final class TraceStream implements TraceUpdates, Closeable {
     private boolean ended;
     private long updates = -1;
 
+    /** @param keyframe the update of the keyframe the walk starts at, or 0 for the start of the trace */
     private TraceStream(Path file, McapIndexedReader reader, Map<String, String> runMetadata,
-            Map<String, String> environment) throws IOException {
+            Map<String, String> environment, long keyframe) throws IOException {
         this.file = file;
         this.reader = reader;
         this.runMetadata = runMetadata;
@@ -56,12 +59,23 @@ public final class TraceStream implements TraceUpdates, Closeable {
         int version = TraceReader.version(runMetadata);
         // A branched trace's inputs start after its parent's update.
         Parent parent = TraceContents.parent(runMetadata);
-        this.window = new TraceWindow(parent == null ? 0 : parent.update() + 1);
+        long start = parent == null ? 0 : parent.update() + 1;
+        this.window = new TraceWindow(keyframe == 0 ? start : Math.max(keyframe, start));
         this.messages = TraceMessages.of(reader, version, window);
-        this.cursor = reader.messages(new MessageQuery(TraceReader.TOPICS, 0, MessageQuery.NO_END));
-        // The /scene message comes first (log time 0): what the run is built from is known before any update.
-        while (!ended && !sceneRead) {
-            next();
+        if (keyframe == 0) {
+            this.cursor = reader.messages(new MessageQuery(TraceReader.TOPICS, 0, MessageQuery.NO_END));
+            // The /scene message comes first (log time 0): what the run is built from is known before any update.
+            while (!ended && !sceneRead) {
+                next();
+            }
+        } else {
+            // The scene is the one message before the keyframe that is needed: only the chunks
+            // holding log time 0 are read for it, then the walk seeks to the keyframe's chunk.
+            messages.read(reader, new MessageQuery(Set.of(TraceFormat.SCENE), 0, 1));
+            Set<String> rest = new TreeSet<>(TraceReader.TOPICS);
+            rest.remove(TraceFormat.SCENE);
+            this.cursor = reader.messages(new MessageQuery(rest, TraceFormat.logTime(keyframe, TraceReader.deltaT(runMetadata)),
+                    MessageQuery.NO_END));
         }
         messages.finish(reader);
         this.run = window.runInfo(runMetadata);
@@ -73,12 +87,15 @@ public final class TraceStream implements TraceUpdates, Closeable {
     }
 
     /**
-     * The trace of an open reader, walked from its start; the stream closes the reader. Its
-     * metadata and scene are read and checked before it returns.
+     * The trace of an open reader walked from the keyframe of update {@code keyframe} (0: from its
+     * start), reading through the file's indexes only the chunks from that keyframe's on (and the
+     * scene's); the stream closes the reader. The first update it holds is the keyframe's: whether
+     * the keyframe is there is for the caller to ask ({@link #keyframe}). A file without indexes
+     * is scanned once on opening ({@link McapIndexedReader}) and then read the same way.
      */
-    static TraceStream open(Path file, McapIndexedReader reader) throws IOException {
+    static TraceStream openAt(Path file, McapIndexedReader reader, long keyframe) throws IOException {
         return new TraceStream(file, reader, TraceReader.metadata(reader, TraceFormat.RUN_METADATA, true),
-                TraceReader.metadata(reader, TraceFormat.ENVIRONMENT_METADATA, false));
+                TraceReader.metadata(reader, TraceFormat.ENVIRONMENT_METADATA, false), keyframe);
     }
 
     @Override
@@ -99,6 +116,11 @@ public final class TraceStream implements TraceUpdates, Closeable {
     /** {@code state_every} of the run metadata. */
     public int stateEvery() {
         return (int) TraceReader.number(runMetadata, "state_every");
+    }
+
+    /** {@code keyframe_every} of the run metadata. */
+    public int keyframeEvery() {
+        return (int) TraceReader.number(runMetadata, "keyframe_every");
     }
 
     @Override
