@@ -5,11 +5,12 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.function.LongConsumer;
 import spacetow.mcap.McapFormatException;
+import spacetow.mcap.ReadOptions;
 import spacetow.trace.DoubleBits;
 import spacetow.trace.Parent;
 import spacetow.trace.ReplayResult;
 import spacetow.trace.Replayer;
-import spacetow.trace.Trace;
+import spacetow.trace.TraceStream;
 import spacetow.trace.TraceFormatException;
 import spacetow.trace.TraceReader;
 import spacetow.trace.diff.DiffReport;
@@ -83,26 +84,34 @@ public final class GoldenVerifier {
                 return missing(entry, start);
             }
             GoldenRecording today = GoldenRecording.of(repo, entry);
-            Trace expected = TraceReader.read(golden);
-            if (sameRun(expected, today)) {
-                ReplayResult replay = new Replayer(expected).replay(expected.firstUpdate(), progress);
-                if (replay.matches()) {
-                    Files.deleteIfExists(repo.actual(entry));
-                    if (writePending) {
-                        repo.pending().clear(entry.name());
+            long updates;
+            String parentChange;
+            // Both the replay and the diff walk the traces one chunk at a time: memory does not grow with them.
+            try (TraceStream expected = TraceReader.stream(golden, ReadOptions.defaults())) {
+                if (sameRun(expected, today)) {
+                    ReplayResult replay = Replayer.walking(expected).replay(expected.firstUpdate(), progress);
+                    if (replay.matches() && expected.updates() == today.lastUpdate()) {
+                        Files.deleteIfExists(repo.actual(entry));
+                        if (writePending) {
+                            repo.pending().clear(entry.name());
+                        }
+                        return new GoldenResult(entry, GoldenResult.Status.OK, expected.updates(), "ok", "", null,
+                                millis(start), null);
                     }
-                    return new GoldenResult(entry, GoldenResult.Status.OK, expected.updates(), "ok", "", null,
-                            millis(start), null);
                 }
+                updates = expected.finish();
+                parentChange = parentChange(entry, expected.run().parent(), today);
             }
-            String parentChange = parentChange(entry, expected, today);
             Path actualFile = freshTrace(entry);
             today.record(repo, actualFile);
-            Trace actual = TraceReader.read(actualFile);
-            DiffReport report = TraceDiff.compare(expected, actual, DiffOptions.strictExact(), repo.relative(golden),
-                    repo.relative(actualFile));
+            DiffReport report;
+            try (TraceStream expected = TraceReader.stream(golden, ReadOptions.defaults());
+                    TraceStream actual = TraceReader.stream(actualFile, ReadOptions.defaults())) {
+                report = TraceDiff.compare(expected, actual, DiffOptions.strictExact(), repo.relative(golden),
+                        repo.relative(actualFile));
+            }
             if (parentChange != null) {
-                return failure(entry, GoldenResult.Status.DIVERGED, expected.updates(), parentChange + "; "
+                return failure(entry, GoldenResult.Status.DIVERGED, updates, parentChange + "; "
                         + (report.same() ? "the fresh recording matches otherwise" : oneLine(report)),
                         entry.label() + ": " + parentChange + "\n" + DiffText.render(report) + commands(entry, true),
                         report, start);
@@ -110,24 +119,33 @@ public final class GoldenVerifier {
             if (report.same()) {
                 // Only the replay saw a difference (it also checks keyframes of scenes resumed
                 // from); keep the fresh trace and say so rather than pass.
-                return failure(entry, GoldenResult.Status.DIVERGED, expected.updates(),
+                return failure(entry, GoldenResult.Status.DIVERGED, updates,
                         "replay diverged but the fresh recording matches", "the replay of " + repo.relative(golden)
                                 + " diverged, but a fresh recording diffs the same.\n" + commands(entry, true),
                         report, start);
             }
-            return failure(entry, GoldenResult.Status.DIVERGED, expected.updates(), oneLine(report),
+            return failure(entry, GoldenResult.Status.DIVERGED, updates, oneLine(report),
                     entry.label() + ": the fresh run differs from the golden\n" + DiffText.render(report)
                             + commands(entry, true), report, start);
         } catch (GoldenException e) {
             return failure(entry, GoldenResult.Status.BROKEN, 0, e.getMessage(), e.getMessage() + "\n", null, start);
-        } catch (McapFormatException | TraceFormatException | spacetow.input.FormatException e) {
+        } catch (TraceStream.ReadFailure e) {
+            return unreadable(entry, golden, (Exception) e.getCause(), start);
+        } catch (IOException | TraceFormatException | spacetow.input.FormatException e) {
+            return unreadable(entry, golden, e, start);
+        }
+    }
+
+    /** A trace that could not be read ({@code e}: a malformed file, or the reason it could not be read or written). */
+    private GoldenResult unreadable(GoldenEntry entry, Path golden, Exception e, long start) {
+        if (e instanceof McapFormatException || e instanceof TraceFormatException
+                || e instanceof spacetow.input.FormatException) {
             String message = repo.relative(golden) + " is not a readable trace: " + e.getMessage();
             return failure(entry, GoldenResult.Status.BROKEN, 0, message, message + "\n" + commands(entry, false), null,
                     start);
-        } catch (IOException e) {
-            String message = "cannot read or write a trace of " + entry.label() + ": " + e.getMessage();
-            return failure(entry, GoldenResult.Status.BROKEN, 0, message, message + "\n", null, start);
         }
+        String message = "cannot read or write a trace of " + entry.label() + ": " + e.getMessage();
+        return failure(entry, GoldenResult.Status.BROKEN, 0, message, message + "\n", null, start);
     }
 
     /** No golden: outside CI it is recorded as a pending new golden; either way the entry fails. */
@@ -151,8 +169,7 @@ public final class GoldenVerifier {
      * at the branch's update differs), one line saying so; else null. A parent only re-encoded
      * keeps its run, so its branches are unaffected.
      */
-    private String parentChange(GoldenEntry entry, Trace golden, GoldenRecording today) throws IOException {
-        Parent recorded = golden.run().parent();
+    private String parentChange(GoldenEntry entry, Parent recorded, GoldenRecording today) throws IOException {
         Parent now = today.run().parent();
         if (!entry.isBranch() || recorded == null || now == null || recorded.start().equals(now.start())) {
             return null;
@@ -171,9 +188,12 @@ public final class GoldenVerifier {
                 + DoubleBits.hex64(recorded.stateHash());
     }
 
-    /** Whether the golden was recorded from exactly the run the entry describes today. */
-    private boolean sameRun(Trace golden, GoldenRecording today) throws IOException {
-        return golden.run().sameRunAs(today.run()) && golden.updates() == today.lastUpdate()
+    /**
+     * Whether the golden was recorded from the run the entry describes today, as far as its
+     * metadata tells (that it lasts as long is known once it has been walked).
+     */
+    private boolean sameRun(TraceStream golden, GoldenRecording today) throws IOException {
+        return golden.run().sameRunAs(today.run())
                 && golden.stateEvery() == repo.manifest().recording().stateEvery()
                 && golden.keyframeEvery() == repo.manifest().recording().keyframeEvery();
     }

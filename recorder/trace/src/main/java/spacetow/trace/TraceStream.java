@@ -206,8 +206,9 @@ public final class TraceStream implements TraceUpdates, Closeable {
     public long finish() {
         while (!ended) {
             readNext();
-            // Every update up to the last state read is part of the run and no longer asked for.
-            window.release(window.lastState());
+            // Every update before the last state read is part of the run and no longer asked for
+            // (more messages of the last state's update may follow it: a format-1 keyframe does).
+            window.release(window.lastState() - 1);
         }
         return countUpdates();
     }

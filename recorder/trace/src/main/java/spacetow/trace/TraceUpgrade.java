@@ -72,27 +72,37 @@ public final class TraceUpgrade {
      * Writes the format-2 form of {@code in} to the claimed {@code out} (through its unique
      * {@code .partial} file, renamed when complete). {@code in} must be a readable trace; one of
      * format 2 is copied record by record, its hashes replaced when they are recomputed
-     * ({@link ProtobufRehash}). It is read whole first, within the MCAP reader limits of {@code limits}, so a bad one leaves
-     * nothing behind.
+     * ({@link ProtobufRehash}). It is read and checked to its end first, within the MCAP reader limits of {@code limits}, so
+     * a bad one leaves nothing behind; both passes read it one chunk at a time, so the memory taken is
+     * that of a chunk and, when the hashes are recomputed, 8 bytes per update for the new hashes.
      */
     public static Result upgrade(Path in, ReadOptions limits, OutputFile out) throws IOException {
-        Trace trace = TraceReader.read(in, limits);
         long[] hashes = null;
         String note = "hashes of state-hash definition " + StateHash.DEFINITION + ", as recorded";
-        if (trace.hashDefinition() != StateHash.DEFINITION) {
-            String recorded = trace.hashDefinition() == 0 ? "hashes of an unnamed state-hash definition"
-                    : "hashes of state-hash definition " + trace.hashDefinition();
-            ReplayResult replay = new Replayer(trace).replay();
-            if (replay.matches()) {
-                hashes = replay.hashes();
-                note = recorded + " recomputed with definition " + StateHash.DEFINITION
-                        + " (re-simulated: every state matches by its bits)";
+        int version;
+        // The first pass checks the whole trace (and re-simulates it when its hashes are of another
+        // definition) one chunk at a time; the second converts it, also one chunk at a time.
+        try (TraceStream trace = TraceReader.stream(in, limits)) {
+            version = TraceReader.version(trace.runMetadata());
+            if (trace.hashDefinition() == StateHash.DEFINITION) {
+                trace.finish();
             } else {
-                note = recorded + " kept, hash_version unchanged: they cannot be recomputed, the re-simulation"
-                        + " differs (" + replay.divergence().describe() + ")";
+                String recorded = trace.hashDefinition() == 0 ? "hashes of an unnamed state-hash definition"
+                        : "hashes of state-hash definition " + trace.hashDefinition();
+                ReplayResult replay = Replayer.walkingWithHashes(trace).replay();
+                if (replay.matches()) {
+                    hashes = replay.hashes();
+                    note = recorded + " recomputed with definition " + StateHash.DEFINITION
+                            + " (re-simulated: every state matches by its bits)";
+                } else {
+                    note = recorded + " kept, hash_version unchanged: they cannot be recomputed, the re-simulation"
+                            + " differs (" + replay.divergence().describe() + ")";
+                }
             }
+        } catch (TraceStream.ReadFailure e) {
+            e.rethrowCause();
+            throw e;
         }
-        int version = TraceReader.version(trace.runMetadata());
         long messages;
         if (version == TraceFormat.VERSION_1) {
             messages = convert(in, limits, out, hashes);
