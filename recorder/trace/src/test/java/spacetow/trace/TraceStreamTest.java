@@ -1,6 +1,5 @@
 package spacetow.trace;
 
-import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 
@@ -154,9 +153,7 @@ class TraceStreamTest {
                 DiffReport walked = TraceDiff.compare(sa, sb, options, "A", "B");
                 assertEquals(DiffText.render(whole), DiffText.render(walked));
                 assertEquals(DiffJson.render(whole), DiffJson.render(walked));
-                for (int g = 0; g < whole.errors().length; g++) {
-                    assertArrayEquals(whole.errors()[g], walked.errors()[g], "error curve of group " + g);
-                }
+                assertEquals(whole.errors(), walked.errors(), "error curve");
             }
         }
     }

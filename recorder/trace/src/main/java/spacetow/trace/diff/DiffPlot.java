@@ -14,8 +14,9 @@ import org.jfree.data.xy.XYSeriesCollection;
 
 /**
  * The error growth as a PNG: the largest absolute error of each field group against the update,
- * on a logarithmic axis (errors of one ulp and of metres belong on one chart). Updates with no
- * error are left out, as a log axis cannot show zero. Written to a stream: the command puts the
+ * on a logarithmic axis (errors of one ulp and of metres belong on one chart), one point per
+ * point of the report's bounded curve ({@link ErrorCurve}: every update of a diff of up to
+ * {@value ErrorSeries#CAP} updates). Updates with no error are left out, as a log axis cannot show zero. Written to a stream: the command puts the
  * file in place (spacetow.files.OutputFile), so the target is never half written.
  */
 public final class DiffPlot {
@@ -30,13 +31,11 @@ public final class DiffPlot {
         XYSeriesCollection data = new XYSeriesCollection();
         for (FieldGroup group : FieldGroup.values()) {
             XYSeries series = new XYSeries(group.key(), false, false);
-            double[] errors = r.errors()[group.ordinal()];
-            for (int k = 1; k < errors.length; k++) {
-                double e = errors[k];
+            r.errors().forEachPoint(group, (update, e) -> {
                 if (e > 0.0 && Double.isFinite(e)) {
-                    series.add(k, e);
+                    series.add(update, e);
                 }
-            }
+            });
             data.addSeries(series);
         }
         String mode = r.tolerance().isExact() ? "exact" : "tolerance";

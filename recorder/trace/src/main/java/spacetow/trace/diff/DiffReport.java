@@ -1,13 +1,12 @@
 package spacetow.trace.diff;
 
-import java.util.ArrayList;
 import java.util.List;
 
 /**
  * What {@link TraceDiff} found: the first divergence, a bounded list of the differences that are
  * not single values (bodies, events, inputs, keyframes, hashes, length), every metadata
- * difference, counts per kind, the worst value per field group, and the error of every compared
- * update for the growth curve. Rendered by {@link DiffText}, {@link DiffJson} and {@link DiffPlot}.
+ * difference, counts per kind, the worst value per field group, and the error curve (bounded:
+ * {@link ErrorCurve}). Rendered by {@link DiffText}, {@link DiffJson} and {@link DiffPlot}.
  *
  * @param expectedName the expected trace's name in reports (its path)
  * @param actualName the actual trace's name
@@ -26,14 +25,14 @@ import java.util.List;
  * @param firstDivergentUpdate the first of them, 0 if none
  * @param lastDivergentUpdate the last of them, 0 if none
  * @param notes differences that do not count (the engine version), for a person
- * @param errors {@code errors[group][k]}: the largest absolute error of that group at update k
- *     over the bodies present in both traces (0 where not compared)
+ * @param errors the largest absolute error of each group over the bodies present in both traces, by
+ *     update, kept in a bounded number of points ({@link ErrorCurve})
  * @param story how each run ended, the aligned events, the first value divergence and every body's errors
  */
 public record DiffReport(String expectedName, String actualName, DiffOptions options, double deltaT,
         long expectedUpdates, long actualUpdates, long comparedStates, Difference first, List<Difference> metadata,
         List<Difference> listed, long[] counts, List<GroupSummary> groups, long divergentUpdates,
-        long firstDivergentUpdate, long lastDivergentUpdate, List<String> notes, double[][] errors, Story story) {
+        long firstDivergentUpdate, long lastDivergentUpdate, List<String> notes, ErrorCurve errors, Story story) {
     /** At most this many non-value differences are kept for listing; the counts cover all. */
     public static final int LISTED = 100;
 
@@ -120,7 +119,7 @@ public record DiffReport(String expectedName, String actualName, DiffOptions opt
 
     /** The last update with compared values. */
     public long lastCompared() {
-        return errors[0].length - 1;
+        return errors.lastCompared();
     }
 
     /**
@@ -128,22 +127,6 @@ public record DiffReport(String expectedName, String actualName, DiffOptions opt
      * equal runs (the last may be shorter), each with its largest error per group.
      */
     public List<Bucket> growth(int buckets) {
-        long n = lastCompared();
-        List<Bucket> result = new ArrayList<>();
-        if (n == 0 || buckets < 1) {
-            return result;
-        }
-        long width = (n + buckets - 1) / buckets;
-        for (long from = 1; from <= n; from += width) {
-            long to = Math.min(n, from + width - 1);
-            double[] max = new double[FieldGroup.values().length];
-            for (FieldGroup g : FieldGroup.values()) {
-                for (long k = from; k <= to; k++) {
-                    max[g.ordinal()] = Math.max(max[g.ordinal()], errors[g.ordinal()][(int) k]);
-                }
-            }
-            result.add(new Bucket(from, to, max));
-        }
-        return result;
+        return errors.growth(buckets);
     }
 }

@@ -1,5 +1,6 @@
 package spacetow.trace.diff;
 
+import java.util.List;
 import java.util.Locale;
 
 /**
@@ -20,16 +21,13 @@ final class ErrorSvg {
     }
 
     static String render(DiffReport r) {
-        double[][] errors = r.errors();
         long n = r.lastCompared();
         double min = Double.POSITIVE_INFINITY;
         double max = 0.0;
-        for (double[] group : errors) {
-            for (double e : group) {
-                if (e > 0.0 && Double.isFinite(e)) {
-                    min = Math.min(min, e);
-                    max = Math.max(max, e);
-                }
+        for (double e : r.errors().allErrors()) {
+            if (e > 0.0 && Double.isFinite(e)) {
+                min = Math.min(min, e);
+                max = Math.max(max, e);
             }
         }
         StringBuilder sb = new StringBuilder();
@@ -44,8 +42,9 @@ final class ErrorSvg {
         double lo = StrictMath.floor(StrictMath.log10(min));
         double hi = Math.max(lo + 1, StrictMath.ceil(StrictMath.log10(max)));
         axes(sb, n, lo, hi);
+        List<DiffReport.Bucket> runs = r.growth(POINTS);
         for (FieldGroup g : FieldGroup.values()) {
-            series(sb, errors[g.ordinal()], n, lo, hi, COLORS[g.ordinal()]);
+            series(sb, runs, g, n, lo, hi, COLORS[g.ordinal()]);
             sb.append(String.format(Locale.ROOT, "<text x=\"%d\" y=\"%d\" fill=\"%s\">%s</text>%n",
                     LEFT + 10 + 130 * g.ordinal(), 15, COLORS[g.ordinal()], g.key()));
         }
@@ -64,16 +63,13 @@ final class ErrorSvg {
                 bottom, (int) lo, (int) hi));
     }
 
-    private static void series(StringBuilder sb, double[] errors, long n, double lo, double hi, String color) {
-        long width = Math.max(1, (n + POINTS - 1) / POINTS);
+    private static void series(StringBuilder sb, List<DiffReport.Bucket> runs, FieldGroup group, long n, double lo,
+            double hi, String color) {
         StringBuilder points = new StringBuilder();
-        for (long from = 1; from <= n; from += width) {
-            double m = 0.0;
-            for (long k = from; k < Math.min(n + 1, from + width); k++) {
-                m = Math.max(m, errors[(int) k]);
-            }
+        for (DiffReport.Bucket run : runs) {
+            double m = run.maxErrors()[group.ordinal()];
             if (m > 0.0 && Double.isFinite(m)) {
-                double x = LEFT + (WIDTH - 10 - LEFT) * (double) (from - 1) / Math.max(1, n - 1);
+                double x = LEFT + (WIDTH - 10 - LEFT) * (double) (run.from() - 1) / Math.max(1, n - 1);
                 double y = (HEIGHT - BOTTOM) - (HEIGHT - BOTTOM - 20) * (StrictMath.log10(m) - lo) / (hi - lo);
                 points.append(String.format(Locale.ROOT, "%.1f,%.1f ", x, y));
             }
