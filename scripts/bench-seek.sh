@@ -1,15 +1,18 @@
 #!/usr/bin/env bash
-# Prints what seeking costs: `replay --from` near the end of a trace of about 300 MB, and what the
-# commands that read a whole trace cost on it (`info`, `verify`, `diff`, `mcap cat`, `mcap doctor`),
-# against starting the JVM (`--version`): wall seconds, CPU seconds (user + system, which a loaded
-# machine disturbs far less) and peak resident memory.
+# Prints what seeking costs: `replay --from` early, in the middle, near the end and by time on a
+# trace of about 300 MB, as run and in a 256 MB heap; `trace upgrade` of a format-1 trace; and what
+# the commands that read a whole trace cost on it (`info`, `verify`, `diff`, `mcap cat`,
+# `mcap doctor`), against starting the JVM (`--version`): wall seconds, CPU seconds (user + system,
+# which a loaded machine disturbs far less) and peak resident memory.
 # Figures only: nothing here passes or fails. The load average is printed with them.
 #
 # The trace is a plain scene of 200 bodies in free flight (no gravity, far apart, each with its own
 # velocity and spin, so every value changes every update), 25 000 updates, a keyframe every 500,
-# uncompressed so that the file is ~300 MB; recorded once and kept in target/bench-seek/.
+# uncompressed so that the file is ~300 MB; recorded once and kept in target/bench-seek/. The
+# format-1 trace is the same scene for 5 000 updates (~340 MB of JSON), also kept there.
 #
 # Usage: scripts/bench-seek.sh   (needs python3 and GNU time at /usr/bin/time)
+#        SPACETOW_JAR=other/spacetow.jar scripts/bench-seek.sh   (another build, e.g. to compare before/after)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
@@ -46,9 +49,21 @@ json.dump({"format": "crappy-scene", "version": 1, "name": "seek bench",
 PY
   java -jar "$jar" sim "$cache/seek.json" --updates "$updates" --compression none --out "$cache/seek.mcap" -f >/dev/null
 fi
+if [ ! -f "$cache/seek-v1.mcap" ]; then
+  java -jar "$jar" sim "$cache/seek.json" --updates 5000 --compression none --format-version 1 \
+    --out "$cache/seek-v1.mcap" -f >/dev/null
+fi
 echo "trace: $(($(stat -c %s "$cache/seek.mcap") / 1048576)) MB, $updates updates of 200 bodies, a keyframe every 500;" \
-  "load average $(cut -d' ' -f1-3 /proc/loadavg)"
-measure "replay --from $((updates - 50))" replay "$cache/seek.mcap" --from $((updates - 50))
+  "format 1: $(($(stat -c %s "$cache/seek-v1.mcap") / 1048576)) MB; load average $(cut -d' ' -f1-3 /proc/loadavg)"
+# Seeking: early, in the middle, near the end (one update after a keyframe: the most to simulate
+# after it), and by time (the middle), each as run and in a 256 MB heap.
+for heap in "" "-Xmx256m"; do
+  measure "replay --from 600 ${heap}" replay "$cache/seek.mcap" --from 600
+  measure "replay --from $((updates / 2 + 1)) ${heap}" replay "$cache/seek.mcap" --from $((updates / 2 + 1))
+  measure "replay --from $((updates - 50)) ${heap}" replay "$cache/seek.mcap" --from $((updates - 50))
+  measure "replay --from $((updates / 100))s ${heap}" replay "$cache/seek.mcap" --from "$((updates / 100))s"
+  measure "trace upgrade (format 1) ${heap}" trace upgrade "$cache/seek-v1.mcap" "$cache/upgraded.mcap" -f
+done
 # The whole-file readers twice: as run (the peak includes heap the JVM grows into when it makes
 # garbage fast), then in a 256 MB heap, where a reader whose memory grows with the file fails.
 for heap in "" "-Xmx256m"; do

@@ -11,7 +11,7 @@ import picocli.CommandLine.Spec;
 import picocli.CommandLine.Model.CommandSpec;
 import spacetow.files.OutputFile;
 import spacetow.mcap.McapFormatException;
-import spacetow.trace.Trace;
+import spacetow.trace.TraceOverview;
 import spacetow.trace.TraceFormatException;
 import spacetow.trace.TraceUpgrade;
 
@@ -43,7 +43,8 @@ final class TraceUpgradeCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        Trace trace = TraceFiles.read(in, limits.readOptions());
+        // Checked (every message decoded, none kept) before the output is claimed: a bad trace is one line.
+        TraceOverview trace = TraceFiles.overview(in, limits);
         TraceUpgrade.Result result;
         try (OutputFile file = Outputs.claim(null, out, force.force(), List.of(in))) {
             result = TraceUpgrade.upgrade(in, limits.readOptions(), file);

@@ -14,14 +14,19 @@ import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
 import spacetow.mcap.ChunkIndex;
 import spacetow.mcap.McapIndexedReader;
 
 /**
- * {@code verify} and {@code diff} walk a trace one chunk at a time: in a child JVM whose heap is
- * well below the trace's decompressed size (a whole read would need several times that size) they
- * succeed and print what an unconstrained run prints. The trace is a scene of bodies in free
- * flight, every value changing every update, written uncompressed in the test's directory.
+ * {@code verify}, {@code diff}, {@code replay --from}, {@code trace upgrade} and {@code golden
+ * verify} walk a trace one chunk at a time: in a child JVM whose heap is well below the trace's
+ * decompressed size (a whole read would need several times that size) they succeed and print (and
+ * write) what an unconstrained run does. The trace is a scene of bodies in free flight, every
+ * value changing every update, written uncompressed in the test's directory; {@code replay --from}
+ * seeks through its indexes to the keyframe it resumes at, or, in a copy recorded without
+ * keyframes, re-simulates from the start still a window at a time.
  */
 class StreamingMemoryTest {
     /** The child's heap. */
@@ -32,7 +37,12 @@ class StreamingMemoryTest {
     @TempDir
     static Path dir;
 
+    /** Updates of the format-1 trace {@code trace upgrade} reads (JSON takes about three times the bytes). */
+    private static final int V1_UPDATES = 1500;
+
     private static Path trace;
+    private static Path withoutKeyframes;
+    private static Path v1;
 
     @BeforeAll
     static void recordTrace() throws IOException {
@@ -40,16 +50,17 @@ class StreamingMemoryTest {
         trace = dir.resolve("flight.mcap");
         CliRun.runOk(new String[] {"sim", scene.toString(), "--updates", Integer.toString(UPDATES), "--compression",
                 "none", "--out", trace.toString()});
+        withoutKeyframes = dir.resolve("flight-no-keyframes.mcap");
+        CliRun.runOk(new String[] {"sim", scene.toString(), "--updates", Integer.toString(UPDATES), "--compression",
+                "none", "--keyframe-every", "0", "--out", withoutKeyframes.toString()});
+        v1 = dir.resolve("flight-v1.mcap");
+        CliRun.runOk(new String[] {"sim", scene.toString(), "--updates", Integer.toString(V1_UPDATES), "--compression",
+                "none", "--format-version", "1", "--out", v1.toString()});
     }
 
     @Test
     void theTraceIsSeveralTimesTheChildsHeap() throws IOException {
-        long decompressed = 0;
-        try (McapIndexedReader reader = McapIndexedReader.open(trace)) {
-            for (ChunkIndex chunk : reader.summary().chunkIndexes()) {
-                decompressed += chunk.uncompressedSize();
-            }
-        }
+        long decompressed = decompressedBytes(trace);
         assertTrue(decompressed > 2L * HEAP_MB << 20, "decompressed " + decompressed + " bytes");
     }
 
@@ -63,18 +74,89 @@ class StreamingMemoryTest {
         assertSameAsUnconstrained("diff", trace.toString(), trace.toString());
     }
 
+    /** Early, in the middle, near the end (one update after a keyframe: the most to simulate), and by time. */
+    @ParameterizedTest(name = "replay --from {0}")
+    @ValueSource(strings = {"600", "2000", "3999", "60s"})
+    void replayFromSeeksToItsKeyframeInASmallHeap(String from) throws Exception {
+        assertSameAsUnconstrained("replay", trace.toString(), "--from", from);
+    }
+
+    @Test
+    void replayFromWithNoKeyframeToResumeAtWalksFromTheStartInASmallHeap() throws Exception {
+        assertSameAsUnconstrained("replay", withoutKeyframes.toString(), "--from", "3000");
+    }
+
+    @Test
+    void diffWithEveryReportWalksBothTracesInASmallHeap() throws Exception {
+        assertSameAsUnconstrained("diff", trace.toString(), withoutKeyframes.toString(), "--json");
+    }
+
+    @Test
+    void traceUpgradeConvertsAsItReadsInASmallHeap() throws Exception {
+        long decompressed = decompressedBytes(v1);
+        assertTrue(decompressed > 2L * HEAP_MB << 20, "decompressed " + decompressed + " bytes");
+        Path free = dir.resolve("upgraded-free.mcap");
+        Path small = dir.resolve("upgraded-small.mcap");
+        CliRun unconstrained = CliRun.run("trace", "upgrade", v1.toString(), free.toString());
+        assertEquals(ExitCode.OK, unconstrained.code(), unconstrained.err());
+        String out = runInSmallHeap("trace", "upgrade", v1.toString(), small.toString());
+        assertEquals(unconstrained.out().replace(free.toString(), "OUT"), out.replace(small.toString(), "OUT"));
+        assertEquals(-1, Files.mismatch(free, small), "the upgraded traces are byte for byte the same");
+    }
+
+    @Test
+    void goldenVerifyReplaysAndDiffsInASmallHeap() throws Exception {
+        Path root = dir.resolve("repo");
+        Files.createDirectories(root.resolve("golden"));
+        // Level 1 for 6 000 updates: the ship falls, crashes, respawns and then waits. A game trace
+        // grows slowly (2.7 MB decompressed) but is held many times over when read whole: such a
+        // read does not fit in the child's heap.
+        Files.writeString(root.resolve("wait.txt"), "1 up\n400 none\n1 any\n5598 none\n", StandardCharsets.UTF_8);
+        Files.writeString(root.resolve("golden").resolve("manifest.json"), "{\"version\": 1, \"recording\": {\"stateEvery\": 1,"
+                + " \"keyframeEvery\": 500, \"compression\": \"none\", \"formatVersion\": 2, \"indexed\": false,"
+                + " \"chunkBytes\": 1048576, \"flushSeconds\": 3600}, \"entries\": [{\"trace\": \"wait.mcap\", \"level\": 1,"
+                + " \"script\": \"wait.txt\", \"config\": {}, \"seed\": 1, \"covers\": \"a long wait\"}]}\n",
+                StandardCharsets.UTF_8);
+        CliRun update = CliRun.run("golden", "update", "--root", root.toString());
+        assertEquals(ExitCode.OK, update.code(), update.err());
+        String[] verify = {"golden", "verify", "--root", root.toString(), "--ci"};
+        CliRun unconstrained = CliRun.run(verify);
+        assertEquals(ExitCode.OK, unconstrained.code(), unconstrained.err());
+        assertEquals(withoutTimes(unconstrained.out()), withoutTimes(runInSmallHeap(verify)));
+    }
+
+    /** Durations differ from run to run. */
+    private static String withoutTimes(String out) {
+        return out.replaceAll("[0-9]+\\.[0-9] s", "#.# s");
+    }
+
+    private static long decompressedBytes(Path file) throws IOException {
+        long decompressed = 0;
+        try (McapIndexedReader reader = McapIndexedReader.open(file)) {
+            for (ChunkIndex chunk : reader.summary().chunkIndexes()) {
+                decompressed += chunk.uncompressedSize();
+            }
+        }
+        return decompressed;
+    }
+
     private static void assertSameAsUnconstrained(String... args) throws Exception {
         CliRun unconstrained = CliRun.run(args);
         assertEquals(ExitCode.OK, unconstrained.code(), unconstrained.err());
+        assertEquals(unconstrained.out(), runInSmallHeap(args));
+    }
+
+    /** What the command prints to stdout in a child JVM of a {@value #HEAP_MB} MB heap; it must exit 0. */
+    private static String runInSmallHeap(String... args) throws Exception {
         List<String> command = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
                 "-Xmx" + HEAP_MB + "m", "-cp", System.getProperty("java.class.path"), Main.class.getName()));
         command.addAll(List.of(args));
-        Path err = dir.resolve(args[0] + ".err");
+        Path err = Files.createTempFile(dir, args[0], ".err");
         Process p = new ProcessBuilder(command).redirectError(err.toFile()).start();
         String out = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
         assertTrue(p.waitFor(120, TimeUnit.SECONDS), String.join(" ", args) + " did not finish within 120 s");
         assertEquals(ExitCode.OK, p.exitValue(), Files.readString(err));
-        assertEquals(unconstrained.out(), out);
+        return out;
     }
 
     /** {@value #BODIES} boxes far apart, each with its own velocity and spin, no gravity. */
