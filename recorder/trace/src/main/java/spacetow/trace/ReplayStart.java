@@ -30,14 +30,16 @@ import spacetow.mcap.ReadOptions;
 public final class ReplayStart implements Closeable {
     private final TraceStream trace;
     private final long from;
-    private final boolean resumes;
+    /** The keyframe the replay resumes at, or null for a replay from the start. */
+    private final Map.Entry<Long, JsonNode> keyframe;
     /** A keyframe lies at or before {@code from} but cannot be restored: the replay starts at update 1. */
     private final boolean keyframeNotRestorable;
 
-    private ReplayStart(TraceStream trace, long from, boolean resumes, boolean keyframeNotRestorable) {
+    private ReplayStart(TraceStream trace, long from, Map.Entry<Long, JsonNode> keyframe,
+            boolean keyframeNotRestorable) {
         this.trace = trace;
         this.from = from;
-        this.resumes = resumes;
+        this.keyframe = keyframe;
         this.keyframeNotRestorable = keyframeNotRestorable;
     }
 
@@ -62,25 +64,26 @@ public final class ReplayStart implements Closeable {
         }
         TraceStream at = TraceReader.streamAt(file, limits, keyframe);
         try {
-            if (!at.has(update)) {
+            // Only the keyframe is read before the replay starts: the updates after it are walked,
+            // not read ahead to the first one compared (a keyframe interval of them would be held).
+            if (!at.has(keyframe)) {
                 at.close();
                 throw outside(file, limits, update);
             }
-            Map.Entry<Long, JsonNode> resumed = at.keyframeAtOrBefore(update);
-            if (resumed == null) {
+            if (at.keyframe(keyframe) == null) {
                 // No keyframe where the interval puts one: the last one recorded before it, if any.
                 at.close();
-                long earlier = lastKeyframeBefore(file, limits, at.run().config().deltaT(), keyframe);
-                if (earlier < 1) {
+                keyframe = lastKeyframeBefore(file, limits, at.run().config().deltaT(), keyframe);
+                if (keyframe < 1) {
                     return fromStart(file, limits, update, false);
                 }
-                at = TraceReader.streamAt(file, limits, earlier);
-                at.has(update);
-                resumed = at.keyframeAtOrBefore(update);
+                at = TraceReader.streamAt(file, limits, keyframe);
+                at.has(keyframe);
             }
-            if (resumed != null && (at.parentUpdate() > 0 || Replayer.walking(at).canResume(update))) {
+            JsonNode resumed = at.keyframe(keyframe);
+            if (resumed != null && (at.parentUpdate() > 0 || Replayer.walking(at).canRestore(resumed))) {
                 // A branched trace starts nowhere else: its replay says why when the keyframe does not restore.
-                return new ReplayStart(at, update, true, false);
+                return new ReplayStart(at, update, Map.entry(keyframe, resumed), false);
             }
             at.close();
             return fromStart(file, limits, update, resumed != null);
@@ -92,7 +95,7 @@ public final class ReplayStart implements Closeable {
 
     private static ReplayStart fromStart(Path file, ReadOptions limits, long from, boolean keyframeNotRestorable)
             throws IOException {
-        return new ReplayStart(TraceReader.stream(file, limits), from, false, keyframeNotRestorable);
+        return new ReplayStart(TraceReader.stream(file, limits), from, null, keyframeNotRestorable);
     }
 
     /**
@@ -140,8 +143,7 @@ public final class ReplayStart implements Closeable {
 
     /** Replays the trace from {@link #from()}, each update let go of once compared ({@link Replayer#walking}). */
     public ReplayResult replay(LongConsumer progress) {
-        Replayer replayer = Replayer.walking(trace);
-        return resumes ? replayer.replay(from, progress) : replayer.replayFromStart(from, progress);
+        return Replayer.walking(trace).replay(from, keyframe, progress);
     }
 
     @Override

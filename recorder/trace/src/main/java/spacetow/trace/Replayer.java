@@ -96,7 +96,7 @@ public final class Replayer {
      */
     public boolean canResume(long from) {
         Map.Entry<Long, JsonNode> keyframe = trace.keyframeAtOrBefore(from);
-        return keyframe != null && Simulations.build(trace.run(), sceneHook, levelHook).canRestore(keyframe.getValue());
+        return keyframe != null && canRestore(keyframe.getValue());
     }
 
     /** The whole trace: from update 1, or for a branched trace from the update after its first keyframe. */
@@ -118,20 +118,26 @@ public final class Replayer {
         if (from < trace.firstUpdate() || !trace.has(from)) {
             throw outside(from);
         }
-        return replay(from, trace.keyframeAtOrBefore(from), progress);
+        return walk(from, trace.keyframeAtOrBefore(from), progress);
     }
 
     /**
-     * As {@link #replay(long, LongConsumer)}, but re-simulated from the start without resuming at a
-     * keyframe, so that nothing is read ahead of the update being simulated: a trace walked from
-     * its start ({@link TraceStream}) is then held only a window at a time however far {@code from} is.
-     * Every keyframe on the way is checked; a {@code from} past the end is rejected once the end is reached.
+     * As {@link #replay(long, LongConsumer)}, but resuming at {@code keyframe} (the trace's keyframe
+     * of an update at or before {@code from}, already read) when it can be restored, or from the
+     * start when it is null, without reading ahead to {@code from}: a trace walked
+     * ({@link TraceStream}) is then held only a window at a time however far {@code from} is from
+     * where the simulation starts. A {@code from} past the end is rejected once the end is reached.
      */
-    ReplayResult replayFromStart(long from, LongConsumer progress) {
+    ReplayResult replay(long from, Map.Entry<Long, JsonNode> keyframe, LongConsumer progress) {
         if (from < trace.firstUpdate()) {
             throw outside(from);
         }
-        return replay(from, null, progress);
+        return walk(from, keyframe, progress);
+    }
+
+    /** Whether the simulation can resume at {@code keyframe} (for a game: it holds the session's state). */
+    boolean canRestore(JsonNode keyframe) {
+        return Simulations.build(trace.run(), sceneHook, levelHook).canRestore(keyframe);
     }
 
     private IllegalArgumentException outside(long from) {
@@ -140,7 +146,7 @@ public final class Replayer {
     }
 
     /** Resumes at {@code keyframe} when it can be restored, else re-simulates from the start. */
-    private ReplayResult replay(long from, Map.Entry<Long, JsonNode> keyframe, LongConsumer progress) {
+    private ReplayResult walk(long from, Map.Entry<Long, JsonNode> keyframe, LongConsumer progress) {
         Simulation simulation = Simulations.build(trace.run(), sceneHook, levelHook);
         UpdateHashes hashes = new UpdateHashes(keepHashes);
         long start = 0;
