@@ -99,8 +99,9 @@ public final class ReplayStart implements Closeable {
     }
 
     /**
-     * The update of the last keyframe message before update {@code before}, or 0: only the {@code /keyframes} messages up to it are read, one chunk at a time, and
-     * only the last one's log time is kept.
+     * The update of the last keyframe message before update {@code before}, or 0: only the
+     * {@code /keyframes} messages up to it are read, one chunk at a time, and only the last one's
+     * log time is kept.
      */
     private static long lastKeyframeBefore(Path file, ReadOptions limits, double deltaT, long before)
             throws IOException {
