@@ -68,6 +68,14 @@ public final class Replayer {
         return new Replayer(trace, UnaryOperator.identity(), UnaryOperator.identity(), false);
     }
 
+    /**
+     * As {@link #walking}, but the result keeps the hash of every update (8 bytes each): what an
+     * upgrade that recomputes a trace's hashes writes back.
+     */
+    static Replayer walkingWithHashes(TraceUpdates trace) {
+        return new Replayer(trace, UnaryOperator.identity(), UnaryOperator.identity(), true);
+    }
+
     /** A replayer whose level or scene is altered before building (tests: a 1-ulp change to a start value). */
     Replayer(Trace trace, UnaryOperator<SceneDef> sceneHook, UnaryOperator<LevelDef> levelHook) {
         this(trace, sceneHook, levelHook, true);
@@ -88,7 +96,7 @@ public final class Replayer {
      */
     public boolean canResume(long from) {
         Map.Entry<Long, JsonNode> keyframe = trace.keyframeAtOrBefore(from);
-        return keyframe != null && Simulations.build(trace.run(), sceneHook, levelHook).canRestore(keyframe.getValue());
+        return keyframe != null && canRestore(keyframe.getValue());
     }
 
     /** The whole trace: from update 1, or for a branched trace from the update after its first keyframe. */
@@ -108,13 +116,40 @@ public final class Replayer {
      */
     public ReplayResult replay(long from, LongConsumer progress) {
         if (from < trace.firstUpdate() || !trace.has(from)) {
-            throw new IllegalArgumentException("--from must be an update from " + trace.firstUpdate() + " to "
-                    + trace.finish() + " but was " + from);
+            throw outside(from);
         }
+        return walk(from, trace.keyframeAtOrBefore(from), progress);
+    }
+
+    /**
+     * As {@link #replay(long, LongConsumer)}, but resuming at {@code keyframe} (the trace's keyframe
+     * of an update at or before {@code from}, already read) when it can be restored, or from the
+     * start when it is null, without reading ahead to {@code from}: a trace walked
+     * ({@link TraceStream}) is then held only a window at a time however far {@code from} is from
+     * where the simulation starts. A {@code from} past the end is rejected once the end is reached.
+     */
+    ReplayResult replay(long from, Map.Entry<Long, JsonNode> keyframe, LongConsumer progress) {
+        if (from < trace.firstUpdate()) {
+            throw outside(from);
+        }
+        return walk(from, keyframe, progress);
+    }
+
+    /** Whether the simulation can resume at {@code keyframe} (for a game: it holds the session's state). */
+    boolean canRestore(JsonNode keyframe) {
+        return Simulations.build(trace.run(), sceneHook, levelHook).canRestore(keyframe);
+    }
+
+    private IllegalArgumentException outside(long from) {
+        return new IllegalArgumentException("--from must be an update from " + trace.firstUpdate() + " to "
+                + trace.finish() + " but was " + from);
+    }
+
+    /** Resumes at {@code keyframe} when it can be restored, else re-simulates from the start. */
+    private ReplayResult walk(long from, Map.Entry<Long, JsonNode> keyframe, LongConsumer progress) {
         Simulation simulation = Simulations.build(trace.run(), sceneHook, levelHook);
         UpdateHashes hashes = new UpdateHashes(keepHashes);
         long start = 0;
-        Map.Entry<Long, JsonNode> keyframe = trace.keyframeAtOrBefore(from);
         if (keyframe != null && simulation.canRestore(keyframe.getValue())) {
             simulation.restore(keyframe.getValue(), "/keyframes message of update " + keyframe.getKey());
             start = keyframe.getKey();
@@ -151,6 +186,9 @@ public final class Replayer {
             trace.release(k);
         }
         long updates = trace.updates();
+        if (updates < from) {
+            throw outside(from);
+        }
         return new ReplayResult(from, updates, start, compared, null, hashes.all(updates), hashNote());
     }
 
