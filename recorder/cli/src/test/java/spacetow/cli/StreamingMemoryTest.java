@@ -117,17 +117,18 @@ class StreamingMemoryTest {
                 + " \"chunkBytes\": 1048576, \"flushSeconds\": 3600}, \"entries\": [{\"trace\": \"wait.mcap\", \"level\": 1,"
                 + " \"script\": \"wait.txt\", \"config\": {}, \"seed\": 1, \"covers\": \"a long wait\"}]}\n",
                 StandardCharsets.UTF_8);
-        CliRun update = CliRun.run("golden", "update", "--root", root.toString());
-        assertEquals(ExitCode.OK, update.code(), update.err());
+        // Run with an empty environment: golden update refuses to run where CI is set.
+        GoldenCli update = GoldenCli.run("golden", "update", "--root", root.toString());
+        assertEquals(ExitCode.OK, update.code(), update.out() + update.err());
         String[] verify = {"golden", "verify", "--root", root.toString(), "--ci"};
         CliRun unconstrained = CliRun.run(verify);
         assertEquals(ExitCode.OK, unconstrained.code(), unconstrained.err());
         assertEquals(withoutTimes(unconstrained.out()), withoutTimes(runInSmallHeap(verify)));
     }
 
-    /** Durations differ from run to run. */
+    /** Durations differ from run to run, and so does their padding in a right-aligned column. */
     private static String withoutTimes(String out) {
-        return out.replaceAll("[0-9]+\\.[0-9] s", "#.# s");
+        return out.replaceAll(" *[0-9]+\\.[0-9] s", " #.# s");
     }
 
     private static long decompressedBytes(Path file) throws IOException {
