@@ -63,6 +63,8 @@ public final class OutputFile implements AutoCloseable {
     private boolean committed;
     private boolean keep;
     private boolean recoverable;
+    /** The {@link #scratch} files made for this output, removed when it is closed. */
+    private final List<Path> scratches = new ArrayList<>();
 
     private OutputFile(Path target, Path destination, boolean replace, ExclusiveLock lock, OutputStream standardOutput) {
         this.target = target;
@@ -235,7 +237,14 @@ public final class OutputFile implements AutoCloseable {
         List<String> said = new ArrayList<>();
         synchronized (OPEN) {
             for (OutputFile file : OPEN) {
-                if (file.recoverable) {
+                try {
+                    file.deleteScratches();
+                } catch (IOException e) {
+                    said.add(file.target + ": a scratch file beside it could not be removed");
+                }
+                if (file.partial == null) {
+                    said.add(file.target + " not written");
+                } else if (file.recoverable) {
                     said.add(file.target + " not written; what was written so far is kept in " + file.partial);
                 } else {
                     try {
@@ -262,11 +271,19 @@ public final class OutputFile implements AutoCloseable {
             if (!committed && !keep && partial != null) {
                 Files.deleteIfExists(partial);
             }
+            deleteScratches();
         } finally {
             if (lock != null) {
                 lock.close();
             }
         }
+    }
+
+    private void deleteScratches() throws IOException {
+        for (Path scratch : scratches) {
+            Files.deleteIfExists(scratch);
+        }
+        scratches.clear();
     }
 
     /** {@code .NAME.lock} beside the output: hidden, and removed again when the run ends. */
@@ -276,13 +293,38 @@ public final class OutputFile implements AutoCloseable {
 
     /** {@code NAME.<unique>.partial} beside the output, created new, never through a link. */
     private FileChannel createPartial() throws IOException {
+        return createBeside("partial", StandardOpenOption.WRITE);
+    }
+
+    /**
+     * A scratch file beside the output ({@code NAME.<unique>.KIND}), created new and never through
+     * a link, open to read and write, for data a command needs while it writes the output but
+     * must not hold in memory. It is removed when this output is closed, committed or not, and
+     * when the process is stopped ({@link #abandonAll}).
+     */
+    public FileChannel scratch(String kind) throws IOException {
+        if (isStandardOutput()) {
+            throw new IllegalStateException("no scratch file beside standard output");
+        }
+        return createBeside(kind, StandardOpenOption.READ, StandardOpenOption.WRITE);
+    }
+
+    /** Creates {@code NAME.<unique>.SUFFIX} beside the output; records it as the partial or a scratch file. */
+    private FileChannel createBeside(String suffix, StandardOpenOption... modes) throws IOException {
         for (int attempt = 0; ; attempt++) {
             Path candidate = destination.resolveSibling(destination.getFileName() + "."
-                    + UUID.randomUUID().toString().substring(0, 8) + ".partial");
+                    + UUID.randomUUID().toString().substring(0, 8) + "." + suffix);
             try {
-                FileChannel created = FileChannel.open(candidate, StandardOpenOption.CREATE_NEW,
-                        StandardOpenOption.WRITE, LinkOption.NOFOLLOW_LINKS);
-                partial = candidate;
+                Set<java.nio.file.OpenOption> options = new LinkedHashSet<>(List.of(modes));
+                options.add(StandardOpenOption.CREATE_NEW);
+                options.add(LinkOption.NOFOLLOW_LINKS);
+                FileChannel created = FileChannel.open(candidate, options);
+                if (suffix.equals("partial")) {
+                    partial = candidate;
+                } else {
+                    scratches.add(candidate);
+                    OPEN.add(this);
+                }
                 return created;
             } catch (FileAlreadyExistsException e) {
                 if (attempt == 10) {

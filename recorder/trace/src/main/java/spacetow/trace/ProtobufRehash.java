@@ -45,11 +45,11 @@ final class ProtobufRehash {
     }
 
     /**
-     * Copies {@code in} to {@code out}; with {@code hashes} (indexed by update, 0 where the replay
-     * made none) the state and keyframe hashes are replaced by them and the run metadata's
+     * Copies {@code in} to {@code out}; with {@code hashes} (by update, 0 where the replay made
+     * none) the state and keyframe hashes are replaced by them and the run metadata's
      * {@code hash_version} set to this engine's. Returns the number of messages copied.
      */
-    static long copy(Path in, ReadOptions limits, OutputStream out, long[] hashes) throws IOException {
+    static long copy(Path in, ReadOptions limits, OutputStream out, SpilledHashes hashes) throws IOException {
         Map<Integer, String> topics = new TreeMap<>();
         long messages = 0;
         try (InputStream input = Files.newInputStream(in);
@@ -88,16 +88,16 @@ final class ProtobufRehash {
     }
 
     /** A {@code /state} or {@code /keyframes} message with its hashes replaced; any other message as it is. */
-    private static Message rehashed(Message m, String topic, long[] hashes) throws IOException {
+    private static Message rehashed(Message m, String topic, SpilledHashes hashes) throws IOException {
         boolean state = TraceFormat.STATE.equals(topic);
         if (!state && !TraceFormat.KEYFRAMES.equals(topic)) {
             return m;
         }
         long update = update(m.data());
-        if (update < 1 || update >= hashes.length || hashes[(int) update] == 0) {
+        long hash = update < 1 ? 0 : hashes.get(update);
+        if (hash == 0) {
             return m;
         }
-        long hash = hashes[(int) update];
         byte[] data = m.data().clone();
         boolean replaced;
         if (state) {

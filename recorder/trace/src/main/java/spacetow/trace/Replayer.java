@@ -50,6 +50,8 @@ public final class Replayer {
     private final boolean hashes;
     /** Whether the result keeps the hash of every update ({@link ReplayResult#hashes()}). */
     private final boolean keepHashes;
+    /** Where the hash of every update goes when an upgrade recomputes them, or null. */
+    private final SpilledHashes spilledHashes;
     /** Bits mode: a recorded hash differed from the re-simulated one while every body matched. */
     private boolean hashesDisagreed;
 
@@ -65,26 +67,27 @@ public final class Replayer {
      * with the trace.
      */
     public static Replayer walking(TraceUpdates trace) {
-        return new Replayer(trace, UnaryOperator.identity(), UnaryOperator.identity(), false);
+        return new Replayer(trace, UnaryOperator.identity(), UnaryOperator.identity(), false, null);
     }
 
     /**
-     * As {@link #walking}, but the result keeps the hash of every update (8 bytes each): what an
-     * upgrade that recomputes a trace's hashes writes back.
+     * As {@link #walking}, but the hash of every update is handed to {@code hashes} (a scratch
+     * file, not memory): what an upgrade that recomputes a trace's hashes writes back.
      */
-    static Replayer walkingWithHashes(TraceUpdates trace) {
-        return new Replayer(trace, UnaryOperator.identity(), UnaryOperator.identity(), true);
+    static Replayer walkingWithHashes(TraceUpdates trace, SpilledHashes hashes) {
+        return new Replayer(trace, UnaryOperator.identity(), UnaryOperator.identity(), false, hashes);
     }
 
     /** A replayer whose level or scene is altered before building (tests: a 1-ulp change to a start value). */
     Replayer(Trace trace, UnaryOperator<SceneDef> sceneHook, UnaryOperator<LevelDef> levelHook) {
-        this(trace, sceneHook, levelHook, true);
+        this(trace, sceneHook, levelHook, true, null);
     }
 
     private Replayer(TraceUpdates trace, UnaryOperator<SceneDef> sceneHook, UnaryOperator<LevelDef> levelHook,
-            boolean keepHashes) {
+            boolean keepHashes, SpilledHashes spilledHashes) {
         this.trace = trace;
         this.keepHashes = keepHashes;
+        this.spilledHashes = spilledHashes;
         this.sceneHook = sceneHook;
         this.levelHook = levelHook;
         this.hashes = trace.hashDefinition() == StateHash.DEFINITION;
@@ -148,7 +151,7 @@ public final class Replayer {
     /** Resumes at {@code keyframe} when it can be restored, else re-simulates from the start. */
     private ReplayResult walk(long from, Map.Entry<Long, JsonNode> keyframe, LongConsumer progress) {
         Simulation simulation = Simulations.build(trace.run(), sceneHook, levelHook);
-        UpdateHashes hashes = new UpdateHashes(keepHashes);
+        UpdateHashes hashes = new UpdateHashes(keepHashes, spilledHashes);
         long start = 0;
         if (keyframe != null && simulation.canRestore(keyframe.getValue())) {
             simulation.restore(keyframe.getValue(), "/keyframes message of update " + keyframe.getKey());

@@ -5,6 +5,7 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import crappy.world.StateHash;
 import java.io.IOException;
 import java.io.OutputStream;
+import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.util.List;
@@ -77,46 +78,51 @@ public final class TraceUpgrade {
      * that of a chunk and, when the hashes are recomputed, 8 bytes per update for the new hashes.
      */
     public static Result upgrade(Path in, ReadOptions limits, OutputFile out) throws IOException {
-        long[] hashes = null;
-        String note = "hashes of state-hash definition " + StateHash.DEFINITION + ", as recorded";
-        int version;
-        // The first pass checks the whole trace (and re-simulates it when its hashes are of another
-        // definition) one chunk at a time; the second converts it, also one chunk at a time.
-        try (TraceStream trace = TraceReader.stream(in, limits)) {
-            version = TraceReader.version(trace.runMetadata());
-            if (trace.hashDefinition() == StateHash.DEFINITION) {
-                trace.finish();
-            } else {
-                String recorded = trace.hashDefinition() == 0 ? "hashes of an unnamed state-hash definition"
-                        : "hashes of state-hash definition " + trace.hashDefinition();
-                ReplayResult replay = Replayer.walkingWithHashes(trace).replay();
-                if (replay.matches()) {
-                    hashes = replay.hashes();
-                    note = recorded + " recomputed with definition " + StateHash.DEFINITION
-                            + " (re-simulated: every state matches by its bits)";
+        try (SpilledHashes spill = new SpilledHashes(out.scratch("hashes"))) {
+            SpilledHashes hashes = null;
+            String note = "hashes of state-hash definition " + StateHash.DEFINITION + ", as recorded";
+            int version;
+            // The first pass checks the whole trace (and re-simulates it when its hashes are of another
+            // definition, each update's new hash going to the scratch file) one chunk at a time; the
+            // second converts it, also one chunk at a time, reading the new hashes back in update order.
+            try (TraceStream trace = TraceReader.stream(in, limits)) {
+                version = TraceReader.version(trace.runMetadata());
+                if (trace.hashDefinition() == StateHash.DEFINITION) {
+                    trace.finish();
                 } else {
-                    note = recorded + " kept, hash_version unchanged: they cannot be recomputed, the re-simulation"
-                            + " differs (" + replay.divergence().describe() + ")";
+                    String recorded = trace.hashDefinition() == 0 ? "hashes of an unnamed state-hash definition"
+                            : "hashes of state-hash definition " + trace.hashDefinition();
+                    ReplayResult replay = Replayer.walkingWithHashes(trace, spill).replay();
+                    if (replay.matches()) {
+                        hashes = spill;
+                        note = recorded + " recomputed with definition " + StateHash.DEFINITION
+                                + " (re-simulated: every state matches by its bits)";
+                    } else {
+                        note = recorded + " kept, hash_version unchanged: they cannot be recomputed, the re-simulation"
+                                + " differs (" + replay.divergence().describe() + ")";
+                    }
+                }
+            } catch (TraceStream.ReadFailure e) {
+                e.rethrowCause();
+                throw e;
+            } catch (UncheckedIOException e) {
+                throw e.getCause();
+            }
+            long messages;
+            if (version == TraceFormat.VERSION_1) {
+                messages = convert(in, limits, out, hashes);
+            } else {
+                try (OutputStream stream = out.open()) {
+                    messages = ProtobufRehash.copy(in, limits, stream, hashes);
                 }
             }
-        } catch (TraceStream.ReadFailure e) {
-            e.rethrowCause();
-            throw e;
+            out.commit();
+            return new Result(messages, out.target(), note, version);
         }
-        long messages;
-        if (version == TraceFormat.VERSION_1) {
-            messages = convert(in, limits, out, hashes);
-        } else {
-            try (OutputStream stream = out.open()) {
-                messages = ProtobufRehash.copy(in, limits, stream, hashes);
-            }
-        }
-        out.commit();
-        return new Result(messages, out.target(), note, version);
     }
 
     /** The format-1 trace {@code in} written in format 2; returns the number of messages. */
-    private static long convert(Path in, ReadOptions limits, OutputFile out, long[] hashes) throws IOException {
+    private static long convert(Path in, ReadOptions limits, OutputFile out, SpilledHashes hashes) throws IOException {
         try (McapIndexedReader reader = McapIndexedReader.open(in, limits); OutputStream stream = out.open();
                 McapWriter writer = new McapWriter(stream, McapWriterOptions.builder()
                         .chunkSize(RecordingOptions.DEFAULT_CHUNK_BYTES).build())) {
@@ -143,7 +149,7 @@ public final class TraceUpgrade {
     }
 
     /** Copies every message converted; with {@code hashes}, the state hashes replaced by the re-simulated ones. */
-    private static long copyMessages(McapIndexedReader reader, McapWriter writer, long[] hashes) throws IOException {
+    private static long copyMessages(McapIndexedReader reader, McapWriter writer, SpilledHashes hashes) throws IOException {
         long count = 0;
         MessageCursor cursor = reader.messages(new MessageQuery(TOPICS, 0, MessageQuery.NO_END));
         for (MessageView view = cursor.next(); view != null; view = cursor.next()) {
@@ -168,15 +174,16 @@ public final class TraceUpgrade {
     }
 
     /** A format-1 {@code /state} or {@code /keyframes} message's hashes (16 hex digits) set to the re-simulated ones. */
-    private static void rehash(String topic, JsonNode node, long[] hashes, String where) {
+    private static void rehash(String topic, JsonNode node, SpilledHashes hashes, String where) throws IOException {
         if (!topic.equals(TraceFormat.STATE) && !topic.equals(TraceFormat.KEYFRAMES)) {
             return;
         }
         long update = TraceJson.child(node, "update", where).asLong();
-        if (update < 1 || update >= hashes.length || hashes[(int) update] == 0) {
+        long hash = update < 1 ? 0 : hashes.get(update);
+        if (hash == 0) {
             return;
         }
-        String hex = DoubleBits.hex64(hashes[(int) update]);
+        String hex = DoubleBits.hex64(hash);
         ((ObjectNode) node).put("hash", hex);
         if (topic.equals(TraceFormat.KEYFRAMES) && node.get("world") instanceof ObjectNode world) {
             world.put("stateHash", hex);

@@ -3,19 +3,25 @@ package spacetow.trace;
 import java.util.Arrays;
 
 /**
- * The state hash a replay reached after each update, kept by update when asked for (upgrading a
- * trace rewrites its hashes) and not at all otherwise, so that a replay that only compares takes
- * no memory per update.
+ * The state hash a replay reached after each update, kept by update when asked for (a replay of a
+ * whole trace in memory), handed to a scratch file when one is given (upgrading a trace rewrites
+ * its hashes: {@link SpilledHashes}), and not at all otherwise, so that a replay that only
+ * compares takes no memory per update.
  */
 final class UpdateHashes {
     private final boolean kept;
+    private final SpilledHashes spilled;
     private long[] hashes = new long[0];
 
-    UpdateHashes(boolean kept) {
+    UpdateHashes(boolean kept, SpilledHashes spilled) {
         this.kept = kept;
+        this.spilled = spilled;
     }
 
     void put(long update, long hash) {
+        if (spilled != null) {
+            spilled.put(update, hash);
+        }
         if (!kept) {
             return;
         }
