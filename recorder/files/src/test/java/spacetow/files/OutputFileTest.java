@@ -8,6 +8,8 @@ import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import java.io.IOException;
 import java.io.OutputStream;
+import java.nio.ByteBuffer;
+import java.nio.channels.FileChannel;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.LinkOption;
@@ -67,6 +69,21 @@ class OutputFileTest {
         }
         assertEquals("old", Files.readString(out));
         assertEquals(List.of("out.txt"), names());
+    }
+
+    @Test
+    void aScratchFileIsNewBesideTheOutputAndRemovedWhenItIsClosedCommittedOrNot() throws IOException {
+        Path out = dir.resolve("out.txt");
+        for (boolean commit : new boolean[] {true, false}) {
+            try (OutputFile file = OutputFile.claim(out, true, List.of()); FileChannel scratch = file.scratch("hashes")) {
+                scratch.write(ByteBuffer.wrap(new byte[] {1, 2, 3}));
+                assertTrue(names().stream().anyMatch(n -> n.startsWith("out.txt.") && n.endsWith(".hashes")), names().toString());
+                if (commit) {
+                    write(file, "done");
+                }
+            }
+            assertEquals(List.of("out.txt"), names(), "commit " + commit);
+        }
     }
 
     @Test

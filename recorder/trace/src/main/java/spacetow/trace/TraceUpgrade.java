@@ -40,6 +40,8 @@ import spacetow.mcap.Schema;
  * this engine's {@code hash_version}; when it does not, the hashes and the key are kept as they
  * were and the result says why. A format-2 trace goes through the same check: its records are
  * copied as they are, and only its hashes and {@code hash_version} change when they are recomputed.
+ * The re-simulation's hashes wait for the conversion in a scratch file beside the output, not in
+ * memory, so that no trace, however many updates it has, decides how much memory an upgrade takes.
  */
 public final class TraceUpgrade {
     private static final Set<String> TOPICS = Set.of(TraceFormat.INPUT, TraceFormat.STATE, TraceFormat.EVENTS,
@@ -74,11 +76,15 @@ public final class TraceUpgrade {
      * {@code .partial} file, renamed when complete). {@code in} must be a readable trace; one of
      * format 2 is copied record by record, its hashes replaced when they are recomputed
      * ({@link ProtobufRehash}). It is read and checked to its end first, within the MCAP reader limits of {@code limits}, so
-     * a bad one leaves nothing behind; both passes read it one chunk at a time, so the memory taken is
-     * that of a chunk and, when the hashes are recomputed, 8 bytes per update for the new hashes.
+     * a bad one leaves nothing behind; both passes read it one chunk at a time. When the hashes are
+     * recomputed, the first pass writes each update's new hash to a scratch file beside the output
+     * ({@link OutputFile#scratch}, removed when {@code out} is closed) and the second reads them
+     * back in update order ({@link SpilledHashes}), so the memory taken is that of a chunk and a
+     * block of hashes whatever the number of updates.
      */
     public static Result upgrade(Path in, ReadOptions limits, OutputFile out) throws IOException {
-        try (SpilledHashes spill = new SpilledHashes(out.scratch("hashes"))) {
+        SpilledHashes spill = null;
+        try {
             SpilledHashes hashes = null;
             String note = "hashes of state-hash definition " + StateHash.DEFINITION + ", as recorded";
             int version;
@@ -92,6 +98,7 @@ public final class TraceUpgrade {
                 } else {
                     String recorded = trace.hashDefinition() == 0 ? "hashes of an unnamed state-hash definition"
                             : "hashes of state-hash definition " + trace.hashDefinition();
+                    spill = new SpilledHashes(out.scratch("hashes"));
                     ReplayResult replay = Replayer.walkingWithHashes(trace, spill).replay();
                     if (replay.matches()) {
                         hashes = spill;
@@ -118,6 +125,10 @@ public final class TraceUpgrade {
             }
             out.commit();
             return new Result(messages, out.target(), note, version);
+        } finally {
+            if (spill != null) {
+                spill.close();
+            }
         }
     }
 
