@@ -6,13 +6,10 @@ import java.awt.Font;
 import java.awt.FontMetrics;
 import java.awt.Graphics2D;
 import java.awt.Rectangle;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.NavigableMap;
-import java.util.NavigableSet;
-import java.util.TreeMap;
-import java.util.regex.Matcher;
-import java.util.regex.Pattern;
 
 /**
  * The viewer's timeline: a bar across the bottom of the view from update 1 to the last, filled up
@@ -21,14 +18,10 @@ import java.util.regex.Pattern;
  * update number, simulated time and speed above it. A click on the bar seeks there.
  *
  * @param marks the kind of the event marked at each update (the most telling one when several)
- * @param keyframes updates with a keyframe
+ * @param keyframes updates with a keyframe (drawn at most one tick per pixel column)
  */
 record Timeline(long position, long length, double deltaT, NavigableMap<Long, String> marks,
-        NavigableSet<Long> keyframes, String speed, boolean playing, String check) implements Overlay {
-    private static final Pattern KIND = Pattern.compile("\"kind\":\"([a-z_]+)\"");
-    /** Event kinds marked, from least to most telling: a later kind wins at the same update. */
-    private static final List<String> MARKED = List.of("tow_broken", "tow_attached", "respawn", "crash", "win",
-            "level_complete");
+        Keyframes keyframes, String speed, boolean playing, String check) implements Overlay {
     private static final Map<String, Color> COLOURS = Map.of("crash", new Color(0xff5040), "tow_attached",
             new Color(0x60e070), "tow_broken", new Color(0xffa040), "respawn", new Color(0x60a0ff), "win",
             new Color(0xffe060), "level_complete", new Color(0xffe060));
@@ -36,23 +29,11 @@ record Timeline(long position, long length, double deltaT, NavigableMap<Long, St
     private static final Color DONE = new Color(0x8fd0ff);
     private static final Color BOX = new Color(0, 0, 0, 150);
 
-    /** The marks of a trace's events ({@code /events} messages as their JSON text, per update). */
+    /** The marks of a trace's events ({@code /events} messages as their JSON text, per update), capped as {@link TimelineMarks} caps them. */
     static NavigableMap<Long, String> marks(NavigableMap<Long, List<String>> events) {
-        TreeMap<Long, String> marks = new TreeMap<>();
-        for (Map.Entry<Long, List<String>> entry : events.entrySet()) {
-            String best = null;
-            for (String json : entry.getValue()) {
-                Matcher m = KIND.matcher(json);
-                if (m.find() && MARKED.contains(m.group(1))
-                        && (best == null || MARKED.indexOf(m.group(1)) > MARKED.indexOf(best))) {
-                    best = m.group(1);
-                }
-            }
-            if (best != null) {
-                marks.put(entry.getKey(), best);
-            }
-        }
-        return marks;
+        TimelineMarks marks = new TimelineMarks();
+        events.forEach((update, jsons) -> jsons.forEach(json -> marks.accept(json, update)));
+        return marks.marks();
     }
 
     /** Where the bar is in a view of {@code width × height}: also the area a click seeks in. */
@@ -88,10 +69,7 @@ record Timeline(long position, long length, double deltaT, NavigableMap<Long, St
         g.setColor(DONE);
         g.fillRect(bar.x, bar.y, xOf(position, bar) - bar.x, bar.height);
         g.setColor(Color.LIGHT_GRAY);
-        for (long k : keyframes) {
-            int x = xOf(k, bar);
-            g.fillRect(x, bar.y + bar.height, 1, Math.max(2, bar.height / 2));
-        }
+        paintKeyframes(g, bar);
         g.setStroke(new BasicStroke(Math.max(2.0f, bar.height / 4.0f)));
         for (Map.Entry<Long, String> mark : marks.entrySet()) {
             int x = xOf(mark.getKey(), bar);
@@ -107,6 +85,47 @@ record Timeline(long position, long length, double deltaT, NavigableMap<Long, St
         g.drawString(left, bar.x, bar.y - margin / 2);
         g.setColor(check.startsWith("DIVERGES") ? new Color(0xff5040) : new Color(0x80e080));
         g.drawString(check, bar.x + bar.width - fm.stringWidth(check), bar.y - margin / 2);
+    }
+
+    private void paintKeyframes(Graphics2D g, Rectangle bar) {
+        int tick = Math.max(2, bar.height / 2);
+        for (int x : keyframeColumns(bar)) {
+            g.fillRect(x, bar.y + bar.height, 1, tick);
+        }
+    }
+
+    /**
+     * The pixel columns of the bar holding a keyframe, one tick each, found column by column from
+     * the keyframes, so that the work and the drawing are bounded by the bar's width however many
+     * keyframes the trace has.
+     */
+    List<Integer> keyframeColumns(Rectangle bar) {
+        List<Integer> columns = new ArrayList<>();
+        for (Long k = keyframes.higher(0); k != null; ) {
+            int x = xOf(k, bar);
+            if (x >= bar.x + bar.width) {
+                break;
+            }
+            columns.add(x);
+            if (length <= 1 || x + 1 >= bar.x + bar.width) {
+                break;
+            }
+            k = keyframes.higher(Math.max(k, firstUpdateAt(x + 1, bar) - 1));
+        }
+        return columns;
+    }
+
+    /** The first update drawn at column {@code column} or right of it (length > 1, a column of the bar). */
+    private long firstUpdateAt(int column, Rectangle bar) {
+        double f = (column - bar.x - 0.5) / Math.max(1, bar.width - 1);
+        long update = Math.max(1, 1 + (long) Math.floor(f * (length - 1)));
+        while (update > 1 && xOf(update - 1, bar) >= column) {
+            update--;
+        }
+        while (xOf(update, bar) < column) {
+            update++;
+        }
+        return update;
     }
 
     private int xOf(long update, Rectangle bar) {

@@ -2,7 +2,6 @@ package spacetow.desktop;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import java.util.Map;
-import java.util.NavigableSet;
 import java.util.Optional;
 import java.util.TreeMap;
 import spacetow.game.GameSession;
@@ -74,8 +73,8 @@ final class TracePlayback {
         return work;
     }
 
-    /** Update numbers of the trace's keyframes, ascending. */
-    NavigableSet<Long> keyframes() {
+    /** Update numbers of the trace's keyframes. */
+    Keyframes keyframes() {
         return trace.keyframes();
     }
 

@@ -5,12 +5,8 @@ import java.io.Closeable;
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.file.Path;
-import java.util.Collections;
-import java.util.List;
 import java.util.Map;
 import java.util.NavigableMap;
-import java.util.NavigableSet;
-import java.util.TreeSet;
 import spacetow.mcap.ChunkIndex;
 import spacetow.mcap.McapIndexedReader;
 import spacetow.mcap.ReadOptions;
@@ -37,8 +33,9 @@ import spacetow.trace.TraceReader;
  * window: the one ending at the last log time the summary or the chunk indexes give, walking back
  * while it holds inputs but no state. A file whose stated end holds nothing (a damaged summary) is
  * walked forward instead, a window at a time, to its last state. Opening also reads the game events
- * once (for the viewer's timeline), keeping only them. A {@link Trace} already in memory is one
- * window. Not thread-safe: the playback's thread drives it.
+ * once, keeping only the timeline's marks of them (at most {@link TimelineMarks#CAP} updates), and
+ * the keyframes are a grid of the declared interval ({@link Keyframes}), so that what stays in
+ * memory does not grow with the trace. A {@link Trace} already in memory is one window. Not thread-safe: the playback's thread drives it.
  */
 public final class TraceWindows implements Closeable {
     /** About how many bytes of a trace's uncompressed messages one window spans. */
@@ -55,13 +52,14 @@ public final class TraceWindows implements Closeable {
     /** The update the trace starts after: 0, or a branch's parent update. */
     private final long start;
     private final long span;
-    private final NavigableSet<Long> keyframes;
-    private final NavigableMap<Long, List<String>> events;
+    private final Keyframes keyframes;
+    /** The timeline's marks of the trace's events, capped ({@link TimelineMarks}). */
+    private final NavigableMap<Long, String> marks;
     /** The window read last. */
     private UpdateWindow window;
 
     private TraceWindows(McapIndexedReader reader, TraceHeader header, RunInfo run, long length, long start, long span,
-            NavigableSet<Long> keyframes, NavigableMap<Long, List<String>> events, UpdateWindow window) {
+            Keyframes keyframes, NavigableMap<Long, String> marks, UpdateWindow window) {
         this.reader = reader;
         this.header = header;
         this.run = run;
@@ -69,14 +67,14 @@ public final class TraceWindows implements Closeable {
         this.start = start;
         this.span = span;
         this.keyframes = keyframes;
-        this.events = events;
+        this.marks = marks;
         this.window = window;
     }
 
     /** A trace already read whole: one window of every update. */
     static TraceWindows whole(Trace trace) {
         return new TraceWindows(null, null, trace.run(), trace.updates(), trace.parentUpdate(), Long.MAX_VALUE,
-                Collections.unmodifiableNavigableSet(new TreeSet<>(trace.keyframes().navigableKeySet())), trace.events(),
+                Keyframes.of(trace.keyframes().navigableKeySet()), Timeline.marks(trace.events()),
                 UpdateWindow.of(trace, 0, trace.updates()));
     }
 
@@ -99,18 +97,10 @@ public final class TraceWindows implements Closeable {
         long span = span(reader, Math.max(1, named - start));
         UpdateWindow tail = tail(reader, header, named, span);
         long length = tail.lastState() > 0 ? tail.lastState() : tail.lastInput();
-        NavigableSet<Long> keyframes = new TreeSet<>();
-        if (start > 0) {
-            keyframes.add(start);
-        }
-        long every = header.keyframeEvery();
-        if (every > 0) {
-            for (long k = (start / every + 1) * every; k <= length; k += every) {
-                keyframes.add(k);
-            }
-        }
+        TimelineMarks marks = new TimelineMarks();
+        TraceReader.events(reader, marks);
         return new TraceWindows(reader, header, header.run(), length, start, span,
-                Collections.unmodifiableNavigableSet(keyframes), TraceReader.events(reader), tail);
+                Keyframes.grid(start, header.keyframeEvery(), length), marks.marks(), tail);
     }
 
     /** The update of the last log time the statistics or the chunk indexes give (0 when they give none). */
@@ -191,9 +181,9 @@ public final class TraceWindows implements Closeable {
         return run;
     }
 
-    /** Every game event of the trace, by update (read when it was opened). */
-    NavigableMap<Long, List<String>> events() {
-        return events;
+    /** The timeline's marks of the trace's events, by update (gathered when it was opened, capped as {@link TimelineMarks} says). */
+    NavigableMap<Long, String> marks() {
+        return marks;
     }
 
     /** The trace's updates: its last recorded state. */
@@ -206,8 +196,8 @@ public final class TraceWindows implements Closeable {
         return start;
     }
 
-    /** Update numbers of the trace's keyframes, ascending. */
-    NavigableSet<Long> keyframes() {
+    /** Update numbers of the trace's keyframes. */
+    Keyframes keyframes() {
         return keyframes;
     }
 

@@ -38,7 +38,7 @@ public final class Viewer implements DesktopWindow.Controller {
     private Viewer(TraceWindows trace, String name) {
         this.playback = new TracePlayback(trace);
         this.name = name;
-        this.marks = Timeline.marks(trace.events());
+        this.marks = trace.marks();
         this.deltaT = trace.run().config().deltaT();
         this.canvas = GameCanvas.create(RenderOptions.PLAIN.withPrompts(false));
         this.basePeriod = Math.round(trace.run().config().deltaT() * 1e9);

@@ -65,7 +65,7 @@ class TracePlaybackTest {
     @Test
     void keyframesAreTheSeekStops() {
         TracePlayback playback = new TracePlayback(trace);
-        assertEquals(List.of(100L, 200L, 300L, 400L), List.copyOf(playback.keyframes()));
+        assertEquals(List.of(100L, 200L, 300L, 400L), playback.keyframes().first(0, 100));
         playback.seek(1000);
         assertEquals(400, playback.position(), "seeking past the end stops at the last update");
     }

@@ -8,7 +8,6 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Map;
-import java.util.TreeSet;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -55,8 +54,8 @@ class TraceWindowsTest {
         try (TraceWindows windows = TraceWindows.open(reader)) {
             assertTrue(chunks.size() > 100, chunks.size() + " chunks");
             assertEquals(whole.updates(), windows.length());
-            assertEquals(new TreeSet<>(whole.keyframes().navigableKeySet()), windows.keyframes());
-            assertEquals(whole.events(), windows.events());
+            assertEquals(List.copyOf(whole.keyframes().navigableKeySet()), windows.keyframes().first(0, 1000));
+            assertEquals(Timeline.marks(whole.events()), windows.marks());
             TracePlayback playback = new TracePlayback(windows);
             for (long target : List.of(1250L, 340L, 1888L, 777L)) {
                 long before = reader.chunksRead();
@@ -116,7 +115,7 @@ class TraceWindowsTest {
         Trace all = TraceReader.read(golden);
         try (TraceWindows windows = TraceWindows.open(golden, ReadOptions.defaults())) {
             assertEquals(all.updates(), windows.length());
-            assertEquals(all.events(), windows.events());
+            assertEquals(Timeline.marks(all.events()), windows.marks());
             TracePlayback playback = new TracePlayback(windows);
             for (long target : List.of(1200L, 3L, all.updates(), 501L, 499L)) {
                 playback.seek(target);

@@ -3,13 +3,12 @@ package spacetow.trace;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
-import java.util.List;
 import java.util.Map;
-import java.util.NavigableMap;
 import java.util.Set;
 import java.util.TreeMap;
 import java.util.TreeSet;
 import java.util.function.LongFunction;
+import java.util.function.ObjLongConsumer;
 import spacetow.mcap.McapIndexedReader;
 import spacetow.mcap.MessageQuery;
 import spacetow.mcap.Metadata;
@@ -97,17 +96,21 @@ public final class TraceReader {
     }
 
     /**
-     * Every game event of an open trace, by update, as {@link Trace#events()} has them: only the
-     * {@code /events} messages are decoded (every chunk is still read once, since they are spread
-     * over all of them), and nothing else is kept.
+     * Hands every game event of an open trace to {@code sink} as it is read (its JSON text as
+     * {@link Trace#events()} has it, and its update), keeping none of them: only the {@code /events}
+     * messages are decoded (every chunk is still read once, since they are spread over all of them).
      */
-    public static NavigableMap<Long, List<String>> events(McapIndexedReader reader) throws IOException {
+    public static void events(McapIndexedReader reader, ObjLongConsumer<String> sink) throws IOException {
         Map<String, String> run = metadata(reader, TraceFormat.RUN_METADATA, true);
         int version = version(run);
-        TraceContents contents = new TraceContents(0);
-        TraceMessages.of(reader, version, contents).read(reader, new MessageQuery(Set.of(TraceFormat.EVENTS), 0,
+        TraceContents forward = new TraceContents(0) {
+            @Override
+            void event(long update, String json) {
+                sink.accept(json, update);
+            }
+        };
+        TraceMessages.of(reader, version, forward).read(reader, new MessageQuery(Set.of(TraceFormat.EVENTS), 0,
                 MessageQuery.NO_END));
-        return contents.events();
     }
 
     /**
