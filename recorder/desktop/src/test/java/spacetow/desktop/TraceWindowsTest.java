@@ -124,4 +124,28 @@ class TraceWindowsTest {
             assertEquals(0, playback.divergedAt());
         }
     }
+
+    /**
+     * A trace declaring a keyframe every update: its keyframes are answered from the interval,
+     * exactly those the file holds, and a seek lands on the recorded state.
+     */
+    @Test
+    void aKeyframeEveryUpdateIsAnsweredFromTheIntervalAndSeeksLandOnTheRecordedState() throws IOException {
+        String name = "level1-complete.txt";
+        String text = Files.readString(TestTraces.fixture(name));
+        InputScript input = InputScript.parse(name, text);
+        Path dense = dir.resolve("every-update.mcap");
+        Recorder.record(Runs.level(1, name, text, Map.of(), 0), input.frames(), 300,
+                RecordingOptions.defaults().withKeyframeEvery(1), dense);
+        Trace all = TraceReader.read(dense);
+        try (TraceWindows windows = TraceWindows.open(dense, ReadOptions.defaults())) {
+            assertEquals(List.copyOf(all.keyframes().navigableKeySet()), windows.keyframes().first(0, 1000));
+            TracePlayback playback = new TracePlayback(windows);
+            for (long target : List.of(250L, 17L, 300L)) {
+                playback.seek(target);
+                assertEquals(all.states().get(target).hash(), playback.frame("").world().stateHash(), "update " + target);
+            }
+            assertEquals(0, playback.divergedAt());
+        }
+    }
 }
