@@ -20,19 +20,10 @@ final class TimelineMarks implements ObjLongConsumer<String> {
     static final int CAP = 4096;
     private static final Pattern KIND = Pattern.compile("\"kind\":\"([a-z_]+)\"");
     /** Event kinds marked, from least to most telling: a later kind wins at the same update. */
-    static final List<String> MARKED = List.of("tow_broken", "tow_attached", "respawn", "crash", "win",
+    private static final List<String> MARKED = List.of("tow_broken", "tow_attached", "respawn", "crash", "win",
             "level_complete");
 
-    private final int cap;
     private final TreeMap<Long, String> marks = new TreeMap<>();
-
-    TimelineMarks() {
-        this(CAP);
-    }
-
-    TimelineMarks(int cap) {
-        this.cap = cap;
-    }
 
     /** Takes the event {@code json} (its JSON text) of update {@code update}. */
     @Override
@@ -49,7 +40,7 @@ final class TimelineMarks implements ObjLongConsumer<String> {
             }
             return;
         }
-        if (marks.size() < cap) {
+        if (marks.size() < CAP) {
             marks.put(update, kind);
         } else if (update < marks.lastKey()) {
             marks.pollLastEntry();
