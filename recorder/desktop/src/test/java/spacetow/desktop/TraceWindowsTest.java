@@ -8,7 +8,6 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.Map;
-import java.util.TreeSet;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -55,8 +54,8 @@ class TraceWindowsTest {
         try (TraceWindows windows = TraceWindows.open(reader)) {
             assertTrue(chunks.size() > 100, chunks.size() + " chunks");
             assertEquals(whole.updates(), windows.length());
-            assertEquals(new TreeSet<>(whole.keyframes().navigableKeySet()), windows.keyframes());
-            assertEquals(whole.events(), windows.events());
+            assertEquals(List.copyOf(whole.keyframes().navigableKeySet()), windows.keyframes().first(0, 1000));
+            assertEquals(Timeline.marks(whole.events()), windows.marks());
             TracePlayback playback = new TracePlayback(windows);
             for (long target : List.of(1250L, 340L, 1888L, 777L)) {
                 long before = reader.chunksRead();
@@ -116,9 +115,33 @@ class TraceWindowsTest {
         Trace all = TraceReader.read(golden);
         try (TraceWindows windows = TraceWindows.open(golden, ReadOptions.defaults())) {
             assertEquals(all.updates(), windows.length());
-            assertEquals(all.events(), windows.events());
+            assertEquals(Timeline.marks(all.events()), windows.marks());
             TracePlayback playback = new TracePlayback(windows);
             for (long target : List.of(1200L, 3L, all.updates(), 501L, 499L)) {
+                playback.seek(target);
+                assertEquals(all.states().get(target).hash(), playback.frame("").world().stateHash(), "update " + target);
+            }
+            assertEquals(0, playback.divergedAt());
+        }
+    }
+
+    /**
+     * A trace declaring a keyframe every update: its keyframes are answered from the interval,
+     * exactly those the file holds, and a seek lands on the recorded state.
+     */
+    @Test
+    void aKeyframeEveryUpdateIsAnsweredFromTheIntervalAndSeeksLandOnTheRecordedState() throws IOException {
+        String name = "level1-complete.txt";
+        String text = Files.readString(TestTraces.fixture(name));
+        InputScript input = InputScript.parse(name, text);
+        Path dense = dir.resolve("every-update.mcap");
+        Recorder.record(Runs.level(1, name, text, Map.of(), 0), input.frames(), 300,
+                RecordingOptions.defaults().withKeyframeEvery(1), dense);
+        Trace all = TraceReader.read(dense);
+        try (TraceWindows windows = TraceWindows.open(dense, ReadOptions.defaults())) {
+            assertEquals(List.copyOf(all.keyframes().navigableKeySet()), windows.keyframes().first(0, 1000));
+            TracePlayback playback = new TracePlayback(windows);
+            for (long target : List.of(250L, 17L, 300L)) {
                 playback.seek(target);
                 assertEquals(all.states().get(target).hash(), playback.frame("").world().stateHash(), "update " + target);
             }
