@@ -18,8 +18,18 @@ import java.util.Locale;
  *
  * <p>Procedure: one untimed run that watches the quality figure after every update, then
  * {@link #EXTRA_WARMUP_RUNS} more untimed runs (together the JIT warm-up: one run of the shorter
- * scenes is not enough for the compiler to settle), then {@link #TIMED_RUNS} timed runs of a
+ * scenes is not enough for the compiler to settle), then further untimed runs until the untimed
+ * runs together have made {@link #WARMUP_AWAKE_UPDATES} awake updates (no run starts once they
+ * have made {@link #MAX_WARMUP_UPDATES} updates), then {@link #TIMED_RUNS} timed runs of a
  * freshly built world without the probe.
+ * An awake update is one that begins with some dynamic or kinematic body awake, so it runs the
+ * collision and solver stages; an update in which everything sleeps skips them. A scene that stays
+ * awake makes its count in the first three runs; with sleeping on, the pyramid is awake for only
+ * its first ~50 updates of 600, and three runs would give the compiler ~160 awake updates: the
+ * timed runs then still ran partly compiled stages (≈ 430 µs per awake update against ≈ 330
+ * settled). Counting awake updates gives a short awake phase the warm-up an awake scene gets;
+ * counting updates, rather than running until run times settle, keeps the warm-up the same on a
+ * quiet and on a loaded machine.
  * The cost is the median timed run divided by the updates per run, in CPU time of the simulating
  * thread: on a machine shared with other work, wall time would also count the time the thread
  * waits for a core. Every run must end on the same
@@ -34,6 +44,16 @@ public final class SceneBenchmark {
     public static final Vec2 GRAVITY = new Vec2(0.0, -10.0);
     public static final int TIMED_RUNS = 5;
     public static final int EXTRA_WARMUP_RUNS = 2;
+    /**
+     * Awake updates the untimed runs must make together before timing starts: what the three
+     * untimed runs of a 600-update scene that never sleeps make.
+     */
+    public static final int WARMUP_AWAKE_UPDATES = 1800;
+    /**
+     * Untimed updates after which no further untimed run starts, whatever the awake count (a scene
+     * that falls asleep almost at once): 100 runs of a 600-update scene, 10 of the cave.
+     */
+    public static final int MAX_WARMUP_UPDATES = 60_000;
     static final com.sun.management.ThreadMXBean THREADS =
             (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
     private static final List<BenchScene> SCENES = List.of(new RainScene(), new PyramidScene(), new CaveScene());
@@ -97,7 +117,9 @@ public final class SceneBenchmark {
         World probed = scene.build(config);
         QualityProbe probe = scene.probe(probed);
         int asleepAt = -1;
+        int awakeUpdates = 0;
         for (int i = 0; i < scene.updates(); i++) {
+            awakeUpdates += AsleepCost.allAsleep(probed) ? 0 : 1;
             probed.update();
             probe.observe();
             if (asleepAt < 0 && sleep.enabled() && AsleepCost.allAsleep(probed)) {
@@ -105,8 +127,11 @@ public final class SceneBenchmark {
             }
         }
         long hash = probed.stateHash();
-        for (int r = 0; r < EXTRA_WARMUP_RUNS; r++) {
-            runOnce(scene, config, hash, name, "warm-up run " + (r + 1));
+        int runs = 1;
+        while (runs <= EXTRA_WARMUP_RUNS
+                || awakeUpdates < WARMUP_AWAKE_UPDATES && (long) runs * scene.updates() < MAX_WARMUP_UPDATES) {
+            awakeUpdates += warmUpOnce(scene, config, hash, name, "warm-up run " + runs);
+            runs++;
         }
         long[] nanos = new long[TIMED_RUNS];
         long bytes = 0;
@@ -134,6 +159,18 @@ public final class SceneBenchmark {
     private record RunCost(long nanos, long bytes, long secondHalfBytes) {
     }
 
+    /** One untimed run of a freshly built world, which must end on {@code hash}: how many of its updates were awake. */
+    private static int warmUpOnce(BenchScene scene, WorldConfig config, long hash, String name, String what) {
+        World world = scene.build(config);
+        int awake = 0;
+        for (int i = 0; i < scene.updates(); i++) {
+            awake += AsleepCost.allAsleep(world) ? 0 : 1;
+            world.update();
+        }
+        requireHash(world, hash, name, what);
+        return awake;
+    }
+
     /** The cost of one run of a freshly built world; it must end on {@code hash}. */
     private static RunCost runOnce(BenchScene scene, WorldConfig config, long hash, String name, String what) {
         World world = scene.build(config);
@@ -151,11 +188,15 @@ public final class SceneBenchmark {
         long nanos = THREADS.getCurrentThreadCpuTime() - start; // determinism-exempt: benchmark timing
         long end = THREADS.getThreadAllocatedBytes(thread);
         long bytes = end - allocated;
+        requireHash(world, hash, name, what);
+        return new RunCost(nanos, bytes, end - halfway);
+    }
+
+    private static void requireHash(World world, long hash, String name, String what) {
         if (world.stateHash() != hash) {
             throw new IllegalStateException("scene " + name + " is not deterministic: " + what + " ended on hash "
                     + StateHash.hex(world.stateHash()) + ", the first run on " + StateHash.hex(hash));
         }
-        return new RunCost(nanos, bytes, end - halfway);
     }
 
     /** The scene called {@code name}; an unknown name is rejected naming the known ones. */
