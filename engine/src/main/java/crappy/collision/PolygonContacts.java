@@ -12,7 +12,7 @@ package crappy.collision;
  */
 final class PolygonContacts {
     /** Prefer A's face unless B's separates by this much more: stops resting contacts flickering. */
-    private static final double REFERENCE_BIAS = 5e-4;
+    static final double REFERENCE_BIAS = 5e-4;
     /** A polygon face may push a body away from an edge only if it does not point into the edge's back. */
     private static final double BACKWARD_LIMIT = -1e-9;
 
@@ -170,7 +170,7 @@ final class PolygonContacts {
      * Clips {@code inc}'s face most opposed to {@code ref}'s face {@code rf} against that face's side
      * planes, and writes the points within {@code margin} with normal = the reference face normal.
      */
-    private void clipAgainst(WorldPolygon ref, int rf, WorldPolygon inc, double margin, int idBase, Manifold out) {
+    void clipAgainst(WorldPolygon ref, int rf, WorldPolygon inc, double margin, int idBase, Manifold out) {
         out.clear();
         int r2 = rf + 1 == ref.count ? 0 : rf + 1;
         double nx = ref.nx[rf];
