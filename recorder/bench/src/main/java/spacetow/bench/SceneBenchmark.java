@@ -127,11 +127,8 @@ public final class SceneBenchmark {
             }
         }
         long hash = probed.stateHash();
-        int runs = 1;
-        while (runs <= EXTRA_WARMUP_RUNS
-                || awakeUpdates < WARMUP_AWAKE_UPDATES && (long) runs * scene.updates() < MAX_WARMUP_UPDATES) {
+        for (int runs = 1; warmsUpAgain(runs, awakeUpdates, scene.updates()); runs++) {
             awakeUpdates += warmUpOnce(scene, config, hash, name, "warm-up run " + runs);
-            runs++;
         }
         long[] nanos = new long[TIMED_RUNS];
         long bytes = 0;
@@ -157,6 +154,15 @@ public final class SceneBenchmark {
      * bytes allocated over the second half of its updates.
      */
     private record RunCost(long nanos, long bytes, long secondHalfBytes) {
+    }
+
+    /**
+     * Whether another untimed run is due after {@code runs} of them (the probed one included) that
+     * made {@code awakeUpdates} awake updates together, for a scene of {@code updatesPerRun}.
+     */
+    static boolean warmsUpAgain(int runs, int awakeUpdates, int updatesPerRun) {
+        return runs <= EXTRA_WARMUP_RUNS
+                || awakeUpdates < WARMUP_AWAKE_UPDATES && (long) runs * updatesPerRun < MAX_WARMUP_UPDATES;
     }
 
     /** One untimed run of a freshly built world, which must end on {@code hash}: how many of its updates were awake. */
