@@ -17,8 +17,10 @@ import java.util.Locale;
  * times CRAPPY.
  *
  * <p>Procedure (as SceneBenchmark's): one untimed run in which the scene's own quality probe
- * watches the mirrored poses after every step, then {@link SceneBenchmark#EXTRA_WARMUP_RUNS} more
- * untimed runs, then {@link SceneBenchmark#TIMED_RUNS} timed runs, each of a freshly converted world;
+ * watches the mirrored poses after every step, then more untimed runs by the same rule as CRAPPY's
+ * ({@link SceneBenchmark#warmsUpAgain}), a step counting as awake when it moves some body (these
+ * engines' resting bodies do not move), so a scene that soon comes to rest gets the same warm-up
+ * in both; then {@link SceneBenchmark#TIMED_RUNS} timed runs, each of a freshly converted world;
  * the cost is the median run's CPU time of this thread divided by the steps per run. Every run
  * must end on the same poses as the first (a fingerprint of every body's origin and angle).
  *
@@ -43,14 +45,19 @@ public final class ReferenceBenchmark {
         System.out.println(scene.check(engine, probed));
         QualityProbe probe = scene.scene().probe(scene.mirror());
         int updates = scene.scene().updates();
+        int awakeSteps = 0;
+        long before = fingerprint(probed);
         for (int i = 0; i < updates; i++) {
             probed.step();
             scene.mirror(probed);
             probe.observe();
+            long after = fingerprint(probed);
+            awakeSteps += after == before ? 0 : 1;
+            before = after;
         }
-        long poses = fingerprint(probed);
-        for (int r = 0; r < SceneBenchmark.EXTRA_WARMUP_RUNS; r++) {
-            runOnce(engine, scene, rest, poses);
+        long poses = before;
+        for (int runs = 1; SceneBenchmark.warmsUpAgain(runs, awakeSteps, updates); runs++) {
+            awakeSteps += warmUpOnce(engine, scene, rest, poses);
         }
         long[] nanos = new long[SceneBenchmark.TIMED_RUNS];
         for (int r = 0; r < nanos.length; r++) {
@@ -78,6 +85,21 @@ public final class ReferenceBenchmark {
         };
     }
 
+    /** How many steps of one untimed run of a freshly converted world moved some body; it must end on {@code poses}. */
+    private static int warmUpOnce(String engine, SceneWorld scene, boolean rest, long poses) {
+        ReferenceWorld world = convert(engine, scene.defs(), rest);
+        int moving = 0;
+        long before = fingerprint(world);
+        for (int i = 0; i < scene.scene().updates(); i++) {
+            world.step();
+            long after = fingerprint(world);
+            moving += after == before ? 0 : 1;
+            before = after;
+        }
+        requireRepeatable(engine, scene, world, poses);
+        return moving;
+    }
+
     /** CPU nanoseconds of one run of a freshly converted world; it must end on {@code poses}. */
     private static long runOnce(String engine, SceneWorld scene, boolean rest, long poses) {
         ReferenceWorld world = convert(engine, scene.defs(), rest);
@@ -87,11 +109,15 @@ public final class ReferenceBenchmark {
             world.step();
         }
         long nanos = THREADS.getCurrentThreadCpuTime() - start;
+        requireRepeatable(engine, scene, world, poses);
+        return nanos;
+    }
+
+    private static void requireRepeatable(String engine, SceneWorld scene, ReferenceWorld world, long poses) {
         if (fingerprint(world) != poses) {
             throw new IllegalStateException(engine + " on scene " + scene.scene().name()
                     + " is not repeatable: a run ended on other poses than the first");
         }
-        return nanos;
     }
 
     private static long fingerprint(ReferenceWorld world) {

@@ -158,9 +158,10 @@ public final class SceneBenchmark {
 
     /**
      * Whether another untimed run is due after {@code runs} of them (the probed one included) that
-     * made {@code awakeUpdates} awake updates together, for a scene of {@code updatesPerRun}.
+     * made {@code awakeUpdates} awake updates together, for a scene of {@code updatesPerRun}; the
+     * reference engines' benchmark warms up by the same rule.
      */
-    static boolean warmsUpAgain(int runs, int awakeUpdates, int updatesPerRun) {
+    public static boolean warmsUpAgain(int runs, int awakeUpdates, int updatesPerRun) {
         return runs <= EXTRA_WARMUP_RUNS
                 || awakeUpdates < WARMUP_AWAKE_UPDATES && (long) runs * updatesPerRun < MAX_WARMUP_UPDATES;
     }
