@@ -72,6 +72,7 @@ final class ContactSolver {
     private final ImpactPasses impacts = new ImpactPasses();
     private final SoftStepPasses softPasses = new SoftStepPasses();
     private final SoftConstraints softConstraints = new SoftConstraints();
+    private final SoftSchedule softSchedule = new SoftSchedule();
     /** Indexes of the contacts the solver pushes on (not sensors, some body movable), in contact order. */
     private int[] solvable = new int[16];
     private int solvableCount;
@@ -127,7 +128,9 @@ final class ContactSolver {
         SoftStep soft = settings.softStep();
         softPasses.prepare(soft, h);
         SoftConstraints constraints = softConstraints;
-        constraints.gather(set, solvable, solvableCount);
+        SoftSchedule schedule = softSchedule;
+        schedule.build(set, solvable, solvableCount, bodies.slotCount());
+        constraints.gather(set, schedule.order, schedule.pairedWithNext, solvableCount);
         for (int step = 0; step < substeps; step++) {
             dynamics.integrateVelocities(h, gx, gy);
             bodies.loadVelocities();

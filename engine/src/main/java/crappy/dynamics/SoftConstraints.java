@@ -41,6 +41,11 @@ final class SoftConstraints {
     static final int STIFF = 16;
     /** The contact bounces (restitution above zero): its fastest approach is kept. */
     static final int BOUNCY = 32;
+    /**
+     * Solved together with the next constraint, which has the same point count and shares no
+     * slot either writes ({@link SoftSchedule}, {@link PairedSoftPasses}).
+     */
+    static final int PAIRED = 64;
     // data, per constraint: the header, then POINT values per point
     static final int NORMAL_X = 0;
     static final int NORMAL_Y = 1;
@@ -90,8 +95,8 @@ final class SoftConstraints {
     /** Each constraint's contact in the {@link ContactSet}, for the scatter. */
     private int[] contact = new int[16];
 
-    /** Packs the contacts {@code order[0..n)} of {@code set}, prepared, in that order. */
-    void gather(ContactSet set, int[] order, int n) {
+    /** Packs the contacts {@code order[0..n)} of {@code set}, prepared, in that order, the first of each of its pairs marked {@link #PAIRED}. */
+    void gather(ContactSet set, int[] order, boolean[] pairedWithNext, int n) {
         reserve(n);
         count = n;
         int at = 0;
@@ -102,7 +107,7 @@ final class SoftConstraints {
             int c = j * INFO_STRIDE;
             info[c + SLOT_A] = set.slotA[k];
             info[c + SLOT_B] = set.slotB[k];
-            info[c + FLAGS] = flags(set, k, points);
+            info[c + FLAGS] = flags(set, k, points) | (pairedWithNext[j] ? PAIRED : 0);
             info[c + OFFSET] = at;
             gatherHeader(set, k, at);
             for (int i = 0; i < points; i++) {

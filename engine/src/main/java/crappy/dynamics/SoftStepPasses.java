@@ -23,6 +23,7 @@ import static crappy.dynamics.SoftConstraints.NORMAL_MASS;
 import static crappy.dynamics.SoftConstraints.NORMAL_X;
 import static crappy.dynamics.SoftConstraints.NORMAL_Y;
 import static crappy.dynamics.SoftConstraints.OFFSET;
+import static crappy.dynamics.SoftConstraints.PAIRED;
 import static crappy.dynamics.SoftConstraints.POINT;
 import static crappy.dynamics.SoftConstraints.POINT_COUNT_MASK;
 import static crappy.dynamics.SoftConstraints.PUSH_AX;
@@ -39,7 +40,6 @@ import static crappy.dynamics.SoftConstraints.SLOT_A;
 import static crappy.dynamics.SoftConstraints.SLOT_B;
 import static crappy.dynamics.SoftConstraints.STIFF;
 import static crappy.dynamics.SoftConstraints.TANGENT_IMPULSE;
-import static crappy.dynamics.SoftConstraints.TANGENT_MASS;
 import static crappy.dynamics.SoftConstraints.TURN_NA;
 import static crappy.dynamics.SoftConstraints.TURN_NB;
 import static crappy.dynamics.SoftConstraints.TURN_TA;
@@ -70,42 +70,11 @@ import static crappy.dynamics.SoftConstraints.TURN_TB;
  * and the slots' velocities.
  */
 final class SoftStepPasses {
-    /** The contact spring is kept below this fraction of the sub-step rate: a stiffer one cannot be resolved by it. */
-    private static final double MAX_HERTZ_PER_SUBSTEP_RATE = 0.125;
+    private final ContactSprings springs = new ContactSprings();
 
-    private double contactBiasRate;
-    private double contactMassScale;
-    private double contactImpulseScale;
-    private double staticBiasRate;
-    private double staticMassScale;
-    private double staticImpulseScale;
-    private double inverseH;
-    private double pushOut;
-
-    /**
-     * The springs for sub-steps of {@code h}: {@code soft}'s frequency, capped at an eighth of the
-     * sub-step rate, for contacts between two movable bodies; twice that against a body the solver
-     * cannot move, so a stack resting on the ground is held stiffer at its base.
-     */
+    /** The springs for sub-steps of {@code h} ({@link ContactSprings#prepare}). */
     void prepare(SoftStep soft, double h) {
-        double hertz = Math.min(soft.contactHertz(), MAX_HERTZ_PER_SUBSTEP_RATE / h);
-        double zeta = soft.dampingRatio();
-        double omega = 2.0 * Math.PI * hertz;
-        double a1 = 2.0 * zeta + h * omega;
-        double a2 = h * omega * a1;
-        double a3 = 1.0 / (1.0 + a2);
-        contactBiasRate = omega / a1;
-        contactMassScale = a2 * a3;
-        contactImpulseScale = a3;
-        double omegaStatic = 2.0 * omega;
-        double b1 = 2.0 * zeta + h * omegaStatic;
-        double b2 = h * omegaStatic * b1;
-        double b3 = 1.0 / (1.0 + b2);
-        staticBiasRate = omegaStatic / b1;
-        staticMassScale = b2 * b3;
-        staticImpulseScale = b3;
-        inverseH = 1.0 / h;
-        pushOut = soft.pushOutSpeed();
+        springs.prepare(soft, h);
     }
 
     /**
@@ -158,7 +127,7 @@ final class SoftStepPasses {
     }
 
     /** Writes a constraint's two bodies' velocities back to their slots, the movable ones only. */
-    private static void store(int flags, int sa, int sb, SolverBodies bodies, double vax, double vay, double wa,
+    static void store(int flags, int sa, int sb, SolverBodies bodies, double vax, double vay, double wa,
             double vbx, double vby, double wb) {
         if ((flags & MOVES_A) != 0) {
             bodies.vx[sa] = vax;
@@ -182,8 +151,15 @@ final class SoftStepPasses {
     void solve(SoftConstraints c, SolverBodies bodies, int passes, boolean useBias, boolean moved) {
         for (int pass = 0; pass < passes; pass++) {
             boolean estimate = moved && pass == 0;
-            for (int j = 0; j < c.count; j++) {
-                solveConstraint(c, j, bodies, useBias, estimate);
+            int j = 0;
+            while (j < c.count) {
+                if ((c.info[j * INFO_STRIDE + FLAGS] & PAIRED) != 0) {
+                    PairedSoftPasses.solvePair(springs, c, j, bodies, useBias, estimate);
+                    j += 2;
+                } else {
+                    solveConstraint(c, j, bodies, useBias, estimate);
+                    j++;
+                }
             }
         }
     }
@@ -210,45 +186,15 @@ final class SoftStepPasses {
         double pbx = d[base + PUSH_BX];
         double pby = d[base + PUSH_BY];
         boolean stiff = (flags & STIFF) != 0;
-        double biasRate = stiff ? staticBiasRate : contactBiasRate;
-        double massScale = stiff ? staticMassScale : contactMassScale;
-        double impulseScale = stiff ? staticImpulseScale : contactImpulseScale;
         // only a bouncy contact's fastest approach is ever read (restitution)
         boolean track = useBias && (flags & BOUNCY) != 0;
         // the relative shift of the centres along the normal, common to every point
-        double shift = estimate
-                ? (bodies.shiftX[sb] - bodies.shiftX[sa]) * nx + (bodies.shiftY[sb] - bodies.shiftY[sa]) * ny
-                : 0.0;
+        double shift = estimate ? shiftAlongNormal(bodies, sa, sb, nx, ny) : 0.0;
         for (int i = 0; i < n; i++) {
             int p = base + HEADER + i * POINT;
             double s = estimate ? estimateSeparation(d, p, shift, sa, sb, nx, ny, bodies) : d[p + CURRENT_SEPARATION];
-            double bias = 0.0;
-            double scale = 1.0;
-            double keep = 0.0;
-            if (s > 0.0) {
-                bias = s * inverseH;
-            } else if (useBias) {
-                double push = massScale * biasRate * s;
-                bias = push < -pushOut ? -pushOut : push;
-                scale = massScale;
-                keep = impulseScale;
-            }
-            double old = d[p + NORMAL_IMPULSE];
-            double mass = d[p + NORMAL_MASS];
-            // λ_acc − m·(σ·vₙ + bias) − ι·λ_acc with everything but vₙ summed first: only the last
-            // multiply and subtract wait for the velocities the previous point changed
-            double rest = (old - keep * old) - mass * bias;
-            double gain = mass * scale;
             double vn = ((vbx - vax) * nx + (vby - vay) * ny) + (wb * d[p + ARM_NB] - wa * d[p + ARM_NA]);
-            if (track && vn < d[p + APPROACH]) {
-                d[p + APPROACH] = vn;
-            }
-            double trial = rest - gain * vn;
-            double updated = trial <= 0.0 ? 0.0 : trial;
-            d[p + NORMAL_IMPULSE] = updated;
-            double most = d[p + MAX_NORMAL_IMPULSE];
-            d[p + MAX_NORMAL_IMPULSE] = updated > most ? updated : most;
-            double delta = updated - old;
+            double delta = springs.normalDelta(d, p, s, vn, stiff, useBias, track);
             vax -= pax * delta;
             vay -= pay * delta;
             wa -= d[p + TURN_NA] * delta;
@@ -262,10 +208,7 @@ final class SoftStepPasses {
         for (int i = 0; i < n; i++) {
             int p = base + HEADER + i * POINT;
             double vt = ((vbx - vax) * tx + (vby - vay) * ty) + (wb * d[p + ARM_TB] - wa * d[p + ARM_TA]);
-            double old = d[p + TANGENT_IMPULSE];
-            double updated = VelocityPasses.clampSymmetric(old - d[p + TANGENT_MASS] * vt, friction * d[p + NORMAL_IMPULSE]);
-            d[p + TANGENT_IMPULSE] = updated;
-            double delta = updated - old;
+            double delta = ContactSprings.tangentDelta(d, p, vt, friction);
             // the tangent push (m·ny, −m·nx): the same products as the normal push, swapped and one negated
             vax -= pay * delta;
             vay += pax * delta;
@@ -277,12 +220,17 @@ final class SoftStepPasses {
         store(flags, sa, sb, bodies, vax, vay, wa, vbx, vby, wb);
     }
 
+    /** The relative shift of slot {@code sb}'s centre from slot {@code sa}'s since the contacts were found, along (nx, ny). */
+    static double shiftAlongNormal(SolverBodies bodies, int sa, int sb, double nx, double ny) {
+        return (bodies.shiftX[sb] - bodies.shiftX[sa]) * nx + (bodies.shiftY[sb] - bodies.shiftY[sa]) * ny;
+    }
+
     /**
      * The separation of the point at {@code p} at the current poses, kept for the passes that
      * follow: the narrow phase's, plus the relative shift of the centres along the normal and
      * both turns since.
      */
-    private static double estimateSeparation(double[] d, int p, double shift, int sa, int sb, double nx, double ny,
+    static double estimateSeparation(double[] d, int p, double shift, int sa, int sb, double nx, double ny,
             SolverBodies bodies) {
         double s = d[p + SEPARATION] + shift
                 + turnedAlongNormal(bodies, sb, d[p + R_BX], d[p + R_BY], nx, ny)

@@ -41,6 +41,11 @@ final class SolverBodies {
         }
     }
 
+    /** How many slots the solve has taken so far. */
+    int slotCount() {
+        return slots;
+    }
+
     /** The slot of {@code b}, taken (with its current velocity) the first time the solve meets it. */
     int slotOf(Body b) {
         int index = b.index;
