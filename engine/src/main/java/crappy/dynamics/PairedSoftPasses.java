@@ -42,8 +42,7 @@ final class PairedSoftPasses {
     }
 
     /** Constraints {@code j} and {@code j + 1} of {@code c}, one pass (see {@link SoftStepPasses#solve}). */
-    static void solvePair(ContactSprings springs, SoftConstraints c, int j, SolverBodies bodies, boolean useBias,
-            boolean estimate) {
+    static void solvePair(ContactSprings springs, SoftConstraints c, int j, SolverBodies bodies, boolean useBias) {
         double[] d = c.data;
         int[] info = c.info;
         int at1 = j * INFO_STRIDE;
@@ -87,16 +86,12 @@ final class PairedSoftPasses {
         boolean stiff2 = (flags2 & STIFF) != 0;
         boolean track1 = useBias && (flags1 & BOUNCY) != 0;
         boolean track2 = useBias && (flags2 & BOUNCY) != 0;
-        double shift1 = estimate ? SoftStepPasses.shiftAlongNormal(bodies, s1a, s1b, n1x, n1y) : 0.0;
-        double shift2 = estimate ? SoftStepPasses.shiftAlongNormal(bodies, s2a, s2b, n2x, n2y) : 0.0;
         int n = flags1 & POINT_COUNT_MASK;
         for (int i = 0; i < n; i++) {
             int q1 = base1 + HEADER + i * POINT;
             int q2 = base2 + HEADER + i * POINT;
-            double sep1 = estimate ? SoftStepPasses.estimateSeparation(d, q1, shift1, s1a, s1b, n1x, n1y, bodies)
-                    : d[q1 + CURRENT_SEPARATION];
-            double sep2 = estimate ? SoftStepPasses.estimateSeparation(d, q2, shift2, s2a, s2b, n2x, n2y, bodies)
-                    : d[q2 + CURRENT_SEPARATION];
+            double sep1 = d[q1 + CURRENT_SEPARATION];
+            double sep2 = d[q2 + CURRENT_SEPARATION];
             double vn1 = ((v1bx - v1ax) * n1x + (v1by - v1ay) * n1y) + (w1b * d[q1 + ARM_NB] - w1a * d[q1 + ARM_NA]);
             double vn2 = ((v2bx - v2ax) * n2x + (v2by - v2ay) * n2y) + (w2b * d[q2 + ARM_NB] - w2a * d[q2 + ARM_NA]);
             double delta1 = springs.normalDelta(d, q1, sep1, vn1, stiff1, useBias, track1);

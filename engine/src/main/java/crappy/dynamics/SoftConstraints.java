@@ -81,16 +81,20 @@ final class SoftConstraints {
     static final int TURN_TB = 13;
     /** The least normal velocity a biased pass met before solving (restitution), from prepare's approach. */
     static final int APPROACH = 14;
-    /** The narrow phase's separation and the anchors about each centre of mass, world axes. */
-    static final int SEPARATION = 15;
-    static final int R_AX = 16;
-    static final int R_AY = 17;
-    static final int R_BX = 18;
-    static final int R_BY = 19;
-    static final int POINT = 20;
+    static final int POINT = 15;
+    // anchors, per point at (constraint · MAX_POINTS + point) · ANCHOR: the narrow phase's
+    // separation and the anchors about each centre of mass, world axes, which only the separation
+    // estimate and the warm start read, so the passes' stream does not carry them
+    static final int SEPARATION = 0;
+    static final int R_AX = 1;
+    static final int R_AY = 2;
+    static final int R_BX = 3;
+    static final int R_BY = 4;
+    static final int ANCHOR = 5;
 
     int[] info = new int[16 * INFO_STRIDE];
     double[] data = new double[16 * (HEADER + ContactSet.MAX_POINTS * POINT)];
+    double[] anchors = new double[16 * ContactSet.MAX_POINTS * ANCHOR];
     int count;
     /** Each constraint's contact in the {@link ContactSet}, for the scatter. */
     private int[] contact = new int[16];
@@ -111,7 +115,7 @@ final class SoftConstraints {
             info[c + OFFSET] = at;
             gatherHeader(set, k, at);
             for (int i = 0; i < points; i++) {
-                gatherPoint(set, k, i, at + HEADER + i * POINT);
+                gatherPoint(set, k, i, at + HEADER + i * POINT, (j * ContactSet.MAX_POINTS + i) * ANCHOR);
             }
             at += HEADER + points * POINT;
         }
@@ -141,7 +145,7 @@ final class SoftConstraints {
         data[at + INV_INERTIA_B] = d[base + ContactSet.INV_INERTIA_B];
     }
 
-    private void gatherPoint(ContactSet set, int k, int i, int p) {
+    private void gatherPoint(ContactSet set, int k, int i, int p, int anchor) {
         double[] d = set.data;
         int from = ContactSet.point(k, i);
         data[p + CURRENT_SEPARATION] = d[from + ContactSet.SEPARATION];
@@ -159,11 +163,11 @@ final class SoftConstraints {
         data[p + TURN_TA] = d[from + ContactSet.TURN_TA];
         data[p + TURN_TB] = d[from + ContactSet.TURN_TB];
         data[p + APPROACH] = set.approachVelocity[k * ContactSet.MAX_POINTS + i];
-        data[p + SEPARATION] = d[from + ContactSet.SEPARATION];
-        data[p + R_AX] = d[from + ContactSet.R_AX];
-        data[p + R_AY] = d[from + ContactSet.R_AY];
-        data[p + R_BX] = d[from + ContactSet.R_BX];
-        data[p + R_BY] = d[from + ContactSet.R_BY];
+        anchors[anchor + SEPARATION] = d[from + ContactSet.SEPARATION];
+        anchors[anchor + R_AX] = d[from + ContactSet.R_AX];
+        anchors[anchor + R_AY] = d[from + ContactSet.R_AY];
+        anchors[anchor + R_BX] = d[from + ContactSet.R_BX];
+        anchors[anchor + R_BY] = d[from + ContactSet.R_BY];
     }
 
     /** Writes every point's accumulated and largest normal impulse and its tangent impulse back to {@code set}. */
@@ -189,6 +193,7 @@ final class SoftConstraints {
             contact = Arrays.copyOf(contact, cap);
             info = Arrays.copyOf(info, cap * INFO_STRIDE);
             data = Arrays.copyOf(data, cap * (HEADER + ContactSet.MAX_POINTS * POINT));
+            anchors = Arrays.copyOf(anchors, cap * ContactSet.MAX_POINTS * ANCHOR);
         }
     }
 }

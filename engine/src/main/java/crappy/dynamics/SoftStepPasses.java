@@ -1,5 +1,6 @@
 package crappy.dynamics;
 
+import static crappy.dynamics.SoftConstraints.ANCHOR;
 import static crappy.dynamics.SoftConstraints.APPROACH;
 import static crappy.dynamics.SoftConstraints.ARM_NA;
 import static crappy.dynamics.SoftConstraints.ARM_NB;
@@ -83,6 +84,7 @@ final class SoftStepPasses {
      */
     static void warmStart(SoftConstraints c, SolverBodies bodies) {
         double[] d = c.data;
+        double[] anchors = c.anchors;
         int[] info = c.info;
         double[] vx = bodies.vx;
         double[] vy = bodies.vy;
@@ -117,10 +119,11 @@ final class SoftStepPasses {
                 // −P to A, +P to B at the point, with the torques r × P
                 vax -= mA * px;
                 vay -= mA * py;
-                wa -= iA * (d[p + R_AX] * py - d[p + R_AY] * px);
+                int r = (j * ContactSet.MAX_POINTS + i) * ANCHOR;
+                wa -= iA * (anchors[r + R_AX] * py - anchors[r + R_AY] * px);
                 vbx += mB * px;
                 vby += mB * py;
-                wb += iB * (d[p + R_BX] * py - d[p + R_BY] * px);
+                wb += iB * (anchors[r + R_BX] * py - anchors[r + R_BY] * px);
             }
             store(flags, sa, sb, bodies, vax, vay, wa, vbx, vby, wb);
         }
@@ -144,27 +147,28 @@ final class SoftStepPasses {
     /**
      * {@code passes} passes over the constraints, in order, with or without the springs' bias.
      * With {@code moved} (the bodies moved since the last pass: the first pass of a solve and the
-     * first after each position integration) the first pass estimates every point's current
-     * separation and keeps it ({@link SoftConstraints#CURRENT_SEPARATION}); the others read it,
-     * since velocity passes move nothing.
+     * first after each position integration) every point's current separation is estimated first
+     * ({@link #estimateSeparations}); the passes read it, since velocity passes move nothing.
      */
     void solve(SoftConstraints c, SolverBodies bodies, int passes, boolean useBias, boolean moved) {
+        if (moved) {
+            estimateSeparations(c, bodies);
+        }
         for (int pass = 0; pass < passes; pass++) {
-            boolean estimate = moved && pass == 0;
             int j = 0;
             while (j < c.count) {
                 if ((c.info[j * INFO_STRIDE + FLAGS] & PAIRED) != 0) {
-                    PairedSoftPasses.solvePair(springs, c, j, bodies, useBias, estimate);
+                    PairedSoftPasses.solvePair(springs, c, j, bodies, useBias);
                     j += 2;
                 } else {
-                    solveConstraint(c, j, bodies, useBias, estimate);
+                    solveConstraint(c, j, bodies, useBias);
                     j++;
                 }
             }
         }
     }
 
-    private void solveConstraint(SoftConstraints c, int j, SolverBodies bodies, boolean useBias, boolean estimate) {
+    private void solveConstraint(SoftConstraints c, int j, SolverBodies bodies, boolean useBias) {
         double[] d = c.data;
         int at = j * INFO_STRIDE;
         int sa = c.info[at + SLOT_A];
@@ -188,11 +192,9 @@ final class SoftStepPasses {
         boolean stiff = (flags & STIFF) != 0;
         // only a bouncy contact's fastest approach is ever read (restitution)
         boolean track = useBias && (flags & BOUNCY) != 0;
-        // the relative shift of the centres along the normal, common to every point
-        double shift = estimate ? shiftAlongNormal(bodies, sa, sb, nx, ny) : 0.0;
         for (int i = 0; i < n; i++) {
             int p = base + HEADER + i * POINT;
-            double s = estimate ? estimateSeparation(d, p, shift, sa, sb, nx, ny, bodies) : d[p + CURRENT_SEPARATION];
+            double s = d[p + CURRENT_SEPARATION];
             double vn = ((vbx - vax) * nx + (vby - vay) * ny) + (wb * d[p + ARM_NB] - wa * d[p + ARM_NA]);
             double delta = springs.normalDelta(d, p, s, vn, stiff, useBias, track);
             vax -= pax * delta;
@@ -220,29 +222,44 @@ final class SoftStepPasses {
         store(flags, sa, sb, bodies, vax, vay, wa, vbx, vby, wb);
     }
 
-    /** The relative shift of slot {@code sb}'s centre from slot {@code sa}'s since the contacts were found, along (nx, ny). */
-    static double shiftAlongNormal(SolverBodies bodies, int sa, int sb, double nx, double ny) {
-        return (bodies.shiftX[sb] - bodies.shiftX[sa]) * nx + (bodies.shiftY[sb] - bodies.shiftY[sa]) * ny;
-    }
-
     /**
-     * The separation of the point at {@code p} at the current poses, kept for the passes that
-     * follow: the narrow phase's, plus the relative shift of the centres along the normal and
-     * both turns since.
+     * Every point's separation at the current poses, kept for the passes that follow
+     * ({@link SoftConstraints#CURRENT_SEPARATION}): the narrow phase's, plus the relative shift of
+     * the centres along the normal and both turns since. A sweep of its own, before the pass that
+     * first reads them: it depends on no velocity, so it is independent work, and each slot's
+     * shift and turn are read once per constraint.
      */
-    static double estimateSeparation(double[] d, int p, double shift, int sa, int sb, double nx, double ny,
-            SolverBodies bodies) {
-        double s = d[p + SEPARATION] + shift
-                + turnedAlongNormal(bodies, sb, d[p + R_BX], d[p + R_BY], nx, ny)
-                - turnedAlongNormal(bodies, sa, d[p + R_AX], d[p + R_AY], nx, ny);
-        d[p + CURRENT_SEPARATION] = s;
-        return s;
+    static void estimateSeparations(SoftConstraints c, SolverBodies bodies) {
+        double[] d = c.data;
+        double[] anchors = c.anchors;
+        int[] info = c.info;
+        double[] cos = bodies.turnCosMinusOne;
+        double[] sin = bodies.turnSin;
+        for (int j = 0; j < c.count; j++) {
+            int at = j * INFO_STRIDE;
+            int sa = info[at + SLOT_A];
+            int sb = info[at + SLOT_B];
+            int base = info[at + OFFSET];
+            int n = info[at + FLAGS] & POINT_COUNT_MASK;
+            double nx = d[base + NORMAL_X];
+            double ny = d[base + NORMAL_Y];
+            double shift = (bodies.shiftX[sb] - bodies.shiftX[sa]) * nx + (bodies.shiftY[sb] - bodies.shiftY[sa]) * ny;
+            double cosA = cos[sa];
+            double sinA = sin[sa];
+            double cosB = cos[sb];
+            double sinB = sin[sb];
+            for (int i = 0; i < n; i++) {
+                int p = base + HEADER + i * POINT;
+                int r = (j * ContactSet.MAX_POINTS + i) * ANCHOR;
+                d[p + CURRENT_SEPARATION] = anchors[r + SEPARATION] + shift
+                        + turnedAlongNormal(cosB, sinB, anchors[r + R_BX], anchors[r + R_BY], nx, ny)
+                        - turnedAlongNormal(cosA, sinA, anchors[r + R_AX], anchors[r + R_AY], nx, ny);
+            }
+        }
     }
 
-    /** How far the turn of slot {@code s} since the contacts were found moved the anchor (rx, ry) along the normal. */
-    private static double turnedAlongNormal(SolverBodies bodies, int s, double rx, double ry, double nx, double ny) {
-        double c = bodies.turnCosMinusOne[s];
-        double sn = bodies.turnSin[s];
+    /** How far a turn of cos − 1 = {@code c} and sin = {@code sn} moved the anchor (rx, ry) along the normal. */
+    private static double turnedAlongNormal(double c, double sn, double rx, double ry, double nx, double ny) {
         return (c * rx - sn * ry) * nx + (sn * rx + c * ry) * ny;
     }
 
