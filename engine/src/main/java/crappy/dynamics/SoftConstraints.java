@@ -12,18 +12,21 @@ import java.util.Arrays;
  * gather and one scatter. The {@link ContactSet} keeps every contact at its fixed
  * {@link ContactSet#STRIDE} of 68 values, most of which only prepare, the position passes and the
  * warm-start store read, with the body slots, point counts, flags and approach velocities in
- * arrays of their own; a sweep here reads two arrays, front to back, and nothing else but the
+ * arrays of their own; a pass here reads two arrays, front to back, and nothing else but the
  * slots' velocities:
  * <ul>
  * <li>{@link #info}, per constraint: both bodies' {@link SolverBodies} slots, the point count
  * and flags, and where its values start in {@link #data};</li>
  * <li>{@link #data}, constraint after constraint with no gap (a one-point contact takes
  * {@link #HEADER} + {@link #POINT} values, not room for two points): the normal, friction,
- * restitution and masses, then per point its anchors, separations, arms, effective masses,
- * impulses and fastest approach.</li>
+ * restitution and masses, then per point its current separation, arms, effective masses,
+ * impulses and fastest approach;</li>
  * </ul>
- * Every value is copied bit for bit and the passes do the same arithmetic in the same order as on
- * the {@link ContactSet}, so the layout changes no result. Arrays grow and are reused.
+ * and {@link #anchors} holds what only the separation estimate and the warm start read: each
+ * point's narrow-phase separation and anchors. The constraints are in {@link SoftSchedule}'s
+ * order, which is equivalent to contact order. Every value is copied bit for bit and the passes
+ * do the same arithmetic as on the {@link ContactSet}, so neither layout nor order changes a
+ * result. Arrays grow and are reused.
  */
 final class SoftConstraints {
     // info, per constraint
