@@ -12,18 +12,21 @@ import java.util.Arrays;
  * gather and one scatter. The {@link ContactSet} keeps every contact at its fixed
  * {@link ContactSet#STRIDE} of 68 values, most of which only prepare, the position passes and the
  * warm-start store read, with the body slots, point counts, flags and approach velocities in
- * arrays of their own; a sweep here reads two arrays, front to back, and nothing else but the
+ * arrays of their own; a pass here reads two arrays, front to back, and nothing else but the
  * slots' velocities:
  * <ul>
  * <li>{@link #info}, per constraint: both bodies' {@link SolverBodies} slots, the point count
  * and flags, and where its values start in {@link #data};</li>
  * <li>{@link #data}, constraint after constraint with no gap (a one-point contact takes
  * {@link #HEADER} + {@link #POINT} values, not room for two points): the normal, friction,
- * restitution and masses, then per point its anchors, separations, arms, effective masses,
- * impulses and fastest approach.</li>
+ * restitution and masses, then per point its current separation, arms, effective masses,
+ * impulses and fastest approach;</li>
  * </ul>
- * Every value is copied bit for bit and the passes do the same arithmetic in the same order as on
- * the {@link ContactSet}, so the layout changes no result. Arrays grow and are reused.
+ * and {@link #anchors} holds what only the separation estimate and the warm start read: each
+ * point's narrow-phase separation and anchors. The constraints are in {@link SoftSchedule}'s
+ * order, which is equivalent to contact order. Every value is copied bit for bit and the passes
+ * do the same arithmetic as on the {@link ContactSet}, so neither layout nor order changes a
+ * result. Arrays grow and are reused.
  */
 final class SoftConstraints {
     // info, per constraint
@@ -41,6 +44,11 @@ final class SoftConstraints {
     static final int STIFF = 16;
     /** The contact bounces (restitution above zero): its fastest approach is kept. */
     static final int BOUNCY = 32;
+    /**
+     * Solved together with the next constraint, which has the same point count and shares no
+     * slot either writes ({@link SoftSchedule}, {@link PairedSoftPasses}).
+     */
+    static final int PAIRED = 64;
     // data, per constraint: the header, then POINT values per point
     static final int NORMAL_X = 0;
     static final int NORMAL_Y = 1;
@@ -76,22 +84,26 @@ final class SoftConstraints {
     static final int TURN_TB = 13;
     /** The least normal velocity a biased pass met before solving (restitution), from prepare's approach. */
     static final int APPROACH = 14;
-    /** The narrow phase's separation and the anchors about each centre of mass, world axes. */
-    static final int SEPARATION = 15;
-    static final int R_AX = 16;
-    static final int R_AY = 17;
-    static final int R_BX = 18;
-    static final int R_BY = 19;
-    static final int POINT = 20;
+    static final int POINT = 15;
+    // anchors, per point at (constraint · MAX_POINTS + point) · ANCHOR: the narrow phase's
+    // separation and the anchors about each centre of mass, world axes, which only the separation
+    // estimate and the warm start read, so the passes' stream does not carry them
+    static final int SEPARATION = 0;
+    static final int R_AX = 1;
+    static final int R_AY = 2;
+    static final int R_BX = 3;
+    static final int R_BY = 4;
+    static final int ANCHOR = 5;
 
     int[] info = new int[16 * INFO_STRIDE];
     double[] data = new double[16 * (HEADER + ContactSet.MAX_POINTS * POINT)];
+    double[] anchors = new double[16 * ContactSet.MAX_POINTS * ANCHOR];
     int count;
     /** Each constraint's contact in the {@link ContactSet}, for the scatter. */
     private int[] contact = new int[16];
 
-    /** Packs the contacts {@code order[0..n)} of {@code set}, prepared, in that order. */
-    void gather(ContactSet set, int[] order, int n) {
+    /** Packs the contacts {@code order[0..n)} of {@code set}, prepared, in that order, the first of each of its pairs marked {@link #PAIRED}. */
+    void gather(ContactSet set, int[] order, boolean[] pairedWithNext, int n) {
         reserve(n);
         count = n;
         int at = 0;
@@ -102,11 +114,11 @@ final class SoftConstraints {
             int c = j * INFO_STRIDE;
             info[c + SLOT_A] = set.slotA[k];
             info[c + SLOT_B] = set.slotB[k];
-            info[c + FLAGS] = flags(set, k, points);
+            info[c + FLAGS] = flags(set, k, points) | (pairedWithNext[j] ? PAIRED : 0);
             info[c + OFFSET] = at;
             gatherHeader(set, k, at);
             for (int i = 0; i < points; i++) {
-                gatherPoint(set, k, i, at + HEADER + i * POINT);
+                gatherPoint(set, k, i, at + HEADER + i * POINT, (j * ContactSet.MAX_POINTS + i) * ANCHOR);
             }
             at += HEADER + points * POINT;
         }
@@ -136,7 +148,7 @@ final class SoftConstraints {
         data[at + INV_INERTIA_B] = d[base + ContactSet.INV_INERTIA_B];
     }
 
-    private void gatherPoint(ContactSet set, int k, int i, int p) {
+    private void gatherPoint(ContactSet set, int k, int i, int p, int anchor) {
         double[] d = set.data;
         int from = ContactSet.point(k, i);
         data[p + CURRENT_SEPARATION] = d[from + ContactSet.SEPARATION];
@@ -154,11 +166,11 @@ final class SoftConstraints {
         data[p + TURN_TA] = d[from + ContactSet.TURN_TA];
         data[p + TURN_TB] = d[from + ContactSet.TURN_TB];
         data[p + APPROACH] = set.approachVelocity[k * ContactSet.MAX_POINTS + i];
-        data[p + SEPARATION] = d[from + ContactSet.SEPARATION];
-        data[p + R_AX] = d[from + ContactSet.R_AX];
-        data[p + R_AY] = d[from + ContactSet.R_AY];
-        data[p + R_BX] = d[from + ContactSet.R_BX];
-        data[p + R_BY] = d[from + ContactSet.R_BY];
+        anchors[anchor + SEPARATION] = d[from + ContactSet.SEPARATION];
+        anchors[anchor + R_AX] = d[from + ContactSet.R_AX];
+        anchors[anchor + R_AY] = d[from + ContactSet.R_AY];
+        anchors[anchor + R_BX] = d[from + ContactSet.R_BX];
+        anchors[anchor + R_BY] = d[from + ContactSet.R_BY];
     }
 
     /** Writes every point's accumulated and largest normal impulse and its tangent impulse back to {@code set}. */
@@ -184,6 +196,7 @@ final class SoftConstraints {
             contact = Arrays.copyOf(contact, cap);
             info = Arrays.copyOf(info, cap * INFO_STRIDE);
             data = Arrays.copyOf(data, cap * (HEADER + ContactSet.MAX_POINTS * POINT));
+            anchors = Arrays.copyOf(anchors, cap * ContactSet.MAX_POINTS * ANCHOR);
         }
     }
 }
