@@ -25,6 +25,7 @@ import spacetow.trace.TraceReader;
  * one line says how many were kept, and the exit code is 130 or 143.
  */
 class StoppedRecordingTest {
+    private static final Pattern PROGRESS = Pattern.compile("recording .*: \\d+/6390 updates .*");
     private static final Pattern KEPT = Pattern.compile("stopped by (SIG\\w+): kept (\\d+) of 6390 updates in .*");
 
     @TempDir
@@ -36,10 +37,11 @@ class StoppedRecordingTest {
         Path out = dir.resolve("stopped.mcap");
         String root = System.getProperty("spacetow.repo.root", "..");
         Path log = dir.resolve("out.txt");
+        Path err = dir.resolve("err.txt");
         Process child = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(), "-Xint",
                 "-cp", System.getProperty("java.class.path"), Main.class.getName(), "record", "--level", "3",
                 "--input", Path.of(root, "fixtures/inputs/level3-complete.txt").toString(), "--out", out.toString())
-                .redirectErrorStream(true).redirectOutput(log.toFile()).start();
+                .redirectOutput(log.toFile()).redirectError(err.toFile()).start();
         long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(60);
         while (!OutputSafetyTest.writing(out) && child.isAlive() && System.nanoTime() < deadline) {
             Thread.sleep(20);
@@ -51,6 +53,11 @@ class StoppedRecordingTest {
         List<String> lines = Files.readAllLines(log, StandardCharsets.UTF_8);
         assertEquals(signal.equals("INT") ? 130 : 143, child.exitValue(), String.join("\n", lines));
         assertEquals(1, lines.size(), "one line: " + lines);
+        // A slow start (a loaded machine, -Xint) may let the plain progress line of a run off a
+        // terminal reach standard error first; nothing else may be there.
+        for (String line : Files.readAllLines(err, StandardCharsets.UTF_8)) {
+            assertTrue(PROGRESS.matcher(line).matches(), "standard error: " + line);
+        }
         Matcher m = KEPT.matcher(lines.get(0));
         assertTrue(m.matches(), lines.get(0));
         assertEquals("SIG" + signal, m.group(1));
