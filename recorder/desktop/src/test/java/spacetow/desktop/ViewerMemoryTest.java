@@ -21,7 +21,6 @@ import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 import spacetow.input.InputScript;
-import spacetow.mcap.ChunkIndex;
 import spacetow.mcap.Compression;
 import spacetow.mcap.McapIndexedReader;
 import spacetow.mcap.ReadOptions;
@@ -41,6 +40,11 @@ import spacetow.trace.TraceRanges;
  * and every body of the state shown there equals the recorded one bit for bit. Once with a keyframe
  * every 500 updates, once without keyframes (re-simulated from the start, read a window at a time
  * all the same).
+ *
+ * <p>A window ends at the update where the bytes it decoded pass its budget, not where the file's
+ * average bytes per update say it would: a trace whose bytes lie in one stretch of updates
+ * ({@link BurstTraces}, 64 MiB in 64 updates) is played across the stretch and seeked into in a
+ * heap smaller than the stretch, indexed and unindexed, showing the recorded states.
  */
 class ViewerMemoryTest {
     /** The child's heap: the trace must be well above it. */
@@ -48,6 +52,9 @@ class ViewerMemoryTest {
     /** Boxes and updates: 80 boxes for 6000 updates make a trace of about 35 MB. */
     private static final int BODIES = 80;
     private static final int UPDATES = 6000;
+
+    /** The child's heap for the burst: below the 64 MiB of the stretch, which one window of the trace's average span holds whole. */
+    private static final int BURST_HEAP_MB = 32;
 
     @TempDir
     static Path dir;
@@ -63,19 +70,49 @@ class ViewerMemoryTest {
     @ValueSource(ints = {500, 0})
     void seeksInASmallHeapShowTheRecordedStates(int keyframeEvery) throws Exception {
         Path trace = record(keyframeEvery);
-        assertTrue(decompressedBytes(trace) > 2L * HEAP_MB << 20, "the trace is bigger than twice the child's heap");
+        assertTrue(BurstTraces.decompressedBytes(trace) > 2L * HEAP_MB << 20, "the trace is bigger than twice the child's heap");
         List<Long> targets = List.of(1L, (long) UPDATES / 2, (long) UPDATES);
         ChildJvm.Result child = ChildJvm.run(null, List.of("-Xmx" + HEAP_MB + "m", "-Djava.awt.headless=true"),
                 Seeks.class.getName(), 120, trace.toString(), targets.toString().replaceAll("[\\[\\] ]", ""));
         assertEquals(0, child.exitCode(), child.output());
-        List<String> expected = new ArrayList<>();
+        assertEquals(recordedStates(trace, targets), List.of(child.output().strip().split("\n")));
+    }
+
+    /**
+     * Seeks to before the stretch, plays across it update by update, seeks to the end and back
+     * into the stretch (resuming at the keyframe before it).
+     */
+    @ParameterizedTest(name = "indexed {0}")
+    @ValueSource(booleans = {true, false})
+    void aBurstOfLargeMessagesInAStretchIsReadWithinTheBudget(boolean indexed) throws Exception {
+        Path trace = BurstTraces.write(dir, indexed);
+        assertTrue(BurstTraces.decompressedBytes(trace) > 2L * BURST_HEAP_MB << 20,
+                "the stretch is twice the child's heap");
+        long before = BurstTraces.BURST_FIRST - 5;
+        long after = BurstTraces.BURST_LAST + 5;
+        long into = (BurstTraces.BURST_FIRST + BurstTraces.BURST_LAST) / 2;
+        ChildJvm.Result child = ChildJvm.run(null, List.of("-Xmx" + BURST_HEAP_MB + "m", "-Djava.awt.headless=true"),
+                Seeks.class.getName(), 120, trace.toString(),
+                before + ",p" + after + "," + BurstTraces.UPDATES + "," + into);
+        assertEquals(0, child.exitCode(), child.output());
+        List<Long> shown = new ArrayList<>();
+        for (long update = before; update <= after; update++) {
+            shown.add(update);
+        }
+        shown.addAll(List.of((long) BurstTraces.UPDATES, into));
+        assertEquals(recordedStates(trace, shown), List.of(child.output().strip().split("\n")));
+    }
+
+    /** The recorded states of {@code updates}, each as {@link #recorded} prints it. */
+    private static List<String> recordedStates(Path trace, List<Long> updates) throws IOException {
+        List<String> states = new ArrayList<>();
         try (McapIndexedReader reader = McapIndexedReader.open(trace)) {
             TraceHeader header = TraceRanges.header(reader);
-            for (long target : targets) {
-                expected.add(recorded(TraceRanges.read(reader, header, target, target).state(target)));
+            for (long update : updates) {
+                states.add(recorded(TraceRanges.read(reader, header, update, update).state(update)));
             }
         }
-        assertEquals(expected, List.of(child.output().strip().split("\n")));
+        return states;
     }
 
     private static Path record(int keyframeEvery) throws IOException {
@@ -85,16 +122,6 @@ class ViewerMemoryTest {
                 InputScript.parse("idle.txt", script).frames(), UPDATES, RecordingOptions.defaults()
                         .withKeyframeEvery(keyframeEvery).withCompression(Compression.NONE), out);
         return out;
-    }
-
-    private static long decompressedBytes(Path trace) throws IOException {
-        long bytes = 0;
-        try (McapIndexedReader reader = McapIndexedReader.open(trace)) {
-            for (ChunkIndex chunk : reader.summary().chunkIndexes()) {
-                bytes += chunk.uncompressedSize();
-            }
-        }
-        return bytes;
     }
 
     /** A recorded state as the child prints the state it shows: the update, then each body's id and values' bits. */
@@ -130,32 +157,42 @@ class ViewerMemoryTest {
 
     /**
      * The child: opens {@code TRACE} as the viewer does, seeks to each of {@code TARGETS}
-     * (comma-separated) and prints the dynamic and kinematic bodies of the state shown there as
-     * {@link #recorded} prints a recorded state.
+     * (comma-separated; {@code pN} plays on to update N one step at a time, showing each) and prints
+     * the dynamic and kinematic bodies of each state shown as {@link #recorded} prints a recorded
+     * state.
      */
     static final class Seeks {
         public static void main(String[] args) throws IOException {
             try (TraceWindows windows = TraceWindows.open(Path.of(args[0]), ReadOptions.defaults())) {
                 TracePlayback playback = new TracePlayback(windows);
                 for (String target : args[1].split(",")) {
-                    playback.seek(Long.parseLong(target));
-                    ViewFrame frame = playback.frame("");
-                    StringBuilder line = new StringBuilder("update " + frame.update() + ":");
-                    for (BodySnapshot body : frame.world().bodies()) {
-                        if (body.type() != BodyType.STATIC) {
-                            line.append(' ').append(body.id());
-                            for (double value : new double[] {body.x(), body.y(), body.angle(), body.vx(), body.vy(),
-                                    body.w()}) {
-                                line.append(':').append(Long.toHexString(Double.doubleToRawLongBits(value)));
-                            }
+                    if (target.startsWith("p")) {
+                        for (long end = Long.parseLong(target.substring(1)); playback.position() < end;) {
+                            playback.step();
+                            System.out.println(shown(playback.frame("")));
                         }
+                    } else {
+                        playback.seek(Long.parseLong(target));
+                        System.out.println(shown(playback.frame("")));
                     }
-                    System.out.println(line);
                 }
                 if (playback.divergedAt() != 0) {
                     System.out.println("diverged at update " + playback.divergedAt());
                 }
             }
+        }
+
+        private static String shown(ViewFrame frame) {
+            StringBuilder line = new StringBuilder("update " + frame.update() + ":");
+            for (BodySnapshot body : frame.world().bodies()) {
+                if (body.type() != BodyType.STATIC) {
+                    line.append(' ').append(body.id());
+                    for (double value : new double[] {body.x(), body.y(), body.angle(), body.vx(), body.vy(), body.w()}) {
+                        line.append(':').append(Long.toHexString(Double.doubleToRawLongBits(value)));
+                    }
+                }
+            }
+            return line.toString();
         }
     }
 }
