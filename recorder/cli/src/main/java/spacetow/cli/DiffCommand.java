@@ -94,7 +94,7 @@ final class DiffCommand implements Callable<Integer> {
                 out.println("plot: " + plot);
             }
             if (html != null) {
-                Path index = HtmlReport.write(html, "diff " + expected.getFileName() + " " + actual.getFileName(),
+                Path index = HtmlReport.write("--html", html, "diff " + expected.getFileName() + " " + actual.getFileName(),
                         DiffHtml.section(report, "diff"));
                 if (!json) {
                     out.println("html: " + index);

@@ -115,7 +115,7 @@ final class GoldenReviewCommand implements Callable<Integer> {
         }
         out.print(DiffText.render(report));
         Path dir = repo.root().resolve("target").resolve("golden-review").resolve(name);
-        Path index = HtmlReport.write(dir, "golden review " + name, DiffHtml.section(report, "golden-" + name));
+        Path index = HtmlReport.write(null, dir, "golden review " + name, DiffHtml.section(report, "golden-" + name));
         out.println("plots:  " + repo.relative(index) + " (HTML: event timeline, first divergence, error plot)");
     }
 

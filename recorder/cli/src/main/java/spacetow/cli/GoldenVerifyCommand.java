@@ -68,7 +68,7 @@ final class GoldenVerifyCommand implements Callable<Integer> {
                 throw new UserInputException(e.getMessage(), e);
             }
         }
-        reports.checkOutputs();
+        reports.checkOutputs(entries.stream().map(repo::golden).toList());
         if (html != null) {
             HtmlReport.checkOutput(html);
         }
@@ -85,7 +85,7 @@ final class GoldenVerifyCommand implements Callable<Integer> {
         out.print(reports.json ? outcome.json() : outcome.text());
         reports.writeJunit("golden", outcome.junitCases());
         if (html != null) {
-            Path index = HtmlReport.write(html, "golden verify", outcome.html());
+            Path index = HtmlReport.write("--html", html, "golden verify", outcome.html());
             if (!reports.json) {
                 out.println("html: " + index);
             }

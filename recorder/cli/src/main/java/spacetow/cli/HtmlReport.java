@@ -4,12 +4,14 @@ import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
+import java.util.List;
 import spacetow.trace.diff.HtmlPage;
 
 /**
  * {@code --html DIR}: writes a self-contained report as {@code DIR/index.html} (the directory is
- * created if its parent exists), through a temporary file and a rename.
+ * created if its parent exists). The index is an output like any other (spacetow.files.OutputFile):
+ * always replaced, but never when it is a device, a FIFO or a socket, never through a link planted
+ * at its temporary name, and never while another process writes it.
  */
 final class HtmlReport {
     static final String INDEX = "index.html";
@@ -26,19 +28,23 @@ final class HtmlReport {
         if (parent != null && !Files.isDirectory(parent)) {
             throw new UserInputException("--html " + dir + ": directory " + parent + " does not exist");
         }
+        if (Files.isDirectory(dir)) {
+            Outputs.checkReplaceable("--html", dir.resolve(INDEX), List.of());
+        }
     }
 
-    /** Writes the page and returns its path. */
-    static Path write(Path dir, String title, String body) throws IOException {
-        Files.createDirectories(dir);
-        Path index = dir.resolve(INDEX);
-        Path partial = dir.resolve(INDEX + ".partial");
+    /**
+     * Writes the page and returns its path; {@code option} names the output in errors (null when
+     * the command chose the folder itself).
+     */
+    static Path write(String option, Path dir, String title, String body) {
         try {
-            Files.writeString(partial, HtmlPage.render(title, body), StandardCharsets.UTF_8);
-            Files.move(partial, index, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-        } finally {
-            Files.deleteIfExists(partial);
+            Files.createDirectories(dir);
+        } catch (IOException e) {
+            throw Outputs.writeFailed(option, dir, e);
         }
+        Path index = dir.resolve(INDEX);
+        Outputs.replaceWhole(option, index, List.of(), HtmlPage.render(title, body).getBytes(StandardCharsets.UTF_8));
         return index;
     }
 }

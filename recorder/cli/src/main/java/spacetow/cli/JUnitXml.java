@@ -1,10 +1,8 @@
 package spacetow.cli;
 
-import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
 import java.util.List;
 import java.util.Locale;
 import spacetow.trace.diff.HtmlPage;
@@ -13,7 +11,7 @@ import spacetow.trace.diff.HtmlPage;
  * {@code --junit FILE}: the JUnit XML that CI services show as test results (the de facto schema
  * of Ant's and Surefire's reports: one {@code testsuite} of {@code testcase}s, a failed case with
  * a {@code failure} whose message is the one-line story and whose text is the full report).
- * Written to a temporary file and renamed, so CI never reads half a report.
+ * Written to a new temporary file and renamed, so CI never reads half a report.
  */
 final class JUnitXml {
     /**
@@ -32,8 +30,8 @@ final class JUnitXml {
     private JUnitXml() {
     }
 
-    /** Checks that {@code file} can be written, before any work is done. */
-    static void checkOutput(Path file) {
+    /** Checks that {@code file} can be written, before any work is done, and is none of {@code inputs}. */
+    static void checkOutput(Path file, List<Path> inputs) {
         Path parent = file.toAbsolutePath().getParent();
         if (parent != null && !Files.isDirectory(parent)) {
             throw new UserInputException("--junit " + file + ": directory " + parent + " does not exist");
@@ -41,16 +39,12 @@ final class JUnitXml {
         if (Files.isDirectory(file)) {
             throw new UserInputException("--junit " + file + " is a directory, expected a file name");
         }
+        Outputs.checkReplaceable("--junit", file, inputs);
     }
 
-    static void write(Path file, String suite, List<Case> cases) throws IOException {
-        Path partial = file.resolveSibling(file.getFileName() + ".partial");
-        try {
-            Files.writeString(partial, render(suite, cases), StandardCharsets.UTF_8);
-            Files.move(partial, file, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-        } finally {
-            Files.deleteIfExists(partial);
-        }
+    /** Writes the report as the whole of {@code file}, as any output is written (never over one of {@code inputs}). */
+    static void write(Path file, List<Path> inputs, String suite, List<Case> cases) {
+        Outputs.replaceWhole("--junit", file, inputs, render(suite, cases).getBytes(StandardCharsets.UTF_8));
     }
 
     static String render(String suite, List<Case> cases) {

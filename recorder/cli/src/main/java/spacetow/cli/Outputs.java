@@ -59,6 +59,36 @@ public final class Outputs {
         }
     }
 
+    /**
+     * Checks, before any work, that a report {@code file} written whole at the end
+     * ({@link #replaceWhole}) can be: claimed and let go at once, so that a device, a FIFO, a
+     * socket, an input or a file another process writes is refused now.
+     */
+    public static void checkReplaceable(String option, Path file, List<Path> inputs) {
+        release(claim(option, file, true, inputs), option, file);
+    }
+
+    /**
+     * Writes {@code content} as the whole of the report {@code file}, replacing it: claimed as
+     * {@link #claim} claims (never an input), written to a new temporary file and renamed.
+     */
+    public static void replaceWhole(String option, Path file, List<Path> inputs, byte[] content) {
+        OutputFile output = claim(option, file, true, inputs);
+        try {
+            writeInMemoryFirst(option, output, out -> out.write(content));
+        } finally {
+            release(output, option, file);
+        }
+    }
+
+    private static void release(OutputFile output, String option, Path file) {
+        try {
+            output.close();
+        } catch (IOException e) {
+            throw writeFailed(option, file, e);
+        }
+    }
+
     /** Where a command's own report goes: standard error when the output itself is on standard output. */
     public static PrintWriter reportStream(OutputFile out, picocli.CommandLine commandLine) {
         return out.isStandardOutput() ? commandLine.getErr() : commandLine.getOut();

@@ -45,7 +45,7 @@ final class ReplayCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        reports.checkOutputs();
+        reports.checkOutputs(List.of(file));
         TimeArgument at = from == null ? null : TimeArgument.parse("--from", from);
         if (at == null) {
             // From the start the trace is walked one chunk at a time: memory does not grow with it.

@@ -1,6 +1,5 @@
 package spacetow.cli;
 
-import java.io.IOException;
 import java.nio.file.Path;
 import java.util.List;
 import picocli.CommandLine.Option;
@@ -14,16 +13,20 @@ final class ReportOptions {
             description = "Also write a JUnit XML report (one test case per trace) to FILE, atomically.")
     Path junit;
 
-    /** Fails before any work when the report could not be written. */
-    void checkOutputs() {
+    /** The files the command reads, which the report must not replace. */
+    private List<Path> inputs = List.of();
+
+    /** Fails before any work when the report could not be written, or would replace one of {@code inputs}. */
+    void checkOutputs(List<Path> inputs) {
+        this.inputs = List.copyOf(inputs);
         if (junit != null) {
-            JUnitXml.checkOutput(junit);
+            JUnitXml.checkOutput(junit, this.inputs);
         }
     }
 
-    void writeJunit(String suite, List<JUnitXml.Case> cases) throws IOException {
+    void writeJunit(String suite, List<JUnitXml.Case> cases) {
         if (junit != null) {
-            JUnitXml.write(junit, suite, cases);
+            JUnitXml.write(junit, inputs, suite, cases);
         }
     }
 }

@@ -39,7 +39,7 @@ final class VerifyCommand implements Callable<Integer> {
 
     @Override
     public Integer call() throws IOException {
-        reports.checkOutputs();
+        reports.checkOutputs(files);
         List<JsonText.Fields> json = new ArrayList<>();
         List<JUnitXml.Case> cases = new ArrayList<>();
         List<Row> rows = new ArrayList<>();

@@ -223,6 +223,54 @@ class OutputSafetyTest {
         });
     }
 
+    /**
+     * {@code --html DIR} writes {@code DIR/index.html} as any output is written: an index that is
+     * a FIFO is refused before the work and stays a FIFO, a link planted at the old fixed temporary
+     * name is not written through, and an index another process writes is refused.
+     */
+    @Test
+    void anHtmlReportIndexIsAnOutputLikeAnyOther() throws Exception {
+        Path report = Files.createDirectory(dir.resolve("report"));
+        Path index = report.resolve("index.html");
+        String[] diff = {"diff", trace.toString(), sameTrace.toString(), "--html", report.toString()};
+        Writer writer = new Writer("diff --html", out -> List.of(diff), trace, true);
+        if (mkfifo(index)) {
+            assertRefused(report, writer, diff, "--html " + index + " is not a regular file (a device, FIFO or socket)");
+            Files.delete(index);
+        }
+        Path victim = Files.writeString(dir.resolve("victim"), "precious");
+        Files.createSymbolicLink(report.resolve("index.html.partial"), victim);
+        assertWritten(writer, run(diff), index);
+        assertEquals("precious", Files.readString(victim));
+        assertFalse(Files.isSymbolicLink(index));
+        try (OutputFile first = OutputFile.claim(index, true, List.of())) {
+            assertRefused(report, writer, diff, "index.html is in use by another process (pid ");
+        }
+    }
+
+    /**
+     * {@code --junit FILE} (replay, verify, golden verify) is an output like any other: a FIFO is
+     * refused before the work and stays one, the trace being checked is never replaced, a link
+     * planted at the old fixed temporary name is not written through.
+     */
+    @Test
+    void aJunitReportIsAnOutputLikeAnyOther() throws Exception {
+        Path report = Files.createDirectory(dir.resolve("junit"));
+        Path xml = report.resolve("replay.xml");
+        Writer writer = new Writer("replay --junit", out -> List.of("replay", trace.toString(), "--junit",
+                out.toString()), trace, true);
+        if (mkfifo(xml)) {
+            assertRefused(report, writer, writer.with(xml), "--junit " + xml + " is not a regular file (a device, FIFO");
+            Files.delete(xml);
+        }
+        assertRefused(report, writer, writer.with(trace), "is also an input (");
+        Path victim = Files.writeString(dir.resolve("victim"), "precious");
+        Files.createSymbolicLink(report.resolve("replay.xml.partial"), victim);
+        assertWritten(writer, run(writer.with(xml)), xml);
+        assertEquals("precious", Files.readString(victim));
+        assertTrue(Files.readString(xml).startsWith("<?xml"));
+    }
+
     /** Starts a long recording to {@code out} in a child JVM and returns once it is writing. */
     private Process longRecording(Path out) throws Exception {
         List<String> command = List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(), "-cp",
