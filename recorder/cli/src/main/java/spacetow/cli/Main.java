@@ -58,7 +58,7 @@ public final class Main {
         commandLine.setExitCodeExceptionMapper(Main::exitCodeFor);
         commandLine.setParameterExceptionHandler((ex, args) -> {
             // One line, like every other error: the problem, then where the usage is.
-            ex.getCommandLine().getErr().println("spacetow: " + ex.getMessage() + " (see '"
+            ex.getCommandLine().getErr().println("spacetow: " + oneLine(ex.getMessage()) + " (see '"
                     + ex.getCommandLine().getCommandSpec().qualifiedName() + " --help')");
             return ExitCode.BAD_INPUT;
         });
