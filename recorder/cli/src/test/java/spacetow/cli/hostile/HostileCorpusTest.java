@@ -26,7 +26,7 @@ import spacetow.cli.ExitCode;
 class HostileCorpusTest {
     /** Every command that reads a trace or MCAP file; {@code %s} is the file. */
     private static final List<String> READERS = List.of("replay %s", "replay %s --from 30", "verify %s", "info %s",
-            "diff CLEAN %s", "mcap doctor %s", "mcap cat %s", "mcap info %s");
+            "diff CLEAN %s", "mcap doctor %s", "mcap cat %s", "mcap info %s", "render %s --update 30 -o PICTURE");
 
     @TempDir
     static Path dir;
@@ -47,6 +47,7 @@ class HostileCorpusTest {
             Path path = dir.resolve(file[0]);
             for (String reader : READERS) {
                 lines.add(String.format(reader, path).replace("CLEAN", dir.resolve("clean.mcap").toString())
+                        .replace("PICTURE", dir.resolve("picture.png").toString())
                         .replace(' ', '\t'));
                 expected.add(new String[] {reader + " on " + file[0], file[1]});
             }
@@ -72,6 +73,7 @@ class HostileCorpusTest {
             }
         }
         assertFalse(Files.exists(dir.resolve("conflicting-channel.mcap.recovered")));
+        assertFalse(Files.exists(dir.resolve("picture.png")), "render refused every file without writing");
     }
 
     @Test
