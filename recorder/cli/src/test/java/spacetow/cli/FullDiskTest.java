@@ -98,6 +98,7 @@ class FullDiskTest {
                 new Writer("mcap conformance write", out -> List.of("mcap", "conformance", "write", json.toString(),
                         "-o", out.toString())),
                 new Writer("trace upgrade", out -> List.of("trace", "upgrade", formatOne.toString(), out.toString())),
+                new Writer("replay --junit", out -> List.of("replay", trace.toString(), "--junit", out.toString())),
                 new Writer("bench accuracy --out-dir", out -> List.of("bench", "accuracy", "--quick", "--out-dir",
                         out.toString())));
     }
