@@ -23,8 +23,8 @@ import spacetow.mcap.HostileFiles;
  * bomb is kilobytes on disk but 2 GB once expanded, so it is made where it is used.
  *
  * <p>The writing side (outputs that are devices or FIFOs, concurrent writers, symbolic links in
- * place of temporary files, full disks) gets its own generator beside this one, with its outputs
- * in their own directory, and {@link HostileCorpusTest} a matching test.
+ * place of temporary files, full disks) is made where it is used, by the tests that run every
+ * writing command against it: spacetow.cli.OutputSafetyTest and spacetow.cli.FullDiskTest.
  *
  * <p>Run by hand: {@code java -cp <test classpath> spacetow.cli.hostile.HostileCorpus DIR}.
  */
