@@ -11,9 +11,9 @@ import java.nio.file.LinkOption;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.nio.file.StandardOpenOption;
+import java.util.Arrays;
 import java.util.HashSet;
 import java.util.Set;
-import java.util.UUID;
 
 /**
  * An advisory lock that one process at a time holds through a lock file, for as long as a run
@@ -63,7 +63,7 @@ public final class ExclusiveLock implements AutoCloseable {
     }
 
     private static ExclusiveLock lock(Path file, String guarded) throws IOException {
-        String token = ProcessHandle.current().pid() + " " + UUID.randomUUID();
+        String token = ProcessHandle.current().pid() + " " + RandomHex.digits(16);
         for (int attempt = 0; attempt < ATTEMPTS; attempt++) {
             FileChannel channel = open(file, guarded);
             FileLock lock = tryLock(channel);
@@ -71,9 +71,9 @@ public final class ExclusiveLock implements AutoCloseable {
                 channel.close();
                 throw inUse(guarded, holder(file));
             }
-            writeToken(file, guarded, channel, lock, token);
+            byte[] written = writeToken(file, guarded, channel, lock, token);
             FileChannel readBack = openExisting(file);
-            if (readBack != null && token.equals(read(readBack))) {
+            if (readBack != null && readsBack(readBack, written, channel)) {
                 return new ExclusiveLock(file, channel, readBack, lock);
             }
             // The file was removed by the holder that just released it: lock the one now at the path.
@@ -87,15 +87,18 @@ public final class ExclusiveLock implements AutoCloseable {
     }
 
     /**
-     * Writes this holder's token into the locked file. When that fails (a full disk), the lock is
-     * let go and the file removed if it is still empty, which every holder's file is not: a failed
-     * run leaves no lock file behind and never removes another holder's.
+     * Writes this holder's token over the start of the locked file (what is left after it, of a
+     * longer token of a killed run, is cut off once the token has been read back) and returns its
+     * bytes. When that fails (a full disk), the lock is let go and the file removed if it is still
+     * empty, which every holder's file is not: a failed run leaves no lock file behind and never
+     * removes another holder's.
      */
-    private static void writeToken(Path file, String guarded, FileChannel channel, FileLock lock, String token)
+    private static byte[] writeToken(Path file, String guarded, FileChannel channel, FileLock lock, String token)
             throws IOException {
+        byte[] bytes = token.getBytes(StandardCharsets.UTF_8);
         try {
-            channel.truncate(0);
-            channel.write(ByteBuffer.wrap(token.getBytes(StandardCharsets.UTF_8)), 0);
+            channel.write(ByteBuffer.wrap(bytes), 0);
+            return bytes;
         } catch (IOException e) {
             try {
                 if (Files.size(file) == 0) {
@@ -129,10 +132,22 @@ public final class ExclusiveLock implements AutoCloseable {
         }
     }
 
-    private static String read(FileChannel channel) throws IOException {
+    /**
+     * Whether the file at the path starts with the token just written through {@code locked}:
+     * then the path leads to the locked file (the token is this holder's alone). A longer
+     * content is a killed run's token under this one, cut off here so the file holds the token alone.
+     */
+    private static boolean readsBack(FileChannel readBack, byte[] token, FileChannel locked) throws IOException {
         ByteBuffer buffer = ByteBuffer.allocate(256);
-        channel.read(buffer, 0);
-        return new String(buffer.array(), 0, buffer.position(), StandardCharsets.UTF_8);
+        readBack.read(buffer, 0);
+        if (buffer.position() < token.length
+                || !Arrays.equals(buffer.array(), 0, token.length, token, 0, token.length)) {
+            return false;
+        }
+        if (buffer.position() > token.length) {
+            locked.truncate(token.length);
+        }
+        return true;
     }
 
     private static FileLock tryLock(FileChannel channel) throws IOException {

@@ -18,7 +18,6 @@ import java.util.Collections;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Set;
-import java.util.UUID;
 
 /**
  * One output of a command, claimed before the work starts and written safely:
@@ -92,7 +91,6 @@ public final class OutputFile implements AutoCloseable {
      */
     public static OutputFile claim(Path target, boolean replace, Collection<Path> inputs) throws IOException {
         Path destination = OutputChecks.destination(target);
-        OutputChecks.requireReplaceable(target, destination);
         ExclusiveLock lock = ExclusiveLock.acquire(lockFile(destination), target.toString());
         try {
             OutputChecks.requireAllowed(target, destination, replace, inputs);
@@ -200,9 +198,7 @@ public final class OutputFile implements AutoCloseable {
         } catch (IOException e) {
             throw e instanceof OutputWriteException ? e : new OutputWriteException(target, e);
         }
-        // Checked again under the lock: a program that does not take it may have made a file meanwhile.
-        OutputChecks.requireReplaceable(target, destination);
-        OutputChecks.requireAbsentUnlessReplacing(target, destination, replace);
+        OutputChecks.requireStillReplaceable(target, destination, replace);
         try {
             Files.move(partial, destination, StandardCopyOption.ATOMIC_MOVE);
         } catch (IOException e) {
@@ -313,7 +309,7 @@ public final class OutputFile implements AutoCloseable {
     private FileChannel createBeside(String suffix, StandardOpenOption... modes) throws IOException {
         for (int attempt = 0; ; attempt++) {
             Path candidate = destination.resolveSibling(destination.getFileName() + "."
-                    + UUID.randomUUID().toString().substring(0, 8) + "." + suffix);
+                    + RandomHex.digits(8) + "." + suffix);
             try {
                 Set<java.nio.file.OpenOption> options = new LinkedHashSet<>(List.of(modes));
                 options.add(StandardOpenOption.CREATE_NEW);

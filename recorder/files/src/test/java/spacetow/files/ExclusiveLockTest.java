@@ -30,6 +30,18 @@ class ExclusiveLockTest {
     }
 
     @Test
+    void aLongerTokenLeftByAKilledRunIsReplacedByTheNewHoldersAlone() throws IOException {
+        Path file = dir.resolve(".lock");
+        Files.writeString(file, "4194304 0c8e4f0e-5d1c-4b0a-9a55-6d7e1f2a3b4c");
+        try (ExclusiveLock held = ExclusiveLock.acquire(file, dir.toString())) {
+            // Read as another process would (this one's descriptors of the file are the lock's own).
+            assertTrue(Files.readString(file).matches(ProcessHandle.current().pid() + " [0-9a-f]{16}"),
+                    Files.readString(file));
+        }
+        assertFalse(Files.exists(file));
+    }
+
+    @Test
     void aLockInAFolderThatCannotBeWrittenIsRefusedAsNotWritable() {
         OutputRefusedException e = assertThrows(OutputRefusedException.class,
                 () -> ExclusiveLock.acquire(dir.resolve("missing").resolve(".lock"), dir.toString()));
