@@ -9,8 +9,9 @@ import java.util.concurrent.locks.LockSupport;
 import spacetow.mcap.McapWriter;
 
 /**
- * Hands a recording's messages to a thread of their own, which builds the chunks, compresses
- * them and writes the file, so the simulating thread only encodes. That thread also keeps the
+ * Hands a recording's messages to a thread of their own ({@link WriterThreads}: a thread kept
+ * from an earlier file, or a new one), which builds the chunks, compresses them and writes the
+ * file, so the simulating thread only encodes. That thread also keeps the
  * crash-safety promise: a message is in the file (its chunk closed and written) at most
  * {@code flushNanos} of wall time after it was handed over, even while the simulation is slow or
  * stalled. Chunks therefore close by wall time as well as by size, so two recordings of one run
@@ -63,8 +64,11 @@ final class BackgroundMcapWriter implements AutoCloseable {
     private final int ringBytes;
     private MessageRing ring;
     private final long wakeBytes;
-    private final Thread thread;
-    /** CPU time of every writing thread that has ended, for {@code bench record} (a counter only: it changes nothing). */
+    /** The thread writing this file ({@link WriterThreads}), once it has started; it may write other files afterwards. */
+    private volatile Thread writer;
+    /** Counted down when the writing of this file has ended, completed or failed. */
+    private final CountDownLatch done = new CountDownLatch(1);
+    /** CPU time the writing threads spent on every file written so far, for {@code bench record} (a counter only: it changes nothing). */
     private static final LongAdder WRITER_CPU_NANOS = new LongAdder();
 
     private final CountDownLatch started = new CountDownLatch(1);
@@ -78,7 +82,7 @@ final class BackgroundMcapWriter implements AutoCloseable {
     private volatile IOException failure;
 
     /**
-     * Starts the writing thread, which first makes the ring and the file's writer through
+     * Hands the file to a writing thread, which first makes the ring and the file's writer through
      * {@code opening} (the records before any message written to it) and flushes, which
      * {@link #awaitOpened} waits for; from then on only this class writes the file. After
      * {@link #finish} has written the footer the thread calls {@code completion}.
@@ -97,9 +101,7 @@ final class BackgroundMcapWriter implements AutoCloseable {
         this.flushNanos = flushNanos;
         this.ringBytes = ringBytes;
         this.wakeBytes = ringBytes / 4;
-        this.thread = new Thread(this::run, "trace-writer");
-        thread.setDaemon(true);
-        thread.start();
+        WriterThreads.executor().execute(this::run);
     }
 
     /**
@@ -122,12 +124,12 @@ final class BackgroundMcapWriter implements AutoCloseable {
             ring.publish(channelId, sequence, logTime, data, from, piece, from + piece == length);
             from += piece;
             if (writerParked && ring.backlog() >= wakeBytes) {
-                LockSupport.unpark(thread);
+                wakeWriter();
             }
         } while (from < length);
     }
 
-    /** The CPU time all finished writing threads took, in nanoseconds. */
+    /** The CPU time the writing threads spent on the files whose writing has ended, in nanoseconds. */
     static long writerCpuNanos() {
         return WRITER_CPU_NANOS.sum();
     }
@@ -166,7 +168,19 @@ final class BackgroundMcapWriter implements AutoCloseable {
 
     private void requestFinish() {
         finishRequested = true;
-        LockSupport.unpark(thread);
+        wakeWriter();
+    }
+
+    /**
+     * Wakes the writing thread if it is parked on this file. Before it has started there is no one
+     * to wake (it looks at the ring and {@link #finishRequested} before it first parks); a wake-up
+     * that reaches it after this file is done only makes another file's writer look once more.
+     */
+    private void wakeWriter() {
+        Thread thread = writer;
+        if (thread != null) {
+            LockSupport.unpark(thread);
+        }
     }
 
     private void awaitRoom(int space) throws IOException {
@@ -174,10 +188,10 @@ final class BackgroundMcapWriter implements AutoCloseable {
         try {
             while (!ring.hasRoom(space)) {
                 checkFailure();
-                if (!thread.isAlive()) {
+                if (done.getCount() == 0) {
                     throw new IOException("trace writer stopped with messages still to write");
                 }
-                LockSupport.unpark(thread);
+                wakeWriter();
                 LockSupport.parkNanos(this, ROOM_POLL_NANOS);
                 if (Thread.interrupted()) {
                     Thread.currentThread().interrupt();
@@ -190,6 +204,19 @@ final class BackgroundMcapWriter implements AutoCloseable {
     }
 
     private void run() {
+        writer = Thread.currentThread();
+        long cpu0 = ManagementFactory.getThreadMXBean().getCurrentThreadCpuTime();
+        try {
+            write();
+        } finally {
+            WRITER_CPU_NANOS.add(ManagementFactory.getThreadMXBean().getCurrentThreadCpuTime() - cpu0);
+            writer = null;
+            done.countDown();
+        }
+    }
+
+    /** The writing thread's work for this file: the opening, every message, the footer and the completion. */
+    private void write() {
         long deadline = 0;
         boolean unflushed = false;
         try {
@@ -218,7 +245,6 @@ final class BackgroundMcapWriter implements AutoCloseable {
                     if (complete) {
                         completion.complete();
                     }
-                    WRITER_CPU_NANOS.add(ManagementFactory.getThreadMXBean().getCurrentThreadCpuTime());
                     return;
                 }
                 if (unflushed && System.nanoTime() - deadline >= 0) {
@@ -272,7 +298,7 @@ final class BackgroundMcapWriter implements AutoCloseable {
 
     private void join() throws IOException {
         try {
-            thread.join();
+            done.await();
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             throw new InterruptedIOException("interrupted while finishing the trace");
