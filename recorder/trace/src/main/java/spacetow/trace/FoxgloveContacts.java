@@ -1,7 +1,6 @@
 package spacetow.trace;
 
 import crappy.dynamics.ContactPoint;
-import crappy.math.DMath;
 import foxglove.ArrowPrimitiveOuterClass.ArrowPrimitive;
 import foxglove.KeyValuePairOuterClass.KeyValuePair;
 import foxglove.SceneEntityOuterClass.SceneEntity;
@@ -32,8 +31,12 @@ final class FoxgloveContacts {
     private FoxgloveContacts() {
     }
 
-    /** Encodes the update's arrows into {@code into} (cleared first); {@code text} is a reused builder. */
-    static void arrows(long logTime, long update, List<ContactPoint> points, ProtoBuffer into, StringBuilder text) {
+    /**
+     * Encodes the update's arrows into {@code into} (cleared first); {@code text} is a reused
+     * builder, {@code normals} keeps each point's rotation by its index.
+     */
+    static void arrows(long logTime, long update, List<ContactPoint> points, Rotations normals, ProtoBuffer into,
+            StringBuilder text) {
         into.clear();
         int entity = FoxgloveProto.beginEntity(logTime, ENTITY_ID, into);
         int pair = into.beginMessage(SceneEntity.METADATA_FIELD_NUMBER);
@@ -45,8 +48,8 @@ final class FoxgloveContacts {
             ContactPoint p = points.get(i);
             int arrow = into.beginMessage(SceneEntity.ARROWS_FIELD_NUMBER);
             // An arrow points along its pose's x axis: the pose sits at the point, turned to the normal about z.
-            FoxgloveProto.pose(ArrowPrimitive.POSE_FIELD_NUMBER, p.x(), p.y(), DMath.atan2(p.normalY(), p.normalX()),
-                    into);
+            normals.direction(i, p.normalX(), p.normalY());
+            FoxgloveProto.pose(ArrowPrimitive.POSE_FIELD_NUMBER, p.x(), p.y(), normals.z(i), normals.w(i), into);
             into.raw(p.separation() <= 0.0 ? TOUCHING : SPECULATIVE);
             into.endMessage(arrow);
         }

@@ -38,8 +38,8 @@ final class FoxgloveOutlines {
         return bytes;
     }
 
-    /** The body's outline in its own frame, placed by its pose; polygons and circles closed. */
-    void line(int id, Shape shape, double[] color, double x, double y, double angle, ProtoBuffer into) {
+    /** The body's outline in its own frame, placed at (x, y) turned by its rotation in {@code rotations}; polygons and circles closed. */
+    void line(int id, Shape shape, double[] color, double x, double y, Rotations rotations, ProtoBuffer into) {
         grow(id);
         if (shapes[id] != shape || colors[id] != color) {
             fields[id] = fieldsAfterPose(shape, color);
@@ -49,7 +49,7 @@ final class FoxgloveOutlines {
         int line = into.beginMessage(SceneEntity.LINES_FIELD_NUMBER);
         into.uint64(LinePrimitive.TYPE_FIELD_NUMBER, closed(shape) ? LinePrimitive.Type.LINE_LOOP_VALUE
                 : LinePrimitive.Type.LINE_STRIP_VALUE);
-        FoxgloveProto.pose(LinePrimitive.POSE_FIELD_NUMBER, x, y, angle, into);
+        FoxgloveProto.pose(LinePrimitive.POSE_FIELD_NUMBER, x, y, rotations.z(id), rotations.w(id), into);
         into.raw(fields[id]);
         into.endMessage(line);
     }

@@ -26,7 +26,7 @@ import spacetow.game.GameEvent;
  * moving body on {@code /foxglove/transforms} (frame {@code world} to a frame named after the
  * body's role, so a panel can follow {@code ship}), each game event on {@code /foxglove/log}, and
  * the contact arrows ({@link FoxgloveContacts}). Only for viewing: replays never read them.
- * Trigonometry goes through {@link DMath}, so the bytes are reproducible.
+ * Trigonometry goes through {@link DMath} ({@link Rotations}), so the bytes are reproducible.
  *
  * <p>Every message is encoded by hand into a {@link ProtoBuffer}, as the generated classes would
  * serialise it: fields in number order, zeros left out, every sub-message that the builders set
@@ -55,12 +55,14 @@ final class FoxgloveProto {
     static void level(BodyStates bodies, ProtoBuffer into) {
         into.clear();
         FoxgloveOutlines outlines = new FoxgloveOutlines();
+        Rotations rotations = new Rotations();
         int entity = beginEntity(0, LEVEL, into);
         metadata(ROLE_KEY, LEVEL, into);
         for (int i = 0, n = bodies.bodyCount(); i < n; i++) {
             if (bodies.type(i) == BodyType.STATIC) {
-                outlines.line(bodies.id(i), bodies.shape(i), LEVEL_COLOR, bodies.x(i), bodies.y(i), bodies.angle(i),
-                        into);
+                int id = bodies.id(i);
+                rotations.angle(id, bodies.angle(i));
+                outlines.line(id, bodies.shape(i), LEVEL_COLOR, bodies.x(i), bodies.y(i), rotations, into);
             }
         }
         into.endMessage(entity);
@@ -69,9 +71,11 @@ final class FoxgloveProto {
     /**
      * Frame {@code world} to each moving body's frame, named after its role, encoded into
      * {@code into} (cleared first) from the read-out of the update's bodies, as the generated
-     * {@code FrameTransforms} would serialise it: every sub-message present, zeros left out.
+     * {@code FrameTransforms} would serialise it: every sub-message present, zeros left out. The
+     * rotations are those the update's scene computed ({@link Rotations}, by body id).
      */
-    static void transforms(long logTime, BodyStates bodies, RoleBytes roles, Simulation simulation, ProtoBuffer into) {
+    static void transforms(long logTime, BodyStates bodies, RoleBytes roles, Simulation simulation,
+            Rotations rotations, ProtoBuffer into) {
         into.clear();
         for (int i = 0, n = bodies.bodyCount(); i < n; i++) {
             if (bodies.type(i) == BodyType.STATIC) {
@@ -85,7 +89,9 @@ final class FoxgloveProto {
             into.dbl(Vector3.X_FIELD_NUMBER, bodies.x(i));
             into.dbl(Vector3.Y_FIELD_NUMBER, bodies.y(i));
             into.endMessage(translation);
-            rotation(FrameTransform.ROTATION_FIELD_NUMBER, bodies.angle(i), into);
+            int id = bodies.id(i);
+            rotations.angle(id, bodies.angle(i));
+            rotation(FrameTransform.ROTATION_FIELD_NUMBER, rotations.z(id), rotations.w(id), into);
             into.endMessage(transform);
         }
     }
@@ -136,23 +142,25 @@ final class FoxgloveProto {
         into.endMessage(pair);
     }
 
-    /** A pose in the plane: position (x, y, 0), rotation by {@code angle} about z. */
-    static void pose(int field, double x, double y, double angle, ProtoBuffer into) {
+    /**
+     * A pose in the plane: position (x, y, 0), rotation about z by the quaternion (0, 0, qz, qw)
+     * ({@link Rotations}; the identity is qz = 0, qw = 1, what sin and cos of 0 are).
+     */
+    static void pose(int field, double x, double y, double qz, double qw, ProtoBuffer into) {
         int pose = into.beginMessage(field);
         int position = into.beginMessage(Pose.POSITION_FIELD_NUMBER);
         into.dbl(Vector3.X_FIELD_NUMBER, x);
         into.dbl(Vector3.Y_FIELD_NUMBER, y);
         into.endMessage(position);
-        rotation(Pose.ORIENTATION_FIELD_NUMBER, angle, into);
+        rotation(Pose.ORIENTATION_FIELD_NUMBER, qz, qw, into);
         into.endMessage(pose);
     }
 
-    /** The quaternion of a rotation by {@code angle} about z: (0, 0, sin(angle/2), cos(angle/2)). */
-    private static void rotation(int field, double angle, ProtoBuffer into) {
+    /** The quaternion (0, 0, qz, qw) of a rotation about z. */
+    private static void rotation(int field, double qz, double qw, ProtoBuffer into) {
         int rotation = into.beginMessage(field);
-        double half = angle * 0.5;
-        into.dbl(Quaternion.Z_FIELD_NUMBER, DMath.sin(half));
-        into.dbl(Quaternion.W_FIELD_NUMBER, DMath.cos(half));
+        into.dbl(Quaternion.Z_FIELD_NUMBER, qz);
+        into.dbl(Quaternion.W_FIELD_NUMBER, qw);
         into.endMessage(rotation);
     }
 

@@ -30,8 +30,9 @@ final class FoxgloveScene {
     private int shownCount;
     private int[] now = new int[16];
 
-    /** Encodes the update's scene into {@code into} (cleared first). */
-    void moving(long logTime, BodyStates bodies, RoleBytes roles, Simulation simulation, ProtoBuffer into) {
+    /** Encodes the update's scene into {@code into} (cleared first), each body's rotation through {@code rotations}. */
+    void moving(long logTime, BodyStates bodies, RoleBytes roles, Simulation simulation, Rotations rotations,
+            ProtoBuffer into) {
         into.clear();
         int nowCount = movingIds(bodies);
         deletions(logTime, nowCount, into);
@@ -42,8 +43,8 @@ final class FoxgloveScene {
             int id = bodies.id(i);
             int entity = FoxgloveProto.beginEntity(logTime, outlines.entityId(id), into);
             FoxgloveProto.metadata(FoxgloveProto.ROLE_KEY, roles.of(simulation, id, bodies.tags(i)), into);
-            outlines.line(id, bodies.shape(i), FoxgloveProto.BODY_COLOR, bodies.x(i), bodies.y(i), bodies.angle(i),
-                    into);
+            rotations.angle(id, bodies.angle(i));
+            outlines.line(id, bodies.shape(i), FoxgloveProto.BODY_COLOR, bodies.x(i), bodies.y(i), rotations, into);
             into.endMessage(entity);
         }
         connectors(logTime, bodies, into);
@@ -134,7 +135,7 @@ final class FoxgloveScene {
     private static int beginLineList(ProtoBuffer into) {
         int line = into.beginMessage(SceneEntity.LINES_FIELD_NUMBER);
         into.uint64(LinePrimitive.TYPE_FIELD_NUMBER, LinePrimitive.Type.LINE_LIST_VALUE);
-        FoxgloveProto.pose(LinePrimitive.POSE_FIELD_NUMBER, 0.0, 0.0, 0.0, into);
+        FoxgloveProto.pose(LinePrimitive.POSE_FIELD_NUMBER, 0.0, 0.0, 0.0, 1.0, into);
         into.dbl(LinePrimitive.THICKNESS_FIELD_NUMBER, SEGMENT_THICKNESS);
         return line;
     }

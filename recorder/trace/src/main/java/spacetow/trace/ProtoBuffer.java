@@ -1,5 +1,8 @@
 package spacetow.trace;
 
+import java.lang.invoke.MethodHandles;
+import java.lang.invoke.VarHandle;
+import java.nio.ByteOrder;
 import java.nio.charset.StandardCharsets;
 import java.util.Arrays;
 import java.util.List;
@@ -18,6 +21,9 @@ final class ProtoBuffer {
     private static final int VARINT = 0;
     private static final int FIXED64 = 1;
     private static final int LENGTH_DELIMITED = 2;
+    /** Eight bytes of the array as one little-endian long: a fixed64 or double field's value in one store. */
+    private static final VarHandle LITTLE_ENDIAN_LONG = MethodHandles.byteArrayViewVarHandle(long[].class,
+            ByteOrder.LITTLE_ENDIAN);
 
     private byte[] bytes = new byte[1 << 12];
     private int size;
@@ -230,6 +236,11 @@ final class ProtoBuffer {
 
     private void varint(long value) {
         ensure(10);
+        if ((value & ~0x7FL) == 0) {
+            // Most varints here are one byte: every tag, small lengths, counts and ids.
+            bytes[size++] = (byte) value;
+            return;
+        }
         long v = value;
         while ((v & ~0x7FL) != 0) {
             bytes[size++] = (byte) ((v & 0x7F) | 0x80);
@@ -240,9 +251,8 @@ final class ProtoBuffer {
 
     private void raw64(long value) {
         ensure(8);
-        for (int i = 0; i < 8; i++) {
-            bytes[size++] = (byte) (value >>> (8 * i));
-        }
+        LITTLE_ENDIAN_LONG.set(bytes, size, value);
+        size += 8;
     }
 
     private static int varintSize(long value) {

@@ -65,6 +65,10 @@ final class ProtobufTraceWriter implements TraceOutput {
     /** The update {@link #bodies} were read for (-1: none yet). */
     private long bodiesUpdate = -1;
     private final FoxgloveScene foxgloveScene = new FoxgloveScene();
+    /** The bodies' rotations (by id), shared by the scene and the transforms of an update. */
+    private final Rotations bodyRotations = new Rotations();
+    /** The contact arrows' rotations, by the point's index in its update. */
+    private final Rotations normalRotations = new Rotations();
     /** Reused for the update number of the contact arrows' metadata. */
     private final StringBuilder updateText = new StringBuilder();
 
@@ -213,9 +217,9 @@ final class ProtobufTraceWriter implements TraceOutput {
         long time = logTime(update);
         writeBuffer(TraceChannel.STATE, time);
         if (options.foxglove()) {
-            foxgloveScene.moving(time, bodies, roles, simulation, buffer);
+            foxgloveScene.moving(time, bodies, roles, simulation, bodyRotations, buffer);
             writeBuffer(TraceChannel.FOXGLOVE_SCENE, time);
-            FoxgloveProto.transforms(time, bodies, roles, simulation, buffer);
+            FoxgloveProto.transforms(time, bodies, roles, simulation, bodyRotations, buffer);
             writeBuffer(TraceChannel.FOXGLOVE_TRANSFORMS, time);
         }
     }
@@ -252,7 +256,7 @@ final class ProtobufTraceWriter implements TraceOutput {
         ContactProto.encode(update, points, bodies, roles, simulation, buffer);
         writeBuffer(TraceChannel.CONTACTS, time);
         if (options.foxglove()) {
-            FoxgloveContacts.arrows(time, update, points, buffer, updateText);
+            FoxgloveContacts.arrows(time, update, points, normalRotations, buffer, updateText);
             writeBuffer(TraceChannel.FOXGLOVE_CONTACTS, time);
         }
     }

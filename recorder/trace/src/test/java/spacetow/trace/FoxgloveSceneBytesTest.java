@@ -50,6 +50,8 @@ class FoxgloveSceneBytesTest {
         Simulation simulation = Simulations.build(run);
         FoxgloveBuilders builders = new FoxgloveBuilders();
         FoxgloveScene scene = new FoxgloveScene();
+        Rotations rotations = new Rotations();
+        Rotations normals = new Rotations();
         BodyStates bodies = new BodyStates();
         RoleBytes roles = new RoleBytes();
         ProtoBuffer buffer = new ProtoBuffer();
@@ -69,14 +71,14 @@ class FoxgloveSceneBytesTest {
                         Arrays.copyOf(buffer.array(), buffer.size()), where + "/foxglove/level");
             }
             byte[] expected = builders.moving(time, simulation.snapshot(), simulation);
-            scene.moving(time, bodies, roles, simulation, buffer);
+            scene.moving(time, bodies, roles, simulation, rotations, buffer);
             assertArrayEquals(expected, Arrays.copyOf(buffer.array(), buffer.size()), where + "/foxglove/scene");
             SceneUpdate decoded = SceneUpdate.parseFrom(expected);
             maxEntities = Math.max(maxEntities, decoded.getEntitiesCount());
             deletions += decoded.getDeletionsCount();
 
             List<ContactPoint> points = simulation.contactPoints();
-            FoxgloveContacts.arrows(time, k, points, buffer, text);
+            FoxgloveContacts.arrows(time, k, points, normals, buffer, text);
             assertArrayEquals(FoxgloveBuilders.arrows(time, k, points), Arrays.copyOf(buffer.array(), buffer.size()),
                     where + "/foxglove/contacts with " + points.size() + " points");
             if (points.isEmpty()) {
