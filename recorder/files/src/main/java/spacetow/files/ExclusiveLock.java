@@ -187,7 +187,10 @@ public final class ExclusiveLock implements AutoCloseable {
     public void close() throws IOException {
         synchronized (HELD) {
             try {
-                Files.deleteIfExists(file);
+                // Not deleteIfExists, which reads the file's status first: the holder's file is there.
+                Files.delete(file);
+            } catch (NoSuchFileException e) {
+                // Removed by someone else meanwhile: nothing is left behind either way.
             } finally {
                 try {
                     lock.release();
