@@ -25,8 +25,11 @@ import spacetow.input.InputScript;
  * reported apart, not counted; CPU time, since the machines this runs on are shared and wall time
  * is disturbed far more), the bytes allocated per update on the simulating thread beyond the plain
  * run, format 2's size against format 1's (per moving body per update, and per simulated minute),
- * and replay plus verify speed of both formats. Each figure is the median of {@code runs} after
- * one warm-up round; a last row records a long play (a crash every 10 s) once, for its bytes per
+ * and replay plus verify speed of both formats. Each figure is the median of {@code runs}
+ * measurements after one warm-up measurement; a measurement repeats a run shorter than
+ * {@link #MIN_SAMPLE_NANOS} of CPU, alternately plain and recorded, until its plain runs have
+ * taken that long, and takes the means (a ratio is still whole recordings against whole plain
+ * runs, on the simulating thread); a last row records a long play (a crash every 10 s) once, for its bytes per
  * simulated minute. A second table splits the cost into setup and steady state (CPU and bytes the
  * recording adds per update between updates N/4 and 3N/4, against the encoded message bytes),
  * the writer thread's CPU, wall times, and each row's target and whether it is met. Clocks are
@@ -48,6 +51,11 @@ public final class RecordBench {
     private static final double DEFAULT_TARGET = 1.15;
     private static final double FAST_TARGET = 1.5;
     private static final double TWO_BODY_US = 1.5;
+    /**
+     * The least CPU time of the plain runs in one measurement (100 ms): a run shorter than that is
+     * repeated, alternately with its recording, until its repetitions have taken that long.
+     */
+    static final long MIN_SAMPLE_NANOS = 100_000_000L;
 
     private RecordBench() {
     }
@@ -82,15 +90,17 @@ public final class RecordBench {
         }
         out.println("level1 +c = level 1 recorded with --contacts (format 1 has no contacts: its v1 column is without);"
                 + " +f, +fc = also with --foxglove (as for the viewer; format 1's Foxglove channels are JSON);"
-                + " plain, record: CPU ms of the simulating thread (median); us/update = (record - plain) / updates;"
+                + " plain, record: CPU ms of the simulating thread (median of the measurements, each the mean of"
+                + " its repetitions: reps, second table); us/update = (record - plain) / updates;"
                 + " replay = read + re-simulate + compare, wall ms; alloc = bytes allocated per update on the"
                 + " simulating thread beyond the plain run, setup included; KiB/min = format-2 KiB per simulated"
                 + " minute; " + SCENE_BODIES + " body = circles raining into a box for " + SCENE_UPDATES + " updates;"
                 + " long play (last) = level 1 for " + LONG_PLAY_UPDATES / 3000 + " simulated minutes with a crash"
                 + " every 10 s (the key presses of bench long-play), measured once");
         out.println();
-        out.printf(Locale.ROOT, "%-9s %-7s %8s %9s %10s %9s %9s %9s %9s %8s %-17s %s%n", "run", "preset", "setup ms",
-                "steady us", "steady B/u", "msg B/u", "writer ms", "wall pl", "wall rec", "wall x", "target", "met");
+        out.printf(Locale.ROOT, "%-9s %-7s %8s %9s %10s %9s %9s %9s %9s %8s %5s %-17s %s%n", "run", "preset",
+                "setup ms", "steady us", "steady B/u", "msg B/u", "writer ms", "wall pl", "wall rec", "wall x", "reps",
+                "target", "met");
         measured.forEach((bench, figures) -> bench.printDetail(out, figures));
         out.println("setup = the recording's cost outside its steady state on the simulating thread (claiming"
                 + " and releasing the output, starting the writer thread, the scene, keyframes outside the window,"
@@ -101,7 +111,9 @@ public final class RecordBench {
                 + " updates N/4 and 3N/4 (keyframes in that window included); msg B/u = encoded message bytes per"
                 + " update, the bound on steady B/u; writer ms = CPU of the writer thread (file, opening records,"
                 + " chunks, compression, sync, rename); wall pl, wall rec = wall ms plain and recorded, wall x their ratio (the"
-                + " writer thread competes for the cores here); target: overhead (record / plain) and, for the"
+                + " writer thread competes for the cores here); reps = plain runs and recordings, alternately, in each"
+                + " measurement (median), as many as make the plain runs take " + MIN_SAMPLE_NANOS / 1_000_000
+                + " ms of CPU, every figure but replay their mean; target: overhead (record / plain) and, for the"
                 + " 2-body level, us/update of the first table; met: both, and steady B/u <= msg B/u");
         out.println();
         out.println("long play (columns of the first table):");
@@ -133,43 +145,75 @@ public final class RecordBench {
             return dir.resolve(label.replace(' ', '-').replace("+", "") + "-" + preset + "-v" + version + ".mcap");
         }
 
-        /** Medians of {@code runs} measurements (see {@link Figures}). */
+        /**
+         * Medians of {@code runs} measurements (see {@link Figures}). Each measurement repeats the
+         * plain run and the recording, one after the other, until the plain runs have taken
+         * {@link #MIN_SAMPLE_NANOS} of CPU (a longer run once), and takes the means of the
+         * repetitions: a run of a few milliseconds is then measured over at least that long, and
+         * the plain runs and the recordings it compares ran interleaved, under the same conditions.
+         */
         Figures measure(Path dir, int runs) throws IOException {
             long[][] figures = new long[Figures.COUNT][runs];
             RecordingOptions options = RecordingOptions.defaults().withContacts(contacts).withFoxglove(foxglove);
-            long from = updates / 4;
-            long to = 3 * updates / 4;
             for (int r = 0; r < runs; r++) {
-                long[] plainMarks = new long[4];
-                long w0 = System.nanoTime();
-                long a0 = THREADS.getCurrentThreadAllocatedBytes();
-                long t0 = THREADS.getCurrentThreadCpuTime();
-                Simulation s = Simulations.build(run);
-                for (int k = 0; k < updates; k++) {
-                    mark(k + 1, from, to, plainMarks);
-                    s.step(k < frames.size() ? frames.get(k) : InputFrame.NONE);
+                long[] sums = new long[Figures.COUNT];
+                int repetitions = 0;
+                do {
+                    long[] f = plainAndRecorded(dir, options);
+                    for (int i = 0; i < f.length; i++) {
+                        sums[i] += f[i];
+                    }
+                    repetitions++;
+                } while (sums[0] < MIN_SAMPLE_NANOS);
+                for (int i = 0; i < sums.length; i++) {
+                    figures[i][r] = sums[i] / repetitions;
                 }
-                long t1 = THREADS.getCurrentThreadCpuTime();
-                long a1 = THREADS.getCurrentThreadAllocatedBytes();
-                long w1 = System.nanoTime();
-                long[] recordMarks = new long[4];
-                long writer0 = BackgroundMcapWriter.writerCpuNanos();
-                try (OutputFile out = OutputFile.claim(file(dir, 2), true, List.of())) {
-                    Recorder.record(run, frames, updates, options, out, k -> mark(k, from, to, recordMarks));
-                }
-                long t2 = THREADS.getCurrentThreadCpuTime();
-                long a2 = THREADS.getCurrentThreadAllocatedBytes();
-                long w2 = System.nanoTime();
-                long writer = BackgroundMcapWriter.writerCpuNanos() - writer0;
+                figures[Figures.REPETITIONS][r] = repetitions;
                 Recorder.record(run, frames, updates, options.withContacts(false).withFormatVersion(TraceFormat.VERSION_1),
                         file(dir, 1));
-                long[] f = {t1 - t0, t2 - t1, (a2 - a1) - (a1 - a0), replay(file(dir, 1)), replay(file(dir, 2)),
-                    w1 - w0, w2 - w1, writer, (recordMarks[1] - recordMarks[0]) - (plainMarks[1] - plainMarks[0]),
-                    (recordMarks[3] - recordMarks[2]) - (plainMarks[3] - plainMarks[2])};
-                for (int i = 0; i < f.length; i++) {
-                    figures[i][r] = f[i];
-                }
+                figures[Figures.REPLAY_1][r] = replay(file(dir, 1));
+                figures[Figures.REPLAY_2][r] = replay(file(dir, 2));
             }
+            return summary(dir, figures);
+        }
+
+        /**
+         * One plain run and one recording (into the format-2 file): the figures of {@link Figures}
+         * that they give, by index, the replays' left at zero.
+         */
+        private long[] plainAndRecorded(Path dir, RecordingOptions options) throws IOException {
+            long from = updates / 4;
+            long to = 3 * updates / 4;
+            long[] plainMarks = new long[4];
+            long w0 = System.nanoTime();
+            long a0 = THREADS.getCurrentThreadAllocatedBytes();
+            long t0 = THREADS.getCurrentThreadCpuTime();
+            Simulation s = Simulations.build(run);
+            for (int k = 0; k < updates; k++) {
+                mark(k + 1, from, to, plainMarks);
+                s.step(k < frames.size() ? frames.get(k) : InputFrame.NONE);
+            }
+            long t1 = THREADS.getCurrentThreadCpuTime();
+            long a1 = THREADS.getCurrentThreadAllocatedBytes();
+            long w1 = System.nanoTime();
+            long[] recordMarks = new long[4];
+            long writer0 = BackgroundMcapWriter.writerCpuNanos();
+            try (OutputFile out = OutputFile.claim(file(dir, 2), true, List.of())) {
+                Recorder.record(run, frames, updates, options, out, k -> mark(k, from, to, recordMarks));
+            }
+            long t2 = THREADS.getCurrentThreadCpuTime();
+            long a2 = THREADS.getCurrentThreadAllocatedBytes();
+            long w2 = System.nanoTime();
+            long writer = BackgroundMcapWriter.writerCpuNanos() - writer0;
+            return new long[] {t1 - t0, t2 - t1, (a2 - a1) - (a1 - a0), 0, 0,
+                w1 - w0, w2 - w1, writer, (recordMarks[1] - recordMarks[0]) - (plainMarks[1] - plainMarks[0]),
+                (recordMarks[3] - recordMarks[2]) - (plainMarks[3] - plainMarks[2]), 0};
+        }
+
+        /** The medians of the measured figures, with the sizes of the files the last measurement wrote. */
+        private Figures summary(Path dir, long[][] figures) throws IOException {
+            long from = updates / 4;
+            long to = 3 * updates / 4;
             long bodyUpdates = 0;
             for (StateRecord state : TraceReader.read(file(dir, 2)).states().values()) {
                 bodyUpdates += state.bodies().size();
@@ -209,9 +253,9 @@ public final class RecordBench {
             double maxOverhead = preset.equals("fast") ? FAST_TARGET : DEFAULT_TARGET;
             boolean twoBody = label.equals("level1");
             boolean met = overhead <= maxOverhead && (!twoBody || perUpdate <= TWO_BODY_US) && steadyAlloc <= messageBytes;
-            out.printf(Locale.ROOT, "%-9s %-7s %8.2f %9.2f %10.0f %9.0f %9.1f %9.1f %9.1f %7.2fx %-17s %s%n", label,
-                    preset, setup, steady, steadyAlloc, messageBytes, f.writer() / 1e6, f.plainWall() / 1e6,
-                    f.recordedWall() / 1e6, (double) f.recordedWall() / f.plainWall(),
+            out.printf(Locale.ROOT, "%-9s %-7s %8.2f %9.2f %10.0f %9.0f %9.1f %9.1f %9.1f %7.2fx %5d %-17s %s%n",
+                    label, preset, setup, steady, steadyAlloc, messageBytes, f.writer() / 1e6, f.plainWall() / 1e6,
+                    f.recordedWall() / 1e6, (double) f.recordedWall() / f.plainWall(), f.repetitions(),
                     String.format(Locale.ROOT, "%.2fx%s", maxOverhead, twoBody ? String.format(Locale.ROOT,
                             ", %.1f us/u", TWO_BODY_US) : ""), met ? "yes" : "no");
         }
@@ -231,13 +275,17 @@ public final class RecordBench {
     /**
      * Medians of one benchmark's measurements, by index: simulating-thread CPU ns plain and
      * recorded, bytes allocated beyond the plain run, replay wall ns of v1 and v2, wall ns plain
-     * and recorded, the writer thread's CPU ns, and over the steady-state window the CPU ns and
-     * bytes the recording added; then the two files' sizes, body updates, message payload bytes
+     * and recorded, the writer thread's CPU ns, over the steady-state window the CPU ns and
+     * bytes the recording added, and the repetitions of the measurement (the others are their
+     * means); then the two files' sizes, body updates, message payload bytes
      * and the window's length in updates.
      */
     private record Figures(long[] medians, long v1Bytes, long v2Bytes, long bodyUpdates, long messageBytes,
             long window) {
-        static final int COUNT = 10;
+        static final int COUNT = 11;
+        static final int REPLAY_1 = 3;
+        static final int REPLAY_2 = 4;
+        static final int REPETITIONS = 10;
 
         long plain() {
             return medians[0];
@@ -277,6 +325,10 @@ public final class RecordBench {
 
         long steadyAlloc() {
             return medians[9];
+        }
+
+        long repetitions() {
+            return medians[REPETITIONS];
         }
     }
 
