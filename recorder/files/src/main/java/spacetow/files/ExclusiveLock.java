@@ -187,10 +187,7 @@ public final class ExclusiveLock implements AutoCloseable {
     public void close() throws IOException {
         synchronized (HELD) {
             try {
-                // Not deleteIfExists, which reads the file's status first: the holder's file is there.
-                Files.delete(file);
-            } catch (NoSuchFileException e) {
-                // Removed by someone else meanwhile: nothing is left behind either way.
+                Files.deleteIfExists(file);
             } finally {
                 try {
                     lock.release();
