@@ -103,7 +103,7 @@ public final class RecordBench {
                 "target", "met");
         measured.forEach((bench, figures) -> bench.printDetail(out, figures));
         out.println("setup = the recording's cost outside its steady state on the simulating thread (claiming"
-                + " and releasing the output, starting the writer thread, the scene, keyframes outside the window,"
+                + " and releasing the output, handing the file to a writer thread, the scene, keyframes outside the window,"
                 + " finishing; creating the file, its opening records, its sync and its rename are the writer"
                 + " thread's, which the simulating thread waits for without CPU), CPU ms: record - plain - steady x"
                 + " updates; steady us,"
