@@ -137,7 +137,7 @@ public final class Attempts {
         Path folder = midPlayFolder;
         String stem = "level" + number + "-from-" + update;
         Path file = folder.resolve(stem + ".mcap");
-        for (int n = 2; Files.exists(file) || Files.exists(file.resolveSibling(file.getFileName() + ".partial")); n++) {
+        for (int n = 2; Files.exists(file, java.nio.file.LinkOption.NOFOLLOW_LINKS); n++) {
             file = folder.resolve(stem + "-" + n + ".mcap");
         }
         return file;

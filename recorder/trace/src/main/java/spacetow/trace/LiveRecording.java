@@ -3,12 +3,18 @@ package spacetow.trace;
 import crappy.world.WorldState;
 import java.io.IOException;
 import java.io.OutputStream;
+import java.nio.channels.Channels;
+import java.nio.channels.FileChannel;
 import java.nio.charset.StandardCharsets;
+import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.Files;
+import java.nio.file.LinkOption;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
+import java.nio.file.StandardOpenOption;
 import java.util.List;
 import java.util.Optional;
+import java.util.concurrent.ThreadLocalRandom;
 import spacetow.game.GameEvent;
 import spacetow.game.GameSession;
 import spacetow.game.SessionState;
@@ -25,8 +31,9 @@ import spacetow.input.InputFrame;
  * the game allocates and the encoded messages (no snapshot, no queued record): the encoded bytes
  * wait in the trace writer's ring, and the game waits only if the writer falls a whole ring behind.
  *
- * <p>The trace goes to {@code out + ".partial"}, flushed chunk by chunk on the writer's cadence,
- * and is renamed to {@code out} by {@link #finish}, so {@code out} is never half written and a
+ * <p>The trace goes to {@code OUT.<unique>.partial} beside {@code out}, created new and never
+ * through a link planted at that name, flushed chunk by chunk on the writer's cadence, and is
+ * synced and renamed to {@code out} by {@link #finish}, so {@code out} is never half written and a
  * killed game leaves a partial file that {@code spacetow mcap recover} can rescue.
  *
  * <p>A recording may also start in the middle of play ({@link #startFrom}): the trace then begins
@@ -39,6 +46,7 @@ public final class LiveRecording {
     private final Path out;
     private final Path partial;
     private final GameSimulation simulation;
+    private final FileChannel channel;
     private final OutputStream stream;
     private final TraceOutput writer;
     /** The update the recording started after: 0 from the start, else the keyframe it begins with. */
@@ -52,11 +60,13 @@ public final class LiveRecording {
         this.run = run;
         this.options = options;
         this.out = out;
-        this.partial = out.resolveSibling(out.getFileName() + ".partial");
         this.simulation = (GameSimulation) Simulations.build(run);
         this.first = playing == null ? 0 : playing.updates();
         this.stepped = first;
-        this.stream = Files.newOutputStream(partial);
+        Created created = createPartial(out);
+        this.partial = created.path();
+        this.channel = created.channel();
+        this.stream = Channels.newOutputStream(channel);
         TraceOutput opened;
         try {
             opened = Recorder.open(stream, options, run);
@@ -70,6 +80,26 @@ public final class LiveRecording {
             throw e;
         }
         this.writer = opened;
+    }
+
+    /** A partial file made new beside the output, and the channel it is written through. */
+    private record Created(Path path, FileChannel channel) {
+    }
+
+    /** {@code OUT.<unique>.partial}: a name no one else uses, created new and never through a link. */
+    private static Created createPartial(Path out) throws IOException {
+        for (int attempt = 0; ; attempt++) {
+            Path candidate = out.resolveSibling(String.format("%s.%08x.partial", out.getFileName(),
+                    ThreadLocalRandom.current().nextInt()));
+            try {
+                return new Created(candidate, FileChannel.open(candidate, StandardOpenOption.CREATE_NEW,
+                        StandardOpenOption.WRITE, LinkOption.NOFOLLOW_LINKS));
+            } catch (FileAlreadyExistsException e) {
+                if (attempt == 9) {
+                    throw e;
+                }
+            }
+        }
     }
 
     /** Starts recording the game run {@code run} to {@code out}; the header is written before this returns. */
@@ -157,6 +187,8 @@ public final class LiveRecording {
                     writer.writeState(stepped, simulation.stateHash(), simulation);
                 }
                 writer.finish();
+                // Synced before the rename, so the name never leads to a file the disk does not hold.
+                channel.force(true);
             }
         } catch (IOException e) {
             failure = failure == null ? e : failure;

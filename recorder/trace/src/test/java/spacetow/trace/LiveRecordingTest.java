@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.Map;
 import java.util.Optional;
 import org.junit.jupiter.api.Test;
@@ -29,13 +30,13 @@ class LiveRecordingTest {
         RunInfo live = new RunInfo(run.kind(), run.sourceFile(), run.sourceText(), run.config(), run.seed(), "keyboard", "");
         Path streamed = dir.resolve("streamed.mcap");
         LiveRecording recording = LiveRecording.start(live, RecordingOptions.defaults(), streamed);
-        assertTrue(Files.exists(dir.resolve("streamed.mcap.partial")), "the file is written while playing");
+        assertEquals(1, partials("streamed.mcap").size(), "the file is written while playing");
         for (InputFrame frame : script.frames()) {
             recording.step(frame);
         }
         Optional<Recorder.Result> result = recording.finish();
         assertTrue(result.isPresent());
-        assertFalse(Files.exists(dir.resolve("streamed.mcap.partial")));
+        assertEquals(List.of(), partials("streamed.mcap"));
 
         Trace expected = TraceReader.read(recorded);
         Trace actual = TraceReader.read(streamed);
@@ -73,7 +74,35 @@ class LiveRecordingTest {
                 RecordingOptions.defaults(), out);
         assertTrue(recording.finish().isEmpty());
         assertFalse(Files.exists(out));
-        assertFalse(Files.exists(dir.resolve("empty.mcap.partial")));
+        assertEquals(List.of(), partials("empty.mcap"));
+    }
+
+    @Test
+    void aLinkPlantedAtAPartialNameIsNeverWrittenThrough() throws Exception {
+        Path target = Files.writeString(dir.resolve("precious.txt"), "keep me");
+        Path out = dir.resolve("planted.mcap");
+        Files.createSymbolicLink(dir.resolve("planted.mcap.partial"), target);
+        LiveRecording recording = LiveRecording.start(Runs.level(1, "keyboard", "", Map.of(), 0),
+                RecordingOptions.defaults(), out);
+        List<Path> made = partials("planted.mcap");
+        assertEquals(1, made.size(), "one partial file of its own: " + made);
+        assertTrue(Files.isRegularFile(made.get(0), java.nio.file.LinkOption.NOFOLLOW_LINKS));
+        for (int i = 0; i < 20; i++) {
+            recording.step(InputFrame.NONE);
+        }
+        recording.finish();
+        assertEquals("keep me", Files.readString(target));
+        assertTrue(Files.isSymbolicLink(dir.resolve("planted.mcap.partial")), "the planted link is left alone");
+        assertFalse(Files.isSymbolicLink(out));
+        assertEquals(20, TraceReader.read(out).updates());
+    }
+
+    /** The partial files beside {@code name} ({@code NAME.<unique>.partial}), in name order. */
+    private List<Path> partials(String name) throws java.io.IOException {
+        try (java.util.stream.Stream<Path> files = Files.list(dir)) {
+            return files.filter(p -> p.getFileName().toString().matches(java.util.regex.Pattern.quote(name)
+                    + "\\.[0-9a-f]{8}\\.partial")).sorted().toList();
+        }
     }
 
     @Test
