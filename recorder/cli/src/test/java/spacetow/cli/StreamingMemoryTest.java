@@ -16,8 +16,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
-import spacetow.mcap.ChunkIndex;
-import spacetow.mcap.McapIndexedReader;
+import spacetow.desktop.BurstTraces;
 
 /**
  * {@code verify}, {@code diff}, {@code replay --from}, {@code trace upgrade} and {@code golden
@@ -60,7 +59,7 @@ class StreamingMemoryTest {
 
     @Test
     void theTraceIsSeveralTimesTheChildsHeap() throws IOException {
-        long decompressed = decompressedBytes(trace);
+        long decompressed = BurstTraces.decompressedBytes(trace);
         assertTrue(decompressed > 2L * HEAP_MB << 20, "decompressed " + decompressed + " bytes");
     }
 
@@ -93,7 +92,7 @@ class StreamingMemoryTest {
 
     @Test
     void traceUpgradeConvertsAsItReadsInASmallHeap() throws Exception {
-        long decompressed = decompressedBytes(v1);
+        long decompressed = BurstTraces.decompressedBytes(v1);
         assertTrue(decompressed > 2L * HEAP_MB << 20, "decompressed " + decompressed + " bytes");
         Path free = dir.resolve("upgraded-free.mcap");
         Path small = dir.resolve("upgraded-small.mcap");
@@ -129,16 +128,6 @@ class StreamingMemoryTest {
     /** Durations differ from run to run, and so does their padding in a right-aligned column. */
     private static String withoutTimes(String out) {
         return out.replaceAll(" *[0-9]+\\.[0-9] s", " #.# s");
-    }
-
-    private static long decompressedBytes(Path file) throws IOException {
-        long decompressed = 0;
-        try (McapIndexedReader reader = McapIndexedReader.open(file)) {
-            for (ChunkIndex chunk : reader.summary().chunkIndexes()) {
-                decompressed += chunk.uncompressedSize();
-            }
-        }
-        return decompressed;
     }
 
     private static void assertSameAsUnconstrained(String... args) throws Exception {
