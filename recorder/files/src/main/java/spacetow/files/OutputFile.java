@@ -6,9 +6,7 @@ import java.io.IOException;
 import java.io.OutputStream;
 import java.nio.channels.Channels;
 import java.nio.channels.FileChannel;
-import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.Files;
-import java.nio.file.LinkOption;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.nio.file.StandardOpenOption;
@@ -307,29 +305,19 @@ public final class OutputFile implements AutoCloseable {
 
     /** Creates {@code NAME.<unique>.SUFFIX} beside the output; records it as the partial or a scratch file. */
     private FileChannel createBeside(String suffix, StandardOpenOption... modes) throws IOException {
-        for (int attempt = 0; ; attempt++) {
-            Path candidate = destination.resolveSibling(destination.getFileName() + "."
-                    + RandomHex.digits(8) + "." + suffix);
-            try {
-                Set<java.nio.file.OpenOption> options = new LinkedHashSet<>(List.of(modes));
-                options.add(StandardOpenOption.CREATE_NEW);
-                options.add(LinkOption.NOFOLLOW_LINKS);
-                FileChannel created = FileChannel.open(candidate, options);
-                if (suffix.equals("partial")) {
-                    partial = candidate;
-                } else {
-                    scratches.add(candidate);
-                    OPEN.add(this);
-                }
-                return created;
-            } catch (FileAlreadyExistsException e) {
-                if (attempt == 10) {
-                    throw new OutputWriteException(target, e);
-                }
-            } catch (IOException e) {
-                throw new OutputWriteException(target, e);
-            }
+        NewSibling.Created created;
+        try {
+            created = NewSibling.create(destination, suffix, modes);
+        } catch (IOException e) {
+            throw new OutputWriteException(target, e);
         }
+        if (suffix.equals("partial")) {
+            partial = created.path();
+        } else {
+            scratches.add(created.path());
+            OPEN.add(this);
+        }
+        return created.channel();
     }
 
     /** Makes the rename itself durable; a file system that cannot sync a directory is left as it is. */

@@ -6,15 +6,13 @@ import java.io.OutputStream;
 import java.nio.channels.Channels;
 import java.nio.channels.FileChannel;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.FileAlreadyExistsException;
 import java.nio.file.Files;
-import java.nio.file.LinkOption;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.nio.file.StandardOpenOption;
 import java.util.List;
 import java.util.Optional;
-import java.util.concurrent.ThreadLocalRandom;
+import spacetow.files.NewSibling;
 import spacetow.game.GameEvent;
 import spacetow.game.GameSession;
 import spacetow.game.SessionState;
@@ -63,7 +61,7 @@ public final class LiveRecording {
         this.simulation = (GameSimulation) Simulations.build(run);
         this.first = playing == null ? 0 : playing.updates();
         this.stepped = first;
-        Created created = createPartial(out);
+        NewSibling.Created created = NewSibling.create(out, "partial", StandardOpenOption.WRITE);
         this.partial = created.path();
         this.channel = created.channel();
         this.stream = Channels.newOutputStream(channel);
@@ -80,26 +78,6 @@ public final class LiveRecording {
             throw e;
         }
         this.writer = opened;
-    }
-
-    /** A partial file made new beside the output, and the channel it is written through. */
-    private record Created(Path path, FileChannel channel) {
-    }
-
-    /** {@code OUT.<unique>.partial}: a name no one else uses, created new and never through a link. */
-    private static Created createPartial(Path out) throws IOException {
-        for (int attempt = 0; ; attempt++) {
-            Path candidate = out.resolveSibling(String.format("%s.%08x.partial", out.getFileName(),
-                    ThreadLocalRandom.current().nextInt()));
-            try {
-                return new Created(candidate, FileChannel.open(candidate, StandardOpenOption.CREATE_NEW,
-                        StandardOpenOption.WRITE, LinkOption.NOFOLLOW_LINKS));
-            } catch (FileAlreadyExistsException e) {
-                if (attempt == 9) {
-                    throw e;
-                }
-            }
-        }
     }
 
     /** Starts recording the game run {@code run} to {@code out}; the header is written before this returns. */
