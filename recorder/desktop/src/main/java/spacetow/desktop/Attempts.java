@@ -7,6 +7,8 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.Optional;
+import spacetow.files.OutputFile;
+import spacetow.files.OutputRefusedException;
 import spacetow.game.GameSession;
 import spacetow.level.LevelCatalog;
 import spacetow.level.LevelDef;
@@ -25,12 +27,21 @@ import spacetow.trace.TraceSessions;
  * text, its world configuration, the seed). When recording, each attempt is a trace of its own:
  * the first goes to the file given, later ones (after a restart or the next level) to the same
  * name with {@code -2}, {@code -3} ... before the extension, so no attempt overwrites another.
+ * Each recording claims its file as any output is claimed ({@link OutputFile}) and holds it for as
+ * long as it is written: a file another process writes is refused, as is an existing later file
+ * unless replacing was asked for; the attempt is then played unrecorded and the report says why.
  * The levels are the shipped ones and, after them, a level file when one was given
  * ({@link #withLevelFile}).
  */
 public final class Attempts {
     private final long seed;
     private final Path recordTo;
+    /** Whether a later attempt's file that exists is replaced (as the first was allowed to be). */
+    private final boolean replace;
+    /** The inputs no recording may replace (a level file). */
+    private final List<Path> inputs;
+    /** The first attempt's file, claimed before the window opened, until that attempt takes it. */
+    private OutputFile firstClaim;
     /** Where F5 puts a recording started in the middle of play when no --record file was given. */
     private final Path midPlayFolder;
     private final List<PlayableLevel> levels = new ArrayList<>();
@@ -40,10 +51,13 @@ public final class Attempts {
     private final List<String> report = new ArrayList<>();
     private int recorded;
     private boolean failed;
+    private boolean refused;
 
-    private Attempts(long seed, Path recordTo, Path midPlayFolder) {
+    private Attempts(long seed, Path recordTo, boolean replace, List<Path> inputs, Path midPlayFolder) {
         this.seed = seed;
         this.recordTo = recordTo;
+        this.replace = replace;
+        this.inputs = List.copyOf(inputs);
         this.midPlayFolder = midPlayFolder;
         List<LevelDef> shipped = LevelCatalog.shipped().levels();
         for (int i = 0; i < shipped.size(); i++) {
@@ -58,12 +72,28 @@ public final class Attempts {
 
     /** As above, recordings started with F5 going to {@code midPlayFolder}. */
     static Attempts unrecorded(long seed, Path midPlayFolder) {
-        return new Attempts(seed, null, midPlayFolder);
+        return new Attempts(seed, null, false, List.of(), midPlayFolder);
     }
 
-    /** Attempts each recorded as a trace: the first to {@code file}, later ones beside it. */
+    /**
+     * Attempts each recorded as a trace: the first to {@code file}, later ones beside it; each
+     * claimed when its attempt starts, replacing an existing file.
+     */
     public static Attempts recordedTo(Path file, long seed) {
-        return new Attempts(seed, file, file.toAbsolutePath().getParent());
+        return new Attempts(seed, file, true, List.of(), file.toAbsolutePath().getParent());
+    }
+
+    /**
+     * As above, the first attempt's file {@code first} claimed already (so that it is refused
+     * before the window opens, and held from then on); later files replace an existing one only
+     * with {@code replace}, and none is one of {@code inputs}. The first attempt takes the claim
+     * over; the caller still closes it, which does nothing once taken.
+     */
+    public static Attempts recordedTo(OutputFile first, boolean replace, List<Path> inputs, long seed) {
+        Attempts attempts = new Attempts(seed, first.target(), replace, inputs,
+                first.target().toAbsolutePath().getParent());
+        attempts.firstClaim = first;
+        return attempts;
     }
 
     /**
@@ -108,8 +138,35 @@ public final class Attempts {
             return new Attempt(number, run, session, null, assist);
         }
         recorded++;
-        LiveRecording recording = LiveRecording.start(run, RecordingOptions.defaults(), fileOf(recorded));
+        OutputFile file;
+        try {
+            file = claim(recorded);
+        } catch (OutputRefusedException e) {
+            noteRefused(number, e);
+            return new Attempt(number, run, TraceSessions.gameSession(run), null, assist);
+        }
+        LiveRecording recording = LiveRecording.start(run, RecordingOptions.defaults(), file);
         return new Attempt(number, run, recording.session(), recording, assist);
+    }
+
+    /** The claimed file of the {@code n}th recorded attempt: the first's was claimed already. */
+    private OutputFile claim(int n) throws IOException {
+        if (n == 1 && firstClaim != null) {
+            OutputFile first = firstClaim;
+            firstClaim = null;
+            return first;
+        }
+        return OutputFile.claim(fileOf(n), replace, inputs);
+    }
+
+    /** An attempt whose file was refused is played unrecorded; the terminal and the report say why. */
+    private void noteRefused(int number, OutputRefusedException e) {
+        String line = "not recorded: an attempt at " + levels.get(number - 1).label() + ": " + e.getMessage();
+        System.err.println("spacetow: " + line);
+        synchronized (report) {
+            refused = true;
+            report.add(line);
+        }
     }
 
     /**
@@ -124,12 +181,12 @@ public final class Attempts {
             return null;
         }
         GameSession playing = attempt.session();
-        Path file = midPlayFile(attempt.levelNumber(), playing.updates());
+        OutputFile file = OutputFile.claim(midPlayFile(attempt.levelNumber(), playing.updates()), false, inputs);
         LiveRecording recording = playing.updates() == 0
                 ? LiveRecording.start(attempt.run(), RecordingOptions.defaults(), file)
                 : LiveRecording.startFrom(attempt.run(), RecordingOptions.defaults(), file, playing);
         attempt.recordFromHere(recording);
-        return file;
+        return file.target();
     }
 
     /** A file that does not exist yet for a recording started at {@code update} of level {@code number}. */
@@ -186,6 +243,13 @@ public final class Attempts {
     public boolean failed() {
         synchronized (report) {
             return failed;
+        }
+    }
+
+    /** True when some attempt's file was refused (in use by another process, or existing), so it was not recorded. */
+    public boolean refused() {
+        synchronized (report) {
+            return refused;
         }
     }
 }

@@ -38,6 +38,7 @@ public final class ExclusiveLock implements AutoCloseable {
     private final FileChannel channel;
     private final FileChannel readBack;
     private final FileLock lock;
+    private boolean released;
 
     private ExclusiveLock(Path file, FileChannel channel, FileChannel readBack, FileLock lock) {
         this.file = file;
@@ -182,10 +183,17 @@ public final class ExclusiveLock implements AutoCloseable {
         return parent == null ? file : parent;
     }
 
-    /** Removes the lock file, then releases the lock (in that order: see the class comment). */
+    /**
+     * Removes the lock file, then releases the lock (in that order: see the class comment). Only
+     * the first call does anything: once released, the file at the path may be another holder's.
+     */
     @Override
     public void close() throws IOException {
         synchronized (HELD) {
+            if (released) {
+                return;
+            }
+            released = true;
             try {
                 Files.deleteIfExists(file);
             } finally {

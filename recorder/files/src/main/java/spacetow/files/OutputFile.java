@@ -60,6 +60,7 @@ public final class OutputFile implements AutoCloseable {
     private boolean committed;
     private boolean keep;
     private boolean recoverable;
+    private boolean closed;
     /** The {@link #scratch} files made for this output, removed when it is closed. */
     private final List<Path> scratches = new ArrayList<>();
 
@@ -254,9 +255,18 @@ public final class OutputFile implements AutoCloseable {
         return said;
     }
 
-    /** Removes the temporary file unless committed or kept, and releases the output. */
+    /**
+     * Removes the temporary file unless committed or kept, and releases the output. Only the first
+     * call does anything: an output handed from one owner to another (a claim taken over by a
+     * recording) may be closed by both, and a second release must never remove a lock file that
+     * another process has made since.
+     */
     @Override
     public void close() throws IOException {
+        if (closed) {
+            return;
+        }
+        closed = true;
         OPEN.remove(this);
         try {
             if (channel != null && channel.isOpen()) {

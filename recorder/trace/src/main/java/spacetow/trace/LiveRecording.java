@@ -3,16 +3,11 @@ package spacetow.trace;
 import crappy.world.WorldState;
 import java.io.IOException;
 import java.io.OutputStream;
-import java.nio.channels.Channels;
-import java.nio.channels.FileChannel;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
-import java.nio.file.StandardCopyOption;
-import java.nio.file.StandardOpenOption;
 import java.util.List;
 import java.util.Optional;
-import spacetow.files.NewSibling;
+import spacetow.files.OutputFile;
 import spacetow.game.GameEvent;
 import spacetow.game.GameSession;
 import spacetow.game.SessionState;
@@ -29,10 +24,12 @@ import spacetow.input.InputFrame;
  * the game allocates and the encoded messages (no snapshot, no queued record): the encoded bytes
  * wait in the trace writer's ring, and the game waits only if the writer falls a whole ring behind.
  *
- * <p>The trace goes to {@code OUT.<unique>.partial} beside {@code out}, created new and never
- * through a link planted at that name, flushed chunk by chunk on the writer's cadence, and is
- * synced and renamed to {@code out} by {@link #finish}, so {@code out} is never half written and a
- * killed game leaves a partial file that {@code spacetow mcap recover} can rescue.
+ * <p>The trace is an output like any command's ({@link OutputFile}): claimed and locked before the
+ * recording starts and for as long as it is written, so a second writer of the same name (another
+ * game, a {@code record}) is refused; written to {@code OUT.<unique>.partial} beside it, created
+ * new and never through a link planted at that name, flushed chunk by chunk on the writer's
+ * cadence; synced and renamed to the output by {@link #finish}, so the output is never half
+ * written and a killed game leaves a partial file that {@code spacetow mcap recover} can rescue.
  *
  * <p>A recording may also start in the middle of play ({@link #startFrom}): the trace then begins
  * with a keyframe of the game's state, as a branched trace does ({@code record --from-trace}),
@@ -41,10 +38,8 @@ import spacetow.input.InputFrame;
 public final class LiveRecording {
     private final RunInfo run;
     private final RecordingOptions options;
-    private final Path out;
-    private final Path partial;
+    private final OutputFile out;
     private final GameSimulation simulation;
-    private final FileChannel channel;
     private final OutputStream stream;
     private final TraceOutput writer;
     /** The update the recording started after: 0 from the start, else the keyframe it begins with. */
@@ -54,35 +49,47 @@ public final class LiveRecording {
     private long failedAt;
     private volatile IOException failure;
 
-    private LiveRecording(RunInfo run, RecordingOptions options, Path out, GameSession playing) throws IOException {
+    /** Takes {@code out} over: it is closed (its lock released) when the recording ends or fails to start. */
+    private LiveRecording(RunInfo run, RecordingOptions options, OutputFile out, GameSession playing) throws IOException {
         this.run = run;
         this.options = options;
         this.out = out;
-        this.simulation = (GameSimulation) Simulations.build(run);
         this.first = playing == null ? 0 : playing.updates();
         this.stepped = first;
-        NewSibling.Created created = NewSibling.create(out, "partial", StandardOpenOption.WRITE);
-        this.partial = created.path();
-        this.channel = created.channel();
-        this.stream = Channels.newOutputStream(channel);
         TraceOutput opened;
         try {
+            this.simulation = (GameSimulation) Simulations.build(run);
+            this.stream = out.open();
+            // What reached the disk is kept if the process is stopped: its complete chunks can be recovered.
+            out.recoverable();
             opened = Recorder.open(stream, options, run);
             opened.awaitOpened();
             if (playing != null) {
                 continueFrom(playing, opened);
             }
         } catch (IOException | RuntimeException e) {
-            stream.close();
-            Files.deleteIfExists(partial);
+            out.close();
             throw e;
         }
         this.writer = opened;
     }
 
-    /** Starts recording the game run {@code run} to {@code out}; the header is written before this returns. */
+    /**
+     * Starts recording the game run {@code run} to {@code out}, claimed here as any output is
+     * (an existing file is replaced; one another process writes is refused); the header is
+     * written before this returns.
+     */
     public static LiveRecording start(RunInfo run, RecordingOptions options, Path out) throws IOException {
+        return start(run, options, OutputFile.claim(out, true, List.of()));
+    }
+
+    /**
+     * Starts recording the game run {@code run} to the claimed {@code out}, which the recording
+     * takes over and releases when it ends; the header is written before this returns.
+     */
+    public static LiveRecording start(RunInfo run, RecordingOptions options, OutputFile out) throws IOException {
         if (!run.kind().equals("game")) {
+            out.close();
             throw new IllegalArgumentException("run of " + run.sourceFile() + " is a plain scene, expected a game run");
         }
         return new LiveRecording(run, options, out, null);
@@ -92,11 +99,13 @@ public final class LiveRecording {
      * Starts recording {@code playing}, a session of the game run {@code run} that has already
      * made at least one update, from its current state: the trace starts with a keyframe of it and
      * its metadata names no parent file, only the update ({@link Parent} with an empty file name).
-     * From here on step {@link #session()} through {@link #step}, not {@code playing}.
+     * From here on step {@link #session()} through {@link #step}, not {@code playing}. The claimed
+     * {@code out} is taken over as by {@link #start(RunInfo, RecordingOptions, OutputFile)}.
      */
-    public static LiveRecording startFrom(RunInfo run, RecordingOptions options, Path out, GameSession playing)
+    public static LiveRecording startFrom(RunInfo run, RecordingOptions options, OutputFile out, GameSession playing)
             throws IOException {
         if (playing.updates() < 1) {
+            out.close();
             throw new IllegalArgumentException("a recording from the current state needs a session that has made an"
                     + " update; start one from the beginning instead");
         }
@@ -125,9 +134,9 @@ public final class LiveRecording {
         return simulation.session();
     }
 
-    /** Where the finished trace goes. */
+    /** Where the finished trace goes, as it was named. */
     public Path file() {
-        return out;
+        return out.target();
     }
 
     /** One update driven by {@code frame}; its records are encoded for the writer. Returns the update's events. */
@@ -158,28 +167,28 @@ public final class LiveRecording {
      * file and raises a {@link TraceWriteException} naming it. Call once, from the stepping thread.
      */
     public Optional<Recorder.Result> finish() throws IOException, InterruptedException {
-        try (stream) {
-            if (failure == null && stepped > first) {
-                // The last update's state is always recorded, as Recorder records it.
-                if (stepped % options.stateEvery() != 0) {
-                    writer.writeState(stepped, simulation.stateHash(), simulation);
+        try (out) {
+            try (stream) {
+                if (failure == null && stepped > first) {
+                    // The last update's state is always recorded, as Recorder records it.
+                    if (stepped % options.stateEvery() != 0) {
+                        writer.writeState(stepped, simulation.stateHash(), simulation);
+                    }
+                    writer.finish();
                 }
-                writer.finish();
-                // Synced before the rename, so the name never leads to a file the disk does not hold.
-                channel.force(true);
+            } catch (IOException e) {
+                failure = failure == null ? e : failure;
             }
-        } catch (IOException e) {
-            failure = failure == null ? e : failure;
+            if (stepped == first) {
+                return Optional.empty();
+            }
+            if (failure != null) {
+                throw new TraceWriteException(out.keepPartial(), failedAt, failure);
+            }
+            // Synced before the rename, so the name never leads to a file the disk does not hold.
+            out.commit();
+            return Optional.of(new Recorder.Result(stepped - first, simulation.session().stateHash(), out.target()));
         }
-        if (stepped == first) {
-            Files.deleteIfExists(partial);
-            return Optional.empty();
-        }
-        if (failure != null) {
-            throw new TraceWriteException(partial, failedAt, failure);
-        }
-        Files.move(partial, out, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
-        return Optional.of(new Recorder.Result(stepped - first, simulation.session().stateHash(), out));
     }
 
     /** Encodes update {@code k}'s records from the session that has just done it. */

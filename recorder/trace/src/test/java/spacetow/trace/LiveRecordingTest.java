@@ -97,6 +97,41 @@ class LiveRecordingTest {
         assertEquals(20, TraceReader.read(out).updates());
     }
 
+    @Test
+    void aRecordingHoldsItsFileAgainstAnotherWriterUntilItIsFinished() throws Exception {
+        Path out = dir.resolve("held.mcap");
+        LiveRecording recording = LiveRecording.start(Runs.level(1, "keyboard", "", Map.of(), 0),
+                RecordingOptions.defaults(), out);
+        for (int i = 0; i < 10; i++) {
+            recording.step(InputFrame.NONE);
+        }
+        spacetow.files.OutputRefusedException refused = org.junit.jupiter.api.Assertions.assertThrows(
+                spacetow.files.OutputRefusedException.class, () -> spacetow.files.OutputFile.claim(out, true, List.of()));
+        assertEquals(spacetow.files.OutputRefusedException.Reason.IN_USE, refused.reason());
+        assertTrue(refused.getMessage().startsWith(out + " is in use by another process (pid "), refused.getMessage());
+        recording.finish();
+        assertEquals(10, TraceReader.read(out).updates());
+        try (spacetow.files.OutputFile again = spacetow.files.OutputFile.claim(out, true, List.of())) {
+            assertEquals(out, again.target(), "released once finished");
+        }
+        try (java.util.stream.Stream<Path> left = Files.list(dir)) {
+            assertEquals(List.of(out), left.toList(), "no partial or lock file is left");
+        }
+    }
+
+    @Test
+    void aRecordingThatFailsToStartReleasesItsFile() throws Exception {
+        Path out = dir.resolve("scene.mcap");
+        RunInfo level = Runs.level(1, "keyboard", "", Map.of(), 0);
+        RunInfo scene = new RunInfo("scene", level.sourceFile(), level.sourceText(), level.config(), 0, "none", "");
+        org.junit.jupiter.api.Assertions.assertThrows(IllegalArgumentException.class,
+                () -> LiveRecording.start(scene, RecordingOptions.defaults(), out));
+        try (java.util.stream.Stream<Path> left = Files.list(dir)) {
+            assertEquals(List.of(), left.toList(), "no partial or lock file is left");
+        }
+        spacetow.files.OutputFile.claim(out, true, List.of()).close();
+    }
+
     /** The partial files beside {@code name} ({@code NAME.<unique>.partial}), in name order. */
     private List<Path> partials(String name) throws java.io.IOException {
         try (java.util.stream.Stream<Path> files = Files.list(dir)) {
@@ -118,7 +153,8 @@ class LiveRecordingTest {
             playing.step(script.frames().get(i));
         }
         Path out = dir.resolve("from-here.mcap");
-        LiveRecording recording = LiveRecording.startFrom(run, RecordingOptions.defaults(), out, playing);
+        LiveRecording recording = LiveRecording.startFrom(run, RecordingOptions.defaults(),
+                spacetow.files.OutputFile.claim(out, false, List.of()), playing);
         for (int i = at; i < script.size(); i++) {
             recording.step(script.frames().get(i));
         }

@@ -71,11 +71,12 @@ public final class PlayCommand implements Callable<Integer> {
             return play(withLevelFile(Attempts.unrecorded(seed), levelText), selected);
         }
         // The output rules (docs/cli.md#outputs) hold before the window opens, and the claim locks
-        // FILE for the whole game against a second writer; each attempt streams to its own file.
+        // FILE against a second writer until the first attempt, which takes it over, has written
+        // it; each later attempt claims its own file in the same way while it is played.
         List<Path> inputs = levelFile == null ? List.of() : List.of(levelFile);
         try (OutputFile claimed = Outputs.claim("--record", record, force.force(), inputs)) {
             DesktopFiles.requireDisplay("play");
-            return play(withLevelFile(Attempts.recordedTo(record, seed), levelText), selected);
+            return play(withLevelFile(Attempts.recordedTo(claimed, force.force(), inputs, seed), levelText), selected);
         } catch (IOException e) {
             throw Outputs.writeFailed("--record", record, e);
         }
@@ -94,6 +95,6 @@ public final class PlayCommand implements Callable<Integer> {
         if (record != null && attempts.report().isEmpty()) {
             spec.commandLine().getErr().println("spacetow: nothing recorded: no level was started");
         }
-        return attempts.failed() ? ExitCode.INTERNAL : ExitCode.OK;
+        return attempts.failed() ? ExitCode.INTERNAL : attempts.refused() ? ExitCode.BAD_INPUT : ExitCode.OK;
     }
 }
