@@ -12,6 +12,7 @@ import picocli.CommandLine.Model.CommandSpec;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.Spec;
+import spacetow.files.ExclusiveLock;
 import spacetow.golden.GoldenBranch;
 import spacetow.golden.GoldenEntry;
 import spacetow.golden.GoldenException;
@@ -71,7 +72,8 @@ final class GoldenAddCommand implements Callable<Integer> {
             throw new UserInputException("golden add " + name + ": " + e.getMessage(), e);
         }
         GoldenPending pending = repo.pending();
-        try {
+        // Under the lock on golden/ that update, accept, reject and review hold: never beside one of them.
+        try (ExclusiveLock lock = GoldenUpdateCommand.lock(repo)) {
             pending.add(entry);
         } catch (GoldenException e) {
             throw new UserInputException(e.getMessage(), e);

@@ -5,6 +5,7 @@ import java.io.IOException;
 import java.io.OutputStream;
 import java.io.PrintWriter;
 import java.io.UncheckedIOException;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import spacetow.files.ExclusiveLock;
@@ -65,6 +66,7 @@ public final class Outputs {
      * socket, an input or a file another process writes is refused now.
      */
     public static void checkReplaceable(String option, Path file, List<Path> inputs) {
+        requireNotLink(option, file);
         release(claim(option, file, true, inputs), option, file);
     }
 
@@ -73,11 +75,25 @@ public final class Outputs {
      * {@link #claim} claims (never an input), written to a new temporary file and renamed.
      */
     public static void replaceWhole(String option, Path file, List<Path> inputs, byte[] content) {
+        requireNotLink(option, file);
         OutputFile output = claim(option, file, true, inputs);
         try {
             writeInMemoryFirst(option, output, out -> out.write(content));
         } finally {
             release(output, option, file);
+        }
+    }
+
+    /**
+     * A report is replaced without -f/--force being asked for, so a symbolic link at its name
+     * (planted there, perhaps) is refused rather than followed: the file it leads to was never
+     * named by the user. An output that is replaced only with --force may be a link: the user
+     * named it and asked.
+     */
+    private static void requireNotLink(String option, Path file) {
+        if (Files.isSymbolicLink(file)) {
+            throw new UserInputException(prefix(option) + file + " is a symbolic link; a report replaces its file"
+                    + " whole and is never written through a link");
         }
     }
 

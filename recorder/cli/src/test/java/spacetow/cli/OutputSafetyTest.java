@@ -29,10 +29,12 @@ import spacetow.trace.Trace;
 import spacetow.trace.TraceReader;
 
 /**
- * Every command that writes a file, against every way its output can be wrong: the output is an
- * input, it exists (without and with --force), its folder is missing, it cannot be written, it is
- * a device or a FIFO, a link is planted where a temporary file could go, another writer holds it.
- * A refusal exits 2 with one line and leaves every file as it was, with nothing added.
+ * Every command that writes a file, against the ways its output can be wrong that the hostile
+ * corpus does not plant (spacetow.cli.hostile.HostileWritersTest runs every writer against the
+ * corpus: devices, FIFOs, directories, links at the output and beside it, its own inputs, an
+ * output another process holds): the output exists (without and with --force), its folder is
+ * missing, it cannot be written; a second recorder while a real one runs, and a recording stopped
+ * by a signal. A refusal exits 2 with one line and leaves every file as it was, with nothing added.
  */
 class OutputSafetyTest {
     @TempDir
@@ -132,18 +134,6 @@ class OutputSafetyTest {
     }
 
     @TestFactory
-    Stream<DynamicTest> anOutputThatIsAnInputIsRefusedUnderAnyName() {
-        return each("output = input", (w, dir) -> {
-            assumeTrue(w.input() != null, "no input file");
-            Path dotted = w.input().getParent().resolve(".").resolve(w.input().getFileName());
-            Path link = Files.createSymbolicLink(dir.resolve("link-to-input"), w.input());
-            for (Path name : List.of(w.input(), dotted, link)) {
-                assertRefused(dir, w, w.with(name, "--force"), "is also an input (");
-            }
-        });
-    }
-
-    @TestFactory
     Stream<DynamicTest> anExistingOutputIsReplacedOnlyWithForce() {
         return each("output exists", (w, dir) -> {
             Path out = Files.writeString(dir.resolve("existing.out"), "keep me");
@@ -174,101 +164,6 @@ class OutputSafetyTest {
                 readOnly.toFile().setWritable(true, false);
             }
         });
-    }
-
-    @TestFactory
-    Stream<DynamicTest> aDeviceOrFifoIsNeverReplaced() {
-        return each("output is a device or FIFO", (w, dir) -> {
-            Path devNull = Path.of("/dev/null");
-            assumeTrue(Files.exists(devNull), "no /dev/null");
-            Map<String, String> dev = snapshot(devNull);
-            assertRefused(dir, w, w.with(devNull, "--force"), "is not a regular file (a device, FIFO or socket)");
-            assertEquals(dev, snapshot(devNull), "/dev/null is still a device");
-            Path fifo = dir.resolve("fifo");
-            if (mkfifo(fifo)) {
-                assertRefused(dir, w, w.with(fifo, "--force"), "is not a regular file (a device, FIFO or socket)");
-            }
-        });
-    }
-
-    private static boolean mkfifo(Path path) throws InterruptedException {
-        try {
-            return new ProcessBuilder("mkfifo", path.toString()).start().waitFor() == 0;
-        } catch (IOException e) {
-            return false;
-        }
-    }
-
-    @TestFactory
-    Stream<DynamicTest> aPlantedPartialLinkIsNeverWrittenThrough() {
-        return each(".partial symlink planted", (w, dir) -> {
-            assumeTrue(w.runsHeadless(), "needs a display to get as far as writing");
-            Path victim = Files.writeString(dir.resolve("victim"), "precious");
-            Path out = dir.resolve("planted.out");
-            Files.createSymbolicLink(dir.resolve("planted.out.partial"), victim);
-            Files.createSymbolicLink(dir.resolve(".planted.out.partial"), victim);
-            assertWritten(w, run(w.with(out)), out);
-            assertEquals("precious", Files.readString(victim));
-            assertFalse(Files.isSymbolicLink(out));
-        });
-    }
-
-    @TestFactory
-    Stream<DynamicTest> aSecondWriterIsRefusedWhileTheFirstHoldsTheOutput() {
-        return each("second concurrent writer", (w, dir) -> {
-            Path out = dir.resolve("busy.out");
-            try (OutputFile first = OutputFile.claim(out, true, List.of())) {
-                assertRefused(dir, w, w.with(out, "--force"), "busy.out is in use by another process (pid ");
-            }
-        });
-    }
-
-    /**
-     * {@code --html DIR} writes {@code DIR/index.html} as any output is written: an index that is
-     * a FIFO is refused before the work and stays a FIFO, a link planted at the old fixed temporary
-     * name is not written through, and an index another process writes is refused.
-     */
-    @Test
-    void anHtmlReportIndexIsAnOutputLikeAnyOther() throws Exception {
-        Path report = Files.createDirectory(dir.resolve("report"));
-        Path index = report.resolve("index.html");
-        String[] diff = {"diff", trace.toString(), sameTrace.toString(), "--html", report.toString()};
-        Writer writer = new Writer("diff --html", out -> List.of(diff), trace, true);
-        if (mkfifo(index)) {
-            assertRefused(report, writer, diff, "--html " + index + " is not a regular file (a device, FIFO or socket)");
-            Files.delete(index);
-        }
-        Path victim = Files.writeString(dir.resolve("victim"), "precious");
-        Files.createSymbolicLink(report.resolve("index.html.partial"), victim);
-        assertWritten(writer, run(diff), index);
-        assertEquals("precious", Files.readString(victim));
-        assertFalse(Files.isSymbolicLink(index));
-        try (OutputFile first = OutputFile.claim(index, true, List.of())) {
-            assertRefused(report, writer, diff, "index.html is in use by another process (pid ");
-        }
-    }
-
-    /**
-     * {@code --junit FILE} (replay, verify, golden verify) is an output like any other: a FIFO is
-     * refused before the work and stays one, the trace being checked is never replaced, a link
-     * planted at the old fixed temporary name is not written through.
-     */
-    @Test
-    void aJunitReportIsAnOutputLikeAnyOther() throws Exception {
-        Path report = Files.createDirectory(dir.resolve("junit"));
-        Path xml = report.resolve("replay.xml");
-        Writer writer = new Writer("replay --junit", out -> List.of("replay", trace.toString(), "--junit",
-                out.toString()), trace, true);
-        if (mkfifo(xml)) {
-            assertRefused(report, writer, writer.with(xml), "--junit " + xml + " is not a regular file (a device, FIFO");
-            Files.delete(xml);
-        }
-        assertRefused(report, writer, writer.with(trace), "is also an input (");
-        Path victim = Files.writeString(dir.resolve("victim"), "precious");
-        Files.createSymbolicLink(report.resolve("replay.xml.partial"), victim);
-        assertWritten(writer, run(writer.with(xml)), xml);
-        assertEquals("precious", Files.readString(victim));
-        assertTrue(Files.readString(xml).startsWith("<?xml"));
     }
 
     /** Starts a long recording to {@code out} in a child JVM and returns once it is writing. */

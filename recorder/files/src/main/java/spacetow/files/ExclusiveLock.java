@@ -119,7 +119,16 @@ public final class ExclusiveLock implements AutoCloseable {
         try {
             return FileChannel.open(file, StandardOpenOption.CREATE, StandardOpenOption.READ, StandardOpenOption.WRITE,
                     LinkOption.NOFOLLOW_LINKS);
-        } catch (java.nio.file.FileSystemException e) {
+        } catch (IOException e) {
+            if (Files.isSymbolicLink(file)) {
+                // Planted where the lock goes: following it would write the token into whatever it leads
+                // to (the JDK reports the refused link as a plain IOException).
+                throw new OutputRefusedException(Path.of(guarded), OutputRefusedException.Reason.NOT_WRITABLE,
+                        guarded + ": its lock file " + file + " is a symbolic link; refusing to follow it");
+            }
+            if (!(e instanceof java.nio.file.FileSystemException)) {
+                throw e;
+            }
             throw new OutputRefusedException(Path.of(guarded), OutputRefusedException.Reason.NOT_WRITABLE,
                     guarded + ": cannot write in " + parentOf(file) + ": " + OutputWriteException.reason(e));
         }

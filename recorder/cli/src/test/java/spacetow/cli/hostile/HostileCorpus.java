@@ -11,22 +11,29 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import spacetow.cli.Main;
+import spacetow.files.ExclusiveLock;
+import spacetow.files.OutputFile;
 import spacetow.golden.GoldenFixtures;
 import spacetow.mcap.Chunk;
 import spacetow.mcap.Compression;
 import spacetow.mcap.HostileFiles;
 
 /**
- * Generates the hostile inputs of the reading side: decompression bombs and a conflicting channel
+ * Generates the hostile files. The reading side: decompression bombs and a conflicting channel
  * grafted onto a real trace, golden manifests whose script escapes the repository, an input script
- * that declares too many updates, scenes too large or overflowing. Nothing here is committed: a
- * bomb is kilobytes on disk but 2 GB once expanded, so it is made where it is used.
+ * that declares too many updates, scenes too large or overflowing ({@link HostileCorpusTest} runs
+ * every reader on them). The writing side ({@link HostileTarget}): outputs that are a FIFO, a
+ * device node, a directory, a link to a sentinel file or to nothing, links to the sentinel planted
+ * at every predictable temporary and lock name, and outputs another process holds
+ * ({@link #hold}); {@link HostileWritersTest} runs every writing command against them. Nothing
+ * here is committed: a bomb is kilobytes on disk but 2 GB once expanded, and special files cannot
+ * be, so they are made where they are used.
  *
- * <p>The writing side (outputs that are devices or FIFOs, concurrent writers, symbolic links in
- * place of temporary files, full disks) is made where it is used, by the tests that run every
- * writing command against it: spacetow.cli.OutputSafetyTest and spacetow.cli.FullDiskTest.
- *
- * <p>Run by hand: {@code java -cp <test classpath> spacetow.cli.hostile.HostileCorpus DIR}.
+ * <p>Run by hand: {@code java -cp <test classpath> spacetow.cli.hostile.HostileCorpus DIR} writes
+ * them all into DIR (the writing side under {@code DIR/writing/<target>/out.mcap}, to try any
+ * command's output on); {@code ... HostileCorpus hold PATH...} holds each output PATH (a folder:
+ * its {@code .lock}, as {@code golden/} and {@code --out-dir} are locked) until its standard input
+ * closes, as a concurrent writer would.
  */
 public final class HostileCorpus {
     /** What each bomb really expands to: far beyond any small heap. */
@@ -37,8 +44,47 @@ public final class HostileCorpus {
     private HostileCorpus() {
     }
 
-    public static void main(String[] args) throws IOException {
+    public static void main(String[] args) throws IOException, InterruptedException {
+        if (args.length > 0 && args[0].equals("hold")) {
+            hold(java.util.Arrays.asList(args).subList(1, args.length).stream().map(Path::of).toList());
+            return;
+        }
         write(Path.of(args[0]));
+        writeTargets(Files.createDirectories(Path.of(args[0]).resolve("writing")), "out.mcap");
+    }
+
+    /**
+     * Plants every {@link HostileTarget} for an output called {@code name}, each in a folder of its
+     * own under {@code dir} named after it (a target this machine cannot make is left out).
+     */
+    static void writeTargets(Path dir, String name) throws IOException, InterruptedException {
+        for (HostileTarget target : HostileTarget.values()) {
+            target.plant(Files.createDirectories(dir.resolve(target.name().toLowerCase(java.util.Locale.ROOT))), name);
+        }
+    }
+
+    /**
+     * Holds every output of {@code outputs} as a command writing it does (a folder through its
+     * {@code .lock}, as golden/ and --out-dir are held), prints {@code held} once all are, and lets
+     * them go when standard input closes: the concurrent writer of the corpus, run in a process of
+     * its own.
+     */
+    static void hold(List<Path> outputs) throws IOException {
+        List<AutoCloseable> held = new java.util.ArrayList<>();
+        for (Path output : outputs) {
+            held.add(Files.isDirectory(output) ? ExclusiveLock.acquire(output.resolve(".lock"), output.toString())
+                    : OutputFile.claim(output, true, List.of()));
+        }
+        System.out.println("held");
+        System.out.flush();
+        System.in.readAllBytes();
+        for (AutoCloseable lock : held) {
+            try {
+                lock.close();
+            } catch (Exception e) {
+                throw new IOException("releasing " + lock, e);
+            }
+        }
     }
 
     /** Writes every hostile file into {@code dir} (which must exist). */
