@@ -92,8 +92,13 @@ public final class AccuracyStudy {
     /** As above; {@code stepsDone} hears how many of the {@link #steps} are done after each (display only). */
     public static List<Path> generate(boolean quick, Path repoRoot, Path outDir, boolean replace, PrintWriter progress,
             LongConsumer stepsDone) throws IOException {
-        Results results = new AccuracyStudy(quick, repoRoot, progress, stepsDone).run();
-        return new StudyReport(results).writeTo(outDir, replace);
+        AccuracyStudy study = new AccuracyStudy(quick, repoRoot, progress, stepsDone);
+        List<String> scenes = new ArrayList<>(referenceScenes().stream().map(Scenario::name).toList());
+        scenes.addAll(study.levels().stream().map(LevelScenario::name).toList());
+        // Claimed before the study runs: a file that cannot be written is refused before the minutes of work.
+        try (ReportFiles.Claimed claimed = ReportFiles.claim(outDir, replace, StudyReport.fileNames(scenes))) {
+            return new StudyReport(study.run()).writeTo(claimed);
+        }
     }
 
     /** The steps of a study, for a progress total: every scene measured, then each level's stage costs. */

@@ -80,6 +80,17 @@ public final class SceneFrontier {
     public static List<Path> run(List<String> scenes, List<ReferencePoint> reference, boolean quick, List<String> extra,
             Path dir, boolean replace, PrintWriter out) throws IOException {
         List<Candidate> settings = settings(quick, extra);
+        List<String> names = new ArrayList<>(List.of("frontier.csv"));
+        scenes.forEach(scene -> names.add(scene + ".png"));
+        // Claimed before the scenes run: a file that cannot be written is refused before the work.
+        try (ReportFiles.Claimed claimed = ReportFiles.claim(dir, replace, names)) {
+            return claimed.write(files(scenes, measure(scenes, settings, reference, out), reference));
+        }
+    }
+
+    /** Every scene at every setting, with and without sleeping, each point and dominance line printed to {@code out}. */
+    private static List<Point> measure(List<String> scenes, List<Candidate> settings, List<ReferencePoint> reference,
+            PrintWriter out) {
         List<Point> ours = new ArrayList<>();
         for (String scene : scenes) {
             for (Candidate c : settings) {
@@ -99,7 +110,7 @@ public final class SceneFrontier {
                 }
             }
         }
-        return write(scenes, ours, reference, dir, replace);
+        return ours;
     }
 
     /**
@@ -117,14 +128,14 @@ public final class SceneFrontier {
                 + (by.isEmpty() ? "none" : String.join(",", by).replace(' ', '_'));
     }
 
-    private static List<Path> write(List<String> scenes, List<Point> ours, List<ReferencePoint> reference, Path dir,
-            boolean replace) throws IOException {
+    private static Map<String, ReportFiles.Content> files(List<String> scenes, List<Point> ours,
+            List<ReferencePoint> reference) {
         Map<String, ReportFiles.Content> files = new LinkedHashMap<>();
         files.put("frontier.csv", ReportFiles.text(csv(ours, reference, scenes)));
         for (String scene : scenes) {
             files.put(scene + ".png", out -> FrontierPlot.write(scene, ours, reference, out));
         }
-        return ReportFiles.write(dir, replace, files);
+        return files;
     }
 
     /** Every point, ours and the reference engine's, in the reference CSV's columns (engine crappy for ours). */

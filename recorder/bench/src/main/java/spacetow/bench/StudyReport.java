@@ -4,6 +4,7 @@ import crappy.world.Preset;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.Comparator;
+import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
@@ -26,11 +27,17 @@ final class StudyReport {
         this.results = results;
     }
 
-    /**
-     * Writes every file into {@code dir} (created if missing), replacing files of an earlier study
-     * only when {@code replace} is set; returns the files written.
-     */
-    List<Path> writeTo(Path dir, boolean replace) throws IOException {
+    /** The files a study of {@code scenes} writes, in order: its tables, then a plot per scene. */
+    static List<String> fileNames(List<String> scenes) {
+        List<String> names = new ArrayList<>(List.of("results.csv", "stages.csv", "results.md"));
+        for (String scene : scenes) {
+            names.add(scene + ".png");
+        }
+        return names;
+    }
+
+    /** Writes every file into the {@code claimed} files ({@link #fileNames} of its scenes); returns the files written. */
+    List<Path> writeTo(ReportFiles.Claimed claimed) throws IOException {
         Map<String, ReportFiles.Content> files = new LinkedHashMap<>();
         files.put("results.csv", ReportFiles.text(csv()));
         files.put("stages.csv", ReportFiles.text(stagesCsv()));
@@ -38,7 +45,7 @@ final class StudyReport {
         for (String scene : scenes()) {
             files.put(scene + ".png", out -> ParetoPlot.write(scene, pointsOf(scene), out));
         }
-        return ReportFiles.write(dir, replace, files);
+        return claimed.write(files);
     }
 
     List<String> scenes() {

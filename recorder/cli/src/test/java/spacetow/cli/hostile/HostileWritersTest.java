@@ -79,7 +79,9 @@ class HostileWritersTest {
             return switch (kind) {
                 case FILE, REPORT -> true;
                 case INDEX -> !target.isSystemNode();
-                case LOCKED_DIR -> target == HostileTarget.HELD || target == HostileTarget.PLANTED_LOCK;
+                // A folder's report files are claimed before the work too: one that is a FIFO is refused then.
+                case LOCKED_DIR -> target == HostileTarget.HELD || target == HostileTarget.PLANTED_LOCK
+                        || target == HostileTarget.FIFO && !fileName.isEmpty();
             };
         }
 
@@ -163,10 +165,10 @@ class HostileWritersTest {
                         copy.toString(), "--html", folder.toString()), List.of(), true),
                 new Writer("golden verify --html", Kind.INDEX, "index.html", folder -> golden(verifyRepo, "verify",
                         "--only", "level1-crash", "--html", folder.toString()), List.of(), true),
-                locked("bench accuracy --out-dir", folder -> List.of("bench", "accuracy", "--quick", "--out-dir",
-                        folder.toString())),
-                locked("bench frontier --out-dir", folder -> List.of("bench", "frontier", "cave", "--quick", "--out-dir",
-                        folder.toString()))));
+                new Writer("bench accuracy --out-dir", Kind.LOCKED_DIR, "results.csv", folder -> List.of("bench",
+                        "accuracy", "--quick", "--out-dir", folder.toString()), List.of(), true),
+                new Writer("bench frontier --out-dir", Kind.LOCKED_DIR, "frontier.csv", folder -> List.of("bench",
+                        "frontier", "cave", "--quick", "--out-dir", folder.toString()), List.of(), true)));
         for (String[] command : new String[][] {{"update", "--only", "level1-crash"}, {"accept", "--all"},
                 {"reject", "--all"}, {"review"}, {"add", "level1-added", "--level", "1", "--input", "SCRIPT"}}) {
             all.add(locked("golden " + command[0], folder -> golden(folder.getParent(), command)));
@@ -208,6 +210,11 @@ class HostileWritersTest {
         return dir.resolve(w.slug()).resolve(target.name().toLowerCase(Locale.ROOT));
     }
 
+    /** The name {@code target} is planted at: a locked folder's lock is the folder's own (an empty name). */
+    private static String plantedName(Writer w, HostileTarget target) {
+        return w.kind() == Kind.LOCKED_DIR && target != HostileTarget.FIFO ? "" : w.fileName();
+    }
+
     /** What {@code w} is given as its output in {@code folder}: the file, or the folder itself. */
     private static Path argument(Writer w, Path folder, Path out) {
         return w.kind() == Kind.FILE || w.kind() == Kind.REPORT ? out : folder;
@@ -247,11 +254,13 @@ class HostileWritersTest {
         assumeTrue(w.headless() || target.refusal() != null, "writing needs a display");
         Path folder = Files.createDirectories(folderOf(w, target));
         Path out = target == HostileTarget.HELD ? folder.resolve(w.fileName())
-                : w.isGolden() ? folder : target.plant(folder, w.fileName());
+                : w.isGolden() ? folder : target.plant(folder, plantedName(w, target));
         assumeTrue(out != null, target + " cannot be made on this machine");
         Map<String, String> before = snapshot(folder);
         Map<String, String> inputsBefore = snapshot(inputs);
-        boolean force = w.kind() == Kind.FILE && target.forced();
+        // Only what would be replaced with --force is tried with it (golden/ and the reports have none).
+        boolean force = (w.kind() == Kind.FILE || w.kind() == Kind.LOCKED_DIR && !w.fileName().isEmpty())
+                && target.forced();
         CliRun r = CliRun.run(w.argsFor(argument(w, folder, out), force).toArray(String[]::new));
         String what = w.name() + " onto " + target + ": " + r.out() + r.err();
         if (target.refusal() == null) {
@@ -260,7 +269,8 @@ class HostileWritersTest {
             assertEquals(ExitCode.BAD_INPUT, r.code(), what);
             assertEquals(1, r.err().strip().lines().count(), "one line: " + what);
             assertTrue(r.err().contains(refusal(w, target)), "expected '" + refusal(w, target) + "': " + what);
-            String named = w.isGolden() ? "golden/" : w.kind() == Kind.LOCKED_DIR ? folder.toString() : out.toString();
+            String named = w.isGolden() ? "golden/" : w.kind() == Kind.LOCKED_DIR && target != HostileTarget.FIFO
+                    ? folder.toString() : out.toString();
             assertTrue(r.err().contains(named), "names " + named + ": " + what);
             assertEquals(before, snapshot(folder), "the output's folder is as it was: " + what);
         }
