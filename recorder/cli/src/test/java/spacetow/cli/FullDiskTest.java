@@ -23,7 +23,6 @@ import org.junit.jupiter.api.DynamicTest;
 import org.junit.jupiter.api.TestFactory;
 import org.junit.jupiter.api.io.TempDir;
 import spacetow.golden.GoldenFixtures;
-import spacetow.mcap.McapTestFiles;
 
 /**
  * Every command that writes, onto a full disk: it exits 2 with one line naming its output and the
@@ -65,14 +64,14 @@ class FullDiskTest {
 
     @BeforeAll
     static void inputFiles() throws IOException {
-        script = Files.writeString(inputs.resolve("short.txt"), "30 up\n");
-        scene = Files.copy(repo("fixtures/scenes/pendulum.json"), inputs.resolve("pendulum.json"));
-        trace = inputs.resolve("level1.mcap");
-        CliRun.runOk(new String[] {"record", "--level", "1", "--input", script.toString(), "--out", trace.toString()});
+        WriterInputs made = WriterInputs.in(inputs);
+        script = made.script();
+        scene = made.scene();
+        trace = made.trace();
         formatOne = inputs.resolve("format1.mcap");
         CliRun.runOk(new String[] {"sim", scene.toString(), "--updates", "20", "--format-version", "1", "--out",
                 formatOne.toString()});
-        json = McapTestFiles.corpus().resolve("OneMessage/OneMessage-ch-chx-mx-rch-rsh-st-sum.json");
+        json = made.conformanceJson();
     }
 
     @AfterAll
@@ -82,9 +81,6 @@ class FullDiskTest {
         }
     }
 
-    private static Path repo(String relative) {
-        return Path.of(System.getProperty("spacetow.repo.root", "../..")).resolve(relative);
-    }
 
     private static List<Writer> writers() {
         return List.of(
@@ -218,7 +214,7 @@ class FullDiskTest {
         List<String> command = new ArrayList<>();
         command.add(Path.of(System.getProperty("java.home"), "bin", "java").toString());
         command.addAll(jvmOptions);
-        command.add("-Dspacetow.repo.root=" + repo("").toAbsolutePath().normalize());
+        command.add("-Dspacetow.repo.root=" + WriterInputs.repo("").toAbsolutePath().normalize());
         command.addAll(List.of("-cp", System.getProperty("java.class.path"), "spacetow.cli.Main"));
         command.addAll(args);
         Path err = Files.createTempFile(inputs, "child", ".err");

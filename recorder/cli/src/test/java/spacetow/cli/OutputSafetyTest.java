@@ -24,7 +24,6 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestFactory;
 import org.junit.jupiter.api.io.TempDir;
 import spacetow.files.OutputFile;
-import spacetow.mcap.McapTestFiles;
 import spacetow.trace.Trace;
 import spacetow.trace.TraceReader;
 
@@ -60,17 +59,14 @@ class OutputSafetyTest {
 
     @BeforeAll
     static void inputFiles() throws IOException {
-        script = Files.writeString(inputs.resolve("short.txt"), "30 up\n");
-        scene = Files.copy(repo("fixtures/scenes/pendulum.json"), inputs.resolve("pendulum.json"));
-        trace = inputs.resolve("level1.mcap");
-        CliRun.runOk(new String[] {"record", "--level", "1", "--input", script.toString(), "--out", trace.toString()});
+        WriterInputs made = WriterInputs.in(inputs);
+        script = made.script();
+        scene = made.scene();
+        trace = made.trace();
         sameTrace = Files.copy(trace, inputs.resolve("level1-copy.mcap"));
-        json = McapTestFiles.corpus().resolve("OneMessage/OneMessage-ch-chx-mx-rch-rsh-st-sum.json");
+        json = made.conformanceJson();
     }
 
-    private static Path repo(String relative) {
-        return Path.of(System.getProperty("spacetow.repo.root", "../..")).resolve(relative);
-    }
 
     private static List<Writer> writers() {
         return List.of(

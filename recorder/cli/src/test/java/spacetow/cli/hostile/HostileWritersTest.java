@@ -32,9 +32,9 @@ import org.junit.jupiter.api.TestFactory;
 import org.junit.jupiter.api.io.TempDir;
 import spacetow.cli.CliRun;
 import spacetow.cli.ExitCode;
+import spacetow.cli.WriterInputs;
 import spacetow.files.OutputRefusedException;
 import spacetow.golden.GoldenFixtures;
-import spacetow.mcap.McapTestFiles;
 import spacetow.trace.LiveRecording;
 import spacetow.trace.RecordingOptions;
 import spacetow.trace.Runs;
@@ -100,6 +100,7 @@ class HostileWritersTest {
     private static Path scene;
     private static Path trace;
     private static Path copy;
+    private static Path conformanceJson;
     private static Path level;
     private static Path heldRepo;
     private static Path plantedRepo;
@@ -108,12 +109,14 @@ class HostileWritersTest {
 
     @BeforeAll
     static void inputsAndHolder() throws Exception {
-        script = Files.writeString(inputs.resolve("short.txt"), "30 up\n");
-        scene = Files.copy(repo("fixtures/scenes/pendulum.json"), inputs.resolve("pendulum.json"));
-        trace = inputs.resolve("level1.mcap");
-        CliRun.runOk(new String[] {"record", "--level", "1", "--input", script.toString(), "--out", trace.toString()});
+        WriterInputs made = WriterInputs.in(inputs);
+        script = made.script();
+        scene = made.scene();
+        trace = made.trace();
+        conformanceJson = made.conformanceJson();
         copy = Files.copy(trace, inputs.resolve("copy.mcap"));
-        level = Files.copy(repo("game/src/main/resources/spacetow/levels/level1.json"), inputs.resolve("level.json"));
+        level = Files.copy(WriterInputs.repo("game/src/main/resources/spacetow/levels/level1.json"),
+                inputs.resolve("level.json"));
         heldRepo = goldenRepo("held");
         plantedRepo = goldenRepo("planted");
         verifyRepo = goldenRepo("verify");
@@ -127,10 +130,6 @@ class HostileWritersTest {
             holder.getOutputStream().close();
             assertTrue(holder.waitFor(60, TimeUnit.SECONDS), "the holder let go");
         }
-    }
-
-    private static Path repo(String relative) {
-        return Path.of(System.getProperty("spacetow.repo.root", "../..")).resolve(relative);
     }
 
     private static Path goldenRepo(String name) throws IOException {
@@ -154,7 +153,7 @@ class HostileWritersTest {
                 file("trace upgrade", "out.mcap", out -> List.of("trace", "upgrade", trace.toString(), out.toString()),
                         trace),
                 new Writer("mcap conformance write", Kind.FILE, "out.mcap", out -> List.of("mcap", "conformance", "write",
-                        conformanceJson().toString(), "-o", out.toString()), List.of(), true),
+                        conformanceJson.toString(), "-o", out.toString()), List.of(), true),
                 new Writer("play --record", Kind.FILE, "out.mcap", out -> List.of("play", "--level-file", level.toString(),
                         "--record", out.toString()), List.of(level), false),
                 report("replay --junit", out -> List.of("replay", trace.toString(), "--junit", out.toString()), trace),
@@ -196,10 +195,6 @@ class HostileWritersTest {
         }
         args.addAll(List.of("--root", root.toString(), "--no-ci"));
         return args;
-    }
-
-    private static Path conformanceJson() {
-        return McapTestFiles.corpus().resolve("OneMessage/OneMessage-ch-chx-mx-rch-rsh-st-sum.json");
     }
 
     /** The folder a case runs in: for golden commands the repository's golden/, else a folder of its own. */
