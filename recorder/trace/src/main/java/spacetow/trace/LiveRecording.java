@@ -68,7 +68,11 @@ public final class LiveRecording {
                 continueFrom(playing, opened);
             }
         } catch (IOException | RuntimeException e) {
-            out.close();
+            try {
+                out.close();
+            } catch (IOException notRemoved) {
+                e.addSuppressed(notRemoved);
+            }
             throw e;
         }
         this.writer = opened;

@@ -153,7 +153,7 @@ class HostileWritersTest {
                 file("trace upgrade", "out.mcap", out -> List.of("trace", "upgrade", trace.toString(), out.toString()),
                         trace),
                 new Writer("mcap conformance write", Kind.FILE, "out.mcap", out -> List.of("mcap", "conformance", "write",
-                        conformanceJson.toString(), "-o", out.toString()), List.of(), true),
+                        conformanceJson.toString(), "-o", out.toString()), List.of(conformanceJson), true),
                 new Writer("play --record", Kind.FILE, "out.mcap", out -> List.of("play", "--level-file", level.toString(),
                         "--record", out.toString()), List.of(level), false),
                 report("replay --junit", out -> List.of("replay", trace.toString(), "--junit", out.toString()), trace),
@@ -309,6 +309,9 @@ class HostileWritersTest {
             Map<String, String> before) throws IOException {
         assertEquals(ExitCode.OK, r.code(), what);
         assertTrue(Files.isRegularFile(out, LinkOption.NOFOLLOW_LINKS), "wrote " + out + ": " + what);
+        if (out.toString().endsWith(".xml")) {
+            assertTrue(Files.readString(out).startsWith("<?xml"), "a whole report: " + what);
+        }
         Map<String, String> after = snapshot(folder);
         after.remove(folder.relativize(out).toString());
         assertEquals(before, after, "the planted links are left alone and nothing else is added: " + what);
