@@ -47,6 +47,7 @@ class ErrorCatalogTest {
     static void inputFiles() throws IOException {
         Files.createDirectory(dir.resolve("a-directory"));
         Files.createDirectory(dir.resolve("out"));
+        Files.createSymbolicLink(dir.resolve("link.xml"), dir.resolve("not-mcap.mcap"));
         Files.write(dir.resolve("latin1.txt"), new byte[] {'1', '0', ' ', 'n', 'o', 'n', (byte) 0xE9, '\n'});
         Files.writeString(dir.resolve("empty.txt"), "# no segments\n");
         Files.writeString(dir.resolve("jump.txt"), "10 none\n5 jump\n");
