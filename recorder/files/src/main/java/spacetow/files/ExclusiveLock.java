@@ -38,6 +38,7 @@ public final class ExclusiveLock implements AutoCloseable {
     private final FileChannel channel;
     private final FileChannel readBack;
     private final FileLock lock;
+    private boolean released;
 
     private ExclusiveLock(Path file, FileChannel channel, FileChannel readBack, FileLock lock) {
         this.file = file;
@@ -118,7 +119,16 @@ public final class ExclusiveLock implements AutoCloseable {
         try {
             return FileChannel.open(file, StandardOpenOption.CREATE, StandardOpenOption.READ, StandardOpenOption.WRITE,
                     LinkOption.NOFOLLOW_LINKS);
-        } catch (java.nio.file.FileSystemException e) {
+        } catch (IOException e) {
+            if (Files.isSymbolicLink(file)) {
+                // Planted where the lock goes: following it would write the token into whatever it leads
+                // to (the JDK reports the refused link as a plain IOException).
+                throw new OutputRefusedException(Path.of(guarded), OutputRefusedException.Reason.NOT_WRITABLE,
+                        guarded + ": its lock file " + file + " is a symbolic link; refusing to follow it");
+            }
+            if (!(e instanceof java.nio.file.FileSystemException)) {
+                throw e;
+            }
             throw new OutputRefusedException(Path.of(guarded), OutputRefusedException.Reason.NOT_WRITABLE,
                     guarded + ": cannot write in " + parentOf(file) + ": " + OutputWriteException.reason(e));
         }
@@ -182,10 +192,17 @@ public final class ExclusiveLock implements AutoCloseable {
         return parent == null ? file : parent;
     }
 
-    /** Removes the lock file, then releases the lock (in that order: see the class comment). */
+    /**
+     * Removes the lock file, then releases the lock (in that order: see the class comment). Only
+     * the first call does anything: once released, the file at the path may be another holder's.
+     */
     @Override
     public void close() throws IOException {
         synchronized (HELD) {
+            if (released) {
+                return;
+            }
+            released = true;
             try {
                 Files.deleteIfExists(file);
             } finally {
