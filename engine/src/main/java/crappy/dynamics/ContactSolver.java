@@ -126,11 +126,11 @@ final class ContactSolver {
         // the soft passes read neither the allowances nor the two-point block
         prepare(set, cache, maxBodyId, iteration, 0.0, false);
         SoftStep soft = settings.softStep();
-        softPasses.prepare(soft, h);
+        ContactSprings springs = softPasses.prepare(soft, h);
         SoftConstraints constraints = softConstraints;
         SoftSchedule schedule = softSchedule;
         schedule.build(set, solvable, solvableCount, bodies.slotCount());
-        constraints.gather(set, schedule.order, schedule.pairedWithNext, solvableCount);
+        constraints.gather(set, schedule.order, schedule.pairedWithNext, solvableCount, springs);
         for (int step = 0; step < substeps; step++) {
             dynamics.integrateVelocities(h, gx, gy);
             bodies.loadVelocities();

@@ -4,6 +4,9 @@ import static crappy.dynamics.SoftConstraints.APPROACH;
 import static crappy.dynamics.SoftConstraints.MAX_NORMAL_IMPULSE;
 import static crappy.dynamics.SoftConstraints.NORMAL_IMPULSE;
 import static crappy.dynamics.SoftConstraints.NORMAL_MASS;
+import static crappy.dynamics.SoftConstraints.SPRING_KEEP;
+import static crappy.dynamics.SoftConstraints.SPRING_MASS_SCALE;
+import static crappy.dynamics.SoftConstraints.SPRING_PUSH_RATE;
 import static crappy.dynamics.SoftConstraints.TANGENT_IMPULSE;
 import static crappy.dynamics.SoftConstraints.TANGENT_MASS;
 
@@ -54,33 +57,60 @@ final class ContactSprings {
     }
 
     /**
-     * Solves the normal impulse of the point at {@code p} of {@code d}, at current separation
-     * {@code s} and normal velocity {@code vn}, with the stiffer spring if {@code stiff}; keeps its
-     * fastest approach if {@code track}. Writes its accumulated and largest impulse; returns the
-     * change of its accumulated impulse.
+     * Writes a constraint's spring into its header at {@code base} of {@code d}: the stiffer one if
+     * {@code stiff}. The push rate σ·β is the product the biased update multiplies the separation
+     * by, formed once here instead of per point and pass (the same product, so the same bits).
      */
-    double normalDelta(double[] d, int p, double s, double vn, boolean stiff, boolean useBias, boolean track) {
-        double bias = 0.0;
-        double scale = 1.0;
-        double keep = 0.0;
-        if (s > 0.0) {
-            bias = s * inverseH;
-        } else if (useBias) {
-            double push = (stiff ? staticMassScale : contactMassScale) * (stiff ? staticBiasRate : contactBiasRate) * s;
-            bias = push < -pushOut ? -pushOut : push;
-            scale = stiff ? staticMassScale : contactMassScale;
-            keep = stiff ? staticImpulseScale : contactImpulseScale;
-        }
+    void write(double[] d, int base, boolean stiff) {
+        d[base + SPRING_PUSH_RATE] = stiff ? staticMassScale * staticBiasRate : contactMassScale * contactBiasRate;
+        d[base + SPRING_MASS_SCALE] = stiff ? staticMassScale : contactMassScale;
+        d[base + SPRING_KEEP] = stiff ? staticImpulseScale : contactImpulseScale;
+    }
+
+    /**
+     * A biased pass: solves the normal impulse of the point at {@code p} of {@code d}, at current
+     * separation {@code s} and normal velocity {@code vn}, with the spring in the header at
+     * {@code base} ({@link #write}); keeps its fastest approach if {@code track}. Writes its
+     * accumulated and largest impulse; returns the change of its accumulated impulse.
+     */
+    double biasedDelta(double[] d, int base, int p, double s, double vn, boolean track) {
         double old = d[p + NORMAL_IMPULSE];
         double mass = d[p + NORMAL_MASS];
-        // λ_acc − m·(σ·vₙ + bias) − ι·λ_acc with everything but vₙ summed first: only the last
-        // multiply and subtract wait for the velocities the previous point changed
-        double rest = (old - keep * old) - mass * bias;
-        double gain = mass * scale;
+        double rest;
+        double gain;
+        if (s > 0.0) {
+            // speculative, no spring: scale 1 and keep 0, whose terms are exact no-ops
+            rest = old - mass * (s * inverseH);
+            gain = mass;
+        } else {
+            double push = d[base + SPRING_PUSH_RATE] * s;
+            double bias = push < -pushOut ? -pushOut : push;
+            double keep = d[base + SPRING_KEEP];
+            // λ_acc − m·(σ·vₙ + bias) − ι·λ_acc with everything but vₙ summed first: only the last
+            // multiply and subtract wait for the velocities the previous point changed
+            rest = (old - keep * old) - mass * bias;
+            gain = mass * d[base + SPRING_MASS_SCALE];
+        }
         if (track && vn < d[p + APPROACH]) {
             d[p + APPROACH] = vn;
         }
-        double trial = rest - gain * vn;
+        return settle(d, p, old, rest - gain * vn);
+    }
+
+    /**
+     * A relax pass: solves the normal impulse of the point at {@code p} of {@code d} without bias,
+     * rigid when penetrating, speculative (closing at up to s/h) when apart. Writes its accumulated
+     * and largest impulse; returns the change of its accumulated impulse.
+     */
+    double relaxedDelta(double[] d, int p, double s, double vn) {
+        double old = d[p + NORMAL_IMPULSE];
+        double mass = d[p + NORMAL_MASS];
+        double rest = s > 0.0 ? old - mass * (s * inverseH) : old;
+        return settle(d, p, old, rest - mass * vn);
+    }
+
+    /** The accumulated impulse at {@code p} becomes {@code trial} clamped at 0, its largest kept; returns the change. */
+    private static double settle(double[] d, int p, double old, double trial) {
         double updated = trial <= 0.0 ? 0.0 : trial;
         d[p + NORMAL_IMPULSE] = updated;
         double most = d[p + MAX_NORMAL_IMPULSE];

@@ -21,7 +21,6 @@ import static crappy.dynamics.SoftConstraints.PUSH_BX;
 import static crappy.dynamics.SoftConstraints.PUSH_BY;
 import static crappy.dynamics.SoftConstraints.SLOT_A;
 import static crappy.dynamics.SoftConstraints.SLOT_B;
-import static crappy.dynamics.SoftConstraints.STIFF;
 import static crappy.dynamics.SoftConstraints.TURN_NA;
 import static crappy.dynamics.SoftConstraints.TURN_NB;
 import static crappy.dynamics.SoftConstraints.TURN_TA;
@@ -82,8 +81,6 @@ final class PairedSoftPasses {
         double p2ay = d[base2 + PUSH_AY];
         double p2bx = d[base2 + PUSH_BX];
         double p2by = d[base2 + PUSH_BY];
-        boolean stiff1 = (flags1 & STIFF) != 0;
-        boolean stiff2 = (flags2 & STIFF) != 0;
         boolean track1 = useBias && (flags1 & BOUNCY) != 0;
         boolean track2 = useBias && (flags2 & BOUNCY) != 0;
         int n = flags1 & POINT_COUNT_MASK;
@@ -94,8 +91,10 @@ final class PairedSoftPasses {
             double sep2 = d[q2 + CURRENT_SEPARATION];
             double vn1 = ((v1bx - v1ax) * n1x + (v1by - v1ay) * n1y) + (w1b * d[q1 + ARM_NB] - w1a * d[q1 + ARM_NA]);
             double vn2 = ((v2bx - v2ax) * n2x + (v2by - v2ay) * n2y) + (w2b * d[q2 + ARM_NB] - w2a * d[q2 + ARM_NA]);
-            double delta1 = springs.normalDelta(d, q1, sep1, vn1, stiff1, useBias, track1);
-            double delta2 = springs.normalDelta(d, q2, sep2, vn2, stiff2, useBias, track2);
+            double delta1 = useBias ? springs.biasedDelta(d, base1, q1, sep1, vn1, track1)
+                    : springs.relaxedDelta(d, q1, sep1, vn1);
+            double delta2 = useBias ? springs.biasedDelta(d, base2, q2, sep2, vn2, track2)
+                    : springs.relaxedDelta(d, q2, sep2, vn2);
             v1ax -= p1ax * delta1;
             v1ay -= p1ay * delta1;
             w1a -= d[q1 + TURN_NA] * delta1;

@@ -19,7 +19,7 @@ import java.util.Arrays;
  * and flags, and where its values start in {@link #data};</li>
  * <li>{@link #data}, constraint after constraint with no gap (a one-point contact takes
  * {@link #HEADER} + {@link #POINT} values, not room for two points): the normal, friction,
- * restitution and masses, then per point its current separation, arms, effective masses,
+ * restitution, masses and spring, then per point its current separation, arms, effective masses,
  * impulses and fastest approach;</li>
  * </ul>
  * and {@link #anchors} holds what only the separation estimate and the warm start read: each
@@ -66,7 +66,14 @@ final class SoftConstraints {
     static final int INV_MASS_B = 9;
     static final int INV_INERTIA_A = 10;
     static final int INV_INERTIA_B = 11;
-    static final int HEADER = 12;
+    /**
+     * The constraint's spring for this iteration's sub-steps, chosen once when packed
+     * ({@link ContactSprings#write}): the push rate σ·β, the mass scale σ and the impulse scale ι.
+     */
+    static final int SPRING_PUSH_RATE = 12;
+    static final int SPRING_MASS_SCALE = 13;
+    static final int SPRING_KEEP = 14;
+    static final int HEADER = 15;
     // per point, after the header
     static final int CURRENT_SEPARATION = 0;
     static final int ARM_NA = 1;
@@ -102,8 +109,11 @@ final class SoftConstraints {
     /** Each constraint's contact in the {@link ContactSet}, for the scatter. */
     private int[] contact = new int[16];
 
-    /** Packs the contacts {@code order[0..n)} of {@code set}, prepared, in that order, the first of each of its pairs marked {@link #PAIRED}. */
-    void gather(ContactSet set, int[] order, boolean[] pairedWithNext, int n) {
+    /**
+     * Packs the contacts {@code order[0..n)} of {@code set}, prepared, in that order, the first of
+     * each of its pairs marked {@link #PAIRED}, each with its spring from {@code springs}.
+     */
+    void gather(ContactSet set, int[] order, boolean[] pairedWithNext, int n, ContactSprings springs) {
         reserve(n);
         count = n;
         int at = 0;
@@ -114,9 +124,11 @@ final class SoftConstraints {
             int c = j * INFO_STRIDE;
             info[c + SLOT_A] = set.slotA[k];
             info[c + SLOT_B] = set.slotB[k];
-            info[c + FLAGS] = flags(set, k, points) | (pairedWithNext[j] ? PAIRED : 0);
+            int flags = flags(set, k, points);
+            info[c + FLAGS] = flags | (pairedWithNext[j] ? PAIRED : 0);
             info[c + OFFSET] = at;
             gatherHeader(set, k, at);
+            springs.write(data, at, (flags & STIFF) != 0);
             for (int i = 0; i < points; i++) {
                 gatherPoint(set, k, i, at + HEADER + i * POINT, (j * ContactSet.MAX_POINTS + i) * ANCHOR);
             }

@@ -39,7 +39,6 @@ import static crappy.dynamics.SoftConstraints.R_BY;
 import static crappy.dynamics.SoftConstraints.SEPARATION;
 import static crappy.dynamics.SoftConstraints.SLOT_A;
 import static crappy.dynamics.SoftConstraints.SLOT_B;
-import static crappy.dynamics.SoftConstraints.STIFF;
 import static crappy.dynamics.SoftConstraints.TANGENT_IMPULSE;
 import static crappy.dynamics.SoftConstraints.TURN_NA;
 import static crappy.dynamics.SoftConstraints.TURN_NB;
@@ -73,9 +72,10 @@ import static crappy.dynamics.SoftConstraints.TURN_TB;
 final class SoftStepPasses {
     private final ContactSprings springs = new ContactSprings();
 
-    /** The springs for sub-steps of {@code h} ({@link ContactSprings#prepare}). */
-    void prepare(SoftStep soft, double h) {
+    /** The springs for sub-steps of {@code h} ({@link ContactSprings#prepare}), which the constraints are packed with. */
+    ContactSprings prepare(SoftStep soft, double h) {
         springs.prepare(soft, h);
+        return springs;
     }
 
     /**
@@ -189,14 +189,13 @@ final class SoftStepPasses {
         double pay = d[base + PUSH_AY];
         double pbx = d[base + PUSH_BX];
         double pby = d[base + PUSH_BY];
-        boolean stiff = (flags & STIFF) != 0;
         // only a bouncy contact's fastest approach is ever read (restitution)
         boolean track = useBias && (flags & BOUNCY) != 0;
         for (int i = 0; i < n; i++) {
             int p = base + HEADER + i * POINT;
             double s = d[p + CURRENT_SEPARATION];
             double vn = ((vbx - vax) * nx + (vby - vay) * ny) + (wb * d[p + ARM_NB] - wa * d[p + ARM_NA]);
-            double delta = springs.normalDelta(d, p, s, vn, stiff, useBias, track);
+            double delta = useBias ? springs.biasedDelta(d, base, p, s, vn, track) : springs.relaxedDelta(d, p, s, vn);
             vax -= pax * delta;
             vay -= pay * delta;
             wa -= d[p + TURN_NA] * delta;
