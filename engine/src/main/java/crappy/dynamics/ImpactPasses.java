@@ -29,6 +29,10 @@ import static crappy.dynamics.ContactSet.TURN_NA;
 import static crappy.dynamics.ContactSet.TURN_NB;
 import static crappy.dynamics.ContactSet.TURN_TA;
 import static crappy.dynamics.ContactSet.TURN_TB;
+import static crappy.dynamics.SolverBodies.VELOCITY;
+import static crappy.dynamics.SolverBodies.VX;
+import static crappy.dynamics.SolverBodies.VY;
+import static crappy.dynamics.SolverBodies.W;
 
 /**
  * Restitution as sequential pairwise impacts, on the velocities of {@link SolverBodies}, before
@@ -205,10 +209,10 @@ final class ImpactPasses {
 
     /** Normal velocity of B's point minus A's point at the point at p, from the slots. */
     private static double normalVelocity(double[] d, int base, int p, int sa, int sb, SolverBodies bodies) {
-        double relX = bodies.vx[sb] - bodies.vx[sa];
-        double relY = bodies.vy[sb] - bodies.vy[sa];
+        double relX = bodies.v[sb * VELOCITY + VX] - bodies.v[sa * VELOCITY + VX];
+        double relY = bodies.v[sb * VELOCITY + VY] - bodies.v[sa * VELOCITY + VY];
         return (relX * d[base + NORMAL_X] + relY * d[base + NORMAL_Y])
-                + (bodies.w[sb] * d[p + ARM_NB] - bodies.w[sa] * d[p + ARM_NA]);
+                + (bodies.v[sb * VELOCITY + W] * d[p + ARM_NB] - bodies.v[sa * VELOCITY + W] * d[p + ARM_NA]);
     }
 
     /** Impulse {@code x} along the normal at the point at p: −P to A, +P to B. */
@@ -222,12 +226,12 @@ final class ImpactPasses {
      */
     private static void push(double[] d, int push, int turnA, int turnB, int sa, int sb, SolverBodies bodies,
             double x) {
-        bodies.vx[sa] -= d[push] * x;
-        bodies.vy[sa] -= d[push + 1] * x;
-        bodies.w[sa] -= d[turnA] * x;
-        bodies.vx[sb] += d[push + 2] * x;
-        bodies.vy[sb] += d[push + 3] * x;
-        bodies.w[sb] += d[turnB] * x;
+        bodies.v[sa * VELOCITY + VX] -= d[push] * x;
+        bodies.v[sa * VELOCITY + VY] -= d[push + 1] * x;
+        bodies.v[sa * VELOCITY + W] -= d[turnA] * x;
+        bodies.v[sb * VELOCITY + VX] += d[push + 2] * x;
+        bodies.v[sb * VELOCITY + VY] += d[push + 3] * x;
+        bodies.v[sb * VELOCITY + W] += d[turnB] * x;
     }
 
     /** The friction impulse that stops the point's sliding, within ±{@code limit}. */
@@ -238,8 +242,8 @@ final class ImpactPasses {
         }
         double tx = d[base + NORMAL_Y];
         double ty = -d[base + NORMAL_X];
-        double vt = ((bodies.vx[sb] - bodies.vx[sa]) * tx + (bodies.vy[sb] - bodies.vy[sa]) * ty)
-                + (bodies.w[sb] * d[p + ARM_TB] - bodies.w[sa] * d[p + ARM_TA]);
+        double vt = ((bodies.v[sb * VELOCITY + VX] - bodies.v[sa * VELOCITY + VX]) * tx + (bodies.v[sb * VELOCITY + VY] - bodies.v[sa * VELOCITY + VY]) * ty)
+                + (bodies.v[sb * VELOCITY + W] * d[p + ARM_TB] - bodies.v[sa * VELOCITY + W] * d[p + ARM_TA]);
         double t = VelocityPasses.clampSymmetric(-d[p + TANGENT_MASS] * vt, limit);
         push(d, base + PUSH_TAX, p + TURN_TA, p + TURN_TB, sa, sb, bodies, t);
     }

@@ -25,6 +25,10 @@ import static crappy.dynamics.SoftConstraints.TURN_NA;
 import static crappy.dynamics.SoftConstraints.TURN_NB;
 import static crappy.dynamics.SoftConstraints.TURN_TA;
 import static crappy.dynamics.SoftConstraints.TURN_TB;
+import static crappy.dynamics.SolverBodies.VELOCITY;
+import static crappy.dynamics.SolverBodies.VX;
+import static crappy.dynamics.SolverBodies.VY;
+import static crappy.dynamics.SolverBodies.W;
 
 /**
  * One velocity pass over two neighbouring constraints marked {@link SoftConstraints#PAIRED}: the
@@ -54,21 +58,19 @@ final class PairedSoftPasses {
         int flags2 = info[at2 + FLAGS];
         int base1 = info[at1 + OFFSET];
         int base2 = info[at2 + OFFSET];
-        double[] vx = bodies.vx;
-        double[] vy = bodies.vy;
-        double[] w = bodies.w;
-        double v1ax = vx[s1a];
-        double v1ay = vy[s1a];
-        double w1a = w[s1a];
-        double v1bx = vx[s1b];
-        double v1by = vy[s1b];
-        double w1b = w[s1b];
-        double v2ax = vx[s2a];
-        double v2ay = vy[s2a];
-        double w2a = w[s2a];
-        double v2bx = vx[s2b];
-        double v2by = vy[s2b];
-        double w2b = w[s2b];
+        double[] v = bodies.v;
+        double v1ax = v[s1a * VELOCITY + VX];
+        double v1ay = v[s1a * VELOCITY + VY];
+        double w1a = v[s1a * VELOCITY + W];
+        double v1bx = v[s1b * VELOCITY + VX];
+        double v1by = v[s1b * VELOCITY + VY];
+        double w1b = v[s1b * VELOCITY + W];
+        double v2ax = v[s2a * VELOCITY + VX];
+        double v2ay = v[s2a * VELOCITY + VY];
+        double w2a = v[s2a * VELOCITY + W];
+        double v2bx = v[s2b * VELOCITY + VX];
+        double v2by = v[s2b * VELOCITY + VY];
+        double w2b = v[s2b * VELOCITY + W];
         double n1x = d[base1 + NORMAL_X];
         double n1y = d[base1 + NORMAL_Y];
         double n2x = d[base2 + NORMAL_X];

@@ -44,6 +44,10 @@ import static crappy.dynamics.SoftConstraints.TURN_NA;
 import static crappy.dynamics.SoftConstraints.TURN_NB;
 import static crappy.dynamics.SoftConstraints.TURN_TA;
 import static crappy.dynamics.SoftConstraints.TURN_TB;
+import static crappy.dynamics.SolverBodies.VELOCITY;
+import static crappy.dynamics.SolverBodies.VX;
+import static crappy.dynamics.SolverBodies.VY;
+import static crappy.dynamics.SolverBodies.W;
 
 /**
  * The soft step's warm start and velocity passes over the packed constraints of {@link SoftConstraints}, on the
@@ -86,9 +90,7 @@ final class SoftStepPasses {
         double[] d = c.data;
         double[] anchors = c.anchors;
         int[] info = c.info;
-        double[] vx = bodies.vx;
-        double[] vy = bodies.vy;
-        double[] w = bodies.w;
+        double[] v = bodies.v;
         for (int j = 0; j < c.count; j++) {
             int at = j * INFO_STRIDE;
             int sa = info[at + SLOT_A];
@@ -103,12 +105,12 @@ final class SoftStepPasses {
             double mB = d[base + INV_MASS_B];
             double iA = d[base + INV_INERTIA_A];
             double iB = d[base + INV_INERTIA_B];
-            double vax = vx[sa];
-            double vay = vy[sa];
-            double wa = w[sa];
-            double vbx = vx[sb];
-            double vby = vy[sb];
-            double wb = w[sb];
+            double vax = v[sa * VELOCITY + VX];
+            double vay = v[sa * VELOCITY + VY];
+            double wa = v[sa * VELOCITY + W];
+            double vbx = v[sb * VELOCITY + VX];
+            double vby = v[sb * VELOCITY + VY];
+            double wb = v[sb * VELOCITY + W];
             int n = flags & POINT_COUNT_MASK;
             for (int i = 0; i < n; i++) {
                 int p = base + HEADER + i * POINT;
@@ -133,14 +135,14 @@ final class SoftStepPasses {
     static void store(int flags, int sa, int sb, SolverBodies bodies, double vax, double vay, double wa,
             double vbx, double vby, double wb) {
         if ((flags & MOVES_A) != 0) {
-            bodies.vx[sa] = vax;
-            bodies.vy[sa] = vay;
-            bodies.w[sa] = wa;
+            bodies.v[sa * VELOCITY + VX] = vax;
+            bodies.v[sa * VELOCITY + VY] = vay;
+            bodies.v[sa * VELOCITY + W] = wa;
         }
         if ((flags & MOVES_B) != 0) {
-            bodies.vx[sb] = vbx;
-            bodies.vy[sb] = vby;
-            bodies.w[sb] = wb;
+            bodies.v[sb * VELOCITY + VX] = vbx;
+            bodies.v[sb * VELOCITY + VY] = vby;
+            bodies.v[sb * VELOCITY + W] = wb;
         }
     }
 
@@ -176,12 +178,12 @@ final class SoftStepPasses {
         int flags = c.info[at + FLAGS];
         int base = c.info[at + OFFSET];
         int n = flags & POINT_COUNT_MASK;
-        double vax = bodies.vx[sa];
-        double vay = bodies.vy[sa];
-        double wa = bodies.w[sa];
-        double vbx = bodies.vx[sb];
-        double vby = bodies.vy[sb];
-        double wb = bodies.w[sb];
+        double vax = bodies.v[sa * VELOCITY + VX];
+        double vay = bodies.v[sa * VELOCITY + VY];
+        double wa = bodies.v[sa * VELOCITY + W];
+        double vbx = bodies.v[sb * VELOCITY + VX];
+        double vby = bodies.v[sb * VELOCITY + VY];
+        double wb = bodies.v[sb * VELOCITY + W];
         double nx = d[base + NORMAL_X];
         double ny = d[base + NORMAL_Y];
         // a normal impulse's push on each body; a tangent impulse's is the same turned to t = (ny, −nx)
@@ -298,25 +300,23 @@ final class SoftStepPasses {
         int flags = c.info[at + FLAGS];
         int sa = c.info[at + SLOT_A];
         int sb = c.info[at + SLOT_B];
-        double[] vx = bodies.vx;
-        double[] vy = bodies.vy;
-        double[] w = bodies.w;
-        double vn = ((vx[sb] - vx[sa]) * d[base + NORMAL_X] + (vy[sb] - vy[sa]) * d[base + NORMAL_Y])
-                + (w[sb] * d[p + ARM_NB] - w[sa] * d[p + ARM_NA]);
+        double[] v = bodies.v;
+        double vn = ((v[sb * VELOCITY + VX] - v[sa * VELOCITY + VX]) * d[base + NORMAL_X] + (v[sb * VELOCITY + VY] - v[sa * VELOCITY + VY]) * d[base + NORMAL_Y])
+                + (v[sb * VELOCITY + W] * d[p + ARM_NB] - v[sa * VELOCITY + W] * d[p + ARM_NA]);
         double old = d[p + NORMAL_IMPULSE];
         double trial = old - d[p + NORMAL_MASS] * (vn + target);
         double updated = trial <= 0.0 ? 0.0 : trial;
         d[p + NORMAL_IMPULSE] = updated;
         double delta = updated - old;
         if ((flags & MOVES_A) != 0) {
-            vx[sa] -= d[base + PUSH_AX] * delta;
-            vy[sa] -= d[base + PUSH_AY] * delta;
-            w[sa] -= d[p + TURN_NA] * delta;
+            v[sa * VELOCITY + VX] -= d[base + PUSH_AX] * delta;
+            v[sa * VELOCITY + VY] -= d[base + PUSH_AY] * delta;
+            v[sa * VELOCITY + W] -= d[p + TURN_NA] * delta;
         }
         if ((flags & MOVES_B) != 0) {
-            vx[sb] += d[base + PUSH_BX] * delta;
-            vy[sb] += d[base + PUSH_BY] * delta;
-            w[sb] += d[p + TURN_NB] * delta;
+            v[sb * VELOCITY + VX] += d[base + PUSH_BX] * delta;
+            v[sb * VELOCITY + VY] += d[base + PUSH_BY] * delta;
+            v[sb * VELOCITY + W] += d[p + TURN_NB] * delta;
         }
     }
 }

@@ -8,11 +8,19 @@ import java.util.Arrays;
  * the solve with, and the displacement position correction has given it so far. Flat arrays, so
  * the passes read velocities without touching Body objects; the slots are released when the
  * displacements are applied, at the end of every solve.
+ *
+ * <p>The velocities the passes read and write are interleaved, {@link #VELOCITY} values per slot
+ * ({@link #VX}, {@link #VY}, {@link #W}): a constraint reads and writes all three of each of its
+ * bodies, so they share a cache line, and one array's bounds are checked instead of three.
  */
 final class SolverBodies {
-    double[] vx = new double[16];
-    double[] vy = new double[16];
-    double[] w = new double[16];
+    /** Values per slot in {@link #v}. */
+    static final int VELOCITY = 3;
+    static final int VX = 0;
+    static final int VY = 1;
+    static final int W = 2;
+    /** Each slot's velocity at {@code slot · VELOCITY}: vx, vy, ω. */
+    double[] v = new double[16 * VELOCITY];
     double[] dx = new double[16];
     double[] dy = new double[16];
     double[] da = new double[16];
@@ -53,15 +61,13 @@ final class SolverBodies {
         if (slot >= 0) {
             return slot;
         }
-        if (slots == vx.length) {
+        if (slots == dx.length) {
             grow(2 * slots);
         }
         slot = slots++;
         slotByIndex[index] = slot + 1;
         bodies[slot] = b;
-        vx[slot] = b.vx;
-        vy[slot] = b.vy;
-        w[slot] = b.w;
+        setVelocity(slot, b);
         startVx[slot] = b.vx;
         startVy[slot] = b.vy;
         startW[slot] = b.w;
@@ -75,10 +81,15 @@ final class SolverBodies {
         return slot;
     }
 
+    private void setVelocity(int slot, Body b) {
+        int at = slot * VELOCITY;
+        v[at + VX] = b.vx;
+        v[at + VY] = b.vy;
+        v[at + W] = b.w;
+    }
+
     private void grow(int cap) {
-        vx = Arrays.copyOf(vx, cap);
-        vy = Arrays.copyOf(vy, cap);
-        w = Arrays.copyOf(w, cap);
+        v = Arrays.copyOf(v, cap * VELOCITY);
         startVx = Arrays.copyOf(startVx, cap);
         startVy = Arrays.copyOf(startVy, cap);
         startW = Arrays.copyOf(startW, cap);
@@ -100,19 +111,17 @@ final class SolverBodies {
     void storeVelocities() {
         for (int s = 0; s < slots; s++) {
             Body b = bodies[s];
-            b.vx = vx[s];
-            b.vy = vy[s];
-            b.w = w[s];
+            int at = s * VELOCITY;
+            b.vx = v[at + VX];
+            b.vy = v[at + VY];
+            b.w = v[at + W];
         }
     }
 
     /** The soft step, after its sub-step integrated velocities: the slots take their bodies' velocities. */
     void loadVelocities() {
         for (int s = 0; s < slots; s++) {
-            Body b = bodies[s];
-            vx[s] = b.vx;
-            vy[s] = b.vy;
-            w[s] = b.w;
+            setVelocity(s, bodies[s]);
         }
     }
 
@@ -135,9 +144,10 @@ final class SolverBodies {
     /** From now on {@link #displaceByVelocityChange} measures the change from the slots' current velocities. */
     void restartVelocityChange() {
         for (int s = 0; s < slots; s++) {
-            startVx[s] = vx[s];
-            startVy[s] = vy[s];
-            startW[s] = w[s];
+            int at = s * VELOCITY;
+            startVx[s] = v[at + VX];
+            startVy[s] = v[at + VY];
+            startW[s] = v[at + W];
         }
     }
 

@@ -43,6 +43,10 @@ import static crappy.dynamics.ContactSet.TURN_NA;
 import static crappy.dynamics.ContactSet.TURN_NB;
 import static crappy.dynamics.ContactSet.TURN_TA;
 import static crappy.dynamics.ContactSet.TURN_TB;
+import static crappy.dynamics.SolverBodies.VELOCITY;
+import static crappy.dynamics.SolverBodies.VX;
+import static crappy.dynamics.SolverBodies.VY;
+import static crappy.dynamics.SolverBodies.W;
 
 /**
  * The solver's velocity stages over the solvable contacts of a {@link ContactSet}, on the
@@ -61,9 +65,7 @@ final class VelocityPasses {
     /** Applies every point's warm-started impulses (normal and friction), in contact order. */
     static void warmStart(ContactSet set, int[] order, int count, SolverBodies bodies) {
         double[] d = set.data;
-        double[] vx = bodies.vx;
-        double[] vy = bodies.vy;
-        double[] w = bodies.w;
+        double[] v = bodies.v;
         for (int j = 0; j < count; j++) {
             int k = order[j];
             int base = k * STRIDE;
@@ -78,12 +80,12 @@ final class VelocityPasses {
             double mB = d[base + INV_MASS_B];
             double iA = d[base + INV_INERTIA_A];
             double iB = d[base + INV_INERTIA_B];
-            double vax = vx[sa];
-            double vay = vy[sa];
-            double wa = w[sa];
-            double vbx = vx[sb];
-            double vby = vy[sb];
-            double wb = w[sb];
+            double vax = v[sa * VELOCITY + VX];
+            double vay = v[sa * VELOCITY + VY];
+            double wa = v[sa * VELOCITY + W];
+            double vbx = v[sb * VELOCITY + VX];
+            double vby = v[sb * VELOCITY + VY];
+            double wb = v[sb * VELOCITY + W];
             for (int i = 0; i < n; i++) {
                 int p = base + HEADER + i * POINT_STRIDE;
                 double pn = d[p + NORMAL_IMPULSE];
@@ -116,15 +118,15 @@ final class VelocityPasses {
             double vbx, double vby, double wb) {
         if (set.movesA[k]) {
             int sa = set.slotA[k];
-            bodies.vx[sa] = vax;
-            bodies.vy[sa] = vay;
-            bodies.w[sa] = wa;
+            bodies.v[sa * VELOCITY + VX] = vax;
+            bodies.v[sa * VELOCITY + VY] = vay;
+            bodies.v[sa * VELOCITY + W] = wa;
         }
         if (set.movesB[k]) {
             int sb = set.slotB[k];
-            bodies.vx[sb] = vbx;
-            bodies.vy[sb] = vby;
-            bodies.w[sb] = wb;
+            bodies.v[sb * VELOCITY + VX] = vbx;
+            bodies.v[sb * VELOCITY + VY] = vby;
+            bodies.v[sb * VELOCITY + W] = wb;
         }
     }
 
@@ -138,12 +140,12 @@ final class VelocityPasses {
         int sa = set.slotA[k];
         int sb = set.slotB[k];
         int n = set.pointCount[k];
-        double vax = bodies.vx[sa];
-        double vay = bodies.vy[sa];
-        double wa = bodies.w[sa];
-        double vbx = bodies.vx[sb];
-        double vby = bodies.vy[sb];
-        double wb = bodies.w[sb];
+        double vax = bodies.v[sa * VELOCITY + VX];
+        double vay = bodies.v[sa * VELOCITY + VY];
+        double wa = bodies.v[sa * VELOCITY + W];
+        double vbx = bodies.v[sb * VELOCITY + VX];
+        double vby = bodies.v[sb * VELOCITY + VY];
+        double wb = bodies.v[sb * VELOCITY + W];
         double nx = d[base + NORMAL_X];
         double ny = d[base + NORMAL_Y];
         double tx = ny;
