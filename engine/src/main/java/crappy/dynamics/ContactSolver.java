@@ -135,14 +135,15 @@ final class ContactSolver {
             dynamics.integrateVelocities(h, gx, gy);
             bodies.loadVelocities();
             SoftStepPasses.warmStart(constraints, bodies);
-            // the relax pass estimates the separations at the poses the next biased passes start from
-            boolean moved = step == 0 || !soft.relax();
-            softPasses.solve(constraints, bodies, settings.velocityPasses(), true, moved);
+            // the relax pass estimates the separations at the poses the next biased passes start
+            // from; the first sub-step's poses are those the contacts were found at
+            boolean moved = step > 0 && !soft.relax();
+            softPasses.solve(constraints, bodies, settings.velocityPasses(), moved);
             bodies.storeVelocities();
             dynamics.integratePositions(h);
             bodies.measureDisplacements();
             if (soft.relax()) {
-                softPasses.solve(constraints, bodies, 1, false, true);
+                softPasses.relax(constraints, bodies);
                 bodies.storeVelocities();
             }
         }

@@ -147,12 +147,13 @@ final class SoftStepPasses {
     }
 
     /**
-     * {@code passes} passes over the constraints, in order, with or without the springs' bias.
-     * With {@code moved} (the bodies moved since the last pass: the first pass of a solve and the
-     * first after each position integration) every point's current separation is estimated first
-     * ({@link #estimateSeparations}); the passes read it, since velocity passes move nothing.
+     * {@code passes} biased passes over the constraints, in order. With {@code moved} (the bodies
+     * moved since the separations were last estimated) every point's current separation is
+     * estimated first ({@link #estimateSeparations}); the passes read it, since velocity passes
+     * move nothing. Without a move since the contacts were found (the first sub-step) the packed
+     * separations are the narrow phase's, which is what the estimate gives at unmoved poses.
      */
-    void solve(SoftConstraints c, SolverBodies bodies, int passes, boolean useBias, boolean moved) {
+    void solve(SoftConstraints c, SolverBodies bodies, int passes, boolean moved) {
         if (moved) {
             estimateSeparations(c, bodies);
         }
@@ -160,12 +161,33 @@ final class SoftStepPasses {
             int j = 0;
             while (j < c.count) {
                 if ((c.info[j * INFO_STRIDE + FLAGS] & PAIRED) != 0) {
-                    PairedSoftPasses.solvePair(springs, c, j, bodies, useBias);
+                    PairedSoftPasses.solvePair(springs, c, j, bodies, true);
                     j += 2;
                 } else {
-                    solveConstraint(c, j, bodies, useBias);
+                    solveConstraint(c, j, bodies, true);
                     j++;
                 }
+            }
+        }
+    }
+
+    /**
+     * The relax pass, after a position integration: one pass without bias, each constraint's
+     * separations estimated ({@link #estimateSeparation}) just before it is solved, in the same
+     * sweep, and kept for the next sub-step's biased passes (the estimate reads positions only, so
+     * where it is made changes no bit).
+     */
+    void relax(SoftConstraints c, SolverBodies bodies) {
+        int j = 0;
+        while (j < c.count) {
+            estimateSeparation(c, j, bodies);
+            if ((c.info[j * INFO_STRIDE + FLAGS] & PAIRED) != 0) {
+                estimateSeparation(c, j + 1, bodies);
+                PairedSoftPasses.solvePair(springs, c, j, bodies, false);
+                j += 2;
+            } else {
+                solveConstraint(c, j, bodies, false);
+                j++;
             }
         }
     }
@@ -226,36 +248,39 @@ final class SoftStepPasses {
     /**
      * Every point's separation at the current poses, kept for the passes that follow
      * ({@link SoftConstraints#CURRENT_SEPARATION}): the narrow phase's, plus the relative shift of
-     * the centres along the normal and both turns since. A sweep of its own, before the pass that
-     * first reads them: it depends on no velocity, so it is independent work, and each slot's
-     * shift and turn are read once per constraint.
+     * the centres along the normal and both turns since, each slot's shift and turn read once per
+     * constraint. A sweep of its own before the biased passes when there is no relax pass, which
+     * otherwise makes it constraint by constraint ({@link #relax}).
      */
     static void estimateSeparations(SoftConstraints c, SolverBodies bodies) {
+        for (int j = 0; j < c.count; j++) {
+            estimateSeparation(c, j, bodies);
+        }
+    }
+
+    /** Constraint {@code j}'s points' separations at the current poses (see {@link #estimateSeparations}). */
+    private static void estimateSeparation(SoftConstraints c, int j, SolverBodies bodies) {
         double[] d = c.data;
         double[] anchors = c.anchors;
         int[] info = c.info;
-        double[] cos = bodies.turnCosMinusOne;
-        double[] sin = bodies.turnSin;
-        for (int j = 0; j < c.count; j++) {
-            int at = j * INFO_STRIDE;
-            int sa = info[at + SLOT_A];
-            int sb = info[at + SLOT_B];
-            int base = info[at + OFFSET];
-            int n = info[at + FLAGS] & POINT_COUNT_MASK;
-            double nx = d[base + NORMAL_X];
-            double ny = d[base + NORMAL_Y];
-            double shift = (bodies.shiftX[sb] - bodies.shiftX[sa]) * nx + (bodies.shiftY[sb] - bodies.shiftY[sa]) * ny;
-            double cosA = cos[sa];
-            double sinA = sin[sa];
-            double cosB = cos[sb];
-            double sinB = sin[sb];
-            for (int i = 0; i < n; i++) {
-                int p = base + HEADER + i * POINT;
-                int r = (j * ContactSet.MAX_POINTS + i) * ANCHOR;
-                d[p + CURRENT_SEPARATION] = anchors[r + SEPARATION] + shift
-                        + turnedAlongNormal(cosB, sinB, anchors[r + R_BX], anchors[r + R_BY], nx, ny)
-                        - turnedAlongNormal(cosA, sinA, anchors[r + R_AX], anchors[r + R_AY], nx, ny);
-            }
+        int at = j * INFO_STRIDE;
+        int sa = info[at + SLOT_A];
+        int sb = info[at + SLOT_B];
+        int base = info[at + OFFSET];
+        int n = info[at + FLAGS] & POINT_COUNT_MASK;
+        double nx = d[base + NORMAL_X];
+        double ny = d[base + NORMAL_Y];
+        double shift = (bodies.shiftX[sb] - bodies.shiftX[sa]) * nx + (bodies.shiftY[sb] - bodies.shiftY[sa]) * ny;
+        double cosA = bodies.turnCosMinusOne[sa];
+        double sinA = bodies.turnSin[sa];
+        double cosB = bodies.turnCosMinusOne[sb];
+        double sinB = bodies.turnSin[sb];
+        for (int i = 0; i < n; i++) {
+            int p = base + HEADER + i * POINT;
+            int r = (j * ContactSet.MAX_POINTS + i) * ANCHOR;
+            d[p + CURRENT_SEPARATION] = anchors[r + SEPARATION] + shift
+                    + turnedAlongNormal(cosB, sinB, anchors[r + R_BX], anchors[r + R_BY], nx, ny)
+                    - turnedAlongNormal(cosA, sinA, anchors[r + R_AX], anchors[r + R_AY], nx, ny);
         }
     }
 
