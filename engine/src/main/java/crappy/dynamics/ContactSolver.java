@@ -126,23 +126,24 @@ final class ContactSolver {
         // the soft passes read neither the allowances nor the two-point block
         prepare(set, cache, maxBodyId, iteration, 0.0, false);
         SoftStep soft = settings.softStep();
-        softPasses.prepare(soft, h);
+        ContactSprings springs = softPasses.prepare(soft, h);
         SoftConstraints constraints = softConstraints;
         SoftSchedule schedule = softSchedule;
         schedule.build(set, solvable, solvableCount, bodies.slotCount());
-        constraints.gather(set, schedule.order, schedule.pairedWithNext, solvableCount);
+        constraints.gather(set, schedule.order, schedule.pairedWithNext, solvableCount, springs);
         for (int step = 0; step < substeps; step++) {
             dynamics.integrateVelocities(h, gx, gy);
             bodies.loadVelocities();
             SoftStepPasses.warmStart(constraints, bodies);
-            // the relax pass estimates the separations at the poses the next biased passes start from
-            boolean moved = step == 0 || !soft.relax();
-            softPasses.solve(constraints, bodies, settings.velocityPasses(), true, moved);
+            // the relax pass estimates the separations at the poses the next biased passes start
+            // from; the first sub-step's poses are those the contacts were found at
+            boolean moved = step > 0 && !soft.relax();
+            softPasses.solve(constraints, bodies, settings.velocityPasses(), moved);
             bodies.storeVelocities();
             dynamics.integratePositions(h);
             bodies.measureDisplacements();
             if (soft.relax()) {
-                softPasses.solve(constraints, bodies, 1, false, true);
+                softPasses.relax(constraints, bodies);
                 bodies.storeVelocities();
             }
         }

@@ -21,11 +21,14 @@ import static crappy.dynamics.SoftConstraints.PUSH_BX;
 import static crappy.dynamics.SoftConstraints.PUSH_BY;
 import static crappy.dynamics.SoftConstraints.SLOT_A;
 import static crappy.dynamics.SoftConstraints.SLOT_B;
-import static crappy.dynamics.SoftConstraints.STIFF;
 import static crappy.dynamics.SoftConstraints.TURN_NA;
 import static crappy.dynamics.SoftConstraints.TURN_NB;
 import static crappy.dynamics.SoftConstraints.TURN_TA;
 import static crappy.dynamics.SoftConstraints.TURN_TB;
+import static crappy.dynamics.SolverBodies.VELOCITY;
+import static crappy.dynamics.SolverBodies.VX;
+import static crappy.dynamics.SolverBodies.VY;
+import static crappy.dynamics.SolverBodies.W;
 
 /**
  * One velocity pass over two neighbouring constraints marked {@link SoftConstraints#PAIRED}: the
@@ -55,21 +58,19 @@ final class PairedSoftPasses {
         int flags2 = info[at2 + FLAGS];
         int base1 = info[at1 + OFFSET];
         int base2 = info[at2 + OFFSET];
-        double[] vx = bodies.vx;
-        double[] vy = bodies.vy;
-        double[] w = bodies.w;
-        double v1ax = vx[s1a];
-        double v1ay = vy[s1a];
-        double w1a = w[s1a];
-        double v1bx = vx[s1b];
-        double v1by = vy[s1b];
-        double w1b = w[s1b];
-        double v2ax = vx[s2a];
-        double v2ay = vy[s2a];
-        double w2a = w[s2a];
-        double v2bx = vx[s2b];
-        double v2by = vy[s2b];
-        double w2b = w[s2b];
+        double[] v = bodies.v;
+        double v1ax = v[s1a * VELOCITY + VX];
+        double v1ay = v[s1a * VELOCITY + VY];
+        double w1a = v[s1a * VELOCITY + W];
+        double v1bx = v[s1b * VELOCITY + VX];
+        double v1by = v[s1b * VELOCITY + VY];
+        double w1b = v[s1b * VELOCITY + W];
+        double v2ax = v[s2a * VELOCITY + VX];
+        double v2ay = v[s2a * VELOCITY + VY];
+        double w2a = v[s2a * VELOCITY + W];
+        double v2bx = v[s2b * VELOCITY + VX];
+        double v2by = v[s2b * VELOCITY + VY];
+        double w2b = v[s2b * VELOCITY + W];
         double n1x = d[base1 + NORMAL_X];
         double n1y = d[base1 + NORMAL_Y];
         double n2x = d[base2 + NORMAL_X];
@@ -82,8 +83,6 @@ final class PairedSoftPasses {
         double p2ay = d[base2 + PUSH_AY];
         double p2bx = d[base2 + PUSH_BX];
         double p2by = d[base2 + PUSH_BY];
-        boolean stiff1 = (flags1 & STIFF) != 0;
-        boolean stiff2 = (flags2 & STIFF) != 0;
         boolean track1 = useBias && (flags1 & BOUNCY) != 0;
         boolean track2 = useBias && (flags2 & BOUNCY) != 0;
         int n = flags1 & POINT_COUNT_MASK;
@@ -94,8 +93,10 @@ final class PairedSoftPasses {
             double sep2 = d[q2 + CURRENT_SEPARATION];
             double vn1 = ((v1bx - v1ax) * n1x + (v1by - v1ay) * n1y) + (w1b * d[q1 + ARM_NB] - w1a * d[q1 + ARM_NA]);
             double vn2 = ((v2bx - v2ax) * n2x + (v2by - v2ay) * n2y) + (w2b * d[q2 + ARM_NB] - w2a * d[q2 + ARM_NA]);
-            double delta1 = springs.normalDelta(d, q1, sep1, vn1, stiff1, useBias, track1);
-            double delta2 = springs.normalDelta(d, q2, sep2, vn2, stiff2, useBias, track2);
+            double delta1 = useBias ? springs.biasedDelta(d, base1, q1, sep1, vn1, track1)
+                    : springs.relaxedDelta(d, q1, sep1, vn1);
+            double delta2 = useBias ? springs.biasedDelta(d, base2, q2, sep2, vn2, track2)
+                    : springs.relaxedDelta(d, q2, sep2, vn2);
             v1ax -= p1ax * delta1;
             v1ay -= p1ay * delta1;
             w1a -= d[q1 + TURN_NA] * delta1;

@@ -39,12 +39,15 @@ import static crappy.dynamics.SoftConstraints.R_BY;
 import static crappy.dynamics.SoftConstraints.SEPARATION;
 import static crappy.dynamics.SoftConstraints.SLOT_A;
 import static crappy.dynamics.SoftConstraints.SLOT_B;
-import static crappy.dynamics.SoftConstraints.STIFF;
 import static crappy.dynamics.SoftConstraints.TANGENT_IMPULSE;
 import static crappy.dynamics.SoftConstraints.TURN_NA;
 import static crappy.dynamics.SoftConstraints.TURN_NB;
 import static crappy.dynamics.SoftConstraints.TURN_TA;
 import static crappy.dynamics.SoftConstraints.TURN_TB;
+import static crappy.dynamics.SolverBodies.VELOCITY;
+import static crappy.dynamics.SolverBodies.VX;
+import static crappy.dynamics.SolverBodies.VY;
+import static crappy.dynamics.SolverBodies.W;
 
 /**
  * The soft step's warm start and velocity passes over the packed constraints of {@link SoftConstraints}, on the
@@ -73,9 +76,10 @@ import static crappy.dynamics.SoftConstraints.TURN_TB;
 final class SoftStepPasses {
     private final ContactSprings springs = new ContactSprings();
 
-    /** The springs for sub-steps of {@code h} ({@link ContactSprings#prepare}). */
-    void prepare(SoftStep soft, double h) {
+    /** The springs for sub-steps of {@code h} ({@link ContactSprings#prepare}), which the constraints are packed with. */
+    ContactSprings prepare(SoftStep soft, double h) {
         springs.prepare(soft, h);
+        return springs;
     }
 
     /**
@@ -86,9 +90,7 @@ final class SoftStepPasses {
         double[] d = c.data;
         double[] anchors = c.anchors;
         int[] info = c.info;
-        double[] vx = bodies.vx;
-        double[] vy = bodies.vy;
-        double[] w = bodies.w;
+        double[] v = bodies.v;
         for (int j = 0; j < c.count; j++) {
             int at = j * INFO_STRIDE;
             int sa = info[at + SLOT_A];
@@ -103,12 +105,12 @@ final class SoftStepPasses {
             double mB = d[base + INV_MASS_B];
             double iA = d[base + INV_INERTIA_A];
             double iB = d[base + INV_INERTIA_B];
-            double vax = vx[sa];
-            double vay = vy[sa];
-            double wa = w[sa];
-            double vbx = vx[sb];
-            double vby = vy[sb];
-            double wb = w[sb];
+            double vax = v[sa * VELOCITY + VX];
+            double vay = v[sa * VELOCITY + VY];
+            double wa = v[sa * VELOCITY + W];
+            double vbx = v[sb * VELOCITY + VX];
+            double vby = v[sb * VELOCITY + VY];
+            double wb = v[sb * VELOCITY + W];
             int n = flags & POINT_COUNT_MASK;
             for (int i = 0; i < n; i++) {
                 int p = base + HEADER + i * POINT;
@@ -133,24 +135,25 @@ final class SoftStepPasses {
     static void store(int flags, int sa, int sb, SolverBodies bodies, double vax, double vay, double wa,
             double vbx, double vby, double wb) {
         if ((flags & MOVES_A) != 0) {
-            bodies.vx[sa] = vax;
-            bodies.vy[sa] = vay;
-            bodies.w[sa] = wa;
+            bodies.v[sa * VELOCITY + VX] = vax;
+            bodies.v[sa * VELOCITY + VY] = vay;
+            bodies.v[sa * VELOCITY + W] = wa;
         }
         if ((flags & MOVES_B) != 0) {
-            bodies.vx[sb] = vbx;
-            bodies.vy[sb] = vby;
-            bodies.w[sb] = wb;
+            bodies.v[sb * VELOCITY + VX] = vbx;
+            bodies.v[sb * VELOCITY + VY] = vby;
+            bodies.v[sb * VELOCITY + W] = wb;
         }
     }
 
     /**
-     * {@code passes} passes over the constraints, in order, with or without the springs' bias.
-     * With {@code moved} (the bodies moved since the last pass: the first pass of a solve and the
-     * first after each position integration) every point's current separation is estimated first
-     * ({@link #estimateSeparations}); the passes read it, since velocity passes move nothing.
+     * {@code passes} biased passes over the constraints, in order. With {@code moved} (the bodies
+     * moved since the separations were last estimated) every point's current separation is
+     * estimated first ({@link #estimateSeparations}); the passes read it, since velocity passes
+     * move nothing. Without a move since the contacts were found (the first sub-step) the packed
+     * separations are the narrow phase's, which is what the estimate gives at unmoved poses.
      */
-    void solve(SoftConstraints c, SolverBodies bodies, int passes, boolean useBias, boolean moved) {
+    void solve(SoftConstraints c, SolverBodies bodies, int passes, boolean moved) {
         if (moved) {
             estimateSeparations(c, bodies);
         }
@@ -158,12 +161,33 @@ final class SoftStepPasses {
             int j = 0;
             while (j < c.count) {
                 if ((c.info[j * INFO_STRIDE + FLAGS] & PAIRED) != 0) {
-                    PairedSoftPasses.solvePair(springs, c, j, bodies, useBias);
+                    PairedSoftPasses.solvePair(springs, c, j, bodies, true);
                     j += 2;
                 } else {
-                    solveConstraint(c, j, bodies, useBias);
+                    solveConstraint(c, j, bodies, true);
                     j++;
                 }
+            }
+        }
+    }
+
+    /**
+     * The relax pass, after a position integration: one pass without bias, each constraint's
+     * separations estimated ({@link #estimateSeparation}) just before it is solved, in the same
+     * sweep, and kept for the next sub-step's biased passes (the estimate reads positions only, so
+     * where it is made changes no bit).
+     */
+    void relax(SoftConstraints c, SolverBodies bodies) {
+        int j = 0;
+        while (j < c.count) {
+            estimateSeparation(c, j, bodies);
+            if ((c.info[j * INFO_STRIDE + FLAGS] & PAIRED) != 0) {
+                estimateSeparation(c, j + 1, bodies);
+                PairedSoftPasses.solvePair(springs, c, j, bodies, false);
+                j += 2;
+            } else {
+                solveConstraint(c, j, bodies, false);
+                j++;
             }
         }
     }
@@ -176,12 +200,12 @@ final class SoftStepPasses {
         int flags = c.info[at + FLAGS];
         int base = c.info[at + OFFSET];
         int n = flags & POINT_COUNT_MASK;
-        double vax = bodies.vx[sa];
-        double vay = bodies.vy[sa];
-        double wa = bodies.w[sa];
-        double vbx = bodies.vx[sb];
-        double vby = bodies.vy[sb];
-        double wb = bodies.w[sb];
+        double vax = bodies.v[sa * VELOCITY + VX];
+        double vay = bodies.v[sa * VELOCITY + VY];
+        double wa = bodies.v[sa * VELOCITY + W];
+        double vbx = bodies.v[sb * VELOCITY + VX];
+        double vby = bodies.v[sb * VELOCITY + VY];
+        double wb = bodies.v[sb * VELOCITY + W];
         double nx = d[base + NORMAL_X];
         double ny = d[base + NORMAL_Y];
         // a normal impulse's push on each body; a tangent impulse's is the same turned to t = (ny, −nx)
@@ -189,14 +213,13 @@ final class SoftStepPasses {
         double pay = d[base + PUSH_AY];
         double pbx = d[base + PUSH_BX];
         double pby = d[base + PUSH_BY];
-        boolean stiff = (flags & STIFF) != 0;
         // only a bouncy contact's fastest approach is ever read (restitution)
         boolean track = useBias && (flags & BOUNCY) != 0;
         for (int i = 0; i < n; i++) {
             int p = base + HEADER + i * POINT;
             double s = d[p + CURRENT_SEPARATION];
             double vn = ((vbx - vax) * nx + (vby - vay) * ny) + (wb * d[p + ARM_NB] - wa * d[p + ARM_NA]);
-            double delta = springs.normalDelta(d, p, s, vn, stiff, useBias, track);
+            double delta = useBias ? springs.biasedDelta(d, base, p, s, vn, track) : springs.relaxedDelta(d, p, s, vn);
             vax -= pax * delta;
             vay -= pay * delta;
             wa -= d[p + TURN_NA] * delta;
@@ -225,36 +248,39 @@ final class SoftStepPasses {
     /**
      * Every point's separation at the current poses, kept for the passes that follow
      * ({@link SoftConstraints#CURRENT_SEPARATION}): the narrow phase's, plus the relative shift of
-     * the centres along the normal and both turns since. A sweep of its own, before the pass that
-     * first reads them: it depends on no velocity, so it is independent work, and each slot's
-     * shift and turn are read once per constraint.
+     * the centres along the normal and both turns since, each slot's shift and turn read once per
+     * constraint. A sweep of its own before the biased passes when there is no relax pass, which
+     * otherwise makes it constraint by constraint ({@link #relax}).
      */
     static void estimateSeparations(SoftConstraints c, SolverBodies bodies) {
+        for (int j = 0; j < c.count; j++) {
+            estimateSeparation(c, j, bodies);
+        }
+    }
+
+    /** Constraint {@code j}'s points' separations at the current poses (see {@link #estimateSeparations}). */
+    private static void estimateSeparation(SoftConstraints c, int j, SolverBodies bodies) {
         double[] d = c.data;
         double[] anchors = c.anchors;
         int[] info = c.info;
-        double[] cos = bodies.turnCosMinusOne;
-        double[] sin = bodies.turnSin;
-        for (int j = 0; j < c.count; j++) {
-            int at = j * INFO_STRIDE;
-            int sa = info[at + SLOT_A];
-            int sb = info[at + SLOT_B];
-            int base = info[at + OFFSET];
-            int n = info[at + FLAGS] & POINT_COUNT_MASK;
-            double nx = d[base + NORMAL_X];
-            double ny = d[base + NORMAL_Y];
-            double shift = (bodies.shiftX[sb] - bodies.shiftX[sa]) * nx + (bodies.shiftY[sb] - bodies.shiftY[sa]) * ny;
-            double cosA = cos[sa];
-            double sinA = sin[sa];
-            double cosB = cos[sb];
-            double sinB = sin[sb];
-            for (int i = 0; i < n; i++) {
-                int p = base + HEADER + i * POINT;
-                int r = (j * ContactSet.MAX_POINTS + i) * ANCHOR;
-                d[p + CURRENT_SEPARATION] = anchors[r + SEPARATION] + shift
-                        + turnedAlongNormal(cosB, sinB, anchors[r + R_BX], anchors[r + R_BY], nx, ny)
-                        - turnedAlongNormal(cosA, sinA, anchors[r + R_AX], anchors[r + R_AY], nx, ny);
-            }
+        int at = j * INFO_STRIDE;
+        int sa = info[at + SLOT_A];
+        int sb = info[at + SLOT_B];
+        int base = info[at + OFFSET];
+        int n = info[at + FLAGS] & POINT_COUNT_MASK;
+        double nx = d[base + NORMAL_X];
+        double ny = d[base + NORMAL_Y];
+        double shift = (bodies.shiftX[sb] - bodies.shiftX[sa]) * nx + (bodies.shiftY[sb] - bodies.shiftY[sa]) * ny;
+        double cosA = bodies.turnCosMinusOne[sa];
+        double sinA = bodies.turnSin[sa];
+        double cosB = bodies.turnCosMinusOne[sb];
+        double sinB = bodies.turnSin[sb];
+        for (int i = 0; i < n; i++) {
+            int p = base + HEADER + i * POINT;
+            int r = (j * ContactSet.MAX_POINTS + i) * ANCHOR;
+            d[p + CURRENT_SEPARATION] = anchors[r + SEPARATION] + shift
+                    + turnedAlongNormal(cosB, sinB, anchors[r + R_BX], anchors[r + R_BY], nx, ny)
+                    - turnedAlongNormal(cosA, sinA, anchors[r + R_AX], anchors[r + R_AY], nx, ny);
         }
     }
 
@@ -299,25 +325,23 @@ final class SoftStepPasses {
         int flags = c.info[at + FLAGS];
         int sa = c.info[at + SLOT_A];
         int sb = c.info[at + SLOT_B];
-        double[] vx = bodies.vx;
-        double[] vy = bodies.vy;
-        double[] w = bodies.w;
-        double vn = ((vx[sb] - vx[sa]) * d[base + NORMAL_X] + (vy[sb] - vy[sa]) * d[base + NORMAL_Y])
-                + (w[sb] * d[p + ARM_NB] - w[sa] * d[p + ARM_NA]);
+        double[] v = bodies.v;
+        double vn = ((v[sb * VELOCITY + VX] - v[sa * VELOCITY + VX]) * d[base + NORMAL_X] + (v[sb * VELOCITY + VY] - v[sa * VELOCITY + VY]) * d[base + NORMAL_Y])
+                + (v[sb * VELOCITY + W] * d[p + ARM_NB] - v[sa * VELOCITY + W] * d[p + ARM_NA]);
         double old = d[p + NORMAL_IMPULSE];
         double trial = old - d[p + NORMAL_MASS] * (vn + target);
         double updated = trial <= 0.0 ? 0.0 : trial;
         d[p + NORMAL_IMPULSE] = updated;
         double delta = updated - old;
         if ((flags & MOVES_A) != 0) {
-            vx[sa] -= d[base + PUSH_AX] * delta;
-            vy[sa] -= d[base + PUSH_AY] * delta;
-            w[sa] -= d[p + TURN_NA] * delta;
+            v[sa * VELOCITY + VX] -= d[base + PUSH_AX] * delta;
+            v[sa * VELOCITY + VY] -= d[base + PUSH_AY] * delta;
+            v[sa * VELOCITY + W] -= d[p + TURN_NA] * delta;
         }
         if ((flags & MOVES_B) != 0) {
-            vx[sb] += d[base + PUSH_BX] * delta;
-            vy[sb] += d[base + PUSH_BY] * delta;
-            w[sb] += d[p + TURN_NB] * delta;
+            v[sb * VELOCITY + VX] += d[base + PUSH_BX] * delta;
+            v[sb * VELOCITY + VY] += d[base + PUSH_BY] * delta;
+            v[sb * VELOCITY + W] += d[p + TURN_NB] * delta;
         }
     }
 }
