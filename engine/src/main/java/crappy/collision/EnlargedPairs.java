@@ -48,11 +48,16 @@ public final class EnlargedPairs {
     /** Whether the last iteration had to find the kept pairs again. */
     private boolean foundLastIteration;
     private int directLeft;
-    /** Every proxy's own box by id: the moving ones this iteration, the fixed ones as indexed. */
-    private double[] minX = new double[16];
-    private double[] minY = new double[16];
-    private double[] maxX = new double[16];
-    private double[] maxY = new double[16];
+    /**
+     * Every proxy's own box by id: the moving ones this iteration, the fixed ones as indexed. The
+     * four bounds of id {@code i} sit together at {@code 4 * i} ({@link #MIN_X} ...), so testing a
+     * kept pair reads one or two cache lines rather than four or eight.
+     */
+    private double[] boxes = new double[4 * 16];
+    private static final int MIN_X = 0;
+    private static final int MIN_Y = 1;
+    private static final int MAX_X = 2;
+    private static final int MAX_Y = 3;
 
     /**
      * Clears {@code out} and fills it with every overlapping moving–moving, moving–static and
@@ -99,10 +104,7 @@ public final class EnlargedPairs {
             double y0 = moving.minY(i);
             double x1 = moving.maxX(i);
             double y1 = moving.maxY(i);
-            minX[id] = x0;
-            minY[id] = y0;
-            maxX[id] = x1;
-            maxY[id] = y1;
+            record(id, x0, y0, x1, y1);
             inside &= i < enlarged.size() && enlarged.id(i) == id & enlarged.minX(i) <= x0
                     & enlarged.minY(i) <= y0 & x1 <= enlarged.maxX(i) & y1 <= enlarged.maxY(i);
         }
@@ -156,11 +158,16 @@ public final class EnlargedPairs {
         for (int i = 0, n = p.size(); i < n; i++) {
             int id = p.id(i);
             ensureId(id);
-            minX[id] = p.minX(i);
-            minY[id] = p.minY(i);
-            maxX[id] = p.maxX(i);
-            maxY[id] = p.maxY(i);
+            record(id, p.minX(i), p.minY(i), p.maxX(i), p.maxY(i));
         }
+    }
+
+    private void record(int id, double x0, double y0, double x1, double y1) {
+        int at = 4 * id;
+        boxes[at + MIN_X] = x0;
+        boxes[at + MIN_Y] = y0;
+        boxes[at + MAX_X] = x1;
+        boxes[at + MAX_Y] = y1;
     }
 
     /**
@@ -171,21 +178,18 @@ public final class EnlargedPairs {
         out.clear();
         int n = kept.size();
         out.reserve(n);
+        double[] box = boxes;
         for (int k = 0; k < n; k++) {
-            int a = kept.lowId(k);
-            int b = kept.highId(k);
-            out.addPackedIf(kept.packed(k),
-                    minX[a] <= maxX[b] & minX[b] <= maxX[a] & minY[a] <= maxY[b] & minY[b] <= maxY[a]);
+            int a = 4 * kept.lowId(k);
+            int b = 4 * kept.highId(k);
+            out.addPackedIf(kept.packed(k), box[a + MIN_X] <= box[b + MAX_X] & box[b + MIN_X] <= box[a + MAX_X]
+                    & box[a + MIN_Y] <= box[b + MAX_Y] & box[b + MIN_Y] <= box[a + MAX_Y]);
         }
     }
 
     private void ensureId(int id) {
-        if (id >= minX.length) {
-            int cap = Math.max(id + 1, 2 * minX.length);
-            minX = Arrays.copyOf(minX, cap);
-            minY = Arrays.copyOf(minY, cap);
-            maxX = Arrays.copyOf(maxX, cap);
-            maxY = Arrays.copyOf(maxY, cap);
+        if (4 * id >= boxes.length) {
+            boxes = Arrays.copyOf(boxes, 4 * Math.max(id + 1, boxes.length / 2));
         }
     }
 }
