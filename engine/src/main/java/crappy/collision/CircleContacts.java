@@ -44,7 +44,7 @@ final class CircleContacts {
         int best = 0;
         double maxSep = Double.NEGATIVE_INFINITY;
         for (int i = 0; i < p.count; i++) {
-            double s = p.nx[i] * (cx - p.x[i]) + p.ny[i] * (cy - p.y[i]);
+            double s = p.nx(i) * (cx - p.x(i)) + p.ny(i) * (cy - p.y(i));
             if (s > r + margin) {
                 return;
             }
@@ -54,10 +54,10 @@ final class CircleContacts {
             }
         }
         int i2 = best + 1 == p.count ? 0 : best + 1;
-        double v1x = p.x[best];
-        double v1y = p.y[best];
-        double v2x = p.x[i2];
-        double v2y = p.y[i2];
+        double v1x = p.x(best);
+        double v1y = p.y(best);
+        double v2x = p.x(i2);
+        double v2y = p.y(i2);
         if (maxSep > 0.0) {
             double u1 = (cx - v1x) * (v2x - v1x) + (cy - v1y) * (v2y - v1y);
             double u2 = (cx - v2x) * (v1x - v2x) + (cy - v2y) * (v1y - v2y);
@@ -70,7 +70,7 @@ final class CircleContacts {
                 return;
             }
         }
-        faceCircle(p.nx[best], p.ny[best], maxSep, cx, cy, r, best, out);
+        faceCircle(p.nx(best), p.ny(best), maxSep, cx, cy, r, best, out);
     }
 
     /**

@@ -126,7 +126,7 @@ public final class NarrowPhase {
             CircleContacts.polygonCircle(tb.polygon(pb), cx, cy, r, margin, out);
         } else if (b instanceof EdgeShape eb) {
             WorldPolygon polyB = tb.segment(eb, eb.start(), eb.end(), smoothB);
-            CircleContacts.edgeCircle(polyB.x[0], polyB.y[0], polyB.x[1], polyB.y[1], eb.depth(), smoothB, cx, cy,
+            CircleContacts.edgeCircle(polyB.x(0), polyB.y(0), polyB.x(1), polyB.y(1), eb.depth(), smoothB, cx, cy,
                     r, margin, out);
         } else {
             LineShape lb = (LineShape) b;
@@ -142,9 +142,9 @@ public final class NarrowPhase {
         WorldPolygon polyB = segment(b, tb, smoothB);
         out.clear();
         for (int end = 0; end < 2; end++) {
-            pointAgainst(polyA, a, polyB.x[end], polyB.y[end], margin, scratch);
+            pointAgainst(polyA, a, polyB.x(end), polyB.y(end), margin, scratch);
             keepDeeper(scratch, false, 4 + end, out);
-            pointAgainst(polyB, b, polyA.x[end], polyA.y[end], margin, scratch);
+            pointAgainst(polyB, b, polyA.x(end), polyA.y(end), margin, scratch);
             keepDeeper(scratch, true, 6 + end, out);
         }
     }
@@ -160,7 +160,7 @@ public final class NarrowPhase {
     /** A radius-0 point against a segment shape (edge rules or line rules). */
     private static void pointAgainst(WorldPolygon seg, Shape s, double px, double py, double margin, Manifold out) {
         if (s instanceof EdgeShape e) {
-            CircleContacts.edgeCircle(seg.x[0], seg.y[0], seg.x[1], seg.y[1], e.depth(), seg.smoothEnds, px, py, 0.0,
+            CircleContacts.edgeCircle(seg.x(0), seg.y(0), seg.x(1), seg.y(1), e.depth(), seg.smoothEnds, px, py, 0.0,
                     margin, out);
         } else {
             CircleContacts.polygonCircle(seg, px, py, 0.0, margin, out);
@@ -185,14 +185,14 @@ public final class NarrowPhase {
             if ((seg.smoothEnds & smooth) != 0) {
                 continue; // a neighbouring edge continues the surface there: its face holds the polygon
             }
-            CircleContacts.polygonCircle(poly, seg.x[end], seg.y[end], 0.0, margin, scratch);
+            CircleContacts.polygonCircle(poly, seg.x(end), seg.y(end), 0.0, margin, scratch);
             keepDeeper(scratch, false, END_POINT + end, out);
         }
     }
 
     /** Whether polygon p's centroid is on the solid face's side of edge e's line (a one-way edge ignores the rest). */
     private static boolean inFrontOf(WorldPolygon e, WorldPolygon p) {
-        return e.nx[1] * (p.centroidX - e.x[0]) + e.ny[1] * (p.centroidY - e.y[0]) >= 0.0;
+        return e.nx(1) * (p.centroidX - e.x(0)) + e.ny(1) * (p.centroidY - e.y(0)) >= 0.0;
     }
 
     private static void keepDeeper(Manifold candidate, boolean flip, int id, Manifold out) {

@@ -34,7 +34,7 @@ final class PolygonContacts {
         for (int i = 0; i < a.count; i++) {
             double min = Double.POSITIVE_INFINITY;
             for (int j = 0; j < b.count; j++) {
-                min = Math.min(min, a.nx[i] * (b.x[j] - a.x[i]) + a.ny[i] * (b.y[j] - a.y[i]));
+                min = Math.min(min, a.nx(i) * (b.x(j) - a.x(i)) + a.ny(i) * (b.y(j) - a.y(i)));
                 if (min <= best) {
                     break;
                 }
@@ -78,12 +78,12 @@ final class PolygonContacts {
      */
     void edgePolygon(WorldPolygon edge, double depth, WorldPolygon b, double margin, Manifold out) {
         out.clear();
-        double sx = edge.x[0];
-        double sy = edge.y[0];
-        double ex = edge.x[1];
-        double ey = edge.y[1];
-        double nx = edge.nx[1];
-        double ny = edge.ny[1];
+        double sx = edge.x(0);
+        double sy = edge.y(0);
+        double ex = edge.x(1);
+        double ey = edge.y(1);
+        double nx = edge.nx(1);
+        double ny = edge.ny(1);
         if (nx * (b.centroidX - sx) + ny * (b.centroidY - sy) < -depth) {
             return;
         }
@@ -97,8 +97,8 @@ final class PolygonContacts {
         double minT = Double.POSITIVE_INFINITY;
         double maxT = Double.NEGATIVE_INFINITY;
         for (int j = 0; j < b.count; j++) {
-            double pn = nx * (b.x[j] - sx) + ny * (b.y[j] - sy);
-            double pt = tx * (b.x[j] - sx) + ty * (b.y[j] - sy);
+            double pn = nx * (b.x(j) - sx) + ny * (b.y(j) - sy);
+            double pt = tx * (b.x(j) - sx) + ty * (b.y(j) - sy);
             minN = Math.min(minN, pn);
             maxN = Math.max(maxN, pn);
             minT = Math.min(minT, pt);
@@ -118,7 +118,7 @@ final class PolygonContacts {
             if (sepRegion > margin) {
                 return;
             }
-            boolean pushesForward = -(b.nx[k] * nx + b.ny[k] * ny) >= BACKWARD_LIMIT;
+            boolean pushesForward = -(b.nx(k) * nx + b.ny(k) * ny) >= BACKWARD_LIMIT;
             if (pushesForward && sep > bestPolySep) {
                 bestPolySep = sep;
                 bestPolyFace = k;
@@ -163,7 +163,7 @@ final class PolygonContacts {
     }
 
     private static double segmentSeparation(WorldPolygon b, int k, double px, double py) {
-        return b.nx[k] * (px - b.x[k]) + b.ny[k] * (py - b.y[k]);
+        return b.nx(k) * (px - b.x(k)) + b.ny(k) * (py - b.y(k));
     }
 
     /**
@@ -173,27 +173,27 @@ final class PolygonContacts {
     void clipAgainst(WorldPolygon ref, int rf, WorldPolygon inc, double margin, int idBase, Manifold out) {
         out.clear();
         int r2 = rf + 1 == ref.count ? 0 : rf + 1;
-        double nx = ref.nx[rf];
-        double ny = ref.ny[rf];
-        double v1x = ref.x[rf];
-        double v1y = ref.y[rf];
-        double v2x = ref.x[r2];
-        double v2y = ref.y[r2];
+        double nx = ref.nx(rf);
+        double ny = ref.ny(rf);
+        double v1x = ref.x(rf);
+        double v1y = ref.y(rf);
+        double v2x = ref.x(r2);
+        double v2y = ref.y(r2);
         int incFace = 0;
         double minDot = Double.POSITIVE_INFINITY;
         for (int k = 0; k < inc.count; k++) {
-            double d = inc.nx[k] * nx + inc.ny[k] * ny;
+            double d = inc.nx(k) * nx + inc.ny(k) * ny;
             if (d < minDot) {
                 minDot = d;
                 incFace = k;
             }
         }
         int i2 = incFace + 1 == inc.count ? 0 : incFace + 1;
-        clipX[0] = inc.x[incFace];
-        clipY[0] = inc.y[incFace];
+        clipX[0] = inc.x(incFace);
+        clipY[0] = inc.y(incFace);
         clipId[0] = incFace;
-        clipX[1] = inc.x[i2];
-        clipY[1] = inc.y[i2];
+        clipX[1] = inc.x(i2);
+        clipY[1] = inc.y(i2);
         clipId[1] = i2;
         double tx = v2x - v1x;
         double ty = v2y - v1y;

@@ -122,7 +122,7 @@ class PolygonContactsTest {
     private static double separation(WorldPolygon a, int i, WorldPolygon b) {
         double min = Double.POSITIVE_INFINITY;
         for (int j = 0; j < b.count; j++) {
-            min = Math.min(min, a.nx[i] * (b.x[j] - a.x[i]) + a.ny[i] * (b.y[j] - a.y[i]));
+            min = Math.min(min, a.nx(i) * (b.x(j) - a.x(i)) + a.ny(i) * (b.y(j) - a.y(i)));
         }
         return min;
     }
