@@ -252,6 +252,11 @@ public final class Contacts {
         return ContactReadout.points(contacts);
     }
 
+    /** The same points into the reused {@code into}, which allocates nothing once it has grown. */
+    public void readPoints(ContactPoints into) {
+        ContactReadout.read(contacts, into);
+    }
+
     /**
      * How many bodies the contact stages' per-body storage (broad phase, callbacks, sleep) has room
      * for: it grows with the bodies in the world at once, not with the ids given out, so that bodies

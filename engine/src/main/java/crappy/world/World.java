@@ -5,6 +5,7 @@ import crappy.dynamics.BodyDef;
 import crappy.dynamics.Connector;
 import crappy.dynamics.ConnectorDef;
 import crappy.dynamics.ContactPoint;
+import crappy.dynamics.ContactPoints;
 import crappy.dynamics.Contacts;
 import crappy.dynamics.Dynamics;
 import crappy.dynamics.Joint;
@@ -248,6 +249,14 @@ public final class World {
      */
     public List<ContactPoint> contactPoints() {
         return contacts.points();
+    }
+
+    /**
+     * The points {@link #contactPoints()} returns, copied into {@code into} without building a list
+     * or a record per point: for readers that visit every update; for the simulation thread.
+     */
+    public void readContactPoints(ContactPoints into) {
+        contacts.readPoints(into);
     }
 
     /** Joints in the world, in id order: live and read-only; for the simulation thread. */

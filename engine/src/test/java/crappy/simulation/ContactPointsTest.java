@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import crappy.dynamics.Body;
 import crappy.dynamics.ContactPoint;
+import crappy.dynamics.ContactPoints;
 import crappy.geometry.PolygonShape;
 import crappy.world.World;
 import crappy.world.WorldConfig;
@@ -12,7 +13,8 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 
 /**
- * The read-only contact view ({@link World#contactPoints()}): a unit box resting on a floor edge
+ * The read-only contact view ({@link World#contactPoints()}, and the reused read-out
+ * {@link World#readContactPoints}): a unit box resting on a floor edge
  * has its two bottom corners as points, with the floor's normal, and the normal impulses of one
  * iteration together hold up its weight over that iteration, m·g·h (closed form for a body at
  * rest: the impulse cancels the velocity gravity added). Reading the view changes nothing.
@@ -69,12 +71,32 @@ class ContactPointsTest {
     }
 
     @Test
+    void theReusedReadOutHoldsTheViewsPointsBitForBitUpdateAfterUpdate() {
+        World world = restingBox();
+        ContactPoints read = new ContactPoints();
+        world.readContactPoints(read);
+        assertEquals(0, read.count(), "no update yet");
+        for (int u = 0; u < 100; u++) {
+            world.update();
+            world.readContactPoints(read);
+            List<ContactPoint> points = world.contactPoints();
+            assertEquals(points.size(), read.count(), "update " + (u + 1));
+            for (int i = 0; i < points.size(); i++) {
+                // Records compare their doubles by their bits (Double.compare), so equal means the same bits.
+                assertEquals(points.get(i), read.point(i), "update " + (u + 1) + ", point " + i);
+            }
+        }
+    }
+
+    @Test
     void readingContactsEveryUpdateLeavesTheRunBitForBitUnchanged() {
         World read = restingBox();
         World untouched = restingBox();
+        ContactPoints readOut = new ContactPoints();
         for (int u = 0; u < 300; u++) {
             read.update();
             read.contactPoints();
+            read.readContactPoints(readOut);
             untouched.update();
             assertEquals(untouched.stateHash(), read.stateHash(), "update " + (u + 1));
         }
