@@ -3,6 +3,7 @@ package spacetow.game;
 import crappy.dynamics.Body;
 import crappy.dynamics.BodyView;
 import crappy.dynamics.ContactPoint;
+import crappy.dynamics.ContactPoints;
 import crappy.math.Vec2;
 import crappy.world.BodyStates;
 import crappy.world.WorldSnapshot;
@@ -107,6 +108,11 @@ public final class GameSession {
     /** The contact points of the last update's last iteration, in pair order, for traces that record contacts. */
     public List<ContactPoint> contactPoints() {
         return s.world.contactPoints();
+    }
+
+    /** The same points copied into {@code into} ({@link crappy.world.World#readContactPoints}), for every update's trace. */
+    public void readContactPoints(ContactPoints into) {
+        s.world.readContactPoints(into);
     }
 
     /** The world's full state after the last update (every body, connector and contact), for trace keyframes. */

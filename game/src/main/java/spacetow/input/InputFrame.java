@@ -14,6 +14,8 @@ package spacetow.input;
 public record InputFrame(boolean left, boolean right, boolean thrust, boolean tow, boolean other) {
     /** No key held. */
     public static final InputFrame NONE = new InputFrame(false, false, false, false, false);
+    /** Every control in declaration order, once: {@code Control.values()} copies its array on every call. */
+    private static final Control[] CONTROLS = Control.values();
 
     /** True when any key at all is held. */
     public boolean anyKey() {
@@ -49,7 +51,7 @@ public record InputFrame(boolean left, boolean right, boolean thrust, boolean to
     /** The bits of this frame, one per {@link Control} in declaration order (compact form for traces). */
     public int bits() {
         int bits = 0;
-        for (Control c : Control.values()) {
+        for (Control c : CONTROLS) {
             if (holds(c)) {
                 bits |= 1 << c.ordinal();
             }
@@ -59,11 +61,11 @@ public record InputFrame(boolean left, boolean right, boolean thrust, boolean to
 
     /** The frame whose {@link #bits()} are {@code bits}; rejects bits outside the five controls. */
     public static InputFrame ofBits(int bits) {
-        if ((bits & ~((1 << Control.values().length) - 1)) != 0) {
+        if ((bits & ~((1 << CONTROLS.length) - 1)) != 0) {
             throw new IllegalArgumentException("input frame bits must be within 0..31 but was " + bits);
         }
         InputFrame frame = NONE;
-        for (Control c : Control.values()) {
+        for (Control c : CONTROLS) {
             if ((bits & (1 << c.ordinal())) != 0) {
                 frame = frame.with(c);
             }

@@ -1,6 +1,6 @@
 package spacetow.trace;
 
-import crappy.dynamics.ContactPoint;
+import crappy.dynamics.ContactPoints;
 import crappy.world.BodyStates;
 import java.util.ArrayList;
 import java.util.List;
@@ -21,24 +21,23 @@ final class ContactProto {
      * would serialise them, each body's role found in {@code bodies} (the world just stepped, in id
      * order); a body that left mid-update has an empty role, as it has no tags to name it by.
      */
-    static void encode(long update, List<ContactPoint> points, BodyStates bodies, RoleBytes roles,
+    static void encode(long update, ContactPoints points, BodyStates bodies, RoleBytes roles,
             Simulation simulation, ProtoBuffer into) {
         into.clear();
         into.uint64(Contacts.UPDATE_FIELD_NUMBER, update);
-        for (int i = 0, n = points.size(); i < n; i++) {
-            ContactPoint p = points.get(i);
+        for (int i = 0, n = points.count(); i < n; i++) {
             int mark = into.beginMessage(Contacts.POINTS_FIELD_NUMBER);
-            into.uint64(Contact.BODY_A_FIELD_NUMBER, p.bodyA());
-            into.utf8(Contact.ROLE_A_FIELD_NUMBER, role(p.bodyA(), bodies, roles, simulation));
-            into.uint64(Contact.BODY_B_FIELD_NUMBER, p.bodyB());
-            into.utf8(Contact.ROLE_B_FIELD_NUMBER, role(p.bodyB(), bodies, roles, simulation));
-            into.dbl(Contact.X_FIELD_NUMBER, p.x());
-            into.dbl(Contact.Y_FIELD_NUMBER, p.y());
-            into.dbl(Contact.NORMAL_X_FIELD_NUMBER, p.normalX());
-            into.dbl(Contact.NORMAL_Y_FIELD_NUMBER, p.normalY());
-            into.dbl(Contact.SEPARATION_FIELD_NUMBER, p.separation());
-            into.dbl(Contact.NORMAL_IMPULSE_FIELD_NUMBER, p.normalImpulse());
-            into.dbl(Contact.TANGENT_IMPULSE_FIELD_NUMBER, p.tangentImpulse());
+            into.uint64(Contact.BODY_A_FIELD_NUMBER, points.bodyA(i));
+            into.utf8(Contact.ROLE_A_FIELD_NUMBER, role(points.bodyA(i), bodies, roles, simulation));
+            into.uint64(Contact.BODY_B_FIELD_NUMBER, points.bodyB(i));
+            into.utf8(Contact.ROLE_B_FIELD_NUMBER, role(points.bodyB(i), bodies, roles, simulation));
+            into.dbl(Contact.X_FIELD_NUMBER, points.x(i));
+            into.dbl(Contact.Y_FIELD_NUMBER, points.y(i));
+            into.dbl(Contact.NORMAL_X_FIELD_NUMBER, points.normalX(i));
+            into.dbl(Contact.NORMAL_Y_FIELD_NUMBER, points.normalY(i));
+            into.dbl(Contact.SEPARATION_FIELD_NUMBER, points.separation(i));
+            into.dbl(Contact.NORMAL_IMPULSE_FIELD_NUMBER, points.normalImpulse(i));
+            into.dbl(Contact.TANGENT_IMPULSE_FIELD_NUMBER, points.tangentImpulse(i));
             into.endMessage(mark);
         }
     }

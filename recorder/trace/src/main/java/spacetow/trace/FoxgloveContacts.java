@@ -1,10 +1,9 @@
 package spacetow.trace;
 
-import crappy.dynamics.ContactPoint;
+import crappy.dynamics.ContactPoints;
 import foxglove.ArrowPrimitiveOuterClass.ArrowPrimitive;
 import foxglove.KeyValuePairOuterClass.KeyValuePair;
 import foxglove.SceneEntityOuterClass.SceneEntity;
-import java.util.List;
 
 /**
  * The {@code /foxglove/contacts} channel: per update one {@code foxglove.SceneUpdate} whose single
@@ -35,7 +34,7 @@ final class FoxgloveContacts {
      * Encodes the update's arrows into {@code into} (cleared first); {@code text} is a reused
      * builder, {@code normals} keeps each point's rotation by its index.
      */
-    static void arrows(long logTime, long update, List<ContactPoint> points, Rotations normals, ProtoBuffer into,
+    static void arrows(long logTime, long update, ContactPoints points, Rotations normals, ProtoBuffer into,
             StringBuilder text) {
         into.clear();
         int entity = FoxgloveProto.beginEntity(logTime, ENTITY_ID, into);
@@ -44,13 +43,13 @@ final class FoxgloveContacts {
         text.setLength(0);
         into.string(KeyValuePair.VALUE_FIELD_NUMBER, text.append(update));
         into.endMessage(pair);
-        for (int i = 0, n = points.size(); i < n; i++) {
-            ContactPoint p = points.get(i);
+        for (int i = 0, n = points.count(); i < n; i++) {
             int arrow = into.beginMessage(SceneEntity.ARROWS_FIELD_NUMBER);
             // An arrow points along its pose's x axis: the pose sits at the point, turned to the normal about z.
-            normals.direction(i, p.normalX(), p.normalY());
-            FoxgloveProto.pose(ArrowPrimitive.POSE_FIELD_NUMBER, p.x(), p.y(), normals.z(i), normals.w(i), into);
-            into.raw(p.separation() <= 0.0 ? TOUCHING : SPECULATIVE);
+            normals.direction(i, points.normalX(i), points.normalY(i));
+            FoxgloveProto.pose(ArrowPrimitive.POSE_FIELD_NUMBER, points.x(i), points.y(i), normals.z(i), normals.w(i),
+                    into);
+            into.raw(points.separation(i) <= 0.0 ? TOUCHING : SPECULATIVE);
             into.endMessage(arrow);
         }
         into.endMessage(entity);

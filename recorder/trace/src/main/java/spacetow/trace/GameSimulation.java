@@ -2,6 +2,7 @@ package spacetow.trace;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import crappy.dynamics.ContactPoint;
+import crappy.dynamics.ContactPoints;
 import crappy.world.BodyStates;
 import crappy.world.WorldConfig;
 import crappy.world.WorldSnapshot;
@@ -72,6 +73,11 @@ final class GameSimulation implements Simulation {
     @Override
     public List<ContactPoint> contactPoints() {
         return session.contactPoints();
+    }
+
+    @Override
+    public void readContactPoints(ContactPoints into) {
+        session.readContactPoints(into);
     }
 
     @Override

@@ -2,7 +2,6 @@ package spacetow.trace;
 
 import com.fasterxml.jackson.core.JsonGenerator;
 import crappy.dynamics.BodyType;
-import crappy.dynamics.ContactPoint;
 import crappy.world.BodySnapshot;
 import crappy.world.StateHash;
 import crappy.world.WorldSnapshot;
@@ -198,7 +197,7 @@ final class JsonTraceWriter implements TraceOutput {
 
     /** Format 1 has no contacts channel, and {@link RecordingOptions} refuses contacts with format 1. */
     @Override
-    public void writeContacts(long update, List<ContactPoint> points, Simulation simulation) {
+    public void writeContacts(long update, Simulation simulation) {
         throw new IllegalStateException("format 1 traces have no " + TraceFormat.CONTACTS + " channel");
     }
 

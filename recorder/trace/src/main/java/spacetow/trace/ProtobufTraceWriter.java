@@ -1,15 +1,14 @@
 package spacetow.trace;
 
 import crappy.dynamics.BodyType;
-import crappy.dynamics.ContactPoint;
+import crappy.dynamics.ContactPoints;
 import crappy.dynamics.JointKind;
 import crappy.world.BodyStates;
 import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
-import java.util.EnumMap;
-import java.util.List;
+import java.util.EnumSet;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
@@ -56,12 +55,20 @@ final class ProtobufTraceWriter implements TraceOutput {
     private final RecordingOptions options;
     private final double deltaT;
     private final BackgroundMcapWriter out;
-    private final Map<TraceChannel, long[]> sequences = new EnumMap<>(TraceChannel.class);
+    /** The channels this recording writes, in id order (an enum set iterates in declaration order). */
+    private final EnumSet<TraceChannel> channels = EnumSet.noneOf(TraceChannel.class);
+    /** Each channel's last message sequence, by ordinal: an array index per message, not a map look-up. */
+    private final long[] sequences = new long[TraceChannel.values().length];
     private final ProtoBuffer buffer = new ProtoBuffer();
     private final EventProto.Encoder events = new EventProto.Encoder(buffer);
     private final EventDescription logDescription = new EventDescription();
     private final RoleBytes roles = new RoleBytes();
     private final BodyStates bodies = new BodyStates();
+    /** The read-out of each update's contact points, shared by {@code /contacts} and their arrows. */
+    private final ContactPoints contacts = new ContactPoints();
+    /** The update whose log time {@link #time} is (-1: none yet). */
+    private long timeUpdate = -1;
+    private long time;
     /** The update {@link #bodies} were read for (-1: none yet). */
     private long bodiesUpdate = -1;
     private final FoxgloveScene foxgloveScene = new FoxgloveScene();
@@ -77,7 +84,7 @@ final class ProtobufTraceWriter implements TraceOutput {
         this.deltaT = run.config().deltaT();
         for (TraceChannel channel : TraceChannel.values()) {
             if (channel.writtenWith(options)) {
-                sequences.put(channel, new long[1]);
+                channels.add(channel);
             }
         }
         out = new BackgroundMcapWriter(Math.round(options.flushSeconds() * 1e9), () -> open(target, run), completion);
@@ -99,7 +106,7 @@ final class ProtobufTraceWriter implements TraceOutput {
         mcap.writeMetadata(new Metadata(TraceFormat.RUN_METADATA,
                 JsonTraceWriter.runMetadata(run, options, TraceFormat.VERSION)));
         mcap.writeMetadata(new Metadata(TraceFormat.ENVIRONMENT_METADATA, JsonTraceWriter.environment()));
-        for (TraceChannel channel : sequences.keySet()) {
+        for (TraceChannel channel : channels) {
             mcap.writeSchema(new Schema(channel.id, channel.schemaName, "protobuf", TraceDescriptors.schemaData(channel)));
             mcap.writeChannel(new Channel(channel.id, channel.id, channel.topic, "protobuf", Map.of()));
         }
@@ -113,8 +120,13 @@ final class ProtobufTraceWriter implements TraceOutput {
         out.awaitOpened();
     }
 
+    /** The log time of {@code update}, computed once per update though every message of the update asks for it. */
     private long logTime(long update) {
-        return TraceFormat.logTime(update, deltaT);
+        if (update != timeUpdate) {
+            time = TraceFormat.logTime(update, deltaT);
+            timeUpdate = update;
+        }
+        return time;
     }
 
     /** For a snapshot taken elsewhere (a branch's start, a live recording's): copied into the reused read-out first. */
@@ -250,13 +262,14 @@ final class ProtobufTraceWriter implements TraceOutput {
     }
 
     @Override
-    public void writeContacts(long update, List<ContactPoint> points, Simulation simulation) throws IOException {
+    public void writeContacts(long update, Simulation simulation) throws IOException {
         long time = logTime(update);
         readBodies(update, simulation);
-        ContactProto.encode(update, points, bodies, roles, simulation, buffer);
+        simulation.readContactPoints(contacts);
+        ContactProto.encode(update, contacts, bodies, roles, simulation, buffer);
         writeBuffer(TraceChannel.CONTACTS, time);
         if (options.foxglove()) {
-            FoxgloveContacts.arrows(time, update, points, normalRotations, buffer, updateText);
+            FoxgloveContacts.arrows(time, update, contacts, normalRotations, buffer, updateText);
             writeBuffer(TraceChannel.FOXGLOVE_CONTACTS, time);
         }
     }
@@ -284,6 +297,6 @@ final class ProtobufTraceWriter implements TraceOutput {
 
     /** The message encoded in {@link #buffer}, copied out by the hand-over. */
     private void writeBuffer(TraceChannel channel, long logTime) throws IOException {
-        out.write(channel.id, ++sequences.get(channel)[0], logTime, buffer.array(), buffer.size());
+        out.write(channel.id, ++sequences[channel.ordinal()], logTime, buffer.array(), buffer.size());
     }
 }

@@ -174,8 +174,9 @@ public final class Recorder {
                 if (game) {
                     writer.writeInput(k, frame);
                 }
-                for (GameEvent event : events) {
-                    writer.writeEvent(k, event);
+                // By index: an iterator would be an object per update.
+                for (int e = 0, n = events.size(); e < n; e++) {
+                    writer.writeEvent(k, events.get(e));
                 }
                 // A trace always ends with a state, so a stopped recording writes the last one too.
                 boolean last = k == end || stop.getAsBoolean();
@@ -183,7 +184,7 @@ public final class Recorder {
                     writer.writeState(k, simulation.stateHash(), simulation);
                 }
                 if (options.contacts()) {
-                    writer.writeContacts(k, simulation.contactPoints(), simulation);
+                    writer.writeContacts(k, simulation);
                 }
                 if (options.keyframeEvery() > 0 && k % options.keyframeEvery() == 0) {
                     writer.writeKeyframe(k, simulation.captureWorld(), simulation.captureSession());

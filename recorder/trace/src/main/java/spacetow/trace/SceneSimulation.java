@@ -4,6 +4,7 @@ import com.fasterxml.jackson.databind.JsonNode;
 import crappy.dynamics.Body;
 import crappy.dynamics.Connector;
 import crappy.dynamics.ContactPoint;
+import crappy.dynamics.ContactPoints;
 import crappy.dynamics.Joint;
 import crappy.world.BodyStates;
 import crappy.world.World;
@@ -64,6 +65,11 @@ final class SceneSimulation implements Simulation {
     @Override
     public List<ContactPoint> contactPoints() {
         return world.contactPoints();
+    }
+
+    @Override
+    public void readContactPoints(ContactPoints into) {
+        world.readContactPoints(into);
     }
 
     @Override

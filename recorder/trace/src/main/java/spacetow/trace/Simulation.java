@@ -2,6 +2,7 @@ package spacetow.trace;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import crappy.dynamics.ContactPoint;
+import crappy.dynamics.ContactPoints;
 import crappy.world.BodyStates;
 import crappy.world.WorldConfig;
 import crappy.world.WorldSnapshot;
@@ -34,6 +35,9 @@ interface Simulation {
 
     /** The contact points of the last update's last iteration, in pair order (recorded with {@code --contacts}). */
     List<ContactPoint> contactPoints();
+
+    /** The same points copied into {@code into}, without a list or a record per point (the recorder's, every update). */
+    void readContactPoints(ContactPoints into);
 
     /** The state hash after the last update. */
     long stateHash();

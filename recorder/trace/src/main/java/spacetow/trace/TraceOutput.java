@@ -1,12 +1,10 @@
 package spacetow.trace;
 
-import crappy.dynamics.ContactPoint;
 import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
 import java.io.Closeable;
 import java.io.IOException;
 import java.io.OutputStream;
-import java.util.List;
 import java.util.Optional;
 import spacetow.game.GameEvent;
 import spacetow.game.SessionState;
@@ -57,9 +55,9 @@ interface TraceOutput extends Closeable {
 
     /**
      * The {@code /contacts} message of an update (recordings with contacts only) and, with Foxglove
-     * on, its arrows.
+     * on, its arrows: the contact points of the simulation's last update.
      */
-    void writeContacts(long update, List<ContactPoint> points, Simulation simulation) throws IOException;
+    void writeContacts(long update, Simulation simulation) throws IOException;
 
     /** A {@code /keyframes} message: the engine state and, for a game, the session's own state. */
     void writeKeyframe(long update, WorldState state, Optional<SessionState> session) throws IOException;

@@ -2,6 +2,7 @@ package spacetow.trace;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import crappy.dynamics.ContactPoint;
+import crappy.dynamics.ContactPoints;
 import crappy.world.BodyStates;
 import crappy.world.WorldConfig;
 import crappy.world.WorldSnapshot;
@@ -48,6 +49,11 @@ abstract class ForwardingSimulation implements Simulation {
     @Override
     public List<ContactPoint> contactPoints() {
         return inner.contactPoints();
+    }
+
+    @Override
+    public void readContactPoints(ContactPoints into) {
+        inner.readContactPoints(into);
     }
 
     @Override

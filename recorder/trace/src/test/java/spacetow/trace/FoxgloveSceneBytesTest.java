@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.google.protobuf.InvalidProtocolBufferException;
 import crappy.dynamics.ContactPoint;
+import crappy.dynamics.ContactPoints;
 import crappy.world.BodyStates;
 import foxglove.SceneUpdateOuterClass.SceneUpdate;
 import java.nio.file.Path;
@@ -56,6 +57,7 @@ class FoxgloveSceneBytesTest {
         RoleBytes roles = new RoleBytes();
         ProtoBuffer buffer = new ProtoBuffer();
         StringBuilder text = new StringBuilder();
+        ContactPoints readOut = new ContactPoints();
         int withContacts = 0;
         int withoutContacts = 0;
         int maxEntities = 0;
@@ -78,7 +80,8 @@ class FoxgloveSceneBytesTest {
             deletions += decoded.getDeletionsCount();
 
             List<ContactPoint> points = simulation.contactPoints();
-            FoxgloveContacts.arrows(time, k, points, normals, buffer, text);
+            simulation.readContactPoints(readOut);
+            FoxgloveContacts.arrows(time, k, readOut, normals, buffer, text);
             assertArrayEquals(FoxgloveBuilders.arrows(time, k, points), Arrays.copyOf(buffer.array(), buffer.size()),
                     where + "/foxglove/contacts with " + points.size() + " points");
             if (points.isEmpty()) {
