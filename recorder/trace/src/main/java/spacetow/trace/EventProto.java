@@ -3,8 +3,11 @@ package spacetow.trace;
 import crappy.math.Vec2;
 import java.io.IOException;
 import java.io.UncheckedIOException;
+import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
 import spacetow.game.EventWriter;
 import spacetow.game.GameEvent;
 import spacetow.trace.proto.Event;
@@ -30,7 +33,7 @@ final class EventProto {
     static void encode(long update, GameEvent event, Encoder into) {
         into.out.clear();
         into.out.uint64(Event.UPDATE_FIELD_NUMBER, update);
-        into.out.string(Event.KIND_FIELD_NUMBER, event.kind());
+        into.out.utf8(Event.KIND_FIELD_NUMBER, into.utf8(event.kind()));
         try {
             event.writeFields(into);
         } catch (IOException e) {
@@ -38,8 +41,22 @@ final class EventProto {
         }
     }
 
-    /** Writes an event's fields into {@code out} as {@code EventField} messages; kept by the writer and reused. */
-    record Encoder(ProtoBuffer out) implements EventWriter {
+    /**
+     * Writes an event's fields into {@code out} as {@code EventField} messages; kept by the writer
+     * and reused. Kinds and field names are the events' constants, so each is encoded to UTF-8 once
+     * and kept in {@code names} (by value, so the map grows only with the distinct names there are;
+     * never iterated): encoding them char by char for every event cost more than the rest of it.
+     */
+    record Encoder(ProtoBuffer out, Map<String, byte[]> names) implements EventWriter {
+        Encoder(ProtoBuffer out) {
+            this(out, new HashMap<>());
+        }
+
+        /** The UTF-8 bytes of a kind or a field name, as {@link ProtoBuffer#string} would write them. */
+        byte[] utf8(String name) {
+            return names.computeIfAbsent(name, n -> n.getBytes(StandardCharsets.UTF_8));
+        }
+
         @Override
         public void text(String name, String value) {
             int mark = begin(name);
@@ -80,7 +97,7 @@ final class EventProto {
 
         private int begin(String name) {
             int mark = out.beginMessage(Event.FIELDS_FIELD_NUMBER);
-            out.string(EventField.NAME_FIELD_NUMBER, name);
+            out.utf8(EventField.NAME_FIELD_NUMBER, utf8(name));
             return mark;
         }
     }
