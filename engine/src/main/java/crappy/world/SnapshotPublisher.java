@@ -182,7 +182,11 @@ final class SnapshotPublisher {
                 into.bodyInts[m] = bodyInts[k];
                 into.bodyInts[m + 1] = bodyInts[k + 3] & 3;
                 into.bodyInts[m + 2] = bodyInts[k + 1];
-                into.shapes[i] = shapes[i];
+                // A body keeps its (immutable, shared) shape: stored only when it differs, a read skips
+                // the reference store's type check and GC barrier for every body of every update.
+                if (into.shapes[i] != shapes[i]) {
+                    into.shapes[i] = shapes[i];
+                }
             }
             for (int c = 0; c < connectorCount; c++) {
                 System.arraycopy(connectorDoubles, c * CONNECTOR_DOUBLES, into.connectorDoubles,

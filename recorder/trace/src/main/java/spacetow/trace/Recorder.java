@@ -163,6 +163,10 @@ public final class Recorder {
                 writer.writeKeyframe(first, simulation.captureWorld(), simulation.captureSession());
             }
             long end = first + updates;
+            // The next updates due a state and a keyframe, counted up instead of two long divisions per update.
+            long nextState = nextMultiple(first, options.stateEvery());
+            long nextKeyframe = options.keyframeEvery() > 0 ? nextMultiple(first, options.keyframeEvery())
+                    : Long.MAX_VALUE;
             for (long k = first + 1; k <= end; k++) {
                 current.accept(k);
                 long index = k - 1 - first;
@@ -180,13 +184,18 @@ public final class Recorder {
                 }
                 // A trace always ends with a state, so a stopped recording writes the last one too.
                 boolean last = k == end || stop.getAsBoolean();
-                if (k % options.stateEvery() == 0 || last) {
+                boolean stateDue = k == nextState;
+                if (stateDue) {
+                    nextState += options.stateEvery();
+                }
+                if (stateDue || last) {
                     writer.writeState(k, simulation.stateHash(), simulation);
                 }
                 if (options.contacts()) {
                     writer.writeContacts(k, simulation);
                 }
-                if (options.keyframeEvery() > 0 && k % options.keyframeEvery() == 0) {
+                if (k == nextKeyframe) {
+                    nextKeyframe += options.keyframeEvery();
                     writer.writeKeyframe(k, simulation.captureWorld(), simulation.captureSession());
                 }
                 writer.endUpdate(k);
@@ -197,6 +206,11 @@ public final class Recorder {
             writer.finish();
             return simulation.stateHash();
         }
+    }
+
+    /** The least multiple of {@code every} after update {@code after}. */
+    private static long nextMultiple(long after, int every) {
+        return (after / every + 1) * every;
     }
 
     /** The writer of {@code options.formatVersion()} into {@code out}; the caller completes the file itself. */
