@@ -70,6 +70,7 @@ public final class ContactPoints {
         return doubles[i * DOUBLES + X];
     }
 
+    /** See {@link ContactPoint#y()}. */
     public double y(int i) {
         return doubles[i * DOUBLES + Y];
     }
@@ -79,6 +80,7 @@ public final class ContactPoints {
         return doubles[i * DOUBLES + NORMAL_X];
     }
 
+    /** See {@link ContactPoint#normalY()}. */
     public double normalY(int i) {
         return doubles[i * DOUBLES + NORMAL_Y];
     }
