@@ -87,12 +87,32 @@ final class ContactPreparation {
     }
 
     /**
+     * Contact {@code k}'s solver masses and which of its bodies the solver can move: the part of
+     * {@link #prepare} that says whether the contact is solvable, for the soft step, whose
+     * solvable contacts are prepared into their constraints ({@link SoftPreparation}).
+     */
+    static void prepareMasses(ContactSet set, int k) {
+        double[] d = set.data;
+        int base = k * ContactSet.STRIDE;
+        double mA = set.bodyA[k].solverInverseMass();
+        double mB = set.bodyB[k].solverInverseMass();
+        double iA = set.bodyA[k].solverInverseInertia();
+        double iB = set.bodyB[k].solverInverseInertia();
+        d[base + ContactSet.INV_MASS_A] = mA;
+        d[base + ContactSet.INV_MASS_B] = mB;
+        d[base + ContactSet.INV_INERTIA_A] = iA;
+        d[base + ContactSet.INV_INERTIA_B] = iB;
+        set.movesA[k] = mA != 0.0 || iA != 0.0;
+        set.movesB[k] = mB != 0.0 || iB != 0.0;
+    }
+
+    /**
      * Static friction anchor: the material points of both bodies at the contact, kept while the
      * contact holds without sliding. Their tangential drift is the slip the velocity passes cannot
      * see (gravity moves a resting body a little inside each integration step); position
      * correction takes it back out, so a box on a slope it should stick to stays put.
      */
-    private static void anchor(ContactSet set, int k, int i, int entry, WarmStartCache cache) {
+    static void anchor(ContactSet set, int k, int i, int entry, WarmStartCache cache) {
         Body a = set.bodyA[k];
         Body b = set.bodyB[k];
         double[] d = set.data;

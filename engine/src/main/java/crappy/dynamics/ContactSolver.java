@@ -115,22 +115,18 @@ final class ContactSolver {
      * {@code dynamics}. Per sub-step: velocities integrated (forces at the current state), the
      * slots take them, warm start, the biased passes, velocities stored, positions integrated, the
      * slots' shifts and turns measured, the relax pass, velocities stored; all on the solvable
-     * contacts packed once, after prepare, into {@link SoftConstraints}. Then restitution, the
-     * impulses written back to the contacts, the bodies' cos and sin brought up to date, the
-     * sliding and touching flags and the warm-start store. Reads the contacts, the cache and the bodies; writes velocities, poses, the
+     * contacts prepared once, straight into {@link SoftConstraints}. Then restitution, the bodies'
+     * cos and sin brought up to date, and one sweep that writes the impulses back to the
+     * contacts, sets their sliding and touching flags and makes the warm-start store. Reads the contacts, the cache and the bodies; writes velocities, poses, the
      * contacts' impulses and flags and the cache.
      */
     void solveSoft(ContactSet set, Dynamics dynamics, double h, int substeps, int maxBodyId, WarmStartCache cache,
             ContactSettings settings, double gx, double gy) {
         double iteration = h * substeps;
-        // the soft passes read neither the allowances nor the two-point block
-        prepare(set, cache, maxBodyId, iteration, 0.0, false);
         SoftStep soft = settings.softStep();
         ContactSprings springs = softPasses.prepare(soft, h);
         SoftConstraints constraints = softConstraints;
-        SoftSchedule schedule = softSchedule;
-        schedule.build(set, solvable, solvableCount, bodies.slotCount());
-        constraints.gather(set, schedule.order, schedule.pairedWithNext, solvableCount, springs);
+        prepareSoft(set, cache, maxBodyId, springs);
         for (int step = 0; step < substeps; step++) {
             dynamics.integrateVelocities(h, gx, gy);
             bodies.loadVelocities();
@@ -150,11 +146,9 @@ final class ContactSolver {
         double gravity = Math.sqrt(gx * gx + gy * gy);
         SoftStepPasses.restitution(constraints, bodies,
                 Math.max(RESTITUTION_THRESHOLD, RESTING_APPROACH_FACTOR * gravity * iteration));
-        constraints.scatter(set);
         bodies.storeVelocities();
         dynamics.refreshTrig();
-        finishAll(set);
-        cache.store(set);
+        finishSoft(set, constraints, cache);
         bodies.applyDisplacements();
     }
 
@@ -183,6 +177,73 @@ final class ContactSolver {
                 set.slotB[k] = bodies.slotOf(set.bodyB[k]);
             }
         }
+    }
+
+    /**
+     * The soft step's prepare, in three sweeps: every contact's solver masses, and the solvable
+     * ones' slots, in contact order; the schedule and the constraints' layout; then, in contact
+     * order (the warm-start cache's), each solvable contact prepared straight into its constraint
+     * ({@link SoftPreparation}) and every other one in the {@link ContactSet} as before.
+     */
+    private void prepareSoft(ContactSet set, WarmStartCache cache, int maxBodyId, ContactSprings springs) {
+        cache.beginLookups();
+        bodies.begin(maxBodyId);
+        solvableCount = 0;
+        if (solvable.length < set.count) {
+            solvable = new int[Math.max(set.count, 2 * solvable.length)];
+        }
+        for (int k = 0; k < set.count; k++) {
+            ContactPreparation.prepareMasses(set, k);
+            if (solvable(set, k)) {
+                solvable[solvableCount++] = k;
+                set.slotA[k] = bodies.slotOf(set.bodyA[k]);
+                set.slotB[k] = bodies.slotOf(set.bodyB[k]);
+            }
+        }
+        SoftConstraints constraints = softConstraints;
+        softSchedule.build(set, solvable, solvableCount, bodies.slotCount());
+        constraints.layout(set, softSchedule.order, softSchedule.pairedWithNext, solvableCount, springs);
+        for (int k = 0; k < set.count; k++) {
+            int j = constraints.constraintOf(k);
+            if (j >= 0) {
+                SoftPreparation.prepare(set, k, constraints, j, cache);
+            } else {
+                ContactPreparation.prepare(set, k, cache);
+            }
+        }
+    }
+
+    /**
+     * After the soft step's last sub-step, one sweep in contact order: each solvable contact's
+     * impulses written back from its constraint to the {@link ContactSet} (for the readout), every
+     * contact's sliding and touching flags ({@link #finish}), and the warm-start cache replaced
+     * by the points' impulses and anchors ({@link WarmStartCache#store}'s entries, in its order).
+     */
+    private static void finishSoft(ContactSet set, SoftConstraints constraints, WarmStartCache cache) {
+        double[] d = set.data;
+        double[] packed = constraints.data;
+        cache.beginStore();
+        for (int k = 0; k < set.count; k++) {
+            int j = constraints.constraintOf(k);
+            if (j >= 0) {
+                int at = constraints.offset(j) + SoftConstraints.HEADER;
+                for (int i = 0; i < set.pointCount[k]; i++) {
+                    int from = at + i * SoftConstraints.POINT;
+                    int to = ContactSet.point(k, i);
+                    d[to + ContactSet.NORMAL_IMPULSE] = packed[from + SoftConstraints.NORMAL_IMPULSE];
+                    d[to + ContactSet.MAX_NORMAL_IMPULSE] = packed[from + SoftConstraints.MAX_NORMAL_IMPULSE];
+                    d[to + ContactSet.TANGENT_IMPULSE] = packed[from + SoftConstraints.TANGENT_IMPULSE];
+                }
+            }
+            finish(set, k);
+            if (!set.sensorOnly[k]) {
+                for (int i = 0; i < set.pointCount[k]; i++) {
+                    int p = ContactSet.point(k, i);
+                    cache.add(set, k, i, d[p + ContactSet.NORMAL_IMPULSE], d[p + ContactSet.TANGENT_IMPULSE]);
+                }
+            }
+        }
+        cache.endStore();
     }
 
     private static boolean solvable(ContactSet set, int k) {

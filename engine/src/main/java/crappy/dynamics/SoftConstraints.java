@@ -4,16 +4,16 @@ import java.util.Arrays;
 
 /**
  * The soft step's contact constraints for one iteration: the solvable contacts of a
- * {@link ContactSet}, packed once after prepare into the compact layout the soft step's passes
- * read, and their impulses written back once after its last sub-step.
+ * {@link ContactSet}, laid out once per iteration in the compact form the soft step's passes read
+ * and prepared straight into it ({@link SoftPreparation}), their impulses read back once after its
+ * last sub-step ({@link ContactSolver}'s finish, which also makes the warm-start store).
  *
- * <p>Why a copy: an iteration of the soft step sweeps its contacts many times (per sub-step a warm
- * start, the biased passes and a relax pass: 12 sweeps at 4 sub-steps and one pass), against one
- * gather and one scatter. The {@link ContactSet} keeps every contact at its fixed
- * {@link ContactSet#STRIDE} of 68 values, most of which only prepare, the position passes and the
- * warm-start store read, with the body slots, point counts, flags and approach velocities in
- * arrays of their own; a pass here reads two arrays, front to back, and nothing else but the
- * slots' velocities:
+ * <p>Why a layout of its own: an iteration of the soft step sweeps its contacts many times (per
+ * sub-step a warm start, the biased passes and a relax pass: 12 sweeps at 4 sub-steps and one
+ * pass). The {@link ContactSet} keeps every contact at its fixed {@link ContactSet#STRIDE} of 68
+ * values, most of which only the other solver's prepare and position passes read, with the body
+ * slots, point counts, flags and approach velocities in arrays of their own; a pass here reads two
+ * arrays, front to back, and nothing else but the slots' velocities:
  * <ul>
  * <li>{@link #info}, per constraint: both bodies' {@link SolverBodies} slots, the point count
  * and flags, and where its values start in {@link #data};</li>
@@ -24,9 +24,11 @@ import java.util.Arrays;
  * </ul>
  * and {@link #anchors} holds what only the separation estimate and the warm start read: each
  * point's narrow-phase separation and anchors. The constraints are in {@link SoftSchedule}'s
- * order, which is equivalent to contact order. Every value is copied bit for bit and the passes
- * do the same arithmetic as on the {@link ContactSet}, so neither layout nor order changes a
- * result. Arrays grow and are reused.
+ * order, which is equivalent to contact order; {@link #constraintOf} maps a contact to its
+ * constraint, so prepare and finish walk the contacts in contact order (the warm-start cache's)
+ * and write or read each constraint in place. Every value is computed as the other solver's
+ * prepare computes it into the {@link ContactSet}, and the passes do the same arithmetic, so
+ * neither layout nor order changes a result. Arrays grow and are reused.
  */
 final class SoftConstraints {
     // info, per constraint
@@ -106,20 +108,23 @@ final class SoftConstraints {
     double[] data = new double[16 * (HEADER + ContactSet.MAX_POINTS * POINT)];
     double[] anchors = new double[16 * ContactSet.MAX_POINTS * ANCHOR];
     int count;
-    /** Each constraint's contact in the {@link ContactSet}, for the scatter. */
-    private int[] contact = new int[16];
+    /** Each contact's constraint, by its index in the {@link ContactSet}; −1 for one that is not solvable. */
+    private int[] constraintOf = new int[16];
 
     /**
-     * Packs the contacts {@code order[0..n)} of {@code set}, prepared, in that order, the first of
-     * each of its pairs marked {@link #PAIRED}, each with its spring from {@code springs}.
+     * Lays out the contacts {@code order[0..n)} of {@code set} (of {@code set.count}), in that
+     * order: each constraint's slots, flags (the first of each of its pairs marked {@link #PAIRED})
+     * and where its values start, and its spring from {@code springs}. The rest of each
+     * constraint's values are written where they belong by {@link SoftPreparation#prepare}.
      */
-    void gather(ContactSet set, int[] order, boolean[] pairedWithNext, int n, ContactSprings springs) {
-        reserve(n);
+    void layout(ContactSet set, int[] order, boolean[] pairedWithNext, int n, ContactSprings springs) {
+        reserve(n, set.count);
         count = n;
+        Arrays.fill(constraintOf, 0, set.count, -1);
         int at = 0;
         for (int j = 0; j < n; j++) {
             int k = order[j];
-            contact[j] = k;
+            constraintOf[k] = j;
             int points = set.pointCount[k];
             int c = j * INFO_STRIDE;
             info[c + SLOT_A] = set.slotA[k];
@@ -127,11 +132,7 @@ final class SoftConstraints {
             int flags = flags(set, k, points);
             info[c + FLAGS] = flags | (pairedWithNext[j] ? PAIRED : 0);
             info[c + OFFSET] = at;
-            gatherHeader(set, k, at);
             springs.write(data, at, (flags & STIFF) != 0);
-            for (int i = 0; i < points; i++) {
-                gatherPoint(set, k, i, at + HEADER + i * POINT, (j * ContactSet.MAX_POINTS + i) * ANCHOR);
-            }
             at += HEADER + points * POINT;
         }
     }
@@ -143,69 +144,39 @@ final class SoftConstraints {
                 | (set.restitution[k] != 0.0 ? BOUNCY : 0);
     }
 
-    private void gatherHeader(ContactSet set, int k, int at) {
-        double[] d = set.data;
-        int base = k * ContactSet.STRIDE;
-        data[at + NORMAL_X] = d[base + ContactSet.NORMAL_X];
-        data[at + NORMAL_Y] = d[base + ContactSet.NORMAL_Y];
-        data[at + FRICTION] = d[base + ContactSet.FRICTION];
-        data[at + RESTITUTION] = set.restitution[k];
-        data[at + PUSH_AX] = d[base + ContactSet.PUSH_NAX];
-        data[at + PUSH_AY] = d[base + ContactSet.PUSH_NAY];
-        data[at + PUSH_BX] = d[base + ContactSet.PUSH_NBX];
-        data[at + PUSH_BY] = d[base + ContactSet.PUSH_NBY];
-        data[at + INV_MASS_A] = d[base + ContactSet.INV_MASS_A];
-        data[at + INV_MASS_B] = d[base + ContactSet.INV_MASS_B];
-        data[at + INV_INERTIA_A] = d[base + ContactSet.INV_INERTIA_A];
-        data[at + INV_INERTIA_B] = d[base + ContactSet.INV_INERTIA_B];
+    /** The constraint contact {@code k} of the laid-out set was given, or −1 (not solvable). */
+    int constraintOf(int k) {
+        return constraintOf[k];
     }
 
-    private void gatherPoint(ContactSet set, int k, int i, int p, int anchor) {
-        double[] d = set.data;
-        int from = ContactSet.point(k, i);
-        data[p + CURRENT_SEPARATION] = d[from + ContactSet.SEPARATION];
-        data[p + ARM_NA] = d[from + ContactSet.ARM_NA];
-        data[p + ARM_NB] = d[from + ContactSet.ARM_NB];
-        data[p + NORMAL_MASS] = d[from + ContactSet.NORMAL_MASS];
-        data[p + NORMAL_IMPULSE] = d[from + ContactSet.NORMAL_IMPULSE];
-        data[p + MAX_NORMAL_IMPULSE] = d[from + ContactSet.MAX_NORMAL_IMPULSE];
-        data[p + TURN_NA] = d[from + ContactSet.TURN_NA];
-        data[p + TURN_NB] = d[from + ContactSet.TURN_NB];
-        data[p + ARM_TA] = d[from + ContactSet.ARM_TA];
-        data[p + ARM_TB] = d[from + ContactSet.ARM_TB];
-        data[p + TANGENT_MASS] = d[from + ContactSet.TANGENT_MASS];
-        data[p + TANGENT_IMPULSE] = d[from + ContactSet.TANGENT_IMPULSE];
-        data[p + TURN_TA] = d[from + ContactSet.TURN_TA];
-        data[p + TURN_TB] = d[from + ContactSet.TURN_TB];
-        data[p + APPROACH] = set.approachVelocity[k * ContactSet.MAX_POINTS + i];
-        anchors[anchor + SEPARATION] = d[from + ContactSet.SEPARATION];
-        anchors[anchor + R_AX] = d[from + ContactSet.R_AX];
-        anchors[anchor + R_AY] = d[from + ContactSet.R_AY];
-        anchors[anchor + R_BX] = d[from + ContactSet.R_BX];
-        anchors[anchor + R_BY] = d[from + ContactSet.R_BY];
+    /** Where constraint {@code j}'s values start in {@link #data}. */
+    int offset(int j) {
+        return info[j * INFO_STRIDE + OFFSET];
     }
 
-    /** Writes every point's accumulated and largest normal impulse and its tangent impulse back to {@code set}. */
-    void scatter(ContactSet set) {
-        double[] d = set.data;
-        for (int j = 0; j < count; j++) {
-            int k = contact[j];
-            int c = j * INFO_STRIDE;
-            int points = info[c + FLAGS] & POINT_COUNT_MASK;
-            for (int i = 0; i < points; i++) {
-                int p = info[c + OFFSET] + HEADER + i * POINT;
-                int to = ContactSet.point(k, i);
-                d[to + ContactSet.NORMAL_IMPULSE] = data[p + NORMAL_IMPULSE];
-                d[to + ContactSet.MAX_NORMAL_IMPULSE] = data[p + MAX_NORMAL_IMPULSE];
-                d[to + ContactSet.TANGENT_IMPULSE] = data[p + TANGENT_IMPULSE];
-            }
+    /** The header of the constraint whose values start at {@code at}, all but its spring. */
+    void writeHeader(int at, double nx, double ny, double friction, double restitution, double mA, double mB,
+            double iA, double iB) {
+        data[at + NORMAL_X] = nx;
+        data[at + NORMAL_Y] = ny;
+        data[at + FRICTION] = friction;
+        data[at + RESTITUTION] = restitution;
+        data[at + PUSH_AX] = mA * nx;
+        data[at + PUSH_AY] = mA * ny;
+        data[at + PUSH_BX] = mB * nx;
+        data[at + PUSH_BY] = mB * ny;
+        data[at + INV_MASS_A] = mA;
+        data[at + INV_MASS_B] = mB;
+        data[at + INV_INERTIA_A] = iA;
+        data[at + INV_INERTIA_B] = iB;
+    }
+
+    private void reserve(int n, int contacts) {
+        if (constraintOf.length < contacts) {
+            constraintOf = new int[Math.max(contacts, 2 * constraintOf.length)];
         }
-    }
-
-    private void reserve(int n) {
-        if (contact.length < n) {
-            int cap = Math.max(n, 2 * contact.length);
-            contact = Arrays.copyOf(contact, cap);
+        if (info.length < n * INFO_STRIDE) {
+            int cap = Math.max(n, 2 * (info.length / INFO_STRIDE));
             info = Arrays.copyOf(info, cap * INFO_STRIDE);
             data = Arrays.copyOf(data, cap * (HEADER + ContactSet.MAX_POINTS * POINT));
             anchors = Arrays.copyOf(anchors, cap * ContactSet.MAX_POINTS * ANCHOR);

@@ -112,8 +112,7 @@ final class WarmStartCache {
 
     /** Replaces the cache with the points of {@code set}'s contacts, which are in pair-key order. */
     void store(ContactSet set) {
-        Entries e = next;
-        e.size = 0;
+        beginStore();
         double[] d = set.data;
         for (int k = 0; k < set.count; k++) {
             if (set.sensorOnly[k]) {
@@ -121,12 +120,30 @@ final class WarmStartCache {
             }
             for (int i = 0; i < set.pointCount[k]; i++) {
                 int p = ContactSet.point(k, i);
-                int q = k * ContactSet.MAX_POINTS + i;
-                e.add(set.pairKey[k], set.featureId[q], d[p + ContactSet.NORMAL_IMPULSE],
-                        d[p + ContactSet.TANGENT_IMPULSE], set.anchored[q] && !set.sliding[q], set.anchorAx[q],
-                        set.anchorAy[q], set.anchorBx[q], set.anchorBy[q]);
+                add(set, k, i, d[p + ContactSet.NORMAL_IMPULSE], d[p + ContactSet.TANGENT_IMPULSE]);
             }
         }
+        endStore();
+    }
+
+    /** Starts replacing the cache: {@link #add} the new points in pair-key order, then {@link #endStore}. */
+    void beginStore() {
+        next.size = 0;
+    }
+
+    /**
+     * The next point of the replacement: point {@code i} of contact {@code k} of {@code set}, with
+     * its impulses, its sliding flag set and its anchors.
+     */
+    void add(ContactSet set, int k, int i, double normal, double tangent) {
+        int q = k * ContactSet.MAX_POINTS + i;
+        next.add(set.pairKey[k], set.featureId[q], normal, tangent, set.anchored[q] && !set.sliding[q],
+                set.anchorAx[q], set.anchorAy[q], set.anchorBx[q], set.anchorBy[q]);
+    }
+
+    /** The replacement becomes the cache. */
+    void endStore() {
+        Entries e = next;
         next = current;
         current = e;
         beginLookups();
