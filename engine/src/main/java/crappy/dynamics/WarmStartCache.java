@@ -83,11 +83,11 @@ final class WarmStartCache {
     }
 
     double normalImpulse(int i) {
-        return current.normal[i];
+        return current.value(i, Entries.NORMAL);
     }
 
     double tangentImpulse(int i) {
-        return current.tangent[i];
+        return current.value(i, Entries.TANGENT);
     }
 
     boolean anchored(int i) {
@@ -95,19 +95,19 @@ final class WarmStartCache {
     }
 
     double anchorAx(int i) {
-        return current.anchorAx[i];
+        return current.value(i, Entries.ANCHOR_AX);
     }
 
     double anchorAy(int i) {
-        return current.anchorAy[i];
+        return current.value(i, Entries.ANCHOR_AY);
     }
 
     double anchorBx(int i) {
-        return current.anchorBx[i];
+        return current.value(i, Entries.ANCHOR_BX);
     }
 
     double anchorBy(int i) {
-        return current.anchorBy[i];
+        return current.value(i, Entries.ANCHOR_BY);
     }
 
     /** Replaces the cache with the points of {@code set}'s contacts, which are in pair-key order. */
@@ -160,18 +160,26 @@ final class WarmStartCache {
         next = new Entries();
     }
 
-    /** Primitive columns of the cache. */
+    /**
+     * Primitive columns of the cache: the key and feature id that find an entry, its anchored
+     * flag, and its six values (impulses, then anchors) side by side in {@link #values}, since a
+     * store writes and a lookup reads them together.
+     */
     static final class Entries {
+        static final int NORMAL = 0;
+        static final int TANGENT = 1;
+        static final int ANCHOR_AX = 2;
+        static final int ANCHOR_AY = 3;
+        static final int ANCHOR_BX = 4;
+        static final int ANCHOR_BY = 5;
+        static final int VALUES = 6;
+
         int size;
         long[] pairKey = new long[16];
         int[] featureId = new int[16];
-        double[] normal = new double[16];
-        double[] tangent = new double[16];
         boolean[] anchored = new boolean[16];
-        double[] anchorAx = new double[16];
-        double[] anchorAy = new double[16];
-        double[] anchorBx = new double[16];
-        double[] anchorBy = new double[16];
+        /** Per entry at {@code entry · VALUES}: normal and tangent impulse, anchors ax, ay, bx, by. */
+        double[] values = new double[16 * VALUES];
 
         void add(long key, int feature, double n, double t, boolean anchor, double ax, double ay, double bx,
                 double by) {
@@ -180,26 +188,26 @@ final class WarmStartCache {
             }
             pairKey[size] = key;
             featureId[size] = feature;
-            normal[size] = n;
-            tangent[size] = t;
             anchored[size] = anchor;
-            anchorAx[size] = ax;
-            anchorAy[size] = ay;
-            anchorBx[size] = bx;
-            anchorBy[size] = by;
+            int at = size * VALUES;
+            values[at + NORMAL] = n;
+            values[at + TANGENT] = t;
+            values[at + ANCHOR_AX] = ax;
+            values[at + ANCHOR_AY] = ay;
+            values[at + ANCHOR_BX] = bx;
+            values[at + ANCHOR_BY] = by;
             size++;
+        }
+
+        double value(int entry, int which) {
+            return values[entry * VALUES + which];
         }
 
         private void grow(int n) {
             pairKey = Arrays.copyOf(pairKey, n);
             featureId = Arrays.copyOf(featureId, n);
-            normal = Arrays.copyOf(normal, n);
-            tangent = Arrays.copyOf(tangent, n);
             anchored = Arrays.copyOf(anchored, n);
-            anchorAx = Arrays.copyOf(anchorAx, n);
-            anchorAy = Arrays.copyOf(anchorAy, n);
-            anchorBx = Arrays.copyOf(anchorBx, n);
-            anchorBy = Arrays.copyOf(anchorBy, n);
+            values = Arrays.copyOf(values, n * VALUES);
         }
 
         Entries copy() {
@@ -208,13 +216,8 @@ final class WarmStartCache {
             c.size = size;
             System.arraycopy(pairKey, 0, c.pairKey, 0, size);
             System.arraycopy(featureId, 0, c.featureId, 0, size);
-            System.arraycopy(normal, 0, c.normal, 0, size);
-            System.arraycopy(tangent, 0, c.tangent, 0, size);
             System.arraycopy(anchored, 0, c.anchored, 0, size);
-            System.arraycopy(anchorAx, 0, c.anchorAx, 0, size);
-            System.arraycopy(anchorAy, 0, c.anchorAy, 0, size);
-            System.arraycopy(anchorBx, 0, c.anchorBx, 0, size);
-            System.arraycopy(anchorBy, 0, c.anchorBy, 0, size);
+            System.arraycopy(values, 0, c.values, 0, size * VALUES);
             return c;
         }
     }

@@ -1,5 +1,12 @@
 package crappy.dynamics;
 
+import static crappy.dynamics.WarmStartCache.Entries.ANCHOR_AX;
+import static crappy.dynamics.WarmStartCache.Entries.ANCHOR_AY;
+import static crappy.dynamics.WarmStartCache.Entries.ANCHOR_BX;
+import static crappy.dynamics.WarmStartCache.Entries.ANCHOR_BY;
+import static crappy.dynamics.WarmStartCache.Entries.NORMAL;
+import static crappy.dynamics.WarmStartCache.Entries.TANGENT;
+
 import java.util.ArrayList;
 import java.util.List;
 
@@ -40,9 +47,9 @@ public final class WarmStartState {
     public List<Point> points() {
         List<Point> points = new ArrayList<>(entries.size);
         for (int i = 0; i < entries.size; i++) {
-            points.add(new Point(entries.pairKey[i], entries.featureId[i], entries.normal[i], entries.tangent[i],
-                    entries.anchored[i], entries.anchorAx[i], entries.anchorAy[i], entries.anchorBx[i],
-                    entries.anchorBy[i]));
+            points.add(new Point(entries.pairKey[i], entries.featureId[i], entries.value(i, NORMAL),
+                    entries.value(i, TANGENT), entries.anchored[i], entries.value(i, ANCHOR_AX),
+                    entries.value(i, ANCHOR_AY), entries.value(i, ANCHOR_BX), entries.value(i, ANCHOR_BY)));
         }
         return points;
     }
