@@ -148,7 +148,7 @@ final class ContactSolver {
                 Math.max(RESTITUTION_THRESHOLD, RESTING_APPROACH_FACTOR * gravity * iteration));
         bodies.storeVelocities();
         dynamics.refreshTrig();
-        finishSoft(set, constraints, cache);
+        SoftFinish.finish(set, constraints, cache);
         bodies.applyDisplacements();
     }
 
@@ -206,44 +206,11 @@ final class ContactSolver {
         for (int k = 0; k < set.count; k++) {
             int j = constraints.constraintOf(k);
             if (j >= 0) {
-                SoftPreparation.prepare(set, k, constraints, j, cache);
+                SoftPreparation.prepare(set, k, constraints, j, cache, bodies);
             } else {
                 ContactPreparation.prepare(set, k, cache);
             }
         }
-    }
-
-    /**
-     * After the soft step's last sub-step, one sweep in contact order: each solvable contact's
-     * impulses written back from its constraint to the {@link ContactSet} (for the readout), every
-     * contact's sliding and touching flags ({@link #finish}), and the warm-start cache replaced
-     * by the points' impulses and anchors ({@link WarmStartCache#store}'s entries, in its order).
-     */
-    private static void finishSoft(ContactSet set, SoftConstraints constraints, WarmStartCache cache) {
-        double[] d = set.data;
-        double[] packed = constraints.data;
-        cache.beginStore();
-        for (int k = 0; k < set.count; k++) {
-            int j = constraints.constraintOf(k);
-            if (j >= 0) {
-                int at = constraints.offset(j) + SoftConstraints.HEADER;
-                for (int i = 0; i < set.pointCount[k]; i++) {
-                    int from = at + i * SoftConstraints.POINT;
-                    int to = ContactSet.point(k, i);
-                    d[to + ContactSet.NORMAL_IMPULSE] = packed[from + SoftConstraints.NORMAL_IMPULSE];
-                    d[to + ContactSet.MAX_NORMAL_IMPULSE] = packed[from + SoftConstraints.MAX_NORMAL_IMPULSE];
-                    d[to + ContactSet.TANGENT_IMPULSE] = packed[from + SoftConstraints.TANGENT_IMPULSE];
-                }
-            }
-            finish(set, k);
-            if (!set.sensorOnly[k]) {
-                for (int i = 0; i < set.pointCount[k]; i++) {
-                    int p = ContactSet.point(k, i);
-                    cache.add(set, k, i, d[p + ContactSet.NORMAL_IMPULSE], d[p + ContactSet.TANGENT_IMPULSE]);
-                }
-            }
-        }
-        cache.endStore();
     }
 
     private static boolean solvable(ContactSet set, int k) {
@@ -261,18 +228,22 @@ final class ContactSolver {
     }
 
     /** Marks sliding points (friction at its bound) and whether the pair touched this iteration. */
-    private static void finish(ContactSet set, int k) {
+    static void finish(ContactSet set, int k) {
         double[] d = set.data;
         double friction = d[k * ContactSet.STRIDE + ContactSet.FRICTION];
         boolean touching = false;
         for (int i = 0; i < set.pointCount[k]; i++) {
             int p = ContactSet.point(k, i);
-            double normal = d[p + ContactSet.NORMAL_IMPULSE];
-            double limit = friction * normal;
-            set.sliding[k * ContactSet.MAX_POINTS + i] = !(normal > 0.0)
-                    || Math.abs(d[p + ContactSet.TANGENT_IMPULSE]) >= limit * (1.0 - 1e-9);
+            set.sliding[k * ContactSet.MAX_POINTS + i] = slides(d[p + ContactSet.NORMAL_IMPULSE],
+                    d[p + ContactSet.TANGENT_IMPULSE], friction);
             touching |= d[p + ContactSet.SEPARATION] <= 0.0 || d[p + ContactSet.MAX_NORMAL_IMPULSE] > 0.0;
         }
         set.touching[k] = touching;
+    }
+
+    /** A point slides when it has no normal impulse or its friction is at the bound μ·normal. */
+    static boolean slides(double normal, double tangent, double friction) {
+        double limit = friction * normal;
+        return !(normal > 0.0) || Math.abs(tangent) >= limit * (1.0 - 1e-9);
     }
 }

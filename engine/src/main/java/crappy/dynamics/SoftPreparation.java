@@ -30,7 +30,7 @@ import static crappy.dynamics.SoftConstraints.TURN_TB;
  * straight into its place in {@link SoftConstraints}, the only layout the soft step's sweeps read,
  * instead of into the {@link ContactSet} and copied from there. The arithmetic is
  * {@link ContactPreparation#prepare}'s, term for term, so every packed value has the bits the copy
- * had. Contacts are visited in contact order (ascending pair key), which is the order the
+ * had; the bodies' velocities are read from their solver slots, which hold them unchanged. Contacts are visited in contact order (ascending pair key), which is the order the
  * warm-start cache is matched in; the static-friction anchors go into the {@link ContactSet} as
  * before, for the warm-start store.
  */
@@ -42,7 +42,7 @@ final class SoftPreparation {
      * Contact {@code k} of {@code set}, solvable and laid out as constraint {@code j} of {@code c}
      * ({@link SoftConstraints#layout}), its masses already in the set's header: its header values and points.
      */
-    static void prepare(ContactSet set, int k, SoftConstraints c, int j, WarmStartCache cache) {
+    static void prepare(ContactSet set, int k, SoftConstraints c, int j, WarmStartCache cache, SolverBodies bodies) {
         double[] d = set.data;
         double[] out = c.data;
         double[] anchors = c.anchors;
@@ -58,8 +58,16 @@ final class SoftPreparation {
         // tangent: the normal turned 90° clockwise
         double tx = ny;
         double ty = -nx;
-        Body a = set.bodyA[k];
-        Body b = set.bodyB[k];
+        // the slots hold the bodies' velocities as they are: nothing has changed them since
+        double[] v = bodies.v;
+        int sa = set.slotA[k] * SolverBodies.VELOCITY;
+        int sb = set.slotB[k] * SolverBodies.VELOCITY;
+        double vax = v[sa + SolverBodies.VX];
+        double vay = v[sa + SolverBodies.VY];
+        double wa = v[sa + SolverBodies.W];
+        double vbx = v[sb + SolverBodies.VX];
+        double vby = v[sb + SolverBodies.VY];
+        double wb = v[sb + SolverBodies.W];
         int first = cache.findPair(set.pairKey[k]);
         for (int i = 0; i < set.pointCount[k]; i++) {
             int p = ContactSet.point(k, i);
@@ -86,8 +94,8 @@ final class SoftPreparation {
             out[o + TURN_TB] = iB * rtB;
             out[o + TURN_NA] = iA * rnA;
             out[o + TURN_NB] = iB * rnB;
-            out[o + APPROACH] = ContactPreparation.relativeVelocityX(a, b, d, p) * nx
-                    + ContactPreparation.relativeVelocityY(a, b, d, p) * ny;
+            // (vB + ωB×rB) − (vA + ωA×rA) along n: ContactPreparation.relativeVelocityX/Y's terms
+            out[o + APPROACH] = ((vbx - wb * rBy) - (vax - wa * rAy)) * nx + ((vby + wb * rBx) - (vay + wa * rAx)) * ny;
             int entry = cache.findPoint(first, set.featureId[q]);
             // the narrow phase starts every point's impulses at zero
             out[o + NORMAL_IMPULSE] = entry >= 0 ? cache.normalImpulse(entry) : 0.0;
