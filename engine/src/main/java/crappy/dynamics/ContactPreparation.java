@@ -60,12 +60,10 @@ final class ContactPreparation {
             double rBy = d[p + ContactSet.R_BY];
             double rnA = rAx * ny - rAy * nx;
             double rnB = rBx * ny - rBy * nx;
-            double kn = mA + mB + iA * rnA * rnA + iB * rnB * rnB;
-            d[p + ContactSet.NORMAL_MASS] = kn > 0.0 ? 1.0 / kn : 0.0;
+            d[p + ContactSet.NORMAL_MASS] = effectiveMass(mA, mB, iA, iB, rnA, rnB);
             double rtA = rAx * ty - rAy * tx;
             double rtB = rBx * ty - rBy * tx;
-            double kt = mA + mB + iA * rtA * rtA + iB * rtB * rtB;
-            d[p + ContactSet.TANGENT_MASS] = kt > 0.0 ? 1.0 / kt : 0.0;
+            d[p + ContactSet.TANGENT_MASS] = effectiveMass(mA, mB, iA, iB, rtA, rtB);
             d[p + ContactSet.ARM_TA] = rtA;
             d[p + ContactSet.ARM_TB] = rtB;
             d[p + ContactSet.ARM_NA] = rnA;
@@ -145,6 +143,15 @@ final class ContactPreparation {
         set.anchorBy[q] = -b.sin * rBx + b.cos * rBy;
         d[p + ContactSet.SLIP] = 0.0;
         set.anchored[q] = true;
+    }
+
+    /**
+     * The effective mass of an impulse along a direction whose arms (r × direction) are
+     * {@code armA} and {@code armB}: 1 / (mA + mB + iA·armA² + iB·armB²), or 0 when nothing can move.
+     */
+    static double effectiveMass(double mA, double mB, double iA, double iB, double armA, double armB) {
+        double k = mA + mB + iA * armA * armA + iB * armB * armB;
+        return k > 0.0 ? 1.0 / k : 0.0;
     }
 
     /** x of the velocity of B's point minus A's point at the point at p: (vB + ωB×rB) − (vA + ωA×rA). */

@@ -160,23 +160,33 @@ final class ContactSolver {
      */
     private void prepare(ContactSet set, WarmStartCache cache, int maxBodyId, double h, double moveFraction,
             boolean speculative) {
+        begin(set, cache, maxBodyId);
+        for (int k = 0; k < set.count; k++) {
+            ContactPreparation.prepare(set, k, cache);
+            if (solvable(set, k)) {
+                if (speculative) {
+                    ContactPreparation.prepareSolvable(set, k, h, moveFraction);
+                }
+                takeSlots(set, k);
+            }
+        }
+    }
+
+    /** Starts a prepare of {@code set}'s contacts: lookups from the cache's start, no slots, nothing solvable yet. */
+    private void begin(ContactSet set, WarmStartCache cache, int maxBodyId) {
         cache.beginLookups();
         bodies.begin(maxBodyId);
         solvableCount = 0;
         if (solvable.length < set.count) {
             solvable = new int[Math.max(set.count, 2 * solvable.length)];
         }
-        for (int k = 0; k < set.count; k++) {
-            ContactPreparation.prepare(set, k, cache);
-            if (solvable(set, k)) {
-                solvable[solvableCount++] = k;
-                if (speculative) {
-                    ContactPreparation.prepareSolvable(set, k, h, moveFraction);
-                }
-                set.slotA[k] = bodies.slotOf(set.bodyA[k]);
-                set.slotB[k] = bodies.slotOf(set.bodyB[k]);
-            }
-        }
+    }
+
+    /** Solvable contact {@code k} joins the solvable list and its bodies get their slots. */
+    private void takeSlots(ContactSet set, int k) {
+        solvable[solvableCount++] = k;
+        set.slotA[k] = bodies.slotOf(set.bodyA[k]);
+        set.slotB[k] = bodies.slotOf(set.bodyB[k]);
     }
 
     /**
@@ -186,18 +196,11 @@ final class ContactSolver {
      * ({@link SoftPreparation}) and every other one in the {@link ContactSet} as before.
      */
     private void prepareSoft(ContactSet set, WarmStartCache cache, int maxBodyId, ContactSprings springs) {
-        cache.beginLookups();
-        bodies.begin(maxBodyId);
-        solvableCount = 0;
-        if (solvable.length < set.count) {
-            solvable = new int[Math.max(set.count, 2 * solvable.length)];
-        }
+        begin(set, cache, maxBodyId);
         for (int k = 0; k < set.count; k++) {
             ContactPreparation.prepareMasses(set, k);
             if (solvable(set, k)) {
-                solvable[solvableCount++] = k;
-                set.slotA[k] = bodies.slotOf(set.bodyA[k]);
-                set.slotB[k] = bodies.slotOf(set.bodyB[k]);
+                takeSlots(set, k);
             }
         }
         SoftConstraints constraints = softConstraints;

@@ -80,12 +80,10 @@ final class SoftPreparation {
             double rBy = d[p + ContactSet.R_BY];
             double rnA = rAx * ny - rAy * nx;
             double rnB = rBx * ny - rBy * nx;
-            double kn = mA + mB + iA * rnA * rnA + iB * rnB * rnB;
-            out[o + NORMAL_MASS] = kn > 0.0 ? 1.0 / kn : 0.0;
+            out[o + NORMAL_MASS] = ContactPreparation.effectiveMass(mA, mB, iA, iB, rnA, rnB);
             double rtA = rAx * ty - rAy * tx;
             double rtB = rBx * ty - rBy * tx;
-            double kt = mA + mB + iA * rtA * rtA + iB * rtB * rtB;
-            out[o + TANGENT_MASS] = kt > 0.0 ? 1.0 / kt : 0.0;
+            out[o + TANGENT_MASS] = ContactPreparation.effectiveMass(mA, mB, iA, iB, rtA, rtB);
             out[o + ARM_TA] = rtA;
             out[o + ARM_TB] = rtB;
             out[o + ARM_NA] = rnA;
