@@ -58,7 +58,9 @@ final class SoftPreparation {
         // tangent: the normal turned 90° clockwise
         double tx = ny;
         double ty = -nx;
+        // only a bouncy contact's approach is ever read (the biased passes' tracking, restitution);
         // the slots hold the bodies' velocities as they are: nothing has changed them since
+        boolean bouncy = set.restitution[k] != 0.0;
         double[] v = bodies.v;
         int sa = set.slotA[k] * SolverBodies.VELOCITY;
         int sb = set.slotB[k] * SolverBodies.VELOCITY;
@@ -92,8 +94,11 @@ final class SoftPreparation {
             out[o + TURN_TB] = iB * rtB;
             out[o + TURN_NA] = iA * rnA;
             out[o + TURN_NB] = iB * rnB;
-            // (vB + ωB×rB) − (vA + ωA×rA) along n: ContactPreparation.relativeVelocityX/Y's terms
-            out[o + APPROACH] = ((vbx - wb * rBy) - (vax - wa * rAy)) * nx + ((vby + wb * rBx) - (vay + wa * rAx)) * ny;
+            if (bouncy) {
+                // (vB + ωB×rB) − (vA + ωA×rA) along n: ContactPreparation.relativeVelocityX/Y's terms
+                out[o + APPROACH] = ((vbx - wb * rBy) - (vax - wa * rAy)) * nx
+                        + ((vby + wb * rBx) - (vay + wa * rAx)) * ny;
+            }
             int entry = cache.findPoint(first, set.featureId[q]);
             // the narrow phase starts every point's impulses at zero
             out[o + NORMAL_IMPULSE] = entry >= 0 ? cache.normalImpulse(entry) : 0.0;
