@@ -8,8 +8,8 @@
 Each execution sample of THREAD (default main) is put in the stage of the innermost frame of its
 stack that belongs to one (inlined frames count, as JFR records them), so a helper shared by
 stages (Body accessors, Math) counts where it was called from. Samples in no stage (start-up,
-class loading, the command's own code) are "other". Prints one line per stage, largest first, then
-the LEAVES (default 20) commonest innermost methods. Needs the JDK's jfr tool on PATH. Not part of
+class loading, the command's own code) are "other". Prints one line per stage, largest first, the
+contact solver's parts (its passes and the once-per-iteration work around them), then the LEAVES (default 20) commonest innermost methods. Needs the JDK's jfr tool on PATH. Not part of
 the build or the tests.
 """
 import collections
@@ -24,6 +24,7 @@ STAGES = [
                        'crappy.dynamics.ImpactPasses', 'crappy.dynamics.WarmStartCache',
                        'crappy.dynamics.SolverBodies', 'crappy.dynamics.SoftStepPasses',
                        'crappy.dynamics.SoftConstraints', 'crappy.dynamics.SoftSchedule',
+                       'crappy.dynamics.SoftPreparation', 'crappy.dynamics.SoftFinish',
                        'crappy.dynamics.PairedSoftPasses', 'crappy.dynamics.ContactSprings']),
     ('findPairs', ['crappy.dynamics.PairFinder', 'crappy.collision.BroadPhase', 'crappy.collision.EnlargedPairs',
                    'crappy.collision.StaticIndex', 'crappy.collision.IndexSort', 'crappy.collision.PairBuffer',
@@ -44,6 +45,32 @@ STAGES = [
     ('update (other)', ['crappy.world.World']),
     ('bench (probe, loop)', ['spacetow.bench']),
 ]
+
+
+# the solver's parts, for the samples of solveContacts: its passes, and the once-per-iteration work around them
+SOLVER_PARTS = [
+    ('passes (warm starts, velocity, relax, restitution)',
+     ['crappy.dynamics.SoftStepPasses', 'crappy.dynamics.PairedSoftPasses', 'crappy.dynamics.ContactSprings',
+      'crappy.dynamics.VelocityPasses', 'crappy.dynamics.PositionPasses', 'crappy.dynamics.ImpactPasses']),
+    ('prepare (masses, arms, approach, warm-start match, anchors)',
+     ['crappy.dynamics.ContactPreparation', 'crappy.dynamics.SoftPreparation', 'crappy.dynamics.ContactSolver.prepare',
+      'crappy.dynamics.ContactSolver.prepareSoft', 'crappy.dynamics.ContactSolver.begin',
+      'crappy.dynamics.ContactSolver.takeSlots', 'crappy.dynamics.ContactSolver.solvable']),
+    ('schedule and layout', ['crappy.dynamics.SoftSchedule', 'crappy.dynamics.SoftConstraints']),
+    ('finish (write-back, flags, warm-start store)',
+     ['crappy.dynamics.SoftFinish', 'crappy.dynamics.WarmStartCache', 'crappy.dynamics.ContactSolver.finish',
+      'crappy.dynamics.ContactSolver.finishAll', 'crappy.dynamics.ContactSolver.slides']),
+    ('solver slots (taken, loaded, stored, displacements)', ['crappy.dynamics.SolverBodies']),
+]
+
+
+def part_of(frames, parts):
+    for frame in frames:
+        name = frame_name(frame)
+        for part, owners in parts:
+            if any(name == o or name.startswith(o + '.') or name.startswith(o + '$') for o in owners):
+                return part
+    return 'rest of solveContacts (solveSoft, solve)'
 
 
 def frame_name(frame):
@@ -68,13 +95,17 @@ def main():
     printed = subprocess.run(['jfr', 'print', '--json', '--stack-depth', '64', '--events', 'jdk.ExecutionSample',
                               path], capture_output=True, text=True, check=True).stdout
     stages = collections.Counter()
+    parts = collections.Counter()
     innermost = collections.Counter()
     for event in json.loads(printed)['recording']['events']:
         values = event['values']
         if values['sampledThread']['javaName'] != thread:
             continue
         frames = values['stackTrace']['frames']
-        stages[stage_of(frames)] += 1
+        stage = stage_of(frames)
+        stages[stage] += 1
+        if stage == 'solveContacts':
+            parts[part_of(frames, SOLVER_PARTS)] += 1
         innermost[frame_name(frames[0]).rsplit('.', 2)[-2] + '.' + frames[0]['method']['name']] += 1
     total = sum(stages.values())
     if total == 0:
@@ -82,6 +113,9 @@ def main():
     print(f'{total} samples of thread {thread}')
     for stage, n in stages.most_common():
         print(f'{100.0 * n / total:5.1f}%  {stage}')
+    print('inside solveContacts (shares of all samples):')
+    for part, n in parts.most_common():
+        print(f'{100.0 * n / total:5.1f}%    {part}')
     print('innermost methods:')
     for method, n in innermost.most_common(leaves):
         print(f'{100.0 * n / total:5.1f}%  {method}')
