@@ -1,8 +1,8 @@
 package crappy.collision;
 
 /**
- * Contacts with a circle on one side: circle–circle, polygon (or two-sided line) – circle, and
- * one-sided edge – circle. All work on world-space primitives. The normal points from the first
+ * Contacts with a circle on one side: polygon (or two-sided line) – circle and one-sided edge –
+ * circle (circle–circle is {@link CirclePair}). All work on world-space primitives. The normal points from the first
  * shape named to the circle; points lie midway between the two surfaces.
  */
 final class CircleContacts {
@@ -10,28 +10,6 @@ final class CircleContacts {
     static final int VERTEX = 256;
 
     private CircleContacts() {
-    }
-
-    static void circleCircle(double ax, double ay, double ra, double bx, double by, double rb, double margin,
-            Manifold out) {
-        out.clear();
-        double dx = bx - ax;
-        double dy = by - ay;
-        double dist2 = dx * dx + dy * dy;
-        double reach = ra + rb + margin;
-        if (dist2 > reach * reach) {
-            return;
-        }
-        double dist = Math.sqrt(dist2);
-        double nx = 0.0;
-        double ny = 1.0; // coincident centres: any direction is as good; up is deterministic
-        if (dist > 0.0) {
-            nx = dx / dist;
-            ny = dy / dist;
-        }
-        double sep = dist - ra - rb;
-        out.setNormal(nx, ny);
-        out.addPoint(ax + nx * (ra + 0.5 * sep), ay + ny * (ra + 0.5 * sep), sep, 0);
     }
 
     /**

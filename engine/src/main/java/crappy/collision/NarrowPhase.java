@@ -23,6 +23,7 @@ import crappy.math.Transform;
 public final class NarrowPhase {
     private final PolygonContacts polygons = new PolygonContacts();
     private final Manifold scratch = new Manifold();
+    private final CirclePair circles = new CirclePair();
     /** Feature ids of a segment's end points met by a polygon beyond the segment's end: apart from faces and vertices (256+). */
     private static final int END_POINT = 512;
 
@@ -63,21 +64,12 @@ public final class NarrowPhase {
         }
     }
 
-    /**
-     * Two circles given by their world centres and radii: exactly what {@link #collide} makes of
-     * two circle shapes whose poses put their centres there. For a caller that keeps the centres.
-     */
-    public static void collideCircles(double ax, double ay, double ra, double bx, double by, double rb, double margin,
-            Manifold out) {
-        CircleContacts.circleCircle(ax, ay, ra, bx, by, rb, margin, out);
-    }
-
-    private static void circleCircle(CircleShape a, Pose ta, CircleShape b, Pose tb, double margin, Manifold out) {
+    private void circleCircle(CircleShape a, Pose ta, CircleShape b, Pose tb, double margin, Manifold out) {
         double ax = ta.worldX(a.center().x(), a.center().y());
         double ay = ta.worldY(a.center().x(), a.center().y());
         double bx = tb.worldX(b.center().x(), b.center().y());
         double by = tb.worldY(b.center().x(), b.center().y());
-        CircleContacts.circleCircle(ax, ay, a.radius(), bx, by, b.radius(), margin, out);
+        circles.writeTo(circles.collide(ax, ay, a.radius(), bx, by, b.radius(), margin), out);
     }
 
     /** Circle < polygon < edge < line: each routine takes its shapes in this order. */

@@ -1,5 +1,6 @@
 package crappy.dynamics;
 
+import crappy.collision.CirclePair;
 import crappy.collision.Manifold;
 import java.util.Arrays;
 
@@ -148,6 +149,25 @@ final class ContactSet {
      * material, with every impulse at zero and no anchor.
      */
     void add(Body a, Body b, Manifold m) {
+        int n = m.pointCount();
+        int k = begin(a, b, m.normalX(), m.normalY(), n);
+        for (int i = 0; i < n; i++) {
+            putPoint(k, i, a, b, m.pointX(i), m.pointY(i), m.separation(i), m.featureId(i), m.isVertexPoint(i));
+        }
+    }
+
+    /**
+     * Appends the one-point contact of circles {@code a} (lower id) and {@code b}, written straight
+     * from {@code c}: what {@link #add} makes of the same contact as a manifold (feature id 0, not
+     * a vertex point).
+     */
+    void addCircles(Body a, Body b, CirclePair c) {
+        int k = begin(a, b, c.normalX(), c.normalY(), 1);
+        putPoint(k, 0, a, b, c.pointX(), c.pointY(), c.separation(), 0, false);
+    }
+
+    /** Appends contact {@code k} = the current count: bodies, key, material and normal; returns k. */
+    private int begin(Body a, Body b, double normalX, double normalY, int points) {
         if (count == pairKey.length) {
             grow(2 * count);
         }
@@ -161,29 +181,32 @@ final class ContactSet {
         data[base + FRICTION] = mixFriction(a.friction(), b.friction());
         restitution[k] = mixRestitution(a.restitution(), b.restitution());
         data[base + SLOP] = Math.min(a.slop, b.slop);
-        data[base + NORMAL_X] = m.normalX();
-        data[base + NORMAL_Y] = m.normalY();
-        int n = m.pointCount();
-        pointCount[k] = n;
-        for (int i = 0; i < n; i++) {
-            int p = point(k, i);
-            int q = k * MAX_POINTS + i;
-            featureId[q] = m.featureId(i);
-            worldX[q] = m.pointX(i);
-            worldY[q] = m.pointY(i);
-            vertexPoint[q] = m.isVertexPoint(i);
-            data[p + SEPARATION] = m.separation(i);
-            data[p + R_AX] = m.pointX(i) - a.centerX();
-            data[p + R_AY] = m.pointY(i) - a.centerY();
-            data[p + R_BX] = m.pointX(i) - b.centerX();
-            data[p + R_BY] = m.pointY(i) - b.centerY();
-            data[p + NORMAL_IMPULSE] = 0.0;
-            data[p + TANGENT_IMPULSE] = 0.0;
-            data[p + MAX_NORMAL_IMPULSE] = 0.0;
-            data[p + SLIP] = 0.0;
-            anchored[q] = false;
-            sliding[q] = false;
-        }
+        data[base + NORMAL_X] = normalX;
+        data[base + NORMAL_Y] = normalY;
+        pointCount[k] = points;
+        return k;
+    }
+
+    /** Point {@code i} of contact {@code k}: where it is, relative to each centre of mass, with no impulse and no anchor. */
+    private void putPoint(int k, int i, Body a, Body b, double x, double y, double separation, int feature,
+            boolean vertex) {
+        int p = point(k, i);
+        int q = k * MAX_POINTS + i;
+        featureId[q] = feature;
+        worldX[q] = x;
+        worldY[q] = y;
+        vertexPoint[q] = vertex;
+        data[p + SEPARATION] = separation;
+        data[p + R_AX] = x - a.centerX();
+        data[p + R_AY] = y - a.centerY();
+        data[p + R_BX] = x - b.centerX();
+        data[p + R_BY] = y - b.centerY();
+        data[p + NORMAL_IMPULSE] = 0.0;
+        data[p + TANGENT_IMPULSE] = 0.0;
+        data[p + MAX_NORMAL_IMPULSE] = 0.0;
+        data[p + SLIP] = 0.0;
+        anchored[q] = false;
+        sliding[q] = false;
     }
 
     private void grow(int n) {

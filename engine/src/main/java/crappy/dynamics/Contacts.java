@@ -1,6 +1,7 @@
 package crappy.dynamics;
 
 import crappy.collision.AabbSet;
+import crappy.collision.CirclePair;
 import crappy.collision.Manifold;
 import crappy.collision.NarrowPhase;
 import crappy.collision.PairBuffer;
@@ -38,6 +39,9 @@ public final class Contacts {
     private final CallbackDispatch callbacks = new CallbackDispatch();
     private final SleepStage sleepStage = new SleepStage();
     private final Manifold manifold = new Manifold();
+    private final CirclePair circlePair = new CirclePair();
+    /** Whether the last {@link #collidePair} was of two circles, its contact in {@link #circlePair}. */
+    private boolean circlePairMade;
     /** This iteration's contacts: written by {@link #collide}, solved in place, read by the callbacks and sleep. */
     private final ContactSet contacts = new ContactSet();
     /** Bodies woken by the current narrow-phase pass, from which waking spreads. */
@@ -99,14 +103,22 @@ public final class Contacts {
                 if (sleeperInPair) {
                     wakeSleeperOf(a, b);
                 }
-                contacts.add(a, b, manifold);
+                if (circlePairMade) {
+                    contacts.addCircles(a, b, circlePair);
+                } else {
+                    contacts.add(a, b, manifold);
+                }
                 contactsHaveCallbacks |= a.callbacks() != BodyCallbacks.NONE | b.callbacks() != BodyCallbacks.NONE;
             }
         }
         return wokenCount > 0;
     }
 
-    /** Runs the narrow phase on (a, b), a the lower id, into {@link #manifold}; true when it reported a point. */
+    /**
+     * Runs the narrow phase on (a, b), a the lower id, into {@link #circlePair} for two circles (the
+     * pair a pile of circles is made of, from the broad phase's flat centres, and written straight
+     * into the contacts) or {@link #manifold} for any other pair; true when it reported a point.
+     */
     private boolean collidePair(Body a, Body b) {
         PairFinder f = pairFinder;
         int ia = a.index;
@@ -114,13 +126,13 @@ public final class Contacts {
         double margin = f.travel(ia) + f.travel(ib) + BASE_MARGIN;
         CircleTable c = f.circles();
         if (c.circle(ia) && c.circle(ib)) {
-            // the pair a pile of circles is made of, from the broad phase's flat centres
-            NarrowPhase.collideCircles(c.centreX(ia), c.centreY(ia), c.radius(ia), c.centreX(ib), c.centreY(ib),
-                    c.radius(ib), margin, manifold);
-        } else {
-            narrowPhase.collide(a.shape(), f.pose(ia), f.smooth(ia), b.shape(), f.pose(ib), f.smooth(ib), margin,
-                    manifold);
+            circlePairMade = true;
+            return circlePair.collide(c.centreX(ia), c.centreY(ia), c.radius(ia), c.centreX(ib), c.centreY(ib),
+                    c.radius(ib), margin);
         }
+        circlePairMade = false;
+        narrowPhase.collide(a.shape(), f.pose(ia), f.smooth(ia), b.shape(), f.pose(ib), f.smooth(ib), margin,
+                manifold);
         return manifold.pointCount() > 0;
     }
 

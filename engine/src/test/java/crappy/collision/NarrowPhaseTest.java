@@ -42,7 +42,7 @@ class NarrowPhaseTest {
     @Test
     void circlesFromTheirWorldCentresGiveTheShapesManifoldBitForBit() {
         Random random = new Random(23);
-        Manifold fromCentres = new Manifold();
+        CirclePair fromCentres = new CirclePair();
         for (int trial = 0; trial < 2000; trial++) {
             CircleShape a = new CircleShape(new Vec2(random.nextDouble() - 0.5, random.nextDouble() - 0.5),
                     0.1 + random.nextDouble());
@@ -52,17 +52,19 @@ class NarrowPhaseTest {
             Pose pb = new Pose().set(Transform.of(4 * random.nextDouble(), 4 * random.nextDouble(), 7 * random.nextDouble()));
             double margin = 0.1 * random.nextDouble();
             narrow.collide(a, pa, b, pb, margin, m);
-            NarrowPhase.collideCircles(pa.worldX(a.center().x(), a.center().y()), pa.worldY(a.center().x(), a.center().y()),
-                    a.radius(), pb.worldX(b.center().x(), b.center().y()), pb.worldY(b.center().x(), b.center().y()),
-                    b.radius(), margin, fromCentres);
-            assertEquals(m.pointCount(), fromCentres.pointCount(), "trial " + trial);
+            boolean touching = fromCentres.collide(pa.worldX(a.center().x(), a.center().y()),
+                    pa.worldY(a.center().x(), a.center().y()), a.radius(), pb.worldX(b.center().x(), b.center().y()),
+                    pb.worldY(b.center().x(), b.center().y()), b.radius(), margin);
+            assertEquals(m.pointCount(), touching ? 1 : 0, "trial " + trial);
             if (m.pointCount() > 0) {
                 assertEquals(Double.doubleToRawLongBits(m.normalX()), Double.doubleToRawLongBits(fromCentres.normalX()));
                 assertEquals(Double.doubleToRawLongBits(m.normalY()), Double.doubleToRawLongBits(fromCentres.normalY()));
-                assertEquals(Double.doubleToRawLongBits(m.pointX(0)), Double.doubleToRawLongBits(fromCentres.pointX(0)));
-                assertEquals(Double.doubleToRawLongBits(m.pointY(0)), Double.doubleToRawLongBits(fromCentres.pointY(0)));
+                assertEquals(Double.doubleToRawLongBits(m.pointX(0)), Double.doubleToRawLongBits(fromCentres.pointX()));
+                assertEquals(Double.doubleToRawLongBits(m.pointY(0)), Double.doubleToRawLongBits(fromCentres.pointY()));
                 assertEquals(Double.doubleToRawLongBits(m.separation(0)),
-                        Double.doubleToRawLongBits(fromCentres.separation(0)));
+                        Double.doubleToRawLongBits(fromCentres.separation()));
+                assertEquals(0, m.featureId(0));
+                assertEquals(false, m.isVertexPoint(0));
             }
         }
     }
