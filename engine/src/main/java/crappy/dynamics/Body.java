@@ -395,6 +395,12 @@ public final class Body {
             }
         }
         cannotCollide = unique == 0 ? NO_IDS : Arrays.copyOf(ids, unique);
+        owner.version++;
+    }
+
+    /** True when some connector or joint with collisions disabled joins this body to another. */
+    boolean excludesSomePartner() {
+        return cannotCollide != NO_IDS;
     }
 
     public BodyDef def() {
@@ -502,6 +508,7 @@ public final class Body {
 
     public void setCallbacks(BodyCallbacks newCallbacks) {
         callbacks = Checks.notNull("body callbacks", newCallbacks);
+        owner.version++;
     }
 
     /** True between the update that added this body and the one that removed it. */
