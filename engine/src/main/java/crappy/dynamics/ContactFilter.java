@@ -12,15 +12,17 @@ final class ContactFilter {
     }
 
     static boolean mayTouch(Body a, Body b) {
-        if (a.type() == BodyType.STATIC && b.type() == BodyType.STATIC) {
-            return false;
-        }
-        return accepts(a, b) && accepts(b, a) && !a.cannotCollideWith(b) && !b.cannotCollideWith(a);
+        return mayTouch(a.type() == BodyType.STATIC, a.tags(), a.canCollideWith(), b.type() == BodyType.STATIC,
+                b.tags(), b.canCollideWith()) && !a.cannotCollideWith(b) && !b.cannotCollideWith(a);
     }
 
-    /** True when {@code self}'s mask admits {@code other}'s tags. */
-    static boolean accepts(Body self, Body other) {
-        int mask = self.canCollideWith();
-        return mask < 0 || (mask & other.tags()) != 0;
+    /** The filter without the cannot-collide sets: neither static, and each mask admits the other's tags. */
+    static boolean mayTouch(boolean staticA, int tagsA, int maskA, boolean staticB, int tagsB, int maskB) {
+        return !(staticA && staticB) && accepts(maskA, tagsB) && accepts(maskB, tagsA);
+    }
+
+    /** True when {@code mask} admits {@code tags}. */
+    private static boolean accepts(int mask, int tags) {
+        return mask < 0 || (mask & tags) != 0;
     }
 }

@@ -145,14 +145,15 @@ final class ContactSet {
     }
 
     /**
-     * Appends the contact of {@code m} between {@code a} (lower id) and {@code b}: its geometry and
-     * material, with every impulse at zero and no anchor.
+     * Appends the contact of {@code m} between {@code a} (lower id) and {@code b}, at body indexes
+     * {@code ia} and {@code ib} of {@code t}, which gives their material and centres: its geometry
+     * and material, with every impulse at zero and no anchor.
      */
-    void add(Body a, Body b, Manifold m) {
+    void add(Body a, Body b, int ia, int ib, PairBodies t, Manifold m) {
         int n = m.pointCount();
-        int k = begin(a, b, m.normalX(), m.normalY(), n);
+        int k = begin(a, b, ia, ib, t, m.normalX(), m.normalY(), n);
         for (int i = 0; i < n; i++) {
-            putPoint(k, i, a, b, m.pointX(i), m.pointY(i), m.separation(i), m.featureId(i), m.isVertexPoint(i));
+            putPoint(k, i, ia, ib, t, m.pointX(i), m.pointY(i), m.separation(i), m.featureId(i), m.isVertexPoint(i));
         }
     }
 
@@ -161,13 +162,13 @@ final class ContactSet {
      * from {@code c}: what {@link #add} makes of the same contact as a manifold (feature id 0, not
      * a vertex point).
      */
-    void addCircles(Body a, Body b, CirclePair c) {
-        int k = begin(a, b, c.normalX(), c.normalY(), 1);
-        putPoint(k, 0, a, b, c.pointX(), c.pointY(), c.separation(), 0, false);
+    void addCircles(Body a, Body b, int ia, int ib, PairBodies t, CirclePair c) {
+        int k = begin(a, b, ia, ib, t, c.normalX(), c.normalY(), 1);
+        putPoint(k, 0, ia, ib, t, c.pointX(), c.pointY(), c.separation(), 0, false);
     }
 
     /** Appends contact {@code k} = the current count: bodies, key, material and normal; returns k. */
-    private int begin(Body a, Body b, double normalX, double normalY, int points) {
+    private int begin(Body a, Body b, int ia, int ib, PairBodies t, double normalX, double normalY, int points) {
         if (count == pairKey.length) {
             grow(2 * count);
         }
@@ -175,12 +176,12 @@ final class ContactSet {
         int base = k * STRIDE;
         bodyA[k] = a;
         bodyB[k] = b;
-        pairKey[k] = ((long) a.id() << 32) | (b.id() & 0xffffffffL);
-        sensorOnly[k] = a.isIntangible() || b.isIntangible();
+        pairKey[k] = ((long) t.id(ia) << 32) | (t.id(ib) & 0xffffffffL);
+        sensorOnly[k] = t.intangible(ia) || t.intangible(ib);
         touching[k] = false;
-        data[base + FRICTION] = mixFriction(a.friction(), b.friction());
-        restitution[k] = mixRestitution(a.restitution(), b.restitution());
-        data[base + SLOP] = Math.min(a.slop, b.slop);
+        data[base + FRICTION] = mixFriction(t.friction(ia), t.friction(ib));
+        restitution[k] = mixRestitution(t.restitution(ia), t.restitution(ib));
+        data[base + SLOP] = Math.min(t.slop(ia), t.slop(ib));
         data[base + NORMAL_X] = normalX;
         data[base + NORMAL_Y] = normalY;
         pointCount[k] = points;
@@ -188,8 +189,8 @@ final class ContactSet {
     }
 
     /** Point {@code i} of contact {@code k}: where it is, relative to each centre of mass, with no impulse and no anchor. */
-    private void putPoint(int k, int i, Body a, Body b, double x, double y, double separation, int feature,
-            boolean vertex) {
+    private void putPoint(int k, int i, int ia, int ib, PairBodies t, double x, double y, double separation,
+            int feature, boolean vertex) {
         int p = point(k, i);
         int q = k * MAX_POINTS + i;
         featureId[q] = feature;
@@ -197,10 +198,10 @@ final class ContactSet {
         worldY[q] = y;
         vertexPoint[q] = vertex;
         data[p + SEPARATION] = separation;
-        data[p + R_AX] = x - a.centerX();
-        data[p + R_AY] = y - a.centerY();
-        data[p + R_BX] = x - b.centerX();
-        data[p + R_BY] = y - b.centerY();
+        data[p + R_AX] = x - t.centreX(ia);
+        data[p + R_AY] = y - t.centreY(ia);
+        data[p + R_BX] = x - t.centreX(ib);
+        data[p + R_BY] = y - t.centreY(ib);
         data[p + NORMAL_IMPULSE] = 0.0;
         data[p + TANGENT_IMPULSE] = 0.0;
         data[p + MAX_NORMAL_IMPULSE] = 0.0;

@@ -89,40 +89,41 @@ public final class Contacts {
         contactsHaveCallbacks = false;
         wokenCount = 0;
         PairBuffer pairs = pairFinder.pairs();
+        PairBodies t = pairFinder.pairBodies();
         for (int k = 0, n = pairs.size(); k < n; k++) {
-            Body a = pairFinder.body(pairs.lowId(k));
-            Body b = pairFinder.body(pairs.highId(k));
-            if (!ContactFilter.mayTouch(a, b)) {
+            int ia = pairs.lowId(k);
+            int ib = pairs.highId(k);
+            Body a = pairFinder.body(ia);
+            Body b = pairFinder.body(ib);
+            if (!t.mayTouch(ia, ib, a, b)) {
                 continue;
             }
-            boolean sleeperInPair = a.asleep || b.asleep;
+            boolean sleeperInPair = t.asleep(ia) || t.asleep(ib);
             if (sleeperInPair && rests(a) && rests(b)) {
                 continue;
             }
-            if (collidePair(a, b)) {
+            if (collidePair(ia, ib)) {
                 if (sleeperInPair) {
                     wakeSleeperOf(a, b);
                 }
                 if (circlePairMade) {
-                    contacts.addCircles(a, b, circlePair);
+                    contacts.addCircles(a, b, ia, ib, t, circlePair);
                 } else {
-                    contacts.add(a, b, manifold);
+                    contacts.add(a, b, ia, ib, t, manifold);
                 }
-                contactsHaveCallbacks |= a.callbacks() != BodyCallbacks.NONE | b.callbacks() != BodyCallbacks.NONE;
+                contactsHaveCallbacks |= t.hasCallbacks(ia) | t.hasCallbacks(ib);
             }
         }
         return wokenCount > 0;
     }
 
     /**
-     * Runs the narrow phase on (a, b), a the lower id, into {@link #circlePair} for two circles (the
+     * Runs the narrow phase on the bodies at indexes (ia, ib), ia the lower, into {@link #circlePair} for two circles (the
      * pair a pile of circles is made of, from the broad phase's flat centres, and written straight
      * into the contacts) or {@link #manifold} for any other pair; true when it reported a point.
      */
-    private boolean collidePair(Body a, Body b) {
+    private boolean collidePair(int ia, int ib) {
         PairFinder f = pairFinder;
-        int ia = a.index;
-        int ib = b.index;
         double margin = f.travel(ia) + f.travel(ib) + BASE_MARGIN;
         CircleTable c = f.circles();
         if (c.circle(ia) && c.circle(ib)) {
@@ -131,7 +132,7 @@ public final class Contacts {
                     c.radius(ib), margin);
         }
         circlePairMade = false;
-        narrowPhase.collide(a.shape(), f.pose(ia), f.smooth(ia), b.shape(), f.pose(ib), f.smooth(ib), margin,
+        narrowPhase.collide(f.shape(ia), f.pose(ia), f.smooth(ia), f.shape(ib), f.pose(ib), f.smooth(ib), margin,
                 manifold);
         return manifold.pointCount() > 0;
     }
@@ -149,6 +150,7 @@ public final class Contacts {
             return;
         }
         sleeper.wake();
+        pairFinder.pairBodies().markAwake(sleeper.index);
         if (wokenCount == woken.length) {
             woken = Arrays.copyOf(woken, 2 * wokenCount);
         }
@@ -170,9 +172,11 @@ public final class Contacts {
             pairFinder.sleeperIndex().query(w.index, wakeBounds.minX(0), wakeBounds.minY(0), wakeBounds.maxX(0), wakeBounds.maxY(0),
                     neighbours);
             for (int k = 0, n = neighbours.size(); k < n; k++) {
-                Body a = pairFinder.body(neighbours.lowId(k));
-                Body b = pairFinder.body(neighbours.highId(k));
-                if ((a.asleep || b.asleep) && ContactFilter.mayTouch(a, b) && collidePair(a, b)) {
+                int ia = neighbours.lowId(k);
+                int ib = neighbours.highId(k);
+                Body a = pairFinder.body(ia);
+                Body b = pairFinder.body(ib);
+                if ((a.asleep || b.asleep) && ContactFilter.mayTouch(a, b) && collidePair(ia, ib)) {
                     wakeSleeperOf(a, b);
                 }
             }

@@ -46,6 +46,9 @@ final class PairFinder {
     private boolean[] reachKnown = new boolean[16];
     /** Circles' radii and world centres, for the narrow phase's circle pairs. */
     private final CircleTable circles = new CircleTable();
+    /** The pair loop's per-body values (filter, material, centre, asleep). */
+    private final PairBodies pairBodies = new PairBodies();
+    private Shape[] shapeByIndex = new Shape[16];
     /** The index of each static body in {@link #indexedStatics} when the static index was built. */
     private int[] indexedStaticIndexes = new int[0];
     private int maxBodyIndex = -1;
@@ -77,6 +80,16 @@ final class PairFinder {
     /** The body at {@code index} (in the world when the pairs were found). */
     Body body(int index) {
         return byIndex[index];
+    }
+
+    /** The shape of the body at {@code index}. */
+    Shape shape(int index) {
+        return shapeByIndex[index];
+    }
+
+    /** The pair loop's per-body values, by index, as of the last {@link #findPairs}. */
+    PairBodies pairBodies() {
+        return pairBodies;
     }
 
     /** The pose of the body at {@code index} when the pairs were found. */
@@ -142,6 +155,7 @@ final class PairFinder {
             }
             int index = b.index;
             Pose pose = poseOf(b);
+            pairBodies.place(index, b);
             double travel = b.type() == BodyType.STATIC ? 0.0
                     : (Math.sqrt(b.vx * b.vx + b.vy * b.vy) + Math.abs(b.w) * reach(b)) * h;
             travelByIndex[index] = travel;
@@ -172,17 +186,23 @@ final class PairFinder {
                 continue;
             }
             travelByIndex[b.index] = 0.0;
+            pairBodies.place(b.index, b);
             ShapeBounds.add(sleeperBounds, b.index, b.shape(), poseOf(b), Contacts.BASE_MARGIN);
         }
         sleeperIndex.rebuild(sleeperBounds);
     }
 
-    /** OR of every body's tags, and of every body's can-collide mask (negative: some body accepts anything). */
+    /**
+     * OR of every body's tags, and of every body's can-collide mask (negative: some body accepts
+     * anything); and every body's filter and material in {@link #pairBodies}, which change only
+     * with the version too.
+     */
     private void collectFilterUnions(List<Body> bodies) {
         int tags = 0;
         int masks = 0;
         for (int i = 0, n = bodies.size(); i < n; i++) {
             Body b = bodies.get(i);
+            pairBodies.describe(i, b);
             tags |= b.tags();
             masks |= b.canCollideWith();
         }
@@ -219,7 +239,9 @@ final class PairFinder {
             smoothByIndex = Arrays.copyOf(smoothByIndex, cap);
             reachByIndex = Arrays.copyOf(reachByIndex, cap);
             reachKnown = Arrays.copyOf(reachKnown, cap);
+            shapeByIndex = Arrays.copyOf(shapeByIndex, cap);
             circles.grow(cap);
+            pairBodies.grow(cap);
         }
         // room for every body in the sleepers' index, so falling asleep never allocates
         sleeperBounds.reserve(n);
@@ -228,6 +250,7 @@ final class PairFinder {
             Body b = bodies.get(i);
             if (byIndex[i] != b) {
                 byIndex[i] = b;
+                shapeByIndex[i] = b.shape();
                 reachKnown[i] = false;
                 smoothByIndex[i] = 0;
                 travelByIndex[i] = 0.0;
@@ -235,6 +258,7 @@ final class PairFinder {
             }
         }
         Arrays.fill(byIndex, n, Math.max(n, maxBodyIndex + 1), null);
+        Arrays.fill(shapeByIndex, n, Math.max(n, maxBodyIndex + 1), null);
         maxBodyIndex = n - 1;
     }
 
@@ -277,6 +301,7 @@ final class PairFinder {
                 indexedStaticIndexes[k] = b.index;
                 indexedStatics[k++] = b;
                 travelByIndex[b.index] = 0.0;
+                pairBodies.place(b.index, b);
                 ShapeBounds.add(set, b.index, b.shape(), poseOf(b), 0.0);
             }
         }
