@@ -1,5 +1,6 @@
 package crappy.dynamics;
 
+import crappy.collision.CirclePair;
 import crappy.collision.Manifold;
 import java.util.Arrays;
 
@@ -144,10 +145,30 @@ final class ContactSet {
     }
 
     /**
-     * Appends the contact of {@code m} between {@code a} (lower id) and {@code b}: its geometry and
-     * material, with every impulse at zero and no anchor.
+     * Appends the contact of {@code m} between {@code a} (lower id) and {@code b}, at body indexes
+     * {@code ia} and {@code ib} of {@code t}, which gives their material and centres: its geometry
+     * and material, with every impulse at zero and no anchor.
      */
-    void add(Body a, Body b, Manifold m) {
+    void add(Body a, Body b, int ia, int ib, PairBodies t, Manifold m) {
+        int n = m.pointCount();
+        int k = begin(a, b, ia, ib, t, m.normalX(), m.normalY(), n);
+        for (int i = 0; i < n; i++) {
+            putPoint(k, i, ia, ib, t, m.pointX(i), m.pointY(i), m.separation(i), m.featureId(i), m.isVertexPoint(i));
+        }
+    }
+
+    /**
+     * Appends the one-point contact of circles {@code a} (lower id) and {@code b}, written straight
+     * from {@code c}: what {@link #add} makes of the same contact as a manifold (feature id 0, not
+     * a vertex point).
+     */
+    void addCircles(Body a, Body b, int ia, int ib, PairBodies t, CirclePair c) {
+        int k = begin(a, b, ia, ib, t, c.normalX(), c.normalY(), 1);
+        putPoint(k, 0, ia, ib, t, c.pointX(), c.pointY(), c.separation(), 0, false);
+    }
+
+    /** Appends contact {@code k} = the current count: bodies, key, material and normal; returns k. */
+    private int begin(Body a, Body b, int ia, int ib, PairBodies t, double normalX, double normalY, int points) {
         if (count == pairKey.length) {
             grow(2 * count);
         }
@@ -155,35 +176,38 @@ final class ContactSet {
         int base = k * STRIDE;
         bodyA[k] = a;
         bodyB[k] = b;
-        pairKey[k] = ((long) a.id() << 32) | (b.id() & 0xffffffffL);
-        sensorOnly[k] = a.isIntangible() || b.isIntangible();
+        pairKey[k] = ((long) t.id(ia) << 32) | (t.id(ib) & 0xffffffffL);
+        sensorOnly[k] = t.intangible(ia) || t.intangible(ib);
         touching[k] = false;
-        data[base + FRICTION] = mixFriction(a.friction(), b.friction());
-        restitution[k] = mixRestitution(a.restitution(), b.restitution());
-        data[base + SLOP] = Math.min(a.slop, b.slop);
-        data[base + NORMAL_X] = m.normalX();
-        data[base + NORMAL_Y] = m.normalY();
-        int n = m.pointCount();
-        pointCount[k] = n;
-        for (int i = 0; i < n; i++) {
-            int p = point(k, i);
-            int q = k * MAX_POINTS + i;
-            featureId[q] = m.featureId(i);
-            worldX[q] = m.pointX(i);
-            worldY[q] = m.pointY(i);
-            vertexPoint[q] = m.isVertexPoint(i);
-            data[p + SEPARATION] = m.separation(i);
-            data[p + R_AX] = m.pointX(i) - a.centerX();
-            data[p + R_AY] = m.pointY(i) - a.centerY();
-            data[p + R_BX] = m.pointX(i) - b.centerX();
-            data[p + R_BY] = m.pointY(i) - b.centerY();
-            data[p + NORMAL_IMPULSE] = 0.0;
-            data[p + TANGENT_IMPULSE] = 0.0;
-            data[p + MAX_NORMAL_IMPULSE] = 0.0;
-            data[p + SLIP] = 0.0;
-            anchored[q] = false;
-            sliding[q] = false;
-        }
+        data[base + FRICTION] = mixFriction(t.friction(ia), t.friction(ib));
+        restitution[k] = mixRestitution(t.restitution(ia), t.restitution(ib));
+        data[base + SLOP] = Math.min(t.slop(ia), t.slop(ib));
+        data[base + NORMAL_X] = normalX;
+        data[base + NORMAL_Y] = normalY;
+        pointCount[k] = points;
+        return k;
+    }
+
+    /** Point {@code i} of contact {@code k}: where it is, relative to each centre of mass, with no impulse and no anchor. */
+    private void putPoint(int k, int i, int ia, int ib, PairBodies t, double x, double y, double separation,
+            int feature, boolean vertex) {
+        int p = point(k, i);
+        int q = k * MAX_POINTS + i;
+        featureId[q] = feature;
+        worldX[q] = x;
+        worldY[q] = y;
+        vertexPoint[q] = vertex;
+        data[p + SEPARATION] = separation;
+        data[p + R_AX] = x - t.centreX(ia);
+        data[p + R_AY] = y - t.centreY(ia);
+        data[p + R_BX] = x - t.centreX(ib);
+        data[p + R_BY] = y - t.centreY(ib);
+        data[p + NORMAL_IMPULSE] = 0.0;
+        data[p + TANGENT_IMPULSE] = 0.0;
+        data[p + MAX_NORMAL_IMPULSE] = 0.0;
+        data[p + SLIP] = 0.0;
+        anchored[q] = false;
+        sliding[q] = false;
     }
 
     private void grow(int n) {

@@ -1,6 +1,7 @@
 package crappy.dynamics;
 
 import crappy.collision.AabbSet;
+import crappy.collision.CirclePair;
 import crappy.collision.Manifold;
 import crappy.collision.NarrowPhase;
 import crappy.collision.PairBuffer;
@@ -38,6 +39,9 @@ public final class Contacts {
     private final CallbackDispatch callbacks = new CallbackDispatch();
     private final SleepStage sleepStage = new SleepStage();
     private final Manifold manifold = new Manifold();
+    private final CirclePair circlePair = new CirclePair();
+    /** Whether the last {@link #collidePair} was of two circles, its contact in {@link #circlePair}. */
+    private boolean circlePairMade;
     /** This iteration's contacts: written by {@link #collide}, solved in place, read by the callbacks and sleep. */
     private final ContactSet contacts = new ContactSet();
     /** Bodies woken by the current narrow-phase pass, from which waking spreads. */
@@ -85,42 +89,51 @@ public final class Contacts {
         contactsHaveCallbacks = false;
         wokenCount = 0;
         PairBuffer pairs = pairFinder.pairs();
+        PairBodies t = pairFinder.pairBodies();
         for (int k = 0, n = pairs.size(); k < n; k++) {
-            Body a = pairFinder.body(pairs.lowId(k));
-            Body b = pairFinder.body(pairs.highId(k));
-            if (!ContactFilter.mayTouch(a, b)) {
+            int ia = pairs.lowId(k);
+            int ib = pairs.highId(k);
+            Body a = pairFinder.body(ia);
+            Body b = pairFinder.body(ib);
+            if (!t.mayTouch(ia, ib, a, b)) {
                 continue;
             }
-            boolean sleeperInPair = a.asleep || b.asleep;
+            boolean sleeperInPair = t.asleep(ia) || t.asleep(ib);
             if (sleeperInPair && rests(a) && rests(b)) {
                 continue;
             }
-            if (collidePair(a, b)) {
+            if (collidePair(ia, ib)) {
                 if (sleeperInPair) {
                     wakeSleeperOf(a, b);
                 }
-                contacts.add(a, b, manifold);
-                contactsHaveCallbacks |= a.callbacks() != BodyCallbacks.NONE | b.callbacks() != BodyCallbacks.NONE;
+                if (circlePairMade) {
+                    contacts.addCircles(a, b, ia, ib, t, circlePair);
+                } else {
+                    contacts.add(a, b, ia, ib, t, manifold);
+                }
+                contactsHaveCallbacks |= t.hasCallbacks(ia) | t.hasCallbacks(ib);
             }
         }
         return wokenCount > 0;
     }
 
-    /** Runs the narrow phase on (a, b), a the lower id, into {@link #manifold}; true when it reported a point. */
-    private boolean collidePair(Body a, Body b) {
+    /**
+     * Runs the narrow phase on the bodies at indexes (ia, ib), ia the lower, into {@link #circlePair} for two circles (the
+     * pair a pile of circles is made of, from the broad phase's flat centres, and written straight
+     * into the contacts) or {@link #manifold} for any other pair; true when it reported a point.
+     */
+    private boolean collidePair(int ia, int ib) {
         PairFinder f = pairFinder;
-        int ia = a.index;
-        int ib = b.index;
         double margin = f.travel(ia) + f.travel(ib) + BASE_MARGIN;
         CircleTable c = f.circles();
         if (c.circle(ia) && c.circle(ib)) {
-            // the pair a pile of circles is made of, from the broad phase's flat centres
-            NarrowPhase.collideCircles(c.centreX(ia), c.centreY(ia), c.radius(ia), c.centreX(ib), c.centreY(ib),
-                    c.radius(ib), margin, manifold);
-        } else {
-            narrowPhase.collide(a.shape(), f.pose(ia), f.smooth(ia), b.shape(), f.pose(ib), f.smooth(ib), margin,
-                    manifold);
+            circlePairMade = true;
+            return circlePair.collide(c.centreX(ia), c.centreY(ia), c.radius(ia), c.centreX(ib), c.centreY(ib),
+                    c.radius(ib), margin);
         }
+        circlePairMade = false;
+        narrowPhase.collide(f.shape(ia), f.pose(ia), f.smooth(ia), f.shape(ib), f.pose(ib), f.smooth(ib), margin,
+                manifold);
         return manifold.pointCount() > 0;
     }
 
@@ -137,6 +150,7 @@ public final class Contacts {
             return;
         }
         sleeper.wake();
+        pairFinder.pairBodies().markAwake(sleeper.index);
         if (wokenCount == woken.length) {
             woken = Arrays.copyOf(woken, 2 * wokenCount);
         }
@@ -158,9 +172,11 @@ public final class Contacts {
             pairFinder.sleeperIndex().query(w.index, wakeBounds.minX(0), wakeBounds.minY(0), wakeBounds.maxX(0), wakeBounds.maxY(0),
                     neighbours);
             for (int k = 0, n = neighbours.size(); k < n; k++) {
-                Body a = pairFinder.body(neighbours.lowId(k));
-                Body b = pairFinder.body(neighbours.highId(k));
-                if ((a.asleep || b.asleep) && ContactFilter.mayTouch(a, b) && collidePair(a, b)) {
+                int ia = neighbours.lowId(k);
+                int ib = neighbours.highId(k);
+                Body a = pairFinder.body(ia);
+                Body b = pairFinder.body(ib);
+                if ((a.asleep || b.asleep) && ContactFilter.mayTouch(a, b) && collidePair(ia, ib)) {
                     wakeSleeperOf(a, b);
                 }
             }
