@@ -30,6 +30,14 @@ public final class BodyStates {
     int jointCount;
     double[] jointDoubles = new double[0];
     int[] jointInts = new int[0];
+    /**
+     * What the bodies were last read from: the publisher (null after {@link #copy}), its version
+     * then and the version of its last copy of every body. A read from the same publisher with
+     * the same body list copies only the bodies restaged since ({@code SnapshotPublisher#read}).
+     */
+    Object source;
+    long sourceVersion;
+    long sourceBodies;
 
     /** Makes room for the bodies, connectors and joints, keeping the arrays when big enough. */
     void resize(int bodies, int connectors, int joints) {
@@ -40,6 +48,12 @@ public final class BodyStates {
         } else if (bodies < bodyCount) {
             Arrays.fill(shapes, bodies, bodyCount, null); // the removed bodies' shapes are not held on to
         }
+        bodyCount = bodies;
+        resizeLinks(connectors, joints);
+    }
+
+    /** Makes room for the connectors and joints, keeping the arrays when big enough (the bodies as they are). */
+    void resizeLinks(int connectors, int joints) {
         if (connectorDoubles.length < connectors * CONNECTOR_DOUBLES) {
             connectorDoubles = new double[connectors * CONNECTOR_DOUBLES];
         }
@@ -48,12 +62,19 @@ public final class BodyStates {
             jointDoubles = new double[joints * JOINT_DOUBLES];
             jointInts = new int[joints * JOINT_INTS];
         }
-        bodyCount = bodies;
         jointCount = joints;
+    }
+
+    /** Records what this read-out now holds: {@code publisher}'s state of {@code version}, bodies of {@code bodies}. */
+    void readFrom(Object publisher, long version, long bodies) {
+        source = publisher;
+        sourceVersion = version;
+        sourceBodies = bodies;
     }
 
     /** Copies the moving state of {@code snapshot}, as {@link World#readBodies} does of the latest one. */
     public void copy(WorldSnapshot snapshot) {
+        source = null;
         resize(snapshot.bodies().size(), snapshot.connectors().size(), snapshot.joints().size());
         for (int i = 0; i < bodyCount; i++) {
             BodySnapshot b = snapshot.bodies().get(i);

@@ -16,7 +16,9 @@ import java.util.List;
  * {@link #latest} builds the immutable {@link WorldSnapshot} from them on the reader's thread, only
  * when asked, and caches it until the next publish. Readers therefore always see one complete
  * update, never a mixture. After an update only the bodies it may have changed are copied
- * ({@link UpdatedBodies}); everything is copied again when the body list changed.
+ * ({@link UpdatedBodies}); everything is copied again when the body list changed. Each body's slot
+ * remembers the version it was last copied in, so that a reader's {@link BodyStates} read again
+ * takes only the bodies restaged since its last read (static and sleeping bodies stay as they were).
  */
 final class SnapshotPublisher {
     private static final int BODY_DOUBLES = 10;
@@ -36,6 +38,10 @@ final class SnapshotPublisher {
     private double[] bodyDoubles = new double[0];
     private int[] bodyInts = new int[0];
     private Shape[] shapes = new Shape[0];
+    /** Per body slot, the {@link #version} it was last staged in. */
+    private long[] stagedAt = new long[0];
+    /** The version of the last copy of every body (the body list as it is now). */
+    private long bodiesStagedAt;
     private int connectorCount;
     private double[] connectorDoubles = new double[0];
     private int[] connectorInts = new int[0];
@@ -85,12 +91,14 @@ final class SnapshotPublisher {
         if (shapes.length < n) {
             int capacity = Math.max(n, 2 * shapes.length);
             shapes = new Shape[capacity];
+            stagedAt = new long[capacity];
             bodyDoubles = new double[capacity * BODY_DOUBLES];
             bodyInts = new int[capacity * BODY_INTS];
         }
         for (int i = 0; i < n; i++) {
             stageBody(i, bodies.get(i));
         }
+        bodiesStagedAt = version + 1;
         Arrays.fill(shapes, n, bodyCount > n ? bodyCount : n, null);
         bodyCount = n;
     }
@@ -114,6 +122,7 @@ final class SnapshotPublisher {
         bodyInts[k + 3] = b.type().ordinal() | (b.isIntangible() ? 4 : 0) | (b.isPositionFrozen() ? 8 : 0)
                 | (b.isRotationFrozen() ? 16 : 0) | (b.isAsleep() ? 32 : 0);
         shapes[i] = b.shape();
+        stagedAt[i] = version + 1;
     }
 
     private void stageConnectors(List<Connector> connectors) {
@@ -164,28 +173,24 @@ final class SnapshotPublisher {
         jointCount = n;
     }
 
-    /** Copies the moving state of the latest published update into {@code into}: the values {@link #latest} holds. */
+    /**
+     * Copies the moving state of the latest published update into {@code into}: the values
+     * {@link #latest} holds. A read-out that last read this publisher with the same body list
+     * already holds every body not restaged since, so only the others are copied.
+     */
     void read(BodyStates into) {
         synchronized (lock) {
-            into.resize(bodyCount, connectorCount, jointCount);
-            for (int i = 0; i < bodyCount; i++) {
-                int d = i * BODY_DOUBLES;
-                int k = i * BODY_INTS;
-                int o = i * BodyStates.BODY_DOUBLES;
-                into.bodyDoubles[o] = bodyDoubles[d];
-                into.bodyDoubles[o + 1] = bodyDoubles[d + 1];
-                into.bodyDoubles[o + 2] = bodyDoubles[d + 2];
-                into.bodyDoubles[o + 3] = bodyDoubles[d + 5];
-                into.bodyDoubles[o + 4] = bodyDoubles[d + 6];
-                into.bodyDoubles[o + 5] = bodyDoubles[d + 7];
-                int m = i * BodyStates.BODY_INTS;
-                into.bodyInts[m] = bodyInts[k];
-                into.bodyInts[m + 1] = bodyInts[k + 3] & 3;
-                into.bodyInts[m + 2] = bodyInts[k + 1];
-                // A body keeps its (immutable, shared) shape: stored only when it differs, a read skips
-                // the reference store's type check and GC barrier for every body of every update.
-                if (into.shapes[i] != shapes[i]) {
-                    into.shapes[i] = shapes[i];
+            if (into.source == this && into.sourceBodies == bodiesStagedAt) {
+                into.resizeLinks(connectorCount, jointCount);
+                for (int i = 0; i < bodyCount; i++) {
+                    if (stagedAt[i] > into.sourceVersion) {
+                        readBody(i, into);
+                    }
+                }
+            } else {
+                into.resize(bodyCount, connectorCount, jointCount);
+                for (int i = 0; i < bodyCount; i++) {
+                    readBody(i, into);
                 }
             }
             for (int c = 0; c < connectorCount; c++) {
@@ -194,6 +199,28 @@ final class SnapshotPublisher {
             }
             System.arraycopy(jointDoubles, 0, into.jointDoubles, 0, jointCount * JOINT_DOUBLES);
             System.arraycopy(jointInts, 0, into.jointInts, 0, jointCount * JOINT_INTS);
+            into.readFrom(this, version, bodiesStagedAt);
+        }
+    }
+
+    private void readBody(int i, BodyStates into) {
+        int d = i * BODY_DOUBLES;
+        int k = i * BODY_INTS;
+        int o = i * BodyStates.BODY_DOUBLES;
+        into.bodyDoubles[o] = bodyDoubles[d];
+        into.bodyDoubles[o + 1] = bodyDoubles[d + 1];
+        into.bodyDoubles[o + 2] = bodyDoubles[d + 2];
+        into.bodyDoubles[o + 3] = bodyDoubles[d + 5];
+        into.bodyDoubles[o + 4] = bodyDoubles[d + 6];
+        into.bodyDoubles[o + 5] = bodyDoubles[d + 7];
+        int m = i * BodyStates.BODY_INTS;
+        into.bodyInts[m] = bodyInts[k];
+        into.bodyInts[m + 1] = bodyInts[k + 3] & 3;
+        into.bodyInts[m + 2] = bodyInts[k + 1];
+        // A body keeps its (immutable, shared) shape: stored only when it differs, a read skips
+        // the reference store's type check and GC barrier for every body of every update.
+        if (into.shapes[i] != shapes[i]) {
+            into.shapes[i] = shapes[i];
         }
     }
 

@@ -2,10 +2,13 @@ package crappy.world;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertSame;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import crappy.dynamics.Body;
 import crappy.dynamics.BodyDef;
 import crappy.dynamics.ConnectorDef;
 import crappy.dynamics.RevoluteJointDef;
+import crappy.dynamics.SleepSettings;
 import crappy.geometry.CircleShape;
 import crappy.geometry.LineShape;
 import crappy.geometry.PolygonShape;
@@ -15,7 +18,10 @@ import org.junit.jupiter.api.Test;
 /**
  * {@link World#readBodies} and {@link BodyStates#copy} hold exactly the values of the snapshot
  * (doubles compared by their bits, shapes by identity), for static, dynamic and kinematic bodies,
- * a connector and a joint, after updates that changed every moving value.
+ * a connector and a joint, after updates that changed every moving value; and a read-out read
+ * again, which copies only the bodies restaged since its last read, still holds every value of
+ * the latest snapshot while bodies sleep, join and leave, between reads of another world and
+ * after a copy.
  */
 class BodyStatesTest {
 
@@ -38,6 +44,44 @@ class BodyStatesTest {
         BodyStates copied = new BodyStates();
         copied.copy(world.snapshot());
         assertHolds(world.snapshot(), copied);
+    }
+
+    @Test
+    void readOutReadAgainHoldsEveryValueWhileBodiesSleepJoinAndLeave() {
+        World world = new World(WorldConfig.DEFAULT.withSleep(SleepSettings.ON));
+        world.addBody(BodyDef.staticBody(new LineShape(new Vec2(-10, 0), new Vec2(10, 0))));
+        world.addBody(BodyDef.dynamic(PolygonShape.box(0.5, 0.5)).withPosition(-3, 0.5));
+        world.addBody(BodyDef.dynamic(CircleShape.of(0.25)).withPosition(2, 4).withVelocity(-1, 0));
+        World other = new World();
+        other.addBody(BodyDef.dynamic(CircleShape.of(1)).withPosition(0, 9));
+        BodyStates everyUpdate = new BodyStates();
+        BodyStates everySeventh = new BodyStates();
+        BodyStates bothWorlds = new BodyStates();
+        Body joined = null;
+        for (int u = 1; u <= 160; u++) {
+            if (u == 40) {
+                joined = world.addBody(BodyDef.dynamic(CircleShape.of(0.3)).withPosition(4, 2));
+            } else if (u == 90) {
+                world.removeBody(joined);
+            }
+            world.update();
+            other.update();
+            world.readBodies(everyUpdate);
+            assertHolds(world.snapshot(), everyUpdate);
+            if (u % 7 == 0) {
+                world.readBodies(everySeventh);
+                assertHolds(world.snapshot(), everySeventh);
+            }
+            if (u == 120) {
+                everySeventh.copy(other.snapshot());
+                assertHolds(other.snapshot(), everySeventh);
+            }
+            other.readBodies(bothWorlds);
+            assertHolds(other.snapshot(), bothWorlds);
+            world.readBodies(bothWorlds);
+            assertHolds(world.snapshot(), bothWorlds);
+        }
+        assertTrue(world.snapshot().bodies().get(1).asleep(), "the box fell asleep, so later reads skipped it");
     }
 
     private static void assertHolds(WorldSnapshot snapshot, BodyStates states) {
