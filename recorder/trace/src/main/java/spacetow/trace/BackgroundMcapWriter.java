@@ -123,7 +123,8 @@ final class BackgroundMcapWriter implements AutoCloseable {
             }
             ring.publish(channelId, sequence, logTime, data, from, piece, from + piece == length);
             from += piece;
-            if (writerParked && ring.backlog() >= wakeBytes) {
+            // The ring's own view of the backlog first: it is no volatile read while the writer keeps up.
+            if (ring.backlogAtLeast(wakeBytes) && writerParked) {
                 wakeWriter();
             }
         } while (from < length);

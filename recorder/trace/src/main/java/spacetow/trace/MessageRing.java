@@ -24,6 +24,11 @@ import java.util.concurrent.atomic.AtomicLong;
  * {@link Thread#start} and {@link Thread#join}). Each publishes its position with a release
  * store and reads the other's with a volatile load, so the consumer sees every byte of an entry
  * before its end position, and the producer reuses bytes only after the consumer is done with them.
+ * The producer keeps the consumer's position as it last read it and reads it again only when that
+ * leaves too little room (or to decide whether to wake the consumer): the position only grows, so
+ * the kept one is never past the real one, and a message the kept one has room for has room. The
+ * consumer writes that position once per message it drains, so reading it per message published
+ * would fetch its cache line from the other core during every drain.
  */
 final class MessageRing {
     /**
@@ -43,6 +48,8 @@ final class MessageRing {
     private final AtomicLong published = new AtomicLong();
     private final AtomicLong released = new AtomicLong();
     private long writePosition;
+    /** The producer's: {@link #released} as it last read it, never more than it is now. */
+    private long releasedSeen;
     private long readPosition;
     private long highWater;
     /** The consumer's: the pieces of a message read so far, and their length. */
@@ -63,7 +70,10 @@ final class MessageRing {
         return ring.length;
     }
 
-    /** The largest backlog the producer has seen after publishing, in bytes (producer thread). */
+    /**
+     * The largest backlog the producer has seen after publishing, in bytes (producer thread), as
+     * the consumer's position it kept gave it: at most what it was then, never more than the ring.
+     */
     long highWater() {
         return highWater;
     }
@@ -91,7 +101,17 @@ final class MessageRing {
 
     /** True if the producer can publish {@code space} bytes ({@link #spaceFor}) without waiting. */
     boolean hasRoom(int space) {
-        return ring.length - (writePosition - released.get()) >= space;
+        return ring.length - (writePosition - releasedSeen) >= space
+                || ring.length - (writePosition - (releasedSeen = released.get())) >= space;
+    }
+
+    /**
+     * True if at least {@code bytes} are published and not yet released (producer thread): asked
+     * of the kept consumer position first, which can only overstate the backlog, and then again of
+     * the consumer's position now.
+     */
+    boolean backlogAtLeast(long bytes) {
+        return writePosition - releasedSeen >= bytes && writePosition - (releasedSeen = released.get()) >= bytes;
     }
 
     /**
@@ -119,7 +139,7 @@ final class MessageRing {
     private void advance(int bytes) {
         writePosition += bytes;
         published.lazySet(writePosition);
-        highWater = Math.max(highWater, writePosition - released.get());
+        highWater = Math.max(highWater, writePosition - releasedSeen);
     }
 
     /** What the consumer is given for each message: read its payload before returning. */

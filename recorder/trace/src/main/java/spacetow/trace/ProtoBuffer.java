@@ -15,12 +15,14 @@ import java.util.List;
  * out, exactly as the generated code does, so a decoder sees the same message (-0.0 is written).
  *
  * <p>Nested messages: {@link #beginMessage} reserves room for the length and {@link #endMessage}
- * fills it in, moving the body when its length needs more than the reserved byte.
+ * fills it in, moving the body when its length needs more than the reserved byte. A message
+ * written every update whose length is known before its fields may instead {@link #reserve} room
+ * once and write its tags, length and values through the unchecked {@code put} methods.
  */
 final class ProtoBuffer {
-    private static final int VARINT = 0;
-    private static final int FIXED64 = 1;
-    private static final int LENGTH_DELIMITED = 2;
+    static final int VARINT = 0;
+    static final int FIXED64 = 1;
+    static final int LENGTH_DELIMITED = 2;
     /** Eight bytes of the array as one little-endian long: a fixed64 or double field's value in one store. */
     private static final VarHandle LITTLE_ENDIAN_LONG = MethodHandles.byteArrayViewVarHandle(long[].class,
             ByteOrder.LITTLE_ENDIAN);
@@ -230,6 +232,49 @@ final class ProtoBuffer {
         bytes[at] = (byte) v;
     }
 
+    /**
+     * Makes room for {@code more} bytes, which the {@code put} methods below then write without a
+     * check of their own: one bounds check per message instead of one per field.
+     */
+    void reserve(int more) {
+        ensure(more);
+    }
+
+    /** One byte (a one-byte tag: {@link #oneByteTag}), in room {@link #reserve}d. */
+    void putByte(int value) {
+        bytes[size++] = (byte) value;
+    }
+
+    /** A varint of up to 10 bytes, in room {@link #reserve}d. */
+    void putVarint(long value) {
+        long v = value;
+        while ((v & ~0x7FL) != 0) {
+            bytes[size++] = (byte) ((v & 0x7F) | 0x80);
+            v >>>= 7;
+        }
+        bytes[size++] = (byte) v;
+    }
+
+    /** Eight little-endian bytes (a fixed64 or double value) in one store, in room {@link #reserve}d. */
+    void putRaw64(long value) {
+        LITTLE_ENDIAN_LONG.set(bytes, size, value);
+        size += 8;
+    }
+
+    /** {@code value}'s bytes as they are, in room {@link #reserve}d. */
+    void putBytes(byte[] value) {
+        System.arraycopy(value, 0, bytes, size, value.length);
+        size += value.length;
+    }
+
+    /** The tag of {@code field} with {@code wireType} as its one byte; refuses a field number above 15, whose tag takes two. */
+    static int oneByteTag(int field, int wireType) {
+        if (field < 1 || field > 15) {
+            throw new IllegalArgumentException("a one-byte tag needs a field number from 1 to 15 but was " + field);
+        }
+        return field << 3 | wireType;
+    }
+
     private void tag(int field, int wireType) {
         varint(((long) field << 3) | wireType);
     }
@@ -255,7 +300,7 @@ final class ProtoBuffer {
         size += 8;
     }
 
-    private static int varintSize(long value) {
+    static int varintSize(long value) {
         int n = 1;
         long v = value;
         while ((v & ~0x7FL) != 0) {

@@ -2,14 +2,12 @@ package spacetow.trace;
 
 import crappy.dynamics.BodyType;
 import crappy.dynamics.ContactPoints;
-import crappy.dynamics.JointKind;
 import crappy.world.BodyStates;
 import crappy.world.WorldSnapshot;
 import crappy.world.WorldState;
 import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.util.EnumSet;
-import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
 import spacetow.game.GameEvent;
@@ -22,10 +20,6 @@ import spacetow.mcap.McapWriter;
 import spacetow.mcap.McapWriterOptions;
 import spacetow.mcap.Metadata;
 import spacetow.mcap.Schema;
-import spacetow.trace.proto.Body;
-import spacetow.trace.proto.Joint;
-import spacetow.trace.proto.Input;
-import spacetow.trace.proto.State;
 
 /**
  * Writes one trace of format version 2 (Protobuf messages; docs/trace-format.md).
@@ -49,8 +43,6 @@ import spacetow.trace.proto.State;
  */
 final class ProtobufTraceWriter implements TraceOutput {
     static final String SOURCE_MEDIA_TYPE = "application/json";
-    /** Each joint kind's name in {@code /state}, lower case, by ordinal: encoded once. */
-    private static final byte[][] JOINT_KINDS = jointKinds();
 
     private final RecordingOptions options;
     private final double deltaT;
@@ -156,14 +148,7 @@ final class ProtobufTraceWriter implements TraceOutput {
 
     @Override
     public void writeInput(long update, InputFrame frame) throws IOException {
-        buffer.clear();
-        buffer.uint64(Input.UPDATE_FIELD_NUMBER, update);
-        buffer.uint64(Input.BITS_FIELD_NUMBER, frame.bits());
-        buffer.bool(Input.LEFT_FIELD_NUMBER, frame.left());
-        buffer.bool(Input.RIGHT_FIELD_NUMBER, frame.right());
-        buffer.bool(Input.THRUST_FIELD_NUMBER, frame.thrust());
-        buffer.bool(Input.TOW_FIELD_NUMBER, frame.tow());
-        buffer.bool(Input.OTHER_FIELD_NUMBER, frame.other());
+        InputProto.encode(update, frame, buffer);
         writeBuffer(TraceChannel.INPUT, logTime(update));
     }
 
@@ -194,38 +179,7 @@ final class ProtobufTraceWriter implements TraceOutput {
 
     /** {@code /state} from {@link #bodies}, then Foxglove's scene and transforms from them if they are on. */
     private void writeStateOfBodies(long update, long hash, Simulation simulation) throws IOException {
-        buffer.clear();
-        buffer.uint64(State.UPDATE_FIELD_NUMBER, update);
-        buffer.fixed64(State.HASH_FIELD_NUMBER, hash);
-        for (int i = 0, n = bodies.bodyCount(); i < n; i++) {
-            BodyType type = bodies.type(i);
-            if (type == BodyType.STATIC) {
-                continue;
-            }
-            int mark = buffer.beginMessage(State.BODIES_FIELD_NUMBER);
-            buffer.uint64(Body.ID_FIELD_NUMBER, bodies.id(i));
-            buffer.utf8(Body.ROLE_FIELD_NUMBER, roles.of(simulation, bodies.id(i), bodies.tags(i)));
-            buffer.uint64(Body.TYPE_FIELD_NUMBER, typeNumber(type));
-            buffer.dbl(Body.X_FIELD_NUMBER, bodies.x(i));
-            buffer.dbl(Body.Y_FIELD_NUMBER, bodies.y(i));
-            buffer.dbl(Body.ANGLE_FIELD_NUMBER, bodies.angle(i));
-            buffer.dbl(Body.VX_FIELD_NUMBER, bodies.vx(i));
-            buffer.dbl(Body.VY_FIELD_NUMBER, bodies.vy(i));
-            buffer.dbl(Body.ANGULAR_VELOCITY_FIELD_NUMBER, bodies.w(i));
-            buffer.endMessage(mark);
-        }
-        for (int j = 0, n = bodies.jointCount(); j < n; j++) {
-            int mark = buffer.beginMessage(State.JOINTS_FIELD_NUMBER);
-            buffer.uint64(Joint.ID_FIELD_NUMBER, bodies.jointId(j));
-            buffer.utf8(Joint.KIND_FIELD_NUMBER, JOINT_KINDS[bodies.jointKind(j).ordinal()]);
-            buffer.uint64(Joint.BODY_A_FIELD_NUMBER, bodies.jointBodyA(j));
-            buffer.uint64(Joint.BODY_B_FIELD_NUMBER, bodies.jointBodyB(j));
-            buffer.dbl(Joint.ANCHOR_AX_FIELD_NUMBER, bodies.jointAnchorAx(j));
-            buffer.dbl(Joint.ANCHOR_AY_FIELD_NUMBER, bodies.jointAnchorAy(j));
-            buffer.dbl(Joint.ANCHOR_BX_FIELD_NUMBER, bodies.jointAnchorBx(j));
-            buffer.dbl(Joint.ANCHOR_BY_FIELD_NUMBER, bodies.jointAnchorBy(j));
-            buffer.endMessage(mark);
-        }
+        StateProto.encode(update, hash, bodies, roles, simulation, buffer);
         long time = logTime(update);
         writeBuffer(TraceChannel.STATE, time);
         if (options.foxglove()) {
@@ -242,15 +196,6 @@ final class ProtobufTraceWriter implements TraceOutput {
             simulation.readBodies(bodies);
             bodiesUpdate = update;
         }
-    }
-
-    private static byte[][] jointKinds() {
-        JointKind[] kinds = JointKind.values();
-        byte[][] names = new byte[kinds.length][];
-        for (JointKind kind : kinds) {
-            names[kind.ordinal()] = kind.name().toLowerCase(Locale.ROOT).getBytes(StandardCharsets.UTF_8);
-        }
-        return names;
     }
 
     static int typeNumber(BodyType type) {
