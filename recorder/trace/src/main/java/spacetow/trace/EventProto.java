@@ -46,15 +46,29 @@ final class EventProto {
      * and reused. Kinds and field names are the events' constants, so each is encoded to UTF-8 once
      * and kept in {@code names} (by value, so the map grows only with the distinct names there are;
      * never iterated): encoding them char by char for every event cost more than the rest of it.
+     * In front of the map, a small table by the name's hash holds the last name seen in each slot
+     * and its bytes, asked by reference: the same constant string is then found without the map's
+     * hashing and comparing, which cost as much as the rest of the event again.
      */
-    record Encoder(ProtoBuffer out, Map<String, byte[]> names) implements EventWriter {
+    record Encoder(ProtoBuffer out, Map<String, byte[]> names, String[] recentNames, byte[][] recentBytes)
+            implements EventWriter {
+        /** Slots of the table in front of the map (a power of two). */
+        private static final int RECENT = 64;
+
         Encoder(ProtoBuffer out) {
-            this(out, new HashMap<>());
+            this(out, new HashMap<>(), new String[RECENT], new byte[RECENT][]);
         }
 
         /** The UTF-8 bytes of a kind or a field name, as {@link ProtoBuffer#string} would write them. */
         byte[] utf8(String name) {
-            return names.computeIfAbsent(name, n -> n.getBytes(StandardCharsets.UTF_8));
+            int slot = name.hashCode() & (RECENT - 1);
+            if (recentNames[slot] == name) {
+                return recentBytes[slot];
+            }
+            byte[] bytes = names.computeIfAbsent(name, n -> n.getBytes(StandardCharsets.UTF_8));
+            recentNames[slot] = name;
+            recentBytes[slot] = bytes;
+            return bytes;
         }
 
         @Override
