@@ -138,6 +138,17 @@ final class ContactSet {
         count = 0;
     }
 
+    /**
+     * Room for {@code n} contacts: a pass that knows its bound (one contact per candidate pair)
+     * grows the arrays once to it, where growing by doubling from {@link #add} would copy them
+     * once per doubling.
+     */
+    void reserve(int n) {
+        if (pairKey.length < n) {
+            grow(Math.max(n, 2 * pairKey.length));
+        }
+    }
+
     /** Offset of contact {@code k}'s point {@code i} in {@link #data}. */
     static int point(int k, int i) {
         return k * STRIDE + HEADER + i * POINT_STRIDE;

@@ -85,6 +85,8 @@ public final class Contacts {
         contactsHaveCallbacks = false;
         wokenCount = 0;
         PairBuffer pairs = pairFinder.pairs();
+        // at most one contact per candidate pair
+        contacts.reserve(pairs.size());
         for (int k = 0, n = pairs.size(); k < n; k++) {
             Body a = pairFinder.body(pairs.lowId(k));
             Body b = pairFinder.body(pairs.highId(k));

@@ -114,6 +114,7 @@ final class WarmStartCache {
     void store(ContactSet set) {
         Entries e = next;
         e.size = 0;
+        e.reserve(points(set));
         double[] d = set.data;
         for (int k = 0; k < set.count; k++) {
             if (set.sensorOnly[k]) {
@@ -130,6 +131,15 @@ final class WarmStartCache {
         next = current;
         current = e;
         beginLookups();
+    }
+
+    /** How many points {@code set}'s contacts have: the entries are grown once to that, not doubled point by point. */
+    private static int points(ContactSet set) {
+        int n = 0;
+        for (int k = 0; k < set.count; k++) {
+            n += set.pointCount[k];
+        }
+        return n;
     }
 
     /** An immutable copy of the cache. */
@@ -171,6 +181,12 @@ final class WarmStartCache {
             anchorBx[size] = bx;
             anchorBy[size] = by;
             size++;
+        }
+
+        void reserve(int n) {
+            if (pairKey.length < n) {
+                grow(Math.max(n, 2 * pairKey.length));
+            }
         }
 
         private void grow(int n) {
