@@ -140,12 +140,16 @@ final class ContactSet {
 
     /**
      * Room for {@code n} contacts: a pass that knows its bound (one contact per candidate pair)
-     * grows the arrays once to it, where growing by doubling from {@link #add} would copy them
-     * once per doubling.
+     * grows the arrays once, where growing by doubling from {@link #add} would copy them once per
+     * doubling. The room is a power-of-two multiple of the present one, as doubling would reach.
      */
     void reserve(int n) {
-        if (pairKey.length < n) {
-            grow(Math.max(n, 2 * pairKey.length));
+        int cap = pairKey.length;
+        if (cap < n) {
+            while (cap < n) {
+                cap *= 2;
+            }
+            grow(cap);
         }
     }
 
