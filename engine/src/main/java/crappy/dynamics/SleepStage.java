@@ -6,7 +6,9 @@ import java.util.List;
 /**
  * The end-of-update sleep stage ({@link SleepSettings}): advances every awake dynamic body's still
  * time, joins bodies into islands through the last iteration's contacts and the connectors, and
- * puts to sleep every island whose every body has been still for the settings' timeToSleep.
+ * puts to sleep every island whose every body has been still for the settings' timeToSleep. While
+ * no body has been still that long the islands are not built at all (most awake updates of a
+ * scene that is still settling).
  *
  * <p>Islands are dynamic bodies only: a static body, or a kinematic one, does not join the bodies
  * resting on it into one island (that would join everything standing on the ground). A kinematic
@@ -31,24 +33,32 @@ final class SleepStage {
             return;
         }
         ensureCapacity(moving[n - 1].index + 1);
+        double longestStill = 0.0;
         for (int i = 0; i < n; i++) {
             Body b = moving[i];
             parent[b.index] = b.index;
             islandStill[b.index] = Double.POSITIVE_INFINITY;
             if (b.type() == BodyType.DYNAMIC) {
                 b.stillTime = settings.still(b.vx, b.vy, b.w) ? b.stillTime + deltaT : 0.0;
+                longestStill = islands(b) ? Math.max(longestStill, b.stillTime) : longestStill;
             }
         }
+        // An island is as still as its least still body, so while no body has been still long
+        // enough no island can be: only the resets by moving kinematic bodies remain to be done.
+        boolean anyMaySleep = longestStill >= settings.timeToSleep();
         for (int k = 0; k < contacts.count; k++) {
-            join(contacts.bodyA[k], contacts.bodyB[k]);
+            join(contacts.bodyA[k], contacts.bodyB[k], anyMaySleep);
         }
         List<Connector> connectors = dynamics.connectors();
         for (int k = 0, m = connectors.size(); k < m; k++) {
-            join(connectors.get(k).bodyA(), connectors.get(k).bodyB());
+            join(connectors.get(k).bodyA(), connectors.get(k).bodyB(), anyMaySleep);
         }
         List<Joint> joints = dynamics.joints().joints();
         for (int k = 0, m = joints.size(); k < m; k++) {
-            join(joints.get(k).bodyA(), joints.get(k).bodyB());
+            join(joints.get(k).bodyA(), joints.get(k).bodyB(), anyMaySleep);
+        }
+        if (!anyMaySleep) {
+            return;
         }
         for (int i = 0; i < n; i++) {
             Body b = moving[i];
@@ -75,11 +85,17 @@ final class SleepStage {
         return b.type() == BodyType.KINEMATIC && b.inWorld && (b.vx != 0.0 || b.vy != 0.0 || b.w != 0.0);
     }
 
-    private void join(Body a, Body b) {
+    /**
+     * Joins the islands of {@code a} and {@code b} when {@code unite} (some island may fall asleep
+     * this update), or resets the still time of an island body that a moving kinematic body touches.
+     */
+    private void join(Body a, Body b, boolean unite) {
         boolean islandA = islands(a);
         boolean islandB = islands(b);
         if (islandA && islandB) {
-            union(a.index, b.index);
+            if (unite) {
+                union(a.index, b.index);
+            }
         } else if (islandA && drives(b)) {
             a.stillTime = 0.0;
         } else if (islandB && drives(a)) {
