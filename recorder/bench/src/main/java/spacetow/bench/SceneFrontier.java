@@ -26,10 +26,12 @@ public final class SceneFrontier {
     /**
      * The study's operating points beside the presets (docs/accuracy.md, "Operating points"): per
      * bench scene, the cheapest setting found that is no less accurate than Box2D v3 there —
-     * pyramid (top drift at most 0.039 m), then rain (deepest overlap at most 0.44 m). The cave
-     * needs none: {@code fast --sleep} already dominates Box2D there.
+     * pyramid (top drift at most 0.039 m), then rain (deepest overlap at most 0.44 m) with every
+     * body simulated, then rain with sleeping on (the soft step at two sub-steps, whose pile falls
+     * asleep where {@code sie/1/1/2/0/this}'s never does). The cave needs none: {@code fast --sleep}
+     * already dominates Box2D there.
      */
-    static final List<String> OPERATING_POINTS = List.of("sie/1/4/8/2/this", "sie/1/1/2/0/this");
+    static final List<String> OPERATING_POINTS = List.of("sie/1/4/8/2/this", "sie/1/1/2/0/this", "soft/1/2/1/3/relax");
 
     /** One of our settings on a scene, as the command line spells it (e.g. {@code balanced --sleep}), and its measured line. */
     record Point(String label, SceneBenchmark.Result result) {
