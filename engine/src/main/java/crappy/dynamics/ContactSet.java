@@ -139,6 +139,21 @@ final class ContactSet {
         count = 0;
     }
 
+    /**
+     * Room for {@code n} contacts: a pass that knows its bound (one contact per candidate pair)
+     * grows the arrays once, where growing by doubling from {@link #add} would copy them once per
+     * doubling. The room is a power-of-two multiple of the present one, as doubling would reach.
+     */
+    void reserve(int n) {
+        int cap = pairKey.length;
+        if (cap < n) {
+            while (cap < n) {
+                cap *= 2;
+            }
+            grow(cap);
+        }
+    }
+
     /** Offset of contact {@code k}'s point {@code i} in {@link #data}. */
     static int point(int k, int i) {
         return k * STRIDE + HEADER + i * POINT_STRIDE;

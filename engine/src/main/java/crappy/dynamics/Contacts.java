@@ -90,6 +90,8 @@ public final class Contacts {
         wokenCount = 0;
         PairBuffer pairs = pairFinder.pairs();
         PairBodies t = pairFinder.pairBodies();
+        // at most one contact per candidate pair
+        contacts.reserve(pairs.size());
         for (int k = 0, n = pairs.size(); k < n; k++) {
             int ia = pairs.lowId(k);
             int ib = pairs.highId(k);

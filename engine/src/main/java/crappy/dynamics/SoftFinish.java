@@ -19,7 +19,7 @@ final class SoftFinish {
      * in its order).
      */
     static void finish(ContactSet set, SoftConstraints constraints, WarmStartCache cache) {
-        cache.beginStore();
+        cache.beginStore(set);
         for (int k = 0; k < set.count; k++) {
             int j = constraints.constraintOf(k);
             if (j >= 0) {

@@ -112,7 +112,7 @@ final class WarmStartCache {
 
     /** Replaces the cache with the points of {@code set}'s contacts, which are in pair-key order. */
     void store(ContactSet set) {
-        beginStore();
+        beginStore(set);
         double[] d = set.data;
         for (int k = 0; k < set.count; k++) {
             if (set.sensorOnly[k]) {
@@ -126,9 +126,13 @@ final class WarmStartCache {
         endStore();
     }
 
-    /** Starts replacing the cache: {@link #add} the new points in pair-key order, then {@link #endStore}. */
-    void beginStore() {
+    /**
+     * Starts replacing the cache with points of {@code set}'s contacts: {@link #add} them in
+     * pair-key order, then {@link #endStore}.
+     */
+    void beginStore(ContactSet set) {
         next.size = 0;
+        next.reserve(points(set));
     }
 
     /**
@@ -147,6 +151,15 @@ final class WarmStartCache {
         next = current;
         current = e;
         beginLookups();
+    }
+
+    /** How many points {@code set}'s contacts have: the entries are grown once to that, not doubled point by point. */
+    private static int points(ContactSet set) {
+        int n = 0;
+        for (int k = 0; k < set.count; k++) {
+            n += set.pointCount[k];
+        }
+        return n;
     }
 
     /** An immutable copy of the cache. */
@@ -201,6 +214,12 @@ final class WarmStartCache {
 
         double value(int entry, int which) {
             return values[entry * VALUES + which];
+        }
+
+        void reserve(int n) {
+            if (pairKey.length < n) {
+                grow(Math.max(n, 2 * pairKey.length));
+            }
         }
 
         private void grow(int n) {
