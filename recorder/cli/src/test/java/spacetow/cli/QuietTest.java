@@ -26,9 +26,7 @@ class QuietTest {
     /** Commands not run here, and why. */
     private static final Map<String, String> NOT_RUN = Map.of(
             "spacetow play", "opens a window (DesktopTest runs it on a display); it shows no progress",
-            "spacetow view", "opens a window (DesktopTest runs it on a display); it shows no progress",
-            "spacetow bench record", "records every shipped level several times (minutes, no size option); it prints"
-                    + " only its table, on standard output, and shows no progress");
+            "spacetow view", "opens a window (DesktopTest runs it on a display); it shows no progress");
 
     @TempDir
     Path dir;
@@ -110,6 +108,7 @@ class QuietTest {
         m.put("spacetow bench extremes", List.of("bench", "extremes", "--only", "degenerate"));
         m.put("spacetow bench long-play", List.of("bench", "long-play", "--minutes", "0.2", "--report-every", "0.1",
                 "--crash-every", "5", "--no-trace"));
+        m.put("spacetow bench record", List.of("bench", "record", "--rows", "level1", "--preset", "fast", "--runs", "1"));
         m.put("spacetow bench fuzz", List.of("bench", "fuzz", "--cases", "10"));
         m.put("spacetow bench frontier", List.of("bench", "frontier", "cave", "--quick", "--out-dir", out("frontier")));
         m.put("spacetow tune", List.of("tune", repo("fixtures/scenes/tune-stack.json").toString(), "--updates", "60",

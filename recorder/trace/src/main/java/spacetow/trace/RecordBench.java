@@ -60,13 +60,19 @@ public final class RecordBench {
     private RecordBench() {
     }
 
+    /** Every row at both presets; see {@link #report(PrintWriter, Path, int, RecordBenchRows)}. */
     public static void report(PrintWriter out, Path root, int runs) throws IOException {
+        report(out, root, runs, RecordBenchRows.all());
+    }
+
+    /** The two tables for the rows {@code rows} selects (the footnotes whatever the selection). */
+    public static void report(PrintWriter out, Path root, int runs, RecordBenchRows rows) throws IOException {
         Path dir = Files.createTempDirectory("record-bench");
         out.printf(Locale.ROOT, "%-9s %-7s %7s %9s %9s %9s %9s %10s %9s %9s %8s %9s %9s %9s %9s%n", "run", "preset",
                 "updates", "plain ms", "record ms", "overhead", "us/update", "alloc B/u", "v1 KiB", "v2 KiB",
                 "v2/v1", "B/body/u", "KiB/min", "replay v1", "replay v2");
         Map<Bench, Figures> measured = new LinkedHashMap<>();
-        for (String preset : List.of("default", "fast")) {
+        for (String preset : RecordBenchRows.PRESETS) {
             Map<String, String> overrides = preset.equals("default") ? Map.of() : overrides(Preset.named(preset));
             for (int level = 1; level <= 3; level++) {
                 Path scriptFile = root.resolve("fixtures/inputs/level" + level + "-complete.txt");
@@ -74,19 +80,19 @@ public final class RecordBench {
                 InputScript script = InputScript.parse(scriptFile.toString(), text);
                 RunInfo run = Runs.level(level, scriptFile.getFileName().toString(), text, overrides, 0);
                 measure(out, dir, new Bench("level" + level, preset, run, script.frames(), script.size(), false, false),
-                        runs, measured);
+                        runs, rows, measured);
                 if (level == 1) {
                     measure(out, dir, new Bench("level1 +c", preset, run, script.frames(), script.size(), true, false),
-                            runs, measured);
+                            runs, rows, measured);
                     measure(out, dir, new Bench("level1 +fc", preset, run, script.frames(), script.size(), true, true),
-                            runs, measured);
+                            runs, rows, measured);
                 }
             }
             RunInfo scene = Runs.scene("rain-" + SCENE_BODIES + ".json", rain(SCENE_BODIES), overrides);
             measure(out, dir, new Bench(SCENE_BODIES + " body", preset, scene, List.of(), SCENE_UPDATES, false, false),
-                    runs, measured);
+                    runs, rows, measured);
             measure(out, dir, new Bench(SCENE_BODIES + " +f", preset, scene, List.of(), SCENE_UPDATES, false, true),
-                    runs, measured);
+                    runs, rows, measured);
         }
         out.println("level1 +c = level 1 recorded with --contacts (format 1 has no contacts: its v1 column is without);"
                 + " +f, +fc = also with --foxglove (as for the viewer; format 1's Foxglove channels are JSON);"
@@ -115,13 +121,15 @@ public final class RecordBench {
                 + " measurement (median), as many as make the plain runs take " + MIN_SAMPLE_NANOS / 1_000_000
                 + " ms of CPU, every figure but replay their mean; target: overhead (record / plain) and, for the"
                 + " 2-body level, us/update of the first table; met: both, and steady B/u <= msg B/u");
-        out.println();
-        out.println("long play (columns of the first table):");
-        out.flush();
-        Bench longPlay = new Bench("long play", "default", Runs.level(1, "long-play.txt", "", Map.of(), 0),
-                longPlayFrames(), LONG_PLAY_UPDATES, false, false);
-        longPlay.print(out, longPlay.measure(dir, 1));
-        out.flush();
+        if (rows.includes("long play", "default")) {
+            out.println();
+            out.println("long play (columns of the first table):");
+            out.flush();
+            Bench longPlay = new Bench("long play", "default", Runs.level(1, "long-play.txt", "", Map.of(), 0),
+                    longPlayFrames(), LONG_PLAY_UPDATES, false, false);
+            longPlay.print(out, longPlay.measure(dir, 1));
+            out.flush();
+        }
     }
 
     /** Where the bytes of the level 1 golden go ({@link TraceSizes}), at the goldens' zstd level. */
@@ -129,8 +137,11 @@ public final class RecordBench {
         TraceSizes.report(out, root.resolve("golden/level1-complete.mcap"), GOLDEN_ZSTD_LEVEL);
     }
 
-    private static void measure(PrintWriter out, Path dir, Bench bench, int runs, Map<Bench, Figures> measured)
-            throws IOException {
+    private static void measure(PrintWriter out, Path dir, Bench bench, int runs, RecordBenchRows rows,
+            Map<Bench, Figures> measured) throws IOException {
+        if (!rows.includes(bench.label(), bench.preset())) {
+            return;
+        }
         bench.measure(dir, 1);
         Figures figures = bench.measure(dir, runs);
         bench.print(out, figures);

@@ -1,6 +1,7 @@
 package spacetow.cli.bench;
 
 import java.io.IOException;
+import java.util.List;
 import java.util.concurrent.Callable;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -9,6 +10,7 @@ import picocli.CommandLine.Model.CommandSpec;
 import spacetow.cli.ExitCode;
 import spacetow.cli.UserInputException;
 import spacetow.trace.RecordBench;
+import spacetow.trace.RecordBenchRows;
 
 /**
  * {@code spacetow bench record}: what recording a trace costs (time, allocation, size of format 2
@@ -28,6 +30,15 @@ final class BenchRecordCommand implements Callable<Integer> {
             + " channels, and each /state field's cost at zstd 19, the goldens' level (seconds, not minutes).")
     boolean sizes;
 
+    @Option(names = "--rows", paramLabel = "ROW", split = ",", description = "Only these rows (the first column"
+            + " without its spaces): level1, level1+c, level1+fc, level2, level3, 1000body, 1000+f, longplay; e.g."
+            + " --rows level1,level1+fc for a paired rerun of two rows. Default: every row.")
+    List<String> rows = RecordBenchRows.NAMES;
+
+    @Option(names = "--preset", paramLabel = "PRESET", split = ",", description = "Only the rows at these presets:"
+            + " default (the engine defaults), fast. Long play runs at default only. Default: both.")
+    List<String> presets = RecordBenchRows.PRESETS;
+
     @Spec
     CommandSpec spec;
 
@@ -36,8 +47,19 @@ final class BenchRecordCommand implements Callable<Integer> {
         if (runs < 1) {
             throw new UserInputException("--runs must be >= 1 but was " + runs);
         }
+        try {
+            RecordBenchRows.checkNames(rows);
+        } catch (IllegalArgumentException e) {
+            throw new UserInputException("--rows: " + e.getMessage(), e);
+        }
+        try {
+            RecordBenchRows.checkPresets(presets);
+        } catch (IllegalArgumentException e) {
+            throw new UserInputException("--preset: " + e.getMessage(), e);
+        }
+        RecordBenchRows selected = new RecordBenchRows(rows, presets);
         if (!sizes) {
-            RecordBench.report(spec.commandLine().getOut(), RepoRoot.get(), runs);
+            RecordBench.report(spec.commandLine().getOut(), RepoRoot.get(), runs, selected);
         }
         RecordBench.sizes(spec.commandLine().getOut(), RepoRoot.get());
         return ExitCode.OK;

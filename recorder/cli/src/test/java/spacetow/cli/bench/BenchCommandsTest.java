@@ -61,6 +61,21 @@ class BenchCommandsTest {
         assertEquals("spacetow: --preset: preset must be one of fast, balanced, accurate but was 'turbo'", r.err().strip());
     }
 
+    @Test
+    void unknownRecordBenchRowIsBadInputNamingTheRows() {
+        CliRun r = run("bench", "record", "--rows", "level1,levle1");
+        assertEquals(ExitCode.BAD_INPUT, r.code());
+        assertEquals("spacetow: --rows: row must be one of level1, level1+c, level1+fc, level2, level3, 1000body,"
+                + " 1000+f, longplay but was 'levle1'", r.err().strip());
+    }
+
+    @Test
+    void unknownRecordBenchPresetIsBadInputNamingThePresets() {
+        CliRun r = run("bench", "record", "--rows", "level1", "--preset", "accurate");
+        assertEquals(ExitCode.BAD_INPUT, r.code());
+        assertEquals("spacetow: --preset: preset must be one of default, fast but was 'accurate'", r.err().strip());
+    }
+
     /** {@code --setting} spelt as fast's knobs runs the same world as {@code --preset fast}: the same pinned hash. */
     @Test
     void settingSpeltAsFastsKnobsEndsOnFastsHash() {
