@@ -25,20 +25,46 @@ final class ContactProto {
             Simulation simulation, ProtoBuffer into) {
         into.clear();
         into.uint64(Contacts.UPDATE_FIELD_NUMBER, update);
+        // Consecutive points mostly belong to one pair of bodies: their roles are looked up once per pair.
+        int lastA = -1;
+        int lastB = -1;
+        byte[] roleA = NO_ROLE;
+        byte[] roleB = NO_ROLE;
         for (int i = 0, n = points.count(); i < n; i++) {
-            int mark = into.beginMessage(Contacts.POINTS_FIELD_NUMBER);
-            into.uint64(Contact.BODY_A_FIELD_NUMBER, points.bodyA(i));
-            into.utf8(Contact.ROLE_A_FIELD_NUMBER, role(points.bodyA(i), bodies, roles, simulation));
-            into.uint64(Contact.BODY_B_FIELD_NUMBER, points.bodyB(i));
-            into.utf8(Contact.ROLE_B_FIELD_NUMBER, role(points.bodyB(i), bodies, roles, simulation));
-            into.dbl(Contact.X_FIELD_NUMBER, points.x(i));
-            into.dbl(Contact.Y_FIELD_NUMBER, points.y(i));
-            into.dbl(Contact.NORMAL_X_FIELD_NUMBER, points.normalX(i));
-            into.dbl(Contact.NORMAL_Y_FIELD_NUMBER, points.normalY(i));
-            into.dbl(Contact.SEPARATION_FIELD_NUMBER, points.separation(i));
-            into.dbl(Contact.NORMAL_IMPULSE_FIELD_NUMBER, points.normalImpulse(i));
-            into.dbl(Contact.TANGENT_IMPULSE_FIELD_NUMBER, points.tangentImpulse(i));
-            into.endMessage(mark);
+            int a = points.bodyA(i);
+            int b = points.bodyB(i);
+            if (a != lastA) {
+                roleA = role(a, bodies, roles, simulation);
+                lastA = a;
+            }
+            if (b != lastB) {
+                roleB = role(b, bodies, roles, simulation);
+                lastB = b;
+            }
+            double x = points.x(i);
+            double y = points.y(i);
+            double normalX = points.normalX(i);
+            double normalY = points.normalY(i);
+            double separation = points.separation(i);
+            double normalImpulse = points.normalImpulse(i);
+            double tangentImpulse = points.tangentImpulse(i);
+            // The point's length first, so that nothing written moves to make room for it.
+            into.lengthPrefix(Contacts.POINTS_FIELD_NUMBER, ProtoBuffer.uint64Size(a) + FoxgloveProto.utf8Size(roleA)
+                    + ProtoBuffer.uint64Size(b) + FoxgloveProto.utf8Size(roleB) + ProtoBuffer.doubleSize(x)
+                    + ProtoBuffer.doubleSize(y) + ProtoBuffer.doubleSize(normalX) + ProtoBuffer.doubleSize(normalY)
+                    + ProtoBuffer.doubleSize(separation) + ProtoBuffer.doubleSize(normalImpulse)
+                    + ProtoBuffer.doubleSize(tangentImpulse));
+            into.uint64(Contact.BODY_A_FIELD_NUMBER, a);
+            into.utf8(Contact.ROLE_A_FIELD_NUMBER, roleA);
+            into.uint64(Contact.BODY_B_FIELD_NUMBER, b);
+            into.utf8(Contact.ROLE_B_FIELD_NUMBER, roleB);
+            into.dbl(Contact.X_FIELD_NUMBER, x);
+            into.dbl(Contact.Y_FIELD_NUMBER, y);
+            into.dbl(Contact.NORMAL_X_FIELD_NUMBER, normalX);
+            into.dbl(Contact.NORMAL_Y_FIELD_NUMBER, normalY);
+            into.dbl(Contact.SEPARATION_FIELD_NUMBER, separation);
+            into.dbl(Contact.NORMAL_IMPULSE_FIELD_NUMBER, normalImpulse);
+            into.dbl(Contact.TANGENT_IMPULSE_FIELD_NUMBER, tangentImpulse);
         }
     }
 

@@ -15,6 +15,15 @@ import spacetow.game.GameEvent;
  */
 final class EventDescription implements EventWriter {
     private final StringBuilder text = new StringBuilder();
+    /**
+     * The last decimal written for each of a few field names (matched by identity: the events'
+     * names are constants), with the bits it was written from.
+     */
+    private final String[] numberNames = new String[4];
+    private final long[] numberBits = new long[4];
+    private final StringBuilder[] decimals = {new StringBuilder(), new StringBuilder(), new StringBuilder(),
+        new StringBuilder()};
+    private int nextSlot;
 
     /** The builder, emptied: the caller may put text before the event's. */
     StringBuilder cleared() {
@@ -51,9 +60,38 @@ final class EventDescription implements EventWriter {
         field(name).append(value);
     }
 
+    /**
+     * The number's shortest decimal, copied from the last one written for the same field name when
+     * its bits are the same (fuel_used's impulse is one constant on every event; its total is not).
+     */
     @Override
     public void number(String name, double value) {
-        ShortestDecimal.append(field(name), value);
+        field(name);
+        long bits = Double.doubleToRawLongBits(value);
+        int slot = slot(name);
+        StringBuilder decimal = decimals[slot];
+        if (numberNames[slot] == name && numberBits[slot] == bits) {
+            text.append(decimal);
+            return;
+        }
+        int start = text.length();
+        ShortestDecimal.append(text, value);
+        decimal.setLength(0);
+        decimal.append(text, start, text.length());
+        numberNames[slot] = name;
+        numberBits[slot] = bits;
+    }
+
+    /** The cache slot of a number's field name: the one it had, else the next in turn. */
+    private int slot(String name) {
+        for (int i = 0; i < numberNames.length; i++) {
+            if (numberNames[i] == name) {
+                return i;
+            }
+        }
+        int slot = nextSlot;
+        nextSlot = (nextSlot + 1) % numberNames.length;
+        return slot;
     }
 
     @Override

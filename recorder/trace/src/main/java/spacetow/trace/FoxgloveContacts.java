@@ -44,13 +44,17 @@ final class FoxgloveContacts {
         into.string(KeyValuePair.VALUE_FIELD_NUMBER, text.append(update));
         into.endMessage(pair);
         for (int i = 0, n = points.count(); i < n; i++) {
-            int arrow = into.beginMessage(SceneEntity.ARROWS_FIELD_NUMBER);
             // An arrow points along its pose's x axis: the pose sits at the point, turned to the normal about z.
             normals.direction(i, points.normalX(i), points.normalY(i));
-            FoxgloveProto.pose(ArrowPrimitive.POSE_FIELD_NUMBER, points.x(i), points.y(i), normals.z(i), normals.w(i),
-                    into);
-            into.raw(points.separation(i) <= 0.0 ? TOUCHING : SPECULATIVE);
-            into.endMessage(arrow);
+            double x = points.x(i);
+            double y = points.y(i);
+            double qz = normals.z(i);
+            double qw = normals.w(i);
+            byte[] after = points.separation(i) <= 0.0 ? TOUCHING : SPECULATIVE;
+            into.lengthPrefix(SceneEntity.ARROWS_FIELD_NUMBER,
+                    ProtoBuffer.fieldSize(FoxgloveProto.poseSize(x, y, qz, qw)) + after.length);
+            FoxgloveProto.pose(ArrowPrimitive.POSE_FIELD_NUMBER, x, y, qz, qw, into);
+            into.raw(after);
         }
         into.endMessage(entity);
     }

@@ -16,7 +16,8 @@ import java.util.List;
  * update to update: the others (type, thickness, the points, the colour) are encoded once, when the
  * body is first drawn or its shape or colour changes (shapes are immutable and compared by
  * identity), and copied as bytes after the pose. Drawing a body then costs its pose, and a circle's
- * 24 points are not computed again every update.
+ * 24 points are not computed again every update. The line's length is computed from the pose's
+ * before it is written ({@link #lineSize}), so no written byte moves to make room for a length.
  */
 final class FoxgloveOutlines {
     private static final double THICKNESS = 0.03;
@@ -26,6 +27,10 @@ final class FoxgloveOutlines {
     private byte[][] fields = new byte[16][];
     private byte[][] entityIds = new byte[16][];
     private final ProtoBuffer scratch = new ProtoBuffer();
+    /** The shape and colour whose fields were encoded last, and those fields. */
+    private Shape lastShape;
+    private double[] lastColor;
+    private byte[] lastFields;
 
     /** {@code body N}, encoded once per id. */
     byte[] entityId(int id) {
@@ -40,22 +45,54 @@ final class FoxgloveOutlines {
 
     /** The body's outline in its own frame, placed at (x, y) turned by its rotation in {@code rotations}; polygons and circles closed. */
     void line(int id, Shape shape, double[] color, double x, double y, Rotations rotations, ProtoBuffer into) {
+        double qz = rotations.z(id);
+        double qw = rotations.w(id);
+        int size = lineSize(id, shape, color, FoxgloveProto.poseSize(x, y, qz, qw));
+        line(id, size, x, y, qz, qw, into);
+    }
+
+    /**
+     * The length of body {@code id}'s {@code LinePrimitive} with a pose of {@code poseSize}
+     * ({@link FoxgloveProto#poseSize}), its constant fields encoded first if the shape or colour is
+     * new; an entity computes its own length from it before writing a byte.
+     */
+    int lineSize(int id, Shape shape, double[] color, int poseSize) {
         grow(id);
         if (shapes[id] != shape || colors[id] != color) {
-            fields[id] = fieldsAfterPose(shape, color);
+            fields[id] = fields(shape, color);
             shapes[id] = shape;
             colors[id] = color;
         }
-        int line = into.beginMessage(SceneEntity.LINES_FIELD_NUMBER);
-        into.uint64(LinePrimitive.TYPE_FIELD_NUMBER, closed(shape) ? LinePrimitive.Type.LINE_LOOP_VALUE
-                : LinePrimitive.Type.LINE_STRIP_VALUE);
-        FoxgloveProto.pose(LinePrimitive.POSE_FIELD_NUMBER, x, y, rotations.z(id), rotations.w(id), into);
+        return ProtoBuffer.uint64Size(type(shape)) + ProtoBuffer.fieldSize(poseSize) + fields[id].length;
+    }
+
+    /** Body {@code id}'s line at the pose, {@code size} being what {@link #lineSize} gave for that pose. */
+    void line(int id, int size, double x, double y, double qz, double qw, ProtoBuffer into) {
+        into.lengthPrefix(SceneEntity.LINES_FIELD_NUMBER, size);
+        into.uint64(LinePrimitive.TYPE_FIELD_NUMBER, type(shapes[id]));
+        FoxgloveProto.pose(LinePrimitive.POSE_FIELD_NUMBER, x, y, qz, qw, into);
         into.raw(fields[id]);
-        into.endMessage(line);
+    }
+
+    private static int type(Shape shape) {
+        return closed(shape) ? LinePrimitive.Type.LINE_LOOP_VALUE : LinePrimitive.Type.LINE_STRIP_VALUE;
     }
 
     private static boolean closed(Shape shape) {
         return shape instanceof PolygonShape || shape instanceof CircleShape;
+    }
+
+    /**
+     * The fields after the pose of {@code shape} in {@code color}: those of the last shape encoded
+     * when it is equal (a scene of a thousand equal circles encodes one), else encoded now.
+     */
+    private byte[] fields(Shape shape, double[] color) {
+        if (color != lastColor || !shape.equals(lastShape)) {
+            lastFields = fieldsAfterPose(shape, color);
+            lastShape = shape;
+            lastColor = color;
+        }
+        return lastFields;
     }
 
     /** Thickness, points (field order: 3, 5) and colour (6) of the shape's outline. */

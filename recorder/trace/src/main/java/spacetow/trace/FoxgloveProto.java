@@ -36,6 +36,8 @@ import spacetow.game.GameEvent;
 final class FoxgloveProto {
     static final String WORLD_FRAME = "world";
     private static final byte[] WORLD_FRAME_BYTES = utf8(WORLD_FRAME);
+    /** What the frame id {@code world} takes as a field. */
+    private static final int WORLD_FRAME_FIELD_SIZE = utf8Size(WORLD_FRAME_BYTES);
     private static final byte[] LOG_NAME = utf8("spacetow");
     static final byte[] ROLE_KEY = utf8("role");
     private static final byte[] LEVEL = utf8("level");
@@ -77,22 +79,28 @@ final class FoxgloveProto {
     static void transforms(long logTime, BodyStates bodies, RoleBytes roles, Simulation simulation,
             Rotations rotations, ProtoBuffer into) {
         into.clear();
+        int stamp = timestampSize(logTime);
         for (int i = 0, n = bodies.bodyCount(); i < n; i++) {
             if (bodies.type(i) == BodyType.STATIC) {
                 continue;
             }
-            int transform = into.beginMessage(FrameTransforms.TRANSFORMS_FIELD_NUMBER);
+            int id = bodies.id(i);
+            double x = bodies.x(i);
+            double y = bodies.y(i);
+            rotations.angle(id, bodies.angle(i));
+            double qz = rotations.z(id);
+            double qw = rotations.w(id);
+            byte[] child = roles.of(simulation, id, bodies.tags(i));
+            // Every length is known before a byte is written, so nothing moves once written.
+            into.lengthPrefix(FrameTransforms.TRANSFORMS_FIELD_NUMBER, stamp + WORLD_FRAME_FIELD_SIZE
+                    + utf8Size(child) + ProtoBuffer.fieldSize(planeSize(x, y)) + ProtoBuffer.fieldSize(planeSize(qz, qw)));
             timestamp(FrameTransform.TIMESTAMP_FIELD_NUMBER, logTime, into);
             into.utf8(FrameTransform.PARENT_FRAME_ID_FIELD_NUMBER, WORLD_FRAME_BYTES);
-            into.utf8(FrameTransform.CHILD_FRAME_ID_FIELD_NUMBER, roles.of(simulation, bodies.id(i), bodies.tags(i)));
-            int translation = into.beginMessage(FrameTransform.TRANSLATION_FIELD_NUMBER);
-            into.dbl(Vector3.X_FIELD_NUMBER, bodies.x(i));
-            into.dbl(Vector3.Y_FIELD_NUMBER, bodies.y(i));
-            into.endMessage(translation);
-            int id = bodies.id(i);
-            rotations.angle(id, bodies.angle(i));
-            rotation(FrameTransform.ROTATION_FIELD_NUMBER, rotations.z(id), rotations.w(id), into);
-            into.endMessage(transform);
+            into.utf8(FrameTransform.CHILD_FRAME_ID_FIELD_NUMBER, child);
+            into.lengthPrefix(FrameTransform.TRANSLATION_FIELD_NUMBER, planeSize(x, y));
+            into.dbl(Vector3.X_FIELD_NUMBER, x);
+            into.dbl(Vector3.Y_FIELD_NUMBER, y);
+            rotation(FrameTransform.ROTATION_FIELD_NUMBER, qz, qw, into);
         }
     }
 
@@ -116,10 +124,17 @@ final class FoxgloveProto {
 
     /** A {@code google.protobuf.Timestamp} field (present even at time 0), from nanoseconds. */
     static void timestamp(int field, long logTime, ProtoBuffer into) {
-        int mark = into.beginMessage(field);
-        into.uint64(Timestamp.SECONDS_FIELD_NUMBER, logTime / 1_000_000_000L);
-        into.uint64(Timestamp.NANOS_FIELD_NUMBER, logTime % 1_000_000_000L);
-        into.endMessage(mark);
+        long seconds = logTime / 1_000_000_000L;
+        long nanos = logTime % 1_000_000_000L;
+        into.lengthPrefix(field, ProtoBuffer.uint64Size(seconds) + ProtoBuffer.uint64Size(nanos));
+        into.uint64(Timestamp.SECONDS_FIELD_NUMBER, seconds);
+        into.uint64(Timestamp.NANOS_FIELD_NUMBER, nanos);
+    }
+
+    /** The bytes {@link #timestamp} writes for {@code logTime} (a field number below 16). */
+    static int timestampSize(long logTime) {
+        return ProtoBuffer.fieldSize(ProtoBuffer.uint64Size(logTime / 1_000_000_000L)
+                + ProtoBuffer.uint64Size(logTime % 1_000_000_000L));
     }
 
     /**
@@ -129,9 +144,14 @@ final class FoxgloveProto {
     static int beginEntity(long logTime, byte[] id, ProtoBuffer into) {
         int entity = into.beginMessage(SceneUpdate.ENTITIES_FIELD_NUMBER);
         timestamp(SceneEntity.TIMESTAMP_FIELD_NUMBER, logTime, into);
+        entityHead(id, into);
+        return entity;
+    }
+
+    /** A {@code SceneEntity}'s fields after its timestamp: frame {@code world} and the id. */
+    static void entityHead(byte[] id, ProtoBuffer into) {
         into.utf8(SceneEntity.FRAME_ID_FIELD_NUMBER, WORLD_FRAME_BYTES);
         into.utf8(SceneEntity.ID_FIELD_NUMBER, id);
-        return entity;
     }
 
     /** One {@code KeyValuePair} of an entity's metadata. */
@@ -147,29 +167,38 @@ final class FoxgloveProto {
      * ({@link Rotations}; the identity is qz = 0, qw = 1, what sin and cos of 0 are).
      */
     static void pose(int field, double x, double y, double qz, double qw, ProtoBuffer into) {
-        int pose = into.beginMessage(field);
-        int position = into.beginMessage(Pose.POSITION_FIELD_NUMBER);
+        into.lengthPrefix(field, poseSize(x, y, qz, qw));
+        into.lengthPrefix(Pose.POSITION_FIELD_NUMBER, planeSize(x, y));
         into.dbl(Vector3.X_FIELD_NUMBER, x);
         into.dbl(Vector3.Y_FIELD_NUMBER, y);
-        into.endMessage(position);
         rotation(Pose.ORIENTATION_FIELD_NUMBER, qz, qw, into);
-        into.endMessage(pose);
+    }
+
+    /** The length of the message {@link #pose} writes (its tag and length left out). */
+    static int poseSize(double x, double y, double qz, double qw) {
+        return ProtoBuffer.fieldSize(planeSize(x, y)) + ProtoBuffer.fieldSize(planeSize(qz, qw));
+    }
+
+    /**
+     * The length of a message of two doubles in fields below 16: a {@code Vector3} or
+     * {@code Point3} (x, y), or a {@code Quaternion} (z, w).
+     */
+    private static int planeSize(double first, double second) {
+        return ProtoBuffer.doubleSize(first) + ProtoBuffer.doubleSize(second);
     }
 
     /** The quaternion (0, 0, qz, qw) of a rotation about z. */
     private static void rotation(int field, double qz, double qw, ProtoBuffer into) {
-        int rotation = into.beginMessage(field);
+        into.lengthPrefix(field, planeSize(qz, qw));
         into.dbl(Quaternion.Z_FIELD_NUMBER, qz);
         into.dbl(Quaternion.W_FIELD_NUMBER, qw);
-        into.endMessage(rotation);
     }
 
     /** A {@code Point3} in the plane (z = 0). */
     static void point(int field, double x, double y, ProtoBuffer into) {
-        int point = into.beginMessage(field);
+        into.lengthPrefix(field, planeSize(x, y));
         into.dbl(Point3.X_FIELD_NUMBER, x);
         into.dbl(Point3.Y_FIELD_NUMBER, y);
-        into.endMessage(point);
     }
 
     /** A {@code Color} from r, g, b, a. */
@@ -180,6 +209,11 @@ final class FoxgloveProto {
         into.dbl(Color.B_FIELD_NUMBER, rgba[2]);
         into.dbl(Color.A_FIELD_NUMBER, rgba[3]);
         into.endMessage(color);
+    }
+
+    /** The bytes {@link ProtoBuffer#utf8} writes for {@code value} (a field number below 16). */
+    static int utf8Size(byte[] value) {
+        return value.length == 0 ? 0 : ProtoBuffer.fieldSize(value.length);
     }
 
     /** An opaque colour from single-precision components, as the viewer's palette was chosen. */

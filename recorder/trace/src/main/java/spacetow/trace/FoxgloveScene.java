@@ -1,6 +1,7 @@
 package spacetow.trace;
 
 import crappy.dynamics.BodyType;
+import crappy.geometry.Shape;
 import crappy.world.BodyStates;
 import foxglove.LinePrimitiveOuterClass.LinePrimitive;
 import foxglove.SceneEntityDeletionOuterClass.SceneEntityDeletion;
@@ -15,7 +16,10 @@ import java.util.Arrays;
  * (its outline at its pose, {@link FoxgloveOutlines}), one entity {@code connectors} with every
  * tow rope as a segment (written even without ropes, so an update without them clears the last
  * one's), and one entity {@code joints} when the world has joints. Allocates nothing once the
- * bodies have been seen; the bytes are what the generated builders wrote from a snapshot.
+ * bodies have been seen; the bytes are what the generated builders wrote from a snapshot. What of a
+ * body's entity does not change from update to update (its frame, id, role and its outline's
+ * points and colour) is encoded once, and each update writes the timestamp and the pose around
+ * those bytes with every length computed first.
  */
 final class FoxgloveScene {
     private static final byte[] CONNECTORS = FoxgloveProto.utf8("connectors");
@@ -29,23 +33,26 @@ final class FoxgloveScene {
     private int[] shown = new int[16];
     private int shownCount;
     private int[] now = new int[16];
+    /** Each moving body's frame id, entity id and role metadata as bytes, by id, and the role bytes they were made from. */
+    private byte[][] heads = new byte[16][];
+    private byte[][] headRoles = new byte[16][];
+    private final ProtoBuffer scratch = new ProtoBuffer();
 
     /** Encodes the update's scene into {@code into} (cleared first), each body's rotation through {@code rotations}. */
     void moving(long logTime, BodyStates bodies, RoleBytes roles, Simulation simulation, Rotations rotations,
             ProtoBuffer into) {
         into.clear();
         int nowCount = movingIds(bodies);
-        deletions(logTime, nowCount, into);
+        int stamp = FoxgloveProto.timestampSize(logTime);
+        deletions(logTime, stamp, nowCount, into);
         for (int i = 0, n = bodies.bodyCount(); i < n; i++) {
             if (bodies.type(i) == BodyType.STATIC) {
                 continue;
             }
             int id = bodies.id(i);
-            int entity = FoxgloveProto.beginEntity(logTime, outlines.entityId(id), into);
-            FoxgloveProto.metadata(FoxgloveProto.ROLE_KEY, roles.of(simulation, id, bodies.tags(i)), into);
             rotations.angle(id, bodies.angle(i));
-            outlines.line(id, bodies.shape(i), FoxgloveProto.BODY_COLOR, bodies.x(i), bodies.y(i), rotations, into);
-            into.endMessage(entity);
+            entity(logTime, stamp, id, roles.of(simulation, id, bodies.tags(i)), bodies.shape(i), bodies.x(i),
+                    bodies.y(i), rotations.z(id), rotations.w(id), into);
         }
         connectors(logTime, bodies, into);
         if (bodies.jointCount() > 0) {
@@ -55,6 +62,38 @@ final class FoxgloveScene {
         shown = now;
         now = last;
         shownCount = nowCount;
+    }
+
+    /**
+     * A moving body's entity: the update's timestamp, then its frame, id and role as bytes kept
+     * from the last update (they change only with its role), then its outline at its pose. Every
+     * length is computed before the first byte is written, so no byte moves afterwards.
+     */
+    private void entity(long logTime, int stamp, int id, byte[] role, Shape shape, double x, double y, double qz,
+            double qw, ProtoBuffer into) {
+        byte[] head = head(id, role);
+        int line = outlines.lineSize(id, shape, FoxgloveProto.BODY_COLOR, FoxgloveProto.poseSize(x, y, qz, qw));
+        into.lengthPrefix(SceneUpdate.ENTITIES_FIELD_NUMBER, stamp + head.length + ProtoBuffer.fieldSize(line));
+        FoxgloveProto.timestamp(SceneEntity.TIMESTAMP_FIELD_NUMBER, logTime, into);
+        into.raw(head);
+        outlines.line(id, line, x, y, qz, qw, into);
+    }
+
+    /** Frame id, entity id and role metadata of body {@code id}, encoded again only when its role's bytes change. */
+    private byte[] head(int id, byte[] role) {
+        if (id >= heads.length) {
+            int capacity = Math.max(id + 1, 2 * heads.length);
+            heads = Arrays.copyOf(heads, capacity);
+            headRoles = Arrays.copyOf(headRoles, capacity);
+        }
+        if (headRoles[id] != role) {
+            scratch.clear();
+            FoxgloveProto.entityHead(outlines.entityId(id), scratch);
+            FoxgloveProto.metadata(FoxgloveProto.ROLE_KEY, role, scratch);
+            heads[id] = scratch.toByteArray();
+            headRoles[id] = role;
+        }
+        return heads[id];
     }
 
     /** The ids of the moving bodies into {@link #now}, ascending (the read-out is in id order); returns how many. */
@@ -72,7 +111,7 @@ final class FoxgloveScene {
     }
 
     /** A deletion (by id, the default type) for every id shown last time and not now: both lists ascending. */
-    private void deletions(long logTime, int nowCount, ProtoBuffer into) {
+    private void deletions(long logTime, int stamp, int nowCount, ProtoBuffer into) {
         int j = 0;
         for (int i = 0; i < shownCount; i++) {
             int id = shown[i];
@@ -82,11 +121,12 @@ final class FoxgloveScene {
             if (j < nowCount && now[j] == id) {
                 continue;
             }
-            int deletion = into.beginMessage(SceneUpdate.DELETIONS_FIELD_NUMBER);
+            byte[] entityId = outlines.entityId(id);
+            // MATCHING_ID is the type's zero, which is left out.
+            into.lengthPrefix(SceneUpdate.DELETIONS_FIELD_NUMBER, stamp + FoxgloveProto.utf8Size(entityId));
             FoxgloveProto.timestamp(SceneEntityDeletion.TIMESTAMP_FIELD_NUMBER, logTime, into);
             into.uint64(SceneEntityDeletion.TYPE_FIELD_NUMBER, SceneEntityDeletion.Type.MATCHING_ID_VALUE);
-            into.utf8(SceneEntityDeletion.ID_FIELD_NUMBER, outlines.entityId(id));
-            into.endMessage(deletion);
+            into.utf8(SceneEntityDeletion.ID_FIELD_NUMBER, entityId);
         }
     }
 

@@ -205,6 +205,31 @@ final class ProtoBuffer {
         size += fields.length;
     }
 
+    /**
+     * The tag and length of a nested message field whose {@code length} the caller computed before
+     * writing its fields (with {@link #fieldSize}, {@link #doubleSize}): nothing is moved afterwards,
+     * unlike {@link #beginMessage}, whose body moves when its length needs more than one byte.
+     */
+    void lengthPrefix(int field, int length) {
+        tag(field, LENGTH_DELIMITED);
+        varint(length);
+    }
+
+    /** The bytes a length-delimited field of {@code length} takes, tag included (a field number below 16). */
+    static int fieldSize(int length) {
+        return 1 + varintSize(length) + length;
+    }
+
+    /** The bytes {@link #dbl} writes for {@code value} (a field number below 16): none for +0.0. */
+    static int doubleSize(double value) {
+        return Double.doubleToRawLongBits(value) == 0 ? 0 : 9;
+    }
+
+    /** The bytes {@link #uint64} writes for {@code value} (a field number below 16): none for 0. */
+    static int uint64Size(long value) {
+        return value == 0 ? 0 : 1 + varintSize(value);
+    }
+
     /** Starts a nested message field; returns the mark to hand to {@link #endMessage}. */
     int beginMessage(int field) {
         tag(field, LENGTH_DELIMITED);
@@ -255,7 +280,7 @@ final class ProtoBuffer {
         size += 8;
     }
 
-    private static int varintSize(long value) {
+    static int varintSize(long value) {
         int n = 1;
         long v = value;
         while ((v & ~0x7FL) != 0) {
