@@ -176,13 +176,20 @@ final class ProtoBuffer {
 
     /**
      * Length and UTF-8 bytes of {@code value}: an ASCII text (every name, kind and role here)
-     * is copied char by char without allocating; any other goes through {@link String#getBytes},
-     * which replaces an unpaired surrogate with '?' as the generated code does.
+     * is copied char by char without allocating, in one pass that also checks it; any other goes
+     * through {@link String#getBytes}, which replaces an unpaired surrogate with '?' as the
+     * generated code does, over the length written for the ASCII case.
      */
     private void stringBody(CharSequence value) {
         int n = value.length();
+        int lengthAt = size;
+        varint(n);
+        ensure(n);
+        int start = size;
         for (int i = 0; i < n; i++) {
-            if (value.charAt(i) >= 0x80) {
+            char c = value.charAt(i);
+            if (c >= 0x80) {
+                size = lengthAt;
                 byte[] utf8 = value.toString().getBytes(StandardCharsets.UTF_8);
                 varint(utf8.length);
                 ensure(utf8.length);
@@ -190,12 +197,9 @@ final class ProtoBuffer {
                 size += utf8.length;
                 return;
             }
+            bytes[start + i] = (byte) c;
         }
-        varint(n);
-        ensure(n);
-        for (int i = 0; i < n; i++) {
-            bytes[size++] = (byte) value.charAt(i);
-        }
+        size = start + n;
     }
 
     /** Appends fields encoded earlier (by another buffer's {@link #toByteArray}) as they are. */
