@@ -48,23 +48,25 @@ final class ContactProto {
             double separation = points.separation(i);
             double normalImpulse = points.normalImpulse(i);
             double tangentImpulse = points.tangentImpulse(i);
-            // The point's length first, so that nothing written moves to make room for it.
-            into.lengthPrefix(Contacts.POINTS_FIELD_NUMBER, ProtoBuffer.uint64Size(a) + FoxgloveProto.utf8Size(roleA)
-                    + ProtoBuffer.uint64Size(b) + FoxgloveProto.utf8Size(roleB) + ProtoBuffer.doubleSize(x)
-                    + ProtoBuffer.doubleSize(y) + ProtoBuffer.doubleSize(normalX) + ProtoBuffer.doubleSize(normalY)
+            // The point's length first, so that nothing written moves to make room for it; one capacity check per point.
+            int point = ProtoBuffer.uint64Size(a) + FoxgloveProto.utf8Size(roleA) + ProtoBuffer.uint64Size(b)
+                    + FoxgloveProto.utf8Size(roleB) + ProtoBuffer.doubleSize(x) + ProtoBuffer.doubleSize(y)
+                    + ProtoBuffer.doubleSize(normalX) + ProtoBuffer.doubleSize(normalY)
                     + ProtoBuffer.doubleSize(separation) + ProtoBuffer.doubleSize(normalImpulse)
-                    + ProtoBuffer.doubleSize(tangentImpulse));
-            into.uint64(Contact.BODY_A_FIELD_NUMBER, a);
-            into.utf8(Contact.ROLE_A_FIELD_NUMBER, roleA);
-            into.uint64(Contact.BODY_B_FIELD_NUMBER, b);
-            into.utf8(Contact.ROLE_B_FIELD_NUMBER, roleB);
-            into.dbl(Contact.X_FIELD_NUMBER, x);
-            into.dbl(Contact.Y_FIELD_NUMBER, y);
-            into.dbl(Contact.NORMAL_X_FIELD_NUMBER, normalX);
-            into.dbl(Contact.NORMAL_Y_FIELD_NUMBER, normalY);
-            into.dbl(Contact.SEPARATION_FIELD_NUMBER, separation);
-            into.dbl(Contact.NORMAL_IMPULSE_FIELD_NUMBER, normalImpulse);
-            into.dbl(Contact.TANGENT_IMPULSE_FIELD_NUMBER, tangentImpulse);
+                    + ProtoBuffer.doubleSize(tangentImpulse);
+            byte[] out = into.room(ProtoBuffer.fieldSize(point));
+            int p = Wire.lengthPrefix(out, into.size(), Contacts.POINTS_FIELD_NUMBER, point);
+            p = Wire.uint64(out, p, Contact.BODY_A_FIELD_NUMBER, a);
+            p = Wire.utf8(out, p, Contact.ROLE_A_FIELD_NUMBER, roleA);
+            p = Wire.uint64(out, p, Contact.BODY_B_FIELD_NUMBER, b);
+            p = Wire.utf8(out, p, Contact.ROLE_B_FIELD_NUMBER, roleB);
+            p = Wire.dbl(out, p, Contact.X_FIELD_NUMBER, x);
+            p = Wire.dbl(out, p, Contact.Y_FIELD_NUMBER, y);
+            p = Wire.dbl(out, p, Contact.NORMAL_X_FIELD_NUMBER, normalX);
+            p = Wire.dbl(out, p, Contact.NORMAL_Y_FIELD_NUMBER, normalY);
+            p = Wire.dbl(out, p, Contact.SEPARATION_FIELD_NUMBER, separation);
+            p = Wire.dbl(out, p, Contact.NORMAL_IMPULSE_FIELD_NUMBER, normalImpulse);
+            into.advanceTo(Wire.dbl(out, p, Contact.TANGENT_IMPULSE_FIELD_NUMBER, tangentImpulse));
         }
     }
 

@@ -51,10 +51,11 @@ final class FoxgloveContacts {
             double qz = normals.z(i);
             double qw = normals.w(i);
             byte[] after = points.separation(i) <= 0.0 ? TOUCHING : SPECULATIVE;
-            into.lengthPrefix(SceneEntity.ARROWS_FIELD_NUMBER,
-                    ProtoBuffer.fieldSize(FoxgloveProto.poseSize(x, y, qz, qw)) + after.length);
-            FoxgloveProto.pose(ArrowPrimitive.POSE_FIELD_NUMBER, x, y, qz, qw, into);
-            into.raw(after);
+            int arrow = ProtoBuffer.fieldSize(FoxgloveProto.poseSize(x, y, qz, qw)) + after.length;
+            byte[] bytes = into.room(ProtoBuffer.fieldSize(arrow));
+            int p = Wire.lengthPrefix(bytes, into.size(), SceneEntity.ARROWS_FIELD_NUMBER, arrow);
+            p = FoxgloveProto.pose(bytes, p, ArrowPrimitive.POSE_FIELD_NUMBER, x, y, qz, qw);
+            into.advanceTo(Wire.raw(bytes, p, after));
         }
         into.endMessage(entity);
     }

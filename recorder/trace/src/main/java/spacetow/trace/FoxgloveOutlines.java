@@ -48,7 +48,8 @@ final class FoxgloveOutlines {
         double qz = rotations.z(id);
         double qw = rotations.w(id);
         int size = lineSize(id, shape, color, FoxgloveProto.poseSize(x, y, qz, qw));
-        line(id, size, x, y, qz, qw, into);
+        byte[] bytes = into.room(ProtoBuffer.fieldSize(size));
+        into.advanceTo(line(id, size, x, y, qz, qw, bytes, into.size()));
     }
 
     /**
@@ -66,12 +67,15 @@ final class FoxgloveOutlines {
         return ProtoBuffer.uint64Size(type(shape)) + ProtoBuffer.fieldSize(poseSize) + fields[id].length;
     }
 
-    /** Body {@code id}'s line at the pose, {@code size} being what {@link #lineSize} gave for that pose. */
-    void line(int id, int size, double x, double y, double qz, double qw, ProtoBuffer into) {
-        into.lengthPrefix(SceneEntity.LINES_FIELD_NUMBER, size);
-        into.uint64(LinePrimitive.TYPE_FIELD_NUMBER, type(shapes[id]));
-        FoxgloveProto.pose(LinePrimitive.POSE_FIELD_NUMBER, x, y, qz, qw, into);
-        into.raw(fields[id]);
+    /**
+     * Body {@code id}'s line at the pose, {@code size} being what {@link #lineSize} gave for that
+     * pose, stored at {@code at} of an array with room for it; returns the position after it.
+     */
+    int line(int id, int size, double x, double y, double qz, double qw, byte[] into, int at) {
+        int p = Wire.lengthPrefix(into, at, SceneEntity.LINES_FIELD_NUMBER, size);
+        p = Wire.uint64(into, p, LinePrimitive.TYPE_FIELD_NUMBER, type(shapes[id]));
+        p = FoxgloveProto.pose(into, p, LinePrimitive.POSE_FIELD_NUMBER, x, y, qz, qw);
+        return Wire.raw(into, p, fields[id]);
     }
 
     private static int type(Shape shape) {

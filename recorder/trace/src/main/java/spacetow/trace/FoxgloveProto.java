@@ -91,16 +91,18 @@ final class FoxgloveProto {
             double qz = rotations.z(id);
             double qw = rotations.w(id);
             byte[] child = roles.of(simulation, id, bodies.tags(i));
-            // Every length is known before a byte is written, so nothing moves once written.
-            into.lengthPrefix(FrameTransforms.TRANSFORMS_FIELD_NUMBER, stamp + WORLD_FRAME_FIELD_SIZE
-                    + utf8Size(child) + ProtoBuffer.fieldSize(planeSize(x, y)) + ProtoBuffer.fieldSize(planeSize(qz, qw)));
-            timestamp(FrameTransform.TIMESTAMP_FIELD_NUMBER, logTime, into);
-            into.utf8(FrameTransform.PARENT_FRAME_ID_FIELD_NUMBER, WORLD_FRAME_BYTES);
-            into.utf8(FrameTransform.CHILD_FRAME_ID_FIELD_NUMBER, child);
-            into.lengthPrefix(FrameTransform.TRANSLATION_FIELD_NUMBER, planeSize(x, y));
-            into.dbl(Vector3.X_FIELD_NUMBER, x);
-            into.dbl(Vector3.Y_FIELD_NUMBER, y);
-            rotation(FrameTransform.ROTATION_FIELD_NUMBER, qz, qw, into);
+            // Every length is known before a byte is written: one capacity check per transform, nothing moved.
+            int transform = stamp + WORLD_FRAME_FIELD_SIZE + utf8Size(child) + ProtoBuffer.fieldSize(planeSize(x, y))
+                    + ProtoBuffer.fieldSize(planeSize(qz, qw));
+            byte[] bytes = into.room(ProtoBuffer.fieldSize(transform));
+            int p = Wire.lengthPrefix(bytes, into.size(), FrameTransforms.TRANSFORMS_FIELD_NUMBER, transform);
+            p = timestamp(bytes, p, FrameTransform.TIMESTAMP_FIELD_NUMBER, logTime);
+            p = Wire.utf8(bytes, p, FrameTransform.PARENT_FRAME_ID_FIELD_NUMBER, WORLD_FRAME_BYTES);
+            p = Wire.utf8(bytes, p, FrameTransform.CHILD_FRAME_ID_FIELD_NUMBER, child);
+            p = plane(bytes, p, FrameTransform.TRANSLATION_FIELD_NUMBER, Vector3.X_FIELD_NUMBER, x,
+                    Vector3.Y_FIELD_NUMBER, y);
+            into.advanceTo(plane(bytes, p, FrameTransform.ROTATION_FIELD_NUMBER, Quaternion.Z_FIELD_NUMBER, qz,
+                    Quaternion.W_FIELD_NUMBER, qw));
         }
     }
 
@@ -124,11 +126,17 @@ final class FoxgloveProto {
 
     /** A {@code google.protobuf.Timestamp} field (present even at time 0), from nanoseconds. */
     static void timestamp(int field, long logTime, ProtoBuffer into) {
+        byte[] bytes = into.room(timestampSize(logTime));
+        into.advanceTo(timestamp(bytes, into.size(), field, logTime));
+    }
+
+    /** As above, stored at {@code at} of an array with room for {@link #timestampSize}; returns the position after it. */
+    static int timestamp(byte[] into, int at, int field, long logTime) {
         long seconds = logTime / 1_000_000_000L;
         long nanos = logTime % 1_000_000_000L;
-        into.lengthPrefix(field, ProtoBuffer.uint64Size(seconds) + ProtoBuffer.uint64Size(nanos));
-        into.uint64(Timestamp.SECONDS_FIELD_NUMBER, seconds);
-        into.uint64(Timestamp.NANOS_FIELD_NUMBER, nanos);
+        int p = Wire.lengthPrefix(into, at, field, ProtoBuffer.uint64Size(seconds) + ProtoBuffer.uint64Size(nanos));
+        p = Wire.uint64(into, p, Timestamp.SECONDS_FIELD_NUMBER, seconds);
+        return Wire.uint64(into, p, Timestamp.NANOS_FIELD_NUMBER, nanos);
     }
 
     /** The bytes {@link #timestamp} writes for {@code logTime} (a field number below 16). */
@@ -167,11 +175,16 @@ final class FoxgloveProto {
      * ({@link Rotations}; the identity is qz = 0, qw = 1, what sin and cos of 0 are).
      */
     static void pose(int field, double x, double y, double qz, double qw, ProtoBuffer into) {
-        into.lengthPrefix(field, poseSize(x, y, qz, qw));
-        into.lengthPrefix(Pose.POSITION_FIELD_NUMBER, planeSize(x, y));
-        into.dbl(Vector3.X_FIELD_NUMBER, x);
-        into.dbl(Vector3.Y_FIELD_NUMBER, y);
-        rotation(Pose.ORIENTATION_FIELD_NUMBER, qz, qw, into);
+        byte[] bytes = into.room(ProtoBuffer.fieldSize(poseSize(x, y, qz, qw)));
+        into.advanceTo(pose(bytes, into.size(), field, x, y, qz, qw));
+    }
+
+    /** As above, stored at {@code at} of an array with room for it; returns the position after it. */
+    static int pose(byte[] into, int at, int field, double x, double y, double qz, double qw) {
+        int p = Wire.lengthPrefix(into, at, field, poseSize(x, y, qz, qw));
+        p = plane(into, p, Pose.POSITION_FIELD_NUMBER, Vector3.X_FIELD_NUMBER, x, Vector3.Y_FIELD_NUMBER, y);
+        return plane(into, p, Pose.ORIENTATION_FIELD_NUMBER, Quaternion.Z_FIELD_NUMBER, qz, Quaternion.W_FIELD_NUMBER,
+                qw);
     }
 
     /** The length of the message {@link #pose} writes (its tag and length left out). */
@@ -187,18 +200,18 @@ final class FoxgloveProto {
         return ProtoBuffer.doubleSize(first) + ProtoBuffer.doubleSize(second);
     }
 
-    /** The quaternion (0, 0, qz, qw) of a rotation about z. */
-    private static void rotation(int field, double qz, double qw, ProtoBuffer into) {
-        into.lengthPrefix(field, planeSize(qz, qw));
-        into.dbl(Quaternion.Z_FIELD_NUMBER, qz);
-        into.dbl(Quaternion.W_FIELD_NUMBER, qw);
+    /** A message of two doubles (a position, a translation, a point, a rotation about z) at {@code at}. */
+    private static int plane(byte[] into, int at, int field, int firstField, double first, int secondField,
+            double second) {
+        int p = Wire.lengthPrefix(into, at, field, planeSize(first, second));
+        p = Wire.dbl(into, p, firstField, first);
+        return Wire.dbl(into, p, secondField, second);
     }
 
     /** A {@code Point3} in the plane (z = 0). */
     static void point(int field, double x, double y, ProtoBuffer into) {
-        into.lengthPrefix(field, planeSize(x, y));
-        into.dbl(Point3.X_FIELD_NUMBER, x);
-        into.dbl(Point3.Y_FIELD_NUMBER, y);
+        byte[] bytes = into.room(ProtoBuffer.fieldSize(planeSize(x, y)));
+        into.advanceTo(plane(bytes, into.size(), field, Point3.X_FIELD_NUMBER, x, Point3.Y_FIELD_NUMBER, y));
     }
 
     /** A {@code Color} from r, g, b, a. */

@@ -19,12 +19,19 @@ import java.util.Arrays;
  * bodies have been seen; the bytes are what the generated builders wrote from a snapshot. What of a
  * body's entity does not change from update to update (its frame, id, role and its outline's
  * points and colour) is encoded once, and each update writes the timestamp and the pose around
- * those bytes with every length computed first.
+ * those bytes with every length computed first, the whole entity stored with one capacity check
+ * ({@link Wire}).
  */
 final class FoxgloveScene {
     private static final byte[] CONNECTORS = FoxgloveProto.utf8("connectors");
     private static final byte[] JOINTS = FoxgloveProto.utf8("joints");
     private static final double SEGMENT_THICKNESS = 0.02;
+    /** The constant fields of the segment entities, encoded once: frame, id and role; a line list's start; colours. */
+    private static final byte[] CONNECTORS_HEAD = segmentsHead(CONNECTORS);
+    private static final byte[] JOINTS_HEAD = segmentsHead(JOINTS);
+    private static final byte[] LINE_LIST_START = lineListStart();
+    private static final byte[] ROPE_COLOR_FIELD = colorField(FoxgloveProto.ROPE_COLOR);
+    private static final byte[] JOINT_COLOR_FIELD = colorField(FoxgloveProto.JOINT_COLOR);
     /** Half the size (m) of the cross drawn at a joint's anchor on body B. */
     private static final double JOINT_MARK = 0.05;
 
@@ -73,10 +80,12 @@ final class FoxgloveScene {
             double qw, ProtoBuffer into) {
         byte[] head = head(id, role);
         int line = outlines.lineSize(id, shape, FoxgloveProto.BODY_COLOR, FoxgloveProto.poseSize(x, y, qz, qw));
-        into.lengthPrefix(SceneUpdate.ENTITIES_FIELD_NUMBER, stamp + head.length + ProtoBuffer.fieldSize(line));
-        FoxgloveProto.timestamp(SceneEntity.TIMESTAMP_FIELD_NUMBER, logTime, into);
-        into.raw(head);
-        outlines.line(id, line, x, y, qz, qw, into);
+        int entity = stamp + head.length + ProtoBuffer.fieldSize(line);
+        byte[] bytes = into.room(ProtoBuffer.fieldSize(entity));
+        int p = Wire.lengthPrefix(bytes, into.size(), SceneUpdate.ENTITIES_FIELD_NUMBER, entity);
+        p = FoxgloveProto.timestamp(bytes, p, SceneEntity.TIMESTAMP_FIELD_NUMBER, logTime);
+        p = Wire.raw(bytes, p, head);
+        into.advanceTo(outlines.line(id, line, x, y, qz, qw, bytes, p));
     }
 
     /** Frame id, entity id and role metadata of body {@code id}, encoded again only when its role's bytes change. */
@@ -132,7 +141,7 @@ final class FoxgloveScene {
 
     /** Every connector (the tow rope) as a segment between its world anchors. */
     private static void connectors(long logTime, BodyStates bodies, ProtoBuffer into) {
-        int entity = beginSegments(logTime, CONNECTORS, into);
+        int entity = beginSegments(logTime, CONNECTORS_HEAD, into);
         int line = beginLineList(into);
         for (int c = 0, n = bodies.connectorCount(); c < n; c++) {
             FoxgloveProto.point(LinePrimitive.POINTS_FIELD_NUMBER, bodies.connectorAnchorAx(c),
@@ -140,14 +149,14 @@ final class FoxgloveScene {
             FoxgloveProto.point(LinePrimitive.POINTS_FIELD_NUMBER, bodies.connectorAnchorBx(c),
                     bodies.connectorAnchorBy(c), into);
         }
-        FoxgloveProto.color(LinePrimitive.COLOR_FIELD_NUMBER, FoxgloveProto.ROPE_COLOR, into);
+        into.raw(ROPE_COLOR_FIELD);
         into.endMessage(line);
         into.endMessage(entity);
     }
 
     /** Every joint as a segment between its anchors, with a small cross at the anchor on body B. */
     private static void joints(long logTime, BodyStates bodies, ProtoBuffer into) {
-        int entity = beginSegments(logTime, JOINTS, into);
+        int entity = beginSegments(logTime, JOINTS_HEAD, into);
         int line = beginLineList(into);
         for (int j = 0, n = bodies.jointCount(); j < n; j++) {
             double x = bodies.jointAnchorBx(j);
@@ -159,25 +168,47 @@ final class FoxgloveScene {
             point(x, y - JOINT_MARK, into);
             point(x, y + JOINT_MARK, into);
         }
-        FoxgloveProto.color(LinePrimitive.COLOR_FIELD_NUMBER, FoxgloveProto.JOINT_COLOR, into);
+        into.raw(JOINT_COLOR_FIELD);
         into.endMessage(line);
         into.endMessage(entity);
     }
 
-    /** An entity whose id is also its role ({@code connectors}, {@code joints}). */
-    private static int beginSegments(long logTime, byte[] name, ProtoBuffer into) {
-        int entity = FoxgloveProto.beginEntity(logTime, name, into);
-        FoxgloveProto.metadata(FoxgloveProto.ROLE_KEY, name, into);
+    /** Starts an entity of segments: the update's timestamp, then its constant frame, id and role ({@link #segmentsHead}). */
+    private static int beginSegments(long logTime, byte[] head, ProtoBuffer into) {
+        int entity = into.beginMessage(SceneUpdate.ENTITIES_FIELD_NUMBER);
+        FoxgloveProto.timestamp(SceneEntity.TIMESTAMP_FIELD_NUMBER, logTime, into);
+        into.raw(head);
         return entity;
     }
 
-    /** A line list in world coordinates (identity pose), up to its points. */
+    /** A line list in world coordinates, up to its points: its constant fields ({@link #LINE_LIST_START}). */
     private static int beginLineList(ProtoBuffer into) {
         int line = into.beginMessage(SceneEntity.LINES_FIELD_NUMBER);
-        into.uint64(LinePrimitive.TYPE_FIELD_NUMBER, LinePrimitive.Type.LINE_LIST_VALUE);
-        FoxgloveProto.pose(LinePrimitive.POSE_FIELD_NUMBER, 0.0, 0.0, 0.0, 1.0, into);
-        into.dbl(LinePrimitive.THICKNESS_FIELD_NUMBER, SEGMENT_THICKNESS);
+        into.raw(LINE_LIST_START);
         return line;
+    }
+
+    /** Frame, id and role of an entity whose id is also its role ({@code connectors}, {@code joints}). */
+    private static byte[] segmentsHead(byte[] name) {
+        ProtoBuffer head = new ProtoBuffer();
+        FoxgloveProto.entityHead(name, head);
+        FoxgloveProto.metadata(FoxgloveProto.ROLE_KEY, name, head);
+        return head.toByteArray();
+    }
+
+    /** A line list's type, its pose (the identity: world coordinates) and thickness. */
+    private static byte[] lineListStart() {
+        ProtoBuffer start = new ProtoBuffer();
+        start.uint64(LinePrimitive.TYPE_FIELD_NUMBER, LinePrimitive.Type.LINE_LIST_VALUE);
+        FoxgloveProto.pose(LinePrimitive.POSE_FIELD_NUMBER, 0.0, 0.0, 0.0, 1.0, start);
+        start.dbl(LinePrimitive.THICKNESS_FIELD_NUMBER, SEGMENT_THICKNESS);
+        return start.toByteArray();
+    }
+
+    private static byte[] colorField(double[] rgba) {
+        ProtoBuffer color = new ProtoBuffer();
+        FoxgloveProto.color(LinePrimitive.COLOR_FIELD_NUMBER, rgba, color);
+        return color.toByteArray();
     }
 
     private static void point(double x, double y, ProtoBuffer into) {

@@ -202,6 +202,20 @@ final class ProtoBuffer {
         size = start + n;
     }
 
+    /**
+     * The array with room for {@code more} bytes after {@link #size()}, for a caller that writes
+     * them itself ({@link Wire}) and then moves the end to where it stopped ({@link #advanceTo}).
+     */
+    byte[] room(int more) {
+        ensure(more);
+        return bytes;
+    }
+
+    /** Ends the message at {@code end}, after bytes written into {@link #room}'s array. */
+    void advanceTo(int end) {
+        size = end;
+    }
+
     /** Appends fields encoded earlier (by another buffer's {@link #toByteArray}) as they are. */
     void raw(byte[] fields) {
         ensure(fields.length);
