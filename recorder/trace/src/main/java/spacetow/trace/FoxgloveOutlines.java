@@ -26,7 +26,8 @@ final class FoxgloveOutlines {
     private double[][] colors = new double[16][];
     private byte[][] fields = new byte[16][];
     private byte[][] entityIds = new byte[16][];
-    private final ProtoBuffer scratch = new ProtoBuffer();
+    /** Where an outline's fields are encoded before they are kept: a circle's are about 500 bytes. */
+    private final ProtoBuffer scratch = new ProtoBuffer(1024);
     /** The shape and colour whose fields were encoded last, and those fields. */
     private Shape lastShape;
     private double[] lastColor;

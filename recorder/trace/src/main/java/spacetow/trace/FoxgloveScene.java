@@ -43,7 +43,8 @@ final class FoxgloveScene {
     /** Each moving body's frame id, entity id and role metadata as bytes, by id, and the role bytes they were made from. */
     private byte[][] heads = new byte[16][];
     private byte[][] headRoles = new byte[16][];
-    private final ProtoBuffer scratch = new ProtoBuffer();
+    /** Where a body's head is encoded before it is kept: small, as a head is a few dozen bytes. */
+    private final ProtoBuffer scratch = new ProtoBuffer(64);
 
     /** Encodes the update's scene into {@code into} (cleared first), each body's rotation through {@code rotations}. */
     void moving(long logTime, BodyStates bodies, RoleBytes roles, Simulation simulation, Rotations rotations,

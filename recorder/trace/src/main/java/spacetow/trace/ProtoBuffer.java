@@ -25,8 +25,18 @@ final class ProtoBuffer {
     private static final VarHandle LITTLE_ENDIAN_LONG = MethodHandles.byteArrayViewVarHandle(long[].class,
             ByteOrder.LITTLE_ENDIAN);
 
-    private byte[] bytes = new byte[1 << 12];
+    private byte[] bytes;
     private int size;
+
+    /** A buffer for messages of every update: 4 KiB to start with. */
+    ProtoBuffer() {
+        this(1 << 12);
+    }
+
+    /** A buffer of {@code capacity} bytes to start with (a small one for bytes encoded once). */
+    ProtoBuffer(int capacity) {
+        bytes = new byte[capacity];
+    }
 
     void clear() {
         size = 0;
