@@ -36,6 +36,8 @@ import spacetow.game.GameEvent;
 final class FoxgloveProto {
     static final String WORLD_FRAME = "world";
     private static final byte[] WORLD_FRAME_BYTES = utf8(WORLD_FRAME);
+    /** What the frame id {@code world} takes as a field. */
+    private static final int WORLD_FRAME_FIELD_SIZE = utf8Size(WORLD_FRAME_BYTES);
     private static final byte[] LOG_NAME = utf8("spacetow");
     static final byte[] ROLE_KEY = utf8("role");
     private static final byte[] LEVEL = utf8("level");
@@ -77,22 +79,30 @@ final class FoxgloveProto {
     static void transforms(long logTime, BodyStates bodies, RoleBytes roles, Simulation simulation,
             Rotations rotations, ProtoBuffer into) {
         into.clear();
+        int stamp = timestampSize(logTime);
         for (int i = 0, n = bodies.bodyCount(); i < n; i++) {
             if (bodies.type(i) == BodyType.STATIC) {
                 continue;
             }
-            int transform = into.beginMessage(FrameTransforms.TRANSFORMS_FIELD_NUMBER);
-            timestamp(FrameTransform.TIMESTAMP_FIELD_NUMBER, logTime, into);
-            into.utf8(FrameTransform.PARENT_FRAME_ID_FIELD_NUMBER, WORLD_FRAME_BYTES);
-            into.utf8(FrameTransform.CHILD_FRAME_ID_FIELD_NUMBER, roles.of(simulation, bodies.id(i), bodies.tags(i)));
-            int translation = into.beginMessage(FrameTransform.TRANSLATION_FIELD_NUMBER);
-            into.dbl(Vector3.X_FIELD_NUMBER, bodies.x(i));
-            into.dbl(Vector3.Y_FIELD_NUMBER, bodies.y(i));
-            into.endMessage(translation);
             int id = bodies.id(i);
+            double x = bodies.x(i);
+            double y = bodies.y(i);
             rotations.angle(id, bodies.angle(i));
-            rotation(FrameTransform.ROTATION_FIELD_NUMBER, rotations.z(id), rotations.w(id), into);
-            into.endMessage(transform);
+            double qz = rotations.z(id);
+            double qw = rotations.w(id);
+            byte[] child = roles.of(simulation, id, bodies.tags(i));
+            // Every length is known before a byte is written: one capacity check per transform, nothing moved.
+            int transform = stamp + WORLD_FRAME_FIELD_SIZE + utf8Size(child) + ProtoBuffer.fieldSize(planeSize(x, y))
+                    + ProtoBuffer.fieldSize(planeSize(qz, qw));
+            byte[] bytes = into.room(ProtoBuffer.fieldSize(transform));
+            int p = Wire.lengthPrefix(bytes, into.size(), FrameTransforms.TRANSFORMS_FIELD_NUMBER, transform);
+            p = timestamp(bytes, p, FrameTransform.TIMESTAMP_FIELD_NUMBER, logTime);
+            p = Wire.utf8(bytes, p, FrameTransform.PARENT_FRAME_ID_FIELD_NUMBER, WORLD_FRAME_BYTES);
+            p = Wire.utf8(bytes, p, FrameTransform.CHILD_FRAME_ID_FIELD_NUMBER, child);
+            p = plane(bytes, p, FrameTransform.TRANSLATION_FIELD_NUMBER, Vector3.X_FIELD_NUMBER, x,
+                    Vector3.Y_FIELD_NUMBER, y);
+            into.advanceTo(plane(bytes, p, FrameTransform.ROTATION_FIELD_NUMBER, Quaternion.Z_FIELD_NUMBER, qz,
+                    Quaternion.W_FIELD_NUMBER, qw));
         }
     }
 
@@ -116,10 +126,23 @@ final class FoxgloveProto {
 
     /** A {@code google.protobuf.Timestamp} field (present even at time 0), from nanoseconds. */
     static void timestamp(int field, long logTime, ProtoBuffer into) {
-        int mark = into.beginMessage(field);
-        into.uint64(Timestamp.SECONDS_FIELD_NUMBER, logTime / 1_000_000_000L);
-        into.uint64(Timestamp.NANOS_FIELD_NUMBER, logTime % 1_000_000_000L);
-        into.endMessage(mark);
+        byte[] bytes = into.room(timestampSize(logTime));
+        into.advanceTo(timestamp(bytes, into.size(), field, logTime));
+    }
+
+    /** As above, stored at {@code at} of an array with room for {@link #timestampSize}; returns the position after it. */
+    static int timestamp(byte[] into, int at, int field, long logTime) {
+        long seconds = logTime / 1_000_000_000L;
+        long nanos = logTime % 1_000_000_000L;
+        int p = Wire.lengthPrefix(into, at, field, ProtoBuffer.uint64Size(seconds) + ProtoBuffer.uint64Size(nanos));
+        p = Wire.uint64(into, p, Timestamp.SECONDS_FIELD_NUMBER, seconds);
+        return Wire.uint64(into, p, Timestamp.NANOS_FIELD_NUMBER, nanos);
+    }
+
+    /** The bytes {@link #timestamp} writes for {@code logTime} (a field number below 16). */
+    static int timestampSize(long logTime) {
+        return ProtoBuffer.fieldSize(ProtoBuffer.uint64Size(logTime / 1_000_000_000L)
+                + ProtoBuffer.uint64Size(logTime % 1_000_000_000L));
     }
 
     /**
@@ -129,9 +152,14 @@ final class FoxgloveProto {
     static int beginEntity(long logTime, byte[] id, ProtoBuffer into) {
         int entity = into.beginMessage(SceneUpdate.ENTITIES_FIELD_NUMBER);
         timestamp(SceneEntity.TIMESTAMP_FIELD_NUMBER, logTime, into);
+        entityHead(id, into);
+        return entity;
+    }
+
+    /** A {@code SceneEntity}'s fields after its timestamp: frame {@code world} and the id. */
+    static void entityHead(byte[] id, ProtoBuffer into) {
         into.utf8(SceneEntity.FRAME_ID_FIELD_NUMBER, WORLD_FRAME_BYTES);
         into.utf8(SceneEntity.ID_FIELD_NUMBER, id);
-        return entity;
     }
 
     /** One {@code KeyValuePair} of an entity's metadata. */
@@ -147,29 +175,43 @@ final class FoxgloveProto {
      * ({@link Rotations}; the identity is qz = 0, qw = 1, what sin and cos of 0 are).
      */
     static void pose(int field, double x, double y, double qz, double qw, ProtoBuffer into) {
-        int pose = into.beginMessage(field);
-        int position = into.beginMessage(Pose.POSITION_FIELD_NUMBER);
-        into.dbl(Vector3.X_FIELD_NUMBER, x);
-        into.dbl(Vector3.Y_FIELD_NUMBER, y);
-        into.endMessage(position);
-        rotation(Pose.ORIENTATION_FIELD_NUMBER, qz, qw, into);
-        into.endMessage(pose);
+        byte[] bytes = into.room(ProtoBuffer.fieldSize(poseSize(x, y, qz, qw)));
+        into.advanceTo(pose(bytes, into.size(), field, x, y, qz, qw));
     }
 
-    /** The quaternion (0, 0, qz, qw) of a rotation about z. */
-    private static void rotation(int field, double qz, double qw, ProtoBuffer into) {
-        int rotation = into.beginMessage(field);
-        into.dbl(Quaternion.Z_FIELD_NUMBER, qz);
-        into.dbl(Quaternion.W_FIELD_NUMBER, qw);
-        into.endMessage(rotation);
+    /** As above, stored at {@code at} of an array with room for it; returns the position after it. */
+    static int pose(byte[] into, int at, int field, double x, double y, double qz, double qw) {
+        int p = Wire.lengthPrefix(into, at, field, poseSize(x, y, qz, qw));
+        p = plane(into, p, Pose.POSITION_FIELD_NUMBER, Vector3.X_FIELD_NUMBER, x, Vector3.Y_FIELD_NUMBER, y);
+        return plane(into, p, Pose.ORIENTATION_FIELD_NUMBER, Quaternion.Z_FIELD_NUMBER, qz, Quaternion.W_FIELD_NUMBER,
+                qw);
+    }
+
+    /** The length of the message {@link #pose} writes (its tag and length left out). */
+    static int poseSize(double x, double y, double qz, double qw) {
+        return ProtoBuffer.fieldSize(planeSize(x, y)) + ProtoBuffer.fieldSize(planeSize(qz, qw));
+    }
+
+    /**
+     * The length of a message of two doubles in fields below 16: a {@code Vector3} or
+     * {@code Point3} (x, y), or a {@code Quaternion} (z, w).
+     */
+    private static int planeSize(double first, double second) {
+        return ProtoBuffer.doubleSize(first) + ProtoBuffer.doubleSize(second);
+    }
+
+    /** A message of two doubles (a position, a translation, a point, a rotation about z) at {@code at}. */
+    private static int plane(byte[] into, int at, int field, int firstField, double first, int secondField,
+            double second) {
+        int p = Wire.lengthPrefix(into, at, field, planeSize(first, second));
+        p = Wire.dbl(into, p, firstField, first);
+        return Wire.dbl(into, p, secondField, second);
     }
 
     /** A {@code Point3} in the plane (z = 0). */
     static void point(int field, double x, double y, ProtoBuffer into) {
-        int point = into.beginMessage(field);
-        into.dbl(Point3.X_FIELD_NUMBER, x);
-        into.dbl(Point3.Y_FIELD_NUMBER, y);
-        into.endMessage(point);
+        byte[] bytes = into.room(ProtoBuffer.fieldSize(planeSize(x, y)));
+        into.advanceTo(plane(bytes, into.size(), field, Point3.X_FIELD_NUMBER, x, Point3.Y_FIELD_NUMBER, y));
     }
 
     /** A {@code Color} from r, g, b, a. */
@@ -180,6 +222,11 @@ final class FoxgloveProto {
         into.dbl(Color.B_FIELD_NUMBER, rgba[2]);
         into.dbl(Color.A_FIELD_NUMBER, rgba[3]);
         into.endMessage(color);
+    }
+
+    /** The bytes {@link ProtoBuffer#utf8} writes for {@code value} (a field number below 16). */
+    static int utf8Size(byte[] value) {
+        return value.length == 0 ? 0 : ProtoBuffer.fieldSize(value.length);
     }
 
     /** An opaque colour from single-precision components, as the viewer's palette was chosen. */

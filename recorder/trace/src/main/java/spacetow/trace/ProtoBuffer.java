@@ -27,8 +27,18 @@ final class ProtoBuffer {
     private static final VarHandle LITTLE_ENDIAN_LONG = MethodHandles.byteArrayViewVarHandle(long[].class,
             ByteOrder.LITTLE_ENDIAN);
 
-    private byte[] bytes = new byte[1 << 12];
+    private byte[] bytes;
     private int size;
+
+    /** A buffer for messages of every update: 4 KiB to start with. */
+    ProtoBuffer() {
+        this(1 << 12);
+    }
+
+    /** A buffer of {@code capacity} bytes to start with (a small one for bytes encoded once). */
+    ProtoBuffer(int capacity) {
+        bytes = new byte[capacity];
+    }
 
     void clear() {
         size = 0;
@@ -178,13 +188,20 @@ final class ProtoBuffer {
 
     /**
      * Length and UTF-8 bytes of {@code value}: an ASCII text (every name, kind and role here)
-     * is copied char by char without allocating; any other goes through {@link String#getBytes},
-     * which replaces an unpaired surrogate with '?' as the generated code does.
+     * is copied char by char without allocating, in one pass that also checks it; any other goes
+     * through {@link String#getBytes}, which replaces an unpaired surrogate with '?' as the
+     * generated code does, over the length written for the ASCII case.
      */
     private void stringBody(CharSequence value) {
         int n = value.length();
+        int lengthAt = size;
+        varint(n);
+        ensure(n);
+        int start = size;
         for (int i = 0; i < n; i++) {
-            if (value.charAt(i) >= 0x80) {
+            char c = value.charAt(i);
+            if (c >= 0x80) {
+                size = lengthAt;
                 byte[] utf8 = value.toString().getBytes(StandardCharsets.UTF_8);
                 varint(utf8.length);
                 ensure(utf8.length);
@@ -192,12 +209,23 @@ final class ProtoBuffer {
                 size += utf8.length;
                 return;
             }
+            bytes[start + i] = (byte) c;
         }
-        varint(n);
-        ensure(n);
-        for (int i = 0; i < n; i++) {
-            bytes[size++] = (byte) value.charAt(i);
-        }
+        size = start + n;
+    }
+
+    /**
+     * The array with room for {@code more} bytes after {@link #size()}, for a caller that writes
+     * them itself ({@link Wire}) and then moves the end to where it stopped ({@link #advanceTo}).
+     */
+    byte[] room(int more) {
+        ensure(more);
+        return bytes;
+    }
+
+    /** Ends the message at {@code end}, after bytes written into {@link #room}'s array. */
+    void advanceTo(int end) {
+        size = end;
     }
 
     /** Appends fields encoded earlier (by another buffer's {@link #toByteArray}) as they are. */
@@ -205,6 +233,31 @@ final class ProtoBuffer {
         ensure(fields.length);
         System.arraycopy(fields, 0, bytes, size, fields.length);
         size += fields.length;
+    }
+
+    /**
+     * The tag and length of a nested message field whose {@code length} the caller computed before
+     * writing its fields (with {@link #fieldSize}, {@link #doubleSize}): nothing is moved afterwards,
+     * unlike {@link #beginMessage}, whose body moves when its length needs more than one byte.
+     */
+    void lengthPrefix(int field, int length) {
+        tag(field, LENGTH_DELIMITED);
+        varint(length);
+    }
+
+    /** The bytes a length-delimited field of {@code length} takes, tag included (a field number below 16). */
+    static int fieldSize(int length) {
+        return 1 + varintSize(length) + length;
+    }
+
+    /** The bytes {@link #dbl} writes for {@code value} (a field number below 16): none for +0.0. */
+    static int doubleSize(double value) {
+        return Double.doubleToRawLongBits(value) == 0 ? 0 : 9;
+    }
+
+    /** The bytes {@link #uint64} writes for {@code value} (a field number below 16): none for 0. */
+    static int uint64Size(long value) {
+        return value == 0 ? 0 : 1 + varintSize(value);
     }
 
     /** Starts a nested message field; returns the mark to hand to {@link #endMessage}. */
