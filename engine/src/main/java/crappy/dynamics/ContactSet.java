@@ -9,8 +9,8 @@ import java.util.Arrays;
  * on. The narrow phase writes each contact's geometry ({@link #add}); the solver prepares, solves
  * and corrects it in place ({@link ContactSolver}); the callbacks and the sleep stage read which
  * bodies touched. Nothing is copied from one stage's layout into another's, except by the soft
- * step, whose many sweeps per iteration read a packed copy of the solvable contacts
- * ({@link SoftConstraints}) and write their impulses back once.
+ * step, whose many sweeps per iteration read the solvable contacts prepared straight into its
+ * packed constraints ({@link SoftConstraints}), and whose finish sweep writes their impulses back once.
  *
  * <p>Layout. Everything the solver's repeated passes read sits in one flat array, {@link #data},
  * contact after contact ({@link #STRIDE} values each: a header, then {@link #POINT_STRIDE} values
