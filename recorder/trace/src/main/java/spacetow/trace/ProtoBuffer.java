@@ -285,49 +285,6 @@ final class ProtoBuffer {
         bytes[at] = (byte) v;
     }
 
-    /**
-     * Makes room for {@code more} bytes, which the {@code put} methods below then write without a
-     * check of their own: one bounds check per message instead of one per field.
-     */
-    void reserve(int more) {
-        ensure(more);
-    }
-
-    /** One byte (a one-byte tag: {@link #oneByteTag}), in room {@link #reserve}d. */
-    void putByte(int value) {
-        bytes[size++] = (byte) value;
-    }
-
-    /** A varint of up to 10 bytes, in room {@link #reserve}d. */
-    void putVarint(long value) {
-        long v = value;
-        while ((v & ~0x7FL) != 0) {
-            bytes[size++] = (byte) ((v & 0x7F) | 0x80);
-            v >>>= 7;
-        }
-        bytes[size++] = (byte) v;
-    }
-
-    /** Eight little-endian bytes (a fixed64 or double value) in one store, in room {@link #reserve}d. */
-    void putRaw64(long value) {
-        LITTLE_ENDIAN_LONG.set(bytes, size, value);
-        size += 8;
-    }
-
-    /** {@code value}'s bytes as they are, in room {@link #reserve}d. */
-    void putBytes(byte[] value) {
-        System.arraycopy(value, 0, bytes, size, value.length);
-        size += value.length;
-    }
-
-    /** The tag of {@code field} with {@code wireType} as its one byte; refuses a field number above 15, whose tag takes two. */
-    static int oneByteTag(int field, int wireType) {
-        if (field < 1 || field > 15) {
-            throw new IllegalArgumentException("a one-byte tag needs a field number from 1 to 15 but was " + field);
-        }
-        return field << 3 | wireType;
-    }
-
     private void tag(int field, int wireType) {
         varint(((long) field << 3) | wireType);
     }

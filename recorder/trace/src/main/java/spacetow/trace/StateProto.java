@@ -14,25 +14,11 @@ import spacetow.trace.proto.State;
  * world's bodies, as the generated code would serialise it (proto3's implicit presence: a zero
  * id or type, an empty role and a double whose bits are all zero are left out). It is written
  * every update, so each body is written with its length worked out first, from the fields that
- * are present, then its tags (precomputed bytes), length and values in room reserved once per
- * body, the doubles as one 8-byte store each: no per-field bounds check, and no moving of a body
- * whose length turned out longer than the byte reserved for it.
+ * are present, then its tag, length and values straight into room made once per body
+ * ({@link Wire}), the doubles as one 8-byte store each: no per-field bounds check, and no moving
+ * of a body whose length turned out longer than the byte reserved for it.
  */
 final class StateProto {
-    private static final int BODIES = ProtoBuffer.oneByteTag(State.BODIES_FIELD_NUMBER, ProtoBuffer.LENGTH_DELIMITED);
-    private static final int ID = ProtoBuffer.oneByteTag(Body.ID_FIELD_NUMBER, ProtoBuffer.VARINT);
-    private static final int ROLE = ProtoBuffer.oneByteTag(Body.ROLE_FIELD_NUMBER, ProtoBuffer.LENGTH_DELIMITED);
-    private static final int TYPE = ProtoBuffer.oneByteTag(Body.TYPE_FIELD_NUMBER, ProtoBuffer.VARINT);
-    private static final int X = ProtoBuffer.oneByteTag(Body.X_FIELD_NUMBER, ProtoBuffer.FIXED64);
-    private static final int Y = ProtoBuffer.oneByteTag(Body.Y_FIELD_NUMBER, ProtoBuffer.FIXED64);
-    private static final int ANGLE = ProtoBuffer.oneByteTag(Body.ANGLE_FIELD_NUMBER, ProtoBuffer.FIXED64);
-    private static final int VX = ProtoBuffer.oneByteTag(Body.VX_FIELD_NUMBER, ProtoBuffer.FIXED64);
-    private static final int VY = ProtoBuffer.oneByteTag(Body.VY_FIELD_NUMBER, ProtoBuffer.FIXED64);
-    private static final int W = ProtoBuffer.oneByteTag(Body.ANGULAR_VELOCITY_FIELD_NUMBER, ProtoBuffer.FIXED64);
-    /** A present double field: its tag byte and 8 bytes. */
-    private static final int DOUBLE_FIELD = 9;
-    /** The most a body's tag and length take before its fields: a tag byte and a 5-byte length. */
-    private static final int BODY_HEAD = 6;
     /** Each joint kind's name in {@code /state}, lower case, by ordinal: encoded once. */
     private static final byte[][] JOINT_KINDS = jointKinds();
 
@@ -68,49 +54,27 @@ final class StateProto {
 
     /** One {@code bodies} entry: body {@code i} of {@code b}, with its role's bytes and its type's number. */
     private static void body(int id, byte[] role, int type, BodyStates b, int i, ProtoBuffer out) {
-        long x = Double.doubleToRawLongBits(b.x(i));
-        long y = Double.doubleToRawLongBits(b.y(i));
-        long angle = Double.doubleToRawLongBits(b.angle(i));
-        long vx = Double.doubleToRawLongBits(b.vx(i));
-        long vy = Double.doubleToRawLongBits(b.vy(i));
-        long w = Double.doubleToRawLongBits(b.w(i));
-        int length = (id != 0 ? 1 + ProtoBuffer.varintSize(id) : 0)
-                + (role.length != 0 ? 1 + ProtoBuffer.varintSize(role.length) + role.length : 0)
-                + (type != 0 ? 1 + ProtoBuffer.varintSize(type) : 0)
-                + doubleSize(x) + doubleSize(y) + doubleSize(angle) + doubleSize(vx) + doubleSize(vy) + doubleSize(w);
-        out.reserve(BODY_HEAD + length);
-        out.putByte(BODIES);
-        out.putVarint(length);
-        if (id != 0) {
-            out.putByte(ID);
-            out.putVarint(id);
-        }
-        if (role.length != 0) {
-            out.putByte(ROLE);
-            out.putVarint(role.length);
-            out.putBytes(role);
-        }
-        if (type != 0) {
-            out.putByte(TYPE);
-            out.putVarint(type);
-        }
-        putDouble(X, x, out);
-        putDouble(Y, y, out);
-        putDouble(ANGLE, angle, out);
-        putDouble(VX, vx, out);
-        putDouble(VY, vy, out);
-        putDouble(W, w, out);
-    }
-
-    private static int doubleSize(long bits) {
-        return bits != 0 ? DOUBLE_FIELD : 0;
-    }
-
-    private static void putDouble(int tag, long bits, ProtoBuffer out) {
-        if (bits != 0) {
-            out.putByte(tag);
-            out.putRaw64(bits);
-        }
+        double x = b.x(i);
+        double y = b.y(i);
+        double angle = b.angle(i);
+        double vx = b.vx(i);
+        double vy = b.vy(i);
+        double w = b.w(i);
+        int length = ProtoBuffer.uint64Size(id) + (role.length != 0 ? ProtoBuffer.fieldSize(role.length) : 0)
+                + ProtoBuffer.uint64Size(type) + ProtoBuffer.doubleSize(x) + ProtoBuffer.doubleSize(y)
+                + ProtoBuffer.doubleSize(angle) + ProtoBuffer.doubleSize(vx) + ProtoBuffer.doubleSize(vy)
+                + ProtoBuffer.doubleSize(w);
+        byte[] bytes = out.room(ProtoBuffer.fieldSize(length));
+        int p = Wire.lengthPrefix(bytes, out.size(), State.BODIES_FIELD_NUMBER, length);
+        p = Wire.uint64(bytes, p, Body.ID_FIELD_NUMBER, id);
+        p = Wire.utf8(bytes, p, Body.ROLE_FIELD_NUMBER, role);
+        p = Wire.uint64(bytes, p, Body.TYPE_FIELD_NUMBER, type);
+        p = Wire.dbl(bytes, p, Body.X_FIELD_NUMBER, x);
+        p = Wire.dbl(bytes, p, Body.Y_FIELD_NUMBER, y);
+        p = Wire.dbl(bytes, p, Body.ANGLE_FIELD_NUMBER, angle);
+        p = Wire.dbl(bytes, p, Body.VX_FIELD_NUMBER, vx);
+        p = Wire.dbl(bytes, p, Body.VY_FIELD_NUMBER, vy);
+        out.advanceTo(Wire.dbl(bytes, p, Body.ANGULAR_VELOCITY_FIELD_NUMBER, w));
     }
 
     private static byte[][] jointKinds() {
